@@ -1,0 +1,49 @@
+# phonglab: the Phong lighting model as a lab, a headless renderer and a tested library.
+cmake_minimum_required(VERSION 3.21)
+project(phonglab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PHONGLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(PHONGLAB_BUILD_TESTS "Build the test suite" ON)
+option(PHONGLAB_BUILD_LAB "Build the interactive lab (GLFW + Dear ImGui)" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+# stb ships as a shared library on Debian (libstb.so), so nothing is compiled from headers here.
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
+add_library(phonglab_stb INTERFACE)
+target_include_directories(phonglab_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
+target_link_libraries(phonglab_stb INTERFACE ${STB_LIBRARY})
+
+add_library(phonglab_warnings INTERFACE)
+target_compile_options(phonglab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                   -Wno-sign-conversion)
+if(PHONGLAB_WERROR)
+  target_compile_options(phonglab_warnings INTERFACE -Werror)
+endif()
+
+# GLM is configured once for the whole project: radians everywhere, no deprecated behaviour.
+add_library(phonglab_glm INTERFACE)
+target_link_libraries(phonglab_glm INTERFACE glm::glm)
+target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+
+include(cmake/EmbedShaders.cmake)
+add_subdirectory(src)
+
+if(PHONGLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs the Debian packages phonglab needs to build, test and run; only what is missing.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake pkg-config clang-format
+  # libraries the build links or includes
+  libglfw3-dev libglm-dev libepoxy-dev libimgui-dev libstb-dev libcli11-dev
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev libegl-dev
+  # the GL driver: Mesa's EGL and llvmpipe for machines without a GPU
+  libegl-mesa0 libgl1-mesa-dri libgbm1
+  # the lab's end-to-end test: a virtual X server, real input events, window capture
+  xvfb xauth xdotool x11-utils imagemagick
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null; then SUDO="sudo"; else
+    echo "install-deps: need root or sudo to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+# A fresh machine may have no package lists yet; refresh once, quietly.
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

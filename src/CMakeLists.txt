@@ -1,0 +1,61 @@
+# phonglab's libraries: a GL-free core, the GL renderer, the command line and the lab.
+
+# The pure C++ core: lighting equations, CPU reference, scene, geometry, images. No GL here.
+add_library(phonglab_core STATIC
+  lighting/shading_model.cpp
+  lighting/phong_terms.cpp
+  lighting/normal_matrix.cpp
+  lighting/light_animation.cpp
+  lighting/reference_renderer.cpp
+  scene/scene.cpp
+  scene/lighting_frame.cpp
+  geometry/vertex.cpp
+  geometry/cube.cpp
+  image/image.cpp
+  image/atomic_file.cpp
+  image/png_io.cpp
+  util/frame_stats.cpp)
+target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phonglab_core PUBLIC phonglab_glm PRIVATE phonglab_stb phonglab_warnings)
+
+set(PHONGLAB_SHADERS
+  ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/object.vert
+  ${PROJECT_SOURCE_DIR}/shaders/object_flat.geom
+  ${PROJECT_SOURCE_DIR}/shaders/object.frag
+  ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert
+  ${PROJECT_SOURCE_DIR}/shaders/light_cube.frag)
+set(PHONGLAB_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
+
+# GL: RAII wrappers, the headless EGL platform, and the scene renderer.
+add_library(phonglab_gl STATIC
+  gl/gl_object.cpp
+  gl/gl_error.cpp
+  gl/shader_program.cpp
+  platform/headless_context.cpp
+  render/shader_library.cpp
+  render/offscreen_target.cpp
+  render/scene_renderer.cpp
+  render/render_image.cpp
+  ${PHONGLAB_EMBEDDED})
+target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL
+                                  PRIVATE phonglab_warnings)
+
+# The command line: flag parsing is a library so the tests can call it without a process.
+add_library(phonglab_cli STATIC
+  cli/value_parsing.cpp
+  cli/scene_flags.cpp
+  cli/render_command.cpp
+  cli/bench_command.cpp)
+target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(phonglab_cli PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(phonglab cli/main.cpp)
+target_link_libraries(phonglab PRIVATE phonglab_cli phonglab_warnings)
+target_compile_definitions(phonglab PRIVATE PHONGLAB_VERSION="${PROJECT_VERSION}")
+
+if(PHONGLAB_BUILD_LAB)
+  add_subdirectory(app)
+endif()

@@ -1,0 +1,1 @@
+# The lab (issue 3) lands here.

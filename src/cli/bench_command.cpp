@@ -1,0 +1,141 @@
+// `phonglab bench`: frame times of the headless renderer, and of the clear-only floor.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/scene_flags.h"
+#include "cli/usage_error.h"
+#include "gl/gl_error.h"
+#include "platform/headless_context.h"
+#include "render/offscreen_target.h"
+#include "render/scene_renderer.h"
+#include "util/frame_stats.h"
+
+namespace phonglab {
+
+namespace {
+struct BenchArgs {
+    int frames = 200;
+    bool floor = false;
+    bool json = false;
+    SceneFlags scene;
+};
+
+constexpr int kWarmupFrames = 10;  // shader compilation and first-touch allocations
+
+template <typename Frame>
+FrameStats timeFrames(int frames, Frame frame) {
+    for (int i = 0; i < kWarmupFrames; ++i) frame();
+    std::vector<double> ms;
+    ms.reserve(static_cast<std::size_t>(frames));
+    for (int i = 0; i < frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        frame();
+        const auto end = std::chrono::steady_clock::now();
+        ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
+    return summarize(std::move(ms));
+}
+
+void printLine(const char* label, const FrameStats& s) {
+    std::printf("%-17s median %8.3f ms   p95 %8.3f ms   %9.1f fps\n", label, s.medianMs, s.p95Ms,
+                s.fps());
+}
+
+int runBench(const BenchArgs& args) {
+    const Scene scene = buildScene(args.scene);
+    HeadlessContext context;
+    SceneRenderer renderer;
+    renderer.compileAll();
+    OffscreenTarget target(scene.width, scene.height);
+    target.bind();
+    Image pixels(scene.width, scene.height);
+
+    // glFinish makes each sample the whole frame's GPU work, not just the time to queue it.
+    const FrameStats render = timeFrames(args.frames, [&] {
+        renderer.draw(scene, scene.width, scene.height);
+        glFinish();
+    });
+    const FrameStats readback = timeFrames(args.frames, [&] {
+        renderer.draw(scene, scene.width, scene.height);
+        target.readbackInto(pixels);
+    });
+    FrameStats floor;
+    if (args.floor) {
+        floor = timeFrames(args.frames, [&] {
+            glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            target.readbackInto(pixels);
+        });
+    }
+    gl::checkGlError("benchmarking");
+
+    const std::string rendererName = gl::rendererString();
+    if (args.json) {
+        nlohmann::json j = {{"renderer", rendererName},
+                            {"gl_version", gl::versionString()},
+                            {"platform", context.platformName()},
+                            {"width", scene.width},
+                            {"height", scene.height},
+                            {"frames", args.frames},
+                            {"shading", std::string(name(scene.shading))},
+                            {"space", std::string(name(scene.space))},
+                            {"render_ms_median", render.medianMs},
+                            {"render_ms_p95", render.p95Ms},
+                            {"render_fps", render.fps()},
+                            {"readback_ms_median", readback.medianMs},
+                            {"readback_ms_p95", readback.p95Ms},
+                            {"readback_fps", readback.fps()}};
+        if (args.floor) {
+            j["floor_ms_median"] = floor.medianMs;
+            j["floor_ms_p95"] = floor.p95Ms;
+            j["floor_fps"] = floor.fps();
+        }
+        std::cout << j.dump(2) << '\n';
+        return 0;
+    }
+    std::printf("renderer: %s (%s, OpenGL %s)\n", rendererName.c_str(),
+                context.platformName().c_str(), gl::versionString().c_str());
+    std::printf("scene: %dx%d, %s, %s space; %d frames after %d warm-up\n", scene.width,
+                scene.height, std::string(name(scene.shading)).c_str(),
+                std::string(name(scene.space)).c_str(), args.frames, kWarmupFrames);
+    printLine("render", render);
+    printLine("render+readback", readback);
+    if (args.floor) {
+        printLine("clear+readback", floor);
+        std::printf("render+readback is %.2fx the clear-only floor\n",
+                    floor.medianMs > 0 ? readback.medianMs / floor.medianMs : 0.0);
+    }
+    return 0;
+}
+}  // namespace
+
+CommandRunner addBenchCommand(CLI::App& app) {
+    auto args = std::make_shared<BenchArgs>();
+    CLI::App* cmd = app.add_subcommand("bench", "Time headless frames of the scene");
+    cmd->add_option_function<std::string>(
+        "--frames",
+        [args](const std::string& v) {
+            int n = 0;
+            try {
+                std::size_t used = 0;
+                n = std::stoi(v, &used);
+                if (used != v.size()) n = 0;
+            } catch (const std::exception&) {
+                n = 0;
+            }
+            if (n < 1 || n > 100000) throw UsageError("--frames", v, "a whole number 1..100000");
+            args->frames = n;
+        },
+        "frames to time (default 200)");
+    cmd->add_flag("--floor", args->floor, "also time a frame that only clears and reads back");
+    cmd->add_flag("--json", args->json, "print the figures as one JSON object");
+    addSceneFlags(*cmd, args->scene);
+    return [args] { return runBench(*args); };
+}
+
+}  // namespace phonglab

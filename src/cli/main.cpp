@@ -1,0 +1,73 @@
+// phonglab's entry point: parse the command line, run one subcommand, map failures to exit codes.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "cli/usage_error.h"
+#include "gl/shader_program.h"
+
+#ifndef PHONGLAB_VERSION
+#define PHONGLAB_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv) {
+    using namespace phonglab;
+    CLI::App app{"phonglab: the Phong lighting model, live in a lab or rendered headless to PNG",
+                 "phonglab"};
+    app.set_version_flag("--version", std::string("phonglab ") + PHONGLAB_VERSION);
+    app.require_subcommand(0, 1);
+    app.fallthrough(false);
+
+    const CommandRunner render = addRenderCommand(app);
+    const CommandRunner bench = addBenchCommand(app);
+#ifdef PHONGLAB_HAVE_LAB
+    CLI::App* labCommand = nullptr;
+    const CommandRunner lab = addLabCommand(app, labCommand);
+#endif
+
+    std::string commandName = "phonglab";
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        const auto used = app.get_subcommands();
+        const std::string where = used.empty() ? "phonglab" : "phonglab " + used[0]->get_name();
+        std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
+        return kExitUsage;
+    } catch (const UsageError& e) {
+        const auto used = app.get_subcommands();
+        const std::string where = used.empty() ? "phonglab" : "phonglab " + used[0]->get_name();
+        std::cerr << where << ": " << e.what() << '\n';
+        return kExitUsage;
+    }
+
+    try {
+        if (app.got_subcommand("render")) {
+            commandName = "phonglab render";
+            return render();
+        }
+        if (app.got_subcommand("bench")) {
+            commandName = "phonglab bench";
+            return bench();
+        }
+#ifdef PHONGLAB_HAVE_LAB
+        commandName = "phonglab lab";
+        return lab();
+#else
+        std::cout << app.help();
+        return 0;
+#endif
+    } catch (const UsageError& e) {
+        std::cerr << commandName << ": " << e.what() << '\n';
+        return kExitUsage;
+    } catch (const std::exception& e) {
+        std::cerr << commandName << ": " << e.what() << '\n';
+        return kExitRuntime;
+    }
+}

@@ -1,0 +1,64 @@
+// `phonglab render`: the scene, headless, to a PNG.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/scene_flags.h"
+#include "cli/usage_error.h"
+#include "gl/gl_error.h"
+#include "image/atomic_file.h"
+#include "image/png_io.h"
+#include "platform/headless_context.h"
+#include "render/render_image.h"
+
+namespace phonglab {
+
+namespace {
+struct RenderArgs {
+    std::string output;
+    SceneFlags scene;
+};
+
+bool endsWithPng(const std::string& name) {
+    if (name.size() < 5) return false;
+    std::string ext = name.substr(name.size() - 4);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {
+        return static_cast<char>(std::tolower(c));
+    });
+    return ext == ".png";
+}
+
+int runRender(const RenderArgs& args) {
+    if (!endsWithPng(args.output)) {
+        throw UsageError("-o", args.output, "a file name ending in .png");
+    }
+    if (const std::string why = whyOutputFolderUnusable(args.output); !why.empty()) {
+        throw UsageError("-o", args.output, "a file in an existing, writable folder (" + why + ")");
+    }
+    const Scene scene = buildScene(args.scene);
+
+    HeadlessContext context;
+    SceneRenderer renderer;
+    const Image img = renderImage(renderer, scene);
+    writePng(args.output, img);
+    std::cout << "phonglab: wrote " << std::filesystem::absolute(args.output).lexically_normal().string()
+              << " (" << scene.width << "x" << scene.height << ", " << name(scene.shading) << ", "
+              << name(scene.space) << " space; " << gl::rendererString() << ", "
+              << context.platformName() << ")\n";
+    return 0;
+}
+}  // namespace
+
+CommandRunner addRenderCommand(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "render", "Draw the scene headless (EGL, no window) and write it to a PNG");
+    cmd->add_option("-o,--output", args->output, "the PNG file to write (required)")->required();
+    addSceneFlags(*cmd, args->scene);
+    cmd->footer("Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");
+    return [args] { return runRender(*args); };
+}
+
+}  // namespace phonglab

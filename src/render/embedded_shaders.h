@@ -1,0 +1,16 @@
+// The GLSL files of shaders/, compiled into the binary (see cmake/EmbedShaders.cmake).
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+namespace phonglab {
+
+struct EmbeddedShader {
+    std::string_view name;  // file name, e.g. "object.frag"
+    std::string_view text;
+};
+
+const std::vector<EmbeddedShader>& embeddedShaders();
+
+}  // namespace phonglab

@@ -1,0 +1,48 @@
+// Framebuffer object creation and readback.
+#include "render/offscreen_target.h"
+
+#include <string>
+
+#include "gl/gl_error.h"
+
+namespace phonglab {
+
+OffscreenTarget::OffscreenTarget(int width, int height)
+    : width_(width), height_(height), framebuffer_(gl::makeFramebuffer()),
+      color_(gl::makeRenderbuffer()), depth_(gl::makeRenderbuffer()) {
+    glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw gl::GlError("the " + std::to_string(width) + "x" + std::to_string(height) +
+                          " framebuffer is incomplete (status " + std::to_string(status) + ")");
+    }
+    gl::checkGlError("creating the framebuffer");
+}
+
+void OffscreenTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width_, height_);
+}
+
+Image OffscreenTarget::readback() const {
+    Image img(width_, height_);
+    readbackInto(img);
+    return img;
+}
+
+void OffscreenTarget::readbackInto(Image& img) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.bytes());
+    gl::checkGlError("reading the framebuffer back");
+    img.flipRows();  // GL's row 0 is the bottom one
+}
+
+}  // namespace phonglab

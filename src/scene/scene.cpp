@@ -1,0 +1,33 @@
+// The matrices a Scene implies.
+#include "scene/scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "lighting/light_animation.h"
+
+namespace phonglab {
+
+glm::mat4 modelMatrix(const ObjectTransform& t) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), t.translate);
+    m = glm::rotate(m, glm::radians(t.rotateDegrees), glm::normalize(t.rotateAxis));
+    return glm::scale(m, t.scale);
+}
+
+glm::mat4 lightCubeModelMatrix(const Scene& s) {
+    const glm::mat4 m = glm::translate(glm::mat4(1.0f), effectiveLightPosition(s));
+    return glm::scale(m, glm::vec3(kLightCubeScale));
+}
+
+glm::mat4 viewMatrix(const Camera& c) { return glm::lookAt(c.position, c.target, c.up); }
+
+glm::mat4 projectionMatrix(const Camera& c, float aspect) {
+    return glm::perspective(glm::radians(c.fovDegrees), aspect, c.nearPlane, c.farPlane);
+}
+
+glm::vec3 effectiveLightPosition(const Scene& s) {
+    if (s.time) return animatedLightPosition(*s.time, s.light.position.z);
+    return s.light.position;
+}
+
+}  // namespace phonglab
