@@ -14,6 +14,7 @@ add_library(phonglab_core STATIC
   image/image.cpp
   image/atomic_file.cpp
   image/png_io.cpp
+  image/image_compare.cpp
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phonglab_core PUBLIC phonglab_glm PRIVATE phonglab_stb phonglab_warnings)

@@ -1,1 +1,43 @@
+# phonglab's tests: unit (no GL), gl (real EGL context on Mesa llvmpipe), cli (the real binary).
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(PHONGLAB_ARTIFACT_DIR ${CMAKE_BINARY_DIR}/test-artifacts)
+
+add_library(phonglab_test_support STATIC
+  support/reference_check.cpp
+  support/run_process.cpp)
+target_include_directories(phonglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phonglab_test_support PUBLIC phonglab_core GTest::gtest PRIVATE phonglab_warnings)
+target_compile_definitions(phonglab_test_support PUBLIC
+  PHONGLAB_ARTIFACT_DIR="${PHONGLAB_ARTIFACT_DIR}"
+  PHONGLAB_BINARY="$<TARGET_FILE:phonglab>"
+  PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(phonglab_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+phonglab_test(unit_tests unit
+  unit/phong_terms_test.cpp
+  unit/normal_matrix_test.cpp
+  unit/cube_test.cpp
+  unit/scene_flags_test.cpp
+  unit/reference_renderer_test.cpp
+  unit/image_test.cpp
+  unit/frame_stats_test.cpp)
+target_link_libraries(unit_tests PRIVATE phonglab_cli)
+
+phonglab_test(gl_tests gl
+  gl/reference_match_test.cpp
+  gl/renderer_properties_test.cpp
+  gl/shader_error_test.cpp)
+target_link_libraries(gl_tests PRIVATE phonglab_gl)
+
+phonglab_test(cli_tests cli
+  cli/render_cli_test.cpp)
+add_dependencies(cli_tests phonglab)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)

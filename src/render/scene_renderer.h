@@ -35,6 +35,11 @@ public:
 
     RendererOptions& options() { return options_; }
 
+    // GL names, for tests that inspect the vertex layout.
+    GLuint vertexBuffer() const { return vbo_.id(); }
+    GLuint objectVertexArray() const { return objectVao_.id(); }
+    GLuint lightVertexArray() const { return lightVao_.id(); }
+
 private:
     gl::ShaderProgram& objectProgram(ShadingModel shading, LightingSpace space);
     gl::ShaderProgram& lightCubeProgram();

@@ -1,0 +1,158 @@
+// The real phonglab binary: outputs, exit codes, one-line errors, nothing half-written.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "image/png_io.h"
+#include "support/run_process.h"
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runPhonglab;
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("phonglab-cli-test-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::size_t filesIn(const fs::path& dir) {
+    return static_cast<std::size_t>(
+        std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+TEST(RenderCli, WritesTheDefaultSceneAndSaysWhere) {
+    const fs::path dir = freshDir("default");
+    const auto r = runPhonglab({"render", "-o", (dir / "out.png").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find((dir / "out.png").string()), std::string::npos) << r.out;
+    const Image img = readPng(dir / "out.png");
+    EXPECT_EQ(img.width(), 800);
+    EXPECT_EQ(img.height(), 600);
+    // The corner is the background (0.1 -> 26); the middle of the lit cube is orange: red
+    // above green above blue, as (1, 0.5, 0.31) times any light is.
+    EXPECT_EQ(img.at(0, 0).r, 26);
+    const Rgba8 cube = img.at(470, 330);
+    EXPECT_GT(cube.r, cube.g);
+    EXPECT_GT(cube.g, cube.b);
+    EXPECT_GT(cube.r, 150);
+    EXPECT_EQ(filesIn(dir), 1u);
+}
+
+TEST(RenderCli, SizeAndFlagsReachTheImage) {
+    const fs::path dir = freshDir("flags");
+    const auto r = runPhonglab({"render", "-o", (dir / "a.png").string(), "--size", "64x32",
+                                "--background", "0,0,1", "--no-light-cube"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Image img = readPng(dir / "a.png");
+    EXPECT_EQ(img.width(), 64);
+    EXPECT_EQ(img.height(), 32);
+    EXPECT_EQ(img.at(0, 0), (Rgba8{0, 0, 255, 255}));
+}
+
+struct BadCall {
+    std::vector<std::string> args;
+    std::string mustMention;
+};
+
+void PrintTo(const BadCall& c, std::ostream* os) {
+    for (const std::string& a : c.args) *os << a << ' ';
+}
+
+class RenderCliRejects : public ::testing::TestWithParam<BadCall> {};
+
+TEST_P(RenderCliRejects, WithExitTwoOneLineAndNoFile) {
+    const fs::path dir = freshDir("bad");
+    std::vector<std::string> args = {"render"};
+    for (const std::string& a : GetParam().args) {
+        args.push_back(a == "@OUT" ? (dir / "x.png").string() : a);
+    }
+    const auto r = runPhonglab(args);
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find(GetParam().mustMention), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(filesIn(dir), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Calls, RenderCliRejects,
+    ::testing::Values(BadCall{{"-o", "@OUT", "--ambient", "-1"}, "--ambient \"-1\""},
+                      BadCall{{"-o", "@OUT", "--shading", "toon"}, "phong, gouraud, blinn, flat"},
+                      BadCall{{"-o", "@OUT", "--size", "0x0"}, "--size"},
+                      BadCall{{"-o", "@OUT", "--rotate", "10,0,0,0"}, "non-zero length"},
+                      BadCall{{"-o", "@OUT", "--bogus"}, "--bogus"},
+                      BadCall{{"-o", "@OUT", "--fov"}, "--fov"},
+                      BadCall{{"--size", "10x10"}, "--output"},
+                      BadCall{{"-o", "/nonexistent-folder/x.png"}, "does not exist"},
+                      BadCall{{"-o", "@OUT.jpg"}, "ending in .png"}));
+
+TEST(RenderCli, AFileWhereAFolderShouldBeIsRefused) {
+    const fs::path dir = freshDir("notafolder");
+    std::ofstream(dir / "file") << "x";
+    const auto r = runPhonglab({"render", "-o", (dir / "file" / "x.png").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
+}
+
+TEST(RenderCli, AShaderErrorExitsOneNamesFileAndLineAndKeepsTheOldImage) {
+    const fs::path dir = freshDir("shader");
+    const fs::path shaders = dir / "shaders";
+    fs::create_directories(shaders);
+    std::ofstream(shaders / "object.frag") << "#version 330 core\nvoid main() { oops }\n";
+    std::ofstream(dir / "keep.png") << "old";
+    const auto r = runPhonglab({"render", "-o", (dir / "keep.png").string()},
+                               {"PHONGLAB_SHADER_DIR=" + shaders.string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("object.frag:2:"), std::string::npos) << r.err;
+    std::ifstream in(dir / "keep.png");
+    std::string content;
+    in >> content;
+    EXPECT_EQ(content, "old");
+    EXPECT_EQ(filesIn(dir), 2u);  // shaders/ and keep.png, no temporary file
+}
+
+TEST(RenderCli, HelpAndVersion) {
+    const auto top = runPhonglab({"--help"});
+    EXPECT_EQ(top.exitCode, 0);
+    EXPECT_NE(top.out.find("render"), std::string::npos);
+    EXPECT_NE(top.out.find("bench"), std::string::npos);
+    const auto render = runPhonglab({"render", "--help"});
+    EXPECT_EQ(render.exitCode, 0);
+    for (const char* flag : {"--size", "--camera", "--target", "--fov", "--light-pos",
+                             "--light-color", "--object-color", "--background", "--ambient",
+                             "--diffuse", "--specular", "--shininess", "--shading", "--space",
+                             "--scale", "--rotate", "--translate", "--no-light-cube", "--time",
+                             "--specular-guard"}) {
+        EXPECT_NE(render.out.find(flag), std::string::npos) << flag;
+    }
+    const auto version = runPhonglab({"--version"});
+    EXPECT_EQ(version.exitCode, 0);
+    EXPECT_EQ(version.out.rfind("phonglab ", 0), 0u) << version.out;
+}
+
+TEST(BenchCli, JsonHasTheDocumentedKeys) {
+    const auto r = runPhonglab({"bench", "--frames", "5", "--floor", "--json", "--size", "64x48"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"renderer", "width", "height", "frames", "render_ms_median",
+                            "render_ms_p95", "readback_ms_median", "floor_ms_median"}) {
+        EXPECT_TRUE(j.contains(key)) << key;
+    }
+    EXPECT_EQ(j["width"], 64);
+    EXPECT_EQ(j["frames"], 5);
+    EXPECT_GT(j["render_ms_median"].get<double>(), 0.0);
+}
+
+TEST(BenchCli, BadFrameCountIsAUsageError) {
+    const auto r = runPhonglab({"bench", "--frames", "0"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace phonglab
