@@ -35,7 +35,11 @@ std::string whyOutputFolderUnusable(const std::filesystem::path& path) {
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
-    std::string temp = (folderOf(path) / ("." + path.filename().string() + ".XXXXXX")).string();
+    // Hidden, beside the target (rename is atomic only within one file system).
+    std::string name = ".";
+    name += path.filename().string();
+    name += ".XXXXXX";
+    std::string temp = (folderOf(path) / name).string();
     const int fd = ::mkstemp(temp.data());
     if (fd < 0) {
         throw std::runtime_error("cannot create a temporary file for " + path.string() + ": " +

@@ -1,0 +1,277 @@
+// The lab's window, main loop and the actions its panel and keys request.
+#include "app/lab_app.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <vector>
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/camera_controller.h"
+#include "app/key_bindings.h"
+#include "app/lab_panel.h"
+#include "app/lab_state.h"
+#include "cli/scene_flags.h"
+#include "gl/gl_error.h"
+#include "gl/gpu_timer.h"
+#include "image/png_io.h"
+#include "platform/lab_window.h"
+#include "render/scene_renderer.h"
+#include "util/frame_stats.h"
+
+namespace phonglab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Dear ImGui's context and backends, torn down in the right order.
+class ImGuiSession {
+public:
+    explicit ImGuiSession(LabWindow& window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;  // never litter the user's folder with imgui.ini
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window.handle(), /*install_callbacks=*/true);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+    }
+    ~ImGuiSession() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    ImGuiSession(const ImGuiSession&) = delete;
+    ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
+
+std::filesystem::path screenshotPath() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+    std::filesystem::path p = std::string("phonglab-") + stamp + ".png";
+    for (int n = 2; std::filesystem::exists(p); ++n) {
+        p = std::string("phonglab-") + stamp + "-" + std::to_string(n) + ".png";
+    }
+    return std::filesystem::absolute(p);
+}
+
+// Reads the back buffer, where the 3D view is drawn and the panel is not yet.
+Image readBackBuffer(int width, int height) {
+    Image img(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.bytes());
+    gl::checkGlError("reading the 3D view");
+    img.flipRows();
+    return img;
+}
+
+CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree,
+                        bool mouseFree, CameraMode mode) {
+    CameraInput in;
+    if (keyboardFree) {
+        auto axis = [&](int plus, int minus) {
+            return (w.keyDown(plus) ? 1.0f : 0.0f) - (w.keyDown(minus) ? 1.0f : 0.0f);
+        };
+        in.move = {axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_SPACE, GLFW_KEY_LEFT_CONTROL),
+                   axis(GLFW_KEY_W, GLFW_KEY_S)};
+        in.fast = w.keyDown(GLFW_KEY_LEFT_SHIFT) || w.keyDown(GLFW_KEY_RIGHT_SHIFT);
+    }
+    if (mouseFree) {
+        const int button = mode == CameraMode::Fly ? GLFW_MOUSE_BUTTON_RIGHT : GLFW_MOUSE_BUTTON_LEFT;
+        in.looking = w.mouseButtonDown(button);
+        in.lookDx = static_cast<float>(e.cursorDx);
+        in.lookDy = static_cast<float>(e.cursorDy);
+        in.scroll = static_cast<float>(e.scrollY);
+    }
+    return in;
+}
+
+class Lab {
+public:
+    explicit Lab(const LabOptions& o)
+        : options_(o),
+          window_(WindowConfig{o.scene.width, o.scene.height, "phonglab — basic lighting", o.msaa,
+                               o.frames > 0 ? false : o.vsync}),
+          imgui_(window_),
+          camera_(o.scene.camera) {
+        state_.scene = o.scene;
+        state_.view.showPanel = !o.hidePanel;
+        state_.view.msaa = o.msaa;
+        state_.view.vsync = window_.vsync();
+        state_.animation.onPath = o.animate || o.scene.time.has_value();
+        state_.animation.playing = o.animate;
+        state_.animation.time = o.scene.time.value_or(0.0);
+        renderer_.compileAll();  // shader errors now, not at the first switch of model
+        stats_.renderer = gl::rendererString();
+        stats_.version = gl::versionString();
+    }
+
+    int run() {
+        auto last = Clock::now();
+        std::vector<double> frameMs;
+        while (!window_.shouldClose()) {
+            // --- input -------------------------------------------------------------------
+            const InputEvents events = window_.poll();
+            int fbWidth = 0, fbHeight = 0;
+            window_.framebufferSize(fbWidth, fbHeight);
+            if (!aspectRatio(fbWidth, fbHeight)) {  // minimised: sleep, do not divide by zero
+                window_.waitEvents();
+                last = Clock::now();
+                continue;
+            }
+            const auto now = Clock::now();
+            const double dt = std::chrono::duration<double>(now - last).count();
+            last = now;
+
+            // --- update ------------------------------------------------------------------
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            const ImGuiIO& io = ImGui::GetIO();
+            LabRequests requests;
+            if (!io.WantCaptureKeyboard) {
+                const bool ctrl = window_.keyDown(GLFW_KEY_LEFT_CONTROL) ||
+                                  window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
+                for (int key : events.keysPressed) applyKeyPress(key, ctrl, state_, requests);
+            }
+            updateCamera(events, dt, !io.WantCaptureKeyboard, !io.WantCaptureMouse);
+            updateAnimation(dt);
+            if (state_.view.showPanel) {
+                drawPanel(state_, stats_, requests, PanelContext{window_.hasMsaa()});
+            }
+            drawHelpOverlay(state_);
+            applyViewSettings();
+
+            // --- draw --------------------------------------------------------------------
+            Scene frame = state_.scene;
+            frame.width = fbWidth;
+            frame.height = fbHeight;
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            gpuTimer_.begin();
+            renderer_.draw(frame, fbWidth, fbHeight);
+            gpuTimer_.end();
+            if (requests.screenshot) saveScreenshot(fbWidth, fbHeight);
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            window_.swapBuffers();
+
+            // --- bookkeeping -------------------------------------------------------------
+            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+            recordFrame(ms + 0.0, dt);
+            handleRequests(requests);
+            if (options_.frames > 0) {
+                if (framesRun_ > 0) frameMs.push_back(dt * 1000.0);  // swap to swap
+                if (++framesRun_ > options_.frames) break;
+            }
+        }
+        if (options_.frames > 0) {
+            const FrameStats s = summarize(frameMs);
+            std::printf("frames %d median %.3f ms p95 %.3f ms\n", options_.frames, s.medianMs,
+                        s.p95Ms);
+        }
+        return 0;
+    }
+
+private:
+    void updateCamera(const InputEvents& e, double dt, bool keyboardFree, bool mouseFree) {
+        camera_.setMode(state_.cameraMode);
+        // The panel may have changed the fov; the camera keeps it unless the wheel changes it.
+        Camera c = camera_.camera();
+        if (c.fovDegrees != state_.scene.camera.fovDegrees) {
+            c.fovDegrees = state_.scene.camera.fovDegrees;
+            camera_.reset(c);
+            camera_.setMode(state_.cameraMode);
+        }
+        if (camera_.update(cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode), dt)) {
+            state_.scene.camera = camera_.camera();
+        }
+    }
+
+    void updateAnimation(double dt) {
+        LightAnimationState& a = state_.animation;
+        if (a.playing) a.time += dt * a.speed;
+        if (a.onPath) {
+            state_.scene.time = a.time;
+        } else {
+            state_.scene.time.reset();
+        }
+    }
+
+    void applyViewSettings() {
+        renderer_.options().wireframe = state_.wireframe;
+        if (window_.hasMsaa()) {
+            if (state_.view.msaa) {
+                glEnable(GL_MULTISAMPLE);
+            } else {
+                glDisable(GL_MULTISAMPLE);
+            }
+        }
+        if (options_.frames == 0 && state_.view.vsync != window_.vsync()) {
+            window_.setVsync(state_.view.vsync);
+        }
+    }
+
+    void saveScreenshot(int width, int height) {
+        try {
+            const auto path = screenshotPath();
+            writePng(path, readBackBuffer(width, height));
+            state_.lastScreenshot = path.string();
+            state_.lastError.clear();
+            std::cout << "phonglab: screenshot " << path.string() << std::endl;
+        } catch (const std::exception& e) {
+            state_.lastError = e.what();
+            std::cerr << "phonglab lab: " << e.what() << std::endl;
+        }
+    }
+
+    void handleRequests(const LabRequests& r) {
+        if (r.copyCommand) {
+            state_.lastCommand = renderCommandFor(state_.scene, "phonglab.png");
+            window_.setClipboard(state_.lastCommand);
+            std::cout << "phonglab: copied " << state_.lastCommand << std::endl;
+        }
+        if (r.reset) {
+            resetToChapterDefaults(state_);
+            camera_.reset(state_.scene.camera);
+            camera_.setMode(state_.cameraMode);
+        }
+        if (r.quit) window_.requestClose();
+    }
+
+    void recordFrame(double, double dt) {
+        stats_.cpuFrameMs = dt * 1000.0;
+        stats_.fps = dt > 0.0 ? 1.0 / dt : 0.0;
+        stats_.gpuFrameMs = gpuTimer_.lastMs();
+    }
+
+    LabOptions options_;
+    LabWindow window_;
+    ImGuiSession imgui_;
+    SceneRenderer renderer_;
+    gl::GpuTimer gpuTimer_;
+    CameraController camera_;
+    LabState state_;
+    LabStats stats_;
+    int framesRun_ = 0;
+};
+
+}  // namespace
+
+int runLab(const LabOptions& options) {
+    Lab lab(options);
+    return lab.run();
+}
+
+}  // namespace phonglab

@@ -1,0 +1,108 @@
+// GLFW window creation and input collection; one set of callbacks, owned by the window.
+#include "platform/lab_window.h"
+
+#include <stdexcept>
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include "gl/gl_error.h"
+
+namespace phonglab {
+
+namespace {
+std::string lastGlfwError() {
+    const char* description = nullptr;
+    glfwGetError(&description);
+    return description != nullptr ? description : "unknown GLFW error";
+}
+}  // namespace
+
+LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(config.msaa) {
+    if (glfwInit() != GLFW_TRUE) {
+        throw std::runtime_error("cannot open a window (" + lastGlfwError() +
+                                 "); without a display, use `phonglab render -o FILE.png`");
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);  // llvmpipe clears slowly with an uncleared stencil
+    glfwWindowHint(GLFW_SAMPLES, config.msaa ? 4 : 0);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    window_ = glfwCreateWindow(config.width, config.height, config.title.c_str(), nullptr, nullptr);
+    if (window_ == nullptr) {
+        const std::string why = lastGlfwError();
+        glfwTerminate();
+        throw std::runtime_error("cannot open an OpenGL 3.3 core window (" + why +
+                                 "); without one, use `phonglab render -o FILE.png`");
+    }
+    glfwSetWindowUserPointer(window_, this);
+    // Installed before Dear ImGui's backend, which chains to these.
+    glfwSetKeyCallback(window_, &LabWindow::onKey);
+    glfwSetScrollCallback(window_, &LabWindow::onScroll);
+    glfwSetCursorPosCallback(window_, &LabWindow::onCursor);
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(vsync_ ? 1 : 0);
+    gl::requireGl33();
+}
+
+LabWindow::~LabWindow() {
+    if (window_ != nullptr) glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+void LabWindow::makeCurrent() { glfwMakeContextCurrent(window_); }
+bool LabWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+void LabWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+
+InputEvents LabWindow::poll() {
+    glfwPollEvents();
+    InputEvents out = std::move(pending_);
+    pending_ = {};
+    return out;
+}
+
+void LabWindow::waitEvents() { glfwWaitEventsTimeout(0.1); }
+void LabWindow::swapBuffers() { glfwSwapBuffers(window_); }
+
+void LabWindow::setVsync(bool on) {
+    vsync_ = on;
+    glfwSwapInterval(on ? 1 : 0);
+}
+
+bool LabWindow::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
+bool LabWindow::mouseButtonDown(int button) const {
+    return glfwGetMouseButton(window_, button) == GLFW_PRESS;
+}
+
+void LabWindow::framebufferSize(int& width, int& height) const {
+    glfwGetFramebufferSize(window_, &width, &height);
+}
+
+void LabWindow::setClipboard(const std::string& text) {
+    glfwSetClipboardString(window_, text.c_str());
+}
+
+void LabWindow::onKey(GLFWwindow* w, int key, int, int action, int) {
+    auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
+    if (action == GLFW_PRESS) self->pending_.keysPressed.push_back(key);
+}
+
+void LabWindow::onScroll(GLFWwindow* w, double, double dy) {
+    static_cast<LabWindow*>(glfwGetWindowUserPointer(w))->pending_.scrollY += dy;
+}
+
+void LabWindow::onCursor(GLFWwindow* w, double x, double y) {
+    auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
+    if (self->haveCursor_) {
+        self->pending_.cursorDx += x - self->lastX_;
+        self->pending_.cursorDy += y - self->lastY_;
+    }
+    self->lastX_ = x;
+    self->lastY_ = y;
+    self->haveCursor_ = true;
+}
+
+}  // namespace phonglab

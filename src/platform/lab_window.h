@@ -1,0 +1,68 @@
+// LabWindow: a GLFW window with an OpenGL 3.3 core context (depth 24, no stencil) and its input.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "platform/gl_context.h"
+
+struct GLFWwindow;
+
+namespace phonglab {
+
+struct WindowConfig {
+    int width = 800;
+    int height = 600;
+    std::string title = "phonglab";
+    bool msaa = false;  // a 4-sample default framebuffer, so MSAA can be switched on live
+    bool vsync = true;
+};
+
+// What happened since the last poll. Keys are GLFW key codes.
+struct InputEvents {
+    std::vector<int> keysPressed;  // key-down events, in order (repeats excluded)
+    double scrollY = 0.0;
+    double cursorDx = 0.0, cursorDy = 0.0;  // pixels the cursor moved
+};
+
+class LabWindow final : public GlContext {
+public:
+    // Throws std::runtime_error when there is no display or the context cannot be made.
+    explicit LabWindow(const WindowConfig& config);
+    ~LabWindow() override;
+    LabWindow(const LabWindow&) = delete;
+    LabWindow& operator=(const LabWindow&) = delete;
+
+    void makeCurrent() override;
+    std::string platformName() const override { return "GLFW window"; }
+
+    GLFWwindow* handle() const { return window_; }
+    bool shouldClose() const;
+    void requestClose();
+    // Polls (or, when minimised, waits for) events and returns what arrived since the last call.
+    InputEvents poll();
+    void waitEvents();
+    void swapBuffers();
+    void setVsync(bool on);
+    bool vsync() const { return vsync_; }
+    bool hasMsaa() const { return msaa_; }
+    bool keyDown(int glfwKey) const;
+    bool mouseButtonDown(int glfwButton) const;
+    // Framebuffer size in pixels (differs from the window size on HiDPI screens); 0x0 minimised.
+    void framebufferSize(int& width, int& height) const;
+    void setClipboard(const std::string& text);
+
+private:
+    static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
+    static void onScroll(GLFWwindow* w, double dx, double dy);
+    static void onCursor(GLFWwindow* w, double x, double y);
+
+    GLFWwindow* window_ = nullptr;
+    bool vsync_ = true;
+    bool msaa_ = false;
+    InputEvents pending_;
+    double lastX_ = 0.0, lastY_ = 0.0;
+    bool haveCursor_ = false;
+};
+
+}  // namespace phonglab
