@@ -41,3 +41,17 @@ phonglab_test(cli_tests cli
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+
+if(PHONGLAB_BUILD_LAB)
+  phonglab_test(lab_unit_tests unit
+    unit/camera_controller_test.cpp
+    unit/key_bindings_test.cpp)
+  target_link_libraries(lab_unit_tests PRIVATE phonglab_app)
+
+  # The lab under Xvfb with real X input (xdotool); `ctest -L e2e` runs these alone.
+  phonglab_test(e2e_tests e2e
+    e2e/x_session.cpp
+    e2e/lab_e2e_test.cpp)
+  target_link_libraries(e2e_tests PRIVATE phonglab_cli)
+  add_dependencies(e2e_tests phonglab)
+endif()

@@ -142,6 +142,8 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.85f);
+    // In a small window the open panel would hide the whole view: start it folded there.
+    ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 640.0f, ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("phonglab  (Tab hides, F1 keys)", nullptr)) {
         ImGui::End();
         return;

@@ -1,0 +1,190 @@
+// The lab in a real window under Xvfb, driven by real X input events.
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "cli/scene_flags.h"
+#include "e2e/x_session.h"
+#include "geometry/cube.h"
+#include "image/png_io.h"
+#include "support/reference_check.h"
+#include "support/run_process.h"
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+// A scene with a large highlight, so that switching phong to gouraud changes a lot.
+const std::vector<std::string> kSceneFlags = {"--camera", "0.4,0.9,3", "--target", "0,0,0",
+                                              "--light-pos", "0.2,0.5,1.3", "--shininess", "8"};
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("phonglab-e2e-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<std::string> withSize(const std::string& size, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = kSceneFlags;
+    args.push_back("--size");
+    args.push_back(size);
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+}
+
+Scene sceneFor(const std::vector<std::string>& flags) {
+    CLI::App app;
+    SceneFlags parsed;
+    addSceneFlags(app, parsed);
+    std::vector<std::string> reversed(flags.rbegin(), flags.rend());
+    app.parse(reversed);
+    return buildScene(parsed);
+}
+
+Image renderWithCli(const std::vector<std::string>& flags, const fs::path& dir) {
+    std::vector<std::string> args = {"render", "-o", (dir / "render.png").string()};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const auto r = test::runPhonglab(args);
+    if (r.exitCode != 0) throw std::runtime_error("render failed: " + r.err);
+    return readPng(dir / "render.png");
+}
+
+// Screenshot against `phonglab render` of the same flags, on interior pixels (the spine's
+// tolerance): the same renderer must give the same image in the window.
+void expectMatchesRender(const Image& shot, const std::vector<std::string>& flags,
+                         const fs::path& dir, const std::string& label) {
+    const Image rendered = renderWithCli(flags, dir);
+    ASSERT_EQ(shot.width(), rendered.width());
+    ASSERT_EQ(shot.height(), rendered.height());
+    const ReferenceImage ref = renderReference(sceneFor(flags), cubeVertices());
+    ReferenceImage asExpected{rendered, ref.surfaces};
+    const auto c = test::compareWithReference(shot, asExpected);
+    EXPECT_GT(c.object.pixels, 2000u) << test::describe(c);
+    if (!test::withinSpine(c)) {
+        const std::string where = test::writeArtifacts("lab-" + label, shot, rendered);
+        ADD_FAILURE() << label << ": " << test::describe(c) << " images in " << where;
+    }
+}
+
+class LabE2E : public ::testing::Test {
+protected:
+    void start(const std::string& name, const std::vector<std::string>& args) {
+        dir_ = freshDir(name);
+        lab_ = std::make_unique<test::LabProcess>(x_.display(), args, dir_);
+        window_ = lab_->waitForWindow(20s);
+        ASSERT_FALSE(window_.empty()) << "the lab window never appeared: " << lab_->output();
+        // No window manager: keyboard focus follows the pointer, so put it over the 3D view.
+        ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "390", "290"}));
+        std::this_thread::sleep_for(300ms);  // a few frames drawn
+    }
+    void quitWithEsc() {
+        ASSERT_TRUE(lab_->xdotool({"key", "Escape"}));
+        const auto status = lab_->waitForExit(10s);
+        ASSERT_TRUE(status.has_value()) << "Esc did not close the lab";
+        EXPECT_EQ(*status, 0) << lab_->output();
+    }
+
+    test::XvfbServer x_;
+    fs::path dir_;
+    std::unique_ptr<test::LabProcess> lab_;
+    std::string window_;
+};
+
+TEST_F(LabE2E, F12ScreenshotMatchesRenderAndLeavesThePanelOut) {
+    const auto flags = withSize("400x300");
+    start("screenshot", flags);
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value()) << lab_->output();
+    expectMatchesRender(*shot, flags, dir_, "screenshot");
+
+    // The window itself, captured by the X server, shows the panel over the top-left corner.
+    const auto grab = test::runProcess(
+        "/usr/bin/import", {"-window", window_, (dir_ / "window.png").string()},
+        {"DISPLAY=" + x_.display()});
+    ASSERT_EQ(grab.exitCode, 0) << grab.err;
+    const Image window = readPng(dir_ / "window.png");
+    ASSERT_EQ(window.width(), 400);
+    int panelPixels = 0;
+    for (int y = 20; y < 120; ++y) {
+        for (int x = 20; x < 120; ++x) {
+            if (!(window.at(x, y) == shot->at(x, y))) ++panelPixels;
+        }
+    }
+    EXPECT_GT(panelPixels, 2000) << "the panel is not on screen";
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, HoldingWMovesTheCamera) {
+    start("fly", withSize("400x300", {"--hide-panel"}));
+    const auto before = lab_->screenshot(10s);
+    ASSERT_TRUE(before.has_value());
+    ASSERT_TRUE(lab_->xdotool({"keydown", "w"}));
+    std::this_thread::sleep_for(400ms);
+    ASSERT_TRUE(lab_->xdotool({"keyup", "w"}));
+    const auto after = lab_->screenshot(10s);
+    ASSERT_TRUE(after.has_value());
+    // Flying forward makes the cube bigger: more pixels differ from the background.
+    auto covered = [](const Image& img) {
+        int n = 0;
+        for (int y = 0; y < img.height(); ++y) {
+            for (int x = 0; x < img.width(); ++x) n += img.at(x, y) == img.at(0, 0) ? 0 : 1;
+        }
+        return n;
+    };
+    EXPECT_GT(covered(*after), covered(*before) * 11 / 10);
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, AKeyChangesAPanelValueAndTheImage) {
+    const auto flags = withSize("400x300");
+    start("key", flags);
+    const auto phong = lab_->screenshot(10s);
+    ASSERT_TRUE(phong.has_value());
+    ASSERT_TRUE(lab_->xdotool({"key", "2"}));  // shading: gouraud
+    const auto gouraud = lab_->screenshot(10s);
+    ASSERT_TRUE(gouraud.has_value());
+    EXPECT_GT(compareImages(*phong, *gouraud).maxDiff, 20);
+    // And it is exactly what `render --shading gouraud` draws.
+    auto gouraudFlags = flags;
+    gouraudFlags.push_back("--shading");
+    gouraudFlags.push_back("gouraud");
+    expectMatchesRender(*gouraud, gouraudFlags, dir_, "gouraud");
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
+    start("resize", withSize("400x300", {"--hide-panel"}));
+    ASSERT_TRUE(lab_->xdotool({"windowsize", window_, "500", "250"}));
+    std::this_thread::sleep_for(500ms);
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "250", "125"}));
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    ASSERT_EQ(shot->width(), 500);
+    ASSERT_EQ(shot->height(), 250);
+    expectMatchesRender(*shot, withSize("500x250"), dir_, "resized");
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, FramesRunsAndPrintsTimings) {
+    dir_ = freshDir("frames");
+    test::LabProcess lab(x_.display(), {"--frames", "20", "--size", "320x240"}, dir_);
+    const auto status = lab.waitForExit(30s);
+    ASSERT_TRUE(status.has_value());
+    EXPECT_EQ(*status, 0) << lab.output();
+    EXPECT_NE(lab.output().find("frames 20 median "), std::string::npos) << lab.output();
+    EXPECT_NE(lab.output().find(" ms p95 "), std::string::npos) << lab.output();
+}
+
+TEST(LabWithoutDisplay, ExitsOneAndPointsToRender) {
+    const auto r = test::runProcess("/usr/bin/env", {"-u", "DISPLAY", "-u", "WAYLAND_DISPLAY",
+                                                     PHONGLAB_BINARY, "lab"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("phonglab render"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -1,0 +1,91 @@
+// The lab's keys change what the help says they change; reset brings back the chapter.
+#include <GLFW/glfw3.h>
+#include <gtest/gtest.h>
+
+#include "app/key_bindings.h"
+#include "app/lab_panel.h"
+
+namespace phonglab {
+namespace {
+
+TEST(KeyBindings, NumberKeysPickTheShadingModel) {
+    LabState s;
+    LabRequests r;
+    EXPECT_TRUE(applyKeyPress(GLFW_KEY_2, false, s, r));
+    EXPECT_EQ(s.scene.shading, ShadingModel::Gouraud);
+    applyKeyPress(GLFW_KEY_3, false, s, r);
+    EXPECT_EQ(s.scene.shading, ShadingModel::Blinn);
+    applyKeyPress(GLFW_KEY_4, false, s, r);
+    EXPECT_EQ(s.scene.shading, ShadingModel::Flat);
+    applyKeyPress(GLFW_KEY_1, false, s, r);
+    EXPECT_EQ(s.scene.shading, ShadingModel::Phong);
+}
+
+TEST(KeyBindings, TogglesAndRequests) {
+    LabState s;
+    LabRequests r;
+    applyKeyPress(GLFW_KEY_V, false, s, r);
+    EXPECT_EQ(s.scene.space, LightingSpace::View);
+    applyKeyPress(GLFW_KEY_N, false, s, r);
+    EXPECT_FALSE(s.scene.useNormalMatrix);
+    applyKeyPress(GLFW_KEY_G, false, s, r);
+    EXPECT_FALSE(s.scene.phong.specularGuard);
+    applyKeyPress(GLFW_KEY_L, false, s, r);
+    EXPECT_FALSE(s.scene.showLightCube);
+    applyKeyPress(GLFW_KEY_P, false, s, r);
+    EXPECT_TRUE(s.animation.playing);
+    EXPECT_TRUE(s.animation.onPath);
+    applyKeyPress(GLFW_KEY_TAB, false, s, r);
+    EXPECT_FALSE(s.view.showPanel);
+    applyKeyPress(GLFW_KEY_F1, false, s, r);
+    EXPECT_TRUE(s.view.showHelp);
+    applyKeyPress(GLFW_KEY_C, false, s, r);
+    EXPECT_EQ(s.cameraMode, CameraMode::Orbit);
+    EXPECT_FALSE(r.screenshot || r.quit || r.copyCommand || r.reset);
+    applyKeyPress(GLFW_KEY_F12, false, s, r);
+    applyKeyPress(GLFW_KEY_ESCAPE, false, s, r);
+    applyKeyPress(GLFW_KEY_C, true, s, r);
+    applyKeyPress(GLFW_KEY_R, false, s, r);
+    EXPECT_TRUE(r.screenshot && r.quit && r.copyCommand && r.reset);
+    EXPECT_EQ(s.cameraMode, CameraMode::Orbit) << "Ctrl+C copies, it does not switch the camera";
+    EXPECT_FALSE(applyKeyPress(GLFW_KEY_Q, false, s, r));
+}
+
+TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
+    LabState s;
+    s.scene.width = 1234;
+    s.scene.height = 567;
+    s.scene.phong.shininess = 2.0f;
+    s.scene.shading = ShadingModel::Flat;
+    s.animation.playing = true;
+    resetToChapterDefaults(s);
+    EXPECT_EQ(s.scene.phong.shininess, 32.0f);
+    EXPECT_EQ(s.scene.shading, ShadingModel::Phong);
+    EXPECT_FALSE(s.animation.playing);
+    EXPECT_EQ(s.scene.width, 1234);
+}
+
+TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
+    std::string all;
+    for (const KeyBinding& k : keyBindings()) all += std::string(k.keys) + "|";
+    for (const char* key : {"1 2 3 4", "V", "N", "G", "L", "P", "C", "R", "Tab", "F1", "F12",
+                            "Ctrl+C", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
+        EXPECT_NE(all.find(std::string(key) + "|"), std::string::npos) << key;
+    }
+}
+
+TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnSlantedDirections) {
+    Scene s;
+    EXPECT_NEAR(normalMatrixError(s).allDirectionsDegrees, 0.0f, 1e-3f);
+    s.object.scale = {0.6f, 1.4f, 1.6f};
+    const NormalMatrixError e = normalMatrixError(s);
+    // Axis-aligned face normals survive a scale applied before the rotation (T * R * S) ...
+    EXPECT_NEAR(e.cubeFacesDegrees, 0.0f, 1e-3f);
+    // ... but a corner direction (1,1,1) is tilted: mat3 gives (0.6,1.4,1.6), the normal
+    // matrix (1/0.6,1/1.4,1/1.6); their angle is about 45 degrees.
+    EXPECT_GT(e.allDirectionsDegrees, 30.0f);
+    EXPECT_LT(e.allDirectionsDegrees, 60.0f);
+}
+
+}  // namespace
+}  // namespace phonglab
