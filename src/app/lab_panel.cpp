@@ -27,7 +27,10 @@ void lightingSection(LabState& s) {
                        ImGuiSliderFlags_Logarithmic);
     ImGui::ColorEdit3("light colour", &s.scene.light.color.x, ImGuiColorEditFlags_Float);
     ImGui::ColorEdit3("object colour", &s.scene.objectColor.x, ImGuiColorEditFlags_Float);
-    ImGui::Checkbox("specular guard (no highlight where N.L <= 0)", &p.specularGuard);
+    ImGui::Checkbox("specular guard", &p.specularGuard);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("no highlight where N.L <= 0; off is the chapter's exact formula");
+    }
 }
 
 void shadingSection(LabState& s) {
@@ -140,7 +143,7 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
 
 void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelContext& c) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(350, 0), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.85f);
     // In a small window the open panel would hide the whole view: start it folded there.
     ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 640.0f, ImGuiCond_FirstUseEver);
@@ -157,7 +160,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     statsSection(stats);
     ImGui::Separator();
     ImGui::Text("%.2f ms/frame, %.0f fps", stats.cpuFrameMs, stats.fps);
-    if (ImGui::Button("reset to the chapter")) r.reset = true;
+    if (ImGui::Button("reset")) r.reset = true;
     ImGui::SameLine();
     if (ImGui::Button("screenshot (F12)")) r.screenshot = true;
     ImGui::SameLine();

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Regenerates the pictures in docs/images: the lab window (under Xvfb) and phong vs gouraud.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+P=build/release/src/phonglab
+OUT=docs/images
+mkdir -p "$OUT"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"; [ -n "${XPID:-}" ] && kill "$XPID" 2>/dev/null || true' EXIT
+
+Xvfb :77 -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
+XPID=$!
+sleep 1
+(cd "$WORK" && DISPLAY=:77 "$OLDPWD/$P" lab --size 1024x640 >/dev/null 2>&1 &)
+for _ in $(seq 50); do
+  WID=$(DISPLAY=:77 xdotool search --onlyvisible --name '^phonglab' 2>/dev/null | head -1 || true)
+  [ -n "$WID" ] && break
+  sleep 0.1
+done
+DISPLAY=:77 xdotool mousemove --window "$WID" 900 600
+sleep 0.5
+DISPLAY=:77 import -window "$WID" "$OUT/lab.png"
+DISPLAY=:77 xdotool key Escape
+
+F="--size 480x360 --camera 0.4,0.9,3 --target 0,0,0 --light-pos 0.2,0.5,1.3 --shininess 16"
+$P render -o "$WORK/phong.png" $F >/dev/null
+$P render -o "$WORK/gouraud.png" $F --shading gouraud >/dev/null
+convert "$WORK/phong.png" "$WORK/gouraud.png" +append "$OUT/phong-vs-gouraud.png"
+$P render -o "$OUT/default.png" >/dev/null
+echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/default.png"
