@@ -12,7 +12,8 @@ namespace {
 
 void BM_LightContribution(benchmark::State& state) {
     const PhongParams p;
-    ShadingVectors v{{0, 0, 1}, glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)),
+    ShadingVectors v{{0, 0, 1},
+                     glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f)),
                      glm::normalize(glm::vec3(-0.2f, 0.1f, 1.0f))};
     const bool blinn = state.range(0) != 0;
     for (auto _ : state) {

@@ -9,7 +9,9 @@
 
 namespace phonglab {
 
-CameraController::CameraController(const Camera& start) { reset(start); }
+CameraController::CameraController(const Camera& start) {
+    reset(start);
+}
 
 void CameraController::reset(const Camera& c) {
     camera_ = c;
@@ -17,7 +19,8 @@ void CameraController::reset(const Camera& c) {
     distance_ = std::max(glm::length(d), kMinDistance);
     const glm::vec3 f = glm::normalize(d);
     yaw_ = glm::degrees(std::atan2(f.z, f.x));
-    pitch_ = std::clamp(glm::degrees(std::asin(std::clamp(f.y, -1.0f, 1.0f))), -kMaxPitch, kMaxPitch);
+    pitch_ =
+        std::clamp(glm::degrees(std::asin(std::clamp(f.y, -1.0f, 1.0f))), -kMaxPitch, kMaxPitch);
 }
 
 glm::vec3 CameraController::front() const {
@@ -35,7 +38,8 @@ void CameraController::rebuild() {
 }
 
 void CameraController::setMode(CameraMode m) {
-    if (m == mode_) return;
+    if (m == mode_)
+        return;
     mode_ = m;
     rebuild();
 }
@@ -63,12 +67,14 @@ bool CameraController::update(const CameraInput& in, double dt) {
         camera_.position += (right * in.move.x + camera_.up * in.move.y + f * in.move.z) * step;
         moved = true;
     }
-    if (moved) rebuild();
+    if (moved)
+        rebuild();
     return moved;
 }
 
 std::optional<float> aspectRatio(int width, int height) {
-    if (width <= 0 || height <= 0) return std::nullopt;
+    if (width <= 0 || height <= 0)
+        return std::nullopt;
     return static_cast<float>(width) / static_cast<float>(height);
 }
 

@@ -14,20 +14,20 @@ enum class CameraMode { Fly, Orbit };
 // One frame's camera input, already filtered (nothing here while the panel has the keyboard).
 struct CameraInput {
     glm::vec3 move{0.0f};  // x: right(+)/left(-), y: up/down, z: forward(+)/back(-); each -1..1
-    bool fast = false;       // Shift
-    bool looking = false;    // fly: right button held; orbit: left button dragging
+    bool fast = false;     // Shift
+    bool looking = false;  // fly: right button held; orbit: left button dragging
     float lookDx = 0.0f, lookDy = 0.0f;  // cursor pixels this frame
-    float scroll = 0.0f;     // wheel steps this frame
+    float scroll = 0.0f;                 // wheel steps this frame
 };
 
 class CameraController {
-public:
-    static constexpr float kSpeed = 2.5f;          // units per second
-    static constexpr float kFastFactor = 4.0f;     // with Shift
-    static constexpr float kSensitivity = 0.1f;    // degrees per cursor pixel
-    static constexpr float kMaxPitch = 89.0f;      // degrees; at 90 lookAt's up vector degenerates
+  public:
+    static constexpr float kSpeed = 2.5f;        // units per second
+    static constexpr float kFastFactor = 4.0f;   // with Shift
+    static constexpr float kSensitivity = 0.1f;  // degrees per cursor pixel
+    static constexpr float kMaxPitch = 89.0f;    // degrees; at 90 lookAt's up vector degenerates
     static constexpr float kMinFov = 1.0f, kMaxFov = 90.0f;
-    static constexpr float kMinDistance = 0.2f;    // orbit dolly limit
+    static constexpr float kMinDistance = 0.2f;  // orbit dolly limit
 
     // Starts from the scene's camera, looking where it looks.
     explicit CameraController(const Camera& start);
@@ -49,14 +49,14 @@ public:
     // Resets to another camera (e.g. the chapter's defaults).
     void reset(const Camera& c);
 
-private:
+  private:
     glm::vec3 front() const;
     void rebuild();
 
     CameraMode mode_ = CameraMode::Fly;
     Camera camera_;
-    float yaw_ = 0.0f;    // degrees, 0 = +x, 90 = +z
-    float pitch_ = 0.0f;  // degrees, positive looks up
+    float yaw_ = 0.0f;       // degrees, 0 = +x, 90 = +z
+    float pitch_ = 0.0f;     // degrees, positive looks up
     float distance_ = 1.0f;  // orbit radius; also how far ahead the fly target sits
 };
 

@@ -3,6 +3,8 @@
 
 #include <array>
 
+// GLFW must not include GL headers of its own: libepoxy provides GL.
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
 namespace phonglab {
@@ -45,35 +47,62 @@ void resetToChapterDefaults(LabState& state) {
 
 bool applyKeyPress(int key, bool ctrl, LabState& s, LabRequests& r) {
     if (ctrl) {
-        if (key != GLFW_KEY_C) return false;
+        if (key != GLFW_KEY_C)
+            return false;
         r.copyCommand = true;
         return true;
     }
     switch (key) {
-        case GLFW_KEY_1: s.scene.shading = ShadingModel::Phong; return true;
-        case GLFW_KEY_2: s.scene.shading = ShadingModel::Gouraud; return true;
-        case GLFW_KEY_3: s.scene.shading = ShadingModel::Blinn; return true;
-        case GLFW_KEY_4: s.scene.shading = ShadingModel::Flat; return true;
-        case GLFW_KEY_V:
-            s.scene.space = s.scene.space == LightingSpace::World ? LightingSpace::View
-                                                                  : LightingSpace::World;
+        case GLFW_KEY_1:
+            s.scene.shading = ShadingModel::Phong;
             return true;
-        case GLFW_KEY_N: s.scene.useNormalMatrix = !s.scene.useNormalMatrix; return true;
-        case GLFW_KEY_G: s.scene.phong.specularGuard = !s.scene.phong.specularGuard; return true;
-        case GLFW_KEY_L: s.scene.showLightCube = !s.scene.showLightCube; return true;
+        case GLFW_KEY_2:
+            s.scene.shading = ShadingModel::Gouraud;
+            return true;
+        case GLFW_KEY_3:
+            s.scene.shading = ShadingModel::Blinn;
+            return true;
+        case GLFW_KEY_4:
+            s.scene.shading = ShadingModel::Flat;
+            return true;
+        case GLFW_KEY_V:
+            s.scene.space =
+                s.scene.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
+            return true;
+        case GLFW_KEY_N:
+            s.scene.useNormalMatrix = !s.scene.useNormalMatrix;
+            return true;
+        case GLFW_KEY_G:
+            s.scene.phong.specularGuard = !s.scene.phong.specularGuard;
+            return true;
+        case GLFW_KEY_L:
+            s.scene.showLightCube = !s.scene.showLightCube;
+            return true;
         case GLFW_KEY_P:
             s.animation.playing = !s.animation.playing;
-            if (s.animation.playing) s.animation.onPath = true;
+            if (s.animation.playing)
+                s.animation.onPath = true;
             return true;
         case GLFW_KEY_C:
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;
             return true;
-        case GLFW_KEY_R: r.reset = true; return true;
-        case GLFW_KEY_TAB: s.view.showPanel = !s.view.showPanel; return true;
-        case GLFW_KEY_F1: s.view.showHelp = !s.view.showHelp; return true;
-        case GLFW_KEY_F12: r.screenshot = true; return true;
-        case GLFW_KEY_ESCAPE: r.quit = true; return true;
-        default: return false;
+        case GLFW_KEY_R:
+            r.reset = true;
+            return true;
+        case GLFW_KEY_TAB:
+            s.view.showPanel = !s.view.showPanel;
+            return true;
+        case GLFW_KEY_F1:
+            s.view.showHelp = !s.view.showHelp;
+            return true;
+        case GLFW_KEY_F12:
+            r.screenshot = true;
+            return true;
+        case GLFW_KEY_ESCAPE:
+            r.quit = true;
+            return true;
+        default:
+            return false;
     }
 }
 

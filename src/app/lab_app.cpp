@@ -8,8 +8,10 @@
 #include <iostream>
 #include <vector>
 
-#include <epoxy/gl.h>
+// GLFW must not include GL headers of its own: libepoxy provides GL.
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <epoxy/gl.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -34,7 +36,7 @@ using Clock = std::chrono::steady_clock;
 
 // Dear ImGui's context and backends, torn down in the right order.
 class ImGuiSession {
-public:
+  public:
     explicit ImGuiSession(LabWindow& window) {
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
@@ -77,8 +79,8 @@ Image readBackBuffer(int width, int height) {
     return img;
 }
 
-CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree,
-                        bool mouseFree, CameraMode mode) {
+CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree, bool mouseFree,
+                        CameraMode mode) {
     CameraInput in;
     if (keyboardFree) {
         auto axis = [&](int plus, int minus) {
@@ -89,7 +91,8 @@ CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardF
         in.fast = w.keyDown(GLFW_KEY_LEFT_SHIFT) || w.keyDown(GLFW_KEY_RIGHT_SHIFT);
     }
     if (mouseFree) {
-        const int button = mode == CameraMode::Fly ? GLFW_MOUSE_BUTTON_RIGHT : GLFW_MOUSE_BUTTON_LEFT;
+        const int button =
+            mode == CameraMode::Fly ? GLFW_MOUSE_BUTTON_RIGHT : GLFW_MOUSE_BUTTON_LEFT;
         in.looking = w.mouseButtonDown(button);
         in.lookDx = static_cast<float>(e.cursorDx);
         in.lookDy = static_cast<float>(e.cursorDy);
@@ -99,7 +102,7 @@ CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardF
 }
 
 class Lab {
-public:
+  public:
     explicit Lab(const LabOptions& o)
         : options_(o),
           window_(WindowConfig{o.scene.width, o.scene.height, "phonglab — basic lighting", o.msaa,
@@ -162,7 +165,8 @@ public:
             gpuTimer_.begin();
             renderer_.draw(frame, fbWidth, fbHeight);
             gpuTimer_.end();
-            if (requests.screenshot) saveScreenshot(fbWidth, fbHeight);
+            if (requests.screenshot)
+                saveScreenshot(fbWidth, fbHeight);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             window_.swapBuffers();
@@ -172,8 +176,10 @@ public:
             recordFrame(ms + 0.0, dt);
             handleRequests(requests);
             if (options_.frames > 0) {
-                if (framesRun_ > 0) frameMs.push_back(dt * 1000.0);  // swap to swap
-                if (++framesRun_ > options_.frames) break;
+                if (framesRun_ > 0)
+                    frameMs.push_back(dt * 1000.0);  // swap to swap
+                if (++framesRun_ > options_.frames)
+                    break;
             }
         }
         if (options_.frames > 0) {
@@ -184,7 +190,7 @@ public:
         return 0;
     }
 
-private:
+  private:
     void updateCamera(const InputEvents& e, double dt, bool keyboardFree, bool mouseFree) {
         camera_.setMode(state_.cameraMode);
         // The panel may have changed the fov; the camera keeps it unless the wheel changes it.
@@ -194,14 +200,16 @@ private:
             camera_.reset(c);
             camera_.setMode(state_.cameraMode);
         }
-        if (camera_.update(cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode), dt)) {
+        if (camera_.update(cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode),
+                           dt)) {
             state_.scene.camera = camera_.camera();
         }
     }
 
     void updateAnimation(double dt) {
         LightAnimationState& a = state_.animation;
-        if (a.playing) a.time += dt * a.speed;
+        if (a.playing)
+            a.time += dt * a.speed;
         if (a.onPath) {
             state_.scene.time = a.time;
         } else {
@@ -247,7 +255,8 @@ private:
             camera_.reset(state_.scene.camera);
             camera_.setMode(state_.cameraMode);
         }
-        if (r.quit) window_.requestClose();
+        if (r.quit)
+            window_.requestClose();
     }
 
     void recordFrame(double, double dt) {

@@ -9,12 +9,12 @@
 namespace phonglab {
 
 struct LabOptions {
-    Scene scene;               // the starting scene, from the same flags as `render`
+    Scene scene;  // the starting scene, from the same flags as `render`
     bool hidePanel = false;
-    bool animate = false;      // start the light on its path, playing
-    bool msaa = false;         // a 4-sample window; MSAA can then be switched live
+    bool animate = false;  // start the light on its path, playing
+    bool msaa = false;     // a 4-sample window; MSAA can then be switched live
     bool vsync = true;
-    int frames = 0;            // > 0: run this many frames with vsync off, print timings, exit
+    int frames = 0;  // > 0: run this many frames with vsync off, print timings, exit
 };
 
 // Opens the window, runs until Esc or close, returns the exit status. Throws std::runtime_error

@@ -24,8 +24,8 @@ struct LabViewState {
 };
 
 struct LabStats {
-    double cpuFrameMs = 0.0;  // swap to swap
-    double gpuFrameMs = -1.0; // scene draw, from timer queries; negative until known
+    double cpuFrameMs = 0.0;   // swap to swap
+    double gpuFrameMs = -1.0;  // scene draw, from timer queries; negative until known
     double fps = 0.0;
     std::string renderer;
     std::string version;

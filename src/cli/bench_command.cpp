@@ -124,11 +124,13 @@ CommandRunner addBenchCommand(CLI::App& app) {
             try {
                 std::size_t used = 0;
                 n = std::stoi(v, &used);
-                if (used != v.size()) n = 0;
+                if (used != v.size())
+                    n = 0;
             } catch (const std::exception&) {
                 n = 0;
             }
-            if (n < 1 || n > 100000) throw UsageError("--frames", v, "a whole number 1..100000");
+            if (n < 1 || n > 100000)
+                throw UsageError("--frames", v, "a whole number 1..100000");
             args->frames = n;
         },
         "frames to time (default 200)");

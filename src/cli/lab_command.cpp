@@ -37,16 +37,19 @@ CommandRunner addLabCommand(CLI::App& app, CLI::App*& subcommand) {
             try {
                 std::size_t used = 0;
                 n = std::stoi(v, &used);
-                if (used != v.size()) n = 0;
+                if (used != v.size())
+                    n = 0;
             } catch (const std::exception&) {
                 n = 0;
             }
-            if (n < 1 || n > 1000000) throw UsageError("--frames", v, "a whole number 1..1000000");
+            if (n < 1 || n > 1000000)
+                throw UsageError("--frames", v, "a whole number 1..1000000");
             args->frames = n;
         },
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");
-    cmd->footer("--size sets the window's initial size. Without a display this exits 1: use "
-                "`phonglab render -o FILE.png` instead.");
+    cmd->footer(
+        "--size sets the window's initial size. Without a display this exits 1: use "
+        "`phonglab render -o FILE.png` instead.");
     return [args] {
         LabOptions o;
         o.scene = buildScene(args->scene);

@@ -22,11 +22,11 @@ struct RenderArgs {
 };
 
 bool endsWithPng(const std::string& name) {
-    if (name.size() < 5) return false;
+    if (name.size() < 5)
+        return false;
     std::string ext = name.substr(name.size() - 4);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) {
-        return static_cast<char>(std::tolower(c));
-    });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext == ".png";
 }
 
@@ -43,8 +43,9 @@ int runRender(const RenderArgs& args) {
     SceneRenderer renderer;
     const Image img = renderImage(renderer, scene);
     writePng(args.output, img);
-    std::cout << "phonglab: wrote " << std::filesystem::absolute(args.output).lexically_normal().string()
-              << " (" << scene.width << "x" << scene.height << ", " << name(scene.shading) << ", "
+    std::cout << "phonglab: wrote "
+              << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
+              << scene.width << "x" << scene.height << ", " << name(scene.shading) << ", "
               << name(scene.space) << " space; " << gl::rendererString() << ", "
               << context.platformName() << ")\n";
     return 0;
@@ -57,7 +58,8 @@ CommandRunner addRenderCommand(CLI::App& app) {
         "render", "Draw the scene headless (EGL, no window) and write it to a PNG");
     cmd->add_option("-o,--output", args->output, "the PNG file to write (required)")->required();
     addSceneFlags(*cmd, args->scene);
-    cmd->footer("Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");
+    cmd->footer(
+        "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");
     return [args] { return runRender(*args); };
 }
 

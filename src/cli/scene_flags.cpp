@@ -19,10 +19,12 @@ std::string fmt(double v) {
     return s.str();
 }
 
-std::string range(double lo, double hi) { return "[" + fmt(lo) + ", " + fmt(hi) + "]"; }
+std::string range(double lo, double hi) {
+    return "[" + fmt(lo) + ", " + fmt(hi) + "]";
+}
 
 class Reader {
-public:
+  public:
     explicit Reader(const SceneFlags& f) : flags_(f) {}
 
     const std::string* text(const std::string& flag) const {
@@ -32,28 +34,33 @@ public:
 
     void number(const std::string& flag, float& out, double lo, double hi, bool openLow = false) {
         const std::string* t = text(flag);
-        if (t == nullptr) return;
+        if (t == nullptr)
+            return;
         const auto v = parseFinite(*t);
         const std::string accepted =
             "a number in " + (openLow ? "(" + fmt(lo) + ", " + fmt(hi) + "]" : range(lo, hi));
-        if (!v || *v > hi || *v < lo || (openLow && *v <= lo)) throw UsageError(flag, *t, accepted);
+        if (!v || *v > hi || *v < lo || (openLow && *v <= lo))
+            throw UsageError(flag, *t, accepted);
         out = static_cast<float>(*v);
     }
 
     void vec3(const std::string& flag, glm::vec3& out, double lo, double hi, const char* shape) {
         const std::string* t = text(flag);
-        if (t == nullptr) return;
+        if (t == nullptr)
+            return;
         const auto v = parseFiniteList(*t, 3);
         const std::string accepted = std::string(shape) + ", each a number in " + range(lo, hi);
-        if (!v) throw UsageError(flag, *t, accepted);
+        if (!v)
+            throw UsageError(flag, *t, accepted);
         for (double c : *v) {
-            if (c < lo || c > hi) throw UsageError(flag, *t, accepted);
+            if (c < lo || c > hi)
+                throw UsageError(flag, *t, accepted);
         }
         out = glm::vec3(static_cast<float>((*v)[0]), static_cast<float>((*v)[1]),
                         static_cast<float>((*v)[2]));
     }
 
-private:
+  private:
     const SceneFlags& flags_;
 };
 
@@ -67,23 +74,29 @@ void declare(CLI::App& app, SceneFlags& flags, const std::string& name, const st
 void addSceneFlags(CLI::App& app, SceneFlags& flags) {
     using namespace limits;
     const std::string coord = " (each in " + range(-kMaxCoordinate, kMaxCoordinate) + ")";
-    declare(app, flags, "--size", "image size WxH, each side 1.." + std::to_string(kMaxSide) +
-                                      " (default 800x600)");
+    declare(app, flags, "--size",
+            "image size WxH, each side 1.." + std::to_string(kMaxSide) + " (default 800x600)");
     declare(app, flags, "--camera", "camera position X,Y,Z (default 3.4,1.8,3.2)" + coord);
-    declare(app, flags, "--target", "point the camera looks at X,Y,Z (default 0.3,0.3,0.5)" + coord);
+    declare(app, flags, "--target",
+            "point the camera looks at X,Y,Z (default 0.3,0.3,0.5)" + coord);
     declare(app, flags, "--fov", "vertical field of view in degrees, in (0, 180) (default 45)");
     declare(app, flags, "--light-pos", "light position X,Y,Z (default 1.2,1,2)" + coord);
     declare(app, flags, "--light-color",
             "light colour R,G,B, each in " + range(0, kMaxLightColor) + " (default 1,1,1)");
-    declare(app, flags, "--object-color", "object colour R,G,B, each in [0, 1] (default 1,0.5,0.31)");
-    declare(app, flags, "--background", "background colour R,G,B, each in [0, 1] (default 0.1,0.1,0.1)");
-    declare(app, flags, "--ambient", "ambient strength in " + range(0, kMaxStrength) + " (default 0.5)");
-    declare(app, flags, "--diffuse", "diffuse strength in " + range(0, kMaxStrength) + " (default 1)");
+    declare(app, flags, "--object-color",
+            "object colour R,G,B, each in [0, 1] (default 1,0.5,0.31)");
+    declare(app, flags, "--background",
+            "background colour R,G,B, each in [0, 1] (default 0.1,0.1,0.1)");
+    declare(app, flags, "--ambient",
+            "ambient strength in " + range(0, kMaxStrength) + " (default 0.5)");
+    declare(app, flags, "--diffuse",
+            "diffuse strength in " + range(0, kMaxStrength) + " (default 1)");
     declare(app, flags, "--specular",
             "specular strength in " + range(0, kMaxStrength) + " (default 0.5)");
     declare(app, flags, "--shininess",
             "specular exponent in (0, " + fmt(kMaxShininess) + "] (default 32)");
-    declare(app, flags, "--shading", "shading model: phong, gouraud, blinn or flat (default phong)");
+    declare(app, flags, "--shading",
+            "shading model: phong, gouraud, blinn or flat (default phong)");
     declare(app, flags, "--space", "lighting space: world or view (default world)");
     declare(app, flags, "--scale",
             "object scale X,Y,Z, each in " + range(kMinScale, kMaxScale) + " (default 1,1,1)");
@@ -130,20 +143,24 @@ Scene buildScene(const SceneFlags& flags) {
     r.number("--shininess", s.phong.shininess, 0.0, kMaxShininess, /*openLow=*/true);
     if (const std::string* t = r.text("--shading")) {
         const auto m = parseShadingModel(*t);
-        if (!m) throw UsageError("--shading", *t, "one of phong, gouraud, blinn, flat");
+        if (!m)
+            throw UsageError("--shading", *t, "one of phong, gouraud, blinn, flat");
         s.shading = *m;
     }
     if (const std::string* t = r.text("--space")) {
         const auto sp = parseLightingSpace(*t);
-        if (!sp) throw UsageError("--space", *t, "world or view");
+        if (!sp)
+            throw UsageError("--space", *t, "world or view");
         s.space = *sp;
     }
     r.vec3("--scale", s.object.scale, kMinScale, kMaxScale, "X,Y,Z");
     if (const std::string* t = r.text("--rotate")) {
         const auto v = parseFiniteList(*t, 4);
-        const std::string accepted = "DEG,AX,AY,AZ: four numbers, an angle in [-36000, 36000] "
-                                     "and an axis of non-zero length";
-        if (!v || std::abs((*v)[0]) > 36000.0) throw UsageError("--rotate", *t, accepted);
+        const std::string accepted =
+            "DEG,AX,AY,AZ: four numbers, an angle in [-36000, 36000] "
+            "and an axis of non-zero length";
+        if (!v || std::abs((*v)[0]) > 36000.0)
+            throw UsageError("--rotate", *t, accepted);
         const glm::dvec3 axis((*v)[1], (*v)[2], (*v)[3]);
         if (!(glm::length(axis) > 1e-6) || !std::isfinite(glm::length(axis))) {
             throw UsageError("--rotate", *t, accepted);
@@ -160,7 +177,8 @@ Scene buildScene(const SceneFlags& flags) {
         s.time = *v;
     }
     if (const std::string* t = r.text("--specular-guard")) {
-        if (*t != "on" && *t != "off") throw UsageError("--specular-guard", *t, "on or off");
+        if (*t != "on" && *t != "off")
+            throw UsageError("--specular-guard", *t, "on or off");
         s.phong.specularGuard = *t == "on";
     }
     s.showLightCube = !flags.noLightCube;
@@ -168,13 +186,13 @@ Scene buildScene(const SceneFlags& flags) {
     // lookAt needs a view direction that is neither zero nor parallel to up = (0, 1, 0).
     const glm::vec3 dir = s.camera.target - s.camera.position;
     if (glm::length(dir) < 1e-6f) {
-        throw UsageError("--camera and --target must differ (both are " +
-                         fmt(s.camera.position.x) + "," + fmt(s.camera.position.y) + "," +
-                         fmt(s.camera.position.z) + ")");
+        throw UsageError("--camera and --target must differ (both are " + fmt(s.camera.position.x) +
+                         "," + fmt(s.camera.position.y) + "," + fmt(s.camera.position.z) + ")");
     }
     if (glm::length(glm::cross(glm::normalize(dir), s.camera.up)) < 1e-4f) {
-        throw UsageError("--camera and --target: the view direction must not be straight up or "
-                         "down, because up is (0, 1, 0)");
+        throw UsageError(
+            "--camera and --target: the view direction must not be straight up or "
+            "down, because up is (0, 1, 0)");
     }
     return s;
 }
@@ -190,14 +208,22 @@ std::string renderCommandFor(const Scene& s, const std::string& output) {
         t << v.x << ',' << v.y << ',' << v.z;
         return t.str();
     };
-    if (s.width != d.width || s.height != d.height) out << " --size " << s.width << 'x' << s.height;
-    if (s.camera.position != d.camera.position) out << " --camera " << v3(s.camera.position);
-    if (s.camera.target != d.camera.target) out << " --target " << v3(s.camera.target);
-    if (s.camera.fovDegrees != d.camera.fovDegrees) out << " --fov " << s.camera.fovDegrees;
-    if (s.light.position != d.light.position) out << " --light-pos " << v3(s.light.position);
-    if (s.light.color != d.light.color) out << " --light-color " << v3(s.light.color);
-    if (s.objectColor != d.objectColor) out << " --object-color " << v3(s.objectColor);
-    if (s.background != d.background) out << " --background " << v3(s.background);
+    if (s.width != d.width || s.height != d.height)
+        out << " --size " << s.width << 'x' << s.height;
+    if (s.camera.position != d.camera.position)
+        out << " --camera " << v3(s.camera.position);
+    if (s.camera.target != d.camera.target)
+        out << " --target " << v3(s.camera.target);
+    if (s.camera.fovDegrees != d.camera.fovDegrees)
+        out << " --fov " << s.camera.fovDegrees;
+    if (s.light.position != d.light.position)
+        out << " --light-pos " << v3(s.light.position);
+    if (s.light.color != d.light.color)
+        out << " --light-color " << v3(s.light.color);
+    if (s.objectColor != d.objectColor)
+        out << " --object-color " << v3(s.objectColor);
+    if (s.background != d.background)
+        out << " --background " << v3(s.background);
     if (s.phong.ambientStrength != d.phong.ambientStrength) {
         out << " --ambient " << s.phong.ambientStrength;
     }
@@ -207,19 +233,26 @@ std::string renderCommandFor(const Scene& s, const std::string& output) {
     if (s.phong.specularStrength != d.phong.specularStrength) {
         out << " --specular " << s.phong.specularStrength;
     }
-    if (s.phong.shininess != d.phong.shininess) out << " --shininess " << s.phong.shininess;
-    if (s.shading != d.shading) out << " --shading " << name(s.shading);
-    if (s.space != d.space) out << " --space " << name(s.space);
-    if (s.object.scale != d.object.scale) out << " --scale " << v3(s.object.scale);
+    if (s.phong.shininess != d.phong.shininess)
+        out << " --shininess " << s.phong.shininess;
+    if (s.shading != d.shading)
+        out << " --shading " << name(s.shading);
+    if (s.space != d.space)
+        out << " --space " << name(s.space);
+    if (s.object.scale != d.object.scale)
+        out << " --scale " << v3(s.object.scale);
     if (s.object.rotateDegrees != d.object.rotateDegrees) {
         out << " --rotate " << s.object.rotateDegrees << ',' << v3(s.object.rotateAxis);
     }
-    if (s.object.translate != d.object.translate) out << " --translate " << v3(s.object.translate);
-    if (s.time) out << " --time " << *s.time;
+    if (s.object.translate != d.object.translate)
+        out << " --translate " << v3(s.object.translate);
+    if (s.time)
+        out << " --time " << *s.time;
     if (s.phong.specularGuard != d.phong.specularGuard) {
         out << " --specular-guard " << (s.phong.specularGuard ? "on" : "off");
     }
-    if (!s.showLightCube) out << " --no-light-cube";
+    if (!s.showLightCube)
+        out << " --no-light-cube";
     return out.str();
 }
 

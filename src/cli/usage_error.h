@@ -7,7 +7,7 @@
 namespace phonglab {
 
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
     // "--flag "value": expected <accepted>"
     UsageError(const std::string& flag, const std::string& value, const std::string& accepted)

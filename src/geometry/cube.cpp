@@ -74,9 +74,9 @@ std::span<const Vertex> cubeVertices() {
 }
 
 std::span<const glm::vec3> cubeFaceNormals() {
-    static constexpr std::array<glm::vec3, 6> normals = {
-        glm::vec3{0, 0, -1}, glm::vec3{0, 0, 1},  glm::vec3{-1, 0, 0},
-        glm::vec3{1, 0, 0},  glm::vec3{0, -1, 0}, glm::vec3{0, 1, 0}};
+    static constexpr std::array<glm::vec3, 6> normals = {glm::vec3{0, 0, -1}, glm::vec3{0, 0, 1},
+                                                         glm::vec3{-1, 0, 0}, glm::vec3{1, 0, 0},
+                                                         glm::vec3{0, -1, 0}, glm::vec3{0, 1, 0}};
     return normals;
 }
 

@@ -14,19 +14,23 @@ std::string glString(GLenum which) {
 
 void checkGlError(const char* what) {
     GLenum first = glGetError();
-    if (first == GL_NO_ERROR) return;
+    if (first == GL_NO_ERROR)
+        return;
     while (glGetError() != GL_NO_ERROR) {
     }
-    throw GlError(std::string(what) + " failed with GL error 0x" +
-                  [](GLenum e) {
-                      char buf[16];
-                      std::snprintf(buf, sizeof buf, "%04X", e);
-                      return std::string(buf);
-                  }(first));
+    throw GlError(std::string(what) + " failed with GL error 0x" + [](GLenum e) {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%04X", e);
+        return std::string(buf);
+    }(first));
 }
 
-std::string rendererString() { return glString(GL_RENDERER); }
-std::string versionString() { return glString(GL_VERSION); }
+std::string rendererString() {
+    return glString(GL_RENDERER);
+}
+std::string versionString() {
+    return glString(GL_VERSION);
+}
 
 void requireGl33() {
     const int version = epoxy_gl_version();  // e.g. 45 for 4.5

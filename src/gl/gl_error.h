@@ -7,7 +7,7 @@
 namespace phonglab::gl {
 
 class GlError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

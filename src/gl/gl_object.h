@@ -10,7 +10,7 @@ namespace phonglab::gl {
 // Traits supplies `static void destroy(GLuint)`. A GL name of 0 means "nothing owned".
 template <typename Traits>
 class GlObject {
-public:
+  public:
     GlObject() = default;
     explicit GlObject(GLuint id) noexcept : id_(id) {}
     ~GlObject() { reset(); }
@@ -30,11 +30,12 @@ public:
     explicit operator bool() const noexcept { return id_ != 0; }
 
     void reset() noexcept {
-        if (id_ != 0) Traits::destroy(id_);
+        if (id_ != 0)
+            Traits::destroy(id_);
         id_ = 0;
     }
 
-private:
+  private:
     GLuint id_ = 0;
 };
 

@@ -9,14 +9,14 @@
 namespace phonglab::gl {
 
 class GpuTimer {
-public:
+  public:
     GpuTimer();
     void begin();
     void end();
     // The latest finished measurement in milliseconds, or a negative number if none yet.
     double lastMs() const { return lastMs_; }
 
-private:
+  private:
     static constexpr int kRing = 4;
     std::array<QueryName, kRing> queries_;
     std::array<bool, kRing> pending_{};

@@ -12,10 +12,14 @@ namespace {
 
 const char* stageName(GLenum type) {
     switch (type) {
-        case GL_VERTEX_SHADER: return "vertex";
-        case GL_GEOMETRY_SHADER: return "geometry";
-        case GL_FRAGMENT_SHADER: return "fragment";
-        default: return "shader";
+        case GL_VERTEX_SHADER:
+            return "vertex";
+        case GL_GEOMETRY_SHADER:
+            return "geometry";
+        case GL_FRAGMENT_SHADER:
+            return "fragment";
+        default:
+            return "shader";
     }
 }
 
@@ -31,7 +35,8 @@ ShaderName compile(const ShaderStage& stage) {
     glCompileShader(shader.id());
     GLint ok = 0;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-    if (ok == GL_TRUE) return shader;
+    if (ok == GL_TRUE)
+        return shader;
     GLint length = 0;
     glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
@@ -94,8 +99,12 @@ GLint ShaderProgram::location(const char* name) {
     return it->second;
 }
 
-void ShaderProgram::set(const char* name, int v) { glUniform1i(location(name), v); }
-void ShaderProgram::set(const char* name, float v) { glUniform1f(location(name), v); }
+void ShaderProgram::set(const char* name, int v) {
+    glUniform1i(location(name), v);
+}
+void ShaderProgram::set(const char* name, float v) {
+    glUniform1f(location(name), v);
+}
 void ShaderProgram::set(const char* name, const glm::vec3& v) {
     glUniform3fv(location(name), 1, glm::value_ptr(v));
 }

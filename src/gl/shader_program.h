@@ -24,7 +24,7 @@ struct ShaderStage {
 };
 
 class ShaderCompileError : public GlError {
-public:
+  public:
     using GlError::GlError;
 };
 
@@ -33,7 +33,7 @@ public:
 std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames);
 
 class ShaderProgram {
-public:
+  public:
     ShaderProgram() = default;
     // Throws ShaderCompileError with the translated log of the first stage that fails.
     static ShaderProgram build(std::span<const ShaderStage> stages);
@@ -49,7 +49,7 @@ public:
     void set(const char* name, const glm::mat3& v);
     void set(const char* name, const glm::mat4& v);
 
-private:
+  private:
     GLint location(const char* name);
     ProgramName program_;
     std::unordered_map<std::string, GLint> locations_;

@@ -23,8 +23,10 @@ std::string whyOutputFolderUnusable(const std::filesystem::path& path) {
     const auto folder = folderOf(path);
     std::error_code ec;
     const auto status = std::filesystem::status(folder, ec);
-    if (!std::filesystem::exists(status)) return "folder " + folder.string() + " does not exist";
-    if (!std::filesystem::is_directory(status)) return folder.string() + " is not a folder";
+    if (!std::filesystem::exists(status))
+        return "folder " + folder.string() + " does not exist";
+    if (!std::filesystem::is_directory(status))
+        return folder.string() + " is not a folder";
     if (::access(folder.c_str(), W_OK | X_OK) != 0) {
         return "folder " + folder.string() + " is not writable";
     }
@@ -55,7 +57,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::span<const std:
     while (written < bytes.size()) {
         const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
         if (n < 0) {
-            if (errno == EINTR) continue;
+            if (errno == EINTR)
+                continue;
             fail("cannot write");
         }
         written += static_cast<std::size_t>(n);
@@ -63,7 +66,8 @@ void writeFileAtomically(const std::filesystem::path& path, std::span<const std:
     // mkstemp makes the file 0600; an image is for sharing, so give it the usual umask'd mode.
     const mode_t mask = ::umask(0);
     ::umask(mask);
-    if (::fchmod(fd, 0666 & ~mask) != 0) fail("cannot set permissions of");
+    if (::fchmod(fd, 0666 & ~mask) != 0)
+        fail("cannot set permissions of");
     if (::close(fd) != 0) {
         ::unlink(temp.c_str());
         throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));

@@ -6,7 +6,8 @@
 namespace phonglab {
 
 Image::Image(int width, int height, Rgba8 fill)
-    : width_(width), height_(height),
+    : width_(width),
+      height_(height),
       pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill) {}
 
 void Image::flipRows() {

@@ -12,7 +12,7 @@ struct Rgba8 {
 };
 
 class Image {
-public:
+  public:
     Image() = default;
     Image(int width, int height, Rgba8 fill = {});
 
@@ -24,12 +24,14 @@ public:
     const Rgba8& at(int x, int y) const { return pixels_[index(x, y)]; }
 
     std::uint8_t* bytes() { return reinterpret_cast<std::uint8_t*>(pixels_.data()); }
-    const std::uint8_t* bytes() const { return reinterpret_cast<const std::uint8_t*>(pixels_.data()); }
+    const std::uint8_t* bytes() const {
+        return reinterpret_cast<const std::uint8_t*>(pixels_.data());
+    }
 
     // GL reads rows bottom first; this turns such an image top first (and back).
     void flipRows();
 
-private:
+  private:
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
     int width_ = 0;
     int height_ = 0;

@@ -9,8 +9,8 @@
 namespace phonglab {
 
 struct ImageDifference {
-    std::size_t pixels = 0;      // how many pixels were compared
-    int maxDiff = 0;             // largest |a - b| of any R, G or B channel, in 1/255 steps
+    std::size_t pixels = 0;          // how many pixels were compared
+    int maxDiff = 0;                 // largest |a - b| of any R, G or B channel, in 1/255 steps
     double meanDiff[3] = {0, 0, 0};  // mean |a - b| per channel over the compared pixels
     double worstMean() const;
     int worstX = -1, worstY = -1;  // where maxDiff is

@@ -30,11 +30,12 @@ void writePng(const std::filesystem::path& path, const Image& img) {
 
 Image readPng(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot open " + path.string());
+    if (!in)
+        throw std::runtime_error("cannot open " + path.string());
     const std::vector<unsigned char> data{std::istreambuf_iterator<char>(in), {}};
     int w = 0, h = 0, channels = 0;
-    unsigned char* pixels = stbi_load_from_memory(data.data(), static_cast<int>(data.size()), &w,
-                                                  &h, &channels, 4);
+    unsigned char* pixels =
+        stbi_load_from_memory(data.data(), static_cast<int>(data.size()), &w, &h, &channels, 4);
     if (pixels == nullptr) {
         throw std::runtime_error("cannot decode PNG " + path.string() + ": " +
                                  stbi_failure_reason());

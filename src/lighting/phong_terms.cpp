@@ -19,7 +19,9 @@ bool guardBlocks(const PhongParams& p, const ShadingVectors& v) {
 }
 }  // namespace
 
-float ambientFactor(const PhongParams& p) { return p.ambientStrength; }
+float ambientFactor(const PhongParams& p) {
+    return p.ambientStrength;
+}
 
 float diffuseFactor(const PhongParams& p, const ShadingVectors& v) {
     return p.diffuseStrength * std::max(glm::dot(v.normal, v.toLight), 0.0f);
@@ -30,13 +32,15 @@ glm::vec3 reflectVector(const glm::vec3& incident, const glm::vec3& normal) {
 }
 
 float phongSpecularFactor(const PhongParams& p, const ShadingVectors& v) {
-    if (guardBlocks(p, v)) return 0.0f;
+    if (guardBlocks(p, v))
+        return 0.0f;
     const glm::vec3 reflected = reflectVector(-v.toLight, v.normal);
     return p.specularStrength * specularPower(glm::dot(v.toViewer, reflected), p.shininess);
 }
 
 float blinnSpecularFactor(const PhongParams& p, const ShadingVectors& v) {
-    if (guardBlocks(p, v)) return 0.0f;
+    if (guardBlocks(p, v))
+        return 0.0f;
     const glm::vec3 halfway = glm::normalize(v.toLight + v.toViewer);
     return p.specularStrength * specularPower(glm::dot(v.normal, halfway), p.shininess);
 }

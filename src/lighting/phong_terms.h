@@ -1,4 +1,5 @@
-// The Phong lighting terms, one small function each; shaders/lighting.glsl mirrors them name for name.
+// The Phong lighting terms, one small function each; shaders/lighting.glsl mirrors them name for
+// name.
 #pragma once
 
 #include <glm/vec3.hpp>

@@ -19,11 +19,11 @@ namespace {
 
 // One triangle ready to be hit and shaded.
 struct PreparedTriangle {
-    glm::dvec3 world[3];      // for intersection
-    glm::vec3 lighting[3];    // positions in lighting space, for FragPos
-    glm::vec3 normal[3];      // normals in lighting space (normal matrix applied)
-    glm::vec3 vertexColor[3]; // gouraud's per-vertex light contribution
-    glm::vec3 faceNormal;     // flat: cross product of the lighting-space edges
+    glm::dvec3 world[3];       // for intersection
+    glm::vec3 lighting[3];     // positions in lighting space, for FragPos
+    glm::vec3 normal[3];       // normals in lighting space (normal matrix applied)
+    glm::vec3 vertexColor[3];  // gouraud's per-vertex light contribution
+    glm::vec3 faceNormal;      // flat: cross product of the lighting-space edges
     SurfaceId id;
 };
 
@@ -39,17 +39,21 @@ std::uint8_t toUnorm8(float v) {
     return static_cast<std::uint8_t>(std::lround(c * 255.0f));
 }
 
-Rgba8 toPixel(const glm::vec3& c) { return {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z), 255}; }
+Rgba8 toPixel(const glm::vec3& c) {
+    return {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z), 255};
+}
 
 std::uint8_t faceIdOf(std::span<const Vertex> mesh, std::size_t triangle) {
     const glm::vec3 n = mesh[triangle * 3].normal;
     for (std::size_t t = 0; t <= triangle; ++t) {
-        if (mesh[t * 3].normal == n) return static_cast<std::uint8_t>(t);
+        if (mesh[t * 3].normal == n)
+            return static_cast<std::uint8_t>(t);
     }
     return static_cast<std::uint8_t>(triangle);
 }
 
-ShadingVectors vectorsAt(const glm::vec3& fragPos, const glm::vec3& normal, const LightingFrame& f) {
+ShadingVectors vectorsAt(const glm::vec3& fragPos, const glm::vec3& normal,
+                         const LightingFrame& f) {
     return {glm::normalize(normal), glm::normalize(f.lightPos - fragPos),
             glm::normalize(f.viewPos - fragPos)};
 }
@@ -69,8 +73,9 @@ std::vector<PreparedTriangle> prepareObject(const Scene& scene, const LightingFr
         tri.faceNormal = glm::normalize(
             glm::cross(tri.lighting[1] - tri.lighting[0], tri.lighting[2] - tri.lighting[0]));
         for (int k = 0; k < 3; ++k) {
-            tri.vertexColor[k] = lightContribution(
-                scene.phong, vectorsAt(tri.lighting[k], tri.normal[k], f), scene.light.color, false);
+            tri.vertexColor[k] =
+                lightContribution(scene.phong, vectorsAt(tri.lighting[k], tri.normal[k], f),
+                                  scene.light.color, false);
         }
         tri.id = {SurfaceObject::LitObject, faceIdOf(mesh, t)};
         out.push_back(tri);
@@ -84,7 +89,8 @@ std::vector<PreparedTriangle> prepareLightCube(const Scene& scene, std::span<con
     for (std::size_t t = 0; t * 3 + 2 < cube.size(); ++t) {
         PreparedTriangle tri{};
         for (int k = 0; k < 3; ++k) {
-            tri.world[k] = glm::dvec3(model * glm::dvec4(glm::dvec3(cube[t * 3 + k].position), 1.0));
+            tri.world[k] =
+                glm::dvec3(model * glm::dvec4(glm::dvec3(cube[t * 3 + k].position), 1.0));
         }
         tri.id = {SurfaceObject::LightCube, faceIdOf(cube, t)};
         out.push_back(tri);
@@ -101,29 +107,36 @@ std::optional<Hit> intersect(const glm::dvec3& origin, const glm::dvec3& dir, do
     const glm::dvec3 p = glm::cross(dir, e2);
     const double det = glm::dot(e1, p);
     // det = -dot(dir, cross(e1, e2)): positive when the triangle's front faces the ray.
-    if (det <= 1e-15) return std::nullopt;  // back-facing or edge-on: GL would not draw it
+    if (det <= 1e-15)
+        return std::nullopt;  // back-facing or edge-on: GL would not draw it
     const double inv = 1.0 / det;
     const glm::dvec3 s = origin - tri.world[0];
     const double b1 = glm::dot(s, p) * inv;
-    if (b1 < 0.0 || b1 > 1.0) return std::nullopt;
+    if (b1 < 0.0 || b1 > 1.0)
+        return std::nullopt;
     const glm::dvec3 q = glm::cross(s, e1);
     const double b2 = glm::dot(dir, q) * inv;
-    if (b2 < 0.0 || b1 + b2 > 1.0) return std::nullopt;
+    if (b2 < 0.0 || b1 + b2 > 1.0)
+        return std::nullopt;
     const double t = glm::dot(e2, q) * inv;
-    if (t < 0.0 || t > maxT) return std::nullopt;
+    if (t < 0.0 || t > maxT)
+        return std::nullopt;
     return Hit{t, b1, b2, &tri};
 }
 
 glm::vec3 shade(const Scene& scene, const LightingFrame& f, const Hit& hit) {
     const PreparedTriangle& tri = *hit.triangle;
-    if (tri.id.object == SurfaceObject::LightCube) return scene.light.color;
+    if (tri.id.object == SurfaceObject::LightCube)
+        return scene.light.color;
     const float w1 = static_cast<float>(hit.b1);
     const float w2 = static_cast<float>(hit.b2);
     const float w0 = 1.0f - w1 - w2;
-    auto lerp3 = [&](const glm::vec3 (&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
-    if (scene.shading == ShadingModel::Gouraud) return lerp3(tri.vertexColor) * scene.objectColor;
+    auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
+    if (scene.shading == ShadingModel::Gouraud)
+        return lerp3(tri.vertexColor) * scene.objectColor;
     const glm::vec3 fragPos = lerp3(tri.lighting);
-    const glm::vec3 normal = scene.shading == ShadingModel::Flat ? tri.faceNormal : lerp3(tri.normal);
+    const glm::vec3 normal =
+        scene.shading == ShadingModel::Flat ? tri.faceNormal : lerp3(tri.normal);
     const bool blinn = scene.shading == ShadingModel::Blinn;
     return lightContribution(scene.phong, vectorsAt(fragPos, normal, f), scene.light.color, blinn) *
            scene.objectColor;
@@ -139,8 +152,9 @@ ReferenceImage renderReference(const Scene& scene, std::span<const Vertex> objec
         triangles.insert(triangles.end(), light.begin(), light.end());
     }
 
-    ReferenceImage out{Image(scene.width, scene.height, toPixel(scene.background)),
-                       std::vector<SurfaceId>(static_cast<std::size_t>(scene.width) * scene.height)};
+    ReferenceImage out{
+        Image(scene.width, scene.height, toPixel(scene.background)),
+        std::vector<SurfaceId>(static_cast<std::size_t>(scene.width) * scene.height)};
     const glm::dmat4 clipToWorld = glm::inverse(glm::dmat4(f.projection) * glm::dmat4(f.view));
     auto unproject = [&](double ndcX, double ndcY, double ndcZ) {
         const glm::dvec4 p = clipToWorld * glm::dvec4(ndcX, ndcY, ndcZ, 1.0);
@@ -158,9 +172,11 @@ ReferenceImage renderReference(const Scene& scene, std::span<const Vertex> objec
             std::optional<Hit> best;
             for (const PreparedTriangle& tri : triangles) {
                 const auto hit = intersect(nearPoint, dir, best ? best->t : 1.0, tri);
-                if (hit) best = hit;
+                if (hit)
+                    best = hit;
             }
-            if (!best) continue;
+            if (!best)
+                continue;
             out.color.at(x, y) = toPixel(shade(scene, f, *best));
             out.surfaces[static_cast<std::size_t>(y) * scene.width + x] = best->triangle->id;
         }

@@ -25,8 +25,12 @@ inline constexpr std::array<std::string_view, 4> kShadingModelNames = {"phong", 
                                                                        "flat"};
 inline constexpr std::array<std::string_view, 2> kLightingSpaceNames = {"world", "view"};
 
-constexpr std::string_view name(ShadingModel m) { return kShadingModelNames[static_cast<int>(m)]; }
-constexpr std::string_view name(LightingSpace s) { return kLightingSpaceNames[static_cast<int>(s)]; }
+constexpr std::string_view name(ShadingModel m) {
+    return kShadingModelNames[static_cast<int>(m)];
+}
+constexpr std::string_view name(LightingSpace s) {
+    return kLightingSpaceNames[static_cast<int>(s)];
+}
 
 std::optional<ShadingModel> parseShadingModel(std::string_view text);
 std::optional<LightingSpace> parseLightingSpace(std::string_view text);

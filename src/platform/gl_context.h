@@ -7,7 +7,7 @@ namespace phonglab {
 
 // Implemented by a windowless EGL context (HeadlessContext) and a GLFW window (LabWindow).
 class GlContext {
-public:
+  public:
     virtual ~GlContext() = default;
     virtual void makeCurrent() = 0;
     // How the context was made, e.g. "EGL surfaceless (Mesa)" or "GLFW window".

@@ -19,10 +19,12 @@ struct HeadlessContext::Egl {
 namespace {
 
 bool hasExtension(const char* list, const char* name) {
-    if (list == nullptr) return false;
+    if (list == nullptr)
+        return false;
     const std::size_t n = std::strlen(name);
     for (const char* p = list; (p = std::strstr(p, name)) != nullptr; p += n) {
-        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+            return true;
     }
     return false;
 }
@@ -56,15 +58,19 @@ bool tryDisplay(EGLDisplay display, EGLDisplay& outDisplay, EGLContext& outConte
     EGLint count = 0;
     const char* displayExtensions = eglQueryString(display, EGL_EXTENSIONS);
     const bool noConfig = hasExtension(displayExtensions, "EGL_KHR_no_config_context");
-    if (!noConfig && (eglChooseConfig(display, configAttribs, &config, 1, &count) != EGL_TRUE ||
-                      count == 0)) {
+    if (!noConfig &&
+        (eglChooseConfig(display, configAttribs, &config, 1, &count) != EGL_TRUE || count == 0)) {
         why += label + ": no OpenGL config; ";
         eglTerminate(display);
         return false;
     }
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     3,
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     3,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                     EGL_NONE};
     EGLContext context = eglCreateContext(display, noConfig ? EGL_NO_CONFIG_KHR : config,
                                           EGL_NO_CONTEXT, contextAttribs);
     if (context == EGL_NO_CONTEXT) {
@@ -94,12 +100,14 @@ std::vector<EGLDeviceEXT> hardwareDevices(const char* clientExtensions) {
         return devices;
     }
     EGLint count = 0;
-    if (eglQueryDevicesEXT(0, nullptr, &count) != EGL_TRUE || count <= 0) return devices;
+    if (eglQueryDevicesEXT(0, nullptr, &count) != EGL_TRUE || count <= 0)
+        return devices;
     std::vector<EGLDeviceEXT> all(static_cast<std::size_t>(count));
     eglQueryDevicesEXT(count, all.data(), &count);
     for (EGLint i = 0; i < count; ++i) {
         const char* ext = eglQueryDeviceStringEXT(all[i], EGL_EXTENSIONS);
-        if (!hasExtension(ext, "EGL_MESA_device_software")) devices.push_back(all[i]);
+        if (!hasExtension(ext, "EGL_MESA_device_software"))
+            devices.push_back(all[i]);
     }
     return devices;
 }
@@ -120,17 +128,20 @@ HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
         }
     }
     if (!ok && hasExtension(client, "EGL_MESA_platform_surfaceless")) {
-        EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY,
-                                                nullptr);
-        if ((ok = tryDisplay(d, egl_->display, egl_->context, why, "EGL surfaceless"))) platform_ = "EGL surfaceless";
+        EGLDisplay d =
+            eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        if ((ok = tryDisplay(d, egl_->display, egl_->context, why, "EGL surfaceless")))
+            platform_ = "EGL surfaceless";
     }
     if (!ok) {
-        if ((ok = tryDisplay(eglGetDisplay(EGL_DEFAULT_DISPLAY), egl_->display, egl_->context, why, "EGL default display"))) {
+        if ((ok = tryDisplay(eglGetDisplay(EGL_DEFAULT_DISPLAY), egl_->display, egl_->context, why,
+                             "EGL default display"))) {
             platform_ = "EGL default display";
         }
     }
     if (!ok) {
-        if (why.size() >= 2) why.resize(why.size() - 2);
+        if (why.size() >= 2)
+            why.resize(why.size() - 2);
         throw std::runtime_error("no headless OpenGL context: " +
                                  (why.empty() ? std::string("no EGL platform found") : why));
     }
@@ -140,7 +151,8 @@ HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
 HeadlessContext::~HeadlessContext() {
     if (egl_->display != EGL_NO_DISPLAY) {
         eglMakeCurrent(egl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (egl_->context != EGL_NO_CONTEXT) eglDestroyContext(egl_->display, egl_->context);
+        if (egl_->context != EGL_NO_CONTEXT)
+            eglDestroyContext(egl_->display, egl_->context);
         eglTerminate(egl_->display);
     }
 }

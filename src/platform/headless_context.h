@@ -9,7 +9,7 @@
 namespace phonglab {
 
 class HeadlessContext final : public GlContext {
-public:
+  public:
     // Tries, in order: a hardware EGL device (EGL_EXT_platform_device, e.g. NVIDIA), Mesa's
     // surfaceless platform (llvmpipe where there is no GPU), then the default display. The
     // context is current when this returns. Throws std::runtime_error with every reason.
@@ -21,7 +21,7 @@ public:
     void makeCurrent() override;
     std::string platformName() const override { return platform_; }
 
-private:
+  private:
     struct Egl;
     std::unique_ptr<Egl> egl_;
     std::string platform_;

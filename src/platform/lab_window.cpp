@@ -3,8 +3,10 @@
 
 #include <stdexcept>
 
-#include <epoxy/gl.h>
+// GLFW must not include GL headers of its own: libepoxy provides GL.
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <epoxy/gl.h>
 
 #include "gl/gl_error.h"
 
@@ -49,13 +51,20 @@ LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(c
 }
 
 LabWindow::~LabWindow() {
-    if (window_ != nullptr) glfwDestroyWindow(window_);
+    if (window_ != nullptr)
+        glfwDestroyWindow(window_);
     glfwTerminate();
 }
 
-void LabWindow::makeCurrent() { glfwMakeContextCurrent(window_); }
-bool LabWindow::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
-void LabWindow::requestClose() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void LabWindow::makeCurrent() {
+    glfwMakeContextCurrent(window_);
+}
+bool LabWindow::shouldClose() const {
+    return glfwWindowShouldClose(window_) == GLFW_TRUE;
+}
+void LabWindow::requestClose() {
+    glfwSetWindowShouldClose(window_, GLFW_TRUE);
+}
 
 InputEvents LabWindow::poll() {
     glfwPollEvents();
@@ -64,15 +73,21 @@ InputEvents LabWindow::poll() {
     return out;
 }
 
-void LabWindow::waitEvents() { glfwWaitEventsTimeout(0.1); }
-void LabWindow::swapBuffers() { glfwSwapBuffers(window_); }
+void LabWindow::waitEvents() {
+    glfwWaitEventsTimeout(0.1);
+}
+void LabWindow::swapBuffers() {
+    glfwSwapBuffers(window_);
+}
 
 void LabWindow::setVsync(bool on) {
     vsync_ = on;
     glfwSwapInterval(on ? 1 : 0);
 }
 
-bool LabWindow::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
+bool LabWindow::keyDown(int key) const {
+    return glfwGetKey(window_, key) == GLFW_PRESS;
+}
 bool LabWindow::mouseButtonDown(int button) const {
     return glfwGetMouseButton(window_, button) == GLFW_PRESS;
 }
@@ -87,7 +102,8 @@ void LabWindow::setClipboard(const std::string& text) {
 
 void LabWindow::onKey(GLFWwindow* w, int key, int, int action, int) {
     auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
-    if (action == GLFW_PRESS) self->pending_.keysPressed.push_back(key);
+    if (action == GLFW_PRESS)
+        self->pending_.keysPressed.push_back(key);
 }
 
 void LabWindow::onScroll(GLFWwindow* w, double, double dy) {

@@ -26,7 +26,7 @@ struct InputEvents {
 };
 
 class LabWindow final : public GlContext {
-public:
+  public:
     // Throws std::runtime_error when there is no display or the context cannot be made.
     explicit LabWindow(const WindowConfig& config);
     ~LabWindow() override;
@@ -52,7 +52,7 @@ public:
     void framebufferSize(int& width, int& height) const;
     void setClipboard(const std::string& text);
 
-private:
+  private:
     static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
     static void onScroll(GLFWwindow* w, double dx, double dy);
     static void onCursor(GLFWwindow* w, double x, double y);

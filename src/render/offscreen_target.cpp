@@ -8,8 +8,11 @@
 namespace phonglab {
 
 OffscreenTarget::OffscreenTarget(int width, int height)
-    : width_(width), height_(height), framebuffer_(gl::makeFramebuffer()),
-      color_(gl::makeRenderbuffer()), depth_(gl::makeRenderbuffer()) {
+    : width_(width),
+      height_(height),
+      framebuffer_(gl::makeFramebuffer()),
+      color_(gl::makeRenderbuffer()),
+      depth_(gl::makeRenderbuffer()) {
     glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());

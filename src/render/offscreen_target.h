@@ -7,7 +7,7 @@
 namespace phonglab {
 
 class OffscreenTarget {
-public:
+  public:
     // Throws gl::GlError if the driver cannot make the framebuffer complete.
     OffscreenTarget(int width, int height);
 
@@ -20,7 +20,7 @@ public:
     // The same into an existing image of the right size (no allocation per frame).
     void readbackInto(Image& img) const;
 
-private:
+  private:
     int width_;
     int height_;
     gl::FramebufferName framebuffer_;

@@ -23,12 +23,15 @@ void setPhong(gl::ShaderProgram& p, const PhongParams& phong) {
 }  // namespace
 
 SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
-    : shaders_(std::move(shaders)), options_(options),
+    : shaders_(std::move(shaders)),
+      options_(options),
       vertices_(options.useSeedWinding ? seedCubeVertices() : cubeVertices()),
-      vbo_(gl::makeBuffer()), objectVao_(gl::makeVertexArray()), lightVao_(gl::makeVertexArray()) {
+      vbo_(gl::makeBuffer()),
+      objectVao_(gl::makeVertexArray()),
+      lightVao_(gl::makeVertexArray()) {
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size_bytes()),
-                 vertices_.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size_bytes()), vertices_.data(),
+                 GL_STATIC_DRAW);
 
     glBindVertexArray(objectVao_.id());
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
@@ -49,11 +52,14 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
 
 gl::ShaderProgram& SceneRenderer::objectProgram(ShadingModel shading, LightingSpace space) {
     const auto key = std::make_pair(shading, space);
-    if (auto it = objectPrograms_.find(key); it != objectPrograms_.end()) return it->second;
+    if (auto it = objectPrograms_.find(key); it != objectPrograms_.end())
+        return it->second;
 
     std::vector<std::string> defines;
-    if (space == LightingSpace::View) defines.push_back("VIEW_SPACE");
-    if (shading == ShadingModel::Gouraud) defines.push_back("GOURAUD");
+    if (space == LightingSpace::View)
+        defines.push_back("VIEW_SPACE");
+    if (shading == ShadingModel::Gouraud)
+        defines.push_back("GOURAUD");
     defines.push_back(shading == ShadingModel::Blinn ? "USE_BLINN true" : "USE_BLINN false");
 
     std::vector<gl::ShaderStage> stages;

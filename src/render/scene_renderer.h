@@ -21,7 +21,7 @@ struct RendererOptions {
 };
 
 class SceneRenderer {
-public:
+  public:
     // Needs a current GL 3.3 context; compiles shaders lazily, on the first draw that needs them.
     explicit SceneRenderer(ShaderLibrary shaders = ShaderLibrary::fromEnvironment(),
                            RendererOptions options = {});
@@ -40,7 +40,7 @@ public:
     GLuint objectVertexArray() const { return objectVao_.id(); }
     GLuint lightVertexArray() const { return lightVao_.id(); }
 
-private:
+  private:
     gl::ShaderProgram& objectProgram(ShadingModel shading, LightingSpace space);
     gl::ShaderProgram& lightCubeProgram();
 

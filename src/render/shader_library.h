@@ -12,7 +12,7 @@
 namespace phonglab {
 
 class ShaderLibrary {
-public:
+  public:
     // The shaders built into the binary.
     ShaderLibrary() = default;
     // Files in `folder` take the place of the embedded ones of the same name, so a shader can be
@@ -30,7 +30,7 @@ public:
     gl::ShaderStage stage(GLenum type, const std::string& file,
                           const std::vector<std::string>& defines) const;
 
-private:
+  private:
     std::optional<std::filesystem::path> folder_;
 };
 

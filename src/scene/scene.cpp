@@ -19,14 +19,17 @@ glm::mat4 lightCubeModelMatrix(const Scene& s) {
     return glm::scale(m, glm::vec3(kLightCubeScale));
 }
 
-glm::mat4 viewMatrix(const Camera& c) { return glm::lookAt(c.position, c.target, c.up); }
+glm::mat4 viewMatrix(const Camera& c) {
+    return glm::lookAt(c.position, c.target, c.up);
+}
 
 glm::mat4 projectionMatrix(const Camera& c, float aspect) {
     return glm::perspective(glm::radians(c.fovDegrees), aspect, c.nearPlane, c.farPlane);
 }
 
 glm::vec3 effectiveLightPosition(const Scene& s) {
-    if (s.time) return animatedLightPosition(*s.time, s.light.position.z);
+    if (s.time)
+        return animatedLightPosition(*s.time, s.light.position.z);
     return s.light.position;
 }
 

@@ -14,11 +14,12 @@ double percentile(const std::vector<double>& sorted, double p) {
 }  // namespace
 
 FrameStats summarize(std::vector<double> samplesMs) {
-    if (samplesMs.empty()) return {};
+    if (samplesMs.empty())
+        return {};
     std::sort(samplesMs.begin(), samplesMs.end());
     const std::size_t n = samplesMs.size();
-    const double median = n % 2 == 1 ? samplesMs[n / 2]
-                                     : 0.5 * (samplesMs[n / 2 - 1] + samplesMs[n / 2]);
+    const double median =
+        n % 2 == 1 ? samplesMs[n / 2] : 0.5 * (samplesMs[n / 2 - 1] + samplesMs[n / 2]);
     return {median, percentile(samplesMs, 0.95)};
 }
 

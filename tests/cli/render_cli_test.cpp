@@ -123,11 +123,11 @@ TEST(RenderCli, HelpAndVersion) {
     EXPECT_NE(top.out.find("bench"), std::string::npos);
     const auto render = runPhonglab({"render", "--help"});
     EXPECT_EQ(render.exitCode, 0);
-    for (const char* flag : {"--size", "--camera", "--target", "--fov", "--light-pos",
-                             "--light-color", "--object-color", "--background", "--ambient",
-                             "--diffuse", "--specular", "--shininess", "--shading", "--space",
-                             "--scale", "--rotate", "--translate", "--no-light-cube", "--time",
-                             "--specular-guard"}) {
+    for (const char* flag :
+         {"--size",        "--camera",       "--target",        "--fov",     "--light-pos",
+          "--light-color", "--object-color", "--background",    "--ambient", "--diffuse",
+          "--specular",    "--shininess",    "--shading",       "--space",   "--scale",
+          "--rotate",      "--translate",    "--no-light-cube", "--time",    "--specular-guard"}) {
         EXPECT_NE(render.out.find(flag), std::string::npos) << flag;
     }
     const auto version = runPhonglab({"--version"});

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
 // A scene with a large highlight, so that switching phong to gouraud changes a lot.
-const std::vector<std::string> kSceneFlags = {"--camera", "0.4,0.9,3", "--target", "0,0,0",
+const std::vector<std::string> kSceneFlags = {"--camera",    "0.4,0.9,3",   "--target",    "0,0,0",
                                               "--light-pos", "0.2,0.5,1.3", "--shininess", "8"};
 
 fs::path freshDir(const std::string& name) {
@@ -49,7 +49,8 @@ Image renderWithCli(const std::vector<std::string>& flags, const fs::path& dir) 
     std::vector<std::string> args = {"render", "-o", (dir / "render.png").string()};
     args.insert(args.end(), flags.begin(), flags.end());
     const auto r = test::runPhonglab(args);
-    if (r.exitCode != 0) throw std::runtime_error("render failed: " + r.err);
+    if (r.exitCode != 0)
+        throw std::runtime_error("render failed: " + r.err);
     return readPng(dir / "render.png");
 }
 
@@ -71,7 +72,7 @@ void expectMatchesRender(const Image& shot, const std::vector<std::string>& flag
 }
 
 class LabE2E : public ::testing::Test {
-protected:
+  protected:
     void start(const std::string& name, const std::vector<std::string>& args) {
         dir_ = freshDir(name);
         lab_ = std::make_unique<test::LabProcess>(x_.display(), args, dir_);
@@ -101,17 +102,19 @@ TEST_F(LabE2E, F12ScreenshotMatchesRenderAndLeavesThePanelOut) {
     ASSERT_TRUE(shot.has_value()) << lab_->output();
     expectMatchesRender(*shot, flags, dir_, "screenshot");
 
-    // The window itself, captured by the X server, shows the panel over the top-left corner.
-    const auto grab = test::runProcess(
-        "/usr/bin/import", {"-window", window_, (dir_ / "window.png").string()},
-        {"DISPLAY=" + x_.display()});
+    // The window itself, captured by the X server, shows the panel over the top-left corner
+    // (folded to its title bar in a window this small).
+    const auto grab =
+        test::runProcess("/usr/bin/import", {"-window", window_, (dir_ / "window.png").string()},
+                         {"DISPLAY=" + x_.display()});
     ASSERT_EQ(grab.exitCode, 0) << grab.err;
     const Image window = readPng(dir_ / "window.png");
     ASSERT_EQ(window.width(), 400);
     int panelPixels = 0;
-    for (int y = 20; y < 120; ++y) {
-        for (int x = 20; x < 120; ++x) {
-            if (!(window.at(x, y) == shot->at(x, y))) ++panelPixels;
+    for (int y = 12; y < 26; ++y) {
+        for (int x = 12; x < 300; ++x) {
+            if (!(window.at(x, y) == shot->at(x, y)))
+                ++panelPixels;
         }
     }
     EXPECT_GT(panelPixels, 2000) << "the panel is not on screen";
@@ -180,8 +183,8 @@ TEST_F(LabE2E, FramesRunsAndPrintsTimings) {
 }
 
 TEST(LabWithoutDisplay, ExitsOneAndPointsToRender) {
-    const auto r = test::runProcess("/usr/bin/env", {"-u", "DISPLAY", "-u", "WAYLAND_DISPLAY",
-                                                     PHONGLAB_BINARY, "lab"});
+    const auto r = test::runProcess(
+        "/usr/bin/env", {"-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", PHONGLAB_BINARY, "lab"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("phonglab render"), std::string::npos) << r.err;
 }

@@ -15,21 +15,21 @@ namespace phonglab::test {
 
 // Starts Xvfb on a free display (it picks one with -displayfd) with a 24-bit screen.
 class XvfbServer {
-public:
+  public:
     XvfbServer();
     ~XvfbServer();
     XvfbServer(const XvfbServer&) = delete;
     XvfbServer& operator=(const XvfbServer&) = delete;
     const std::string& display() const { return display_; }  // ":N"
 
-private:
+  private:
     pid_t pid_ = -1;
     std::string display_;
 };
 
 // `phonglab lab ARGS` on a display, in its own working folder (where screenshots land).
 class LabProcess {
-public:
+  public:
     LabProcess(const std::string& display, const std::vector<std::string>& args,
                const std::filesystem::path& folder);
     ~LabProcess();  // kills it if still running
@@ -46,7 +46,7 @@ public:
     std::optional<int> waitForExit(std::chrono::seconds timeout);
     std::string output() const;  // what it printed on stdout and stderr
 
-private:
+  private:
     std::string display_;
     std::filesystem::path folder_;
     pid_t pid_ = -1;

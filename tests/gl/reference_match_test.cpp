@@ -24,7 +24,9 @@ struct SceneCase {
 };
 
 // Test names and failure messages show the case's name, not its bytes.
-void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const SceneCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 Scene makeScene(const SceneCase& c) {
     Scene s;
@@ -135,7 +137,8 @@ const std::vector<SceneCase>& cases() {
 
 Scene sceneNamed(const std::string& name) {
     for (const SceneCase& c : cases()) {
-        if (c.name == name) return makeScene(c);
+        if (c.name == name)
+            return makeScene(c);
     }
     throw std::invalid_argument("no scene case " + name);
 }
@@ -165,8 +168,8 @@ TEST_P(ReferenceMatch, InteriorPixelsMatchTheCpuReference) {
         test::writeArtifacts("reference-" + GetParam().name, actual, expected.color);
     }
     if (!ok) {
-        const std::string dir = test::writeArtifacts("reference-" + GetParam().name, actual,
-                                                     expected.color);
+        const std::string dir =
+            test::writeArtifacts("reference-" + GetParam().name, actual, expected.color);
         ADD_FAILURE() << GetParam().name << ": " << describe(c) << " images in " << dir;
     }
     RecordProperty("object_max", c.object.maxDiff);
@@ -177,7 +180,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceMatch, ::testing::ValuesIn(cases()),
 
 // The checks above must be able to fail: each of these is a wrong image or a wrong reference.
 class ReferenceCheckRejects : public test::GlTest {
-protected:
+  protected:
     static Scene highlightScene() { return sceneNamed("large_highlight_phong"); }
 };
 

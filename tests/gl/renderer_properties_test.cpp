@@ -34,7 +34,8 @@ TEST_P(RendererProperties, WorldAndViewSpaceGiveTheSameImage) {
     // The geometry is identical (gl_Position does not depend on the space), so every pixel is
     // compared; only float rounding in the lighting vectors differs, one step at most.
     const ImageDifference d = compareImages(world, view);
-    if (d.maxDiff > 1) test::writeArtifacts(std::string("spaces-") + std::string(name(GetParam())), view, world);
+    if (d.maxDiff > 1)
+        test::writeArtifacts(std::string("spaces-") + std::string(name(GetParam())), view, world);
     EXPECT_LE(d.maxDiff, 1) << "at " << d.worstX << "," << d.worstY;
     EXPECT_LT(d.worstMean(), 0.05);
     // And the image is not trivially equal because it is empty.

@@ -36,12 +36,14 @@ fs::path brokenShaderFolder(const std::string& tag, const std::string& file, int
 
 int lineOf(const std::string& file, const std::string& needle) {
     for (const EmbeddedShader& s : embeddedShaders()) {
-        if (s.name != file) continue;
+        if (s.name != file)
+            continue;
         std::istringstream in{std::string(s.text)};
         int n = 0;
         for (std::string l; std::getline(in, l);) {
             ++n;
-            if (l.find(needle) != std::string::npos) return n;
+            if (l.find(needle) != std::string::npos)
+                return n;
         }
     }
     return -1;
@@ -66,8 +68,8 @@ std::string errorOf(const fs::path& dir, ShadingModel m) {
 TEST_F(ShaderErrors, NameTheFileAndLineInTheMainFile) {
     const int line = lineOf("object.frag", "out vec4 FragColor;");
     ASSERT_GT(line, 3);
-    const std::string msg = errorOf(brokenShaderFolder("frag", "object.frag", line),
-                                    ShadingModel::Phong);
+    const std::string msg =
+        errorOf(brokenShaderFolder("frag", "object.frag", line), ShadingModel::Phong);
     EXPECT_NE(msg.find("object.frag:" + std::to_string(line) + ":"), std::string::npos) << msg;
     EXPECT_NE(msg.find("fragment"), std::string::npos) << msg;
 }
@@ -75,23 +77,23 @@ TEST_F(ShaderErrors, NameTheFileAndLineInTheMainFile) {
 TEST_F(ShaderErrors, NameTheIncludedFileAndItsOwnLine) {
     const int line = lineOf("lighting.glsl", "float ambientFactor(PhongParams p)");
     ASSERT_GT(line, 3);
-    const std::string msg = errorOf(brokenShaderFolder("include", "lighting.glsl", line),
-                                    ShadingModel::Phong);
+    const std::string msg =
+        errorOf(brokenShaderFolder("include", "lighting.glsl", line), ShadingModel::Phong);
     EXPECT_NE(msg.find("lighting.glsl:" + std::to_string(line) + ":"), std::string::npos) << msg;
 }
 
 TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
     const int line = lineOf("object.vert", "uniform mat4 view;");
     ASSERT_GT(line, 5);
-    const std::string msg = errorOf(brokenShaderFolder("after-include", "object.vert", line),
-                                    ShadingModel::Gouraud);
+    const std::string msg =
+        errorOf(brokenShaderFolder("after-include", "object.vert", line), ShadingModel::Gouraud);
     EXPECT_NE(msg.find("object.vert:" + std::to_string(line) + ":"), std::string::npos) << msg;
 }
 
 TEST_F(ShaderErrors, TheGeometryStageOfFlatShading) {
     const int line = lineOf("object_flat.geom", "layout(triangles) in;");
-    const std::string msg = errorOf(brokenShaderFolder("geom", "object_flat.geom", line),
-                                    ShadingModel::Flat);
+    const std::string msg =
+        errorOf(brokenShaderFolder("geom", "object_flat.geom", line), ShadingModel::Flat);
     EXPECT_NE(msg.find("object_flat.geom:" + std::to_string(line) + ":"), std::string::npos) << msg;
 }
 

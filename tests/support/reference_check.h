@@ -15,8 +15,8 @@ namespace phonglab::test {
 std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceObject object);
 
 struct Tolerance {
-    int maxDiff;     // in 1/255 steps, any channel
-    double meanDiff; // in 1/255 steps, per channel
+    int maxDiff;      // in 1/255 steps, any channel
+    double meanDiff;  // in 1/255 steps, per channel
 };
 
 struct ReferenceComparison {

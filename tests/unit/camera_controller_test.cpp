@@ -1,6 +1,6 @@
 // The lab's camera: frame-rate independent movement, pitch clamp, zoom limits, resize aspect.
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "app/camera_controller.h"
 

@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <set>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "geometry/cube.h"
 
@@ -16,9 +16,9 @@ TEST(Cube, HasThirtySixVerticesOfPositionAndNormal) {
     EXPECT_EQ(sizeof(Vertex), 6 * sizeof(float));
     for (const Vertex& v : seedCubeVertices()) {
         EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
-        EXPECT_NEAR(std::max({std::abs(v.position.x), std::abs(v.position.y),
-                              std::abs(v.position.z)}),
-                    0.5f, 1e-6f);
+        EXPECT_NEAR(
+            std::max({std::abs(v.position.x), std::abs(v.position.y), std::abs(v.position.z)}),
+            0.5f, 1e-6f);
         EXPECT_GT(glm::dot(v.normal, v.position), 0.0f) << "normals point outwards";
     }
 }

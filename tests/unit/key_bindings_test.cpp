@@ -1,4 +1,6 @@
 // The lab's keys change what the help says they change; reset brings back the chapter.
+// GLFW must not include GL headers of its own: libepoxy provides GL.
+#define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 

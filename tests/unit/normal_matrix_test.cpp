@@ -1,9 +1,9 @@
 // The normal matrix keeps normals perpendicular under non-uniform scale; mat3(model) does not.
 #include <array>
 
+#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
 
 #include "geometry/cube.h"
 #include "lighting/normal_matrix.h"

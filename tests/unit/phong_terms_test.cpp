@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "lighting/phong_terms.h"
 
@@ -104,12 +104,13 @@ TEST(PhongTerms, TheShaderDefinesEveryTermUnderTheSameName) {
     std::ostringstream s;
     s << in.rdbuf();
     const std::string glsl = s.str();
-    for (const char* signature :
-         {"float ambientFactor(PhongParams p)", "float diffuseFactor(PhongParams p, ShadingVectors v)",
-          "vec3 reflectVector(vec3 incident, vec3 normal)",
-          "float phongSpecularFactor(PhongParams p, ShadingVectors v)",
-          "float blinnSpecularFactor(PhongParams p, ShadingVectors v)",
-          "vec3 lightContribution(PhongParams p, ShadingVectors v, vec3 lightColor, bool useBlinn)"}) {
+    for (const char* signature : {"float ambientFactor(PhongParams p)",
+                                  "float diffuseFactor(PhongParams p, ShadingVectors v)",
+                                  "vec3 reflectVector(vec3 incident, vec3 normal)",
+                                  "float phongSpecularFactor(PhongParams p, ShadingVectors v)",
+                                  "float blinnSpecularFactor(PhongParams p, ShadingVectors v)",
+                                  "vec3 lightContribution(PhongParams p, ShadingVectors v, vec3 "
+                                  "lightColor, bool useBlinn)"}) {
         EXPECT_NE(glsl.find(signature), std::string::npos) << signature;
     }
 }

@@ -1,6 +1,6 @@
 // The CPU reference on scenes whose pixels can be worked out by hand.
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "geometry/cube.h"
 #include "lighting/reference_renderer.h"
@@ -57,7 +57,8 @@ TEST(ReferenceRenderer, RowZeroIsTheTopOfTheImage) {
     int lightRowsTop = 0, lightRowsBottom = 0;
     for (int y = 0; y < s.height; ++y) {
         for (int x = 0; x < s.width; ++x) {
-            if (ref.surfaceAt(x, y).object != SurfaceObject::LightCube) continue;
+            if (ref.surfaceAt(x, y).object != SurfaceObject::LightCube)
+                continue;
             (y < s.height / 2 ? lightRowsTop : lightRowsBottom)++;
         }
     }
@@ -88,7 +89,8 @@ TEST(ReferenceRenderer, FlatEqualsPhongOnTheCubeBecauseItsNormalsAreFaceNormals)
     const Image flat = renderReference(s, cubeVertices()).color;
     int maxDiff = 0;
     for (int y = 0; y < 60; ++y) {
-        for (int x = 0; x < 80; ++x) maxDiff = std::max(maxDiff, std::abs(phong.at(x, y).r - flat.at(x, y).r));
+        for (int x = 0; x < 80; ++x)
+            maxDiff = std::max(maxDiff, std::abs(phong.at(x, y).r - flat.at(x, y).r));
     }
     EXPECT_LE(maxDiff, 1);
 }

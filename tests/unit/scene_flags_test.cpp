@@ -59,13 +59,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{"--shading", "phongg", "phong, gouraud, blinn, flat"},
         BadValue{"--shading", "PHONG", "phong, gouraud, blinn, flat"},
         BadValue{"--space", "model", "world or view"},
-        BadValue{"--scale", "0,1,1", "[0.001, 1000]"}, BadValue{"--scale", "-1,1,1", "[0.001, 1000]"},
-        BadValue{"--scale", "1,1", "X,Y,Z"}, BadValue{"--rotate", "45,0,0,0", "non-zero length"},
+        BadValue{"--scale", "0,1,1", "[0.001, 1000]"},
+        BadValue{"--scale", "-1,1,1", "[0.001, 1000]"}, BadValue{"--scale", "1,1", "X,Y,Z"},
+        BadValue{"--rotate", "45,0,0,0", "non-zero length"},
         BadValue{"--rotate", "45,0,1", "DEG,AX,AY,AZ"},
         BadValue{"--rotate", "1e9,0,1,0", "[-36000, 36000]"},
         BadValue{"--translate", "0,0,inf", "X,Y,Z"}, BadValue{"--time", "soon", "seconds"},
-        BadValue{"--time", "1e300", "seconds"},
-        BadValue{"--specular-guard", "yes", "on or off"}));
+        BadValue{"--time", "1e300", "seconds"}, BadValue{"--specular-guard", "yes", "on or off"}));
 
 TEST(SceneFlags, DefaultsAreTheChaptersValues) {
     const Scene s = parse({});
@@ -88,9 +88,9 @@ TEST(SceneFlags, DefaultsAreTheChaptersValues) {
 }
 
 TEST(SceneFlags, GoodValuesAreApplied) {
-    const Scene s = parse({"--size", "320x200", "--shading", "gouraud", "--space", "view", "--scale",
-                           "0.6,1.4,1.6", "--rotate", "30,0,2,0", "--shininess", "+4096", "--time",
-                           "1.5", "--specular-guard", "off", "--no-light-cube"});
+    const Scene s = parse({"--size", "320x200", "--shading", "gouraud", "--space", "view",
+                           "--scale", "0.6,1.4,1.6", "--rotate", "30,0,2,0", "--shininess", "+4096",
+                           "--time", "1.5", "--specular-guard", "off", "--no-light-cube"});
     EXPECT_EQ(s.width, 320);
     EXPECT_EQ(s.height, 200);
     EXPECT_EQ(s.shading, ShadingModel::Gouraud);
@@ -111,9 +111,10 @@ TEST(SceneFlags, CameraOnTheTargetOrLookingStraightDownIsRefused) {
 
 TEST(SceneFlags, TheCommandForASceneGivesTheSceneBack) {
     const std::vector<std::string> args = {
-        "--size", "640x480", "--camera", "2,3,4", "--fov", "60", "--light-color", "1,0.9,0.8",
-        "--ambient", "0.1", "--shading", "blinn", "--rotate", "30,1,0,0", "--translate", "0.5,0,0",
-        "--time", "2.25", "--no-light-cube", "--specular-guard", "off"};
+        "--size",          "640x480",          "--camera",    "2,3,4",   "--fov",     "60",
+        "--light-color",   "1,0.9,0.8",        "--ambient",   "0.1",     "--shading", "blinn",
+        "--rotate",        "30,1,0,0",         "--translate", "0.5,0,0", "--time",    "2.25",
+        "--no-light-cube", "--specular-guard", "off"};
     const Scene s = parse(args);
     const std::string command = renderCommandFor(s, "out.png");
     EXPECT_EQ(command.rfind("phonglab render -o out.png", 0), 0u) << command;
