@@ -55,3 +55,12 @@ if(PHONGLAB_BUILD_LAB)
   target_link_libraries(e2e_tests PRIVATE phonglab_cli)
   add_dependencies(e2e_tests phonglab)
 endif()
+
+# The sources follow the checked-in .clang-format.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format_clean
+           COMMAND sh -c "git ls-files '*.cpp' '*.h' | xargs ${CLANG_FORMAT} --dry-run --Werror"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(clang_format_clean PROPERTIES LABELS lint)
+endif()

@@ -134,6 +134,9 @@ class Lab {
                 last = Clock::now();
                 continue;
             }
+            // The scene's size is the view's: the copied command reproduces what is on screen.
+            state_.scene.width = fbWidth;
+            state_.scene.height = fbHeight;
             const auto now = Clock::now();
             const double dt = std::chrono::duration<double>(now - last).count();
             last = now;
@@ -172,8 +175,7 @@ class Lab {
             window_.swapBuffers();
 
             // --- bookkeeping -------------------------------------------------------------
-            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
-            recordFrame(ms + 0.0, dt);
+            recordFrame(dt);
             handleRequests(requests);
             if (options_.frames > 0) {
                 if (framesRun_ > 0)
@@ -259,7 +261,7 @@ class Lab {
             window_.requestClose();
     }
 
-    void recordFrame(double, double dt) {
+    void recordFrame(double dt) {
         stats_.cpuFrameMs = dt * 1000.0;
         stats_.fps = dt > 0.0 ? 1.0 / dt : 0.0;
         stats_.gpuFrameMs = gpuTimer_.lastMs();
