@@ -25,6 +25,7 @@ phonglab_test(unit_tests unit
   unit/normal_matrix_test.cpp
   unit/cube_test.cpp
   unit/scene_flags_test.cpp
+  unit/value_parsing_test.cpp
   unit/reference_renderer_test.cpp
   unit/image_test.cpp
   unit/frame_stats_test.cpp)

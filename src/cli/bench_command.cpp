@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
 #include "cli/usage_error.h"
+#include "cli/value_parsing.h"
 #include "gl/gl_error.h"
 #include "platform/headless_context.h"
 #include "render/offscreen_target.h"
@@ -120,18 +121,10 @@ CommandRunner addBenchCommand(CLI::App& app) {
     cmd->add_option_function<std::string>(
         "--frames",
         [args](const std::string& v) {
-            int n = 0;
-            try {
-                std::size_t used = 0;
-                n = std::stoi(v, &used);
-                if (used != v.size())
-                    n = 0;
-            } catch (const std::exception&) {
-                n = 0;
-            }
-            if (n < 1 || n > 100000)
+            const auto n = parseWholeNumber(v, 1, 100000);
+            if (!n)
                 throw UsageError("--frames", v, "a whole number 1..100000");
-            args->frames = n;
+            args->frames = static_cast<int>(*n);
         },
         "frames to time (default 200)");
     cmd->add_flag("--floor", args->floor, "also time a frame that only clears and reads back");

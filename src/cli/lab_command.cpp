@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
 #include "cli/usage_error.h"
+#include "cli/value_parsing.h"
 
 namespace phonglab {
 
@@ -33,18 +34,10 @@ CommandRunner addLabCommand(CLI::App& app, CLI::App*& subcommand) {
     cmd->add_option_function<std::string>(
         "--frames",
         [args](const std::string& v) {
-            int n = 0;
-            try {
-                std::size_t used = 0;
-                n = std::stoi(v, &used);
-                if (used != v.size())
-                    n = 0;
-            } catch (const std::exception&) {
-                n = 0;
-            }
-            if (n < 1 || n > 1000000)
+            const auto n = parseWholeNumber(v, 1, 1000000);
+            if (!n)
                 throw UsageError("--frames", v, "a whole number 1..1000000");
-            args->frames = n;
+            args->frames = static_cast<int>(*n);
         },
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");
     cmd->footer(

@@ -197,6 +197,15 @@ Scene buildScene(const SceneFlags& flags) {
     return s;
 }
 
+Scene sceneFromArgs(const std::vector<std::string>& args) {
+    CLI::App app;
+    SceneFlags flags;
+    addSceneFlags(app, flags);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
+    app.parse(reversed);
+    return buildScene(flags);
+}
+
 std::string renderCommandFor(const Scene& s, const std::string& output) {
     const Scene d;
     std::ostringstream out;

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -35,6 +36,10 @@ void addSceneFlags(CLI::App& app, SceneFlags& flags);
 // The seed's default scene with the given flags applied. Throws UsageError naming the first bad
 // flag, its value and what is accepted.
 Scene buildScene(const SceneFlags& flags);
+
+// The scene that a list of scene flags ("--shading", "gouraud", ...) describes, as the command
+// line would build it. Throws UsageError for bad values and CLI::ParseError for unknown flags.
+Scene sceneFromArgs(const std::vector<std::string>& args);
 
 // `phonglab render -o OUTPUT` followed by every flag whose value differs from the default,
 // such that buildScene of those flags gives back `scene` (to float precision of 6 digits).

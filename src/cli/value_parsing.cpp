@@ -40,6 +40,15 @@ std::optional<std::vector<double>> parseFiniteList(std::string_view text, std::s
     return values;
 }
 
+std::optional<long> parseWholeNumber(std::string_view text, long lo, long hi) {
+    long v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
+        return std::nullopt;
+    }
+    return v;
+}
+
 std::optional<Size2> parseSize(std::string_view text) {
     const std::size_t x = text.find('x');
     if (x == std::string_view::npos)

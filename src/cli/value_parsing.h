@@ -13,6 +13,9 @@ std::optional<double> parseFinite(std::string_view text);
 // Exactly `count` finite numbers separated by commas; nullopt otherwise.
 std::optional<std::vector<double>> parseFiniteList(std::string_view text, std::size_t count);
 
+// A whole number in [lo, hi], the whole text; nullopt otherwise.
+std::optional<long> parseWholeNumber(std::string_view text, long lo, long hi);
+
 struct Size2 {
     int width;
     int height;

@@ -37,12 +37,7 @@ std::vector<std::string> withSize(const std::string& size, std::vector<std::stri
 }
 
 Scene sceneFor(const std::vector<std::string>& flags) {
-    CLI::App app;
-    SceneFlags parsed;
-    addSceneFlags(app, parsed);
-    std::vector<std::string> reversed(flags.rbegin(), flags.rend());
-    app.parse(reversed);
-    return buildScene(parsed);
+    return sceneFromArgs(flags);
 }
 
 Image renderWithCli(const std::vector<std::string>& flags, const fs::path& dir) {

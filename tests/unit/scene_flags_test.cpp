@@ -8,12 +8,7 @@ namespace phonglab {
 namespace {
 
 Scene parse(const std::vector<std::string>& args) {
-    CLI::App app;
-    SceneFlags flags;
-    addSceneFlags(app, flags);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    app.parse(reversed);
-    return buildScene(flags);
+    return sceneFromArgs(args);
 }
 
 struct BadValue {
