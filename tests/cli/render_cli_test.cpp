@@ -116,6 +116,32 @@ TEST(RenderCli, AShaderErrorExitsOneNamesFileAndLineAndKeepsTheOldImage) {
     EXPECT_EQ(filesIn(dir), 2u);  // shaders/ and keep.png, no temporary file
 }
 
+TEST(RenderCli, NoEglDriverExitsOneWithTheReasonAndNoFile) {
+    const fs::path dir = freshDir("noegl");
+    // glvnd finds no EGL vendor at all: what a machine without Mesa's EGL looks like.
+    const auto r = runPhonglab({"render", "-o", (dir / "x.png").string()},
+                               {"__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/none.json"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("no headless OpenGL context"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 0u);
+}
+
+TEST(RenderCli, ADriverBelowThreeThreeExitsOne) {
+    const fs::path dir = freshDir("oldgl");
+    const auto normal =
+        runPhonglab({"render", "-o", (dir / "probe.png").string(), "--size", "4x4"});
+    if (normal.out.find("llvmpipe") == std::string::npos) {
+        GTEST_SKIP() << "MESA_GL_VERSION_OVERRIDE is Mesa's; this driver is: " << normal.out;
+    }
+    fs::remove(dir / "probe.png");
+    // Mesa caps its version: a 3.3 core context can no longer be made.
+    const auto r =
+        runPhonglab({"render", "-o", (dir / "x.png").string()}, {"MESA_GL_VERSION_OVERRIDE=3.0"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("3.3"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 0u);
+}
+
 TEST(RenderCli, HelpAndVersion) {
     const auto top = runPhonglab({"--help"});
     EXPECT_EQ(top.exitCode, 0);
