@@ -1,6 +1,7 @@
 // Panel widgets, grouped as the chapter introduces them.
 #include "app/lab_panel.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -128,6 +129,10 @@ void statsSection(const LabStats& st) {
                 st.gpuFrameMs >= 0.0 ? (std::to_string(st.gpuFrameMs).substr(0, 5) + " ms").c_str()
                                      : "? ms",
                 st.fps);
+    if (st.renderer.find("llvmpipe") != std::string::npos) {
+        // llvmpipe rasterizes when it flushes, outside the queries' span.
+        ImGui::TextDisabled("(llvmpipe: GPU time excludes its rasterization)");
+    }
     ImGui::TextWrapped("%s", st.renderer.c_str());
     ImGui::TextWrapped("OpenGL %s", st.version.c_str());
 }
@@ -154,11 +159,14 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
 
 void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelContext& c) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(350, 0), ImGuiCond_FirstUseEver);
+    // Grows and shrinks as sections open and close, never taller than the window.
+    const float maxHeight = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 20.0f);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(350, 0), ImVec2(350, maxHeight));
     ImGui::SetNextWindowBgAlpha(0.85f);
     // In a small window the open panel would hide the whole view: start it folded there.
     ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 640.0f, ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("phonglab  (Tab hides, F1 keys)", nullptr)) {
+    if (!ImGui::Begin("phonglab  (Tab hides, F1 keys)", nullptr,
+                      ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
         return;
     }
