@@ -154,6 +154,49 @@ TEST_F(LabE2E, AKeyChangesAPanelValueAndTheImage) {
     quitWithEsc();
 }
 
+TEST_F(LabE2E, AClickOnThePanelChangesTheShadingModel) {
+    // 640 wide: the panel starts unfolded. Its layout is Dear ImGui's, fixed for a given
+    // version and font; the gouraud radio button is the second of the Shading row.
+    const auto flags = withSize("640x480");
+    start("click", flags);
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "95", "254", "click", "1"}));
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    auto gouraudFlags = flags;
+    gouraudFlags.push_back("--shading");
+    gouraudFlags.push_back("gouraud");
+    expectMatchesRender(*shot, gouraudFlags, dir_, "click-gouraud");
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, DraggingOnThePanelDoesNotTurnTheCamera) {
+    const auto flags = withSize("640x480");
+    start("drag", flags);
+    // A right-button drag that starts on the panel belongs to the panel, not to the camera.
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "150", "120"}));
+    ASSERT_TRUE(lab_->xdotool({"mousedown", "3"}));
+    for (int x = 160; x <= 320; x += 20) {
+        ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, std::to_string(x), "140"}));
+    }
+    ASSERT_TRUE(lab_->xdotool({"mouseup", "3"}));
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    expectMatchesRender(*shot, flags, dir_, "drag-on-panel");
+    // The same drag over the 3D view does turn it.
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "450", "300"}));
+    ASSERT_TRUE(lab_->xdotool({"mousedown", "3"}));
+    for (int x = 460; x <= 620; x += 20) {
+        ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, std::to_string(x), "320"}));
+    }
+    ASSERT_TRUE(lab_->xdotool({"mouseup", "3"}));
+    const auto turned = lab_->screenshot(10s);
+    ASSERT_TRUE(turned.has_value());
+    EXPECT_GT(compareImages(*shot, *turned).maxDiff, 50);
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
     start("resize", withSize("400x300", {"--hide-panel"}));
     ASSERT_TRUE(lab_->xdotool({"windowsize", window_, "500", "250"}));
