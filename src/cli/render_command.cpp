@@ -56,7 +56,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand(
         "render", "Draw the scene headless (EGL, no window) and write it to a PNG");
-    cmd->add_option("-o,--output", args->output, "the PNG file to write (required)")->required();
+    cmd->add_option("-o,--output", args->output, "the PNG file to write")
+        ->required()
+        ->type_name("FILE.png");
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

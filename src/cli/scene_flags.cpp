@@ -64,48 +64,50 @@ class Reader {
     const SceneFlags& flags_;
 };
 
-void declare(CLI::App& app, SceneFlags& flags, const std::string& name, const std::string& help) {
+void declare(CLI::App& app, SceneFlags& flags, const std::string& name, const std::string& type,
+             const std::string& help) {
     app.add_option_function<std::string>(
-        name, [&flags, name](const std::string& v) { flags.given[name] = v; }, help);
+           name, [&flags, name](const std::string& v) { flags.given[name] = v; }, help)
+        ->type_name(type);
 }
 
 }  // namespace
 
 void addSceneFlags(CLI::App& app, SceneFlags& flags) {
     using namespace limits;
-    const std::string coord = " (each in " + range(-kMaxCoordinate, kMaxCoordinate) + ")";
-    declare(app, flags, "--size",
-            "image size WxH, each side 1.." + std::to_string(kMaxSide) + " (default 800x600)");
-    declare(app, flags, "--camera", "camera position X,Y,Z (default 3.4,1.8,3.2)" + coord);
-    declare(app, flags, "--target",
-            "point the camera looks at X,Y,Z (default 0.3,0.3,0.5)" + coord);
-    declare(app, flags, "--fov", "vertical field of view in degrees, in (0, 180) (default 45)");
-    declare(app, flags, "--light-pos", "light position X,Y,Z (default 1.2,1,2)" + coord);
-    declare(app, flags, "--light-color",
-            "light colour R,G,B, each in " + range(0, kMaxLightColor) + " (default 1,1,1)");
-    declare(app, flags, "--object-color",
-            "object colour R,G,B, each in [0, 1] (default 1,0.5,0.31)");
-    declare(app, flags, "--background",
-            "background colour R,G,B, each in [0, 1] (default 0.1,0.1,0.1)");
-    declare(app, flags, "--ambient",
+    const std::string coord = "; each in " + range(-kMaxCoordinate, kMaxCoordinate) + ")";
+    declare(app, flags, "--size", "WxH",
+            "image size, each side 1.." + std::to_string(kMaxSide) + " (default 800x600)");
+    declare(app, flags, "--camera", "X,Y,Z", "camera position (default 3.4,1.8,3.2" + coord);
+    declare(app, flags, "--target", "X,Y,Z",
+            "point the camera looks at (default 0.3,0.3,0.5" + coord);
+    declare(app, flags, "--fov", "DEG", "vertical field of view, in (0, 180) (default 45)");
+    declare(app, flags, "--light-pos", "X,Y,Z", "light position (default 1.2,1,2" + coord);
+    declare(app, flags, "--light-color", "R,G,B",
+            "light colour, each in " + range(0, kMaxLightColor) + " (default 1,1,1)");
+    declare(app, flags, "--object-color", "R,G,B",
+            "object colour, each in [0, 1] (default 1,0.5,0.31)");
+    declare(app, flags, "--background", "R,G,B",
+            "background colour, each in [0, 1] (default 0.1,0.1,0.1)");
+    declare(app, flags, "--ambient", "F",
             "ambient strength in " + range(0, kMaxStrength) + " (default 0.5)");
-    declare(app, flags, "--diffuse",
+    declare(app, flags, "--diffuse", "F",
             "diffuse strength in " + range(0, kMaxStrength) + " (default 1)");
-    declare(app, flags, "--specular",
+    declare(app, flags, "--specular", "F",
             "specular strength in " + range(0, kMaxStrength) + " (default 0.5)");
-    declare(app, flags, "--shininess",
+    declare(app, flags, "--shininess", "F",
             "specular exponent in (0, " + fmt(kMaxShininess) + "] (default 32)");
-    declare(app, flags, "--shading",
-            "shading model: phong, gouraud, blinn or flat (default phong)");
-    declare(app, flags, "--space", "lighting space: world or view (default world)");
-    declare(app, flags, "--scale",
-            "object scale X,Y,Z, each in " + range(kMinScale, kMaxScale) + " (default 1,1,1)");
-    declare(app, flags, "--rotate",
-            "object rotation DEG,AX,AY,AZ: angle in degrees about a non-zero axis (default none)");
-    declare(app, flags, "--translate", "object translation X,Y,Z (default 0,0,0)" + coord);
-    declare(app, flags, "--time",
-            "seconds on exercise 1's light path: light at (1+2sin T, sin(T/2), z of --light-pos)");
-    declare(app, flags, "--specular-guard",
+    declare(app, flags, "--shading", "MODEL", "phong, gouraud, blinn or flat (default phong)");
+    declare(app, flags, "--space", "SPACE", "lighting space: world or view (default world)");
+    declare(app, flags, "--scale", "X,Y,Z",
+            "object scale, each in " + range(kMinScale, kMaxScale) + " (default 1,1,1)");
+    declare(app, flags, "--rotate", "DEG,AX,AY,AZ",
+            "object rotation: degrees about a non-zero axis (default none)");
+    declare(app, flags, "--translate", "X,Y,Z", "object translation (default 0,0,0" + coord);
+    declare(app, flags, "--time", "T",
+            "seconds on exercise 1's light path: the light at (1 + 2 sin T, sin(T/2), z of "
+            "--light-pos) (default: no path)");
+    declare(app, flags, "--specular-guard", "on|off",
             "on: no highlight where N.L <= 0; off: the chapter's exact formula (default on)");
     app.add_flag("--no-light-cube", flags.noLightCube, "do not draw the light source's cube");
 }
