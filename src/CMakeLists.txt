@@ -11,6 +11,8 @@ add_library(phonglab_core STATIC
   scene/lighting_frame.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
+  geometry/sphere.cpp
+  geometry/mesh_kind.cpp
   image/image.cpp
   image/atomic_file.cpp
   image/png_io.cpp

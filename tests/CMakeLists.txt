@@ -26,6 +26,7 @@ phonglab_test(unit_tests unit
   unit/cube_test.cpp
   unit/scene_flags_test.cpp
   unit/value_parsing_test.cpp
+  unit/scene_test.cpp
   unit/reference_renderer_test.cpp
   unit/image_test.cpp
   unit/frame_stats_test.cpp)

@@ -38,8 +38,7 @@ void CameraController::rebuild() {
 }
 
 void CameraController::setMode(CameraMode m) {
-    if (m == mode_)
-        return;
+    if (m == mode_) return;
     mode_ = m;
     rebuild();
 }
@@ -67,14 +66,12 @@ bool CameraController::update(const CameraInput& in, double dt) {
         camera_.position += (right * in.move.x + camera_.up * in.move.y + f * in.move.z) * step;
         moved = true;
     }
-    if (moved)
-        rebuild();
+    if (moved) rebuild();
     return moved;
 }
 
 std::optional<float> aspectRatio(int width, int height) {
-    if (width <= 0 || height <= 0)
-        return std::nullopt;
+    if (width <= 0 || height <= 0) return std::nullopt;
     return static_cast<float>(width) / static_cast<float>(height);
 }
 

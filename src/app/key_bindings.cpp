@@ -47,8 +47,7 @@ void resetToChapterDefaults(LabState& state) {
 
 bool applyKeyPress(int key, bool ctrl, LabState& s, LabRequests& r) {
     if (ctrl) {
-        if (key != GLFW_KEY_C)
-            return false;
+        if (key != GLFW_KEY_C) return false;
         r.copyCommand = true;
         return true;
     }
@@ -80,8 +79,7 @@ bool applyKeyPress(int key, bool ctrl, LabState& s, LabRequests& r) {
             return true;
         case GLFW_KEY_P:
             s.animation.playing = !s.animation.playing;
-            if (s.animation.playing)
-                s.animation.onPath = true;
+            if (s.animation.playing) s.animation.onPath = true;
             return true;
         case GLFW_KEY_C:
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;

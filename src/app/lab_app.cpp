@@ -168,8 +168,7 @@ class Lab {
             gpuTimer_.begin();
             renderer_.draw(frame, fbWidth, fbHeight);
             gpuTimer_.end();
-            if (requests.screenshot)
-                saveScreenshot(fbWidth, fbHeight);
+            if (requests.screenshot) saveScreenshot(fbWidth, fbHeight);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             window_.swapBuffers();
@@ -178,10 +177,8 @@ class Lab {
             recordFrame(dt);
             handleRequests(requests);
             if (options_.frames > 0) {
-                if (framesRun_ > 0)
-                    frameMs.push_back(dt * 1000.0);  // swap to swap
-                if (++framesRun_ > options_.frames)
-                    break;
+                if (framesRun_ > 0) frameMs.push_back(dt * 1000.0);  // swap to swap
+                if (++framesRun_ > options_.frames) break;
             }
         }
         if (options_.frames > 0) {
@@ -210,8 +207,7 @@ class Lab {
 
     void updateAnimation(double dt) {
         LightAnimationState& a = state_.animation;
-        if (a.playing)
-            a.time += dt * a.speed;
+        if (a.playing) a.time += dt * a.speed;
         if (a.onPath) {
             state_.scene.time = a.time;
         } else {
@@ -257,8 +253,7 @@ class Lab {
             camera_.reset(state_.scene.camera);
             camera_.setMode(state_.cameraMode);
         }
-        if (r.quit)
-            window_.requestClose();
+        if (r.quit) window_.requestClose();
     }
 
     void recordFrame(double dt) {

@@ -19,8 +19,7 @@ namespace {
 constexpr float kTwoPi = 6.2831853f;
 
 void lightingSection(LabState& s) {
-    if (!ImGui::CollapsingHeader("Lighting (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen))
-        return;
+    if (!ImGui::CollapsingHeader("Lighting (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen)) return;
     PhongParams& p = s.scene.phong;
     ImGui::SliderFloat("ambient", &p.ambientStrength, 0.0f, 2.0f);
     ImGui::SliderFloat("diffuse", &p.diffuseStrength, 0.0f, 2.0f);
@@ -41,8 +40,7 @@ void shadingSection(LabState& s) {
     }
     int model = static_cast<int>(s.scene.shading);
     for (std::size_t i = 0; i < kShadingModelNames.size(); ++i) {
-        if (i > 0)
-            ImGui::SameLine();
+        if (i > 0) ImGui::SameLine();
         ImGui::RadioButton(std::string(kShadingModelNames[i]).c_str(), &model, static_cast<int>(i));
     }
     s.scene.shading = static_cast<ShadingModel>(model);
@@ -54,8 +52,7 @@ void shadingSection(LabState& s) {
 }
 
 void lightSection(LabState& s) {
-    if (!ImGui::CollapsingHeader("Light (exercise 1)", ImGuiTreeNodeFlags_DefaultOpen))
-        return;
+    if (!ImGui::CollapsingHeader("Light (exercise 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
     LightAnimationState& a = s.animation;
     if (a.onPath) {
         ImGui::DragFloat("z of the path", &s.scene.light.position.z, 0.01f);
@@ -68,13 +65,11 @@ void lightSection(LabState& s) {
     ImGui::SameLine();
     if (ImGui::Button(a.playing ? "pause" : "play")) {
         a.playing = !a.playing;
-        if (a.playing)
-            a.onPath = true;
+        if (a.playing) a.onPath = true;
     }
     ImGui::SliderFloat("speed", &a.speed, 0.0f, 4.0f);
     float t = static_cast<float>(std::fmod(a.time, 4.0 * kTwoPi));
-    if (t < 0.0f)
-        t += 4.0f * kTwoPi;
+    if (t < 0.0f) t += 4.0f * kTwoPi;
     if (ImGui::SliderFloat("time", &t, 0.0f, 4.0f * kTwoPi, "%.2f s")) {
         a.time = t;
         a.onPath = true;
@@ -83,14 +78,12 @@ void lightSection(LabState& s) {
 }
 
 void objectSection(LabState& s) {
-    if (!ImGui::CollapsingHeader("Object"))
-        return;
+    if (!ImGui::CollapsingHeader("Object")) return;
     ObjectTransform& t = s.scene.object;
     ImGui::DragFloat3("translate", &t.translate.x, 0.01f);
     ImGui::SliderFloat("rotate (deg)", &t.rotateDegrees, -180.0f, 180.0f);
     ImGui::DragFloat3("axis", &t.rotateAxis.x, 0.01f);
-    if (glm::length(t.rotateAxis) < 1e-6f)
-        t.rotateAxis = {0.0f, 1.0f, 0.0f};
+    if (glm::length(t.rotateAxis) < 1e-6f) t.rotateAxis = {0.0f, 1.0f, 0.0f};
     ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 0.001f, 1000.0f);
     for (int i = 0; i < 3; ++i) t.scale[i] = std::max(t.scale[i], 0.001f);
     ImGui::Checkbox("use the normal matrix", &s.scene.useNormalMatrix);
@@ -102,8 +95,7 @@ void objectSection(LabState& s) {
 }
 
 void viewSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("View"))
-        return;
+    if (!ImGui::CollapsingHeader("View")) return;
     ImGui::ColorEdit3("background", &s.scene.background.x, ImGuiColorEditFlags_Float);
     ImGui::SliderFloat("fov", &s.scene.camera.fovDegrees, 1.0f, 90.0f);
     int mode = static_cast<int>(s.cameraMode);
@@ -123,8 +115,7 @@ void viewSection(LabState& s, const PanelContext& c) {
 }
 
 void statsSection(const LabStats& st) {
-    if (!ImGui::CollapsingHeader("Stats"))
-        return;
+    if (!ImGui::CollapsingHeader("Stats")) return;
     ImGui::Text("frame %.2f ms CPU, %s GPU, %.0f fps", st.cpuFrameMs,
                 st.gpuFrameMs >= 0.0 ? (std::to_string(st.gpuFrameMs).substr(0, 5) + " ms").c_str()
                                      : "? ms",
@@ -145,8 +136,7 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
         for (int x = -1; x <= 1; ++x) {
             for (int y = -1; y <= 1; ++y) {
                 for (int z = -1; z <= 1; ++z) {
-                    if (x != 0 || y != 0 || z != 0)
-                        d.push_back(glm::normalize(glm::vec3(x, y, z)));
+                    if (x != 0 || y != 0 || z != 0) d.push_back(glm::normalize(glm::vec3(x, y, z)));
                 }
             }
         }
@@ -179,18 +169,13 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     statsSection(stats);
     ImGui::Separator();
     ImGui::Text("%.2f ms/frame, %.0f fps", stats.cpuFrameMs, stats.fps);
-    if (ImGui::Button("reset"))
-        r.reset = true;
+    if (ImGui::Button("reset")) r.reset = true;
     ImGui::SameLine();
-    if (ImGui::Button("screenshot (F12)"))
-        r.screenshot = true;
+    if (ImGui::Button("screenshot (F12)")) r.screenshot = true;
     ImGui::SameLine();
-    if (ImGui::Button("copy command"))
-        r.copyCommand = true;
-    if (!s.lastScreenshot.empty())
-        ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
-    if (!s.lastCommand.empty())
-        ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());
+    if (ImGui::Button("copy command")) r.copyCommand = true;
+    if (!s.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
+    if (!s.lastCommand.empty()) ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());
     if (!s.lastError.empty())
         ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.lastError.c_str());
     ImGui::PopItemWidth();
@@ -198,8 +183,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
 }
 
 void drawHelpOverlay(LabState& s) {
-    if (!s.view.showHelp)
-        return;
+    if (!s.view.showHelp) return;
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
                             ImGuiCond_Always, ImVec2(0.5f, 0.5f));

@@ -122,8 +122,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
         "--frames",
         [args](const std::string& v) {
             const auto n = parseWholeNumber(v, 1, 100000);
-            if (!n)
-                throw UsageError("--frames", v, "a whole number 1..100000");
+            if (!n) throw UsageError("--frames", v, "a whole number 1..100000");
             args->frames = static_cast<int>(*n);
         },
         "frames to time (default 200)");

@@ -35,8 +35,7 @@ CommandRunner addLabCommand(CLI::App& app, CLI::App*& subcommand) {
         "--frames",
         [args](const std::string& v) {
             const auto n = parseWholeNumber(v, 1, 1000000);
-            if (!n)
-                throw UsageError("--frames", v, "a whole number 1..1000000");
+            if (!n) throw UsageError("--frames", v, "a whole number 1..1000000");
             args->frames = static_cast<int>(*n);
         },
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");

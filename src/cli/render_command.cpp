@@ -22,8 +22,7 @@ struct RenderArgs {
 };
 
 bool endsWithPng(const std::string& name) {
-    if (name.size() < 5)
-        return false;
+    if (name.size() < 5) return false;
     std::string ext = name.substr(name.size() - 4);
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -38,11 +37,21 @@ int runRender(const RenderArgs& args) {
         throw UsageError("-o", args.output, "a file in an existing, writable folder (" + why + ")");
     }
     const Scene scene = buildScene(args.scene);
+    // The output file exists (as a hidden temporary) before any GL work, so a folder where no
+    // file can be made is a usage error, not a failure after rendering.
+    std::unique_ptr<AtomicFileWriter> output;
+    try {
+        output = std::make_unique<AtomicFileWriter>(args.output);
+    } catch (const std::runtime_error& e) {
+        throw UsageError("-o", args.output,
+                         std::string("a file in a writable folder (") + e.what() + ")");
+    }
 
     HeadlessContext context;
     SceneRenderer renderer;
     const Image img = renderImage(renderer, scene);
-    writePng(args.output, img);
+    output->write(encodePng(img));
+    output->commit();
     std::cout << "phonglab: wrote "
               << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
               << scene.width << "x" << scene.height << ", " << name(scene.shading) << ", "

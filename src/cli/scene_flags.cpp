@@ -2,6 +2,7 @@
 #include "cli/scene_flags.h"
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -34,27 +35,22 @@ class Reader {
 
     void number(const std::string& flag, float& out, double lo, double hi, bool openLow = false) {
         const std::string* t = text(flag);
-        if (t == nullptr)
-            return;
+        if (t == nullptr) return;
         const auto v = parseFinite(*t);
         const std::string accepted =
             "a number in " + (openLow ? "(" + fmt(lo) + ", " + fmt(hi) + "]" : range(lo, hi));
-        if (!v || *v > hi || *v < lo || (openLow && *v <= lo))
-            throw UsageError(flag, *t, accepted);
+        if (!v || *v > hi || *v < lo || (openLow && *v <= lo)) throw UsageError(flag, *t, accepted);
         out = static_cast<float>(*v);
     }
 
     void vec3(const std::string& flag, glm::vec3& out, double lo, double hi, const char* shape) {
         const std::string* t = text(flag);
-        if (t == nullptr)
-            return;
+        if (t == nullptr) return;
         const auto v = parseFiniteList(*t, 3);
         const std::string accepted = std::string(shape) + ", each a number in " + range(lo, hi);
-        if (!v)
-            throw UsageError(flag, *t, accepted);
+        if (!v) throw UsageError(flag, *t, accepted);
         for (double c : *v) {
-            if (c < lo || c > hi)
-                throw UsageError(flag, *t, accepted);
+            if (c < lo || c > hi) throw UsageError(flag, *t, accepted);
         }
         out = glm::vec3(static_cast<float>((*v)[0]), static_cast<float>((*v)[1]),
                         static_cast<float>((*v)[2]));
@@ -68,7 +64,8 @@ void declare(CLI::App& app, SceneFlags& flags, const std::string& name, const st
              const std::string& help) {
     app.add_option_function<std::string>(
            name, [&flags, name](const std::string& v) { flags.given[name] = v; }, help)
-        ->type_name(type);
+        ->type_name(type)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);  // a repeated flag: last wins
 }
 
 }  // namespace
@@ -107,6 +104,11 @@ void addSceneFlags(CLI::App& app, SceneFlags& flags) {
     declare(app, flags, "--time", "T",
             "seconds on exercise 1's light path: the light at (1 + 2 sin T, sin(T/2), z of "
             "--light-pos) (default: no path)");
+    declare(app, flags, "--mesh", "MESH",
+            "the lit object: cube (the chapter's) or sphere (smooth normals) (default cube)");
+    declare(app, flags, "--normal-matrix", "on|off",
+            "off transforms normals by mat3(model), the mistake the chapter warns about "
+            "(default on)");
     declare(app, flags, "--specular-guard", "on|off",
             "on: no highlight where N.L <= 0; off: the chapter's exact formula (default on)");
     app.add_flag("--no-light-cube", flags.noLightCube, "do not draw the light source's cube");
@@ -145,14 +147,12 @@ Scene buildScene(const SceneFlags& flags) {
     r.number("--shininess", s.phong.shininess, 0.0, kMaxShininess, /*openLow=*/true);
     if (const std::string* t = r.text("--shading")) {
         const auto m = parseShadingModel(*t);
-        if (!m)
-            throw UsageError("--shading", *t, "one of phong, gouraud, blinn, flat");
+        if (!m) throw UsageError("--shading", *t, "one of phong, gouraud, blinn, flat");
         s.shading = *m;
     }
     if (const std::string* t = r.text("--space")) {
         const auto sp = parseLightingSpace(*t);
-        if (!sp)
-            throw UsageError("--space", *t, "world or view");
+        if (!sp) throw UsageError("--space", *t, "world or view");
         s.space = *sp;
     }
     r.vec3("--scale", s.object.scale, kMinScale, kMaxScale, "X,Y,Z");
@@ -161,8 +161,7 @@ Scene buildScene(const SceneFlags& flags) {
         const std::string accepted =
             "DEG,AX,AY,AZ: four numbers, an angle in [-36000, 36000] "
             "and an axis of non-zero length";
-        if (!v || std::abs((*v)[0]) > 36000.0)
-            throw UsageError("--rotate", *t, accepted);
+        if (!v || std::abs((*v)[0]) > 36000.0) throw UsageError("--rotate", *t, accepted);
         const glm::dvec3 axis((*v)[1], (*v)[2], (*v)[3]);
         if (!(glm::length(axis) > 1e-6) || !std::isfinite(glm::length(axis))) {
             throw UsageError("--rotate", *t, accepted);
@@ -179,9 +178,17 @@ Scene buildScene(const SceneFlags& flags) {
         s.time = *v;
     }
     if (const std::string* t = r.text("--specular-guard")) {
-        if (*t != "on" && *t != "off")
-            throw UsageError("--specular-guard", *t, "on or off");
+        if (*t != "on" && *t != "off") throw UsageError("--specular-guard", *t, "on or off");
         s.phong.specularGuard = *t == "on";
+    }
+    if (const std::string* t = r.text("--mesh")) {
+        const auto m = parseMeshKind(*t);
+        if (!m) throw UsageError("--mesh", *t, "cube or sphere");
+        s.mesh = *m;
+    }
+    if (const std::string* t = r.text("--normal-matrix")) {
+        if (*t != "on" && *t != "off") throw UsageError("--normal-matrix", *t, "on or off");
+        s.useNormalMatrix = *t == "on";
     }
     s.showLightCube = !flags.noLightCube;
 
@@ -211,30 +218,23 @@ Scene sceneFromArgs(const std::vector<std::string>& args) {
 std::string renderCommandFor(const Scene& s, const std::string& output) {
     const Scene d;
     std::ostringstream out;
-    out.precision(6);
+    // 9 significant digits give every float back exactly (max_digits10); time is a double.
+    out.precision(9);
     out << "phonglab render -o " << output;
     auto v3 = [](const glm::vec3& v) {
         std::ostringstream t;
-        t.precision(6);
+        t.precision(9);
         t << v.x << ',' << v.y << ',' << v.z;
         return t.str();
     };
-    if (s.width != d.width || s.height != d.height)
-        out << " --size " << s.width << 'x' << s.height;
-    if (s.camera.position != d.camera.position)
-        out << " --camera " << v3(s.camera.position);
-    if (s.camera.target != d.camera.target)
-        out << " --target " << v3(s.camera.target);
-    if (s.camera.fovDegrees != d.camera.fovDegrees)
-        out << " --fov " << s.camera.fovDegrees;
-    if (s.light.position != d.light.position)
-        out << " --light-pos " << v3(s.light.position);
-    if (s.light.color != d.light.color)
-        out << " --light-color " << v3(s.light.color);
-    if (s.objectColor != d.objectColor)
-        out << " --object-color " << v3(s.objectColor);
-    if (s.background != d.background)
-        out << " --background " << v3(s.background);
+    if (s.width != d.width || s.height != d.height) out << " --size " << s.width << 'x' << s.height;
+    if (s.camera.position != d.camera.position) out << " --camera " << v3(s.camera.position);
+    if (s.camera.target != d.camera.target) out << " --target " << v3(s.camera.target);
+    if (s.camera.fovDegrees != d.camera.fovDegrees) out << " --fov " << s.camera.fovDegrees;
+    if (s.light.position != d.light.position) out << " --light-pos " << v3(s.light.position);
+    if (s.light.color != d.light.color) out << " --light-color " << v3(s.light.color);
+    if (s.objectColor != d.objectColor) out << " --object-color " << v3(s.objectColor);
+    if (s.background != d.background) out << " --background " << v3(s.background);
     if (s.phong.ambientStrength != d.phong.ambientStrength) {
         out << " --ambient " << s.phong.ambientStrength;
     }
@@ -244,26 +244,23 @@ std::string renderCommandFor(const Scene& s, const std::string& output) {
     if (s.phong.specularStrength != d.phong.specularStrength) {
         out << " --specular " << s.phong.specularStrength;
     }
-    if (s.phong.shininess != d.phong.shininess)
-        out << " --shininess " << s.phong.shininess;
-    if (s.shading != d.shading)
-        out << " --shading " << name(s.shading);
-    if (s.space != d.space)
-        out << " --space " << name(s.space);
-    if (s.object.scale != d.object.scale)
-        out << " --scale " << v3(s.object.scale);
+    if (s.phong.shininess != d.phong.shininess) out << " --shininess " << s.phong.shininess;
+    if (s.shading != d.shading) out << " --shading " << name(s.shading);
+    if (s.space != d.space) out << " --space " << name(s.space);
+    if (s.object.scale != d.object.scale) out << " --scale " << v3(s.object.scale);
     if (s.object.rotateDegrees != d.object.rotateDegrees) {
         out << " --rotate " << s.object.rotateDegrees << ',' << v3(s.object.rotateAxis);
     }
-    if (s.object.translate != d.object.translate)
-        out << " --translate " << v3(s.object.translate);
-    if (s.time)
-        out << " --time " << *s.time;
+    if (s.object.translate != d.object.translate) out << " --translate " << v3(s.object.translate);
+    if (s.time) out << " --time " << std::setprecision(17) << *s.time << std::setprecision(9);
     if (s.phong.specularGuard != d.phong.specularGuard) {
         out << " --specular-guard " << (s.phong.specularGuard ? "on" : "off");
     }
-    if (!s.showLightCube)
-        out << " --no-light-cube";
+    if (s.mesh != d.mesh) out << " --mesh " << name(s.mesh);
+    if (s.useNormalMatrix != d.useNormalMatrix) {
+        out << " --normal-matrix " << (s.useNormalMatrix ? "on" : "off");
+    }
+    if (!s.showLightCube) out << " --no-light-cube";
     return out.str();
 }
 

@@ -42,7 +42,7 @@ Scene buildScene(const SceneFlags& flags);
 Scene sceneFromArgs(const std::vector<std::string>& args);
 
 // `phonglab render -o OUTPUT` followed by every flag whose value differs from the default,
-// such that buildScene of those flags gives back `scene` (to float precision of 6 digits).
+// such that buildScene of those flags gives back `scene` exactly.
 std::string renderCommandFor(const Scene& scene, const std::string& output);
 
 }  // namespace phonglab

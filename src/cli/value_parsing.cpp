@@ -8,10 +8,8 @@ namespace phonglab {
 
 std::optional<double> parseFinite(std::string_view text) {
     // from_chars rejects a leading '+', which people do type; accept it once.
-    if (!text.empty() && text.front() == '+')
-        text.remove_prefix(1);
-    if (text.empty())
-        return std::nullopt;
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    if (text.empty()) return std::nullopt;
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
@@ -28,15 +26,12 @@ std::optional<std::vector<double>> parseFiniteList(std::string_view text, std::s
         const auto part =
             text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
         const auto v = parseFinite(part);
-        if (!v)
-            return std::nullopt;
+        if (!v) return std::nullopt;
         values.push_back(*v);
-        if (comma == std::string_view::npos)
-            break;
+        if (comma == std::string_view::npos) break;
         start = comma + 1;
     }
-    if (values.size() != count)
-        return std::nullopt;
+    if (values.size() != count) return std::nullopt;
     return values;
 }
 
@@ -51,19 +46,16 @@ std::optional<long> parseWholeNumber(std::string_view text, long lo, long hi) {
 
 std::optional<Size2> parseSize(std::string_view text) {
     const std::size_t x = text.find('x');
-    if (x == std::string_view::npos)
-        return std::nullopt;
+    if (x == std::string_view::npos) return std::nullopt;
     auto whole = [](std::string_view s) -> std::optional<int> {
         int v = 0;
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-        if (s.empty() || ec != std::errc() || end != s.data() + s.size())
-            return std::nullopt;
+        if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
         return v;
     };
     const auto w = whole(text.substr(0, x));
     const auto h = whole(text.substr(x + 1));
-    if (!w || !h)
-        return std::nullopt;
+    if (!w || !h) return std::nullopt;
     return Size2{*w, *h};
 }
 

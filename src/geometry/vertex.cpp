@@ -17,8 +17,7 @@ bool isClockwise(const Vertex& a, const Vertex& b, const Vertex& c) {
 TriangleList rewoundToMatchNormals(std::span<const Vertex> triangles) {
     TriangleList out(triangles.begin(), triangles.end());
     for (std::size_t i = 0; i + 2 < out.size(); i += 3) {
-        if (isClockwise(out[i], out[i + 1], out[i + 2]))
-            std::swap(out[i + 1], out[i + 2]);
+        if (isClockwise(out[i], out[i + 1], out[i + 2])) std::swap(out[i + 1], out[i + 2]);
     }
     return out;
 }
@@ -26,8 +25,7 @@ TriangleList rewoundToMatchNormals(std::span<const Vertex> triangles) {
 int countClockwiseTriangles(std::span<const Vertex> triangles) {
     int count = 0;
     for (std::size_t i = 0; i + 2 < triangles.size(); i += 3) {
-        if (isClockwise(triangles[i], triangles[i + 1], triangles[i + 2]))
-            ++count;
+        if (isClockwise(triangles[i], triangles[i + 1], triangles[i + 2])) ++count;
     }
     return count;
 }

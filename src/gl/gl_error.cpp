@@ -14,8 +14,7 @@ std::string glString(GLenum which) {
 
 void checkGlError(const char* what) {
     GLenum first = glGetError();
-    if (first == GL_NO_ERROR)
-        return;
+    if (first == GL_NO_ERROR) return;
     while (glGetError() != GL_NO_ERROR) {
     }
     throw GlError(std::string(what) + " failed with GL error 0x" + [](GLenum e) {

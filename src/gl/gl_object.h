@@ -30,8 +30,7 @@ class GlObject {
     explicit operator bool() const noexcept { return id_ != 0; }
 
     void reset() noexcept {
-        if (id_ != 0)
-            Traits::destroy(id_);
+        if (id_ != 0) Traits::destroy(id_);
         id_ = 0;
     }
 

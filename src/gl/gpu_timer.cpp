@@ -11,12 +11,10 @@ void GpuTimer::begin() {
     // Collect whatever finished, oldest first, before reusing the slot.
     for (int i = 0; i < kRing; ++i) {
         const int slot = (next_ + i) % kRing;
-        if (!pending_[slot])
-            continue;
+        if (!pending_[slot]) continue;
         GLint available = 0;
         glGetQueryObjectiv(queries_[slot].id(), GL_QUERY_RESULT_AVAILABLE, &available);
-        if (available == 0 && slot != next_)
-            continue;
+        if (available == 0 && slot != next_) continue;
         GLuint64 ns = 0;
         glGetQueryObjectui64v(queries_[slot].id(), GL_QUERY_RESULT,
                               &ns);  // waits only if slot==next_

@@ -35,8 +35,7 @@ ShaderName compile(const ShaderStage& stage) {
     glCompileShader(shader.id());
     GLint ok = 0;
     glGetShaderiv(shader.id(), GL_COMPILE_STATUS, &ok);
-    if (ok == GL_TRUE)
-        return shader;
+    if (ok == GL_TRUE) return shader;
     GLint length = 0;
     glGetShaderiv(shader.id(), GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');

@@ -8,6 +8,27 @@
 
 namespace phonglab {
 
+// A temporary file beside the target, created at once (so an unusable folder is known before
+// any work is done), renamed over the target by commit(), removed if never committed.
+class AtomicFileWriter {
+  public:
+    // Throws std::runtime_error naming the path and the system's reason.
+    explicit AtomicFileWriter(std::filesystem::path target);
+    ~AtomicFileWriter();
+    AtomicFileWriter(const AtomicFileWriter&) = delete;
+    AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+    void write(std::span<const std::uint8_t> bytes);
+    void commit();
+
+  private:
+    [[noreturn]] void fail(const char* what);
+    std::filesystem::path target_;
+    std::string temp_;
+    int fd_ = -1;
+    bool committed_ = false;
+};
+
 // Writes bytes to a temporary file beside path, then renames it over path. Throws
 // std::runtime_error naming the path and the system's reason; on failure nothing is left behind.
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);

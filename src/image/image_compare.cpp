@@ -28,8 +28,7 @@ ImageDifference compareImages(const Image& a, const Image& b, const std::vector<
     double sum[3] = {0, 0, 0};
     for (int y = 0; y < a.height(); ++y) {
         for (int x = 0; x < a.width(); ++x) {
-            if (!mask.empty() && !mask[static_cast<std::size_t>(y) * a.width() + x])
-                continue;
+            if (!mask.empty() && !mask[static_cast<std::size_t>(y) * a.width() + x]) continue;
             const Rgba8 p = a.at(x, y);
             const Rgba8 q = b.at(x, y);
             const int diff[3] = {std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)};

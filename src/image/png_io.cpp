@@ -14,7 +14,7 @@
 
 namespace phonglab {
 
-void writePng(const std::filesystem::path& path, const Image& img) {
+std::vector<std::uint8_t> encodePng(const Image& img) {
     std::vector<std::uint8_t> encoded;
     auto append = [](void* context, void* data, int size) {
         auto* out = static_cast<std::vector<std::uint8_t>*>(context);
@@ -23,15 +23,18 @@ void writePng(const std::filesystem::path& path, const Image& img) {
     };
     if (stbi_write_png_to_func(append, &encoded, img.width(), img.height(), 4, img.bytes(),
                                img.width() * 4) == 0) {
-        throw std::runtime_error("cannot encode PNG for " + path.string());
+        throw std::runtime_error("cannot encode a PNG image");
     }
-    writeFileAtomically(path, encoded);
+    return encoded;
+}
+
+void writePng(const std::filesystem::path& path, const Image& img) {
+    writeFileAtomically(path, encodePng(img));
 }
 
 Image readPng(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw std::runtime_error("cannot open " + path.string());
+    if (!in) throw std::runtime_error("cannot open " + path.string());
     const std::vector<unsigned char> data{std::istreambuf_iterator<char>(in), {}};
     int w = 0, h = 0, channels = 0;
     unsigned char* pixels =

@@ -1,11 +1,16 @@
 // PNG encoding and decoding of Image (8-bit RGBA, rows top first).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "image/image.h"
 
 namespace phonglab {
+
+// img as the bytes of an RGBA PNG file. Throws std::runtime_error.
+std::vector<std::uint8_t> encodePng(const Image& img);
 
 // Writes img as an RGBA PNG through a temporary file and a rename. Throws std::runtime_error.
 void writePng(const std::filesystem::path& path, const Image& img);

@@ -32,15 +32,13 @@ glm::vec3 reflectVector(const glm::vec3& incident, const glm::vec3& normal) {
 }
 
 float phongSpecularFactor(const PhongParams& p, const ShadingVectors& v) {
-    if (guardBlocks(p, v))
-        return 0.0f;
+    if (guardBlocks(p, v)) return 0.0f;
     const glm::vec3 reflected = reflectVector(-v.toLight, v.normal);
     return p.specularStrength * specularPower(glm::dot(v.toViewer, reflected), p.shininess);
 }
 
 float blinnSpecularFactor(const PhongParams& p, const ShadingVectors& v) {
-    if (guardBlocks(p, v))
-        return 0.0f;
+    if (guardBlocks(p, v)) return 0.0f;
     const glm::vec3 halfway = glm::normalize(v.toLight + v.toViewer);
     return p.specularStrength * specularPower(glm::dot(v.normal, halfway), p.shininess);
 }

@@ -10,6 +10,7 @@
 #include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
+#include "geometry/cube.h"
 #include "lighting/phong_terms.h"
 #include "scene/lighting_frame.h"
 
@@ -27,6 +28,42 @@ struct PreparedTriangle {
     SurfaceId id;
 };
 
+// A group of triangles with a bounding sphere, so that most rays skip most triangles.
+struct TriangleGroup {
+    std::vector<PreparedTriangle> triangles;
+    glm::dvec3 centre{0.0};
+    double radius = 0.0;
+};
+
+TriangleGroup bounded(std::vector<PreparedTriangle> triangles) {
+    TriangleGroup g;
+    g.triangles = std::move(triangles);
+    std::size_t n = 0;
+    for (const PreparedTriangle& t : g.triangles) {
+        for (const glm::dvec3& p : t.world) g.centre += p;
+        n += 3;
+    }
+    if (n > 0) g.centre /= static_cast<double>(n);
+    for (const PreparedTriangle& t : g.triangles) {
+        for (const glm::dvec3& p : t.world)
+            g.radius = std::max(g.radius, glm::length(p - g.centre));
+    }
+    g.radius *= 1.0 + 1e-9;  // keep hits on the boundary inside
+    return g;
+}
+
+// Whether the segment origin + s * dir, s in [0, maxT], can touch the group's sphere.
+bool mayHit(const TriangleGroup& g, const glm::dvec3& origin, const glm::dvec3& dir, double maxT) {
+    const glm::dvec3 oc = origin - g.centre;
+    const double a = glm::dot(dir, dir);
+    const double b = glm::dot(oc, dir);
+    const double c = glm::dot(oc, oc) - g.radius * g.radius;
+    const double disc = b * b - a * c;
+    if (disc < 0.0) return false;
+    const double root = std::sqrt(disc);
+    return (-b + root) / a >= 0.0 && (-b - root) / a <= maxT;
+}
+
 struct Hit {
     double t;
     double b1, b2;  // barycentrics of vertices 1 and 2; vertex 0 gets 1 - b1 - b2
@@ -43,13 +80,22 @@ Rgba8 toPixel(const glm::vec3& c) {
     return {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z), 255};
 }
 
-std::uint8_t faceIdOf(std::span<const Vertex> mesh, std::size_t triangle) {
+bool isSmooth(std::span<const Vertex> mesh) {
+    for (std::size_t t = 0; t * 3 + 2 < mesh.size(); ++t) {
+        const glm::vec3 n = mesh[t * 3].normal;
+        if (mesh[t * 3 + 1].normal != n || mesh[t * 3 + 2].normal != n) return true;
+    }
+    return false;
+}
+
+// See SurfaceId::face. Faceted meshes are small (the cube), so the search is cheap.
+std::uint16_t faceIdOf(std::span<const Vertex> mesh, std::size_t triangle, bool smooth, bool flat) {
+    if (smooth) return flat ? static_cast<std::uint16_t>(triangle) : 0;
     const glm::vec3 n = mesh[triangle * 3].normal;
     for (std::size_t t = 0; t <= triangle; ++t) {
-        if (mesh[t * 3].normal == n)
-            return static_cast<std::uint8_t>(t);
+        if (mesh[t * 3].normal == n) return static_cast<std::uint16_t>(t);
     }
-    return static_cast<std::uint8_t>(triangle);
+    return static_cast<std::uint16_t>(triangle);
 }
 
 ShadingVectors vectorsAt(const glm::vec3& fragPos, const glm::vec3& normal,
@@ -62,6 +108,8 @@ std::vector<PreparedTriangle> prepareObject(const Scene& scene, const LightingFr
                                             std::span<const Vertex> mesh) {
     std::vector<PreparedTriangle> out;
     const glm::dmat4 model(f.model);
+    const bool smooth = isSmooth(mesh);
+    const bool flat = scene.shading == ShadingModel::Flat;
     for (std::size_t t = 0; t * 3 + 2 < mesh.size(); ++t) {
         PreparedTriangle tri;
         for (int k = 0; k < 3; ++k) {
@@ -77,7 +125,7 @@ std::vector<PreparedTriangle> prepareObject(const Scene& scene, const LightingFr
                 lightContribution(scene.phong, vectorsAt(tri.lighting[k], tri.normal[k], f),
                                   scene.light.color, false);
         }
-        tri.id = {SurfaceObject::LitObject, faceIdOf(mesh, t)};
+        tri.id = {SurfaceObject::LitObject, faceIdOf(mesh, t, smooth, flat)};
         out.push_back(tri);
     }
     return out;
@@ -92,7 +140,7 @@ std::vector<PreparedTriangle> prepareLightCube(const Scene& scene, std::span<con
             tri.world[k] =
                 glm::dvec3(model * glm::dvec4(glm::dvec3(cube[t * 3 + k].position), 1.0));
         }
-        tri.id = {SurfaceObject::LightCube, faceIdOf(cube, t)};
+        tri.id = {SurfaceObject::LightCube, faceIdOf(cube, t, false, false)};
         out.push_back(tri);
     }
     return out;
@@ -107,33 +155,27 @@ std::optional<Hit> intersect(const glm::dvec3& origin, const glm::dvec3& dir, do
     const glm::dvec3 p = glm::cross(dir, e2);
     const double det = glm::dot(e1, p);
     // det = -dot(dir, cross(e1, e2)): positive when the triangle's front faces the ray.
-    if (det <= 1e-15)
-        return std::nullopt;  // back-facing or edge-on: GL would not draw it
+    if (det <= 1e-15) return std::nullopt;  // back-facing or edge-on: GL would not draw it
     const double inv = 1.0 / det;
     const glm::dvec3 s = origin - tri.world[0];
     const double b1 = glm::dot(s, p) * inv;
-    if (b1 < 0.0 || b1 > 1.0)
-        return std::nullopt;
+    if (b1 < 0.0 || b1 > 1.0) return std::nullopt;
     const glm::dvec3 q = glm::cross(s, e1);
     const double b2 = glm::dot(dir, q) * inv;
-    if (b2 < 0.0 || b1 + b2 > 1.0)
-        return std::nullopt;
+    if (b2 < 0.0 || b1 + b2 > 1.0) return std::nullopt;
     const double t = glm::dot(e2, q) * inv;
-    if (t < 0.0 || t > maxT)
-        return std::nullopt;
+    if (t < 0.0 || t > maxT) return std::nullopt;
     return Hit{t, b1, b2, &tri};
 }
 
 glm::vec3 shade(const Scene& scene, const LightingFrame& f, const Hit& hit) {
     const PreparedTriangle& tri = *hit.triangle;
-    if (tri.id.object == SurfaceObject::LightCube)
-        return scene.light.color;
+    if (tri.id.object == SurfaceObject::LightCube) return scene.light.color;
     const float w1 = static_cast<float>(hit.b1);
     const float w2 = static_cast<float>(hit.b2);
     const float w0 = 1.0f - w1 - w2;
     auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
-    if (scene.shading == ShadingModel::Gouraud)
-        return lerp3(tri.vertexColor) * scene.objectColor;
+    if (scene.shading == ShadingModel::Gouraud) return lerp3(tri.vertexColor) * scene.objectColor;
     const glm::vec3 fragPos = lerp3(tri.lighting);
     const glm::vec3 normal =
         scene.shading == ShadingModel::Flat ? tri.faceNormal : lerp3(tri.normal);
@@ -146,11 +188,9 @@ glm::vec3 shade(const Scene& scene, const LightingFrame& f, const Hit& hit) {
 
 ReferenceImage renderReference(const Scene& scene, std::span<const Vertex> object) {
     const LightingFrame f = lightingFrame(scene);
-    std::vector<PreparedTriangle> triangles = prepareObject(scene, f, object);
-    if (scene.showLightCube) {
-        const auto light = prepareLightCube(scene, object);
-        triangles.insert(triangles.end(), light.begin(), light.end());
-    }
+    std::vector<TriangleGroup> groups;
+    groups.push_back(bounded(prepareObject(scene, f, object)));
+    if (scene.showLightCube) groups.push_back(bounded(prepareLightCube(scene, cubeVertices())));
 
     ReferenceImage out{
         Image(scene.width, scene.height, toPixel(scene.background)),
@@ -170,18 +210,23 @@ ReferenceImage renderReference(const Scene& scene, std::span<const Vertex> objec
             const glm::dvec3 farPoint = unproject(ndcX, ndcY, 1.0);
             const glm::dvec3 dir = farPoint - nearPoint;
             std::optional<Hit> best;
-            for (const PreparedTriangle& tri : triangles) {
-                const auto hit = intersect(nearPoint, dir, best ? best->t : 1.0, tri);
-                if (hit)
-                    best = hit;
+            for (const TriangleGroup& g : groups) {
+                if (!mayHit(g, nearPoint, dir, best ? best->t : 1.0)) continue;
+                for (const PreparedTriangle& tri : g.triangles) {
+                    const auto hit = intersect(nearPoint, dir, best ? best->t : 1.0, tri);
+                    if (hit) best = hit;
+                }
             }
-            if (!best)
-                continue;
+            if (!best) continue;
             out.color.at(x, y) = toPixel(shade(scene, f, *best));
             out.surfaces[static_cast<std::size_t>(y) * scene.width + x] = best->triangle->id;
         }
     }
     return out;
+}
+
+ReferenceImage renderReference(const Scene& scene) {
+    return renderReference(scene, meshVertices(scene.mesh));
 }
 
 }  // namespace phonglab

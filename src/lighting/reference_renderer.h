@@ -16,7 +16,9 @@ enum class SurfaceObject : std::uint8_t { Background = 0, LitObject = 1, LightCu
 
 struct SurfaceId {
     SurfaceObject object = SurfaceObject::Background;
-    std::uint8_t face = 0;  // triangles with the same stored normal form one face
+    // One smooth surface is one face (0); on a faceted mesh (the cube), triangles with the same
+    // stored normal form one face; with flat shading on a smooth mesh every triangle is one.
+    std::uint16_t face = 0;
     friend bool operator==(const SurfaceId&, const SurfaceId&) = default;
 };
 
@@ -33,6 +35,10 @@ struct ReferenceImage {
 // and far planes, interpolates with the hit's barycentrics (which is what perspective-correct
 // rasterization computes) and shades with phong_terms. Gouraud shades the three vertices and
 // interpolates their colours; flat takes the normal from the cross product of the edges.
+// `object` is the lit mesh (meshVertices(scene.mesh) for what the renderer draws); the light
+// source is always the cube.
 ReferenceImage renderReference(const Scene& scene, std::span<const Vertex> object);
+// The same for the scene's own mesh.
+ReferenceImage renderReference(const Scene& scene);
 
 }  // namespace phonglab

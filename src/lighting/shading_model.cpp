@@ -5,16 +5,14 @@ namespace phonglab {
 
 std::optional<ShadingModel> parseShadingModel(std::string_view text) {
     for (std::size_t i = 0; i < kShadingModelNames.size(); ++i) {
-        if (kShadingModelNames[i] == text)
-            return static_cast<ShadingModel>(i);
+        if (kShadingModelNames[i] == text) return static_cast<ShadingModel>(i);
     }
     return std::nullopt;
 }
 
 std::optional<LightingSpace> parseLightingSpace(std::string_view text) {
     for (std::size_t i = 0; i < kLightingSpaceNames.size(); ++i) {
-        if (kLightingSpaceNames[i] == text)
-            return static_cast<LightingSpace>(i);
+        if (kLightingSpaceNames[i] == text) return static_cast<LightingSpace>(i);
     }
     return std::nullopt;
 }

@@ -19,12 +19,10 @@ struct HeadlessContext::Egl {
 namespace {
 
 bool hasExtension(const char* list, const char* name) {
-    if (list == nullptr)
-        return false;
+    if (list == nullptr) return false;
     const std::size_t n = std::strlen(name);
     for (const char* p = list; (p = std::strstr(p, name)) != nullptr; p += n) {
-        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
-            return true;
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
     }
     return false;
 }
@@ -122,14 +120,12 @@ std::vector<EGLDeviceEXT> hardwareDevices(const char* clientExtensions) {
         return devices;
     }
     EGLint count = 0;
-    if (eglQueryDevicesEXT(0, nullptr, &count) != EGL_TRUE || count <= 0)
-        return devices;
+    if (eglQueryDevicesEXT(0, nullptr, &count) != EGL_TRUE || count <= 0) return devices;
     std::vector<EGLDeviceEXT> all(static_cast<std::size_t>(count));
     eglQueryDevicesEXT(count, all.data(), &count);
     for (EGLint i = 0; i < count; ++i) {
         const char* ext = eglQueryDeviceStringEXT(all[i], EGL_EXTENSIONS);
-        if (!hasExtension(ext, "EGL_MESA_device_software"))
-            devices.push_back(all[i]);
+        if (!hasExtension(ext, "EGL_MESA_device_software")) devices.push_back(all[i]);
     }
     return devices;
 }
@@ -162,8 +158,7 @@ HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
         }
     }
     if (!ok) {
-        if (why.size() >= 2)
-            why.resize(why.size() - 2);
+        if (why.size() >= 2) why.resize(why.size() - 2);
         throw std::runtime_error("no headless OpenGL context: " +
                                  (why.empty() ? std::string("no EGL platform found") : why));
     }
@@ -173,8 +168,7 @@ HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
 HeadlessContext::~HeadlessContext() {
     if (egl_->display != EGL_NO_DISPLAY) {
         eglMakeCurrent(egl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-        if (egl_->context != EGL_NO_CONTEXT)
-            eglDestroyContext(egl_->display, egl_->context);
+        if (egl_->context != EGL_NO_CONTEXT) eglDestroyContext(egl_->display, egl_->context);
         eglTerminate(egl_->display);
     }
 }

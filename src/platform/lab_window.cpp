@@ -51,8 +51,7 @@ LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(c
 }
 
 LabWindow::~LabWindow() {
-    if (window_ != nullptr)
-        glfwDestroyWindow(window_);
+    if (window_ != nullptr) glfwDestroyWindow(window_);
     glfwTerminate();
 }
 
@@ -102,8 +101,7 @@ void LabWindow::setClipboard(const std::string& text) {
 
 void LabWindow::onKey(GLFWwindow* w, int key, int, int action, int) {
     auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
-    if (action == GLFW_PRESS)
-        self->pending_.keysPressed.push_back(key);
+    if (action == GLFW_PRESS) self->pending_.keysPressed.push_back(key);
 }
 
 void LabWindow::onScroll(GLFWwindow* w, double, double dy) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "geometry/cube.h"
+#include "geometry/sphere.h"
 #include "gl/gl_error.h"
 #include "scene/lighting_frame.h"
 
@@ -12,6 +13,7 @@ namespace phonglab {
 
 namespace {
 constexpr GLsizei kStride = sizeof(Vertex);  // 6 floats: position, normal
+constexpr GLsizei kCubeVertexCount = 36;
 
 void setPhong(gl::ShaderProgram& p, const PhongParams& phong) {
     p.set("phong.ambientStrength", phong.ambientStrength);
@@ -25,13 +27,19 @@ void setPhong(gl::ShaderProgram& p, const PhongParams& phong) {
 SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
     : shaders_(std::move(shaders)),
       options_(options),
-      vertices_(options.useSeedWinding ? seedCubeVertices() : cubeVertices()),
       vbo_(gl::makeBuffer()),
       objectVao_(gl::makeVertexArray()),
       lightVao_(gl::makeVertexArray()) {
+    const auto cube = options.useSeedWinding ? seedCubeVertices() : cubeVertices();
+    vertices_.assign(cube.begin(), cube.end());
+    sphereFirst_ = static_cast<GLint>(vertices_.size());
+    const auto sphere = sphereVertices();
+    vertices_.insert(vertices_.end(), sphere.begin(), sphere.end());
+    sphereCount_ = static_cast<GLsizei>(sphere.size());
+
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size_bytes()), vertices_.data(),
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(Vertex)),
+                 vertices_.data(), GL_STATIC_DRAW);
 
     glBindVertexArray(objectVao_.id());
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
@@ -52,14 +60,11 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
 
 gl::ShaderProgram& SceneRenderer::objectProgram(ShadingModel shading, LightingSpace space) {
     const auto key = std::make_pair(shading, space);
-    if (auto it = objectPrograms_.find(key); it != objectPrograms_.end())
-        return it->second;
+    if (auto it = objectPrograms_.find(key); it != objectPrograms_.end()) return it->second;
 
     std::vector<std::string> defines;
-    if (space == LightingSpace::View)
-        defines.push_back("VIEW_SPACE");
-    if (shading == ShadingModel::Gouraud)
-        defines.push_back("GOURAUD");
+    if (space == LightingSpace::View) defines.push_back("VIEW_SPACE");
+    if (shading == ShadingModel::Gouraud) defines.push_back("GOURAUD");
     defines.push_back(shading == ShadingModel::Blinn ? "USE_BLINN true" : "USE_BLINN false");
 
     std::vector<gl::ShaderStage> stages;
@@ -123,7 +128,11 @@ void SceneRenderer::draw(const Scene& scene, int width, int height) {
     object.set("objectColor", scene.objectColor);
     setPhong(object, scene.phong);
     glBindVertexArray(objectVao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+    if (scene.mesh == MeshKind::Sphere) {
+        glDrawArrays(GL_TRIANGLES, sphereFirst_, sphereCount_);
+    } else {
+        glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
+    }
 
     if (scene.showLightCube) {
         gl::ShaderProgram& light = lightCubeProgram();
@@ -133,7 +142,7 @@ void SceneRenderer::draw(const Scene& scene, int width, int height) {
         light.set("projection", f.projection);
         light.set("lightColor", scene.light.color);
         glBindVertexArray(lightVao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices_.size()));
+        glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
     }
     glBindVertexArray(0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

@@ -46,7 +46,11 @@ class SceneRenderer {
 
     ShaderLibrary shaders_;
     RendererOptions options_;
-    std::span<const Vertex> vertices_;
+    // One VBO for everything: the cube's 36 vertices first (the lit cube and the light cube),
+    // then the sphere's. Both VAOs read this same buffer, as the chapter's light cube does.
+    TriangleList vertices_;
+    GLint sphereFirst_ = 0;
+    GLsizei sphereCount_ = 0;
     gl::BufferName vbo_;
     gl::VertexArrayName objectVao_;
     gl::VertexArrayName lightVao_;  // reads only the positions of the same VBO

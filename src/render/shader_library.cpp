@@ -36,12 +36,10 @@ std::string ShaderLibrary::text(const std::string& name) const {
             s << in.rdbuf();
             return s.str();
         }
-        if (std::filesystem::exists(path))
-            throw std::runtime_error("cannot read " + path.string());
+        if (std::filesystem::exists(path)) throw std::runtime_error("cannot read " + path.string());
     }
     for (const EmbeddedShader& s : embeddedShaders()) {
-        if (s.name == name)
-            return std::string(s.text);
+        if (s.name == name) return std::string(s.text);
     }
     throw std::runtime_error("no shader named " + name);
 }

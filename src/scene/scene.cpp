@@ -28,8 +28,7 @@ glm::mat4 projectionMatrix(const Camera& c, float aspect) {
 }
 
 glm::vec3 effectiveLightPosition(const Scene& s) {
-    if (s.time)
-        return animatedLightPosition(*s.time, s.light.position.z);
+    if (s.time) return animatedLightPosition(*s.time, s.light.position.z);
     return s.light.position;
 }
 

@@ -6,6 +6,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "geometry/mesh_kind.h"
 #include "lighting/phong_terms.h"
 #include "lighting/shading_model.h"
 
@@ -39,13 +40,14 @@ struct Scene {
     Camera camera;
     Light light;
     ObjectTransform object;
+    MeshKind mesh = MeshKind::Cube;  // the chapter's cube; a sphere shows the normal matrix at work
     glm::vec3 objectColor{1.0f, 0.5f, 0.31f};
     glm::vec3 background{0.1f, 0.1f, 0.1f};
     PhongParams phong;
     ShadingModel shading = ShadingModel::Phong;
     LightingSpace space = LightingSpace::World;
     bool showLightCube = true;
-    // Off transforms normals by mat3(model), the mistake the chapter warns about (lab only).
+    // Off transforms normals by mat3(model), the mistake the chapter warns about.
     bool useNormalMatrix = true;
     // When set, the light follows exercise 1's path at this time; position.z is kept.
     std::optional<double> time;

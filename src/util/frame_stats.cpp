@@ -14,8 +14,7 @@ double percentile(const std::vector<double>& sorted, double p) {
 }  // namespace
 
 FrameStats summarize(std::vector<double> samplesMs) {
-    if (samplesMs.empty())
-        return {};
+    if (samplesMs.empty()) return {};
     std::sort(samplesMs.begin(), samplesMs.end());
     const std::size_t n = samplesMs.size();
     const double median =

@@ -44,8 +44,7 @@ Image renderWithCli(const std::vector<std::string>& flags, const fs::path& dir) 
     std::vector<std::string> args = {"render", "-o", (dir / "render.png").string()};
     args.insert(args.end(), flags.begin(), flags.end());
     const auto r = test::runPhonglab(args);
-    if (r.exitCode != 0)
-        throw std::runtime_error("render failed: " + r.err);
+    if (r.exitCode != 0) throw std::runtime_error("render failed: " + r.err);
     return readPng(dir / "render.png");
 }
 
@@ -108,8 +107,7 @@ TEST_F(LabE2E, F12ScreenshotMatchesRenderAndLeavesThePanelOut) {
     int panelPixels = 0;
     for (int y = 12; y < 26; ++y) {
         for (int x = 12; x < 300; ++x) {
-            if (!(window.at(x, y) == shot->at(x, y)))
-                ++panelPixels;
+            if (!(window.at(x, y) == shot->at(x, y))) ++panelPixels;
         }
     }
     EXPECT_GT(panelPixels, 2000) << "the panel is not on screen";

@@ -24,8 +24,7 @@ std::set<fs::path> screenshotsIn(const fs::path& folder) {
     std::set<fs::path> out;
     for (const auto& e : fs::directory_iterator(folder)) {
         const std::string n = e.path().filename().string();
-        if (n.rfind("phonglab-", 0) == 0 && e.path().extension() == ".png")
-            out.insert(e.path());
+        if (n.rfind("phonglab-", 0) == 0 && e.path().extension() == ".png") out.insert(e.path());
     }
     return out;
 }
@@ -33,8 +32,7 @@ std::set<fs::path> screenshotsIn(const fs::path& folder) {
 
 XvfbServer::XvfbServer() {
     int fds[2];
-    if (pipe(fds) != 0)
-        throw std::runtime_error("pipe failed");
+    if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
     pid_ = fork();
     if (pid_ == 0) {
         close(fds[0]);
@@ -49,8 +47,7 @@ XvfbServer::XvfbServer() {
     char c = 0;
     while (read(fds[0], &c, 1) == 1 && c != '\n') number += c;
     close(fds[0]);
-    if (number.empty())
-        throw std::runtime_error("Xvfb did not start (is it installed?)");
+    if (number.empty()) throw std::runtime_error("Xvfb did not start (is it installed?)");
     display_ = ":" + number;
 }
 
@@ -66,8 +63,7 @@ LabProcess::LabProcess(const std::string& display, const std::vector<std::string
     : display_(display), folder_(folder) {
     pid_ = fork();
     if (pid_ == 0) {
-        if (chdir(folder.c_str()) != 0)
-            _exit(127);
+        if (chdir(folder.c_str()) != 0) _exit(127);
         freopen("lab-output.txt", "w", stdout);
         dup2(fileno(stdout), fileno(stderr));
         setenv("DISPLAY", display.c_str(), 1);
@@ -97,10 +93,8 @@ std::string LabProcess::waitForWindow(std::chrono::seconds timeout) {
                        {"DISPLAY=" + display_});
         std::istringstream ids(r.out);
         std::string id;
-        if (r.exitCode == 0 && (ids >> id))
-            return id;
-        if (waitForExit(0s))
-            return {};  // it died
+        if (r.exitCode == 0 && (ids >> id)) return id;
+        if (waitForExit(0s)) return {};  // it died
         std::this_thread::sleep_for(100ms);
     }
     return {};
@@ -112,13 +106,11 @@ bool LabProcess::xdotool(const std::vector<std::string>& args) const {
 
 std::optional<Image> LabProcess::screenshot(std::chrono::seconds timeout) {
     const auto before = screenshotsIn(folder_);
-    if (!xdotool({"key", "F12"}))
-        return std::nullopt;
+    if (!xdotool({"key", "F12"})) return std::nullopt;
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < deadline) {
         for (const fs::path& p : screenshotsIn(folder_)) {
-            if (!before.count(p))
-                return readPng(p);  // written by rename: complete when seen
+            if (!before.count(p)) return readPng(p);  // written by rename: complete when seen
         }
         std::this_thread::sleep_for(50ms);
     }
@@ -126,8 +118,7 @@ std::optional<Image> LabProcess::screenshot(std::chrono::seconds timeout) {
 }
 
 std::optional<int> LabProcess::waitForExit(std::chrono::seconds timeout) {
-    if (status_)
-        return status_;
+    if (status_) return status_;
     const auto deadline = std::chrono::steady_clock::now() + timeout;
     do {
         int status = 0;

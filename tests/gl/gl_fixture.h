@@ -12,8 +12,7 @@ namespace phonglab::test {
 class GlTest : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {
-        if (!context_)
-            context_ = std::make_unique<HeadlessContext>();
+        if (!context_) context_ = std::make_unique<HeadlessContext>();
     }
     static void TearDownTestSuite() { context_.reset(); }
     static inline std::unique_ptr<HeadlessContext> context_;

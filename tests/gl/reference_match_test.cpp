@@ -44,6 +44,14 @@ std::function<void(Scene&)> model(ShadingModel m, LightingSpace sp) {
     };
 }
 
+// The sphere is smaller than the cube: come closer so that it fills a good part of the view.
+void sphereClose(Scene& s) {
+    s.mesh = MeshKind::Sphere;
+    s.camera.position = {1.5f, 0.9f, 1.6f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.light.position = {0.3f, 0.7f, 1.1f};
+}
+
 const std::vector<SceneCase>& cases() {
     static const std::vector<SceneCase> table = {
         {"phong_world", model(ShadingModel::Phong, LightingSpace::World)},
@@ -125,6 +133,39 @@ const std::vector<SceneCase>& cases() {
              s.camera.fovDegrees = 60.0f;
              s.showLightCube = false;
          }},
+        {"sphere_phong_nonuniform",
+         [](Scene& s) {
+             sphereClose(s);
+             s.object.scale = {0.6f, 1.4f, 1.6f};
+             s.object.rotateDegrees = 30.0f;
+             s.object.rotateAxis = {1.0f, 1.0f, 0.0f};
+         }},
+        {"sphere_normal_matrix_off",
+         [](Scene& s) {
+             sphereClose(s);
+             s.object.scale = {0.6f, 1.4f, 1.6f};
+             s.object.rotateDegrees = 30.0f;
+             s.object.rotateAxis = {1.0f, 1.0f, 0.0f};
+             s.useNormalMatrix = false;  // the reference makes the same mistake on purpose
+         }},
+        {"sphere_gouraud_view",
+         [](Scene& s) {
+             sphereClose(s);
+             s.shading = ShadingModel::Gouraud;
+             s.space = LightingSpace::View;
+         }},
+        {"sphere_blinn_low_shininess",
+         [](Scene& s) {
+             sphereClose(s);
+             s.shading = ShadingModel::Blinn;
+             s.phong.shininess = 6.0f;
+         }},
+        {"sphere_flat",
+         [](Scene& s) {
+             sphereClose(s);
+             s.shading = ShadingModel::Flat;
+             s.object.scale = {1.2f, 0.8f, 1.0f};
+         }},
         {"over_bright_light",
          [](Scene& s) {
              s.light.color = {3.0f, 2.0f, 0.5f};
@@ -137,8 +178,7 @@ const std::vector<SceneCase>& cases() {
 
 Scene sceneNamed(const std::string& name) {
     for (const SceneCase& c : cases()) {
-        if (c.name == name)
-            return makeScene(c);
+        if (c.name == name) return makeScene(c);
     }
     throw std::invalid_argument("no scene case " + name);
 }
@@ -149,7 +189,7 @@ TEST_P(ReferenceMatch, InteriorPixelsMatchTheCpuReference) {
     const Scene scene = makeScene(GetParam());
     SceneRenderer renderer;
     const Image actual = renderImage(renderer, scene);
-    const ReferenceImage expected = renderReference(scene, cubeVertices());
+    const ReferenceImage expected = renderReference(scene);
     const auto c = compareWithReference(actual, expected);
 
     // Guard against a vacuous pass: the scene must show plenty of the lit cube, and the light
@@ -235,6 +275,37 @@ TEST_F(ReferenceCheckRejects, TheChaptersFormulaAgainstAGuardedReference) {
     const Image actual = renderImage(renderer, scene);
     scene.phong.specularGuard = true;
     const auto c = compareWithReference(actual, renderReference(scene, cubeVertices()));
+    EXPECT_FALSE(withinSpine(c)) << describe(c);
+}
+
+TEST_F(ReferenceCheckRejects, AnObjectLitWithoutTheNormalMatrix) {
+    // The chapter's warning, made a test: on a non-uniformly scaled sphere, normals transformed
+    // by mat3(model) light it visibly wrong, and the check sees it.
+    Scene scene = sceneNamed("sphere_normal_matrix_off");
+    ASSERT_FALSE(scene.useNormalMatrix);
+    SceneRenderer renderer;
+    const Image actual = renderImage(renderer, scene);
+    scene.useNormalMatrix = true;
+    const auto c = compareWithReference(actual, renderReference(scene));
+    EXPECT_FALSE(withinSpine(c)) << describe(c);
+}
+
+TEST_F(ReferenceCheckRejects, FlatAgainstAPhongReferenceOnTheSphere) {
+    Scene scene = sceneNamed("sphere_flat");
+    SceneRenderer renderer;
+    const Image actual = renderImage(renderer, scene);
+    scene.shading = ShadingModel::Phong;
+    const auto c = compareWithReference(actual, renderReference(scene));
+    EXPECT_FALSE(withinSpine(c)) << describe(c);
+}
+
+TEST_F(ReferenceCheckRejects, TheCubeAgainstASphereReference) {
+    Scene scene = sceneNamed("sphere_gouraud_view");
+    scene.mesh = MeshKind::Cube;
+    SceneRenderer renderer;
+    const Image actual = renderImage(renderer, scene);
+    scene.mesh = MeshKind::Sphere;
+    const auto c = compareWithReference(actual, renderReference(scene));
     EXPECT_FALSE(withinSpine(c)) << describe(c);
 }
 

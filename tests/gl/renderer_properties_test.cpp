@@ -2,6 +2,7 @@
 // the light cube shares the object's VBO, and the context is what it says.
 #include <gtest/gtest.h>
 
+#include "geometry/sphere.h"
 #include "gl/gl_error.h"
 #include "gl/gl_fixture.h"
 #include "image/image_compare.h"
@@ -140,7 +141,8 @@ TEST_F(Renderer, TheLightCubeReadsOnlyPositionsFromTheObjectsBuffer) {
     GLint size = 0;
     glBindBuffer(GL_ARRAY_BUFFER, renderer.vertexBuffer());
     glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size);
-    EXPECT_EQ(size, 36 * 6 * 4);
+    // The cube's 36 vertices and the sphere's, 6 floats each, in the one buffer.
+    EXPECT_EQ(size, static_cast<GLint>((36 + sphereVertices().size()) * 6 * 4));
 }
 
 TEST_F(Renderer, TheContextIsCoreProfileThreeThreeOrNewerWithoutAWindow) {

@@ -36,14 +36,12 @@ fs::path brokenShaderFolder(const std::string& tag, const std::string& file, int
 
 int lineOf(const std::string& file, const std::string& needle) {
     for (const EmbeddedShader& s : embeddedShaders()) {
-        if (s.name != file)
-            continue;
+        if (s.name != file) continue;
         std::istringstream in{std::string(s.text)};
         int n = 0;
         for (std::string l; std::getline(in, l);) {
             ++n;
-            if (l.find(needle) != std::string::npos)
-                return n;
+            if (l.find(needle) != std::string::npos) return n;
         }
     }
     return -1;

@@ -15,14 +15,12 @@ std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceObject object) 
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             const SurfaceId centre = ref.surfaceAt(x, y);
-            if (centre.object != object)
-                continue;
+            if (centre.object != object) continue;
             bool interior = true;
             for (int dy = -1; dy <= 1 && interior; ++dy) {
                 for (int dx = -1; dx <= 1 && interior; ++dx) {
                     const int nx = x + dx, ny = y + dy;
-                    if (nx < 0 || ny < 0 || nx >= w || ny >= h)
-                        continue;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
                     interior = ref.surfaceAt(nx, ny) == centre;
                 }
             }
@@ -50,8 +48,7 @@ std::string describe(const ReferenceComparison& c) {
     std::ostringstream s;
     auto one = [&](const char* label, const ImageDifference& d) {
         s << label << ": " << d.pixels << " px, max " << d.maxDiff << "/255";
-        if (d.maxDiff > 0)
-            s << " at (" << d.worstX << "," << d.worstY << ")";
+        if (d.maxDiff > 0) s << " at (" << d.worstX << "," << d.worstY << ")";
         s << ", mean " << d.worstMean() << "/255; ";
     };
     one("object", c.object);

@@ -24,8 +24,7 @@ std::string slurp(const std::string& path) {
 std::string tempPath() {
     std::string t = "/tmp/phonglab-test-XXXXXX";
     const int fd = mkstemp(t.data());
-    if (fd < 0)
-        throw std::runtime_error("mkstemp failed");
+    if (fd < 0) throw std::runtime_error("mkstemp failed");
     close(fd);
     return t;
 }
@@ -36,8 +35,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     const std::string outPath = tempPath();
     const std::string errPath = tempPath();
     const pid_t pid = fork();
-    if (pid < 0)
-        throw std::runtime_error("fork failed");
+    if (pid < 0) throw std::runtime_error("fork failed");
     if (pid == 0) {
         if (!freopen(outPath.c_str(), "w", stdout) || !freopen(errPath.c_str(), "w", stderr)) {
             _exit(127);

@@ -57,8 +57,7 @@ TEST(ReferenceRenderer, RowZeroIsTheTopOfTheImage) {
     int lightRowsTop = 0, lightRowsBottom = 0;
     for (int y = 0; y < s.height; ++y) {
         for (int x = 0; x < s.width; ++x) {
-            if (ref.surfaceAt(x, y).object != SurfaceObject::LightCube)
-                continue;
+            if (ref.surfaceAt(x, y).object != SurfaceObject::LightCube) continue;
             (y < s.height / 2 ? lightRowsTop : lightRowsBottom)++;
         }
     }

@@ -99,6 +99,31 @@ TEST(SceneFlags, GoodValuesAreApplied) {
     EXPECT_FALSE(s.showLightCube);
 }
 
+TEST(SceneFlags, MeshNormalMatrixAndTheLastOfARepeatedFlag) {
+    const Scene s =
+        parse({"--mesh", "sphere", "--normal-matrix", "off", "--size", "10x10", "--size", "20x30"});
+    EXPECT_EQ(s.mesh, MeshKind::Sphere);
+    EXPECT_FALSE(s.useNormalMatrix);
+    EXPECT_EQ(s.width, 20);
+    EXPECT_EQ(s.height, 30);
+}
+
+TEST(SceneFlags, TheCommandKeepsEveryBitOfFloatsAndTime) {
+    Scene s;
+    s.camera.position = {3.14159274f, -0.1f, 1.0f / 3.0f};
+    s.time = 1234.567890123456789;
+    s.mesh = MeshKind::Sphere;
+    s.useNormalMatrix = false;
+    std::istringstream in(renderCommandFor(s, "o.png"));
+    std::vector<std::string> words;
+    for (std::string w; in >> w;) words.push_back(w);
+    const Scene back = parse(std::vector<std::string>(words.begin() + 4, words.end()));
+    EXPECT_EQ(back.camera.position, s.camera.position);
+    EXPECT_EQ(*back.time, *s.time);
+    EXPECT_EQ(back.mesh, MeshKind::Sphere);
+    EXPECT_FALSE(back.useNormalMatrix);
+}
+
 TEST(SceneFlags, CameraOnTheTargetOrLookingStraightDownIsRefused) {
     EXPECT_THROW(parse({"--camera", "1,1,1", "--target", "1,1,1"}), UsageError);
     EXPECT_THROW(parse({"--camera", "0,5,0", "--target", "0,0,0"}), UsageError);

@@ -1,0 +1,42 @@
+// UV sphere tessellation.
+#include "geometry/sphere.h"
+
+#include <cmath>
+
+namespace phonglab {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Vertex pointAt(int slice, int stack, int slices, int stacks) {
+    const double theta = 2.0 * kPi * slice / slices;  // around y
+    const double phi = kPi * stack / stacks;          // from +y down to -y
+    const glm::vec3 n(static_cast<float>(std::sin(phi) * std::cos(theta)),
+                      static_cast<float>(std::cos(phi)),
+                      static_cast<float>(-std::sin(phi) * std::sin(theta)));
+    return {0.5f * n, n};
+}
+}  // namespace
+
+TriangleList makeUvSphere(int slices, int stacks) {
+    TriangleList out;
+    for (int j = 0; j < stacks; ++j) {
+        for (int i = 0; i < slices; ++i) {
+            const Vertex a = pointAt(i, j, slices, stacks);
+            const Vertex b = pointAt(i, j + 1, slices, stacks);
+            const Vertex c = pointAt(i + 1, j + 1, slices, stacks);
+            const Vertex d = pointAt(i + 1, j, slices, stacks);
+            // The pole rows would give degenerate triangles; each keeps only its real one.
+            if (j != 0) out.insert(out.end(), {a, b, d});
+            if (j != stacks - 1) out.insert(out.end(), {d, b, c});
+        }
+    }
+    return rewoundToMatchNormals(out);
+}
+
+std::span<const Vertex> sphereVertices() {
+    static const TriangleList sphere = makeUvSphere(32, 16);
+    return sphere;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,17 @@
+// A UV sphere of radius 0.5: smooth normals that are not along the axes, so that the normal
+// matrix (and Gouraud's per-vertex lighting) visibly matter.
+#pragma once
+
+#include <span>
+
+#include "geometry/vertex.h"
+
+namespace phonglab {
+
+// slices around the y axis, stacks from pole to pole; triangles counter-clockwise from outside.
+TriangleList makeUvSphere(int slices, int stacks);
+
+// The sphere phonglab draws: 32 slices, 16 stacks (2880 vertices, 960 triangles).
+std::span<const Vertex> sphereVertices();
+
+}  // namespace phonglab

@@ -1,0 +1,108 @@
+// The matrices a Scene implies and exercise 1's light path, against values worked out by hand.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "geometry/sphere.h"
+#include "lighting/light_animation.h"
+#include "scene/lighting_frame.h"
+#include "scene/scene.h"
+
+namespace phonglab {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void expectNear(const glm::vec3& a, const glm::vec3& b, float tol = 1e-5f) {
+    EXPECT_NEAR(a.x, b.x, tol);
+    EXPECT_NEAR(a.y, b.y, tol);
+    EXPECT_NEAR(a.z, b.z, tol);
+}
+
+glm::vec3 apply(const glm::mat4& m, const glm::vec3& p) {
+    const glm::vec4 q = m * glm::vec4(p, 1.0f);
+    return glm::vec3(q) / q.w;
+}
+
+TEST(LightPath, IsOnePlusTwoSinTAndSinHalfT) {
+    expectNear(animatedLightPosition(0.0, 2.0f), {1.0f, 0.0f, 2.0f});
+    expectNear(animatedLightPosition(kPi / 2, 7.0f),
+               {3.0f, static_cast<float>(std::sin(kPi / 4)), 7.0f});
+    expectNear(animatedLightPosition(kPi, -1.0f), {1.0f, 1.0f, -1.0f});
+    expectNear(animatedLightPosition(3 * kPi / 2, 0.0f),
+               {-1.0f, static_cast<float>(std::sin(3 * kPi / 4)), 0.0f});
+    Scene s;
+    EXPECT_EQ(effectiveLightPosition(s), s.light.position);  // no time: the static light
+    s.time = kPi / 2;
+    expectNear(effectiveLightPosition(s), {3.0f, static_cast<float>(std::sin(kPi / 4)), 2.0f});
+}
+
+TEST(SceneMatrices, ModelIsTranslateRotateScaleAppliedRightToLeft) {
+    ObjectTransform t;
+    t.translate = {1.0f, 2.0f, 3.0f};
+    t.rotateDegrees = 90.0f;
+    t.rotateAxis = {0.0f, 0.0f, 5.0f};  // any length: it is normalized
+    t.scale = {2.0f, 1.0f, 1.0f};
+    // Scale first: (1,0,0) -> (2,0,0); rotate 90 about z -> (0,2,0); translate -> (1,4,3).
+    expectNear(apply(modelMatrix(t), {1.0f, 0.0f, 0.0f}), {1.0f, 4.0f, 3.0f});
+    // (0,1,0): scale keeps it, the rotation takes it to (-1,0,0), then (0,2,3).
+    expectNear(apply(modelMatrix(t), {0.0f, 1.0f, 0.0f}), {0.0f, 2.0f, 3.0f});
+}
+
+TEST(SceneMatrices, ViewPutsTheCameraAtTheOriginLookingDownMinusZ) {
+    Camera c;  // the chapter's default
+    const glm::mat4 v = viewMatrix(c);
+    expectNear(apply(v, c.position), {0.0f, 0.0f, 0.0f}, 1e-5f);
+    const glm::vec3 target = apply(v, c.target);
+    EXPECT_NEAR(target.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(target.y, 0.0f, 1e-5f);
+    EXPECT_NEAR(target.z, -glm::length(c.target - c.position), 1e-5f);
+}
+
+TEST(SceneMatrices, ProjectionMapsNearAndFarAndTheFieldOfView) {
+    Camera c;
+    c.fovDegrees = 90.0f;
+    const glm::mat4 p = projectionMatrix(c, 2.0f);
+    EXPECT_NEAR(apply(p, {0.0f, 0.0f, -c.nearPlane}).z, -1.0f, 1e-5f);
+    EXPECT_NEAR(apply(p, {0.0f, 0.0f, -c.farPlane}).z, 1.0f, 1e-4f);
+    // fov 90: at distance d the view spans y in [-d, d], and x in [-2d, 2d] with aspect 2.
+    expectNear(apply(p, {4.0f, 2.0f, -2.0f}), {1.0f, 1.0f, apply(p, {0, 0, -2.0f}).z});
+}
+
+TEST(LightingFrame, ViewSpaceMovesTheViewerToTheOriginAndTheLightWithIt) {
+    Scene s;
+    s.object.scale = {0.6f, 1.4f, 1.6f};
+    const LightingFrame world = lightingFrame(s);
+    expectNear(world.viewPos, s.camera.position);
+    expectNear(world.lightPos, s.light.position);
+    s.space = LightingSpace::View;
+    const LightingFrame view = lightingFrame(s);
+    expectNear(view.viewPos, {0.0f, 0.0f, 0.0f});
+    expectNear(view.lightPos, apply(view.view, s.light.position));
+    // The light's distance to any point is the same in both spaces (the view is rigid).
+    const glm::vec3 p{0.5f, 0.5f, 0.5f};
+    EXPECT_NEAR(glm::length(world.lightPos - apply(world.toLighting, p)),
+                glm::length(view.lightPos - apply(view.toLighting, p)), 1e-5f);
+    s.useNormalMatrix = false;
+    const LightingFrame plain = lightingFrame(s);
+    EXPECT_EQ(plain.normalMatrix, glm::mat3(plain.toLighting));
+}
+
+TEST(Sphere, IsClosedSmoothAndWoundOutwards) {
+    const auto v = sphereVertices();
+    EXPECT_EQ(v.size(), 2880u);
+    EXPECT_EQ(countClockwiseTriangles(v), 0);
+    for (const Vertex& x : v) {
+        ASSERT_NEAR(glm::length(x.normal), 1.0f, 1e-5f);
+        ASSERT_NEAR(glm::length(x.position - 0.5f * x.normal), 0.0f, 1e-6f);
+    }
+    for (std::size_t t = 0; t < v.size(); t += 3) {
+        const glm::vec3 n =
+            glm::cross(v[t + 1].position - v[t].position, v[t + 2].position - v[t].position);
+        ASSERT_GT(glm::length(n), 1e-6f) << "degenerate triangle " << t / 3;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab
