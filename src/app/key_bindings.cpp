@@ -10,7 +10,7 @@
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 20> table = {{
+    static constexpr std::array<KeyBinding, 21> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -29,7 +29,8 @@ std::span<const KeyBinding> keyBindings() {
         {"Tab", "show / hide the panel"},
         {"F1", "this help"},
         {"F12", "screenshot of the 3D view"},
-        {"Ctrl+C", "copy the `phonglab render` command"},
+        {"M", "mesh: cube / sphere"},
+        {"K", "copy the `phonglab render` command"},
         {"Esc", "quit"},
     }};
     return table;
@@ -45,12 +46,7 @@ void resetToChapterDefaults(LabState& state) {
     state.wireframe = false;
 }
 
-bool applyKeyPress(int key, bool ctrl, LabState& s, LabRequests& r) {
-    if (ctrl) {
-        if (key != GLFW_KEY_C) return false;
-        r.copyCommand = true;
-        return true;
-    }
+bool applyKeyPress(int key, LabState& s, LabRequests& r) {
     switch (key) {
         case GLFW_KEY_1:
             s.scene.shading = ShadingModel::Phong;
@@ -83,6 +79,12 @@ bool applyKeyPress(int key, bool ctrl, LabState& s, LabRequests& r) {
             return true;
         case GLFW_KEY_C:
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;
+            return true;
+        case GLFW_KEY_M:
+            s.scene.mesh = s.scene.mesh == MeshKind::Cube ? MeshKind::Sphere : MeshKind::Cube;
+            return true;
+        case GLFW_KEY_K:
+            r.copyCommand = true;
             return true;
         case GLFW_KEY_R:
             r.reset = true;

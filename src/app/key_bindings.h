@@ -18,7 +18,7 @@ std::span<const KeyBinding> keyBindings();
 
 // Applies a one-shot key press (a GLFW key code) to the state; false if the key means nothing.
 // Held keys (W/A/S/D, Space, Ctrl, Shift) are read by the camera each frame instead.
-bool applyKeyPress(int glfwKey, bool ctrlHeld, LabState& state, LabRequests& requests);
+bool applyKeyPress(int glfwKey, LabState& state, LabRequests& requests);
 
 // Restores the chapter's defaults for everything a learner can change, keeping the window size.
 void resetToChapterDefaults(LabState& state);

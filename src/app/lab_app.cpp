@@ -2,10 +2,12 @@
 #include "app/lab_app.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 #include <vector>
 
 // GLFW must not include GL headers of its own: libepoxy provides GL.
@@ -25,6 +27,7 @@
 #include "gl/gpu_timer.h"
 #include "image/png_io.h"
 #include "platform/lab_window.h"
+#include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "util/frame_stats.h"
 
@@ -65,18 +68,6 @@ std::filesystem::path screenshotPath() {
         p = std::string("phonglab-") + stamp + "-" + std::to_string(n) + ".png";
     }
     return std::filesystem::absolute(p);
-}
-
-// Reads the back buffer, where the 3D view is drawn and the panel is not yet.
-Image readBackBuffer(int width, int height) {
-    Image img(width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.bytes());
-    gl::checkGlError("reading the 3D view");
-    img.flipRows();
-    return img;
 }
 
 CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree, bool mouseFree,
@@ -148,11 +139,12 @@ class Lab {
             const ImGuiIO& io = ImGui::GetIO();
             LabRequests requests;
             if (!io.WantCaptureKeyboard) {
-                const bool ctrl = window_.keyDown(GLFW_KEY_LEFT_CONTROL) ||
-                                  window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
-                for (int key : events.keysPressed) applyKeyPress(key, ctrl, state_, requests);
+                for (int key : events.keysPressed) applyKeyPress(key, state_, requests);
             }
-            updateCamera(events, dt, !io.WantCaptureKeyboard, !io.WantCaptureMouse);
+            // Keys fly the camera only while the pointer is over the 3D view and no panel field
+            // has the keyboard: Ctrl+click on a slider, or typing, never moves the view.
+            updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse,
+                         !io.WantCaptureMouse);
             updateAnimation(dt);
             if (state_.view.showPanel) {
                 drawPanel(state_, stats_, requests, PanelContext{window_.hasMsaa()});
@@ -168,10 +160,11 @@ class Lab {
             gpuTimer_.begin();
             renderer_.draw(frame, fbWidth, fbHeight);
             gpuTimer_.end();
-            if (requests.screenshot) saveScreenshot(fbWidth, fbHeight);
+            if (requests.screenshot) saveScreenshot(frame);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             window_.swapBuffers();
+            limitFrameRate(now);
 
             // --- bookkeeping -------------------------------------------------------------
             recordFrame(dt);
@@ -207,7 +200,10 @@ class Lab {
 
     void updateAnimation(double dt) {
         LightAnimationState& a = state_.animation;
-        if (a.playing) a.time += dt * a.speed;
+        // The path repeats every 4 pi seconds (sin T: 2 pi, sin T/2: 4 pi); wrapping keeps the
+        // clock small, so a copied --time stays exact however long the lab has run.
+        constexpr double kPeriod = 4.0 * 3.14159265358979323846;
+        if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kPeriod);
         if (a.onPath) {
             state_.scene.time = a.time;
         } else {
@@ -229,10 +225,16 @@ class Lab {
         }
     }
 
-    void saveScreenshot(int width, int height) {
+    // Draws the frame again into an offscreen framebuffer, exactly as `phonglab render` does
+    // (no MSAA, no panel), rather than reading the window, whose hidden pixels are undefined.
+    void saveScreenshot(const Scene& frame) {
         try {
+            const bool wireframe = renderer_.options().wireframe;
+            renderer_.options().wireframe = false;
+            const Image img = renderImage(renderer_, frame);
+            renderer_.options().wireframe = wireframe;
             const auto path = screenshotPath();
-            writePng(path, readBackBuffer(width, height));
+            writePng(path, img);
             state_.lastScreenshot = path.string();
             state_.lastError.clear();
             std::cout << "phonglab: screenshot " << path.string() << std::endl;
@@ -240,6 +242,10 @@ class Lab {
             state_.lastError = e.what();
             std::cerr << "phonglab lab: " << e.what() << std::endl;
         }
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        int w = 0, h = 0;
+        window_.framebufferSize(w, h);
+        glViewport(0, 0, w, h);
     }
 
     void handleRequests(const LabRequests& r) {
@@ -254,6 +260,16 @@ class Lab {
             camera_.setMode(state_.cameraMode);
         }
         if (r.quit) window_.requestClose();
+    }
+
+    // With vsync on, a frame under 4 ms means the swap did not wait for the display (a software
+    // X server such as Xvfb never does; a 240 Hz display still takes 4.2 ms). Instead of
+    // spinning the cores at hundreds of fps, such a loop is held to 60 frames a second.
+    void limitFrameRate(Clock::time_point frameStart) {
+        if (options_.frames > 0 || !window_.vsync()) return;
+        if (Clock::now() - frameStart < std::chrono::milliseconds(4)) {
+            std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
+        }
     }
 
     void recordFrame(double dt) {

@@ -10,6 +10,7 @@
 
 #include "app/key_bindings.h"
 #include "geometry/cube.h"
+#include "geometry/mesh_kind.h"
 #include "lighting/normal_matrix.h"
 
 namespace phonglab {
@@ -17,6 +18,7 @@ namespace phonglab {
 namespace {
 
 constexpr float kTwoPi = 6.2831853f;
+constexpr float kMaxCoordinate = 1.0e4f;  // what `render` accepts, so a copied command is valid
 
 void lightingSection(LabState& s) {
     if (!ImGui::CollapsingHeader("Lighting (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen)) return;
@@ -59,7 +61,8 @@ void lightSection(LabState& s) {
         const glm::vec3 p = effectiveLightPosition(s.scene);
         ImGui::Text("position (%.2f, %.2f, %.2f)", p.x, p.y, p.z);
     } else {
-        ImGui::DragFloat3("position", &s.scene.light.position.x, 0.01f);
+        ImGui::DragFloat3("position", &s.scene.light.position.x, 0.01f, -kMaxCoordinate,
+                          kMaxCoordinate);
     }
     ImGui::Checkbox("on the sin/cos path", &a.onPath);
     ImGui::SameLine();
@@ -79,8 +82,13 @@ void lightSection(LabState& s) {
 
 void objectSection(LabState& s) {
     if (!ImGui::CollapsingHeader("Object")) return;
+    int mesh = static_cast<int>(s.scene.mesh);
+    ImGui::RadioButton("cube", &mesh, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("sphere (smooth normals)", &mesh, 1);
+    s.scene.mesh = static_cast<MeshKind>(mesh);
     ObjectTransform& t = s.scene.object;
-    ImGui::DragFloat3("translate", &t.translate.x, 0.01f);
+    ImGui::DragFloat3("translate", &t.translate.x, 0.01f, -kMaxCoordinate, kMaxCoordinate);
     ImGui::SliderFloat("rotate (deg)", &t.rotateDegrees, -180.0f, 180.0f);
     ImGui::DragFloat3("axis", &t.rotateAxis.x, 0.01f);
     if (glm::length(t.rotateAxis) < 1e-6f) t.rotateAxis = {0.0f, 1.0f, 0.0f};
@@ -88,10 +96,14 @@ void objectSection(LabState& s) {
     for (int i = 0; i < 3; ++i) t.scale[i] = std::max(t.scale[i], 0.001f);
     ImGui::Checkbox("use the normal matrix", &s.scene.useNormalMatrix);
     const NormalMatrixError e = normalMatrixError(s.scene);
-    ImGui::TextWrapped(
-        "without it, normals tilt by up to %.2f deg on the cube's faces, %.2f deg "
-        "over all 26 face/edge/corner directions",
-        e.cubeFacesDegrees, e.allDirectionsDegrees);
+    ImGui::TextWrapped("without it, normals of this %s tilt by up to %.2f deg",
+                       std::string(name(s.scene.mesh)).c_str(), e.drawnMeshDegrees);
+    if (s.scene.mesh == MeshKind::Cube) {
+        ImGui::TextWrapped(
+            "(the cube's axis-aligned normals survive translate * rotate * "
+            "scale; a slanted direction would tilt by %.2f deg: try the sphere)",
+            e.allDirectionsDegrees);
+    }
 }
 
 void viewSection(LabState& s, const PanelContext& c) {
@@ -104,6 +116,7 @@ void viewSection(LabState& s, const PanelContext& c) {
     ImGui::RadioButton("orbit camera", &mode, 1);
     s.cameraMode = static_cast<CameraMode>(mode);
     ImGui::Checkbox("wireframe", &s.wireframe);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("view only: not part of the copied command");
     ImGui::SameLine();
     if (c.msaaAvailable) {
         ImGui::Checkbox("MSAA 4x", &s.view.msaa);
@@ -143,7 +156,11 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
         return d;
     }();
     const glm::mat4 model = modelMatrix(scene.object);
-    return {maxNormalAngleErrorDegrees(model, cubeFaceNormals()),
+    const auto mesh = meshVertices(scene.mesh);
+    std::vector<glm::vec3> normals;
+    normals.reserve(mesh.size());
+    for (const Vertex& v : mesh) normals.push_back(v.normal);
+    return {maxNormalAngleErrorDegrees(model, normals),
             maxNormalAngleErrorDegrees(model, directions)};
 }
 

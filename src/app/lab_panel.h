@@ -16,11 +16,11 @@ void drawPanel(LabState& state, const LabStats& stats, LabRequests& requests,
 // Draws the key list when state.view.showHelp is set.
 void drawHelpOverlay(LabState& state);
 
-// The two figures the panel shows for the "use normal matrix" switch: the largest angle error
-// of mat3(model) against the normal matrix over the cube's face normals, and over all 26
-// face, edge and corner directions (what a rounder mesh would show).
+// The figures the panel shows for the "use normal matrix" switch: the largest angle between
+// normals transformed by mat3(model) and by the normal matrix, over the drawn mesh's normals,
+// and over all 26 face, edge and corner directions (what a rounder mesh would show).
 struct NormalMatrixError {
-    float cubeFacesDegrees;
+    float drawnMeshDegrees;
     float allDirectionsDegrees;
 };
 NormalMatrixError normalMatrixError(const Scene& scene);

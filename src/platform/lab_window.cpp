@@ -47,7 +47,13 @@ LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(c
     glfwSetCursorPosCallback(window_, &LabWindow::onCursor);
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(vsync_ ? 1 : 0);
-    gl::requireGl33();
+    try {
+        gl::requireGl33();
+    } catch (...) {
+        glfwDestroyWindow(window_);
+        glfwTerminate();
+        throw;
+    }
 }
 
 LabWindow::~LabWindow() {

@@ -7,6 +7,7 @@
 #include "cli/scene_flags.h"
 #include "e2e/x_session.h"
 #include "geometry/cube.h"
+#include "image/image_compare.h"
 #include "image/png_io.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
@@ -111,6 +112,16 @@ TEST_F(LabE2E, F12ScreenshotMatchesRenderAndLeavesThePanelOut) {
         }
     }
     EXPECT_GT(panelPixels, 2000) << "the panel is not on screen";
+    // Away from the panel the window shows what the screenshot shows: not blank, not stale.
+    std::vector<bool> outsidePanel(static_cast<std::size_t>(window.width()) * window.height());
+    for (int y = 0; y < window.height(); ++y) {
+        for (int x = 0; x < window.width(); ++x) {
+            outsidePanel[static_cast<std::size_t>(y) * window.width() + x] = x >= 370 || y >= 40;
+        }
+    }
+    const ImageDifference onScreen = compareImages(window, *shot, outsidePanel);
+    if (onScreen.maxDiff > 1) test::writeArtifacts("lab-window", window, *shot, outsidePanel);
+    EXPECT_LE(onScreen.maxDiff, 1) << "at " << onScreen.worstX << "," << onScreen.worstY;
     quitWithEsc();
 }
 
@@ -192,6 +203,53 @@ TEST_F(LabE2E, DraggingOnThePanelDoesNotTurnTheCamera) {
     const auto turned = lab_->screenshot(10s);
     ASSERT_TRUE(turned.has_value());
     EXPECT_GT(compareImages(*shot, *turned).maxDiff, 50);
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, KeysTypedIntoAPanelFieldDoNotReachTheCamera) {
+    const auto flags = withSize("640x480");
+    start("focus", flags);
+    // Ctrl+click the light position's first field: it becomes a text field with the keyboard.
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "50", "322"}));
+    std::this_thread::sleep_for(200ms);
+    // Keys are held for a few frames: Dear ImGui 1.86 samples key state once a frame, so a tap
+    // shorter than a frame (xdotool's default) can go unseen by the panel.
+    ASSERT_TRUE(lab_->xdotool(
+        {"keydown", "ctrl", "sleep", "0.1", "click", "1", "sleep", "0.1", "keyup", "ctrl"}));
+    std::this_thread::sleep_for(200ms);
+    // With the pointer over the 3D view, W held would fly; the text field keeps the keyboard.
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
+    std::this_thread::sleep_for(100ms);
+    ASSERT_TRUE(lab_->xdotool({"keydown", "w"}));
+    std::this_thread::sleep_for(400ms);
+    ASSERT_TRUE(lab_->xdotool({"keyup", "w"}));
+    // Esc leaves the field (Dear ImGui reverts it); it must not quit the lab while typing.
+    ASSERT_TRUE(lab_->xdotool({"keydown", "Escape", "sleep", "0.1", "keyup", "Escape"}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_FALSE(lab_->waitForExit(0s).has_value()) << "Esc in a text field closed the lab";
+    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    expectMatchesRender(*shot, flags, dir_, "typed-into-field");
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, TheNormalMatrixSwitchShowsTheChaptersDistortionOnTheSphere) {
+    const auto flags =
+        withSize("400x300", {"--mesh", "sphere", "--scale", "0.6,1.4,1.6", "--rotate", "30,1,1,0"});
+    auto labFlags = flags;
+    labFlags.push_back("--hide-panel");
+    start("normal-matrix", labFlags);
+    const auto with = lab_->screenshot(10s);
+    ASSERT_TRUE(with.has_value());
+    ASSERT_TRUE(lab_->xdotool({"key", "n"}));
+    const auto without = lab_->screenshot(10s);
+    ASSERT_TRUE(without.has_value());
+    EXPECT_GT(compareImages(*with, *without).maxDiff, 20);
+    auto off = flags;
+    off.push_back("--normal-matrix");
+    off.push_back("off");
+    expectMatchesRender(*without, off, dir_, "normal-matrix-off");
     quitWithEsc();
 }
 

@@ -13,44 +13,45 @@ namespace {
 TEST(KeyBindings, NumberKeysPickTheShadingModel) {
     LabState s;
     LabRequests r;
-    EXPECT_TRUE(applyKeyPress(GLFW_KEY_2, false, s, r));
+    EXPECT_TRUE(applyKeyPress(GLFW_KEY_2, s, r));
     EXPECT_EQ(s.scene.shading, ShadingModel::Gouraud);
-    applyKeyPress(GLFW_KEY_3, false, s, r);
+    applyKeyPress(GLFW_KEY_3, s, r);
     EXPECT_EQ(s.scene.shading, ShadingModel::Blinn);
-    applyKeyPress(GLFW_KEY_4, false, s, r);
+    applyKeyPress(GLFW_KEY_4, s, r);
     EXPECT_EQ(s.scene.shading, ShadingModel::Flat);
-    applyKeyPress(GLFW_KEY_1, false, s, r);
+    applyKeyPress(GLFW_KEY_1, s, r);
     EXPECT_EQ(s.scene.shading, ShadingModel::Phong);
 }
 
 TEST(KeyBindings, TogglesAndRequests) {
     LabState s;
     LabRequests r;
-    applyKeyPress(GLFW_KEY_V, false, s, r);
+    applyKeyPress(GLFW_KEY_V, s, r);
     EXPECT_EQ(s.scene.space, LightingSpace::View);
-    applyKeyPress(GLFW_KEY_N, false, s, r);
+    applyKeyPress(GLFW_KEY_N, s, r);
     EXPECT_FALSE(s.scene.useNormalMatrix);
-    applyKeyPress(GLFW_KEY_G, false, s, r);
+    applyKeyPress(GLFW_KEY_G, s, r);
     EXPECT_FALSE(s.scene.phong.specularGuard);
-    applyKeyPress(GLFW_KEY_L, false, s, r);
+    applyKeyPress(GLFW_KEY_L, s, r);
     EXPECT_FALSE(s.scene.showLightCube);
-    applyKeyPress(GLFW_KEY_P, false, s, r);
+    applyKeyPress(GLFW_KEY_P, s, r);
     EXPECT_TRUE(s.animation.playing);
     EXPECT_TRUE(s.animation.onPath);
-    applyKeyPress(GLFW_KEY_TAB, false, s, r);
+    applyKeyPress(GLFW_KEY_TAB, s, r);
     EXPECT_FALSE(s.view.showPanel);
-    applyKeyPress(GLFW_KEY_F1, false, s, r);
+    applyKeyPress(GLFW_KEY_F1, s, r);
     EXPECT_TRUE(s.view.showHelp);
-    applyKeyPress(GLFW_KEY_C, false, s, r);
+    applyKeyPress(GLFW_KEY_C, s, r);
     EXPECT_EQ(s.cameraMode, CameraMode::Orbit);
     EXPECT_FALSE(r.screenshot || r.quit || r.copyCommand || r.reset);
-    applyKeyPress(GLFW_KEY_F12, false, s, r);
-    applyKeyPress(GLFW_KEY_ESCAPE, false, s, r);
-    applyKeyPress(GLFW_KEY_C, true, s, r);
-    applyKeyPress(GLFW_KEY_R, false, s, r);
+    applyKeyPress(GLFW_KEY_F12, s, r);
+    applyKeyPress(GLFW_KEY_ESCAPE, s, r);
+    applyKeyPress(GLFW_KEY_K, s, r);
+    applyKeyPress(GLFW_KEY_R, s, r);
     EXPECT_TRUE(r.screenshot && r.quit && r.copyCommand && r.reset);
-    EXPECT_EQ(s.cameraMode, CameraMode::Orbit) << "Ctrl+C copies, it does not switch the camera";
-    EXPECT_FALSE(applyKeyPress(GLFW_KEY_Q, false, s, r));
+    applyKeyPress(GLFW_KEY_M, s, r);
+    EXPECT_EQ(s.scene.mesh, MeshKind::Sphere);
+    EXPECT_FALSE(applyKeyPress(GLFW_KEY_Q, s, r));
 }
 
 TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
@@ -70,23 +71,28 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
 TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
     std::string all;
     for (const KeyBinding& k : keyBindings()) all += std::string(k.keys) + "|";
-    for (const char* key : {"1 2 3 4", "V", "N", "G", "L", "P", "C", "R", "Tab", "F1", "F12",
-                            "Ctrl+C", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
+    for (const char* key : {"1 2 3 4", "V", "N", "G", "L", "P", "C", "R", "Tab", "F1", "F12", "M",
+                            "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
         EXPECT_NE(all.find(std::string(key) + "|"), std::string::npos) << key;
     }
 }
 
-TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnSlantedDirections) {
+TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnTheSphere) {
     Scene s;
     EXPECT_NEAR(normalMatrixError(s).allDirectionsDegrees, 0.0f, 1e-3f);
     s.object.scale = {0.6f, 1.4f, 1.6f};
     const NormalMatrixError e = normalMatrixError(s);
     // Axis-aligned face normals survive a scale applied before the rotation (T * R * S) ...
-    EXPECT_NEAR(e.cubeFacesDegrees, 0.0f, 1e-3f);
+    EXPECT_NEAR(e.drawnMeshDegrees, 0.0f, 1e-3f);
     // ... but a corner direction (1,1,1) is tilted: mat3 gives (0.6,1.4,1.6), the normal
     // matrix (1/0.6,1/1.4,1/1.6); their angle is about 45 degrees.
     EXPECT_GT(e.allDirectionsDegrees, 30.0f);
     EXPECT_LT(e.allDirectionsDegrees, 60.0f);
+    // The sphere has such directions among its own normals.
+    s.mesh = MeshKind::Sphere;
+    EXPECT_GT(normalMatrixError(s).drawnMeshDegrees, 30.0f);
+    EXPECT_LE(normalMatrixError(s).drawnMeshDegrees,
+              normalMatrixError(s).allDirectionsDegrees + 5.0f);
 }
 
 }  // namespace
