@@ -9,13 +9,23 @@ if [ ! -x "$PHONGLAB" ]; then
   exit 1
 fi
 
-if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
-  "$PHONGLAB" lab
-  status=$?
-  # 1 means the window could not be made (the lab has said why); anything else is the lab's own.
-  if [ "$status" -ne 1 ]; then exit "$status"; fi
-  echo "phonglab: the lab window could not be opened; rendering the default scene to $OUT instead"
-else
-  echo "phonglab: no display (DISPLAY and WAYLAND_DISPLAY are unset); rendering the default scene to $OUT instead"
+fallback() {
+  echo "phonglab: $1; rendering the default scene to $OUT instead"
+  exec "$PHONGLAB" render -o "$OUT"
+}
+
+if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
+  fallback "no display (DISPLAY and WAYLAND_DISPLAY are unset)"
 fi
-exec "$PHONGLAB" render -o "$OUT"
+
+errors=$(mktemp)
+trap 'rm -f "$errors"' EXIT
+"$PHONGLAB" lab 2>"$errors"
+status=$?
+# Only a window that could not be made falls back, in one line; any other failure is the lab's.
+if [ "$status" -eq 1 ] && grep -q "cannot open" "$errors"; then
+  reason=$(grep -o "cannot open[^;]*" "$errors" | head -1)
+  fallback "the lab $reason"
+fi
+cat "$errors" >&2
+exit "$status"

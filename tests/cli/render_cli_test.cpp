@@ -161,6 +161,33 @@ TEST(RenderCli, HelpAndVersion) {
     EXPECT_EQ(version.out.rfind("phonglab ", 0), 0u) << version.out;
 }
 
+TEST(MakeRun, WithoutADisplayRendersTheDefaultSceneAndSaysSoInOneLine) {
+    const fs::path dir = freshDir("make-run");
+    const std::string script = std::string(PHONGLAB_SOURCE_DIR) + "/scripts/run-main-job.sh";
+    const auto r =
+        test::runProcess("/bin/bash", {"-c", "cd '" + dir.string() +
+                                                 "' && exec env -u DISPLAY -u WAYLAND_DISPLAY "
+                                                 "bash '" +
+                                                 script + "' '" + PHONGLAB_BINARY + "'"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("phonglab: no display", 0), 0u) << r.out;
+    EXPECT_NE(r.out.find("phonglab: wrote "), std::string::npos) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
+    EXPECT_EQ(readPng(dir / "phonglab.png").width(), 800);
+}
+
+TEST(MakeRun, ADisplayThatCannotBeOpenedFallsBackToo) {
+    const fs::path dir = freshDir("make-run-bad-display");
+    const std::string script = std::string(PHONGLAB_SOURCE_DIR) + "/scripts/run-main-job.sh";
+    const auto r = test::runProcess(
+        "/bin/bash", {"-c", "cd '" + dir.string() + "' && DISPLAY=:9999 exec bash '" + script +
+                                "' '" + PHONGLAB_BINARY + "'"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("cannot open a window"), std::string::npos) << r.out;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "phonglab.png"));
+}
+
 TEST(BenchCli, JsonHasTheDocumentedKeys) {
     const auto r = runPhonglab({"bench", "--frames", "5", "--floor", "--json", "--size", "64x48"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
