@@ -26,5 +26,9 @@ F="--size 480x360 --camera 0.4,0.9,3 --target 0,0,0 --light-pos 0.2,0.5,1.3 --sh
 $P render -o "$WORK/phong.png" $F >/dev/null
 $P render -o "$WORK/gouraud.png" $F --shading gouraud >/dev/null
 convert "$WORK/phong.png" "$WORK/gouraud.png" +append "$OUT/phong-vs-gouraud.png"
+S="--size 400x300 --mesh sphere --scale 0.6,1.4,1.6 --rotate 30,1,1,0 --camera 1.5,0.9,1.6 --target 0,0,0 --light-pos 0.3,0.7,1.1 --no-light-cube"
+$P render -o "$WORK/nm-on.png" $S >/dev/null
+$P render -o "$WORK/nm-off.png" $S --normal-matrix off >/dev/null
+convert "$WORK/nm-on.png" "$WORK/nm-off.png" +append "$OUT/normal-matrix.png"
 $P render -o "$OUT/default.png" >/dev/null
-echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/default.png"
+echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png"

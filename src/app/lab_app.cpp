@@ -110,6 +110,8 @@ class Lab {
         renderer_.compileAll();  // shader errors now, not at the first switch of model
         stats_.renderer = gl::rendererString();
         stats_.version = gl::versionString();
+        softwareRenderer_ = stats_.renderer.find("llvmpipe") != std::string::npos ||
+                            stats_.renderer.find("softpipe") != std::string::npos;
     }
 
     int run() {
@@ -262,14 +264,12 @@ class Lab {
         if (r.quit) window_.requestClose();
     }
 
-    // With vsync on, a frame under 4 ms means the swap did not wait for the display (a software
-    // X server such as Xvfb never does; a 240 Hz display still takes 4.2 ms). Instead of
-    // spinning the cores at hundreds of fps, such a loop is held to 60 frames a second.
+    // Mesa's software rasterizer does not wait for the display on swap, whatever the swap
+    // interval says, so with vsync on the loop would spin both cores at hundreds of fps. There
+    // the lab keeps to 60 frames a second itself.
     void limitFrameRate(Clock::time_point frameStart) {
-        if (options_.frames > 0 || !window_.vsync()) return;
-        if (Clock::now() - frameStart < std::chrono::milliseconds(4)) {
-            std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
-        }
+        if (options_.frames > 0 || !window_.vsync() || !softwareRenderer_) return;
+        std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
     }
 
     void recordFrame(double dt) {
@@ -287,6 +287,7 @@ class Lab {
     LabState state_;
     LabStats stats_;
     int framesRun_ = 0;
+    bool softwareRenderer_ = false;
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
 // The real phonglab binary: outputs, exit codes, one-line errors, nothing half-written.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -67,7 +68,10 @@ void PrintTo(const BadCall& c, std::ostream* os) {
 class RenderCliRejects : public ::testing::TestWithParam<BadCall> {};
 
 TEST_P(RenderCliRejects, WithExitTwoOneLineAndNoFile) {
-    const fs::path dir = freshDir("bad");
+    // One folder per case: ctest runs the cases in parallel.
+    std::string tag = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(tag.begin(), tag.end(), '/', '-');
+    const fs::path dir = freshDir("bad-" + tag);
     std::vector<std::string> args = {"render"};
     for (const std::string& a : GetParam().args) {
         args.push_back(a == "@OUT" ? (dir / "x.png").string() : a);
