@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/usage_error.h"
 #include "gl/shader_program.h"
+#include "image/atomic_file.h"
 
 #ifndef PHONGLAB_VERSION
 #define PHONGLAB_VERSION "unknown"
@@ -13,6 +14,7 @@
 
 int main(int argc, char** argv) {
     using namespace phonglab;
+    removeTemporaryFileOnSignals();  // Ctrl+C during a render leaves no hidden half-file
     CLI::App app{"phonglab: the Phong lighting model, live in a lab or rendered headless to PNG",
                  "phonglab"};
     app.set_version_flag("--version", std::string("phonglab ") + PHONGLAB_VERSION);

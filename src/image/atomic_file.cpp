@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,28 @@
 namespace phonglab {
 
 namespace {
+// Signal handlers get no context, so the one pending temporary file is kept here, in a form
+// a handler may use (unlink is async-signal-safe; std::string is not).
+char pendingTemp[4096];
+volatile std::sig_atomic_t havePendingTemp = 0;
+
+void setPending(const std::string& path) {
+    havePendingTemp = 0;
+    if (path.size() >= sizeof pendingTemp) return;
+    std::memcpy(pendingTemp, path.c_str(), path.size() + 1);
+    havePendingTemp = 1;
+}
+
+void clearPending(const std::string& path) {
+    if (havePendingTemp != 0 && path == pendingTemp) havePendingTemp = 0;
+}
+
+extern "C" void removePendingAndDie(int sig) {
+    if (havePendingTemp != 0) ::unlink(pendingTemp);
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
 std::filesystem::path folderOf(const std::filesystem::path& path) {
     const auto parent = path.parent_path();
     return parent.empty() ? std::filesystem::path(".") : parent;
@@ -48,12 +71,20 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::
     // mkstemp makes the file 0600; an image is for sharing, so give it the usual umask'd mode.
     const mode_t mask = ::umask(0);
     ::umask(mask);
-    if (::fchmod(fd_, 0666 & ~mask) != 0) fail("cannot set permissions of");
+    if (::fchmod(fd_, 0666 & ~mask) != 0) {
+        // The destructor does not run for a constructor that throws: clean up here.
+        const std::string reason = std::strerror(errno);
+        ::close(fd_);
+        ::unlink(temp_.c_str());
+        throw std::runtime_error("cannot set permissions of " + temp_ + ": " + reason);
+    }
+    setPending(temp_);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
     if (fd_ >= 0) ::close(fd_);
     if (!committed_) ::unlink(temp_.c_str());
+    clearPending(temp_);
 }
 
 void AtomicFileWriter::fail(const char* what) {
@@ -79,6 +110,11 @@ void AtomicFileWriter::commit() {
     if (::close(fd) != 0) fail("cannot write");
     if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("cannot write");
     committed_ = true;
+    clearPending(temp_);
+}
+
+void removeTemporaryFileOnSignals() {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, removePendingAndDie);
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {

@@ -29,6 +29,11 @@ class AtomicFileWriter {
     bool committed_ = false;
 };
 
+// Makes SIGINT, SIGTERM and SIGHUP remove the temporary file of the AtomicFileWriter that is open
+// (the one created last) before the process dies, so an interrupted run leaves nothing behind.
+// For programs with one output at a time, such as `phonglab render`.
+void removeTemporaryFileOnSignals();
+
 // Writes bytes to a temporary file beside path, then renames it over path. Throws
 // std::runtime_error naming the path and the system's reason; on failure nothing is left behind.
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);

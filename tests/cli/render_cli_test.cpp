@@ -1,5 +1,9 @@
 // The real phonglab binary: outputs, exit codes, one-line errors, nothing half-written.
+#include <sys/wait.h>
+#include <unistd.h>
 #include <algorithm>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -144,6 +148,34 @@ TEST(RenderCli, ADriverBelowThreeThreeExitsOne) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_NE(r.err.find("3.3"), std::string::npos) << r.err;
     EXPECT_EQ(filesIn(dir), 0u);
+}
+
+TEST(RenderCli, AnInterruptedRenderLeavesNothingBehind) {
+    const fs::path dir = freshDir("interrupted");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        freopen("/dev/null", "w", stdout);
+        freopen("/dev/null", "w", stderr);
+        const std::string out = (dir / "big.png").string();
+        execl(PHONGLAB_BINARY, PHONGLAB_BINARY, "render", "-o", out.c_str(), "--size", "8000x8000",
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // The hidden temporary file appears before any GL work; interrupt while it is there.
+    bool sawTemporary = false;
+    for (int i = 0; i < 200 && !sawTemporary; ++i) {
+        sawTemporary = filesIn(dir) > 0;
+        if (!sawTemporary) usleep(5000);
+    }
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+        GTEST_SKIP() << "the render finished before it could be interrupted";
+    }
+    EXPECT_TRUE(sawTemporary);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT);
+    EXPECT_EQ(filesIn(dir), 0u) << "a temporary file was left behind";
 }
 
 TEST(RenderCli, HelpAndVersion) {
