@@ -25,6 +25,7 @@ status=$?
 # Only a window that could not be made falls back, in one line; any other failure is the lab's.
 if [ "$status" -eq 1 ] && grep -q "cannot open" "$errors"; then
   reason=$(grep -o "cannot open[^;]*" "$errors" | head -1)
+  rm -f "$errors"  # fallback execs: the EXIT trap would not run
   fallback "the lab $reason"
 fi
 cat "$errors" >&2

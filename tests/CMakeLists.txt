@@ -11,13 +11,15 @@ target_include_directories(phonglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(phonglab_test_support PUBLIC phonglab_core GTest::gtest PRIVATE phonglab_warnings)
 target_compile_definitions(phonglab_test_support PUBLIC
   PHONGLAB_ARTIFACT_DIR="${PHONGLAB_ARTIFACT_DIR}"
+  PHONGLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp"
   PHONGLAB_BINARY="$<TARGET_FILE:phonglab>"
   PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 function(phonglab_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+  # A hung test (a window that never closes) fails after a minute instead of stalling CI.
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 60 DISCOVERY_TIMEOUT 30)
 endfunction()
 
 phonglab_test(unit_tests unit

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -55,7 +56,8 @@ bool CameraController::update(const CameraInput& in, double dt) {
         if (mode_ == CameraMode::Fly) {
             camera_.fovDegrees = std::clamp(camera_.fovDegrees - in.scroll, kMinFov, kMaxFov);
         } else {
-            distance_ = std::max(kMinDistance, distance_ * std::pow(0.9f, in.scroll));
+            distance_ =
+                std::clamp(distance_ * std::pow(0.9f, in.scroll), kMinDistance, kMaxDistance);
         }
         moved = true;
     }
@@ -64,6 +66,9 @@ bool CameraController::update(const CameraInput& in, double dt) {
         const glm::vec3 right = glm::normalize(glm::cross(f, camera_.up));
         const float step = static_cast<float>(dt) * kSpeed * (in.fast ? kFastFactor : 1.0f);
         camera_.position += (right * in.move.x + camera_.up * in.move.y + f * in.move.z) * step;
+        // `render` takes coordinates within +-1e4; the copied command must stay valid.
+        camera_.position =
+            glm::clamp(camera_.position, glm::vec3(-kMaxCoordinate), glm::vec3(kMaxCoordinate));
         moved = true;
     }
     if (moved) rebuild();

@@ -27,7 +27,9 @@ class CameraController {
     static constexpr float kSensitivity = 0.1f;  // degrees per cursor pixel
     static constexpr float kMaxPitch = 89.0f;    // degrees; at 90 lookAt's up vector degenerates
     static constexpr float kMinFov = 1.0f, kMaxFov = 90.0f;
-    static constexpr float kMinDistance = 0.2f;  // orbit dolly limit
+    static constexpr float kMinDistance = 0.2f;  // orbit dolly limits
+    static constexpr float kMaxDistance = 1000.0f;
+    static constexpr float kMaxCoordinate = 1.0e4f;  // what `render` accepts
 
     // Starts from the scene's camera, looking where it looks.
     explicit CameraController(const Camera& start);

@@ -204,7 +204,7 @@ class Lab {
         LightAnimationState& a = state_.animation;
         // The path repeats every 4 pi seconds (sin T: 2 pi, sin T/2: 4 pi); wrapping keeps the
         // clock small, so a copied --time stays exact however long the lab has run.
-        constexpr double kPeriod = 4.0 * 3.14159265358979323846;
+        constexpr double kPeriod = 4.0 * 3.14159265358979323846;  // the time slider's range
         if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kPeriod);
         if (a.onPath) {
             state_.scene.time = a.time;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include <imgui.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "app/key_bindings.h"
@@ -19,17 +20,26 @@ namespace {
 
 constexpr float kTwoPi = 6.2831853f;
 constexpr float kMaxCoordinate = 1.0e4f;  // what `render` accepts, so a copied command is valid
+// Dear ImGui 1.86 clamps a value typed with Ctrl+click only with this flag.
+constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
+
+glm::vec3 clamped(const glm::vec3& v, float lo, float hi) {
+    return glm::clamp(v, glm::vec3(lo), glm::vec3(hi));
+}
 
 void lightingSection(LabState& s) {
     if (!ImGui::CollapsingHeader("Lighting (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen)) return;
     PhongParams& p = s.scene.phong;
-    ImGui::SliderFloat("ambient", &p.ambientStrength, 0.0f, 2.0f);
-    ImGui::SliderFloat("diffuse", &p.diffuseStrength, 0.0f, 2.0f);
-    ImGui::SliderFloat("specular", &p.specularStrength, 0.0f, 2.0f);
+    ImGui::SliderFloat("ambient", &p.ambientStrength, 0.0f, 2.0f, "%.3f", kClamp);
+    ImGui::SliderFloat("diffuse", &p.diffuseStrength, 0.0f, 2.0f, "%.3f", kClamp);
+    ImGui::SliderFloat("specular", &p.specularStrength, 0.0f, 2.0f, "%.3f", kClamp);
     ImGui::SliderFloat("shininess", &p.shininess, 1.0f, 1024.0f, "%.1f",
-                       ImGuiSliderFlags_Logarithmic);
+                       ImGuiSliderFlags_Logarithmic | kClamp);
+    // Typed colour values are not clamped by Dear ImGui; keep them to what `render` accepts.
     ImGui::ColorEdit3("light colour", &s.scene.light.color.x, ImGuiColorEditFlags_Float);
+    s.scene.light.color = clamped(s.scene.light.color, 0.0f, 10.0f);
     ImGui::ColorEdit3("object colour", &s.scene.objectColor.x, ImGuiColorEditFlags_Float);
+    s.scene.objectColor = clamped(s.scene.objectColor, 0.0f, 1.0f);
     ImGui::Checkbox("specular guard", &p.specularGuard);
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("no highlight where N.L <= 0; off is the chapter's exact formula");
@@ -57,12 +67,13 @@ void lightSection(LabState& s) {
     if (!ImGui::CollapsingHeader("Light (exercise 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
     LightAnimationState& a = s.animation;
     if (a.onPath) {
-        ImGui::DragFloat("z of the path", &s.scene.light.position.z, 0.01f);
+        ImGui::DragFloat("z of the path", &s.scene.light.position.z, 0.01f, -kMaxCoordinate,
+                         kMaxCoordinate, "%.3f", kClamp);
         const glm::vec3 p = effectiveLightPosition(s.scene);
         ImGui::Text("position (%.2f, %.2f, %.2f)", p.x, p.y, p.z);
     } else {
         ImGui::DragFloat3("position", &s.scene.light.position.x, 0.01f, -kMaxCoordinate,
-                          kMaxCoordinate);
+                          kMaxCoordinate, "%.3f", kClamp);
     }
     ImGui::Checkbox("on the sin/cos path", &a.onPath);
     ImGui::SameLine();
@@ -70,10 +81,11 @@ void lightSection(LabState& s) {
         a.playing = !a.playing;
         if (a.playing) a.onPath = true;
     }
-    ImGui::SliderFloat("speed", &a.speed, 0.0f, 4.0f);
-    float t = static_cast<float>(std::fmod(a.time, 4.0 * kTwoPi));
-    if (t < 0.0f) t += 4.0f * kTwoPi;
-    if (ImGui::SliderFloat("time", &t, 0.0f, 4.0f * kTwoPi, "%.2f s")) {
+    ImGui::SliderFloat("speed", &a.speed, 0.0f, 4.0f, "%.3f", kClamp);
+    float t = static_cast<float>(std::fmod(a.time, 2.0 * kTwoPi));
+    if (t < 0.0f) t += 2.0f * kTwoPi;
+    // One period of the path: sin T repeats every 2 pi, sin T/2 every 4 pi.
+    if (ImGui::SliderFloat("time", &t, 0.0f, 2.0f * kTwoPi, "%.2f s", kClamp)) {
         a.time = t;
         a.onPath = true;
     }
@@ -88,12 +100,13 @@ void objectSection(LabState& s) {
     ImGui::RadioButton("sphere (smooth normals)", &mesh, 1);
     s.scene.mesh = static_cast<MeshKind>(mesh);
     ObjectTransform& t = s.scene.object;
-    ImGui::DragFloat3("translate", &t.translate.x, 0.01f, -kMaxCoordinate, kMaxCoordinate);
-    ImGui::SliderFloat("rotate (deg)", &t.rotateDegrees, -180.0f, 180.0f);
-    ImGui::DragFloat3("axis", &t.rotateAxis.x, 0.01f);
+    ImGui::DragFloat3("translate", &t.translate.x, 0.01f, -kMaxCoordinate, kMaxCoordinate, "%.3f",
+                      kClamp);
+    ImGui::SliderFloat("rotate (deg)", &t.rotateDegrees, -180.0f, 180.0f, "%.3f", kClamp);
+    ImGui::DragFloat3("axis", &t.rotateAxis.x, 0.01f, -kMaxCoordinate, kMaxCoordinate, "%.3f",
+                      kClamp);
     if (glm::length(t.rotateAxis) < 1e-6f) t.rotateAxis = {0.0f, 1.0f, 0.0f};
-    ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 0.001f, 1000.0f);
-    for (int i = 0; i < 3; ++i) t.scale[i] = std::max(t.scale[i], 0.001f);
+    ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 0.001f, 1000.0f, "%.3f", kClamp);
     ImGui::Checkbox("use the normal matrix", &s.scene.useNormalMatrix);
     const NormalMatrixError e = normalMatrixError(s.scene);
     ImGui::TextWrapped("without it, normals of this %s tilt by up to %.2f deg",
@@ -109,7 +122,8 @@ void objectSection(LabState& s) {
 void viewSection(LabState& s, const PanelContext& c) {
     if (!ImGui::CollapsingHeader("View")) return;
     ImGui::ColorEdit3("background", &s.scene.background.x, ImGuiColorEditFlags_Float);
-    ImGui::SliderFloat("fov", &s.scene.camera.fovDegrees, 1.0f, 90.0f);
+    s.scene.background = clamped(s.scene.background, 0.0f, 1.0f);
+    ImGui::SliderFloat("fov", &s.scene.camera.fovDegrees, 1.0f, 90.0f, "%.3f", kClamp);
     int mode = static_cast<int>(s.cameraMode);
     ImGui::RadioButton("fly camera", &mode, 0);
     ImGui::SameLine();

@@ -1,5 +1,6 @@
 // `phonglab render`: the scene, headless, to a PNG.
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -42,9 +43,22 @@ int runRender(const RenderArgs& args) {
     std::unique_ptr<AtomicFileWriter> output;
     try {
         output = std::make_unique<AtomicFileWriter>(args.output);
-    } catch (const std::runtime_error& e) {
-        throw UsageError("-o", args.output,
-                         std::string("a file in a writable folder (") + e.what() + ")");
+    } catch (const FileCreateError& e) {
+        // A folder the user cannot write to is a bad -o; a full disk or too many open files is
+        // a failure at run time.
+        switch (e.code) {
+            case EACCES:
+            case EPERM:
+            case EROFS:
+            case ENOENT:
+            case ENOTDIR:
+            case ENAMETOOLONG:
+            case EISDIR:
+                throw UsageError("-o", args.output,
+                                 std::string("a file in a writable folder (") + e.what() + ")");
+            default:
+                throw;
+        }
     }
 
     HeadlessContext context;

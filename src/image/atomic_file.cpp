@@ -2,6 +2,8 @@
 #include "image/atomic_file.h"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -63,22 +65,31 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::
     name += target_.filename().string();
     name += ".XXXXXX";
     temp_ = (folderOf(target_) / name).string();
+    // No signal may arrive between creating the file and recording it for the signal handler.
+    sigset_t block, previous;
+    sigemptyset(&block);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+    pthread_sigmask(SIG_BLOCK, &block, &previous);
     fd_ = ::mkstemp(temp_.data());
+    const int createErrno = errno;
+    if (fd_ >= 0) setPending(temp_);
+    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
     if (fd_ < 0) {
-        throw std::runtime_error("cannot create a file in the folder of " + target_.string() +
-                                 ": " + std::strerror(errno));
+        throw FileCreateError("cannot create a file in the folder of " + target_.string() + ": " +
+                                  std::strerror(createErrno),
+                              createErrno);
     }
     // mkstemp makes the file 0600; an image is for sharing, so give it the usual umask'd mode.
     const mode_t mask = ::umask(0);
     ::umask(mask);
     if (::fchmod(fd_, 0666 & ~mask) != 0) {
         // The destructor does not run for a constructor that throws: clean up here.
-        const std::string reason = std::strerror(errno);
+        const int e = errno;
         ::close(fd_);
         ::unlink(temp_.c_str());
-        throw std::runtime_error("cannot set permissions of " + temp_ + ": " + reason);
+        clearPending(temp_);
+        throw FileCreateError("cannot set permissions of " + temp_ + ": " + std::strerror(e), e);
     }
-    setPending(temp_);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {

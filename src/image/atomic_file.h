@@ -4,15 +4,24 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <stdexcept>
 #include <string>
 
 namespace phonglab {
+
+// Creating the temporary file failed; `code` is the errno (EACCES, ENOENT, ENOSPC...).
+class FileCreateError : public std::runtime_error {
+  public:
+    FileCreateError(const std::string& what, int errnoValue)
+        : std::runtime_error(what), code(errnoValue) {}
+    int code;
+};
 
 // A temporary file beside the target, created at once (so an unusable folder is known before
 // any work is done), renamed over the target by commit(), removed if never committed.
 class AtomicFileWriter {
   public:
-    // Throws std::runtime_error naming the path and the system's reason.
+    // Throws FileCreateError naming the path and the system's reason.
     explicit AtomicFileWriter(std::filesystem::path target);
     ~AtomicFileWriter();
     AtomicFileWriter(const AtomicFileWriter&) = delete;

@@ -48,20 +48,23 @@ TriangleGroup bounded(std::vector<PreparedTriangle> triangles) {
         for (const glm::dvec3& p : t.world)
             g.radius = std::max(g.radius, glm::length(p - g.centre));
     }
-    g.radius *= 1.0 + 1e-9;  // keep hits on the boundary inside
+
     return g;
 }
 
-// Whether the segment origin + s * dir, s in [0, maxT], can touch the group's sphere.
+// Whether the segment origin + s * dir, s in [0, maxT], can touch the group's sphere. The
+// distance from the centre to the ray's closest point is computed directly: b^2 - ac loses
+// precision for a small sphere seen from far away and could drop grazing hits.
 bool mayHit(const TriangleGroup& g, const glm::dvec3& origin, const glm::dvec3& dir, double maxT) {
     const glm::dvec3 oc = origin - g.centre;
     const double a = glm::dot(dir, dir);
-    const double b = glm::dot(oc, dir);
-    const double c = glm::dot(oc, oc) - g.radius * g.radius;
-    const double disc = b * b - a * c;
-    if (disc < 0.0) return false;
-    const double root = std::sqrt(disc);
-    return (-b + root) / a >= 0.0 && (-b - root) / a <= maxT;
+    const double s = -glm::dot(oc, dir) / a;  // parameter of the closest point
+    const glm::dvec3 h = oc + dir * s;
+    const double r2 = g.radius * g.radius * (1.0 + 1e-6);
+    const double d2 = glm::dot(h, h);
+    if (d2 > r2) return false;
+    const double half = std::sqrt((r2 - d2) / a);  // half the chord, in units of s
+    return s + half >= 0.0 && s - half <= maxT;
 }
 
 struct Hit {

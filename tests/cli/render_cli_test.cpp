@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using test::runPhonglab;
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("phonglab-cli-test-" + name);
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("cli-" + name);
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -107,6 +107,14 @@ TEST(RenderCli, AFileWhereAFolderShouldBeIsRefused) {
     EXPECT_NE(r.err.find("not a folder"), std::string::npos) << r.err;
 }
 
+TEST(RenderCli, AFolderWhereNoFileCanBeMadeIsAUsageErrorBeforeAnyRendering) {
+    // procfs takes no new files, even from root (for whom permission bits do not count).
+    const auto r = runPhonglab({"render", "-o", "/proc/phonglab-test.png"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("writable folder"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("wrote"), std::string::npos) << "it rendered first: " << r.out;
+}
+
 TEST(RenderCli, AShaderErrorExitsOneNamesFileAndLineAndKeepsTheOldImage) {
     const fs::path dir = freshDir("shader");
     const fs::path shaders = dir / "shaders";
@@ -157,13 +165,13 @@ TEST(RenderCli, AnInterruptedRenderLeavesNothingBehind) {
         freopen("/dev/null", "w", stdout);
         freopen("/dev/null", "w", stderr);
         const std::string out = (dir / "big.png").string();
-        execl(PHONGLAB_BINARY, PHONGLAB_BINARY, "render", "-o", out.c_str(), "--size", "8000x8000",
+        execl(PHONGLAB_BINARY, PHONGLAB_BINARY, "render", "-o", out.c_str(), "--size", "4000x4000",
               static_cast<char*>(nullptr));
         _exit(127);
     }
     // The hidden temporary file appears before any GL work; interrupt while it is there.
     bool sawTemporary = false;
-    for (int i = 0; i < 200 && !sawTemporary; ++i) {
+    for (int i = 0; i < 2000 && !sawTemporary; ++i) {  // up to 10 s on a loaded machine
         sawTemporary = filesIn(dir) > 0;
         if (!sawTemporary) usleep(5000);
     }
@@ -216,12 +224,15 @@ TEST(MakeRun, ADisplayThatCannotBeOpenedFallsBackToo) {
     const fs::path dir = freshDir("make-run-bad-display");
     const std::string script = std::string(PHONGLAB_SOURCE_DIR) + "/scripts/run-main-job.sh";
     const auto r = test::runProcess(
-        "/bin/bash", {"-c", "cd '" + dir.string() + "' && DISPLAY=:9999 exec bash '" + script +
-                                "' '" + PHONGLAB_BINARY + "'"});
+        "/bin/bash",
+        {"-c", "mkdir -p '" + (dir / "tmp").string() + "' && cd '" + dir.string() +
+                   "' && TMPDIR='" + (dir / "tmp").string() + "' DISPLAY=:65123 exec bash '" +
+                   script + "' '" + PHONGLAB_BINARY + "'"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("cannot open a window"), std::string::npos) << r.out;
     EXPECT_TRUE(r.err.empty()) << r.err;
     EXPECT_TRUE(fs::exists(dir / "phonglab.png"));
+    EXPECT_EQ(filesIn(dir / "tmp"), 0u) << "the script left a temporary file";
 }
 
 TEST(BenchCli, JsonHasTheDocumentedKeys) {

@@ -23,7 +23,7 @@ const std::vector<std::string> kSceneFlags = {"--camera",    "0.4,0.9,3",   "--t
                                               "--light-pos", "0.2,0.5,1.3", "--shininess", "8"};
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("phonglab-e2e-" + name);
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("e2e-" + name);
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -56,7 +56,7 @@ void expectMatchesRender(const Image& shot, const std::vector<std::string>& flag
     const Image rendered = renderWithCli(flags, dir);
     ASSERT_EQ(shot.width(), rendered.width());
     ASSERT_EQ(shot.height(), rendered.height());
-    const ReferenceImage ref = renderReference(sceneFor(flags), cubeVertices());
+    const ReferenceImage ref = renderReference(sceneFor(flags));
     ReferenceImage asExpected{rendered, ref.surfaces};
     const auto c = test::compareWithReference(shot, asExpected);
     EXPECT_GT(c.object.pixels, 2000u) << test::describe(c);
@@ -68,6 +68,25 @@ void expectMatchesRender(const Image& shot, const std::vector<std::string>& flag
 
 class LabE2E : public ::testing::Test {
   protected:
+    // The window as the X server shows it, captured with ImageMagick's `import`.
+    Image grabWindow(const std::string& name) {
+        const auto grab = test::runProcess("/usr/bin/import",
+                                           {"-window", window_, (dir_ / (name + ".png")).string()},
+                                           {"DISPLAY=" + x_.display()});
+        if (grab.exitCode != 0) throw std::runtime_error("import failed: " + grab.err);
+        return readPng(dir_ / (name + ".png"));
+    }
+    // With the panel hidden, the window shows exactly what F12 saved: the window is not blank,
+    // not stale, and draws through the same renderer.
+    void expectWindowShows(const Image& shot, const std::string& name) {
+        const Image window = grabWindow(name);
+        ASSERT_EQ(window.width(), shot.width());
+        ASSERT_EQ(window.height(), shot.height());
+        const ImageDifference d = compareImages(window, shot);
+        if (d.maxDiff > 1) test::writeArtifacts("lab-" + name, window, shot);
+        EXPECT_LE(d.maxDiff, 1) << name << " at " << d.worstX << "," << d.worstY;
+    }
+
     void start(const std::string& name, const std::vector<std::string>& args) {
         dir_ = freshDir(name);
         lab_ = std::make_unique<test::LabProcess>(x_.display(), args, dir_);
@@ -143,6 +162,7 @@ TEST_F(LabE2E, HoldingWMovesTheCamera) {
         return n;
     };
     EXPECT_GT(covered(*after), covered(*before) * 11 / 10);
+    expectWindowShows(*after, "window-after-w");
     quitWithEsc();
 }
 
@@ -250,6 +270,7 @@ TEST_F(LabE2E, TheNormalMatrixSwitchShowsTheChaptersDistortionOnTheSphere) {
     off.push_back("--normal-matrix");
     off.push_back("off");
     expectMatchesRender(*without, off, dir_, "normal-matrix-off");
+    expectWindowShows(*without, "window-normal-matrix-off");
     quitWithEsc();
 }
 
@@ -263,6 +284,7 @@ TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
     ASSERT_EQ(shot->width(), 500);
     ASSERT_EQ(shot->height(), 250);
     expectMatchesRender(*shot, withSize("500x250"), dir_, "resized");
+    expectWindowShows(*shot, "window-resized");
     quitWithEsc();
 }
 

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 // Copies the embedded shaders to a folder and replaces line `line` (1-based) of `file`.
 fs::path brokenShaderFolder(const std::string& tag, const std::string& file, int line) {
-    const fs::path dir = fs::temp_directory_path() / ("phonglab-shaders-" + tag);
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("shaders-" + tag);
     fs::remove_all(dir);
     fs::create_directories(dir);
     for (const EmbeddedShader& s : embeddedShaders()) {

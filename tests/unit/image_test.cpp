@@ -13,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("phonglab-image-test-" + name);
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("image-" + name);
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;

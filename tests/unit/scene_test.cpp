@@ -1,5 +1,7 @@
 // The matrices a Scene implies and exercise 1's light path, against values worked out by hand.
 #include <cmath>
+#include <map>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -89,10 +91,29 @@ TEST(LightingFrame, ViewSpaceMovesTheViewerToTheOriginAndTheLightWithIt) {
     EXPECT_EQ(plain.normalMatrix, glm::mat3(plain.toLighting));
 }
 
+TEST(Sphere, IsWatertightEveryEdgeHasItsReverseTwin) {
+    const auto v = sphereVertices();
+    using Key = std::tuple<float, float, float>;
+    auto key = [](const glm::vec3& p) { return Key{p.x, p.y, p.z}; };
+    std::map<std::pair<Key, Key>, int> edges;
+    for (std::size_t t = 0; t < v.size(); t += 3) {
+        for (int k = 0; k < 3; ++k) {
+            ++edges[{key(v[t + k].position), key(v[t + (k + 1) % 3].position)}];
+        }
+    }
+    for (const auto& [edge, count] : edges) {
+        ASSERT_EQ(count, 1) << "an edge used twice in the same direction";
+        const auto twin = edges.find({edge.second, edge.first});
+        ASSERT_NE(twin, edges.end()) << "an open edge: the mesh has a hole";
+    }
+}
+
 TEST(Sphere, IsClosedSmoothAndWoundOutwards) {
     const auto v = sphereVertices();
     EXPECT_EQ(v.size(), 2880u);
     EXPECT_EQ(countClockwiseTriangles(v), 0);
+    // The winding is outward by construction, not only after rewinding.
+    EXPECT_EQ(countClockwiseTriangles(makeUvSphere(32, 16)), 0);
     for (const Vertex& x : v) {
         ASSERT_NEAR(glm::length(x.normal), 1.0f, 1e-5f);
         ASSERT_NEAR(glm::length(x.position - 0.5f * x.normal), 0.0f, 1e-6f);
