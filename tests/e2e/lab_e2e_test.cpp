@@ -96,6 +96,17 @@ class LabE2E : public ::testing::Test {
         ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "390", "290"}));
         std::this_thread::sleep_for(300ms);  // a few frames drawn
     }
+    // Right button held from (x0, y0) to (x1, y1) in steps, as a hand would move it.
+    void rightDrag(int x0, int y0, int x1, int y1) {
+        auto moveTo = [&](int x, int y) {
+            ASSERT_TRUE(lab_->xdotool(
+                {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
+        };
+        moveTo(x0, y0);
+        ASSERT_TRUE(lab_->xdotool({"mousedown", "3"}));
+        for (int i = 1; i <= 8; ++i) moveTo(x0 + (x1 - x0) * i / 8, y0 + (y1 - y0) * i / 8);
+        ASSERT_TRUE(lab_->xdotool({"mouseup", "3"}));
+    }
     void quitWithEsc() {
         ASSERT_TRUE(lab_->xdotool({"key", "Escape"}));
         const auto status = lab_->waitForExit(10s);
@@ -203,23 +214,13 @@ TEST_F(LabE2E, DraggingOnThePanelDoesNotTurnTheCamera) {
     const auto flags = withSize("640x480");
     start("drag", flags);
     // A right-button drag that starts on the panel belongs to the panel, not to the camera.
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "150", "120"}));
-    ASSERT_TRUE(lab_->xdotool({"mousedown", "3"}));
-    for (int x = 160; x <= 320; x += 20) {
-        ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, std::to_string(x), "140"}));
-    }
-    ASSERT_TRUE(lab_->xdotool({"mouseup", "3"}));
+    rightDrag(150, 120, 320, 140);
     ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
     expectMatchesRender(*shot, flags, dir_, "drag-on-panel");
     // The same drag over the 3D view does turn it.
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "450", "300"}));
-    ASSERT_TRUE(lab_->xdotool({"mousedown", "3"}));
-    for (int x = 460; x <= 620; x += 20) {
-        ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, std::to_string(x), "320"}));
-    }
-    ASSERT_TRUE(lab_->xdotool({"mouseup", "3"}));
+    rightDrag(450, 300, 620, 320);
     const auto turned = lab_->screenshot(10s);
     ASSERT_TRUE(turned.has_value());
     EXPECT_GT(compareImages(*shot, *turned).maxDiff, 50);

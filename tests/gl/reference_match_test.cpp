@@ -218,38 +218,60 @@ TEST_P(ReferenceMatch, InteriorPixelsMatchTheCpuReference) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ReferenceMatch, ::testing::ValuesIn(cases()),
                          [](const auto& p) { return p.param.name; });
 
-// The checks above must be able to fail: each of these is a wrong image or a wrong reference.
+// The checks above must be able to fail: each of these draws one scene with GL and compares it
+// with the reference of a scene that differs in one way, which must be rejected.
 class ReferenceCheckRejects : public test::GlTest {
   protected:
-    static Scene highlightScene() { return sceneNamed("large_highlight_phong"); }
+    static void expectRejected(const Scene& drawn, const Scene& referenced) {
+        SceneRenderer renderer;
+        const Image actual = renderImage(renderer, drawn);
+        const auto c = compareWithReference(actual, renderReference(referenced));
+        EXPECT_FALSE(withinSpine(c)) << describe(c);
+    }
+    template <typename Change>
+    static void expectRejected(const std::string& name, Change change) {
+        const Scene drawn = sceneNamed(name);
+        Scene referenced = drawn;
+        change(referenced);
+        expectRejected(drawn, referenced);
+    }
 };
 
 TEST_F(ReferenceCheckRejects, AReferenceWithTheWrongAmbient) {
-    Scene scene = sceneNamed("phong_world");
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.phong.ambientStrength = 0.52f;  // a 4% error in one term
-    const auto c = compareWithReference(actual, renderReference(scene, cubeVertices()));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
+    // A 4% error in one term.
+    expectRejected("phong_world", [](Scene& s) { s.phong.ambientStrength = 0.52f; });
 }
 
 TEST_F(ReferenceCheckRejects, GouraudAgainstAPhongReference) {
-    Scene scene = highlightScene();
-    scene.shading = ShadingModel::Gouraud;
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.shading = ShadingModel::Phong;
-    const auto c = compareWithReference(actual, renderReference(scene, cubeVertices()));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
+    Scene gouraud = sceneNamed("large_highlight_phong");
+    gouraud.shading = ShadingModel::Gouraud;
+    expectRejected(gouraud, sceneNamed("large_highlight_phong"));
 }
 
 TEST_F(ReferenceCheckRejects, PhongAgainstABlinnReference) {
-    Scene scene = highlightScene();
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.shading = ShadingModel::Blinn;
-    const auto c = compareWithReference(actual, renderReference(scene, cubeVertices()));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
+    expectRejected("large_highlight_phong", [](Scene& s) { s.shading = ShadingModel::Blinn; });
+}
+
+TEST_F(ReferenceCheckRejects, TheChaptersFormulaAgainstAGuardedReference) {
+    ASSERT_FALSE(sceneNamed("specular_guard_off").phong.specularGuard);
+    expectRejected("specular_guard_off", [](Scene& s) { s.phong.specularGuard = true; });
+}
+
+TEST_F(ReferenceCheckRejects, AnObjectLitWithoutTheNormalMatrix) {
+    // The chapter's warning, made a test: on a non-uniformly scaled sphere, normals transformed
+    // by mat3(model) light it visibly wrong, and the check sees it.
+    ASSERT_FALSE(sceneNamed("sphere_normal_matrix_off").useNormalMatrix);
+    expectRejected("sphere_normal_matrix_off", [](Scene& s) { s.useNormalMatrix = true; });
+}
+
+TEST_F(ReferenceCheckRejects, FlatAgainstAPhongReferenceOnTheSphere) {
+    expectRejected("sphere_flat", [](Scene& s) { s.shading = ShadingModel::Phong; });
+}
+
+TEST_F(ReferenceCheckRejects, TheCubeAgainstASphereReference) {
+    Scene cube = sceneNamed("sphere_gouraud_view");
+    cube.mesh = MeshKind::Cube;
+    expectRejected(cube, sceneNamed("sphere_gouraud_view"));
 }
 
 TEST_F(ReferenceCheckRejects, AnImageUpsideDown) {
@@ -257,55 +279,14 @@ TEST_F(ReferenceCheckRejects, AnImageUpsideDown) {
     SceneRenderer renderer;
     Image actual = renderImage(renderer, scene);
     actual.flipRows();
-    const auto c = compareWithReference(actual, renderReference(scene, cubeVertices()));
+    const auto c = compareWithReference(actual, renderReference(scene));
     EXPECT_FALSE(withinSpine(c)) << describe(c);
 }
 
 TEST_F(ReferenceCheckRejects, ABlankImage) {
     const Scene scene = sceneNamed("phong_world");
     Image blank(scene.width, scene.height, {26, 26, 26, 255});  // the background colour only
-    const auto c = compareWithReference(blank, renderReference(scene, cubeVertices()));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
-}
-
-TEST_F(ReferenceCheckRejects, TheChaptersFormulaAgainstAGuardedReference) {
-    Scene scene = sceneNamed("specular_guard_off");
-    ASSERT_FALSE(scene.phong.specularGuard);
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.phong.specularGuard = true;
-    const auto c = compareWithReference(actual, renderReference(scene, cubeVertices()));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
-}
-
-TEST_F(ReferenceCheckRejects, AnObjectLitWithoutTheNormalMatrix) {
-    // The chapter's warning, made a test: on a non-uniformly scaled sphere, normals transformed
-    // by mat3(model) light it visibly wrong, and the check sees it.
-    Scene scene = sceneNamed("sphere_normal_matrix_off");
-    ASSERT_FALSE(scene.useNormalMatrix);
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.useNormalMatrix = true;
-    const auto c = compareWithReference(actual, renderReference(scene));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
-}
-
-TEST_F(ReferenceCheckRejects, FlatAgainstAPhongReferenceOnTheSphere) {
-    Scene scene = sceneNamed("sphere_flat");
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.shading = ShadingModel::Phong;
-    const auto c = compareWithReference(actual, renderReference(scene));
-    EXPECT_FALSE(withinSpine(c)) << describe(c);
-}
-
-TEST_F(ReferenceCheckRejects, TheCubeAgainstASphereReference) {
-    Scene scene = sceneNamed("sphere_gouraud_view");
-    scene.mesh = MeshKind::Cube;
-    SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    scene.mesh = MeshKind::Sphere;
-    const auto c = compareWithReference(actual, renderReference(scene));
+    const auto c = compareWithReference(blank, renderReference(scene));
     EXPECT_FALSE(withinSpine(c)) << describe(c);
 }
 
