@@ -187,10 +187,7 @@ TEST_F(LabE2E, AKeyChangesAPanelValueAndTheImage) {
     ASSERT_TRUE(gouraud.has_value());
     EXPECT_GT(compareImages(*phong, *gouraud).maxDiff, 20);
     // And it is exactly what `render --shading gouraud` draws.
-    auto gouraudFlags = flags;
-    gouraudFlags.push_back("--shading");
-    gouraudFlags.push_back("gouraud");
-    expectMatchesRender(*gouraud, gouraudFlags, dir_, "gouraud");
+    expectMatchesRender(*gouraud, withSize("400x300", {"--shading", "gouraud"}), dir_, "gouraud");
     quitWithEsc();
 }
 
@@ -203,10 +200,8 @@ TEST_F(LabE2E, AClickOnThePanelChangesTheShadingModel) {
     ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
-    auto gouraudFlags = flags;
-    gouraudFlags.push_back("--shading");
-    gouraudFlags.push_back("gouraud");
-    expectMatchesRender(*shot, gouraudFlags, dir_, "click-gouraud");
+    expectMatchesRender(*shot, withSize("640x480", {"--shading", "gouraud"}), dir_,
+                        "click-gouraud");
     quitWithEsc();
 }
 
