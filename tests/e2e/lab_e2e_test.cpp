@@ -1,5 +1,7 @@
 // The lab in a real window under Xvfb, driven by real X input events.
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -267,6 +269,37 @@ TEST_F(LabE2E, TheNormalMatrixSwitchShowsTheChaptersDistortionOnTheSphere) {
     off.push_back("off");
     expectMatchesRender(*without, off, dir_, "normal-matrix-off");
     expectWindowShows(*without, "window-normal-matrix-off");
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, TheCopiedCommandReproducesTheViewAfterFlying) {
+    start("copy", withSize("400x300", {"--hide-panel"}));
+    ASSERT_TRUE(lab_->xdotool({"keydown", "w"}));
+    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(lab_->xdotool({"keyup", "w"}));
+    rightDrag(200, 150, 260, 120);
+    ASSERT_TRUE(lab_->xdotool({"key", "3"}));  // blinn
+    ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    // The lab prints what it put on the clipboard; run exactly that, to another file.
+    const std::string output = lab_->output();
+    const std::string marker = "phonglab: copied phonglab render ";
+    const auto at = output.find(marker);
+    ASSERT_NE(at, std::string::npos) << output;
+    std::istringstream line(
+        output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
+    std::vector<std::string> args = {"render"};
+    for (std::string word; line >> word;) args.push_back(word);
+    ASSERT_GE(args.size(), 3u);
+    ASSERT_EQ(args[1], "-o");
+    args[2] = (dir_ / "copied.png").string();
+    EXPECT_NE(std::find(args.begin(), args.end(), "--camera"), args.end()) << "the camera moved";
+    const auto r = test::runPhonglab(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const ImageDifference d = compareImages(*shot, readPng(dir_ / "copied.png"));
+    if (d.maxDiff > 0) test::writeArtifacts("lab-copied", *shot, readPng(dir_ / "copied.png"));
+    EXPECT_EQ(d.maxDiff, 0) << "at " << d.worstX << "," << d.worstY;
     quitWithEsc();
 }
 
