@@ -11,7 +11,7 @@ PACKAGES=(
   # the GL driver: Mesa's EGL and llvmpipe for machines without a GPU
   libegl-mesa0 libgl1-mesa-dri libgbm1
   # the lab's end-to-end test: a virtual X server, real input events, window capture
-  xvfb xauth xdotool x11-utils imagemagick
+  xvfb xauth xdotool x11-utils imagemagick xclip
 )
 
 missing=()

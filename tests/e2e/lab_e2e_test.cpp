@@ -291,6 +291,12 @@ TEST_F(LabE2E, TheCopiedCommandReproducesTheViewAfterFlying) {
         output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
     std::vector<std::string> args = {"render"};
     for (std::string word; line >> word;) args.push_back(word);
+    // And the clipboard holds the same line (X's CLIPBOARD selection, owned by the lab window).
+    const auto clip = test::runProcess("/usr/bin/xclip", {"-o", "-selection", "clipboard"},
+                                       {"DISPLAY=" + x_.display()});
+    ASSERT_EQ(clip.exitCode, 0) << clip.err;
+    EXPECT_EQ(clip.out.rfind("phonglab render -o phonglab.png", 0), 0u) << clip.out;
+    EXPECT_NE(output.find(clip.out), std::string::npos) << clip.out;
     ASSERT_GE(args.size(), 3u);
     ASSERT_EQ(args[1], "-o");
     args[2] = (dir_ / "copied.png").string();
