@@ -38,6 +38,10 @@ void CameraController::rebuild() {
     }
 }
 
+void CameraController::setFov(float degrees) {
+    camera_.fovDegrees = degrees;
+}
+
 void CameraController::setMode(CameraMode m) {
     if (m == mode_) return;
     mode_ = m;

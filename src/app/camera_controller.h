@@ -48,6 +48,9 @@ class CameraController {
     float yawDegrees() const { return yaw_; }
     float pitchDegrees() const { return pitch_; }
 
+    // Sets the field of view as given (a scene may start wider than the wheel's 1..90 range).
+    void setFov(float degrees);
+
     // Resets to another camera (e.g. the chapter's defaults).
     void reset(const Camera& c);
 

@@ -155,14 +155,11 @@ class Lab {
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------
-            Scene frame = state_.scene;
-            frame.width = fbWidth;
-            frame.height = fbHeight;
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             gpuTimer_.begin();
-            renderer_.draw(frame, fbWidth, fbHeight);
+            renderer_.draw(state_.scene);
             gpuTimer_.end();
-            if (requests.screenshot) saveScreenshot(frame);
+            if (requests.screenshot) saveScreenshot(state_.scene);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             window_.swapBuffers();
@@ -187,13 +184,8 @@ class Lab {
   private:
     void updateCamera(const InputEvents& e, double dt, bool keyboardFree, bool mouseFree) {
         camera_.setMode(state_.cameraMode);
-        // The panel may have changed the fov; the camera keeps it unless the wheel changes it.
-        Camera c = camera_.camera();
-        if (c.fovDegrees != state_.scene.camera.fovDegrees) {
-            c.fovDegrees = state_.scene.camera.fovDegrees;
-            camera_.reset(c);
-            camera_.setMode(state_.cameraMode);
-        }
+        // The panel may have changed the fov; the wheel changes it from there.
+        camera_.setFov(state_.scene.camera.fovDegrees);
         if (camera_.update(cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode),
                            dt)) {
             state_.scene.camera = camera_.camera();

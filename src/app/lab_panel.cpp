@@ -143,10 +143,12 @@ void viewSection(LabState& s, const PanelContext& c) {
 
 void statsSection(const LabStats& st) {
     if (!ImGui::CollapsingHeader("Stats")) return;
-    ImGui::Text("frame %.2f ms CPU, %s GPU, %.0f fps", st.cpuFrameMs,
-                st.gpuFrameMs >= 0.0 ? (std::to_string(st.gpuFrameMs).substr(0, 5) + " ms").c_str()
-                                     : "? ms",
-                st.fps);
+    if (st.gpuFrameMs >= 0.0) {
+        ImGui::Text("frame %.2f ms CPU, %.3f ms GPU, %.0f fps", st.cpuFrameMs, st.gpuFrameMs,
+                    st.fps);
+    } else {
+        ImGui::Text("frame %.2f ms CPU, ? ms GPU, %.0f fps", st.cpuFrameMs, st.fps);
+    }
     if (st.renderer.find("llvmpipe") != std::string::npos) {
         // llvmpipe rasterizes when it flushes, outside the queries' span.
         ImGui::TextDisabled("(llvmpipe: GPU time excludes its rasterization)");
@@ -169,12 +171,21 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
         }
         return d;
     }();
+    // Each mesh's distinct normals, found once: the panel asks every frame, and the sphere's
+    // 2880 vertices share a few hundred normals.
+    static const std::array<std::vector<glm::vec3>, kMeshKindNames.size()> meshNormals = [] {
+        std::array<std::vector<glm::vec3>, kMeshKindNames.size()> all;
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            for (const Vertex& v : meshVertices(static_cast<MeshKind>(k))) {
+                if (std::find(all[k].begin(), all[k].end(), v.normal) == all[k].end()) {
+                    all[k].push_back(v.normal);
+                }
+            }
+        }
+        return all;
+    }();
     const glm::mat4 model = modelMatrix(scene.object);
-    const auto mesh = meshVertices(scene.mesh);
-    std::vector<glm::vec3> normals;
-    normals.reserve(mesh.size());
-    for (const Vertex& v : mesh) normals.push_back(v.normal);
-    return {maxNormalAngleErrorDegrees(model, normals),
+    return {maxNormalAngleErrorDegrees(model, meshNormals[static_cast<std::size_t>(scene.mesh)]),
             maxNormalAngleErrorDegrees(model, directions)};
 }
 

@@ -9,7 +9,6 @@
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
 #include "cli/usage_error.h"
-#include "cli/value_parsing.h"
 #include "gl/gl_error.h"
 #include "platform/headless_context.h"
 #include "render/offscreen_target.h"
@@ -58,11 +57,11 @@ int runBench(const BenchArgs& args) {
 
     // glFinish makes each sample the whole frame's GPU work, not just the time to queue it.
     const FrameStats render = timeFrames(args.frames, [&] {
-        renderer.draw(scene, scene.width, scene.height);
+        renderer.draw(scene);
         glFinish();
     });
     const FrameStats readback = timeFrames(args.frames, [&] {
-        renderer.draw(scene, scene.width, scene.height);
+        renderer.draw(scene);
         target.readbackInto(pixels);
     });
     FrameStats floor;
@@ -118,14 +117,7 @@ int runBench(const BenchArgs& args) {
 CommandRunner addBenchCommand(CLI::App& app) {
     auto args = std::make_shared<BenchArgs>();
     CLI::App* cmd = app.add_subcommand("bench", "Time headless frames of the scene");
-    cmd->add_option_function<std::string>(
-        "--frames",
-        [args](const std::string& v) {
-            const auto n = parseWholeNumber(v, 1, 100000);
-            if (!n) throw UsageError("--frames", v, "a whole number 1..100000");
-            args->frames = static_cast<int>(*n);
-        },
-        "frames to time (default 200)");
+    addWholeNumberOption(*cmd, "--frames", args->frames, 1, 100000, "frames to time (default 200)");
     cmd->add_flag("--floor", args->floor, "also time a frame that only clears and reads back");
     cmd->add_flag("--json", args->json, "print the figures as one JSON object");
     addSceneFlags(*cmd, args->scene);

@@ -11,7 +11,11 @@ namespace phonglab {
 using CommandRunner = std::function<int()>;
 CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addBenchCommand(CLI::App& app);
-// The lab is the default command: it also runs when no subcommand is given (`is_default`).
-CommandRunner addLabCommand(CLI::App& app, CLI::App*& subcommand);
+// The lab is also what main runs when no subcommand is given.
+CommandRunner addLabCommand(CLI::App& app);
+
+// A whole-number option in [lo, hi] stored into target; anything else is a UsageError naming it.
+void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,
+                          const std::string& help);
 
 }  // namespace phonglab

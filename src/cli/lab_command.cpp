@@ -4,8 +4,6 @@
 #include "app/lab_app.h"
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
-#include "cli/usage_error.h"
-#include "cli/value_parsing.h"
 
 namespace phonglab {
 
@@ -20,24 +18,18 @@ struct LabArgs {
 };
 }  // namespace
 
-CommandRunner addLabCommand(CLI::App& app, CLI::App*& subcommand) {
+CommandRunner addLabCommand(CLI::App& app) {
     auto args = std::make_shared<LabArgs>();
-    subcommand = app.add_subcommand(
+    CLI::App* cmd = app.add_subcommand(
         "lab", "Open the interactive lab window (the default when no command is given)");
-    CLI::App* cmd = subcommand;
     addSceneFlags(*cmd, args->scene);
     cmd->add_flag("--hide-panel", args->hidePanel, "start with the panel hidden (Tab toggles it)");
     cmd->add_flag("--animate", args->animate,
                   "start the light moving on exercise 1's path (from --time, else 0)");
     cmd->add_flag("--msaa", args->msaa, "make the window with 4x MSAA (switchable in the panel)");
     cmd->add_flag("--no-vsync", args->noVsync, "start with vsync off");
-    cmd->add_option_function<std::string>(
-        "--frames",
-        [args](const std::string& v) {
-            const auto n = parseWholeNumber(v, 1, 1000000);
-            if (!n) throw UsageError("--frames", v, "a whole number 1..1000000");
-            args->frames = static_cast<int>(*n);
-        },
+    addWholeNumberOption(
+        *cmd, "--frames", args->frames, 1, 1000000,
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");
     cmd->footer(
         "--size sets the window's initial size. Without a display this exits 1: use "

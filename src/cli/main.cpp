@@ -24,13 +24,28 @@ int main(int argc, char** argv) {
     const CommandRunner render = addRenderCommand(app);
     const CommandRunner bench = addBenchCommand(app);
 #ifdef PHONGLAB_HAVE_LAB
-    CLI::App* labCommand = nullptr;
-    const CommandRunner lab = addLabCommand(app, labCommand);
+    const CommandRunner lab = addLabCommand(app);
 #endif
 
-    std::string commandName = "phonglab";
+    // Messages start with the command that was given ("phonglab render: ..."); with none given,
+    // parse errors are the top level's and everything after parsing is the lab's.
+    bool parsed = false;
+    auto where = [&] {
+        const auto used = app.get_subcommands();
+        if (!used.empty()) return "phonglab " + used[0]->get_name();
+        return std::string(parsed ? "phonglab lab" : "phonglab");
+    };
     try {
         app.parse(argc, argv);
+        parsed = true;
+        if (app.got_subcommand("render")) return render();
+        if (app.got_subcommand("bench")) return bench();
+#ifdef PHONGLAB_HAVE_LAB
+        return lab();
+#else
+        std::cout << app.help();
+        return 0;
+#endif
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
@@ -38,38 +53,13 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        const auto used = app.get_subcommands();
-        const std::string where = used.empty() ? "phonglab" : "phonglab " + used[0]->get_name();
-        std::cerr << where << ": " << e.what() << " (see " << where << " --help)\n";
+        std::cerr << where() << ": " << e.what() << " (see " << where() << " --help)\n";
         return kExitUsage;
     } catch (const UsageError& e) {
-        const auto used = app.get_subcommands();
-        const std::string where = used.empty() ? "phonglab" : "phonglab " + used[0]->get_name();
-        std::cerr << where << ": " << e.what() << '\n';
-        return kExitUsage;
-    }
-
-    try {
-        if (app.got_subcommand("render")) {
-            commandName = "phonglab render";
-            return render();
-        }
-        if (app.got_subcommand("bench")) {
-            commandName = "phonglab bench";
-            return bench();
-        }
-#ifdef PHONGLAB_HAVE_LAB
-        commandName = "phonglab lab";
-        return lab();
-#else
-        std::cout << app.help();
-        return 0;
-#endif
-    } catch (const UsageError& e) {
-        std::cerr << commandName << ": " << e.what() << '\n';
+        std::cerr << where() << ": " << e.what() << '\n';
         return kExitUsage;
     } catch (const std::exception& e) {
-        std::cerr << commandName << ": " << e.what() << '\n';
+        std::cerr << where() << ": " << e.what() << '\n';
         return kExitRuntime;
     }
 }

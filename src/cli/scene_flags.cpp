@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "cli/commands.h"
 #include "cli/usage_error.h"
 #include "cli/value_parsing.h"
 
@@ -69,6 +70,22 @@ void declare(CLI::App& app, SceneFlags& flags, const std::string& name, const st
 }
 
 }  // namespace
+
+void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,
+                          const std::string& help) {
+    cmd.add_option_function<std::string>(
+           name,
+           [&target, name, lo, hi](const std::string& v) {
+               const auto n = parseWholeNumber(v, lo, hi);
+               if (!n) {
+                   throw UsageError(
+                       name, v, "a whole number " + std::to_string(lo) + ".." + std::to_string(hi));
+               }
+               target = static_cast<int>(*n);
+           },
+           help)
+        ->type_name("N");
+}
 
 void addSceneFlags(CLI::App& app, SceneFlags& flags) {
     using namespace limits;

@@ -134,9 +134,10 @@ std::vector<PreparedTriangle> prepareObject(const Scene& scene, const LightingFr
     return out;
 }
 
-std::vector<PreparedTriangle> prepareLightCube(const Scene& scene, std::span<const Vertex> cube) {
+std::vector<PreparedTriangle> prepareLightCube(const LightingFrame& f,
+                                               std::span<const Vertex> cube) {
     std::vector<PreparedTriangle> out;
-    const glm::dmat4 model(lightCubeModelMatrix(scene));
+    const glm::dmat4 model(f.lightCubeModel);
     for (std::size_t t = 0; t * 3 + 2 < cube.size(); ++t) {
         PreparedTriangle tri{};
         for (int k = 0; k < 3; ++k) {
@@ -193,7 +194,7 @@ ReferenceImage renderReference(const Scene& scene, std::span<const Vertex> objec
     const LightingFrame f = lightingFrame(scene);
     std::vector<TriangleGroup> groups;
     groups.push_back(bounded(prepareObject(scene, f, object)));
-    if (scene.showLightCube) groups.push_back(bounded(prepareLightCube(scene, cubeVertices())));
+    if (scene.showLightCube) groups.push_back(bounded(prepareLightCube(f, cubeVertices())));
 
     ReferenceImage out{
         Image(scene.width, scene.height, toPixel(scene.background)),

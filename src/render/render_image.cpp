@@ -9,7 +9,7 @@ namespace phonglab {
 Image renderImage(SceneRenderer& renderer, const Scene& scene) {
     OffscreenTarget target(scene.width, scene.height);
     target.bind();
-    renderer.draw(scene, scene.width, scene.height);
+    renderer.draw(scene);
     gl::checkGlError("drawing the scene");
     Image img = target.readback();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

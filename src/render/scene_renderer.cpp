@@ -96,13 +96,10 @@ void SceneRenderer::compileAll() {
     lightCubeProgram();
 }
 
-void SceneRenderer::draw(const Scene& scene, int width, int height) {
-    Scene sized = scene;
-    sized.width = width;
-    sized.height = height;
-    const LightingFrame f = lightingFrame(sized);
+void SceneRenderer::draw(const Scene& scene) {
+    const LightingFrame f = lightingFrame(scene);
 
-    glViewport(0, 0, width, height);
+    glViewport(0, 0, scene.width, scene.height);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (options_.cullBackFaces) {
@@ -137,7 +134,7 @@ void SceneRenderer::draw(const Scene& scene, int width, int height) {
     if (scene.showLightCube) {
         gl::ShaderProgram& light = lightCubeProgram();
         light.use();
-        light.set("model", lightCubeModelMatrix(sized));
+        light.set("model", f.lightCubeModel);
         light.set("view", f.view);
         light.set("projection", f.projection);
         light.set("lightColor", scene.light.color);

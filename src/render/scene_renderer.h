@@ -26,9 +26,9 @@ class SceneRenderer {
     explicit SceneRenderer(ShaderLibrary shaders = ShaderLibrary::fromEnvironment(),
                            RendererOptions options = {});
 
-    // Clears and draws the scene into the bound framebuffer's (0, 0, width, height) viewport.
-    // The aspect ratio comes from width/height, not from scene.width/height.
-    void draw(const Scene& scene, int width, int height);
+    // Clears and draws the scene into the bound framebuffer's (0, 0, scene.width, scene.height)
+    // viewport; the aspect ratio comes from the same size.
+    void draw(const Scene& scene);
 
     // Builds every shader variant now, so that errors surface before any drawing.
     void compileAll();

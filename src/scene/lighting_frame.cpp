@@ -12,6 +12,7 @@ LightingFrame lightingFrame(const Scene& scene) {
     const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
     f.projection = projectionMatrix(scene.camera, aspect);
     f.lightPosWorld = effectiveLightPosition(scene);
+    f.lightCubeModel = lightCubeModelMatrix(f.lightPosWorld);
     if (scene.space == LightingSpace::View) {
         f.toLighting = f.view * f.model;
         f.lightPos = glm::vec3(f.view * glm::vec4(f.lightPosWorld, 1.0f));

@@ -21,6 +21,8 @@ struct LightingFrame {
     glm::vec3 lightPos{0.0f};  // in lighting space
     glm::vec3 viewPos{0.0f};   // in lighting space: the camera (world) or the origin (view)
     glm::vec3 lightPosWorld{0.0f};
+    // The light source's cube: translate(lightPosWorld) * scale(kLightCubeScale).
+    glm::mat4 lightCubeModel{1.0f};
 };
 
 LightingFrame lightingFrame(const Scene& scene);

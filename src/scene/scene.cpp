@@ -14,8 +14,8 @@ glm::mat4 modelMatrix(const ObjectTransform& t) {
     return glm::scale(m, t.scale);
 }
 
-glm::mat4 lightCubeModelMatrix(const Scene& s) {
-    const glm::mat4 m = glm::translate(glm::mat4(1.0f), effectiveLightPosition(s));
+glm::mat4 lightCubeModelMatrix(const glm::vec3& lightPosition) {
+    const glm::mat4 m = glm::translate(glm::mat4(1.0f), lightPosition);
     return glm::scale(m, glm::vec3(kLightCubeScale));
 }
 

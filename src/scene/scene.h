@@ -57,7 +57,7 @@ inline constexpr float kLightCubeScale = 0.2f;
 
 // The matrices a scene implies; both renderers use these and nothing else.
 glm::mat4 modelMatrix(const ObjectTransform& t);
-glm::mat4 lightCubeModelMatrix(const Scene& s);
+glm::mat4 lightCubeModelMatrix(const glm::vec3& lightPosition);
 glm::mat4 viewMatrix(const Camera& c);
 glm::mat4 projectionMatrix(const Camera& c, float aspect);
 // The light's position after exercise 1's animation, if the scene has a time.
