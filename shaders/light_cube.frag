@@ -1,9 +1,10 @@
 #version 330 core
-// The light source's cube is drawn unlit, in the light's colour.
-uniform vec3 lightColor;
+// The light source's cube is drawn unlit, in the light's colour (the object block's material).
+#include "lighting.glsl"
+#include "blocks.glsl"
 
 out vec4 FragColor;
 
 void main() {
-    FragColor = vec4(lightColor, 1.0);
+    FragColor = vec4(object.material.color, 1.0);
 }

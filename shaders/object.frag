@@ -1,7 +1,9 @@
 #version 330 core
-// The lit object's fragment stage: the chapter's default.frag.
-// Variant defines (set by the renderer): GOURAUD, USE_BLINN (true or false).
+// The lit object's fragment stage: the chapter's default.frag, summed over the lights.
+// Variant defines (set by the renderer): EVALUATE_VERTEX; TERM_OUTPUT and TERM_LIGHT write one
+// term of one light instead of the colour (a float target's test and debug view).
 #include "lighting.glsl"
+#include "blocks.glsl"
 
 in VertexData {
     vec3 fragPos;
@@ -9,20 +11,17 @@ in VertexData {
     vec3 lightingColor;
 } fsIn;
 
-uniform vec3 objectColor;
-uniform vec3 lightColor;
-uniform vec3 lightPos;
-uniform vec3 viewPos;
-uniform PhongParams phong;
-
 out vec4 FragColor;
 
 void main() {
-#ifdef GOURAUD
+#if defined(TERM_OUTPUT)
+    LightTerms t = lightTerms(frame.lights[TERM_LIGHT], object.material, fsIn.fragPos,
+                              fsIn.normal, frame.viewPos, shadingRules());
+    FragColor = vec4(termValue(t, frame.lights[TERM_LIGHT].color, TERM_OUTPUT), 1.0);
+#elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
-    FragColor = vec4(fsIn.lightingColor * objectColor, 1.0);
+    FragColor = vec4(fsIn.lightingColor * object.material.color, 1.0);
 #else
-    ShadingVectors v = vectorsAt(fsIn.fragPos, fsIn.normal, lightPos, viewPos);
-    FragColor = vec4(lightContribution(phong, v, lightColor, USE_BLINN) * objectColor, 1.0);
+    FragColor = vec4(lightsContribution(fsIn.fragPos, fsIn.normal) * object.material.color, 1.0);
 #endif
 }

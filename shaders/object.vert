@@ -1,21 +1,11 @@
 #version 330 core
-// The lit object's vertex stage: the chapter's default.vert, for every shading model.
-// Variant defines (set by the renderer): VIEW_SPACE, GOURAUD.
+// The lit object's vertex stage: the chapter's default.vert, for every shading variant.
+// Variant defines (set by the renderer): VIEW_SPACE, EVALUATE_VERTEX, FACE_NORMALS.
 #include "lighting.glsl"
+#include "blocks.glsl"
 
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
-
-uniform mat4 model;
-uniform mat4 view;
-uniform mat4 projection;
-// transpose(inverse(mat3(model))), or of view * model in view space: computed once on the CPU.
-uniform mat3 normalMatrix;
-// In the lighting space: world, or view (where the viewer sits at the origin).
-uniform vec3 lightPos;
-uniform vec3 viewPos;
-uniform vec3 lightColor;
-uniform PhongParams phong;
 
 out VertexData {
     vec3 fragPos;        // the chapter's FragPos, in the lighting space
@@ -24,18 +14,17 @@ out VertexData {
 } vsOut;
 
 void main() {
-    vec4 worldPos = model * vec4(aPos, 1.0);
+    vec4 worldPos = object.model * vec4(aPos, 1.0);
 #ifdef VIEW_SPACE
-    vsOut.fragPos = vec3(view * worldPos);
+    vsOut.fragPos = vec3(frame.view * worldPos);
 #else
     vsOut.fragPos = vec3(worldPos);
 #endif
-    vsOut.normal = normalMatrix * aNormal;
-#ifdef GOURAUD
-    ShadingVectors v = vectorsAt(vsOut.fragPos, vsOut.normal, lightPos, viewPos);
-    vsOut.lightingColor = lightContribution(phong, v, lightColor, false);
+    vsOut.normal = object.normalMatrix * aNormal;
+#if defined(EVALUATE_VERTEX) && !defined(FACE_NORMALS)
+    vsOut.lightingColor = lightsContribution(vsOut.fragPos, vsOut.normal);
 #else
-    vsOut.lightingColor = vec3(0.0);
+    vsOut.lightingColor = vec3(0.0);  // face normals: the geometry stage lights the vertices
 #endif
-    gl_Position = projection * view * worldPos;
+    gl_Position = frame.projection * frame.view * worldPos;
 }

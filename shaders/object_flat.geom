@@ -1,6 +1,10 @@
 #version 330 core
-// Flat shading: one normal per triangle, the cross product of its edges in the lighting space.
+// Face normals: one normal per triangle, the cross product of its edges in the lighting space.
 // It needs no normal attribute and no normal matrix: the positions are already transformed.
+// Under vertex evaluation the three vertices are lit here, with the face normal.
+#include "lighting.glsl"
+#include "blocks.glsl"
+
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 
@@ -22,7 +26,11 @@ void main() {
     for (int i = 0; i < 3; ++i) {
         gsOut.fragPos = gsIn[i].fragPos;
         gsOut.normal = faceNormal;
+#ifdef EVALUATE_VERTEX
+        gsOut.lightingColor = lightsContribution(gsIn[i].fragPos, faceNormal);
+#else
         gsOut.lightingColor = gsIn[i].lightingColor;
+#endif
         gl_Position = gl_in[i].gl_Position;
         EmitVertex();
     }

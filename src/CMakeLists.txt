@@ -2,13 +2,19 @@
 
 # The pure C++ core: lighting equations, CPU reference, scene, geometry, images. No GL here.
 add_library(phonglab_core STATIC
-  lighting/shading_model.cpp
-  lighting/phong_terms.cpp
+  lighting/shading.cpp
+  lighting/light_terms.cpp
   lighting/normal_matrix.cpp
   lighting/light_animation.cpp
-  lighting/reference_renderer.cpp
   scene/scene.cpp
   scene/lighting_frame.cpp
+  scene/value_parsing.cpp
+  scene/parameter.cpp
+  scene/scene_schema.cpp
+  scene/scene_flags.cpp
+  scene/scene_json.cpp
+  reference/reference_renderer.cpp
+  io/scene_file.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
@@ -19,10 +25,13 @@ add_library(phonglab_core STATIC
   image/image_compare.cpp
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phonglab_core PUBLIC phonglab_glm PRIVATE phonglab_stb phonglab_warnings)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json
+                                    PRIVATE phonglab_stb phonglab_warnings)
 
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert
   ${PROJECT_SOURCE_DIR}/shaders/object_flat.geom
   ${PROJECT_SOURCE_DIR}/shaders/object.frag
@@ -39,6 +48,7 @@ add_library(phonglab_gl STATIC
   platform/headless_context.cpp
   render/shader_library.cpp
   render/offscreen_target.cpp
+  render/uniform_blocks.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
   ${PHONGLAB_EMBEDDED})
@@ -47,13 +57,11 @@ target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfi
 
 # The command line: flag parsing is a library so the tests can call it without a process.
 add_library(phonglab_cli STATIC
-  cli/value_parsing.cpp
   cli/scene_flags.cpp
+  cli/suggest.cpp
   cli/render_command.cpp
   cli/bench_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
-find_package(nlohmann_json REQUIRED)
-target_link_libraries(phonglab_cli PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(phonglab cli/main.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_cli phonglab_warnings)

@@ -5,14 +5,16 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(phonglab_app STATIC
   camera_controller.cpp
   key_bindings.cpp
+  widget_layout.cpp
   lab_panel.cpp
   lab_app.cpp
   ../platform/lab_window.cpp
-  ../gl/gpu_timer.cpp
-  ../cli/lab_command.cpp)
-target_link_libraries(phonglab_app PUBLIC phonglab_cli PkgConfig::GLFW PkgConfig::IMGUI
+  ../gl/gpu_timer.cpp)
+# The lab edits a Scene and draws it; it knows nothing of the command line.
+target_link_libraries(phonglab_app PUBLIC phonglab_gl PkgConfig::GLFW PkgConfig::IMGUI
                                    PRIVATE phonglab_warnings ${CMAKE_DL_LIBS})
 target_include_directories(phonglab_app SYSTEM PRIVATE /usr/include/imgui/backends)
 
+target_sources(phonglab PRIVATE ../cli/lab_command.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_app)
 target_compile_definitions(phonglab PRIVATE PHONGLAB_HAVE_LAB)

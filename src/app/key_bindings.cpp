@@ -10,7 +10,7 @@
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 21> table = {{
+    static constexpr std::array<KeyBinding, 22> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -23,14 +23,15 @@ std::span<const KeyBinding> keyBindings() {
         {"V", "lighting space: world / view"},
         {"N", "use the normal matrix on / off"},
         {"G", "specular guard on / off"},
-        {"L", "show / hide the light cube"},
+        {"L", "show / hide the light cubes"},
         {"P", "light animation: play / pause"},
         {"R", "reset to the chapter's defaults"},
         {"Tab", "show / hide the panel"},
         {"F1", "this help"},
         {"F12", "screenshot of the 3D view"},
-        {"M", "mesh: cube / sphere"},
+        {"M", "mesh of every object: cube / sphere"},
         {"K", "copy the `phonglab render` command"},
+        {"Ctrl+S", "save the scene to phonglab-DATE-TIME.json"},
         {"Esc", "quit"},
     }};
     return table;
@@ -46,32 +47,37 @@ void resetToChapterDefaults(LabState& state) {
     state.wireframe = false;
 }
 
-bool applyKeyPress(int key, LabState& s, LabRequests& r) {
+namespace {
+void shorthand(LabState& s, int index) {
+    applyShorthand(s.scene.shading, kShadingShorthands[static_cast<std::size_t>(index)]);
+}
+}  // namespace
+
+bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
+    if ((mods & GLFW_MOD_CONTROL) != 0) {
+        if (key != GLFW_KEY_S) return false;
+        r.saveScene = true;
+        return true;
+    }
+    Shading& sh = s.scene.shading;
     switch (key) {
         case GLFW_KEY_1:
-            s.scene.shading = ShadingModel::Phong;
-            return true;
         case GLFW_KEY_2:
-            s.scene.shading = ShadingModel::Gouraud;
-            return true;
         case GLFW_KEY_3:
-            s.scene.shading = ShadingModel::Blinn;
-            return true;
         case GLFW_KEY_4:
-            s.scene.shading = ShadingModel::Flat;
+            shorthand(s, key - GLFW_KEY_1);
             return true;
         case GLFW_KEY_V:
-            s.scene.space =
-                s.scene.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
+            sh.space = sh.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
             return true;
         case GLFW_KEY_N:
-            s.scene.useNormalMatrix = !s.scene.useNormalMatrix;
+            sh.normalMatrix = !sh.normalMatrix;
             return true;
         case GLFW_KEY_G:
-            s.scene.phong.specularGuard = !s.scene.phong.specularGuard;
+            sh.specularGuard = !sh.specularGuard;
             return true;
         case GLFW_KEY_L:
-            s.scene.showLightCube = !s.scene.showLightCube;
+            s.scene.lightCubes = !s.scene.lightCubes;
             return true;
         case GLFW_KEY_P:
             s.animation.playing = !s.animation.playing;
@@ -80,9 +86,12 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r) {
         case GLFW_KEY_C:
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;
             return true;
-        case GLFW_KEY_M:
-            s.scene.mesh = s.scene.mesh == MeshKind::Cube ? MeshKind::Sphere : MeshKind::Cube;
+        case GLFW_KEY_M: {
+            const MeshKind next = s.scene.objects[0].mesh == MeshKind::Cube ? MeshKind::Sphere
+                                                                           : MeshKind::Cube;
+            for (Object& o : s.scene.objects) o.mesh = next;
             return true;
+        }
         case GLFW_KEY_K:
             r.copyCommand = true;
             return true;

@@ -18,7 +18,8 @@ std::span<const KeyBinding> keyBindings();
 
 // Applies a one-shot key press (a GLFW key code) to the state; false if the key means nothing.
 // Held keys (W/A/S/D, Space, Ctrl, Shift) are read by the camera each frame instead.
-bool applyKeyPress(int glfwKey, LabState& state, LabRequests& requests);
+// `mods` are GLFW's modifier bits: Ctrl+S saves the scene.
+bool applyKeyPress(int glfwKey, LabState& state, LabRequests& requests, int mods = 0);
 
 // Restores the chapter's defaults for everything a learner can change, keeping the window size.
 void resetToChapterDefaults(LabState& state);

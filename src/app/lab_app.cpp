@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -22,13 +24,14 @@
 #include "app/key_bindings.h"
 #include "app/lab_panel.h"
 #include "app/lab_state.h"
-#include "cli/scene_flags.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
 #include "image/png_io.h"
+#include "io/scene_file.h"
 #include "platform/lab_window.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
+#include "scene/scene_flags.h"
 #include "util/frame_stats.h"
 
 namespace phonglab {
@@ -57,17 +60,25 @@ class ImGuiSession {
     ImGuiSession& operator=(const ImGuiSession&) = delete;
 };
 
-std::filesystem::path screenshotPath() {
+// phonglab-DATE-TIME.EXT in the current folder, never one that exists already.
+std::filesystem::path stampedPath(const std::string& extension) {
     const std::time_t now = std::time(nullptr);
     std::tm local{};
     localtime_r(&now, &local);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-    std::filesystem::path p = std::string("phonglab-") + stamp + ".png";
+    std::filesystem::path p = std::string("phonglab-") + stamp + extension;
     for (int n = 2; std::filesystem::exists(p); ++n) {
-        p = std::string("phonglab-") + stamp + "-" + std::to_string(n) + ".png";
+        p = std::string("phonglab-") + stamp + "-" + std::to_string(n) + extension;
     }
     return std::filesystem::absolute(p);
+}
+
+// The window is the view plus the panel's column, so that the view is the --size asked for.
+WindowConfig windowConfig(const LabOptions& o) {
+    const int panel = o.hidePanel ? 0 : static_cast<int>(kPanelWidth);
+    return {o.scene.width + panel, o.scene.height, "phonglab — basic lighting", o.msaa,
+            o.frames > 0 ? false : o.vsync};
 }
 
 CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree, bool mouseFree,
@@ -96,8 +107,7 @@ class Lab {
   public:
     explicit Lab(const LabOptions& o)
         : options_(o),
-          window_(WindowConfig{o.scene.width, o.scene.height, "phonglab — basic lighting", o.msaa,
-                               o.frames > 0 ? false : o.vsync}),
+          window_(windowConfig(o)),
           imgui_(window_),
           camera_(o.scene.camera) {
         state_.scene = o.scene;
@@ -112,6 +122,7 @@ class Lab {
         stats_.version = gl::versionString();
         softwareRenderer_ = stats_.renderer.find("llvmpipe") != std::string::npos ||
                             stats_.renderer.find("softpipe") != std::string::npos;
+        if (const char* f = std::getenv("PHONGLAB_LAYOUT_FILE")) layoutFile_ = f;
     }
 
     int run() {
@@ -127,8 +138,10 @@ class Lab {
                 last = Clock::now();
                 continue;
             }
-            // The scene's size is the view's: the copied command reproduces what is on screen.
-            state_.scene.width = fbWidth;
+            // The view is the window less the panel's column; the scene's size is the view's,
+            // so the copied command and F12 reproduce what is on screen.
+            const int panel = state_.view.showPanel ? static_cast<int>(kPanelWidth) : 0;
+            state_.scene.width = std::max(1, fbWidth - panel);
             state_.scene.height = fbHeight;
             const auto now = Clock::now();
             const double dt = std::chrono::duration<double>(now - last).count();
@@ -141,24 +154,34 @@ class Lab {
             const ImGuiIO& io = ImGui::GetIO();
             LabRequests requests;
             if (!io.WantCaptureKeyboard) {
-                for (int key : events.keysPressed) applyKeyPress(key, state_, requests);
+                for (std::size_t i = 0; i < events.keysPressed.size(); ++i) {
+                    applyKeyPress(events.keysPressed[i], state_, requests, events.keyMods[i]);
+                }
             }
             // Keys fly the camera only while the pointer is over the 3D view and no panel field
             // has the keyboard: Ctrl+click on a slider, or typing, never moves the view.
-            updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse,
+            // Ctrl+S saves; it must not also fly the camera down and back.
+            const bool ctrl = window_.keyDown(GLFW_KEY_LEFT_CONTROL) ||
+                              window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
+            const bool saving = ctrl && window_.keyDown(GLFW_KEY_S);
+            updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
                          !io.WantCaptureMouse);
             updateAnimation(dt);
+            layout_.clear();
             if (state_.view.showPanel) {
-                drawPanel(state_, stats_, requests, PanelContext{window_.hasMsaa()});
+                drawPanel(state_, stats_, requests,
+                          PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_});
             }
             drawHelpOverlay(state_);
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, fbWidth, fbHeight);
             gpuTimer_.begin();
-            renderer_.draw(state_.scene);
+            renderer_.draw(state_.scene, ViewportOrigin{panel, 0});
             gpuTimer_.end();
+            glViewport(0, 0, fbWidth, fbHeight);
             if (requests.screenshot) saveScreenshot(state_.scene);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -168,6 +191,7 @@ class Lab {
             // --- bookkeeping -------------------------------------------------------------
             recordFrame(dt);
             handleRequests(requests);
+            if (!layoutFile_.empty()) writeLayout();
             if (options_.frames > 0) {
                 if (framesRun_ > 0) frameMs.push_back(dt * 1000.0);  // swap to swap
                 if (++framesRun_ > options_.frames) break;
@@ -227,7 +251,7 @@ class Lab {
             renderer_.options().wireframe = false;
             const Image img = renderImage(renderer_, frame);
             renderer_.options().wireframe = wireframe;
-            const auto path = screenshotPath();
+            const auto path = stampedPath(".png");
             writePng(path, img);
             state_.lastScreenshot = path.string();
             state_.lastError.clear();
@@ -243,8 +267,16 @@ class Lab {
     }
 
     void handleRequests(const LabRequests& r) {
+        if (r.saveScene) saveScene();
         if (r.copyCommand) {
-            state_.lastCommand = renderCommandFor(state_.scene, "phonglab.png");
+            // Flags where flags can say the scene; else the scene file it saves now.
+            if (auto command = renderCommandFor(state_.scene, "phonglab.png")) {
+                state_.lastCommand = *command;
+            } else if (const auto file = saveScene()) {
+                state_.lastCommand = "phonglab render --scene " + *file + " -o phonglab.png";
+            } else {
+                return;
+            }
             window_.setClipboard(state_.lastCommand);
             std::cout << "phonglab: copied " << state_.lastCommand << std::endl;
         }
@@ -254,6 +286,31 @@ class Lab {
             camera_.setMode(state_.cameraMode);
         }
         if (r.quit) window_.requestClose();
+    }
+
+    std::optional<std::string> saveScene() {
+        try {
+            const auto path = stampedPath(".json");
+            saveSceneFile(path, state_.scene);
+            state_.lastSceneFile = path.string();
+            state_.lastError.clear();
+            std::cout << "phonglab: scene " << path.string() << std::endl;
+            return path.string();
+        } catch (const std::exception& e) {
+            state_.lastError = e.what();
+            std::cerr << "phonglab lab: " << e.what() << std::endl;
+            return std::nullopt;
+        }
+    }
+
+    // For the end-to-end tests: every widget's name and rectangle, when they changed.
+    void writeLayout() {
+        try {
+            layout_.writeIfChanged(layoutFile_);
+        } catch (const std::exception& e) {
+            std::cerr << "phonglab lab: " << e.what() << std::endl;
+            layoutFile_.clear();
+        }
     }
 
     // Mesa's software rasterizer does not wait for the display on swap, whatever the swap
@@ -280,6 +337,8 @@ class Lab {
     LabStats stats_;
     int framesRun_ = 0;
     bool softwareRenderer_ = false;
+    WidgetLayout layout_;
+    std::string layoutFile_;  // PHONGLAB_LAYOUT_FILE, empty when not asked for
 };
 
 }  // namespace

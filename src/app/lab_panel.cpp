@@ -1,4 +1,4 @@
-// Panel widgets, grouped as the chapter introduces them.
+// Panel widgets from the schema, grouped as the chapter introduces them.
 #include "app/lab_panel.h"
 
 #include <algorithm>
@@ -10,78 +10,202 @@
 #include <glm/geometric.hpp>
 
 #include "app/key_bindings.h"
-#include "geometry/cube.h"
 #include "geometry/mesh_kind.h"
 #include "lighting/normal_matrix.h"
+#include "scene/scene_schema.h"
 
 namespace phonglab {
 
 namespace {
 
 constexpr float kTwoPi = 6.2831853f;
-constexpr float kMaxCoordinate = 1.0e4f;  // what `render` accepts, so a copied command is valid
 // Dear ImGui 1.86 clamps a value typed with Ctrl+click only with this flag.
 constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
 
-glm::vec3 clamped(const glm::vec3& v, float lo, float hi) {
-    return glm::clamp(v, glm::vec3(lo), glm::vec3(hi));
+void record(const PanelContext& c, const std::string& name) {
+    if (c.layout != nullptr) c.layout->recordLastItem(name);
 }
 
-void lightingSection(LabState& s) {
-    if (!ImGui::CollapsingHeader("Lighting (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    PhongParams& p = s.scene.phong;
-    ImGui::SliderFloat("ambient", &p.ambientStrength, 0.0f, 2.0f, "%.3f", kClamp);
-    ImGui::SliderFloat("diffuse", &p.diffuseStrength, 0.0f, 2.0f, "%.3f", kClamp);
-    ImGui::SliderFloat("specular", &p.specularStrength, 0.0f, 2.0f, "%.3f", kClamp);
-    ImGui::SliderFloat("shininess", &p.shininess, 1.0f, 1024.0f, "%.1f",
-                       ImGuiSliderFlags_Logarithmic | kClamp);
-    // Typed colour values are not clamped by Dear ImGui; keep them to what `render` accepts.
-    ImGui::ColorEdit3("light colour", &s.scene.light.color.x, ImGuiColorEditFlags_Float);
-    s.scene.light.color = clamped(s.scene.light.color, 0.0f, 10.0f);
-    ImGui::ColorEdit3("object colour", &s.scene.objectColor.x, ImGuiColorEditFlags_Float);
-    s.scene.objectColor = clamped(s.scene.objectColor, 0.0f, 1.0f);
-    ImGui::Checkbox("specular guard", &p.specularGuard);
-    if (ImGui::IsItemHovered()) {
-        ImGui::SetTooltip("no highlight where N.L <= 0; off is the chapter's exact formula");
+bool button(const PanelContext& c, const char* label) {
+    const bool pressed = ImGui::Button(label);
+    record(c, std::string("button/") + label);
+    return pressed;
+}
+
+// One parameter's widget. Whatever is typed or dragged, the value kept is one that `render`
+// accepts: it goes through the same check as the command line, else the edit is undone.
+template <typename Owner>
+void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
+                 const PanelContext& c) {
+    const Owner before = owner;
+    const std::string name = path + std::string(p.spec.key);
+    const std::string label = std::string(p.spec.key) + "##" + name;
+    const ValueRef ref = p.bind(owner);
+    const float lo = static_cast<float>(p.spec.lo);
+    const float hi = static_cast<float>(p.spec.hi);
+    switch (p.spec.type) {
+        case ValueType::Number: {
+            float* v = std::get<float*>(ref);
+            const ImGuiSliderFlags flags =
+                kClamp | (p.spec.widget == Widget::LogSlider ? ImGuiSliderFlags_Logarithmic : 0);
+            ImGui::SliderFloat(label.c_str(), v, p.spec.panelLo, p.spec.panelHi, "%.3f", flags);
+            record(c, name);
+            break;
+        }
+        case ValueType::Color: {
+            glm::vec3* v = std::get<glm::vec3*>(ref);
+            ImGui::ColorEdit3(label.c_str(), &v->x, ImGuiColorEditFlags_Float);
+            // Typed colour values are not clamped by Dear ImGui.
+            *v = glm::clamp(*v, glm::vec3(lo), glm::vec3(hi));
+            record(c, name);
+            break;
+        }
+        case ValueType::Vec3: {
+            glm::vec3* v = std::get<glm::vec3*>(ref);
+            ImGui::DragFloat3(label.c_str(), &v->x, 0.01f, lo, hi, "%.3f", kClamp);
+            record(c, name);
+            break;
+        }
+        case ValueType::Cutoff: {
+            glm::vec2* v = std::get<glm::vec2*>(ref);
+            ImGui::DragFloat2(label.c_str(), &v->x, 0.1f, lo, hi, "%.1f", kClamp);
+            record(c, name);
+            break;
+        }
+        case ValueType::Choice: {
+            const ChoiceRef& choice = std::get<ChoiceRef>(ref);
+            int value = choice.get(choice.target);
+            ImGui::TextUnformatted(std::string(p.spec.key).c_str());
+            for (std::size_t i = 0; i < p.spec.choices.size(); ++i) {
+                ImGui::SameLine();
+                const std::string option(p.spec.choices[i]);
+                ImGui::RadioButton((option + "##" + name).c_str(), &value, static_cast<int>(i));
+                record(c, name + "/" + option);
+            }
+            choice.set(choice.target, value);
+            break;
+        }
+        case ValueType::Switch: {
+            ImGui::Checkbox(label.c_str(), std::get<bool*>(ref));
+            record(c, name);
+            break;
+        }
+        case ValueType::Rotation: {
+            Rotation* r = std::get<Rotation*>(ref);
+            ImGui::SliderFloat(("rotate (deg)##" + name).c_str(), &r->degrees, -180.0f, 180.0f,
+                               "%.2f", kClamp);
+            record(c, name + "/degrees");
+            ImGui::DragFloat3(("axis##" + name).c_str(), &r->axis.x, 0.01f, -1.0e4f, 1.0e4f,
+                              "%.3f", kClamp);
+            record(c, name + "/axis");
+            break;
+        }
+        case ValueType::Size:
+        case ValueType::OptionalNumber:
+        case ValueType::Index:
+            return;  // drawn by their sections: the window, the path's clock, the list
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(p.spec.help).c_str());
+    if (!setFromText(p.spec, p.bind(owner), toText(p.spec, p.bind(owner)))) owner = before;
+}
+
+template <typename Owner>
+void sceneGroup(LabState& s, std::string_view group, const PanelContext& c) {
+    for (const Param<Scene>& p : sceneParams()) {
+        if (p.group == group && p.spec.widget != Widget::None) {
+            paramWidget(p, s.scene, std::string(group) + "/", c);
+        }
     }
 }
 
-void shadingSection(LabState& s) {
+void shadingSection(LabState& s, const PanelContext& c) {
     if (!ImGui::CollapsingHeader("Shading (exercises 3, 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
     }
-    int model = static_cast<int>(s.scene.shading);
-    for (std::size_t i = 0; i < kShadingModelNames.size(); ++i) {
-        if (i > 0) ImGui::SameLine();
-        ImGui::RadioButton(std::string(kShadingModelNames[i]).c_str(), &model, static_cast<int>(i));
+    // The shorthands as buttons that set three axes at once; the axes follow.
+    const auto current = shorthandOf(s.scene.shading);
+    for (const ShadingShorthand& h : kShadingShorthands) {
+        if (&h != &kShadingShorthands[0]) ImGui::SameLine();
+        bool active = current && *current == h.name;
+        if (ImGui::RadioButton(std::string(h.name).c_str(), active)) {
+            applyShorthand(s.scene.shading, h);
+        }
+        record(c, "shading/shorthand/" + std::string(h.name));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(h.meaning).c_str());
     }
-    s.scene.shading = static_cast<ShadingModel>(model);
-    int space = static_cast<int>(s.scene.space);
-    ImGui::RadioButton("world space", &space, 0);
-    ImGui::SameLine();
-    ImGui::RadioButton("view space", &space, 1);
-    s.scene.space = static_cast<LightingSpace>(space);
+    sceneGroup<Scene>(s, "shading", c);
 }
 
-void lightSection(LabState& s) {
-    if (!ImGui::CollapsingHeader("Light (exercise 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    LightAnimationState& a = s.animation;
-    if (a.onPath) {
-        ImGui::DragFloat("z of the path", &s.scene.light.position.z, 0.01f, -kMaxCoordinate,
-                         kMaxCoordinate, "%.3f", kClamp);
-        const glm::vec3 p = effectiveLightPosition(s.scene);
-        ImGui::Text("position (%.2f, %.2f, %.2f)", p.x, p.y, p.z);
-    } else {
-        ImGui::DragFloat3("position", &s.scene.light.position.x, 0.01f, -kMaxCoordinate,
-                          kMaxCoordinate, "%.3f", kClamp);
+void materialsSection(LabState& s, const PanelContext& c) {
+    if (!ImGui::CollapsingHeader("Materials (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
     }
-    ImGui::Checkbox("on the sin/cos path", &a.onPath);
+    for (std::size_t i = 0; i < s.scene.materials.size(); ++i) {
+        const std::string path = "materials/" + std::to_string(i) + "/";
+        ImGui::PushID(static_cast<int>(i));
+        if (ImGui::TreeNodeEx(("material " + std::to_string(i)).c_str(),
+                              i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+            for (const Param<Material>& p : materialParams()) {
+                paramWidget(p, s.scene.materials[i], path, c);
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (s.scene.materials.size() < kMaxMaterials && button(c, "add material")) {
+        s.scene.materials.push_back(s.scene.materials.back());
+    }
+    if (s.scene.materials.size() > 1) {
+        ImGui::SameLine();
+        if (button(c, "remove last material")) {
+            s.scene.materials.pop_back();
+            for (Object& o : s.scene.objects) {
+                o.material = std::min(o.material, static_cast<int>(s.scene.materials.size()) - 1);
+            }
+        }
+    }
+}
+
+void lightsSection(LabState& s, const PanelContext& c) {
+    if (!ImGui::CollapsingHeader("Lights (exercise 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
+        const std::string path = "lights/" + std::to_string(i) + "/";
+        ImGui::PushID(static_cast<int>(i) + 1000);
+        if (ImGui::TreeNodeEx(("light " + std::to_string(i)).c_str(),
+                              i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+            Light& l = s.scene.lights[i];
+            for (const Param<Light>& p : lightParams()) {
+                if (hasKey(p, l.kind)) paramWidget(p, l, path, c);
+            }
+            if (i == 0 && s.scene.time && hasPosition(l.kind)) {
+                const glm::vec3 p = effectiveLightPosition(s.scene, 0);
+                ImGui::Text("on the path: (%.2f, %.2f, %.2f)", p.x, p.y, p.z);
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (s.scene.lights.size() < kMaxLights && button(c, "add light")) {
+        Light l = s.scene.lights.back();
+        l.position.x -= 1.0f;  // beside the last one, not inside it
+        s.scene.lights.push_back(l);
+    }
+    if (s.scene.lights.size() > 1) {
+        ImGui::SameLine();
+        if (button(c, "remove last light")) s.scene.lights.pop_back();
+    }
+    sceneGroup<Scene>(s, "", c);  // the light cubes' switch (and the background)
+
+    LightAnimationState& a = s.animation;
+    ImGui::Checkbox("light 0 on the sin/cos path", &a.onPath);
+    record(c, "animation/on path");
     ImGui::SameLine();
-    if (ImGui::Button(a.playing ? "pause" : "play")) {
+    if (button(c, a.playing ? "pause" : "play")) {
         a.playing = !a.playing;
         if (a.playing) a.onPath = true;
     }
     ImGui::SliderFloat("speed", &a.speed, 0.0f, 4.0f, "%.3f", kClamp);
+    record(c, "animation/speed");
     float t = static_cast<float>(std::fmod(a.time, 2.0 * kTwoPi));
     if (t < 0.0f) t += 2.0f * kTwoPi;
     // One period of the path: sin T repeats every 2 pi, sin T/2 every 4 pi.
@@ -89,47 +213,63 @@ void lightSection(LabState& s) {
         a.time = t;
         a.onPath = true;
     }
-    ImGui::Checkbox("show the light cube", &s.scene.showLightCube);
+    record(c, "animation/time");
 }
 
-void objectSection(LabState& s) {
-    if (!ImGui::CollapsingHeader("Object")) return;
-    int mesh = static_cast<int>(s.scene.mesh);
-    ImGui::RadioButton("cube", &mesh, 0);
-    ImGui::SameLine();
-    ImGui::RadioButton("sphere (smooth normals)", &mesh, 1);
-    s.scene.mesh = static_cast<MeshKind>(mesh);
-    ObjectTransform& t = s.scene.object;
-    ImGui::DragFloat3("translate", &t.translate.x, 0.01f, -kMaxCoordinate, kMaxCoordinate, "%.3f",
-                      kClamp);
-    ImGui::SliderFloat("rotate (deg)", &t.rotateDegrees, -180.0f, 180.0f, "%.3f", kClamp);
-    ImGui::DragFloat3("axis", &t.rotateAxis.x, 0.01f, -kMaxCoordinate, kMaxCoordinate, "%.3f",
-                      kClamp);
-    if (glm::length(t.rotateAxis) < 1e-6f) t.rotateAxis = {0.0f, 1.0f, 0.0f};
-    ImGui::DragFloat3("scale", &t.scale.x, 0.01f, 0.001f, 1000.0f, "%.3f", kClamp);
-    ImGui::Checkbox("use the normal matrix", &s.scene.useNormalMatrix);
+void objectsSection(LabState& s, const PanelContext& c) {
+    if (!ImGui::CollapsingHeader("Objects")) return;
+    for (std::size_t i = 0; i < s.scene.objects.size(); ++i) {
+        const std::string path = "objects/" + std::to_string(i) + "/";
+        ImGui::PushID(static_cast<int>(i) + 2000);
+        if (ImGui::TreeNodeEx(("object " + std::to_string(i)).c_str(),
+                              i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+            Object& o = s.scene.objects[i];
+            for (const Param<Object>& p : objectParams()) paramWidget(p, o, path, c);
+            const int last = static_cast<int>(s.scene.materials.size()) - 1;
+            if (last > 0) {
+                ImGui::SliderInt("material", &o.material, 0, last, "%d", kClamp);
+                record(c, path + "material");
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    if (s.scene.objects.size() < 64 && button(c, "add object")) {
+        Object o = s.scene.objects.back();
+        o.translate.x += 1.5f;
+        s.scene.objects.push_back(o);
+    }
+    if (s.scene.objects.size() > 1) {
+        ImGui::SameLine();
+        if (button(c, "remove last object")) s.scene.objects.pop_back();
+    }
     const NormalMatrixError e = normalMatrixError(s.scene);
-    ImGui::TextWrapped("without it, normals of this %s tilt by up to %.2f deg",
-                       std::string(name(s.scene.mesh)).c_str(), e.drawnMeshDegrees);
-    if (s.scene.mesh == MeshKind::Cube) {
+    const MeshKind mesh = s.scene.objects[0].mesh;
+    ImGui::TextWrapped("without the normal matrix, object 0's normals (%s) tilt by up to %.2f deg",
+                       std::string(kMeshKindNames[static_cast<std::size_t>(mesh)]).c_str(),
+                       e.drawnMeshDegrees);
+    if (mesh == MeshKind::Cube) {
         ImGui::TextWrapped(
-            "(the cube's axis-aligned normals survive translate * rotate * "
-            "scale; a slanted direction would tilt by %.2f deg: try the sphere)",
+            "(the cube's axis-aligned normals survive translate * rotate * scale; a slanted "
+            "direction would tilt by %.2f deg: try the sphere)",
             e.allDirectionsDegrees);
     }
 }
 
 void viewSection(LabState& s, const PanelContext& c) {
     if (!ImGui::CollapsingHeader("View")) return;
-    ImGui::ColorEdit3("background", &s.scene.background.x, ImGuiColorEditFlags_Float);
-    s.scene.background = clamped(s.scene.background, 0.0f, 1.0f);
-    ImGui::SliderFloat("fov", &s.scene.camera.fovDegrees, 1.0f, 90.0f, "%.3f", kClamp);
+    for (const Param<Scene>& p : sceneParams()) {
+        if (p.spec.key == "fov") paramWidget(p, s.scene, "camera/", c);
+    }
     int mode = static_cast<int>(s.cameraMode);
     ImGui::RadioButton("fly camera", &mode, 0);
+    record(c, "view/fly camera");
     ImGui::SameLine();
     ImGui::RadioButton("orbit camera", &mode, 1);
+    record(c, "view/orbit camera");
     s.cameraMode = static_cast<CameraMode>(mode);
     ImGui::Checkbox("wireframe", &s.wireframe);
+    record(c, "view/wireframe");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("view only: not part of the copied command");
     ImGui::SameLine();
     if (c.msaaAvailable) {
@@ -184,42 +324,46 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
         }
         return all;
     }();
-    const glm::mat4 model = modelMatrix(scene.object);
-    return {maxNormalAngleErrorDegrees(model, meshNormals[static_cast<std::size_t>(scene.mesh)]),
+    const Object& o = scene.objects[0];
+    const glm::mat4 model = modelMatrix(o);
+    return {maxNormalAngleErrorDegrees(model, meshNormals[static_cast<std::size_t>(o.mesh)]),
             maxNormalAngleErrorDegrees(model, directions)};
 }
 
 void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelContext& c) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    // Grows and shrinks as sections open and close, never taller than the window.
-    const float maxHeight = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 20.0f);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(350, 0), ImVec2(350, maxHeight));
-    ImGui::SetNextWindowBgAlpha(0.85f);
-    // In a small window the open panel would hide the whole view: start it folded there.
-    ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 640.0f, ImGuiCond_FirstUseEver);
+    const ImGuiIO& io = ImGui::GetIO();
+    // A column of its own on the left: the 3D view beside it is never covered.
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(1.0f);
     if (!ImGui::Begin("phonglab  (Tab hides, F1 keys)", nullptr,
-                      ImGuiWindowFlags_AlwaysAutoResize)) {
+                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                          ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
         return;
     }
-    ImGui::PushItemWidth(-110.0f);  // room for the labels on the right
-    lightingSection(s);
-    shadingSection(s);
-    lightSection(s);
-    objectSection(s);
+    ImGui::PushItemWidth(-120.0f);  // room for the labels on the right
+    if (button(c, "reset")) r.reset = true;
+    ImGui::SameLine();
+    if (button(c, "screenshot (F12)")) r.screenshot = true;
+    ImGui::SameLine();
+    if (button(c, "copy command")) r.copyCommand = true;
+    if (button(c, "save scene (Ctrl+S)")) r.saveScene = true;
+    ImGui::SameLine();
+    ImGui::Text("%.2f ms/frame, %.0f fps", stats.cpuFrameMs, stats.fps);
+    if (!s.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
+    if (!s.lastSceneFile.empty()) ImGui::TextWrapped("scene %s", s.lastSceneFile.c_str());
+    if (!s.lastCommand.empty()) ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());
+    if (!s.lastError.empty()) {
+        ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.lastError.c_str());
+    }
+    ImGui::Separator();
+    materialsSection(s, c);
+    shadingSection(s, c);
+    lightsSection(s, c);
+    objectsSection(s, c);
     viewSection(s, c);
     statsSection(stats);
-    ImGui::Separator();
-    ImGui::Text("%.2f ms/frame, %.0f fps", stats.cpuFrameMs, stats.fps);
-    if (ImGui::Button("reset")) r.reset = true;
-    ImGui::SameLine();
-    if (ImGui::Button("screenshot (F12)")) r.screenshot = true;
-    ImGui::SameLine();
-    if (ImGui::Button("copy command")) r.copyCommand = true;
-    if (!s.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
-    if (!s.lastCommand.empty()) ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());
-    if (!s.lastError.empty())
-        ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.lastError.c_str());
     ImGui::PopItemWidth();
     ImGui::End();
 }

@@ -1,12 +1,18 @@
-// The lab's Dear ImGui panel and help overlay: they edit LabState and raise LabRequests.
+// The lab's Dear ImGui panel and help overlay: they edit LabState and raise LabRequests. Its
+// sections are made from the scene schema, one widget per parameter.
 #pragma once
 
 #include "app/lab_state.h"
+#include "app/widget_layout.h"
 
 namespace phonglab {
 
+// The panel is a column on the left of the window; the 3D view is the rest.
+inline constexpr float kPanelWidth = 360.0f;
+
 struct PanelContext {
     bool msaaAvailable = false;  // the window was made with 4 samples
+    WidgetLayout* layout = nullptr;  // records each widget's rectangle when set
 };
 
 // Draws the panel window. Call between ImGui::NewFrame and ImGui::Render.
@@ -17,7 +23,7 @@ void drawPanel(LabState& state, const LabStats& stats, LabRequests& requests,
 void drawHelpOverlay(LabState& state);
 
 // The figures the panel shows for the "use normal matrix" switch: the largest angle between
-// normals transformed by mat3(model) and by the normal matrix, over the drawn mesh's normals,
+// normals transformed by mat3(model) and by the normal matrix, over object 0's mesh's normals,
 // and over all 26 face, edge and corner directions (what a rounder mesh would show).
 struct NormalMatrixError {
     float drawnMeshDegrees;

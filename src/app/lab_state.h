@@ -34,6 +34,7 @@ struct LabStats {
 // One-shot requests from the panel or the keyboard, handled by the main loop.
 struct LabRequests {
     bool screenshot = false;
+    bool saveScene = false;
     bool copyCommand = false;
     bool reset = false;
     bool quit = false;
@@ -47,6 +48,7 @@ struct LabState {
     CameraMode cameraMode = CameraMode::Fly;
     std::string lastScreenshot;
     std::string lastCommand;
+    std::string lastSceneFile;
     std::string lastError;
 };
 

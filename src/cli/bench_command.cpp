@@ -8,7 +8,6 @@
 
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
-#include "cli/usage_error.h"
 #include "gl/gl_error.h"
 #include "platform/headless_context.h"
 #include "render/offscreen_target.h"
@@ -22,7 +21,7 @@ struct BenchArgs {
     int frames = 200;
     bool floor = false;
     bool json = false;
-    SceneFlags scene;
+    SceneArgs scene;
 };
 
 constexpr int kWarmupFrames = 10;  // shader compilation and first-touch allocations
@@ -82,8 +81,9 @@ int runBench(const BenchArgs& args) {
                             {"width", scene.width},
                             {"height", scene.height},
                             {"frames", args.frames},
-                            {"shading", std::string(name(scene.shading))},
-                            {"space", std::string(name(scene.space))},
+                            {"shading", describe(scene.shading)},
+                            {"lights", scene.lights.size()},
+                            {"objects", scene.objects.size()},
                             {"render_ms_median", render.medianMs},
                             {"render_ms_p95", render.p95Ms},
                             {"render_fps", render.fps()},
@@ -100,9 +100,9 @@ int runBench(const BenchArgs& args) {
     }
     std::printf("renderer: %s (%s, OpenGL %s)\n", rendererName.c_str(),
                 context.platformName().c_str(), gl::versionString().c_str());
-    std::printf("scene: %dx%d, %s, %s space; %d frames after %d warm-up\n", scene.width,
-                scene.height, std::string(name(scene.shading)).c_str(),
-                std::string(name(scene.space)).c_str(), args.frames, kWarmupFrames);
+    std::printf("scene: %dx%d, %s, %zu light(s), %zu object(s); %d frames after %d warm-up\n",
+                scene.width, scene.height, describe(scene.shading).c_str(), scene.lights.size(),
+                scene.objects.size(), args.frames, kWarmupFrames);
     printLine("render", render);
     printLine("render+readback", readback);
     if (args.floor) {

@@ -9,7 +9,7 @@ namespace phonglab {
 
 namespace {
 struct LabArgs {
-    SceneFlags scene;
+    SceneArgs scene;
     bool hidePanel = false;
     bool animate = false;
     bool msaa = false;

@@ -4,7 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "cli/usage_error.h"
+#include "cli/suggest.h"
+#include "scene/usage_error.h"
 #include "gl/shader_program.h"
 #include "image/atomic_file.h"
 
@@ -35,8 +36,28 @@ int main(int argc, char** argv) {
         if (!used.empty()) return "phonglab " + used[0]->get_name();
         return std::string(parsed ? "phonglab lab" : "phonglab");
     };
+    // Unknown words are collected, not thrown at once, so the message can list them in the order
+    // given and suggest the nearest real flag or command.
+    app.allow_extras();
+    for (CLI::App* sub : app.get_subcommands({})) sub->allow_extras();
     try {
         app.parse(argc, argv);
+        for (CLI::App* sub : app.get_subcommands()) {
+            if (!sub->remaining().empty()) {
+                std::vector<std::string> flags;
+                for (const CLI::Option* o : sub->get_options()) {
+                    for (const std::string& n : o->get_lnames()) flags.push_back("--" + n);
+                }
+                throw UsageError(leftoverMessage(sub->remaining(), flags, {}) + " (see " +
+                                 where() + " --help)");
+            }
+        }
+        if (!app.remaining().empty()) {
+            std::vector<std::string> commands;
+            for (const CLI::App* sub : app.get_subcommands({})) commands.push_back(sub->get_name());
+            throw UsageError(leftoverMessage(app.remaining(), {"--help", "--version"}, commands) +
+                             " (see phonglab --help)");
+        }
         parsed = true;
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("bench")) return bench();

@@ -7,9 +7,10 @@
 
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
-#include "cli/usage_error.h"
 #include "gl/gl_error.h"
 #include "image/atomic_file.h"
+#include "io/scene_file.h"
+#include "scene/usage_error.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
 #include "render/render_image.h"
@@ -19,7 +20,8 @@ namespace phonglab {
 namespace {
 struct RenderArgs {
     std::string output;
-    SceneFlags scene;
+    std::string saveScene;  // --save-scene, empty when not given
+    SceneArgs scene;
 };
 
 bool endsWithPng(const std::string& name) {
@@ -36,6 +38,15 @@ int runRender(const RenderArgs& args) {
     }
     if (const std::string why = whyOutputFolderUnusable(args.output); !why.empty()) {
         throw UsageError("-o", args.output, "a file in an existing, writable folder (" + why + ")");
+    }
+    if (!args.saveScene.empty()) {
+        const std::string& s = args.saveScene;
+        if (s.size() < 6 || s.substr(s.size() - 5) != ".json") {
+            throw UsageError("--save-scene", s, "a file name ending in .json");
+        }
+        if (const std::string why = whyOutputFolderUnusable(s); !why.empty()) {
+            throw UsageError("--save-scene", s, "a file in an existing, writable folder (" + why + ")");
+        }
     }
     const Scene scene = buildScene(args.scene);
     // The output file exists (as a hidden temporary) before any GL work, so a folder where no
@@ -65,11 +76,12 @@ int runRender(const RenderArgs& args) {
     SceneRenderer renderer;
     const Image img = renderImage(renderer, scene);
     output->write(encodePng(img));
+    // The scene file is written before the PNG is committed: a failure leaves neither.
+    if (!args.saveScene.empty()) saveSceneFile(args.saveScene, scene);
     output->commit();
     std::cout << "phonglab: wrote "
               << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
-              << scene.width << "x" << scene.height << ", " << name(scene.shading) << ", "
-              << name(scene.space) << " space; " << gl::rendererString() << ", "
+              << scene.width << "x" << scene.height << ", " << describe(scene.shading) << "; " << gl::rendererString() << ", "
               << context.platformName() << ")\n";
     return 0;
 }
@@ -82,6 +94,9 @@ CommandRunner addRenderCommand(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "the PNG file to write")
         ->required()
         ->type_name("FILE.png");
+    cmd->add_option("--save-scene", args->saveScene,
+                    "also write the complete scene (every value, defaults included) to this file")
+        ->type_name("FILE.json");
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

@@ -4,7 +4,6 @@
 #include <regex>
 #include <sstream>
 
-#include <glm/gtc/type_ptr.hpp>
 
 namespace phonglab::gl {
 
@@ -44,6 +43,25 @@ ShaderName compile(const ShaderStage& stage) {
     throw ShaderCompileError(std::string("the ") + stageName(stage.type) +
                              " shader does not compile:\n" +
                              translateInfoLog(log, stage.sourceNames));
+}
+
+// Every uniform lives in a std140 block whose C++ struct is checked; a loose uniform would be
+// set by name, and a misspelt name fails silently, so none is allowed.
+void requireOnlyBlockUniforms(GLuint program) {
+    GLint count = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
+    for (GLuint i = 0; i < static_cast<GLuint>(count); ++i) {
+        GLint block = -1;
+        glGetActiveUniformsiv(program, 1, &i, GL_UNIFORM_BLOCK_INDEX, &block);
+        if (block >= 0) continue;
+        char name[256] = {};
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, i, sizeof name, &length, &size, &type, name);
+        throw ShaderCompileError(std::string("uniform ") + name +
+                                 " is outside a uniform block; put it in blocks.glsl");
+    }
 }
 
 }  // namespace
@@ -87,31 +105,31 @@ ShaderProgram ShaderProgram::build(std::span<const ShaderStage> stages) {
         glGetProgramInfoLog(p.program_.id(), length, nullptr, log.data());
         throw ShaderCompileError("the shader program does not link:\n" + log);
     }
+    requireOnlyBlockUniforms(p.program_.id());
     return p;
 }
 
-GLint ShaderProgram::location(const char* name) {
-    auto it = locations_.find(name);
-    if (it == locations_.end()) {
-        it = locations_.emplace(name, glGetUniformLocation(program_.id(), name)).first;
+void ShaderProgram::bindBlock(const char* name, GLuint binding, std::size_t expectedSize) {
+    const GLuint index = glGetUniformBlockIndex(program_.id(), name);
+    if (index == GL_INVALID_INDEX) {
+        throw GlError(std::string("the shader program has no uniform block ") + name);
     }
-    return it->second;
+    GLint size = 0;
+    glGetActiveUniformBlockiv(program_.id(), index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+    if (size != static_cast<GLint>(expectedSize)) {
+        throw GlError(std::string("uniform block ") + name + " is " + std::to_string(size) +
+                      " bytes in the shader but " + std::to_string(expectedSize) + " in C++");
+    }
+    glUniformBlockBinding(program_.id(), index, binding);
 }
 
-void ShaderProgram::set(const char* name, int v) {
-    glUniform1i(location(name), v);
-}
-void ShaderProgram::set(const char* name, float v) {
-    glUniform1f(location(name), v);
-}
-void ShaderProgram::set(const char* name, const glm::vec3& v) {
-    glUniform3fv(location(name), 1, glm::value_ptr(v));
-}
-void ShaderProgram::set(const char* name, const glm::mat3& v) {
-    glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(v));
-}
-void ShaderProgram::set(const char* name, const glm::mat4& v) {
-    glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(v));
+GLint ShaderProgram::memberOffset(const char* member) const {
+    GLuint index = GL_INVALID_INDEX;
+    glGetUniformIndices(program_.id(), 1, &member, &index);
+    if (index == GL_INVALID_INDEX) return -1;
+    GLint offset = -1;
+    glGetActiveUniformsiv(program_.id(), 1, &index, GL_UNIFORM_OFFSET, &offset);
+    return offset;
 }
 
 }  // namespace phonglab::gl

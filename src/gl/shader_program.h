@@ -3,12 +3,7 @@
 
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
-
-#include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 
 #include "gl/gl_error.h"
 #include "gl/gl_object.h"
@@ -41,18 +36,17 @@ class ShaderProgram {
     void use() const { glUseProgram(program_.id()); }
     GLuint id() const { return program_.id(); }
 
-    // Setters look a name up once; a name the linker removed (unused) is silently skipped,
-    // because which uniforms a variant uses differs between shading models.
-    void set(const char* name, int v);
-    void set(const char* name, float v);
-    void set(const char* name, const glm::vec3& v);
-    void set(const char* name, const glm::mat3& v);
-    void set(const char* name, const glm::mat4& v);
+    // Connects the uniform block `name` to a binding point. Throws GlError if the program has
+    // no such block or its size differs from the C++ struct's: a block is never silently
+    // skipped. Uniforms outside blocks are refused at build time, so no uniform is set by a
+    // name that can miss.
+    void bindBlock(const char* name, GLuint binding, std::size_t expectedSize);
+    // The byte offset of a block member ("FrameBlock.lightCount") as the driver laid it out,
+    // or -1; the tests hold these against the C++ structs' offsetof.
+    GLint memberOffset(const char* member) const;
 
   private:
-    GLint location(const char* name);
     ProgramName program_;
-    std::unordered_map<std::string, GLint> locations_;
 };
 
 }  // namespace phonglab::gl

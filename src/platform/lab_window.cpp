@@ -105,9 +105,12 @@ void LabWindow::setClipboard(const std::string& text) {
     glfwSetClipboardString(window_, text.c_str());
 }
 
-void LabWindow::onKey(GLFWwindow* w, int key, int, int action, int) {
+void LabWindow::onKey(GLFWwindow* w, int key, int, int action, int mods) {
     auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
-    if (action == GLFW_PRESS) self->pending_.keysPressed.push_back(key);
+    if (action == GLFW_PRESS) {
+        self->pending_.keysPressed.push_back(key);
+        self->pending_.keyMods.push_back(mods);
+    }
 }
 
 void LabWindow::onScroll(GLFWwindow* w, double, double dy) {

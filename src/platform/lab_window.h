@@ -21,6 +21,7 @@ struct WindowConfig {
 // What happened since the last poll. Keys are GLFW key codes.
 struct InputEvents {
     std::vector<int> keysPressed;  // key-down events, in order (repeats excluded)
+    std::vector<int> keyMods;      // each one's GLFW modifier bits (GLFW_MOD_CONTROL, ...)
     double scrollY = 0.0;
     double cursorDx = 0.0, cursorDy = 0.0;  // pixels the cursor moved
 };

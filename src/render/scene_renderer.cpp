@@ -1,11 +1,10 @@
-// Drawing the chapter's scene: the lit cube, then the light cube sharing its VBO.
+// Drawing a scene: every object with its material under every light, then the light cubes
+// sharing the objects' VBO.
 #include "render/scene_renderer.h"
 
-#include <cstdint>
 #include <string>
 
 #include "geometry/cube.h"
-#include "geometry/sphere.h"
 #include "gl/gl_error.h"
 #include "scene/lighting_frame.h"
 
@@ -15,12 +14,9 @@ namespace {
 constexpr GLsizei kStride = sizeof(Vertex);  // 6 floats: position, normal
 constexpr GLsizei kCubeVertexCount = 36;
 
-void setPhong(gl::ShaderProgram& p, const PhongParams& phong) {
-    p.set("phong.ambientStrength", phong.ambientStrength);
-    p.set("phong.diffuseStrength", phong.diffuseStrength);
-    p.set("phong.specularStrength", phong.specularStrength);
-    p.set("phong.shininess", phong.shininess);
-    p.set("phong.specularGuard", phong.specularGuard ? 1 : 0);
+void bindBlocks(gl::ShaderProgram& p) {
+    p.bindBlock("FrameBlock", std140::kFrameBinding, sizeof(std140::FrameBlock));
+    p.bindBlock("ObjectBlock", std140::kObjectBinding, sizeof(std140::ObjectBlock));
 }
 }  // namespace
 
@@ -29,17 +25,22 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
       options_(options),
       vbo_(gl::makeBuffer()),
       objectVao_(gl::makeVertexArray()),
-      lightVao_(gl::makeVertexArray()) {
-    const auto cube = options.useSeedWinding ? seedCubeVertices() : cubeVertices();
-    vertices_.assign(cube.begin(), cube.end());
-    sphereFirst_ = static_cast<GLint>(vertices_.size());
-    const auto sphere = sphereVertices();
-    vertices_.insert(vertices_.end(), sphere.begin(), sphere.end());
-    sphereCount_ = static_cast<GLsizei>(sphere.size());
+      lightVao_(gl::makeVertexArray()),
+      frameBlock_(std140::kFrameBinding),
+      objectBlock_(std140::kObjectBinding) {
+    TriangleList vertices;
+    for (std::size_t k = 0; k < meshes_.size(); ++k) {
+        const auto mesh = k == static_cast<std::size_t>(MeshKind::Cube) && options.useSeedWinding
+                              ? std::span<const Vertex>(seedCubeVertices())
+                              : meshVertices(static_cast<MeshKind>(k));
+        meshes_[k] = {static_cast<GLint>(vertices.size()), static_cast<GLsizei>(mesh.size())};
+        vertices.insert(vertices.end(), mesh.begin(), mesh.end());
+    }
+    static_assert(static_cast<int>(MeshKind::Cube) == 0, "the light cube reads the first 36");
 
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices_.size() * sizeof(Vertex)),
-                 vertices_.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+                 vertices.data(), GL_STATIC_DRAW);
 
     glBindVertexArray(objectVao_.id());
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
@@ -55,51 +56,62 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
     glEnableVertexAttribArray(0);
 
     glBindVertexArray(0);
-    gl::checkGlError("uploading the cube");
+    gl::checkGlError("uploading the meshes");
 }
 
-gl::ShaderProgram& SceneRenderer::objectProgram(ShadingModel shading, LightingSpace space) {
-    const auto key = std::make_pair(shading, space);
+gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
     if (auto it = objectPrograms_.find(key); it != objectPrograms_.end()) return it->second;
 
     std::vector<std::string> defines;
-    if (space == LightingSpace::View) defines.push_back("VIEW_SPACE");
-    if (shading == ShadingModel::Gouraud) defines.push_back("GOURAUD");
-    defines.push_back(shading == ShadingModel::Blinn ? "USE_BLINN true" : "USE_BLINN false");
+    if (key.space == LightingSpace::View) defines.push_back("VIEW_SPACE");
+    if (key.evaluate == Evaluate::Vertex) defines.push_back("EVALUATE_VERTEX");
+    if (key.normals == NormalSource::Face) defines.push_back("FACE_NORMALS");
+    if (key.term) {
+        defines.push_back("TERM_OUTPUT " + std::to_string(static_cast<int>(key.term->term)));
+        defines.push_back("TERM_LIGHT " + std::to_string(key.term->light));
+    }
 
     std::vector<gl::ShaderStage> stages;
     stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines));
-    if (shading == ShadingModel::Flat) {
+    if (key.normals == NormalSource::Face) {
         stages.push_back(shaders_.stage(GL_GEOMETRY_SHADER, "object_flat.geom", defines));
     }
     stages.push_back(shaders_.stage(GL_FRAGMENT_SHADER, "object.frag", defines));
-    return objectPrograms_.emplace(key, gl::ShaderProgram::build(stages)).first->second;
+    gl::ShaderProgram program = gl::ShaderProgram::build(stages);
+    bindBlocks(program);
+    return objectPrograms_.emplace(key, std::move(program)).first->second;
 }
 
 gl::ShaderProgram& SceneRenderer::lightCubeProgram() {
-    if (!lightCubeBuilt_) {
+    if (!lightCubeProgram_) {
         const gl::ShaderStage stages[] = {
             shaders_.stage(GL_VERTEX_SHADER, "light_cube.vert", {}),
             shaders_.stage(GL_FRAGMENT_SHADER, "light_cube.frag", {})};
         lightCubeProgram_ = gl::ShaderProgram::build(stages);
-        lightCubeBuilt_ = true;
+        bindBlocks(*lightCubeProgram_);
     }
-    return lightCubeProgram_;
+    return *lightCubeProgram_;
 }
 
 void SceneRenderer::compileAll() {
-    for (std::size_t m = 0; m < kShadingModelNames.size(); ++m) {
-        for (std::size_t s = 0; s < kLightingSpaceNames.size(); ++s) {
-            objectProgram(static_cast<ShadingModel>(m), static_cast<LightingSpace>(s));
+    for (std::size_t e = 0; e < kEvaluateNames.size(); ++e) {
+        for (std::size_t n = 0; n < kNormalSourceNames.size(); ++n) {
+            for (std::size_t s = 0; s < kLightingSpaceNames.size(); ++s) {
+                objectProgram({static_cast<Evaluate>(e), static_cast<NormalSource>(n),
+                               static_cast<LightingSpace>(s), std::nullopt});
+            }
         }
     }
     lightCubeProgram();
 }
 
-void SceneRenderer::draw(const Scene& scene) {
+void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
     const LightingFrame f = lightingFrame(scene);
 
-    glViewport(0, 0, scene.width, scene.height);
+    glViewport(origin.x, origin.y, scene.width, scene.height);
+    // The clear is limited to the viewport too, so a lab panel beside it is left alone.
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(origin.x, origin.y, scene.width, scene.height);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (options_.cullBackFaces) {
@@ -113,36 +125,29 @@ void SceneRenderer::draw(const Scene& scene) {
     glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    gl::ShaderProgram& object = objectProgram(scene.shading, scene.space);
+    frameBlock_.upload(std140::frameBlock(f));
+    const PipelineKey key{scene.shading.evaluate, scene.shading.normals, scene.shading.space,
+                          options_.termOutput};
+    gl::ShaderProgram& object = objectProgram(key);
     object.use();
-    object.set("model", f.model);
-    object.set("view", f.view);
-    object.set("projection", f.projection);
-    object.set("normalMatrix", f.normalMatrix);
-    object.set("lightPos", f.lightPos);
-    object.set("viewPos", f.viewPos);
-    object.set("lightColor", scene.light.color);
-    object.set("objectColor", scene.objectColor);
-    setPhong(object, scene.phong);
     glBindVertexArray(objectVao_.id());
-    if (scene.mesh == MeshKind::Sphere) {
-        glDrawArrays(GL_TRIANGLES, sphereFirst_, sphereCount_);
-    } else {
-        glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
+    for (const ObjectFrame& o : f.objects) {
+        objectBlock_.upload(std140::objectBlock(o));
+        const MeshRange& mesh = meshes_[static_cast<std::size_t>(o.mesh)];
+        glDrawArrays(GL_TRIANGLES, mesh.first, mesh.count);
     }
 
-    if (scene.showLightCube) {
-        gl::ShaderProgram& light = lightCubeProgram();
-        light.use();
-        light.set("model", f.lightCubeModel);
-        light.set("view", f.view);
-        light.set("projection", f.projection);
-        light.set("lightColor", scene.light.color);
+    if (!f.lightCubes.empty()) {
+        lightCubeProgram().use();
         glBindVertexArray(lightVao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
+        for (const LightCubeFrame& c : f.lightCubes) {
+            objectBlock_.upload(std140::lightCubeBlock(c));
+            glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
+        }
     }
     glBindVertexArray(0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 }  // namespace phonglab

@@ -1,16 +1,26 @@
 // SceneRenderer: draws a Scene into whatever framebuffer is bound, with the current GL context.
 #pragma once
 
+#include <array>
 #include <map>
-#include <span>
+#include <optional>
 
 #include "geometry/vertex.h"
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
+#include "gl/uniform_buffer.h"
 #include "render/shader_library.h"
+#include "render/uniform_blocks.h"
 #include "scene/scene.h"
 
 namespace phonglab {
+
+// One term of one light written instead of the colour (for float targets): see Term.
+struct TermOutput {
+    Term term = Term::Contribution;
+    int light = 0;
+    friend auto operator<=>(const TermOutput&, const TermOutput&) = default;
+};
 
 struct RendererOptions {
     // The chapter's cube has three faces wound clockwise; phonglab rewinds them and culls back
@@ -18,6 +28,22 @@ struct RendererOptions {
     bool cullBackFaces = true;
     bool useSeedWinding = false;
     bool wireframe = false;
+    std::optional<TermOutput> termOutput;
+};
+
+// Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.
+struct ViewportOrigin {
+    int x = 0;
+    int y = 0;  // GL's: from the bottom
+};
+
+// What makes one object program differ from another; each is built once, on first use.
+struct PipelineKey {
+    Evaluate evaluate;
+    NormalSource normals;
+    LightingSpace space;
+    std::optional<TermOutput> term;
+    friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
 };
 
 class SceneRenderer {
@@ -26,37 +52,40 @@ class SceneRenderer {
     explicit SceneRenderer(ShaderLibrary shaders = ShaderLibrary::fromEnvironment(),
                            RendererOptions options = {});
 
-    // Clears and draws the scene into the bound framebuffer's (0, 0, scene.width, scene.height)
-    // viewport; the aspect ratio comes from the same size.
-    void draw(const Scene& scene);
+    // Clears and draws the scene into a scene.width x scene.height viewport of the bound
+    // framebuffer at `origin`; nothing outside it is touched.
+    void draw(const Scene& scene, ViewportOrigin origin = {});
 
-    // Builds every shader variant now, so that errors surface before any drawing.
+    // Builds every shading variant now, so that errors surface before any drawing.
     void compileAll();
 
     RendererOptions& options() { return options_; }
 
-    // GL names, for tests that inspect the vertex layout.
+    // GL names and programs, for tests that inspect the vertex layout and the blocks.
     GLuint vertexBuffer() const { return vbo_.id(); }
     GLuint objectVertexArray() const { return objectVao_.id(); }
     GLuint lightVertexArray() const { return lightVao_.id(); }
+    gl::ShaderProgram& objectProgram(const PipelineKey& key);
+    gl::ShaderProgram& lightCubeProgram();
 
   private:
-    gl::ShaderProgram& objectProgram(ShadingModel shading, LightingSpace space);
-    gl::ShaderProgram& lightCubeProgram();
+    struct MeshRange {
+        GLint first = 0;
+        GLsizei count = 0;
+    };
 
     ShaderLibrary shaders_;
     RendererOptions options_;
-    // One VBO for everything: the cube's 36 vertices first (the lit cube and the light cube),
-    // then the sphere's. Both VAOs read this same buffer, as the chapter's light cube does.
-    TriangleList vertices_;
-    GLint sphereFirst_ = 0;
-    GLsizei sphereCount_ = 0;
+    // One VBO for every mesh kind: the cube's 36 vertices first (the lit cube and the light
+    // cube), then the others. Both VAOs read this same buffer, as the chapter's light cube does.
+    std::array<MeshRange, kMeshKindNames.size()> meshes_;
     gl::BufferName vbo_;
     gl::VertexArrayName objectVao_;
     gl::VertexArrayName lightVao_;  // reads only the positions of the same VBO
-    std::map<std::pair<ShadingModel, LightingSpace>, gl::ShaderProgram> objectPrograms_;
-    gl::ShaderProgram lightCubeProgram_;
-    bool lightCubeBuilt_ = false;
+    gl::UniformBuffer<std140::FrameBlock> frameBlock_;
+    gl::UniformBuffer<std140::ObjectBlock> objectBlock_;
+    std::map<PipelineKey, gl::ShaderProgram> objectPrograms_;
+    std::optional<gl::ShaderProgram> lightCubeProgram_;
 };
 
 }  // namespace phonglab

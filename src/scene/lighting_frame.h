@@ -1,5 +1,7 @@
-// The matrices and vectors a frame of a Scene is lit with, in the scene's lighting space.
+// The matrices and lights a frame of a Scene is lit with, in the scene's lighting space.
 #pragma once
+
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -9,20 +11,34 @@
 
 namespace phonglab {
 
-// Both renderers light a frame from this one struct, so world and view space differ only here.
-struct LightingFrame {
+// One object, ready to draw or to ray cast.
+struct ObjectFrame {
+    std::size_t index = 0;  // into Scene::objects
+    MeshKind mesh = MeshKind::Cube;
+    Material material;
     glm::mat4 model{1.0f};
-    glm::mat4 view{1.0f};
-    glm::mat4 projection{1.0f};
     // Object space to lighting space: model (world space) or view * model (view space).
     glm::mat4 toLighting{1.0f};
     // transpose(inverse(mat3(toLighting))), or mat3(toLighting) when the scene turns it off.
     glm::mat3 normalMatrix{1.0f};
-    glm::vec3 lightPos{0.0f};  // in lighting space
-    glm::vec3 viewPos{0.0f};   // in lighting space: the camera (world) or the origin (view)
-    glm::vec3 lightPosWorld{0.0f};
-    // The light source's cube: translate(lightPosWorld) * scale(kLightCubeScale).
-    glm::mat4 lightCubeModel{1.0f};
+};
+
+// The small unlit cube at a point or spot light.
+struct LightCubeFrame {
+    std::size_t light = 0;  // into Scene::lights
+    glm::mat4 model{1.0f};  // translate(position) * scale(kLightCubeScale)
+    glm::vec3 color{1.0f};
+};
+
+// Both renderers light a frame from this one struct, so world and view space differ only here.
+struct LightingFrame {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 viewPos{0.0f};  // in lighting space: the camera (world) or the origin (view)
+    ShadingRules rules;
+    std::vector<LightSource> lights;  // in lighting space
+    std::vector<ObjectFrame> objects;
+    std::vector<LightCubeFrame> lightCubes;  // empty when the scene hides them
 };
 
 LightingFrame lightingFrame(const Scene& scene);

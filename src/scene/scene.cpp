@@ -8,10 +8,10 @@
 
 namespace phonglab {
 
-glm::mat4 modelMatrix(const ObjectTransform& t) {
-    glm::mat4 m = glm::translate(glm::mat4(1.0f), t.translate);
-    m = glm::rotate(m, glm::radians(t.rotateDegrees), glm::normalize(t.rotateAxis));
-    return glm::scale(m, t.scale);
+glm::mat4 modelMatrix(const Object& o) {
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), o.translate);
+    m = glm::rotate(m, glm::radians(o.rotate.degrees), glm::normalize(o.rotate.axis));
+    return glm::scale(m, o.scale);
 }
 
 glm::mat4 lightCubeModelMatrix(const glm::vec3& lightPosition) {
@@ -27,9 +27,12 @@ glm::mat4 projectionMatrix(const Camera& c, float aspect) {
     return glm::perspective(glm::radians(c.fovDegrees), aspect, c.nearPlane, c.farPlane);
 }
 
-glm::vec3 effectiveLightPosition(const Scene& s) {
-    if (s.time) return animatedLightPosition(*s.time, s.light.position.z);
-    return s.light.position;
+glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light) {
+    const Light& l = s.lights[light];
+    if (light == 0 && s.time && hasPosition(l.kind)) {
+        return animatedLightPosition(*s.time, l.position.z);
+    }
+    return l.position;
 }
 
 }  // namespace phonglab

@@ -2,65 +2,88 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh_kind.h"
-#include "lighting/phong_terms.h"
-#include "lighting/shading_model.h"
+#include "lighting/light_terms.h"
+#include "lighting/shading.h"
 
 namespace phonglab {
 
 struct Camera {
-    glm::vec3 position{3.4f, 1.8f, 3.2f};
-    glm::vec3 target{0.3f, 0.3f, 0.5f};
+    // Sees the front face's highlight, two faces and the light cube (the chapter's view of
+    // (3.4, 1.8, 3.2) shows no highlight at all).
+    glm::vec3 position{-1.2f, -0.8f, 3.4f};
+    glm::vec3 target{0.5f, 0.4f, 0.9f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};
     float fovDegrees = 45.0f;
     float nearPlane = 0.1f;
     float farPlane = 100.0f;
+    friend bool operator==(const Camera&, const Camera&) = default;
 };
 
+// A light as the scene stores it: world space, cutoffs in degrees. Each kind reads only its own
+// fields (a directional light has no position, attenuation or cutoff).
 struct Light {
+    LightKind kind = LightKind::Point;
     glm::vec3 position{1.2f, 1.0f, 2.0f};
+    glm::vec3 direction{-1.2f, -1.0f, -2.0f};  // from the default position towards the origin
     glm::vec3 color{1.0f, 1.0f, 1.0f};
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
+    glm::vec2 cutoffDegrees{12.5f, 17.5f};    // inner, outer
+    friend bool operator==(const Light&, const Light&) = default;
 };
 
-// The lit cube's placement: model = translate * rotate(angle, axis) * scale.
-struct ObjectTransform {
+// rotate(degrees, axis); the axis need not be unit length, only non-zero.
+struct Rotation {
+    float degrees = 0.0f;
+    glm::vec3 axis{0.0f, 1.0f, 0.0f};
+    friend bool operator==(const Rotation&, const Rotation&) = default;
+};
+
+// One lit object: model = translate * rotate * scale.
+struct Object {
+    MeshKind mesh = MeshKind::Cube;
+    int material = 0;  // index into Scene::materials
     glm::vec3 translate{0.0f};
-    float rotateDegrees = 0.0f;
-    glm::vec3 rotateAxis{0.0f, 1.0f, 0.0f};
+    Rotation rotate;
     glm::vec3 scale{1.0f};
+    friend bool operator==(const Object&, const Object&) = default;
 };
 
 struct Scene {
     int width = 800;
     int height = 600;
-    Camera camera;
-    Light light;
-    ObjectTransform object;
-    MeshKind mesh = MeshKind::Cube;  // the chapter's cube; a sphere shows the normal matrix at work
-    glm::vec3 objectColor{1.0f, 0.5f, 0.31f};
     glm::vec3 background{0.1f, 0.1f, 0.1f};
-    PhongParams phong;
-    ShadingModel shading = ShadingModel::Phong;
-    LightingSpace space = LightingSpace::World;
-    bool showLightCube = true;
-    // Off transforms normals by mat3(model), the mistake the chapter warns about.
-    bool useNormalMatrix = true;
-    // When set, the light follows exercise 1's path at this time; position.z is kept.
+    Camera camera;
+    // When set, light 0 (a point or spot light) follows exercise 1's path at this time; its
+    // position's z is kept.
     std::optional<double> time;
+    bool lightCubes = true;  // a small cube in the light's colour at each point and spot light
+    std::vector<Light> lights{Light{}};
+    std::vector<Material> materials{Material{}};
+    std::vector<Object> objects{Object{}};
+    Shading shading;
+    friend bool operator==(const Scene&, const Scene&) = default;
 };
 
 inline constexpr float kLightCubeScale = 0.2f;
+inline constexpr std::size_t kMaxLights = 8;
 
 // The matrices a scene implies; both renderers use these and nothing else.
-glm::mat4 modelMatrix(const ObjectTransform& t);
+glm::mat4 modelMatrix(const Object& o);
 glm::mat4 lightCubeModelMatrix(const glm::vec3& lightPosition);
 glm::mat4 viewMatrix(const Camera& c);
 glm::mat4 projectionMatrix(const Camera& c, float aspect);
-// The light's position after exercise 1's animation, if the scene has a time.
-glm::vec3 effectiveLightPosition(const Scene& s);
+// Light i's world position after exercise 1's animation, if the scene has a time.
+glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light);
+// Whether light kind k is drawn as a light cube and has a position.
+constexpr bool hasPosition(LightKind k) {
+    return k != LightKind::Directional;
+}
 
 }  // namespace phonglab

@@ -1,5 +1,5 @@
 // Number parsing with std::from_chars: locale-independent and strict.
-#include "cli/value_parsing.h"
+#include "scene/value_parsing.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,0 +1,35 @@
+// UniformBuffer<T>: one std140 block's GL buffer, bound to its binding point, filled from T.
+#pragma once
+
+#include <type_traits>
+
+#include "gl/gl_object.h"
+
+namespace phonglab::gl {
+
+template <typename Block>
+class UniformBuffer {
+    static_assert(std::is_trivially_copyable_v<Block>, "a std140 block is plain bytes");
+
+  public:
+    explicit UniformBuffer(GLuint binding) : buffer_(makeBuffer()), binding_(binding) {
+        glBindBuffer(GL_UNIFORM_BUFFER, buffer_.id());
+        glBufferData(GL_UNIFORM_BUFFER, sizeof(Block), nullptr, GL_DYNAMIC_DRAW);
+        glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    }
+
+    // Uploads the block and binds the buffer to its binding point for the draws that follow.
+    void upload(const Block& block) const {
+        glBindBuffer(GL_UNIFORM_BUFFER, buffer_.id());
+        glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(Block), &block);
+        glBindBufferBase(GL_UNIFORM_BUFFER, binding_, buffer_.id());
+    }
+
+    GLuint binding() const { return binding_; }
+
+  private:
+    BufferName buffer_;
+    GLuint binding_;
+};
+
+}  // namespace phonglab::gl

@@ -1,0 +1,87 @@
+// Reading and writing scene files.
+#include "io/scene_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "image/atomic_file.h"
+#include "scene/scene_json.h"
+#include "scene/usage_error.h"
+
+namespace phonglab {
+
+namespace {
+
+// The 1-based line and column of a byte offset.
+std::pair<std::size_t, std::size_t> lineAndColumn(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+// nlohmann's message after its "[json.exception.parse_error.101] parse error at ...: " prefix.
+std::string reason(const std::string& what) {
+    const std::size_t colon = what.find(": ");
+    std::string r = colon == std::string::npos ? what : what.substr(colon + 2);
+    return r;
+}
+
+}  // namespace
+
+Scene loadSceneFile(const std::filesystem::path& path) {
+    const std::string label = path.string();
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw UsageError(label + ": cannot read the scene file (" + std::strerror(errno) + ")");
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw UsageError(label + ": is a folder, not a scene file");
+    }
+    // Read at most one byte past the limit: a size from stat can lie (pipes, /proc, /dev/zero).
+    std::string text(kMaxSceneFileBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSceneFileBytes) {
+        throw UsageError(label + ": larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
+                         " MiB; a scene file is refused past that");
+    }
+    bool tooDeep = false;
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(
+            text, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+                if (depth > kMaxSceneFileDepth) tooDeep = true;
+                return !tooDeep;
+            });
+    } catch (const nlohmann::json::parse_error& e) {
+        if (tooDeep) {
+            throw UsageError(label + ": nested deeper than " + std::to_string(kMaxSceneFileDepth) +
+                             " levels; no scene needs that");
+        }
+        const auto [line, column] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
+        throw UsageError(label + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": not valid JSON: " + reason(e.what()));
+    }
+    if (tooDeep) {
+        throw UsageError(label + ": nested deeper than " + std::to_string(kMaxSceneFileDepth) +
+                         " levels; no scene needs that");
+    }
+    return sceneFromJson(doc, label);
+}
+
+void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {
+    const std::string text = sceneJsonText(scene);
+    writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                        text.size()));
+}
+
+}  // namespace phonglab

@@ -1,0 +1,24 @@
+// Scene files on disk: bounded reading with errors that name the file, line and JSON path, and
+// atomic writing.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+
+#include "scene/scene.h"
+
+namespace phonglab {
+
+// A scene file is small: a megabyte holds thousands of objects. Larger files, and nesting
+// deeper than any scene needs, are refused before they are parsed.
+inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
+inline constexpr int kMaxSceneFileDepth = 16;
+
+// Throws UsageError naming the file: it cannot be read, is too large, is not JSON (with the
+// line and column), or describes a bad scene (with the JSON path).
+Scene loadSceneFile(const std::filesystem::path& path);
+
+// Writes sceneJsonText(scene) to path atomically. Throws std::runtime_error naming the path.
+void saveSceneFile(const std::filesystem::path& path, const Scene& scene);
+
+}  // namespace phonglab

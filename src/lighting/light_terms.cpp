@@ -1,0 +1,105 @@
+// The lighting terms on the CPU: the reference the GLSL versions are checked against.
+#include "lighting/light_terms.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace phonglab {
+
+glm::vec3 reflectVector(const glm::vec3& incident, const glm::vec3& normal) {
+    return incident - 2.0f * glm::dot(normal, incident) * normal;
+}
+
+float attenuationFactor(const glm::vec3& a, float distance) {
+    return 1.0f / (a.x + a.y * distance + a.z * (distance * distance));
+}
+
+float spotIntensity(const LightSource& light, const glm::vec3& toLight) {
+    const float theta = glm::dot(toLight, glm::normalize(-light.direction));
+    return std::clamp((theta - light.cosOuter) / (light.cosInner - light.cosOuter), 0.0f, 1.0f);
+}
+
+// GLSL's pow(x, y) is undefined for x == 0 and y <= 0; shininess is validated to be > 0, and
+// std::pow(0, y > 0) is 0 like every GL driver's, so no special case is needed here.
+float specularPower(float cosine, float shininess) {
+    return std::pow(std::max(cosine, 0.0f), shininess);
+}
+
+LightTerms lightTerms(const LightSource& light, const Material& m, const glm::vec3& fragPos,
+                      const glm::vec3& normal, const glm::vec3& viewPos, const ShadingRules& rules) {
+    LightTerms t{};
+    t.N = glm::normalize(normal);
+    t.V = glm::normalize(viewPos - fragPos);
+    if (light.kind == LightKind::Directional) {
+        t.L = glm::normalize(-light.direction);
+        t.distance = 0.0f;
+        t.attenuation = 1.0f;
+    } else {
+        t.L = glm::normalize(light.position - fragPos);
+        t.distance = glm::length(light.position - fragPos);
+        t.attenuation = attenuationFactor(light.attenuation, t.distance);
+    }
+    t.spotIntensity = light.kind == LightKind::Spot ? spotIntensity(light, t.L) : 1.0f;
+    t.R = reflectVector(-t.L, t.N);
+    t.H = glm::normalize(t.L + t.V);
+    t.NdotL = glm::dot(t.N, t.L);
+    t.RdotV = glm::dot(t.R, t.V);
+    t.NdotH = glm::dot(t.N, t.H);
+
+    const bool guarded = rules.specularGuard && t.NdotL <= 0.0f;
+    const float base = rules.blinn ? t.NdotH : t.RdotV;
+    // As in the GLSL: the attenuation scales the colour, and each strength multiplies last.
+    t.ambientFactor = m.ambient;
+    t.diffuseFactor = m.diffuse * (std::max(t.NdotL, 0.0f) * t.spotIntensity);
+    t.specularFactor =
+        guarded ? 0.0f : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
+    const glm::vec3 received = t.attenuation * light.color;
+    t.ambient = t.ambientFactor * received;
+    t.diffuse = t.diffuseFactor * received;
+    t.specular = t.specularFactor * received;
+    return t;
+}
+
+glm::vec3 lightContribution(const LightTerms& t, const glm::vec3& lightColor) {
+    return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
+}
+
+glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, Term term) {
+    switch (term) {
+        case Term::N:
+            return t.N;
+        case Term::L:
+            return t.L;
+        case Term::V:
+            return t.V;
+        case Term::R:
+            return t.R;
+        case Term::H:
+            return t.H;
+        case Term::NdotL:
+            return {t.NdotL, 0.0f, 0.0f};
+        case Term::RdotV:
+            return {t.RdotV, 0.0f, 0.0f};
+        case Term::NdotH:
+            return {t.NdotH, 0.0f, 0.0f};
+        case Term::Distance:
+            return {t.distance, 0.0f, 0.0f};
+        case Term::Attenuation:
+            return {t.attenuation, 0.0f, 0.0f};
+        case Term::SpotIntensity:
+            return {t.spotIntensity, 0.0f, 0.0f};
+        case Term::Ambient:
+            return t.ambient;
+        case Term::Diffuse:
+            return t.diffuse;
+        case Term::Specular:
+            return t.specular;
+        case Term::Contribution:
+            return lightContribution(t, lightColor);
+    }
+    return {};
+}
+
+}  // namespace phonglab

@@ -1,0 +1,96 @@
+// The lighting terms of one light at one point, as data; shaders/lighting.glsl mirrors every
+// struct and function here name for name.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace phonglab {
+
+// The light casters of the chapters after Basic Lighting.
+enum class LightKind { Point = 0, Directional = 1, Spot = 2 };
+inline constexpr std::array<std::string_view, 3> kLightKindNames = {"point", "directional",
+                                                                    "spot"};
+
+// The chapter's surface parameters: the strengths and exponent of exercise 2 and the colour.
+struct Material {
+    glm::vec3 color{1.0f, 0.5f, 0.31f};
+    float ambient = 0.5f;
+    float diffuse = 1.0f;
+    float specular = 0.5f;
+    float shininess = 32.0f;
+    friend bool operator==(const Material&, const Material&) = default;
+};
+
+// One light as the equations see it: position and direction already in the lighting space,
+// the spot's cutoffs already as cosines.
+struct LightSource {
+    LightKind kind = LightKind::Point;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light shines (directional, spot)
+    glm::vec3 color{1.0f};
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
+    float cosInner = 1.0f;
+    float cosOuter = 0.0f;
+};
+
+// The switches that change the equations themselves rather than their inputs.
+struct ShadingRules {
+    bool blinn = false;  // specular from N.H (half vector) instead of R.V
+    // The chapter's formula lets a highlight appear on a face turned away from the light
+    // (N.L <= 0 but R.V > 0). The guard zeroes specular there; off restores the chapter exactly.
+    bool specularGuard = true;
+};
+
+// Everything one light does at one point. The factors are the scalars the colour is made of,
+// before the attenuation; the contributions are factor * attenuation * light colour, before the
+// material colour multiplies their sum over the lights.
+struct LightTerms {
+    glm::vec3 N;  // unit normal
+    glm::vec3 L;  // unit vector towards the light
+    glm::vec3 V;  // unit vector towards the viewer
+    glm::vec3 R;  // reflect(-L, N)
+    glm::vec3 H;  // normalize(L + V)
+    float NdotL;
+    float RdotV;
+    float NdotH;
+    float distance;       // to the light; 0 for a directional light
+    float attenuation;    // 1 / (c + l d + q d^2); 1 for a directional light
+    float spotIntensity;  // the soft cone's factor; 1 unless a spot light
+    float ambientFactor;
+    float diffuseFactor;
+    float specularFactor;
+    glm::vec3 ambient;
+    glm::vec3 diffuse;
+    glm::vec3 specular;
+};
+
+// GLSL's reflect(I, N) = I - 2 dot(N, I) N.
+glm::vec3 reflectVector(const glm::vec3& incident, const glm::vec3& normal);
+// 1 / (constant + linear d + quadratic d^2).
+float attenuationFactor(const glm::vec3& attenuation, float distance);
+// clamp((theta - cosOuter) / (cosInner - cosOuter), 0, 1), theta = dot(L, normalize(-direction)).
+float spotIntensity(const LightSource& light, const glm::vec3& toLight);
+// max(cosine, 0)^shininess.
+float specularPower(float cosine, float shininess);
+// All the terms of `light` at fragPos with the (not yet normalized) normal, seen from viewPos.
+LightTerms lightTerms(const LightSource& light, const Material& material, const glm::vec3& fragPos,
+                      const glm::vec3& normal, const glm::vec3& viewPos, const ShadingRules& rules);
+// (ambient + diffuse + specular factors) * attenuation * light colour: what the light adds.
+glm::vec3 lightContribution(const LightTerms& t, const glm::vec3& lightColor);
+
+// The terms by number, for float render targets that carry one term each: a scalar is (v, 0, 0),
+// a vector (x, y, z). shaders/lighting.glsl's termValue numbers them the same way.
+enum class Term {
+    N, L, V, R, H, NdotL, RdotV, NdotH, Distance, Attenuation, SpotIntensity,
+    Ambient, Diffuse, Specular, Contribution
+};
+inline constexpr std::array<std::string_view, 15> kTermNames = {
+    "N",     "L",        "V",           "R",       "H",       "NdotL",    "RdotV",       "NdotH",
+    "distance", "attenuation", "spot_intensity", "ambient", "diffuse", "specular", "contribution"};
+glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, Term term);
+
+}  // namespace phonglab

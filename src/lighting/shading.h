@@ -1,0 +1,63 @@
+// The shading axes: where the equations are evaluated, which specular term, which normal, which
+// space. `--shading` names are shorthands for combinations of them.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace phonglab {
+
+enum class Evaluate { Fragment = 0, Vertex = 1 };  // vertex: Gouraud (exercise 4)
+enum class SpecularModel { Phong = 0, Blinn = 1 };
+// interpolated: the vertex normals; face: one normal per triangle from its edges (flat shading).
+enum class NormalSource { Interpolated = 0, Face = 1 };
+enum class LightingSpace { World = 0, View = 1 };  // exercise 3
+
+inline constexpr std::array<std::string_view, 2> kEvaluateNames = {"fragment", "vertex"};
+inline constexpr std::array<std::string_view, 2> kSpecularModelNames = {"phong", "blinn"};
+inline constexpr std::array<std::string_view, 2> kNormalSourceNames = {"interpolated", "face"};
+inline constexpr std::array<std::string_view, 2> kLightingSpaceNames = {"world", "view"};
+
+struct Shading {
+    Evaluate evaluate = Evaluate::Fragment;
+    SpecularModel specular = SpecularModel::Phong;
+    NormalSource normals = NormalSource::Interpolated;
+    LightingSpace space = LightingSpace::World;
+    bool specularGuard = true;
+    // Off transforms normals by mat3(model), the mistake the chapter warns about.
+    bool normalMatrix = true;
+    friend bool operator==(const Shading&, const Shading&) = default;
+};
+
+// The shorthands `--shading` accepts; each sets evaluate, specular and normals.
+struct ShadingShorthand {
+    std::string_view name;
+    Evaluate evaluate;
+    SpecularModel specular;
+    NormalSource normals;
+    std::string_view meaning;
+};
+inline constexpr std::array<ShadingShorthand, 4> kShadingShorthands = {{
+    {"phong", Evaluate::Fragment, SpecularModel::Phong, NormalSource::Interpolated,
+     "per fragment, reflection vector (the chapter's fragment shader)"},
+    {"gouraud", Evaluate::Vertex, SpecularModel::Phong, NormalSource::Interpolated,
+     "per vertex, colour interpolated (exercise 4)"},
+    {"blinn", Evaluate::Fragment, SpecularModel::Blinn, NormalSource::Interpolated,
+     "per fragment, half vector instead of the reflection vector"},
+    {"flat", Evaluate::Fragment, SpecularModel::Phong, NormalSource::Face,
+     "per fragment, one normal per triangle from its edges"},
+}};
+
+// Applies a shorthand's three axes; the others are kept.
+void applyShorthand(Shading& s, const ShadingShorthand& shorthand);
+// The shorthand whose axes the shading has, if any.
+std::optional<std::string_view> shorthandOf(const Shading& s);
+
+}  // namespace phonglab
+
+namespace phonglab {
+// The shorthand's name, or "vertex+blinn+face" style for a combination without one; and the space.
+std::string describe(const Shading& s);
+}  // namespace phonglab

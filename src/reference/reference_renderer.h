@@ -1,0 +1,71 @@
+// The CPU reference renderer: ray casts a Scene, every object under every light, and shades it
+// with the C++ lighting terms.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "geometry/vertex.h"
+#include "image/image.h"
+#include "lighting/light_terms.h"
+#include "reference/surface_id.h"
+#include "scene/lighting_frame.h"
+#include "scene/scene.h"
+
+namespace phonglab {
+
+struct ReferenceImage {
+    Image color;
+    std::vector<SurfaceId> surfaces;  // width * height, rows top first like color
+    const SurfaceId& surfaceAt(int x, int y) const {
+        return surfaces[static_cast<std::size_t>(y) * color.width() + x];
+    }
+};
+
+// What a pixel centre's ray hit first, with everything the shading used.
+struct ReferenceHit {
+    SurfaceId surface;
+    glm::vec3 fragPos{0.0f};  // lighting space, interpolated
+    glm::vec3 normal{0.0f};   // lighting space, interpolated (or the face's), not normalized
+    // Vertex evaluation: the interpolated sum of the lights' contributions.
+    glm::vec3 vertexLight{0.0f};
+    glm::vec3 color{0.0f};  // the unclamped colour
+};
+
+// The triangles each mesh kind is drawn with.
+using MeshSource = std::function<std::span<const Vertex>(MeshKind)>;
+
+// Prepares the scene's triangles once; then any pixel can be traced, or the whole image.
+// For each pixel centre it casts the ray through the same view and projection as GL, takes the
+// nearest front-facing triangle between the near and far planes, interpolates with the hit's
+// barycentrics (which is what perspective-correct rasterization computes) and shades with
+// light_terms. Vertex evaluation shades the three vertices and interpolates their colours; face
+// normals come from the cross product of the edges.
+class ReferenceRenderer {
+  public:
+    explicit ReferenceRenderer(const Scene& scene, const MeshSource& meshes = meshVertices);
+    ~ReferenceRenderer();
+    ReferenceRenderer(const ReferenceRenderer&) = delete;
+    ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
+
+    std::optional<ReferenceHit> trace(int x, int y) const;
+    ReferenceImage render() const;
+    const LightingFrame& frame() const { return frame_; }
+
+    // Every light's terms at a hit on an object (fragment evaluation's inputs).
+    std::vector<LightTerms> termsAt(const ReferenceHit& hit) const;
+
+  private:
+    struct Prepared;
+    const Scene scene_;  // a copy: the renderer may outlive the caller's scene
+    LightingFrame frame_;
+    std::unique_ptr<Prepared> prepared_;
+};
+
+// The image of a scene with each object's own mesh.
+ReferenceImage renderReference(const Scene& scene);
+
+}  // namespace phonglab

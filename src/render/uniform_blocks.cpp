@@ -1,0 +1,47 @@
+// Filling the std140 blocks from a LightingFrame.
+#include "render/uniform_blocks.h"
+
+namespace phonglab::std140 {
+
+namespace {
+Mat3 toStd140(const glm::mat3& m) {
+    return {{glm::vec4(m[0], 0.0f), glm::vec4(m[1], 0.0f), glm::vec4(m[2], 0.0f)}};
+}
+Material toStd140(const phonglab::Material& m) {
+    return {m.color, m.ambient, m.diffuse, m.specular, m.shininess, 0.0f};
+}
+}  // namespace
+
+FrameBlock frameBlock(const LightingFrame& f) {
+    FrameBlock b{};
+    b.view = f.view;
+    b.projection = f.projection;
+    b.viewPos = f.viewPos;
+    b.lightCount = static_cast<std::int32_t>(f.lights.size());
+    b.blinn = f.rules.blinn ? 1 : 0;
+    b.specularGuard = f.rules.specularGuard ? 1 : 0;
+    for (std::size_t i = 0; i < f.lights.size() && i < kMaxLights; ++i) {
+        const phonglab::LightSource& l = f.lights[i];
+        LightSource& out = b.lights[i];
+        out.kind = static_cast<std::int32_t>(l.kind);
+        out.cosInner = l.cosInner;
+        out.cosOuter = l.cosOuter;
+        out.position = l.position;
+        out.direction = l.direction;
+        out.color = l.color;
+        out.attenuation = l.attenuation;
+    }
+    return b;
+}
+
+ObjectBlock objectBlock(const ObjectFrame& o) {
+    return {o.model, toStd140(o.normalMatrix), toStd140(o.material)};
+}
+
+ObjectBlock lightCubeBlock(const LightCubeFrame& c) {
+    phonglab::Material m;
+    m.color = c.color;
+    return {c.model, toStd140(glm::mat3(1.0f)), toStd140(m)};
+}
+
+}  // namespace phonglab::std140

@@ -1,0 +1,88 @@
+// The C++ side of shaders/blocks.glsl: std140 structs whose every offset is checked here at
+// compile time, and their filling from a LightingFrame.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "scene/lighting_frame.h"
+
+namespace phonglab::std140 {
+
+// std140 gives a vec3 16-byte alignment and a mat3 three vec4 columns.
+struct Mat3 {
+    glm::vec4 columns[3];
+};
+
+struct Material {
+    glm::vec3 color;
+    float ambient;
+    float diffuse;
+    float specular;
+    float shininess;
+    float pad0;
+};
+static_assert(offsetof(Material, color) == 0 && offsetof(Material, ambient) == 12);
+static_assert(offsetof(Material, diffuse) == 16 && offsetof(Material, specular) == 20);
+static_assert(offsetof(Material, shininess) == 24 && sizeof(Material) == 32);
+
+struct LightSource {
+    std::int32_t kind;
+    float cosInner;
+    float cosOuter;
+    float pad0;
+    glm::vec3 position;
+    float pad1;
+    glm::vec3 direction;
+    float pad2;
+    glm::vec3 color;
+    float pad3;
+    glm::vec3 attenuation;
+    float pad4;
+};
+static_assert(offsetof(LightSource, kind) == 0 && offsetof(LightSource, cosInner) == 4);
+static_assert(offsetof(LightSource, cosOuter) == 8 && offsetof(LightSource, position) == 16);
+static_assert(offsetof(LightSource, direction) == 32 && offsetof(LightSource, color) == 48);
+static_assert(offsetof(LightSource, attenuation) == 64 && sizeof(LightSource) == 80);
+
+inline constexpr int kMaxLights = 8;  // MAX_LIGHTS in blocks.glsl
+static_assert(kMaxLights == static_cast<int>(phonglab::kMaxLights));
+
+struct FrameBlock {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::vec3 viewPos;
+    std::int32_t lightCount;
+    std::int32_t blinn;
+    std::int32_t specularGuard;
+    std::int32_t pad0[2];
+    LightSource lights[kMaxLights];
+};
+static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64);
+static_assert(offsetof(FrameBlock, viewPos) == 128 && offsetof(FrameBlock, lightCount) == 140);
+static_assert(offsetof(FrameBlock, blinn) == 144 && offsetof(FrameBlock, specularGuard) == 148);
+static_assert(offsetof(FrameBlock, lights) == 160 && sizeof(FrameBlock) == 800);
+
+struct ObjectBlock {
+    glm::mat4 model;
+    Mat3 normalMatrix;
+    Material material;
+};
+static_assert(offsetof(ObjectBlock, model) == 0 && offsetof(ObjectBlock, normalMatrix) == 64);
+static_assert(offsetof(ObjectBlock, material) == 112 && sizeof(ObjectBlock) == 144);
+
+// Binding points, one per block.
+inline constexpr unsigned kFrameBinding = 0;
+inline constexpr unsigned kObjectBinding = 1;
+
+FrameBlock frameBlock(const LightingFrame& f);
+ObjectBlock objectBlock(const ObjectFrame& o);
+// The light cube: its model matrix and its colour as the material's.
+ObjectBlock lightCubeBlock(const LightCubeFrame& c);
+
+}  // namespace phonglab::std140

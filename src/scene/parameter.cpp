@@ -1,0 +1,424 @@
+// Parameter values to and from text and JSON, each checked as the float it is stored in.
+#include "scene/parameter.h"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "scene/value_parsing.h"
+
+namespace phonglab {
+
+namespace {
+
+template <class... Ts>
+struct Overloaded : Ts... {
+    using Ts::operator()...;
+};
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
+
+std::string shortestDouble(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+std::string rangeText(const ParamSpec& p) {
+    return std::string(p.openLow ? "(" : "[") + shortestDouble(p.lo) + ", " + shortestDouble(p.hi) +
+           "]";
+}
+
+// One component, checked in float: what the renderer will use.
+std::optional<float> component(const ParamSpec& p, double d) {
+    if (!std::isfinite(d)) return std::nullopt;
+    const float f = static_cast<float>(d);
+    const float lo = static_cast<float>(p.lo);
+    const float hi = static_cast<float>(p.hi);
+    if (!std::isfinite(f) || f > hi || f < lo || (p.openLow && f <= lo)) return std::nullopt;
+    return f;
+}
+
+std::optional<glm::vec3> vector3(const ParamSpec& p, const std::vector<double>& v) {
+    if (v.size() != 3) return std::nullopt;
+    glm::vec3 out;
+    for (int i = 0; i < 3; ++i) {
+        const auto c = component(p, v[static_cast<std::size_t>(i)]);
+        if (!c) return std::nullopt;
+        out[i] = *c;
+    }
+    if (p.nonZero && !(glm::length(out) > 1e-6f)) return std::nullopt;
+    return out;
+}
+
+// The spot's cone: inner < outer, far enough apart that the cosines differ in float, or the
+// soft edge's division would be by zero.
+std::optional<glm::vec2> cutoff(const ParamSpec& p, const std::vector<double>& v) {
+    if (v.size() != 2) return std::nullopt;
+    const auto inner = component(p, v[0]);
+    const auto outer = component(p, v[1]);
+    if (!inner || !outer || !(*inner < *outer)) return std::nullopt;
+    if (!(std::cos(glm::radians(*inner)) > std::cos(glm::radians(*outer)))) return std::nullopt;
+    return glm::vec2(*inner, *outer);
+}
+
+constexpr double kMaxDegrees = 36000.0;
+constexpr double kMaxAxis = 1.0e4;
+
+std::optional<Rotation> rotation(const std::vector<double>& v) {
+    if (v.size() != 4 || !std::isfinite(v[0]) || std::abs(v[0]) > kMaxDegrees) return std::nullopt;
+    ParamSpec axis;
+    axis.lo = -kMaxAxis;
+    axis.hi = kMaxAxis;
+    axis.nonZero = true;
+    const auto a = vector3(axis, {v[1], v[2], v[3]});
+    if (!a) return std::nullopt;
+    return Rotation{static_cast<float>(v[0]), *a};
+}
+
+std::optional<std::vector<double>> jsonNumbers(const nlohmann::json& j, std::size_t count) {
+    if (!j.is_array() || j.size() != count) return std::nullopt;
+    std::vector<double> out;
+    for (const auto& e : j) {
+        if (!e.is_number()) return std::nullopt;
+        out.push_back(e.get<double>());
+    }
+    return out;
+}
+
+int choiceIndex(const ParamSpec& p, std::string_view name) {
+    for (std::size_t i = 0; i < p.choices.size(); ++i) {
+        if (p.choices[i] == name) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+std::string choiceList(const ParamSpec& p) {
+    std::string s;
+    for (std::size_t i = 0; i < p.choices.size(); ++i) {
+        if (i > 0) s += i + 1 == p.choices.size() ? " or " : ", ";
+        s += p.choices[i];
+    }
+    return s;
+}
+
+nlohmann::ordered_json number(float f) {
+    // Whole numbers are written as integers (32, not 32.0); others by their shortest text.
+    if (std::abs(f) < 1e9f && f == std::trunc(f)) return static_cast<long long>(f);
+    return std::stod(shortestText(f));
+}
+
+}  // namespace
+
+std::string shortestText(float v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+std::string acceptedText(const ParamSpec& p) {
+    switch (p.type) {
+        case ValueType::Number:
+        case ValueType::OptionalNumber:
+            return "a number in " + rangeText(p);
+        case ValueType::Vec3:
+        case ValueType::Color:
+            return std::string(p.shape) + ", each a number in " + rangeText(p) +
+                   (p.nonZero ? ", not all zero" : "");
+        case ValueType::Cutoff:
+            return "INNER,OUTER: degrees in " + rangeText(p) + ", inner less than outer";
+        case ValueType::Size:
+            return "WxH with each side a whole number " + shortestDouble(p.lo) + ".." +
+                   shortestDouble(p.hi);
+        case ValueType::Choice:
+            return "one of " + choiceList(p);
+        case ValueType::Switch:
+            return "on or off";
+        case ValueType::Rotation:
+            return "DEG,AX,AY,AZ: an angle in [-36000, 36000] and an axis of non-zero length, "
+                   "each component in [-10000, 10000]";
+        case ValueType::Index:
+            return "a whole number >= 0";
+    }
+    return {};
+}
+
+std::string acceptedJson(const ParamSpec& p) {
+    switch (p.type) {
+        case ValueType::Number:
+            return "a number in " + rangeText(p);
+        case ValueType::OptionalNumber:
+            return "a number in " + rangeText(p) + " or null";
+        case ValueType::Vec3:
+        case ValueType::Color:
+            return "3 numbers in " + rangeText(p) + (p.nonZero ? ", not all zero" : "");
+        case ValueType::Cutoff:
+            return "2 numbers (inner, outer degrees) in " + rangeText(p) +
+                   ", inner less than outer";
+        case ValueType::Size:
+            return "2 whole numbers in " + shortestDouble(p.lo) + ".." + shortestDouble(p.hi);
+        case ValueType::Choice:
+            return "one of " + choiceList(p);
+        case ValueType::Switch:
+            return "true or false";
+        case ValueType::Rotation:
+            return "[degrees, x, y, z]: an angle in [-36000, 36000] and an axis of non-zero "
+                   "length";
+        case ValueType::Index:
+            return "a whole number >= 0";
+    }
+    return {};
+}
+
+bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
+    switch (p.type) {
+        case ValueType::Number: {
+            const auto d = parseFinite(text);
+            const auto f = d ? component(p, *d) : std::nullopt;
+            if (!f) return false;
+            *std::get<float*>(v) = *f;
+            return true;
+        }
+        case ValueType::OptionalNumber: {
+            const auto d = parseFinite(text);
+            if (!d || *d < p.lo || *d > p.hi) return false;
+            *std::get<std::optional<double>*>(v) = *d;
+            return true;
+        }
+        case ValueType::Vec3:
+        case ValueType::Color: {
+            const auto list = parseFiniteList(text, 3);
+            const auto out = list ? vector3(p, *list) : std::nullopt;
+            if (!out) return false;
+            *std::get<glm::vec3*>(v) = *out;
+            return true;
+        }
+        case ValueType::Cutoff: {
+            const auto list = parseFiniteList(text, 2);
+            const auto out = list ? cutoff(p, *list) : std::nullopt;
+            if (!out) return false;
+            *std::get<glm::vec2*>(v) = *out;
+            return true;
+        }
+        case ValueType::Size: {
+            const auto s = parseSize(text);
+            if (!s || s->width < p.lo || s->height < p.lo || s->width > p.hi || s->height > p.hi) {
+                return false;
+            }
+            *std::get<SizeRef>(v).width = s->width;
+            *std::get<SizeRef>(v).height = s->height;
+            return true;
+        }
+        case ValueType::Choice: {
+            const int i = choiceIndex(p, text);
+            if (i < 0) return false;
+            const ChoiceRef& c = std::get<ChoiceRef>(v);
+            c.set(c.target, i);
+            return true;
+        }
+        case ValueType::Switch:
+            if (text != "on" && text != "off") return false;
+            *std::get<bool*>(v) = text == "on";
+            return true;
+        case ValueType::Rotation: {
+            const auto list = parseFiniteList(text, 4);
+            const auto r = list ? rotation(*list) : std::nullopt;
+            if (!r) return false;
+            *std::get<Rotation*>(v) = *r;
+            return true;
+        }
+        case ValueType::Index: {
+            const auto n = parseWholeNumber(text, 0, 1 << 30);
+            if (!n) return false;
+            *std::get<int*>(v) = static_cast<int>(*n);
+            return true;
+        }
+    }
+    return false;
+}
+
+bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j) {
+    switch (p.type) {
+        case ValueType::Number: {
+            const auto f = j.is_number() ? component(p, j.get<double>()) : std::nullopt;
+            if (!f) return false;
+            *std::get<float*>(v) = *f;
+            return true;
+        }
+        case ValueType::OptionalNumber: {
+            if (j.is_null()) {
+                std::get<std::optional<double>*>(v)->reset();
+                return true;
+            }
+            if (!j.is_number()) return false;
+            const double d = j.get<double>();
+            if (!std::isfinite(d) || d < p.lo || d > p.hi) return false;
+            *std::get<std::optional<double>*>(v) = d;
+            return true;
+        }
+        case ValueType::Vec3:
+        case ValueType::Color: {
+            const auto list = jsonNumbers(j, 3);
+            const auto out = list ? vector3(p, *list) : std::nullopt;
+            if (!out) return false;
+            *std::get<glm::vec3*>(v) = *out;
+            return true;
+        }
+        case ValueType::Cutoff: {
+            const auto list = jsonNumbers(j, 2);
+            const auto out = list ? cutoff(p, *list) : std::nullopt;
+            if (!out) return false;
+            *std::get<glm::vec2*>(v) = *out;
+            return true;
+        }
+        case ValueType::Size: {
+            if (!j.is_array() || j.size() != 2 || !j[0].is_number_integer() ||
+                !j[1].is_number_integer()) {
+                return false;
+            }
+            const auto w = j[0].get<long long>(), h = j[1].get<long long>();
+            const auto lo = static_cast<long long>(p.lo), hi = static_cast<long long>(p.hi);
+            if (w < lo || h < lo || w > hi || h > hi) return false;
+            *std::get<SizeRef>(v).width = static_cast<int>(w);
+            *std::get<SizeRef>(v).height = static_cast<int>(h);
+            return true;
+        }
+        case ValueType::Choice: {
+            if (!j.is_string()) return false;
+            const int i = choiceIndex(p, j.get<std::string>());
+            if (i < 0) return false;
+            const ChoiceRef& c = std::get<ChoiceRef>(v);
+            c.set(c.target, i);
+            return true;
+        }
+        case ValueType::Switch:
+            if (!j.is_boolean()) return false;
+            *std::get<bool*>(v) = j.get<bool>();
+            return true;
+        case ValueType::Rotation: {
+            const auto list = jsonNumbers(j, 4);
+            const auto r = list ? rotation(*list) : std::nullopt;
+            if (!r) return false;
+            *std::get<Rotation*>(v) = *r;
+            return true;
+        }
+        case ValueType::Index:
+            if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > (1 << 30)) {
+                return false;
+            }
+            *std::get<int*>(v) = static_cast<int>(j.get<long long>());
+            return true;
+    }
+    return false;
+}
+
+std::string toText(const ParamSpec& p, const ValueRef& v) {
+    auto v3 = [](const glm::vec3& x) {
+        return shortestText(x.x) + "," + shortestText(x.y) + "," + shortestText(x.z);
+    };
+    return std::visit(
+        Overloaded{
+            [](float* f) { return shortestText(*f); },
+            [&](glm::vec3* x) { return v3(*x); },
+            [](glm::vec2* x) { return shortestText(x->x) + "," + shortestText(x->y); },
+            [](SizeRef s) { return std::to_string(*s.width) + "x" + std::to_string(*s.height); },
+            [&](ChoiceRef c) {
+                return std::string(p.choices[static_cast<std::size_t>(c.get(c.target))]);
+            },
+            [](bool* b) { return std::string(*b ? "on" : "off"); },
+            [&](Rotation* r) { return shortestText(r->degrees) + "," + v3(r->axis); },
+            [](std::optional<double>* t) {
+                return t->has_value() ? shortestDouble(**t) : std::string("none");
+            },
+            [](int* i) { return std::to_string(*i); },
+        },
+        v);
+}
+
+nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
+    using J = nlohmann::ordered_json;
+    auto v3 = [](const glm::vec3& x) { return J::array({number(x.x), number(x.y), number(x.z)}); };
+    return std::visit(
+        Overloaded{
+            [](float* f) { return number(*f); },
+            [&](glm::vec3* x) { return v3(*x); },
+            [](glm::vec2* x) { return J::array({number(x->x), number(x->y)}); },
+            [](SizeRef s) { return J::array({*s.width, *s.height}); },
+            [&](ChoiceRef c) {
+                return J(std::string(p.choices[static_cast<std::size_t>(c.get(c.target))]));
+            },
+            [](bool* b) { return J(*b); },
+            [&](Rotation* r) {
+                return J::array({number(r->degrees), number(r->axis.x), number(r->axis.y),
+                                 number(r->axis.z)});
+            },
+            [](std::optional<double>* t) { return t->has_value() ? J(**t) : J(nullptr); },
+            [](int* i) { return J(*i); },
+        },
+        v);
+}
+
+bool sameValue(const ValueRef& a, const ValueRef& b) {
+    if (a.index() != b.index()) return false;
+    return std::visit(
+        Overloaded{
+            [&](float* x) { return *x == *std::get<float*>(b); },
+            [&](glm::vec3* x) { return *x == *std::get<glm::vec3*>(b); },
+            [&](glm::vec2* x) { return *x == *std::get<glm::vec2*>(b); },
+            [&](SizeRef x) {
+                const SizeRef y = std::get<SizeRef>(b);
+                return *x.width == *y.width && *x.height == *y.height;
+            },
+            [&](ChoiceRef x) {
+                const ChoiceRef y = std::get<ChoiceRef>(b);
+                return x.get(x.target) == y.get(y.target);
+            },
+            [&](bool* x) { return *x == *std::get<bool*>(b); },
+            [&](Rotation* x) { return *x == *std::get<Rotation*>(b); },
+            [&](std::optional<double>* x) { return *x == *std::get<std::optional<double>*>(b); },
+            [&](int* x) { return *x == *std::get<int*>(b); },
+        },
+        a);
+}
+
+std::vector<std::string> refusedTexts(const ParamSpec& p) {
+    const std::string below = shortestDouble(p.lo - std::max(1.0, std::abs(p.lo)));
+    const std::string above = shortestDouble(p.hi + std::max(1.0, std::abs(p.hi)));
+    const std::string lo = shortestDouble(p.lo);
+    const std::string mid = shortestDouble((p.lo + p.hi) / 2);
+    switch (p.type) {
+        case ValueType::Number:
+        case ValueType::OptionalNumber: {
+            std::vector<std::string> out = {below, above, "nan", "inf", "1,2", "", "x" + mid};
+            if (p.openLow) out.push_back(lo);
+            if (p.type == ValueType::Number && p.openLow && p.lo == 0.0) out.push_back("1e-50");
+            return out;
+        }
+        case ValueType::Vec3:
+        case ValueType::Color: {
+            std::vector<std::string> out = {below + "," + mid + "," + mid, mid + "," + above + "," + mid,
+                                            mid + "," + mid, mid + "," + mid + "," + mid + "," + mid,
+                                            mid + ",nan," + mid, mid + ",," + mid};
+            if (p.nonZero) out.push_back("0,0,0");
+            return out;
+        }
+        case ValueType::Cutoff:
+            return {"20,10", "10,10", below + ",10", "10," + above, "10", "0,1e-9"};
+        case ValueType::Size:
+            return {"0x600", "800x" + above, "800", "80.5x60", "-4x4", "x"};
+        case ValueType::Choice:
+            return {std::string(p.choices[0]) + "x", "", "NONE"};
+        case ValueType::Switch:
+            return {"yes", "true", "ON", ""};
+        case ValueType::Rotation:
+            return {"45,0,0,0", "45,0,1", "1e9,0,1,0", "30,1e30,1e30,0", "30,nan,1,0"};
+        case ValueType::Index:
+            return {"-1", "1.5", "x"};
+    }
+    return {};
+}
+
+}  // namespace phonglab

@@ -1,0 +1,341 @@
+// Scene flags from the schema: declaration data, application with every value checked, and
+// the way back to a command line.
+#include "scene/scene_flags.h"
+
+#include <sstream>
+
+#include <glm/geometric.hpp>
+
+#include "scene/scene_schema.h"
+#include "scene/usage_error.h"
+
+namespace phonglab {
+
+namespace {
+
+enum class ListKind { Lights, Materials, Objects };
+
+// Today's flags for light 0, material 0 and object 0.
+struct ElementFlag {
+    std::string_view flag;
+    ListKind list;
+    std::string_view key;
+};
+constexpr ElementFlag kElementFlags[] = {
+    {"--light-pos", ListKind::Lights, "position"},
+    {"--light-color", ListKind::Lights, "color"},
+    {"--object-color", ListKind::Materials, "color"},
+    {"--ambient", ListKind::Materials, "ambient"},
+    {"--diffuse", ListKind::Materials, "diffuse"},
+    {"--specular", ListKind::Materials, "specular"},
+    {"--shininess", ListKind::Materials, "shininess"},
+    {"--mesh", ListKind::Objects, "mesh"},
+    {"--translate", ListKind::Objects, "translate"},
+    {"--rotate", ListKind::Objects, "rotate"},
+    {"--scale", ListKind::Objects, "scale"},
+};
+
+template <typename Owner>
+const Param<Owner>& paramNamed(std::span<const Param<Owner>> table, std::string_view key) {
+    for (const Param<Owner>& p : table) {
+        if (p.spec.key == key) return p;
+    }
+    throw std::logic_error("no parameter " + std::string(key));
+}
+
+template <typename Owner>
+std::string helpFor(const Param<Owner>& p, const std::string& prefix) {
+    std::string h = prefix + std::string(p.spec.help);
+    if (p.spec.type == ValueType::Number || p.spec.type == ValueType::Vec3 ||
+        p.spec.type == ValueType::Color || p.spec.type == ValueType::OptionalNumber) {
+        h += "; " + acceptedText(p.spec);
+    } else if (p.spec.type == ValueType::Choice || p.spec.type == ValueType::Size) {
+        h += "; " + acceptedText(p.spec);
+    }
+    return h + " (default " + defaultText(p) + ")";
+}
+
+std::string shorthandHelp() {
+    std::string h = "shorthand for --evaluate, --specular-model and --shading-normals:";
+    for (const ShadingShorthand& s : kShadingShorthands) {
+        h.append(" ").append(s.name).append(" (").append(s.meaning).append(");");
+    }
+    return h + " explicit axis flags apply on top";
+}
+
+template <typename Owner>
+void apply(const Param<Owner>& p, Owner& owner, const std::string& flag,
+           const std::vector<std::string>& values) {
+    for (const std::string& v : values) {
+        if (!setFromText(p.spec, p.bind(owner), v)) throw UsageError(flag, v, acceptedText(p.spec));
+    }
+}
+
+std::string keyList(LightKind kind) {
+    std::string s;
+    for (const Param<Light>& p : lightParams()) {
+        if (p.spec.key == "kind" || !hasKey(p, kind)) continue;
+        s += (s.empty() ? "" : ", ") + std::string(p.spec.key);
+    }
+    return s;
+}
+
+std::string fmt(const glm::vec3& v) {
+    return shortestText(v.x) + "," + shortestText(v.y) + "," + shortestText(v.z);
+}
+
+}  // namespace
+
+const std::vector<SceneFlagInfo>& sceneFlags() {
+    static const std::vector<SceneFlagInfo> flags = [] {
+        std::vector<SceneFlagInfo> out;
+        out.push_back({"--light", "KIND:KEY=VALUE:...",
+                       "a light, repeatable (1 to 8); when given, the lights are exactly these. "
+                       "KIND is point, directional or spot; keys: position, direction, color, "
+                       "attenuation (c,l,q), cutoff (inner,outer degrees); omitted keys take "
+                       "their defaults",
+                       true});
+        out.push_back({"--shading", "MODEL", shorthandHelp()});
+        for (const Param<Scene>& p : sceneParams()) {
+            out.push_back({std::string(p.spec.flag), std::string(p.spec.shape), helpFor(p, "")});
+        }
+        out.push_back({"--no-light-cube", "", "the same as --light-cubes off"});
+        for (const ElementFlag& e : kElementFlags) {
+            std::string h;
+            switch (e.list) {
+                case ListKind::Lights:
+                    h = helpFor(paramNamed(lightParams(), e.key), "light 0's ");
+                    break;
+                case ListKind::Materials:
+                    h = helpFor(paramNamed(materialParams(), e.key), "material 0's ");
+                    break;
+                case ListKind::Objects:
+                    h = helpFor(paramNamed(objectParams(), e.key), "object 0's ");
+                    break;
+            }
+            const std::string shape =
+                e.key == "mesh" ? "MESH"
+                : e.list == ListKind::Lights
+                    ? std::string(paramNamed(lightParams(), e.key).spec.shape)
+                : e.list == ListKind::Materials
+                    ? std::string(paramNamed(materialParams(), e.key).spec.shape)
+                    : std::string(paramNamed(objectParams(), e.key).spec.shape);
+            out.push_back({std::string(e.flag), shape, h});
+        }
+        return out;
+    }();
+    return flags;
+}
+
+Light parseLightSpec(const std::string& text, std::size_t index) {
+    const std::string flag = "--light " + std::to_string(index);
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, ':');) parts.push_back(part);
+    Light light;
+    const Param<Light>& kind = lightParams()[0];
+    if (parts.empty() || !setFromText(kind.spec, kind.bind(light), parts[0])) {
+        throw UsageError(flag, text,
+                         "KIND:KEY=VALUE:... with KIND one of point, directional, spot");
+    }
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+        const std::size_t eq = parts[i].find('=');
+        const std::string key = parts[i].substr(0, eq);
+        const std::string value = eq == std::string::npos ? "" : parts[i].substr(eq + 1);
+        const Param<Light>* param = nullptr;
+        for (const Param<Light>& p : lightParams()) {
+            if (p.spec.key == key && key != "kind" && hasKey(p, light.kind)) param = &p;
+        }
+        if (param == nullptr || eq == std::string::npos) {
+            throw UsageError(flag + ": key \"" + key + "\" in \"" + text + "\": a " +
+                             std::string(parts[0]) + " light takes " + keyList(light.kind) +
+                             ", each as KEY=VALUE");
+        }
+        if (!setFromText(param->spec, param->bind(light), value)) {
+            throw UsageError(flag + ": " + key, value, acceptedText(param->spec));
+        }
+    }
+    return light;
+}
+
+std::string lightSpecText(const Light& light) {
+    std::string s = std::string(kLightKindNames[static_cast<std::size_t>(light.kind)]);
+    for (const Param<Light>& p : lightParams()) {
+        if (p.spec.key == "kind" || !hasKey(p, light.kind)) continue;
+        s.append(":").append(p.spec.key).append("=").append(toText(p.spec, bindConst(p, light)));
+    }
+    return s;
+}
+
+Scene applyFlags(Scene s, const GivenFlags& flags) {
+    auto given = [&](const std::string& flag) -> const std::vector<std::string>* {
+        const auto it = flags.find(flag);
+        return it == flags.end() || it->second.empty() ? nullptr : &it->second;
+    };
+    if (const auto* lights = given("--light")) {
+        if (lights->size() > kMaxLights) {
+            throw UsageError("--light: at most " + std::to_string(kMaxLights) + " lights, got " +
+                             std::to_string(lights->size()));
+        }
+        s.lights.clear();
+        for (const std::string& spec : *lights) s.lights.push_back(parseLightSpec(spec, s.lights.size()));
+    }
+    if (const auto* shading = given("--shading")) {
+        for (const std::string& v : *shading) {
+            const ShadingShorthand* found = nullptr;
+            for (const ShadingShorthand& h : kShadingShorthands) {
+                if (h.name == v) found = &h;
+            }
+            if (found == nullptr) throw UsageError("--shading", v, "one of phong, gouraud, blinn, flat");
+            applyShorthand(s.shading, *found);
+        }
+    }
+    if (given("--no-light-cube")) s.lightCubes = false;
+    for (const Param<Scene>& p : sceneParams()) {
+        if (const auto* v = given(std::string(p.spec.flag))) apply(p, s, std::string(p.spec.flag), *v);
+    }
+    for (const ElementFlag& e : kElementFlags) {
+        const auto* v = given(std::string(e.flag));
+        if (v == nullptr) continue;
+        const std::string flag(e.flag);
+        switch (e.list) {
+            case ListKind::Lights: {
+                const Param<Light>& p = paramNamed(lightParams(), e.key);
+                if (!hasKey(p, s.lights[0].kind)) {
+                    throw UsageError(flag + ": light 0 is a " +
+                                     std::string(kLightKindNames[static_cast<std::size_t>(
+                                         s.lights[0].kind)]) +
+                                     " light, which has no " + std::string(e.key));
+                }
+                apply(p, s.lights[0], flag, *v);
+                break;
+            }
+            case ListKind::Materials:
+                apply(paramNamed(materialParams(), e.key), s.materials[0], flag, *v);
+                break;
+            case ListKind::Objects:
+                apply(paramNamed(objectParams(), e.key), s.objects[0], flag, *v);
+                break;
+        }
+    }
+    validateScene(s);
+    return s;
+}
+
+void validateScene(const Scene& s, const std::string& where) {
+    const bool file = !where.empty();
+    auto fail = [&](const std::string& path, const std::string& flagText, const std::string& msg) {
+        throw UsageError(file ? where + ": " + path + ": " + msg : flagText + msg);
+    };
+    // lookAt needs a view direction that is neither zero nor parallel to up = (0, 1, 0).
+    const glm::vec3 dir = s.camera.target - s.camera.position;
+    if (!(glm::length(dir) >= 1e-6f)) {
+        fail("/camera", "--camera and --target ",
+             "must differ (both are " + fmt(s.camera.position) + ")");
+    }
+    if (glm::length(glm::cross(glm::normalize(dir), s.camera.up)) < 1e-4f) {
+        fail("/camera", "--camera and --target: ",
+             "the view direction must not be straight up or down, because up is (0, 1, 0)");
+    }
+    if (s.lights.empty() || s.lights.size() > kMaxLights) {
+        fail("/lights", "--light: ",
+             "1 to " + std::to_string(kMaxLights) + " lights, got " +
+                 std::to_string(s.lights.size()));
+    }
+    if (s.materials.empty() || s.materials.size() > kMaxMaterials) {
+        fail("/materials", "", "1 to " + std::to_string(kMaxMaterials) + " materials, got " +
+                                   std::to_string(s.materials.size()));
+    }
+    if (s.objects.empty() || s.objects.size() > kMaxObjects) {
+        fail("/objects", "", "1 to " + std::to_string(kMaxObjects) + " objects, got " +
+                                 std::to_string(s.objects.size()));
+    }
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const int m = s.objects[i].material;
+        if (m < 0 || static_cast<std::size_t>(m) >= s.materials.size()) {
+            fail("/objects/" + std::to_string(i) + "/material", "",
+                 "material " + std::to_string(m) + " does not exist (there " +
+                     (s.materials.size() == 1 ? "is 1 material"
+                                              : "are " + std::to_string(s.materials.size()) +
+                                                    " materials") +
+                     ", numbered from 0)");
+        }
+    }
+}
+
+Scene sceneFromArgs(const std::vector<std::string>& args) {
+    GivenFlags flags;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        const SceneFlagInfo* info = nullptr;
+        for (const SceneFlagInfo& f : sceneFlags()) {
+            if (f.flag == a) info = &f;
+        }
+        if (info == nullptr) throw UsageError("unknown flag " + a);
+        if (info->shape.empty()) {
+            flags[a].push_back("");
+        } else {
+            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            flags[a].push_back(args[++i]);
+        }
+    }
+    return applyFlags(Scene{}, flags);
+}
+
+std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
+    if (s.materials.size() != 1 || s.objects.size() != 1 || s.objects[0].material != 0) {
+        return std::nullopt;
+    }
+    static const Scene d;
+    std::vector<std::string> out;
+    auto add = [&](std::string_view flag, std::string value) {
+        out.emplace_back(flag);
+        out.push_back(std::move(value));
+    };
+    const Light defaultLight;
+    const bool simpleLight = s.lights.size() == 1 && s.lights[0].kind == LightKind::Point &&
+                             s.lights[0].attenuation == defaultLight.attenuation;
+    if (!simpleLight) {
+        for (const Light& l : s.lights) add("--light", lightSpecText(l));
+    }
+    for (const Param<Scene>& p : sceneParams()) {
+        if (!sameValue(bindConst(p, s), bindConst(p, d))) add(p.spec.flag, toText(p.spec, bindConst(p, s)));
+    }
+    for (const ElementFlag& e : kElementFlags) {
+        switch (e.list) {
+            case ListKind::Lights: {
+                if (!simpleLight) break;
+                const Param<Light>& p = paramNamed(lightParams(), e.key);
+                if (!sameValue(bindConst(p, s.lights[0]), bindConst(p, defaultLight))) {
+                    add(e.flag, toText(p.spec, bindConst(p, s.lights[0])));
+                }
+                break;
+            }
+            case ListKind::Materials: {
+                const Param<Material>& p = paramNamed(materialParams(), e.key);
+                if (!sameValue(bindConst(p, s.materials[0]), bindConst(p, d.materials[0]))) {
+                    add(e.flag, toText(p.spec, bindConst(p, s.materials[0])));
+                }
+                break;
+            }
+            case ListKind::Objects: {
+                const Param<Object>& p = paramNamed(objectParams(), e.key);
+                if (!sameValue(bindConst(p, s.objects[0]), bindConst(p, d.objects[0]))) {
+                    add(e.flag, toText(p.spec, bindConst(p, s.objects[0])));
+                }
+                break;
+            }
+        }
+    }
+    return out;
+}
+
+std::optional<std::string> renderCommandFor(const Scene& scene, const std::string& output) {
+    const auto flags = flagsFor(scene);
+    if (!flags) return std::nullopt;
+    std::string cmd = "phonglab render -o " + output;
+    for (const std::string& f : *flags) cmd += " " + f;
+    return cmd;
+}
+
+}  // namespace phonglab

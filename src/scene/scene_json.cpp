@@ -1,0 +1,230 @@
+// Scene <-> JSON through the schema tables.
+#include "scene/scene_json.h"
+
+#include "scene/scene_flags.h"
+#include "scene/scene_schema.h"
+#include "scene/usage_error.h"
+
+namespace phonglab {
+
+namespace {
+
+using OJson = nlohmann::ordered_json;
+using Json = nlohmann::json;
+
+std::string shown(const Json& j) {
+    std::string s = j.dump();
+    if (s.size() > 60) s = s.substr(0, 57) + "...";
+    return s;
+}
+
+std::string typeName(const Json& j) {
+    return j.is_object() ? "an object" : j.is_array() ? "a list" : shown(j);
+}
+
+class Reader {
+  public:
+    explicit Reader(std::string label) : label_(std::move(label)) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+        throw UsageError(label_ + ": " + (path.empty() ? "/" : path) + ": " + message);
+    }
+
+    const Json& object(const Json& j, const std::string& path) const {
+        if (!j.is_object()) fail(path, "expected an object, got " + typeName(j));
+        return j;
+    }
+
+    const Json& list(const Json& j, const std::string& path, std::size_t lo,
+                     std::size_t hi) const {
+        if (!j.is_array()) fail(path, "expected a list, got " + typeName(j));
+        if (j.size() < lo || j.size() > hi) {
+            fail(path, "expected " + std::to_string(lo) + " to " + std::to_string(hi) +
+                           " entries, got " + std::to_string(j.size()));
+        }
+        return j;
+    }
+
+    // Every key of `j` must be one of the table's (or of `extra`), and have an accepted value.
+    template <typename Owner>
+    void fields(const Json& j, const std::string& path, std::span<const Param<Owner>> table,
+                Owner& owner, std::string_view group, const std::vector<std::string>& extra,
+                bool (*has)(const Param<Owner>&, const Owner&)) const {
+        for (const auto& [key, value] : j.items()) {
+            if (std::find(extra.begin(), extra.end(), key) != extra.end()) continue;
+            const Param<Owner>* param = nullptr;
+            for (const Param<Owner>& p : table) {
+                if (p.group == group && p.spec.key == key) param = &p;
+            }
+            if (param == nullptr) fail(path + "/" + key, "unknown key; expected " + keys(table, group, owner, has, extra));
+            if (!has(*param, owner)) fail(path + "/" + key, "not a key of this kind of light; expected " + keys(table, group, owner, has, extra));
+            if (!setFromJson(param->spec, param->bind(owner), value)) {
+                fail(path + "/" + key, "expected " + acceptedJson(param->spec) + ", got " + shown(value));
+            }
+        }
+    }
+
+  private:
+    template <typename Owner>
+    static std::string keys(std::span<const Param<Owner>> table, std::string_view group,
+                            const Owner& owner, bool (*has)(const Param<Owner>&, const Owner&),
+                            const std::vector<std::string>& extra) {
+        std::string s;
+        for (const std::string& e : extra) s += (s.empty() ? "" : ", ") + e;
+        for (const Param<Owner>& p : table) {
+            if (p.group != group || !has(p, owner)) continue;
+            s += (s.empty() ? "" : ", ") + std::string(p.spec.key);
+        }
+        return s;
+    }
+    std::string label_;
+};
+
+template <typename Owner>
+bool always(const Param<Owner>&, const Owner&) {
+    return true;
+}
+bool lightHas(const Param<Light>& p, const Light& l) {
+    return hasKey(p, l.kind);
+}
+
+template <typename Owner>
+OJson element(std::span<const Param<Owner>> table, const Owner& owner,
+              bool (*has)(const Param<Owner>&, const Owner&)) {
+    OJson j = OJson::object();
+    for (const Param<Owner>& p : table) {
+        if (has(p, owner)) j[std::string(p.spec.key)] = toJson(p.spec, bindConst(p, owner));
+    }
+    return j;
+}
+
+// Inline JSON: ", " between items and ": " after keys, so that one element reads as one line.
+void inlineText(const OJson& j, std::string& out) {
+    if (j.is_object()) {
+        out += '{';
+        bool first = true;
+        for (const auto& [k, v] : j.items()) {
+            if (!first) out += ", ";
+            first = false;
+            out += OJson(k).dump() + ": ";
+            inlineText(v, out);
+        }
+        out += '}';
+    } else if (j.is_array()) {
+        out += '[';
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            if (i > 0) out += ", ";
+            inlineText(j[i], out);
+        }
+        out += ']';
+    } else {
+        out += j.dump();
+    }
+}
+
+}  // namespace
+
+OJson sceneToJson(const Scene& s) {
+    OJson j = OJson::object();
+    j["format"] = kSceneFormat;
+    j["version"] = kSceneVersion;
+    for (const std::string_view group : {"", "camera", "shading"}) {
+        OJson& target = group.empty() ? j : (j[std::string(group)] = OJson::object());
+        for (const Param<Scene>& p : sceneParams()) {
+            if (p.group == group) target[std::string(p.spec.key)] = toJson(p.spec, bindConst(p, s));
+        }
+    }
+    OJson& lights = j["lights"] = OJson::array();
+    for (const Light& l : s.lights) lights.push_back(element(lightParams(), l, &lightHas));
+    OJson& materials = j["materials"] = OJson::array();
+    for (const Material& m : s.materials) {
+        materials.push_back(element(materialParams(), m, &always<Material>));
+    }
+    OJson& objects = j["objects"] = OJson::array();
+    for (const Object& o : s.objects) objects.push_back(element(objectParams(), o, &always<Object>));
+    return j;
+}
+
+std::string sceneJsonText(const Scene& scene) {
+    const OJson j = sceneToJson(scene);
+    std::string out = "{\n";
+    bool first = true;
+    for (const auto& [key, value] : j.items()) {
+        if (!first) out += ",\n";
+        first = false;
+        out += "  " + OJson(key).dump() + ": ";
+        if (value.is_array() && !value.empty() && value[0].is_object()) {
+            out += "[\n";
+            for (std::size_t i = 0; i < value.size(); ++i) {
+                out += "    ";
+                inlineText(value[i], out);
+                out += i + 1 < value.size() ? ",\n" : "\n";
+            }
+            out += "  ]";
+        } else {
+            inlineText(value, out);
+        }
+    }
+    return out + "\n}\n";
+}
+
+Scene sceneFromJson(const Json& doc, const std::string& label) {
+    const Reader r(label);
+    r.object(doc, "");
+    if (!doc.contains("format")) r.fail("/format", "missing; expected \"phonglab-scene\"");
+    if (doc["format"] != kSceneFormat) {
+        r.fail("/format", "expected \"phonglab-scene\", got " + shown(doc["format"]));
+    }
+    if (!doc.contains("version")) r.fail("/version", "missing; expected 1");
+    if (doc["version"] != kSceneVersion) {
+        r.fail("/version", "this phonglab reads version 1, got " + shown(doc["version"]));
+    }
+    Scene s;
+    const std::vector<std::string> topExtra = {"format", "version", "camera", "shading",
+                                               "lights", "materials", "objects"};
+    r.fields(doc, "", sceneParams(), s, "", topExtra, &always<Scene>);
+    for (const std::string group : {"camera", "shading"}) {
+        if (doc.contains(group)) {
+            r.fields(r.object(doc[group], "/" + group), "/" + group, sceneParams(), s, group, {},
+                     &always<Scene>);
+        }
+    }
+    if (doc.contains("lights")) {
+        const Json& list = r.list(doc["lights"], "/lights", 1, kMaxLights);
+        s.lights.assign(list.size(), Light{});
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const std::string path = "/lights/" + std::to_string(i);
+            const Json& e = r.object(list[i], path);
+            Light& l = s.lights[i];
+            if (e.contains("kind")) {
+                const Param<Light>& kind = lightParams()[0];
+                if (!setFromJson(kind.spec, kind.bind(l), e["kind"])) {
+                    r.fail(path + "/kind", "expected " + acceptedJson(kind.spec) + ", got " + shown(e["kind"]));
+                }
+            }
+            r.fields(e, path, lightParams(), l, "", {}, &lightHas);
+        }
+    }
+    if (doc.contains("materials")) {
+        const Json& list = r.list(doc["materials"], "/materials", 1, kMaxMaterials);
+        s.materials.assign(list.size(), Material{});
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const std::string path = "/materials/" + std::to_string(i);
+            r.fields(r.object(list[i], path), path, materialParams(), s.materials[i], "", {},
+                     &always<Material>);
+        }
+    }
+    if (doc.contains("objects")) {
+        const Json& list = r.list(doc["objects"], "/objects", 1, kMaxObjects);
+        s.objects.assign(list.size(), Object{});
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            const std::string path = "/objects/" + std::to_string(i);
+            r.fields(r.object(list[i], path), path, objectParams(), s.objects[i], "", {},
+                     &always<Object>);
+        }
+    }
+    validateScene(s, label);
+    return s;
+}
+
+}  // namespace phonglab

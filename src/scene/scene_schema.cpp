@@ -1,0 +1,198 @@
+// The tables of every scene, light, material and object parameter.
+#include "scene/scene_schema.h"
+
+namespace phonglab {
+
+namespace {
+
+// The limits, each written once.
+constexpr double kMaxCoordinate = 1.0e4;
+constexpr double kMaxSide = 16384;
+constexpr double kMaxLightColor = 10.0;  // over-bright lights are allowed, to a point
+constexpr double kMaxStrength = 10.0;
+constexpr double kMaxShininess = 4096.0;
+constexpr double kMinScale = 1.0e-3;
+constexpr double kMaxScale = 1.0e3;
+constexpr double kMaxTime = 1.0e7;  // seconds; beyond this float time loses the path
+constexpr double kMaxAttenuation = 1.0e3;
+
+constexpr std::string_view kMeshNames[] = {kMeshKindNames[0], kMeshKindNames[1]};
+static_assert(std::size(kMeshNames) == kMeshKindNames.size());
+
+constexpr unsigned kPositioned = 0b101;  // point and spot
+constexpr unsigned kAimed = 0b110;       // directional and spot
+constexpr unsigned kSpotOnly = 0b100;
+
+ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, double lo, double hi,
+               std::string_view help, Widget widget = Widget::None, float panelLo = 0.0f,
+               float panelHi = 0.0f) {
+    ParamSpec s;
+    s.key = key;
+    s.flag = flag;
+    s.type = type;
+    s.lo = lo;
+    s.hi = hi;
+    s.help = help;
+    s.widget = widget;
+    s.panelLo = panelLo;
+    s.panelHi = panelHi;
+    switch (type) {
+        case ValueType::Color:
+            s.shape = "R,G,B";
+            break;
+        case ValueType::Vec3:
+            s.shape = "X,Y,Z";
+            break;
+        case ValueType::Cutoff:
+            s.shape = "INNER,OUTER";
+            break;
+        case ValueType::Size:
+            s.shape = "WxH";
+            break;
+        case ValueType::Rotation:
+            s.shape = "DEG,AX,AY,AZ";
+            break;
+        case ValueType::Switch:
+            s.shape = "on|off";
+            break;
+        case ValueType::Index:
+            s.shape = "N";
+            break;
+        default:
+            s.shape = "F";
+    }
+    return s;
+}
+
+ParamSpec choice(std::string_view key, std::string_view flag,
+                 std::span<const std::string_view> names, std::string_view help) {
+    ParamSpec s = spec(key, flag, ValueType::Choice, 0, 0, help, Widget::Radio);
+    s.choices = names;
+    s.shape = "NAME";
+    return s;
+}
+
+ParamSpec openLow(ParamSpec s) {
+    s.openLow = true;
+    return s;
+}
+ParamSpec nonZero(ParamSpec s) {
+    s.nonZero = true;
+    return s;
+}
+
+}  // namespace
+
+std::span<const Param<Scene>> sceneParams() {
+    static const Param<Scene> table[] = {
+        {spec("size", "--size", ValueType::Size, 1, kMaxSide, "image size in pixels"),
+         [](Scene& s) -> ValueRef { return SizeRef{&s.width, &s.height}; }},
+        {spec("background", "--background", ValueType::Color, 0, 1, "background colour",
+              Widget::Color),
+         [](Scene& s) -> ValueRef { return &s.background; }},
+        {spec("time", "--time", ValueType::OptionalNumber, -kMaxTime, kMaxTime,
+              "seconds on exercise 1's path: light 0 (point or spot) at (1 + 2 sin T, sin(T/2), "
+              "its z); none: the light stays where it is"),
+         [](Scene& s) -> ValueRef { return &s.time; }},
+        {spec("light_cubes", "--light-cubes", ValueType::Switch, 0, 0,
+              "draw a small cube in the light's colour at each point and spot light",
+              Widget::Checkbox),
+         [](Scene& s) -> ValueRef { return &s.lightCubes; }},
+        {spec("position", "--camera", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
+              "camera position", Widget::Drag),
+         [](Scene& s) -> ValueRef { return &s.camera.position; }, "camera"},
+        {spec("target", "--target", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
+              "point the camera looks at", Widget::Drag),
+         [](Scene& s) -> ValueRef { return &s.camera.target; }, "camera"},
+        {spec("fov", "--fov", ValueType::Number, 0.01, 179.99, "vertical field of view, degrees",
+              Widget::Slider, 1.0f, 90.0f),
+         [](Scene& s) -> ValueRef { return &s.camera.fovDegrees; }, "camera"},
+        {choice("evaluate", "--evaluate", kEvaluateNames,
+                "where the lighting is computed: per fragment, or per vertex and interpolated "
+                "(Gouraud)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.evaluate); }, "shading"},
+        {choice("specular", "--specular-model", kSpecularModelNames,
+                "specular term: phong (R.V) or blinn (N.H)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.specular); }, "shading"},
+        {choice("normals", "--shading-normals", kNormalSourceNames,
+                "the normal lit: the interpolated vertex normals, or each triangle's own (flat)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.normals); }, "shading"},
+        {choice("space", "--space", kLightingSpaceNames, "lighting space (exercise 3)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.space); }, "shading"},
+        {spec("specular_guard", "--specular-guard", ValueType::Switch, 0, 0,
+              "on: no highlight where N.L <= 0; off: the chapter's exact formula",
+              Widget::Checkbox),
+         [](Scene& s) -> ValueRef { return &s.shading.specularGuard; }, "shading"},
+        {spec("normal_matrix", "--normal-matrix", ValueType::Switch, 0, 0,
+              "off transforms normals by mat3(model), the mistake the chapter warns about",
+              Widget::Checkbox),
+         [](Scene& s) -> ValueRef { return &s.shading.normalMatrix; }, "shading"},
+    };
+    return table;
+}
+
+std::span<const Param<Light>> lightParams() {
+    static const Param<Light> table[] = {
+        {choice("kind", "", kLightKindNames, "point, directional or spot"),
+         [](Light& l) -> ValueRef { return choiceRef(l.kind); }},
+        {spec("position", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "position",
+              Widget::Drag),
+         [](Light& l) -> ValueRef { return &l.position; }, {}, kPositioned},
+        {nonZero(spec("direction", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
+                      "the direction the light shines in", Widget::Drag)),
+         [](Light& l) -> ValueRef { return &l.direction; }, {}, kAimed},
+        {spec("color", "", ValueType::Color, 0, kMaxLightColor, "colour", Widget::Color),
+         [](Light& l) -> ValueRef { return &l.color; }},
+        {nonZero(spec("attenuation", "", ValueType::Vec3, 0, kMaxAttenuation,
+                      "constant, linear, quadratic: the factor is 1 / (c + l d + q d^2)",
+                      Widget::Drag)),
+         [](Light& l) -> ValueRef { return &l.attenuation; }, {}, kPositioned},
+        {spec("cutoff", "", ValueType::Cutoff, 0, 90,
+              "the cone's inner and outer angles, degrees: full light inside the inner, none "
+              "outside the outer",
+              Widget::Drag),
+         [](Light& l) -> ValueRef { return &l.cutoffDegrees; }, {}, kSpotOnly},
+    };
+    return table;
+}
+
+std::span<const Param<Material>> materialParams() {
+    static const Param<Material> table[] = {
+        {spec("color", "", ValueType::Color, 0, 1, "colour", Widget::Color),
+         [](Material& m) -> ValueRef { return &m.color; }},
+        {spec("ambient", "", ValueType::Number, 0, kMaxStrength, "ambient strength",
+              Widget::Slider, 0.0f, 2.0f),
+         [](Material& m) -> ValueRef { return &m.ambient; }},
+        {spec("diffuse", "", ValueType::Number, 0, kMaxStrength, "diffuse strength",
+              Widget::Slider, 0.0f, 2.0f),
+         [](Material& m) -> ValueRef { return &m.diffuse; }},
+        {spec("specular", "", ValueType::Number, 0, kMaxStrength, "specular strength",
+              Widget::Slider, 0.0f, 2.0f),
+         [](Material& m) -> ValueRef { return &m.specular; }},
+        {openLow(spec("shininess", "", ValueType::Number, 0, kMaxShininess, "specular exponent",
+                      Widget::LogSlider, 1.0f, 1024.0f)),
+         [](Material& m) -> ValueRef { return &m.shininess; }},
+    };
+    return table;
+}
+
+std::span<const Param<Object>> objectParams() {
+    static const Param<Object> table[] = {
+        {choice("mesh", "", kMeshNames,
+                "cube (the chapter's) or sphere (smooth normals: shows the normal matrix)"),
+         [](Object& o) -> ValueRef { return choiceRef(o.mesh); }},
+        {spec("material", "", ValueType::Index, 0, 0, "index into the materials"),
+         [](Object& o) -> ValueRef { return &o.material; }},
+        {spec("translate", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "translation",
+              Widget::Drag),
+         [](Object& o) -> ValueRef { return &o.translate; }},
+        {spec("rotate", "", ValueType::Rotation, 0, 0, "rotation: degrees about an axis",
+              Widget::Drag),
+         [](Object& o) -> ValueRef { return &o.rotate; }},
+        {spec("scale", "", ValueType::Vec3, kMinScale, kMaxScale, "scale", Widget::Drag),
+         [](Object& o) -> ValueRef { return &o.scale; }},
+    };
+    return table;
+}
+
+}  // namespace phonglab
