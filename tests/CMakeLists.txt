@@ -23,7 +23,8 @@ function(phonglab_test name label)
 endfunction()
 
 phonglab_test(unit_tests unit
-  unit/phong_terms_test.cpp
+  unit/light_terms_test.cpp
+  unit/scene_file_test.cpp
   unit/normal_matrix_test.cpp
   unit/cube_test.cpp
   unit/scene_flags_test.cpp

@@ -68,7 +68,8 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             shorthand(s, key - GLFW_KEY_1);
             return true;
         case GLFW_KEY_V:
-            sh.space = sh.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
+            sh.space =
+                sh.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
             return true;
         case GLFW_KEY_N:
             sh.normalMatrix = !sh.normalMatrix;
@@ -87,8 +88,8 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;
             return true;
         case GLFW_KEY_M: {
-            const MeshKind next = s.scene.objects[0].mesh == MeshKind::Cube ? MeshKind::Sphere
-                                                                           : MeshKind::Cube;
+            const MeshKind next =
+                s.scene.objects[0].mesh == MeshKind::Cube ? MeshKind::Sphere : MeshKind::Cube;
             for (Object& o : s.scene.objects) o.mesh = next;
             return true;
         }

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -106,10 +106,7 @@ CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardF
 class Lab {
   public:
     explicit Lab(const LabOptions& o)
-        : options_(o),
-          window_(windowConfig(o)),
-          imgui_(window_),
-          camera_(o.scene.camera) {
+        : options_(o), window_(windowConfig(o)), imgui_(window_), camera_(o.scene.camera) {
         state_.scene = o.scene;
         state_.view.showPanel = !o.hidePanel;
         state_.view.msaa = o.msaa;
@@ -161,16 +158,17 @@ class Lab {
             // Keys fly the camera only while the pointer is over the 3D view and no panel field
             // has the keyboard: Ctrl+click on a slider, or typing, never moves the view.
             // Ctrl+S saves; it must not also fly the camera down and back.
-            const bool ctrl = window_.keyDown(GLFW_KEY_LEFT_CONTROL) ||
-                              window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
+            const bool ctrl =
+                window_.keyDown(GLFW_KEY_LEFT_CONTROL) || window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
             const bool saving = ctrl && window_.keyDown(GLFW_KEY_S);
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
                          !io.WantCaptureMouse);
             updateAnimation(dt);
             layout_.clear();
             if (state_.view.showPanel) {
-                drawPanel(state_, stats_, requests,
-                          PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_});
+                drawPanel(
+                    state_, stats_, requests,
+                    PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_});
             }
             drawHelpOverlay(state_);
             applyViewSettings();

@@ -95,8 +95,8 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
             ImGui::SliderFloat(("rotate (deg)##" + name).c_str(), &r->degrees, -180.0f, 180.0f,
                                "%.2f", kClamp);
             record(c, name + "/degrees");
-            ImGui::DragFloat3(("axis##" + name).c_str(), &r->axis.x, 0.01f, -1.0e4f, 1.0e4f,
-                              "%.3f", kClamp);
+            ImGui::DragFloat3(("axis##" + name).c_str(), &r->axis.x, 0.01f, -1.0e4f, 1.0e4f, "%.3f",
+                              kClamp);
             record(c, name + "/axis");
             break;
         }
@@ -336,9 +336,9 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, io.DisplaySize.y), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(1.0f);
-    if (!ImGui::Begin("phonglab  (Tab hides, F1 keys)", nullptr,
-                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                          ImGuiWindowFlags_NoCollapse)) {
+    if (!ImGui::Begin(
+            "phonglab  (Tab hides, F1 keys)", nullptr,
+            ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
         return;
     }

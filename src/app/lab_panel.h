@@ -11,7 +11,7 @@ namespace phonglab {
 inline constexpr float kPanelWidth = 360.0f;
 
 struct PanelContext {
-    bool msaaAvailable = false;  // the window was made with 4 samples
+    bool msaaAvailable = false;      // the window was made with 4 samples
     WidgetLayout* layout = nullptr;  // records each widget's rectangle when set
 };
 

@@ -22,8 +22,8 @@ void WidgetLayout::writeIfChanged(const std::filesystem::path& file) {
         out << r.name << '\t' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1 << '\n';
     }
     const std::string text = out.str();
-    writeFileAtomically(file, std::span(reinterpret_cast<const std::uint8_t*>(text.data()),
-                                        text.size()));
+    writeFileAtomically(file,
+                        std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
     written_ = current_;
 }
 

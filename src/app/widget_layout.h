@@ -9,7 +9,7 @@
 namespace phonglab {
 
 struct WidgetRect {
-    std::string name;  // "lights/0/position", "shading/evaluate/vertex", "button/copy command"
+    std::string name;      // "lights/0/position", "shading/evaluate/vertex", "button/copy command"
     float x0, y0, x1, y1;  // window pixels, top-left origin
     friend bool operator==(const WidgetRect&, const WidgetRect&) = default;
 };

@@ -5,9 +5,9 @@
 
 #include "cli/commands.h"
 #include "cli/suggest.h"
-#include "scene/usage_error.h"
 #include "gl/shader_program.h"
 #include "image/atomic_file.h"
+#include "scene/usage_error.h"
 
 #ifndef PHONGLAB_VERSION
 #define PHONGLAB_VERSION "unknown"
@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
                 for (const CLI::Option* o : sub->get_options()) {
                     for (const std::string& n : o->get_lnames()) flags.push_back("--" + n);
                 }
-                throw UsageError(leftoverMessage(sub->remaining(), flags, {}) + " (see " +
-                                 where() + " --help)");
+                throw UsageError(leftoverMessage(sub->remaining(), flags, {}) + " (see " + where() +
+                                 " --help)");
             }
         }
         if (!app.remaining().empty()) {

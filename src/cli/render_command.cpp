@@ -9,11 +9,11 @@
 #include "cli/scene_flags.h"
 #include "gl/gl_error.h"
 #include "image/atomic_file.h"
-#include "io/scene_file.h"
-#include "scene/usage_error.h"
 #include "image/png_io.h"
+#include "io/scene_file.h"
 #include "platform/headless_context.h"
 #include "render/render_image.h"
+#include "scene/usage_error.h"
 
 namespace phonglab {
 
@@ -45,7 +45,8 @@ int runRender(const RenderArgs& args) {
             throw UsageError("--save-scene", s, "a file name ending in .json");
         }
         if (const std::string why = whyOutputFolderUnusable(s); !why.empty()) {
-            throw UsageError("--save-scene", s, "a file in an existing, writable folder (" + why + ")");
+            throw UsageError("--save-scene", s,
+                             "a file in an existing, writable folder (" + why + ")");
         }
     }
     const Scene scene = buildScene(args.scene);
@@ -81,8 +82,8 @@ int runRender(const RenderArgs& args) {
     output->commit();
     std::cout << "phonglab: wrote "
               << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
-              << scene.width << "x" << scene.height << ", " << describe(scene.shading) << "; " << gl::rendererString() << ", "
-              << context.platformName() << ")\n";
+              << scene.width << "x" << scene.height << ", " << describe(scene.shading) << "; "
+              << gl::rendererString() << ", " << context.platformName() << ")\n";
     return 0;
 }
 }  // namespace

@@ -8,7 +8,8 @@
 namespace phonglab {
 
 // The candidate closest to `word` by edit distance, if it is close enough to be a typo.
-std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& candidates);
+std::optional<std::string> nearest(const std::string& word,
+                                   const std::vector<std::string>& candidates);
 
 // "unknown flag --shinyness (did you mean --shininess?); also not expected: a, b" for the
 // arguments left over, in the order given.

@@ -4,7 +4,6 @@
 #include <regex>
 #include <sstream>
 
-
 namespace phonglab::gl {
 
 namespace {

@@ -41,7 +41,8 @@ std::string reason(const std::string& what) {
 Scene loadSceneFile(const std::filesystem::path& path) {
     const std::string label = path.string();
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw UsageError(label + ": cannot read the scene file (" + std::strerror(errno) + ")");
+    if (!in)
+        throw UsageError(label + ": cannot read the scene file (" + std::strerror(errno) + ")");
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
         throw UsageError(label + ": is a folder, not a scene file");
@@ -57,11 +58,11 @@ Scene loadSceneFile(const std::filesystem::path& path) {
     bool tooDeep = false;
     nlohmann::json doc;
     try {
-        doc = nlohmann::json::parse(
-            text, [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-                if (depth > kMaxSceneFileDepth) tooDeep = true;
-                return !tooDeep;
-            });
+        doc = nlohmann::json::parse(text,
+                                    [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+                                        if (depth > kMaxSceneFileDepth) tooDeep = true;
+                                        return !tooDeep;
+                                    });
     } catch (const nlohmann::json::parse_error& e) {
         if (tooDeep) {
             throw UsageError(label + ": nested deeper than " + std::to_string(kMaxSceneFileDepth) +
@@ -80,8 +81,8 @@ Scene loadSceneFile(const std::filesystem::path& path) {
 
 void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {
     const std::string text = sceneJsonText(scene);
-    writeFileAtomically(path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()),
-                                        text.size()));
+    writeFileAtomically(path,
+                        std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace phonglab

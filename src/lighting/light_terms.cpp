@@ -28,7 +28,8 @@ float specularPower(float cosine, float shininess) {
 }
 
 LightTerms lightTerms(const LightSource& light, const Material& m, const glm::vec3& fragPos,
-                      const glm::vec3& normal, const glm::vec3& viewPos, const ShadingRules& rules) {
+                      const glm::vec3& normal, const glm::vec3& viewPos,
+                      const ShadingRules& rules) {
     LightTerms t{};
     t.N = glm::normalize(normal);
     t.V = glm::normalize(viewPos - fragPos);

@@ -12,8 +12,7 @@ namespace phonglab {
 
 // The light casters of the chapters after Basic Lighting.
 enum class LightKind { Point = 0, Directional = 1, Spot = 2 };
-inline constexpr std::array<std::string_view, 3> kLightKindNames = {"point", "directional",
-                                                                    "spot"};
+inline constexpr std::array<std::string_view, 3> kLightKindNames = {"point", "directional", "spot"};
 
 // The chapter's surface parameters: the strengths and exponent of exercise 2 and the colour.
 struct Material {
@@ -85,12 +84,37 @@ glm::vec3 lightContribution(const LightTerms& t, const glm::vec3& lightColor);
 // The terms by number, for float render targets that carry one term each: a scalar is (v, 0, 0),
 // a vector (x, y, z). shaders/lighting.glsl's termValue numbers them the same way.
 enum class Term {
-    N, L, V, R, H, NdotL, RdotV, NdotH, Distance, Attenuation, SpotIntensity,
-    Ambient, Diffuse, Specular, Contribution
+    N,
+    L,
+    V,
+    R,
+    H,
+    NdotL,
+    RdotV,
+    NdotH,
+    Distance,
+    Attenuation,
+    SpotIntensity,
+    Ambient,
+    Diffuse,
+    Specular,
+    Contribution
 };
-inline constexpr std::array<std::string_view, 15> kTermNames = {
-    "N",     "L",        "V",           "R",       "H",       "NdotL",    "RdotV",       "NdotH",
-    "distance", "attenuation", "spot_intensity", "ambient", "diffuse", "specular", "contribution"};
+inline constexpr std::array<std::string_view, 15> kTermNames = {"N",
+                                                                "L",
+                                                                "V",
+                                                                "R",
+                                                                "H",
+                                                                "NdotL",
+                                                                "RdotV",
+                                                                "NdotH",
+                                                                "distance",
+                                                                "attenuation",
+                                                                "spot_intensity",
+                                                                "ambient",
+                                                                "diffuse",
+                                                                "specular",
+                                                                "contribution"};
 glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, Term term);
 
 }  // namespace phonglab

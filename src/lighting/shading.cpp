@@ -27,8 +27,7 @@ std::string describe(const Shading& s) {
         shorthand ? std::string(*shorthand)
                   : std::string(kEvaluateNames[static_cast<std::size_t>(s.evaluate)]) + "+" +
                         std::string(kSpecularModelNames[static_cast<std::size_t>(s.specular)]) +
-                        "+" +
-                        std::string(kNormalSourceNames[static_cast<std::size_t>(s.normals)]);
+                        "+" + std::string(kNormalSourceNames[static_cast<std::size_t>(s.normals)]);
     return name + ", " + std::string(kLightingSpaceNames[static_cast<std::size_t>(s.space)]) +
            " space";
 }

@@ -18,11 +18,11 @@ namespace {
 
 // One triangle ready to be hit and shaded.
 struct PreparedTriangle {
-    glm::dvec3 world[3];      // for intersection
-    glm::vec3 lighting[3];    // positions in lighting space, for FragPos
-    glm::vec3 normal[3];      // normals in lighting space (normal matrix applied)
-    glm::vec3 vertexLight[3]; // vertex evaluation: the lights' contributions at each vertex
-    glm::vec3 faceNormal;     // face normals: cross product of the lighting-space edges
+    glm::dvec3 world[3];       // for intersection
+    glm::vec3 lighting[3];     // positions in lighting space, for FragPos
+    glm::vec3 normal[3];       // normals in lighting space (normal matrix applied)
+    glm::vec3 vertexLight[3];  // vertex evaluation: the lights' contributions at each vertex
+    glm::vec3 faceNormal;      // face normals: cross product of the lighting-space edges
     SurfaceId id;
     const ObjectFrame* object;  // null for a light cube
     glm::vec3 unlitColor;       // a light cube's colour
@@ -229,8 +229,7 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const float w0 = 1.0f - w1 - w2;
     auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
     out.fragPos = lerp3(tri.lighting);
-    out.normal =
-        scene_.shading.normals == NormalSource::Face ? tri.faceNormal : lerp3(tri.normal);
+    out.normal = scene_.shading.normals == NormalSource::Face ? tri.faceNormal : lerp3(tri.normal);
     const Material& m = tri.object->material;
     if (scene_.shading.evaluate == Evaluate::Vertex) {
         out.vertexLight = lerp3(tri.vertexLight);

@@ -1,4 +1,5 @@
-// SurfaceId: which surface a pixel shows, in 32 bits: what it is, which object or light, which face.
+// SurfaceId: which surface a pixel shows, in 32 bits: what it is, which object or light, which
+// face.
 #pragma once
 
 #include <cstdint>
@@ -30,8 +31,8 @@ class SurfaceId {
 
   private:
     constexpr SurfaceId(SurfaceKind k, std::uint32_t index, std::uint32_t face)
-        : bits_(static_cast<std::uint32_t>(k) << 30 | (index & kMaxIndex) << 12 |
-                (face & 0xfffu)) {}
+        : bits_(static_cast<std::uint32_t>(k) << 30 | (index & kMaxIndex) << 12 | (face & 0xfffu)) {
+    }
     std::uint32_t bits_ = 0;
 };
 static_assert(sizeof(SurfaceId) == 4);

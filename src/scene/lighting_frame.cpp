@@ -42,8 +42,8 @@ LightingFrame lightingFrame(const Scene& scene) {
         of.material = scene.materials.at(static_cast<std::size_t>(o.material));
         of.model = modelMatrix(o);
         of.toLighting = viewSpace ? f.view * of.model : of.model;
-        of.normalMatrix = scene.shading.normalMatrix ? normalMatrix(of.toLighting)
-                                                     : glm::mat3(of.toLighting);
+        of.normalMatrix =
+            scene.shading.normalMatrix ? normalMatrix(of.toLighting) : glm::mat3(of.toLighting);
         f.objects.push_back(of);
     }
     return f;

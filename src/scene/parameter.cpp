@@ -306,7 +306,8 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             return true;
         }
         case ValueType::Index:
-            if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > (1 << 30)) {
+            if (!j.is_number_integer() || j.get<long long>() < 0 ||
+                j.get<long long>() > (1 << 30)) {
                 return false;
             }
             *std::get<int*>(v) = static_cast<int>(j.get<long long>());
@@ -345,15 +346,19 @@ nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
         Overloaded{
             [](float* f) { return number(*f); },
             [&](glm::vec3* x) { return v3(*x); },
-            [](glm::vec2* x) { return J::array({number(x->x), number(x->y)}); },
-            [](SizeRef s) { return J::array({*s.width, *s.height}); },
+            [](glm::vec2* x) {
+                return J::array({number(x->x), number(x->y)});
+            },
+            [](SizeRef s) {
+                return J::array({*s.width, *s.height});
+            },
             [&](ChoiceRef c) {
                 return J(std::string(p.choices[static_cast<std::size_t>(c.get(c.target))]));
             },
             [](bool* b) { return J(*b); },
             [&](Rotation* r) {
-                return J::array({number(r->degrees), number(r->axis.x), number(r->axis.y),
-                                 number(r->axis.z)});
+                return J::array(
+                    {number(r->degrees), number(r->axis.x), number(r->axis.y), number(r->axis.z)});
             },
             [](std::optional<double>* t) { return t->has_value() ? J(**t) : J(nullptr); },
             [](int* i) { return J(*i); },
@@ -399,9 +404,12 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
         }
         case ValueType::Vec3:
         case ValueType::Color: {
-            std::vector<std::string> out = {below + "," + mid + "," + mid, mid + "," + above + "," + mid,
-                                            mid + "," + mid, mid + "," + mid + "," + mid + "," + mid,
-                                            mid + ",nan," + mid, mid + ",," + mid};
+            std::vector<std::string> out = {below + "," + mid + "," + mid,
+                                            mid + "," + above + "," + mid,
+                                            mid + "," + mid,
+                                            mid + "," + mid + "," + mid + "," + mid,
+                                            mid + ",nan," + mid,
+                                            mid + ",," + mid};
             if (p.nonZero) out.push_back("0,0,0");
             return out;
         }

@@ -46,8 +46,8 @@ struct SizeRef {
     int* height;
 };
 
-using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*,
-                              Rotation*, std::optional<double>*, int*>;
+using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
+                              std::optional<double>*, int*>;
 
 // How the lab's panel shows a parameter.
 enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Checkbox };

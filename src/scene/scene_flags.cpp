@@ -178,7 +178,8 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
                              std::to_string(lights->size()));
         }
         s.lights.clear();
-        for (const std::string& spec : *lights) s.lights.push_back(parseLightSpec(spec, s.lights.size()));
+        for (const std::string& spec : *lights)
+            s.lights.push_back(parseLightSpec(spec, s.lights.size()));
     }
     if (const auto* shading = given("--shading")) {
         for (const std::string& v : *shading) {
@@ -186,13 +187,15 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
             for (const ShadingShorthand& h : kShadingShorthands) {
                 if (h.name == v) found = &h;
             }
-            if (found == nullptr) throw UsageError("--shading", v, "one of phong, gouraud, blinn, flat");
+            if (found == nullptr)
+                throw UsageError("--shading", v, "one of phong, gouraud, blinn, flat");
             applyShorthand(s.shading, *found);
         }
     }
     if (given("--no-light-cube")) s.lightCubes = false;
     for (const Param<Scene>& p : sceneParams()) {
-        if (const auto* v = given(std::string(p.spec.flag))) apply(p, s, std::string(p.spec.flag), *v);
+        if (const auto* v = given(std::string(p.spec.flag)))
+            apply(p, s, std::string(p.spec.flag), *v);
     }
     for (const ElementFlag& e : kElementFlags) {
         const auto* v = given(std::string(e.flag));
@@ -202,10 +205,10 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
             case ListKind::Lights: {
                 const Param<Light>& p = paramNamed(lightParams(), e.key);
                 if (!hasKey(p, s.lights[0].kind)) {
-                    throw UsageError(flag + ": light 0 is a " +
-                                     std::string(kLightKindNames[static_cast<std::size_t>(
-                                         s.lights[0].kind)]) +
-                                     " light, which has no " + std::string(e.key));
+                    throw UsageError(
+                        flag + ": light 0 is a " +
+                        std::string(kLightKindNames[static_cast<std::size_t>(s.lights[0].kind)]) +
+                        " light, which has no " + std::string(e.key));
                 }
                 apply(p, s.lights[0], flag, *v);
                 break;
@@ -243,21 +246,23 @@ void validateScene(const Scene& s, const std::string& where) {
                  std::to_string(s.lights.size()));
     }
     if (s.materials.empty() || s.materials.size() > kMaxMaterials) {
-        fail("/materials", "", "1 to " + std::to_string(kMaxMaterials) + " materials, got " +
-                                   std::to_string(s.materials.size()));
+        fail("/materials", "",
+             "1 to " + std::to_string(kMaxMaterials) + " materials, got " +
+                 std::to_string(s.materials.size()));
     }
     if (s.objects.empty() || s.objects.size() > kMaxObjects) {
-        fail("/objects", "", "1 to " + std::to_string(kMaxObjects) + " objects, got " +
-                                 std::to_string(s.objects.size()));
+        fail("/objects", "",
+             "1 to " + std::to_string(kMaxObjects) + " objects, got " +
+                 std::to_string(s.objects.size()));
     }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const int m = s.objects[i].material;
         if (m < 0 || static_cast<std::size_t>(m) >= s.materials.size()) {
             fail("/objects/" + std::to_string(i) + "/material", "",
                  "material " + std::to_string(m) + " does not exist (there " +
-                     (s.materials.size() == 1 ? "is 1 material"
-                                              : "are " + std::to_string(s.materials.size()) +
-                                                    " materials") +
+                     (s.materials.size() == 1
+                          ? "is 1 material"
+                          : "are " + std::to_string(s.materials.size()) + " materials") +
                      ", numbered from 0)");
         }
     }
@@ -299,7 +304,8 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
         for (const Light& l : s.lights) add("--light", lightSpecText(l));
     }
     for (const Param<Scene>& p : sceneParams()) {
-        if (!sameValue(bindConst(p, s), bindConst(p, d))) add(p.spec.flag, toText(p.spec, bindConst(p, s)));
+        if (!sameValue(bindConst(p, s), bindConst(p, d)))
+            add(p.spec.flag, toText(p.spec, bindConst(p, s)));
     }
     for (const ElementFlag& e : kElementFlags) {
         switch (e.list) {

@@ -13,9 +13,9 @@ namespace phonglab {
 
 // One scene flag as the command line declares it.
 struct SceneFlagInfo {
-    std::string flag;  // "--ambient"
-    std::string shape;  // "F", "X,Y,Z", "on|off"; empty for a flag that takes no value
-    std::string help;   // with the range and the default
+    std::string flag;         // "--ambient"
+    std::string shape;        // "F", "X,Y,Z", "on|off"; empty for a flag that takes no value
+    std::string help;         // with the range and the default
     bool repeatable = false;  // --light: every occurrence counts
 };
 const std::vector<SceneFlagInfo>& sceneFlags();

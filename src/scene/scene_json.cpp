@@ -35,8 +35,7 @@ class Reader {
         return j;
     }
 
-    const Json& list(const Json& j, const std::string& path, std::size_t lo,
-                     std::size_t hi) const {
+    const Json& list(const Json& j, const std::string& path, std::size_t lo, std::size_t hi) const {
         if (!j.is_array()) fail(path, "expected a list, got " + typeName(j));
         if (j.size() < lo || j.size() > hi) {
             fail(path, "expected " + std::to_string(lo) + " to " + std::to_string(hi) +
@@ -56,10 +55,15 @@ class Reader {
             for (const Param<Owner>& p : table) {
                 if (p.group == group && p.spec.key == key) param = &p;
             }
-            if (param == nullptr) fail(path + "/" + key, "unknown key; expected " + keys(table, group, owner, has, extra));
-            if (!has(*param, owner)) fail(path + "/" + key, "not a key of this kind of light; expected " + keys(table, group, owner, has, extra));
+            if (param == nullptr)
+                fail(path + "/" + key,
+                     "unknown key; expected " + keys(table, group, owner, has, extra));
+            if (!has(*param, owner))
+                fail(path + "/" + key, "not a key of this kind of light; expected " +
+                                           keys(table, group, owner, has, extra));
             if (!setFromJson(param->spec, param->bind(owner), value)) {
-                fail(path + "/" + key, "expected " + acceptedJson(param->spec) + ", got " + shown(value));
+                fail(path + "/" + key,
+                     "expected " + acceptedJson(param->spec) + ", got " + shown(value));
             }
         }
     }
@@ -141,7 +145,8 @@ OJson sceneToJson(const Scene& s) {
         materials.push_back(element(materialParams(), m, &always<Material>));
     }
     OJson& objects = j["objects"] = OJson::array();
-    for (const Object& o : s.objects) objects.push_back(element(objectParams(), o, &always<Object>));
+    for (const Object& o : s.objects)
+        objects.push_back(element(objectParams(), o, &always<Object>));
     return j;
 }
 
@@ -180,7 +185,7 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
         r.fail("/version", "this phonglab reads version 1, got " + shown(doc["version"]));
     }
     Scene s;
-    const std::vector<std::string> topExtra = {"format", "version", "camera", "shading",
+    const std::vector<std::string> topExtra = {"format", "version",   "camera", "shading",
                                                "lights", "materials", "objects"};
     r.fields(doc, "", sceneParams(), s, "", topExtra, &always<Scene>);
     for (const std::string group : {"camera", "shading"}) {
@@ -199,7 +204,8 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
             if (e.contains("kind")) {
                 const Param<Light>& kind = lightParams()[0];
                 if (!setFromJson(kind.spec, kind.bind(l), e["kind"])) {
-                    r.fail(path + "/kind", "expected " + acceptedJson(kind.spec) + ", got " + shown(e["kind"]));
+                    r.fail(path + "/kind",
+                           "expected " + acceptedJson(kind.spec) + ", got " + shown(e["kind"]));
                 }
             }
             r.fields(e, path, lightParams(), l, "", {}, &lightHas);

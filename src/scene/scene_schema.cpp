@@ -86,7 +86,9 @@ ParamSpec nonZero(ParamSpec s) {
 std::span<const Param<Scene>> sceneParams() {
     static const Param<Scene> table[] = {
         {spec("size", "--size", ValueType::Size, 1, kMaxSide, "image size in pixels"),
-         [](Scene& s) -> ValueRef { return SizeRef{&s.width, &s.height}; }},
+         [](Scene& s) -> ValueRef {
+             return SizeRef{&s.width, &s.height};
+         }},
         {spec("background", "--background", ValueType::Color, 0, 1, "background colour",
               Widget::Color),
          [](Scene& s) -> ValueRef { return &s.background; }},
@@ -137,21 +139,29 @@ std::span<const Param<Light>> lightParams() {
          [](Light& l) -> ValueRef { return choiceRef(l.kind); }},
         {spec("position", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "position",
               Widget::Drag),
-         [](Light& l) -> ValueRef { return &l.position; }, {}, kPositioned},
+         [](Light& l) -> ValueRef { return &l.position; },
+         {},
+         kPositioned},
         {nonZero(spec("direction", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
                       "the direction the light shines in", Widget::Drag)),
-         [](Light& l) -> ValueRef { return &l.direction; }, {}, kAimed},
+         [](Light& l) -> ValueRef { return &l.direction; },
+         {},
+         kAimed},
         {spec("color", "", ValueType::Color, 0, kMaxLightColor, "colour", Widget::Color),
          [](Light& l) -> ValueRef { return &l.color; }},
         {nonZero(spec("attenuation", "", ValueType::Vec3, 0, kMaxAttenuation,
                       "constant, linear, quadratic: the factor is 1 / (c + l d + q d^2)",
                       Widget::Drag)),
-         [](Light& l) -> ValueRef { return &l.attenuation; }, {}, kPositioned},
+         [](Light& l) -> ValueRef { return &l.attenuation; },
+         {},
+         kPositioned},
         {spec("cutoff", "", ValueType::Cutoff, 0, 90,
               "the cone's inner and outer angles, degrees: full light inside the inner, none "
               "outside the outer",
               Widget::Drag),
-         [](Light& l) -> ValueRef { return &l.cutoffDegrees; }, {}, kSpotOnly},
+         [](Light& l) -> ValueRef { return &l.cutoffDegrees; },
+         {},
+         kSpotOnly},
     };
     return table;
 }
@@ -160,11 +170,11 @@ std::span<const Param<Material>> materialParams() {
     static const Param<Material> table[] = {
         {spec("color", "", ValueType::Color, 0, 1, "colour", Widget::Color),
          [](Material& m) -> ValueRef { return &m.color; }},
-        {spec("ambient", "", ValueType::Number, 0, kMaxStrength, "ambient strength",
-              Widget::Slider, 0.0f, 2.0f),
+        {spec("ambient", "", ValueType::Number, 0, kMaxStrength, "ambient strength", Widget::Slider,
+              0.0f, 2.0f),
          [](Material& m) -> ValueRef { return &m.ambient; }},
-        {spec("diffuse", "", ValueType::Number, 0, kMaxStrength, "diffuse strength",
-              Widget::Slider, 0.0f, 2.0f),
+        {spec("diffuse", "", ValueType::Number, 0, kMaxStrength, "diffuse strength", Widget::Slider,
+              0.0f, 2.0f),
          [](Material& m) -> ValueRef { return &m.diffuse; }},
         {spec("specular", "", ValueType::Number, 0, kMaxStrength, "specular strength",
               Widget::Slider, 0.0f, 2.0f),

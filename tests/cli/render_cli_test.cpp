@@ -42,7 +42,7 @@ TEST(RenderCli, WritesTheDefaultSceneAndSaysWhere) {
     // The corner is the background (0.1 -> 26); the middle of the lit cube is orange: red
     // above green above blue, as (1, 0.5, 0.31) times any light is.
     EXPECT_EQ(img.at(0, 0).r, 26);
-    const Rgba8 cube = img.at(470, 330);
+    const Rgba8 cube = img.at(230, 420);  // the front face, in the default view
     EXPECT_GT(cube.r, cube.g);
     EXPECT_GT(cube.g, cube.b);
     EXPECT_GT(cube.r, 150);

@@ -33,23 +33,26 @@ Scene makeScene(const SceneCase& c) {
     // Small enough to keep the suite quick, large enough for thousands of interior pixels.
     s.width = 320;
     s.height = 240;
+    // The view these cases were made for: the chapter's, the default before it changed.
+    s.camera.position = {3.4f, 1.8f, 3.2f};
+    s.camera.target = {0.3f, 0.3f, 0.5f};
     c.setup(s);
     return s;
 }
 
 std::function<void(Scene&)> model(ShadingModel m, LightingSpace sp) {
     return [m, sp](Scene& s) {
-        s.shading = m;
-        s.space = sp;
+        test::useShading(s, m);
+        s.shading.space = sp;
     };
 }
 
 // The sphere is smaller than the cube: come closer so that it fills a good part of the view.
 void sphereClose(Scene& s) {
-    s.mesh = MeshKind::Sphere;
+    s.objects[0].mesh = MeshKind::Sphere;
     s.camera.position = {1.5f, 0.9f, 1.6f};
     s.camera.target = {0.0f, 0.0f, 0.0f};
-    s.light.position = {0.3f, 0.7f, 1.1f};
+    s.lights[0].position = {0.3f, 0.7f, 1.1f};
 }
 
 const std::vector<SceneCase>& cases() {
@@ -64,113 +67,113 @@ const std::vector<SceneCase>& cases() {
         {"flat_view", model(ShadingModel::Flat, LightingSpace::View)},
         {"nonuniform_rotated_phong",
          [](Scene& s) {
-             s.object.scale = {0.6f, 1.4f, 1.6f};
-             s.object.rotateDegrees = 30.0f;
-             s.object.rotateAxis = {1.0f, 0.3f, 0.5f};
+             s.objects[0].scale = {0.6f, 1.4f, 1.6f};
+             s.objects[0].rotate.degrees = 30.0f;
+             s.objects[0].rotate.axis = {1.0f, 0.3f, 0.5f};
          }},
         {"nonuniform_rotated_gouraud_view",
          [](Scene& s) {
-             s.object.scale = {0.6f, 1.4f, 1.6f};
-             s.object.rotateDegrees = -50.0f;
-             s.object.rotateAxis = {0.0f, 1.0f, 0.2f};
-             s.shading = ShadingModel::Gouraud;
-             s.space = LightingSpace::View;
+             s.objects[0].scale = {0.6f, 1.4f, 1.6f};
+             s.objects[0].rotate.degrees = -50.0f;
+             s.objects[0].rotate.axis = {0.0f, 1.0f, 0.2f};
+             test::useShading(s, "gouraud");
+             s.shading.space = LightingSpace::View;
          }},
         {"large_highlight_phong",
          [](Scene& s) {
              // Light close in front of the +z face and low shininess: a highlight most of a face.
              s.camera.position = {0.4f, 0.9f, 3.0f};
              s.camera.target = {0.0f, 0.0f, 0.0f};
-             s.light.position = {0.2f, 0.5f, 1.3f};
-             s.phong.shininess = 4.0f;
-             s.phong.specularStrength = 1.0f;
-             s.objectColor = {0.5f, 0.3f, 0.2f};
+             s.lights[0].position = {0.2f, 0.5f, 1.3f};
+             s.materials[0].shininess = 4.0f;
+             s.materials[0].specular = 1.0f;
+             s.materials[0].color = {0.5f, 0.3f, 0.2f};
          }},
         {"large_highlight_blinn_view",
          [](Scene& s) {
              s.camera.position = {0.4f, 0.9f, 3.0f};
              s.camera.target = {0.0f, 0.0f, 0.0f};
-             s.light.position = {0.2f, 0.5f, 1.3f};
-             s.phong.shininess = 6.0f;
-             s.objectColor = {0.4f, 0.4f, 0.3f};
-             s.shading = ShadingModel::Blinn;
-             s.space = LightingSpace::View;
+             s.lights[0].position = {0.2f, 0.5f, 1.3f};
+             s.materials[0].shininess = 6.0f;
+             s.materials[0].color = {0.4f, 0.4f, 0.3f};
+             test::useShading(s, "blinn");
+             s.shading.space = LightingSpace::View;
          }},
         {"grazing_light",
          [](Scene& s) {
              // Just above the top face's plane: N.L near 0 across the top.
-             s.light.position = {3.0f, 0.56f, 0.2f};
-             s.phong.ambientStrength = 0.1f;
+             s.lights[0].position = {3.0f, 0.56f, 0.2f};
+             s.materials[0].ambient = 0.1f;
          }},
         {"colours_and_strengths",
          [](Scene& s) {
-             s.objectColor = {0.2f, 0.6f, 0.9f};
-             s.light.color = {1.0f, 0.8f, 0.6f};
+             s.materials[0].color = {0.2f, 0.6f, 0.9f};
+             s.lights[0].color = {1.0f, 0.8f, 0.6f};
              s.background = {0.3f, 0.25f, 0.2f};
-             s.phong.ambientStrength = 0.2f;
-             s.phong.diffuseStrength = 0.7f;
-             s.phong.specularStrength = 1.0f;
-             s.phong.shininess = 128.0f;
+             s.materials[0].ambient = 0.2f;
+             s.materials[0].diffuse = 0.7f;
+             s.materials[0].specular = 1.0f;
+             s.materials[0].shininess = 128.0f;
          }},
         {"animated_light_blinn",
          [](Scene& s) {
              s.time = 2.0;
-             s.shading = ShadingModel::Blinn;
+             test::useShading(s, "blinn");
          }},
         {"specular_guard_off",
          [](Scene& s) {
              // Light below the top face's plane but above the +x face: the chapter's formula
              // leaks a highlight onto the top face.
-             s.light.position = {2.0f, 0.3f, 0.3f};
+             s.lights[0].position = {2.0f, 0.3f, 0.3f};
              s.camera.position = {-2.4f, 2.2f, 1.0f};
              s.camera.target = {0.0f, 0.0f, 0.0f};
-             s.phong.specularGuard = false;
-             s.phong.shininess = 4.0f;
+             s.shading.specularGuard = false;
+             s.materials[0].shininess = 4.0f;
          }},
         {"translated_wide_fov_no_light_cube",
          [](Scene& s) {
-             s.object.translate = {0.9f, 0.3f, 0.8f};
+             s.objects[0].translate = {0.9f, 0.3f, 0.8f};
              s.camera.fovDegrees = 60.0f;
-             s.showLightCube = false;
+             s.lightCubes = false;
          }},
         {"sphere_phong_nonuniform",
          [](Scene& s) {
              sphereClose(s);
-             s.object.scale = {0.6f, 1.4f, 1.6f};
-             s.object.rotateDegrees = 30.0f;
-             s.object.rotateAxis = {1.0f, 1.0f, 0.0f};
+             s.objects[0].scale = {0.6f, 1.4f, 1.6f};
+             s.objects[0].rotate.degrees = 30.0f;
+             s.objects[0].rotate.axis = {1.0f, 1.0f, 0.0f};
          }},
         {"sphere_normal_matrix_off",
          [](Scene& s) {
              sphereClose(s);
-             s.object.scale = {0.6f, 1.4f, 1.6f};
-             s.object.rotateDegrees = 30.0f;
-             s.object.rotateAxis = {1.0f, 1.0f, 0.0f};
-             s.useNormalMatrix = false;  // the reference makes the same mistake on purpose
+             s.objects[0].scale = {0.6f, 1.4f, 1.6f};
+             s.objects[0].rotate.degrees = 30.0f;
+             s.objects[0].rotate.axis = {1.0f, 1.0f, 0.0f};
+             s.shading.normalMatrix = false;  // the reference makes the same mistake on purpose
          }},
         {"sphere_gouraud_view",
          [](Scene& s) {
              sphereClose(s);
-             s.shading = ShadingModel::Gouraud;
-             s.space = LightingSpace::View;
+             test::useShading(s, "gouraud");
+             s.shading.space = LightingSpace::View;
          }},
         {"sphere_blinn_low_shininess",
          [](Scene& s) {
              sphereClose(s);
-             s.shading = ShadingModel::Blinn;
-             s.phong.shininess = 6.0f;
+             test::useShading(s, "blinn");
+             s.materials[0].shininess = 6.0f;
          }},
         {"sphere_flat",
          [](Scene& s) {
              sphereClose(s);
-             s.shading = ShadingModel::Flat;
-             s.object.scale = {1.2f, 0.8f, 1.0f};
+             test::useShading(s, "flat");
+             s.objects[0].scale = {1.2f, 0.8f, 1.0f};
          }},
         {"over_bright_light",
          [](Scene& s) {
-             s.light.color = {3.0f, 2.0f, 0.5f};
-             s.phong.ambientStrength = 0.05f;
-             s.shading = ShadingModel::Gouraud;
+             s.lights[0].color = {3.0f, 2.0f, 0.5f};
+             s.materials[0].ambient = 0.05f;
+             test::useShading(s, "gouraud");
          }},
     };
     return table;
@@ -197,7 +200,7 @@ TEST_P(ReferenceMatch, InteriorPixelsMatchTheCpuReference) {
     EXPECT_GT(c.object.pixels, 3000u) << describe(c);
     const bool lightCubeInView =
         std::any_of(expected.surfaces.begin(), expected.surfaces.end(),
-                    [](const SurfaceId& id) { return id.object == SurfaceObject::LightCube; });
+                    [](const SurfaceId& id) { return id.kind() == SurfaceKind::LightCube; });
     if (lightCubeInView) {
         EXPECT_GT(c.lightCube.pixels, 100u) << describe(c);
     }
@@ -239,38 +242,38 @@ class ReferenceCheckRejects : public test::GlTest {
 
 TEST_F(ReferenceCheckRejects, AReferenceWithTheWrongAmbient) {
     // A 4% error in one term.
-    expectRejected("phong_world", [](Scene& s) { s.phong.ambientStrength = 0.52f; });
+    expectRejected("phong_world", [](Scene& s) { s.materials[0].ambient = 0.52f; });
 }
 
 TEST_F(ReferenceCheckRejects, GouraudAgainstAPhongReference) {
     Scene gouraud = sceneNamed("large_highlight_phong");
-    gouraud.shading = ShadingModel::Gouraud;
+    test::useShading(gouraud, "gouraud");
     expectRejected(gouraud, sceneNamed("large_highlight_phong"));
 }
 
 TEST_F(ReferenceCheckRejects, PhongAgainstABlinnReference) {
-    expectRejected("large_highlight_phong", [](Scene& s) { s.shading = ShadingModel::Blinn; });
+    expectRejected("large_highlight_phong", [](Scene& s) { test::useShading(s, "blinn"); });
 }
 
 TEST_F(ReferenceCheckRejects, TheChaptersFormulaAgainstAGuardedReference) {
-    ASSERT_FALSE(sceneNamed("specular_guard_off").phong.specularGuard);
-    expectRejected("specular_guard_off", [](Scene& s) { s.phong.specularGuard = true; });
+    ASSERT_FALSE(sceneNamed("specular_guard_off").shading.specularGuard);
+    expectRejected("specular_guard_off", [](Scene& s) { s.shading.specularGuard = true; });
 }
 
 TEST_F(ReferenceCheckRejects, AnObjectLitWithoutTheNormalMatrix) {
     // The chapter's warning, made a test: on a non-uniformly scaled sphere, normals transformed
     // by mat3(model) light it visibly wrong, and the check sees it.
-    ASSERT_FALSE(sceneNamed("sphere_normal_matrix_off").useNormalMatrix);
-    expectRejected("sphere_normal_matrix_off", [](Scene& s) { s.useNormalMatrix = true; });
+    ASSERT_FALSE(sceneNamed("sphere_normal_matrix_off").shading.normalMatrix);
+    expectRejected("sphere_normal_matrix_off", [](Scene& s) { s.shading.normalMatrix = true; });
 }
 
 TEST_F(ReferenceCheckRejects, FlatAgainstAPhongReferenceOnTheSphere) {
-    expectRejected("sphere_flat", [](Scene& s) { s.shading = ShadingModel::Phong; });
+    expectRejected("sphere_flat", [](Scene& s) { test::useShading(s, "phong"); });
 }
 
 TEST_F(ReferenceCheckRejects, TheCubeAgainstASphereReference) {
     Scene cube = sceneNamed("sphere_gouraud_view");
-    cube.mesh = MeshKind::Cube;
+    cube.objects[0].mesh = MeshKind::Cube;
     expectRejected(cube, sceneNamed("sphere_gouraud_view"));
 }
 

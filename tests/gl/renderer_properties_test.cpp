@@ -16,11 +16,13 @@ Scene smallScene(ShadingModel m) {
     Scene s;
     s.width = 320;
     s.height = 240;
-    s.shading = m;
-    s.object.scale = {0.6f, 1.4f, 1.6f};
-    s.object.rotateDegrees = 25.0f;
-    s.object.rotateAxis = {0.3f, 1.0f, 0.0f};
-    s.light.position = {1.0f, 1.2f, 1.6f};
+    s.camera.position = {3.4f, 1.8f, 3.2f};  // the chapter's view, which sees the three
+    s.camera.target = {0.3f, 0.3f, 0.5f};    // faces it winds clockwise
+    test::useShading(s, m);
+    s.objects[0].scale = {0.6f, 1.4f, 1.6f};
+    s.objects[0].rotate.degrees = 25.0f;
+    s.objects[0].rotate.axis = {0.3f, 1.0f, 0.0f};
+    s.lights[0].position = {1.0f, 1.2f, 1.6f};
     return s;
 }
 
@@ -30,13 +32,16 @@ TEST_P(RendererProperties, WorldAndViewSpaceGiveTheSameImage) {
     Scene scene = smallScene(GetParam());
     SceneRenderer renderer;
     const Image world = renderImage(renderer, scene);
-    scene.space = LightingSpace::View;
+    scene.shading.space = LightingSpace::View;
     const Image view = renderImage(renderer, scene);
     // The geometry is identical (gl_Position does not depend on the space), so every pixel is
     // compared; only float rounding in the lighting vectors differs, one step at most.
     const ImageDifference d = compareImages(world, view);
     if (d.maxDiff > 1)
-        test::writeArtifacts(std::string("spaces-") + std::string(name(GetParam())), view, world);
+        test::writeArtifacts(
+            std::string("spaces-") +
+                std::string(kShadingShorthands[static_cast<std::size_t>(GetParam())].name),
+            view, world);
     EXPECT_LE(d.maxDiff, 1) << "at " << d.worstX << "," << d.worstY;
     EXPECT_LT(d.worstMean(), 0.05);
     // And the image is not trivially equal because it is empty.
@@ -54,7 +59,10 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
     const Image b = renderImage(chapter, scene);
     const ImageDifference d = compareImages(a, b);
     if (d.maxDiff > 1) {
-        test::writeArtifacts(std::string("culling-") + std::string(name(GetParam())), a, b);
+        test::writeArtifacts(
+            std::string("culling-") +
+                std::string(kShadingShorthands[static_cast<std::size_t>(GetParam())].name),
+            a, b);
     }
     // Swapping two vertices of a triangle changes only the order of the interpolation's sums:
     // at most one rounding step, on a handful of pixels (gouraud's colours are interpolated).
@@ -65,7 +73,10 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
 INSTANTIATE_TEST_SUITE_P(Models, RendererProperties,
                          ::testing::Values(ShadingModel::Phong, ShadingModel::Gouraud,
                                            ShadingModel::Blinn),
-                         [](const auto& p) { return std::string(name(p.param)); });
+                         [](const auto& p) {
+                             return std::string(
+                                 kShadingShorthands[static_cast<std::size_t>(p.param)].name);
+                         });
 
 class Renderer : public test::GlTest {};
 
@@ -86,9 +97,9 @@ TEST_F(Renderer, FlatNormalsNeedTheRewoundCube) {
     SceneRenderer chapter(ShaderLibrary::fromEnvironment(),
                           RendererOptions{.cullBackFaces = false, .useSeedWinding = true});
     EXPECT_GT(compareImages(renderImage(rewound, scene), renderImage(chapter, scene)).maxDiff, 50);
-    scene.space = LightingSpace::View;
+    scene.shading.space = LightingSpace::View;
     const Image view = renderImage(rewound, scene);
-    scene.space = LightingSpace::World;
+    scene.shading.space = LightingSpace::World;
     EXPECT_LE(compareImages(renderImage(rewound, scene), view).maxDiff, 1);
 }
 
@@ -96,7 +107,7 @@ TEST_F(Renderer, FlatEqualsPhongOnTheCube) {
     // The cube's stored normals are its face normals, so cross-product normals change nothing.
     const Scene scene = smallScene(ShadingModel::Phong);
     Scene flat = scene;
-    flat.shading = ShadingModel::Flat;
+    test::useShading(flat, "flat");
     SceneRenderer renderer;
     EXPECT_LE(compareImages(renderImage(renderer, scene), renderImage(renderer, flat)).maxDiff, 1);
 }
@@ -105,13 +116,13 @@ TEST_F(Renderer, GuardChangesTheImageOnlyWhereTheLightIsBehindAFace) {
     Scene scene;
     scene.width = 320;
     scene.height = 240;
-    scene.light.position = {2.0f, 0.3f, 0.3f};
+    scene.lights[0].position = {2.0f, 0.3f, 0.3f};
     scene.camera.position = {-2.4f, 2.2f, 1.0f};
     scene.camera.target = {0.0f, 0.0f, 0.0f};
-    scene.phong.shininess = 4.0f;
+    scene.materials[0].shininess = 4.0f;
     SceneRenderer renderer;
     const Image guarded = renderImage(renderer, scene);
-    scene.phong.specularGuard = false;
+    scene.shading.specularGuard = false;
     const Image leaking = renderImage(renderer, scene);
     EXPECT_GT(compareImages(guarded, leaking).maxDiff, 20);
     // The default scene's light is in front of all three visible faces: no difference there.
@@ -119,7 +130,7 @@ TEST_F(Renderer, GuardChangesTheImageOnlyWhereTheLightIsBehindAFace) {
     seed.width = 320;
     seed.height = 240;
     const Image a = renderImage(renderer, seed);
-    seed.phong.specularGuard = false;
+    seed.shading.specularGuard = false;
     EXPECT_EQ(compareImages(a, renderImage(renderer, seed)).maxDiff, 0);
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/shading_shorthand.h"
+
 #include "gl/gl_fixture.h"
 #include "render/embedded_shaders.h"
 #include "render/render_image.h"
@@ -54,7 +56,7 @@ std::string errorOf(const fs::path& dir, ShadingModel m) {
     Scene s;
     s.width = 16;
     s.height = 16;
-    s.shading = m;
+    test::useShading(s, m);
     try {
         renderImage(renderer, s);
     } catch (const gl::ShaderCompileError& e) {
@@ -73,7 +75,7 @@ TEST_F(ShaderErrors, NameTheFileAndLineInTheMainFile) {
 }
 
 TEST_F(ShaderErrors, NameTheIncludedFileAndItsOwnLine) {
-    const int line = lineOf("lighting.glsl", "float ambientFactor(PhongParams p)");
+    const int line = lineOf("lighting.glsl", "float specularPower(float cosine, float shininess)");
     ASSERT_GT(line, 3);
     const std::string msg =
         errorOf(brokenShaderFolder("include", "lighting.glsl", line), ShadingModel::Phong);
@@ -81,7 +83,7 @@ TEST_F(ShaderErrors, NameTheIncludedFileAndItsOwnLine) {
 }
 
 TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
-    const int line = lineOf("object.vert", "uniform mat4 view;");
+    const int line = lineOf("object.vert", "layout(location = 1) in vec3 aNormal;");
     ASSERT_GT(line, 5);
     const std::string msg =
         errorOf(brokenShaderFolder("after-include", "object.vert", line), ShadingModel::Gouraud);

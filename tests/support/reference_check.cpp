@@ -8,14 +8,14 @@
 
 namespace phonglab::test {
 
-std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceObject object) {
+std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind) {
     const int w = ref.color.width();
     const int h = ref.color.height();
     std::vector<bool> mask(static_cast<std::size_t>(w) * h, false);
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             const SurfaceId centre = ref.surfaceAt(x, y);
-            if (centre.object != object) continue;
+            if (centre.kind() != kind) continue;
             bool interior = true;
             for (int dy = -1; dy <= 1 && interior; ++dy) {
                 for (int dx = -1; dx <= 1 && interior; ++dx) {
@@ -31,10 +31,9 @@ std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceObject object) 
 }
 
 ReferenceComparison compareWithReference(const Image& actual, const ReferenceImage& expected) {
-    return {
-        compareImages(actual, expected.color, interiorMask(expected, SurfaceObject::LitObject)),
-        compareImages(actual, expected.color, interiorMask(expected, SurfaceObject::LightCube)),
-        compareImages(actual, expected.color, interiorMask(expected, SurfaceObject::Background))};
+    return {compareImages(actual, expected.color, interiorMask(expected, SurfaceKind::Object)),
+            compareImages(actual, expected.color, interiorMask(expected, SurfaceKind::LightCube)),
+            compareImages(actual, expected.color, interiorMask(expected, SurfaceKind::Background))};
 }
 
 bool withinSpine(const ReferenceComparison& c) {

@@ -6,13 +6,14 @@
 
 #include "image/image.h"
 #include "image/image_compare.h"
-#include "lighting/reference_renderer.h"
+#include "reference/reference_renderer.h"
+#include "support/shading_shorthand.h"
 
 namespace phonglab::test {
 
 // Pixels whose 3x3 neighbourhood (inside the image) all hit the same surface as the centre:
 // away from edges, where rasterizer coverage rules and ray casting may legitimately disagree.
-std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceObject object);
+std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind);
 
 struct Tolerance {
     int maxDiff;      // in 1/255 steps, any channel

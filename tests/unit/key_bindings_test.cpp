@@ -14,26 +14,26 @@ TEST(KeyBindings, NumberKeysPickTheShadingModel) {
     LabState s;
     LabRequests r;
     EXPECT_TRUE(applyKeyPress(GLFW_KEY_2, s, r));
-    EXPECT_EQ(s.scene.shading, ShadingModel::Gouraud);
+    EXPECT_EQ(shorthandOf(s.scene.shading), "gouraud");
     applyKeyPress(GLFW_KEY_3, s, r);
-    EXPECT_EQ(s.scene.shading, ShadingModel::Blinn);
+    EXPECT_EQ(shorthandOf(s.scene.shading), "blinn");
     applyKeyPress(GLFW_KEY_4, s, r);
-    EXPECT_EQ(s.scene.shading, ShadingModel::Flat);
+    EXPECT_EQ(shorthandOf(s.scene.shading), "flat");
     applyKeyPress(GLFW_KEY_1, s, r);
-    EXPECT_EQ(s.scene.shading, ShadingModel::Phong);
+    EXPECT_EQ(shorthandOf(s.scene.shading), "phong");
 }
 
 TEST(KeyBindings, TogglesAndRequests) {
     LabState s;
     LabRequests r;
     applyKeyPress(GLFW_KEY_V, s, r);
-    EXPECT_EQ(s.scene.space, LightingSpace::View);
+    EXPECT_EQ(s.scene.shading.space, LightingSpace::View);
     applyKeyPress(GLFW_KEY_N, s, r);
-    EXPECT_FALSE(s.scene.useNormalMatrix);
+    EXPECT_FALSE(s.scene.shading.normalMatrix);
     applyKeyPress(GLFW_KEY_G, s, r);
-    EXPECT_FALSE(s.scene.phong.specularGuard);
+    EXPECT_FALSE(s.scene.shading.specularGuard);
     applyKeyPress(GLFW_KEY_L, s, r);
-    EXPECT_FALSE(s.scene.showLightCube);
+    EXPECT_FALSE(s.scene.lightCubes);
     applyKeyPress(GLFW_KEY_P, s, r);
     EXPECT_TRUE(s.animation.playing);
     EXPECT_TRUE(s.animation.onPath);
@@ -50,7 +50,10 @@ TEST(KeyBindings, TogglesAndRequests) {
     applyKeyPress(GLFW_KEY_R, s, r);
     EXPECT_TRUE(r.screenshot && r.quit && r.copyCommand && r.reset);
     applyKeyPress(GLFW_KEY_M, s, r);
-    EXPECT_EQ(s.scene.mesh, MeshKind::Sphere);
+    EXPECT_EQ(s.scene.objects[0].mesh, MeshKind::Sphere);
+    EXPECT_FALSE(r.saveScene);
+    EXPECT_TRUE(applyKeyPress(GLFW_KEY_S, s, r, GLFW_MOD_CONTROL));
+    EXPECT_TRUE(r.saveScene);
     EXPECT_FALSE(applyKeyPress(GLFW_KEY_Q, s, r));
 }
 
@@ -58,12 +61,12 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
     LabState s;
     s.scene.width = 1234;
     s.scene.height = 567;
-    s.scene.phong.shininess = 2.0f;
-    s.scene.shading = ShadingModel::Flat;
+    s.scene.materials[0].shininess = 2.0f;
+    applyShorthand(s.scene.shading, kShadingShorthands[3]);
     s.animation.playing = true;
     resetToChapterDefaults(s);
-    EXPECT_EQ(s.scene.phong.shininess, 32.0f);
-    EXPECT_EQ(s.scene.shading, ShadingModel::Phong);
+    EXPECT_EQ(s.scene.materials[0].shininess, 32.0f);
+    EXPECT_EQ(shorthandOf(s.scene.shading), "phong");
     EXPECT_FALSE(s.animation.playing);
     EXPECT_EQ(s.scene.width, 1234);
 }
@@ -80,7 +83,7 @@ TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
 TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnTheSphere) {
     Scene s;
     EXPECT_NEAR(normalMatrixError(s).allDirectionsDegrees, 0.0f, 1e-3f);
-    s.object.scale = {0.6f, 1.4f, 1.6f};
+    s.objects[0].scale = {0.6f, 1.4f, 1.6f};
     const NormalMatrixError e = normalMatrixError(s);
     // Axis-aligned face normals survive a scale applied before the rotation (T * R * S) ...
     EXPECT_NEAR(e.drawnMeshDegrees, 0.0f, 1e-3f);
@@ -89,7 +92,7 @@ TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnTheSphere) {
     EXPECT_GT(e.allDirectionsDegrees, 30.0f);
     EXPECT_LT(e.allDirectionsDegrees, 60.0f);
     // The sphere has such directions among its own normals.
-    s.mesh = MeshKind::Sphere;
+    s.objects[0].mesh = MeshKind::Sphere;
     EXPECT_GT(normalMatrixError(s).drawnMeshDegrees, 30.0f);
     EXPECT_LE(normalMatrixError(s).drawnMeshDegrees,
               normalMatrixError(s).allDirectionsDegrees + 5.0f);

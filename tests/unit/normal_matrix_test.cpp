@@ -24,10 +24,10 @@ const std::array<Surface, 3> kSlanted = {{
 }};
 
 glm::mat4 seedNonUniform() {
-    ObjectTransform t;
+    Object t;
     t.scale = {0.6f, 1.4f, 1.6f};  // the chapter's example
-    t.rotateDegrees = 30.0f;
-    t.rotateAxis = {1.0f, 0.3f, 0.5f};
+    t.rotate.degrees = 30.0f;
+    t.rotate.axis = {1.0f, 0.3f, 0.5f};
     t.translate = {0.5f, -1.0f, 2.0f};
     return modelMatrix(t);
 }
@@ -55,9 +55,9 @@ TEST(NormalMatrix, ThePlainModelMatrixTiltsNormalsUnderNonUniformScale) {
 }
 
 TEST(NormalMatrix, EqualsTheModelRotationForRigidTransforms) {
-    ObjectTransform t;
-    t.rotateDegrees = 73.0f;
-    t.rotateAxis = {0.2f, 1.0f, -0.4f};
+    Object t;
+    t.rotate.degrees = 73.0f;
+    t.rotate.axis = {0.2f, 1.0f, -0.4f};
     t.translate = {3, 4, 5};
     const glm::mat4 model = modelMatrix(t);
     const glm::mat3 nm = normalMatrix(model);
@@ -71,13 +71,13 @@ TEST(NormalMatrix, AngleErrorFigure) {
     std::array<glm::vec3, 3> slanted{};
     for (std::size_t i = 0; i < kSlanted.size(); ++i) slanted[i] = kSlanted[i].normal;
     // Uniform scale and rotation: no error.
-    ObjectTransform uniform;
+    Object uniform;
     uniform.scale = glm::vec3(2.5f);
-    uniform.rotateDegrees = 40.0f;
+    uniform.rotate.degrees = 40.0f;
     EXPECT_NEAR(maxNormalAngleErrorDegrees(modelMatrix(uniform), slanted), 0.0f, 1e-3f);
     // Scale (1, 2, 1) tilts the 45-degree normal (1,1,0): mat3 gives (1,2,0), the normal
     // matrix (1,1/2,0); atan(2) - atan(1/2) = 36.87 degrees.
-    ObjectTransform stretched;
+    Object stretched;
     stretched.scale = {1.0f, 2.0f, 1.0f};
     const std::array<glm::vec3, 1> one = {glm::normalize(glm::vec3(1, 1, 0))};
     EXPECT_NEAR(maxNormalAngleErrorDegrees(modelMatrix(stretched), one), 36.8699f, 1e-3f);

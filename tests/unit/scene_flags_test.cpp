@@ -1,8 +1,13 @@
-// Scene flags: every bad value is refused with a message naming flag, value and what is accepted.
+// Scene flags from the schema: every bad value is refused with the flag, the value and what is
+// accepted; good ones round-trip through the copy command exactly.
+#include <sstream>
+
 #include <gtest/gtest.h>
 
-#include "cli/scene_flags.h"
-#include "cli/usage_error.h"
+#include "scene/scene_flags.h"
+#include "scene/scene_schema.h"
+#include "scene/usage_error.h"
+#include "support/shading_shorthand.h"
 
 namespace phonglab {
 namespace {
@@ -16,6 +21,48 @@ struct BadValue {
     std::string value;
     std::string accepted;  // a piece of what the message must say is accepted
 };
+
+void PrintTo(const BadValue& b, std::ostream* os) {
+    *os << b.flag << " " << b.value;
+}
+
+// Generated from the schema: each parameter's type and range give the values it must refuse.
+std::vector<BadValue> generatedBadValues() {
+    std::vector<BadValue> out;
+    for (const Param<Scene>& p : sceneParams()) {
+        for (const std::string& v : refusedTexts(p.spec)) {
+            out.push_back({std::string(p.spec.flag), v, acceptedText(p.spec)});
+        }
+    }
+    const std::pair<const char*, const Param<Material>*> materialFlags[] = {
+        {"--object-color", &materialParams()[0]},
+        {"--ambient", &materialParams()[1]},
+        {"--diffuse", &materialParams()[2]},
+        {"--specular", &materialParams()[3]},
+        {"--shininess", &materialParams()[4]}};
+    for (const auto& [flag, p] : materialFlags) {
+        for (const std::string& v : refusedTexts(p->spec)) {
+            out.push_back({flag, v, acceptedText(p->spec)});
+        }
+    }
+    const std::pair<const char*, const Param<Object>*> objectFlags[] = {
+        {"--mesh", &objectParams()[0]},
+        {"--translate", &objectParams()[2]},
+        {"--rotate", &objectParams()[3]},
+        {"--scale", &objectParams()[4]}};
+    for (const auto& [flag, p] : objectFlags) {
+        for (const std::string& v : refusedTexts(p->spec)) {
+            out.push_back({flag, v, acceptedText(p->spec)});
+        }
+    }
+    for (const std::string& v : refusedTexts(lightParams()[1].spec)) {
+        out.push_back({"--light-pos", v, acceptedText(lightParams()[1].spec)});
+    }
+    for (const std::string& v : refusedTexts(lightParams()[3].spec)) {
+        out.push_back({"--light-color", v, acceptedText(lightParams()[3].spec)});
+    }
+    return out;
+}
 
 class BadSceneFlag : public ::testing::TestWithParam<BadValue> {};
 
@@ -33,123 +80,176 @@ TEST_P(BadSceneFlag, IsRefusedWithFlagValueAndWhatIsAccepted) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Table, BadSceneFlag,
-    ::testing::Values(
-        BadValue{"--size", "0x600", "1..16384"}, BadValue{"--size", "800x16385", "1..16384"},
-        BadValue{"--size", "800", "WxH"}, BadValue{"--size", "80.5x60", "whole number"},
-        BadValue{"--size", "-4x4", "WxH"}, BadValue{"--camera", "1,2", "X,Y,Z"},
-        BadValue{"--camera", "1,2,3,4", "X,Y,Z"}, BadValue{"--camera", "1,nan,3", "X,Y,Z"},
-        BadValue{"--camera", "1,inf,3", "X,Y,Z"}, BadValue{"--camera", "1,,3", "X,Y,Z"},
-        BadValue{"--target", "a,b,c", "X,Y,Z"}, BadValue{"--target", "1e9,0,0", "[-10000, 10000]"},
-        BadValue{"--fov", "0", "(0, 180)"}, BadValue{"--fov", "180", "(0, 180)"},
-        BadValue{"--fov", "45deg", "(0, 180)"}, BadValue{"--light-pos", "1,2", "X,Y,Z"},
-        BadValue{"--light-color", "1,-0.1,1", "[0, 10]"},
-        BadValue{"--light-color", "11,1,1", "[0, 10]"},
-        BadValue{"--object-color", "1.5,0,0", "[0, 1]"},
-        BadValue{"--background", "0,0,-1", "[0, 1]"}, BadValue{"--ambient", "-0.1", "[0, 10]"},
-        BadValue{"--ambient", "0.5x", "[0, 10]"}, BadValue{"--diffuse", "11", "[0, 10]"},
-        BadValue{"--specular", "nan", "[0, 10]"}, BadValue{"--shininess", "0", "(0, 4096]"},
-        BadValue{"--shininess", "4097", "(0, 4096]"}, BadValue{"--shininess", "-3", "(0, 4096]"},
-        BadValue{"--shading", "phongg", "phong, gouraud, blinn, flat"},
-        BadValue{"--shading", "PHONG", "phong, gouraud, blinn, flat"},
-        BadValue{"--space", "model", "world or view"},
-        BadValue{"--scale", "0,1,1", "[0.001, 1000]"},
-        BadValue{"--scale", "-1,1,1", "[0.001, 1000]"}, BadValue{"--scale", "1,1", "X,Y,Z"},
-        BadValue{"--rotate", "45,0,0,0", "non-zero length"},
-        BadValue{"--rotate", "45,0,1", "DEG,AX,AY,AZ"},
-        BadValue{"--rotate", "1e9,0,1,0", "[-36000, 36000]"},
-        BadValue{"--translate", "0,0,inf", "X,Y,Z"}, BadValue{"--time", "soon", "seconds"},
-        BadValue{"--time", "1e300", "seconds"}, BadValue{"--specular-guard", "yes", "on or off"}));
+INSTANTIATE_TEST_SUITE_P(FromTheSchema, BadSceneFlag, ::testing::ValuesIn(generatedBadValues()),
+                         [](const auto& p) { return "case_" + std::to_string(p.index); });
 
-TEST(SceneFlags, DefaultsAreTheChaptersValues) {
-    const Scene s = parse({});
-    EXPECT_EQ(s.width, 800);
-    EXPECT_EQ(s.height, 600);
-    EXPECT_EQ(s.phong.ambientStrength, 0.5f);
-    EXPECT_EQ(s.phong.diffuseStrength, 1.0f);
-    EXPECT_EQ(s.phong.specularStrength, 0.5f);
-    EXPECT_EQ(s.phong.shininess, 32.0f);
-    EXPECT_EQ(s.objectColor, glm::vec3(1.0f, 0.5f, 0.31f));
-    EXPECT_EQ(s.light.color, glm::vec3(1.0f));
-    EXPECT_EQ(s.light.position, glm::vec3(1.2f, 1.0f, 2.0f));
-    EXPECT_EQ(s.camera.position, glm::vec3(3.4f, 1.8f, 3.2f));
-    EXPECT_EQ(s.camera.target, glm::vec3(0.3f, 0.3f, 0.5f));
-    EXPECT_EQ(s.camera.fovDegrees, 45.0f);
-    EXPECT_EQ(s.background, glm::vec3(0.1f));
-    EXPECT_TRUE(s.phong.specularGuard);
-    EXPECT_TRUE(s.showLightCube);
-    EXPECT_FALSE(s.time.has_value());
-}
+// The values the issue found accepted when they were checked as doubles but stored as floats.
+INSTANTIATE_TEST_SUITE_P(CheckedAsStored, BadSceneFlag,
+                         ::testing::Values(BadValue{"--fov", "1e-50", "[0.01, 179.99]"},
+                                           BadValue{"--fov", "179.999999", "[0.01, 179.99]"},
+                                           BadValue{"--shininess", "1e-50", "(0, 4096]"},
+                                           BadValue{"--rotate", "30,1e30,1e30,0",
+                                                    "non-zero length"},
+                                           BadValue{"--scale", "1e-30,1,1", "[0.001, 1000]"}),
+                         [](const auto& p) { return "case_" + std::to_string(p.index); });
 
-TEST(SceneFlags, GoodValuesAreApplied) {
-    const Scene s = parse({"--size", "320x200", "--shading", "gouraud", "--space", "view",
-                           "--scale", "0.6,1.4,1.6", "--rotate", "30,0,2,0", "--shininess", "+4096",
-                           "--time", "1.5", "--specular-guard", "off", "--no-light-cube"});
-    EXPECT_EQ(s.width, 320);
-    EXPECT_EQ(s.height, 200);
-    EXPECT_EQ(s.shading, ShadingModel::Gouraud);
-    EXPECT_EQ(s.space, LightingSpace::View);
-    EXPECT_EQ(s.object.scale, glm::vec3(0.6f, 1.4f, 1.6f));
-    EXPECT_EQ(s.object.rotateDegrees, 30.0f);
-    EXPECT_EQ(s.phong.shininess, 4096.0f);
-    ASSERT_TRUE(s.time.has_value());
-    EXPECT_EQ(*s.time, 1.5);
-    EXPECT_FALSE(s.phong.specularGuard);
-    EXPECT_FALSE(s.showLightCube);
-}
-
-TEST(SceneFlags, MeshNormalMatrixAndTheLastOfARepeatedFlag) {
-    const Scene s =
-        parse({"--mesh", "sphere", "--normal-matrix", "off", "--size", "10x10", "--size", "20x30"});
-    EXPECT_EQ(s.mesh, MeshKind::Sphere);
-    EXPECT_FALSE(s.useNormalMatrix);
-    EXPECT_EQ(s.width, 20);
+TEST(SceneFlags, EveryOccurrenceOfARepeatedFlagIsChecked) {
+    EXPECT_THROW(parse({"--ambient", "bad", "--ambient", "0.9"}), UsageError);
+    const Scene s = parse({"--size", "10x10", "--size", "20x30"});
+    EXPECT_EQ(s.width, 20);  // the last one wins
     EXPECT_EQ(s.height, 30);
 }
 
-TEST(SceneFlags, TheCommandKeepsEveryBitOfFloatsAndTime) {
-    Scene s;
-    s.camera.position = {3.14159274f, -0.1f, 1.0f / 3.0f};
-    s.time = 1234.567890123456789;
-    s.mesh = MeshKind::Sphere;
-    s.useNormalMatrix = false;
-    std::istringstream in(renderCommandFor(s, "o.png"));
-    std::vector<std::string> words;
-    for (std::string w; in >> w;) words.push_back(w);
-    const Scene back = parse(std::vector<std::string>(words.begin() + 4, words.end()));
-    EXPECT_EQ(back.camera.position, s.camera.position);
-    EXPECT_EQ(*back.time, *s.time);
-    EXPECT_EQ(back.mesh, MeshKind::Sphere);
-    EXPECT_FALSE(back.useNormalMatrix);
+TEST(SceneFlags, DefaultsAreTheChaptersValuesAndTheNewView) {
+    const Scene s = parse({});
+    EXPECT_EQ(s.width, 800);
+    EXPECT_EQ(s.height, 600);
+    EXPECT_EQ(s.materials[0].ambient, 0.5f);
+    EXPECT_EQ(s.materials[0].diffuse, 1.0f);
+    EXPECT_EQ(s.materials[0].specular, 0.5f);
+    EXPECT_EQ(s.materials[0].shininess, 32.0f);
+    EXPECT_EQ(s.materials[0].color, glm::vec3(1.0f, 0.5f, 0.31f));
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.lights[0].kind, LightKind::Point);
+    EXPECT_EQ(s.lights[0].position, glm::vec3(1.2f, 1.0f, 2.0f));
+    EXPECT_EQ(s.lights[0].attenuation, glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_EQ(s.camera.position, glm::vec3(-1.2f, -0.8f, 3.4f));
+    EXPECT_EQ(s.camera.target, glm::vec3(0.5f, 0.4f, 0.9f));
+    EXPECT_EQ(s.camera.fovDegrees, 45.0f);
+    EXPECT_EQ(s.background, glm::vec3(0.1f));
+    EXPECT_TRUE(s.shading.specularGuard);
+    EXPECT_TRUE(s.lightCubes);
+    EXPECT_FALSE(s.time.has_value());
 }
+
+TEST(SceneFlags, ShorthandsSetTheirAxesAndAxisFlagsApplyOnTop) {
+    for (const ShadingShorthand& h : kShadingShorthands) {
+        const Scene s = parse({"--shading", std::string(h.name)});
+        EXPECT_EQ(s.shading.evaluate, h.evaluate) << h.name;
+        EXPECT_EQ(s.shading.specular, h.specular) << h.name;
+        EXPECT_EQ(s.shading.normals, h.normals) << h.name;
+        EXPECT_EQ(shorthandOf(s.shading), h.name);
+    }
+    const Scene gouraudBlinn = parse({"--shading", "gouraud", "--specular-model", "blinn"});
+    EXPECT_EQ(gouraudBlinn.shading.evaluate, Evaluate::Vertex);
+    EXPECT_EQ(gouraudBlinn.shading.specular, SpecularModel::Blinn);
+    EXPECT_FALSE(shorthandOf(gouraudBlinn.shading).has_value());
+    EXPECT_EQ(parse({"--evaluate", "vertex", "--specular-model", "blinn"}).shading,
+              gouraudBlinn.shading);
+}
+
+TEST(SceneFlags, LightsFromTheCommandLineAreExactlyThose) {
+    const Scene s =
+        parse({"--light", "point:position=1.2,1,2:color=1,1,1:attenuation=1,0.09,0.032", "--light",
+               "directional:direction=-0.2,-1,-0.3:color=0.4,0.4,0.4", "--light",
+               "spot:position=0,0,3:direction=0,0,-1:cutoff=12.5,17.5:color=1,1,1:"
+               "attenuation=1,0.09,0.032"});
+    ASSERT_EQ(s.lights.size(), 3u);
+    EXPECT_EQ(s.lights[0].attenuation, glm::vec3(1.0f, 0.09f, 0.032f));
+    EXPECT_EQ(s.lights[1].kind, LightKind::Directional);
+    EXPECT_EQ(s.lights[1].direction, glm::vec3(-0.2f, -1.0f, -0.3f));
+    EXPECT_EQ(s.lights[2].kind, LightKind::Spot);
+    EXPECT_EQ(s.lights[2].cutoffDegrees, glm::vec2(12.5f, 17.5f));
+    // Omitted keys take their defaults.
+    const Scene d = parse({"--light", "spot:position=0,0,3"});
+    EXPECT_EQ(d.lights[0].color, glm::vec3(1.0f));
+    EXPECT_EQ(d.lights[0].attenuation, glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_EQ(d.lights[0].cutoffDegrees, glm::vec2(12.5f, 17.5f));
+}
+
+struct BadLight {
+    std::vector<std::string> args;
+    std::vector<std::string> pieces;  // each must be in the message
+};
+
+class BadLightFlag : public ::testing::TestWithParam<BadLight> {};
+
+TEST_P(BadLightFlag, NamesTheLightTheKeyTheValueAndWhatIsAccepted) {
+    try {
+        parse(GetParam().args);
+        FAIL() << "accepted";
+    } catch (const UsageError& e) {
+        const std::string msg = e.what();
+        for (const std::string& piece : GetParam().pieces) {
+            EXPECT_NE(msg.find(piece), std::string::npos) << piece << " not in: " << msg;
+        }
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadLightFlag,
+    ::testing::Values(
+        BadLight{{"--light", "lamp:position=1,2,3"},
+                 {"--light 0", "lamp", "point, directional, spot"}},
+        BadLight{{"--light", "point", "--light", "spot:cutof=10,20"},
+                 {"--light 1", "cutof", "position, direction, color, attenuation, cutoff"}},
+        BadLight{{"--light", "directional:position=1,2,3"},
+                 {"--light 0", "position", "a directional light takes direction, color"}},
+        BadLight{{"--light", "point:attenuation=1,-2,0"},
+                 {"--light 0: attenuation", "\"1,-2,0\"", "[0, 1000]"}},
+        BadLight{{"--light", "point:attenuation=0,0,0"},
+                 {"--light 0: attenuation", "not all zero"}},
+        BadLight{{"--light", "spot:cutoff=20,10"}, {"--light 0: cutoff", "inner less than outer"}},
+        BadLight{{"--light", "spot:cutoff=10,95"}, {"--light 0: cutoff", "[0, 90]"}},
+        BadLight{{"--light", "spot:direction=0,0,0"}, {"--light 0: direction", "not all zero"}},
+        BadLight{{"--light", "point:color=1,1"}, {"--light 0: color", "R,G,B"}},
+        BadLight{{"--light", "point:color"}, {"--light 0", "KEY=VALUE"}},
+        BadLight{{"--light", "point", "--light", "point", "--light", "point", "--light", "point",
+                  "--light", "point", "--light", "point", "--light", "point", "--light", "point",
+                  "--light", "point"},
+                 {"at most 8 lights", "got 9"}},
+        BadLight{{"--light", "directional", "--light-pos", "1,2,3"},
+                 {"--light-pos", "directional light", "no position"}}),
+    [](const auto& p) { return "case_" + std::to_string(p.index); });
 
 TEST(SceneFlags, CameraOnTheTargetOrLookingStraightDownIsRefused) {
     EXPECT_THROW(parse({"--camera", "1,1,1", "--target", "1,1,1"}), UsageError);
     EXPECT_THROW(parse({"--camera", "0,5,0", "--target", "0,0,0"}), UsageError);
 }
 
-TEST(SceneFlags, TheCommandForASceneGivesTheSceneBack) {
-    const std::vector<std::string> args = {
-        "--size",          "640x480",          "--camera",    "2,3,4",   "--fov",     "60",
-        "--light-color",   "1,0.9,0.8",        "--ambient",   "0.1",     "--shading", "blinn",
-        "--rotate",        "30,1,0,0",         "--translate", "0.5,0,0", "--time",    "2.25",
-        "--no-light-cube", "--specular-guard", "off"};
-    const Scene s = parse(args);
-    const std::string command = renderCommandFor(s, "out.png");
-    EXPECT_EQ(command.rfind("phonglab render -o out.png", 0), 0u) << command;
-    // Split the command back into arguments, skipping "phonglab render -o out.png".
+std::vector<std::string> commandWords(const std::string& command) {
     std::vector<std::string> words;
     std::istringstream in(command);
     for (std::string w; in >> w;) words.push_back(w);
-    const std::vector<std::string> flags(words.begin() + 4, words.end());
-    const Scene back = parse(flags);
-    EXPECT_EQ(renderCommandFor(back, "out.png"), command);
-    EXPECT_EQ(back.width, 640);
-    EXPECT_EQ(back.shading, ShadingModel::Blinn);
-    EXPECT_EQ(back.light.color, s.light.color);
-    EXPECT_FALSE(back.showLightCube);
+    return std::vector<std::string>(words.begin() + 4, words.end());  // after "... -o FILE"
+}
+
+TEST(SceneFlags, TheCommandForASceneGivesTheSceneBackBitForBit) {
+    Scene s =
+        parse({"--size",    "640x480",       "--camera",  "2,3,4",           "--fov",
+               "60",        "--light-color", "1,0.9,0.8", "--ambient",       "0.1",
+               "--shading", "blinn",         "--rotate",  "30,1,0,0",        "--translate",
+               "0.5,0,0",   "--time",        "2.25",      "--no-light-cube", "--specular-guard",
+               "off",       "--mesh",        "sphere",    "--normal-matrix", "off"});
+    s.camera.position = {3.14159274f, -0.1f, 1.0f / 3.0f};
+    s.time = 1234.567890123456789;
+    const auto command = renderCommandFor(s, "out.png");
+    ASSERT_TRUE(command.has_value());
+    EXPECT_EQ(command->rfind("phonglab render -o out.png", 0), 0u) << *command;
+    const Scene back = parse(commandWords(*command));
+    EXPECT_EQ(back, s) << *command;
     EXPECT_EQ(renderCommandFor(Scene{}, "x.png"), "phonglab render -o x.png");
+}
+
+TEST(SceneFlags, SeveralLightsGoIntoTheCommandAsLightFlags) {
+    Scene s;
+    s.lights = {Light{}, Light{}};
+    s.lights[1].kind = LightKind::Spot;
+    s.lights[1].attenuation = {1.0f, 0.09f, 0.032f};
+    s.lights[1].cutoffDegrees = {10.0f, 20.0f};
+    const auto command = renderCommandFor(s, "o.png");
+    ASSERT_TRUE(command.has_value());
+    EXPECT_EQ(parse(commandWords(*command)), s) << *command;
+}
+
+TEST(SceneFlags, ScenesFlagsCannotSayHaveNoCommand) {
+    Scene s;
+    s.objects.push_back(Object{});
+    EXPECT_FALSE(renderCommandFor(s, "o.png").has_value());
+    Scene m;
+    m.materials.push_back(Material{});
+    EXPECT_FALSE(renderCommandFor(m, "o.png").has_value());
 }
 
 }  // namespace

@@ -35,16 +35,16 @@ TEST(LightPath, IsOnePlusTwoSinTAndSinHalfT) {
     expectNear(animatedLightPosition(3 * kPi / 2, 0.0f),
                {-1.0f, static_cast<float>(std::sin(3 * kPi / 4)), 0.0f});
     Scene s;
-    EXPECT_EQ(effectiveLightPosition(s), s.light.position);  // no time: the static light
+    EXPECT_EQ(effectiveLightPosition(s, 0), s.lights[0].position);  // no time: the static light
     s.time = kPi / 2;
-    expectNear(effectiveLightPosition(s), {3.0f, static_cast<float>(std::sin(kPi / 4)), 2.0f});
+    expectNear(effectiveLightPosition(s, 0), {3.0f, static_cast<float>(std::sin(kPi / 4)), 2.0f});
 }
 
 TEST(SceneMatrices, ModelIsTranslateRotateScaleAppliedRightToLeft) {
-    ObjectTransform t;
+    Object t;
     t.translate = {1.0f, 2.0f, 3.0f};
-    t.rotateDegrees = 90.0f;
-    t.rotateAxis = {0.0f, 0.0f, 5.0f};  // any length: it is normalized
+    t.rotate.degrees = 90.0f;
+    t.rotate.axis = {0.0f, 0.0f, 5.0f};  // any length: it is normalized
     t.scale = {2.0f, 1.0f, 1.0f};
     // Scale first: (1,0,0) -> (2,0,0); rotate 90 about z -> (0,2,0); translate -> (1,4,3).
     expectNear(apply(modelMatrix(t), {1.0f, 0.0f, 0.0f}), {1.0f, 4.0f, 3.0f});
@@ -74,21 +74,44 @@ TEST(SceneMatrices, ProjectionMapsNearAndFarAndTheFieldOfView) {
 
 TEST(LightingFrame, ViewSpaceMovesTheViewerToTheOriginAndTheLightWithIt) {
     Scene s;
-    s.object.scale = {0.6f, 1.4f, 1.6f};
+    s.objects[0].scale = {0.6f, 1.4f, 1.6f};
     const LightingFrame world = lightingFrame(s);
     expectNear(world.viewPos, s.camera.position);
-    expectNear(world.lightPos, s.light.position);
-    s.space = LightingSpace::View;
+    expectNear(world.lights[0].position, s.lights[0].position);
+    s.shading.space = LightingSpace::View;
     const LightingFrame view = lightingFrame(s);
     expectNear(view.viewPos, {0.0f, 0.0f, 0.0f});
-    expectNear(view.lightPos, apply(view.view, s.light.position));
+    expectNear(view.lights[0].position, apply(view.view, s.lights[0].position));
     // The light's distance to any point is the same in both spaces (the view is rigid).
     const glm::vec3 p{0.5f, 0.5f, 0.5f};
-    EXPECT_NEAR(glm::length(world.lightPos - apply(world.toLighting, p)),
-                glm::length(view.lightPos - apply(view.toLighting, p)), 1e-5f);
-    s.useNormalMatrix = false;
+    EXPECT_NEAR(glm::length(world.lights[0].position - apply(world.objects[0].toLighting, p)),
+                glm::length(view.lights[0].position - apply(view.objects[0].toLighting, p)), 1e-5f);
+    s.shading.normalMatrix = false;
     const LightingFrame plain = lightingFrame(s);
-    EXPECT_EQ(plain.normalMatrix, glm::mat3(plain.toLighting));
+    EXPECT_EQ(plain.objects[0].normalMatrix, glm::mat3(plain.objects[0].toLighting));
+}
+
+TEST(LightingFrame, EveryObjectHasItsMaterialAndEveryPositionedLightACube) {
+    Scene s;
+    s.materials.push_back({{0.2f, 0.4f, 0.6f}, 0.1f, 0.2f, 0.3f, 8.0f});
+    s.objects.push_back(Object{});
+    s.objects[1].material = 1;
+    s.objects[1].translate = {2.0f, 0.0f, 0.0f};
+    s.lights.push_back(Light{});
+    s.lights[1].kind = LightKind::Directional;
+    s.lights.push_back(Light{});
+    s.lights[2].kind = LightKind::Spot;
+    s.lights[2].cutoffDegrees = {0.0f, 60.0f};
+    const LightingFrame f = lightingFrame(s);
+    ASSERT_EQ(f.objects.size(), 2u);
+    EXPECT_EQ(f.objects[1].material, s.materials[1]);
+    EXPECT_EQ(f.objects[1].model[3], glm::vec4(2.0f, 0.0f, 0.0f, 1.0f));
+    ASSERT_EQ(f.lightCubes.size(), 2u);  // not the directional light
+    EXPECT_EQ(f.lightCubes[1].light, 2u);
+    EXPECT_NEAR(f.lights[2].cosInner, 1.0f, 1e-7f);
+    EXPECT_NEAR(f.lights[2].cosOuter, 0.5f, 1e-6f);
+    s.lightCubes = false;
+    EXPECT_TRUE(lightingFrame(s).lightCubes.empty());
 }
 
 TEST(Sphere, IsWatertightEveryEdgeHasItsReverseTwin) {

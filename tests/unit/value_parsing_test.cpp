@@ -1,7 +1,7 @@
 // Strict number parsing: the whole text, finite, no locale.
 #include <gtest/gtest.h>
 
-#include "cli/value_parsing.h"
+#include "scene/value_parsing.h"
 
 namespace phonglab {
 namespace {

@@ -1,0 +1,27 @@
+// The `--shading` shorthands as an enum, for test tables that step through them.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "scene/scene.h"
+
+namespace phonglab {
+
+enum class ShadingModel { Phong, Gouraud, Blinn, Flat };  // kShadingShorthands' order
+
+namespace test {
+
+inline void useShading(Scene& s, ShadingModel m) {
+    applyShorthand(s.shading, kShadingShorthands[static_cast<std::size_t>(m)]);
+}
+inline void useShading(Scene& s, std::string_view name) {
+    for (const ShadingShorthand& h : kShadingShorthands) {
+        if (h.name == name) return applyShorthand(s.shading, h);
+    }
+    throw std::invalid_argument("no shorthand " + std::string(name));
+}
+
+}  // namespace test
+}  // namespace phonglab
