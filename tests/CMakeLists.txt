@@ -38,7 +38,8 @@ target_link_libraries(unit_tests PRIVATE phonglab_cli)
 phonglab_test(gl_tests gl
   gl/reference_match_test.cpp
   gl/renderer_properties_test.cpp
-  gl/shader_error_test.cpp)
+  gl/shader_error_test.cpp
+  gl/scene_data_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 phonglab_test(cli_tests cli

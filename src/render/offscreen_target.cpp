@@ -1,20 +1,22 @@
 // Framebuffer object creation and readback.
 #include "render/offscreen_target.h"
 
+#include <algorithm>
 #include <string>
 
 #include "gl/gl_error.h"
 
 namespace phonglab {
 
-OffscreenTarget::OffscreenTarget(int width, int height)
+OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format)
     : width_(width),
       height_(height),
       framebuffer_(gl::makeFramebuffer()),
       color_(gl::makeRenderbuffer()),
       depth_(gl::makeRenderbuffer()) {
     glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, format == TargetFormat::Rgba32F ? GL_RGBA32F : GL_RGBA8,
+                          width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
@@ -38,6 +40,23 @@ Image OffscreenTarget::readback() const {
     Image img(width_, height_);
     readbackInto(img);
     return img;
+}
+
+std::vector<float> OffscreenTarget::readbackFloats() const {
+    std::vector<float> out(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) *
+                           4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, out.data());
+    gl::checkGlError("reading the float framebuffer back");
+    // GL's row 0 is the bottom one.
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    for (int y = 0; y < height_ / 2; ++y) {
+        std::swap_ranges(out.begin() + static_cast<std::ptrdiff_t>(y * row),
+                         out.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
+                         out.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
+    }
+    return out;
 }
 
 void OffscreenTarget::readbackInto(Image& img) const {

@@ -1,15 +1,21 @@
-// OffscreenTarget: the renderer's own framebuffer (RGBA8 colour, 24-bit depth, no stencil).
+// OffscreenTarget: the renderer's own framebuffer (RGBA8 or RGBA32F colour, 24-bit depth, no
+// stencil).
 #pragma once
+
+#include <vector>
 
 #include "gl/gl_object.h"
 #include "image/image.h"
 
 namespace phonglab {
 
+// Rgba32F keeps values unclamped and unrounded: the lighting terms, read back as floats.
+enum class TargetFormat { Rgba8, Rgba32F };
+
 class OffscreenTarget {
   public:
     // Throws gl::GlError if the driver cannot make the framebuffer complete.
-    OffscreenTarget(int width, int height);
+    OffscreenTarget(int width, int height, TargetFormat format = TargetFormat::Rgba8);
 
     void bind() const;
     int width() const { return width_; }
@@ -19,6 +25,8 @@ class OffscreenTarget {
     Image readback() const;
     // The same into an existing image of the right size (no allocation per frame).
     void readbackInto(Image& img) const;
+    // An Rgba32F target's pixels: 4 floats each, rows top first.
+    std::vector<float> readbackFloats() const;
 
   private:
     int width_;

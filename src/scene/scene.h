@@ -64,9 +64,9 @@ struct Scene {
     // position's z is kept.
     std::optional<double> time;
     bool lightCubes = true;  // a small cube in the light's colour at each point and spot light
-    std::vector<Light> lights{Light{}};
-    std::vector<Material> materials{Material{}};
-    std::vector<Object> objects{Object{}};
+    std::vector<Light> lights = std::vector<Light>(1);
+    std::vector<Material> materials = std::vector<Material>(1);
+    std::vector<Object> objects = std::vector<Object>(1);
     Shading shading;
     friend bool operator==(const Scene&, const Scene&) = default;
 };

@@ -55,7 +55,10 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
     SceneRenderer culled;  // rewound data, back faces culled: what phonglab draws
     const Image a = renderImage(culled, scene);
     SceneRenderer chapter(ShaderLibrary::fromEnvironment(),
-                          RendererOptions{.cullBackFaces = false, .useSeedWinding = true});
+                          RendererOptions{.cullBackFaces = false,
+                                          .useSeedWinding = true,
+                                          .wireframe = false,
+                                          .termOutput = std::nullopt});
     const Image b = renderImage(chapter, scene);
     const ImageDifference d = compareImages(a, b);
     if (d.maxDiff > 1) {
@@ -85,7 +88,10 @@ TEST_F(Renderer, CullingTheChaptersCubeAsItIsWouldLoseThreeFaces) {
     const Scene scene = smallScene(ShadingModel::Phong);
     SceneRenderer good;
     SceneRenderer broken(ShaderLibrary::fromEnvironment(),
-                         RendererOptions{.cullBackFaces = true, .useSeedWinding = true});
+                         RendererOptions{.cullBackFaces = true,
+                                         .useSeedWinding = true,
+                                         .wireframe = false,
+                                         .termOutput = std::nullopt});
     EXPECT_GT(compareImages(renderImage(good, scene), renderImage(broken, scene)).maxDiff, 50);
 }
 
@@ -95,7 +101,10 @@ TEST_F(Renderer, FlatNormalsNeedTheRewoundCube) {
     Scene scene = smallScene(ShadingModel::Flat);
     SceneRenderer rewound;
     SceneRenderer chapter(ShaderLibrary::fromEnvironment(),
-                          RendererOptions{.cullBackFaces = false, .useSeedWinding = true});
+                          RendererOptions{.cullBackFaces = false,
+                                          .useSeedWinding = true,
+                                          .wireframe = false,
+                                          .termOutput = std::nullopt});
     EXPECT_GT(compareImages(renderImage(rewound, scene), renderImage(chapter, scene)).maxDiff, 50);
     scene.shading.space = LightingSpace::View;
     const Image view = renderImage(rewound, scene);
