@@ -3,9 +3,12 @@ PRESET ?= release
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc)
 
-.PHONY: run test deps configure build bench format clean
+PREFIX ?= $(HOME)/.local
 
-run: build
+.PHONY: run test deps configure build build-phonglab install bench format clean
+
+# The main job needs only the phonglab binary, not the tests and benchmarks.
+run: build-phonglab
 	@./scripts/run-main-job.sh $(BUILD_DIR)/src/phonglab
 
 test: build
@@ -19,6 +22,14 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+build-phonglab: configure
+	cmake --build $(BUILD_DIR) --target phonglab -j $(JOBS)
+
+# The shaders are embedded: the binary stands alone in $(PREFIX)/bin.
+install: build-phonglab
+	install -D -m 755 $(BUILD_DIR)/src/phonglab $(DESTDIR)$(PREFIX)/bin/phonglab
+	@echo "installed $(DESTDIR)$(PREFIX)/bin/phonglab"
 
 bench: build
 	$(BUILD_DIR)/src/phonglab bench --floor

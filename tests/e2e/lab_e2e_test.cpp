@@ -1,6 +1,7 @@
 // The lab in a real window under Xvfb, driven by real X input events.
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -109,6 +110,31 @@ class LabE2E : public ::testing::Test {
         for (int i = 1; i <= 8; ++i) moveTo(x0 + (x1 - x0) * i / 8, y0 + (y1 - y0) * i / 8);
         ASSERT_TRUE(lab_->xdotool({"mouseup", "3"}));
     }
+    // The centre (or a point `fx` of the way across) of the widget the lab's layout file names,
+    // waiting until it is there.
+    std::pair<int, int> findWidget(const std::string& name, float fx = 0.5f) {
+        const auto deadline = std::chrono::steady_clock::now() + 10s;
+        while (std::chrono::steady_clock::now() < deadline) {
+            std::ifstream in(dir_ / "layout.txt");
+            for (std::string line; std::getline(in, line);) {
+                const std::size_t tab = line.find('\t');
+                if (tab == std::string::npos || line.substr(0, tab) != name) continue;
+                std::istringstream r(line.substr(tab + 1));
+                float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+                r >> x0 >> y0 >> x1 >> y1;
+                return {static_cast<int>(x0 + (x1 - x0) * fx), static_cast<int>((y0 + y1) / 2)};
+            }
+            std::this_thread::sleep_for(50ms);
+        }
+        ADD_FAILURE() << "no widget " << name << " in the lab's layout";
+        return {-1, -1};
+    }
+    void moveToWidget(const std::string& name, float fx = 0.5f) {
+        const auto [x, y] = findWidget(name, fx);
+        ASSERT_TRUE(lab_->xdotool(
+            {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
+    }
+
     void quitWithEsc() {
         ASSERT_TRUE(lab_->xdotool({"key", "Escape"}));
         const auto status = lab_->waitForExit(10s);
@@ -129,30 +155,27 @@ TEST_F(LabE2E, F12ScreenshotMatchesRenderAndLeavesThePanelOut) {
     ASSERT_TRUE(shot.has_value()) << lab_->output();
     expectMatchesRender(*shot, flags, dir_, "screenshot");
 
-    // The window itself, captured by the X server, shows the panel over the top-left corner
-    // (folded to its title bar in a window this small).
+    // The window, captured by the X server, is the panel's column on the left and beside it the
+    // view, which shows exactly what the screenshot shows: nothing of it is under the panel.
     const auto grab =
         test::runProcess("/usr/bin/import", {"-window", window_, (dir_ / "window.png").string()},
                          {"DISPLAY=" + x_.display()});
     ASSERT_EQ(grab.exitCode, 0) << grab.err;
     const Image window = readPng(dir_ / "window.png");
-    ASSERT_EQ(window.width(), 400);
+    constexpr int kPanel = 360;  // the panel's width
+    ASSERT_EQ(window.width(), 400 + kPanel);
+    ASSERT_EQ(window.height(), 300);
+    Image view(400, 300);
     int panelPixels = 0;
-    for (int y = 12; y < 26; ++y) {
-        for (int x = 12; x < 300; ++x) {
-            if (!(window.at(x, y) == shot->at(x, y))) ++panelPixels;
+    for (int y = 0; y < 300; ++y) {
+        for (int x = 0; x < 400; ++x) view.at(x, y) = window.at(x + kPanel, y);
+        for (int x = 0; x < kPanel; ++x) {
+            if (!(window.at(x, y) == shot->at(0, 0))) ++panelPixels;
         }
     }
-    EXPECT_GT(panelPixels, 2000) << "the panel is not on screen";
-    // Away from the panel the window shows what the screenshot shows: not blank, not stale.
-    std::vector<bool> outsidePanel(static_cast<std::size_t>(window.width()) * window.height());
-    for (int y = 0; y < window.height(); ++y) {
-        for (int x = 0; x < window.width(); ++x) {
-            outsidePanel[static_cast<std::size_t>(y) * window.width() + x] = x >= 370 || y >= 40;
-        }
-    }
-    const ImageDifference onScreen = compareImages(window, *shot, outsidePanel);
-    if (onScreen.maxDiff > 1) test::writeArtifacts("lab-window", window, *shot, outsidePanel);
+    EXPECT_GT(panelPixels, 20000) << "the panel is not on screen";
+    const ImageDifference onScreen = compareImages(view, *shot);
+    if (onScreen.maxDiff > 1) test::writeArtifacts("lab-window", view, *shot);
     EXPECT_LE(onScreen.maxDiff, 1) << "at " << onScreen.worstX << "," << onScreen.worstY;
     quitWithEsc();
 }
@@ -194,11 +217,12 @@ TEST_F(LabE2E, AKeyChangesAPanelValueAndTheImage) {
 }
 
 TEST_F(LabE2E, AClickOnThePanelChangesTheShadingModel) {
-    // 640 wide: the panel starts unfolded. Its layout is Dear ImGui's, fixed for a given
-    // version and font; the gouraud radio button is the second of the Shading row.
+    // The gouraud shorthand found by its name in the lab's layout, not by its pixels.
     const auto flags = withSize("640x480");
     start("click", flags);
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "95", "254", "click", "1"}));
+    moveToWidget("shading/shorthand/gouraud");
+    std::this_thread::sleep_for(100ms);
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
     ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
@@ -227,8 +251,8 @@ TEST_F(LabE2E, DraggingOnThePanelDoesNotTurnTheCamera) {
 TEST_F(LabE2E, KeysTypedIntoAPanelFieldDoNotReachTheCamera) {
     const auto flags = withSize("640x480");
     start("focus", flags);
-    // Ctrl+click the light position's first field: it becomes a text field with the keyboard.
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "50", "322"}));
+    // Ctrl+click the ambient slider: it becomes a text field with the keyboard.
+    moveToWidget("materials/0/ambient");
     std::this_thread::sleep_for(200ms);
     // Keys are held for a few frames: Dear ImGui 1.86 samples key state once a frame, so a tap
     // shorter than a frame (xdotool's default) can go unseen by the panel.

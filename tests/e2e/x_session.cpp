@@ -67,6 +67,8 @@ LabProcess::LabProcess(const std::string& display, const std::vector<std::string
         freopen("lab-output.txt", "w", stdout);
         dup2(fileno(stdout), fileno(stderr));
         setenv("DISPLAY", display.c_str(), 1);
+        // The panel writes each widget's name and rectangle here, for findWidget.
+        setenv("PHONGLAB_LAYOUT_FILE", "layout.txt", 1);
         std::vector<char*> argv;
         const std::string program = PHONGLAB_BINARY;
         argv.push_back(const_cast<char*>(program.c_str()));
