@@ -3,14 +3,12 @@
 
 const int MAX_LIGHTS = 8;
 
-// What is the same for every object of a frame (std140: 800 bytes).
+// What is the same for every object of a frame (std140: 784 bytes).
 layout(std140) uniform FrameBlock {
     mat4 view;
     mat4 projection;
     vec3 viewPos;  // in the lighting space
     int lightCount;
-    int blinn;
-    int specularGuard;
     LightSource lights[MAX_LIGHTS];
 } frame;
 
@@ -21,17 +19,35 @@ layout(std140) uniform ObjectBlock {
     Material material;
 } object;
 
+#ifdef LIGHT_COUNT
+// The object programs are compiled per PipelineKey (src/render/pipeline_key.h): the rules, the
+// light count and each light's kind and attenuation are constants here, so that the loop over
+// the lights unrolls and each light keeps only the math of its kind. The values in the block
+// are still the lights' own; the constants only say which of them cannot matter.
+const int lightKinds[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_KINDS);
+const bool lightAttenuated[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_ATTENUATED);
+
 ShadingRules shadingRules() {
-    return ShadingRules(frame.blinn != 0, frame.specularGuard != 0);
+    return ShadingRules(SPECULAR_BLINN, SPECULAR_GUARD);
+}
+
+// Light i of the block, with what the key fixes made constant.
+LightSource lightAt(int i) {
+    LightSource light = frame.lights[i];
+    light.kind = lightKinds[i];
+    if (!lightAttenuated[i]) light.attenuation = vec3(1.0, 0.0, 0.0);
+    return light;
 }
 
 // The sum of every light's contribution at a point, before the material colour.
 vec3 lightsContribution(vec3 fragPos, vec3 normal) {
     vec3 sum = vec3(0.0);
-    for (int i = 0; i < frame.lightCount; ++i) {
-        LightTerms t = lightTerms(frame.lights[i], object.material, fragPos, normal,
-                                  frame.viewPos, shadingRules());
-        sum += lightContribution(t, frame.lights[i].color);
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        LightSource light = lightAt(i);
+        LightTerms t =
+            lightTerms(light, object.material, fragPos, normal, frame.viewPos, shadingRules());
+        sum += lightContribution(t, light.color);
     }
     return sum;
 }
+#endif

@@ -15,9 +15,10 @@ out vec4 FragColor;
 
 void main() {
 #if defined(TERM_OUTPUT)
-    LightTerms t = lightTerms(frame.lights[TERM_LIGHT], object.material, fsIn.fragPos,
-                              fsIn.normal, frame.viewPos, shadingRules());
-    FragColor = vec4(termValue(t, frame.lights[TERM_LIGHT].color, TERM_OUTPUT), 1.0);
+    LightSource light = lightAt(TERM_LIGHT);
+    LightTerms t = lightTerms(light, object.material, fsIn.fragPos, fsIn.normal, frame.viewPos,
+                              shadingRules());
+    FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
     FragColor = vec4(fsIn.lightingColor * object.material.color, 1.0);

@@ -49,6 +49,7 @@ add_library(phonglab_gl STATIC
   render/shader_library.cpp
   render/offscreen_target.cpp
   render/uniform_blocks.cpp
+  render/pipeline_key.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
   ${PHONGLAB_EMBEDDED})

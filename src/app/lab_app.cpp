@@ -114,7 +114,7 @@ class Lab {
         state_.animation.onPath = o.animate || o.scene.time.has_value();
         state_.animation.playing = o.animate;
         state_.animation.time = o.scene.time.value_or(0.0);
-        renderer_.compileAll();  // shader errors now, not at the first switch of model
+        renderer_.compileAll(o.scene);  // shader errors now, not at the first switch of model
         stats_.renderer = gl::rendererString();
         stats_.version = gl::versionString();
         softwareRenderer_ = stats_.renderer.find("llvmpipe") != std::string::npos ||

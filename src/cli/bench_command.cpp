@@ -49,7 +49,7 @@ int runBench(const BenchArgs& args) {
     const Scene scene = buildScene(args.scene);
     HeadlessContext context;
     SceneRenderer renderer;
-    renderer.compileAll();
+    renderer.compileAll(scene);
     OffscreenTarget target(scene.width, scene.height);
     target.bind();
     Image pixels(scene.width, scene.height);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <compare>
 #include <string_view>
 
 #include <glm/vec3.hpp>
@@ -42,6 +43,7 @@ struct ShadingRules {
     // The chapter's formula lets a highlight appear on a face turned away from the light
     // (N.L <= 0 but R.V > 0). The guard zeroes specular there; off restores the chapter exactly.
     bool specularGuard = true;
+    friend auto operator<=>(const ShadingRules&, const ShadingRules&) = default;
 };
 
 // Everything one light does at one point. The factors are the scalars the colour is made of,

@@ -62,14 +62,7 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
 gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
     if (auto it = objectPrograms_.find(key); it != objectPrograms_.end()) return it->second;
 
-    std::vector<std::string> defines;
-    if (key.space == LightingSpace::View) defines.push_back("VIEW_SPACE");
-    if (key.evaluate == Evaluate::Vertex) defines.push_back("EVALUATE_VERTEX");
-    if (key.normals == NormalSource::Face) defines.push_back("FACE_NORMALS");
-    if (key.term) {
-        defines.push_back("TERM_OUTPUT " + std::to_string(static_cast<int>(key.term->term)));
-        defines.push_back("TERM_LIGHT " + std::to_string(key.term->light));
-    }
+    const std::vector<std::string> defines = shaderDefines(key);
 
     std::vector<gl::ShaderStage> stages;
     stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines));
@@ -93,12 +86,19 @@ gl::ShaderProgram& SceneRenderer::lightCubeProgram() {
     return *lightCubeProgram_;
 }
 
-void SceneRenderer::compileAll() {
+void SceneRenderer::compileAll(const Scene& scene) {
+    Scene variant = scene;
     for (std::size_t e = 0; e < kEvaluateNames.size(); ++e) {
         for (std::size_t n = 0; n < kNormalSourceNames.size(); ++n) {
             for (std::size_t s = 0; s < kLightingSpaceNames.size(); ++s) {
-                objectProgram({static_cast<Evaluate>(e), static_cast<NormalSource>(n),
-                               static_cast<LightingSpace>(s), std::nullopt});
+                for (std::size_t m = 0; m < kSpecularModelNames.size(); ++m) {
+                    variant.shading.evaluate = static_cast<Evaluate>(e);
+                    variant.shading.normals = static_cast<NormalSource>(n);
+                    variant.shading.space = static_cast<LightingSpace>(s);
+                    variant.shading.specular = static_cast<SpecularModel>(m);
+                    objectProgram(
+                        pipelineKey(variant.shading, lightingFrame(variant), std::nullopt));
+                }
             }
         }
     }
@@ -126,9 +126,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     frameBlock_.upload(std140::frameBlock(f));
-    const PipelineKey key{scene.shading.evaluate, scene.shading.normals, scene.shading.space,
-                          options_.termOutput};
-    gl::ShaderProgram& object = objectProgram(key);
+    gl::ShaderProgram& object = objectProgram(pipelineKey(scene.shading, f, options_.termOutput));
     object.use();
     glBindVertexArray(objectVao_.id());
     for (const ObjectFrame& o : f.objects) {

@@ -9,18 +9,12 @@
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
+#include "render/pipeline_key.h"
 #include "render/shader_library.h"
 #include "render/uniform_blocks.h"
 #include "scene/scene.h"
 
 namespace phonglab {
-
-// One term of one light written instead of the colour (for float targets): see Term.
-struct TermOutput {
-    Term term = Term::Contribution;
-    int light = 0;
-    friend auto operator<=>(const TermOutput&, const TermOutput&) = default;
-};
 
 struct RendererOptions {
     // The chapter's cube has three faces wound clockwise; phonglab rewinds them and culls back
@@ -37,15 +31,6 @@ struct ViewportOrigin {
     int y = 0;  // GL's: from the bottom
 };
 
-// What makes one object program differ from another; each is built once, on first use.
-struct PipelineKey {
-    Evaluate evaluate;
-    NormalSource normals;
-    LightingSpace space;
-    std::optional<TermOutput> term;
-    friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
-};
-
 class SceneRenderer {
   public:
     // Needs a current GL 3.3 context; compiles shaders lazily, on the first draw that needs them.
@@ -56,8 +41,9 @@ class SceneRenderer {
     // framebuffer at `origin`; nothing outside it is touched.
     void draw(const Scene& scene, ViewportOrigin origin = {});
 
-    // Builds every shading variant now, so that errors surface before any drawing.
-    void compileAll();
+    // Builds every shading variant for the lights of `scene` now, so that errors surface before
+    // any drawing and switching the shading does not stall a frame.
+    void compileAll(const Scene& scene);
 
     RendererOptions& options() { return options_; }
 

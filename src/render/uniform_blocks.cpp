@@ -18,8 +18,6 @@ FrameBlock frameBlock(const LightingFrame& f) {
     b.projection = f.projection;
     b.viewPos = f.viewPos;
     b.lightCount = static_cast<std::int32_t>(f.lights.size());
-    b.blinn = f.rules.blinn ? 1 : 0;
-    b.specularGuard = f.rules.specularGuard ? 1 : 0;
     for (std::size_t i = 0; i < f.lights.size() && i < kMaxLights; ++i) {
         const phonglab::LightSource& l = f.lights[i];
         LightSource& out = b.lights[i];

@@ -58,15 +58,11 @@ struct FrameBlock {
     glm::mat4 projection;
     glm::vec3 viewPos;
     std::int32_t lightCount;
-    std::int32_t blinn;
-    std::int32_t specularGuard;
-    std::int32_t pad0[2];
     LightSource lights[kMaxLights];
 };
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64);
 static_assert(offsetof(FrameBlock, viewPos) == 128 && offsetof(FrameBlock, lightCount) == 140);
-static_assert(offsetof(FrameBlock, blinn) == 144 && offsetof(FrameBlock, specularGuard) == 148);
-static_assert(offsetof(FrameBlock, lights) == 160 && sizeof(FrameBlock) == 800);
+static_assert(offsetof(FrameBlock, lights) == 144 && sizeof(FrameBlock) == 784);
 
 struct ObjectBlock {
     glm::mat4 model;

@@ -1,0 +1,60 @@
+// PipelineKey from a frame, and the #defines that specialize the object shaders for it.
+#include "render/pipeline_key.h"
+
+#include <stdexcept>
+
+namespace phonglab {
+
+PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
+                        std::optional<TermOutput> term) {
+    if (f.lights.empty() || f.lights.size() > kMaxLights) {
+        throw std::invalid_argument("a frame needs 1 to " + std::to_string(kMaxLights) + " lights");
+    }
+    PipelineKey key;
+    key.evaluate = shading.evaluate;
+    key.normals = shading.normals;
+    key.space = shading.space;
+    key.rules = f.rules;
+    key.lightCount = static_cast<std::uint8_t>(f.lights.size());
+    for (std::size_t i = 0; i < f.lights.size(); ++i) {
+        const LightSource& l = f.lights[i];
+        const bool attenuated =
+            l.kind != LightKind::Directional && l.attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+        key.lights[i] = {l.kind, attenuated};
+    }
+    key.term = term;
+    return key;
+}
+
+namespace {
+std::string listOf(const PipelineKey& key, auto value) {
+    std::string s;
+    for (std::size_t i = 0; i < key.lightCount; ++i) {
+        if (i > 0) s += ", ";
+        s += value(key.lights[i]);
+    }
+    return s;
+}
+}  // namespace
+
+std::vector<std::string> shaderDefines(const PipelineKey& key) {
+    std::vector<std::string> d;
+    if (key.space == LightingSpace::View) d.push_back("VIEW_SPACE");
+    if (key.evaluate == Evaluate::Vertex) d.push_back("EVALUATE_VERTEX");
+    if (key.normals == NormalSource::Face) d.push_back("FACE_NORMALS");
+    d.push_back(std::string("SPECULAR_BLINN ").append(key.rules.blinn ? "true" : "false"));
+    d.push_back(std::string("SPECULAR_GUARD ").append(key.rules.specularGuard ? "true" : "false"));
+    d.push_back("LIGHT_COUNT " + std::to_string(key.lightCount));
+    d.push_back("LIGHT_KINDS " +
+                listOf(key, [](LightShape l) { return std::to_string(static_cast<int>(l.kind)); }));
+    d.push_back("LIGHT_ATTENUATED " + listOf(key, [](LightShape l) {
+                    return std::string(l.attenuated ? "true" : "false");
+                }));
+    if (key.term) {
+        d.push_back("TERM_OUTPUT " + std::to_string(static_cast<int>(key.term->term)));
+        d.push_back("TERM_LIGHT " + std::to_string(key.term->light));
+    }
+    return d;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,53 @@
+// PipelineKey: what one object program assumes of a frame, baked in when it is compiled.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lighting/light_terms.h"
+#include "lighting/shading.h"
+#include "scene/lighting_frame.h"
+
+namespace phonglab {
+
+// One term of one light written instead of the colour (for float targets): see Term.
+struct TermOutput {
+    Term term = Term::Contribution;
+    int light = 0;
+    friend auto operator<=>(const TermOutput&, const TermOutput&) = default;
+};
+
+// What a program assumes of one light: its kind, and whether it is attenuated at all.
+struct LightShape {
+    LightKind kind = LightKind::Point;
+    bool attenuated = false;  // attenuation other than (1, 0, 0)
+    friend auto operator<=>(const LightShape&, const LightShape&) = default;
+};
+
+// The variant axes of an object program (sokol's pipeline: render state keyed by variant). The
+// rules and the lights' shapes are here, not in a uniform, because llvmpipe runs both sides of a
+// branch on a uniform and every trip of a loop with a uniform bound: as constants, the loop over
+// the lights unrolls and each light keeps only its own kind's math (measured in
+// docs/PERFORMANCE.md). Each key is compiled once, on first use.
+struct PipelineKey {
+    Evaluate evaluate = Evaluate::Fragment;
+    NormalSource normals = NormalSource::Interpolated;
+    LightingSpace space = LightingSpace::World;
+    ShadingRules rules;
+    std::uint8_t lightCount = 1;
+    std::array<LightShape, kMaxLights> lights{};  // the first lightCount are used
+    std::optional<TermOutput> term;
+    friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
+};
+
+// The key that draws frame `f` of a scene with `shading` (its lights: at most kMaxLights).
+PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
+                        std::optional<TermOutput> term);
+
+// The #defines shaders/object.* read for this key.
+std::vector<std::string> shaderDefines(const PipelineKey& key);
+
+}  // namespace phonglab
