@@ -31,6 +31,7 @@
 #include "platform/lab_window.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
+#include "scene/parameter.h"
 #include "scene/scene_flags.h"
 #include "util/frame_stats.h"
 
@@ -188,6 +189,7 @@ class Lab {
 
             // --- bookkeeping -------------------------------------------------------------
             recordFrame(dt);
+            ++framesDrawn_;
             handleRequests(requests);
             if (!layoutFile_.empty()) writeLayout();
             if (options_.frames > 0) {
@@ -301,8 +303,24 @@ class Lab {
         }
     }
 
-    // For the end-to-end tests: every widget's name and rectangle, when they changed.
+    // For the end-to-end tests: every widget's name and rectangle, and the state they wait on.
     void writeLayout() {
+        const Camera& c = state_.scene.camera;
+        const ImVec2 mouse = ImGui::GetIO().MousePos;
+        layout_.setState("frame", std::to_string(framesDrawn_));
+        layout_.setState(
+            "view", std::to_string(state_.scene.width) + " " + std::to_string(state_.scene.height));
+        // Where the panel sees the pointer ("none" while the window has no focus).
+        layout_.setState("mouse", ImGui::IsMousePosValid(&mouse)
+                                      ? std::to_string(static_cast<int>(mouse.x)) + " " +
+                                            std::to_string(static_cast<int>(mouse.y))
+                                      : std::string("none"));
+        std::string camera;
+        for (const glm::vec3& v : {c.position, c.target}) {
+            for (int i = 0; i < 3; ++i) camera.append(shortestText(v[i])).append(" ");
+        }
+        layout_.setState("camera", camera);
+        layout_.setState("shading", describe(state_.scene.shading));
         try {
             layout_.writeIfChanged(layoutFile_);
         } catch (const std::exception& e) {
@@ -334,6 +352,7 @@ class Lab {
     LabState state_;
     LabStats stats_;
     int framesRun_ = 0;
+    long framesDrawn_ = 0;
     bool softwareRenderer_ = false;
     WidgetLayout layout_;
     std::string layoutFile_;  // PHONGLAB_LAYOUT_FILE, empty when not asked for

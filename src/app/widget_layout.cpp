@@ -12,19 +12,44 @@ namespace phonglab {
 void WidgetLayout::recordLastItem(const std::string& name) {
     const ImVec2 a = ImGui::GetItemRectMin();
     const ImVec2 b = ImGui::GetItemRectMax();
-    current_.push_back({name, a.x, a.y, b.x, b.y});
+    widgets_.push_back({name, a.x, a.y, b.x, b.y});
+    if (ImGui::IsItemHovered()) hovered_ = name;
+    if (ImGui::IsItemActive()) active_ = name;
+}
+
+void WidgetLayout::setState(const std::string& key, std::string value) {
+    for (auto& [k, v] : state_) {
+        if (k == key) {
+            v = std::move(value);
+            return;
+        }
+    }
+    state_.emplace_back(key, std::move(value));
+}
+
+void WidgetLayout::clear() {
+    widgets_.clear();
+    hovered_.clear();
+    active_.clear();
+}
+
+std::string WidgetLayout::text() const {
+    std::ostringstream out;
+    for (const auto& [k, v] : state_) out << '@' << k << '\t' << v << '\n';
+    // Empty when no widget is: a test waits for "@active<TAB>" to see a field given up.
+    out << "@hovered\t" << hovered_ << '\n' << "@active\t" << active_ << '\n';
+    for (const WidgetRect& r : widgets_) {
+        out << r.name << '\t' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1 << '\n';
+    }
+    return out.str();
 }
 
 void WidgetLayout::writeIfChanged(const std::filesystem::path& file) {
-    if (current_ == written_) return;
-    std::ostringstream out;
-    for (const WidgetRect& r : current_) {
-        out << r.name << '\t' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1 << '\n';
-    }
-    const std::string text = out.str();
+    std::string now = text();
+    if (now == written_) return;
     writeFileAtomically(file,
-                        std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-    written_ = current_;
+                        std::span(reinterpret_cast<const std::uint8_t*>(now.data()), now.size()));
+    written_ = std::move(now);
 }
 
 }  // namespace phonglab

@@ -1,5 +1,6 @@
-// WidgetLayout: each panel widget's name and rectangle, written to a file for the end-to-end
-// tests, which find widgets by name rather than by pixel coordinates.
+// WidgetLayout: each panel widget's name and rectangle, and a few facts of the lab's state, written
+// to a file for the end-to-end tests, which find widgets by name rather than by pixel coordinates
+// and wait for conditions (a frame drawn, a widget hovered, the camera moved), not for time.
 #pragma once
 
 #include <filesystem>
@@ -16,15 +17,24 @@ struct WidgetRect {
 
 class WidgetLayout {
   public:
-    // Records the last ImGui item under `name`.
+    // Records the last ImGui item under `name`, and whether it is hovered or active.
     void recordLastItem(const std::string& name);
-    void clear() { current_.clear(); }
-    // Writes the layout (one "name x0 y0 x1 y1" line each) atomically when it changed.
+    // A fact of this frame, written as "@key<TAB>value": "frame", "camera", "view", ...
+    void setState(const std::string& key, std::string value);
+    // Starts a frame: no widgets, nothing hovered or active.
+    void clear();
+    // Writes the state lines, then one "name<TAB>x0 y0 x1 y1" line a widget, atomically, when
+    // anything changed since the last write.
     void writeIfChanged(const std::filesystem::path& file);
 
   private:
-    std::vector<WidgetRect> current_;
-    std::vector<WidgetRect> written_;
+    std::string text() const;
+
+    std::vector<WidgetRect> widgets_;
+    std::vector<std::pair<std::string, std::string>> state_;
+    std::string hovered_;
+    std::string active_;
+    std::string written_;
 };
 
 }  // namespace phonglab

@@ -6,6 +6,8 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include "cli/scene_flags.h"
 #include "e2e/x_session.h"
@@ -96,8 +98,71 @@ class LabE2E : public ::testing::Test {
         window_ = lab_->waitForWindow(20s);
         ASSERT_FALSE(window_.empty()) << "the lab window never appeared: " << lab_->output();
         // No window manager: keyboard focus follows the pointer, so put it over the 3D view.
-        ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "390", "290"}));
-        std::this_thread::sleep_for(300ms);  // a few frames drawn
+        pointAt(390, 290);
+        waitFrames(3);
+    }
+
+    // The value of the lab's "@key" state line, empty until the lab has written it.
+    std::string state(const std::string& key) {
+        std::ifstream in(dir_ / "layout.txt");
+        const std::string prefix = "@" + key + "\t";
+        for (std::string line; std::getline(in, line);) {
+            if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
+        }
+        return {};
+    }
+    // Waits until `holds` is true of the "@key" line; a failure says what was waited for.
+    template <typename Holds>
+    void waitForState(const std::string& key, Holds holds, const std::string& what) {
+        const auto deadline = std::chrono::steady_clock::now() + 10s;
+        std::string value;
+        while (std::chrono::steady_clock::now() < deadline) {
+            value = state(key);
+            if (!value.empty() || key == "active" || key == "hovered") {
+                if (holds(value)) return;
+            }
+            if (lab_->waitForExit(0s)) break;
+            std::this_thread::sleep_for(10ms);
+        }
+        FAIL() << "waited for " << what << "; @" << key << " is '" << value << "'";
+    }
+    void waitForStateEquals(const std::string& key, const std::string& value) {
+        waitForState(
+            key, [&](const std::string& v) { return v == value; }, key + " " + value);
+    }
+    long frame() {
+        const std::string f = state("frame");
+        return f.empty() ? -1 : std::stol(f);
+    }
+    // Waits until n more frames have been drawn: input sent before now has been seen.
+    void waitFrames(int n) {
+        const long from = frame();
+        waitForState(
+            "frame", [&](const std::string& v) { return std::stol(v) >= from + n; },
+            std::to_string(n) + " frames");
+    }
+    glm::vec3 cameraPosition() {
+        std::istringstream r(state("camera"));
+        glm::vec3 p(0.0f);
+        r >> p.x >> p.y >> p.z;
+        return p;
+    }
+    // Holds `key` until the camera has moved `distance` from where it was.
+    void holdUntilCameraMoves(const std::string& key, float distance) {
+        const glm::vec3 start = cameraPosition();
+        ASSERT_TRUE(lab_->xdotool({"keydown", key}));
+        waitForState(
+            "camera",
+            [&](const std::string&) { return glm::length(cameraPosition() - start) >= distance; },
+            "the camera to move " + std::to_string(distance));
+        ASSERT_TRUE(lab_->xdotool({"keyup", key}));
+        waitFrames(2);
+    }
+    // Moves the pointer to window pixel (x, y) and waits until the lab has seen it there.
+    void pointAt(int x, int y) {
+        ASSERT_TRUE(lab_->xdotool(
+            {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
+        waitForStateEquals("mouse", std::to_string(x) + " " + std::to_string(y));
     }
     // Right button held from (x0, y0) to (x1, y1) in steps, as a hand would move it.
     void rightDrag(int x0, int y0, int x1, int y1) {
@@ -129,10 +194,12 @@ class LabE2E : public ::testing::Test {
         ADD_FAILURE() << "no widget " << name << " in the lab's layout";
         return {-1, -1};
     }
+    // Puts the pointer on the named widget and waits until the panel says it is hovered.
     void moveToWidget(const std::string& name, float fx = 0.5f) {
         const auto [x, y] = findWidget(name, fx);
         ASSERT_TRUE(lab_->xdotool(
             {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
+        waitForStateEquals("hovered", name);
     }
 
     void quitWithEsc() {
@@ -184,9 +251,7 @@ TEST_F(LabE2E, HoldingWMovesTheCamera) {
     start("fly", withSize("400x300", {"--hide-panel"}));
     const auto before = lab_->screenshot(10s);
     ASSERT_TRUE(before.has_value());
-    ASSERT_TRUE(lab_->xdotool({"keydown", "w"}));
-    std::this_thread::sleep_for(400ms);
-    ASSERT_TRUE(lab_->xdotool({"keyup", "w"}));
+    holdUntilCameraMoves("w", 1.0f);
     const auto after = lab_->screenshot(10s);
     ASSERT_TRUE(after.has_value());
     // Flying forward makes the cube bigger: more pixels differ from the background.
@@ -221,9 +286,9 @@ TEST_F(LabE2E, AClickOnThePanelChangesTheShadingModel) {
     const auto flags = withSize("640x480");
     start("click", flags);
     moveToWidget("shading/shorthand/gouraud");
-    std::this_thread::sleep_for(100ms);
     ASSERT_TRUE(lab_->xdotool({"click", "1"}));
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
+    waitForStateEquals("shading", "gouraud, world space");
+    pointAt(600, 450);
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
     expectMatchesRender(*shot, withSize("640x480", {"--shading", "gouraud"}), dir_,
@@ -253,23 +318,30 @@ TEST_F(LabE2E, KeysTypedIntoAPanelFieldDoNotReachTheCamera) {
     start("focus", flags);
     // Ctrl+click the ambient slider: it becomes a text field with the keyboard.
     moveToWidget("materials/0/ambient");
-    std::this_thread::sleep_for(200ms);
     // Keys are held for a few frames: Dear ImGui 1.86 samples key state once a frame, so a tap
     // shorter than a frame (xdotool's default) can go unseen by the panel.
-    ASSERT_TRUE(lab_->xdotool(
-        {"keydown", "ctrl", "sleep", "0.1", "click", "1", "sleep", "0.1", "keyup", "ctrl"}));
-    std::this_thread::sleep_for(200ms);
+    ASSERT_TRUE(lab_->xdotool({"keydown", "ctrl"}));
+    waitFrames(2);
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitFrames(2);
+    ASSERT_TRUE(lab_->xdotool({"keyup", "ctrl"}));
+    waitForStateEquals("active", "materials/0/ambient");
     // With the pointer over the 3D view, W held would fly; the text field keeps the keyboard.
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
-    std::this_thread::sleep_for(100ms);
+    const std::string camera = state("camera");
+    pointAt(600, 450);
     ASSERT_TRUE(lab_->xdotool({"keydown", "w"}));
-    std::this_thread::sleep_for(400ms);
+    waitFrames(20);
     ASSERT_TRUE(lab_->xdotool({"keyup", "w"}));
+    waitFrames(2);
+    EXPECT_EQ(state("camera"), camera) << "W typed into a field flew the camera";
+    EXPECT_EQ(state("active"), "materials/0/ambient") << "the field lost the keyboard";
     // Esc leaves the field (Dear ImGui reverts it); it must not quit the lab while typing.
-    ASSERT_TRUE(lab_->xdotool({"keydown", "Escape", "sleep", "0.1", "keyup", "Escape"}));
-    std::this_thread::sleep_for(300ms);
+    ASSERT_TRUE(lab_->xdotool({"keydown", "Escape"}));
+    waitFrames(2);
+    ASSERT_TRUE(lab_->xdotool({"keyup", "Escape"}));
+    waitForStateEquals("active", "");
+    waitFrames(2);
     ASSERT_FALSE(lab_->waitForExit(0s).has_value()) << "Esc in a text field closed the lab";
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "600", "450"}));
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
     expectMatchesRender(*shot, flags, dir_, "typed-into-field");
@@ -298,9 +370,7 @@ TEST_F(LabE2E, TheNormalMatrixSwitchShowsTheChaptersDistortionOnTheSphere) {
 
 TEST_F(LabE2E, TheCopiedCommandReproducesTheViewAfterFlying) {
     start("copy", withSize("400x300", {"--hide-panel"}));
-    ASSERT_TRUE(lab_->xdotool({"keydown", "w"}));
-    std::this_thread::sleep_for(300ms);
-    ASSERT_TRUE(lab_->xdotool({"keyup", "w"}));
+    holdUntilCameraMoves("w", 0.5f);
     rightDrag(200, 150, 260, 120);
     ASSERT_TRUE(lab_->xdotool({"key", "3"}));  // blinn
     ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
@@ -336,8 +406,8 @@ TEST_F(LabE2E, TheCopiedCommandReproducesTheViewAfterFlying) {
 TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
     start("resize", withSize("400x300", {"--hide-panel"}));
     ASSERT_TRUE(lab_->xdotool({"windowsize", window_, "500", "250"}));
-    std::this_thread::sleep_for(500ms);
-    ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_, "250", "125"}));
+    waitForStateEquals("view", "500 250");
+    pointAt(250, 125);
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
     ASSERT_EQ(shot->width(), 500);
