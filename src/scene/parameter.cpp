@@ -65,18 +65,57 @@ std::optional<glm::vec2> cutoff(const ParamSpec& p, const std::vector<double>& v
     return glm::vec2(*inner, *outer);
 }
 
-constexpr double kMaxDegrees = 36000.0;
-constexpr double kMaxAxis = 1.0e4;
+std::optional<Rotation> rotation(const ParamSpec& p, const std::vector<double>& v) {
+    if (v.size() != 4 || !std::isfinite(v[0]) || std::abs(v[0]) > p.maxDegrees) return std::nullopt;
+    const auto axis = vector3(p, {v[1], v[2], v[3]});
+    if (!axis) return std::nullopt;
+    return Rotation{static_cast<float>(v[0]), *axis};
+}
 
-std::optional<Rotation> rotation(const std::vector<double>& v) {
-    if (v.size() != 4 || !std::isfinite(v[0]) || std::abs(v[0]) > kMaxDegrees) return std::nullopt;
-    ParamSpec axis;
-    axis.lo = -kMaxAxis;
-    axis.hi = kMaxAxis;
-    axis.nonZero = true;
-    const auto a = vector3(axis, {v[1], v[2], v[3]});
-    if (!a) return std::nullopt;
-    return Rotation{static_cast<float>(v[0]), *a};
+// How many numbers a value of this type is written with; 0 for the types that are not numbers.
+std::size_t numberCount(ValueType t) {
+    switch (t) {
+        case ValueType::Number:
+            return 1;
+        case ValueType::Cutoff:
+            return 2;
+        case ValueType::Vec3:
+        case ValueType::Color:
+            return 3;
+        case ValueType::Rotation:
+            return 4;
+        default:
+            return 0;
+    }
+}
+
+// The number types, once read from text or JSON: checked as they are stored, then stored.
+bool storeNumbers(const ParamSpec& p, const ValueRef& v, const std::vector<double>& n) {
+    switch (p.type) {
+        case ValueType::Number: {
+            const auto f = component(p, n[0]);
+            if (f) *std::get<float*>(v) = *f;
+            return f.has_value();
+        }
+        case ValueType::Vec3:
+        case ValueType::Color: {
+            const auto x = vector3(p, n);
+            if (x) *std::get<glm::vec3*>(v) = *x;
+            return x.has_value();
+        }
+        case ValueType::Cutoff: {
+            const auto x = cutoff(p, n);
+            if (x) *std::get<glm::vec2*>(v) = *x;
+            return x.has_value();
+        }
+        case ValueType::Rotation: {
+            const auto x = rotation(p, n);
+            if (x) *std::get<Rotation*>(v) = *x;
+            return x.has_value();
+        }
+        default:
+            return false;
+    }
 }
 
 std::optional<std::vector<double>> jsonNumbers(const nlohmann::json& j, std::size_t count) {
@@ -138,8 +177,9 @@ std::string acceptedText(const ParamSpec& p) {
         case ValueType::Switch:
             return "on or off";
         case ValueType::Rotation:
-            return "DEG,AX,AY,AZ: an angle in [-36000, 36000] and an axis of non-zero length, "
-                   "each component in [-10000, 10000]";
+            return "DEG,AX,AY,AZ: an angle in [-" + shortestDouble(p.maxDegrees) + ", " +
+                   shortestDouble(p.maxDegrees) +
+                   "] and an axis of non-zero length, each component in " + rangeText(p);
         case ValueType::Index:
             return "a whole number >= 0";
     }
@@ -165,8 +205,9 @@ std::string acceptedJson(const ParamSpec& p) {
         case ValueType::Switch:
             return "true or false";
         case ValueType::Rotation:
-            return "[degrees, x, y, z]: an angle in [-36000, 36000] and an axis of non-zero "
-                   "length";
+            return "[degrees, x, y, z]: an angle in [-" + shortestDouble(p.maxDegrees) + ", " +
+                   shortestDouble(p.maxDegrees) +
+                   "] and an axis of non-zero length, each component in " + rangeText(p);
         case ValueType::Index:
             return "a whole number >= 0";
     }
@@ -174,33 +215,20 @@ std::string acceptedJson(const ParamSpec& p) {
 }
 
 bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
-    switch (p.type) {
-        case ValueType::Number: {
-            const auto d = parseFinite(text);
-            const auto f = d ? component(p, *d) : std::nullopt;
-            if (!f) return false;
-            *std::get<float*>(v) = *f;
-            return true;
+    if (const std::size_t count = numberCount(p.type); count > 0) {
+        std::optional<std::vector<double>> numbers;
+        if (count > 1) {
+            numbers = parseFiniteList(text, count);
+        } else if (const auto d = parseFinite(text)) {
+            numbers = std::vector<double>{*d};
         }
+        return numbers && storeNumbers(p, v, *numbers);
+    }
+    switch (p.type) {
         case ValueType::OptionalNumber: {
             const auto d = parseFinite(text);
             if (!d || *d < p.lo || *d > p.hi) return false;
             *std::get<std::optional<double>*>(v) = *d;
-            return true;
-        }
-        case ValueType::Vec3:
-        case ValueType::Color: {
-            const auto list = parseFiniteList(text, 3);
-            const auto out = list ? vector3(p, *list) : std::nullopt;
-            if (!out) return false;
-            *std::get<glm::vec3*>(v) = *out;
-            return true;
-        }
-        case ValueType::Cutoff: {
-            const auto list = parseFiniteList(text, 2);
-            const auto out = list ? cutoff(p, *list) : std::nullopt;
-            if (!out) return false;
-            *std::get<glm::vec2*>(v) = *out;
             return true;
         }
         case ValueType::Size: {
@@ -219,19 +247,19 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
             c.set(c.target, i);
             return true;
         }
+        case ValueType::Number:
+        case ValueType::Vec3:
+        case ValueType::Color:
+        case ValueType::Cutoff:
+        case ValueType::Rotation:
+            break;  // stored above
         case ValueType::Switch:
             if (text != "on" && text != "off") return false;
             *std::get<bool*>(v) = text == "on";
             return true;
-        case ValueType::Rotation: {
-            const auto list = parseFiniteList(text, 4);
-            const auto r = list ? rotation(*list) : std::nullopt;
-            if (!r) return false;
-            *std::get<Rotation*>(v) = *r;
-            return true;
-        }
         case ValueType::Index: {
-            const auto n = parseWholeNumber(text, 0, 1 << 30);
+            const auto n =
+                parseWholeNumber(text, static_cast<long long>(p.lo), static_cast<long long>(p.hi));
             if (!n) return false;
             *std::get<int*>(v) = static_cast<int>(*n);
             return true;
@@ -241,13 +269,16 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
 }
 
 bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j) {
-    switch (p.type) {
-        case ValueType::Number: {
-            const auto f = j.is_number() ? component(p, j.get<double>()) : std::nullopt;
-            if (!f) return false;
-            *std::get<float*>(v) = *f;
-            return true;
+    if (const std::size_t count = numberCount(p.type); count > 0) {
+        std::optional<std::vector<double>> numbers;
+        if (count > 1) {
+            numbers = jsonNumbers(j, count);
+        } else if (j.is_number()) {
+            numbers = std::vector<double>{j.get<double>()};
         }
+        return numbers && storeNumbers(p, v, *numbers);
+    }
+    switch (p.type) {
         case ValueType::OptionalNumber: {
             if (j.is_null()) {
                 std::get<std::optional<double>*>(v)->reset();
@@ -257,21 +288,6 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             const double d = j.get<double>();
             if (!std::isfinite(d) || d < p.lo || d > p.hi) return false;
             *std::get<std::optional<double>*>(v) = d;
-            return true;
-        }
-        case ValueType::Vec3:
-        case ValueType::Color: {
-            const auto list = jsonNumbers(j, 3);
-            const auto out = list ? vector3(p, *list) : std::nullopt;
-            if (!out) return false;
-            *std::get<glm::vec3*>(v) = *out;
-            return true;
-        }
-        case ValueType::Cutoff: {
-            const auto list = jsonNumbers(j, 2);
-            const auto out = list ? cutoff(p, *list) : std::nullopt;
-            if (!out) return false;
-            *std::get<glm::vec2*>(v) = *out;
             return true;
         }
         case ValueType::Size: {
@@ -294,20 +310,19 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             c.set(c.target, i);
             return true;
         }
+        case ValueType::Number:
+        case ValueType::Vec3:
+        case ValueType::Color:
+        case ValueType::Cutoff:
+        case ValueType::Rotation:
+            break;  // stored above
         case ValueType::Switch:
             if (!j.is_boolean()) return false;
             *std::get<bool*>(v) = j.get<bool>();
             return true;
-        case ValueType::Rotation: {
-            const auto list = jsonNumbers(j, 4);
-            const auto r = list ? rotation(*list) : std::nullopt;
-            if (!r) return false;
-            *std::get<Rotation*>(v) = *r;
-            return true;
-        }
         case ValueType::Index:
-            if (!j.is_number_integer() || j.get<long long>() < 0 ||
-                j.get<long long>() > (1 << 30)) {
+            if (!j.is_number_integer() || j.get<long long>() < static_cast<long long>(p.lo) ||
+                j.get<long long>() > static_cast<long long>(p.hi)) {
                 return false;
             }
             *std::get<int*>(v) = static_cast<int>(j.get<long long>());
@@ -422,9 +437,14 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
         case ValueType::Switch:
             return {"yes", "true", "ON", ""};
         case ValueType::Rotation:
-            return {"45,0,0,0", "45,0,1", "1e9,0,1,0", "30,1e30,1e30,0", "30,nan,1,0"};
+            return {"45,0,0,0",
+                    "45,0,1",
+                    shortestDouble(p.maxDegrees * 2) + ",0,1,0",
+                    "30,1e30,1e30,0",
+                    "30," + above + ",1,0",
+                    "30,nan,1,0"};
         case ValueType::Index:
-            return {"-1", "1.5", "x"};
+            return {shortestDouble(p.lo - 1), shortestDouble(p.hi + 1), "1.5", "x"};
     }
     return {};
 }

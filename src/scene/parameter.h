@@ -60,6 +60,8 @@ struct ParamSpec {
     double hi = 0.0;
     bool openLow = false;  // lo itself excluded
     bool nonZero = false;  // a vector must have a length (an axis, a direction)
+    double maxDegrees =
+        0.0;  // a rotation's angle, in [-maxDegrees, maxDegrees]; lo, hi bound its axis
     std::span<const std::string_view> choices;
     std::string_view help;
     Widget widget = Widget::None;

@@ -43,6 +43,41 @@ const Param<Owner>& paramNamed(std::span<const Param<Owner>> table, std::string_
     throw std::logic_error("no parameter " + std::string(key));
 }
 
+// An element flag's parameter bound to element 0 of its list in `s`: the one place that tells
+// the lists apart. `kinds` is the light kinds that have it (every kind for the other lists).
+struct ElementParam {
+    const ParamSpec* spec;
+    ValueRef value;
+    unsigned kinds = 0b111;
+    std::string help;  // "light 0's position; ..."
+};
+
+template <typename Owner>
+std::string helpFor(const Param<Owner>& p, const std::string& prefix);
+
+ElementParam elementParam(const ElementFlag& e, Scene& s) {
+    switch (e.list) {
+        case ListKind::Lights: {
+            const Param<Light>& p = paramNamed(lightParams(), e.key);
+            return {&p.spec, p.bind(s.lights[0]), p.kinds, helpFor(p, "light 0's ")};
+        }
+        case ListKind::Materials: {
+            const Param<Material>& p = paramNamed(materialParams(), e.key);
+            return {&p.spec, p.bind(s.materials[0]), 0b111, helpFor(p, "material 0's ")};
+        }
+        case ListKind::Objects: {
+            const Param<Object>& p = paramNamed(objectParams(), e.key);
+            return {&p.spec, p.bind(s.objects[0]), 0b111, helpFor(p, "object 0's ")};
+        }
+    }
+    throw std::logic_error("unknown list");
+}
+
+// The same, for reading only.
+ElementParam elementParam(const ElementFlag& e, const Scene& s) {
+    return elementParam(e, const_cast<Scene&>(s));
+}
+
 template <typename Owner>
 std::string helpFor(const Param<Owner>& p, const std::string& prefix) {
     std::string h = prefix + std::string(p.spec.help);
@@ -97,30 +132,15 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
                        true});
         out.push_back({"--shading", "MODEL", shorthandHelp()});
         for (const Param<Scene>& p : sceneParams()) {
-            out.push_back({std::string(p.spec.flag), std::string(p.spec.shape), helpFor(p, "")});
+            out.push_back({std::string(p.spec.flag), std::string(p.spec.shape), helpFor(p, ""),
+                           false, &p.spec});
         }
         out.push_back({"--no-light-cube", "", "the same as --light-cubes off"});
+        static const Scene defaults;
         for (const ElementFlag& e : kElementFlags) {
-            std::string h;
-            switch (e.list) {
-                case ListKind::Lights:
-                    h = helpFor(paramNamed(lightParams(), e.key), "light 0's ");
-                    break;
-                case ListKind::Materials:
-                    h = helpFor(paramNamed(materialParams(), e.key), "material 0's ");
-                    break;
-                case ListKind::Objects:
-                    h = helpFor(paramNamed(objectParams(), e.key), "object 0's ");
-                    break;
-            }
-            const std::string shape =
-                e.key == "mesh" ? "MESH"
-                : e.list == ListKind::Lights
-                    ? std::string(paramNamed(lightParams(), e.key).spec.shape)
-                : e.list == ListKind::Materials
-                    ? std::string(paramNamed(materialParams(), e.key).spec.shape)
-                    : std::string(paramNamed(objectParams(), e.key).spec.shape);
-            out.push_back({std::string(e.flag), shape, h});
+            const ElementParam p = elementParam(e, defaults);
+            const std::string shape = e.key == "mesh" ? "MESH" : std::string(p.spec->shape);
+            out.push_back({std::string(e.flag), shape, p.help, false, p.spec});
         }
         return out;
     }();
@@ -198,27 +218,19 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
             apply(p, s, std::string(p.spec.flag), *v);
     }
     for (const ElementFlag& e : kElementFlags) {
-        const auto* v = given(std::string(e.flag));
-        if (v == nullptr) continue;
-        const std::string flag(e.flag);
-        switch (e.list) {
-            case ListKind::Lights: {
-                const Param<Light>& p = paramNamed(lightParams(), e.key);
-                if (!hasKey(p, s.lights[0].kind)) {
-                    throw UsageError(
-                        flag + ": light 0 is a " +
-                        std::string(kLightKindNames[static_cast<std::size_t>(s.lights[0].kind)]) +
-                        " light, which has no " + std::string(e.key));
-                }
-                apply(p, s.lights[0], flag, *v);
-                break;
+        const auto* values = given(std::string(e.flag));
+        if (values == nullptr) continue;
+        const ElementParam p = elementParam(e, s);
+        const LightKind kind = s.lights[0].kind;
+        if (((p.kinds >> static_cast<unsigned>(kind)) & 1u) == 0) {
+            throw UsageError(std::string(e.flag) + ": light 0 is a " +
+                             std::string(kLightKindNames[static_cast<std::size_t>(kind)]) +
+                             " light, which has no " + std::string(e.key));
+        }
+        for (const std::string& v : *values) {
+            if (!setFromText(*p.spec, p.value, v)) {
+                throw UsageError(std::string(e.flag), v, acceptedText(*p.spec));
             }
-            case ListKind::Materials:
-                apply(paramNamed(materialParams(), e.key), s.materials[0], flag, *v);
-                break;
-            case ListKind::Objects:
-                apply(paramNamed(objectParams(), e.key), s.objects[0], flag, *v);
-                break;
         }
     }
     validateScene(s);
@@ -297,9 +309,8 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
         out.emplace_back(flag);
         out.push_back(std::move(value));
     };
-    const Light defaultLight;
     const bool simpleLight = s.lights.size() == 1 && s.lights[0].kind == LightKind::Point &&
-                             s.lights[0].attenuation == defaultLight.attenuation;
+                             s.lights[0].attenuation == d.lights[0].attenuation;
     if (!simpleLight) {
         for (const Light& l : s.lights) add("--light", lightSpecText(l));
     }
@@ -308,29 +319,10 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
             add(p.spec.flag, toText(p.spec, bindConst(p, s)));
     }
     for (const ElementFlag& e : kElementFlags) {
-        switch (e.list) {
-            case ListKind::Lights: {
-                if (!simpleLight) break;
-                const Param<Light>& p = paramNamed(lightParams(), e.key);
-                if (!sameValue(bindConst(p, s.lights[0]), bindConst(p, defaultLight))) {
-                    add(e.flag, toText(p.spec, bindConst(p, s.lights[0])));
-                }
-                break;
-            }
-            case ListKind::Materials: {
-                const Param<Material>& p = paramNamed(materialParams(), e.key);
-                if (!sameValue(bindConst(p, s.materials[0]), bindConst(p, d.materials[0]))) {
-                    add(e.flag, toText(p.spec, bindConst(p, s.materials[0])));
-                }
-                break;
-            }
-            case ListKind::Objects: {
-                const Param<Object>& p = paramNamed(objectParams(), e.key);
-                if (!sameValue(bindConst(p, s.objects[0]), bindConst(p, d.objects[0]))) {
-                    add(e.flag, toText(p.spec, bindConst(p, s.objects[0])));
-                }
-                break;
-            }
+        if (e.list == ListKind::Lights && !simpleLight) continue;  // said by --light above
+        const ElementParam mine = elementParam(e, s);
+        if (!sameValue(mine.value, elementParam(e, d).value)) {
+            add(e.flag, toText(*mine.spec, mine.value));
         }
     }
     return out;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/parameter.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -17,6 +18,9 @@ struct SceneFlagInfo {
     std::string shape;        // "F", "X,Y,Z", "on|off"; empty for a flag that takes no value
     std::string help;         // with the range and the default
     bool repeatable = false;  // --light: every occurrence counts
+    // The schema row behind the flag; null for --light, --shading and --no-light-cube, which
+    // have their own syntax.
+    const ParamSpec* spec = nullptr;
 };
 const std::vector<SceneFlagInfo>& sceneFlags();
 

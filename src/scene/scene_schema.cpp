@@ -15,6 +15,8 @@ constexpr double kMinScale = 1.0e-3;
 constexpr double kMaxScale = 1.0e3;
 constexpr double kMaxTime = 1.0e7;  // seconds; beyond this float time loses the path
 constexpr double kMaxAttenuation = 1.0e3;
+constexpr double kMaxDegrees = 36000.0;  // a hundred turns
+constexpr double kMaxIndex = 1 << 30;
 
 constexpr std::string_view kMeshNames[] = {kMeshKindNames[0], kMeshKindNames[1]};
 static_assert(std::size(kMeshNames) == kMeshKindNames.size());
@@ -74,6 +76,12 @@ ParamSpec choice(std::string_view key, std::string_view flag,
 
 ParamSpec openLow(ParamSpec s) {
     s.openLow = true;
+    return s;
+}
+// A rotation: its angle within kMaxDegrees either way, its axis a non-zero vector in [lo, hi].
+ParamSpec rotation(ParamSpec s) {
+    s.maxDegrees = kMaxDegrees;
+    s.nonZero = true;
     return s;
 }
 ParamSpec nonZero(ParamSpec s) {
@@ -191,13 +199,13 @@ std::span<const Param<Object>> objectParams() {
         {choice("mesh", "", kMeshNames,
                 "cube (the chapter's) or sphere (smooth normals: shows the normal matrix)"),
          [](Object& o) -> ValueRef { return choiceRef(o.mesh); }},
-        {spec("material", "", ValueType::Index, 0, 0, "index into the materials"),
+        {spec("material", "", ValueType::Index, 0, kMaxIndex, "index into the materials"),
          [](Object& o) -> ValueRef { return &o.material; }},
         {spec("translate", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "translation",
               Widget::Drag),
          [](Object& o) -> ValueRef { return &o.translate; }},
-        {spec("rotate", "", ValueType::Rotation, 0, 0, "rotation: degrees about an axis",
-              Widget::Drag),
+        {rotation(spec("rotate", "", ValueType::Rotation, -kMaxCoordinate, kMaxCoordinate,
+                       "rotation: degrees about an axis", Widget::Drag)),
          [](Object& o) -> ValueRef { return &o.rotate; }},
         {spec("scale", "", ValueType::Vec3, kMinScale, kMaxScale, "scale", Widget::Drag),
          [](Object& o) -> ValueRef { return &o.scale; }},

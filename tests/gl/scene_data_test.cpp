@@ -418,7 +418,9 @@ TEST_F(ProgramCache, GivesEachSceneTheImageAFreshRendererGives) {
         EXPECT_EQ(d.maxDiff, 0) << said << "; images in "
                                 << test::writeArtifacts("program-cache", mine, expected);
         // Each scene changes the image, so a stale program would show.
-        if (previous) EXPECT_GT(compareImages(mine, *previous).maxDiff, 8) << said;
+        if (previous) {
+            EXPECT_GT(compareImages(mine, *previous).maxDiff, 8) << said;
+        }
         previous = mine;
     }
 }

@@ -1,6 +1,7 @@
 // The `--shading` shorthands as an enum, for test tables that step through them.
 #pragma once
 
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -10,6 +11,11 @@
 namespace phonglab {
 
 enum class ShadingModel { Phong, Gouraud, Blinn, Flat };  // kShadingShorthands' order
+
+// gtest prints a parameter with this; without it, a byte dump.
+inline void PrintTo(ShadingModel m, std::ostream* os) {
+    *os << kShadingShorthands[static_cast<std::size_t>(m)].name;
+}
 
 namespace test {
 

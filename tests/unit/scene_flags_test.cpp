@@ -1,5 +1,8 @@
 // Scene flags from the schema: every bad value is refused with the flag, the value and what is
 // accepted; good ones round-trip through the copy command exactly.
+#include <cctype>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -26,42 +29,55 @@ void PrintTo(const BadValue& b, std::ostream* os) {
     *os << b.flag << " " << b.value;
 }
 
-// Generated from the schema: each parameter's type and range give the values it must refuse.
+// Generated from the schema: each flag's type and range give the values it must refuse.
 std::vector<BadValue> generatedBadValues() {
     std::vector<BadValue> out;
-    for (const Param<Scene>& p : sceneParams()) {
-        for (const std::string& v : refusedTexts(p.spec)) {
-            out.push_back({std::string(p.spec.flag), v, acceptedText(p.spec)});
+    for (const SceneFlagInfo& f : sceneFlags()) {
+        if (f.spec == nullptr) continue;  // --light, --shading: their own tables below
+        for (const std::string& v : refusedTexts(*f.spec)) {
+            out.push_back({f.flag, v, acceptedText(*f.spec)});
         }
-    }
-    const std::pair<const char*, const Param<Material>*> materialFlags[] = {
-        {"--object-color", &materialParams()[0]},
-        {"--ambient", &materialParams()[1]},
-        {"--diffuse", &materialParams()[2]},
-        {"--specular", &materialParams()[3]},
-        {"--shininess", &materialParams()[4]}};
-    for (const auto& [flag, p] : materialFlags) {
-        for (const std::string& v : refusedTexts(p->spec)) {
-            out.push_back({flag, v, acceptedText(p->spec)});
-        }
-    }
-    const std::pair<const char*, const Param<Object>*> objectFlags[] = {
-        {"--mesh", &objectParams()[0]},
-        {"--translate", &objectParams()[2]},
-        {"--rotate", &objectParams()[3]},
-        {"--scale", &objectParams()[4]}};
-    for (const auto& [flag, p] : objectFlags) {
-        for (const std::string& v : refusedTexts(p->spec)) {
-            out.push_back({flag, v, acceptedText(p->spec)});
-        }
-    }
-    for (const std::string& v : refusedTexts(lightParams()[1].spec)) {
-        out.push_back({"--light-pos", v, acceptedText(lightParams()[1].spec)});
-    }
-    for (const std::string& v : refusedTexts(lightParams()[3].spec)) {
-        out.push_back({"--light-color", v, acceptedText(lightParams()[3].spec)});
     }
     return out;
+}
+
+// A test name from the flag and the value: "fov_is_1eminus50", "rotate_is_45_0_0_0". gtest
+// takes letters, digits and underscores; a name made twice gets the case's number as well.
+std::string caseName(const BadValue& b, std::size_t index) {
+    std::string name = b.flag.substr(2) + "_is_";
+    if (b.value.empty()) name += "empty";
+    for (const char c : b.value) {
+        if (std::isalnum(static_cast<unsigned char>(c))) {
+            name += c;
+        } else if (c == '-') {
+            name += "minus";
+        } else if (c == '+') {
+            name += "plus";
+        } else if (c == '.') {
+            name += "p";
+        } else {
+            name += '_';  // the commas
+        }
+    }
+    for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    static std::set<std::string> seen;
+    if (!seen.insert(name).second) name += "_" + std::to_string(index);
+    return name;
+}
+
+TEST(GeneratedBadValues, CoverEveryFlagOfTheSchema) {
+    std::map<std::string, int> cases;
+    for (const BadValue& b : generatedBadValues()) ++cases[b.flag];
+    std::set<std::string> ownSyntax;
+    for (const SceneFlagInfo& f : sceneFlags()) {
+        if (f.spec == nullptr) {
+            ownSyntax.insert(f.flag);
+        } else {
+            EXPECT_GE(cases[f.flag], 3) << f.flag;
+        }
+    }
+    // These three have tables of their own in this file.
+    EXPECT_EQ(ownSyntax, (std::set<std::string>{"--light", "--shading", "--no-light-cube"}));
 }
 
 class BadSceneFlag : public ::testing::TestWithParam<BadValue> {};
@@ -81,7 +97,7 @@ TEST_P(BadSceneFlag, IsRefusedWithFlagValueAndWhatIsAccepted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(FromTheSchema, BadSceneFlag, ::testing::ValuesIn(generatedBadValues()),
-                         [](const auto& p) { return "case_" + std::to_string(p.index); });
+                         [](const auto& p) { return caseName(p.param, p.index); });
 
 // The values the issue found accepted when they were checked as doubles but stored as floats.
 INSTANTIATE_TEST_SUITE_P(CheckedAsStored, BadSceneFlag,
@@ -91,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(CheckedAsStored, BadSceneFlag,
                                            BadValue{"--rotate", "30,1e30,1e30,0",
                                                     "non-zero length"},
                                            BadValue{"--scale", "1e-30,1,1", "[0.001, 1000]"}),
-                         [](const auto& p) { return "case_" + std::to_string(p.index); });
+                         [](const auto& p) { return caseName(p.param, p.index); });
 
 TEST(SceneFlags, EveryOccurrenceOfARepeatedFlagIsChecked) {
     EXPECT_THROW(parse({"--ambient", "bad", "--ambient", "0.9"}), UsageError);
@@ -158,9 +174,14 @@ TEST(SceneFlags, LightsFromTheCommandLineAreExactlyThose) {
 }
 
 struct BadLight {
+    std::string name;
     std::vector<std::string> args;
     std::vector<std::string> pieces;  // each must be in the message
 };
+
+void PrintTo(const BadLight& b, std::ostream* os) {
+    for (const std::string& a : b.args) *os << a << " ";
+}
 
 class BadLightFlag : public ::testing::TestWithParam<BadLight> {};
 
@@ -180,28 +201,41 @@ TEST_P(BadLightFlag, NamesTheLightTheKeyTheValueAndWhatIsAccepted) {
 INSTANTIATE_TEST_SUITE_P(
     Table, BadLightFlag,
     ::testing::Values(
-        BadLight{{"--light", "lamp:position=1,2,3"},
+        BadLight{"unknown_kind",
+                 {"--light", "lamp:position=1,2,3"},
                  {"--light 0", "lamp", "point, directional, spot"}},
-        BadLight{{"--light", "point", "--light", "spot:cutof=10,20"},
+        BadLight{"unknown_key_on_light_1",
+                 {"--light", "point", "--light", "spot:cutof=10,20"},
                  {"--light 1", "cutof", "position, direction, color, attenuation, cutoff"}},
-        BadLight{{"--light", "directional:position=1,2,3"},
+        BadLight{"position_on_a_directional_light",
+                 {"--light", "directional:position=1,2,3"},
                  {"--light 0", "position", "a directional light takes direction, color"}},
-        BadLight{{"--light", "point:attenuation=1,-2,0"},
+        BadLight{"negative_attenuation",
+                 {"--light", "point:attenuation=1,-2,0"},
                  {"--light 0: attenuation", "\"1,-2,0\"", "[0, 1000]"}},
-        BadLight{{"--light", "point:attenuation=0,0,0"},
+        BadLight{"zero_attenuation",
+                 {"--light", "point:attenuation=0,0,0"},
                  {"--light 0: attenuation", "not all zero"}},
-        BadLight{{"--light", "spot:cutoff=20,10"}, {"--light 0: cutoff", "inner less than outer"}},
-        BadLight{{"--light", "spot:cutoff=10,95"}, {"--light 0: cutoff", "[0, 90]"}},
-        BadLight{{"--light", "spot:direction=0,0,0"}, {"--light 0: direction", "not all zero"}},
-        BadLight{{"--light", "point:color=1,1"}, {"--light 0: color", "R,G,B"}},
-        BadLight{{"--light", "point:color"}, {"--light 0", "KEY=VALUE"}},
-        BadLight{{"--light", "point", "--light", "point", "--light", "point", "--light", "point",
+        BadLight{"cutoff_inner_above_outer",
+                 {"--light", "spot:cutoff=20,10"},
+                 {"--light 0: cutoff", "inner less than outer"}},
+        BadLight{
+            "cutoff_beyond_90", {"--light", "spot:cutoff=10,95"}, {"--light 0: cutoff", "[0, 90]"}},
+        BadLight{"zero_direction",
+                 {"--light", "spot:direction=0,0,0"},
+                 {"--light 0: direction", "not all zero"}},
+        BadLight{
+            "color_of_two_numbers", {"--light", "point:color=1,1"}, {"--light 0: color", "R,G,B"}},
+        BadLight{"key_without_value", {"--light", "point:color"}, {"--light 0", "KEY=VALUE"}},
+        BadLight{"nine_lights",
+                 {"--light", "point", "--light", "point", "--light", "point", "--light", "point",
                   "--light", "point", "--light", "point", "--light", "point", "--light", "point",
                   "--light", "point"},
                  {"at most 8 lights", "got 9"}},
-        BadLight{{"--light", "directional", "--light-pos", "1,2,3"},
+        BadLight{"light_pos_on_a_directional_light",
+                 {"--light", "directional", "--light-pos", "1,2,3"},
                  {"--light-pos", "directional light", "no position"}}),
-    [](const auto& p) { return "case_" + std::to_string(p.index); });
+    [](const auto& p) { return p.param.name; });
 
 TEST(SceneFlags, CameraOnTheTargetOrLookingStraightDownIsRefused) {
     EXPECT_THROW(parse({"--camera", "1,1,1", "--target", "1,1,1"}), UsageError);
