@@ -32,6 +32,11 @@ std::string rangeText(const ParamSpec& p) {
            "]";
 }
 
+std::string rotationText(const ParamSpec& p) {
+    return "an angle in [-" + shortestDouble(p.maxDegrees) + ", " + shortestDouble(p.maxDegrees) +
+           "] and an axis of non-zero length, each component in " + rangeText(p);
+}
+
 // One component, checked in float: what the renderer will use.
 std::optional<float> component(const ParamSpec& p, double d) {
     if (!std::isfinite(d)) return std::nullopt;
@@ -128,11 +133,15 @@ std::optional<std::vector<double>> jsonNumbers(const nlohmann::json& j, std::siz
     return out;
 }
 
-int choiceIndex(const ParamSpec& p, std::string_view name) {
+// Stores the choice called `name`; false if there is none.
+bool storeChoice(const ParamSpec& p, const ValueRef& v, std::string_view name) {
     for (std::size_t i = 0; i < p.choices.size(); ++i) {
-        if (p.choices[i] == name) return static_cast<int>(i);
+        if (p.choices[i] != name) continue;
+        const ChoiceRef& c = std::get<ChoiceRef>(v);
+        c.set(c.target, static_cast<int>(i));
+        return true;
     }
-    return -1;
+    return false;
 }
 
 std::string choiceList(const ParamSpec& p) {
@@ -177,9 +186,7 @@ std::string acceptedText(const ParamSpec& p) {
         case ValueType::Switch:
             return "on or off";
         case ValueType::Rotation:
-            return "DEG,AX,AY,AZ: an angle in [-" + shortestDouble(p.maxDegrees) + ", " +
-                   shortestDouble(p.maxDegrees) +
-                   "] and an axis of non-zero length, each component in " + rangeText(p);
+            return "DEG,AX,AY,AZ: " + rotationText(p);
         case ValueType::Index:
             return "a whole number >= 0";
     }
@@ -205,9 +212,7 @@ std::string acceptedJson(const ParamSpec& p) {
         case ValueType::Switch:
             return "true or false";
         case ValueType::Rotation:
-            return "[degrees, x, y, z]: an angle in [-" + shortestDouble(p.maxDegrees) + ", " +
-                   shortestDouble(p.maxDegrees) +
-                   "] and an axis of non-zero length, each component in " + rangeText(p);
+            return "[degrees, x, y, z]: " + rotationText(p);
         case ValueType::Index:
             return "a whole number >= 0";
     }
@@ -240,13 +245,8 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
             *std::get<SizeRef>(v).height = s->height;
             return true;
         }
-        case ValueType::Choice: {
-            const int i = choiceIndex(p, text);
-            if (i < 0) return false;
-            const ChoiceRef& c = std::get<ChoiceRef>(v);
-            c.set(c.target, i);
-            return true;
-        }
+        case ValueType::Choice:
+            return storeChoice(p, v, text);
         case ValueType::Number:
         case ValueType::Vec3:
         case ValueType::Color:
@@ -302,14 +302,8 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             *std::get<SizeRef>(v).height = static_cast<int>(h);
             return true;
         }
-        case ValueType::Choice: {
-            if (!j.is_string()) return false;
-            const int i = choiceIndex(p, j.get<std::string>());
-            if (i < 0) return false;
-            const ChoiceRef& c = std::get<ChoiceRef>(v);
-            c.set(c.target, i);
-            return true;
-        }
+        case ValueType::Choice:
+            return j.is_string() && storeChoice(p, v, j.get<std::string>());
         case ValueType::Number:
         case ValueType::Vec3:
         case ValueType::Color:

@@ -92,6 +92,23 @@ bool lightHas(const Param<Light>& p, const Light& l) {
     return hasKey(p, l.kind);
 }
 
+// The list under `key`, if there is one: 1 to `max` objects, each read with `table` after
+// `first` (what the other keys depend on).
+template <typename Element, typename First>
+void readList(const Reader& r, const Json& doc, const std::string& key,
+              std::span<const Param<Element>> table, std::vector<Element>& out, std::size_t max,
+              bool (*has)(const Param<Element>&, const Element&), First first) {
+    if (!doc.contains(key)) return;
+    const Json& list = r.list(doc[key], "/" + key, 1, max);
+    out.assign(list.size(), Element{});
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string path = "/" + key + "/" + std::to_string(i);
+        const Json& e = r.object(list[i], path);
+        first(e, path, out[i]);
+        r.fields(e, path, table, out[i], "", {}, has);
+    }
+}
+
 template <typename Owner>
 OJson element(std::span<const Param<Owner>> table, const Owner& owner,
               bool (*has)(const Param<Owner>&, const Owner&)) {
@@ -194,41 +211,21 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
                      &always<Scene>);
         }
     }
-    if (doc.contains("lights")) {
-        const Json& list = r.list(doc["lights"], "/lights", 1, kMaxLights);
-        s.lights.assign(list.size(), Light{});
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            const std::string path = "/lights/" + std::to_string(i);
-            const Json& e = r.object(list[i], path);
-            Light& l = s.lights[i];
-            if (e.contains("kind")) {
-                const Param<Light>& kind = lightParams()[0];
-                if (!setFromJson(kind.spec, kind.bind(l), e["kind"])) {
-                    r.fail(path + "/kind",
-                           "expected " + acceptedJson(kind.spec) + ", got " + shown(e["kind"]));
-                }
-            }
-            r.fields(e, path, lightParams(), l, "", {}, &lightHas);
+    // A light's kind is read before its other keys, which depend on it.
+    auto lightKind = [&](const Json& e, const std::string& path, Light& l) {
+        if (!e.contains("kind")) return;
+        const Param<Light>& kind = lightParams()[0];
+        if (!setFromJson(kind.spec, kind.bind(l), e["kind"])) {
+            r.fail(path + "/kind",
+                   "expected " + acceptedJson(kind.spec) + ", got " + shown(e["kind"]));
         }
-    }
-    if (doc.contains("materials")) {
-        const Json& list = r.list(doc["materials"], "/materials", 1, kMaxMaterials);
-        s.materials.assign(list.size(), Material{});
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            const std::string path = "/materials/" + std::to_string(i);
-            r.fields(r.object(list[i], path), path, materialParams(), s.materials[i], "", {},
-                     &always<Material>);
-        }
-    }
-    if (doc.contains("objects")) {
-        const Json& list = r.list(doc["objects"], "/objects", 1, kMaxObjects);
-        s.objects.assign(list.size(), Object{});
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            const std::string path = "/objects/" + std::to_string(i);
-            r.fields(r.object(list[i], path), path, objectParams(), s.objects[i], "", {},
-                     &always<Object>);
-        }
-    }
+    };
+    auto nothingFirst = [](const Json&, const std::string&, auto&) {};
+    readList(r, doc, "lights", lightParams(), s.lights, kMaxLights, &lightHas, lightKind);
+    readList(r, doc, "materials", materialParams(), s.materials, kMaxMaterials, &always<Material>,
+             nothingFirst);
+    readList(r, doc, "objects", objectParams(), s.objects, kMaxObjects, &always<Object>,
+             nothingFirst);
     validateScene(s, label);
     return s;
 }
