@@ -55,9 +55,7 @@ void applyShorthand(Shading& s, const ShadingShorthand& shorthand);
 // The shorthand whose axes the shading has, if any.
 std::optional<std::string_view> shorthandOf(const Shading& s);
 
-}  // namespace phonglab
-
-namespace phonglab {
 // The shorthand's name, or "vertex+blinn+face" style for a combination without one; and the space.
 std::string describe(const Shading& s);
+
 }  // namespace phonglab

@@ -316,14 +316,11 @@ TEST_F(SceneDataChecks, EveryTermOfEveryLightMatchesTheCppTermsInAFloatTarget) {
     OffscreenTarget target(scene.width, scene.height, TargetFormat::Rgba32F);
     double worst = 0.0;
     std::string worstWhere;
+    SceneRenderer renderer;  // one renderer: the term output picks the program
     for (int light = 0; light < 3; ++light) {
         for (std::size_t k = 0; k < kTermNames.size(); ++k) {
             const Term term = static_cast<Term>(k);
-            SceneRenderer renderer(ShaderLibrary::fromEnvironment(),
-                                   RendererOptions{.cullBackFaces = true,
-                                                   .useSeedWinding = false,
-                                                   .wireframe = false,
-                                                   .termOutput = TermOutput{term, light}});
+            renderer.options().termOutput = TermOutput{term, light};
             target.bind();
             renderer.draw(scene);
             const std::vector<float> gl = target.readbackFloats();
