@@ -202,6 +202,36 @@ class LabE2E : public ::testing::Test {
         waitForStateEquals("hovered", name);
     }
 
+    // K was pressed after `shot`'s scene was set: the command the lab printed and put on the
+    // clipboard, run as it is, draws exactly `shot`.
+    void expectCopiedCommandReproduces(const Image& shot) {
+        // The lab prints what it put on the clipboard; run exactly that, to another file.
+        const std::string output = lab_->output();
+        const std::string marker = "phonglab: copied phonglab render ";
+        const auto at = output.find(marker);
+        ASSERT_NE(at, std::string::npos) << output;
+        std::istringstream line(
+            output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
+        std::vector<std::string> args = {"render"};
+        for (std::string word; line >> word;) args.push_back(word);
+        // And the clipboard holds the same line (X's CLIPBOARD selection, owned by the lab window).
+        const auto clip = test::runProcess("/usr/bin/xclip", {"-o", "-selection", "clipboard"},
+                                           {"DISPLAY=" + x_.display()});
+        ASSERT_EQ(clip.exitCode, 0) << clip.err;
+        EXPECT_EQ(clip.out.rfind("phonglab render -o phonglab.png", 0), 0u) << clip.out;
+        EXPECT_NE(output.find(clip.out), std::string::npos) << clip.out;
+        ASSERT_GE(args.size(), 3u);
+        ASSERT_EQ(args[1], "-o");
+        args[2] = (dir_ / "copied.png").string();
+        EXPECT_NE(std::find(args.begin(), args.end(), "--camera"), args.end())
+            << "the camera moved";
+        const auto r = test::runPhonglab(args);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const ImageDifference d = compareImages(shot, readPng(dir_ / "copied.png"));
+        if (d.maxDiff > 0) test::writeArtifacts("lab-copied", shot, readPng(dir_ / "copied.png"));
+        EXPECT_EQ(d.maxDiff, 0) << "at " << d.worstX << "," << d.worstY;
+    }
+
     void quitWithEsc() {
         ASSERT_TRUE(lab_->xdotool({"key", "Escape"}));
         const auto status = lab_->waitForExit(10s);
@@ -376,30 +406,22 @@ TEST_F(LabE2E, TheCopiedCommandReproducesTheViewAfterFlying) {
     ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
-    // The lab prints what it put on the clipboard; run exactly that, to another file.
-    const std::string output = lab_->output();
-    const std::string marker = "phonglab: copied phonglab render ";
-    const auto at = output.find(marker);
-    ASSERT_NE(at, std::string::npos) << output;
-    std::istringstream line(
-        output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
-    std::vector<std::string> args = {"render"};
-    for (std::string word; line >> word;) args.push_back(word);
-    // And the clipboard holds the same line (X's CLIPBOARD selection, owned by the lab window).
-    const auto clip = test::runProcess("/usr/bin/xclip", {"-o", "-selection", "clipboard"},
-                                       {"DISPLAY=" + x_.display()});
-    ASSERT_EQ(clip.exitCode, 0) << clip.err;
-    EXPECT_EQ(clip.out.rfind("phonglab render -o phonglab.png", 0), 0u) << clip.out;
-    EXPECT_NE(output.find(clip.out), std::string::npos) << clip.out;
-    ASSERT_GE(args.size(), 3u);
-    ASSERT_EQ(args[1], "-o");
-    args[2] = (dir_ / "copied.png").string();
-    EXPECT_NE(std::find(args.begin(), args.end(), "--camera"), args.end()) << "the camera moved";
-    const auto r = test::runPhonglab(args);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    const ImageDifference d = compareImages(*shot, readPng(dir_ / "copied.png"));
-    if (d.maxDiff > 0) test::writeArtifacts("lab-copied", *shot, readPng(dir_ / "copied.png"));
-    EXPECT_EQ(d.maxDiff, 0) << "at " << d.worstX << "," << d.worstY;
+    expectCopiedCommandReproduces(*shot);
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, ALightAddedInThePanelIsDrawnAsRenderDrawsIt) {
+    // Tall enough that the lights section's buttons are on screen without scrolling.
+    start("add-light", withSize("400x900"));
+    moveToWidget("button/add light");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    // With two lights the panel offers to remove one.
+    findWidget("button/remove last light");
+    pointAt(600, 450);
+    ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    expectCopiedCommandReproduces(*shot);
     quitWithEsc();
 }
 
