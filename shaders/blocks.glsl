@@ -3,10 +3,11 @@
 
 const int MAX_LIGHTS = 8;
 
-// What is the same for every object of a frame (std140: 784 bytes).
+// What is the same for every object of a frame (std140: 832 bytes).
 layout(std140) uniform FrameBlock {
     mat4 view;
     mat4 projection;
+    mat3 normalToWorld;  // a lighting-space normal to world space, for the normals view
     vec3 viewPos;  // in the lighting space
     int lightCount;
     LightSource lights[MAX_LIGHTS];
@@ -28,7 +29,7 @@ const int lightKinds[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_KINDS);
 const bool lightAttenuated[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_ATTENUATED);
 
 ShadingRules shadingRules() {
-    return ShadingRules(SPECULAR_BLINN, SPECULAR_GUARD);
+    return ShadingRules(SPECULAR_BLINN, SPECULAR_GUARD, MISTAKE);
 }
 
 // Light i of the block, with what the key fixes made constant.
@@ -39,15 +40,32 @@ LightSource lightAt(int i) {
     return light;
 }
 
-// The sum of every light's contribution at a point, before the material colour.
-vec3 lightsContribution(vec3 fragPos, vec3 normal) {
-    vec3 sum = vec3(0.0);
+// What every light does at a point, summed (its `lit` is the sum of the lights'
+// contributions, before the material colour).
+ViewSums lightsViewSums(vec3 fragPos, vec3 normal) {
+    ViewSums sums = emptyViewSums();
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightSource light = lightAt(i);
         LightTerms t =
             lightTerms(light, object.material, fragPos, normal, frame.viewPos, shadingRules());
-        sum += lightContribution(t, light.color);
+        addToViewSums(sums, t, light.color, i == 0, shadingRules());
     }
-    return sum;
+    return sums;
+}
+
+// Vertex evaluation: what a vertex passes on. The lit and clip views carry the lights' sum
+// (the material colour multiplies it per fragment, as the chapter's Gouraud shader does); the
+// other views their own colour, so each is interpolated as the colour is.
+vec3 vertexLighting(vec3 fragPos, vec3 normal) {
+    ViewSums sums = lightsViewSums(fragPos, normal);
+    if (TERM_VIEW == VIEW_LIT || TERM_VIEW == VIEW_CLIP) return sums.lit;
+    return viewColor(TERM_VIEW, sums, object.material.color, frame.normalToWorld);
+}
+
+// Per fragment, from what the vertices passed on.
+vec3 colorFromVertexLighting(vec3 lighting) {
+    if (TERM_VIEW == VIEW_LIT) return lighting * object.material.color;
+    if (TERM_VIEW == VIEW_CLIP) return clipView(lighting * object.material.color);
+    return lighting;
 }
 #endif

@@ -5,6 +5,27 @@ const int LIGHT_POINT = 0;
 const int LIGHT_DIRECTIONAL = 1;
 const int LIGHT_SPOT = 2;
 
+// Mistake in src/lighting/mistake.h, in its order.
+const int MISTAKE_NONE = 0;
+const int MISTAKE_NO_NORMAL_MATRIX = 1;
+const int MISTAKE_REVERSED_LIGHT = 2;
+const int MISTAKE_MIXED_SPACES = 3;
+const int MISTAKE_NO_CLAMP = 4;
+const int MISTAKE_UNNORMALIZED = 5;
+const int MISTAKE_REFLECT_SIGN = 6;
+const int MISTAKE_VIEW_REVERSED = 7;
+const int MISTAKE_VIEW_POS_ORIGIN = 8;
+
+// TermView in src/lighting/term_view.h, in its order.
+const int VIEW_LIT = 0;
+const int VIEW_AMBIENT = 1;
+const int VIEW_DIFFUSE = 2;
+const int VIEW_SPECULAR = 3;
+const int VIEW_N_DOT_L = 4;
+const int VIEW_SPEC_BASE = 5;
+const int VIEW_NORMALS = 6;
+const int VIEW_CLIP = 7;
+
 // The chapter's surface parameters (std140: 32 bytes).
 struct Material {
     vec3 color;
@@ -30,6 +51,8 @@ struct ShadingRules {
     // Off restores the chapter's formula, which lets highlights leak onto faces turned away
     // from the light (N.L <= 0 while R.V > 0).
     bool specularGuard;
+    // The equation-level mistakes change lightTerms; the others the frame's inputs.
+    int mistake;
 };
 
 struct LightTerms {
@@ -72,19 +95,24 @@ float specularPower(float cosine, float shininess) {
 LightTerms lightTerms(LightSource light, Material m, vec3 fragPos, vec3 normal, vec3 viewPos,
                       ShadingRules rules) {
     LightTerms t;
-    t.N = normalize(normal);
-    t.V = normalize(viewPos - fragPos);
+    int mistake = rules.mistake;
+    bool normalized = mistake != MISTAKE_UNNORMALIZED;
+    t.N = normalized ? normalize(normal) : normal;
+    t.V = normalize(mistake == MISTAKE_VIEW_REVERSED ? fragPos - viewPos : viewPos - fragPos);
+    float toward = mistake == MISTAKE_REVERSED_LIGHT ? -1.0 : 1.0;
     if (light.kind == LIGHT_DIRECTIONAL) {
-        t.L = normalize(-light.direction);
+        vec3 toLight = toward * -light.direction;
+        t.L = normalized ? normalize(toLight) : toLight;
         t.distance = 0.0;
         t.attenuation = 1.0;
     } else {
-        t.L = normalize(light.position - fragPos);
+        vec3 toLight = toward * (light.position - fragPos);
+        t.L = normalized ? normalize(toLight) : toLight;
         t.distance = length(light.position - fragPos);
         t.attenuation = attenuationFactor(light.attenuation, t.distance);
     }
     t.spotIntensity = light.kind == LIGHT_SPOT ? spotIntensity(light, t.L) : 1.0;
-    t.R = reflectVector(-t.L, t.N);
+    t.R = reflectVector(mistake == MISTAKE_REFLECT_SIGN ? t.L : -t.L, t.N);
     t.H = normalize(t.L + t.V);
     t.NdotL = dot(t.N, t.L);
     t.RdotV = dot(t.R, t.V);
@@ -96,7 +124,8 @@ LightTerms lightTerms(LightSource light, Material m, vec3 fragPos, vec3 normal, 
     // multiplies last and the ambient one is the bare strength, so that with one unattenuated
     // light every expression has the chapter's shape and rounds (fused or not) exactly as it.
     t.ambientFactor = m.ambient;
-    t.diffuseFactor = m.diffuse * (max(t.NdotL, 0.0) * t.spotIntensity);
+    float lambert = mistake == MISTAKE_NO_CLAMP ? t.NdotL : max(t.NdotL, 0.0);
+    t.diffuseFactor = m.diffuse * (lambert * t.spotIntensity);
     t.specularFactor =
         guarded ? 0.0 : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
     vec3 received = t.attenuation * light.color;
@@ -128,4 +157,47 @@ vec3 termValue(LightTerms t, vec3 lightColor, int term) {
     if (term == 12) return t.diffuse;
     if (term == 13) return t.specular;
     return lightContribution(t, lightColor);
+}
+
+// What the lights did at one point, summed, plus light 0's scalars (ViewSums in term_view.h).
+struct ViewSums {
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+    vec3 lit;
+    float nDotL0;
+    float specBase0;
+    vec3 N;
+};
+
+ViewSums emptyViewSums() {
+    return ViewSums(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), 0.0, 0.0, vec3(0.0));
+}
+
+void addToViewSums(inout ViewSums sums, LightTerms t, vec3 lightColor, bool first,
+                   ShadingRules rules) {
+    sums.ambient += t.ambient;
+    sums.diffuse += t.diffuse;
+    sums.specular += t.specular;
+    sums.lit += lightContribution(t, lightColor);
+    if (first) {
+        sums.nDotL0 = t.NdotL;
+        sums.specBase0 = rules.blinn ? t.NdotH : t.RdotV;
+        sums.N = t.N;
+    }
+}
+
+vec3 clipView(vec3 lit) {
+    return any(greaterThan(lit, vec3(1.0))) ? vec3(1.0, 0.0, 1.0) : lit;
+}
+
+vec3 viewColor(int view, ViewSums sums, vec3 materialColor, mat3 normalToWorld) {
+    if (view == VIEW_LIT) return sums.lit * materialColor;
+    if (view == VIEW_AMBIENT) return sums.ambient * materialColor;
+    if (view == VIEW_DIFFUSE) return sums.diffuse * materialColor;
+    if (view == VIEW_SPECULAR) return sums.specular * materialColor;
+    if (view == VIEW_N_DOT_L) return vec3(max(sums.nDotL0, 0.0));
+    if (view == VIEW_SPEC_BASE) return vec3(max(sums.specBase0, 0.0));
+    if (view == VIEW_NORMALS) return normalToWorld * sums.N * 0.5 + 0.5;
+    return clipView(sums.lit * materialColor);
 }

@@ -1,6 +1,6 @@
 #version 330 core
 // The lit object's fragment stage: the chapter's default.frag, summed over the lights.
-// Variant defines (set by the renderer): EVALUATE_VERTEX; TERM_OUTPUT and TERM_LIGHT write one
+// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE; TERM_OUTPUT and TERM_LIGHT write one
 // term of one light instead of the colour (a float target's test and debug view).
 #include "lighting.glsl"
 #include "blocks.glsl"
@@ -21,8 +21,9 @@ void main() {
     FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
-    FragColor = vec4(fsIn.lightingColor * object.material.color, 1.0);
+    FragColor = vec4(colorFromVertexLighting(fsIn.lightingColor), 1.0);
 #else
-    FragColor = vec4(lightsContribution(fsIn.fragPos, fsIn.normal) * object.material.color, 1.0);
+    ViewSums sums = lightsViewSums(fsIn.fragPos, fsIn.normal);
+    FragColor = vec4(viewColor(TERM_VIEW, sums, object.material.color, frame.normalToWorld), 1.0);
 #endif
 }

@@ -22,7 +22,7 @@ void main() {
 #endif
     vsOut.normal = object.normalMatrix * aNormal;
 #if defined(EVALUATE_VERTEX) && !defined(FACE_NORMALS)
-    vsOut.lightingColor = lightsContribution(vsOut.fragPos, vsOut.normal);
+    vsOut.lightingColor = vertexLighting(vsOut.fragPos, vsOut.normal);
 #else
     vsOut.lightingColor = vec3(0.0);  // face normals: the geometry stage lights the vertices
 #endif

@@ -27,7 +27,7 @@ void main() {
         gsOut.fragPos = gsIn[i].fragPos;
         gsOut.normal = faceNormal;
 #ifdef EVALUATE_VERTEX
-        gsOut.lightingColor = lightsContribution(gsIn[i].fragPos, faceNormal);
+        gsOut.lightingColor = vertexLighting(gsIn[i].fragPos, faceNormal);
 #else
         gsOut.lightingColor = gsIn[i].lightingColor;
 #endif

@@ -75,6 +75,25 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
         case ValueType::Choice: {
             const ChoiceRef& choice = std::get<ChoiceRef>(ref);
             int value = choice.get(choice.target);
+            if (p.spec.widget == Widget::Combo) {
+                // The combo is recorded as soon as it is drawn; its items while it is open.
+                const std::string shown(p.spec.choices[static_cast<std::size_t>(value)]);
+                const bool open = ImGui::BeginCombo(label.c_str(), shown.c_str());
+                record(c, name);
+                if (open) {
+                    for (std::size_t i = 0; i < p.spec.choices.size(); ++i) {
+                        const std::string option(p.spec.choices[i]);
+                        if (ImGui::Selectable((option + "##" + name).c_str(),
+                                              static_cast<int>(i) == value)) {
+                            value = static_cast<int>(i);
+                        }
+                        record(c, name + "/" + option);
+                    }
+                    ImGui::EndCombo();
+                }
+                choice.set(choice.target, value);
+                break;
+            }
             ImGui::TextUnformatted(std::string(p.spec.key).c_str());
             for (std::size_t i = 0; i < p.spec.choices.size(); ++i) {
                 ImGui::SameLine();
@@ -92,11 +111,10 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
         }
         case ValueType::Rotation: {
             Rotation* r = std::get<Rotation*>(ref);
-            ImGui::SliderFloat(("rotate (deg)##" + name).c_str(), &r->degrees, -180.0f, 180.0f,
-                               "%.2f", kClamp);
+            ImGui::SliderFloat(("rotate (deg)##" + name).c_str(), &r->degrees, p.spec.panelLo,
+                               p.spec.panelHi, "%.2f", kClamp);
             record(c, name + "/degrees");
-            ImGui::DragFloat3(("axis##" + name).c_str(), &r->axis.x, 0.01f, -1.0e4f, 1.0e4f, "%.3f",
-                              kClamp);
+            ImGui::DragFloat3(("axis##" + name).c_str(), &r->axis.x, 0.01f, lo, hi, "%.3f", kClamp);
             record(c, name + "/axis");
             break;
         }

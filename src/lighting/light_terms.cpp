@@ -31,19 +31,24 @@ LightTerms lightTerms(const LightSource& light, const Material& m, const glm::ve
                       const glm::vec3& normal, const glm::vec3& viewPos,
                       const ShadingRules& rules) {
     LightTerms t{};
-    t.N = glm::normalize(normal);
-    t.V = glm::normalize(viewPos - fragPos);
+    const Mistake mistake = rules.mistake;
+    const bool normalized = mistake != Mistake::Unnormalized;
+    t.N = normalized ? glm::normalize(normal) : normal;
+    t.V = glm::normalize(mistake == Mistake::ViewReversed ? fragPos - viewPos : viewPos - fragPos);
+    const float toward = mistake == Mistake::ReversedLight ? -1.0f : 1.0f;
     if (light.kind == LightKind::Directional) {
-        t.L = glm::normalize(-light.direction);
+        const glm::vec3 toLight = toward * -light.direction;
+        t.L = normalized ? glm::normalize(toLight) : toLight;
         t.distance = 0.0f;
         t.attenuation = 1.0f;
     } else {
-        t.L = glm::normalize(light.position - fragPos);
+        const glm::vec3 toLight = toward * (light.position - fragPos);
+        t.L = normalized ? glm::normalize(toLight) : toLight;
         t.distance = glm::length(light.position - fragPos);
         t.attenuation = attenuationFactor(light.attenuation, t.distance);
     }
     t.spotIntensity = light.kind == LightKind::Spot ? spotIntensity(light, t.L) : 1.0f;
-    t.R = reflectVector(-t.L, t.N);
+    t.R = reflectVector(mistake == Mistake::ReflectSign ? t.L : -t.L, t.N);
     t.H = glm::normalize(t.L + t.V);
     t.NdotL = glm::dot(t.N, t.L);
     t.RdotV = glm::dot(t.R, t.V);
@@ -53,7 +58,8 @@ LightTerms lightTerms(const LightSource& light, const Material& m, const glm::ve
     const float base = rules.blinn ? t.NdotH : t.RdotV;
     // As in the GLSL: the attenuation scales the colour, and each strength multiplies last.
     t.ambientFactor = m.ambient;
-    t.diffuseFactor = m.diffuse * (std::max(t.NdotL, 0.0f) * t.spotIntensity);
+    const float lambert = mistake == Mistake::NoClamp ? t.NdotL : std::max(t.NdotL, 0.0f);
+    t.diffuseFactor = m.diffuse * (lambert * t.spotIntensity);
     t.specularFactor =
         guarded ? 0.0f : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
     const glm::vec3 received = t.attenuation * light.color;

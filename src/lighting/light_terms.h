@@ -9,6 +9,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lighting/mistake.h"
+
 namespace phonglab {
 
 // The light casters of the chapters after Basic Lighting.
@@ -43,6 +45,9 @@ struct ShadingRules {
     // The chapter's formula lets a highlight appear on a face turned away from the light
     // (N.L <= 0 but R.V > 0). The guard zeroes specular there; off restores the chapter exactly.
     bool specularGuard = true;
+    // The equation-level mistakes (reversed-light, no-clamp, unnormalized, reflect-sign,
+    // view-reversed) change lightTerms; the others change the LightingFrame.
+    Mistake mistake = Mistake::None;
     friend auto operator<=>(const ShadingRules&, const ShadingRules&) = default;
 };
 

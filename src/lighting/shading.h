@@ -7,6 +7,9 @@
 #include <string>
 #include <string_view>
 
+#include "lighting/mistake.h"
+#include "lighting/term_view.h"
+
 namespace phonglab {
 
 enum class Evaluate { Fragment = 0, Vertex = 1 };  // vertex: Gouraud (exercise 4)
@@ -28,6 +31,8 @@ struct Shading {
     bool specularGuard = true;
     // Off transforms normals by mat3(model), the mistake the chapter warns about.
     bool normalMatrix = true;
+    TermView view = TermView::Lit;    // what the image shows
+    Mistake mistake = Mistake::None;  // one of the chapter's classic mistakes, made on purpose
     friend bool operator==(const Shading&, const Shading&) = default;
 };
 

@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "geometry/cube.h"
+#include "lighting/term_view.h"
 
 namespace phonglab {
 
@@ -21,7 +22,7 @@ struct PreparedTriangle {
     glm::dvec3 world[3];       // for intersection
     glm::vec3 lighting[3];     // positions in lighting space, for FragPos
     glm::vec3 normal[3];       // normals in lighting space (normal matrix applied)
-    glm::vec3 vertexLight[3];  // vertex evaluation: the lights' contributions at each vertex
+    glm::vec3 vertexLight[3];  // vertex evaluation: what each vertex passes on (vertexLighting)
     glm::vec3 faceNormal;      // face normals: cross product of the lighting-space edges
     SurfaceId id;
     const ObjectFrame* object;  // null for a light cube
@@ -101,13 +102,32 @@ std::uint32_t faceIdOf(std::span<const Vertex> mesh, std::size_t triangle, bool 
     return static_cast<std::uint32_t>(triangle);
 }
 
-glm::vec3 lightsAt(const LightingFrame& f, const Material& m, const glm::vec3& fragPos,
-                   const glm::vec3& normal) {
-    glm::vec3 sum(0.0f);
-    for (const LightSource& l : f.lights) {
-        sum += lightContribution(lightTerms(l, m, fragPos, normal, f.viewPos, f.rules), l.color);
+// What every light does at a point, summed (blocks.glsl's lightsViewSums).
+ViewSums lightsViewSums(const LightingFrame& f, const Material& m, const glm::vec3& fragPos,
+                        const glm::vec3& normal) {
+    ViewSums sums;
+    for (std::size_t i = 0; i < f.lights.size(); ++i) {
+        const LightSource& l = f.lights[i];
+        addToViewSums(sums, lightTerms(l, m, fragPos, normal, f.viewPos, f.rules), l.color, i == 0,
+                      f.rules);
     }
-    return sum;
+    return sums;
+}
+
+// Vertex evaluation: what a vertex passes on (blocks.glsl's vertexLighting): the lights' sum for
+// the lit and clip views, the view's own colour for the others.
+glm::vec3 vertexLighting(TermView view, const LightingFrame& f, const Material& m,
+                         const glm::vec3& fragPos, const glm::vec3& normal) {
+    const ViewSums sums = lightsViewSums(f, m, fragPos, normal);
+    if (view == TermView::Lit || view == TermView::Clip) return sums.lit;
+    return viewColor(view, sums, m.color, f.normalToWorld);
+}
+
+// Per fragment, from what the vertices passed on (blocks.glsl's colorFromVertexLighting).
+glm::vec3 colorFromVertexLighting(TermView view, const Material& m, const glm::vec3& lighting) {
+    if (view == TermView::Lit) return lighting * m.color;
+    if (view == TermView::Clip) return clipView(lighting * m.color);
+    return lighting;
 }
 
 // Moller-Trumbore, front faces only (counter-clockwise as seen from the ray's origin), because
@@ -161,7 +181,8 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
                 glm::cross(tri.lighting[1] - tri.lighting[0], tri.lighting[2] - tri.lighting[0]));
             for (int k = 0; k < 3; ++k) {
                 const glm::vec3 n = faceNormals ? tri.faceNormal : tri.normal[k];
-                tri.vertexLight[k] = lightsAt(f, o.material, tri.lighting[k], n);
+                tri.vertexLight[k] =
+                    vertexLighting(scene.shading.view, f, o.material, tri.lighting[k], n);
             }
             tri.id = SurfaceId::object(static_cast<std::uint32_t>(o.index),
                                        faceIdOf(mesh, t, smooth, faceNormals));
@@ -231,11 +252,13 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     out.fragPos = lerp3(tri.lighting);
     out.normal = scene_.shading.normals == NormalSource::Face ? tri.faceNormal : lerp3(tri.normal);
     const Material& m = tri.object->material;
+    const TermView view = scene_.shading.view;
     if (scene_.shading.evaluate == Evaluate::Vertex) {
         out.vertexLight = lerp3(tri.vertexLight);
-        out.color = out.vertexLight * m.color;
+        out.color = colorFromVertexLighting(view, m, out.vertexLight);
     } else {
-        out.color = lightsAt(frame_, m, out.fragPos, out.normal) * m.color;
+        out.color = viewColor(view, lightsViewSums(frame_, m, out.fragPos, out.normal), m.color,
+                              frame_.normalToWorld);
     }
     return out;
 }

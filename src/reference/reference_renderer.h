@@ -30,9 +30,10 @@ struct ReferenceHit {
     SurfaceId surface;
     glm::vec3 fragPos{0.0f};  // lighting space, interpolated
     glm::vec3 normal{0.0f};   // lighting space, interpolated (or the face's), not normalized
-    // Vertex evaluation: the interpolated sum of the lights' contributions.
+    // Vertex evaluation: the interpolated vertex value (the lights' sum under the lit and clip
+    // views, the view's colour under the others).
     glm::vec3 vertexLight{0.0f};
-    glm::vec3 color{0.0f};  // the unclamped colour
+    glm::vec3 color{0.0f};  // the unclamped colour the view shows
 };
 
 // The triangles each mesh kind is drawn with.

@@ -13,8 +13,9 @@ PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
     PipelineKey key;
     key.evaluate = shading.evaluate;
     key.normals = shading.normals;
-    key.space = shading.space;
+    key.space = f.surfaceSpace;  // the vertex stage's FragPos: view space for mixed-spaces too
     key.rules = f.rules;
+    key.view = shading.view;
     key.lightCount = static_cast<std::uint8_t>(f.lights.size());
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
         const LightSource& l = f.lights[i];
@@ -44,6 +45,8 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
     if (key.normals == NormalSource::Face) d.push_back("FACE_NORMALS");
     d.push_back(std::string("SPECULAR_BLINN ").append(key.rules.blinn ? "true" : "false"));
     d.push_back(std::string("SPECULAR_GUARD ").append(key.rules.specularGuard ? "true" : "false"));
+    d.push_back("MISTAKE " + std::to_string(static_cast<int>(key.rules.mistake)));
+    d.push_back("TERM_VIEW " + std::to_string(static_cast<int>(key.view)));
     d.push_back("LIGHT_COUNT " + std::to_string(key.lightCount));
     d.push_back("LIGHT_KINDS " +
                 listOf(key, [](LightShape l) { return std::to_string(static_cast<int>(l.kind)); }));

@@ -36,7 +36,8 @@ struct PipelineKey {
     Evaluate evaluate = Evaluate::Fragment;
     NormalSource normals = NormalSource::Interpolated;
     LightingSpace space = LightingSpace::World;
-    ShadingRules rules;
+    ShadingRules rules;  // with the mistake, if any
+    TermView view = TermView::Lit;
     std::uint8_t lightCount = 1;
     std::array<LightShape, kMaxLights> lights{};  // the first lightCount are used
     std::optional<TermOutput> term;

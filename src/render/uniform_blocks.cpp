@@ -16,6 +16,7 @@ FrameBlock frameBlock(const LightingFrame& f) {
     FrameBlock b{};
     b.view = f.view;
     b.projection = f.projection;
+    b.normalToWorld = toStd140(f.normalToWorld);
     b.viewPos = f.viewPos;
     b.lightCount = static_cast<std::int32_t>(f.lights.size());
     for (std::size_t i = 0; i < f.lights.size() && i < kMaxLights; ++i) {

@@ -56,13 +56,15 @@ static_assert(kMaxLights == static_cast<int>(phonglab::kMaxLights));
 struct FrameBlock {
     glm::mat4 view;
     glm::mat4 projection;
+    Mat3 normalToWorld;
     glm::vec3 viewPos;
     std::int32_t lightCount;
     LightSource lights[kMaxLights];
 };
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64);
-static_assert(offsetof(FrameBlock, viewPos) == 128 && offsetof(FrameBlock, lightCount) == 140);
-static_assert(offsetof(FrameBlock, lights) == 144 && sizeof(FrameBlock) == 784);
+static_assert(offsetof(FrameBlock, normalToWorld) == 128 && offsetof(FrameBlock, viewPos) == 176);
+static_assert(offsetof(FrameBlock, lightCount) == 188 && offsetof(FrameBlock, lights) == 192);
+static_assert(sizeof(FrameBlock) == 832);
 
 struct ObjectBlock {
     glm::mat4 model;

@@ -34,7 +34,10 @@ struct LightCubeFrame {
 struct LightingFrame {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
-    glm::vec3 viewPos{0.0f};  // in lighting space: the camera (world) or the origin (view)
+    glm::vec3 viewPos{0.0f};        // in lighting space: the camera (world) or the origin (view)
+    glm::mat3 normalToWorld{1.0f};  // a lighting-space normal to world space (normals view)
+    // The space the surfaces are lit in: the scene's, except under mixed-spaces (always view).
+    LightingSpace surfaceSpace = LightingSpace::World;
     ShadingRules rules;
     std::vector<LightSource> lights;  // in lighting space
     std::vector<ObjectFrame> objects;

@@ -50,7 +50,7 @@ using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef
                               std::optional<double>*, int*>;
 
 // How the lab's panel shows a parameter.
-enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Checkbox };
+enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Combo, Checkbox };
 
 struct ParamSpec {
     std::string_view key;   // the JSON key; also the key in `--light kind:key=value`

@@ -74,6 +74,12 @@ ParamSpec choice(std::string_view key, std::string_view flag,
     return s;
 }
 
+// A choice with too many names for radio buttons.
+ParamSpec combo(ParamSpec s) {
+    s.widget = Widget::Combo;
+    return s;
+}
+
 ParamSpec openLow(ParamSpec s) {
     s.openLow = true;
     return s;
@@ -137,6 +143,15 @@ std::span<const Param<Scene>> sceneParams() {
               "off transforms normals by mat3(model), the mistake the chapter warns about",
               Widget::Checkbox),
          [](Scene& s) -> ValueRef { return &s.shading.normalMatrix; }, "shading"},
+        {combo(choice("view", "--view", kTermViewNames,
+                      "what the image shows: the lit colour, one term (ambient, diffuse, "
+                      "specular), light 0's N.L or specular base, the world normals, or where "
+                      "the colour clips (magenta)")),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.view); }, "shading"},
+        {combo(choice("mistake", "--mistake", kMistakeNames,
+                      "one of the chapter's classic mistakes, made on purpose (none: the "
+                      "chapter's equations)")),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.mistake); }, "shading"},
     };
     return table;
 }
@@ -205,7 +220,7 @@ std::span<const Param<Object>> objectParams() {
               Widget::Drag),
          [](Object& o) -> ValueRef { return &o.translate; }},
         {rotation(spec("rotate", "", ValueType::Rotation, -kMaxCoordinate, kMaxCoordinate,
-                       "rotation: degrees about an axis", Widget::Drag)),
+                       "rotation: degrees about an axis", Widget::Drag, -180.0f, 180.0f)),
          [](Object& o) -> ValueRef { return &o.rotate; }},
         {spec("scale", "", ValueType::Vec3, kMinScale, kMaxScale, "scale", Widget::Drag),
          [](Object& o) -> ValueRef { return &o.scale; }},

@@ -1,0 +1,41 @@
+// The classic mistakes of the Basic Lighting chapter, each a variant of the equations that the
+// GLSL (a define) and the CPU reference both make, so that the wrong image is exactly predicted.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+namespace phonglab {
+
+enum class Mistake {
+    None = 0,
+    NoNormalMatrix,  // normals through mat3(model)
+    ReversedLight,   // L = normalize(FragPos - lightPos); a directional light's direction unnegated
+    MixedSpaces,     // FragPos and the normal in view space, lightPos and viewPos in world space
+    NoClamp,         // N.L without max(., 0) in the diffuse term
+    Unnormalized,    // N and L used as they are, without normalize() (V stays normalized)
+    ReflectSign,     // reflect(L, N) instead of reflect(-L, N)
+    ViewReversed,    // V = normalize(FragPos - viewPos)
+    ViewPosOrigin,   // viewPos never set: (0, 0, 0) in the lighting space
+};
+
+struct MistakeInfo {
+    std::string_view name;
+    std::string_view meaning;
+};
+inline constexpr std::array<MistakeInfo, 9> kMistakes = {{
+    {"none", "the chapter's equations"},
+    {"no-normal-matrix", "normals through mat3(model): wrong under non-uniform scale"},
+    {"reversed-light", "L = normalize(FragPos - lightPos): lit from behind"},
+    {"mixed-spaces", "FragPos and the normal in view space, lightPos and viewPos in world space"},
+    {"no-clamp", "N.L without max(., 0): the far side darkens below the ambient"},
+    {"unnormalized", "N and L not normalized: brightness depends on distance and interpolation"},
+    {"reflect-sign", "reflect(L, N) instead of reflect(-L, N): the highlight moves away"},
+    {"view-reversed", "V = normalize(FragPos - viewPos): the highlight faces the wrong way"},
+    {"view-pos-origin", "viewPos left at (0, 0, 0): the highlight is seen from the origin"},
+}};
+inline constexpr std::array<std::string_view, 9> kMistakeNames = {
+    kMistakes[0].name, kMistakes[1].name, kMistakes[2].name, kMistakes[3].name, kMistakes[4].name,
+    kMistakes[5].name, kMistakes[6].name, kMistakes[7].name, kMistakes[8].name};
+
+}  // namespace phonglab

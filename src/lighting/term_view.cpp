@@ -1,0 +1,51 @@
+// Term views on the CPU, mirrored name for name by shaders/lighting.glsl.
+#include "lighting/term_view.h"
+
+#include <algorithm>
+
+#include <glm/matrix.hpp>
+
+namespace phonglab {
+
+void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightColor, bool first,
+                   const ShadingRules& rules) {
+    sums.ambient += t.ambient;
+    sums.diffuse += t.diffuse;
+    sums.specular += t.specular;
+    sums.lit += lightContribution(t, lightColor);
+    if (first) {
+        sums.nDotL0 = t.NdotL;
+        sums.specBase0 = rules.blinn ? t.NdotH : t.RdotV;
+        sums.N = t.N;
+    }
+}
+
+glm::vec3 clipView(const glm::vec3& lit) {
+    const bool clips = lit.x > 1.0f || lit.y > 1.0f || lit.z > 1.0f;
+    return clips ? glm::vec3(1.0f, 0.0f, 1.0f) : lit;
+}
+
+glm::vec3 viewColor(TermView view, const ViewSums& sums, const glm::vec3& materialColor,
+                    const glm::mat3& normalToWorld) {
+    switch (view) {
+        case TermView::Lit:
+            return sums.lit * materialColor;
+        case TermView::Ambient:
+            return sums.ambient * materialColor;
+        case TermView::Diffuse:
+            return sums.diffuse * materialColor;
+        case TermView::Specular:
+            return sums.specular * materialColor;
+        case TermView::NDotL:
+            return glm::vec3(std::max(sums.nDotL0, 0.0f));
+        case TermView::SpecBase:
+            return glm::vec3(std::max(sums.specBase0, 0.0f));
+        case TermView::Normals:
+            return normalToWorld * sums.N * 0.5f + 0.5f;
+        case TermView::Clip:
+            return clipView(sums.lit * materialColor);
+    }
+    return {};
+}
+
+}  // namespace phonglab

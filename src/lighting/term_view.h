@@ -1,0 +1,59 @@
+// Term views: what an image shows instead of the lit colour (one term, a dot product, the
+// normals, or where the colour clips), computed the same way in C++ and in shaders/lighting.glsl.
+#pragma once
+
+#include <array>
+#include <span>
+#include <string_view>
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "lighting/light_terms.h"
+
+namespace phonglab {
+
+enum class TermView { Lit = 0, Ambient, Diffuse, Specular, NDotL, SpecBase, Normals, Clip };
+
+struct TermViewInfo {
+    std::string_view name;
+    std::string_view meaning;
+};
+inline constexpr std::array<TermViewInfo, 8> kTermViews = {{
+    {"lit", "the lit colour"},
+    {"ambient", "the ambient contributions alone, times the material colour"},
+    {"diffuse", "the diffuse contributions alone, times the material colour"},
+    {"specular", "the specular contributions alone, times the material colour"},
+    {"n-dot-l", "grey max(N.L, 0) of light 0, before any strength"},
+    {"spec-base", "grey max(R.V, 0) (phong) or max(N.H, 0) (blinn) of light 0, before the power"},
+    {"normals", "the unit normal in world space as N * 0.5 + 0.5"},
+    {"clip", "the lit colour, magenta where it exceeds 1 in any channel"},
+}};
+inline constexpr std::array<std::string_view, 8> kTermViewNames = {
+    kTermViews[0].name, kTermViews[1].name, kTermViews[2].name, kTermViews[3].name,
+    kTermViews[4].name, kTermViews[5].name, kTermViews[6].name, kTermViews[7].name};
+
+// What the lights did at one point, summed, plus light 0's scalars: a view is made from these.
+struct ViewSums {
+    glm::vec3 ambient{0.0f};  // the lights' ambient contributions (attenuation and colour in)
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+    glm::vec3 lit{0.0f};     // the sum of the lights' contributions, as the lit colour sums it
+    float nDotL0 = 0.0f;     // light 0's N.L
+    float specBase0 = 0.0f;  // light 0's R.V or N.H
+    glm::vec3 N{0.0f};       // the unit normal, in the lighting space
+};
+
+// Adds one light's terms (light 0 first) to the sums.
+void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightColor, bool first,
+                   const ShadingRules& rules);
+
+// The lit colour, or magenta (1, 0, 1) where it exceeds 1 in any channel.
+glm::vec3 clipView(const glm::vec3& lit);
+
+// The view's colour before the framebuffer clamps it. `normalToWorld` takes a lighting-space
+// normal to world space (the identity in world space).
+glm::vec3 viewColor(TermView view, const ViewSums& sums, const glm::vec3& materialColor,
+                    const glm::mat3& normalToWorld);
+
+}  // namespace phonglab
