@@ -10,7 +10,7 @@
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 22> table = {{
+    static constexpr std::array<KeyBinding, 24> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -23,6 +23,8 @@ std::span<const KeyBinding> keyBindings() {
         {"V", "lighting space: world / view"},
         {"N", "use the normal matrix on / off"},
         {"G", "specular guard on / off"},
+        {"T", "term view: lit, ambient, diffuse, specular, N.L, spec base, normals, clip"},
+        {"X", "next classic mistake (none, no-normal-matrix, reversed-light, ...)"},
         {"L", "show / hide the light cubes"},
         {"P", "light animation: play / pause"},
         {"R", "reset to the chapter's defaults"},
@@ -51,6 +53,11 @@ namespace {
 void shorthand(LabState& s, int index) {
     applyShorthand(s.scene.shading, kShadingShorthands[static_cast<std::size_t>(index)]);
 }
+// The next of an enum's values, after the last the first.
+template <typename Enum, std::size_t N>
+Enum next(Enum e, const std::array<std::string_view, N>&) {
+    return static_cast<Enum>((static_cast<std::size_t>(e) + 1) % N);
+}
 }  // namespace
 
 bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
@@ -70,6 +77,12 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
         case GLFW_KEY_V:
             sh.space =
                 sh.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
+            return true;
+        case GLFW_KEY_T:
+            sh.view = next(sh.view, kTermViewNames);
+            return true;
+        case GLFW_KEY_X:
+            sh.mistake = next(sh.mistake, kMistakeNames);
             return true;
         case GLFW_KEY_N:
             sh.normalMatrix = !sh.normalMatrix;

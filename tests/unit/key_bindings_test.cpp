@@ -57,6 +57,19 @@ TEST(KeyBindings, TogglesAndRequests) {
     EXPECT_FALSE(applyKeyPress(GLFW_KEY_Q, s, r));
 }
 
+TEST(KeyBindings, TAndXStepThroughTheViewsAndTheMistakesAndComeBack) {
+    LabState s;
+    LabRequests r;
+    applyKeyPress(GLFW_KEY_T, s, r);
+    EXPECT_EQ(s.scene.shading.view, TermView::Ambient);
+    for (std::size_t i = 1; i < kTermViews.size(); ++i) applyKeyPress(GLFW_KEY_T, s, r);
+    EXPECT_EQ(s.scene.shading.view, TermView::Lit);
+    applyKeyPress(GLFW_KEY_X, s, r);
+    EXPECT_EQ(s.scene.shading.mistake, Mistake::NoNormalMatrix);
+    for (std::size_t i = 1; i < kMistakes.size(); ++i) applyKeyPress(GLFW_KEY_X, s, r);
+    EXPECT_EQ(s.scene.shading.mistake, Mistake::None);
+}
+
 TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
     LabState s;
     s.scene.width = 1234;
@@ -74,8 +87,8 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
 TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
     std::string all;
     for (const KeyBinding& k : keyBindings()) all += std::string(k.keys) + "|";
-    for (const char* key : {"1 2 3 4", "V", "N", "G", "L", "P", "C", "R", "Tab", "F1", "F12", "M",
-                            "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
+    for (const char* key : {"1 2 3 4", "V", "T", "X", "N", "G", "L", "P", "C", "R", "Tab", "F1",
+                            "F12", "M", "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
         EXPECT_NE(all.find(std::string(key) + "|"), std::string::npos) << key;
     }
 }
