@@ -24,6 +24,7 @@ add_library(phonglab_core STATIC
   image/atomic_file.cpp
   image/png_io.cpp
   image/image_compare.cpp
+  image/heat_map.cpp
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
@@ -61,7 +62,9 @@ target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfi
 add_library(phonglab_cli STATIC
   cli/scene_flags.cpp
   cli/suggest.cpp
+  cli/output_file.cpp
   cli/render_command.cpp
+  cli/compare_command.cpp
   cli/bench_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
 

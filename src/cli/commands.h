@@ -11,6 +11,7 @@ namespace phonglab {
 using CommandRunner = std::function<int()>;
 CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addBenchCommand(CLI::App& app);
+CommandRunner addCompareCommand(CLI::App& app);
 // The lab is also what main runs when no subcommand is given.
 CommandRunner addLabCommand(CLI::App& app);
 

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
 
     const CommandRunner render = addRenderCommand(app);
     const CommandRunner bench = addBenchCommand(app);
+    const CommandRunner compare = addCompareCommand(app);
 #ifdef PHONGLAB_HAVE_LAB
     const CommandRunner lab = addLabCommand(app);
 #endif
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
         parsed = true;
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("bench")) return bench();
+        if (app.got_subcommand("compare")) return compare();
 #ifdef PHONGLAB_HAVE_LAB
         return lab();
 #else

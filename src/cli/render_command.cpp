@@ -6,13 +6,16 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "cli/scene_flags.h"
 #include "gl/gl_error.h"
 #include "image/atomic_file.h"
+#include "image/heat_map.h"
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "platform/headless_context.h"
 #include "render/render_image.h"
+#include "scene/scene_schema.h"
 #include "scene/usage_error.h"
 
 namespace phonglab {
@@ -20,69 +23,54 @@ namespace phonglab {
 namespace {
 struct RenderArgs {
     std::string output;
-    std::string saveScene;  // --save-scene, empty when not given
+    std::string saveScene;       // --save-scene, empty when not given
+    std::string compareMistake;  // --compare-mistake, empty when not given
     SceneArgs scene;
 };
 
-bool endsWithPng(const std::string& name) {
-    if (name.size() < 5) return false;
-    std::string ext = name.substr(name.size() - 4);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext == ".png";
+// The scene with the mistake called `name`, from the schema's own row (its names and message).
+Scene withMistake(Scene scene, const std::string& name) {
+    for (const Param<Scene>& p : sceneParams()) {
+        if (p.spec.key != "mistake") continue;
+        if (!setFromText(p.spec, p.bind(scene), name) || name == "none") {
+            throw UsageError("--compare-mistake", name,
+                             "one of the mistakes (" + acceptedText(p.spec) + ", except none)");
+        }
+        return scene;
+    }
+    throw std::logic_error("the schema has no mistake row");
+}
+
+// Right | mistake | their difference amplified, one row: the mistake and what it changes.
+Image mistakeComparison(SceneRenderer& renderer, const Scene& scene, const std::string& name) {
+    Scene right = scene;
+    right.shading.mistake = Mistake::None;
+    const Image a = renderImage(renderer, right);
+    const Image b = renderImage(renderer, withMistake(right, name));
+    constexpr double kAmplify = 2.0;  // small differences blue, large ones red to white
+    const Image images[] = {a, b, heatMap(a, b, kAmplify)};
+    return sideBySide(images, 4, {255, 255, 255, 255});
 }
 
 int runRender(const RenderArgs& args) {
-    if (!endsWithPng(args.output)) {
-        throw UsageError("-o", args.output, "a file name ending in .png");
-    }
-    if (const std::string why = whyOutputFolderUnusable(args.output); !why.empty()) {
-        throw UsageError("-o", args.output, "a file in an existing, writable folder (" + why + ")");
-    }
-    if (!args.saveScene.empty()) {
-        const std::string& s = args.saveScene;
-        if (s.size() < 6 || s.substr(s.size() - 5) != ".json") {
-            throw UsageError("--save-scene", s, "a file name ending in .json");
-        }
-        if (const std::string why = whyOutputFolderUnusable(s); !why.empty()) {
-            throw UsageError("--save-scene", s,
-                             "a file in an existing, writable folder (" + why + ")");
-        }
-    }
+    // Both files are checked before any GL work, and the PNG exists as a hidden temporary: a bad
+    // name or folder is a usage error, and a failure leaves neither file.
+    OutputFile output("-o", args.output, ".png");
+    if (!args.saveScene.empty()) checkOutputPath("--save-scene", args.saveScene, ".json");
     const Scene scene = buildScene(args.scene);
-    // The output file exists (as a hidden temporary) before any GL work, so a folder where no
-    // file can be made is a usage error, not a failure after rendering.
-    std::unique_ptr<AtomicFileWriter> output;
-    try {
-        output = std::make_unique<AtomicFileWriter>(args.output);
-    } catch (const FileCreateError& e) {
-        // A folder the user cannot write to is a bad -o; a full disk or too many open files is
-        // a failure at run time.
-        switch (e.code) {
-            case EACCES:
-            case EPERM:
-            case EROFS:
-            case ENOENT:
-            case ENOTDIR:
-            case ENAMETOOLONG:
-            case EISDIR:
-                throw UsageError("-o", args.output,
-                                 std::string("a file in a writable folder (") + e.what() + ")");
-            default:
-                throw;
-        }
-    }
 
     HeadlessContext context;
     SceneRenderer renderer;
-    const Image img = renderImage(renderer, scene);
-    output->write(encodePng(img));
+    const Image img = args.compareMistake.empty()
+                          ? renderImage(renderer, scene)
+                          : mistakeComparison(renderer, scene, args.compareMistake);
+    output.write(encodePng(img));
     // The scene file is written before the PNG is committed: a failure leaves neither.
     if (!args.saveScene.empty()) saveSceneFile(args.saveScene, scene);
-    output->commit();
+    output.commit();
     std::cout << "phonglab: wrote "
               << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
-              << scene.width << "x" << scene.height << ", " << describe(scene.shading) << "; "
+              << img.width() << "x" << img.height() << ", " << describe(scene.shading) << "; "
               << gl::rendererString() << ", " << context.platformName() << ")\n";
     return 0;
 }
@@ -98,6 +86,10 @@ CommandRunner addRenderCommand(CLI::App& app) {
     cmd->add_option("--save-scene", args->saveScene,
                     "also write the complete scene (every value, defaults included) to this file")
         ->type_name("FILE.json");
+    cmd->add_option("--compare-mistake", args->compareMistake,
+                    "write the right image, the image with this mistake (see --mistake) and "
+                    "their difference amplified, side by side")
+        ->type_name("NAME");
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

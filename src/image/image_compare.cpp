@@ -34,6 +34,7 @@ ImageDifference compareImages(const Image& a, const Image& b, const std::vector<
             const int diff[3] = {std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)};
             for (int c = 0; c < 3; ++c) {
                 sum[c] += diff[c];
+                d.channelMax[c] = std::max(d.channelMax[c], diff[c]);
                 if (diff[c] > d.maxDiff) {
                     d.maxDiff = diff[c];
                     d.worstX = x;
@@ -47,6 +48,22 @@ ImageDifference compareImages(const Image& a, const Image& b, const std::vector<
         d.meanDiff[c] = d.pixels > 0 ? sum[c] / static_cast<double>(d.pixels) : 0.0;
     }
     return d;
+}
+
+std::size_t pixelsOver(const Image& a, const Image& b, int threshold,
+                       const std::vector<bool>& mask) {
+    requireSameSize(a, b, mask);
+    std::size_t n = 0;
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) {
+            if (!mask.empty() && !mask[static_cast<std::size_t>(y) * a.width() + x]) continue;
+            const Rgba8 p = a.at(x, y);
+            const Rgba8 q = b.at(x, y);
+            const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            if (d > threshold) ++n;
+        }
+    }
+    return n;
 }
 
 Image differenceImage(const Image& a, const Image& b, const std::vector<bool>& mask, int gain) {

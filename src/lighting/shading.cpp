@@ -28,7 +28,13 @@ std::string describe(const Shading& s) {
                   : std::string(kEvaluateNames[static_cast<std::size_t>(s.evaluate)]) + "+" +
                         std::string(kSpecularModelNames[static_cast<std::size_t>(s.specular)]) +
                         "+" + std::string(kNormalSourceNames[static_cast<std::size_t>(s.normals)]);
-    return name + ", " + std::string(kLightingSpaceNames[static_cast<std::size_t>(s.space)]) +
-           " space";
+    name += ", " + std::string(kLightingSpaceNames[static_cast<std::size_t>(s.space)]) + " space";
+    if (s.view != TermView::Lit) {
+        name += ", view " + std::string(kTermViewNames[static_cast<std::size_t>(s.view)]);
+    }
+    if (s.mistake != Mistake::None) {
+        name += ", mistake " + std::string(kMistakeNames[static_cast<std::size_t>(s.mistake)]);
+    }
+    return name;
 }
 }  // namespace phonglab
