@@ -3,7 +3,7 @@
 
 const int MAX_LIGHTS = 8;
 
-// What is the same for every object of a frame (std140: 832 bytes).
+// What is the same for every object of a frame (std140: 848 bytes).
 layout(std140) uniform FrameBlock {
     mat4 view;
     mat4 projection;
@@ -11,6 +11,7 @@ layout(std140) uniform FrameBlock {
     vec3 viewPos;  // in the lighting space
     int lightCount;
     LightSource lights[MAX_LIGHTS];
+    int ledgerPage;  // the pixel ledger's pass: 0 what all lights share, 1 + i light i
 } frame;
 
 // One object (std140: 144 bytes). The light cube uses it too, with its colour as the material's.

@@ -1,6 +1,6 @@
 #version 330 core
 // The lit object's fragment stage: the chapter's default.frag, summed over the lights.
-// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE; TERM_OUTPUT and TERM_LIGHT write one
+// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
 // term of one light instead of the colour (a float target's test and debug view).
 #include "lighting.glsl"
 #include "blocks.glsl"
@@ -11,10 +11,51 @@ in VertexData {
     vec3 lightingColor;
 } fsIn;
 
+#if defined(LEDGER)
+// The pixel ledger: every figure of one pass, unclamped, in eight float attachments.
+layout(location = 0) out vec4 ledger0;
+layout(location = 1) out vec4 ledger1;
+layout(location = 2) out vec4 ledger2;
+layout(location = 3) out vec4 ledger3;
+layout(location = 4) out vec4 ledger4;
+layout(location = 5) out vec4 ledger5;
+layout(location = 6) out vec4 ledger6;
+layout(location = 7) out vec4 ledger7;
+#else
 out vec4 FragColor;
+#endif
 
 void main() {
-#if defined(TERM_OUTPUT)
+#if defined(LEDGER)
+    // The figures src/render/gpu_ledger.cpp reads back, in its order.
+    vec3 color = object.material.color;
+    if (frame.ledgerPage == 0) {
+        ViewSums sums = lightsViewSums(fsIn.fragPos, fsIn.normal);
+        LightTerms t = lightTerms(lightAt(0), object.material, fsIn.fragPos, fsIn.normal,
+                                  frame.viewPos, shadingRules());
+        ledger0 = vec4(fsIn.fragPos, 1.0);
+        ledger1 = vec4(fsIn.normal, 0.0);
+        ledger2 = vec4(t.N, 0.0);
+        ledger3 = vec4(t.V, 0.0);
+        ledger4 = vec4(sums.lit * color, 0.0);
+        ledger5 = vec4(0.0);
+        ledger6 = vec4(0.0);
+        ledger7 = vec4(0.0);
+    } else {
+        int i = frame.ledgerPage - 1;
+        LightSource light = lightAt(i);
+        LightTerms t = lightTerms(light, object.material, fsIn.fragPos, fsIn.normal,
+                                  frame.viewPos, shadingRules());
+        ledger0 = vec4(t.L, 0.0);
+        ledger1 = vec4(t.R, 0.0);
+        ledger2 = vec4(t.H, 0.0);
+        ledger3 = vec4(t.distance, t.attenuation, t.spotIntensity, t.NdotL);
+        ledger4 = vec4(t.RdotV, t.NdotH, 0.0, 0.0);
+        ledger5 = vec4(t.ambient * color, 0.0);
+        ledger6 = vec4(t.diffuse * color, 0.0);
+        ledger7 = vec4(t.specular * color, 0.0);
+    }
+#elif defined(TERM_OUTPUT)
     LightSource light = lightAt(TERM_LIGHT);
     LightTerms t = lightTerms(light, object.material, fsIn.fragPos, fsIn.normal, frame.viewPos,
                               shadingRules());

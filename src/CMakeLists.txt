@@ -15,6 +15,7 @@ add_library(phonglab_core STATIC
   scene/scene_flags.cpp
   scene/scene_json.cpp
   reference/reference_renderer.cpp
+  reference/pixel_ledger.cpp
   io/scene_file.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
@@ -54,6 +55,7 @@ add_library(phonglab_gl STATIC
   render/pipeline_key.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
+  render/gpu_ledger.cpp
   ${PHONGLAB_EMBEDDED})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL
                                   PRIVATE phonglab_warnings)
@@ -65,6 +67,7 @@ add_library(phonglab_cli STATIC
   cli/output_file.cpp
   cli/render_command.cpp
   cli/compare_command.cpp
+  cli/explain_command.cpp
   cli/bench_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
 

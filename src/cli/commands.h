@@ -12,6 +12,7 @@ using CommandRunner = std::function<int()>;
 CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addBenchCommand(CLI::App& app);
 CommandRunner addCompareCommand(CLI::App& app);
+CommandRunner addExplainCommand(CLI::App& app);
 // The lab is also what main runs when no subcommand is given.
 CommandRunner addLabCommand(CLI::App& app);
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     const CommandRunner render = addRenderCommand(app);
     const CommandRunner bench = addBenchCommand(app);
     const CommandRunner compare = addCompareCommand(app);
+    const CommandRunner explain = addExplainCommand(app);
 #ifdef PHONGLAB_HAVE_LAB
     const CommandRunner lab = addLabCommand(app);
 #endif
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("render")) return render();
         if (app.got_subcommand("bench")) return bench();
         if (app.got_subcommand("compare")) return compare();
+        if (app.got_subcommand("explain")) return explain();
 #ifdef PHONGLAB_HAVE_LAB
         return lab();
 #else

@@ -249,6 +249,11 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const float w2 = static_cast<float>(best->b2);
     const float w0 = 1.0f - w1 - w2;
     auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
+    out.barycentric = {w0, w1, w2};
+    for (int k = 0; k < 3; ++k) {
+        out.corners[k] = tri.lighting[k];
+        out.cornerLight[k] = tri.vertexLight[k];
+    }
     out.fragPos = lerp3(tri.lighting);
     out.normal = scene_.shading.normals == NormalSource::Face ? tri.faceNormal : lerp3(tri.normal);
     const Material& m = tri.object->material;

@@ -34,6 +34,11 @@ struct ReferenceHit {
     // views, the view's colour under the others).
     glm::vec3 vertexLight{0.0f};
     glm::vec3 color{0.0f};  // the unclamped colour the view shows
+    // The triangle hit: its corners in lighting space, what each passes on under vertex
+    // evaluation (vertexLight's values), and the hit's barycentric weights (summing to 1).
+    glm::vec3 corners[3] = {};
+    glm::vec3 cornerLight[3] = {};
+    glm::vec3 barycentric{0.0f};
 };
 
 // The triangles each mesh kind is drawn with.

@@ -8,20 +8,28 @@
 
 namespace phonglab {
 
-OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format)
+OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format, int colors)
     : width_(width),
       height_(height),
       framebuffer_(gl::makeFramebuffer()),
-      color_(gl::makeRenderbuffer()),
       depth_(gl::makeRenderbuffer()) {
-    glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, format == TargetFormat::Rgba32F ? GL_RGBA32F : GL_RGBA8,
-                          width, height);
+    if (colors < 1 || colors > 8) throw gl::GlError("a framebuffer has 1 to 8 colour attachments");
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    std::vector<GLenum> drawBuffers;
+    for (int i = 0; i < colors; ++i) {
+        colors_.push_back(gl::makeRenderbuffer());
+        glBindRenderbuffer(GL_RENDERBUFFER, colors_.back().id());
+        glRenderbufferStorage(GL_RENDERBUFFER,
+                              format == TargetFormat::Rgba32F ? GL_RGBA32F : GL_RGBA8, width,
+                              height);
+        const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, colors_.back().id());
+        drawBuffers.push_back(attachment);
+    }
+    glDrawBuffers(colors, drawBuffers.data());
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -56,6 +64,16 @@ std::vector<float> OffscreenTarget::readbackFloats() const {
                          out.begin() + static_cast<std::ptrdiff_t>((y + 1) * row),
                          out.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row));
     }
+    return out;
+}
+
+glm::vec4 OffscreenTarget::pixelFloats(int attachment, int x, int y) const {
+    glm::vec4 out(0.0f);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glReadBuffer(GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(attachment));
+    glReadPixels(x, height_ - 1 - y, 1, 1, GL_RGBA, GL_FLOAT, &out.x);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    gl::checkGlError("reading a float pixel back");
     return out;
 }
 

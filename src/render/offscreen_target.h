@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "gl/gl_object.h"
 #include "image/image.h"
 
@@ -14,8 +16,10 @@ enum class TargetFormat { Rgba8, Rgba32F };
 
 class OffscreenTarget {
   public:
-    // Throws gl::GlError if the driver cannot make the framebuffer complete.
-    OffscreenTarget(int width, int height, TargetFormat format = TargetFormat::Rgba8);
+    // Throws gl::GlError if the driver cannot make the framebuffer complete. `colors` colour
+    // attachments (1 to 8), all of `format`, drawn to by fragment outputs 0, 1, ...
+    OffscreenTarget(int width, int height, TargetFormat format = TargetFormat::Rgba8,
+                    int colors = 1);
 
     void bind() const;
     int width() const { return width_; }
@@ -27,12 +31,14 @@ class OffscreenTarget {
     void readbackInto(Image& img) const;
     // An Rgba32F target's pixels: 4 floats each, rows top first.
     std::vector<float> readbackFloats() const;
+    // One pixel of a float attachment (x right, y down from the top-left pixel).
+    glm::vec4 pixelFloats(int attachment, int x, int y) const;
 
   private:
     int width_;
     int height_;
     gl::FramebufferName framebuffer_;
-    gl::RenderbufferName color_;
+    std::vector<gl::RenderbufferName> colors_;
     // Depth only: on llvmpipe a depth buffer with stencil bits whose stencil is never cleared
     // makes every clear slow, and nothing here uses a stencil.
     gl::RenderbufferName depth_;

@@ -41,6 +41,7 @@ struct PipelineKey {
     std::uint8_t lightCount = 1;
     std::array<LightShape, kMaxLights> lights{};  // the first lightCount are used
     std::optional<TermOutput> term;
+    bool ledger = false;  // the pixel ledger's figures instead of the colour
     friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
 };
 

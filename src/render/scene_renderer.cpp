@@ -125,8 +125,12 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
     glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    frameBlock_.upload(std140::frameBlock(f));
-    gl::ShaderProgram& object = objectProgram(pipelineKey(scene.shading, f, options_.termOutput));
+    std140::FrameBlock block = std140::frameBlock(f);
+    block.ledgerPage = options_.ledgerPage;
+    frameBlock_.upload(block);
+    PipelineKey key = pipelineKey(scene.shading, f, options_.termOutput);
+    key.ledger = options_.ledger;
+    gl::ShaderProgram& object = objectProgram(key);
     object.use();
     glBindVertexArray(objectVao_.id());
     for (const ObjectFrame& o : f.objects) {

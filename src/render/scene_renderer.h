@@ -23,6 +23,9 @@ struct RendererOptions {
     bool useSeedWinding = false;
     bool wireframe = false;
     std::optional<TermOutput> termOutput;
+    // The pixel ledger: eight float outputs of pass `ledgerPage` (see object.frag).
+    bool ledger = false;
+    int ledgerPage = 0;
 };
 
 // Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.

@@ -60,11 +60,13 @@ struct FrameBlock {
     glm::vec3 viewPos;
     std::int32_t lightCount;
     LightSource lights[kMaxLights];
+    std::int32_t ledgerPage;
+    std::int32_t pad1[3];
 };
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64);
 static_assert(offsetof(FrameBlock, normalToWorld) == 128 && offsetof(FrameBlock, viewPos) == 176);
 static_assert(offsetof(FrameBlock, lightCount) == 188 && offsetof(FrameBlock, lights) == 192);
-static_assert(sizeof(FrameBlock) == 832);
+static_assert(offsetof(FrameBlock, ledgerPage) == 832 && sizeof(FrameBlock) == 848);
 
 struct ObjectBlock {
     glm::mat4 model;

@@ -58,7 +58,9 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
                           RendererOptions{.cullBackFaces = false,
                                           .useSeedWinding = true,
                                           .wireframe = false,
-                                          .termOutput = std::nullopt});
+                                          .termOutput = std::nullopt,
+                                          .ledger = false,
+                                          .ledgerPage = 0});
     const Image b = renderImage(chapter, scene);
     const ImageDifference d = compareImages(a, b);
     if (d.maxDiff > 1) {
@@ -91,7 +93,9 @@ TEST_F(Renderer, CullingTheChaptersCubeAsItIsWouldLoseThreeFaces) {
                          RendererOptions{.cullBackFaces = true,
                                          .useSeedWinding = true,
                                          .wireframe = false,
-                                         .termOutput = std::nullopt});
+                                         .termOutput = std::nullopt,
+                                         .ledger = false,
+                                         .ledgerPage = 0});
     EXPECT_GT(compareImages(renderImage(good, scene), renderImage(broken, scene)).maxDiff, 50);
 }
 
@@ -104,7 +108,9 @@ TEST_F(Renderer, FlatNormalsNeedTheRewoundCube) {
                           RendererOptions{.cullBackFaces = false,
                                           .useSeedWinding = true,
                                           .wireframe = false,
-                                          .termOutput = std::nullopt});
+                                          .termOutput = std::nullopt,
+                                          .ledger = false,
+                                          .ledgerPage = 0});
     EXPECT_GT(compareImages(renderImage(rewound, scene), renderImage(chapter, scene)).maxDiff, 50);
     scene.shading.space = LightingSpace::View;
     const Image view = renderImage(rewound, scene);

@@ -1,0 +1,241 @@
+// `phonglab explain --pixel X,Y`: every figure of the lighting at one pixel, from the GL shader
+// and from the CPU reference side by side, with the largest difference.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/scene_flags.h"
+#include "platform/headless_context.h"
+#include "render/gpu_ledger.h"
+#include "render/render_image.h"
+#include "scene/usage_error.h"
+#include "scene/value_parsing.h"
+
+namespace phonglab {
+
+namespace {
+using Json = nlohmann::ordered_json;
+
+struct ExplainArgs {
+    std::string pixel;
+    bool json = false;
+    SceneArgs scene;
+};
+
+Json vec(const glm::vec3& v) {
+    return Json::array({v.x, v.y, v.z});
+}
+
+Rgba8 toRgb8(const glm::vec3& c) {
+    auto u = [](float v) {
+        return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+    };
+    return {u(c.x), u(c.y), u(c.z), 255};
+}
+
+// The ledger's figures under the issue's keys; `rgb8` is given, not derived, for the GL side.
+Json ledgerJson(const PixelLedger& l, const Rgba8& rgb8) {
+    Json j;
+    j["position"] = vec(l.position);
+    j["normal_interpolated"] = vec(l.normalInterpolated);
+    j["normal"] = vec(l.normal);
+    Json lights = Json::array();
+    for (const LightLedger& t : l.lights) {
+        lights.push_back({{"to_light", vec(t.toLight)},
+                          {"to_viewer", vec(t.toViewer)},
+                          {"reflected", vec(t.reflected)},
+                          {"halfway", vec(t.halfway)},
+                          {"distance", t.distance},
+                          {"attenuation", t.attenuation},
+                          {"spot", t.spot},
+                          {"n_dot_l", t.nDotL},
+                          {"r_dot_v", t.rDotV},
+                          {"n_dot_h", t.nDotH},
+                          {"ambient", vec(t.ambient)},
+                          {"diffuse", vec(t.diffuse)},
+                          {"specular", vec(t.specular)}});
+    }
+    j["lights"] = lights;
+    j["color_unclamped"] = vec(l.colorUnclamped);
+    j["color"] = vec(glm::clamp(l.colorUnclamped, 0.0f, 1.0f));
+    j["rgb8"] = Json::array({rgb8.r, rgb8.g, rgb8.b});
+    if (l.gouraud) {
+        Json vertices = Json::array();
+        for (int k = 0; k < 3; ++k) {
+            vertices.push_back({{"position", vec(l.gouraud->corners[k])},
+                                {"color", vec(l.gouraud->cornerColors[k])}});
+        }
+        j["vertices"] = vertices;
+        j["barycentric"] = vec(l.gouraud->barycentric);
+        j["fragment_color_unclamped"] = vec(l.fragmentColor);
+        j["gouraud_error"] = vec(l.colorUnclamped - l.fragmentColor);
+    }
+    return j;
+}
+
+// The largest difference of any number in a and b (same shape), relative to max(1, |b|).
+double maxDifference(const Json& a, const Json& b) {
+    if (a.is_number() && b.is_number()) {
+        const double x = a.get<double>();
+        const double y = b.get<double>();
+        return std::abs(x - y) / std::max(1.0, std::abs(y));
+    }
+    double worst = 0.0;
+    if (a.is_array() && b.is_array() && a.size() == b.size()) {
+        for (std::size_t i = 0; i < a.size(); ++i)
+            worst = std::max(worst, maxDifference(a[i], b[i]));
+    } else if (a.is_object() && b.is_object()) {
+        for (const auto& [key, value] : a.items()) {
+            if (b.contains(key)) worst = std::max(worst, maxDifference(value, b[key]));
+        }
+    }
+    return worst;
+}
+
+// One scene's two ledgers at the pixel: {"cpu figures..., "gpu": {...}, "max_difference"}.
+Json explainIn(SceneRenderer& renderer, const Scene& scene, int x, int y, const Rgba8& glPixel) {
+    const PixelLedger cpu = referenceLedger(scene, x, y);
+    Json j = ledgerJson(cpu, toRgb8(cpu.colorUnclamped));
+    const PixelLedger gpu = gpuLedger(renderer, scene, x, y, cpu);
+    j["gpu"] = ledgerJson(gpu, glPixel);
+    // rgb8 is compared exactly below; here the floats.
+    j["max_difference"] = maxDifference(j["gpu"], j);
+    return j;
+}
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+std::string text(const Json& v) {
+    if (v.is_number()) return num(v.get<double>());
+    std::string s = "(";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i].get<double>());
+    return s + ")";
+}
+
+void printRow(const std::string& name, const Json& cpu, const Json& gpu) {
+    std::printf("  %-22s %-38s %s\n", name.c_str(), text(cpu).c_str(), text(gpu).c_str());
+}
+
+void printLedger(const Json& j) {
+    std::printf("  %-22s %-38s %s\n", "", "CPU reference", "GL shader");
+    const Json& g = j["gpu"];
+    for (const char* k : {"position", "normal_interpolated", "normal"}) printRow(k, j[k], g[k]);
+    for (std::size_t i = 0; i < j["lights"].size(); ++i) {
+        std::printf("  light %zu\n", i);
+        for (const auto& [key, value] : j["lights"][i].items()) {
+            printRow("  " + key, value, g["lights"][i][key]);
+        }
+    }
+    if (j.contains("vertices")) {
+        std::printf("  vertex evaluation (Gouraud)\n");
+        for (std::size_t k = 0; k < 3; ++k) {
+            printRow("  vertex " + std::to_string(k), j["vertices"][k]["position"],
+                     g["vertices"][k]["position"]);
+            printRow("    lit colour", j["vertices"][k]["color"], g["vertices"][k]["color"]);
+        }
+        printRow("  barycentric", j["barycentric"], g["barycentric"]);
+        printRow("  per-fragment colour", j["fragment_color_unclamped"],
+                 g["fragment_color_unclamped"]);
+        printRow("  gouraud error", j["gouraud_error"], g["gouraud_error"]);
+    }
+    for (const char* k : {"color_unclamped", "color", "rgb8"}) printRow(k, j[k], g[k]);
+    std::printf("  %-22s %s\n", "max difference", num(j["max_difference"].get<double>()).c_str());
+}
+
+int runExplain(const ExplainArgs& args) {
+    const auto xy = parseFiniteList(args.pixel, 2);
+    const Scene scene = buildScene(args.scene);
+    const std::string accepted = "X,Y: whole numbers, X in 0.." + std::to_string(scene.width - 1) +
+                                 " and Y in 0.." + std::to_string(scene.height - 1) +
+                                 " (from the top-left pixel)";
+    if (!xy || (*xy)[0] != std::floor((*xy)[0]) || (*xy)[1] != std::floor((*xy)[1]) ||
+        (*xy)[0] < 0 || (*xy)[1] < 0 || (*xy)[0] >= scene.width || (*xy)[1] >= scene.height) {
+        throw UsageError("--pixel", args.pixel, accepted);
+    }
+    const int x = static_cast<int>((*xy)[0]);
+    const int y = static_cast<int>((*xy)[1]);
+
+    HeadlessContext context;
+    SceneRenderer renderer;
+    // What `render` writes at this pixel.
+    const Image image = renderImage(renderer, scene);
+    const Rgba8 glPixel = image.at(x, y);
+
+    Json j;
+    j["pixel"] = {x, y};
+    const PixelLedger hit = referenceLedger(scene, x, y);
+    static constexpr const char* kHits[] = {"background", "object", "light"};
+    j["hit"] = kHits[static_cast<int>(hit.hit)];
+    if (hit.hit == SurfaceKind::Object) {
+        j["object"] = hit.index;
+        // Positions and vectors in world space; view space as the shader sees them there.
+        Scene world = scene;
+        if (world.shading.space == LightingSpace::View) world.shading.space = LightingSpace::World;
+        const Json w = explainIn(renderer, world, x, y, glPixel);
+        for (const auto& [key, value] : w.items()) j[key] = value;
+        if (scene.shading.space == LightingSpace::View ||
+            scene.shading.mistake == Mistake::MixedSpaces) {
+            j["view_space"] = explainIn(renderer, scene, x, y, glPixel);
+            j["max_difference"] = std::max(j["max_difference"].get<double>(),
+                                           j["view_space"]["max_difference"].get<double>());
+        }
+    } else {
+        if (hit.hit == SurfaceKind::LightCube) j["light"] = hit.index;
+        j["color"] = vec(glm::clamp(hit.colorUnclamped, 0.0f, 1.0f));
+        j["rgb8"] = Json::array({glPixel.r, glPixel.g, glPixel.b});
+    }
+
+    if (args.json) {
+        std::cout << j.dump(2) << '\n';
+        return 0;
+    }
+    std::printf("pixel (%d, %d) of %dx%d, %s: ", x, y, scene.width, scene.height,
+                describe(scene.shading).c_str());
+    if (hit.hit != SurfaceKind::Object) {
+        std::printf("%s%s, rgb8 %s\n", j["hit"].get<std::string>().c_str(),
+                    hit.hit == SurfaceKind::LightCube
+                        ? (" cube of light " + std::to_string(hit.index)).c_str()
+                        : "",
+                    text(j["rgb8"]).c_str());
+        return 0;
+    }
+    std::printf("object %zu (%s); world space\n", hit.index,
+                std::string(kMeshKindNames[static_cast<std::size_t>(scene.objects[hit.index].mesh)])
+                    .c_str());
+    printLedger(j);
+    if (j.contains("view_space")) {
+        std::printf("as the shader sees them in view space\n");
+        printLedger(j["view_space"]);
+    }
+    return 0;
+}
+}  // namespace
+
+CommandRunner addExplainCommand(CLI::App& app) {
+    auto args = std::make_shared<ExplainArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "explain",
+        "Every figure of the lighting at one pixel, from the GL shader and the CPU reference");
+    cmd->add_option("--pixel", args->pixel,
+                    "the pixel: X right, Y down, from the image's top-left pixel (its centre is "
+                    "used)")
+        ->required()
+        ->type_name("X,Y");
+    cmd->add_flag("--json", args->json, "print the figures as one JSON object");
+    addSceneFlags(*cmd, args->scene);
+    cmd->footer(
+        "Exit status: 0 explained, 1 failure at run time (no GL), 2 bad usage (a pixel "
+        "outside the image).");
+    return [args] { return runExplain(*args); };
+}
+
+}  // namespace phonglab

@@ -1,0 +1,60 @@
+// The CPU side of the pixel ledger: the reference's ray, terms and, for Gouraud, its triangle.
+#include "reference/pixel_ledger.h"
+
+#include "reference/reference_renderer.h"
+
+namespace phonglab {
+
+PixelLedger referenceLedger(const Scene& scene, int x, int y) {
+    Scene lit = scene;
+    lit.shading.view = TermView::Lit;
+    const ReferenceRenderer ref(lit);
+    PixelLedger out;
+    const auto hit = ref.trace(x, y);
+    if (!hit) return out;
+    out.hit = hit->surface.kind();
+    out.index = hit->surface.index();
+    if (out.hit != SurfaceKind::Object) {
+        out.colorUnclamped = hit->color;
+        return out;
+    }
+    const LightingFrame& f = ref.frame();
+    const Material& m = f.objects[out.index].material;
+    out.position = hit->fragPos;
+    out.normalInterpolated = hit->normal;
+    const std::vector<LightTerms> terms = ref.termsAt(*hit);
+    for (const LightTerms& t : terms) {
+        LightLedger l;
+        l.toLight = t.L;
+        l.toViewer = t.V;
+        l.reflected = t.R;
+        l.halfway = t.H;
+        l.distance = t.distance;
+        l.attenuation = t.attenuation;
+        l.spot = t.spotIntensity;
+        l.nDotL = t.NdotL;
+        l.rDotV = t.RdotV;
+        l.nDotH = t.NdotH;
+        l.ambient = t.ambient * m.color;
+        l.diffuse = t.diffuse * m.color;
+        l.specular = t.specular * m.color;
+        out.fragmentColor += l.ambient + l.diffuse + l.specular;
+        out.lights.push_back(l);
+    }
+    out.normal = terms.empty() ? glm::vec3(0.0f) : terms[0].N;
+    out.colorUnclamped = out.fragmentColor;
+    if (scene.shading.evaluate == Evaluate::Vertex) {
+        GouraudLedger g;
+        for (int k = 0; k < 3; ++k) {
+            g.corners[k] = hit->corners[k];
+            g.cornerColors[k] = hit->cornerLight[k] * m.color;
+        }
+        g.barycentric = hit->barycentric;
+        g.interpolated = hit->color;
+        out.gouraud = g;
+        out.colorUnclamped = hit->color;
+    }
+    return out;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,60 @@
+// The pixel ledger: every figure of the lighting at one pixel, from the CPU reference (here) and
+// from the GL shader (render/gpu_ledger.h), in one struct so the two can be set side by side.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "reference/surface_id.h"
+#include "scene/scene.h"
+
+namespace phonglab {
+
+// One light's part, in the lighting space of the scene it was made from.
+struct LightLedger {
+    glm::vec3 toLight{0.0f};    // L
+    glm::vec3 toViewer{0.0f};   // V
+    glm::vec3 reflected{0.0f};  // R
+    glm::vec3 halfway{0.0f};    // H
+    float distance = 0.0f;
+    float attenuation = 1.0f;
+    float spot = 1.0f;
+    float nDotL = 0.0f;
+    float rDotV = 0.0f;
+    float nDotH = 0.0f;
+    // Contributions to the colour: already times the light's and the material's colour.
+    glm::vec3 ambient{0.0f};
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
+};
+
+// Vertex evaluation (Gouraud): the triangle's corners, what they were lit with, and the weights.
+struct GouraudLedger {
+    glm::vec3 corners[3] = {};       // lighting space
+    glm::vec3 cornerColors[3] = {};  // each corner's lit colour (material colour included)
+    glm::vec3 barycentric{0.0f};
+    glm::vec3 interpolated{0.0f};  // what the pixel shows: the corners' colours, weighted
+};
+
+struct PixelLedger {
+    SurfaceKind hit = SurfaceKind::Background;
+    std::size_t index = 0;  // the object, or the light of a light cube
+    glm::vec3 position{0.0f};
+    glm::vec3 normalInterpolated{0.0f};  // before normalize()
+    glm::vec3 normal{0.0f};              // N
+    std::vector<LightLedger> lights;
+    // Per-fragment lighting's colour: the sum of every light's three contributions.
+    glm::vec3 fragmentColor{0.0f};
+    std::optional<GouraudLedger> gouraud;  // under vertex evaluation
+    // What the pixel's colour is before the framebuffer clamps it (fragmentColor, or under
+    // vertex evaluation the interpolated corners' colours).
+    glm::vec3 colorUnclamped{0.0f};
+};
+
+// The CPU reference's ledger of pixel (x, y) (x right, y down from the top-left pixel; its
+// centre is used) of `scene`, for the lit colour (the scene's view is not used).
+PixelLedger referenceLedger(const Scene& scene, int x, int y);
+
+}  // namespace phonglab

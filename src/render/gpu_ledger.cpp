@@ -1,0 +1,85 @@
+// Reading the LEDGER variant's eight float outputs back, one pass for what the lights share and
+// one a light.
+#include "render/gpu_ledger.h"
+
+#include <glm/vec4.hpp>
+
+#include "render/offscreen_target.h"
+
+namespace phonglab {
+
+namespace {
+glm::vec3 xyz(const glm::vec4& v) {
+    return {v.x, v.y, v.z};
+}
+}  // namespace
+
+PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
+                      const PixelLedger& reference) {
+    PixelLedger out;
+    out.hit = reference.hit;
+    out.index = reference.index;
+    if (reference.hit != SurfaceKind::Object) return out;
+
+    const RendererOptions saved = renderer.options();
+    Scene lit = scene;
+    lit.shading.view = TermView::Lit;
+    Scene perFragment = lit;
+    perFragment.shading.evaluate = Evaluate::Fragment;
+
+    constexpr int kOutputs = 8;
+    OffscreenTarget target(scene.width, scene.height, TargetFormat::Rgba32F, kOutputs);
+    target.bind();
+    renderer.options().ledger = true;
+    auto pass = [&](int page) {
+        renderer.options().ledgerPage = page;
+        renderer.draw(perFragment);
+        std::vector<glm::vec4> v;
+        for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, x, y));
+        return v;
+    };
+    const auto shared = pass(0);
+    out.position = xyz(shared[0]);
+    out.normalInterpolated = xyz(shared[1]);
+    out.normal = xyz(shared[2]);
+    const glm::vec3 toViewer = xyz(shared[3]);
+    out.fragmentColor = xyz(shared[4]);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const auto v = pass(static_cast<int>(i) + 1);
+        LightLedger l;
+        l.toLight = xyz(v[0]);
+        l.toViewer = toViewer;
+        l.reflected = xyz(v[1]);
+        l.halfway = xyz(v[2]);
+        l.distance = v[3].x;
+        l.attenuation = v[3].y;
+        l.spot = v[3].z;
+        l.nDotL = v[3].w;
+        l.rDotV = v[4].x;
+        l.nDotH = v[4].y;
+        l.ambient = xyz(v[5]);
+        l.diffuse = xyz(v[6]);
+        l.specular = xyz(v[7]);
+        out.lights.push_back(l);
+    }
+    renderer.options() = saved;
+    out.colorUnclamped = out.fragmentColor;
+
+    if (scene.shading.evaluate == Evaluate::Vertex && reference.gouraud) {
+        // The Gouraud pixel itself, unclamped.
+        OffscreenTarget colour(scene.width, scene.height, TargetFormat::Rgba32F);
+        colour.bind();
+        renderer.options().ledger = false;
+        renderer.options().termOutput.reset();
+        renderer.draw(lit);
+        renderer.options() = saved;
+        GouraudLedger g = *reference.gouraud;
+        g.interpolated = xyz(colour.pixelFloats(0, x, y));
+        out.gouraud = g;
+        out.colorUnclamped = g.interpolated;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return out;
+}
+
+}  // namespace phonglab
