@@ -1,0 +1,136 @@
+// `phonglab explain` through the real binary: GL and CPU figures agree, add up, and give the
+// pixel `render` writes; Gouraud's weights reproduce the GL pixel.
+#include <filesystem>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "image/png_io.h"
+#include "support/run_process.h"
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using test::runPhonglab;
+
+struct ExplainCase {
+    std::string name;
+    std::vector<std::string> flags;
+    int x, y;
+};
+
+void PrintTo(const ExplainCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+json explain(const ExplainCase& c) {
+    std::vector<std::string> args = {"explain", "--json", "--pixel",
+                                     std::to_string(c.x) + "," + std::to_string(c.y)};
+    args.insert(args.end(), c.flags.begin(), c.flags.end());
+    const auto r = runPhonglab(args);
+    if (r.exitCode != 0) throw std::runtime_error("explain failed: " + r.err);
+    return json::parse(r.out);
+}
+
+glm::vec3 v3(const json& j) {
+    return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()};
+}
+
+class Explain : public ::testing::TestWithParam<ExplainCase> {};
+
+TEST_P(Explain, GlAndCpuAgreeAddUpAndGiveThePixelRenderWrites) {
+    const ExplainCase& c = GetParam();
+    const json j = explain(c);
+    ASSERT_EQ(j["hit"], "object") << j.dump();
+    // GL against the CPU reference, every figure.
+    EXPECT_LE(j["max_difference"].get<double>(), 1e-4);
+    for (const json* side : {&j, &j["gpu"]}) {
+        const json& s = *side;
+        // The contributions, already times the light's and the material's colour, add up to
+        // the per-fragment colour.
+        glm::vec3 sum(0.0f);
+        for (const json& l : s["lights"]) {
+            sum += v3(l["ambient"]) + v3(l["diffuse"]) + v3(l["specular"]);
+            EXPECT_NEAR(glm::length(v3(l["to_light"])), 1.0f, 1e-5f);
+        }
+        const glm::vec3 fragment = s.contains("fragment_color_unclamped")
+                                       ? v3(s["fragment_color_unclamped"])
+                                       : v3(s["color_unclamped"]);
+        EXPECT_LE(glm::length(sum - fragment), 1e-5f) << c.name;
+    }
+    // The 8-bit value is the pixel `render` writes with the same flags.
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("cli-explain-" + c.name);
+    fs::create_directories(dir);
+    std::vector<std::string> args = {"render", "-o", (dir / "r.png").string()};
+    args.insert(args.end(), c.flags.begin(), c.flags.end());
+    ASSERT_EQ(runPhonglab(args).exitCode, 0);
+    const Rgba8 p = readPng(dir / "r.png").at(c.x, c.y);
+    EXPECT_EQ(j["gpu"]["rgb8"], json::array({p.r, p.g, p.b}));
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(j["rgb8"][k].get<int>(), j["gpu"]["rgb8"][k].get<int>(), 1) << k;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, Explain,
+    ::testing::Values(
+        ExplainCase{"phong_front_face", {"--size", "400x300"}, 115, 210},
+        ExplainCase{"blinn_view_space",
+                    {"--size", "400x300", "--shading", "blinn", "--space", "view"},
+                    115,
+                    210},
+        ExplainCase{"flat_sphere",
+                    {"--size", "400x300", "--shading", "flat", "--mesh", "sphere", "--camera",
+                     "0.8,0.6,1.8", "--target", "0,0,0"},
+                    200,
+                    150},
+        ExplainCase{"three_lights",
+                    {"--size", "400x300", "--light", "point:attenuation=1,0.09,0.032", "--light",
+                     "directional:color=0.3,0.3,0.4", "--light",
+                     "spot:position=0,0,3:direction=0,0,-1:cutoff=8,30"},
+                    115,
+                    210},
+        ExplainCase{
+            "reversed_light", {"--size", "400x300", "--mistake", "reversed-light"}, 115, 210},
+        ExplainCase{"gouraud", {"--size", "400x300", "--shading", "gouraud"}, 115, 210}),
+    [](const auto& p) { return p.param.name; });
+
+TEST(ExplainGouraud, WeightsSumToOneAndTheirColourIsTheGlPixel) {
+    const json j = explain({"gouraud", {"--size", "400x300", "--shading", "gouraud"}, 120, 200});
+    ASSERT_TRUE(j.contains("vertices")) << j.dump();
+    const glm::vec3 w = v3(j["barycentric"]);
+    EXPECT_NEAR(w.x + w.y + w.z, 1.0f, 1e-6f);
+    glm::vec3 weighted(0.0f);
+    for (int k = 0; k < 3; ++k) weighted += w[k] * v3(j["vertices"][k]["color"]);
+    const glm::vec3 gl = v3(j["gpu"]["color_unclamped"]);
+    EXPECT_LE(glm::length(weighted - gl) / glm::length(gl), 1e-4f);
+    // And Gouraud is wrong here, in numbers: per-fragment lighting gives another colour.
+    EXPECT_GT(glm::length(v3(j["gouraud_error"])), 0.01f);
+}
+
+TEST(ExplainCli, NamesWhatThePixelShowsWhenItIsNoObject) {
+    const json bg = explain({"bg", {"--size", "400x300"}, 2, 2});
+    EXPECT_EQ(bg["hit"], "background");
+    EXPECT_EQ(bg["rgb8"], json::array({26, 26, 26}));
+    // The light cube of the default view, near the top right.
+    const json light = explain({"light", {"--size", "400x300"}, 345, 50});
+    EXPECT_EQ(light["hit"], "light") << light.dump();
+    EXPECT_EQ(light["light"], 0);
+    EXPECT_EQ(light["rgb8"], json::array({255, 255, 255}));
+}
+
+TEST(ExplainCli, APixelOutsideTheImageIsExitTwo) {
+    for (const char* pixel : {"400,10", "10,300", "-1,0", "1.5,2", "x", "1,2,3"}) {
+        const auto r = runPhonglab({"explain", "--size", "400x300", "--pixel", pixel});
+        EXPECT_EQ(r.exitCode, 2) << pixel;
+        EXPECT_NE(r.err.find("--pixel"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("0..399"), std::string::npos) << r.err;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab
