@@ -166,9 +166,10 @@ int runExplain(const ExplainArgs& args) {
 
     HeadlessContext context;
     SceneRenderer renderer;
-    // What `render` writes at this pixel.
-    const Image image = renderImage(renderer, scene);
-    const Rgba8 glPixel = image.at(x, y);
+    // What `render` writes at this pixel (the same draw, only that pixel shaded).
+    renderer.options().onlyPixel = std::make_pair(x, y);
+    const Rgba8 glPixel = renderImage(renderer, scene).at(x, y);
+    renderer.options().onlyPixel.reset();
 
     Json j;
     j["pixel"] = {x, y};

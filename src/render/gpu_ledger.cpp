@@ -27,15 +27,20 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     Scene perFragment = lit;
     perFragment.shading.evaluate = Evaluate::Fragment;
 
+    // A one-pixel target whose pixel is (x, y) of the scene's viewport: the viewport is shifted
+    // by whole pixels, so the rasterizer samples the same point, and eight full-size float
+    // targets (60 MB at 800x600) need not be allocated and cleared.
     constexpr int kOutputs = 8;
-    OffscreenTarget target(scene.width, scene.height, TargetFormat::Rgba32F, kOutputs);
+    OffscreenTarget target(1, 1, TargetFormat::Rgba32F, kOutputs);
+    const ViewportOrigin shifted{-x, -(scene.height - 1 - y)};
     target.bind();
     renderer.options().ledger = true;
+    renderer.options().onlyPixel = std::make_pair(x, y);
     auto pass = [&](int page) {
         renderer.options().ledgerPage = page;
-        renderer.draw(perFragment);
+        renderer.draw(perFragment, shifted);
         std::vector<glm::vec4> v;
-        for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, x, y));
+        for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, 0, 0));
         return v;
     };
     const auto shared = pass(0);
@@ -67,14 +72,15 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
 
     if (scene.shading.evaluate == Evaluate::Vertex && reference.gouraud) {
         // The Gouraud pixel itself, unclamped.
-        OffscreenTarget colour(scene.width, scene.height, TargetFormat::Rgba32F);
+        OffscreenTarget colour(1, 1, TargetFormat::Rgba32F);
         colour.bind();
         renderer.options().ledger = false;
         renderer.options().termOutput.reset();
-        renderer.draw(lit);
+        renderer.options().onlyPixel = std::make_pair(x, y);
+        renderer.draw(lit, shifted);
         renderer.options() = saved;
         GouraudLedger g = *reference.gouraud;
-        g.interpolated = xyz(colour.pixelFloats(0, x, y));
+        g.interpolated = xyz(colour.pixelFloats(0, 0, 0));
         out.gouraud = g;
         out.colorUnclamped = g.interpolated;
     }

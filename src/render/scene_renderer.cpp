@@ -111,7 +111,12 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
     glViewport(origin.x, origin.y, scene.width, scene.height);
     // The clear is limited to the viewport too, so a lab panel beside it is left alone.
     glEnable(GL_SCISSOR_TEST);
-    glScissor(origin.x, origin.y, scene.width, scene.height);
+    if (options_.onlyPixel) {
+        const auto [px, py] = *options_.onlyPixel;
+        glScissor(origin.x + px, origin.y + scene.height - 1 - py, 1, 1);
+    } else {
+        glScissor(origin.x, origin.y, scene.width, scene.height);
+    }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     if (options_.cullBackFaces) {

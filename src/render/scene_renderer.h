@@ -26,6 +26,9 @@ struct RendererOptions {
     // The pixel ledger: eight float outputs of pass `ledgerPage` (see object.frag).
     bool ledger = false;
     int ledgerPage = 0;
+    // Only this pixel of the viewport is cleared and shaded (x right, y down from its top-left):
+    // the pixel ledger reads one pixel, and need not pay for the rest.
+    std::optional<std::pair<int, int>> onlyPixel;
 };
 
 // Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.

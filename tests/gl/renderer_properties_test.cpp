@@ -60,7 +60,8 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
                                           .wireframe = false,
                                           .termOutput = std::nullopt,
                                           .ledger = false,
-                                          .ledgerPage = 0});
+                                          .ledgerPage = 0,
+                                          .onlyPixel = std::nullopt});
     const Image b = renderImage(chapter, scene);
     const ImageDifference d = compareImages(a, b);
     if (d.maxDiff > 1) {
@@ -95,7 +96,8 @@ TEST_F(Renderer, CullingTheChaptersCubeAsItIsWouldLoseThreeFaces) {
                                          .wireframe = false,
                                          .termOutput = std::nullopt,
                                          .ledger = false,
-                                         .ledgerPage = 0});
+                                         .ledgerPage = 0,
+                                         .onlyPixel = std::nullopt});
     EXPECT_GT(compareImages(renderImage(good, scene), renderImage(broken, scene)).maxDiff, 50);
 }
 
@@ -110,7 +112,8 @@ TEST_F(Renderer, FlatNormalsNeedTheRewoundCube) {
                                           .wireframe = false,
                                           .termOutput = std::nullopt,
                                           .ledger = false,
-                                          .ledgerPage = 0});
+                                          .ledgerPage = 0,
+                                          .onlyPixel = std::nullopt});
     EXPECT_GT(compareImages(renderImage(rewound, scene), renderImage(chapter, scene)).maxDiff, 50);
     scene.shading.space = LightingSpace::View;
     const Image view = renderImage(rewound, scene);
