@@ -2,9 +2,9 @@
 // pixel `render` writes; Gouraud's weights reproduce the GL pixel.
 #include <filesystem>
 
+#include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "image/png_io.h"
