@@ -31,4 +31,19 @@ $P render -o "$WORK/nm-on.png" $S >/dev/null
 $P render -o "$WORK/nm-off.png" $S --normal-matrix off >/dev/null
 convert "$WORK/nm-on.png" "$WORK/nm-off.png" +append "$OUT/normal-matrix.png"
 $P render -o "$OUT/default.png" >/dev/null
-echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png"
+
+# The term views of the default scene, in kTermViews' order, four to a row.
+V="--size 240x180"
+for v in lit ambient diffuse specular n-dot-l spec-base normals clip; do
+  $P render -o "$WORK/view-$v.png" $V --view "$v" >/dev/null
+done
+convert "$WORK"/view-{lit,ambient,diffuse,specular}.png +append "$WORK/views-1.png"
+convert "$WORK"/view-{n-dot-l,spec-base,normals,clip}.png +append "$WORK/views-2.png"
+convert "$WORK/views-1.png" "$WORK/views-2.png" -append "$OUT/views.png"
+
+# Each classic mistake: right | mistake | difference, on the scaled sphere beside the cube light.
+M="--size 200x150 --mesh sphere --scale 0.6,1.4,1.6 --rotate 30,1,1,0 --camera 1.5,0.9,1.6 --target 0,0,0 --light-pos 0.3,0.7,1.1 --shininess 8 --no-light-cube"
+for m in no-normal-matrix reversed-light mixed-spaces no-clamp unnormalized reflect-sign view-reversed view-pos-origin; do
+  $P render -o "$OUT/mistake-$m.png" $M --compare-mistake "$m" >/dev/null
+done
+echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png $OUT/views.png $OUT/mistake-*.png"
