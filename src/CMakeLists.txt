@@ -9,6 +9,7 @@ add_library(phonglab_core STATIC
   lighting/light_animation.cpp
   scene/scene.cpp
   scene/lighting_frame.cpp
+  scene/overlay_lines.cpp
   scene/value_parsing.cpp
   scene/parameter.cpp
   scene/scene_schema.cpp
@@ -16,6 +17,7 @@ add_library(phonglab_core STATIC
   scene/scene_json.cpp
   reference/reference_renderer.cpp
   reference/pixel_ledger.cpp
+  reference/inspect_arrows.cpp
   io/scene_file.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
@@ -39,7 +41,9 @@ set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/object_flat.geom
   ${PROJECT_SOURCE_DIR}/shaders/object.frag
   ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert
-  ${PROJECT_SOURCE_DIR}/shaders/light_cube.frag)
+  ${PROJECT_SOURCE_DIR}/shaders/light_cube.frag
+  ${PROJECT_SOURCE_DIR}/shaders/lines.vert
+  ${PROJECT_SOURCE_DIR}/shaders/lines.frag)
 set(PHONGLAB_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
 
@@ -65,6 +69,7 @@ add_library(phonglab_cli STATIC
   cli/scene_flags.cpp
   cli/suggest.cpp
   cli/output_file.cpp
+  cli/pixel_option.cpp
   cli/render_command.cpp
   cli/compare_command.cpp
   cli/explain_command.cpp

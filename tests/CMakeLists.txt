@@ -40,7 +40,8 @@ phonglab_test(gl_tests gl
   gl/renderer_properties_test.cpp
   gl/shader_error_test.cpp
   gl/scene_data_test.cpp
-  gl/views_and_mistakes_test.cpp)
+  gl/views_and_mistakes_test.cpp
+  gl/overlays_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 phonglab_test(cli_tests cli

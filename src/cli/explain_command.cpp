@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/pixel_option.h"
 #include "cli/scene_flags.h"
 #include "platform/headless_context.h"
 #include "render/gpu_ledger.h"
@@ -152,17 +153,8 @@ void printLedger(const Json& j) {
 }
 
 int runExplain(const ExplainArgs& args) {
-    const auto xy = parseFiniteList(args.pixel, 2);
     const Scene scene = buildScene(args.scene);
-    const std::string accepted = "X,Y: whole numbers, X in 0.." + std::to_string(scene.width - 1) +
-                                 " and Y in 0.." + std::to_string(scene.height - 1) +
-                                 " (from the top-left pixel)";
-    if (!xy || (*xy)[0] != std::floor((*xy)[0]) || (*xy)[1] != std::floor((*xy)[1]) ||
-        (*xy)[0] < 0 || (*xy)[1] < 0 || (*xy)[0] >= scene.width || (*xy)[1] >= scene.height) {
-        throw UsageError("--pixel", args.pixel, accepted);
-    }
-    const int x = static_cast<int>((*xy)[0]);
-    const int y = static_cast<int>((*xy)[1]);
+    const auto [x, y] = parsePixelOption("--pixel", args.pixel, scene);
 
     HeadlessContext context;
     SceneRenderer renderer;

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/output_file.h"
+#include "cli/pixel_option.h"
 #include "cli/scene_flags.h"
 #include "gl/gl_error.h"
 #include "image/atomic_file.h"
@@ -14,6 +15,7 @@
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "platform/headless_context.h"
+#include "reference/inspect_arrows.h"
 #include "render/render_image.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
@@ -25,6 +27,7 @@ struct RenderArgs {
     std::string output;
     std::string saveScene;       // --save-scene, empty when not given
     std::string compareMistake;  // --compare-mistake, empty when not given
+    std::string inspect;         // --inspect X,Y, empty when not given
     SceneArgs scene;
 };
 
@@ -61,8 +64,13 @@ int runRender(const RenderArgs& args) {
 
     HeadlessContext context;
     SceneRenderer renderer;
+    OverlayLines overlays;
+    if (!args.inspect.empty()) {
+        const auto [x, y] = parsePixelOption("--inspect", args.inspect, scene);
+        overlays.onTop = inspectArrows(scene, x, y);
+    }
     const Image img = args.compareMistake.empty()
-                          ? renderImage(renderer, scene)
+                          ? renderImage(renderer, scene, overlays)
                           : mistakeComparison(renderer, scene, args.compareMistake);
     output.write(encodePng(img));
     // The scene file is written before the PNG is committed: a failure leaves neither.
@@ -90,6 +98,10 @@ CommandRunner addRenderCommand(CLI::App& app) {
                     "write the right image, the image with this mistake (see --mistake) and "
                     "their difference amplified, side by side")
         ->type_name("NAME");
+    cmd->add_option("--inspect", args->inspect,
+                    "draw the vectors at the surface point under this pixel as arrows 0.5 long: "
+                    "N blue, L yellow (each light), V white, R red, H green")
+        ->type_name("X,Y");
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

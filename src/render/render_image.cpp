@@ -6,10 +6,10 @@
 
 namespace phonglab {
 
-Image renderImage(SceneRenderer& renderer, const Scene& scene) {
+Image renderImage(SceneRenderer& renderer, const Scene& scene, const OverlayLines& overlays) {
     OffscreenTarget target(scene.width, scene.height);
     target.bind();
-    renderer.draw(scene);
+    renderer.draw(scene, {}, overlays);
     gl::checkGlError("drawing the scene");
     Image img = target.readback();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -9,6 +9,7 @@
 namespace phonglab {
 
 // Needs a current GL context. Draws at scene.width x scene.height and reads back (rows top first).
-Image renderImage(SceneRenderer& renderer, const Scene& scene);
+// `overlays` are drawn over the scene (the inspected point's arrows).
+Image renderImage(SceneRenderer& renderer, const Scene& scene, const OverlayLines& overlays = {});
 
 }  // namespace phonglab

@@ -27,7 +27,9 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
       objectVao_(gl::makeVertexArray()),
       lightVao_(gl::makeVertexArray()),
       frameBlock_(std140::kFrameBinding),
-      objectBlock_(std140::kObjectBinding) {
+      objectBlock_(std140::kObjectBinding),
+      lineVbo_(gl::makeBuffer()),
+      lineVao_(gl::makeVertexArray()) {
     TriangleList vertices;
     for (std::size_t k = 0; k < meshes_.size(); ++k) {
         const auto mesh = k == static_cast<std::size_t>(MeshKind::Cube) && options.useSeedWinding
@@ -54,6 +56,15 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
     glBindVertexArray(lightVao_.id());
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
     glEnableVertexAttribArray(0);
+
+    // Overlay lines: position and colour, 6 floats a vertex, filled each frame.
+    glBindVertexArray(lineVao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, lineVbo_.id());
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(1);
 
     glBindVertexArray(0);
     gl::checkGlError("uploading the meshes");
@@ -86,6 +97,16 @@ gl::ShaderProgram& SceneRenderer::lightCubeProgram() {
     return *lightCubeProgram_;
 }
 
+gl::ShaderProgram& SceneRenderer::lineProgram() {
+    if (!lineProgram_) {
+        const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", {}),
+                                          shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", {})};
+        lineProgram_ = gl::ShaderProgram::build(stages);
+        bindBlocks(*lineProgram_);
+    }
+    return *lineProgram_;
+}
+
 void SceneRenderer::compileAll(const Scene& scene) {
     Scene variant = scene;
     for (std::size_t e = 0; e < kEvaluateNames.size(); ++e) {
@@ -103,9 +124,15 @@ void SceneRenderer::compileAll(const Scene& scene) {
         }
     }
     lightCubeProgram();
+    lineProgram();
 }
 
 void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
+    static const OverlayLines none;
+    draw(scene, origin, none);
+}
+
+void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const OverlayLines& overlays) {
     const LightingFrame f = lightingFrame(scene);
 
     glViewport(origin.x, origin.y, scene.width, scene.height);
@@ -152,9 +179,51 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
             glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
         }
     }
-    glBindVertexArray(0);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (scene.edges) drawEdges(f);
+    if (scene.lightPath) drawLines(lightPathLines(scene), true);
+    drawLines(overlays.depthTested, true);
+    drawLines(overlays.onTop, false);
+    glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
+}
+
+void SceneRenderer::drawEdges(const LightingFrame& f) {
+    // The objects again as lines, pulled towards the camera so the surface does not hide them,
+    // in one dark colour (the light cube's program: position only, a flat colour).
+    lightCubeProgram().use();
+    glBindVertexArray(lightVao_.id());
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(-1.0f, -1.0f);
+    glDepthFunc(GL_LEQUAL);
+    for (const ObjectFrame& o : f.objects) {
+        objectBlock_.upload(std140::lightCubeBlock({0, o.model, glm::vec3(0.1f, 0.12f, 0.25f)}));
+        const MeshRange& mesh = meshes_[static_cast<std::size_t>(o.mesh)];
+        glDrawArrays(GL_TRIANGLES, mesh.first, mesh.count);
+    }
+    glDepthFunc(GL_LESS);
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, bool depthTested) {
+    if (lines.empty()) return;
+    lineVertices_.clear();
+    for (const OverlayLine& l : lines) {
+        for (const glm::vec3& p : {l.a, l.b}) {
+            lineVertices_.insert(lineVertices_.end(),
+                                 {p.x, p.y, p.z, l.color.x, l.color.y, l.color.z});
+        }
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, lineVbo_.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineVertices_.size() * sizeof(float)),
+                 lineVertices_.data(), GL_STREAM_DRAW);
+    lineProgram().use();
+    glBindVertexArray(lineVao_.id());
+    if (!depthTested) glDisable(GL_DEPTH_TEST);
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() * 2));
+    glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace phonglab

@@ -12,6 +12,7 @@
 #include "render/pipeline_key.h"
 #include "render/shader_library.h"
 #include "render/uniform_blocks.h"
+#include "scene/overlay_lines.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -46,6 +47,8 @@ class SceneRenderer {
     // Clears and draws the scene into a scene.width x scene.height viewport of the bound
     // framebuffer at `origin`; nothing outside it is touched.
     void draw(const Scene& scene, ViewportOrigin origin = {});
+    // The same, then `overlays` (world-space lines: the inspected point's arrows) over it.
+    void draw(const Scene& scene, ViewportOrigin origin, const OverlayLines& overlays);
 
     // Builds every shading variant for the lights of `scene` now, so that errors surface before
     // any drawing and switching the shading does not stall a frame.
@@ -59,6 +62,7 @@ class SceneRenderer {
     GLuint lightVertexArray() const { return lightVao_.id(); }
     gl::ShaderProgram& objectProgram(const PipelineKey& key);
     gl::ShaderProgram& lightCubeProgram();
+    gl::ShaderProgram& lineProgram();
 
   private:
     struct MeshRange {
@@ -78,6 +82,13 @@ class SceneRenderer {
     gl::UniformBuffer<std140::ObjectBlock> objectBlock_;
     std::map<PipelineKey, gl::ShaderProgram> objectPrograms_;
     std::optional<gl::ShaderProgram> lightCubeProgram_;
+    std::optional<gl::ShaderProgram> lineProgram_;
+    gl::BufferName lineVbo_;  // the overlay lines of the frame, uploaded each frame
+    gl::VertexArrayName lineVao_;
+    std::vector<float> lineVertices_;  // kept to avoid an allocation a frame
+
+    void drawEdges(const LightingFrame& f);
+    void drawLines(const std::vector<OverlayLine>& lines, bool depthTested);
 };
 
 }  // namespace phonglab

@@ -64,6 +64,8 @@ struct Scene {
     // position's z is kept.
     std::optional<double> time;
     bool lightCubes = true;  // a small cube in the light's colour at each point and spot light
+    bool lightPath = false;  // exercise 1's path of light 0, drawn as a curve
+    bool edges = false;      // the triangles' edges over the shaded surface (exercise 4's seam)
     std::vector<Light> lights = std::vector<Light>(1);
     std::vector<Material> materials = std::vector<Material>(1);
     std::vector<Object> objects = std::vector<Object>(1);
