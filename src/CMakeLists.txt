@@ -5,6 +5,7 @@ add_library(phonglab_core STATIC
   lighting/shading.cpp
   lighting/light_terms.cpp
   lighting/term_view.cpp
+  lighting/lobe.cpp
   lighting/normal_matrix.cpp
   lighting/light_animation.cpp
   scene/scene.cpp

@@ -10,7 +10,7 @@
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 24> table = {{
+    static constexpr std::array<KeyBinding, 25> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -25,6 +25,7 @@ std::span<const KeyBinding> keyBindings() {
         {"G", "specular guard on / off"},
         {"T", "term view: lit, ambient, diffuse, specular, N.L, spec base, normals, clip"},
         {"X", "next classic mistake (none, no-normal-matrix, reversed-light, ...)"},
+        {"I", "inspect tool: a left click on the 3D view picks the point"},
         {"L", "show / hide the light cubes"},
         {"P", "light animation: play / pause"},
         {"R", "reset to the chapter's defaults"},
@@ -47,6 +48,46 @@ void resetToChapterDefaults(LabState& state) {
     state.scene.height = h;
     state.animation = LightAnimationState{};
     state.wireframe = false;
+    state.inspect.reset();
+    state.lastScreenshot.clear();
+    state.lastCommand.clear();
+    state.lastSceneFile.clear();
+    state.lastError.clear();
+}
+
+void resetCamera(LabState& state) {
+    state.scene.camera = Camera{};
+    state.lastCommand.clear();
+}
+
+void framePath(LabState& state) {
+    // The path spans x in [-1, 3] and y in [-1, 1] at the light's z: look at its centre from in
+    // front, far enough for a 45 degree view to hold its width with a margin.
+    const float z = state.scene.lights[0].position.z;
+    state.scene.camera.target = {1.0f, 0.0f, z};
+    state.scene.camera.position = {1.0f, 2.0f, z + 6.0f};
+    state.scene.camera.fovDegrees = Camera{}.fovDegrees;
+    state.cameraMode = CameraMode::Orbit;
+    state.scene.lightPath = true;
+    state.lastCommand.clear();
+}
+
+std::span<const ExerciseGuide> exerciseGuides() {
+    static constexpr std::array<ExerciseGuide, 4> guides = {{
+        {"1: move the light with sin/cos",
+         "P plays the path; the panel's light_path switch (or the button 'frame the light path') "
+         "draws it; the time slider scrubs it"},
+        {"2: vary the strengths and shininess",
+         "the Materials sliders; T to the ambient, diffuse, specular and spec-base views; I and a "
+         "click to inspect a point: its ledger and specular lobe follow the sliders"},
+        {"3: Phong in view space",
+         "V switches the space: the image stays, the inspected figures show what the shader "
+         "uses there (the light moved by the view matrix, viewPos at the origin)"},
+        {"4: Gouraud, and why the cube looks wrong",
+         "2 for gouraud; the edges switch shows the seam on the diagonal; T shows each term per "
+         "vertex; I and a click give the Gouraud error at a point"},
+    }};
+    return guides;
 }
 
 namespace {
@@ -83,6 +124,9 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             return true;
         case GLFW_KEY_X:
             sh.mistake = next(sh.mistake, kMistakeNames);
+            return true;
+        case GLFW_KEY_I:
+            s.inspectTool = !s.inspectTool;
             return true;
         case GLFW_KEY_N:
             sh.normalMatrix = !sh.normalMatrix;

@@ -21,7 +21,19 @@ std::span<const KeyBinding> keyBindings();
 // `mods` are GLFW's modifier bits: Ctrl+S saves the scene.
 bool applyKeyPress(int glfwKey, LabState& state, LabRequests& requests, int mods = 0);
 
-// Restores the chapter's defaults for everything a learner can change, keeping the window size.
+// Restores the chapter's defaults for everything a learner can change, keeping the window size;
+// the status lines (saved, copied) go too, since they describe what was before.
 void resetToChapterDefaults(LabState& state);
+// The chapter's camera, everything else kept; the copied command goes with the old view.
+void resetCamera(LabState& state);
+// An orbit camera that sees all of exercise 1's path of light 0.
+void framePath(LabState& state);
+
+// For each of the chapter's four exercises, the keys and views that show it (the F1 help).
+struct ExerciseGuide {
+    std::string_view exercise;
+    std::string_view how;
+};
+std::span<const ExerciseGuide> exerciseGuides();
 
 }  // namespace phonglab

@@ -29,6 +29,8 @@
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "platform/lab_window.h"
+#include "reference/inspect_arrows.h"
+#include "render/gpu_ledger.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "scene/parameter.h"
@@ -165,6 +167,7 @@ class Lab {
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
                          !io.WantCaptureMouse);
             updateAnimation(dt);
+            if (state_.inspectTool && !io.WantCaptureMouse) pick(events, panel);
             layout_.clear();
             if (state_.view.showPanel) {
                 drawPanel(
@@ -177,8 +180,11 @@ class Lab {
             // --- draw --------------------------------------------------------------------
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, fbWidth, fbHeight);
+            const OverlayLines overlays = updateInspection();
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, fbWidth, fbHeight);
             gpuTimer_.begin();
-            renderer_.draw(state_.scene, ViewportOrigin{panel, 0});
+            renderer_.draw(state_.scene, ViewportOrigin{panel, 0}, overlays);
             gpuTimer_.end();
             glViewport(0, 0, fbWidth, fbHeight);
             if (requests.screenshot) saveScreenshot(state_.scene);
@@ -210,10 +216,51 @@ class Lab {
         camera_.setMode(state_.cameraMode);
         // The panel may have changed the fov; the wheel changes it from there.
         camera_.setFov(state_.scene.camera.fovDegrees);
-        if (camera_.update(cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode),
-                           dt)) {
+        CameraInput in = cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode);
+        // With the inspect tool, the left button picks: it does not orbit.
+        if (state_.inspectTool && state_.cameraMode == CameraMode::Orbit) in.looking = false;
+        if (camera_.update(in, dt)) {
             state_.scene.camera = camera_.camera();
         }
+    }
+
+    // A left click on the view picks the point under it, kept in its object's coordinates.
+    void pick(const InputEvents& e, int panel) {
+        for (const auto& [x, y] : e.leftClicks) {
+            const int vx = static_cast<int>(x) - panel;
+            const int vy = static_cast<int>(y);
+            if (vx < 0 || vx >= state_.scene.width || vy < 0 || vy >= state_.scene.height) continue;
+            if (const auto p = pickObjectPoint(state_.scene, vx, vy)) {
+                state_.inspect = InspectedPoint{p->object, p->local};
+            }
+        }
+    }
+
+    // The inspected point's figures for the panel and its arrows for the view, this frame:
+    // the point stays on its surface, so its pixel follows the camera and the object.
+    OverlayLines updateInspection() {
+        OverlayLines out;
+        stats_.inspect.reset();
+        if (!state_.inspect) return out;
+        const auto pixel = pixelOf(state_.scene, {state_.inspect->object, state_.inspect->local});
+        if (!pixel) return out;
+        const auto [x, y] = *pixel;
+        Scene world = state_.scene;
+        world.shading.space = LightingSpace::World;  // the panel's vectors in world space
+        InspectReport r;
+        r.x = x;
+        r.y = y;
+        r.cpu = referenceLedger(world, x, y);
+        if (r.cpu.hit != SurfaceKind::Object) return out;
+        try {
+            r.gpu = gpuLedger(renderer_, world, x, y, r.cpu);
+            r.maxDifference = ledgerDifference(r.cpu, r.gpu);
+        } catch (const std::exception& e) {
+            state_.lastError = e.what();
+        }
+        stats_.inspect = std::move(r);
+        out.onTop = inspectArrows(state_.scene, x, y);
+        return out;
     }
 
     void updateAnimation(double dt) {
@@ -271,14 +318,21 @@ class Lab {
         if (r.copyCommand) {
             // Flags where flags can say the scene; else the scene file it saves now.
             if (auto command = renderCommandFor(state_.scene, "phonglab.png")) {
-                state_.lastCommand = *command;
+                state_.lastCommand = *command + inspectFlag();
             } else if (const auto file = saveScene()) {
-                state_.lastCommand = "phonglab render --scene " + *file + " -o phonglab.png";
+                state_.lastCommand =
+                    "phonglab render --scene " + *file + " -o phonglab.png" + inspectFlag();
             } else {
                 return;
             }
             window_.setClipboard(state_.lastCommand);
             std::cout << "phonglab: copied " << state_.lastCommand << std::endl;
+        }
+        if (r.resetCamera || r.framePath) {
+            if (r.resetCamera) resetCamera(state_);
+            if (r.framePath) framePath(state_);
+            camera_.reset(state_.scene.camera);
+            camera_.setMode(state_.cameraMode);
         }
         if (r.reset) {
             resetToChapterDefaults(state_);
@@ -286,6 +340,13 @@ class Lab {
             camera_.setMode(state_.cameraMode);
         }
         if (r.quit) window_.requestClose();
+    }
+
+    // " --inspect X,Y" while a point is inspected, so the copied command draws its arrows.
+    std::string inspectFlag() const {
+        if (!stats_.inspect) return {};
+        return " --inspect " + std::to_string(stats_.inspect->x) + "," +
+               std::to_string(stats_.inspect->y);
     }
 
     std::optional<std::string> saveScene() {
@@ -321,6 +382,18 @@ class Lab {
         }
         layout_.setState("camera", camera);
         layout_.setState("shading", describe(state_.scene.shading));
+        // What the inspect section shows: the pixel, light 0's N.L, the unclamped colour.
+        if (stats_.inspect && !stats_.inspect->cpu.lights.empty()) {
+            const PixelLedger& l = stats_.inspect->cpu;
+            const glm::vec3& u = l.colorUnclamped;
+            layout_.setState("inspect", std::to_string(stats_.inspect->x) + " " +
+                                            std::to_string(stats_.inspect->y) + " " +
+                                            shortestText(l.lights[0].nDotL) + " " +
+                                            shortestText(u.x) + " " + shortestText(u.y) + " " +
+                                            shortestText(u.z));
+        } else {
+            layout_.setState("inspect", "none");
+        }
         try {
             layout_.writeIfChanged(layoutFile_);
         } catch (const std::exception& e) {

@@ -11,6 +11,7 @@
 
 #include "app/key_bindings.h"
 #include "geometry/mesh_kind.h"
+#include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "scene/scene_schema.h"
 
@@ -274,11 +275,12 @@ void objectsSection(LabState& s, const PanelContext& c) {
     }
 }
 
-void viewSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("View")) return;
-    for (const Param<Scene>& p : sceneParams()) {
-        if (p.spec.key == "fov") paramWidget(p, s.scene, "camera/", c);
-    }
+void viewSection(LabState& s, LabRequests& r, const PanelContext& c) {
+    if (!ImGui::CollapsingHeader("Camera and view")) return;
+    sceneGroup<Scene>(s, "camera", c);  // position, target, fov
+    if (button(c, "reset camera")) r.resetCamera = true;
+    ImGui::SameLine();
+    if (button(c, "frame the light path")) r.framePath = true;
     int mode = static_cast<int>(s.cameraMode);
     ImGui::RadioButton("fly camera", &mode, 0);
     record(c, "view/fly camera");
@@ -297,6 +299,100 @@ void viewSection(LabState& s, const PanelContext& c) {
     }
     ImGui::SameLine();
     ImGui::Checkbox("vsync", &s.view.vsync);
+}
+
+// The lobes in the plane of N and L: N up, the diffuse cosine grey, the specular power white,
+// L a yellow line, V a white dot on the specular curve where its value is.
+void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
+    if (l.lights.empty()) return;
+    const Lobe lobe =
+        lobeAt(l.normal, l.lights[0].toLight, l.lights[0].toViewer, m.shininess, blinn);
+    const ImVec2 size(ImGui::GetContentRegionAvail().x, 120.0f);
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(size);
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    const ImVec2 centre(o.x + size.x * 0.5f, o.y + size.y - 8.0f);
+    const float radius = std::min(size.x * 0.5f, size.y) - 12.0f;
+    auto at = [&](float angle, float r) {
+        return ImVec2(centre.x + std::sin(angle) * r * radius,
+                      centre.y - std::cos(angle) * r * radius);
+    };
+    d->AddLine(ImVec2(centre.x - radius, centre.y), ImVec2(centre.x + radius, centre.y),
+               IM_COL32(90, 90, 90, 255));
+    d->AddLine(centre, at(0.0f, 1.05f), IM_COL32(80, 120, 255, 255));  // N
+    d->AddLine(centre, at(lobe.lightAngle, 1.05f), IM_COL32(255, 230, 30, 255));
+    for (std::size_t i = 1; i < lobe.anglesRadians.size(); ++i) {
+        const float a0 = lobe.anglesRadians[i - 1], a1 = lobe.anglesRadians[i];
+        d->AddLine(at(a0, lobe.diffuse[i - 1]), at(a1, lobe.diffuse[i]),
+                   IM_COL32(140, 140, 140, 255));
+        d->AddLine(at(a0, lobe.specular[i - 1]), at(a1, lobe.specular[i]),
+                   IM_COL32(255, 255, 255, 255), 1.5f);
+    }
+    d->AddCircleFilled(at(lobe.viewAngle, lobe.specularAtView), 3.5f, IM_COL32(255, 80, 80, 255));
+    ImGui::Text("specular power at V %.5f (shininess %.0f, %s)", lobe.specularAtView, m.shininess,
+                blinn ? "N.H" : "R.V");
+}
+
+void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
+    if (!ImGui::CollapsingHeader("Inspect (I, then a click on the view)",
+                                 ImGuiTreeNodeFlags_DefaultOpen)) {
+        return;
+    }
+    ImGui::Checkbox("inspect tool", &s.inspectTool);
+    record(c, "inspect/tool");
+    if (s.inspect) {
+        ImGui::SameLine();
+        if (button(c, "forget the point")) s.inspect.reset();
+    }
+    if (!st.inspect) {
+        ImGui::TextDisabled(s.inspectTool ? "click a point of an object in the view"
+                                          : "switch the tool on, then click the view");
+        return;
+    }
+    const InspectReport& r = *st.inspect;
+    const PixelLedger& l = r.cpu;
+    auto v3 = [](const char* name, const glm::vec3& v) {
+        ImGui::Text("%-9s %8.4f %8.4f %8.4f", name, v.x, v.y, v.z);
+    };
+    ImGui::Text("pixel (%d, %d): object %zu; GL vs CPU max difference %.2g", r.x, r.y, l.index,
+                r.maxDifference);
+    v3("position", l.position);
+    v3("N", l.normal);
+    for (std::size_t i = 0; i < l.lights.size(); ++i) {
+        const LightLedger& t = l.lights[i];
+        ImGui::Text("light %zu: N.L %.4f  R.V %.4f  N.H %.4f  att %.4f  spot %.3f", i, t.nDotL,
+                    t.rDotV, t.nDotH, t.attenuation, t.spot);
+        v3(" ambient", t.ambient);
+        v3(" diffuse", t.diffuse);
+        v3(" specular", t.specular);
+    }
+    // The three contributions' shares of the colour, as one bar (summed over the channels).
+    glm::vec3 parts(0.0f);
+    for (const LightLedger& t : l.lights) {
+        parts += glm::vec3(t.ambient.x + t.ambient.y + t.ambient.z,
+                           t.diffuse.x + t.diffuse.y + t.diffuse.z,
+                           t.specular.x + t.specular.y + t.specular.z);
+    }
+    const float total = std::max(1e-6f, parts.x + parts.y + parts.z);
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    const float w = ImGui::GetContentRegionAvail().x;
+    ImGui::Dummy(ImVec2(w, 14.0f));
+    ImDrawList* d = ImGui::GetWindowDrawList();
+    const ImU32 colours[3] = {IM_COL32(120, 80, 60, 255), IM_COL32(240, 140, 80, 255),
+                              IM_COL32(255, 255, 255, 255)};
+    float x = o.x;
+    for (int k = 0; k < 3; ++k) {
+        const float part = w * parts[k] / total;
+        d->AddRectFilled(ImVec2(x, o.y), ImVec2(x + part, o.y + 12.0f), colours[k]);
+        x += part;
+    }
+    ImGui::Text("ambient %.0f%%  diffuse %.0f%%  specular %.0f%%", 100 * parts.x / total,
+                100 * parts.y / total, 100 * parts.z / total);
+    v3("unclamped", l.colorUnclamped);
+    if (l.gouraud) v3("gouraud err", l.colorUnclamped - l.fragmentColor);
+    const Material& m =
+        s.scene.materials.at(static_cast<std::size_t>(s.scene.objects.at(l.index).material));
+    lobePlot(l, m, s.scene.shading.specular == SpecularModel::Blinn);
 }
 
 void statsSection(const LabStats& st) {
@@ -376,11 +472,12 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
         ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.lastError.c_str());
     }
     ImGui::Separator();
+    inspectSection(s, stats, c);  // first: its figures follow what the sections below change
     materialsSection(s, c);
     shadingSection(s, c);
     lightsSection(s, c);
     objectsSection(s, c);
-    viewSection(s, c);
+    viewSection(s, r, c);
     statsSection(stats);
     ImGui::PopItemWidth();
     ImGui::End();
@@ -401,6 +498,20 @@ void drawHelpOverlay(LabState& s) {
                 ImGui::TextUnformatted(k.keys.data(), k.keys.data() + k.keys.size());
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(k.action.data(), k.action.data() + k.action.size());
+            }
+            ImGui::EndTable();
+        }
+        ImGui::Separator();
+        ImGui::TextUnformatted("the chapter's exercises");
+        if (ImGui::BeginTable("exercises", 2)) {
+            for (const ExerciseGuide& g : exerciseGuides()) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted(g.exercise.data(), g.exercise.data() + g.exercise.size());
+                ImGui::TableNextColumn();
+                ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 420.0f);
+                ImGui::TextUnformatted(g.how.data(), g.how.data() + g.how.size());
+                ImGui::PopTextWrapPos();
             }
             ImGui::EndTable();
         }

@@ -1,9 +1,13 @@
 // LabState: everything the lab's panel edits. The renderer reads only its Scene.
 #pragma once
 
+#include <optional>
 #include <string>
 
+#include <glm/vec3.hpp>
+
 #include "app/camera_controller.h"
+#include "reference/pixel_ledger.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -23,12 +27,29 @@ struct LabViewState {
     bool vsync = true;
 };
 
+// What the inspect tool found this frame: the point's pixel, its ledger from the CPU reference
+// and from the GL shader (the figures of `phonglab explain`), and the specular factor's lobe.
+struct InspectReport {
+    int x = 0, y = 0;  // the view's pixel, from the top-left
+    PixelLedger cpu;
+    PixelLedger gpu;
+    double maxDifference = 0.0;
+};
+
 struct LabStats {
     double cpuFrameMs = 0.0;   // swap to swap
     double gpuFrameMs = -1.0;  // scene draw, from timer queries; negative until known
     double fps = 0.0;
     std::string renderer;
     std::string version;
+    std::optional<InspectReport> inspect;  // the inspected point's figures, this frame
+};
+
+// A point on a surface, kept in its object's own coordinates, so that it stays on the surface
+// while the light, the camera, the object and the parameters change.
+struct InspectedPoint {
+    std::size_t object = 0;
+    glm::vec3 local{0.0f};
 };
 
 // One-shot requests from the panel or the keyboard, handled by the main loop.
@@ -37,6 +58,8 @@ struct LabRequests {
     bool saveScene = false;
     bool copyCommand = false;
     bool reset = false;
+    bool resetCamera = false;  // the chapter's camera, nothing else
+    bool framePath = false;    // orbit camera framing exercise 1's light path
     bool quit = false;
 };
 
@@ -46,6 +69,8 @@ struct LabState {
     LabViewState view;
     bool wireframe = false;
     CameraMode cameraMode = CameraMode::Fly;
+    bool inspectTool = false;  // a left click on the view picks the inspected point
+    std::optional<InspectedPoint> inspect;
     std::string lastScreenshot;
     std::string lastCommand;
     std::string lastSceneFile;

@@ -45,6 +45,7 @@ LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(c
     glfwSetKeyCallback(window_, &LabWindow::onKey);
     glfwSetScrollCallback(window_, &LabWindow::onScroll);
     glfwSetCursorPosCallback(window_, &LabWindow::onCursor);
+    glfwSetMouseButtonCallback(window_, &LabWindow::onMouseButton);
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(vsync_ ? 1 : 0);
     try {
@@ -126,6 +127,22 @@ void LabWindow::onCursor(GLFWwindow* w, double x, double y) {
     self->lastX_ = x;
     self->lastY_ = y;
     self->haveCursor_ = true;
+}
+
+void LabWindow::onMouseButton(GLFWwindow* w, int button, int action, int) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+    auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(w, &x, &y);
+    // Window coordinates to framebuffer pixels (they differ on HiDPI screens).
+    int ww = 0, wh = 0, fw = 0, fh = 0;
+    glfwGetWindowSize(w, &ww, &wh);
+    glfwGetFramebufferSize(w, &fw, &fh);
+    if (ww > 0 && wh > 0) {
+        x *= static_cast<double>(fw) / ww;
+        y *= static_cast<double>(fh) / wh;
+    }
+    self->pending_.leftClicks.emplace_back(x, y);
 }
 
 }  // namespace phonglab

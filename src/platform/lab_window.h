@@ -24,6 +24,8 @@ struct InputEvents {
     std::vector<int> keyMods;      // each one's GLFW modifier bits (GLFW_MOD_CONTROL, ...)
     double scrollY = 0.0;
     double cursorDx = 0.0, cursorDy = 0.0;  // pixels the cursor moved
+    // Left-button presses, where the cursor was (framebuffer pixels from the top-left).
+    std::vector<std::pair<double, double>> leftClicks;
 };
 
 class LabWindow final : public GlContext {
@@ -57,6 +59,7 @@ class LabWindow final : public GlContext {
     static void onKey(GLFWwindow* w, int key, int scancode, int action, int mods);
     static void onScroll(GLFWwindow* w, double dx, double dy);
     static void onCursor(GLFWwindow* w, double x, double y);
+    static void onMouseButton(GLFWwindow* w, int button, int action, int mods);
 
     GLFWwindow* window_ = nullptr;
     bool vsync_ = true;

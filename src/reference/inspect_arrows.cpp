@@ -1,7 +1,14 @@
 // Arrows from the pixel ledger, in world space.
 #include "reference/inspect_arrows.h"
 
+#include <cmath>
+
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+#include <glm/vec4.hpp>
+
 #include "reference/pixel_ledger.h"
+#include "reference/reference_renderer.h"
 
 namespace phonglab {
 
@@ -23,6 +30,33 @@ std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y) {
         addArrow(out, p, first.halfway, kArrowLength, {0.1f, 0.9f, 0.2f});
     }
     return out;
+}
+
+std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y) {
+    Scene world = scene;
+    world.shading.space = LightingSpace::World;  // the hit's position in world space
+    if (world.shading.mistake == Mistake::MixedSpaces) world.shading.mistake = Mistake::None;
+    const ReferenceRenderer ref(world);
+    const auto hit = ref.trace(x, y);
+    if (!hit || hit->surface.kind() != SurfaceKind::Object) return std::nullopt;
+    const std::size_t i = hit->surface.index();
+    const glm::vec4 local = glm::inverse(ref.frame().objects[i].model) * glm::vec4(hit->fragPos, 1);
+    return ObjectPoint{i, glm::vec3(local) / local.w};
+}
+
+std::optional<std::pair<int, int>> pixelOf(const Scene& scene, const ObjectPoint& point) {
+    if (point.object >= scene.objects.size()) return std::nullopt;
+    const glm::vec4 world = modelMatrix(scene.objects[point.object]) * glm::vec4(point.local, 1);
+    const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
+    const glm::vec4 clip =
+        projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera) * world;
+    if (clip.w <= 0.0f) return std::nullopt;
+    const float px = (clip.x / clip.w + 1.0f) * 0.5f * static_cast<float>(scene.width);
+    const float py = (1.0f - clip.y / clip.w) * 0.5f * static_cast<float>(scene.height);
+    const int x = static_cast<int>(std::floor(px));
+    const int y = static_cast<int>(std::floor(py));
+    if (x < 0 || y < 0 || x >= scene.width || y >= scene.height) return std::nullopt;
+    return std::make_pair(x, y);
 }
 
 }  // namespace phonglab

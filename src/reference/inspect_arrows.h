@@ -15,4 +15,16 @@ inline constexpr float kArrowLength = 0.5f;
 // pixel shows no object.
 std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y);
 
+// The object under pixel (x, y) and the point hit, in that object's own coordinates (so that it
+// stays on the surface when things move); nullopt when no object is there.
+struct ObjectPoint {
+    std::size_t object = 0;
+    glm::vec3 local{0.0f};
+};
+std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y);
+
+// The pixel (x right, y down) where that point is seen now; nullopt when it is off the image or
+// behind the camera.
+std::optional<std::pair<int, int>> pixelOf(const Scene& scene, const ObjectPoint& point);
+
 }  // namespace phonglab

@@ -1,6 +1,10 @@
 // The CPU side of the pixel ledger: the reference's ray, terms and, for Gouraud, its triangle.
 #include "reference/pixel_ledger.h"
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 #include "reference/reference_renderer.h"
 
 namespace phonglab {
@@ -55,6 +59,51 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y) {
         out.colorUnclamped = hit->color;
     }
     return out;
+}
+
+namespace {
+struct Worst {
+    double value = 0.0;
+    void add(float a, float b) {
+        value = std::max(value, std::abs(static_cast<double>(a) - b) /
+                                    std::max(1.0, std::abs(static_cast<double>(b))));
+    }
+    void add(const glm::vec3& a, const glm::vec3& b) {
+        for (int i = 0; i < 3; ++i) add(a[i], b[i]);
+    }
+};
+}  // namespace
+
+double ledgerDifference(const PixelLedger& a, const PixelLedger& b) {
+    Worst w;
+    w.add(a.position, b.position);
+    w.add(a.normalInterpolated, b.normalInterpolated);
+    w.add(a.normal, b.normal);
+    w.add(a.fragmentColor, b.fragmentColor);
+    w.add(a.colorUnclamped, b.colorUnclamped);
+    for (std::size_t i = 0; i < std::min(a.lights.size(), b.lights.size()); ++i) {
+        const LightLedger& p = a.lights[i];
+        const LightLedger& q = b.lights[i];
+        for (const auto& [u, v] : {std::pair{p.toLight, q.toLight},
+                                   {p.toViewer, q.toViewer},
+                                   {p.reflected, q.reflected},
+                                   {p.halfway, q.halfway},
+                                   {p.ambient, q.ambient},
+                                   {p.diffuse, q.diffuse},
+                                   {p.specular, q.specular}}) {
+            w.add(u, v);
+        }
+        for (const auto& [u, v] : {std::pair{p.distance, q.distance},
+                                   {p.attenuation, q.attenuation},
+                                   {p.spot, q.spot},
+                                   {p.nDotL, q.nDotL},
+                                   {p.rDotV, q.rDotV},
+                                   {p.nDotH, q.nDotH}}) {
+            w.add(u, v);
+        }
+    }
+    if (a.lights.size() != b.lights.size()) return 1.0;
+    return w.value;
 }
 
 }  // namespace phonglab

@@ -57,4 +57,7 @@ struct PixelLedger {
 // centre is used) of `scene`, for the lit colour (the scene's view is not used).
 PixelLedger referenceLedger(const Scene& scene, int x, int y);
 
+// The largest difference of any figure of the two ledgers, each relative to max(1, |b's|).
+double ledgerDifference(const PixelLedger& a, const PixelLedger& b);
+
 }  // namespace phonglab

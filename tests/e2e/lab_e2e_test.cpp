@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cli/scene_flags.h"
 #include "e2e/x_session.h"
@@ -422,6 +423,59 @@ TEST_F(LabE2E, ALightAddedInThePanelIsDrawnAsRenderDrawsIt) {
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value());
     expectCopiedCommandReproduces(*shot);
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, AnInspectedPointsFiguresAreWhatExplainGivesForTheCopiedCommand) {
+    start("inspect", withSize("400x300"));
+    ASSERT_TRUE(lab_->xdotool({"key", "i"}));  // the inspect tool
+    pointAt(360 + 150, 200);  // the cube (the light cube is in the middle of the view)
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "inspect", [](const std::string& v) { return v != "none"; }, "a point inspected");
+    std::istringstream figures(state("inspect"));
+    int x = 0, y = 0;
+    double nDotL = 0.0;
+    double color[3] = {0, 0, 0};
+    figures >> x >> y >> nDotL >> color[0] >> color[1] >> color[2];
+    // The point picked is where the click was.
+    EXPECT_NEAR(x, 150, 1);
+    EXPECT_NEAR(y, 200, 1);
+
+    ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
+    const std::string marker = "phonglab: copied phonglab render ";
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (lab_->output().find(marker) == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(20ms);
+    }
+    const std::string output = lab_->output();
+    const auto at = output.find(marker);
+    ASSERT_NE(at, std::string::npos) << output;
+    std::istringstream line(
+        output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
+    // The copied render command, turned into `explain` of the pixel it inspects.
+    std::vector<std::string> args = {"explain", "--json"};
+    std::string inspect;
+    for (std::string word; line >> word;) {
+        if (word == "-o") {
+            line >> word;  // the PNG's name
+        } else if (word == "--inspect") {
+            line >> inspect;
+        } else {
+            args.push_back(word);
+        }
+    }
+    ASSERT_EQ(inspect, std::to_string(x) + "," + std::to_string(y)) << output;
+    args.push_back("--pixel");
+    args.push_back(inspect);
+    const auto r = test::runPhonglab(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(j["lights"][0]["n_dot_l"].get<double>(), nDotL, 1e-6);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(j["color_unclamped"][k].get<double>(), color[k], 1e-6) << k;
+    }
     quitWithEsc();
 }
 
