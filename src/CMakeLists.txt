@@ -29,6 +29,8 @@ add_library(phonglab_core STATIC
   image/png_io.cpp
   image/image_compare.cpp
   image/heat_map.cpp
+  image/draw.cpp
+  image/lobe_plot.cpp
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)

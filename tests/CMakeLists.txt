@@ -24,6 +24,7 @@ endfunction()
 
 phonglab_test(unit_tests unit
   unit/light_terms_test.cpp
+  unit/lobe_test.cpp
   unit/scene_file_test.cpp
   unit/normal_matrix_test.cpp
   unit/cube_test.cpp

@@ -10,8 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/output_file.h"
 #include "cli/pixel_option.h"
 #include "cli/scene_flags.h"
+#include "image/lobe_plot.h"
+#include "image/png_io.h"
 #include "platform/headless_context.h"
 #include "render/gpu_ledger.h"
 #include "render/render_image.h"
@@ -25,6 +28,7 @@ using Json = nlohmann::ordered_json;
 
 struct ExplainArgs {
     std::string pixel;
+    std::string lobe;  // --lobe FILE.png, empty when not given
     bool json = false;
     SceneArgs scene;
 };
@@ -155,6 +159,8 @@ void printLedger(const Json& j) {
 int runExplain(const ExplainArgs& args) {
     const Scene scene = buildScene(args.scene);
     const auto [x, y] = parsePixelOption("--pixel", args.pixel, scene);
+    std::unique_ptr<OutputFile> lobeFile;
+    if (!args.lobe.empty()) lobeFile = std::make_unique<OutputFile>("--lobe", args.lobe, ".png");
 
     HeadlessContext context;
     SceneRenderer renderer;
@@ -187,6 +193,21 @@ int runExplain(const ExplainArgs& args) {
         j["rgb8"] = Json::array({glPixel.r, glPixel.g, glPixel.b});
     }
 
+    if (lobeFile) {
+        if (hit.hit != SurfaceKind::Object || hit.lights.empty()) {
+            throw UsageError("--lobe: pixel " + args.pixel + " shows no object, so it has no lobe");
+        }
+        Scene world = scene;
+        world.shading.space = LightingSpace::World;
+        const PixelLedger l = referenceLedger(world, x, y);
+        const Material& m =
+            scene.materials.at(static_cast<std::size_t>(scene.objects.at(l.index).material));
+        const Lobe lobe = lobeAt(l.normal, l.lights[0].toLight, l.lights[0].toViewer, m.shininess,
+                                 scene.shading.specular == SpecularModel::Blinn);
+        lobeFile->write(encodePng(lobePlot(lobe)));
+        lobeFile->commit();
+        j["lobe"] = {{"file", args.lobe}, {"specular_at_view", lobe.specularAtView}};
+    }
     if (args.json) {
         std::cout << j.dump(2) << '\n';
         return 0;
@@ -224,6 +245,10 @@ CommandRunner addExplainCommand(CLI::App& app) {
         ->required()
         ->type_name("X,Y");
     cmd->add_flag("--json", args->json, "print the figures as one JSON object");
+    cmd->add_option("--lobe", args->lobe,
+                    "also write light 0's lobes at the point as a plot: in the plane of N and L, "
+                    "the diffuse cosine (grey) and the specular power (white), V a red dot")
+        ->type_name("FILE.png");
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 explained, 1 failure at run time (no GL), 2 bad usage (a pixel "

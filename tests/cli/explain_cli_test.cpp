@@ -1,5 +1,7 @@
 // `phonglab explain` through the real binary: GL and CPU figures agree, add up, and give the
 // pixel `render` writes; Gouraud's weights reproduce the GL pixel.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -121,6 +123,37 @@ TEST(ExplainCli, NamesWhatThePixelShowsWhenItIsNoObject) {
     EXPECT_EQ(light["hit"], "light") << light.dump();
     EXPECT_EQ(light["light"], 0);
     EXPECT_EQ(light["rgb8"], json::array({255, 255, 255}));
+}
+
+TEST(ExplainCli, WritesTheLobePlotAndRefusesOneWhereThereIsNoObject) {
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / "cli-explain-lobe";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto r = runPhonglab({"explain", "--json", "--size", "400x300", "--pixel", "115,210",
+                                "--shininess", "8", "--lobe", (dir / "lobe.png").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json j = json::parse(r.out);
+    // The plot's V dot is at the specular power the ledger's R.V gives.
+    EXPECT_NEAR(j["lobe"]["specular_at_view"].get<double>(),
+                std::pow(std::max(0.0, j["lights"][0]["r_dot_v"].get<double>()), 8.0), 1e-5);
+    const Image plot = readPng(dir / "lobe.png");
+    int white = 0, red = 0, yellow = 0;
+    for (int y = 0; y < plot.height(); ++y) {
+        for (int x = 0; x < plot.width(); ++x) {
+            const Rgba8 p = plot.at(x, y);
+            white += p == Rgba8{255, 255, 255, 255};
+            red += p == Rgba8{255, 70, 70, 255};
+            yellow += p == Rgba8{255, 230, 30, 255};
+        }
+    }
+    EXPECT_GT(white, 100);  // the specular curve
+    EXPECT_GT(red, 20);     // V
+    EXPECT_GT(yellow, 50);  // L
+    const auto bg = runPhonglab(
+        {"explain", "--size", "400x300", "--pixel", "2,2", "--lobe", (dir / "none.png").string()});
+    EXPECT_EQ(bg.exitCode, 2);
+    EXPECT_NE(bg.err.find("no object"), std::string::npos) << bg.err;
+    EXPECT_FALSE(fs::exists(dir / "none.png"));
 }
 
 TEST(ExplainCli, APixelOutsideTheImageIsExitTwo) {
