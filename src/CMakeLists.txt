@@ -63,6 +63,7 @@ add_library(phonglab_gl STATIC
   render/scene_renderer.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp
+  render/image_blitter.cpp
   ${PHONGLAB_EMBEDDED})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL
                                   PRIVATE phonglab_warnings)

@@ -10,7 +10,7 @@
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 25> table = {{
+    static constexpr std::array<KeyBinding, 26> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -26,6 +26,7 @@ std::span<const KeyBinding> keyBindings() {
         {"T", "term view: lit, ambient, diffuse, specular, N.L, spec base, normals, clip"},
         {"X", "next classic mistake (none, no-normal-matrix, reversed-light, ...)"},
         {"I", "inspect tool: a left click on the 3D view picks the point"},
+        {"B", "split view: the right of the divider with other shading (the panel says which)"},
         {"L", "show / hide the light cubes"},
         {"P", "light animation: play / pause"},
         {"R", "reset to the chapter's defaults"},
@@ -127,6 +128,9 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             return true;
         case GLFW_KEY_I:
             s.inspectTool = !s.inspectTool;
+            return true;
+        case GLFW_KEY_B:
+            s.split.on = !s.split.on;
             return true;
         case GLFW_KEY_N:
             sh.normalMatrix = !sh.normalMatrix;

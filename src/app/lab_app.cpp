@@ -26,11 +26,13 @@
 #include "app/lab_state.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
+#include "image/heat_map.h"
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "platform/lab_window.h"
 #include "reference/inspect_arrows.h"
 #include "render/gpu_ledger.h"
+#include "render/image_blitter.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "scene/parameter.h"
@@ -167,7 +169,10 @@ class Lab {
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
                          !io.WantCaptureMouse);
             updateAnimation(dt);
-            if (state_.inspectTool && !io.WantCaptureMouse) pick(events, panel);
+            dragDivider(panel);
+            if (state_.inspectTool && !io.WantCaptureMouse && !draggingDivider_) {
+                pick(events, panel);
+            }
             layout_.clear();
             if (state_.view.showPanel) {
                 drawPanel(
@@ -185,6 +190,7 @@ class Lab {
             glViewport(0, 0, fbWidth, fbHeight);
             gpuTimer_.begin();
             renderer_.draw(state_.scene, ViewportOrigin{panel, 0}, overlays);
+            if (state_.split.on) drawSplit(panel);
             gpuTimer_.end();
             glViewport(0, 0, fbWidth, fbHeight);
             if (requests.screenshot) saveScreenshot(state_.scene);
@@ -222,6 +228,57 @@ class Lab {
         if (camera_.update(in, dt)) {
             state_.scene.camera = camera_.camera();
         }
+    }
+
+    // The divider's pixel column in the view.
+    int dividerX() const {
+        const int w = state_.scene.width;
+        return std::clamp(
+            static_cast<int>(std::lround(state_.split.divider * static_cast<float>(w))), 1,
+            std::max(1, w - 1));
+    }
+
+    // A left drag that starts on the divider moves it.
+    void dragDivider(int panel) {
+        const ImGuiIO& io = ImGui::GetIO();
+        if (!state_.split.on || !ImGui::IsMouseDown(0)) {
+            draggingDivider_ = false;
+            return;
+        }
+        const float x = io.MousePos.x - static_cast<float>(panel);
+        if (ImGui::IsMouseClicked(0) && !io.WantCaptureMouse &&
+            std::abs(x - static_cast<float>(dividerX())) <= 6.0f) {
+            draggingDivider_ = true;
+        }
+        if (draggingDivider_ && state_.scene.width > 0) {
+            state_.split.divider =
+                std::clamp(x / static_cast<float>(state_.scene.width), 0.05f, 0.95f);
+        }
+    }
+
+    // Right of the divider: the scene with the split's shading, or the two images' difference.
+    void drawSplit(int panel) {
+        const int w = state_.scene.width;
+        const int h = state_.scene.height;
+        const int d = dividerX();
+        Scene right = state_.scene;
+        right.shading = state_.split.right;
+        const PixelRect region{d, 0, w - d, h};
+        if (state_.split.difference) {
+            const Image a = renderImage(renderer_, state_.scene);
+            const Image b = renderImage(renderer_, right);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            blitter_.blit(heatMap(a, b, state_.split.amplify), region, panel + d, 0);
+        } else {
+            renderer_.options().region = region;
+            renderer_.draw(right, ViewportOrigin{panel, 0});
+            renderer_.options().region.reset();
+        }
+        // The divider itself, a line the pointer can take.
+        ImGui::GetForegroundDrawList()->AddLine(
+            ImVec2(static_cast<float>(panel + d), 0.0f),
+            ImVec2(static_cast<float>(panel + d), static_cast<float>(h)),
+            draggingDivider_ ? IM_COL32(255, 220, 80, 255) : IM_COL32(220, 220, 220, 200), 2.0f);
     }
 
     // A left click on the view picks the point under it, kept in its object's coordinates.
@@ -426,6 +483,8 @@ class Lab {
     LabStats stats_;
     int framesRun_ = 0;
     long framesDrawn_ = 0;
+    bool draggingDivider_ = false;
+    ImageBlitter blitter_;
     bool softwareRenderer_ = false;
     WidgetLayout layout_;
     std::string layoutFile_;  // PHONGLAB_LAYOUT_FILE, empty when not asked for

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 #include <imgui.h>
 #include <glm/common.hpp>
@@ -395,6 +396,43 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
     lobePlot(l, m, s.scene.shading.specular == SpecularModel::Blinn);
 }
 
+void splitSection(LabState& s, const PanelContext& c) {
+    if (!ImGui::CollapsingHeader("Split view (B)")) return;
+    SplitView& v = s.split;
+    ImGui::Checkbox("split view", &v.on);
+    record(c, "split/on");
+    ImGui::SliderFloat("divider", &v.divider, 0.05f, 0.95f, "%.2f", kClamp);
+    ImGui::TextUnformatted("right of the divider:");
+    const auto current = shorthandOf(v.right);
+    for (const ShadingShorthand& h : kShadingShorthands) {
+        if (&h != &kShadingShorthands[0]) ImGui::SameLine();
+        const bool active = current && *current == h.name;
+        if (ImGui::RadioButton((std::string(h.name) + "##split").c_str(), active)) {
+            applyShorthand(v.right, h);
+        }
+        record(c, "split/shorthand/" + std::string(h.name));
+    }
+    auto combo = [&](const char* label, auto& value, const auto& names) {
+        const std::string shown(names[static_cast<std::size_t>(value)]);
+        if (ImGui::BeginCombo(label, shown.c_str())) {
+            for (std::size_t i = 0; i < names.size(); ++i) {
+                if (ImGui::Selectable(std::string(names[i]).c_str(),
+                                      static_cast<std::size_t>(value) == i)) {
+                    value = static_cast<std::remove_reference_t<decltype(value)>>(i);
+                }
+            }
+            ImGui::EndCombo();
+        }
+    };
+    combo("view##split", v.right.view, kTermViewNames);
+    combo("mistake##split", v.right.mistake, kMistakeNames);
+    ImGui::Checkbox("difference (heat map)", &v.difference);
+    record(c, "split/difference");
+    if (v.difference) {
+        ImGui::SliderFloat("amplify", &v.amplify, 1.0f, 32.0f, "%.0fx", kClamp);
+    }
+}
+
 void statsSection(const LabStats& st) {
     if (!ImGui::CollapsingHeader("Stats")) return;
     if (st.gpuFrameMs >= 0.0) {
@@ -478,6 +516,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     lightsSection(s, c);
     objectsSection(s, c);
     viewSection(s, r, c);
+    splitSection(s, c);
     statsSection(stats);
     ImGui::PopItemWidth();
     ImGui::End();

@@ -52,6 +52,20 @@ struct InspectedPoint {
     glm::vec3 local{0.0f};
 };
 
+// The split view: left of the divider the scene as it is, right of it the same scene with
+// other shading (a shorthand, a view, a mistake), or the amplified difference of the two.
+struct SplitView {
+    bool on = false;
+    float divider = 0.5f;  // of the view's width
+    Shading right = [] {
+        Shading s;
+        s.evaluate = Evaluate::Vertex;  // gouraud: exercise 4 beside phong
+        return s;
+    }();
+    bool difference = false;  // the right shows |left - right| as a heat map
+    float amplify = 4.0f;
+};
+
 // One-shot requests from the panel or the keyboard, handled by the main loop.
 struct LabRequests {
     bool screenshot = false;
@@ -70,6 +84,7 @@ struct LabState {
     bool wireframe = false;
     CameraMode cameraMode = CameraMode::Fly;
     bool inspectTool = false;  // a left click on the view picks the inspected point
+    SplitView split;
     std::optional<InspectedPoint> inspect;
     std::string lastScreenshot;
     std::string lastCommand;

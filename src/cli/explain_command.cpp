@@ -165,9 +165,9 @@ int runExplain(const ExplainArgs& args) {
     HeadlessContext context;
     SceneRenderer renderer;
     // What `render` writes at this pixel (the same draw, only that pixel shaded).
-    renderer.options().onlyPixel = std::make_pair(x, y);
+    renderer.options().region = PixelRect{x, y, 1, 1};
     const Rgba8 glPixel = renderImage(renderer, scene).at(x, y);
-    renderer.options().onlyPixel.reset();
+    renderer.options().region.reset();
 
     Json j;
     j["pixel"] = {x, y};

@@ -24,6 +24,9 @@ RenderbufferName makeRenderbuffer() {
 FramebufferName makeFramebuffer() {
     return generate<FramebufferName>([](GLsizei n, GLuint* ids) { glGenFramebuffers(n, ids); });
 }
+TextureName makeTexture() {
+    return generate<TextureName>([](GLsizei n, GLuint* ids) { glGenTextures(n, ids); });
+}
 QueryName makeQuery() {
     return generate<QueryName>([](GLsizei n, GLuint* ids) { glGenQueries(n, ids); });
 }

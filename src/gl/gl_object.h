@@ -59,6 +59,9 @@ struct ProgramTraits {
 struct QueryTraits {
     static void destroy(GLuint id) { glDeleteQueries(1, &id); }
 };
+struct TextureTraits {
+    static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
 
 using BufferName = GlObject<BufferTraits>;
 using VertexArrayName = GlObject<VertexArrayTraits>;
@@ -67,6 +70,7 @@ using FramebufferName = GlObject<FramebufferTraits>;
 using ShaderName = GlObject<ShaderTraits>;
 using ProgramName = GlObject<ProgramTraits>;
 using QueryName = GlObject<QueryTraits>;
+using TextureName = GlObject<TextureTraits>;
 
 // glGen* for one object, wrapped so callers never hold a raw name.
 BufferName makeBuffer();
@@ -74,5 +78,6 @@ VertexArrayName makeVertexArray();
 RenderbufferName makeRenderbuffer();
 FramebufferName makeFramebuffer();
 QueryName makeQuery();
+TextureName makeTexture();
 
 }  // namespace phonglab::gl

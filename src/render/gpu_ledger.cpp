@@ -35,7 +35,7 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     const ViewportOrigin shifted{-x, -(scene.height - 1 - y)};
     target.bind();
     renderer.options().ledger = true;
-    renderer.options().onlyPixel = std::make_pair(x, y);
+    renderer.options().region = PixelRect{x, y, 1, 1};
     auto pass = [&](int page) {
         renderer.options().ledgerPage = page;
         renderer.draw(perFragment, shifted);
@@ -76,7 +76,7 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
         colour.bind();
         renderer.options().ledger = false;
         renderer.options().termOutput.reset();
-        renderer.options().onlyPixel = std::make_pair(x, y);
+        renderer.options().region = PixelRect{x, y, 1, 1};
         renderer.draw(lit, shifted);
         renderer.options() = saved;
         GouraudLedger g = *reference.gouraud;

@@ -138,9 +138,9 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     glViewport(origin.x, origin.y, scene.width, scene.height);
     // The clear is limited to the viewport too, so a lab panel beside it is left alone.
     glEnable(GL_SCISSOR_TEST);
-    if (options_.onlyPixel) {
-        const auto [px, py] = *options_.onlyPixel;
-        glScissor(origin.x + px, origin.y + scene.height - 1 - py, 1, 1);
+    if (options_.region) {
+        const PixelRect& r = *options_.region;
+        glScissor(origin.x + r.x, origin.y + scene.height - r.y - r.height, r.width, r.height);
     } else {
         glScissor(origin.x, origin.y, scene.width, scene.height);
     }

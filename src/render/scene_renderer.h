@@ -17,6 +17,14 @@
 
 namespace phonglab {
 
+// A rectangle of the viewport's pixels, x right and y down from its top-left pixel.
+struct PixelRect {
+    int x = 0;
+    int y = 0;
+    int width = 1;
+    int height = 1;
+};
+
 struct RendererOptions {
     // The chapter's cube has three faces wound clockwise; phonglab rewinds them and culls back
     // faces. The tests turn both off to prove the image does not change.
@@ -27,9 +35,9 @@ struct RendererOptions {
     // The pixel ledger: eight float outputs of pass `ledgerPage` (see object.frag).
     bool ledger = false;
     int ledgerPage = 0;
-    // Only this pixel of the viewport is cleared and shaded (x right, y down from its top-left):
-    // the pixel ledger reads one pixel, and need not pay for the rest.
-    std::optional<std::pair<int, int>> onlyPixel;
+    // Only this part of the viewport is cleared and drawn: one pixel for the pixel ledger, which
+    // need not pay for the rest; the right of the divider for the lab's split view.
+    std::optional<PixelRect> region;
 };
 
 // Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.

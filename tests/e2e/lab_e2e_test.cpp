@@ -479,6 +479,37 @@ TEST_F(LabE2E, AnInspectedPointsFiguresAreWhatExplainGivesForTheCopiedCommand) {
     quitWithEsc();
 }
 
+TEST_F(LabE2E, TheSplitViewsHalvesAreWhatRenderDrawsOfTheirSettings) {
+    start("split", withSize("400x300", {"--hide-panel"}));
+    ASSERT_TRUE(lab_->xdotool({"key", "b"}));  // split: gouraud right of the middle
+    waitFrames(3);
+    const Image window = grabWindow("split-window");
+    ASSERT_EQ(window.width(), 400);
+    const Image left = renderWithCli(withSize("400x300"), dir_);
+    const Image right = renderWithCli(withSize("400x300", {"--shading", "gouraud"}), dir_);
+    // Everything but the divider's line (two pixels at x = 200) is one render or the other.
+    int worstLeft = 0, worstRight = 0;
+    for (int y = 0; y < 300; ++y) {
+        for (int x = 0; x < 400; ++x) {
+            if (x >= 198 && x <= 202) continue;
+            const Rgba8 p = window.at(x, y);
+            const Rgba8 q = x < 200 ? left.at(x, y) : right.at(x, y);
+            const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            (x < 200 ? worstLeft : worstRight) = std::max(x < 200 ? worstLeft : worstRight, d);
+        }
+    }
+    EXPECT_LE(worstLeft, 1);
+    EXPECT_LE(worstRight, 1);
+    // And right of the divider gouraud really differs from phong, so a split view that drew
+    // nothing would be caught.
+    std::vector<bool> rightHalf(400 * 300, false);
+    for (int y = 0; y < 300; ++y) {
+        for (int x = 203; x < 400; ++x) rightHalf[static_cast<std::size_t>(y) * 400 + x] = true;
+    }
+    EXPECT_GT(compareImages(left, right, rightHalf).maxDiff, 20);
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
     start("resize", withSize("400x300", {"--hide-panel"}));
     ASSERT_TRUE(lab_->xdotool({"windowsize", window_, "500", "250"}));

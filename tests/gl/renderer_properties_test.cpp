@@ -61,7 +61,7 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
                                           .termOutput = std::nullopt,
                                           .ledger = false,
                                           .ledgerPage = 0,
-                                          .onlyPixel = std::nullopt});
+                                          .region = std::nullopt});
     const Image b = renderImage(chapter, scene);
     const ImageDifference d = compareImages(a, b);
     if (d.maxDiff > 1) {
@@ -97,7 +97,7 @@ TEST_F(Renderer, CullingTheChaptersCubeAsItIsWouldLoseThreeFaces) {
                                          .termOutput = std::nullopt,
                                          .ledger = false,
                                          .ledgerPage = 0,
-                                         .onlyPixel = std::nullopt});
+                                         .region = std::nullopt});
     EXPECT_GT(compareImages(renderImage(good, scene), renderImage(broken, scene)).maxDiff, 50);
 }
 
@@ -113,7 +113,7 @@ TEST_F(Renderer, FlatNormalsNeedTheRewoundCube) {
                                           .termOutput = std::nullopt,
                                           .ledger = false,
                                           .ledgerPage = 0,
-                                          .onlyPixel = std::nullopt});
+                                          .region = std::nullopt});
     EXPECT_GT(compareImages(renderImage(rewound, scene), renderImage(chapter, scene)).maxDiff, 50);
     scene.shading.space = LightingSpace::View;
     const Image view = renderImage(rewound, scene);
