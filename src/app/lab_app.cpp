@@ -315,6 +315,15 @@ class Lab {
         } catch (const std::exception& e) {
             state_.lastError = e.what();
         }
+        if (state_.scene.shading.space == LightingSpace::View) {
+            const LightingFrame f = lightingFrame(state_.scene);
+            InspectReport::ViewSpace v;
+            v.ledger = referenceLedger(state_.scene, x, y);
+            v.lightPosition = f.lights[0].position;
+            v.viewPos = f.viewPos;
+            v.normalMatrix = f.objects.at(r.cpu.index).normalMatrix;
+            r.viewSpace = v;
+        }
         stats_.inspect = std::move(r);
         out.onTop = inspectArrows(state_.scene, x, y);
         return out;

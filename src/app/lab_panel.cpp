@@ -391,6 +391,21 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
                 100 * parts.y / total, 100 * parts.z / total);
     v3("unclamped", l.colorUnclamped);
     if (l.gouraud) v3("gouraud err", l.colorUnclamped - l.fragmentColor);
+    if (r.viewSpace) {
+        // Exercise 3: the image is the same, the numbers the shader works with are not.
+        const auto& vs = *r.viewSpace;
+        ImGui::TextUnformatted("in view space, as the shader sees them:");
+        v3(" lightPos", vs.lightPosition);
+        v3(" viewPos", vs.viewPos);
+        v3(" FragPos", vs.ledger.position);
+        v3(" N", vs.ledger.normal);
+        if (!vs.ledger.lights.empty()) v3(" L", vs.ledger.lights[0].toLight);
+        ImGui::TextUnformatted(" normal matrix (view * model):");
+        for (int row = 0; row < 3; ++row) {
+            ImGui::Text("   %8.4f %8.4f %8.4f", vs.normalMatrix[0][row], vs.normalMatrix[1][row],
+                        vs.normalMatrix[2][row]);
+        }
+    }
     const Material& m =
         s.scene.materials.at(static_cast<std::size_t>(s.scene.objects.at(l.index).material));
     lobePlot(l, m, s.scene.shading.specular == SpecularModel::Blinn);

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "app/camera_controller.h"
@@ -34,6 +35,14 @@ struct InspectReport {
     PixelLedger cpu;
     PixelLedger gpu;
     double maxDifference = 0.0;
+    // In view space (exercise 3): what the shader uses there, from the CPU reference.
+    struct ViewSpace {
+        PixelLedger ledger;
+        glm::vec3 lightPosition{0.0f};  // light 0, moved by the view matrix
+        glm::vec3 viewPos{0.0f};        // (0, 0, 0): the camera is the origin
+        glm::mat3 normalMatrix{1.0f};   // transpose(inverse(mat3(view * model)))
+    };
+    std::optional<ViewSpace> viewSpace;
 };
 
 struct LabStats {

@@ -70,6 +70,43 @@ TEST(KeyBindings, TAndXStepThroughTheViewsAndTheMistakesAndComeBack) {
     EXPECT_EQ(s.scene.shading.mistake, Mistake::None);
 }
 
+TEST(KeyBindings, ISwitchesTheInspectToolAndBTheSplitView) {
+    LabState s;
+    LabRequests r;
+    applyKeyPress(GLFW_KEY_I, s, r);
+    EXPECT_TRUE(s.inspectTool);
+    applyKeyPress(GLFW_KEY_B, s, r);
+    EXPECT_TRUE(s.split.on);
+    EXPECT_EQ(shorthandOf(s.split.right), "gouraud");  // exercise 4 beside phong, to start
+}
+
+TEST(KeyBindings, CameraResetKeepsEverythingElseAndFramingThePathShowsIt) {
+    LabState s;
+    s.scene.camera.position = {9, 9, 9};
+    s.scene.materials[0].shininess = 4.0f;
+    s.lastCommand = "phonglab render ...";
+    resetCamera(s);
+    EXPECT_EQ(s.scene.camera, Camera{});
+    EXPECT_EQ(s.scene.materials[0].shininess, 4.0f);
+    EXPECT_TRUE(s.lastCommand.empty()) << "the copied command was of the old view";
+    framePath(s);
+    EXPECT_TRUE(s.scene.lightPath);
+    EXPECT_EQ(s.cameraMode, CameraMode::Orbit);
+    // The path (x from -1 to 3 at the light's height range) is in front of the camera.
+    EXPECT_EQ(s.scene.camera.target.x, 1.0f);
+    EXPECT_GT(s.scene.camera.position.z, s.scene.lights[0].position.z + 3.0f);
+}
+
+TEST(KeyBindings, TheHelpGuidesEachExerciseByItsKeys) {
+    ASSERT_EQ(exerciseGuides().size(), 4u);
+    const char* keys[] = {"P", "T", "V", "2"};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const ExerciseGuide& g = exerciseGuides()[i];
+        EXPECT_EQ(g.exercise.substr(0, 1), std::to_string(i + 1));
+        EXPECT_NE(g.how.find(std::string(keys[i]) + " "), std::string_view::npos) << g.how;
+    }
+}
+
 TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
     LabState s;
     s.scene.width = 1234;
@@ -77,8 +114,12 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
     s.scene.materials[0].shininess = 2.0f;
     applyShorthand(s.scene.shading, kShadingShorthands[3]);
     s.animation.playing = true;
+    s.lastCommand = "phonglab render -o phonglab.png --shininess 2";
+    s.inspect = InspectedPoint{0, {0.5f, 0.0f, 0.0f}};
     resetToChapterDefaults(s);
     EXPECT_EQ(s.scene.materials[0].shininess, 32.0f);
+    EXPECT_TRUE(s.lastCommand.empty()) << "a status line of what was before the reset";
+    EXPECT_FALSE(s.inspect.has_value());
     EXPECT_EQ(shorthandOf(s.scene.shading), "phong");
     EXPECT_FALSE(s.animation.playing);
     EXPECT_EQ(s.scene.width, 1234);
@@ -87,8 +128,9 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
 TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
     std::string all;
     for (const KeyBinding& k : keyBindings()) all += std::string(k.keys) + "|";
-    for (const char* key : {"1 2 3 4", "V", "T", "X", "N", "G", "L", "P", "C", "R", "Tab", "F1",
-                            "F12", "M", "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
+    for (const char* key : {"1 2 3 4", "V", "T", "X",   "I",     "B",     "N",
+                            "G",       "L", "P", "C",   "R",     "Tab",   "F1",
+                            "F12",     "M", "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
         EXPECT_NE(all.find(std::string(key) + "|"), std::string::npos) << key;
     }
 }
