@@ -8,6 +8,7 @@
 #include "image/heat_map.h"
 #include "image/png_io.h"
 #include "support/run_process.h"
+#include "support/test_folder.h"
 
 namespace phonglab {
 namespace {
@@ -16,10 +17,7 @@ namespace fs = std::filesystem;
 using test::runPhonglab;
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("cli-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::freshTestFolder("cli-" + name);
 }
 
 // Two 40x30 images: grey, and the same with a 10x5 block brighter by (9, 3, 0) and one pixel

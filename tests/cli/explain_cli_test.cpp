@@ -11,6 +11,7 @@
 
 #include "image/png_io.h"
 #include "support/run_process.h"
+#include "support/test_folder.h"
 
 namespace phonglab {
 namespace {
@@ -126,9 +127,7 @@ TEST(ExplainCli, NamesWhatThePixelShowsWhenItIsNoObject) {
 }
 
 TEST(ExplainCli, WritesTheLobePlotAndRefusesOneWhereThereIsNoObject) {
-    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / "cli-explain-lobe";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = test::freshTestFolder("cli-explain-lobe");
     const auto r = runPhonglab({"explain", "--json", "--size", "400x300", "--pixel", "115,210",
                                 "--shininess", "8", "--lobe", (dir / "lobe.png").string()});
     ASSERT_EQ(r.exitCode, 0) << r.err;

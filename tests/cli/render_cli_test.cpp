@@ -12,6 +12,7 @@
 
 #include "image/png_io.h"
 #include "support/run_process.h"
+#include "support/test_folder.h"
 
 namespace phonglab {
 namespace {
@@ -20,10 +21,7 @@ namespace fs = std::filesystem;
 using test::runPhonglab;
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("cli-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::freshTestFolder("cli-" + name);
 }
 
 std::size_t filesIn(const fs::path& dir) {

@@ -17,6 +17,7 @@
 #include "image/png_io.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
+#include "support/test_folder.h"
 
 namespace phonglab {
 namespace {
@@ -29,10 +30,7 @@ const std::vector<std::string> kSceneFlags = {"--camera",    "0.4,0.9,3",   "--t
                                               "--light-pos", "0.2,0.5,1.3", "--shininess", "8"};
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("e2e-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::freshTestFolder("e2e-" + name);
 }
 
 std::vector<std::string> withSize(const std::string& size, std::vector<std::string> extra = {}) {
@@ -205,16 +203,31 @@ class LabE2E : public ::testing::Test {
 
     // K was pressed after `shot`'s scene was set: the command the lab printed and put on the
     // clipboard, run as it is, draws exactly `shot`.
+    // The words after "phonglab render" of the command the lab printed when it copied one
+    // (waiting for it); empty after the timeout.
+    std::vector<std::string> copiedCommandWords() {
+        const std::string marker = "phonglab: copied phonglab render ";
+        const auto deadline = std::chrono::steady_clock::now() + 10s;
+        while (lab_->output().find(marker) == std::string::npos &&
+               std::chrono::steady_clock::now() < deadline) {
+            std::this_thread::sleep_for(20ms);
+        }
+        const std::string output = lab_->output();
+        const auto at = output.find(marker);
+        if (at == std::string::npos) return {};
+        std::istringstream line(
+            output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
+        std::vector<std::string> words;
+        for (std::string word; line >> word;) words.push_back(word);
+        return words;
+    }
+
     void expectCopiedCommandReproduces(const Image& shot) {
         // The lab prints what it put on the clipboard; run exactly that, to another file.
         const std::string output = lab_->output();
-        const std::string marker = "phonglab: copied phonglab render ";
-        const auto at = output.find(marker);
-        ASSERT_NE(at, std::string::npos) << output;
-        std::istringstream line(
-            output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
         std::vector<std::string> args = {"render"};
-        for (std::string word; line >> word;) args.push_back(word);
+        for (const std::string& w : copiedCommandWords()) args.push_back(w);
+        ASSERT_GT(args.size(), 1u) << output;
         // And the clipboard holds the same line (X's CLIPBOARD selection, owned by the lab window).
         const auto clip = test::runProcess("/usr/bin/xclip", {"-o", "-selection", "clipboard"},
                                            {"DISPLAY=" + x_.display()});
@@ -443,30 +456,21 @@ TEST_F(LabE2E, AnInspectedPointsFiguresAreWhatExplainGivesForTheCopiedCommand) {
     EXPECT_NEAR(y, 200, 1);
 
     ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
-    const std::string marker = "phonglab: copied phonglab render ";
-    const auto deadline = std::chrono::steady_clock::now() + 10s;
-    while (lab_->output().find(marker) == std::string::npos &&
-           std::chrono::steady_clock::now() < deadline) {
-        std::this_thread::sleep_for(20ms);
-    }
-    const std::string output = lab_->output();
-    const auto at = output.find(marker);
-    ASSERT_NE(at, std::string::npos) << output;
-    std::istringstream line(
-        output.substr(at + marker.size(), output.find('\n', at) - at - marker.size()));
     // The copied render command, turned into `explain` of the pixel it inspects.
+    const std::vector<std::string> words = copiedCommandWords();
+    ASSERT_FALSE(words.empty()) << lab_->output();
     std::vector<std::string> args = {"explain", "--json"};
     std::string inspect;
-    for (std::string word; line >> word;) {
-        if (word == "-o") {
-            line >> word;  // the PNG's name
-        } else if (word == "--inspect") {
-            line >> inspect;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (words[i] == "-o" && i + 1 < words.size()) {
+            ++i;  // the PNG's name
+        } else if (words[i] == "--inspect" && i + 1 < words.size()) {
+            inspect = words[++i];
         } else {
-            args.push_back(word);
+            args.push_back(words[i]);
         }
     }
-    ASSERT_EQ(inspect, std::to_string(x) + "," + std::to_string(y)) << output;
+    ASSERT_EQ(inspect, std::to_string(x) + "," + std::to_string(y)) << lab_->output();
     args.push_back("--pixel");
     args.push_back(inspect);
     const auto r = test::runPhonglab(args);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/test_folder.h"
+
 #include "image/atomic_file.h"
 #include "image/image_compare.h"
 #include "image/png_io.h"
@@ -13,10 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("image-" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return test::freshTestFolder("image-" + name);
 }
 
 TEST(Image, PngRoundTripKeepsEveryPixelAndTheRowOrder) {
