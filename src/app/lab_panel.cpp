@@ -412,7 +412,9 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
 }
 
 void splitSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Split view (B)")) return;
+    const bool open = ImGui::CollapsingHeader("Split view (B)");
+    record(c, "split/header");
+    if (!open) return;
     SplitView& v = s.split;
     ImGui::Checkbox("split view", &v.on);
     record(c, "split/on");
@@ -526,12 +528,12 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     }
     ImGui::Separator();
     inspectSection(s, stats, c);  // first: its figures follow what the sections below change
+    splitSection(s, c);
     materialsSection(s, c);
     shadingSection(s, c);
     lightsSection(s, c);
     objectsSection(s, c);
     viewSection(s, r, c);
-    splitSection(s, c);
     statsSection(stats);
     ImGui::PopItemWidth();
     ImGui::End();

@@ -13,6 +13,7 @@
 #include "cli/scene_flags.h"
 #include "e2e/x_session.h"
 #include "geometry/cube.h"
+#include "image/heat_map.h"
 #include "image/image_compare.h"
 #include "image/png_io.h"
 #include "support/reference_check.h"
@@ -511,6 +512,35 @@ TEST_F(LabE2E, TheSplitViewsHalvesAreWhatRenderDrawsOfTheirSettings) {
         for (int x = 203; x < 400; ++x) rightHalf[static_cast<std::size_t>(y) * 400 + x] = true;
     }
     EXPECT_GT(compareImages(left, right, rightHalf).maxDiff, 20);
+    quitWithEsc();
+}
+
+TEST_F(LabE2E, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoRenders) {
+    start("split-difference", withSize("400x600"));
+    moveToWidget("split/header");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    moveToWidget("split/on");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    moveToWidget("split/difference");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    pointAt(360 + 100, 500);
+    waitFrames(3);
+    const Image window = grabWindow("split-difference-window");
+    const Image phong = renderWithCli(withSize("400x600"), dir_);
+    const Image gouraud = renderWithCli(withSize("400x600", {"--shading", "gouraud"}), dir_);
+    const Image heat = heatMap(phong, gouraud, 4.0);
+    int worst = 0, hot = 0;
+    for (int y = 0; y < 600; ++y) {
+        for (int x = 203; x < 400; ++x) {
+            const Rgba8 p = window.at(360 + x, y);
+            const Rgba8 q = heat.at(x, y);
+            worst =
+                std::max({worst, std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
+            hot += q == Rgba8{0, 0, 0, 255} ? 0 : 1;
+        }
+    }
+    EXPECT_EQ(worst, 0);
+    EXPECT_GT(hot, 500) << "phong and gouraud differ right of the divider";
     quitWithEsc();
 }
 
