@@ -481,6 +481,13 @@ TEST_F(LabE2E, AnInspectedPointsFiguresAreWhatExplainGivesForTheCopiedCommand) {
     for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(j["color_unclamped"][k].get<double>(), color[k], 1e-6) << k;
     }
+    // The point stays on its surface: fly the camera and it is seen at another pixel, still on
+    // the cube.
+    const std::string before = state("inspect");
+    holdUntilCameraMoves("w", 0.4f);
+    waitForState(
+        "inspect", [&](const std::string& v) { return v != before && v != "none"; },
+        "the inspected point to move on screen");
     quitWithEsc();
 }
 
