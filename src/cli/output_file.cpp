@@ -31,8 +31,13 @@ void checkOutputPath(const std::string& flag, const std::string& path,
 
 OutputFile::OutputFile(const std::string& flag, const std::string& path,
                        const std::string& extension)
-    : path_(path) {
+    : flag_(flag), path_(path) {
     checkOutputPath(flag, path, extension);
+}
+
+void OutputFile::write(std::span<const std::uint8_t> bytes) {
+    const std::string& flag = flag_;
+    const std::string& path = path_;
     try {
         writer_ = std::make_unique<AtomicFileWriter>(path);
     } catch (const FileCreateError& e) {
@@ -52,6 +57,7 @@ OutputFile::OutputFile(const std::string& flag, const std::string& path,
                 throw;
         }
     }
+    writer_->write(bytes);
 }
 
 }  // namespace phonglab

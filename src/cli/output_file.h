@@ -1,5 +1,6 @@
-// OutputFile: a file a command will write, checked and created (as a hidden temporary) before any
-// work, so that a bad name or folder is a usage error and a failure leaves no half-written file.
+// OutputFile: a file a command will write, checked before any work (a bad name, folder or a
+// read-only target is a usage error) and created, as a hidden temporary, only when its bytes are
+// ready, so that no failure, crash or kill before then can leave anything behind.
 #pragma once
 
 #include <cstdint>
@@ -17,12 +18,14 @@ class OutputFile {
     // Throws UsageError for a wrong extension or a folder where the file cannot be made.
     OutputFile(const std::string& flag, const std::string& path, const std::string& extension);
 
-    void write(std::span<const std::uint8_t> bytes) { writer_->write(bytes); }
+    // Creates the temporary and writes the bytes (once).
+    void write(std::span<const std::uint8_t> bytes);
     // Renames the temporary into place; until then, the target is untouched.
     void commit() { writer_->commit(); }
     const std::string& path() const { return path_; }
 
   private:
+    std::string flag_;
     std::string path_;
     std::unique_ptr<AtomicFileWriter> writer_;
 };

@@ -53,18 +53,31 @@ std::string whyOutputFolderUnusable(const std::filesystem::path& path) {
     if (::access(folder.c_str(), W_OK | X_OK) != 0) {
         return "folder " + folder.string() + " is not writable";
     }
-    if (std::filesystem::is_directory(std::filesystem::status(path, ec))) {
-        return path.string() + " is a folder";
+    const auto target = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(target)) return path.string() + " is a folder";
+    // A read-only file is not replaced, as `cp` would not write it; for root, whom permissions do
+    // not stop, a file with no write bit at all counts as read-only too.
+    if (std::filesystem::exists(target)) {
+        const auto perms = target.permissions();
+        const bool noWriteBit =
+            (perms & (std::filesystem::perms::owner_write | std::filesystem::perms::group_write |
+                      std::filesystem::perms::others_write)) == std::filesystem::perms::none;
+        if (::access(path.c_str(), W_OK) != 0 || noWriteBit) {
+            return path.string() + " is read-only";
+        }
     }
     return {};
 }
 
 AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::move(target)) {
-    // Hidden, beside the target (rename is atomic only within one file system).
-    std::string name = ".";
-    name += target_.filename().string();
-    name += ".XXXXXX";
-    temp_ = (folderOf(target_) / name).string();
+    // -o onto a symlink writes its target, as `cp` does, rather than replacing the link.
+    std::error_code ec;
+    if (std::filesystem::is_symlink(std::filesystem::symlink_status(target_, ec))) {
+        target_ = std::filesystem::weakly_canonical(target_, ec);
+    }
+    // Hidden, beside the target (rename is atomic only within one file system), and of a fixed
+    // length: a target name of up to 255 bytes, the most a folder entry takes, leaves room.
+    temp_ = (folderOf(target_) / ".phonglab-XXXXXX").string();
     // No signal may arrive between creating the file and recording it for the signal handler.
     sigset_t block, previous;
     sigemptyset(&block);
@@ -125,7 +138,12 @@ void AtomicFileWriter::commit() {
 }
 
 void removeTemporaryFileOnSignals() {
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, removePendingAndDie);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        // A signal the parent set to be ignored (`nohup` ignores SIGHUP) stays ignored.
+        struct sigaction current {};
+        if (::sigaction(sig, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+        std::signal(sig, removePendingAndDie);
+    }
 }
 
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {

@@ -17,8 +17,9 @@ class FileCreateError : public std::runtime_error {
     int code;
 };
 
-// A temporary file beside the target, created at once (so an unusable folder is known before
-// any work is done), renamed over the target by commit(), removed if never committed.
+// A temporary file beside the target (of a symlink, its target), renamed over it by commit(),
+// removed if never committed. Create it when the bytes are ready, so that a crash before then
+// leaves nothing behind.
 class AtomicFileWriter {
   public:
     // Throws FileCreateError naming the path and the system's reason.
@@ -47,8 +48,8 @@ void removeTemporaryFileOnSignals();
 // std::runtime_error naming the path and the system's reason; on failure nothing is left behind.
 void writeFileAtomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 
-// Empty when a file could be created in path's folder, else the reason it could not
-// (no such folder, not a folder, not writable). Does not create anything.
+// Empty when the file could be written, else the reason it could not (no such folder, not a
+// folder, not writable, the target a folder or read-only). Does not create anything.
 std::string whyOutputFolderUnusable(const std::filesystem::path& path);
 
 }  // namespace phonglab

@@ -156,32 +156,78 @@ TEST(RenderCli, ADriverBelowThreeThreeExitsOne) {
     EXPECT_EQ(filesIn(dir), 0u);
 }
 
-TEST(RenderCli, AnInterruptedRenderLeavesNothingBehind) {
-    const fs::path dir = freshDir("interrupted");
+// A 4000x4000 render, signalled `delay` into it; its exit status (or the signal that ended it).
+int renderSignalledAfter(const fs::path& out, int sig, useconds_t delay,
+                         bool ignoreHangUp = false) {
     const pid_t pid = fork();
     if (pid == 0) {
         freopen("/dev/null", "w", stdout);
         freopen("/dev/null", "w", stderr);
-        const std::string out = (dir / "big.png").string();
+        if (ignoreHangUp) signal(SIGHUP, SIG_IGN);  // as `nohup` does
         execl(PHONGLAB_BINARY, PHONGLAB_BINARY, "render", "-o", out.c_str(), "--size", "4000x4000",
               static_cast<char*>(nullptr));
         _exit(127);
     }
-    // The hidden temporary file appears before any GL work; interrupt while it is there.
-    bool sawTemporary = false;
-    for (int i = 0; i < 2000 && !sawTemporary; ++i) {  // up to 10 s on a loaded machine
-        sawTemporary = filesIn(dir) > 0;
-        if (!sawTemporary) usleep(5000);
-    }
-    kill(pid, SIGINT);
+    usleep(delay);
+    kill(pid, sig);
     int status = 0;
     waitpid(pid, &status, 0);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
-        GTEST_SKIP() << "the render finished before it could be interrupted";
+    return status;
+}
+
+TEST(RenderCli, AnInterruptedOrKilledRenderLeavesNothingBehind) {
+    // The temporary file is made only when the pixels are ready: before that, no signal, crash
+    // or SIGKILL can leave one; SIGINT, SIGTERM and SIGHUP after it remove it.
+    for (const int sig : {SIGINT, SIGTERM, SIGKILL}) {
+        const fs::path dir = freshDir("interrupted-" + std::to_string(sig));
+        const int status = renderSignalledAfter(dir / "big.png", sig, 300000);
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+            GTEST_SKIP() << "the render finished before it could be interrupted";
+        }
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << sig;
+        EXPECT_EQ(filesIn(dir), 0u) << "signal " << sig << " left a file behind";
     }
-    EXPECT_TRUE(sawTemporary);
-    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT);
-    EXPECT_EQ(filesIn(dir), 0u) << "a temporary file was left behind";
+}
+
+TEST(RenderCli, AnIgnoredHangUpStaysIgnored) {
+    const fs::path dir = freshDir("nohup");
+    const int status = renderSignalledAfter(dir / "big.png", SIGHUP, 100000, true);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "nohup phonglab died of SIGHUP";
+    EXPECT_EQ(readPng(dir / "big.png").width(), 4000);
+}
+
+TEST(RenderCli, AReadOnlyTargetIsRefusedAndKept) {
+    const fs::path dir = freshDir("read-only");
+    const fs::path target = dir / "kept.png";
+    std::ofstream(target) << "precious";
+    fs::permissions(target, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const auto r = runPhonglab({"render", "-o", target.string(), "--size", "32x32"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("read-only"), std::string::npos) << r.err;
+    std::ifstream in(target);
+    std::string text;
+    in >> text;
+    EXPECT_EQ(text, "precious");
+    EXPECT_EQ(filesIn(dir), 1u);
+}
+
+TEST(RenderCli, ASymlinkTargetIsWrittenThrough) {
+    const fs::path dir = freshDir("symlink");
+    std::ofstream(dir / "real.png") << "old";
+    fs::create_symlink("real.png", dir / "link.png");
+    const auto r = runPhonglab({"render", "-o", (dir / "link.png").string(), "--size", "32x24"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png")) << "the link itself was replaced";
+    EXPECT_EQ(readPng(dir / "real.png").width(), 32);
+    EXPECT_EQ(filesIn(dir), 2u);
+}
+
+TEST(RenderCli, ANameOfTheLongestLegalLengthIsWritten) {
+    const fs::path dir = freshDir("long-name");
+    const std::string name = std::string(251, 'a') + ".png";  // 255 bytes, a folder entry's most
+    const auto r = runPhonglab({"render", "-o", (dir / name).string(), "--size", "16x16"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(readPng(dir / name).width(), 16);
 }
 
 TEST(RenderCli, HelpAndVersion) {
