@@ -41,7 +41,7 @@ ShaderName compile(const ShaderStage& stage) {
     log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
     throw ShaderCompileError(std::string("the ") + stageName(stage.type) +
                              " shader does not compile:\n" +
-                             translateInfoLog(log, stage.sourceNames));
+                             translateInfoLog(log, stage.sourceNames, stage.origins));
 }
 
 // Every uniform lives in a std140 block whose C++ struct is checked; a loose uniform would be
@@ -65,7 +65,17 @@ void requireOnlyBlockUniforms(GLuint program) {
 
 }  // namespace
 
-std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames) {
+std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames,
+                             const std::vector<LineOrigin>& origins) {
+    // With origins, the line number alone says where: the file and its own line.
+    auto where = [&](const std::string& source, const std::string& line) {
+        const std::size_t n = std::stoul(line);
+        if (n >= 1 && n <= origins.size()) {
+            const LineOrigin& o = origins[n - 1];
+            return nameFor(sourceNames, std::to_string(o.source)) + ':' + std::to_string(o.line);
+        }
+        return nameFor(sourceNames, source) + ':' + line;
+    };
     static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\):\s*)");
     static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:\s*)");
     std::istringstream in(log);
@@ -74,9 +84,9 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
     while (std::getline(in, line)) {
         std::smatch m;
         if (std::regex_search(line, m, mesa)) {
-            out << nameFor(sourceNames, m[1]) << ':' << m[2] << ':' << m[3] << ": " << m.suffix();
+            out << where(m[1], m[2]) << ':' << m[3] << ": " << m.suffix();
         } else if (std::regex_search(line, m, nvidia)) {
-            out << nameFor(sourceNames, m[1]) << ':' << m[2] << ": " << m.suffix();
+            out << where(m[1], m[2]) << ": " << m.suffix();
         } else {
             out << line;
         }

@@ -10,12 +10,21 @@
 
 namespace phonglab::gl {
 
-// One stage's GLSL. The text may carry `#line N S` directives; sourceNames[S] is the file that
-// source-string number S stands for, so that a driver's "0:12(3): error" becomes "x.frag:12:3".
+// Where one line of a stage's text came from: file sourceNames[source], line `line`.
+struct LineOrigin {
+    int source = 0;
+    int line = 1;
+};
+
+// One stage's GLSL, assembled from files. `origins[i]` says where line i + 1 of the text came
+// from, so that a driver's "0:12(3): error" becomes "lighting.glsl:7:3" whatever the driver does
+// with #line (Mesa drops the source number from semantic errors). Without origins, a line's
+// source-string number S names sourceNames[S].
 struct ShaderStage {
     GLenum type;
     std::string text;
     std::vector<std::string> sourceNames;
+    std::vector<LineOrigin> origins;
 };
 
 class ShaderCompileError : public GlError {
@@ -25,7 +34,8 @@ class ShaderCompileError : public GlError {
 
 // Rewrites the source-string numbers at the start of each line of a driver's info log (Mesa's
 // "0:12(3):" and NVIDIA's "0(12) :") into file names.
-std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames);
+std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames,
+                             const std::vector<LineOrigin>& origins = {});
 
 class ShaderProgram {
   public:

@@ -1,6 +1,7 @@
 // Shader lookup and variant assembly.
 #include "render/shader_library.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -22,7 +23,21 @@ std::vector<std::string> splitLines(const std::string& text) {
 
 ShaderLibrary ShaderLibrary::fromEnvironment() {
     if (const char* dir = std::getenv("PHONGLAB_SHADER_DIR"); dir != nullptr && *dir != '\0') {
-        return ShaderLibrary(std::filesystem::path(dir));
+        // A folder that is not there, or holds nothing, is a mistake to say, not a reason to
+        // fall back to the built-in shaders silently.
+        const std::filesystem::path folder(dir);
+        std::error_code ec;
+        if (!std::filesystem::is_directory(folder, ec)) {
+            throw std::runtime_error("PHONGLAB_SHADER_DIR=" + folder.string() +
+                                     ": no such folder (it must hold the shaders to use instead "
+                                     "of the built-in ones)");
+        }
+        if (std::filesystem::is_empty(folder, ec)) {
+            throw std::runtime_error("PHONGLAB_SHADER_DIR=" + folder.string() +
+                                     ": the folder is empty (it must hold the shaders to use "
+                                     "instead of the built-in ones)");
+        }
+        return ShaderLibrary(folder);
     }
     return ShaderLibrary();
 }
@@ -44,32 +59,68 @@ std::string ShaderLibrary::text(const std::string& name) const {
     throw std::runtime_error("no shader named " + name);
 }
 
+namespace {
+struct Assembly {
+    std::ostringstream text;
+    gl::ShaderStage* stage;
+    std::vector<std::string> chain;  // the files being included, outermost first
+    std::vector<std::string> done;   // the files included already: each once only
+};
+}  // namespace
+
+void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
+    static const std::regex include(R"(^\s*#\s*include\s+"([^"]+)\"\s*(//.*)?$)");
+    Assembly& a = *static_cast<Assembly*>(assemblyPtr);
+    const int source = static_cast<int>(a.stage->sourceNames.size());
+    a.stage->sourceNames.push_back(file);
+    a.chain.push_back(file);
+    const std::vector<std::string> lines = splitLines(text(file));
+    for (std::size_t i = a.chain.size() == 1 ? 1 : 0; i < lines.size(); ++i) {
+        const int lineNumber = static_cast<int>(i) + 1;
+        std::smatch m;
+        if (!std::regex_match(lines[i], m, include)) {
+            a.text << lines[i] << '\n';
+            a.stage->origins.push_back({source, lineNumber});
+            continue;
+        }
+        const std::string included = m[1];
+        const std::string here = file + ":" + std::to_string(lineNumber) + ": ";
+        if (std::find(a.chain.begin(), a.chain.end(), included) != a.chain.end()) {
+            std::string cycle;
+            for (const std::string& f : a.chain) cycle += f + " -> ";
+            throw std::runtime_error(here + "#include cycle: " + cycle + included);
+        }
+        if (std::find(a.done.begin(), a.done.end(), included) != a.done.end()) continue;
+        try {
+            (void)text(included);
+        } catch (const std::exception& e) {
+            throw std::runtime_error(here + "#include \"" + included + "\": " + e.what());
+        }
+        append(included, assemblyPtr);
+    }
+    a.chain.pop_back();
+    a.done.push_back(file);
+}
+
 gl::ShaderStage ShaderLibrary::stage(GLenum type, const std::string& file,
                                      const std::vector<std::string>& defines) const {
-    static const std::regex include(R"(^\s*#\s*include\s+"([^"]+)\"\s*(//.*)?$)");
-    gl::ShaderStage out{type, {}, {file}};
+    gl::ShaderStage out{type, {}, {}, {}};
     const std::vector<std::string> lines = splitLines(text(file));
     if (lines.empty() || lines[0].rfind("#version", 0) != 0) {
         throw std::runtime_error(file + ":1: a shader must start with its #version line");
     }
-    std::ostringstream s;
-    s << lines[0] << '\n';
-    for (const std::string& d : defines) s << "#define " << d << '\n';
-    // GLSL 3.30's `#line L S`: the line after the directive is line L of source string S.
-    s << "#line 2 0\n";
-    for (std::size_t i = 1; i < lines.size(); ++i) {
-        std::smatch m;
-        if (!std::regex_match(lines[i], m, include)) {
-            s << lines[i] << '\n';
-            continue;
-        }
-        const std::string included = m[1];
-        const int index = static_cast<int>(out.sourceNames.size());
-        out.sourceNames.push_back(included);
-        s << "#line 1 " << index << '\n' << text(included);
-        s << "\n#line " << (i + 2) << " 0\n";
+    Assembly a;
+    a.stage = &out;
+    // The #version line, then the variant's defines (counted as the #version line's), then the
+    // rest of the file with every #include replaced by the file, once each.
+    a.text << lines[0] << '\n';
+    out.origins.push_back({0, 1});
+    for (const std::string& d : defines) {
+        a.text << "#define " << d << '\n';
+        out.origins.push_back({0, 1});
     }
-    out.text = s.str();
+    append(file, &a);
+    out.text = a.text.str();
     return out;
 }
 

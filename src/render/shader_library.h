@@ -25,12 +25,16 @@ class ShaderLibrary {
     std::string text(const std::string& name) const;
 
     // The stage for `file` with `defines` ("GOURAUD", "USE_BLINN true") after its #version line
-    // and every `#include "x"` replaced by x's text, with #line directives so that errors are
-    // reported against the original files.
+    // and every `#include "x"` replaced by x's text (nested, each file once; a cycle is an
+    // error), with each line's origin so that errors name the original file and line.
     gl::ShaderStage stage(GLenum type, const std::string& file,
                           const std::vector<std::string>& defines) const;
 
   private:
+    // Appends `file` (after its #version line, for the outermost) to the assembly, includes
+    // expanded; throws naming file:line for a missing include or a cycle.
+    void append(const std::string& file, void* assembly) const;
+
     std::optional<std::filesystem::path> folder_;
 };
 

@@ -230,6 +230,18 @@ TEST(RenderCli, ANameOfTheLongestLegalLengthIsWritten) {
     EXPECT_EQ(readPng(dir / name).width(), 16);
 }
 
+TEST(RenderCli, AShaderFolderThatIsMissingOrEmptyIsAnErrorNotAFallBack) {
+    const fs::path dir = freshDir("shader-dir");
+    fs::create_directories(dir / "empty");
+    for (const fs::path& folder : {dir / "missing", dir / "empty"}) {
+        const auto r = runPhonglab({"render", "-o", (dir / "x.png").string(), "--size", "16x16"},
+                                   {"PHONGLAB_SHADER_DIR=" + folder.string()});
+        EXPECT_EQ(r.exitCode, 1) << folder;
+        EXPECT_NE(r.err.find("PHONGLAB_SHADER_DIR=" + folder.string()), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "x.png"));
+    }
+}
+
 TEST(RenderCli, HelpAndVersion) {
     const auto top = runPhonglab({"--help"});
     EXPECT_EQ(top.exitCode, 0);

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 // Copies the embedded shaders to a folder and replaces line `line` (1-based) of `file`.
-fs::path brokenShaderFolder(const std::string& tag, const std::string& file, int line) {
+fs::path brokenShaderFolder(const std::string& tag, const std::string& file, int line,
+                            const std::string& replacement = "this is not glsl;") {
     const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("shaders-" + tag);
     fs::remove_all(dir);
     fs::create_directories(dir);
@@ -30,7 +32,7 @@ fs::path brokenShaderFolder(const std::string& tag, const std::string& file, int
         std::istringstream in{std::string(s.text)};
         int n = 0;
         for (std::string l; std::getline(in, l);) {
-            out << (++n == line ? "this is not glsl;" : l) << '\n';
+            out << (++n == line ? replacement : l) << '\n';
         }
     }
     return dir;
@@ -80,6 +82,86 @@ TEST_F(ShaderErrors, NameTheIncludedFileAndItsOwnLine) {
     const std::string msg =
         errorOf(brokenShaderFolder("include", "lighting.glsl", line), ShadingModel::Phong);
     EXPECT_NE(msg.find("lighting.glsl:" + std::to_string(line) + ":"), std::string::npos) << msg;
+}
+
+TEST_F(ShaderErrors, ATypeErrorInAnIncludedFileNamesThatFile) {
+    // Mesa reports semantic errors with source string 0 whatever #line said; the stage's line
+    // origins still name the included file.
+    const int line = lineOf("lighting.glsl", "return reflect(incident, normal);");
+    ASSERT_GT(line, 3);
+    const std::string msg = errorOf(
+        brokenShaderFolder("type-error", "lighting.glsl", line, "    float broken = vec3(1.0);"),
+        ShadingModel::Phong);
+    EXPECT_NE(msg.find("lighting.glsl:" + std::to_string(line) + ":"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("object.vert:"), std::string::npos) << msg;
+}
+
+// A folder of small shader files for the include tests.
+fs::path includeFolder(const std::string& tag,
+                       const std::vector<std::pair<std::string, std::string>>& files) {
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / ("shaders-" + tag);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const auto& [name, text] : files) std::ofstream(dir / name) << text;
+    return dir;
+}
+
+TEST(ShaderIncludes, NestWithEachFileOnceAndLinesTracedToTheirFiles) {
+    const auto dir = includeFolder(
+        "nested",
+        {{"main.frag",
+          "#version 330 core\n#include \"a.glsl\"\n#include \"b.glsl\"\nvoid main() {}\n"},
+         {"a.glsl", "// a\n#include \"b.glsl\"\nfloat a() { return b(); }\n"},
+         {"b.glsl", "float b() { return 1.0; }\n"}});
+    const gl::ShaderStage st =
+        ShaderLibrary(dir).stage(GL_FRAGMENT_SHADER, "main.frag", {"SOME_DEFINE 1"});
+    // b.glsl once, before a's function that needs it.
+    EXPECT_EQ(st.text.find("float b()"), st.text.rfind("float b()"));
+    EXPECT_LT(st.text.find("float b()"), st.text.find("float a()"));
+    // The origin of each line: "float a()" is a.glsl line 3; "void main" main.frag line 4.
+    std::istringstream in(st.text);
+    int n = 0;
+    for (std::string l; std::getline(in, l);) {
+        const gl::LineOrigin& o = st.origins.at(static_cast<std::size_t>(n++));
+        if (l.rfind("float a()", 0) == 0) {
+            EXPECT_EQ(st.sourceNames.at(static_cast<std::size_t>(o.source)), "a.glsl");
+            EXPECT_EQ(o.line, 3);
+        }
+        if (l.rfind("void main", 0) == 0) {
+            EXPECT_EQ(st.sourceNames.at(static_cast<std::size_t>(o.source)), "main.frag");
+            EXPECT_EQ(o.line, 4);
+        }
+    }
+    EXPECT_EQ(static_cast<std::size_t>(n), st.origins.size());
+    EXPECT_EQ(gl::translateInfoLog("0:" + std::to_string(n) + "(1): error: x", st.sourceNames,
+                                   st.origins),
+              "main.frag:4:1: error: x");
+}
+
+TEST(ShaderIncludes, ACycleIsNamedAsACycleAndAMissingFileByItsLine) {
+    const auto cycle =
+        includeFolder("cycle", {{"main.frag", "#version 330 core\n#include \"a.glsl\"\n"},
+                                {"a.glsl", "#include \"b.glsl\"\n"},
+                                {"b.glsl", "\n#include \"a.glsl\"\n"}});
+    try {
+        ShaderLibrary(cycle).stage(GL_FRAGMENT_SHADER, "main.frag", {});
+        FAIL() << "a cycle was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("b.glsl:2: #include cycle: main.frag -> a.glsl -> "
+                                             "b.glsl -> a.glsl"),
+                  std::string::npos)
+            << e.what();
+    }
+    const auto missing = includeFolder(
+        "missing", {{"main.frag", "#version 330 core\n\n#include \"nowhere.glsl\"\n"}});
+    try {
+        ShaderLibrary(missing).stage(GL_FRAGMENT_SHADER, "main.frag", {});
+        FAIL() << "a missing include was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("main.frag:3: #include \"nowhere.glsl\""),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
