@@ -14,11 +14,12 @@ layout(std140) uniform FrameBlock {
     int ledgerPage;  // the pixel ledger's pass: 0 what all lights share, 1 + i light i
 } frame;
 
-// One object (std140: 144 bytes). The light cube uses it too, with its colour as the material's.
+// One object (std140: 160 bytes). The light cube uses it too, with its colour as the material's.
 layout(std140) uniform ObjectBlock {
     mat4 model;
     mat3 normalMatrix;  // transpose(inverse(mat3(model))), or of view * model in view space
     Material material;
+    float faceSign;  // -1 when the model matrix mirrors: the edges' cross product points inwards
 } object;
 
 #ifdef LIGHT_COUNT

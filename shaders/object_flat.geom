@@ -21,8 +21,8 @@ out VertexData {
 } gsOut;
 
 void main() {
-    vec3 faceNormal = normalize(cross(gsIn[1].fragPos - gsIn[0].fragPos,
-                                      gsIn[2].fragPos - gsIn[0].fragPos));
+    vec3 faceNormal = object.faceSign * normalize(cross(gsIn[1].fragPos - gsIn[0].fragPos,
+                                                        gsIn[2].fragPos - gsIn[0].fragPos));
     for (int i = 0; i < 3; ++i) {
         gsOut.fragPos = gsIn[i].fragPos;
         gsOut.normal = faceNormal;

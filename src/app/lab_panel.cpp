@@ -64,7 +64,8 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
         }
         case ValueType::Vec3: {
             glm::vec3* v = std::get<glm::vec3*>(ref);
-            ImGui::DragFloat3(label.c_str(), &v->x, 0.01f, lo, hi, "%.3f", kClamp);
+            ImGui::DragFloat3(label.c_str(), &v->x, 0.01f, p.spec.eitherSign ? -hi : lo, hi, "%.3f",
+                              kClamp);
             record(c, name);
             break;
         }

@@ -25,6 +25,7 @@ struct PreparedTriangle {
     glm::vec3 vertexLight[3];  // vertex evaluation: what each vertex passes on (vertexLighting)
     glm::vec3 faceNormal;      // face normals: cross product of the lighting-space edges
     SurfaceId id;
+    bool mirrored = false;      // its front faces are clockwise (a mirroring model matrix)
     const ObjectFrame* object;  // null for a light cube
     glm::vec3 unlitColor;       // a light cube's colour
 };
@@ -137,10 +138,12 @@ std::optional<Hit> intersect(const glm::dvec3& origin, const glm::dvec3& dir, do
     const glm::dvec3 e1 = tri.world[1] - tri.world[0];
     const glm::dvec3 e2 = tri.world[2] - tri.world[0];
     const glm::dvec3 p = glm::cross(dir, e2);
-    const double det = glm::dot(e1, p);
-    // det = -dot(dir, cross(e1, e2)): positive when the triangle's front faces the ray.
+    const double facing = glm::dot(e1, p);
+    // facing = -dot(dir, cross(e1, e2)): positive when the counter-clockwise side faces the ray,
+    // which is the front unless the object's matrix mirrors.
+    const double det = tri.mirrored ? -facing : facing;
     if (det <= 1e-15) return std::nullopt;  // back-facing or edge-on: GL would not draw it
-    const double inv = 1.0 / det;
+    const double inv = 1.0 / facing;
     const glm::dvec3 s = origin - tri.world[0];
     const double b1 = glm::dot(s, p) * inv;
     if (b1 < 0.0 || b1 > 1.0) return std::nullopt;
@@ -177,8 +180,10 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
                 tri.lighting[k] = glm::vec3(o.toLighting * glm::vec4(v.position, 1.0f));
                 tri.normal[k] = o.normalMatrix * v.normal;
             }
-            tri.faceNormal = glm::normalize(
-                glm::cross(tri.lighting[1] - tri.lighting[0], tri.lighting[2] - tri.lighting[0]));
+            tri.faceNormal = (o.mirrored ? -1.0f : 1.0f) *
+                             glm::normalize(glm::cross(tri.lighting[1] - tri.lighting[0],
+                                                       tri.lighting[2] - tri.lighting[0]));
+            tri.mirrored = o.mirrored;
             for (int k = 0; k < 3; ++k) {
                 const glm::vec3 n = faceNormals ? tri.faceNormal : tri.normal[k];
                 tri.vertexLight[k] =

@@ -167,9 +167,12 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     glBindVertexArray(objectVao_.id());
     for (const ObjectFrame& o : f.objects) {
         objectBlock_.upload(std140::objectBlock(o));
+        // A mirroring model matrix reverses the winding: its front faces are the clockwise ones.
+        glFrontFace(o.mirrored ? GL_CW : GL_CCW);
         const MeshRange& mesh = meshes_[static_cast<std::size_t>(o.mesh)];
         glDrawArrays(GL_TRIANGLES, mesh.first, mesh.count);
     }
+    glFrontFace(GL_CCW);
 
     if (!f.lightCubes.empty()) {
         lightCubeProgram().use();
@@ -199,9 +202,11 @@ void SceneRenderer::drawEdges(const LightingFrame& f) {
     glDepthFunc(GL_LEQUAL);
     for (const ObjectFrame& o : f.objects) {
         objectBlock_.upload(std140::lightCubeBlock({0, o.model, glm::vec3(0.1f, 0.12f, 0.25f)}));
+        glFrontFace(o.mirrored ? GL_CW : GL_CCW);
         const MeshRange& mesh = meshes_[static_cast<std::size_t>(o.mesh)];
         glDrawArrays(GL_TRIANGLES, mesh.first, mesh.count);
     }
+    glFrontFace(GL_CCW);
     glDepthFunc(GL_LESS);
     glDisable(GL_POLYGON_OFFSET_LINE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

@@ -34,13 +34,13 @@ FrameBlock frameBlock(const LightingFrame& f) {
 }
 
 ObjectBlock objectBlock(const ObjectFrame& o) {
-    return {o.model, toStd140(o.normalMatrix), toStd140(o.material)};
+    return {o.model, toStd140(o.normalMatrix), toStd140(o.material), o.mirrored ? -1.0f : 1.0f, {}};
 }
 
 ObjectBlock lightCubeBlock(const LightCubeFrame& c) {
     phonglab::Material m;
     m.color = c.color;
-    return {c.model, toStd140(glm::mat3(1.0f)), toStd140(m)};
+    return {c.model, toStd140(glm::mat3(1.0f)), toStd140(m), 1.0f, {}};
 }
 
 }  // namespace phonglab::std140

@@ -72,9 +72,12 @@ struct ObjectBlock {
     glm::mat4 model;
     Mat3 normalMatrix;
     Material material;
+    float faceSign;
+    float pad0[3];
 };
 static_assert(offsetof(ObjectBlock, model) == 0 && offsetof(ObjectBlock, normalMatrix) == 64);
-static_assert(offsetof(ObjectBlock, material) == 112 && sizeof(ObjectBlock) == 144);
+static_assert(offsetof(ObjectBlock, material) == 112 && offsetof(ObjectBlock, faceSign) == 144);
+static_assert(sizeof(ObjectBlock) == 160);
 
 // Binding points, one per block.
 inline constexpr unsigned kFrameBinding = 0;

@@ -52,6 +52,7 @@ LightingFrame lightingFrame(const Scene& scene) {
         of.material = scene.materials.at(static_cast<std::size_t>(o.material));
         of.model = modelMatrix(o);
         of.toLighting = surfaceInView ? f.view * of.model : of.model;
+        of.mirrored = glm::determinant(glm::mat3(of.model)) < 0.0f;
         const bool useNormalMatrix =
             scene.shading.normalMatrix && mistake != Mistake::NoNormalMatrix;
         of.normalMatrix = useNormalMatrix ? normalMatrix(of.toLighting) : glm::mat3(of.toLighting);

@@ -21,6 +21,9 @@ struct ObjectFrame {
     glm::mat4 toLighting{1.0f};
     // transpose(inverse(mat3(toLighting))), or mat3(toLighting) when the scene turns it off.
     glm::mat3 normalMatrix{1.0f};
+    // The model matrix mirrors (a negative determinant): the triangles' winding is reversed, so
+    // the front faces are the clockwise ones and the edges' cross product points inwards.
+    bool mirrored = false;
 };
 
 // The small unlit cube at a point or spot light.

@@ -28,8 +28,11 @@ std::string shortestDouble(double v) {
 }
 
 std::string rangeText(const ParamSpec& p) {
-    return std::string(p.openLow ? "(" : "[") + shortestDouble(p.lo) + ", " + shortestDouble(p.hi) +
-           "]";
+    const std::string range = std::string(p.openLow ? "(" : "[") + shortestDouble(p.lo) + ", " +
+                              shortestDouble(p.hi) + "]";
+    return p.eitherSign ? range + " or in [-" + shortestDouble(p.hi) + ", -" +
+                              shortestDouble(p.lo) + "] (negative mirrors)"
+                        : range;
 }
 
 std::string rotationText(const ParamSpec& p) {
@@ -43,7 +46,10 @@ std::optional<float> component(const ParamSpec& p, double d) {
     const float f = static_cast<float>(d);
     const float lo = static_cast<float>(p.lo);
     const float hi = static_cast<float>(p.hi);
-    if (!std::isfinite(f) || f > hi || f < lo || (p.openLow && f <= lo)) return std::nullopt;
+    const float size = p.eitherSign ? std::abs(f) : f;
+    if (!std::isfinite(f) || size > hi || size < lo || (p.openLow && size <= lo)) {
+        return std::nullopt;
+    }
     return f;
 }
 
@@ -413,6 +419,17 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
         }
         case ValueType::Vec3:
         case ValueType::Color: {
+            if (p.eitherSign) {
+                // Sizes below lo and above hi, of either sign; zero.
+                const std::string small = shortestDouble(p.lo / 2);
+                return {small + "," + mid + "," + mid,
+                        "-" + small + "," + mid + "," + mid,
+                        mid + "," + above + "," + mid,
+                        mid + ",-" + above + "," + mid,
+                        mid + ",0," + mid,
+                        mid + "," + mid,
+                        mid + ",nan," + mid};
+            }
             std::vector<std::string> out = {below + "," + mid + "," + mid,
                                             mid + "," + above + "," + mid,
                                             mid + "," + mid,

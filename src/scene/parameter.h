@@ -58,8 +58,9 @@ struct ParamSpec {
     ValueType type = ValueType::Number;
     double lo = 0.0;  // every component's range
     double hi = 0.0;
-    bool openLow = false;  // lo itself excluded
-    bool nonZero = false;  // a vector must have a length (an axis, a direction)
+    bool openLow = false;     // lo itself excluded
+    bool nonZero = false;     // a vector must have a length (an axis, a direction)
+    bool eitherSign = false;  // [lo, hi] bounds each component's size; its sign is free (scale)
     double maxDegrees =
         0.0;  // a rotation's angle, in [-maxDegrees, maxDegrees]; lo, hi bound its axis
     std::span<const std::string_view> choices;

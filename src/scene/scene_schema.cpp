@@ -74,6 +74,12 @@ ParamSpec choice(std::string_view key, std::string_view flag,
     return s;
 }
 
+// Sizes in [lo, hi] of either sign: a negative scale mirrors.
+ParamSpec eitherSign(ParamSpec s) {
+    s.eitherSign = true;
+    return s;
+}
+
 // A choice with too many names for radio buttons.
 ParamSpec combo(ParamSpec s) {
     s.widget = Widget::Combo;
@@ -231,7 +237,8 @@ std::span<const Param<Object>> objectParams() {
         {rotation(spec("rotate", "", ValueType::Rotation, -kMaxCoordinate, kMaxCoordinate,
                        "rotation: degrees about an axis", Widget::Drag, -180.0f, 180.0f)),
          [](Object& o) -> ValueRef { return &o.rotate; }},
-        {spec("scale", "", ValueType::Vec3, kMinScale, kMaxScale, "scale", Widget::Drag),
+        {eitherSign(spec("scale", "", ValueType::Vec3, kMinScale, kMaxScale,
+                         "scale; a negative component mirrors", Widget::Drag)),
          [](Object& o) -> ValueRef { return &o.scale; }},
     };
     return table;
