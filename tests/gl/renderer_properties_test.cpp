@@ -12,6 +12,14 @@
 namespace phonglab {
 namespace {
 
+// The chapter's cube data as printed (three faces wound clockwise), culled or not.
+RendererOptions seedWinding(bool cull) {
+    RendererOptions o;
+    o.cullBackFaces = cull;
+    o.useSeedWinding = true;
+    return o;
+}
+
 Scene smallScene(ShadingModel m) {
     Scene s;
     s.width = 320;
@@ -54,14 +62,7 @@ TEST_P(RendererProperties, RewoundCubeWithCullingEqualsTheChaptersCubeWithout) {
     const Scene scene = smallScene(GetParam());
     SceneRenderer culled;  // rewound data, back faces culled: what phonglab draws
     const Image a = renderImage(culled, scene);
-    SceneRenderer chapter(ShaderLibrary::fromEnvironment(),
-                          RendererOptions{.cullBackFaces = false,
-                                          .useSeedWinding = true,
-                                          .wireframe = false,
-                                          .termOutput = std::nullopt,
-                                          .ledger = false,
-                                          .ledgerPage = 0,
-                                          .region = std::nullopt});
+    SceneRenderer chapter(ShaderLibrary::fromEnvironment(), seedWinding(/*cull=*/false));
     const Image b = renderImage(chapter, scene);
     const ImageDifference d = compareImages(a, b);
     if (d.maxDiff > 1) {
@@ -90,14 +91,7 @@ TEST_F(Renderer, CullingTheChaptersCubeAsItIsWouldLoseThreeFaces) {
     // Why the rewinding matters: with the data as printed, culling removes visible faces.
     const Scene scene = smallScene(ShadingModel::Phong);
     SceneRenderer good;
-    SceneRenderer broken(ShaderLibrary::fromEnvironment(),
-                         RendererOptions{.cullBackFaces = true,
-                                         .useSeedWinding = true,
-                                         .wireframe = false,
-                                         .termOutput = std::nullopt,
-                                         .ledger = false,
-                                         .ledgerPage = 0,
-                                         .region = std::nullopt});
+    SceneRenderer broken(ShaderLibrary::fromEnvironment(), seedWinding(/*cull=*/true));
     EXPECT_GT(compareImages(renderImage(good, scene), renderImage(broken, scene)).maxDiff, 50);
 }
 
@@ -106,14 +100,7 @@ TEST_F(Renderer, FlatNormalsNeedTheRewoundCube) {
     // faces get inward normals and go dark. The rewound cube is what makes flat right.
     Scene scene = smallScene(ShadingModel::Flat);
     SceneRenderer rewound;
-    SceneRenderer chapter(ShaderLibrary::fromEnvironment(),
-                          RendererOptions{.cullBackFaces = false,
-                                          .useSeedWinding = true,
-                                          .wireframe = false,
-                                          .termOutput = std::nullopt,
-                                          .ledger = false,
-                                          .ledgerPage = 0,
-                                          .region = std::nullopt});
+    SceneRenderer chapter(ShaderLibrary::fromEnvironment(), seedWinding(/*cull=*/false));
     EXPECT_GT(compareImages(renderImage(rewound, scene), renderImage(chapter, scene)).maxDiff, 50);
     scene.shading.space = LightingSpace::View;
     const Image view = renderImage(rewound, scene);
