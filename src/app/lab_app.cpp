@@ -324,8 +324,8 @@ class Lab {
             v.normalMatrix = f.objects.at(r.cpu.index).normalMatrix;
             r.viewSpace = v;
         }
+        out.onTop = inspectArrows(r.cpu);  // the panel's own ledger, in world space
         stats_.inspect = std::move(r);
-        out.onTop = inspectArrows(state_.scene, x, y);
         return out;
     }
 

@@ -15,7 +15,10 @@ namespace phonglab {
 std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y) {
     Scene world = scene;
     world.shading.space = LightingSpace::World;  // the ledger's vectors in world space
-    const PixelLedger l = referenceLedger(world, x, y);
+    return inspectArrows(referenceLedger(world, x, y));
+}
+
+std::vector<OverlayLine> inspectArrows(const PixelLedger& l) {
     std::vector<OverlayLine> out;
     if (l.hit != SurfaceKind::Object) return out;
     const glm::vec3 p = l.position;

@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "reference/pixel_ledger.h"
 #include "scene/overlay_lines.h"
 #include "scene/scene.h"
 
@@ -14,6 +15,8 @@ inline constexpr float kArrowLength = 0.5f;
 // The arrows at pixel (x, y) (x right, y down) of the scene, in world space; none when the
 // pixel shows no object.
 std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y);
+// The same from a world-space ledger already made (the lab makes one a frame for its panel).
+std::vector<OverlayLine> inspectArrows(const PixelLedger& worldLedger);
 
 // The object under pixel (x, y) and the point hit, in that object's own coordinates (so that it
 // stays on the surface when things move); nullopt when no object is there.
