@@ -8,6 +8,10 @@ PACKAGES=(
   # libraries the build links or includes
   libglfw3-dev libglm-dev libepoxy-dev libimgui-dev libstb-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libegl-dev
+  # meshes: the OBJ reader, and the reference's ray queries
+  libtinyobjloader-dev libembree-dev
+  # the OBJ corpus the loader is tested against
+  assimp-testmodels
   # the GL driver: Mesa's EGL and llvmpipe for machines without a GPU
   libegl-mesa0 libgl1-mesa-dri libgbm1
   # the lab's end-to-end test: a virtual X server, real input events, window capture

@@ -20,10 +20,14 @@ add_library(phonglab_core STATIC
   reference/pixel_ledger.cpp
   reference/inspect_arrows.cpp
   io/scene_file.cpp
+  io/obj_reader.cpp
+  io/mesh_library.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
-  geometry/mesh_kind.cpp
+  geometry/mesh_spec.cpp
+  geometry/triangle_soup.cpp
+  geometry/shapes.cpp
   image/image.cpp
   image/atomic_file.cpp
   image/png_io.cpp
@@ -34,8 +38,11 @@ add_library(phonglab_core STATIC
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(embree 3 REQUIRED)
 target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json
-                                    PRIVATE phonglab_stb phonglab_warnings)
+                                    PRIVATE phonglab_stb phonglab_warnings tinyobjloader::tinyobjloader
+                                            embree)
 
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl

@@ -149,9 +149,15 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;
             return true;
         case GLFW_KEY_M: {
-            const MeshKind next =
-                s.scene.objects[0].mesh == MeshKind::Cube ? MeshKind::Sphere : MeshKind::Cube;
-            for (Object& o : s.scene.objects) o.mesh = next;
+            // Cube and sphere in turn, at their default densities; normals and crease stay.
+            const MeshShape next = s.scene.objects[0].mesh.shape == MeshShape::Cube
+                                       ? MeshShape::Sphere
+                                       : MeshShape::Cube;
+            for (Object& o : s.scene.objects) {
+                o.mesh.shape = next;
+                o.mesh.segments = o.mesh.minorSegments = 0;
+                o.mesh.path.clear();
+            }
             return true;
         }
         case GLFW_KEY_K:

@@ -28,6 +28,7 @@
 #include "gl/gpu_timer.h"
 #include "image/heat_map.h"
 #include "image/png_io.h"
+#include "io/mesh_library.h"
 #include "io/scene_file.h"
 #include "platform/lab_window.h"
 #include "reference/inspect_arrows.h"
@@ -111,7 +112,14 @@ CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardF
 class Lab {
   public:
     explicit Lab(const LabOptions& o)
-        : options_(o), window_(windowConfig(o)), imgui_(window_), camera_(o.scene.camera) {
+        : options_(o),
+          startMeshes_(printWarnings(meshes_.load(o.scene))),  // a bad file: before any window
+          window_(windowConfig(o)),
+          imgui_(window_),
+          renderer_(ShaderLibrary::fromEnvironment(), {}, meshes_.source()),
+          camera_(o.scene.camera) {
+        goodMeshes_ = meshSpecs(o.scene);
+        object0Mesh_ = meshes_.get(o.scene.objects[0].mesh);
         state_.scene = o.scene;
         state_.view.showPanel = !o.hidePanel;
         state_.view.msaa = o.msaa;
@@ -175,10 +183,11 @@ class Lab {
             }
             layout_.clear();
             if (state_.view.showPanel) {
-                drawPanel(
-                    state_, stats_, requests,
-                    PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_});
+                drawPanel(state_, stats_, requests,
+                          PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_,
+                                       object0Mesh_.get(), meshError_});
             }
+            checkMeshes();
             drawHelpOverlay(state_);
             applyViewSettings();
 
@@ -287,10 +296,43 @@ class Lab {
             const int vx = static_cast<int>(x) - panel;
             const int vy = static_cast<int>(y);
             if (vx < 0 || vx >= state_.scene.width || vy < 0 || vy >= state_.scene.height) continue;
-            if (const auto p = pickObjectPoint(state_.scene, vx, vy)) {
+            if (const auto p = pickObjectPoint(state_.scene, vx, vy, meshes_.source())) {
                 state_.inspect = InspectedPoint{p->object, p->local};
             }
         }
+    }
+
+    static int printWarnings(const std::vector<std::string>& warnings) {
+        for (const std::string& w : warnings)
+            std::fprintf(stderr, "phonglab: warning: %s\n", w.c_str());
+        return static_cast<int>(warnings.size());
+    }
+    static std::vector<MeshSpec> meshSpecs(const Scene& s) {
+        std::vector<MeshSpec> out;
+        for (const Object& o : s.objects) out.push_back(o.mesh);
+        return out;
+    }
+
+    // A mesh the panel asked for is made now; one that cannot be made (a bad file, too little
+    // memory) is not drawn: the object keeps its last good mesh and the panel says why.
+    void checkMeshes() {
+        const std::vector<MeshSpec> asked = meshSpecs(state_.scene);
+        if (asked != goodMeshes_) {
+            try {
+                printWarnings(meshes_.load(state_.scene));
+                goodMeshes_ = asked;
+                meshError_.clear();
+            } catch (const std::exception& e) {
+                meshError_ = e.what();
+                for (std::size_t i = 0; i < state_.scene.objects.size(); ++i) {
+                    state_.scene.objects[i].mesh =
+                        i < goodMeshes_.size() ? goodMeshes_[i] : goodMeshes_.back();
+                }
+                goodMeshes_ = meshSpecs(state_.scene);
+            }
+        }
+        object0Mesh_ = meshes_.get(state_.scene.objects[0].mesh);
+        meshes_.dropUnused();
     }
 
     // The inspected point's figures for the panel and its arrows for the view, this frame:
@@ -307,7 +349,7 @@ class Lab {
         InspectReport r;
         r.x = x;
         r.y = y;
-        r.cpu = referenceLedger(world, x, y);
+        r.cpu = referenceLedger(world, x, y, meshes_.source());
         if (r.cpu.hit != SurfaceKind::Object) return out;
         try {
             r.gpu = gpuLedger(renderer_, world, x, y, r.cpu);
@@ -318,7 +360,7 @@ class Lab {
         if (state_.scene.shading.space == LightingSpace::View) {
             const LightingFrame f = lightingFrame(state_.scene);
             InspectReport::ViewSpace v;
-            v.ledger = referenceLedger(state_.scene, x, y);
+            v.ledger = referenceLedger(state_.scene, x, y, meshes_.source());
             v.lightPosition = f.lights[0].position;
             v.viewPos = f.viewPos;
             v.normalMatrix = f.objects.at(r.cpu.index).normalMatrix;
@@ -483,9 +525,14 @@ class Lab {
     }
 
     LabOptions options_;
+    MeshLibrary meshes_;  // every mesh the scene names, read before the window opens
+    int startMeshes_ = 0;
     LabWindow window_;
     ImGuiSession imgui_;
     SceneRenderer renderer_;
+    std::vector<MeshSpec> goodMeshes_;  // the objects' meshes as last made
+    std::shared_ptr<const Mesh> object0Mesh_;
+    std::string meshError_;
     gl::GpuTimer gpuTimer_;
     CameraController camera_;
     LabState state_;

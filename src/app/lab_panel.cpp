@@ -1,6 +1,9 @@
 // Panel widgets from the schema, grouped as the chapter introduces them.
 #include "app/lab_panel.h"
 
+#include <map>
+#include <tuple>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,7 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/key_bindings.h"
-#include "geometry/mesh_kind.h"
+#include "geometry/mesh_spec.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "scene/scene_schema.h"
@@ -119,6 +122,26 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
             record(c, name + "/degrees");
             ImGui::DragFloat3(("axis##" + name).c_str(), &r->axis.x, 0.01f, lo, hi, "%.3f", kClamp);
             record(c, name + "/axis");
+            break;
+        }
+        case ValueType::Mesh: {
+            // Typed, applied on Enter; text that is no mesh is left in the box, not applied.
+            MeshSpec* m = std::get<MeshSpec*>(ref);
+            static std::map<std::string, std::string> editing;  // per widget, while typed
+            auto [it, fresh] = editing.try_emplace(name, meshText(*m));
+            if (!ImGui::IsItemActive() && fresh) it->second = meshText(*m);
+            char buf[512];
+            std::snprintf(buf, sizeof buf, "%s", it->second.c_str());
+            const bool entered =
+                ImGui::InputTextWithHint(label.c_str(), "cube, sphere:64, model.obj", buf,
+                                         sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
+            it->second = buf;
+            record(c, name);
+            if (entered) {
+                if (!setFromText(p.spec, ref, it->second)) it->second = meshText(*m);
+            } else if (!ImGui::IsItemActive()) {
+                it->second = meshText(*m);  // follows the scene when not being typed in
+            }
             break;
         }
         case ValueType::Size:
@@ -264,12 +287,17 @@ void objectsSection(LabState& s, const PanelContext& c) {
         ImGui::SameLine();
         if (button(c, "remove last object")) s.scene.objects.pop_back();
     }
-    const NormalMatrixError e = normalMatrixError(s.scene);
-    const MeshKind mesh = s.scene.objects[0].mesh;
+    if (!c.meshError.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 120, 100, 255));
+        ImGui::TextWrapped("%s", c.meshError.c_str());
+        ImGui::PopStyleColor();
+    }
+    if (c.object0Mesh == nullptr) return;
+    const NormalMatrixError e = normalMatrixError(s.scene, *c.object0Mesh);
+    const MeshSpec& mesh = s.scene.objects[0].mesh;
     ImGui::TextWrapped("without the normal matrix, object 0's normals (%s) tilt by up to %.2f deg",
-                       std::string(kMeshKindNames[static_cast<std::size_t>(mesh)]).c_str(),
-                       e.drawnMeshDegrees);
-    if (mesh == MeshKind::Cube) {
+                       meshText(mesh).c_str(), e.drawnMeshDegrees);
+    if (isChapterCube(mesh)) {
         ImGui::TextWrapped(
             "(the cube's axis-aligned normals survive translate * rotate * scale; a slanted "
             "direction would tilt by %.2f deg: try the sphere)",
@@ -469,7 +497,7 @@ void statsSection(const LabStats& st) {
 
 }  // namespace
 
-NormalMatrixError normalMatrixError(const Scene& scene) {
+NormalMatrixError normalMatrixError(const Scene& scene, const Mesh& object0Mesh) {
     static const std::vector<glm::vec3> directions = [] {
         std::vector<glm::vec3> d;
         for (int x = -1; x <= 1; ++x) {
@@ -481,22 +509,23 @@ NormalMatrixError normalMatrixError(const Scene& scene) {
         }
         return d;
     }();
-    // Each mesh's distinct normals, found once: the panel asks every frame, and the sphere's
-    // 2880 vertices share a few hundred normals.
-    static const std::array<std::vector<glm::vec3>, kMeshKindNames.size()> meshNormals = [] {
-        std::array<std::vector<glm::vec3>, kMeshKindNames.size()> all;
-        for (std::size_t k = 0; k < all.size(); ++k) {
-            for (const Vertex& v : meshVertices(static_cast<MeshKind>(k))) {
-                if (std::find(all[k].begin(), all[k].end(), v.normal) == all[k].end()) {
-                    all[k].push_back(v.normal);
-                }
-            }
-        }
-        return all;
-    }();
+    // The mesh's distinct normals, found once a mesh: the panel asks every frame, the sphere's
+    // 2880 vertices share a few hundred normals, and a model's million fewer than a million.
+    static const Mesh* last = nullptr;
+    static std::vector<glm::vec3> normals;
+    if (last != &object0Mesh) {
+        last = &object0Mesh;
+        normals.clear();
+        for (const Vertex& v : object0Mesh.vertices) normals.push_back(v.normal);
+        auto less = [](const glm::vec3& a, const glm::vec3& b) {
+            return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+        };
+        std::sort(normals.begin(), normals.end(), less);
+        normals.erase(std::unique(normals.begin(), normals.end()), normals.end());
+    }
     const Object& o = scene.objects[0];
     const glm::mat4 model = modelMatrix(o);
-    return {maxNormalAngleErrorDegrees(model, meshNormals[static_cast<std::size_t>(o.mesh)]),
+    return {maxNormalAngleErrorDegrees(model, normals),
             maxNormalAngleErrorDegrees(model, directions)};
 }
 

@@ -2,8 +2,11 @@
 // sections are made from the scene schema, one widget per parameter.
 #pragma once
 
+#include <string>
+
 #include "app/lab_state.h"
 #include "app/widget_layout.h"
+#include "geometry/mesh.h"
 
 namespace phonglab {
 
@@ -11,8 +14,10 @@ namespace phonglab {
 inline constexpr float kPanelWidth = 360.0f;
 
 struct PanelContext {
-    bool msaaAvailable = false;      // the window was made with 4 samples
-    WidgetLayout* layout = nullptr;  // records each widget's rectangle when set
+    bool msaaAvailable = false;         // the window was made with 4 samples
+    WidgetLayout* layout = nullptr;     // records each widget's rectangle when set
+    const Mesh* object0Mesh = nullptr;  // what object 0 is drawn with, for the normal matrix
+    std::string meshError;              // why the last mesh asked for could not be made
 };
 
 // Draws the panel window. Call between ImGui::NewFrame and ImGui::Render.
@@ -29,6 +34,6 @@ struct NormalMatrixError {
     float drawnMeshDegrees;
     float allDirectionsDegrees;
 };
-NormalMatrixError normalMatrixError(const Scene& scene);
+NormalMatrixError normalMatrixError(const Scene& scene, const Mesh& object0Mesh);
 
 }  // namespace phonglab

@@ -47,8 +47,10 @@ void printLine(const char* label, const FrameStats& s) {
 
 int runBench(const BenchArgs& args) {
     const Scene scene = buildScene(args.scene);
+    MeshLibrary meshes;
+    loadMeshes(meshes, scene);
     HeadlessContext context;
-    SceneRenderer renderer;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes.source());
     renderer.compileAll(scene);
     OffscreenTarget target(scene.width, scene.height);
     target.bind();

@@ -104,8 +104,9 @@ double maxDifference(const Json& a, const Json& b) {
 }
 
 // One scene's two ledgers at the pixel: {"cpu figures..., "gpu": {...}, "max_difference"}.
-Json explainIn(SceneRenderer& renderer, const Scene& scene, int x, int y, const Rgba8& glPixel) {
-    const PixelLedger cpu = referenceLedger(scene, x, y);
+Json explainIn(SceneRenderer& renderer, const MeshSource& meshes, const Scene& scene, int x, int y,
+               const Rgba8& glPixel) {
+    const PixelLedger cpu = referenceLedger(scene, x, y, meshes);
     Json j = ledgerJson(cpu, toRgb8(cpu.colorUnclamped));
     const PixelLedger gpu = gpuLedger(renderer, scene, x, y, cpu);
     j["gpu"] = ledgerJson(gpu, glPixel);
@@ -162,8 +163,11 @@ int runExplain(const ExplainArgs& args) {
     std::unique_ptr<OutputFile> lobeFile;
     if (!args.lobe.empty()) lobeFile = std::make_unique<OutputFile>("--lobe", args.lobe, ".png");
 
+    MeshLibrary library;
+    loadMeshes(library, scene);
+    const MeshSource meshes = library.source();
     HeadlessContext context;
-    SceneRenderer renderer;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes);
     // What `render` writes at this pixel (the same draw, only that pixel shaded).
     renderer.options().region = PixelRect{x, y, 1, 1};
     const Rgba8 glPixel = renderImage(renderer, scene).at(x, y);
@@ -171,7 +175,7 @@ int runExplain(const ExplainArgs& args) {
 
     Json j;
     j["pixel"] = {x, y};
-    const PixelLedger hit = referenceLedger(scene, x, y);
+    const PixelLedger hit = referenceLedger(scene, x, y, meshes);
     static constexpr const char* kHits[] = {"background", "object", "light"};
     j["hit"] = kHits[static_cast<int>(hit.hit)];
     if (hit.hit == SurfaceKind::Object) {
@@ -179,11 +183,11 @@ int runExplain(const ExplainArgs& args) {
         // Positions and vectors in world space; view space as the shader sees them there.
         Scene world = scene;
         if (world.shading.space == LightingSpace::View) world.shading.space = LightingSpace::World;
-        const Json w = explainIn(renderer, world, x, y, glPixel);
+        const Json w = explainIn(renderer, meshes, world, x, y, glPixel);
         for (const auto& [key, value] : w.items()) j[key] = value;
         if (scene.shading.space == LightingSpace::View ||
             scene.shading.mistake == Mistake::MixedSpaces) {
-            j["view_space"] = explainIn(renderer, scene, x, y, glPixel);
+            j["view_space"] = explainIn(renderer, meshes, scene, x, y, glPixel);
             j["max_difference"] = std::max(j["max_difference"].get<double>(),
                                            j["view_space"]["max_difference"].get<double>());
         }
@@ -199,7 +203,7 @@ int runExplain(const ExplainArgs& args) {
         }
         Scene world = scene;
         world.shading.space = LightingSpace::World;
-        const PixelLedger l = referenceLedger(world, x, y);
+        const PixelLedger l = referenceLedger(world, x, y, meshes);
         const Material& m =
             scene.materials.at(static_cast<std::size_t>(scene.objects.at(l.index).material));
         const Lobe lobe = lobeAt(l.normal, l.lights[0].toLight, l.lights[0].toViewer, m.shininess,
@@ -223,8 +227,7 @@ int runExplain(const ExplainArgs& args) {
         return 0;
     }
     std::printf("object %zu (%s); world space\n", hit.index,
-                std::string(kMeshKindNames[static_cast<std::size_t>(scene.objects[hit.index].mesh)])
-                    .c_str());
+                meshText(scene.objects[hit.index].mesh).c_str());
     printLedger(j);
     if (j.contains("view_space")) {
         std::printf("as the shader sees them in view space\n");

@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/suggest.h"
+#include "geometry/triangle_soup.h"
 #include "gl/shader_program.h"
 #include "image/atomic_file.h"
 #include "scene/usage_error.h"
@@ -83,6 +84,13 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         std::cerr << where() << ": " << e.what() << '\n';
         return kExitUsage;
+    } catch (const MeshError& e) {
+        // A mesh file the user gave that cannot be drawn: bad input, like a bad flag.
+        std::cerr << where() << ": " << e.what() << '\n';
+        return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        std::cerr << where() << ": out of memory\n";
+        return kExitRuntime;
     } catch (const std::exception& e) {
         std::cerr << where() << ": " << e.what() << '\n';
         return kExitRuntime;

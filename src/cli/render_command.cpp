@@ -61,13 +61,15 @@ int runRender(const RenderArgs& args) {
     OutputFile output("-o", args.output, ".png");
     if (!args.saveScene.empty()) checkOutputPath("--save-scene", args.saveScene, ".json");
     const Scene scene = buildScene(args.scene);
+    MeshLibrary meshes;
+    loadMeshes(meshes, scene);
 
     HeadlessContext context;
-    SceneRenderer renderer;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes.source());
     OverlayLines overlays;
     if (!args.inspect.empty()) {
         const auto [x, y] = parsePixelOption("--inspect", args.inspect, scene);
-        overlays.onTop = inspectArrows(scene, x, y);
+        overlays.onTop = inspectArrows(scene, x, y, meshes.source());
     }
     const Image img = args.compareMistake.empty()
                           ? renderImage(renderer, scene, overlays)

@@ -1,6 +1,8 @@
 // CLI11 declarations of the scene flags; every occurrence of a flag is kept and checked.
 #include "cli/scene_flags.h"
 
+#include <iostream>
+
 #include "io/scene_file.h"
 
 namespace phonglab {
@@ -57,6 +59,10 @@ void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, i
            },
            help)
         ->type_name("N");
+}
+
+void loadMeshes(MeshLibrary& meshes, const Scene& scene) {
+    for (const std::string& w : meshes.load(scene)) std::cerr << "phonglab: warning: " << w << '\n';
 }
 
 }  // namespace phonglab

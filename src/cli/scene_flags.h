@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "io/mesh_library.h"
 #include "scene/scene.h"
 #include "scene/scene_flags.h"
 
@@ -21,5 +22,9 @@ void addSceneFlags(CLI::App& app, SceneArgs& args);
 
 // The default scene, or the --scene file's, with the flags applied. Throws UsageError.
 Scene buildScene(const SceneArgs& args);
+
+// Makes every mesh the scene names now, so that a bad OBJ file is reported (exit 2) before any
+// GL work; the reader's warnings go to stderr, one line each.
+void loadMeshes(MeshLibrary& meshes, const Scene& scene);
 
 }  // namespace phonglab

@@ -17,6 +17,7 @@ void checkGlError(const char* what) {
     if (first == GL_NO_ERROR) return;
     while (glGetError() != GL_NO_ERROR) {
     }
+    if (first == GL_OUT_OF_MEMORY) throw GlError("out of memory while " + std::string(what));
     throw GlError(std::string(what) + " failed with GL error 0x" + [](GLenum e) {
         char buf[16];
         std::snprintf(buf, sizeof buf, "%04X", e);

@@ -11,7 +11,8 @@ class GlError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// Throws GlError naming `what` if glGetError reports anything (and drains the error queue).
+// Throws GlError naming `what` if glGetError reports anything (and drains the error queue);
+// GL_OUT_OF_MEMORY reads "out of memory while <what>".
 void checkGlError(const char* what);
 
 // The current context's GL_RENDERER and GL_VERSION strings.

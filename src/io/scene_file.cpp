@@ -76,11 +76,32 @@ Scene loadSceneFile(const std::filesystem::path& path) {
         throw UsageError(label + ": nested deeper than " + std::to_string(kMaxSceneFileDepth) +
                          " levels; no scene needs that");
     }
-    return sceneFromJson(doc, label);
+    Scene scene = sceneFromJson(doc, label);
+    // A mesh file named in a scene file is found beside it, wherever phonglab is run from.
+    const std::filesystem::path folder = path.parent_path();
+    for (Object& o : scene.objects) {
+        if (o.mesh.shape == MeshShape::File && std::filesystem::path(o.mesh.path).is_relative()) {
+            o.mesh.path = (folder / o.mesh.path).lexically_normal().string();
+        }
+    }
+    return scene;
 }
 
 void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {
-    const std::string text = sceneJsonText(scene);
+    // Mesh files are written relative to the scene file's folder, so that the two can move
+    // together; one on another root stays absolute.
+    Scene saved = scene;
+    std::error_code ec;
+    const std::filesystem::path folder =
+        std::filesystem::absolute(path, ec).parent_path().lexically_normal();
+    for (Object& o : saved.objects) {
+        if (o.mesh.shape != MeshShape::File) continue;
+        const std::filesystem::path mesh =
+            std::filesystem::absolute(o.mesh.path, ec).lexically_normal();
+        const std::filesystem::path relative = mesh.lexically_relative(folder);
+        o.mesh.path = relative.empty() ? mesh.string() : relative.string();
+    }
+    const std::string text = sceneJsonText(saved);
     writeFileAtomically(path,
                         std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }

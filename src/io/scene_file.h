@@ -15,7 +15,8 @@ inline constexpr std::size_t kMaxSceneFileBytes = 4u << 20;
 inline constexpr int kMaxSceneFileDepth = 16;
 
 // Throws UsageError naming the file: it cannot be read, is too large, is not JSON (with the
-// line and column), or describes a bad scene (with the JSON path).
+// line and column), or describes a bad scene (with the JSON path). Relative mesh file paths are
+// made relative to the scene file's folder (saveSceneFile writes them so).
 Scene loadSceneFile(const std::filesystem::path& path);
 
 // Writes sceneJsonText(scene) to path atomically. Throws std::runtime_error naming the path.

@@ -12,10 +12,10 @@
 
 namespace phonglab {
 
-std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y) {
+std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y, const MeshSource& meshes) {
     Scene world = scene;
     world.shading.space = LightingSpace::World;  // the ledger's vectors in world space
-    return inspectArrows(referenceLedger(world, x, y));
+    return inspectArrows(referenceLedger(world, x, y, meshes));
 }
 
 std::vector<OverlayLine> inspectArrows(const PixelLedger& l) {
@@ -35,11 +35,12 @@ std::vector<OverlayLine> inspectArrows(const PixelLedger& l) {
     return out;
 }
 
-std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y) {
+std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y,
+                                           const MeshSource& meshes) {
     Scene world = scene;
     world.shading.space = LightingSpace::World;  // the hit's position in world space
     if (world.shading.mistake == Mistake::MixedSpaces) world.shading.mistake = Mistake::None;
-    const ReferenceRenderer ref(world);
+    const ReferenceRenderer ref(world, meshes);
     const auto hit = ref.trace(x, y);
     if (!hit || hit->surface.kind() != SurfaceKind::Object) return std::nullopt;
     const std::size_t i = hit->surface.index();

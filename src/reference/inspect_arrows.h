@@ -14,7 +14,8 @@ inline constexpr float kArrowLength = 0.5f;
 
 // The arrows at pixel (x, y) (x right, y down) of the scene, in world space; none when the
 // pixel shows no object.
-std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y);
+std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y,
+                                       const MeshSource& meshes = builtInMesh);
 // The same from a world-space ledger already made (the lab makes one a frame for its panel).
 std::vector<OverlayLine> inspectArrows(const PixelLedger& worldLedger);
 
@@ -24,7 +25,8 @@ struct ObjectPoint {
     std::size_t object = 0;
     glm::vec3 local{0.0f};
 };
-std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y);
+std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y,
+                                           const MeshSource& meshes = builtInMesh);
 
 // The pixel (x right, y down) where that point is seen now; nullopt when it is off the image or
 // behind the camera.

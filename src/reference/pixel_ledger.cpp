@@ -9,10 +9,10 @@
 
 namespace phonglab {
 
-PixelLedger referenceLedger(const Scene& scene, int x, int y) {
+PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& meshes) {
     Scene lit = scene;
     lit.shading.view = TermView::Lit;
-    const ReferenceRenderer ref(lit);
+    const ReferenceRenderer ref(lit, meshes);
     PixelLedger out;
     const auto hit = ref.trace(x, y);
     if (!hit) return out;

@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "geometry/mesh.h"
 #include "reference/surface_id.h"
 #include "scene/scene.h"
 
@@ -55,7 +56,8 @@ struct PixelLedger {
 
 // The CPU reference's ledger of pixel (x, y) (x right, y down from the top-left pixel; its
 // centre is used) of `scene`, for the lit colour (the scene's view is not used).
-PixelLedger referenceLedger(const Scene& scene, int x, int y);
+PixelLedger referenceLedger(const Scene& scene, int x, int y,
+                            const MeshSource& meshes = builtInMesh);
 
 // The largest difference of any figure of the two ledgers, each relative to max(1, |b's|).
 double ledgerDifference(const PixelLedger& a, const PixelLedger& b);

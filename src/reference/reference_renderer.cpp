@@ -1,76 +1,29 @@
 // Ray casting reference: an independent path from scene to pixels, sharing only the equations.
+// Embree answers the ray queries; the shading is the C++ lighting terms.
 #include "reference/reference_renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
 
+#include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
-#include "geometry/cube.h"
+#include "geometry/mesh_spec.h"
 #include "lighting/term_view.h"
+#include "util/out_of_memory.h"
 
 namespace phonglab {
 
 namespace {
-
-// One triangle ready to be hit and shaded.
-struct PreparedTriangle {
-    glm::dvec3 world[3];       // for intersection
-    glm::vec3 lighting[3];     // positions in lighting space, for FragPos
-    glm::vec3 normal[3];       // normals in lighting space (normal matrix applied)
-    glm::vec3 vertexLight[3];  // vertex evaluation: what each vertex passes on (vertexLighting)
-    glm::vec3 faceNormal;      // face normals: cross product of the lighting-space edges
-    SurfaceId id;
-    bool mirrored = false;      // its front faces are clockwise (a mirroring model matrix)
-    const ObjectFrame* object;  // null for a light cube
-    glm::vec3 unlitColor;       // a light cube's colour
-};
-
-// A group of triangles with a bounding sphere, so that most rays skip most triangles.
-struct TriangleGroup {
-    std::vector<PreparedTriangle> triangles;
-    glm::dvec3 centre{0.0};
-    double radius = 0.0;
-};
-
-void bound(TriangleGroup& g) {
-    std::size_t n = 0;
-    for (const PreparedTriangle& t : g.triangles) {
-        for (const glm::dvec3& p : t.world) g.centre += p;
-        n += 3;
-    }
-    if (n > 0) g.centre /= static_cast<double>(n);
-    for (const PreparedTriangle& t : g.triangles) {
-        for (const glm::dvec3& p : t.world) {
-            g.radius = std::max(g.radius, glm::length(p - g.centre));
-        }
-    }
-}
-
-// Whether the segment origin + s * dir, s in [0, maxT], can touch the group's sphere. The
-// distance from the centre to the ray's closest point is computed directly: b^2 - ac loses
-// precision for a small sphere seen from far away and could drop grazing hits.
-bool mayHit(const TriangleGroup& g, const glm::dvec3& origin, const glm::dvec3& dir, double maxT) {
-    const glm::dvec3 oc = origin - g.centre;
-    const double a = glm::dot(dir, dir);
-    const double s = -glm::dot(oc, dir) / a;  // parameter of the closest point
-    const glm::dvec3 h = oc + dir * s;
-    const double r2 = g.radius * g.radius * (1.0 + 1e-6);
-    const double d2 = glm::dot(h, h);
-    if (d2 > r2) return false;
-    const double half = std::sqrt((r2 - d2) / a);  // half the chord, in units of s
-    return s + half >= 0.0 && s - half <= maxT;
-}
-
-struct Hit {
-    double t;
-    double b1, b2;  // barycentrics of vertices 1 and 2; vertex 0 gets 1 - b1 - b2
-    const PreparedTriangle* triangle;
-};
 
 std::uint8_t toUnorm8(float v) {
     // GL's float to normalized-integer conversion: clamp to [0, 1], then round to nearest.
@@ -80,27 +33,6 @@ std::uint8_t toUnorm8(float v) {
 
 Rgba8 toPixel(const glm::vec3& c) {
     return {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z), 255};
-}
-
-bool isSmooth(std::span<const Vertex> mesh) {
-    for (std::size_t t = 0; t * 3 + 2 < mesh.size(); ++t) {
-        const glm::vec3 n = mesh[t * 3].normal;
-        if (mesh[t * 3 + 1].normal != n || mesh[t * 3 + 2].normal != n) return true;
-    }
-    return false;
-}
-
-// One smooth surface is one face (0); on a faceted mesh (the cube), triangles with the same
-// stored normal form one face; with face normals on a smooth mesh every triangle is one.
-// Faceted meshes are small (the cube), so the search is cheap.
-std::uint32_t faceIdOf(std::span<const Vertex> mesh, std::size_t triangle, bool smooth,
-                       bool faceNormals) {
-    if (smooth) return faceNormals ? static_cast<std::uint32_t>(triangle) : 0;
-    const glm::vec3 n = mesh[triangle * 3].normal;
-    for (std::size_t t = 0; t <= triangle; ++t) {
-        if (mesh[t * 3].normal == n) return static_cast<std::uint32_t>(t);
-    }
-    return static_cast<std::uint32_t>(triangle);
 }
 
 // What every light does at a point, summed (blocks.glsl's lightsViewSums).
@@ -131,140 +63,233 @@ glm::vec3 colorFromVertexLighting(TermView view, const Material& m, const glm::v
     return lighting;
 }
 
-// Moller-Trumbore, front faces only (counter-clockwise as seen from the ray's origin), because
-// the GL renderer culls back faces.
-std::optional<Hit> intersect(const glm::dvec3& origin, const glm::dvec3& dir, double maxT,
-                             const PreparedTriangle& tri) {
-    const glm::dvec3 e1 = tri.world[1] - tri.world[0];
-    const glm::dvec3 e2 = tri.world[2] - tri.world[0];
-    const glm::dvec3 p = glm::cross(dir, e2);
-    const double facing = glm::dot(e1, p);
-    // facing = -dot(dir, cross(e1, e2)): positive when the counter-clockwise side faces the ray,
-    // which is the front unless the object's matrix mirrors.
-    const double det = tri.mirrored ? -facing : facing;
-    if (det <= 1e-15) return std::nullopt;  // back-facing or edge-on: GL would not draw it
-    const double inv = 1.0 / facing;
-    const glm::dvec3 s = origin - tri.world[0];
-    const double b1 = glm::dot(s, p) * inv;
-    if (b1 < 0.0 || b1 > 1.0) return std::nullopt;
-    const glm::dvec3 q = glm::cross(s, e1);
-    const double b2 = glm::dot(dir, q) * inv;
-    if (b2 < 0.0 || b1 + b2 > 1.0) return std::nullopt;
-    const double t = glm::dot(e2, q) * inv;
-    if (t < 0.0 || t > maxT) return std::nullopt;
-    return Hit{t, b1, b2, &tri};
+// One Embree device for the process: it owns the worker threads that build the BVHs.
+RTCDevice device() {
+    static RTCDevice d = [] {
+        RTCDevice made = rtcNewDevice(nullptr);
+        if (made == nullptr) throw std::runtime_error("the ray tracing device could not start");
+        return made;
+    }();
+    return d;
 }
+
+void checkDevice(const char* what) {
+    switch (rtcGetDeviceError(device())) {
+        case RTC_ERROR_NONE:
+            return;
+        case RTC_ERROR_OUT_OF_MEMORY:
+            throw OutOfMemory(what);
+        default:
+            throw std::runtime_error(std::string("ray tracing failed while ") + what);
+    }
+}
+
+// Back faces are not drawn by GL (culling), so they are not hits here either. The filter sees
+// the ray and Ng in the mesh's own space, where a mirroring model matrix has not turned anything
+// inside out: a front face is one whose outward (counter-clockwise) side faces the ray. Embree's
+// Ng is that side's normal, so a front face meets the ray with Ng pointing back at it.
+void cullBackFaces(const RTCFilterFunctionNArguments* args) {
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const float facing =
+            -(RTCRayN_dir_x(args->ray, args->N, i) * RTCHitN_Ng_x(args->hit, args->N, i) +
+              RTCRayN_dir_y(args->ray, args->N, i) * RTCHitN_Ng_y(args->hit, args->N, i) +
+              RTCRayN_dir_z(args->ray, args->N, i) * RTCHitN_Ng_z(args->hit, args->N, i));
+        if (!(facing > 0.0f)) args->valid[i] = 0;
+    }
+}
+
+// A mesh's BVH in its own space, shared by every object drawn with it, and kept between
+// renderers while the mesh lives (the lab makes a renderer a frame for its inspected pixel).
+struct MeshScene {
+    const Mesh* mesh = nullptr;  // alive while a renderer holds it (Prepared::keep)
+    RTCScene scene = nullptr;
+    MeshScene() = default;
+    MeshScene(const MeshScene&) = delete;
+    MeshScene& operator=(const MeshScene&) = delete;
+    ~MeshScene() {
+        if (scene != nullptr) rtcReleaseScene(scene);
+    }
+};
+
+std::shared_ptr<MeshScene> buildMeshScene(const Mesh& m) {
+    auto out = std::make_shared<MeshScene>();
+    out->mesh = &m;
+    out->scene = rtcNewScene(device());
+    rtcSetSceneBuildQuality(out->scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    // The mesh's own arrays, not copies: positions are the first 3 floats of each 6-float
+    // vertex, and Embree's 16-byte reads of the last position stay inside its normal.
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.vertices.data(),
+                               0, sizeof(Vertex), m.vertices.size());
+    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0,
+                               3 * sizeof(std::uint32_t), m.triangleCount());
+    rtcSetGeometryIntersectFilterFunction(g, cullBackFaces);
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(out->scene, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(out->scene);
+    checkDevice("building the reference's ray tracing structure");
+    return out;
+}
+
+// The BVH of a mesh: the one already built while that mesh is still alive, else a new one.
+std::shared_ptr<MeshScene> meshSceneOf(const std::shared_ptr<const Mesh>& mesh) {
+    struct Entry {
+        std::weak_ptr<const Mesh> mesh;
+        std::shared_ptr<MeshScene> scene;
+    };
+    static std::mutex lock;
+    static std::map<const Mesh*, Entry> built;
+    std::lock_guard guard(lock);
+    for (auto it = built.begin(); it != built.end();) {
+        it = it->second.mesh.expired() ? built.erase(it) : std::next(it);
+    }
+    Entry& e = built[mesh.get()];
+    if (!e.scene) e = {mesh, buildMeshScene(*mesh)};
+    return e.scene;
+}
+
+// One instance of the scene: an object or a light cube.
+struct Instance {
+    const MeshScene* mesh = nullptr;
+    const ObjectFrame* object = nullptr;  // null for a light cube
+    std::uint32_t light = 0;              // a light cube's light
+    glm::vec3 unlitColor{0.0f};           // a light cube's colour
+};
 
 }  // namespace
 
 struct ReferenceRenderer::Prepared {
-    std::vector<TriangleGroup> groups;  // one per object and per light cube
+    std::vector<std::shared_ptr<const Mesh>> keep;  // the meshes the BVHs point into
+    std::map<const Mesh*, std::shared_ptr<MeshScene>> meshes;
+    std::vector<Instance> instances;  // by instance geometry ID
+    RTCScene scene = nullptr;
     glm::dmat4 clipToWorld{1.0};
+    ~Prepared() {
+        if (scene != nullptr) rtcReleaseScene(scene);
+    }
+
+    const MeshScene* meshScene(std::shared_ptr<const Mesh> mesh) {
+        auto& slot = meshes[mesh.get()];
+        if (!slot) {
+            slot = meshSceneOf(mesh);
+            keep.push_back(std::move(mesh));
+        }
+        return slot.get();
+    }
+    void addInstance(const MeshScene* mesh, const glm::mat4& model, Instance instance) {
+        RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_INSTANCE);
+        rtcSetGeometryInstancedScene(g, mesh->scene);
+        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &model[0][0]);
+        rtcCommitGeometry(g);
+        const unsigned id = rtcAttachGeometry(scene, g);
+        rtcReleaseGeometry(g);
+        if (id != instances.size()) throw std::logic_error("instance IDs are not in order");
+        instance.mesh = mesh;
+        instances.push_back(instance);
+    }
 };
 
 ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshes)
     : scene_(scene), frame_(lightingFrame(scene)), prepared_(std::make_unique<Prepared>()) {
     const LightingFrame& f = frame_;
-    const bool faceNormals = scene.shading.normals == NormalSource::Face;
-    prepared_->groups.reserve(f.objects.size() + f.lightCubes.size());
+    Prepared& p = *prepared_;
+    p.scene = rtcNewScene(device());
     for (const ObjectFrame& o : f.objects) {
-        const std::span<const Vertex> mesh = meshes(o.mesh);
-        const glm::dmat4 model(o.model);
-        const bool smooth = isSmooth(mesh);
-        TriangleGroup g;
-        for (std::size_t t = 0; t * 3 + 2 < mesh.size(); ++t) {
-            PreparedTriangle tri{};
-            for (int k = 0; k < 3; ++k) {
-                const Vertex& v = mesh[t * 3 + k];
-                tri.world[k] = glm::dvec3(model * glm::dvec4(glm::dvec3(v.position), 1.0));
-                tri.lighting[k] = glm::vec3(o.toLighting * glm::vec4(v.position, 1.0f));
-                tri.normal[k] = o.normalMatrix * v.normal;
-            }
-            tri.faceNormal = (o.mirrored ? -1.0f : 1.0f) *
-                             glm::normalize(glm::cross(tri.lighting[1] - tri.lighting[0],
-                                                       tri.lighting[2] - tri.lighting[0]));
-            tri.mirrored = o.mirrored;
-            for (int k = 0; k < 3; ++k) {
-                const glm::vec3 n = faceNormals ? tri.faceNormal : tri.normal[k];
-                tri.vertexLight[k] =
-                    vertexLighting(scene.shading.view, f, o.material, tri.lighting[k], n);
-            }
-            tri.id = SurfaceId::object(static_cast<std::uint32_t>(o.index),
-                                       faceIdOf(mesh, t, smooth, faceNormals));
-            tri.object = &o;
-            g.triangles.push_back(tri);
-        }
-        bound(g);
-        prepared_->groups.push_back(std::move(g));
+        Instance in;
+        in.object = &o;
+        p.addInstance(p.meshScene(meshes(o.mesh)), o.model, in);
     }
-    const std::span<const Vertex> cube = cubeVertices();
-    for (const LightCubeFrame& c : f.lightCubes) {
-        const glm::dmat4 model(c.model);
-        TriangleGroup g;
-        for (std::size_t t = 0; t * 3 + 2 < cube.size(); ++t) {
-            PreparedTriangle tri{};
-            for (int k = 0; k < 3; ++k) {
-                tri.world[k] =
-                    glm::dvec3(model * glm::dvec4(glm::dvec3(cube[t * 3 + k].position), 1.0));
-            }
-            tri.id = SurfaceId::lightCube(static_cast<std::uint32_t>(c.light),
-                                          faceIdOf(cube, t, false, false));
-            tri.object = nullptr;
-            tri.unlitColor = c.color;
-            g.triangles.push_back(tri);
+    if (!f.lightCubes.empty()) {
+        const MeshScene* cube = p.meshScene(builtInMesh(MeshSpec{}));
+        for (const LightCubeFrame& c : f.lightCubes) {
+            Instance in;
+            in.light = static_cast<std::uint32_t>(c.light);
+            in.unlitColor = c.color;
+            p.addInstance(cube, c.model, in);
         }
-        bound(g);
-        prepared_->groups.push_back(std::move(g));
     }
-    prepared_->clipToWorld = glm::inverse(glm::dmat4(f.projection) * glm::dmat4(f.view));
+    rtcCommitScene(p.scene);
+    checkDevice("building the reference's scene");
+    p.clipToWorld = glm::inverse(glm::dmat4(f.projection) * glm::dmat4(f.view));
 }
 
 ReferenceRenderer::~ReferenceRenderer() = default;
 
 std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
+    const Prepared& p = *prepared_;
     auto unproject = [&](double ndcX, double ndcY, double ndcZ) {
-        const glm::dvec4 p = prepared_->clipToWorld * glm::dvec4(ndcX, ndcY, ndcZ, 1.0);
-        return glm::dvec3(p) / p.w;
+        const glm::dvec4 q = p.clipToWorld * glm::dvec4(ndcX, ndcY, ndcZ, 1.0);
+        return glm::dvec3(q) / q.w;
     };
     // Pixel centres, as GL samples them; row 0 is the top of the image.
     const double ndcX = 2.0 * (x + 0.5) / scene_.width - 1.0;
     const double ndcY = 1.0 - 2.0 * (y + 0.5) / scene_.height;
     // From the near plane to the far plane: exactly the depths GL's clipping keeps.
     const glm::dvec3 nearPoint = unproject(ndcX, ndcY, -1.0);
-    const glm::dvec3 farPoint = unproject(ndcX, ndcY, 1.0);
-    const glm::dvec3 dir = farPoint - nearPoint;
-    std::optional<Hit> best;
-    for (const TriangleGroup& g : prepared_->groups) {
-        if (!mayHit(g, nearPoint, dir, best ? best->t : 1.0)) continue;
-        for (const PreparedTriangle& tri : g.triangles) {
-            const auto hit = intersect(nearPoint, dir, best ? best->t : 1.0, tri);
-            if (hit) best = hit;
-        }
-    }
-    if (!best) return std::nullopt;
+    const glm::dvec3 dir = unproject(ndcX, ndcY, 1.0) - nearPoint;
 
-    const PreparedTriangle& tri = *best->triangle;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh{};
+    rh.ray.org_x = static_cast<float>(nearPoint.x);
+    rh.ray.org_y = static_cast<float>(nearPoint.y);
+    rh.ray.org_z = static_cast<float>(nearPoint.z);
+    rh.ray.dir_x = static_cast<float>(dir.x);
+    rh.ray.dir_y = static_cast<float>(dir.y);
+    rh.ray.dir_z = static_cast<float>(dir.z);
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = 1.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(p.scene, &ctx, &rh);
+    if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+
+    const Instance& in = p.instances[rh.hit.instID[0]];
+    const Mesh& mesh = *in.mesh->mesh;  // kept alive by prepared_->keep
+    const std::uint32_t prim = rh.hit.primID;
+    const bool faceNormals = scene_.shading.normals == NormalSource::Face;
     ReferenceHit out;
-    out.surface = tri.id;
-    if (tri.object == nullptr) {
-        out.color = tri.unlitColor;
+    if (in.object == nullptr) {
+        out.surface = SurfaceId::lightCube(in.light, mesh.groups[prim]);
+        out.color = in.unlitColor;
         return out;
     }
-    const float w1 = static_cast<float>(best->b1);
-    const float w2 = static_cast<float>(best->b2);
+    const ObjectFrame& o = *in.object;
+    // Flat normals make every triangle a surface of its own; otherwise its smooth group is.
+    out.surface = SurfaceId::object(static_cast<std::uint32_t>(o.index),
+                                    faceNormals ? prim : mesh.groups[prim]);
+    glm::vec3 lighting[3], normal[3];
+    for (int k = 0; k < 3; ++k) {
+        const Vertex& v = mesh.vertices[mesh.indices[prim * 3 + static_cast<std::uint32_t>(k)]];
+        lighting[k] = glm::vec3(o.toLighting * glm::vec4(v.position, 1.0f));
+        normal[k] = o.normalMatrix * v.normal;
+    }
+    const glm::vec3 faceNormal =
+        (o.mirrored ? -1.0f : 1.0f) *
+        glm::normalize(glm::cross(lighting[1] - lighting[0], lighting[2] - lighting[0]));
+    const float w1 = rh.hit.u;
+    const float w2 = rh.hit.v;
     const float w0 = 1.0f - w1 - w2;
     auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
     out.barycentric = {w0, w1, w2};
-    for (int k = 0; k < 3; ++k) {
-        out.corners[k] = tri.lighting[k];
-        out.cornerLight[k] = tri.vertexLight[k];
-    }
-    out.fragPos = lerp3(tri.lighting);
-    out.normal = scene_.shading.normals == NormalSource::Face ? tri.faceNormal : lerp3(tri.normal);
-    const Material& m = tri.object->material;
+    const Material& m = o.material;
     const TermView view = scene_.shading.view;
-    if (scene_.shading.evaluate == Evaluate::Vertex) {
-        out.vertexLight = lerp3(tri.vertexLight);
+    const bool perVertex = scene_.shading.evaluate == Evaluate::Vertex;
+    for (int k = 0; k < 3; ++k) {
+        out.corners[k] = lighting[k];
+        // What each vertex passes on: only vertex evaluation lights the corners.
+        if (perVertex) {
+            out.cornerLight[k] =
+                vertexLighting(view, frame_, m, lighting[k], faceNormals ? faceNormal : normal[k]);
+        }
+    }
+    out.fragPos = lerp3(lighting);
+    out.normal = faceNormals ? faceNormal : lerp3(normal);
+    if (perVertex) {
+        out.vertexLight = lerp3(out.cornerLight);
         out.color = colorFromVertexLighting(view, m, out.vertexLight);
     } else {
         out.color = viewColor(view, lightsViewSums(frame_, m, out.fragPos, out.normal), m.color,
@@ -287,19 +312,29 @@ ReferenceImage ReferenceRenderer::render() const {
     ReferenceImage out{Image(scene_.width, scene_.height, toPixel(scene_.background)),
                        std::vector<SurfaceId>(static_cast<std::size_t>(scene_.width) *
                                               static_cast<std::size_t>(scene_.height))};
-    for (int y = 0; y < scene_.height; ++y) {
-        for (int x = 0; x < scene_.width; ++x) {
-            const auto hit = trace(x, y);
-            if (!hit) continue;
-            out.color.at(x, y) = toPixel(hit->color);
-            out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
+    // Rows are handed out one at a time to a thread a core: traces share nothing but reads.
+    std::atomic<int> nextRow{0};
+    auto work = [&] {
+        for (int y = nextRow++; y < scene_.height; y = nextRow++) {
+            for (int x = 0; x < scene_.width; ++x) {
+                const auto hit = trace(x, y);
+                if (!hit) continue;
+                out.color.at(x, y) = toPixel(hit->color);
+                out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
+            }
         }
-    }
+    };
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned threads = std::min<unsigned>(cores, static_cast<unsigned>(scene_.height));
+    std::vector<std::thread> pool;
+    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
     return out;
 }
 
-ReferenceImage renderReference(const Scene& scene) {
-    return ReferenceRenderer(scene).render();
+ReferenceImage renderReference(const Scene& scene, const MeshSource& meshes) {
+    return ReferenceRenderer(scene, meshes).render();
 }
 
 }  // namespace phonglab

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "geometry/vertex.h"
+#include "geometry/mesh.h"
 #include "image/image.h"
 #include "lighting/light_terms.h"
 #include "reference/surface_id.h"
@@ -41,10 +41,8 @@ struct ReferenceHit {
     glm::vec3 barycentric{0.0f};
 };
 
-// The triangles each mesh kind is drawn with.
-using MeshSource = std::function<std::span<const Vertex>(MeshKind)>;
-
-// Prepares the scene's triangles once; then any pixel can be traced, or the whole image.
+// Prepares the scene's triangles once (an Embree BVH a mesh, each object an instance of its
+// mesh); then any pixel can be traced, or the whole image on every core.
 // For each pixel centre it casts the ray through the same view and projection as GL, takes the
 // nearest front-facing triangle between the near and far planes, interpolates with the hit's
 // barycentrics (which is what perspective-correct rasterization computes) and shades with
@@ -52,7 +50,7 @@ using MeshSource = std::function<std::span<const Vertex>(MeshKind)>;
 // normals come from the cross product of the edges.
 class ReferenceRenderer {
   public:
-    explicit ReferenceRenderer(const Scene& scene, const MeshSource& meshes = meshVertices);
+    explicit ReferenceRenderer(const Scene& scene, const MeshSource& meshes = builtInMesh);
     ~ReferenceRenderer();
     ReferenceRenderer(const ReferenceRenderer&) = delete;
     ReferenceRenderer& operator=(const ReferenceRenderer&) = delete;
@@ -72,6 +70,6 @@ class ReferenceRenderer {
 };
 
 // The image of a scene with each object's own mesh.
-ReferenceImage renderReference(const Scene& scene);
+ReferenceImage renderReference(const Scene& scene, const MeshSource& meshes = builtInMesh);
 
 }  // namespace phonglab

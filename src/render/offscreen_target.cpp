@@ -31,12 +31,17 @@ OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format, int
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    const std::string what =
+        "creating the " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer";
+    // A storage the driver could not allocate shows as an incomplete framebuffer; the error
+    // queue says why.
+    gl::checkGlError(what.c_str());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         throw gl::GlError("the " + std::to_string(width) + "x" + std::to_string(height) +
                           " framebuffer is incomplete (status " + std::to_string(status) + ")");
     }
-    gl::checkGlError("creating the framebuffer");
+    gl::checkGlError(what.c_str());
 }
 
 void OffscreenTarget::bind() const {

@@ -12,7 +12,6 @@ namespace phonglab {
 
 namespace {
 constexpr GLsizei kStride = sizeof(Vertex);  // 6 floats: position, normal
-constexpr GLsizei kCubeVertexCount = 36;
 
 void bindBlocks(gl::ShaderProgram& p) {
     p.bindBlock("FrameBlock", std140::kFrameBinding, sizeof(std140::FrameBlock));
@@ -20,42 +19,48 @@ void bindBlocks(gl::ShaderProgram& p) {
 }
 }  // namespace
 
-SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
-    : shaders_(std::move(shaders)),
-      options_(options),
-      vbo_(gl::makeBuffer()),
-      objectVao_(gl::makeVertexArray()),
-      lightVao_(gl::makeVertexArray()),
-      frameBlock_(std140::kFrameBinding),
-      objectBlock_(std140::kObjectBinding),
-      lineVbo_(gl::makeBuffer()),
-      lineVao_(gl::makeVertexArray()) {
-    TriangleList vertices;
-    for (std::size_t k = 0; k < meshes_.size(); ++k) {
-        const auto mesh = k == static_cast<std::size_t>(MeshKind::Cube) && options.useSeedWinding
-                              ? std::span<const Vertex>(seedCubeVertices())
-                              : meshVertices(static_cast<MeshKind>(k));
-        meshes_[k] = {static_cast<GLint>(vertices.size()), static_cast<GLsizei>(mesh.size())};
-        vertices.insert(vertices.end(), mesh.begin(), mesh.end());
-    }
-    static_assert(static_cast<int>(MeshKind::Cube) == 0, "the light cube reads the first 36");
-
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
-                 vertices.data(), GL_STATIC_DRAW);
-
-    glBindVertexArray(objectVao_.id());
+SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string& name) {
+    GpuMesh g{gl::makeBuffer(), gl::makeBuffer(), gl::makeVertexArray(),
+              static_cast<GLsizei>(mesh.indices.size())};
+    glBindVertexArray(g.vao.id());
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
+                 mesh.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
                           reinterpret_cast<void*>(offsetof(Vertex, normal)));
     glEnableVertexAttribArray(1);
+    glBindVertexArray(0);
+    const std::string what =
+        "uploading the mesh " + name + " (" + std::to_string(mesh.triangleCount()) + " triangles)";
+    gl::checkGlError(what.c_str());
+    return g;
+}
 
+SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, MeshSource meshes)
+    : shaders_(std::move(shaders)),
+      options_(options),
+      meshSource_(std::move(meshes)),
+      cube_(upload(
+          options.useSeedWinding ? meshFromTriangles(seedCubeVertices()) : *builtInMesh(MeshSpec{}),
+          "cube")),
+      lightVao_(gl::makeVertexArray()),
+      frameBlock_(std140::kFrameBinding),
+      objectBlock_(std140::kObjectBinding),
+      lineVbo_(gl::makeBuffer()),
+      lineVao_(gl::makeVertexArray()) {
     // The chapter's trick: the light cube reuses the object's vertex data, positions only,
     // by keeping the stride of 6 floats and skipping the normals.
     glBindVertexArray(lightVao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, cube_.vbo.id());
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
     glEnableVertexAttribArray(0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cube_.ebo.id());
 
     // Overlay lines: position and colour, 6 floats a vertex, filled each frame.
     glBindVertexArray(lineVao_.id());
@@ -67,7 +72,32 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options)
     glEnableVertexAttribArray(1);
 
     glBindVertexArray(0);
-    gl::checkGlError("uploading the meshes");
+    gl::checkGlError("setting up the vertex arrays");
+}
+
+const SceneRenderer::GpuMesh& SceneRenderer::meshFor(const MeshSpec& spec) {
+    if (isChapterCube(spec)) return cube_;
+    if (auto it = meshes_.find(spec); it != meshes_.end()) {
+        it->second.used = true;
+        return it->second;
+    }
+    const std::shared_ptr<const Mesh> mesh = meshSource_(spec);
+    return meshes_.emplace(spec, upload(*mesh, meshText(spec))).first->second;
+}
+
+void SceneRenderer::dropUnusedMeshes() {
+    // Every few draws, meshes no draw asked for since the last sweep are freed: the lab's
+    // density slider passes through many meshes and should not keep them all.
+    if (++drawsSinceSweep_ < 8) return;
+    drawsSinceSweep_ = 0;
+    for (auto it = meshes_.begin(); it != meshes_.end();) {
+        if (!it->second.used) {
+            it = meshes_.erase(it);
+        } else {
+            it->second.used = false;
+            ++it;
+        }
+    }
 }
 
 gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
@@ -164,13 +194,13 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     key.ledger = options_.ledger;
     gl::ShaderProgram& object = objectProgram(key);
     object.use();
-    glBindVertexArray(objectVao_.id());
     for (const ObjectFrame& o : f.objects) {
+        const GpuMesh& mesh = meshFor(o.mesh);
         objectBlock_.upload(std140::objectBlock(o));
         // A mirroring model matrix reverses the winding: its front faces are the clockwise ones.
         glFrontFace(o.mirrored ? GL_CW : GL_CCW);
-        const MeshRange& mesh = meshes_[static_cast<std::size_t>(o.mesh)];
-        glDrawArrays(GL_TRIANGLES, mesh.first, mesh.count);
+        glBindVertexArray(mesh.vao.id());
+        glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
     }
     glFrontFace(GL_CCW);
 
@@ -179,7 +209,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
         glBindVertexArray(lightVao_.id());
         for (const LightCubeFrame& c : f.lightCubes) {
             objectBlock_.upload(std140::lightCubeBlock(c));
-            glDrawArrays(GL_TRIANGLES, 0, kCubeVertexCount);
+            glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
         }
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -189,13 +219,13 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     drawLines(overlays.onTop, false);
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
+    dropUnusedMeshes();
 }
 
 void SceneRenderer::drawEdges(const LightingFrame& f) {
     // The objects again as lines, pulled towards the camera so the surface does not hide them,
     // in one dark colour (the light cube's program: position only, a flat colour).
     lightCubeProgram().use();
-    glBindVertexArray(lightVao_.id());
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f);
@@ -203,8 +233,10 @@ void SceneRenderer::drawEdges(const LightingFrame& f) {
     for (const ObjectFrame& o : f.objects) {
         objectBlock_.upload(std140::lightCubeBlock({0, o.model, glm::vec3(0.1f, 0.12f, 0.25f)}));
         glFrontFace(o.mirrored ? GL_CW : GL_CCW);
-        const MeshRange& mesh = meshes_[static_cast<std::size_t>(o.mesh)];
-        glDrawArrays(GL_TRIANGLES, mesh.first, mesh.count);
+        // The object's own vertex array: the edges program reads only its positions.
+        const GpuMesh& mesh = meshFor(o.mesh);
+        glBindVertexArray(mesh.vao.id());
+        glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
     }
     glFrontFace(GL_CCW);
     glDepthFunc(GL_LESS);

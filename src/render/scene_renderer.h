@@ -5,7 +5,7 @@
 #include <map>
 #include <optional>
 
-#include "geometry/vertex.h"
+#include "geometry/mesh.h"
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
@@ -48,9 +48,10 @@ struct ViewportOrigin {
 
 class SceneRenderer {
   public:
-    // Needs a current GL 3.3 context; compiles shaders lazily, on the first draw that needs them.
+    // Needs a current GL 3.3 context; compiles shaders lazily, on the first draw that needs them,
+    // and uploads each mesh on the first draw that uses it (from `meshes`).
     explicit SceneRenderer(ShaderLibrary shaders = ShaderLibrary::fromEnvironment(),
-                           RendererOptions options = {});
+                           RendererOptions options = {}, MeshSource meshes = builtInMesh);
 
     // Clears and draws the scene into a scene.width x scene.height viewport of the bound
     // framebuffer at `origin`; nothing outside it is touched.
@@ -64,28 +65,38 @@ class SceneRenderer {
 
     RendererOptions& options() { return options_; }
 
-    // GL names and programs, for tests that inspect the vertex layout and the blocks.
-    GLuint vertexBuffer() const { return vbo_.id(); }
-    GLuint objectVertexArray() const { return objectVao_.id(); }
+    // GL names and programs, for tests that inspect the vertex layout and the blocks: the
+    // chapter's cube's buffer and its two vertex arrays (the lit cube's and the light cube's).
+    GLuint vertexBuffer() const { return cube_.vbo.id(); }
+    GLuint objectVertexArray() const { return cube_.vao.id(); }
     GLuint lightVertexArray() const { return lightVao_.id(); }
+    // Meshes uploaded and kept (the chapter's cube not counted).
+    std::size_t uploadedMeshes() const { return meshes_.size(); }
     gl::ShaderProgram& objectProgram(const PipelineKey& key);
     gl::ShaderProgram& lightCubeProgram();
     gl::ShaderProgram& lineProgram();
 
   private:
-    struct MeshRange {
-        GLint first = 0;
-        GLsizei count = 0;
+    // A mesh in GL: its vertices (6 floats each), 32-bit indices and the vertex array over them.
+    struct GpuMesh {
+        gl::BufferName vbo;
+        gl::BufferName ebo;
+        gl::VertexArrayName vao;
+        GLsizei indexCount = 0;
+        bool used = true;
     };
+    static GpuMesh upload(const Mesh& mesh, const std::string& name);
+    const GpuMesh& meshFor(const MeshSpec& spec);
+    void dropUnusedMeshes();
 
     ShaderLibrary shaders_;
     RendererOptions options_;
-    // One VBO for every mesh kind: the cube's 36 vertices first (the lit cube and the light
-    // cube), then the others. Both VAOs read this same buffer, as the chapter's light cube does.
-    std::array<MeshRange, kMeshKindNames.size()> meshes_;
-    gl::BufferName vbo_;
-    gl::VertexArrayName objectVao_;
-    gl::VertexArrayName lightVao_;  // reads only the positions of the same VBO
+    MeshSource meshSource_;
+    // The chapter's cube (the lit cube and every light cube), and every other mesh drawn.
+    GpuMesh cube_;
+    std::map<MeshSpec, GpuMesh> meshes_;
+    int drawsSinceSweep_ = 0;
+    gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
     gl::UniformBuffer<std140::ObjectBlock> objectBlock_;
     std::map<PipelineKey, gl::ShaderProgram> objectPrograms_;

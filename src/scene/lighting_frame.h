@@ -14,7 +14,7 @@ namespace phonglab {
 // One object, ready to draw or to ray cast.
 struct ObjectFrame {
     std::size_t index = 0;  // into Scene::objects
-    MeshKind mesh = MeshKind::Cube;
+    MeshSpec mesh;
     Material material;
     glm::mat4 model{1.0f};
     // Object space to lighting space: model (world space) or view * model (view space).

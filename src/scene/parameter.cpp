@@ -150,6 +150,18 @@ bool storeChoice(const ParamSpec& p, const ValueRef& v, std::string_view name) {
     return false;
 }
 
+// Stores the shape, density and path of a mesh text; its normals, crease and fit are kept.
+bool storeMesh(const ValueRef& v, std::string_view text) {
+    const auto parsed = parseMeshSpec(text);
+    if (!parsed) return false;
+    MeshSpec& m = *std::get<MeshSpec*>(v);
+    m.shape = parsed->shape;
+    m.segments = parsed->segments;
+    m.minorSegments = parsed->minorSegments;
+    m.path = parsed->path;
+    return true;
+}
+
 std::string choiceList(const ParamSpec& p) {
     std::string s;
     for (std::size_t i = 0; i < p.choices.size(); ++i) {
@@ -195,6 +207,8 @@ std::string acceptedText(const ParamSpec& p) {
             return "DEG,AX,AY,AZ: " + rotationText(p);
         case ValueType::Index:
             return "a whole number >= 0";
+        case ValueType::Mesh:
+            return std::string(kMeshAccepted);
     }
     return {};
 }
@@ -221,6 +235,8 @@ std::string acceptedJson(const ParamSpec& p) {
             return "[degrees, x, y, z]: " + rotationText(p);
         case ValueType::Index:
             return "a whole number >= 0";
+        case ValueType::Mesh:
+            return "a string: " + std::string(kMeshAccepted);
     }
     return {};
 }
@@ -270,6 +286,8 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
             *std::get<int*>(v) = static_cast<int>(*n);
             return true;
         }
+        case ValueType::Mesh:
+            return storeMesh(v, text);
     }
     return false;
 }
@@ -327,6 +345,8 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             }
             *std::get<int*>(v) = static_cast<int>(j.get<long long>());
             return true;
+        case ValueType::Mesh:
+            return j.is_string() && storeMesh(v, j.get<std::string>());
     }
     return false;
 }
@@ -350,6 +370,7 @@ std::string toText(const ParamSpec& p, const ValueRef& v) {
                 return t->has_value() ? shortestDouble(**t) : std::string("none");
             },
             [](int* i) { return std::to_string(*i); },
+            [](MeshSpec* m) { return meshText(*m); },
         },
         v);
 }
@@ -377,6 +398,7 @@ nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
             },
             [](std::optional<double>* t) { return t->has_value() ? J(**t) : J(nullptr); },
             [](int* i) { return J(*i); },
+            [](MeshSpec* m) { return J(meshText(*m)); },
         },
         v);
 }
@@ -400,6 +422,7 @@ bool sameValue(const ValueRef& a, const ValueRef& b) {
             [&](Rotation* x) { return *x == *std::get<Rotation*>(b); },
             [&](std::optional<double>* x) { return *x == *std::get<std::optional<double>*>(b); },
             [&](int* x) { return *x == *std::get<int*>(b); },
+            [&](MeshSpec* x) { return meshText(*x) == meshText(*std::get<MeshSpec*>(b)); },
         },
         a);
 }
@@ -456,6 +479,10 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
                     "30,nan,1,0"};
         case ValueType::Index:
             return {shortestDouble(p.lo - 1), shortestDouble(p.hi + 1), "1.5", "x"};
+        case ValueType::Mesh:
+            return {"cubes",       "",        "cube:0",    "cube:1025", "sphere:2",
+                    "sphere:2049", "torus:8", "torus:8,2", "plane:0",   "plane:x",
+                    "cube:-1",     ".obj",    "sphere:16x"};
     }
     return {};
 }

@@ -28,6 +28,7 @@ enum class ValueType {
     Rotation,        // degrees and an axis
     OptionalNumber,  // a double, or none (JSON null)
     Index,           // a whole number >= 0 (checked against its list by the scene)
+    Mesh,            // a shape with its density, or an OBJ file (geometry/mesh_spec.h)
 };
 
 // Where a choice lives: an enum of any type, read and written as its index in the names.
@@ -47,7 +48,7 @@ struct SizeRef {
 };
 
 using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
-                              std::optional<double>*, int*>;
+                              std::optional<double>*, int*, MeshSpec*>;
 
 // How the lab's panel shows a parameter.
 enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Combo, Checkbox };

@@ -8,7 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "geometry/mesh_kind.h"
+#include "geometry/mesh_spec.h"
 #include "lighting/light_terms.h"
 #include "lighting/shading.h"
 
@@ -47,7 +47,7 @@ struct Rotation {
 
 // One lit object: model = translate * rotate * scale.
 struct Object {
-    MeshKind mesh = MeshKind::Cube;
+    MeshSpec mesh;
     int material = 0;  // index into Scene::materials
     glm::vec3 translate{0.0f};
     Rotation rotate;

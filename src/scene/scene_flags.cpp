@@ -30,6 +30,9 @@ constexpr ElementFlag kElementFlags[] = {
     {"--specular", ListKind::Materials, "specular"},
     {"--shininess", ListKind::Materials, "shininess"},
     {"--mesh", ListKind::Objects, "mesh"},
+    {"--normals", ListKind::Objects, "normals"},
+    {"--crease", ListKind::Objects, "crease"},
+    {"--fit", ListKind::Objects, "fit"},
     {"--translate", ListKind::Objects, "translate"},
     {"--rotate", ListKind::Objects, "rotate"},
     {"--scale", ListKind::Objects, "scale"},
@@ -84,7 +87,8 @@ std::string helpFor(const Param<Owner>& p, const std::string& prefix) {
     if (p.spec.type == ValueType::Number || p.spec.type == ValueType::Vec3 ||
         p.spec.type == ValueType::Color || p.spec.type == ValueType::OptionalNumber) {
         h += "; " + acceptedText(p.spec);
-    } else if (p.spec.type == ValueType::Choice || p.spec.type == ValueType::Size) {
+    } else if (p.spec.type == ValueType::Choice || p.spec.type == ValueType::Size ||
+               p.spec.type == ValueType::Mesh) {
         h += "; " + acceptedText(p.spec);
     }
     return h + " (default " + defaultText(p) + ")";
@@ -142,6 +146,7 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
             const std::string shape = e.key == "mesh" ? "MESH" : std::string(p.spec->shape);
             out.push_back({std::string(e.flag), shape, p.help, false, p.spec});
         }
+        out.push_back({"--no-fit", "", "the same as --fit off"});
         return out;
     }();
     return flags;
@@ -233,6 +238,7 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
             }
         }
     }
+    if (given("--no-fit")) s.objects[0].mesh.fit = false;
     validateScene(s);
     return s;
 }

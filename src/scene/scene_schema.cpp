@@ -18,8 +18,7 @@ constexpr double kMaxAttenuation = 1.0e3;
 constexpr double kMaxDegrees = 36000.0;  // a hundred turns
 constexpr double kMaxIndex = 1 << 30;
 
-constexpr std::string_view kMeshNames[] = {kMeshKindNames[0], kMeshKindNames[1]};
-static_assert(std::size(kMeshNames) == kMeshKindNames.size());
+constexpr double kMaxCreaseDegrees = 180.0;
 
 constexpr unsigned kPositioned = 0b101;  // point and spot
 constexpr unsigned kAimed = 0b110;       // directional and spot
@@ -59,6 +58,9 @@ ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, doub
             break;
         case ValueType::Index:
             s.shape = "N";
+            break;
+        case ValueType::Mesh:
+            s.shape = "MESH";
             break;
         default:
             s.shape = "F";
@@ -226,9 +228,25 @@ std::span<const Param<Material>> materialParams() {
 
 std::span<const Param<Object>> objectParams() {
     static const Param<Object> table[] = {
-        {choice("mesh", "", kMeshNames,
-                "cube (the chapter's) or sphere (smooth normals: shows the normal matrix)"),
-         [](Object& o) -> ValueRef { return choiceRef(o.mesh); }},
+        {spec("mesh", "", ValueType::Mesh, 0, 0,
+              "mesh: the chapter's cube, a sphere (smooth normals: shows the normal matrix), a "
+              "torus or a plane, each optionally with a density (exercise 4: how many vertices "
+              "until Gouraud looks like Phong?), or an OBJ file (up to 512 MiB; in a scene file, "
+              "relative to it)"),
+         [](Object& o) -> ValueRef { return &o.mesh; }},
+        {choice("normals", "", kMeshNormalsNames,
+                "where the mesh's vertex normals come from: auto (the shape's own; a file's where "
+                "every face has them, else smooth), file (its own), flat (each triangle's) or "
+                "smooth (averaged, split at the crease angle)"),
+         [](Object& o) -> ValueRef { return choiceRef(o.mesh.normals); }},
+        {spec("crease", "", ValueType::Number, 0, kMaxCreaseDegrees,
+              "smooth normals: faces meeting at more than this angle (degrees) keep their edge, "
+              "so that a box stays a box",
+              Widget::Slider, 0.0f, 180.0f),
+         [](Object& o) -> ValueRef { return &o.mesh.creaseDegrees; }},
+        {spec("fit", "", ValueType::Switch, 0, 0,
+              "an OBJ file's mesh is centred and scaled to fit the unit cube, as viewers do"),
+         [](Object& o) -> ValueRef { return &o.mesh.fit; }},
         {spec("material", "", ValueType::Index, 0, kMaxIndex, "index into the materials"),
          [](Object& o) -> ValueRef { return &o.material; }},
         {spec("translate", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "translation",

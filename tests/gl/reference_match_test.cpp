@@ -49,7 +49,7 @@ std::function<void(Scene&)> model(ShadingModel m, LightingSpace sp) {
 
 // The sphere is smaller than the cube: come closer so that it fills a good part of the view.
 void sphereClose(Scene& s) {
-    s.objects[0].mesh = MeshKind::Sphere;
+    s.objects[0].mesh = meshSpecOf("sphere");
     s.camera.position = {1.5f, 0.9f, 1.6f};
     s.camera.target = {0.0f, 0.0f, 0.0f};
     s.lights[0].position = {0.3f, 0.7f, 1.1f};
@@ -273,7 +273,7 @@ TEST_F(ReferenceCheckRejects, FlatAgainstAPhongReferenceOnTheSphere) {
 
 TEST_F(ReferenceCheckRejects, TheCubeAgainstASphereReference) {
     Scene cube = sceneNamed("sphere_gouraud_view");
-    cube.objects[0].mesh = MeshKind::Cube;
+    cube.objects[0].mesh = meshSpecOf("cube");
     expectRejected(cube, sceneNamed("sphere_gouraud_view"));
 }
 

@@ -157,8 +157,8 @@ TEST_F(Renderer, TheLightCubeReadsOnlyPositionsFromTheObjectsBuffer) {
     GLint size = 0;
     glBindBuffer(GL_ARRAY_BUFFER, renderer.vertexBuffer());
     glGetBufferParameteriv(GL_ARRAY_BUFFER, GL_BUFFER_SIZE, &size);
-    // The cube's 36 vertices and the sphere's, 6 floats each, in the one buffer.
-    EXPECT_EQ(size, static_cast<GLint>((36 + sphereVertices().size()) * 6 * 4));
+    // The chapter's 36 vertices, 6 floats each: the lit cube's buffer is the light cube's.
+    EXPECT_EQ(size, static_cast<GLint>(36 * 6 * 4));
 }
 
 TEST_F(Renderer, TheContextIsCoreProfileThreeThreeOrNewerWithoutAWindow) {

@@ -122,8 +122,10 @@ Scene threeObjects() {
                    {{0.5f, 0.9f, 0.3f}, 0.1f, 1.2f, 0.3f, 8.0f}};
     s.objects = {Object{}, Object{}, Object{}};
     s.objects[0].translate = {-1.5f, 0.0f, 0.0f};
-    s.objects[1] = {MeshKind::Sphere, 1, {0.5f, 0.0f, 0.5f}, {0.0f, {0, 1, 0}}, {1.4f, 1.4f, 1.4f}};
-    s.objects[2] = {MeshKind::Cube, 2, {2.4f, 0.2f, -0.4f}, {35.0f, {1, 1, 0}}, {0.6f, 1.3f, 0.8f}};
+    s.objects[1] = {
+        meshSpecOf("sphere"), 1, {0.5f, 0.0f, 0.5f}, {0.0f, {0, 1, 0}}, {1.4f, 1.4f, 1.4f}};
+    s.objects[2] = {
+        meshSpecOf("cube"), 2, {2.4f, 0.2f, -0.4f}, {35.0f, {1, 1, 0}}, {0.6f, 1.3f, 0.8f}};
     return s;
 }
 

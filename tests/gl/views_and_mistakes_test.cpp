@@ -25,7 +25,7 @@ Scene testScene(ShadingModel model, LightingSpace space) {
     Scene s = sceneFromArgs({"--size", "160x120", "--camera", "0.7,0.9,2.1", "--target", "0.45,0,0",
                              "--light", "point:position=1.7,0.5,0.3", "--light",
                              "directional:direction=-0.4,-0.6,-1:color=0.3,0.3,0.35"});
-    s.objects[0].mesh = MeshKind::Sphere;
+    s.objects[0].mesh = meshSpecOf("sphere");
     s.objects[0].scale = {0.6f, 1.0f, 0.8f};
     s.objects[0].rotate = {35.0f, {1.0f, 0.2f, 0.4f}};
     Object cube;

@@ -50,7 +50,7 @@ TEST(KeyBindings, TogglesAndRequests) {
     applyKeyPress(GLFW_KEY_R, s, r);
     EXPECT_TRUE(r.screenshot && r.quit && r.copyCommand && r.reset);
     applyKeyPress(GLFW_KEY_M, s, r);
-    EXPECT_EQ(s.scene.objects[0].mesh, MeshKind::Sphere);
+    EXPECT_EQ(s.scene.objects[0].mesh, meshSpecOf("sphere"));
     EXPECT_FALSE(r.saveScene);
     EXPECT_TRUE(applyKeyPress(GLFW_KEY_S, s, r, GLFW_MOD_CONTROL));
     EXPECT_TRUE(r.saveScene);
@@ -137,9 +137,10 @@ TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
 
 TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnTheSphere) {
     Scene s;
-    EXPECT_NEAR(normalMatrixError(s).allDirectionsDegrees, 0.0f, 1e-3f);
+    EXPECT_NEAR(normalMatrixError(s, *builtInMesh(s.objects[0].mesh)).allDirectionsDegrees, 0.0f,
+                1e-3f);
     s.objects[0].scale = {0.6f, 1.4f, 1.6f};
-    const NormalMatrixError e = normalMatrixError(s);
+    const NormalMatrixError e = normalMatrixError(s, *builtInMesh(s.objects[0].mesh));
     // Axis-aligned face normals survive a scale applied before the rotation (T * R * S) ...
     EXPECT_NEAR(e.drawnMeshDegrees, 0.0f, 1e-3f);
     // ... but a corner direction (1,1,1) is tilted: mat3 gives (0.6,1.4,1.6), the normal
@@ -147,10 +148,10 @@ TEST(NormalMatrixErrorFigure, ZeroOnTheCubesFacesNonZeroOnTheSphere) {
     EXPECT_GT(e.allDirectionsDegrees, 30.0f);
     EXPECT_LT(e.allDirectionsDegrees, 60.0f);
     // The sphere has such directions among its own normals.
-    s.objects[0].mesh = MeshKind::Sphere;
-    EXPECT_GT(normalMatrixError(s).drawnMeshDegrees, 30.0f);
-    EXPECT_LE(normalMatrixError(s).drawnMeshDegrees,
-              normalMatrixError(s).allDirectionsDegrees + 5.0f);
+    s.objects[0].mesh = meshSpecOf("sphere");
+    EXPECT_GT(normalMatrixError(s, *builtInMesh(s.objects[0].mesh)).drawnMeshDegrees, 30.0f);
+    EXPECT_LE(normalMatrixError(s, *builtInMesh(s.objects[0].mesh)).drawnMeshDegrees,
+              normalMatrixError(s, *builtInMesh(s.objects[0].mesh)).allDirectionsDegrees + 5.0f);
 }
 
 }  // namespace

@@ -57,8 +57,11 @@ Scene richScene() {
     s.lights[2].cutoffDegrees = {10.0f, 15.5f};
     s.lights[2].attenuation = {1.0f, 0.09f, 0.032f};
     s.materials.push_back({{0.2f, 0.6f, 0.9f}, 0.1f, 0.7f, 1.0f, 128.0f});
-    s.objects.push_back(
-        {MeshKind::Sphere, 1, {1.5f, 0.0f, 0.0f}, {30.0f, {1, 0.3f, 0.5f}}, {0.6f, 1.4f, 1.6f}});
+    s.objects.push_back({meshSpecOf("sphere"),
+                         1,
+                         {1.5f, 0.0f, 0.0f},
+                         {30.0f, {1, 0.3f, 0.5f}},
+                         {0.6f, 1.4f, 1.6f}});
     s.shading.evaluate = Evaluate::Vertex;
     s.shading.specular = SpecularModel::Blinn;
     s.camera.position = {3.14159274f, -0.1f, 1.0f / 3.0f};
@@ -169,7 +172,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"shininess_tiny", doc(R"("materials": [{"shininess": 1e-50}])"),
                 "/materials/0/shininess: expected a number in (0, 4096]"},
         BadFile{"mesh_unknown", doc(R"("objects": [{"mesh": "teapot"}])"),
-                "/objects/0/mesh: expected one of cube or sphere"},
+                "/objects/0/mesh: expected a string: cube, cube:N (1..1024), sphere"},
         BadFile{"rotate_zero_axis", doc(R"("objects": [{"rotate": [30, 0, 0, 0]}])"),
                 "/objects/0/rotate: expected [degrees, x, y, z]"},
         BadFile{"rotate_huge_axis", doc(R"("objects": [{"rotate": [30, 1e30, 1e30, 0]}])"),

@@ -76,8 +76,9 @@ TEST(GeneratedBadValues, CoverEveryFlagOfTheSchema) {
             EXPECT_GE(cases[f.flag], 3) << f.flag;
         }
     }
-    // These three have tables of their own in this file.
-    EXPECT_EQ(ownSyntax, (std::set<std::string>{"--light", "--shading", "--no-light-cube"}));
+    // These have tables of their own in this file (--no-fit is a switch with no value).
+    EXPECT_EQ(ownSyntax,
+              (std::set<std::string>{"--light", "--shading", "--no-light-cube", "--no-fit"}));
 }
 
 class BadSceneFlag : public ::testing::TestWithParam<BadValue> {};

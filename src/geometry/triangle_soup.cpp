@@ -1,0 +1,336 @@
+// Building meshes from triangle soups: welding, degenerate triangles, fitting and normals.
+#include "geometry/triangle_soup.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+namespace phonglab {
+
+namespace {
+
+// Hashes the bits of a few floats (values equal bit for bit are the same key).
+template <std::size_t N>
+struct FloatKey {
+    std::uint32_t bits[N];
+    friend bool operator==(const FloatKey&, const FloatKey&) = default;
+};
+template <std::size_t N>
+struct FloatKeyHash {
+    std::size_t operator()(const FloatKey<N>& k) const {
+        std::uint64_t h = 1469598103934665603ull;
+        for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+};
+FloatKey<3> keyOf(const glm::vec3& p) {
+    // +0 and -0 are one position.
+    auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f == 0.0f ? 0.0f : f); };
+    return {{bits(p.x), bits(p.y), bits(p.z)}};
+}
+
+glm::vec3 cornerPosition(const TriangleSoup& s, std::size_t t, int k) {
+    return s.positions[s.triangles[t * 3 + static_cast<std::size_t>(k)]];
+}
+
+// Twice the triangle's area times its unit normal.
+glm::vec3 areaNormal(const TriangleSoup& s, std::size_t t) {
+    const glm::vec3 a = cornerPosition(s, t, 0);
+    return glm::cross(cornerPosition(s, t, 1) - a, cornerPosition(s, t, 2) - a);
+}
+
+glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback) {
+    const float len = glm::length(v);
+    return len > 0.0f && std::isfinite(len) ? v / len : fallback;
+}
+
+// Triangles around each position, as compressed rows: the triangles of position p are
+// incident[start[p] .. start[p + 1]).
+struct Incidence {
+    std::vector<std::uint32_t> start;
+    std::vector<std::uint32_t> incident;
+};
+Incidence incidence(const TriangleSoup& s) {
+    Incidence in;
+    in.start.assign(s.positions.size() + 1, 0);
+    for (std::uint32_t p : s.triangles) ++in.start[p + 1];
+    std::partial_sum(in.start.begin(), in.start.end(), in.start.begin());
+    in.incident.resize(s.triangles.size());
+    std::vector<std::uint32_t> fill(in.start.begin(), in.start.end() - 1);
+    for (std::size_t c = 0; c < s.triangles.size(); ++c) {
+        in.incident[fill[s.triangles[c]]++] = static_cast<std::uint32_t>(c / 3);
+    }
+    return in;
+}
+
+// The angle of triangle t at the corner on position p.
+float cornerAngle(const TriangleSoup& s, std::size_t t, std::uint32_t p) {
+    int k = 0;
+    while (k < 2 && s.triangles[t * 3 + static_cast<std::size_t>(k)] != p) ++k;
+    const glm::vec3 a = cornerPosition(s, t, k);
+    const glm::vec3 e1 = cornerPosition(s, t, (k + 1) % 3) - a;
+    const glm::vec3 e2 = cornerPosition(s, t, (k + 2) % 3) - a;
+    const float d = glm::length(e1) * glm::length(e2);
+    if (!(d > 0.0f)) return 0.0f;
+    return std::acos(std::clamp(glm::dot(e1, e2) / d, -1.0f, 1.0f));
+}
+
+// Positions with at most this many faces are smoothed exactly, corner by corner.
+constexpr std::uint32_t kExactValence = 64;
+
+// Corner normals by smoothing, 3 a triangle.
+std::vector<glm::vec3> smoothCornerNormals(const TriangleSoup& s, float creaseDegrees) {
+    const std::size_t n = s.triangleCount();
+    std::vector<glm::vec3> faceUnit(n);
+    std::vector<float> faceArea(n);
+    for (std::size_t t = 0; t < n; ++t) {
+        const glm::vec3 an = areaNormal(s, t);
+        faceUnit[t] = unitOr(an, glm::vec3(0.0f, 1.0f, 0.0f));
+        faceArea[t] = 0.5f * glm::length(an);
+    }
+    const Incidence in = incidence(s);
+    const float cosCrease = std::cos(glm::radians(std::clamp(creaseDegrees, 0.0f, 180.0f)));
+    auto sumAround = [&](std::uint32_t p, const glm::vec3& own, std::size_t ownFace) {
+        glm::vec3 sum(0.0f);
+        for (std::uint32_t i = in.start[p]; i < in.start[p + 1]; ++i) {
+            const std::uint32_t u = in.incident[i];
+            // The corner's own face always counts; a neighbour only within the crease angle.
+            if (u != ownFace && glm::dot(own, faceUnit[u]) < cosCrease) continue;
+            sum += faceUnit[u] * (faceArea[u] * cornerAngle(s, u, p));
+        }
+        return sum;
+    };
+    std::vector<glm::vec3> out(s.triangles.size());
+    for (std::size_t c = 0; c < s.triangles.size(); ++c) {
+        const std::uint32_t p = s.triangles[c];
+        if (in.start[p + 1] - in.start[p] <= kExactValence) {
+            out[c] = unitOr(sumAround(p, faceUnit[c / 3], c / 3), faceUnit[c / 3]);
+        }
+    }
+    // A position with very many faces (a big polygon's fan) would cost its valence squared:
+    // there the faces are bucketed by direction (about a degree apart) and each bucket's sum
+    // is computed once, from its first face.
+    for (std::uint32_t p = 0; p < s.positions.size(); ++p) {
+        if (in.start[p + 1] - in.start[p] <= kExactValence) continue;
+        std::unordered_map<FloatKey<3>, glm::vec3, FloatKeyHash<3>> buckets;
+        for (std::uint32_t i = in.start[p]; i < in.start[p + 1]; ++i) {
+            const std::uint32_t t = in.incident[i];
+            const glm::vec3 q = glm::round(faceUnit[t] * 64.0f);
+            auto [it, fresh] = buckets.try_emplace(keyOf(q), glm::vec3(0.0f));
+            if (fresh) it->second = unitOr(sumAround(p, faceUnit[t], t), faceUnit[t]);
+            for (int k = 0; k < 3; ++k) {
+                if (s.triangles[t * 3 + static_cast<std::size_t>(k)] == p) {
+                    out[t * 3 + static_cast<std::size_t>(k)] = it->second;
+                }
+            }
+        }
+    }
+    return out;
+}
+
+// A mesh whose corner c has normal normals[c]; vertices equal in position index and normal are
+// shared.
+Mesh meshFromCorners(const TriangleSoup& s, const std::vector<glm::vec3>& normals) {
+    Mesh m;
+    m.indices.reserve(s.triangles.size());
+    std::unordered_map<FloatKey<4>, std::uint32_t, FloatKeyHash<4>> seen;
+    seen.reserve(s.positions.size() * 2);
+    for (std::size_t c = 0; c < s.triangles.size(); ++c) {
+        const glm::vec3& nrm = normals[c];
+        const FloatKey<4> key{{s.triangles[c], std::bit_cast<std::uint32_t>(nrm.x),
+                               std::bit_cast<std::uint32_t>(nrm.y),
+                               std::bit_cast<std::uint32_t>(nrm.z)}};
+        auto [it, fresh] = seen.try_emplace(key, static_cast<std::uint32_t>(m.vertices.size()));
+        if (fresh) m.vertices.push_back({s.positions[s.triangles[c]], nrm});
+        m.indices.push_back(it->second);
+    }
+    computeGroups(m);
+    return m;
+}
+
+}  // namespace
+
+Bounds boundsOf(std::span<const Vertex> vertices) {
+    if (vertices.empty()) return {};
+    Bounds b{vertices[0].position, vertices[0].position};
+    for (const Vertex& v : vertices) {
+        b.min = glm::min(b.min, v.position);
+        b.max = glm::max(b.max, v.position);
+    }
+    return b;
+}
+
+Mesh meshFromTriangles(std::span<const Vertex> triangles) {
+    Mesh m;
+    m.vertices.assign(triangles.begin(), triangles.end());
+    m.indices.resize(triangles.size());
+    std::iota(m.indices.begin(), m.indices.end(), 0u);
+    computeGroups(m);
+    return m;
+}
+
+void computeGroups(Mesh& m) {
+    // Union-find over triangles; vertices with equal values count as one vertex, so the chapter's
+    // unindexed cube still has six groups.
+    const std::size_t n = m.triangleCount();
+    std::vector<std::uint32_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    std::unordered_map<FloatKey<6>, std::uint32_t, FloatKeyHash<6>> owner;
+    std::vector<std::uint32_t> vertexOwner(m.vertices.size(), UINT32_MAX);
+    for (std::size_t c = 0; c < m.indices.size(); ++c) {
+        const auto t = static_cast<std::uint32_t>(c / 3);
+        std::uint32_t& o = vertexOwner[m.indices[c]];
+        if (o == UINT32_MAX) {
+            const Vertex& v = m.vertices[m.indices[c]];
+            const FloatKey<3> p = keyOf(v.position);
+            const FloatKey<3> q = keyOf(v.normal);
+            o = owner
+                    .try_emplace(
+                        {{p.bits[0], p.bits[1], p.bits[2], q.bits[0], q.bits[1], q.bits[2]}}, t)
+                    .first->second;
+        }
+        const std::uint32_t a = find(o), b = find(t);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+    m.groups.resize(n);
+    for (std::uint32_t t = 0; t < n; ++t) m.groups[t] = find(t);
+}
+
+void weldPositions(TriangleSoup& s) {
+    std::unordered_map<FloatKey<3>, std::uint32_t, FloatKeyHash<3>> first;
+    first.reserve(s.positions.size());
+    std::vector<std::uint32_t> remap(s.positions.size());
+    std::vector<glm::vec3> kept;
+    kept.reserve(s.positions.size());
+    for (std::size_t i = 0; i < s.positions.size(); ++i) {
+        auto [it, fresh] =
+            first.try_emplace(keyOf(s.positions[i]), static_cast<std::uint32_t>(kept.size()));
+        if (fresh) kept.push_back(s.positions[i]);
+        remap[i] = it->second;
+    }
+    for (std::uint32_t& p : s.triangles) p = remap[p];
+    s.positions = std::move(kept);
+}
+
+std::size_t dropDegenerate(TriangleSoup& s) {
+    std::size_t kept = 0, dropped = 0;
+    const bool normals = !s.cornerNormals.empty();
+    for (std::size_t t = 0; t < s.triangleCount(); ++t) {
+        const std::uint32_t* c = &s.triangles[t * 3];
+        const glm::vec3 an = areaNormal(s, t);
+        const float area2 = glm::dot(an, an);
+        if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(area2 > 0.0f) ||
+            !std::isfinite(area2)) {
+            ++dropped;
+            continue;
+        }
+        std::copy(c, c + 3, &s.triangles[kept * 3]);
+        if (normals) std::copy_n(&s.cornerNormals[t * 3], 3, &s.cornerNormals[kept * 3]);
+        ++kept;
+    }
+    s.triangles.resize(kept * 3);
+    if (normals) s.cornerNormals.resize(kept * 3);
+    return dropped;
+}
+
+void fitToUnitCube(TriangleSoup& s) {
+    if (s.positions.empty()) return;
+    glm::vec3 lo = s.positions[0], hi = s.positions[0];
+    for (const glm::vec3& p : s.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec3 centre = 0.5f * (lo + hi);
+    const glm::vec3 extent = hi - lo;
+    const float largest = std::max({extent.x, extent.y, extent.z});
+    const float scale = largest > 0.0f ? 1.0f / largest : 1.0f;
+    for (glm::vec3& p : s.positions) p = (p - centre) * scale;
+}
+
+bool hasAllNormals(const TriangleSoup& s) {
+    if (s.cornerNormals.size() != s.triangles.size()) return false;
+    return std::none_of(s.cornerNormals.begin(), s.cornerNormals.end(),
+                        [](const glm::vec3& n) { return n == glm::vec3(0.0f); });
+}
+
+Mesh meshWithOwnNormals(const TriangleSoup& s, float creaseDegrees) {
+    if (hasAllNormals(s)) {
+        std::vector<glm::vec3> normals(s.cornerNormals.size());
+        for (std::size_t c = 0; c < normals.size(); ++c) {
+            // The file's normal is lit as given but made unit length, as the shader does.
+            normals[c] = unitOr(s.cornerNormals[c], glm::vec3(0.0f, 1.0f, 0.0f));
+        }
+        return meshFromCorners(s, normals);
+    }
+    std::vector<glm::vec3> normals = smoothCornerNormals(s, creaseDegrees);
+    for (std::size_t c = 0; c < s.cornerNormals.size() && c < normals.size(); ++c) {
+        if (s.cornerNormals[c] != glm::vec3(0.0f)) normals[c] = glm::normalize(s.cornerNormals[c]);
+    }
+    return meshFromCorners(s, normals);
+}
+
+Mesh flatMesh(const TriangleSoup& s) {
+    std::vector<glm::vec3> normals(s.triangles.size());
+    for (std::size_t t = 0; t < s.triangleCount(); ++t) {
+        const glm::vec3 n = unitOr(areaNormal(s, t), glm::vec3(0.0f, 1.0f, 0.0f));
+        normals[t * 3] = normals[t * 3 + 1] = normals[t * 3 + 2] = n;
+    }
+    return meshFromCorners(s, normals);
+}
+
+Mesh smoothMesh(const TriangleSoup& s, float creaseDegrees) {
+    return meshFromCorners(s, smoothCornerNormals(s, creaseDegrees));
+}
+
+Mesh buildMesh(TriangleSoup soup, const MeshSpec& spec, const std::string& name) {
+    if (soup.triangleCount() == 0) throw MeshError(name + ": holds no triangles");
+    weldPositions(soup);
+    const std::size_t skipped = dropDegenerate(soup);
+    if (soup.triangleCount() == 0) {
+        throw MeshError(name + ": holds no triangles with an area (" + std::to_string(skipped) +
+                        " degenerate)");
+    }
+    if (spec.shape == MeshShape::File && spec.fit) fitToUnitCube(soup);
+    Mesh m;
+    switch (spec.normals) {
+        case MeshNormals::Auto:
+            m = hasAllNormals(soup) ? meshWithOwnNormals(soup, spec.creaseDegrees)
+                                    : smoothMesh(soup, spec.creaseDegrees);
+            break;
+        case MeshNormals::File:
+            m = meshWithOwnNormals(soup, spec.creaseDegrees);
+            break;
+        case MeshNormals::Flat:
+            m = flatMesh(soup);
+            break;
+        case MeshNormals::Smooth:
+            m = smoothMesh(soup, spec.creaseDegrees);
+            break;
+    }
+    m.skippedTriangles = skipped;
+    return m;
+}
+
+TriangleSoup soupFromTriangles(std::span<const Vertex> triangles) {
+    TriangleSoup s;
+    s.positions.reserve(triangles.size());
+    for (const Vertex& v : triangles) {
+        s.triangles.push_back(static_cast<std::uint32_t>(s.positions.size()));
+        s.positions.push_back(v.position);
+        s.cornerNormals.push_back(v.normal);
+    }
+    weldPositions(s);
+    return s;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,67 @@
+// Building, caching and warning about the scene's meshes.
+#include "io/mesh_library.h"
+
+#include "geometry/shapes.h"
+#include "io/obj_reader.h"
+#include "util/out_of_memory.h"
+
+namespace phonglab {
+
+MeshLibrary::Entry& MeshLibrary::entry(const MeshSpec& spec) {
+    std::lock_guard guard(lock_);
+    if (auto it = meshes_.find(spec); it != meshes_.end()) {
+        it->second.used = true;
+        return it->second;
+    }
+    Entry e;
+    if (spec.shape == MeshShape::File) {
+        ObjContents obj = readObjFile(spec.path);
+        e.warnings = std::move(obj.warnings);
+        e.mesh = whileDoing("building the mesh of " + spec.path, [&] {
+            return std::make_shared<const Mesh>(buildMesh(std::move(obj.soup), spec, spec.path));
+        });
+    } else {
+        e.mesh = whileDoing("building the mesh " + meshText(spec) + " (" +
+                                std::to_string(shapeTriangleCount(spec)) + " triangles)",
+                            [&] { return builtInMesh(spec); });
+    }
+    if (e.mesh->skippedTriangles > 0) {
+        e.warnings.push_back(meshText(spec) + ": skipped " +
+                             std::to_string(e.mesh->skippedTriangles) +
+                             " degenerate triangle(s) (no area)");
+    }
+    return meshes_.emplace(spec, std::move(e)).first->second;
+}
+
+std::shared_ptr<const Mesh> MeshLibrary::get(const MeshSpec& spec) {
+    return entry(spec).mesh;
+}
+
+MeshSource MeshLibrary::source() {
+    return [this](const MeshSpec& spec) { return get(spec); };
+}
+
+std::vector<std::string> MeshLibrary::load(const Scene& scene) {
+    std::vector<std::string> out;
+    for (const Object& o : scene.objects) {
+        Entry& e = entry(o.mesh);
+        if (e.warned) continue;
+        e.warned = true;
+        out.insert(out.end(), e.warnings.begin(), e.warnings.end());
+    }
+    return out;
+}
+
+void MeshLibrary::dropUnused() {
+    std::lock_guard guard(lock_);
+    for (auto it = meshes_.begin(); it != meshes_.end();) {
+        if (!it->second.used) {
+            it = meshes_.erase(it);
+        } else {
+            it->second.used = false;
+            ++it;
+        }
+    }
+}
+
+}  // namespace phonglab
