@@ -6,7 +6,8 @@ set(PHONGLAB_ARTIFACT_DIR ${CMAKE_BINARY_DIR}/test-artifacts)
 
 add_library(phonglab_test_support STATIC
   support/reference_check.cpp
-  support/run_process.cpp)
+  support/run_process.cpp
+  support/blob_obj.cpp)
 target_include_directories(phonglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phonglab_test_support PUBLIC phonglab_core GTest::gtest PRIVATE phonglab_warnings)
 target_compile_definitions(phonglab_test_support PUBLIC
@@ -33,7 +34,9 @@ phonglab_test(unit_tests unit
   unit/scene_test.cpp
   unit/reference_renderer_test.cpp
   unit/image_test.cpp
-  unit/frame_stats_test.cpp)
+  unit/frame_stats_test.cpp
+  unit/obj_reader_test.cpp
+  unit/mesh_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl
@@ -42,7 +45,8 @@ phonglab_test(gl_tests gl
   gl/shader_error_test.cpp
   gl/scene_data_test.cpp
   gl/views_and_mistakes_test.cpp
-  gl/overlays_test.cpp)
+  gl/overlays_test.cpp
+  gl/mesh_match_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 phonglab_test(cli_tests cli

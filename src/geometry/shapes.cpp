@@ -16,6 +16,13 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kDefaultTorusMajor = 32;
 constexpr int kDefaultTorusMinor = 16;
 
+// Point k of n + 1 across [-0.5, 0.5]. Point n - k is exactly its negation (an integer over an
+// integer, rounded once), so the faces that meet at an edge of cube:N, one counting from each
+// end, make the same positions bit for bit and weld without cracks.
+float gridCoordinate(int k, int n) {
+    return static_cast<float>((2.0 * k - n) / (2.0 * n));
+}
+
 int sphereStacks(int segments) {
     return std::max(2, segments / 2);
 }
@@ -54,14 +61,10 @@ TriangleSoup cubeSoup(int n) {
         {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
     };
     for (const Face& f : faces) {
-        const float step = 1.0f / static_cast<float>(n);
         addGrid(
             s, n, n,
             [&](int i, int j) {
-                // Ends exact, so that neighbouring faces share their edge's positions.
-                auto coord = [&](int k) {
-                    return k == n ? 0.5f : -0.5f + step * static_cast<float>(k);
-                };
+                auto coord = [&](int k) { return gridCoordinate(k, n); };
                 return 0.5f * f.normal + coord(i) * f.u + coord(j) * f.v;
             },
             [&](int, int) { return f.normal; });
@@ -94,8 +97,7 @@ TriangleSoup torusSoup(int major, int minor) {
 
 TriangleSoup planeSoup(int n) {
     TriangleSoup s;
-    const float step = 1.0f / static_cast<float>(n);
-    auto coord = [&](int k) { return k == n ? 0.5f : -0.5f + step * static_cast<float>(k); };
+    auto coord = [&](int k) { return gridCoordinate(k, n); };
     // u along +x, v along -z: u cross v is +y.
     addGrid(
         s, n, n, [&](int i, int j) { return glm::vec3(coord(i), 0.0f, -coord(j)); },

@@ -310,7 +310,14 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
         ObjContents out;
         const std::string text = decodeText(std::move(bytes), name);
         Checker check(name, out);
-        forEachLine(text, [&](std::string_view l, std::size_t n) { check.line(l, n); });
+        // What tinyobjloader reads: the same lines with comments cut and one kind of line end
+        // (it refuses "f 1 2 3 # a face").
+        std::string plain;
+        plain.reserve(text.size());
+        forEachLine(text, [&](std::string_view l, std::size_t n) {
+            check.line(l, n);
+            plain.append(l.substr(0, l.find('#'))).push_back('\n');
+        });
         check.finish();
         if (out.faces == 0) {
             throw MeshError(name + ": holds no faces" +
@@ -322,7 +329,7 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
         config.triangulate = false;  // ours handles concave and large polygons
         config.vertex_color = false;
         tinyobj::ObjReader reader;
-        if (!reader.ParseFromString(text, "", config)) {
+        if (!reader.ParseFromString(plain, "", config)) {
             throw MeshError(name + ": " + reader.Error());
         }
         const tinyobj::attrib_t& attrib = reader.GetAttrib();

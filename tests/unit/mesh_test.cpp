@@ -1,0 +1,271 @@
+// Meshes: spec texts, the tessellated shapes, normals (flat, smooth with a crease), fitting and
+// degenerate triangles.
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "geometry/cube.h"
+#include "geometry/mesh.h"
+#include "geometry/shapes.h"
+#include "geometry/sphere.h"
+#include "geometry/triangle_soup.h"
+#include "io/mesh_library.h"
+#include "support/blob_obj.h"
+#include "support/test_folder.h"
+
+namespace phonglab {
+namespace {
+
+TEST(MeshSpecText, EveryFormReadsBackToItself) {
+    for (const char* text :
+         {"cube", "cube:1", "cube:1024", "sphere", "sphere:3", "sphere:2048", "torus", "torus:3,3",
+          "torus:64,2048", "plane", "plane:1", "plane:2048", "models/bunny.obj", "A.OBJ"}) {
+        const auto s = parseMeshSpec(text);
+        ASSERT_TRUE(s) << text;
+        EXPECT_EQ(meshText(*s), text);
+    }
+    EXPECT_EQ(parseMeshSpec("models/bunny.obj")->shape, MeshShape::File);
+    EXPECT_EQ(parseMeshSpec("torus:8,4")->minorSegments, 4);
+}
+
+TEST(MeshSpecText, RefusesWhatIsNoMesh) {
+    for (const char* text : {"", "cubes", "cube:", "cube:0", "cube:1025", "sphere:2", "sphere:2049",
+                             "torus:8", "torus:8,", "torus:2,8", "plane:0", "plane:-1", "cube:+2",
+                             "cube: 2", "sphere:1e2", ".obj", "bunny.ply", "torus:8,4,2"}) {
+        EXPECT_FALSE(parseMeshSpec(text)) << text;
+    }
+}
+
+// Every edge is shared by exactly two triangles, in opposite directions: a closed surface
+// with one orientation (no cracks at seams and poles, no flipped triangle).
+void expectClosedAndOriented(const Mesh& m, const std::string& name) {
+    // Positions by value: vertices with the same position but different normals are one point.
+    std::map<std::tuple<float, float, float>, int> ids;
+    auto id = [&](std::uint32_t v) {
+        const glm::vec3 p = m.vertices[v].position;
+        return ids.try_emplace({p.x, p.y, p.z}, static_cast<int>(ids.size())).first->second;
+    };
+    std::map<std::pair<int, int>, int> directed;
+    for (std::size_t c = 0; c < m.indices.size(); c += 3) {
+        for (int k = 0; k < 3; ++k) {
+            ++directed[{id(m.indices[c + k]), id(m.indices[c + (k + 1) % 3])}];
+        }
+    }
+    int bad = 0;
+    for (const auto& [edge, count] : directed) {
+        if (count != 1 || directed.count({edge.second, edge.first}) == 0) ++bad;
+    }
+    EXPECT_EQ(bad, 0) << name << ": " << bad << " edges not shared by exactly two triangles";
+}
+
+// Each triangle's winding agrees with its vertex normals: counter-clockwise from outside.
+void expectOutwardWinding(const Mesh& m, const std::string& name) {
+    int clockwise = 0;
+    for (std::size_t c = 0; c < m.indices.size(); c += 3) {
+        const Vertex& a = m.vertices[m.indices[c]];
+        const Vertex& b = m.vertices[m.indices[c + 1]];
+        const Vertex& d = m.vertices[m.indices[c + 2]];
+        const glm::vec3 n = glm::cross(b.position - a.position, d.position - a.position);
+        if (glm::dot(n, a.normal + b.normal + d.normal) <= 0.0f) ++clockwise;
+    }
+    EXPECT_EQ(clockwise, 0) << name;
+}
+
+TEST(Shapes, AreClosedOutwardAndInsideTheUnitCube) {
+    for (const char* text : {"cube", "cube:1", "cube:5", "sphere", "sphere:3", "sphere:17",
+                             "sphere:64", "torus", "torus:3,3", "torus:40,12"}) {
+        const auto m = builtInMesh(meshSpecOf(text));
+        expectClosedAndOriented(*m, text);
+        expectOutwardWinding(*m, text);
+        const Bounds b = boundsOf(m->vertices);
+        EXPECT_GE(b.min.x, -0.5f) << text;
+        EXPECT_LE(b.max.y, 0.5f) << text;
+        EXPECT_EQ(m->triangleCount(), shapeTriangleCount(meshSpecOf(text))) << text;
+        EXPECT_EQ(m->skippedTriangles, 0u) << text;
+    }
+}
+
+TEST(Shapes, DensitiesMakeTheTrianglesTheyPromise) {
+    EXPECT_EQ(builtInMesh(meshSpecOf("cube:4"))->triangleCount(), 6u * 4 * 4 * 2);
+    EXPECT_EQ(builtInMesh(meshSpecOf("plane:8"))->triangleCount(), 8u * 8 * 2);
+    EXPECT_EQ(builtInMesh(meshSpecOf("torus:12,6"))->triangleCount(), 12u * 6 * 2);
+    // sphere:N: N around, N/2 stacks, the pole rows one triangle a slice.
+    EXPECT_EQ(builtInMesh(meshSpecOf("sphere:20"))->triangleCount(), 2u * 20 * 9);
+}
+
+TEST(Shapes, ThePlaneFacesUpAndTheCubeKeepsTheChaptersNormals) {
+    const auto mesh1 = builtInMesh(meshSpecOf("plane:3"));
+    for (const Vertex& v : mesh1->vertices) {
+        EXPECT_EQ(v.normal, glm::vec3(0, 1, 0));
+        EXPECT_EQ(v.position.y, 0.0f);
+    }
+    std::set<std::tuple<float, float, float>> normals;
+    const auto mesh2 = builtInMesh(meshSpecOf("cube:3"));
+    for (const Vertex& v : mesh2->vertices) {
+        normals.insert({v.normal.x, v.normal.y, v.normal.z});
+    }
+    EXPECT_EQ(normals.size(), 6u);  // the six axis directions and nothing else
+    expectOutwardWinding(*builtInMesh(meshSpecOf("plane:3")), "plane:3");
+}
+
+TEST(Shapes, TheDefaultCubeAndSphereAreExactlyWhatTheyWere) {
+    const auto cube = builtInMesh(meshSpecOf("cube"));
+    ASSERT_EQ(cube->vertices.size(), 36u);
+    for (std::size_t i = 0; i < 36; ++i) {
+        EXPECT_EQ(cube->vertices[i].position, cubeVertices()[i].position);
+        EXPECT_EQ(cube->vertices[i].normal, cubeVertices()[i].normal);
+        EXPECT_EQ(cube->indices[i], i);
+    }
+    const auto sphere = builtInMesh(meshSpecOf("sphere"));
+    ASSERT_EQ(sphere->vertices.size(), sphereVertices().size());
+    EXPECT_EQ(sphere->vertices[100].position, sphereVertices()[100].position);
+}
+
+TEST(MeshGroups, TheCubeHasSixFacesAndASmoothSphereOne) {
+    auto groups = [](const Mesh& m) {
+        return std::set<std::uint32_t>(m.groups.begin(), m.groups.end()).size();
+    };
+    EXPECT_EQ(groups(*builtInMesh(meshSpecOf("cube"))), 6u);
+    EXPECT_EQ(groups(*builtInMesh(meshSpecOf("cube:3"))), 6u);
+    EXPECT_EQ(groups(*builtInMesh(meshSpecOf("sphere"))), 1u);
+    MeshSpec flat = meshSpecOf("sphere");
+    flat.normals = MeshNormals::Flat;
+    const auto faceted = builtInMesh(flat);
+    // Nearly every triangle is a surface of its own; only coplanar neighbours (a quad's two
+    // halves, bit for bit the same normal) share one, and rightly: nothing changes across them.
+    EXPECT_GT(groups(*faceted), faceted->triangleCount() * 9 / 10);
+    EXPECT_LT(groups(*faceted), faceted->triangleCount() + 1);
+}
+
+float maxAngleDegrees(const glm::vec3& a, const glm::vec3& b) {
+    return glm::degrees(
+        std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
+}
+
+TEST(SmoothNormals, ABoxStaysABoxBelowTheCreaseAndRoundsAboveIt) {
+    MeshSpec spec = meshSpecOf("cube:2");
+    spec.normals = MeshNormals::Smooth;
+    spec.creaseDegrees = 60.0f;  // the cube's edges are 90 degrees: all kept
+    const auto mesh3 = builtInMesh(spec);
+    for (const Vertex& v : mesh3->vertices) {
+        EXPECT_NEAR(std::abs(v.normal.x) + std::abs(v.normal.y) + std::abs(v.normal.z), 1.0f,
+                    1e-6f);
+    }
+    spec.creaseDegrees = 100.0f;  // every edge smoothed: a corner's normal points out of it
+    int diagonal = 0;
+    const auto mesh4 = builtInMesh(spec);
+    for (const Vertex& v : mesh4->vertices) {
+        const glm::vec3 p = v.position;
+        if (std::abs(p.x) == 0.5f && std::abs(p.y) == 0.5f && std::abs(p.z) == 0.5f) {
+            EXPECT_LT(maxAngleDegrees(v.normal, p), 1e-3f) << p.x << "," << p.y << "," << p.z;
+            ++diagonal;
+        }
+    }
+    EXPECT_EQ(diagonal, 8);
+}
+
+TEST(SmoothNormals, AreAngleWeightedSoTheTriangulationDoesNotTiltThem) {
+    // The chapter's cube: at each corner, one face has two triangles there and another one.
+    // Area weighting alone would lean towards the first; area times angle gives (1,1,1)/sqrt 3.
+    MeshSpec spec = meshSpecOf("cube");
+    spec.normals = MeshNormals::Smooth;
+    spec.creaseDegrees = 180.0f;
+    const auto mesh5 = builtInMesh(spec);
+    for (const Vertex& v : mesh5->vertices) {
+        EXPECT_LT(maxAngleDegrees(v.normal, v.position), 1e-3f);
+    }
+}
+
+TEST(SmoothNormals, OfADenseSphereAreTheSpheresOwn) {
+    MeshSpec spec = meshSpecOf("sphere:96");
+    spec.normals = MeshNormals::Smooth;
+    float worst = 0.0f;
+    const auto mesh6 = builtInMesh(spec);
+    for (const Vertex& v : mesh6->vertices) {
+        worst = std::max(worst, maxAngleDegrees(v.normal, v.position));
+    }
+    EXPECT_LT(worst, 0.5f);
+    EXPECT_GT(worst, 0.0f);  // computed, not copied
+}
+
+TEST(FlatNormals, AreEachTrianglesOwn) {
+    MeshSpec spec = meshSpecOf("sphere:16");
+    spec.normals = MeshNormals::Flat;
+    const auto m = builtInMesh(spec);
+    for (std::size_t c = 0; c < m->indices.size(); c += 3) {
+        const Vertex& a = m->vertices[m->indices[c]];
+        const Vertex& b = m->vertices[m->indices[c + 1]];
+        const Vertex& d = m->vertices[m->indices[c + 2]];
+        const glm::vec3 face =
+            glm::normalize(glm::cross(b.position - a.position, d.position - a.position));
+        EXPECT_LT(maxAngleDegrees(a.normal, face), 1e-3f);
+        EXPECT_EQ(a.normal, b.normal);
+        EXPECT_EQ(a.normal, d.normal);
+    }
+}
+
+TEST(BuildMesh, DegenerateTrianglesAreSkippedAndCounted) {
+    TriangleSoup s;
+    s.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}};
+    s.triangles = {0, 1, 2, 0, 0, 1, 0, 1, 3};  // a good one, a repeated corner, a collinear one
+    MeshSpec spec = meshSpecOf("a.obj");
+    const Mesh m = buildMesh(s, spec, "a.obj");
+    EXPECT_EQ(m.triangleCount(), 1u);
+    EXPECT_EQ(m.skippedTriangles, 2u);
+    s.triangles = {0, 0, 1};
+    EXPECT_THROW(buildMesh(s, spec, "a.obj"), MeshError);
+}
+
+TEST(BuildMesh, AFileIsFittedToTheUnitCubeUnlessAskedNotTo) {
+    TriangleSoup s;
+    s.positions = {{100, 200, 300}, {300, 200, 300}, {100, 250, 300}};
+    s.triangles = {0, 1, 2};
+    MeshSpec spec = meshSpecOf("a.obj");
+    Bounds b = boundsOf(buildMesh(s, spec, "a.obj").vertices);
+    EXPECT_EQ(b.min, glm::vec3(-0.5f, -0.125f, 0.0f));
+    EXPECT_EQ(b.max, glm::vec3(0.5f, 0.125f, 0.0f));
+    spec.fit = false;
+    b = boundsOf(buildMesh(s, spec, "a.obj").vertices);
+    EXPECT_EQ(b.max, glm::vec3(300, 250, 300));
+}
+
+TEST(BuildMesh, AutoNormalsAreTheFilesWhereEveryFaceHasThemElseSmooth) {
+    TriangleSoup s;
+    s.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    s.triangles = {0, 1, 2};
+    s.cornerNormals = {{1, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    MeshSpec spec = meshSpecOf("a.obj");
+    spec.fit = false;
+    const Mesh own = buildMesh(s, spec, "a.obj");
+    EXPECT_LT(maxAngleDegrees(own.vertices[0].normal, {1, 0, 1}), 1e-4f);
+    spec.normals = MeshNormals::Smooth;
+    EXPECT_EQ(buildMesh(s, spec, "a.obj").vertices[0].normal, glm::vec3(0, 0, 1));
+    s.cornerNormals[1] = glm::vec3(0.0f);  // one corner without: auto smooths them all
+    spec.normals = MeshNormals::Auto;
+    EXPECT_EQ(buildMesh(s, spec, "a.obj").vertices[0].normal, glm::vec3(0, 0, 1));
+    spec.normals = MeshNormals::File;  // file keeps what there is, smooths the rest
+    const Mesh partly = buildMesh(s, spec, "a.obj");
+    EXPECT_LT(maxAngleDegrees(partly.vertices[0].normal, {1, 0, 1}), 1e-4f);
+}
+
+TEST(MeshLibrary, ReadsAFileOnceAndReportsItsWarningsOnce) {
+    const auto dir = test::freshTestFolder("mesh_library");
+    test::writeBlobObj(dir / "blob.obj", 16, false);
+    MeshLibrary lib;
+    Scene s;
+    s.objects[0].mesh = meshSpecOf((dir / "blob.obj").string());
+    s.objects.push_back(s.objects[0]);
+    EXPECT_TRUE(lib.load(s).empty());
+    EXPECT_EQ(lib.get(s.objects[0].mesh).get(), lib.get(s.objects[1].mesh).get());
+    EXPECT_EQ(lib.get(s.objects[0].mesh)->triangleCount(), 2u * 16 * 7);
+    s.objects[0].mesh.path = (dir / "none.obj").string();
+    EXPECT_THROW(lib.load(s), MeshError);
+}
+
+}  // namespace
+}  // namespace phonglab
