@@ -28,6 +28,10 @@ class Image {
         return reinterpret_cast<const std::uint8_t*>(pixels_.data());
     }
 
+    friend bool operator==(const Image& a, const Image& b) {
+        return a.width_ == b.width_ && a.height_ == b.height_ && a.pixels_ == b.pixels_;
+    }
+
     // GL reads rows bottom first; this turns such an image top first (and back).
     void flipRows();
 
