@@ -35,6 +35,8 @@ add_library(phonglab_core STATIC
   image/heat_map.cpp
   image/draw.cpp
   image/lobe_plot.cpp
+  image/text.cpp
+  image/line_plot.cpp
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
@@ -71,6 +73,7 @@ add_library(phonglab_gl STATIC
   render/render_image.cpp
   render/gpu_ledger.cpp
   render/image_blitter.cpp
+  render/tessellation_sweep.cpp
   ${PHONGLAB_EMBEDDED})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL
                                   PRIVATE phonglab_warnings)
@@ -84,7 +87,8 @@ add_library(phonglab_cli STATIC
   cli/render_command.cpp
   cli/compare_command.cpp
   cli/explain_command.cpp
-  cli/bench_command.cpp)
+  cli/bench_command.cpp
+  cli/tessellation_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
 
 add_executable(phonglab cli/main.cpp)

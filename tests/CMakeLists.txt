@@ -53,7 +53,8 @@ phonglab_test(cli_tests cli
   cli/render_cli_test.cpp
   cli/compare_cli_test.cpp
   cli/explain_cli_test.cpp
-  cli/mesh_cli_test.cpp)
+  cli/mesh_cli_test.cpp
+  cli/tessellation_cli_test.cpp)
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@ CommandRunner addRenderCommand(CLI::App& app);
 CommandRunner addBenchCommand(CLI::App& app);
 CommandRunner addCompareCommand(CLI::App& app);
 CommandRunner addExplainCommand(CLI::App& app);
+CommandRunner addTessellationCommand(CLI::App& app);
 // The lab is also what main runs when no subcommand is given.
 CommandRunner addLabCommand(CLI::App& app);
 

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     const CommandRunner bench = addBenchCommand(app);
     const CommandRunner compare = addCompareCommand(app);
     const CommandRunner explain = addExplainCommand(app);
+    const CommandRunner tessellation = addTessellationCommand(app);
 #ifdef PHONGLAB_HAVE_LAB
     const CommandRunner lab = addLabCommand(app);
 #endif
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("bench")) return bench();
         if (app.got_subcommand("compare")) return compare();
         if (app.got_subcommand("explain")) return explain();
+        if (app.got_subcommand("tessellation")) return tessellation();
 #ifdef PHONGLAB_HAVE_LAB
         return lab();
 #else
