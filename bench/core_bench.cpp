@@ -1,6 +1,8 @@
 // CPU costs of the lighting terms and of the reference renderer.
 #include <benchmark/benchmark.h>
 
+#include <thread>
+
 #include <glm/geometric.hpp>
 
 #include "lighting/light_terms.h"
@@ -35,6 +37,53 @@ void BM_ReferenceRender(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * s.width * s.height);
 }
 BENCHMARK(BM_ReferenceRender)->Arg(320)->Arg(800)->Unit(benchmark::kMillisecond);
+
+// Primary rays only (intersection, back faces culled, no shading) over the 800x600 default
+// scene: the ray throughput, per second of wall time on all cores (divide by the cores for
+// the per-core figure; the counter "cores" says how many).
+void BM_ReferenceRays(benchmark::State& state) {
+    Scene s;
+    const ReferenceRenderer ref(s);
+    std::size_t hits = 0;
+    for (auto _ : state) hits += ref.castPrimaryRays();
+    benchmark::DoNotOptimize(hits);
+    state.SetItemsProcessed(state.iterations() * s.width * s.height);
+    state.counters["cores"] = std::thread::hardware_concurrency();
+}
+BENCHMARK(BM_ReferenceRays)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A mesh of about a million triangles (sphere:1000, 998,000) at 800x600: building the BVH
+// and every pixel traced and shaded, as a GL test against the reference pays for it. The mesh
+// itself is made once, outside the timing (the OBJ reader's cost is its own).
+void BM_ReferenceMillionTriangles(benchmark::State& state) {
+    Scene s;
+    s.objects[0].mesh = meshSpecOf("sphere:1000");
+    s.objects[0].mesh.normals = static_cast<MeshNormals>(state.range(0));
+    s.camera.position = {1.1f, 0.7f, 1.2f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    const std::shared_ptr<const Mesh> mesh = builtInMesh(s.objects[0].mesh);
+    const MeshSource source = [&](const MeshSpec&) { return mesh; };
+    for (auto _ : state) benchmark::DoNotOptimize(renderReference(s, source));
+    state.counters["triangles"] = static_cast<double>(mesh->triangleCount());
+}
+BENCHMARK(BM_ReferenceMillionTriangles)
+    ->Arg(static_cast<int>(MeshNormals::Auto))
+    ->ArgName("normals")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Making that mesh: tessellation, welding, and (normals=3) smoothing a million triangles.
+void BM_MillionTriangleMesh(benchmark::State& state) {
+    MeshSpec spec = meshSpecOf("sphere:1000");
+    spec.normals = static_cast<MeshNormals>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(builtInMesh(spec));
+}
+BENCHMARK(BM_MillionTriangleMesh)
+    ->Arg(static_cast<int>(MeshNormals::Auto))
+    ->Arg(static_cast<int>(MeshNormals::Smooth))
+    ->ArgName("normals")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace phonglab

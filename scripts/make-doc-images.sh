@@ -46,4 +46,17 @@ M="--size 200x150 --mesh sphere --scale 0.6,1.4,1.6 --rotate 30,1,1,0 --camera 1
 for m in no-normal-matrix reversed-light mixed-spaces no-clamp unnormalized reflect-sign view-reversed view-pos-origin; do
   $P render -o "$OUT/mistake-$m.png" $M --compare-mistake "$m" >/dev/null
 done
+# One model's normals: file, flat, smooth (crease 60), smooth (crease 180).
+N="--mesh docs/models/cylinder.obj --size 240x240 --camera 0.9,1.0,1.4 --target 0,-0.05,0 --light-pos -1.2,1.2,1.4 --no-light-cube --shininess 64"
+$P render -o "$WORK/n-file.png" $N --normals file >/dev/null
+$P render -o "$WORK/n-flat.png" $N --normals flat >/dev/null
+$P render -o "$WORK/n-smooth.png" $N --normals smooth >/dev/null
+$P render -o "$WORK/n-crease.png" $N --normals smooth --crease 180 >/dev/null
+convert "$WORK"/n-{file,flat,smooth,crease}.png +append "$OUT/normals.png"
+
+# Exercise 4's curve on the sphere of the normal-matrix figure.
+$P tessellation --shape sphere --from 3 --to 128 -o "$OUT/gouraud-curve.png" \
+  --size 400x300 --camera 1.5,0.9,1.6 --target 0,0,0 --light-pos 0.3,0.7,1.1 >/dev/null
+
+echo "wrote $OUT/normals.png $OUT/gouraud-curve.png"
 echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png $OUT/views.png $OUT/mistake-*.png"

@@ -36,8 +36,9 @@ Bounds boundsOf(std::span<const Vertex> vertices);
 // vertices); the groups are computed.
 Mesh meshFromTriangles(std::span<const Vertex> triangles);
 
-// Fills mesh.groups from its indices and vertex values.
-void computeGroups(Mesh& mesh);
+// Fills mesh.groups from its indices and vertex values. `uniqueVertices`: no two vertices are
+// equal in value (a welded mesh), so indices alone tell shared vertices apart.
+void computeGroups(Mesh& mesh, bool uniqueVertices = false);
 
 // How a renderer gets the mesh of a spec; it throws what the loader throws (MeshError).
 using MeshSource = std::function<std::shared_ptr<const Mesh>(const MeshSpec&)>;

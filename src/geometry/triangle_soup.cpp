@@ -150,7 +150,7 @@ Mesh meshFromCorners(const TriangleSoup& s, const std::vector<glm::vec3>& normal
         if (fresh) m.vertices.push_back({s.positions[s.triangles[c]], nrm});
         m.indices.push_back(it->second);
     }
-    computeGroups(m);
+    computeGroups(m, true);  // positions are welded, so equal vertices are one index
     return m;
 }
 
@@ -175,7 +175,7 @@ Mesh meshFromTriangles(std::span<const Vertex> triangles) {
     return m;
 }
 
-void computeGroups(Mesh& m) {
+void computeGroups(Mesh& m, bool uniqueVertices) {
     // Union-find over triangles; vertices with equal values count as one vertex, so the chapter's
     // unindexed cube still has six groups.
     const std::size_t n = m.triangleCount();
@@ -190,7 +190,9 @@ void computeGroups(Mesh& m) {
     for (std::size_t c = 0; c < m.indices.size(); ++c) {
         const auto t = static_cast<std::uint32_t>(c / 3);
         std::uint32_t& o = vertexOwner[m.indices[c]];
-        if (o == UINT32_MAX) {
+        if (o == UINT32_MAX && uniqueVertices) {
+            o = t;
+        } else if (o == UINT32_MAX) {
             const Vertex& v = m.vertices[m.indices[c]];
             const FloatKey<3> p = keyOf(v.position);
             const FloatKey<3> q = keyOf(v.normal);

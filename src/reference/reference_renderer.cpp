@@ -217,7 +217,7 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
 
 ReferenceRenderer::~ReferenceRenderer() = default;
 
-std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
+bool ReferenceRenderer::intersect(int x, int y, void* rayHit) const {
     const Prepared& p = *prepared_;
     auto unproject = [&](double ndcX, double ndcY, double ndcZ) {
         const glm::dvec4 q = p.clipToWorld * glm::dvec4(ndcX, ndcY, ndcZ, 1.0);
@@ -232,7 +232,8 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
 
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    RTCRayHit rh{};
+    RTCRayHit& rh = *static_cast<RTCRayHit*>(rayHit);
+    rh = RTCRayHit{};
     rh.ray.org_x = static_cast<float>(nearPoint.x);
     rh.ray.org_y = static_cast<float>(nearPoint.y);
     rh.ray.org_z = static_cast<float>(nearPoint.z);
@@ -245,7 +246,13 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(p.scene, &ctx, &rh);
-    if (rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID;
+}
+
+std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
+    const Prepared& p = *prepared_;
+    RTCRayHit rh;
+    if (!intersect(x, y, &rh)) return std::nullopt;
 
     const Instance& in = p.instances[rh.hit.instID[0]];
     const Mesh& mesh = *in.mesh->mesh;  // kept alive by prepared_->keep
@@ -308,21 +315,12 @@ std::vector<LightTerms> ReferenceRenderer::termsAt(const ReferenceHit& hit) cons
     return out;
 }
 
-ReferenceImage ReferenceRenderer::render() const {
-    ReferenceImage out{Image(scene_.width, scene_.height, toPixel(scene_.background)),
-                       std::vector<SurfaceId>(static_cast<std::size_t>(scene_.width) *
-                                              static_cast<std::size_t>(scene_.height))};
+template <typename Row>
+void ReferenceRenderer::forEachRow(Row row) const {
     // Rows are handed out one at a time to a thread a core: traces share nothing but reads.
     std::atomic<int> nextRow{0};
     auto work = [&] {
-        for (int y = nextRow++; y < scene_.height; y = nextRow++) {
-            for (int x = 0; x < scene_.width; ++x) {
-                const auto hit = trace(x, y);
-                if (!hit) continue;
-                out.color.at(x, y) = toPixel(hit->color);
-                out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
-            }
-        }
+        for (int y = nextRow++; y < scene_.height; y = nextRow++) row(y);
     };
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const unsigned threads = std::min<unsigned>(cores, static_cast<unsigned>(scene_.height));
@@ -330,7 +328,32 @@ ReferenceImage ReferenceRenderer::render() const {
     for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
     work();
     for (std::thread& t : pool) t.join();
+}
+
+ReferenceImage ReferenceRenderer::render() const {
+    ReferenceImage out{Image(scene_.width, scene_.height, toPixel(scene_.background)),
+                       std::vector<SurfaceId>(static_cast<std::size_t>(scene_.width) *
+                                              static_cast<std::size_t>(scene_.height))};
+    forEachRow([&](int y) {
+        for (int x = 0; x < scene_.width; ++x) {
+            const auto hit = trace(x, y);
+            if (!hit) continue;
+            out.color.at(x, y) = toPixel(hit->color);
+            out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
+        }
+    });
     return out;
+}
+
+std::size_t ReferenceRenderer::castPrimaryRays() const {
+    std::atomic<std::size_t> hits{0};
+    forEachRow([&](int y) {
+        std::size_t rowHits = 0;
+        RTCRayHit rh;
+        for (int x = 0; x < scene_.width; ++x) rowHits += intersect(x, y, &rh) ? 1 : 0;
+        hits += rowHits;
+    });
+    return hits;
 }
 
 ReferenceImage renderReference(const Scene& scene, const MeshSource& meshes) {

@@ -57,6 +57,9 @@ class ReferenceRenderer {
 
     std::optional<ReferenceHit> trace(int x, int y) const;
     ReferenceImage render() const;
+    // Every pixel's ray, intersected and not shaded, on every core: how many hit something.
+    // What the ray throughput is measured with.
+    std::size_t castPrimaryRays() const;
     const LightingFrame& frame() const { return frame_; }
 
     // Every light's terms at a hit on an object (fragment evaluation's inputs).
@@ -64,6 +67,10 @@ class ReferenceRenderer {
 
   private:
     struct Prepared;
+    // The nearest front face on pixel (x, y)'s ray: false when there is none.
+    bool intersect(int x, int y, void* rayHit) const;
+    template <typename Row>
+    void forEachRow(Row row) const;
     const Scene scene_;  // a copy: the renderer may outlive the caller's scene
     LightingFrame frame_;
     std::unique_ptr<Prepared> prepared_;
