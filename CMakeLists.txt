@@ -13,6 +13,24 @@ endif()
 option(PHONGLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(PHONGLAB_BUILD_TESTS "Build the test suite" ON)
 option(PHONGLAB_BUILD_LAB "Build the interactive lab (GLFW + Dear ImGui)" ON)
+option(PHONGLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PHONGLAB_FUZZ "Build the libFuzzer targets (clang)" OFF)
+
+if(PHONGLAB_FUZZ)
+  # Coverage for libFuzzer and the sanitizers on every target; the fuzz executables add the
+  # fuzzer's own main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PHONGLAB_SANITIZE)
+  # Every target, the tests and the phonglab binary the CLI tests run; any undefined behaviour
+  # fails the test that meets it.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
@@ -41,6 +59,10 @@ target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE
 
 include(cmake/EmbedShaders.cmake)
 add_subdirectory(src)
+
+if(PHONGLAB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(PHONGLAB_BUILD_TESTS)
   enable_testing()

@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 
 PREFIX ?= $(HOME)/.local
 
-.PHONY: run test deps configure build build-phonglab install bench format clean
+.PHONY: run test test-asan fuzz deps configure build build-phonglab install bench format clean
 
 # The main job needs only the phonglab binary, not the tests and benchmarks.
 run: build-phonglab
@@ -13,6 +13,28 @@ run: build-phonglab
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# The unit, GL and CLI tests again under AddressSanitizer and UndefinedBehaviorSanitizer
+# (build/asan). Leaks are checked; tests/lsan.supp suppresses the GL driver's own, nothing else.
+# Warnings are errors in the ci preset, not here: under the sanitizers GCC 12 reports
+# -Wmaybe-uninitialized false positives inside libstdc++'s own headers. The lab is left out (its
+# end-to-end tests need a display and are not run here), and so are the benchmarks.
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+test-asan: deps
+	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi
+	cmake --build build/asan -j $(JOBS) --target phonglab unit_tests gl_tests cli_tests
+	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli'
+
+# Each libFuzzer target for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME, grown in
+# build/fuzz/corpus/NAME); a crash fails the target and leaves its input in build/fuzz/crashes.
+FUZZ_SECONDS ?= 60
+FUZZERS := obj_reader scene_file scene_flags
+fuzz: deps
+	@if [ ! -f build/fuzz/CMakeCache.txt ]; then cmake --preset fuzz; fi
+	cmake --build build/fuzz -j $(JOBS) --target $(FUZZERS:%=%_fuzz)
+	@./scripts/run-fuzzers.sh build/fuzz $(FUZZ_SECONDS) $(FUZZERS)
 
 deps:
 	@./scripts/install-deps.sh

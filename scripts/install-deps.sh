@@ -12,6 +12,8 @@ PACKAGES=(
   libtinyobjloader-dev libembree-dev
   # the OBJ corpus the loader is tested against
   assimp-testmodels
+  # `make fuzz`: clang and its libFuzzer runtime
+  clang libclang-rt-14-dev
   # the GL driver: Mesa's EGL and llvmpipe for machines without a GPU
   libegl-mesa0 libgl1-mesa-dri libgbm1
   # the lab's end-to-end test: a virtual X server, real input events, window capture

@@ -75,7 +75,7 @@ add_library(phonglab_gl STATIC
   render/image_blitter.cpp
   render/tessellation_sweep.cpp
   ${PHONGLAB_EMBEDDED})
-target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL
+target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}
                                   PRIVATE phonglab_warnings)
 
 # The command line: flag parsing is a library so the tests can call it without a process.

@@ -58,6 +58,9 @@ phonglab_test(cli_tests cli
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+if(PHONGLAB_BUILD_LAB)
+  target_compile_definitions(cli_tests PRIVATE PHONGLAB_HAVE_LAB)
+endif()
 
 if(PHONGLAB_BUILD_LAB)
   phonglab_test(lab_unit_tests unit

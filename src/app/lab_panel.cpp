@@ -31,6 +31,14 @@ void record(const PanelContext& c, const std::string& name) {
     if (c.layout != nullptr) c.layout->recordLastItem(name);
 }
 
+// A collapsing section header, recorded as "section/NAME" so that tests can open and close it.
+bool section(const PanelContext& c, const char* title, const std::string& name,
+             ImGuiTreeNodeFlags flags = 0) {
+    const bool open = ImGui::CollapsingHeader(title, flags);
+    record(c, "section/" + name);
+    return open;
+}
+
 bool button(const PanelContext& c, const char* label) {
     const bool pressed = ImGui::Button(label);
     record(c, std::string("button/") + label);
@@ -163,9 +171,7 @@ void sceneGroup(LabState& s, std::string_view group, const PanelContext& c) {
 }
 
 void shadingSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Shading (exercises 3, 4)", ImGuiTreeNodeFlags_DefaultOpen)) {
-        return;
-    }
+    if (!section(c, "Shading (exercises 3, 4)", "shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
     // The shorthands as buttons that set three axes at once; the axes follow.
     const auto current = shorthandOf(s.scene.shading);
     for (const ShadingShorthand& h : kShadingShorthands) {
@@ -181,7 +187,7 @@ void shadingSection(LabState& s, const PanelContext& c) {
 }
 
 void materialsSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Materials (exercise 2)", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!section(c, "Materials (exercise 2)", "materials", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
     }
     for (std::size_t i = 0; i < s.scene.materials.size(); ++i) {
@@ -211,7 +217,7 @@ void materialsSection(LabState& s, const PanelContext& c) {
 }
 
 void lightsSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Lights (exercise 1)", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!section(c, "Lights (exercise 1)", "lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
     for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
         const std::string path = "lights/" + std::to_string(i) + "/";
         ImGui::PushID(static_cast<int>(i) + 1000);
@@ -261,7 +267,7 @@ void lightsSection(LabState& s, const PanelContext& c) {
 }
 
 void objectsSection(LabState& s, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Objects")) return;
+    if (!section(c, "Objects", "objects")) return;
     for (std::size_t i = 0; i < s.scene.objects.size(); ++i) {
         const std::string path = "objects/" + std::to_string(i) + "/";
         ImGui::PushID(static_cast<int>(i) + 2000);
@@ -306,7 +312,7 @@ void objectsSection(LabState& s, const PanelContext& c) {
 }
 
 void viewSection(LabState& s, LabRequests& r, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Camera and view")) return;
+    if (!section(c, "Camera and view", "view")) return;
     sceneGroup<Scene>(s, "camera", c);  // position, target, fov
     if (button(c, "reset camera")) r.resetCamera = true;
     ImGui::SameLine();
@@ -364,8 +370,8 @@ void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
 }
 
 void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
-    if (!ImGui::CollapsingHeader("Inspect (I, then a click on the view)",
-                                 ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!section(c, "Inspect (I, then a click on the view)", "inspect",
+                 ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
     }
     ImGui::Checkbox("inspect tool", &s.inspectTool);
@@ -479,8 +485,8 @@ void splitSection(LabState& s, const PanelContext& c) {
     }
 }
 
-void statsSection(const LabStats& st) {
-    if (!ImGui::CollapsingHeader("Stats")) return;
+void statsSection(const LabStats& st, const PanelContext& c) {
+    if (!section(c, "Stats", "stats")) return;
     if (st.gpuFrameMs >= 0.0) {
         ImGui::Text("frame %.2f ms CPU, %.3f ms GPU, %.0f fps", st.cpuFrameMs, st.gpuFrameMs,
                     st.fps);
@@ -564,7 +570,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     lightsSection(s, c);
     objectsSection(s, c);
     viewSection(s, r, c);
-    statsSection(stats);
+    statsSection(stats, c);
     ImGui::PopItemWidth();
     ImGui::End();
 }

@@ -353,7 +353,7 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
         // reader's own count is a byte and wraps past 255).
         std::vector<std::uint32_t> poly;
         std::vector<glm::vec3> polyNormals;
-        std::size_t face = 0, corners = 0, missingNormals = 0;
+        std::size_t face = 0, missingNormals = 0;
         bool anyNormals = false;
         for (const tinyobj::shape_t& shape : reader.GetShapes()) {
             const auto& idx = shape.mesh.indices;
@@ -386,7 +386,6 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
                 if (normals) anyNormals = true;
                 if (!normals) ++missingNormals;
                 at += size;
-                corners += size;
                 triangulate(soup.positions, poly, polyNormals, soup);
             }
         }
@@ -400,7 +399,6 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
             check.warn(name + ": " + std::to_string(missingNormals) + " of " +
                        std::to_string(face) + " faces have no normals; theirs are smoothed");
         }
-        (void)corners;
         return out;
     });
 }

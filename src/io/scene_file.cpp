@@ -55,6 +55,22 @@ Scene loadSceneFile(const std::filesystem::path& path) {
         throw UsageError(label + ": larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
                          " MiB; a scene file is refused past that");
     }
+    Scene scene = parseSceneText(text, label);
+    // A mesh file named in a scene file is found beside it, wherever phonglab is run from.
+    const std::filesystem::path folder = path.parent_path();
+    for (Object& o : scene.objects) {
+        if (o.mesh.shape == MeshShape::File && std::filesystem::path(o.mesh.path).is_relative()) {
+            o.mesh.path = (folder / o.mesh.path).lexically_normal().string();
+        }
+    }
+    return scene;
+}
+
+Scene parseSceneText(const std::string& text, const std::string& label) {
+    if (text.size() > kMaxSceneFileBytes) {
+        throw UsageError(label + ": larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
+                         " MiB; a scene file is refused past that");
+    }
     bool tooDeep = false;
     nlohmann::json doc;
     try {
@@ -71,20 +87,24 @@ Scene loadSceneFile(const std::filesystem::path& path) {
         const auto [line, column] = lineAndColumn(text, e.byte > 0 ? e.byte - 1 : 0);
         throw UsageError(label + ":" + std::to_string(line) + ":" + std::to_string(column) +
                          ": not valid JSON: " + reason(e.what()));
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number past double's range (1e400): nlohmann says so with the number's text, not
+        // its place; the first occurrence of that text is where it is. (Found by fuzzing.)
+        const std::string what = e.what();
+        const auto open = what.find('\''), close = what.rfind('\'');
+        const std::string number = open != std::string::npos && close > open
+                                       ? what.substr(open + 1, close - open - 1)
+                                       : "";
+        const std::size_t at = number.empty() ? std::string::npos : text.find(number);
+        const auto [line, column] = lineAndColumn(text, at == std::string::npos ? 0 : at);
+        throw UsageError(label + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                         ": the number " + number + " is out of range");
     }
     if (tooDeep) {
         throw UsageError(label + ": nested deeper than " + std::to_string(kMaxSceneFileDepth) +
                          " levels; no scene needs that");
     }
-    Scene scene = sceneFromJson(doc, label);
-    // A mesh file named in a scene file is found beside it, wherever phonglab is run from.
-    const std::filesystem::path folder = path.parent_path();
-    for (Object& o : scene.objects) {
-        if (o.mesh.shape == MeshShape::File && std::filesystem::path(o.mesh.path).is_relative()) {
-            o.mesh.path = (folder / o.mesh.path).lexically_normal().string();
-        }
-    }
-    return scene;
+    return sceneFromJson(doc, label);
 }
 
 void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <string>
 
 #include "scene/scene.h"
 
@@ -18,6 +19,10 @@ inline constexpr int kMaxSceneFileDepth = 16;
 // line and column), or describes a bad scene (with the JSON path). Relative mesh file paths are
 // made relative to the scene file's folder (saveSceneFile writes them so).
 Scene loadSceneFile(const std::filesystem::path& path);
+
+// The same for a scene file's text already read (`label` names it in messages); mesh paths are
+// left as written.
+Scene parseSceneText(const std::string& text, const std::string& label);
 
 // Writes sceneJsonText(scene) to path atomically. Throws std::runtime_error naming the path.
 void saveSceneFile(const std::filesystem::path& path, const Scene& scene);

@@ -1,8 +1,12 @@
 // EGL display selection and context creation without any window system.
 #include "platform/headless_context.h"
 
+#include <dlfcn.h>
+
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <epoxy/egl.h>
@@ -132,7 +136,33 @@ std::vector<EGLDeviceEXT> hardwareDevices(const char* clientExtensions) {
 
 }  // namespace
 
+namespace {
+// Under the sanitizers, Mesa's software driver is kept loaded until exit. Mesa unloads it when
+// EGL terminates; LeakSanitizer then finds the driver's own leaks with no symbols, and the
+// suppressions (tests/lsan.supp: the driver's leaks, nothing of phonglab's) cannot match them.
+void keepDriverLoaded() {
+#if defined(__SANITIZE_ADDRESS__)
+    static const bool pinned = [] {
+        std::vector<std::string> dirs;
+        if (const char* env = std::getenv("LIBGL_DRIVERS_PATH")) dirs.emplace_back(env);
+        for (const char* d : {"/usr/lib/x86_64-linux-gnu/dri", "/usr/lib/aarch64-linux-gnu/dri",
+                              "/usr/lib64/dri", "/usr/lib/dri"}) {
+            dirs.emplace_back(d);
+        }
+        for (const std::string& dir : dirs) {
+            const std::string path = dir + "/swrast_dri.so";
+            if (dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL | RTLD_NODELETE) != nullptr)
+                return true;
+        }
+        return false;
+    }();
+    (void)pinned;
+#endif
+}
+}  // namespace
+
 HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
+    keepDriverLoaded();
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     std::string why;
     bool ok = false;

@@ -8,6 +8,22 @@
 
 namespace phonglab {
 
+namespace {
+// llvmpipe does not raise GL_OUT_OF_MEMORY when a renderbuffer's storage cannot be allocated: it
+// leaves the renderbuffer empty, and the framebuffer reads "incomplete (status 36054)". An empty
+// renderbuffer after asking for a size is that failure, said as what it is.
+void requireStorage(int width, int height, int bytesPerPixel) {
+    GLint w = 0;
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_WIDTH, &w);
+    const std::string what =
+        "creating the " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer (" +
+        std::to_string(static_cast<long long>(width) * height * bytesPerPixel >> 20) +
+        " MiB a buffer)";
+    gl::checkGlError(what.c_str());
+    if (w == 0 && width > 0) throw gl::GlError("out of memory while " + what);
+}
+}  // namespace
+
 OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format, int colors)
     : width_(width),
       height_(height),
@@ -22,6 +38,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format, int
         glRenderbufferStorage(GL_RENDERBUFFER,
                               format == TargetFormat::Rgba32F ? GL_RGBA32F : GL_RGBA8, width,
                               height);
+        requireStorage(width, height, format == TargetFormat::Rgba32F ? 16 : 4);
         const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, colors_.back().id());
         drawBuffers.push_back(attachment);
@@ -29,6 +46,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, TargetFormat format, int
     glDrawBuffers(colors, drawBuffers.data());
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    requireStorage(width, height, 4);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
     const std::string what =

@@ -148,6 +148,32 @@ TEST(MeshCli, SceneFilesFindTheirMeshBesideThemAndSaveItRelative) {
     EXPECT_TRUE(readPng(dir / "a.png") == readPng(dir / "b.png"));
 }
 
+// Under a memory limit, building a huge mesh or framebuffer fails with a message that says so,
+// and leaves nothing. (AddressSanitizer reserves terabytes of address space, so ulimit -v
+// cannot be used under it.)
+TEST(MeshCli, RunningOutOfMemorySaysSoAndLeavesNothing) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "ulimit -v and AddressSanitizer do not mix";
+#endif
+    const fs::path dir = test::freshTestFolder("cli-mesh-oom");
+    auto limited = [&](const std::string& limitKb, const std::string& flags) {
+        return test::runProcess(
+            "/bin/sh", {"-c", "ulimit -v " + limitKb + "; exec '" + std::string(PHONGLAB_BINARY) +
+                                  "' render -o '" + (dir / "o.png").string() + "' " + flags});
+    };
+    const auto mesh = limited("600000", "--mesh sphere:2048 --size 64x64");
+    EXPECT_EQ(mesh.exitCode, 1);
+    EXPECT_EQ(mesh.err,
+              "phonglab render: out of memory while building the mesh sphere:2048 "
+              "(4190208 triangles)\n");
+    const auto target = limited("1500000", "--size 16384x16384");
+    EXPECT_EQ(target.exitCode, 1);
+    EXPECT_NE(target.err.find("out of memory while creating the 16384x16384 framebuffer"),
+              std::string::npos)
+        << target.err;
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST(MeshCli, HelpStatesTheMeshFormsAndTheFileLimit) {
     const auto r = runPhonglab({"render", "--help"});
     EXPECT_NE(r.out.find("torus:M,N"), std::string::npos);

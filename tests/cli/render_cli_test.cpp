@@ -277,6 +277,9 @@ TEST(MakeRun, WithoutADisplayRendersTheDefaultSceneAndSaysSoInOneLine) {
 }
 
 TEST(MakeRun, ADisplayThatCannotBeOpenedFallsBackToo) {
+#ifndef PHONGLAB_HAVE_LAB
+    GTEST_SKIP() << "the lab is not built here (the sanitizer build leaves it out)";
+#endif
     const fs::path dir = freshDir("make-run-bad-display");
     const std::string script = std::string(PHONGLAB_SOURCE_DIR) + "/scripts/run-main-job.sh";
     const auto r = test::runProcess(

@@ -551,6 +551,56 @@ TEST_F(LabE2E, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoRenders) {
     quitWithEsc();
 }
 
+// The mesh is typed into the objects section and applied on Enter; a file that cannot be read
+// leaves the object as it was (and the panel says why) instead of ending the lab.
+TEST_F(LabE2E, AMeshTypedIntoThePanelIsDrawnAndABadFileKeepsTheLastGoodOne) {
+    start("mesh-field", withSize("400x700"));
+    // Close the sections above, so that the objects' widgets are on the screen.
+    // Close the sections above, so that the objects' widgets are high on the panel (a panel
+    // taller than the window scrolls, and the recorded rectangles would not be where they are).
+    for (const char* name : {"section/inspect", "section/materials", "section/shading",
+                             "section/lights", "section/objects"}) {
+        moveToWidget(name);
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitFrames(2);
+    }
+    auto typeMesh = [&](const std::string& text) {
+        // The panel settles a few frames after a section opens (its scrollbar comes and goes):
+        // only then are the recorded rectangles where the widgets are.
+        waitFrames(10);
+        moveToWidget("objects/0/mesh");
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitForStateEquals("active", "objects/0/mesh");
+        // Select what is there and type over it; keys held a few frames (see above).
+        ASSERT_TRUE(lab_->xdotool({"keydown", "ctrl"}));
+        ASSERT_TRUE(lab_->xdotool({"keydown", "a"}));
+        waitFrames(2);
+        ASSERT_TRUE(lab_->xdotool({"keyup", "a"}));
+        ASSERT_TRUE(lab_->xdotool({"keyup", "ctrl"}));
+        ASSERT_TRUE(lab_->xdotool({"type", "--delay", "60", text}));
+        ASSERT_TRUE(lab_->xdotool({"keydown", "Return"}));
+        waitFrames(2);
+        ASSERT_TRUE(lab_->xdotool({"keyup", "Return"}));
+        waitFrames(3);
+    };
+    typeMesh("torus:32,16");
+    pointAt(600, 450);
+    ASSERT_TRUE(lab_->xdotool({"key", "k"}));
+    auto words = copiedCommandWords();
+    const auto mesh = std::find(words.begin(), words.end(), "--mesh");
+    ASSERT_NE(mesh, words.end()) << lab_->output();
+    EXPECT_EQ(*std::next(mesh), "torus:32,16");
+
+    typeMesh((dir_ / "none.obj").string());
+    EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a bad mesh file ended the lab";
+    pointAt(600, 450);
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    // Still the torus: what `render --mesh torus:32,16` draws.
+    expectMatchesRender(*shot, withSize("400x700", {"--mesh", "torus:32,16"}), dir_, "mesh-kept");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
     start("resize", withSize("400x300", {"--hide-panel"}));
     ASSERT_TRUE(lab_->xdotool({"windowsize", window_, "500", "250"}));

@@ -1,5 +1,7 @@
 // Real meshes in GL against the CPU reference: an OBJ file of over 100,000 triangles in each
 // normals mode and mirrored, the tessellated shapes, and every OBJ of the assimp test corpus.
+#include <unistd.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <functional>
@@ -25,12 +27,21 @@ using test::withinSpine;
 // 320 segments: 101,760 triangles.
 constexpr int kBlobSegments = 320;
 
+// Written once a test process, in a folder of its own: ctest runs the cases as separate
+// processes in parallel, and one must not empty the folder while another reads the file.
 const std::filesystem::path& blobFile() {
-    static const std::filesystem::path path = [] {
-        const auto dir = test::freshTestFolder("mesh_match");
-        test::writeBlobObj(dir / "blob.obj", kBlobSegments, true);
-        return dir / "blob.obj";
-    }();
+    struct Blob {
+        std::filesystem::path dir;
+        Blob() : dir(test::freshTestFolder("mesh_match_" + std::to_string(::getpid()))) {
+            test::writeBlobObj(dir / "blob.obj", kBlobSegments, true);
+        }
+        ~Blob() {
+            std::error_code ec;
+            std::filesystem::remove_all(dir, ec);
+        }
+    };
+    static const Blob blob;
+    static const std::filesystem::path path = blob.dir / "blob.obj";
     return path;
 }
 

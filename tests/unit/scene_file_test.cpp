@@ -118,6 +118,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"truncated", "{\"format\": \"phonglab-scene\", \"version\": 1, \"size\": [8",
                 ":1:54: not valid JSON"},
         BadFile{"empty", "", "not valid JSON"},
+        // Found by fuzzing: nlohmann throws out_of_range, not parse_error, for such a number.
+        BadFile{"number_overflow", "{\"format\": 777000000001E690586731}\n",
+                ":1:12: the number 777000000001E690586731 is out of range"},
+        BadFile{"number_overflow_later", doc(R"("size": [800, 6e400])"), ":1:58: the number 6e400"},
         BadFile{"not_an_object", "[1, 2]", "/: expected an object"},
         BadFile{"no_format", R"({"version": 1})", "/format: missing"},
         BadFile{"wrong_format", R"({"format": "gltf", "version": 1})",
