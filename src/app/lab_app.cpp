@@ -185,7 +185,7 @@ class Lab {
             if (state_.view.showPanel) {
                 drawPanel(state_, stats_, requests,
                           PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_,
-                                       object0Mesh_.get(), meshError_});
+                                       object0Mesh_, meshError_});
             }
             checkMeshes();
             drawHelpOverlay(state_);
@@ -296,8 +296,12 @@ class Lab {
             const int vx = static_cast<int>(x) - panel;
             const int vy = static_cast<int>(y);
             if (vx < 0 || vx >= state_.scene.width || vy < 0 || vy >= state_.scene.height) continue;
-            if (const auto p = pickObjectPoint(state_.scene, vx, vy, meshes_.source())) {
-                state_.inspect = InspectedPoint{p->object, p->local};
+            try {
+                if (const auto p = pickObjectPoint(state_.scene, vx, vy, meshes_.source())) {
+                    state_.inspect = InspectedPoint{p->object, p->local};
+                }
+            } catch (const std::exception& error) {
+                meshError_ = error.what();
             }
         }
     }
@@ -331,6 +335,9 @@ class Lab {
                 goodMeshes_ = meshSpecs(state_.scene);
             }
         }
+        // Every object's mesh is asked for, so that none is dropped while the renderer or the
+        // inspection may still want it (these are all built: no file is read here).
+        for (const Object& o : state_.scene.objects) (void)meshes_.get(o.mesh);
         object0Mesh_ = meshes_.get(state_.scene.objects[0].mesh);
         meshes_.dropUnused();
     }
@@ -349,7 +356,12 @@ class Lab {
         InspectReport r;
         r.x = x;
         r.y = y;
-        r.cpu = referenceLedger(world, x, y, meshes_.source());
+        try {
+            r.cpu = referenceLedger(world, x, y, meshes_.source());
+        } catch (const std::exception& e) {
+            meshError_ = e.what();
+            return out;
+        }
         if (r.cpu.hit != SurfaceKind::Object) return out;
         try {
             r.gpu = gpuLedger(renderer_, world, x, y, r.cpu);
@@ -360,7 +372,11 @@ class Lab {
         if (state_.scene.shading.space == LightingSpace::View) {
             const LightingFrame f = lightingFrame(state_.scene);
             InspectReport::ViewSpace v;
-            v.ledger = referenceLedger(state_.scene, x, y, meshes_.source());
+            try {
+                v.ledger = referenceLedger(state_.scene, x, y, meshes_.source());
+            } catch (const std::exception& e) {
+                meshError_ = e.what();
+            }
             v.lightPosition = f.lights[0].position;
             v.viewPos = f.viewPos;
             v.normalMatrix = f.objects.at(r.cpu.index).normalMatrix;

@@ -299,7 +299,7 @@ void objectsSection(LabState& s, const PanelContext& c) {
         ImGui::PopStyleColor();
     }
     if (c.object0Mesh == nullptr) return;
-    const NormalMatrixError e = normalMatrixError(s.scene, *c.object0Mesh);
+    const NormalMatrixError e = normalMatrixError(s.scene, c.object0Mesh);
     const MeshSpec& mesh = s.scene.objects[0].mesh;
     ImGui::TextWrapped("without the normal matrix, object 0's normals (%s) tilt by up to %.2f deg",
                        meshText(mesh).c_str(), e.drawnMeshDegrees);
@@ -503,7 +503,8 @@ void statsSection(const LabStats& st, const PanelContext& c) {
 
 }  // namespace
 
-NormalMatrixError normalMatrixError(const Scene& scene, const Mesh& object0Mesh) {
+NormalMatrixError normalMatrixError(const Scene& scene,
+                                    const std::shared_ptr<const Mesh>& object0Mesh) {
     static const std::vector<glm::vec3> directions = [] {
         std::vector<glm::vec3> d;
         for (int x = -1; x <= 1; ++x) {
@@ -517,12 +518,13 @@ NormalMatrixError normalMatrixError(const Scene& scene, const Mesh& object0Mesh)
     }();
     // The mesh's distinct normals, found once a mesh: the panel asks every frame, the sphere's
     // 2880 vertices share a few hundred normals, and a model's million fewer than a million.
-    static const Mesh* last = nullptr;
+    // The mesh is held weakly: a new mesh at a freed one's address is not taken for it.
+    static std::weak_ptr<const Mesh> last;
     static std::vector<glm::vec3> normals;
-    if (last != &object0Mesh) {
-        last = &object0Mesh;
+    if (last.lock() != object0Mesh) {
+        last = object0Mesh;
         normals.clear();
-        for (const Vertex& v : object0Mesh.vertices) normals.push_back(v.normal);
+        for (const Vertex& v : object0Mesh->vertices) normals.push_back(v.normal);
         auto less = [](const glm::vec3& a, const glm::vec3& b) {
             return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
         };

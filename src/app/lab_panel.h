@@ -2,6 +2,7 @@
 // sections are made from the scene schema, one widget per parameter.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "app/lab_state.h"
@@ -14,10 +15,10 @@ namespace phonglab {
 inline constexpr float kPanelWidth = 360.0f;
 
 struct PanelContext {
-    bool msaaAvailable = false;         // the window was made with 4 samples
-    WidgetLayout* layout = nullptr;     // records each widget's rectangle when set
-    const Mesh* object0Mesh = nullptr;  // what object 0 is drawn with, for the normal matrix
-    std::string meshError;              // why the last mesh asked for could not be made
+    bool msaaAvailable = false;               // the window was made with 4 samples
+    WidgetLayout* layout = nullptr;           // records each widget's rectangle when set
+    std::shared_ptr<const Mesh> object0Mesh;  // what object 0 is drawn with (normal matrix)
+    std::string meshError;                    // why the last mesh asked for could not be made
 };
 
 // Draws the panel window. Call between ImGui::NewFrame and ImGui::Render.
@@ -34,6 +35,7 @@ struct NormalMatrixError {
     float drawnMeshDegrees;
     float allDirectionsDegrees;
 };
-NormalMatrixError normalMatrixError(const Scene& scene, const Mesh& object0Mesh);
+NormalMatrixError normalMatrixError(const Scene& scene,
+                                    const std::shared_ptr<const Mesh>& object0Mesh);
 
 }  // namespace phonglab

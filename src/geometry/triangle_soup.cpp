@@ -114,19 +114,46 @@ std::vector<glm::vec3> smoothCornerNormals(const TriangleSoup& s, float creaseDe
         }
     }
     // A position with very many faces (a big polygon's fan) would cost its valence squared:
-    // there the faces are bucketed by direction (about a degree apart) and each bucket's sum
-    // is computed once, from its first face.
+    // there the faces are first summed into buckets by direction (about 7 degrees wide, at
+    // most a few hundred), in one pass; each bucket then adds up the buckets within the crease
+    // of its own direction. The crease is decided per bucket, not per face: an approximation
+    // only at such positions.
+    std::vector<glm::vec3> bucketSum, bucketDir;
+    std::unordered_map<FloatKey<3>, std::uint32_t, FloatKeyHash<3>> bucketOf;
+    std::vector<std::uint32_t> faceBucket;
     for (std::uint32_t p = 0; p < s.positions.size(); ++p) {
-        if (in.start[p + 1] - in.start[p] <= kExactValence) continue;
-        std::unordered_map<FloatKey<3>, glm::vec3, FloatKeyHash<3>> buckets;
-        for (std::uint32_t i = in.start[p]; i < in.start[p + 1]; ++i) {
+        const std::uint32_t first = in.start[p], last = in.start[p + 1];
+        if (last - first <= kExactValence) continue;
+        bucketSum.clear();
+        bucketDir.clear();
+        bucketOf.clear();
+        faceBucket.clear();
+        for (std::uint32_t i = first; i < last; ++i) {
             const std::uint32_t t = in.incident[i];
-            const glm::vec3 q = glm::round(faceUnit[t] * 64.0f);
-            auto [it, fresh] = buckets.try_emplace(keyOf(q), glm::vec3(0.0f));
-            if (fresh) it->second = unitOr(sumAround(p, faceUnit[t], t), faceUnit[t]);
+            const glm::vec3 q = glm::round(faceUnit[t] * 8.0f);
+            auto [it, fresh] =
+                bucketOf.try_emplace(keyOf(q), static_cast<std::uint32_t>(bucketSum.size()));
+            if (fresh) {
+                bucketSum.push_back(glm::vec3(0.0f));
+                bucketDir.push_back(faceUnit[t]);
+            }
+            bucketSum[it->second] += faceUnit[t] * (faceArea[t] * cornerAngle(s, t, p));
+            faceBucket.push_back(it->second);
+        }
+        std::vector<glm::vec3> smoothed(bucketSum.size());
+        for (std::size_t b = 0; b < bucketSum.size(); ++b) {
+            glm::vec3 sum(0.0f);
+            for (std::size_t o = 0; o < bucketSum.size(); ++o) {
+                if (o == b || glm::dot(bucketDir[b], bucketDir[o]) >= cosCrease)
+                    sum += bucketSum[o];
+            }
+            smoothed[b] = unitOr(sum, bucketDir[b]);
+        }
+        for (std::uint32_t i = first; i < last; ++i) {
+            const std::uint32_t t = in.incident[i];
             for (int k = 0; k < 3; ++k) {
                 if (s.triangles[t * 3 + static_cast<std::size_t>(k)] == p) {
-                    out[t * 3 + static_cast<std::size_t>(k)] = it->second;
+                    out[t * 3 + static_cast<std::size_t>(k)] = smoothed[faceBucket[i - first]];
                 }
             }
         }
@@ -276,7 +303,8 @@ Mesh meshWithOwnNormals(const TriangleSoup& s, float creaseDegrees) {
     }
     std::vector<glm::vec3> normals = smoothCornerNormals(s, creaseDegrees);
     for (std::size_t c = 0; c < s.cornerNormals.size() && c < normals.size(); ++c) {
-        if (s.cornerNormals[c] != glm::vec3(0.0f)) normals[c] = glm::normalize(s.cornerNormals[c]);
+        if (s.cornerNormals[c] != glm::vec3(0.0f))
+            normals[c] = unitOr(s.cornerNormals[c], normals[c]);
     }
     return meshFromCorners(s, normals);
 }

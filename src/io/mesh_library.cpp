@@ -7,8 +7,7 @@
 
 namespace phonglab {
 
-MeshLibrary::Entry& MeshLibrary::entry(const MeshSpec& spec) {
-    std::lock_guard guard(lock_);
+MeshLibrary::Entry& MeshLibrary::entryLocked(const MeshSpec& spec) {
     if (auto it = meshes_.find(spec); it != meshes_.end()) {
         it->second.used = true;
         return it->second;
@@ -34,7 +33,8 @@ MeshLibrary::Entry& MeshLibrary::entry(const MeshSpec& spec) {
 }
 
 std::shared_ptr<const Mesh> MeshLibrary::get(const MeshSpec& spec) {
-    return entry(spec).mesh;
+    std::lock_guard guard(lock_);
+    return entryLocked(spec).mesh;
 }
 
 MeshSource MeshLibrary::source() {
@@ -42,9 +42,10 @@ MeshSource MeshLibrary::source() {
 }
 
 std::vector<std::string> MeshLibrary::load(const Scene& scene) {
+    std::lock_guard guard(lock_);
     std::vector<std::string> out;
     for (const Object& o : scene.objects) {
-        Entry& e = entry(o.mesh);
+        Entry& e = entryLocked(o.mesh);
         if (e.warned) continue;
         e.warned = true;
         out.insert(out.end(), e.warnings.begin(), e.warnings.end());

@@ -24,8 +24,9 @@ class MeshLibrary {
     // work; returns the warnings (degenerate triangles, liberties the reader took), each once.
     std::vector<std::string> load(const Scene& scene);
 
-    // Meshes not asked for since the last call are dropped (the lab calls it once a frame, so
-    // sliding a density does not keep every mesh it passed through).
+    // Meshes not asked for since the last call are dropped (the lab calls it once a frame after
+    // asking for every object's, so sliding a density does not keep every mesh it passed
+    // through).
     void dropUnused();
 
   private:
@@ -35,9 +36,9 @@ class MeshLibrary {
         bool used = true;
         bool warned = false;
     };
-    std::mutex lock_;
+    std::mutex lock_;  // every member below; a mesh is built with it held
     std::map<MeshSpec, Entry> meshes_;
-    Entry& entry(const MeshSpec& spec);
+    Entry& entryLocked(const MeshSpec& spec);
 };
 
 }  // namespace phonglab

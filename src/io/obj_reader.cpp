@@ -73,7 +73,7 @@ std::vector<std::string_view> tokens(std::string_view line) {
     std::vector<std::string_view> out;
     std::size_t i = 0;
     while (i < line.size()) {
-        while (i < line.size() && (isSpace(line[i]) || line[i] == '\v' || line[i] == '\f')) ++i;
+        while (i < line.size() && isSpace(line[i])) ++i;
         if (i >= line.size()) break;
         std::size_t j = i;
         while (j < line.size() && !isSpace(line[j])) ++j;
@@ -97,10 +97,11 @@ class Checker {
         const std::vector<std::string_view> t = tokens(text);
         if (t.empty()) return;
         if (t[0] == "v") {
-            coordinates(t, 3, "a vertex position needs 3 coordinates (x y z)");
+            positionValues.push_back(
+                coordinates(t, 3, "a vertex position needs 3 coordinates (x y z)"));
             ++positions_;
         } else if (t[0] == "vn") {
-            coordinates(t, 3, "a normal needs 3 coordinates (x y z)");
+            normalValues.push_back(coordinates(t, 3, "a normal needs 3 coordinates (x y z)"));
             ++normals_;
         } else if (t[0] == "vt") {
             coordinates(t, 1, "a texture coordinate needs at least u");
@@ -133,6 +134,11 @@ class Checker {
     }
 
     std::vector<std::uint32_t> faceSizes;  // in file order, faces of 3 or more vertices
+    // The values as this check read them: the ones the mesh is made of. (tinyobjloader's own
+    // number parser reads some tokens differently: "1e" as 0, "0e400" as NaN.)
+    std::vector<glm::vec3> positionValues;
+    std::vector<glm::vec3> normalValues;
+    std::size_t corners = 0;
     std::size_t positions() const { return positions_; }
     std::size_t normals() const { return normals_; }
 
@@ -143,11 +149,15 @@ class Checker {
     std::size_t positions_ = 0, normals_ = 0, texcoords_ = 0;
     std::size_t skippedFaces_ = 0, firstSkipped_ = 0, dropped_ = 0;
 
-    void coordinates(const std::vector<std::string_view>& t, std::size_t needed, const char* what) {
+    // The first three coordinates of a v, vn or vt line (missing ones 0), each checked.
+    glm::vec3 coordinates(const std::vector<std::string_view>& t, std::size_t needed,
+                          const char* what) {
         if (t.size() < needed + 1) fail(name_, number_, what);
+        glm::vec3 out(0.0f);
         for (std::size_t i = 1; i < t.size() && i <= 4; ++i) {
             std::string_view s = t[i];
-            if (!s.empty() && s[0] == '+') s.remove_prefix(1);
+            // A sign of its own ("+1"), not one before another ("+-1").
+            if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
             double d = 0.0;
             const auto r = std::from_chars(s.data(), s.data() + s.size(), d);
             if (r.ec == std::errc::result_out_of_range ||
@@ -169,7 +179,9 @@ class Checker {
                 warn(name_ + ":" + std::to_string(number_) + ": " + quoted(t[i]) + " read as " +
                      std::string(s.data(), r.ptr));
             }
+            if (i <= 3) out[static_cast<int>(i - 1)] = static_cast<float>(d);
         }
+        return out;
     }
 
     // One index of a face corner: 1..count, or -count..-1 counting back from the last.
@@ -200,7 +212,7 @@ class Checker {
     }
 
     void face(const std::vector<std::string_view>& t) {
-        const std::size_t corners = t.size() - 1;
+        const std::size_t count = t.size() - 1;
         for (std::size_t i = 1; i < t.size(); ++i) {
             const std::string_view c = t[i];
             const std::size_t s1 = c.find('/');
@@ -214,16 +226,23 @@ class Checker {
             }
             if (s2 != std::string_view::npos) index(c.substr(s2 + 1), normals_, "normal", c);
         }
-        if (corners < 3) {
+        if (count < 3) {
             if (skippedFaces_++ == 0) firstSkipped_ = number_;
             return;
         }
-        if (corners > std::numeric_limits<std::uint32_t>::max()) {
+        if (count > std::numeric_limits<std::uint32_t>::max()) {
             fail(name_, number_, "a face with too many vertices");
         }
-        faceSizes.push_back(static_cast<std::uint32_t>(corners));
+        if (out_.faces >= kMaxObjFaces || corners + count > kMaxObjCorners) {
+            fail(name_, number_,
+                 "more than " + std::to_string(kMaxObjFaces) + " faces or " +
+                     std::to_string(kMaxObjCorners) +
+                     " face vertices; OBJ files up to that are read");
+        }
+        faceSizes.push_back(static_cast<std::uint32_t>(count));
+        corners += count;
         ++out_.faces;
-        if (corners > 3) ++out_.polygons;
+        if (count > 3) ++out_.polygons;
     }
 };
 
@@ -285,7 +304,11 @@ void triangulate(const std::vector<glm::vec3>& positions, std::span<const std::u
             if (sign * cross2(p[a], p[b], p[c]) <= 0.0f) continue;  // reflex: not an ear
             bool inside = false;
             for (std::size_t k : ring) {
-                if (k == a || k == b || k == c) continue;
+                // A corner at the same place as the ear's (a keyhole's seam) does not block it.
+                if (k == a || k == b || k == c || p[k] == p[a] || p[k] == p[b] || p[k] == p[c]) {
+                    continue;
+                }
+                // On the ear's edge counts as inside: an ear may not swallow a reflex corner.
                 if (sign * cross2(p[a], p[b], p[k]) >= 0.0f &&
                     sign * cross2(p[b], p[c], p[k]) >= 0.0f &&
                     sign * cross2(p[c], p[a], p[k]) >= 0.0f) {
@@ -316,7 +339,14 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
         plain.reserve(text.size());
         forEachLine(text, [&](std::string_view l, std::size_t n) {
             check.line(l, n);
-            plain.append(l.substr(0, l.find('#'))).push_back('\n');
+            // Only what the mesh is made of: a `t` line can make tinyobjloader allocate 300 KB
+            // for 19 bytes, and `l`, `p` and `vw` lines have errors of its own wording.
+            const std::string_view data = l.substr(0, l.find('#'));
+            const std::vector<std::string_view> t = tokens(data);
+            if (!t.empty() && (t[0] == "v" || t[0] == "vn" || t[0] == "vt" || t[0] == "f")) {
+                plain.append(data);
+            }
+            plain.push_back('\n');
         });
         check.finish();
         if (out.faces == 0) {
@@ -340,15 +370,7 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
                             std::to_string(check.positions()) + " are defined");
         }
         TriangleSoup& soup = out.soup;
-        soup.positions.resize(check.positions());
-        for (std::size_t i = 0; i < soup.positions.size(); ++i) {
-            soup.positions[i] = {attrib.vertices[3 * i], attrib.vertices[3 * i + 1],
-                                 attrib.vertices[3 * i + 2]};
-            if (!std::isfinite(glm::dot(soup.positions[i], soup.positions[i]))) {
-                throw MeshError(name + ": position " + std::to_string(i + 1) +
-                                " is too large to light (its squared length overflows)");
-            }
-        }
+        soup.positions = std::move(check.positionValues);
         // Faces in file order across all groups, each with the size the checker counted (the
         // reader's own count is a byte and wraps past 255).
         std::vector<std::uint32_t> poly;
@@ -375,9 +397,8 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
                     poly.push_back(static_cast<std::uint32_t>(c.vertex_index));
                     if (c.normal_index >= 0 &&
                         static_cast<std::size_t>(c.normal_index) < check.normals()) {
-                        const auto n = static_cast<std::size_t>(c.normal_index);
-                        polyNormals.push_back({attrib.normals[3 * n], attrib.normals[3 * n + 1],
-                                               attrib.normals[3 * n + 2]});
+                        polyNormals.push_back(
+                            check.normalValues[static_cast<std::size_t>(c.normal_index)]);
                     } else {
                         normals = false;
                         polyNormals.push_back(glm::vec3(0.0f));

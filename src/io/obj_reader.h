@@ -14,6 +14,11 @@ namespace phonglab {
 // Larger files are refused before they are read (an OBJ of 512 MiB holds about ten million
 // triangles).
 inline constexpr std::uintmax_t kMaxObjFileBytes = 512u << 20;
+// And at most this many faces and face vertices, checked before the file is handed to
+// tinyobjloader (which needs about 100 bytes a face): a file of "f 1 2 3" lines would otherwise
+// make 67 million faces of 512 MiB and ask for over 10 GB.
+inline constexpr std::size_t kMaxObjFaces = 20'000'000;
+inline constexpr std::size_t kMaxObjCorners = 60'000'000;
 
 struct ObjContents {
     TriangleSoup soup;  // every face of every group, polygons triangulated

@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include <embree3/rtcore.h>
@@ -325,7 +326,13 @@ void ReferenceRenderer::forEachRow(Row row) const {
     const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
     const unsigned threads = std::min<unsigned>(cores, static_cast<unsigned>(scene_.height));
     std::vector<std::thread> pool;
-    for (unsigned i = 1; i < threads; ++i) pool.emplace_back(work);
+    for (unsigned i = 1; i < threads; ++i) {
+        try {
+            pool.emplace_back(work);
+        } catch (const std::system_error&) {
+            break;  // no more threads to be had (a process limit): the rows still get done
+        }
+    }
     work();
     for (std::thread& t : pool) t.join();
 }

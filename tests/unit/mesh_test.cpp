@@ -193,6 +193,31 @@ TEST(SmoothNormals, OfADenseSphereAreTheSpheresOwn) {
     EXPECT_GT(worst, 0.0f);  // computed, not copied
 }
 
+// One position shared by 20,000 faces of scattered directions (a fan): smoothing is linear in
+// them, not quadratic (this would take minutes otherwise), and each corner's normal is a unit
+// vector.
+TEST(SmoothNormals, AFanOfManyScatteredFacesIsSmoothedInOnePass) {
+    TriangleSoup s;
+    s.positions.push_back({0, 0, 0});
+    constexpr int kFaces = 20000;
+    unsigned x = 7;
+    for (int i = 0; i <= kFaces; ++i) {
+        x = x * 1103515245u + 12345u;
+        const float a = 6.2831853f * static_cast<float>(i) / kFaces;
+        const float h = static_cast<float>((x >> 16) % 1000) / 1000.0f - 0.5f;
+        s.positions.push_back({std::cos(a), std::sin(a), h});
+    }
+    for (std::uint32_t i = 1; i <= kFaces; ++i) {
+        s.triangles.insert(s.triangles.end(), {0, i, i + 1});
+    }
+    MeshSpec spec = meshSpecOf("fan.obj");
+    spec.normals = MeshNormals::Smooth;
+    spec.fit = false;
+    const Mesh m = buildMesh(s, spec, "fan.obj");
+    EXPECT_EQ(m.triangleCount(), static_cast<std::size_t>(kFaces));
+    for (const Vertex& v : m.vertices) EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-4f);
+}
+
 TEST(FlatNormals, AreEachTrianglesOwn) {
     MeshSpec spec = meshSpecOf("sphere:16");
     spec.normals = MeshNormals::Flat;

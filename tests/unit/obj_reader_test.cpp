@@ -105,7 +105,7 @@ std::vector<ObjCase> cases() {
         // An L of 6 corners: ear clipping makes 4 triangles, none outside the L.
         read("concave_polygon",
              "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n", 4),
-        read("polygon_of_100000_vertices", bigPolygon(100000), 99998),
+        read("polygon_of_100000_vertices", "@big polygon", 99998),
         read("normals_on_some_faces", t + "v 1 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf 2 4 3\n", 2,
              "1 of 2 faces have no normals; theirs are smoothed"),
         read("crlf", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n", 1),
@@ -140,15 +140,30 @@ std::vector<ObjCase> cases() {
         read("missing_material_library",
              std::string("mtllib none.mtl\nusemtl red\n") + t + "f 1 2 3\n", 1),
         read("all_index_forms", t + "vt 0 0\nvn 0 0 1\nf 1/1/1 2//1 3/1\n", 1),
-        read("long_comment_line",
-             std::string("# ") + std::string(1 << 20, 'x') + "\n" + t + "f 1 2 3\n", 1),
+        read("long_comment_line", "@long comment", 1),
         read("unknown_keywords", std::string("s off\nusemtl x\ncstype bezier\n") + t + "f 1 2 3\n",
              1),
+        // Tags make tinyobjloader allocate 300 KB a line; they never reach it.
+        read("tag_lines",
+             std::string("t crease 8192/8192/8192\n") + t + "t a 8192/8192/8192\nf 1 2 3\n", 1),
+        refused("sign_before_sign", "v +-1 0 0\n", "f.obj:1: coordinate \"+-1\" is not a number"),
+        refused("vertical_tab_in_face", t + "f 1 2 \v3\n", "f.obj:4: face vertex"),
+        read("form_feed_keyword", t + "\ff 1 2 3\nf 1 2 3\n", 1),
     };
 }
 
 void PrintTo(const ObjCase& c, std::ostream* os) {
     *os << c.name;
+}
+
+// The large inputs are made when their case runs, not when the table is: every test process
+// of the suite builds the table.
+std::string textOf(const ObjCase& c) {
+    if (c.text == "@big polygon") return bigPolygon(100000);
+    if (c.text == "@long comment") {
+        return std::string("# ") + std::string(1 << 20, 'x') + "\n" + kTriangle + "f 1 2 3\n";
+    }
+    return c.text;
 }
 
 class ObjTable : public ::testing::TestWithParam<ObjCase> {};
@@ -157,7 +172,7 @@ TEST_P(ObjTable, IsRefusedWithFileAndLineOrReadAsAViewerWould) {
     const ObjCase& c = GetParam();
     if (!c.error.empty()) {
         try {
-            (void)parseObjText(c.text, "f.obj");
+            (void)parseObjText(textOf(c), "f.obj");
             FAIL() << "read, but expected: " << c.error;
         } catch (const MeshError& e) {
             EXPECT_NE(std::string(e.what()).find(c.error), std::string::npos)
@@ -167,7 +182,7 @@ TEST_P(ObjTable, IsRefusedWithFileAndLineOrReadAsAViewerWould) {
         }
         return;
     }
-    const ObjContents obj = parseObjText(c.text, "f.obj");
+    const ObjContents obj = parseObjText(textOf(c), "f.obj");
     EXPECT_EQ(obj.soup.triangleCount(), c.triangles);
     std::string warnings;
     for (const std::string& w : obj.warnings) warnings += w + "\n";
@@ -208,6 +223,38 @@ TEST(ObjReader, ConcavePolygonsAreCutInsideTheirOutline) {
         area += 0.5f * glm::length(n);
     }
     EXPECT_NEAR(area, 3.0f, 1e-5f);
+}
+
+// The values are the check's own reading, which its warnings describe: tinyobjloader would read
+// "1e" as 0 and "0e400" as NaN.
+TEST(ObjReader, NumbersAreWhatTheWarningsSay) {
+    const ObjContents obj =
+        parseObjText("v 1e 0 0\nv 0 1 0\nv 0 0 1\nvn 0e400 0 1\nf 1//1 2//1 3//1\n", "f.obj");
+    EXPECT_EQ(obj.soup.positions[0], glm::vec3(1, 0, 0));
+    ASSERT_EQ(obj.soup.cornerNormals.size(), 3u);
+    EXPECT_EQ(obj.soup.cornerNormals[0], glm::vec3(0, 0, 1));
+    ASSERT_FALSE(obj.warnings.empty());
+    EXPECT_NE(obj.warnings[0].find("\"1e\" read as 1"), std::string::npos) << obj.warnings[0];
+}
+
+// A keyhole: a square with a square hole, joined by a seam whose corners repeat. The repeated
+// corners do not block the ears; the cut covers the ring's area (16 - 4) and nothing more.
+TEST(ObjReader, AKeyholePolygonIsCutWithinItsRing) {
+    const ObjContents obj = parseObjText(
+        "v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nv 1 1 0\nv 1 3 0\nv 3 3 0\nv 3 1 0\n"
+        "f 1 2 3 4 1 5 6 7 8 5\n",
+        "f.obj");
+    float area = 0.0f;
+    const TriangleSoup& s = obj.soup;
+    for (std::size_t t = 0; t < s.triangleCount(); ++t) {
+        const glm::vec3 a = s.positions[s.triangles[t * 3]],
+                        b = s.positions[s.triangles[t * 3 + 1]],
+                        c = s.positions[s.triangles[t * 3 + 2]];
+        const glm::vec3 n = glm::cross(b - a, c - a);
+        EXPECT_GE(n.z, 0.0f) << "triangle " << t << " is wound the other way";
+        area += 0.5f * glm::length(n);
+    }
+    EXPECT_NEAR(area, 12.0f, 1e-4f);
 }
 
 TEST(ObjReader, FileNormalsAreKeptPerCorner) {
