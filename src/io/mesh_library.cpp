@@ -4,6 +4,7 @@
 #include "geometry/shapes.h"
 #include "io/obj_reader.h"
 #include "util/out_of_memory.h"
+#include "util/used_cache.h"
 
 namespace phonglab {
 
@@ -55,14 +56,7 @@ std::vector<std::string> MeshLibrary::load(const Scene& scene) {
 
 void MeshLibrary::dropUnused() {
     std::lock_guard guard(lock_);
-    for (auto it = meshes_.begin(); it != meshes_.end();) {
-        if (!it->second.used) {
-            it = meshes_.erase(it);
-        } else {
-            it->second.used = false;
-            ++it;
-        }
-    }
+    dropUnusedEntries(meshes_);
 }
 
 }  // namespace phonglab

@@ -7,6 +7,7 @@
 #include "geometry/cube.h"
 #include "gl/gl_error.h"
 #include "scene/lighting_frame.h"
+#include "util/used_cache.h"
 
 namespace phonglab {
 
@@ -90,14 +91,7 @@ void SceneRenderer::dropUnusedMeshes() {
     // density slider passes through many meshes and should not keep them all.
     if (++drawsSinceSweep_ < 8) return;
     drawsSinceSweep_ = 0;
-    for (auto it = meshes_.begin(); it != meshes_.end();) {
-        if (!it->second.used) {
-            it = meshes_.erase(it);
-        } else {
-            it->second.used = false;
-            ++it;
-        }
-    }
+    dropUnusedEntries(meshes_);
 }
 
 gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {

@@ -208,21 +208,27 @@ TEST(ObjReader, NegativeIndicesCountBackFromTheLastVertexSoFar) {
     EXPECT_EQ(obj.soup.positions[obj.soup.triangles[2]], glm::vec3(0, 1, 0));
 }
 
-TEST(ObjReader, ConcavePolygonsAreCutInsideTheirOutline) {
-    // The L's area is 3; a fan from corner 1 would cover 4 (one triangle outside the L).
-    const ObjContents obj = parseObjText(
-        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n", "f.obj");
+// The soup's total area, each triangle checked to face +z (counter-clockwise from above); with
+// `flatAllowed`, triangles of no area pass too (a keyhole's seam makes them).
+float areaFacingUp(const TriangleSoup& s, bool flatAllowed) {
     float area = 0.0f;
-    const TriangleSoup& s = obj.soup;
     for (std::size_t t = 0; t < s.triangleCount(); ++t) {
         const glm::vec3 a = s.positions[s.triangles[t * 3]],
                         b = s.positions[s.triangles[t * 3 + 1]],
                         c = s.positions[s.triangles[t * 3 + 2]];
         const glm::vec3 n = glm::cross(b - a, c - a);
-        EXPECT_GT(n.z, 0.0f) << "triangle " << t << " is wound the other way";
+        EXPECT_TRUE(flatAllowed ? n.z >= 0.0f : n.z > 0.0f)
+            << "triangle " << t << " is wound the other way";
         area += 0.5f * glm::length(n);
     }
-    EXPECT_NEAR(area, 3.0f, 1e-5f);
+    return area;
+}
+
+TEST(ObjReader, ConcavePolygonsAreCutInsideTheirOutline) {
+    // The L's area is 3; a fan from corner 1 would cover 4 (one triangle outside the L).
+    const ObjContents obj = parseObjText(
+        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n", "f.obj");
+    EXPECT_NEAR(areaFacingUp(obj.soup, false), 3.0f, 1e-5f);
 }
 
 // The values are the check's own reading, which its warnings describe: tinyobjloader would read
@@ -244,17 +250,7 @@ TEST(ObjReader, AKeyholePolygonIsCutWithinItsRing) {
         "v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nv 1 1 0\nv 1 3 0\nv 3 3 0\nv 3 1 0\n"
         "f 1 2 3 4 1 5 6 7 8 5\n",
         "f.obj");
-    float area = 0.0f;
-    const TriangleSoup& s = obj.soup;
-    for (std::size_t t = 0; t < s.triangleCount(); ++t) {
-        const glm::vec3 a = s.positions[s.triangles[t * 3]],
-                        b = s.positions[s.triangles[t * 3 + 1]],
-                        c = s.positions[s.triangles[t * 3 + 2]];
-        const glm::vec3 n = glm::cross(b - a, c - a);
-        EXPECT_GE(n.z, 0.0f) << "triangle " << t << " is wound the other way";
-        area += 0.5f * glm::length(n);
-    }
-    EXPECT_NEAR(area, 12.0f, 1e-4f);
+    EXPECT_NEAR(areaFacingUp(obj.soup, true), 12.0f, 1e-4f);
 }
 
 TEST(ObjReader, FileNormalsAreKeptPerCorner) {
