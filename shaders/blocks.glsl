@@ -14,13 +14,12 @@ layout(std140) uniform FrameBlock {
     int ledgerPage;  // the pixel ledger's pass: 0 what all lights share, 1 + i light i
 } frame;
 
-// One object (std140: 160 bytes). The light cube uses it too, with its colour as the material's.
-layout(std140) uniform ObjectBlock {
-    mat4 model;
-    mat3 normalMatrix;  // transpose(inverse(mat3(model))), or of view * model in view space
-    Material material;
-    float faceSign;  // -1 when the model matrix mirrors: the edges' cross product points inwards
-} object;
+// An object's material travels from the vertex stage to the others as two flat vec4s (colour
+// and ambient; diffuse, specular, shininess and the face sign), whichever way the vertex stage
+// got it: per instance, or from the naive path's uniforms.
+Material materialOf(vec4 colorAmbient, vec4 terms) {
+    return Material(colorAmbient.rgb, colorAmbient.a, terms.x, terms.y, terms.z);
+}
 
 #ifdef LIGHT_COUNT
 // The object programs are compiled per PipelineKey (src/render/pipeline_key.h): the rules, the
@@ -44,12 +43,11 @@ LightSource lightAt(int i) {
 
 // What every light does at a point, summed (its `lit` is the sum of the lights'
 // contributions, before the material colour).
-ViewSums lightsViewSums(vec3 fragPos, vec3 normal) {
+ViewSums lightsViewSums(Material material, vec3 fragPos, vec3 normal) {
     ViewSums sums = emptyViewSums();
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightSource light = lightAt(i);
-        LightTerms t =
-            lightTerms(light, object.material, fragPos, normal, frame.viewPos, shadingRules());
+        LightTerms t = lightTerms(light, material, fragPos, normal, frame.viewPos, shadingRules());
         addToViewSums(sums, t, light.color, i == 0, shadingRules());
     }
     return sums;
@@ -58,16 +56,16 @@ ViewSums lightsViewSums(vec3 fragPos, vec3 normal) {
 // Vertex evaluation: what a vertex passes on. The lit and clip views carry the lights' sum
 // (the material colour multiplies it per fragment, as the chapter's Gouraud shader does); the
 // other views their own colour, so each is interpolated as the colour is.
-vec3 vertexLighting(vec3 fragPos, vec3 normal) {
-    ViewSums sums = lightsViewSums(fragPos, normal);
+vec3 vertexLighting(Material material, vec3 fragPos, vec3 normal) {
+    ViewSums sums = lightsViewSums(material, fragPos, normal);
     if (TERM_VIEW == VIEW_LIT || TERM_VIEW == VIEW_CLIP) return sums.lit;
-    return viewColor(TERM_VIEW, sums, object.material.color, frame.normalToWorld);
+    return viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld);
 }
 
 // Per fragment, from what the vertices passed on.
-vec3 colorFromVertexLighting(vec3 lighting) {
-    if (TERM_VIEW == VIEW_LIT) return lighting * object.material.color;
-    if (TERM_VIEW == VIEW_CLIP) return clipView(lighting * object.material.color);
+vec3 colorFromVertexLighting(vec3 materialColor, vec3 lighting) {
+    if (TERM_VIEW == VIEW_LIT) return lighting * materialColor;
+    if (TERM_VIEW == VIEW_CLIP) return clipView(lighting * materialColor);
     return lighting;
 }
 #endif

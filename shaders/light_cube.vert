@@ -1,10 +1,32 @@
 #version 330 core
 // The light source's cube: positions only, read from the lit object's VBO with stride 6.
+// The same program draws the objects' edges (EDGE_COLOR: one colour for all). NAIVE: the
+// chapter's way, its uniforms set by name for every draw.
 #include "lighting.glsl"
 #include "blocks.glsl"
 
 layout(location = 0) in vec3 aPos;
 
+#ifdef NAIVE
+uniform mat4 model;
+uniform mat4 view;
+uniform mat4 projection;
+uniform vec3 color;
+#else
+#include "instance.glsl"
+#endif
+
+flat out vec3 cubeColor;
+
 void main() {
-    gl_Position = frame.projection * frame.view * object.model * vec4(aPos, 1.0);
+#ifdef NAIVE
+    gl_Position = projection * view * model * vec4(aPos, 1.0);
+    cubeColor = color;
+#else
+    gl_Position = frame.projection * frame.view * instanceModel * vec4(aPos, 1.0);
+    cubeColor = instanceColorAmbient.rgb;
+#endif
+#ifdef EDGE_COLOR
+    cubeColor = EDGE_COLOR;
+#endif
 }

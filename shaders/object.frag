@@ -9,6 +9,8 @@ in VertexData {
     vec3 fragPos;
     vec3 normal;
     vec3 lightingColor;
+    flat vec4 colorAmbient;
+    flat vec4 terms;
 } fsIn;
 
 #if defined(LEDGER)
@@ -26,12 +28,13 @@ out vec4 FragColor;
 #endif
 
 void main() {
+    Material material = materialOf(fsIn.colorAmbient, fsIn.terms);
 #if defined(LEDGER)
     // The figures src/render/gpu_ledger.cpp reads back, in its order.
-    vec3 color = object.material.color;
+    vec3 color = material.color;
     if (frame.ledgerPage == 0) {
-        ViewSums sums = lightsViewSums(fsIn.fragPos, fsIn.normal);
-        LightTerms t = lightTerms(lightAt(0), object.material, fsIn.fragPos, fsIn.normal,
+        ViewSums sums = lightsViewSums(material, fsIn.fragPos, fsIn.normal);
+        LightTerms t = lightTerms(lightAt(0), material, fsIn.fragPos, fsIn.normal,
                                   frame.viewPos, shadingRules());
         ledger0 = vec4(fsIn.fragPos, 1.0);
         ledger1 = vec4(fsIn.normal, 0.0);
@@ -44,7 +47,7 @@ void main() {
     } else {
         int i = frame.ledgerPage - 1;
         LightSource light = lightAt(i);
-        LightTerms t = lightTerms(light, object.material, fsIn.fragPos, fsIn.normal,
+        LightTerms t = lightTerms(light, material, fsIn.fragPos, fsIn.normal,
                                   frame.viewPos, shadingRules());
         ledger0 = vec4(t.L, 0.0);
         ledger1 = vec4(t.R, 0.0);
@@ -57,14 +60,14 @@ void main() {
     }
 #elif defined(TERM_OUTPUT)
     LightSource light = lightAt(TERM_LIGHT);
-    LightTerms t = lightTerms(light, object.material, fsIn.fragPos, fsIn.normal, frame.viewPos,
+    LightTerms t = lightTerms(light, material, fsIn.fragPos, fsIn.normal, frame.viewPos,
                               shadingRules());
     FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
-    FragColor = vec4(colorFromVertexLighting(fsIn.lightingColor), 1.0);
+    FragColor = vec4(colorFromVertexLighting(material.color, fsIn.lightingColor), 1.0);
 #else
-    ViewSums sums = lightsViewSums(fsIn.fragPos, fsIn.normal);
-    FragColor = vec4(viewColor(TERM_VIEW, sums, object.material.color, frame.normalToWorld), 1.0);
+    ViewSums sums = lightsViewSums(material, fsIn.fragPos, fsIn.normal);
+    FragColor = vec4(viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld), 1.0);
 #endif
 }

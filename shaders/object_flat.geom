@@ -12,22 +12,30 @@ in VertexData {
     vec3 fragPos;
     vec3 normal;
     vec3 lightingColor;
+    flat vec4 colorAmbient;
+    flat vec4 terms;
 } gsIn[];
 
 out VertexData {
     vec3 fragPos;
     vec3 normal;
     vec3 lightingColor;
+    flat vec4 colorAmbient;
+    flat vec4 terms;
 } gsOut;
 
 void main() {
-    vec3 faceNormal = object.faceSign * normalize(cross(gsIn[1].fragPos - gsIn[0].fragPos,
+    // terms.w: -1 when the model matrix mirrors, so the edges' cross product points inwards.
+    vec3 faceNormal = gsIn[0].terms.w * normalize(cross(gsIn[1].fragPos - gsIn[0].fragPos,
                                                         gsIn[2].fragPos - gsIn[0].fragPos));
     for (int i = 0; i < 3; ++i) {
         gsOut.fragPos = gsIn[i].fragPos;
         gsOut.normal = faceNormal;
+        gsOut.colorAmbient = gsIn[i].colorAmbient;
+        gsOut.terms = gsIn[i].terms;
 #ifdef EVALUATE_VERTEX
-        gsOut.lightingColor = vertexLighting(gsIn[i].fragPos, faceNormal);
+        gsOut.lightingColor = vertexLighting(materialOf(gsIn[i].colorAmbient, gsIn[i].terms),
+                                             gsIn[i].fragPos, faceNormal);
 #else
         gsOut.lightingColor = gsIn[i].lightingColor;
 #endif

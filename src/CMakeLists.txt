@@ -49,6 +49,7 @@ target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
   ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert
   ${PROJECT_SOURCE_DIR}/shaders/object_flat.geom
   ${PROJECT_SOURCE_DIR}/shaders/object.frag

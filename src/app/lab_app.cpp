@@ -87,6 +87,12 @@ WindowConfig windowConfig(const LabOptions& o) {
             o.frames > 0 ? false : o.vsync};
 }
 
+RendererOptions rendererOptions(const LabOptions& o) {
+    RendererOptions r;
+    r.path = o.path;
+    return r;
+}
+
 CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree, bool mouseFree,
                         CameraMode mode) {
     CameraInput in;
@@ -116,7 +122,7 @@ class Lab {
           startMeshes_(printWarnings(meshes_.load(o.scene))),  // a bad file: before any window
           window_(windowConfig(o)),
           imgui_(window_),
-          renderer_(ShaderLibrary::fromEnvironment(), {}, meshes_.source()),
+          renderer_(ShaderLibrary::fromEnvironment(), rendererOptions(o), meshes_.source()),
           camera_(o.scene.camera) {
         goodMeshes_ = meshSpecs(o.scene);
         object0Mesh_ = meshes_.get(o.scene.objects[0].mesh);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "render/render_path.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -15,6 +16,7 @@ struct LabOptions {
     bool msaa = false;     // a 4-sample window; MSAA can then be switched live
     bool vsync = true;
     int frames = 0;  // > 0: run this many frames with vsync off, print timings, exit
+    RenderPath path = RenderPath::Instanced;
 };
 
 // Opens the window, runs until Esc or close, returns the exit status. Throws std::runtime_error

@@ -17,6 +17,7 @@
 #include "geometry/mesh_spec.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
+#include "scene/lighting_frame.h"
 #include "scene/scene_schema.h"
 
 namespace phonglab {
@@ -50,7 +51,8 @@ bool button(const PanelContext& c, const char* label) {
 template <typename Owner>
 void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
                  const PanelContext& c) {
-    const Owner before = owner;
+    // The value before the edit, as text: copying the owner would copy a scene's every object.
+    const std::string before = toText(p.spec, p.bind(owner));
     const std::string name = path + std::string(p.spec.key);
     const std::string label = std::string(p.spec.key) + "##" + name;
     const ValueRef ref = p.bind(owner);
@@ -152,13 +154,22 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
             }
             break;
         }
+        case ValueType::Counts: {
+            // Typed; a grid over the object limit is refused by the check below.
+            glm::ivec3* n = std::get<glm::ivec3*>(ref);
+            ImGui::InputInt3(label.c_str(), &n->x, ImGuiInputTextFlags_EnterReturnsTrue);
+            record(c, name);
+            break;
+        }
         case ValueType::Size:
         case ValueType::OptionalNumber:
         case ValueType::Index:
             return;  // drawn by their sections: the window, the path's clock, the list
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(p.spec.help).c_str());
-    if (!setFromText(p.spec, p.bind(owner), toText(p.spec, p.bind(owner)))) owner = before;
+    if (!setFromText(p.spec, p.bind(owner), toText(p.spec, p.bind(owner)))) {
+        setFromText(p.spec, p.bind(owner), before);
+    }
 }
 
 template <typename Owner>
@@ -268,7 +279,12 @@ void lightsSection(LabState& s, const PanelContext& c) {
 
 void objectsSection(LabState& s, const PanelContext& c) {
     if (!section(c, "Objects", "objects")) return;
-    for (std::size_t i = 0; i < s.scene.objects.size(); ++i) {
+    for (const Param<Scene>& p : sceneParams()) {
+        if (p.spec.key == "grid" || p.spec.key == "spacing") paramWidget(p, s.scene, "", c);
+    }
+    // A scene file may list up to 100,000 objects: the panel shows the first few.
+    constexpr std::size_t kShown = 64;
+    for (std::size_t i = 0; i < s.scene.objects.size() && i < kShown; ++i) {
         const std::string path = "objects/" + std::to_string(i) + "/";
         ImGui::PushID(static_cast<int>(i) + 2000);
         if (ImGui::TreeNodeEx(("object " + std::to_string(i)).c_str(),
@@ -284,7 +300,11 @@ void objectsSection(LabState& s, const PanelContext& c) {
         }
         ImGui::PopID();
     }
-    if (s.scene.objects.size() < 64 && button(c, "add object")) {
+    if (s.scene.objects.size() > kShown) {
+        ImGui::Text("... and %zu more (edit them in the scene file)",
+                    s.scene.objects.size() - kShown);
+    }
+    if (s.scene.objects.size() < kShown && button(c, "add object")) {
         Object o = s.scene.objects.back();
         o.translate.x += 1.5f;
         s.scene.objects.push_back(o);
@@ -390,8 +410,13 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
     auto v3 = [](const char* name, const glm::vec3& v) {
         ImGui::Text("%-9s %8.4f %8.4f %8.4f", name, v.x, v.y, v.z);
     };
-    ImGui::Text("pixel (%d, %d): object %zu; GL vs CPU max difference %.2g", r.x, r.y, l.index,
-                r.maxDifference);
+    if (frameObjectCount(s.scene) == s.scene.objects.size()) {
+        ImGui::Text("pixel (%d, %d): object %zu; GL vs CPU max difference %.2g", r.x, r.y, l.object,
+                    r.maxDifference);
+    } else {
+        ImGui::Text("pixel (%d, %d): object %zu, copy %zu; GL vs CPU max difference %.2g", r.x, r.y,
+                    l.object, l.copy, r.maxDifference);
+    }
     v3("position", l.position);
     v3("N", l.normal);
     for (std::size_t i = 0; i < l.lights.size(); ++i) {
@@ -441,9 +466,7 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
                         vs.normalMatrix[2][row]);
         }
     }
-    const Material& m =
-        s.scene.materials.at(static_cast<std::size_t>(s.scene.objects.at(l.index).material));
-    lobePlot(l, m, s.scene.shading.specular == SpecularModel::Blinn);
+    lobePlot(l, l.material, s.scene.shading.specular == SpecularModel::Blinn);
 }
 
 void splitSection(LabState& s, const PanelContext& c) {

@@ -21,6 +21,7 @@ struct BenchArgs {
     int frames = 200;
     bool floor = false;
     bool json = false;
+    RenderPath path = RenderPath::Instanced;
     SceneArgs scene;
 };
 
@@ -50,7 +51,9 @@ int runBench(const BenchArgs& args) {
     MeshLibrary meshes;
     loadMeshes(meshes, scene);
     HeadlessContext context;
-    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes.source());
+    RendererOptions options;
+    options.path = args.path;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), options, meshes.source());
     renderer.compileAll(scene);
     OffscreenTarget target(scene.width, scene.height);
     target.bind();
@@ -122,6 +125,7 @@ CommandRunner addBenchCommand(CLI::App& app) {
     addWholeNumberOption(*cmd, "--frames", args->frames, 1, 100000, "frames to time (default 200)");
     cmd->add_flag("--floor", args->floor, "also time a frame that only clears and reads back");
     cmd->add_flag("--json", args->json, "print the figures as one JSON object");
+    addRenderPathOption(*cmd, args->path);
     addSceneFlags(*cmd, args->scene);
     return [args] { return runBench(*args); };
 }

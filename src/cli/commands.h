@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render/render_path.h"
+
 namespace phonglab {
 
 // Adds a subcommand to app; the returned function runs it (after parsing) and gives the exit code.
@@ -20,5 +22,7 @@ CommandRunner addLabCommand(CLI::App& app);
 // A whole-number option in [lo, hi] stored into target; anything else is a UsageError naming it.
 void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,
                           const std::string& help);
+// --render-path instanced|naive (render, bench, lab).
+void addRenderPathOption(CLI::App& cmd, RenderPath& target);
 
 }  // namespace phonglab

@@ -18,6 +18,7 @@
 #include "platform/headless_context.h"
 #include "render/gpu_ledger.h"
 #include "render/render_image.h"
+#include "scene/lighting_frame.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
 
@@ -179,7 +180,8 @@ int runExplain(const ExplainArgs& args) {
     static constexpr const char* kHits[] = {"background", "object", "light"};
     j["hit"] = kHits[static_cast<int>(hit.hit)];
     if (hit.hit == SurfaceKind::Object) {
-        j["object"] = hit.index;
+        j["object"] = hit.object;
+        if (frameObjectCount(scene) != scene.objects.size()) j["copy"] = hit.copy;
         // Positions and vectors in world space; view space as the shader sees them there.
         Scene world = scene;
         if (world.shading.space == LightingSpace::View) world.shading.space = LightingSpace::World;
@@ -204,8 +206,7 @@ int runExplain(const ExplainArgs& args) {
         Scene world = scene;
         world.shading.space = LightingSpace::World;
         const PixelLedger l = referenceLedger(world, x, y, meshes);
-        const Material& m =
-            scene.materials.at(static_cast<std::size_t>(scene.objects.at(l.index).material));
+        const Material& m = l.material;
         const Lobe lobe = lobeAt(l.normal, l.lights[0].toLight, l.lights[0].toViewer, m.shininess,
                                  scene.shading.specular == SpecularModel::Blinn);
         lobeFile->write(encodePng(lobePlot(lobe)));
@@ -226,8 +227,9 @@ int runExplain(const ExplainArgs& args) {
                     text(j["rgb8"]).c_str());
         return 0;
     }
-    std::printf("object %zu (%s); world space\n", hit.index,
-                meshText(scene.objects[hit.index].mesh).c_str());
+    std::printf("object %zu%s (%s); world space\n", hit.object,
+                j.contains("copy") ? (", copy " + std::to_string(hit.copy)).c_str() : "",
+                meshText(scene.objects[hit.object].mesh).c_str());
     printLedger(j);
     if (j.contains("view_space")) {
         std::printf("as the shader sees them in view space\n");

@@ -15,6 +15,7 @@ struct LabArgs {
     bool msaa = false;
     bool noVsync = false;
     int frames = 0;
+    RenderPath path = RenderPath::Instanced;
 };
 }  // namespace
 
@@ -28,6 +29,7 @@ CommandRunner addLabCommand(CLI::App& app) {
                   "start the light moving on exercise 1's path (from --time, else 0)");
     cmd->add_flag("--msaa", args->msaa, "make the window with 4x MSAA (switchable in the panel)");
     cmd->add_flag("--no-vsync", args->noVsync, "start with vsync off");
+    addRenderPathOption(*cmd, args->path);
     addWholeNumberOption(
         *cmd, "--frames", args->frames, 1, 1000000,
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");
@@ -42,6 +44,7 @@ CommandRunner addLabCommand(CLI::App& app) {
         o.msaa = args->msaa;
         o.vsync = !args->noVsync;
         o.frames = args->frames;
+        o.path = args->path;
         return runLab(o);
     };
 }

@@ -28,6 +28,7 @@ struct RenderArgs {
     std::string saveScene;       // --save-scene, empty when not given
     std::string compareMistake;  // --compare-mistake, empty when not given
     std::string inspect;         // --inspect X,Y, empty when not given
+    RenderPath path = RenderPath::Instanced;
     SceneArgs scene;
 };
 
@@ -65,7 +66,9 @@ int runRender(const RenderArgs& args) {
     loadMeshes(meshes, scene);
 
     HeadlessContext context;
-    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes.source());
+    RendererOptions options;
+    options.path = args.path;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), options, meshes.source());
     OverlayLines overlays;
     if (!args.inspect.empty()) {
         const auto [x, y] = parsePixelOption("--inspect", args.inspect, scene);
@@ -104,6 +107,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
                     "draw the vectors at the surface point under this pixel as arrows 0.5 long: "
                     "N blue, L yellow (each light), V white, R red, H green")
         ->type_name("X,Y");
+    addRenderPathOption(*cmd, args->path);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

@@ -61,6 +61,24 @@ void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, i
         ->type_name("N");
 }
 
+void addRenderPathOption(CLI::App& cmd, RenderPath& target) {
+    cmd.add_option_function<std::string>(
+           "--render-path",
+           [&target](const std::string& v) {
+               for (std::size_t i = 0; i < kRenderPathNames.size(); ++i) {
+                   if (kRenderPathNames[i] == v) {
+                       target = static_cast<RenderPath>(i);
+                       return;
+                   }
+               }
+               throw UsageError("--render-path", v, "instanced or naive");
+           },
+           "instanced (the default: one draw per mesh, culled, nearest first) or naive (the "
+           "chapter's way, the benchmarks' baseline: a draw per object, uniforms set by name, "
+           "inverse() per vertex)")
+        ->type_name("PATH");
+}
+
 void loadMeshes(MeshLibrary& meshes, const Scene& scene) {
     for (const std::string& w : meshes.load(scene)) std::cerr << "phonglab: warning: " << w << '\n';
 }

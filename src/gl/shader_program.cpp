@@ -1,8 +1,10 @@
 // Compile, link and uniform plumbing.
 #include "gl/shader_program.h"
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
+#include <string_view>
 
 namespace phonglab::gl {
 
@@ -46,7 +48,7 @@ ShaderName compile(const ShaderStage& stage) {
 
 // Every uniform lives in a std140 block whose C++ struct is checked; a loose uniform would be
 // set by name, and a misspelt name fails silently, so none is allowed.
-void requireOnlyBlockUniforms(GLuint program) {
+void requireOnlyBlockUniforms(GLuint program, std::span<const char* const> allowed = {}) {
     GLint count = 0;
     glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
     for (GLuint i = 0; i < static_cast<GLuint>(count); ++i) {
@@ -58,6 +60,10 @@ void requireOnlyBlockUniforms(GLuint program) {
         GLint size = 0;
         GLenum type = 0;
         glGetActiveUniform(program, i, sizeof name, &length, &size, &type, name);
+        if (std::any_of(allowed.begin(), allowed.end(),
+                        [&](const char* a) { return std::string_view(a) == name; })) {
+            continue;
+        }
         throw ShaderCompileError(std::string("uniform ") + name +
                                  " is outside a uniform block; put it in blocks.glsl");
     }
@@ -98,6 +104,11 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
 }
 
 ShaderProgram ShaderProgram::build(std::span<const ShaderStage> stages) {
+    return buildWithLooseUniforms(stages, {});
+}
+
+ShaderProgram ShaderProgram::buildWithLooseUniforms(std::span<const ShaderStage> stages,
+                                                    std::span<const char* const> looseUniforms) {
     std::vector<ShaderName> shaders;
     for (const ShaderStage& stage : stages) shaders.push_back(compile(stage));
     ShaderProgram p;
@@ -114,7 +125,7 @@ ShaderProgram ShaderProgram::build(std::span<const ShaderStage> stages) {
         glGetProgramInfoLog(p.program_.id(), length, nullptr, log.data());
         throw ShaderCompileError("the shader program does not link:\n" + log);
     }
-    requireOnlyBlockUniforms(p.program_.id());
+    requireOnlyBlockUniforms(p.program_.id(), looseUniforms);
     return p;
 }
 

@@ -42,6 +42,11 @@ class ShaderProgram {
     ShaderProgram() = default;
     // Throws ShaderCompileError with the translated log of the first stage that fails.
     static ShaderProgram build(std::span<const ShaderStage> stages);
+    // The same for a program that sets uniforms by name (the naive render path, the chapter's
+    // way): any loose uniform not in `looseUniforms` is refused. A listed one may be inactive
+    // (optimized out in some variants); the tests check that each is active in one.
+    static ShaderProgram buildWithLooseUniforms(std::span<const ShaderStage> stages,
+                                                std::span<const char* const> looseUniforms);
 
     void use() const { glUseProgram(program_.id()); }
     GLuint id() const { return program_.id(); }
@@ -54,6 +59,11 @@ class ShaderProgram {
     // The byte offset of a block member ("FrameBlock.lightCount") as the driver laid it out,
     // or -1; the tests hold these against the C++ structs' offsetof.
     GLint memberOffset(const char* member) const;
+    // glGetUniformLocation, asked every time as the chapter's Shader::setMat4 does (the naive
+    // path measures what that costs); -1 when the uniform is inactive.
+    GLint uniformLocation(const char* name) const {
+        return glGetUniformLocation(program_.id(), name);
+    }
 
   private:
     ProgramName program_;

@@ -49,8 +49,8 @@ std::optional<ObjectPoint> pickObjectPoint(const Scene& scene, int x, int y,
 }
 
 std::optional<std::pair<int, int>> pixelOf(const Scene& scene, const ObjectPoint& point) {
-    if (point.object >= scene.objects.size()) return std::nullopt;
-    const glm::vec4 world = modelMatrix(scene.objects[point.object]) * glm::vec4(point.local, 1);
+    if (point.object >= frameObjectCount(scene)) return std::nullopt;
+    const glm::vec4 world = frameObjectModel(scene, point.object) * glm::vec4(point.local, 1);
     const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
     const glm::vec4 clip =
         projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera) * world;

@@ -24,6 +24,9 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
     }
     const LightingFrame& f = ref.frame();
     const Material& m = f.objects[out.index].material;
+    out.object = f.objects[out.index].index;
+    out.copy = f.objects[out.index].copy;
+    out.material = m;
     out.position = hit->fragPos;
     out.normalInterpolated = hit->normal;
     const std::vector<LightTerms> terms = ref.termsAt(*hit);

@@ -41,7 +41,10 @@ struct GouraudLedger {
 
 struct PixelLedger {
     SurfaceKind hit = SurfaceKind::Background;
-    std::size_t index = 0;  // the object, or the light of a light cube
+    std::size_t index = 0;   // the frame's object (see ObjectFrame), or the light of a light cube
+    std::size_t object = 0;  // the scene's object: 0 for every copy of the grid
+    std::size_t copy = 0;    // which copy of the grid
+    Material material;       // the object's, as lit (a grid's copy is tinted)
     glm::vec3 position{0.0f};
     glm::vec3 normalInterpolated{0.0f};  // before normalize()
     glm::vec3 normal{0.0f};              // N

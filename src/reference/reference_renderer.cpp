@@ -197,10 +197,13 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
     const LightingFrame& f = frame_;
     Prepared& p = *prepared_;
     p.scene = rtcNewScene(device());
+    // Each mesh once: a grid's copies are instances of one BVH.
+    std::vector<const MeshScene*> slots;
+    for (const MeshSpec& spec : f.meshes) slots.push_back(p.meshScene(meshes(spec)));
     for (const ObjectFrame& o : f.objects) {
         Instance in;
         in.object = &o;
-        p.addInstance(p.meshScene(meshes(o.mesh)), o.model, in);
+        p.addInstance(slots.at(o.mesh), o.model, in);
     }
     if (!f.lightCubes.empty()) {
         const MeshScene* cube = p.meshScene(builtInMesh(MeshSpec{}));
@@ -267,7 +270,8 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     }
     const ObjectFrame& o = *in.object;
     // Flat normals make every triangle a surface of its own; otherwise its smooth group is.
-    out.surface = SurfaceId::object(static_cast<std::uint32_t>(o.index),
+    // The frame's object (a copy of the grid is one of its own), not the scene's.
+    out.surface = SurfaceId::object(static_cast<std::uint32_t>(&o - frame_.objects.data()),
                                     faceNormals ? prim : mesh.groups[prim]);
     glm::vec3 lighting[3], normal[3];
     for (int k = 0; k < 3; ++k) {

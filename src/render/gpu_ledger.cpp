@@ -19,6 +19,9 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     PixelLedger out;
     out.hit = reference.hit;
     out.index = reference.index;
+    out.object = reference.object;
+    out.copy = reference.copy;
+    out.material = reference.material;
     if (reference.hit != SurfaceKind::Object) return out;
 
     const RendererOptions saved = renderer.options();

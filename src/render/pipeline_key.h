@@ -42,6 +42,7 @@ struct PipelineKey {
     std::array<LightShape, kMaxLights> lights{};  // the first lightCount are used
     std::optional<TermOutput> term;
     bool ledger = false;  // the pixel ledger's figures instead of the colour
+    bool naive = false;   // the naive render path's vertex stage (src/render/render_path.h)
     friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
 };
 

@@ -1,10 +1,13 @@
 // Drawing a scene: every object with its material under every light, then the light cubes
-// sharing the objects' VBO.
+// sharing the objects' VBO; instanced, culled and ordered, or the chapter's naive way.
 #include "render/scene_renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "geometry/cube.h"
+#include "geometry/frustum.h"
 #include "gl/gl_error.h"
 #include "scene/lighting_frame.h"
 #include "util/used_cache.h"
@@ -16,8 +19,20 @@ constexpr GLsizei kStride = sizeof(Vertex);  // 6 floats: position, normal
 
 void bindBlocks(gl::ShaderProgram& p) {
     p.bindBlock("FrameBlock", std140::kFrameBinding, sizeof(std140::FrameBlock));
-    p.bindBlock("ObjectBlock", std140::kObjectBinding, sizeof(std140::ObjectBlock));
 }
+
+// The uniforms the naive path sets by name (shaders/object.vert and light_cube.vert, NAIVE).
+constexpr const char* kNaiveObjectUniforms[] = {"model",
+                                                "view",
+                                                "projection",
+                                                "material.color",
+                                                "material.ambient",
+                                                "material.diffuse",
+                                                "material.specular",
+                                                "material.shininess",
+                                                "faceSign",
+                                                "useNormalMatrix"};
+constexpr const char* kNaiveCubeUniforms[] = {"model", "view", "projection", "color"};
 }  // namespace
 
 SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string& name) {
@@ -37,6 +52,11 @@ SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string
                           reinterpret_cast<void*>(offsetof(Vertex, normal)));
     glEnableVertexAttribArray(1);
     glBindVertexArray(0);
+    const Bounds b = boundsOf(mesh.vertices);
+    g.centre = (b.min + b.max) * 0.5f;
+    for (const Vertex& v : mesh.vertices) {
+        g.radius = std::max(g.radius, glm::length(v.position - g.centre));
+    }
     const std::string what =
         "uploading the mesh " + name + " (" + std::to_string(mesh.triangleCount()) + " triangles)";
     gl::checkGlError(what.c_str());
@@ -52,9 +72,9 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
           "cube")),
       lightVao_(gl::makeVertexArray()),
       frameBlock_(std140::kFrameBinding),
-      objectBlock_(std140::kObjectBinding),
       lineVbo_(gl::makeBuffer()),
-      lineVao_(gl::makeVertexArray()) {
+      lineVao_(gl::makeVertexArray()),
+      instanceVbo_(gl::makeBuffer()) {
     // The chapter's trick: the light cube reuses the object's vertex data, positions only,
     // by keeping the stride of 6 floats and skipping the normals.
     glBindVertexArray(lightVao_.id());
@@ -105,20 +125,28 @@ gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
         stages.push_back(shaders_.stage(GL_GEOMETRY_SHADER, "object_flat.geom", defines));
     }
     stages.push_back(shaders_.stage(GL_FRAGMENT_SHADER, "object.frag", defines));
-    gl::ShaderProgram program = gl::ShaderProgram::build(stages);
+    gl::ShaderProgram program =
+        key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
+                  : gl::ShaderProgram::build(stages);
     bindBlocks(program);
     return objectPrograms_.emplace(key, std::move(program)).first->second;
 }
 
-gl::ShaderProgram& SceneRenderer::lightCubeProgram() {
-    if (!lightCubeProgram_) {
-        const gl::ShaderStage stages[] = {
-            shaders_.stage(GL_VERTEX_SHADER, "light_cube.vert", {}),
-            shaders_.stage(GL_FRAGMENT_SHADER, "light_cube.frag", {})};
-        lightCubeProgram_ = gl::ShaderProgram::build(stages);
-        bindBlocks(*lightCubeProgram_);
-    }
-    return *lightCubeProgram_;
+gl::ShaderProgram& SceneRenderer::lightCubeProgram(bool edges) {
+    const bool naive = options_.path == RenderPath::Naive;
+    const std::pair key(naive, edges);
+    if (auto it = lightCubePrograms_.find(key); it != lightCubePrograms_.end()) return it->second;
+    std::vector<std::string> defines;
+    if (naive) defines.emplace_back("NAIVE");
+    if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
+    const gl::ShaderStage stages[] = {
+        shaders_.stage(GL_VERTEX_SHADER, "light_cube.vert", defines),
+        shaders_.stage(GL_FRAGMENT_SHADER, "light_cube.frag", defines)};
+    gl::ShaderProgram program =
+        naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveCubeUniforms)
+              : gl::ShaderProgram::build(stages);
+    if (!naive) bindBlocks(program);  // the naive one reads its camera from uniforms
+    return lightCubePrograms_.emplace(key, std::move(program)).first->second;
 }
 
 gl::ShaderProgram& SceneRenderer::lineProgram() {
@@ -132,7 +160,10 @@ gl::ShaderProgram& SceneRenderer::lineProgram() {
 }
 
 void SceneRenderer::compileAll(const Scene& scene) {
+    // The keys depend on the shading and the lights only: the objects are left out.
     Scene variant = scene;
+    variant.objects.resize(1);
+    variant.grid = glm::ivec3(1);
     for (std::size_t e = 0; e < kEvaluateNames.size(); ++e) {
         for (std::size_t n = 0; n < kNormalSourceNames.size(); ++n) {
             for (std::size_t s = 0; s < kLightingSpaceNames.size(); ++s) {
@@ -141,13 +172,16 @@ void SceneRenderer::compileAll(const Scene& scene) {
                     variant.shading.normals = static_cast<NormalSource>(n);
                     variant.shading.space = static_cast<LightingSpace>(s);
                     variant.shading.specular = static_cast<SpecularModel>(m);
-                    objectProgram(
-                        pipelineKey(variant.shading, lightingFrame(variant), std::nullopt));
+                    PipelineKey key =
+                        pipelineKey(variant.shading, lightingFrame(variant), std::nullopt);
+                    key.naive = options_.path == RenderPath::Naive;
+                    objectProgram(key);
                 }
             }
         }
     }
     lightCubeProgram();
+    lightCubeProgram(true);
     lineProgram();
 }
 
@@ -157,7 +191,8 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
 }
 
 void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const OverlayLines& overlays) {
-    const LightingFrame f = lightingFrame(scene);
+    lightingFrameInto(scene, frame_);
+    const LightingFrame& f = frame_;
 
     glViewport(origin.x, origin.y, scene.width, scene.height);
     // The clear is limited to the viewport too, so a lab panel beside it is left alone.
@@ -186,28 +221,18 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     frameBlock_.upload(block);
     PipelineKey key = pipelineKey(scene.shading, f, options_.termOutput);
     key.ledger = options_.ledger;
+    key.naive = options_.path == RenderPath::Naive;
     gl::ShaderProgram& object = objectProgram(key);
-    object.use();
-    for (const ObjectFrame& o : f.objects) {
-        const GpuMesh& mesh = meshFor(o.mesh);
-        objectBlock_.upload(std140::objectBlock(o));
-        // A mirroring model matrix reverses the winding: its front faces are the clockwise ones.
-        glFrontFace(o.mirrored ? GL_CW : GL_CCW);
-        glBindVertexArray(mesh.vao.id());
-        glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+    slotMeshes_.clear();
+    for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec));
+    stats_ = {f.objects.size(), 0, 0};
+    if (options_.path == RenderPath::Naive) {
+        drawNaive(f, scene, object);
+    } else {
+        drawInstanced(f, scene, object);
     }
     glFrontFace(GL_CCW);
-
-    if (!f.lightCubes.empty()) {
-        lightCubeProgram().use();
-        glBindVertexArray(lightVao_.id());
-        for (const LightCubeFrame& c : f.lightCubes) {
-            objectBlock_.upload(std140::lightCubeBlock(c));
-            glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
-        }
-    }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    if (scene.edges) drawEdges(f);
     if (scene.lightPath) drawLines(lightPathLines(scene), true);
     drawLines(overlays.depthTested, true);
     drawLines(overlays.onTop, false);
@@ -216,26 +241,162 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     dropUnusedMeshes();
 }
 
-void SceneRenderer::drawEdges(const LightingFrame& f) {
-    // The objects again as lines, pulled towards the camera so the surface does not hide them,
-    // in one dark colour (the light cube's program: position only, a flat colour).
-    lightCubeProgram().use();
-    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    glEnable(GL_POLYGON_OFFSET_LINE);
-    glPolygonOffset(-1.0f, -1.0f);
-    glDepthFunc(GL_LEQUAL);
-    for (const ObjectFrame& o : f.objects) {
-        objectBlock_.upload(std140::lightCubeBlock({0, o.model, glm::vec3(0.1f, 0.12f, 0.25f)}));
-        glFrontFace(o.mirrored ? GL_CW : GL_CCW);
-        // The object's own vertex array: the edges program reads only its positions.
-        const GpuMesh& mesh = meshFor(o.mesh);
-        glBindVertexArray(mesh.vao.id());
-        glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
+                                  gl::ShaderProgram& object) {
+    // Culling and ordering: the visible objects' keys, sorted, say the drawing order. Bits
+    // 44-63: the group (mesh slot and winding), so a group's instances are consecutive; 32-43:
+    // the depth, so that within a group nearer objects come first and the depth test rejects
+    // the fragments they hide before they are shaded; 0-31: the object.
+    const Frustum frustum(f.projection * f.view);
+    const float far = scene.camera.farPlane;
+    order_.clear();
+    for (std::size_t i = 0; i < f.objects.size(); ++i) {
+        const ObjectFrame& o = f.objects[i];
+        const GpuMesh& mesh = *slotMeshes_[o.mesh];
+        const glm::vec3 centre(o.model * glm::vec4(mesh.centre, 1.0f));
+        const glm::mat3 m(o.model);
+        const float scale =
+            std::sqrt(std::max({glm::dot(m[0], m[0]), glm::dot(m[1], m[1]), glm::dot(m[2], m[2])}));
+        if (!frustum.maySee(centre, mesh.radius * scale)) {
+            ++stats_.culled;
+            continue;
+        }
+        const float depth = -(f.view * glm::vec4(centre, 1.0f)).z;
+        const auto bucket =
+            static_cast<std::uint64_t>(std::clamp(depth / far, 0.0f, 1.0f) * 4095.0f);
+        const std::uint64_t group = std::uint64_t{o.mesh} * 2 + (o.mirrored ? 1 : 0);
+        order_.push_back(group << 44 | bucket << 32 | i);
     }
+    std::sort(order_.begin(), order_.end());
+
+    instances_.clear();
+    runs_.clear();
+    for (const std::uint64_t k : order_) {
+        const ObjectFrame& o = f.objects[k & 0xffffffffu];
+        const GpuMesh* mesh = slotMeshes_[o.mesh];
+        if (runs_.empty() || runs_.back().mesh != mesh || runs_.back().mirrored != o.mirrored) {
+            runs_.push_back({mesh, o.mirrored, instances_.size(), 0});
+        }
+        ++runs_.back().count;
+        instances_.push_back(instanceData(o));
+    }
+    const std::size_t cubesFirst = instances_.size();
+    for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));
+    uploadInstances();
+
+    object.use();
+    for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
+    stats_.drawCalls = runs_.size();
     glFrontFace(GL_CCW);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_POLYGON_OFFSET_LINE);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (!f.lightCubes.empty()) {
+        lightCubeProgram().use();
+        drawRun({&cube_, false, cubesFirst, f.lightCubes.size()}, lightVao_.id());
+    }
+    if (scene.edges) {
+        // The objects again as lines, pulled towards the camera so the surface does not hide
+        // them, in one dark colour: the same instances, read by the edges program.
+        lightCubeProgram(true).use();
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+        glDepthFunc(GL_LEQUAL);
+        for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
+        glDepthFunc(GL_LESS);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+    }
+}
+
+void SceneRenderer::uploadInstances() {
+    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_.id());
+    // The storage grows and is then rewritten in place: a new glBufferData every frame would
+    // have the driver allocate (and llvmpipe, zero) a fresh buffer each time.
+    if (instances_.size() > instanceCapacity_) {
+        instanceCapacity_ = std::max<std::size_t>(64, instances_.size() + instances_.size() / 4);
+        glBufferData(GL_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(instanceCapacity_ * sizeof(InstanceData)), nullptr,
+                     GL_STREAM_DRAW);
+        gl::checkGlError("allocating the instance buffer");
+    }
+    if (!instances_.empty()) {
+        glBufferSubData(GL_ARRAY_BUFFER, 0,
+                        static_cast<GLsizeiptr>(instances_.size() * sizeof(InstanceData)),
+                        instances_.data());
+    }
+}
+
+void SceneRenderer::drawRun(const InstanceRun& run, GLuint vao) {
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_.id());
+    // GL 3.3 (and WebGL2) has no base instance: the run's first instance is the pointers' offset.
+    const std::size_t base = run.first * sizeof(InstanceData);
+    for (const InstanceAttribute& a : kInstanceAttributes) {
+        glVertexAttribPointer(a.location, a.components, GL_FLOAT, GL_FALSE, sizeof(InstanceData),
+                              reinterpret_cast<void*>(base + a.offset));
+        glVertexAttribDivisor(a.location, 1);
+        glEnableVertexAttribArray(a.location);
+    }
+    // A mirroring model matrix reverses the winding: its front faces are the clockwise ones.
+    glFrontFace(run.mirrored ? GL_CW : GL_CCW);
+    glDrawElementsInstanced(GL_TRIANGLES, run.mesh->indexCount, GL_UNSIGNED_INT, nullptr,
+                            static_cast<GLsizei>(run.count));
+}
+
+void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
+                              gl::ShaderProgram& object) {
+    // As the chapter does it: every object in the scene's order, each uniform looked up by
+    // name and set for every draw, the normal matrix left to the vertex shader.
+    const bool useNormalMatrix =
+        scene.shading.normalMatrix && scene.shading.mistake != Mistake::NoNormalMatrix;
+    auto setCamera = [&](const gl::ShaderProgram& p) {
+        glUniformMatrix4fv(p.uniformLocation("view"), 1, GL_FALSE, &f.view[0][0]);
+        glUniformMatrix4fv(p.uniformLocation("projection"), 1, GL_FALSE, &f.projection[0][0]);
+    };
+    auto drawObjects = [&](const gl::ShaderProgram& p, bool lit) {
+        for (const ObjectFrame& o : f.objects) {
+            const GpuMesh& mesh = *slotMeshes_[o.mesh];
+            glUniformMatrix4fv(p.uniformLocation("model"), 1, GL_FALSE, &o.model[0][0]);
+            setCamera(p);
+            if (lit) {
+                const Material& m = o.material;
+                glUniform3fv(p.uniformLocation("material.color"), 1, &m.color[0]);
+                glUniform1f(p.uniformLocation("material.ambient"), m.ambient);
+                glUniform1f(p.uniformLocation("material.diffuse"), m.diffuse);
+                glUniform1f(p.uniformLocation("material.specular"), m.specular);
+                glUniform1f(p.uniformLocation("material.shininess"), m.shininess);
+                glUniform1f(p.uniformLocation("faceSign"), o.mirrored ? -1.0f : 1.0f);
+                glUniform1i(p.uniformLocation("useNormalMatrix"), useNormalMatrix ? 1 : 0);
+            }
+            glFrontFace(o.mirrored ? GL_CW : GL_CCW);
+            glBindVertexArray(mesh.vao.id());
+            glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
+    };
+    object.use();
+    drawObjects(object, true);
+    stats_.drawCalls = f.objects.size();
+    glFrontFace(GL_CCW);
+    if (!f.lightCubes.empty()) {
+        const gl::ShaderProgram& cubes = lightCubeProgram();
+        cubes.use();
+        glBindVertexArray(lightVao_.id());
+        for (const LightCubeFrame& c : f.lightCubes) {
+            glUniformMatrix4fv(cubes.uniformLocation("model"), 1, GL_FALSE, &c.model[0][0]);
+            setCamera(cubes);
+            glUniform3fv(cubes.uniformLocation("color"), 1, &c.color[0]);
+            glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
+        }
+    }
+    if (scene.edges) {
+        const gl::ShaderProgram& edges = lightCubeProgram(true);
+        edges.use();
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+        glDepthFunc(GL_LEQUAL);
+        drawObjects(edges, false);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+    }
 }
 
 void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, bool depthTested) {

@@ -9,7 +9,9 @@
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
+#include "render/instance_data.h"
 #include "render/pipeline_key.h"
+#include "render/render_path.h"
 #include "render/shader_library.h"
 #include "render/uniform_blocks.h"
 #include "scene/overlay_lines.h"
@@ -38,6 +40,14 @@ struct RendererOptions {
     // Only this part of the viewport is cleared and drawn: one pixel for the pixel ledger, which
     // need not pay for the rest; the right of the divider for the lab's split view.
     std::optional<PixelRect> region;
+    RenderPath path = RenderPath::Instanced;
+};
+
+// What the last draw did, for the benchmarks and the tests of culling and batching.
+struct DrawStats {
+    std::size_t objects = 0;    // in the frame (the grid's copies counted)
+    std::size_t culled = 0;     // outside the view frustum, not drawn
+    std::size_t drawCalls = 0;  // the lit objects' draws (light cubes, edges and lines not counted)
 };
 
 // Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.
@@ -64,6 +74,7 @@ class SceneRenderer {
     void compileAll(const Scene& scene);
 
     RendererOptions& options() { return options_; }
+    const DrawStats& lastDrawStats() const { return stats_; }
 
     // GL names and programs, for tests that inspect the vertex layout and the blocks: the
     // chapter's cube's buffer and its two vertex arrays (the lit cube's and the light cube's).
@@ -73,7 +84,8 @@ class SceneRenderer {
     // Meshes uploaded and kept (the chapter's cube not counted).
     std::size_t uploadedMeshes() const { return meshes_.size(); }
     gl::ShaderProgram& objectProgram(const PipelineKey& key);
-    gl::ShaderProgram& lightCubeProgram();
+    // The light cubes' program (edges: the objects' edges in one colour), of the current path.
+    gl::ShaderProgram& lightCubeProgram(bool edges = false);
     gl::ShaderProgram& lineProgram();
 
   private:
@@ -83,7 +95,16 @@ class SceneRenderer {
         gl::BufferName ebo;
         gl::VertexArrayName vao;
         GLsizei indexCount = 0;
+        glm::vec3 centre{0.0f};  // a sphere around every vertex, for culling
+        float radius = 0.0f;
         bool used = true;
+    };
+    // Consecutive instances drawn with one call: one mesh, one winding.
+    struct InstanceRun {
+        const GpuMesh* mesh = nullptr;
+        bool mirrored = false;
+        std::size_t first = 0;  // into instances_
+        std::size_t count = 0;
     };
     static GpuMesh upload(const Mesh& mesh, const std::string& name);
     const GpuMesh& meshFor(const MeshSpec& spec);
@@ -98,15 +119,28 @@ class SceneRenderer {
     int drawsSinceSweep_ = 0;
     gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
-    gl::UniformBuffer<std140::ObjectBlock> objectBlock_;
     std::map<PipelineKey, gl::ShaderProgram> objectPrograms_;
-    std::optional<gl::ShaderProgram> lightCubeProgram_;
+    // By (naive, edges).
+    std::map<std::pair<bool, bool>, gl::ShaderProgram> lightCubePrograms_;
     std::optional<gl::ShaderProgram> lineProgram_;
     gl::BufferName lineVbo_;  // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;
     std::vector<float> lineVertices_;  // kept to avoid an allocation a frame
 
-    void drawEdges(const LightingFrame& f);
+    // Kept from frame to frame, so that a frame like the last one allocates nothing.
+    LightingFrame frame_;
+    std::vector<const GpuMesh*> slotMeshes_;  // by LightingFrame::meshes slot
+    std::vector<std::uint64_t> order_;        // the visible objects' sort keys
+    std::vector<InstanceData> instances_;  // the frame's objects in drawing order, light cubes last
+    std::vector<InstanceRun> runs_;
+    gl::BufferName instanceVbo_;
+    std::size_t instanceCapacity_ = 0;  // in instances, of instanceVbo_'s storage
+    DrawStats stats_;
+
+    void drawInstanced(const LightingFrame& f, const Scene& scene, gl::ShaderProgram& object);
+    void drawNaive(const LightingFrame& f, const Scene& scene, gl::ShaderProgram& object);
+    void uploadInstances();
+    void drawRun(const InstanceRun& run, GLuint vao);
     void drawLines(const std::vector<OverlayLine>& lines, bool depthTested);
 };
 

@@ -7,9 +7,6 @@ namespace {
 Mat3 toStd140(const glm::mat3& m) {
     return {{glm::vec4(m[0], 0.0f), glm::vec4(m[1], 0.0f), glm::vec4(m[2], 0.0f)}};
 }
-Material toStd140(const phonglab::Material& m) {
-    return {m.color, m.ambient, m.diffuse, m.specular, m.shininess, 0.0f};
-}
 }  // namespace
 
 FrameBlock frameBlock(const LightingFrame& f) {
@@ -31,16 +28,6 @@ FrameBlock frameBlock(const LightingFrame& f) {
         out.attenuation = l.attenuation;
     }
     return b;
-}
-
-ObjectBlock objectBlock(const ObjectFrame& o) {
-    return {o.model, toStd140(o.normalMatrix), toStd140(o.material), o.mirrored ? -1.0f : 1.0f, {}};
-}
-
-ObjectBlock lightCubeBlock(const LightCubeFrame& c) {
-    phonglab::Material m;
-    m.color = c.color;
-    return {c.model, toStd140(glm::mat3(1.0f)), toStd140(m), 1.0f, {}};
 }
 
 }  // namespace phonglab::std140

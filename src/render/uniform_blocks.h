@@ -19,18 +19,6 @@ struct Mat3 {
     glm::vec4 columns[3];
 };
 
-struct Material {
-    glm::vec3 color;
-    float ambient;
-    float diffuse;
-    float specular;
-    float shininess;
-    float pad0;
-};
-static_assert(offsetof(Material, color) == 0 && offsetof(Material, ambient) == 12);
-static_assert(offsetof(Material, diffuse) == 16 && offsetof(Material, specular) == 20);
-static_assert(offsetof(Material, shininess) == 24 && sizeof(Material) == 32);
-
 struct LightSource {
     std::int32_t kind;
     float cosInner;
@@ -68,24 +56,9 @@ static_assert(offsetof(FrameBlock, normalToWorld) == 128 && offsetof(FrameBlock,
 static_assert(offsetof(FrameBlock, lightCount) == 188 && offsetof(FrameBlock, lights) == 192);
 static_assert(offsetof(FrameBlock, ledgerPage) == 832 && sizeof(FrameBlock) == 848);
 
-struct ObjectBlock {
-    glm::mat4 model;
-    Mat3 normalMatrix;
-    Material material;
-    float faceSign;
-    float pad0[3];
-};
-static_assert(offsetof(ObjectBlock, model) == 0 && offsetof(ObjectBlock, normalMatrix) == 64);
-static_assert(offsetof(ObjectBlock, material) == 112 && offsetof(ObjectBlock, faceSign) == 144);
-static_assert(sizeof(ObjectBlock) == 160);
-
 // Binding points, one per block.
 inline constexpr unsigned kFrameBinding = 0;
-inline constexpr unsigned kObjectBinding = 1;
 
 FrameBlock frameBlock(const LightingFrame& f);
-ObjectBlock objectBlock(const ObjectFrame& o);
-// The light cube: its model matrix and its colour as the material's.
-ObjectBlock lightCubeBlock(const LightCubeFrame& c);
 
 }  // namespace phonglab::std140

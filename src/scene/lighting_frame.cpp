@@ -1,4 +1,4 @@
-// Computes a LightingFrame for world or view space.
+// Computes a LightingFrame for world or view space, the grid's copies included.
 #include "scene/lighting_frame.h"
 
 #include <cmath>
@@ -10,8 +10,44 @@
 
 namespace phonglab {
 
+namespace {
+
+// The slot of `mesh` in f.meshes[0, count), adding it if it is not there. A string is assigned
+// into a kept element, so a frame like the last one allocates nothing.
+std::uint32_t meshSlot(LightingFrame& f, std::size_t& count, const MeshSpec& mesh) {
+    for (std::size_t i = 0; i < count; ++i) {
+        if (f.meshes[i] == mesh) return static_cast<std::uint32_t>(i);
+    }
+    if (count < f.meshes.size()) {
+        f.meshes[count] = mesh;
+    } else {
+        f.meshes.push_back(mesh);
+    }
+    return static_cast<std::uint32_t>(count++);
+}
+
+}  // namespace
+
+std::size_t frameObjectCount(const Scene& scene) {
+    const glm::ivec3& g = scene.grid;
+    return scene.objects.size() - 1 +
+           static_cast<std::size_t>(g.x) * static_cast<std::size_t>(g.y) *
+               static_cast<std::size_t>(g.z);
+}
+
+glm::mat4 frameObjectModel(const Scene& scene, std::size_t i) {
+    const std::size_t copies = frameObjectCount(scene) - (scene.objects.size() - 1);
+    if (i >= copies) return modelMatrix(scene.objects.at(i - copies + 1));
+    return copies == 1 ? modelMatrix(scene.objects[0]) : gridCopy(scene, i).model;
+}
+
 LightingFrame lightingFrame(const Scene& scene) {
     LightingFrame f;
+    lightingFrameInto(scene, f);
+    return f;
+}
+
+void lightingFrameInto(const Scene& scene, LightingFrame& f) {
     f.view = viewMatrix(scene.camera);
     const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
     f.projection = projectionMatrix(scene.camera, aspect);
@@ -28,6 +64,8 @@ LightingFrame lightingFrame(const Scene& scene) {
     f.rules = {scene.shading.specular == SpecularModel::Blinn, scene.shading.specularGuard,
                mistake};
 
+    f.lights.clear();
+    f.lightCubes.clear();
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
         const glm::vec3 worldPos = effectiveLightPosition(scene, i);
@@ -44,21 +82,44 @@ LightingFrame lightingFrame(const Scene& scene) {
             f.lightCubes.push_back({i, lightCubeModelMatrix(worldPos), l.color});
         }
     }
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const Object& o = scene.objects[i];
-        ObjectFrame of;
-        of.index = i;
-        of.mesh = o.mesh;
-        of.material = scene.materials.at(static_cast<std::size_t>(o.material));
-        of.model = modelMatrix(o);
-        of.toLighting = surfaceInView ? f.view * of.model : of.model;
-        of.mirrored = glm::determinant(glm::mat3(of.model)) < 0.0f;
-        const bool useNormalMatrix =
-            scene.shading.normalMatrix && mistake != Mistake::NoNormalMatrix;
+
+    const bool useNormalMatrix = scene.shading.normalMatrix && mistake != Mistake::NoNormalMatrix;
+    auto add = [&](std::uint32_t index, std::uint32_t copy, std::uint32_t mesh,
+                   const Material& material, const glm::mat4& model) {
+        ObjectFrame& of = f.objects.emplace_back();
+        of.index = index;
+        of.copy = copy;
+        of.mesh = mesh;
+        of.material = material;
+        of.model = model;
+        of.toLighting = surfaceInView ? f.view * model : model;
+        of.mirrored = glm::determinant(glm::mat3(model)) < 0.0f;
         of.normalMatrix = useNormalMatrix ? normalMatrix(of.toLighting) : glm::mat3(of.toLighting);
-        f.objects.push_back(of);
+    };
+    f.objects.clear();
+    f.objects.reserve(frameObjectCount(scene));
+    std::size_t meshCount = 0;
+    const Object& first = scene.objects.at(0);
+    const std::uint32_t firstMesh = meshSlot(f, meshCount, first.mesh);
+    const std::size_t copies = frameObjectCount(scene) - (scene.objects.size() - 1);
+    if (copies == 1) {
+        add(0, 0, firstMesh, scene.materials.at(static_cast<std::size_t>(first.material)),
+            modelMatrix(first));
+    } else {
+        for (std::size_t k = 0; k < copies; ++k) {
+            const GridCopy c = gridCopy(scene, k);
+            add(0, static_cast<std::uint32_t>(k), firstMesh, c.material, c.model);
+        }
     }
-    return f;
+    for (std::size_t i = 1; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        const std::uint32_t mesh = o.mesh == scene.objects[i - 1].mesh
+                                       ? f.objects.back().mesh
+                                       : meshSlot(f, meshCount, o.mesh);
+        add(static_cast<std::uint32_t>(i), 0, mesh,
+            scene.materials.at(static_cast<std::size_t>(o.material)), modelMatrix(o));
+    }
+    f.meshes.resize(meshCount);
 }
 
 }  // namespace phonglab

@@ -1,6 +1,7 @@
 // The matrices and lights a frame of a Scene is lit with, in the scene's lighting space.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -11,11 +12,12 @@
 
 namespace phonglab {
 
-// One object, ready to draw or to ray cast.
+// One object (or one copy of the grid), ready to draw or to ray cast.
 struct ObjectFrame {
-    std::size_t index = 0;  // into Scene::objects
-    MeshSpec mesh;
-    Material material;
+    std::uint32_t index = 0;  // into Scene::objects: object 0 for every copy of the grid
+    std::uint32_t copy = 0;   // which copy of the grid (0 when there is none)
+    std::uint32_t mesh = 0;   // into LightingFrame::meshes
+    Material material;        // the scene's, tinted for a copy of the grid
     glm::mat4 model{1.0f};
     // Object space to lighting space: model (world space) or view * model (view space).
     glm::mat4 toLighting{1.0f};
@@ -44,9 +46,18 @@ struct LightingFrame {
     ShadingRules rules;
     std::vector<LightSource> lights;  // in lighting space
     std::vector<ObjectFrame> objects;
+    std::vector<MeshSpec> meshes;            // each mesh the objects use, once
     std::vector<LightCubeFrame> lightCubes;  // empty when the scene hides them
 };
 
 LightingFrame lightingFrame(const Scene& scene);
+// The same into `f`, reusing its storage: a renderer that keeps one frame allocates nothing once
+// its lists have grown to the scene's size.
+void lightingFrameInto(const Scene& scene, LightingFrame& f);
+
+// How many objects the scene's frame has: the grid's copies and objects 1 onwards.
+std::size_t frameObjectCount(const Scene& scene);
+// The model matrix of the frame's object i (i < frameObjectCount), without building a frame.
+glm::mat4 frameObjectModel(const Scene& scene, std::size_t i);
 
 }  // namespace phonglab

@@ -162,6 +162,19 @@ bool storeMesh(const ValueRef& v, std::string_view text) {
     return true;
 }
 
+// Three whole numbers >= lo whose product is at most hi.
+bool storeCounts(const ParamSpec& p, const ValueRef& v, double x, double y, double z) {
+    double product = 1.0;
+    for (const double d : {x, y, z}) {
+        if (!std::isfinite(d) || d != std::trunc(d) || d < p.lo || d > p.hi) return false;
+        product *= d;
+    }
+    if (product > p.hi) return false;
+    *std::get<glm::ivec3*>(v) =
+        glm::ivec3(static_cast<int>(x), static_cast<int>(y), static_cast<int>(z));
+    return true;
+}
+
 std::string choiceList(const ParamSpec& p) {
     std::string s;
     for (std::size_t i = 0; i < p.choices.size(); ++i) {
@@ -209,6 +222,9 @@ std::string acceptedText(const ParamSpec& p) {
             return "a whole number >= 0";
         case ValueType::Mesh:
             return std::string(kMeshAccepted);
+        case ValueType::Counts:
+            return "NX,NY,NZ: whole numbers >= " + shortestDouble(p.lo) +
+                   " whose product is at most " + shortestDouble(p.hi);
     }
     return {};
 }
@@ -237,6 +253,9 @@ std::string acceptedJson(const ParamSpec& p) {
             return "a whole number >= 0";
         case ValueType::Mesh:
             return "a string: " + std::string(kMeshAccepted);
+        case ValueType::Counts:
+            return "3 whole numbers >= " + shortestDouble(p.lo) + " whose product is at most " +
+                   shortestDouble(p.hi);
     }
     return {};
 }
@@ -288,6 +307,10 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
         }
         case ValueType::Mesh:
             return storeMesh(v, text);
+        case ValueType::Counts: {
+            const auto n = parseFiniteList(text, 3);
+            return n && storeCounts(p, v, (*n)[0], (*n)[1], (*n)[2]);
+        }
     }
     return false;
 }
@@ -347,6 +370,13 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             return true;
         case ValueType::Mesh:
             return j.is_string() && storeMesh(v, j.get<std::string>());
+        case ValueType::Counts: {
+            if (!j.is_array() || j.size() != 3) return false;
+            for (const auto& e : j) {
+                if (!e.is_number_integer()) return false;
+            }
+            return storeCounts(p, v, j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+        }
     }
     return false;
 }
@@ -371,6 +401,10 @@ std::string toText(const ParamSpec& p, const ValueRef& v) {
             },
             [](int* i) { return std::to_string(*i); },
             [](MeshSpec* m) { return meshText(*m); },
+            [](glm::ivec3* n) {
+                return std::to_string(n->x) + "," + std::to_string(n->y) + "," +
+                       std::to_string(n->z);
+            },
         },
         v);
 }
@@ -399,6 +433,9 @@ nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
             [](std::optional<double>* t) { return t->has_value() ? J(**t) : J(nullptr); },
             [](int* i) { return J(*i); },
             [](MeshSpec* m) { return J(meshText(*m)); },
+            [](glm::ivec3* n) {
+                return J::array({n->x, n->y, n->z});
+            },
         },
         v);
 }
@@ -423,6 +460,7 @@ bool sameValue(const ValueRef& a, const ValueRef& b) {
             [&](std::optional<double>* x) { return *x == *std::get<std::optional<double>*>(b); },
             [&](int* x) { return *x == *std::get<int*>(b); },
             [&](MeshSpec* x) { return meshText(*x) == meshText(*std::get<MeshSpec*>(b)); },
+            [&](glm::ivec3* x) { return *x == *std::get<glm::ivec3*>(b); },
         },
         a);
 }
@@ -483,6 +521,11 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
             return {"cubes",       "",        "cube:0",    "cube:1025", "sphere:2",
                     "sphere:2049", "torus:8", "torus:8,2", "plane:0",   "plane:x",
                     "cube:-1",     ".obj",    "sphere:16x"};
+        case ValueType::Counts: {
+            const std::string hi = shortestDouble(p.hi);
+            return {"0,1,1",     "1,-1,1",       "1.5,1,1", "2,2",    "1,1,1,1",
+                    hi + ",2,1", "1,1," + above, "x,1,1",   "1,nan,1"};
+        }
     }
     return {};
 }

@@ -69,6 +69,10 @@ struct Scene {
     std::vector<Light> lights = std::vector<Light>(1);
     std::vector<Material> materials = std::vector<Material>(1);
     std::vector<Object> objects = std::vector<Object>(1);
+    // Object 0 as a grid of grid.x * grid.y * grid.z copies, `spacing` apart and centred on its
+    // translation, each with its own rotation and tint (gridCopy): many objects from one line.
+    glm::ivec3 grid{1, 1, 1};
+    float spacing = 2.0f;
     Shading shading;
     friend bool operator==(const Scene&, const Scene&) = default;
 };
@@ -81,6 +85,15 @@ glm::mat4 modelMatrix(const Object& o);
 glm::mat4 lightCubeModelMatrix(const glm::vec3& lightPosition);
 glm::mat4 viewMatrix(const Camera& c);
 glm::mat4 projectionMatrix(const Camera& c, float aspect);
+// Copy k of the grid of object 0 (k in [0, grid.x * grid.y * grid.z), x varying fastest):
+// translate(object 0's + its place) * its own turn * object 0's rotate * scale, and material
+// (object 0's + k) modulo the materials' count with its colour tinted. The turn and the tint come
+// from a hash of k, so an image of the grid is the same on every run and machine.
+struct GridCopy {
+    glm::mat4 model{1.0f};
+    Material material;
+};
+GridCopy gridCopy(const Scene& s, std::size_t k);
 // Light i's world position after exercise 1's animation, if the scene has a time.
 glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light);
 // Whether light kind k is drawn as a light cube and has a position.

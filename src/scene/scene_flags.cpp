@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/lighting_frame.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
 
@@ -88,7 +89,7 @@ std::string helpFor(const Param<Owner>& p, const std::string& prefix) {
         p.spec.type == ValueType::Color || p.spec.type == ValueType::OptionalNumber) {
         h += "; " + acceptedText(p.spec);
     } else if (p.spec.type == ValueType::Choice || p.spec.type == ValueType::Size ||
-               p.spec.type == ValueType::Mesh) {
+               p.spec.type == ValueType::Mesh || p.spec.type == ValueType::Counts) {
         h += "; " + acceptedText(p.spec);
     }
     return h + " (default " + defaultText(p) + ")";
@@ -272,6 +273,12 @@ void validateScene(const Scene& s, const std::string& where) {
         fail("/objects", "",
              "1 to " + std::to_string(kMaxObjects) + " objects, got " +
                  std::to_string(s.objects.size()));
+    }
+    if (frameObjectCount(s) > kMaxObjects) {
+        fail("/grid", "--grid: ",
+             "the grid's " + std::to_string(frameObjectCount(s) - (s.objects.size() - 1)) +
+                 " copies and the other " + std::to_string(s.objects.size() - 1) +
+                 " objects make more than " + std::to_string(kMaxObjects));
     }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const int m = s.objects[i].material;

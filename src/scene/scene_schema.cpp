@@ -62,6 +62,9 @@ ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, doub
         case ValueType::Mesh:
             s.shape = "MESH";
             break;
+        case ValueType::Counts:
+            s.shape = "NX,NY,NZ";
+            break;
         default:
             s.shape = "F";
     }
@@ -131,6 +134,14 @@ std::span<const Param<Scene>> sceneParams() {
               "seen on the diagonal",
               Widget::Checkbox),
          [](Scene& s) -> ValueRef { return &s.edges; }},
+        {spec("grid", "--grid", ValueType::Counts, 1, static_cast<double>(kMaxObjects),
+              "object 0 as a grid of NX*NY*NZ copies centred on its translation, each turned and "
+              "tinted its own way (the same every run)"),
+         [](Scene& s) -> ValueRef { return &s.grid; }},
+        {openLow(spec("spacing", "--spacing", ValueType::Number, 0, kMaxCoordinate,
+                      "the distance between neighbouring copies of the grid", Widget::None, 0.5f,
+                      8.0f)),
+         [](Scene& s) -> ValueRef { return &s.spacing; }},
         {spec("position", "--camera", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
               "camera position", Widget::Drag),
          [](Scene& s) -> ValueRef { return &s.camera.position; }, "camera"},

@@ -10,6 +10,7 @@
 
 #include "gl/gl_fixture.h"
 #include "image/png_io.h"
+#include "render/instance_data.h"
 #include "render/offscreen_target.h"
 #include "render/render_image.h"
 #include "scene/scene_flags.h"
@@ -430,7 +431,6 @@ TEST_F(SceneDataChecks, TheDriverLaysTheBlocksOutAsTheCppStructs) {
     SceneRenderer renderer;
     gl::ShaderProgram& p = renderer.objectProgram(PipelineKey{});
     using std140::FrameBlock;
-    using std140::ObjectBlock;
     EXPECT_EQ(p.memberOffset("FrameBlock.projection"), offsetof(FrameBlock, projection));
     EXPECT_EQ(p.memberOffset("FrameBlock.viewPos"), offsetof(FrameBlock, viewPos));
     EXPECT_EQ(p.memberOffset("FrameBlock.lightCount"), offsetof(FrameBlock, lightCount));
@@ -439,9 +439,56 @@ TEST_F(SceneDataChecks, TheDriverLaysTheBlocksOutAsTheCppStructs) {
               offsetof(FrameBlock, lights) + sizeof(std140::LightSource));
     EXPECT_EQ(p.memberOffset("FrameBlock.lights[0].attenuation"),
               offsetof(FrameBlock, lights) + offsetof(std140::LightSource, attenuation));
-    EXPECT_EQ(p.memberOffset("ObjectBlock.normalMatrix"), offsetof(ObjectBlock, normalMatrix));
-    EXPECT_EQ(p.memberOffset("ObjectBlock.material.shininess"),
-              offsetof(ObjectBlock, material) + offsetof(std140::Material, shininess));
+}
+
+// The per-instance attributes are where src/render/instance_data.h points them: each name of
+// shaders/instance.glsl at its location, with the type its component count implies.
+TEST_F(SceneDataChecks, TheInstanceAttributesAreWhereTheCppTableSays) {
+    SceneRenderer renderer;
+    for (gl::ShaderProgram* p :
+         {&renderer.objectProgram(PipelineKey{}), &renderer.lightCubeProgram()}) {
+        const GLuint id = p->id();
+        EXPECT_EQ(glGetAttribLocation(id, "instanceColorAmbient"), 9);
+        if (p == &renderer.lightCubeProgram()) continue;  // reads only the model and the colour
+        EXPECT_EQ(glGetAttribLocation(id, "instanceModel"), 2);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceNormalMatrix"), 6);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceTerms"), 10);
+    }
+    EXPECT_EQ(glGetAttribLocation(renderer.lightCubeProgram().id(), "instanceModel"), 2);
+    // The table's columns: a mat4 is four vec4 locations, a mat3 three vec3 ones.
+    EXPECT_EQ(kInstanceAttributes[0].location, 2u);
+    EXPECT_EQ(kInstanceAttributes[4].location, 6u);
+    EXPECT_EQ(kInstanceAttributes[4].components, 3);
+    EXPECT_EQ(kInstanceAttributes[8].location, 10u);
+    for (std::size_t i = 1; i < kInstanceAttributes.size(); ++i) {
+        const InstanceAttribute& a = kInstanceAttributes[i - 1];
+        EXPECT_EQ(kInstanceAttributes[i].location, a.location + 1);
+        EXPECT_EQ(kInstanceAttributes[i].offset, a.offset + a.components * sizeof(float));
+    }
+    EXPECT_EQ(kInstanceAttributes.back().offset + 4 * sizeof(float), sizeof(InstanceData));
+}
+
+// Every uniform the naive path sets by name is active in the default variant, so a misspelt
+// name in the C++ list would fail here instead of doing nothing.
+TEST_F(SceneDataChecks, EveryUniformTheNaivePathSetsByNameExists) {
+    RendererOptions o;
+    o.path = RenderPath::Naive;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), o);
+    PipelineKey key;
+    key.naive = true;
+    const GLuint object = renderer.objectProgram(key).id();
+    for (const char* name :
+         {"model", "view", "projection", "material.color", "material.ambient", "material.diffuse",
+          "material.specular", "material.shininess", "useNormalMatrix"}) {
+        EXPECT_GE(glGetUniformLocation(object, name), 0) << name;
+    }
+    // faceSign is read by the flat-normals geometry stage only.
+    key.normals = NormalSource::Face;
+    EXPECT_GE(glGetUniformLocation(renderer.objectProgram(key).id(), "faceSign"), 0);
+    const GLuint cube = renderer.lightCubeProgram().id();
+    for (const char* name : {"model", "view", "projection", "color"}) {
+        EXPECT_GE(glGetUniformLocation(cube, name), 0) << name;
+    }
 }
 
 TEST_F(SceneDataChecks, ABlockTheProgramLacksIsAnError) {
