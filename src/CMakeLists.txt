@@ -28,6 +28,7 @@ add_library(phonglab_core STATIC
   geometry/mesh_spec.cpp
   geometry/triangle_soup.cpp
   geometry/shapes.cpp
+  geometry/occlusion_buffer.cpp
   image/image.cpp
   image/atomic_file.cpp
   image/png_io.cpp

@@ -29,6 +29,7 @@ phonglab_test(unit_tests unit
   unit/scene_file_test.cpp
   unit/normal_matrix_test.cpp
   unit/cube_test.cpp
+  unit/occlusion_buffer_test.cpp
   unit/scene_flags_test.cpp
   unit/value_parsing_test.cpp
   unit/scene_test.cpp

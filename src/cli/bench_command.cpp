@@ -88,7 +88,11 @@ int runBench(const BenchArgs& args) {
                             {"frames", args.frames},
                             {"shading", describe(scene.shading)},
                             {"lights", scene.lights.size()},
-                            {"objects", scene.objects.size()},
+                            {"objects", renderer.lastDrawStats().objects},
+                            {"render_path", kRenderPathNames[static_cast<std::size_t>(args.path)]},
+                            {"culled", renderer.lastDrawStats().culled},
+                            {"occluded", renderer.lastDrawStats().occluded},
+                            {"draw_calls", renderer.lastDrawStats().drawCalls},
                             {"render_ms_median", render.medianMs},
                             {"render_ms_p95", render.p95Ms},
                             {"render_fps", render.fps()},
@@ -105,9 +109,13 @@ int runBench(const BenchArgs& args) {
     }
     std::printf("renderer: %s (%s, OpenGL %s)\n", rendererName.c_str(),
                 context.platformName().c_str(), gl::versionString().c_str());
+    const DrawStats& drawn = renderer.lastDrawStats();
     std::printf("scene: %dx%d, %s, %zu light(s), %zu object(s); %d frames after %d warm-up\n",
                 scene.width, scene.height, describe(scene.shading).c_str(), scene.lights.size(),
-                scene.objects.size(), args.frames, kWarmupFrames);
+                drawn.objects, args.frames, kWarmupFrames);
+    std::printf("path: %s; %zu outside the view, %zu hidden (not drawn); %zu draw call(s)\n",
+                std::string(kRenderPathNames[static_cast<std::size_t>(args.path)]).c_str(),
+                drawn.culled, drawn.occluded, drawn.drawCalls);
     printLine("render", render);
     printLine("render+readback", readback);
     if (args.floor) {

@@ -1,4 +1,6 @@
 // phonglab's entry point: parse the command line, run one subcommand, map failures to exit codes.
+#include <malloc.h>
+
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +19,11 @@
 int main(int argc, char** argv) {
     using namespace phonglab;
     removeTemporaryFileOnSignals();  // Ctrl+C during a render leaves no hidden half-file
+    // llvmpipe allocates and frees tens of megabytes of binned triangles every frame. glibc
+    // gives the freed top of the heap back to the system (past 128 KiB by default), so every
+    // frame faulted the same pages in again: a third of a 10,000-cube frame was the kernel's
+    // page faults (perf, docs/PERFORMANCE.md). Keeping up to 1 GiB of freed heap ends that.
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     CLI::App app{"phonglab: the Phong lighting model, live in a lab or rendered headless to PNG",
                  "phonglab"};
     app.set_version_flag("--version", std::string("phonglab ") + PHONGLAB_VERSION);

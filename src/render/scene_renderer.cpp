@@ -36,8 +36,11 @@ constexpr const char* kNaiveCubeUniforms[] = {"model", "view", "projection", "co
 }  // namespace
 
 SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string& name) {
-    GpuMesh g{gl::makeBuffer(), gl::makeBuffer(), gl::makeVertexArray(),
-              static_cast<GLsizei>(mesh.indices.size())};
+    GpuMesh g;
+    g.vbo = gl::makeBuffer();
+    g.ebo = gl::makeBuffer();
+    g.vao = gl::makeVertexArray();
+    g.indexCount = static_cast<GLsizei>(mesh.indices.size());
     glBindVertexArray(g.vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
@@ -53,10 +56,14 @@ SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string
     glEnableVertexAttribArray(1);
     glBindVertexArray(0);
     const Bounds b = boundsOf(mesh.vertices);
+    g.bounds = b;
     g.centre = (b.min + b.max) * 0.5f;
     for (const Vertex& v : mesh.vertices) {
         g.radius = std::max(g.radius, glm::length(v.position - g.centre));
     }
+    // Up to 64 points: the cube (8) and small convex shapes occlude; a bigger mesh's outline
+    // would cost more on the CPU than the draws it saves.
+    g.occluder = convexOccluderPoints(mesh, 64);
     const std::string what =
         "uploading the mesh " + name + " (" + std::to_string(mesh.triangleCount()) + " triangles)";
     gl::checkGlError(what.c_str());
@@ -225,7 +232,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     gl::ShaderProgram& object = objectProgram(key);
     slotMeshes_.clear();
     for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec));
-    stats_ = {f.objects.size(), 0, 0};
+    stats_ = {f.objects.size(), 0, 0, 0};
     if (options_.path == RenderPath::Naive) {
         drawNaive(f, scene, object);
     } else {
@@ -243,29 +250,69 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
 
 void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
                                   gl::ShaderProgram& object) {
-    // Culling and ordering: the visible objects' keys, sorted, say the drawing order. Bits
-    // 44-63: the group (mesh slot and winding), so a group's instances are consecutive; 32-43:
-    // the depth, so that within a group nearer objects come first and the depth test rejects
-    // the fragments they hide before they are shaded; 0-31: the object.
+    // Culling: outside the frustum, then, nearest first, behind the objects already kept (the
+    // occlusion buffer: llvmpipe's cost is per triangle and per fragment, and in a dense grid
+    // most objects are hidden). Keys: bits 32-43 the depth, 0-31 the object.
     const Frustum frustum(f.projection * f.view);
     const float far = scene.camera.farPlane;
-    order_.clear();
-    for (std::size_t i = 0; i < f.objects.size(); ++i) {
-        const ObjectFrame& o = f.objects[i];
-        const GpuMesh& mesh = *slotMeshes_[o.mesh];
-        const glm::vec3 centre(o.model * glm::vec4(mesh.centre, 1.0f));
+    auto sphereOf = [&](const ObjectFrame& o, const GpuMesh& mesh) {
         const glm::mat3 m(o.model);
         const float scale =
             std::sqrt(std::max({glm::dot(m[0], m[0]), glm::dot(m[1], m[1]), glm::dot(m[2], m[2])}));
-        if (!frustum.maySee(centre, mesh.radius * scale)) {
+        return std::pair(glm::vec3(o.model * glm::vec4(mesh.centre, 1.0f)), mesh.radius * scale);
+    };
+    nearFirst_.clear();
+    for (std::size_t i = 0; i < f.objects.size(); ++i) {
+        const ObjectFrame& o = f.objects[i];
+        const auto [centre, radius] = sphereOf(o, *slotMeshes_[o.mesh]);
+        if (!frustum.maySee(centre, radius)) {
             ++stats_.culled;
             continue;
         }
         const float depth = -(f.view * glm::vec4(centre, 1.0f)).z;
         const auto bucket =
             static_cast<std::uint64_t>(std::clamp(depth / far, 0.0f, 1.0f) * 4095.0f);
+        nearFirst_.push_back(bucket << 32 | i);
+    }
+    std::sort(nearFirst_.begin(), nearFirst_.end());
+
+    // The drawing order: bits 44-63 the group (mesh slot and winding), so that a group's
+    // instances are consecutive; within a group nearer objects first, so that the depth test
+    // rejects the fragments they hide before those are shaded.
+    const bool occlusionCulling = options_.occlusionCulling && !options_.wireframe;
+    if (occlusionCulling) occlusion_.reset(scene.width, scene.height, 4, f.projection);
+    // An object smaller than a cell on screen covers no cell whole: not worth rasterizing.
+    const float cellsPerUnit = f.projection[1][1] * 0.5f * static_cast<float>(occlusion_.height());
+    order_.clear();
+    for (const std::uint64_t k : nearFirst_) {
+        const std::size_t i = k & 0xffffffffu;
+        const ObjectFrame& o = f.objects[i];
+        const GpuMesh& mesh = *slotMeshes_[o.mesh];
+        if (occlusionCulling) {
+            const auto [centre, radius] = sphereOf(o, mesh);
+            const glm::vec3 viewCentre(f.view * glm::vec4(centre, 1.0f));
+            const glm::mat4 toView = f.view * o.model;
+            std::array<glm::vec3, 8> box;
+            for (std::size_t c = 0; c < 8; ++c) {
+                const glm::vec3 local(c & 1 ? mesh.bounds.max.x : mesh.bounds.min.x,
+                                      c & 2 ? mesh.bounds.max.y : mesh.bounds.min.y,
+                                      c & 4 ? mesh.bounds.max.z : mesh.bounds.min.z);
+                box[c] = glm::vec3(toView * glm::vec4(local, 1.0f));
+            }
+            if (!occlusion_.maySeeBox(box)) {
+                ++stats_.occluded;
+                continue;
+            }
+            if (!mesh.occluder.empty() && radius * cellsPerUnit > -viewCentre.z) {
+                occluderCorners_.clear();
+                for (const glm::vec3& p : mesh.occluder) {
+                    occluderCorners_.emplace_back(toView * glm::vec4(p, 1.0f));
+                }
+                occlusion_.addConvex(occluderCorners_);
+            }
+        }
         const std::uint64_t group = std::uint64_t{o.mesh} * 2 + (o.mirrored ? 1 : 0);
-        order_.push_back(group << 44 | bucket << 32 | i);
+        order_.push_back(group << 44 | (k & ~std::uint64_t{0xffffffffu}) | i);
     }
     std::sort(order_.begin(), order_.end());
 

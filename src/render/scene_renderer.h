@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "geometry/mesh.h"
+#include "geometry/occlusion_buffer.h"
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
@@ -41,12 +42,16 @@ struct RendererOptions {
     // need not pay for the rest; the right of the divider for the lab's split view.
     std::optional<PixelRect> region;
     RenderPath path = RenderPath::Instanced;
+    // The instanced path leaves out objects hidden behind nearer ones (tests turn it off to
+    // show that the image does not change). Not in wireframe, where hidden edges show.
+    bool occlusionCulling = true;
 };
 
 // What the last draw did, for the benchmarks and the tests of culling and batching.
 struct DrawStats {
     std::size_t objects = 0;    // in the frame (the grid's copies counted)
     std::size_t culled = 0;     // outside the view frustum, not drawn
+    std::size_t occluded = 0;   // hidden behind nearer objects (the occlusion buffer), not drawn
     std::size_t drawCalls = 0;  // the lit objects' draws (light cubes, edges and lines not counted)
 };
 
@@ -95,8 +100,12 @@ class SceneRenderer {
         gl::BufferName ebo;
         gl::VertexArrayName vao;
         GLsizei indexCount = 0;
+        Bounds bounds;           // in the mesh's own coordinates, for occlusion
         glm::vec3 centre{0.0f};  // a sphere around every vertex, for culling
         float radius = 0.0f;
+        // Its points as an occluder (geometry/occlusion_buffer.h), when it is closed, convex
+        // and small enough to outline on the CPU for each of its objects; else empty.
+        std::vector<glm::vec3> occluder;
         bool used = true;
     };
     // Consecutive instances drawn with one call: one mesh, one winding.
@@ -131,6 +140,9 @@ class SceneRenderer {
     LightingFrame frame_;
     std::vector<const GpuMesh*> slotMeshes_;  // by LightingFrame::meshes slot
     std::vector<std::uint64_t> order_;        // the visible objects' sort keys
+    std::vector<std::uint64_t> nearFirst_;    // in the frustum, by depth alone
+    std::vector<glm::vec3> occluderCorners_;  // one object's points in view space
+    OcclusionBuffer occlusion_;
     std::vector<InstanceData> instances_;  // the frame's objects in drawing order, light cubes last
     std::vector<InstanceRun> runs_;
     gl::BufferName instanceVbo_;
