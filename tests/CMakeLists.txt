@@ -47,8 +47,13 @@ phonglab_test(gl_tests gl
   gl/scene_data_test.cpp
   gl/views_and_mistakes_test.cpp
   gl/overlays_test.cpp
-  gl/mesh_match_test.cpp)
+  gl/mesh_match_test.cpp
+  gl/many_objects_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
+
+# Its own program: it replaces operator new to count the allocations of a frame.
+phonglab_test(frame_allocation_tests gl gl/frame_allocation_test.cpp)
+target_link_libraries(frame_allocation_tests PRIVATE phonglab_gl)
 
 phonglab_test(cli_tests cli
   cli/render_cli_test.cpp
