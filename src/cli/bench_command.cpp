@@ -1,4 +1,6 @@
 // `phonglab bench`: frame times of the headless renderer, and of the clear-only floor.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -39,6 +41,13 @@ FrameStats timeFrames(int frames, Frame frame) {
         ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
     }
     return summarize(std::move(ms));
+}
+
+// The process's peak resident memory so far (getrusage: kilobytes on Linux).
+double peakResidentMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
 void printLine(const char* label, const FrameStats& s) {
@@ -98,7 +107,8 @@ int runBench(const BenchArgs& args) {
                             {"render_fps", render.fps()},
                             {"readback_ms_median", readback.medianMs},
                             {"readback_ms_p95", readback.p95Ms},
-                            {"readback_fps", readback.fps()}};
+                            {"readback_fps", readback.fps()},
+                            {"peak_rss_mib", peakResidentMiB()}};
         if (args.floor) {
             j["floor_ms_median"] = floor.medianMs;
             j["floor_ms_p95"] = floor.p95Ms;
@@ -118,6 +128,7 @@ int runBench(const BenchArgs& args) {
                 drawn.culled, drawn.occluded, drawn.drawCalls);
     printLine("render", render);
     printLine("render+readback", readback);
+    std::printf("peak resident memory %.0f MiB\n", peakResidentMiB());
     if (args.floor) {
         printLine("clear+readback", floor);
         std::printf("render+readback is %.2fx the clear-only floor\n",

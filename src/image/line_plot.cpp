@@ -17,7 +17,9 @@ constexpr Rgba8 kGrid{225, 225, 225, 255};
 
 std::string number(double v) {
     char buf[32];
-    if (v >= 10000) {
+    if (v >= 1e6) {
+        std::snprintf(buf, sizeof buf, "%gM", v / 1e6);
+    } else if (v >= 10000) {
         std::snprintf(buf, sizeof buf, "%.0fk", v / 1000);
     } else {
         std::snprintf(buf, sizeof buf, "%g", v);
@@ -41,13 +43,16 @@ Image plotImage(const LinePlot& plot) {
     const int left = 70, right = 20, top = 40, bottom = 55;
     const int w = plot.width - left - right, h = plot.height - top - bottom;
 
-    double xMin = 1e300, xMax = 0.0, yMax = 0.0;
+    double xMin = 1e300, xMax = 0.0, yMin = 1e300, yMax = 0.0;
     for (const PlotSeries& s : plot.series) {
         for (double x : s.x) {
             xMin = std::min(xMin, x);
             xMax = std::max(xMax, x);
         }
-        for (double y : s.y) yMax = std::max(yMax, y);
+        for (double y : s.y) {
+            yMax = std::max(yMax, y);
+            if (y > 0.0) yMin = std::min(yMin, y);
+        }
     }
     if (!(xMin > 0.0) || xMin >= xMax) {
         xMin = 1.0;
@@ -59,7 +64,15 @@ Image plotImage(const LinePlot& plot) {
     auto px = [&](double x) {
         return static_cast<float>(left + w * (std::log10(x) - lx0) / std::max(1e-9, lx1 - lx0));
     };
-    auto py = [&](double y) { return static_cast<float>(top + h - h * y / yTop); };
+    const double ly0 = std::floor(std::log10(std::min(yMin, std::max(yMax, 1e-9))));
+    const double ly1 = std::max(ly0 + 1.0, std::ceil(std::log10(std::max(yMax, 1e-9))));
+    auto py = [&](double y) {
+        if (plot.logY) {
+            const double l = std::log10(std::max(y, 1e-300));
+            return static_cast<float>(top + h - h * (l - ly0) / (ly1 - ly0));
+        }
+        return static_cast<float>(top + h - h * y / yTop);
+    };
 
     // Grid and ticks: every power of ten (and 2 and 5 between) on x, every step on y.
     for (double d = lx0; d <= lx1 + 1e-9; d += 1.0) {
@@ -72,11 +85,21 @@ Image plotImage(const LinePlot& plot) {
             drawText(img, static_cast<int>(X) - textWidth(t) / 2, top + h + 8, t, kInk);
         }
     }
-    for (double y = 0.0; y <= yTop + 1e-9; y += step) {
+    auto yTick = [&](double y) {
         const float Y = py(y);
         drawLine(img, static_cast<float>(left), Y, static_cast<float>(left + w), Y, kGrid);
         const std::string t = number(y);
         drawText(img, left - 8 - textWidth(t), static_cast<int>(Y) - 5, t, kInk);
+    };
+    if (plot.logY) {
+        for (double d = ly0; d <= ly1 + 1e-9; d += 1.0) {
+            for (double m : {1.0, 2.0, 5.0}) {
+                if (d + std::log10(m) > ly1 + 1e-9) break;
+                yTick(m * std::pow(10.0, d));
+            }
+        }
+    } else {
+        for (double y = 0.0; y <= yTop + 1e-9; y += step) yTick(y);
     }
     drawLine(img, static_cast<float>(left), static_cast<float>(top + h),
              static_cast<float>(left + w), static_cast<float>(top + h), kInk);

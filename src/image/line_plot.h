@@ -23,9 +23,11 @@ struct LinePlot {
     std::vector<PlotSeries> series;
     int width = 800;
     int height = 500;
+    bool logY = false;  // a logarithmic y axis too (y > 0): a straight line of slope 1 is linear
 };
 
-// The plot; the y axis runs from 0 to a round number above the largest y.
+// The plot; the y axis runs from 0 to a round number above the largest y, or over whole
+// decades when logarithmic.
 Image plotImage(const LinePlot& plot);
 
 }  // namespace phonglab

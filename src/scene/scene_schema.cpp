@@ -151,6 +151,10 @@ std::span<const Param<Scene>> sceneParams() {
         {spec("fov", "--fov", ValueType::Number, 0.01, 179.99, "vertical field of view, degrees",
               Widget::Slider, 1.0f, 90.0f),
          [](Scene& s) -> ValueRef { return &s.camera.fovDegrees; }, "camera"},
+        {spec("far", "--far", ValueType::Number, 1, 1e6,
+              "the far plane's distance: nothing farther from the camera is drawn (a big grid "
+              "needs more than the default)"),
+         [](Scene& s) -> ValueRef { return &s.camera.farPlane; }, "camera"},
         {choice("evaluate", "--evaluate", kEvaluateNames,
                 "where the lighting is computed: per fragment, or per vertex and interpolated "
                 "(Gouraud)"),
