@@ -58,5 +58,9 @@ convert "$WORK"/n-{file,flat,smooth,crease}.png +append "$OUT/normals.png"
 $P tessellation --shape sphere --from 3 --to 128 -o "$OUT/gouraud-curve.png" \
   --size 400x300 --camera 1.5,0.9,1.6 --target 0,0,0 --light-pos 0.3,0.7,1.1 >/dev/null
 
-echo "wrote $OUT/normals.png $OUT/gouraud-curve.png"
+# A thousand copies of the cube: --grid.
+$P render -o "$OUT/grid.png" --size 800x450 --grid 10,10,10 --camera 16,11,28 --target 0,-1,0 \
+  --light-pos 12,20,25 >/dev/null
+
+echo "wrote $OUT/normals.png $OUT/gouraud-curve.png $OUT/grid.png"
 echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png $OUT/views.png $OUT/mistake-*.png"
