@@ -74,17 +74,28 @@ for n in 32 100 317 1000 2000; do
     --target 0,0,0
 done
 
-echo "inside the grid" >&2
-for g in 25,20,20 50,50,40; do
-  IFS=, read -r nx ny nz <<< "$g"
-  for path in instanced naive; do
-    bench inside "$path" $(( nx * ny * nz )) --size 1920x1080 --render-path "$path" \
-      --grid "$g" --camera 1,0.3,8 --target 0.5,-0.5,-20 --far 200
-  done
+echo "views" >&2
+inside="--camera 1,0.3,8 --target 0.5,-0.5,-20 --far 200"
+# shellcheck disable=SC2046,SC2086
+for path in instanced naive; do
+  bench views "$path" "10k cubes: whole grid in view (spacing 2)" --size 1920x1080 \
+    --render-path "$path" $(grid_view 25 20 20)
+done
+for path in instanced naive; do
+  bench views "$path" "10k cubes: whole grid in view (spacing 1.25)" --size 1920x1080 \
+    --render-path "$path" --grid 25,20,20 --spacing 1.25 --camera 19,16,46 --target 0,0,0
+done
+for path in instanced naive; do
+  bench views "$path" "10k cubes: camera inside the grid" --size 1920x1080 \
+    --render-path "$path" --grid 25,20,20 $inside
+done
+for path in instanced naive; do
+  bench views "$path" "100k cubes: camera inside the grid" --size 1920x1080 \
+    --render-path "$path" --grid 50,50,40 $inside
 done
 
 mkdir -p "$root/docs/images"
-"$CHART" <(grep -v '^inside' "$csv") "$root/docs/images/scaling.png"
+"$CHART" <(grep -v '^views' "$csv") "$root/docs/images/scaling.png"
 cp "$csv" "$root/docs/images/scaling.csv"
 
 # The tables: one row per x, a column per series, and the ratio instanced / naive.
@@ -125,9 +136,9 @@ tables="$out/tables.md"
   echo
   table triangles triangles
   echo
-  echo "Inside the grid (the camera among the cubes, looking along it; 1920x1080):"
+  echo "The goal's views (1920x1080; inside: the camera among the cubes, looking along the grid):"
   echo
-  table inside objects
+  table views scene
   echo
   echo "![frame time against objects, pixels and triangles](images/scaling.png)"
 } > "$tables"
