@@ -24,7 +24,7 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_chec
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps
 	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi
-	cmake --build build/asan -j $(JOBS) --target phonglab unit_tests gl_tests cli_tests
+	cmake --build build/asan -j $(JOBS) --target phonglab unit_tests gl_tests frame_allocation_tests cli_tests
 	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli'
 
 # Each libFuzzer target for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME, grown in

@@ -80,8 +80,7 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
       lightVao_(gl::makeVertexArray()),
       frameBlock_(std140::kFrameBinding),
       lineVbo_(gl::makeBuffer()),
-      lineVao_(gl::makeVertexArray()),
-      instanceVbo_(gl::makeBuffer()) {
+      lineVao_(gl::makeVertexArray()) {
     // The chapter's trick: the light cube reuses the object's vertex data, positions only,
     // by keeping the stride of 6 floats and skipping the normals.
     glBindVertexArray(lightVao_.id());
@@ -354,13 +353,15 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
 }
 
 void SceneRenderer::uploadInstances() {
-    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_.id());
+    instanceBuffer_ = (instanceBuffer_ + 1) % instanceBuffers_.size();
+    InstanceBuffer& buffer = instanceBuffers_[instanceBuffer_];
+    glBindBuffer(GL_ARRAY_BUFFER, buffer.vbo.id());
     // The storage grows and is then rewritten in place: a new glBufferData every frame would
     // have the driver allocate (and llvmpipe, zero) a fresh buffer each time.
-    if (instances_.size() > instanceCapacity_) {
-        instanceCapacity_ = std::max<std::size_t>(64, instances_.size() + instances_.size() / 4);
+    if (instances_.size() > buffer.capacity) {
+        buffer.capacity = std::max<std::size_t>(64, instances_.size() + instances_.size() / 4);
         glBufferData(GL_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(instanceCapacity_ * sizeof(InstanceData)), nullptr,
+                     static_cast<GLsizeiptr>(buffer.capacity * sizeof(InstanceData)), nullptr,
                      GL_STREAM_DRAW);
         gl::checkGlError("allocating the instance buffer");
     }
@@ -373,7 +374,7 @@ void SceneRenderer::uploadInstances() {
 
 void SceneRenderer::drawRun(const InstanceRun& run, GLuint vao) {
     glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, instanceVbo_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, instanceBuffers_[instanceBuffer_].vbo.id());
     // GL 3.3 (and WebGL2) has no base instance: the run's first instance is the pointers' offset.
     const std::size_t base = run.first * sizeof(InstanceData);
     for (const InstanceAttribute& a : kInstanceAttributes) {

@@ -145,8 +145,15 @@ class SceneRenderer {
     OcclusionBuffer occlusion_;
     std::vector<InstanceData> instances_;  // the frame's objects in drawing order, light cubes last
     std::vector<InstanceRun> runs_;
-    gl::BufferName instanceVbo_;
-    std::size_t instanceCapacity_ = 0;  // in instances, of instanceVbo_'s storage
+    // The instance data, in three buffers taken in turn: a GPU may still be drawing from the
+    // last frame's while this one is written, and writing into a buffer in use makes the driver
+    // wait (or copy).
+    struct InstanceBuffer {
+        gl::BufferName vbo = gl::makeBuffer();
+        std::size_t capacity = 0;  // in instances, of its storage
+    };
+    std::array<InstanceBuffer, 3> instanceBuffers_;
+    std::size_t instanceBuffer_ = 0;  // this frame's
     DrawStats stats_;
 
     void drawInstanced(const LightingFrame& f, const Scene& scene, gl::ShaderProgram& object);
