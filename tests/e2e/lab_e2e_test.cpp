@@ -601,6 +601,22 @@ TEST_F(LabE2E, AMeshTypedIntoThePanelIsDrawnAndABadFileKeepsTheLastGoodOne) {
     quitWithEsc();
 }
 
+TEST_F(LabE2E, AGridIsDrawnAsRenderDrawsItAndIsInTheCopiedCommand) {
+    const auto flags =
+        withSize("400x300", {"--grid", "6,6,6", "--camera", "8,6,16", "--target", "0,0,0"});
+    start("grid", flags);
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value()) << lab_->output();
+    expectMatchesRender(*shot, flags, dir_, "grid");
+    pointAt(600, 150);
+    ASSERT_TRUE(lab_->xdotool({"key", "k"}));
+    const auto words = copiedCommandWords();
+    const auto grid = std::find(words.begin(), words.end(), "--grid");
+    ASSERT_NE(grid, words.end()) << lab_->output();
+    EXPECT_EQ(*std::next(grid), "6,6,6");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, ResizingKeepsTheAspectRight) {
     start("resize", withSize("400x300", {"--hide-panel"}));
     ASSERT_TRUE(lab_->xdotool({"windowsize", window_, "500", "250"}));
