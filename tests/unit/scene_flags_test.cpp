@@ -289,3 +289,31 @@ TEST(SceneFlags, ScenesFlagsCannotSayHaveNoCommand) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+TEST(GridFlags, TheGridAndTheOtherObjectsMayNotPassTheLimit) {
+    EXPECT_EQ(parse({"--grid", "100,100,10"}).grid, glm::ivec3(100, 100, 10));
+    try {
+        parse({"--grid", "100,100,11"});
+        FAIL() << "110,000 copies were accepted";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("--grid"), std::string::npos) << e.what();
+    }
+    // In a scene file, with a second object beside the grid.
+    Scene s;
+    s.grid = {100, 100, 10};
+    s.objects.push_back(Object{});
+    try {
+        validateScene(s, "scene.json");
+        FAIL() << "100,001 objects were accepted";
+    } catch (const UsageError& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("/grid"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("100000"), std::string::npos) << msg;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -150,3 +150,100 @@ TEST(Sphere, IsClosedSmoothAndWoundOutwards) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+Scene gridScene(glm::ivec3 grid, float spacing = 2.0f) {
+    Scene s;
+    s.grid = grid;
+    s.spacing = spacing;
+    s.objects[0].translate = {10, 0, 0};
+    return s;
+}
+
+TEST(Grid, CopiesAreCentredOnObjectZeroAndSpacingApart) {
+    const Scene s = gridScene({3, 2, 1}, 1.5f);
+    ASSERT_EQ(frameObjectCount(s), 6u);
+    glm::vec3 sum(0.0f);
+    for (std::size_t k = 0; k < 6; ++k) sum += glm::vec3(gridCopy(s, k).model[3]);
+    EXPECT_NEAR(glm::length(sum / 6.0f - glm::vec3(10, 0, 0)), 0.0f, 1e-5f);
+    // x varies fastest: copies 0 and 1 are neighbours along x, 0 and 3 along y.
+    const glm::vec3 p0(gridCopy(s, 0).model[3]), p1(gridCopy(s, 1).model[3]),
+        p3(gridCopy(s, 3).model[3]);
+    EXPECT_NEAR(glm::length(p1 - p0 - glm::vec3(1.5f, 0, 0)), 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::length(p3 - p0 - glm::vec3(0, 1.5f, 0)), 0.0f, 1e-5f);
+}
+
+TEST(Grid, EachCopyIsTurnedAndTintedItsOwnWayAndTheSameEveryTime) {
+    const Scene s = gridScene({4, 4, 4});
+    for (std::size_t k = 0; k < 64; ++k) {
+        const GridCopy a = gridCopy(s, k), b = gridCopy(s, k);
+        EXPECT_EQ(a.model, b.model);
+        EXPECT_EQ(a.material, b.material);
+        // A rotation: orthonormal, no scale, no mirror (object 0's scale is 1).
+        EXPECT_NEAR(glm::determinant(glm::mat3(a.model)), 1.0f, 1e-5f);
+        // The tint stays within [0.55, 1] of the material's colour.
+        const glm::vec3 ratio = a.material.color / s.materials[0].color;
+        EXPECT_GE(std::min({ratio.x, ratio.y, ratio.z}), 0.55f - 1e-6f);
+        EXPECT_LE(std::max({ratio.x, ratio.y, ratio.z}), 1.0f + 1e-6f);
+    }
+    EXPECT_NE(glm::mat3(gridCopy(s, 0).model), glm::mat3(gridCopy(s, 1).model));
+    EXPECT_NE(gridCopy(s, 0).material.color, gridCopy(s, 1).material.color);
+}
+
+TEST(Grid, CopiesTakeTheMaterialsInTurn) {
+    Scene s = gridScene({4, 1, 1});
+    s.materials.resize(2);
+    s.materials[1].shininess = 128.0f;
+    EXPECT_EQ(gridCopy(s, 0).material.shininess, 32.0f);
+    EXPECT_EQ(gridCopy(s, 1).material.shininess, 128.0f);
+    EXPECT_EQ(gridCopy(s, 2).material.shininess, 32.0f);
+}
+
+TEST(Grid, WithoutOneObjectZeroIsUnchanged) {
+    Scene s;
+    s.objects[0].rotate = {30, {0, 1, 0}};
+    const LightingFrame f = lightingFrame(s);
+    ASSERT_EQ(f.objects.size(), 1u);
+    EXPECT_EQ(f.objects[0].model, modelMatrix(s.objects[0]));
+    EXPECT_EQ(f.objects[0].material, s.materials[0]);
+}
+
+TEST(LightingFrame, ExpandsTheGridAndNamesEachMeshOnce) {
+    Scene s = gridScene({5, 4, 3});
+    Object sphere;
+    sphere.mesh.shape = MeshShape::Sphere;
+    s.objects.push_back(sphere);
+    s.objects.push_back(Object{});  // a second cube, the grid's mesh
+    const LightingFrame f = lightingFrame(s);
+    ASSERT_EQ(f.objects.size(), 62u);
+    ASSERT_EQ(f.meshes.size(), 2u);
+    EXPECT_EQ(f.objects[0].mesh, f.objects[61].mesh);
+    EXPECT_EQ(f.meshes[f.objects[60].mesh].shape, MeshShape::Sphere);
+    EXPECT_EQ(f.objects[60].index, 1u);
+    EXPECT_EQ(f.objects[59].index, 0u);
+    EXPECT_EQ(f.objects[59].copy, 59u);
+    for (std::size_t i = 0; i < f.objects.size(); ++i) {
+        EXPECT_EQ(frameObjectModel(s, i), f.objects[i].model) << i;
+    }
+}
+
+TEST(LightingFrame, RefillingAFrameGivesWhatAFreshOneGives) {
+    Scene s = gridScene({3, 3, 3});
+    LightingFrame kept;
+    lightingFrameInto(s, kept);
+    s.grid = {2, 1, 1};
+    s.camera.position.x += 1.0f;
+    lightingFrameInto(s, kept);
+    const LightingFrame fresh = lightingFrame(s);
+    ASSERT_EQ(kept.objects.size(), fresh.objects.size());
+    for (std::size_t i = 0; i < fresh.objects.size(); ++i) {
+        EXPECT_EQ(kept.objects[i].toLighting, fresh.objects[i].toLighting);
+    }
+    EXPECT_EQ(kept.meshes, fresh.meshes);
+    EXPECT_EQ(kept.view, fresh.view);
+}
+
+}  // namespace
+}  // namespace phonglab
