@@ -3,3 +3,12 @@ find_package(benchmark REQUIRED)
 add_executable(phonglab_microbench core_bench.cpp)
 target_link_libraries(phonglab_microbench PRIVATE phonglab_core benchmark::benchmark
                                                   phonglab_warnings)
+
+# The start-up baseline that scripts/bench-startup.sh times `phonglab render` against: its own
+# main and only epoxy and stb, so none of phonglab's code or libraries is in its time.
+add_executable(minimal_egl_png minimal_egl_png.cpp)
+target_link_libraries(minimal_egl_png PRIVATE PkgConfig::EPOXY phonglab_stb phonglab_warnings)
+
+# The chart of scripts/bench-scaling.sh (docs/images/scaling.png).
+add_executable(scaling_chart scaling_chart.cpp)
+target_link_libraries(scaling_chart PRIVATE phonglab_core phonglab_warnings)
