@@ -19,6 +19,7 @@ add_library(phonglab_core STATIC
   reference/reference_renderer.cpp
   reference/pixel_ledger.cpp
   reference/inspect_arrows.cpp
+  reference/embree_loader.cpp
   io/scene_file.cpp
   io/obj_reader.cpp
   io/mesh_library.cpp
@@ -43,9 +44,11 @@ target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(embree 3 REQUIRED)
-target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json
-                                    PRIVATE phonglab_stb phonglab_warnings tinyobjloader::tinyobjloader
-                                            embree)
+# Embree's headers only: reference/embree_loader.cpp opens the library when a ray is first cast.
+get_target_property(PHONGLAB_EMBREE_INCLUDES embree INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(phonglab_core SYSTEM PRIVATE ${PHONGLAB_EMBREE_INCLUDES})
+target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+                                    PRIVATE phonglab_stb phonglab_warnings tinyobjloader::tinyobjloader)
 
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
