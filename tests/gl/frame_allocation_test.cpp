@@ -11,12 +11,23 @@
 #include "render/scene_renderer.h"
 #include "scene/scene_flags.h"
 
+// Under AddressSanitizer the allocator is ASan's, whose own operator new variants would pair with
+// these operator deletes (a mismatch it reports): the counting is left to the other builds.
+#if defined(__SANITIZE_ADDRESS__)
+#define PHONGLAB_COUNTS_ALLOCATIONS 0
+#else
+#define PHONGLAB_COUNTS_ALLOCATIONS 1
+#endif
+
 namespace {
 // Only this thread's allocations, and only while counting: the driver's own threads are C and
 // use malloc, and the shader compiler (C++) runs before counting starts.
 thread_local bool counting = false;
 std::atomic<std::size_t> allocations{0};
+}  // namespace
 
+#if PHONGLAB_COUNTS_ALLOCATIONS
+namespace {
 void* allocate(std::size_t n) {
     if (counting) ++allocations;
     if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -42,11 +53,17 @@ void operator delete(void* p, std::size_t) noexcept {
 void operator delete[](void* p, std::size_t) noexcept {
     std::free(p);
 }
+#endif
 
 namespace phonglab {
 namespace {
 
-class FrameAllocations : public test::GlTest {};
+class FrameAllocations : public test::GlTest {
+  protected:
+    void SetUp() override {
+        if (!PHONGLAB_COUNTS_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under ASan";
+    }
+};
 
 // Frames of a moving camera and a moving light, as in the lab.
 std::size_t allocationsPerSteadyFrames(RenderPath path, int frames) {
