@@ -19,7 +19,6 @@ add_library(phonglab_core STATIC
   reference/reference_renderer.cpp
   reference/pixel_ledger.cpp
   reference/inspect_arrows.cpp
-  reference/embree_loader.cpp
   io/scene_file.cpp
   io/obj_reader.cpp
   io/mesh_library.cpp
@@ -44,11 +43,20 @@ target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(embree 3 REQUIRED)
-# Embree's headers only: reference/embree_loader.cpp opens the library when a ray is first cast.
-get_target_property(PHONGLAB_EMBREE_INCLUDES embree INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(phonglab_core SYSTEM PRIVATE ${PHONGLAB_EMBREE_INCLUDES})
-target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json
                                     PRIVATE phonglab_stb phonglab_warnings tinyobjloader::tinyobjloader)
+if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
+  # Linked as usual: start-up time does not matter there, and LeakSanitizer's exit-time scan
+  # crashed once on the threads of a dlopen'ed Embree (TBB's workers).
+  target_link_libraries(phonglab_core PRIVATE embree)
+else()
+  # Embree's headers only: reference/embree_loader.cpp opens the library when a ray is first
+  # cast, which `render` never does (docs/PERFORMANCE.md, start-up).
+  get_target_property(PHONGLAB_EMBREE_INCLUDES embree INTERFACE_INCLUDE_DIRECTORIES)
+  target_include_directories(phonglab_core SYSTEM PRIVATE ${PHONGLAB_EMBREE_INCLUDES})
+  target_sources(phonglab_core PRIVATE reference/embree_loader.cpp)
+  target_link_libraries(phonglab_core PUBLIC ${CMAKE_DL_LIBS})
+endif()
 
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
