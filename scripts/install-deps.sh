@@ -10,6 +10,8 @@ PACKAGES=(
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libegl-dev
   # meshes: the OBJ reader, and the reference's ray queries
   libtinyobjloader-dev libembree-dev
+  # the labels' font (contact sheets) and the films' encoder (`phonglab animate`)
+  fonts-dejavu-core ffmpeg
   # the OBJ corpus the loader is tested against
   assimp-testmodels
   # `make fuzz`: clang and its libFuzzer runtime

@@ -16,8 +16,10 @@ add_library(phonglab_core STATIC
   scene/scene_schema.cpp
   scene/scene_flags.cpp
   scene/scene_json.cpp
+  scene/param_axis.cpp
   reference/reference_renderer.cpp
   reference/pixel_ledger.cpp
+  reference/reference_check.cpp
   reference/inspect_arrows.cpp
   io/scene_file.cpp
   io/obj_reader.cpp
@@ -37,9 +39,16 @@ add_library(phonglab_core STATIC
   image/draw.cpp
   image/lobe_plot.cpp
   image/text.cpp
+  image/font.cpp
+  image/contact_sheet.cpp
   image/line_plot.cpp
   util/frame_stats.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The labels' face (image/font.h): Debian's fonts-dejavu-core, found now, read at run time.
+find_file(PHONGLAB_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
+          DOC "the TrueType font of the labels phonglab writes on images" REQUIRED)
+set_source_files_properties(image/font.cpp PROPERTIES
+  COMPILE_DEFINITIONS "PHONGLAB_FONT_FILE=\"${PHONGLAB_FONT_FILE}\"")
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(embree 3 REQUIRED)
@@ -101,7 +110,11 @@ add_library(phonglab_cli STATIC
   cli/compare_command.cpp
   cli/explain_command.cpp
   cli/bench_command.cpp
-  cli/tessellation_command.cpp)
+  cli/tessellation_command.cpp
+  cli/progress_bar.cpp
+  cli/ffmpeg_pipe.cpp
+  cli/sweep_command.cpp
+  cli/animate_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
 
 add_executable(phonglab cli/main.cpp)

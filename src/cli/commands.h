@@ -16,6 +16,8 @@ CommandRunner addBenchCommand(CLI::App& app);
 CommandRunner addCompareCommand(CLI::App& app);
 CommandRunner addExplainCommand(CLI::App& app);
 CommandRunner addTessellationCommand(CLI::App& app);
+CommandRunner addSweepCommand(CLI::App& app);
+CommandRunner addAnimateCommand(CLI::App& app);
 // The lab is also what main runs when no subcommand is given.
 CommandRunner addLabCommand(CLI::App& app);
 

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
     const CommandRunner compare = addCompareCommand(app);
     const CommandRunner explain = addExplainCommand(app);
     const CommandRunner tessellation = addTessellationCommand(app);
+    const CommandRunner sweep = addSweepCommand(app);
+    const CommandRunner animate = addAnimateCommand(app);
 #ifdef PHONGLAB_HAVE_LAB
     const CommandRunner lab = addLabCommand(app);
 #endif
@@ -75,6 +77,8 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("compare")) return compare();
         if (app.got_subcommand("explain")) return explain();
         if (app.got_subcommand("tessellation")) return tessellation();
+        if (app.got_subcommand("sweep")) return sweep();
+        if (app.got_subcommand("animate")) return animate();
 #ifdef PHONGLAB_HAVE_LAB
         return lab();
 #else

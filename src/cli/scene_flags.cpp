@@ -1,18 +1,20 @@
 // CLI11 declarations of the scene flags; every occurrence of a flag is kept and checked.
 #include "cli/scene_flags.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "io/scene_file.h"
 
 namespace phonglab {
 
-void addSceneFlags(CLI::App& app, SceneArgs& args) {
+void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string>& except) {
     app.add_option("--scene", args.sceneFile,
                    "a scene file (docs/SCENE_FORMAT.md); the flags below apply on top of it")
         ->type_name("FILE.json");
     for (const SceneFlagInfo& f : sceneFlags()) {
         const std::string flag = f.flag;
+        if (std::find(except.begin(), except.end(), flag) != except.end()) continue;
         if (f.shape.empty()) {
             app.add_flag_callback(
                 flag, [&args, flag] { args.given[flag].push_back(""); }, f.help);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,8 +18,9 @@ struct SceneArgs {
     GivenFlags given;
 };
 
-// Declares --scene and every scene flag on app, storing what is given into args.
-void addSceneFlags(CLI::App& app, SceneArgs& args);
+// Declares --scene and every scene flag on app, storing what is given into args; the flags in
+// `except` are left to the command (animate's --time is a range).
+void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string>& except = {});
 
 // The default scene, or the --scene file's, with the flags applied. Throws UsageError.
 Scene buildScene(const SceneArgs& args);

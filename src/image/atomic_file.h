@@ -30,6 +30,9 @@ class AtomicFileWriter {
 
     void write(std::span<const std::uint8_t> bytes);
     void commit();
+    // The temporary's path, for a program that writes the file itself (ffmpeg): it may replace
+    // the contents; commit() still renames it into place.
+    const std::string& temporaryPath() const { return temp_; }
 
   private:
     [[noreturn]] void fail(const char* what);

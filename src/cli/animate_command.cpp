@@ -1,0 +1,246 @@
+// `phonglab animate`: exercise 1 as a film. The scene at evenly spaced times (light 0 on its
+// path), and any --param ramped over the film, rendered in one GL context into an MP4 or a GIF
+// (through ffmpeg) or a numbered PNG sequence.
+#include <charconv>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include "cli/commands.h"
+#include "cli/ffmpeg_pipe.h"
+#include "cli/output_file.h"
+#include "cli/progress_bar.h"
+#include "cli/scene_flags.h"
+#include "gl/gl_error.h"
+#include "image/atomic_file.h"
+#include "image/png_io.h"
+#include "platform/headless_context.h"
+#include "render/render_image.h"
+#include "scene/param_axis.h"
+#include "scene/usage_error.h"
+#include "scene/value_parsing.h"
+
+namespace phonglab {
+
+namespace {
+struct AnimateArgs {
+    std::string output;
+    std::string time = "0:12.566";  // 4 pi: one lap of exercise 1's path
+    int frames = 120;
+    double fps = 30.0;
+    std::vector<std::string> params;
+    RenderPath path = RenderPath::Instanced;
+    SceneArgs scene;
+};
+
+enum class OutputKind { Mp4, Gif, PngSequence };
+
+OutputKind outputKind(const std::string& output) {
+    const auto ext = std::filesystem::path(output).extension().string();
+    if (ext == ".mp4") return OutputKind::Mp4;
+    if (ext == ".gif") return OutputKind::Gif;
+    if (ext == ".png") {
+        // One whole-number field, %d or %0Nd, and no other conversion.
+        static const std::regex pattern(R"(^([^%]|%%)*%(0[1-9][0-9]?)?d([^%]|%%)*$)");
+        if (std::regex_match(output, pattern)) return OutputKind::PngSequence;
+        throw UsageError("-o", output,
+                         "a PNG sequence's name with its frame number as %d or %04d "
+                         "(frames/%04d.png)");
+    }
+    throw UsageError("-o", output, "FILM.mp4, FILM.gif or a PNG sequence such as frames/%04d.png");
+}
+
+std::string frameName(const std::string& pattern, int i) {
+    std::vector<char> buffer(pattern.size() + 32);
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+    std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), i);
+#pragma GCC diagnostic pop
+    return buffer.data();
+}
+
+// The frame's time: A and B exactly at the ends, so that the first and last frames are
+// `render --time A` and `render --time B`.
+double frameTime(double a, double b, int i, int frames) {
+    if (frames == 1 || i == 0) return a;
+    if (i == frames - 1) return b;
+    return a + (b - a) * static_cast<double>(i) / static_cast<double>(frames - 1);
+}
+
+// The PNG frames written so far, removed when the run fails, with the folder if it was made.
+class PngSequence {
+  public:
+    explicit PngSequence(const std::string& pattern) : pattern_(pattern) {
+        const auto folder = std::filesystem::path(pattern).parent_path();
+        std::error_code ec;
+        if (!folder.empty() && !std::filesystem::exists(folder, ec)) {
+            if (!std::filesystem::create_directories(folder, ec)) {
+                throw UsageError("-o", pattern,
+                                 "a name in a folder that can be made (" + ec.message() + ")");
+            }
+            madeFolder_ = folder;
+        }
+        const std::string why = whyOutputFolderUnusable(frameName(pattern, 0));
+        if (!why.empty()) {
+            removeFolder();
+            throw UsageError("-o", pattern, "a name phonglab can write (" + why + ")");
+        }
+    }
+    ~PngSequence() {
+        if (done_) return;
+        std::error_code ec;
+        for (const std::string& f : written_) std::filesystem::remove(f, ec);
+        removeFolder();
+    }
+    void write(int i, const Image& img) {
+        const std::string name = frameName(pattern_, i);
+        writeFileAtomically(name, encodePng(img));
+        written_.push_back(name);
+    }
+    void commit() { done_ = true; }
+
+  private:
+    void removeFolder() {
+        std::error_code ec;
+        if (!madeFolder_.empty()) std::filesystem::remove(madeFolder_, ec);
+    }
+    std::string pattern_;
+    std::filesystem::path madeFolder_;
+    std::vector<std::string> written_;
+    bool done_ = false;
+};
+
+int runAnimate(const AnimateArgs& args) {
+    const OutputKind kind = outputKind(args.output);
+    const auto colon = args.time.find(':');
+    const auto a =
+        colon == std::string::npos ? std::nullopt : parseFinite(args.time.substr(0, colon));
+    const auto b =
+        colon == std::string::npos ? std::nullopt : parseFinite(args.time.substr(colon + 1));
+    if (!a || !b)
+        throw UsageError("--time", args.time,
+                         "A:B, the first and last frames' times in seconds (0:12.566)");
+    const Scene base = buildScene(args.scene);
+    (void)withParam(base, "--time", args.time.substr(0, colon));
+    (void)withParam(base, "--time", args.time.substr(colon + 1));
+    std::vector<ParamRamp> ramps;
+    for (const std::string& p : args.params) {
+        ramps.push_back(parseParamRamp(p, base));
+        if (ramps.back().flag == "--time") {
+            throw UsageError("--param time: the time is animate's own --time A:B");
+        }
+    }
+    if (kind == OutputKind::Mp4 && (base.width % 2 != 0 || base.height % 2 != 0)) {
+        throw UsageError("--size", std::to_string(base.width) + "x" + std::to_string(base.height),
+                         "even sides for an MP4 (H.264 in yuv420p halves the colour resolution)");
+    }
+    if (kind != OutputKind::PngSequence && !ffmpegFound()) {
+        throw UsageError("-o " + args.output +
+                         ": an MP4 or GIF is encoded by the ffmpeg program, which is not on the "
+                         "PATH (install Debian's ffmpeg), or write a PNG sequence: -o "
+                         "frames/%04d.png");
+    }
+
+    std::vector<Scene> scenes;
+    MeshLibrary meshes;
+    for (int i = 0; i < args.frames; ++i) {
+        const double t = args.frames == 1 ? 0.0 : static_cast<double>(i) / (args.frames - 1);
+        Scene s = base;
+        for (const ParamRamp& r : ramps) s = withParam(s, r.flag, r.textAt(t));
+        s.time = frameTime(*a, *b, i, args.frames);
+        validateScene(s);
+        loadMeshes(meshes, s);
+        scenes.push_back(std::move(s));
+    }
+
+    std::unique_ptr<OutputFile> film;
+    std::unique_ptr<AtomicFileWriter> filmFile;
+    std::unique_ptr<FfmpegPipe> encoder;
+    std::unique_ptr<PngSequence> sequence;
+    if (kind == OutputKind::PngSequence) {
+        sequence = std::make_unique<PngSequence>(args.output);
+    } else {
+        const std::string why = whyOutputFolderUnusable(args.output);
+        if (!why.empty())
+            throw UsageError("-o", args.output, "a file phonglab can write (" + why + ")");
+        filmFile = std::make_unique<AtomicFileWriter>(args.output);
+        encoder = std::make_unique<FfmpegPipe>(
+            filmFile->temporaryPath(), kind == OutputKind::Mp4 ? FilmFormat::Mp4 : FilmFormat::Gif,
+            base.width, base.height, args.fps);
+    }
+
+    HeadlessContext context;
+    RendererOptions options;
+    options.path = args.path;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), options, meshes.source());
+    {
+        ProgressBar progress(args.frames, "frames");
+        for (int i = 0; i < args.frames; ++i) {
+            const Image img = renderImage(renderer, scenes[static_cast<std::size_t>(i)]);
+            if (sequence) {
+                sequence->write(i, img);
+            } else {
+                encoder->frame(img);
+            }
+            progress.update(i + 1);
+        }
+    }
+    if (sequence) {
+        sequence->commit();
+    } else {
+        encoder->finish();
+        filmFile->commit();
+    }
+    std::cout << "phonglab: wrote "
+              << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
+              << args.frames << " frames of " << base.width << "x" << base.height << ", time "
+              << args.time << " s, " << args.fps << " frames a second; " << gl::rendererString()
+              << ")\n";
+    return 0;
+}
+}  // namespace
+
+CommandRunner addAnimateCommand(CLI::App& app) {
+    auto args = std::make_shared<AnimateArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "animate",
+        "Render the scene over time (exercise 1: light 0 on its path) into an MP4 or GIF "
+        "(through ffmpeg) or a numbered PNG sequence");
+    cmd->add_option("-o,--output", args->output,
+                    "FILM.mp4, FILM.gif, or a PNG sequence with the frame number as %d or %04d "
+                    "(frames/%04d.png; the folder is made if needed)")
+        ->required()
+        ->type_name("OUTPUT");
+    cmd->add_option("--time", args->time,
+                    "the first and last frames' times in seconds on exercise 1's path (default "
+                    "0:12.566, one lap)")
+        ->type_name("A:B");
+    addWholeNumberOption(*cmd, "--frames", args->frames, 1, 100000,
+                         "how many frames, evenly spaced over --time, both ends included "
+                         "(default 120)");
+    cmd->add_option_function<std::string>(
+           "--fps",
+           [args](const std::string& v) {
+               const auto f = parseFinite(v);
+               if (!f || *f <= 0.0 || *f > 240.0)
+                   throw UsageError("--fps", v, "a number in (0, 240]");
+               args->fps = *f;
+           },
+           "frames a second of an MP4 or GIF (default 30)")
+        ->type_name("F");
+    cmd->add_option("--param", args->params,
+                    "NAME=A:B: a scene flag without its dashes that goes from A to B over the "
+                    "film (shininess=2:256, light-color=1,1,1:1,0.2,0.2); repeatable")
+        ->type_name("NAME=A:B")
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    addRenderPathOption(*cmd, args->path);
+    addSceneFlags(*cmd, args->scene, {"--time"});
+    cmd->footer(
+        "Exit status: 0 written, 1 failure at run time (no GL, ffmpeg failed), 2 bad usage.");
+    return [args] { return runAnimate(*args); };
+}
+
+}  // namespace phonglab

@@ -1,0 +1,45 @@
+// ContactSheet: images of one size in a labelled grid, a column per value of one parameter and
+// a row per value of another ("shininess = 32" over each column, "specular = 0.5" left of each
+// row), for figures such as exercise 2's row of shininess values.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace phonglab {
+
+struct SheetLabels {
+    std::vector<std::string> columns;  // one per column, never empty
+    std::vector<std::string> rows;     // one per row; empty: one row and no row labels
+};
+
+class ContactSheet {
+  public:
+    ContactSheet(int cellWidth, int cellHeight, SheetLabels labels);
+
+    int columns() const { return static_cast<int>(labels_.columns.size()); }
+    int rows() const { return labels_.rows.empty() ? 1 : static_cast<int>(labels_.rows.size()); }
+    int width() const;
+    int height() const;
+    // The top-left pixel of a cell in the sheet.
+    int cellX(int column) const { return left_ + column * (cellWidth_ + kGap); }
+    int cellY(int row) const { return top_ + row * (cellHeight_ + kGap); }
+
+    // The sheet with the labels and `cells` (row by row, each cellWidth x cellHeight).
+    Image compose(const std::vector<Image>& cells) const;
+
+    static constexpr int kGap = 4;                // between cells, and round the sheet
+    static constexpr float kLabelPixels = 16.0f;  // the labels' line height
+    static constexpr Rgba8 kPaper{255, 255, 255, 255};
+    static constexpr Rgba8 kInk{20, 20, 20, 255};
+
+  private:
+    int cellWidth_, cellHeight_;
+    SheetLabels labels_;
+    int left_ = 0;  // where the first column starts: after the row labels
+    int top_ = 0;   // where the first row starts: under the column labels
+};
+
+}  // namespace phonglab

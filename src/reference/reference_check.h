@@ -1,0 +1,41 @@
+// The GL image against the CPU reference: interior masks and the thresholds every GL test (and
+// `phonglab sweep --check`) holds an image to.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "image/image_compare.h"
+#include "reference/reference_renderer.h"
+
+namespace phonglab {
+
+// Pixels whose 3x3 neighbourhood (inside the image) all hit the same surface as the centre:
+// away from edges, where rasterizer coverage rules and ray casting may legitimately disagree.
+std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind);
+
+struct Tolerance {
+    int maxDiff;      // in 1/255 steps, any channel
+    double meanDiff;  // in 1/255 steps, per channel
+};
+
+struct ReferenceComparison {
+    ImageDifference object;      // lit-object interior
+    ImageDifference lightCube;   // light-cube interior
+    ImageDifference background;  // background interior
+};
+
+ReferenceComparison compareWithReference(const Image& actual, const ReferenceImage& expected);
+
+// The spine's contract: lit object max <= 3/255 and mean <= 0.5/255 per channel (float
+// evaluation order, pow and interpolation differ between GPU and CPU by far less than that,
+// while any wrong term moves whole faces by tens of steps); light cube and background are
+// constant colours, exact up to one rounding step.
+inline constexpr Tolerance kObjectTolerance{3, 0.5};
+inline constexpr Tolerance kFlatTolerance{1, 1.0};
+
+bool withinSpine(const ReferenceComparison& c);
+std::string describe(const ReferenceComparison& c);
+
+}  // namespace phonglab
