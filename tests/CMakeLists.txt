@@ -37,7 +37,9 @@ phonglab_test(unit_tests unit
   unit/image_test.cpp
   unit/frame_stats_test.cpp
   unit/obj_reader_test.cpp
-  unit/mesh_test.cpp)
+  unit/mesh_test.cpp
+  unit/param_axis_test.cpp
+  unit/contact_sheet_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl
@@ -60,10 +62,12 @@ phonglab_test(cli_tests cli
   cli/compare_cli_test.cpp
   cli/explain_cli_test.cpp
   cli/mesh_cli_test.cpp
-  cli/tessellation_cli_test.cpp)
+  cli/tessellation_cli_test.cpp
+  cli/sweep_cli_test.cpp
+  cli/animate_cli_test.cpp)
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json phonglab_stb)
 if(PHONGLAB_BUILD_LAB)
   target_compile_definitions(cli_tests PRIVATE PHONGLAB_HAVE_LAB)
 endif()
