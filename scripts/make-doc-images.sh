@@ -62,5 +62,13 @@ $P tessellation --shape sphere --from 3 --to 128 -o "$OUT/gouraud-curve.png" \
 $P render -o "$OUT/grid.png" --size 800x450 --grid 10,10,10 --camera 16,11,28 --target 0,-1,0 \
   --light-pos 12,20,25 >/dev/null
 
+# Exercise 2 as a contact sheet, exercise 1 as a film.
+$P sweep --param shininess=2,4,8,16,32,64,128,256 --param specular=0.5,1 --cell 160x120 \
+  --camera -0.9,0.8,2.4 --target 0,0,0 --light-pos 0.6,0.4,1.6 --no-light-cube \
+  -o "$OUT/exercise2-sheet.png" >/dev/null
+$P animate -o "$OUT/exercise1.gif" --size 360x240 --frames 60 --fps 15 --light-path on \
+  --camera 1,1.8,4.5 --target 1,0,0 --fov 60 >/dev/null
+
+echo "wrote $OUT/exercise2-sheet.png $OUT/exercise1.gif"
 echo "wrote $OUT/normals.png $OUT/gouraud-curve.png $OUT/grid.png"
 echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png $OUT/views.png $OUT/mistake-*.png"
