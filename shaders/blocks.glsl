@@ -41,15 +41,28 @@ LightSource lightAt(int i) {
     return light;
 }
 
+// customLight, the custom lighting model's function: the built-in copy of the chapter's, or the
+// file given with --custom. Always included (the include is textual), used under CUSTOM_LIGHTING.
+#include "custom_light.glsl"
 // What every light does at a point, summed (its `lit` is the sum of the lights'
-// contributions, before the material colour).
+// contributions, before the material colour; with CUSTOM_LIGHTING, the sum of customLight's).
 ViewSums lightsViewSums(Material material, vec3 fragPos, vec3 normal) {
     ViewSums sums = emptyViewSums();
+#ifdef CUSTOM_LIGHTING
+    vec3 custom = vec3(0.0);
+#endif
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightSource light = lightAt(i);
         LightTerms t = lightTerms(light, material, fragPos, normal, frame.viewPos, shadingRules());
         addToViewSums(sums, t, light.color, i == 0, shadingRules());
+#ifdef CUSTOM_LIGHTING
+        custom += customLight(light, material, fragPos, normal, frame.viewPos, shadingRules());
+#endif
     }
+#ifdef CUSTOM_LIGHTING
+    // The term views still show the chapter's terms; the lit and clip views show yours.
+    sums.lit = custom;
+#endif
     return sums;
 }
 

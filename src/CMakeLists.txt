@@ -70,6 +70,7 @@ endif()
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
   ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/custom_light.glsl
   ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert
   ${PROJECT_SOURCE_DIR}/shaders/object_flat.geom
@@ -87,6 +88,7 @@ add_library(phonglab_gl STATIC
   gl/gl_error.cpp
   gl/shader_program.cpp
   platform/headless_context.cpp
+  platform/file_watcher.cpp
   render/shader_library.cpp
   render/offscreen_target.cpp
   render/uniform_blocks.cpp
@@ -114,7 +116,8 @@ add_library(phonglab_cli STATIC
   cli/progress_bar.cpp
   cli/ffmpeg_pipe.cpp
   cli/sweep_command.cpp
-  cli/animate_command.cpp)
+  cli/animate_command.cpp
+  cli/shaders_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
 
 add_executable(phonglab cli/main.cpp)

@@ -50,7 +50,8 @@ phonglab_test(gl_tests gl
   gl/views_and_mistakes_test.cpp
   gl/overlays_test.cpp
   gl/mesh_match_test.cpp
-  gl/many_objects_test.cpp)
+  gl/many_objects_test.cpp
+  gl/live_shaders_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 # Its own program: it replaces operator new to count the allocations of a frame.

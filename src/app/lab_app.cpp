@@ -30,6 +30,7 @@
 #include "image/png_io.h"
 #include "io/mesh_library.h"
 #include "io/scene_file.h"
+#include "platform/file_watcher.h"
 #include "platform/lab_window.h"
 #include "reference/inspect_arrows.h"
 #include "render/gpu_ledger.h"
@@ -115,6 +116,30 @@ CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardF
     return in;
 }
 
+// The lab's shaders: the --shader-dir folder, else PHONGLAB_SHADER_DIR's or the built-in ones,
+// with the --custom file as the custom lighting function.
+ShaderLibrary labShaders(const LabOptions& o) {
+    ShaderLibrary library = o.shaderDir.empty() ? ShaderLibrary::fromEnvironment()
+                                                : ShaderLibrary(std::filesystem::path(o.shaderDir));
+    if (!o.custom.empty()) library.setFile("custom_light.glsl", o.custom);
+    return library;
+}
+
+// Live shaders watch the shader folder and the custom file's folder; nothing else is watched.
+std::optional<FileWatcher> labWatcher(const LabOptions& o) {
+    if (o.shaderDir.empty() && o.custom.empty()) return std::nullopt;
+    std::optional<FileWatcher> w(std::in_place);
+    if (!o.shaderDir.empty()) w->watch(o.shaderDir);
+    if (!o.custom.empty()) {
+        const auto folder = std::filesystem::absolute(o.custom).parent_path();
+        if (o.shaderDir.empty() || std::filesystem::absolute(o.shaderDir).lexically_normal() !=
+                                       folder.lexically_normal()) {
+            w->watch(folder);
+        }
+    }
+    return w;
+}
+
 class Lab {
   public:
     explicit Lab(const LabOptions& o)
@@ -122,7 +147,8 @@ class Lab {
           startMeshes_(printWarnings(meshes_.load(o.scene))),  // a bad file: before any window
           window_(windowConfig(o)),
           imgui_(window_),
-          renderer_(ShaderLibrary::fromEnvironment(), rendererOptions(o), meshes_.source()),
+          renderer_(labShaders(o), rendererOptions(o), meshes_.source()),
+          watcher_(labWatcher(o)),
           camera_(o.scene.camera) {
         goodMeshes_ = meshSpecs(o.scene);
         object0Mesh_ = meshes_.get(o.scene.objects[0].mesh);
@@ -183,6 +209,7 @@ class Lab {
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
                          !io.WantCaptureMouse);
             updateAnimation(dt);
+            reloadChangedShaders();
             dragDivider(panel);
             if (state_.inspectTool && !io.WantCaptureMouse && !draggingDivider_) {
                 pick(events, panel);
@@ -194,6 +221,7 @@ class Lab {
                                        object0Mesh_, meshError_});
             }
             checkMeshes();
+            drawShaderErrors();
             drawHelpOverlay(state_);
             applyViewSettings();
 
@@ -204,8 +232,16 @@ class Lab {
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, fbWidth, fbHeight);
             gpuTimer_.begin();
-            renderer_.draw(state_.scene, ViewportOrigin{panel, 0}, overlays);
-            if (state_.split.on) drawSplit(panel);
+            try {
+                renderer_.draw(state_.scene, ViewportOrigin{panel, 0}, overlays);
+                if (state_.split.on) drawSplit(panel);
+                drawError_.clear();
+            } catch (const gl::ShaderCompileError& e) {
+                // Live shaders: a variant first asked for while a file is broken has no last good
+                // build to show; the error is shown instead, until a save fixes it.
+                if (!watcher_) throw;
+                drawError_ = e.what();
+            }
             gpuTimer_.end();
             glViewport(0, 0, fbWidth, fbHeight);
             if (requests.screenshot) saveScreenshot(state_.scene);
@@ -233,6 +269,47 @@ class Lab {
     }
 
   private:
+    // Live shaders: the files saved since the last frame, rebuilt into the programs using them.
+    void reloadChangedShaders() {
+        if (!watcher_) return;
+        std::vector<std::string> names;
+        for (const auto& path : watcher_->changes()) {
+            const auto name = renderer_.shaders().nameOf(path);
+            if (name && renderer_.usesShaderFile(*name)) names.push_back(*name);
+        }
+        if (names.empty()) return;
+        const auto start = Clock::now();
+        const std::size_t touched = renderer_.reloadShaders(names);
+        glFinish();  // the rebuild's cost, not hidden in the next frame's
+        stats_.shaderReloadMs =
+            std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        ++stats_.shaderReloads;
+        std::cout << "phonglab: reloaded " << names.front() << (names.size() > 1 ? " and more" : "")
+                  << " (" << touched << " programs, " << static_cast<int>(stats_.shaderReloadMs)
+                  << " ms)" << (renderer_.shaderErrors().empty() ? "" : ": errors") << std::endl;
+    }
+
+    // The compiler's messages over the view, until the next save fixes them; the image under
+    // them is the last good build's.
+    void drawShaderErrors() {
+        std::string text = renderer_.shaderErrors();
+        if (!drawError_.empty()) text += (text.empty() ? "" : "\n") + drawError_;
+        stats_.shaderError = text;
+        if (text.empty()) return;
+        const float left = state_.view.showPanel ? kPanelWidth : 0.0f;
+        ImGui::SetNextWindowPos(ImVec2(left + 10.0f, 10.0f), ImGuiCond_Always);
+        ImGui::SetNextWindowSizeConstraints(ImVec2(200.0f, 0.0f), ImVec2(900.0f, 600.0f));
+        ImGui::SetNextWindowBgAlpha(0.85f);
+        ImGui::Begin("Shader error", nullptr,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing |
+                         ImGuiWindowFlags_NoSavedSettings);
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
+                           "The last good shaders are drawn; save a fix to rebuild.");
+        ImGui::TextUnformatted(text.c_str());
+        if (!layoutFile_.empty()) layout_.recordLastItem("shader error");
+        ImGui::End();
+    }
+
     void updateCamera(const InputEvents& e, double dt, bool keyboardFree, bool mouseFree) {
         camera_.setMode(state_.cameraMode);
         // The panel may have changed the fov; the wheel changes it from there.
@@ -512,6 +589,12 @@ class Lab {
         }
         layout_.setState("camera", camera);
         layout_.setState("shading", describe(state_.scene.shading));
+        // Live shaders: how many reloads, and the errors shown, their lines joined by '|'
+        // ("none").
+        layout_.setState("shader_reloads", std::to_string(stats_.shaderReloads));
+        std::string error = stats_.shaderError;
+        for (char& ch : error) ch = ch == '\n' ? '|' : ch;
+        layout_.setState("shader_error", error.empty() ? "none" : error);
         // What the inspect section shows: the pixel, light 0's N.L, the unclamped colour.
         if (stats_.inspect && !stats_.inspect->cpu.lights.empty()) {
             const PixelLedger& l = stats_.inspect->cpu;
@@ -552,7 +635,9 @@ class Lab {
     LabWindow window_;
     ImGuiSession imgui_;
     SceneRenderer renderer_;
-    std::vector<MeshSpec> goodMeshes_;  // the objects' meshes as last made
+    std::optional<FileWatcher> watcher_;  // live shaders only
+    std::string drawError_;               // a variant that could not be built at all
+    std::vector<MeshSpec> goodMeshes_;    // the objects' meshes as last made
     std::shared_ptr<const Mesh> object0Mesh_;
     std::string meshError_;
     gl::GpuTimer gpuTimer_;

@@ -17,6 +17,10 @@ struct LabOptions {
     bool vsync = true;
     int frames = 0;  // > 0: run this many frames with vsync off, print timings, exit
     RenderPath path = RenderPath::Instanced;
+    // Live shaders: the folder the shaders are read from and watched (a copy made by `phonglab
+    // shaders --export`); empty: PHONGLAB_SHADER_DIR or the built-in ones, not watched.
+    std::string shaderDir;
+    std::string custom;  // --custom FILE.glsl, watched too; empty when not given
 };
 
 // Opens the window, runs until Esc or close, returns the exit status. Throws std::runtime_error

@@ -522,6 +522,10 @@ void statsSection(const LabStats& st, const PanelContext& c) {
     }
     ImGui::TextWrapped("%s", st.renderer.c_str());
     ImGui::TextWrapped("OpenGL %s", st.version.c_str());
+    if (st.shaderReloads > 0) {
+        ImGui::Text("shaders reloaded %d times, the last in %.0f ms", st.shaderReloads,
+                    st.shaderReloadMs);
+    }
 }
 
 }  // namespace

@@ -52,6 +52,9 @@ struct LabStats {
     std::string renderer;
     std::string version;
     std::optional<InspectReport> inspect;  // the inspected point's figures, this frame
+    int shaderReloads = 0;                 // live shaders: saves picked up so far
+    double shaderReloadMs = 0.0;           // the last one's rebuild
+    std::string shaderError;               // the compiler's messages shown, empty when none
 };
 
 // A point on a surface, kept in its object's own coordinates, so that it stays on the surface

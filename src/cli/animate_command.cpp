@@ -32,6 +32,7 @@ struct AnimateArgs {
     double fps = 30.0;
     std::vector<std::string> params;
     RenderPath path = RenderPath::Instanced;
+    std::string custom;  // --custom, empty when not given
     SceneArgs scene;
 };
 
@@ -122,7 +123,9 @@ int runAnimate(const AnimateArgs& args) {
     if (!a || !b)
         throw UsageError("--time", args.time,
                          "A:B, the first and last frames' times in seconds (0:12.566)");
-    const Scene base = buildScene(args.scene);
+    Scene base = buildScene(args.scene);
+    useCustomModel(base, args.scene, args.custom);
+    ShaderLibrary shaders = shaderLibraryWith(args.custom);
     (void)withParam(base, "--time", args.time.substr(0, colon));
     (void)withParam(base, "--time", args.time.substr(colon + 1));
     std::vector<ParamRamp> ramps;
@@ -174,7 +177,7 @@ int runAnimate(const AnimateArgs& args) {
     HeadlessContext context;
     RendererOptions options;
     options.path = args.path;
-    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), options, meshes.source());
+    SceneRenderer renderer(std::move(shaders), options, meshes.source());
     {
         ProgressBar progress(args.frames, "frames");
         for (int i = 0; i < args.frames; ++i) {
@@ -237,6 +240,7 @@ CommandRunner addAnimateCommand(CLI::App& app) {
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     addRenderPathOption(*cmd, args->path);
+    addCustomOption(*cmd, args->custom);
     addSceneFlags(*cmd, args->scene, {"--time"});
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, ffmpeg failed), 2 bad usage.");

@@ -1,9 +1,11 @@
 // `phonglab lab` (and `phonglab` alone): the interactive lab, started from render's scene flags.
+#include <filesystem>
 #include <memory>
 
 #include "app/lab_app.h"
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
+#include "scene/usage_error.h"
 
 namespace phonglab {
 
@@ -16,6 +18,8 @@ struct LabArgs {
     bool noVsync = false;
     int frames = 0;
     RenderPath path = RenderPath::Instanced;
+    std::string shaderDir;
+    std::string custom;
 };
 }  // namespace
 
@@ -30,6 +34,12 @@ CommandRunner addLabCommand(CLI::App& app) {
     cmd->add_flag("--msaa", args->msaa, "make the window with 4x MSAA (switchable in the panel)");
     cmd->add_flag("--no-vsync", args->noVsync, "start with vsync off");
     addRenderPathOption(*cmd, args->path);
+    cmd->add_option("--shader-dir", args->shaderDir,
+                    "read the shaders from this folder (a copy made by phonglab shaders --export "
+                    "DIR) and rebuild them whenever a file there is saved; a file that does not "
+                    "compile keeps the last good image and shows the compiler's messages")
+        ->type_name("DIR");
+    addCustomOption(*cmd, args->custom);
     addWholeNumberOption(
         *cmd, "--frames", args->frames, 1, 1000000,
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");
@@ -39,6 +49,19 @@ CommandRunner addLabCommand(CLI::App& app) {
     return [args] {
         LabOptions o;
         o.scene = buildScene(args->scene);
+        useCustomModel(o.scene, args->scene, args->custom);
+        if (!args->shaderDir.empty()) {
+            std::error_code ec;
+            if (!std::filesystem::is_directory(args->shaderDir, ec) ||
+                std::filesystem::is_empty(args->shaderDir, ec)) {
+                throw UsageError("--shader-dir", args->shaderDir,
+                                 "a folder of shaders (make one with phonglab shaders --export "
+                                 "DIR)");
+            }
+            o.shaderDir = args->shaderDir;
+        }
+        (void)shaderLibraryWith(args->custom);  // --custom: a readable file, before any window
+        o.custom = args->custom;
         o.hidePanel = args->hidePanel;
         o.animate = args->animate;
         o.msaa = args->msaa;

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     const CommandRunner tessellation = addTessellationCommand(app);
     const CommandRunner sweep = addSweepCommand(app);
     const CommandRunner animate = addAnimateCommand(app);
+    const CommandRunner shaders = addShadersCommand(app);
 #ifdef PHONGLAB_HAVE_LAB
     const CommandRunner lab = addLabCommand(app);
 #endif
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("tessellation")) return tessellation();
         if (app.got_subcommand("sweep")) return sweep();
         if (app.got_subcommand("animate")) return animate();
+        if (app.got_subcommand("shaders")) return shaders();
 #ifdef PHONGLAB_HAVE_LAB
         return lab();
 #else

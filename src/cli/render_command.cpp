@@ -29,6 +29,7 @@ struct RenderArgs {
     std::string compareMistake;  // --compare-mistake, empty when not given
     std::string inspect;         // --inspect X,Y, empty when not given
     RenderPath path = RenderPath::Instanced;
+    std::string custom;  // --custom, empty when not given
     SceneArgs scene;
 };
 
@@ -61,14 +62,16 @@ int runRender(const RenderArgs& args) {
     // name or folder is a usage error, and a failure leaves neither file.
     OutputFile output("-o", args.output, ".png");
     if (!args.saveScene.empty()) checkOutputPath("--save-scene", args.saveScene, ".json");
-    const Scene scene = buildScene(args.scene);
+    Scene scene = buildScene(args.scene);
+    useCustomModel(scene, args.scene, args.custom);
+    ShaderLibrary shaders = shaderLibraryWith(args.custom);
     MeshLibrary meshes;
     loadMeshes(meshes, scene);
 
     HeadlessContext context;
     RendererOptions options;
     options.path = args.path;
-    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), options, meshes.source());
+    SceneRenderer renderer(std::move(shaders), options, meshes.source());
     OverlayLines overlays;
     if (!args.inspect.empty()) {
         const auto [x, y] = parsePixelOption("--inspect", args.inspect, scene);
@@ -108,6 +111,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
                     "N blue, L yellow (each light), V white, R red, H green")
         ->type_name("X,Y");
     addRenderPathOption(*cmd, args->path);
+    addCustomOption(*cmd, args->custom);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

@@ -81,6 +81,35 @@ void addRenderPathOption(CLI::App& cmd, RenderPath& target) {
         ->type_name("PATH");
 }
 
+void addCustomOption(CLI::App& app, std::string& target) {
+    app.add_option("--custom", target,
+                   "your own lighting function: a GLSL file defining customLight (the interface "
+                   "and an example: docs/CUSTOM_LIGHTING.md); the shading custom uses it, and "
+                   "giving it selects that shading unless --shading or --lighting-model says "
+                   "otherwise")
+        ->type_name("FILE.glsl");
+}
+
+ShaderLibrary shaderLibraryWith(const std::string& custom) {
+    ShaderLibrary library = ShaderLibrary::fromEnvironment();
+    if (!custom.empty()) {
+        try {
+            library.setFile("custom_light.glsl", custom);
+        } catch (const std::runtime_error& e) {
+            throw UsageError("--custom", custom, "a readable GLSL file defining customLight");
+        }
+    }
+    return library;
+}
+
+void useCustomModel(Scene& scene, const SceneArgs& args, const std::string& custom) {
+    if (custom.empty() || args.given.count("--shading") != 0 ||
+        args.given.count("--lighting-model") != 0) {
+        return;
+    }
+    scene.shading.model = LightingModel::Custom;
+}
+
 void loadMeshes(MeshLibrary& meshes, const Scene& scene) {
     for (const std::string& w : meshes.load(scene)) std::cerr << "phonglab: warning: " << w << '\n';
 }

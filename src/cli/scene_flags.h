@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/mesh_library.h"
+#include "render/shader_library.h"
 #include "scene/scene.h"
 #include "scene/scene_flags.h"
 
@@ -24,6 +25,15 @@ void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string
 
 // The default scene, or the --scene file's, with the flags applied. Throws UsageError.
 Scene buildScene(const SceneArgs& args);
+
+// --custom FILE.glsl: the custom lighting function (docs/CUSTOM_LIGHTING.md).
+void addCustomOption(CLI::App& app, std::string& target);
+// The shaders of PHONGLAB_SHADER_DIR (or the built-in ones) with --custom's file, if given, as
+// the custom lighting function; a file that cannot be read is a UsageError naming --custom.
+ShaderLibrary shaderLibraryWith(const std::string& custom);
+// --custom given without --shading or --lighting-model: the scene's model becomes custom, since
+// that is what giving the file asks for.
+void useCustomModel(Scene& scene, const SceneArgs& args, const std::string& custom);
 
 // Makes every mesh the scene names now, so that a bad OBJ file is reported (exit 2) before any
 // GL work; the reader's warnings go to stderr, one line each.

@@ -31,6 +31,7 @@ struct SweepArgs {
     std::string cell;  // --cell; empty: --size if given, else 320x240
     bool check = false;
     RenderPath path = RenderPath::Instanced;
+    std::string custom;  // --custom, empty when not given
     SceneArgs scene;
 };
 
@@ -62,8 +63,15 @@ int runSweep(const SweepArgs& args) {
                          std::to_string(args.params.size()) + " given");
     }
     Scene base = buildScene(args.scene);
+    useCustomModel(base, args.scene, args.custom);
+    ShaderLibrary shaders = shaderLibraryWith(args.custom);
     base.width = cell->width;
     base.height = cell->height;
+    if (args.check && !args.custom.empty()) {
+        throw UsageError(
+            "--check: the CPU reference computes the chapter's model only, so a "
+            "--custom function cannot be checked against it; leave out one of the two");
+    }
     std::vector<ParamAxis> axes;
     for (const std::string& p : args.params) axes.push_back(parseParamAxis(p, base));
     if (axes.size() == 2 && axes[0].flag == axes[1].flag) {
@@ -96,7 +104,7 @@ int runSweep(const SweepArgs& args) {
     HeadlessContext context;
     RendererOptions options;
     options.path = args.path;
-    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), options, meshes.source());
+    SceneRenderer renderer(std::move(shaders), options, meshes.source());
     std::vector<Image> images;
     std::vector<CellCheck> checks;
     {
@@ -209,6 +217,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
                   "render every cell with the CPU reference too, print each cell's difference, "
                   "and exit 1 when any is over the thresholds the GL tests use");
     addRenderPathOption(*cmd, args->path);
+    addCustomOption(*cmd, args->custom);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written (and, with --check, every cell within the thresholds), 1 a cell "

@@ -43,7 +43,7 @@ ShaderName compile(const ShaderStage& stage) {
     log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
     throw ShaderCompileError(std::string("the ") + stageName(stage.type) +
                              " shader does not compile:\n" +
-                             translateInfoLog(log, stage.sourceNames, stage.origins));
+                             translateInfoLog(log, stage.sourceNames, stage.origins, stage.text));
 }
 
 // Every uniform lives in a std140 block whose C++ struct is checked; a loose uniform would be
@@ -72,7 +72,19 @@ void requireOnlyBlockUniforms(GLuint program, std::span<const char* const> allow
 }  // namespace
 
 std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames,
-                             const std::vector<LineOrigin>& origins) {
+                             const std::vector<LineOrigin>& origins, const std::string& text) {
+    std::vector<std::string> textLines;
+    {
+        std::istringstream t(text);
+        for (std::string l; std::getline(t, l);) textLines.push_back(l);
+    }
+    // The line a message points at, as "  | code", so that the error reads without opening the
+    // file. No caret: Mesa's columns are off by a token or two, and a caret would point wrong.
+    auto quote = [&](const std::string& line) {
+        const std::size_t n = std::stoul(line);
+        if (n < 1 || n > textLines.size()) return std::string();
+        return "\n  | " + textLines[n - 1];
+    };
     // With origins, the line number alone says where: the file and its own line.
     auto where = [&](const std::string& source, const std::string& line) {
         const std::size_t n = std::stoul(line);
@@ -90,9 +102,9 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
     while (std::getline(in, line)) {
         std::smatch m;
         if (std::regex_search(line, m, mesa)) {
-            out << where(m[1], m[2]) << ':' << m[3] << ": " << m.suffix();
+            out << where(m[1], m[2]) << ':' << m[3] << ": " << m.suffix() << quote(m[2]);
         } else if (std::regex_search(line, m, nvidia)) {
-            out << where(m[1], m[2]) << ": " << m.suffix();
+            out << where(m[1], m[2]) << ": " << m.suffix() << quote(m[2]);
         } else {
             out << line;
         }

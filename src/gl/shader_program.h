@@ -33,9 +33,11 @@ class ShaderCompileError : public GlError {
 };
 
 // Rewrites the source-string numbers at the start of each line of a driver's info log (Mesa's
-// "0:12(3):" and NVIDIA's "0(12) :") into file names.
+// "0:12(3):" and NVIDIA's "0(12) :") into file names. Given the stage's `text`, each message is
+// followed by the line it points at.
 std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames,
-                             const std::vector<LineOrigin>& origins = {});
+                             const std::vector<LineOrigin>& origins = {},
+                             const std::string& text = {});
 
 class ShaderProgram {
   public:

@@ -7,11 +7,13 @@ void applyShorthand(Shading& s, const ShadingShorthand& shorthand) {
     s.evaluate = shorthand.evaluate;
     s.specular = shorthand.specular;
     s.normals = shorthand.normals;
+    s.model = shorthand.model;
 }
 
 std::optional<std::string_view> shorthandOf(const Shading& s) {
     for (const ShadingShorthand& h : kShadingShorthands) {
-        if (h.evaluate == s.evaluate && h.specular == s.specular && h.normals == s.normals) {
+        if (h.evaluate == s.evaluate && h.specular == s.specular && h.normals == s.normals &&
+            h.model == s.model) {
             return h.name;
         }
     }
@@ -27,7 +29,8 @@ std::string describe(const Shading& s) {
         shorthand ? std::string(*shorthand)
                   : std::string(kEvaluateNames[static_cast<std::size_t>(s.evaluate)]) + "+" +
                         std::string(kSpecularModelNames[static_cast<std::size_t>(s.specular)]) +
-                        "+" + std::string(kNormalSourceNames[static_cast<std::size_t>(s.normals)]);
+                        "+" + std::string(kNormalSourceNames[static_cast<std::size_t>(s.normals)]) +
+                        (s.model == LightingModel::Custom ? "+custom" : "");
     name += ", " + std::string(kLightingSpaceNames[static_cast<std::size_t>(s.space)]) + " space";
     if (s.view != TermView::Lit) {
         name += ", view " + std::string(kTermViewNames[static_cast<std::size_t>(s.view)]);

@@ -13,6 +13,7 @@ PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
     PipelineKey key;
     key.evaluate = shading.evaluate;
     key.normals = shading.normals;
+    key.model = shading.model;
     key.space = f.surfaceSpace;  // the vertex stage's FragPos: view space for mixed-spaces too
     key.rules = f.rules;
     key.view = shading.view;
@@ -43,6 +44,7 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
     if (key.space == LightingSpace::View) d.push_back("VIEW_SPACE");
     if (key.evaluate == Evaluate::Vertex) d.push_back("EVALUATE_VERTEX");
     if (key.normals == NormalSource::Face) d.push_back("FACE_NORMALS");
+    if (key.model == LightingModel::Custom) d.push_back("CUSTOM_LIGHTING");
     d.push_back(std::string("SPECULAR_BLINN ").append(key.rules.blinn ? "true" : "false"));
     d.push_back(std::string("SPECULAR_GUARD ").append(key.rules.specularGuard ? "true" : "false"));
     d.push_back("MISTAKE " + std::to_string(static_cast<int>(key.rules.mistake)));

@@ -36,6 +36,7 @@ struct PipelineKey {
     Evaluate evaluate = Evaluate::Fragment;
     NormalSource normals = NormalSource::Interpolated;
     LightingSpace space = LightingSpace::World;
+    LightingModel model = LightingModel::Chapter;
     ShadingRules rules;  // with the mistake, if any
     TermView view = TermView::Lit;
     std::uint8_t lightCount = 1;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "geometry/cube.h"
@@ -120,11 +121,47 @@ void SceneRenderer::dropUnusedMeshes() {
     dropUnusedEntries(meshes_);
 }
 
-gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
-    if (auto it = objectPrograms_.find(key); it != objectPrograms_.end()) return it->second;
+namespace {
+// The files a program was assembled from: every stage's, each once.
+std::vector<std::string> filesOf(std::span<const gl::ShaderStage> stages) {
+    std::vector<std::string> files;
+    for (const gl::ShaderStage& st : stages) {
+        for (const std::string& f : st.sourceNames) {
+            if (std::find(files.begin(), files.end(), f) == files.end()) files.push_back(f);
+        }
+    }
+    return files;
+}
+}  // namespace
 
+template <typename Map, typename Key, typename Build>
+gl::ShaderProgram& SceneRenderer::cachedProgram(Map& programs, const Key& key, Build build) {
+    const auto it = programs.find(key);
+    if (it != programs.end() && (!it->second.stale || it->second.failedReload == reloads_)) {
+        return it->second.program;
+    }
+    try {
+        CachedProgram fresh = build();
+        if (it == programs.end())
+            return programs.emplace(key, std::move(fresh)).first->second.program;
+        it->second = std::move(fresh);  // the old program is deleted here
+        return it->second.program;
+    } catch (const std::runtime_error& e) {
+        // A program never built has no last good one: the error is the caller's (at start-up,
+        // or a variant first asked for while a file is broken).
+        if (it == programs.end()) throw;
+        it->second.failedReload = reloads_;
+        // Every variant fails on the same line: each message is kept once.
+        if (shaderErrors_.find(e.what()) == std::string::npos) {
+            if (!shaderErrors_.empty()) shaderErrors_ += "\n";
+            shaderErrors_ += e.what();
+        }
+        return it->second.program;
+    }
+}
+
+SceneRenderer::CachedProgram SceneRenderer::buildObjectProgram(const PipelineKey& key) {
     const std::vector<std::string> defines = shaderDefines(key);
-
     std::vector<gl::ShaderStage> stages;
     stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines));
     if (key.normals == NormalSource::Face) {
@@ -135,13 +172,10 @@ gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
         key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
                   : gl::ShaderProgram::build(stages);
     bindBlocks(program);
-    return objectPrograms_.emplace(key, std::move(program)).first->second;
+    return {std::move(program), filesOf(stages)};
 }
 
-gl::ShaderProgram& SceneRenderer::lightCubeProgram(bool edges) {
-    const bool naive = options_.path == RenderPath::Naive;
-    const std::pair key(naive, edges);
-    if (auto it = lightCubePrograms_.find(key); it != lightCubePrograms_.end()) return it->second;
+SceneRenderer::CachedProgram SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
     std::vector<std::string> defines;
     if (naive) defines.emplace_back("NAIVE");
     if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
@@ -152,17 +186,84 @@ gl::ShaderProgram& SceneRenderer::lightCubeProgram(bool edges) {
         naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveCubeUniforms)
               : gl::ShaderProgram::build(stages);
     if (!naive) bindBlocks(program);  // the naive one reads its camera from uniforms
-    return lightCubePrograms_.emplace(key, std::move(program)).first->second;
+    return {std::move(program), filesOf(stages)};
+}
+
+SceneRenderer::CachedProgram SceneRenderer::buildLineProgram() {
+    const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", {}),
+                                      shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", {})};
+    gl::ShaderProgram program = gl::ShaderProgram::build(stages);
+    bindBlocks(program);
+    return {std::move(program), filesOf(stages)};
+}
+
+gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
+    return cachedProgram(objectPrograms_, key, [&] { return buildObjectProgram(key); });
+}
+
+gl::ShaderProgram& SceneRenderer::lightCubeProgram(bool edges) {
+    const bool naive = options_.path == RenderPath::Naive;
+    return cachedProgram(lightCubePrograms_, std::pair(naive, edges),
+                         [&] { return buildLightCubeProgram(naive, edges); });
 }
 
 gl::ShaderProgram& SceneRenderer::lineProgram() {
-    if (!lineProgram_) {
-        const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", {}),
-                                          shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", {})};
-        lineProgram_ = gl::ShaderProgram::build(stages);
-        bindBlocks(*lineProgram_);
+    return cachedProgram(linePrograms_, 0, [&] { return buildLineProgram(); });
+}
+
+std::size_t SceneRenderer::programCount() const {
+    return objectPrograms_.size() + lightCubePrograms_.size() + linePrograms_.size();
+}
+
+bool SceneRenderer::usesShaderFile(const std::string& file) const {
+    auto uses = [&](const auto& programs) {
+        return std::any_of(programs.begin(), programs.end(), [&](const auto& entry) {
+            const auto& files = entry.second.files;
+            return std::find(files.begin(), files.end(), file) != files.end();
+        });
+    };
+    return uses(objectPrograms_) || uses(lightCubePrograms_) || uses(linePrograms_);
+}
+
+std::size_t SceneRenderer::reloadShaders(const std::vector<std::string>& changedFiles) {
+    // A file no program reads (an editor's temporary, a backup) changes nothing, errors included.
+    if (std::none_of(changedFiles.begin(), changedFiles.end(),
+                     [&](const std::string& f) { return usesShaderFile(f); })) {
+        return 0;
     }
-    return *lineProgram_;
+    ++reloads_;
+    shaderErrors_.clear();
+    std::size_t touched = 0;
+    auto mark = [&](auto& programs) {
+        for (auto& [key, p] : programs) {
+            const bool uses =
+                std::any_of(p.files.begin(), p.files.end(), [&](const std::string& f) {
+                    return std::find(changedFiles.begin(), changedFiles.end(), f) !=
+                           changedFiles.end();
+                });
+            if (uses) {
+                p.stale = true;
+                ++touched;
+            }
+        }
+    };
+    mark(objectPrograms_);
+    mark(lightCubePrograms_);
+    mark(linePrograms_);
+    // What is on screen is built now, so that the next frame shows the edit or keeps the last
+    // good image with the error; the many variants not drawn wait until they are (a reload of
+    // all sixteen object variants takes longer than a save should, on llvmpipe).
+    std::vector<PipelineKey> drawn;
+    drawn.swap(drawnKeys_);
+    for (const PipelineKey& k : drawn) objectProgram(k);
+    for (auto& [key, p] : lightCubePrograms_) {
+        if (p.stale)
+            (void)cachedProgram(lightCubePrograms_, key,
+                                [&, k = key] { return buildLightCubeProgram(k.first, k.second); });
+    }
+    if (!linePrograms_.empty()) (void)lineProgram();
+    drawnKeys_ = std::move(drawn);
+    return touched;
 }
 
 void SceneRenderer::compileAll(const Scene& scene) {
@@ -229,6 +330,9 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     key.ledger = options_.ledger;
     key.naive = options_.path == RenderPath::Naive;
     gl::ShaderProgram& object = objectProgram(key);
+    if (std::find(drawnKeys_.begin(), drawnKeys_.end(), key) == drawnKeys_.end()) {
+        drawnKeys_.push_back(key);
+    }
     slotMeshes_.clear();
     for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec));
     stats_ = {f.objects.size(), 0, 0, 0};

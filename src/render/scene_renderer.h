@@ -79,6 +79,7 @@ class SceneRenderer {
     void compileAll(const Scene& scene);
 
     RendererOptions& options() { return options_; }
+    const ShaderLibrary& shaders() const { return shaders_; }
     const DrawStats& lastDrawStats() const { return stats_; }
 
     // GL names and programs, for tests that inspect the vertex layout and the blocks: the
@@ -93,7 +94,35 @@ class SceneRenderer {
     gl::ShaderProgram& lightCubeProgram(bool edges = false);
     gl::ShaderProgram& lineProgram();
 
+    // Live shaders: the programs assembled from any of `changedFiles` (the library's names,
+    // "lighting.glsl") are built again from the files as they are now. Those drawn since the
+    // last reload are built at once; the others when next drawn. A program that fails keeps its
+    // last good build, so the image stays, and the compiler's messages are kept until the next
+    // reload. Returns how many programs the change touched.
+    std::size_t reloadShaders(const std::vector<std::string>& changedFiles);
+    // Whether any program built so far was assembled from `file` (a library name).
+    bool usesShaderFile(const std::string& file) const;
+    // The compiler's messages since the last reload (file:line:column, each with its source
+    // line); empty when everything built.
+    const std::string& shaderErrors() const { return shaderErrors_; }
+    // How many programs are built and kept (every variant asked for so far).
+    std::size_t programCount() const;
+
   private:
+    // A built program with the files it was assembled from. Stale once a reload touched one of
+    // them; failedReload is the reload whose rebuild of it failed (not tried again until the next).
+    struct CachedProgram {
+        gl::ShaderProgram program;
+        std::vector<std::string> files;
+        bool stale = false;
+        int failedReload = -1;
+    };
+    template <typename Map, typename Key, typename Build>
+    gl::ShaderProgram& cachedProgram(Map& programs, const Key& key, Build build);
+    CachedProgram buildObjectProgram(const PipelineKey& key);
+    CachedProgram buildLightCubeProgram(bool naive, bool edges);
+    CachedProgram buildLineProgram();
+
     // A mesh in GL: its vertices (6 floats each), 32-bit indices and the vertex array over them.
     struct GpuMesh {
         gl::BufferName vbo;
@@ -128,11 +157,14 @@ class SceneRenderer {
     int drawsSinceSweep_ = 0;
     gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
-    std::map<PipelineKey, gl::ShaderProgram> objectPrograms_;
+    std::map<PipelineKey, CachedProgram> objectPrograms_;
     // By (naive, edges).
-    std::map<std::pair<bool, bool>, gl::ShaderProgram> lightCubePrograms_;
-    std::optional<gl::ShaderProgram> lineProgram_;
-    gl::BufferName lineVbo_;  // the overlay lines of the frame, uploaded each frame
+    std::map<std::pair<bool, bool>, CachedProgram> lightCubePrograms_;
+    std::map<int, CachedProgram> linePrograms_;  // one, under 0: a map like the others
+    int reloads_ = 0;
+    std::string shaderErrors_;
+    std::vector<PipelineKey> drawnKeys_;  // object programs drawn since the last reload
+    gl::BufferName lineVbo_;              // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;
     std::vector<float> lineVertices_;  // kept to avoid an allocation a frame
 

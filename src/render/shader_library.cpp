@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <unistd.h>
+
 #include "render/embedded_shaders.h"
 
 namespace phonglab {
@@ -42,7 +44,35 @@ ShaderLibrary ShaderLibrary::fromEnvironment() {
     return ShaderLibrary();
 }
 
+void ShaderLibrary::setFile(const std::string& name, const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) || ::access(path.c_str(), R_OK) != 0) {
+        throw std::runtime_error(path.string() + ": no such readable file");
+    }
+    files_[name] = path;
+}
+
+std::optional<std::string> ShaderLibrary::nameOf(const std::filesystem::path& path) const {
+    const auto normal = path.lexically_normal();
+    for (const auto& [name, p] : files_) {
+        if (p.lexically_normal() == normal) return p.string();
+    }
+    if (folder_ && normal.parent_path() == folder_->lexically_normal()) {
+        const std::string name = normal.filename().string();
+        // A file of the folder that setFile replaced is not the one in use.
+        if (files_.count(name) == 0) return name;
+    }
+    return std::nullopt;
+}
+
 std::string ShaderLibrary::text(const std::string& name) const {
+    if (const auto f = files_.find(name); f != files_.end()) {
+        std::ifstream in(f->second);
+        if (!in) throw std::runtime_error("cannot read " + f->second.string());
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
     if (folder_) {
         const auto path = *folder_ / name;
         std::ifstream in(path);
@@ -72,7 +102,9 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
     static const std::regex include(R"(^\s*#\s*include\s+"([^"]+)\"\s*(//.*)?$)");
     Assembly& a = *static_cast<Assembly*>(assemblyPtr);
     const int source = static_cast<int>(a.stage->sourceNames.size());
-    a.stage->sourceNames.push_back(file);
+    // A file given by path is named by it, in messages and for the watcher (nameOf).
+    const auto given = files_.find(file);
+    a.stage->sourceNames.push_back(given != files_.end() ? given->second.string() : file);
     a.chain.push_back(file);
     const std::vector<std::string> lines = splitLines(text(file));
     for (std::size_t i = a.chain.size() == 1 ? 1 : 0; i < lines.size(); ++i) {

@@ -96,7 +96,8 @@ std::string helpFor(const Param<Owner>& p, const std::string& prefix) {
 }
 
 std::string shorthandHelp() {
-    std::string h = "shorthand for --evaluate, --specular-model and --shading-normals:";
+    std::string h =
+        "shorthand for --evaluate, --specular-model, --shading-normals and --lighting-model:";
     for (const ShadingShorthand& s : kShadingShorthands) {
         h.append(" ").append(s.name).append(" (").append(s.meaning).append(");");
     }
@@ -214,7 +215,7 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
                 if (h.name == v) found = &h;
             }
             if (found == nullptr)
-                throw UsageError("--shading", v, "one of phong, gouraud, blinn, flat");
+                throw UsageError("--shading", v, "one of phong, gouraud, blinn, flat, custom");
             applyShorthand(s.shading, *found);
         }
     }

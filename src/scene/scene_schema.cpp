@@ -167,6 +167,10 @@ std::span<const Param<Scene>> sceneParams() {
          [](Scene& s) -> ValueRef { return choiceRef(s.shading.normals); }, "shading"},
         {choice("space", "--space", kLightingSpaceNames, "lighting space (exercise 3)"),
          [](Scene& s) -> ValueRef { return choiceRef(s.shading.space); }, "shading"},
+        {choice("model", "--lighting-model", kLightingModelNames,
+                "the lighting function: the chapter's terms, or customLight of --custom FILE.glsl "
+                "(docs/CUSTOM_LIGHTING.md; without --custom, the built-in copy of the chapter's)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.model); }, "shading"},
         {spec("specular_guard", "--specular-guard", ValueType::Switch, 0, 0,
               "on: no highlight where N.L <= 0; off: the chapter's exact formula",
               Widget::Checkbox),

@@ -1,0 +1,12 @@
+// The custom lighting model's function (--lighting-model custom, --shading custom). This is the
+// built-in copy: the chapter's model, so that custom and phong give the same image. Replace it
+// with --custom FILE.glsl; the interface is in docs/CUSTOM_LIGHTING.md.
+//
+// What `light` adds at a point, before the surface's colour multiplies it. The inputs are
+// lightTerms' own: the light (in the lighting space), the material, the point and its normal (as
+// interpolated: not normalized), the camera's position and the shading rules.
+vec3 customLight(LightSource light, Material m, vec3 fragPos, vec3 normal, vec3 viewPos,
+                 ShadingRules rules) {
+    LightTerms t = lightTerms(light, m, fragPos, normal, viewPos, rules);
+    return lightContribution(t, light.color);
+}

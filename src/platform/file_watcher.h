@@ -1,0 +1,33 @@
+// FileWatcher: which files of some folders were saved, moved in or removed (Linux inotify),
+// asked without blocking once a frame, for live shaders.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace phonglab {
+
+class FileWatcher {
+  public:
+    FileWatcher();  // throws std::runtime_error when inotify is not there
+    ~FileWatcher();
+    FileWatcher(const FileWatcher&) = delete;
+    FileWatcher& operator=(const FileWatcher&) = delete;
+    FileWatcher(FileWatcher&& other) noexcept;
+    FileWatcher& operator=(FileWatcher&& other) noexcept;
+
+    // Watches the files directly in `folder`; throws std::runtime_error naming it.
+    void watch(const std::filesystem::path& folder);
+
+    // The paths (folder / name) of the files written and closed, moved in (an editor's save by
+    // rename) or removed since the last call, each once, in the order first seen; never blocks.
+    std::vector<std::filesystem::path> changes();
+
+  private:
+    int fd_ = -1;
+    std::map<int, std::filesystem::path> folders_;  // by watch descriptor
+};
+
+}  // namespace phonglab
