@@ -65,7 +65,8 @@ phonglab_test(cli_tests cli
   cli/mesh_cli_test.cpp
   cli/tessellation_cli_test.cpp
   cli/sweep_cli_test.cpp
-  cli/animate_cli_test.cpp)
+  cli/animate_cli_test.cpp
+  cli/shaders_cli_test.cpp)
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json phonglab_stb)

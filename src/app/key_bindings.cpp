@@ -19,7 +19,7 @@ std::span<const KeyBinding> keyBindings() {
         {"Left mouse drag", "orbit the target (orbit)"},
         {"Scroll", "zoom, fov 1-90 (fly) / dolly (orbit)"},
         {"C", "switch fly / orbit camera"},
-        {"1 2 3 4", "shading: phong, gouraud, blinn, flat"},
+        {"1 2 3 4 5", "shading: phong, gouraud, blinn, flat, custom (--custom FILE.glsl)"},
         {"V", "lighting space: world / view"},
         {"N", "use the normal matrix on / off"},
         {"G", "specular guard on / off"},
@@ -114,6 +114,7 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
         case GLFW_KEY_2:
         case GLFW_KEY_3:
         case GLFW_KEY_4:
+        case GLFW_KEY_5:
             shorthand(s, key - GLFW_KEY_1);
             return true;
         case GLFW_KEY_V:

@@ -641,6 +641,98 @@ TEST_F(LabE2E, FramesRunsAndPrintsTimings) {
     EXPECT_NE(lab.output().find(" ms p95 "), std::string::npos) << lab.output();
 }
 
+// Live shaders: a save the lab picks up by itself (no key pressed). A broken one keeps the image
+// and shows the compiler's message over the view; the fix is drawn as `render` draws the files;
+// the custom function's file is watched the same way.
+TEST_F(LabE2E, ASavedShaderIsRebuiltABrokenOneKeepsTheImageAndShowsTheError) {
+    const fs::path shaders = freshDir("live-shaders") / "shaders";
+    ASSERT_EQ(test::runPhonglab({"shaders", "--export", shaders.string()}).exitCode, 0);
+    const fs::path custom = shaders.parent_path().parent_path() / "e2e-live-custom.glsl";
+    const std::string chapterCustom =
+        "vec3 customLight(LightSource light, Material m, vec3 fragPos, vec3 normal, vec3 viewPos,\n"
+        "                 ShadingRules rules) {\n"
+        "    return lightContribution(lightTerms(light, m, fragPos, normal, viewPos, rules),\n"
+        "                             light.color);\n"
+        "}\n";
+    std::ofstream(custom) << chapterCustom;
+    const auto flags = withSize("400x300");
+    std::vector<std::string> args = flags;
+    for (const std::string& a : {std::string("--hide-panel"), std::string("--shader-dir"),
+                                 shaders.string(), std::string("--custom"), custom.string()}) {
+        args.push_back(a);
+    }
+    start("live", args);
+    waitForStateEquals("shader_reloads", "0");
+    const auto good = lab_->screenshot(10s);
+    ASSERT_TRUE(good.has_value()) << lab_->output();
+    expectMatchesRender(*good, flags, dir_, "live-start");  // custom = the chapter's, here
+
+    std::ifstream in(shaders / "lighting.glsl");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string original = text.str();
+    const std::string line =
+        "return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * "
+        "lightColor);";
+    ASSERT_NE(original.find(line), std::string::npos);
+    auto save = [&](const std::string& with) {
+        // As editors save: a new file renamed over the old one.
+        std::string edited = original;
+        edited.replace(edited.find(line), line.size(), with);
+        std::ofstream(shaders / ".lighting.glsl.new") << edited;
+        fs::rename(shaders / ".lighting.glsl.new", shaders / "lighting.glsl");
+    };
+    save("return vec3(0.0) oops;");
+    waitForStateEquals("shader_reloads", "1");
+    waitForState(
+        "shader_error",
+        [](const std::string& v) {
+            return v.find("lighting.glsl:") != std::string::npos &&
+                   v.find("oops") != std::string::npos;
+        },
+        "the compiler's message with the file and the line");
+    EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a broken shader ended the lab";
+    const auto kept = lab_->screenshot(10s);
+    ASSERT_TRUE(kept.has_value());
+    EXPECT_EQ(*kept, *good) << "the last good shaders are drawn";
+    // The message is on screen, over the view's top-left corner (the background there otherwise).
+    waitFrames(3);
+    const Image window = grabWindow("live-error");
+    int covered = 0;
+    for (int y = 10; y < 60; ++y) {
+        for (int x = 10; x < 200; ++x) covered += window.at(x, y) == good->at(x, y) ? 0 : 1;
+    }
+    EXPECT_GT(covered, 2000) << "no error window over the view";
+
+    // Half the specular term: what `render` draws from the same files.
+    save(
+        "return (t.ambientFactor + t.diffuseFactor + 0.5 * t.specularFactor) * (t.attenuation * "
+        "lightColor);");
+    waitForStateEquals("shader_reloads", "2");
+    waitForStateEquals("shader_error", "none");
+    const auto fixed = lab_->screenshot(10s);
+    ASSERT_TRUE(fixed.has_value());
+    EXPECT_NE(*fixed, *good);
+    std::vector<std::string> renderArgs = {"render", "-o", (dir_ / "fixed.png").string()};
+    renderArgs.insert(renderArgs.end(), flags.begin(), flags.end());
+    renderArgs.insert(renderArgs.end(), {"--custom", custom.string()});
+    const auto r = test::runPhonglab(renderArgs, {"PHONGLAB_SHADER_DIR=" + shaders.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_LE(compareImages(*fixed, readPng(dir_ / "fixed.png")).maxDiff, 1);
+
+    // The custom function's file: a saved edit changes the custom shading on screen.
+    std::ofstream(custom) << "vec3 customLight(LightSource light, Material m, vec3 fragPos,\n"
+                             "                 vec3 normal, vec3 viewPos, ShadingRules rules) {\n"
+                             "    return vec3(1.0);\n"
+                             "}\n";
+    waitForStateEquals("shader_reloads", "3");
+    waitForStateEquals("shader_error", "none");
+    const auto unlit = lab_->screenshot(10s);
+    ASSERT_TRUE(unlit.has_value());
+    EXPECT_NE(*unlit, *fixed);
+    quitWithEsc();
+}
+
 TEST(LabWithoutDisplay, ExitsOneAndPointsToRender) {
     const auto r = test::runProcess(
         "/usr/bin/env", {"-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", PHONGLAB_BINARY, "lab"});

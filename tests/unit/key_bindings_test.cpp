@@ -19,7 +19,11 @@ TEST(KeyBindings, NumberKeysPickTheShadingModel) {
     EXPECT_EQ(shorthandOf(s.scene.shading), "blinn");
     applyKeyPress(GLFW_KEY_4, s, r);
     EXPECT_EQ(shorthandOf(s.scene.shading), "flat");
+    applyKeyPress(GLFW_KEY_5, s, r);
+    EXPECT_EQ(shorthandOf(s.scene.shading), "custom");
+    EXPECT_EQ(s.scene.shading.normals, NormalSource::Interpolated) << "flat's face normals undone";
     applyKeyPress(GLFW_KEY_1, s, r);
+    EXPECT_EQ(s.scene.shading.model, LightingModel::Chapter);
     EXPECT_EQ(shorthandOf(s.scene.shading), "phong");
 }
 
@@ -128,9 +132,9 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
 TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
     std::string all;
     for (const KeyBinding& k : keyBindings()) all += std::string(k.keys) + "|";
-    for (const char* key : {"1 2 3 4", "V", "T", "X",   "I",     "B",     "N",
-                            "G",       "L", "P", "C",   "R",     "Tab",   "F1",
-                            "F12",     "M", "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
+    for (const char* key : {"1 2 3 4 5", "V", "T", "X",   "I",     "B",     "N",
+                            "G",         "L", "P", "C",   "R",     "Tab",   "F1",
+                            "F12",       "M", "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
         EXPECT_NE(all.find(std::string(key) + "|"), std::string::npos) << key;
     }
 }

@@ -1,0 +1,107 @@
+// `phonglab shaders --export` and `--custom FILE.glsl` through the real binary.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "image/png_io.h"
+#include "support/run_process.h"
+#include "support/test_folder.h"
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using test::runPhonglab;
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+TEST(ShadersCli, ExportWritesEveryShaderAsInTheSourceTree) {
+    const fs::path dir = test::freshTestFolder("shaders-export");
+    const auto r = runPhonglab({"shaders", "--export", (dir / "mine").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("--shader-dir"), std::string::npos) << r.out;
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(fs::path(PHONGLAB_SOURCE_DIR) / "shaders")) {
+        ++n;
+        EXPECT_EQ(readText(dir / "mine" / e.path().filename()), readText(e.path()))
+            << e.path().filename();
+    }
+    EXPECT_EQ(static_cast<std::size_t>(
+                  std::distance(fs::directory_iterator(dir / "mine"), fs::directory_iterator())),
+              n);
+    // And a render from the copy is the built-in render.
+    const auto a = runPhonglab({"render", "-o", (dir / "a.png").string(), "--size", "64x48"});
+    const auto b = runPhonglab({"render", "-o", (dir / "b.png").string(), "--size", "64x48"},
+                               {"PHONGLAB_SHADER_DIR=" + (dir / "mine").string()});
+    ASSERT_EQ(a.exitCode, 0) << a.err;
+    ASSERT_EQ(b.exitCode, 0) << b.err;
+    EXPECT_EQ(readPng(dir / "a.png"), readPng(dir / "b.png"));
+}
+
+TEST(ShadersCli, ExportKeepsEditedFilesUnlessForced) {
+    const fs::path dir = test::freshTestFolder("shaders-keep");
+    std::ofstream(dir / "lighting.glsl") << "my edit\n";
+    const auto r = runPhonglab({"shaders", "--export", dir.string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("lighting.glsl"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+    EXPECT_EQ(readText(dir / "lighting.glsl"), "my edit\n");
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
+        << "nothing else written either";
+    const auto forced = runPhonglab({"shaders", "--export", dir.string(), "--force"});
+    EXPECT_EQ(forced.exitCode, 0) << forced.err;
+    EXPECT_NE(readText(dir / "lighting.glsl"), "my edit\n");
+}
+
+TEST(ShadersCli, ACustomFunctionIsTheShadingCustomAndErrorsNameItsFile) {
+    const fs::path dir = test::freshTestFolder("shaders-custom");
+    std::ofstream(dir / "flat_white.glsl")
+        << "vec3 customLight(LightSource light, Material m, vec3 fragPos, vec3 normal,\n"
+           "                 vec3 viewPos, ShadingRules rules) {\n"
+           "    return vec3(1.0);  // every light adds white: the surface's own colour\n"
+           "}\n";
+    const std::string custom = (dir / "flat_white.glsl").string();
+    auto render = [&](const std::string& name, std::vector<std::string> flags) {
+        std::vector<std::string> args = {"render", "-o",    (dir / name).string(),
+                                         "--size", "80x60", "--no-light-cube"};
+        args.insert(args.end(), flags.begin(), flags.end());
+        return runPhonglab(args);
+    };
+    const auto r = render("custom.png", {"--custom", custom});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("custom"), std::string::npos) << r.out;
+    // Every pixel of the cube is the material's colour (1, 0.5, 0.31), unlit.
+    const Image img = readPng(dir / "custom.png");
+    EXPECT_EQ(img.at(25, 42), (Rgba8{255, 128, 79, 255}));
+    // --shading phong beside --custom: the chapter's image, the file unused.
+    ASSERT_EQ(render("phong.png", {"--custom", custom, "--shading", "phong"}).exitCode, 0);
+    ASSERT_EQ(render("plain.png", {}).exitCode, 0);
+    EXPECT_EQ(readPng(dir / "phong.png"), readPng(dir / "plain.png"));
+
+    const auto missing = render("m.png", {"--custom", (dir / "none.glsl").string()});
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_NE(missing.err.find("--custom"), std::string::npos) << missing.err;
+    std::ofstream(dir / "broken.glsl") << "vec3 customLight() { return nope; }\n";
+    const auto broken = render("b.png", {"--custom", (dir / "broken.glsl").string()});
+    EXPECT_EQ(broken.exitCode, 1);
+    EXPECT_NE(broken.err.find((dir / "broken.glsl").string() + ":1:"), std::string::npos)
+        << broken.err;
+    EXPECT_NE(broken.err.find("  | vec3 customLight() { return nope; }"), std::string::npos)
+        << broken.err;
+    EXPECT_FALSE(fs::exists(dir / "m.png") || fs::exists(dir / "b.png"));
+
+    const auto check = runPhonglab({"sweep", "--param", "shininess=2,4", "--check", "--custom",
+                                    custom, "-o", (dir / "s.png").string()});
+    EXPECT_EQ(check.exitCode, 2) << check.err;
+    EXPECT_NE(check.err.find("reference"), std::string::npos) << check.err;
+}
+
+}  // namespace
+}  // namespace phonglab
