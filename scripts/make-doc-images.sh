@@ -69,6 +69,12 @@ $P sweep --param shininess=2,4,8,16,32,64,128,256 --param specular=0.5,1 --cell 
 $P animate -o "$OUT/exercise1.gif" --size 360x240 --frames 60 --fps 15 --light-path on \
   --camera 1,1.8,4.5 --target 1,0,0 --fov 60 >/dev/null
 
-echo "wrote $OUT/exercise2-sheet.png $OUT/exercise1.gif"
+# docs/CUSTOM_LIGHTING.md's examples beside the chapter's model.
+C="--param shading=phong,custom --mesh sphere:64 --cell 240x180 --camera 0,0.4,2.6 --target 0,0,0 --light-pos 1.2,1,2"
+$P sweep $C --custom docs/custom/toon.glsl -o "$WORK/toon.png" >/dev/null
+$P sweep $C --custom docs/custom/oren_nayar.glsl -o "$WORK/oren-nayar.png" >/dev/null
+convert "$WORK/toon.png" "$WORK/oren-nayar.png" -append "$OUT/custom-lighting.png"
+
+echo "wrote $OUT/exercise2-sheet.png $OUT/exercise1.gif $OUT/custom-lighting.png"
 echo "wrote $OUT/normals.png $OUT/gouraud-curve.png $OUT/grid.png"
 echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png $OUT/views.png $OUT/mistake-*.png"

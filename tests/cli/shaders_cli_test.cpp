@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "image/image_compare.h"
 #include "image/png_io.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
@@ -101,6 +102,27 @@ TEST(ShadersCli, ACustomFunctionIsTheShadingCustomAndErrorsNameItsFile) {
                                     custom, "-o", (dir / "s.png").string()});
     EXPECT_EQ(check.exitCode, 2) << check.err;
     EXPECT_NE(check.err.find("reference"), std::string::npos) << check.err;
+}
+
+// docs/CUSTOM_LIGHTING.md's examples compile and draw something other than the chapter's model.
+TEST(ShadersCli, TheDocumentedCustomFunctionsCompileAndDiffer) {
+    const fs::path dir = test::freshTestFolder("shaders-docs");
+    const std::vector<std::string> flags = {"--size",   "120x90",    "--mesh",   "sphere:32",
+                                            "--camera", "0,0.4,2.6", "--target", "0,0,0"};
+    auto render = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = {"render", "-o", (dir / name).string()};
+        args.insert(args.end(), flags.begin(), flags.end());
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = runPhonglab(args);
+        EXPECT_EQ(r.exitCode, 0) << name << ": " << r.err;
+        return readPng(dir / name);
+    };
+    const Image phong = render("phong.png", {});
+    for (const std::string example : {"toon.glsl", "oren_nayar.glsl"}) {
+        const fs::path file = fs::path(PHONGLAB_SOURCE_DIR) / "docs" / "custom" / example;
+        const Image custom = render(example + ".png", {"--custom", file.string()});
+        EXPECT_GT(compareImages(phong, custom).maxDiff, 10) << example;
+    }
 }
 
 }  // namespace
