@@ -2,7 +2,6 @@
 // The light source's cube: positions only, read from the lit object's VBO with stride 6.
 // The same program draws the objects' edges (EDGE_COLOR: one colour for all). NAIVE: the
 // chapter's way, its uniforms set by name for every draw.
-#include "lighting.glsl"
 #include "blocks.glsl"
 
 layout(location = 0) in vec3 aPos;

@@ -1,6 +1,5 @@
 #version 330 core
 // Overlay lines are drawn unlit in their own colour.
-#include "lighting.glsl"
 #include "blocks.glsl"
 
 in vec3 lineColor;

@@ -1,6 +1,5 @@
 #version 330 core
 // Overlay lines (the light's path, the arrows at an inspected point), in world space.
-#include "lighting.glsl"
 #include "blocks.glsl"
 
 layout(location = 0) in vec3 aPos;

@@ -2,8 +2,7 @@
 // The lit object's fragment stage: the chapter's default.frag, summed over the lights.
 // Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
 // term of one light instead of the colour (a float target's test and debug view).
-#include "lighting.glsl"
-#include "blocks.glsl"
+#include "light_sums.glsl"
 
 in VertexData {
     vec3 fragPos;

@@ -4,8 +4,7 @@
 // By default the object comes from per-instance attributes, its normal matrix computed on the
 // CPU; NAIVE is the chapter's way, kept as the baseline: uniforms set by name for every draw and
 // the normal matrix inverted here, for every vertex.
-#include "lighting.glsl"
-#include "blocks.glsl"
+#include "light_sums.glsl"
 
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;

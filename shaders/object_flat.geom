@@ -2,8 +2,7 @@
 // Face normals: one normal per triangle, the cross product of its edges in the lighting space.
 // It needs no normal attribute and no normal matrix: the positions are already transformed.
 // Under vertex evaluation the three vertices are lit here, with the face normal.
-#include "lighting.glsl"
-#include "blocks.glsl"
+#include "light_sums.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;

@@ -68,8 +68,10 @@ else()
 endif()
 
 set(PHONGLAB_SHADERS
+  ${PROJECT_SOURCE_DIR}/shaders/light_types.glsl
   ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
   ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/light_sums.glsl
   ${PROJECT_SOURCE_DIR}/shaders/custom_light.glsl
   ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert

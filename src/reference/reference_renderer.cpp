@@ -36,7 +36,7 @@ Rgba8 toPixel(const glm::vec3& c) {
     return {toUnorm8(c.x), toUnorm8(c.y), toUnorm8(c.z), 255};
 }
 
-// What every light does at a point, summed (blocks.glsl's lightsViewSums).
+// What every light does at a point, summed (light_sums.glsl's lightsViewSums).
 ViewSums lightsViewSums(const LightingFrame& f, const Material& m, const glm::vec3& fragPos,
                         const glm::vec3& normal) {
     ViewSums sums;
@@ -48,8 +48,8 @@ ViewSums lightsViewSums(const LightingFrame& f, const Material& m, const glm::ve
     return sums;
 }
 
-// Vertex evaluation: what a vertex passes on (blocks.glsl's vertexLighting): the lights' sum for
-// the lit and clip views, the view's own colour for the others.
+// Vertex evaluation: what a vertex passes on (light_sums.glsl's vertexLighting): the lights' sum
+// for the lit and clip views, the view's own colour for the others.
 glm::vec3 vertexLighting(TermView view, const LightingFrame& f, const Material& m,
                          const glm::vec3& fragPos, const glm::vec3& normal) {
     const ViewSums sums = lightsViewSums(f, m, fragPos, normal);
@@ -57,7 +57,7 @@ glm::vec3 vertexLighting(TermView view, const LightingFrame& f, const Material& 
     return viewColor(view, sums, m.color, f.normalToWorld);
 }
 
-// Per fragment, from what the vertices passed on (blocks.glsl's colorFromVertexLighting).
+// Per fragment, from what the vertices passed on (light_sums.glsl's colorFromVertexLighting).
 glm::vec3 colorFromVertexLighting(TermView view, const Material& m, const glm::vec3& lighting) {
     if (view == TermView::Lit) return lighting * m.color;
     if (view == TermView::Clip) return clipView(lighting * m.color);

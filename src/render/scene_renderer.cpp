@@ -162,12 +162,16 @@ gl::ShaderProgram& SceneRenderer::cachedProgram(Map& programs, const Key& key, B
 
 SceneRenderer::CachedProgram SceneRenderer::buildObjectProgram(const PipelineKey& key) {
     const std::vector<std::string> defines = shaderDefines(key);
+    // Only the custom model's programs read the custom function: a broken --custom file, or a
+    // save of it, leaves the chapter's programs alone.
+    std::vector<std::string> omit;
+    if (key.model != LightingModel::Custom) omit.emplace_back("custom_light.glsl");
     std::vector<gl::ShaderStage> stages;
-    stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines));
+    stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines, omit));
     if (key.normals == NormalSource::Face) {
-        stages.push_back(shaders_.stage(GL_GEOMETRY_SHADER, "object_flat.geom", defines));
+        stages.push_back(shaders_.stage(GL_GEOMETRY_SHADER, "object_flat.geom", defines, omit));
     }
-    stages.push_back(shaders_.stage(GL_FRAGMENT_SHADER, "object.frag", defines));
+    stages.push_back(shaders_.stage(GL_FRAGMENT_SHADER, "object.frag", defines, omit));
     gl::ShaderProgram program =
         key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
                   : gl::ShaderProgram::build(stages);

@@ -95,6 +95,7 @@ struct Assembly {
     gl::ShaderStage* stage;
     std::vector<std::string> chain;  // the files being included, outermost first
     std::vector<std::string> done;   // the files included already: each once only
+    const std::vector<std::string>* omit;
 };
 }  // namespace
 
@@ -123,6 +124,7 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
             throw std::runtime_error(here + "#include cycle: " + cycle + included);
         }
         if (std::find(a.done.begin(), a.done.end(), included) != a.done.end()) continue;
+        if (std::find(a.omit->begin(), a.omit->end(), included) != a.omit->end()) continue;
         try {
             (void)text(included);
         } catch (const std::exception& e) {
@@ -135,7 +137,8 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
 }
 
 gl::ShaderStage ShaderLibrary::stage(GLenum type, const std::string& file,
-                                     const std::vector<std::string>& defines) const {
+                                     const std::vector<std::string>& defines,
+                                     const std::vector<std::string>& omit) const {
     gl::ShaderStage out{type, {}, {}, {}};
     const std::vector<std::string> lines = splitLines(text(file));
     if (lines.empty() || lines[0].rfind("#version", 0) != 0) {
@@ -143,6 +146,7 @@ gl::ShaderStage ShaderLibrary::stage(GLenum type, const std::string& file,
     }
     Assembly a;
     a.stage = &out;
+    a.omit = &omit;
     // The #version line, then the variant's defines (counted as the #version line's), then the
     // rest of the file with every #include replaced by the file, once each.
     a.text << lines[0] << '\n';

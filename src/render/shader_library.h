@@ -41,8 +41,11 @@ class ShaderLibrary {
     // The stage for `file` with `defines` ("GOURAUD", "USE_BLINN true") after its #version line
     // and every `#include "x"` replaced by x's text (nested, each file once; a cycle is an
     // error), with each line's origin so that errors name the original file and line.
+    // An include of a file in `omit` is left out altogether (the stage does not read it, so a
+    // live edit of it does not touch the program).
     gl::ShaderStage stage(GLenum type, const std::string& file,
-                          const std::vector<std::string>& defines) const;
+                          const std::vector<std::string>& defines,
+                          const std::vector<std::string>& omit = {}) const;
 
   private:
     // Appends `file` (after its #version line, for the outermost) to the assembly, includes

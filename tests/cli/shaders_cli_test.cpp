@@ -97,6 +97,10 @@ TEST(ShadersCli, ACustomFunctionIsTheShadingCustomAndErrorsNameItsFile) {
     EXPECT_NE(broken.err.find("  | vec3 customLight() { return nope; }"), std::string::npos)
         << broken.err;
     EXPECT_FALSE(fs::exists(dir / "m.png") || fs::exists(dir / "b.png"));
+    // The chapter's programs do not read the custom function: a broken one does not stop them.
+    EXPECT_EQ(render("b2.png", {"--custom", (dir / "broken.glsl").string(), "--shading", "phong"})
+                  .exitCode,
+              0);
 
     const auto check = runPhonglab({"sweep", "--param", "shininess=2,4", "--check", "--custom",
                                     custom, "-o", (dir / "s.png").string()});

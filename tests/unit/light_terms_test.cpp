@@ -106,11 +106,15 @@ TEST(LightTerms, TheGuardIsPerLightAndOffRestoresTheChaptersLeak) {
 }
 
 TEST(LightTerms, TheShaderDefinesEveryStructAndFunctionUnderTheSameName) {
-    std::ifstream in(std::string(PHONGLAB_SOURCE_DIR) + "/shaders/lighting.glsl");
-    ASSERT_TRUE(in) << "shaders/lighting.glsl not found";
-    std::ostringstream s;
-    s << in.rdbuf();
-    const std::string glsl = s.str();
+    // lighting.glsl and the types it includes (light_types.glsl).
+    std::string glsl;
+    for (const char* file : {"/shaders/lighting.glsl", "/shaders/light_types.glsl"}) {
+        std::ifstream in(std::string(PHONGLAB_SOURCE_DIR) + file);
+        ASSERT_TRUE(in) << file << " not found";
+        std::ostringstream s;
+        s << in.rdbuf();
+        glsl += s.str();
+    }
     for (const char* signature :
          {"struct Material {", "struct LightSource {", "struct ShadingRules {",
           "struct LightTerms {", "vec3 reflectVector(vec3 incident, vec3 normal)",
