@@ -369,6 +369,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
         return std::pair(glm::vec3(o.model * glm::vec4(mesh.centre, 1.0f)), mesh.radius * scale);
     };
     nearFirst_.clear();
+    sizeAndDepth_.resize(f.objects.size());  // grows only: no allocation in a steady frame
     for (std::size_t i = 0; i < f.objects.size(); ++i) {
         const ObjectFrame& o = f.objects[i];
         const auto [centre, radius] = sphereOf(o, *slotMeshes_[o.mesh]);
@@ -377,6 +378,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
             continue;
         }
         const float depth = -(f.view * glm::vec4(centre, 1.0f)).z;
+        sizeAndDepth_[i] = {radius, depth};  // for the occlusion pass, not computed again
         const auto bucket =
             static_cast<std::uint64_t>(std::clamp(depth / far, 0.0f, 1.0f) * 4095.0f);
         nearFirst_.push_back(bucket << 32 | i);
@@ -396,8 +398,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
         const ObjectFrame& o = f.objects[i];
         const GpuMesh& mesh = *slotMeshes_[o.mesh];
         if (occlusionCulling) {
-            const auto [centre, radius] = sphereOf(o, mesh);
-            const glm::vec3 viewCentre(f.view * glm::vec4(centre, 1.0f));
+            const auto [radius, depth] = sizeAndDepth_[i];
             const glm::mat4 toView = f.view * o.model;
             std::array<glm::vec3, 8> box;
             for (std::size_t c = 0; c < 8; ++c) {
@@ -410,7 +411,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
                 ++stats_.occluded;
                 continue;
             }
-            if (!mesh.occluder.empty() && radius * cellsPerUnit > -viewCentre.z) {
+            if (!mesh.occluder.empty() && radius * cellsPerUnit > depth) {
                 occluderCorners_.clear();
                 for (const glm::vec3& p : mesh.occluder) {
                     occluderCorners_.emplace_back(toView * glm::vec4(p, 1.0f));

@@ -173,6 +173,8 @@ class SceneRenderer {
     std::vector<const GpuMesh*> slotMeshes_;  // by LightingFrame::meshes slot
     std::vector<std::uint64_t> order_;        // the visible objects' sort keys
     std::vector<std::uint64_t> nearFirst_;    // in the frustum, by depth alone
+    // By object: its bounding sphere's radius and its centre's depth, from the frustum pass.
+    std::vector<std::pair<float, float>> sizeAndDepth_;
     std::vector<glm::vec3> occluderCorners_;  // one object's points in view space
     OcclusionBuffer occlusion_;
     std::vector<InstanceData> instances_;  // the frame's objects in drawing order, light cubes last

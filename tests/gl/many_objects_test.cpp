@@ -86,15 +86,28 @@ TEST_P(ManyObjects, OcclusionCullingChangesNoPixel) {
     EXPECT_EQ(d.maxDiff, 0) << "at " << d.worstX << "," << d.worstY;
 }
 
-TEST_P(ManyObjects, TheGridMatchesTheCpuReference) {
+INSTANTIATE_TEST_SUITE_P(Grids, ManyObjects, ::testing::ValuesIn(kCases),
+                         [](const auto& p) { return p.param.name; });
+
+// The same views against the CPU reference, but for edges, which the reference does not draw.
+class ManyObjectsReference : public test::GlTestWithParam<ManyCase> {};
+
+std::vector<ManyCase> referenceCases() {
+    std::vector<ManyCase> out;
+    for (const ManyCase& c : kCases) {
+        if (!sceneFromArgs(c.flags).edges) out.push_back(c);
+    }
+    return out;
+}
+
+TEST_P(ManyObjectsReference, TheGridMatchesTheCpuReference) {
     const Scene scene = sceneFromArgs(GetParam().flags);
-    if (scene.edges) GTEST_SKIP() << "the reference draws no edges";
     const Image gl = render(scene, RenderPath::Instanced);
     const ReferenceComparison c = compareWithReference(gl, ReferenceRenderer(scene).render());
     EXPECT_TRUE(withinSpine(c)) << GetParam().name << ": " << describe(c);
 }
 
-INSTANTIATE_TEST_SUITE_P(Grids, ManyObjects, ::testing::ValuesIn(kCases),
+INSTANTIATE_TEST_SUITE_P(Grids, ManyObjectsReference, ::testing::ValuesIn(referenceCases()),
                          [](const auto& p) { return p.param.name; });
 
 class ManyObjectsStats : public test::GlTest {};
