@@ -236,9 +236,10 @@ class Lab {
                 renderer_.draw(state_.scene, ViewportOrigin{panel, 0}, overlays);
                 if (state_.split.on) drawSplit(panel);
                 drawError_.clear();
-            } catch (const gl::ShaderCompileError& e) {
-                // Live shaders: a variant first asked for while a file is broken has no last good
-                // build to show; the error is shown instead, until a save fixes it.
+            } catch (const std::runtime_error& e) {
+                // Live shaders: a variant first asked for while a file is broken (or an include
+                // is missing) has no last good build to show; the error is shown instead, until
+                // a save fixes it.
                 if (!watcher_) throw;
                 drawError_ = e.what();
             }
@@ -293,7 +294,9 @@ class Lab {
     // them is the last good build's.
     void drawShaderErrors() {
         std::string text = renderer_.shaderErrors();
-        if (!drawError_.empty()) text += (text.empty() ? "" : "\n") + drawError_;
+        if (!drawError_.empty() && text.find(drawError_) == std::string::npos) {
+            text += (text.empty() ? "" : "\n") + drawError_;
+        }
         stats_.shaderError = text;
         if (text.empty()) return;
         const float left = state_.view.showPanel ? kPanelWidth : 0.0f;
@@ -620,7 +623,15 @@ class Lab {
     // the lab keeps to 60 frames a second itself.
     void limitFrameRate(Clock::time_point frameStart) {
         if (options_.frames > 0 || !window_.vsync() || !softwareRenderer_) return;
-        std::this_thread::sleep_until(frameStart + std::chrono::microseconds(16667));
+        const auto until = frameStart + std::chrono::microseconds(16667);
+        if (watcher_) {
+            // A save ends the wait: the next frame starts at once and rebuilds.
+            const auto left =
+                std::chrono::duration_cast<std::chrono::microseconds>(until - Clock::now());
+            if (left.count() > 0) watcher_->waitForChange(left);
+            return;
+        }
+        std::this_thread::sleep_until(until);
     }
 
     void recordFrame(double dt) {

@@ -2,6 +2,7 @@
 // path), and any --param ramped over the film, rendered in one GL context into an MP4 or a GIF
 // (through ffmpeg) or a numbered PNG sequence.
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -54,9 +55,11 @@ OutputKind outputKind(const std::string& output) {
 }
 
 std::string frameName(const std::string& pattern, int i) {
-    std::vector<char> buffer(pattern.size() + 32);
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wformat-nonliteral"
+    // Sized by a first call: a wide field (%099d) is longer than the pattern.
+    const int n = std::snprintf(nullptr, 0, pattern.c_str(), i);
+    std::vector<char> buffer(static_cast<std::size_t>(std::max(n, 0)) + 1);
     std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), i);
 #pragma GCC diagnostic pop
     return buffer.data();
@@ -126,14 +129,18 @@ int runAnimate(const AnimateArgs& args) {
     Scene base = buildScene(args.scene);
     useCustomModel(base, args.scene, args.custom);
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
-    (void)withParam(base, "--time", args.time.substr(0, colon));
-    (void)withParam(base, "--time", args.time.substr(colon + 1));
+    for (const std::string& end : {args.time.substr(0, colon), args.time.substr(colon + 1)}) {
+        if (!parseFinite(end) || std::abs(*parseFinite(end)) > 1.0e7) {
+            throw UsageError("--time", args.time,
+                             "A:B with each a number of seconds in [-1e+07, 1e+07]");
+        }
+    }
     std::vector<ParamRamp> ramps;
     for (const std::string& p : args.params) {
-        ramps.push_back(parseParamRamp(p, base));
-        if (ramps.back().flag == "--time") {
-            throw UsageError("--param time: the time is animate's own --time A:B");
+        if (p.rfind("time=", 0) == 0 || p.rfind("--time=", 0) == 0) {
+            throw UsageError("--param " + p + ": the time is animate's own --time A:B");
         }
+        ramps.push_back(parseParamRamp(p, base));
     }
     if (kind == OutputKind::Mp4 && (base.width % 2 != 0 || base.height % 2 != 0)) {
         throw UsageError("--size", std::to_string(base.width) + "x" + std::to_string(base.height),
@@ -194,6 +201,11 @@ int runAnimate(const AnimateArgs& args) {
         sequence->commit();
     } else {
         encoder->finish();
+        // An ffmpeg that exits 0 having written nothing is a failure, not an empty film.
+        std::error_code ec;
+        if (std::filesystem::file_size(filmFile->temporaryPath(), ec) == 0 || ec) {
+            throw std::runtime_error("ffmpeg wrote nothing to " + args.output);
+        }
         filmFile->commit();
     }
     std::cout << "phonglab: wrote "

@@ -73,9 +73,15 @@ FfmpegPipe::FfmpegPipe(const std::string& path, FilmFormat format, int width, in
     ::close(fds[0]);
     input_ = fds[1];
     if (rc != 0) {
+        // The destructor does not run for a constructor that throws: close what is open here.
         pid_ = -1;
-        failed(std::string("cannot start ffmpeg: ") + std::strerror(rc) +
-               " (install Debian's ffmpeg, or write a PNG sequence: -o frames/%04d.png)");
+        ::close(input_);
+        input_ = -1;
+        if (log_ != nullptr) std::fclose(log_);
+        log_ = nullptr;
+        throw std::runtime_error(std::string("cannot start ffmpeg: ") + std::strerror(rc) +
+                                 " (install Debian's ffmpeg, or write a PNG sequence: -o "
+                                 "frames/%04d.png)");
     }
     // A write to a pipe whose reader is gone must be an error to report, not a silent death.
     ::signal(SIGPIPE, SIG_IGN);
@@ -117,7 +123,8 @@ void FfmpegPipe::frame(const Image& img) {
             ::close(input_);
             input_ = -1;
             int status = 0;
-            ::waitpid(pid_, &status, 0);
+            while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+            }
             pid_ = -1;
             failed("ffmpeg stopped taking frames");
         }
@@ -130,9 +137,11 @@ void FfmpegPipe::finish() {
     ::close(input_);
     input_ = -1;
     int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    pid_t waited = -1;
+    while ((waited = ::waitpid(pid_, &status, 0)) < 0 && errno == EINTR) {
     }
     pid_ = -1;
+    if (waited < 0) failed(std::string("cannot wait for ffmpeg: ") + std::strerror(errno));
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         failed(WIFEXITED(status)
                    ? "ffmpeg failed (exit " + std::to_string(WEXITSTATUS(status)) + ")"

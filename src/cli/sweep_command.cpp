@@ -67,13 +67,16 @@ int runSweep(const SweepArgs& args) {
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
     base.width = cell->width;
     base.height = cell->height;
-    if (args.check && !args.custom.empty()) {
-        throw UsageError(
-            "--check: the CPU reference computes the chapter's model only, so a "
-            "--custom function cannot be checked against it; leave out one of the two");
-    }
     std::vector<ParamAxis> axes;
-    for (const std::string& p : args.params) axes.push_back(parseParamAxis(p, base));
+    for (const std::string& p : args.params) {
+        axes.push_back(parseParamAxis(p, base));
+        // Every cell has one size, the sheet's grid.
+        if (axes.back().flag == "--size") {
+            throw UsageError(
+                "--param size: the cells of a sheet have one size; set it with --cell "
+                "WxH");
+        }
+    }
     if (axes.size() == 2 && axes[0].flag == axes[1].flag) {
         throw UsageError("--param: the two axes are both " + axes[0].name +
                          "; expected two different parameters");
@@ -87,6 +90,15 @@ int runSweep(const SweepArgs& args) {
         for (const std::string& v : axes[1].values) labels.rows.push_back(axes[1].name + " = " + v);
     }
     const ContactSheet sheet(cell->width, cell->height, labels);
+    // The largest image phonglab writes, checked before any rendering.
+    constexpr int kMaxSheetSide = 16384;
+    if (sheet.width() > kMaxSheetSide || sheet.height() > kMaxSheetSide) {
+        throw UsageError("--cell " + cellText + ": a sheet of " + std::to_string(sheet.columns()) +
+                         "x" + std::to_string(sheet.rows()) + " such cells would be " +
+                         std::to_string(sheet.width()) + "x" + std::to_string(sheet.height()) +
+                         " pixels; expected at most " + std::to_string(kMaxSheetSide) +
+                         " a side (smaller cells, or fewer values)");
+    }
     std::vector<Scene> scenes;
     MeshLibrary meshes;
     for (int r = 0; r < sheet.rows(); ++r) {
@@ -96,6 +108,14 @@ int runSweep(const SweepArgs& args) {
                 s = withParam(s, axes[1].flag, axes[1].values[static_cast<std::size_t>(r)]);
             }
             validateScene(s);
+            // The CPU reference computes the chapter's model only: a cell drawn with a --custom
+            // function cannot be checked against it.
+            if (args.check && !args.custom.empty() && s.shading.model == LightingModel::Custom) {
+                throw UsageError(
+                    "--check: the CPU reference computes the chapter's model only, "
+                    "so cells drawn with the --custom function cannot be checked; "
+                    "leave out --check, or sweep the chapter's shadings");
+            }
             loadMeshes(meshes, s);
             scenes.push_back(std::move(s));
         }
@@ -137,7 +157,10 @@ int runSweep(const SweepArgs& args) {
         j["params"][axes[0].name] = axes[0].values[static_cast<std::size_t>(c)];
         if (axes.size() == 2)
             j["params"][axes[1].name] = axes[1].values[static_cast<std::size_t>(r)];
-        const auto command = renderCommandFor(scenes[i], "cell.png");
+        auto command = renderCommandFor(scenes[i], "cell.png");
+        if (command && !args.custom.empty() && scenes[i].shading.model == LightingModel::Custom) {
+            *command += " --custom " + args.custom;  // the function the cell was drawn with
+        }
         j["command"] = command ? nlohmann::ordered_json(*command) : nlohmann::ordered_json(nullptr);
         if (args.check) {
             const CellCheck& k = checks[i];

@@ -20,11 +20,15 @@ ContactSheet::ContactSheet(int cellWidth, int cellHeight, SheetLabels labels)
     for (const std::string& r : labels_.rows)
         labelWidth = std::max(labelWidth, font.width(r, kLabelPixels));
     left_ = kGap + (labels_.rows.empty() ? 0 : labelWidth + kPad);
+    columnWidth_ = cellWidth_;
+    for (const std::string& c : labels_.columns) {
+        columnWidth_ = std::max(columnWidth_, font.width(c, kLabelPixels) + kPad);
+    }
     top_ = kGap + font.lineHeight(kLabelPixels) + kPad;
 }
 
 int ContactSheet::width() const {
-    return cellX(columns());
+    return left_ + columns() * (columnWidth_ + kGap);
 }
 int ContactSheet::height() const {
     return cellY(rows());
@@ -41,8 +45,7 @@ Image ContactSheet::compose(const std::vector<Image>& cells) const {
         // Centred over the column; a label wider than its cell starts at the cell's left edge.
         const std::string& label = labels_.columns[static_cast<std::size_t>(c)];
         const int w = font.width(label, kLabelPixels);
-        font.draw(sheet, cellX(c) + std::max(0, (cellWidth_ - w) / 2), kGap, label, kInk,
-                  kLabelPixels);
+        font.draw(sheet, cellX(c) + (cellWidth_ - w) / 2, kGap, label, kInk, kLabelPixels);
     }
     for (int r = 0; r < static_cast<int>(labels_.rows.size()); ++r) {
         font.draw(sheet, kGap, cellY(r) + (cellHeight_ - lineHeight) / 2,

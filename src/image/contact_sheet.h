@@ -23,8 +23,11 @@ class ContactSheet {
     int rows() const { return labels_.rows.empty() ? 1 : static_cast<int>(labels_.rows.size()); }
     int width() const;
     int height() const;
-    // The top-left pixel of a cell in the sheet.
-    int cellX(int column) const { return left_ + column * (cellWidth_ + kGap); }
+    // The top-left pixel of a cell in the sheet. A column is as wide as its widest label, so
+    // that labels never run into each other; its cell sits in its middle.
+    int cellX(int column) const {
+        return left_ + column * (columnWidth_ + kGap) + (columnWidth_ - cellWidth_) / 2;
+    }
     int cellY(int row) const { return top_ + row * (cellHeight_ + kGap); }
 
     // The sheet with the labels and `cells` (row by row, each cellWidth x cellHeight).
@@ -38,8 +41,9 @@ class ContactSheet {
   private:
     int cellWidth_, cellHeight_;
     SheetLabels labels_;
-    int left_ = 0;  // where the first column starts: after the row labels
-    int top_ = 0;   // where the first row starts: under the column labels
+    int columnWidth_ = 0;  // the cell's width, or the widest column label's
+    int left_ = 0;         // where the first column starts: after the row labels
+    int top_ = 0;          // where the first row starts: under the column labels
 };
 
 }  // namespace phonglab

@@ -1,6 +1,7 @@
 // inotify, non-blocking: one read drains every event queued since the last frame.
 #include "platform/file_watcher.h"
 
+#include <poll.h>
 #include <sys/inotify.h>
 #include <unistd.h>
 
@@ -58,6 +59,12 @@ std::vector<std::filesystem::path> FileWatcher::changes() {
         }
     }
     return out;
+}
+
+bool FileWatcher::waitForChange(std::chrono::microseconds timeout) const {
+    pollfd p{fd_, POLLIN, 0};
+    const auto ms = std::chrono::ceil<std::chrono::milliseconds>(timeout).count();
+    return ::poll(&p, 1, static_cast<int>(std::max<long long>(ms, 0))) > 0;
 }
 
 }  // namespace phonglab

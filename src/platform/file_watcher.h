@@ -2,6 +2,7 @@
 // asked without blocking once a frame, for live shaders.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -24,6 +25,10 @@ class FileWatcher {
     // The paths (folder / name) of the files written and closed, moved in (an editor's save by
     // rename) or removed since the last call, each once, in the order first seen; never blocks.
     std::vector<std::filesystem::path> changes();
+
+    // Sleeps until a watched file changes or `timeout` has passed; true if one changed. The lab
+    // waits here instead of sleeping out its frame, so that a save is picked up at once.
+    bool waitForChange(std::chrono::microseconds timeout) const;
 
   private:
     int fd_ = -1;

@@ -137,6 +137,10 @@ std::vector<std::string> filesOf(std::span<const gl::ShaderStage> stages) {
 template <typename Map, typename Key, typename Build>
 gl::ShaderProgram& SceneRenderer::cachedProgram(Map& programs, const Key& key, Build build) {
     const auto it = programs.find(key);
+    if (it != programs.end() && it->second.failedReload == reloads_ &&
+        it->second.program.id() == 0) {
+        throw gl::ShaderCompileError(it->second.error);  // tried since the last reload
+    }
     if (it != programs.end() && (!it->second.stale || it->second.failedReload == reloads_)) {
         return it->second.program;
     }
@@ -147,16 +151,22 @@ gl::ShaderProgram& SceneRenderer::cachedProgram(Map& programs, const Key& key, B
         it->second = std::move(fresh);  // the old program is deleted here
         return it->second.program;
     } catch (const std::runtime_error& e) {
-        // A program never built has no last good one: the error is the caller's (at start-up,
-        // or a variant first asked for while a file is broken).
-        if (it == programs.end()) throw;
-        it->second.failedReload = reloads_;
-        // Every variant fails on the same line: each message is kept once.
+        // At start-up (no reload yet) an error is the caller's to report. After a reload, a
+        // variant keeps its last good build; one never built has none, and its error is thrown
+        // (remembered, so that it is not compiled again before the next reload).
+        if (it == programs.end() && reloads_ == 0) throw;
         if (shaderErrors_.find(e.what()) == std::string::npos) {
             if (!shaderErrors_.empty()) shaderErrors_ += "\n";
             shaderErrors_ += e.what();
         }
-        return it->second.program;
+        CachedProgram& entry = it != programs.end() ? it->second : programs[key];
+        entry.failedReload = reloads_;
+        entry.stale = true;
+        if (entry.program.id() == 0) {
+            entry.error = e.what();
+            throw gl::ShaderCompileError(e.what());
+        }
+        return entry.program;
     }
 }
 
@@ -176,7 +186,7 @@ SceneRenderer::CachedProgram SceneRenderer::buildObjectProgram(const PipelineKey
         key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
                   : gl::ShaderProgram::build(stages);
     bindBlocks(program);
-    return {std::move(program), filesOf(stages)};
+    return {std::move(program), filesOf(stages), false, -1, {}};
 }
 
 SceneRenderer::CachedProgram SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
@@ -190,7 +200,7 @@ SceneRenderer::CachedProgram SceneRenderer::buildLightCubeProgram(bool naive, bo
         naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveCubeUniforms)
               : gl::ShaderProgram::build(stages);
     if (!naive) bindBlocks(program);  // the naive one reads its camera from uniforms
-    return {std::move(program), filesOf(stages)};
+    return {std::move(program), filesOf(stages), false, -1, {}};
 }
 
 SceneRenderer::CachedProgram SceneRenderer::buildLineProgram() {
@@ -198,7 +208,7 @@ SceneRenderer::CachedProgram SceneRenderer::buildLineProgram() {
                                       shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", {})};
     gl::ShaderProgram program = gl::ShaderProgram::build(stages);
     bindBlocks(program);
-    return {std::move(program), filesOf(stages)};
+    return {std::move(program), filesOf(stages), false, -1, {}};
 }
 
 gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
@@ -230,11 +240,15 @@ bool SceneRenderer::usesShaderFile(const std::string& file) const {
 }
 
 std::size_t SceneRenderer::reloadShaders(const std::vector<std::string>& changedFiles) {
-    // A file no program reads (an editor's temporary, a backup) changes nothing, errors included.
-    if (std::none_of(changedFiles.begin(), changedFiles.end(),
-                     [&](const std::string& f) { return usesShaderFile(f); })) {
+    // While something failed, any change may be the fix (a file a broken build tried to include
+    // and did not find is in no program's list); otherwise a file no program reads (an editor's
+    // temporary, a backup) changes nothing, errors included.
+    const bool failing = !shaderErrors_.empty();
+    if (!failing && std::none_of(changedFiles.begin(), changedFiles.end(),
+                                 [&](const std::string& f) { return usesShaderFile(f); })) {
         return 0;
     }
+    const int failedAt = reloads_;
     ++reloads_;
     shaderErrors_.clear();
     std::size_t touched = 0;
@@ -245,7 +259,7 @@ std::size_t SceneRenderer::reloadShaders(const std::vector<std::string>& changed
                     return std::find(changedFiles.begin(), changedFiles.end(), f) !=
                            changedFiles.end();
                 });
-            if (uses) {
+            if (uses || (failing && p.failedReload == failedAt)) {
                 p.stale = true;
                 ++touched;
             }
@@ -254,19 +268,28 @@ std::size_t SceneRenderer::reloadShaders(const std::vector<std::string>& changed
     mark(objectPrograms_);
     mark(lightCubePrograms_);
     mark(linePrograms_);
-    // What is on screen is built now, so that the next frame shows the edit or keeps the last
-    // good image with the error; the many variants not drawn wait until they are (a reload of
-    // all sixteen object variants takes longer than a save should, on llvmpipe).
-    std::vector<PipelineKey> drawn;
-    drawn.swap(drawnKeys_);
-    for (const PipelineKey& k : drawn) objectProgram(k);
+    // What was drawn since the last reload is built now, so that the next frame shows the edit
+    // or keeps the last good image with the error; the many variants not drawn wait until they
+    // are (a reload of all sixteen object variants takes longer than a save should, on llvmpipe).
+    for (const PipelineKey& k : drawnKeys_) {
+        try {
+            (void)objectProgram(k);
+        } catch (const std::runtime_error&) {
+            // Never built and failing: its message is in shaderErrors_.
+        }
+    }
+    // The next draw starts the list again (its storage stays: no allocation in the frames that
+    // follow); until then a second reload rebuilds the same programs.
+    forgetDrawnKeys_ = true;
     for (auto& [key, p] : lightCubePrograms_) {
-        if (p.stale)
+        if (p.stale && p.program.id() != 0) {
             (void)cachedProgram(lightCubePrograms_, key,
                                 [&, k = key] { return buildLightCubeProgram(k.first, k.second); });
+        }
     }
-    if (!linePrograms_.empty()) (void)lineProgram();
-    drawnKeys_ = std::move(drawn);
+    if (!linePrograms_.empty() && linePrograms_.begin()->second.program.id() != 0) {
+        (void)lineProgram();
+    }
     return touched;
 }
 
@@ -334,6 +357,10 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     key.ledger = options_.ledger;
     key.naive = options_.path == RenderPath::Naive;
     gl::ShaderProgram& object = objectProgram(key);
+    if (forgetDrawnKeys_) {
+        drawnKeys_.clear();
+        forgetDrawnKeys_ = false;
+    }
     if (std::find(drawnKeys_.begin(), drawnKeys_.end(), key) == drawnKeys_.end()) {
         drawnKeys_.push_back(key);
     }

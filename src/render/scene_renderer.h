@@ -111,11 +111,14 @@ class SceneRenderer {
   private:
     // A built program with the files it was assembled from. Stale once a reload touched one of
     // them; failedReload is the reload whose rebuild of it failed (not tried again until the next).
+    // A variant whose first build failed while shaders are live is kept as an entry without a
+    // program and with its error, so that it is not compiled again every frame until a reload.
     struct CachedProgram {
         gl::ShaderProgram program;
         std::vector<std::string> files;
         bool stale = false;
         int failedReload = -1;
+        std::string error;  // of the failed first build
     };
     template <typename Map, typename Key, typename Build>
     gl::ShaderProgram& cachedProgram(Map& programs, const Key& key, Build build);
@@ -164,6 +167,7 @@ class SceneRenderer {
     int reloads_ = 0;
     std::string shaderErrors_;
     std::vector<PipelineKey> drawnKeys_;  // object programs drawn since the last reload
+    bool forgetDrawnKeys_ = false;        // a reload happened: the next draw starts the list
     gl::BufferName lineVbo_;              // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;
     std::vector<float> lineVertices_;  // kept to avoid an allocation a frame

@@ -52,13 +52,25 @@ void ShaderLibrary::setFile(const std::string& name, const std::filesystem::path
     files_[name] = path;
 }
 
+namespace {
+// A path as one spelling: absolute, `.` and `..` resolved, symlinks followed where it exists, no
+// trailing separator; so that "dir/", "./dir" and "/home/me/dir" compare equal.
+std::filesystem::path canonicalForm(const std::filesystem::path& p) {
+    std::error_code ec;
+    std::filesystem::path c = std::filesystem::weakly_canonical(std::filesystem::absolute(p), ec);
+    if (ec) c = std::filesystem::absolute(p).lexically_normal();
+    if (c.has_relative_path() && c.filename().empty()) c = c.parent_path();
+    return c;
+}
+}  // namespace
+
 std::optional<std::string> ShaderLibrary::nameOf(const std::filesystem::path& path) const {
-    const auto normal = path.lexically_normal();
+    const auto file = canonicalForm(path);
     for (const auto& [name, p] : files_) {
-        if (p.lexically_normal() == normal) return p.string();
+        if (canonicalForm(p) == file) return p.string();
     }
-    if (folder_ && normal.parent_path() == folder_->lexically_normal()) {
-        const std::string name = normal.filename().string();
+    if (folder_ && file.parent_path() == canonicalForm(*folder_)) {
+        const std::string name = file.filename().string();
         // A file of the folder that setFile replaced is not the one in use.
         if (files_.count(name) == 0) return name;
     }

@@ -45,11 +45,17 @@ std::pair<const SceneFlagInfo*, std::string> split(const std::string& text,
     return {f, text.substr(eq + 1)};
 }
 
+// The parts between separators, each without the spaces around it ("2, 4" is "2" and "4").
 std::vector<std::string> splitOn(const std::string& text, char sep) {
+    auto trimmed = [](std::string part) {
+        const auto first = part.find_first_not_of(' ');
+        if (first == std::string::npos) return std::string();
+        return part.substr(first, part.find_last_not_of(' ') - first + 1);
+    };
     std::vector<std::string> out;
     std::string part;
     std::istringstream in(text);
-    while (std::getline(in, part, sep)) out.push_back(part);
+    while (std::getline(in, part, sep)) out.push_back(trimmed(part));
     if (!text.empty() && text.back() == sep) out.emplace_back();
     return out;
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "image/image_compare.h"
 #include "image/png_io.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
@@ -101,6 +102,20 @@ TEST(AnimateCli, AGifHasEveryFrameCloseToRender) {
                std::abs(pixels[4 * i + 2] - p.b);
     }
     EXPECT_LT(sum / (3.0 * w * h), 3.0);
+    // And its last frame is render's at the last time.
+    const Image last = rendered(dir, "b.png", {"--time", "6", "--size", "96x72"});
+    const unsigned char* lastFrame = pixels + static_cast<std::size_t>(4 * w * h) * 4;
+    double lastSum = 0.0, againstFirst = 0.0;
+    for (int i = 0; i < w * h; ++i) {
+        const Rgba8 p = last.at(i % w, i / w);
+        const Rgba8 q = want.at(i % w, i / w);
+        lastSum += std::abs(lastFrame[4 * i] - p.r) + std::abs(lastFrame[4 * i + 1] - p.g) +
+                   std::abs(lastFrame[4 * i + 2] - p.b);
+        againstFirst += std::abs(lastFrame[4 * i] - q.r) + std::abs(lastFrame[4 * i + 1] - q.g) +
+                        std::abs(lastFrame[4 * i + 2] - q.b);
+    }
+    EXPECT_LT(lastSum / (3.0 * w * h), 3.0);
+    EXPECT_GT(againstFirst, lastSum) << "the last frame is the last time's, not the first's";
     stbi_image_free(pixels);
     stbi_image_free(delays);
 }
@@ -117,30 +132,47 @@ TEST(AnimateCli, AnMp4HasEveryFrame) {
     ASSERT_EQ(probe.exitCode, 0) << probe.err;
     EXPECT_EQ(probe.out, "h264,64,48,7\n");
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+    // Its first frame, decoded, is render's image to within H.264's loss (not black, not another
+    // time's).
+    const auto decode =
+        test::runProcess("/usr/bin/ffmpeg", {"-v", "error", "-i", (dir / "light.mp4").string(),
+                                             "-vframes", "1", (dir / "first.png").string()});
+    ASSERT_EQ(decode.exitCode, 0) << decode.err;
+    const Image first = readPng(dir / "first.png");
+    const Image want = rendered(dir, "a.png", {"--time", "0", "--size", "64x48"});
+    EXPECT_LT(compareImages(first, want).worstMean(), 4.0);
 }
 
 TEST(AnimateCli, BadOutputsAndValuesAreUsageErrorsThatWriteNothing) {
     const fs::path dir = test::freshTestFolder("animate-bad");
-    const std::vector<std::vector<std::string>> cases = {
-        {"-o", (dir / "film.avi").string()},
-        {"-o", (dir / "frames%s.png").string()},
-        {"-o", (dir / "frames.png").string()},
-        {"-o", (dir / "odd.mp4").string(), "--size", "81x60"},
-        {"-o", (dir / "a.gif").string(), "--time", "3"},
-        {"-o", (dir / "a.gif").string(), "--time", "0:1e9"},
-        {"-o", (dir / "a.gif").string(), "--frames", "0"},
-        {"-o", (dir / "a.gif").string(), "--fps", "0"},
-        {"-o", (dir / "a.gif").string(), "--param", "mesh=cube:sphere"},
-        {"-o", (dir / "a.gif").string(), "--param", "time=0:1"},
-        {"-o", (dir / "no" / "such" / "a.gif").string()},
+    // Each with what its message must name.
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"-o", (dir / "film.avi").string()}, "-o"},
+        {{"-o", (dir / "frames%s.png").string()}, "%04d"},
+        {{"-o", (dir / "frames.png").string()}, "%04d"},
+        {{"-o", (dir / "odd.mp4").string(), "--size", "81x60"}, "--size \"81x60\""},
+        {{"-o", (dir / "a.gif").string(), "--time", "3"}, "--time \"3\""},
+        {{"-o", (dir / "a.gif").string(), "--time", "0:1e9"}, "--time \"0:1e9\""},
+        {{"-o", (dir / "a.gif").string(), "--frames", "0"}, "--frames"},
+        {{"-o", (dir / "a.gif").string(), "--fps", "0"}, "--fps"},
+        {{"-o", (dir / "a.gif").string(), "--param", "mesh=cube:sphere"}, "--mesh"},
+        {{"-o", (dir / "a.gif").string(), "--param", "time=0:1"}, "animate's own --time"},
+        {{"-o", (dir / "no" / "such" / "a.gif").string()}, "does not exist"},
     };
-    for (const auto& c : cases) {
+    for (const auto& [c, named] : cases) {
         std::vector<std::string> args = {"animate"};
         args.insert(args.end(), c.begin(), c.end());
         const auto r = runPhonglab(args);
         EXPECT_EQ(r.exitCode, 2) << c.back() << ": " << r.err;
         EXPECT_NE(r.err.find("phonglab animate: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
     }
+    // A wide frame-number field is written whole.
+    const auto wide = runPhonglab(
+        {"animate", "--frames", "1", "--size", "8x8", "-o", (dir / "w%040d.png").string()});
+    EXPECT_EQ(wide.exitCode, 0) << wide.err;
+    EXPECT_TRUE(fs::exists(dir / ("w" + std::string(40, '0') + ".png")));
+    fs::remove(dir / ("w" + std::string(40, '0') + ".png"));
     EXPECT_TRUE(fs::is_empty(dir));
 }
 
@@ -163,6 +195,21 @@ TEST(AnimateCli, NoFfmpegIsAClearErrorAndAFailingOneLeavesNoFile) {
         {"PATH=" + bin.string() + ":/usr/bin:/bin"});
     EXPECT_EQ(failing.exitCode, 1) << failing.err;
     EXPECT_NE(failing.err.find("Unknown encoder libx264"), std::string::npos) << failing.err;
+    EXPECT_TRUE(fs::is_empty(dir / "out"));
+    // One that takes every frame and fails at the end; and one that "succeeds" writing nothing.
+    std::ofstream(bin / "ffmpeg")
+        << "#!/bin/sh\ncat >/dev/null\necho 'Conversion failed!' >&2\nexit 1\n";
+    const auto late = runPhonglab(
+        {"animate", "--frames", "3", "--size", "32x24", "-o", (dir / "out" / "b.gif").string()},
+        {"PATH=" + bin.string() + ":/usr/bin:/bin"});
+    EXPECT_EQ(late.exitCode, 1) << late.err;
+    EXPECT_NE(late.err.find("Conversion failed!"), std::string::npos) << late.err;
+    std::ofstream(bin / "ffmpeg") << "#!/bin/sh\ncat >/dev/null\nexit 0\n";
+    const auto empty = runPhonglab(
+        {"animate", "--frames", "3", "--size", "32x24", "-o", (dir / "out" / "c.gif").string()},
+        {"PATH=" + bin.string() + ":/usr/bin:/bin"});
+    EXPECT_EQ(empty.exitCode, 1) << empty.err;
+    EXPECT_NE(empty.err.find("wrote nothing"), std::string::npos) << empty.err;
     EXPECT_TRUE(fs::is_empty(dir / "out"));
 }
 

@@ -152,21 +152,31 @@ TEST(SweepCli, CheckPassesForTheBuiltInShadersAndFailsForAWrongOne) {
 TEST(SweepCli, BadParamsAreUsageErrorsAndWriteNothing) {
     const fs::path dir = test::freshTestFolder("sweep-bad");
     const std::string out = (dir / "s.png").string();
-    const std::vector<std::vector<std::string>> cases = {
-        {"--param", "glossiness=1,2"},
-        {"--param", "shininess=2,-3"},
-        {"--param", "shininess=1:2:1", "--param", "ambient=1", "--param", "diffuse=1"},
-        {"--param", "shininess=1,2", "--param", "shininess=3"},
-        {"--param", "shininess=2", "--cell", "0x10"},
+    // Each with what its message must name.
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--param", "glossiness=1,2"}, "--param \"glossiness=1,2\""},
+        {{"--param", "shininess=2,-3"}, "--shininess \"-3\""},
+        {{"--param", "shininess=1:2:1", "--param", "ambient=1", "--param", "diffuse=1"}, "--param"},
+        {{"--param", "shininess=1,2", "--param", "shininess=3"}, "both shininess"},
+        {{"--param", "shininess=2", "--cell", "0x10"}, "--cell \"0x10\""},
+        {{"--param", "size=64x48,128x96"}, "--cell"},
+        {{"--param", "shininess=1:64:1", "--param", "ambient=0:6.3:0.1", "--cell", "4096x4096"},
+         "16384"},
     };
-    for (const auto& c : cases) {
+    for (const auto& [c, named] : cases) {
         std::vector<std::string> args = {"sweep", "-o", out};
         args.insert(args.end(), c.begin(), c.end());
         const auto r = runPhonglab(args);
         EXPECT_EQ(r.exitCode, 2) << c[1] << ": " << r.err;
         EXPECT_NE(r.err.find("phonglab sweep: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
         EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
     }
+    // Spaces around values are the user's, not part of them.
+    const auto spaced =
+        runPhonglab({"sweep", "-o", out, "--cell", "16x12", "--param", "shininess=2, 4"});
+    EXPECT_EQ(spaced.exitCode, 0) << spaced.err;
+    fs::remove(out);
     EXPECT_TRUE(fs::is_empty(dir));
 }
 

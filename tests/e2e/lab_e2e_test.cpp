@@ -729,7 +729,14 @@ TEST_F(LabE2E, ASavedShaderIsRebuiltABrokenOneKeepsTheImageAndShowsTheError) {
     waitForStateEquals("shader_error", "none");
     const auto unlit = lab_->screenshot(10s);
     ASSERT_TRUE(unlit.has_value());
-    EXPECT_NE(*unlit, *fixed);
+    // Every light adds white: the cube is its material's colour (1, 0.5, 0.31), unlit.
+    int material = 0;
+    for (int y = 0; y < unlit->height(); ++y) {
+        for (int x = 0; x < unlit->width(); ++x) {
+            material += unlit->at(x, y) == Rgba8{255, 128, 79, 255} ? 1 : 0;
+        }
+    }
+    EXPECT_GT(material, 5000) << "the cube is not drawn by the saved custom function";
     quitWithEsc();
 }
 

@@ -122,16 +122,78 @@ TEST_F(LiveShaders, ABrokenEditKeepsTheLastGoodImageAndSaysWhereUntilTheFix) {
     EXPECT_EQ(renderImage(renderer, gouraud), renderImage(fresh, gouraud));
 }
 
-TEST_F(LiveShaders, AFileNoProgramReadsChangesNothing) {
+TEST_F(LiveShaders, AFileNoProgramReadsChangesNothingButWhileBrokenAnyChangeIsTried) {
     const fs::path dir = exportedShaders("unused");
     SceneRenderer renderer{ShaderLibrary(dir)};
-    (void)renderImage(renderer, small());
+    const Image good = renderImage(renderer, small());
+    EXPECT_EQ(renderer.reloadShaders({".lighting.glsl.swp", "notes.txt"}), 0u);
+    EXPECT_EQ(renderer.shaderErrors(), "");
     editLighting(dir, kContribution, kBroken);
     renderer.reloadShaders({"lighting.glsl"});
     const std::string errors = renderer.shaderErrors();
     ASSERT_FALSE(errors.empty());
-    EXPECT_EQ(renderer.reloadShaders({".lighting.glsl.swp", "notes.txt"}), 0u);
-    EXPECT_EQ(renderer.shaderErrors(), errors) << "the errors stay until a real file changes";
+    // While something is broken, a change of any file may be the fix: tried, and the same
+    // errors again when it was not.
+    EXPECT_GT(renderer.reloadShaders({"notes.txt"}), 0u);
+    EXPECT_EQ(renderer.shaderErrors(), errors);
+    EXPECT_EQ(renderImage(renderer, small()), good);
+}
+
+TEST_F(LiveShaders, AFileIsKnownHoweverItsPathIsWritten) {
+    const fs::path dir = exportedShaders("names");
+    const fs::path cwd = fs::current_path();
+    fs::current_path(dir.parent_path());
+    const std::string folder = dir.filename().string();
+    for (const std::string& spelling : {folder, folder + "/", "./" + folder, dir.string()}) {
+        const ShaderLibrary library{fs::path(spelling)};
+        EXPECT_EQ(library.nameOf(dir / "lighting.glsl"), "lighting.glsl") << spelling;
+        EXPECT_EQ(library.nameOf(fs::path(folder) / "lighting.glsl"), "lighting.glsl") << spelling;
+        EXPECT_EQ(library.nameOf(dir.parent_path() / "lighting.glsl"), std::nullopt) << spelling;
+    }
+    // A custom file given relative, reported by a watcher of its folder made absolute.
+    ShaderLibrary custom;
+    custom.setFile("custom_light.glsl", fs::path(folder) / "custom_light.glsl");
+    EXPECT_EQ(custom.nameOf(dir / "custom_light.glsl"),
+              (fs::path(folder) / "custom_light.glsl").string());
+    EXPECT_EQ(custom.nameOf(dir / "lighting.glsl"), std::nullopt);
+    // The folder "." itself.
+    fs::current_path(dir);
+    EXPECT_EQ(ShaderLibrary(fs::path(".")).nameOf(dir / "object.frag"), "object.frag");
+    fs::current_path(cwd);
+}
+
+TEST_F(LiveShaders, AnIncludeOfAFileNotThereYetIsRetriedWhenItIsMade) {
+    const fs::path dir = exportedShaders("include");
+    SceneRenderer renderer{ShaderLibrary(dir)};
+    const Image good = renderImage(renderer, small());
+    std::string text = builtIn("lighting.glsl");
+    text.replace(text.find(kContribution), kContribution.size(),
+                 "return halfSpecular(t) * (t.attenuation * lightColor);");
+    const auto at = text.find("vec3 lightContribution");
+    text.insert(at, "#include \"extra.glsl\"\n");
+    std::ofstream(dir / "lighting.glsl") << text;
+    renderer.reloadShaders({"lighting.glsl"});
+    EXPECT_NE(renderer.shaderErrors().find("extra.glsl"), std::string::npos)
+        << renderer.shaderErrors();
+    EXPECT_EQ(renderImage(renderer, small()), good);
+    // A variant never built: an error, and not compiled again on every draw.
+    Scene mistaken = small();
+    mistaken.shading.mistake = Mistake::NoClamp;
+    EXPECT_THROW((void)renderImage(renderer, mistaken), gl::ShaderCompileError);
+    const std::size_t programs = renderer.programCount();
+    EXPECT_THROW((void)renderImage(renderer, mistaken), gl::ShaderCompileError);
+    EXPECT_EQ(renderer.programCount(), programs);
+
+    // The file appears: no program read it before, but it may be the fix, so it is tried.
+    std::ofstream(dir / "extra.glsl")
+        << "float halfSpecular(LightTerms t) {\n"
+           "    return t.ambientFactor + t.diffuseFactor + 0.5 * t.specularFactor;\n"
+           "}\n";
+    EXPECT_GT(renderer.reloadShaders({"extra.glsl"}), 0u);
+    EXPECT_EQ(renderer.shaderErrors(), "");
+    EXPECT_NE(renderImage(renderer, small()), good);
+    EXPECT_NO_THROW((void)renderImage(renderer, mistaken));
+    EXPECT_TRUE(renderer.usesShaderFile("extra.glsl"));
 }
 
 TEST_F(LiveShaders, TwoHundredReloadsLeakNoGlObject) {

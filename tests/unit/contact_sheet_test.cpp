@@ -54,22 +54,22 @@ TEST(Font, AFileThatIsNoFontIsAnErrorNamingIt) {
 }
 
 TEST(ContactSheet, CellsSitInAGridUnderTheirLabels) {
-    const ContactSheet sheet(40, 30, {{"a = 1", "a = 2", "a = 3"}, {"b = 10", "b = 20"}});
+    const ContactSheet sheet(60, 30, {{"a = 1", "a = 2", "a = 3"}, {"b = 10", "b = 20"}});
     ASSERT_EQ(sheet.columns(), 3);
     ASSERT_EQ(sheet.rows(), 2);
     std::vector<Image> cells;
     for (int i = 0; i < 6; ++i) {
-        cells.emplace_back(40, 30, Rgba8{static_cast<std::uint8_t>(10 * i), 100, 200, 255});
+        cells.emplace_back(60, 30, Rgba8{static_cast<std::uint8_t>(10 * i), 100, 200, 255});
     }
     const Image img = sheet.compose(cells);
-    EXPECT_EQ(img.width(), sheet.cellX(2) + 40 + ContactSheet::kGap);
+    EXPECT_EQ(img.width(), sheet.cellX(2) + 60 + ContactSheet::kGap);
     EXPECT_EQ(img.height(), sheet.cellY(1) + 30 + ContactSheet::kGap);
-    EXPECT_EQ(sheet.cellX(1) - sheet.cellX(0), 40 + ContactSheet::kGap);
+    EXPECT_EQ(sheet.cellX(1) - sheet.cellX(0), 60 + ContactSheet::kGap);
     for (int r = 0; r < 2; ++r) {
         for (int c = 0; c < 3; ++c) {
             const Rgba8 want = cells[static_cast<std::size_t>(r * 3 + c)].at(0, 0);
             for (int y = 0; y < 30; ++y) {
-                for (int x = 0; x < 40; ++x) {
+                for (int x = 0; x < 60; ++x) {
                     ASSERT_EQ(img.at(sheet.cellX(c) + x, sheet.cellY(r) + y), want) << r << c;
                 }
             }
@@ -78,7 +78,7 @@ TEST(ContactSheet, CellsSitInAGridUnderTheirLabels) {
     // Each column has its label above it, each row its label left of it, and the labels
     // differ where their text does.
     for (int c = 0; c < 3; ++c) {
-        EXPECT_GT(inkIn(img, sheet.cellX(c), 0, sheet.cellX(c) + 40, sheet.cellY(0)), 20) << c;
+        EXPECT_GT(inkIn(img, sheet.cellX(c), 0, sheet.cellX(c) + 60, sheet.cellY(0)), 20) << c;
     }
     for (int r = 0; r < 2; ++r) {
         EXPECT_GT(inkIn(img, 0, sheet.cellY(r), sheet.cellX(0), sheet.cellY(r) + 30), 20) << r;
@@ -86,21 +86,40 @@ TEST(ContactSheet, CellsSitInAGridUnderTheirLabels) {
     auto band = [&](int c) {
         std::vector<Rgba8> px;
         for (int y = 0; y < sheet.cellY(0); ++y) {
-            for (int x = 0; x < 40; ++x) px.push_back(img.at(sheet.cellX(c) + x, y));
+            for (int x = 0; x < 60; ++x) px.push_back(img.at(sheet.cellX(c) + x, y));
         }
         return px;
     };
     EXPECT_NE(band(0), band(1));
     // The gaps between cells stay paper.
-    EXPECT_EQ(inkIn(img, sheet.cellX(0) + 40, sheet.cellY(0), sheet.cellX(1), img.height()), 0);
+    EXPECT_EQ(inkIn(img, sheet.cellX(0) + 60, sheet.cellY(0), sheet.cellX(1), img.height()), 0);
+}
+
+TEST(ContactSheet, LabelsWiderThanTheirCellsWidenTheColumnsAndNeverOverlap) {
+    const std::vector<std::string> labels = {"shininess = 2", "shininess = 256",
+                                             "shininess = 1024"};
+    const ContactSheet sheet(24, 24, {labels, {}});
+    const Font& f = Font::sans();
+    for (int c = 0; c + 1 < 3; ++c) {
+        // The right end of this column's label is left of the next one's start.
+        const int end =
+            sheet.cellX(c) + 12 + f.width(labels[static_cast<std::size_t>(c)], 16.0f) / 2;
+        const int next =
+            sheet.cellX(c + 1) + 12 - f.width(labels[static_cast<std::size_t>(c + 1)], 16.0f) / 2;
+        EXPECT_LT(end, next) << c;
+    }
+    const Image img = sheet.compose(std::vector<Image>(3, Image(24, 24, {0, 0, 0, 255})));
+    // The last label is inside the sheet: the column right of it is paper.
+    for (int y = 0; y < sheet.cellY(0); ++y)
+        EXPECT_EQ(img.at(img.width() - 1, y), ContactSheet::kPaper);
 }
 
 TEST(ContactSheet, OneAxisHasOneRowAndNoRowLabels) {
-    const ContactSheet sheet(20, 10, {{"x = 1", "x = 2"}, {}});
+    const ContactSheet sheet(60, 10, {{"x = 1", "x = 2"}, {}});
     EXPECT_EQ(sheet.rows(), 1);
     EXPECT_EQ(sheet.cellX(0), ContactSheet::kGap);
-    EXPECT_THROW((void)sheet.compose({Image(20, 10)}), std::invalid_argument);
-    EXPECT_THROW((void)sheet.compose({Image(20, 10), Image(21, 10)}), std::invalid_argument);
+    EXPECT_THROW((void)sheet.compose({Image(60, 10)}), std::invalid_argument);
+    EXPECT_THROW((void)sheet.compose({Image(60, 10), Image(61, 10)}), std::invalid_argument);
 }
 
 }  // namespace
