@@ -20,7 +20,7 @@ test: build
 # -Wmaybe-uninitialized false positives inside libstdc++'s own headers. The lab is left out (its
 # end-to-end tests need a display and are not run here), and so are the benchmarks.
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
-	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0:use_tls=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps
 	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi

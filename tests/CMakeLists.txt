@@ -16,11 +16,21 @@ target_compile_definitions(phonglab_test_support PUBLIC
   PHONGLAB_BINARY="$<TARGET_FILE:phonglab>"
   PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# A hung test (a window that never closes) fails after a minute instead of stalling CI. Under
+# the sanitizers everything runs a few times slower, and strict_string_checks makes parsing a
+# line of n numbers cost n^2 (each strtod checks the rest of the line): the OBJ table's
+# 100,000-vertex polygon takes 90 s there on two cores, 1.5 s without that check.
+if(PHONGLAB_SANITIZE)
+  set(PHONGLAB_TEST_TIMEOUT 240)
+else()
+  set(PHONGLAB_TEST_TIMEOUT 60)
+endif()
+
 function(phonglab_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
-  # A hung test (a window that never closes) fails after a minute instead of stalling CI.
-  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 60 DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${PHONGLAB_TEST_TIMEOUT}
+                       DISCOVERY_TIMEOUT 30)
 endfunction()
 
 phonglab_test(unit_tests unit
