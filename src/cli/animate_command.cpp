@@ -130,7 +130,7 @@ int runAnimate(const AnimateArgs& args) {
     useCustomModel(base, args.scene, args.custom);
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
     for (const std::string& end : {args.time.substr(0, colon), args.time.substr(colon + 1)}) {
-        if (!parseFinite(end) || std::abs(*parseFinite(end)) > 1.0e7) {
+        if (const auto v = parseFinite(end); !v || std::abs(*v) > 1.0e7) {
             throw UsageError("--time", args.time,
                              "A:B with each a number of seconds in [-1e+07, 1e+07]");
         }
@@ -153,19 +153,23 @@ int runAnimate(const AnimateArgs& args) {
                          "frames/%04d.png");
     }
 
-    std::vector<Scene> scenes;
-    MeshLibrary meshes;
-    for (int i = 0; i < args.frames; ++i) {
+    // A frame's scene: the ramps at its place in the film, light 0 at its time. Made when the
+    // frame is drawn (a film of a big scene would otherwise hold every frame's copy); the first
+    // and last are made now, so that a bad value is a usage error before any GL work. A value
+    // between them that its flag refuses (a scale ramped through zero) stops the film with the
+    // same message, and no output is left.
+    auto frameScene = [&](int i) {
         const double t = args.frames == 1 ? 0.0 : static_cast<double>(i) / (args.frames - 1);
         Scene s = base;
         for (const ParamRamp& r : ramps) s = withParam(s, r.flag, r.textAt(t));
         s.time = frameTime(*a, *b, i, args.frames);
         validateScene(s);
-        loadMeshes(meshes, s);
-        scenes.push_back(std::move(s));
-    }
+        return s;
+    };
+    MeshLibrary meshes;
+    loadMeshes(meshes, frameScene(0));  // no ramp changes a mesh
+    (void)frameScene(args.frames - 1);
 
-    std::unique_ptr<OutputFile> film;
     std::unique_ptr<AtomicFileWriter> filmFile;
     std::unique_ptr<FfmpegPipe> encoder;
     std::unique_ptr<PngSequence> sequence;
@@ -188,7 +192,7 @@ int runAnimate(const AnimateArgs& args) {
     {
         ProgressBar progress(args.frames, "frames");
         for (int i = 0; i < args.frames; ++i) {
-            const Image img = renderImage(renderer, scenes[static_cast<std::size_t>(i)]);
+            const Image img = renderImage(renderer, frameScene(i));
             if (sequence) {
                 sequence->write(i, img);
             } else {

@@ -54,21 +54,31 @@ const Font& Font::sans() {
     return font;
 }
 
-int Font::width(std::string_view text, float pixels) const {
-    const float scale = stbtt_ScaleForPixelHeight(&face_->info, pixels);
-    float x = 0.0f;
+namespace {
+// Walks `text`'s glyphs: calls glyph(codePoint, pen) with each glyph's pen position (kerning
+// applied), and returns the pen after the last one. width and draw lay text out the same way.
+template <typename Glyph>
+float layOut(const stbtt_fontinfo& info, std::string_view text, float scale, float pen,
+             Glyph glyph) {
     int previous = 0;
     for (std::size_t i = 0; i < text.size();) {
         const int cp = nextCodePoint(text, i);
+        if (previous != 0) {
+            pen += scale * static_cast<float>(stbtt_GetCodepointKernAdvance(&info, previous, cp));
+        }
+        glyph(cp, pen);
         int advance = 0, bearing = 0;
-        stbtt_GetCodepointHMetrics(&face_->info, cp, &advance, &bearing);
-        if (previous != 0)
-            x += scale *
-                 static_cast<float>(stbtt_GetCodepointKernAdvance(&face_->info, previous, cp));
-        x += scale * static_cast<float>(advance);
+        stbtt_GetCodepointHMetrics(&info, cp, &advance, &bearing);
+        pen += scale * static_cast<float>(advance);
         previous = cp;
     }
-    return static_cast<int>(std::ceil(x));
+    return pen;
+}
+}  // namespace
+
+int Font::width(std::string_view text, float pixels) const {
+    const float scale = stbtt_ScaleForPixelHeight(&face_->info, pixels);
+    return static_cast<int>(std::ceil(layOut(face_->info, text, scale, 0.0f, [](int, float) {})));
 }
 
 int Font::lineHeight(float pixels) const {
@@ -83,45 +93,34 @@ void Font::draw(Image& img, int x, int y, std::string_view text, Rgba8 color, fl
     int ascent = 0, descent = 0, gap = 0;
     stbtt_GetFontVMetrics(&face_->info, &ascent, &descent, &gap);
     const int baseline = y + static_cast<int>(std::lround(scale * static_cast<float>(ascent)));
-    float pen = static_cast<float>(x);
-    int previous = 0;
     std::vector<unsigned char> bitmap;
-    for (std::size_t i = 0; i < text.size();) {
-        const int cp = nextCodePoint(text, i);
-        if (previous != 0)
-            pen += scale *
-                   static_cast<float>(stbtt_GetCodepointKernAdvance(&face_->info, previous, cp));
-        int advance = 0, bearing = 0;
-        stbtt_GetCodepointHMetrics(&face_->info, cp, &advance, &bearing);
+    layOut(face_->info, text, scale, static_cast<float>(x), [&](int cp, float pen) {
         // The glyph is rasterised at its sub-pixel position, so spacing stays even.
         const float shift = pen - std::floor(pen);
         int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
         stbtt_GetCodepointBitmapBoxSubpixel(&face_->info, cp, scale, scale, shift, 0.0f, &x0, &y0,
                                             &x1, &y1);
         const int w = x1 - x0, h = y1 - y0;
-        if (w > 0 && h > 0) {
-            bitmap.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
-            stbtt_MakeCodepointBitmapSubpixel(&face_->info, bitmap.data(), w, h, w, scale, scale,
-                                              shift, 0.0f, cp);
-            const int left = static_cast<int>(std::floor(pen)) + x0;
-            for (int gy = 0; gy < h; ++gy) {
-                for (int gx = 0; gx < w; ++gx) {
-                    const int px = left + gx, py = baseline + y0 + gy;
-                    if (px < 0 || py < 0 || px >= img.width() || py >= img.height()) continue;
-                    const int cover = bitmap[static_cast<std::size_t>(gy * w + gx)];
-                    if (cover == 0) continue;
-                    Rgba8& d = img.at(px, py);
-                    auto mix = [cover](std::uint8_t under, std::uint8_t over) {
-                        return static_cast<std::uint8_t>(
-                            (under * (255 - cover) + over * cover + 127) / 255);
-                    };
-                    d = {mix(d.r, color.r), mix(d.g, color.g), mix(d.b, color.b), d.a};
-                }
+        if (w <= 0 || h <= 0) return;
+        bitmap.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+        stbtt_MakeCodepointBitmapSubpixel(&face_->info, bitmap.data(), w, h, w, scale, scale, shift,
+                                          0.0f, cp);
+        const int left = static_cast<int>(std::floor(pen)) + x0;
+        for (int gy = 0; gy < h; ++gy) {
+            for (int gx = 0; gx < w; ++gx) {
+                const int px = left + gx, py = baseline + y0 + gy;
+                if (px < 0 || py < 0 || px >= img.width() || py >= img.height()) continue;
+                const int cover = bitmap[static_cast<std::size_t>(gy * w + gx)];
+                if (cover == 0) continue;
+                Rgba8& d = img.at(px, py);
+                auto mix = [cover](std::uint8_t under, std::uint8_t over) {
+                    return static_cast<std::uint8_t>((under * (255 - cover) + over * cover + 127) /
+                                                     255);
+                };
+                d = {mix(d.r, color.r), mix(d.g, color.g), mix(d.b, color.b), d.a};
             }
         }
-        pen += scale * static_cast<float>(advance);
-        previous = cp;
-    }
+    });
 }
 
 }  // namespace phonglab

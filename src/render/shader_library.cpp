@@ -77,22 +77,25 @@ std::optional<std::string> ShaderLibrary::nameOf(const std::filesystem::path& pa
     return std::nullopt;
 }
 
+namespace {
+// The whole file, or nullopt when it cannot be opened.
+std::optional<std::string> readFile(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) return std::nullopt;
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+}  // namespace
+
 std::string ShaderLibrary::text(const std::string& name) const {
     if (const auto f = files_.find(name); f != files_.end()) {
-        std::ifstream in(f->second);
-        if (!in) throw std::runtime_error("cannot read " + f->second.string());
-        std::ostringstream s;
-        s << in.rdbuf();
-        return s.str();
+        if (auto t = readFile(f->second)) return *t;
+        throw std::runtime_error("cannot read " + f->second.string());
     }
     if (folder_) {
         const auto path = *folder_ / name;
-        std::ifstream in(path);
-        if (in) {
-            std::ostringstream s;
-            s << in.rdbuf();
-            return s.str();
-        }
+        if (auto t = readFile(path)) return *t;
         if (std::filesystem::exists(path)) throw std::runtime_error("cannot read " + path.string());
     }
     for (const EmbeddedShader& s : embeddedShaders()) {

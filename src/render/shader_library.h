@@ -26,14 +26,10 @@ class ShaderLibrary {
     // custom lighting function of --custom. Throws std::runtime_error naming the path when it is
     // not a readable file.
     void setFile(const std::string& name, const std::filesystem::path& path);
-    // The folder the shaders are read from, if not the embedded ones.
-    const std::optional<std::filesystem::path>& folder() const { return folder_; }
     // The name a program's stages know a file on disk by (a file of the folder: its name; one
     // given to setFile: its path, as given), or nullopt when it is none of the library's: what
     // a watcher's change means to SceneRenderer::reloadShaders.
     std::optional<std::string> nameOf(const std::filesystem::path& path) const;
-    // Every file's name and path on disk set with setFile.
-    const std::map<std::string, std::filesystem::path>& files() const { return files_; }
 
     // The file's text; throws std::runtime_error naming the file if there is none.
     std::string text(const std::string& name) const;
