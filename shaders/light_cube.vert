@@ -16,6 +16,10 @@ uniform vec3 color;
 #endif
 
 flat out vec3 cubeColor;
+#ifdef BARYCENTRIC_EDGES
+#include "edges.glsl"
+out vec3 vBarycentric;  // the edges in an ES context: corner meshes, edges.glsl
+#endif
 
 void main() {
 #ifdef NAIVE
@@ -27,5 +31,8 @@ void main() {
 #endif
 #ifdef EDGE_COLOR
     cubeColor = EDGE_COLOR;
+#endif
+#ifdef BARYCENTRIC_EDGES
+    vBarycentric = cornerBarycentric(gl_VertexID);
 #endif
 }

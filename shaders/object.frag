@@ -4,13 +4,15 @@
 // term of one light instead of the colour (a float target's test and debug view).
 #include "light_sums.glsl"
 
-in VertexData {
-    vec3 fragPos;
-    vec3 normal;
-    vec3 lightingColor;
-    flat vec4 colorAmbient;
-    flat vec4 terms;
-} fsIn;
+in vec3 vFragPos;
+in vec3 vNormal;
+in vec3 vLightingColor;
+flat in vec4 vColorAmbient;
+flat in vec4 vTerms;
+#ifdef WIREFRAME
+#include "edges.glsl"
+in vec3 vBarycentric;
+#endif
 
 #if defined(LEDGER)
 // The pixel ledger: every figure of one pass, unclamped, in eight float attachments.
@@ -27,16 +29,19 @@ out vec4 FragColor;
 #endif
 
 void main() {
-    Material material = materialOf(fsIn.colorAmbient, fsIn.terms);
+#ifdef WIREFRAME
+    if (!onTriangleEdge(vBarycentric)) discard;
+#endif
+    Material material = materialOf(vColorAmbient, vTerms);
 #if defined(LEDGER)
     // The figures src/render/gpu_ledger.cpp reads back, in its order.
     vec3 color = material.color;
     if (frame.ledgerPage == 0) {
-        ViewSums sums = lightsViewSums(material, fsIn.fragPos, fsIn.normal);
-        LightTerms t = lightTerms(lightAt(0), material, fsIn.fragPos, fsIn.normal,
+        ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
+        LightTerms t = lightTerms(lightAt(0), material, vFragPos, vNormal,
                                   frame.viewPos, shadingRules());
-        ledger0 = vec4(fsIn.fragPos, 1.0);
-        ledger1 = vec4(fsIn.normal, 0.0);
+        ledger0 = vec4(vFragPos, 1.0);
+        ledger1 = vec4(vNormal, 0.0);
         ledger2 = vec4(t.N, 0.0);
         ledger3 = vec4(t.V, 0.0);
         ledger4 = vec4(sums.lit * color, 0.0);
@@ -46,7 +51,7 @@ void main() {
     } else {
         int i = frame.ledgerPage - 1;
         LightSource light = lightAt(i);
-        LightTerms t = lightTerms(light, material, fsIn.fragPos, fsIn.normal,
+        LightTerms t = lightTerms(light, material, vFragPos, vNormal,
                                   frame.viewPos, shadingRules());
         ledger0 = vec4(t.L, 0.0);
         ledger1 = vec4(t.R, 0.0);
@@ -59,14 +64,14 @@ void main() {
     }
 #elif defined(TERM_OUTPUT)
     LightSource light = lightAt(TERM_LIGHT);
-    LightTerms t = lightTerms(light, material, fsIn.fragPos, fsIn.normal, frame.viewPos,
+    LightTerms t = lightTerms(light, material, vFragPos, vNormal, frame.viewPos,
                               shadingRules());
     FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
-    FragColor = vec4(colorFromVertexLighting(material.color, fsIn.lightingColor), 1.0);
+    FragColor = vec4(colorFromVertexLighting(material.color, vLightingColor), 1.0);
 #else
-    ViewSums sums = lightsViewSums(material, fsIn.fragPos, fsIn.normal);
+    ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
     FragColor = vec4(viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld), 1.0);
 #endif
 }

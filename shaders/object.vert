@@ -1,6 +1,10 @@
 #version 330 core
 // The lit object's vertex stage: the chapter's default.vert, for every shading variant.
-// Variant defines (set by the renderer): VIEW_SPACE, EVALUATE_VERTEX, FACE_NORMALS, NAIVE.
+// Variant defines (set by the renderer): VIEW_SPACE, EVALUATE_VERTEX, FACE_NORMALS, NAIVE,
+// WIREFRAME (an ES context's wireframe: only the triangles' edges are kept, edges.glsl).
+// FACE_NORMALS: the mesh has a vertex per triangle corner carrying the triangle's other two
+// corners, so the triangle's normal is computed here, the same for its three vertices, with no
+// geometry stage (WebGL2 has none).
 // By default the object comes from per-instance attributes, its normal matrix computed on the
 // CPU; NAIVE is the chapter's way, kept as the baseline: uniforms set by name for every draw and
 // the normal matrix inverted here, for every vertex.
@@ -8,6 +12,10 @@
 
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
+#ifdef FACE_NORMALS
+layout(location = 11) in vec3 aSecond;  // the triangle's next corner, in its winding order
+layout(location = 12) in vec3 aThird;   // and the one after
+#endif
 
 #ifdef NAIVE
 uniform mat4 model;
@@ -20,44 +28,62 @@ uniform bool useNormalMatrix;  // off: mat3(model), the mistake the chapter warn
 #include "instance.glsl"
 #endif
 
-out VertexData {
-    vec3 fragPos;        // the chapter's FragPos, in the lighting space
-    vec3 normal;         // the chapter's Normal, in the lighting space
-    vec3 lightingColor;  // Gouraud: the light computed here, per vertex
-    flat vec4 colorAmbient;
-    flat vec4 terms;
-} vsOut;
+// Plain varyings, not an interface block: GLSL ES 3.00 (WebGL2) has none between stages.
+out vec3 vFragPos;             // the chapter's FragPos, in the lighting space
+out vec3 vNormal;              // the chapter's Normal, in the lighting space
+out vec3 vLightingColor;       // Gouraud: the light computed here, per vertex
+flat out vec4 vColorAmbient;   // the material: colour, ambient strength
+flat out vec4 vTerms;          // diffuse, specular, shininess, face sign
+#ifdef WIREFRAME
+#include "edges.glsl"
+out vec3 vBarycentric;  // an ES context's wireframe (edges.glsl)
+#endif
 
 void main() {
 #ifdef NAIVE
-    vec4 worldPos = model * vec4(aPos, 1.0);
+    mat4 toWorld = model;
 #ifdef VIEW_SPACE
     mat3 toLighting = mat3(view * model);
 #else
     mat3 toLighting = mat3(model);
 #endif
     mat3 normalMatrix = useNormalMatrix ? transpose(inverse(toLighting)) : toLighting;
-    vsOut.colorAmbient = vec4(material.color, material.ambient);
-    vsOut.terms = vec4(material.diffuse, material.specular, material.shininess, faceSign);
+    vColorAmbient = vec4(material.color, material.ambient);
+    vTerms = vec4(material.diffuse, material.specular, material.shininess, faceSign);
     mat4 viewProjection = projection * view;
+    mat4 worldToView = view;
 #else
-    vec4 worldPos = instanceModel * vec4(aPos, 1.0);
+    mat4 toWorld = instanceModel;
     mat3 normalMatrix = instanceNormalMatrix;
-    vsOut.colorAmbient = instanceColorAmbient;
-    vsOut.terms = instanceTerms;
+    vColorAmbient = instanceColorAmbient;
+    vTerms = instanceTerms;
     mat4 viewProjection = frame.projection * frame.view;
+    mat4 worldToView = frame.view;
 #endif
+    vec4 worldPos = toWorld * vec4(aPos, 1.0);
 #ifdef VIEW_SPACE
-    vsOut.fragPos = vec3(frame.view * worldPos);
+    mat4 toLightingSpace = worldToView * toWorld;
 #else
-    vsOut.fragPos = vec3(worldPos);
+    mat4 toLightingSpace = toWorld;
 #endif
-    vsOut.normal = normalMatrix * aNormal;
-#if defined(EVALUATE_VERTEX) && !defined(FACE_NORMALS)
-    vsOut.lightingColor = vertexLighting(materialOf(vsOut.colorAmbient, vsOut.terms),
-                                         vsOut.fragPos, vsOut.normal);
+    vFragPos = vec3(toLightingSpace * vec4(aPos, 1.0));
+#ifdef FACE_NORMALS
+    // The cross product of the triangle's edges in the lighting space: no normal attribute and
+    // no normal matrix. vTerms.w is -1 when the model matrix mirrors, which turns the edges'
+    // cross product inwards.
+    vec3 second = vec3(toLightingSpace * vec4(aSecond, 1.0));
+    vec3 third = vec3(toLightingSpace * vec4(aThird, 1.0));
+    vNormal = vTerms.w * normalize(cross(second - vFragPos, third - vFragPos));
 #else
-    vsOut.lightingColor = vec3(0.0);  // face normals: the geometry stage lights the vertices
+    vNormal = normalMatrix * aNormal;
+#endif
+#ifdef EVALUATE_VERTEX
+    vLightingColor = vertexLighting(materialOf(vColorAmbient, vTerms), vFragPos, vNormal);
+#else
+    vLightingColor = vec3(0.0);
+#endif
+#ifdef WIREFRAME
+    vBarycentric = cornerBarycentric(gl_VertexID);
 #endif
     gl_Position = viewProjection * worldPos;
 }

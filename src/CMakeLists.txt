@@ -74,8 +74,8 @@ set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/light_sums.glsl
   ${PROJECT_SOURCE_DIR}/shaders/custom_light.glsl
   ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/edges.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert
-  ${PROJECT_SOURCE_DIR}/shaders/object_flat.geom
   ${PROJECT_SOURCE_DIR}/shaders/object.frag
   ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert
   ${PROJECT_SOURCE_DIR}/shaders/light_cube.frag
@@ -88,6 +88,7 @@ phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
 add_library(phonglab_gl STATIC
   gl/gl_object.cpp
   gl/gl_error.cpp
+  gl/gl_features.cpp
   gl/shader_program.cpp
   platform/headless_context.cpp
   platform/file_watcher.cpp

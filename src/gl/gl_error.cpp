@@ -1,7 +1,7 @@
 // GL error checks and context facts.
 #include "gl/gl_error.h"
 
-#include <epoxy/gl.h>
+#include "gl/gl_api.h"
 
 namespace phonglab::gl {
 
@@ -33,11 +33,15 @@ std::string versionString() {
 }
 
 void requireGl33() {
-    const int version = epoxy_gl_version();  // e.g. 45 for 4.5
-    if (version < 33) {
-        throw GlError("OpenGL 3.3 or newer is needed, the driver gives " + versionString() + " (" +
+#ifndef __EMSCRIPTEN__                       // a WebGL2 context is OpenGL ES 3.0, which is enough
+    const int version = epoxy_gl_version();  // e.g. 45 for 4.5, 30 for ES 3.0
+    const bool es = !epoxy_is_desktop_gl();
+    if (version < (es ? 30 : 33)) {
+        throw GlError(std::string(es ? "OpenGL ES 3.0" : "OpenGL 3.3") +
+                      " or newer is needed, the driver gives " + versionString() + " (" +
                       rendererString() + ")");
     }
+#endif
 }
 
 }  // namespace phonglab::gl

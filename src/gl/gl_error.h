@@ -19,7 +19,7 @@ void checkGlError(const char* what);
 std::string rendererString();
 std::string versionString();
 
-// Throws GlError unless the current context is OpenGL 3.3 or newer.
+// Throws GlError unless the current context is OpenGL 3.3 or newer (or OpenGL ES 3.0: WebGL2).
 void requireGl33();
 
 }  // namespace phonglab::gl

@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include <epoxy/gl.h>
+#include "gl/gl_api.h"
 
 namespace phonglab::gl {
 

@@ -14,8 +14,6 @@ const char* stageName(GLenum type) {
     switch (type) {
         case GL_VERTEX_SHADER:
             return "vertex";
-        case GL_GEOMETRY_SHADER:
-            return "geometry";
         case GL_FRAGMENT_SHADER:
             return "fragment";
         default:

@@ -57,6 +57,7 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
                 }));
     if (key.ledger) d.push_back("LEDGER");
     if (key.naive) d.push_back("NAIVE");
+    if (key.wireframe) d.push_back("WIREFRAME");
     if (key.term) {
         d.push_back("TERM_OUTPUT " + std::to_string(static_cast<int>(key.term->term)));
         d.push_back("TERM_LIGHT " + std::to_string(key.term->light));

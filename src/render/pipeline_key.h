@@ -44,6 +44,9 @@ struct PipelineKey {
     std::optional<TermOutput> term;
     bool ledger = false;  // the pixel ledger's figures instead of the colour
     bool naive = false;   // the naive render path's vertex stage (src/render/render_path.h)
+    // Only the triangles' edges, from barycentric coordinates: a wireframe where the context has
+    // no glPolygonMode (OpenGL ES, WebGL2).
+    bool wireframe = false;
     friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
 };
 

@@ -10,13 +10,15 @@
 #include "geometry/cube.h"
 #include "geometry/frustum.h"
 #include "gl/gl_error.h"
+#include "gl/gl_features.h"
 #include "scene/lighting_frame.h"
 #include "util/used_cache.h"
 
 namespace phonglab {
 
 namespace {
-constexpr GLsizei kStride = sizeof(Vertex);  // 6 floats: position, normal
+constexpr GLsizei kStride = sizeof(Vertex);   // 6 floats: position, normal
+constexpr GLuint kSecondCornerLocation = 11;  // and 12: shaders/object.vert, FACE_NORMALS
 
 void bindBlocks(gl::ShaderProgram& p) {
     p.bindBlock("FrameBlock", std140::kFrameBinding, sizeof(std140::FrameBlock));
@@ -36,7 +38,20 @@ constexpr const char* kNaiveObjectUniforms[] = {"model",
 constexpr const char* kNaiveCubeUniforms[] = {"model", "view", "projection", "color"};
 }  // namespace
 
-SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string& name) {
+namespace {
+// A vertex of a triangle's own, for face normals and barycentric edges (shaders/object.vert,
+// FACE_NORMALS): the triangle's other corners ride along, so the vertex stage computes the
+// triangle's normal with no geometry stage; its index's remainder by 3 is its corner.
+struct CornerVertex {
+    Vertex vertex;
+    glm::vec3 second;
+    glm::vec3 third;
+};
+static_assert(sizeof(CornerVertex) == 12 * sizeof(float));
+}  // namespace
+
+SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string& name,
+                                             bool corners) {
     GpuMesh g;
     g.vbo = gl::makeBuffer();
     g.ebo = gl::makeBuffer();
@@ -44,16 +59,45 @@ SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string
     g.indexCount = static_cast<GLsizei>(mesh.indices.size());
     glBindVertexArray(g.vao.id());
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
-                 mesh.vertices.data(), GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo.id());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
+    if (corners) {
+        std::vector<CornerVertex> vertices(mesh.indices.size());
+        std::vector<std::uint32_t> indices(mesh.indices.size());
+        for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+            const std::size_t first = i - i % 3;
+            vertices[i] = {mesh.vertices[mesh.indices[i]],
+                           mesh.vertices[mesh.indices[first + (i + 1) % 3]].position,
+                           mesh.vertices[mesh.indices[first + (i + 2) % 3]].position};
+            indices[i] = static_cast<std::uint32_t>(i);
+        }
+        glBufferData(GL_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(vertices.size() * sizeof(CornerVertex)),
+                     vertices.data(), GL_STATIC_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                     indices.data(), GL_STATIC_DRAW);
+        constexpr GLsizei stride = sizeof(CornerVertex);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offsetof(Vertex, normal)));
+        glVertexAttribPointer(kSecondCornerLocation, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offsetof(CornerVertex, second)));
+        glVertexAttribPointer(kSecondCornerLocation + 1, 3, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offsetof(CornerVertex, third)));
+        glEnableVertexAttribArray(kSecondCornerLocation);
+        glEnableVertexAttribArray(kSecondCornerLocation + 1);
+    } else {
+        glBufferData(GL_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
+                     mesh.vertices.data(), GL_STATIC_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                     static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                     mesh.indices.data(), GL_STATIC_DRAW);
+        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
+        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
+                              reinterpret_cast<void*>(offsetof(Vertex, normal)));
+    }
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
-                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
     glEnableVertexAttribArray(1);
     glBindVertexArray(0);
     const Bounds b = boundsOf(mesh.vertices);
@@ -72,16 +116,18 @@ SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string
 }
 
 SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, MeshSource meshes)
-    : shaders_(std::move(shaders)),
+    : features_(gl::queryFeatures()),
+      shaders_(std::move(shaders)),
       options_(options),
       meshSource_(std::move(meshes)),
       cube_(upload(
           options.useSeedWinding ? meshFromTriangles(seedCubeVertices()) : *builtInMesh(MeshSpec{}),
-          "cube")),
+          "cube", false)),
       lightVao_(gl::makeVertexArray()),
       frameBlock_(std140::kFrameBinding),
       lineVbo_(gl::makeBuffer()),
       lineVao_(gl::makeVertexArray()) {
+    shaders_.setEs(features_.es);
     // The chapter's trick: the light cube reuses the object's vertex data, positions only,
     // by keeping the stride of 6 floats and skipping the normals.
     glBindVertexArray(lightVao_.id());
@@ -103,14 +149,18 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
     gl::checkGlError("setting up the vertex arrays");
 }
 
-const SceneRenderer::GpuMesh& SceneRenderer::meshFor(const MeshSpec& spec) {
-    if (isChapterCube(spec)) return cube_;
-    if (auto it = meshes_.find(spec); it != meshes_.end()) {
+const SceneRenderer::GpuMesh& SceneRenderer::meshFor(const MeshSpec& spec, bool corners) {
+    if (isChapterCube(spec) && !corners) return cube_;
+    const auto key = std::pair(spec, corners);
+    if (auto it = meshes_.find(key); it != meshes_.end()) {
         it->second.used = true;
         return it->second;
     }
-    const std::shared_ptr<const Mesh> mesh = meshSource_(spec);
-    return meshes_.emplace(spec, upload(*mesh, meshText(spec))).first->second;
+    const std::shared_ptr<const Mesh> mesh =
+        isChapterCube(spec) && options_.useSeedWinding
+            ? std::make_shared<const Mesh>(meshFromTriangles(seedCubeVertices()))
+            : meshSource_(spec);
+    return meshes_.emplace(key, upload(*mesh, meshText(spec), corners)).first->second;
 }
 
 void SceneRenderer::dropUnusedMeshes() {
@@ -178,9 +228,6 @@ SceneRenderer::CachedProgram SceneRenderer::buildObjectProgram(const PipelineKey
     if (key.model != LightingModel::Custom) omit.emplace_back("custom_light.glsl");
     std::vector<gl::ShaderStage> stages;
     stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines, omit));
-    if (key.normals == NormalSource::Face) {
-        stages.push_back(shaders_.stage(GL_GEOMETRY_SHADER, "object_flat.geom", defines, omit));
-    }
     stages.push_back(shaders_.stage(GL_FRAGMENT_SHADER, "object.frag", defines, omit));
     gl::ShaderProgram program =
         key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
@@ -193,6 +240,7 @@ SceneRenderer::CachedProgram SceneRenderer::buildLightCubeProgram(bool naive, bo
     std::vector<std::string> defines;
     if (naive) defines.emplace_back("NAIVE");
     if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
+    if (edges && !features_.polygonMode) defines.emplace_back("BARYCENTRIC_EDGES");
     const gl::ShaderStage stages[] = {
         shaders_.stage(GL_VERTEX_SHADER, "light_cube.vert", defines),
         shaders_.stage(GL_FRAGMENT_SHADER, "light_cube.frag", defines)};
@@ -346,7 +394,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     } else {
         glDisable(GL_CULL_FACE);
     }
-    glPolygonMode(GL_FRONT_AND_BACK, options_.wireframe ? GL_LINE : GL_FILL);
+    if (features_.polygonMode) gl::setPolygonLines(options_.wireframe);
     glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -356,6 +404,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     PipelineKey key = pipelineKey(scene.shading, f, options_.termOutput);
     key.ledger = options_.ledger;
     key.naive = options_.path == RenderPath::Naive;
+    key.wireframe = options_.wireframe && !features_.polygonMode;
     gl::ShaderProgram& object = objectProgram(key);
     if (forgetDrawnKeys_) {
         drawnKeys_.clear();
@@ -365,7 +414,11 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
         drawnKeys_.push_back(key);
     }
     slotMeshes_.clear();
-    for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec));
+    // Face normals read each triangle's corners from vertices of its own (CornerVertex); so do
+    // the barycentric edges of a context without glPolygonMode.
+    const bool corners = key.normals == NormalSource::Face ||
+                         (!features_.polygonMode && (options_.wireframe || scene.edges));
+    for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec, corners));
     stats_ = {f.objects.size(), 0, 0, 0};
     if (options_.path == RenderPath::Naive) {
         drawNaive(f, scene, object);
@@ -373,7 +426,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
         drawInstanced(f, scene, object);
     }
     glFrontFace(GL_CCW);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (features_.polygonMode) gl::setPolygonLines(false);
     if (scene.lightPath) drawLines(lightPathLines(scene), true);
     drawLines(overlays.depthTested, true);
     drawLines(overlays.onTop, false);
@@ -478,13 +531,9 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
         // The objects again as lines, pulled towards the camera so the surface does not hide
         // them, in one dark colour: the same instances, read by the edges program.
         lightCubeProgram(true).use();
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glEnable(GL_POLYGON_OFFSET_LINE);
-        glPolygonOffset(-1.0f, -1.0f);
-        glDepthFunc(GL_LEQUAL);
+        beginEdges();
         for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
-        glDepthFunc(GL_LESS);
-        glDisable(GL_POLYGON_OFFSET_LINE);
+        endEdges();
     }
 }
 
@@ -573,13 +622,31 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
     if (scene.edges) {
         const gl::ShaderProgram& edges = lightCubeProgram(true);
         edges.use();
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glEnable(GL_POLYGON_OFFSET_LINE);
-        glPolygonOffset(-1.0f, -1.0f);
-        glDepthFunc(GL_LEQUAL);
+        beginEdges();
         drawObjects(edges, false);
-        glDepthFunc(GL_LESS);
-        glDisable(GL_POLYGON_OFFSET_LINE);
+        endEdges();
+    }
+}
+
+void SceneRenderer::beginEdges() {
+    // Pulled towards the camera so that the surface does not hide them: desktop GL draws the
+    // triangles as lines; an ES context draws them filled again, its program keeping only the
+    // fragments next to an edge (shaders/edges.glsl).
+    if (features_.polygonMode) {
+        gl::setPolygonLines(true, true);
+    } else {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+    }
+    glPolygonOffset(-1.0f, -1.0f);
+    glDepthFunc(GL_LEQUAL);
+}
+
+void SceneRenderer::endEdges() {
+    glDepthFunc(GL_LESS);
+    if (features_.polygonMode) {
+        gl::setPolygonLines(false);
+    } else {
+        glDisable(GL_POLYGON_OFFSET_FILL);
     }
 }
 

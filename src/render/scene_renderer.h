@@ -7,6 +7,7 @@
 
 #include "geometry/mesh.h"
 #include "geometry/occlusion_buffer.h"
+#include "gl/gl_features.h"
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
@@ -147,16 +148,18 @@ class SceneRenderer {
         std::size_t first = 0;  // into instances_
         std::size_t count = 0;
     };
-    static GpuMesh upload(const Mesh& mesh, const std::string& name);
-    const GpuMesh& meshFor(const MeshSpec& spec);
+    // `corners`: a vertex per triangle corner, with the triangle's other corners (face normals).
+    static GpuMesh upload(const Mesh& mesh, const std::string& name, bool corners);
+    const GpuMesh& meshFor(const MeshSpec& spec, bool corners);
     void dropUnusedMeshes();
 
+    gl::GlFeatures features_;  // first: the shaders' dialect follows it
     ShaderLibrary shaders_;
     RendererOptions options_;
     MeshSource meshSource_;
     // The chapter's cube (the lit cube and every light cube), and every other mesh drawn.
     GpuMesh cube_;
-    std::map<MeshSpec, GpuMesh> meshes_;
+    std::map<std::pair<MeshSpec, bool>, GpuMesh> meshes_;  // by (spec, corners)
     int drawsSinceSweep_ = 0;
     gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
@@ -199,6 +202,8 @@ class SceneRenderer {
     void uploadInstances();
     void drawRun(const InstanceRun& run, GLuint vao);
     void drawLines(const std::vector<OverlayLine>& lines, bool depthTested);
+    void beginEdges();  // the render state of the objects' edges, and back
+    void endEdges();
 };
 
 }  // namespace phonglab

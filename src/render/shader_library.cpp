@@ -164,8 +164,16 @@ gl::ShaderStage ShaderLibrary::stage(GLenum type, const std::string& file,
     a.omit = &omit;
     // The #version line, then the variant's defines (counted as the #version line's), then the
     // rest of the file with every #include replaced by the file, once each.
-    a.text << lines[0] << '\n';
+    // GLSL ES 3.00 is GLSL 3.30 without what phonglab's shaders do not use (geometry stages,
+    // interface blocks between stages), and with precision: the same files serve both.
+    a.text << (es_ ? "#version 300 es" : lines[0]) << '\n';
     out.origins.push_back({0, 1});
+    if (es_) {
+        for (const char* p : {"precision highp float;", "precision highp int;"}) {
+            a.text << p << '\n';
+            out.origins.push_back({0, 1});
+        }
+    }
     for (const std::string& d : defines) {
         a.text << "#define " << d << '\n';
         out.origins.push_back({0, 1});

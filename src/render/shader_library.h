@@ -31,6 +31,11 @@ class ShaderLibrary {
     // a watcher's change means to SceneRenderer::reloadShaders.
     std::optional<std::string> nameOf(const std::filesystem::path& path) const;
 
+    // GLSL ES 3.00 (WebGL2, an ES context): every stage's `#version 330 core` becomes
+    // `#version 300 es` with high precision declared; the files are the same.
+    void setEs(bool es) { es_ = es; }
+    bool es() const { return es_; }
+
     // The file's text; throws std::runtime_error naming the file if there is none.
     std::string text(const std::string& name) const;
 
@@ -49,6 +54,7 @@ class ShaderLibrary {
     void append(const std::string& file, void* assembly) const;
 
     std::optional<std::filesystem::path> folder_;
+    bool es_ = false;
     std::map<std::string, std::filesystem::path> files_;
 };
 

@@ -482,7 +482,7 @@ TEST_F(SceneDataChecks, EveryUniformTheNaivePathSetsByNameExists) {
           "material.specular", "material.shininess", "useNormalMatrix"}) {
         EXPECT_GE(glGetUniformLocation(object, name), 0) << name;
     }
-    // faceSign is read by the flat-normals geometry stage only.
+    // faceSign is read by the flat normals only (it turns a mirrored triangle's normal out).
     key.normals = NormalSource::Face;
     EXPECT_GE(glGetUniformLocation(renderer.objectProgram(key).id(), "faceSign"), 0);
     const GLuint cube = renderer.lightCubeProgram().id();

@@ -172,11 +172,12 @@ TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
     EXPECT_NE(msg.find("object.vert:" + std::to_string(line) + ":"), std::string::npos) << msg;
 }
 
-TEST_F(ShaderErrors, TheGeometryStageOfFlatShading) {
-    const int line = lineOf("object_flat.geom", "layout(triangles) in;");
+TEST_F(ShaderErrors, TheFaceNormalsOfFlatShading) {
+    // Flat shading's corners (no geometry stage): a line only its variant compiles.
+    const int line = lineOf("object.vert", "layout(location = 11) in vec3 aSecond;");
     const std::string msg =
-        errorOf(brokenShaderFolder("geom", "object_flat.geom", line), ShadingModel::Flat);
-    EXPECT_NE(msg.find("object_flat.geom:" + std::to_string(line) + ":"), std::string::npos) << msg;
+        errorOf(brokenShaderFolder("flat", "object.vert", line), ShadingModel::Flat);
+    EXPECT_NE(msg.find("object.vert:" + std::to_string(line) + ":"), std::string::npos) << msg;
 }
 
 TEST(ShaderInfoLog, TranslatesMesaAndNvidiaFormats) {
