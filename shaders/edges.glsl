@@ -9,6 +9,6 @@ vec3 cornerBarycentric(int index) {
     return vec3(corner == 0 ? 1.0 : 0.0, corner == 1 ? 1.0 : 0.0, corner == 2 ? 1.0 : 0.0);
 }
 
-bool onTriangleEdge(vec3 barycentric) {
-    return any(lessThan(barycentric, 0.5 * fwidth(barycentric)));
-}
+// A macro, not a function: fwidth exists in fragment stages only, and the vertex stages include
+// this file too.
+#define ON_TRIANGLE_EDGE(barycentric) any(lessThan(barycentric, 0.5 * fwidth(barycentric)))

@@ -10,7 +10,7 @@ out vec4 FragColor;
 
 void main() {
 #ifdef BARYCENTRIC_EDGES
-    if (!onTriangleEdge(vBarycentric)) discard;
+    if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
     FragColor = vec4(cubeColor, 1.0);
 }

@@ -30,7 +30,7 @@ out vec4 FragColor;
 
 void main() {
 #ifdef WIREFRAME
-    if (!onTriangleEdge(vBarycentric)) discard;
+    if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
     Material material = materialOf(vColorAmbient, vTerms);
 #if defined(LEDGER)

@@ -6,6 +6,7 @@ set(PHONGLAB_ARTIFACT_DIR ${CMAKE_BINARY_DIR}/test-artifacts)
 
 add_library(phonglab_test_support STATIC
   support/reference_check.cpp
+  support/reference_cases.cpp
   support/run_process.cpp
   support/blob_obj.cpp)
 target_include_directories(phonglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -61,7 +62,8 @@ phonglab_test(gl_tests gl
   gl/overlays_test.cpp
   gl/mesh_match_test.cpp
   gl/many_objects_test.cpp
-  gl/live_shaders_test.cpp)
+  gl/live_shaders_test.cpp
+  gl/es_context_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 # Its own program: it replaces operator new to count the allocations of a frame.

@@ -60,9 +60,11 @@ std::string eglErrorName() {
     return buf;
 }
 
-// Initialises the display and makes a 3.3 core context current on it, or explains why not.
+// Initialises the display and makes a 3.3 core (or ES 3.0) context current on it, or explains
+// why not.
 bool tryDisplay(EGLDisplay display, EGLDisplay& outDisplay, EGLContext& outContext,
-                std::string& why, const std::string& label) {
+                std::string& why, const std::string& label, GlApi api) {
+    const bool es = api == GlApi::Es3;
     if (display == EGL_NO_DISPLAY) {
         why += label + ": no display; ";
         return false;
@@ -72,12 +74,13 @@ bool tryDisplay(EGLDisplay display, EGLDisplay& outDisplay, EGLContext& outConte
         why += label + ": eglInitialize failed (" + eglErrorName() + "); ";
         return false;
     }
-    if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
-        why += label + ": no desktop OpenGL API; ";
+    if (eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API) != EGL_TRUE) {
+        why += label + (es ? ": no OpenGL ES API; " : ": no desktop OpenGL API; ");
         eglTerminate(display);
         return false;
     }
-    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT,
+                                    EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     const char* displayExtensions = eglQueryString(display, EGL_EXTENSIONS);
@@ -88,17 +91,22 @@ bool tryDisplay(EGLDisplay display, EGLDisplay& outDisplay, EGLContext& outConte
         eglTerminate(display);
         return false;
     }
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+    const EGLint desktopAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                                      3,
                                      EGL_CONTEXT_MINOR_VERSION,
                                      3,
                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                      EGL_NONE};
+    // WebGL2's API: what the web page's renderer gets, here without a browser.
+    const EGLint esAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0,
+                                EGL_NONE};
+    const EGLint* contextAttribs = es ? esAttribs : desktopAttribs;
     EGLContext context = eglCreateContext(display, noConfig ? EGL_NO_CONFIG_KHR : config,
                                           EGL_NO_CONTEXT, contextAttribs);
     if (context == EGL_NO_CONTEXT) {
-        why += label + ": no OpenGL 3.3 core context (" + eglErrorName() + "); ";
+        why += label + (es ? ": no OpenGL ES 3.0 context (" : ": no OpenGL 3.3 core context (") +
+               eglErrorName() + "); ";
         eglTerminate(display);
         return false;
     }
@@ -161,7 +169,7 @@ void keepDriverLoaded() {
 }
 }  // namespace
 
-HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
+HeadlessContext::HeadlessContext(GlApi api) : egl_(std::make_unique<Egl>()) {
     keepDriverLoaded();
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     std::string why;
@@ -169,7 +177,7 @@ HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
     if (hasExtension(client, "EGL_EXT_platform_device")) {
         for (EGLDeviceEXT device : hardwareDevices(client)) {
             EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
-            if ((ok = tryDisplay(d, egl_->display, egl_->context, why, "EGL device"))) {
+            if ((ok = tryDisplay(d, egl_->display, egl_->context, why, "EGL device", api))) {
                 platform_ = "EGL device";
                 break;
             }
@@ -178,12 +186,12 @@ HeadlessContext::HeadlessContext() : egl_(std::make_unique<Egl>()) {
     if (!ok && hasExtension(client, "EGL_MESA_platform_surfaceless")) {
         EGLDisplay d =
             eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-        if ((ok = tryDisplay(d, egl_->display, egl_->context, why, "EGL surfaceless")))
+        if ((ok = tryDisplay(d, egl_->display, egl_->context, why, "EGL surfaceless", api)))
             platform_ = "EGL surfaceless";
     }
     if (!ok) {
         if ((ok = tryDisplay(eglGetDisplay(EGL_DEFAULT_DISPLAY), egl_->display, egl_->context, why,
-                             "EGL default display"))) {
+                             "EGL default display", api))) {
             platform_ = "EGL default display";
         }
     }

@@ -1,4 +1,4 @@
-// HeadlessContext: an OpenGL core context through EGL with no display and no window.
+// HeadlessContext: an OpenGL core (or ES) context through EGL with no display and no window.
 #pragma once
 
 #include <memory>
@@ -8,12 +8,16 @@
 
 namespace phonglab {
 
+// Desktop OpenGL 3.3 core (render, the tests), or OpenGL ES 3.0: WebGL2's API, so that the web
+// page's shaders and render paths are tested against the reference without a browser.
+enum class GlApi { DesktopCore, Es3 };
+
 class HeadlessContext final : public GlContext {
   public:
     // Tries, in order: a hardware EGL device (EGL_EXT_platform_device, e.g. NVIDIA), Mesa's
     // surfaceless platform (llvmpipe where there is no GPU), then the default display. The
     // context is current when this returns. Throws std::runtime_error with every reason.
-    HeadlessContext();
+    explicit HeadlessContext(GlApi api = GlApi::DesktopCore);
     ~HeadlessContext() override;
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;

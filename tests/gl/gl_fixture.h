@@ -21,4 +21,17 @@ class GlTest : public ::testing::Test {
 template <typename Param>
 class GlTestWithParam : public GlTest, public ::testing::WithParamInterface<Param> {};
 
+// The same on an OpenGL ES 3.0 context: WebGL2's API, what the web page's renderer meets.
+class EsGlTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (!context_) context_ = std::make_unique<HeadlessContext>(GlApi::Es3);
+    }
+    static void TearDownTestSuite() { context_.reset(); }
+    static inline std::unique_ptr<HeadlessContext> context_;
+};
+
+template <typename Param>
+class EsGlTestWithParam : public EsGlTest, public ::testing::WithParamInterface<Param> {};
+
 }  // namespace phonglab::test

@@ -79,7 +79,10 @@ TEST_F(Overlays, TheLightPathIsACurveInTheLightsColourHiddenBehindTheObject) {
     EXPECT_LT(onObject, static_cast<int>(diff.size()) / 2);
 }
 
-TEST_F(Overlays, EdgesAreDrawnOnTheObjectsOnly) {
+// Desktop GL draws the edges as lines (glPolygonMode); an ES context (WebGL2) as the triangles
+// again, keeping the fragments next to an edge (shaders/edges.glsl): both in the edges' colour,
+// on the objects only, and with the diagonal of the cube's faces (the Gouraud seam) among them.
+void expectEdgesOnTheObjectsOnly() {
     Scene scene = sceneFromArgs({"--size", "320x240", "--shading", "gouraud"});
     SceneRenderer renderer;
     const Image without = renderImage(renderer, scene);
@@ -87,6 +90,17 @@ TEST_F(Overlays, EdgesAreDrawnOnTheObjectsOnly) {
     const Image with = renderImage(renderer, scene);
     const auto diff = changed(with, without);
     ASSERT_GT(diff.size(), 150u);
+    // The +z face's diagonal passes through its centre (the chapter's view looks at it).
+    const Image centre =
+        renderImage(renderer, sceneFromArgs({"--size", "320x240", "--camera", "0,0,3", "--target",
+                                             "0,0,0", "--edges", "on"}));
+    int diagonal = 0;
+    for (int d = -3; d <= 3; ++d) {
+        for (int e = -3; e <= 3; ++e) {
+            diagonal += centre.at(160 + d, 120 + e) == unorm({0.1f, 0.12f, 0.25f});
+        }
+    }
+    EXPECT_GE(diagonal, 5) << "no edge through the middle of the face";
     const ReferenceImage ref = renderReference(scene);
     auto nearObject = [&](int x, int y) {
         for (int dy = -1; dy <= 1; ++dy) {
@@ -103,6 +117,16 @@ TEST_F(Overlays, EdgesAreDrawnOnTheObjectsOnly) {
         // A silhouette edge's line may cover the pixel just outside the object, no further.
         EXPECT_TRUE(nearObject(where.first, where.second)) << where.first << "," << where.second;
     }
+}
+
+TEST_F(Overlays, EdgesAreDrawnOnTheObjectsOnly) {
+    expectEdgesOnTheObjectsOnly();
+}
+
+class EsOverlays : public test::EsGlTest {};
+
+TEST_F(EsOverlays, BarycentricEdgesAreDrawnOnTheObjectsOnly) {
+    expectEdgesOnTheObjectsOnly();
 }
 
 }  // namespace
