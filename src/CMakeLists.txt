@@ -17,6 +17,7 @@ add_library(phonglab_core STATIC
   scene/scene_flags.cpp
   scene/scene_json.cpp
   scene/param_axis.cpp
+  scene/scene_query.cpp
   reference/reference_renderer.cpp
   reference/pixel_ledger.cpp
   reference/reference_check.cpp
@@ -42,7 +43,8 @@ add_library(phonglab_core STATIC
   image/font.cpp
   image/contact_sheet.cpp
   image/line_plot.cpp
-  util/frame_stats.cpp)
+  util/frame_stats.cpp
+  util/suggest.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The labels' face (image/font.h): Debian's fonts-dejavu-core, found now, read at run time.
 find_file(PHONGLAB_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
@@ -108,7 +110,6 @@ target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfi
 # The command line: flag parsing is a library so the tests can call it without a process.
 add_library(phonglab_cli STATIC
   cli/scene_flags.cpp
-  cli/suggest.cpp
   cli/output_file.cpp
   cli/pixel_option.cpp
   cli/render_command.cpp

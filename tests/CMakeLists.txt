@@ -50,7 +50,8 @@ phonglab_test(unit_tests unit
   unit/obj_reader_test.cpp
   unit/mesh_test.cpp
   unit/param_axis_test.cpp
-  unit/contact_sheet_test.cpp)
+  unit/contact_sheet_test.cpp
+  unit/scene_query_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl

@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "cli/suggest.h"
+#include "util/suggest.h"
 #include "geometry/triangle_soup.h"
 #include "gl/shader_program.h"
 #include "image/atomic_file.h"

@@ -195,6 +195,12 @@ std::string lightSpecText(const Light& light) {
 }
 
 Scene applyFlags(Scene s, const GivenFlags& flags) {
+    s = applyFlagValues(std::move(s), flags);
+    validateScene(s);
+    return s;
+}
+
+Scene applyFlagValues(Scene s, const GivenFlags& flags) {
     auto given = [&](const std::string& flag) -> const std::vector<std::string>* {
         const auto it = flags.find(flag);
         return it == flags.end() || it->second.empty() ? nullptr : &it->second;
@@ -241,8 +247,25 @@ Scene applyFlags(Scene s, const GivenFlags& flags) {
         }
     }
     if (given("--no-fit")) s.objects[0].mesh.fit = false;
-    validateScene(s);
     return s;
+}
+
+std::vector<std::string> flagValues(const Scene& s, const std::string& flag) {
+    if (flag == "--light") {
+        std::vector<std::string> out;
+        for (const Light& l : s.lights) out.push_back(lightSpecText(l));
+        return out;
+    }
+    for (const Param<Scene>& p : sceneParams()) {
+        if (p.spec.flag == flag) return {toText(p.spec, bindConst(p, s))};
+    }
+    for (const ElementFlag& e : kElementFlags) {
+        if (e.flag != flag) continue;
+        const ElementParam mine = elementParam(e, s);
+        if (((mine.kinds >> static_cast<unsigned>(s.lights[0].kind)) & 1u) == 0) return {};
+        return {toText(*mine.spec, mine.value)};
+    }
+    return {};
 }
 
 void validateScene(const Scene& s, const std::string& where) {

@@ -33,6 +33,14 @@ using GivenFlags = std::map<std::string, std::vector<std::string>>;
 // UsageError naming the flag, the value and what is accepted.
 Scene applyFlags(Scene base, const GivenFlags& flags);
 
+// The same without validateScene: each value checked on its own, not the scene as a whole.
+Scene applyFlagValues(Scene base, const GivenFlags& flags);
+
+// The value `flag` has in `scene` as its text ("0.5", "1,2,3", one per light for --light);
+// empty for a flag without a value of its own (--shading, --no-light-cube), and for a light
+// flag that light 0's kind does not have.
+std::vector<std::string> flagValues(const Scene& scene, const std::string& flag);
+
 // Checks what no single value can: camera and target, material indices, list sizes. Throws
 // UsageError; `where` prefixes the message (a file name, or empty for the command line).
 void validateScene(const Scene& scene, const std::string& where = {});

@@ -1,5 +1,5 @@
 // Edit distance and the leftover-argument message.
-#include "cli/suggest.h"
+#include "util/suggest.h"
 
 #include <algorithm>
 
