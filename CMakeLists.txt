@@ -32,6 +32,31 @@ if(PHONGLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(EMSCRIPTEN)
+  # The web page (`make web`): the portable core and renderer for WebGL2, nothing else; the
+  # header-only libraries come from Debian's /usr/include through links (cmake/Web.cmake), since
+  # Emscripten's own system headers must not mix with the host's.
+  set(PHONGLAB_BUILD_TESTS OFF)
+  set(PHONGLAB_BUILD_LAB OFF)
+  add_library(phonglab_warnings INTERFACE)
+  target_compile_options(phonglab_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                     -Wno-sign-conversion)
+  set(PHONGLAB_WEB_INCLUDE ${CMAKE_BINARY_DIR}/host-headers)
+  foreach(dir glm nlohmann)
+    if(NOT EXISTS /usr/include/${dir})
+      message(FATAL_ERROR "/usr/include/${dir} is missing: run scripts/install-deps.sh")
+    endif()
+    file(MAKE_DIRECTORY ${PHONGLAB_WEB_INCLUDE})
+    file(CREATE_LINK /usr/include/${dir} ${PHONGLAB_WEB_INCLUDE}/${dir} SYMBOLIC)
+  endforeach()
+  add_library(phonglab_glm INTERFACE)
+  target_include_directories(phonglab_glm SYSTEM INTERFACE ${PHONGLAB_WEB_INCLUDE})
+  target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+  include(cmake/EmbedShaders.cmake)
+  add_subdirectory(src)
+  return()
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -13,6 +13,11 @@ layout(std140) uniform FrameBlock {
     int lightCount;
     LightSource lights[MAX_LIGHTS];
     int ledgerPage;  // the pixel ledger's pass: 0 what all lights share, 1 + i light i
+    // To 848 bytes, written out: drivers disagree on whether a block's size counts the
+    // padding after its last member (Mesa does, ANGLE in browsers does not).
+    int padding0;
+    int padding1;
+    int padding2;
 } frame;
 
 // An object's material travels from the vertex stage to the others as two flat vec4s (colour

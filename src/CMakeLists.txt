@@ -1,7 +1,11 @@
-# phonglab's libraries: a GL-free core, the GL renderer, the command line and the lab.
+# phonglab's libraries: a GL-free core, the GL renderer, the command line and the lab; or, under
+# Emscripten, the web page.
 
-# The pure C++ core: lighting equations, CPU reference, scene, geometry, images. No GL here.
-add_library(phonglab_core STATIC
+# The sources are listed once; the web page (web/, `make web`) builds the portable ones with
+# Emscripten for WebGL2, the desktop build all of them.
+
+# The pure C++ core that builds anywhere: lighting, scene and its schema, geometry, images.
+set(PHONGLAB_PORTABLE_CORE
   lighting/shading.cpp
   lighting/light_terms.cpp
   lighting/term_view.cpp
@@ -18,13 +22,7 @@ add_library(phonglab_core STATIC
   scene/scene_json.cpp
   scene/param_axis.cpp
   scene/scene_query.cpp
-  reference/reference_renderer.cpp
-  reference/pixel_ledger.cpp
-  reference/reference_check.cpp
-  reference/inspect_arrows.cpp
   io/scene_file.cpp
-  io/obj_reader.cpp
-  io/mesh_library.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
@@ -34,6 +32,54 @@ add_library(phonglab_core STATIC
   geometry/occlusion_buffer.cpp
   image/image.cpp
   image/atomic_file.cpp
+  util/frame_stats.cpp
+  util/suggest.cpp
+  util/float_text.cpp)
+# GL through gl/gl_api.h: desktop GL or WebGL2.
+set(PHONGLAB_PORTABLE_GL
+  gl/gl_object.cpp
+  gl/gl_error.cpp
+  gl/gl_features.cpp
+  gl/shader_program.cpp
+  gl/gpu_timer.cpp
+  render/shader_library.cpp
+  render/offscreen_target.cpp
+  render/uniform_blocks.cpp
+  render/pipeline_key.cpp
+  render/scene_renderer.cpp
+  render/render_image.cpp)
+
+set(PHONGLAB_SHADERS
+  ${PROJECT_SOURCE_DIR}/shaders/light_types.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/light_sums.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/custom_light.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/edges.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/object.vert
+  ${PROJECT_SOURCE_DIR}/shaders/object.frag
+  ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert
+  ${PROJECT_SOURCE_DIR}/shaders/light_cube.frag
+  ${PROJECT_SOURCE_DIR}/shaders/lines.vert
+  ${PROJECT_SOURCE_DIR}/shaders/lines.frag)
+set(PHONGLAB_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
+
+if(EMSCRIPTEN)
+  include(${PROJECT_SOURCE_DIR}/cmake/Web.cmake)
+  return()
+endif()
+
+# The desktop core: the above, the CPU reference (Embree), OBJ files, PNGs, fonts, sheets.
+add_library(phonglab_core STATIC
+  ${PHONGLAB_PORTABLE_CORE}
+  reference/reference_renderer.cpp
+  reference/pixel_ledger.cpp
+  reference/reference_check.cpp
+  reference/inspect_arrows.cpp
+  io/obj_reader.cpp
+  io/mesh_library.cpp
   image/png_io.cpp
   image/image_compare.cpp
   image/heat_map.cpp
@@ -42,9 +88,7 @@ add_library(phonglab_core STATIC
   image/text.cpp
   image/font.cpp
   image/contact_sheet.cpp
-  image/line_plot.cpp
-  util/frame_stats.cpp
-  util/suggest.cpp)
+  image/line_plot.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The labels' face (image/font.h): Debian's fonts-dejavu-core, found now, read at run time.
 find_file(PHONGLAB_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
@@ -69,37 +113,11 @@ else()
   target_link_libraries(phonglab_core PUBLIC ${CMAKE_DL_LIBS})
 endif()
 
-set(PHONGLAB_SHADERS
-  ${PROJECT_SOURCE_DIR}/shaders/light_types.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/blocks.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/light_sums.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/custom_light.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/edges.glsl
-  ${PROJECT_SOURCE_DIR}/shaders/object.vert
-  ${PROJECT_SOURCE_DIR}/shaders/object.frag
-  ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert
-  ${PROJECT_SOURCE_DIR}/shaders/light_cube.frag
-  ${PROJECT_SOURCE_DIR}/shaders/lines.vert
-  ${PROJECT_SOURCE_DIR}/shaders/lines.frag)
-set(PHONGLAB_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
-
 # GL: RAII wrappers, the headless EGL platform, and the scene renderer.
 add_library(phonglab_gl STATIC
-  gl/gl_object.cpp
-  gl/gl_error.cpp
-  gl/gl_features.cpp
-  gl/shader_program.cpp
+  ${PHONGLAB_PORTABLE_GL}
   platform/headless_context.cpp
   platform/file_watcher.cpp
-  render/shader_library.cpp
-  render/offscreen_target.cpp
-  render/uniform_blocks.cpp
-  render/pipeline_key.cpp
-  render/scene_renderer.cpp
-  render/render_image.cpp
   render/gpu_ledger.cpp
   render/image_blitter.cpp
   render/tessellation_sweep.cpp

@@ -8,8 +8,7 @@ add_library(phonglab_app STATIC
   widget_layout.cpp
   lab_panel.cpp
   lab_app.cpp
-  ../platform/lab_window.cpp
-  ../gl/gpu_timer.cpp)
+  ../platform/lab_window.cpp)
 # The lab edits a Scene and draws it; it knows nothing of the command line.
 target_link_libraries(phonglab_app PUBLIC phonglab_gl PkgConfig::GLFW PkgConfig::IMGUI
                                    PRIVATE phonglab_warnings ${CMAKE_DL_LIBS})

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <compare>
+#include <tuple>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,7 +33,12 @@ struct MeshSpec {
     float creaseDegrees = 60.0f;
     bool fit = true;  // a file's mesh is centred and scaled into the unit cube
     friend bool operator==(const MeshSpec&, const MeshSpec&) = default;
-    friend auto operator<=>(const MeshSpec&, const MeshSpec&) = default;
+    // By hand, not a defaulted <=>: the web build's libc++ has no <=> for std::string.
+    friend bool operator<(const MeshSpec& a, const MeshSpec& b) {
+        return std::tie(a.shape, a.segments, a.minorSegments, a.path, a.normals, a.creaseDegrees,
+                        a.fit) < std::tie(b.shape, b.segments, b.minorSegments, b.path, b.normals,
+                                          b.creaseDegrees, b.fit);
+    }
 };
 
 // "cube", "cube:N" (each face an N x N grid, N in 1..1024), "sphere", "sphere:N" (N segments

@@ -2,7 +2,6 @@
 #include "geometry/triangle_soup.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -14,6 +13,13 @@
 namespace phonglab {
 
 namespace {
+
+// A float's bits (std::bit_cast, which the web build's libc++ lacks).
+std::uint32_t bitsOf(float f) {
+    std::uint32_t u = 0;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
 
 // Hashes the bits of a few floats (values equal bit for bit are the same key).
 template <std::size_t N>
@@ -31,7 +37,7 @@ struct FloatKeyHash {
 };
 FloatKey<3> keyOf(const glm::vec3& p) {
     // +0 and -0 are one position.
-    auto bits = [](float f) { return std::bit_cast<std::uint32_t>(f == 0.0f ? 0.0f : f); };
+    auto bits = [](float f) { return bitsOf(f == 0.0f ? 0.0f : f); };
     return {{bits(p.x), bits(p.y), bits(p.z)}};
 }
 
@@ -170,9 +176,9 @@ Mesh meshFromCorners(const TriangleSoup& s, const std::vector<glm::vec3>& normal
     seen.reserve(s.positions.size() * 2);
     for (std::size_t c = 0; c < s.triangles.size(); ++c) {
         const glm::vec3& nrm = normals[c];
-        const FloatKey<4> key{{s.triangles[c], std::bit_cast<std::uint32_t>(nrm.x),
-                               std::bit_cast<std::uint32_t>(nrm.y),
-                               std::bit_cast<std::uint32_t>(nrm.z)}};
+        const FloatKey<4> key{{s.triangles[c], bitsOf(nrm.x),
+                               bitsOf(nrm.y),
+                               bitsOf(nrm.z)}};
         auto [it, fresh] = seen.try_emplace(key, static_cast<std::uint32_t>(m.vertices.size()));
         if (fresh) m.vertices.push_back({s.positions[s.triangles[c]], nrm});
         m.indices.push_back(it->second);

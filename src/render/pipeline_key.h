@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "lighting/light_terms.h"
@@ -47,8 +48,18 @@ struct PipelineKey {
     // Only the triangles' edges, from barycentric coordinates: a wireframe where the context has
     // no glPolygonMode (OpenGL ES, WebGL2).
     bool wireframe = false;
-    friend auto operator<=>(const PipelineKey&, const PipelineKey&) = default;
+    friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
 };
+
+// By hand, not a defaulted <=>: the web build's libc++ has no <=> for std::array and
+// std::optional. Every field, in their order.
+inline bool operator<(const PipelineKey& a, const PipelineKey& b) {
+    auto tied = [](const PipelineKey& k) {
+        return std::tie(k.evaluate, k.normals, k.space, k.model, k.rules, k.view, k.lightCount,
+                        k.lights, k.term, k.ledger, k.naive, k.wireframe);
+    };
+    return tied(a) < tied(b);
+}
 
 // The key that draws frame `f` of a scene with `shading` (its lights: at most kMaxLights).
 PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,

@@ -9,6 +9,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "scene/value_parsing.h"
+#include "util/float_text.h"
 
 namespace phonglab {
 
@@ -22,9 +23,7 @@ template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
 std::string shortestDouble(double v) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    return shortestDoubleText(v);
 }
 
 std::string rangeText(const ParamSpec& p) {
@@ -193,9 +192,7 @@ nlohmann::ordered_json number(float f) {
 }  // namespace
 
 std::string shortestText(float v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
+    return shortestFloatText(v);
 }
 
 std::string acceptedText(const ParamSpec& p) {

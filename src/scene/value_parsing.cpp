@@ -1,8 +1,10 @@
-// Number parsing with std::from_chars: locale-independent and strict.
+// Number parsing: locale-independent and strict (util/float_text.h, std::from_chars).
 #include "scene/value_parsing.h"
 
 #include <charconv>
 #include <cmath>
+
+#include "util/float_text.h"
 
 namespace phonglab {
 
@@ -10,11 +12,8 @@ std::optional<double> parseFinite(std::string_view text) {
     // from_chars rejects a leading '+', which people do type; accept it once.
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     if (text.empty()) return std::nullopt;
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-        return std::nullopt;
-    }
+    const std::optional<double> value = doubleFromText(text);
+    if (!value || !std::isfinite(*value)) return std::nullopt;
     return value;
 }
 

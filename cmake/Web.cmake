@@ -1,0 +1,35 @@
+# The web page: src/web/web_lab.cpp with the portable core and renderer, compiled by Emscripten
+# for WebGL2 into build/web/ (phonglab.js, phonglab.wasm) beside the page's own files (web/).
+set(PHONGLAB_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "where `make web` puts the page")
+
+add_executable(phonglab_web
+  web/web_lab.cpp
+  app/key_bindings.cpp
+  app/camera_controller.cpp
+  ${PHONGLAB_PORTABLE_CORE}
+  ${PHONGLAB_PORTABLE_GL}
+  ${PHONGLAB_EMBEDDED})
+target_include_directories(phonglab_web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phonglab_web PRIVATE phonglab_glm phonglab_warnings)
+# Exceptions carry every usage error (a bad URL parameter's message): they must be caught.
+target_compile_options(phonglab_web PRIVATE -fexceptions)
+set(PHONGLAB_WEB_EXPORTS
+  _pl_init _pl_fatal _pl_errors _pl_page _pl_schema _pl_set _pl_command _pl_query _pl_scene_json
+  _pl_load_scene _pl_key _pl_keys _pl_frame _pl_status _pl_read_pixels _malloc _free)
+string(REPLACE ";" "," PHONGLAB_WEB_EXPORTS_TEXT "${PHONGLAB_WEB_EXPORTS}")
+target_link_options(phonglab_web PRIVATE
+  -fexceptions
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1
+  -sMODULARIZE=1 -sEXPORT_NAME=createPhonglab
+  -sENVIRONMENT=web
+  -sEXPORTED_FUNCTIONS=${PHONGLAB_WEB_EXPORTS_TEXT}
+  "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8")
+set_target_properties(phonglab_web PROPERTIES OUTPUT_NAME phonglab SUFFIX ".js"
+                                              RUNTIME_OUTPUT_DIRECTORY ${PHONGLAB_WEB_OUT})
+
+# The page's own files, copied beside the program whenever they change.
+set(PHONGLAB_WEB_PAGE index.html lab.js lab.css sw.js)
+foreach(f ${PHONGLAB_WEB_PAGE})
+  configure_file(${PROJECT_SOURCE_DIR}/web/${f} ${PHONGLAB_WEB_OUT}/${f} COPYONLY)
+endforeach()

@@ -1,0 +1,406 @@
+// The lab in a web page: one WebLab (the scene, the camera, the renderer on a WebGL2 canvas)
+// behind a small C interface that web/lab.js calls. The page's HTML panel is made from the
+// schema this exports; every value it sets goes through the same flag tables as the command
+// line, and the renderer is the desktop's SceneRenderer on WebGL2 (GLSL ES 3.00).
+#include <emscripten/emscripten.h>
+#include <emscripten/html5.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/camera_controller.h"
+#include "app/key_bindings.h"
+#include "app/lab_state.h"
+#include "gl/gl_api.h"
+#include "gl/gl_error.h"
+#include "gl/gl_features.h"
+#include "gl/gpu_timer.h"
+#include "io/scene_file.h"
+#include "render/scene_renderer.h"
+#include "scene/scene_flags.h"
+#include "scene/scene_json.h"
+#include "scene/scene_query.h"
+#include "scene/scene_schema.h"
+#include "scene/usage_error.h"
+
+namespace phonglab {
+namespace {
+
+// The page's own parameters: not the scene's.
+constexpr std::string_view kPageKeys[] = {"hide-panel"};
+
+struct WebLab {
+    EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
+    gl::GlFeatures features;
+    LabState state;
+    std::optional<CameraController> camera;
+    std::unique_ptr<SceneRenderer> renderer;
+    std::unique_ptr<gl::GpuTimer> gpuTimer;  // where the browser has the timer extension
+    std::vector<QueryError> errors;          // the URL's, then the last set's
+    std::string pageJson = "{}";
+    std::string drawError;
+    double cpuFrameMs = 0.0;
+    std::vector<unsigned char> pixels;
+    std::string text;  // what the last string-returning call returned
+};
+
+WebLab& lab() {
+    static WebLab l;
+    return l;
+}
+
+const char* give(std::string s) {
+    lab().text = std::move(s);
+    return lab().text.c_str();
+}
+
+nlohmann::json errorsJson() {
+    nlohmann::json out = nlohmann::json::array();
+    for (const QueryError& e : lab().errors) {
+        out.push_back({{"parameter", e.parameter}, {"message", e.message}});
+    }
+    return out;
+}
+
+std::string widgetName(Widget w) {
+    switch (w) {
+        case Widget::Slider:
+            return "slider";
+        case Widget::LogSlider:
+            return "log-slider";
+        case Widget::Drag:
+            return "drag";
+        case Widget::Color:
+            return "color";
+        case Widget::Radio:
+            return "radio";
+        case Widget::Combo:
+            return "combo";
+        case Widget::Checkbox:
+            return "checkbox";
+        case Widget::None:
+            break;
+    }
+    return "text";
+}
+
+// Sets `flag` to `value` on the scene through the command line's tables; the message if not.
+std::optional<std::string> setFlag(const std::string& flag, const std::string& value) {
+    WebLab& l = lab();
+    GivenFlags given;
+    if (flag == "--light") {
+        // The whole list, one light a line: the panel's light list.
+        std::vector<std::string> lights;
+        std::size_t start = 0;
+        while (start <= value.size()) {
+            std::size_t end = value.find('\n', start);
+            if (end == std::string::npos) end = value.size();
+            if (end > start) lights.push_back(value.substr(start, end - start));
+            start = end + 1;
+        }
+        given[flag] = lights;
+    } else {
+        given[flag] = {value};
+    }
+    try {
+        Scene next = applyFlags(l.state.scene, given);
+        if (flag == "--light") {
+            // applyFlags keeps the other flags' values; the lights are exactly these.
+            next.lights = applyFlags(Scene{}, given).lights;
+        }
+        l.state.scene = std::move(next);
+    } catch (const UsageError& e) {
+        return std::string(e.what());
+    }
+    if (flag == "--camera" || flag == "--target" || flag == "--fov") {
+        l.camera->reset(l.state.scene.camera);
+        l.camera->setMode(l.state.cameraMode);
+    }
+    if (flag == "--time") {
+        l.state.animation.onPath = l.state.scene.time.has_value();
+        l.state.animation.time = l.state.scene.time.value_or(0.0);
+    }
+    return std::nullopt;
+}
+
+// The panel's heading for a flag: the schema's group, or the list its element flag is of.
+std::string groupOf(const SceneFlagInfo& f) {
+    if (f.flag == "--light") return "lights";
+    if (f.flag == "--shading") return "shading";
+    for (const Param<Scene>& p : sceneParams()) {
+        if (&p.spec == f.spec) return p.group.empty() ? "scene" : std::string(p.group);
+    }
+    for (const char* list : {"light 0", "material 0", "object 0"}) {
+        if (f.help.rfind(std::string(list) + "'s", 0) == 0) return list;
+    }
+    return "scene";
+}
+
+void resizeCanvas() {
+    const Scene& s = lab().state.scene;
+    emscripten_set_canvas_element_size("#canvas", s.width, s.height);
+}
+
+}  // namespace
+}  // namespace phonglab
+
+using namespace phonglab;
+
+extern "C" {
+
+// Makes the WebGL2 context on #canvas and the scene of `query` (the page's URL query); 0 on
+// success, else the reason is in pl_fatal().
+EMSCRIPTEN_KEEPALIVE int pl_init(const char* query) {
+    WebLab& l = lab();
+    QueryScene q = sceneFromQuery(query, kPageKeys);
+    l.errors = std::move(q.errors);
+    nlohmann::json page = nlohmann::json::object();
+    for (const auto& [k, v] : q.page) page[k] = v;
+    l.pageJson = page.dump();
+    l.state.scene = q.scene;
+    l.state.animation.onPath = q.scene.time.has_value();
+    l.state.animation.time = q.scene.time.value_or(0.0);
+    l.camera.emplace(q.scene.camera);
+
+    EmscriptenWebGLContextAttributes attrs;
+    emscripten_webgl_init_context_attributes(&attrs);
+    attrs.majorVersion = 2;
+    attrs.minorVersion = 0;
+    attrs.depth = EM_TRUE;
+    attrs.stencil = EM_FALSE;
+    attrs.antialias = EM_FALSE;  // as `render`: one sample a pixel, comparable with the reference
+    attrs.alpha = EM_FALSE;
+    attrs.preserveDrawingBuffer = EM_TRUE;  // screenshots and the tests read the last frame
+    l.context = emscripten_webgl_create_context("#canvas", &attrs);
+    if (l.context <= 0) {
+        l.drawError = "this browser gives no WebGL2 context";
+        return 1;
+    }
+    emscripten_webgl_make_context_current(l.context);
+    try {
+        l.features = gl::queryFeatures();
+        l.renderer = std::make_unique<SceneRenderer>();
+        if (l.features.timerQueries) {
+            emscripten_webgl_enable_extension(l.context, "EXT_disjoint_timer_query_webgl2");
+            l.gpuTimer = std::make_unique<gl::GpuTimer>();
+        }
+    } catch (const std::exception& e) {
+        l.drawError = e.what();
+        return 1;
+    }
+    resizeCanvas();
+    return 0;
+}
+
+EMSCRIPTEN_KEEPALIVE const char* pl_fatal() {
+    return lab().drawError.c_str();
+}
+
+// The URL's (and the last set's) errors: [{parameter, message}].
+EMSCRIPTEN_KEEPALIVE const char* pl_errors() {
+    return give(errorsJson().dump());
+}
+
+// The page's own parameters from the URL: {"hide-panel": "1"}.
+EMSCRIPTEN_KEEPALIVE const char* pl_page() {
+    return lab().pageJson.c_str();
+}
+
+// Every scene flag: its name (the flag without dashes), shape, help, widget, range, choices
+// and current values, for the panel.
+EMSCRIPTEN_KEEPALIVE const char* pl_schema() {
+    const Scene& s = lab().state.scene;
+    nlohmann::json out = nlohmann::json::array();
+    for (const SceneFlagInfo& f : sceneFlags()) {
+        nlohmann::json p = {{"name", f.flag.substr(2)},
+                            {"group", groupOf(f)},
+                            {"shape", f.shape},
+                            {"help", f.help},
+                            {"repeatable", f.repeatable},
+                            {"values", flagValues(s, f.flag)}};
+        if (f.spec != nullptr) {
+            p["widget"] = widgetName(f.spec->widget);
+            p["key"] = std::string(f.spec->key);
+            p["lo"] = f.spec->lo;
+            p["hi"] = f.spec->hi;
+            p["panelLo"] = f.spec->panelLo;
+            p["panelHi"] = f.spec->panelHi;
+            nlohmann::json choices = nlohmann::json::array();
+            for (const std::string_view c : f.spec->choices) choices.push_back(std::string(c));
+            p["choices"] = choices;
+        } else if (f.flag == "--shading") {
+            p["widget"] = "radio";
+            if (const auto name = shorthandOf(s.shading)) p["values"] = {std::string(*name)};
+            nlohmann::json choices = nlohmann::json::array();
+            for (const ShadingShorthand& h : kShadingShorthands) choices.push_back(std::string(h.name));
+            p["choices"] = choices;
+        } else {
+            p["widget"] = f.flag == "--light" ? "lights" : "none";
+        }
+        out.push_back(std::move(p));
+    }
+    return give(out.dump());
+}
+
+// Sets one parameter (its name without dashes) through the schema: "" when taken, else the
+// message, which is also kept in pl_errors().
+EMSCRIPTEN_KEEPALIVE const char* pl_set(const char* name, const char* value) {
+    WebLab& l = lab();
+    const std::string n = name;
+    std::erase_if(l.errors, [&](const QueryError& e) { return e.parameter == n; });
+    const auto error = setFlag("--" + n, value);
+    if (error) {
+        l.errors.push_back({n, *error});
+        return give(*error);
+    }
+    if (n == "size") resizeCanvas();
+    return give("");
+}
+
+// The `phonglab render` command that draws what the canvas shows.
+EMSCRIPTEN_KEEPALIVE const char* pl_command() {
+    const Scene& s = lab().state.scene;
+    if (auto c = renderCommandFor(s, "phonglab.png")) return give(*c);
+    return give("phonglab render --scene phonglab-scene.json -o phonglab.png");
+}
+
+// The query that gives the scene back (a link to it).
+EMSCRIPTEN_KEEPALIVE const char* pl_query() {
+    return give(queryFor(lab().state.scene));
+}
+
+// The scene file (the same JSON as `--scene` reads).
+EMSCRIPTEN_KEEPALIVE const char* pl_scene_json() {
+    return give(sceneJsonText(lab().state.scene));
+}
+
+// Opens a scene file's text: "" when it is taken, else the message (file:line).
+EMSCRIPTEN_KEEPALIVE const char* pl_load_scene(const char* text, const char* name) {
+    WebLab& l = lab();
+    try {
+        Scene s = parseSceneText(text, name);
+        l.state.scene = std::move(s);
+        l.camera->reset(l.state.scene.camera);
+        l.state.animation.onPath = l.state.scene.time.has_value();
+        l.state.animation.time = l.state.scene.time.value_or(0.0);
+        resizeCanvas();
+        return give("");
+    } catch (const std::exception& e) {
+        return give(e.what());
+    }
+}
+
+// A key press (GLFW's key codes, which web/lab.js maps from the DOM's): the desktop lab's
+// one-shot keys. Bits: 1 it meant something, 2 screenshot, 4 copy the command, 8 save the scene
+// (the page does those).
+EMSCRIPTEN_KEEPALIVE int pl_key(int key, int mods) {
+    WebLab& l = lab();
+    LabRequests requests;
+    const bool used = applyKeyPress(key, l.state, requests, mods);
+    if (requests.reset) resetToChapterDefaults(l.state);
+    if (requests.resetCamera) resetCamera(l.state);
+    if (requests.framePath) framePath(l.state);
+    if (requests.reset || requests.resetCamera || requests.framePath) {
+        l.camera->reset(l.state.scene.camera);
+        resizeCanvas();
+    }
+    l.camera->setMode(l.state.cameraMode);
+    return (used ? 1 : 0) | (requests.screenshot ? 2 : 0) | (requests.copyCommand ? 4 : 0) |
+           (requests.saveScene ? 8 : 0);
+}
+
+// The lab's key table, for the page's help: [{keys, action}].
+EMSCRIPTEN_KEEPALIVE const char* pl_keys() {
+    nlohmann::json out = nlohmann::json::array();
+    for (const KeyBinding& k : keyBindings()) {
+        out.push_back({{"keys", std::string(k.keys)}, {"action", std::string(k.action)}});
+    }
+    return give(out.dump());
+}
+
+// One frame: the camera's input (held keys and the pointer, as the desktop lab reads them),
+// the light's clock, then the draw. Returns 0, or 1 when the draw failed (pl_fatal says why).
+EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float moveZ, int fast,
+                                  int looking, float lookDx, float lookDy, float scroll) {
+    WebLab& l = lab();
+    const auto start = std::chrono::steady_clock::now();
+    CameraInput in;
+    in.move = {moveX, moveY, moveZ};
+    in.fast = fast != 0;
+    in.looking = looking != 0;
+    in.lookDx = lookDx;
+    in.lookDy = lookDy;
+    in.scroll = scroll;
+    l.camera->setMode(l.state.cameraMode);
+    l.camera->setFov(l.state.scene.camera.fovDegrees);
+    if (l.camera->update(in, dt)) l.state.scene.camera = l.camera->camera();
+    LightAnimationState& a = l.state.animation;
+    constexpr double kPeriod = 4.0 * 3.14159265358979323846;
+    if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kPeriod);
+    if (a.onPath) {
+        l.state.scene.time = a.time;
+    } else {
+        l.state.scene.time.reset();
+    }
+    l.renderer->options().wireframe = l.state.wireframe;
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    try {
+        if (l.gpuTimer) l.gpuTimer->begin();
+        l.renderer->draw(l.state.scene);
+        if (l.gpuTimer) l.gpuTimer->end();
+        gl::checkGlError("drawing the scene");
+        l.drawError.clear();
+    } catch (const std::exception& e) {
+        l.drawError = e.what();
+        return 1;
+    }
+    l.cpuFrameMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+            .count();
+    return 0;
+}
+
+// What the panel shows beside the controls: the state the keys change, and the figures.
+EMSCRIPTEN_KEEPALIVE const char* pl_status() {
+    const WebLab& l = lab();
+    const Scene& s = l.state.scene;
+    nlohmann::json out = {
+        {"width", s.width},
+        {"height", s.height},
+        {"shading", describe(s.shading)},
+        {"camera_mode", l.state.cameraMode == CameraMode::Fly ? "fly" : "orbit"},
+        {"wireframe", l.state.wireframe},
+        {"animating", l.state.animation.playing},
+        {"cpu_ms", l.cpuFrameMs},
+        {"gpu_ms", l.gpuTimer ? l.gpuTimer->lastMs() : -1.0},
+        {"renderer", gl::rendererString()},
+        {"version", gl::versionString()},
+        {"error", l.drawError},
+    };
+    return give(out.dump());
+}
+
+// The canvas's pixels as RGBA, rows top first: what the tests compare with the reference.
+EMSCRIPTEN_KEEPALIVE unsigned char* pl_read_pixels() {
+    WebLab& l = lab();
+    const Scene& s = l.state.scene;
+    const std::size_t row = static_cast<std::size_t>(s.width) * 4;
+    std::vector<unsigned char> flipped(row * static_cast<std::size_t>(s.height));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+    l.pixels.resize(flipped.size());
+    for (int y = 0; y < s.height; ++y) {
+        std::copy_n(flipped.data() + static_cast<std::size_t>(s.height - 1 - y) * row, row,
+                    l.pixels.data() + static_cast<std::size_t>(y) * row);
+    }
+    return l.pixels.data();
+}
+
+}  // extern "C"

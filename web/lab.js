@@ -1,0 +1,398 @@
+// phonglab's web page: loads the lab (phonglab.js/.wasm), builds the panel from the scene's
+// schema, forwards keys and the pointer as the desktop lab reads them, and draws every frame.
+// window.phonglab is the page's interface for scripts and the tests (tests/web).
+"use strict";
+
+(() => {
+  const canvas = document.getElementById("canvas");
+  const $ = (id) => document.getElementById(id);
+
+  // DOM key codes to GLFW's, which the lab's key table (src/app/key_bindings.cpp) speaks.
+  function glfwKey(code) {
+    let m = /^Key([A-Z])$/.exec(code);
+    if (m) return m[1].charCodeAt(0);
+    m = /^Digit([0-9])$/.exec(code);
+    if (m) return 48 + Number(m[1]);
+    m = /^F([0-9]+)$/.exec(code);
+    if (m) return 289 + Number(m[1]);
+    const named = { Space: 32, Escape: 256, Enter: 257, Tab: 258, Backspace: 259, ArrowRight: 262,
+      ArrowLeft: 263, ArrowDown: 264, ArrowUp: 265, ShiftLeft: 340, ControlLeft: 341,
+      AltLeft: 342, ShiftRight: 344, ControlRight: 345, AltRight: 346, Equal: 61, Minus: 45,
+      BracketLeft: 91, BracketRight: 93, Comma: 44, Period: 46, Slash: 47, Backquote: 96,
+      Semicolon: 59, Quote: 39, Backslash: 92 };
+    return named[code] ?? -1;
+  }
+
+  function start(M) {
+    const api = {
+      init: M.cwrap("pl_init", "number", ["string"]),
+      fatal: M.cwrap("pl_fatal", "string", []),
+      errors: () => JSON.parse(M.ccall("pl_errors", "string", [], [])),
+      page: () => JSON.parse(M.ccall("pl_page", "string", [], [])),
+      schema: () => JSON.parse(M.ccall("pl_schema", "string", [], [])),
+      keys: () => JSON.parse(M.ccall("pl_keys", "string", [], [])),
+      set: M.cwrap("pl_set", "string", ["string", "string"]),
+      command: M.cwrap("pl_command", "string", []),
+      query: M.cwrap("pl_query", "string", []),
+      sceneJson: M.cwrap("pl_scene_json", "string", []),
+      loadScene: M.cwrap("pl_load_scene", "string", ["string", "string"]),
+      key: M.cwrap("pl_key", "number", ["number", "number"]),
+      frame: M.cwrap("pl_frame", "number",
+        ["number", "number", "number", "number", "number", "number", "number", "number", "number"]),
+      status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
+      readPixels: M.cwrap("pl_read_pixels", "number", []),
+    };
+
+    if (api.init(location.search) !== 0) {
+      $("fatal").hidden = false;
+      $("fatal").textContent = "phonglab cannot start: " + api.fatal();
+      return;
+    }
+    const page = api.page();
+    const bare = page["hide-panel"] !== undefined && page["hide-panel"] !== "0";
+    if (bare) document.body.classList.add("bare");
+
+    // --- the canvas at the scene's size, in CSS pixels -------------------------------------
+    function fitCanvas() {
+      const s = api.status();
+      canvas.style.width = s.width + "px";
+      canvas.style.height = s.height + "px";
+    }
+
+    // --- errors: the URL's and the panel's, each naming its parameter ----------------------
+    function showErrors() {
+      const list = $("errors");
+      list.replaceChildren();
+      for (const e of api.errors()) {
+        const li = document.createElement("li");
+        li.dataset.parameter = e.parameter;
+        li.textContent = e.parameter + ": " + e.message;
+        list.appendChild(li);
+      }
+    }
+
+    // --- the panel, from the schema --------------------------------------------------------
+    const rows = new Map();  // name -> {row, refresh(values)}
+    const GROUP_ORDER = ["shading", "material 0", "light 0", "lights", "camera", "scene",
+      "object 0"];
+
+    function toHex(text) {
+      const c = text.split(",").map(Number);
+      if (c.length !== 3 || c.some((v) => !(v >= 0 && v <= 1))) return null;
+      return "#" + c.map((v) => Math.round(v * 255).toString(16).padStart(2, "0")).join("");
+    }
+    function fromHex(hex) {
+      const n = parseInt(hex.slice(1), 16);
+      const f = (v) => String(Math.round((v / 255) * 1000) / 1000);
+      return [f((n >> 16) & 255), f((n >> 8) & 255), f(n & 255)].join(",");
+    }
+
+    function setParam(name, value) {
+      const message = api.set(name, value);
+      const r = rows.get(name);
+      if (r) {
+        r.row.classList.toggle("bad", message !== "");
+        r.message.textContent = message;
+      }
+      showErrors();
+      refresh();
+      fitCanvas();
+      return message;
+    }
+
+    function makeRow(p) {
+      const row = document.createElement("div");
+      row.className = "row";
+      row.dataset.parameter = p.name;
+      const label = document.createElement("label");
+      label.className = "name";
+      label.textContent = p.name;
+      label.title = p.help;
+      const value = document.createElement("div");
+      value.className = "value";
+      const message = document.createElement("div");
+      message.className = "message";
+      row.append(label, value, message);
+      let refreshRow = () => {};
+      const text = (cls) => {
+        const t = document.createElement("input");
+        t.type = "text";
+        t.className = cls;
+        t.name = p.name;
+        t.placeholder = p.shape;
+        t.title = p.help;
+        t.addEventListener("change", () => setParam(p.name, t.value.trim()));
+        value.appendChild(t);
+        return t;
+      };
+      if (p.widget === "slider" || p.widget === "log-slider") {
+        const log = p.widget === "log-slider";
+        const range = document.createElement("input");
+        range.type = "range";
+        range.title = p.help;
+        const lo = p.panelLo, hi = p.panelHi;
+        range.min = log ? Math.log(lo) : lo;
+        range.max = log ? Math.log(hi) : hi;
+        range.step = (range.max - range.min) / 1000;
+        const t = text("num");
+        range.addEventListener("input", () => {
+          const v = log ? Math.exp(Number(range.value)) : Number(range.value);
+          t.value = String(Math.round(v * 1000) / 1000);
+          setParam(p.name, t.value);
+        });
+        value.prepend(range);
+        refreshRow = (vals) => {
+          t.value = vals[0] ?? "";
+          const v = Number(vals[0]);
+          if (Number.isFinite(v)) range.value = log ? Math.log(Math.max(v, lo)) : v;
+        };
+      } else if (p.widget === "radio") {
+        const inputs = p.choices.map((c) => {
+          const l = document.createElement("label");
+          const r = document.createElement("input");
+          r.type = "radio";
+          r.name = p.name;
+          r.value = c;
+          r.addEventListener("change", () => { if (r.checked) setParam(p.name, c); });
+          l.append(r, " " + c);
+          value.appendChild(l);
+          return r;
+        });
+        refreshRow = (vals) => { for (const r of inputs) r.checked = vals[0] === r.value; };
+      } else if (p.widget === "combo") {
+        const s = document.createElement("select");
+        s.name = p.name;
+        for (const c of p.choices) s.add(new Option(c, c));
+        s.addEventListener("change", () => setParam(p.name, s.value));
+        value.appendChild(s);
+        refreshRow = (vals) => { s.value = vals[0] ?? ""; };
+      } else if (p.widget === "checkbox") {
+        const c = document.createElement("input");
+        c.type = "checkbox";
+        c.name = p.name;
+        c.addEventListener("change", () => setParam(p.name, c.checked ? "on" : "off"));
+        value.appendChild(c);
+        refreshRow = (vals) => { c.checked = vals[0] === "on" || vals[0] === "true"; };
+      } else if (p.widget === "color") {
+        const c = document.createElement("input");
+        c.type = "color";
+        const t = text("vec");
+        c.addEventListener("input", () => { t.value = fromHex(c.value); setParam(p.name, t.value); });
+        value.prepend(c);
+        refreshRow = (vals) => {
+          t.value = vals[0] ?? "";
+          const hex = toHex(t.value);
+          c.disabled = hex === null;  // over-bright colours are typed
+          if (hex) c.value = hex;
+        };
+      } else if (p.widget === "lights") {
+        const a = document.createElement("textarea");
+        a.name = p.name;
+        a.title = p.help + "\nOne light a line.";
+        a.addEventListener("change", () => setParam(p.name, a.value.trim()));
+        value.appendChild(a);
+        refreshRow = (vals) => { a.value = vals.join("\n"); a.rows = Math.max(2, vals.length); };
+      } else if (p.shape === "") {
+        return null;  // --no-light-cube, --no-fit: the switches say the same
+      } else {
+        const t = text(p.shape.includes(",") ? "vec" : "num");
+        refreshRow = (vals) => { t.value = vals[0] ?? ""; };
+      }
+      rows.set(p.name, { row, message, refresh: refreshRow });
+      return row;
+    }
+
+    function buildPanel() {
+      const form = $("controls");
+      form.addEventListener("submit", (e) => e.preventDefault());
+      const groups = new Map();
+      for (const p of api.schema()) {
+        const row = makeRow(p);
+        if (!row) continue;
+        if (!groups.has(p.group)) groups.set(p.group, []);
+        groups.get(p.group).push(row);
+      }
+      const names = [...groups.keys()].sort((a, b) =>
+        (GROUP_ORDER.indexOf(a) + 100) % 100 - (GROUP_ORDER.indexOf(b) + 100) % 100);
+      for (const g of names) {
+        const h = document.createElement("h2");
+        h.textContent = g;
+        form.appendChild(h);
+        for (const r of groups.get(g)) form.appendChild(r);
+      }
+      const table = $("key-table");
+      for (const k of api.keys()) {
+        const tr = table.insertRow();
+        tr.insertCell().textContent = k.keys;
+        tr.insertCell().textContent = k.action;
+      }
+    }
+
+    function refresh() {
+      for (const p of api.schema()) {
+        const r = rows.get(p.name);
+        if (r && document.activeElement?.closest?.(".row") !== r.row) r.refresh(p.values);
+      }
+    }
+
+    // --- actions ---------------------------------------------------------------------------
+    function download(name, blob) {
+      const a = document.createElement("a");
+      a.href = URL.createObjectURL(blob);
+      a.download = name;
+      document.body.appendChild(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+    }
+    function stamp() {
+      return new Date().toISOString().replace(/[-:]/g, "").replace("T", "-").slice(0, 15);
+    }
+    function screenshot() {
+      drawNow();
+      canvas.toBlob((b) => download("phonglab-" + stamp() + ".png", b), "image/png");
+    }
+    async function copyText(text) {
+      $("command").textContent = text;
+      try {
+        await navigator.clipboard.writeText(text);
+        $("command").textContent = text + "\n(copied)";
+      } catch (e) {
+        // No clipboard permission (a file:// page, an old browser): select it to copy by hand.
+        const range = document.createRange();
+        range.selectNodeContents($("command"));
+        getSelection().removeAllRanges();
+        getSelection().addRange(range);
+      }
+    }
+    const copyCommand = () => copyText(api.command());
+    const copyLink = () => copyText(location.origin + location.pathname + "?" + api.query());
+    const saveScene = () =>
+      download("phonglab-scene.json", new Blob([api.sceneJson()], { type: "application/json" }));
+    $("screenshot").addEventListener("click", screenshot);
+    $("copy-command").addEventListener("click", copyCommand);
+    $("copy-link").addEventListener("click", copyLink);
+    $("save-scene").addEventListener("click", saveScene);
+    $("open-scene").addEventListener("change", async (e) => {
+      const file = e.target.files[0];
+      if (!file) return;
+      const message = api.loadScene(await file.text(), file.name);
+      $("command").textContent = message === "" ? "opened " + file.name : message;
+      refresh();
+      fitCanvas();
+      e.target.value = "";
+    });
+
+    // --- input: held keys and the pointer, read every frame ---------------------------------
+    const held = new Set();
+    let lookDx = 0, lookDy = 0, scroll = 0, buttons = 0;
+    const typing = () => document.activeElement?.closest?.("#panel") != null;
+    document.addEventListener("keydown", (e) => {
+      if (typing()) return;
+      const k = glfwKey(e.code);
+      if (k < 0) return;
+      held.add(k);
+      if (e.repeat) return;
+      const mods = (e.shiftKey ? 1 : 0) | (e.ctrlKey ? 2 : 0) | (e.altKey ? 4 : 0);
+      const r = api.key(k, mods);
+      if (r & 1) e.preventDefault();
+      if (r & 2) screenshot();
+      if (r & 4) copyCommand();
+      if (r & 8) saveScene();
+      refresh();
+      fitCanvas();
+    });
+    document.addEventListener("keyup", (e) => held.delete(glfwKey(e.code)));
+    window.addEventListener("blur", () => held.clear());
+    canvas.addEventListener("contextmenu", (e) => e.preventDefault());
+    canvas.addEventListener("pointerdown", (e) => {
+      canvas.focus();
+      buttons = e.buttons;
+      canvas.setPointerCapture(e.pointerId);
+    });
+    canvas.addEventListener("pointerup", (e) => { buttons = e.buttons; });
+    canvas.addEventListener("pointermove", (e) => {
+      buttons = e.buttons;
+      if (buttons) { lookDx += e.movementX; lookDy += e.movementY; }
+    });
+    canvas.addEventListener("wheel", (e) => {
+      e.preventDefault();
+      scroll += e.deltaY < 0 ? 1 : -1;
+    }, { passive: false });
+
+    // --- the frame loop ----------------------------------------------------------------------
+    let last = performance.now();
+    const frameMs = [];
+    let lastStatus = 0;
+    function axis(plus, minus) { return (held.has(plus) ? 1 : 0) - (held.has(minus) ? 1 : 0); }
+    function drawFrame(dt) {
+      const s = api.status();
+      const looking = s.camera_mode === "fly" ? (buttons & 2) !== 0 : (buttons & 1) !== 0;
+      const failed = api.frame(dt, axis(68, 65), axis(32, 341), axis(87, 83),
+        held.has(340) || held.has(344) ? 1 : 0, looking ? 1 : 0, lookDx, lookDy, scroll);
+      lookDx = lookDy = scroll = 0;
+      return failed;
+    }
+    function drawNow() { drawFrame(0); }
+    function loop(now) {
+      const dt = Math.min(0.25, (now - last) / 1000);
+      frameMs.push(now - last);
+      if (frameMs.length > 60) frameMs.shift();
+      last = now;
+      drawFrame(dt);
+      if (now - lastStatus > 500) {
+        lastStatus = now;
+        const s = api.status();
+        const sorted = [...frameMs].sort((a, b) => a - b);
+        const median = sorted[Math.floor(sorted.length / 2)] || 0;
+        $("status").textContent =
+          s.width + "x" + s.height + "  " + s.shading + "  camera: " + s.camera_mode + "\n" +
+          "frame " + median.toFixed(1) + " ms (median of 60), draw call " + s.cpu_ms.toFixed(1) +
+          " ms" + (s.gpu_ms >= 0 ? ", GPU " + s.gpu_ms.toFixed(2) + " ms" : "") + "\n" +
+          s.renderer + (s.error ? "\n" + s.error : "");
+      }
+      requestAnimationFrame(loop);
+    }
+
+    buildPanel();
+    refresh();
+    showErrors();
+    fitCanvas();
+    drawNow();
+    requestAnimationFrame(loop);
+    if ("serviceWorker" in navigator && location.protocol.startsWith("http")) {
+      navigator.serviceWorker.register("sw.js").catch(() => {});
+    }
+
+    // For scripts and the tests: the same calls the panel makes.
+    window.phonglab = {
+      ready: true,
+      errors: () => api.errors(),
+      set: (name, value) => setParam(name, value),
+      key: (k, mods = 0) => api.key(k, mods),
+      command: () => api.command(),
+      query: () => api.query(),
+      status: () => api.status(),
+      sceneJson: () => api.sceneJson(),
+      loadScene: (text, name = "scene.json") => api.loadScene(text, name),
+      // Draws a frame (no time passes) and returns the canvas's pixels, RGBA rows top first,
+      // as base64.
+      pixelsBase64() {
+        if (drawFrame(0) !== 0) throw new Error(api.fatal());
+        const s = api.status();
+        const p = api.readPixels();
+        const bytes = M.HEAPU8.subarray(p, p + s.width * s.height * 4);
+        let text = "";
+        for (let i = 0; i < bytes.length; i += 0x8000) {
+          text += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+        }
+        return btoa(text);
+      },
+    };
+  }
+
+  createPhonglab({ canvas }).then(start, (e) => {
+    $("fatal").hidden = false;
+    $("fatal").textContent = "phonglab cannot start: " + e;
+  });
+})();
