@@ -5,13 +5,15 @@ JOBS ?= $(shell nproc)
 
 PREFIX ?= $(HOME)/.local
 
-.PHONY: run test test-asan fuzz deps configure build build-phonglab install bench format clean
+.PHONY: run test test-asan fuzz deps configure build build-phonglab install bench format clean \
+	web web-serve
 
 # The main job needs only the phonglab binary, not the tests and benchmarks.
 run: build-phonglab
 	@./scripts/run-main-job.sh $(BUILD_DIR)/src/phonglab
 
-test: build
+# The web page's tests (ctest -L web) load build/web in headless Chromium, so it is built first.
+test: build web
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 # The unit, GL and CLI tests again under AddressSanitizer and UndefinedBehaviorSanitizer
@@ -38,6 +40,22 @@ fuzz: deps
 
 deps:
 	@./scripts/install-deps.sh
+
+# The lab as a web page: the same core and renderer, compiled by Debian's Emscripten for WebGL2,
+# into build/web/ (index.html, lab.js, phonglab.js, phonglab.wasm). Emscripten's optimizer needs
+# Debian's node modules when another node comes first on the PATH.
+WEB_BUILD := build/web-build
+WEB_PORT ?= 8000
+EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
+web: deps
+	@if [ ! -f $(WEB_BUILD)/CMakeCache.txt ]; then \
+	  $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release; fi
+	$(EMSCRIPTEN_ENV) cmake --build $(WEB_BUILD) -j $(JOBS)
+	@echo "the page is in build/web/ (make web-serve serves it)"
+
+web-serve: web
+	@echo "phonglab: http://127.0.0.1:$(WEB_PORT)/index.html (Ctrl+C stops)"
+	@cd build/web && python3 -m http.server $(WEB_PORT) --bind 127.0.0.1
 
 configure: deps
 	@if [ ! -f $(BUILD_DIR)/CMakeCache.txt ]; then cmake --preset $(PRESET); fi

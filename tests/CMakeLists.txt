@@ -71,6 +71,22 @@ target_link_libraries(gl_tests PRIVATE phonglab_gl)
 phonglab_test(frame_allocation_tests gl gl/frame_allocation_test.cpp)
 target_link_libraries(frame_allocation_tests PRIVATE phonglab_gl)
 
+# The web page in headless Chromium (ctest -L web): only where Chromium is installed (the install
+# script brings it); the page itself is built by `make web`, which `make test` runs first.
+find_program(PHONGLAB_CHROMIUM NAMES chromium chromium-browser)
+if(PHONGLAB_CHROMIUM)
+  phonglab_test(web_tests web
+    web/web_page_test.cpp
+    web/chromium.cpp
+    web/static_server.cpp)
+  target_include_directories(web_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(web_tests PRIVATE phonglab_core)
+  target_compile_definitions(web_tests PRIVATE PHONGLAB_WEB_DIR="${PROJECT_SOURCE_DIR}/build/web")
+  add_dependencies(web_tests phonglab)
+else()
+  message(STATUS "chromium not found: the web page's tests (ctest -L web) are left out")
+endif()
+
 phonglab_test(cli_tests cli
   cli/render_cli_test.cpp
   cli/compare_cli_test.cpp

@@ -218,12 +218,9 @@ EMSCRIPTEN_KEEPALIVE const char* pl_schema() {
     const Scene& s = lab().state.scene;
     nlohmann::json out = nlohmann::json::array();
     for (const SceneFlagInfo& f : sceneFlags()) {
-        nlohmann::json p = {{"name", f.flag.substr(2)},
-                            {"group", groupOf(f)},
-                            {"shape", f.shape},
-                            {"help", f.help},
-                            {"repeatable", f.repeatable},
-                            {"values", flagValues(s, f.flag)}};
+        nlohmann::json p = {{"name", f.flag.substr(2)},   {"group", groupOf(f)},
+                            {"shape", f.shape},           {"help", f.help},
+                            {"repeatable", f.repeatable}, {"values", flagValues(s, f.flag)}};
         if (f.spec != nullptr) {
             p["widget"] = widgetName(f.spec->widget);
             p["key"] = std::string(f.spec->key);
@@ -238,7 +235,8 @@ EMSCRIPTEN_KEEPALIVE const char* pl_schema() {
             p["widget"] = "radio";
             if (const auto name = shorthandOf(s.shading)) p["values"] = {std::string(*name)};
             nlohmann::json choices = nlohmann::json::array();
-            for (const ShadingShorthand& h : kShadingShorthands) choices.push_back(std::string(h.name));
+            for (const ShadingShorthand& h : kShadingShorthands)
+                choices.push_back(std::string(h.name));
             p["choices"] = choices;
         } else {
             p["widget"] = f.flag == "--light" ? "lights" : "none";
@@ -361,8 +359,7 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
         return 1;
     }
     l.cpuFrameMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return 0;
 }
 

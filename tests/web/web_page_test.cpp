@@ -1,0 +1,268 @@
+// The web page in a real browser (headless Chromium, WebGL2 on SwiftShader): the reference
+// table's scenes through URL parameters against the CPU reference with the GL tests'
+// thresholds, controls and keys changing the image, bad parameters named on the page, the
+// copied command reproducing the canvas with `phonglab render`, scene files both ways.
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "image/png_io.h"
+#include "io/scene_file.h"
+#include "scene/scene_flags.h"
+#include "scene/scene_json.h"
+#include "scene/scene_query.h"
+#include "support/reference_cases.h"
+#include "support/reference_check.h"
+#include "support/run_process.h"
+#include "support/test_folder.h"
+#include "web/chromium.h"
+#include "web/static_server.h"
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using test::compareWithReference;
+using test::describe;
+using test::withinSpine;
+
+std::string base64Decode(const std::string& in) {
+    static const std::string chars =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (const char c : in) {
+        const std::size_t d = chars.find(c);
+        if (d == std::string::npos) continue;  // '=' and line breaks
+        value = (value << 6) | static_cast<unsigned>(d);
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            out.push_back(static_cast<char>((value >> bits) & 0xff));
+        }
+    }
+    return out;
+}
+
+class WebPage : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        const fs::path page = fs::path(PHONGLAB_WEB_DIR) / "phonglab.wasm";
+        if (!fs::exists(page)) {
+            GTEST_FAIL() << page << " is missing: `make web` builds the page (`make test` does)";
+        }
+        server_ = std::make_unique<test::StaticServer>(PHONGLAB_WEB_DIR);
+        browser_ = std::make_unique<test::Chromium>(1280, 800);
+    }
+    static void TearDownTestSuite() {
+        browser_.reset();
+        server_.reset();
+    }
+
+    // Opens the page with `query` and waits until the lab has drawn.
+    static void open(const std::string& query) {
+        browser_->open(server_->url() + "index.html?" + query, "window.phonglab && phonglab.ready");
+    }
+    // The canvas as the page reads it back (a frame drawn, no time passing).
+    static Image pixels() {
+        const nlohmann::json s = browser_->evaluate("phonglab.status()");
+        const std::string bytes =
+            base64Decode(browser_->evaluate("phonglab.pixelsBase64()").get<std::string>());
+        Image img(s["width"].get<int>(), s["height"].get<int>());
+        EXPECT_EQ(bytes.size(), static_cast<std::size_t>(img.width() * img.height() * 4));
+        std::copy_n(bytes.data(),
+                    std::min<std::size_t>(bytes.size(), img.width() * img.height() * 4u),
+                    reinterpret_cast<char*>(img.bytes()));
+        return img;
+    }
+    static std::string pageErrors() {
+        return browser_->evaluate("JSON.stringify(phonglab.errors())");
+    }
+
+    // The page's canvas for `scene` (through its query) against the CPU reference.
+    static void expectMatchesReference(const std::string& name, const Scene& scene,
+                                       const std::string& extraQuery = {}) {
+        const std::string query = queryFor(scene);
+        ASSERT_FALSE(query.empty());
+        open(query + "&hide-panel=1" + extraQuery);
+        EXPECT_EQ(pageErrors(), "[]") << query;
+        const Image actual = pixels();
+        ASSERT_EQ(actual.width(), scene.width);
+        ASSERT_EQ(actual.height(), scene.height);
+        const ReferenceImage expected = renderReference(scene);
+        const auto c = compareWithReference(actual, expected);
+        EXPECT_GT(c.object.pixels, 3000u) << describe(c);  // the lit cube is there
+        if (!withinSpine(c)) {
+            const std::string dir = test::writeArtifacts("web-" + name, actual, expected.color);
+            ADD_FAILURE() << name << " (?" << query << "): " << describe(c) << " images in " << dir
+                          << "\nconsole: " << browser_->console();
+        }
+    }
+
+    static inline std::unique_ptr<test::StaticServer> server_;
+    static inline std::unique_ptr<test::Chromium> browser_;
+};
+
+class WebReference : public WebPage, public ::testing::WithParamInterface<test::SceneCase> {};
+
+TEST_P(WebReference, TheCanvasMatchesTheCpuReference) {
+    expectMatchesReference(GetParam().name, test::makeScene(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, WebReference, ::testing::ValuesIn(test::referenceCases()),
+                         [](const auto& p) { return p.param.name; });
+
+TEST_F(WebPage, ABadParameterIsNamedOnThePageAndTheRestApply) {
+    open("size=320x240&shininess=-3&ambient=0.3&shinyness=4&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    const nlohmann::json errors = nlohmann::json::parse(pageErrors());
+    ASSERT_EQ(errors.size(), 2u) << errors.dump();
+    EXPECT_EQ(errors[0]["parameter"], "shininess");
+    EXPECT_NE(errors[0]["message"].get<std::string>().find("expected a number in (0, 4096]"),
+              std::string::npos);
+    EXPECT_NE(errors[1]["message"].get<std::string>().find("did you mean shininess?"),
+              std::string::npos);
+    // Shown to the reader, each naming its parameter.
+    EXPECT_EQ(browser_->evaluate("document.querySelectorAll('#errors li').length"), 2);
+    EXPECT_EQ(browser_->evaluate("document.querySelector('#errors li').dataset.parameter"),
+              "shininess");
+    // The page still works with the rest: the image is the reference's with ambient 0.3.
+    const Image actual = pixels();
+    Scene expected = sceneFromArgs({"--size", "320x240", "--ambient", "0.3", "--camera",
+                                    "3.4,1.8,3.2", "--target", "0.3,0.3,0.5"});
+    EXPECT_TRUE(withinSpine(compareWithReference(actual, renderReference(expected))));
+    Scene wrong = expected;
+    wrong.materials[0].ambient = 0.5f;  // the default: a page that dropped every parameter
+    EXPECT_FALSE(withinSpine(compareWithReference(actual, renderReference(wrong))));
+}
+
+TEST_F(WebPage, APanelControlChangesTheImage) {
+    const Scene start = test::sceneNamed("large_highlight_phong");
+    open(queryFor(start));
+    // The panel's radio button, clicked as a reader would: the page's own event handlers.
+    browser_->evaluate(
+        "document.querySelector('.row[data-parameter=shading] input[value=gouraud]').click()");
+    Scene gouraud = start;
+    test::useShading(gouraud, "gouraud");
+    const Image after = pixels();
+    EXPECT_TRUE(withinSpine(compareWithReference(after, renderReference(gouraud))));
+    EXPECT_FALSE(withinSpine(compareWithReference(after, renderReference(start))));
+    // A slider: the ambient strength, through its input event.
+    browser_->evaluate(
+        "(() => { const r = document.querySelector('.row[data-parameter=ambient] "
+        "input[type=range]'); r.value = 0.1; r.dispatchEvent(new Event('input')); })()");
+    gouraud.materials[0].ambient = 0.1f;
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(gouraud))));
+    EXPECT_EQ(browser_->evaluate("phonglab.command()").get<std::string>(),
+              *renderCommandFor(gouraud, "phonglab.png"));
+}
+
+TEST_F(WebPage, TheLabsKeysWorkThroughRealKeyEvents) {
+    const Scene start = test::sceneNamed("phong_world");
+    open(queryFor(start));
+    // "2": gouraud; "V": view space; as the browser delivers key presses.
+    for (const auto& [key, code, vk] : {std::tuple{"2", "Digit2", 50}, {"v", "KeyV", 86}}) {
+        for (const char* type : {"keyDown", "keyUp"}) {
+            browser_->command(
+                "Input.dispatchKeyEvent",
+                {{"type", type}, {"key", key}, {"code", code}, {"windowsVirtualKeyCode", vk}});
+        }
+    }
+    Scene expected = start;
+    test::useShading(expected, "gouraud");
+    expected.shading.space = LightingSpace::View;
+    EXPECT_EQ(browser_->evaluate("phonglab.status().shading").get<std::string>(),
+              describe(expected.shading));
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+}
+
+TEST_F(WebPage, TheCopiedCommandReproducesTheCanvasWithRender) {
+    const Scene scene = test::sceneNamed("sphere_blinn_low_shininess");
+    open(queryFor(scene));
+    browser_->evaluate("document.getElementById('copy-command').click()");
+    const std::string shown = browser_->evaluate("document.getElementById('command').textContent");
+    const std::string command = browser_->evaluate("phonglab.command()");
+    EXPECT_EQ(shown.rfind(command, 0), 0u) << shown;
+    ASSERT_EQ(command.rfind("phonglab render -o phonglab.png ", 0), 0u) << command;
+    // Run it, with the output in a test folder.
+    std::vector<std::string> args;
+    std::istringstream words(command.substr(std::string("phonglab ").size()));
+    for (std::string w; words >> w;) args.push_back(w);
+    const fs::path out = test::freshTestFolder("web-copied-command") / "phonglab.png";
+    args[2] = out.string();
+    const auto r = test::runPhonglab(args);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Image rendered = readPng(out);
+    const Image canvas = pixels();
+    ASSERT_EQ(rendered.width(), canvas.width());
+    ASSERT_EQ(rendered.height(), canvas.height());
+    // Two drivers (llvmpipe, SwiftShader) draw the same math: inside the surfaces they agree
+    // within the reference thresholds, as each does with the reference.
+    const ReferenceImage ref = renderReference(scene);
+    const auto mask = interiorMask(ref, SurfaceKind::Object);
+    const ImageDifference d = compareImages(canvas, rendered, mask);
+    EXPECT_GT(d.pixels, 3000u);
+    if (d.maxDiff > test::kObjectTolerance.maxDiff ||
+        d.worstMean() > test::kObjectTolerance.meanDiff) {
+        ADD_FAILURE() << "canvas vs render: max " << d.maxDiff << " mean " << d.worstMean()
+                      << " images in "
+                      << test::writeArtifacts("web-copied-command", canvas, rendered, mask);
+    }
+    // Everywhere, edges included, nearly every pixel agrees.
+    EXPECT_LT(pixelsOver(canvas, rendered, 3), static_cast<std::size_t>(canvas.width()) * 2);
+}
+
+TEST_F(WebPage, ScenesSaveAndOpenAsTheSameFiles) {
+    const Scene scene = test::sceneNamed("colours_and_strengths");
+    open(queryFor(scene));
+    // What "Save scene" downloads is the scene file render --scene reads.
+    const std::string saved = browser_->evaluate("phonglab.sceneJson()");
+    EXPECT_EQ(flagsFor(parseSceneText(saved, "saved.json")), flagsFor(scene));
+    // Opening one: a good file replaces the scene, a bad one says where and keeps it.
+    Scene other = scene;
+    other.materials[0].shininess = 7.0f;
+    const nlohmann::json text = sceneJsonText(other);
+    EXPECT_EQ(browser_->evaluate("phonglab.loadScene(" + text.dump() + ", 'other.json')"), "");
+    EXPECT_EQ(browser_->evaluate("phonglab.command()").get<std::string>(),
+              *renderCommandFor(other, "phonglab.png"));
+    std::string broken = sceneJsonText(other);
+    const std::size_t at = broken.find("\"shininess\": 7");
+    ASSERT_NE(at, std::string::npos) << broken;
+    broken.replace(at, std::string("\"shininess\": 7").size(), "\"shininess\": -1");
+    const std::string bad = browser_->evaluate("phonglab.loadScene(" +
+                                               nlohmann::json(broken).dump() + ", 'bad.json')");
+    EXPECT_NE(bad.find("bad.json"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("shininess"), std::string::npos) << bad;
+    EXPECT_EQ(browser_->evaluate("phonglab.command()").get<std::string>(),
+              *renderCommandFor(other, "phonglab.png"));
+}
+
+TEST_F(WebPage, WithTheHiddenPanelAScreenshotOfThePageIsTheRender) {
+    const Scene scene = test::sceneNamed("phong_world");
+    open(queryFor(scene) + "&hide-panel=1");
+    const Image canvas = pixels();
+    // The page's top-left corner, the scene's size, in CSS pixels: the browser's own capture.
+    const nlohmann::json shot = browser_->command(
+        "Page.captureScreenshot",
+        {{"format", "png"},
+         {"clip",
+          {{"x", 0}, {"y", 0}, {"width", scene.width}, {"height", scene.height}, {"scale", 1}}}});
+    const fs::path file = test::freshTestFolder("web-screenshot") / "page.png";
+    {
+        std::ofstream f(file, std::ios::binary);
+        f << base64Decode(shot["data"].get<std::string>());
+    }
+    const Image page = readPng(file);
+    ASSERT_EQ(page.width(), scene.width);
+    ASSERT_EQ(page.height(), scene.height);
+    const ImageDifference d = compareImages(page, canvas);
+    EXPECT_LE(d.maxDiff, 1) << test::writeArtifacts("web-screenshot", page, canvas);
+    EXPECT_EQ(browser_->evaluate("getComputedStyle(document.getElementById('panel')).display"),
+              "none");
+}
+
+}  // namespace
+}  // namespace phonglab
