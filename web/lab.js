@@ -40,6 +40,7 @@
       frame: M.cwrap("pl_frame", "number",
         ["number", "number", "number", "number", "number", "number", "number", "number", "number"]),
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
+      split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
       readPixels: M.cwrap("pl_read_pixels", "number", []),
     };
 
@@ -220,6 +221,7 @@
         form.appendChild(h);
         for (const r of groups.get(g)) form.appendChild(r);
       }
+      form.appendChild(splitControls());
       const table = $("key-table");
       for (const k of api.keys()) {
         const tr = table.insertRow();
@@ -228,7 +230,36 @@
       }
     }
 
+    // The split view (B): left of the divider the scene, right of it another shorthand.
+    let splitRefresh = () => {};
+    function splitControls() {
+      const box = document.createElement("div");
+      const h = document.createElement("h2");
+      h.textContent = "split view";
+      const row = document.createElement("div");
+      row.className = "row";
+      row.dataset.parameter = "split";
+      const label = document.createElement("label");
+      label.className = "name";
+      label.textContent = "right side";
+      const value = document.createElement("div");
+      value.className = "value";
+      const on = document.createElement("input");
+      on.type = "checkbox";
+      const pick = document.createElement("select");
+      for (const name of ["phong", "gouraud", "blinn", "flat", "custom"]) pick.add(new Option(name, name));
+      const apply = () => { api.split(on.checked ? 1 : 0, pick.value, api.status().split_divider); };
+      on.addEventListener("change", apply);
+      pick.addEventListener("change", apply);
+      value.append(on, pick, " drag the divider on the view");
+      row.append(label, value);
+      box.append(h, row);
+      splitRefresh = (s) => { on.checked = s.split; if (s.split_shading) pick.value = s.split_shading; };
+      return box;
+    }
+
     function refresh() {
+      splitRefresh(api.status());
       for (const p of api.schema()) {
         const r = rows.get(p.name);
         if (r && document.activeElement?.closest?.(".row") !== r.row) r.refresh(p.values);
@@ -305,13 +336,22 @@
     document.addEventListener("keyup", (e) => held.delete(glfwKey(e.code)));
     window.addEventListener("blur", () => held.clear());
     canvas.addEventListener("contextmenu", (e) => e.preventDefault());
+    let dragging = false;  // the split view's divider
+    const dividerX = (s) => s.split_divider * s.width;
     canvas.addEventListener("pointerdown", (e) => {
       canvas.focus();
-      buttons = e.buttons;
+      const s = api.status();
+      dragging = s.split && e.button === 0 && Math.abs(e.offsetX - dividerX(s)) <= 6;
+      buttons = dragging ? 0 : e.buttons;
       canvas.setPointerCapture(e.pointerId);
     });
-    canvas.addEventListener("pointerup", (e) => { buttons = e.buttons; });
+    canvas.addEventListener("pointerup", (e) => { buttons = e.buttons; dragging = false; });
     canvas.addEventListener("pointermove", (e) => {
+      if (dragging) {
+        const s = api.status();
+        api.split(1, "", e.offsetX / s.width);
+        return;
+      }
       buttons = e.buttons;
       if (buttons) { lookDx += e.movementX; lookDy += e.movementY; }
     });
@@ -340,6 +380,11 @@
       if (frameMs.length > 60) frameMs.shift();
       last = now;
       drawFrame(dt);
+      const st = api.status();
+      const divider = $("divider");
+      divider.hidden = !st.split;
+      divider.style.left = st.split_divider * st.width + "px";
+      divider.style.height = st.height + "px";
       if (now - lastStatus > 500) {
         lastStatus = now;
         const s = api.status();
@@ -370,6 +415,7 @@
       errors: () => api.errors(),
       set: (name, value) => setParam(name, value),
       key: (k, mods = 0) => api.key(k, mods),
+      split: (on, shorthand = "", divider = 0.5) => api.split(on ? 1 : 0, shorthand, divider),
       command: () => api.command(),
       query: () => api.query(),
       status: () => api.status(),

@@ -6,11 +6,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
-#include "util/suggest.h"
 #include "geometry/triangle_soup.h"
 #include "gl/shader_program.h"
 #include "image/atomic_file.h"
 #include "scene/usage_error.h"
+#include "util/suggest.h"
 
 #ifndef PHONGLAB_VERSION
 #define PHONGLAB_VERSION "unknown"

@@ -3,10 +3,10 @@
 #pragma once
 
 #include <compare>
-#include <tuple>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <tuple>
 
 namespace phonglab {
 

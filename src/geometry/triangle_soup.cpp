@@ -176,9 +176,7 @@ Mesh meshFromCorners(const TriangleSoup& s, const std::vector<glm::vec3>& normal
     seen.reserve(s.positions.size() * 2);
     for (std::size_t c = 0; c < s.triangles.size(); ++c) {
         const glm::vec3& nrm = normals[c];
-        const FloatKey<4> key{{s.triangles[c], bitsOf(nrm.x),
-                               bitsOf(nrm.y),
-                               bitsOf(nrm.z)}};
+        const FloatKey<4> key{{s.triangles[c], bitsOf(nrm.x), bitsOf(nrm.y), bitsOf(nrm.z)}};
         auto [it, fresh] = seen.try_emplace(key, static_cast<std::uint32_t>(m.vertices.size()));
         if (fresh) m.vertices.push_back({s.positions[s.triangles[c]], nrm});
         m.indices.push_back(it->second);

@@ -5,6 +5,7 @@
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -140,6 +141,21 @@ std::string groupOf(const SceneFlagInfo& f) {
         if (f.help.rfind(std::string(list) + "'s", 0) == 0) return list;
     }
     return "scene";
+}
+
+// The split view, as the desktop lab draws it: right of the divider the same scene with the
+// split's shading, drawn over the left one's pixels there.
+void drawSplit() {
+    WebLab& l = lab();
+    const int w = l.state.scene.width;
+    const int d =
+        std::clamp(static_cast<int>(std::lround(l.state.split.divider * static_cast<float>(w))), 1,
+                   std::max(1, w - 1));
+    Scene right = l.state.scene;
+    right.shading = l.state.split.right;
+    l.renderer->options().region = PixelRect{d, 0, w - d, l.state.scene.height};
+    l.renderer->draw(right);
+    l.renderer->options().region.reset();
 }
 
 void resizeCanvas() {
@@ -351,6 +367,7 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     try {
         if (l.gpuTimer) l.gpuTimer->begin();
         l.renderer->draw(l.state.scene);
+        if (l.state.split.on) drawSplit();
         if (l.gpuTimer) l.gpuTimer->end();
         gl::checkGlError("drawing the scene");
         l.drawError.clear();
@@ -363,6 +380,23 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     return 0;
 }
 
+// The split view: on or off, the right side's shading shorthand ("gouraud"), and the divider
+// (0..1 of the width). "" when taken, else the message.
+EMSCRIPTEN_KEEPALIVE const char* pl_split(int on, const char* shorthand, double divider) {
+    SplitView& split = lab().state.split;
+    const std::string name = shorthand;
+    if (!name.empty()) {
+        const auto it = std::find_if(kShadingShorthands.begin(), kShadingShorthands.end(),
+                                     [&](const ShadingShorthand& h) { return h.name == name; });
+        if (it == kShadingShorthands.end()) return give("no shading shorthand " + name);
+        split.right = lab().state.scene.shading;
+        applyShorthand(split.right, *it);
+    }
+    split.on = on != 0;
+    split.divider = std::clamp(static_cast<float>(divider), 0.05f, 0.95f);
+    return give("");
+}
+
 // What the panel shows beside the controls: the state the keys change, and the figures.
 EMSCRIPTEN_KEEPALIVE const char* pl_status() {
     const WebLab& l = lab();
@@ -373,6 +407,9 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"shading", describe(s.shading)},
         {"camera_mode", l.state.cameraMode == CameraMode::Fly ? "fly" : "orbit"},
         {"wireframe", l.state.wireframe},
+        {"split", l.state.split.on},
+        {"split_divider", l.state.split.divider},
+        {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},
         {"animating", l.state.animation.playing},
         {"cpu_ms", l.cpuFrameMs},
         {"gpu_ms", l.gpuTimer ? l.gpuTimer->lastMs() : -1.0},

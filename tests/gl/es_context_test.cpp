@@ -6,6 +6,8 @@
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
 #include "gl/gl_fixture.h"
+#include "lighting/mistake.h"
+#include "lighting/term_view.h"
 #include "reference/reference_renderer.h"
 #include "render/render_image.h"
 #include "scene/scene_flags.h"
@@ -58,6 +60,35 @@ TEST_F(EsContext, AWireframeShowsTheBackgroundInsideTheFaces) {
     }
     EXPECT_GT(drawn, 300);   // the edges
     EXPECT_LT(drawn, 6000);  // and not the faces
+}
+
+TEST_F(EsContext, EveryTermViewAndMistakeMatchesTheCpuReference) {
+    // The web page's test scene for these (tests/web/web_page_test.cpp).
+    const std::vector<std::string> base = {"--size",   "240x180",
+                                           "--mesh",   "sphere",
+                                           "--scale",  "0.6,1,0.8",
+                                           "--rotate", "35,1,0.2,0.4",
+                                           "--camera", "0.7,0.9,2.1",
+                                           "--target", "0.45,0,0",
+                                           "--light",  "point:position=1.7,0.5,0.3",
+                                           "--light",  "directional:direction=-0.4,-0.6,-1"};
+    SceneRenderer renderer;
+    std::vector<std::vector<std::string>> cases;
+    for (const std::string_view v : kTermViewNames) cases.push_back({"--view", std::string(v)});
+    for (const std::string_view m : kMistakeNames) cases.push_back({"--mistake", std::string(m)});
+    for (const auto& extra : cases) {
+        std::vector<std::string> args = base;
+        args.insert(args.end(), extra.begin(), extra.end());
+        const Scene scene = sceneFromArgs(args);
+        const ReferenceImage expected = renderReference(scene);
+        const Image actual = renderImage(renderer, scene);
+        const auto c = compareWithReference(actual, expected);
+        EXPECT_GT(c.object.pixels, 2000u) << extra[1];
+        if (!withinSpine(c)) {
+            ADD_FAILURE() << extra[1] << ": " << describe(c) << " images in "
+                          << test::writeArtifacts("es-" + extra[1], actual, expected.color);
+        }
+    }
 }
 
 class EsReferenceMatch : public test::EsGlTestWithParam<SceneCase> {};

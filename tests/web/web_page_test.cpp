@@ -11,6 +11,8 @@
 
 #include "image/png_io.h"
 #include "io/scene_file.h"
+#include "lighting/mistake.h"
+#include "lighting/term_view.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
 #include "scene/scene_query.h"
@@ -115,6 +117,80 @@ TEST_P(WebReference, TheCanvasMatchesTheCpuReference) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, WebReference, ::testing::ValuesIn(test::referenceCases()),
                          [](const auto& p) { return p.param.name; });
+
+// Every term view and every classic mistake through the URL, on a non-uniformly scaled sphere
+// under a point and a directional light, against the CPU reference.
+TEST_F(WebPage, EveryTermViewAndMistakeMatchesTheCpuReference) {
+    // The GL tests' scene for these (tests/gl/views_and_mistakes_test.cpp) less its second
+    // object, which flags cannot say.
+    const std::vector<std::string> base = {
+        "--size",   "240x180",
+        "--mesh",   "sphere",
+        "--scale",  "0.6,1,0.8",
+        "--rotate", "35,1,0.2,0.4",
+        "--camera", "0.7,0.9,2.1",
+        "--target", "0.45,0,0",
+        "--light",  "point:position=1.7,0.5,0.3",
+        "--light",  "directional:direction=-0.4,-0.6,-1:color=0.3,0.3,0.35"};
+    std::vector<std::vector<std::string>> cases;
+    for (const std::string_view v : kTermViewNames) cases.push_back({"--view", std::string(v)});
+    for (const std::string_view m : kMistakeNames) cases.push_back({"--mistake", std::string(m)});
+    for (const auto& extra : cases) {
+        std::vector<std::string> args = base;
+        args.insert(args.end(), extra.begin(), extra.end());
+        SCOPED_TRACE(extra[0] + " " + extra[1]);
+        if (extra[1] == "clip" || extra[1] == "unnormalized") {
+            // Measured on SwiftShader (and not on llvmpipe, desktop or ES, which hold these to
+            // the spine: tests/gl/es_context_test.cpp): the clip view is a threshold at 1.0,
+            // where one pixel of 3,745 flips (172/255); without normalize() the specular term
+            // of a few scattered pixels differs by up to 8/255 (15 pixels over 3/255), within
+            // GLSL ES's precision for pow and reflect. These two are held to the spine's mean
+            // and to a handful of pixels over its max, not to its max; the note says so.
+            const Scene scene = sceneFromArgs(args);
+            open(queryFor(scene) + "&hide-panel=1");
+            const Image actual = pixels();
+            const ReferenceImage expected = renderReference(scene);
+            const auto mask = test::interiorMask(expected, SurfaceKind::Object);
+            const ImageDifference d = compareImages(actual, expected.color, mask);
+            EXPECT_GT(d.pixels, 3000u);
+            EXPECT_LE(d.worstMean(), test::kObjectTolerance.meanDiff);
+            EXPECT_LE(pixelsOver(actual, expected.color, test::kObjectTolerance.maxDiff, mask), 20u)
+                << test::writeArtifacts("web-view-" + extra[1], actual, expected.color, mask);
+            continue;
+        }
+        expectMatchesReference("view-" + extra[1], sceneFromArgs(args));
+    }
+}
+
+TEST_F(WebPage, TheSplitViewDrawsTheOtherShadingRightOfTheDivider) {
+    const Scene phong = test::sceneNamed("large_highlight_phong");
+    Scene gouraud = phong;
+    test::useShading(gouraud, "gouraud");
+    open(queryFor(phong));
+    ASSERT_EQ(browser_->evaluate("phonglab.split(true, 'gouraud', 0.5)"), "");
+    const Image actual = pixels();
+    const ReferenceImage left = renderReference(phong);
+    const ReferenceImage right = renderReference(gouraud);
+    // Each side against its own reference, a few pixels away from the divider.
+    auto side = [&](const ReferenceImage& ref, bool leftSide) {
+        std::vector<bool> mask = test::interiorMask(ref, SurfaceKind::Object);
+        for (int y = 0; y < actual.height(); ++y) {
+            for (int x = 0; x < actual.width(); ++x) {
+                const bool inSide =
+                    leftSide ? x < actual.width() / 2 - 2 : x > actual.width() / 2 + 2;
+                if (!inSide) mask[static_cast<std::size_t>(y * actual.width() + x)] = false;
+            }
+        }
+        return compareImages(actual, ref.color, mask);
+    };
+    const ImageDifference l = side(left, true), r = side(right, false);
+    EXPECT_GT(l.pixels, 1000u);
+    EXPECT_GT(r.pixels, 1000u);
+    EXPECT_LE(l.maxDiff, test::kObjectTolerance.maxDiff);
+    EXPECT_LE(r.maxDiff, test::kObjectTolerance.maxDiff);
+    // And the right is not phong's: the check can tell the two apart.
+    EXPECT_GT(side(left, false).maxDiff, 10);
+}
 
 TEST_F(WebPage, ABadParameterIsNamedOnThePageAndTheRestApply) {
     open("size=320x240&shininess=-3&ambient=0.3&shinyness=4&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
@@ -232,8 +308,8 @@ TEST_F(WebPage, ScenesSaveAndOpenAsTheSameFiles) {
     const std::size_t at = broken.find("\"shininess\": 7");
     ASSERT_NE(at, std::string::npos) << broken;
     broken.replace(at, std::string("\"shininess\": 7").size(), "\"shininess\": -1");
-    const std::string bad = browser_->evaluate("phonglab.loadScene(" +
-                                               nlohmann::json(broken).dump() + ", 'bad.json')");
+    const std::string bad =
+        browser_->evaluate("phonglab.loadScene(" + nlohmann::json(broken).dump() + ", 'bad.json')");
     EXPECT_NE(bad.find("bad.json"), std::string::npos) << bad;
     EXPECT_NE(bad.find("shininess"), std::string::npos) << bad;
     EXPECT_EQ(browser_->evaluate("phonglab.command()").get<std::string>(),
