@@ -12,3 +12,12 @@ target_link_libraries(minimal_egl_png PRIVATE PkgConfig::EPOXY phonglab_stb phon
 # The chart of scripts/bench-scaling.sh (docs/images/scaling.png).
 add_executable(scaling_chart scaling_chart.cpp)
 target_link_libraries(scaling_chart PRIVATE phonglab_core phonglab_warnings)
+
+# The web page's frame time in headless Chromium (scripts/bench-web.sh), with the web tests'
+# browser driver.
+if(PHONGLAB_CHROMIUM)
+  add_executable(web_frame_time web_frame_time.cpp ${PROJECT_SOURCE_DIR}/tests/web/chromium.cpp
+                                ${PROJECT_SOURCE_DIR}/tests/web/static_server.cpp)
+  target_include_directories(web_frame_time PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(web_frame_time PRIVATE phonglab_core phonglab_warnings)
+endif()

@@ -42,6 +42,7 @@
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
       readPixels: M.cwrap("pl_read_pixels", "number", []),
+      sync: M.cwrap("pl_sync", null, []),
     };
 
     if (api.init(location.search) !== 0) {
@@ -421,6 +422,20 @@
       status: () => api.status(),
       sceneJson: () => api.sceneJson(),
       loadScene: (text, name = "scene.json") => api.loadScene(text, name),
+      // The median and 95th percentile of `n` frames' times in ms, each frame waited for (a
+      // one-pixel read makes the browser finish it): scripts/bench-web.sh.
+      timeFrames(n = 200) {
+        const times = [];
+        for (let i = 0; i < n + 10; ++i) {
+          const t0 = performance.now();
+          drawFrame(1 / 60);
+          api.sync();
+          if (i >= 10) times.push(performance.now() - t0);  // the first frames build programs
+        }
+        times.sort((a, b) => a - b);
+        return { median: times[Math.floor(n / 2)], p95: times[Math.floor(n * 0.95)],
+          renderer: api.status().renderer };
+      },
       // Draws a frame (no time passes) and returns the canvas's pixels, RGBA rows top first,
       // as base64.
       pixelsBase64() {

@@ -420,6 +420,13 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
     return give(out.dump());
 }
 
+// Waits for the frame drawn: reads one pixel back (a browser's glFinish need not wait).
+EMSCRIPTEN_KEEPALIVE void pl_sync() {
+    unsigned char pixel[4];
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+}
+
 // The canvas's pixels as RGBA, rows top first: what the tests compare with the reference.
 EMSCRIPTEN_KEEPALIVE unsigned char* pl_read_pixels() {
     WebLab& l = lab();
