@@ -78,3 +78,18 @@ convert "$WORK/toon.png" "$WORK/oren-nayar.png" -append "$OUT/custom-lighting.pn
 echo "wrote $OUT/exercise2-sheet.png $OUT/exercise1.gif $OUT/custom-lighting.png"
 echo "wrote $OUT/normals.png $OUT/gouraud-curve.png $OUT/grid.png"
 echo "wrote $OUT/lab.png $OUT/phong-vs-gouraud.png $OUT/normal-matrix.png $OUT/default.png $OUT/views.png $OUT/mistake-*.png"
+
+# The web page (README, "The lab in a web page"): the default scene in headless Chromium.
+if [[ -f build/web/phonglab.wasm ]] && command -v chromium >/dev/null; then
+  (cd build/web && exec python3 -m http.server 8766 --bind 127.0.0.1 >/dev/null 2>&1) &
+  SERVER=$!
+  sleep 1
+  PROFILE=$(mktemp -d)
+  chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader \
+    --no-first-run --disable-background-networking --disable-component-update --disable-sync \
+    --hide-scrollbars --user-data-dir="$PROFILE" --window-size=1240,600 --timeout=6000 \
+    --screenshot="$PWD/docs/images/web.png" "http://127.0.0.1:8766/index.html?size=800x600" \
+    >/dev/null 2>&1
+  kill "$SERVER"
+  rm -rf "$PROFILE"
+fi

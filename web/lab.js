@@ -362,7 +362,7 @@
     }, { passive: false });
 
     // --- the frame loop ----------------------------------------------------------------------
-    let last = performance.now();
+    let last = null;  // the first frame's time stamp: rAF's may precede performance.now()
     const frameMs = [];
     let lastStatus = 0;
     function axis(plus, minus) { return (held.has(plus) ? 1 : 0) - (held.has(minus) ? 1 : 0); }
@@ -376,8 +376,8 @@
     }
     function drawNow() { drawFrame(0); }
     function loop(now) {
-      const dt = Math.min(0.25, (now - last) / 1000);
-      frameMs.push(now - last);
+      const dt = last === null ? 0 : Math.min(0.25, (now - last) / 1000);
+      if (last !== null) frameMs.push(now - last);
       if (frameMs.length > 60) frameMs.shift();
       last = now;
       drawFrame(dt);
@@ -393,7 +393,8 @@
         const median = sorted[Math.floor(sorted.length / 2)] || 0;
         $("status").textContent =
           s.width + "x" + s.height + "  " + s.shading + "  camera: " + s.camera_mode + "\n" +
-          "frame " + median.toFixed(1) + " ms (median of 60), draw call " + s.cpu_ms.toFixed(1) +
+          "frame " + (sorted.length < 2 ? "…" : median.toFixed(1) + " ms") +
+          " (median of the last 60), draw call " + s.cpu_ms.toFixed(1) +
           " ms" + (s.gpu_ms >= 0 ? ", GPU " + s.gpu_ms.toFixed(2) + " ms" : "") + "\n" +
           s.renderer + (s.error ? "\n" + s.error : "");
       }
