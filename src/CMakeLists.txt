@@ -23,6 +23,10 @@ set(PHONGLAB_PORTABLE_CORE
   scene/param_axis.cpp
   scene/scene_query.cpp
   io/scene_file.cpp
+  reference/reference_renderer.cpp
+  reference/ray_scene_scan.cpp
+  reference/pixel_ledger.cpp
+  reference/inspect_arrows.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
@@ -47,7 +51,8 @@ set(PHONGLAB_PORTABLE_GL
   render/uniform_blocks.cpp
   render/pipeline_key.cpp
   render/scene_renderer.cpp
-  render/render_image.cpp)
+  render/render_image.cpp
+  render/gpu_ledger.cpp)
 
 set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/light_types.glsl
@@ -74,10 +79,8 @@ endif()
 # The desktop core: the above, the CPU reference (Embree), OBJ files, PNGs, fonts, sheets.
 add_library(phonglab_core STATIC
   ${PHONGLAB_PORTABLE_CORE}
-  reference/reference_renderer.cpp
-  reference/pixel_ledger.cpp
+  reference/ray_scene_embree.cpp
   reference/reference_check.cpp
-  reference/inspect_arrows.cpp
   io/obj_reader.cpp
   io/mesh_library.cpp
   image/png_io.cpp
@@ -98,6 +101,8 @@ set_source_files_properties(image/font.cpp PROPERTIES
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(embree 3 REQUIRED)
+# The reference's ray queries by Embree (reference/ray_scene.h); the web build has the scan only.
+target_compile_definitions(phonglab_core PUBLIC PHONGLAB_HAVE_EMBREE)
 target_link_libraries(phonglab_core PUBLIC phonglab_glm nlohmann_json::nlohmann_json
                                     PRIVATE phonglab_stb phonglab_warnings tinyobjloader::tinyobjloader)
 if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
@@ -118,7 +123,6 @@ add_library(phonglab_gl STATIC
   ${PHONGLAB_PORTABLE_GL}
   platform/headless_context.cpp
   platform/file_watcher.cpp
-  render/gpu_ledger.cpp
   render/image_blitter.cpp
   render/tessellation_sweep.cpp
   ${PHONGLAB_EMBEDDED})

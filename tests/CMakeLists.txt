@@ -51,7 +51,8 @@ phonglab_test(unit_tests unit
   unit/mesh_test.cpp
   unit/param_axis_test.cpp
   unit/contact_sheet_test.cpp
-  unit/scene_query_test.cpp)
+  unit/scene_query_test.cpp
+  unit/ray_scene_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl

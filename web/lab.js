@@ -41,6 +41,8 @@
         ["number", "number", "number", "number", "number", "number", "number", "number", "number"]),
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
+      pick: M.cwrap("pl_pick", "number", ["number", "number"]),
+      inspect: () => JSON.parse(M.ccall("pl_inspect", "string", [], [])),
       readPixels: M.cwrap("pl_read_pixels", "number", []),
       sync: M.cwrap("pl_sync", null, []),
     };
@@ -259,8 +261,47 @@
       return box;
     }
 
+    // The inspected point's pixel ledger: the CPU reference's figures beside the GL shader's.
+    let lastLedger = {};
+    function showLedger() {
+      const r = api.inspect();
+      lastLedger = r;
+      const table = $("ledger");
+      table.replaceChildren();
+      const s = api.status();
+      $("inspect-tool").classList.toggle("on", s.inspect_tool);
+      $("inspect-tool").textContent = s.inspect_tool ? "click the view (I: off)" : "pick a point";
+      if (r.error) { $("inspect-where").textContent = r.error; return; }
+      if (r.cpu === undefined) { $("inspect-where").textContent = ""; return; }
+      $("inspect-where").textContent = "pixel " + r.x + "," + r.y + ", largest difference " +
+        r.max_difference.toExponential(2);
+      const fmt = (v) => Array.isArray(v) ? v.map((x) => x.toFixed(4)).join(", ") : v.toFixed(4);
+      const head = table.insertRow();
+      for (const t of ["figure", "CPU reference", "GL shader"]) {
+        const th = document.createElement("th");
+        th.textContent = t;
+        head.appendChild(th);
+      }
+      const row = (name, a, b) => {
+        const tr = table.insertRow();
+        tr.insertCell().textContent = name;
+        tr.insertCell().textContent = fmt(a);
+        tr.insertCell().textContent = fmt(b);
+      };
+      for (const k of ["position", "N", "colour"]) row(k, r.cpu[k], r.gl[k]);
+      r.cpu.lights.forEach((l, i) => {
+        for (const k of Object.keys(l)) row("light " + i + " " + k, l[k], r.gl.lights[i][k]);
+      });
+    }
+    $("inspect-tool").addEventListener("click", (e) => {
+      e.preventDefault();
+      api.key(73, 0);  // I, as on the desktop
+      showLedger();
+    });
+
     function refresh() {
       splitRefresh(api.status());
+      showLedger();
       for (const p of api.schema()) {
         const r = rows.get(p.name);
         if (r && document.activeElement?.closest?.(".row") !== r.row) r.refresh(p.values);
@@ -344,6 +385,12 @@
       const s = api.status();
       dragging = s.split && e.button === 0 && Math.abs(e.offsetX - dividerX(s)) <= 6;
       buttons = dragging ? 0 : e.buttons;
+      if (!dragging && s.inspect_tool && e.button === 0) {
+        // The inspect tool's left click picks the point; it does not orbit.
+        api.pick(Math.floor(e.offsetX), Math.floor(e.offsetY));
+        buttons &= ~1;
+        showLedger();
+      }
       canvas.setPointerCapture(e.pointerId);
     });
     canvas.addEventListener("pointerup", (e) => { buttons = e.buttons; dragging = false; });
@@ -368,7 +415,8 @@
     function axis(plus, minus) { return (held.has(plus) ? 1 : 0) - (held.has(minus) ? 1 : 0); }
     function drawFrame(dt) {
       const s = api.status();
-      const looking = s.camera_mode === "fly" ? (buttons & 2) !== 0 : (buttons & 1) !== 0;
+      const looking = s.camera_mode === "fly" ? (buttons & 2) !== 0
+        : (buttons & 1) !== 0 && !s.inspect_tool;
       const failed = api.frame(dt, axis(68, 65), axis(32, 341), axis(87, 83),
         held.has(340) || held.has(344) ? 1 : 0, looking ? 1 : 0, lookDx, lookDy, scroll);
       lookDx = lookDy = scroll = 0;
@@ -388,6 +436,7 @@
       divider.style.height = st.height + "px";
       if (now - lastStatus > 500) {
         lastStatus = now;
+        if (lastLedger.cpu !== undefined) showLedger();  // the point's pixel follows the camera
         const s = api.status();
         const sorted = [...frameMs].sort((a, b) => a - b);
         const median = sorted[Math.floor(sorted.length / 2)] || 0;
@@ -418,6 +467,9 @@
       set: (name, value) => setParam(name, value),
       key: (k, mods = 0) => api.key(k, mods),
       split: (on, shorthand = "", divider = 0.5) => api.split(on ? 1 : 0, shorthand, divider),
+      inspect: () => api.inspect(),
+      // The inspect tool's click at canvas pixel (x, y): 1 when an object is there.
+      pick: (x, y) => { const r = api.pick(x, y); showLedger(); return r; },
       command: () => api.command(),
       query: () => api.query(),
       status: () => api.status(),

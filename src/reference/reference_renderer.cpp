@@ -1,18 +1,16 @@
 // Ray casting reference: an independent path from scene to pixels, sharing only the equations.
-// Embree answers the ray queries; the shading is the C++ lighting terms.
+// A RayScene answers the ray queries (Embree, or a scan where it is not built); the shading is
+// the C++ lighting terms.
 #include "reference/reference_renderer.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 #include <system_error>
 #include <thread>
 
-#include <embree3/rtcore.h>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
@@ -20,6 +18,7 @@
 
 #include "geometry/mesh_spec.h"
 #include "lighting/term_view.h"
+#include "reference/ray_scene.h"
 #include "util/out_of_memory.h"
 
 namespace phonglab {
@@ -64,96 +63,9 @@ glm::vec3 colorFromVertexLighting(TermView view, const Material& m, const glm::v
     return lighting;
 }
 
-// One Embree device for the process: it owns the worker threads that build the BVHs.
-RTCDevice device() {
-    static RTCDevice d = [] {
-        RTCDevice made = rtcNewDevice(nullptr);
-        if (made == nullptr) throw std::runtime_error("the ray tracing device could not start");
-        return made;
-    }();
-    return d;
-}
-
-void checkDevice(const char* what) {
-    switch (rtcGetDeviceError(device())) {
-        case RTC_ERROR_NONE:
-            return;
-        case RTC_ERROR_OUT_OF_MEMORY:
-            throw OutOfMemory(what);
-        default:
-            throw std::runtime_error(std::string("ray tracing failed while ") + what);
-    }
-}
-
-// Back faces are not drawn by GL (culling), so they are not hits here either. The filter sees
-// the ray and Ng in the mesh's own space, where a mirroring model matrix has not turned anything
-// inside out: a front face is one whose outward (counter-clockwise) side faces the ray. Embree's
-// Ng is that side's normal, so a front face meets the ray with Ng pointing back at it.
-void cullBackFaces(const RTCFilterFunctionNArguments* args) {
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (args->valid[i] != -1) continue;
-        const float facing =
-            -(RTCRayN_dir_x(args->ray, args->N, i) * RTCHitN_Ng_x(args->hit, args->N, i) +
-              RTCRayN_dir_y(args->ray, args->N, i) * RTCHitN_Ng_y(args->hit, args->N, i) +
-              RTCRayN_dir_z(args->ray, args->N, i) * RTCHitN_Ng_z(args->hit, args->N, i));
-        if (!(facing > 0.0f)) args->valid[i] = 0;
-    }
-}
-
-// A mesh's BVH in its own space, shared by every object drawn with it, and kept between
-// renderers while the mesh lives (the lab makes a renderer a frame for its inspected pixel).
-struct MeshScene {
-    const Mesh* mesh = nullptr;  // alive while a renderer holds it (Prepared::keep)
-    RTCScene scene = nullptr;
-    MeshScene() = default;
-    MeshScene(const MeshScene&) = delete;
-    MeshScene& operator=(const MeshScene&) = delete;
-    ~MeshScene() {
-        if (scene != nullptr) rtcReleaseScene(scene);
-    }
-};
-
-std::shared_ptr<MeshScene> buildMeshScene(const Mesh& m) {
-    auto out = std::make_shared<MeshScene>();
-    out->mesh = &m;
-    out->scene = rtcNewScene(device());
-    rtcSetSceneBuildQuality(out->scene, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
-    // The mesh's own arrays, not copies: positions are the first 3 floats of each 6-float
-    // vertex, and Embree's 16-byte reads of the last position stay inside its normal.
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.vertices.data(),
-                               0, sizeof(Vertex), m.vertices.size());
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.indices.data(), 0,
-                               3 * sizeof(std::uint32_t), m.triangleCount());
-    rtcSetGeometryIntersectFilterFunction(g, cullBackFaces);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(out->scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(out->scene);
-    checkDevice("building the reference's ray tracing structure");
-    return out;
-}
-
-// The BVH of a mesh: the one already built while that mesh is still alive, else a new one.
-std::shared_ptr<MeshScene> meshSceneOf(const std::shared_ptr<const Mesh>& mesh) {
-    struct Entry {
-        std::weak_ptr<const Mesh> mesh;
-        std::shared_ptr<MeshScene> scene;
-    };
-    static std::mutex lock;
-    static std::map<const Mesh*, Entry> built;
-    std::lock_guard guard(lock);
-    for (auto it = built.begin(); it != built.end();) {
-        it = it->second.mesh.expired() ? built.erase(it) : std::next(it);
-    }
-    Entry& e = built[mesh.get()];
-    if (!e.scene) e = {mesh, buildMeshScene(*mesh)};
-    return e.scene;
-}
-
 // One instance of the scene: an object or a light cube.
 struct Instance {
-    const MeshScene* mesh = nullptr;
+    const Mesh* mesh = nullptr;
     const ObjectFrame* object = nullptr;  // null for a light cube
     std::uint32_t light = 0;              // a light cube's light
     glm::vec3 unlitColor{0.0f};           // a light cube's colour
@@ -162,32 +74,14 @@ struct Instance {
 }  // namespace
 
 struct ReferenceRenderer::Prepared {
-    std::vector<std::shared_ptr<const Mesh>> keep;  // the meshes the BVHs point into
-    std::map<const Mesh*, std::shared_ptr<MeshScene>> meshes;
-    std::vector<Instance> instances;  // by instance geometry ID
-    RTCScene scene = nullptr;
+    std::unique_ptr<RayScene> rays = makeRayScene();
+    std::vector<Instance> instances;  // by the ray scene's instance number
     glm::dmat4 clipToWorld{1.0};
-    ~Prepared() {
-        if (scene != nullptr) rtcReleaseScene(scene);
-    }
 
-    const MeshScene* meshScene(std::shared_ptr<const Mesh> mesh) {
-        auto& slot = meshes[mesh.get()];
-        if (!slot) {
-            slot = meshSceneOf(mesh);
-            keep.push_back(std::move(mesh));
-        }
-        return slot.get();
-    }
-    void addInstance(const MeshScene* mesh, const glm::mat4& model, Instance instance) {
-        RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_INSTANCE);
-        rtcSetGeometryInstancedScene(g, mesh->scene);
-        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, &model[0][0]);
-        rtcCommitGeometry(g);
-        const unsigned id = rtcAttachGeometry(scene, g);
-        rtcReleaseGeometry(g);
-        if (id != instances.size()) throw std::logic_error("instance IDs are not in order");
-        instance.mesh = mesh;
+    void addInstance(const std::shared_ptr<const Mesh>& mesh, const glm::mat4& model,
+                     Instance instance) {
+        instance.mesh = mesh.get();  // kept alive by the ray scene
+        rays->add(mesh, model);
         instances.push_back(instance);
     }
 };
@@ -196,17 +90,16 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
     : scene_(scene), frame_(lightingFrame(scene)), prepared_(std::make_unique<Prepared>()) {
     const LightingFrame& f = frame_;
     Prepared& p = *prepared_;
-    p.scene = rtcNewScene(device());
-    // Each mesh once: a grid's copies are instances of one BVH.
-    std::vector<const MeshScene*> slots;
-    for (const MeshSpec& spec : f.meshes) slots.push_back(p.meshScene(meshes(spec)));
+    // Each mesh once: a grid's copies are instances of one mesh.
+    std::vector<std::shared_ptr<const Mesh>> slots;
+    for (const MeshSpec& spec : f.meshes) slots.push_back(meshes(spec));
     for (const ObjectFrame& o : f.objects) {
         Instance in;
         in.object = &o;
         p.addInstance(slots.at(o.mesh), o.model, in);
     }
     if (!f.lightCubes.empty()) {
-        const MeshScene* cube = p.meshScene(builtInMesh(MeshSpec{}));
+        const std::shared_ptr<const Mesh> cube = builtInMesh(MeshSpec{});
         for (const LightCubeFrame& c : f.lightCubes) {
             Instance in;
             in.light = static_cast<std::uint32_t>(c.light);
@@ -214,14 +107,13 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
             p.addInstance(cube, c.model, in);
         }
     }
-    rtcCommitScene(p.scene);
-    checkDevice("building the reference's scene");
+    p.rays->commit();
     p.clipToWorld = glm::inverse(glm::dmat4(f.projection) * glm::dmat4(f.view));
 }
 
 ReferenceRenderer::~ReferenceRenderer() = default;
 
-bool ReferenceRenderer::intersect(int x, int y, void* rayHit) const {
+std::optional<RayHit> ReferenceRenderer::intersect(int x, int y) const {
     const Prepared& p = *prepared_;
     auto unproject = [&](double ndcX, double ndcY, double ndcZ) {
         const glm::dvec4 q = p.clipToWorld * glm::dvec4(ndcX, ndcY, ndcZ, 1.0);
@@ -233,34 +125,17 @@ bool ReferenceRenderer::intersect(int x, int y, void* rayHit) const {
     // From the near plane to the far plane: exactly the depths GL's clipping keeps.
     const glm::dvec3 nearPoint = unproject(ndcX, ndcY, -1.0);
     const glm::dvec3 dir = unproject(ndcX, ndcY, 1.0) - nearPoint;
-
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    RTCRayHit& rh = *static_cast<RTCRayHit*>(rayHit);
-    rh = RTCRayHit{};
-    rh.ray.org_x = static_cast<float>(nearPoint.x);
-    rh.ray.org_y = static_cast<float>(nearPoint.y);
-    rh.ray.org_z = static_cast<float>(nearPoint.z);
-    rh.ray.dir_x = static_cast<float>(dir.x);
-    rh.ray.dir_y = static_cast<float>(dir.y);
-    rh.ray.dir_z = static_cast<float>(dir.z);
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = 1.0f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(p.scene, &ctx, &rh);
-    return rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID;
+    return p.rays->nearest(glm::vec3(nearPoint), glm::vec3(dir));
 }
 
 std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const Prepared& p = *prepared_;
-    RTCRayHit rh;
-    if (!intersect(x, y, &rh)) return std::nullopt;
+    const std::optional<RayHit> rh = intersect(x, y);
+    if (!rh) return std::nullopt;
 
-    const Instance& in = p.instances[rh.hit.instID[0]];
-    const Mesh& mesh = *in.mesh->mesh;  // kept alive by prepared_->keep
-    const std::uint32_t prim = rh.hit.primID;
+    const Instance& in = p.instances[rh->instance];
+    const Mesh& mesh = *in.mesh;  // kept alive by the ray scene
+    const std::uint32_t prim = rh->primitive;
     const bool faceNormals = scene_.shading.normals == NormalSource::Face;
     ReferenceHit out;
     if (in.object == nullptr) {
@@ -282,8 +157,8 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const glm::vec3 faceNormal =
         (o.mirrored ? -1.0f : 1.0f) *
         glm::normalize(glm::cross(lighting[1] - lighting[0], lighting[2] - lighting[0]));
-    const float w1 = rh.hit.u;
-    const float w2 = rh.hit.v;
+    const float w1 = rh->u;
+    const float w2 = rh->v;
     const float w0 = 1.0f - w1 - w2;
     auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
     out.barycentric = {w0, w1, w2};
@@ -360,8 +235,7 @@ std::size_t ReferenceRenderer::castPrimaryRays() const {
     std::atomic<std::size_t> hits{0};
     forEachRow([&](int y) {
         std::size_t rowHits = 0;
-        RTCRayHit rh;
-        for (int x = 0; x < scene_.width; ++x) rowHits += intersect(x, y, &rh) ? 1 : 0;
+        for (int x = 0; x < scene_.width; ++x) rowHits += intersect(x, y) ? 1 : 0;
         hits += rowHits;
     });
     return hits;

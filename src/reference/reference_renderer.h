@@ -11,6 +11,7 @@
 #include "geometry/mesh.h"
 #include "image/image.h"
 #include "lighting/light_terms.h"
+#include "reference/ray_scene.h"
 #include "reference/surface_id.h"
 #include "scene/lighting_frame.h"
 #include "scene/scene.h"
@@ -41,13 +42,12 @@ struct ReferenceHit {
     glm::vec3 barycentric{0.0f};
 };
 
-// Prepares the scene's triangles once (an Embree BVH a mesh, each object an instance of its
-// mesh); then any pixel can be traced, or the whole image on every core.
-// For each pixel centre it casts the ray through the same view and projection as GL, takes the
-// nearest front-facing triangle between the near and far planes, interpolates with the hit's
-// barycentrics (which is what perspective-correct rasterization computes) and shades with
-// light_terms. Vertex evaluation shades the three vertices and interpolates their colours; face
-// normals come from the cross product of the edges.
+// Prepares the scene's triangles once (a RayScene: each object an instance of its mesh); then any
+// pixel can be traced, or the whole image on every core. For each pixel centre it casts the ray
+// through the same view and projection as GL, takes the nearest front-facing triangle between the
+// near and far planes, interpolates with the hit's barycentrics (which is what perspective-correct
+// rasterization computes) and shades with light_terms. Vertex evaluation shades the three vertices
+// and interpolates their colours; face normals come from the cross product of the edges.
 class ReferenceRenderer {
   public:
     explicit ReferenceRenderer(const Scene& scene, const MeshSource& meshes = builtInMesh);
@@ -67,8 +67,8 @@ class ReferenceRenderer {
 
   private:
     struct Prepared;
-    // The nearest front face on pixel (x, y)'s ray: false when there is none.
-    bool intersect(int x, int y, void* rayHit) const;
+    // The nearest front face on pixel (x, y)'s ray, if any.
+    std::optional<RayHit> intersect(int x, int y) const;
     template <typename Row>
     void forEachRow(Row row) const;
     const Scene scene_;  // a copy: the renderer may outlive the caller's scene

@@ -4,6 +4,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "gl/gl_error.h"
 #include "render/offscreen_target.h"
 
 namespace phonglab {
@@ -42,6 +43,7 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     auto pass = [&](int page) {
         renderer.options().ledgerPage = page;
         renderer.draw(perFragment, shifted);
+        gl::checkGlError("drawing the pixel ledger's figures");
         std::vector<glm::vec4> v;
         for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, 0, 0));
         return v;

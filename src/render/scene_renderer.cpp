@@ -427,9 +427,14 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     }
     glFrontFace(GL_CCW);
     if (features_.polygonMode) gl::setPolygonLines(false);
-    if (scene.lightPath) drawLines(lightPathLines(scene), true);
-    drawLines(overlays.depthTested, true);
-    drawLines(overlays.onTop, false);
+    // The pixel ledger's pass draws the objects alone: its pixel is on an object (the caller's
+    // reference says so), and WebGL refuses a draw whose program writes fewer outputs than the
+    // ledger's eight targets (the cubes' and lines' programs write one).
+    if (!options_.ledger) {
+        if (scene.lightPath) drawLines(lightPathLines(scene), true);
+        drawLines(overlays.depthTested, true);
+        drawLines(overlays.onTop, false);
+    }
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
     dropUnusedMeshes();
@@ -523,11 +528,11 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
     stats_.drawCalls = runs_.size();
     glFrontFace(GL_CCW);
-    if (!f.lightCubes.empty()) {
+    if (!f.lightCubes.empty() && !options_.ledger) {
         lightCubeProgram().use();
         drawRun({&cube_, false, cubesFirst, f.lightCubes.size()}, lightVao_.id());
     }
-    if (scene.edges) {
+    if (scene.edges && !options_.ledger) {
         // The objects again as lines, pulled towards the camera so the surface does not hide
         // them, in one dark colour: the same instances, read by the edges program.
         lightCubeProgram(true).use();
@@ -608,7 +613,7 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
     drawObjects(object, true);
     stats_.drawCalls = f.objects.size();
     glFrontFace(GL_CCW);
-    if (!f.lightCubes.empty()) {
+    if (!f.lightCubes.empty() && !options_.ledger) {
         const gl::ShaderProgram& cubes = lightCubeProgram();
         cubes.use();
         glBindVertexArray(lightVao_.id());
@@ -619,7 +624,7 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
             glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
         }
     }
-    if (scene.edges) {
+    if (scene.edges && !options_.ledger) {
         const gl::ShaderProgram& edges = lightCubeProgram(true);
         edges.use();
         beginEdges();

@@ -23,6 +23,9 @@
 #include "gl/gl_features.h"
 #include "gl/gpu_timer.h"
 #include "io/scene_file.h"
+#include "reference/inspect_arrows.h"
+#include "reference/pixel_ledger.h"
+#include "render/gpu_ledger.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
@@ -46,6 +49,7 @@ struct WebLab {
     std::vector<QueryError> errors;          // the URL's, then the last set's
     std::string pageJson = "{}";
     std::string drawError;
+    OverlayLines overlays;  // the inspected point's arrows, from its last ledger
     double cpuFrameMs = 0.0;
     std::vector<unsigned char> pixels;
     std::string text;  // what the last string-returning call returned
@@ -158,6 +162,36 @@ void drawSplit() {
     l.renderer->options().region.reset();
 }
 
+nlohmann::json vec(const glm::vec3& v) {
+    return {v.x, v.y, v.z};
+}
+
+// A ledger's figures by name, in the order the page lists them.
+nlohmann::json ledgerJson(const PixelLedger& p) {
+    nlohmann::json out = {{"position", vec(p.position)},
+                          {"normal (interpolated)", vec(p.normalInterpolated)},
+                          {"N", vec(p.normal)},
+                          {"colour", vec(p.colorUnclamped)}};
+    nlohmann::json lights = nlohmann::json::array();
+    for (const LightLedger& l : p.lights) {
+        lights.push_back({{"L", vec(l.toLight)},
+                          {"V", vec(l.toViewer)},
+                          {"R", vec(l.reflected)},
+                          {"H", vec(l.halfway)},
+                          {"distance", l.distance},
+                          {"attenuation", l.attenuation},
+                          {"spot", l.spot},
+                          {"N.L", l.nDotL},
+                          {"R.V", l.rDotV},
+                          {"N.H", l.nDotH},
+                          {"ambient", vec(l.ambient)},
+                          {"diffuse", vec(l.diffuse)},
+                          {"specular", vec(l.specular)}});
+    }
+    out["lights"] = lights;
+    return out;
+}
+
 void resizeCanvas() {
     const Scene& s = lab().state.scene;
     emscripten_set_canvas_element_size("#canvas", s.width, s.height);
@@ -199,6 +233,8 @@ EMSCRIPTEN_KEEPALIVE int pl_init(const char* query) {
         return 1;
     }
     emscripten_webgl_make_context_current(l.context);
+    // Float colour targets: the pixel ledger's GL figures (render/gpu_ledger.h).
+    emscripten_webgl_enable_extension(l.context, "EXT_color_buffer_float");
     try {
         l.features = gl::queryFeatures();
         l.renderer = std::make_unique<SceneRenderer>();
@@ -366,7 +402,7 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     try {
         if (l.gpuTimer) l.gpuTimer->begin();
-        l.renderer->draw(l.state.scene);
+        l.renderer->draw(l.state.scene, {}, l.overlays);
         if (l.state.split.on) drawSplit();
         if (l.gpuTimer) l.gpuTimer->end();
         gl::checkGlError("drawing the scene");
@@ -397,6 +433,51 @@ EMSCRIPTEN_KEEPALIVE const char* pl_split(int on, const char* shorthand, double 
     return give("");
 }
 
+// The inspect tool's click: the object point under pixel (x, y) (from the top-left), kept in
+// its object's coordinates so that it stays on the surface. 1 when an object is there.
+EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
+    WebLab& l = lab();
+    try {
+        if (const auto p = pickObjectPoint(l.state.scene, x, y)) {
+            l.state.inspect = InspectedPoint{p->object, p->local};
+            return 1;
+        }
+    } catch (const std::exception& e) {
+        l.drawError = e.what();
+    }
+    return 0;
+}
+
+// The inspected point's pixel ledger now, as the desktop lab's panel shows it: {x, y, cpu, gl,
+// max_difference} in world space, the CPU reference's and the GL shader's figures side by side;
+// {} when nothing is inspected or the point is out of view. Its arrows are drawn from then on.
+EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
+    WebLab& l = lab();
+    l.overlays = {};
+    if (!l.state.inspect) return give("{}");
+    const auto pixel = pixelOf(l.state.scene, {l.state.inspect->object, l.state.inspect->local});
+    if (!pixel) return give("{}");
+    const auto [x, y] = *pixel;
+    Scene world = l.state.scene;
+    world.shading.space = LightingSpace::World;  // the figures' vectors in world space
+    try {
+        const PixelLedger cpu = referenceLedger(world, x, y);
+        if (cpu.hit != SurfaceKind::Object) return give("{}");
+        const PixelLedger gpu = gpuLedger(*l.renderer, world, x, y, cpu);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        l.overlays.onTop = inspectArrows(cpu);
+        return give(nlohmann::json{{"x", x},
+                                   {"y", y},
+                                   {"cpu", ledgerJson(cpu)},
+                                   {"gl", ledgerJson(gpu)},
+                                   {"max_difference", ledgerDifference(cpu, gpu)}}
+                        .dump());
+    } catch (const std::exception& e) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return give(nlohmann::json{{"error", e.what()}}.dump());
+    }
+}
+
 // What the panel shows beside the controls: the state the keys change, and the figures.
 EMSCRIPTEN_KEEPALIVE const char* pl_status() {
     const WebLab& l = lab();
@@ -408,6 +489,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"camera_mode", l.state.cameraMode == CameraMode::Fly ? "fly" : "orbit"},
         {"wireframe", l.state.wireframe},
         {"split", l.state.split.on},
+        {"inspect_tool", l.state.inspectTool},
         {"split_divider", l.state.split.divider},
         {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},
         {"animating", l.state.animation.playing},

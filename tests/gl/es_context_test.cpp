@@ -8,7 +8,9 @@
 #include "gl/gl_fixture.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
+#include "reference/pixel_ledger.h"
 #include "reference/reference_renderer.h"
+#include "render/gpu_ledger.h"
 #include "render/render_image.h"
 #include "scene/scene_flags.h"
 #include "support/reference_cases.h"
@@ -89,6 +91,17 @@ TEST_F(EsContext, EveryTermViewAndMistakeMatchesTheCpuReference) {
                           << test::writeArtifacts("es-" + extra[1], actual, expected.color);
         }
     }
+}
+
+TEST_F(EsContext, ThePixelLedgersFiguresAreTheReferences) {
+    // The inspect tool's GL figures (eight float targets) on WebGL2's API.
+    Scene scene = test::sceneNamed("large_highlight_phong");
+    SceneRenderer renderer;
+    const PixelLedger cpu = referenceLedger(scene, 120, 150);
+    ASSERT_EQ(cpu.hit, SurfaceKind::Object);
+    const PixelLedger gpu = gpuLedger(renderer, scene, 120, 150, cpu);
+    EXPECT_LE(ledgerDifference(cpu, gpu), 1e-4);
+    EXPECT_GT(gpu.lights.at(0).diffuse.x, 0.1f);  // not a ledger of zeros
 }
 
 class EsReferenceMatch : public test::EsGlTestWithParam<SceneCase> {};

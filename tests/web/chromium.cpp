@@ -109,6 +109,7 @@ Chromium::Chromium(int width, int height) {
         send("Target.attachToTarget", {{"targetId", target}, {"flatten", true}}, "")["sessionId"];
     command("Runtime.enable");
     command("Page.enable");
+    command("Log.enable");  // the browser's own messages (WebGL's among them)
 }
 
 Chromium::~Chromium() {
@@ -186,6 +187,8 @@ nlohmann::json Chromium::send(const std::string& method, const nlohmann::json& p
                     console_ += a.value("value", nlohmann::json()).dump() + " ";
                 }
                 console_ += "\n";
+            } else if (ev == "Log.entryAdded") {
+                console_ += r["params"]["entry"].value("text", std::string()) + "\n";
             } else if (ev == "Runtime.exceptionThrown") {
                 console_ += r["params"]["exceptionDetails"].dump() + "\n";
             }

@@ -13,6 +13,7 @@
 #include "io/scene_file.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
+#include "reference/pixel_ledger.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
 #include "scene/scene_query.h"
@@ -190,6 +191,51 @@ TEST_F(WebPage, TheSplitViewDrawsTheOtherShadingRightOfTheDivider) {
     EXPECT_LE(r.maxDiff, test::kObjectTolerance.maxDiff);
     // And the right is not phong's: the check can tell the two apart.
     EXPECT_GT(side(left, false).maxDiff, 10);
+}
+
+TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
+    const Scene scene = test::sceneNamed("large_highlight_phong");
+    open(queryFor(scene));
+    const Image before = pixels();
+    // I, then a left click on the canvas (at the page's top-left), as real input events.
+    for (const char* type : {"keyDown", "keyUp"}) {
+        browser_->command(
+            "Input.dispatchKeyEvent",
+            {{"type", type}, {"key", "i"}, {"code", "KeyI"}, {"windowsVirtualKeyCode", 73}});
+    }
+    const int px = 120, py = 150;  // on the lit cube's front face, below the light cube
+    for (const char* type : {"mousePressed", "mouseReleased"}) {
+        browser_->command("Input.dispatchMouseEvent",
+                          {{"type", type},
+                           {"x", px + 0.5},
+                           {"y", py + 0.5},
+                           {"button", "left"},
+                           {"buttons", std::string(type) == "mousePressed" ? 1 : 0},
+                           {"clickCount", 1}});
+    }
+    ASSERT_EQ(browser_->evaluate("phonglab.status().inspect_tool"), true);
+    const nlohmann::json r = browser_->evaluate("phonglab.inspect()");
+    ASSERT_TRUE(r.contains("cpu")) << r.dump() << "\nconsole:\n" << browser_->console();
+    EXPECT_EQ(r["x"], px);
+    EXPECT_EQ(r["y"], py);
+    // The page's CPU figures are the desktop reference's at that pixel (the same C++, in wasm).
+    Scene world = scene;
+    world.shading.space = LightingSpace::World;
+    const PixelLedger cpu = referenceLedger(world, px, py);
+    ASSERT_EQ(cpu.hit, SurfaceKind::Object);
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(r["cpu"]["position"][k].get<double>(), cpu.position[k], 1e-5);
+        EXPECT_NEAR(r["cpu"]["N"][k].get<double>(), cpu.normal[k], 1e-5);
+        EXPECT_NEAR(r["cpu"]["lights"][0]["specular"][k].get<double>(), cpu.lights[0].specular[k],
+                    1e-5);
+    }
+    // The shader's figures beside them agree, as `phonglab explain`'s do on the desktop (there
+    // within 1e-4 on llvmpipe; SwiftShader's interpolated position differs by 2.3e-4 here).
+    EXPECT_LE(r["max_difference"].get<double>(), 1e-3) << r.dump();
+    EXPECT_GT(r["gl"]["lights"][0]["diffuse"][0].get<double>(), 0.1);  // not a ledger of zeros
+    // And the arrows are drawn at the point: N's blue is on the canvas now.
+    const Image after = pixels();
+    EXPECT_GT(pixelsOver(after, before, 20), 20u);
 }
 
 TEST_F(WebPage, ABadParameterIsNamedOnThePageAndTheRestApply) {
