@@ -238,6 +238,89 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
     EXPECT_GT(pixelsOver(after, before, 20), 20u);
 }
 
+// Holding W flies the camera forward, as in the desktop lab: the copied command's camera moves
+// towards the target, and by no more than the time held allows.
+TEST_F(WebPage, HoldingWFliesTheCamera) {
+    open("size=320x240&camera=0,0,3&target=0,0,0");
+    const auto key = [&](const char* type) {
+        browser_->command(
+            "Input.dispatchKeyEvent",
+            {{"type", type}, {"key", "w"}, {"code", "KeyW"}, {"windowsVirtualKeyCode", 87}});
+    };
+    key("keyDown");
+    browser_->evaluate("new Promise((r) => setTimeout(r, 400))");
+    key("keyUp");
+    const Scene moved =
+        sceneFromQuery(browser_->evaluate("phonglab.query()").get<std::string>()).scene;
+    EXPECT_NEAR(moved.camera.position.x, 0.0f, 1e-4f);
+    EXPECT_NEAR(moved.camera.position.y, 0.0f, 1e-4f);
+    EXPECT_LT(moved.camera.position.z, 2.8f);  // 2.5 units a second, for about 0.4 s
+    EXPECT_GT(moved.camera.position.z, 0.5f);
+}
+
+// The Screenshot and Save scene buttons download what they say: the canvas as a PNG, and the
+// scene file `render --scene` reads.
+TEST_F(WebPage, TheButtonsDownloadTheCanvasAndTheSceneFile) {
+    const Scene scene = test::sceneNamed("blinn_view");
+    open(queryFor(scene));
+    const fs::path dir = test::freshTestFolder("web-downloads");
+    browser_->command("Browser.setDownloadBehavior",
+                      {{"behavior", "allow"}, {"downloadPath", dir.string()}});
+    browser_->evaluate("document.getElementById('screenshot').click()");
+    browser_->evaluate("document.getElementById('save-scene').click()");
+    auto find = [&](const std::string& ext) -> fs::path {
+        for (int i = 0; i < 100; ++i) {
+            for (const auto& e : fs::directory_iterator(dir)) {
+                if (e.path().extension() == ext) return e.path();
+            }
+            browser_->evaluate("new Promise((r) => setTimeout(r, 50))");
+        }
+        return {};
+    };
+    const fs::path png = find(".png");
+    const fs::path json = find(".json");
+    ASSERT_FALSE(png.empty()) << "no PNG downloaded into " << dir;
+    ASSERT_FALSE(json.empty()) << "no scene file downloaded into " << dir;
+    EXPECT_EQ(png.filename().string().rfind("phonglab-", 0), 0u) << png;
+    const Image shot = readPng(png);
+    const ImageDifference d = compareImages(shot, pixels());
+    EXPECT_EQ(d.maxDiff, 0) << test::writeArtifacts("web-download", shot, pixels());
+    EXPECT_EQ(flagsFor(loadSceneFile(json)), flagsFor(scene));
+}
+
+// Once loaded, the page works without its server (the service worker's copies).
+TEST_F(WebPage, ThePageWorksOfflineOnceLoaded) {
+    auto own = std::make_unique<test::StaticServer>(PHONGLAB_WEB_DIR);
+    const std::string url = own->url() + "index.html?size=320x240&shading=gouraud";
+    browser_->open(url, "window.phonglab && phonglab.ready");
+    // The worker has cached the page's files and controls it.
+    browser_->evaluate(
+        "navigator.serviceWorker.ready.then(() => new Promise((r) => {"
+        " if (navigator.serviceWorker.controller) r(); else"
+        " navigator.serviceWorker.addEventListener('controllerchange', r); }))");
+    const Image online = pixels();
+    own.reset();  // the server is gone
+    browser_->open(url, "window.phonglab && phonglab.ready");
+    EXPECT_EQ(compareImages(pixels(), online).maxDiff, 0);
+    EXPECT_EQ(browser_->evaluate("phonglab.status().shading").get<std::string>(),
+              describe(sceneFromArgs({"--shading", "gouraud"}).shading));
+}
+
+// Where the browser has EXT_disjoint_timer_query_webgl2 the page shows the draw's GPU time.
+TEST_F(WebPage, GpuTimesComeFromTheTimerExtensionWhereThereIsOne) {
+    open("size=320x240");
+    const bool has = browser_->evaluate(
+        "document.createElement('canvas').getContext('webgl2')"
+        ".getExtension('EXT_disjoint_timer_query_webgl2') !== null");
+    browser_->evaluate("new Promise((r) => setTimeout(r, 500))");  // frames, and their queries
+    const double gpu = browser_->evaluate("phonglab.status().gpu_ms");
+    if (has) {
+        EXPECT_GT(gpu, 0.0);
+    } else {
+        EXPECT_LT(gpu, 0.0);  // "not known", never a made-up figure
+    }
+}
+
 TEST_F(WebPage, ABadParameterIsNamedOnThePageAndTheRestApply) {
     open("size=320x240&shininess=-3&ambient=0.3&shinyness=4&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
     const nlohmann::json errors = nlohmann::json::parse(pageErrors());
