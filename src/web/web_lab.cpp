@@ -95,6 +95,17 @@ std::string widgetName(Widget w) {
     return "text";
 }
 
+// The page reads no files: an OBJ mesh (from the URL, the panel or a scene file) is refused
+// with this, rather than failing at every frame.
+constexpr const char* kNoObjFiles =
+    "OBJ files are not read by the web page; it draws the built-in shapes (cube, sphere, torus, "
+    "plane, each with its density, e.g. sphere:64)";
+
+bool usesMeshFiles(const Scene& s) {
+    return std::any_of(s.objects.begin(), s.objects.end(),
+                       [](const Object& o) { return o.mesh.shape == MeshShape::File; });
+}
+
 // Sets `flag` to `value` on the scene through the command line's tables; the message if not.
 std::optional<std::string> setFlag(const std::string& flag, const std::string& value) {
     WebLab& l = lab();
@@ -115,10 +126,7 @@ std::optional<std::string> setFlag(const std::string& flag, const std::string& v
     }
     try {
         Scene next = applyFlags(l.state.scene, given);
-        if (flag == "--light") {
-            // applyFlags keeps the other flags' values; the lights are exactly these.
-            next.lights = applyFlags(Scene{}, given).lights;
-        }
+        if (usesMeshFiles(next)) return "--mesh \"" + value + "\": " + std::string(kNoObjFiles);
         l.state.scene = std::move(next);
     } catch (const UsageError& e) {
         return std::string(e.what());
@@ -210,6 +218,12 @@ EMSCRIPTEN_KEEPALIVE int pl_init(const char* query) {
     WebLab& l = lab();
     QueryScene q = sceneFromQuery(query, kPageKeys);
     l.errors = std::move(q.errors);
+    if (usesMeshFiles(q.scene)) {
+        for (Object& o : q.scene.objects) {
+            if (o.mesh.shape == MeshShape::File) o.mesh = MeshSpec{};
+        }
+        l.errors.push_back({"mesh", kNoObjFiles});
+    }
     nlohmann::json page = nlohmann::json::object();
     for (const auto& [k, v] : q.page) page[k] = v;
     l.pageJson = page.dump();
@@ -335,6 +349,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_load_scene(const char* text, const char* nam
     WebLab& l = lab();
     try {
         Scene s = parseSceneText(text, name);
+        if (usesMeshFiles(s)) return give(std::string(name) + ": " + kNoObjFiles);
         l.state.scene = std::move(s);
         l.camera->reset(l.state.scene.camera);
         l.state.animation.onPath = l.state.scene.time.has_value();

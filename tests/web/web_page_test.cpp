@@ -238,6 +238,24 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
     EXPECT_GT(pixelsOver(after, before, 20), 20u);
 }
 
+// The page reads no files: an OBJ mesh is refused by name, from the URL and from the panel, and
+// the built-in cube is drawn.
+TEST_F(WebPage, AnObjMeshIsRefusedAndTheCubeDrawn) {
+    open(
+        "size=320x240&mesh=docs/models/blob.obj&ambient=0.2&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    const nlohmann::json errors = nlohmann::json::parse(pageErrors());
+    ASSERT_EQ(errors.size(), 1u) << errors.dump();
+    EXPECT_EQ(errors[0]["parameter"], "mesh");
+    EXPECT_NE(errors[0]["message"].get<std::string>().find("OBJ files are not read"),
+              std::string::npos);
+    const Scene cube = sceneFromArgs({"--size", "320x240", "--ambient", "0.2", "--camera",
+                                      "3.4,1.8,3.2", "--target", "0.3,0.3,0.5"});
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(cube))));
+    const std::string refused = browser_->evaluate("phonglab.set('mesh', 'other.obj')");
+    EXPECT_NE(refused.find("--mesh \"other.obj\""), std::string::npos) << refused;
+    EXPECT_EQ(browser_->evaluate("phonglab.set('mesh', 'sphere:48')"), "");
+}
+
 // Holding W flies the camera forward, as in the desktop lab: the copied command's camera moves
 // towards the target, and by no more than the time held allows.
 TEST_F(WebPage, HoldingWFliesTheCamera) {
@@ -247,15 +265,21 @@ TEST_F(WebPage, HoldingWFliesTheCamera) {
             "Input.dispatchKeyEvent",
             {{"type", type}, {"key", "w"}, {"code", "KeyW"}, {"windowsVirtualKeyCode", 87}});
     };
+    const double t0 = browser_->evaluate("performance.now()");
     key("keyDown");
     browser_->evaluate("new Promise((r) => setTimeout(r, 400))");
     key("keyUp");
+    const double held = (browser_->evaluate("performance.now()").get<double>() - t0) / 1000.0;
     const Scene moved =
         sceneFromQuery(browser_->evaluate("phonglab.query()").get<std::string>()).scene;
     EXPECT_NEAR(moved.camera.position.x, 0.0f, 1e-4f);
     EXPECT_NEAR(moved.camera.position.y, 0.0f, 1e-4f);
-    EXPECT_LT(moved.camera.position.z, 2.8f);  // 2.5 units a second, for about 0.4 s
-    EXPECT_GT(moved.camera.position.z, 0.5f);
+    // 2.5 units a second (CameraController::kSpeed) while held: 0.4 s at least, less the last
+    // frame's share (a frame's step is at most 0.25 s); at most the time between the events and
+    // one frame that began before them. (On a loaded machine the events are a second apart.)
+    const double movedBy = 3.0 - moved.camera.position.z;
+    EXPECT_GE(movedBy, 2.5 * (0.4 - 0.25));
+    EXPECT_LE(movedBy, 2.5 * (held + 0.25)) << "held " << held << " s";
 }
 
 // The Screenshot and Save scene buttons download what they say: the canvas as a PNG, and the
