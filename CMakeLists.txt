@@ -31,6 +31,11 @@ if(PHONGLAB_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The sanitizer build's own type (the asan preset): -O1, as the sanitizers' authors advise, and
+# line tables for the reports' stack traces rather than full debug information, which took most
+# of that build's time.
+set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -gline-tables-only -DNDEBUG" CACHE STRING
+    "Flags of the Sanitize build type")
 
 if(EMSCRIPTEN)
   # The web page (`make web`): the portable core and renderer for WebGL2, nothing else; the
@@ -83,6 +88,7 @@ target_link_libraries(phonglab_glm INTERFACE glm::glm)
 target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
 include(cmake/EmbedShaders.cmake)
+include(cmake/Precompile.cmake)
 add_subdirectory(src)
 
 if(PHONGLAB_FUZZ)

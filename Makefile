@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 
 PREFIX ?= $(HOME)/.local
 
-.PHONY: run test test-asan fuzz deps configure build build-phonglab install bench format clean \
+.PHONY: run test test-asan build-asan fuzz print-fuzzers deps configure build build-phonglab install bench format clean \
 	web web-serve
 
 # The main job needs only the phonglab binary, not the tests and benchmarks.
@@ -17,26 +17,32 @@ test: build web
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
 # The unit, GL and CLI tests again under AddressSanitizer and UndefinedBehaviorSanitizer
-# (build/asan). Leaks are checked; tests/lsan.supp suppresses the GL driver's own, nothing else.
-# Warnings are errors in the ci preset, not here: under the sanitizers GCC 12 reports
-# -Wmaybe-uninitialized false positives inside libstdc++'s own headers. The lab is left out (its
+# (build/asan), and the libFuzzer targets: one clang build serves both, its code instrumented
+# for the sanitizers and for the fuzzers' coverage (CMakePresets.json, asan). Leaks are checked;
+# tests/lsan.supp suppresses the GL driver's own, nothing else. The lab is left out (its
 # end-to-end tests need a display and are not run here), and so are the benchmarks.
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0:use_tls=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-test-asan: deps
+FUZZERS := obj_reader scene_file scene_flags
+ASAN_TARGETS := phonglab unit_tests gl_tests frame_allocation_tests cli_tests $(FUZZERS:%=%_fuzz)
+build-asan: deps
 	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi
-	cmake --build build/asan -j $(JOBS) --target phonglab unit_tests gl_tests frame_allocation_tests cli_tests
+	cmake --build build/asan -j $(JOBS) --target $(ASAN_TARGETS)
+
+test-asan: build-asan
 	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli'
 
 # Each libFuzzer target for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME, grown in
-# build/fuzz/corpus/NAME); a crash fails the target and leaves its input in build/fuzz/crashes.
+# build/asan/corpus/NAME), two at a time on two cores; a crash fails the target and leaves its
+# input in build/asan/crashes.
 FUZZ_SECONDS ?= 60
-FUZZERS := obj_reader scene_file scene_flags
-fuzz: deps
-	@if [ ! -f build/fuzz/CMakeCache.txt ]; then cmake --preset fuzz; fi
-	cmake --build build/fuzz -j $(JOBS) --target $(FUZZERS:%=%_fuzz)
-	@./scripts/run-fuzzers.sh build/fuzz $(FUZZ_SECONDS) $(FUZZERS)
+fuzz: build-asan
+	@./scripts/run-fuzzers.sh build/asan $(FUZZ_SECONDS) $(FUZZERS)
+
+# The fuzzers' names, for scripts (.ci/run).
+print-fuzzers:
+	@echo $(FUZZERS)
 
 deps:
 	@./scripts/install-deps.sh
@@ -49,7 +55,7 @@ WEB_PORT ?= 8000
 EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
 web: deps
 	@if [ ! -f $(WEB_BUILD)/CMakeCache.txt ]; then \
-	  $(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release; fi
+	  $(EMSCRIPTEN_ENV) emcmake cmake -G Ninja -S . -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release; fi
 	$(EMSCRIPTEN_ENV) cmake --build $(WEB_BUILD) -j $(JOBS)
 	@echo "the page is in build/web/ (make web-serve serves it)"
 

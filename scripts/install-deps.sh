@@ -4,7 +4,7 @@ set -euo pipefail
 
 PACKAGES=(
   # toolchain
-  build-essential cmake pkg-config clang-format
+  build-essential cmake ninja-build pkg-config clang-format
   # libraries the build links or includes
   libglfw3-dev libglm-dev libepoxy-dev libimgui-dev libstb-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libegl-dev

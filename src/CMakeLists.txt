@@ -93,6 +93,7 @@ add_library(phonglab_core STATIC
   image/contact_sheet.cpp
   image/line_plot.cpp)
 target_include_directories(phonglab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+phonglab_precompile(phonglab_core)
 # The labels' face (image/font.h): Debian's fonts-dejavu-core, found now, read at run time.
 find_file(PHONGLAB_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
           DOC "the TrueType font of the labels phonglab writes on images" REQUIRED)
@@ -128,6 +129,7 @@ add_library(phonglab_gl STATIC
   ${PHONGLAB_EMBEDDED})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}
                                   PRIVATE phonglab_warnings)
+phonglab_precompile_like(phonglab_gl phonglab_core)
 
 # The command line: flag parsing is a library so the tests can call it without a process.
 add_library(phonglab_cli STATIC
@@ -145,6 +147,7 @@ add_library(phonglab_cli STATIC
   cli/animate_command.cpp
   cli/shaders_command.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
+phonglab_precompile_like(phonglab_cli phonglab_core)
 
 add_executable(phonglab cli/main.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_cli phonglab_warnings)

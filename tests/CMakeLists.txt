@@ -16,6 +16,16 @@ target_compile_definitions(phonglab_test_support PUBLIC
   PHONGLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp"
   PHONGLAB_BINARY="$<TARGET_FILE:phonglab>"
   PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# GoogleTest is in every test file: precompiled once here, and reused by each test program.
+phonglab_precompile(phonglab_test_support <gtest/gtest.h>)
+
+# The tests' own code is built with -O1 in a Release build: what they test (the libraries and the
+# phonglab binary) is built as shipped, -O3, while -O3 on gtest's and nlohmann's templates in the
+# test files took a third of the build for nothing the tests measure.
+function(phonglab_test_code target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
+phonglab_test_code(phonglab_test_support)
 
 # A hung test (a window that never closes) fails after a minute instead of stalling CI. Under
 # the sanitizers everything runs a few times slower, and strict_string_checks makes parsing a
@@ -27,11 +37,27 @@ else()
   set(PHONGLAB_TEST_TIMEOUT 60)
 endif()
 
+# Each gtest case its own ctest entry, named by the case alone: NO_PRETTY_VALUES leaves out the
+# "  # GetParam() = ..." suffix, which for string parameters repeated the name's last part.
 function(phonglab_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
+  phonglab_precompile_like(${name} phonglab_test_support)
+  phonglab_test_code(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${PHONGLAB_TEST_TIMEOUT}
-                       DISCOVERY_TIMEOUT 30)
+                       DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES)
+endfunction()
+
+# A suite whose cases share one costly fixture (the web tests' browser) runs as one ctest entry,
+# one process; gtest names each case, and each failing one, in the entry's output. Its COST puts
+# it first in a parallel run, so the short tests fill the other cores around it.
+function(phonglab_test_process name label timeout)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
+  phonglab_precompile_like(${name} phonglab_test_support)
+  phonglab_test_code(${name})
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} COST 10000)
 endfunction()
 
 phonglab_test(unit_tests unit
@@ -76,7 +102,9 @@ target_link_libraries(frame_allocation_tests PRIVATE phonglab_gl)
 # script brings it); the page itself is built by `make web`, which `make test` runs first.
 find_program(PHONGLAB_CHROMIUM NAMES chromium chromium-browser)
 if(PHONGLAB_CHROMIUM)
-  phonglab_test(web_tests web
+  # Its 37 cases in one process: one Chromium for all (a browser start per case cost 290 s of
+  # process time). The whole suite's limit is the per-test one times a few.
+  phonglab_test_process(web_tests web 300
     web/web_page_test.cpp
     web/chromium.cpp
     web/static_server.cpp)

@@ -13,6 +13,7 @@ add_library(phonglab_app STATIC
 target_link_libraries(phonglab_app PUBLIC phonglab_gl PkgConfig::GLFW PkgConfig::IMGUI
                                    PRIVATE phonglab_warnings ${CMAKE_DL_LIBS})
 target_include_directories(phonglab_app SYSTEM PRIVATE /usr/include/imgui/backends)
+phonglab_precompile(phonglab_app <imgui.h>)
 
 target_sources(phonglab PRIVATE ../cli/lab_command.cpp)
 target_link_libraries(phonglab PRIVATE phonglab_app)

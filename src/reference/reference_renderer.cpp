@@ -63,17 +63,16 @@ glm::vec3 colorFromVertexLighting(TermView view, const Material& m, const glm::v
     return lighting;
 }
 
-// One instance of the scene: an object or a light cube.
-struct Instance {
-    const Mesh* mesh = nullptr;
-    const ObjectFrame* object = nullptr;  // null for a light cube
-    std::uint32_t light = 0;              // a light cube's light
-    glm::vec3 unlitColor{0.0f};           // a light cube's colour
-};
-
 }  // namespace
 
 struct ReferenceRenderer::Prepared {
+    // One instance of the scene: an object or a light cube.
+    struct Instance {
+        const Mesh* mesh = nullptr;
+        const ObjectFrame* object = nullptr;  // null for a light cube
+        std::uint32_t light = 0;              // a light cube's light
+        glm::vec3 unlitColor{0.0f};           // a light cube's colour
+    };
     std::unique_ptr<RayScene> rays = makeRayScene();
     std::vector<Instance> instances;  // by the ray scene's instance number
     glm::dmat4 clipToWorld{1.0};
@@ -94,14 +93,14 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
     std::vector<std::shared_ptr<const Mesh>> slots;
     for (const MeshSpec& spec : f.meshes) slots.push_back(meshes(spec));
     for (const ObjectFrame& o : f.objects) {
-        Instance in;
+        Prepared::Instance in;
         in.object = &o;
         p.addInstance(slots.at(o.mesh), o.model, in);
     }
     if (!f.lightCubes.empty()) {
         const std::shared_ptr<const Mesh> cube = builtInMesh(MeshSpec{});
         for (const LightCubeFrame& c : f.lightCubes) {
-            Instance in;
+            Prepared::Instance in;
             in.light = static_cast<std::uint32_t>(c.light);
             in.unlitColor = c.color;
             p.addInstance(cube, c.model, in);
@@ -133,7 +132,7 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const std::optional<RayHit> rh = intersect(x, y);
     if (!rh) return std::nullopt;
 
-    const Instance& in = p.instances[rh->instance];
+    const Prepared::Instance& in = p.instances[rh->instance];
     const Mesh& mesh = *in.mesh;  // kept alive by the ray scene
     const std::uint32_t prim = rh->primitive;
     const bool faceNormals = scene_.shading.normals == NormalSource::Face;

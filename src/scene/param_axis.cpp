@@ -11,7 +11,7 @@
 namespace phonglab {
 
 namespace {
-const SceneFlagInfo* flagNamed(const std::string& name) {
+const SceneFlagInfo* valueFlagNamed(const std::string& name) {
     const std::string flag = name.rfind("--", 0) == 0 ? name : "--" + name;
     for (const SceneFlagInfo& f : sceneFlags()) {
         if (f.flag == flag && !f.shape.empty()) return &f;
@@ -37,7 +37,7 @@ std::pair<const SceneFlagInfo*, std::string> split(const std::string& text,
         throw UsageError("--param", text, shape);
     }
     const std::string name = text.substr(0, eq);
-    const SceneFlagInfo* f = flagNamed(name);
+    const SceneFlagInfo* f = valueFlagNamed(name);
     if (f == nullptr) {
         throw UsageError("--param", text,
                          "NAME=... where NAME is a scene flag without its dashes: " + flagNames());

@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::runPhonglab;
 
-fs::path freshDir(const std::string& name) {
+fs::path freshCompareDir(const std::string& name) {
     return test::freshTestFolder("cli-" + name);
 }
 
@@ -38,7 +38,7 @@ Crafted crafted(const fs::path& dir) {
 }
 
 TEST(CompareCli, GivesTheFiguresOfCraftedImagesAndExitsOneWhenOver) {
-    const fs::path dir = freshDir("compare-figures");
+    const fs::path dir = freshCompareDir("compare-figures");
     const Crafted c = crafted(dir);
     const auto r = runPhonglab({"compare", c.a.string(), c.b.string(), "--json"});
     ASSERT_EQ(r.exitCode, 1) << r.err;
@@ -56,7 +56,7 @@ TEST(CompareCli, GivesTheFiguresOfCraftedImagesAndExitsOneWhenOver) {
 }
 
 TEST(CompareCli, TheThresholdDecidesTheExitCode) {
-    const fs::path dir = freshDir("compare-threshold");
+    const fs::path dir = freshCompareDir("compare-threshold");
     const Crafted c = crafted(dir);
     // Over 9 only the blue pixel differs; over 40 nothing does.
     auto over = [&](const std::string& t) {
@@ -72,7 +72,7 @@ TEST(CompareCli, TheThresholdDecidesTheExitCode) {
 }
 
 TEST(CompareCli, WritesAHeatMapWhereTheImagesDiffer) {
-    const fs::path dir = freshDir("compare-heat");
+    const fs::path dir = freshCompareDir("compare-heat");
     const Crafted c = crafted(dir);
     const auto r = runPhonglab(
         {"compare", c.a.string(), c.b.string(), "-o", (dir / "d.png").string(), "--amplify", "4"});
@@ -90,7 +90,7 @@ TEST(CompareCli, WritesAHeatMapWhereTheImagesDiffer) {
 }
 
 TEST(CompareCli, BadInputIsExitTwoWithOneLineAndNoDifferenceFile) {
-    const fs::path dir = freshDir("compare-bad");
+    const fs::path dir = freshCompareDir("compare-bad");
     const Crafted c = crafted(dir);
     writePng(dir / "small.png", Image(20, 30));
     std::ofstream(dir / "text.png") << "not a png";
@@ -115,7 +115,7 @@ TEST(CompareCli, BadInputIsExitTwoWithOneLineAndNoDifferenceFile) {
 }
 
 TEST(RenderCli, CompareMistakeWritesRightMistakeAndDifferenceSideBySide) {
-    const fs::path dir = freshDir("compare-mistake");
+    const fs::path dir = freshCompareDir("compare-mistake");
     const auto both = runPhonglab({"render", "-o", (dir / "row.png").string(), "--size", "80x60",
                                    "--compare-mistake", "reversed-light"});
     ASSERT_EQ(both.exitCode, 0) << both.err;

@@ -14,14 +14,10 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::filesIn;
 using test::runPhonglab;
 
 const std::string kCylinder = std::string(PHONGLAB_SOURCE_DIR) + "/docs/models/cylinder.obj";
-
-std::size_t filesIn(const fs::path& dir) {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
-}
 
 // Pixels that are not the background: the object's size in the image.
 int objectPixels(const Image& img) {

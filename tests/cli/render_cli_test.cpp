@@ -18,15 +18,11 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::filesIn;
 using test::runPhonglab;
 
 fs::path freshDir(const std::string& name) {
     return test::freshTestFolder("cli-" + name);
-}
-
-std::size_t filesIn(const fs::path& dir) {
-    return static_cast<std::size_t>(
-        std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
 TEST(RenderCli, WritesTheDefaultSceneAndSaysWhere) {

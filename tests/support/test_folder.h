@@ -1,7 +1,9 @@
 // A fresh, empty folder under the build tree for one test's files.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <iterator>
 #include <string>
 
 namespace phonglab::test {
@@ -12,6 +14,12 @@ inline std::filesystem::path freshTestFolder(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
+}
+
+// The number of entries in `dir` (files and folders, not recursive).
+inline std::size_t filesIn(const std::filesystem::path& dir) {
+    return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir),
+                                                  std::filesystem::directory_iterator()));
 }
 
 }  // namespace phonglab::test

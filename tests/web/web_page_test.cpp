@@ -51,19 +51,43 @@ std::string base64Decode(const std::string& in) {
     return out;
 }
 
-class WebPage : public ::testing::Test {
-  protected:
-    static void SetUpTestSuite() {
+// One browser and one server for the whole web suite (a gtest environment, set up before the
+// first case and torn down after the last): starting Chromium costs seconds, a navigation a
+// fraction of one. Each case opens its own page, so no state but the browser's caches carries
+// from one case to the next.
+class WebSuite : public ::testing::Environment {
+  public:
+    void SetUp() override {
         const fs::path page = fs::path(PHONGLAB_WEB_DIR) / "phonglab.wasm";
         if (!fs::exists(page)) {
-            GTEST_FAIL() << page << " is missing: `make web` builds the page (`make test` does)";
+            failure = page.string() + " is missing: `make web` builds the page (`make test` does)";
+            return;
         }
-        server_ = std::make_unique<test::StaticServer>(PHONGLAB_WEB_DIR);
-        browser_ = std::make_unique<test::Chromium>(1280, 800);
+        try {
+            server = std::make_unique<test::StaticServer>(PHONGLAB_WEB_DIR);
+            browser = std::make_unique<test::Chromium>(1280, 800);
+        } catch (const std::exception& e) {
+            failure = e.what();
+        }
     }
-    static void TearDownTestSuite() {
-        browser_.reset();
-        server_.reset();
+    void TearDown() override {
+        browser.reset();
+        server.reset();
+    }
+    static inline std::string failure;  // why there is no browser
+    static inline std::unique_ptr<test::StaticServer> server;
+    static inline std::unique_ptr<test::Chromium> browser;
+};
+[[maybe_unused]] const auto* const kWebSuite = ::testing::AddGlobalTestEnvironment(new WebSuite);
+
+class WebPage : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        // Every case fails, each with the reason, when there is no page or no browser.
+        if (!WebSuite::failure.empty()) GTEST_FAIL() << WebSuite::failure;
+        ASSERT_TRUE(WebSuite::browser && WebSuite::server);
+        browser_ = WebSuite::browser.get();
+        server_ = WebSuite::server.get();
     }
 
     // Opens the page with `query` and waits until the lab has drawn.
@@ -106,8 +130,8 @@ class WebPage : public ::testing::Test {
         }
     }
 
-    static inline std::unique_ptr<test::StaticServer> server_;
-    static inline std::unique_ptr<test::Chromium> browser_;
+    static inline test::StaticServer* server_ = nullptr;
+    static inline test::Chromium* browser_ = nullptr;
 };
 
 class WebReference : public WebPage, public ::testing::WithParamInterface<test::SceneCase> {};
