@@ -31,11 +31,9 @@ if(PHONGLAB_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# The sanitizer build's own type (the asan preset): -O1, as the sanitizers' authors advise, and
-# line tables for the reports' stack traces rather than full debug information, which took most
-# of that build's time.
-set(CMAKE_CXX_FLAGS_SANITIZE "-O1 -gline-tables-only -DNDEBUG" CACHE STRING
-    "Flags of the Sanitize build type")
+# The sanitizer build's own type (the asan preset sets CMAKE_CXX_FLAGS_SANITIZE): -O1, as the
+# sanitizers' authors advise, and line tables for the reports' stack traces rather than full
+# debug information, which took most of that build's time with -O2 -g.
 
 if(EMSCRIPTEN)
   # The web page (`make web`): the portable core and renderer for WebGL2, nothing else; the

@@ -154,3 +154,9 @@ if(CLANG_FORMAT)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(clang_format_clean PROPERTIES LABELS lint)
 endif()
+
+# Every ctest name fits a line of a log: at most 120 characters (gtest's parameter suffixes once
+# made them 217). It lists the names ctest sees in this build tree and names any longer one.
+add_test(NAME ctest_names_short
+         COMMAND sh -c "${CMAKE_CTEST_COMMAND} --test-dir '${CMAKE_BINARY_DIR}' -N | sed -n 's/^ *Test *#[0-9]*: //p' | awk 'length($0) > 120 { print length($0) \": \" $0; bad = 1 } END { if (NR < 100) { print \"only \" NR \" tests listed\"; bad = 1 } exit bad }'")
+set_tests_properties(ctest_names_short PROPERTIES LABELS lint)

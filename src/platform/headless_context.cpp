@@ -12,6 +12,7 @@
 #include <epoxy/egl.h>
 
 #include "gl/gl_error.h"
+#include "util/sanitizers.h"
 
 namespace phonglab {
 
@@ -149,7 +150,7 @@ namespace {
 // EGL terminates; LeakSanitizer then finds the driver's own leaks with no symbols, and the
 // suppressions (tests/lsan.supp: the driver's leaks, nothing of phonglab's) cannot match them.
 void keepDriverLoaded() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_ASAN)
     static const bool pinned = [] {
         std::vector<std::string> dirs;
         if (const char* env = std::getenv("LIBGL_DRIVERS_PATH")) dirs.emplace_back(env);

@@ -16,42 +16,46 @@ namespace {
 class ScanRayScene final : public RayScene {
   public:
     void add(std::shared_ptr<const Mesh> mesh, const glm::mat4& model) override {
-        instances_.push_back({std::move(mesh), glm::inverse(model)});
+        instances_.push_back({std::move(mesh), glm::inverse(glm::dmat4(model))});
     }
     void commit() override {}
 
     std::optional<RayHit> nearest(const glm::vec3& origin,
                                   const glm::vec3& direction) const override {
         std::optional<RayHit> best;
-        float bestT = 1.0f;
+        // In double: float barycentrics of a ray that grazes a turned, scaled triangle were off
+        // by 3e-4 (the ray taken into the mesh's space through a float inverse, and the
+        // determinant small), where Embree's agree with the exact ones to 1e-6.
+        double bestT = 1.0;
         for (std::size_t i = 0; i < instances_.size(); ++i) {
             const Instance& in = instances_[i];
             // An affine map keeps t: the same segment in the mesh's own space.
-            const glm::vec3 o = glm::vec3(in.toMesh * glm::vec4(origin, 1.0f));
-            const glm::vec3 d = glm::vec3(in.toMesh * glm::vec4(direction, 0.0f));
+            const glm::dvec3 o = glm::dvec3(in.toMesh * glm::dvec4(glm::dvec3(origin), 1.0));
+            const glm::dvec3 d = glm::dvec3(in.toMesh * glm::dvec4(glm::dvec3(direction), 0.0));
             const Mesh& m = *in.mesh;
             for (std::size_t t = 0; t < m.triangleCount(); ++t) {
-                const glm::vec3& v0 = m.vertices[m.indices[t * 3]].position;
-                const glm::vec3& v1 = m.vertices[m.indices[t * 3 + 1]].position;
-                const glm::vec3& v2 = m.vertices[m.indices[t * 3 + 2]].position;
-                const glm::vec3 e1 = v1 - v0;
-                const glm::vec3 e2 = v2 - v0;
+                const glm::dvec3 v0(m.vertices[m.indices[t * 3]].position);
+                const glm::dvec3 v1(m.vertices[m.indices[t * 3 + 1]].position);
+                const glm::dvec3 v2(m.vertices[m.indices[t * 3 + 2]].position);
+                const glm::dvec3 e1 = v1 - v0;
+                const glm::dvec3 e2 = v2 - v0;
                 // Front faces only: the counter-clockwise side's normal faces back at the ray.
-                if (!(glm::dot(glm::cross(e1, e2), d) < 0.0f)) continue;
-                const glm::vec3 p = glm::cross(d, e2);
-                const float det = glm::dot(e1, p);
-                if (det == 0.0f) continue;
-                const float inv = 1.0f / det;
-                const glm::vec3 s = o - v0;
-                const float u = glm::dot(s, p) * inv;
-                if (u < 0.0f || u > 1.0f) continue;
-                const glm::vec3 q = glm::cross(s, e1);
-                const float v = glm::dot(d, q) * inv;
-                if (v < 0.0f || u + v > 1.0f) continue;
-                const float hitT = glm::dot(e2, q) * inv;
-                if (hitT < 0.0f || hitT > bestT || (best && hitT == bestT)) continue;
+                if (!(glm::dot(glm::cross(e1, e2), d) < 0.0)) continue;
+                const glm::dvec3 p = glm::cross(d, e2);
+                const double det = glm::dot(e1, p);
+                if (det == 0.0) continue;
+                const double inv = 1.0 / det;
+                const glm::dvec3 s = o - v0;
+                const double u = glm::dot(s, p) * inv;
+                if (u < 0.0 || u > 1.0) continue;
+                const glm::dvec3 q = glm::cross(s, e1);
+                const double v = glm::dot(d, q) * inv;
+                if (v < 0.0 || u + v > 1.0) continue;
+                const double hitT = glm::dot(e2, q) * inv;
+                if (hitT < 0.0 || hitT > bestT || (best && hitT == bestT)) continue;
                 bestT = hitT;
-                best = RayHit{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(t), u, v};
+                best = RayHit{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(t),
+                              static_cast<float>(u), static_cast<float>(v)};
             }
         }
         return best;
@@ -60,7 +64,7 @@ class ScanRayScene final : public RayScene {
   private:
     struct Instance {
         std::shared_ptr<const Mesh> mesh;
-        glm::mat4 toMesh;
+        glm::dmat4 toMesh;
     };
     std::vector<Instance> instances_;
 };

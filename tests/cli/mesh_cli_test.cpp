@@ -9,6 +9,7 @@
 #include "image/png_io.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
+#include "util/sanitizers.h"
 
 namespace phonglab {
 namespace {
@@ -148,7 +149,7 @@ TEST(MeshCli, SceneFilesFindTheirMeshBesideThemAndSaveItRelative) {
 // and leaves nothing. (AddressSanitizer reserves terabytes of address space, so ulimit -v
 // cannot be used under it.)
 TEST(MeshCli, RunningOutOfMemorySaysSoAndLeavesNothing) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_ASAN)
     GTEST_SKIP() << "ulimit -v and AddressSanitizer do not mix";
 #endif
     const fs::path dir = test::freshTestFolder("cli-mesh-oom");

@@ -10,10 +10,11 @@
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_flags.h"
+#include "util/sanitizers.h"
 
 // Under AddressSanitizer the allocator is ASan's, whose own operator new variants would pair with
 // these operator deletes (a mismatch it reports): the counting is left to the other builds.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_ASAN)
 #define PHONGLAB_COUNTS_ALLOCATIONS 0
 #else
 #define PHONGLAB_COUNTS_ALLOCATIONS 1
