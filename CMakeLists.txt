@@ -56,6 +56,7 @@ if(EMSCRIPTEN)
   target_include_directories(phonglab_glm SYSTEM INTERFACE ${PHONGLAB_WEB_INCLUDE})
   target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
   include(cmake/EmbedShaders.cmake)
+  include(cmake/Precompile.cmake)  # its unity batches; the page's one target has no PCH
   add_subdirectory(src)
   return()
 endif()

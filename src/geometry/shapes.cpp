@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <numbers>
 
 #include "geometry/cube.h"
 #include "geometry/sphere.h"
@@ -12,7 +13,6 @@
 namespace phonglab {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kDefaultTorusMajor = 32;
 constexpr int kDefaultTorusMinor = 16;
 
@@ -75,7 +75,7 @@ TriangleSoup cubeSoup(int n) {
 
 TriangleSoup torusSoup(int major, int minor) {
     TriangleSoup s;
-    auto angle = [](int k, int n) { return 2.0 * kPi * (k % n) / n; };
+    auto angle = [](int k, int n) { return 2.0 * std::numbers::pi * (k % n) / n; };
     auto normal = [&](int i, int j) {
         const double a = angle(i, major), b = angle(j, minor);
         return glm::vec3(static_cast<float>(std::cos(b) * std::cos(a)),

@@ -2,19 +2,19 @@
 #include "geometry/sphere.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace phonglab {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 Vertex pointAt(int slice, int stack, int slices, int stacks) {
     // Poles and the seam are made exact, so that neighbouring triangles share their vertices
     // bit for bit and the mesh is watertight.
     if (stack == 0) return {{0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}};
     if (stack == stacks) return {{0.0f, -0.5f, 0.0f}, {0.0f, -1.0f, 0.0f}};
-    const double theta = 2.0 * kPi * (slice % slices) / slices;  // around y
-    const double phi = kPi * stack / stacks;                     // from +y down to -y
+    const double theta = 2.0 * std::numbers::pi * (slice % slices) / slices;  // around y
+    const double phi = std::numbers::pi * stack / stacks;                     // from +y down to -y
     const glm::vec3 n(static_cast<float>(std::sin(phi) * std::cos(theta)),
                       static_cast<float>(std::cos(phi)),
                       static_cast<float>(-std::sin(phi) * std::sin(theta)));
