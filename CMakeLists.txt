@@ -56,7 +56,7 @@ if(EMSCRIPTEN)
   target_include_directories(phonglab_glm SYSTEM INTERFACE ${PHONGLAB_WEB_INCLUDE})
   target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
   include(cmake/EmbedShaders.cmake)
-  include(cmake/Precompile.cmake)  # its unity batches; the page's one target has no PCH
+  include(cmake/BuildSpeed.cmake)  # its unity batches; the page's one target has no PCH
   add_subdirectory(src)
   return()
 endif()
@@ -87,7 +87,7 @@ target_link_libraries(phonglab_glm INTERFACE glm::glm)
 target_compile_definitions(phonglab_glm INTERFACE GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 
 include(cmake/EmbedShaders.cmake)
-include(cmake/Precompile.cmake)
+include(cmake/BuildSpeed.cmake)
 add_subdirectory(src)
 
 if(PHONGLAB_FUZZ)

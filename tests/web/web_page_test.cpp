@@ -2,6 +2,7 @@
 // table's scenes through URL parameters against the CPU reference with the GL tests'
 // thresholds, controls and keys changing the image, bad parameters named on the page, the
 // copied command reproducing the canvas with `phonglab render`, scene files both ways.
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -33,19 +34,30 @@ using test::describe;
 using test::withinSpine;
 
 std::string base64Decode(const std::string& in) {
-    static const std::string chars =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    // A table from byte to 6-bit value (-1: '=' and line breaks, skipped): a canvas is 400,000
+    // characters, and a search of the alphabet for each took a third of a case's time.
+    static const std::array<int, 256> value = [] {
+        std::array<int, 256> t;
+        t.fill(-1);
+        const std::string chars =
+            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        for (std::size_t i = 0; i < chars.size(); ++i) {
+            t[static_cast<unsigned char>(chars[i])] = static_cast<int>(i);
+        }
+        return t;
+    }();
     std::string out;
-    unsigned value = 0;
+    out.reserve(in.size() / 4 * 3);
+    unsigned bitsValue = 0;
     int bits = 0;
     for (const char c : in) {
-        const std::size_t d = chars.find(c);
-        if (d == std::string::npos) continue;  // '=' and line breaks
-        value = (value << 6) | static_cast<unsigned>(d);
+        const int d = value[static_cast<unsigned char>(c)];
+        if (d < 0) continue;
+        bitsValue = (bitsValue << 6) | static_cast<unsigned>(d);
         bits += 6;
         if (bits >= 8) {
             bits -= 8;
-            out.push_back(static_cast<char>((value >> bits) & 0xff));
+            out.push_back(static_cast<char>((bitsValue >> bits) & 0xff));
         }
     }
     return out;
