@@ -20,6 +20,8 @@ PACKAGES=(
   libegl-mesa0 libgl1-mesa-dri libgbm1
   # the lab's end-to-end test: a virtual X server, real input events, window capture
   xvfb xauth xdotool x11-utils imagemagick xclip
+  # signals injected at chosen system calls (the CLI tests' interrupted writes)
+  strace
   # the web page (`make web`): Emscripten for WebGL2; its tests run it in headless Chromium;
   # `make web-serve` uses Python's http.server
   emscripten chromium python3

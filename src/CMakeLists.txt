@@ -38,7 +38,8 @@ set(PHONGLAB_PORTABLE_CORE
   image/atomic_file.cpp
   util/frame_stats.cpp
   util/suggest.cpp
-  util/float_text.cpp)
+  util/float_text.cpp
+  util/utf8.cpp)
 # GL through gl/gl_api.h: desktop GL or WebGL2.
 set(PHONGLAB_PORTABLE_GL
   gl/gl_object.cpp

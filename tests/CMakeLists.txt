@@ -49,15 +49,16 @@ function(phonglab_test name label)
 endfunction()
 
 # A suite whose cases share one costly fixture (the web tests' browser) runs as one ctest entry,
-# one process; gtest names each case, and each failing one, in the entry's output. Its COST puts
-# it first in a parallel run, so the short tests fill the other cores around it.
+# one process; gtest names each case, and each failing one, in the entry's output. It runs
+# alone (RUN_SERIAL): Chromium and SwiftShader use every core, and beside the GL tests on two
+# cores the suite took 60 s instead of 40.
 function(phonglab_test_process name label timeout)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
   phonglab_precompile_like(${name} phonglab_test_support)
   phonglab_test_code(${name})
   add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
-  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} COST 10000)
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} RUN_SERIAL ON)
 endfunction()
 
 phonglab_test(unit_tests unit
@@ -78,7 +79,8 @@ phonglab_test(unit_tests unit
   unit/param_axis_test.cpp
   unit/contact_sheet_test.cpp
   unit/scene_query_test.cpp
-  unit/ray_scene_test.cpp)
+  unit/ray_scene_test.cpp
+  unit/utf8_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl

@@ -242,9 +242,11 @@ CommandRunner addAnimateCommand(CLI::App& app) {
     cmd->add_option_function<std::string>(
            "--fps",
            [args](const std::string& v) {
+               // From a frame every 10 s: ffmpeg takes the rate as a fraction, and 1e-300 passed
+               // this check only to fail inside ffmpeg.
                const auto f = parseFinite(v);
-               if (!f || *f <= 0.0 || *f > 240.0)
-                   throw UsageError("--fps", v, "a number in (0, 240]");
+               if (!f || *f < 0.1 || *f > 240.0)
+                   throw UsageError("--fps", v, "a number in [0.1, 240]");
                args->fps = *f;
            },
            "frames a second of an MP4 or GIF (default 30)")

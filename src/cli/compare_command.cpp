@@ -11,6 +11,7 @@
 #include "image/image_compare.h"
 #include "image/png_io.h"
 #include "scene/usage_error.h"
+#include "scene/value_parsing.h"
 
 namespace phonglab {
 
@@ -70,7 +71,9 @@ int runCompare(const CompareArgs& args) {
             j["worst"] = nullptr;
         }
         j["within"] = within;
-        std::cout << j.dump(2) << '\n';
+        // A file name that is not UTF-8 is written with U+FFFD for its stray bytes: JSON holds
+        // only UTF-8, and a library exception is no answer.
+        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     } else {
         std::printf("size         %dx%d\n", a.width(), a.height());
         std::printf("max          R %d  G %d  B %d  (1/255 steps)\n", d.channelMax[0],
@@ -105,9 +108,17 @@ CommandRunner addCompareCommand(CLI::App& app) {
                     "write the difference as a heat map (black: equal; blue, red, yellow, white: "
                     "more)")
         ->type_name("DIFF.png");
-    cmd->add_option("--amplify", args->amplify,
-                    "heat-map gain: a difference of 255/K steps is white (default 8)")
-        ->check(CLI::Range(1.0, 255.0))
+    // Checked as the other numbers are: CLI11's own check let "nan" and "0x10" through and
+    // worded its refusals its own way.
+    cmd->add_option_function<std::string>(
+           "--amplify",
+           [args](const std::string& v) {
+               const auto k = parseFinite(v);
+               if (!k || *k < 1.0 || *k > 255.0)
+                   throw UsageError("--amplify", v, "a number in [1, 255]");
+               args->amplify = *k;
+           },
+           "heat-map gain: a difference of 255/K steps is white (default 8)")
         ->type_name("K");
     addWholeNumberOption(*cmd, "--threshold", args->threshold, 0, 255,
                          "the largest per-channel difference, in 1/255 steps, that still counts "

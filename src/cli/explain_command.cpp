@@ -214,7 +214,9 @@ int runExplain(const ExplainArgs& args) {
         j["lobe"] = {{"file", args.lobe}, {"specular_at_view", lobe.specularAtView}};
     }
     if (args.json) {
-        std::cout << j.dump(2) << '\n';
+        // A file name that is not UTF-8 is written with U+FFFD for its stray bytes: JSON holds
+        // only UTF-8, and a library exception is no answer.
+        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
         return 0;
     }
     std::printf("pixel (%d, %d) of %dx%d, %s: ", x, y, scene.width, scene.height,

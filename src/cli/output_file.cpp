@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <filesystem>
 
 #include "scene/usage_error.h"
 
@@ -23,6 +24,11 @@ void checkOutputPath(const std::string& flag, const std::string& path,
                      const std::string& extension) {
     if (!endsWith(path, extension)) {
         throw UsageError(flag, path, "a file name ending in " + extension);
+    }
+    // A folder entry holds at most 255 bytes (NAME_MAX on Linux's file systems); a longer name
+    // failed only at the rename, as a run-time error.
+    if (std::filesystem::path(path).filename().string().size() > 255) {
+        throw UsageError(flag, path, "a file name of at most 255 bytes");
     }
     if (const std::string why = whyOutputFolderUnusable(path); !why.empty()) {
         throw UsageError(flag, path, "a file in an existing, writable folder (" + why + ")");
@@ -51,6 +57,7 @@ void OutputFile::write(std::span<const std::uint8_t> bytes) {
             case ENOTDIR:
             case ENAMETOOLONG:
             case EISDIR:
+            case ELOOP:
                 throw UsageError(flag, path,
                                  std::string("a file in a writable folder (") + e.what() + ")");
             default:

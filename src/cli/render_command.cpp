@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <span>
+#include <string>
 
 #include "cli/commands.h"
 #include "cli/output_file.h"
@@ -19,6 +21,7 @@
 #include "render/render_image.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
+#include "util/utf8.h"
 
 namespace phonglab {
 
@@ -65,6 +68,15 @@ int runRender(const RenderArgs& args) {
     Scene scene = buildScene(args.scene);
     useCustomModel(scene, args.scene, args.custom);
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
+    // The scene file's text is made now: a name it cannot hold is a usage error before any work.
+    std::string sceneText;
+    if (!args.saveScene.empty()) {
+        try {
+            sceneText = sceneFileText(args.saveScene, scene);
+        } catch (const UsageError& e) {
+            throw UsageError("--save-scene " + escapeNonUtf8(args.saveScene) + ": " + e.what());
+        }
+    }
     MeshLibrary meshes;
     loadMeshes(meshes, scene);
 
@@ -82,7 +94,11 @@ int runRender(const RenderArgs& args) {
                           : mistakeComparison(renderer, scene, args.compareMistake);
     output.write(encodePng(img));
     // The scene file is written before the PNG is committed: a failure leaves neither.
-    if (!args.saveScene.empty()) saveSceneFile(args.saveScene, scene);
+    if (!args.saveScene.empty()) {
+        writeFileAtomically(
+            args.saveScene,
+            std::span(reinterpret_cast<const std::uint8_t*>(sceneText.data()), sceneText.size()));
+    }
     output.commit();
     std::cout << "phonglab: wrote "
               << std::filesystem::absolute(args.output).lexically_normal().string() << " ("

@@ -191,7 +191,8 @@ int runSweep(const SweepArgs& args) {
                             {"object_mean", kObjectTolerance.meanDiff},
                             {"flat_max", kFlatTolerance.maxDiff}};
         }
-        const std::string text = doc.dump(2) + "\n";
+        const std::string text =
+            doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
         jsonFile->write({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
     }
     // The JSON first: a failure there leaves neither file.

@@ -51,9 +51,12 @@ glm::vec3 areaNormal(const TriangleSoup& s, std::size_t t) {
     return glm::cross(cornerPosition(s, t, 1) - a, cornerPosition(s, t, 2) - a);
 }
 
+// The length in double: a float one squares the components, which overflows for a triangle
+// of edge 5e9 and underflows to zero for one of edge 1e-12.
 glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback) {
-    const float len = glm::length(v);
-    return len > 0.0f && std::isfinite(len) ? v / len : fallback;
+    const glm::dvec3 d(v);
+    const double len = glm::length(d);
+    return len > 0.0 && std::isfinite(len) ? glm::vec3(d / len) : fallback;
 }
 
 // Triangles around each position, as compressed rows: the triangles of position p are
@@ -260,9 +263,12 @@ std::size_t dropDegenerate(TriangleSoup& s) {
     const bool normals = !s.cornerNormals.empty();
     for (std::size_t t = 0; t < s.triangleCount(); ++t) {
         const std::uint32_t* c = &s.triangles[t * 3];
-        const glm::vec3 an = areaNormal(s, t);
-        const float area2 = glm::dot(an, an);
-        if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(area2 > 0.0f) ||
+        // A triangle has no area when its cross product is zero or not finite. Squared in
+        // double: in float, edges of 5e9 overflowed and edges of 1e-12 underflowed, and valid
+        // meshes of those sizes were refused as all degenerate.
+        const glm::dvec3 an(areaNormal(s, t));
+        const double area2 = glm::dot(an, an);
+        if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(area2 > 0.0) ||
             !std::isfinite(area2)) {
             ++dropped;
             continue;

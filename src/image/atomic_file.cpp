@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -16,24 +17,42 @@
 namespace phonglab {
 
 namespace {
-// Signal handlers get no context, so the one pending temporary file is kept here, in a form
-// a handler may use (unlink is async-signal-safe; std::string is not).
-char pendingTemp[4096];
-volatile std::sig_atomic_t havePendingTemp = 0;
+// Signal handlers get no context, so the pending temporary files are kept here, in a form a
+// handler may use (unlink is async-signal-safe; std::string is not). One slot a writer that is
+// open: `render --save-scene` has two at once, a sweep its sheet and its --json; a single slot
+// lost the first when the second was made, and a signal then left it behind.
+constexpr int kPendingSlots = 16;
+// A slot is free (0), being filled (1) or holds a path (2); lock-free atomics are safe in a
+// signal handler, and two threads never fill one slot.
+struct PendingSlot {
+    char path[4096];
+    std::atomic<int> state{0};
+};
+static_assert(std::atomic<int>::is_always_lock_free);
+PendingSlot pending[kPendingSlots];
 
+// Called with the signals blocked (the constructor), so a handler never sees half a path.
 void setPending(const std::string& path) {
-    havePendingTemp = 0;
-    if (path.size() >= sizeof pendingTemp) return;
-    std::memcpy(pendingTemp, path.c_str(), path.size() + 1);
-    havePendingTemp = 1;
+    if (path.size() >= sizeof pending[0].path) return;
+    for (PendingSlot& slot : pending) {
+        int expected = 0;
+        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
+        std::memcpy(slot.path, path.c_str(), path.size() + 1);
+        slot.state.store(2);
+        return;
+    }
 }
 
 void clearPending(const std::string& path) {
-    if (havePendingTemp != 0 && path == pendingTemp) havePendingTemp = 0;
+    for (PendingSlot& slot : pending) {
+        if (slot.state.load() == 2 && path == slot.path) slot.state.store(0);
+    }
 }
 
 extern "C" void removePendingAndDie(int sig) {
-    if (havePendingTemp != 0) ::unlink(pendingTemp);
+    for (PendingSlot& slot : pending) {
+        if (slot.state.load() == 2) ::unlink(slot.path);
+    }
     std::signal(sig, SIG_DFL);
     std::raise(sig);
 }
@@ -71,9 +90,21 @@ std::string whyOutputFolderUnusable(const std::filesystem::path& path) {
 
 AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::move(target)) {
     // -o onto a symlink writes its target, as `cp` does, rather than replacing the link.
+    // A dangling link too: its target is made (weakly_canonical alone stops at a link whose
+    // target does not exist, and the rename then replaced the link with a file). Links are
+    // followed one by one, as the kernel does, up to its limit of 40.
     std::error_code ec;
+    for (int hops = 0; hops < 40; ++hops) {
+        if (!std::filesystem::is_symlink(std::filesystem::symlink_status(target_, ec))) break;
+        const std::filesystem::path link = std::filesystem::read_symlink(target_, ec);
+        if (ec) break;
+        target_ = link.is_absolute() ? link : target_.parent_path() / link;
+    }
     if (std::filesystem::is_symlink(std::filesystem::symlink_status(target_, ec))) {
-        target_ = std::filesystem::weakly_canonical(target_, ec);
+        throw FileCreateError(target_.string() + ": " + std::strerror(ELOOP), ELOOP);
+    }
+    if (std::filesystem::path resolved = std::filesystem::weakly_canonical(target_, ec); !ec) {
+        target_ = std::move(resolved);
     }
     // Hidden, beside the target (rename is atomic only within one file system), and of a fixed
     // length: a target name of up to 255 bytes, the most a folder entry takes, leaves room.
@@ -138,6 +169,10 @@ void AtomicFileWriter::commit() {
 }
 
 void removeTemporaryFileOnSignals() {
+    // Past the file size limit (ulimit -f) a write fails with EFBIG, reported and cleaned up
+    // as a full disk is, instead of SIGXFSZ killing the process with no word and a temporary
+    // left behind.
+    std::signal(SIGXFSZ, SIG_IGN);
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
         // A signal the parent set to be ignored (`nohup` ignores SIGHUP) stays ignored.
         struct sigaction current {};

@@ -42,9 +42,9 @@ class AtomicFileWriter {
     bool committed_ = false;
 };
 
-// Makes SIGINT, SIGTERM and SIGHUP remove the temporary file of the AtomicFileWriter that is open
-// (the one created last) before the process dies, so an interrupted run leaves nothing behind.
-// For programs with one output at a time, such as `phonglab render`.
+// Makes SIGINT, SIGTERM and SIGHUP remove the temporary files of every AtomicFileWriter that is
+// open (up to 16 at once) before the process dies, so an interrupted run leaves nothing behind;
+// and SIGXFSZ ignored, so that a write past `ulimit -f` fails (EFBIG) and is reported.
 void removeTemporaryFileOnSignals();
 
 // Writes bytes to a temporary file beside path, then renames it over path. Throws

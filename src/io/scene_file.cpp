@@ -107,7 +107,7 @@ Scene parseSceneText(const std::string& text, const std::string& label) {
     return sceneFromJson(doc, label);
 }
 
-void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {
+std::string sceneFileText(const std::filesystem::path& path, const Scene& scene) {
     // Mesh files are written relative to the scene file's folder, so that the two can move
     // together; one on another root stays absolute.
     Scene saved = scene;
@@ -121,7 +121,11 @@ void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {
         const std::filesystem::path relative = mesh.lexically_relative(folder);
         o.mesh.path = relative.empty() ? mesh.string() : relative.string();
     }
-    const std::string text = sceneJsonText(saved);
+    return sceneJsonText(saved);
+}
+
+void saveSceneFile(const std::filesystem::path& path, const Scene& scene) {
+    const std::string text = sceneFileText(path, scene);
     writeFileAtomically(path,
                         std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
 }

@@ -24,7 +24,12 @@ Scene loadSceneFile(const std::filesystem::path& path);
 // left as written.
 Scene parseSceneText(const std::string& text, const std::string& label);
 
-// Writes sceneJsonText(scene) to path atomically. Throws std::runtime_error naming the path.
+// The text saveSceneFile writes to `path`: sceneJsonText with mesh paths relative to its folder.
+// Throws UsageError naming the place of a name that is not UTF-8 (JSON cannot hold it).
+std::string sceneFileText(const std::filesystem::path& path, const Scene& scene);
+
+// Writes sceneFileText(path, scene) to path atomically. Throws std::runtime_error naming the
+// path.
 void saveSceneFile(const std::filesystem::path& path, const Scene& scene);
 
 }  // namespace phonglab

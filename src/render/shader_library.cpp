@@ -105,6 +105,8 @@ std::string ShaderLibrary::text(const std::string& name) const {
 }
 
 namespace {
+constexpr std::size_t kMaxIncludeDepth = 64;
+
 struct Assembly {
     std::ostringstream text;
     gl::ShaderStage* stage;
@@ -140,6 +142,13 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
         }
         if (std::find(a.done.begin(), a.done.end(), included) != a.done.end()) continue;
         if (std::find(a.omit->begin(), a.omit->end(), included) != a.omit->end()) continue;
+        // Each level is a call: a chain of 20,000 files overflowed the stack (exit 139). No
+        // real shader nests deeper than a handful.
+        if (a.chain.size() >= kMaxIncludeDepth) {
+            throw std::runtime_error(
+                here + "#include \"" + included + "\": includes nested more than " +
+                std::to_string(kMaxIncludeDepth) + " deep (from " + a.chain.front() + ")");
+        }
         try {
             (void)text(included);
         } catch (const std::exception& e) {

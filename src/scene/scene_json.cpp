@@ -4,6 +4,7 @@
 #include "scene/scene_flags.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
+#include "util/utf8.h"
 
 namespace phonglab {
 
@@ -167,8 +168,38 @@ OJson sceneToJson(const Scene& s) {
     return j;
 }
 
+namespace {
+// The JSON path of the first string in `j` that is not UTF-8 (a file name's bytes), or empty.
+std::string firstNonUtf8(const OJson& j, const std::string& path, std::string& value) {
+    if (j.is_string()) {
+        if (isUtf8(j.get_ref<const std::string&>())) return {};
+        value = j.get<std::string>();
+        return path.empty() ? "/" : path;
+    }
+    if (j.is_object()) {
+        for (const auto& [k, v] : j.items()) {
+            std::string at = firstNonUtf8(v, path + "/" + k, value);
+            if (!at.empty()) return at;
+        }
+    } else if (j.is_array()) {
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            std::string at = firstNonUtf8(j[i], path + "/" + std::to_string(i), value);
+            if (!at.empty()) return at;
+        }
+    }
+    return {};
+}
+}  // namespace
+
 std::string sceneJsonText(const Scene& scene) {
     const OJson j = sceneToJson(scene);
+    // File names are bytes and JSON holds only UTF-8: such a name is refused by where it is,
+    // never written changed (a U+FFFD in its place would name another file).
+    std::string bytes;
+    if (const std::string at = firstNonUtf8(j, "", bytes); !at.empty()) {
+        throw UsageError(at + ": \"" + escapeNonUtf8(bytes) +
+                         "\" is not UTF-8 text, and a scene file (JSON) holds only UTF-8");
+    }
     std::string out = "{\n";
     bool first = true;
     for (const auto& [key, value] : j.items()) {
@@ -198,7 +229,8 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
         r.fail("/format", "expected \"phonglab-scene\", got " + shown(doc["format"]));
     }
     if (!doc.contains("version")) r.fail("/version", "missing; expected 1");
-    if (doc["version"] != kSceneVersion) {
+    // A whole number: nlohmann compares 1.0 equal to 1.
+    if (!doc["version"].is_number_integer() || doc["version"] != kSceneVersion) {
         r.fail("/version", "this phonglab reads version 1, got " + shown(doc["version"]));
     }
     Scene s;

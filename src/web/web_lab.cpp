@@ -65,6 +65,13 @@ const char* give(std::string s) {
     return lab().text.c_str();
 }
 
+// JSON text for the page. A URL's %FF decodes to a byte that is not UTF-8, and the messages
+// quote what they were given: such bytes are written as U+FFFD, where dump() would throw
+// (nlohmann's type_error 316) and leave the page dead.
+std::string jsonText(const nlohmann::json& j) {
+    return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 nlohmann::json errorsJson() {
     nlohmann::json out = nlohmann::json::array();
     for (const QueryError& e : lab().errors) {
@@ -226,7 +233,7 @@ EMSCRIPTEN_KEEPALIVE int pl_init(const char* query) {
     }
     nlohmann::json page = nlohmann::json::object();
     for (const auto& [k, v] : q.page) page[k] = v;
-    l.pageJson = page.dump();
+    l.pageJson = jsonText(page);
     l.state.scene = q.scene;
     l.state.animation.onPath = q.scene.time.has_value();
     l.state.animation.time = q.scene.time.value_or(0.0);
@@ -270,7 +277,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_fatal() {
 
 // The URL's (and the last set's) errors: [{parameter, message}].
 EMSCRIPTEN_KEEPALIVE const char* pl_errors() {
-    return give(errorsJson().dump());
+    return give(jsonText(errorsJson()));
 }
 
 // The page's own parameters from the URL: {"hide-panel": "1"}.
@@ -309,7 +316,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_schema() {
         }
         out.push_back(std::move(p));
     }
-    return give(out.dump());
+    return give(jsonText(out));
 }
 
 // Sets one parameter (its name without dashes) through the schema: "" when taken, else the
@@ -386,7 +393,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_keys() {
     for (const KeyBinding& k : keyBindings()) {
         out.push_back({{"keys", std::string(k.keys)}, {"action", std::string(k.action)}});
     }
-    return give(out.dump());
+    return give(jsonText(out));
 }
 
 // One frame: the camera's input (held keys and the pointer, as the desktop lab reads them),
@@ -481,15 +488,14 @@ EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
         const PixelLedger gpu = gpuLedger(*l.renderer, world, x, y, cpu);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         l.overlays.onTop = inspectArrows(cpu);
-        return give(nlohmann::json{{"x", x},
-                                   {"y", y},
-                                   {"cpu", ledgerJson(cpu)},
-                                   {"gl", ledgerJson(gpu)},
-                                   {"max_difference", ledgerDifference(cpu, gpu)}}
-                        .dump());
+        return give(jsonText(nlohmann::json{{"x", x},
+                                            {"y", y},
+                                            {"cpu", ledgerJson(cpu)},
+                                            {"gl", ledgerJson(gpu)},
+                                            {"max_difference", ledgerDifference(cpu, gpu)}}));
     } catch (const std::exception& e) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        return give(nlohmann::json{{"error", e.what()}}.dump());
+        return give(jsonText(nlohmann::json{{"error", e.what()}}));
     }
 }
 
@@ -514,7 +520,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"version", gl::versionString()},
         {"error", l.drawError},
     };
-    return give(out.dump());
+    return give(jsonText(out));
 }
 
 // Waits for the frame drawn: reads one pixel back (a browser's glFinish need not wait).

@@ -155,6 +155,9 @@ TEST(AnimateCli, BadOutputsAndValuesAreUsageErrorsThatWriteNothing) {
         {{"-o", (dir / "a.gif").string(), "--time", "0:1e9"}, "--time \"0:1e9\""},
         {{"-o", (dir / "a.gif").string(), "--frames", "0"}, "--frames"},
         {{"-o", (dir / "a.gif").string(), "--fps", "0"}, "--fps"},
+        // A rate ffmpeg cannot take was accepted and failed inside ffmpeg.
+        {{"-o", (dir / "a.gif").string(), "--fps", "1e-300"},
+         "--fps \"1e-300\": expected a number in [0.1, 240]"},
         {{"-o", (dir / "a.gif").string(), "--param", "mesh=cube:sphere"}, "--mesh"},
         {{"-o", (dir / "a.gif").string(), "--param", "time=0:1"}, "animate's own --time"},
         {{"-o", (dir / "no" / "such" / "a.gif").string()}, "does not exist"},

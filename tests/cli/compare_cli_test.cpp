@@ -55,6 +55,21 @@ TEST(CompareCli, GivesTheFiguresOfCraftedImagesAndExitsOneWhenOver) {
     EXPECT_FALSE(j["within"].get<bool>());
 }
 
+// A file name that is not UTF-8 is written into --json with U+FFFD for its stray byte: the
+// answer is the comparison's, exit 1 for over the threshold, never a library exception.
+TEST(CompareCli, ANameThatIsNotUtf8IsWrittenWithTheReplacementCharacter) {
+    const fs::path dir = freshCompareDir("compare-utf8");
+    const Crafted c = crafted(dir);
+    const fs::path odd = dir / "\xFE.png";
+    fs::copy_file(c.b, odd);
+    const auto r = runPhonglab({"compare", c.a.string(), odd.string(), "--json"});
+    ASSERT_EQ(r.exitCode, 1) << r.err;  // over the threshold, as for b.png
+    EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["b"].get<std::string>(), (dir / "\xEF\xBF\xBD.png").string());
+    EXPECT_EQ(j["pixels_over"], 51);
+}
+
 TEST(CompareCli, TheThresholdDecidesTheExitCode) {
     const fs::path dir = freshCompareDir("compare-threshold");
     const Crafted c = crafted(dir);
@@ -102,6 +117,13 @@ TEST(CompareCli, BadInputIsExitTwoWithOneLineAndNoDifferenceFile) {
         {{"compare", c.a.string(), (dir / "small.png").string(), "-o", out.string()},
          "40x30 and 20x30"},
         {{"compare", c.a.string(), c.b.string(), "--threshold", "-1"}, "--threshold"},
+        // Accepted before, NaN and hexadecimal; and CLI11's own wording for a value out of range.
+        {{"compare", c.a.string(), c.b.string(), "-o", out.string(), "--amplify", "nan"},
+         "--amplify \"nan\": expected a number in [1, 255]"},
+        {{"compare", c.a.string(), c.b.string(), "-o", out.string(), "--amplify", "0x10"},
+         "--amplify \"0x10\""},
+        {{"compare", c.a.string(), c.b.string(), "-o", out.string(), "--amplify", "-1"},
+         "--amplify \"-1\": expected a number in [1, 255]"},
         {{"compare", c.a.string(), c.b.string(), "-o", (dir / "d.jpg").string()}, ".png"},
         {{"compare", c.a.string()}, "B"},
     };

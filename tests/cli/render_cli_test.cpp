@@ -6,6 +6,8 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -192,6 +194,72 @@ TEST(RenderCli, AnIgnoredHangUpStaysIgnored) {
     EXPECT_EQ(readPng(dir / "big.png").width(), 4000);
 }
 
+// The hidden temporaries in `dir` (".phonglab-XXXXXX"): what a writer that never finished left.
+std::vector<std::string> temporariesIn(const fs::path& dir) {
+    std::vector<std::string> found;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind(".phonglab-", 0) == 0) found.push_back(name);
+    }
+    return found;
+}
+
+// Two outputs at once (the PNG and --save-scene's file), SIGTERM delivered just after the first
+// of them is renamed into place (strace injects it at the first rename): the other's temporary
+// is removed too. With one slot for the signal handler, the second writer's had displaced the
+// first's, which stayed behind.
+TEST(RenderCli, ASignalBetweenTwoOutputsLeavesNoTemporary) {
+    const fs::path dir = freshDir("two-outputs-signal");
+    const auto r = test::runProcess(
+        "/usr/bin/strace",
+        {"-qq", "-o", "/dev/null", "-e", "trace=rename,renameat,renameat2", "-e",
+         "inject=rename,renameat,renameat2:signal=SIGTERM:when=1", PHONGLAB_BINARY, "render", "-o",
+         (dir / "a.png").string(), "--size", "64x48", "--save-scene", (dir / "s.json").string()});
+    if (r.exitCode == 127 || r.err.find("ptrace") != std::string::npos) {
+        GTEST_SKIP() << "strace cannot run here: " << r.err;
+    }
+    EXPECT_NE(r.exitCode, 0) << "the render was not interrupted: " << r.err;
+    EXPECT_EQ(temporariesIn(dir), std::vector<std::string>{});
+    // Whatever is there is whole: the file renamed before the signal.
+    EXPECT_LE(filesIn(dir), 1u);
+}
+
+// Past the file size limit a write fails: the reason and the file named, exit 1, nothing left
+// (SIGXFSZ ended the process with no word, exit 153, and a temporary behind).
+TEST(RenderCli, AFileSizeLimitIsReportedAndLeavesNothing) {
+    const fs::path dir = freshDir("file-size-limit");
+    // 8 blocks: a few KB, where the chapter's 800x600 image is tens of KB.
+    const auto r = test::runProcess("/bin/sh", {"-c", "ulimit -f 8 && exec \"$0\" render -o \"$1\"",
+                                                PHONGLAB_BINARY, (dir / "a.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("a.png"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 0u);
+}
+
+// A mesh file whose name is not UTF-8 renders, but a scene file cannot hold its name: refused by
+// --save-scene, exit 2, before any work and with no file (it was nlohmann's type_error 316,
+// exit 1, after the PNG).
+TEST(RenderCli, ASceneFileRefusesANameThatIsNotUtf8) {
+    const fs::path dir = freshDir("save-scene-utf8");
+    const fs::path mesh = dir / "m\xFF.obj";
+    std::ofstream(mesh) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const auto r =
+        runPhonglab({"render", "-o", (dir / "a.png").string(), "--size", "64x48", "--mesh",
+                     mesh.string(), "--save-scene", (dir / "s.json").string()});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("--save-scene"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("m\\xFF.obj"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("not UTF-8"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 1u);  // the mesh alone
+    // Without --save-scene the same mesh renders.
+    EXPECT_EQ(runPhonglab({"render", "-o", (dir / "a.png").string(), "--size", "64x48", "--mesh",
+                           mesh.string()})
+                  .exitCode,
+              0);
+}
+
 TEST(RenderCli, AReadOnlyTargetIsRefusedAndKept) {
     const fs::path dir = freshDir("read-only");
     const fs::path target = dir / "kept.png";
@@ -224,6 +292,38 @@ TEST(RenderCli, ANameOfTheLongestLegalLengthIsWritten) {
     const auto r = runPhonglab({"render", "-o", (dir / name).string(), "--size", "16x16"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(readPng(dir / name).width(), 16);
+}
+
+// One byte more than a folder entry holds: a usage error naming -o, before any work (it was
+// "File name too long" at the rename, exit 1).
+TEST(RenderCli, ANameLongerThanAFolderEntryHoldsIsAUsageError) {
+    const fs::path dir = freshDir("too-long-name");
+    const std::string name = std::string(252, 'a') + ".png";
+    const auto r = runPhonglab({"render", "-o", (dir / name).string(), "--size", "16x16"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_EQ(r.err.rfind("phonglab render: -o", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("at most 255 bytes"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 0u);
+}
+
+// -o onto a dangling symlink makes its target and keeps the link, as onto any symlink; onto a
+// loop of links it is a usage error naming the file (it said "cannot write : ...", no name).
+TEST(RenderCli, ADanglingSymlinkIsWrittenThroughAndALoopIsRefused) {
+    const fs::path dir = freshDir("dangling-symlink");
+    fs::create_symlink("real.png", dir / "link.png");
+    auto r = runPhonglab({"render", "-o", (dir / "link.png").string(), "--size", "32x24"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.png")) << "the link itself was replaced";
+    EXPECT_EQ(readPng(dir / "real.png").width(), 32);
+    EXPECT_EQ(filesIn(dir), 2u);
+
+    fs::create_symlink("b.png", dir / "a.png");
+    fs::create_symlink("a.png", dir / "b.png");
+    r = runPhonglab({"render", "-o", (dir / "a.png").string(), "--size", "32x24"});
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find("a.png"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("symbolic links"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 4u);  // the links and real.png, nothing new
 }
 
 TEST(RenderCli, AShaderFolderThatIsMissingOrEmptyIsAnErrorNotAFallBack) {

@@ -3,6 +3,9 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -136,6 +139,35 @@ TEST(ShaderIncludes, NestWithEachFileOnceAndLinesTracedToTheirFiles) {
     EXPECT_EQ(gl::translateInfoLog("0:" + std::to_string(n) + "(1): error: x", st.sourceNames,
                                    st.origins),
               "main.frag:4:1: error: x");
+}
+
+// A chain of includes deeper than 64 is refused with the line that went one too deep, where a
+// chain of 20,000 overflowed the stack; 64 deep is assembled.
+TEST(ShaderIncludes, AChainTooDeepIsRefusedByItsLineNotByTheStack) {
+    auto chain = [](int depth) {
+        std::vector<std::pair<std::string, std::string>> files = {
+            {"main.frag", "#version 330 core\n#include \"f1.glsl\"\n"}};
+        for (int i = 1; i <= depth; ++i) {
+            files.emplace_back(
+                "f" + std::to_string(i) + ".glsl",
+                i < depth ? "#include \"f" + std::to_string(i + 1) + ".glsl\"\n" : "float x;\n");
+        }
+        return files;
+    };
+    const auto fits = includeFolder("deep-63", chain(63));  // main.frag and 63: 64 deep
+    EXPECT_NE(ShaderLibrary(fits).stage(GL_FRAGMENT_SHADER, "main.frag", {}).text.find("float x;"),
+              std::string::npos);
+    const auto deep = includeFolder("deep-20000", chain(20000));
+    try {
+        ShaderLibrary(deep).stage(GL_FRAGMENT_SHADER, "main.frag", {});
+        FAIL() << "a chain of 20,000 includes was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                      "f63.glsl:1: #include \"f64.glsl\": includes nested more than 64 deep "
+                      "(from main.frag)"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(ShaderIncludes, ACycleIsNamedAsACycleAndAMissingFileByItsLine) {

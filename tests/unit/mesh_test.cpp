@@ -246,6 +246,32 @@ TEST(BuildMesh, DegenerateTrianglesAreSkippedAndCounted) {
     EXPECT_THROW(buildMesh(s, spec, "a.obj"), MeshError);
 }
 
+// A tetrahedron is a mesh at any size a float holds: edges of 5e9 and of 1e-12 were refused as
+// "no triangles with an area (4 degenerate)" when the area was squared in float.
+TEST(BuildMesh, AHugeOrTinyTetrahedronKeepsItsFacesAndUnitNormals) {
+    for (const float edge : {5e9f, 1e-12f, 1.0f}) {
+        SCOPED_TRACE(edge);
+        TriangleSoup s;
+        s.positions = {{0, 0, 0}, {edge, 0, 0}, {0, edge, 0}, {0, 0, edge}};
+        s.triangles = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};  // outward, counter-clockwise
+        for (const bool fit : {true, false}) {
+            MeshSpec spec = meshSpecOf("a.obj");
+            spec.fit = fit;
+            spec.normals = MeshNormals::Flat;
+            const Mesh m = buildMesh(s, spec, "a.obj");
+            ASSERT_EQ(m.triangleCount(), 4u);
+            EXPECT_EQ(m.skippedTriangles, 0u);
+            // The slanted face's normal is (1, 1, 1)/sqrt(3) whatever the size.
+            bool sawSlanted = false;
+            for (const Vertex& v : m.vertices) {
+                EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-5f);
+                sawSlanted |= glm::length(v.normal - glm::vec3(1.0f / std::sqrt(3.0f))) < 1e-5f;
+            }
+            EXPECT_TRUE(sawSlanted);
+        }
+    }
+}
+
 TEST(BuildMesh, AFileIsFittedToTheUnitCubeUnlessAskedNotTo) {
     TriangleSoup s;
     s.positions = {{100, 200, 300}, {300, 200, 300}, {100, 250, 300}};

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "geometry/mesh_spec.h"
 #include "io/scene_file.h"
 #include "scene/scene_json.h"
 #include "scene/usage_error.h"
@@ -129,6 +130,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"no_version", R"({"format": "phonglab-scene"})", "/version: missing"},
         BadFile{"future_version", R"({"format": "phonglab-scene", "version": 2})",
                 "/version: this phonglab reads version 1, got 2"},
+        // A version is a whole number: 1.0 compared equal to 1 and was read.
+        BadFile{"float_version", R"({"format": "phonglab-scene", "version": 1.0})",
+                "/version: this phonglab reads version 1, got 1.0"},
         BadFile{"unknown_key", doc(R"("shininess": 3)"), "/shininess: unknown key"},
         BadFile{"unknown_camera_key", doc(R"("camera": {"pos": [0, 0, 3]})"),
                 "/camera/pos: unknown key"},
@@ -189,6 +193,24 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"deep", std::string(100000, '[') + std::string(100000, ']'),
                 "nested deeper than 16 levels"}),
     [](const auto& p) { return p.param.name; });
+
+// A file name is bytes; a scene file is JSON, which holds only UTF-8. A name that is not is
+// refused by where it is in the scene, never written changed (nlohmann threw type_error 316).
+TEST(SceneFile, ANameThatIsNotUtf8IsRefusedByItsPlace) {
+    Scene scene;
+    scene.objects[0].mesh = meshSpecOf("m\xFF.obj");
+    try {
+        (void)sceneJsonText(scene);
+        FAIL() << "a name with the byte FF was written";
+    } catch (const UsageError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("/objects/0/mesh"), std::string::npos) << m;
+        EXPECT_NE(m.find("m\\xFF.obj"), std::string::npos) << m;
+        EXPECT_NE(m.find("not UTF-8"), std::string::npos) << m;
+    }
+    scene.objects[0].mesh = meshSpecOf("caf\xC3\xA9.obj");  // UTF-8 is written as it is
+    EXPECT_NE(sceneJsonText(scene).find("caf\xC3\xA9.obj"), std::string::npos);
+}
 
 TEST(SceneFile, AFileLargerThanTheLimitIsRefusedWithoutParsing) {
     const fs::path p = tempFile("huge.json", std::string(kMaxSceneFileBytes + 10, ' '));

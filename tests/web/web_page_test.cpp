@@ -404,6 +404,36 @@ TEST_F(WebPage, ABadParameterIsNamedOnThePageAndTheRestApply) {
     EXPECT_FALSE(withinSpine(compareWithReference(actual, renderReference(wrong))));
 }
 
+// A name or value that is not UTF-8 once decoded (%FF) is a bad parameter like any other:
+// named on the page, the rest applied, the page alive (it died with "Uncaught (in promise)"
+// and a black canvas when the message was turned into JSON).
+TEST_F(WebPage, BytesThatAreNotUtf8AreNamedAndThePageLives) {
+    const Scene expected = sceneFromArgs({"--size", "320x240", "--ambient", "0.3", "--camera",
+                                          "3.4,1.8,3.2", "--target", "0.3,0.3,0.5"});
+    open("size=320x240&shininess=%FF&ambient=0.3&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    nlohmann::json errors = nlohmann::json::parse(pageErrors());
+    ASSERT_EQ(errors.size(), 1u) << errors.dump();
+    EXPECT_EQ(errors[0]["parameter"], "shininess");
+    // The byte is shown as U+FFFD, the replacement character.
+    EXPECT_NE(errors[0]["message"].get<std::string>().find("\xEF\xBF\xBD"), std::string::npos)
+        << errors.dump();
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+
+    // A parameter name of that byte: refused by name, the rest applied.
+    open("size=320x240&%FF=1&ambient=0.3&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    errors = nlohmann::json::parse(pageErrors());
+    ASSERT_EQ(errors.size(), 1u) << errors.dump();
+    EXPECT_EQ(errors[0]["parameter"], "\xEF\xBF\xBD");
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+
+    // The page's own key with that value: the canvas alone, drawn (it was a blank page).
+    open("size=320x240&hide-panel=%FF&ambient=0.3&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    EXPECT_EQ(pageErrors(), "[]");
+    EXPECT_EQ(browser_->evaluate("getComputedStyle(document.getElementById('panel')).display"),
+              "none");
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+}
+
 TEST_F(WebPage, APanelControlChangesTheImage) {
     const Scene start = test::sceneNamed("large_highlight_phong");
     open(queryFor(start));
