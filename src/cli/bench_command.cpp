@@ -15,6 +15,7 @@
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 #include "util/frame_stats.h"
+#include "util/json_text.h"
 
 namespace phonglab {
 
@@ -114,9 +115,7 @@ int runBench(const BenchArgs& args) {
             j["floor_ms_p95"] = floor.p95Ms;
             j["floor_fps"] = floor.fps();
         }
-        // A file name that is not UTF-8 is written with U+FFFD for its stray bytes: JSON holds
-        // only UTF-8, and a library exception is no answer.
-        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+        std::cout << jsonText(j, 2) << '\n';
         return 0;
     }
     std::printf("renderer: %s (%s, OpenGL %s)\n", rendererName.c_str(),

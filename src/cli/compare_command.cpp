@@ -12,6 +12,7 @@
 #include "image/png_io.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
+#include "util/json_text.h"
 
 namespace phonglab {
 
@@ -71,9 +72,7 @@ int runCompare(const CompareArgs& args) {
             j["worst"] = nullptr;
         }
         j["within"] = within;
-        // A file name that is not UTF-8 is written with U+FFFD for its stray bytes: JSON holds
-        // only UTF-8, and a library exception is no answer.
-        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+        std::cout << jsonText(j, 2) << '\n';
     } else {
         std::printf("size         %dx%d\n", a.width(), a.height());
         std::printf("max          R %d  G %d  B %d  (1/255 steps)\n", d.channelMax[0],

@@ -21,6 +21,7 @@
 #include "scene/lighting_frame.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
+#include "util/json_text.h"
 
 namespace phonglab {
 
@@ -214,9 +215,7 @@ int runExplain(const ExplainArgs& args) {
         j["lobe"] = {{"file", args.lobe}, {"specular_at_view", lobe.specularAtView}};
     }
     if (args.json) {
-        // A file name that is not UTF-8 is written with U+FFFD for its stray bytes: JSON holds
-        // only UTF-8, and a library exception is no answer.
-        std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+        std::cout << jsonText(j, 2) << '\n';
         return 0;
     }
     std::printf("pixel (%d, %d) of %dx%d, %s: ", x, y, scene.width, scene.height,

@@ -20,6 +20,7 @@
 #include "scene/param_axis.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
+#include "util/json_text.h"
 
 namespace phonglab {
 
@@ -191,8 +192,7 @@ int runSweep(const SweepArgs& args) {
                             {"object_mean", kObjectTolerance.meanDiff},
                             {"flat_max", kFlatTolerance.maxDiff}};
         }
-        const std::string text =
-            doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+        const std::string text = jsonText(doc, 2) + "\n";
         jsonFile->write({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
     }
     // The JSON first: a failure there leaves neither file.

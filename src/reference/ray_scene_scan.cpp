@@ -23,9 +23,9 @@ class ScanRayScene final : public RayScene {
     std::optional<RayHit> nearest(const glm::vec3& origin,
                                   const glm::vec3& direction) const override {
         std::optional<RayHit> best;
-        // In double: float barycentrics of a ray that grazes a turned, scaled triangle were off
-        // by 3e-4 (the ray taken into the mesh's space through a float inverse, and the
-        // determinant small), where Embree's agree with the exact ones to 1e-6.
+        // In double: for a ray that grazes a turned, scaled triangle (cosine 0.03) float
+        // barycentrics are off by up to 3e-4, the ray taken into the mesh's space through a float
+        // inverse and the determinant small; the reference should not add that error to Embree's.
         double bestT = 1.0;
         for (std::size_t i = 0; i < instances_.size(); ++i) {
             const Instance& in = instances_[i];

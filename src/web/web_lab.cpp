@@ -32,6 +32,7 @@
 #include "scene/scene_query.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
+#include "util/json_text.h"
 
 namespace phonglab {
 namespace {
@@ -63,13 +64,6 @@ WebLab& lab() {
 const char* give(std::string s) {
     lab().text = std::move(s);
     return lab().text.c_str();
-}
-
-// JSON text for the page. A URL's %FF decodes to a byte that is not UTF-8, and the messages
-// quote what they were given: such bytes are written as U+FFFD, where dump() would throw
-// (nlohmann's type_error 316) and leave the page dead.
-std::string jsonText(const nlohmann::json& j) {
-    return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 nlohmann::json errorsJson() {
