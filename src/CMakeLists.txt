@@ -36,10 +36,12 @@ set(PHONGLAB_PORTABLE_CORE
   geometry/occlusion_buffer.cpp
   image/image.cpp
   image/atomic_file.cpp
+  image/file_series.cpp
   util/frame_stats.cpp
   util/suggest.cpp
   util/float_text.cpp
-  util/utf8.cpp)
+  util/utf8.cpp
+  util/signal_cleanup.cpp)
 # GL through gl/gl_api.h: desktop GL or WebGL2.
 set(PHONGLAB_PORTABLE_GL
   gl/gl_object.cpp

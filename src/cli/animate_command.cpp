@@ -1,13 +1,18 @@
 // `phonglab animate`: exercise 1 as a film. The scene at evenly spaced times (light 0 on its
 // path), and any --param ramped over the film, rendered in one GL context into an MP4 or a GIF
 // (through ffmpeg) or a numbered PNG sequence.
+#include <sys/statvfs.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <regex>
+#include <system_error>
 
 #include "cli/commands.h"
 #include "cli/ffmpeg_pipe.h"
@@ -16,6 +21,7 @@
 #include "cli/scene_flags.h"
 #include "gl/gl_error.h"
 #include "image/atomic_file.h"
+#include "image/file_series.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
 #include "render/render_image.h"
@@ -46,7 +52,15 @@ OutputKind outputKind(const std::string& output) {
     if (ext == ".png") {
         // One whole-number field, %d or %0Nd, and no other conversion.
         static const std::regex pattern(R"(^([^%]|%%)*%(0[1-9][0-9]?)?d([^%]|%%)*$)");
-        if (std::regex_match(output, pattern)) return OutputKind::PngSequence;
+        if (std::regex_match(output, pattern)) {
+            if (std::filesystem::path(output).parent_path().string().find('%') !=
+                std::string::npos) {
+                throw UsageError("-o", output,
+                                 "the frame number in the file's name, not its folder's "
+                                 "(frames/%04d.png)");
+            }
+            return OutputKind::PngSequence;
+        }
         throw UsageError("-o", output,
                          "a PNG sequence's name with its frame number as %d or %04d "
                          "(frames/%04d.png)");
@@ -73,47 +87,50 @@ double frameTime(double a, double b, int i, int frames) {
     return a + (b - a) * static_cast<double>(i) / static_cast<double>(frames - 1);
 }
 
-// The PNG frames written so far, removed when the run fails, with the folder if it was made.
+// A film as a PNG sequence: its frames staged beside their names and renamed into place only
+// when every one is written, so that a film replaces the one before it whole or not at all; on
+// failure or a signal the staged frames and the folders made for them are removed.
 class PngSequence {
   public:
-    explicit PngSequence(const std::string& pattern) : pattern_(pattern) {
+    PngSequence(const std::string& pattern, int frames) : pattern_(pattern), frames_(frames) {
         const auto folder = std::filesystem::path(pattern).parent_path();
-        std::error_code ec;
-        if (!folder.empty() && !std::filesystem::exists(folder, ec)) {
-            if (!std::filesystem::create_directories(folder, ec)) {
-                throw UsageError("-o", pattern,
-                                 "a name in a folder that can be made (" + ec.message() + ")");
-            }
-            madeFolder_ = folder;
+        try {
+            made_ = std::make_unique<MadeFolders>(folder);
+        } catch (const std::system_error& e) {
+            throw UsageError("-o", pattern,
+                             "a name in a folder that can be made (" + std::string(e.what()) + ")");
         }
-        const std::string why = whyOutputFolderUnusable(frameName(pattern, 0));
-        if (!why.empty()) {
-            removeFolder();
-            throw UsageError("-o", pattern, "a name phonglab can write (" + why + ")");
+        for (int i = 0; i < frames; ++i) {
+            // Each frame's name: a frame that is a folder or read-only would stop the film at
+            // its rename, after the others had replaced theirs.
+            const std::string why = whyOutputFolderUnusable(frameName(pattern, i));
+            if (!why.empty()) throw UsageError("-o", pattern, "a name phonglab can write (" + why + ")");
         }
+        series_ = std::make_unique<FileSeries>(folder);
     }
-    ~PngSequence() {
-        if (done_) return;
+    void write(int i, const Image& img) { series_->write(frameName(pattern_, i), encodePng(img)); }
+    // Puts the frames in place; the frames of an earlier, longer film that follow them (the
+    // same name, numbers from `frames` on without a gap) are removed, so that the folder holds
+    // this film only. Returns how many were.
+    int commit() {
+        std::vector<std::string> names;
+        for (int i = 0; i < frames_; ++i) names.push_back(frameName(pattern_, i));
+        series_->commit(names);
+        made_->keep();
+        int removed = 0;
         std::error_code ec;
-        for (const std::string& f : written_) std::filesystem::remove(f, ec);
-        removeFolder();
+        for (int i = frames_; std::filesystem::is_regular_file(frameName(pattern_, i), ec); ++i) {
+            if (!std::filesystem::remove(frameName(pattern_, i), ec)) break;
+            ++removed;
+        }
+        return removed;
     }
-    void write(int i, const Image& img) {
-        const std::string name = frameName(pattern_, i);
-        writeFileAtomically(name, encodePng(img));
-        written_.push_back(name);
-    }
-    void commit() { done_ = true; }
 
   private:
-    void removeFolder() {
-        std::error_code ec;
-        if (!madeFolder_.empty()) std::filesystem::remove(madeFolder_, ec);
-    }
     std::string pattern_;
-    std::filesystem::path madeFolder_;
-    std::vector<std::string> written_;
-    bool done_ = false;
+    int frames_;
+    std::unique_ptr<MadeFolders> made_;  // before series_: the staging folder goes first
+    std::unique_ptr<FileSeries> series_;
 };
 
 int runAnimate(const AnimateArgs& args) {
@@ -153,11 +170,8 @@ int runAnimate(const AnimateArgs& args) {
                          "frames/%04d.png");
     }
 
-    // A frame's scene: the ramps at its place in the film, light 0 at its time. Made when the
-    // frame is drawn (a film of a big scene would otherwise hold every frame's copy); the first
-    // and last are made now, so that a bad value is a usage error before any GL work. A value
-    // between them that its flag refuses (a scale ramped through zero) stops the film with the
-    // same message, and no output is left.
+    // A frame's scene: the ramps at its place in the film, light 0 at its time. Made again when
+    // the frame is drawn (a film of a big scene would otherwise hold every frame's copy).
     auto frameScene = [&](int i) {
         const double t = args.frames == 1 ? 0.0 : static_cast<double>(i) / (args.frames - 1);
         Scene s = base;
@@ -168,20 +182,23 @@ int runAnimate(const AnimateArgs& args) {
     };
     MeshLibrary meshes;
     loadMeshes(meshes, frameScene(0));  // no ramp changes a mesh
-    (void)frameScene(args.frames - 1);
+    // Every frame's scene is checked before the first is drawn: a value its flag refuses in the
+    // middle of the film (a scale ramped through zero) is a usage error with nothing written.
+    for (int i = 1; i < args.frames; ++i) (void)frameScene(i);
 
     std::unique_ptr<AtomicFileWriter> filmFile;
     std::unique_ptr<FfmpegPipe> encoder;
     std::unique_ptr<PngSequence> sequence;
     if (kind == OutputKind::PngSequence) {
-        sequence = std::make_unique<PngSequence>(args.output);
+        sequence = std::make_unique<PngSequence>(args.output, args.frames);
     } else {
         const std::string why = whyOutputFolderUnusable(args.output);
         if (!why.empty())
             throw UsageError("-o", args.output, "a file phonglab can write (" + why + ")");
-        filmFile = std::make_unique<AtomicFileWriter>(args.output);
+        removeStalePartialFiles(args.output);
+        filmFile = std::make_unique<AtomicFileWriter>(args.output, TemporaryLifetime::WholeRun);
         encoder = std::make_unique<FfmpegPipe>(
-            filmFile->temporaryPath(), kind == OutputKind::Mp4 ? FilmFormat::Mp4 : FilmFormat::Gif,
+            filmFile->fd(), args.output, kind == OutputKind::Mp4 ? FilmFormat::Mp4 : FilmFormat::Gif,
             base.width, base.height, args.fps);
     }
 
@@ -201,14 +218,19 @@ int runAnimate(const AnimateArgs& args) {
             progress.update(i + 1);
         }
     }
+    int oldFramesRemoved = 0;
     if (sequence) {
-        sequence->commit();
+        oldFramesRemoved = sequence->commit();
     } else {
         encoder->finish();
         // An ffmpeg that exits 0 having written nothing is a failure, not an empty film.
         std::error_code ec;
         if (std::filesystem::file_size(filmFile->temporaryPath(), ec) == 0 || ec) {
-            throw std::runtime_error("ffmpeg wrote nothing to " + args.output);
+            // An ffmpeg whose writes failed on a full disk can still exit 0: the disk says why.
+            struct statvfs disk {};
+            const bool full = ::fstatvfs(filmFile->fd(), &disk) == 0 && disk.f_bavail == 0;
+            throw std::runtime_error("ffmpeg wrote nothing to " + args.output +
+                                     (full ? ": " + std::string(std::strerror(ENOSPC)) : ""));
         }
         filmFile->commit();
     }
@@ -217,6 +239,10 @@ int runAnimate(const AnimateArgs& args) {
               << args.frames << " frames of " << base.width << "x" << base.height << ", time "
               << args.time << " s, " << args.fps << " frames a second; " << gl::rendererString()
               << ")\n";
+    if (oldFramesRemoved > 0) {
+        std::cout << "phonglab: removed the " << oldFramesRemoved << " frames after frame "
+                  << args.frames - 1 << " left by an earlier, longer film of that name\n";
+    }
     return 0;
 }
 }  // namespace
@@ -229,7 +255,8 @@ CommandRunner addAnimateCommand(CLI::App& app) {
         "(through ffmpeg) or a numbered PNG sequence");
     cmd->add_option("-o,--output", args->output,
                     "FILM.mp4, FILM.gif, or a PNG sequence with the frame number as %d or %04d "
-                    "(frames/%04d.png; the folder is made if needed)")
+                    "(frames/%04d.png; the folder is made if needed). A sequence replaces the film of that "
+                    "name whole, later frames of a longer one included, or, on failure, not at all")
         ->required()
         ->type_name("OUTPUT");
     cmd->add_option("--time", args->time,

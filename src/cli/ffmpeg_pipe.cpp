@@ -20,6 +20,10 @@ extern char** environ;
 
 namespace phonglab {
 
+namespace {
+constexpr const char* kOutputName = "/dev/fd/3";
+}  // namespace
+
 bool ffmpegFound() {
     const char* path = std::getenv("PATH");
     std::istringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
@@ -30,13 +34,16 @@ bool ffmpegFound() {
     return false;
 }
 
-FfmpegPipe::FfmpegPipe(const std::string& path, FilmFormat format, int width, int height,
-                       double fps)
-    : width_(width), height_(height) {
+FfmpegPipe::FfmpegPipe(int output, const std::string& name, FilmFormat format, int width,
+                       int height, double fps)
+    : name_(name), width_(width), height_(height) {
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     std::ostringstream rate;
     rate << fps;
+    // -xerror: a write that fails (a full disk) ends ffmpeg with an error; without it a GIF's
+    // failed trailer was an exit 0 and a cut-off film put in place.
     std::vector<std::string> args = {"ffmpeg",     "-hide_banner", "-loglevel", "error",
+                                     "-xerror",
                                      "-nostdin",   "-y",           "-f",        "rawvideo",
                                      "-pix_fmt",   "rgba",         "-s",        size,
                                      "-framerate", rate.str(),     "-i",        "pipe:0"};
@@ -54,7 +61,11 @@ FfmpegPipe::FfmpegPipe(const std::string& path, FilmFormat format, int width, in
             args.emplace_back(a);
         }
     }
-    args.push_back(path);
+    // The film goes to the file phonglab opened, passed as fd 3, not to a name ffmpeg opens:
+    // an ffmpeg that outlives a killed phonglab (it was still starting) then writes into a
+    // file that is already unlinked, where by name it made the temporary again, a leftover.
+    // /dev/fd/3 is a file to ffmpeg, so it can seek (an MP4's faststart needs it).
+    args.emplace_back(kOutputName);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -67,6 +78,7 @@ FfmpegPipe::FfmpegPipe(const std::string& path, FilmFormat format, int width, in
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, output, 3);
     if (log_ != nullptr) posix_spawn_file_actions_adddup2(&actions, fileno(log_), STDERR_FILENO);
     const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
@@ -105,6 +117,10 @@ void FfmpegPipe::failed(const std::string& what) {
         char buffer[512];
         while (std::fgets(buffer, sizeof buffer, log_) != nullptr) text += buffer;
         while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+        // ffmpeg knows the film as the fd it was handed; the user knows it by its name.
+        for (std::size_t at; (at = text.find(kOutputName)) != std::string::npos;) {
+            text.replace(at, std::strlen(kOutputName), name_);
+        }
         if (!text.empty()) message += ": " + text;
     }
     throw std::runtime_error(message);

@@ -8,8 +8,8 @@
 #include "cli/commands.h"
 #include "geometry/triangle_soup.h"
 #include "gl/shader_program.h"
-#include "image/atomic_file.h"
 #include "scene/usage_error.h"
+#include "util/signal_cleanup.h"
 #include "util/suggest.h"
 
 #ifndef PHONGLAB_VERSION
@@ -18,7 +18,8 @@
 
 int main(int argc, char** argv) {
     using namespace phonglab;
-    removeTemporaryFileOnSignals();  // Ctrl+C during a render leaves no hidden half-file
+    // Ctrl+C during a render leaves no hidden half-file; a crash says what it stopped.
+    installSignalCleanup();
     // llvmpipe allocates and frees tens of megabytes of binned triangles every frame. glibc
     // gives the freed top of the heap back to the system (past 128 KiB by default), so every
     // frame faulted the same pages in again: a third of a 10,000-cube frame was the kernel's

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "util/signal_cleanup.h"
+
 namespace phonglab::gl {
 
 namespace {
@@ -27,6 +29,9 @@ std::string nameFor(const std::vector<std::string>& names, const std::string& in
 }
 
 ShaderName compile(const ShaderStage& stage) {
+    const CrashActivity activity(
+        "compiling the shader " + (stage.sourceNames.empty() ? std::string(stageName(stage.type)) : stage.sourceNames[0]),
+        true);
     ShaderName shader(glCreateShader(stage.type));
     const char* text = stage.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
@@ -124,7 +129,14 @@ ShaderProgram ShaderProgram::buildWithLooseUniforms(std::span<const ShaderStage>
     ShaderProgram p;
     p.program_ = ProgramName(glCreateProgram());
     for (const ShaderName& s : shaders) glAttachShader(p.program_.id(), s.id());
-    glLinkProgram(p.program_.id());
+    {
+        std::string names;
+        for (const ShaderStage& stage : stages) {
+            if (!stage.sourceNames.empty()) names += (names.empty() ? "" : " and ") + stage.sourceNames[0];
+        }
+        const CrashActivity activity("linking the shader program of " + names, true);
+        glLinkProgram(p.program_.id());
+    }
     for (const ShaderName& s : shaders) glDetachShader(p.program_.id(), s.id());
     GLint ok = 0;
     glGetProgramiv(p.program_.id(), GL_LINK_STATUS, &ok);

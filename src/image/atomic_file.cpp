@@ -2,59 +2,29 @@
 #include "image/atomic_file.h"
 
 #include <fcntl.h>
-#include <pthread.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
-#include <csignal>
+#include <charconv>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "util/signal_cleanup.h"
 
 namespace phonglab {
 
 namespace {
-// Signal handlers get no context, so the pending temporary files are kept here, in a form a
-// handler may use (unlink is async-signal-safe; std::string is not). One slot a writer that is
-// open: `render --save-scene` has two at once, a sweep its sheet and its --json; a single slot
-// lost the first when the second was made, and a signal then left it behind.
-constexpr int kPendingSlots = 16;
-// A slot is free (0), being filled (1) or holds a path (2); lock-free atomics are safe in a
-// signal handler, and two threads never fill one slot.
-struct PendingSlot {
-    char path[4096];
-    std::atomic<int> state{0};
-};
-static_assert(std::atomic<int>::is_always_lock_free);
-PendingSlot pending[kPendingSlots];
+const std::string kPartialPrefix = ".phonglab-partial-";
 
-// Called with the signals blocked (the constructor), so a handler never sees half a path.
-void setPending(const std::string& path) {
-    if (path.size() >= sizeof pending[0].path) return;
-    for (PendingSlot& slot : pending) {
-        int expected = 0;
-        if (!slot.state.compare_exchange_strong(expected, 1)) continue;
-        std::memcpy(slot.path, path.c_str(), path.size() + 1);
-        slot.state.store(2);
-        return;
-    }
-}
-
-void clearPending(const std::string& path) {
-    for (PendingSlot& slot : pending) {
-        if (slot.state.load() == 2 && path == slot.path) slot.state.store(0);
-    }
-}
-
-extern "C" void removePendingAndDie(int sig) {
-    for (PendingSlot& slot : pending) {
-        if (slot.state.load() == 2) ::unlink(slot.path);
-    }
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
+std::optional<pid_t> parsePid(const std::string& text) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value <= 0) return std::nullopt;
+    return static_cast<pid_t>(value);
 }
 
 std::filesystem::path folderOf(const std::filesystem::path& path) {
@@ -88,7 +58,8 @@ std::string whyOutputFolderUnusable(const std::filesystem::path& path) {
     return {};
 }
 
-AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::move(target)) {
+AtomicFileWriter::AtomicFileWriter(std::filesystem::path target, TemporaryLifetime lifetime)
+    : target_(std::move(target)) {
     // -o onto a symlink writes its target, as `cp` does, rather than replacing the link.
     // A dangling link too: its target is made (weakly_canonical alone stops at a link whose
     // target does not exist, and the rename then replaced the link with a file). Links are
@@ -108,16 +79,20 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::
     }
     // Hidden, beside the target (rename is atomic only within one file system), and of a fixed
     // length: a target name of up to 255 bytes, the most a folder entry takes, leaves room.
-    temp_ = (folderOf(target_) / ".phonglab-XXXXXX").string();
-    // No signal may arrive between creating the file and recording it for the signal handler.
-    sigset_t block, previous;
-    sigemptyset(&block);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
-    pthread_sigmask(SIG_BLOCK, &block, &previous);
-    fd_ = ::mkstemp(temp_.data());
-    const int createErrno = errno;
-    if (fd_ >= 0) setPending(temp_);
-    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+    // A temporary that lives as long as the run (a film's) says so in its name and whose it
+    // is, so that one left by SIGKILL is known for what it is and removed by the next run.
+    temp_ = (folderOf(target_) / (lifetime == TemporaryLifetime::WholeRun
+                                      ? kPartialPrefix + std::to_string(::getpid()) + "-XXXXXX"
+                                      : std::string(".phonglab-XXXXXX")))
+                .string();
+    int createErrno = 0;
+    {
+        // No signal may arrive between creating the file and recording it for the handler.
+        signal_cleanup::SignalBlock block;
+        fd_ = ::mkostemp(temp_.data(), O_CLOEXEC);  // not inherited by ffmpeg, but as its fd 3
+        createErrno = errno;
+        if (fd_ >= 0) cleanupEntry_ = signal_cleanup::addFile(temp_);
+    }
     if (fd_ < 0) {
         throw FileCreateError("cannot create a file in the folder of " + target_.string() + ": " +
                                   std::strerror(createErrno),
@@ -131,7 +106,7 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::
         const int e = errno;
         ::close(fd_);
         ::unlink(temp_.c_str());
-        clearPending(temp_);
+        signal_cleanup::remove(cleanupEntry_);
         throw FileCreateError("cannot set permissions of " + temp_ + ": " + std::strerror(e), e);
     }
 }
@@ -139,7 +114,7 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path target) : target_(std::
 AtomicFileWriter::~AtomicFileWriter() {
     if (fd_ >= 0) ::close(fd_);
     if (!committed_) ::unlink(temp_.c_str());
-    clearPending(temp_);
+    signal_cleanup::remove(cleanupEntry_);
 }
 
 void AtomicFileWriter::fail(const char* what) {
@@ -165,19 +140,21 @@ void AtomicFileWriter::commit() {
     if (::close(fd) != 0) fail("cannot write");
     if (::rename(temp_.c_str(), target_.c_str()) != 0) fail("cannot write");
     committed_ = true;
-    clearPending(temp_);
+    signal_cleanup::remove(cleanupEntry_);
 }
 
-void removeTemporaryFileOnSignals() {
-    // Past the file size limit (ulimit -f) a write fails with EFBIG, reported and cleaned up
-    // as a full disk is, instead of SIGXFSZ killing the process with no word and a temporary
-    // left behind.
-    std::signal(SIGXFSZ, SIG_IGN);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
-        // A signal the parent set to be ignored (`nohup` ignores SIGHUP) stays ignored.
-        struct sigaction current {};
-        if (::sigaction(sig, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
-        std::signal(sig, removePendingAndDie);
+void removeStalePartialFiles(const std::filesystem::path& target) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folderOf(target), ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(kPartialPrefix, 0) != 0) continue;
+        const std::size_t dash = name.find('-', kPartialPrefix.size());
+        if (dash == std::string::npos) continue;
+        const auto pid = parsePid(name.substr(kPartialPrefix.size(), dash - kPartialPrefix.size()));
+        // Only a dead writer's: a film being made by a process still running is left alone.
+        if (pid && ::kill(*pid, 0) != 0 && errno == ESRCH) {
+            std::filesystem::remove(entry.path(), ec);
+        }
     }
 }
 

@@ -17,13 +17,19 @@ class FileCreateError : public std::runtime_error {
     int code;
 };
 
+// How long a temporary exists: from when its bytes are ready (hidden, .phonglab-XXXXXX), or for
+// the whole run (a film that ffmpeg streams into: .phonglab-partial-PID-XXXXXX, which SIGKILL
+// can leave behind and removeStalePartialFiles removes).
+enum class TemporaryLifetime { BytesReady, WholeRun };
+
 // A temporary file beside the target (of a symlink, its target), renamed over it by commit(),
 // removed if never committed. Create it when the bytes are ready, so that a crash before then
 // leaves nothing behind.
 class AtomicFileWriter {
   public:
     // Throws FileCreateError naming the path and the system's reason.
-    explicit AtomicFileWriter(std::filesystem::path target);
+    explicit AtomicFileWriter(std::filesystem::path target,
+                              TemporaryLifetime lifetime = TemporaryLifetime::BytesReady);
     ~AtomicFileWriter();
     AtomicFileWriter(const AtomicFileWriter&) = delete;
     AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
@@ -33,6 +39,8 @@ class AtomicFileWriter {
     // The temporary's path, for a program that writes the file itself (ffmpeg): it may replace
     // the contents; commit() still renames it into place.
     const std::string& temporaryPath() const { return temp_; }
+    // The temporary, open for reading and writing, for a program that is handed it (ffmpeg).
+    int fd() const { return fd_; }
 
   private:
     [[noreturn]] void fail(const char* what);
@@ -40,12 +48,12 @@ class AtomicFileWriter {
     std::string temp_;
     int fd_ = -1;
     bool committed_ = false;
+    int cleanupEntry_ = -1;  // its entry in the signal handler's list
 };
 
-// Makes SIGINT, SIGTERM and SIGHUP remove the temporary files of every AtomicFileWriter that is
-// open (up to 16 at once) before the process dies, so an interrupted run leaves nothing behind;
-// and SIGXFSZ ignored, so that a write past `ulimit -f` fails (EFBIG) and is reported.
-void removeTemporaryFileOnSignals();
+// Removes the partial films (TemporaryLifetime::WholeRun) in the folder of `target` left by
+// writers that are no longer running (SIGKILL, a power cut); a running one's are kept.
+void removeStalePartialFiles(const std::filesystem::path& target);
 
 // Writes bytes to a temporary file beside path, then renames it over path. Throws
 // std::runtime_error naming the path and the system's reason; on failure nothing is left behind.

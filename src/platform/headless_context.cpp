@@ -13,6 +13,7 @@
 
 #include "gl/gl_error.h"
 #include "util/sanitizers.h"
+#include "util/signal_cleanup.h"
 
 namespace phonglab {
 
@@ -171,6 +172,7 @@ void keepDriverLoaded() {
 }  // namespace
 
 HeadlessContext::HeadlessContext(GlApi api) : egl_(std::make_unique<Egl>()) {
+    const CrashActivity activity("opening a GL context through EGL", true);
     keepDriverLoaded();
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     std::string why;

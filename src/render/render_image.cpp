@@ -3,10 +3,12 @@
 
 #include "gl/gl_error.h"
 #include "render/offscreen_target.h"
+#include "util/signal_cleanup.h"
 
 namespace phonglab {
 
 Image renderImage(SceneRenderer& renderer, const Scene& scene, const OverlayLines& overlays) {
+    const CrashActivity activity("drawing the scene and reading back its pixels", true);
     OffscreenTarget target(scene.width, scene.height);
     target.bind();
     renderer.draw(scene, {}, overlays);

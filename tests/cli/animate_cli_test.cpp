@@ -1,8 +1,15 @@
 // `phonglab animate`: frame counts, the ends equal to `render --time`, ramps, the encoders
 // through ffmpeg, and errors that leave nothing behind.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -214,6 +221,159 @@ TEST(AnimateCli, NoFfmpegIsAClearErrorAndAFailingOneLeavesNoFile) {
     EXPECT_EQ(empty.exitCode, 1) << empty.err;
     EXPECT_NE(empty.err.find("wrote nothing"), std::string::npos) << empty.err;
     EXPECT_TRUE(fs::is_empty(dir / "out"));
+}
+
+// Every file under `dir` and its bytes, hidden ones included: a film's folder before and after.
+std::map<std::string, std::string> contentsOf(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        std::ifstream in(e.path(), std::ios::binary);
+        files[fs::relative(e.path(), dir).string()] =
+            e.is_regular_file() ? std::string(std::istreambuf_iterator<char>(in), {}) : "<folder>";
+    }
+    return files;
+}
+
+// A film of five frames in fr/, then a second whose scale ramps through zero at frame 2: the
+// ramp's middle is refused before any frame is written, and the first film stays whole. (The
+// frames were written as they were drawn, and the failure deleted 0000 and 0001, which the new
+// film had already overwritten, leaving 0002-0004 of the old.)
+TEST(AnimateCli, ABadValueMidFilmLeavesTheOldFilmWhole) {
+    const fs::path dir = test::freshTestFolder("animate-keep-old");
+    const std::string pattern = (dir / "fr" / "%04d.png").string();
+    const auto first = runPhonglab({"animate", "--frames", "5", "--size", "40x30", "-o", pattern});
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    const auto before = contentsOf(dir);
+    ASSERT_EQ(before.size(), 6u);  // the folder and five frames
+    const auto bad = runPhonglab({"animate", "--frames", "5", "--size", "40x30", "--time", "1:2",
+                                  "--param", "scale=-1,1,1:1,1,1", "-o", pattern});
+    EXPECT_EQ(bad.exitCode, 2) << bad.err;
+    EXPECT_NE(bad.err.find("--scale"), std::string::npos) << bad.err;
+    EXPECT_EQ(contentsOf(dir), before) << "the old film was changed";
+}
+
+// A shorter film replaces a longer one whole: its frames, and none of the old one's after them
+// (a folder mixing two films would play as one).
+TEST(AnimateCli, AShorterFilmReplacesALongerOneWhole) {
+    const fs::path dir = test::freshTestFolder("animate-shorter");
+    const std::string pattern = (dir / "%d.png").string();
+    ASSERT_EQ(runPhonglab({"animate", "--frames", "5", "--size", "40x30", "-o", pattern}).exitCode, 0);
+    std::ofstream(dir / "notes.txt") << "mine";
+    const auto second = runPhonglab(
+        {"animate", "--frames", "2", "--size", "40x30", "--time", "2:3", "-o", pattern});
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_NE(second.out.find("removed the 3 frames after frame 1"), std::string::npos)
+        << second.out;
+    std::vector<std::string> names;
+    for (const auto& [name, bytes] : contentsOf(dir)) names.push_back(name);
+    EXPECT_EQ(names, (std::vector<std::string>{"0.png", "1.png", "notes.txt"}));
+    const Image last = rendered(dir, "last.png", {"--size", "40x30", "--time", "3"});
+    EXPECT_EQ(compareImages(readPng(dir / "1.png"), last).maxDiff, 0);
+}
+
+// A film stopped by SIGINT, SIGTERM, SIGHUP or SIGQUIT leaves no frame, no staging folder and
+// none of the folders it made (it had left 384-573 frames and the folder).
+TEST(AnimateCli, ASignalledSequenceLeavesNothing) {
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) {
+        const fs::path dir = test::freshTestFolder("animate-signal-" + std::to_string(sig));
+        const std::string pattern = (dir / "made" / "here" / "%04d.png").string();
+        const pid_t pid = fork();
+        if (pid == 0) {
+            freopen("/dev/null", "w", stdout);
+            freopen("/dev/null", "w", stderr);
+            for (int s : {SIGINT, SIGQUIT}) signal(s, SIG_DFL);  // as an interactive shell gives
+            execl(PHONGLAB_BINARY, PHONGLAB_BINARY, "animate", "--frames", "5000", "--size",
+                  "200x150", "-o", pattern.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        // Signalled once frames are being written: the staging folder holds some.
+        bool writing = false;
+        for (int i = 0; i < 600 && !writing; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            std::error_code ec;
+            if (fs::exists(dir / "made" / "here", ec)) {
+                for (const auto& e : fs::recursive_directory_iterator(dir / "made" / "here", ec)) {
+                    if (e.is_regular_file(ec)) writing = true;
+                }
+            }
+        }
+        kill(pid, sig);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        EXPECT_TRUE(writing) << "no frame was ever written";
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig;
+        EXPECT_EQ(test::filesIn(dir), 0u) << "signal " << sig << " left something in " << dir;
+    }
+}
+
+// A failure at run time (here the file size limit, at the first frame) removes every folder the
+// film made, not only the innermost (it had left a/ and a/b/).
+TEST(AnimateCli, AFailingSequenceRemovesTheFoldersItMade) {
+    const fs::path dir = test::freshTestFolder("animate-made-folders");
+    const auto r = test::runProcess(
+        "/bin/sh", {"-c", "ulimit -f 2 && exec \"$0\" animate --frames 3 --size 400x300 -o \"$1\"",
+                    PHONGLAB_BINARY, (dir / "a" / "b" / "c" / "%d.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
+    EXPECT_EQ(test::filesIn(dir), 0u);
+}
+
+// An MP4 or GIF is streamed into a temporary for the whole run, named as partial and by its
+// writer's process: SIGKILL (which nothing can catch) leaves it, and the next film into that
+// folder removes it. A partial file of a writer still running is left alone.
+TEST(AnimateCli, AKilledFilmsPartialFileIsNamedAndRemovedByTheNextRun) {
+    const fs::path dir = test::freshTestFolder("animate-partial");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        freopen("/dev/null", "w", stdout);
+        freopen("/dev/null", "w", stderr);
+        execl(PHONGLAB_BINARY, PHONGLAB_BINARY, "animate", "--frames", "5000", "--size", "64x48",
+              "-o", (dir / "a.gif").c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    std::vector<std::string> names;
+    for (int i = 0; i < 600 && names.empty(); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        for (const auto& e : fs::directory_iterator(dir)) {
+            if (e.path().filename().string().rfind(".phonglab-partial-", 0) == 0) {
+                names.push_back(e.path().filename().string());
+            }
+        }
+    }
+    kill(pid, SIGKILL);
+    waitpid(pid, nullptr, 0);
+    ASSERT_EQ(names.size(), 1u) << "no partial file appeared";
+    EXPECT_EQ(names[0].rfind(".phonglab-partial-" + std::to_string(pid) + "-", 0), 0u) << names[0];
+    EXPECT_TRUE(fs::exists(dir / names[0]));
+    // A running writer's partial file: this test process's own pid, alive.
+    const std::string live = ".phonglab-partial-" + std::to_string(getpid()) + "-abcdef";
+    std::ofstream(dir / live) << "still being written";
+    const auto next = runPhonglab({"animate", "--frames", "2", "--size", "32x24", "-o",
+                                   (dir / "b.gif").string()});
+    ASSERT_EQ(next.exitCode, 0) << next.err;
+    EXPECT_FALSE(fs::exists(dir / names[0])) << "the dead writer's partial file stayed";
+    EXPECT_TRUE(fs::exists(dir / live)) << "a running writer's partial file was removed";
+}
+
+// A film onto a full disk (a 16 KiB tmpfs): ffmpeg's reason (ENOSPC) comes through, exit 1,
+// nothing left. A GIF's failed trailer had been an exit 0 and a cut-off film put in place.
+TEST(AnimateCli, AFilmOntoAFullDiskSaysSoAndLeavesNothing) {
+    const fs::path dir = test::freshTestFolder("animate-full-disk");
+    const auto mounted =
+        test::runProcess("/bin/mount", {"-t", "tmpfs", "-o", "size=16k", "tmpfs", dir.string()});
+    if (mounted.exitCode != 0) GTEST_SKIP() << "cannot mount a small tmpfs: " << mounted.err;
+    struct Unmount {
+        fs::path dir;
+        ~Unmount() { test::runProcess("/bin/umount", {dir.string()}); }
+    } unmount{dir};
+    for (const char* name : {"a.gif", "a.mp4"}) {
+        const auto r = runPhonglab(
+            {"animate", "--frames", "30", "--size", "400x300", "-o", (dir / name).string()});
+        EXPECT_EQ(r.exitCode, 1) << name << ": " << r.err;
+        EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("/dev/fd/"), std::string::npos) << "ffmpeg's name for it: " << r.err;
+        EXPECT_EQ(test::filesIn(dir), 0u) << name;
+    }
 }
 
 }  // namespace

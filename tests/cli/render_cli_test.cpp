@@ -14,6 +14,7 @@
 
 #include "image/png_io.h"
 #include "support/run_process.h"
+#include "util/sanitizers.h"
 #include "support/test_folder.h"
 
 namespace phonglab {
@@ -234,6 +235,26 @@ TEST(RenderCli, AFileSizeLimitIsReportedAndLeavesNothing) {
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("a.png"), std::string::npos) << r.err;
+    EXPECT_EQ(filesIn(dir), 0u);
+}
+
+// Mesa's shader compiler crashes when the address space runs out (ulimit -v 600000: 3 of 3
+// runs had ended in a bare SIGSEGV, exit 139). phonglab cannot stop the driver crashing, but it
+// says so in one line and exits 1, leaving nothing; a machine whose driver copes renders.
+TEST(RenderCli, ADriverCrashIsOneLineAndExit1) {
+#ifdef PHONGLAB_ASAN
+    GTEST_SKIP() << "AddressSanitizer's shadow memory does not fit in ulimit -v 600000";
+#endif
+    const fs::path dir = freshDir("driver-crash");
+    const auto r = test::runProcess(
+        "/bin/sh", {"-c", "ulimit -v 600000 && exec \"$0\" render --size 64x48 -o \"$1\"",
+                    PHONGLAB_BINARY, (dir / "a.png").string()});
+    if (r.exitCode == 0) {
+        EXPECT_EQ(readPng(dir / "a.png").width(), 64);
+        return;
+    }
+    EXPECT_EQ(r.exitCode, 1) << "ended by a signal, or another status: " << r.err;
+    EXPECT_NE(r.err.find("crashed"), std::string::npos) << r.err;
     EXPECT_EQ(filesIn(dir), 0u);
 }
 
