@@ -127,6 +127,7 @@ phonglab_test(cli_tests cli
   cli/tessellation_cli_test.cpp
   cli/sweep_cli_test.cpp
   cli/animate_cli_test.cpp
+  cli/input_files_cli_test.cpp
   cli/shaders_cli_test.cpp)
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)

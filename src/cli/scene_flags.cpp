@@ -10,7 +10,8 @@ namespace phonglab {
 
 void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string>& except) {
     app.add_option("--scene", args.sceneFile,
-                   "a scene file (docs/SCENE_FORMAT.md); the flags below apply on top of it")
+                   "a scene file (docs/SCENE_FORMAT.md; a regular file of up to 4 MiB); the flags "
+                   "below apply on top of it")
         ->type_name("FILE.json");
     for (const SceneFlagInfo& f : sceneFlags()) {
         const std::string flag = f.flag;
@@ -83,7 +84,8 @@ void addRenderPathOption(CLI::App& cmd, RenderPath& target) {
 
 void addCustomOption(CLI::App& app, std::string& target) {
     app.add_option("--custom", target,
-                   "your own lighting function: a GLSL file defining customLight (the interface "
+                   "your own lighting function: a GLSL file defining customLight (up to 1 MiB; the "
+                   "interface "
                    "and an example: docs/CUSTOM_LIGHTING.md); the shading custom uses it, and "
                    "giving it selects that shading unless --shading or --lighting-model says "
                    "otherwise")
@@ -96,7 +98,9 @@ ShaderLibrary shaderLibraryWith(const std::string& custom) {
         try {
             library.setFile("custom_light.glsl", custom);
         } catch (const std::runtime_error& e) {
-            throw UsageError("--custom", custom, "a readable GLSL file defining customLight");
+            throw UsageError("--custom", custom,
+                             "a readable GLSL file defining customLight (" + std::string(e.what()) +
+                                 ")");
         }
     }
     return library;

@@ -4,9 +4,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <system_error>
+#include <vector>
 
 #include "cli/commands.h"
 #include "image/atomic_file.h"
+#include "image/file_series.h"
 #include "render/embedded_shaders.h"
 #include "scene/usage_error.h"
 
@@ -46,14 +49,35 @@ int runShaders(const ShadersArgs& args) {
                          (there.size() == 1 ? " is" : " are") +
                          " there already; nothing was written (--force replaces them)");
     }
-    if (!fs::exists(dir, ec) && !fs::create_directories(dir, ec)) {
+    // The files are staged in a hidden folder inside DIR and renamed into place together: a
+    // full disk or a signal leaves none of them and none of the folders made (it had left 5 of
+    // 13 files, and a rerun then needed --force).
+    std::unique_ptr<MadeFolders> made;
+    try {
+        made = std::make_unique<MadeFolders>(dir);
+    } catch (const std::system_error& e) {
         throw UsageError("--export", args.exportDir,
-                         "a folder that can be made (" + ec.message() + ")");
+                         "a folder that can be made (" + std::string(e.what()) + ")");
     }
+    // A folder that is read-only, on a read-only file system, or holding a read-only copy: the
+    // same usage error, before anything is written.
     for (const EmbeddedShader& s : shaders) {
-        writeFileAtomically(dir / s.name,
-                            {reinterpret_cast<const std::uint8_t*>(s.text.data()), s.text.size()});
+        const std::string why = whyOutputFolderUnusable(dir / s.name);
+        if (!why.empty()) {
+            throw UsageError("--export", args.exportDir, "a folder phonglab can write (" + why + ")");
+        }
     }
+    std::vector<std::string> names;
+    {
+        FileSeries series(dir);
+        for (const EmbeddedShader& s : shaders) {
+            names.push_back((dir / s.name).string());
+            series.write(names.back(),
+                         {reinterpret_cast<const std::uint8_t*>(s.text.data()), s.text.size()});
+        }
+        series.commit(names);
+    }
+    made->keep();
     std::cout << "phonglab: wrote " << shaders.size() << " shaders to "
               << fs::absolute(dir).lexically_normal().string()
               << "\nedit them live with: phonglab lab --shader-dir " << args.exportDir

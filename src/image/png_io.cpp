@@ -11,6 +11,7 @@
 #include <stb_image_write.h>
 
 #include "image/atomic_file.h"
+#include "util/regular_file.h"
 
 namespace phonglab {
 
@@ -33,15 +34,18 @@ void writePng(const std::filesystem::path& path, const Image& img) {
 }
 
 Image readPng(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot open " + path.string());
-    const std::vector<unsigned char> data{std::istreambuf_iterator<char>(in), {}};
+    const std::string data = readRegularFile(path, kMaxPngFileBytes, "a PNG file");
     int w = 0, h = 0, channels = 0;
     unsigned char* pixels =
-        stbi_load_from_memory(data.data(), static_cast<int>(data.size()), &w, &h, &channels, 4);
+        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(data.data()),
+                              static_cast<int>(data.size()), &w, &h, &channels, 4);
     if (pixels == nullptr) {
+        // stb gives no reason for some damage (a file cut off before its end).
+        const char* why = stbi_failure_reason();
         throw std::runtime_error("cannot decode PNG " + path.string() + ": " +
-                                 stbi_failure_reason());
+                                 (why != nullptr && why[0] != '\0'
+                                      ? std::string(why)
+                                      : std::string("damaged or cut off before its end")));
     }
     Image img(w, h);
     std::memcpy(img.bytes(), pixels, static_cast<std::size_t>(w) * h * 4);

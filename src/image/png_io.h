@@ -1,6 +1,7 @@
 // PNG encoding and decoding of Image (8-bit RGBA, rows top first).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -15,7 +16,11 @@ std::vector<std::uint8_t> encodePng(const Image& img);
 // Writes img as an RGBA PNG through a temporary file and a rename. Throws std::runtime_error.
 void writePng(const std::filesystem::path& path, const Image& img);
 
-// Reads any 8-bit PNG as RGBA. Throws std::runtime_error naming the file.
+// The largest PNG file read: 256 MiB, far past a 16384x16384 image's few MiB of a rendered scene.
+inline constexpr std::size_t kMaxPngFileBytes = 256u << 20;
+
+// Reads any 8-bit PNG as RGBA, from a regular file of up to kMaxPngFileBytes (a FIFO or a device
+// is refused, not read). Throws std::runtime_error naming the file.
 Image readPng(const std::filesystem::path& path);
 
 }  // namespace phonglab

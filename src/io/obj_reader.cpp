@@ -17,6 +17,7 @@
 #include <glm/vec2.hpp>
 
 #include "util/out_of_memory.h"
+#include "util/regular_file.h"
 
 namespace phonglab {
 
@@ -426,38 +427,13 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
 
 ObjContents readObjFile(const std::filesystem::path& path) {
     const std::string name = path.string();
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) {
-        throw MeshError(name + ": no such file");
+    std::string bytes;
+    try {
+        bytes = readRegularFile(path, static_cast<std::size_t>(kMaxObjFileBytes), "an OBJ file");
+    } catch (const InputFileError& e) {
+        throw MeshError(e.what());
     }
-    if (std::filesystem::is_directory(status)) {
-        throw MeshError(name + ": is a folder, not an OBJ file");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MeshError(name + ": cannot be read: " + std::strerror(errno));
-    const auto size =
-        std::filesystem::is_regular_file(status) ? std::filesystem::file_size(path, ec) : 0;
-    if (!ec && size > kMaxObjFileBytes) {
-        throw MeshError(name + ": is " + std::to_string(size >> 20) + " MiB; OBJ files up to " +
-                        std::to_string(kMaxObjFileBytes >> 20) + " MiB are read");
-    }
-    return whileDoing("reading " + name, [&] {
-        // Read in blocks with the limit enforced as it goes: a pipe or a growing file has no
-        // size to check first.
-        std::string bytes;
-        if (!ec && size > 0) bytes.reserve(static_cast<std::size_t>(size));
-        char block[1 << 16];
-        while (in.read(block, sizeof block) || in.gcount() > 0) {
-            bytes.append(block, static_cast<std::size_t>(in.gcount()));
-            if (bytes.size() > kMaxObjFileBytes) {
-                throw MeshError(name + ": is over " + std::to_string(kMaxObjFileBytes >> 20) +
-                                " MiB; OBJ files up to that size are read");
-            }
-        }
-        if (in.bad()) throw MeshError(name + ": cannot be read: " + std::strerror(errno));
-        return parseObjText(std::move(bytes), name);
-    });
+    return whileDoing("reading " + name, [&] { return parseObjText(std::move(bytes), name); });
 }
 
 }  // namespace phonglab

@@ -10,6 +10,7 @@
 #include "image/atomic_file.h"
 #include "scene/scene_json.h"
 #include "scene/usage_error.h"
+#include "util/regular_file.h"
 
 namespace phonglab {
 
@@ -40,20 +41,11 @@ std::string reason(const std::string& what) {
 
 Scene loadSceneFile(const std::filesystem::path& path) {
     const std::string label = path.string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw UsageError(label + ": cannot read the scene file (" + std::strerror(errno) + ")");
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        throw UsageError(label + ": is a folder, not a scene file");
-    }
-    // Read at most one byte past the limit: a size from stat can lie (pipes, /proc, /dev/zero).
-    std::string text(kMaxSceneFileBytes + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxSceneFileBytes) {
-        throw UsageError(label + ": larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
-                         " MiB; a scene file is refused past that");
+    std::string text;
+    try {
+        text = readRegularFile(path, kMaxSceneFileBytes, "a scene file");
+    } catch (const InputFileError& e) {
+        throw UsageError(label + ": cannot read the scene file: " + e.reason());
     }
     Scene scene = parseSceneText(text, label);
     // A mesh file named in a scene file is found beside it, wherever phonglab is run from.

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "render/embedded_shaders.h"
+#include "util/regular_file.h"
 
 namespace phonglab {
 
@@ -44,11 +45,22 @@ ShaderLibrary ShaderLibrary::fromEnvironment() {
     return ShaderLibrary();
 }
 
-void ShaderLibrary::setFile(const std::string& name, const std::filesystem::path& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec) || ::access(path.c_str(), R_OK) != 0) {
-        throw std::runtime_error(path.string() + ": no such readable file");
+namespace {
+// A shader file from disk: a regular file, at most kMaxShaderFileBytes, with no NUL byte (the
+// driver stops reading at one, and its error then fell on the file that included this one).
+std::string readShaderFile(const std::filesystem::path& path) {
+    std::string text = readRegularFile(path, kMaxShaderFileBytes, "a shader file");
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+        throw std::runtime_error(path.string() + ":" + std::to_string(line) +
+                                 ": a NUL byte; a shader file is text, and GLSL ends at one");
     }
+    return text;
+}
+}  // namespace
+
+void ShaderLibrary::setFile(const std::string& name, const std::filesystem::path& path) {
+    (void)readShaderFile(path);  // a FIFO, a folder, a NUL byte: refused now, with the reason
     files_[name] = path;
 }
 
@@ -77,26 +89,22 @@ std::optional<std::string> ShaderLibrary::nameOf(const std::filesystem::path& pa
     return std::nullopt;
 }
 
-namespace {
-// The whole file, or nullopt when it cannot be opened.
-std::optional<std::string> readFile(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) return std::nullopt;
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-}  // namespace
 
 std::string ShaderLibrary::text(const std::string& name) const {
+    // A file the user gave by path (--custom), or one of the shader folder: a regular file of
+    // at most kMaxShaderFileBytes (a FIFO there had blocked the lab forever, /dev/zero filled
+    // the memory).
     if (const auto f = files_.find(name); f != files_.end()) {
-        if (auto t = readFile(f->second)) return *t;
-        throw std::runtime_error("cannot read " + f->second.string());
+        return readShaderFile(f->second);
     }
     if (folder_) {
         const auto path = *folder_ / name;
-        if (auto t = readFile(path)) return *t;
-        if (std::filesystem::exists(path)) throw std::runtime_error("cannot read " + path.string());
+        std::error_code ec;
+        // A name the folder does not have is the built-in file's; one it has (even a FIFO or a
+        // dangling link) is the folder's, and must be readable.
+        if (std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+            return readShaderFile(path);
+        }
     }
     for (const EmbeddedShader& s : embeddedShaders()) {
         if (s.name == name) return std::string(s.text);
@@ -135,6 +143,17 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
         }
         const std::string included = m[1];
         const std::string here = file + ":" + std::to_string(lineNumber) + ": ";
+        // An include names a file of the shader folder (or a built-in one): a path out of it
+        // ("../../etc/passwd", "/dev/zero") had been read and its first line echoed.
+        const std::filesystem::path includedPath(included);
+        const bool leaves = includedPath.is_absolute() ||
+                            std::any_of(includedPath.begin(), includedPath.end(),
+                                        [](const std::filesystem::path& part) { return part == ".."; });
+        if (leaves) {
+            throw std::runtime_error(here + "#include \"" + included +
+                                     "\": an include names a file of the shader folder, without "
+                                     "\"..\" or a leading \"/\"");
+        }
         if (std::find(a.chain.begin(), a.chain.end(), included) != a.chain.end()) {
             std::string cycle;
             for (const std::string& f : a.chain) cycle += f + " -> ";
@@ -152,6 +171,9 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
         try {
             (void)text(included);
         } catch (const std::exception& e) {
+            // A file the user gave by path (--custom) is named by its own message; where it
+            // is included from is phonglab's business.
+            if (files_.count(included) != 0) throw;
             throw std::runtime_error(here + "#include \"" + included + "\": " + e.what());
         }
         append(included, assemblyPtr);

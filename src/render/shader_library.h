@@ -2,6 +2,7 @@
 // variants with their #defines and #includes, keeping file:line for the driver's messages.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -11,6 +12,10 @@
 #include "gl/shader_program.h"
 
 namespace phonglab {
+
+// The largest shader file read (the folder's, an include, --custom): 1 MiB, a hundred times the
+// largest of phonglab's own.
+inline constexpr std::size_t kMaxShaderFileBytes = 1u << 20;
 
 class ShaderLibrary {
   public:

@@ -109,11 +109,21 @@ TEST(CompareCli, BadInputIsExitTwoWithOneLineAndNoDifferenceFile) {
     const Crafted c = crafted(dir);
     writePng(dir / "small.png", Image(20, 30));
     std::ofstream(dir / "text.png") << "not a png";
+    {
+        // A PNG cut before its IEND chunk: stb gives no reason, and the message had ended in
+        // ": " with nothing after it.
+        std::ifstream in(c.a, std::ios::binary);
+        std::string bytes(std::istreambuf_iterator<char>(in), {});
+        bytes.resize(bytes.rfind("IEND") - 4);
+        std::ofstream(dir / "no-end.png", std::ios::binary) << bytes;
+    }
     const fs::path out = dir / "d.png";
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
         {{"compare", c.a.string(), (dir / "missing.png").string(), "-o", out.string()},
          "missing.png"},
         {{"compare", c.a.string(), (dir / "text.png").string(), "-o", out.string()}, "text.png"},
+        {{"compare", c.a.string(), (dir / "no-end.png").string(), "-o", out.string()},
+         "no-end.png: damaged or cut off before its end)"},
         {{"compare", c.a.string(), (dir / "small.png").string(), "-o", out.string()},
          "40x30 and 20x30"},
         {{"compare", c.a.string(), c.b.string(), "--threshold", "-1"}, "--threshold"},

@@ -9,6 +9,7 @@
 #include "image/png_io.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
+#include "support/test_folder.h"
 
 namespace phonglab {
 namespace {
@@ -127,6 +128,43 @@ TEST(ShadersCli, TheDocumentedCustomFunctionsCompileAndDiffer) {
         const Image custom = render(example + ".png", {"--custom", file.string()});
         EXPECT_GT(compareImages(phong, custom).maxDiff, 10) << example;
     }
+}
+
+// Exported as one set: a full disk (a 12 KiB tmpfs) leaves none of the files and none of the
+// folders made (it had left 5 of 13, and a rerun then needed --force); a read-only file system
+// is the same usage error as a read-only folder.
+TEST(ShadersCli, ExportWritesAllOrNothing) {
+    const fs::path dir = test::freshTestFolder("shaders-export-full");
+    const auto mounted =
+        test::runProcess("/bin/mount", {"-t", "tmpfs", "-o", "size=12k", "tmpfs", dir.string()});
+    if (mounted.exitCode != 0) GTEST_SKIP() << "cannot mount a small tmpfs: " << mounted.err;
+    struct Unmount {
+        fs::path dir;
+        ~Unmount() { test::runProcess("/bin/umount", {dir.string()}); }
+    } unmount{dir};
+    const auto full = runPhonglab({"shaders", "--export", (dir / "new" / "sh").string()});
+    EXPECT_EQ(full.exitCode, 1) << full.err;
+    EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
+    EXPECT_EQ(test::filesIn(dir), 0u);
+    ASSERT_EQ(test::runProcess("/bin/mount", {"-o", "remount,ro", dir.string()}).exitCode, 0);
+    const auto readOnly = runPhonglab({"shaders", "--export", (dir / "new").string()});
+    EXPECT_EQ(readOnly.exitCode, 2) << readOnly.err;
+    EXPECT_NE(readOnly.err.find("--export"), std::string::npos) << readOnly.err;
+}
+
+// SIGTERM in the middle of the export (strace injects it at the fifth write): nothing is left,
+// not even the folder it made.
+TEST(ShadersCli, ASignalDuringExportLeavesNothing) {
+    const fs::path dir = test::freshTestFolder("shaders-export-signal");
+    const auto r = test::runProcess(
+        "/usr/bin/strace", {"-qq", "-o", "/dev/null", "-e", "trace=write", "-e",
+                            "inject=write:signal=SIGTERM:when=5", PHONGLAB_BINARY, "shaders",
+                            "--export", (dir / "made" / "sh").string()});
+    if (r.exitCode == 127 || r.err.find("ptrace") != std::string::npos) {
+        GTEST_SKIP() << "strace cannot run here: " << r.err;
+    }
+    EXPECT_NE(r.exitCode, 0) << "the export was not interrupted: " << r.err;
+    EXPECT_EQ(test::filesIn(dir), 0u);
 }
 
 }  // namespace

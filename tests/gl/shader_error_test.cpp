@@ -196,6 +196,37 @@ TEST(ShaderIncludes, ACycleIsNamedAsACycleAndAMissingFileByItsLine) {
     }
 }
 
+// An include names a file of the shader folder: a path out of it had been read (and its first
+// line echoed in the compiler's message), /dev/zero read until memory ran out. A folder, a FIFO
+// and a NUL byte are each named as what they are, on the file that has them.
+TEST(ShaderIncludes, StayInsideTheFolderAndNameWhatIsWrong) {
+    const auto folder = includeFolder(
+        "escape", {{"up.frag", "#version 330 core\n#include \"../../../../../etc/passwd\"\n"},
+                   {"abs.frag", "#version 330 core\n\n#include \"/dev/zero\"\n"},
+                   {"dir.frag", "#version 330 core\n#include \"sub\"\n"},
+                   {"nul.frag", "#version 330 core\n#include \"nul.glsl\"\n"},
+                   {"nul.glsl", std::string("float a;\nfloat b;\0\n", 19)}});
+    std::filesystem::create_directories(folder / "sub");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"up.frag", "up.frag:2: #include \"../../../../../etc/passwd\": an include names a file "
+                    "of the shader folder"},
+        {"abs.frag", "abs.frag:3: #include \"/dev/zero\": an include names a file of the "
+                     "shader folder"},
+        {"dir.frag", "dir.frag:2: #include \"sub\": " + (folder / "sub").string() +
+                         ": is a folder, not a file"},
+        {"nul.frag", "nul.glsl:2: a NUL byte"},
+    };
+    for (const auto& [file, expected] : cases) {
+        try {
+            ShaderLibrary(folder).stage(GL_FRAGMENT_SHADER, file, {});
+            ADD_FAILURE() << file << " was accepted";
+        } catch (const std::runtime_error& e) {
+            EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).find("root:"), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
     const int line = lineOf("object.vert", "layout(location = 1) in vec3 aNormal;");
     ASSERT_GT(line, 5);
