@@ -31,6 +31,8 @@ std::optional<long> parseWholeNumber(std::string_view text, long lo, long hi) {
 
 std::optional<MeshSpec> parseMeshSpec(std::string_view text) {
     MeshSpec s;
+    // A file name ends at a NUL for the system: "a\0b.obj" would open "a".
+    if (text.find('\0') != std::string_view::npos) return std::nullopt;
     if (endsWithObj(text)) {
         s.shape = MeshShape::File;
         s.path = std::string(text);

@@ -2,6 +2,7 @@
 #include "geometry/triangle_soup.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -49,6 +50,14 @@ glm::vec3 cornerPosition(const TriangleSoup& s, std::size_t t, int k) {
 glm::vec3 areaNormal(const TriangleSoup& s, std::size_t t) {
     const glm::vec3 a = cornerPosition(s, t, 0);
     return glm::cross(cornerPosition(s, t, 1) - a, cornerPosition(s, t, 2) - a);
+}
+
+// The same in double, for deciding degeneracy before fitting: corners at +-3e38 are floats
+// whose differences are not.
+glm::dvec3 areaNormalInDouble(const TriangleSoup& s, std::size_t t) {
+    const glm::dvec3 a(cornerPosition(s, t, 0));
+    return glm::cross(glm::dvec3(cornerPosition(s, t, 1)) - a,
+                      glm::dvec3(cornerPosition(s, t, 2)) - a);
 }
 
 // The length in double: a float one squares the components, which overflows for a triangle
@@ -266,7 +275,7 @@ std::size_t dropDegenerate(TriangleSoup& s) {
         // A triangle has no area when its cross product is zero or not finite. Squared in
         // double: in float, edges of 5e9 overflowed and edges of 1e-12 underflowed, and valid
         // meshes of those sizes were refused as all degenerate.
-        const glm::dvec3 an(areaNormal(s, t));
+        const glm::dvec3 an = areaNormalInDouble(s, t);
         const double area2 = glm::dot(an, an);
         if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !(area2 > 0.0) ||
             !std::isfinite(area2)) {
@@ -282,18 +291,27 @@ std::size_t dropDegenerate(TriangleSoup& s) {
     return dropped;
 }
 
+namespace {
+// The bounding box in double: in float, vertices at +-3e38 made an extent of infinity, a scale
+// of zero, and a mesh fitted to a point that rendered as background.
+std::pair<glm::dvec3, glm::dvec3> boundsOf(const TriangleSoup& s) {
+    glm::dvec3 lo(s.positions[0]), hi(s.positions[0]);
+    for (const glm::vec3& p : s.positions) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    return {lo, hi};
+}
+}  // namespace
+
 void fitToUnitCube(TriangleSoup& s) {
     if (s.positions.empty()) return;
-    glm::vec3 lo = s.positions[0], hi = s.positions[0];
-    for (const glm::vec3& p : s.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    const glm::vec3 centre = 0.5f * (lo + hi);
-    const glm::vec3 extent = hi - lo;
-    const float largest = std::max({extent.x, extent.y, extent.z});
-    const float scale = largest > 0.0f ? 1.0f / largest : 1.0f;
-    for (glm::vec3& p : s.positions) p = (p - centre) * scale;
+    const auto [lo, hi] = boundsOf(s);
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const glm::dvec3 extent = hi - lo;
+    const double largest = std::max({extent.x, extent.y, extent.z});
+    const double scale = largest > 0.0 ? 1.0 / largest : 1.0;
+    for (glm::vec3& p : s.positions) p = glm::vec3((glm::dvec3(p) - centre) * scale);
 }
 
 bool hasAllNormals(const TriangleSoup& s) {
@@ -340,7 +358,18 @@ Mesh buildMesh(TriangleSoup soup, const MeshSpec& spec, const std::string& name)
         throw MeshError(name + ": holds no triangles with an area (" + std::to_string(skipped) +
                         " degenerate)");
     }
-    if (spec.shape == MeshShape::File && spec.fit) fitToUnitCube(soup);
+    if (spec.shape == MeshShape::File && spec.fit) {
+        fitToUnitCube(soup);
+    } else if (spec.shape == MeshShape::File) {
+        // Unfitted, the model matrix and the shaders work in float: an extent past float's
+        // range is infinity there, and nothing would be drawn.
+        const auto [lo, hi] = boundsOf(soup);
+        const glm::dvec3 extent = hi - lo;
+        if (std::max({extent.x, extent.y, extent.z}) > static_cast<double>(FLT_MAX) / 4) {
+            throw MeshError(name + ": the mesh is too large for float arithmetic unfitted "
+                                   "(extent past 8.5e37); fit it into the unit cube (--fit on)");
+        }
+    }
     Mesh m;
     switch (spec.normals) {
         case MeshNormals::Auto:

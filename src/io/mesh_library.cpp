@@ -17,6 +17,13 @@ MeshLibrary::Entry& MeshLibrary::entryLocked(const MeshSpec& spec) {
     if (spec.shape == MeshShape::File) {
         ObjContents obj = readObjFile(spec.path);
         e.warnings = std::move(obj.warnings);
+        // Asked for the file's own normals where it has none: smoothed, as auto does, and said
+        // (it had been silent).
+        if (spec.normals == MeshNormals::File && obj.soup.cornerNormals.empty()) {
+            e.warnings.push_back(spec.path +
+                                 ": normals file, but the file has no normals (no vn lines); "
+                                 "they are smoothed at the crease angle");
+        }
         e.mesh = whileDoing("building the mesh of " + spec.path, [&] {
             return std::make_shared<const Mesh>(buildMesh(std::move(obj.soup), spec, spec.path));
         });

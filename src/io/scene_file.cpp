@@ -4,6 +4,8 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <set>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -37,6 +39,53 @@ std::string reason(const std::string& what) {
     return r;
 }
 
+// A key given twice in one object, by its JSON pointer.
+struct DuplicateKey {
+    std::string pointer;
+};
+
+// Follows the parser's events to know each value's JSON pointer, and throws DuplicateKey for a
+// key an object already has: nlohmann keeps the last of two silently.
+class KeyTracker {
+  public:
+    void see(nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
+        using E = nlohmann::json::parse_event_t;
+        switch (event) {
+            case E::object_start: frames_.push_back({false, 0, {}, {}}); break;
+            case E::array_start: frames_.push_back({true, 0, {}, {}}); break;
+            case E::key: {
+                Frame& f = frames_.back();
+                f.key = parsed.get<std::string>();
+                if (!f.keys.insert(f.key).second) throw DuplicateKey{pointer()};
+                break;
+            }
+            case E::object_end:
+            case E::array_end:
+                frames_.pop_back();
+                elementDone();
+                break;
+            case E::value: elementDone(); break;
+        }
+    }
+
+  private:
+    struct Frame {
+        bool array;
+        int index;
+        std::string key;
+        std::set<std::string> keys;
+    };
+    void elementDone() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    }
+    std::string pointer() const {
+        std::string p;
+        for (const Frame& f : frames_) p += "/" + (f.array ? std::to_string(f.index) : f.key);
+        return p;
+    }
+    std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 Scene loadSceneFile(const std::filesystem::path& path) {
@@ -66,11 +115,16 @@ Scene parseSceneText(const std::string& text, const std::string& label) {
     bool tooDeep = false;
     nlohmann::json doc;
     try {
-        doc = nlohmann::json::parse(text,
-                                    [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
-                                        if (depth > kMaxSceneFileDepth) tooDeep = true;
-                                        return !tooDeep;
-                                    });
+        KeyTracker keys;
+        doc = nlohmann::json::parse(
+            text, [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+                if (depth > kMaxSceneFileDepth) tooDeep = true;
+                if (!tooDeep) keys.see(event, parsed);
+                return !tooDeep;
+            });
+    } catch (const DuplicateKey& d) {
+        throw UsageError(label + ": " + d.pointer +
+                         ": given twice; each key is given once (the second had silently won)");
     } catch (const nlohmann::json::parse_error& e) {
         if (tooDeep) {
             throw UsageError(label + ": nested deeper than " + std::to_string(kMaxSceneFileDepth) +

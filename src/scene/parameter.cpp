@@ -39,6 +39,12 @@ std::string rotationText(const ParamSpec& p) {
            "] and an axis of non-zero length, each component in " + rangeText(p);
 }
 
+// What vector3 and cutoff check, in words: a length of 1e-30 was "not all zero" and refused.
+constexpr const char* kNonZeroText = ", not all zero (a length of at least 1e-06)";
+constexpr const char* kCutoffOrderText =
+    ", inner less than outer and far enough below it that their cosines differ in float (near 0 "
+    "degrees at least 0.02 apart)";
+
 // One component, checked in float: what the renderer will use.
 std::optional<float> component(const ParamSpec& p, double d) {
     if (!std::isfinite(d)) return std::nullopt;
@@ -203,9 +209,9 @@ std::string acceptedText(const ParamSpec& p) {
         case ValueType::Vec3:
         case ValueType::Color:
             return std::string(p.shape) + ", each a number in " + rangeText(p) +
-                   (p.nonZero ? ", not all zero" : "");
+                   (p.nonZero ? kNonZeroText : "");
         case ValueType::Cutoff:
-            return "INNER,OUTER: degrees in " + rangeText(p) + ", inner less than outer";
+            return "INNER,OUTER: degrees in " + rangeText(p) + kCutoffOrderText;
         case ValueType::Size:
             return "WxH with each side a whole number " + shortestDouble(p.lo) + ".." +
                    shortestDouble(p.hi);
@@ -234,10 +240,9 @@ std::string acceptedJson(const ParamSpec& p) {
             return "a number in " + rangeText(p) + " or null";
         case ValueType::Vec3:
         case ValueType::Color:
-            return "3 numbers in " + rangeText(p) + (p.nonZero ? ", not all zero" : "");
+            return "3 numbers in " + rangeText(p) + (p.nonZero ? kNonZeroText : "");
         case ValueType::Cutoff:
-            return "2 numbers (inner, outer degrees) in " + rangeText(p) +
-                   ", inner less than outer";
+            return "2 numbers (inner, outer degrees) in " + rangeText(p) + kCutoffOrderText;
         case ValueType::Size:
             return "2 whole numbers in " + shortestDouble(p.lo) + ".." + shortestDouble(p.hi);
         case ValueType::Choice:

@@ -2,6 +2,7 @@
 // the way back to a command line.
 #include "scene/scene_flags.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -165,9 +166,16 @@ Light parseLightSpec(const std::string& text, std::size_t index) {
         throw UsageError(flag, text,
                          "KIND:KEY=VALUE:... with KIND one of point, directional, spot");
     }
+    std::vector<std::string> seen;
     for (std::size_t i = 1; i < parts.size(); ++i) {
         const std::size_t eq = parts[i].find('=');
         const std::string key = parts[i].substr(0, eq);
+        // The second of two had silently won.
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+            throw UsageError(flag + ": key \"" + key + "\" in \"" + valueForMessage(text) +
+                             "\" is given twice; each key is given once");
+        }
+        seen.push_back(key);
         const std::string value = eq == std::string::npos ? "" : parts[i].substr(eq + 1);
         const Param<Light>* param = nullptr;
         for (const Param<Light>& p : lightParams()) {
@@ -247,6 +255,12 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
         }
     }
     if (given("--no-fit")) s.objects[0].mesh.fit = false;
+    // Exercise 1's path moves light 0's position; a directional light has none, and the time
+    // had been taken and done nothing (while --light-pos was refused for it).
+    if (given("--time") && s.time && s.lights[0].kind == LightKind::Directional) {
+        throw UsageError("--time: light 0 is a directional light, which has no position for "
+                         "exercise 1's path to move (make light 0 a point or spot light)");
+    }
     return s;
 }
 

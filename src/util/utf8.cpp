@@ -62,4 +62,24 @@ std::string escapeNonUtf8(std::string_view s) {
     return out;
 }
 
+std::string valueForMessage(std::string_view s, std::size_t limit) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < s.size() && out.size() < limit) {
+        const std::size_t n = sequenceAt(s, i);
+        const auto b = static_cast<unsigned char>(s[i]);
+        if (n == 0 || b < 0x20 || b == 0x7F) {
+            char hex[5];
+            std::snprintf(hex, sizeof hex, "\\x%02X", b);
+            out += hex;
+            ++i;
+        } else {
+            out.append(s.substr(i, n));
+            i += n;
+        }
+    }
+    if (i < s.size()) out += "... (" + std::to_string(s.size()) + " bytes in all)";
+    return out;
+}
+
 }  // namespace phonglab

@@ -119,6 +119,25 @@ TEST(MeshCli, AFileTheReaderTakesLibertiesWithRendersWithAWarning) {
     EXPECT_TRUE(fs::exists(dir / "out.png"));
 }
 
+// --normals file on a file without any: rendered smoothed, as auto does, with a warning (it
+// had been silent); with auto, nothing to warn about.
+TEST(MeshCli, NormalsFileOnAFileWithoutNormalsWarns) {
+    const fs::path dir = test::freshTestFolder("cli-mesh-no-normals");
+    std::ofstream(dir / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const auto file = runPhonglab({"render", "-o", (dir / "a.png").string(), "--mesh",
+                                   (dir / "flat.obj").string(), "--normals", "file", "--size",
+                                   "32x32"});
+    ASSERT_EQ(file.exitCode, 0) << file.err;
+    EXPECT_NE(file.err.find("phonglab: warning: " + (dir / "flat.obj").string() +
+                            ": normals file, but the file has no normals"),
+              std::string::npos)
+        << file.err;
+    const auto automatic = runPhonglab({"render", "-o", (dir / "b.png").string(), "--mesh",
+                                        (dir / "flat.obj").string(), "--size", "32x32"});
+    ASSERT_EQ(automatic.exitCode, 0) << automatic.err;
+    EXPECT_EQ(automatic.err.find("warning"), std::string::npos) << automatic.err;
+}
+
 TEST(MeshCli, SceneFilesFindTheirMeshBesideThemAndSaveItRelative) {
     const fs::path dir = test::freshTestFolder("cli-mesh-scene");
     fs::create_directories(dir / "scenes" / "models");

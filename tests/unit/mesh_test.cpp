@@ -272,6 +272,28 @@ TEST(BuildMesh, AHugeOrTinyTetrahedronKeepsItsFacesAndUnitNormals) {
     }
 }
 
+// Vertices at +-3e38 are finite floats whose extent is not: fitted in float they became a
+// point (a scale of 1/inf) and rendered as background. Fitted in double they fill the unit cube;
+// unfitted they are refused, as float arithmetic cannot hold them.
+TEST(BuildMesh, AnExtentPastFloatsRangeIsFittedOrRefused) {
+    TriangleSoup s;
+    s.positions = {{-3e38f, -3e38f, 0}, {3e38f, -3e38f, 0}, {-3e38f, 3e38f, 0}};
+    s.triangles = {0, 1, 2};
+    MeshSpec spec = meshSpecOf("huge.obj");
+    const Bounds b = boundsOf(buildMesh(s, spec, "huge.obj").vertices);
+    EXPECT_EQ(b.min, glm::vec3(-0.5f, -0.5f, 0.0f));
+    EXPECT_EQ(b.max, glm::vec3(0.5f, 0.5f, 0.0f));
+    spec.fit = false;
+    try {
+        (void)buildMesh(s, spec, "huge.obj");
+        FAIL() << "an extent of 6e38 was accepted unfitted";
+    } catch (const MeshError& e) {
+        EXPECT_NE(std::string(e.what()).find("huge.obj: the mesh is too large"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("--fit on"), std::string::npos) << e.what();
+    }
+}
+
 TEST(BuildMesh, AFileIsFittedToTheUnitCubeUnlessAskedNotTo) {
     TriangleSoup s;
     s.positions = {{100, 200, 300}, {300, 200, 300}, {100, 250, 300}};

@@ -287,7 +287,7 @@ TEST(ObjFile, MissingFolderUnreadableAndTooLargeFilesAreRefusedByName) {
     EXPECT_EQ(message(dir / "none.obj"), (dir / "none.obj").string() + ": no such file");
     std::filesystem::create_directory(dir / "folder.obj");
     EXPECT_EQ(message(dir / "folder.obj"),
-              (dir / "folder.obj").string() + ": is a folder, not an OBJ file");
+              (dir / "folder.obj").string() + ": is a folder, not a file");
 
     // A socket cannot be opened as a file, even by root (who reads a mode-000 file).
     const std::filesystem::path sock = dir / "socket.obj";
@@ -304,7 +304,8 @@ TEST(ObjFile, MissingFolderUnreadableAndTooLargeFilesAreRefusedByName) {
     const std::filesystem::path big = dir / "big.obj";
     { std::ofstream(big) << "v 0 0 0\n"; }
     std::filesystem::resize_file(big, kMaxObjFileBytes + (1u << 20));
-    EXPECT_EQ(message(big), big.string() + ": is 513 MiB; OBJ files up to 512 MiB are read");
+    EXPECT_EQ(message(big),
+              big.string() + ": larger than 512 MiB; an OBJ file is read up to that size");
 
     const std::filesystem::path good = dir / "good.obj";
     { std::ofstream(good) << kTriangle << "f 1 2 3\n"; }

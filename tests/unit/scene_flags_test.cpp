@@ -228,6 +228,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadLight{
             "color_of_two_numbers", {"--light", "point:color=1,1"}, {"--light 0: color", "R,G,B"}},
         BadLight{"key_without_value", {"--light", "point:color"}, {"--light 0", "KEY=VALUE"}},
+        // The second had silently won.
+        BadLight{"key_given_twice",
+                 {"--light", "point:color=1,0,0:color=0,1,0"},
+                 {"--light 0", "\"color\"", "given twice"}},
+        // "not all zero" alone had called 1e-30 what it is not.
+        BadLight{"direction_too_short",
+                 {"--light", "spot:direction=1e-30,0,0"},
+                 {"--light 0: direction", "a length of at least 1e-06"}},
+        // Inner is less than outer here; what is wrong is that their cosines are equal.
+        BadLight{"cutoff_too_close",
+                 {"--light", "spot:cutoff=0,1e-7"},
+                 {"--light 0: cutoff", "cosines differ", "0.02 apart"}},
+        // Exercise 1's path moves a position: the time had been taken and done nothing.
+        BadLight{"time_with_a_directional_light",
+                 {"--light", "directional", "--time", "3"},
+                 {"--time", "directional light", "no position"}},
         BadLight{"nine_lights",
                  {"--light", "point", "--light", "point", "--light", "point", "--light", "point",
                   "--light", "point", "--light", "point", "--light", "point", "--light", "point",
