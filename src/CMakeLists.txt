@@ -42,7 +42,8 @@ set(PHONGLAB_PORTABLE_CORE
   util/float_text.cpp
   util/utf8.cpp
   util/signal_cleanup.cpp
-  util/regular_file.cpp)
+  util/regular_file.cpp
+  util/shell_word.cpp)
 # GL through gl/gl_api.h: desktop GL or WebGL2.
 set(PHONGLAB_PORTABLE_GL
   gl/gl_object.cpp

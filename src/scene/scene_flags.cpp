@@ -10,6 +10,7 @@
 #include "scene/lighting_frame.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
+#include "util/shell_word.h"
 
 namespace phonglab {
 
@@ -382,8 +383,9 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
 std::optional<std::string> renderCommandFor(const Scene& scene, const std::string& output) {
     const auto flags = flagsFor(scene);
     if (!flags) return std::nullopt;
-    std::string cmd = "phonglab render -o " + output;
-    for (const std::string& f : *flags) cmd += " " + f;
+    // Each word quoted as a shell needs it: a mesh named "my model.obj" or with the byte FF.
+    std::string cmd = "phonglab render -o " + shellWord(output);
+    for (const std::string& f : *flags) cmd += " " + shellWord(f);
     return cmd;
 }
 

@@ -414,8 +414,9 @@ TEST_F(WebPage, BytesThatAreNotUtf8AreNamedAndThePageLives) {
     nlohmann::json errors = nlohmann::json::parse(pageErrors());
     ASSERT_EQ(errors.size(), 1u) << errors.dump();
     EXPECT_EQ(errors[0]["parameter"], "shininess");
-    // The byte is shown as U+FFFD, the replacement character.
-    EXPECT_NE(errors[0]["message"].get<std::string>().find("\xEF\xBF\xBD"), std::string::npos)
+    // The byte is shown as what it is, \xFF.
+    EXPECT_NE(errors[0]["message"].get<std::string>().find("--shininess \"\\xFF\""),
+              std::string::npos)
         << errors.dump();
     EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
 
@@ -431,6 +432,30 @@ TEST_F(WebPage, BytesThatAreNotUtf8AreNamedAndThePageLives) {
     EXPECT_EQ(pageErrors(), "[]");
     EXPECT_EQ(browser_->evaluate("getComputedStyle(document.getElementById('panel')).display"),
               "none");
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+}
+
+// A NUL in a value had cut the message short (--shininess "3); a 100 KB value had been echoed
+// whole. Both are bad parameters, named, shown whole or cut with their length, the rest applied.
+TEST_F(WebPage, ANulOrAHugeValueIsShownEscapedOrCut) {
+    const Scene expected = sceneFromArgs({"--size", "320x240", "--ambient", "0.3", "--camera",
+                                          "3.4,1.8,3.2", "--target", "0.3,0.3,0.5"});
+    open("size=320x240&shininess=3%00abc&ambient=0.3&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    nlohmann::json errors = nlohmann::json::parse(pageErrors());
+    ASSERT_EQ(errors.size(), 1u) << errors.dump();
+    EXPECT_EQ(errors[0]["parameter"], "shininess");
+    EXPECT_NE(errors[0]["message"].get<std::string>().find("--shininess \"3\\x00abc\": expected"),
+              std::string::npos)
+        << errors.dump();
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+
+    open("size=320x240&shininess=" + std::string(100000, '7') +
+         "&ambient=0.3&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");
+    errors = nlohmann::json::parse(pageErrors());
+    ASSERT_EQ(errors.size(), 1u) << errors.dump().substr(0, 500);
+    const std::string message = errors[0]["message"];
+    EXPECT_LT(message.size(), 500u) << message.substr(0, 500);
+    EXPECT_NE(message.find("(100000 bytes in all)"), std::string::npos) << message.substr(0, 500);
     EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
 }
 
