@@ -24,7 +24,7 @@ test: build web
 SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0:use_tls=0 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-FUZZERS := obj_reader scene_file scene_flags scene_query
+FUZZERS := obj_reader scene_file scene_flags scene_query shader_include
 ASAN_TARGETS := phonglab unit_tests gl_tests frame_allocation_tests cli_tests $(FUZZERS:%=%_fuzz)
 build-asan: deps
 	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi

@@ -104,7 +104,8 @@ class PngSequence {
             // Each frame's name: a frame that is a folder or read-only would stop the film at
             // its rename, after the others had replaced theirs.
             const std::string why = whyOutputFolderUnusable(frameName(pattern, i));
-            if (!why.empty()) throw UsageError("-o", pattern, "a name phonglab can write (" + why + ")");
+            if (!why.empty())
+                throw UsageError("-o", pattern, "a name phonglab can write (" + why + ")");
         }
         series_ = std::make_unique<FileSeries>(folder);
     }
@@ -198,8 +199,9 @@ int runAnimate(const AnimateArgs& args) {
         removeStalePartialFiles(args.output);
         filmFile = std::make_unique<AtomicFileWriter>(args.output, TemporaryLifetime::WholeRun);
         encoder = std::make_unique<FfmpegPipe>(
-            filmFile->fd(), args.output, kind == OutputKind::Mp4 ? FilmFormat::Mp4 : FilmFormat::Gif,
-            base.width, base.height, args.fps);
+            filmFile->fd(), args.output,
+            kind == OutputKind::Mp4 ? FilmFormat::Mp4 : FilmFormat::Gif, base.width, base.height,
+            args.fps);
     }
 
     HeadlessContext context;
@@ -253,10 +255,11 @@ CommandRunner addAnimateCommand(CLI::App& app) {
         "animate",
         "Render the scene over time (exercise 1: light 0 on its path) into an MP4 or GIF "
         "(through ffmpeg) or a numbered PNG sequence");
-    cmd->add_option("-o,--output", args->output,
-                    "FILM.mp4, FILM.gif, or a PNG sequence with the frame number as %d or %04d "
-                    "(frames/%04d.png; the folder is made if needed). A sequence replaces the film of that "
-                    "name whole, later frames of a longer one included, or, on failure, not at all")
+    cmd->add_option(
+           "-o,--output", args->output,
+           "FILM.mp4, FILM.gif, or a PNG sequence with the frame number as %d or %04d "
+           "(frames/%04d.png; the folder is made if needed). A sequence replaces the film of that "
+           "name whole, later frames of a longer one included, or, on failure, not at all")
         ->required()
         ->type_name("OUTPUT");
     cmd->add_option("--time", args->time,

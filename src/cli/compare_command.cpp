@@ -101,8 +101,12 @@ CommandRunner addCompareCommand(CLI::App& app) {
     auto args = std::make_shared<CompareArgs>();
     CLI::App* cmd = app.add_subcommand(
         "compare", "How two PNG images of one size differ: figures, and a heat-map image");
-    cmd->add_option("A", args->a, "the first image (a PNG file of up to 256 MiB)")->required()->type_name("A.png");
-    cmd->add_option("B", args->b, "the second image (a PNG file of up to 256 MiB)")->required()->type_name("B.png");
+    cmd->add_option("A", args->a, "the first image (a PNG file of up to 256 MiB)")
+        ->required()
+        ->type_name("A.png");
+    cmd->add_option("B", args->b, "the second image (a PNG file of up to 256 MiB)")
+        ->required()
+        ->type_name("B.png");
     cmd->add_option("-o,--output", args->output,
                     "write the difference as a heat map (black: equal; blue, red, yellow, white: "
                     "more)")

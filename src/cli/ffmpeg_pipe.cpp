@@ -42,11 +42,10 @@ FfmpegPipe::FfmpegPipe(int output, const std::string& name, FilmFormat format, i
     rate << fps;
     // -xerror: a write that fails (a full disk) ends ffmpeg with an error; without it a GIF's
     // failed trailer was an exit 0 and a cut-off film put in place.
-    std::vector<std::string> args = {"ffmpeg",     "-hide_banner", "-loglevel", "error",
-                                     "-xerror",
-                                     "-nostdin",   "-y",           "-f",        "rawvideo",
-                                     "-pix_fmt",   "rgba",         "-s",        size,
-                                     "-framerate", rate.str(),     "-i",        "pipe:0"};
+    std::vector<std::string> args = {
+        "ffmpeg", "-hide_banner", "-loglevel", "error",    "-xerror", "-nostdin",
+        "-y",     "-f",           "rawvideo",  "-pix_fmt", "rgba",    "-s",
+        size,     "-framerate",   rate.str(),  "-i",       "pipe:0"};
     if (format == FilmFormat::Mp4) {
         // yuv420p: what every player decodes; faststart: playable while it downloads.
         for (const char* a : {"-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "18", "-movflags",

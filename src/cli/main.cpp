@@ -2,6 +2,8 @@
 #include <malloc.h>
 
 #include <iostream>
+#include <regex>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -15,6 +17,23 @@
 #ifndef PHONGLAB_VERSION
 #define PHONGLAB_VERSION "unknown"
 #endif
+
+namespace {
+// CLI11's own wording in phonglab's: "--output: At Most 1 required but received 2" said what
+// the parser counted, not what the user did.
+std::string parseErrorText(const std::string& what) {
+    static const std::regex atMost(R"(^(\S+): At Most 1 required but received (\d+)$)");
+    static const std::regex missing(R"(^(\S+): (\d+) required (\S+) missing$)");
+    std::smatch m;
+    if (std::regex_match(what, m, atMost)) {
+        return m[1].str() + " is given " + m[2].str() + " times; it takes one value, given once";
+    }
+    if (std::regex_match(what, m, missing)) {
+        return m[1].str() + " needs its value (" + m[3].str() + ") after it";
+    }
+    return what;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace phonglab;
@@ -95,7 +114,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << where() << ": " << e.what() << " (see " << where() << " --help)\n";
+        std::cerr << where() << ": " << parseErrorText(e.what()) << " (see " << where()
+                  << " --help)\n";
         return kExitUsage;
     } catch (const UsageError& e) {
         std::cerr << where() << ": " << e.what() << '\n';

@@ -98,9 +98,9 @@ ShaderLibrary shaderLibraryWith(const std::string& custom) {
         try {
             library.setFile("custom_light.glsl", custom);
         } catch (const std::runtime_error& e) {
-            throw UsageError("--custom", custom,
-                             "a readable GLSL file defining customLight (" + std::string(e.what()) +
-                                 ")");
+            throw UsageError(
+                "--custom", custom,
+                "a readable GLSL file defining customLight (" + std::string(e.what()) + ")");
         }
     }
     return library;

@@ -64,7 +64,8 @@ int runShaders(const ShadersArgs& args) {
     for (const EmbeddedShader& s : shaders) {
         const std::string why = whyOutputFolderUnusable(dir / s.name);
         if (!why.empty()) {
-            throw UsageError("--export", args.exportDir, "a folder phonglab can write (" + why + ")");
+            throw UsageError("--export", args.exportDir,
+                             "a folder phonglab can write (" + why + ")");
         }
     }
     std::vector<std::string> names;

@@ -366,8 +366,9 @@ Mesh buildMesh(TriangleSoup soup, const MeshSpec& spec, const std::string& name)
         const auto [lo, hi] = boundsOf(soup);
         const glm::dvec3 extent = hi - lo;
         if (std::max({extent.x, extent.y, extent.z}) > static_cast<double>(FLT_MAX) / 4) {
-            throw MeshError(name + ": the mesh is too large for float arithmetic unfitted "
-                                   "(extent past 8.5e37); fit it into the unit cube (--fit on)");
+            throw MeshError(name +
+                            ": the mesh is too large for float arithmetic unfitted "
+                            "(extent past 8.5e37); fit it into the unit cube (--fit on)");
         }
     }
     Mesh m;

@@ -30,7 +30,8 @@ std::string nameFor(const std::vector<std::string>& names, const std::string& in
 
 ShaderName compile(const ShaderStage& stage) {
     const CrashActivity activity(
-        "compiling the shader " + (stage.sourceNames.empty() ? std::string(stageName(stage.type)) : stage.sourceNames[0]),
+        "compiling the shader " +
+            (stage.sourceNames.empty() ? std::string(stageName(stage.type)) : stage.sourceNames[0]),
         true);
     ShaderName shader(glCreateShader(stage.type));
     const char* text = stage.text.c_str();
@@ -132,7 +133,8 @@ ShaderProgram ShaderProgram::buildWithLooseUniforms(std::span<const ShaderStage>
     {
         std::string names;
         for (const ShaderStage& stage : stages) {
-            if (!stage.sourceNames.empty()) names += (names.empty() ? "" : " and ") + stage.sourceNames[0];
+            if (!stage.sourceNames.empty())
+                names += (names.empty() ? "" : " and ") + stage.sourceNames[0];
         }
         const CrashActivity activity("linking the shader program of " + names, true);
         glLinkProgram(p.program_.id());

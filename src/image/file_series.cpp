@@ -16,7 +16,9 @@
 namespace phonglab {
 
 namespace {
-std::string stagedName(const std::string& stage, int i) { return stage + "/" + std::to_string(i); }
+std::string stagedName(const std::string& stage, int i) {
+    return stage + "/" + std::to_string(i);
+}
 }  // namespace
 
 FileSeries::FileSeries(const std::filesystem::path& folder) {
@@ -24,8 +26,8 @@ FileSeries::FileSeries(const std::filesystem::path& folder) {
     signal_cleanup::SignalBlock block;  // made and registered with no signal in between
     if (::mkdtemp(stage_.data()) == nullptr) {
         const int e = errno;
-        throw FileCreateError("cannot make a folder in " + folder.string() + ": " + std::strerror(e),
-                              e);
+        throw FileCreateError(
+            "cannot make a folder in " + folder.string() + ": " + std::strerror(e), e);
     }
     cleanupEntry_ = signal_cleanup::addSeries(stage_);
 }
@@ -59,7 +61,8 @@ void FileSeries::write(const std::string& name, std::span<const std::uint8_t> by
         }
         written += static_cast<std::size_t>(n);
     }
-    if (::close(fd) != 0) throw std::runtime_error("cannot write " + name + ": " + std::strerror(errno));
+    if (::close(fd) != 0)
+        throw std::runtime_error("cannot write " + name + ": " + std::strerror(errno));
 }
 
 void FileSeries::commit(const std::vector<std::string>& names) {
@@ -68,7 +71,8 @@ void FileSeries::commit(const std::vector<std::string>& names) {
     }
     signal_cleanup::SignalBlock block;
     for (int i = 0; i < count_; ++i) {
-        if (::rename(stagedName(stage_, i).c_str(), names[static_cast<std::size_t>(i)].c_str()) != 0) {
+        if (::rename(stagedName(stage_, i).c_str(), names[static_cast<std::size_t>(i)].c_str()) !=
+            0) {
             // Same file system, a folder checked writable: only a fault gets here. What is
             // renamed stays; the rest is removed with the staging folder.
             const int e = errno;
@@ -108,7 +112,9 @@ MadeFolders::MadeFolders(const std::filesystem::path& folder) {
     }
 }
 
-MadeFolders::~MadeFolders() { removeMade(); }
+MadeFolders::~MadeFolders() {
+    removeMade();
+}
 
 void MadeFolders::keep() {
     made_.clear();

@@ -51,8 +51,12 @@ class KeyTracker {
     void see(nlohmann::json::parse_event_t event, const nlohmann::json& parsed) {
         using E = nlohmann::json::parse_event_t;
         switch (event) {
-            case E::object_start: frames_.push_back({false, 0, {}, {}}); break;
-            case E::array_start: frames_.push_back({true, 0, {}, {}}); break;
+            case E::object_start:
+                frames_.push_back({false, 0, {}, {}});
+                break;
+            case E::array_start:
+                frames_.push_back({true, 0, {}, {}});
+                break;
             case E::key: {
                 Frame& f = frames_.back();
                 f.key = parsed.get<std::string>();
@@ -64,7 +68,9 @@ class KeyTracker {
                 frames_.pop_back();
                 elementDone();
                 break;
-            case E::value: elementDone(); break;
+            case E::value:
+                elementDone();
+                break;
         }
     }
 

@@ -51,7 +51,8 @@ namespace {
 std::string readShaderFile(const std::filesystem::path& path) {
     std::string text = readRegularFile(path, kMaxShaderFileBytes, "a shader file");
     if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
-        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+        const auto line =
+            1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
         throw std::runtime_error(path.string() + ":" + std::to_string(line) +
                                  ": a NUL byte; a shader file is text, and GLSL ends at one");
     }
@@ -88,7 +89,6 @@ std::optional<std::string> ShaderLibrary::nameOf(const std::filesystem::path& pa
     }
     return std::nullopt;
 }
-
 
 std::string ShaderLibrary::text(const std::string& name) const {
     // A file the user gave by path (--custom), or one of the shader folder: a regular file of
@@ -146,9 +146,10 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
         // An include names a file of the shader folder (or a built-in one): a path out of it
         // ("../../etc/passwd", "/dev/zero") had been read and its first line echoed.
         const std::filesystem::path includedPath(included);
-        const bool leaves = includedPath.is_absolute() ||
-                            std::any_of(includedPath.begin(), includedPath.end(),
-                                        [](const std::filesystem::path& part) { return part == ".."; });
+        const bool leaves =
+            includedPath.is_absolute() ||
+            std::any_of(includedPath.begin(), includedPath.end(),
+                        [](const std::filesystem::path& part) { return part == ".."; });
         if (leaves) {
             throw std::runtime_error(here + "#include \"" + included +
                                      "\": an include names a file of the shader folder, without "

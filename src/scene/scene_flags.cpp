@@ -259,8 +259,9 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
     // Exercise 1's path moves light 0's position; a directional light has none, and the time
     // had been taken and done nothing (while --light-pos was refused for it).
     if (given("--time") && s.time && s.lights[0].kind == LightKind::Directional) {
-        throw UsageError("--time: light 0 is a directional light, which has no position for "
-                         "exercise 1's path to move (make light 0 a point or spot light)");
+        throw UsageError(
+            "--time: light 0 is a directional light, which has no position for "
+            "exercise 1's path to move (make light 0 a point or spot light)");
     }
     return s;
 }

@@ -250,7 +250,8 @@ std::span<const Param<Object>> objectParams() {
         {spec("mesh", "", ValueType::Mesh, 0, 0,
               "mesh: the chapter's cube, a sphere (smooth normals: shows the normal matrix), a "
               "torus or a plane, each optionally with a density (exercise 4: how many vertices "
-              "until Gouraud looks like Phong?), or an OBJ file (a regular file of up to 512 MiB and "
+              "until Gouraud looks like Phong?), or an OBJ file (a regular file of up to 512 MiB "
+              "and "
               "20 million faces; in a scene file, relative to it)"),
          [](Object& o) -> ValueRef { return &o.mesh; }},
         {choice("normals", "", kMeshNormalsNames,

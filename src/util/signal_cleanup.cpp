@@ -119,18 +119,24 @@ bool activityInDriver = false;
 
 const char* crashName(int sig) {
     switch (sig) {
-        case SIGSEGV: return "segmentation fault";
-        case SIGBUS: return "bus error";
-        case SIGFPE: return "arithmetic exception";
-        case SIGILL: return "illegal instruction";
-        default: return "abort";
+        case SIGSEGV:
+            return "segmentation fault";
+        case SIGBUS:
+            return "bus error";
+        case SIGFPE:
+            return "arithmetic exception";
+        case SIGILL:
+            return "illegal instruction";
+        default:
+            return "abort";
     }
 }
 
 extern "C" void reportCrashAndExit(int sig) {
     removeEverything();
     char line[512] = "";
-    append(line, sizeof line, activityInDriver ? "phonglab: the GL driver crashed (" : "phonglab: crashed (");
+    append(line, sizeof line,
+           activityInDriver ? "phonglab: the GL driver crashed (" : "phonglab: crashed (");
     append(line, sizeof line, crashName(sig));
     append(line, sizeof line, ")");
     if (activity[0] != '\0') {
@@ -174,9 +180,15 @@ void installSignalCleanup() {
 }
 
 namespace signal_cleanup {
-int addFile(const std::string& path) { return add(path, Kind::File, 0); }
-int addSeries(const std::string& folder) { return add(folder, Kind::Series, 0); }
-int addFolders(const std::string& path, int levels) { return add(path, Kind::Folders, levels); }
+int addFile(const std::string& path) {
+    return add(path, Kind::File, 0);
+}
+int addSeries(const std::string& folder) {
+    return add(folder, Kind::Series, 0);
+}
+int addFolders(const std::string& path, int levels) {
+    return add(path, Kind::Folders, levels);
+}
 
 void setCount(int entry, int count) {
     if (entry >= 0 && entry < kEntries) entries[entry].count.store(count);
@@ -191,7 +203,9 @@ SignalBlock::SignalBlock() {
     pthread_sigmask(SIG_BLOCK, &set, &previous_);
 }
 
-SignalBlock::~SignalBlock() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+SignalBlock::~SignalBlock() {
+    pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
+}
 }  // namespace signal_cleanup
 
 namespace {

@@ -257,7 +257,8 @@ TEST(AnimateCli, ABadValueMidFilmLeavesTheOldFilmWhole) {
 TEST(AnimateCli, AShorterFilmReplacesALongerOneWhole) {
     const fs::path dir = test::freshTestFolder("animate-shorter");
     const std::string pattern = (dir / "%d.png").string();
-    ASSERT_EQ(runPhonglab({"animate", "--frames", "5", "--size", "40x30", "-o", pattern}).exitCode, 0);
+    ASSERT_EQ(runPhonglab({"animate", "--frames", "5", "--size", "40x30", "-o", pattern}).exitCode,
+              0);
     std::ofstream(dir / "notes.txt") << "mine";
     const auto second = runPhonglab(
         {"animate", "--frames", "2", "--size", "40x30", "--time", "2:3", "-o", pattern});
@@ -348,8 +349,8 @@ TEST(AnimateCli, AKilledFilmsPartialFileIsNamedAndRemovedByTheNextRun) {
     // A running writer's partial file: this test process's own pid, alive.
     const std::string live = ".phonglab-partial-" + std::to_string(getpid()) + "-abcdef";
     std::ofstream(dir / live) << "still being written";
-    const auto next = runPhonglab({"animate", "--frames", "2", "--size", "32x24", "-o",
-                                   (dir / "b.gif").string()});
+    const auto next = runPhonglab(
+        {"animate", "--frames", "2", "--size", "32x24", "-o", (dir / "b.gif").string()});
     ASSERT_EQ(next.exitCode, 0) << next.err;
     EXPECT_FALSE(fs::exists(dir / names[0])) << "the dead writer's partial file stayed";
     EXPECT_TRUE(fs::exists(dir / live)) << "a running writer's partial file was removed";

@@ -1,6 +1,6 @@
-// Files phonglab reads that are not regular files (and a loop of links, which is no file): a FIFO (which blocked forever) and a device
-// (which /dev/zero made an unbounded read) are refused by type, at once, naming the file; every
-// command that reads a file is covered.
+// Files phonglab reads that are not regular files (and a loop of links, which is no file): a FIFO
+// (which blocked forever) and a device (which /dev/zero made an unbounded read) are refused by
+// type, at once, naming the file; every command that reads a file is covered.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -29,7 +29,8 @@ struct InputCase {
 std::vector<std::string> placed(const std::vector<std::string>& args, const fs::path& dir) {
     std::vector<std::string> out;
     for (std::string a : args) {
-        for (std::size_t at; (at = a.find('@')) != std::string::npos;) a.replace(at, 1, dir.string());
+        for (std::size_t at; (at = a.find('@')) != std::string::npos;)
+            a.replace(at, 1, dir.string());
         out.push_back(a);
     }
     return out;
@@ -49,9 +50,9 @@ TEST_P(NotARegularFile, IsRefusedAtOnceNamingItAndWritesNothing) {
     fs::create_symlink("loop-a.obj", dir / "loop-b.obj");
     std::ofstream(dir / "fifo-mesh.json")
         << R"({"format": "phonglab-scene", "version": 1, "objects": [{"mesh": "fifo.obj"}]})";
-    ASSERT_EQ(test::runPhonglab({"render", "--size", "16x12", "-o", (dir / "a.png").string()})
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        test::runPhonglab({"render", "--size", "16x12", "-o", (dir / "a.png").string()}).exitCode,
+        0);
     const auto shaders = test::runPhonglab({"shaders", "--export", (dir / "sh").string()});
     ASSERT_EQ(shaders.exitCode, 0) << shaders.err;
     ASSERT_EQ(mkfifo((dir / "sh" / "fifo.glsl").c_str(), 0600), 0);
@@ -85,7 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
         InputCase{"mesh-loop",
                   {"render", "--mesh", "@/loop-a.obj", "-o", "@/out.png"},
                   "loop-a.obj: a loop of symbolic links, no file"},
-        InputCase{"scene-mesh", {"render", "--scene", "@/fifo-mesh.json", "-o", "@/out.png"},
+        InputCase{"scene-mesh",
+                  {"render", "--scene", "@/fifo-mesh.json", "-o", "@/out.png"},
                   "fifo.obj: " + kFifo},
         InputCase{"compare", {"compare", "@/a.png", "@/fifo.png", "-o", "@/out.png"}, kFifo},
         InputCase{"compare-zero", {"compare", "@/a.png", "/dev/zero"}, kDevice},
@@ -96,9 +98,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "#include \"fifo.glsl\": ",
                   {"PHONGLAB_SHADER_DIR=@/sh"},
                   1},
-        InputCase{"sweep-mesh",
-                  {"sweep", "--param", "mesh=cube,@/fifo.obj", "-o", "@/out.png"},
-                  kFifo}),
+        InputCase{
+            "sweep-mesh", {"sweep", "--param", "mesh=cube,@/fifo.obj", "-o", "@/out.png"}, kFifo}),
     [](const testing::TestParamInfo<InputCase>& i) {
         std::string n = i.param.name;
         for (char& ch : n) {

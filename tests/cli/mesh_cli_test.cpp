@@ -124,9 +124,9 @@ TEST(MeshCli, AFileTheReaderTakesLibertiesWithRendersWithAWarning) {
 TEST(MeshCli, NormalsFileOnAFileWithoutNormalsWarns) {
     const fs::path dir = test::freshTestFolder("cli-mesh-no-normals");
     std::ofstream(dir / "flat.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-    const auto file = runPhonglab({"render", "-o", (dir / "a.png").string(), "--mesh",
-                                   (dir / "flat.obj").string(), "--normals", "file", "--size",
-                                   "32x32"});
+    const auto file =
+        runPhonglab({"render", "-o", (dir / "a.png").string(), "--mesh",
+                     (dir / "flat.obj").string(), "--normals", "file", "--size", "32x32"});
     ASSERT_EQ(file.exitCode, 0) << file.err;
     EXPECT_NE(file.err.find("phonglab: warning: " + (dir / "flat.obj").string() +
                             ": normals file, but the file has no normals"),

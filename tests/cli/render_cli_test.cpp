@@ -14,8 +14,8 @@
 
 #include "image/png_io.h"
 #include "support/run_process.h"
-#include "util/sanitizers.h"
 #include "support/test_folder.h"
+#include "util/sanitizers.h"
 
 namespace phonglab {
 namespace {
@@ -91,7 +91,11 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCall{{"-o", "@OUT", "--size", "0x0"}, "--size"},
                       BadCall{{"-o", "@OUT", "--rotate", "10,0,0,0"}, "non-zero length"},
                       BadCall{{"-o", "@OUT", "--bogus"}, "--bogus"},
-                      BadCall{{"-o", "@OUT", "--fov"}, "--fov"},
+                      // CLI11's "1 required F missing" and "At Most 1 required but
+                      // received 2", said in phonglab's words.
+                      BadCall{{"-o", "@OUT", "--fov"}, "--fov needs its value (F) after it"},
+                      BadCall{{"-o", "@OUT", "-o", "@OUT"},
+                              "--output is given 2 times; it takes one value, given once"},
                       BadCall{{"--size", "10x10"}, "--output"},
                       BadCall{{"-o", "/nonexistent-folder/x.png"}, "does not exist"},
                       BadCall{{"-o", "@OUT.jpg"}, "ending in .png"}));

@@ -9,7 +9,6 @@
 #include "image/png_io.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
-#include "support/test_folder.h"
 
 namespace phonglab {
 namespace {
@@ -157,9 +156,9 @@ TEST(ShadersCli, ExportWritesAllOrNothing) {
 TEST(ShadersCli, ASignalDuringExportLeavesNothing) {
     const fs::path dir = test::freshTestFolder("shaders-export-signal");
     const auto r = test::runProcess(
-        "/usr/bin/strace", {"-qq", "-o", "/dev/null", "-e", "trace=write", "-e",
-                            "inject=write:signal=SIGTERM:when=5", PHONGLAB_BINARY, "shaders",
-                            "--export", (dir / "made" / "sh").string()});
+        "/usr/bin/strace",
+        {"-qq", "-o", "/dev/null", "-e", "trace=write", "-e", "inject=write:signal=SIGTERM:when=5",
+         PHONGLAB_BINARY, "shaders", "--export", (dir / "made" / "sh").string()});
     if (r.exitCode == 127 || r.err.find("ptrace") != std::string::npos) {
         GTEST_SKIP() << "strace cannot run here: " << r.err;
     }

@@ -208,10 +208,12 @@ TEST(ShaderIncludes, StayInsideTheFolderAndNameWhatIsWrong) {
                    {"nul.glsl", std::string("float a;\nfloat b;\0\n", 19)}});
     std::filesystem::create_directories(folder / "sub");
     const std::vector<std::pair<std::string, std::string>> cases = {
-        {"up.frag", "up.frag:2: #include \"../../../../../etc/passwd\": an include names a file "
-                    "of the shader folder"},
-        {"abs.frag", "abs.frag:3: #include \"/dev/zero\": an include names a file of the "
-                     "shader folder"},
+        {"up.frag",
+         "up.frag:2: #include \"../../../../../etc/passwd\": an include names a file "
+         "of the shader folder"},
+        {"abs.frag",
+         "abs.frag:3: #include \"/dev/zero\": an include names a file of the "
+         "shader folder"},
         {"dir.frag", "dir.frag:2: #include \"sub\": " + (folder / "sub").string() +
                          ": is a folder, not a file"},
         {"nul.frag", "nul.glsl:2: a NUL byte"},

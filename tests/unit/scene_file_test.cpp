@@ -155,7 +155,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{
             "attenuation_negative",
             doc(R"("lights": [{"kind": "point"}, {"kind": "point", "attenuation": [1, -2, 0]}])"),
-            "/lights/1/attenuation: expected 3 numbers in [0, 1000], not all zero (a length of at least "
+            "/lights/1/attenuation: expected 3 numbers in [0, 1000], not all zero (a length of at "
+            "least "
             "1e-06), got [1,-2,0]"},
         BadFile{"light_kind", doc(R"("lights": [{"kind": "area"}])"),
                 "/lights/0/kind: expected one of point, directional or spot"},
@@ -201,7 +202,8 @@ INSTANTIATE_TEST_SUITE_P(
                 doc(R"("lights": [{"kind": "point", "color": [1, 0, 0]}, {"kind": "point", )"
                     R"("color": [1, 0, 0], "color": [0, 1, 0]}])"),
                 "/lights/1/color: given twice"},
-        BadFile{"garbage_after", doc("") + " {\"more\": 1}", ":1:44: not valid JSON: syntax error "
+        BadFile{"garbage_after", doc("") + " {\"more\": 1}",
+                ":1:44: not valid JSON: syntax error "
                 "while parsing value - unexpected '{'; expected end of input"},
         BadFile{"deep", std::string(100000, '[') + std::string(100000, ']'),
                 "nested deeper than 16 levels"}),

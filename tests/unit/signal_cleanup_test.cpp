@@ -43,7 +43,8 @@ ChildEnd inChild(Body body) {
     close(pipeFds[1]);
     ChildEnd end;
     char buffer[512];
-    for (ssize_t n; (n = read(pipeFds[0], buffer, sizeof buffer)) > 0;) end.err.append(buffer, static_cast<std::size_t>(n));
+    for (ssize_t n; (n = read(pipeFds[0], buffer, sizeof buffer)) > 0;)
+        end.err.append(buffer, static_cast<std::size_t>(n));
     close(pipeFds[0]);
     waitpid(pid, &end.status, 0);
     return end;
@@ -102,9 +103,7 @@ TEST(SignalCleanup, ACrashSaysWhatWasRunningRemovesTemporariesAndExits1) {
         std::ofstream(temp) << "half";
         signal_cleanup::addFile(temp.string());
         const CrashActivity outer("opening a GL context through EGL", true);
-        {
-            const CrashActivity inner("linking the shader program of object.vert", true);
-        }
+        { const CrashActivity inner("linking the shader program of object.vert", true); }
         raise(SIGSEGV);
     });
     EXPECT_TRUE(WIFEXITED(end.status) && WEXITSTATUS(end.status) == 1) << end.status;
