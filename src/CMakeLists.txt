@@ -55,6 +55,7 @@ set(PHONGLAB_PORTABLE_GL
   render/offscreen_target.cpp
   render/uniform_blocks.cpp
   render/pipeline_key.cpp
+  render/program_cache.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)

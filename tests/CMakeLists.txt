@@ -90,6 +90,7 @@ phonglab_test(gl_tests gl
   gl/renderer_properties_test.cpp
   gl/shader_error_test.cpp
   gl/scene_data_test.cpp
+  gl/program_cache_test.cpp
   gl/views_and_mistakes_test.cpp
   gl/overlays_test.cpp
   gl/mesh_match_test.cpp

@@ -233,7 +233,10 @@ class Lab {
             glViewport(0, 0, fbWidth, fbHeight);
             gpuTimer_.begin();
             try {
-                renderer_.draw(state_.scene, ViewportOrigin{panel, 0}, overlays);
+                renderer_.draw(state_.scene, DrawDescription{}
+                                                 .at({panel, 0})
+                                                 .withWireframe(state_.wireframe)
+                                                 .withOverlays(overlays));
                 if (state_.split.on) drawSplit(panel);
                 drawError_.clear();
             } catch (const std::runtime_error& e) {
@@ -360,14 +363,16 @@ class Lab {
         right.shading = state_.split.right;
         const PixelRect region{d, 0, w - d, h};
         if (state_.split.difference) {
-            const Image a = renderImage(renderer_, state_.scene);
-            const Image b = renderImage(renderer_, right);
+            const Image a = renderImage(renderer_, state_.scene,
+                                        DrawDescription{}.withWireframe(state_.wireframe));
+            const Image b =
+                renderImage(renderer_, right, DrawDescription{}.withWireframe(state_.wireframe));
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             blitter_.blit(heatMap(a, b, state_.split.amplify), region, panel + d, 0);
         } else {
-            renderer_.options().region = region;
-            renderer_.draw(right, ViewportOrigin{panel, 0});
-            renderer_.options().region.reset();
+            renderer_.draw(
+                right,
+                DrawDescription{}.at({panel, 0}).inRegion(region).withWireframe(state_.wireframe));
         }
         // The divider itself, a line the pointer can take.
         ImGui::GetForegroundDrawList()->AddLine(
@@ -487,7 +492,6 @@ class Lab {
     }
 
     void applyViewSettings() {
-        renderer_.options().wireframe = state_.wireframe;
         if (window_.hasMsaa()) {
             if (state_.view.msaa) {
                 glEnable(GL_MULTISAMPLE);
@@ -504,10 +508,7 @@ class Lab {
     // (no MSAA, no panel), rather than reading the window, whose hidden pixels are undefined.
     void saveScreenshot(const Scene& frame) {
         try {
-            const bool wireframe = renderer_.options().wireframe;
-            renderer_.options().wireframe = false;
-            const Image img = renderImage(renderer_, frame);
-            renderer_.options().wireframe = wireframe;
+            const Image img = renderImage(renderer_, frame);  // no wireframe: render's image
             const auto path = stampedPath(".png");
             writePng(path, img);
             state_.lastScreenshot = path.string();

@@ -171,9 +171,8 @@ int runExplain(const ExplainArgs& args) {
     HeadlessContext context;
     SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes);
     // What `render` writes at this pixel (the same draw, only that pixel shaded).
-    renderer.options().region = PixelRect{x, y, 1, 1};
-    const Rgba8 glPixel = renderImage(renderer, scene).at(x, y);
-    renderer.options().region.reset();
+    const Rgba8 glPixel =
+        renderImage(renderer, scene, DrawDescription{}.inRegion({x, y, 1, 1})).at(x, y);
 
     Json j;
     j["pixel"] = {x, y};

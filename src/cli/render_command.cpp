@@ -90,7 +90,7 @@ int runRender(const RenderArgs& args) {
         overlays.onTop = inspectArrows(scene, x, y, meshes.source());
     }
     const Image img = args.compareMistake.empty()
-                          ? renderImage(renderer, scene, overlays)
+                          ? renderImage(renderer, scene, DrawDescription{}.withOverlays(overlays))
                           : mistakeComparison(renderer, scene, args.compareMistake);
     output.write(encodePng(img));
     // The scene file is written before the PNG is committed: a failure leaves neither.

@@ -25,7 +25,6 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     out.material = reference.material;
     if (reference.hit != SurfaceKind::Object) return out;
 
-    const RendererOptions saved = renderer.options();
     Scene lit = scene;
     lit.shading.view = TermView::Lit;
     Scene perFragment = lit;
@@ -38,11 +37,12 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     OffscreenTarget target(1, 1, TargetFormat::Rgba32F, kOutputs);
     const ViewportOrigin shifted{-x, -(scene.height - 1 - y)};
     target.bind();
-    renderer.options().ledger = true;
-    renderer.options().region = PixelRect{x, y, 1, 1};
     auto pass = [&](int page) {
-        renderer.options().ledgerPage = page;
-        renderer.draw(perFragment, shifted);
+        DrawDescription d;
+        d.origin = shifted;
+        d.region = PixelRect{x, y, 1, 1};
+        d.ledgerPage = page;
+        renderer.draw(perFragment, d);
         gl::checkGlError("drawing the pixel ledger's figures");
         std::vector<glm::vec4> v;
         for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, 0, 0));
@@ -72,18 +72,16 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
         l.specular = xyz(v[7]);
         out.lights.push_back(l);
     }
-    renderer.options() = saved;
     out.colorUnclamped = out.fragmentColor;
 
     if (scene.shading.evaluate == Evaluate::Vertex && reference.gouraud) {
         // The Gouraud pixel itself, unclamped.
         OffscreenTarget colour(1, 1, TargetFormat::Rgba32F);
         colour.bind();
-        renderer.options().ledger = false;
-        renderer.options().termOutput.reset();
-        renderer.options().region = PixelRect{x, y, 1, 1};
-        renderer.draw(lit, shifted);
-        renderer.options() = saved;
+        DrawDescription d;
+        d.origin = shifted;
+        d.region = PixelRect{x, y, 1, 1};
+        renderer.draw(lit, d);
         GouraudLedger g = *reference.gouraud;
         g.interpolated = xyz(colour.pixelFloats(0, 0, 0));
         out.gouraud = g;

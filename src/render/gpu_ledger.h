@@ -7,7 +7,8 @@
 
 namespace phonglab {
 
-// Pixel (x, y) (x right, y down) of `scene`, drawn with `renderer` (its options are restored).
+// Pixel (x, y) (x right, y down) of `scene`, drawn with `renderer` (each pass
+// described by its draw: nothing on the renderer changes).
 // The hit is the caller's (from the reference); the figures are GL's. Under vertex evaluation
 // the per-fragment figures are those per-fragment lighting gives at the same point, and the
 // colour is the Gouraud pixel's; the corners stay the reference's (GL does not keep them).

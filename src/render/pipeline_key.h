@@ -6,11 +6,13 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "lighting/light_terms.h"
 #include "lighting/shading.h"
 #include "scene/lighting_frame.h"
+#include "util/field_count.h"
 
 namespace phonglab {
 
@@ -48,18 +50,25 @@ struct PipelineKey {
     // Only the triangles' edges, from barycentric coordinates: a wireframe where the context has
     // no glPolygonMode (OpenGL ES, WebGL2).
     bool wireframe = false;
-    friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
-};
 
-// By hand, not a defaulted <=>: the web build's libc++ has no <=> for std::array and
-// std::optional. Every field, in their order.
-inline bool operator<(const PipelineKey& a, const PipelineKey& b) {
-    auto tied = [](const PipelineKey& k) {
-        return std::tie(k.evaluate, k.normals, k.space, k.model, k.rules, k.view, k.lightCount,
-                        k.lights, k.term, k.ledger, k.naive, k.wireframe);
-    };
-    return tied(a) < tied(b);
-}
+    // Every field, in their order: equality and order are both derived from it, so that no
+    // field can be left out of one of them (two variants would then share one program), and a
+    // field added without being listed here fails to compile (the static_assert below). Not a
+    // defaulted <=>: the web build's libc++ has none for std::array and std::optional.
+    auto fields() const {
+        return std::tie(evaluate, normals, space, model, rules, view, lightCount, lights, term,
+                        ledger, naive, wireframe);
+    }
+    friend bool operator==(const PipelineKey& a, const PipelineKey& b) {
+        return a.fields() == b.fields();
+    }
+    friend bool operator<(const PipelineKey& a, const PipelineKey& b) {
+        return a.fields() < b.fields();
+    }
+};
+static_assert(fieldCount<PipelineKey>() ==
+                  std::tuple_size_v<decltype(std::declval<PipelineKey>().fields())>,
+              "PipelineKey::fields() must list every field");
 
 // The key that draws frame `f` of a scene with `shading` (its lights: at most kMaxLights).
 PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,

@@ -7,11 +7,13 @@
 
 namespace phonglab {
 
-Image renderImage(SceneRenderer& renderer, const Scene& scene, const OverlayLines& overlays) {
+Image renderImage(SceneRenderer& renderer, const Scene& scene, const DrawDescription& d) {
     const CrashActivity activity("drawing the scene and reading back its pixels", true);
     OffscreenTarget target(scene.width, scene.height);
     target.bind();
-    renderer.draw(scene, {}, overlays);
+    DrawDescription here = d;
+    here.origin = {};
+    renderer.draw(scene, here);
     gl::checkGlError("drawing the scene");
     Image img = target.readback();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

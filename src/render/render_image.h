@@ -8,8 +8,8 @@
 
 namespace phonglab {
 
-// Needs a current GL context. Draws at scene.width x scene.height and reads back (rows top first).
-// `overlays` are drawn over the scene (the inspected point's arrows).
-Image renderImage(SceneRenderer& renderer, const Scene& scene, const OverlayLines& overlays = {});
+// Needs a current GL context. Draws at scene.width x scene.height as `d` describes (its origin is
+// the target's corner) and reads back (rows top first).
+Image renderImage(SceneRenderer& renderer, const Scene& scene, const DrawDescription& d = {});
 
 }  // namespace phonglab

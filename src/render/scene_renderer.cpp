@@ -125,6 +125,7 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
           "cube", false)),
       lightVao_(gl::makeVertexArray()),
       frameBlock_(std140::kFrameBinding),
+      programs_([this](const ProgramKey& key) { return buildProgram(key); }),
       lineVbo_(gl::makeBuffer()),
       lineVao_(gl::makeVertexArray()) {
     shaders_.setEs(features_.es);
@@ -184,43 +185,21 @@ std::vector<std::string> filesOf(std::span<const gl::ShaderStage> stages) {
 }
 }  // namespace
 
-template <typename Map, typename Key, typename Build>
-gl::ShaderProgram& SceneRenderer::cachedProgram(Map& programs, const Key& key, Build build) {
-    const auto it = programs.find(key);
-    if (it != programs.end() && it->second.failedReload == reloads_ &&
-        it->second.program.id() == 0) {
-        throw gl::ShaderCompileError(it->second.error);  // tried since the last reload
+ProgramCache::Build SceneRenderer::buildProgram(const ProgramKey& key) {
+    switch (key.pass) {
+        case Pass::Object:
+            return buildObjectProgram(key.object);
+        case Pass::LightCube:
+            return buildLightCubeProgram(key.naive, false);
+        case Pass::Edges:
+            return buildLightCubeProgram(key.naive, true);
+        case Pass::Lines:
+            return buildLineProgram();
     }
-    if (it != programs.end() && (!it->second.stale || it->second.failedReload == reloads_)) {
-        return it->second.program;
-    }
-    try {
-        CachedProgram fresh = build();
-        if (it == programs.end())
-            return programs.emplace(key, std::move(fresh)).first->second.program;
-        it->second = std::move(fresh);  // the old program is deleted here
-        return it->second.program;
-    } catch (const std::runtime_error& e) {
-        // At start-up (no reload yet) an error is the caller's to report. After a reload, a
-        // variant keeps its last good build; one never built has none, and its error is thrown
-        // (remembered, so that it is not compiled again before the next reload).
-        if (it == programs.end() && reloads_ == 0) throw;
-        if (shaderErrors_.find(e.what()) == std::string::npos) {
-            if (!shaderErrors_.empty()) shaderErrors_ += "\n";
-            shaderErrors_ += e.what();
-        }
-        CachedProgram& entry = it != programs.end() ? it->second : programs[key];
-        entry.failedReload = reloads_;
-        entry.stale = true;
-        if (entry.program.id() == 0) {
-            entry.error = e.what();
-            throw gl::ShaderCompileError(e.what());
-        }
-        return entry.program;
-    }
+    throw std::logic_error("a pass without programs");
 }
 
-SceneRenderer::CachedProgram SceneRenderer::buildObjectProgram(const PipelineKey& key) {
+ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
     const std::vector<std::string> defines = shaderDefines(key);
     // Only the custom model's programs read the custom function: a broken --custom file, or a
     // save of it, leaves the chapter's programs alone.
@@ -233,10 +212,10 @@ SceneRenderer::CachedProgram SceneRenderer::buildObjectProgram(const PipelineKey
         key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
                   : gl::ShaderProgram::build(stages);
     bindBlocks(program);
-    return {std::move(program), filesOf(stages), false, -1, {}};
+    return {std::move(program), filesOf(stages)};
 }
 
-SceneRenderer::CachedProgram SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
+ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
     std::vector<std::string> defines;
     if (naive) defines.emplace_back("NAIVE");
     if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
@@ -248,97 +227,39 @@ SceneRenderer::CachedProgram SceneRenderer::buildLightCubeProgram(bool naive, bo
         naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveCubeUniforms)
               : gl::ShaderProgram::build(stages);
     if (!naive) bindBlocks(program);  // the naive one reads its camera from uniforms
-    return {std::move(program), filesOf(stages), false, -1, {}};
+    return {std::move(program), filesOf(stages)};
 }
 
-SceneRenderer::CachedProgram SceneRenderer::buildLineProgram() {
+ProgramCache::Build SceneRenderer::buildLineProgram() {
     const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", {}),
                                       shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", {})};
     gl::ShaderProgram program = gl::ShaderProgram::build(stages);
     bindBlocks(program);
-    return {std::move(program), filesOf(stages), false, -1, {}};
+    return {std::move(program), filesOf(stages)};
 }
 
 gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
-    return cachedProgram(objectPrograms_, key, [&] { return buildObjectProgram(key); });
+    return programs_.get({Pass::Object, key, false});
 }
 
 gl::ShaderProgram& SceneRenderer::lightCubeProgram(bool edges) {
-    const bool naive = options_.path == RenderPath::Naive;
-    return cachedProgram(lightCubePrograms_, std::pair(naive, edges),
-                         [&] { return buildLightCubeProgram(naive, edges); });
+    return programs_.get(cubeKey(edges));
 }
 
 gl::ShaderProgram& SceneRenderer::lineProgram() {
-    return cachedProgram(linePrograms_, 0, [&] { return buildLineProgram(); });
+    return programs_.get({Pass::Lines, {}, false});
 }
 
 std::size_t SceneRenderer::programCount() const {
-    return objectPrograms_.size() + lightCubePrograms_.size() + linePrograms_.size();
+    return programs_.size();
 }
 
 bool SceneRenderer::usesShaderFile(const std::string& file) const {
-    auto uses = [&](const auto& programs) {
-        return std::any_of(programs.begin(), programs.end(), [&](const auto& entry) {
-            const auto& files = entry.second.files;
-            return std::find(files.begin(), files.end(), file) != files.end();
-        });
-    };
-    return uses(objectPrograms_) || uses(lightCubePrograms_) || uses(linePrograms_);
+    return programs_.uses(file);
 }
 
 std::size_t SceneRenderer::reloadShaders(const std::vector<std::string>& changedFiles) {
-    // While something failed, any change may be the fix (a file a broken build tried to include
-    // and did not find is in no program's list); otherwise a file no program reads (an editor's
-    // temporary, a backup) changes nothing, errors included.
-    const bool failing = !shaderErrors_.empty();
-    if (!failing && std::none_of(changedFiles.begin(), changedFiles.end(),
-                                 [&](const std::string& f) { return usesShaderFile(f); })) {
-        return 0;
-    }
-    const int failedAt = reloads_;
-    ++reloads_;
-    shaderErrors_.clear();
-    std::size_t touched = 0;
-    auto mark = [&](auto& programs) {
-        for (auto& [key, p] : programs) {
-            const bool uses =
-                std::any_of(p.files.begin(), p.files.end(), [&](const std::string& f) {
-                    return std::find(changedFiles.begin(), changedFiles.end(), f) !=
-                           changedFiles.end();
-                });
-            if (uses || (failing && p.failedReload == failedAt)) {
-                p.stale = true;
-                ++touched;
-            }
-        }
-    };
-    mark(objectPrograms_);
-    mark(lightCubePrograms_);
-    mark(linePrograms_);
-    // What was drawn since the last reload is built now, so that the next frame shows the edit
-    // or keeps the last good image with the error; the many variants not drawn wait until they
-    // are (a reload of all sixteen object variants takes longer than a save should, on llvmpipe).
-    for (const PipelineKey& k : drawnKeys_) {
-        try {
-            (void)objectProgram(k);
-        } catch (const std::runtime_error&) {
-            // Never built and failing: its message is in shaderErrors_.
-        }
-    }
-    // The next draw starts the list again (its storage stays: no allocation in the frames that
-    // follow); until then a second reload rebuilds the same programs.
-    forgetDrawnKeys_ = true;
-    for (auto& [key, p] : lightCubePrograms_) {
-        if (p.stale && p.program.id() != 0) {
-            (void)cachedProgram(lightCubePrograms_, key,
-                                [&, k = key] { return buildLightCubeProgram(k.first, k.second); });
-        }
-    }
-    if (!linePrograms_.empty() && linePrograms_.begin()->second.program.id() != 0) {
-        (void)lineProgram();
-    }
-    return touched;
+    return programs_.reload(changedFiles);
 }
 
 void SceneRenderer::compileAll(const Scene& scene) {
@@ -367,20 +288,17 @@ void SceneRenderer::compileAll(const Scene& scene) {
     lineProgram();
 }
 
-void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin) {
-    static const OverlayLines none;
-    draw(scene, origin, none);
-}
-
-void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const OverlayLines& overlays) {
+void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     lightingFrameInto(scene, frame_);
     const LightingFrame& f = frame_;
+    const ViewportOrigin origin = d.origin;
+    const bool ledger = d.ledgerPage.has_value();
 
     glViewport(origin.x, origin.y, scene.width, scene.height);
     // The clear is limited to the viewport too, so a lab panel beside it is left alone.
     glEnable(GL_SCISSOR_TEST);
-    if (options_.region) {
-        const PixelRect& r = *options_.region;
+    if (d.region) {
+        const PixelRect& r = *d.region;
         glScissor(origin.x + r.x, origin.y + scene.height - r.y - r.height, r.width, r.height);
     } else {
         glScissor(origin.x, origin.y, scene.width, scene.height);
@@ -394,46 +312,41 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
     } else {
         glDisable(GL_CULL_FACE);
     }
-    if (features_.polygonMode) gl::setPolygonLines(options_.wireframe);
+    if (features_.polygonMode) gl::setPolygonLines(d.wireframe);
     glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     std140::FrameBlock block = std140::frameBlock(f);
-    block.ledgerPage = options_.ledgerPage;
+    block.ledgerPage = d.ledgerPage.value_or(0);
     frameBlock_.upload(block);
-    PipelineKey key = pipelineKey(scene.shading, f, options_.termOutput);
-    key.ledger = options_.ledger;
+    PipelineKey key = pipelineKey(scene.shading, f, d.termOutput);
+    key.ledger = ledger;
     key.naive = options_.path == RenderPath::Naive;
-    key.wireframe = options_.wireframe && !features_.polygonMode;
-    gl::ShaderProgram& object = objectProgram(key);
-    if (forgetDrawnKeys_) {
-        drawnKeys_.clear();
-        forgetDrawnKeys_ = false;
-    }
-    if (std::find(drawnKeys_.begin(), drawnKeys_.end(), key) == drawnKeys_.end()) {
-        drawnKeys_.push_back(key);
-    }
+    key.wireframe = d.wireframe && !features_.polygonMode;
+    gl::ShaderProgram& object = programs_.use({Pass::Object, key, false});
     slotMeshes_.clear();
     // Face normals read each triangle's corners from vertices of its own (CornerVertex); so do
     // the barycentric edges of a context without glPolygonMode.
     const bool corners = key.normals == NormalSource::Face ||
-                         (!features_.polygonMode && (options_.wireframe || scene.edges));
+                         (!features_.polygonMode && (d.wireframe || scene.edges));
     for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec, corners));
     stats_ = {f.objects.size(), 0, 0, 0};
     if (options_.path == RenderPath::Naive) {
-        drawNaive(f, scene, object);
+        drawNaive(f, scene, d, object);
     } else {
-        drawInstanced(f, scene, object);
+        drawInstanced(f, scene, d, object);
     }
     glFrontFace(GL_CCW);
     if (features_.polygonMode) gl::setPolygonLines(false);
     // The pixel ledger's pass draws the objects alone: its pixel is on an object (the caller's
     // reference says so), and WebGL refuses a draw whose program writes fewer outputs than the
     // ledger's eight targets (the cubes' and lines' programs write one).
-    if (!options_.ledger) {
+    if (!ledger) {
         if (scene.lightPath) drawLines(lightPathLines(scene), true);
-        drawLines(overlays.depthTested, true);
-        drawLines(overlays.onTop, false);
+        if (d.overlays != nullptr) {
+            drawLines(d.overlays->depthTested, true);
+            drawLines(d.overlays->onTop, false);
+        }
     }
     glBindVertexArray(0);
     glDisable(GL_SCISSOR_TEST);
@@ -441,7 +354,7 @@ void SceneRenderer::draw(const Scene& scene, ViewportOrigin origin, const Overla
 }
 
 void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
-                                  gl::ShaderProgram& object) {
+                                  const DrawDescription& d, gl::ShaderProgram& object) {
     // Culling: outside the frustum, then, nearest first, behind the objects already kept (the
     // occlusion buffer: llvmpipe's cost is per triangle and per fragment, and in a dense grid
     // most objects are hidden). Keys: bits 32-43 the depth, 0-31 the object.
@@ -473,7 +386,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     // The drawing order: bits 44-63 the group (mesh slot and winding), so that a group's
     // instances are consecutive; within a group nearer objects first, so that the depth test
     // rejects the fragments they hide before those are shaded.
-    const bool occlusionCulling = options_.occlusionCulling && !options_.wireframe;
+    const bool occlusionCulling = options_.occlusionCulling && !d.wireframe;
     if (occlusionCulling) occlusion_.reset(scene.width, scene.height, 4, f.projection);
     // An object smaller than a cell on screen covers no cell whole: not worth rasterizing.
     const float cellsPerUnit = f.projection[1][1] * 0.5f * static_cast<float>(occlusion_.height());
@@ -528,14 +441,14 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
     stats_.drawCalls = runs_.size();
     glFrontFace(GL_CCW);
-    if (!f.lightCubes.empty() && !options_.ledger) {
-        lightCubeProgram().use();
+    if (!f.lightCubes.empty() && !d.ledgerPage) {
+        programs_.use(cubeKey(false)).use();
         drawRun({&cube_, false, cubesFirst, f.lightCubes.size()}, lightVao_.id());
     }
-    if (scene.edges && !options_.ledger) {
+    if (scene.edges && !d.ledgerPage) {
         // The objects again as lines, pulled towards the camera so the surface does not hide
         // them, in one dark colour: the same instances, read by the edges program.
-        lightCubeProgram(true).use();
+        programs_.use(cubeKey(true)).use();
         beginEdges();
         for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
         endEdges();
@@ -579,7 +492,7 @@ void SceneRenderer::drawRun(const InstanceRun& run, GLuint vao) {
                             static_cast<GLsizei>(run.count));
 }
 
-void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
+void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
                               gl::ShaderProgram& object) {
     // As the chapter does it: every object in the scene's order, each uniform looked up by
     // name and set for every draw, the normal matrix left to the vertex shader.
@@ -613,8 +526,8 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
     drawObjects(object, true);
     stats_.drawCalls = f.objects.size();
     glFrontFace(GL_CCW);
-    if (!f.lightCubes.empty() && !options_.ledger) {
-        const gl::ShaderProgram& cubes = lightCubeProgram();
+    if (!f.lightCubes.empty() && !d.ledgerPage) {
+        const gl::ShaderProgram& cubes = programs_.use(cubeKey(false));
         cubes.use();
         glBindVertexArray(lightVao_.id());
         for (const LightCubeFrame& c : f.lightCubes) {
@@ -624,8 +537,8 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene,
             glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
         }
     }
-    if (scene.edges && !options_.ledger) {
-        const gl::ShaderProgram& edges = lightCubeProgram(true);
+    if (scene.edges && !d.ledgerPage) {
+        const gl::ShaderProgram& edges = programs_.use(cubeKey(true));
         edges.use();
         beginEdges();
         drawObjects(edges, false);
@@ -667,7 +580,7 @@ void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, bool depthT
     glBindBuffer(GL_ARRAY_BUFFER, lineVbo_.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineVertices_.size() * sizeof(float)),
                  lineVertices_.data(), GL_STREAM_DRAW);
-    lineProgram().use();
+    programs_.use({Pass::Lines, {}, false}).use();
     glBindVertexArray(lineVao_.id());
     if (!depthTested) glDisable(GL_DEPTH_TEST);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() * 2));

@@ -13,6 +13,7 @@
 #include "gl/uniform_buffer.h"
 #include "render/instance_data.h"
 #include "render/pipeline_key.h"
+#include "render/program_cache.h"
 #include "render/render_path.h"
 #include "render/shader_library.h"
 #include "render/uniform_blocks.h"
@@ -29,23 +30,61 @@ struct PixelRect {
     int height = 1;
 };
 
+// What a renderer is, fixed when it is made: the tests' and benchmarks' switches.
+// Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.
+struct ViewportOrigin {
+    int x = 0;
+    int y = 0;  // GL's: from the bottom
+};
+
 struct RendererOptions {
     // The chapter's cube has three faces wound clockwise; phonglab rewinds them and culls back
     // faces. The tests turn both off to prove the image does not change.
     bool cullBackFaces = true;
     bool useSeedWinding = false;
-    bool wireframe = false;
-    std::optional<TermOutput> termOutput;
-    // The pixel ledger: eight float outputs of pass `ledgerPage` (see object.frag).
-    bool ledger = false;
-    int ledgerPage = 0;
-    // Only this part of the viewport is cleared and drawn: one pixel for the pixel ledger, which
-    // need not pay for the rest; the right of the divider for the lab's split view.
-    std::optional<PixelRect> region;
     RenderPath path = RenderPath::Instanced;
     // The instanced path leaves out objects hidden behind nearer ones (tests turn it off to
     // show that the image does not change). Not in wireframe, where hidden edges show.
     bool occlusionCulling = true;
+};
+
+// What one draw makes, given with the call: the renderer keeps no per-draw state, so a draw
+// that throws (a variant that does not build while shaders are live) cannot leave the next one
+// drawing a ledger page or one pixel (the lab never recovered when it had to restore options).
+struct DrawDescription {
+    // Where the scene goes in the bound framebuffer: its size is the scene's.
+    ViewportOrigin origin;
+    // Only this part of the viewport is cleared and drawn: one pixel for the pixel ledger, which
+    // need not pay for the rest; the right of the divider for the lab's split view.
+    std::optional<PixelRect> region;
+    // The output: the colour, one term of one light (a term view's float), or, with
+    // `ledgerPage`, the pixel ledger's eight float outputs of that pass (see object.frag).
+    std::optional<TermOutput> termOutput;
+    std::optional<int> ledgerPage;
+    bool wireframe = false;
+    // World-space lines over the scene (the inspected point's arrows); none when null.
+    const OverlayLines* overlays = nullptr;
+
+    // Each a copy with one field set, to say a draw in one expression:
+    // DrawDescription{}.at({panel, 0}).withWireframe(true).
+    DrawDescription at(ViewportOrigin o) const { return with(&DrawDescription::origin, o); }
+    DrawDescription inRegion(PixelRect r) const { return with(&DrawDescription::region, r); }
+    DrawDescription withTerm(TermOutput t) const { return with(&DrawDescription::termOutput, t); }
+    DrawDescription withLedgerPage(int page) const {
+        return with(&DrawDescription::ledgerPage, page);
+    }
+    DrawDescription withWireframe(bool on) const { return with(&DrawDescription::wireframe, on); }
+    DrawDescription withOverlays(const OverlayLines& lines) const {
+        return with(&DrawDescription::overlays, &lines);
+    }
+
+  private:
+    template <typename Field, typename Value>
+    DrawDescription with(Field DrawDescription::*field, Value v) const {
+        DrawDescription d = *this;
+        d.*field = v;
+        return d;
+    }
 };
 
 // What the last draw did, for the benchmarks and the tests of culling and batching.
@@ -56,12 +95,6 @@ struct DrawStats {
     std::size_t drawCalls = 0;  // the lit objects' draws (light cubes, edges and lines not counted)
 };
 
-// Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.
-struct ViewportOrigin {
-    int x = 0;
-    int y = 0;  // GL's: from the bottom
-};
-
 class SceneRenderer {
   public:
     // Needs a current GL 3.3 context; compiles shaders lazily, on the first draw that needs them,
@@ -70,16 +103,14 @@ class SceneRenderer {
                            RendererOptions options = {}, MeshSource meshes = builtInMesh);
 
     // Clears and draws the scene into a scene.width x scene.height viewport of the bound
-    // framebuffer at `origin`; nothing outside it is touched.
-    void draw(const Scene& scene, ViewportOrigin origin = {});
-    // The same, then `overlays` (world-space lines: the inspected point's arrows) over it.
-    void draw(const Scene& scene, ViewportOrigin origin, const OverlayLines& overlays);
+    // framebuffer at `d.origin` as `d` describes; nothing outside it is touched.
+    void draw(const Scene& scene, const DrawDescription& d = {});
 
     // Builds every shading variant for the lights of `scene` now, so that errors surface before
     // any drawing and switching the shading does not stall a frame.
     void compileAll(const Scene& scene);
 
-    RendererOptions& options() { return options_; }
+    const RendererOptions& options() const { return options_; }
     const ShaderLibrary& shaders() const { return shaders_; }
     const DrawStats& lastDrawStats() const { return stats_; }
 
@@ -105,27 +136,18 @@ class SceneRenderer {
     bool usesShaderFile(const std::string& file) const;
     // The compiler's messages since the last reload (file:line:column, each with its source
     // line); empty when everything built.
-    const std::string& shaderErrors() const { return shaderErrors_; }
+    const std::string& shaderErrors() const { return programs_.errors(); }
     // How many programs are built and kept (every variant asked for so far).
     std::size_t programCount() const;
 
   private:
-    // A built program with the files it was assembled from. Stale once a reload touched one of
-    // them; failedReload is the reload whose rebuild of it failed (not tried again until the next).
-    // A variant whose first build failed while shaders are live is kept as an entry without a
-    // program and with its error, so that it is not compiled again every frame until a reload.
-    struct CachedProgram {
-        gl::ShaderProgram program;
-        std::vector<std::string> files;
-        bool stale = false;
-        int failedReload = -1;
-        std::string error;  // of the failed first build
-    };
-    template <typename Map, typename Key, typename Build>
-    gl::ShaderProgram& cachedProgram(Map& programs, const Key& key, Build build);
-    CachedProgram buildObjectProgram(const PipelineKey& key);
-    CachedProgram buildLightCubeProgram(bool naive, bool edges);
-    CachedProgram buildLineProgram();
+    ProgramCache::Build buildProgram(const ProgramKey& key);
+    ProgramCache::Build buildObjectProgram(const PipelineKey& key);
+    ProgramCache::Build buildLightCubeProgram(bool naive, bool edges);
+    ProgramCache::Build buildLineProgram();
+    ProgramKey cubeKey(bool edges) const {
+        return {edges ? Pass::Edges : Pass::LightCube, {}, options_.path == RenderPath::Naive};
+    }
 
     // A mesh in GL: its vertices (6 floats each), 32-bit indices and the vertex array over them.
     struct GpuMesh {
@@ -163,15 +185,8 @@ class SceneRenderer {
     int drawsSinceSweep_ = 0;
     gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
-    std::map<PipelineKey, CachedProgram> objectPrograms_;
-    // By (naive, edges).
-    std::map<std::pair<bool, bool>, CachedProgram> lightCubePrograms_;
-    std::map<int, CachedProgram> linePrograms_;  // one, under 0: a map like the others
-    int reloads_ = 0;
-    std::string shaderErrors_;
-    std::vector<PipelineKey> drawnKeys_;  // object programs drawn since the last reload
-    bool forgetDrawnKeys_ = false;        // a reload happened: the next draw starts the list
-    gl::BufferName lineVbo_;              // the overlay lines of the frame, uploaded each frame
+    ProgramCache programs_;   // every pass's
+    gl::BufferName lineVbo_;  // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;
     std::vector<float> lineVertices_;  // kept to avoid an allocation a frame
 
@@ -197,8 +212,10 @@ class SceneRenderer {
     std::size_t instanceBuffer_ = 0;  // this frame's
     DrawStats stats_;
 
-    void drawInstanced(const LightingFrame& f, const Scene& scene, gl::ShaderProgram& object);
-    void drawNaive(const LightingFrame& f, const Scene& scene, gl::ShaderProgram& object);
+    void drawInstanced(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
+                       gl::ShaderProgram& object);
+    void drawNaive(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
+                   gl::ShaderProgram& object);
     void uploadInstances();
     void drawRun(const InstanceRun& run, GLuint vao);
     void drawLines(const std::vector<OverlayLine>& lines, bool depthTested);

@@ -166,9 +166,9 @@ void drawSplit() {
                    std::max(1, w - 1));
     Scene right = l.state.scene;
     right.shading = l.state.split.right;
-    l.renderer->options().region = PixelRect{d, 0, w - d, l.state.scene.height};
-    l.renderer->draw(right);
-    l.renderer->options().region.reset();
+    l.renderer->draw(right, DrawDescription{}
+                                .inRegion({d, 0, w - d, l.state.scene.height})
+                                .withWireframe(l.state.wireframe));
 }
 
 nlohmann::json vec(const glm::vec3& v) {
@@ -414,11 +414,12 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     } else {
         l.state.scene.time.reset();
     }
-    l.renderer->options().wireframe = l.state.wireframe;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     try {
         if (l.gpuTimer) l.gpuTimer->begin();
-        l.renderer->draw(l.state.scene, {}, l.overlays);
+        l.renderer->draw(
+            l.state.scene,
+            DrawDescription{}.withWireframe(l.state.wireframe).withOverlays(l.overlays));
         if (l.state.split.on) drawSplit();
         if (l.gpuTimer) l.gpuTimer->end();
         gl::checkGlError("drawing the scene");

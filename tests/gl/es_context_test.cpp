@@ -51,8 +51,7 @@ TEST_F(EsContext, AWireframeShowsTheBackgroundInsideTheFaces) {
     Scene scene = sceneFromArgs({"--size", "320x240", "--camera", "0,0,3", "--target", "0,0,0"});
     SceneRenderer renderer;
     const Image solid = renderImage(renderer, scene);
-    renderer.options().wireframe = true;
-    const Image wire = renderImage(renderer, scene);
+    const Image wire = renderImage(renderer, scene, DrawDescription{}.withWireframe(true));
     const Rgba8 background = wire.at(5, 5);
     EXPECT_FALSE(solid.at(200, 100) == background);
     EXPECT_TRUE(wire.at(200, 100) == background);  // inside a triangle of the face

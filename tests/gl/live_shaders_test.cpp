@@ -9,7 +9,9 @@
 
 #include "gl/shader_program.h"
 #include "gl_fixture.h"
+#include "reference/pixel_ledger.h"
 #include "render/embedded_shaders.h"
+#include "render/gpu_ledger.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "support/reference_check.h"
@@ -120,6 +122,28 @@ TEST_F(LiveShaders, ABrokenEditKeepsTheLastGoodImageAndSaysWhereUntilTheFix) {
     EXPECT_NE(renderImage(renderer, small()), good);
     SceneRenderer fresh{ShaderLibrary(dir)};
     EXPECT_EQ(renderImage(renderer, gouraud), renderImage(fresh, gouraud));
+}
+
+// A draw that throws mid-ledger (its variant does not build) leaves the renderer as it was: the
+// next ordinary draw is exactly the ordinary image. The ledger used to set the renderer's options
+// and restore them after its passes; a throw skipped the restore, and the lab went on drawing
+// one pixel of a ledger page from then on.
+TEST_F(LiveShaders, ALedgerThatThrowsLeavesTheNextDrawTheOrdinaryImage) {
+    const fs::path dir = exportedShaders("ledger-throws");
+    std::string frag = builtIn("object.frag");
+    const std::string from =
+        "    // The figures src/render/gpu_ledger.cpp reads back, in its order.\n";
+    const auto at = frag.find(from);
+    ASSERT_NE(at, std::string::npos);
+    frag.insert(at + from.size(), "    oops;\n");  // only the LEDGER variant reads it
+    std::ofstream(dir / "object.frag") << frag;
+    SceneRenderer renderer{ShaderLibrary(dir)};
+    const Scene scene = small();
+    const Image ordinary = renderImage(renderer, scene);
+    const PixelLedger cpu = referenceLedger(scene, 46, 84);  // the cube's front face
+    ASSERT_EQ(cpu.hit, SurfaceKind::Object);
+    EXPECT_THROW((void)gpuLedger(renderer, scene, 46, 84, cpu), gl::ShaderCompileError);
+    EXPECT_EQ(renderImage(renderer, scene), ordinary);
 }
 
 TEST_F(LiveShaders, AFileNoProgramReadsChangesNothingButWhileBrokenAnyChangeIsTried) {

@@ -42,7 +42,7 @@ TEST_F(Overlays, InspectArrowsAreDrawnAtThePointInTheirColoursAndNowhereElse) {
     overlays.onTop = inspectArrows(scene, px, py);
     ASSERT_EQ(overlays.onTop.size(), 5u * 3u);  // N, L, V, R, H: a shaft and two barbs each
     SceneRenderer renderer;
-    const Image with = renderImage(renderer, scene, overlays);
+    const Image with = renderImage(renderer, scene, DrawDescription{}.withOverlays(overlays));
     const Image without = renderImage(renderer, scene);
     const auto diff = changed(with, without);
     ASSERT_GT(diff.size(), 60u);

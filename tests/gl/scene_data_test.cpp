@@ -323,9 +323,8 @@ TEST_F(SceneDataChecks, EveryTermOfEveryLightMatchesTheCppTermsInAFloatTarget) {
     for (int light = 0; light < 3; ++light) {
         for (std::size_t k = 0; k < kTermNames.size(); ++k) {
             const Term term = static_cast<Term>(k);
-            renderer.options().termOutput = TermOutput{term, light};
             target.bind();
-            renderer.draw(scene);
+            renderer.draw(scene, DrawDescription{}.withTerm({term, light}));
             const std::vector<float> gl = target.readbackFloats();
             const bool vector = k <= static_cast<std::size_t>(Term::H) ||
                                 k >= static_cast<std::size_t>(Term::Ambient);
@@ -349,80 +348,6 @@ TEST_F(SceneDataChecks, EveryTermOfEveryLightMatchesTheCppTermsInAFloatTarget) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     RecordProperty("worst_relative_error", std::to_string(worst));
     EXPECT_LE(worst, 1e-4) << worstWhere;
-}
-
-// --- Programs keyed by the lights' shapes --------------------------------------------------
-
-LightingFrame frameWithLights(const std::vector<std::string>& lightFlags) {
-    std::vector<std::string> args;
-    for (const std::string& l : lightFlags) {
-        args.push_back("--light");
-        args.push_back(l);
-    }
-    return lightingFrame(sceneFromArgs(args));
-}
-
-TEST(PipelineKeys, SayEachLightsKindAndWhetherItIsAttenuated) {
-    const LightingFrame f = frameWithLights(
-        {"point", "point:attenuation=1,0.09,0.032", "directional", "spot:attenuation=2,0,0"});
-    const PipelineKey key = pipelineKey(Shading{}, f, std::nullopt);
-    ASSERT_EQ(key.lightCount, 4);
-    EXPECT_EQ(key.lights[0], (LightShape{LightKind::Point, false}));
-    EXPECT_EQ(key.lights[1], (LightShape{LightKind::Point, true}));
-    EXPECT_EQ(key.lights[2], (LightShape{LightKind::Directional, false}));
-    // A constant term other than 1 is an attenuation too: it dims the light.
-    EXPECT_EQ(key.lights[3], (LightShape{LightKind::Spot, true}));
-    const std::vector<std::string> d = shaderDefines(key);
-    EXPECT_NE(std::find(d.begin(), d.end(), "LIGHT_KINDS 0, 0, 1, 2"), d.end());
-    EXPECT_NE(std::find(d.begin(), d.end(), "LIGHT_ATTENUATED false, true, false, true"), d.end());
-}
-
-TEST(PipelineKeys, DifferWhereTheProgramMustDiffer) {
-    const PipelineKey one = pipelineKey(Shading{}, frameWithLights({"point"}), std::nullopt);
-    EXPECT_NE(one, pipelineKey(Shading{}, frameWithLights({"point", "point"}), std::nullopt));
-    EXPECT_NE(one, pipelineKey(Shading{}, frameWithLights({"spot"}), std::nullopt));
-    EXPECT_NE(one,
-              pipelineKey(Shading{}, frameWithLights({"point:attenuation=1,0,0.1"}), std::nullopt));
-    // Where a point light is or what colour it has is a uniform's business, not the key's.
-    EXPECT_EQ(one, pipelineKey(Shading{}, frameWithLights({"point:position=3,2,1:color=1,0,0"}),
-                               std::nullopt));
-    Shading blinn;
-    blinn.specular = SpecularModel::Blinn;
-    EXPECT_NE(one, pipelineKey(blinn, lightingFrame(sceneFromArgs({"--shading", "blinn"})),
-                               std::nullopt));
-}
-
-class ProgramCache : public test::GlTest {};
-
-// One renderer going from scene to scene picks the program of each one's lights: every image is
-// the one a fresh renderer makes of that scene, to the bit.
-TEST_F(ProgramCache, GivesEachSceneTheImageAFreshRendererGives) {
-    const std::vector<std::vector<std::string>> scenes = {
-        {},
-        {"--light", "point:attenuation=1,0.09,0.032"},
-        {"--light", "point:color=1,0.2,0.2", "--light", "directional:color=0.2,0.2,1", "--light",
-         "spot:position=0,0,3:direction=0,0,-1"},
-        {"--shading", "blinn"},
-        {}};
-    SceneRenderer shared;
-    std::optional<Image> previous;
-    for (std::vector<std::string> flags : scenes) {
-        std::string said;
-        for (const std::string& f : flags) said.append(f).append(" ");
-        flags.insert(flags.end(), {"--size", "160x120"});
-        const Scene scene = sceneFromArgs(flags);
-        const Image mine = renderImage(shared, scene);
-        SceneRenderer fresh;
-        const Image expected = renderImage(fresh, scene);
-        const ImageDifference d = compareImages(mine, expected);
-        EXPECT_EQ(d.maxDiff, 0) << said << "; images in "
-                                << test::writeArtifacts("program-cache", mine, expected);
-        // Each scene changes the image, so a stale program would show.
-        if (previous) {
-            EXPECT_GT(compareImages(mine, *previous).maxDiff, 8) << said;
-        }
-        previous = mine;
-    }
 }
 
 // --- The std140 blocks -------------------------------------------------------------------------
