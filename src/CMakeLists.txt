@@ -49,6 +49,7 @@ set(PHONGLAB_PORTABLE_GL
   gl/gl_object.cpp
   gl/gl_error.cpp
   gl/gl_features.cpp
+  gl/render_state.cpp
   gl/shader_program.cpp
   gl/gpu_timer.cpp
   render/shader_library.cpp

@@ -91,6 +91,7 @@ phonglab_test(gl_tests gl
   gl/shader_error_test.cpp
   gl/scene_data_test.cpp
   gl/program_cache_test.cpp
+  gl/render_state_test.cpp
   gl/views_and_mistakes_test.cpp
   gl/overlays_test.cpp
   gl/mesh_match_test.cpp
@@ -160,6 +161,14 @@ if(CLANG_FORMAT)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(clang_format_clean PROPERTIES LABELS lint)
 endif()
+
+# Render state reaches GL through gl/render_state.cpp only: the renderer's draw code names no
+# glEnable, glFrontFace, glDepthFunc or glPolygonOffset of its own (they were scattered over
+# draw(), the edges' begin and end and three front-face resets).
+add_test(NAME render_state_in_one_place
+         COMMAND sh -c "! grep -nE 'gl(Enable|Disable|FrontFace|CullFace|DepthFunc|DepthMask|PolygonOffset|BlendFunc)\\(|setPolygonLines' src/render/*.cpp src/render/*.h"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(render_state_in_one_place PROPERTIES LABELS lint)
 
 # Every ctest name fits a line of a log: at most 120 characters (gtest's parameter suffixes once
 # made them 217). It lists the names ctest sees in this build tree and names any longer one.

@@ -117,6 +117,7 @@ SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string
 
 SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, MeshSource meshes)
     : features_(gl::queryFeatures()),
+      renderState_(features_),
       shaders_(std::move(shaders)),
       options_(options),
       meshSource_(std::move(meshes)),
@@ -295,35 +296,30 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     const bool ledger = d.ledgerPage.has_value();
 
     glViewport(origin.x, origin.y, scene.width, scene.height);
-    // The clear is limited to the viewport too, so a lab panel beside it is left alone.
-    glEnable(GL_SCISSOR_TEST);
+    // Other code (the lab's panel, a blit) may have set GL state since the last draw.
+    renderState_.forget();
+    currentProgram_ = 0;
+    PipelineKey key = pipelineKey(scene.shading, f, d.termOutput);
+    key.ledger = ledger;
+    key.naive = options_.path == RenderPath::Naive;
+    key.wireframe = d.wireframe && !features_.polygonMode;
+    // The clear writes depth and is limited to the viewport (the scissor), so a lab panel
+    // beside it is left alone: the objects' state has both.
+    renderState_.apply(pipeline(Pass::Object, key, d).state);
     if (d.region) {
         const PixelRect& r = *d.region;
         glScissor(origin.x + r.x, origin.y + scene.height - r.y - r.height, r.width, r.height);
     } else {
         glScissor(origin.x, origin.y, scene.width, scene.height);
     }
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    if (options_.cullBackFaces) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
-        glFrontFace(GL_CCW);
-    } else {
-        glDisable(GL_CULL_FACE);
-    }
-    if (features_.polygonMode) gl::setPolygonLines(d.wireframe);
     glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     std140::FrameBlock block = std140::frameBlock(f);
     block.ledgerPage = d.ledgerPage.value_or(0);
     frameBlock_.upload(block);
-    PipelineKey key = pipelineKey(scene.shading, f, d.termOutput);
-    key.ledger = ledger;
-    key.naive = options_.path == RenderPath::Naive;
-    key.wireframe = d.wireframe && !features_.polygonMode;
-    gl::ShaderProgram& object = programs_.use({Pass::Object, key, false});
+    // Built (or found) before any mesh is uploaded: a variant that does not build throws here.
+    (void)programs_.use({Pass::Object, key, false});
     slotMeshes_.clear();
     // Face normals read each triangle's corners from vertices of its own (CornerVertex); so do
     // the barycentric edges of a context without glPolygonMode.
@@ -332,29 +328,31 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec, corners));
     stats_ = {f.objects.size(), 0, 0, 0};
     if (options_.path == RenderPath::Naive) {
-        drawNaive(f, scene, d, object);
+        drawNaive(f, scene, d, key);
     } else {
-        drawInstanced(f, scene, d, object);
+        drawInstanced(f, scene, d, key);
     }
-    glFrontFace(GL_CCW);
-    if (features_.polygonMode) gl::setPolygonLines(false);
     // The pixel ledger's pass draws the objects alone: its pixel is on an object (the caller's
     // reference says so), and WebGL refuses a draw whose program writes fewer outputs than the
     // ledger's eight targets (the cubes' and lines' programs write one).
     if (!ledger) {
-        if (scene.lightPath) drawLines(lightPathLines(scene), true);
+        if (scene.lightPath) drawLines(lightPathLines(scene), d, true);
         if (d.overlays != nullptr) {
-            drawLines(d.overlays->depthTested, true);
-            drawLines(d.overlays->onTop, false);
+            drawLines(d.overlays->depthTested, d, true);
+            drawLines(d.overlays->onTop, d, false);
         }
     }
     glBindVertexArray(0);
-    glDisable(GL_SCISSOR_TEST);
+    // What other code finds after a draw: filled polygons, counter-clockwise fronts, the depth
+    // test on, no scissor.
+    gl::RenderState after = pipeline(Pass::Object, key, DrawDescription{}).state;
+    after.scissor = false;
+    renderState_.apply(after);
     dropUnusedMeshes();
 }
 
 void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
-                                  const DrawDescription& d, gl::ShaderProgram& object) {
+                                  const DrawDescription& d, const PipelineKey& key) {
     // Culling: outside the frustum, then, nearest first, behind the objects already kept (the
     // occlusion buffer: llvmpipe's cost is per triangle and per fragment, and in a dense grid
     // most objects are hidden). Keys: bits 32-43 the depth, 0-31 the object.
@@ -437,21 +435,22 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));
     uploadInstances();
 
-    object.use();
-    for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
+    for (const InstanceRun& run : runs_) {
+        apply(pipeline(Pass::Object, key, d, run.mirrored));
+        drawRun(run, run.mesh->vao.id());
+    }
     stats_.drawCalls = runs_.size();
-    glFrontFace(GL_CCW);
     if (!f.lightCubes.empty() && !d.ledgerPage) {
-        programs_.use(cubeKey(false)).use();
+        apply(pipeline(Pass::LightCube, key, d));
         drawRun({&cube_, false, cubesFirst, f.lightCubes.size()}, lightVao_.id());
     }
     if (scene.edges && !d.ledgerPage) {
         // The objects again as lines, pulled towards the camera so the surface does not hide
         // them, in one dark colour: the same instances, read by the edges program.
-        programs_.use(cubeKey(true)).use();
-        beginEdges();
-        for (const InstanceRun& run : runs_) drawRun(run, run.mesh->vao.id());
-        endEdges();
+        for (const InstanceRun& run : runs_) {
+            apply(pipeline(Pass::Edges, key, d, run.mirrored));
+            drawRun(run, run.mesh->vao.id());
+        }
     }
 }
 
@@ -486,14 +485,12 @@ void SceneRenderer::drawRun(const InstanceRun& run, GLuint vao) {
         glVertexAttribDivisor(a.location, 1);
         glEnableVertexAttribArray(a.location);
     }
-    // A mirroring model matrix reverses the winding: its front faces are the clockwise ones.
-    glFrontFace(run.mirrored ? GL_CW : GL_CCW);
     glDrawElementsInstanced(GL_TRIANGLES, run.mesh->indexCount, GL_UNSIGNED_INT, nullptr,
                             static_cast<GLsizei>(run.count));
 }
 
 void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
-                              gl::ShaderProgram& object) {
+                              const PipelineKey& key) {
     // As the chapter does it: every object in the scene's order, each uniform looked up by
     // name and set for every draw, the normal matrix left to the vertex shader.
     const bool useNormalMatrix =
@@ -502,8 +499,10 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
         glUniformMatrix4fv(p.uniformLocation("view"), 1, GL_FALSE, &f.view[0][0]);
         glUniformMatrix4fv(p.uniformLocation("projection"), 1, GL_FALSE, &f.projection[0][0]);
     };
-    auto drawObjects = [&](const gl::ShaderProgram& p, bool lit) {
+    auto drawObjects = [&](Pass pass) {
+        const bool lit = pass == Pass::Object;
         for (const ObjectFrame& o : f.objects) {
+            const gl::ShaderProgram& p = apply(pipeline(pass, key, d, o.mirrored));
             const GpuMesh& mesh = *slotMeshes_[o.mesh];
             glUniformMatrix4fv(p.uniformLocation("model"), 1, GL_FALSE, &o.model[0][0]);
             setCamera(p);
@@ -517,18 +516,14 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
                 glUniform1f(p.uniformLocation("faceSign"), o.mirrored ? -1.0f : 1.0f);
                 glUniform1i(p.uniformLocation("useNormalMatrix"), useNormalMatrix ? 1 : 0);
             }
-            glFrontFace(o.mirrored ? GL_CW : GL_CCW);
             glBindVertexArray(mesh.vao.id());
             glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
         }
     };
-    object.use();
-    drawObjects(object, true);
+    drawObjects(Pass::Object);
     stats_.drawCalls = f.objects.size();
-    glFrontFace(GL_CCW);
     if (!f.lightCubes.empty() && !d.ledgerPage) {
-        const gl::ShaderProgram& cubes = programs_.use(cubeKey(false));
-        cubes.use();
+        const gl::ShaderProgram& cubes = apply(pipeline(Pass::LightCube, key, d));
         glBindVertexArray(lightVao_.id());
         for (const LightCubeFrame& c : f.lightCubes) {
             glUniformMatrix4fv(cubes.uniformLocation("model"), 1, GL_FALSE, &c.model[0][0]);
@@ -537,38 +532,50 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
             glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
         }
     }
-    if (scene.edges && !d.ledgerPage) {
-        const gl::ShaderProgram& edges = programs_.use(cubeKey(true));
-        edges.use();
-        beginEdges();
-        drawObjects(edges, false);
-        endEdges();
-    }
+    if (scene.edges && !d.ledgerPage) drawObjects(Pass::Edges);
 }
 
-void SceneRenderer::beginEdges() {
-    // Pulled towards the camera so that the surface does not hide them: desktop GL draws the
-    // triangles as lines; an ES context draws them filled again, its program keeping only the
-    // fragments next to an edge (shaders/edges.glsl).
-    if (features_.polygonMode) {
-        gl::setPolygonLines(true, true);
-    } else {
-        glEnable(GL_POLYGON_OFFSET_FILL);
+SceneRenderer::Pipeline SceneRenderer::pipeline(Pass pass, const PipelineKey& object,
+                                                const DrawDescription& d, bool mirrored,
+                                                bool depthTested) const {
+    gl::RenderState st;
+    st.cullBackFaces = options_.cullBackFaces;
+    st.clockwiseFront = mirrored;
+    // Desktop GL's wireframe: the objects' and light cubes' triangles as lines (an ES context
+    // draws the objects' edges in their program, PipelineKey::wireframe).
+    st.lines = d.wireframe && features_.polygonMode;
+    switch (pass) {
+        case Pass::Object:
+            return {{Pass::Object, object, false}, st};
+        case Pass::LightCube:
+            return {cubeKey(false), st};
+        case Pass::Edges:
+            // Pulled towards the camera, and drawn where the surface's depth is equal.
+            st.lines = features_.polygonMode;
+            st.offset = true;
+            st.depth = gl::DepthTest::LessOrEqual;
+            return {cubeKey(true), st};
+        case Pass::Lines:
+            st.lines = false;
+            st.depth = depthTested ? gl::DepthTest::Less : gl::DepthTest::Off;
+            return {{Pass::Lines, {}, false}, st};
     }
-    glPolygonOffset(-1.0f, -1.0f);
-    glDepthFunc(GL_LEQUAL);
+    throw std::logic_error("a pass without a pipeline");
 }
 
-void SceneRenderer::endEdges() {
-    glDepthFunc(GL_LESS);
-    if (features_.polygonMode) {
-        gl::setPolygonLines(false);
-    } else {
-        glDisable(GL_POLYGON_OFFSET_FILL);
+gl::ShaderProgram& SceneRenderer::apply(const Pipeline& p) {
+    gl::ShaderProgram& program = programs_.use(p.program);
+    // The naive path applies a pipeline an object: glUseProgram only when it changes.
+    if (program.id() != currentProgram_) {
+        program.use();
+        currentProgram_ = program.id();
     }
+    renderState_.apply(p.state);
+    return program;
 }
 
-void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, bool depthTested) {
+void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, const DrawDescription& d,
+                              bool depthTested) {
     if (lines.empty()) return;
     lineVertices_.clear();
     for (const OverlayLine& l : lines) {
@@ -580,11 +587,9 @@ void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, bool depthT
     glBindBuffer(GL_ARRAY_BUFFER, lineVbo_.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineVertices_.size() * sizeof(float)),
                  lineVertices_.data(), GL_STREAM_DRAW);
-    programs_.use({Pass::Lines, {}, false}).use();
+    apply(pipeline(Pass::Lines, {}, d, false, depthTested));
     glBindVertexArray(lineVao_.id());
-    if (!depthTested) glDisable(GL_DEPTH_TEST);
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() * 2));
-    glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace phonglab

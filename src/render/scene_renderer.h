@@ -9,6 +9,7 @@
 #include "geometry/occlusion_buffer.h"
 #include "gl/gl_features.h"
 #include "gl/gl_object.h"
+#include "gl/render_state.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
 #include "render/instance_data.h"
@@ -149,6 +150,18 @@ class SceneRenderer {
         return {edges ? Pass::Edges : Pass::LightCube, {}, options_.path == RenderPath::Naive};
     }
 
+    // A pass's program and its render state, baked together (sokol's pipeline): what a draw
+    // of that pass needs, applied in one place (apply) and nowhere else.
+    struct Pipeline {
+        ProgramKey program;
+        gl::RenderState state;
+    };
+    // `object` is the objects' variant (Pass::Object); `mirrored`, a run of mirroring model
+    // matrices, whose front faces are the clockwise ones; `depthTested`, for Pass::Lines.
+    Pipeline pipeline(Pass pass, const PipelineKey& object, const DrawDescription& d,
+                      bool mirrored = false, bool depthTested = true) const;
+    gl::ShaderProgram& apply(const Pipeline& p);
+
     // A mesh in GL: its vertices (6 floats each), 32-bit indices and the vertex array over them.
     struct GpuMesh {
         gl::BufferName vbo;
@@ -176,6 +189,8 @@ class SceneRenderer {
     void dropUnusedMeshes();
 
     gl::GlFeatures features_;  // first: the shaders' dialect follows it
+    gl::RenderStateApplier renderState_;
+    GLuint currentProgram_ = 0;  // in use since apply() last changed it, this draw
     ShaderLibrary shaders_;
     RendererOptions options_;
     MeshSource meshSource_;
@@ -213,14 +228,13 @@ class SceneRenderer {
     DrawStats stats_;
 
     void drawInstanced(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
-                       gl::ShaderProgram& object);
+                       const PipelineKey& key);
     void drawNaive(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
-                   gl::ShaderProgram& object);
+                   const PipelineKey& key);
     void uploadInstances();
     void drawRun(const InstanceRun& run, GLuint vao);
-    void drawLines(const std::vector<OverlayLine>& lines, bool depthTested);
-    void beginEdges();  // the render state of the objects' edges, and back
-    void endEdges();
+    void drawLines(const std::vector<OverlayLine>& lines, const DrawDescription& d,
+                   bool depthTested);
 };
 
 }  // namespace phonglab
