@@ -4,7 +4,7 @@
 // chapter's way, its uniforms set by name for every draw.
 #include "blocks.glsl"
 
-layout(location = 0) in vec3 aPos;
+layout(location = LOCATION_POSITION) in vec3 aPos;  // src/render/vertex_layout.h
 
 #ifdef NAIVE
 uniform mat4 model;

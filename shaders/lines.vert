@@ -2,8 +2,8 @@
 // Overlay lines (the light's path, the arrows at an inspected point), in world space.
 #include "blocks.glsl"
 
-layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec3 aColor;
+layout(location = LOCATION_POSITION) in vec3 aPos;  // src/render/vertex_layout.h
+layout(location = LOCATION_LINE_COLOR) in vec3 aColor;
 
 out vec3 lineColor;
 

@@ -10,11 +10,12 @@
 // the normal matrix inverted here, for every vertex.
 #include "light_sums.glsl"
 
-layout(location = 0) in vec3 aPos;
-layout(location = 1) in vec3 aNormal;
+// LOCATION_*: the attribute locations, defined by the renderer (src/render/vertex_layout.h).
+layout(location = LOCATION_POSITION) in vec3 aPos;
+layout(location = LOCATION_NORMAL) in vec3 aNormal;
 #ifdef FACE_NORMALS
-layout(location = 11) in vec3 aSecond;  // the triangle's next corner, in its winding order
-layout(location = 12) in vec3 aThird;   // and the one after
+layout(location = LOCATION_SECOND_CORNER) in vec3 aSecond;  // the triangle's next corner, in its winding order
+layout(location = LOCATION_THIRD_CORNER) in vec3 aThird;    // and the one after
 #endif
 
 #ifdef NAIVE

@@ -57,6 +57,7 @@ set(PHONGLAB_PORTABLE_GL
   render/uniform_blocks.cpp
   render/pipeline_key.cpp
   render/program_cache.cpp
+  render/gpu_mesh.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)

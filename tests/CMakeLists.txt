@@ -92,6 +92,7 @@ phonglab_test(gl_tests gl
   gl/scene_data_test.cpp
   gl/program_cache_test.cpp
   gl/render_state_test.cpp
+  gl/gpu_structs_test.cpp
   gl/views_and_mistakes_test.cpp
   gl/overlays_test.cpp
   gl/mesh_match_test.cpp

@@ -159,7 +159,11 @@ class Lab {
         state_.animation.onPath = o.animate || o.scene.time.has_value();
         state_.animation.playing = o.animate;
         state_.animation.time = o.scene.time.value_or(0.0);
-        renderer_.compileAll(o.scene);  // shader errors now, not at the first switch of model
+        // Shader errors now, and no stall at the first switch of evaluate, normals, space or
+        // specular model: compileAll builds those 16 variants for the scene's lights, lighting
+        // model, view, mistake and guard, and the light cube, edge and line programs. Another
+        // model (custom), view, mistake or guard setting still compiles when first drawn.
+        renderer_.compileAll(o.scene);
         stats_.renderer = gl::rendererString();
         stats_.version = gl::versionString();
         softwareRenderer_ = stats_.renderer.find("llvmpipe") != std::string::npos ||

@@ -1,10 +1,15 @@
-// CLI11 declarations of the scene flags; every occurrence of a flag is kept and checked.
+// CLI11 declarations of the scene flags (every occurrence kept and checked) and of the options
+// the commands share.
 #include "cli/scene_flags.h"
 
 #include <algorithm>
 #include <iostream>
+#include <stdexcept>
 
+#include "cli/commands.h"
 #include "io/scene_file.h"
+#include "scene/usage_error.h"
+#include "scene/value_parsing.h"
 
 namespace phonglab {
 
@@ -39,14 +44,6 @@ Scene buildScene(const SceneArgs& args) {
     const Scene base = args.sceneFile.empty() ? Scene{} : loadSceneFile(args.sceneFile);
     return applyFlags(base, args.given);
 }
-
-}  // namespace phonglab
-
-#include "cli/commands.h"
-#include "scene/usage_error.h"
-#include "scene/value_parsing.h"
-
-namespace phonglab {
 
 void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,
                           const std::string& help) {

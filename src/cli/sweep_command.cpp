@@ -190,7 +190,7 @@ int runSweep(const SweepArgs& args) {
                             {"over", failed},
                             {"object_max", kObjectTolerance.maxDiff},
                             {"object_mean", kObjectTolerance.meanDiff},
-                            {"flat_max", kFlatTolerance.maxDiff}};
+                            {"flat_max", kFlatMaxDiff}};
         }
         const std::string text = jsonText(doc, 2) + "\n";
         jsonFile->write({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});

@@ -1,5 +1,5 @@
-// The lighting terms of one light at one point, as data; shaders/lighting.glsl mirrors every
-// struct and function here name for name.
+// The lighting terms of one light at one point, as data; shaders/lighting.glsl (the functions
+// and LightTerms) and shaders/light_types.glsl (the other structs) mirror them name for name.
 #pragma once
 
 #include <array>

@@ -36,8 +36,7 @@ ReferenceComparison compareWithReference(const Image& actual, const ReferenceIma
 bool withinSpine(const ReferenceComparison& c) {
     return c.object.maxDiff <= kObjectTolerance.maxDiff &&
            c.object.worstMean() <= kObjectTolerance.meanDiff &&
-           c.lightCube.maxDiff <= kFlatTolerance.maxDiff &&
-           c.background.maxDiff <= kFlatTolerance.maxDiff;
+           c.lightCube.maxDiff <= kFlatMaxDiff && c.background.maxDiff <= kFlatMaxDiff;
 }
 
 std::string describe(const ReferenceComparison& c) {

@@ -31,9 +31,10 @@ ReferenceComparison compareWithReference(const Image& actual, const ReferenceIma
 // The spine's contract: lit object max <= 3/255 and mean <= 0.5/255 per channel (float
 // evaluation order, pow and interpolation differ between GPU and CPU by far less than that,
 // while any wrong term moves whole faces by tens of steps); light cube and background are
-// constant colours, exact up to one rounding step.
+// constant colours, exact up to one rounding step. Those have a max only: a mean can be no
+// larger than the max, so a mean threshold of its own would never be the one that fails.
 inline constexpr Tolerance kObjectTolerance{3, 0.5};
-inline constexpr Tolerance kFlatTolerance{1, 1.0};
+inline constexpr int kFlatMaxDiff = 1;  // in 1/255 steps, any channel
 
 bool withinSpine(const ReferenceComparison& c);
 std::string describe(const ReferenceComparison& c);

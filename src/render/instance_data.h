@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
+#include "render/vertex_layout.h"
 #include "scene/lighting_frame.h"
 
 namespace phonglab {
@@ -31,15 +32,15 @@ struct InstanceAttribute {
     std::size_t offset;
 };
 inline constexpr std::array<InstanceAttribute, 9> kInstanceAttributes = {{
-    {2, 4, offsetof(InstanceData, model)},
-    {3, 4, offsetof(InstanceData, model) + 16},
-    {4, 4, offsetof(InstanceData, model) + 32},
-    {5, 4, offsetof(InstanceData, model) + 48},
-    {6, 3, offsetof(InstanceData, normalMatrix)},
-    {7, 3, offsetof(InstanceData, normalMatrix) + 12},
-    {8, 3, offsetof(InstanceData, normalMatrix) + 24},
-    {9, 4, offsetof(InstanceData, colorAmbient)},
-    {10, 4, offsetof(InstanceData, terms)},
+    {location::kInstanceModel, 4, offsetof(InstanceData, model)},
+    {location::kInstanceModel + 1, 4, offsetof(InstanceData, model) + 16},
+    {location::kInstanceModel + 2, 4, offsetof(InstanceData, model) + 32},
+    {location::kInstanceModel + 3, 4, offsetof(InstanceData, model) + 48},
+    {location::kInstanceNormalMatrix, 3, offsetof(InstanceData, normalMatrix)},
+    {location::kInstanceNormalMatrix + 1, 3, offsetof(InstanceData, normalMatrix) + 12},
+    {location::kInstanceNormalMatrix + 2, 3, offsetof(InstanceData, normalMatrix) + 24},
+    {location::kInstanceColorAmbient, 4, offsetof(InstanceData, colorAmbient)},
+    {location::kInstanceTerms, 4, offsetof(InstanceData, terms)},
 }};
 
 inline InstanceData instanceData(const ObjectFrame& o) {

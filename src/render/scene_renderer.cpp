@@ -11,14 +11,13 @@
 #include "geometry/frustum.h"
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
+#include "render/vertex_layout.h"
 #include "scene/lighting_frame.h"
 #include "util/used_cache.h"
 
 namespace phonglab {
 
 namespace {
-constexpr GLsizei kStride = sizeof(Vertex);   // 6 floats: position, normal
-constexpr GLuint kSecondCornerLocation = 11;  // and 12: shaders/object.vert, FACE_NORMALS
 
 void bindBlocks(gl::ShaderProgram& p) {
     p.bindBlock("FrameBlock", std140::kFrameBinding, sizeof(std140::FrameBlock));
@@ -38,90 +37,13 @@ constexpr const char* kNaiveObjectUniforms[] = {"model",
 constexpr const char* kNaiveCubeUniforms[] = {"model", "view", "projection", "color"};
 }  // namespace
 
-namespace {
-// A vertex of a triangle's own, for face normals and barycentric edges (shaders/object.vert,
-// FACE_NORMALS): the triangle's other corners ride along, so the vertex stage computes the
-// triangle's normal with no geometry stage; its index's remainder by 3 is its corner.
-struct CornerVertex {
-    Vertex vertex;
-    glm::vec3 second;
-    glm::vec3 third;
-};
-static_assert(sizeof(CornerVertex) == 12 * sizeof(float));
-}  // namespace
-
-SceneRenderer::GpuMesh SceneRenderer::upload(const Mesh& mesh, const std::string& name,
-                                             bool corners) {
-    GpuMesh g;
-    g.vbo = gl::makeBuffer();
-    g.ebo = gl::makeBuffer();
-    g.vao = gl::makeVertexArray();
-    g.indexCount = static_cast<GLsizei>(mesh.indices.size());
-    glBindVertexArray(g.vao.id());
-    glBindBuffer(GL_ARRAY_BUFFER, g.vbo.id());
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo.id());
-    if (corners) {
-        std::vector<CornerVertex> vertices(mesh.indices.size());
-        std::vector<std::uint32_t> indices(mesh.indices.size());
-        for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
-            const std::size_t first = i - i % 3;
-            vertices[i] = {mesh.vertices[mesh.indices[i]],
-                           mesh.vertices[mesh.indices[first + (i + 1) % 3]].position,
-                           mesh.vertices[mesh.indices[first + (i + 2) % 3]].position};
-            indices[i] = static_cast<std::uint32_t>(i);
-        }
-        glBufferData(GL_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(vertices.size() * sizeof(CornerVertex)),
-                     vertices.data(), GL_STATIC_DRAW);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-                     indices.data(), GL_STATIC_DRAW);
-        constexpr GLsizei stride = sizeof(CornerVertex);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(offsetof(Vertex, normal)));
-        glVertexAttribPointer(kSecondCornerLocation, 3, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(offsetof(CornerVertex, second)));
-        glVertexAttribPointer(kSecondCornerLocation + 1, 3, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(offsetof(CornerVertex, third)));
-        glEnableVertexAttribArray(kSecondCornerLocation);
-        glEnableVertexAttribArray(kSecondCornerLocation + 1);
-    } else {
-        glBufferData(GL_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
-                     mesh.vertices.data(), GL_STATIC_DRAW);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                     static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                     mesh.indices.data(), GL_STATIC_DRAW);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
-                              reinterpret_cast<void*>(offsetof(Vertex, normal)));
-    }
-    glEnableVertexAttribArray(0);
-    glEnableVertexAttribArray(1);
-    glBindVertexArray(0);
-    const Bounds b = boundsOf(mesh.vertices);
-    g.bounds = b;
-    g.centre = (b.min + b.max) * 0.5f;
-    for (const Vertex& v : mesh.vertices) {
-        g.radius = std::max(g.radius, glm::length(v.position - g.centre));
-    }
-    // Up to 64 points: the cube (8) and small convex shapes occlude; a bigger mesh's outline
-    // would cost more on the CPU than the draws it saves.
-    g.occluder = convexOccluderPoints(mesh, 64);
-    const std::string what =
-        "uploading the mesh " + name + " (" + std::to_string(mesh.triangleCount()) + " triangles)";
-    gl::checkGlError(what.c_str());
-    return g;
-}
-
 SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, MeshSource meshes)
     : features_(gl::queryFeatures()),
       renderState_(features_),
       shaders_(std::move(shaders)),
       options_(options),
       meshSource_(std::move(meshes)),
-      cube_(upload(
+      cube_(GpuMesh::upload(
           options.useSeedWinding ? meshFromTriangles(seedCubeVertices()) : *builtInMesh(MeshSpec{}),
           "cube", false)),
       lightVao_(gl::makeVertexArray()),
@@ -133,25 +55,18 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
     // The chapter's trick: the light cube reuses the object's vertex data, positions only,
     // by keeping the stride of 6 floats and skipping the normals.
     glBindVertexArray(lightVao_.id());
-    glBindBuffer(GL_ARRAY_BUFFER, cube_.vbo.id());
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride, nullptr);
-    glEnableVertexAttribArray(0);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cube_.ebo.id());
+    applyLayout(kPositionOnlyLayout, cube_.vertexBuffer());
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, cube_.indexBuffer());
 
-    // Overlay lines: position and colour, 6 floats a vertex, filled each frame.
+    // Overlay lines: filled each frame.
     glBindVertexArray(lineVao_.id());
-    glBindBuffer(GL_ARRAY_BUFFER, lineVbo_.id());
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                          reinterpret_cast<void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(1);
+    applyLayout(kLineLayout, lineVbo_.id());
 
     glBindVertexArray(0);
     gl::checkGlError("setting up the vertex arrays");
 }
 
-const SceneRenderer::GpuMesh& SceneRenderer::meshFor(const MeshSpec& spec, bool corners) {
+const GpuMesh& SceneRenderer::meshFor(const MeshSpec& spec, bool corners) {
     if (isChapterCube(spec) && !corners) return cube_;
     const auto key = std::pair(spec, corners);
     if (auto it = meshes_.find(key); it != meshes_.end()) {
@@ -162,7 +77,7 @@ const SceneRenderer::GpuMesh& SceneRenderer::meshFor(const MeshSpec& spec, bool 
         isChapterCube(spec) && options_.useSeedWinding
             ? std::make_shared<const Mesh>(meshFromTriangles(seedCubeVertices()))
             : meshSource_(spec);
-    return meshes_.emplace(key, upload(*mesh, meshText(spec), corners)).first->second;
+    return meshes_.emplace(key, GpuMesh::upload(*mesh, meshText(spec), corners)).first->second;
 }
 
 void SceneRenderer::dropUnusedMeshes() {
@@ -201,7 +116,8 @@ ProgramCache::Build SceneRenderer::buildProgram(const ProgramKey& key) {
 }
 
 ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
-    const std::vector<std::string> defines = shaderDefines(key);
+    std::vector<std::string> defines = location::defines();
+    for (std::string& d : shaderDefines(key)) defines.push_back(std::move(d));
     // Only the custom model's programs read the custom function: a broken --custom file, or a
     // save of it, leaves the chapter's programs alone.
     std::vector<std::string> omit;
@@ -217,7 +133,7 @@ ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
 }
 
 ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
-    std::vector<std::string> defines;
+    std::vector<std::string> defines = location::defines();
     if (naive) defines.emplace_back("NAIVE");
     if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
     if (edges && !features_.polygonMode) defines.emplace_back("BARYCENTRIC_EDGES");
@@ -232,8 +148,9 @@ ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges)
 }
 
 ProgramCache::Build SceneRenderer::buildLineProgram() {
-    const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", {}),
-                                      shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", {})};
+    const std::vector<std::string> defines = location::defines();
+    const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", defines),
+                                      shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", defines)};
     gl::ShaderProgram program = gl::ShaderProgram::build(stages);
     bindBlocks(program);
     return {std::move(program), filesOf(stages)};
@@ -437,7 +354,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
 
     for (const InstanceRun& run : runs_) {
         apply(pipeline(Pass::Object, key, d, run.mirrored));
-        drawRun(run, run.mesh->vao.id());
+        drawRun(run, run.mesh->vertexArray());
     }
     stats_.drawCalls = runs_.size();
     if (!f.lightCubes.empty() && !d.ledgerPage) {
@@ -449,7 +366,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
         // them, in one dark colour: the same instances, read by the edges program.
         for (const InstanceRun& run : runs_) {
             apply(pipeline(Pass::Edges, key, d, run.mirrored));
-            drawRun(run, run.mesh->vao.id());
+            drawRun(run, run.mesh->vertexArray());
         }
     }
 }
@@ -485,7 +402,7 @@ void SceneRenderer::drawRun(const InstanceRun& run, GLuint vao) {
         glVertexAttribDivisor(a.location, 1);
         glEnableVertexAttribArray(a.location);
     }
-    glDrawElementsInstanced(GL_TRIANGLES, run.mesh->indexCount, GL_UNSIGNED_INT, nullptr,
+    glDrawElementsInstanced(GL_TRIANGLES, run.mesh->indexCount(), GL_UNSIGNED_INT, nullptr,
                             static_cast<GLsizei>(run.count));
 }
 
@@ -516,8 +433,8 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
                 glUniform1f(p.uniformLocation("faceSign"), o.mirrored ? -1.0f : 1.0f);
                 glUniform1i(p.uniformLocation("useNormalMatrix"), useNormalMatrix ? 1 : 0);
             }
-            glBindVertexArray(mesh.vao.id());
-            glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
+            glBindVertexArray(mesh.vertexArray());
+            glDrawElements(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr);
         }
     };
     drawObjects(Pass::Object);
@@ -529,7 +446,7 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
             glUniformMatrix4fv(cubes.uniformLocation("model"), 1, GL_FALSE, &c.model[0][0]);
             setCamera(cubes);
             glUniform3fv(cubes.uniformLocation("color"), 1, &c.color[0]);
-            glDrawElements(GL_TRIANGLES, cube_.indexCount, GL_UNSIGNED_INT, nullptr);
+            glDrawElements(GL_TRIANGLES, cube_.indexCount(), GL_UNSIGNED_INT, nullptr);
         }
     }
     if (scene.edges && !d.ledgerPage) drawObjects(Pass::Edges);

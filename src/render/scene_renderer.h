@@ -12,6 +12,7 @@
 #include "gl/render_state.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
+#include "render/gpu_mesh.h"
 #include "render/instance_data.h"
 #include "render/pipeline_key.h"
 #include "render/program_cache.h"
@@ -107,8 +108,10 @@ class SceneRenderer {
     // framebuffer at `d.origin` as `d` describes; nothing outside it is touched.
     void draw(const Scene& scene, const DrawDescription& d = {});
 
-    // Builds every shading variant for the lights of `scene` now, so that errors surface before
-    // any drawing and switching the shading does not stall a frame.
+    // Builds the 16 object variants of evaluate x normals x space x specular model for the
+    // lights, lighting model, view, mistake and guard of `scene`, and the light cube, edge and
+    // line programs, now: errors surface before any drawing, and switching the shading does not
+    // stall a frame. Another model (custom), view, mistake or guard is built when first drawn.
     void compileAll(const Scene& scene);
 
     const RendererOptions& options() const { return options_; }
@@ -117,8 +120,8 @@ class SceneRenderer {
 
     // GL names and programs, for tests that inspect the vertex layout and the blocks: the
     // chapter's cube's buffer and its two vertex arrays (the lit cube's and the light cube's).
-    GLuint vertexBuffer() const { return cube_.vbo.id(); }
-    GLuint objectVertexArray() const { return cube_.vao.id(); }
+    GLuint vertexBuffer() const { return cube_.vertexBuffer(); }
+    GLuint objectVertexArray() const { return cube_.vertexArray(); }
     GLuint lightVertexArray() const { return lightVao_.id(); }
     // Meshes uploaded and kept (the chapter's cube not counted).
     std::size_t uploadedMeshes() const { return meshes_.size(); }
@@ -162,20 +165,6 @@ class SceneRenderer {
                       bool mirrored = false, bool depthTested = true) const;
     gl::ShaderProgram& apply(const Pipeline& p);
 
-    // A mesh in GL: its vertices (6 floats each), 32-bit indices and the vertex array over them.
-    struct GpuMesh {
-        gl::BufferName vbo;
-        gl::BufferName ebo;
-        gl::VertexArrayName vao;
-        GLsizei indexCount = 0;
-        Bounds bounds;           // in the mesh's own coordinates, for occlusion
-        glm::vec3 centre{0.0f};  // a sphere around every vertex, for culling
-        float radius = 0.0f;
-        // Its points as an occluder (geometry/occlusion_buffer.h), when it is closed, convex
-        // and small enough to outline on the CPU for each of its objects; else empty.
-        std::vector<glm::vec3> occluder;
-        bool used = true;
-    };
     // Consecutive instances drawn with one call: one mesh, one winding.
     struct InstanceRun {
         const GpuMesh* mesh = nullptr;
@@ -183,8 +172,6 @@ class SceneRenderer {
         std::size_t first = 0;  // into instances_
         std::size_t count = 0;
     };
-    // `corners`: a vertex per triangle corner, with the triangle's other corners (face normals).
-    static GpuMesh upload(const Mesh& mesh, const std::string& name, bool corners);
     const GpuMesh& meshFor(const MeshSpec& spec, bool corners);
     void dropUnusedMeshes();
 

@@ -44,11 +44,11 @@ class ShaderLibrary {
     // The file's text; throws std::runtime_error naming the file if there is none.
     std::string text(const std::string& name) const;
 
-    // The stage for `file` with `defines` ("GOURAUD", "USE_BLINN true") after its #version line
-    // and every `#include "x"` replaced by x's text (nested, each file once; a cycle is an
-    // error), with each line's origin so that errors name the original file and line.
-    // An include of a file in `omit` is left out altogether (the stage does not read it, so a
-    // live edit of it does not touch the program).
+    // The stage for `file` with `defines` ("EVALUATE_VERTEX", "SPECULAR_BLINN true") after its
+    // #version line and every `#include "x"` replaced by x's text (nested, each file once; a cycle
+    // is an error), with each line's origin so that errors name the original file and line. An
+    // include of a file in `omit` is left out altogether (the stage does not read it, so a live
+    // edit of it does not touch the program).
     gl::ShaderStage stage(GLenum type, const std::string& file,
                           const std::vector<std::string>& defines,
                           const std::vector<std::string>& omit = {}) const;

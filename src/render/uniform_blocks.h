@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -49,12 +50,86 @@ struct FrameBlock {
     std::int32_t lightCount;
     LightSource lights[kMaxLights];
     std::int32_t ledgerPage;
-    std::int32_t pad1[3];
+    // Declared in blocks.glsl too: drivers disagree on whether a block's size counts the
+    // padding after its last member.
+    std::int32_t padding0, padding1, padding2;
 };
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64);
 static_assert(offsetof(FrameBlock, normalToWorld) == 128 && offsetof(FrameBlock, viewPos) == 176);
 static_assert(offsetof(FrameBlock, lightCount) == 188 && offsetof(FrameBlock, lights) == 192);
 static_assert(offsetof(FrameBlock, ledgerPage) == 832 && sizeof(FrameBlock) == 848);
+
+// --- Each block's members as GLSL declares them, listed once ----------------------------------
+// A GL test reads every active member of the linked programs' blocks (name, offset, type) and
+// requires this list, and the list requires it: a member on one side only fails. Here, the
+// list must tile its struct byte for byte, so a C++ member left out of it fails to compile.
+
+enum class MemberType : std::uint8_t { Int, Float, Vec3, Mat3, Mat4, Struct, Padding };
+
+struct BlockMember {
+    const char* name;  // as GLSL names it; C++ padding that GLSL does not declare: ""
+    std::size_t offset;
+    std::size_t size;  // of one element, in bytes
+    MemberType type;
+    std::size_t count = 1;                 // an array's length
+    const BlockMember* members = nullptr;  // MemberType::Struct: its own list
+    std::size_t memberCount = 0;
+};
+
+inline constexpr BlockMember kLightSourceMembers[] = {
+    {"kind", offsetof(LightSource, kind), 4, MemberType::Int},
+    {"cosInner", offsetof(LightSource, cosInner), 4, MemberType::Float},
+    {"cosOuter", offsetof(LightSource, cosOuter), 4, MemberType::Float},
+    {"", offsetof(LightSource, pad0), 4, MemberType::Padding},
+    {"position", offsetof(LightSource, position), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad1), 4, MemberType::Padding},
+    {"direction", offsetof(LightSource, direction), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad2), 4, MemberType::Padding},
+    {"color", offsetof(LightSource, color), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad3), 4, MemberType::Padding},
+    {"attenuation", offsetof(LightSource, attenuation), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad4), 4, MemberType::Padding},
+};
+
+inline constexpr BlockMember kFrameBlockMembers[] = {
+    {"view", offsetof(FrameBlock, view), 64, MemberType::Mat4},
+    {"projection", offsetof(FrameBlock, projection), 64, MemberType::Mat4},
+    {"normalToWorld", offsetof(FrameBlock, normalToWorld), 48, MemberType::Mat3},
+    {"viewPos", offsetof(FrameBlock, viewPos), 12, MemberType::Vec3},
+    {"lightCount", offsetof(FrameBlock, lightCount), 4, MemberType::Int},
+    {"lights", offsetof(FrameBlock, lights), sizeof(LightSource), MemberType::Struct, kMaxLights,
+     kLightSourceMembers, std::size(kLightSourceMembers)},
+    {"ledgerPage", offsetof(FrameBlock, ledgerPage), 4, MemberType::Int},
+    {"padding0", offsetof(FrameBlock, padding0), 4, MemberType::Int},
+    {"padding1", offsetof(FrameBlock, padding1), 4, MemberType::Int},
+    {"padding2", offsetof(FrameBlock, padding2), 4, MemberType::Int},
+};
+
+// Whether the members, in their order, cover [0, size) with no gap or overlap, and each
+// struct's members its element.
+constexpr bool tiles(const BlockMember* members, std::size_t n, std::size_t size) {
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const BlockMember& m = members[i];
+        if (m.offset != end) return false;
+        if (m.type == MemberType::Struct && !tiles(m.members, m.memberCount, m.size)) return false;
+        end = m.offset + m.size * m.count;
+    }
+    return end == size;
+}
+static_assert(tiles(kLightSourceMembers, std::size(kLightSourceMembers), sizeof(LightSource)));
+static_assert(tiles(kFrameBlockMembers, std::size(kFrameBlockMembers), sizeof(FrameBlock)));
+
+// The blocks a program may read, by GLSL's block name.
+struct BlockLayout {
+    const char* name;
+    std::size_t size;
+    const BlockMember* members;
+    std::size_t memberCount;
+};
+inline constexpr BlockLayout kBlocks[] = {
+    {"FrameBlock", sizeof(FrameBlock), kFrameBlockMembers, std::size(kFrameBlockMembers)},
+};
 
 // Binding points, one per block.
 inline constexpr unsigned kFrameBinding = 0;

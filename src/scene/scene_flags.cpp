@@ -86,15 +86,10 @@ ElementParam elementParam(const ElementFlag& e, const Scene& s) {
 
 template <typename Owner>
 std::string helpFor(const Param<Owner>& p, const std::string& prefix) {
-    std::string h = prefix + std::string(p.spec.help);
-    if (p.spec.type == ValueType::Number || p.spec.type == ValueType::Vec3 ||
-        p.spec.type == ValueType::Color || p.spec.type == ValueType::OptionalNumber) {
-        h += "; " + acceptedText(p.spec);
-    } else if (p.spec.type == ValueType::Choice || p.spec.type == ValueType::Size ||
-               p.spec.type == ValueType::Mesh || p.spec.type == ValueType::Counts) {
-        h += "; " + acceptedText(p.spec);
-    }
-    return h + " (default " + defaultText(p) + ")";
+    // Every type says what it accepts, in the words its error message uses (acceptedText covers
+    // them all); a switch, cutoff, rotation or index flag had said nothing.
+    return prefix + std::string(p.spec.help) + "; " + acceptedText(p.spec) + " (default " +
+           defaultText(p) + ")";
 }
 
 std::string shorthandHelp() {

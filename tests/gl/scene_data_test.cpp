@@ -352,46 +352,8 @@ TEST_F(SceneDataChecks, EveryTermOfEveryLightMatchesTheCppTermsInAFloatTarget) {
 
 // --- The std140 blocks -------------------------------------------------------------------------
 
-TEST_F(SceneDataChecks, TheDriverLaysTheBlocksOutAsTheCppStructs) {
-    SceneRenderer renderer;
-    gl::ShaderProgram& p = renderer.objectProgram(PipelineKey{});
-    using std140::FrameBlock;
-    EXPECT_EQ(p.memberOffset("FrameBlock.projection"), offsetof(FrameBlock, projection));
-    EXPECT_EQ(p.memberOffset("FrameBlock.viewPos"), offsetof(FrameBlock, viewPos));
-    EXPECT_EQ(p.memberOffset("FrameBlock.lightCount"), offsetof(FrameBlock, lightCount));
-    EXPECT_EQ(p.memberOffset("FrameBlock.lights[0].kind"), offsetof(FrameBlock, lights));
-    EXPECT_EQ(p.memberOffset("FrameBlock.lights[1].kind"),
-              offsetof(FrameBlock, lights) + sizeof(std140::LightSource));
-    EXPECT_EQ(p.memberOffset("FrameBlock.lights[0].attenuation"),
-              offsetof(FrameBlock, lights) + offsetof(std140::LightSource, attenuation));
-}
-
 // The per-instance attributes are where src/render/instance_data.h points them: each name of
 // shaders/instance.glsl at its location, with the type its component count implies.
-TEST_F(SceneDataChecks, TheInstanceAttributesAreWhereTheCppTableSays) {
-    SceneRenderer renderer;
-    for (gl::ShaderProgram* p :
-         {&renderer.objectProgram(PipelineKey{}), &renderer.lightCubeProgram()}) {
-        const GLuint id = p->id();
-        EXPECT_EQ(glGetAttribLocation(id, "instanceColorAmbient"), 9);
-        if (p == &renderer.lightCubeProgram()) continue;  // reads only the model and the colour
-        EXPECT_EQ(glGetAttribLocation(id, "instanceModel"), 2);
-        EXPECT_EQ(glGetAttribLocation(id, "instanceNormalMatrix"), 6);
-        EXPECT_EQ(glGetAttribLocation(id, "instanceTerms"), 10);
-    }
-    EXPECT_EQ(glGetAttribLocation(renderer.lightCubeProgram().id(), "instanceModel"), 2);
-    // The table's columns: a mat4 is four vec4 locations, a mat3 three vec3 ones.
-    EXPECT_EQ(kInstanceAttributes[0].location, 2u);
-    EXPECT_EQ(kInstanceAttributes[4].location, 6u);
-    EXPECT_EQ(kInstanceAttributes[4].components, 3);
-    EXPECT_EQ(kInstanceAttributes[8].location, 10u);
-    for (std::size_t i = 1; i < kInstanceAttributes.size(); ++i) {
-        const InstanceAttribute& a = kInstanceAttributes[i - 1];
-        EXPECT_EQ(kInstanceAttributes[i].location, a.location + 1);
-        EXPECT_EQ(kInstanceAttributes[i].offset, a.offset + a.components * sizeof(float));
-    }
-    EXPECT_EQ(kInstanceAttributes.back().offset + 4 * sizeof(float), sizeof(InstanceData));
-}
 
 // Every uniform the naive path sets by name is active in the default variant, so a misspelt
 // name in the C++ list would fail here instead of doing nothing.

@@ -230,7 +230,7 @@ TEST(ShaderIncludes, StayInsideTheFolderAndNameWhatIsWrong) {
 }
 
 TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
-    const int line = lineOf("object.vert", "layout(location = 1) in vec3 aNormal;");
+    const int line = lineOf("object.vert", "layout(location = LOCATION_NORMAL) in vec3 aNormal;");
     ASSERT_GT(line, 5);
     const std::string msg =
         errorOf(brokenShaderFolder("after-include", "object.vert", line), ShadingModel::Gouraud);
@@ -239,7 +239,8 @@ TEST_F(ShaderErrors, LinesAfterAnIncludeKeepTheirNumbers) {
 
 TEST_F(ShaderErrors, TheFaceNormalsOfFlatShading) {
     // Flat shading's corners (no geometry stage): a line only its variant compiles.
-    const int line = lineOf("object.vert", "layout(location = 11) in vec3 aSecond;");
+    const int line =
+        lineOf("object.vert", "layout(location = LOCATION_SECOND_CORNER) in vec3 aSecond;");
     const std::string msg =
         errorOf(brokenShaderFolder("flat", "object.vert", line), ShadingModel::Flat);
     EXPECT_NE(msg.find("object.vert:" + std::to_string(line) + ":"), std::string::npos) << msg;

@@ -15,7 +15,7 @@ namespace phonglab::test {
 using phonglab::compareWithReference;
 using phonglab::describe;
 using phonglab::interiorMask;
-using phonglab::kFlatTolerance;
+using phonglab::kFlatMaxDiff;
 using phonglab::kObjectTolerance;
 using phonglab::ReferenceComparison;
 using phonglab::Tolerance;

@@ -4,6 +4,14 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <optional>
+#include <string_view>
+#include <tuple>
+#include <utility>
+#include <vector>
+
 #include "app/key_bindings.h"
 #include "app/lab_panel.h"
 
@@ -129,13 +137,143 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
     EXPECT_EQ(s.scene.width, 1234);
 }
 
-TEST(KeyBindings, TheHelpListsEveryOneShotKey) {
-    std::string all;
-    for (const KeyBinding& k : keyBindings()) all += std::string(k.keys) + "|";
-    for (const char* key : {"1 2 3 4 5", "V", "T", "X",   "I",     "B",     "N",
-                            "G",         "L", "P", "C",   "R",     "Tab",   "F1",
-                            "F12",       "M", "K", "Esc", "W / S", "A / D", "Space / Left Ctrl"}) {
-        EXPECT_NE(all.find(std::string(key) + "|"), std::string::npos) << key;
+// A key press as GLFW reports it.
+struct Press {
+    int key;
+    int mods;
+    friend bool operator==(const Press&, const Press&) = default;
+};
+
+// Everything of the lab's state and requests that a key press could change, to compare.
+auto everything(const LabState& s, const LabRequests& r) {
+    return std::tuple(s.scene, s.animation.onPath, s.animation.playing, s.animation.speed,
+                      s.animation.time, s.view.showPanel, s.view.showHelp, s.view.msaa,
+                      s.view.vsync, s.wireframe, s.cameraMode, s.inspectTool, s.split.on,
+                      s.split.divider, s.split.right, s.split.difference, s.split.amplify,
+                      s.inspect.has_value(), s.lastScreenshot, s.lastCommand, s.lastSceneFile,
+                      s.lastError, r.screenshot, r.saveScene, r.copyCommand, r.reset, r.resetCamera,
+                      r.framePath, r.quit);
+}
+
+// Whether `press` changes anything in the default state after the presses `before`.
+bool changes(const Press& press, const std::vector<Press>& before = {}) {
+    LabState s;
+    LabRequests r;
+    for (const Press& p : before) applyKeyPress(p.key, s, r, p.mods);
+    r = LabRequests{};
+    const auto was = everything(s, r);
+    applyKeyPress(press.key, s, r, press.mods);
+    return everything(s, r) != was;
+}
+
+std::vector<std::string_view> splitOn(std::string_view text, std::string_view separator) {
+    std::vector<std::string_view> out;
+    for (std::size_t start = 0;;) {
+        const std::size_t at = text.find(separator, start);
+        if (at == std::string_view::npos) {
+            out.push_back(text.substr(start));
+            return out;
+        }
+        out.push_back(text.substr(start, at - start));
+        start = at + separator.size();
+    }
+}
+
+// The names in one entry of the help: "W / S" and "1 2 3 4 5" are several keys, "Left Ctrl" one.
+std::vector<std::string_view> keyNames(std::string_view keys) {
+    std::vector<std::string_view> out;
+    for (const std::string_view piece : splitOn(keys, " / ")) {
+        const std::vector<std::string_view> words = splitOn(piece, " ");
+        if (std::all_of(words.begin(), words.end(),
+                        [](std::string_view w) { return w.size() == 1; })) {
+            out.insert(out.end(), words.begin(), words.end());
+        } else {
+            out.push_back(piece);
+        }
+    }
+    return out;
+}
+
+// The GLFW key a name of the help stands for ("T", "5", "F12", "Tab", "Left Ctrl"); nullopt for
+// a name this test cannot read, which fails the test rather than being skipped.
+std::optional<int> glfwKeyNamed(std::string_view name) {
+    if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
+    if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+    if (name.size() > 1 && name[0] == 'F' &&
+        name.find_first_not_of("0123456789", 1) == std::string_view::npos) {
+        int n = 0;
+        for (const char c : name.substr(1)) n = n * 10 + (c - '0');
+        return GLFW_KEY_F1 + n - 1;
+    }
+    static constexpr std::pair<std::string_view, int> kNamed[] = {
+        {"Tab", GLFW_KEY_TAB},
+        {"Esc", GLFW_KEY_ESCAPE},
+        {"Space", GLFW_KEY_SPACE},
+        {"Left Ctrl", GLFW_KEY_LEFT_CONTROL},
+        {"Shift (held)", GLFW_KEY_LEFT_SHIFT},
+    };
+    for (const auto& [text, key] : kNamed) {
+        if (text == name) return key;
+    }
+    return std::nullopt;
+}
+
+// The keys the camera reads while they are held (lab_app.cpp's camera input): a press of one
+// means nothing to applyKeyPress (key_bindings.h).
+constexpr std::array<int, 7> kHeldKeys = {GLFW_KEY_W,         GLFW_KEY_A,     GLFW_KEY_S,
+                                          GLFW_KEY_D,         GLFW_KEY_SPACE, GLFW_KEY_LEFT_CONTROL,
+                                          GLFW_KEY_LEFT_SHIFT};
+
+// The help's table against the handler itself: each key it lists as a press does something,
+// each held key it lists and every key it does not list does nothing.
+TEST(KeyBindings, EveryKeyOfTheHelpDoesSomethingAndNoOtherKeyDoesAnything) {
+    std::vector<Press> oneShot;
+    std::vector<int> heldListed;
+    for (const KeyBinding& b : keyBindings()) {
+        for (std::string_view name : keyNames(b.keys)) {
+            // The mouse's entries: the camera's, not keys.
+            if (name.find("mouse") != std::string_view::npos || name == "Scroll") continue;
+            int mods = 0;
+            if (name.substr(0, 5) == "Ctrl+") {
+                mods = GLFW_MOD_CONTROL;
+                name.remove_prefix(5);
+            }
+            const std::optional<int> key = glfwKeyNamed(name);
+            if (!key) {
+                ADD_FAILURE() << "\"" << name << "\" in \"" << b.keys << "\" is not a key";
+                continue;
+            }
+            if (mods == 0 &&
+                std::find(kHeldKeys.begin(), kHeldKeys.end(), *key) != kHeldKeys.end()) {
+                heldListed.push_back(*key);
+            } else {
+                oneShot.push_back({*key, mods});
+            }
+        }
+    }
+    for (const int held : kHeldKeys) {
+        EXPECT_TRUE(std::find(heldListed.begin(), heldListed.end(), held) != heldListed.end())
+            << "held key " << held << " is not in the help";
+    }
+    ASSERT_FALSE(oneShot.empty());
+    for (const Press& p : oneShot) {
+        LabState s;
+        LabRequests r;
+        EXPECT_TRUE(applyKeyPress(p.key, s, r, p.mods)) << p.key << " mods " << p.mods;
+        // In the default state, or after one other key: 1 picks phong, which is the default.
+        bool does = changes(p);
+        for (const Press& other : oneShot) does = does || (other != p && changes(p, {other}));
+        EXPECT_TRUE(does) << "key " << p.key << " mods " << p.mods << " changes nothing";
+    }
+    for (int key = GLFW_KEY_SPACE; key <= GLFW_KEY_LAST; ++key) {
+        for (const int mods : {0, GLFW_MOD_CONTROL}) {
+            const Press p{key, mods};
+            if (std::find(oneShot.begin(), oneShot.end(), p) != oneShot.end()) continue;
+            LabState s;
+            LabRequests r;
+            EXPECT_FALSE(applyKeyPress(key, s, r, mods)) << key << " mods " << mods;
+            EXPECT_FALSE(changes(p)) << "key " << key << " mods " << mods << " is not in the help";
+        }
     }
 }
 

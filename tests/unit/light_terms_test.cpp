@@ -1,13 +1,19 @@
 // Each lighting term at points whose answers are known, and the GLSL mirrors the C++ names.
+#include <array>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "lighting/light_terms.h"
+#include "render/embedded_shaders.h"
 
 namespace phonglab {
 namespace {
@@ -105,16 +111,17 @@ TEST(LightTerms, TheGuardIsPerLightAndOffRestoresTheChaptersLeak) {
     EXPECT_GT(lightTerms(l, m, {0, 0, 0}, {0, 0, 1}, eye, {false, false}).specularFactor, 0.0f);
 }
 
+// A shader file as the binary has it built in (what the renderer compiles); empty if none.
+std::string embeddedText(std::string_view name) {
+    for (const EmbeddedShader& s : embeddedShaders()) {
+        if (s.name == name) return std::string(s.text);
+    }
+    return {};
+}
+
 TEST(LightTerms, TheShaderDefinesEveryStructAndFunctionUnderTheSameName) {
     // lighting.glsl and the types it includes (light_types.glsl).
-    std::string glsl;
-    for (const char* file : {"/shaders/lighting.glsl", "/shaders/light_types.glsl"}) {
-        std::ifstream in(std::string(PHONGLAB_SOURCE_DIR) + file);
-        ASSERT_TRUE(in) << file << " not found";
-        std::ostringstream s;
-        s << in.rdbuf();
-        glsl += s.str();
-    }
+    const std::string glsl = embeddedText("lighting.glsl") + embeddedText("light_types.glsl");
     for (const char* signature :
          {"struct Material {", "struct LightSource {", "struct ShadingRules {",
           "struct LightTerms {", "vec3 reflectVector(vec3 incident, vec3 normal)",
@@ -127,11 +134,86 @@ TEST(LightTerms, TheShaderDefinesEveryStructAndFunctionUnderTheSameName) {
           "vec3 termValue(LightTerms t, vec3 lightColor, int term)"}) {
         EXPECT_NE(glsl.find(signature), std::string::npos) << signature;
     }
-    // Every field of LightTerms, in both.
-    for (const char* field : {"NdotL", "RdotV", "NdotH", "distance", "attenuation", "spotIntensity",
-                              "ambientFactor", "diffuseFactor", "specularFactor"}) {
-        EXPECT_NE(glsl.find(std::string("float ") + field + ";"), std::string::npos) << field;
+}
+
+// One field of the C++ LightTerms: its type as GLSL spells it, its name, its size in C++.
+struct CppField {
+    std::string_view type;
+    std::string_view name;
+    std::size_t bytes;
+};
+
+template <typename T>
+constexpr CppField cppField(T LightTerms::*, std::string_view name) {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, glm::vec3>,
+                  "a LightTerms field of a type this test cannot name in GLSL");
+    return {std::is_same_v<T, float> ? "float" : "vec3", name, sizeof(T)};
+}
+
+// The member pointer makes a renamed or removed C++ field a compile error, with the name written
+// once; the static_assert below makes an added one an error until it is listed here.
+#define PHONGLAB_LIGHT_TERMS_FIELD(name) cppField(&LightTerms::name, #name)
+constexpr std::array kLightTermsFields = {
+    PHONGLAB_LIGHT_TERMS_FIELD(N),
+    PHONGLAB_LIGHT_TERMS_FIELD(L),
+    PHONGLAB_LIGHT_TERMS_FIELD(V),
+    PHONGLAB_LIGHT_TERMS_FIELD(R),
+    PHONGLAB_LIGHT_TERMS_FIELD(H),
+    PHONGLAB_LIGHT_TERMS_FIELD(NdotL),
+    PHONGLAB_LIGHT_TERMS_FIELD(RdotV),
+    PHONGLAB_LIGHT_TERMS_FIELD(NdotH),
+    PHONGLAB_LIGHT_TERMS_FIELD(distance),
+    PHONGLAB_LIGHT_TERMS_FIELD(attenuation),
+    PHONGLAB_LIGHT_TERMS_FIELD(spotIntensity),
+    PHONGLAB_LIGHT_TERMS_FIELD(ambientFactor),
+    PHONGLAB_LIGHT_TERMS_FIELD(diffuseFactor),
+    PHONGLAB_LIGHT_TERMS_FIELD(specularFactor),
+    PHONGLAB_LIGHT_TERMS_FIELD(ambient),
+    PHONGLAB_LIGHT_TERMS_FIELD(diffuse),
+    PHONGLAB_LIGHT_TERMS_FIELD(specular),
+};
+#undef PHONGLAB_LIGHT_TERMS_FIELD
+
+constexpr std::size_t listedBytes() {
+    std::size_t n = 0;
+    for (const CppField& f : kLightTermsFields) n += f.bytes;
+    return n;
+}
+// Floats and vec3s only, all 4-byte aligned: no padding, so a field missing from the list leaves
+// the struct larger than the list.
+static_assert(listedBytes() == sizeof(LightTerms), "LightTerms has a field the list above lacks");
+
+// The fields of `struct NAME { ... };` in GLSL text, as (type, name): one declaration a line,
+// comments dropped. Anything else (two names in one declaration) comes out as it is and fails
+// the comparison rather than being skipped.
+std::vector<std::pair<std::string, std::string>> glslFields(const std::string& glsl,
+                                                            const std::string& name) {
+    const std::size_t open = glsl.find("struct " + name + " {");
+    if (open == std::string::npos) return {};
+    const std::size_t begin = glsl.find('{', open) + 1;
+    const std::size_t end = glsl.find("};", begin);
+    std::istringstream body(glsl.substr(begin, end - begin));
+    std::vector<std::pair<std::string, std::string>> out;
+    for (std::string line; std::getline(body, line);) {
+        line = line.substr(0, line.find("//"));
+        std::istringstream words(line);
+        std::string type, field;
+        if (!(words >> type)) continue;  // a blank or comment line
+        words >> field;
+        if (!field.empty() && field.back() == ';') field.pop_back();
+        out.emplace_back(type, field);
     }
+    return out;
+}
+
+TEST(LightTerms, TheShaderHasEveryFieldOfLightTermsAndNoOther) {
+    std::vector<std::pair<std::string, std::string>> cpp;
+    for (const CppField& f : kLightTermsFields) cpp.emplace_back(f.type, f.name);
+    const auto glsl = glslFields(embeddedText("lighting.glsl"), "LightTerms");
+    ASSERT_FALSE(glsl.empty()) << "no struct LightTerms in lighting.glsl";
+    // The same fields with the same types, in the same order: a field on one side only, or of
+    // another type, fails here.
+    EXPECT_EQ(glsl, cpp);
 }
 
 }  // namespace

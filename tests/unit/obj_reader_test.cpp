@@ -4,6 +4,7 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -196,8 +197,34 @@ TEST_P(ObjTable, IsRefusedWithFileAndLineOrReadAsAViewerWould) {
 INSTANTIATE_TEST_SUITE_P(Inputs, ObjTable, ::testing::ValuesIn(cases()),
                          [](const auto& p) { return p.param.name; });
 
-TEST(ObjTable, HasAtLeastFortyInputs) {
-    EXPECT_GE(cases().size(), 40u);
+// The line a message names ("f.obj:4: ..."), or 0 when it names none (the whole file).
+int lineNamed(const std::string& message) {
+    const std::size_t at = message.find("f.obj:");
+    if (at == std::string::npos) return 0;
+    std::size_t i = at + 6;
+    int line = 0;
+    while (i < message.size() && std::isdigit(static_cast<unsigned char>(message[i]))) {
+        line = line * 10 + (message[i++] - '0');
+    }
+    return i > at + 6 && i < message.size() && message[i] == ':' ? line : 0;
+}
+
+// A comment line put before each input the table refuses at a line moves that line by one: the
+// number is the reader's own count of the lines it read, not one it happens to agree with.
+TEST(ObjTable, EachRefusalNamesTheLineTheReaderFoundItOn) {
+    int shifted = 0;
+    for (const ObjCase& c : cases()) {
+        const int line = lineNamed(c.error);
+        if (line == 0) continue;  // read, or refused as a whole
+        try {
+            (void)parseObjText("# one more line\n" + textOf(c), "f.obj");
+            ADD_FAILURE() << c.name << ": read once a comment came first";
+        } catch (const MeshError& e) {
+            EXPECT_EQ(lineNamed(e.what()), line + 1) << c.name << ": " << e.what();
+        }
+        ++shifted;
+    }
+    EXPECT_GT(shifted, 0) << "no refusal in the table names a line";
 }
 
 TEST(ObjReader, NegativeIndicesCountBackFromTheLastVertexSoFar) {
