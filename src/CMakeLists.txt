@@ -58,6 +58,7 @@ set(PHONGLAB_PORTABLE_GL
   render/pipeline_key.cpp
   render/program_cache.cpp
   render/gpu_mesh.cpp
+  render/frame_plan.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)

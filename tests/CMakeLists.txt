@@ -82,7 +82,8 @@ phonglab_test(unit_tests unit
   unit/ray_scene_test.cpp
   unit/utf8_test.cpp
   unit/signal_cleanup_test.cpp
-  unit/shell_word_test.cpp)
+  unit/shell_word_test.cpp
+  unit/frame_plan_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "geometry/cube.h"
-#include "geometry/frustum.h"
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
 #include "render/vertex_layout.h"
@@ -270,83 +269,23 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
 
 void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
                                   const DrawDescription& d, const PipelineKey& key) {
-    // Culling: outside the frustum, then, nearest first, behind the objects already kept (the
-    // occlusion buffer: llvmpipe's cost is per triangle and per fragment, and in a dense grid
-    // most objects are hidden). Keys: bits 32-43 the depth, 0-31 the object.
-    const Frustum frustum(f.projection * f.view);
-    const float far = scene.camera.farPlane;
-    auto sphereOf = [&](const ObjectFrame& o, const GpuMesh& mesh) {
-        const glm::mat3 m(o.model);
-        const float scale =
-            std::sqrt(std::max({glm::dot(m[0], m[0]), glm::dot(m[1], m[1]), glm::dot(m[2], m[2])}));
-        return std::pair(glm::vec3(o.model * glm::vec4(mesh.centre, 1.0f)), mesh.radius * scale);
-    };
-    nearFirst_.clear();
-    sizeAndDepth_.resize(f.objects.size());  // grows only: no allocation in a steady frame
-    for (std::size_t i = 0; i < f.objects.size(); ++i) {
-        const ObjectFrame& o = f.objects[i];
-        const auto [centre, radius] = sphereOf(o, *slotMeshes_[o.mesh]);
-        if (!frustum.maySee(centre, radius)) {
-            ++stats_.culled;
-            continue;
-        }
-        const float depth = -(f.view * glm::vec4(centre, 1.0f)).z;
-        sizeAndDepth_[i] = {radius, depth};  // for the occlusion pass, not computed again
-        const auto bucket =
-            static_cast<std::uint64_t>(std::clamp(depth / far, 0.0f, 1.0f) * 4095.0f);
-        nearFirst_.push_back(bucket << 32 | i);
+    // The plan (culling, order, runs) is plain data; here it is only executed.
+    slotExtents_.clear();
+    for (const GpuMesh* m : slotMeshes_) {
+        slotExtents_.push_back({m->bounds, m->centre, m->radius, m->occluder});
     }
-    std::sort(nearFirst_.begin(), nearFirst_.end());
-
-    // The drawing order: bits 44-63 the group (mesh slot and winding), so that a group's
-    // instances are consecutive; within a group nearer objects first, so that the depth test
-    // rejects the fragments they hide before those are shaded.
-    const bool occlusionCulling = options_.occlusionCulling && !d.wireframe;
-    if (occlusionCulling) occlusion_.reset(scene.width, scene.height, 4, f.projection);
-    // An object smaller than a cell on screen covers no cell whole: not worth rasterizing.
-    const float cellsPerUnit = f.projection[1][1] * 0.5f * static_cast<float>(occlusion_.height());
-    order_.clear();
-    for (const std::uint64_t k : nearFirst_) {
-        const std::size_t i = k & 0xffffffffu;
-        const ObjectFrame& o = f.objects[i];
-        const GpuMesh& mesh = *slotMeshes_[o.mesh];
-        if (occlusionCulling) {
-            const auto [radius, depth] = sizeAndDepth_[i];
-            const glm::mat4 toView = f.view * o.model;
-            std::array<glm::vec3, 8> box;
-            for (std::size_t c = 0; c < 8; ++c) {
-                const glm::vec3 local(c & 1 ? mesh.bounds.max.x : mesh.bounds.min.x,
-                                      c & 2 ? mesh.bounds.max.y : mesh.bounds.min.y,
-                                      c & 4 ? mesh.bounds.max.z : mesh.bounds.min.z);
-                box[c] = glm::vec3(toView * glm::vec4(local, 1.0f));
-            }
-            if (!occlusion_.maySeeBox(box)) {
-                ++stats_.occluded;
-                continue;
-            }
-            if (!mesh.occluder.empty() && radius * cellsPerUnit > depth) {
-                occluderCorners_.clear();
-                for (const glm::vec3& p : mesh.occluder) {
-                    occluderCorners_.emplace_back(toView * glm::vec4(p, 1.0f));
-                }
-                occlusion_.addConvex(occluderCorners_);
-            }
-        }
-        const std::uint64_t group = std::uint64_t{o.mesh} * 2 + (o.mirrored ? 1 : 0);
-        order_.push_back(group << 44 | (k & ~std::uint64_t{0xffffffffu}) | i);
-    }
-    std::sort(order_.begin(), order_.end());
-
+    const FramePlan& plan = planner_.plan(f, slotExtents_,
+                                          {scene.width, scene.height, scene.camera.farPlane,
+                                           options_.occlusionCulling && !d.wireframe});
+    stats_.culled = plan.culled;
+    stats_.occluded = plan.occluded;
     instances_.clear();
     runs_.clear();
-    for (const std::uint64_t k : order_) {
-        const ObjectFrame& o = f.objects[k & 0xffffffffu];
-        const GpuMesh* mesh = slotMeshes_[o.mesh];
-        if (runs_.empty() || runs_.back().mesh != mesh || runs_.back().mirrored != o.mirrored) {
-            runs_.push_back({mesh, o.mirrored, instances_.size(), 0});
+    for (const PlannedRun& r : plan.runs) {
+        runs_.push_back({slotMeshes_[r.mesh], r.mirrored, instances_.size(), r.count});
+        for (std::size_t i = r.first; i < r.first + r.count; ++i) {
+            instances_.push_back(instanceData(f.objects[plan.objects[i]]));
         }
-        ++runs_.back().count;
-        instances_.push_back(instanceData(o));
     }
     const std::size_t cubesFirst = instances_.size();
     for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));

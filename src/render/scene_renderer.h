@@ -6,12 +6,12 @@
 #include <optional>
 
 #include "geometry/mesh.h"
-#include "geometry/occlusion_buffer.h"
 #include "gl/gl_features.h"
 #include "gl/gl_object.h"
 #include "gl/render_state.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
+#include "render/frame_plan.h"
 #include "render/gpu_mesh.h"
 #include "render/instance_data.h"
 #include "render/pipeline_key.h"
@@ -195,12 +195,8 @@ class SceneRenderer {
     // Kept from frame to frame, so that a frame like the last one allocates nothing.
     LightingFrame frame_;
     std::vector<const GpuMesh*> slotMeshes_;  // by LightingFrame::meshes slot
-    std::vector<std::uint64_t> order_;        // the visible objects' sort keys
-    std::vector<std::uint64_t> nearFirst_;    // in the frustum, by depth alone
-    // By object: its bounding sphere's radius and its centre's depth, from the frustum pass.
-    std::vector<std::pair<float, float>> sizeAndDepth_;
-    std::vector<glm::vec3> occluderCorners_;  // one object's points in view space
-    OcclusionBuffer occlusion_;
+    std::vector<MeshExtent> slotExtents_;     // the same, as the plan sees them
+    FramePlanner planner_;
     std::vector<InstanceData> instances_;  // the frame's objects in drawing order, light cubes last
     std::vector<InstanceRun> runs_;
     // The instance data, in three buffers taken in turn: a GPU may still be drawing from the
