@@ -6,6 +6,7 @@ add_executable(phonglab_web
   web/web_lab.cpp
   app/key_bindings.cpp
   app/camera_controller.cpp
+  app/lab_controller.cpp
   ${PHONGLAB_PORTABLE_CORE}
   ${PHONGLAB_PORTABLE_GL}
   ${PHONGLAB_EMBEDDED})

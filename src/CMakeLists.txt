@@ -22,6 +22,7 @@ set(PHONGLAB_PORTABLE_CORE
   scene/scene_json.cpp
   scene/param_axis.cpp
   scene/scene_query.cpp
+  scene/normal_matrix_error.cpp
   io/scene_file.cpp
   reference/reference_renderer.cpp
   reference/ray_scene_scan.cpp

@@ -83,7 +83,8 @@ phonglab_test(unit_tests unit
   unit/utf8_test.cpp
   unit/signal_cleanup_test.cpp
   unit/shell_word_test.cpp
-  unit/frame_plan_test.cpp)
+  unit/frame_plan_test.cpp
+  unit/normal_matrix_error_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl
@@ -144,7 +145,8 @@ endif()
 if(PHONGLAB_BUILD_LAB)
   phonglab_test(lab_unit_tests unit
     unit/camera_controller_test.cpp
-    unit/key_bindings_test.cpp)
+    unit/key_bindings_test.cpp
+    unit/lab_controller_test.cpp)
   target_link_libraries(lab_unit_tests PRIVATE phonglab_app)
 
   # The lab under Xvfb with real X input (xdotool); `ctest -L e2e` runs these alone.

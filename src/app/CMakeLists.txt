@@ -5,6 +5,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(phonglab_app STATIC
   camera_controller.cpp
   key_bindings.cpp
+  lab_controller.cpp
   widget_layout.cpp
   lab_panel.cpp
   lab_app.cpp

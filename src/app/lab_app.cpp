@@ -22,6 +22,7 @@
 
 #include "app/camera_controller.h"
 #include "app/key_bindings.h"
+#include "app/lab_controller.h"
 #include "app/lab_panel.h"
 #include "app/lab_state.h"
 #include "gl/gl_error.h"
@@ -222,7 +223,10 @@ class Lab {
             if (state_.view.showPanel) {
                 drawPanel(state_, stats_, requests,
                           PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_,
-                                       object0Mesh_, meshError_});
+                                       object0Mesh_ ? std::optional(normalMatrixFigure_(
+                                                          state_.scene, object0Mesh_))
+                                                    : std::nullopt,
+                                       meshError_});
             }
             checkMeshes();
             drawShaderErrors();
@@ -332,13 +336,7 @@ class Lab {
         }
     }
 
-    // The divider's pixel column in the view.
-    int dividerX() const {
-        const int w = state_.scene.width;
-        return std::clamp(
-            static_cast<int>(std::lround(state_.split.divider * static_cast<float>(w))), 1,
-            std::max(1, w - 1));
-    }
+    int dividerX() const { return dividerColumn(state_); }
 
     // A left drag that starts on the divider moves it.
     void dragDivider(int panel) {
@@ -360,12 +358,11 @@ class Lab {
 
     // Right of the divider: the scene with the split's shading, or the two images' difference.
     void drawSplit(int panel) {
-        const int w = state_.scene.width;
         const int h = state_.scene.height;
         const int d = dividerX();
         Scene right = state_.scene;
         right.shading = state_.split.right;
-        const PixelRect region{d, 0, w - d, h};
+        const PixelRect region = splitRegion(state_);
         if (state_.split.difference) {
             const Image a = renderImage(renderer_, state_.scene,
                                         DrawDescription{}.withWireframe(state_.wireframe));
@@ -482,18 +479,7 @@ class Lab {
         return out;
     }
 
-    void updateAnimation(double dt) {
-        LightAnimationState& a = state_.animation;
-        // The path repeats every 4 pi seconds (sin T: 2 pi, sin T/2: 4 pi); wrapping keeps the
-        // clock small, so a copied --time stays exact however long the lab has run.
-        constexpr double kPeriod = 4.0 * 3.14159265358979323846;  // the time slider's range
-        if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kPeriod);
-        if (a.onPath) {
-            state_.scene.time = a.time;
-        } else {
-            state_.scene.time.reset();
-        }
-    }
+    void updateAnimation(double dt) { advanceLightClock(state_, dt); }
 
     void applyViewSettings() {
         if (window_.hasMsaa()) {
@@ -655,6 +641,7 @@ class Lab {
     std::string drawError_;               // a variant that could not be built at all
     std::vector<MeshSpec> goodMeshes_;    // the objects' meshes as last made
     std::shared_ptr<const Mesh> object0Mesh_;
+    NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
     std::string meshError_;
     gl::GpuTimer gpuTimer_;
     CameraController camera_;

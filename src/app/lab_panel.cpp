@@ -318,8 +318,8 @@ void objectsSection(LabState& s, const PanelContext& c) {
         ImGui::TextWrapped("%s", c.meshError.c_str());
         ImGui::PopStyleColor();
     }
-    if (c.object0Mesh == nullptr) return;
-    const NormalMatrixError e = normalMatrixError(s.scene, c.object0Mesh);
+    if (!c.normalMatrixError) return;
+    const NormalMatrixError& e = *c.normalMatrixError;
     const MeshSpec& mesh = s.scene.objects[0].mesh;
     ImGui::TextWrapped("without the normal matrix, object 0's normals (%s) tilt by up to %.2f deg",
                        meshText(mesh).c_str(), e.drawnMeshDegrees);
@@ -529,40 +529,6 @@ void statsSection(const LabStats& st, const PanelContext& c) {
 }
 
 }  // namespace
-
-NormalMatrixError normalMatrixError(const Scene& scene,
-                                    const std::shared_ptr<const Mesh>& object0Mesh) {
-    static const std::vector<glm::vec3> directions = [] {
-        std::vector<glm::vec3> d;
-        for (int x = -1; x <= 1; ++x) {
-            for (int y = -1; y <= 1; ++y) {
-                for (int z = -1; z <= 1; ++z) {
-                    if (x != 0 || y != 0 || z != 0) d.push_back(glm::normalize(glm::vec3(x, y, z)));
-                }
-            }
-        }
-        return d;
-    }();
-    // The mesh's distinct normals, found once a mesh: the panel asks every frame, the sphere's
-    // 2880 vertices share a few hundred normals, and a model's million fewer than a million.
-    // The mesh is held weakly: a new mesh at a freed one's address is not taken for it.
-    static std::weak_ptr<const Mesh> last;
-    static std::vector<glm::vec3> normals;
-    if (last.lock() != object0Mesh) {
-        last = object0Mesh;
-        normals.clear();
-        for (const Vertex& v : object0Mesh->vertices) normals.push_back(v.normal);
-        auto less = [](const glm::vec3& a, const glm::vec3& b) {
-            return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-        };
-        std::sort(normals.begin(), normals.end(), less);
-        normals.erase(std::unique(normals.begin(), normals.end()), normals.end());
-    }
-    const Object& o = scene.objects[0];
-    const glm::mat4 model = modelMatrix(o);
-    return {maxNormalAngleErrorDegrees(model, normals),
-            maxNormalAngleErrorDegrees(model, directions)};
-}
 
 void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelContext& c) {
     const ImGuiIO& io = ImGui::GetIO();

@@ -21,14 +21,14 @@ namespace {
 constexpr int kEntries = 32;
 enum class Kind { File, Series, Folders };
 // An entry is free (0), being filled (1) or in use (2); two threads never fill one entry.
-struct Entry {
+struct CleanupEntry {
     char path[4096];
     Kind kind;
     std::atomic<int> count{0};  // a series' files, or the levels of folders
     std::atomic<int> state{0};
 };
 static_assert(std::atomic<int>::is_always_lock_free);
-Entry entries[kEntries];
+CleanupEntry entries[kEntries];
 
 constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 constexpr int kCrashSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
@@ -79,7 +79,7 @@ void removeEverything() {
     char path[4200];
     // Files first, then the series' files and folders, then the folders made for them.
     for (const Kind kind : {Kind::File, Kind::Series, Kind::Folders}) {
-        for (Entry& e : entries) {
+        for (CleanupEntry& e : entries) {
             if (e.state.load() != 2 || e.kind != kind) continue;
             if (kind == Kind::File) {
                 ::unlink(e.path);

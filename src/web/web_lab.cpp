@@ -17,6 +17,7 @@
 
 #include "app/camera_controller.h"
 #include "app/key_bindings.h"
+#include "app/lab_controller.h"
 #include "app/lab_state.h"
 #include "gl/gl_api.h"
 #include "gl/gl_error.h"
@@ -160,15 +161,10 @@ std::string groupOf(const SceneFlagInfo& f) {
 // split's shading, drawn over the left one's pixels there.
 void drawSplit() {
     WebLab& l = lab();
-    const int w = l.state.scene.width;
-    const int d =
-        std::clamp(static_cast<int>(std::lround(l.state.split.divider * static_cast<float>(w))), 1,
-                   std::max(1, w - 1));
     Scene right = l.state.scene;
     right.shading = l.state.split.right;
-    l.renderer->draw(right, DrawDescription{}
-                                .inRegion({d, 0, w - d, l.state.scene.height})
-                                .withWireframe(l.state.wireframe));
+    l.renderer->draw(
+        right, DrawDescription{}.inRegion(splitRegion(l.state)).withWireframe(l.state.wireframe));
 }
 
 nlohmann::json vec(const glm::vec3& v) {
@@ -406,14 +402,7 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     l.camera->setMode(l.state.cameraMode);
     l.camera->setFov(l.state.scene.camera.fovDegrees);
     if (l.camera->update(in, dt)) l.state.scene.camera = l.camera->camera();
-    LightAnimationState& a = l.state.animation;
-    constexpr double kPeriod = 4.0 * 3.14159265358979323846;
-    if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kPeriod);
-    if (a.onPath) {
-        l.state.scene.time = a.time;
-    } else {
-        l.state.scene.time.reset();
-    }
+    advanceLightClock(l.state, dt);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     try {
         if (l.gpuTimer) l.gpuTimer->begin();

@@ -1,0 +1,47 @@
+// The lab's shared controller: the light's clock (exercise 1) and the split view's divider, as
+// the desktop lab and the web page both use them.
+#include "app/lab_controller.h"
+
+#include <gtest/gtest.h>
+
+namespace phonglab {
+namespace {
+
+TEST(LabController, TheClockRunsOnlyWhenPlayingAndWrapsAtThePathsPeriod) {
+    LabState s;
+    s.animation.onPath = true;
+    advanceLightClock(s, 1.0);
+    EXPECT_EQ(s.animation.time, 0.0) << "paused";
+    ASSERT_TRUE(s.scene.time.has_value());
+    EXPECT_EQ(*s.scene.time, 0.0);
+    s.animation.playing = true;
+    s.animation.speed = 2.0f;
+    advanceLightClock(s, 1.5);
+    EXPECT_DOUBLE_EQ(s.animation.time, 3.0);
+    EXPECT_DOUBLE_EQ(*s.scene.time, 3.0);
+    advanceLightClock(s, 5.0);  // 13 s: past one period of 4 pi
+    EXPECT_NEAR(s.animation.time, 13.0 - kLightPathPeriod, 1e-12);
+    // Off the path the scene has no time: light 0 stays where it was put.
+    s.animation.onPath = false;
+    advanceLightClock(s, 0.1);
+    EXPECT_FALSE(s.scene.time.has_value());
+}
+
+TEST(LabController, TheDividerKeepsAColumnEachSideAndTheRegionIsItsRight) {
+    LabState s;
+    s.scene.width = 800;
+    s.scene.height = 600;
+    s.split.divider = 0.25f;
+    EXPECT_EQ(dividerColumn(s), 200);
+    const PixelRect r = splitRegion(s);
+    EXPECT_EQ(r.x, 200);
+    EXPECT_EQ(r.width, 600);
+    EXPECT_EQ(r.height, 600);
+    s.split.divider = 0.0f;
+    EXPECT_EQ(dividerColumn(s), 1);
+    s.split.divider = 1.0f;
+    EXPECT_EQ(dividerColumn(s), 799);
+}
+
+}  // namespace
+}  // namespace phonglab
