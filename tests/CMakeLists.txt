@@ -92,6 +92,8 @@ phonglab_test(gl_tests gl
   gl/renderer_properties_test.cpp
   gl/shader_error_test.cpp
   gl/scene_data_test.cpp
+  gl/golden_image_test.cpp
+  gl/mirrored_test.cpp
   gl/program_cache_test.cpp
   gl/render_state_test.cpp
   gl/gpu_structs_test.cpp

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gl/gl_api.h"
+#include "gl/gl_error.h"
 #include "gl_fixture.h"
 #include "render/instance_data.h"
 #include "render/scene_renderer.h"
@@ -148,6 +149,36 @@ TEST_F(GpuStructs, TheInstanceAttributesAreWhereTheCppTableSays) {
         EXPECT_EQ(kInstanceAttributes[i].offset, a.offset + a.components * sizeof(float));
     }
     EXPECT_EQ(kInstanceAttributes.back().offset + 4 * sizeof(float), sizeof(InstanceData));
+}
+
+// Every uniform the naive path sets by name is active in the default variant, so a misspelt
+// name in the C++ list would fail here instead of doing nothing.
+TEST_F(GpuStructs, EveryUniformTheNaivePathSetsByNameExists) {
+    RendererOptions o;
+    o.path = RenderPath::Naive;
+    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), o);
+    PipelineKey key;
+    key.naive = true;
+    const GLuint object = renderer.objectProgram(key).id();
+    for (const char* name :
+         {"model", "view", "projection", "material.color", "material.ambient", "material.diffuse",
+          "material.specular", "material.shininess", "useNormalMatrix"}) {
+        EXPECT_GE(glGetUniformLocation(object, name), 0) << name;
+    }
+    // faceSign is read by the flat normals only (it turns a mirrored triangle's normal out).
+    key.normals = NormalSource::Face;
+    EXPECT_GE(glGetUniformLocation(renderer.objectProgram(key).id(), "faceSign"), 0);
+    const GLuint cube = renderer.lightCubeProgram().id();
+    for (const char* name : {"model", "view", "projection", "color"}) {
+        EXPECT_GE(glGetUniformLocation(cube, name), 0) << name;
+    }
+}
+
+TEST_F(GpuStructs, ABlockTheProgramLacksIsAnError) {
+    SceneRenderer renderer;
+    gl::ShaderProgram& p = renderer.lightCubeProgram();
+    EXPECT_THROW(p.bindBlock("NoSuchBlock", 3, 16), gl::GlError);
+    EXPECT_THROW(p.bindBlock("FrameBlock", 0, sizeof(std140::FrameBlock) + 16), gl::GlError);
 }
 
 }  // namespace
