@@ -17,6 +17,30 @@ namespace phonglab {
 enum class LightKind { Point = 0, Directional = 1, Spot = 2 };
 inline constexpr std::array<std::string_view, 3> kLightKindNames = {"point", "directional", "spot"};
 
+// What each kind has, in LightKind's order: the one table a light parameter's kinds come from
+// (a mask, a bit per kind), so that a new kind is a row here and not a bit edited in four places.
+struct LightKindTraits {
+    bool positioned;  // a position (and so attenuation and a light cube)
+    bool aimed;       // a direction
+    bool cone;        // a cutoff
+};
+inline constexpr std::array<LightKindTraits, kLightKindNames.size()> kLightKindTraits = {{
+    {true, false, false},  // point
+    {false, true, false},  // directional
+    {true, true, true},    // spot
+}};
+
+// The kinds whose traits satisfy `has`, as a mask; kAllLightKinds every kind.
+template <typename Has>
+constexpr unsigned lightKindMask(Has has) {
+    unsigned mask = 0;
+    for (std::size_t k = 0; k < kLightKindTraits.size(); ++k) {
+        if (has(kLightKindTraits[k])) mask |= 1u << k;
+    }
+    return mask;
+}
+inline constexpr unsigned kAllLightKinds = (1u << kLightKindNames.size()) - 1u;
+
 // The chapter's surface parameters: the strengths and exponent of exercise 2 and the colour.
 struct Material {
     glm::vec3 color{1.0f, 0.5f, 0.31f};

@@ -20,8 +20,7 @@ PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
     key.lightCount = static_cast<std::uint8_t>(f.lights.size());
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
         const LightSource& l = f.lights[i];
-        const bool attenuated =
-            l.kind != LightKind::Directional && l.attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
+        const bool attenuated = hasPosition(l.kind) && l.attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
         key.lights[i] = {l.kind, attenuated};
     }
     key.term = term;

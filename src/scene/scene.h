@@ -98,7 +98,7 @@ GridCopy gridCopy(const Scene& s, std::size_t k);
 glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light);
 // Whether light kind k is drawn as a light cube and has a position.
 constexpr bool hasPosition(LightKind k) {
-    return k != LightKind::Directional;
+    return kLightKindTraits[static_cast<std::size_t>(k)].positioned;
 }
 
 }  // namespace phonglab

@@ -54,7 +54,7 @@ const Param<Owner>& paramNamed(std::span<const Param<Owner>> table, std::string_
 struct ElementParam {
     const ParamSpec* spec;
     ValueRef value;
-    unsigned kinds = 0b111;
+    unsigned kinds = kAllLightKinds;
     std::string help;  // "light 0's position; ..."
 };
 
@@ -69,11 +69,11 @@ ElementParam elementParam(const ElementFlag& e, Scene& s) {
         }
         case ListKind::Materials: {
             const Param<Material>& p = paramNamed(materialParams(), e.key);
-            return {&p.spec, p.bind(s.materials[0]), 0b111, helpFor(p, "material 0's ")};
+            return {&p.spec, p.bind(s.materials[0]), kAllLightKinds, helpFor(p, "material 0's ")};
         }
         case ListKind::Objects: {
             const Param<Object>& p = paramNamed(objectParams(), e.key);
-            return {&p.spec, p.bind(s.objects[0]), 0b111, helpFor(p, "object 0's ")};
+            return {&p.spec, p.bind(s.objects[0]), kAllLightKinds, helpFor(p, "object 0's ")};
         }
     }
     throw std::logic_error("unknown list");
@@ -251,9 +251,9 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
         }
     }
     if (given("--no-fit")) s.objects[0].mesh.fit = false;
-    // Exercise 1's path moves light 0's position; a directional light has none, and the time
+    // Exercise 1's path moves light 0's position; a kind without one has no path, and the time
     // had been taken and done nothing (while --light-pos was refused for it).
-    if (given("--time") && s.time && s.lights[0].kind == LightKind::Directional) {
+    if (given("--time") && s.time && !hasPosition(s.lights[0].kind)) {
         throw UsageError(
             "--time: light 0 is a directional light, which has no position for "
             "exercise 1's path to move (make light 0 a point or spot light)");

@@ -20,9 +20,9 @@ constexpr double kMaxIndex = 1 << 30;
 
 constexpr double kMaxCreaseDegrees = 180.0;
 
-constexpr unsigned kPositioned = 0b101;  // point and spot
-constexpr unsigned kAimed = 0b110;       // directional and spot
-constexpr unsigned kSpotOnly = 0b100;
+constexpr unsigned kPositioned = lightKindMask([](LightKindTraits t) { return t.positioned; });
+constexpr unsigned kAimed = lightKindMask([](LightKindTraits t) { return t.aimed; });
+constexpr unsigned kSpotOnly = lightKindMask([](LightKindTraits t) { return t.cone; });
 
 ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, double lo, double hi,
                std::string_view help, Widget widget = Widget::None, float panelLo = 0.0f,

@@ -15,8 +15,8 @@ template <typename Owner>
 struct Param {
     ParamSpec spec;
     ValueRef (*bind)(Owner&);
-    std::string_view group = {};  // for Scene: "" (top level), "camera" or "shading"
-    unsigned kinds = 0b111;       // for Light: the light kinds that have it (bit per LightKind)
+    std::string_view group = {};      // for Scene: "" (top level), "camera" or "shading"
+    unsigned kinds = kAllLightKinds;  // for Light: the kinds that have it (bit per LightKind)
 };
 
 // Reading a const owner through the same tables: the reference is only read.

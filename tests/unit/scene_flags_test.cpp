@@ -333,3 +333,27 @@ TEST(GridFlags, TheGridAndTheOtherObjectsMayNotPassTheLimit) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// Each light key is taken by exactly the kinds whose traits (lighting/light_terms.h) have what
+// it sets: the schema's masks are made from that one table.
+TEST(LightKinds, EachKeyBelongsToTheKindsWhoseTraitsHaveIt) {
+    for (std::size_t k = 0; k < kLightKindNames.size(); ++k) {
+        const LightKind kind = static_cast<LightKind>(k);
+        const LightKindTraits t = kLightKindTraits[k];
+        for (const Param<Light>& p : lightParams()) {
+            bool expected = true;
+            if (p.spec.key == "position" || p.spec.key == "attenuation") expected = t.positioned;
+            if (p.spec.key == "direction") expected = t.aimed;
+            if (p.spec.key == "cutoff") expected = t.cone;
+            EXPECT_EQ(hasKey(p, kind), expected) << kLightKindNames[k] << " " << p.spec.key;
+        }
+        EXPECT_EQ(hasPosition(kind), t.positioned) << kLightKindNames[k];
+    }
+    EXPECT_EQ(kAllLightKinds, 0b111u);
+}
+
+}  // namespace
+}  // namespace phonglab
