@@ -439,28 +439,12 @@ class Lab {
     OverlayLines updateInspection() {
         OverlayLines out;
         stats_.inspect.reset();
-        if (!state_.inspect) return out;
-        const auto pixel = pixelOf(state_.scene, {state_.inspect->object, state_.inspect->local});
-        if (!pixel) return out;
-        const auto [x, y] = *pixel;
-        Scene world = state_.scene;
-        world.shading.space = LightingSpace::World;  // the panel's vectors in world space
-        InspectReport r;
-        r.x = x;
-        r.y = y;
-        try {
-            r.cpu = referenceLedger(world, x, y, meshes_.source());
-        } catch (const std::exception& e) {
-            meshError_ = e.what();
-            return out;
-        }
-        if (r.cpu.hit != SurfaceKind::Object) return out;
-        try {
-            r.gpu = gpuLedger(renderer_, world, x, y, r.cpu);
-            r.maxDifference = ledgerDifference(r.cpu, r.gpu);
-        } catch (const std::exception& e) {
-            state_.lastError = e.what();
-        }
+        Inspection found = inspectPoint(state_, renderer_, meshes_.source());
+        if (!found.referenceError.empty()) meshError_ = found.referenceError;
+        if (!found.glError.empty()) state_.lastError = found.glError;
+        if (!found.report) return out;
+        InspectReport& r = *found.report;
+        const int x = r.x, y = r.y;
         if (state_.scene.shading.space == LightingSpace::View) {
             const LightingFrame f = lightingFrame(state_.scene);
             InspectReport::ViewSpace v;

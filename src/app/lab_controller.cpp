@@ -3,6 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+
+#include "reference/inspect_arrows.h"
+#include "render/gpu_ledger.h"
 
 namespace phonglab {
 
@@ -25,6 +29,34 @@ int dividerColumn(const LabState& state) {
 PixelRect splitRegion(const LabState& state) {
     const int d = dividerColumn(state);
     return {d, 0, state.scene.width - d, state.scene.height};
+}
+
+Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const MeshSource& meshes) {
+    Inspection out;
+    if (!state.inspect) return out;
+    const auto pixel = pixelOf(state.scene, {state.inspect->object, state.inspect->local});
+    if (!pixel) return out;
+    const auto [x, y] = *pixel;
+    Scene world = state.scene;
+    world.shading.space = LightingSpace::World;  // the figures' vectors in world space
+    InspectReport r;
+    r.x = x;
+    r.y = y;
+    try {
+        r.cpu = referenceLedger(world, x, y, meshes);
+    } catch (const std::exception& e) {
+        out.referenceError = e.what();
+        return out;
+    }
+    if (r.cpu.hit != SurfaceKind::Object) return out;
+    try {
+        r.gpu = gpuLedger(renderer, world, x, y, r.cpu);
+        r.maxDifference = ledgerDifference(r.cpu, r.gpu);
+    } catch (const std::exception& e) {
+        out.glError = e.what();
+    }
+    out.report = std::move(r);
+    return out;
 }
 
 }  // namespace phonglab

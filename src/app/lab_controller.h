@@ -2,7 +2,11 @@
 // clock (exercise 1) and the split view's divider. No window, no GL: both front ends call these.
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "app/lab_state.h"
+#include "geometry/mesh.h"
 #include "render/scene_renderer.h"
 
 namespace phonglab {
@@ -21,5 +25,17 @@ int dividerColumn(const LabState& state);
 
 // The part of the view right of the divider, where the split's other shading is drawn.
 PixelRect splitRegion(const LabState& state);
+
+// The inspected point this frame: its pixel (it stays on its surface, so the pixel follows the
+// camera and the object), its ledger from the CPU reference and from the GL shader, in world
+// space, and their difference. No report when nothing is inspected, the point is out of view or
+// hidden; an error of the reference (a mesh) or of GL (a shader) is said apart, and the other
+// half kept.
+struct Inspection {
+    std::optional<InspectReport> report;
+    std::string referenceError;
+    std::string glError;
+};
+Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const MeshSource& meshes);
 
 }  // namespace phonglab

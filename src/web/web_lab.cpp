@@ -460,27 +460,18 @@ EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
 EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
     WebLab& l = lab();
     l.overlays = {};
-    if (!l.state.inspect) return give("{}");
-    const auto pixel = pixelOf(l.state.scene, {l.state.inspect->object, l.state.inspect->local});
-    if (!pixel) return give("{}");
-    const auto [x, y] = *pixel;
-    Scene world = l.state.scene;
-    world.shading.space = LightingSpace::World;  // the figures' vectors in world space
-    try {
-        const PixelLedger cpu = referenceLedger(world, x, y);
-        if (cpu.hit != SurfaceKind::Object) return give("{}");
-        const PixelLedger gpu = gpuLedger(*l.renderer, world, x, y, cpu);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        l.overlays.onTop = inspectArrows(cpu);
-        return give(jsonText(nlohmann::json{{"x", x},
-                                            {"y", y},
-                                            {"cpu", ledgerJson(cpu)},
-                                            {"gl", ledgerJson(gpu)},
-                                            {"max_difference", ledgerDifference(cpu, gpu)}}));
-    } catch (const std::exception& e) {
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        return give(jsonText(nlohmann::json{{"error", e.what()}}));
-    }
+    const Inspection found = inspectPoint(l.state, *l.renderer, builtInMesh);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    const std::string error = !found.referenceError.empty() ? found.referenceError : found.glError;
+    if (!error.empty()) return give(jsonText(nlohmann::json{{"error", error}}));
+    if (!found.report) return give("{}");
+    const InspectReport& r = *found.report;
+    l.overlays.onTop = inspectArrows(r.cpu);
+    return give(jsonText(nlohmann::json{{"x", r.x},
+                                        {"y", r.y},
+                                        {"cpu", ledgerJson(r.cpu)},
+                                        {"gl", ledgerJson(r.gpu)},
+                                        {"max_difference", r.maxDifference}}));
 }
 
 // What the panel shows beside the controls: the state the keys change, and the figures.
