@@ -16,6 +16,7 @@
 #include "image/image_compare.h"
 #include "image/png_io.h"
 #include "support/run_process.h"
+#include "support/small_disk.h"
 #include "support/test_folder.h"
 
 #if defined(__GNUC__)
@@ -360,13 +361,8 @@ TEST(AnimateCli, AKilledFilmsPartialFileIsNamedAndRemovedByTheNextRun) {
 // nothing left. A GIF's failed trailer had been an exit 0 and a cut-off film put in place.
 TEST(AnimateCli, AFilmOntoAFullDiskSaysSoAndLeavesNothing) {
     const fs::path dir = test::freshTestFolder("animate-full-disk");
-    const auto mounted =
-        test::runProcess("/bin/mount", {"-t", "tmpfs", "-o", "size=16k", "tmpfs", dir.string()});
-    if (mounted.exitCode != 0) GTEST_SKIP() << "cannot mount a small tmpfs: " << mounted.err;
-    struct Unmount {
-        fs::path dir;
-        ~Unmount() { test::runProcess("/bin/umount", {dir.string()}); }
-    } unmount{dir};
+    test::SmallDisk disk(dir, "16k");
+    if (!disk.mounted()) GTEST_SKIP() << "cannot mount a small tmpfs: " << disk.why();
     for (const char* name : {"a.gif", "a.mp4"}) {
         const auto r = runPhonglab(
             {"animate", "--frames", "30", "--size", "400x300", "-o", (dir / name).string()});

@@ -8,6 +8,7 @@
 #include "image/image_compare.h"
 #include "image/png_io.h"
 #include "support/run_process.h"
+#include "support/small_disk.h"
 #include "support/test_folder.h"
 
 namespace phonglab {
@@ -134,18 +135,13 @@ TEST(ShadersCli, TheDocumentedCustomFunctionsCompileAndDiffer) {
 // is the same usage error as a read-only folder.
 TEST(ShadersCli, ExportWritesAllOrNothing) {
     const fs::path dir = test::freshTestFolder("shaders-export-full");
-    const auto mounted =
-        test::runProcess("/bin/mount", {"-t", "tmpfs", "-o", "size=12k", "tmpfs", dir.string()});
-    if (mounted.exitCode != 0) GTEST_SKIP() << "cannot mount a small tmpfs: " << mounted.err;
-    struct Unmount {
-        fs::path dir;
-        ~Unmount() { test::runProcess("/bin/umount", {dir.string()}); }
-    } unmount{dir};
+    test::SmallDisk disk(dir, "12k");
+    if (!disk.mounted()) GTEST_SKIP() << "cannot mount a small tmpfs: " << disk.why();
     const auto full = runPhonglab({"shaders", "--export", (dir / "new" / "sh").string()});
     EXPECT_EQ(full.exitCode, 1) << full.err;
     EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;
     EXPECT_EQ(test::filesIn(dir), 0u);
-    ASSERT_EQ(test::runProcess("/bin/mount", {"-o", "remount,ro", dir.string()}).exitCode, 0);
+    ASSERT_TRUE(disk.makeReadOnly());
     const auto readOnly = runPhonglab({"shaders", "--export", (dir / "new").string()});
     EXPECT_EQ(readOnly.exitCode, 2) << readOnly.err;
     EXPECT_NE(readOnly.err.find("--export"), std::string::npos) << readOnly.err;
