@@ -4,30 +4,9 @@
 // cubes and the lines, which need only these for the frame block, are not rebuilt when a live
 // edit changes the lighting functions.
 
-const int LIGHT_POINT = 0;
-const int LIGHT_DIRECTIONAL = 1;
-const int LIGHT_SPOT = 2;
-
-// Mistake in src/lighting/mistake.h, in its order.
-const int MISTAKE_NONE = 0;
-const int MISTAKE_NO_NORMAL_MATRIX = 1;
-const int MISTAKE_REVERSED_LIGHT = 2;
-const int MISTAKE_MIXED_SPACES = 3;
-const int MISTAKE_NO_CLAMP = 4;
-const int MISTAKE_UNNORMALIZED = 5;
-const int MISTAKE_REFLECT_SIGN = 6;
-const int MISTAKE_VIEW_REVERSED = 7;
-const int MISTAKE_VIEW_POS_ORIGIN = 8;
-
-// TermView in src/lighting/term_view.h, in its order.
-const int VIEW_LIT = 0;
-const int VIEW_AMBIENT = 1;
-const int VIEW_DIFFUSE = 2;
-const int VIEW_SPECULAR = 3;
-const int VIEW_N_DOT_L = 4;
-const int VIEW_SPEC_BASE = 5;
-const int VIEW_NORMALS = 6;
-const int VIEW_CLIP = 7;
+// LIGHT_POINT ..., MISTAKE_NONE ... and VIEW_LIT ...: defined by the renderer from the C++
+// tables (kLightKindNames, kMistakes, kTermViews; src/render/shader_constants.h), each the
+// row's place in its table.
 
 // The chapter's surface parameters (std140: 32 bytes).
 struct Material {

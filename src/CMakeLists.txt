@@ -60,6 +60,7 @@ set(PHONGLAB_PORTABLE_GL
   render/program_cache.cpp
   render/gpu_mesh.cpp
   render/frame_plan.cpp
+  render/shader_constants.cpp
   render/scene_renderer.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)

@@ -84,7 +84,8 @@ phonglab_test(unit_tests unit
   unit/signal_cleanup_test.cpp
   unit/shell_word_test.cpp
   unit/frame_plan_test.cpp
-  unit/normal_matrix_error_test.cpp)
+  unit/normal_matrix_error_test.cpp
+  unit/shader_constants_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli)
 
 phonglab_test(gl_tests gl

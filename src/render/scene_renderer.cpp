@@ -10,7 +10,7 @@
 #include "geometry/cube.h"
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
-#include "render/vertex_layout.h"
+#include "render/shader_constants.h"
 #include "scene/lighting_frame.h"
 #include "util/used_cache.h"
 
@@ -115,7 +115,7 @@ ProgramCache::Build SceneRenderer::buildProgram(const ProgramKey& key) {
 }
 
 ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
-    std::vector<std::string> defines = location::defines();
+    std::vector<std::string> defines = commonShaderDefines();
     for (std::string& d : shaderDefines(key)) defines.push_back(std::move(d));
     // Only the custom model's programs read the custom function: a broken --custom file, or a
     // save of it, leaves the chapter's programs alone.
@@ -132,7 +132,7 @@ ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
 }
 
 ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
-    std::vector<std::string> defines = location::defines();
+    std::vector<std::string> defines = commonShaderDefines();
     if (naive) defines.emplace_back("NAIVE");
     if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
     if (edges && !features_.polygonMode) defines.emplace_back("BARYCENTRIC_EDGES");
@@ -147,7 +147,7 @@ ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges)
 }
 
 ProgramCache::Build SceneRenderer::buildLineProgram() {
-    const std::vector<std::string> defines = location::defines();
+    const std::vector<std::string> defines = commonShaderDefines();
     const gl::ShaderStage stages[] = {shaders_.stage(GL_VERTEX_SHADER, "lines.vert", defines),
                                       shaders_.stage(GL_FRAGMENT_SHADER, "lines.frag", defines)};
     gl::ShaderProgram program = gl::ShaderProgram::build(stages);

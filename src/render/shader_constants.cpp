@@ -1,0 +1,35 @@
+// The shaders' constants made from the C++ tables.
+#include "render/shader_constants.h"
+
+#include <cctype>
+#include <string_view>
+
+#include "lighting/light_terms.h"
+#include "lighting/mistake.h"
+#include "lighting/term_view.h"
+#include "render/vertex_layout.h"
+
+namespace phonglab {
+
+std::string constantName(const std::string& prefix, std::string_view name) {
+    std::string out = prefix;
+    for (const char c : name) {
+        out += c == '-' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    return out;
+}
+
+std::vector<std::string> commonShaderDefines() {
+    std::vector<std::string> d = location::defines();
+    auto add = [&](const std::string& prefix, const auto& names) {
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            d.push_back(constantName(prefix, names[i]) + " " + std::to_string(i));
+        }
+    };
+    add("LIGHT_", kLightKindNames);
+    add("MISTAKE_", kMistakeNames);
+    add("VIEW_", kTermViewNames);
+    return d;
+}
+
+}  // namespace phonglab
