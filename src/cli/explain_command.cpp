@@ -54,19 +54,11 @@ Json ledgerJson(const PixelLedger& l, const Rgba8& rgb8) {
     j["normal"] = vec(l.normal);
     Json lights = Json::array();
     for (const LightLedger& t : l.lights) {
-        lights.push_back({{"to_light", vec(t.toLight)},
-                          {"to_viewer", vec(t.toViewer)},
-                          {"reflected", vec(t.reflected)},
-                          {"halfway", vec(t.halfway)},
-                          {"distance", t.distance},
-                          {"attenuation", t.attenuation},
-                          {"spot", t.spot},
-                          {"n_dot_l", t.nDotL},
-                          {"r_dot_v", t.rDotV},
-                          {"n_dot_h", t.nDotH},
-                          {"ambient", vec(t.ambient)},
-                          {"diffuse", vec(t.diffuse)},
-                          {"specular", vec(t.specular)}});
+        Json light = Json::object();
+        for (const LightLedgerField& f : kLightLedgerFields) {
+            light[std::string(f.key)] = f.vector != nullptr ? vec(t.*f.vector) : Json(t.*f.scalar);
+        }
+        lights.push_back(light);
     }
     j["lights"] = lights;
     j["color_unclamped"] = vec(l.colorUnclamped);

@@ -87,22 +87,12 @@ double ledgerDifference(const PixelLedger& a, const PixelLedger& b) {
     for (std::size_t i = 0; i < std::min(a.lights.size(), b.lights.size()); ++i) {
         const LightLedger& p = a.lights[i];
         const LightLedger& q = b.lights[i];
-        for (const auto& [u, v] : {std::pair{p.toLight, q.toLight},
-                                   {p.toViewer, q.toViewer},
-                                   {p.reflected, q.reflected},
-                                   {p.halfway, q.halfway},
-                                   {p.ambient, q.ambient},
-                                   {p.diffuse, q.diffuse},
-                                   {p.specular, q.specular}}) {
-            w.add(u, v);
-        }
-        for (const auto& [u, v] : {std::pair{p.distance, q.distance},
-                                   {p.attenuation, q.attenuation},
-                                   {p.spot, q.spot},
-                                   {p.nDotL, q.nDotL},
-                                   {p.rDotV, q.rDotV},
-                                   {p.nDotH, q.nDotH}}) {
-            w.add(u, v);
+        for (const LightLedgerField& f : kLightLedgerFields) {
+            if (f.vector != nullptr) {
+                w.add(p.*f.vector, q.*f.vector);
+            } else {
+                w.add(p.*f.scalar, q.*f.scalar);
+            }
         }
     }
     if (a.lights.size() != b.lights.size()) return 1.0;

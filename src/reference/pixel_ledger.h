@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -29,6 +30,33 @@ struct LightLedger {
     glm::vec3 ambient{0.0f};
     glm::vec3 diffuse{0.0f};
     glm::vec3 specular{0.0f};
+};
+
+// Each figure of a light's ledger once, for everything that lists them (the difference of two
+// ledgers, `explain --json`, the web page's figures) and for reading them from the GL ledger's
+// pass: its names, its member, and where object.frag's LEDGER variant writes it.
+struct LightLedgerField {
+    std::string_view key;    // explain --json's ("to_light")
+    std::string_view label;  // the page's and the panel's ("L")
+    glm::vec3 LightLedger::*vector = nullptr;
+    float LightLedger::*scalar = nullptr;
+    int output = -1;    // the light pass's output, -1 for V (the shared pass has it)
+    int component = 0;  // a scalar's component there (a vector is xyz)
+};
+inline constexpr LightLedgerField kLightLedgerFields[] = {
+    {"to_light", "L", &LightLedger::toLight, nullptr, 0, 0},
+    {"to_viewer", "V", &LightLedger::toViewer, nullptr, -1, 0},
+    {"reflected", "R", &LightLedger::reflected, nullptr, 1, 0},
+    {"halfway", "H", &LightLedger::halfway, nullptr, 2, 0},
+    {"distance", "distance", nullptr, &LightLedger::distance, 3, 0},
+    {"attenuation", "attenuation", nullptr, &LightLedger::attenuation, 3, 1},
+    {"spot", "spot", nullptr, &LightLedger::spot, 3, 2},
+    {"n_dot_l", "N.L", nullptr, &LightLedger::nDotL, 3, 3},
+    {"r_dot_v", "R.V", nullptr, &LightLedger::rDotV, 4, 0},
+    {"n_dot_h", "N.H", nullptr, &LightLedger::nDotH, 4, 1},
+    {"ambient", "ambient", &LightLedger::ambient, nullptr, 5, 0},
+    {"diffuse", "diffuse", &LightLedger::diffuse, nullptr, 6, 0},
+    {"specular", "specular", &LightLedger::specular, nullptr, 7, 0},
 };
 
 // Vertex evaluation (Gouraud): the triangle's corners, what they were lit with, and the weights.

@@ -57,19 +57,16 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const auto v = pass(static_cast<int>(i) + 1);
         LightLedger l;
-        l.toLight = xyz(v[0]);
-        l.toViewer = toViewer;
-        l.reflected = xyz(v[1]);
-        l.halfway = xyz(v[2]);
-        l.distance = v[3].x;
-        l.attenuation = v[3].y;
-        l.spot = v[3].z;
-        l.nDotL = v[3].w;
-        l.rDotV = v[4].x;
-        l.nDotH = v[4].y;
-        l.ambient = xyz(v[5]);
-        l.diffuse = xyz(v[6]);
-        l.specular = xyz(v[7]);
+        for (const LightLedgerField& field : kLightLedgerFields) {
+            if (field.output < 0) continue;
+            const glm::vec4& at = v[static_cast<std::size_t>(field.output)];
+            if (field.vector != nullptr) {
+                l.*field.vector = xyz(at);
+            } else {
+                l.*field.scalar = at[field.component];
+            }
+        }
+        l.toViewer = toViewer;  // the shared pass's
         out.lights.push_back(l);
     }
     out.colorUnclamped = out.fragmentColor;

@@ -179,19 +179,12 @@ nlohmann::json ledgerJson(const PixelLedger& p) {
                           {"colour", vec(p.colorUnclamped)}};
     nlohmann::json lights = nlohmann::json::array();
     for (const LightLedger& l : p.lights) {
-        lights.push_back({{"L", vec(l.toLight)},
-                          {"V", vec(l.toViewer)},
-                          {"R", vec(l.reflected)},
-                          {"H", vec(l.halfway)},
-                          {"distance", l.distance},
-                          {"attenuation", l.attenuation},
-                          {"spot", l.spot},
-                          {"N.L", l.nDotL},
-                          {"R.V", l.rDotV},
-                          {"N.H", l.nDotH},
-                          {"ambient", vec(l.ambient)},
-                          {"diffuse", vec(l.diffuse)},
-                          {"specular", vec(l.specular)}});
+        nlohmann::json light = nlohmann::json::object();
+        for (const LightLedgerField& f : kLightLedgerFields) {
+            light[std::string(f.label)] =
+                f.vector != nullptr ? vec(l.*f.vector) : nlohmann::json(l.*f.scalar);
+        }
+        lights.push_back(light);
     }
     out["lights"] = lights;
     return out;
