@@ -269,18 +269,10 @@ CommandRunner addAnimateCommand(CLI::App& app) {
     addWholeNumberOption(*cmd, "--frames", args->frames, 1, 100000,
                          "how many frames, evenly spaced over --time, both ends included "
                          "(default 120)");
-    cmd->add_option_function<std::string>(
-           "--fps",
-           [args](const std::string& v) {
-               // From a frame every 10 s: ffmpeg takes the rate as a fraction, and 1e-300 passed
-               // this check only to fail inside ffmpeg.
-               const auto f = parseFinite(v);
-               if (!f || *f < 0.1 || *f > 240.0)
-                   throw UsageError("--fps", v, "a number in [0.1, 240]");
-               args->fps = *f;
-           },
-           "frames a second of an MP4 or GIF (default 30)")
-        ->type_name("F");
+    // From a frame every 10 s: ffmpeg takes the rate as a fraction, and 1e-300 passed a looser
+    // check only to fail inside ffmpeg.
+    addNumberOption(*cmd, "--fps", args->fps, 0.1, 240.0, "F",
+                    "frames a second of an MP4 or GIF (default 30)");
     cmd->add_option("--param", args->params,
                     "NAME=A:B: a scene flag without its dashes that goes from A to B over the "
                     "film (shininess=2:256, light-color=1,1,1:1,0.2,0.2); repeatable")

@@ -25,6 +25,10 @@ CommandRunner addLabCommand(CLI::App& app);
 // A whole-number option in [lo, hi] stored into target; anything else is a UsageError naming it.
 void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,
                           const std::string& help);
+// A finite number in [lo, hi] (no NaN, no hexadecimal: parseFinite) stored into target; anything
+// else is a UsageError naming it and the range.
+void addNumberOption(CLI::App& cmd, const std::string& name, double& target, double lo, double hi,
+                     const std::string& typeName, const std::string& help);
 // --render-path instanced|naive (render, bench, lab).
 void addRenderPathOption(CLI::App& cmd, RenderPath& target);
 

@@ -113,16 +113,8 @@ CommandRunner addCompareCommand(CLI::App& app) {
         ->type_name("DIFF.png");
     // Checked as the other numbers are: CLI11's own check let "nan" and "0x10" through and
     // worded its refusals its own way.
-    cmd->add_option_function<std::string>(
-           "--amplify",
-           [args](const std::string& v) {
-               const auto k = parseFinite(v);
-               if (!k || *k < 1.0 || *k > 255.0)
-                   throw UsageError("--amplify", v, "a number in [1, 255]");
-               args->amplify = *k;
-           },
-           "heat-map gain: a difference of 255/K steps is white (default 8)")
-        ->type_name("K");
+    addNumberOption(*cmd, "--amplify", args->amplify, 1.0, 255.0, "K",
+                    "heat-map gain: a difference of 255/K steps is white (default 8)");
     addWholeNumberOption(*cmd, "--threshold", args->threshold, 0, 255,
                          "the largest per-channel difference, in 1/255 steps, that still counts "
                          "as equal (default 0)");

@@ -10,6 +10,7 @@
 #include "io/scene_file.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
+#include "util/float_text.h"
 
 namespace phonglab {
 
@@ -59,6 +60,23 @@ void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, i
            },
            help)
         ->type_name("N");
+}
+
+void addNumberOption(CLI::App& cmd, const std::string& name, double& target, double lo, double hi,
+                     const std::string& typeName, const std::string& help) {
+    cmd.add_option_function<std::string>(
+           name,
+           [&target, name, lo, hi](const std::string& v) {
+               const auto x = parseFinite(v);
+               if (!x || *x < lo || *x > hi) {
+                   throw UsageError(name, v,
+                                    "a number in [" + shortestDoubleText(lo) + ", " +
+                                        shortestDoubleText(hi) + "]");
+               }
+               target = *x;
+           },
+           help)
+        ->type_name(typeName);
 }
 
 void addRenderPathOption(CLI::App& cmd, RenderPath& target) {

@@ -122,15 +122,23 @@ void AtomicFileWriter::fail(const char* what) {
     throw std::runtime_error(std::string(what) + " " + target_.string() + ": " + reason);
 }
 
-void AtomicFileWriter::write(std::span<const std::uint8_t> bytes) {
+int writeAll(int fd, std::span<const std::uint8_t> bytes) {
     std::size_t written = 0;
     while (written < bytes.size()) {
-        const ssize_t n = ::write(fd_, bytes.data() + written, bytes.size() - written);
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
         if (n < 0) {
             if (errno == EINTR) continue;
-            fail("cannot write");
+            return errno;
         }
         written += static_cast<std::size_t>(n);
+    }
+    return 0;
+}
+
+void AtomicFileWriter::write(std::span<const std::uint8_t> bytes) {
+    if (const int e = writeAll(fd_, bytes); e != 0) {
+        errno = e;
+        fail("cannot write");
     }
 }
 

@@ -51,6 +51,9 @@ class AtomicFileWriter {
     int cleanupEntry_ = -1;  // its entry in the signal handler's list
 };
 
+// Writes all of `bytes` to `fd`, through short writes and EINTR; 0, or the errno that stopped it.
+int writeAll(int fd, std::span<const std::uint8_t> bytes);
+
 // Removes the partial films (TemporaryLifetime::WholeRun) in the folder of `target` left by
 // writers that are no longer running (SIGKILL, a power cut); a running one's are kept.
 void removeStalePartialFiles(const std::filesystem::path& target);

@@ -47,22 +47,9 @@ void FileSeries::write(const std::string& name, std::span<const std::uint8_t> by
     ++count_;
     signal_cleanup::setCount(cleanupEntry_, count_);
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    auto fail = [&](int e) {
-        if (fd >= 0) ::close(fd);
-        throw std::runtime_error("cannot write " + name + ": " + std::strerror(e));
-    };
-    if (fd < 0) fail(errno);
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            fail(errno);
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    if (::close(fd) != 0)
-        throw std::runtime_error("cannot write " + name + ": " + std::strerror(errno));
+    int e = fd < 0 ? errno : writeAll(fd, bytes);
+    if (fd >= 0 && ::close(fd) != 0 && e == 0) e = errno;
+    if (e != 0) throw std::runtime_error("cannot write " + name + ": " + std::strerror(e));
 }
 
 void FileSeries::commit(const std::vector<std::string>& names) {

@@ -214,7 +214,6 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     glViewport(origin.x, origin.y, scene.width, scene.height);
     // Other code (the lab's panel, a blit) may have set GL state since the last draw.
     renderState_.forget();
-    currentProgram_ = 0;
     PipelineKey key = pipelineKey(scene.shading, f, d.termOutput);
     key.ledger = ledger;
     key.naive = options_.path == RenderPath::Naive;
@@ -291,8 +290,10 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));
     uploadInstances();
 
+    const Pipeline objects = pipeline(Pass::Object, key, d);
+    apply(objects);
     for (const InstanceRun& run : runs_) {
-        apply(pipeline(Pass::Object, key, d, run.mirrored));
+        applyWinding(objects, run.mirrored);
         drawRun(run, run.mesh->vertexArray());
     }
     stats_.drawCalls = runs_.size();
@@ -303,8 +304,10 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     if (scene.edges && !d.ledgerPage) {
         // The objects again as lines, pulled towards the camera so the surface does not hide
         // them, in one dark colour: the same instances, read by the edges program.
+        const Pipeline edges = pipeline(Pass::Edges, key, d);
+        apply(edges);
         for (const InstanceRun& run : runs_) {
-            apply(pipeline(Pass::Edges, key, d, run.mirrored));
+            applyWinding(edges, run.mirrored);
             drawRun(run, run.mesh->vertexArray());
         }
     }
@@ -357,8 +360,10 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
     };
     auto drawObjects = [&](Pass pass) {
         const bool lit = pass == Pass::Object;
+        const Pipeline pipe = pipeline(pass, key, d);
+        const gl::ShaderProgram& p = apply(pipe);
         for (const ObjectFrame& o : f.objects) {
-            const gl::ShaderProgram& p = apply(pipeline(pass, key, d, o.mirrored));
+            applyWinding(pipe, o.mirrored);
             const GpuMesh& mesh = *slotMeshes_[o.mesh];
             glUniformMatrix4fv(p.uniformLocation("model"), 1, GL_FALSE, &o.model[0][0]);
             setCamera(p);
@@ -392,11 +397,9 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
 }
 
 SceneRenderer::Pipeline SceneRenderer::pipeline(Pass pass, const PipelineKey& object,
-                                                const DrawDescription& d, bool mirrored,
-                                                bool depthTested) const {
+                                                const DrawDescription& d, bool depthTested) const {
     gl::RenderState st;
     st.cullBackFaces = options_.cullBackFaces;
-    st.clockwiseFront = mirrored;
     // Desktop GL's wireframe: the objects' and light cubes' triangles as lines (an ES context
     // draws the objects' edges in their program, PipelineKey::wireframe).
     st.lines = d.wireframe && features_.polygonMode;
@@ -421,13 +424,15 @@ SceneRenderer::Pipeline SceneRenderer::pipeline(Pass pass, const PipelineKey& ob
 
 gl::ShaderProgram& SceneRenderer::apply(const Pipeline& p) {
     gl::ShaderProgram& program = programs_.use(p.program);
-    // The naive path applies a pipeline an object: glUseProgram only when it changes.
-    if (program.id() != currentProgram_) {
-        program.use();
-        currentProgram_ = program.id();
-    }
+    program.use();
     renderState_.apply(p.state);
     return program;
+}
+
+void SceneRenderer::applyWinding(const Pipeline& p, bool mirrored) {
+    gl::RenderState st = p.state;
+    st.clockwiseFront = mirrored;
+    renderState_.apply(st);
 }
 
 void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, const DrawDescription& d,
@@ -443,7 +448,7 @@ void SceneRenderer::drawLines(const std::vector<OverlayLine>& lines, const DrawD
     glBindBuffer(GL_ARRAY_BUFFER, lineVbo_.id());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lineVertices_.size() * sizeof(float)),
                  lineVertices_.data(), GL_STREAM_DRAW);
-    apply(pipeline(Pass::Lines, {}, d, false, depthTested));
+    apply(pipeline(Pass::Lines, {}, d, depthTested));
     glBindVertexArray(lineVao_.id());
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() * 2));
 }

@@ -159,11 +159,14 @@ class SceneRenderer {
         ProgramKey program;
         gl::RenderState state;
     };
-    // `object` is the objects' variant (Pass::Object); `mirrored`, a run of mirroring model
-    // matrices, whose front faces are the clockwise ones; `depthTested`, for Pass::Lines.
+    // `object` is the objects' variant (Pass::Object); `depthTested`, for Pass::Lines.
     Pipeline pipeline(Pass pass, const PipelineKey& object, const DrawDescription& d,
-                      bool mirrored = false, bool depthTested = true) const;
+                      bool depthTested = true) const;
+    // Once a pass: its program in use and its state set.
     gl::ShaderProgram& apply(const Pipeline& p);
+    // Within a pass, for a run (or, on the naive path, an object) of mirroring model matrices,
+    // whose front faces are the clockwise ones: the winding alone changes, nothing is looked up.
+    void applyWinding(const Pipeline& p, bool mirrored);
 
     // Consecutive instances drawn with one call: one mesh, one winding.
     struct InstanceRun {
@@ -177,7 +180,6 @@ class SceneRenderer {
 
     gl::GlFeatures features_;  // first: the shaders' dialect follows it
     gl::RenderStateApplier renderState_;
-    GLuint currentProgram_ = 0;  // in use since apply() last changed it, this draw
     ShaderLibrary shaders_;
     RendererOptions options_;
     MeshSource meshSource_;

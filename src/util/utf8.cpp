@@ -45,30 +45,16 @@ bool isUtf8(std::string_view s) {
     return true;
 }
 
-std::string escapeNonUtf8(std::string_view s) {
-    std::string out;
-    for (std::size_t i = 0; i < s.size();) {
-        const std::size_t n = sequenceAt(s, i);
-        if (n == 0) {
-            char hex[5];
-            std::snprintf(hex, sizeof hex, "\\x%02X", static_cast<unsigned char>(s[i]));
-            out += hex;
-            ++i;
-        } else {
-            out.append(s.substr(i, n));
-            i += n;
-        }
-    }
-    return out;
-}
-
-std::string valueForMessage(std::string_view s, std::size_t limit) {
+namespace {
+// `s` with its stray bytes (and, with `controls`, its control characters) as \xNN, up to about
+// `limit` bytes of output; `rest` is where it stopped.
+std::string escaped(std::string_view s, bool controls, std::size_t limit, std::size_t& rest) {
     std::string out;
     std::size_t i = 0;
     while (i < s.size() && out.size() < limit) {
         const std::size_t n = sequenceAt(s, i);
         const auto b = static_cast<unsigned char>(s[i]);
-        if (n == 0 || b < 0x20 || b == 0x7F) {
+        if (n == 0 || (controls && (b < 0x20 || b == 0x7F))) {
             char hex[5];
             std::snprintf(hex, sizeof hex, "\\x%02X", b);
             out += hex;
@@ -78,7 +64,20 @@ std::string valueForMessage(std::string_view s, std::size_t limit) {
             i += n;
         }
     }
-    if (i < s.size()) out += "... (" + std::to_string(s.size()) + " bytes in all)";
+    rest = i;
+    return out;
+}
+}  // namespace
+
+std::string escapeNonUtf8(std::string_view s) {
+    std::size_t rest = 0;
+    return escaped(s, false, std::string::npos, rest);
+}
+
+std::string valueForMessage(std::string_view s, std::size_t limit) {
+    std::size_t rest = 0;
+    std::string out = escaped(s, true, limit, rest);
+    if (rest < s.size()) out += "... (" + std::to_string(s.size()) + " bytes in all)";
     return out;
 }
 
