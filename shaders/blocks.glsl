@@ -19,10 +19,3 @@ layout(std140) uniform FrameBlock {
     int padding1;
     int padding2;
 } frame;
-
-// An object's material travels from the vertex stage to the others as two flat vec4s (colour
-// and ambient; diffuse, specular, shininess and the face sign), whichever way the vertex stage
-// got it: per instance, or from the naive path's uniforms.
-Material materialOf(vec4 colorAmbient, vec4 terms) {
-    return Material(colorAmbient.rgb, colorAmbient.a, terms.x, terms.y, terms.z);
-}

@@ -4,5 +4,5 @@
 
 layout(location = LOCATION_INSTANCE_MODEL) in mat4 instanceModel;                // 4 locations
 layout(location = LOCATION_INSTANCE_NORMAL_MATRIX) in mat3 instanceNormalMatrix;  // 3, from the CPU
-layout(location = LOCATION_INSTANCE_COLOR_AMBIENT) in vec4 instanceColorAmbient;  // colour, ambient
-layout(location = LOCATION_INSTANCE_TERMS) in vec4 instanceTerms;  // diffuse, specular, shininess, faceSign
+layout(location = LOCATION_INSTANCE_TINT_SIGN) in vec4 instanceTintSign;  // tint (a cube: colour), face sign
+layout(location = LOCATION_INSTANCE_MATERIAL) in float instanceMaterial;  // into the material block

@@ -27,7 +27,7 @@ void main() {
     cubeColor = color;
 #else
     gl_Position = frame.projection * frame.view * instanceModel * vec4(aPos, 1.0);
-    cubeColor = instanceColorAmbient.rgb;
+    cubeColor = instanceTintSign.rgb;
 #endif
 #ifdef EDGE_COLOR
     cubeColor = EDGE_COLOR;

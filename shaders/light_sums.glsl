@@ -3,6 +3,20 @@
 #include "lighting.glsl"
 #include "blocks.glsl"
 
+// Every material of the scene (std140; src/render/uniform_blocks.h lays it out from the same
+// table as the struct). An object names its material by index and a tint, per instance or in
+// the naive path's uniforms, so a material's parameters are nowhere else.
+layout(std140) uniform MaterialBlock {
+    Material materials[MAX_MATERIALS];
+} materialBlock;
+
+// Material `index`, its colour multiplied by a grid copy's tint (1 for other objects).
+Material materialOf(float index, vec3 tint) {
+    Material m = materialBlock.materials[int(index)];
+    m.color *= tint;
+    return m;
+}
+
 #ifdef LIGHT_COUNT
 // The object programs are compiled per PipelineKey (src/render/pipeline_key.h): the rules, the
 // light count and each light's kind and attenuation are constants here, so that the loop over

@@ -8,13 +8,12 @@
 // tables (kLightKindNames, kMistakes, kTermViews; src/render/shader_constants.h), each the
 // row's place in its table.
 
-// The chapter's surface parameters (std140: 32 bytes).
+// The chapter's surface parameters: colour, then the strengths and the shininess of exercise 2.
+// Its members come from the C++ table kMaterialFields (src/lighting/light_terms.h), which the
+// renderer gives every stage as MATERIAL_FIELDS; the material block's std140 layout is made from
+// the same table (src/render/uniform_blocks.h).
 struct Material {
-    vec3 color;
-    float ambient;
-    float diffuse;
-    float specular;
-    float shininess;
+    MATERIAL_FIELDS
 };
 
 // One light in the lighting space, cutoffs as cosines (std140: 80 bytes).

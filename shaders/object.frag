@@ -7,8 +7,8 @@
 in vec3 vFragPos;
 in vec3 vNormal;
 in vec3 vLightingColor;
-flat in vec4 vColorAmbient;
-flat in vec4 vTerms;
+flat in float vMaterial;
+flat in vec4 vTintSign;
 #ifdef WIREFRAME
 #include "edges.glsl"
 in vec3 vBarycentric;
@@ -32,7 +32,7 @@ void main() {
 #ifdef WIREFRAME
     if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
-    Material material = materialOf(vColorAmbient, vTerms);
+    Material material = materialOf(vMaterial, vTintSign.rgb);
 #if defined(LEDGER)
     // The figures src/render/gpu_ledger.cpp reads back, in its order.
     vec3 color = material.color;

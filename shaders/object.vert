@@ -22,8 +22,8 @@ layout(location = LOCATION_THIRD_CORNER) in vec3 aThird;    // and the one after
 uniform mat4 model;
 uniform mat4 view;
 uniform mat4 projection;
-uniform Material material;
-uniform float faceSign;
+uniform float materialIndex;  // into the material block
+uniform vec4 tintSign;         // the colour's tint (a grid copy's), the face sign
 uniform bool useNormalMatrix;  // off: mat3(model), the mistake the chapter warns about
 #else
 #include "instance.glsl"
@@ -33,8 +33,8 @@ uniform bool useNormalMatrix;  // off: mat3(model), the mistake the chapter warn
 out vec3 vFragPos;             // the chapter's FragPos, in the lighting space
 out vec3 vNormal;              // the chapter's Normal, in the lighting space
 out vec3 vLightingColor;       // Gouraud: the light computed here, per vertex
-flat out vec4 vColorAmbient;   // the material: colour, ambient strength
-flat out vec4 vTerms;          // diffuse, specular, shininess, face sign
+flat out float vMaterial;      // the material's index in the material block
+flat out vec4 vTintSign;       // its colour's tint, the face sign (-1 when the model mirrors)
 #ifdef WIREFRAME
 #include "edges.glsl"
 out vec3 vBarycentric;  // an ES context's wireframe (edges.glsl)
@@ -49,15 +49,15 @@ void main() {
     mat3 toLighting = mat3(model);
 #endif
     mat3 normalMatrix = useNormalMatrix ? transpose(inverse(toLighting)) : toLighting;
-    vColorAmbient = vec4(material.color, material.ambient);
-    vTerms = vec4(material.diffuse, material.specular, material.shininess, faceSign);
+    vMaterial = materialIndex;
+    vTintSign = tintSign;
     mat4 viewProjection = projection * view;
     mat4 worldToView = view;
 #else
     mat4 toWorld = instanceModel;
     mat3 normalMatrix = instanceNormalMatrix;
-    vColorAmbient = instanceColorAmbient;
-    vTerms = instanceTerms;
+    vMaterial = instanceMaterial;
+    vTintSign = instanceTintSign;
     mat4 viewProjection = frame.projection * frame.view;
     mat4 worldToView = frame.view;
 #endif
@@ -70,16 +70,16 @@ void main() {
     vFragPos = vec3(toLightingSpace * vec4(aPos, 1.0));
 #ifdef FACE_NORMALS
     // The cross product of the triangle's edges in the lighting space: no normal attribute and
-    // no normal matrix. vTerms.w is -1 when the model matrix mirrors, which turns the edges'
+    // no normal matrix. vTintSign.w is -1 when the model matrix mirrors, which turns the edges'
     // cross product inwards.
     vec3 second = vec3(toLightingSpace * vec4(aSecond, 1.0));
     vec3 third = vec3(toLightingSpace * vec4(aThird, 1.0));
-    vNormal = vTerms.w * normalize(cross(second - vFragPos, third - vFragPos));
+    vNormal = vTintSign.w * normalize(cross(second - vFragPos, third - vFragPos));
 #else
     vNormal = normalMatrix * aNormal;
 #endif
 #ifdef EVALUATE_VERTEX
-    vLightingColor = vertexLighting(materialOf(vColorAmbient, vTerms), vFragPos, vNormal);
+    vLightingColor = vertexLighting(materialOf(vMaterial, vTintSign.rgb), vFragPos, vNormal);
 #else
     vLightingColor = vec3(0.0);
 #endif

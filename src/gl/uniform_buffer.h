@@ -1,6 +1,8 @@
 // UniformBuffer<T>: one std140 block's GL buffer, bound to its binding point, filled from T.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <type_traits>
 
 #include "gl/gl_object.h"
@@ -22,6 +24,14 @@ class UniformBuffer {
     void upload(const Block& block) const {
         glBindBuffer(GL_UNIFORM_BUFFER, buffer_.id());
         glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(Block), &block);
+        glBindBufferBase(GL_UNIFORM_BUFFER, binding_, buffer_.id());
+    }
+
+    // Uploads the first `bytes` of the block (the rest keeps what it had) and binds it.
+    void upload(const Block& block, std::size_t bytes) const {
+        glBindBuffer(GL_UNIFORM_BUFFER, buffer_.id());
+        glBufferSubData(GL_UNIFORM_BUFFER, 0,
+                        static_cast<GLsizeiptr>(std::min(bytes, sizeof(Block))), &block);
         glBindBufferBase(GL_UNIFORM_BUFFER, binding_, buffer_.id());
     }
 

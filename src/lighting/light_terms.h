@@ -4,6 +4,8 @@
 
 #include <array>
 #include <compare>
+#include <cstddef>
+#include <cstdint>
 #include <string_view>
 
 #include <glm/vec3.hpp>
@@ -50,6 +52,36 @@ struct Material {
     float shininess = 32.0f;
     friend bool operator==(const Material&, const Material&) = default;
 };
+
+// Material's members listed once: the GLSL struct (MATERIAL_FIELDS, render/shader_constants)
+// and its std140 copy in the material block (render/uniform_blocks) are made from this table,
+// so a new material parameter is a member and a row here, its schema row and its math.
+enum class FieldType : std::uint8_t { Float, Vec3 };
+struct MaterialField {
+    const char* name;  // the member's, in C++ and GLSL
+    FieldType type;
+    std::size_t offset;  // in Material
+};
+inline constexpr MaterialField kMaterialFields[] = {
+    {"color", FieldType::Vec3, offsetof(Material, color)},
+    {"ambient", FieldType::Float, offsetof(Material, ambient)},
+    {"diffuse", FieldType::Float, offsetof(Material, diffuse)},
+    {"specular", FieldType::Float, offsetof(Material, specular)},
+    {"shininess", FieldType::Float, offsetof(Material, shininess)},
+};
+constexpr std::size_t fieldSize(FieldType t) {
+    return t == FieldType::Vec3 ? 3 * sizeof(float) : sizeof(float);
+}
+// The rows cover Material byte for byte, in order: a member without its row fails to compile.
+constexpr bool materialFieldsTile() {
+    std::size_t end = 0;
+    for (const MaterialField& f : kMaterialFields) {
+        if (f.offset != end) return false;
+        end += fieldSize(f.type);
+    }
+    return end == sizeof(Material);
+}
+static_assert(materialFieldsTile(), "a Material member without its kMaterialFields row");
 
 // One light as the equations see it: position and direction already in the lighting space,
 // the spot's cutoffs already as cosines.

@@ -14,16 +14,19 @@
 
 namespace phonglab {
 
-// Tightly packed floats (132 bytes): one contiguous array of these is uploaded a frame.
+// Tightly packed floats (120 bytes): one contiguous array of these is uploaded a frame. The
+// material itself is in the material block (render/uniform_blocks.h), named here by index, so
+// a material parameter adds nothing to an instance.
 struct InstanceData {
     glm::mat4 model;
     glm::mat3 normalMatrix;
-    glm::vec4 colorAmbient;  // material colour, ambient strength
-    glm::vec4 terms;         // diffuse, specular, shininess, faceSign (-1 when mirrored)
+    glm::vec4 tintSign;  // the material colour's tint, the face sign (-1 when mirrored); a
+                         // light cube: its colour
+    float material;      // the index into the material block, exact as a float below 2^24
 };
 static_assert(offsetof(InstanceData, model) == 0 && offsetof(InstanceData, normalMatrix) == 64);
-static_assert(offsetof(InstanceData, colorAmbient) == 100 && offsetof(InstanceData, terms) == 116);
-static_assert(sizeof(InstanceData) == 132);
+static_assert(offsetof(InstanceData, tintSign) == 100 && offsetof(InstanceData, material) == 116);
+static_assert(sizeof(InstanceData) == 120);
 
 // One vertex attribute of the instance: a column of a matrix or a vec4.
 struct InstanceAttribute {
@@ -39,19 +42,18 @@ inline constexpr std::array<InstanceAttribute, 9> kInstanceAttributes = {{
     {location::kInstanceNormalMatrix, 3, offsetof(InstanceData, normalMatrix)},
     {location::kInstanceNormalMatrix + 1, 3, offsetof(InstanceData, normalMatrix) + 12},
     {location::kInstanceNormalMatrix + 2, 3, offsetof(InstanceData, normalMatrix) + 24},
-    {location::kInstanceColorAmbient, 4, offsetof(InstanceData, colorAmbient)},
-    {location::kInstanceTerms, 4, offsetof(InstanceData, terms)},
+    {location::kInstanceTintSign, 4, offsetof(InstanceData, tintSign)},
+    {location::kInstanceMaterial, 1, offsetof(InstanceData, material)},
 }};
 
 inline InstanceData instanceData(const ObjectFrame& o) {
-    const Material& m = o.material;
-    return {o.model, o.normalMatrix, glm::vec4(m.color, m.ambient),
-            glm::vec4(m.diffuse, m.specular, m.shininess, o.mirrored ? -1.0f : 1.0f)};
+    return {o.model, o.normalMatrix, glm::vec4(o.tint, o.mirrored ? -1.0f : 1.0f),
+            static_cast<float>(o.materialIndex)};
 }
 
-// A light cube: its colour is the material's.
+// A light cube: unlit, its colour where an object's tint is.
 inline InstanceData instanceData(const LightCubeFrame& c) {
-    return {c.model, glm::mat3(1.0f), glm::vec4(c.color, 0.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};
+    return {c.model, glm::mat3(1.0f), glm::vec4(c.color, 1.0f), 0.0f};
 }
 
 }  // namespace phonglab

@@ -21,18 +21,15 @@ namespace {
 void bindBlocks(gl::ShaderProgram& p) {
     p.bindBlock("FrameBlock", std140::kFrameBinding, sizeof(std140::FrameBlock));
 }
+// The lit objects' programs read the materials too.
+void bindObjectBlocks(gl::ShaderProgram& p) {
+    bindBlocks(p);
+    p.bindBlock("MaterialBlock", std140::kMaterialBinding, sizeof(std140::MaterialBlock));
+}
 
 // The uniforms the naive path sets by name (shaders/object.vert and light_cube.vert, NAIVE).
-constexpr const char* kNaiveObjectUniforms[] = {"model",
-                                                "view",
-                                                "projection",
-                                                "material.color",
-                                                "material.ambient",
-                                                "material.diffuse",
-                                                "material.specular",
-                                                "material.shininess",
-                                                "faceSign",
-                                                "useNormalMatrix"};
+constexpr const char* kNaiveObjectUniforms[] = {"model",         "view",     "projection",
+                                                "materialIndex", "tintSign", "useNormalMatrix"};
 constexpr const char* kNaiveCubeUniforms[] = {"model", "view", "projection", "color"};
 }  // namespace
 
@@ -47,6 +44,7 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
           "cube", false)),
       lightVao_(gl::makeVertexArray()),
       frameBlock_(std140::kFrameBinding),
+      materialBlock_(std140::kMaterialBinding),
       programs_([this](const ProgramKey& key) { return buildProgram(key); }),
       lineVbo_(gl::makeBuffer()),
       lineVao_(gl::makeVertexArray()) {
@@ -127,7 +125,7 @@ ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
     gl::ShaderProgram program =
         key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
                   : gl::ShaderProgram::build(stages);
-    bindBlocks(program);
+    bindObjectBlocks(program);
     return {std::move(program), filesOf(stages)};
 }
 
@@ -233,6 +231,7 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     std140::FrameBlock block = std140::frameBlock(f);
     block.ledgerPage = d.ledgerPage.value_or(0);
     frameBlock_.upload(block);
+    materialBlock_.upload(materials_, std140::packMaterials(scene.materials, materials_));
     // Built (or found) before any mesh is uploaded: a variant that does not build throws here.
     (void)programs_.use({Pass::Object, key, false});
     slotMeshes_.clear();
@@ -368,13 +367,10 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
             glUniformMatrix4fv(p.uniformLocation("model"), 1, GL_FALSE, &o.model[0][0]);
             setCamera(p);
             if (lit) {
-                const Material& m = o.material;
-                glUniform3fv(p.uniformLocation("material.color"), 1, &m.color[0]);
-                glUniform1f(p.uniformLocation("material.ambient"), m.ambient);
-                glUniform1f(p.uniformLocation("material.diffuse"), m.diffuse);
-                glUniform1f(p.uniformLocation("material.specular"), m.specular);
-                glUniform1f(p.uniformLocation("material.shininess"), m.shininess);
-                glUniform1f(p.uniformLocation("faceSign"), o.mirrored ? -1.0f : 1.0f);
+                glUniform1f(p.uniformLocation("materialIndex"),
+                            static_cast<float>(o.materialIndex));
+                glUniform4f(p.uniformLocation("tintSign"), o.tint.x, o.tint.y, o.tint.z,
+                            o.mirrored ? -1.0f : 1.0f);
                 glUniform1i(p.uniformLocation("useNormalMatrix"), useNormalMatrix ? 1 : 0);
             }
             glBindVertexArray(mesh.vertexArray());

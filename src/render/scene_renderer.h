@@ -189,8 +189,10 @@ class SceneRenderer {
     int drawsSinceSweep_ = 0;
     gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
-    ProgramCache programs_;   // every pass's
-    gl::BufferName lineVbo_;  // the overlay lines of the frame, uploaded each frame
+    gl::UniformBuffer<std140::MaterialBlock> materialBlock_;
+    std140::MaterialBlock materials_{};  // 8 KiB, filled each frame without an allocation
+    ProgramCache programs_;              // every pass's
+    gl::BufferName lineVbo_;             // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;
     std::vector<float> lineVertices_;  // kept to avoid an allocation a frame
 

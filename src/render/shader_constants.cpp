@@ -8,6 +8,7 @@
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
 #include "render/vertex_layout.h"
+#include "scene/scene_schema.h"
 
 namespace phonglab {
 
@@ -29,6 +30,14 @@ std::vector<std::string> commonShaderDefines() {
     add("LIGHT_", kLightKindNames);
     add("MISTAKE_", kMistakeNames);
     add("VIEW_", kTermViewNames);
+    // The material struct's members, from its table (light_types.glsl declares
+    // `struct Material { MATERIAL_FIELDS };`), and the material block's length.
+    std::string fields = "MATERIAL_FIELDS";
+    for (const MaterialField& f : kMaterialFields) {
+        fields += std::string(f.type == FieldType::Vec3 ? " vec3 " : " float ") + f.name + ";";
+    }
+    d.push_back(fields);
+    d.push_back("MAX_MATERIALS " + std::to_string(kMaxMaterials));
     return d;
 }
 

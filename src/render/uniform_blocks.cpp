@@ -1,6 +1,9 @@
 // Filling the std140 blocks from a LightingFrame.
 #include "render/uniform_blocks.h"
 
+#include <algorithm>
+#include <cstring>
+
 namespace phonglab::std140 {
 
 namespace {
@@ -28,6 +31,19 @@ FrameBlock frameBlock(const LightingFrame& f) {
         out.attenuation = l.attenuation;
     }
     return b;
+}
+
+std::size_t packMaterials(const std::vector<Material>& materials, MaterialBlock& out) {
+    const std::size_t n = std::min(materials.size(), kMaxMaterials);
+    for (std::size_t m = 0; m < n; ++m) {
+        const auto* from = reinterpret_cast<const std::byte*>(&materials[m]);
+        std::byte* to = out.bytes + m * kMaterialLayout.size;
+        for (std::size_t i = 0; i < std::size(kMaterialFields); ++i) {
+            const MaterialField& f = kMaterialFields[i];
+            std::memcpy(to + kMaterialLayout.offsets[i], from + f.offset, fieldSize(f.type));
+        }
+    }
+    return n * kMaterialLayout.size;
 }
 
 }  // namespace phonglab::std140

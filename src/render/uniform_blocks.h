@@ -5,13 +5,16 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lighting/light_terms.h"
 #include "scene/lighting_frame.h"
+#include "scene/scene_schema.h"
 
 namespace phonglab::std140 {
 
@@ -120,20 +123,74 @@ constexpr bool tiles(const BlockMember* members, std::size_t n, std::size_t size
 static_assert(tiles(kLightSourceMembers, std::size(kLightSourceMembers), sizeof(LightSource)));
 static_assert(tiles(kFrameBlockMembers, std::size(kFrameBlockMembers), sizeof(FrameBlock)));
 
+// --- The material block, laid out from kMaterialFields -----------------------------------------
+// No hand-written struct: std140 places each field (a vec3 at a 16-byte boundary, a float at
+// 4) and rounds the struct to 16 bytes, its stride in the array; the GLSL struct is made from
+// the same table (MATERIAL_FIELDS), so a new material parameter changes neither file.
+struct MaterialLayout {
+    BlockMember members[2 * std::size(kMaterialFields) + 1]{};  // fields and padding
+    std::size_t memberCount = 0;
+    std::size_t offsets[std::size(kMaterialFields)]{};  // each field's, in kMaterialFields' order
+    std::size_t size = 0;                               // the stride of the array
+};
+constexpr MaterialLayout materialLayout() {
+    MaterialLayout l;
+    std::size_t end = 0;
+    auto padTo = [&](std::size_t alignment) {
+        const std::size_t to = (end + alignment - 1) / alignment * alignment;
+        if (to > end) l.members[l.memberCount++] = {"", end, to - end, MemberType::Padding};
+        end = to;
+    };
+    for (std::size_t i = 0; i < std::size(kMaterialFields); ++i) {
+        const MaterialField& f = kMaterialFields[i];
+        const bool vec3 = f.type == FieldType::Vec3;
+        padTo(vec3 ? 16 : 4);
+        l.offsets[i] = end;
+        l.members[l.memberCount++] = {f.name, end, fieldSize(f.type),
+                                      vec3 ? MemberType::Vec3 : MemberType::Float};
+        end += fieldSize(f.type);
+    }
+    padTo(16);
+    l.size = end;
+    return l;
+}
+inline constexpr MaterialLayout kMaterialLayout = materialLayout();
+static_assert(tiles(kMaterialLayout.members, kMaterialLayout.memberCount, kMaterialLayout.size));
+
+// MAX_MATERIALS in the shaders (render/shader_constants): every material of a scene fits.
+inline constexpr std::size_t kMaxMaterials = phonglab::kMaxMaterials;
+
+struct MaterialBlock {
+    std::byte bytes[kMaxMaterials * kMaterialLayout.size];
+};
+inline constexpr BlockMember kMaterialBlockMembers[] = {
+    {"materials", 0, kMaterialLayout.size, MemberType::Struct, kMaxMaterials,
+     kMaterialLayout.members, kMaterialLayout.memberCount},
+};
+static_assert(tiles(kMaterialBlockMembers, std::size(kMaterialBlockMembers),
+                    sizeof(MaterialBlock)));
+
 // The blocks a program may read, by GLSL's block name.
 struct BlockLayout {
     const char* name;
     std::size_t size;
     const BlockMember* members;
     std::size_t memberCount;
+    bool objectsOnly;  // read by the lit objects' programs alone, not the cubes' and lines'
 };
 inline constexpr BlockLayout kBlocks[] = {
-    {"FrameBlock", sizeof(FrameBlock), kFrameBlockMembers, std::size(kFrameBlockMembers)},
+    {"FrameBlock", sizeof(FrameBlock), kFrameBlockMembers, std::size(kFrameBlockMembers), false},
+    {"MaterialBlock", sizeof(MaterialBlock), kMaterialBlockMembers,
+     std::size(kMaterialBlockMembers), true},
 };
 
 // Binding points, one per block.
 inline constexpr unsigned kFrameBinding = 0;
+inline constexpr unsigned kMaterialBinding = 1;
 
 FrameBlock frameBlock(const LightingFrame& f);
+// Writes the materials into the block's first materials.size() elements (at most
+// kMaxMaterials) and returns how many bytes that is: the part to upload.
+std::size_t packMaterials(const std::vector<Material>& materials, MaterialBlock& out);
 
 }  // namespace phonglab::std140

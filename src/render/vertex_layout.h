@@ -13,8 +13,8 @@ inline constexpr unsigned kNormal = 1;         // the chapter's aNormal
 inline constexpr unsigned kLineColor = 1;      // the overlay lines' colour, in their own layout
 inline constexpr unsigned kInstanceModel = 2;  // a mat4: 2 to 5
 inline constexpr unsigned kInstanceNormalMatrix = 6;  // a mat3: 6 to 8
-inline constexpr unsigned kInstanceColorAmbient = 9;
-inline constexpr unsigned kInstanceTerms = 10;
+inline constexpr unsigned kInstanceTintSign = 9;
+inline constexpr unsigned kInstanceMaterial = 10;
 inline constexpr unsigned kSecondCorner = 11;  // face normals: the triangle's other corners
 inline constexpr unsigned kThirdCorner = 12;
 
@@ -28,8 +28,8 @@ inline constexpr Named kNamed[] = {
     {"LOCATION_LINE_COLOR", kLineColor},
     {"LOCATION_INSTANCE_MODEL", kInstanceModel},
     {"LOCATION_INSTANCE_NORMAL_MATRIX", kInstanceNormalMatrix},
-    {"LOCATION_INSTANCE_COLOR_AMBIENT", kInstanceColorAmbient},
-    {"LOCATION_INSTANCE_TERMS", kInstanceTerms},
+    {"LOCATION_INSTANCE_TINT_SIGN", kInstanceTintSign},
+    {"LOCATION_INSTANCE_MATERIAL", kInstanceMaterial},
     {"LOCATION_SECOND_CORNER", kSecondCorner},
     {"LOCATION_THIRD_CORNER", kThirdCorner},
 };

@@ -85,12 +85,15 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
 
     const bool useNormalMatrix = scene.shading.normalMatrix && mistake != Mistake::NoNormalMatrix;
     auto add = [&](std::uint32_t index, std::uint32_t copy, std::uint32_t mesh,
-                   const Material& material, const glm::mat4& model) {
+                   std::size_t material, const glm::vec3& tint, const glm::mat4& model) {
         ObjectFrame& of = f.objects.emplace_back();
         of.index = index;
         of.copy = copy;
         of.mesh = mesh;
-        of.material = material;
+        of.materialIndex = static_cast<std::uint32_t>(material);
+        of.tint = tint;
+        of.material = scene.materials.at(material);
+        of.material.color *= tint;
         of.model = model;
         of.toLighting = surfaceInView ? f.view * model : model;
         of.mirrored = glm::determinant(glm::mat3(model)) < 0.0f;
@@ -103,12 +106,12 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
     const std::uint32_t firstMesh = meshSlot(f, meshCount, first.mesh);
     const std::size_t copies = frameObjectCount(scene) - (scene.objects.size() - 1);
     if (copies == 1) {
-        add(0, 0, firstMesh, scene.materials.at(static_cast<std::size_t>(first.material)),
+        add(0, 0, firstMesh, static_cast<std::size_t>(first.material), glm::vec3(1.0f),
             modelMatrix(first));
     } else {
         for (std::size_t k = 0; k < copies; ++k) {
             const GridCopy c = gridCopy(scene, k);
-            add(0, static_cast<std::uint32_t>(k), firstMesh, c.material, c.model);
+            add(0, static_cast<std::uint32_t>(k), firstMesh, c.materialIndex, c.tint, c.model);
         }
     }
     for (std::size_t i = 1; i < scene.objects.size(); ++i) {
@@ -116,8 +119,8 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         const std::uint32_t mesh = o.mesh == scene.objects[i - 1].mesh
                                        ? f.objects.back().mesh
                                        : meshSlot(f, meshCount, o.mesh);
-        add(static_cast<std::uint32_t>(i), 0, mesh,
-            scene.materials.at(static_cast<std::size_t>(o.material)), modelMatrix(o));
+        add(static_cast<std::uint32_t>(i), 0, mesh, static_cast<std::size_t>(o.material),
+            glm::vec3(1.0f), modelMatrix(o));
     }
     f.meshes.resize(meshCount);
 }

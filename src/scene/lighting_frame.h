@@ -17,7 +17,11 @@ struct ObjectFrame {
     std::uint32_t index = 0;  // into Scene::objects: object 0 for every copy of the grid
     std::uint32_t copy = 0;   // which copy of the grid (0 when there is none)
     std::uint32_t mesh = 0;   // into LightingFrame::meshes
-    Material material;        // the scene's, tinted for a copy of the grid
+    // Scene::materials[materialIndex], its colour multiplied by tint (a copy of the grid's; 1
+    // otherwise). The GL side reads the index and the tint, the reference the material.
+    std::uint32_t materialIndex = 0;
+    glm::vec3 tint{1.0f};
+    Material material;
     glm::mat4 model{1.0f};
     // Object space to lighting space: model (world space) or view * model (view space).
     glm::mat4 toLighting{1.0f};

@@ -50,11 +50,11 @@ GridCopy gridCopy(const Scene& s, std::size_t k) {
     c.model = glm::rotate(c.model, glm::radians(degrees), glm::normalize(axis));
     c.model = glm::rotate(c.model, glm::radians(o.rotate.degrees), glm::normalize(o.rotate.axis));
     c.model = glm::scale(c.model, o.scale);
-    const std::size_t m = (static_cast<std::size_t>(o.material) + k) % s.materials.size();
-    c.material = s.materials[m];
+    c.materialIndex = (static_cast<std::size_t>(o.material) + k) % s.materials.size();
     // Tints in [0.55, 1]: every copy stays lit enough to read its shading.
-    c.material.color *=
-        glm::vec3(0.55f) + 0.45f * glm::vec3(unit(tint, 0), unit(tint, 16), unit(tint, 32));
+    c.tint = glm::vec3(0.55f) + 0.45f * glm::vec3(unit(tint, 0), unit(tint, 16), unit(tint, 32));
+    c.material = s.materials[c.materialIndex];
+    c.material.color *= c.tint;
     return c;
 }
 

@@ -91,7 +91,9 @@ glm::mat4 projectionMatrix(const Camera& c, float aspect);
 // from a hash of k, so an image of the grid is the same on every run and machine.
 struct GridCopy {
     glm::mat4 model{1.0f};
-    Material material;
+    std::size_t materialIndex = 0;  // into Scene::materials
+    glm::vec3 tint{1.0f};           // what the material's colour is multiplied by
+    Material material;              // that material, its colour tinted
 };
 GridCopy gridCopy(const Scene& s, std::size_t k);
 // Light i's world position after exercise 1's animation, if the scene has a time.

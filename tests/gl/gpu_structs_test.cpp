@@ -93,18 +93,25 @@ TEST_F(GpuStructs, EveryBlockMemberOfEveryProgramIsTheCppListsAndBack) {
     vertex.evaluate = Evaluate::Vertex;
     PipelineKey ledger;
     ledger.ledger = true;
-    const std::vector<std::pair<std::string, gl::ShaderProgram*>> programs = {
-        {"object", &renderer.objectProgram(PipelineKey{})},
-        {"object (Gouraud)", &renderer.objectProgram(vertex)},
-        {"object (ledger)", &renderer.objectProgram(ledger)},
-        {"light cube", &renderer.lightCubeProgram()},
-        {"edges", &renderer.lightCubeProgram(true)},
-        {"lines", &renderer.lineProgram()}};
+    struct Program {
+        std::string what;
+        gl::ShaderProgram* program;
+        bool object;
+    };
+    const std::vector<Program> programs = {
+        {"object", &renderer.objectProgram(PipelineKey{}), true},
+        {"object (Gouraud)", &renderer.objectProgram(vertex), true},
+        {"object (ledger)", &renderer.objectProgram(ledger), true},
+        {"light cube", &renderer.lightCubeProgram(), false},
+        {"edges", &renderer.lightCubeProgram(true), false},
+        {"lines", &renderer.lineProgram(), false}};
     for (const std140::BlockLayout& block : std140::kBlocks) {
         std::map<std::string, Member> cpp;
         expand(std::string(block.name) + ".", block.members, block.memberCount, 0, cpp);
-        ASSERT_GT(cpp.size(), 40u);  // 8 lights of 7 members and the rest
-        for (const auto& [what, program] : programs) {
+        // FrameBlock: 8 lights of 7 members and the rest; MaterialBlock: 256 materials of 5.
+        ASSERT_GT(cpp.size(), 40u) << block.name;
+        for (const auto& [what, program, object] : programs) {
+            if (block.objectsOnly && !object) continue;
             GLint size = 0;
             const auto driver = driverMembers(program->id(), block.name, size);
             ASSERT_FALSE(driver.empty()) << what << " reads no " << block.name;
@@ -131,11 +138,11 @@ TEST_F(GpuStructs, TheInstanceAttributesAreWhereTheCppTableSays) {
     for (gl::ShaderProgram* p :
          {&renderer.objectProgram(PipelineKey{}), &renderer.lightCubeProgram()}) {
         const GLuint id = p->id();
-        EXPECT_EQ(glGetAttribLocation(id, "instanceColorAmbient"), 9);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceTintSign"), 9);
         if (p == &renderer.lightCubeProgram()) continue;  // reads only the model and the colour
         EXPECT_EQ(glGetAttribLocation(id, "instanceModel"), 2);
         EXPECT_EQ(glGetAttribLocation(id, "instanceNormalMatrix"), 6);
-        EXPECT_EQ(glGetAttribLocation(id, "instanceTerms"), 10);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceMaterial"), 10);
     }
     EXPECT_EQ(glGetAttribLocation(renderer.lightCubeProgram().id(), "instanceModel"), 2);
     // The table's columns: a mat4 is four vec4 locations, a mat3 three vec3 ones.
@@ -143,12 +150,13 @@ TEST_F(GpuStructs, TheInstanceAttributesAreWhereTheCppTableSays) {
     EXPECT_EQ(kInstanceAttributes[4].location, 6u);
     EXPECT_EQ(kInstanceAttributes[4].components, 3);
     EXPECT_EQ(kInstanceAttributes[8].location, 10u);
+    EXPECT_EQ(kInstanceAttributes[8].components, 1);  // the material's index
     for (std::size_t i = 1; i < kInstanceAttributes.size(); ++i) {
         const InstanceAttribute& a = kInstanceAttributes[i - 1];
         EXPECT_EQ(kInstanceAttributes[i].location, a.location + 1);
         EXPECT_EQ(kInstanceAttributes[i].offset, a.offset + a.components * sizeof(float));
     }
-    EXPECT_EQ(kInstanceAttributes.back().offset + 4 * sizeof(float), sizeof(InstanceData));
+    EXPECT_EQ(kInstanceAttributes.back().offset + sizeof(float), sizeof(InstanceData));
 }
 
 // Every uniform the naive path sets by name is active in the default variant, so a misspelt
@@ -161,13 +169,9 @@ TEST_F(GpuStructs, EveryUniformTheNaivePathSetsByNameExists) {
     key.naive = true;
     const GLuint object = renderer.objectProgram(key).id();
     for (const char* name :
-         {"model", "view", "projection", "material.color", "material.ambient", "material.diffuse",
-          "material.specular", "material.shininess", "useNormalMatrix"}) {
+         {"model", "view", "projection", "materialIndex", "tintSign", "useNormalMatrix"}) {
         EXPECT_GE(glGetUniformLocation(object, name), 0) << name;
     }
-    // faceSign is read by the flat normals only (it turns a mirrored triangle's normal out).
-    key.normals = NormalSource::Face;
-    EXPECT_GE(glGetUniformLocation(renderer.objectProgram(key).id(), "faceSign"), 0);
     const GLuint cube = renderer.lightCubeProgram().id();
     for (const char* name : {"model", "view", "projection", "color"}) {
         EXPECT_GE(glGetUniformLocation(cube, name), 0) << name;
