@@ -7,8 +7,7 @@
 in vec3 vFragPos;
 in vec3 vNormal;
 in vec3 vLightingColor;
-flat in float vMaterial;
-flat in vec4 vTintSign;
+flat in Material vMaterial;
 #ifdef WIREFRAME
 #include "edges.glsl"
 in vec3 vBarycentric;
@@ -32,7 +31,7 @@ void main() {
 #ifdef WIREFRAME
     if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
-    Material material = materialOf(vMaterial, vTintSign.rgb);
+    Material material = vMaterial;
 #if defined(LEDGER)
     // The figures src/render/gpu_ledger.cpp reads back, in its order.
     vec3 color = material.color;

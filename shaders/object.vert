@@ -33,8 +33,9 @@ uniform bool useNormalMatrix;  // off: mat3(model), the mistake the chapter warn
 out vec3 vFragPos;             // the chapter's FragPos, in the lighting space
 out vec3 vNormal;              // the chapter's Normal, in the lighting space
 out vec3 vLightingColor;       // Gouraud: the light computed here, per vertex
-flat out float vMaterial;      // the material's index in the material block
-flat out vec4 vTintSign;       // its colour's tint, the face sign (-1 when the model mirrors)
+// The object's material, looked up here once a vertex rather than once a fragment (a flat
+// struct: its members are MATERIAL_FIELDS, whatever they are).
+flat out Material vMaterial;
 #ifdef WIREFRAME
 #include "edges.glsl"
 out vec3 vBarycentric;  // an ES context's wireframe (edges.glsl)
@@ -49,18 +50,19 @@ void main() {
     mat3 toLighting = mat3(model);
 #endif
     mat3 normalMatrix = useNormalMatrix ? transpose(inverse(toLighting)) : toLighting;
-    vMaterial = materialIndex;
-    vTintSign = tintSign;
+    float material = materialIndex;
+    vec4 tint = tintSign;
     mat4 viewProjection = projection * view;
     mat4 worldToView = view;
 #else
     mat4 toWorld = instanceModel;
     mat3 normalMatrix = instanceNormalMatrix;
-    vMaterial = instanceMaterial;
-    vTintSign = instanceTintSign;
+    float material = instanceMaterial;
+    vec4 tint = instanceTintSign;
     mat4 viewProjection = frame.projection * frame.view;
     mat4 worldToView = frame.view;
 #endif
+    vMaterial = materialOf(material, tint.rgb);
     vec4 worldPos = toWorld * vec4(aPos, 1.0);
 #ifdef VIEW_SPACE
     mat4 toLightingSpace = worldToView * toWorld;
@@ -70,16 +72,16 @@ void main() {
     vFragPos = vec3(toLightingSpace * vec4(aPos, 1.0));
 #ifdef FACE_NORMALS
     // The cross product of the triangle's edges in the lighting space: no normal attribute and
-    // no normal matrix. vTintSign.w is -1 when the model matrix mirrors, which turns the edges'
+    // no normal matrix. tint.w is -1 when the model matrix mirrors, which turns the edges'
     // cross product inwards.
     vec3 second = vec3(toLightingSpace * vec4(aSecond, 1.0));
     vec3 third = vec3(toLightingSpace * vec4(aThird, 1.0));
-    vNormal = vTintSign.w * normalize(cross(second - vFragPos, third - vFragPos));
+    vNormal = tint.w * normalize(cross(second - vFragPos, third - vFragPos));
 #else
     vNormal = normalMatrix * aNormal;
 #endif
 #ifdef EVALUATE_VERTEX
-    vLightingColor = vertexLighting(materialOf(vMaterial, vTintSign.rgb), vFragPos, vNormal);
+    vLightingColor = vertexLighting(vMaterial, vFragPos, vNormal);
 #else
     vLightingColor = vec3(0.0);
 #endif
