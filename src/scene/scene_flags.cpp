@@ -18,28 +18,30 @@ namespace {
 
 enum class ListKind { Lights, Materials, Objects };
 
-// Today's flags for light 0, material 0 and object 0.
+// The flags for light 0, material 0 and object 0: each row of the lists' tables that names a
+// flag (scene_schema.cpp), in the tables' order, so a new row with a flag needs nothing here.
 struct ElementFlag {
     std::string_view flag;
     ListKind list;
     std::string_view key;
 };
-constexpr ElementFlag kElementFlags[] = {
-    {"--light-pos", ListKind::Lights, "position"},
-    {"--light-color", ListKind::Lights, "color"},
-    {"--object-color", ListKind::Materials, "color"},
-    {"--ambient", ListKind::Materials, "ambient"},
-    {"--diffuse", ListKind::Materials, "diffuse"},
-    {"--specular", ListKind::Materials, "specular"},
-    {"--shininess", ListKind::Materials, "shininess"},
-    {"--mesh", ListKind::Objects, "mesh"},
-    {"--normals", ListKind::Objects, "normals"},
-    {"--crease", ListKind::Objects, "crease"},
-    {"--fit", ListKind::Objects, "fit"},
-    {"--translate", ListKind::Objects, "translate"},
-    {"--rotate", ListKind::Objects, "rotate"},
-    {"--scale", ListKind::Objects, "scale"},
-};
+template <typename Owner>
+void addElementFlags(std::vector<ElementFlag>& out, std::span<const Param<Owner>> table,
+                     ListKind list) {
+    for (const Param<Owner>& p : table) {
+        if (!p.spec.flag.empty()) out.push_back({p.spec.flag, list, p.spec.key});
+    }
+}
+const std::vector<ElementFlag>& elementFlags() {
+    static const std::vector<ElementFlag> flags = [] {
+        std::vector<ElementFlag> out;
+        addElementFlags(out, lightParams(), ListKind::Lights);
+        addElementFlags(out, materialParams(), ListKind::Materials);
+        addElementFlags(out, objectParams(), ListKind::Objects);
+        return out;
+    }();
+    return flags;
+}
 
 template <typename Owner>
 const Param<Owner>& paramNamed(std::span<const Param<Owner>> table, std::string_view key) {
@@ -140,7 +142,7 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
         }
         out.push_back({"--no-light-cube", "", "the same as --light-cubes off"});
         static const Scene defaults;
-        for (const ElementFlag& e : kElementFlags) {
+        for (const ElementFlag& e : elementFlags()) {
             const ElementParam p = elementParam(e, defaults);
             const std::string shape = e.key == "mesh" ? "MESH" : std::string(p.spec->shape);
             out.push_back({std::string(e.flag), shape, p.help, false, p.spec});
@@ -234,7 +236,7 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
         if (const auto* v = given(std::string(p.spec.flag)))
             apply(p, s, std::string(p.spec.flag), *v);
     }
-    for (const ElementFlag& e : kElementFlags) {
+    for (const ElementFlag& e : elementFlags()) {
         const auto* values = given(std::string(e.flag));
         if (values == nullptr) continue;
         const ElementParam p = elementParam(e, s);
@@ -270,7 +272,7 @@ std::vector<std::string> flagValues(const Scene& s, const std::string& flag) {
     for (const Param<Scene>& p : sceneParams()) {
         if (p.spec.flag == flag) return {toText(p.spec, bindConst(p, s))};
     }
-    for (const ElementFlag& e : kElementFlags) {
+    for (const ElementFlag& e : elementFlags()) {
         if (e.flag != flag) continue;
         const ElementParam mine = elementParam(e, s);
         if (((mine.kinds >> static_cast<unsigned>(s.lights[0].kind)) & 1u) == 0) return {};
@@ -366,7 +368,7 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
         if (!sameValue(bindConst(p, s), bindConst(p, d)))
             add(p.spec.flag, toText(p.spec, bindConst(p, s)));
     }
-    for (const ElementFlag& e : kElementFlags) {
+    for (const ElementFlag& e : elementFlags()) {
         if (e.list == ListKind::Lights && !simpleLight) continue;  // said by --light above
         const ElementParam mine = elementParam(e, s);
         if (!sameValue(mine.value, elementParam(e, d).value)) {

@@ -196,8 +196,8 @@ std::span<const Param<Light>> lightParams() {
     static const Param<Light> table[] = {
         {choice("kind", "", kLightKindNames, "point, directional or spot"),
          [](Light& l) -> ValueRef { return choiceRef(l.kind); }},
-        {spec("position", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "position",
-              Widget::Drag),
+        {spec("position", "--light-pos", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
+              "position", Widget::Drag),
          [](Light& l) -> ValueRef { return &l.position; },
          {},
          kPositioned},
@@ -206,7 +206,8 @@ std::span<const Param<Light>> lightParams() {
          [](Light& l) -> ValueRef { return &l.direction; },
          {},
          kAimed},
-        {spec("color", "", ValueType::Color, 0, kMaxLightColor, "colour", Widget::Color),
+        {spec("color", "--light-color", ValueType::Color, 0, kMaxLightColor, "colour",
+              Widget::Color),
          [](Light& l) -> ValueRef { return &l.color; }},
         {nonZero(spec("attenuation", "", ValueType::Vec3, 0, kMaxAttenuation,
                       "constant, linear, quadratic: the factor is 1 / (c + l d + q d^2)",
@@ -227,19 +228,19 @@ std::span<const Param<Light>> lightParams() {
 
 std::span<const Param<Material>> materialParams() {
     static const Param<Material> table[] = {
-        {spec("color", "", ValueType::Color, 0, 1, "colour", Widget::Color),
+        {spec("color", "--object-color", ValueType::Color, 0, 1, "colour", Widget::Color),
          [](Material& m) -> ValueRef { return &m.color; }},
-        {spec("ambient", "", ValueType::Number, 0, kMaxStrength, "ambient strength", Widget::Slider,
-              0.0f, 2.0f),
+        {spec("ambient", "--ambient", ValueType::Number, 0, kMaxStrength, "ambient strength",
+              Widget::Slider, 0.0f, 2.0f),
          [](Material& m) -> ValueRef { return &m.ambient; }},
-        {spec("diffuse", "", ValueType::Number, 0, kMaxStrength, "diffuse strength", Widget::Slider,
-              0.0f, 2.0f),
+        {spec("diffuse", "--diffuse", ValueType::Number, 0, kMaxStrength, "diffuse strength",
+              Widget::Slider, 0.0f, 2.0f),
          [](Material& m) -> ValueRef { return &m.diffuse; }},
-        {spec("specular", "", ValueType::Number, 0, kMaxStrength, "specular strength",
+        {spec("specular", "--specular", ValueType::Number, 0, kMaxStrength, "specular strength",
               Widget::Slider, 0.0f, 2.0f),
          [](Material& m) -> ValueRef { return &m.specular; }},
-        {openLow(spec("shininess", "", ValueType::Number, 0, kMaxShininess, "specular exponent",
-                      Widget::LogSlider, 1.0f, 1024.0f)),
+        {openLow(spec("shininess", "--shininess", ValueType::Number, 0, kMaxShininess,
+                      "specular exponent", Widget::LogSlider, 1.0f, 1024.0f)),
          [](Material& m) -> ValueRef { return &m.shininess; }},
     };
     return table;
@@ -247,35 +248,35 @@ std::span<const Param<Material>> materialParams() {
 
 std::span<const Param<Object>> objectParams() {
     static const Param<Object> table[] = {
-        {spec("mesh", "", ValueType::Mesh, 0, 0,
+        {spec("mesh", "--mesh", ValueType::Mesh, 0, 0,
               "mesh: the chapter's cube, a sphere (smooth normals: shows the normal matrix), a "
               "torus or a plane, each optionally with a density (exercise 4: how many vertices "
               "until Gouraud looks like Phong?), or an OBJ file (a regular file of up to 512 MiB "
               "and "
               "20 million faces; in a scene file, relative to it)"),
          [](Object& o) -> ValueRef { return &o.mesh; }},
-        {choice("normals", "", kMeshNormalsNames,
+        {choice("normals", "--normals", kMeshNormalsNames,
                 "where the mesh's vertex normals come from: auto (the shape's own; a file's where "
                 "every face has them, else smooth), file (its own), flat (each triangle's) or "
                 "smooth (averaged, split at the crease angle)"),
          [](Object& o) -> ValueRef { return choiceRef(o.mesh.normals); }},
-        {spec("crease", "", ValueType::Number, 0, kMaxCreaseDegrees,
+        {spec("crease", "--crease", ValueType::Number, 0, kMaxCreaseDegrees,
               "smooth normals: faces meeting at more than this angle (degrees) keep their edge, "
               "so that a box stays a box",
               Widget::Slider, 0.0f, 180.0f),
          [](Object& o) -> ValueRef { return &o.mesh.creaseDegrees; }},
-        {spec("fit", "", ValueType::Switch, 0, 0,
+        {spec("fit", "--fit", ValueType::Switch, 0, 0,
               "an OBJ file's mesh is centred and scaled to fit the unit cube, as viewers do"),
          [](Object& o) -> ValueRef { return &o.mesh.fit; }},
         {spec("material", "", ValueType::Index, 0, kMaxIndex, "index into the materials"),
          [](Object& o) -> ValueRef { return &o.material; }},
-        {spec("translate", "", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate, "translation",
-              Widget::Drag),
+        {spec("translate", "--translate", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
+              "translation", Widget::Drag),
          [](Object& o) -> ValueRef { return &o.translate; }},
-        {rotation(spec("rotate", "", ValueType::Rotation, -kMaxCoordinate, kMaxCoordinate,
+        {rotation(spec("rotate", "--rotate", ValueType::Rotation, -kMaxCoordinate, kMaxCoordinate,
                        "rotation: degrees about an axis", Widget::Drag, -180.0f, 180.0f)),
          [](Object& o) -> ValueRef { return &o.rotate; }},
-        {eitherSign(spec("scale", "", ValueType::Vec3, kMinScale, kMaxScale,
+        {eitherSign(spec("scale", "--scale", ValueType::Vec3, kMinScale, kMaxScale,
                          "scale; a negative component mirrors", Widget::Drag)),
          [](Object& o) -> ValueRef { return &o.scale; }},
     };
