@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -23,6 +24,19 @@ float spotIntensity(const LightSource& light, const glm::vec3& toLight) {
 
 // GLSL's pow(x, y) is undefined for x == 0 and y <= 0; shininess is validated to be > 0, and
 // std::pow(0, y > 0) is 0 like every GL driver's, so no special case is needed here.
+std::string lightKindList(unsigned mask) {
+    std::vector<std::string_view> names;
+    for (std::size_t k = 0; k < kLightKindNames.size(); ++k) {
+        if ((mask >> k) & 1u) names.push_back(kLightKindNames[k]);
+    }
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+        out += names[i];
+    }
+    return out;
+}
+
 float specularPower(float cosine, float shininess) {
     return std::pow(std::max(cosine, 0.0f), shininess);
 }

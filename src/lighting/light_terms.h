@@ -6,6 +6,7 @@
 #include <compare>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include <glm/vec3.hpp>
@@ -42,6 +43,8 @@ constexpr unsigned lightKindMask(Has has) {
     return mask;
 }
 inline constexpr unsigned kAllLightKinds = (1u << kLightKindNames.size()) - 1u;
+// The kinds of `mask` for messages and help: "point, directional or spot".
+std::string lightKindList(unsigned mask = kAllLightKinds);
 
 // The chapter's surface parameters: the strengths and exponent of exercise 2 and the colour.
 struct Material {

@@ -131,9 +131,10 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
         std::vector<SceneFlagInfo> out;
         out.push_back({"--light", "KIND:KEY=VALUE:...",
                        "a light, repeatable (1 to 8); when given, the lights are exactly these. "
-                       "KIND is point, directional or spot; keys: position, direction, color, "
-                       "attenuation (c,l,q), cutoff (inner,outer degrees); omitted keys take "
-                       "their defaults",
+                       "KIND is " +
+                           lightKindList() +
+                           "; keys: position, direction, color, attenuation (c,l,q), cutoff "
+                           "(inner,outer degrees); omitted keys take their defaults",
                        true});
         out.push_back({"--shading", "MODEL", shorthandHelp()});
         for (const Param<Scene>& p : sceneParams()) {
@@ -161,8 +162,7 @@ Light parseLightSpec(const std::string& text, std::size_t index) {
     Light light;
     const Param<Light>& kind = lightParams()[0];
     if (parts.empty() || !setFromText(kind.spec, kind.bind(light), parts[0])) {
-        throw UsageError(flag, text,
-                         "KIND:KEY=VALUE:... with KIND one of point, directional, spot");
+        throw UsageError(flag, text, "KIND:KEY=VALUE:... with KIND one of " + lightKindList());
     }
     std::vector<std::string> seen;
     for (std::size_t i = 1; i < parts.size(); ++i) {
@@ -257,8 +257,11 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
     // had been taken and done nothing (while --light-pos was refused for it).
     if (given("--time") && s.time && !hasPosition(s.lights[0].kind)) {
         throw UsageError(
-            "--time: light 0 is a directional light, which has no position for "
-            "exercise 1's path to move (make light 0 a point or spot light)");
+            "--time: light 0 is a " +
+            std::string(kLightKindNames[static_cast<std::size_t>(s.lights[0].kind)]) +
+            " light, which has no position for exercise 1's path to move (make light 0 a " +
+            lightKindList(lightKindMask([](const LightKindTraits& t) { return t.positioned; })) +
+            " light)");
     }
     return s;
 }

@@ -194,7 +194,7 @@ std::span<const Param<Scene>> sceneParams() {
 
 std::span<const Param<Light>> lightParams() {
     static const Param<Light> table[] = {
-        {choice("kind", "", kLightKindNames, "point, directional or spot"),
+        {choice("kind", "", kLightKindNames, "the light caster"),
          [](Light& l) -> ValueRef { return choiceRef(l.kind); }},
         {spec("position", "--light-pos", ValueType::Vec3, -kMaxCoordinate, kMaxCoordinate,
               "position", Widget::Drag),
