@@ -352,7 +352,10 @@ TEST(LightKinds, EachKeyBelongsToTheKindsWhoseTraitsHaveIt) {
         }
         EXPECT_EQ(hasPosition(kind), t.positioned) << kLightKindNames[k];
     }
-    EXPECT_EQ(kAllLightKinds, 0b111u);
+    // Every kind's bit, and none beyond the table.
+    for (std::size_t k = 0; k < kLightKindNames.size(); ++k)
+        EXPECT_TRUE((kAllLightKinds >> k) & 1u);
+    EXPECT_EQ(kAllLightKinds >> kLightKindNames.size(), 0u);
 }
 
 }  // namespace
