@@ -62,6 +62,7 @@ set(PHONGLAB_PORTABLE_GL
   render/frame_plan.cpp
   render/shader_constants.cpp
   render/scene_renderer.cpp
+  render/learner_program.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)
 

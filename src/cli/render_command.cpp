@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -33,6 +34,7 @@ struct RenderArgs {
     std::string inspect;         // --inspect X,Y, empty when not given
     RenderPath path = RenderPath::Instanced;
     std::string custom;  // --custom, empty when not given
+    LearnerShaderFiles learner;  // --vertex and --fragment
     SceneArgs scene;
 };
 
@@ -67,6 +69,11 @@ int runRender(const RenderArgs& args) {
     if (!args.saveScene.empty()) checkOutputPath("--save-scene", args.saveScene, ".json");
     Scene scene = buildScene(args.scene);
     useCustomModel(scene, args.scene, args.custom);
+    const bool ownProgram = learnerFilesGiven(args.learner);
+    if (ownProgram && !args.compareMistake.empty()) {
+        throw UsageError("--compare-mistake draws phonglab's own programs; it does not go with "
+                         "--vertex and --fragment (phonglab check grades those)");
+    }
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
     // The scene file's text is made now: a name it cannot hold is a usage error before any work.
     std::string sceneText;
@@ -89,8 +96,12 @@ int runRender(const RenderArgs& args) {
         const auto [x, y] = parsePixelOption("--inspect", args.inspect, scene);
         overlays.onTop = inspectArrows(scene, x, y, meshes.source());
     }
+    std::optional<LearnerProgram> learner;
+    if (ownProgram) learner = buildLearnerProgram(args.learner, renderer.shaders().es());
+    DrawDescription d = DrawDescription{}.withOverlays(overlays);
+    if (learner) d = d.withProgram(*learner);
     const Image img = args.compareMistake.empty()
-                          ? renderImage(renderer, scene, DrawDescription{}.withOverlays(overlays))
+                          ? renderImage(renderer, scene, d)
                           : mistakeComparison(renderer, scene, args.compareMistake);
     output.write(encodePng(img));
     // The scene file is written before the PNG is committed: a failure leaves neither.
@@ -128,6 +139,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
         ->type_name("X,Y");
     addRenderPathOption(*cmd, args->path);
     addCustomOption(*cmd, args->custom);
+    addLearnerOptions(*cmd, args->learner);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

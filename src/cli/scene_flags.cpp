@@ -10,6 +10,7 @@
 #include "io/scene_file.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
+#include "util/regular_file.h"
 #include "util/float_text.h"
 
 namespace phonglab {
@@ -122,11 +123,57 @@ ShaderLibrary shaderLibraryWith(const std::string& custom) {
 }
 
 void useCustomModel(Scene& scene, const SceneArgs& args, const std::string& custom) {
-    if (custom.empty() || args.given.count("--shading") != 0 ||
-        args.given.count("--lighting-model") != 0) {
+    if (custom.empty()) return;
+    if (args.given.count("--shading") == 0 && args.given.count("--lighting-model") == 0) {
+        scene.shading.model = LightingModel::Custom;
         return;
     }
-    scene.shading.model = LightingModel::Custom;
+    // `--custom mine.glsl --shading gouraud` had drawn the built-in Gouraud, the file unread: a
+    // wrong "own Gouraud" passed by accident.
+    if (scene.shading.model != LightingModel::Custom) {
+        throw UsageError("--custom " + valueForMessage(custom) +
+                         " is given, but the shading asks for the " +
+                         std::string(kLightingModelNames[static_cast<std::size_t>(
+                             scene.shading.model)]) +
+                         " lighting model, which does not read it: add --lighting-model custom "
+                         "(with --evaluate vertex it runs per vertex, Gouraud's way), or leave "
+                         "out --custom");
+    }
+}
+
+void addLearnerOptions(CLI::App& app, LearnerShaderFiles& target) {
+    app.add_option("--vertex", target.vertex,
+                   "your own vertex shader, the chapter's interface (#version 330 core; in vec3 "
+                   "aPos at location 0, aNormal at 1; uniforms model, view, projection, "
+                   "lightPos, viewPos, lightColor, objectColor, time as declared); with "
+                   "--fragment, it draws the lit objects")
+        ->type_name("FILE.vert");
+    app.add_option("--fragment", target.fragment,
+                   "your own fragment shader, with --vertex (one vec4 output)")
+        ->type_name("FILE.frag");
+}
+
+bool learnerFilesGiven(const LearnerShaderFiles& files) {
+    if (files.vertex.empty() && files.fragment.empty()) return false;
+    if (files.fragment.empty()) {
+        throw UsageError("--vertex is given without --fragment: your program needs both stages");
+    }
+    if (files.vertex.empty()) {
+        throw UsageError("--fragment is given without --vertex: your program needs both stages");
+    }
+    return true;
+}
+
+LearnerProgram buildLearnerProgram(const LearnerShaderFiles& files, bool es) {
+    try {
+        LearnerProgram p = LearnerProgram::build(files, es);
+        for (const std::string& w : p.warnings()) std::cerr << "phonglab: warning: " << w << '\n';
+        return p;
+    } catch (const InputFileError& e) {
+        throw UsageError(std::string(e.what()));
+    } catch (const gl::ShaderCompileError& e) {
+        throw UsageError(std::string(e.what()));
+    }
 }
 
 void loadMeshes(MeshLibrary& meshes, const Scene& scene) {

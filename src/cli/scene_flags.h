@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "io/mesh_library.h"
+#include "render/learner_program.h"
 #include "render/shader_library.h"
 #include "scene/scene.h"
 #include "scene/scene_flags.h"
@@ -34,6 +35,15 @@ ShaderLibrary shaderLibraryWith(const std::string& custom);
 // --custom given without --shading or --lighting-model: the scene's model becomes custom, since
 // that is what giving the file asks for.
 void useCustomModel(Scene& scene, const SceneArgs& args, const std::string& custom);
+
+// --vertex FILE and --fragment FILE: the learner's own program with the chapter's interface.
+void addLearnerOptions(CLI::App& app, LearnerShaderFiles& target);
+// Whether they were given; one without the other is a UsageError naming the missing one.
+bool learnerFilesGiven(const LearnerShaderFiles& files);
+// Builds them (a GL context must be current): a file that cannot be read or does not compile
+// is a UsageError (exit 2: the learner's error, like a bad flag) with file:line:column and the
+// line; each warning goes to stderr.
+LearnerProgram buildLearnerProgram(const LearnerShaderFiles& files, bool es = false);
 
 // Makes every mesh the scene names now, so that a bad OBJ file is reported (exit 2) before any
 // GL work; the reader's warnings go to stderr, one line each.

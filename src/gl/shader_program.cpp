@@ -125,11 +125,44 @@ ShaderProgram ShaderProgram::build(std::span<const ShaderStage> stages) {
 
 ShaderProgram ShaderProgram::buildWithLooseUniforms(std::span<const ShaderStage> stages,
                                                     std::span<const char* const> looseUniforms) {
+    ShaderProgram p = linked(stages, {});
+    requireOnlyBlockUniforms(p.program_.id(), looseUniforms);
+    return p;
+}
+
+ShaderProgram ShaderProgram::buildOpen(std::span<const ShaderStage> stages,
+                                       std::span<const AttributeBinding> attributes) {
+    return linked(stages, attributes);
+}
+
+std::vector<std::string> ShaderProgram::looseUniformNames() const {
+    std::vector<std::string> out;
+    GLint count = 0;
+    glGetProgramiv(program_.id(), GL_ACTIVE_UNIFORMS, &count);
+    for (GLuint i = 0; i < static_cast<GLuint>(count); ++i) {
+        GLint block = -1;
+        glGetActiveUniformsiv(program_.id(), 1, &i, GL_UNIFORM_BLOCK_INDEX, &block);
+        if (block >= 0) continue;
+        char name[256] = {};
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program_.id(), i, sizeof name, &length, &size, &type, name);
+        out.emplace_back(name, static_cast<std::size_t>(length));
+    }
+    return out;
+}
+
+ShaderProgram ShaderProgram::linked(std::span<const ShaderStage> stages,
+                                    std::span<const AttributeBinding> attributes) {
     std::vector<ShaderName> shaders;
     for (const ShaderStage& stage : stages) shaders.push_back(compile(stage));
     ShaderProgram p;
     p.program_ = ProgramName(glCreateProgram());
     for (const ShaderName& s : shaders) glAttachShader(p.program_.id(), s.id());
+    for (const AttributeBinding& a : attributes) {
+        glBindAttribLocation(p.program_.id(), a.location, a.name);
+    }
     {
         std::string names;
         for (const ShaderStage& stage : stages) {
@@ -147,9 +180,9 @@ ShaderProgram ShaderProgram::buildWithLooseUniforms(std::span<const ShaderStage>
         glGetProgramiv(p.program_.id(), GL_INFO_LOG_LENGTH, &length);
         std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
         glGetProgramInfoLog(p.program_.id(), length, nullptr, log.data());
+        log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
         throw ShaderCompileError("the shader program does not link:\n" + log);
     }
-    requireOnlyBlockUniforms(p.program_.id(), looseUniforms);
     return p;
 }
 

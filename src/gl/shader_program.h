@@ -50,6 +50,18 @@ class ShaderProgram {
     static ShaderProgram buildWithLooseUniforms(std::span<const ShaderStage> stages,
                                                 std::span<const char* const> looseUniforms);
 
+    // A program written outside phonglab (the learner's own shaders, the chapter's interface):
+    // loose uniforms are allowed, and each of `attributes` (name, location) is bound before the
+    // link, so that a vertex shader without layout qualifiers still reads the mesh's attributes.
+    struct AttributeBinding {
+        const char* name;
+        GLuint location;
+    };
+    static ShaderProgram buildOpen(std::span<const ShaderStage> stages,
+                                   std::span<const AttributeBinding> attributes);
+    // The active uniforms outside blocks, by name ("model", "material.diffuse").
+    std::vector<std::string> looseUniformNames() const;
+
     void use() const { glUseProgram(program_.id()); }
     GLuint id() const { return program_.id(); }
 
@@ -68,6 +80,8 @@ class ShaderProgram {
     }
 
   private:
+    static ShaderProgram linked(std::span<const ShaderStage> stages,
+                                std::span<const AttributeBinding> attributes);
     ProgramName program_;
 };
 

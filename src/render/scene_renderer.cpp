@@ -237,11 +237,15 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     slotMeshes_.clear();
     // Face normals read each triangle's corners from vertices of its own (CornerVertex); so do
     // the barycentric edges of a context without glPolygonMode.
-    const bool corners = key.normals == NormalSource::Face ||
-                         (!features_.polygonMode && (d.wireframe || scene.edges));
+    // The learner's program reads the chapter's aNormal: the ordinary meshes.
+    const bool corners = d.learner == nullptr &&
+                         (key.normals == NormalSource::Face ||
+                          (!features_.polygonMode && (d.wireframe || scene.edges)));
     for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec, corners));
     stats_ = {f.objects.size(), 0, 0, 0};
-    if (options_.path == RenderPath::Naive) {
+    if (d.learner != nullptr) {
+        drawLearner(f, scene, d, key);
+    } else if (options_.path == RenderPath::Naive) {
         drawNaive(f, scene, d, key);
     } else {
         drawInstanced(f, scene, d, key);
@@ -390,6 +394,40 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
         }
     }
     if (scene.edges && !d.ledgerPage) drawObjects(Pass::Edges);
+}
+
+void SceneRenderer::drawLearner(const LightingFrame& f, const Scene& scene,
+                                const DrawDescription& d, const PipelineKey& key) {
+    // The chapter's uniforms in world space, as its code passes them, whatever the scene's
+    // lighting space: the learner's shaders choose theirs (exercise 3 moves to view space).
+    ChapterUniforms u;
+    u.view = f.view;
+    u.projection = f.projection;
+    u.viewPos = scene.camera.position;
+    u.lightPos = effectiveLightPosition(scene, 0);
+    u.lightColor = scene.lights.at(0).color;
+    u.time = static_cast<float>(scene.time.value_or(0.0));
+    const Pipeline pipe = pipeline(Pass::Object, key, d);
+    renderState_.apply(pipe.state);
+    d.learner->use();
+    for (const ObjectFrame& o : f.objects) {
+        applyWinding(pipe, o.mirrored);
+        u.model = o.model;
+        u.objectColor = o.material.color;
+        d.learner->setObject(u);
+        const GpuMesh& mesh = *slotMeshes_[o.mesh];
+        glBindVertexArray(mesh.vertexArray());
+        glDrawElements(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr);
+    }
+    stats_.drawCalls = f.objects.size();
+    if (!f.lightCubes.empty()) {
+        // phonglab's own cubes, one instanced draw.
+        instances_.clear();
+        for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));
+        uploadInstances();
+        apply(pipeline(Pass::LightCube, key, d));
+        drawRun({&cube_, false, 0, f.lightCubes.size()}, lightVao_.id());
+    }
 }
 
 SceneRenderer::Pipeline SceneRenderer::pipeline(Pass pass, const PipelineKey& object,

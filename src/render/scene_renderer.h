@@ -14,6 +14,7 @@
 #include "render/frame_plan.h"
 #include "render/gpu_mesh.h"
 #include "render/instance_data.h"
+#include "render/learner_program.h"
 #include "render/pipeline_key.h"
 #include "render/program_cache.h"
 #include "render/render_path.h"
@@ -66,6 +67,9 @@ struct DrawDescription {
     bool wireframe = false;
     // World-space lines over the scene (the inspected point's arrows); none when null.
     const OverlayLines* overlays = nullptr;
+    // The learner's own program draws the lit objects instead of phonglab's (the chapter's
+    // interface: --vertex and --fragment); the light cubes stay phonglab's. None when null.
+    const LearnerProgram* learner = nullptr;
 
     // Each a copy with one field set, to say a draw in one expression:
     // DrawDescription{}.at({panel, 0}).withWireframe(true).
@@ -78,6 +82,9 @@ struct DrawDescription {
     DrawDescription withWireframe(bool on) const { return with(&DrawDescription::wireframe, on); }
     DrawDescription withOverlays(const OverlayLines& lines) const {
         return with(&DrawDescription::overlays, &lines);
+    }
+    DrawDescription withProgram(const LearnerProgram& p) const {
+        return with(&DrawDescription::learner, &p);
     }
 
   private:
@@ -176,6 +183,9 @@ class SceneRenderer {
         std::size_t count = 0;
     };
     const GpuMesh& meshFor(const MeshSpec& spec, bool corners);
+    // The lit objects with the learner's program, each with the chapter's uniforms.
+    void drawLearner(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
+                     const PipelineKey& key);
     void dropUnusedMeshes();
 
     gl::GlFeatures features_;  // first: the shaders' dialect follows it

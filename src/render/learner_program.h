@@ -1,0 +1,75 @@
+// The learner's own vertex and fragment shaders, with the chapter's interface: attributes aPos
+// and aNormal, uniforms set by the chapter's names when the program declares them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "gl/shader_program.h"
+
+namespace phonglab {
+
+// The two files, as the user named them (messages quote them so).
+struct LearnerShaderFiles {
+    std::string vertex;
+    std::string fragment;
+    friend bool operator==(const LearnerShaderFiles&, const LearnerShaderFiles&) = default;
+};
+
+// The uniforms phonglab sets, by the chapter's names: light 0 is the chapter's light, object
+// colour the object's material colour, all in world space as the chapter passes them.
+struct ChapterUniforms {
+    glm::mat4 model{1.0f};
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 lightPos{0.0f};
+    glm::vec3 viewPos{0.0f};
+    glm::vec3 lightColor{1.0f};
+    glm::vec3 objectColor{1.0f};
+    float time = 0.0f;  // seconds (exercise 1)
+};
+
+// The names, in ChapterUniforms' order.
+inline constexpr const char* kChapterUniformNames[] = {
+    "model", "view", "projection", "lightPos", "viewPos", "lightColor", "objectColor", "time"};
+
+class LearnerProgram {
+  public:
+    // Reads and builds both files (a current GL context is needed). `es`: the context is GLSL ES
+    // (the web page), where `#version 330 core` is rewritten to `#version 300 es`. Throws
+    // InputFileError for a file that cannot be read and gl::ShaderCompileError, naming
+    // file:line:column and quoting the line, for one that does not compile or link; a program
+    // without the input aPos is an error of the same kind.
+    static LearnerProgram build(const LearnerShaderFiles& files, bool es = false);
+
+    // Uses the program and sets the uniforms it declares (the others are left).
+    void use() const;
+    void setObject(const ChapterUniforms& u) const;  // every uniform; call after use()
+
+    const LearnerShaderFiles& files() const { return files_; }
+    // "uniform ambientStrength is declared but phonglab does not set it (it sets model, ...)"
+    const std::vector<std::string>& warnings() const { return warnings_; }
+    // Whether the vertex shader reads aNormal.
+    bool readsNormals() const { return readsNormals_; }
+    // Each source's text, for the hints that read it (`view *` in a view-space exercise).
+    const std::string& vertexText() const { return vertexText_; }
+    const std::string& fragmentText() const { return fragmentText_; }
+
+  private:
+    LearnerShaderFiles files_;
+    gl::ShaderProgram program_;
+    GLint locations_[std::size(kChapterUniformNames)] = {};
+    std::vector<std::string> warnings_;
+    bool readsNormals_ = false;
+    std::string vertexText_, fragmentText_;
+};
+
+// A learner's source made ready for the context: `#version 330 core` becomes `#version 300 es`
+// with highp precision in an ES context; otherwise unchanged.
+std::string learnerSourceFor(const std::string& text, bool es);
+
+}  // namespace phonglab
