@@ -93,6 +93,7 @@ add_library(phonglab_core STATIC
   ${PHONGLAB_PORTABLE_CORE}
   reference/ray_scene_embree.cpp
   reference/reference_check.cpp
+  reference/exercise_check.cpp
   io/obj_reader.cpp
   io/mesh_library.cpp
   image/png_io.cpp
@@ -151,6 +152,7 @@ add_library(phonglab_cli STATIC
   cli/render_command.cpp
   cli/compare_command.cpp
   cli/explain_command.cpp
+  cli/check_command.cpp
   cli/bench_command.cpp
   cli/tessellation_command.cpp
   cli/progress_bar.cpp

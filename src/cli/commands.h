@@ -19,6 +19,7 @@ CommandRunner addTessellationCommand(CLI::App& app);
 CommandRunner addSweepCommand(CLI::App& app);
 CommandRunner addAnimateCommand(CLI::App& app);
 CommandRunner addShadersCommand(CLI::App& app);
+CommandRunner addCheckCommand(CLI::App& app);
 // The lab is also what main runs when no subcommand is given.
 CommandRunner addLabCommand(CLI::App& app);
 

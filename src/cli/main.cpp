@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
     const CommandRunner bench = addBenchCommand(app);
     const CommandRunner compare = addCompareCommand(app);
     const CommandRunner explain = addExplainCommand(app);
+    const CommandRunner check = addCheckCommand(app);
     const CommandRunner tessellation = addTessellationCommand(app);
     const CommandRunner sweep = addSweepCommand(app);
     const CommandRunner animate = addAnimateCommand(app);
@@ -97,6 +98,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("bench")) return bench();
         if (app.got_subcommand("compare")) return compare();
         if (app.got_subcommand("explain")) return explain();
+        if (app.got_subcommand("check")) return check();
         if (app.got_subcommand("tessellation")) return tessellation();
         if (app.got_subcommand("sweep")) return sweep();
         if (app.got_subcommand("animate")) return animate();

@@ -33,7 +33,7 @@ struct RenderArgs {
     std::string compareMistake;  // --compare-mistake, empty when not given
     std::string inspect;         // --inspect X,Y, empty when not given
     RenderPath path = RenderPath::Instanced;
-    std::string custom;  // --custom, empty when not given
+    std::string custom;          // --custom, empty when not given
     LearnerShaderFiles learner;  // --vertex and --fragment
     SceneArgs scene;
 };
@@ -71,8 +71,9 @@ int runRender(const RenderArgs& args) {
     useCustomModel(scene, args.scene, args.custom);
     const bool ownProgram = learnerFilesGiven(args.learner);
     if (ownProgram && !args.compareMistake.empty()) {
-        throw UsageError("--compare-mistake draws phonglab's own programs; it does not go with "
-                         "--vertex and --fragment (phonglab check grades those)");
+        throw UsageError(
+            "--compare-mistake draws phonglab's own programs; it does not go with "
+            "--vertex and --fragment (phonglab check grades those)");
     }
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
     // The scene file's text is made now: a name it cannot hold is a usage error before any work.

@@ -10,8 +10,8 @@
 #include "io/scene_file.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
-#include "util/regular_file.h"
 #include "util/float_text.h"
+#include "util/regular_file.h"
 
 namespace phonglab {
 
@@ -131,13 +131,12 @@ void useCustomModel(Scene& scene, const SceneArgs& args, const std::string& cust
     // `--custom mine.glsl --shading gouraud` had drawn the built-in Gouraud, the file unread: a
     // wrong "own Gouraud" passed by accident.
     if (scene.shading.model != LightingModel::Custom) {
-        throw UsageError("--custom " + valueForMessage(custom) +
-                         " is given, but the shading asks for the " +
-                         std::string(kLightingModelNames[static_cast<std::size_t>(
-                             scene.shading.model)]) +
-                         " lighting model, which does not read it: add --lighting-model custom "
-                         "(with --evaluate vertex it runs per vertex, Gouraud's way), or leave "
-                         "out --custom");
+        throw UsageError(
+            "--custom " + valueForMessage(custom) + " is given, but the shading asks for the " +
+            std::string(kLightingModelNames[static_cast<std::size_t>(scene.shading.model)]) +
+            " lighting model, which does not read it: add --lighting-model custom "
+            "(with --evaluate vertex it runs per vertex, Gouraud's way), or leave "
+            "out --custom");
     }
 }
 

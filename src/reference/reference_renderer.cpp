@@ -166,6 +166,7 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const bool perVertex = scene_.shading.evaluate == Evaluate::Vertex;
     for (int k = 0; k < 3; ++k) {
         out.corners[k] = lighting[k];
+        out.cornerNormals[k] = faceNormals ? faceNormal : normal[k];
         // What each vertex passes on: only vertex evaluation lights the corners.
         if (perVertex) {
             out.cornerLight[k] =
@@ -218,12 +219,21 @@ void ReferenceRenderer::forEachRow(Row row) const {
 ReferenceImage ReferenceRenderer::render() const {
     ReferenceImage out{Image(scene_.width, scene_.height, toPixel(scene_.background)),
                        std::vector<SurfaceId>(static_cast<std::size_t>(scene_.width) *
-                                              static_cast<std::size_t>(scene_.height))};
+                                              static_cast<std::size_t>(scene_.height)),
+                       {}};
+    out.ties.assign(out.surfaces.size(), 0);
     forEachRow([&](int y) {
         for (int x = 0; x < scene_.width; ++x) {
             const auto hit = trace(x, y);
             if (!hit) continue;
             out.color.at(x, y) = toPixel(hit->color);
+            for (int c = 0; c < 3; ++c) {
+                const float v = std::clamp(hit->color[c], 0.0f, 1.0f) * 255.0f;
+                if (std::abs(v - std::floor(v) - 0.5f) < 0.02f) {
+                    out.ties[static_cast<std::size_t>(y) * scene_.width + x] |=
+                        static_cast<std::uint8_t>(1u << c);
+                }
+            }
             out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
         }
     });

@@ -21,6 +21,10 @@ namespace phonglab {
 struct ReferenceImage {
     Image color;
     std::vector<SurfaceId> surfaces;  // width * height, rows top first like color
+    // Per pixel, a bit per channel (R 1, G 2, B 4) whose exact value sits within 0.02 of a
+    // rounding tie (x.5 / 255): GL's float order may round it either way, so a 1/255 difference
+    // there says nothing (phonglab check allows it; a flat face of such pixels moves the mean).
+    std::vector<std::uint8_t> ties;
     const SurfaceId& surfaceAt(int x, int y) const {
         return surfaces[static_cast<std::size_t>(y) * color.width() + x];
     }
@@ -38,6 +42,7 @@ struct ReferenceHit {
     // The triangle hit: its corners in lighting space, what each passes on under vertex
     // evaluation (vertexLight's values), and the hit's barycentric weights (summing to 1).
     glm::vec3 corners[3] = {};
+    glm::vec3 cornerNormals[3] = {};  // lighting space, not normalized (the face's when flat)
     glm::vec3 cornerLight[3] = {};
     glm::vec3 barycentric{0.0f};
 };

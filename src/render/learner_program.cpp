@@ -27,9 +27,9 @@ std::string learnerSourceFor(const std::string& text, bool es) {
     static const std::regex version(R"(^[ \t]*#[ \t]*version[ \t]+330([ \t]+core)?[ \t]*$)",
                                     std::regex::multiline);
     // #line 2: the learner's next line keeps its number under the added precision line.
-    return std::regex_replace(text, version,
-                              "#version 300 es\nprecision highp float; precision highp int;\n#line 2",
-                              std::regex_constants::format_first_only);
+    return std::regex_replace(
+        text, version, "#version 300 es\nprecision highp float; precision highp int;\n#line 2",
+        std::regex_constants::format_first_only);
 }
 
 LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {

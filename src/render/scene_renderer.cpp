@@ -238,9 +238,9 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     // Face normals read each triangle's corners from vertices of its own (CornerVertex); so do
     // the barycentric edges of a context without glPolygonMode.
     // The learner's program reads the chapter's aNormal: the ordinary meshes.
-    const bool corners = d.learner == nullptr &&
-                         (key.normals == NormalSource::Face ||
-                          (!features_.polygonMode && (d.wireframe || scene.edges)));
+    const bool corners =
+        d.learner == nullptr && (key.normals == NormalSource::Face ||
+                                 (!features_.polygonMode && (d.wireframe || scene.edges)));
     for (const MeshSpec& spec : f.meshes) slotMeshes_.push_back(&meshFor(spec, corners));
     stats_ = {f.objects.size(), 0, 0, 0};
     if (d.learner != nullptr) {

@@ -82,10 +82,17 @@ TEST(ShadersCli, ACustomFunctionIsTheShadingCustomAndErrorsNameItsFile) {
     // Every pixel of the cube is the material's colour (1, 0.5, 0.31), unlit.
     const Image img = readPng(dir / "custom.png");
     EXPECT_EQ(img.at(25, 42), (Rgba8{255, 128, 79, 255}));
-    // --shading phong beside --custom: the chapter's image, the file unused.
-    ASSERT_EQ(render("phong.png", {"--custom", custom, "--shading", "phong"}).exitCode, 0);
-    ASSERT_EQ(render("plain.png", {}).exitCode, 0);
-    EXPECT_EQ(readPng(dir / "phong.png"), readPng(dir / "plain.png"));
+    // --shading gouraud beside --custom had drawn the built-in Gouraud, the file unread: now
+    // refused, saying how to run the function per vertex; and that way it is used.
+    const auto refused = render("gouraud.png", {"--custom", custom, "--shading", "gouraud"});
+    EXPECT_EQ(refused.exitCode, 2) << refused.err;
+    EXPECT_NE(refused.err.find("--lighting-model custom"), std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(dir / "gouraud.png"));
+    ASSERT_EQ(render("own-gouraud.png",
+                     {"--custom", custom, "--shading", "gouraud", "--lighting-model", "custom"})
+                  .exitCode,
+              0);
+    EXPECT_EQ(readPng(dir / "own-gouraud.png").at(25, 42), (Rgba8{255, 128, 79, 255}));
 
     const auto missing = render("m.png", {"--custom", (dir / "none.glsl").string()});
     EXPECT_EQ(missing.exitCode, 2);
@@ -98,10 +105,11 @@ TEST(ShadersCli, ACustomFunctionIsTheShadingCustomAndErrorsNameItsFile) {
     EXPECT_NE(broken.err.find("  | vec3 customLight() { return nope; }"), std::string::npos)
         << broken.err;
     EXPECT_FALSE(fs::exists(dir / "m.png") || fs::exists(dir / "b.png"));
-    // The chapter's programs do not read the custom function: a broken one does not stop them.
+    // A shading whose programs do not read the custom function is refused with it, broken or
+    // not, before any GL work (the file would silently go unused).
     EXPECT_EQ(render("b2.png", {"--custom", (dir / "broken.glsl").string(), "--shading", "phong"})
                   .exitCode,
-              0);
+              2);
 
     const auto check = runPhonglab({"sweep", "--param", "shininess=2,4", "--check", "--custom",
                                     custom, "-o", (dir / "s.png").string()});

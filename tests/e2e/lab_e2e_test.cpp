@@ -62,7 +62,7 @@ void expectMatchesRender(const Image& shot, const std::vector<std::string>& flag
     ASSERT_EQ(shot.width(), rendered.width());
     ASSERT_EQ(shot.height(), rendered.height());
     const ReferenceImage ref = renderReference(sceneFor(flags));
-    ReferenceImage asExpected{rendered, ref.surfaces};
+    ReferenceImage asExpected{rendered, ref.surfaces, ref.ties};
     const auto c = test::compareWithReference(shot, asExpected);
     EXPECT_GT(c.object.pixels, 2000u) << test::describe(c);
     if (!test::withinSpine(c)) {

@@ -204,7 +204,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadLight{"unknown_kind",
                  {"--light", "lamp:position=1,2,3"},
-                 {"--light 0", "lamp", "point, directional, spot"}},
+                 {"--light 0", "lamp", "point, directional or spot"}},
         BadLight{"unknown_key_on_light_1",
                  {"--light", "point", "--light", "spot:cutof=10,20"},
                  {"--light 1", "cutof", "position, direction, color, attenuation, cutoff"}},

@@ -1,0 +1,212 @@
+// `phonglab check EXERCISE --vertex FILE --fragment FILE`: the learner's own chapter code drawn on
+// the exercise's battery of scenes and graded against the reference (reference/exercise_check.h).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/scene_flags.h"
+#include "image/atomic_file.h"
+#include "image/heat_map.h"
+#include "image/png_io.h"
+#include "platform/headless_context.h"
+#include "reference/exercise_check.h"
+#include "render/render_image.h"
+#include "scene/usage_error.h"
+#include "scene/value_parsing.h"
+#include "util/json_text.h"
+#include "util/shell_word.h"
+
+namespace phonglab {
+
+namespace {
+struct CheckArgs {
+    std::string exercise;
+    LearnerShaderFiles learner;
+    bool json = false;
+    std::string folder;     // -o: the first failing scene's images
+    std::string strengths;  // --strengths A,D,S,N
+};
+
+std::string exerciseList() {
+    std::string s;
+    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
+        s += (i ? ", " : "") + std::string(kExerciseNames[i]) + " (" +
+             std::string(kExerciseMeanings[i]) + ")";
+    }
+    return s;
+}
+
+std::optional<LearnerConstants> fixedConstants(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    const auto v = parseFiniteList(text, 4);
+    if (!v || (*v)[0] < 0 || (*v)[1] < 0 || (*v)[2] < 0 || (*v)[3] <= 0 || (*v)[3] > 4096) {
+        throw UsageError("--strengths", text,
+                         "A,D,S,N: the ambient, diffuse and specular strengths (each >= 0) and "
+                         "the shininess (in (0, 4096]), as your shaders have them");
+    }
+    LearnerConstants c;
+    c.ambient = static_cast<float>((*v)[0]);
+    c.diffuse = static_cast<float>((*v)[1]);
+    c.specular = static_cast<float>((*v)[2]);
+    c.shininess = static_cast<float>((*v)[3]);
+    return c;
+}
+
+// The `phonglab render` line that draws scene b with the learner's files.
+std::string renderCommand(const BatteryScene& b, const LearnerShaderFiles& f, std::size_t i) {
+    std::string s = "phonglab render";
+    for (const std::string& w : b.flags) s += " " + shellWord(w);
+    return s + " --vertex " + shellWord(f.vertex) + " --fragment " + shellWord(f.fragment) +
+           " -o scene-" + std::to_string(i + 1) + ".png";
+}
+
+const char* termText(TermVerdict t) {
+    return t == TermVerdict::Ok ? "ok" : "wrong";
+}
+
+int runCheck(const CheckArgs& args) {
+    const std::optional<Exercise> exercise = exerciseNamed(args.exercise);
+    if (!exercise) throw UsageError("EXERCISE", args.exercise, "one of " + exerciseList());
+    if (!learnerFilesGiven(args.learner)) {
+        throw UsageError("check needs your program: --vertex FILE --fragment FILE");
+    }
+    const std::optional<LearnerConstants> fixed = fixedConstants(args.strengths);
+    if (!args.folder.empty()) {
+        std::error_code ec;
+        if (std::filesystem::exists(args.folder, ec) &&
+            !std::filesystem::is_directory(args.folder, ec)) {
+            throw UsageError("-o", args.folder, "a folder (made if missing) for the images");
+        }
+    }
+    const std::vector<BatteryScene> battery = exerciseBattery(*exercise);
+
+    HeadlessContext context;
+    SceneRenderer renderer;
+    const LearnerProgram program = buildLearnerProgram(args.learner, renderer.shaders().es());
+    std::vector<Image> yours;
+    for (const BatteryScene& b : battery) {
+        yours.push_back(renderImage(renderer, b.scene, DrawDescription{}.withProgram(program)));
+    }
+    const CheckReport r = gradeExercise(*exercise, battery, yours, fixed,
+                                        {program.vertexText(), program.fragmentText()});
+
+    // The first failing scene's images, for a person to look at.
+    std::vector<std::string> written;
+    if (!args.folder.empty() && !r.passed) {
+        std::filesystem::create_directories(args.folder);
+        for (std::size_t i = 0; i < r.scenes.size(); ++i) {
+            if (r.scenes[i].passed) continue;
+            const std::filesystem::path dir(args.folder);
+            const std::pair<std::string, Image> files[] = {
+                {"yours.png", yours[i]},
+                {"expected.png", r.expected[i]},
+                {"difference.png", heatMap(yours[i], r.expected[i], 2.0)}};
+            for (const auto& [name, img] : files) {
+                const std::vector<std::uint8_t> png = encodePng(img);
+                writeFileAtomically(dir / name, png);
+                written.push_back((dir / name).string());
+            }
+            break;
+        }
+    }
+
+    const char* found = r.fixedConstants ? "given" : "found";
+    if (args.json) {
+        nlohmann::ordered_json j;
+        j["exercise"] = std::string(kExerciseNames[static_cast<std::size_t>(r.exercise)]);
+        j["passed"] = r.passed;
+        j["found"] = {{"ambient", r.found.ambient},
+                      {"diffuse", r.found.diffuse},
+                      {"specular", r.found.specular},
+                      {"shininess", r.found.shininess},
+                      {"specular_guard", r.found.specularGuard}};
+        j["scenes"] = nlohmann::ordered_json::array();
+        for (std::size_t i = 0; i < r.scenes.size(); ++i) {
+            const SceneVerdict& v = r.scenes[i];
+            j["scenes"].push_back({{"name", v.name},
+                                   {"passed", v.passed},
+                                   {"max", v.max},
+                                   {"mean", v.mean},
+                                   {"command", renderCommand(battery[i], args.learner, i)}});
+        }
+        if (r.diagnosis) {
+            const Diagnosis& d = *r.diagnosis;
+            j["diagnosis"] = {
+                {"mistake", d.mistake ? nlohmann::ordered_json(std::string(
+                                            kMistakes[static_cast<std::size_t>(*d.mistake)].name))
+                                      : nlohmann::ordered_json(nullptr)},
+                {"terms",
+                 {{"ambient", termText(d.ambient)},
+                  {"diffuse", termText(d.diffuse)},
+                  {"specular", termText(d.specular)}}},
+                {"pixel",
+                 {{"scene", d.pixelScene},
+                  {"x", d.x},
+                  {"y", d.y},
+                  {"yours", {d.yours.r, d.yours.g, d.yours.b}},
+                  {"expected", {d.expected.r, d.expected.g, d.expected.b}}}},
+                {"message", d.message}};
+        } else {
+            j["diagnosis"] = nullptr;
+        }
+        j["hints"] = r.hints;
+        j["images"] = written;
+        std::cout << jsonText(j, 2) << '\n';
+    } else {
+        std::cout << "phonglab check " << kExerciseNames[static_cast<std::size_t>(r.exercise)]
+                  << ": " << kExerciseMeanings[static_cast<std::size_t>(r.exercise)] << "\n";
+        std::cout << "your constants (" << found << "): " << constantsText(r.exercise, r.found)
+                  << "\n";
+        for (const SceneVerdict& v : r.scenes) {
+            char line[200];
+            std::snprintf(line, sizeof line, "  %-4s %-34s max %3d/255  mean %.2f/255\n",
+                          v.passed ? "pass" : "FAIL", v.name.c_str(), v.max, v.mean);
+            std::cout << line;
+        }
+        std::size_t passed = 0;
+        for (const SceneVerdict& v : r.scenes) passed += v.passed ? 1 : 0;
+        std::cout << (r.passed ? "passed" : "failed") << ": " << passed << " of " << r.scenes.size()
+                  << " scenes within the thresholds (max 3/255, mean 0.5/255)\n";
+        if (r.diagnosis) {
+            const Diagnosis& d = *r.diagnosis;
+            std::cout << "diagnosis: " << d.message << "\n";
+            if (d.x >= 0) {
+                std::cout << "  at (" << d.x << ", " << d.y << ") of '" << d.pixelScene
+                          << "': yours (" << int(d.yours.r) << ", " << int(d.yours.g) << ", "
+                          << int(d.yours.b) << "), " << d.ledger << "\n";
+            }
+        }
+        for (const std::string& h : r.hints) std::cout << "hint: " << h << "\n";
+        for (const std::string& w : written) std::cout << "wrote " << w << "\n";
+    }
+    return r.passed ? 0 : 1;
+}
+}  // namespace
+
+CommandRunner addCheckCommand(CLI::App& app) {
+    auto args = std::make_shared<CheckArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "check",
+        "Grade your own chapter shaders (--vertex, --fragment) on the exercise's scenes against "
+        "the reference; when they fail, name the mistake or the term that is wrong");
+    cmd->add_option("EXERCISE", args->exercise, exerciseList())->required();
+    addLearnerOptions(*cmd, args->learner);
+    cmd->add_flag("--json", args->json, "print the verdict as one JSON object");
+    cmd->add_option("-o,--output", args->folder,
+                    "a folder for the first failing scene's images: yours.png, expected.png, "
+                    "difference.png")
+        ->type_name("FOLDER");
+    cmd->add_option("--strengths", args->strengths,
+                    "grade with these constants instead of finding them from your images: "
+                    "ambient, diffuse, specular strength and shininess")
+        ->type_name("A,D,S,N");
+    cmd->footer("Exit status: 0 passed, 1 failed, 2 bad usage or a shader that does not compile.");
+    return [args] { return runCheck(*args); };
+}
+
+}  // namespace phonglab

@@ -1,0 +1,565 @@
+// The exercises' batteries, the constants' fit, the verdicts and the diagnosis.
+#include "reference/exercise_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "lighting/light_terms.h"
+#include "reference/reference_check.h"
+#include "reference/reference_renderer.h"
+#include "scene/scene_flags.h"
+#include "util/float_text.h"
+
+namespace phonglab {
+
+namespace {
+
+// The battery, by flags: geometry, cameras and lights; the exercise's shading is the
+// reference's (expectedScene), since the learner's program is its own shading.
+struct BatteryRow {
+    const char* name;
+    std::vector<std::string> flags;
+};
+const std::vector<BatteryRow>& batteryRows() {
+    static const std::vector<BatteryRow> rows = {
+        {"cube, the chapter's view", {}},
+        {"cube turned", {"--rotate", "35,1,1,0"}},
+        {"cube stretched and turned", {"--scale", "2,0.5,1", "--rotate", "30,0,1,1"}},
+        {"cube moved", {"--translate", "0.6,-0.3,-0.5"}},
+        {"cube from above", {"--camera", "1.5,2.5,2.5"}},
+        {"cube, light beside", {"--light-pos", "3,0.2,0"}},
+        {"cube, light behind", {"--light-pos", "-1,0.5,-2.5", "--camera", "-1.6,1.2,2.6"}},
+        {"cube, light grazing the top", {"--light-pos", "0.3,2.5,0.1", "--camera", "1,2,3"}},
+        {"cube tall, seen from the side",
+         {"--scale", "0.6,1.8,1", "--rotate", "60,1,0,0", "--camera", "-2,1,2.5"}},
+        {"sphere", {"--mesh", "sphere"}},
+        {"sphere squashed and turned",
+         {"--mesh", "sphere", "--scale", "1.6,0.6,1", "--rotate", "40,0,0,1"}},
+        {"sphere stretched, light left",
+         {"--mesh", "sphere", "--scale", "0.7,1.5,0.8", "--rotate", "25,1,0,0", "--light-pos",
+          "-1.8,0.8,1.6"}},
+        {"sphere flattened, from above",
+         {"--mesh", "sphere", "--scale", "1.3,0.5,1.3", "--camera", "0.8,2.4,2.4"}},
+        {"sphere, light left",
+         {"--mesh", "sphere", "--light-pos", "-2,0.5,1.5", "--camera", "0.5,0.3,3"}},
+        {"sphere, light close", {"--mesh", "sphere", "--light-pos", "0.5,0.5,0.9"}},
+        {"sphere, coloured light and object",
+         {"--mesh", "sphere", "--camera", "2,1,4", "--light-color", "1,0.8,0.6", "--object-color",
+          "0.3,0.6,1"}},
+    };
+    return rows;
+}
+
+// What the reference gives a pixel, without the strengths: the light's colour times the
+// object's (and the attenuation), and each term's factor at unit strength.
+struct Basis {
+    glm::vec3 tint{0.0f};
+    float ambient = 0.0f, diffuse = 0.0f, specular = 0.0f;
+};
+
+// A sampled pixel of a scene: the reference's hit and the learner's colour there.
+struct Sample {
+    int x = 0, y = 0;
+    ReferenceHit hit;
+    glm::vec3 yours{0.0f};
+};
+
+struct SceneSamples {
+    std::unique_ptr<ReferenceRenderer> reference;
+    std::vector<Sample> samples;
+};
+
+bool perVertex(Exercise e) {
+    return e == Exercise::Gouraud;
+}
+
+Basis basisAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit, float shininess,
+              bool guard) {
+    const LightingFrame& f = r.frame();
+    ShadingRules rules = f.rules;
+    rules.specularGuard = guard;
+    Material unit;
+    unit.ambient = 1.0f;
+    unit.diffuse = 1.0f;
+    unit.specular = e == Exercise::Diffuse ? 0.0f : 1.0f;
+    unit.shininess = shininess;
+    const Material& m = f.objects.at(hit.surface.index()).material;
+    Basis b;
+    auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
+        const LightTerms t = lightTerms(f.lights.at(0), unit, p, n, f.viewPos, rules);
+        b.tint += w * t.attenuation * f.lights[0].color * m.color;
+        b.ambient += w * t.ambientFactor;
+        b.diffuse += w * t.diffuseFactor;
+        b.specular += w * t.specularFactor;
+    };
+    if (perVertex(e)) {
+        // As the chapter's Gouraud shader: each corner lit, the sums interpolated. The tint is
+        // the same at every corner (one light, no attenuation in the battery).
+        for (int k = 0; k < 3; ++k) add(hit.corners[k], hit.cornerNormals[k], hit.barycentric[k]);
+    } else {
+        add(hit.fragPos, hit.normal, 1.0f);
+    }
+    return b;
+}
+
+glm::vec3 colourOf(const Basis& b, const LearnerConstants& c) {
+    return glm::clamp(
+        b.tint * (c.ambient * b.ambient + c.diffuse * b.diffuse + c.specular * b.specular), 0.0f,
+        1.0f);
+}
+
+Scene shadedFor(Exercise e, Scene s, Mistake mistake) {
+    s.shading.evaluate = e == Exercise::Gouraud ? Evaluate::Vertex : Evaluate::Fragment;
+    s.shading.specular = e == Exercise::Blinn ? SpecularModel::Blinn : SpecularModel::Phong;
+    s.shading.space = e == Exercise::ViewSpace ? LightingSpace::View : LightingSpace::World;
+    s.shading.normals = NormalSource::Interpolated;
+    s.shading.model = LightingModel::Chapter;
+    s.shading.mistake = mistake;
+    return s;
+}
+
+std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& battery,
+                                 const std::vector<Image>& yours, Mistake mistake) {
+    std::vector<SceneSamples> out;
+    for (std::size_t i = 0; i < battery.size(); ++i) {
+        SceneSamples s;
+        s.reference = std::make_unique<ReferenceRenderer>(
+            shadedFor(e, expectedScene(e, battery[i], {}, mistake), mistake));
+        const Image& img = yours.at(i);
+        // Every other pixel both ways: the fit needs thousands, not all.
+        for (int y = 1; y < img.height(); y += 2) {
+            for (int x = 1; x < img.width(); x += 2) {
+                std::optional<ReferenceHit> hit = s.reference->trace(x, y);
+                if (!hit || hit->surface.kind() != SurfaceKind::Object) continue;
+                const Rgba8 p = img.at(x, y);
+                Sample smp{x, y, *hit, glm::vec3(p.r, p.g, p.b) / 255.0f};
+                s.samples.push_back(smp);
+            }
+        }
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+// Least squares for the strengths at one shininess and guard; returns the residual.
+double fitStrengths(Exercise e, const std::vector<SceneSamples>& scenes, LearnerConstants& c) {
+    const int n = e == Exercise::Diffuse ? 2 : 3;
+    for (int pass = 0; pass < 2; ++pass) {
+        double ata[3][3] = {}, atb[3] = {};
+        for (const SceneSamples& s : scenes) {
+            for (const Sample& p : s.samples) {
+                const Basis b = basisAt(e, *s.reference, p.hit, c.shininess, c.specularGuard);
+                // Where the learner's image clips, or (second pass) the fit says it would, the
+                // colour says nothing linear.
+                if (std::max({p.yours.x, p.yours.y, p.yours.z}) >= 254.0f / 255.0f) continue;
+                if (pass == 1) {
+                    const glm::vec3 raw = b.tint * (c.ambient * b.ambient + c.diffuse * b.diffuse +
+                                                    c.specular * b.specular);
+                    if (std::max({raw.x, raw.y, raw.z}) > 1.0f ||
+                        std::min({raw.x, raw.y, raw.z}) < 0.0f)
+                        continue;
+                }
+                for (int ch = 0; ch < 3; ++ch) {
+                    const double row[3] = {b.tint[ch] * b.ambient, b.tint[ch] * b.diffuse,
+                                           b.tint[ch] * b.specular};
+                    for (int i = 0; i < n; ++i) {
+                        for (int j = 0; j < n; ++j) ata[i][j] += row[i] * row[j];
+                        atb[i] += row[i] * p.yours[ch];
+                    }
+                }
+            }
+        }
+        // Gaussian elimination with a little ridge, so a term absent everywhere stays 0.
+        double m[3][4] = {};
+        for (int i = 0; i < n; ++i) {
+            for (int j = 0; j < n; ++j) m[i][j] = ata[i][j] + (i == j ? 1e-9 : 0.0);
+            m[i][3] = atb[i];
+        }
+        for (int col = 0; col < n; ++col) {
+            int pivot = col;
+            for (int r = col + 1; r < n; ++r)
+                if (std::abs(m[r][col]) > std::abs(m[pivot][col])) pivot = r;
+            std::swap(m[col], m[pivot]);
+            if (std::abs(m[col][col]) < 1e-12) continue;
+            for (int r = 0; r < n; ++r) {
+                if (r == col) continue;
+                const double k = m[r][col] / m[col][col];
+                for (int j = col; j < 4; ++j) m[r][j] -= k * m[col][j];
+            }
+        }
+        double x[3] = {0, 0, 0};
+        for (int i = 0; i < n; ++i) x[i] = std::abs(m[i][i]) < 1e-12 ? 0.0 : m[i][3] / m[i][i];
+        c.ambient = static_cast<float>(std::max(0.0, x[0]));
+        c.diffuse = static_cast<float>(std::max(0.0, x[1]));
+        c.specular = n == 3 ? static_cast<float>(std::max(0.0, x[2])) : 0.0f;
+    }
+    double sum = 0.0;
+    for (const SceneSamples& s : scenes) {
+        for (const Sample& p : s.samples) {
+            const glm::vec3 d =
+                colourOf(basisAt(e, *s.reference, p.hit, c.shininess, c.specularGuard), c) -
+                p.yours;
+            sum += glm::dot(d, d);
+        }
+    }
+    return sum;
+}
+
+// A value rounded to `step` when that fits as well: "0.1", not "0.1003".
+float snapped(float v, float step) {
+    return std::round(v / step) * step;
+}
+
+std::string number(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", static_cast<double>(v));
+    return buf;
+}
+
+std::string rgbText(const glm::vec3& c) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "(%d, %d, %d)", static_cast<int>(std::lround(c.x * 255.0f)),
+                  static_cast<int>(std::lround(c.y * 255.0f)),
+                  static_cast<int>(std::lround(c.z * 255.0f)));
+    return buf;
+}
+
+}  // namespace
+
+std::optional<Exercise> exerciseNamed(std::string_view name) {
+    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
+        if (kExerciseNames[i] == name) return static_cast<Exercise>(i);
+    }
+    return std::nullopt;
+}
+
+std::vector<BatteryScene> exerciseBattery(Exercise) {
+    std::vector<BatteryScene> out;
+    for (const BatteryRow& r : batteryRows()) {
+        std::vector<std::string> flags = {"--size", "320x240"};
+        flags.insert(flags.end(), r.flags.begin(), r.flags.end());
+        out.push_back({r.name, flags, sceneFromArgs(flags)});
+    }
+    return out;
+}
+
+std::string constantsText(Exercise e, const LearnerConstants& c) {
+    std::string s = "ambient " + number(c.ambient) + ", diffuse " + number(c.diffuse);
+    if (e != Exercise::Diffuse) {
+        s += ", specular " + number(c.specular) + ", shininess " + number(c.shininess) + ", " +
+             (c.specularGuard ? "a guard (no highlight where N.L <= 0)" : "no guard");
+    }
+    return s;
+}
+
+Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c, Mistake mistake) {
+    Scene s = shadedFor(e, b.scene, mistake);
+    Material& m = s.materials.at(0);
+    m.ambient = c.ambient;
+    m.diffuse = c.diffuse;
+    m.specular = e == Exercise::Diffuse ? 0.0f : c.specular;
+    m.shininess = c.shininess;
+    s.shading.specularGuard = c.specularGuard;
+    return s;
+}
+
+LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,
+                               const std::vector<Image>& yours, Mistake mistake) {
+    const std::vector<SceneSamples> scenes = sample(e, battery, yours, mistake);
+    LearnerConstants best;
+    double bestResidual = std::numeric_limits<double>::infinity();
+    auto tryOne = [&](float shininess, bool guard) {
+        LearnerConstants c;
+        c.shininess = shininess;
+        c.specularGuard = guard;
+        const double r = fitStrengths(e, scenes, c);
+        if (r < bestResidual) {
+            bestResidual = r;
+            best = c;
+        }
+        return r;
+    };
+    if (e == Exercise::Diffuse) {
+        tryOne(32.0f, false);
+        return best;
+    }
+    for (const bool guard : {false, true}) {
+        for (float n = 1.0f; n <= 1024.0f; n *= 2.0f) tryOne(n, guard);
+    }
+    // The shininess refined between the powers of two around the best (golden section in log2).
+    const bool guard = best.specularGuard;
+    double lo = std::log2(best.shininess) - 1.0, hi = std::log2(best.shininess) + 1.0;
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int i = 0; i < 14; ++i) {
+        const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+        const double ra = tryOne(static_cast<float>(std::exp2(a)), guard);
+        const double rb = tryOne(static_cast<float>(std::exp2(b)), guard);
+        if (ra < rb)
+            hi = b;
+        else
+            lo = a;
+    }
+    // Round numbers where they fit as well (within 1% of the residual).
+    LearnerConstants round = best;
+    const double limit = bestResidual * 1.01 + 1e-6;
+    round.shininess = std::max(1.0f, std::round(best.shininess));
+    for (float p = 1.0f; p <= 1024.0f; p *= 2.0f) {
+        if (std::abs(best.shininess - p) < 0.05f * p) round.shininess = p;
+    }
+    LearnerConstants trial = round;
+    if (fitStrengths(e, scenes, trial) <= limit) best = trial;
+    LearnerConstants r2 = best;
+    r2.ambient = snapped(best.ambient, 0.01f);
+    r2.diffuse = snapped(best.diffuse, 0.01f);
+    r2.specular = snapped(best.specular, 0.01f);
+    double sum = 0.0;
+    for (const SceneSamples& s : scenes) {
+        for (const Sample& p : s.samples) {
+            const glm::vec3 d =
+                colourOf(basisAt(e, *s.reference, p.hit, r2.shininess, r2.specularGuard), r2) -
+                p.yours;
+            sum += glm::dot(d, d);
+        }
+    }
+    if (sum <= limit) best = r2;
+    return best;
+}
+
+namespace {
+
+std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& battery,
+                                   const std::vector<Image>& yours, const LearnerConstants& c,
+                                   Mistake mistake, std::vector<Image>* expected) {
+    std::vector<SceneVerdict> out;
+    for (std::size_t i = 0; i < battery.size(); ++i) {
+        const ReferenceImage ref = renderReference(expectedScene(e, battery[i], c, mistake));
+        // At a rounding tie of the exact value either neighbour is right (ReferenceImage::ties).
+        Image mine = yours.at(i);
+        for (int y = 0; y < mine.height(); ++y) {
+            for (int x = 0; x < mine.width(); ++x) {
+                const std::uint8_t t = ref.ties[static_cast<std::size_t>(y) * mine.width() + x];
+                if (t == 0) continue;
+                Rgba8& p = mine.at(x, y);
+                const Rgba8 q = ref.color.at(x, y);
+                std::uint8_t* pc[3] = {&p.r, &p.g, &p.b};
+                const std::uint8_t qc[3] = {q.r, q.g, q.b};
+                for (int ch = 0; ch < 3; ++ch) {
+                    if (((t >> ch) & 1u) && std::abs(int(*pc[ch]) - int(qc[ch])) == 1)
+                        *pc[ch] = qc[ch];
+                }
+            }
+        }
+        const ReferenceComparison cmp = compareWithReference(mine, ref);
+        SceneVerdict v;
+        v.name = battery[i].name;
+        v.passed = withinSpine(cmp);
+        v.max = cmp.object.maxDiff;
+        v.mean = cmp.object.worstMean();
+        v.worstX = cmp.object.worstX;
+        v.worstY = cmp.object.worstY;
+        out.push_back(v);
+        if (expected != nullptr) expected->push_back(ref.color);
+    }
+    return out;
+}
+
+LearnerConstants rounded(LearnerConstants c) {
+    c.ambient = snapped(c.ambient, 0.01f);
+    c.diffuse = snapped(c.diffuse, 0.01f);
+    c.specular = snapped(c.specular, 0.01f);
+    c.shininess = std::max(1.0f, std::round(c.shininess));
+    return c;
+}
+
+bool allPass(const std::vector<SceneVerdict>& v) {
+    return std::all_of(v.begin(), v.end(), [](const SceneVerdict& s) { return s.passed; });
+}
+
+}  // namespace
+
+CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
+                          const std::vector<Image>& yours,
+                          const std::optional<LearnerConstants>& fixed,
+                          const LearnerSource& source) {
+    CheckReport report;
+    report.exercise = e;
+    report.fixedConstants = fixed.has_value();
+    report.found = fixed ? *fixed : findConstants(e, battery, yours);
+    if (!fixed) {
+        // Round numbers when they pass as well: "ambient 0.1", not "0.102" (the fit of 8-bit
+        // images is a few thousandths off).
+        const LearnerConstants round = rounded(report.found);
+        std::vector<Image> expected;
+        std::vector<SceneVerdict> v = verdicts(e, battery, yours, round, Mistake::None, &expected);
+        if (round != report.found && allPass(v)) report.found = round;
+    }
+    report.scenes = verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
+    report.passed = allPass(report.scenes);
+    // View space shows in the source as the view matrix on the position or the normal (not
+    // gl_Position's projection * view, which every program has).
+    bool mentionsView = false;
+    for (const char* s : {"view * model", "view*model", "mat3(view", "inverse(view",
+                          "view * vec4(lightPos", "view*vec4(lightPos"}) {
+        mentionsView = mentionsView || source.vertex.find(s) != std::string::npos;
+    }
+    if (report.passed) {
+        if (e == Exercise::ViewSpace && !mentionsView) {
+            report.hints.push_back(
+                "same image, but your vertex shader never multiplies by view: computed in world "
+                "space? (the image is the same either way; exercise 3 asks for view space)");
+        }
+        return report;
+    }
+
+    std::vector<std::size_t> failing;
+    for (std::size_t i = 0; i < report.scenes.size(); ++i) {
+        if (!report.scenes[i].passed) failing.push_back(i);
+    }
+    Diagnosis d;
+    // 0. Gouraud given a per-fragment program.
+    if (e == Exercise::Gouraud) {
+        const LearnerConstants c = findConstants(Exercise::Specular, battery, yours);
+        if (allPass(verdicts(Exercise::Specular, battery, yours, c, Mistake::None, nullptr))) {
+            d.message =
+                "your lighting is per fragment: it matches the specular exercise, not Gouraud "
+                "(compute the lighting in the vertex shader and pass the colour on)";
+        }
+    }
+    // 1. A named mistake: the failing scenes each within the thresholds of that mistake's
+    // reference, its strengths found again under it (the rest as found).
+    std::vector<BatteryScene> failingScenes;
+    std::vector<Image> failingImages;
+    for (const std::size_t i : failing) {
+        failingScenes.push_back(battery[i]);
+        failingImages.push_back(yours[i]);
+    }
+    if (d.message.empty()) {
+        std::vector<std::size_t> matching;
+        for (std::size_t m = 1; m < kMistakes.size(); ++m) {
+            const auto mistake = static_cast<Mistake>(m);
+            // The constants found again under the mistake: a mistake that darkens every face
+            // throws the first fit off (reversed-light fits as "ambient 0.33, nothing else").
+            const LearnerConstants c =
+                fixed ? *fixed : findConstants(e, failingScenes, failingImages, mistake);
+            // Rounded first, as the found constants are (a fit a few thousandths off moves a
+            // flat face's mean), then as fitted.
+            if (allPass(verdicts(e, failingScenes, failingImages, rounded(c), mistake, nullptr)) ||
+                allPass(verdicts(e, failingScenes, failingImages, c, mistake, nullptr))) {
+                matching.push_back(m);
+            }
+        }
+        if (!matching.empty()) {
+            const std::size_t m = matching[0];
+            d.mistake = static_cast<Mistake>(m);
+            d.message = "your images match the mistake " + std::string(kMistakes[m].name) + " in " +
+                        std::to_string(failing.size()) + " of " + std::to_string(failing.size()) +
+                        " failing scenes: " + std::string(kMistakes[m].meaning);
+            for (std::size_t k = 1; k < matching.size(); ++k) {
+                d.message += "; " + std::string(kMistakes[matching[k]].name) +
+                             " gives the same images (" +
+                             std::string(kMistakes[matching[k]].meaning) + ")";
+            }
+            if (d.mistake == Mistake::NoNormalMatrix) {
+                d.message += "; use transpose(inverse(mat3(model)))";
+            }
+        }
+    }
+    // 2. The terms, each judged where it is what the pixel shows; 3. the worst pixel.
+    {
+        double worst[3] = {0, 0, 0};  // ambient, diffuse, specular regions
+        const std::vector<SceneSamples> s = sample(e, failingScenes, failingImages, Mistake::None);
+        for (const SceneSamples& sc : s) {
+            for (const Sample& p : sc.samples) {
+                const Basis b = basisAt(e, *sc.reference, p.hit, report.found.shininess,
+                                        report.found.specularGuard);
+                const glm::vec3 diff = glm::abs(colourOf(b, report.found) - p.yours) * 255.0f;
+                const double err = std::max({diff.x, diff.y, diff.z});
+                const float tint = std::max({b.tint.x, b.tint.y, b.tint.z});
+                // The diffuse exercise has no specular term: where a highlight would be (the
+                // chapter's 0.5 and 32) is still told apart, for an image that has one.
+                const float highlight =
+                    e == Exercise::Diffuse
+                        ? 0.5f * basisAt(Exercise::Specular, *sc.reference, p.hit, 32.0f, false)
+                                     .specular
+                        : report.found.specular * b.specular;
+                const int region = highlight * tint >= 2.0f / 255.0f                          ? 2
+                                   : report.found.diffuse * b.diffuse * tint >= 2.0f / 255.0f ? 1
+                                                                                              : 0;
+                worst[region] = std::max(worst[region], err);
+            }
+        }
+        const double limit = kObjectTolerance.maxDiff + 1.0;
+        d.ambient = worst[0] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+        d.diffuse = worst[1] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+        d.specular = worst[2] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+        // The worst pixel of the worst failing scene.
+        std::size_t w = failing[0];
+        for (const std::size_t i : failing) {
+            if (report.scenes[i].max > report.scenes[w].max) w = i;
+        }
+        const SceneVerdict& v = report.scenes[w];
+        d.pixelScene = v.name;
+        d.x = v.worstX;
+        d.y = v.worstY;
+        if (d.x >= 0) {
+            d.yours = yours[w].at(d.x, d.y);
+            d.expected = report.expected[w].at(d.x, d.y);
+            ReferenceRenderer r(
+                shadedFor(e, expectedScene(e, battery[w], report.found), Mistake::None));
+            if (const auto hit = r.trace(d.x, d.y);
+                hit && hit->surface.kind() == SurfaceKind::Object) {
+                const Basis b =
+                    basisAt(e, r, *hit, report.found.shininess, report.found.specularGuard);
+                const std::vector<LightTerms> t = r.termsAt(*hit);
+                d.ledger = "expected " + rgbText(colourOf(b, report.found)) + " = (ambient " +
+                           number(report.found.ambient * b.ambient) + " + diffuse " +
+                           number(report.found.diffuse * b.diffuse) + " + specular " +
+                           number(report.found.specular * b.specular) +
+                           ") x lightColor x objectColor";
+                if (!t.empty() && !perVertex(e)) {
+                    d.ledger += "; N.L " + number(t[0].NdotL) + ", R.V " + number(t[0].RdotV) +
+                                ", N.H " + number(t[0].NdotH);
+                }
+            }
+        }
+        if (d.message.empty()) {
+            std::string ok, wrong;
+            auto say = [&](const char* name, TermVerdict t) {
+                std::string& to = t == TermVerdict::Ok ? ok : wrong;
+                to += (to.empty() ? "" : " and ") + std::string(name);
+            };
+            say("ambient", d.ambient);
+            say("diffuse", d.diffuse);
+            if (e != Exercise::Diffuse) say("specular", d.specular);
+            const bool extraHighlight = e == Exercise::Diffuse && d.specular == TermVerdict::Wrong;
+            char where[160];
+            std::snprintf(where, sizeof where, "largest difference at pixel (%d, %d) of scene '%s'",
+                          d.x, d.y, d.pixelScene.c_str());
+            if (extraHighlight) {
+                d.message =
+                    (wrong.empty() ? ok + " match" : "the " + wrong + " term does not match") +
+                    "; and your image has a highlight (a specular term) where the diffuse "
+                    "exercise has none: " +
+                    std::string(where);
+            } else if (wrong.empty()) {
+                d.message =
+                    "each term matches on its own, yet the sum does not: " + std::string(where);
+            } else {
+                d.message =
+                    (ok.empty() ? ""
+                                : ok + (ok.find(" and ") == std::string::npos ? " matches; "
+                                                                              : " match; ")) +
+                    "the " + wrong +
+                    (wrong.find(" and ") == std::string::npos ? " term does not"
+                                                              : " terms do not") +
+                    ": " + where;
+            }
+        }
+    }
+    report.diagnosis = d;
+    return report;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,107 @@
+// Grading the learner's own chapter code: the exercises, a battery of scenes each, the learner's
+// constants found from their images, every image held to the reference, and when one fails the
+// classic mistake or the term that is wrong named. No GL here: the caller draws the learner's
+// images (cli/check_command.cpp) and this holds them to the CPU reference.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "image/image.h"
+#include "lighting/mistake.h"
+#include "scene/scene.h"
+
+namespace phonglab {
+
+// The chapter's programming exercises.
+enum class Exercise { Diffuse, Specular, Blinn, ViewSpace, Gouraud };
+inline constexpr std::array<std::string_view, 5> kExerciseNames = {"diffuse", "specular", "blinn",
+                                                                   "view-space", "gouraud"};
+inline constexpr std::array<std::string_view, 5> kExerciseMeanings = {
+    "ambient + diffuse", "the full Phong of the chapter (ambient + diffuse + specular)",
+    "Blinn-Phong: the specular term from the half vector", "exercise 3: Phong in view space",
+    "exercise 4: the lighting per vertex (Gouraud)"};
+std::optional<Exercise> exerciseNamed(std::string_view name);
+
+// One scene of an exercise's battery: its flags say it (the `phonglab render` line of it).
+struct BatteryScene {
+    std::string name;
+    std::vector<std::string> flags;  // scene flags, the exercise's shading included
+    Scene scene;                     // sceneFromArgs(flags)
+};
+// At least 12 scenes (cube and sphere; rotations, non-uniform scales, translations; several
+// cameras; lights in front, beside and behind faces, grazing) at 320x240, each of the eight
+// mistakes visible in at least three of them (for the exercises that have the terms it breaks).
+std::vector<BatteryScene> exerciseBattery(Exercise e);
+
+// The learner's constants: the strengths, the exponent and whether highlights are kept off faces
+// turned away from the light (the guard; the chapter has none).
+struct LearnerConstants {
+    float ambient = 0.1f;
+    float diffuse = 1.0f;
+    float specular = 0.5f;
+    float shininess = 32.0f;
+    bool specularGuard = false;
+    friend bool operator==(const LearnerConstants&, const LearnerConstants&) = default;
+};
+// "ambient 0.1, diffuse 1, specular 0.5, shininess 32, no guard" (only the exercise's terms).
+std::string constantsText(Exercise e, const LearnerConstants& c);
+
+struct SceneVerdict {
+    std::string name;
+    bool passed = false;
+    int max = 0;        // the lit object's largest difference, 1/255 steps
+    double mean = 0.0;  // its mean, 1/255 steps per channel
+    int worstX = -1, worstY = -1;
+};
+
+enum class TermVerdict { Ok, Wrong };
+struct Diagnosis {
+    std::optional<Mistake> mistake;  // the named mistake every failing scene matches
+    TermVerdict ambient = TermVerdict::Ok, diffuse = TermVerdict::Ok, specular = TermVerdict::Ok;
+    std::string pixelScene;  // the worst pixel
+    int x = -1, y = -1;
+    Rgba8 yours, expected;
+    std::string ledger;   // the expected pixel's figures, as a line
+    std::string message;  // the diagnosis in words
+};
+
+struct CheckReport {
+    Exercise exercise = Exercise::Specular;
+    bool passed = false;
+    LearnerConstants found;
+    bool fixedConstants = false;  // given with --strengths, not found
+    std::vector<SceneVerdict> scenes;
+    std::optional<Diagnosis> diagnosis;
+    std::vector<std::string> hints;  // said as hints, not verdicts
+    std::vector<Image> expected;     // each scene's reference image at the found constants
+};
+
+// What the learner's program source says, for the hints.
+struct LearnerSource {
+    std::string vertex;
+    std::string fragment;
+};
+
+// Holds the learner's images (one per battery scene, in its order) to the reference. `fixed`:
+// the constants a teacher grades with (--strengths); otherwise they are found from the images.
+CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
+                          const std::vector<Image>& yours,
+                          const std::optional<LearnerConstants>& fixed,
+                          const LearnerSource& source);
+
+// The found constants alone (least squares over the reference's terms where nothing clips, the
+// shininess by a search, the guard whichever fits), with `mistake` in the reference.
+LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,
+                               const std::vector<Image>& yours, Mistake mistake = Mistake::None);
+
+// The battery scene as the reference draws it for the exercise at those constants.
+Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c,
+                    Mistake mistake = Mistake::None);
+
+}  // namespace phonglab
