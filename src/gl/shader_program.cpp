@@ -50,9 +50,9 @@ ShaderName compile(const ShaderStage& stage) {
                              translateInfoLog(log, stage.sourceNames, stage.origins, stage.text));
 }
 
-// Every uniform lives in a std140 block whose C++ struct is checked; a loose uniform would be
-// set by name, and a misspelt name fails silently, so none is allowed.
-void requireOnlyBlockUniforms(GLuint program, std::span<const char* const> allowed = {}) {
+// The program's active uniforms outside blocks, by name.
+std::vector<std::string> looseUniformsOf(GLuint program) {
+    std::vector<std::string> out;
     GLint count = 0;
     glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &count);
     for (GLuint i = 0; i < static_cast<GLuint>(count); ++i) {
@@ -64,11 +64,20 @@ void requireOnlyBlockUniforms(GLuint program, std::span<const char* const> allow
         GLint size = 0;
         GLenum type = 0;
         glGetActiveUniform(program, i, sizeof name, &length, &size, &type, name);
+        out.emplace_back(name, static_cast<std::size_t>(length));
+    }
+    return out;
+}
+
+// Every uniform lives in a std140 block whose C++ struct is checked; a loose uniform would be
+// set by name, and a misspelt name fails silently, so none is allowed.
+void requireOnlyBlockUniforms(GLuint program, std::span<const char* const> allowed = {}) {
+    for (const std::string& name : looseUniformsOf(program)) {
         if (std::any_of(allowed.begin(), allowed.end(),
                         [&](const char* a) { return std::string_view(a) == name; })) {
             continue;
         }
-        throw ShaderCompileError(std::string("uniform ") + name +
+        throw ShaderCompileError("uniform " + name +
                                  " is outside a uniform block; put it in blocks.glsl");
     }
 }
@@ -136,21 +145,7 @@ ShaderProgram ShaderProgram::buildOpen(std::span<const ShaderStage> stages,
 }
 
 std::vector<std::string> ShaderProgram::looseUniformNames() const {
-    std::vector<std::string> out;
-    GLint count = 0;
-    glGetProgramiv(program_.id(), GL_ACTIVE_UNIFORMS, &count);
-    for (GLuint i = 0; i < static_cast<GLuint>(count); ++i) {
-        GLint block = -1;
-        glGetActiveUniformsiv(program_.id(), 1, &i, GL_UNIFORM_BLOCK_INDEX, &block);
-        if (block >= 0) continue;
-        char name[256] = {};
-        GLsizei length = 0;
-        GLint size = 0;
-        GLenum type = 0;
-        glGetActiveUniform(program_.id(), i, sizeof name, &length, &size, &type, name);
-        out.emplace_back(name, static_cast<std::size_t>(length));
-    }
-    return out;
+    return looseUniformsOf(program_.id());
 }
 
 ShaderProgram ShaderProgram::linked(std::span<const ShaderStage> stages,

@@ -21,11 +21,7 @@ class UniformBuffer {
     }
 
     // Uploads the block and binds the buffer to its binding point for the draws that follow.
-    void upload(const Block& block) const {
-        glBindBuffer(GL_UNIFORM_BUFFER, buffer_.id());
-        glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(Block), &block);
-        glBindBufferBase(GL_UNIFORM_BUFFER, binding_, buffer_.id());
-    }
+    void upload(const Block& block) const { upload(block, sizeof(Block)); }
 
     // Uploads the first `bytes` of the block (the rest keeps what it had) and binds it.
     void upload(const Block& block, std::size_t bytes) const {

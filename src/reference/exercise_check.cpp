@@ -61,7 +61,6 @@ struct Basis {
 
 // A sampled pixel of a scene: the reference's hit and the learner's colour there.
 struct Sample {
-    int x = 0, y = 0;
     ReferenceHit hit;
     glm::vec3 yours{0.0f};
 };
@@ -134,13 +133,26 @@ std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& ba
                 std::optional<ReferenceHit> hit = s.reference->trace(x, y);
                 if (!hit || hit->surface.kind() != SurfaceKind::Object) continue;
                 const Rgba8 p = img.at(x, y);
-                Sample smp{x, y, *hit, glm::vec3(p.r, p.g, p.b) / 255.0f};
-                s.samples.push_back(smp);
+                s.samples.push_back({*hit, glm::vec3(p.r, p.g, p.b) / 255.0f});
             }
         }
         out.push_back(std::move(s));
     }
     return out;
+}
+
+// The sum of squared differences between the samples and the colours of the constants.
+double residual(Exercise e, const std::vector<SceneSamples>& scenes, const LearnerConstants& c) {
+    double sum = 0.0;
+    for (const SceneSamples& s : scenes) {
+        for (const Sample& p : s.samples) {
+            const glm::vec3 d =
+                colourOf(basisAt(e, *s.reference, p.hit, c.shininess, c.specularGuard), c) -
+                p.yours;
+            sum += glm::dot(d, d);
+        }
+    }
+    return sum;
 }
 
 // Least squares for the strengths at one shininess and guard; returns the residual.
@@ -195,21 +207,59 @@ double fitStrengths(Exercise e, const std::vector<SceneSamples>& scenes, Learner
         c.diffuse = static_cast<float>(std::max(0.0, x[1]));
         c.specular = n == 3 ? static_cast<float>(std::max(0.0, x[2])) : 0.0f;
     }
-    double sum = 0.0;
-    for (const SceneSamples& s : scenes) {
-        for (const Sample& p : s.samples) {
-            const glm::vec3 d =
-                colourOf(basisAt(e, *s.reference, p.hit, c.shininess, c.specularGuard), c) -
-                p.yours;
-            sum += glm::dot(d, d);
-        }
-    }
-    return sum;
+    return residual(e, scenes, c);
 }
 
-// A value rounded to `step` when that fits as well: "0.1", not "0.1003".
+// The constants whose colours fit the samples best, as fitted (gradeExercise tries them
+// rounded first).
+LearnerConstants fitConstants(Exercise e, const std::vector<SceneSamples>& scenes) {
+    LearnerConstants best;
+    double bestResidual = std::numeric_limits<double>::infinity();
+    auto tryOne = [&](float shininess, bool guard) {
+        LearnerConstants c;
+        c.shininess = shininess;
+        c.specularGuard = guard;
+        const double r = fitStrengths(e, scenes, c);
+        if (r < bestResidual) {
+            bestResidual = r;
+            best = c;
+        }
+        return r;
+    };
+    if (e == Exercise::Diffuse) {
+        tryOne(32.0f, false);
+        return best;
+    }
+    for (const bool guard : {false, true}) {
+        for (float n = 1.0f; n <= 1024.0f; n *= 2.0f) tryOne(n, guard);
+    }
+    // The shininess refined between the powers of two around the best (golden section in log2).
+    const bool guard = best.specularGuard;
+    double lo = std::log2(best.shininess) - 1.0, hi = std::log2(best.shininess) + 1.0;
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int i = 0; i < 14; ++i) {
+        const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+        const double ra = tryOne(static_cast<float>(std::exp2(a)), guard);
+        const double rb = tryOne(static_cast<float>(std::exp2(b)), guard);
+        if (ra < rb)
+            hi = b;
+        else
+            lo = a;
+    }
+    return best;
+}
+
+// Round numbers, tried before the fitted ones: "0.1", not "0.1003".
 float snapped(float v, float step) {
     return std::round(v / step) * step;
+}
+
+LearnerConstants rounded(LearnerConstants c) {
+    c.ambient = snapped(c.ambient, 0.01f);
+    c.diffuse = snapped(c.diffuse, 0.01f);
+    c.specular = snapped(c.specular, 0.01f);
+    c.shininess = std::max(1.0f, std::round(c.shininess));
+    return c;
 }
 
 std::string number(float v) {
@@ -267,67 +317,29 @@ Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c
 
 LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,
                                const std::vector<Image>& yours, Mistake mistake) {
-    const std::vector<SceneSamples> scenes = sample(e, battery, yours, mistake);
-    LearnerConstants best;
-    double bestResidual = std::numeric_limits<double>::infinity();
-    auto tryOne = [&](float shininess, bool guard) {
-        LearnerConstants c;
-        c.shininess = shininess;
-        c.specularGuard = guard;
-        const double r = fitStrengths(e, scenes, c);
-        if (r < bestResidual) {
-            bestResidual = r;
-            best = c;
-        }
-        return r;
-    };
-    if (e == Exercise::Diffuse) {
-        tryOne(32.0f, false);
-        return best;
-    }
-    for (const bool guard : {false, true}) {
-        for (float n = 1.0f; n <= 1024.0f; n *= 2.0f) tryOne(n, guard);
-    }
-    // The shininess refined between the powers of two around the best (golden section in log2).
-    const bool guard = best.specularGuard;
-    double lo = std::log2(best.shininess) - 1.0, hi = std::log2(best.shininess) + 1.0;
-    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
-    for (int i = 0; i < 14; ++i) {
-        const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-        const double ra = tryOne(static_cast<float>(std::exp2(a)), guard);
-        const double rb = tryOne(static_cast<float>(std::exp2(b)), guard);
-        if (ra < rb)
-            hi = b;
-        else
-            lo = a;
-    }
-    // Round numbers where they fit as well (within 1% of the residual).
-    LearnerConstants round = best;
-    const double limit = bestResidual * 1.01 + 1e-6;
-    round.shininess = std::max(1.0f, std::round(best.shininess));
-    for (float p = 1.0f; p <= 1024.0f; p *= 2.0f) {
-        if (std::abs(best.shininess - p) < 0.05f * p) round.shininess = p;
-    }
-    LearnerConstants trial = round;
-    if (fitStrengths(e, scenes, trial) <= limit) best = trial;
-    LearnerConstants r2 = best;
-    r2.ambient = snapped(best.ambient, 0.01f);
-    r2.diffuse = snapped(best.diffuse, 0.01f);
-    r2.specular = snapped(best.specular, 0.01f);
-    double sum = 0.0;
-    for (const SceneSamples& s : scenes) {
-        for (const Sample& p : s.samples) {
-            const glm::vec3 d =
-                colourOf(basisAt(e, *s.reference, p.hit, r2.shininess, r2.specularGuard), r2) -
-                p.yours;
-            sum += glm::dot(d, d);
-        }
-    }
-    if (sum <= limit) best = r2;
-    return best;
+    return fitConstants(e, sample(e, battery, yours, mistake));
 }
 
 namespace {
+
+// `yours` with each channel that is one step off the reference at a rounding tie of the exact
+// value (ReferenceImage::ties) set to the reference's: either neighbour is right there.
+Image withTiesForgiven(Image mine, const ReferenceImage& ref) {
+    for (int y = 0; y < mine.height(); ++y) {
+        for (int x = 0; x < mine.width(); ++x) {
+            const std::uint8_t t = ref.ties[static_cast<std::size_t>(y) * mine.width() + x];
+            if (t == 0) continue;
+            Rgba8& p = mine.at(x, y);
+            const Rgba8 q = ref.color.at(x, y);
+            std::uint8_t* pc[3] = {&p.r, &p.g, &p.b};
+            const std::uint8_t qc[3] = {q.r, q.g, q.b};
+            for (int ch = 0; ch < 3; ++ch) {
+                if (((t >> ch) & 1u) && std::abs(int(*pc[ch]) - int(qc[ch])) == 1) *pc[ch] = qc[ch];
+            }
+        }
+    }
+    return mine;
+}
 
 std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& battery,
                                    const std::vector<Image>& yours, const LearnerConstants& c,
@@ -335,23 +347,8 @@ std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& 
     std::vector<SceneVerdict> out;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         const ReferenceImage ref = renderReference(expectedScene(e, battery[i], c, mistake));
-        // At a rounding tie of the exact value either neighbour is right (ReferenceImage::ties).
-        Image mine = yours.at(i);
-        for (int y = 0; y < mine.height(); ++y) {
-            for (int x = 0; x < mine.width(); ++x) {
-                const std::uint8_t t = ref.ties[static_cast<std::size_t>(y) * mine.width() + x];
-                if (t == 0) continue;
-                Rgba8& p = mine.at(x, y);
-                const Rgba8 q = ref.color.at(x, y);
-                std::uint8_t* pc[3] = {&p.r, &p.g, &p.b};
-                const std::uint8_t qc[3] = {q.r, q.g, q.b};
-                for (int ch = 0; ch < 3; ++ch) {
-                    if (((t >> ch) & 1u) && std::abs(int(*pc[ch]) - int(qc[ch])) == 1)
-                        *pc[ch] = qc[ch];
-                }
-            }
-        }
-        const ReferenceComparison cmp = compareWithReference(mine, ref);
+        const ReferenceComparison cmp =
+            compareWithReference(withTiesForgiven(yours.at(i), ref), ref);
         SceneVerdict v;
         v.name = battery[i].name;
         v.passed = withinSpine(cmp);
@@ -365,16 +362,17 @@ std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& 
     return out;
 }
 
-LearnerConstants rounded(LearnerConstants c) {
-    c.ambient = snapped(c.ambient, 0.01f);
-    c.diffuse = snapped(c.diffuse, 0.01f);
-    c.specular = snapped(c.specular, 0.01f);
-    c.shininess = std::max(1.0f, std::round(c.shininess));
-    return c;
-}
-
 bool allPass(const std::vector<SceneVerdict>& v) {
     return std::all_of(v.begin(), v.end(), [](const SceneVerdict& s) { return s.passed; });
+}
+
+// Whether every image is within the thresholds of the reference at found constants `c`:
+// rounded first, as the found constants are reported (a fit a few thousandths off moves a flat
+// face's mean), then as fitted.
+bool passesAt(Exercise e, const std::vector<BatteryScene>& scenes, const std::vector<Image>& yours,
+              const LearnerConstants& c, Mistake mistake) {
+    return allPass(verdicts(e, scenes, yours, rounded(c), mistake, nullptr)) ||
+           allPass(verdicts(e, scenes, yours, c, mistake, nullptr));
 }
 
 }  // namespace
@@ -386,25 +384,32 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     CheckReport report;
     report.exercise = e;
     report.fixedConstants = fixed.has_value();
-    report.found = fixed ? *fixed : findConstants(e, battery, yours);
+    // The samples of every scene, traced once: the fit and the terms' diagnosis read them
+    // (given constants need them only for a diagnosis).
+    std::vector<SceneSamples> samples;
+    if (!fixed) samples = sample(e, battery, yours, Mistake::None);
+    const LearnerConstants fitted = fixed ? *fixed : fitConstants(e, samples);
+    report.found = fitted;
     if (!fixed) {
         // Round numbers when they pass as well: "ambient 0.1", not "0.102" (the fit of 8-bit
         // images is a few thousandths off).
-        const LearnerConstants round = rounded(report.found);
-        std::vector<Image> expected;
-        std::vector<SceneVerdict> v = verdicts(e, battery, yours, round, Mistake::None, &expected);
-        if (round != report.found && allPass(v)) report.found = round;
+        report.found = rounded(fitted);
+        report.scenes = verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
     }
-    report.scenes = verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
+    if (fixed || !allPass(report.scenes)) {
+        report.found = fitted;
+        report.expected.clear();
+        report.scenes = verdicts(e, battery, yours, fitted, Mistake::None, &report.expected);
+    }
     report.passed = allPass(report.scenes);
-    // View space shows in the source as the view matrix on the position or the normal (not
-    // gl_Position's projection * view, which every program has).
-    bool mentionsView = false;
-    for (const char* s : {"view * model", "view*model", "mat3(view", "inverse(view",
-                          "view * vec4(lightPos", "view*vec4(lightPos"}) {
-        mentionsView = mentionsView || source.vertex.find(s) != std::string::npos;
-    }
     if (report.passed) {
+        // View space shows in the source as the view matrix on the position or the normal
+        // (not gl_Position's projection * view, which every program has).
+        bool mentionsView = false;
+        for (const char* s : {"view * model", "view*model", "mat3(view", "inverse(view",
+                              "view * vec4(lightPos", "view*vec4(lightPos"}) {
+            mentionsView = mentionsView || source.vertex.find(s) != std::string::npos;
+        }
         if (e == Exercise::ViewSpace && !mentionsView) {
             report.hints.push_back(
                 "same image, but your vertex shader never multiplies by view: computed in world "
@@ -421,7 +426,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     // 0. Gouraud given a per-fragment program.
     if (e == Exercise::Gouraud) {
         const LearnerConstants c = findConstants(Exercise::Specular, battery, yours);
-        if (allPass(verdicts(Exercise::Specular, battery, yours, c, Mistake::None, nullptr))) {
+        if (passesAt(Exercise::Specular, battery, yours, c, Mistake::None)) {
             d.message =
                 "your lighting is per fragment: it matches the specular exercise, not Gouraud "
                 "(compute the lighting in the vertex shader and pass the colour on)";
@@ -443,10 +448,8 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
             // throws the first fit off (reversed-light fits as "ambient 0.33, nothing else").
             const LearnerConstants c =
                 fixed ? *fixed : findConstants(e, failingScenes, failingImages, mistake);
-            // Rounded first, as the found constants are (a fit a few thousandths off moves a
-            // flat face's mean), then as fitted.
-            if (allPass(verdicts(e, failingScenes, failingImages, rounded(c), mistake, nullptr)) ||
-                allPass(verdicts(e, failingScenes, failingImages, c, mistake, nullptr))) {
+            if (fixed ? allPass(verdicts(e, failingScenes, failingImages, c, mistake, nullptr))
+                      : passesAt(e, failingScenes, failingImages, c, mistake)) {
                 matching.push_back(m);
             }
         }
@@ -469,8 +472,9 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     // 2. The terms, each judged where it is what the pixel shows; 3. the worst pixel.
     {
         double worst[3] = {0, 0, 0};  // ambient, diffuse, specular regions
-        const std::vector<SceneSamples> s = sample(e, failingScenes, failingImages, Mistake::None);
-        for (const SceneSamples& sc : s) {
+        if (samples.empty()) samples = sample(e, battery, yours, Mistake::None);
+        for (const std::size_t i : failing) {
+            const SceneSamples& sc = samples[i];
             for (const Sample& p : sc.samples) {
                 const Basis b = basisAt(e, *sc.reference, p.hit, report.found.shininess,
                                         report.found.specularGuard);

@@ -34,7 +34,6 @@ std::string learnerSourceFor(const std::string& text, bool es) {
 
 LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {
     LearnerProgram p;
-    p.files_ = files;
     p.vertexText_ = readRegularFile(files.vertex, kMaxShaderBytes, "a shader file");
     p.fragmentText_ = readRegularFile(files.fragment, kMaxShaderBytes, "a shader file");
     const gl::ShaderStage stages[] = {
@@ -55,7 +54,6 @@ LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {
                                      std::to_string(aPos) + "; phonglab's meshes give it at 0");
     }
     const GLint aNormal = glGetAttribLocation(id, "aNormal");
-    p.readsNormals_ = aNormal >= 0;
     if (aNormal >= 0 && aNormal != static_cast<GLint>(location::kNormal)) {
         throw gl::ShaderCompileError(files.vertex + ": aNormal is at location " +
                                      std::to_string(aNormal) + "; phonglab's meshes give it at 1");
@@ -88,14 +86,14 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     auto vec = [&](int i, const glm::vec3& v) {
         if (locations_[i] >= 0) glUniform3fv(locations_[i], 1, glm::value_ptr(v));
     };
-    mat(0, u.model);
-    mat(1, u.view);
-    mat(2, u.projection);
-    vec(3, u.lightPos);
-    vec(4, u.viewPos);
-    vec(5, u.lightColor);
-    vec(6, u.objectColor);
-    if (locations_[7] >= 0) glUniform1f(locations_[7], u.time);
+    mat(kModelUniform, u.model);
+    mat(kViewUniform, u.view);
+    mat(kProjectionUniform, u.projection);
+    vec(kLightPosUniform, u.lightPos);
+    vec(kViewPosUniform, u.viewPos);
+    vec(kLightColorUniform, u.lightColor);
+    vec(kObjectColorUniform, u.objectColor);
+    if (locations_[kTimeUniform] >= 0) glUniform1f(locations_[kTimeUniform], u.time);
 }
 
 }  // namespace phonglab

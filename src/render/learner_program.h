@@ -2,6 +2,7 @@
 // and aNormal, uniforms set by the chapter's names when the program declares them.
 #pragma once
 
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,9 +34,21 @@ struct ChapterUniforms {
     float time = 0.0f;  // seconds (exercise 1)
 };
 
-// The names, in ChapterUniforms' order.
+// The names, in ChapterUniforms' order, and their places in that list.
 inline constexpr const char* kChapterUniformNames[] = {
     "model", "view", "projection", "lightPos", "viewPos", "lightColor", "objectColor", "time"};
+enum ChapterUniform : int {
+    kModelUniform,
+    kViewUniform,
+    kProjectionUniform,
+    kLightPosUniform,
+    kViewPosUniform,
+    kLightColorUniform,
+    kObjectColorUniform,
+    kTimeUniform,
+    kChapterUniformCount
+};
+static_assert(kChapterUniformCount == std::size(kChapterUniformNames));
 
 class LearnerProgram {
   public:
@@ -50,21 +63,16 @@ class LearnerProgram {
     void use() const;
     void setObject(const ChapterUniforms& u) const;  // every uniform; call after use()
 
-    const LearnerShaderFiles& files() const { return files_; }
     // "uniform ambientStrength is declared but phonglab does not set it (it sets model, ...)"
     const std::vector<std::string>& warnings() const { return warnings_; }
-    // Whether the vertex shader reads aNormal.
-    bool readsNormals() const { return readsNormals_; }
     // Each source's text, for the hints that read it (`view *` in a view-space exercise).
     const std::string& vertexText() const { return vertexText_; }
     const std::string& fragmentText() const { return fragmentText_; }
 
   private:
-    LearnerShaderFiles files_;
     gl::ShaderProgram program_;
     GLint locations_[std::size(kChapterUniformNames)] = {};
     std::vector<std::string> warnings_;
-    bool readsNormals_ = false;
     std::string vertexText_, fragmentText_;
 };
 

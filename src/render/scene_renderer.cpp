@@ -158,7 +158,7 @@ gl::ShaderProgram& SceneRenderer::objectProgram(const PipelineKey& key) {
 }
 
 gl::ShaderProgram& SceneRenderer::lightCubeProgram(bool edges) {
-    return programs_.get(cubeKey(edges));
+    return programs_.get(cubeKey(edges, options_.path == RenderPath::Naive));
 }
 
 gl::ShaderProgram& SceneRenderer::lineProgram() {
@@ -214,7 +214,9 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     renderState_.forget();
     PipelineKey key = pipelineKey(scene.shading, f, d.termOutput);
     key.ledger = ledger;
-    key.naive = options_.path == RenderPath::Naive;
+    // The learner's program draws the objects; the light cubes then come from the instanced
+    // path's program (drawLearner), whatever the render path.
+    key.naive = options_.path == RenderPath::Naive && d.learner == nullptr;
     key.wireframe = d.wireframe && !features_.polygonMode;
     // The clear writes depth and is limited to the viewport (the scissor), so a lab panel
     // beside it is left alone: the objects' state has both.
@@ -233,7 +235,8 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     frameBlock_.upload(block);
     materialBlock_.upload(materials_, std140::packMaterials(scene.materials, materials_));
     // Built (or found) before any mesh is uploaded: a variant that does not build throws here.
-    (void)programs_.use({Pass::Object, key, false});
+    // Not for the learner's draw, which never uses it.
+    if (d.learner == nullptr) (void)programs_.use({Pass::Object, key, false});
     slotMeshes_.clear();
     // Face normals read each triangle's corners from vertices of its own (CornerVertex); so do
     // the barycentric edges of a context without glPolygonMode.
@@ -441,13 +444,13 @@ SceneRenderer::Pipeline SceneRenderer::pipeline(Pass pass, const PipelineKey& ob
         case Pass::Object:
             return {{Pass::Object, object, false}, st};
         case Pass::LightCube:
-            return {cubeKey(false), st};
+            return {cubeKey(false, object.naive), st};
         case Pass::Edges:
             // Pulled towards the camera, and drawn where the surface's depth is equal.
             st.lines = features_.polygonMode;
             st.offset = true;
             st.depth = gl::DepthTest::LessOrEqual;
-            return {cubeKey(true), st};
+            return {cubeKey(true, object.naive), st};
         case Pass::Lines:
             st.lines = false;
             st.depth = depthTested ? gl::DepthTest::Less : gl::DepthTest::Off;

@@ -156,8 +156,9 @@ class SceneRenderer {
     ProgramCache::Build buildObjectProgram(const PipelineKey& key);
     ProgramCache::Build buildLightCubeProgram(bool naive, bool edges);
     ProgramCache::Build buildLineProgram();
-    ProgramKey cubeKey(bool edges) const {
-        return {edges ? Pass::Edges : Pass::LightCube, {}, options_.path == RenderPath::Naive};
+    // The cubes' and edges' program, naive when the objects' is (a learner's draw is not).
+    static ProgramKey cubeKey(bool edges, bool naive) {
+        return {edges ? Pass::Edges : Pass::LightCube, {}, naive};
     }
 
     // A pass's program and its render state, baked together (sokol's pipeline): what a draw

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "image/image.h"
+#include "image/png_io.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 
@@ -184,8 +186,47 @@ TEST(Check, AFailingCheckWritesYoursExpectedAndTheDifference) {
     const fs::path out = test::freshTestFolder("check-images-out");
     check("specular", kData / "phong.vert", frag, 1, {"-o", out.string()});
     for (const char* f : {"yours.png", "expected.png", "difference.png"}) {
-        EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
+        ASSERT_TRUE(fs::is_regular_file(out / f)) << f;
     }
+    // The images of a wrong program and the reference: both drawn (more than the background),
+    // different, and the difference not black everywhere.
+    const Image yours = readPng(out / "yours.png"), expected = readPng(out / "expected.png");
+    const Image diff = readPng(out / "difference.png");
+    EXPECT_NE(yours, expected);
+    auto drawn = [](const Image& img) {  // pixels that are not the background's colour
+        int n = 0;
+        for (int y = 0; y < img.height(); ++y) {
+            for (int x = 0; x < img.width(); ++x) n += img.at(x, y) == img.at(0, 0) ? 0 : 1;
+        }
+        return n;
+    };
+    EXPECT_GT(drawn(expected), 3000);
+    EXPECT_GT(drawn(yours), 3000);
+    bool lit = false;
+    for (int y = 0; y < diff.height() && !lit; ++y) {
+        for (int x = 0; x < diff.width() && !lit; ++x) lit = diff.at(x, y).r + diff.at(x, y).g > 60;
+    }
+    EXPECT_TRUE(lit) << "the difference image is dark everywhere";
+}
+
+// The learner's program draws the objects on either render path; the light cube stays
+// phonglab's (the naive path's cube program had been asked for instanced data: no cube).
+TEST(Check, YourProgramDrawsTheSameOnBothRenderPaths) {
+    const fs::path dir = test::freshTestFolder("check-paths");
+    for (const char* path : {"instanced", "naive"}) {
+        const test::ProcessResult r = runPhonglab(
+            {"render", "--render-path", path, "--size", "320x240", "--vertex",
+             (kData / "phong.vert").string(), "--fragment", (kData / "phong.frag").string(), "-o",
+             (dir / (std::string(path) + ".png")).string()});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    const Image a = readPng(dir / "instanced.png"), b = readPng(dir / "naive.png");
+    EXPECT_EQ(a, b);
+    int white = 0;  // the light cube: white, unlit
+    for (int y = 0; y < a.height(); ++y) {
+        for (int x = 0; x < a.width(); ++x) white += a.at(x, y) == Rgba8{255, 255, 255, 255};
+    }
+    EXPECT_GT(white, 100);
 }
 
 TEST(Check, BadUsageIsNamed) {
