@@ -78,6 +78,7 @@ phonglab_test(unit_tests unit
   unit/mesh_test.cpp
   unit/param_axis_test.cpp
   unit/contact_sheet_test.cpp
+  unit/exercise_battery_test.cpp
   unit/scene_query_test.cpp
   unit/ray_scene_test.cpp
   unit/utf8_test.cpp

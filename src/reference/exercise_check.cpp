@@ -32,8 +32,9 @@ const std::vector<BatteryRow>& batteryRows() {
         {"cube, light beside", {"--light-pos", "3,0.2,0"}},
         {"cube, light behind", {"--light-pos", "-1,0.5,-2.5", "--camera", "-1.6,1.2,2.6"}},
         {"cube, light grazing the top", {"--light-pos", "0.3,2.5,0.1", "--camera", "1,2,3"}},
-        {"cube tall, seen from the side",
-         {"--scale", "0.6,1.8,1", "--rotate", "60,1,0,0", "--camera", "-2,1,2.5"}},
+        {"torus tall, seen from the side",
+         {"--mesh", "torus", "--scale", "0.6,1.8,1", "--rotate", "60,1,0,0", "--camera",
+          "-2,1,2.5"}},
         {"sphere", {"--mesh", "sphere"}},
         {"sphere squashed and turned",
          {"--mesh", "sphere", "--scale", "1.6,0.6,1", "--rotate", "40,0,0,1"}},
@@ -59,10 +60,22 @@ struct Basis {
     float ambient = 0.0f, diffuse = 0.0f, specular = 0.0f;
 };
 
-// A sampled pixel of a scene: the reference's hit and the learner's colour there.
+// What a shaded point gives whatever the constants: its weight in the pixel (a corner's
+// barycentric under Gouraud, 1 per fragment), the unit diffuse factor, the specular base (R.V or
+// N.H), N.L for the guard and the spot factor. The fit raises only the base to each shininess.
+struct ShadedPoint {
+    float weight = 0.0f, diffuse = 0.0f, base = 0.0f, NdotL = 0.0f, spot = 1.0f;
+};
+
+// A sampled pixel of a scene: the reference's hit, the learner's colour there, and what the
+// reference's terms are there before the strengths.
 struct Sample {
     ReferenceHit hit;
     glm::vec3 yours{0.0f};
+    glm::vec3 tint{0.0f};
+    float ambient = 0.0f;  // the weights' sum
+    std::array<ShadedPoint, 3> points{};
+    int pointCount = 0;
 };
 
 struct SceneSamples {
@@ -74,24 +87,26 @@ bool perVertex(Exercise e) {
     return e == Exercise::Gouraud;
 }
 
-Basis basisAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit, float shininess,
-              bool guard) {
+Sample sampleAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit,
+                const glm::vec3& yours) {
     const LightingFrame& f = r.frame();
     ShadingRules rules = f.rules;
-    rules.specularGuard = guard;
+    rules.specularGuard = false;
     Material unit;
     unit.ambient = 1.0f;
     unit.diffuse = 1.0f;
-    unit.specular = e == Exercise::Diffuse ? 0.0f : 1.0f;
-    unit.shininess = shininess;
+    unit.specular = 1.0f;
+    unit.shininess = 1.0f;
     const Material& m = f.objects.at(hit.surface.index()).material;
-    Basis b;
+    Sample s;
+    s.hit = hit;
+    s.yours = yours;
     auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
         const LightTerms t = lightTerms(f.lights.at(0), unit, p, n, f.viewPos, rules);
-        b.tint += w * t.attenuation * f.lights[0].color * m.color;
-        b.ambient += w * t.ambientFactor;
-        b.diffuse += w * t.diffuseFactor;
-        b.specular += w * t.specularFactor;
+        s.tint += w * t.attenuation * f.lights[0].color * m.color;
+        s.ambient += w * t.ambientFactor;
+        s.points[s.pointCount++] = {w, t.diffuseFactor, rules.blinn ? t.NdotH : t.RdotV, t.NdotL,
+                                    t.spotIntensity};
     };
     if (perVertex(e)) {
         // As the chapter's Gouraud shader: each corner lit, the sums interpolated. The tint is
@@ -99,6 +114,21 @@ Basis basisAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit, f
         for (int k = 0; k < 3; ++k) add(hit.corners[k], hit.cornerNormals[k], hit.barycentric[k]);
     } else {
         add(hit.fragPos, hit.normal, 1.0f);
+    }
+    return s;
+}
+
+// The sample's terms at a shininess and guard, as lightTerms computes them.
+Basis basisAt(Exercise e, const Sample& s, float shininess, bool guard) {
+    Basis b;
+    b.tint = s.tint;
+    b.ambient = s.ambient;
+    for (int k = 0; k < s.pointCount; ++k) {
+        const ShadedPoint& p = s.points[k];
+        b.diffuse += p.weight * p.diffuse;
+        if (e != Exercise::Diffuse && !(guard && p.NdotL <= 0.0f)) {
+            b.specular += p.weight * specularPower(p.base, shininess) * p.spot;
+        }
     }
     return b;
 }
@@ -133,7 +163,8 @@ std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& ba
                 std::optional<ReferenceHit> hit = s.reference->trace(x, y);
                 if (!hit || hit->surface.kind() != SurfaceKind::Object) continue;
                 const Rgba8 p = img.at(x, y);
-                s.samples.push_back({*hit, glm::vec3(p.r, p.g, p.b) / 255.0f});
+                s.samples.push_back(
+                    sampleAt(e, *s.reference, *hit, glm::vec3(p.r, p.g, p.b) / 255.0f));
             }
         }
         out.push_back(std::move(s));
@@ -146,13 +177,28 @@ double residual(Exercise e, const std::vector<SceneSamples>& scenes, const Learn
     double sum = 0.0;
     for (const SceneSamples& s : scenes) {
         for (const Sample& p : s.samples) {
-            const glm::vec3 d =
-                colourOf(basisAt(e, *s.reference, p.hit, c.shininess, c.specularGuard), c) -
-                p.yours;
+            const glm::vec3 d = colourOf(basisAt(e, p, c.shininess, c.specularGuard), c) - p.yours;
             sum += glm::dot(d, d);
         }
     }
     return sum;
+}
+
+// Whether the samples could pass at `c`: a fifth of them more than 4 steps off cannot (the
+// thresholds allow a mean of half a step over the object, and only the edges, a few per cent
+// of the samples, differ by more). A screen before the whole images are drawn.
+bool closeOnSamples(Exercise e, const std::vector<SceneSamples>& scenes,
+                    const LearnerConstants& c) {
+    std::size_t off = 0, all = 0;
+    for (const SceneSamples& s : scenes) {
+        for (const Sample& p : s.samples) {
+            const glm::vec3 d =
+                glm::abs(colourOf(basisAt(e, p, c.shininess, c.specularGuard), c) - p.yours);
+            off += std::max({d.x, d.y, d.z}) > 4.0f / 255.0f ? 1 : 0;
+            ++all;
+        }
+    }
+    return off * 5 <= all;
 }
 
 // Least squares for the strengths at one shininess and guard; returns the residual.
@@ -162,18 +208,14 @@ double fitStrengths(Exercise e, const std::vector<SceneSamples>& scenes, Learner
         double ata[3][3] = {}, atb[3] = {};
         for (const SceneSamples& s : scenes) {
             for (const Sample& p : s.samples) {
-                const Basis b = basisAt(e, *s.reference, p.hit, c.shininess, c.specularGuard);
-                // Where the learner's image clips, or (second pass) the fit says it would, the
-                // colour says nothing linear.
-                if (std::max({p.yours.x, p.yours.y, p.yours.z}) >= 254.0f / 255.0f) continue;
-                if (pass == 1) {
-                    const glm::vec3 raw = b.tint * (c.ambient * b.ambient + c.diffuse * b.diffuse +
-                                                    c.specular * b.specular);
-                    if (std::max({raw.x, raw.y, raw.z}) > 1.0f ||
-                        std::min({raw.x, raw.y, raw.z}) < 0.0f)
-                        continue;
-                }
+                const Basis b = basisAt(e, p, c.shininess, c.specularGuard);
+                // Where the learner's channel clips (at 1, or at 0 below a negative sum), or
+                // (second pass) the fit says it would, the colour says nothing linear.
+                const glm::vec3 raw = b.tint * (c.ambient * b.ambient + c.diffuse * b.diffuse +
+                                                c.specular * b.specular);
                 for (int ch = 0; ch < 3; ++ch) {
+                    if (p.yours[ch] >= 254.0f / 255.0f || p.yours[ch] <= 0.0f) continue;
+                    if (pass == 1 && (raw[ch] > 1.0f || raw[ch] < 0.0f)) continue;
                     const double row[3] = {b.tint[ch] * b.ambient, b.tint[ch] * b.diffuse,
                                            b.tint[ch] * b.specular};
                     for (int i = 0; i < n; ++i) {
@@ -366,13 +408,16 @@ bool allPass(const std::vector<SceneVerdict>& v) {
     return std::all_of(v.begin(), v.end(), [](const SceneVerdict& s) { return s.passed; });
 }
 
-// Whether every image is within the thresholds of the reference at found constants `c`:
+// The found constants `c` at which every image is within the thresholds of the reference:
 // rounded first, as the found constants are reported (a fit a few thousandths off moves a flat
 // face's mean), then as fitted.
-bool passesAt(Exercise e, const std::vector<BatteryScene>& scenes, const std::vector<Image>& yours,
-              const LearnerConstants& c, Mistake mistake) {
-    return allPass(verdicts(e, scenes, yours, rounded(c), mistake, nullptr)) ||
-           allPass(verdicts(e, scenes, yours, c, mistake, nullptr));
+std::optional<LearnerConstants> passingAt(Exercise e, const std::vector<BatteryScene>& scenes,
+                                          const std::vector<Image>& yours,
+                                          const LearnerConstants& c, Mistake mistake) {
+    for (const LearnerConstants& tried : {rounded(c), c}) {
+        if (allPass(verdicts(e, scenes, yours, tried, mistake, nullptr))) return tried;
+    }
+    return std::nullopt;
 }
 
 }  // namespace
@@ -426,7 +471,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     // 0. Gouraud given a per-fragment program.
     if (e == Exercise::Gouraud) {
         const LearnerConstants c = findConstants(Exercise::Specular, battery, yours);
-        if (passesAt(Exercise::Specular, battery, yours, c, Mistake::None)) {
+        if (passingAt(Exercise::Specular, battery, yours, c, Mistake::None)) {
             d.message =
                 "your lighting is per fragment: it matches the specular exercise, not Gouraud "
                 "(compute the lighting in the vertex shader and pass the colour on)";
@@ -442,20 +487,42 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     }
     if (d.message.empty()) {
         std::vector<std::size_t> matching;
+        LearnerConstants underMistake;  // the first matching mistake's constants
         for (std::size_t m = 1; m < kMistakes.size(); ++m) {
             const auto mistake = static_cast<Mistake>(m);
             // The constants found again under the mistake: a mistake that darkens every face
             // throws the first fit off (reversed-light fits as "ambient 0.33, nothing else").
-            const LearnerConstants c =
-                fixed ? *fixed : findConstants(e, failingScenes, failingImages, mistake);
-            if (fixed ? allPass(verdicts(e, failingScenes, failingImages, c, mistake, nullptr))
-                      : passesAt(e, failingScenes, failingImages, c, mistake)) {
+            const std::vector<SceneSamples> under =
+                sample(e, failingScenes, failingImages, mistake);
+            const LearnerConstants c = fixed ? *fixed : fitConstants(e, under);
+            // The samples first: a mistake they already rule out is not drawn whole.
+            if (!closeOnSamples(e, under, c) && !closeOnSamples(e, under, rounded(c))) continue;
+            const std::optional<LearnerConstants> passing =
+                fixed ? (allPass(verdicts(e, failingScenes, failingImages, c, mistake, nullptr))
+                             ? fixed
+                             : std::nullopt)
+                      : passingAt(e, failingScenes, failingImages, c, mistake);
+            if (passing) {
+                if (matching.empty()) underMistake = *passing;
                 matching.push_back(m);
             }
         }
         if (!matching.empty()) {
             const std::size_t m = matching[0];
             d.mistake = static_cast<Mistake>(m);
+            // The constants are the learner's as the mistake explains the images (a fit without
+            // it is thrown off), and what the images should be is drawn at them.
+            if (!fixed && !(underMistake == report.found)) {
+                report.found = underMistake;
+                report.expected.clear();
+                report.scenes =
+                    verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
+                failing.clear();
+                for (std::size_t i = 0; i < report.scenes.size(); ++i) {
+                    if (!report.scenes[i].passed) failing.push_back(i);
+                }
+                if (failing.empty()) failing.push_back(0);  // cannot be: the mistake differs
+            }
             d.message = "your images match the mistake " + std::string(kMistakes[m].name) + " in " +
                         std::to_string(failing.size()) + " of " + std::to_string(failing.size()) +
                         " failing scenes: " + std::string(kMistakes[m].meaning);
@@ -476,8 +543,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
         for (const std::size_t i : failing) {
             const SceneSamples& sc = samples[i];
             for (const Sample& p : sc.samples) {
-                const Basis b = basisAt(e, *sc.reference, p.hit, report.found.shininess,
-                                        report.found.specularGuard);
+                const Basis b = basisAt(e, p, report.found.shininess, report.found.specularGuard);
                 const glm::vec3 diff = glm::abs(colourOf(b, report.found) - p.yours) * 255.0f;
                 const double err = std::max({diff.x, diff.y, diff.z});
                 const float tint = std::max({b.tint.x, b.tint.y, b.tint.z});
@@ -485,8 +551,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                 // chapter's 0.5 and 32) is still told apart, for an image that has one.
                 const float highlight =
                     e == Exercise::Diffuse
-                        ? 0.5f * basisAt(Exercise::Specular, *sc.reference, p.hit, 32.0f, false)
-                                     .specular
+                        ? 0.5f * basisAt(Exercise::Specular, p, 32.0f, false).specular
                         : report.found.specular * b.specular;
                 const int region = highlight * tint >= 2.0f / 255.0f                          ? 2
                                    : report.found.diffuse * b.diffuse * tint >= 2.0f / 255.0f ? 1
@@ -514,8 +579,8 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                 shadedFor(e, expectedScene(e, battery[w], report.found), Mistake::None));
             if (const auto hit = r.trace(d.x, d.y);
                 hit && hit->surface.kind() == SurfaceKind::Object) {
-                const Basis b =
-                    basisAt(e, r, *hit, report.found.shininess, report.found.specularGuard);
+                const Basis b = basisAt(e, sampleAt(e, r, *hit, glm::vec3(0.0f)),
+                                        report.found.shininess, report.found.specularGuard);
                 const std::vector<LightTerms> t = r.termsAt(*hit);
                 d.ledger = "expected " + rgbText(colourOf(b, report.found)) + " = (ambient " +
                            number(report.found.ambient * b.ambient) + " + diffuse " +
@@ -529,36 +594,39 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
             }
         }
         if (d.message.empty()) {
-            std::string ok, wrong;
+            std::vector<std::string> ok, wrong;
             auto say = [&](const char* name, TermVerdict t) {
-                std::string& to = t == TermVerdict::Ok ? ok : wrong;
-                to += (to.empty() ? "" : " and ") + std::string(name);
+                (t == TermVerdict::Ok ? ok : wrong).push_back(name);
             };
             say("ambient", d.ambient);
             say("diffuse", d.diffuse);
             if (e != Exercise::Diffuse) say("specular", d.specular);
+            // "ambient", "ambient and diffuse", "ambient, diffuse and specular"
+            auto list = [](const std::vector<std::string>& names) {
+                std::string s;
+                for (std::size_t i = 0; i < names.size(); ++i) {
+                    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+                }
+                return s;
+            };
             const bool extraHighlight = e == Exercise::Diffuse && d.specular == TermVerdict::Wrong;
             char where[160];
             std::snprintf(where, sizeof where, "largest difference at pixel (%d, %d) of scene '%s'",
                           d.x, d.y, d.pixelScene.c_str());
+            const std::string matches =
+                ok.empty() ? "" : list(ok) + (ok.size() == 1 ? " matches; " : " match; ");
+            const std::string doesNot =
+                "the " + list(wrong) + (wrong.size() == 1 ? " term does not" : " terms do not");
             if (extraHighlight) {
-                d.message =
-                    (wrong.empty() ? ok + " match" : "the " + wrong + " term does not match") +
-                    "; and your image has a highlight (a specular term) where the diffuse "
-                    "exercise has none: " +
-                    std::string(where);
+                d.message = (wrong.empty() ? matches : doesNot + " match; ") +
+                            "your image has a highlight (a specular term) where the diffuse "
+                            "exercise has none: " +
+                            std::string(where);
             } else if (wrong.empty()) {
                 d.message =
                     "each term matches on its own, yet the sum does not: " + std::string(where);
             } else {
-                d.message =
-                    (ok.empty() ? ""
-                                : ok + (ok.find(" and ") == std::string::npos ? " matches; "
-                                                                              : " match; ")) +
-                    "the " + wrong +
-                    (wrong.find(" and ") == std::string::npos ? " term does not"
-                                                              : " terms do not") +
-                    ": " + where;
+                d.message = matches + doesNot + ": " + where;
             }
         }
     }

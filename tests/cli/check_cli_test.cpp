@@ -1,10 +1,13 @@
 // `phonglab check`: the project's own solutions of the chapter's exercises pass, and mutants of
 // them (one change each) fail with the right diagnosis or pass with the constants they changed,
 // through the real binary.
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -113,43 +116,205 @@ TEST(Check, SwappedColourUniformsPassWhereTheProductIsTheSame) {
     EXPECT_TRUE(check("specular", kData / "phong.vert", frag, 0)["passed"].get<bool>());
 }
 
-struct MistakeMutant {
-    const char* name;
-    const char* file;
+// One change to a solution (a few edits where one mistake needs them, as view-pos-origin's
+// renamed uniform), and what the check must say of it: passed, or failed with the mistake named.
+struct Edit {
+    const char* file;  // which of the pair: "vert" or "frag"
     const char* from;
     const char* to;
-    const char* mistake;
 };
-constexpr MistakeMutant kMistakeMutants[] = {
-    {"no-normal-matrix", "phong.vert", "mat3(transpose(inverse(model))) * aNormal",
-     "mat3(model) * aNormal", "no-normal-matrix"},
-    {"reversed-light", "phong.frag", "normalize(lightPos - FragPos)",
-     "normalize(FragPos - lightPos)", "reversed-light"},
-    {"reflect-sign", "phong.frag", "reflect(-lightDir, norm)", "reflect(lightDir, norm)",
-     "reflect-sign"},
-    // view-reversed draws the same images as reflect-sign (-R.V either way): named second.
-    {"view-reversed", "phong.frag", "normalize(viewPos - FragPos)", "normalize(FragPos - viewPos)",
-     "reflect-sign"},
-    {"view-pos-origin", "phong.frag", "uniform vec3 viewPos;", "uniform vec3 viewPosition;",
-     "view-pos-origin"},
+struct Mutant {
+    const char* name;
+    const char* exercise;
+    const char* vert;
+    const char* frag;
+    std::vector<Edit> edits;
+    const char* mistake;  // the named mistake, or nullptr
+    // Without a mistake: the terms' verdicts it must get (it fails), or none (it passes).
+    std::vector<std::pair<const char*, const char*>> terms = {};
 };
 
-TEST(Check, EachClassicMistakeIsNamed) {
-    for (const MistakeMutant& m : kMistakeMutants) {
-        fs::path vert = kData / "phong.vert", frag = kData / "phong.frag";
-        (std::string(m.file) == "phong.vert" ? vert : frag) = mutant(m.name, m.file, m.from, m.to);
-        if (std::string(m.name) == "view-pos-origin") {
-            std::string text = exerciseText(frag);
-            text.replace(text.find("viewPos - FragPos"), 7, "viewPosition");
-            std::ofstream(frag) << text;
+const std::vector<Mutant>& mutants() {
+    static const std::vector<Mutant> table = {
+        {"specular-no-normal-matrix",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"vert", "mat3(transpose(inverse(model))) * aNormal", "mat3(model) * aNormal"}},
+         "no-normal-matrix"},
+        {"specular-reversed-light",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "normalize(lightPos - FragPos)", "normalize(FragPos - lightPos)"}},
+         "reversed-light"},
+        {"specular-reflect-sign",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "reflect(-lightDir, norm)", "reflect(lightDir, norm)"}},
+         "reflect-sign"},
+        // view-reversed draws the same images as reflect-sign (-R.V either way): named second.
+        {"specular-view-reversed",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "normalize(viewPos - FragPos)", "normalize(FragPos - viewPos)"}},
+         "reflect-sign"},
+        {"specular-view-pos-never-set",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "uniform vec3 viewPos;", "uniform vec3 viewPosition;"},
+          {"frag", "viewPos - FragPos", "viewPosition - FragPos"}},
+         "view-pos-origin"},
+        {"specular-no-clamp",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "max(dot(norm, lightDir), 0.0)", "dot(norm, lightDir)"}},
+         "no-clamp"},
+        {"specular-unnormalized",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "normalize(Normal)", "Normal"},
+          {"frag", "normalize(lightPos - FragPos)", "(lightPos - FragPos)"}},
+         "unnormalized"},
+        // The surface taken to view space in the vertex shader, the light and the camera left in
+        // world space in the fragment shader.
+        {"specular-mixed-spaces",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"vert", "vec3(model * vec4(aPos, 1.0))", "vec3(view * model * vec4(aPos, 1.0))"},
+          {"vert", "mat3(transpose(inverse(model)))", "mat3(transpose(inverse(view * model)))"},
+          {"vert", "projection * view * vec4(FragPos, 1.0)", "projection * vec4(FragPos, 1.0)"}},
+         "mixed-spaces"},
+        // Exercise 3 with the light never taken to view space.
+        {"view-space-light-in-world",
+         "view-space",
+         "view_space.vert",
+         "view_space.frag",
+         {{"vert", "LightPos = vec3(view * vec4(lightPos, 1.0));", "LightPos = lightPos;"}},
+         nullptr,  // not one of the eight: the light alone left in world space
+         {{"diffuse", "wrong"}}},
+        // A normalize() missing on one vector: not the unnormalized mistake (both), so the terms
+        // are named: the normal's length scales diffuse and highlight, not the ambient.
+        {"specular-normal-not-normalized",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "normalize(Normal)", "Normal"}},
+         nullptr,
+         {{"ambient", "ok"}, {"diffuse", "wrong"}}},
+        {"specular-light-direction-not-normalized",
+         "specular",
+         "phong.vert",
+         "phong.frag",
+         {{"frag", "normalize(lightPos - FragPos)", "(lightPos - FragPos)"}},
+         nullptr,
+         {{"diffuse", "wrong"}}},
+        {"gouraud-no-normal-matrix",
+         "gouraud",
+         "gouraud.vert",
+         "gouraud.frag",
+         {{"vert", "mat3(transpose(inverse(model))) * aNormal", "mat3(model) * aNormal"}},
+         "no-normal-matrix"},
+        {"gouraud-reversed-light",
+         "gouraud",
+         "gouraud.vert",
+         "gouraud.frag",
+         {{"vert", "normalize(lightPos - Position)", "normalize(Position - lightPos)"}},
+         "reversed-light"},
+        {"diffuse-no-clamp",
+         "diffuse",
+         "phong.vert",
+         "diffuse.frag",
+         {{"frag", "max(dot(norm, lightDir), 0.0)", "dot(norm, lightDir)"}},
+         "no-clamp"},
+        {"blinn-view-reversed",
+         "blinn",
+         "phong.vert",
+         "blinn.frag",
+         {{"frag", "normalize(viewPos - FragPos)", "normalize(FragPos - viewPos)"}},
+         "view-reversed"},
+        // Constants changed: they pass, with the new values found (checked below).
+        {"gouraud-shininess-8",
+         "gouraud",
+         "gouraud.vert",
+         "gouraud.frag",
+         {{"vert", "0.0), 32.0)", "0.0), 8.0)"}},
+         nullptr},
+        {"diffuse-ambient-0.3",
+         "diffuse",
+         "phong.vert",
+         "diffuse.frag",
+         {{"frag", "ambientStrength = 0.1", "ambientStrength = 0.3"}},
+         nullptr},
+        {"blinn-specular-1",
+         "blinn",
+         "phong.vert",
+         "blinn.frag",
+         {{"frag", "specularStrength = 0.5", "specularStrength = 1.0"}},
+         nullptr},
+    };
+    return table;
+}
+
+// The mutant's two files, in a folder of its own.
+std::pair<fs::path, fs::path> mutantFiles(const Mutant& m) {
+    const fs::path dir = test::freshTestFolder("check-" + std::string(m.name));
+    std::string vert = exerciseText(kData / m.vert), frag = exerciseText(kData / m.frag);
+    for (const Edit& e : m.edits) {
+        std::string& text = std::string(e.file) == "vert" ? vert : frag;
+        const std::size_t at = text.find(e.from);
+        EXPECT_NE(at, std::string::npos) << m.name << ": no " << e.from;
+        if (at != std::string::npos) text.replace(at, std::string(e.from).size(), e.to);
+    }
+    std::ofstream(dir / m.vert) << vert;
+    std::ofstream(dir / m.frag) << frag;
+    return {dir / m.vert, dir / m.frag};
+}
+
+class CheckMutant : public testing::TestWithParam<Mutant> {};
+
+TEST_P(CheckMutant, FailsWithItsMistakeNamedOrPassesWithItsConstantsFound) {
+    const Mutant& m = GetParam();
+    const auto [vert, frag] = mutantFiles(m);
+    const std::string name = m.name;
+    const bool fails = m.mistake != nullptr || !m.terms.empty();
+    const nlohmann::json j = check(m.exercise, vert, frag, fails ? 1 : 0);
+    ASSERT_TRUE(j.is_object());
+    EXPECT_EQ(j["passed"].get<bool>(), !fails) << j.dump(1);
+    if (m.mistake != nullptr) {
+        ASSERT_TRUE(j["diagnosis"].is_object());
+        EXPECT_EQ(j["diagnosis"]["mistake"], m.mistake) << j["diagnosis"].dump(1);
+        // The constants are the solution's, found under the mistake.
+        EXPECT_NEAR(j["found"]["ambient"].get<double>(), 0.1, 0.005) << j["found"].dump();
+    } else if (fails) {
+        ASSERT_TRUE(j["diagnosis"].is_object());
+        EXPECT_TRUE(j["diagnosis"]["mistake"].is_null()) << j["diagnosis"].dump(1);
+        for (const auto& [term, verdict] : m.terms) {
+            EXPECT_EQ(j["diagnosis"]["terms"][term], verdict) << term << j["diagnosis"].dump(1);
         }
-        const nlohmann::json j = check("specular", vert, frag, 1);
-        ASSERT_TRUE(j.is_object()) << m.name;
-        EXPECT_FALSE(j["passed"].get<bool>()) << m.name;
-        ASSERT_TRUE(j["diagnosis"].is_object()) << m.name;
-        EXPECT_EQ(j["diagnosis"]["mistake"], m.mistake) << m.name << ": " << j["diagnosis"].dump(1);
+    } else if (name == "gouraud-shininess-8") {
+        EXPECT_NEAR(j["found"]["shininess"].get<double>(), 8.0, 0.5) << j["found"].dump();
+        EXPECT_NEAR(j["found"]["specular"].get<double>(), 1.0, 0.01) << j["found"].dump();
+    } else if (name == "diffuse-ambient-0.3") {
+        EXPECT_NEAR(j["found"]["ambient"].get<double>(), 0.3, 0.005) << j["found"].dump();
+    } else if (name == "blinn-specular-1") {
+        EXPECT_NEAR(j["found"]["specular"].get<double>(), 1.0, 0.01) << j["found"].dump();
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Mutants, CheckMutant, testing::ValuesIn(mutants()),
+                         [](const testing::TestParamInfo<Mutant>& p) {
+                             std::string n = p.param.name;
+                             for (char& c : n)
+                                 c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                             return n;
+                         });
 
 TEST(Check, APerFragmentProgramGivenToGouraudIsNamedAsSuch) {
     const nlohmann::json j = check("gouraud", kData / "phong.vert", kData / "phong.frag", 1);

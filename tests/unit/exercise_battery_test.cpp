@@ -1,0 +1,54 @@
+// The check's battery shows each classic mistake: for every exercise, each mistake that touches a
+// term of the exercise draws an image outside the thresholds of the right one in at least three
+// scenes, so a learner's mistake cannot pass by the battery's luck (the CPU reference, no GL).
+#include <gtest/gtest.h>
+
+#include "reference/exercise_check.h"
+#include "reference/reference_check.h"
+#include "reference/reference_renderer.h"
+
+namespace phonglab {
+namespace {
+
+// Mistakes that change nothing in an exercise: the specular ones where there is no specular
+// term; reflect() where Blinn has none; viewPos at the origin where view space puts the viewer
+// there anyway.
+bool mistakeTouches(Exercise e, Mistake m) {
+    const bool specularOnly =
+        m == Mistake::ReflectSign || m == Mistake::ViewReversed || m == Mistake::ViewPosOrigin;
+    if (e == Exercise::Diffuse) return !specularOnly;
+    if (e == Exercise::Blinn) return m != Mistake::ReflectSign;
+    if (e == Exercise::ViewSpace) return m != Mistake::ViewPosOrigin;
+    return true;
+}
+
+TEST(ExerciseBattery, EachMistakeIsVisibleInAtLeastThreeScenes) {
+    const LearnerConstants chapter;  // ambient 0.1, specular 0.5, shininess 32, no guard
+    for (std::size_t ei = 0; ei < kExerciseNames.size(); ++ei) {
+        const auto e = static_cast<Exercise>(ei);
+        const std::vector<BatteryScene> battery = exerciseBattery(e);
+        ASSERT_GE(battery.size(), 12u);
+        std::vector<ReferenceImage> right;
+        for (const BatteryScene& b : battery) {
+            right.push_back(renderReference(expectedScene(e, b, chapter)));
+        }
+        for (std::size_t mi = 1; mi < kMistakes.size(); ++mi) {
+            const auto m = static_cast<Mistake>(mi);
+            int visible = 0;
+            for (std::size_t i = 0; i < battery.size(); ++i) {
+                const ReferenceImage wrong =
+                    renderReference(expectedScene(e, battery[i], chapter, m));
+                visible += withinSpine(compareWithReference(wrong.color, right[i])) ? 0 : 1;
+            }
+            if (mistakeTouches(e, m)) {
+                EXPECT_GE(visible, 3) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
+            } else {
+                // The exemption must be true: the mistake really draws the same images.
+                EXPECT_EQ(visible, 0) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
+            }
+        }
+    }
+}
+
+}  // namespace
+}  // namespace phonglab
