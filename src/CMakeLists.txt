@@ -63,6 +63,7 @@ set(PHONGLAB_PORTABLE_GL
   render/shader_constants.cpp
   render/scene_renderer.cpp
   render/learner_program.cpp
+  render/battery_images.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)
 

@@ -6,6 +6,7 @@ add_library(phonglab_app STATIC
   camera_controller.cpp
   key_bindings.cpp
   lab_controller.cpp
+  exercise_runner.cpp
   widget_layout.cpp
   lab_panel.cpp
   lab_app.cpp

@@ -21,6 +21,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/camera_controller.h"
+#include "app/exercise_runner.h"
 #include "app/key_bindings.h"
 #include "app/lab_controller.h"
 #include "app/lab_panel.h"
@@ -36,6 +37,7 @@
 #include "reference/inspect_arrows.h"
 #include "render/gpu_ledger.h"
 #include "render/image_blitter.h"
+#include "render/learner_program.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "scene/parameter.h"
@@ -126,18 +128,24 @@ ShaderLibrary labShaders(const LabOptions& o) {
     return library;
 }
 
-// Live shaders watch the shader folder and the custom file's folder; nothing else is watched.
+// A file as the watcher names it: absolute, normalised.
+std::filesystem::path watchedName(const std::filesystem::path& p) {
+    return std::filesystem::absolute(p).lexically_normal();
+}
+
+// Live shaders watch the shader folder, the custom file's folder and the learner's program's
+// folders; nothing else is watched.
 std::optional<FileWatcher> labWatcher(const LabOptions& o) {
-    if (o.shaderDir.empty() && o.custom.empty()) return std::nullopt;
-    std::optional<FileWatcher> w(std::in_place);
-    if (!o.shaderDir.empty()) w->watch(o.shaderDir);
-    if (!o.custom.empty()) {
-        const auto folder = std::filesystem::absolute(o.custom).parent_path();
-        if (o.shaderDir.empty() || std::filesystem::absolute(o.shaderDir).lexically_normal() !=
-                                       folder.lexically_normal()) {
-            w->watch(folder);
-        }
+    std::vector<std::filesystem::path> folders;
+    if (!o.shaderDir.empty()) folders.push_back(watchedName(o.shaderDir));
+    if (!o.custom.empty()) folders.push_back(watchedName(o.custom).parent_path());
+    if (o.scene.program) {
+        folders.push_back(watchedName(o.scene.program->vertex).parent_path());
+        folders.push_back(watchedName(o.scene.program->fragment).parent_path());
     }
+    if (folders.empty()) return std::nullopt;
+    std::optional<FileWatcher> w(std::in_place);
+    for (const auto& f : folders) w->watch(f);  // a folder given twice is watched once
     return w;
 }
 
@@ -165,6 +173,13 @@ class Lab {
         // model, view, mistake and guard, and the light cube, edge and line programs. Another
         // model (custom), view, mistake or guard setting still compiles when first drawn.
         renderer_.compileAll(o.scene);
+        if (o.scene.program) {
+            state_.exercise.vertexField = o.scene.program->vertex;
+            state_.exercise.fragmentField = o.scene.program->fragment;
+            buildLearner();
+        }
+        state_.exercise.exercise = o.exercise;
+        checkWanted_ = o.exercise >= 0;
         stats_.renderer = gl::rendererString();
         stats_.version = gl::versionString();
         softwareRenderer_ = stats_.renderer.find("llvmpipe") != std::string::npos ||
@@ -215,6 +230,7 @@ class Lab {
                          !io.WantCaptureMouse);
             updateAnimation(dt);
             reloadChangedShaders();
+            updateExercise();
             dragDivider(panel);
             if (state_.inspectTool && !io.WantCaptureMouse && !draggingDivider_) {
                 pick(events, panel);
@@ -241,10 +257,8 @@ class Lab {
             glViewport(0, 0, fbWidth, fbHeight);
             gpuTimer_.begin();
             try {
-                renderer_.draw(state_.scene, DrawDescription{}
-                                                 .at({panel, 0})
-                                                 .withWireframe(state_.wireframe)
-                                                 .withOverlays(overlays));
+                renderer_.draw(state_.scene, objectsDraw().at({panel, 0}).withOverlays(overlays));
+                readYourPixel(panel, fbHeight);
                 if (state_.split.on) drawSplit(panel);
                 drawError_.clear();
             } catch (const std::runtime_error& e) {
@@ -285,9 +299,27 @@ class Lab {
     void reloadChangedShaders() {
         if (!watcher_) return;
         std::vector<std::string> names;
+        bool programSaved = false;
         for (const auto& path : watcher_->changes()) {
+            if (state_.scene.program &&
+                (watchedName(path) == watchedName(state_.scene.program->vertex) ||
+                 watchedName(path) == watchedName(state_.scene.program->fragment))) {
+                programSaved = true;
+                continue;
+            }
             const auto name = renderer_.shaders().nameOf(path);
             if (name && renderer_.usesShaderFile(*name)) names.push_back(*name);
+        }
+        if (programSaved) {
+            const auto start = Clock::now();
+            buildLearner();
+            stats_.shaderReloadMs =
+                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            ++stats_.shaderReloads;
+            std::cout << "phonglab: reloaded your program ("
+                      << static_cast<int>(stats_.shaderReloadMs) << " ms)"
+                      << (learnerError_.empty() ? "" : ": errors") << std::endl;
+            checkWanted_ = learnerError_.empty() && state_.exercise.exercise >= 0;
         }
         if (names.empty()) return;
         const auto start = Clock::now();
@@ -305,6 +337,12 @@ class Lab {
     // them is the last good build's.
     void drawShaderErrors() {
         std::string text = renderer_.shaderErrors();
+        if (!learnerError_.empty()) {
+            text +=
+                (text.empty() ? "" : "\n") + learnerError_ +
+                (learner_ ? ""
+                          : "\n(your program has not built yet: phonglab's own shading is drawn)");
+        }
         if (!drawError_.empty() && text.find(drawError_) == std::string::npos) {
             text += (text.empty() ? "" : "\n") + drawError_;
         }
@@ -364,8 +402,7 @@ class Lab {
         right.shading = state_.split.right;
         const PixelRect region = splitRegion(state_);
         if (state_.split.difference) {
-            const Image a = renderImage(renderer_, state_.scene,
-                                        DrawDescription{}.withWireframe(state_.wireframe));
+            const Image a = renderImage(renderer_, state_.scene, objectsDraw());
             const Image b =
                 renderImage(renderer_, right, DrawDescription{}.withWireframe(state_.wireframe));
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -459,6 +496,8 @@ class Lab {
             r.viewSpace = v;
         }
         out.onTop = inspectArrows(r.cpu);  // the panel's own ledger, in world space
+        // The learner's colour there, read after last frame's draw (the same pixel).
+        if (drawingLearner() && yourPixel_ && yourPixelAt_ == std::pair(x, y)) r.yours = yourPixel_;
         stats_.inspect = std::move(r);
         return out;
     }
@@ -482,7 +521,10 @@ class Lab {
     // (no MSAA, no panel), rather than reading the window, whose hidden pixels are undefined.
     void saveScreenshot(const Scene& frame) {
         try {
-            const Image img = renderImage(renderer_, frame);  // no wireframe: render's image
+            // No wireframe: render's image (with the learner's program when it draws).
+            const Image img = renderImage(
+                renderer_, frame,
+                drawingLearner() ? DrawDescription{}.withProgram(*learner_) : DrawDescription{});
             const auto path = stampedPath(".png");
             writePng(path, img);
             state_.lastScreenshot = path.string();
@@ -524,7 +566,123 @@ class Lab {
             camera_.reset(state_.scene.camera);
             camera_.setMode(state_.cameraMode);
         }
+        if (r.useProgramFiles) useProgramFiles();
+        if (r.dropProgram) {
+            state_.scene.program.reset();
+            learner_.reset();
+            learnerError_.clear();
+        }
+        if (r.checkExercise) checkWanted_ = true;
+        if (r.showFailingScene) showFailingScene();
         if (r.quit) window_.requestClose();
+    }
+
+    // --- your own program (the Exercise section) --------------------------------------------
+    bool drawingLearner() const { return state_.scene.program && learner_; }
+
+    // The objects' draw: the learner's program when it has built, else phonglab's shading.
+    DrawDescription objectsDraw() const {
+        DrawDescription d = DrawDescription{}.withWireframe(state_.wireframe);
+        return drawingLearner() ? d.withProgram(*learner_) : d;
+    }
+
+    // Builds the scene's program; a failure keeps the last good build and shows the error.
+    void buildLearner() {
+        try {
+            LearnerProgram p =
+                LearnerProgram::build(*state_.scene.program, renderer_.shaders().es());
+            for (const std::string& w : p.warnings())
+                std::cerr << "phonglab: warning: " << w << '\n';
+            learner_.emplace(std::move(p));
+            learnerError_.clear();
+        } catch (const std::exception& e) {
+            learnerError_ = e.what();
+        }
+    }
+
+    void useProgramFiles() {
+        const ExerciseChoice& e = state_.exercise;
+        if (e.vertexField.empty() || e.fragmentField.empty()) {
+            stats_.exercise.error = "give both files: your vertex and your fragment shader";
+            return;
+        }
+        stats_.exercise.error.clear();
+        state_.scene.program = LearnerShaderFiles{e.vertexField, e.fragmentField};
+        learner_.reset();
+        buildLearner();
+        try {
+            if (!watcher_) watcher_.emplace();
+            watcher_->watch(watchedName(e.vertexField).parent_path());
+            watcher_->watch(watchedName(e.fragmentField).parent_path());
+        } catch (const std::exception& ex) {
+            stats_.exercise.error = std::string("not watched: ") + ex.what();
+        }
+        checkWanted_ = learner_.has_value() && e.exercise >= 0;
+    }
+
+    // The learner's colour at the inspected pixel, from the frame just drawn.
+    void readYourPixel(int panel, int fbHeight) {
+        yourPixel_.reset();
+        if (!drawingLearner() || !stats_.inspect) return;
+        const int x = stats_.inspect->x, y = stats_.inspect->y;
+        std::uint8_t p[4] = {};
+        glReadPixels(panel + x, fbHeight - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+        yourPixel_ = Rgba8{p[0], p[1], p[2], 255};
+        yourPixelAt_ = {x, y};
+    }
+
+    // Takes a finished check, and starts the one asked for when none runs.
+    void updateExercise() {
+        ExerciseStatus& x = stats_.exercise;
+        if (exercise_.poll()) {
+            x.checks = exercise_.finished();
+            if (const auto& r = exercise_.report()) {
+                x.done = true;
+                x.passed = r->passed;
+                x.verdict = verdictText(*r);
+                x.constants = constantsText(r->exercise, r->found);
+                x.scenes = r->scenes;
+                x.hints = r->hints;
+                x.diagnosis = r->diagnosis ? r->diagnosis->message : "";
+                x.pixel.clear();
+                if (r->diagnosis && r->diagnosis->x >= 0) {
+                    const Diagnosis& d = *r->diagnosis;
+                    char line[160];
+                    std::snprintf(line, sizeof line, "at (%d, %d) of '%s': yours (%d, %d, %d), ",
+                                  d.x, d.y, d.pixelScene.c_str(), d.yours.r, d.yours.g, d.yours.b);
+                    x.pixel = line + d.ledger;
+                }
+            }
+            if (!exercise_.error().empty()) x.error = exercise_.error();
+        }
+        x.running = exercise_.running();
+        const int chosen = state_.exercise.exercise;
+        if (!checkWanted_ || exercise_.running() || chosen < 0 || !drawingLearner()) return;
+        checkWanted_ = false;
+        exercise_.start(static_cast<Exercise>(chosen), renderer_, *learner_);
+        x.running = exercise_.running();
+        if (!exercise_.error().empty()) x.error = exercise_.error();
+    }
+
+    // The last check's first failing scene in the view: its camera, light and object, with the
+    // constants found, split between your program (left) and phonglab's reference shading.
+    void showFailingScene() {
+        const auto& r = exercise_.report();
+        if (!r) return;
+        for (std::size_t i = 0; i < r->scenes.size(); ++i) {
+            if (r->scenes[i].passed) continue;
+            Scene s = expectedScene(r->exercise, exercise_.battery()[i], r->found);
+            s.program = state_.scene.program;
+            s.width = state_.scene.width;
+            s.height = state_.scene.height;
+            state_.scene = s;
+            state_.animation.onPath = false;
+            state_.split.on = true;
+            state_.split.right = s.shading;
+            camera_.reset(state_.scene.camera);
+            camera_.setMode(state_.cameraMode);
+            return;
+        }
     }
 
     // " --inspect X,Y" while a point is inspected, so the copied command draws its arrows.
@@ -585,6 +743,22 @@ class Lab {
         } else {
             layout_.setState("inspect", "none");
         }
+        // The Exercise section: "none", "running", "passed" or "failed"; the checks finished;
+        // the diagnosis ("none"); the learner's colour at the inspected pixel ("none").
+        const ExerciseStatus& x = stats_.exercise;
+        layout_.setState("exercise_verdict", x.running  ? "running"
+                                             : !x.done  ? "none"
+                                             : x.passed ? "passed"
+                                                        : "failed");
+        layout_.setState("exercise_checks", std::to_string(x.checks));
+        layout_.setState("exercise_diagnosis", x.diagnosis.empty() ? "none" : x.diagnosis);
+        if (stats_.inspect && stats_.inspect->yours) {
+            const Rgba8 p = *stats_.inspect->yours;
+            layout_.setState("inspect_yours", std::to_string(p.r) + " " + std::to_string(p.g) +
+                                                  " " + std::to_string(p.b));
+        } else {
+            layout_.setState("inspect_yours", "none");
+        }
         try {
             layout_.writeIfChanged(layoutFile_);
         } catch (const std::exception& e) {
@@ -621,9 +795,15 @@ class Lab {
     LabWindow window_;
     ImGuiSession imgui_;
     SceneRenderer renderer_;
-    std::optional<FileWatcher> watcher_;  // live shaders only
-    std::string drawError_;               // a variant that could not be built at all
-    std::vector<MeshSpec> goodMeshes_;    // the objects' meshes as last made
+    std::optional<FileWatcher> watcher_;     // live shaders only
+    std::optional<LearnerProgram> learner_;  // the scene's program, its last good build
+    std::string learnerError_;               // why the last build of it failed
+    ExerciseRunner exercise_;
+    bool checkWanted_ = false;  // a check to start when none runs
+    std::optional<Rgba8> yourPixel_;
+    std::pair<int, int> yourPixelAt_{-1, -1};
+    std::string drawError_;             // a variant that could not be built at all
+    std::vector<MeshSpec> goodMeshes_;  // the objects' meshes as last made
     std::shared_ptr<const Mesh> object0Mesh_;
     NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
     std::string meshError_;

@@ -17,6 +17,7 @@
 #include "geometry/mesh_spec.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
+#include "reference/exercise_check.h"
 #include "scene/lighting_frame.h"
 #include "scene/scene_schema.h"
 
@@ -407,6 +408,16 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
     }
     const InspectReport& r = *st.inspect;
     const PixelLedger& l = r.cpu;
+    if (r.yours) {
+        // Your program drew the pixel; the figures are the chapter's model at the scene's values.
+        const glm::vec3 e = glm::clamp(l.colorUnclamped, 0.0f, 1.0f) * 255.0f;
+        ImGui::Text("your program: (%d, %d, %d)  expected: (%.0f, %.0f, %.0f)", r.yours->r,
+                    r.yours->g, r.yours->b, e.x, e.y, e.z);
+        record(c, "inspect/yours");
+        ImGui::TextDisabled(
+            "expected and the figures below: the chapter's model (CPU) at the "
+            "scene's values, not your program");
+    }
     auto v3 = [](const char* name, const glm::vec3& v) {
         ImGui::Text("%-9s %8.4f %8.4f %8.4f", name, v.x, v.y, v.z);
     };
@@ -508,6 +519,93 @@ void splitSection(LabState& s, const PanelContext& c) {
     }
 }
 
+// A text field over a std::string (Dear ImGui edits a fixed buffer).
+void fileField(const PanelContext& c, const char* label, const char* hint, std::string& value) {
+    char buf[1024];
+    const std::size_t n = std::min(value.size(), sizeof buf - 1);
+    value.copy(buf, n);
+    buf[n] = '\0';
+    if (ImGui::InputTextWithHint(label, hint, buf, sizeof buf)) value = buf;
+    record(c, std::string("exercise/") + label);
+}
+
+// Your own chapter code: the two files drawn instead of phonglab's shading, checked against an
+// exercise after each save, the verdict and the diagnosis, the first failing scene on demand.
+void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const PanelContext& c) {
+    if (!section(
+            c, "Exercise: your own shaders", "exercise",
+            s.exercise.exercise >= 0 || s.scene.program ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        return;
+    }
+    ExerciseChoice& e = s.exercise;
+    const char* none = "(none: draw only)";
+    const std::string shown =
+        e.exercise < 0 ? none : std::string(kExerciseNames[static_cast<std::size_t>(e.exercise)]);
+    if (ImGui::BeginCombo("exercise", shown.c_str())) {
+        if (ImGui::Selectable(none, e.exercise < 0)) e.exercise = -1;
+        for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
+            const std::string name(kExerciseNames[i]);
+            if (ImGui::Selectable(name.c_str(), e.exercise == static_cast<int>(i))) {
+                e.exercise = static_cast<int>(i);
+                r.checkExercise = true;
+            }
+            record(c, "exercise/choose/" + name);
+        }
+        ImGui::EndCombo();
+    }
+    record(c, "exercise/exercise");
+    if (e.exercise >= 0) {
+        ImGui::TextWrapped(
+            "%s", std::string(kExerciseMeanings[static_cast<std::size_t>(e.exercise)]).c_str());
+    }
+    fileField(c, "vertex", "mine.vert", e.vertexField);
+    fileField(c, "fragment", "mine.frag", e.fragmentField);
+    if (button(c, "use these files")) r.useProgramFiles = true;
+    if (s.scene.program) {
+        ImGui::SameLine();
+        if (button(c, "phonglab's shading")) r.dropProgram = true;
+        ImGui::TextDisabled("drawing your program; a save rebuilds it");
+    }
+    const ExerciseStatus& x = st.exercise;
+    if (!x.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", x.error.c_str());
+    if (e.exercise < 0 || !s.scene.program) {
+        ImGui::TextDisabled("pick an exercise and use your files: each save is checked");
+        return;
+    }
+    if (button(c, "check now")) r.checkExercise = true;
+    ImGui::SameLine();
+    if (x.running) {
+        ImGui::TextUnformatted("checking...");
+    } else if (x.done) {
+        ImGui::TextColored(x.passed ? ImVec4(0.5f, 1, 0.5f, 1) : ImVec4(1, 0.45f, 0.4f, 1), "%s",
+                           x.passed ? "PASSED" : "FAILED");
+    }
+    if (!x.done) return;
+    ImGui::TextWrapped("%s", x.verdict.c_str());
+    ImGui::TextWrapped("your constants: %s", x.constants.c_str());
+    if (!x.diagnosis.empty()) {
+        ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "diagnosis:");
+        ImGui::TextWrapped("%s", x.diagnosis.c_str());
+        if (!x.pixel.empty()) ImGui::TextWrapped("%s", x.pixel.c_str());
+        if (button(c, "show the first failing scene")) r.showFailingScene = true;
+        ImGui::TextDisabled("(split: yours | the reference; tick difference for the heat map)");
+    }
+    for (const std::string& h : x.hints) ImGui::TextWrapped("hint: %s", h.c_str());
+    if (ImGui::BeginTable("scenes", 3, ImGuiTableFlags_SizingStretchProp)) {
+        for (const SceneVerdict& v : x.scenes) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextColored(v.passed ? ImVec4(0.6f, 0.9f, 0.6f, 1) : ImVec4(1, 0.45f, 0.4f, 1),
+                               "%s", v.passed ? "pass" : "FAIL");
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(v.name.c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%3d %.2f", v.max, v.mean);
+        }
+        ImGui::EndTable();
+    }
+}
+
 void statsSection(const LabStats& st, const PanelContext& c) {
     if (!section(c, "Stats", "stats")) return;
     if (st.gpuFrameMs >= 0.0) {
@@ -559,6 +657,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     }
     ImGui::Separator();
     inspectSection(s, stats, c);  // first: its figures follow what the sections below change
+    exerciseSection(s, stats, r, c);
     splitSection(s, c);
     materialsSection(s, c);
     shadingSection(s, c);

@@ -8,6 +8,8 @@
 #include <glm/vec3.hpp>
 
 #include "app/camera_controller.h"
+#include "image/image.h"
+#include "reference/exercise_check.h"
 #include "reference/pixel_ledger.h"
 #include "scene/scene.h"
 
@@ -43,6 +45,24 @@ struct InspectReport {
         glm::mat3 normalMatrix{1.0f};   // transpose(inverse(mat3(view * model)))
     };
     std::optional<ViewSpace> viewSpace;
+    // The learner's program's colour at the pixel, when it draws the objects: the figures
+    // above are the chapter's model (the CPU reference), this is what the program made.
+    std::optional<Rgba8> yours;
+};
+
+// The Exercise section's last check of the learner's program, as the panel shows it.
+struct ExerciseStatus {
+    bool running = false;
+    int checks = 0;     // checks finished so far
+    bool done = false;  // a check has finished (the fields below are its)
+    bool passed = false;
+    std::string verdict;    // "passed: 16 of 16 scenes within the thresholds (...)"
+    std::string constants;  // "ambient 0.1, diffuse 1, ..."
+    std::string diagnosis;  // the diagnosis in words, empty when it passed
+    std::string pixel;      // the worst pixel: yours beside the expected ledger
+    std::vector<SceneVerdict> scenes;
+    std::vector<std::string> hints;
+    std::string error;  // why no check could run (the program did not build)
 };
 
 struct LabStats {
@@ -55,6 +75,7 @@ struct LabStats {
     int shaderReloads = 0;                 // live shaders: saves picked up so far
     double shaderReloadMs = 0.0;           // the last one's rebuild
     std::string shaderError;               // the compiler's messages shown, empty when none
+    ExerciseStatus exercise;
 };
 
 // A point on a surface, kept in its object's own coordinates, so that it stays on the surface
@@ -87,6 +108,20 @@ struct LabRequests {
     bool resetCamera = false;  // the chapter's camera, nothing else
     bool framePath = false;    // orbit camera framing exercise 1's light path
     bool quit = false;
+    // The Exercise section.
+    bool useProgramFiles = false;  // draw with the two files in the fields (and watch them)
+    bool dropProgram = false;      // back to phonglab's own shading
+    bool checkExercise = false;    // check the program against the chosen exercise now
+    bool showFailingScene =
+        false;  // the last check's first failing scene, split with the reference
+};
+
+// The Exercise section's choices: the exercise the learner's program is checked against after
+// each save (-1: none) and the file fields before they are used.
+struct ExerciseChoice {
+    int exercise = -1;  // into kExerciseNames
+    std::string vertexField;
+    std::string fragmentField;
 };
 
 struct LabState {
@@ -97,6 +132,7 @@ struct LabState {
     CameraMode cameraMode = CameraMode::Fly;
     bool inspectTool = false;  // a left click on the view picks the inspected point
     SplitView split;
+    ExerciseChoice exercise;
     std::optional<InspectedPoint> inspect;
     std::string lastScreenshot;
     std::string lastCommand;

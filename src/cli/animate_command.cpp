@@ -208,10 +208,14 @@ int runAnimate(const AnimateArgs& args) {
     RendererOptions options;
     options.path = args.path;
     SceneRenderer renderer(std::move(shaders), options, meshes.source());
+    // The learner's program, if any: its `time` uniform is each frame's time.
+    const std::optional<LearnerProgram> learner = learnerProgramFor(base, renderer.shaders().es());
+    const DrawDescription draw =
+        learner ? DrawDescription{}.withProgram(*learner) : DrawDescription{};
     {
         ProgressBar progress(args.frames, "frames");
         for (int i = 0; i < args.frames; ++i) {
-            const Image img = renderImage(renderer, frameScene(i));
+            const Image img = renderImage(renderer, frameScene(i), draw);
             if (sequence) {
                 sequence->write(i, img);
             } else {
@@ -281,6 +285,7 @@ CommandRunner addAnimateCommand(CLI::App& app) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     addRenderPathOption(*cmd, args->path);
     addCustomOption(*cmd, args->custom);
+    addLearnerOptions(*cmd, args->scene);
     addSceneFlags(*cmd, args->scene, {"--time"});
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, ffmpeg failed), 2 bad usage.");

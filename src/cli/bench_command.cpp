@@ -58,6 +58,7 @@ void printLine(const char* label, const FrameStats& s) {
 
 int runBench(const BenchArgs& args) {
     const Scene scene = buildScene(args.scene);
+    refuseLearnerProgram(scene, "bench");
     MeshLibrary meshes;
     loadMeshes(meshes, scene);
     HeadlessContext context;

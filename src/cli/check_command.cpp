@@ -15,6 +15,7 @@
 #include "image/png_io.h"
 #include "platform/headless_context.h"
 #include "reference/exercise_check.h"
+#include "render/battery_images.h"
 #include "render/render_image.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
@@ -31,15 +32,6 @@ struct CheckArgs {
     std::string folder;     // -o: the first failing scene's images
     std::string strengths;  // --strengths A,D,S,N
 };
-
-std::string exerciseList() {
-    std::string s;
-    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
-        s += (i ? ", " : "") + std::string(kExerciseNames[i]) + " (" +
-             std::string(kExerciseMeanings[i]) + ")";
-    }
-    return s;
-}
 
 std::optional<LearnerConstants> fixedConstants(const std::string& text) {
     if (text.empty()) return std::nullopt;
@@ -71,7 +63,7 @@ const char* termText(TermVerdict t) {
 
 int runCheck(const CheckArgs& args) {
     const std::optional<Exercise> exercise = exerciseNamed(args.exercise);
-    if (!exercise) throw UsageError("EXERCISE", args.exercise, "one of " + exerciseList());
+    if (!exercise) throw UsageError("EXERCISE", args.exercise, "one of " + exerciseListText());
     if (!learnerFilesGiven(args.learner)) {
         throw UsageError("check needs your program: --vertex FILE --fragment FILE");
     }
@@ -88,10 +80,7 @@ int runCheck(const CheckArgs& args) {
     HeadlessContext context;
     SceneRenderer renderer;
     const LearnerProgram program = buildLearnerProgram(args.learner, renderer.shaders().es());
-    std::vector<Image> yours;
-    for (const BatteryScene& b : battery) {
-        yours.push_back(renderImage(renderer, b.scene, DrawDescription{}.withProgram(program)));
-    }
+    const std::vector<Image> yours = drawBattery(renderer, program, battery);
     const CheckReport r = gradeExercise(*exercise, battery, yours, fixed,
                                         {program.vertexText(), program.fragmentText()});
 
@@ -168,10 +157,7 @@ int runCheck(const CheckArgs& args) {
                           v.passed ? "pass" : "FAIL", v.name.c_str(), v.max, v.mean);
             std::cout << line;
         }
-        std::size_t passed = 0;
-        for (const SceneVerdict& v : r.scenes) passed += v.passed ? 1 : 0;
-        std::cout << (r.passed ? "passed" : "failed") << ": " << passed << " of " << r.scenes.size()
-                  << " scenes within the thresholds (max 3/255, mean 0.5/255)\n";
+        std::cout << verdictText(r) << "\n";
         if (r.diagnosis) {
             const Diagnosis& d = *r.diagnosis;
             std::cout << "diagnosis: " << d.message << "\n";
@@ -194,7 +180,7 @@ CommandRunner addCheckCommand(CLI::App& app) {
         "check",
         "Grade your own chapter shaders (--vertex, --fragment) on the exercise's scenes against "
         "the reference; when they fail, name the mistake or the term that is wrong");
-    cmd->add_option("EXERCISE", args->exercise, exerciseList())->required();
+    cmd->add_option("EXERCISE", args->exercise, exerciseListText())->required();
     addLearnerOptions(*cmd, args->learner);
     cmd->add_flag("--json", args->json, "print the verdict as one JSON object");
     cmd->add_option("-o,--output", args->folder,

@@ -1,6 +1,8 @@
 // `phonglab compare A.png B.png`: how two images differ, in figures and as a heat map.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +12,7 @@
 #include "image/heat_map.h"
 #include "image/image_compare.h"
 #include "image/png_io.h"
+#include "reference/reference_check.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
 #include "util/json_text.h"
@@ -22,7 +25,7 @@ struct CompareArgs {
     std::string b;
     std::string output;  // -o, empty when not given
     double amplify = 8.0;
-    int threshold = 0;
+    int threshold = -1;  // --threshold; -1: the GL tests' tolerance
     bool json = false;
 };
 
@@ -47,12 +50,19 @@ int runCompare(const CompareArgs& args) {
                          std::to_string(b.height()) + "; expected two images of one size");
     }
     const ImageDifference d = compareImages(a, b);
-    const std::size_t over = pixelsOver(a, b, args.threshold);
+    // By default the tolerance the GL tests hold an image to the CPU reference with (a driver's
+    // rounding is not a difference); --threshold N counts only what is more than N off.
+    const bool tolerance = args.threshold < 0;
+    const int limit = tolerance ? kObjectTolerance.maxDiff : args.threshold;
+    const std::size_t over = pixelsOver(a, b, limit);
+    const bool meanWithin =
+        !tolerance || std::all_of(std::begin(d.meanDiff), std::end(d.meanDiff),
+                                  [](double m) { return m <= kObjectTolerance.meanDiff; });
     if (diffFile) {
         diffFile->write(encodePng(heatMap(a, b, args.amplify)));
         diffFile->commit();
     }
-    const bool within = over == 0;
+    const bool within = over == 0 && meanWithin;
     if (args.json) {
         nlohmann::ordered_json j;
         j["a"] = args.a;
@@ -60,7 +70,10 @@ int runCompare(const CompareArgs& args) {
         j["size"] = {a.width(), a.height()};
         j["max"] = {d.channelMax[0], d.channelMax[1], d.channelMax[2]};
         j["mean"] = {d.meanDiff[0], d.meanDiff[1], d.meanDiff[2]};
-        j["threshold"] = args.threshold;
+        j["threshold"] = limit;
+        j["tolerance"] = tolerance ? nlohmann::ordered_json{{"max", kObjectTolerance.maxDiff},
+                                                            {"mean", kObjectTolerance.meanDiff}}
+                                   : nlohmann::ordered_json(nullptr);
         j["pixels_over"] = over;
         j["pixels"] = d.pixels;
         if (d.maxDiff > 0) {
@@ -80,7 +93,7 @@ int runCompare(const CompareArgs& args) {
         std::printf("mean         R %.4f  G %.4f  B %.4f\n", d.meanDiff[0], d.meanDiff[1],
                     d.meanDiff[2]);
         std::printf(
-            "over %-7d %zu of %zu pixels (%.3f%%)\n", args.threshold, over, d.pixels,
+            "over %-7d %zu of %zu pixels (%.3f%%)\n", limit, over, d.pixels,
             d.pixels > 0 ? 100.0 * static_cast<double>(over) / static_cast<double>(d.pixels) : 0.0);
         if (d.maxDiff > 0) {
             const Rgba8 p = a.at(d.worstX, d.worstY);
@@ -91,7 +104,19 @@ int runCompare(const CompareArgs& args) {
             std::printf("worst        none: the images are the same\n");
         }
         if (diffFile) std::printf("difference   %s\n", args.output.c_str());
-        std::printf("%s\n", within ? "within the threshold" : "over the threshold");
+        if (!tolerance) {
+            std::printf("%s\n", within ? "within the threshold" : "over the threshold");
+        } else if (d.maxDiff == 0) {
+            std::printf("the same\n");
+        } else if (within) {
+            std::printf("same within tolerance (max %d/255 at %zu pixels)\n", d.maxDiff,
+                        pixelsOver(a, b, 0));
+        } else {
+            std::printf(
+                "different: over the tolerance (max %d/255 and mean %.1f/255 a channel, the GL "
+                "tests' own; --threshold 0 for exact equality)\n",
+                kObjectTolerance.maxDiff, kObjectTolerance.meanDiff);
+        }
     }
     return within ? 0 : 1;
 }
@@ -117,10 +142,13 @@ CommandRunner addCompareCommand(CLI::App& app) {
                     "heat-map gain: a difference of 255/K steps is white (default 8)");
     addWholeNumberOption(*cmd, "--threshold", args->threshold, 0, 255,
                          "the largest per-channel difference, in 1/255 steps, that still counts "
-                         "as equal (default 0)");
+                         "as equal; 0: exactly equal (default: the GL tests' tolerance, max 3/255 "
+                         "and mean 0.5/255 a channel, within which GL and the CPU reference "
+                         "agree)");
     cmd->add_flag("--json", args->json, "print the figures as one JSON object");
     cmd->footer(
-        "Exit status: 0 within the threshold, 1 over it, 2 bad input (missing, not a PNG, "
+        "Exit status: 0 within the threshold (or the tolerance), 1 over it, 2 bad input (missing, "
+        "not a PNG, "
         "sizes differ).");
     return [args] { return runCompare(*args); };
 }

@@ -32,6 +32,7 @@ struct ExplainArgs {
     std::string pixel;
     std::string lobe;  // --lobe FILE.png, empty when not given
     bool json = false;
+    std::string custom;  // --custom, empty when not given
     SceneArgs scene;
 };
 
@@ -121,8 +122,13 @@ std::string text(const Json& v) {
     return s + ")";
 }
 
+// A row whose two sides differ by more than float evaluation does is marked.
+constexpr double kRowDiffers = 1e-3;
+
 void printRow(const std::string& name, const Json& cpu, const Json& gpu) {
-    std::printf("  %-22s %-38s %s\n", name.c_str(), text(cpu).c_str(), text(gpu).c_str());
+    const bool differs = maxDifference(gpu, cpu) > kRowDiffers;
+    std::printf("  %-22s %-38s %s%s\n", name.c_str(), text(cpu).c_str(), text(gpu).c_str(),
+                differs ? "   <- differs" : "");
 }
 
 void printLedger(const Json& j) {
@@ -151,9 +157,20 @@ void printLedger(const Json& j) {
     std::printf("  %-22s %s\n", "max difference", num(j["max_difference"].get<double>()).c_str());
 }
 
+// Your own code's colour at the pixel beside the chapter's model: all that a program of one's
+// own shows (its inner figures are its own).
+void printYours(const Json& j) {
+    const Json& y = j["yours"];
+    const bool differs = y["rgb8"] != j["rgb8"];
+    std::printf("  %-22s %-38s %s%s\n", y["by"].get<std::string>().c_str(), text(j["rgb8"]).c_str(),
+                text(y["rgb8"]).c_str(), differs ? "   <- differs" : "");
+}
+
 int runExplain(const ExplainArgs& args) {
-    const Scene scene = buildScene(args.scene);
+    Scene scene = buildScene(args.scene);
+    useCustomModel(scene, args.scene, args.custom);
     const auto [x, y] = parsePixelOption("--pixel", args.pixel, scene);
+    ShaderLibrary shaders = shaderLibraryWith(args.custom);
     std::unique_ptr<OutputFile> lobeFile;
     if (!args.lobe.empty()) lobeFile = std::make_unique<OutputFile>("--lobe", args.lobe, ".png");
 
@@ -161,10 +178,26 @@ int runExplain(const ExplainArgs& args) {
     loadMeshes(library, scene);
     const MeshSource meshes = library.source();
     HeadlessContext context;
-    SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes);
+    SceneRenderer renderer(std::move(shaders), {}, meshes);
+    // Your own code: the learner's program, or the --custom function. The CPU reference
+    // computes the chapter's model only; the GL figures are phonglab's shader's, and your
+    // code's colour is set beside the model's.
+    const std::optional<LearnerProgram> learner = learnerProgramFor(scene, renderer.shaders().es());
+    const bool custom = scene.shading.model == LightingModel::Custom;
+    const bool yours = learner.has_value() || custom;
     // What `render` writes at this pixel (the same draw, only that pixel shaded).
-    const Rgba8 glPixel =
-        renderImage(renderer, scene, DrawDescription{}.inRegion({x, y, 1, 1})).at(x, y);
+    DrawDescription pixelDraw = DrawDescription{}.inRegion({x, y, 1, 1});
+    if (learner) pixelDraw = pixelDraw.withProgram(*learner);
+    const Rgba8 drawn = renderImage(renderer, scene, pixelDraw).at(x, y);
+    std::optional<Rgba8> phonglabs;  // the chapter's shader's pixel, when yours drew the image
+    if (yours) {
+        Scene chapter = scene;
+        chapter.shading.model = LightingModel::Chapter;
+        chapter.program.reset();
+        phonglabs =
+            renderImage(renderer, chapter, DrawDescription{}.inRegion({x, y, 1, 1})).at(x, y);
+    }
+    const Rgba8 glPixel = phonglabs.value_or(drawn);
 
     Json j;
     j["pixel"] = {x, y};
@@ -177,18 +210,29 @@ int runExplain(const ExplainArgs& args) {
         // Positions and vectors in world space; view space as the shader sees them there.
         Scene world = scene;
         if (world.shading.space == LightingSpace::View) world.shading.space = LightingSpace::World;
+        if (custom) world.shading.model = LightingModel::Chapter;  // the GL figures: phonglab's
+        world.program.reset();
         const Json w = explainIn(renderer, meshes, world, x, y, glPixel);
         for (const auto& [key, value] : w.items()) j[key] = value;
+        if (yours) {
+            j["cpu_model"] = "chapter";
+            j["yours"] = {{"by", learner ? "your program" : "your customLight"},
+                          {"rgb8", Json::array({drawn.r, drawn.g, drawn.b})},
+                          {"differs", !(drawn == toRgb8(hit.colorUnclamped))}};
+        }
         if (scene.shading.space == LightingSpace::View ||
             scene.shading.mistake == Mistake::MixedSpaces) {
-            j["view_space"] = explainIn(renderer, meshes, scene, x, y, glPixel);
+            Scene view = scene;
+            if (custom) view.shading.model = LightingModel::Chapter;
+            view.program.reset();
+            j["view_space"] = explainIn(renderer, meshes, view, x, y, glPixel);
             j["max_difference"] = std::max(j["max_difference"].get<double>(),
                                            j["view_space"]["max_difference"].get<double>());
         }
     } else {
         if (hit.hit == SurfaceKind::LightCube) j["light"] = hit.index;
         j["color"] = vec(glm::clamp(hit.colorUnclamped, 0.0f, 1.0f));
-        j["rgb8"] = Json::array({glPixel.r, glPixel.g, glPixel.b});
+        j["rgb8"] = Json::array({drawn.r, drawn.g, drawn.b});
     }
 
     if (lobeFile) {
@@ -222,6 +266,13 @@ int runExplain(const ExplainArgs& args) {
     std::printf("object %zu%s (%s); world space\n", hit.object,
                 j.contains("copy") ? (", copy " + std::to_string(hit.copy)).c_str() : "",
                 meshText(scene.objects[hit.object].mesh).c_str());
+    if (yours) {
+        std::printf(
+            "  the CPU column is the chapter's model at the scene's values, the GL column "
+            "phonglab's shader; %s:\n",
+            learner ? "your program gives only its colour" : "your customLight's colour");
+        printYours(j);
+    }
     printLedger(j);
     if (j.contains("view_space")) {
         std::printf("as the shader sees them in view space\n");
@@ -246,6 +297,8 @@ CommandRunner addExplainCommand(CLI::App& app) {
                     "also write light 0's lobes at the point as a plot: in the plane of N and L, "
                     "the diffuse cosine (grey) and the specular power (white), V a red dot")
         ->type_name("FILE.png");
+    addCustomOption(*cmd, args->custom);
+    addLearnerOptions(*cmd, args->scene);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 explained, 1 failure at run time (no GL), 2 bad usage (a pixel "

@@ -5,7 +5,9 @@
 #include "app/lab_app.h"
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
+#include "reference/exercise_check.h"
 #include "scene/usage_error.h"
+#include "util/regular_file.h"
 
 namespace phonglab {
 
@@ -20,6 +22,7 @@ struct LabArgs {
     RenderPath path = RenderPath::Instanced;
     std::string shaderDir;
     std::string custom;
+    std::string exercise;  // --exercise, empty when not given
 };
 }  // namespace
 
@@ -40,6 +43,12 @@ CommandRunner addLabCommand(CLI::App& app) {
                     "compile keeps the last good image and shows the compiler's messages")
         ->type_name("DIR");
     addCustomOption(*cmd, args->custom);
+    addLearnerOptions(*cmd, args->scene);
+    cmd->add_option("--exercise", args->exercise,
+                    "check your program (--vertex, --fragment) against this exercise at the start "
+                    "and after each save, in the panel's Exercise section: " +
+                        exerciseListText())
+        ->type_name("NAME");
     addWholeNumberOption(
         *cmd, "--frames", args->frames, 1, 1000000,
         "run this many frames with vsync off, print 'frames N median X ms p95 Y ms', exit");
@@ -61,6 +70,26 @@ CommandRunner addLabCommand(CLI::App& app) {
             o.shaderDir = args->shaderDir;
         }
         (void)shaderLibraryWith(args->custom);  // --custom: a readable file, before any window
+        if (!args->exercise.empty()) {
+            const auto e = exerciseNamed(args->exercise);
+            if (!e) throw UsageError("--exercise", args->exercise, "one of " + exerciseListText());
+            if (!o.scene.program) {
+                throw UsageError(
+                    "--exercise checks your own program: give --vertex FILE "
+                    "--fragment FILE too");
+            }
+            o.exercise = static_cast<int>(*e);
+        }
+        if (o.scene.program) {
+            // Readable files before any window; a compile error is shown in the lab instead.
+            for (const std::string& f : {o.scene.program->vertex, o.scene.program->fragment}) {
+                try {
+                    (void)readRegularFile(f, kMaxShaderFileBytes, "a shader file");
+                } catch (const InputFileError& e) {
+                    throw UsageError(std::string(e.what()));
+                }
+            }
+        }
         o.custom = args->custom;
         o.hidePanel = args->hidePanel;
         o.animate = args->animate;

@@ -33,8 +33,7 @@ struct RenderArgs {
     std::string compareMistake;  // --compare-mistake, empty when not given
     std::string inspect;         // --inspect X,Y, empty when not given
     RenderPath path = RenderPath::Instanced;
-    std::string custom;          // --custom, empty when not given
-    LearnerShaderFiles learner;  // --vertex and --fragment
+    std::string custom;  // --custom, empty when not given
     SceneArgs scene;
 };
 
@@ -69,8 +68,7 @@ int runRender(const RenderArgs& args) {
     if (!args.saveScene.empty()) checkOutputPath("--save-scene", args.saveScene, ".json");
     Scene scene = buildScene(args.scene);
     useCustomModel(scene, args.scene, args.custom);
-    const bool ownProgram = learnerFilesGiven(args.learner);
-    if (ownProgram && !args.compareMistake.empty()) {
+    if (scene.program && !args.compareMistake.empty()) {
         throw UsageError(
             "--compare-mistake draws phonglab's own programs; it does not go with "
             "--vertex and --fragment (phonglab check grades those)");
@@ -97,8 +95,7 @@ int runRender(const RenderArgs& args) {
         const auto [x, y] = parsePixelOption("--inspect", args.inspect, scene);
         overlays.onTop = inspectArrows(scene, x, y, meshes.source());
     }
-    std::optional<LearnerProgram> learner;
-    if (ownProgram) learner = buildLearnerProgram(args.learner, renderer.shaders().es());
+    const std::optional<LearnerProgram> learner = learnerProgramFor(scene, renderer.shaders().es());
     DrawDescription d = DrawDescription{}.withOverlays(overlays);
     if (learner) d = d.withProgram(*learner);
     const Image img = args.compareMistake.empty()
@@ -140,7 +137,7 @@ CommandRunner addRenderCommand(CLI::App& app) {
         ->type_name("X,Y");
     addRenderPathOption(*cmd, args->path);
     addCustomOption(*cmd, args->custom);
-    addLearnerOptions(*cmd, args->learner);
+    addLearnerOptions(*cmd, args->scene);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written, 1 failure at run time (no GL, shader error), 2 bad usage.");

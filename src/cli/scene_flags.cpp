@@ -44,7 +44,9 @@ void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string
 
 Scene buildScene(const SceneArgs& args) {
     const Scene base = args.sceneFile.empty() ? Scene{} : loadSceneFile(args.sceneFile);
-    return applyFlags(base, args.given);
+    Scene scene = applyFlags(base, args.given);
+    if (learnerFilesGiven(args.learner)) scene.program = args.learner;  // over the file's
+    return scene;
 }
 
 void addWholeNumberOption(CLI::App& cmd, const std::string& name, int& target, int lo, int hi,
@@ -150,6 +152,23 @@ void addLearnerOptions(CLI::App& app, LearnerShaderFiles& target) {
     app.add_option("--fragment", target.fragment,
                    "your own fragment shader, with --vertex (one vec4 output)")
         ->type_name("FILE.frag");
+}
+
+void addLearnerOptions(CLI::App& app, SceneArgs& args) {
+    addLearnerOptions(app, args.learner);
+}
+
+std::optional<LearnerProgram> learnerProgramFor(const Scene& scene, bool es) {
+    if (!scene.program) return std::nullopt;
+    return buildLearnerProgram(*scene.program, es);
+}
+
+void refuseLearnerProgram(const Scene& scene, const std::string& command) {
+    if (!scene.program) return;
+    throw UsageError("the scene's program (" + valueForMessage(scene.program->vertex) + ", " +
+                     valueForMessage(scene.program->fragment) + ") is not drawn by " + command +
+                     ", which draws phonglab's own programs; render, lab, sweep and animate "
+                     "draw it");
 }
 
 bool learnerFilesGiven(const LearnerShaderFiles& files) {

@@ -1,6 +1,7 @@
 // `phonglab sweep`: one scene over the values of one or two parameters, rendered in one GL
 // context into a labelled contact sheet (exercise 2's row of shininess values), optionally each
 // cell checked against the CPU reference.
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -117,6 +118,12 @@ int runSweep(const SweepArgs& args) {
                     "so cells drawn with the --custom function cannot be checked; "
                     "leave out --check, or sweep the chapter's shadings");
             }
+            if (args.check && s.program) {
+                throw UsageError(
+                    "--check: cells drawn with your own program (--vertex, --fragment) are "
+                    "graded by phonglab check EXERCISE, not by --check, which holds phonglab's "
+                    "programs to the CPU reference");
+            }
             loadMeshes(meshes, s);
             scenes.push_back(std::move(s));
         }
@@ -126,12 +133,16 @@ int runSweep(const SweepArgs& args) {
     RendererOptions options;
     options.path = args.path;
     SceneRenderer renderer(std::move(shaders), options, meshes.source());
+    // No parameter changes the program: the cells share one build.
+    const std::optional<LearnerProgram> learner = learnerProgramFor(base, renderer.shaders().es());
+    const DrawDescription draw =
+        learner ? DrawDescription{}.withProgram(*learner) : DrawDescription{};
     std::vector<Image> images;
     std::vector<CellCheck> checks;
     {
         ProgressBar progress(static_cast<int>(scenes.size()), "cells");
         for (const Scene& s : scenes) {
-            images.push_back(renderImage(renderer, s));
+            images.push_back(renderImage(renderer, s, draw));
             if (args.check) {
                 const auto c =
                     compareWithReference(images.back(), renderReference(s, meshes.source()));
@@ -139,6 +150,15 @@ int runSweep(const SweepArgs& args) {
             }
             progress.update(static_cast<int>(images.size()));
         }
+    }
+    // Your program reads only the chapter's uniforms: a swept strength, exponent or shading
+    // does not reach it (its constants are in its shaders), and the sheet would say nothing.
+    if (learner && images.size() > 1 &&
+        std::all_of(images.begin(), images.end(), [&](const Image& i) { return i == images[0]; })) {
+        std::cerr << "phonglab: warning: every cell is the same image: your program does not read "
+                  << (axes.size() == 1 ? axes[0].name : axes[0].name + " or " + axes[1].name)
+                  << " (it sees model, view, projection, lightPos, viewPos, lightColor, "
+                     "objectColor and time; its strengths are constants in its shaders)\n";
     }
     const Image img = sheet.compose(images);
     output.write(encodePng(img));
@@ -242,6 +262,7 @@ CommandRunner addSweepCommand(CLI::App& app) {
                   "and exit 1 when any is over the thresholds the GL tests use");
     addRenderPathOption(*cmd, args->path);
     addCustomOption(*cmd, args->custom);
+    addLearnerOptions(*cmd, args->scene);
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 written (and, with --check, every cell within the thresholds), 1 a cell "

@@ -88,6 +88,7 @@ int runTessellation(const TessellationArgs& args) {
     std::unique_ptr<OutputFile> csv;
     if (!args.csv.empty()) csv = std::make_unique<OutputFile>("--csv", args.csv, ".csv");
     const Scene scene = buildScene(args.scene);
+    refuseLearnerProgram(scene, "tessellation");
     MeshLibrary meshes;
     loadMeshes(meshes, scene);
 

@@ -103,12 +103,20 @@ Scene loadSceneFile(const std::filesystem::path& path) {
         throw UsageError(label + ": cannot read the scene file: " + e.reason());
     }
     Scene scene = parseSceneText(text, label);
-    // A mesh file named in a scene file is found beside it, wherever phonglab is run from.
+    // A mesh or shader file named in a scene file is found beside it, wherever phonglab is run
+    // from.
     const std::filesystem::path folder = path.parent_path();
-    for (Object& o : scene.objects) {
-        if (o.mesh.shape == MeshShape::File && std::filesystem::path(o.mesh.path).is_relative()) {
-            o.mesh.path = (folder / o.mesh.path).lexically_normal().string();
+    auto besideIt = [&](std::string& file) {
+        if (std::filesystem::path(file).is_relative()) {
+            file = (folder / file).lexically_normal().string();
         }
+    };
+    for (Object& o : scene.objects) {
+        if (o.mesh.shape == MeshShape::File) besideIt(o.mesh.path);
+    }
+    if (scene.program) {
+        besideIt(scene.program->vertex);
+        besideIt(scene.program->fragment);
     }
     return scene;
 }
@@ -160,18 +168,24 @@ Scene parseSceneText(const std::string& text, const std::string& label) {
 }
 
 std::string sceneFileText(const std::filesystem::path& path, const Scene& scene) {
-    // Mesh files are written relative to the scene file's folder, so that the two can move
-    // together; one on another root stays absolute.
+    // Mesh and program files are written relative to the scene file's folder, so that the two can
+    // move together; one on another root stays absolute.
     Scene saved = scene;
     std::error_code ec;
     const std::filesystem::path folder =
         std::filesystem::absolute(path, ec).parent_path().lexically_normal();
+    auto relativeToIt = [&](std::string& file) {
+        const std::filesystem::path absolute =
+            std::filesystem::absolute(file, ec).lexically_normal();
+        const std::filesystem::path relative = absolute.lexically_relative(folder);
+        file = relative.empty() ? absolute.string() : relative.string();
+    };
     for (Object& o : saved.objects) {
-        if (o.mesh.shape != MeshShape::File) continue;
-        const std::filesystem::path mesh =
-            std::filesystem::absolute(o.mesh.path, ec).lexically_normal();
-        const std::filesystem::path relative = mesh.lexically_relative(folder);
-        o.mesh.path = relative.empty() ? mesh.string() : relative.string();
+        if (o.mesh.shape == MeshShape::File) relativeToIt(o.mesh.path);
+    }
+    if (saved.program) {
+        relativeToIt(saved.program->vertex);
+        relativeToIt(saved.program->fragment);
     }
     return sceneJsonText(saved);
 }

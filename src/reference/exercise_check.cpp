@@ -327,6 +327,15 @@ std::optional<Exercise> exerciseNamed(std::string_view name) {
     return std::nullopt;
 }
 
+std::string exerciseListText() {
+    std::string s;
+    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
+        s += (i ? ", " : "") + std::string(kExerciseNames[i]) + " (" +
+             std::string(kExerciseMeanings[i]) + ")";
+    }
+    return s;
+}
+
 std::vector<BatteryScene> exerciseBattery(Exercise) {
     std::vector<BatteryScene> out;
     for (const BatteryRow& r : batteryRows()) {
@@ -355,6 +364,17 @@ Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c
     m.shininess = c.shininess;
     s.shading.specularGuard = c.specularGuard;
     return s;
+}
+
+std::string verdictText(const CheckReport& r) {
+    const auto passed = std::count_if(r.scenes.begin(), r.scenes.end(),
+                                      [](const SceneVerdict& v) { return v.passed; });
+    char tolerance[64];
+    std::snprintf(tolerance, sizeof tolerance, "(max %d/255, mean %s/255)",
+                  kObjectTolerance.maxDiff,
+                  number(static_cast<float>(kObjectTolerance.meanDiff)).c_str());
+    return std::string(r.passed ? "passed" : "failed") + ": " + std::to_string(passed) + " of " +
+           std::to_string(r.scenes.size()) + " scenes within the thresholds " + tolerance;
 }
 
 LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,

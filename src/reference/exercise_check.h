@@ -27,6 +27,8 @@ inline constexpr std::array<std::string_view, 5> kExerciseMeanings = {
     "Blinn-Phong: the specular term from the half vector", "exercise 3: Phong in view space",
     "exercise 4: the lighting per vertex (Gouraud)"};
 std::optional<Exercise> exerciseNamed(std::string_view name);
+// "diffuse (ambient + diffuse), specular (...), ...": what a flag naming one accepts.
+std::string exerciseListText();
 
 // One scene of an exercise's battery: its flags say it (the `phonglab render` line of it).
 struct BatteryScene {
@@ -99,6 +101,9 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
 // shininess by a search, the guard whichever fits), with `mistake` in the reference.
 LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,
                                const std::vector<Image>& yours, Mistake mistake = Mistake::None);
+
+// "passed: 16 of 16 scenes within the thresholds (max 3/255, mean 0.5/255)"
+std::string verdictText(const CheckReport& r);
 
 // The battery scene as the reference draws it for the exercise at those constants.
 Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c,

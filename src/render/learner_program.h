@@ -11,15 +11,9 @@
 #include <glm/vec3.hpp>
 
 #include "gl/shader_program.h"
+#include "scene/scene.h"
 
 namespace phonglab {
-
-// The two files, as the user named them (messages quote them so).
-struct LearnerShaderFiles {
-    std::string vertex;
-    std::string fragment;
-    friend bool operator==(const LearnerShaderFiles&, const LearnerShaderFiles&) = default;
-};
 
 // The uniforms phonglab sets, by the chapter's names: light 0 is the chapter's light, object
 // colour the object's material colour, all in world space as the chapter passes them.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -55,6 +56,14 @@ struct Object {
     friend bool operator==(const Object&, const Object&) = default;
 };
 
+// The learner's own vertex and fragment shaders (the chapter's interface), as the user named
+// them: --vertex and --fragment, or a scene file's "program" (there relative to the file).
+struct LearnerShaderFiles {
+    std::string vertex;
+    std::string fragment;
+    friend bool operator==(const LearnerShaderFiles&, const LearnerShaderFiles&) = default;
+};
+
 struct Scene {
     int width = 800;
     int height = 600;
@@ -74,6 +83,9 @@ struct Scene {
     glm::ivec3 grid{1, 1, 1};
     float spacing = 2.0f;
     Shading shading;
+    // When set, the learner's program draws the lit objects instead of phonglab's shading (the
+    // light cubes stay phonglab's).
+    std::optional<LearnerShaderFiles> program;
     friend bool operator==(const Scene&, const Scene&) = default;
 };
 

@@ -387,6 +387,12 @@ std::optional<std::string> renderCommandFor(const Scene& scene, const std::strin
     // Each word quoted as a shell needs it: a mesh named "my model.obj" or with the byte FF.
     std::string cmd = "phonglab render -o " + shellWord(output);
     for (const std::string& f : *flags) cmd += " " + shellWord(f);
+    // Not scene flags (a scene file's "program", or the commands' own options), yet part of the
+    // image: the line must draw with the same program.
+    if (scene.program) {
+        cmd += " --vertex " + shellWord(scene.program->vertex) + " --fragment " +
+               shellWord(scene.program->fragment);
+    }
     return cmd;
 }
 

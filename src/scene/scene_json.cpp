@@ -165,6 +165,9 @@ OJson sceneToJson(const Scene& s) {
     OJson& objects = j["objects"] = OJson::array();
     for (const Object& o : s.objects)
         objects.push_back(element(objectParams(), o, &always<Object>));
+    if (s.program) {
+        j["program"] = {{"vertex", s.program->vertex}, {"fragment", s.program->fragment}};
+    }
     return j;
 }
 
@@ -221,6 +224,32 @@ std::string sceneJsonText(const Scene& scene) {
     return out + "\n}\n";
 }
 
+namespace {
+// "program": {"vertex": FILE, "fragment": FILE}, both given, nothing else.
+LearnerShaderFiles readProgram(const Reader& r, const Json& j) {
+    r.object(j, "/program");
+    LearnerShaderFiles files;
+    for (const auto& [key, value] : j.items()) {
+        if (key != "vertex" && key != "fragment") {
+            r.fail("/program/" + key,
+                   "unknown key; expected vertex and fragment (the learner's "
+                   "two shader files)");
+        }
+        if (!value.is_string() || value.get_ref<const std::string&>().empty()) {
+            r.fail("/program/" + key, "expected a file name, got " + shown(value));
+        }
+        (key == "vertex" ? files.vertex : files.fragment) = value.get<std::string>();
+    }
+    for (const char* key : {"vertex", "fragment"}) {
+        if (!j.contains(key)) {
+            r.fail(std::string("/program/") + key,
+                   "missing; a program needs both stages, \"vertex\" and \"fragment\"");
+        }
+    }
+    return files;
+}
+}  // namespace
+
 Scene sceneFromJson(const Json& doc, const std::string& label) {
     const Reader r(label);
     r.object(doc, "");
@@ -234,8 +263,8 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
         r.fail("/version", "this phonglab reads version 1, got " + shown(doc["version"]));
     }
     Scene s;
-    const std::vector<std::string> topExtra = {"format", "version",   "camera", "shading",
-                                               "lights", "materials", "objects"};
+    const std::vector<std::string> topExtra = {"format", "version",   "camera",  "shading",
+                                               "lights", "materials", "objects", "program"};
     r.fields(doc, "", sceneParams(), s, "", topExtra, &always<Scene>);
     for (const std::string group : {"camera", "shading"}) {
         if (doc.contains(group)) {
@@ -258,6 +287,7 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
              nothingFirst);
     readList(r, doc, "objects", objectParams(), s.objects, kMaxObjects, &always<Object>,
              nothingFirst);
+    if (doc.contains("program")) s.program = readProgram(r, doc["program"]);
     validateScene(s, label);
     return s;
 }

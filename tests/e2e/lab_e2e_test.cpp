@@ -740,6 +740,59 @@ TEST_F(LabE2E, ASavedShaderIsRebuiltABrokenOneKeepsTheImageAndShowsTheError) {
     quitWithEsc();
 }
 
+// Your own chapter code in the lab: the Exercise section checks the two files given at the
+// start against the exercise and names the mistake; the view draws what `render --vertex
+// --fragment` draws; a saved fix is picked up by itself and the verdict turns to passed; the
+// section's "check now" button, clicked, checks again.
+TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
+    const fs::path solutions = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    const fs::path mine = freshDir("exercise-files");
+    fs::copy_file(solutions / "phong.vert", mine / "phong.vert");
+    std::ifstream in(solutions / "phong.frag");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string right = text.str();
+    std::string wrong = right;
+    const std::string term = "reflect(-lightDir, norm)";
+    ASSERT_NE(wrong.find(term), std::string::npos);
+    wrong.replace(wrong.find(term), term.size(), "reflect(lightDir, norm)");
+    std::ofstream(mine / "phong.frag") << wrong;
+    const std::vector<std::string> program = {"--vertex", (mine / "phong.vert").string(),
+                                              "--fragment", (mine / "phong.frag").string()};
+    std::vector<std::string> args = withSize("760x480", program);
+    args.insert(args.end(), {"--exercise", "specular"});
+    start("exercise", args);
+    waitForState(
+        "exercise_verdict", [](const std::string& v) { return v == "failed"; }, "a failed check");
+    EXPECT_NE(state("exercise_diagnosis").find("reflect-sign"), std::string::npos)
+        << state("exercise_diagnosis");
+    EXPECT_EQ(state("exercise_checks"), "1");
+
+    // The view is the learner's program, as render draws the same files.
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value()) << lab_->output();
+    std::vector<std::string> renderArgs = {"render", "-o", (dir_ / "yours.png").string()};
+    const std::string size = std::to_string(shot->width()) + "x" + std::to_string(shot->height());
+    for (const std::string& a : withSize(size, program)) renderArgs.push_back(a);
+    const auto r = test::runPhonglab(renderArgs);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_LE(compareImages(*shot, readPng(dir_ / "yours.png")).maxDiff, 1);
+
+    // The fix, saved as editors save (a new file renamed over the old one).
+    std::ofstream(mine / ".phong.frag.new") << right;
+    fs::rename(mine / ".phong.frag.new", mine / "phong.frag");
+    waitForStateEquals("exercise_checks", "2");
+    waitForStateEquals("exercise_verdict", "passed");
+    EXPECT_EQ(state("exercise_diagnosis"), "none");
+    EXPECT_EQ(state("shader_error"), "none");
+
+    moveToWidget("button/check now");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForStateEquals("exercise_checks", "3");
+    waitForStateEquals("exercise_verdict", "passed");
+    quitWithEsc();
+}
+
 TEST(LabWithoutDisplay, ExitsOneAndPointsToRender) {
     const auto r = test::runProcess(
         "/usr/bin/env", {"-u", "DISPLAY", "-u", "WAYLAND_DISPLAY", PHONGLAB_BINARY, "lab"});
