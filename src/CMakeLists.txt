@@ -83,6 +83,19 @@ set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lines.frag)
 set(PHONGLAB_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
+# The exercises' starter files (`phonglab exercise start`), kept beside the shaders in the binary.
+set(PHONGLAB_STARTERS
+  ${PROJECT_SOURCE_DIR}/exercises/world.vert
+  ${PROJECT_SOURCE_DIR}/exercises/diffuse.frag
+  ${PROJECT_SOURCE_DIR}/exercises/specular.frag
+  ${PROJECT_SOURCE_DIR}/exercises/blinn.frag
+  ${PROJECT_SOURCE_DIR}/exercises/view_space.vert
+  ${PROJECT_SOURCE_DIR}/exercises/view_space.frag
+  ${PROJECT_SOURCE_DIR}/exercises/gouraud.vert
+  ${PROJECT_SOURCE_DIR}/exercises/gouraud.frag)
+set(PHONGLAB_EMBEDDED_STARTERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_starters.cpp)
+phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED_STARTERS} FILES ${PHONGLAB_STARTERS}
+                       FUNCTION embeddedStarters)
 
 if(EMSCRIPTEN)
   include(${PROJECT_SOURCE_DIR}/cmake/Web.cmake)
@@ -140,7 +153,8 @@ add_library(phonglab_gl STATIC
   platform/file_watcher.cpp
   render/image_blitter.cpp
   render/tessellation_sweep.cpp
-  ${PHONGLAB_EMBEDDED})
+  ${PHONGLAB_EMBEDDED}
+  ${PHONGLAB_EMBEDDED_STARTERS})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}
                                   PRIVATE phonglab_warnings)
 phonglab_precompile_like(phonglab_gl phonglab_core)
@@ -154,6 +168,7 @@ add_library(phonglab_cli STATIC
   cli/compare_command.cpp
   cli/explain_command.cpp
   cli/check_command.cpp
+  cli/exercise_command.cpp
   cli/bench_command.cpp
   cli/tessellation_command.cpp
   cli/progress_bar.cpp

@@ -20,6 +20,7 @@ CommandRunner addSweepCommand(CLI::App& app);
 CommandRunner addAnimateCommand(CLI::App& app);
 CommandRunner addShadersCommand(CLI::App& app);
 CommandRunner addCheckCommand(CLI::App& app);
+CommandRunner addExerciseCommand(CLI::App& app);
 // The lab is also what main runs when no subcommand is given.
 CommandRunner addLabCommand(CLI::App& app);
 

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     const CommandRunner compare = addCompareCommand(app);
     const CommandRunner explain = addExplainCommand(app);
     const CommandRunner check = addCheckCommand(app);
+    const CommandRunner exercise = addExerciseCommand(app);
     const CommandRunner tessellation = addTessellationCommand(app);
     const CommandRunner sweep = addSweepCommand(app);
     const CommandRunner animate = addAnimateCommand(app);
@@ -99,6 +100,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("compare")) return compare();
         if (app.got_subcommand("explain")) return explain();
         if (app.got_subcommand("check")) return check();
+        if (app.got_subcommand("exercise")) return exercise();
         if (app.got_subcommand("tessellation")) return tessellation();
         if (app.got_subcommand("sweep")) return sweep();
         if (app.got_subcommand("animate")) return animate();

@@ -373,8 +373,12 @@ std::string verdictText(const CheckReport& r) {
     std::snprintf(tolerance, sizeof tolerance, "(max %d/255, mean %s/255)",
                   kObjectTolerance.maxDiff,
                   number(static_cast<float>(kObjectTolerance.meanDiff)).c_str());
+    std::string missing;
+    for (const std::string& t : r.missingTerms) missing += (missing.empty() ? "" : " and ") + t;
     return std::string(r.passed ? "passed" : "failed") + ": " + std::to_string(passed) + " of " +
-           std::to_string(r.scenes.size()) + " scenes within the thresholds " + tolerance;
+           std::to_string(r.scenes.size()) + " scenes within the thresholds " + tolerance +
+           (missing.empty() ? "" : ", but the " + missing + " term" +
+                                       (r.missingTerms.size() > 1 ? "s are" : " is") + " missing");
 }
 
 LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,
@@ -467,6 +471,29 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
         report.scenes = verdicts(e, battery, yours, fitted, Mistake::None, &report.expected);
     }
     report.passed = allPass(report.scenes);
+    // A term the exercise asks for must be there: the least squares find a missing one at 0,
+    // which then "matches". (Given constants say what is there: the teacher's.)
+    constexpr float kPresent = 0.02f;
+    if (report.found.diffuse < kPresent) report.missingTerms.push_back("diffuse");
+    if (e != Exercise::Diffuse && report.found.specular < kPresent) {
+        report.missingTerms.push_back("specular");
+    }
+    if (report.passed && !report.missingTerms.empty()) {
+        report.passed = false;
+        Diagnosis d;
+        const bool both = report.missingTerms.size() == 2;
+        if (report.found.diffuse < kPresent) d.diffuse = TermVerdict::Wrong;
+        if (e != Exercise::Diffuse && report.found.specular < kPresent) {
+            d.specular = TermVerdict::Wrong;
+        }
+        d.message = "your images have no " +
+                    (both ? std::string("diffuse or specular term") : report.missingTerms[0] + " term") +
+                    " (found at strength 0; every image matches the reference without " +
+                    (both ? "them" : "it") + "): write " + (both ? "them" : "it") +
+                    " where the TODO is";
+        report.diagnosis = d;
+        return report;
+    }
     if (report.passed) {
         // View space shows in the source as the view matrix on the position or the normal
         // (not gl_Position's projection * view, which every program has).

@@ -81,6 +81,10 @@ struct CheckReport {
     std::vector<SceneVerdict> scenes;
     std::optional<Diagnosis> diagnosis;
     std::vector<std::string> hints;  // said as hints, not verdicts
+    // Terms the exercise asks for that the images do not have (found at strength 0): an image
+    // of the ambient term alone matches the reference at "diffuse 0", yet the exercise is the
+    // diffuse term.
+    std::vector<std::string> missingTerms;
     std::vector<Image> expected;     // each scene's reference image at the found constants
 };
 

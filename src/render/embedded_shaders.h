@@ -1,4 +1,4 @@
-// The GLSL files of shaders/, compiled into the binary (see cmake/EmbedShaders.cmake).
+// The GLSL files of shaders/ and exercises/, compiled into the binary (see cmake/EmbedShaders.cmake).
 #pragma once
 
 #include <string_view>
@@ -12,5 +12,7 @@ struct EmbeddedShader {
 };
 
 const std::vector<EmbeddedShader>& embeddedShaders();
+// The exercises' starter files of exercises/ (`phonglab exercise start`), the same way.
+const std::vector<EmbeddedShader>& embeddedStarters();
 
 }  // namespace phonglab

@@ -235,7 +235,9 @@ LearnerShaderFiles readProgram(const Reader& r, const Json& j) {
                    "unknown key; expected vertex and fragment (the learner's "
                    "two shader files)");
         }
-        if (!value.is_string() || value.get_ref<const std::string&>().empty()) {
+        // A NUL ends a file name for the system: "a\0b" would open "a".
+        if (!value.is_string() || value.get_ref<const std::string&>().empty() ||
+            value.get_ref<const std::string&>().find('\0') != std::string::npos) {
             r.fail("/program/" + key, "expected a file name, got " + shown(value));
         }
         (key == "vertex" ? files.vertex : files.fragment) = value.get<std::string>();

@@ -394,6 +394,46 @@ TEST(Check, YourProgramDrawsTheSameOnBothRenderPaths) {
     EXPECT_GT(white, 100);
 }
 
+// `phonglab exercise start`: each exercise's starters compile and draw, the check fails them by
+// the terms still to write (not "passed" for an image of the ambient term alone), the README
+// says how to check and watch them, and a second start into the folder overwrites nothing.
+TEST(Check, EachExercisesStarterFilesBuildAndFailTheCheckOnTheMissingTerms) {
+    for (const std::string exercise : {"diffuse", "specular", "blinn", "view-space", "gouraud"}) {
+        const fs::path dir = test::freshTestFolder("exercise-start") / exercise;
+        const test::ProcessResult r = runPhonglab({"exercise", "start", exercise, dir.string()});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const fs::path vert = dir / (exercise + ".vert"), frag = dir / (exercise + ".frag");
+        const std::string readme = exerciseText(dir / "README.md");
+        EXPECT_NE(readme.find("phonglab check " + exercise + " --vertex " + exercise +
+                              ".vert --fragment " + exercise + ".frag"),
+                  std::string::npos)
+            << readme;
+        EXPECT_NE(readme.find("--exercise " + exercise), std::string::npos) << readme;
+        EXPECT_TRUE(exerciseText(vert).find("TODO") != std::string::npos ||
+                    exerciseText(frag).find("TODO") != std::string::npos)
+            << exercise << ": no TODO in the starters";
+        const nlohmann::json j = check(exercise, vert, frag, 1);
+        ASSERT_TRUE(j.is_object()) << exercise;
+        EXPECT_FALSE(j["passed"].get<bool>()) << exercise;
+        EXPECT_EQ(j["diagnosis"]["terms"]["diffuse"], "wrong") << exercise << j.dump(1);
+        EXPECT_NE(j["diagnosis"]["message"].get<std::string>().find("no diffuse"),
+                  std::string::npos)
+            << exercise << j["diagnosis"].dump(1);
+
+        // Again into the same folder, after the learner has written in it: nothing changes.
+        std::ofstream(frag) << "// my work\n";
+        const test::ProcessResult again =
+            runPhonglab({"exercise", "start", exercise, dir.string()});
+        EXPECT_EQ(again.exitCode, 2);
+        EXPECT_NE(again.err.find("already has"), std::string::npos) << again.err;
+        EXPECT_EQ(exerciseText(frag), "// my work\n");
+    }
+    const test::ProcessResult bad = runPhonglab({"exercise", "start", "phong", "x"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_NE(bad.err.find("EXERCISE \"phong\": expected one of diffuse"), std::string::npos)
+        << bad.err;
+}
+
 TEST(Check, BadUsageIsNamed) {
     const test::ProcessResult r =
         runPhonglab({"check", "phong", "--vertex", "a", "--fragment", "b"});

@@ -82,6 +82,27 @@ TEST(SceneFile, SaveLoadAndSaveAgainGivesTheSameBytesAndTheSameScene) {
     EXPECT_EQ(bytes, sceneJsonText(s));
 }
 
+// The learner's program is written relative to the scene file and found beside it again,
+// wherever phonglab is run from; the saved text names the files as the folder has them.
+TEST(SceneFile, AProgramIsWrittenRelativeToTheSceneFileAndFoundBesideIt) {
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / "scene-files" / "program";
+    fs::create_directories(dir / "shaders");
+    Scene s;
+    s.program = LearnerShaderFiles{(dir / "shaders" / "mine.vert").string(),
+                                   (dir / "shaders" / "mine.frag").string()};
+    saveSceneFile(dir / "lesson.json", s);
+    std::ifstream in(dir / "lesson.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(
+        text.find(R"("program": {"vertex": "shaders/mine.vert", "fragment": "shaders/mine.frag"})"),
+        std::string::npos)
+        << text;
+    EXPECT_EQ(loadSceneFile(dir / "lesson.json"), s);
+    EXPECT_FALSE(loadSceneFile(dir / "lesson.json").program->vertex.empty());
+    // A scene without one writes none.
+    EXPECT_EQ(sceneJsonText(Scene{}).find("program"), std::string::npos);
+}
+
 struct BadFile {
     std::string name;
     std::string text;
@@ -206,7 +227,19 @@ INSTANTIATE_TEST_SUITE_P(
                 ":1:44: not valid JSON: syntax error "
                 "while parsing value - unexpected '{'; expected end of input"},
         BadFile{"deep", std::string(100000, '[') + std::string(100000, ']'),
-                "nested deeper than 16 levels"}),
+                "nested deeper than 16 levels"},
+        // The learner's program: both stages, file names, nothing else.
+        BadFile{"program_one_stage", doc(R"("program": {"vertex": "a.vert"})"),
+                "/program/fragment: missing; a program needs both stages"},
+        BadFile{"program_not_object", doc(R"("program": "a.vert")"),
+                "/program: expected an object"},
+        BadFile{"program_unknown_key",
+                doc(R"("program": {"vertex": "a.vert", "fragment": "a.frag", "geometry": "g"})"),
+                "/program/geometry: unknown key; expected vertex and fragment"},
+        BadFile{"program_not_a_name", doc(R"("program": {"vertex": 3, "fragment": "a.frag"})"),
+                "/program/vertex: expected a file name, got 3"},
+        BadFile{"program_nul", doc(R"("program": {"vertex": "a\u0000b", "fragment": "a.frag"})"),
+                "/program/vertex: expected a file name"}),
     [](const auto& p) { return p.param.name; });
 
 // A file name is bytes; a scene file is JSON, which holds only UTF-8. A name that is not is

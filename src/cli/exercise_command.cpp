@@ -1,0 +1,163 @@
+// `phonglab exercise start EXERCISE FOLDER`: the exercise's starter files (the chapter's
+// interface declared, a TODO where the term goes) and a README saying what to write and how to
+// check it, into a folder; nothing is overwritten.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "image/atomic_file.h"
+#include "reference/exercise_check.h"
+#include "render/embedded_shaders.h"
+#include "scene/usage_error.h"
+#include "util/utf8.h"
+
+namespace phonglab {
+
+namespace {
+
+// Each exercise's starters (exercises/ in the source, embedded) and what the learner writes.
+struct Starter {
+    const char* vertex;    // the embedded file, written as EXERCISE.vert
+    const char* fragment;  // written as EXERCISE.frag
+    const char* task;
+};
+constexpr Starter kStarters[] = {
+    {"world.vert", "diffuse.frag",
+     "In the fragment shader, the diffuse term: normalize the normal and the direction from the "
+     "fragment to the light, take their dot product, keep it from going below zero with max(), "
+     "and multiply by lightColor. The ambient term is done."},
+    {"world.vert", "specular.frag",
+     "In the fragment shader, the diffuse term and the specular term: the direction to the "
+     "viewer (viewPos - FragPos), the light's direction reflected about the normal (reflect() "
+     "takes the direction from the light: -lightDir), their dot product kept from going below "
+     "zero, to the power 32, times 0.5 and lightColor."},
+    {"world.vert", "blinn.frag",
+     "In the fragment shader, the diffuse term and Blinn's specular term: the half vector "
+     "normalize(lightDir + viewDir), its dot product with the normal (not below zero) to a "
+     "power, times the strength and lightColor."},
+    {"view_space.vert", "view_space.frag",
+     "Exercise 3: Phong in view space. In the vertex shader, FragPos, Normal and LightPos in "
+     "view space (the view matrix on each; the normal through transpose(inverse(mat3(view * "
+     "model)))); in the fragment shader, the diffuse and specular terms with the viewer at the "
+     "origin. The image must be the same as in world space."},
+    {"gouraud.vert", "gouraud.frag",
+     "Exercise 4: Gouraud shading. In the vertex shader, the diffuse and specular terms per "
+     "vertex (the chapter's Gouraud uses a specular strength of 1.0); the fragment shader only "
+     "multiplies the interpolated colour by objectColor. Then look at the cube: why does the "
+     "highlight look wrong?"},
+};
+static_assert(std::size(kStarters) == kExerciseNames.size());
+
+std::string_view starterText(const char* name) {
+    for (const EmbeddedShader& s : embeddedStarters()) {
+        if (s.name == name) return s.text;
+    }
+    throw std::logic_error(std::string("no embedded starter ") + name);
+}
+
+std::string readmeText(Exercise e, const std::string& vert, const std::string& frag) {
+    const auto i = static_cast<std::size_t>(e);
+    const std::string name(kExerciseNames[i]);
+    return "# Exercise: " + name + "\n\n" + std::string(kExerciseMeanings[i]) +
+           ".\n\n## What to write\n\n" + kStarters[i].task +
+           " Every TODO marks a place.\n\n"
+           "## The interface (the chapter's)\n\n"
+           "- `#version 330 core`; inputs `aPos` (location 0) and `aNormal` (location 1);\n"
+           "- uniforms phonglab sets when you declare them: `model`, `view`, `projection` "
+           "(mat4), `lightPos`, `viewPos`, `lightColor`, `objectColor` (vec3), `time` (float, "
+           "seconds);\n"
+           "- one `vec4` output. The strengths and the shininess are constants in your shaders: "
+           "phonglab finds them from your images.\n\n"
+           "## Check it\n\n"
+           "    phonglab check " +
+           name + " --vertex " + vert + " --fragment " + frag +
+           "\n\n"
+           "draws your program on a battery of scenes, holds each image to phonglab's CPU "
+           "reference and, when one fails, names the classic mistake or the term that is "
+           "wrong. Add `-o out` for your image, the expected one and their difference.\n\n"
+           "## Watch it\n\n"
+           "    phonglab lab --vertex " +
+           vert + " --fragment " + frag + " --exercise " + name +
+           "\n\n"
+           "draws your program; each save is rebuilt and checked in the panel's Exercise "
+           "section (a compile error is shown over the view, the last good image kept).\n";
+}
+
+struct ExerciseArgs {
+    std::string action;
+    std::string exercise;
+    std::string folder;
+};
+
+int runExerciseStart(const ExerciseArgs& args) {
+    if (args.action != "start") {
+        throw UsageError("ACTION", args.action, "start (phonglab exercise start EXERCISE FOLDER)");
+    }
+    const std::optional<Exercise> e = exerciseNamed(args.exercise);
+    if (!e) throw UsageError("EXERCISE", args.exercise, "one of " + exerciseListText());
+    const std::filesystem::path folder(args.folder);
+    std::error_code ec;
+    if (std::filesystem::exists(folder, ec) && !std::filesystem::is_directory(folder, ec)) {
+        throw UsageError("FOLDER", args.folder, "a folder (made if missing)");
+    }
+    const std::string name(kExerciseNames[static_cast<std::size_t>(*e)]);
+    const Starter& s = kStarters[static_cast<std::size_t>(*e)];
+    const std::string vert = name + ".vert", frag = name + ".frag";
+    const std::pair<std::string, std::string> files[] = {
+        {vert, std::string(starterText(s.vertex))},
+        {frag, std::string(starterText(s.fragment))},
+        {"README.md", readmeText(*e, vert, frag)}};
+    // Nothing is overwritten: a learner's work in the folder stays as it is.
+    for (const auto& [file, text] : files) {
+        if (std::filesystem::exists(folder / file, ec) ||
+            std::filesystem::is_symlink(folder / file, ec)) {
+            throw UsageError("FOLDER " + escapeNonUtf8(args.folder) + " already has " + file +
+                             "; nothing was written (phonglab never overwrites your files: "
+                             "choose another folder, or move it away)");
+        }
+    }
+    const bool made = !std::filesystem::exists(folder, ec);
+    std::vector<std::filesystem::path> written;
+    try {
+        std::filesystem::create_directories(folder);
+        for (const auto& [file, text] : files) {
+            writeFileAtomically(
+                folder / file,
+                std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+            written.push_back(folder / file);
+        }
+    } catch (const std::exception& ex) {
+        // All or nothing: the files written so far go, and the folder if it was made here.
+        for (const auto& p : written) std::filesystem::remove(p, ec);
+        if (made) std::filesystem::remove(folder, ec);
+        throw UsageError("FOLDER", args.folder,
+                         "a folder phonglab can write (" + std::string(ex.what()) + ")");
+    }
+    std::cout << "phonglab: wrote " << (folder / vert).string() << ", " << (folder / frag).string()
+              << " and " << (folder / "README.md").string() << "\n"
+              << "next: cd " << args.folder << " && phonglab lab --vertex " << vert
+              << " --fragment " << frag << " --exercise " << name << "\n";
+    return 0;
+}
+
+}  // namespace
+
+CommandRunner addExerciseCommand(CLI::App& app) {
+    auto args = std::make_shared<ExerciseArgs>();
+    CLI::App* cmd = app.add_subcommand(
+        "exercise",
+        "Start one of the chapter's exercises: phonglab exercise start EXERCISE FOLDER writes "
+        "starter shaders and a README there (never over existing files)");
+    cmd->add_option("ACTION", args->action, "start")->required();
+    cmd->add_option("EXERCISE", args->exercise, exerciseListText())->required();
+    cmd->add_option("FOLDER", args->folder, "the folder for the files (made if missing)")
+        ->required();
+    cmd->footer("Exit status: 0 written, 2 bad usage (a file already there: nothing written).");
+    return [args] { return runExerciseStart(*args); };
+}
+
+}  // namespace phonglab
