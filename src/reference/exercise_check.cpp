@@ -377,8 +377,9 @@ std::string verdictText(const CheckReport& r) {
     for (const std::string& t : r.missingTerms) missing += (missing.empty() ? "" : " and ") + t;
     return std::string(r.passed ? "passed" : "failed") + ": " + std::to_string(passed) + " of " +
            std::to_string(r.scenes.size()) + " scenes within the thresholds " + tolerance +
-           (missing.empty() ? "" : ", but the " + missing + " term" +
-                                       (r.missingTerms.size() > 1 ? "s are" : " is") + " missing");
+           (missing.empty() ? ""
+                            : ", but the " + missing + " term" +
+                                  (r.missingTerms.size() > 1 ? "s are" : " is") + " missing");
 }
 
 LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,
@@ -486,11 +487,11 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
         if (e != Exercise::Diffuse && report.found.specular < kPresent) {
             d.specular = TermVerdict::Wrong;
         }
-        d.message = "your images have no " +
-                    (both ? std::string("diffuse or specular term") : report.missingTerms[0] + " term") +
-                    " (found at strength 0; every image matches the reference without " +
-                    (both ? "them" : "it") + "): write " + (both ? "them" : "it") +
-                    " where the TODO is";
+        d.message =
+            "your images have no " +
+            (both ? std::string("diffuse or specular term") : report.missingTerms[0] + " term") +
+            " (found at strength 0; every image matches the reference without " +
+            (both ? "them" : "it") + "): write " + (both ? "them" : "it") + " where the TODO is";
         report.diagnosis = d;
         return report;
     }

@@ -85,7 +85,7 @@ struct CheckReport {
     // of the ambient term alone matches the reference at "diffuse 0", yet the exercise is the
     // diffuse term.
     std::vector<std::string> missingTerms;
-    std::vector<Image> expected;     // each scene's reference image at the found constants
+    std::vector<Image> expected;  // each scene's reference image at the found constants
 };
 
 // What the learner's program source says, for the hints.

@@ -1,4 +1,5 @@
-// The GLSL files of shaders/ and exercises/, compiled into the binary (see cmake/EmbedShaders.cmake).
+// The GLSL files of shaders/ and exercises/, compiled into the binary (see
+// cmake/EmbedShaders.cmake).
 #pragma once
 
 #include <string_view>
