@@ -1,11 +1,14 @@
-// CPU costs of the lighting terms and of the reference renderer.
+// CPU costs of the lighting terms, the reference renderer, its ray queries and the check.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <thread>
 
 #include <glm/geometric.hpp>
 
 #include "lighting/light_terms.h"
+#include "reference/exercise_check.h"
+#include "reference/ray_scene.h"
 #include "reference/reference_renderer.h"
 
 namespace phonglab {
@@ -84,6 +87,55 @@ BENCHMARK(BM_MillionTriangleMesh)
     ->ArgName("normals")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// `phonglab check`'s grading (no GL): the specular exercise's battery, the learner's images the
+// reference's own at the chapter's constants (arg 0: it passes) or with reflect-sign (arg 1: it
+// fails, and every mistake is tried). The command adds its GL start and 16 draws (~0.3 s).
+void BM_GradeExercise(benchmark::State& state) {
+    const std::vector<BatteryScene> battery = exerciseBattery(Exercise::Specular);
+    const Mistake made = state.range(0) == 0 ? Mistake::None : Mistake::ReflectSign;
+    std::vector<Image> yours;
+    for (const BatteryScene& b : battery) {
+        yours.push_back(
+            renderReference(expectedScene(Exercise::Specular, b, LearnerConstants{}, made)).color);
+    }
+    bool passed = false;
+    for (auto _ : state) {
+        passed = gradeExercise(Exercise::Specular, battery, yours, std::nullopt, {}).passed;
+    }
+    if (passed != (made == Mistake::None)) state.SkipWithError("the grading is wrong");
+}
+BENCHMARK(BM_GradeExercise)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("mistake")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Rays against a sphere (1,984 triangles) and a torus from 2,000 origins around them: the web
+// page's ray queries (no Embree: the tree of boxes; arg 1 every triangle) beside Embree's (arg 2).
+void BM_RaySceneQueries(benchmark::State& state) {
+    std::unique_ptr<RayScene> scene = state.range(0) == 0   ? makeScanRayScene(true)
+                                      : state.range(0) == 1 ? makeScanRayScene(false)
+                                                            : makeEmbreeRayScene();
+    scene->add(builtInMesh(meshSpecOf("sphere")), glm::mat4(1.0f));
+    glm::mat4 beside(1.0f);
+    beside[3] = glm::vec4(1.5f, 0.0f, 0.0f, 1.0f);
+    scene->add(builtInMesh(meshSpecOf("torus")), beside);
+    scene->commit();
+    std::size_t hits = 0;
+    for (auto _ : state) {
+        for (int i = 0; i < 2000; ++i) {
+            const float a = static_cast<float>(i) * 0.01f;
+            const glm::vec3 from{4.0f * std::cos(a), 0.002f * static_cast<float>(i) - 2.0f,
+                                 4.0f * std::sin(a)};
+            hits += scene->nearest(from, (glm::vec3(0.75f, 0.0f, 0.0f) - from) * 2.0f) ? 1 : 0;
+        }
+    }
+    benchmark::DoNotOptimize(hits);
+    state.SetItemsProcessed(state.iterations() * 2000);
+}
+BENCHMARK(BM_RaySceneQueries)->Arg(0)->Arg(1)->Arg(2)->ArgName("tree_all_embree");
 
 }  // namespace
 }  // namespace phonglab

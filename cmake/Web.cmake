@@ -9,14 +9,16 @@ add_executable(phonglab_web
   app/lab_controller.cpp
   ${PHONGLAB_PORTABLE_CORE}
   ${PHONGLAB_PORTABLE_GL}
-  ${PHONGLAB_EMBEDDED})
+  ${PHONGLAB_EMBEDDED}
+  ${PHONGLAB_EMBEDDED_STARTERS})
 target_include_directories(phonglab_web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phonglab_web PRIVATE phonglab_glm phonglab_warnings)
 # Exceptions carry every usage error (a bad URL parameter's message): they must be caught.
 target_compile_options(phonglab_web PRIVATE -fexceptions)
 set(PHONGLAB_WEB_EXPORTS
   _pl_init _pl_fatal _pl_errors _pl_page _pl_schema _pl_set _pl_command _pl_query _pl_scene_json
-  _pl_load_scene _pl_key _pl_keys _pl_frame _pl_split _pl_pick _pl_inspect _pl_status _pl_read_pixels _pl_sync _malloc _free)
+  _pl_load_scene _pl_key _pl_keys _pl_frame _pl_split _pl_pick _pl_inspect _pl_status _pl_read_pixels _pl_sync
+  _pl_program _pl_starter _pl_check _malloc _free)
 string(REPLACE ";" "," PHONGLAB_WEB_EXPORTS_TEXT "${PHONGLAB_WEB_EXPORTS}")
 target_link_options(phonglab_web PRIVATE
   -fexceptions

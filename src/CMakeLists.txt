@@ -28,6 +28,9 @@ set(PHONGLAB_PORTABLE_CORE
   reference/ray_scene_scan.cpp
   reference/pixel_ledger.cpp
   reference/inspect_arrows.cpp
+  reference/reference_check.cpp
+  reference/exercise_check.cpp
+  reference/check_report_json.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
@@ -36,6 +39,7 @@ set(PHONGLAB_PORTABLE_CORE
   geometry/shapes.cpp
   geometry/occlusion_buffer.cpp
   image/image.cpp
+  image/image_compare.cpp
   image/atomic_file.cpp
   image/file_series.cpp
   util/frame_stats.cpp
@@ -106,12 +110,9 @@ endif()
 add_library(phonglab_core STATIC
   ${PHONGLAB_PORTABLE_CORE}
   reference/ray_scene_embree.cpp
-  reference/reference_check.cpp
-  reference/exercise_check.cpp
   io/obj_reader.cpp
   io/mesh_library.cpp
   image/png_io.cpp
-  image/image_compare.cpp
   image/heat_map.cpp
   image/draw.cpp
   image/lobe_plot.cpp

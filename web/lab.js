@@ -45,6 +45,9 @@
       inspect: () => JSON.parse(M.ccall("pl_inspect", "string", [], [])),
       readPixels: M.cwrap("pl_read_pixels", "number", []),
       sync: M.cwrap("pl_sync", null, []),
+      program: M.cwrap("pl_program", "string", ["string", "string"]),
+      starter: (e) => JSON.parse(M.ccall("pl_starter", "string", ["string"], [e])),
+      check: (e) => JSON.parse(M.ccall("pl_check", "string", ["string"], [e])),
     };
 
     if (api.init(location.search) !== 0) {
@@ -450,6 +453,144 @@
       requestAnimationFrame(loop);
     }
 
+    // --- the Exercise section: your own chapter code, built, drawn and checked ----------------
+    const EXERCISES = ["diffuse", "specular", "blinn", "view-space", "gouraud"];
+    const editors = {
+      vertex: { text: $("vertex-source"), gutter: $("vertex-gutter"), file: "mine.vert" },
+      fragment: { text: $("fragment-source"), gutter: $("fragment-gutter"), file: "mine.frag" },
+    };
+    let errorLines = { vertex: new Set(), fragment: new Set() };
+    function numberLines(which) {
+      const e = editors[which];
+      const n = e.text.value.split("\n").length;
+      const lines = [];
+      for (let i = 1; i <= n; ++i) {
+        lines.push(errorLines[which].has(i) ? '<span class="error">' + i + "</span>" : String(i));
+      }
+      e.gutter.innerHTML = lines.join("\n");
+      e.text.rows = n + 1;
+    }
+    // "vertex shader:12:5: ..." marks line 12 of the vertex editor.
+    function markErrors(message) {
+      errorLines = { vertex: new Set(), fragment: new Set() };
+      for (const m of message.matchAll(/^(vertex|fragment) shader:(\d+):/gm)) {
+        errorLines[m[1]].add(Number(m[2]));
+      }
+      numberLines("vertex");
+      numberLines("fragment");
+    }
+    function runProgram() {
+      const message = api.program(editors.vertex.text.value, editors.fragment.text.value);
+      const failed = message !== "" && !/^warning: /.test(message);
+      $("exercise-build").textContent = failed ? message : (message || "built: your program draws");
+      $("exercise-build").classList.toggle("ok", !failed);
+      markErrors(failed ? message : "");
+      drawNow();
+      return message;
+    }
+    function showVerdict(r) {
+      const out = $("exercise-verdict");
+      out.replaceChildren();
+      const table = $("exercise-scenes");
+      table.replaceChildren();
+      if (r.error) { out.textContent = r.error; return; }
+      const head = document.createElement("span");
+      head.className = r.passed ? "passed" : "failed";
+      head.textContent = r.passed ? "PASSED" : "FAILED";
+      const f = r.found;
+      const round = (v) => String(Math.round(v * 1000) / 1000);
+      let text = "  " + r.verdict + "\nyour constants: ambient " + round(f.ambient) + ", diffuse " +
+        round(f.diffuse);
+      if (r.exercise !== "diffuse") {
+        text += ", specular " + round(f.specular) + ", shininess " + round(f.shininess) +
+          (f.specular_guard ? ", a guard" : ", no guard");
+      }
+      if (r.diagnosis) {
+        text += "\ndiagnosis: " + r.diagnosis.message;
+        const p = r.diagnosis.pixel;
+        if (p.x >= 0) {
+          text += "\nat (" + p.x + ", " + p.y + ") of '" + p.scene + "': yours (" + p.yours.join(", ") +
+            "), " + r.diagnosis.ledger;
+        }
+      }
+      for (const h of r.hints) text += "\nhint: " + h;
+      out.append(head, text);
+      for (const v of r.scenes) {
+        const tr = table.insertRow();
+        tr.className = v.passed ? "" : "fail";
+        tr.insertCell().textContent = v.passed ? "pass" : "FAIL";
+        tr.insertCell().textContent = v.name;
+        tr.insertCell().textContent = v.max + "/255, mean " + v.mean.toFixed(2);
+      }
+    }
+    function checkProgram() {
+      const message = runProgram();
+      if (message !== "" && !/^warning: /.test(message)) {
+        showVerdict({ error: "your program does not build: see the message above" });
+        return null;
+      }
+      const r = api.check($("exercise-name").value);
+      showVerdict(r);
+      drawNow();
+      return r;
+    }
+    function loadStarter() {
+      const s = api.starter($("exercise-name").value);
+      editors.vertex.text.value = s.vertex;
+      editors.fragment.text.value = s.fragment;
+      markErrors("");
+    }
+    for (const e of EXERCISES) $("exercise-name").add(new Option(e, e));
+    $("exercise-name").value = "specular";
+    for (const which of ["vertex", "fragment"]) {
+      const t = editors[which].text;
+      t.addEventListener("input", () => numberLines(which));
+      // Keys typed here are the editor's, never the camera's or the lab's.
+      t.addEventListener("keydown", (e) => {
+        e.stopPropagation();
+        if (e.key === "Enter" && (e.ctrlKey || e.metaKey)) { e.preventDefault(); runProgram(); }
+        if (e.key === "Tab") {
+          e.preventDefault();
+          t.setRangeText("    ", t.selectionStart, t.selectionEnd, "end");
+          numberLines(which);
+        }
+      });
+      t.addEventListener("keyup", (e) => e.stopPropagation());
+    }
+    $("exercise-starter").addEventListener("click", loadStarter);
+    $("exercise-run").addEventListener("click", runProgram);
+    $("exercise-check").addEventListener("click", () => {
+      $("exercise-verdict").textContent = "checking…";
+      // Let the page paint "checking" before the check holds the thread.
+      setTimeout(checkProgram, 20);
+    });
+    $("exercise-stop").addEventListener("click", () => {
+      api.program("", "");
+      $("exercise-build").textContent = "phonglab's own shading";
+      $("exercise-build").classList.add("ok");
+      drawNow();
+    });
+    $("exercise-open").addEventListener("change", async (e) => {
+      for (const f of e.target.files) {
+        const which = /\.vert$/i.test(f.name) ? "vertex" : /\.frag$/i.test(f.name) ? "fragment" : null;
+        if (!which) continue;
+        editors[which].text.value = await f.text();
+        editors[which].file = f.name;
+        numberLines(which);
+      }
+      e.target.value = "";
+    });
+    $("exercise-save").addEventListener("click", () => {
+      for (const which of ["vertex", "fragment"]) {
+        const a = document.createElement("a");
+        a.href = URL.createObjectURL(new Blob([editors[which].text.value], { type: "text/plain" }));
+        a.download = editors[which].file;
+        a.click();
+        URL.revokeObjectURL(a.href);
+      }
+    });
+    loadStarter();
+
     buildPanel();
     refresh();
     showErrors();
@@ -474,6 +615,18 @@
       query: () => api.query(),
       status: () => api.status(),
       sceneJson: () => api.sceneJson(),
+      // The Exercise section: your two shaders' texts into the editors and built ("" or the
+      // compiler's message), then checked against an exercise (check --json's object).
+      program(vertex, fragment) {
+        editors.vertex.text.value = vertex;
+        editors.fragment.text.value = fragment;
+        return runProgram();
+      },
+      check(exercise) {
+        $("exercise-name").value = exercise;
+        return checkProgram();
+      },
+      starter: (exercise) => api.starter(exercise),
       loadScene: (text, name = "scene.json") => api.loadScene(text, name),
       // The median and 95th percentile of `n` frames' times in ms, each frame waited for (a
       // one-pixel read makes the browser finish it): scripts/bench-web.sh.

@@ -14,6 +14,7 @@
 #include "image/heat_map.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
+#include "reference/check_report_json.h"
 #include "reference/exercise_check.h"
 #include "render/battery_images.h"
 #include "render/render_image.h"
@@ -55,10 +56,6 @@ std::string renderCommand(const BatteryScene& b, const LearnerShaderFiles& f, st
     for (const std::string& w : b.flags) s += " " + shellWord(w);
     return s + " --vertex " + shellWord(f.vertex) + " --fragment " + shellWord(f.fragment) +
            " -o scene-" + std::to_string(i + 1) + ".png";
-}
-
-const char* termText(TermVerdict t) {
-    return t == TermVerdict::Ok ? "ok" : "wrong";
 }
 
 int runCheck(const CheckArgs& args) {
@@ -106,44 +103,11 @@ int runCheck(const CheckArgs& args) {
 
     const char* found = r.fixedConstants ? "given" : "found";
     if (args.json) {
-        nlohmann::ordered_json j;
-        j["exercise"] = std::string(kExerciseNames[static_cast<std::size_t>(r.exercise)]);
-        j["passed"] = r.passed;
-        j["found"] = {{"ambient", r.found.ambient},
-                      {"diffuse", r.found.diffuse},
-                      {"specular", r.found.specular},
-                      {"shininess", r.found.shininess},
-                      {"specular_guard", r.found.specularGuard}};
-        j["scenes"] = nlohmann::ordered_json::array();
-        for (std::size_t i = 0; i < r.scenes.size(); ++i) {
-            const SceneVerdict& v = r.scenes[i];
-            j["scenes"].push_back({{"name", v.name},
-                                   {"passed", v.passed},
-                                   {"max", v.max},
-                                   {"mean", v.mean},
-                                   {"command", renderCommand(battery[i], args.learner, i)}});
+        std::vector<std::optional<std::string>> commands;
+        for (std::size_t i = 0; i < battery.size(); ++i) {
+            commands.push_back(renderCommand(battery[i], args.learner, i));
         }
-        if (r.diagnosis) {
-            const Diagnosis& d = *r.diagnosis;
-            j["diagnosis"] = {
-                {"mistake", d.mistake ? nlohmann::ordered_json(std::string(
-                                            kMistakes[static_cast<std::size_t>(*d.mistake)].name))
-                                      : nlohmann::ordered_json(nullptr)},
-                {"terms",
-                 {{"ambient", termText(d.ambient)},
-                  {"diffuse", termText(d.diffuse)},
-                  {"specular", termText(d.specular)}}},
-                {"pixel",
-                 {{"scene", d.pixelScene},
-                  {"x", d.x},
-                  {"y", d.y},
-                  {"yours", {d.yours.r, d.yours.g, d.yours.b}},
-                  {"expected", {d.expected.r, d.expected.g, d.expected.b}}}},
-                {"message", d.message}};
-        } else {
-            j["diagnosis"] = nullptr;
-        }
-        j["hints"] = r.hints;
+        nlohmann::ordered_json j = checkReportJson(r, commands);
         j["images"] = written;
         std::cout << jsonText(j, 2) << '\n';
     } else {

@@ -109,6 +109,8 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
     };
     static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\):\s*)");
     static const std::regex nvidia(R"(^(\d+)\((\d+)\)\s*:\s*)");
+    // ANGLE (the browsers' WebGL): "ERROR: 0:16: 'vec3' : syntax error".
+    static const std::regex angle(R"(^(?:ERROR|WARNING): (\d+):(\d+):\s*)");
     std::istringstream in(log);
     std::ostringstream out;
     std::string line;
@@ -116,7 +118,7 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
         std::smatch m;
         if (std::regex_search(line, m, mesa)) {
             out << where(m[1], m[2]) << ':' << m[3] << ": " << m.suffix() << quote(m[2]);
-        } else if (std::regex_search(line, m, nvidia)) {
+        } else if (std::regex_search(line, m, nvidia) || std::regex_search(line, m, angle)) {
             out << where(m[1], m[2]) << ": " << m.suffix() << quote(m[2]);
         } else {
             out << line;

@@ -32,9 +32,8 @@ const std::vector<BatteryRow>& batteryRows() {
         {"cube, light beside", {"--light-pos", "3,0.2,0"}},
         {"cube, light behind", {"--light-pos", "-1,0.5,-2.5", "--camera", "-1.6,1.2,2.6"}},
         {"cube, light grazing the top", {"--light-pos", "0.3,2.5,0.1", "--camera", "1,2,3"}},
-        {"torus tall, seen from the side",
-         {"--mesh", "torus", "--scale", "0.6,1.8,1", "--rotate", "60,1,0,0", "--camera",
-          "-2,1,2.5"}},
+        {"cube tall, seen from the side",
+         {"--scale", "0.6,1.8,1", "--rotate", "60,1,0,0", "--camera", "-2,1,2.5"}},
         {"sphere", {"--mesh", "sphere"}},
         {"sphere squashed and turned",
          {"--mesh", "sphere", "--scale", "1.6,0.6,1", "--rotate", "40,0,0,1"}},
@@ -45,7 +44,11 @@ const std::vector<BatteryRow>& batteryRows() {
          {"--mesh", "sphere", "--scale", "1.3,0.5,1.3", "--camera", "0.8,2.4,2.4"}},
         {"sphere, light left",
          {"--mesh", "sphere", "--light-pos", "-2,0.5,1.5", "--camera", "0.5,0.3,3"}},
-        {"sphere, light close", {"--mesh", "sphere", "--light-pos", "0.5,0.5,0.9"}},
+        // Convex shapes only: where a surface hides part of itself (a torus), the line between
+        // the two falls on either pixel by a driver's depth precision, a difference no learner
+        // could help.
+        {"sphere stretched, light close",
+         {"--mesh", "sphere", "--scale", "1.4,0.8,1", "--light-pos", "0.5,0.5,0.9"}},
         {"sphere, coloured light and object",
          {"--mesh", "sphere", "--camera", "2,1,4", "--light-color", "1,0.8,0.6", "--object-color",
           "0.3,0.6,1"}},

@@ -36,7 +36,7 @@ struct BatteryScene {
     std::vector<std::string> flags;  // scene flags, the exercise's shading included
     Scene scene;                     // sceneFromArgs(flags)
 };
-// At least 12 scenes (cube, sphere and a torus; rotations, non-uniform scales, translations;
+// At least 12 scenes (cube and sphere; rotations, non-uniform scales, translations;
 // several cameras; lights in front, beside and behind faces, grazing) at 320x240, each of the eight
 // mistakes visible in at least three of them (for the exercises that have the terms it breaks).
 std::vector<BatteryScene> exerciseBattery(Exercise e);

@@ -1,6 +1,6 @@
 // RayScene: meshes placed by model matrices, and the nearest front-facing triangle along a ray:
 // the CPU reference's ray queries. Embree answers them on the desktop; where Embree is not built
-// (the web page) every triangle is tested in turn, which is enough for one pixel's ledger.
+// (the web page) a tree of boxes over each mesh is walked, fast enough for whole images.
 #pragma once
 
 #include <cstdint>
@@ -34,8 +34,10 @@ class RayScene {
                                           const glm::vec3& direction) const = 0;
 };
 
-// Every triangle tested in turn (ray_scene_scan.cpp): no library, linear in the triangles.
-std::unique_ptr<RayScene> makeScanRayScene();
+// No library (ray_scene_scan.cpp): a tree of boxes over each mesh, the triangles it leaves
+// tested in turn; `tree` false tests every triangle (the tests' yardstick). The same hits
+// either way, ties included.
+std::unique_ptr<RayScene> makeScanRayScene(bool tree = true);
 #ifdef PHONGLAB_HAVE_EMBREE
 // Embree's BVHs, one a mesh shared by its instances (ray_scene_embree.cpp).
 std::unique_ptr<RayScene> makeEmbreeRayScene();

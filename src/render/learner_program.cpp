@@ -33,9 +33,16 @@ std::string learnerSourceFor(const std::string& text, bool es) {
 }
 
 LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {
+    return fromSource(files, readRegularFile(files.vertex, kMaxShaderBytes, "a shader file"),
+                      readRegularFile(files.fragment, kMaxShaderBytes, "a shader file"), es);
+}
+
+LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
+                                          const std::string& vertexText,
+                                          const std::string& fragmentText, bool es) {
     LearnerProgram p;
-    p.vertexText_ = readRegularFile(files.vertex, kMaxShaderBytes, "a shader file");
-    p.fragmentText_ = readRegularFile(files.fragment, kMaxShaderBytes, "a shader file");
+    p.vertexText_ = vertexText;
+    p.fragmentText_ = fragmentText;
     const gl::ShaderStage stages[] = {
         stageOf(GL_VERTEX_SHADER, files.vertex, learnerSourceFor(p.vertexText_, es)),
         stageOf(GL_FRAGMENT_SHADER, files.fragment, learnerSourceFor(p.fragmentText_, es))};

@@ -52,6 +52,9 @@ class LearnerProgram {
     // file:line:column and quoting the line, for one that does not compile or link; a program
     // without the input aPos is an error of the same kind.
     static LearnerProgram build(const LearnerShaderFiles& files, bool es = false);
+    // The same from the texts (the web page's editors); `files` names them in the messages.
+    static LearnerProgram fromSource(const LearnerShaderFiles& files, const std::string& vertexText,
+                                     const std::string& fragmentText, bool es = false);
 
     // Uses the program and sets the uniforms it declares (the others are left).
     void use() const;

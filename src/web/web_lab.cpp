@@ -24,9 +24,14 @@
 #include "gl/gl_features.h"
 #include "gl/gpu_timer.h"
 #include "io/scene_file.h"
+#include "reference/check_report_json.h"
+#include "reference/exercise_check.h"
 #include "reference/inspect_arrows.h"
 #include "reference/pixel_ledger.h"
+#include "render/battery_images.h"
+#include "render/embedded_shaders.h"
 #include "render/gpu_ledger.h"
+#include "render/learner_program.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
@@ -54,6 +59,8 @@ struct WebLab {
     OverlayLines overlays;  // the inspected point's arrows, from its last ledger
     double cpuFrameMs = 0.0;
     std::vector<unsigned char> pixels;
+    // The learner's program from the page's editors: it draws the lit objects while set.
+    std::optional<LearnerProgram> learner;
     std::string text;  // what the last string-returning call returned
 };
 
@@ -399,9 +406,10 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     try {
         if (l.gpuTimer) l.gpuTimer->begin();
-        l.renderer->draw(
-            l.state.scene,
-            DrawDescription{}.withWireframe(l.state.wireframe).withOverlays(l.overlays));
+        DrawDescription d =
+            DrawDescription{}.withWireframe(l.state.wireframe).withOverlays(l.overlays);
+        if (l.learner) d = d.withProgram(*l.learner);
+        l.renderer->draw(l.state.scene, d);
         if (l.state.split.on) drawSplit();
         if (l.gpuTimer) l.gpuTimer->end();
         gl::checkGlError("drawing the scene");
@@ -489,6 +497,77 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"error", l.drawError},
     };
     return give(jsonText(out));
+}
+
+// The editors' program: both texts built (GLSL 330 core as the chapter writes it, made
+// 300 es), drawing the lit objects from the next frame; "" then, else the compiler's message
+// ("vertex shader:12:5: ..." and the line). Both empty: back to phonglab's shading. A program
+// that does not build leaves the last good one drawing.
+EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* fragment) {
+    WebLab& l = lab();
+    const std::string v = vertex, f = fragment;
+    if (v.empty() && f.empty()) {
+        l.learner.reset();
+        return give("");
+    }
+    try {
+        l.learner.emplace(LearnerProgram::fromSource({"vertex shader", "fragment shader"}, v, f,
+                                                     /*es=*/true));
+        std::string warnings;
+        for (const std::string& w : l.learner->warnings()) warnings += "warning: " + w + "\n";
+        return give(warnings);
+    } catch (const std::exception& e) {
+        return give(e.what());
+    }
+}
+
+// The exercise's starter files, as `phonglab exercise start` writes them: {vertex, fragment}.
+EMSCRIPTEN_KEEPALIVE const char* pl_starter(const char* exercise) {
+    constexpr const char* kFiles[][2] = {{"world.vert", "diffuse.frag"},
+                                         {"world.vert", "specular.frag"},
+                                         {"world.vert", "blinn.frag"},
+                                         {"view_space.vert", "view_space.frag"},
+                                         {"gouraud.vert", "gouraud.frag"}};
+    static_assert(std::size(kFiles) == kExerciseNames.size());
+    const auto e = exerciseNamed(exercise);
+    if (!e) return give("{}");
+    auto text = [](const char* name) {
+        for (const EmbeddedShader& s : embeddedStarters()) {
+            if (s.name == name) return std::string(s.text);
+        }
+        return std::string();
+    };
+    const auto i = static_cast<std::size_t>(*e);
+    return give(
+        jsonText(nlohmann::json{{"vertex", text(kFiles[i][0])}, {"fragment", text(kFiles[i][1])}}));
+}
+
+// `phonglab check EXERCISE` on the editors' program: the same battery drawn here (WebGL2), the
+// same grading against the CPU reference, the same JSON as `check --json` (no render commands:
+// the page has no files); {"error"} when there is nothing to check.
+EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
+    WebLab& l = lab();
+    const auto e = exerciseNamed(exercise);
+    if (!e) {
+        return give(
+            jsonText(nlohmann::json{{"error", "no exercise \"" + std::string(exercise) +
+                                                  "\"; expected one of " + exerciseListText()}}));
+    }
+    if (!l.learner) {
+        return give(jsonText(
+            nlohmann::json{{"error", "no program to check: build your two shaders first (Run)"}}));
+    }
+    try {
+        const std::vector<BatteryScene> battery = exerciseBattery(*e);
+        const std::vector<Image> yours = drawBattery(*l.renderer, *l.learner, battery);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        const CheckReport r = gradeExercise(*e, battery, yours, std::nullopt,
+                                            {l.learner->vertexText(), l.learner->fragmentText()});
+        return give(jsonText(checkReportJson(r, {})));
+    } catch (const std::exception& ex) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return give(jsonText(nlohmann::json{{"error", ex.what()}}));
+    }
 }
 
 // Waits for the frame drawn: reads one pixel back (a browser's glFinish need not wait).

@@ -246,12 +246,15 @@ TEST_F(ShaderErrors, TheFaceNormalsOfFlatShading) {
     EXPECT_NE(msg.find("object.vert:" + std::to_string(line) + ":"), std::string::npos) << msg;
 }
 
-TEST(ShaderInfoLog, TranslatesMesaAndNvidiaFormats) {
+TEST(ShaderInfoLog, TranslatesMesaNvidiaAndAngleFormats) {
     const std::vector<std::string> names = {"a.frag", "lighting.glsl"};
     EXPECT_EQ(gl::translateInfoLog("0:12(3): error: syntax error", names),
               "a.frag:12:3: error: syntax error");
     EXPECT_EQ(gl::translateInfoLog("1(7) : error C0000: syntax error", names),
               "lighting.glsl:7: error C0000: syntax error");
+    // The browsers' WebGL (ANGLE), as the web page's editors see it.
+    EXPECT_EQ(gl::translateInfoLog("ERROR: 0:16: 'vec3' : syntax error", names),
+              "a.frag:16: 'vec3' : syntax error");
     EXPECT_EQ(gl::translateInfoLog("something else", names), "something else");
 }
 

@@ -76,6 +76,44 @@ TEST(RayScene, TheScanFindsWhatEmbreeFinds) {
     EXPECT_GE(same, hits - 4);
 }
 
+// The tree of boxes changes which triangles are tested, never the answer: the same triangle,
+// the same barycentrics and the same tie-breaks as testing every triangle, on rays aimed at the
+// objects (most of them hit, many near edges) over cubes, spheres and tori.
+TEST(RayScene, TheTreeFindsExactlyWhatTestingEveryTriangleFinds) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const auto tree = makeScanRayScene(true);
+    const auto all = makeScanRayScene(false);
+    const char* shapes[] = {"cube", "sphere", "torus", "sphere:7"};
+    for (int i = 0; i < 8; ++i) {
+        const auto mesh = builtInMesh(meshSpecOf(shapes[i % 4]));
+        const glm::vec3 at{unit(rng), unit(rng), unit(rng)};
+        glm::mat4 model = glm::translate(glm::mat4(1.0f), at * 1.5f);
+        const glm::vec3 axis = glm::normalize(glm::vec3{1.0f, unit(rng), 0.5f});
+        model = glm::rotate(model, unit(rng) * 3.0f, axis);
+        model = glm::scale(model, glm::vec3(0.6f + 0.3f * unit(rng), 0.7f, i == 5 ? -0.8f : 0.9f));
+        tree->add(mesh, model);
+        all->add(mesh, model);
+    }
+    tree->commit();
+    all->commit();
+    int hits = 0;
+    for (int r = 0; r < 6000; ++r) {
+        const glm::vec3 from = glm::normalize(glm::vec3{unit(rng), unit(rng), unit(rng)}) * 6.0f;
+        const glm::vec3 to{unit(rng) * 1.5f, unit(rng) * 1.5f, unit(rng) * 1.5f};
+        const auto a = tree->nearest(from, (to - from) * 1.5f);
+        const auto b = all->nearest(from, (to - from) * 1.5f);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << r;
+        if (!a) continue;
+        ++hits;
+        EXPECT_EQ(a->instance, b->instance) << "ray " << r;
+        EXPECT_EQ(a->primitive, b->primitive) << "ray " << r;
+        EXPECT_EQ(a->u, b->u) << "ray " << r;
+        EXPECT_EQ(a->v, b->v) << "ray " << r;
+    }
+    EXPECT_GT(hits, 1000);  // not a comparison of misses (1529 of the 6000 hit)
+}
+
 TEST(RayScene, BackFacesAreNotHit) {
     const auto scan = makeScanRayScene();
     const auto cube = builtInMesh(MeshSpec{});

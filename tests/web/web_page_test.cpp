@@ -276,6 +276,69 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
 
 // The page reads no files: an OBJ mesh is refused by name, from the URL and from the panel, and
 // the built-in cube is drawn.
+// Your own chapter code on the page: the editors' program builds and draws, a compile error
+// names its line (and marks it in the editor's gutter), and the page's check gives the CLI's
+// verdict on the same files: the solution passes at the constants the CLI finds, a mutant
+// fails with the mistake the CLI names.
+TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
+    const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    auto read = [](const fs::path& p) {
+        std::ifstream in(p);
+        std::stringstream t;
+        t << in.rdbuf();
+        return t.str();
+    };
+    const std::string vert = read(data / "phong.vert"), right = read(data / "phong.frag");
+    std::string wrong = right;
+    const std::string term = "reflect(-lightDir, norm)";
+    wrong.replace(wrong.find(term), term.size(), "reflect(lightDir, norm)");
+    const fs::path dir = test::freshTestFolder("web-check");
+    std::ofstream(dir / "wrong.frag") << wrong;
+
+    open("size=320x240");
+    auto program = [&](const std::string& v, const std::string& f) {
+        return browser_->evaluate("phonglab.program(" + nlohmann::json(v).dump() + ", " +
+                                  nlohmann::json(f).dump() + ")");
+    };
+    // A compile error: the line named, and marked in the gutter.
+    std::string broken = right;
+    broken.replace(broken.find("float ambientStrength = 0.1;"), 28, "float ambientStrength = 0.1");
+    const std::string error = program(vert, broken).get<std::string>();
+    EXPECT_NE(error.find("fragment shader:16:"), std::string::npos) << error;
+    EXPECT_EQ(browser_->evaluate("document.querySelector('#fragment-gutter span.error')"
+                                 "?.textContent"),
+              "16");
+
+    for (const auto& [frag, file] :
+         {std::pair(right, data / "phong.frag"), std::pair(wrong, dir / "wrong.frag")}) {
+        ASSERT_EQ(program(vert, frag), "");
+        const nlohmann::json page = nlohmann::json::parse(
+            browser_->evaluate("JSON.stringify(phonglab.check('specular'))").get<std::string>());
+        const test::ProcessResult r =
+            test::runPhonglab({"check", "specular", "--vertex", (data / "phong.vert").string(),
+                               "--fragment", file.string(), "--json"});
+        const nlohmann::json cli = nlohmann::json::parse(r.out);
+        EXPECT_EQ(page["passed"], cli["passed"]) << page.dump(1);
+        EXPECT_EQ(page["diagnosis"].is_null(), cli["diagnosis"].is_null());
+        if (!cli["diagnosis"].is_null()) {
+            EXPECT_EQ(page["diagnosis"]["mistake"], cli["diagnosis"]["mistake"]);
+            EXPECT_EQ(page["diagnosis"]["mistake"], "reflect-sign");
+        }
+        for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
+            EXPECT_NEAR(page["found"][k].get<double>(), cli["found"][k].get<double>(), 0.011) << k;
+        }
+        EXPECT_NE(browser_->evaluate("document.getElementById('exercise-verdict').textContent")
+                      .get<std::string>()
+                      .find(cli["passed"].get<bool>() ? "PASSED" : "FAILED"),
+                  std::string::npos);
+    }
+    // The starters are the command line's too.
+    const fs::path started = dir / "started";
+    ASSERT_EQ(test::runPhonglab({"exercise", "start", "gouraud", started.string()}).exitCode, 0);
+    EXPECT_EQ(browser_->evaluate("phonglab.starter('gouraud').vertex"),
+              read(started / "gouraud.vert"));
+}
+
 TEST_F(WebPage, AnObjMeshIsRefusedAndTheCubeDrawn) {
     open(
         "size=320x240&mesh=docs/models/blob.obj&ambient=0.2&camera=3.4,1.8,3.2&target=0.3,0.3,0.5");

@@ -1,0 +1,60 @@
+// The report's fields under the keys the issue and docs give them.
+#include "reference/check_report_json.h"
+
+namespace phonglab {
+
+namespace {
+const char* termText(TermVerdict t) {
+    return t == TermVerdict::Ok ? "ok" : "wrong";
+}
+}  // namespace
+
+nlohmann::ordered_json checkReportJson(const CheckReport& r,
+                                       const std::vector<std::optional<std::string>>& commands) {
+    using Json = nlohmann::ordered_json;
+    Json j;
+    j["exercise"] = std::string(kExerciseNames[static_cast<std::size_t>(r.exercise)]);
+    j["passed"] = r.passed;
+    j["found"] = {{"ambient", r.found.ambient},
+                  {"diffuse", r.found.diffuse},
+                  {"specular", r.found.specular},
+                  {"shininess", r.found.shininess},
+                  {"specular_guard", r.found.specularGuard}};
+    j["scenes"] = Json::array();
+    for (std::size_t i = 0; i < r.scenes.size(); ++i) {
+        const SceneVerdict& v = r.scenes[i];
+        const std::optional<std::string> command = i < commands.size() ? commands[i] : std::nullopt;
+        j["scenes"].push_back({{"name", v.name},
+                               {"passed", v.passed},
+                               {"max", v.max},
+                               {"mean", v.mean},
+                               {"command", command ? Json(*command) : Json(nullptr)}});
+    }
+    if (r.diagnosis) {
+        const Diagnosis& d = *r.diagnosis;
+        j["diagnosis"] = {
+            {"mistake",
+             d.mistake ? Json(std::string(kMistakes[static_cast<std::size_t>(*d.mistake)].name))
+                       : Json(nullptr)},
+            {"terms",
+             {{"ambient", termText(d.ambient)},
+              {"diffuse", termText(d.diffuse)},
+              {"specular", termText(d.specular)}}},
+            {"pixel",
+             {{"scene", d.pixelScene},
+              {"x", d.x},
+              {"y", d.y},
+              {"yours", {d.yours.r, d.yours.g, d.yours.b}},
+              {"expected", {d.expected.r, d.expected.g, d.expected.b}}}},
+            {"ledger", d.ledger},
+            {"message", d.message}};
+    } else {
+        j["diagnosis"] = nullptr;
+    }
+    j["hints"] = r.hints;
+    j["missing_terms"] = r.missingTerms;
+    j["verdict"] = verdictText(r);
+    return j;
+}
+
+}  // namespace phonglab
