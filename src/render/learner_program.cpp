@@ -1,6 +1,7 @@
 // Building the learner's program and setting the chapter's uniforms.
 #include "render/learner_program.h"
 
+#include <algorithm>
 #include <regex>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -13,23 +14,31 @@ namespace phonglab {
 namespace {
 constexpr std::size_t kMaxShaderBytes = std::size_t{1} << 20;  // as the shader folder's files
 
-gl::ShaderStage stageOf(GLenum type, const std::string& path, const std::string& text) {
+}  // namespace
+
+gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
+                             bool es) {
     gl::ShaderStage s;
     s.type = type;
     s.text = text;
     s.sourceNames = {path};
-    return s;
-}
-}  // namespace
-
-std::string learnerSourceFor(const std::string& text, bool es) {
-    if (!es) return text;
+    if (!es) return s;
     static const std::regex version(R"(^[ \t]*#[ \t]*version[ \t]+330([ \t]+core)?[ \t]*$)",
                                     std::regex::multiline);
-    // #line 2: the learner's next line keeps its number under the added precision line.
-    return std::regex_replace(
-        text, version, "#version 300 es\nprecision highp float; precision highp int;\n#line 2",
-        std::regex_constants::format_first_only);
+    std::smatch m;
+    if (!std::regex_search(text, m, version)) return s;
+    // One line more than the learner's (the precision line under #version): each compiled line
+    // says which of the learner's it is, so that a message names the learner's line and quotes
+    // the one it points at.
+    s.text = m.prefix().str() + "#version 300 es\nprecision highp float; precision highp int;" +
+             m.suffix().str();
+    const int versionLine =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + m.position(0), '\n'));
+    const int lines = 1 + static_cast<int>(std::count(s.text.begin(), s.text.end(), '\n'));
+    for (int i = 1; i <= lines; ++i) {
+        s.origins.push_back({0, i <= versionLine ? i : i - 1});
+    }
+    return s;
 }
 
 LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {
@@ -44,8 +53,8 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
     p.vertexText_ = vertexText;
     p.fragmentText_ = fragmentText;
     const gl::ShaderStage stages[] = {
-        stageOf(GL_VERTEX_SHADER, files.vertex, learnerSourceFor(p.vertexText_, es)),
-        stageOf(GL_FRAGMENT_SHADER, files.fragment, learnerSourceFor(p.fragmentText_, es))};
+        learnerStage(GL_VERTEX_SHADER, files.vertex, p.vertexText_, es),
+        learnerStage(GL_FRAGMENT_SHADER, files.fragment, p.fragmentText_, es)};
     const gl::ShaderProgram::AttributeBinding attributes[] = {{"aPos", location::kPosition},
                                                               {"aNormal", location::kNormal}};
     p.program_ = gl::ShaderProgram::buildOpen(stages, attributes);

@@ -73,8 +73,10 @@ class LearnerProgram {
     std::string vertexText_, fragmentText_;
 };
 
-// A learner's source made ready for the context: `#version 330 core` becomes `#version 300 es`
-// with highp precision in an ES context; otherwise unchanged.
-std::string learnerSourceFor(const std::string& text, bool es);
+// A learner's shader as the context compiles it: in an ES context (the web page) `#version 330
+// core` becomes `#version 300 es` with highp precision on a line of its own, the origins keeping
+// the learner's line numbers; otherwise unchanged.
+gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
+                             bool es);
 
 }  // namespace phonglab

@@ -305,6 +305,10 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
     broken.replace(broken.find("float ambientStrength = 0.1;"), 28, "float ambientStrength = 0.1");
     const std::string error = program(vert, broken).get<std::string>();
     EXPECT_NE(error.find("fragment shader:16:"), std::string::npos) << error;
+    // The line quoted is the learner's 16th, not the rewritten source's (one line longer).
+    EXPECT_NE(error.find("| " + std::string("    vec3 ambient = ambientStrength * lightColor;")),
+              std::string::npos)
+        << error;
     EXPECT_EQ(browser_->evaluate("document.querySelector('#fragment-gutter span.error')"
                                  "?.textContent"),
               "16");
