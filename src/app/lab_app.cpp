@@ -258,7 +258,6 @@ class Lab {
             gpuTimer_.begin();
             try {
                 renderer_.draw(state_.scene, objectsDraw().at({panel, 0}).withOverlays(overlays));
-                readYourPixel(panel, fbHeight);
                 if (state_.split.on) drawSplit(panel);
                 drawError_.clear();
             } catch (const std::runtime_error& e) {
@@ -496,8 +495,16 @@ class Lab {
             r.viewSpace = v;
         }
         out.onTop = inspectArrows(r.cpu);  // the panel's own ledger, in world space
-        // The learner's colour there, read after last frame's draw (the same pixel).
-        if (drawingLearner() && yourPixel_ && yourPixelAt_ == std::pair(x, y)) r.yours = yourPixel_;
+        // The learner's colour there: that pixel alone drawn with the program, offscreen (the
+        // window's has the arrows over it).
+        if (drawingLearner()) {
+            try {
+                r.yours = renderImage(renderer_, state_.scene, objectsDraw().inRegion({x, y, 1, 1}))
+                              .at(x, y);
+            } catch (const std::exception& e) {
+                state_.lastError = e.what();
+            }
+        }
         stats_.inspect = std::move(r);
         return out;
     }
@@ -618,17 +625,6 @@ class Lab {
             stats_.exercise.error = std::string("not watched: ") + ex.what();
         }
         checkWanted_ = learner_.has_value() && e.exercise >= 0;
-    }
-
-    // The learner's colour at the inspected pixel, from the frame just drawn.
-    void readYourPixel(int panel, int fbHeight) {
-        yourPixel_.reset();
-        if (!drawingLearner() || !stats_.inspect) return;
-        const int x = stats_.inspect->x, y = stats_.inspect->y;
-        std::uint8_t p[4] = {};
-        glReadPixels(panel + x, fbHeight - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
-        yourPixel_ = Rgba8{p[0], p[1], p[2], 255};
-        yourPixelAt_ = {x, y};
     }
 
     // Takes a finished check, and starts the one asked for when none runs.
@@ -799,9 +795,7 @@ class Lab {
     std::optional<LearnerProgram> learner_;  // the scene's program, its last good build
     std::string learnerError_;               // why the last build of it failed
     ExerciseRunner exercise_;
-    bool checkWanted_ = false;  // a check to start when none runs
-    std::optional<Rgba8> yourPixel_;
-    std::pair<int, int> yourPixelAt_{-1, -1};
+    bool checkWanted_ = false;          // a check to start when none runs
     std::string drawError_;             // a variant that could not be built at all
     std::vector<MeshSpec> goodMeshes_;  // the objects' meshes as last made
     std::shared_ptr<const Mesh> object0Mesh_;

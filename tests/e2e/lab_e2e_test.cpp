@@ -774,8 +774,8 @@ TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
     std::vector<std::string> renderArgs = {"render", "-o", (dir_ / "yours.png").string()};
     const std::string size = std::to_string(shot->width()) + "x" + std::to_string(shot->height());
     for (const std::string& a : withSize(size, program)) renderArgs.push_back(a);
-    const auto r = test::runPhonglab(renderArgs);
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto rendered = test::runPhonglab(renderArgs);
+    ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
     EXPECT_LE(compareImages(*shot, readPng(dir_ / "yours.png")).maxDiff, 1);
 
     // The fix, saved as editors save (a new file renamed over the old one).
@@ -790,6 +790,26 @@ TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
     ASSERT_TRUE(lab_->xdotool({"click", "1"}));
     waitForStateEquals("exercise_checks", "3");
     waitForStateEquals("exercise_verdict", "passed");
+
+    // Inspect on your program: your pixel's colour beside the expected figures, and it is the
+    // colour on screen there.
+    pointAt(360 + 320, 320);  // the cube, below the light cube
+    ASSERT_TRUE(lab_->xdotool({"key", "i"}));
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "inspect_yours", [](const std::string& v) { return v != "none"; },
+        "your program's colour at the inspected pixel");
+    std::istringstream at(state("inspect")), yours(state("inspect_yours"));
+    int x = 0, y = 0, r = 0, g = 0, b = 0;
+    at >> x >> y;
+    yours >> r >> g >> b;
+    const auto now = lab_->screenshot(10s);
+    ASSERT_TRUE(now.has_value());
+    const Rgba8 p = now->at(x, y);
+    EXPECT_LE(std::abs(p.r - r) + std::abs(p.g - g) + std::abs(p.b - b), 3)
+        << "screen (" << int(p.r) << ", " << int(p.g) << ", " << int(p.b) << ") at " << x << ","
+        << y << ", inspect_yours " << state("inspect_yours");
+    EXPECT_GT(r + g + b, 30) << "the inspected point is on the lit cube";
     quitWithEsc();
 }
 
