@@ -30,8 +30,11 @@ build-asan: deps
 	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi
 	cmake --build build/asan -j $(JOBS) --target $(ASAN_TARGETS)
 
+# The check's mutants are one grading run 18 times (about 20 s each under the sanitizers): the
+# Check.* cases take the same code paths under them, and the mutants run in the release tests.
 test-asan: build-asan
-	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli'
+	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli' \
+		-E '^Mutants/'
 
 # Each libFuzzer target for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME, grown in
 # build/asan/corpus/NAME), two at a time on two cores; a crash fails the target and leaves its

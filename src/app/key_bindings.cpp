@@ -7,6 +7,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "app/lab_controller.h"
+
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
@@ -44,7 +46,10 @@ std::span<const KeyBinding> keyBindings() {
 void resetToChapterDefaults(LabState& state) {
     const int w = state.scene.width;
     const int h = state.scene.height;
+    // The defaults, and still the learner's program: a reset is of the scene, not their work.
+    const std::optional<LearnerShaderFiles> program = state.scene.program;
     state.scene = Scene{};
+    state.scene.program = program;
     state.scene.width = w;
     state.scene.height = h;
     state.animation = LightAnimationState{};
@@ -131,7 +136,7 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             s.inspectTool = !s.inspectTool;
             return true;
         case GLFW_KEY_B:
-            s.split.on = !s.split.on;
+            toggleSplit(s);
             return true;
         case GLFW_KEY_N:
             sh.normalMatrix = !sh.normalMatrix;

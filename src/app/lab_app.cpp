@@ -226,12 +226,13 @@ class Lab {
             const bool ctrl =
                 window_.keyDown(GLFW_KEY_LEFT_CONTROL) || window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
             const bool saving = ctrl && window_.keyDown(GLFW_KEY_S);
+            // The divider first: a drag that takes it never turns the camera.
+            dragDivider(panel);
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
-                         !io.WantCaptureMouse);
+                         !io.WantCaptureMouse && !draggingDivider_);
             updateAnimation(dt);
             reloadChangedShaders();
             updateExercise();
-            dragDivider(panel);
             if (state_.inspectTool && !io.WantCaptureMouse && !draggingDivider_) {
                 pick(events, panel);
             }

@@ -20,6 +20,26 @@ void advanceLightClock(LabState& state, double dt) {
     }
 }
 
+float dividerThroughObjects(const Scene& scene) {
+    const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
+    const glm::mat4 toClip = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera);
+    float sum = 0.0f;
+    int seen = 0;
+    for (const Object& o : scene.objects) {
+        // Object 0's translation is its grid's centre too.
+        const glm::vec4 c = toClip * modelMatrix(o) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+        if (c.w <= 0.0f) continue;  // behind the camera
+        sum += 0.5f * (c.x / c.w + 1.0f);
+        ++seen;
+    }
+    return seen == 0 ? 0.5f : std::clamp(sum / static_cast<float>(seen), 0.05f, 0.95f);
+}
+
+void toggleSplit(LabState& state) {
+    state.split.on = !state.split.on;
+    if (state.split.on) state.split.divider = dividerThroughObjects(state.scene);
+}
+
 int dividerColumn(const LabState& state) {
     const int w = state.scene.width;
     return std::clamp(static_cast<int>(std::lround(state.split.divider * static_cast<float>(w))), 1,

@@ -23,6 +23,13 @@ void advanceLightClock(LabState& state, double dt);
 // keep a column.
 int dividerColumn(const LabState& state);
 
+// Where the divider starts: through the middle of the objects on screen (the mean of their
+// centres' columns, as a fraction of the width), so that both sides show the object; 0.5 when
+// none is in front of the camera.
+float dividerThroughObjects(const Scene& scene);
+// The split view on (its divider through the objects) or off: the B key and the panel.
+void toggleSplit(LabState& state);
+
 // The part of the view right of the divider, where the split's other shading is drawn.
 PixelRect splitRegion(const LabState& state);
 

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "app/key_bindings.h"
+#include "app/lab_controller.h"
 #include "geometry/mesh_spec.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
@@ -485,7 +486,8 @@ void splitSection(LabState& s, const PanelContext& c) {
     record(c, "split/header");
     if (!open) return;
     SplitView& v = s.split;
-    ImGui::Checkbox("split view", &v.on);
+    bool on = v.on;
+    if (ImGui::Checkbox("split view", &on)) toggleSplit(s);
     record(c, "split/on");
     ImGui::SliderFloat("divider", &v.divider, 0.05f, 0.95f, "%.2f", kClamp);
     ImGui::TextUnformatted("right of the divider:");

@@ -60,7 +60,7 @@ std::string renderCommand(const BatteryScene& b, const LearnerShaderFiles& f, st
 
 int runCheck(const CheckArgs& args) {
     const std::optional<Exercise> exercise = exerciseNamed(args.exercise);
-    if (!exercise) throw UsageError("EXERCISE", args.exercise, "one of " + exerciseListText());
+    if (!exercise) throw UsageError("EXERCISE", args.exercise, exerciseRefusalText(args.exercise));
     if (!learnerFilesGiven(args.learner)) {
         throw UsageError("check needs your program: --vertex FILE --fragment FILE");
     }

@@ -98,7 +98,7 @@ int runExerciseStart(const ExerciseArgs& args) {
         throw UsageError("ACTION", args.action, "start (phonglab exercise start EXERCISE FOLDER)");
     }
     const std::optional<Exercise> e = exerciseNamed(args.exercise);
-    if (!e) throw UsageError("EXERCISE", args.exercise, "one of " + exerciseListText());
+    if (!e) throw UsageError("EXERCISE", args.exercise, exerciseRefusalText(args.exercise));
     const std::filesystem::path folder(args.folder);
     std::error_code ec;
     if (std::filesystem::exists(folder, ec) && !std::filesystem::is_directory(folder, ec)) {

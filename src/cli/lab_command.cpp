@@ -72,7 +72,8 @@ CommandRunner addLabCommand(CLI::App& app) {
         (void)shaderLibraryWith(args->custom);  // --custom: a readable file, before any window
         if (!args->exercise.empty()) {
             const auto e = exerciseNamed(args->exercise);
-            if (!e) throw UsageError("--exercise", args->exercise, "one of " + exerciseListText());
+            if (!e)
+                throw UsageError("--exercise", args->exercise, exerciseRefusalText(args->exercise));
             if (!o.scene.program) {
                 throw UsageError(
                     "--exercise checks your own program: give --vertex FILE "

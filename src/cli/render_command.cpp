@@ -15,6 +15,7 @@
 #include "gl/gl_error.h"
 #include "image/atomic_file.h"
 #include "image/heat_map.h"
+#include "image/image_compare.h"
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "platform/headless_context.h"
@@ -42,23 +43,43 @@ Scene withMistake(Scene scene, const std::string& name) {
     for (const Param<Scene>& p : sceneParams()) {
         if (p.spec.key != "mistake") continue;
         if (!setFromText(p.spec, p.bind(scene), name) || name == "none") {
-            throw UsageError("--compare-mistake", name,
-                             "one of the mistakes (" + acceptedText(p.spec) + ", except none)");
+            throw UsageError(
+                "--compare-mistake", name,
+                "one of the mistakes (" + refusalText(p.spec, name) + ", except none)");
         }
         return scene;
     }
     throw std::logic_error("the schema has no mistake row");
 }
 
-// Right | mistake | their difference amplified, one row: the mistake and what it changes.
-Image mistakeComparison(SceneRenderer& renderer, const Scene& scene, const std::string& name) {
+// Right | mistake | their difference amplified, one row: the mistake and what it changes, and
+// how many pixels that is.
+struct MistakeComparison {
+    Image image;
+    std::size_t changed = 0;
+};
+MistakeComparison mistakeComparison(SceneRenderer& renderer, const Scene& scene,
+                                    const std::string& name) {
     Scene right = scene;
     right.shading.mistake = Mistake::None;
     const Image a = renderImage(renderer, right);
     const Image b = renderImage(renderer, withMistake(right, name));
     constexpr double kAmplify = 2.0;  // small differences blue, large ones red to white
     const Image images[] = {a, b, heatMap(a, b, kAmplify)};
-    return sideBySide(images, 4, {255, 255, 255, 255});
+    return {sideBySide(images, 4, {255, 255, 255, 255}), pixelsOver(a, b, 0)};
+}
+
+// Where a mistake that changes nothing in this view does show.
+std::string whereItShows(const std::string& name) {
+    if (name == "no-normal-matrix") {
+        return "a cube's faces keep their normals under mat3(model) (each is along an axis); "
+               "try a squashed sphere: --mesh sphere --scale 1.6,0.6,1";
+    }
+    if (name == "view-pos-origin") {
+        return "with --space view the camera is at the origin anyway; try --space world";
+    }
+    return "the terms it breaks are not in this view; try another light or camera (--light-pos, "
+           "--camera), or phonglab check's battery";
 }
 
 int runRender(const RenderArgs& args) {
@@ -98,9 +119,11 @@ int runRender(const RenderArgs& args) {
     const std::optional<LearnerProgram> learner = learnerProgramFor(scene, renderer.shaders().es());
     DrawDescription d = DrawDescription{}.withOverlays(overlays);
     if (learner) d = d.withProgram(*learner);
-    const Image img = args.compareMistake.empty()
-                          ? renderImage(renderer, scene, d)
-                          : mistakeComparison(renderer, scene, args.compareMistake);
+    std::optional<MistakeComparison> compared;
+    if (!args.compareMistake.empty()) {
+        compared = mistakeComparison(renderer, scene, args.compareMistake);
+    }
+    const Image img = compared ? compared->image : renderImage(renderer, scene, d);
     output.write(encodePng(img));
     // The scene file is written before the PNG is committed: a failure leaves neither.
     if (!args.saveScene.empty()) {
@@ -113,6 +136,18 @@ int runRender(const RenderArgs& args) {
               << std::filesystem::absolute(args.output).lexically_normal().string() << " ("
               << img.width() << "x" << img.height() << ", " << describe(scene.shading) << "; "
               << gl::rendererString() << ", " << context.platformName() << ")\n";
+    if (compared) {
+        // A black difference panel says nothing by itself.
+        if (compared->changed == 0) {
+            std::cout << "phonglab: the mistake " << args.compareMistake
+                      << " changes no pixel of this view: " << whereItShows(args.compareMistake)
+                      << "\n";
+        } else {
+            std::cout << "phonglab: the mistake " << args.compareMistake << " changes "
+                      << compared->changed << " of " << scene.width * scene.height
+                      << " pixels of this view\n";
+        }
+    }
     return 0;
 }
 }  // namespace

@@ -11,6 +11,7 @@
 #include "reference/reference_renderer.h"
 #include "scene/scene_flags.h"
 #include "util/float_text.h"
+#include "util/suggest.h"
 
 namespace phonglab {
 
@@ -337,6 +338,12 @@ std::string exerciseListText() {
              std::string(kExerciseMeanings[i]) + ")";
     }
     return s;
+}
+
+std::string exerciseRefusalText(const std::string& given) {
+    return "one of " + exerciseListText() +
+           didYouMean(given,
+                      std::vector<std::string>(kExerciseNames.begin(), kExerciseNames.end()));
 }
 
 std::vector<BatteryScene> exerciseBattery(Exercise) {

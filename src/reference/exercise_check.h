@@ -29,6 +29,8 @@ inline constexpr std::array<std::string_view, 5> kExerciseMeanings = {
 std::optional<Exercise> exerciseNamed(std::string_view name);
 // "diffuse (ambient + diffuse), specular (...), ...": what a flag naming one accepts.
 std::string exerciseListText();
+// "one of diffuse (...), ... (did you mean specular?)": for a name that is none of them.
+std::string exerciseRefusalText(const std::string& given);
 
 // One scene of an exercise's battery: its flags say it (the `phonglab render` line of it).
 struct BatteryScene {

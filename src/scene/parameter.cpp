@@ -10,6 +10,7 @@
 
 #include "scene/value_parsing.h"
 #include "util/float_text.h"
+#include "util/suggest.h"
 
 namespace phonglab {
 
@@ -230,6 +231,13 @@ std::string acceptedText(const ParamSpec& p) {
                    " whose product is at most " + shortestDouble(p.hi);
     }
     return {};
+}
+
+std::string refusalText(const ParamSpec& p, const std::string& given) {
+    if (p.type != ValueType::Choice && p.type != ValueType::Switch) return acceptedText(p);
+    std::vector<std::string> names(p.choices.begin(), p.choices.end());
+    if (p.type == ValueType::Switch) names = {"on", "off"};
+    return acceptedText(p) + didYouMean(given, names);
 }
 
 std::string acceptedJson(const ParamSpec& p) {

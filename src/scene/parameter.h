@@ -75,6 +75,9 @@ struct ParamSpec {
 
 // What is accepted, for messages: "a number in [0, 10]", "X,Y,Z, each a number in [...]".
 std::string acceptedText(const ParamSpec& p);
+// What is accepted, and for a name that is a typo of a choice the nearest one ("one of phong,
+// gouraud ... (did you mean gouraud?)"): a refused value's message.
+std::string refusalText(const ParamSpec& p, const std::string& given);
 // The JSON form's description: "3 numbers in [0, 10]", "a number in (0, 4096]".
 std::string acceptedJson(const ParamSpec& p);
 

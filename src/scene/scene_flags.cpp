@@ -11,6 +11,7 @@
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
 #include "util/shell_word.h"
+#include "util/suggest.h"
 
 namespace phonglab {
 
@@ -107,7 +108,8 @@ template <typename Owner>
 void apply(const Param<Owner>& p, Owner& owner, const std::string& flag,
            const std::vector<std::string>& values) {
     for (const std::string& v : values) {
-        if (!setFromText(p.spec, p.bind(owner), v)) throw UsageError(flag, v, acceptedText(p.spec));
+        if (!setFromText(p.spec, p.bind(owner), v))
+            throw UsageError(flag, v, refusalText(p.spec, v));
     }
 }
 
@@ -185,7 +187,7 @@ Light parseLightSpec(const std::string& text, std::size_t index) {
                              ", each as KEY=VALUE");
         }
         if (!setFromText(param->spec, param->bind(light), value)) {
-            throw UsageError(flag + ": " + key, value, acceptedText(param->spec));
+            throw UsageError(flag + ": " + key, value, refusalText(param->spec, value));
         }
     }
     return light;
@@ -226,8 +228,13 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
             for (const ShadingShorthand& h : kShadingShorthands) {
                 if (h.name == v) found = &h;
             }
-            if (found == nullptr)
-                throw UsageError("--shading", v, "one of phong, gouraud, blinn, flat, custom");
+            if (found == nullptr) {
+                std::vector<std::string> names;
+                for (const ShadingShorthand& h : kShadingShorthands) names.emplace_back(h.name);
+                throw UsageError(
+                    "--shading", v,
+                    "one of phong, gouraud, blinn, flat, custom" + didYouMean(v, names));
+            }
             applyShorthand(s.shading, *found);
         }
     }
@@ -248,7 +255,7 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
         }
         for (const std::string& v : *values) {
             if (!setFromText(*p.spec, p.value, v)) {
-                throw UsageError(std::string(e.flag), v, acceptedText(*p.spec));
+                throw UsageError(std::string(e.flag), v, refusalText(*p.spec, v));
             }
         }
     }

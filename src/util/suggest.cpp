@@ -36,6 +36,11 @@ std::optional<std::string> nearest(const std::string& word,
     return best;
 }
 
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
+    const auto n = nearest(word, candidates);
+    return n ? " (did you mean " + *n + "?)" : "";
+}
+
 std::string leftoverMessage(const std::vector<std::string>& leftover,
                             const std::vector<std::string>& flags,
                             const std::vector<std::string>& commands) {

@@ -11,6 +11,9 @@ namespace phonglab {
 std::optional<std::string> nearest(const std::string& word,
                                    const std::vector<std::string>& candidates);
 
+// " (did you mean gouraud?)" when `word` is a typo of one of them, else "": for a refused value.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
+
 // "unknown flag --shinyness (did you mean --shininess?); also not expected: a, b" for the
 // arguments left over, in the order given.
 std::string leftoverMessage(const std::vector<std::string>& leftover,

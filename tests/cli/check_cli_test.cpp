@@ -440,6 +440,10 @@ TEST(Check, BadUsageIsNamed) {
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("EXERCISE \"phong\": expected one of diffuse"), std::string::npos)
         << r.err;
+    const test::ProcessResult typo =
+        runPhonglab({"check", "specullar", "--vertex", "a", "--fragment", "b"});
+    EXPECT_EQ(typo.exitCode, 2);
+    EXPECT_NE(typo.err.find("(did you mean specular?)"), std::string::npos) << typo.err;
     const test::ProcessResult half =
         runPhonglab({"check", "specular", "--vertex", (kData / "phong.vert").string()});
     EXPECT_EQ(half.exitCode, 2);

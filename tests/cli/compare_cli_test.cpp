@@ -172,6 +172,26 @@ TEST(RenderCli, CompareMistakeWritesRightMistakeAndDifferenceSideBySide) {
         }
     }
     EXPECT_GT(differing, 200);  // the lit faces turn dark
+    // It says how many pixels that is (compareImages of the two renders: the same count).
+    std::size_t changed = 0;
+    for (int y = 0; y < 60; ++y) {
+        for (int x = 0; x < 80; ++x) changed += a.at(x, y) == b.at(x, y) ? 0 : 1;
+    }
+    EXPECT_NE(both.out.find("the mistake reversed-light changes " + std::to_string(changed) +
+                            " of 4800 pixels"),
+              std::string::npos)
+        << both.out;
+    // A mistake this view cannot show is said so, with where it does (a black panel had been
+    // all there was): the chapter's cube keeps its normals under mat3(model).
+    const auto none = runPhonglab({"render", "-o", (dir / "none.png").string(), "--size", "80x60",
+                                   "--scale", "2,1,1", "--compare-mistake", "no-normal-matrix"});
+    ASSERT_EQ(none.exitCode, 0) << none.err;
+    EXPECT_NE(none.out.find("changes no pixel of this view"), std::string::npos) << none.out;
+    EXPECT_NE(none.out.find("--mesh sphere --scale 1.6,0.6,1"), std::string::npos) << none.out;
+    const auto typo =
+        runPhonglab({"render", "-o", (dir / "x.png").string(), "--compare-mistake", "no-clmp"});
+    EXPECT_EQ(typo.exitCode, 2);
+    EXPECT_NE(typo.err.find("(did you mean no-clamp?)"), std::string::npos) << typo.err;
     const auto bad =
         runPhonglab({"render", "-o", (dir / "x.png").string(), "--compare-mistake", "none"});
     EXPECT_EQ(bad.exitCode, 2);

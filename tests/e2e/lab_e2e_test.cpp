@@ -778,9 +778,31 @@ TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
     ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
     EXPECT_LE(compareImages(*shot, readPng(dir_ / "yours.png")).maxDiff, 1);
 
-    // The fix, saved as editors save (a new file renamed over the old one).
-    std::ofstream(mine / ".phong.frag.new") << right;
-    fs::rename(mine / ".phong.frag.new", mine / "phong.frag");
+    // Saved as editors save (a new file renamed over the old one). First a broken file: the
+    // compiler's message names the file and line, the last good program stays drawn and
+    // nothing is checked.
+    auto save = [&](const std::string& contents) {
+        std::ofstream(mine / ".phong.frag.new") << contents;
+        fs::rename(mine / ".phong.frag.new", mine / "phong.frag");
+    };
+    std::string broken = wrong;
+    broken.replace(broken.find("float ambientStrength = 0.1;"), 28, "float ambientStrength = 0.1");
+    save(broken);
+    waitForStateEquals("shader_reloads", "1");
+    waitForState(
+        "shader_error",
+        [&](const std::string& v) {
+            return v.find((mine / "phong.frag").string() + ":16:") != std::string::npos;
+        },
+        "the compiler's message with your file and line");
+    const auto kept = lab_->screenshot(10s);
+    ASSERT_TRUE(kept.has_value());
+    EXPECT_EQ(*kept, *shot) << "the last good program is drawn";
+    EXPECT_EQ(state("exercise_checks"), "1");
+
+    // The fix.
+    save(right);
+    waitForStateEquals("shader_reloads", "2");
     waitForStateEquals("exercise_checks", "2");
     waitForStateEquals("exercise_verdict", "passed");
     EXPECT_EQ(state("exercise_diagnosis"), "none");

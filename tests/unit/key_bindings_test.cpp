@@ -119,8 +119,9 @@ TEST(KeyBindings, TheHelpGuidesEachExerciseByItsKeys) {
     }
 }
 
-TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
+TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSizeAndYourProgram) {
     LabState s;
+    s.scene.program = LearnerShaderFiles{"mine.vert", "mine.frag"};
     s.scene.width = 1234;
     s.scene.height = 567;
     s.scene.materials[0].shininess = 2.0f;
@@ -135,6 +136,8 @@ TEST(KeyBindings, ResetRestoresTheChapterButKeepsTheWindowSize) {
     EXPECT_EQ(shorthandOf(s.scene.shading), "phong");
     EXPECT_FALSE(s.animation.playing);
     EXPECT_EQ(s.scene.width, 1234);
+    ASSERT_TRUE(s.scene.program.has_value()) << "a reset of the scene dropped the learner's work";
+    EXPECT_EQ(s.scene.program->fragment, "mine.frag");
 }
 
 // A key press as GLFW reports it.

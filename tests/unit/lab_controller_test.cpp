@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "reference/reference_renderer.h"
+
 namespace phonglab {
 namespace {
 
@@ -25,6 +27,36 @@ TEST(LabController, TheClockRunsOnlyWhenPlayingAndWrapsAtThePathsPeriod) {
     s.animation.onPath = false;
     advanceLightClock(s, 0.1);
     EXPECT_FALSE(s.scene.time.has_value());
+}
+
+// Whether column x of the scene's image shows the object anywhere (the CPU reference's trace).
+bool columnShowsObject(const Scene& scene, int x) {
+    const ReferenceRenderer r(scene);
+    for (int y = 0; y < scene.height; ++y) {
+        const auto hit = r.trace(x, y);
+        if (hit && hit->surface.kind() == SurfaceKind::Object) return true;
+    }
+    return false;
+}
+
+// The split view starts with its divider through the object on screen: in the default view
+// the cube sits left of the middle, where a divider at 0.5 had nothing to compare.
+TEST(LabController, TheSplitStartsWithItsDividerThroughTheObject) {
+    for (const glm::vec3 at : {glm::vec3(0.0f), glm::vec3(1.2f, 0.3f, 0.0f)}) {
+        LabState s;
+        s.scene.width = 320;
+        s.scene.height = 240;
+        s.scene.objects[0].translate = at;
+        toggleSplit(s);
+        ASSERT_TRUE(s.split.on);
+        EXPECT_TRUE(columnShowsObject(s.scene, dividerColumn(s))) << s.split.divider;
+        toggleSplit(s);
+        EXPECT_FALSE(s.split.on);
+    }
+    LabState s;
+    s.scene.width = 320;
+    s.scene.height = 240;
+    EXPECT_FALSE(columnShowsObject(s.scene, 160)) << "the default view changed: the test's premise";
 }
 
 TEST(LabController, TheDividerKeepsAColumnEachSideAndTheRegionIsItsRight) {

@@ -110,6 +110,24 @@ INSTANTIATE_TEST_SUITE_P(CheckedAsStored, BadSceneFlag,
                                            BadValue{"--scale", "1e-30,1,1", "[0.001, 1000]"}),
                          [](const auto& p) { return caseName(p.param, p.index); });
 
+// A typo of a name gets the name, as a typo of a flag does.
+INSTANTIATE_TEST_SUITE_P(
+    Typos, BadSceneFlag,
+    ::testing::Values(BadValue{"--shading", "gourad", "(did you mean gouraud?)"},
+                      BadValue{"--mistake", "no-clmp", "(did you mean no-clamp?)"},
+                      BadValue{"--view", "difuse", "(did you mean diffuse?)"},
+                      BadValue{"--specular-model", "blin", "(did you mean blinn?)"}),
+    [](const auto& p) { return caseName(p.param, p.index); });
+
+TEST(SceneFlags, AValueFarFromEveryNameGetsNoGuess) {
+    try {
+        parse({"--shading", "zzzzzzzz"});
+        FAIL() << "accepted";
+    } catch (const UsageError& e) {
+        EXPECT_EQ(std::string(e.what()).find("did you mean"), std::string::npos) << e.what();
+    }
+}
+
 TEST(SceneFlags, EveryOccurrenceOfARepeatedFlagIsChecked) {
     EXPECT_THROW(parse({"--ambient", "bad", "--ambient", "0.9"}), UsageError);
     const Scene s = parse({"--size", "10x10", "--size", "20x30"});
