@@ -658,8 +658,14 @@
     };
   }
 
+  // Opened as a file, the browser will not let the page fetch its WebAssembly: say so at the
+  // top, with the way to serve it, instead of a TypeError below the fold.
+  const SERVE = "serve this folder and open it over http: `make web-serve` in phonglab's source, " +
+    "or `python3 -m http.server` here, then http://127.0.0.1:8000/";
   createPhonglab({ canvas }).then(start, (e) => {
     $("fatal").hidden = false;
-    $("fatal").textContent = "phonglab cannot start: " + e;
+    $("fatal").textContent = location.protocol === "file:"
+      ? "phonglab cannot start from a file:// page: " + SERVE
+      : "phonglab cannot start: " + e;
   });
 })();

@@ -157,6 +157,27 @@ INSTANTIATE_TEST_SUITE_P(Scenes, WebReference, ::testing::ValuesIn(test::referen
 
 // Every term view and every classic mistake through the URL, on a non-uniformly scaled sphere
 // under a point and a directional light, against the CPU reference.
+// Opened as a file (no server), the page either draws or says at its top, in one line, how to
+// serve it: it had been blank, with a TypeError below the fold.
+TEST_F(WebPage, OpenedAsAFileItDrawsOrSaysHowToServeItAtTheTop) {
+    const std::string url = "file://" + (fs::path(PHONGLAB_WEB_DIR) / "index.html").string();
+    browser_->open(url + "?size=64x48",
+                   "(window.phonglab && phonglab.ready) || !document.getElementById('fatal').hidden");
+    if (browser_->evaluate("Boolean(window.phonglab && phonglab.ready)") == true) {
+        EXPECT_EQ(browser_->evaluate("phonglab.status().width"), 64);
+        return;
+    }
+    const std::string message =
+        browser_->evaluate("document.getElementById('fatal').textContent").get<std::string>();
+    EXPECT_NE(message.find("python3 -m http.server"), std::string::npos) << message;
+    EXPECT_NE(message.find("make web-serve"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_LT(browser_->evaluate("document.getElementById('fatal').getBoundingClientRect().top")
+                  .get<double>(),
+              5.0)
+        << "the message is not at the top";
+}
+
 TEST_F(WebPage, EveryTermViewAndMistakeMatchesTheCpuReference) {
     // The GL tests' scene for these (tests/gl/views_and_mistakes_test.cpp) less its second
     // object, which flags cannot say.
