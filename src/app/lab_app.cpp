@@ -563,7 +563,7 @@ class Lab {
             window_.setClipboard(state_.lastCommand);
             std::cout << "phonglab: copied " << state_.lastCommand << std::endl;
         }
-        if (r.resetCamera || r.framePath) {
+        if (r.resetCamera || r.framePath || r.cameraSet) {
             if (r.resetCamera) resetCamera(state_);
             if (r.framePath) framePath(state_);
             camera_.reset(state_.scene.camera);

@@ -20,6 +20,7 @@
 #include "lighting/normal_matrix.h"
 #include "reference/exercise_check.h"
 #include "scene/lighting_frame.h"
+#include "scene/preset.h"
 #include "scene/scene_schema.h"
 
 namespace phonglab {
@@ -651,6 +652,18 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     if (button(c, "save scene (Ctrl+S)")) r.saveScene = true;
     ImGui::SameLine();
     ImGui::Text("%.2f ms/frame, %.0f fps", stats.cpuFrameMs, stats.fps);
+    // Where the learner compares: the seed's values (the defaults) or LearnOpenGL's code's.
+    ImGui::TextUnformatted("preset:");
+    for (std::size_t i = 0; i < kPresets.size(); ++i) {
+        ImGui::SameLine();
+        const char* label = kPresets[i].name == "seed" ? "the seed's" : "LearnOpenGL's code";
+        if (button(c, label)) {
+            applyPreset(s.scene, i);
+            r.cameraSet = true;
+        }
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s", std::string(kPresets[i].meaning).c_str());
+    }
     if (!s.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
     if (!s.lastSceneFile.empty()) ImGui::TextWrapped("scene %s", s.lastSceneFile.c_str());
     if (!s.lastCommand.empty()) ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());

@@ -107,6 +107,7 @@ struct LabRequests {
     bool reset = false;
     bool resetCamera = false;  // the chapter's camera, nothing else
     bool framePath = false;    // orbit camera framing exercise 1's light path
+    bool cameraSet = false;    // the scene's camera was set (a preset): the controller takes it
     bool quit = false;
     // The Exercise section.
     bool useProgramFiles = false;  // draw with the two files in the fields (and watch them)

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "scene/lighting_frame.h"
+#include "scene/preset.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
 #include "util/shell_word.h"
@@ -138,6 +139,8 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
                            "; keys: position, direction, color, attenuation (c,l,q), cutoff "
                            "(inner,outer degrees); omitted keys take their defaults",
                        true});
+        out.push_back(
+            {"--preset", "NAME", "starting values, under the other flags: " + presetList()});
         out.push_back({"--shading", "MODEL", shorthandHelp()});
         for (const Param<Scene>& p : sceneParams()) {
             out.push_back({std::string(p.spec.flag), std::string(p.spec.shape), helpFor(p, ""),
@@ -213,6 +216,18 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
         const auto it = flags.find(flag);
         return it == flags.end() || it->second.empty() ? nullptr : &it->second;
     };
+    // First: the other flags say what differs from the preset.
+    if (const auto* preset = given("--preset")) {
+        for (const std::string& v : *preset) {
+            const auto found = presetNamed(v);
+            if (!found) {
+                std::vector<std::string> names;
+                for (const Preset& p : kPresets) names.emplace_back(p.name);
+                throw UsageError("--preset", v, "one of " + presetList() + didYouMean(v, names));
+            }
+            applyPreset(s, *found);
+        }
+    }
     if (const auto* lights = given("--light")) {
         if (lights->size() > kMaxLights) {
             throw UsageError("--light: at most " + std::to_string(kMaxLights) + " lights, got " +

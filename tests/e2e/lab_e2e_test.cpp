@@ -341,6 +341,29 @@ TEST_F(LabE2E, AClickOnThePanelChangesTheShadingModel) {
     quitWithEsc();
 }
 
+// The panel's presets, named where the learner compares: LearnOpenGL's code's values and
+// camera, drawn as `render --preset learnopengl` draws them.
+TEST_F(LabE2E, ThePanelsLearnOpenGlPresetIsWhatRenderDrawsOfIt) {
+    start("preset", withSize("640x480"));
+    moveToWidget("button/LearnOpenGL's code");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "camera",
+        [&](const std::string&) {
+            return glm::length(cameraPosition() - glm::vec3(0.0f, 0.0f, 3.0f)) < 1e-4f;
+        },
+        "the camera at LearnOpenGL's (0, 0, 3)");
+    pointAt(600, 450);
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    // The preset's values over the start's (its light kept; its shininess and camera are the
+    // preset's).
+    expectMatchesRender(
+        *shot, {"--size", "640x480", "--light-pos", "0.2,0.5,1.3", "--preset", "learnopengl"}, dir_,
+        "preset-learnopengl");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, DraggingOnThePanelDoesNotTurnTheCamera) {
     const auto flags = withSize("640x480");
     start("drag", flags);

@@ -76,9 +76,10 @@ TEST(GeneratedBadValues, CoverEveryFlagOfTheSchema) {
             EXPECT_GE(cases[f.flag], 3) << f.flag;
         }
     }
-    // These have tables of their own in this file (--no-fit is a switch with no value).
-    EXPECT_EQ(ownSyntax,
-              (std::set<std::string>{"--light", "--shading", "--no-light-cube", "--no-fit"}));
+    // These have tables or tests of their own in this file (--no-fit is a switch with no value;
+    // --preset: APresetSetsItsValuesUnderTheOtherFlags).
+    EXPECT_EQ(ownSyntax, (std::set<std::string>{"--light", "--shading", "--no-light-cube",
+                                                "--no-fit", "--preset"}));
 }
 
 class BadSceneFlag : public ::testing::TestWithParam<BadValue> {};
@@ -118,6 +119,28 @@ INSTANTIATE_TEST_SUITE_P(
                       BadValue{"--view", "difuse", "(did you mean diffuse?)"},
                       BadValue{"--specular-model", "blin", "(did you mean blinn?)"}),
     [](const auto& p) { return caseName(p.param, p.index); });
+
+// --preset learnopengl: LearnOpenGL's published code's values, which the other flags change
+// whatever their order; the seed's are the defaults.
+TEST(SceneFlags, APresetSetsItsValuesUnderTheOtherFlags) {
+    const Scene l = parse({"--preset", "learnopengl"});
+    EXPECT_EQ(l.materials[0].ambient, 0.1f);
+    EXPECT_FALSE(l.shading.specularGuard);
+    EXPECT_EQ(l.camera.position, glm::vec3(0.0f, 0.0f, 3.0f));
+    EXPECT_EQ(l.camera.target, glm::vec3(0.0f));
+    EXPECT_EQ(l.materials[0].specular, 0.5f);
+    const Scene over = parse({"--ambient", "0.2", "--preset", "learnopengl"});
+    EXPECT_EQ(over.materials[0].ambient, 0.2f);
+    EXPECT_EQ(parse({"--preset", "seed"}), parse({}));
+    EXPECT_EQ(parse({"--preset", "learnopengl", "--preset", "seed"}), parse({}));
+    try {
+        parse({"--preset", "learnopengel"});
+        FAIL() << "accepted";
+    } catch (const UsageError& e) {
+        EXPECT_NE(std::string(e.what()).find("(did you mean learnopengl?)"), std::string::npos)
+            << e.what();
+    }
+}
 
 TEST(SceneFlags, AValueFarFromEveryNameGetsNoGuess) {
     try {

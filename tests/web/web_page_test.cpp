@@ -161,8 +161,9 @@ INSTANTIATE_TEST_SUITE_P(Scenes, WebReference, ::testing::ValuesIn(test::referen
 // serve it: it had been blank, with a TypeError below the fold.
 TEST_F(WebPage, OpenedAsAFileItDrawsOrSaysHowToServeItAtTheTop) {
     const std::string url = "file://" + (fs::path(PHONGLAB_WEB_DIR) / "index.html").string();
-    browser_->open(url + "?size=64x48",
-                   "(window.phonglab && phonglab.ready) || !document.getElementById('fatal').hidden");
+    browser_->open(
+        url + "?size=64x48",
+        "(window.phonglab && phonglab.ready) || !document.getElementById('fatal').hidden");
     if (browser_->evaluate("Boolean(window.phonglab && phonglab.ready)") == true) {
         EXPECT_EQ(browser_->evaluate("phonglab.status().width"), 64);
         return;
