@@ -59,6 +59,7 @@ void resetToChapterDefaults(LabState& state) {
     state.lastCommand.clear();
     state.lastSceneFile.clear();
     state.lastError.clear();
+    state.lastNote.clear();
 }
 
 void resetCamera(LabState& state) {

@@ -29,6 +29,7 @@
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
 #include "image/heat_map.h"
+#include "image/image_compare.h"
 #include "image/png_io.h"
 #include "io/mesh_library.h"
 #include "io/scene_file.h"
@@ -215,11 +216,13 @@ class Lab {
             ImGui::NewFrame();
             const ImGuiIO& io = ImGui::GetIO();
             LabRequests requests;
+            const Shading before = state_.scene.shading;
             if (!io.WantCaptureKeyboard) {
                 for (std::size_t i = 0; i < events.keysPressed.size(); ++i) {
                     applyKeyPress(events.keysPressed[i], state_, requests, events.keyMods[i]);
                 }
             }
+            sayWhatASwitchChanged(before);
             // Keys fly the camera only while the pointer is over the 3D view and no panel field
             // has the keyboard: Ctrl+click on a slider, or typing, never moves the view.
             // Ctrl+S saves; it must not also fly the camera down and back.
@@ -585,6 +588,40 @@ class Lab {
         if (r.quit) window_.requestClose();
     }
 
+    // G and N change nothing in many views (the default cube keeps its normals under
+    // mat3(model); no highlight falls where N.L <= 0): the lab says so, and where they show,
+    // rather than leave the learner to wonder whether the key worked.
+    void sayWhatASwitchChanged(const Shading& before) {
+        const Shading& now = state_.scene.shading;
+        const bool guard = now.specularGuard != before.specularGuard;
+        const bool normals = now.normalMatrix != before.normalMatrix;
+        if (!guard && !normals) return;
+        state_.lastNote.clear();
+        Scene was = state_.scene;
+        was.shading = before;
+        std::size_t changed = 0;
+        try {
+            changed =
+                pixelsOver(renderImage(renderer_, was), renderImage(renderer_, state_.scene), 0);
+        } catch (const std::exception& e) {
+            state_.lastError = e.what();
+            return;
+        }
+        const char* key = guard ? "G (the specular guard)" : "N (the normal matrix)";
+        if (changed == 0) {
+            state_.lastNote =
+                std::string(key) + " changes no pixel of this view: " +
+                (guard ? "it only removes highlights where N.L <= 0 (a face turned from the light "
+                         "but towards a reflection); try the light behind a face at a grazing angle"
+                       : "a cube's faces keep their normals under mat3(model) (each is along an "
+                         "axis); try a squashed sphere: mesh sphere, scale 1.6,0.6,1");
+        } else {
+            state_.lastNote =
+                std::string(key) + " changes " + std::to_string(changed) + " pixels of this view";
+        }
+        std::cout << "phonglab: " << state_.lastNote << std::endl;
+    }
+
     // --- your own program (the Exercise section) --------------------------------------------
     bool drawingLearner() const { return state_.scene.program && learner_; }
 
@@ -748,6 +785,7 @@ class Lab {
                                              : x.passed ? "passed"
                                                         : "failed");
         layout_.setState("exercise_checks", std::to_string(x.checks));
+        layout_.setState("note", state_.lastNote.empty() ? "none" : state_.lastNote);
         layout_.setState("exercise_diagnosis", x.diagnosis.empty() ? "none" : x.diagnosis);
         if (stats_.inspect && stats_.inspect->yours) {
             const Rgba8 p = *stats_.inspect->yours;

@@ -670,6 +670,11 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     if (!s.lastError.empty()) {
         ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.lastError.c_str());
     }
+    if (!s.lastNote.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.85f, 0.45f, 1));
+        ImGui::TextWrapped("%s", s.lastNote.c_str());
+        ImGui::PopStyleColor();
+    }
     ImGui::Separator();
     inspectSection(s, stats, c);  // first: its figures follow what the sections below change
     exerciseSection(s, stats, r, c);

@@ -139,6 +139,8 @@ struct LabState {
     std::string lastCommand;
     std::string lastSceneFile;
     std::string lastError;
+    // What a switch just did when it did nothing visible ("G changes no pixel of this view").
+    std::string lastNote;
 };
 
 }  // namespace phonglab

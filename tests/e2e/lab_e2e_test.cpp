@@ -364,6 +364,40 @@ TEST_F(LabE2E, ThePanelsLearnOpenGlPresetIsWhatRenderDrawsOfIt) {
     quitWithEsc();
 }
 
+// G and N in a view where they change nothing say so, and where they do show; on a squashed
+// sphere N changes pixels, and says how many.
+TEST_F(LabE2E, ASwitchThatChangesNoPixelSaysSoAndWhereItShows) {
+    start("switches", withSize("400x300", {"--hide-panel"}));
+    ASSERT_TRUE(lab_->xdotool({"key", "g"}));
+    waitForState(
+        "note",
+        [](const std::string& v) {
+            return v.find("G (the specular guard) changes no pixel of this view") !=
+                   std::string::npos;
+        },
+        "G's note");
+    ASSERT_TRUE(lab_->xdotool({"key", "n"}));
+    waitForState(
+        "note",
+        [](const std::string& v) {
+            return v.find("N (the normal matrix) changes no pixel") != std::string::npos &&
+                   v.find("squashed sphere") != std::string::npos;
+        },
+        "N's note with where it shows");
+    quitWithEsc();
+    start("switches-sphere",
+          withSize("400x300", {"--hide-panel", "--mesh", "sphere", "--scale", "1.6,0.6,1"}));
+    ASSERT_TRUE(lab_->xdotool({"key", "n"}));
+    waitForState(
+        "note",
+        [](const std::string& v) {
+            return v.rfind("N (the normal matrix) changes ", 0) == 0 &&
+                   v.find("no pixel") == std::string::npos;
+        },
+        "N's count of changed pixels");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, DraggingOnThePanelDoesNotTurnTheCamera) {
     const auto flags = withSize("640x480");
     start("drag", flags);
