@@ -18,6 +18,7 @@
 #include "geometry/mesh_spec.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
+#include "lighting/vector_colours.h"
 #include "reference/exercise_check.h"
 #include "scene/lighting_frame.h"
 #include "scene/preset.h"
@@ -362,6 +363,11 @@ void viewSection(LabState& s, LabRequests& r, const PanelContext& c) {
 
 // The lobes in the plane of N and L: N up, the diffuse cosine grey, the specular power white,
 // L a yellow line, V a white dot on the specular curve where its value is.
+ImU32 imColour(const glm::vec3& c) {
+    return IM_COL32(static_cast<int>(c.x * 255.0f + 0.5f), static_cast<int>(c.y * 255.0f + 0.5f),
+                    static_cast<int>(c.z * 255.0f + 0.5f), 255);
+}
+
 void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
     if (l.lights.empty()) return;
     const Lobe lobe =
@@ -378,16 +384,17 @@ void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
     };
     d->AddLine(ImVec2(centre.x - radius, centre.y), ImVec2(centre.x + radius, centre.y),
                IM_COL32(90, 90, 90, 255));
-    d->AddLine(centre, at(0.0f, 1.05f), IM_COL32(80, 120, 255, 255));  // N
-    d->AddLine(centre, at(lobe.lightAngle, 1.05f), IM_COL32(255, 230, 30, 255));
+    d->AddLine(centre, at(0.0f, 1.05f), imColour(vectorColour(ModelVector::N)));
+    d->AddLine(centre, at(lobe.lightAngle, 1.05f), imColour(vectorColour(ModelVector::L)));
     for (std::size_t i = 1; i < lobe.anglesRadians.size(); ++i) {
         const float a0 = lobe.anglesRadians[i - 1], a1 = lobe.anglesRadians[i];
         d->AddLine(at(a0, lobe.diffuse[i - 1]), at(a1, lobe.diffuse[i]),
-                   IM_COL32(140, 140, 140, 255));
+                   imColour(kDiffuseLobeColour));
         d->AddLine(at(a0, lobe.specular[i - 1]), at(a1, lobe.specular[i]),
-                   IM_COL32(255, 255, 255, 255), 1.5f);
+                   imColour(kSpecularLobeColour), 1.5f);
     }
-    d->AddCircleFilled(at(lobe.viewAngle, lobe.specularAtView), 3.5f, IM_COL32(255, 80, 80, 255));
+    d->AddCircleFilled(at(lobe.viewAngle, lobe.specularAtView), 3.5f,
+                       imColour(vectorColour(ModelVector::V)));
     ImGui::Text("specular power at V %.5f (shininess %.0f, %s)", lobe.specularAtView, m.shininess,
                 blinn ? "N.H" : "R.V");
 }

@@ -17,6 +17,10 @@ void WidgetLayout::recordLastItem(const std::string& name) {
     if (ImGui::IsItemActive()) active_ = name;
 }
 
+void WidgetLayout::recordRect(const std::string& name, float x0, float y0, float x1, float y1) {
+    widgets_.push_back({name, x0, y0, x1, y1});
+}
+
 void WidgetLayout::setState(const std::string& key, std::string value) {
     for (auto& [k, v] : state_) {
         if (k == key) {

@@ -19,6 +19,8 @@ class WidgetLayout {
   public:
     // Records the last ImGui item under `name`, and whether it is hovered or active.
     void recordLastItem(const std::string& name);
+    // Records a rectangle drawn outside the panel's items (an arrow's label over the view).
+    void recordRect(const std::string& name, float x0, float y0, float x1, float y1);
     // A fact of this frame, written as "@key<TAB>value": "frame", "camera", "view", ...
     void setState(const std::string& key, std::string value);
     // Starts a frame: no widgets, nothing hovered or active.

@@ -295,7 +295,7 @@ CommandRunner addExplainCommand(CLI::App& app) {
     cmd->add_flag("--json", args->json, "print the figures as one JSON object");
     cmd->add_option("--lobe", args->lobe,
                     "also write light 0's lobes at the point as a plot: in the plane of N and L, "
-                    "the diffuse cosine (grey) and the specular power (white), V a red dot")
+                    "the diffuse cosine (grey) and the specular power (orange), V a white dot")
         ->type_name("FILE.png");
     addCustomOption(*cmd, args->custom);
     addLearnerOptions(*cmd, args->scene);

@@ -9,8 +9,9 @@ namespace phonglab {
 inline constexpr int kLobePlotWidth = 400;
 inline constexpr int kLobePlotHeight = 220;
 
-// N up from the bottom centre, the diffuse cosine grey, the specular power white, L yellow, N
-// blue, V a red dot at its angle on the specular curve, where its value is.
+// N up from the bottom centre, the diffuse cosine grey, the specular power orange, L yellow, N
+// blue, V a white dot at its angle on the specular curve, where its value is (the colours of
+// lighting/vector_colours.h).
 Image lobePlot(const Lobe& lobe);
 
 }  // namespace phonglab

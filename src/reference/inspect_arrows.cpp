@@ -18,19 +18,33 @@ std::vector<OverlayLine> inspectArrows(const Scene& scene, int x, int y, const M
     return inspectArrows(referenceLedger(world, x, y, meshes));
 }
 
+std::vector<LabelledArrow> labelledArrows(const PixelLedger& l) {
+    std::vector<LabelledArrow> out;
+    if (l.hit != SurfaceKind::Object) return out;
+    const glm::vec3 p = l.position;
+    auto add = [&](ModelVector v, const glm::vec3& d) {
+        if (glm::length(d) > 0.0f) out.push_back({v, p, p + glm::normalize(d) * kArrowLength});
+    };
+    add(ModelVector::N, l.normal);
+    if (!l.lights.empty()) {
+        const LightLedger& first = l.lights[0];
+        add(ModelVector::L, first.toLight);
+        add(ModelVector::V, first.toViewer);
+        add(ModelVector::R, first.reflected);
+        add(ModelVector::H, first.halfway);
+    }
+    return out;
+}
+
 std::vector<OverlayLine> inspectArrows(const PixelLedger& l) {
     std::vector<OverlayLine> out;
     if (l.hit != SurfaceKind::Object) return out;
-    const glm::vec3 p = l.position;
-    addArrow(out, p, l.normal, kArrowLength, {0.2f, 0.4f, 1.0f});
-    for (const LightLedger& light : l.lights) {
-        addArrow(out, p, light.toLight, kArrowLength, {1.0f, 0.9f, 0.1f});
+    for (const LabelledArrow& a : labelledArrows(l)) {
+        addArrow(out, a.from, a.tip - a.from, kArrowLength, vectorColour(a.vector));
     }
-    if (!l.lights.empty()) {
-        const LightLedger& first = l.lights[0];
-        addArrow(out, p, first.toViewer, kArrowLength, {1.0f, 1.0f, 1.0f});
-        addArrow(out, p, first.reflected, kArrowLength, {1.0f, 0.15f, 0.1f});
-        addArrow(out, p, first.halfway, kArrowLength, {0.1f, 0.9f, 0.2f});
+    // Every light's L (the labelled one is light 0's).
+    for (std::size_t i = 1; i < l.lights.size(); ++i) {
+        addArrow(out, l.position, l.lights[i].toLight, kArrowLength, vectorColour(ModelVector::L));
     }
     return out;
 }

@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "lighting/vector_colours.h"
 #include "reference/pixel_ledger.h"
 #include "scene/overlay_lines.h"
 #include "scene/scene.h"
@@ -11,6 +12,15 @@
 namespace phonglab {
 
 inline constexpr float kArrowLength = 0.5f;
+
+// One vector's arrow at the point: its letter, base and tip (world space), its colour.
+struct LabelledArrow {
+    ModelVector vector;
+    glm::vec3 from{0.0f};
+    glm::vec3 tip{0.0f};
+};
+// The arrows of a world-space ledger: N, L (light 0), V, R, H, each kArrowLength long.
+std::vector<LabelledArrow> labelledArrows(const PixelLedger& worldLedger);
 
 // The arrows at pixel (x, y) (x right, y down) of the scene, in world space; none when the
 // pixel shows no object.

@@ -5,11 +5,14 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
+#include "lighting/vector_colours.h"
 
 #include "image/png_io.h"
+#include "lighting/vector_colours.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 
@@ -136,18 +139,24 @@ TEST(ExplainCli, WritesTheLobePlotAndRefusesOneWhereThereIsNoObject) {
     EXPECT_NEAR(j["lobe"]["specular_at_view"].get<double>(),
                 std::pow(std::max(0.0, j["lights"][0]["r_dot_v"].get<double>()), 8.0), 1e-5);
     const Image plot = readPng(dir / "lobe.png");
-    int white = 0, red = 0, yellow = 0;
+    // The colours of lighting/vector_colours.h, as the arrows have them.
+    auto rgb8 = [](const glm::vec3& c) {
+        return Rgba8{static_cast<std::uint8_t>(std::lround(c.x * 255.0f)),
+                     static_cast<std::uint8_t>(std::lround(c.y * 255.0f)),
+                     static_cast<std::uint8_t>(std::lround(c.z * 255.0f)), 255};
+    };
+    int lobe = 0, view = 0, light = 0;
     for (int y = 0; y < plot.height(); ++y) {
         for (int x = 0; x < plot.width(); ++x) {
             const Rgba8 p = plot.at(x, y);
-            white += p == Rgba8{255, 255, 255, 255};
-            red += p == Rgba8{255, 70, 70, 255};
-            yellow += p == Rgba8{255, 230, 30, 255};
+            lobe += p == rgb8(kSpecularLobeColour);
+            view += p == rgb8(vectorColour(ModelVector::V));
+            light += p == rgb8(vectorColour(ModelVector::L));
         }
     }
-    EXPECT_GT(white, 100);  // the specular curve
-    EXPECT_GT(red, 20);     // V
-    EXPECT_GT(yellow, 50);  // L
+    EXPECT_GT(lobe, 100);  // the specular curve
+    EXPECT_GT(view, 20);   // V's dot
+    EXPECT_GT(light, 50);  // L
     const auto bg = runPhonglab(
         {"explain", "--size", "400x300", "--pixel", "2,2", "--lobe", (dir / "none.png").string()});
     EXPECT_EQ(bg.exitCode, 2);

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -512,6 +513,14 @@ TEST_F(LabE2E, AnInspectedPointsFiguresAreWhatExplainGivesForTheCopiedCommand) {
     // The point picked is where the click was.
     EXPECT_NEAR(x, 150, 1);
     EXPECT_NEAR(y, 200, 1);
+    // Each arrow has its letter at its tip, each letter somewhere of its own.
+    std::set<std::pair<int, int>> places;
+    for (const char* letter : {"N", "L", "V", "R", "H"}) {
+        const auto [lx, ly] = findWidget(std::string("arrow/") + letter);
+        EXPECT_GE(lx, 0) << letter;
+        places.insert({lx, ly});
+    }
+    EXPECT_EQ(places.size(), 5u) << "labels on top of each other";
 
     ASSERT_TRUE(lab_->xdotool({"key", "k"}));  // copy the command
     // The copied render command, turned into `explain` of the pixel it inspects.
