@@ -69,6 +69,7 @@ set(PHONGLAB_PORTABLE_GL
   render/scene_renderer.cpp
   render/learner_program.cpp
   render/battery_images.cpp
+  render/exercise_starters.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)
 

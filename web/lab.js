@@ -497,22 +497,9 @@
       const head = document.createElement("span");
       head.className = r.passed ? "passed" : "failed";
       head.textContent = r.passed ? "PASSED" : "FAILED";
-      const f = r.found;
-      const round = (v) => String(Math.round(v * 1000) / 1000);
-      let text = "  " + r.verdict + "\nyour constants: ambient " + round(f.ambient) + ", diffuse " +
-        round(f.diffuse);
-      if (r.exercise !== "diffuse") {
-        text += ", specular " + round(f.specular) + ", shininess " + round(f.shininess) +
-          (f.specular_guard ? ", a guard" : ", no guard");
-      }
-      if (r.diagnosis) {
-        text += "\ndiagnosis: " + r.diagnosis.message;
-        const p = r.diagnosis.pixel;
-        if (p.x >= 0) {
-          text += "\nat (" + p.x + ", " + p.y + ") of '" + p.scene + "': yours (" + p.yours.join(", ") +
-            "), " + r.diagnosis.ledger;
-        }
-      }
+      let text = "  " + r.verdict + "\nyour constants: " + r.constants;
+      if (r.diagnosis) text += "\ndiagnosis: " + r.diagnosis.message;
+      if (r.pixel) text += "\n" + r.pixel;
       for (const h of r.hints) text += "\nhint: " + h;
       out.append(head, text);
       for (const v of r.scenes) {

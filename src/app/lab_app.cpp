@@ -718,14 +718,7 @@ class Lab {
                 x.scenes = r->scenes;
                 x.hints = r->hints;
                 x.diagnosis = r->diagnosis ? r->diagnosis->message : "";
-                x.pixel.clear();
-                if (r->diagnosis && r->diagnosis->x >= 0) {
-                    const Diagnosis& d = *r->diagnosis;
-                    char line[160];
-                    std::snprintf(line, sizeof line, "at (%d, %d) of '%s': yours (%d, %d, %d), ",
-                                  d.x, d.y, d.pixelScene.c_str(), d.yours.r, d.yours.g, d.yours.b);
-                    x.pixel = line + d.ledger;
-                }
+                x.pixel = r->diagnosis ? pixelText(*r->diagnosis) : "";
             }
             if (!exercise_.error().empty()) x.error = exercise_.error();
         }

@@ -125,11 +125,7 @@ int runCheck(const CheckArgs& args) {
         if (r.diagnosis) {
             const Diagnosis& d = *r.diagnosis;
             std::cout << "diagnosis: " << d.message << "\n";
-            if (d.x >= 0) {
-                std::cout << "  at (" << d.x << ", " << d.y << ") of '" << d.pixelScene
-                          << "': yours (" << int(d.yours.r) << ", " << int(d.yours.g) << ", "
-                          << int(d.yours.b) << "), " << d.ledger << "\n";
-            }
+            if (d.x >= 0) std::cout << "  " << pixelText(d) << "\n";
         }
         for (const std::string& h : r.hints) std::cout << "hint: " << h << "\n";
         for (const std::string& w : written) std::cout << "wrote " << w << "\n";

@@ -11,7 +11,7 @@
 #include "cli/commands.h"
 #include "image/atomic_file.h"
 #include "reference/exercise_check.h"
-#include "render/embedded_shaders.h"
+#include "render/exercise_starters.h"
 #include "scene/usage_error.h"
 #include "util/utf8.h"
 
@@ -19,51 +19,34 @@ namespace phonglab {
 
 namespace {
 
-// Each exercise's starters (exercises/ in the source, embedded) and what the learner writes.
-struct Starter {
-    const char* vertex;    // the embedded file, written as EXERCISE.vert
-    const char* fragment;  // written as EXERCISE.frag
-    const char* task;
+// What the learner writes in each exercise's starters (render/exercise_starters).
+constexpr const char* kTasks[] = {
+    "In the fragment shader, the diffuse term: normalize the normal and the direction from the "
+    "fragment to the light, take their dot product, keep it from going below zero with max(), "
+    "and multiply by lightColor. The ambient term is done.",
+    "In the fragment shader, the diffuse term and the specular term: the direction to the "
+    "viewer (viewPos - FragPos), the light's direction reflected about the normal (reflect() "
+    "takes the direction from the light: -lightDir), their dot product kept from going below "
+    "zero, to the power 32, times 0.5 and lightColor.",
+    "In the fragment shader, the diffuse term and Blinn's specular term: the half vector "
+    "normalize(lightDir + viewDir), its dot product with the normal (not below zero) to a "
+    "power, times the strength and lightColor.",
+    "Exercise 3: Phong in view space. In the vertex shader, FragPos, Normal and LightPos in "
+    "view space (the view matrix on each; the normal through transpose(inverse(mat3(view * "
+    "model)))); in the fragment shader, the diffuse and specular terms with the viewer at the "
+    "origin. The image must be the same as in world space.",
+    "Exercise 4: Gouraud shading. In the vertex shader, the diffuse and specular terms per "
+    "vertex (the chapter's Gouraud uses a specular strength of 1.0); the fragment shader only "
+    "multiplies the interpolated colour by objectColor. Then look at the cube: why does the "
+    "highlight look wrong?",
 };
-constexpr Starter kStarters[] = {
-    {"world.vert", "diffuse.frag",
-     "In the fragment shader, the diffuse term: normalize the normal and the direction from the "
-     "fragment to the light, take their dot product, keep it from going below zero with max(), "
-     "and multiply by lightColor. The ambient term is done."},
-    {"world.vert", "specular.frag",
-     "In the fragment shader, the diffuse term and the specular term: the direction to the "
-     "viewer (viewPos - FragPos), the light's direction reflected about the normal (reflect() "
-     "takes the direction from the light: -lightDir), their dot product kept from going below "
-     "zero, to the power 32, times 0.5 and lightColor."},
-    {"world.vert", "blinn.frag",
-     "In the fragment shader, the diffuse term and Blinn's specular term: the half vector "
-     "normalize(lightDir + viewDir), its dot product with the normal (not below zero) to a "
-     "power, times the strength and lightColor."},
-    {"view_space.vert", "view_space.frag",
-     "Exercise 3: Phong in view space. In the vertex shader, FragPos, Normal and LightPos in "
-     "view space (the view matrix on each; the normal through transpose(inverse(mat3(view * "
-     "model)))); in the fragment shader, the diffuse and specular terms with the viewer at the "
-     "origin. The image must be the same as in world space."},
-    {"gouraud.vert", "gouraud.frag",
-     "Exercise 4: Gouraud shading. In the vertex shader, the diffuse and specular terms per "
-     "vertex (the chapter's Gouraud uses a specular strength of 1.0); the fragment shader only "
-     "multiplies the interpolated colour by objectColor. Then look at the cube: why does the "
-     "highlight look wrong?"},
-};
-static_assert(std::size(kStarters) == kExerciseNames.size());
-
-std::string_view starterText(const char* name) {
-    for (const EmbeddedShader& s : embeddedStarters()) {
-        if (s.name == name) return s.text;
-    }
-    throw std::logic_error(std::string("no embedded starter ") + name);
-}
+static_assert(std::size(kTasks) == kExerciseNames.size());
 
 std::string readmeText(Exercise e, const std::string& vert, const std::string& frag) {
     const auto i = static_cast<std::size_t>(e);
     const std::string name(kExerciseNames[i]);
     return "# Exercise: " + name + "\n\n" + std::string(kExerciseMeanings[i]) +
-           ".\n\n## What to write\n\n" + kStarters[i].task +
+           ".\n\n## What to write\n\n" + kTasks[i] +
            " Every TODO marks a place.\n\n"
            "## The interface (the chapter's)\n\n"
            "- `#version 330 core`; inputs `aPos` (location 0) and `aNormal` (location 1);\n"
@@ -105,12 +88,11 @@ int runExerciseStart(const ExerciseArgs& args) {
         throw UsageError("FOLDER", args.folder, "a folder (made if missing)");
     }
     const std::string name(kExerciseNames[static_cast<std::size_t>(*e)]);
-    const Starter& s = kStarters[static_cast<std::size_t>(*e)];
+    const ExerciseStarter s = exerciseStarter(*e);
     const std::string vert = name + ".vert", frag = name + ".frag";
-    const std::pair<std::string, std::string> files[] = {
-        {vert, std::string(starterText(s.vertex))},
-        {frag, std::string(starterText(s.fragment))},
-        {"README.md", readmeText(*e, vert, frag)}};
+    const std::pair<std::string, std::string> files[] = {{vert, std::string(s.vertex)},
+                                                         {frag, std::string(s.fragment)},
+                                                         {"README.md", readmeText(*e, vert, frag)}};
     // Nothing is overwritten: a learner's work in the folder stays as it is.
     for (const auto& [file, text] : files) {
         if (std::filesystem::exists(folder / file, ec) ||

@@ -53,7 +53,10 @@ nlohmann::ordered_json checkReportJson(const CheckReport& r,
     }
     j["hints"] = r.hints;
     j["missing_terms"] = r.missingTerms;
+    // The lines as the command line prints them, so that no front end words them again.
     j["verdict"] = verdictText(r);
+    j["constants"] = constantsText(r.exercise, r.found);
+    j["pixel"] = r.diagnosis ? pixelText(*r.diagnosis) : "";
     return j;
 }
 

@@ -71,10 +71,9 @@ struct ShadedPoint {
     float weight = 0.0f, diffuse = 0.0f, base = 0.0f, NdotL = 0.0f, spot = 1.0f;
 };
 
-// A sampled pixel of a scene: the reference's hit, the learner's colour there, and what the
-// reference's terms are there before the strengths.
+// A sampled pixel of a scene: the learner's colour there, and what the reference's terms are
+// there before the strengths.
 struct Sample {
-    ReferenceHit hit;
     glm::vec3 yours{0.0f};
     glm::vec3 tint{0.0f};
     float ambient = 0.0f;  // the weights' sum
@@ -83,7 +82,6 @@ struct Sample {
 };
 
 struct SceneSamples {
-    std::unique_ptr<ReferenceRenderer> reference;
     std::vector<Sample> samples;
 };
 
@@ -103,7 +101,6 @@ Sample sampleAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit,
     unit.shininess = 1.0f;
     const Material& m = f.objects.at(hit.surface.index()).material;
     Sample s;
-    s.hit = hit;
     s.yours = yours;
     auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
         const LightTerms t = lightTerms(f.lights.at(0), unit, p, n, f.viewPos, rules);
@@ -158,17 +155,17 @@ std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& ba
     std::vector<SceneSamples> out;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         SceneSamples s;
-        s.reference = std::make_unique<ReferenceRenderer>(
+        const ReferenceRenderer reference(
             shadedFor(e, expectedScene(e, battery[i], {}, mistake), mistake));
         const Image& img = yours.at(i);
         // Every other pixel both ways: the fit needs thousands, not all.
         for (int y = 1; y < img.height(); y += 2) {
             for (int x = 1; x < img.width(); x += 2) {
-                std::optional<ReferenceHit> hit = s.reference->trace(x, y);
+                std::optional<ReferenceHit> hit = reference.trace(x, y);
                 if (!hit || hit->surface.kind() != SurfaceKind::Object) continue;
                 const Rgba8 p = img.at(x, y);
                 s.samples.push_back(
-                    sampleAt(e, *s.reference, *hit, glm::vec3(p.r, p.g, p.b) / 255.0f));
+                    sampleAt(e, reference, *hit, glm::vec3(p.r, p.g, p.b) / 255.0f));
             }
         }
         out.push_back(std::move(s));
@@ -390,6 +387,14 @@ std::string verdictText(const CheckReport& r) {
            (missing.empty() ? ""
                             : ", but the " + missing + " term" +
                                   (r.missingTerms.size() > 1 ? "s are" : " is") + " missing");
+}
+
+std::string pixelText(const Diagnosis& d) {
+    if (d.x < 0) return {};
+    char line[160];
+    std::snprintf(line, sizeof line, "at (%d, %d) of '%s': yours (%d, %d, %d), ", d.x, d.y,
+                  d.pixelScene.c_str(), d.yours.r, d.yours.g, d.yours.b);
+    return line + d.ledger;
 }
 
 LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& battery,

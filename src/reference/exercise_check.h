@@ -110,6 +110,9 @@ LearnerConstants findConstants(Exercise e, const std::vector<BatteryScene>& batt
 
 // "passed: 16 of 16 scenes within the thresholds (max 3/255, mean 0.5/255)"
 std::string verdictText(const CheckReport& r);
+// "at (212, 97) of 'sphere': yours (255, 130, 80), expected ... = (...)": the worst pixel's
+// line; empty when the diagnosis has no pixel.
+std::string pixelText(const Diagnosis& d);
 
 // The battery scene as the reference draws it for the exercise at those constants.
 Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c,

@@ -6,15 +6,11 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/shader_library.h"
 #include "render/vertex_layout.h"
 #include "util/regular_file.h"
 
 namespace phonglab {
-
-namespace {
-constexpr std::size_t kMaxShaderBytes = std::size_t{1} << 20;  // as the shader folder's files
-
-}  // namespace
 
 gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
                              bool es) {
@@ -42,8 +38,8 @@ gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::st
 }
 
 LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {
-    return fromSource(files, readRegularFile(files.vertex, kMaxShaderBytes, "a shader file"),
-                      readRegularFile(files.fragment, kMaxShaderBytes, "a shader file"), es);
+    return fromSource(files, readRegularFile(files.vertex, kMaxShaderFileBytes, "a shader file"),
+                      readRegularFile(files.fragment, kMaxShaderFileBytes, "a shader file"), es);
 }
 
 LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,

@@ -29,7 +29,7 @@
 #include "reference/inspect_arrows.h"
 #include "reference/pixel_ledger.h"
 #include "render/battery_images.h"
-#include "render/embedded_shaders.h"
+#include "render/exercise_starters.h"
 #include "render/gpu_ledger.h"
 #include "render/learner_program.h"
 #include "render/scene_renderer.h"
@@ -523,23 +523,11 @@ EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* frag
 
 // The exercise's starter files, as `phonglab exercise start` writes them: {vertex, fragment}.
 EMSCRIPTEN_KEEPALIVE const char* pl_starter(const char* exercise) {
-    constexpr const char* kFiles[][2] = {{"world.vert", "diffuse.frag"},
-                                         {"world.vert", "specular.frag"},
-                                         {"world.vert", "blinn.frag"},
-                                         {"view_space.vert", "view_space.frag"},
-                                         {"gouraud.vert", "gouraud.frag"}};
-    static_assert(std::size(kFiles) == kExerciseNames.size());
     const auto e = exerciseNamed(exercise);
     if (!e) return give("{}");
-    auto text = [](const char* name) {
-        for (const EmbeddedShader& s : embeddedStarters()) {
-            if (s.name == name) return std::string(s.text);
-        }
-        return std::string();
-    };
-    const auto i = static_cast<std::size_t>(*e);
-    return give(
-        jsonText(nlohmann::json{{"vertex", text(kFiles[i][0])}, {"fragment", text(kFiles[i][1])}}));
+    const ExerciseStarter s = exerciseStarter(*e);
+    return give(jsonText(
+        nlohmann::json{{"vertex", std::string(s.vertex)}, {"fragment", std::string(s.fragment)}}));
 }
 
 // `phonglab check EXERCISE` on the editors' program: the same battery drawn here (WebGL2), the
