@@ -19,6 +19,7 @@ set(PHONGLAB_PORTABLE_CORE
   scene/parameter.cpp
   scene/scene_schema.cpp
   scene/scene_flags.cpp
+  scene/demo_scene.cpp
   scene/preset.cpp
   scene/scene_json.cpp
   scene/param_axis.cpp

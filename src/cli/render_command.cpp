@@ -73,7 +73,7 @@ MistakeComparison mistakeComparison(SceneRenderer& renderer, const Scene& scene,
 std::string whereItShows(const std::string& name) {
     if (name == "no-normal-matrix") {
         return "a cube's faces keep their normals under mat3(model) (each is along an axis); "
-               "try a squashed sphere: --mesh sphere --scale 1.6,0.6,1";
+               "try the demo of a squashed sphere: --scene demo:normal-matrix";
     }
     if (name == "view-pos-origin") {
         return "with --space view the camera is at the origin anyway; try --space world";

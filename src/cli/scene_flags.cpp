@@ -8,17 +8,20 @@
 
 #include "cli/commands.h"
 #include "io/scene_file.h"
+#include "scene/demo_scene.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
 #include "util/float_text.h"
 #include "util/regular_file.h"
+#include "util/suggest.h"
 
 namespace phonglab {
 
 void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string>& except) {
     app.add_option("--scene", args.sceneFile,
-                   "a scene file (docs/SCENE_FORMAT.md; a regular file of up to 4 MiB); the flags "
-                   "below apply on top of it")
+                   "a scene file (docs/SCENE_FORMAT.md; a regular file of up to 4 MiB), or a "
+                   "built-in demo where a switch shows: " +
+                       demoSceneList(kDemoPrefix) + "; the flags below apply on top of it")
         ->type_name("FILE.json");
     for (const SceneFlagInfo& f : sceneFlags()) {
         const std::string flag = f.flag;
@@ -42,8 +45,26 @@ void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string
     }
 }
 
+namespace {
+// --scene's file, or the built-in scene demo:NAME.
+Scene baseScene(const std::string& sceneFile) {
+    if (sceneFile.empty()) return Scene{};
+    if (!sceneFile.starts_with(kDemoPrefix)) return loadSceneFile(sceneFile);
+    const std::string name = sceneFile.substr(kDemoPrefix.size());
+    const auto demo = demoSceneNamed(name);
+    if (!demo) {
+        std::vector<std::string> names;
+        for (const DemoSceneInfo& d : kDemoScenes) names.emplace_back(d.name);
+        throw UsageError("--scene", sceneFile,
+                         "a scene file or demo:NAME, NAME one of " + demoSceneList() +
+                             didYouMean(name, names));
+    }
+    return demoScene(*demo);
+}
+}  // namespace
+
 Scene buildScene(const SceneArgs& args) {
-    const Scene base = args.sceneFile.empty() ? Scene{} : loadSceneFile(args.sceneFile);
+    const Scene base = baseScene(args.sceneFile);
     Scene scene = applyFlags(base, args.given);
     if (learnerFilesGiven(args.learner)) scene.program = args.learner;  // over the file's
     return scene;

@@ -1,0 +1,46 @@
+// Demo scenes: one built-in scene for each switch that changes nothing in the default view (the
+// specular guard, the normal matrix, Gouraud), set up so that the switch shows at once.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "scene/scene.h"
+
+namespace phonglab {
+
+// `--scene demo:NAME` names a demo instead of a file.
+inline constexpr std::string_view kDemoPrefix = "demo:";
+
+struct DemoSceneInfo {
+    std::string_view name;
+    std::string_view shows;      // what the learner sees, in a line
+    std::string_view tryFlag;    // the switch to try on it, as a render flag
+};
+inline constexpr std::array<DemoSceneInfo, 3> kDemoScenes = {{
+    {"guard",
+     "the specular guard: a plane lit from behind and below at a grazing angle, seen towards the "
+     "reflection; without the guard its unlit side gets a highlight",
+     "--specular-guard off"},
+    {"normal-matrix",
+     "the normal matrix: a squashed, tilted sphere; through mat3(model) its normals tilt, and the "
+     "shading and the highlight move",
+     "--normal-matrix off"},
+    {"gouraud",
+     "Gouraud against Phong: the cube's front face with the highlight at its corner, and a coarse "
+     "sphere, edges on; per vertex, the corner's highlight runs along the diagonal and the "
+     "sphere's becomes a star",
+     "--shading gouraud"},
+}};
+
+std::optional<std::size_t> demoSceneNamed(std::string_view name);
+// "guard, normal-matrix or gouraud", each name after `prefix` ("demo:").
+std::string demoSceneList(std::string_view prefix = "");
+// The demo's scene, the switch it shows left as the default (on, or Phong).
+Scene demoScene(std::size_t demo);
+// The demo that shows the specular guard, the normal matrix or Gouraud.
+std::size_t demoSceneFor(std::string_view name);
+
+}  // namespace phonglab
