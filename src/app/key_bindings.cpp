@@ -8,6 +8,7 @@
 #include <GLFW/glfw3.h>
 
 #include "app/lab_controller.h"
+#include "scene/demo_scene.h"
 
 namespace phonglab {
 
@@ -60,6 +61,23 @@ void resetToChapterDefaults(LabState& state) {
     state.lastSceneFile.clear();
     state.lastError.clear();
     state.lastNote.clear();
+    state.noteDemo.reset();
+}
+
+void openDemoScene(LabState& state, std::size_t demo) {
+    resetToChapterDefaults(state);
+    Scene s = demoScene(demo);
+    s.width = state.scene.width;
+    s.height = state.scene.height;
+    s.program = state.scene.program;
+    state.scene = std::move(s);
+    const DemoSceneInfo& d = kDemoScenes.at(demo);
+    // The keys of the switches each demo is made for (the table above).
+    const std::string_view key = d.name == "guard"           ? "G"
+                                 : d.name == "normal-matrix" ? "N"
+                                                             : "2 (Gouraud) and 1 (Phong)";
+    state.lastNote = std::string(kDemoPrefix) + std::string(d.name) + ": " + std::string(d.shows) +
+                     ". Press " + std::string(key) + " to see it.";
 }
 
 void resetCamera(LabState& state) {

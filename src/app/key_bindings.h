@@ -24,6 +24,9 @@ bool applyKeyPress(int glfwKey, LabState& state, LabRequests& requests, int mods
 // Restores the chapter's defaults for everything a learner can change, keeping the window size;
 // the status lines (saved, copied) go too, since they describe what was before.
 void resetToChapterDefaults(LabState& state);
+// Demo scene `demo` (scene/demo_scene.h) in place of the scene, as a reset leaves the rest; the
+// note says what it shows and which key to press.
+void openDemoScene(LabState& state, std::size_t demo);
 // The chapter's camera, everything else kept; the copied command goes with the old view.
 void resetCamera(LabState& state);
 // An orbit camera that sees all of exercise 1's path of light 0.

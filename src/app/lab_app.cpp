@@ -42,6 +42,7 @@
 #include "render/learner_program.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
+#include "scene/demo_scene.h"
 #include "scene/parameter.h"
 #include "scene/scene_flags.h"
 #include "util/frame_stats.h"
@@ -612,6 +613,12 @@ class Lab {
             camera_.reset(state_.scene.camera);
             camera_.setMode(state_.cameraMode);
         }
+        if (r.demo) {
+            openDemoScene(state_, *r.demo);
+            camera_.reset(state_.scene.camera);
+            camera_.setMode(state_.cameraMode);
+            std::cout << "phonglab: " << state_.lastNote << std::endl;
+        }
         if (r.reset) {
             resetToChapterDefaults(state_);
             camera_.reset(state_.scene.camera);
@@ -637,6 +644,7 @@ class Lab {
         const bool normals = now.normalMatrix != before.normalMatrix;
         if (!guard && !normals) return;
         state_.lastNote.clear();
+        state_.noteDemo.reset();
         Scene was = state_.scene;
         was.shading = before;
         std::size_t changed = 0;
@@ -649,12 +657,16 @@ class Lab {
         }
         const char* key = guard ? "G (the specular guard)" : "N (the normal matrix)";
         if (changed == 0) {
+            const std::size_t demo = demoSceneFor(guard ? "guard" : "normal-matrix");
             state_.lastNote =
-                std::string(key) + " changes no pixel of this view: " +
+                std::string(key) + " changes nothing here, no pixel of this view: " +
                 (guard ? "it only removes highlights where N.L <= 0 (a face turned from the light "
-                         "but towards a reflection); try the light behind a face at a grazing angle"
+                         "but towards a reflection)"
                        : "a cube's faces keep their normals under mat3(model) (each is along an "
-                         "axis); try a squashed sphere: mesh sphere, scale 1.6,0.6,1");
+                         "axis)") +
+                "; the demo " + std::string(kDemoScenes[demo].name) + " shows it (--scene " +
+                std::string(kDemoPrefix) + std::string(kDemoScenes[demo].name) + ")";
+            state_.noteDemo = demo;
         } else {
             state_.lastNote =
                 std::string(key) + " changes " + std::to_string(changed) + " pixels of this view";

@@ -20,6 +20,7 @@
 #include "lighting/normal_matrix.h"
 #include "lighting/vector_colours.h"
 #include "reference/exercise_check.h"
+#include "scene/demo_scene.h"
 #include "scene/lighting_frame.h"
 #include "scene/preset.h"
 #include "scene/scene_schema.h"
@@ -671,6 +672,14 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", std::string(kPresets[i].meaning).c_str());
     }
+    // Scenes where a switch that changes nothing in the default view shows.
+    ImGui::TextUnformatted("demos:");
+    for (std::size_t i = 0; i < kDemoScenes.size(); ++i) {
+        ImGui::SameLine();
+        if (button(c, std::string(kDemoScenes[i].name).c_str())) r.demo = i;
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s", std::string(kDemoScenes[i].shows).c_str());
+    }
     if (!s.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
     if (!s.lastSceneFile.empty()) ImGui::TextWrapped("scene %s", s.lastSceneFile.c_str());
     if (!s.lastCommand.empty()) ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());
@@ -681,6 +690,10 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.85f, 0.45f, 1));
         ImGui::TextWrapped("%s", s.lastNote.c_str());
         ImGui::PopStyleColor();
+        if (s.noteDemo) {
+            const std::string label = "open demo " + std::string(kDemoScenes.at(*s.noteDemo).name);
+            if (button(c, label.c_str())) r.demo = *s.noteDemo;
+        }
     }
     ImGui::Separator();
     inspectSection(s, stats, c);  // first: its figures follow what the sections below change

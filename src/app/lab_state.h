@@ -109,6 +109,7 @@ struct LabRequests {
     bool framePath = false;    // orbit camera framing exercise 1's light path
     bool cameraSet = false;    // the scene's camera was set (a preset): the controller takes it
     bool quit = false;
+    std::optional<std::size_t> demo;  // open this demo scene (scene/demo_scene.h)
     // The Exercise section.
     bool useProgramFiles = false;  // draw with the two files in the fields (and watch them)
     bool dropProgram = false;      // back to phonglab's own shading
@@ -141,6 +142,8 @@ struct LabState {
     std::string lastError;
     // What a switch just did when it did nothing visible ("G changes no pixel of this view").
     std::string lastNote;
+    // The demo scene the note offers (the switch changed nothing here, the demo shows it).
+    std::optional<std::size_t> noteDemo;
 };
 
 }  // namespace phonglab

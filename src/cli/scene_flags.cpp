@@ -55,9 +55,9 @@ Scene baseScene(const std::string& sceneFile) {
     if (!demo) {
         std::vector<std::string> names;
         for (const DemoSceneInfo& d : kDemoScenes) names.emplace_back(d.name);
-        throw UsageError("--scene", sceneFile,
-                         "a scene file or demo:NAME, NAME one of " + demoSceneList() +
-                             didYouMean(name, names));
+        throw UsageError(
+            "--scene", sceneFile,
+            "a scene file or demo:NAME, NAME one of " + demoSceneList() + didYouMean(name, names));
     }
     return demoScene(*demo);
 }

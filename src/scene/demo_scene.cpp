@@ -16,9 +16,9 @@ std::optional<std::size_t> demoSceneNamed(std::string_view name) {
 std::string demoSceneList(std::string_view prefix) {
     std::string s;
     for (std::size_t i = 0; i < kDemoScenes.size(); ++i) {
-        s += (i == 0                         ? ""
+        s += (i == 0                        ? ""
               : i + 1 == kDemoScenes.size() ? " or "
-                                             : ", ") +
+                                            : ", ") +
              std::string(prefix) + std::string(kDemoScenes[i].name);
     }
     return s;

@@ -16,8 +16,8 @@ inline constexpr std::string_view kDemoPrefix = "demo:";
 
 struct DemoSceneInfo {
     std::string_view name;
-    std::string_view shows;      // what the learner sees, in a line
-    std::string_view tryFlag;    // the switch to try on it, as a render flag
+    std::string_view shows;    // what the learner sees, in a line
+    std::string_view tryFlag;  // the switch to try on it, as a render flag
 };
 inline constexpr std::array<DemoSceneInfo, 3> kDemoScenes = {{
     {"guard",

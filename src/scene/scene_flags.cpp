@@ -355,7 +355,7 @@ void validateScene(const Scene& s, const std::string& where) {
     }
 }
 
-Scene sceneFromArgs(const std::vector<std::string>& args) {
+Scene sceneFromArgs(const std::vector<std::string>& args, const Scene& base) {
     GivenFlags flags;
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
@@ -371,7 +371,7 @@ Scene sceneFromArgs(const std::vector<std::string>& args) {
             flags[a].push_back(args[++i]);
         }
     }
-    return applyFlags(Scene{}, flags);
+    return applyFlags(base, flags);
 }
 
 std::optional<std::vector<std::string>> flagsFor(const Scene& s) {

@@ -49,9 +49,9 @@ void validateScene(const Scene& scene, const std::string& where = {});
 Light parseLightSpec(const std::string& text, std::size_t index);
 std::string lightSpecText(const Light& light);
 
-// The scene a list of arguments ("--shading", "gouraud", ...) describes on top of the default
-// scene, for tests and tools. Throws UsageError, also for an unknown flag.
-Scene sceneFromArgs(const std::vector<std::string>& args);
+// The scene a list of arguments ("--shading", "gouraud", ...) describes on top of `base` (the
+// default scene), for tests and tools. Throws UsageError, also for an unknown flag.
+Scene sceneFromArgs(const std::vector<std::string>& args, const Scene& base = Scene{});
 
 // The scene's flags, only those that differ from the default, such that applyFlags of them
 // gives back `scene` exactly; nullopt when flags cannot say it (several objects or materials).

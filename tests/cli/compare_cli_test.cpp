@@ -187,7 +187,15 @@ TEST(RenderCli, CompareMistakeWritesRightMistakeAndDifferenceSideBySide) {
                                    "--scale", "2,1,1", "--compare-mistake", "no-normal-matrix"});
     ASSERT_EQ(none.exitCode, 0) << none.err;
     EXPECT_NE(none.out.find("changes no pixel of this view"), std::string::npos) << none.out;
-    EXPECT_NE(none.out.find("--mesh sphere --scale 1.6,0.6,1"), std::string::npos) << none.out;
+    EXPECT_NE(none.out.find("--scene demo:normal-matrix"), std::string::npos) << none.out;
+    // And the demo it names does show it.
+    const auto demo =
+        runPhonglab({"render", "-o", (dir / "demo.png").string(), "--size", "80x60", "--scene",
+                     "demo:normal-matrix", "--compare-mistake", "no-normal-matrix"});
+    ASSERT_EQ(demo.exitCode, 0) << demo.err;
+    EXPECT_NE(demo.out.find("the mistake no-normal-matrix changes "), std::string::npos)
+        << demo.out;
+    EXPECT_EQ(demo.out.find("changes no pixel"), std::string::npos) << demo.out;
     const auto typo =
         runPhonglab({"render", "-o", (dir / "x.png").string(), "--compare-mistake", "no-clmp"});
     EXPECT_EQ(typo.exitCode, 2);

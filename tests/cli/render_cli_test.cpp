@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "image/png_io.h"
+#include "io/scene_file.h"
+#include "scene/demo_scene.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 #include "util/sanitizers.h"
@@ -99,6 +101,29 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCall{{"--size", "10x10"}, "--output"},
                       BadCall{{"-o", "/nonexistent-folder/x.png"}, "does not exist"},
                       BadCall{{"-o", "@OUT.jpg"}, "ending in .png"}));
+
+// --scene demo:NAME draws the demo's scene (the saved scene is the demo's, every value); a
+// typo of a name is refused with the nearest one and leaves no file.
+TEST(RenderCli, ADemoSceneIsTheDemosAndATypoGetsItsName) {
+    const fs::path dir = freshDir("demo");
+    for (const DemoSceneInfo& d : kDemoScenes) {
+        const std::string name(d.name);
+        const auto r =
+            runPhonglab({"render", "-o", (dir / (name + ".png")).string(), "--scene",
+                         "demo:" + name, "--save-scene", (dir / (name + ".json")).string()});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_TRUE(fs::exists(dir / (name + ".png")));
+        EXPECT_EQ(loadSceneFile(dir / (name + ".json")), demoScene(demoSceneFor(name))) << name;
+    }
+    const auto typo =
+        runPhonglab({"render", "-o", (dir / "x.png").string(), "--scene", "demo:normal-matrx"});
+    EXPECT_EQ(typo.exitCode, 2);
+    EXPECT_NE(typo.err.find("--scene \"demo:normal-matrx\": expected a scene file or demo:NAME"),
+              std::string::npos)
+        << typo.err;
+    EXPECT_NE(typo.err.find("(did you mean normal-matrix?)"), std::string::npos) << typo.err;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
 
 TEST(RenderCli, AFileWhereAFolderShouldBeIsRefused) {
     const fs::path dir = freshDir("notafolder");

@@ -17,6 +17,7 @@
 #include "image/heat_map.h"
 #include "image/image_compare.h"
 #include "image/png_io.h"
+#include "scene/demo_scene.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
@@ -43,8 +44,19 @@ std::vector<std::string> withSize(const std::string& size, std::vector<std::stri
     return args;
 }
 
+// The scene `render` draws of these flags; a "--scene demo:NAME" among them is the demo's.
 Scene sceneFor(const std::vector<std::string>& flags) {
-    return sceneFromArgs(flags);
+    std::vector<std::string> rest;
+    Scene base;
+    for (std::size_t i = 0; i < flags.size(); ++i) {
+        if (flags[i] == "--scene" && i + 1 < flags.size()) {
+            const std::string name = flags[++i].substr(kDemoPrefix.size());
+            base = demoScene(demoSceneFor(name));
+        } else {
+            rest.push_back(flags[i]);
+        }
+    }
+    return sceneFromArgs(rest, base);
 }
 
 Image renderWithCli(const std::vector<std::string>& flags, const fs::path& dir) {
@@ -365,26 +377,48 @@ TEST_F(LabE2E, ThePanelsLearnOpenGlPresetIsWhatRenderDrawsOfIt) {
     quitWithEsc();
 }
 
-// G and N in a view where they change nothing say so, and where they do show; on a squashed
-// sphere N changes pixels, and says how many.
-TEST_F(LabE2E, ASwitchThatChangesNoPixelSaysSoAndWhereItShows) {
-    start("switches", withSize("400x300", {"--hide-panel"}));
-    ASSERT_TRUE(lab_->xdotool({"key", "g"}));
-    waitForState(
-        "note",
-        [](const std::string& v) {
-            return v.find("G (the specular guard) changes no pixel of this view") !=
-                   std::string::npos;
-        },
-        "G's note");
+// G and N in a view where they change nothing say so and offer the demo where they show; the
+// offered demo opens from the note's button, is what `render --scene demo:guard` draws, and
+// there G changes pixels and says how many.
+TEST_F(LabE2E, ASwitchThatChangesNoPixelSaysSoAndOffersTheDemo) {
+    start("switches", withSize("640x480"));
     ASSERT_TRUE(lab_->xdotool({"key", "n"}));
     waitForState(
         "note",
         [](const std::string& v) {
-            return v.find("N (the normal matrix) changes no pixel") != std::string::npos &&
-                   v.find("squashed sphere") != std::string::npos;
+            return v.find("N (the normal matrix) changes nothing here") != std::string::npos &&
+                   v.find("demo:normal-matrix") != std::string::npos;
         },
-        "N's note with where it shows");
+        "N's note offering its demo");
+    pointAt(600, 450);
+    ASSERT_TRUE(lab_->xdotool({"key", "g"}));
+    waitForState(
+        "note",
+        [](const std::string& v) {
+            return v.find("G (the specular guard) changes nothing here") != std::string::npos &&
+                   v.find("demo:guard") != std::string::npos;
+        },
+        "G's note offering its demo");
+    moveToWidget("button/open demo guard");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "note", [](const std::string& v) { return v.rfind("demo:guard: ", 0) == 0; },
+        "the demo's note");
+    pointAt(600, 450);
+    ASSERT_TRUE(lab_->xdotool({"key", "g"}));
+    waitForState(
+        "note",
+        [](const std::string& v) {
+            return v.rfind("G (the specular guard) changes ", 0) == 0 &&
+                   v.find("nothing") == std::string::npos;
+        },
+        "G's count of changed pixels in the demo");
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    // The demo replaced the start's scene, its size kept; G turned the guard off.
+    expectMatchesRender(*shot,
+                        {"--size", "640x480", "--scene", "demo:guard", "--specular-guard", "off"},
+                        dir_, "demo-guard");
     quitWithEsc();
     start("switches-sphere",
           withSize("400x300", {"--hide-panel", "--mesh", "sphere", "--scale", "1.6,0.6,1"}));

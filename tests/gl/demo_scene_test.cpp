@@ -59,8 +59,8 @@ TEST_P(DemoScenes, TheSwitchChangesAtLeastAFifthOfTheObject) {
 TEST_P(DemoScenes, MatchesTheReferenceWithTheSwitchEitherWay) {
     const DemoSceneInfo& info = kDemoScenes[GetParam()];
     SceneRenderer renderer;
-    for (Scene s : {small(demoScene(GetParam())),
-                    switched(small(demoScene(GetParam())), info.name)}) {
+    for (Scene s :
+         {small(demoScene(GetParam())), switched(small(demoScene(GetParam())), info.name)}) {
         s.edges = false;  // an overlay of lines the reference does not trace
         const Image img = renderImage(renderer, s);
         const ReferenceImage ref = renderReference(s);
