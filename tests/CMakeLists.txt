@@ -153,7 +153,8 @@ if(PHONGLAB_BUILD_LAB)
   phonglab_test(lab_unit_tests unit
     unit/camera_controller_test.cpp
     unit/key_bindings_test.cpp
-    unit/lab_controller_test.cpp)
+    unit/lab_controller_test.cpp
+    unit/view_gesture_test.cpp)
   target_link_libraries(lab_unit_tests PRIVATE phonglab_app)
 
   # The lab under Xvfb with real X input (xdotool); `ctest -L e2e` runs these alone.

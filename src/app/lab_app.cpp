@@ -26,6 +26,7 @@
 #include "app/lab_controller.h"
 #include "app/lab_panel.h"
 #include "app/lab_state.h"
+#include "app/view_gesture.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
 #include "image/heat_map.h"
@@ -231,16 +232,15 @@ class Lab {
             const bool ctrl =
                 window_.keyDown(GLFW_KEY_LEFT_CONTROL) || window_.keyDown(GLFW_KEY_RIGHT_CONTROL);
             const bool saving = ctrl && window_.keyDown(GLFW_KEY_S);
-            // The divider first: a drag that takes it never turns the camera.
-            dragDivider(panel);
+            // The left button first: a drag that takes the divider never turns the camera, and
+            // with the inspect tool a click picks while a drag still turns it.
+            const std::vector<ViewPoint> clicks = followLeftButton(events, panel);
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
-                         !io.WantCaptureMouse && !draggingDivider_);
+                         !io.WantCaptureMouse || gesture_.kind() == ViewGestureKind::Camera);
             updateAnimation(dt);
             reloadChangedShaders();
             updateExercise();
-            if (state_.inspectTool && !io.WantCaptureMouse && !draggingDivider_) {
-                pick(events, panel);
-            }
+            if (state_.inspectTool) pick(clicks, panel);
             layout_.clear();
             if (state_.view.showPanel) {
                 drawPanel(state_, stats_, requests,
@@ -372,8 +372,11 @@ class Lab {
         // The panel may have changed the fov; the wheel changes it from there.
         camera_.setFov(state_.scene.camera.fovDegrees);
         CameraInput in = cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode);
-        // With the inspect tool, the left button picks: it does not orbit.
-        if (state_.inspectTool && state_.cameraMode == CameraMode::Orbit) in.looking = false;
+        // The left button orbits only in a drag of the view's own: not one that took the
+        // divider or started on the panel, nor a click of the inspect tool.
+        if (state_.cameraMode == CameraMode::Orbit && gesture_.kind() != ViewGestureKind::Camera)
+            in.looking = false;
+        if (gesture_.kind() == ViewGestureKind::Divider) in.looking = false;
         if (camera_.update(in, dt)) {
             state_.scene.camera = camera_.camera();
         }
@@ -381,22 +384,38 @@ class Lab {
 
     int dividerX() const { return dividerColumn(state_); }
 
-    // A left drag that starts on the divider moves it.
-    void dragDivider(int panel) {
+    // The left button's presses and releases this frame, in order, through the gesture; a drag
+    // that took the divider moves it. Returns the clicks (for the inspect tool).
+    std::vector<ViewPoint> followLeftButton(const InputEvents& e, int panel) {
         const ImGuiIO& io = ImGui::GetIO();
-        if (!state_.split.on || !ImGui::IsMouseDown(0)) {
-            draggingDivider_ = false;
-            return;
+        std::vector<ViewPoint> clicks;
+        // A drag that took the divider puts it where the pointer is (or was, at a release).
+        auto moveDivider = [&](double cursorX) {
+            if (gesture_.kind() != ViewGestureKind::Divider || !state_.split.on ||
+                state_.scene.width <= 0) {
+                return;
+            }
+            state_.split.divider = std::clamp(
+                static_cast<float>(cursorX - panel) / static_cast<float>(state_.scene.width), 0.05f,
+                0.95f);
+        };
+        for (const InputEvents::LeftButton& b : e.leftButton) {
+            const ViewPoint at{b.x, b.y};
+            if (!b.down) {
+                moveDivider(b.x);  // a press and its release may come in one frame
+                if (const auto click = gesture_.release(at)) clicks.push_back(*click);
+                continue;
+            }
+            const double x = b.x - panel;
+            const bool onDivider =
+                state_.split.on && std::abs(x - static_cast<double>(dividerX())) <= 6.0;
+            // ImGui's hover is of the frames before the press: where the pointer rested.
+            const bool elsewhere = x < 0.0 || io.WantCaptureMouse;
+            gesture_.press(at, onDivider, elsewhere, state_.inspectTool);
         }
-        const float x = io.MousePos.x - static_cast<float>(panel);
-        if (ImGui::IsMouseClicked(0) && !io.WantCaptureMouse &&
-            std::abs(x - static_cast<float>(dividerX())) <= 6.0f) {
-            draggingDivider_ = true;
-        }
-        if (draggingDivider_ && state_.scene.width > 0) {
-            state_.split.divider =
-                std::clamp(x / static_cast<float>(state_.scene.width), 0.05f, 0.95f);
-        }
+        gesture_.move({e.cursorX, e.cursorY});
+        moveDivider(e.cursorX);
+        return clicks;
     }
 
     // Right of the divider: the scene with the split's shading, or the two images' difference.
@@ -421,14 +440,16 @@ class Lab {
         ImGui::GetForegroundDrawList()->AddLine(
             ImVec2(static_cast<float>(panel + d), 0.0f),
             ImVec2(static_cast<float>(panel + d), static_cast<float>(h)),
-            draggingDivider_ ? IM_COL32(255, 220, 80, 255) : IM_COL32(220, 220, 220, 200), 2.0f);
+            gesture_.kind() == ViewGestureKind::Divider ? IM_COL32(255, 220, 80, 255)
+                                                        : IM_COL32(220, 220, 220, 200),
+            2.0f);
     }
 
     // A left click on the view picks the point under it, kept in its object's coordinates.
-    void pick(const InputEvents& e, int panel) {
-        for (const auto& [x, y] : e.leftClicks) {
-            const int vx = static_cast<int>(x) - panel;
-            const int vy = static_cast<int>(y);
+    void pick(const std::vector<ViewPoint>& clicks, int panel) {
+        for (const ViewPoint& c : clicks) {
+            const int vx = static_cast<int>(c.x) - panel;
+            const int vy = static_cast<int>(c.y);
             if (vx < 0 || vx >= state_.scene.width || vy < 0 || vy >= state_.scene.height) continue;
             try {
                 if (const auto p = pickObjectPoint(state_.scene, vx, vy, meshes_.source())) {
@@ -804,6 +825,8 @@ class Lab {
         }
         layout_.setState("camera", camera);
         layout_.setState("shading", describe(state_.scene.shading));
+        // The split's divider: its column in the view, or "off".
+        layout_.setState("divider", state_.split.on ? std::to_string(dividerX()) : "off");
         // Live shaders: how many reloads, and the errors shown, their lines joined by '|'
         // ("none").
         layout_.setState("shader_reloads", std::to_string(stats_.shaderReloads));
@@ -891,7 +914,7 @@ class Lab {
     LabStats stats_;
     int framesRun_ = 0;
     long framesDrawn_ = 0;
-    bool draggingDivider_ = false;
+    ViewGesture gesture_;  // the left button on the view: click, camera or divider
     ImageBlitter blitter_;
     bool softwareRenderer_ = false;
     WidgetLayout layout_;

@@ -674,12 +674,14 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     }
     // Scenes where a switch that changes nothing in the default view shows.
     ImGui::TextUnformatted("demos:");
+    ImGui::PushID("demos");  // "gouraud" is a shading's radio button's label too
     for (std::size_t i = 0; i < kDemoScenes.size(); ++i) {
         ImGui::SameLine();
         if (button(c, std::string(kDemoScenes[i].name).c_str())) r.demo = i;
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", std::string(kDemoScenes[i].shows).c_str());
     }
+    ImGui::PopID();
     if (!s.lastScreenshot.empty()) ImGui::TextWrapped("saved %s", s.lastScreenshot.c_str());
     if (!s.lastSceneFile.empty()) ImGui::TextWrapped("scene %s", s.lastSceneFile.c_str());
     if (!s.lastCommand.empty()) ImGui::TextWrapped("copied: %s", s.lastCommand.c_str());

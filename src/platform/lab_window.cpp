@@ -2,6 +2,7 @@
 #include "platform/lab_window.h"
 
 #include <stdexcept>
+#include <tuple>
 
 // GLFW must not include GL headers of its own: libepoxy provides GL.
 #define GLFW_INCLUDE_NONE
@@ -72,10 +73,23 @@ void LabWindow::requestClose() {
     glfwSetWindowShouldClose(window_, GLFW_TRUE);
 }
 
+// Window coordinates to framebuffer pixels (they differ on HiDPI screens).
+static std::pair<double, double> toPixels(GLFWwindow* w, double x, double y) {
+    int ww = 0, wh = 0, fw = 0, fh = 0;
+    glfwGetWindowSize(w, &ww, &wh);
+    glfwGetFramebufferSize(w, &fw, &fh);
+    if (ww > 0 && wh > 0) {
+        x *= static_cast<double>(fw) / ww;
+        y *= static_cast<double>(fh) / wh;
+    }
+    return {x, y};
+}
+
 InputEvents LabWindow::poll() {
     glfwPollEvents();
     InputEvents out = std::move(pending_);
     pending_ = {};
+    std::tie(out.cursorX, out.cursorY) = toPixels(window_, lastX_, lastY_);
     return out;
 }
 
@@ -130,19 +144,14 @@ void LabWindow::onCursor(GLFWwindow* w, double x, double y) {
 }
 
 void LabWindow::onMouseButton(GLFWwindow* w, int button, int action, int) {
-    if (button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+    if (button != GLFW_MOUSE_BUTTON_LEFT || (action != GLFW_PRESS && action != GLFW_RELEASE))
+        return;
     auto* self = static_cast<LabWindow*>(glfwGetWindowUserPointer(w));
-    double x = 0.0, y = 0.0;
-    glfwGetCursorPos(w, &x, &y);
-    // Window coordinates to framebuffer pixels (they differ on HiDPI screens).
-    int ww = 0, wh = 0, fw = 0, fh = 0;
-    glfwGetWindowSize(w, &ww, &wh);
-    glfwGetFramebufferSize(w, &fw, &fh);
-    if (ww > 0 && wh > 0) {
-        x *= static_cast<double>(fw) / ww;
-        y *= static_cast<double>(fh) / wh;
-    }
-    self->pending_.leftClicks.emplace_back(x, y);
+    // Where the last motion event before this one left the cursor: glfwGetCursorPos asks the X
+    // server where the pointer is now, past moves still queued after the press (a fast drag's
+    // press then missed the divider it was on).
+    const auto [x, y] = toPixels(w, self->lastX_, self->lastY_);
+    self->pending_.leftButton.push_back({action == GLFW_PRESS, x, y});
 }
 
 }  // namespace phonglab

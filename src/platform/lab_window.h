@@ -24,8 +24,14 @@ struct InputEvents {
     std::vector<int> keyMods;      // each one's GLFW modifier bits (GLFW_MOD_CONTROL, ...)
     double scrollY = 0.0;
     double cursorDx = 0.0, cursorDy = 0.0;  // pixels the cursor moved
-    // Left-button presses, where the cursor was (framebuffer pixels from the top-left).
-    std::vector<std::pair<double, double>> leftClicks;
+    // The left button's presses and releases in order, each where the cursor was (framebuffer
+    // pixels from the top-left).
+    struct LeftButton {
+        bool down = false;
+        double x = 0.0, y = 0.0;
+    };
+    std::vector<LeftButton> leftButton;
+    double cursorX = 0.0, cursorY = 0.0;  // where the cursor is now, framebuffer pixels
 };
 
 class LabWindow final : public GlContext {

@@ -177,6 +177,17 @@ class LabE2E : public ::testing::Test {
             {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
         waitForStateEquals("mouse", std::to_string(x) + " " + std::to_string(y));
     }
+    // A button held from (x0, y0) to (x1, y1) in steps, as a hand would move it, each step
+    // seen by the lab before the next (a drag the lab saw as one jump would prove less).
+    void drag(int button, int x0, int y0, int x1, int y1) {
+        const std::string b = std::to_string(button);
+        pointAt(x0, y0);
+        ASSERT_TRUE(lab_->xdotool({"mousedown", b}));
+        waitFrames(2);
+        for (int i = 1; i <= 8; ++i) pointAt(x0 + (x1 - x0) * i / 8, y0 + (y1 - y0) * i / 8);
+        ASSERT_TRUE(lab_->xdotool({"mouseup", b}));
+        waitFrames(2);
+    }
     // Right button held from (x0, y0) to (x1, y1) in steps, as a hand would move it.
     void rightDrag(int x0, int y0, int x1, int y1) {
         auto moveTo = [&](int x, int y) {
@@ -207,9 +218,24 @@ class LabE2E : public ::testing::Test {
         ADD_FAILURE() << "no widget " << name << " in the lab's layout";
         return {-1, -1};
     }
-    // Puts the pointer on the named widget and waits until the panel says it is hovered.
+    // The window's height, from the lab's "@view" line.
+    int viewHeight() {
+        std::istringstream r(state("view"));
+        int w = 0, h = 0;
+        r >> w >> h;
+        return h;
+    }
+    // Puts the pointer on the named widget and waits until the panel says it is hovered. A
+    // widget below the panel's fold is scrolled to with the wheel over the panel, as a hand
+    // would.
     void moveToWidget(const std::string& name, float fx = 0.5f) {
-        const auto [x, y] = findWidget(name, fx);
+        auto [x, y] = findWidget(name, fx);
+        for (int scrolls = 0; y + 12 > viewHeight() && scrolls < 40; ++scrolls) {
+            pointAt(350, 10);  // the panel's edge, on no widget of its own
+            ASSERT_TRUE(lab_->xdotool({"click", "5"}));
+            waitFrames(2);
+            std::tie(x, y) = findWidget(name, fx);
+        }
         ASSERT_TRUE(lab_->xdotool(
             {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
         waitForStateEquals("hovered", name);
@@ -619,6 +645,65 @@ TEST_F(LabE2E, TheSplitViewsHalvesAreWhatRenderDrawsOfTheirSettings) {
         for (int x = 203; x < 400; ++x) rightHalf[static_cast<std::size_t>(y) * 400 + x] = true;
     }
     EXPECT_GT(compareImages(left, right, rightHalf).maxDiff, 20);
+    quitWithEsc();
+}
+
+// The left button in the orbit camera: a drag that takes the split's divider moves it and never
+// the camera, a drag elsewhere orbits; with the inspect tool a click picks and does not orbit,
+// a drag orbits and does not pick. Run five times over: the divider's drag had turned the camera
+// in some runs, when its press reached the camera a frame before the panel's input.
+TEST_F(LabE2E, ADividerDragNeverTurnsTheCameraAndAClickPicksWhileADragOrbits) {
+    start("gestures", withSize("400x300", {"--hide-panel"}));
+    ASSERT_TRUE(lab_->xdotool({"key", "c"}));  // orbit: the left button turns the camera
+    ASSERT_TRUE(lab_->xdotool({"key", "i"}));  // the inspect tool
+    // A click on the lit cube picks, the camera stays.
+    const std::string still = state("camera");
+    pointAt(150, 200);
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "inspect", [](const std::string& v) { return v != "none"; }, "a point inspected");
+    EXPECT_EQ(state("camera"), still) << "a click orbited";
+    // A drag orbits and picks nothing: the inspected point stays the clicked one (its pixel
+    // moves with the camera; neither end of the drag is picked).
+    drag(1, 250, 100, 290, 120);
+    EXPECT_NE(state("camera"), still) << "a left drag with the inspect tool did not orbit";
+    std::istringstream r(state("inspect"));
+    int px = 0, py = 0;
+    r >> px >> py;
+    EXPECT_FALSE(std::abs(px - 290) <= 1 && std::abs(py - 120) <= 1) << "the drag's end was picked";
+    EXPECT_FALSE(std::abs(px - 250) <= 1 && std::abs(py - 100) <= 1)
+        << "the drag's start was picked";
+    ASSERT_TRUE(lab_->xdotool({"key", "i"}));  // the inspect tool off
+    ASSERT_TRUE(lab_->xdotool({"key", "b"}));  // the split view
+    waitForState(
+        "divider", [](const std::string& v) { return v != "off"; }, "the split's divider");
+    for (int round = 0; round < 5; ++round) {
+        const int from = std::stoi(state("divider"));
+        const std::string camera = state("camera");
+        const int to = std::clamp(from + (round % 2 == 0 ? 60 : -60), 40, 360);
+        if (round < 3) {
+            drag(1, from, 150, to, 160);
+        } else {
+            // As fast as xdotool sends it: the press and the first moves in one frame.
+            pointAt(from, 150);
+            ASSERT_TRUE(lab_->xdotool({"mousedown", "1"}));
+            for (int i = 1; i <= 8; ++i) {
+                ASSERT_TRUE(lab_->xdotool({"mousemove", "--window", window_,
+                                           std::to_string(from + (to - from) * i / 8), "155"}));
+            }
+            ASSERT_TRUE(lab_->xdotool({"mouseup", "1"}));
+            waitFrames(3);
+        }
+        EXPECT_NEAR(std::stoi(state("divider")), to, 2) << "round " << round;
+        EXPECT_EQ(state("camera"), camera) << "round " << round << ": the divider's drag orbited";
+    }
+    // Away from the divider the same drag orbits, and the divider stays.
+    const int divider = std::stoi(state("divider"));
+    const int x0 = divider > 200 ? 60 : 300;
+    const std::string before = state("camera");
+    drag(1, x0, 150, x0 + 30, 170);
+    EXPECT_NE(state("camera"), before) << "a left drag on the view did not orbit";
+    EXPECT_EQ(std::stoi(state("divider")), divider);
     quitWithEsc();
 }
 
