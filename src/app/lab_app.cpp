@@ -252,7 +252,10 @@ class Lab {
             }
             checkMeshes();
             drawShaderErrors();
-            drawHelpOverlay(state_);
+            drawHelpOverlay(
+                state_,
+                PanelContext{
+                    window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_, std::nullopt, {}});
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------

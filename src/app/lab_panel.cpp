@@ -37,11 +37,13 @@ void record(const PanelContext& c, const std::string& name) {
     if (c.layout != nullptr) c.layout->recordLastItem(name);
 }
 
-// A collapsing section header, recorded as "section/NAME" so that tests can open and close it.
+// A collapsing section header, recorded as "section/NAME" so that tests can open and close it,
+// and as "open/NAME" too while it is open.
 bool section(const PanelContext& c, const char* title, const std::string& name,
              ImGuiTreeNodeFlags flags = 0) {
     const bool open = ImGui::CollapsingHeader(title, flags);
     record(c, "section/" + name);
+    if (open) record(c, "open/" + name);
     return open;
 }
 
@@ -398,6 +400,7 @@ void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
                        imColour(vectorColour(ModelVector::V)));
     ImGui::Text("specular power at V %.5f (shininess %.0f, %s)", lobe.specularAtView, m.shininess,
                 blinn ? "N.H" : "R.V");
+    // Recorded by the caller, as "inspect/lobe".
 }
 
 void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
@@ -421,32 +424,55 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
     if (r.yours) {
         // Your program drew the pixel; the figures are the chapter's model at the scene's values.
         const glm::vec3 e = glm::clamp(l.colorUnclamped, 0.0f, 1.0f) * 255.0f;
-        ImGui::Text("your program: (%d, %d, %d)  expected: (%.0f, %.0f, %.0f)", r.yours->r,
-                    r.yours->g, r.yours->b, e.x, e.y, e.z);
+        ImGui::Text("your program: (%d, %d, %d)", r.yours->r, r.yours->g, r.yours->b);
         record(c, "inspect/yours");
+        ImGui::Text("expected:     (%.0f, %.0f, %.0f)", e.x, e.y, e.z);
+        record(c, "inspect/expected");
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(
             "expected and the figures below: the chapter's model (CPU) at the "
             "scene's values, not your program");
+        ImGui::PopTextWrapPos();
+        record(c, "inspect/yours-note");
     }
-    auto v3 = [](const char* name, const glm::vec3& v) {
+    // Each line is recorded, so that a test sees every one of them fit the panel's column. A
+    // vector's row is in its colour, as its arrow is in the view and its line in the lobe plot.
+    std::string group;  // "light 0/", "view/": the recorded names' part before the label's
+    auto v3 = [&](const char* name, const glm::vec3& v, std::optional<ModelVector> colour = {}) {
+        if (colour) ImGui::PushStyleColor(ImGuiCol_Text, imColour(vectorColour(*colour)));
         ImGui::Text("%-9s %8.4f %8.4f %8.4f", name, v.x, v.y, v.z);
+        if (colour) ImGui::PopStyleColor();
+        std::string key(name);
+        key.erase(0, key.find_first_not_of(' '));
+        record(c, "inspect/" + group + key);
     };
     if (frameObjectCount(s.scene) == s.scene.objects.size()) {
-        ImGui::Text("pixel (%d, %d): object %zu; GL vs CPU max difference %.2g", r.x, r.y, l.object,
-                    r.maxDifference);
+        ImGui::Text("pixel (%d, %d), object %zu", r.x, r.y, l.object);
     } else {
-        ImGui::Text("pixel (%d, %d): object %zu, copy %zu; GL vs CPU max difference %.2g", r.x, r.y,
-                    l.object, l.copy, r.maxDifference);
+        ImGui::Text("pixel (%d, %d), object %zu, copy %zu", r.x, r.y, l.object, l.copy);
     }
+    record(c, "inspect/pixel");
+    ImGui::Text("GL vs CPU: figures differ by %.2g at most", r.maxDifference);
+    record(c, "inspect/gl-vs-cpu");
     v3("position", l.position);
-    v3("N", l.normal);
+    v3("N", l.normal, ModelVector::N);
     for (std::size_t i = 0; i < l.lights.size(); ++i) {
         const LightLedger& t = l.lights[i];
-        ImGui::Text("light %zu: N.L %.4f  R.V %.4f  N.H %.4f  att %.4f  spot %.3f", i, t.nDotL,
-                    t.rDotV, t.nDotH, t.attenuation, t.spot);
+        const std::string light = "light " + std::to_string(i);
+        ImGui::Text("%s: N.L %.4f  R.V %.4f  N.H %.4f", light.c_str(), t.nDotL, t.rDotV, t.nDotH);
+        record(c, "inspect/" + light);
+        group = light + "/";
+        // The vectors the dot products are made of: what the arrows in the view show.
+        v3(" L", t.toLight, ModelVector::L);
+        v3(" V", t.toViewer, ModelVector::V);
+        v3(" R", t.reflected, ModelVector::R);
+        v3(" H", t.halfway, ModelVector::H);
+        ImGui::Text(" distance %.4f  att %.4f  spot %.3f", t.distance, t.attenuation, t.spot);
+        record(c, "inspect/" + group + "falloff");
         v3(" ambient", t.ambient);
         v3(" diffuse", t.diffuse);
         v3(" specular", t.specular);
+        group.clear();
     }
     // The three contributions' shares of the colour, as one bar (summed over the channels).
     glm::vec3 parts(0.0f);
@@ -470,29 +496,36 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
     }
     ImGui::Text("ambient %.0f%%  diffuse %.0f%%  specular %.0f%%", 100 * parts.x / total,
                 100 * parts.y / total, 100 * parts.z / total);
+    record(c, "inspect/shares");
     v3("unclamped", l.colorUnclamped);
     if (l.gouraud) v3("gouraud err", l.colorUnclamped - l.fragmentColor);
     if (r.viewSpace) {
         // Exercise 3: the image is the same, the numbers the shader works with are not.
         const auto& vs = *r.viewSpace;
         ImGui::TextUnformatted("in view space, as the shader sees them:");
+        record(c, "inspect/view-space");
+        group = "view/";
         v3(" lightPos", vs.lightPosition);
         v3(" viewPos", vs.viewPos);
         v3(" FragPos", vs.ledger.position);
-        v3(" N", vs.ledger.normal);
-        if (!vs.ledger.lights.empty()) v3(" L", vs.ledger.lights[0].toLight);
+        v3(" N", vs.ledger.normal, ModelVector::N);
+        if (!vs.ledger.lights.empty()) v3(" L", vs.ledger.lights[0].toLight, ModelVector::L);
+        group.clear();
         ImGui::TextUnformatted(" normal matrix (view * model):");
         for (int row = 0; row < 3; ++row) {
             ImGui::Text("   %8.4f %8.4f %8.4f", vs.normalMatrix[0][row], vs.normalMatrix[1][row],
                         vs.normalMatrix[2][row]);
+            record(c, "inspect/normal-matrix/" + std::to_string(row));
         }
     }
     lobePlot(l, l.material, s.scene.shading.specular == SpecularModel::Blinn);
+    record(c, "inspect/lobe");
 }
 
 void splitSection(LabState& s, const PanelContext& c) {
     const bool open = ImGui::CollapsingHeader("Split view (B)");
     record(c, "split/header");
+    if (open) record(c, "open/split");
     if (!open) return;
     SplitView& v = s.split;
     bool on = v.on;
@@ -711,7 +744,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     ImGui::End();
 }
 
-void drawHelpOverlay(LabState& s) {
+void drawHelpOverlay(LabState& s, const PanelContext& c) {
     if (!s.view.showHelp) return;
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
@@ -719,29 +752,45 @@ void drawHelpOverlay(LabState& s) {
     ImGui::SetNextWindowBgAlpha(0.9f);
     if (ImGui::Begin("keys (F1 closes)", &s.view.showHelp,
                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
-        if (ImGui::BeginTable("keys", 2)) {
-            for (const KeyBinding& k : keyBindings()) {
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.keys.data(), k.keys.data() + k.keys.size());
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(k.action.data(), k.action.data() + k.action.size());
+        // Tabs rather than one list: the keys and the exercises together are taller than the
+        // default window (600 pixels), and a key list with a scrollbar hides its end.
+        if (ImGui::BeginTabBar("help")) {
+            const bool keys = ImGui::BeginTabItem("keys");
+            record(c, "help/tab/keys");
+            if (keys) {
+                if (ImGui::BeginTable("keys", 2)) {
+                    for (const KeyBinding& k : keyBindings()) {
+                        ImGui::TableNextRow();
+                        ImGui::TableNextColumn();
+                        ImGui::TextUnformatted(k.keys.data(), k.keys.data() + k.keys.size());
+                        ImGui::TableNextColumn();
+                        ImGui::TextUnformatted(k.action.data(), k.action.data() + k.action.size());
+                        record(c, "help/key/" + std::string(k.keys));
+                    }
+                    ImGui::EndTable();
+                }
+                ImGui::EndTabItem();
             }
-            ImGui::EndTable();
-        }
-        ImGui::Separator();
-        ImGui::TextUnformatted("the chapter's exercises");
-        if (ImGui::BeginTable("exercises", 2)) {
-            for (const ExerciseGuide& g : exerciseGuides()) {
-                ImGui::TableNextRow();
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(g.exercise.data(), g.exercise.data() + g.exercise.size());
-                ImGui::TableNextColumn();
-                ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 420.0f);
-                ImGui::TextUnformatted(g.how.data(), g.how.data() + g.how.size());
-                ImGui::PopTextWrapPos();
+            const bool exercises = ImGui::BeginTabItem("the chapter's exercises");
+            record(c, "help/tab/exercises");
+            if (exercises) {
+                if (ImGui::BeginTable("exercises", 2)) {
+                    for (const ExerciseGuide& g : exerciseGuides()) {
+                        ImGui::TableNextRow();
+                        ImGui::TableNextColumn();
+                        ImGui::TextUnformatted(g.exercise.data(),
+                                               g.exercise.data() + g.exercise.size());
+                        ImGui::TableNextColumn();
+                        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 420.0f);
+                        ImGui::TextUnformatted(g.how.data(), g.how.data() + g.how.size());
+                        ImGui::PopTextWrapPos();
+                        record(c, "help/exercise/" + std::string(g.exercise.substr(0, 1)));
+                    }
+                    ImGui::EndTable();
+                }
+                ImGui::EndTabItem();
             }
-            ImGui::EndTable();
+            ImGui::EndTabBar();
         }
     }
     ImGui::End();

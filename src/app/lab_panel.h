@@ -29,6 +29,7 @@ void drawPanel(LabState& state, const LabStats& stats, LabRequests& requests,
                const PanelContext& context);
 
 // Draws the key list when state.view.showHelp is set.
-void drawHelpOverlay(LabState& state);
+// Two tabs, the keys and the chapter's exercises, each of which fits a 600-pixel window.
+void drawHelpOverlay(LabState& state, const PanelContext& context);
 
 }  // namespace phonglab

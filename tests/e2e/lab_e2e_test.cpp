@@ -707,6 +707,88 @@ TEST_F(LabE2E, ADividerDragNeverTurnsTheCameraAndAClickPicksWhileADragOrbits) {
     quitWithEsc();
 }
 
+// Every widget and line the lab records lies inside the window at the default size (an 800x600
+// view beside the 360-pixel panel): the panel's inside its column (it scrolls down, never
+// sideways; the GL vs CPU line had run past it), the arrows' labels inside the view, and each
+// tab of F1's help inside the window (its key list had been cut off at the bottom). With every
+// section open and a point inspected in view space under Gouraud: the longest ledger.
+TEST_F(LabE2E, NothingLiesOutsideTheWindowAtTheDefaultSize) {
+    constexpr int kPanel = 360;  // app/lab_panel.h's kPanelWidth
+    start("fits", kSceneFlags);
+    ASSERT_TRUE(lab_->xdotool({"key", "2"}));  // gouraud: its error row
+    ASSERT_TRUE(lab_->xdotool({"key", "v"}));  // view space: its rows
+    ASSERT_TRUE(lab_->xdotool({"key", "i"}));
+    pointAt(kPanel + 300, 400);  // the cube
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "inspect", [](const std::string& v) { return v != "none"; }, "a point inspected");
+    std::istringstream size(state("view"));
+    int viewW = 0, viewH = 0;
+    size >> viewW >> viewH;
+    ASSERT_EQ(viewW, 800);
+    ASSERT_EQ(viewH, 600);
+    const int windowW = kPanel + viewW;
+    // Open each closed section, found by its header (scrolled to when below the fold).
+    for (const std::string name : {"exercise", "split", "objects", "view", "stats"}) {
+        const std::string header = name == "split" ? "split/header" : "section/" + name;
+        if (findWidget(header).first < 0) continue;
+        moveToWidget(header);
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitFrames(3);
+    }
+    struct Rect {
+        std::string name;
+        int x0, y0, x1, y1;
+    };
+    auto rects = [&] {
+        std::vector<Rect> out;
+        std::ifstream in(dir_ / "layout.txt");
+        for (std::string line; std::getline(in, line);) {
+            const std::size_t tab = line.find('\t');
+            if (line.empty() || line[0] == '@' || tab == std::string::npos) continue;
+            Rect r{line.substr(0, tab), 0, 0, 0, 0};
+            std::istringstream(line.substr(tab + 1)) >> r.x0 >> r.y0 >> r.x1 >> r.y1;
+            out.push_back(r);
+        }
+        return out;
+    };
+    std::size_t panelItems = 0, labels = 0;
+    for (const std::string name : {"exercise", "split", "objects", "view", "stats"}) {
+        EXPECT_GE(findWidget("open/" + name).first, 0) << name << " did not open";
+    }
+    for (const Rect& r : rects()) {
+        if (r.name.rfind("arrow/", 0) == 0) {
+            ++labels;
+            EXPECT_TRUE(r.x0 >= kPanel && r.x1 <= windowW && r.y0 >= 0 && r.y1 <= viewH)
+                << r.name << " at " << r.x0 << "," << r.y0 << " " << r.x1 << "," << r.y1;
+        } else {
+            ++panelItems;
+            EXPECT_TRUE(r.x0 >= 0 && r.x1 <= kPanel)
+                << r.name << " runs out of the panel's column: " << r.x0 << " to " << r.x1;
+        }
+    }
+    EXPECT_EQ(labels, 5u);
+    EXPECT_GT(panelItems, 100u);  // the inspect rows, every section's widgets
+    // F1: each tab inside the window.
+    pointAt(kPanel + 400, 300);
+    ASSERT_TRUE(lab_->xdotool({"key", "F1"}));
+    for (const std::string tab : {"keys", "exercises"}) {
+        moveToWidget("help/tab/" + tab);
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitFrames(3);
+        std::size_t rows = 0;
+        for (const Rect& r : rects()) {
+            if (r.name.rfind("help/", 0) != 0) continue;
+            rows += r.name.rfind(tab == "keys" ? "help/key/" : "help/exercise/", 0) == 0;
+            EXPECT_TRUE(r.x0 >= 0 && r.x1 <= windowW && r.y0 >= 0 && r.y1 <= viewH)
+                << tab << ": " << r.name << " at " << r.x0 << "," << r.y0 << " " << r.x1 << ","
+                << r.y1;
+        }
+        EXPECT_EQ(rows, tab == "keys" ? 26u : 4u) << tab;
+    }
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoRenders) {
     start("split-difference", withSize("400x600"));
     moveToWidget("split/header");
