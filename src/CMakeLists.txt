@@ -20,6 +20,7 @@ set(PHONGLAB_PORTABLE_CORE
   scene/scene_schema.cpp
   scene/scene_flags.cpp
   scene/demo_scene.cpp
+  scene/light_path_view.cpp
   scene/preset.cpp
   scene/scene_json.cpp
   scene/param_axis.cpp
@@ -30,6 +31,7 @@ set(PHONGLAB_PORTABLE_CORE
   reference/ray_scene_scan.cpp
   reference/pixel_ledger.cpp
   reference/inspect_arrows.cpp
+  reference/side_view.cpp
   reference/reference_check.cpp
   reference/exercise_check.cpp
   reference/check_report_json.cpp

@@ -9,6 +9,7 @@
 
 #include "app/lab_controller.h"
 #include "scene/demo_scene.h"
+#include "scene/light_path_view.h"
 
 namespace phonglab {
 
@@ -86,12 +87,7 @@ void resetCamera(LabState& state) {
 }
 
 void framePath(LabState& state) {
-    // The path spans x in [-1, 3] and y in [-1, 1] at the light's z: look at its centre from in
-    // front, far enough for a 45 degree view to hold its width with a margin.
-    const float z = state.scene.lights[0].position.z;
-    state.scene.camera.target = {1.0f, 0.0f, z};
-    state.scene.camera.position = {1.0f, 2.0f, z + 6.0f};
-    state.scene.camera.fovDegrees = Camera{}.fovDegrees;
+    state.scene.camera = lightPathCamera(state.scene);
     state.cameraMode = CameraMode::Orbit;
     state.scene.lightPath = true;
     state.lastCommand.clear();

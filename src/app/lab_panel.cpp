@@ -37,13 +37,21 @@ void record(const PanelContext& c, const std::string& name) {
     if (c.layout != nullptr) c.layout->recordLastItem(name);
 }
 
+// "open/NAME" over the last item (a section's header) while the section is open: a rectangle
+// only, so that what is hovered keeps the header's own name.
+void recordOpen(const PanelContext& c, const std::string& name) {
+    if (c.layout == nullptr) return;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    c.layout->recordRect("open/" + name, a.x, a.y, b.x, b.y);
+}
+
 // A collapsing section header, recorded as "section/NAME" so that tests can open and close it,
 // and as "open/NAME" too while it is open.
 bool section(const PanelContext& c, const char* title, const std::string& name,
              ImGuiTreeNodeFlags flags = 0) {
     const bool open = ImGui::CollapsingHeader(title, flags);
     record(c, "section/" + name);
-    if (open) record(c, "open/" + name);
+    if (open) recordOpen(c, name);
     return open;
 }
 
@@ -525,7 +533,7 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
 void splitSection(LabState& s, const PanelContext& c) {
     const bool open = ImGui::CollapsingHeader("Split view (B)");
     record(c, "split/header");
-    if (open) record(c, "open/split");
+    if (open) recordOpen(c, "split");
     if (!open) return;
     SplitView& v = s.split;
     bool on = v.on;

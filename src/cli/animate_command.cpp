@@ -145,6 +145,7 @@ int runAnimate(const AnimateArgs& args) {
         throw UsageError("--time", args.time,
                          "A:B, the first and last frames' times in seconds (0:12.566)");
     Scene base = buildScene(args.scene);
+    framePathUnlessCameraGiven(base, args.scene, true);  // the light moves: keep it in view
     useCustomModel(base, args.scene, args.custom);
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
     for (const std::string& end : {args.time.substr(0, colon), args.time.substr(colon + 1)}) {

@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "io/scene_file.h"
 #include "scene/demo_scene.h"
+#include "scene/light_path_view.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
 #include "util/float_text.h"
@@ -63,9 +64,19 @@ Scene baseScene(const std::string& sceneFile) {
 }
 }  // namespace
 
+void framePathUnlessCameraGiven(Scene& scene, const SceneArgs& args, bool moving) {
+    if (!moving && !showsLightPath(scene)) return;
+    if (!args.sceneFile.empty()) return;  // a scene file has its camera
+    for (const char* flag : {"--camera", "--target", "--fov", "--preset"}) {
+        if (args.given.contains(flag)) return;
+    }
+    scene.camera = lightPathCamera(scene);
+}
+
 Scene buildScene(const SceneArgs& args) {
     const Scene base = baseScene(args.sceneFile);
     Scene scene = applyFlags(base, args.given);
+    framePathUnlessCameraGiven(scene, args, false);
     if (learnerFilesGiven(args.learner)) scene.program = args.learner;  // over the file's
     return scene;
 }

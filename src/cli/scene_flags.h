@@ -26,8 +26,11 @@ struct SceneArgs {
 void addSceneFlags(CLI::App& app, SceneArgs& args, const std::vector<std::string>& except = {});
 
 // The default scene, or the --scene file's, with the flags applied (--vertex and --fragment as
-// its program). Throws UsageError.
+// its program). A scene whose light moves (--time) or whose path is drawn (--light-path on),
+// with no scene file and no camera flag, is seen from lightPathCamera. Throws UsageError.
 Scene buildScene(const SceneArgs& args);
+// That rule by itself, for animate, whose times are its own: `moving` says the light moves.
+void framePathUnlessCameraGiven(Scene& scene, const SceneArgs& args, bool moving);
 
 // --custom FILE.glsl: the custom lighting function (docs/CUSTOM_LIGHTING.md).
 void addCustomOption(CLI::App& app, std::string& target);

@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/light_path_view.h"
 #include "scene/lighting_frame.h"
 #include "scene/preset.h"
 #include "scene/scene_schema.h"
@@ -389,8 +390,12 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
     if (!simpleLight) {
         for (const Light& l : s.lights) add("--light", lightSpecText(l));
     }
+    // With the light moving or its path drawn, the camera is always said: without it, render
+    // would see the path from lightPathCamera (cli/scene_flags.h), not from this camera.
+    const bool sayCamera = showsLightPath(s);
     for (const Param<Scene>& p : sceneParams()) {
-        if (!sameValue(bindConst(p, s), bindConst(p, d)))
+        const bool camera = p.spec.flag == "--camera" || p.spec.flag == "--target";
+        if (!sameValue(bindConst(p, s), bindConst(p, d)) || (camera && sayCamera))
             add(p.spec.flag, toText(p.spec, bindConst(p, s)));
     }
     for (const ElementFlag& e : elementFlags()) {

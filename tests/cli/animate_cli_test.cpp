@@ -364,8 +364,10 @@ TEST(AnimateCli, AFilmOntoAFullDiskSaysSoAndLeavesNothing) {
     test::SmallDisk disk(dir, "16k");
     if (!disk.mounted()) GTEST_SKIP() << "cannot mount a small tmpfs: " << disk.why();
     for (const char* name : {"a.gif", "a.mp4"}) {
-        const auto r = runPhonglab(
-            {"animate", "--frames", "30", "--size", "400x300", "-o", (dir / name).string()});
+        // The cube close up (not the whole path's view, mostly background): a film well over
+        // the disk's 16 KiB.
+        const auto r = runPhonglab({"animate", "--frames", "30", "--size", "400x300", "--camera",
+                                    "-1.2,-0.8,3.4", "-o", (dir / name).string()});
         EXPECT_EQ(r.exitCode, 1) << name << ": " << r.err;
         EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
         EXPECT_EQ(r.err.find("/dev/fd/"), std::string::npos) << "ffmpeg's name for it: " << r.err;

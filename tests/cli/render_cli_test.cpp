@@ -125,6 +125,38 @@ TEST(RenderCli, ADemoSceneIsTheDemosAndATypoGetsItsName) {
     EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
+// --time T with no camera flag sees the whole of exercise 1's path: the light cube is in the
+// image at every time of a lap (the default camera lost it at t = 2), drawn white where it is;
+// a camera given is kept.
+TEST(RenderCli, TheLightCubeIsInViewAtEveryTimeOfTheLap) {
+    const fs::path dir = freshDir("time");
+    for (int k = 0; k <= 12; ++k) {
+        const std::string t = std::to_string(k * 0.5 + 0.25);
+        const fs::path png = dir / ("t" + std::to_string(k) + ".png");
+        const fs::path json = dir / ("t" + std::to_string(k) + ".json");
+        const auto r = runPhonglab({"render", "-o", png.string(), "--size", "160x120", "--time", t,
+                                    "--save-scene", json.string()});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const Scene s = loadSceneFile(json);
+        const glm::vec4 c = projectionMatrix(s.camera, 160.0f / 120.0f) * viewMatrix(s.camera) *
+                            glm::vec4(effectiveLightPosition(s, 0), 1.0f);
+        const glm::vec2 ndc = glm::vec2(c) / c.w;
+        ASSERT_LT(std::abs(ndc.x), 0.9f) << "t = " << t;
+        ASSERT_LT(std::abs(ndc.y), 0.9f) << "t = " << t;
+        const Image img = readPng(png);
+        const int px = static_cast<int>((ndc.x * 0.5f + 0.5f) * 160.0f);
+        const int py = static_cast<int>((0.5f - ndc.y * 0.5f) * 120.0f);
+        EXPECT_EQ(img.at(px, py), (Rgba8{255, 255, 255, 255}))
+            << "t = " << t << " at " << px << "," << py;
+    }
+    // A camera given is the one used.
+    const auto given = runPhonglab({"render", "-o", (dir / "given.png").string(), "--size",
+                                    "160x120", "--time", "2", "--camera", "-1.2,-0.8,3.4",
+                                    "--save-scene", (dir / "given.json").string()});
+    ASSERT_EQ(given.exitCode, 0) << given.err;
+    EXPECT_EQ(loadSceneFile(dir / "given.json").camera, Camera{});
+}
+
 TEST(RenderCli, AFileWhereAFolderShouldBeIsRefused) {
     const fs::path dir = freshDir("notafolder");
     std::ofstream(dir / "file") << "x";

@@ -142,6 +142,27 @@ TEST(SceneFlags, APresetSetsItsValuesUnderTheOtherFlags) {
     }
 }
 
+// A scene whose light moves says its camera even at the default: render would otherwise see the
+// path from its own camera (cli/scene_flags.h), not this one, and the lab's copied command would
+// draw another image.
+TEST(SceneFlags, AMovingLightsFlagsSayTheCameraEvenAtTheDefault) {
+    Scene s;
+    const auto still = flagsFor(s);
+    ASSERT_TRUE(still.has_value());
+    EXPECT_EQ(std::find(still->begin(), still->end(), "--camera"), still->end());
+    s.time = 2.0;
+    const auto moving = flagsFor(s);
+    ASSERT_TRUE(moving.has_value());
+    for (const char* flag : {"--camera", "--target"}) {
+        EXPECT_NE(std::find(moving->begin(), moving->end(), flag), moving->end()) << flag;
+    }
+    EXPECT_EQ(sceneFromArgs(*moving), s);
+    s.time.reset();
+    s.lightPath = true;
+    const auto path = flagsFor(s);
+    EXPECT_NE(std::find(path->begin(), path->end(), "--camera"), path->end());
+}
+
 TEST(SceneFlags, AValueFarFromEveryNameGetsNoGuess) {
     try {
         parse({"--shading", "zzzzzzzz"});
