@@ -21,3 +21,11 @@ if(PHONGLAB_CHROMIUM)
   target_include_directories(web_frame_time PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(web_frame_time PRIVATE phonglab_core phonglab_warnings)
 endif()
+
+# The lab's frame-time floor for scripts/bench-panel.sh: a window that only clears and swaps.
+if(PHONGLAB_BUILD_LAB)
+  pkg_check_modules(GLFW_BENCH REQUIRED IMPORTED_TARGET glfw3)
+  add_executable(clear_swap_window clear_swap_window.cpp)
+  target_link_libraries(clear_swap_window PRIVATE PkgConfig::GLFW_BENCH PkgConfig::EPOXY
+                                                  phonglab_warnings)
+endif()

@@ -7,6 +7,7 @@ add_library(phonglab_app STATIC
   key_bindings.cpp
   lab_controller.cpp
   exercise_runner.cpp
+  panel_cache.cpp
   view_gesture.cpp
   widget_layout.cpp
   lab_panel.cpp

@@ -26,6 +26,7 @@
 #include "app/lab_controller.h"
 #include "app/lab_panel.h"
 #include "app/lab_state.h"
+#include "app/panel_cache.h"
 #include "app/view_gesture.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
@@ -242,13 +243,15 @@ class Lab {
             updateExercise();
             if (state_.inspectTool) pick(clicks, panel);
             layout_.clear();
+            const ImDrawList* panelList = nullptr;
             if (state_.view.showPanel) {
-                drawPanel(state_, stats_, requests,
-                          PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_,
-                                       object0Mesh_ ? std::optional(normalMatrixFigure_(
-                                                          state_.scene, object0Mesh_))
-                                                    : std::nullopt,
-                                       meshError_});
+                panelList = drawPanel(
+                    state_, stats_, requests,
+                    PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_,
+                                 object0Mesh_ ? std::optional(
+                                                    normalMatrixFigure_(state_.scene, object0Mesh_))
+                                              : std::nullopt,
+                                 meshError_});
             }
             checkMeshes();
             drawShaderErrors();
@@ -264,9 +267,19 @@ class Lab {
             const OverlayLines overlays = updateInspection();
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, fbWidth, fbHeight);
+            // The whole window at once (the panel's column is drawn over): a clear of the view
+            // alone, beside the panel, is a drawn quad in llvmpipe, a whole one next to free.
+            glDisable(GL_SCISSOR_TEST);
+            const glm::vec3& bg = state_.scene.background;
+            glClearColor(bg.x, bg.y, bg.z, 1.0f);
+            glDepthMask(GL_TRUE);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            if (state_.view.showPanel && options_.panelCache) panelCache_.showLast(fbHeight);
             gpuTimer_.begin();
             try {
-                renderer_.draw(state_.scene, objectsDraw().at({panel, 0}).withOverlays(overlays));
+                renderer_.draw(
+                    state_.scene,
+                    objectsDraw().at({panel, 0}).withOverlays(overlays).alreadyCleared());
                 if (state_.split.on) drawSplit(panel);
                 drawError_.clear();
             } catch (const std::runtime_error& e) {
@@ -280,7 +293,11 @@ class Lab {
             glViewport(0, 0, fbWidth, fbHeight);
             if (requests.screenshot) saveScreenshot(state_.scene);
             ImGui::Render();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (options_.panelCache) {
+                panelCache_.render(*ImGui::GetDrawData(), panelList, kPanelWidth);
+            } else {
+                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            }
             window_.swapBuffers();
             limitFrameRate(now);
 
@@ -296,8 +313,8 @@ class Lab {
         }
         if (options_.frames > 0) {
             const FrameStats s = summarize(frameMs);
-            std::printf("frames %d median %.3f ms p95 %.3f ms\n", options_.frames, s.medianMs,
-                        s.p95Ms);
+            std::printf("frames %d median %.3f ms p95 %.3f ms panel drawn %ld times\n",
+                        options_.frames, s.medianMs, s.p95Ms, panelCache_.redraws());
         }
         return 0;
     }
@@ -828,6 +845,7 @@ class Lab {
         }
         layout_.setState("camera", camera);
         layout_.setState("shading", describe(state_.scene.shading));
+        layout_.setState("panel_redraws", std::to_string(panelCache_.redraws()));
         // The split's divider: its column in the view, or "off".
         layout_.setState("divider", state_.split.on ? std::to_string(dividerX()) : "off");
         // Live shaders: how many reloads, and the errors shown, their lines joined by '|'
@@ -889,10 +907,19 @@ class Lab {
         std::this_thread::sleep_until(until);
     }
 
+    // The panel's frame times are the means over half a second, shown twice a second: figures
+    // that changed every frame would make the panel's picture change every frame, and the panel
+    // cache draw it every frame (and no one reads a number that changes 60 times a second).
     void recordFrame(double dt) {
-        stats_.cpuFrameMs = dt * 1000.0;
-        stats_.fps = dt > 0.0 ? 1.0 / dt : 0.0;
+        shownSeconds_ += dt;
+        ++shownFrames_;
+        if (shownSeconds_ < 0.5 && stats_.fps > 0.0) return;
+        stats_.cpuFrameMs = shownSeconds_ * 1000.0 / shownFrames_;
+        stats_.fps = shownSeconds_ > 0.0 ? shownFrames_ / shownSeconds_ : 0.0;
         stats_.gpuFrameMs = gpuTimer_.lastMs();
+        stats_.panelRedraws = panelCache_.redraws();
+        shownSeconds_ = 0.0;
+        shownFrames_ = 0;
     }
 
     LabOptions options_;
@@ -917,6 +944,9 @@ class Lab {
     LabStats stats_;
     int framesRun_ = 0;
     long framesDrawn_ = 0;
+    PanelCache panelCache_;      // the panel drawn again only when it changes
+    double shownSeconds_ = 0.0;  // since the stats were last shown
+    int shownFrames_ = 0;
     ViewGesture gesture_;  // the left button on the view: click, camera or divider
     ImageBlitter blitter_;
     bool softwareRenderer_ = false;

@@ -15,7 +15,8 @@ struct LabOptions {
     bool animate = false;  // start the light on its path, playing
     bool msaa = false;     // a 4-sample window; MSAA can then be switched live
     bool vsync = true;
-    int frames = 0;  // > 0: run this many frames with vsync off, print timings, exit
+    bool panelCache = true;  // false: the panel's triangles drawn every frame (for comparing)
+    int frames = 0;          // > 0: run this many frames with vsync off, print timings, exit
     RenderPath path = RenderPath::Instanced;
     // Live shaders: the folder the shaders are read from and watched (a copy made by `phonglab
     // shaders --export`); empty: PHONGLAB_SHADER_DIR or the built-in ones, not watched.

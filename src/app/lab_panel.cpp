@@ -670,6 +670,8 @@ void statsSection(const LabStats& st, const PanelContext& c) {
         // llvmpipe rasterizes when it flushes, outside the queries' span.
         ImGui::TextDisabled("(llvmpipe: GPU time excludes its rasterization)");
     }
+    ImGui::Text("panel drawn in %ld frames (else its picture)", st.panelRedraws);
+    record(c, "stats/panel");
     ImGui::TextWrapped("%s", st.renderer.c_str());
     ImGui::TextWrapped("OpenGL %s", st.version.c_str());
     if (st.shaderReloads > 0) {
@@ -680,7 +682,7 @@ void statsSection(const LabStats& st, const PanelContext& c) {
 
 }  // namespace
 
-void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelContext& c) {
+ImDrawList* drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelContext& c) {
     const ImGuiIO& io = ImGui::GetIO();
     // A column of its own on the left: the 3D view beside it is never covered.
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
@@ -690,8 +692,9 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
             "phonglab  (Tab hides, F1 keys)", nullptr,
             ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
-        return;
+        return nullptr;
     }
+    ImDrawList* const list = ImGui::GetWindowDrawList();
     ImGui::PushItemWidth(-120.0f);  // room for the labels on the right
     if (button(c, "reset")) r.reset = true;
     ImGui::SameLine();
@@ -701,6 +704,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     if (button(c, "save scene (Ctrl+S)")) r.saveScene = true;
     ImGui::SameLine();
     ImGui::Text("%.2f ms/frame, %.0f fps", stats.cpuFrameMs, stats.fps);
+    record(c, "stats/fps");
     // Where the learner compares: the seed's values (the defaults) or LearnOpenGL's code's.
     ImGui::TextUnformatted("preset:");
     for (std::size_t i = 0; i < kPresets.size(); ++i) {
@@ -750,6 +754,7 @@ void drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const PanelCo
     statsSection(stats, c);
     ImGui::PopItemWidth();
     ImGui::End();
+    return list;
 }
 
 void drawHelpOverlay(LabState& s, const PanelContext& c) {

@@ -11,6 +11,8 @@
 #include "geometry/mesh.h"
 #include "scene/normal_matrix_error.h"
 
+struct ImDrawList;  // imgui.h
+
 namespace phonglab {
 
 // The panel is a column on the left of the window; the 3D view is the rest.
@@ -24,9 +26,10 @@ struct PanelContext {
     std::string meshError;  // why the last mesh asked for could not be made
 };
 
-// Draws the panel window. Call between ImGui::NewFrame and ImGui::Render.
-void drawPanel(LabState& state, const LabStats& stats, LabRequests& requests,
-               const PanelContext& context);
+// Draws the panel window. Call between ImGui::NewFrame and ImGui::Render. Returns the window's
+// draw list (the panel cache shows it from a texture while it does not change).
+ImDrawList* drawPanel(LabState& state, const LabStats& stats, LabRequests& requests,
+                      const PanelContext& context);
 
 // Draws the key list when state.view.showHelp is set.
 // Two tabs, the keys and the chapter's exercises, each of which fits a 600-pixel window.

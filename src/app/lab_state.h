@@ -69,6 +69,7 @@ struct LabStats {
     double cpuFrameMs = 0.0;   // swap to swap
     double gpuFrameMs = -1.0;  // scene draw, from timer queries; negative until known
     double fps = 0.0;
+    long panelRedraws = 0;  // frames that drew the panel's triangles (else its texture)
     std::string renderer;
     std::string version;
     std::optional<InspectReport> inspect;  // the inspected point's figures, this frame

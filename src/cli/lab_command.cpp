@@ -18,6 +18,7 @@ struct LabArgs {
     bool animate = false;
     bool msaa = false;
     bool noVsync = false;
+    bool noPanelCache = false;
     int frames = 0;
     RenderPath path = RenderPath::Instanced;
     std::string shaderDir;
@@ -36,6 +37,9 @@ CommandRunner addLabCommand(CLI::App& app) {
                   "start the light moving on exercise 1's path (from --time, else 0)");
     cmd->add_flag("--msaa", args->msaa, "make the window with 4x MSAA (switchable in the panel)");
     cmd->add_flag("--no-vsync", args->noVsync, "start with vsync off");
+    cmd->add_flag("--no-panel-cache", args->noPanelCache,
+                  "draw the panel's triangles every frame rather than from its picture while it "
+                  "does not change (what it costs: scripts/bench-panel.sh)");
     addRenderPathOption(*cmd, args->path);
     cmd->add_option("--shader-dir", args->shaderDir,
                     "read the shaders from this folder (a copy made by phonglab shaders --export "
@@ -96,6 +100,7 @@ CommandRunner addLabCommand(CLI::App& app) {
         o.animate = args->animate;
         o.msaa = args->msaa;
         o.vsync = !args->noVsync;
+        o.panelCache = !args->noPanelCache;
         o.frames = args->frames;
         o.path = args->path;
         return runLab(o);

@@ -227,8 +227,10 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     } else {
         glScissor(origin.x, origin.y, scene.width, scene.height);
     }
-    glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (d.clear) {
+        glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
 
     std140::FrameBlock block = std140::frameBlock(f);
     block.ledgerPage = d.ledgerPage.value_or(0);

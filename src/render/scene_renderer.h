@@ -70,6 +70,11 @@ struct DrawDescription {
     // The learner's own program draws the lit objects instead of phonglab's (the chapter's
     // interface: --vertex and --fragment); the light cubes stay phonglab's. None when null.
     const LearnerProgram* learner = nullptr;
+    // False: the caller has cleared the viewport (colour to the scene's background, depth to 1)
+    // already. The lab clears its whole window at once: llvmpipe clears part of a framebuffer
+    // (the scissored viewport beside the panel) by drawing a quad, ~4 ms at 1560x1080, and all
+    // of it for next to nothing.
+    bool clear = true;
 
     // Each a copy with one field set, to say a draw in one expression:
     // DrawDescription{}.at({panel, 0}).withWireframe(true).
@@ -80,6 +85,7 @@ struct DrawDescription {
         return with(&DrawDescription::ledgerPage, page);
     }
     DrawDescription withWireframe(bool on) const { return with(&DrawDescription::wireframe, on); }
+    DrawDescription alreadyCleared() const { return with(&DrawDescription::clear, false); }
     DrawDescription withOverlays(const OverlayLines& lines) const {
         return with(&DrawDescription::overlays, &lines);
     }

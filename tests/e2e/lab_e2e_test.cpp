@@ -789,6 +789,51 @@ TEST_F(LabE2E, NothingLiesOutsideTheWindowAtTheDefaultSize) {
     quitWithEsc();
 }
 
+// The panel shown from its picture is the panel drawn: the window's panel column equals, pixel
+// for pixel, that of a lab drawing the panel's triangles every frame (--no-panel-cache), but for
+// the frame-time figures, which differ between any two runs. And the picture is what is shown:
+// while nothing changes, the panel is not drawn again (its figures change twice a second).
+TEST_F(LabE2E, ThePanelFromItsPictureIsThePanelDrawn) {
+    constexpr int kPanel = 360;  // app/lab_panel.h's kPanelWidth
+    auto column = [&](const std::vector<std::string>& extra, const std::string& name) {
+        start(name, withSize("400x300", extra));
+        pointAt(kPanel + 380, 280);  // over the view, on no widget: nothing hovered
+        waitFrames(20);
+        const long before = std::stol(state("panel_redraws"));
+        waitFrames(20);
+        const long after = std::stol(state("panel_redraws"));
+        const Image window = grabWindow(name);
+        const auto [fx, fy] = findWidget("stats/fps");
+        quitWithEsc();
+        return std::tuple{window, after - before, fy};
+    };
+    const auto [cached, cachedRedraws, fpsY] = column({}, "panel-cached");
+    const auto [drawn, drawnRedraws, fpsY2] = column({"--no-panel-cache"}, "panel-drawn");
+    EXPECT_LE(cachedRedraws, 2) << "the panel was drawn again while nothing changed";
+    EXPECT_EQ(drawnRedraws, 0);  // without the cache the picture is never made
+    ASSERT_EQ(cached.height(), drawn.height());
+    ASSERT_EQ(fpsY, fpsY2);
+    int differing = 0, firstX = -1, firstY = -1;
+    for (int y = 0; y < cached.height(); ++y) {
+        if (std::abs(y - fpsY) <= 9) continue;  // the frame-time line's own row
+        for (int x = 0; x < kPanel; ++x) {
+            if (cached.at(x, y) == drawn.at(x, y)) continue;
+            if (differing++ == 0) std::tie(firstX, firstY) = std::pair{x, y};
+        }
+    }
+    if (differing > 0) test::writeArtifacts("panel-cache", cached, drawn);
+    EXPECT_EQ(differing, 0) << "first at " << firstX << "," << firstY;
+    // Not a blank column: the panel's text is there.
+    std::set<std::uint32_t> colours;
+    for (int y = 0; y < cached.height(); y += 3) {
+        for (int x = 0; x < kPanel; x += 3) {
+            const Rgba8 p = cached.at(x, y);
+            colours.insert(static_cast<std::uint32_t>(p.r) << 16 | p.g << 8 | p.b);
+        }
+    }
+    EXPECT_GT(colours.size(), 20u);
+}
+
 TEST_F(LabE2E, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoRenders) {
     start("split-difference", withSize("400x600"));
     moveToWidget("split/header");
