@@ -14,7 +14,7 @@
 namespace phonglab {
 
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 26> table = {{
+    static constexpr std::array<KeyBinding, 27> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -30,6 +30,9 @@ std::span<const KeyBinding> keyBindings() {
         {"T", "term view: lit, ambient, diffuse, specular, N.L, spec base, normals, clip"},
         {"X", "next classic mistake (none, no-normal-matrix, reversed-light, ...)"},
         {"I", "inspect tool: a left click on the 3D view picks the point"},
+        {"O",
+         "side view of the inspected point's arrows (the lighting still from your camera); "
+         "again: back"},
         {"B", "split view: the right of the divider with other shading (the panel says which)"},
         {"L", "show / hide the light cubes"},
         {"P", "light animation: play / pause"},
@@ -63,6 +66,7 @@ void resetToChapterDefaults(LabState& state) {
     state.lastError.clear();
     state.lastNote.clear();
     state.noteDemo.reset();
+    state.sideViewFrom.reset();
 }
 
 void openDemoScene(LabState& state, std::size_t demo) {
@@ -149,6 +153,9 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             return true;
         case GLFW_KEY_I:
             s.inspectTool = !s.inspectTool;
+            return true;
+        case GLFW_KEY_O:
+            r.sideView = true;
             return true;
         case GLFW_KEY_B:
             toggleSplit(s);

@@ -178,8 +178,10 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
         }
         case ValueType::Size:
         case ValueType::OptionalNumber:
+        case ValueType::OptionalPoint:
         case ValueType::Index:
-            return;  // drawn by their sections: the window, the path's clock, the list
+            return;  // drawn by their sections: the window, the path's clock, the list, the
+                     // inspect section's side view
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(p.spec.help).c_str());
     if (!setFromText(p.spec, p.bind(owner), toText(p.spec, p.bind(owner)))) {
@@ -411,7 +413,7 @@ void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
     // Recorded by the caller, as "inspect/lobe".
 }
 
-void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
+void inspectSection(LabState& s, const LabStats& st, LabRequests& req, const PanelContext& c) {
     if (!section(c, "Inspect (I, then a click on the view)", "inspect",
                  ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
@@ -421,6 +423,14 @@ void inspectSection(LabState& s, const LabStats& st, const PanelContext& c) {
     if (s.inspect) {
         ImGui::SameLine();
         if (button(c, "forget the point")) s.inspect.reset();
+    }
+    if (st.inspect || s.sideViewFrom) {
+        if (button(c, s.sideViewFrom ? "back to your view (O)" : "side view of the arrows (O)"))
+            req.sideView = true;
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip(
+                "the camera turned to see N, L, V and R spread apart; the lighting "
+                "still sees the point from your camera");
     }
     if (!st.inspect) {
         ImGui::TextDisabled(s.inspectTool ? "click a point of an object in the view"
@@ -743,7 +753,7 @@ ImDrawList* drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const 
         }
     }
     ImGui::Separator();
-    inspectSection(s, stats, c);  // first: its figures follow what the sections below change
+    inspectSection(s, stats, r, c);  // first: its figures follow what the sections below change
     exerciseSection(s, stats, r, c);
     splitSection(s, c);
     materialsSection(s, c);

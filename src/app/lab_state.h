@@ -111,6 +111,7 @@ struct LabRequests {
     bool cameraSet = false;    // the scene's camera was set (a preset): the controller takes it
     bool quit = false;
     std::optional<std::size_t> demo;  // open this demo scene (scene/demo_scene.h)
+    bool sideView = false;            // into the inspected point's side view, or back
     // The Exercise section.
     bool useProgramFiles = false;  // draw with the two files in the fields (and watch them)
     bool dropProgram = false;      // back to phonglab's own shading
@@ -137,6 +138,9 @@ struct LabState {
     SplitView split;
     ExerciseChoice exercise;
     std::optional<InspectedPoint> inspect;
+    // In the side view: the camera it was entered from (the scene's viewer is that camera's
+    // position meanwhile, so that the lighting and V stay as they were).
+    std::optional<Camera> sideViewFrom;
     std::string lastScreenshot;
     std::string lastCommand;
     std::string lastSceneFile;

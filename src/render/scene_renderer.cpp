@@ -408,7 +408,7 @@ void SceneRenderer::drawLearner(const LightingFrame& f, const Scene& scene,
     ChapterUniforms u;
     u.view = f.view;
     u.projection = f.projection;
-    u.viewPos = scene.camera.position;
+    u.viewPos = viewerPosition(scene);
     u.lightPos = effectiveLightPosition(scene, 0);
     u.lightColor = scene.lights.at(0).color;
     u.time = static_cast<float>(scene.time.value_or(0.0));

@@ -56,7 +56,10 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
     // mixed-spaces: the surface goes to view space, the light and the camera stay in world space.
     const bool surfaceInView = viewSpace || mistake == Mistake::MixedSpaces;
     const bool lightsInView = viewSpace && mistake != Mistake::MixedSpaces;
-    f.viewPos = lightsInView ? glm::vec3(0.0f) : scene.camera.position;
+    // In view space the camera is the origin; a viewer elsewhere is carried there by the view.
+    f.viewPos = !lightsInView  ? viewerPosition(scene)
+                : scene.viewer ? glm::vec3(f.view * glm::vec4(*scene.viewer, 1.0f))
+                               : glm::vec3(0.0f);
     if (mistake == Mistake::ViewPosOrigin) f.viewPos = glm::vec3(0.0f);  // never set
     // The view's rotation is orthonormal: its inverse is its transpose.
     f.surfaceSpace = surfaceInView ? LightingSpace::View : LightingSpace::World;

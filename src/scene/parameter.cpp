@@ -229,6 +229,8 @@ std::string acceptedText(const ParamSpec& p) {
         case ValueType::Counts:
             return "NX,NY,NZ: whole numbers >= " + shortestDouble(p.lo) +
                    " whose product is at most " + shortestDouble(p.hi);
+        case ValueType::OptionalPoint:
+            return "camera, or X,Y,Z, each a number in " + rangeText(p);
     }
     return {};
 }
@@ -266,6 +268,8 @@ std::string acceptedJson(const ParamSpec& p) {
         case ValueType::Counts:
             return "3 whole numbers >= " + shortestDouble(p.lo) + " whose product is at most " +
                    shortestDouble(p.hi);
+        case ValueType::OptionalPoint:
+            return "null (the camera) or 3 numbers in " + rangeText(p);
     }
     return {};
 }
@@ -282,6 +286,10 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
     }
     switch (p.type) {
         case ValueType::OptionalNumber: {
+            if (text == "none") {  // what toText writes of no value
+                std::get<std::optional<double>*>(v)->reset();
+                return true;
+            }
             const auto d = parseFinite(text);
             if (!d || *d < p.lo || *d > p.hi) return false;
             *std::get<std::optional<double>*>(v) = *d;
@@ -320,6 +328,18 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
         case ValueType::Counts: {
             const auto n = parseFiniteList(text, 3);
             return n && storeCounts(p, v, (*n)[0], (*n)[1], (*n)[2]);
+        }
+        case ValueType::OptionalPoint: {
+            auto* target = std::get<std::optional<glm::vec3>*>(v);
+            if (text == "camera") {
+                target->reset();
+                return true;
+            }
+            const auto n = parseFiniteList(text, 3);
+            const auto point = n ? vector3(p, *n) : std::nullopt;
+            if (!point) return false;
+            *target = *point;
+            return true;
         }
     }
     return false;
@@ -387,6 +407,18 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             }
             return storeCounts(p, v, j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
         }
+        case ValueType::OptionalPoint: {
+            auto* target = std::get<std::optional<glm::vec3>*>(v);
+            if (j.is_null()) {
+                target->reset();
+                return true;
+            }
+            const auto n = jsonNumbers(j, 3);
+            const auto point = n ? vector3(p, *n) : std::nullopt;
+            if (!point) return false;
+            *target = *point;
+            return true;
+        }
     }
     return false;
 }
@@ -414,6 +446,9 @@ std::string toText(const ParamSpec& p, const ValueRef& v) {
             [](glm::ivec3* n) {
                 return std::to_string(n->x) + "," + std::to_string(n->y) + "," +
                        std::to_string(n->z);
+            },
+            [&](std::optional<glm::vec3>* x) {
+                return x->has_value() ? v3(**x) : std::string("camera");
             },
         },
         v);
@@ -446,6 +481,7 @@ nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
             [](glm::ivec3* n) {
                 return J::array({n->x, n->y, n->z});
             },
+            [&](std::optional<glm::vec3>* x) { return x->has_value() ? v3(**x) : J(nullptr); },
         },
         v);
 }
@@ -471,6 +507,9 @@ bool sameValue(const ValueRef& a, const ValueRef& b) {
             [&](int* x) { return *x == *std::get<int*>(b); },
             [&](MeshSpec* x) { return meshText(*x) == meshText(*std::get<MeshSpec*>(b)); },
             [&](glm::ivec3* x) { return *x == *std::get<glm::ivec3*>(b); },
+            [&](std::optional<glm::vec3>* x) {
+                return *x == *std::get<std::optional<glm::vec3>*>(b);
+            },
         },
         a);
 }
@@ -531,6 +570,9 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
             return {"cubes",       "",        "cube:0",    "cube:1025", "sphere:2",
                     "sphere:2049", "torus:8", "torus:8,2", "plane:0",   "plane:x",
                     "cube:-1",     ".obj",    "sphere:16x"};
+        case ValueType::OptionalPoint:
+            return {"cam", "", mid + "," + mid, mid + "," + above + "," + mid, mid + ",nan," + mid,
+                    "none"};
         case ValueType::Counts: {
             const std::string hi = shortestDouble(p.hi);
             return {"0,1,1",     "1,-1,1",       "1.5,1,1", "2,2",    "1,1,1,1",

@@ -30,6 +30,7 @@ enum class ValueType {
     Index,           // a whole number >= 0 (checked against its list by the scene)
     Mesh,            // a shape with its density, or an OBJ file (geometry/mesh_spec.h)
     Counts,          // three whole numbers >= lo whose product is at most hi (a grid)
+    OptionalPoint,   // three floats, or the camera's position (text "camera", JSON null)
 };
 
 // Where a choice lives: an enum of any type, read and written as its index in the names.
@@ -48,8 +49,9 @@ struct SizeRef {
     int* height;
 };
 
-using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
-                              std::optional<double>*, int*, MeshSpec*, glm::ivec3*>;
+using ValueRef =
+    std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
+                 std::optional<double>*, int*, MeshSpec*, glm::ivec3*, std::optional<glm::vec3>*>;
 
 // How the lab's panel shows a parameter.
 enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Combo, Checkbox };

@@ -69,6 +69,10 @@ struct Scene {
     int height = 600;
     glm::vec3 background{0.1f, 0.1f, 0.1f};
     Camera camera;
+    // Where the lighting's V points (the shader's viewPos), when not the camera: the lab's side
+    // view looks at an inspected point's arrows from elsewhere while the lighting still sees it
+    // from the camera that was (V would otherwise point at the eye, a dot on the screen).
+    std::optional<glm::vec3> viewer;
     // When set, light 0 (a point or spot light) follows exercise 1's path at this time; its
     // position's z is kept.
     std::optional<double> time;
@@ -108,6 +112,10 @@ struct GridCopy {
     Material material;              // that material, its colour tinted
 };
 GridCopy gridCopy(const Scene& s, std::size_t k);
+// Where V points: the viewer if set, else the camera's position (world space).
+inline glm::vec3 viewerPosition(const Scene& s) {
+    return s.viewer.value_or(s.camera.position);
+}
 // Light i's world position after exercise 1's animation, if the scene has a time.
 glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light);
 // Whether light kind k is drawn as a light cube and has a position.

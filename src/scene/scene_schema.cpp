@@ -65,6 +65,9 @@ ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, doub
         case ValueType::Counts:
             s.shape = "NX,NY,NZ";
             break;
+        case ValueType::OptionalPoint:
+            s.shape = "X,Y,Z|camera";
+            break;
         default:
             s.shape = "F";
     }
@@ -155,6 +158,10 @@ std::span<const Param<Scene>> sceneParams() {
               "the far plane's distance: nothing farther from the camera is drawn (a big grid "
               "needs more than the default)"),
          [](Scene& s) -> ValueRef { return &s.camera.farPlane; }, "camera"},
+        {spec("viewer", "--viewer", ValueType::OptionalPoint, -kMaxCoordinate, kMaxCoordinate,
+              "where the lighting's V points (the shader's viewPos): camera, or a point the "
+              "camera is seen from elsewhere than (the lab's side view of the arrows)"),
+         [](Scene& s) -> ValueRef { return &s.viewer; }, "camera"},
         {choice("evaluate", "--evaluate", kEvaluateNames,
                 "where the lighting is computed: per fragment, or per vertex and interpolated "
                 "(Gouraud)"),

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -784,7 +785,7 @@ TEST_F(LabE2E, NothingLiesOutsideTheWindowAtTheDefaultSize) {
                 << tab << ": " << r.name << " at " << r.x0 << "," << r.y0 << " " << r.x1 << ","
                 << r.y1;
         }
-        EXPECT_EQ(rows, tab == "keys" ? 26u : 4u) << tab;
+        EXPECT_EQ(rows, tab == "keys" ? 27u : 4u) << tab;
     }
     quitWithEsc();
 }
@@ -832,6 +833,58 @@ TEST_F(LabE2E, ThePanelFromItsPictureIsThePanelDrawn) {
         }
     }
     EXPECT_GT(colours.size(), 20u);
+}
+
+// O (the side view) turns the camera so that the inspected point's N, L, V and R arrows point
+// apart on the screen (more than 20 degrees between any two), while the lighting still sees the
+// point from the camera that was: the point's figures stay; O again brings that camera back.
+TEST_F(LabE2E, TheSideViewSpreadsTheArrowsAndKeepsTheLighting) {
+    constexpr int kPanel = 360;  // app/lab_panel.h's kPanelWidth
+    start("side-view", withSize("640x480"));
+    const std::string camera = state("camera");
+    ASSERT_TRUE(lab_->xdotool({"key", "i"}));
+    pointAt(kPanel + 240, 330);  // the cube's front face
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "inspect", [](const std::string& v) { return v != "none"; }, "a point inspected");
+    auto figures = [&] {
+        std::istringstream r(state("inspect"));
+        int x = 0, y = 0;
+        double nDotL = 0, red = 0, green = 0, blue = 0;
+        r >> x >> y >> nDotL >> red >> green >> blue;
+        return std::tuple{x, y, nDotL, glm::dvec3(red, green, blue)};
+    };
+    const auto [x0, y0, nDotL0, colour0] = figures();
+    moveToWidget("button/side view of the arrows (O)");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForState(
+        "note", [](const std::string& v) { return v.rfind("side view", 0) == 0; },
+        "the side view's note");
+    waitFrames(5);
+    EXPECT_NE(state("camera"), camera);
+    const auto [x1, y1, nDotL1, colour1] = figures();
+    // The same point lit the same way: the viewer is the camera that was.
+    EXPECT_NEAR(nDotL1, nDotL0, 1e-4);
+    EXPECT_NEAR(glm::length(colour1 - colour0), 0.0, 1e-3);
+    std::map<std::string, double> angle;
+    for (const char* letter : {"N", "L", "V", "R"}) {
+        const auto [lx, ly] = findWidget(std::string("arrow/") + letter);
+        angle[letter] = std::atan2(ly - y1, lx - (kPanel + x1)) * 180.0 / 3.14159265358979;
+    }
+    for (const auto& [a, da] : angle) {
+        for (const auto& [b, db] : angle) {
+            if (a >= b) continue;
+            double d = std::abs(da - db);
+            d = std::min(d, 360.0 - d);
+            EXPECT_GT(d, 20.0) << a << " and " << b << " point " << d << " degrees apart";
+        }
+    }
+    pointAt(kPanel + 400, 300);
+    ASSERT_TRUE(lab_->xdotool({"key", "o"}));
+    waitForStateEquals("note", "back to your view");
+    waitFrames(2);
+    EXPECT_EQ(state("camera"), camera);
+    quitWithEsc();
 }
 
 TEST_F(LabE2E, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoRenders) {

@@ -155,7 +155,7 @@ auto everything(const LabState& s, const LabRequests& r) {
                       s.split.divider, s.split.right, s.split.difference, s.split.amplify,
                       s.inspect.has_value(), s.lastScreenshot, s.lastCommand, s.lastSceneFile,
                       s.lastError, r.screenshot, r.saveScene, r.copyCommand, r.reset, r.resetCamera,
-                      r.framePath, r.quit);
+                      r.framePath, r.quit, r.sideView);
 }
 
 // Whether `press` changes anything in the default state after the presses `before`.
