@@ -70,6 +70,7 @@ phonglab_test(unit_tests unit
   unit/occlusion_buffer_test.cpp
   unit/scene_flags_test.cpp
   unit/value_parsing_test.cpp
+  unit/float_text_test.cpp
   unit/scene_test.cpp
   unit/reference_renderer_test.cpp
   unit/image_test.cpp

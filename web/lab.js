@@ -80,6 +80,7 @@
 
     // --- the panel, from the schema --------------------------------------------------------
     const rows = new Map();  // name -> {row, refresh(values)}
+    let timeRow = () => {};  // follows exercise 1's clock each frame (the time row's)
     const GROUP_ORDER = ["shading", "material 0", "light 0", "lights", "camera", "scene",
       "object 0"];
 
@@ -199,6 +200,36 @@
         a.addEventListener("change", () => setParam(p.name, a.value.trim()));
         value.appendChild(a);
         refreshRow = (vals) => { a.value = vals.join("\n"); a.rows = Math.max(2, vals.length); };
+      } else if (p.name === "time") {
+        // Exercise 1's clock as the desktop lab has it: play/pause (P) and a slider over one lap
+        // (4 pi seconds), beside the value ("none": the light stays where it is).
+        const play = document.createElement("button");
+        play.type = "button";
+        play.className = "play";
+        play.textContent = "play";
+        play.title = "play or pause the light on exercise 1's path (P)";
+        play.addEventListener("click", () => { api.key(80, 0); refresh(); timeRow(api.status()); });
+        const range = document.createElement("input");
+        range.type = "range";
+        range.min = 0;
+        range.max = 12.566;
+        range.step = 0.01;
+        range.title = p.help;
+        const t = text("num");
+        range.addEventListener("input", () => { t.value = range.value; setParam(p.name, range.value); });
+        value.prepend(play, range);
+        refreshRow = (vals) => {
+          t.value = vals[0] ?? "";
+          const v = Number(vals[0]);
+          if (Number.isFinite(v)) range.value = v % 12.566;
+        };
+        timeRow = (st) => {
+          play.textContent = st.animating ? "pause" : "play";
+          if (st.on_path && document.activeElement !== t) {
+            t.value = String(Math.round(st.time * 1000) / 1000);
+            range.value = st.time % 12.566;
+          }
+        };
       } else if (p.shape === "") {
         return null;  // --no-light-cube, --no-fit: the switches say the same
       } else {
@@ -276,9 +307,10 @@
       $("inspect-tool").textContent = s.inspect_tool ? "click the view (I: off)" : "pick a point";
       if (r.error) { $("inspect-where").textContent = r.error; return; }
       if (r.cpu === undefined) { $("inspect-where").textContent = ""; return; }
-      $("inspect-where").textContent = "pixel " + r.x + "," + r.y + ", largest difference " +
-        r.max_difference.toExponential(2);
-      const fmt = (v) => Array.isArray(v) ? v.map((x) => x.toFixed(4)).join(", ") : v.toFixed(4);
+      // The figures as the lab's panel prints them: four decimals, the difference in two digits.
+      $("inspect-where").textContent = "pixel " + r.x + "," + r.y + ": GL vs CPU figures differ by " +
+        r.max_difference.toPrecision(2) + " at most";
+      const fmt = (v) => Array.isArray(v) ? v.map((x) => x.toFixed(4)).join(" ") : v.toFixed(4);
       const head = table.insertRow();
       for (const t of ["figure", "CPU reference", "GL shader"]) {
         const th = document.createElement("th");
@@ -293,6 +325,7 @@
       };
       for (const k of ["position", "N", "colour"]) row(k, r.cpu[k], r.gl[k]);
       r.cpu.lights.forEach((l, i) => {
+        // In the lab panel's order (the page's JSON keeps it): N.L, R.V, N.H, then L, V, R, H.
         for (const k of Object.keys(l)) row("light " + i + " " + k, l[k], r.gl.lights[i][k]);
       });
     }
@@ -433,6 +466,7 @@
       last = now;
       drawFrame(dt);
       const st = api.status();
+      timeRow(st);
       const divider = $("divider");
       divider.hidden = !st.split;
       divider.style.left = st.split_divider * st.width + "px";

@@ -59,6 +59,12 @@ inline constexpr LightLedgerField kLightLedgerFields[] = {
     {"specular", "specular", &LightLedger::specular, nullptr, 7, 0},
 };
 
+// The order the lab's panel and the web page list a light's figures: the dot products the terms
+// are made of, the vectors they are made of, the falloff, the three contributions.
+inline constexpr std::string_view kLightLedgerShownOrder[] = {
+    "N.L",      "R.V",         "N.H",  "L",       "V",       "R",       "H",
+    "distance", "attenuation", "spot", "ambient", "diffuse", "specular"};
+
 // Vertex evaluation (Gouraud): the triangle's corners, what they were lit with, and the weights.
 struct GouraudLedger {
     glm::vec3 corners[3] = {};       // lighting space

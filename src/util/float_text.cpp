@@ -1,6 +1,7 @@
 // Shortest round-trip float text and strict double parsing (float_text.h).
 #include "util/float_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -44,26 +45,47 @@ std::optional<double> doubleFromText(std::string_view text) {
     return value;
 }
 
-namespace {
-template <typename T>
-std::string shortest(T v, int maxDigits) {
-    char buf[64];
-    for (int digits = 1; digits <= maxDigits; ++digits) {
-        std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
-        if (static_cast<T>(std::strtod(buf, nullptr)) == v) break;
-    }
-    return buf;
-}
-}  // namespace
-
 std::string shortestFloatText(float v) {
-    return shortest(v, 9);
+    return shortestFloatTextPrinted(v);
 }
 
 std::string shortestDoubleText(double v) {
-    return shortest(v, 17);
+    return shortestDoubleTextPrinted(v);
 }
 
 #endif
+
+namespace {
+template <typename T>
+bool readsBack(const char* text, T v) {
+    return static_cast<T>(std::strtod(text, nullptr)) == v;
+}
+
+template <typename T>
+std::string shortestPrinted(T v, int maxDigits) {
+    char buf[64];
+    int digits = 1;
+    for (; digits < maxDigits; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*e", digits - 1, static_cast<double>(v));
+        if (readsBack(buf, v)) break;
+    }
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, static_cast<double>(v));
+    const std::string scientific = buf;
+    // The same digits written plain: as many decimals as the digits reach below the point.
+    const int exponent = std::atoi(scientific.c_str() + scientific.find('e') + 1);
+    const int decimals = std::max(0, digits - 1 - exponent);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, static_cast<double>(v));
+    const std::string plain = buf;
+    return readsBack(plain.c_str(), v) && plain.size() <= scientific.size() ? plain : scientific;
+}
+}  // namespace
+
+std::string shortestFloatTextPrinted(float v) {
+    return shortestPrinted(v, 9);
+}
+
+std::string shortestDoubleTextPrinted(double v) {
+    return shortestPrinted(v, 17);
+}
 
 }  // namespace phonglab

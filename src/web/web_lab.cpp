@@ -178,18 +178,23 @@ nlohmann::json vec(const glm::vec3& v) {
     return {v.x, v.y, v.z};
 }
 
-// A ledger's figures by name, in the order the page lists them.
-nlohmann::json ledgerJson(const PixelLedger& p) {
-    nlohmann::json out = {{"position", vec(p.position)},
-                          {"normal (interpolated)", vec(p.normalInterpolated)},
-                          {"N", vec(p.normal)},
-                          {"colour", vec(p.colorUnclamped)}};
-    nlohmann::json lights = nlohmann::json::array();
+// A ledger's figures by name, in the order the page lists them: the lab panel's (its keys kept
+// in order, not sorted).
+nlohmann::ordered_json ledgerJson(const PixelLedger& p) {
+    nlohmann::ordered_json out = {{"position", vec(p.position)},
+                                  {"normal (interpolated)", vec(p.normalInterpolated)},
+                                  {"N", vec(p.normal)},
+                                  {"colour", vec(p.colorUnclamped)}};
+    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (const LightLedger& l : p.lights) {
-        nlohmann::json light = nlohmann::json::object();
-        for (const LightLedgerField& f : kLightLedgerFields) {
-            light[std::string(f.label)] =
-                f.vector != nullptr ? vec(l.*f.vector) : nlohmann::json(l.*f.scalar);
+        nlohmann::ordered_json light = nlohmann::ordered_json::object();
+        for (const std::string_view label : kLightLedgerShownOrder) {
+            for (const LightLedgerField& f : kLightLedgerFields) {
+                if (f.label != label) continue;
+                light[std::string(f.label)] = f.vector != nullptr
+                                                  ? nlohmann::ordered_json(vec(l.*f.vector))
+                                                  : nlohmann::ordered_json(l.*f.scalar);
+            }
         }
         lights.push_back(light);
     }
@@ -468,11 +473,11 @@ EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
     if (!found.report) return give("{}");
     const InspectReport& r = *found.report;
     l.overlays.onTop = inspectArrows(r.cpu);
-    return give(jsonText(nlohmann::json{{"x", r.x},
-                                        {"y", r.y},
-                                        {"cpu", ledgerJson(r.cpu)},
-                                        {"gl", ledgerJson(r.gpu)},
-                                        {"max_difference", r.maxDifference}}));
+    return give(jsonText(nlohmann::ordered_json{{"x", r.x},
+                                                {"y", r.y},
+                                                {"cpu", ledgerJson(r.cpu)},
+                                                {"gl", ledgerJson(r.gpu)},
+                                                {"max_difference", r.maxDifference}}));
 }
 
 // What the panel shows beside the controls: the state the keys change, and the figures.
@@ -490,6 +495,8 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"split_divider", l.state.split.divider},
         {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},
         {"animating", l.state.animation.playing},
+        {"on_path", l.state.animation.onPath},
+        {"time", l.state.animation.time},
         {"cpu_ms", l.cpuFrameMs},
         {"gpu_ms", l.gpuTimer ? l.gpuTimer->lastMs() : -1.0},
         {"renderer", gl::rendererString()},

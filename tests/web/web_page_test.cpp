@@ -3,10 +3,12 @@
 // thresholds, controls and keys changing the image, bad parameters named on the page, the
 // copied command reproducing the canvas with `phonglab render`, scene files both ways.
 #include <array>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -291,6 +293,12 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
     // within 1e-4 on llvmpipe; SwiftShader's interpolated position differs by 2.3e-4 here).
     EXPECT_LE(r["max_difference"].get<double>(), 1e-3) << r.dump();
     EXPECT_GT(r["gl"]["lights"][0]["diffuse"][0].get<double>(), 0.1);  // not a ledger of zeros
+    // A light's figures in the lab panel's order, not sorted by name.
+    std::string order;
+    for (const std::string_view label : kLightLedgerShownOrder) {
+        order += (order.empty() ? "" : ",") + std::string(label);
+    }
+    EXPECT_EQ(browser_->evaluate("Object.keys(phonglab.inspect().cpu.lights[0]).join(',')"), order);
     // And the arrows are drawn at the point: N's blue is on the canvas now.
     const Image after = pixels();
     EXPECT_GT(pixelsOver(after, before, 20), 20u);
@@ -546,6 +554,46 @@ TEST_F(WebPage, ANulOrAHugeValueIsShownEscapedOrCut) {
     EXPECT_LT(message.size(), 500u) << message.substr(0, 500);
     EXPECT_NE(message.find("(100000 bytes in all)"), std::string::npos) << message.substr(0, 500);
     EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(expected))));
+}
+
+// The page prints numbers as the lab does (the far plane "100", once "1e+02"), and exercise 1's
+// row has the lab's play/pause and time slider (it had a field reading "none" and no way to play).
+TEST_F(WebPage, NumbersAndExerciseOnesClockAreTheLabs) {
+    open("size=320x240");
+    EXPECT_EQ(browser_->evaluate("document.querySelector('.row[data-parameter=far] input').value"),
+              "100");
+    EXPECT_EQ(browser_->evaluate("document.querySelector('.row[data-parameter=fov] "
+                                 "input[type=text]').value"),
+              "45");
+    EXPECT_EQ(browser_->evaluate("phonglab.status().animating"), false);
+    browser_->evaluate("document.querySelector('.row[data-parameter=time] button.play').click()");
+    EXPECT_EQ(browser_->evaluate("phonglab.status().animating"), true);
+    EXPECT_EQ(browser_->evaluate("document.querySelector('.row[data-parameter=time] "
+                                 "button.play').textContent"),
+              "pause");
+    // The clock runs with the page's frames: the time grows, its field and slider follow.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    double t = 0.0;
+    while (std::chrono::steady_clock::now() < deadline && t <= 0.2) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        t = browser_->evaluate("phonglab.status().time").get<double>();
+    }
+    EXPECT_GT(t, 0.2) << "the light's clock did not run";
+    const std::string field =
+        browser_
+            ->evaluate(
+                "document.querySelector('.row[data-parameter=time] input[type=text]')"
+                ".value")
+            .get<std::string>();
+    EXPECT_NE(field, "none");
+    EXPECT_GT(std::stod(field), 0.0) << field;
+    EXPECT_GT(std::stod(browser_
+                            ->evaluate("document.querySelector('.row[data-parameter=time] "
+                                       "input[type=range]').value")
+                            .get<std::string>()),
+              0.0);
+    browser_->evaluate("document.querySelector('.row[data-parameter=time] button.play').click()");
+    EXPECT_EQ(browser_->evaluate("phonglab.status().animating"), false);
 }
 
 TEST_F(WebPage, APanelControlChangesTheImage) {
