@@ -8,8 +8,8 @@
 #include <numbers>
 
 #include <glm/geometric.hpp>
-#include <glm/trigonometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
 
 namespace phonglab {
 

@@ -106,6 +106,15 @@ std::size_t numberCount(ValueType t) {
     }
 }
 
+// An optional point's three numbers (nullopt: they were not three numbers), checked, then stored.
+bool storePoint(const ParamSpec& p, std::optional<glm::vec3>* target,
+                const std::optional<std::vector<double>>& numbers) {
+    const auto point = numbers ? vector3(p, *numbers) : std::nullopt;
+    if (!point) return false;
+    *target = *point;
+    return true;
+}
+
 // The number types, once read from text or JSON: checked as they are stored, then stored.
 bool storeNumbers(const ParamSpec& p, const ValueRef& v, const std::vector<double>& n) {
     switch (p.type) {
@@ -335,11 +344,7 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
                 target->reset();
                 return true;
             }
-            const auto n = parseFiniteList(text, 3);
-            const auto point = n ? vector3(p, *n) : std::nullopt;
-            if (!point) return false;
-            *target = *point;
-            return true;
+            return storePoint(p, target, parseFiniteList(text, 3));
         }
     }
     return false;
@@ -413,11 +418,7 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
                 target->reset();
                 return true;
             }
-            const auto n = jsonNumbers(j, 3);
-            const auto point = n ? vector3(p, *n) : std::nullopt;
-            if (!point) return false;
-            *target = *point;
-            return true;
+            return storePoint(p, target, jsonNumbers(j, 3));
         }
     }
     return false;
