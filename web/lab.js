@@ -43,6 +43,7 @@
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
       pick: M.cwrap("pl_pick", "number", ["number", "number"]),
       inspect: () => JSON.parse(M.ccall("pl_inspect", "string", [], [])),
+      arrows: () => JSON.parse(M.ccall("pl_arrows", "string", [], [])),
       readPixels: M.cwrap("pl_read_pixels", "number", []),
       sync: M.cwrap("pl_sync", null, []),
       program: M.cwrap("pl_program", "string", ["string", "string"]),
@@ -459,6 +460,35 @@
       return failed;
     }
     function drawNow() { drawFrame(0); }
+    // The inspected point's arrows over the canvas, as the desktop lab draws them over its view:
+    // 3 pixels wide, each letter just past its tip on a dark box (WebGL's lines are 1 pixel).
+    const arrowLayer = $("arrows");
+    function drawArrows(st) {
+      if (arrowLayer.width !== st.width || arrowLayer.height !== st.height) {
+        arrowLayer.width = st.width;
+        arrowLayer.height = st.height;
+        arrowLayer.style.width = st.width + "px";
+        arrowLayer.style.height = st.height + "px";
+      }
+      const g = arrowLayer.getContext("2d");
+      g.clearRect(0, 0, arrowLayer.width, arrowLayer.height);
+      if (lastLedger.cpu === undefined) return;
+      g.lineWidth = 3;
+      g.font = "bold 12px sans-serif";
+      g.textAlign = "center";
+      g.textBaseline = "middle";
+      for (const a of api.arrows()) {
+        g.strokeStyle = a.colour;
+        g.beginPath();
+        g.moveTo(a.from[0], a.from[1]);
+        g.lineTo(a.tip[0], a.tip[1]);
+        g.stroke();
+        g.fillStyle = "rgba(0, 0, 0, 0.67)";
+        g.fillRect(a.at[0] - 7, a.at[1] - 8, 14, 16);
+        g.fillStyle = a.colour;
+        g.fillText(a.label, a.at[0], a.at[1]);
+      }
+    }
     function loop(now) {
       const dt = last === null ? 0 : Math.min(0.25, (now - last) / 1000);
       if (last !== null) frameMs.push(now - last);
@@ -467,6 +497,7 @@
       drawFrame(dt);
       const st = api.status();
       timeRow(st);
+      drawArrows(st);
       const divider = $("divider");
       divider.hidden = !st.split;
       divider.style.left = st.split_divider * st.width + "px";
@@ -630,6 +661,7 @@
       key: (k, mods = 0) => api.key(k, mods),
       split: (on, shorthand = "", divider = 0.5) => api.split(on ? 1 : 0, shorthand, divider),
       inspect: () => api.inspect(),
+      arrows: () => api.arrows(),  // the inspected point's arrows on the canvas
       // The inspect tool's click at canvas pixel (x, y): 1 when an object is there.
       pick: (x, y) => { const r = api.pick(x, y); showLedger(); return r; },
       command: () => api.command(),

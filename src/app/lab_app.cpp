@@ -561,33 +561,19 @@ class Lab {
     // Each arrow thick enough to see on a big screen and its letter at its tip, over the view
     // (the 3D lines under them are a pixel wide; core GL has no wide lines).
     void labelArrows(const PixelLedger& ledger) {
-        const Scene& s = state_.scene;
-        const int panel = state_.view.showPanel ? static_cast<int>(kPanelWidth) : 0;
-        const float aspect = static_cast<float>(s.width) / static_cast<float>(s.height);
-        const glm::mat4 toClip = projectionMatrix(s.camera, aspect) * viewMatrix(s.camera);
-        auto screen = [&](const glm::vec3& p) -> std::optional<ImVec2> {
-            const glm::vec4 c = toClip * glm::vec4(p, 1.0f);
-            if (c.w <= 0.0f) return std::nullopt;
-            return ImVec2(
-                static_cast<float>(panel) + (c.x / c.w + 1.0f) * 0.5f * static_cast<float>(s.width),
-                (1.0f - c.y / c.w) * 0.5f * static_cast<float>(s.height));
-        };
+        const float panel = state_.view.showPanel ? kPanelWidth : 0.0f;
         ImDrawList* d = ImGui::GetForegroundDrawList();
-        for (const LabelledArrow& a : labelledArrows(ledger)) {
-            const auto from = screen(a.from), tip = screen(a.tip);
-            if (!from || !tip) continue;
+        for (const ScreenArrow& a : screenArrows(state_.scene, labelledArrows(ledger))) {
             const glm::vec3 c = vectorColour(a.vector);
             const ImU32 colour =
                 IM_COL32(static_cast<int>(c.x * 255.0f), static_cast<int>(c.y * 255.0f),
                          static_cast<int>(c.z * 255.0f), 255);
-            d->AddLine(*from, *tip, colour, 3.0f);
+            d->AddLine(ImVec2(panel + a.from.x, a.from.y), ImVec2(panel + a.tip.x, a.tip.y), colour,
+                       3.0f);
             const char label[2] = {kVectorColours[static_cast<std::size_t>(a.vector)].label, '\0'};
             const ImVec2 size = ImGui::CalcTextSize(label);
             // The letter just past the tip, on a dark box so that it reads on any surface.
-            const float dx = tip->x - from->x, dy = tip->y - from->y;
-            const float len = std::max(1.0f, std::sqrt(dx * dx + dy * dy));
-            const ImVec2 at(tip->x + dx / len * 10.0f - size.x * 0.5f,
-                            tip->y + dy / len * 10.0f - size.y * 0.5f);
+            const ImVec2 at(panel + a.label.x - size.x * 0.5f, a.label.y - size.y * 0.5f);
             const ImVec2 end(at.x + size.x + 4.0f, at.y + size.y + 2.0f);
             d->AddRectFilled(at, end, IM_COL32(0, 0, 0, 170), 2.0f);
             d->AddText(ImVec2(at.x + 2.0f, at.y + 1.0f), colour, label);

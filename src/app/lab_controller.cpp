@@ -79,4 +79,24 @@ Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const Me
     return out;
 }
 
+std::vector<ScreenArrow> screenArrows(const Scene& s, const std::vector<LabelledArrow>& arrows) {
+    const float aspect = static_cast<float>(s.width) / static_cast<float>(std::max(1, s.height));
+    const glm::mat4 toClip = projectionMatrix(s.camera, aspect) * viewMatrix(s.camera);
+    auto screen = [&](const glm::vec3& p) -> std::optional<glm::vec2> {
+        const glm::vec4 c = toClip * glm::vec4(p, 1.0f);
+        if (c.w <= 0.0f) return std::nullopt;
+        return glm::vec2((c.x / c.w + 1.0f) * 0.5f * static_cast<float>(s.width),
+                         (1.0f - c.y / c.w) * 0.5f * static_cast<float>(s.height));
+    };
+    std::vector<ScreenArrow> out;
+    for (const LabelledArrow& a : arrows) {
+        const auto from = screen(a.from), tip = screen(a.tip);
+        if (!from || !tip) continue;
+        const glm::vec2 d = *tip - *from;
+        const float len = std::max(1.0f, glm::length(d));
+        out.push_back({a.vector, *from, *tip, *tip + d / len * 10.0f});
+    }
+    return out;
+}
+
 }  // namespace phonglab

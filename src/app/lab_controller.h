@@ -7,6 +7,7 @@
 
 #include "app/lab_state.h"
 #include "geometry/mesh.h"
+#include "reference/inspect_arrows.h"
 #include "render/scene_renderer.h"
 
 namespace phonglab {
@@ -44,5 +45,15 @@ struct Inspection {
     std::string glError;
 };
 Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const MeshSource& meshes);
+
+// An inspected point's arrow on the screen: where the desktop lab and the page draw it thick,
+// with its letter just past its tip.
+struct ScreenArrow {
+    ModelVector vector;
+    glm::vec2 from{0.0f}, tip{0.0f};  // the view's pixels, x right, y down
+    glm::vec2 label{0.0f};            // the letter's centre: 10 pixels past the tip
+};
+// Those of `arrows` (world space) in front of the scene's camera.
+std::vector<ScreenArrow> screenArrows(const Scene& scene, const std::vector<LabelledArrow>& arrows);
 
 }  // namespace phonglab

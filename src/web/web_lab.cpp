@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,7 +57,8 @@ struct WebLab {
     std::vector<QueryError> errors;          // the URL's, then the last set's
     std::string pageJson = "{}";
     std::string drawError;
-    OverlayLines overlays;  // the inspected point's arrows, from its last ledger
+    OverlayLines overlays;              // the inspected point's arrows, from its last ledger
+    std::vector<LabelledArrow> arrows;  // the same, for the page's thick arrows and letters
     double cpuFrameMs = 0.0;
     std::vector<unsigned char> pixels;
     // The learner's program from the page's editors: it draws the lit objects while set.
@@ -466,6 +468,7 @@ EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
 EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
     WebLab& l = lab();
     l.overlays = {};
+    l.arrows.clear();
     const Inspection found = inspectPoint(l.state, *l.renderer, builtInMesh);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const std::string error = !found.referenceError.empty() ? found.referenceError : found.glError;
@@ -473,11 +476,33 @@ EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
     if (!found.report) return give("{}");
     const InspectReport& r = *found.report;
     l.overlays.onTop = inspectArrows(r.cpu);
+    l.arrows = labelledArrows(r.cpu);
     return give(jsonText(nlohmann::ordered_json{{"x", r.x},
                                                 {"y", r.y},
                                                 {"cpu", ledgerJson(r.cpu)},
                                                 {"gl", ledgerJson(r.gpu)},
                                                 {"max_difference", r.maxDifference}}));
+}
+
+// The inspected point's arrows on the canvas now, as the desktop lab draws them over its view
+// (3 pixels wide, each letter just past its tip, in its colour): [{label, from, tip, at,
+// colour}], the canvas's pixels from the top-left; [] when nothing is inspected.
+EMSCRIPTEN_KEEPALIVE const char* pl_arrows() {
+    const WebLab& l = lab();
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const ScreenArrow& a : screenArrows(l.state.scene, l.arrows)) {
+        const glm::vec3 c = vectorColour(a.vector) * 255.0f;
+        char colour[8];
+        std::snprintf(colour, sizeof colour, "#%02x%02x%02x", static_cast<int>(std::lround(c.x)),
+                      static_cast<int>(std::lround(c.y)), static_cast<int>(std::lround(c.z)));
+        out.push_back(
+            {{"label", std::string(1, kVectorColours[static_cast<std::size_t>(a.vector)].label)},
+             {"from", {a.from.x, a.from.y}},
+             {"tip", {a.tip.x, a.tip.y}},
+             {"at", {a.label.x, a.label.y}},
+             {"colour", colour}});
+    }
+    return give(jsonText(out));
 }
 
 // What the panel shows beside the controls: the state the keys change, and the figures.

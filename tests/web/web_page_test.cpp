@@ -302,6 +302,32 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
     // And the arrows are drawn at the point: N's blue is on the canvas now.
     const Image after = pixels();
     EXPECT_GT(pixelsOver(after, before, 20), 20u);
+    // And over the canvas as the desktop lab draws them: thick, each letter past its tip, in its
+    // colour (the layer's pixel at N's letter box is drawn, and is N's blue or the box's dark).
+    const nlohmann::json arrows = browser_->evaluate("phonglab.arrows()");
+    ASSERT_EQ(arrows.size(), 5u) << arrows.dump();
+    std::string letters;
+    for (const auto& a : arrows) letters += a["label"].get<std::string>();
+    EXPECT_EQ(letters, "NLVRH");
+    EXPECT_EQ(arrows[0]["colour"], "#5078ff");
+    const nlohmann::json at = arrows[0]["at"];
+    const auto layerAlpha = [&](double x, double y) {
+        return browser_
+            ->evaluate(
+                "document.getElementById('arrows').getContext('2d')"
+                ".getImageData(" +
+                std::to_string(static_cast<int>(x)) + ", " + std::to_string(static_cast<int>(y)) +
+                ", 1, 1).data[3]")
+            .get<int>();
+    };
+    // The layer is drawn with the page's frames: wait for one.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (layerAlpha(at[0].get<double>(), at[1].get<double>()) == 0 &&
+           std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    EXPECT_GT(layerAlpha(at[0].get<double>(), at[1].get<double>()), 100);
+    EXPECT_EQ(layerAlpha(2, 2), 0) << "the layer covers the canvas";
 }
 
 // The page reads no files: an OBJ mesh is refused by name, from the URL and from the panel, and
