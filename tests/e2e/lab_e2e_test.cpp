@@ -170,7 +170,17 @@ class LabE2E : public ::testing::Test {
             [&](const std::string&) { return glm::length(cameraPosition() - start) >= distance; },
             "the camera to move " + std::to_string(distance));
         ASSERT_TRUE(lab_->xdotool({"keyup", key}));
-        waitFrames(2);
+        // Until the lab has seen the key go up: the camera still for two frames running (under
+        // load the release can come frames later, and a screenshot then and the window after it
+        // would show two places).
+        const auto deadline = std::chrono::steady_clock::now() + 10s;
+        std::string was = state("camera");
+        for (;;) {
+            waitFrames(2);
+            const std::string now = state("camera");
+            if (now == was || std::chrono::steady_clock::now() > deadline) break;
+            was = now;
+        }
     }
     // Moves the pointer to window pixel (x, y) and waits until the lab has seen it there.
     void pointAt(int x, int y) {
