@@ -245,21 +245,18 @@ class Lab {
             if (state_.inspectTool) pick(clicks, panel);
             layout_.clear();
             const ImDrawList* panelList = nullptr;
+            WidgetLayout* const layout = layoutFile_.empty() ? nullptr : &layout_;
             if (state_.view.showPanel) {
-                panelList = drawPanel(
-                    state_, stats_, requests,
-                    PanelContext{window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_,
-                                 object0Mesh_ ? std::optional(
-                                                    normalMatrixFigure_(state_.scene, object0Mesh_))
-                                              : std::nullopt,
-                                 meshError_});
+                panelList = drawPanel(state_, stats_, requests,
+                                      PanelContext{window_.hasMsaa(), layout,
+                                                   object0Mesh_ ? std::optional(normalMatrixFigure_(
+                                                                      state_.scene, object0Mesh_))
+                                                                : std::nullopt,
+                                                   meshError_});
             }
             checkMeshes();
             drawShaderErrors();
-            drawHelpOverlay(
-                state_,
-                PanelContext{
-                    window_.hasMsaa(), layoutFile_.empty() ? nullptr : &layout_, std::nullopt, {}});
+            drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}});
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------
@@ -720,14 +717,10 @@ class Lab {
         const char* key = guard ? "G (the specular guard)" : "N (the normal matrix)";
         if (changed == 0) {
             const std::size_t demo = demoSceneFor(guard ? "guard" : "normal-matrix");
-            state_.lastNote =
-                std::string(key) + " changes nothing here, no pixel of this view: " +
-                (guard ? "it only removes highlights where N.L <= 0 (a face turned from the light "
-                         "but towards a reflection)"
-                       : "a cube's faces keep their normals under mat3(model) (each is along an "
-                         "axis)") +
-                "; the demo " + std::string(kDemoScenes[demo].name) + " shows it (--scene " +
-                std::string(kDemoPrefix) + std::string(kDemoScenes[demo].name) + ")";
+            state_.lastNote = std::string(key) + " changes nothing here, no pixel of this view: " +
+                              std::string(kDemoScenes[demo].hidden) + "; the demo " +
+                              std::string(kDemoScenes[demo].name) + " shows it (--scene " +
+                              std::string(kDemoPrefix) + std::string(kDemoScenes[demo].name) + ")";
             state_.noteDemo = demo;
         } else {
             state_.lastNote =

@@ -21,6 +21,7 @@
 #include "platform/headless_context.h"
 #include "reference/inspect_arrows.h"
 #include "render/render_image.h"
+#include "scene/demo_scene.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
 #include "util/utf8.h"
@@ -72,8 +73,9 @@ MistakeComparison mistakeComparison(SceneRenderer& renderer, const Scene& scene,
 // Where a mistake that changes nothing in this view does show.
 std::string whereItShows(const std::string& name) {
     if (name == "no-normal-matrix") {
-        return "a cube's faces keep their normals under mat3(model) (each is along an axis); "
-               "try the demo of a squashed sphere: --scene demo:normal-matrix";
+        const DemoSceneInfo& demo = kDemoScenes[demoSceneFor("normal-matrix")];
+        return std::string(demo.hidden) + "; try the demo of a squashed sphere: --scene " +
+               std::string(kDemoPrefix) + std::string(demo.name);
     }
     if (name == "view-pos-origin") {
         return "with --space view the camera is at the origin anyway; try --space world";

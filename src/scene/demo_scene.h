@@ -16,23 +16,24 @@ inline constexpr std::string_view kDemoPrefix = "demo:";
 
 struct DemoSceneInfo {
     std::string_view name;
-    std::string_view shows;    // what the learner sees, in a line
-    std::string_view tryFlag;  // the switch to try on it, as a render flag
+    std::string_view shows;   // what the learner sees, in a line
+    std::string_view hidden;  // why its switch changes nothing in many views
 };
 inline constexpr std::array<DemoSceneInfo, 3> kDemoScenes = {{
     {"guard",
      "the specular guard: a plane lit from behind and below at a grazing angle, seen towards the "
      "reflection; without the guard its unlit side gets a highlight",
-     "--specular-guard off"},
+     "it only removes highlights where N.L <= 0 (a face turned from the light but towards a "
+     "reflection)"},
     {"normal-matrix",
      "the normal matrix: a squashed, tilted sphere; through mat3(model) its normals tilt, and the "
      "shading and the highlight move",
-     "--normal-matrix off"},
+     "a cube's faces keep their normals under mat3(model) (each is along an axis)"},
     {"gouraud",
      "Gouraud against Phong: the cube's front face with the highlight at its corner, and a coarse "
      "sphere, edges on; per vertex, the corner's highlight runs along the diagonal and the "
      "sphere's becomes a star",
-     "--shading gouraud"},
+     "a highlight inside a face, where no vertex is, is never seen per vertex"},
 }};
 
 std::optional<std::size_t> demoSceneNamed(std::string_view name);
