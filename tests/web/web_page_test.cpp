@@ -299,6 +299,22 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
         order += (order.empty() ? "" : ",") + std::string(label);
     }
     EXPECT_EQ(browser_->evaluate("Object.keys(phonglab.inspect().cpu.lights[0]).join(',')"), order);
+    // Nothing of the ledger is cut off: each cell's text fits its cell (wrapped, not clipped), and
+    // the table lies inside the panel's column. The section is opened first, so that the cells
+    // are laid out (a closed one has no widths, and would pass for nothing).
+    const nlohmann::json cut = browser_->evaluate(R"((() => {
+        const t = document.getElementById('ledger');
+        t.closest('details').open = true;
+        const column = t.closest('details').getBoundingClientRect();
+        const cells = [...t.querySelectorAll('td, th')];
+        return {cells: cells.length, width: t.getBoundingClientRect().width,
+                cut: cells.filter((c) => c.scrollWidth > c.clientWidth + 1 ||
+                                         c.getBoundingClientRect().right > column.right + 1)
+                          .map((c) => c.textContent)};
+    })())");
+    EXPECT_GE(cut["cells"].get<int>(), 3 * 10) << cut.dump();  // position, N, colour, 7 per light
+    EXPECT_GT(cut["width"].get<double>(), 100.0) << cut.dump();
+    EXPECT_TRUE(cut["cut"].empty()) << cut.dump();
     // And the arrows are drawn at the point: N's blue is on the canvas now.
     const Image after = pixels();
     EXPECT_GT(pixelsOver(after, before, 20), 20u);
