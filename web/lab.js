@@ -306,6 +306,9 @@
       const s = api.status();
       $("inspect-tool").classList.toggle("on", s.inspect_tool);
       $("inspect-tool").textContent = s.inspect_tool ? "click the view (I: off)" : "pick a point";
+      // The side view, as the lab's inspect section offers it: once a point is inspected.
+      $("side-view").hidden = r.cpu === undefined && !s.side_view;
+      $("side-view").textContent = s.side_view ? "back to your view (O)" : "side view of the arrows (O)";
       if (r.error) { $("inspect-where").textContent = r.error; return; }
       if (r.cpu === undefined) { $("inspect-where").textContent = ""; return; }
       // The figures as the lab's panel prints them: four decimals, the difference in two digits.
@@ -334,6 +337,15 @@
       e.preventDefault();
       api.key(73, 0);  // I, as on the desktop
       showLedger();
+    });
+    // O (the key or the button): the camera turned to the arrows' side, or back; the note says
+    // which, as the lab's does.
+    const sideViewDone = () => { $("inspect-note").textContent = api.status().note; };
+    $("side-view").addEventListener("click", (e) => {
+      e.preventDefault();
+      api.key(79, 0);
+      sideViewDone();
+      refresh();
     });
 
     function refresh() {
@@ -409,6 +421,7 @@
       if (r & 2) screenshot();
       if (r & 4) copyCommand();
       if (r & 8) saveScene();
+      if (r & 16) sideViewDone();
       refresh();
       fitCanvas();
     });

@@ -39,7 +39,6 @@
 #include "platform/file_watcher.h"
 #include "platform/lab_window.h"
 #include "reference/inspect_arrows.h"
-#include "reference/side_view.h"
 #include "render/gpu_ledger.h"
 #include "render/image_blitter.h"
 #include "render/learner_program.h"
@@ -639,7 +638,7 @@ class Lab {
             camera_.setMode(state_.cameraMode);
         }
         if (r.sideView) {
-            toggleSideView();
+            toggleSideView(state_, stats_.inspect ? &stats_.inspect->cpu : nullptr);
             camera_.reset(state_.scene.camera);
             camera_.setMode(state_.cameraMode);
         }
@@ -663,35 +662,6 @@ class Lab {
         if (r.checkExercise) checkWanted_ = true;
         if (r.showFailingScene) showFailingScene();
         if (r.quit) window_.requestClose();
-    }
-
-    // The side view: the camera turned to see the inspected point's arrows spread apart, while
-    // the lighting keeps the camera it left as its viewer (V would otherwise point at the new
-    // eye, a dot); again, the camera and the viewer as they were.
-    void toggleSideView() {
-        state_.noteDemo.reset();
-        if (state_.sideViewFrom) {
-            state_.scene.camera = *state_.sideViewFrom;
-            state_.scene.viewer.reset();
-            state_.sideViewFrom.reset();
-            state_.lastNote = "back to your view";
-            return;
-        }
-        if (!stats_.inspect || stats_.inspect->cpu.lights.empty()) {
-            state_.lastNote =
-                "the side view needs an inspected point: I, then a click on an object";
-            return;
-        }
-        const Scene& s = state_.scene;
-        state_.sideViewFrom = s.camera;
-        const glm::vec3 eye = viewerPosition(s);
-        const float aspect =
-            static_cast<float>(s.width) / static_cast<float>(std::max(1, s.height));
-        state_.scene.camera = sideViewCamera(s.camera, labelledArrows(stats_.inspect->cpu), aspect);
-        state_.scene.viewer = eye;
-        state_.lastNote =
-            "side view of the arrows: the lighting still sees the point from your camera (the "
-            "viewer, where V points); O or the button again to go back";
     }
 
     // G and N change nothing in many views (the default cube keeps its normals under

@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "reference/inspect_arrows.h"
+#include "reference/side_view.h"
 #include "render/gpu_ledger.h"
 
 namespace phonglab {
@@ -97,6 +98,30 @@ std::vector<ScreenArrow> screenArrows(const Scene& s, const std::vector<Labelled
         out.push_back({a.vector, *from, *tip, *tip + d / len * 10.0f});
     }
     return out;
+}
+
+void toggleSideView(LabState& state, const PixelLedger* cpu) {
+    state.noteDemo.reset();
+    if (state.sideViewFrom) {
+        state.scene.camera = *state.sideViewFrom;
+        state.scene.viewer.reset();
+        state.sideViewFrom.reset();
+        state.lastNote = "back to your view";
+        return;
+    }
+    if (cpu == nullptr || cpu->lights.empty()) {
+        state.lastNote = "the side view needs an inspected point: I, then a click on an object";
+        return;
+    }
+    const Scene& s = state.scene;
+    state.sideViewFrom = s.camera;
+    const glm::vec3 eye = viewerPosition(s);
+    const float aspect = static_cast<float>(s.width) / static_cast<float>(std::max(1, s.height));
+    state.scene.camera = sideViewCamera(s.camera, labelledArrows(*cpu), aspect);
+    state.scene.viewer = eye;
+    state.lastNote =
+        "side view of the arrows: the lighting still sees the point from your camera (the "
+        "viewer, where V points); O or the button again to go back";
 }
 
 }  // namespace phonglab

@@ -46,6 +46,13 @@ struct Inspection {
 };
 Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const MeshSource& meshes);
 
+// The side view (O, the inspect section's button): the camera turned to see the inspected
+// point's arrows spread apart, while the lighting keeps the camera it left as its viewer (V would
+// otherwise point at the new eye, a dot); called again, the camera and the viewer as they were.
+// `cpu` is the inspected point's ledger now (none: nothing inspected, and the note says so).
+// The note (state.lastNote) says which happened.
+void toggleSideView(LabState& state, const PixelLedger* cpu);
+
 // An inspected point's arrow on the screen: where the desktop lab and the page draw it thick,
 // with its letter just past its tip.
 struct ScreenArrow {

@@ -367,7 +367,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_load_scene(const char* text, const char* nam
 
 // A key press (GLFW's key codes, which web/lab.js maps from the DOM's): the desktop lab's
 // one-shot keys. Bits: 1 it meant something, 2 screenshot, 4 copy the command, 8 save the scene
-// (the page does those).
+// (the page does those), 16 the side view turned on or off (O: the page shows the new ledger).
 EMSCRIPTEN_KEEPALIVE int pl_key(int key, int mods) {
     WebLab& l = lab();
     LabRequests requests;
@@ -379,9 +379,16 @@ EMSCRIPTEN_KEEPALIVE int pl_key(int key, int mods) {
         l.camera->reset(l.state.scene.camera);
         resizeCanvas();
     }
+    if (requests.sideView) {
+        // The ledger of the point now, as the desktop lab has it from its last frame.
+        const Inspection found = inspectPoint(l.state, *l.renderer, builtInMesh);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        toggleSideView(l.state, found.report ? &found.report->cpu : nullptr);
+        l.camera->reset(l.state.scene.camera);
+    }
     l.camera->setMode(l.state.cameraMode);
     return (used ? 1 : 0) | (requests.screenshot ? 2 : 0) | (requests.copyCommand ? 4 : 0) |
-           (requests.saveScene ? 8 : 0);
+           (requests.saveScene ? 8 : 0) | (requests.sideView ? 16 : 0);
 }
 
 // The lab's key table, for the page's help: [{keys, action}].
@@ -517,6 +524,8 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"wireframe", l.state.wireframe},
         {"split", l.state.split.on},
         {"inspect_tool", l.state.inspectTool},
+        {"side_view", l.state.sideViewFrom.has_value()},
+        {"note", l.state.lastNote},
         {"split_divider", l.state.split.divider},
         {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},
         {"animating", l.state.animation.playing},

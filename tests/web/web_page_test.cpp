@@ -2,15 +2,20 @@
 // table's scenes through URL parameters against the CPU reference with the GL tests'
 // thresholds, controls and keys changing the image, bad parameters named on the page, the
 // copied command reproducing the canvas with `phonglab render`, scene files both ways.
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include "image/png_io.h"
 #include "io/scene_file.h"
@@ -344,6 +349,87 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
     }
     EXPECT_GT(layerAlpha(at[0].get<double>(), at[1].get<double>()), 100);
     EXPECT_EQ(layerAlpha(2, 2), 0) << "the layer covers the canvas";
+}
+
+// O on the page, as in the lab: with a point inspected, the camera turns so that its N, L, V and
+// R arrows point apart on the canvas (more than 20 degrees between any two) while the lighting
+// still sees the point from the camera that was (its N.L and colour stay); the button brings
+// that camera back, and the canvas is the image it was.
+TEST_F(WebPage, TheSideViewSpreadsTheArrowsAndKeepsTheLighting) {
+    const Scene scene = test::sceneNamed("large_highlight_phong");
+    open(queryFor(scene));
+    const auto key = [&](const char* k, const char* code, int vk) {
+        for (const char* type : {"keyDown", "keyUp"}) {
+            browser_->command(
+                "Input.dispatchKeyEvent",
+                {{"type", type}, {"key", k}, {"code", code}, {"windowsVirtualKeyCode", vk}});
+        }
+    };
+    key("o", "KeyO", 79);  // nothing inspected yet: the note says what the side view needs
+    EXPECT_EQ(browser_->evaluate("phonglab.status().side_view"), false);
+    EXPECT_NE(browser_->evaluate("document.getElementById('inspect-note').textContent")
+                  .get<std::string>()
+                  .find("needs an inspected point"),
+              std::string::npos);
+    key("i", "KeyI", 73);
+    for (const char* type : {"mousePressed", "mouseReleased"}) {
+        browser_->command("Input.dispatchMouseEvent",
+                          {{"type", type},
+                           {"x", 120.5},
+                           {"y", 150.5},
+                           {"button", "left"},
+                           {"buttons", std::string(type) == "mousePressed" ? 1 : 0},
+                           {"clickCount", 1}});
+    }
+    const nlohmann::json before = browser_->evaluate("phonglab.inspect()");
+    ASSERT_TRUE(before.contains("cpu")) << before.dump();
+    const Image image = pixels();
+    key("o", "KeyO", 79);
+    ASSERT_EQ(browser_->evaluate("phonglab.status().side_view"), true);
+    EXPECT_EQ(browser_->evaluate("document.getElementById('inspect-note').textContent")
+                  .get<std::string>()
+                  .rfind("side view", 0),
+              0u);
+    const nlohmann::json after = browser_->evaluate("phonglab.inspect()");
+    ASSERT_TRUE(after.contains("cpu")) << after.dump();
+    // The point is where the new camera's pixel falls on it (within a pixel's footprint), and
+    // V still points at the camera that was: were the new eye the viewer, V would turn by as
+    // much as the camera did (the arrows' spread below says tens of degrees).
+    const auto vec = [](const nlohmann::json& j) {
+        return glm::dvec3(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+    };
+    EXPECT_LT(glm::length(vec(after["cpu"]["position"]) - vec(before["cpu"]["position"])), 0.01);
+    const double turned = std::acos(std::clamp(glm::dot(vec(after["cpu"]["lights"][0]["V"]),
+                                                        vec(before["cpu"]["lights"][0]["V"])),
+                                               -1.0, 1.0)) *
+                          180.0 / 3.14159265358979;
+    EXPECT_LT(turned, 1.0) << "V turned with the camera: the viewer was not kept";
+    std::map<std::string, double> angle;
+    for (const auto& a : browser_->evaluate("phonglab.arrows()")) {
+        const std::string letter = a["label"];
+        if (letter == "H") continue;  // H lies between L and V by its definition
+        angle[letter] = std::atan2(a["tip"][1].get<double>() - a["from"][1].get<double>(),
+                                   a["tip"][0].get<double>() - a["from"][0].get<double>()) *
+                        180.0 / 3.14159265358979;
+    }
+    ASSERT_EQ(angle.size(), 4u);
+    for (const auto& [a, da] : angle) {
+        for (const auto& [b, db] : angle) {
+            if (a >= b) continue;
+            double d = std::abs(da - db);
+            d = std::min(d, 360.0 - d);
+            EXPECT_GT(d, 20.0) << a << " and " << b << " point " << d << " degrees apart";
+        }
+    }
+    EXPECT_EQ(browser_->evaluate("document.getElementById('side-view').textContent"),
+              "back to your view (O)");
+    browser_->evaluate("document.getElementById('side-view').click(), 0");
+    EXPECT_EQ(browser_->evaluate("phonglab.status().side_view"), false);
+    EXPECT_EQ(browser_->evaluate("phonglab.status().note"), "back to your view");
+    browser_->evaluate("phonglab.inspect(), 0");  // the arrows of the camera that is back
+    const Image back = pixels();
+    const ImageDifference d = compareImages(back, image);
+    EXPECT_EQ(d.maxDiff, 0) << "the camera is not the one it was";
 }
 
 // The page reads no files: an OBJ mesh is refused by name, from the URL and from the panel, and
