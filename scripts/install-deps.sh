@@ -8,6 +8,8 @@ PACKAGES=(
   # libraries the build links or includes
   libglfw3-dev libglm-dev libepoxy-dev libimgui-dev libstb-dev libcli11-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libegl-dev
+  # Xlib's headers, which GLX's (epoxy/glx.h: the lab's partial present) include
+  libx11-dev
   # meshes: the OBJ reader, and the reference's ray queries
   libtinyobjloader-dev libembree-dev
   # the labels' font (contact sheets) and the films' encoder (`phonglab animate`)

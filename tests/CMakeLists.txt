@@ -160,6 +160,12 @@ if(PHONGLAB_BUILD_LAB)
     unit/view_gesture_test.cpp)
   target_link_libraries(lab_unit_tests PRIVATE phonglab_app)
 
+  # The lab's GL parts on a headless context: the panel's picture with ImGui's own backend.
+  phonglab_test(lab_gl_tests gl gl/panel_cache_test.cpp)
+  target_link_libraries(lab_gl_tests PRIVATE phonglab_app)
+  target_include_directories(lab_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(lab_gl_tests SYSTEM PRIVATE /usr/include/imgui/backends)
+
   # The lab under Xvfb with real X input (xdotool); `ctest -L e2e` runs these alone.
   phonglab_test(e2e_tests e2e
     e2e/x_session.cpp

@@ -189,6 +189,11 @@ class Lab {
         stats_.version = gl::versionString();
         softwareRenderer_ = stats_.renderer.find("llvmpipe") != std::string::npos ||
                             stats_.renderer.find("softpipe") != std::string::npos;
+        // Only for a software renderer: its swap is a copy that never waits for the display,
+        // as the part's is, while a GPU's swap paces the frames (and copying the panel's
+        // picture costs it nothing). Not with MSAA, whose resolve is the swap's.
+        presentPart_ =
+            o.partialPresent && softwareRenderer_ && window_.canPresentPart() && !window_.hasMsaa();
         if (const char* f = std::getenv("PHONGLAB_LAYOUT_FILE")) layoutFile_ = f;
     }
 
@@ -271,7 +276,13 @@ class Lab {
             glClearColor(bg.x, bg.y, bg.z, 1.0f);
             glDepthMask(GL_TRUE);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            if (state_.view.showPanel && options_.panelCache) panelCache_.showLast(fbHeight);
+            // Where the window can show part of its back buffer, the panel's column is left to
+            // what the window shows while the panel stands (PanelCache::render); else its
+            // picture is copied in now, under whatever the frame draws over it.
+            const bool exposed = window_.takeExposed();
+            if (state_.view.showPanel && options_.panelCache && !presentPart_) {
+                panelCache_.showLast(fbHeight);
+            }
             gpuTimer_.begin();
             try {
                 renderer_.draw(
@@ -290,12 +301,21 @@ class Lab {
             glViewport(0, 0, fbWidth, fbHeight);
             if (requests.screenshot) saveScreenshot(state_.scene);
             ImGui::Render();
+            PanelPresent shown = PanelPresent::Whole;
             if (options_.panelCache) {
-                panelCache_.render(*ImGui::GetDrawData(), panelList, kPanelWidth);
+                const PanelColumn column = !presentPart_ ? PanelColumn::Copied
+                                           : exposed     ? PanelColumn::LostByWindow
+                                                         : PanelColumn::KeptByWindow;
+                shown = panelCache_.render(*ImGui::GetDrawData(), panelList, kPanelWidth, column);
             } else {
                 ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             }
-            window_.swapBuffers();
+            if (shown == PanelPresent::ViewAlone) {
+                window_.presentPart(panel, 0, fbWidth - panel, fbHeight);
+                ++viewAloneFrames_;
+            } else {
+                window_.swapBuffers();
+            }
             limitFrameRate(now);
 
             // --- bookkeeping -------------------------------------------------------------
@@ -310,8 +330,10 @@ class Lab {
         }
         if (options_.frames > 0) {
             const FrameStats s = summarize(frameMs);
-            std::printf("frames %d median %.3f ms p95 %.3f ms panel drawn %ld times\n",
-                        options_.frames, s.medianMs, s.p95Ms, panelCache_.redraws());
+            std::printf(
+                "frames %d median %.3f ms p95 %.3f ms panel drawn %ld times, the view shown "
+                "alone %ld times\n",
+                options_.frames, s.medianMs, s.p95Ms, panelCache_.redraws(), viewAloneFrames_);
         }
         return 0;
     }
@@ -830,6 +852,7 @@ class Lab {
         layout_.setState("camera", camera);
         layout_.setState("shading", describe(state_.scene.shading));
         layout_.setState("panel_redraws", std::to_string(panelCache_.redraws()));
+        layout_.setState("view_alone_frames", std::to_string(viewAloneFrames_));
         // The split's divider: its column in the view, or "off".
         layout_.setState("divider", state_.split.on ? std::to_string(dividerX()) : "off");
         // Live shaders: how many reloads, and the errors shown, their lines joined by '|'
@@ -934,6 +957,8 @@ class Lab {
     ViewGesture gesture_;  // the left button on the view: click, camera or divider
     ImageBlitter blitter_;
     bool softwareRenderer_ = false;
+    bool presentPart_ = false;  // the view alone shown while the panel stands
+    long viewAloneFrames_ = 0;  // frames that showed the view alone
     WidgetLayout layout_;
     std::string layoutFile_;  // PHONGLAB_LAYOUT_FILE, empty when not asked for
 };

@@ -16,7 +16,10 @@ struct LabOptions {
     bool msaa = false;     // a 4-sample window; MSAA can then be switched live
     bool vsync = true;
     bool panelCache = true;  // false: the panel's triangles drawn every frame (for comparing)
-    int frames = 0;          // > 0: run this many frames with vsync off, print timings, exit
+    // false: the whole window swapped every frame, the panel's picture copied in (for
+    // comparing); true: with a software renderer, the view alone shown while the panel stands
+    bool partialPresent = true;
+    int frames = 0;  // > 0: run this many frames with vsync off, print timings, exit
     RenderPath path = RenderPath::Instanced;
     // Live shaders: the folder the shaders are read from and watched (a copy made by `phonglab
     // shaders --export`); empty: PHONGLAB_SHADER_DIR or the built-in ones, not watched.

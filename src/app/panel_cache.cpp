@@ -32,26 +32,43 @@ void drawLists(const ImDrawData& frame, int begin, int end) {
     ImGui_ImplOpenGL3_RenderDrawData(&part);
 }
 
+// Whether any of the lists [begin, end) draws a vertex left of x (display coordinates).
+bool reachesLeftOf(const ImDrawData& frame, int begin, int end, float x) {
+    for (int i = begin; i < end; ++i) {
+        for (const ImDrawVert& v : frame.CmdLists[i]->VtxBuffer) {
+            if (v.pos.x - frame.DisplayPos.x < x) return true;
+        }
+    }
+    return false;
+}
+
 }  // namespace
 
-void PanelCache::render(ImDrawData& frame, const ImDrawList* panel, float width) {
+PanelPresent PanelCache::render(ImDrawData& frame, const ImDrawList* panel, float width,
+                                PanelColumn column) {
     int at = -1;
     for (int i = 0; i < frame.CmdListsCount; ++i) {
         if (frame.CmdLists[i] == panel) at = i;
     }
     if (at < 0) {
         ImGui_ImplOpenGL3_RenderDrawData(&frame);
-        return;
+        shownAlone_ = false;
+        return PanelPresent::Whole;
     }
     drawLists(frame, 0, at);  // whatever lies behind the panel (it is opaque)
     const bool drawnOver = at > 0;
     const bool redrawn = changed(*frame.CmdLists[at], frame, width);
     if (redrawn) redraw(*frame.CmdLists[at], frame, width);
-    // Else showLast's copy at the frame's start stands, unless lists were drawn over it.
-    if (redrawn || drawnOver) {
+    const bool over = reachesLeftOf(frame, at + 1, frame.CmdListsCount, width);
+    const bool whole = column != PanelColumn::KeptByWindow || redrawn || over || !shownAlone_;
+    // Else showLast's copy at the frame's start stands (unless lists were drawn over it), or the
+    // window's column is this panel already.
+    if (redrawn || (column == PanelColumn::Copied ? drawnOver : whole)) {
         showLast(static_cast<int>(std::lround(frame.DisplaySize.y * frame.FramebufferScale.y)));
     }
     drawLists(frame, at + 1, frame.CmdListsCount);  // tooltips, popups, the view's labels
+    shownAlone_ = whole ? !over : shownAlone_;
+    return whole ? PanelPresent::Whole : PanelPresent::ViewAlone;
 }
 
 bool PanelCache::changed(const ImDrawList& panel, const ImDrawData& frame, float width) {

@@ -19,6 +19,7 @@ struct LabArgs {
     bool msaa = false;
     bool noVsync = false;
     bool noPanelCache = false;
+    bool fullSwap = false;
     int frames = 0;
     RenderPath path = RenderPath::Instanced;
     std::string shaderDir;
@@ -40,6 +41,10 @@ CommandRunner addLabCommand(CLI::App& app) {
     cmd->add_flag("--no-panel-cache", args->noPanelCache,
                   "draw the panel's triangles every frame rather than from its picture while it "
                   "does not change (what it costs: scripts/bench-panel.sh)");
+    cmd->add_flag("--full-swap", args->fullSwap,
+                  "swap the whole window every frame, the panel's picture copied in; with a "
+                  "software renderer the lab otherwise shows the view alone while the panel "
+                  "does not change (what it saves: scripts/bench-panel.sh)");
     addRenderPathOption(*cmd, args->path);
     cmd->add_option("--shader-dir", args->shaderDir,
                     "read the shaders from this folder (a copy made by phonglab shaders --export "
@@ -101,6 +106,7 @@ CommandRunner addLabCommand(CLI::App& app) {
         o.msaa = args->msaa;
         o.vsync = !args->noVsync;
         o.panelCache = !args->noPanelCache;
+        o.partialPresent = !args->fullSwap;
         o.frames = args->frames;
         o.path = args->path;
         return runLab(o);

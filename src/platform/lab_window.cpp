@@ -1,6 +1,7 @@
 // GLFW window creation and input collection; one set of callbacks, owned by the window.
 #include "platform/lab_window.h"
 
+#include <cstdlib>
 #include <stdexcept>
 #include <tuple>
 
@@ -10,6 +11,9 @@
 #include <epoxy/gl.h>
 
 #include "gl/gl_error.h"
+
+// Last: Xlib's macros (None, Bool, Status) would clash with the headers above.
+#include <epoxy/glx.h>
 
 namespace phonglab {
 
@@ -47,6 +51,7 @@ LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(c
     glfwSetScrollCallback(window_, &LabWindow::onScroll);
     glfwSetCursorPosCallback(window_, &LabWindow::onCursor);
     glfwSetMouseButtonCallback(window_, &LabWindow::onMouseButton);
+    glfwSetWindowRefreshCallback(window_, &LabWindow::onRefresh);
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(vsync_ ? 1 : 0);
     try {
@@ -55,6 +60,15 @@ LabWindow::LabWindow(const WindowConfig& config) : vsync_(config.vsync), msaa_(c
         glfwDestroyWindow(window_);
         glfwTerminate();
         throw;
+    }
+    // GLFW's X11 windows have GLX contexts (asked only there: GLX's library is loaded then).
+    if (std::getenv("DISPLAY") != nullptr &&
+        glfwGetWindowAttrib(window_, GLFW_CONTEXT_CREATION_API) == GLFW_NATIVE_CONTEXT_API &&
+        glXGetCurrentContext() != nullptr) {
+        Display* display = glXGetCurrentDisplay();
+        copySubBuffer_ =
+            display != nullptr &&
+            epoxy_has_glx_extension(display, DefaultScreen(display), "GLX_MESA_copy_sub_buffer");
     }
 }
 
@@ -98,6 +112,21 @@ void LabWindow::waitEvents() {
 }
 void LabWindow::swapBuffers() {
     glfwSwapBuffers(window_);
+}
+
+void LabWindow::presentPart(int x, int y, int width, int height) {
+    if (!copySubBuffer_) throw std::logic_error("presentPart without GLX_MESA_copy_sub_buffer");
+    glXCopySubBufferMESA(glXGetCurrentDisplay(), glXGetCurrentDrawable(), x, y, width, height);
+}
+
+bool LabWindow::takeExposed() {
+    const bool was = exposed_;
+    exposed_ = false;
+    return was;
+}
+
+void LabWindow::onRefresh(GLFWwindow* w) {
+    static_cast<LabWindow*>(glfwGetWindowUserPointer(w))->exposed_ = true;
 }
 
 void LabWindow::setVsync(bool on) {

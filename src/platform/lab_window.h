@@ -52,6 +52,16 @@ class LabWindow final : public GlContext {
     InputEvents poll();
     void waitEvents();
     void swapBuffers();
+    // Whether presentPart works in this window: an X window whose GLX has
+    // GLX_MESA_copy_sub_buffer (Mesa's software and most of its hardware drivers).
+    bool canPresentPart() const { return copySubBuffer_; }
+    // Shows the back buffer's rectangle (framebuffer pixels from the bottom-left) in the window
+    // and leaves the rest of the window as it was last shown. No wait for vsync: meant for a
+    // software renderer, whose swap never waits either.
+    void presentPart(int x, int y, int width, int height);
+    // Whether the window's content was lost since the last call (exposed after being covered):
+    // what presentPart left standing has to be shown again.
+    bool takeExposed();
     void setVsync(bool on);
     bool vsync() const { return vsync_; }
     bool hasMsaa() const { return msaa_; }
@@ -66,6 +76,7 @@ class LabWindow final : public GlContext {
     static void onScroll(GLFWwindow* w, double dx, double dy);
     static void onCursor(GLFWwindow* w, double x, double y);
     static void onMouseButton(GLFWwindow* w, int button, int action, int mods);
+    static void onRefresh(GLFWwindow* w);
 
     GLFWwindow* window_ = nullptr;
     bool vsync_ = true;
@@ -73,6 +84,8 @@ class LabWindow final : public GlContext {
     InputEvents pending_;
     double lastX_ = 0.0, lastY_ = 0.0;
     bool haveCursor_ = false;
+    bool copySubBuffer_ = false;
+    bool exposed_ = true;  // nothing shown yet
 };
 
 }  // namespace phonglab

@@ -803,25 +803,46 @@ TEST_F(LabE2E, NothingLiesOutsideTheWindowAtTheDefaultSize) {
 // The panel shown from its picture is the panel drawn: the window's panel column equals, pixel
 // for pixel, that of a lab drawing the panel's triangles every frame (--no-panel-cache), but for
 // the frame-time figures, which differ between any two runs. And the picture is what is shown:
-// while nothing changes, the panel is not drawn again (its figures change twice a second).
+// while nothing changes, the panel is not drawn again (its figures change twice a second), and
+// on llvmpipe the window shows the view alone, keeping the column it shows. F1's help, drawn
+// over the column, is gone from the window once F1 closes it.
 TEST_F(LabE2E, ThePanelFromItsPictureIsThePanelDrawn) {
     constexpr int kPanel = 360;  // app/lab_panel.h's kPanelWidth
     auto column = [&](const std::vector<std::string>& extra, const std::string& name) {
         start(name, withSize("400x300", extra));
         pointAt(kPanel + 380, 280);  // over the view, on no widget: nothing hovered
+        waitFrames(5);
+        EXPECT_TRUE(lab_->xdotool({"key", "F1"}));
+        waitFrames(10);
+        const Image tip = grabWindow(name + "-help");
+        EXPECT_TRUE(lab_->xdotool({"key", "F1"}));
         waitFrames(20);
         const long before = std::stol(state("panel_redraws"));
+        const long aloneBefore = std::stol(state("view_alone_frames"));
         waitFrames(20);
         const long after = std::stol(state("panel_redraws"));
+        const long alone = std::stol(state("view_alone_frames")) - aloneBefore;
         const Image window = grabWindow(name);
         const auto [fx, fy] = findWidget("stats/fps");
         quitWithEsc();
-        return std::tuple{window, after - before, fy};
+        return std::tuple{window, after - before, fy, tip, alone};
     };
-    const auto [cached, cachedRedraws, fpsY] = column({}, "panel-cached");
-    const auto [drawn, drawnRedraws, fpsY2] = column({"--no-panel-cache"}, "panel-drawn");
+    const auto [cached, cachedRedraws, fpsY, tip, alone] = column({}, "panel-cached");
+    const auto [drawn, drawnRedraws, fpsY2, tip2, alone2] =
+        column({"--no-panel-cache"}, "panel-drawn");
     EXPECT_LE(cachedRedraws, 2) << "the panel was drawn again while nothing changed";
     EXPECT_EQ(drawnRedraws, 0);  // without the cache the picture is never made
+    // Xvfb's GLX is Mesa's software one: the view alone is shown in most of the 20 frames (not
+    // in those that drew the panel again, nor the one after).
+    EXPECT_GE(alone, 14) << "the whole window was swapped while the panel stood";
+    EXPECT_EQ(alone2, 0);
+    // The help was there to be left behind: the column with it differs from the one after.
+    int tipPixels = 0;
+    for (int y = 0; y < cached.height(); ++y) {
+        if (std::abs(y - fpsY) <= 9) continue;
+        for (int x = 0; x < kPanel; ++x) tipPixels += tip.at(x, y) == cached.at(x, y) ? 0 : 1;
+    }
+    EXPECT_GT(tipPixels, 500) << "no help over the panel's column";
     ASSERT_EQ(cached.height(), drawn.height());
     ASSERT_EQ(fpsY, fpsY2);
     int differing = 0, firstX = -1, firstY = -1;
