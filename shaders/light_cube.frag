@@ -1,6 +1,7 @@
 #version 330 core
 // The light source's cube is drawn unlit, in the light's colour.
 flat in vec3 cubeColor;
+#include "output.glsl"
 #ifdef BARYCENTRIC_EDGES
 #include "edges.glsl"
 in vec3 vBarycentric;
@@ -12,5 +13,5 @@ void main() {
 #ifdef BARYCENTRIC_EDGES
     if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
-    FragColor = vec4(cubeColor, 1.0);
+    FragColor = vec4(encodeOutput(cubeColor), 1.0);
 }

@@ -1,8 +1,9 @@
 #version 330 core
 // The lit object's fragment stage: the chapter's default.frag, summed over the lights.
-// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
+// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE, ENCODE_SRGB; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
 // term of one light instead of the colour (a float target's test and debug view).
 #include "light_sums.glsl"
+#include "output.glsl"
 
 in vec3 vFragPos;
 in vec3 vNormal;
@@ -68,9 +69,10 @@ void main() {
     FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
-    FragColor = vec4(colorFromVertexLighting(material.color, vLightingColor), 1.0);
+    FragColor = vec4(encodeOutput(colorFromVertexLighting(material.color, vLightingColor)), 1.0);
 #else
     ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
-    FragColor = vec4(viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld), 1.0);
+    FragColor =
+        vec4(encodeOutput(viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld)), 1.0);
 #endif
 }

@@ -12,6 +12,7 @@ set(PHONGLAB_PORTABLE_CORE
   lighting/lobe.cpp
   lighting/normal_matrix.cpp
   lighting/light_animation.cpp
+  lighting/gamma.cpp
   scene/scene.cpp
   scene/lighting_frame.cpp
   scene/overlay_lines.cpp
@@ -84,6 +85,7 @@ set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/custom_light.glsl
   ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
   ${PROJECT_SOURCE_DIR}/shaders/edges.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/output.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert
   ${PROJECT_SOURCE_DIR}/shaders/object.frag
   ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert

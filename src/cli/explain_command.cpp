@@ -48,7 +48,8 @@ Rgba8 toRgb8(const glm::vec3& c) {
 }
 
 // The ledger's figures under the keys; `rgb8` is given, not derived, for the GL side.
-Json ledgerJson(const PixelLedger& l, const Rgba8& rgb8) {
+// With --gamma srgb, "encoded" is the clamped colour through the sRGB curve: what rgb8 rounds.
+Json ledgerJson(const PixelLedger& l, const Rgba8& rgb8, Gamma gamma) {
     Json j;
     j["position"] = vec(l.position);
     j["normal_interpolated"] = vec(l.normalInterpolated);
@@ -64,6 +65,7 @@ Json ledgerJson(const PixelLedger& l, const Rgba8& rgb8) {
     j["lights"] = lights;
     j["color_unclamped"] = vec(l.colorUnclamped);
     j["color"] = vec(glm::clamp(l.colorUnclamped, 0.0f, 1.0f));
+    if (gamma != Gamma::Linear) j["encoded"] = vec(encodeOutput(gamma, l.colorUnclamped));
     j["rgb8"] = Json::array({rgb8.r, rgb8.g, rgb8.b});
     if (l.gouraud) {
         Json vertices = Json::array();
@@ -102,9 +104,10 @@ double maxDifference(const Json& a, const Json& b) {
 Json explainIn(SceneRenderer& renderer, const MeshSource& meshes, const Scene& scene, int x, int y,
                const Rgba8& glPixel) {
     const PixelLedger cpu = referenceLedger(scene, x, y, meshes);
-    Json j = ledgerJson(cpu, toRgb8(cpu.colorUnclamped));
+    const Gamma gamma = scene.shading.gamma;
+    Json j = ledgerJson(cpu, toRgb8(encodeOutput(gamma, cpu.colorUnclamped)), gamma);
     const PixelLedger gpu = gpuLedger(renderer, scene, x, y, cpu);
-    j["gpu"] = ledgerJson(gpu, glPixel);
+    j["gpu"] = ledgerJson(gpu, glPixel, gamma);
     // rgb8 is compared exactly below; here the floats.
     j["max_difference"] = maxDifference(j["gpu"], j);
     return j;
@@ -153,7 +156,9 @@ void printLedger(const Json& j) {
                  g["fragment_color_unclamped"]);
         printRow("  gouraud error", j["gouraud_error"], g["gouraud_error"]);
     }
-    for (const char* k : {"color_unclamped", "color", "rgb8"}) printRow(k, j[k], g[k]);
+    for (const char* k : {"color_unclamped", "color", "encoded", "rgb8"}) {
+        if (j.contains(k)) printRow(k, j[k], g[k]);
+    }
     std::printf("  %-22s %s\n", "max difference", num(j["max_difference"].get<double>()).c_str());
 }
 
@@ -216,9 +221,11 @@ int runExplain(const ExplainArgs& args) {
         for (const auto& [key, value] : w.items()) j[key] = value;
         if (yours) {
             j["cpu_model"] = "chapter";
-            j["yours"] = {{"by", learner ? "your program" : "your customLight"},
-                          {"rgb8", Json::array({drawn.r, drawn.g, drawn.b})},
-                          {"differs", !(drawn == toRgb8(hit.colorUnclamped))}};
+            j["yours"] = {
+                {"by", learner ? "your program" : "your customLight"},
+                {"rgb8", Json::array({drawn.r, drawn.g, drawn.b})},
+                {"differs",
+                 !(drawn == toRgb8(encodeOutput(scene.shading.gamma, hit.colorUnclamped)))}};
         }
         if (scene.shading.space == LightingSpace::View ||
             scene.shading.mistake == Mistake::MixedSpaces) {

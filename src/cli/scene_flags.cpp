@@ -77,7 +77,10 @@ Scene buildScene(const SceneArgs& args) {
     const Scene base = baseScene(args.sceneFile);
     Scene scene = applyFlags(base, args.given);
     framePathUnlessCameraGiven(scene, args, false);
-    if (learnerFilesGiven(args.learner)) scene.program = args.learner;  // over the file's
+    if (learnerFilesGiven(args.learner)) {
+        scene.program = args.learner;  // over the file's
+        validateScene(scene);          // again: what the scene allows may depend on it (gamma)
+    }
     return scene;
 }
 

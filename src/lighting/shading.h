@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "lighting/gamma.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
 
@@ -38,6 +39,7 @@ struct Shading {
     bool normalMatrix = true;
     TermView view = TermView::Lit;    // what the image shows
     Mistake mistake = Mistake::None;  // one of the chapter's classic mistakes, made on purpose
+    Gamma gamma = Gamma::Linear;      // the final colour written as it is, or sRGB-encoded
     friend bool operator==(const Shading&, const Shading&) = default;
 };
 

@@ -217,18 +217,21 @@ void ReferenceRenderer::forEachRow(Row row) const {
 }
 
 ReferenceImage ReferenceRenderer::render() const {
-    ReferenceImage out{Image(scene_.width, scene_.height, toPixel(scene_.background)),
-                       std::vector<SurfaceId>(static_cast<std::size_t>(scene_.width) *
-                                              static_cast<std::size_t>(scene_.height)),
-                       {}};
+    const Gamma gamma = scene_.shading.gamma;
+    ReferenceImage out{
+        Image(scene_.width, scene_.height, toPixel(encodeOutput(gamma, scene_.background))),
+        std::vector<SurfaceId>(static_cast<std::size_t>(scene_.width) *
+                               static_cast<std::size_t>(scene_.height)),
+        {}};
     out.ties.assign(out.surfaces.size(), 0);
     forEachRow([&](int y) {
         for (int x = 0; x < scene_.width; ++x) {
             const auto hit = trace(x, y);
             if (!hit) continue;
-            out.color.at(x, y) = toPixel(hit->color);
+            const glm::vec3 shown = encodeOutput(gamma, hit->color);
+            out.color.at(x, y) = toPixel(shown);
             for (int c = 0; c < 3; ++c) {
-                const float v = std::clamp(hit->color[c], 0.0f, 1.0f) * 255.0f;
+                const float v = std::clamp(shown[c], 0.0f, 1.0f) * 255.0f;
                 if (std::abs(v - std::floor(v) - 0.5f) < 0.02f) {
                     out.ties[static_cast<std::size_t>(y) * scene_.width + x] |=
                         static_cast<std::uint8_t>(1u << c);

@@ -27,6 +27,7 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
 
     Scene lit = scene;
     lit.shading.view = TermView::Lit;
+    lit.shading.gamma = Gamma::Linear;  // the figures before the output's encoding
     Scene perFragment = lit;
     perFragment.shading.evaluate = Evaluate::Fragment;
 

@@ -17,6 +17,7 @@ PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
     key.space = f.surfaceSpace;  // the vertex stage's FragPos: view space for mixed-spaces too
     key.rules = f.rules;
     key.view = shading.view;
+    key.gamma = shading.gamma;
     key.lightCount = static_cast<std::uint8_t>(f.lights.size());
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
         const LightSource& l = f.lights[i];
@@ -57,6 +58,7 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
     if (key.ledger) d.push_back("LEDGER");
     if (key.naive) d.push_back("NAIVE");
     if (key.wireframe) d.push_back("WIREFRAME");
+    if (key.gamma == Gamma::Srgb) d.push_back("ENCODE_SRGB");
     if (key.term) {
         d.push_back("TERM_OUTPUT " + std::to_string(static_cast<int>(key.term->term)));
         d.push_back("TERM_LIGHT " + std::to_string(key.term->light));

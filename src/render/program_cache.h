@@ -24,8 +24,9 @@ struct ProgramKey {
     Pass pass = Pass::Object;
     PipelineKey object;  // Pass::Object only
     bool naive = false;  // Pass::LightCube and Pass::Edges: the naive path's uniforms
+    bool srgb = false;   // Pass::LightCube: the cubes' colour sRGB-encoded (ENCODE_SRGB)
 
-    auto fields() const { return std::tie(pass, object, naive); }
+    auto fields() const { return std::tie(pass, object, naive, srgb); }
     friend bool operator==(const ProgramKey& a, const ProgramKey& b) {
         return a.fields() == b.fields();
     }

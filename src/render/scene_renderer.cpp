@@ -103,9 +103,9 @@ ProgramCache::Build SceneRenderer::buildProgram(const ProgramKey& key) {
         case Pass::Object:
             return buildObjectProgram(key.object);
         case Pass::LightCube:
-            return buildLightCubeProgram(key.naive, false);
+            return buildLightCubeProgram(key.naive, false, key.srgb);
         case Pass::Edges:
-            return buildLightCubeProgram(key.naive, true);
+            return buildLightCubeProgram(key.naive, true, false);
         case Pass::Lines:
             return buildLineProgram();
     }
@@ -129,9 +129,10 @@ ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
     return {std::move(program), filesOf(stages)};
 }
 
-ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges) {
+ProgramCache::Build SceneRenderer::buildLightCubeProgram(bool naive, bool edges, bool srgb) {
     std::vector<std::string> defines = commonShaderDefines();
     if (naive) defines.emplace_back("NAIVE");
+    if (srgb) defines.emplace_back("ENCODE_SRGB");
     if (edges) defines.emplace_back("EDGE_COLOR vec3(0.1, 0.12, 0.25)");
     if (edges && !features_.polygonMode) defines.emplace_back("BARYCENTRIC_EDGES");
     const gl::ShaderStage stages[] = {
@@ -228,7 +229,8 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
         glScissor(origin.x, origin.y, scene.width, scene.height);
     }
     if (d.clear) {
-        glClearColor(scene.background.x, scene.background.y, scene.background.z, 1.0f);
+        const glm::vec3 bg = encodeOutput(scene.shading.gamma, scene.background);
+        glClearColor(bg.x, bg.y, bg.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
 
@@ -446,7 +448,7 @@ SceneRenderer::Pipeline SceneRenderer::pipeline(Pass pass, const PipelineKey& ob
         case Pass::Object:
             return {{Pass::Object, object, false}, st};
         case Pass::LightCube:
-            return {cubeKey(false, object.naive), st};
+            return {cubeKey(false, object.naive, object.gamma), st};
         case Pass::Edges:
             // Pulled towards the camera, and drawn where the surface's depth is equal.
             st.lines = features_.polygonMode;

@@ -160,11 +160,12 @@ class SceneRenderer {
   private:
     ProgramCache::Build buildProgram(const ProgramKey& key);
     ProgramCache::Build buildObjectProgram(const PipelineKey& key);
-    ProgramCache::Build buildLightCubeProgram(bool naive, bool edges);
+    ProgramCache::Build buildLightCubeProgram(bool naive, bool edges, bool srgb);
     ProgramCache::Build buildLineProgram();
     // The cubes' and edges' program, naive when the objects' is (a learner's draw is not).
-    static ProgramKey cubeKey(bool edges, bool naive) {
-        return {edges ? Pass::Edges : Pass::LightCube, {}, naive};
+    // The edges are lines over the image, not its colour: never encoded.
+    static ProgramKey cubeKey(bool edges, bool naive, Gamma gamma = Gamma::Linear) {
+        return {edges ? Pass::Edges : Pass::LightCube, {}, naive, !edges && gamma == Gamma::Srgb};
     }
 
     // A pass's program and its render state, baked together (sokol's pipeline): what a draw

@@ -354,6 +354,13 @@ void validateScene(const Scene& s, const std::string& where) {
                      ", numbered from 0)");
         }
     }
+    // Your program writes its colour as it is: an encoding of phonglab's would leave its
+    // objects linear beside sRGB light cubes and background.
+    if (s.program && s.shading.gamma != Gamma::Linear) {
+        fail("/shading/gamma", "--gamma: ",
+             "srgb encodes phonglab's own shading, and your program (--vertex/--fragment) "
+             "writes its colour as it is: leave gamma linear (or encode in your shader)");
+    }
 }
 
 Scene sceneFromArgs(const std::vector<std::string>& args, const Scene& base) {

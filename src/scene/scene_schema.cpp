@@ -195,6 +195,11 @@ std::span<const Param<Scene>> sceneParams() {
                       "one of the chapter's classic mistakes, made on purpose (none: the "
                       "chapter's equations)")),
          [](Scene& s) -> ValueRef { return choiceRef(s.shading.mistake); }, "shading"},
+        {choice("gamma", "--gamma", kGammaNames,
+                "the output's encoding: linear, the chapter's (the shader's colour is the "
+                "pixel), or srgb (the exact sRGB curve on the final colour, as an sRGB "
+                "framebuffer applies it: the objects, the light cubes and the background)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.shading.gamma); }, "shading"},
     };
     return table;
 }

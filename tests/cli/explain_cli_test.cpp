@@ -102,7 +102,14 @@ INSTANTIATE_TEST_SUITE_P(
                     210},
         ExplainCase{
             "reversed_light", {"--size", "400x300", "--mistake", "reversed-light"}, 115, 210},
-        ExplainCase{"gouraud", {"--size", "400x300", "--shading", "gouraud"}, 115, 210}),
+        ExplainCase{"gouraud", {"--size", "400x300", "--shading", "gouraud"}, 115, 210},
+        // sRGB: the CPU side's 8-bit value is its colour through the curve, as the pixel is.
+        ExplainCase{"srgb", {"--size", "400x300", "--gamma", "srgb"}, 115, 210},
+        ExplainCase{
+            "srgb_gouraud_view",
+            {"--size", "400x300", "--gamma", "srgb", "--shading", "gouraud", "--space", "view"},
+            115,
+            210}),
     [](const auto& p) { return p.param.name; });
 
 TEST(ExplainGouraud, WeightsSumToOneAndTheirColourIsTheGlPixel) {

@@ -142,6 +142,32 @@ TEST(LearnerProgram, CommandsThatDrawOnlyPhonglabsProgramsRefuseASceneWithOne) {
     EXPECT_NE(r.err.find("is not drawn by bench"), std::string::npos) << r.err;
 }
 
+// --gamma srgb encodes phonglab's shading; a program of yours writes its colour as it is, so the
+// two are refused together by name (its objects would stay linear beside an sRGB background),
+// from the flags and from a scene file, and no image is written.
+TEST(LearnerProgram, SrgbIsRefusedWithYourProgramByName) {
+    const fs::path dir = test::freshTestFolder("program-srgb");
+    const fs::path png = dir / "out.png";
+    const test::ProcessResult r =
+        runPhonglab(withMore({"render", "--gamma", "srgb", "-o", png.string()}, solutionProgram()));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--gamma: srgb encodes phonglab's own shading"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(png));
+    fs::copy_file(kExerciseFiles / "phong.vert", dir / "a.vert");
+    fs::copy_file(kExerciseFiles / "phong.frag", dir / "a.frag");
+    std::ofstream(dir / "scene.json")
+        << R"({"format": "phonglab-scene", "version": 1, "shading": {"gamma": "srgb"},)"
+        << R"( "program": {"vertex": "a.vert", "fragment": "a.frag"}})";
+    const test::ProcessResult f =
+        runPhonglab({"render", "--scene", (dir / "scene.json").string(), "-o", png.string()});
+    EXPECT_EQ(f.exitCode, 2);
+    EXPECT_NE(f.err.find("scene.json: /shading/gamma: srgb encodes"), std::string::npos) << f.err;
+    EXPECT_FALSE(fs::exists(png));
+    // Linear, the default, draws.
+    EXPECT_EQ(renderedPng(png, withMore({"--size", "64x48"}, solutionProgram())).width(), 64);
+}
+
 // explain beside your own code: your colour against the chapter's model, marked where they
 // differ; the solution at the chapter's constants matches and is not marked.
 TEST(LearnerProgram, ExplainSetsYourColourBesideTheModelAndMarksWhereTheyDiffer) {

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "lighting/gamma.h"
 #include "lighting/light_terms.h"
 #include "render/embedded_shaders.h"
 
@@ -214,6 +215,22 @@ TEST(LightTerms, TheShaderHasEveryFieldOfLightTermsAndNoOther) {
     // The same fields with the same types, in the same order: a field on one side only, or of
     // another type, fails here.
     EXPECT_EQ(glsl, cpp);
+}
+
+// The sRGB curve (IEC 61966-2-1): its fixed points, the line near black, the power above, and
+// values outside [0, 1] clamped as a framebuffer clamps them.
+TEST(Srgb, TheCurveIsTheStandardsOne) {
+    EXPECT_FLOAT_EQ(srgbEncode(0.0f), 0.0f);
+    EXPECT_NEAR(srgbEncode(1.0f), 1.0f, 1e-6);
+    EXPECT_NEAR(srgbEncode(0.002f), 12.92f * 0.002f, 1e-7);  // the line
+    EXPECT_NEAR(srgbEncode(0.0031308f), 0.0404500f, 1e-6);   // where the two meet
+    EXPECT_NEAR(srgbEncode(0.1f), 0.3491902f, 1e-6);
+    EXPECT_NEAR(srgbEncode(0.5f), 0.7353570f, 1e-6);
+    EXPECT_FLOAT_EQ(srgbEncode(-0.5f), 0.0f);
+    EXPECT_NEAR(srgbEncode(3.0f), 1.0f, 1e-6);
+    const glm::vec3 c{0.1f, 0.5f, 2.0f};
+    EXPECT_EQ(encodeOutput(Gamma::Linear, c), c);
+    EXPECT_NEAR(encodeOutput(Gamma::Srgb, c).y, 0.7353570f, 1e-6);
 }
 
 }  // namespace

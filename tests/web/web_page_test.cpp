@@ -228,6 +228,35 @@ TEST_F(WebPage, EveryTermViewAndMistakeMatchesTheCpuReference) {
     }
 }
 
+// --gamma srgb on the page (WebGL2, GLSL ES): the sRGB-encoded image the reference encodes, from
+// the URL and from the panel's gamma switch, and not the linear one.
+TEST_F(WebPage, SrgbMatchesTheReferenceFromTheUrlAndThePanel) {
+    Scene scene = test::sceneNamed("phong_world");
+    scene.shading.gamma = Gamma::Srgb;
+    expectMatchesReference("gamma-srgb", scene);
+    Scene linear = scene;
+    linear.shading.gamma = Gamma::Linear;
+    open(queryFor(linear) + "&hide-panel=1");
+    const Image before = pixels();
+    // The panel's switch, as a click on its radio button.
+    ASSERT_EQ(browser_->evaluate(R"((() => {
+        const r = document.querySelector('input[type=radio][name="gamma"][value="srgb"]');
+        if (!r) return false;
+        r.click();
+        return true;
+    })())"),
+              true)
+        << "no gamma switch on the page's panel";
+    const Image after = pixels();
+    const ReferenceImage expected = renderReference(scene);
+    const auto mask = test::interiorMask(expected, SurfaceKind::Object);
+    const ImageDifference d = compareImages(after, expected.color, mask);
+    EXPECT_GT(d.pixels, 3000u);
+    EXPECT_LE(d.maxDiff, test::kObjectTolerance.maxDiff)
+        << test::writeArtifacts("web-gamma-panel", after, expected.color, mask);
+    EXPECT_GT(pixelsOver(after, before, 20), 10000u) << "the switch changed nothing";
+}
+
 TEST_F(WebPage, TheSplitViewDrawsTheOtherShadingRightOfTheDivider) {
     const Scene phong = test::sceneNamed("large_highlight_phong");
     Scene gouraud = phong;
