@@ -47,8 +47,7 @@ TEST_P(SrgbOutput, SrgbMatchesTheReferenceEncodedTheSameWay) {
     EXPECT_GT(c.object.pixels, 3000u) << describe(c);
     EXPECT_GT(c.background.pixels, 10000u) << describe(c);
     if (!withinSpine(c)) {
-        const std::string dir =
-            test::writeArtifacts("gamma-" + GetParam(), actual, expected.color);
+        const std::string dir = test::writeArtifacts("gamma-" + GetParam(), actual, expected.color);
         ADD_FAILURE() << GetParam() << ": " << describe(c) << " images in " << dir;
     }
 }
