@@ -627,6 +627,10 @@ void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const Pane
         ImGui::SameLine();
         if (button(c, "phonglab's shading")) r.dropProgram = true;
         ImGui::TextDisabled("drawing your program; a save rebuilds it");
+        if (s.scene.shading.gamma != Gamma::Linear) {
+            ImGui::TextWrapped("gamma srgb is left out: your program writes its colour as it is");
+            record(c, "exercise/gamma note");
+        }
     }
     const ExerciseStatus& x = st.exercise;
     if (!x.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", x.error.c_str());

@@ -218,6 +218,10 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     // The learner's program draws the objects; the light cubes then come from the instanced
     // path's program (drawLearner), whatever the render path.
     key.naive = options_.path == RenderPath::Naive && d.learner == nullptr;
+    // The learner's program writes its colour as it is: the light cubes and the background
+    // beside it are not encoded either (the command line refuses srgb with one; the lab keeps
+    // the switch and says so).
+    if (d.learner != nullptr) key.gamma = Gamma::Linear;
     key.wireframe = d.wireframe && !features_.polygonMode;
     // The clear writes depth and is limited to the viewport (the scissor), so a lab panel
     // beside it is left alone: the objects' state has both.
@@ -229,7 +233,7 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
         glScissor(origin.x, origin.y, scene.width, scene.height);
     }
     if (d.clear) {
-        const glm::vec3 bg = encodeOutput(scene.shading.gamma, scene.background);
+        const glm::vec3 bg = encodeOutput(key.gamma, scene.background);
         glClearColor(bg.x, bg.y, bg.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }

@@ -9,6 +9,7 @@
 
 #include "gl/gl_fixture.h"
 #include "lighting/gamma.h"
+#include "render/learner_program.h"
 #include "render/pipeline_key.h"
 #include "render/render_image.h"
 #include "scene/lighting_frame.h"
@@ -92,6 +93,23 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SrgbOutput,
                                            "sphere_blinn_low_shininess", "over_bright_light",
                                            "two_lights"),
                          [](const auto& p) { return p.param; });
+
+// Your own program writes its colour as it is: with srgb chosen (the lab keeps the switch while
+// your program draws), the background and the light cubes beside it are not encoded either, so
+// the image is the same as with linear.
+TEST_F(SrgbOutput, YourProgramsImageIsLeftLinearWhole) {
+    const std::string dir = std::string(PHONGLAB_SOURCE_DIR) + "/tests/data/exercises/";
+    const LearnerProgram mine = LearnerProgram::build({dir + "phong.vert", dir + "phong.frag"});
+    Scene scene = test::sceneNamed("phong_world");
+    SceneRenderer renderer;
+    const Image linear = renderImage(renderer, scene, DrawDescription{}.withProgram(mine));
+    scene.shading.gamma = Gamma::Srgb;
+    const Image srgb = renderImage(renderer, scene, DrawDescription{}.withProgram(mine));
+    const ImageDifference d = compareImages(srgb, linear);
+    EXPECT_EQ(d.maxDiff, 0) << "at " << d.worstX << "," << d.worstY;
+    // And phonglab's own shading is encoded in the same scene: the check can fail.
+    EXPECT_GT(compareImages(renderImage(renderer, scene), linear).maxDiff, 40);
+}
 
 // Linear, the default, is the chapter's output: its programs have no encoding at all (so the
 // images of every other test are those from before the switch), and the light cubes' neither.
