@@ -4,7 +4,7 @@
 
 const int MAX_LIGHTS = 8;
 
-// What is the same for every object of a frame (std140: 848 bytes).
+// What is the same for every object of a frame (std140: 1232 bytes).
 layout(std140) uniform FrameBlock {
     mat4 view;
     mat4 projection;
@@ -13,7 +13,7 @@ layout(std140) uniform FrameBlock {
     int lightCount;
     LightSource lights[MAX_LIGHTS];
     int ledgerPage;  // the pixel ledger's pass: 0 what all lights share, 1 + i light i
-    // To 848 bytes, written out: drivers disagree on whether a block's size counts the
+    // To 1232 bytes, written out: drivers disagree on whether a block's size counts the
     // padding after its last member (Mesa does, ANGLE in browsers does not).
     int padding0;
     int padding1;

@@ -24,6 +24,7 @@ Material materialOf(float index, vec3 tint) {
 // are still the lights' own; the constants only say which of them cannot matter.
 const int lightKinds[LIGHT_COUNT] = int[LIGHT_COUNT](LIGHT_KINDS);
 const bool lightAttenuated[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_ATTENUATED);
+const bool lightTermColours[LIGHT_COUNT] = bool[LIGHT_COUNT](LIGHT_TERM_COLOURS);
 
 ShadingRules shadingRules() {
     return ShadingRules(SPECULAR_BLINN, SPECULAR_GUARD, MISTAKE);
@@ -52,7 +53,7 @@ ViewSums lightsViewSums(Material material, vec3 fragPos, vec3 normal) {
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         LightSource light = lightAt(i);
         LightTerms t = lightTerms(light, material, fragPos, normal, frame.viewPos, shadingRules());
-        addToViewSums(sums, t, light.color, i == 0, shadingRules());
+        addToViewSums(sums, t, light.color, lightTermColours[i], i == 0, shadingRules());
 #ifdef CUSTOM_LIGHTING
         custom += customLight(light, material, fragPos, normal, frame.viewPos, shadingRules());
 #endif

@@ -16,7 +16,8 @@ struct Material {
     MATERIAL_FIELDS
 };
 
-// One light in the lighting space, cutoffs as cosines (std140: 80 bytes).
+// One light in the lighting space, cutoffs as cosines (std140: 128 bytes). ambient, diffuse and
+// specular are each term's colour: the light's one colour unless the scene gives it its own.
 struct LightSource {
     int kind;
     float cosInner;
@@ -25,6 +26,9 @@ struct LightSource {
     vec3 direction;
     vec3 color;
     vec3 attenuation;  // constant, linear, quadratic
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
 };
 
 struct ShadingRules {

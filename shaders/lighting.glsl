@@ -76,10 +76,11 @@ LightTerms lightTerms(LightSource light, Material m, vec3 fragPos, vec3 normal, 
     t.diffuseFactor = m.diffuse * (lambert * t.spotIntensity);
     t.specularFactor =
         guarded ? 0.0 : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
-    vec3 received = t.attenuation * light.color;
-    t.ambient = t.ambientFactor * received;
-    t.diffuse = t.diffuseFactor * received;
-    t.specular = t.specularFactor * received;
+    // Each term's light: its own colour (the light's one colour unless the scene gives the term
+    // one) times the attenuation.
+    t.ambient = t.ambientFactor * (t.attenuation * light.ambient);
+    t.diffuse = t.diffuseFactor * (t.attenuation * light.diffuse);
+    t.specular = t.specularFactor * (t.attenuation * light.specular);
     return t;
 }
 
@@ -122,12 +123,14 @@ ViewSums emptyViewSums() {
     return ViewSums(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), 0.0, 0.0, vec3(0.0));
 }
 
-void addToViewSums(inout ViewSums sums, LightTerms t, vec3 lightColor, bool first,
-                   ShadingRules rules) {
+void addToViewSums(inout ViewSums sums, LightTerms t, vec3 lightColor, bool termColours,
+                   bool first, ShadingRules rules) {
     sums.ambient += t.ambient;
     sums.diffuse += t.diffuse;
     sums.specular += t.specular;
-    sums.lit += lightContribution(t, lightColor);
+    // With a term of its own colour, the light adds its three terms; else, exactly as the
+    // chapter sums them, their factors times the one colour.
+    sums.lit += termColours ? t.ambient + t.diffuse + t.specular : lightContribution(t, lightColor);
     if (first) {
         sums.nDotL0 = t.NdotL;
         sums.specBase0 = rules.blinn ? t.NdotH : t.RdotV;

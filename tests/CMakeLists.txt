@@ -109,7 +109,8 @@ phonglab_test(gl_tests gl
   gl/demo_scene_test.cpp
   gl/viewer_test.cpp
   gl/gamma_test.cpp
-  gl/mood_scenes_test.cpp)
+  gl/mood_scenes_test.cpp
+  gl/light_colour_terms_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 # Its own program: it replaces operator new to count the allocations of a frame.

@@ -90,6 +90,28 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
             record(c, name);
             break;
         }
+        case ValueType::OptionalColor: {
+            // A box for "its own colour"; while it is off, the term takes the light's colour.
+            auto* v = std::get<std::optional<glm::vec3>*>(ref);
+            bool own = v->has_value();
+            if (ImGui::Checkbox(("##own" + name).c_str(), &own)) {
+                if (own) {
+                    *v = glm::vec3(1.0f);
+                } else {
+                    v->reset();
+                }
+            }
+            record(c, name + "/own");
+            ImGui::SameLine();
+            if (v->has_value()) {
+                ImGui::ColorEdit3(label.c_str(), &(*v)->x, ImGuiColorEditFlags_Float);
+                **v = glm::clamp(**v, glm::vec3(lo), glm::vec3(hi));
+            } else {
+                ImGui::TextDisabled("%s: the light's colour", std::string(p.spec.key).c_str());
+            }
+            record(c, name);
+            break;
+        }
         case ValueType::Vec3: {
             glm::vec3* v = std::get<glm::vec3*>(ref);
             ImGui::DragFloat3(label.c_str(), &v->x, 0.01f, p.spec.eitherSign ? -hi : lo, hi, "%.3f",

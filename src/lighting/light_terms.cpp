@@ -76,10 +76,11 @@ LightTerms lightTerms(const LightSource& light, const Material& m, const glm::ve
     t.diffuseFactor = m.diffuse * (lambert * t.spotIntensity);
     t.specularFactor =
         guarded ? 0.0f : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
-    const glm::vec3 received = t.attenuation * light.color;
-    t.ambient = t.ambientFactor * received;
-    t.diffuse = t.diffuseFactor * received;
-    t.specular = t.specularFactor * received;
+    // Each term's light: its own colour (the light's one colour unless the scene gives the term
+    // one) times the attenuation.
+    t.ambient = t.ambientFactor * (t.attenuation * light.ambient);
+    t.diffuse = t.diffuseFactor * (t.attenuation * light.diffuse);
+    t.specular = t.specularFactor * (t.attenuation * light.specular);
     return t;
 }
 

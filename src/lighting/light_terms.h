@@ -96,6 +96,11 @@ struct LightSource {
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
     float cosInner = 1.0f;
     float cosOuter = 0.0f;
+    // Each term's colour: the light's own colour unless the scene gives the term one.
+    glm::vec3 ambient{1.0f}, diffuse{1.0f}, specular{1.0f};
+    // Whether any term has a colour of its own: the contribution is then the three terms'
+    // sum, else (the default, exact as before) their factors' sum times the one colour.
+    bool termColours = false;
 };
 
 // The switches that change the equations themselves rather than their inputs.

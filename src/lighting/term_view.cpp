@@ -7,12 +7,14 @@
 
 namespace phonglab {
 
-void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightColor, bool first,
-                   const ShadingRules& rules) {
+void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightColor,
+                   bool termColours, bool first, const ShadingRules& rules) {
     sums.ambient += t.ambient;
     sums.diffuse += t.diffuse;
     sums.specular += t.specular;
-    sums.lit += lightContribution(t, lightColor);
+    // With a term of its own colour, the light adds its three terms; else, exactly as the
+    // chapter sums them, their factors times the one colour.
+    sums.lit += termColours ? t.ambient + t.diffuse + t.specular : lightContribution(t, lightColor);
     if (first) {
         sums.nDotL0 = t.NdotL;
         sums.specBase0 = rules.blinn ? t.NdotH : t.RdotV;

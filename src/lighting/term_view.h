@@ -45,8 +45,9 @@ struct ViewSums {
 };
 
 // Adds one light's terms (light 0 first) to the sums.
-void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightColor, bool first,
-                   const ShadingRules& rules);
+// `termColours`: the light gives a term a colour of its own (LightSource::termColours).
+void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightColor,
+                   bool termColours, bool first, const ShadingRules& rules);
 
 // The lit colour, or magenta (1, 0, 1) where it exceeds 1 in any channel.
 glm::vec3 clipView(const glm::vec3& lit);

@@ -41,8 +41,8 @@ ViewSums lightsViewSums(const LightingFrame& f, const Material& m, const glm::ve
     ViewSums sums;
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
         const LightSource& l = f.lights[i];
-        addToViewSums(sums, lightTerms(l, m, fragPos, normal, f.viewPos, f.rules), l.color, i == 0,
-                      f.rules);
+        addToViewSums(sums, lightTerms(l, m, fragPos, normal, f.viewPos, f.rules), l.color,
+                      l.termColours, i == 0, f.rules);
     }
     return sums;
 }

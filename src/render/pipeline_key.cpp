@@ -22,7 +22,7 @@ PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
         const LightSource& l = f.lights[i];
         const bool attenuated = hasPosition(l.kind) && l.attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
-        key.lights[i] = {l.kind, attenuated};
+        key.lights[i] = {l.kind, attenuated, l.termColours};
     }
     key.term = term;
     return key;
@@ -54,6 +54,9 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
                 listOf(key, [](LightShape l) { return std::to_string(static_cast<int>(l.kind)); }));
     d.push_back("LIGHT_ATTENUATED " + listOf(key, [](LightShape l) {
                     return std::string(l.attenuated ? "true" : "false");
+                }));
+    d.push_back("LIGHT_TERM_COLOURS " + listOf(key, [](LightShape l) {
+                    return std::string(l.termColours ? "true" : "false");
                 }));
     if (key.ledger) d.push_back("LEDGER");
     if (key.naive) d.push_back("NAIVE");

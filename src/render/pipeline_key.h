@@ -26,7 +26,8 @@ struct TermOutput {
 // What a program assumes of one light: its kind, and whether it is attenuated at all.
 struct LightShape {
     LightKind kind = LightKind::Point;
-    bool attenuated = false;  // attenuation other than (1, 0, 0)
+    bool attenuated = false;   // attenuation other than (1, 0, 0)
+    bool termColours = false;  // a term with a colour of its own (LightSource::termColours)
     friend auto operator<=>(const LightShape&, const LightShape&) = default;
 };
 

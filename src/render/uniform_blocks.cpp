@@ -29,6 +29,9 @@ FrameBlock frameBlock(const LightingFrame& f) {
         out.direction = l.direction;
         out.color = l.color;
         out.attenuation = l.attenuation;
+        out.ambient = l.ambient;
+        out.diffuse = l.diffuse;
+        out.specular = l.specular;
     }
     return b;
 }

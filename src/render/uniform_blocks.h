@@ -36,11 +36,19 @@ struct LightSource {
     float pad3;
     glm::vec3 attenuation;
     float pad4;
+    glm::vec3 ambient;
+    float pad5;
+    glm::vec3 diffuse;
+    float pad6;
+    glm::vec3 specular;
+    float pad7;
 };
 static_assert(offsetof(LightSource, kind) == 0 && offsetof(LightSource, cosInner) == 4);
 static_assert(offsetof(LightSource, cosOuter) == 8 && offsetof(LightSource, position) == 16);
 static_assert(offsetof(LightSource, direction) == 32 && offsetof(LightSource, color) == 48);
-static_assert(offsetof(LightSource, attenuation) == 64 && sizeof(LightSource) == 80);
+static_assert(offsetof(LightSource, attenuation) == 64 && offsetof(LightSource, ambient) == 80);
+static_assert(offsetof(LightSource, diffuse) == 96 && offsetof(LightSource, specular) == 112);
+static_assert(sizeof(LightSource) == 128);
 
 inline constexpr int kMaxLights = 8;  // MAX_LIGHTS in blocks.glsl
 static_assert(kMaxLights == static_cast<int>(phonglab::kMaxLights));
@@ -60,7 +68,7 @@ struct FrameBlock {
 static_assert(offsetof(FrameBlock, view) == 0 && offsetof(FrameBlock, projection) == 64);
 static_assert(offsetof(FrameBlock, normalToWorld) == 128 && offsetof(FrameBlock, viewPos) == 176);
 static_assert(offsetof(FrameBlock, lightCount) == 188 && offsetof(FrameBlock, lights) == 192);
-static_assert(offsetof(FrameBlock, ledgerPage) == 832 && sizeof(FrameBlock) == 848);
+static_assert(offsetof(FrameBlock, ledgerPage) == 1216 && sizeof(FrameBlock) == 1232);
 
 // --- Each block's members as GLSL declares them, listed once ----------------------------------
 // A GL test reads every active member of the linked programs' blocks (name, offset, type) and
@@ -92,6 +100,12 @@ inline constexpr BlockMember kLightSourceMembers[] = {
     {"", offsetof(LightSource, pad3), 4, MemberType::Padding},
     {"attenuation", offsetof(LightSource, attenuation), 12, MemberType::Vec3},
     {"", offsetof(LightSource, pad4), 4, MemberType::Padding},
+    {"ambient", offsetof(LightSource, ambient), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad5), 4, MemberType::Padding},
+    {"diffuse", offsetof(LightSource, diffuse), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad6), 4, MemberType::Padding},
+    {"specular", offsetof(LightSource, specular), 12, MemberType::Vec3},
+    {"", offsetof(LightSource, pad7), 4, MemberType::Padding},
 };
 
 inline constexpr BlockMember kFrameBlockMembers[] = {

@@ -77,6 +77,10 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         s.position = lightsInView ? glm::vec3(f.view * glm::vec4(worldPos, 1.0f)) : worldPos;
         s.direction = lightsInView ? glm::mat3(f.view) * l.direction : l.direction;
         s.color = l.color;
+        s.ambient = l.ambient.value_or(l.color);
+        s.diffuse = l.diffuse.value_or(l.color);
+        s.specular = l.specular.value_or(l.color);
+        s.termColours = l.ambient || l.diffuse || l.specular;
         s.attenuation = l.attenuation;
         s.cosInner = std::cos(glm::radians(l.cutoffDegrees.x));
         s.cosOuter = std::cos(glm::radians(l.cutoffDegrees.y));

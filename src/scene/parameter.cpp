@@ -240,6 +240,8 @@ std::string acceptedText(const ParamSpec& p) {
                    " whose product is at most " + shortestDouble(p.hi);
         case ValueType::OptionalPoint:
             return "camera, or X,Y,Z, each a number in " + rangeText(p);
+        case ValueType::OptionalColor:
+            return "color (the light's own), or R,G,B, each a number in " + rangeText(p);
     }
     return {};
 }
@@ -279,6 +281,8 @@ std::string acceptedJson(const ParamSpec& p) {
                    shortestDouble(p.hi);
         case ValueType::OptionalPoint:
             return "null (the camera) or 3 numbers in " + rangeText(p);
+        case ValueType::OptionalColor:
+            return "null (the light's colour) or 3 numbers in " + rangeText(p);
     }
     return {};
 }
@@ -338,9 +342,10 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
             const auto n = parseFiniteList(text, 3);
             return n && storeCounts(p, v, (*n)[0], (*n)[1], (*n)[2]);
         }
-        case ValueType::OptionalPoint: {
+        case ValueType::OptionalPoint:
+        case ValueType::OptionalColor: {
             auto* target = std::get<std::optional<glm::vec3>*>(v);
-            if (text == "camera") {
+            if (text == (p.type == ValueType::OptionalPoint ? "camera" : "color")) {
                 target->reset();
                 return true;
             }
@@ -412,7 +417,8 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             }
             return storeCounts(p, v, j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
         }
-        case ValueType::OptionalPoint: {
+        case ValueType::OptionalPoint:
+        case ValueType::OptionalColor: {
             auto* target = std::get<std::optional<glm::vec3>*>(v);
             if (j.is_null()) {
                 target->reset();
@@ -449,7 +455,8 @@ std::string toText(const ParamSpec& p, const ValueRef& v) {
                        std::to_string(n->z);
             },
             [&](std::optional<glm::vec3>* x) {
-                return x->has_value() ? v3(**x) : std::string("camera");
+                if (x->has_value()) return v3(**x);
+                return std::string(p.type == ValueType::OptionalPoint ? "camera" : "color");
             },
         },
         v);
@@ -574,6 +581,10 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
         case ValueType::OptionalPoint:
             return {"cam", "", mid + "," + mid, mid + "," + above + "," + mid, mid + ",nan," + mid,
                     "none"};
+        case ValueType::OptionalColor:
+            return {
+                "colour", "", mid + "," + mid, mid + "," + above + "," + mid, mid + ",nan," + mid,
+                "-1,0,0"};
         case ValueType::Counts: {
             const std::string hi = shortestDouble(p.hi);
             return {"0,1,1",     "1,-1,1",       "1.5,1,1", "2,2",    "1,1,1,1",

@@ -31,6 +31,7 @@ enum class ValueType {
     Mesh,            // a shape with its density, or an OBJ file (geometry/mesh_spec.h)
     Counts,          // three whole numbers >= lo whose product is at most hi (a grid)
     OptionalPoint,   // three floats, or the camera's position (text "camera", JSON null)
+    OptionalColor,   // three floats, or the light's one colour (text "color", JSON null)
 };
 
 // Where a choice lives: an enum of any type, read and written as its index in the names.

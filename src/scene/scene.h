@@ -36,6 +36,9 @@ struct Light {
     glm::vec3 color{1.0f, 1.0f, 1.0f};
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
     glm::vec2 cutoffDegrees{12.5f, 17.5f};    // inner, outer
+    // The Materials chapter's light.ambient, .diffuse and .specular: each term's own colour;
+    // none, the light's one colour (the Basic Lighting chapter's lightColor).
+    std::optional<glm::vec3> ambient, diffuse, specular;
     friend bool operator==(const Light&, const Light&) = default;
 };
 

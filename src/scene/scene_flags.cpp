@@ -201,7 +201,10 @@ std::string lightSpecText(const Light& light) {
     std::string s = std::string(kLightKindNames[static_cast<std::size_t>(light.kind)]);
     for (const Param<Light>& p : lightParams()) {
         if (p.spec.key == "kind" || !hasKey(p, light.kind)) continue;
-        s.append(":").append(p.spec.key).append("=").append(toText(p.spec, bindConst(p, light)));
+        const std::string value = toText(p.spec, bindConst(p, light));
+        // A term of the light's one colour is the default: left out, as it was before terms.
+        if (p.spec.type == ValueType::OptionalColor && value == "color") continue;
+        s.append(":").append(p.spec.key).append("=").append(value);
     }
     return s;
 }
@@ -392,8 +395,10 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
         out.emplace_back(flag);
         out.push_back(std::move(value));
     };
+    // Light 0's own flags say its position and colour only: anything else is said by --light.
     const bool simpleLight = s.lights.size() == 1 && s.lights[0].kind == LightKind::Point &&
-                             s.lights[0].attenuation == d.lights[0].attenuation;
+                             s.lights[0].attenuation == d.lights[0].attenuation &&
+                             !s.lights[0].ambient && !s.lights[0].diffuse && !s.lights[0].specular;
     if (!simpleLight) {
         for (const Light& l : s.lights) add("--light", lightSpecText(l));
     }

@@ -127,9 +127,10 @@ TEST(SweepCli, CheckPassesForTheBuiltInShadersAndFailsForAWrongOne) {
     std::stringstream text;
     text << in.rdbuf();
     std::string glsl = text.str();
-    const std::string line = "t.specular = t.specularFactor * received;";
+    const std::string line = "t.specular = t.specularFactor * (t.attenuation * light.specular);";
     ASSERT_NE(glsl.find(line), std::string::npos);
-    const std::string wrong = "t.specular = 0.5 * t.specularFactor * received;";
+    const std::string wrong =
+        "t.specular = 0.5 * t.specularFactor * (t.attenuation * light.specular);";
     glsl.replace(glsl.find(line), line.size(), wrong);
     std::string contribution = "return (t.ambientFactor + t.diffuseFactor + t.specularFactor)";
     ASSERT_NE(glsl.find(contribution), std::string::npos);

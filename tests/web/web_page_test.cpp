@@ -228,6 +228,17 @@ TEST_F(WebPage, EveryTermViewAndMistakeMatchesTheCpuReference) {
     }
 }
 
+// A light's ambient, diffuse and specular colours on the page (the --light keys in the URL): the
+// reference's image.
+TEST_F(WebPage, ALightsTermColoursMatchTheReference) {
+    Scene scene = test::sceneNamed("phong_world");
+    scene.lights[0].ambient = glm::vec3(0.2f, 0.15f, 0.1f);
+    scene.lights[0].diffuse = glm::vec3(0.5f, 0.6f, 0.9f);
+    scene.lights[0].specular = glm::vec3(1.0f, 0.9f, 0.4f);
+    scene.materials[0].ambient = 1.0f;
+    expectMatchesReference("light-terms", scene);
+}
+
 // --gamma srgb on the page (WebGL2, GLSL ES): the sRGB-encoded image the reference encodes, from
 // the URL and from the panel's gamma switch, and not the linear one.
 TEST_F(WebPage, SrgbMatchesTheReferenceFromTheUrlAndThePanel) {
