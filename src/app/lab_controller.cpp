@@ -14,6 +14,9 @@ namespace phonglab {
 void advanceLightClock(LabState& state, double dt) {
     LightAnimationState& a = state.animation;
     if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kLightPathPeriod);
+    // The Materials chapter's colour animation runs on the same clock while it plays.
+    if (a.playing && state.scene.lightColorAnimation)
+        state.scene.colorTime = static_cast<float>(a.time);
     if (a.onPath) {
         state.scene.time = a.time;
     } else {

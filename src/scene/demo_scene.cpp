@@ -77,6 +77,19 @@ Scene gouraudDemo() {
     return s;
 }
 
+// The Materials chapter's scene at a time when the colour is warm (t = 1: (0.91, 0.64, 0.96)
+// before the terms' factors), its material the chapter's ambient and diffuse (the object's
+// colour, strength 1) and a half-strength specular; the default view, the light cube in it.
+Scene materialsDemo() {
+    Scene s;
+    s.lightColorAnimation = true;
+    s.colorTime = 1.0f;
+    s.materials[0].ambient = 1.0f;
+    s.materials[0].diffuse = 1.0f;
+    s.materials[0].specular = 0.5f;
+    return s;
+}
+
 }  // namespace
 
 Scene demoScene(std::size_t demo) {
@@ -85,6 +98,7 @@ Scene demoScene(std::size_t demo) {
     if (name == "guard") return guardDemo();
     if (name == "normal-matrix") return normalMatrixDemo();
     if (name == "gouraud") return gouraudDemo();
+    if (name == "materials") return materialsDemo();
     throw std::logic_error("the demo scene " + std::string(name) + " has no builder");
 }
 

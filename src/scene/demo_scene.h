@@ -19,7 +19,7 @@ struct DemoSceneInfo {
     std::string_view shows;   // what the learner sees, in a line
     std::string_view hidden;  // why its switch changes nothing in many views
 };
-inline constexpr std::array<DemoSceneInfo, 3> kDemoScenes = {{
+inline constexpr std::array<DemoSceneInfo, 4> kDemoScenes = {{
     {"guard",
      "the specular guard: a plane lit from behind and below at a grazing angle, seen towards the "
      "reflection; without the guard its unlit side gets a highlight",
@@ -34,10 +34,15 @@ inline constexpr std::array<DemoSceneInfo, 3> kDemoScenes = {{
      "sphere, edges on; per vertex, the corner's highlight runs along the diagonal and the "
      "sphere's becomes a star",
      "a highlight inside a face, where no vertex is, is never seen per vertex"},
+    {"materials",
+     "the Materials chapter's scene: the light's colour changing over time (its diffuse half "
+     "of it, its ambient a fifth of that, its specular white), the light cube in its colour; "
+     "play runs the clock",
+     "the light keeps its one colour without the animation"},
 }};
 
 std::optional<std::size_t> demoSceneNamed(std::string_view name);
-// "guard, normal-matrix or gouraud", each name after `prefix` ("demo:").
+// "guard, normal-matrix, gouraud or materials", each name after `prefix` ("demo:").
 std::string demoSceneList(std::string_view prefix = "");
 // The demo's scene, the switch it shows left as the default (on, or Phong).
 Scene demoScene(std::size_t demo);

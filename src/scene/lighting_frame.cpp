@@ -6,6 +6,7 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "lighting/light_animation.h"
 #include "lighting/normal_matrix.h"
 
 namespace phonglab {
@@ -81,12 +82,21 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         s.diffuse = l.diffuse.value_or(l.color);
         s.specular = l.specular.value_or(l.color);
         s.termColours = l.ambient || l.diffuse || l.specular;
+        glm::vec3 cubeColor = l.color;
+        if (i == 0 && scene.lightColorAnimation) {
+            // As the chapter's render loop sets light.ambient, .diffuse and .specular.
+            s.color = cubeColor = animatedLightColor(scene.colorTime);
+            s.diffuse = s.color * 0.5f;
+            s.ambient = s.diffuse * 0.2f;
+            s.specular = glm::vec3(1.0f);
+            s.termColours = true;
+        }
         s.attenuation = l.attenuation;
         s.cosInner = std::cos(glm::radians(l.cutoffDegrees.x));
         s.cosOuter = std::cos(glm::radians(l.cutoffDegrees.y));
         f.lights.push_back(s);
         if (scene.lightCubes && hasPosition(l.kind)) {
-            f.lightCubes.push_back({i, lightCubeModelMatrix(worldPos), l.color});
+            f.lightCubes.push_back({i, lightCubeModelMatrix(worldPos), cubeColor});
         }
     }
 

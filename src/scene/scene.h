@@ -79,6 +79,11 @@ struct Scene {
     // When set, light 0 (a point or spot light) follows exercise 1's path at this time; its
     // position's z is kept.
     std::optional<double> time;
+    // The Materials chapter's light: light 0's colour over time, (sin 2t, sin 0.7t, sin 1.3t),
+    // its diffuse term half of it, its ambient a fifth of that, its specular white; at
+    // `colorTime` seconds (the lab's clock runs it while playing).
+    bool lightColorAnimation = false;
+    float colorTime = 0.0f;
     bool lightCubes = true;  // a small cube in the light's colour at each point and spot light
     bool lightPath = false;  // exercise 1's path of light 0, drawn as a curve
     bool edges = false;      // the triangles' edges over the shaded surface (exercise 4's seam)

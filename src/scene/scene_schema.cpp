@@ -124,6 +124,15 @@ std::span<const Param<Scene>> sceneParams() {
               "seconds on exercise 1's path: light 0 (point or spot) at (1 + 2 sin T, sin(T/2), "
               "its z); none: the light stays where it is"),
          [](Scene& s) -> ValueRef { return &s.time; }},
+        {spec("light_color_animation", "--light-color-animation", ValueType::Switch, 0, 0,
+              "the Materials chapter's light: light 0's colour (sin 2t, sin 0.7t, sin 1.3t) at "
+              "--color-time t, its diffuse half of it, its ambient a fifth of the diffuse, its "
+              "specular 1",
+              Widget::Checkbox),
+         [](Scene& s) -> ValueRef { return &s.lightColorAnimation; }},
+        {spec("color_time", "--color-time", ValueType::Number, -kMaxTime, kMaxTime,
+              "seconds on the light's colour animation (--light-color-animation)", Widget::Drag),
+         [](Scene& s) -> ValueRef { return &s.colorTime; }},
         {spec("light_cubes", "--light-cubes", ValueType::Switch, 0, 0,
               "draw a small cube in the light's colour at each point and spot light",
               Widget::Checkbox),

@@ -24,6 +24,7 @@ Scene switched(Scene s, std::string_view demo) {
     if (demo == "guard") s.shading.specularGuard = false;
     if (demo == "normal-matrix") s.shading.normalMatrix = false;
     if (demo == "gouraud") s.shading.evaluate = Evaluate::Vertex;
+    if (demo == "materials") s.lightColorAnimation = false;
     return s;
 }
 

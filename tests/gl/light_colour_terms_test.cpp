@@ -1,6 +1,7 @@
 // A light's ambient, diffuse and specular colours (the Materials chapter's Light struct) on a
 // real GL driver: GL matches the CPU reference with them, a term given the light's own colour
 // draws what the one colour draws, and each term's colour changes only its term.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -118,6 +119,39 @@ TEST_F(LightColourTerms, EachColourChangesItsTermAlone) {
         } else {
             EXPECT_EQ(d.maxDiff, 0) << static_cast<int>(v);
         }
+    }
+}
+
+// The Materials chapter's light colour animation: at each time the reference's image, the light
+// cube in the colour (sin 2t, sin 0.7t, sin 1.3t) (clamped, as the framebuffer clamps), and the
+// image changing with the time.
+TEST_F(LightColourTerms, TheColourAnimationMatchesTheReferenceAtEachTime) {
+    SceneRenderer renderer;
+    Image last;
+    for (const float t : {0.4f, 1.0f, 2.5f, 4.2f}) {
+        SCOPED_TRACE(t);
+        Scene s = test::sceneNamed("phong_world");
+        s.lightColorAnimation = true;
+        s.colorTime = t;
+        const Image actual = renderImage(renderer, s);
+        const ReferenceImage expected = renderReference(s);
+        const auto c = compareWithReference(actual, expected);
+        EXPECT_TRUE(withinSpine(c)) << describe(c);
+        EXPECT_GT(c.lightCube.pixels, 100u) << describe(c);
+        const glm::vec3 colour = glm::clamp(
+            glm::vec3(std::sin(2.0f * t), std::sin(0.7f * t), std::sin(1.3f * t)), 0.0f, 1.0f);
+        for (std::size_t i = 0; i < expected.surfaces.size(); ++i) {
+            if (expected.surfaces[i].kind() != SurfaceKind::LightCube) continue;
+            const Rgba8 p = actual.at(static_cast<int>(i) % s.width, static_cast<int>(i) / s.width);
+            EXPECT_NEAR(p.r, colour.x * 255.0f, 1.0f);
+            EXPECT_NEAR(p.g, colour.y * 255.0f, 1.0f);
+            EXPECT_NEAR(p.b, colour.z * 255.0f, 1.0f);
+            break;
+        }
+        if (last.width() > 0) {
+            EXPECT_GT(compareImages(actual, last).maxDiff, 10);
+        }
+        last = actual;
     }
 }
 

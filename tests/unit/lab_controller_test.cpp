@@ -29,6 +29,22 @@ TEST(LabController, TheClockRunsOnlyWhenPlayingAndWrapsAtThePathsPeriod) {
     EXPECT_FALSE(s.scene.time.has_value());
 }
 
+// The Materials chapter's colour animation runs on the lab's clock while it plays, and only when
+// it is on; the light stays put (no path).
+TEST(LabController, TheColourAnimationRunsOnTheClockWhilePlaying) {
+    LabState s;
+    s.animation.playing = true;
+    advanceLightClock(s, 1.5);
+    EXPECT_EQ(s.scene.colorTime, 0.0f) << "the animation is off";
+    s.scene.lightColorAnimation = true;
+    advanceLightClock(s, 1.0);
+    EXPECT_FLOAT_EQ(s.scene.colorTime, 2.5f);
+    EXPECT_FALSE(s.scene.time.has_value()) << "the light left its place";
+    s.animation.playing = false;
+    advanceLightClock(s, 1.0);
+    EXPECT_FLOAT_EQ(s.scene.colorTime, 2.5f);
+}
+
 // Whether column x of the scene's image shows the object anywhere (the CPU reference's trace).
 bool columnShowsObject(const Scene& scene, int x) {
     const ReferenceRenderer r(scene);
