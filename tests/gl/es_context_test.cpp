@@ -6,6 +6,7 @@
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
 #include "gl/gl_fixture.h"
+#include "gl/gl_reference.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
 #include "reference/pixel_ledger.h"
@@ -108,17 +109,10 @@ class EsReferenceMatch : public test::EsGlTestWithParam<SceneCase> {};
 TEST_P(EsReferenceMatch, InteriorPixelsMatchTheCpuReference) {
     // The thresholds are the desktop table's (src/reference/reference_check.h): the web page
     // draws the same math, and its images are held to the same figures.
-    const Scene scene = test::makeScene(GetParam());
     SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    const ReferenceImage expected = renderReference(scene);
-    const auto c = compareWithReference(actual, expected);
+    const auto c = test::expectGlMatchesReference(renderer, test::makeScene(GetParam()),
+                                                  "es-reference-" + GetParam().name);
     EXPECT_GT(c.object.pixels, 3000u) << describe(c);
-    if (!withinSpine(c)) {
-        const std::string dir =
-            test::writeArtifacts("es-reference-" + GetParam().name, actual, expected.color);
-        ADD_FAILURE() << GetParam().name << ": " << describe(c) << " images in " << dir;
-    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, EsReferenceMatch, ::testing::ValuesIn(test::referenceCases()),

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gl/gl_fixture.h"
+#include "gl/gl_reference.h"
 #include "lighting/gamma.h"
 #include "render/learner_program.h"
 #include "render/pipeline_key.h"
@@ -40,17 +41,11 @@ Scene srgbScene(const std::string& name) {
 class SrgbOutput : public test::GlTestWithParam<std::string> {};
 
 TEST_P(SrgbOutput, SrgbMatchesTheReferenceEncodedTheSameWay) {
-    const Scene scene = srgbScene(GetParam());
     SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    const ReferenceImage expected = renderReference(scene);
-    const auto c = compareWithReference(actual, expected);
+    const auto c =
+        test::expectGlMatchesReference(renderer, srgbScene(GetParam()), "gamma-" + GetParam());
     EXPECT_GT(c.object.pixels, 3000u) << describe(c);
     EXPECT_GT(c.background.pixels, 10000u) << describe(c);
-    if (!withinSpine(c)) {
-        const std::string dir = test::writeArtifacts("gamma-" + GetParam(), actual, expected.color);
-        ADD_FAILURE() << GetParam() << ": " << describe(c) << " images in " << dir;
-    }
 }
 
 // The sRGB image is the linear one through the curve: each channel within what the linear

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gl/gl_fixture.h"
+#include "gl/gl_reference.h"
 #include "render/render_image.h"
 #include "scene/scene_flags.h"
 #include "scene/usage_error.h"
@@ -50,15 +51,10 @@ class LightColourTerms : public test::GlTestWithParam<TermsCase> {};
 TEST_P(LightColourTerms, MatchTheReference) {
     const Scene scene = termsScene(GetParam());
     SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    const ReferenceImage expected = renderReference(scene);
-    const auto c = compareWithReference(actual, expected);
+    Image actual;
+    const auto c =
+        test::expectGlMatchesReference(renderer, scene, "light-terms-" + GetParam().name, &actual);
     EXPECT_GT(c.object.pixels, 3000u) << describe(c);
-    if (!withinSpine(c)) {
-        const std::string dir =
-            test::writeArtifacts("light-terms-" + GetParam().name, actual, expected.color);
-        ADD_FAILURE() << GetParam().name << ": " << describe(c) << " images in " << dir;
-    }
     // Not the one-colour image: the terms' colours show.
     Scene one = scene;
     one.lights[0].ambient.reset();

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "gl/gl_fixture.h"
+#include "gl/gl_reference.h"
 #include "io/scene_file.h"
 #include "render/render_image.h"
 #include "support/reference_check.h"
@@ -18,9 +19,7 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
-using test::compareWithReference;
 using test::describe;
-using test::withinSpine;
 
 const fs::path kScenes = fs::path(PHONGLAB_SOURCE_DIR) / "docs/scenes";
 const std::vector<std::string> kMoods = {"desert", "factory", "horror", "biochemical-lab"};
@@ -39,15 +38,9 @@ TEST_P(MoodScene, HasTheExercisesLightsAndMatchesTheReference) {
     scene.width = 400;
     scene.height = 300;
     SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    const ReferenceImage expected = renderReference(scene);
-    const auto c = compareWithReference(actual, expected);
+    const auto c = test::expectGlMatchesReference(renderer, scene, "mood-" + GetParam());
     EXPECT_GT(c.object.pixels, 10000u) << describe(c);  // the cubes are in view
     EXPECT_GT(c.lightCube.pixels, 20u) << describe(c);  // and some of the point lights
-    if (!withinSpine(c)) {
-        const std::string dir = test::writeArtifacts("mood-" + GetParam(), actual, expected.color);
-        ADD_FAILURE() << GetParam() << ": " << describe(c) << " images in " << dir;
-    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Moods, MoodScene, ::testing::ValuesIn(kMoods), [](const auto& p) {

@@ -71,12 +71,17 @@ class PanelCacheGl : public test::GlTest {
             ImGui::End();
         }
         ImGui::Render();
+        clearTarget();
+        if (column == PanelColumn::Copied) cache.showLast(kHeight);
+        return cache.render(*ImGui::GetDrawData(), panel, kPanel, column);
+    }
+
+    // The test's framebuffer bound and cleared to the view's colour, as the lab's window is.
+    void clearTarget() {
         glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
         glViewport(0, 0, kWidth, kHeight);
         glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
-        if (column == PanelColumn::Copied) cache.showLast(kHeight);
-        return cache.render(*ImGui::GetDrawData(), panel, kPanel, column);
     }
 
     // The frame's pixels in the panel's column.
@@ -133,10 +138,7 @@ TEST_F(PanelCacheGl, AFrameShownWholeHasThePanelAsDrawn) {
         ImGui::TextUnformatted(label);
         ImGui::End();
         ImGui::Render();
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-        glViewport(0, 0, kWidth, kHeight);
-        glClearColor(0.2f, 0.4f, 0.6f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
+        clearTarget();
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         return columnPixels();
     };

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gl/gl_fixture.h"
+#include "gl/gl_reference.h"
 #include "image/png_io.h"
 #include "render/instance_data.h"
 #include "render/offscreen_target.h"
@@ -115,18 +116,11 @@ Scene litScene(const LitCase& c) {
 class SeveralLights : public test::GlTestWithParam<LitCase> {};
 
 TEST_P(SeveralLights, InteriorPixelsMatchTheCpuReference) {
-    const Scene scene = litScene(GetParam());
     SceneRenderer renderer;
-    const Image actual = renderImage(renderer, scene);
-    const ReferenceImage expected = renderReference(scene);
-    const auto c = compareWithReference(actual, expected);
+    const auto c =
+        test::expectGlMatchesReference(renderer, litScene(GetParam()), "lights-" + GetParam().name);
     EXPECT_GT(c.object.pixels, 3000u) << describe(c);
     EXPECT_GT(c.background.pixels, 10000u) << describe(c);
-    if (!withinSpine(c)) {
-        const std::string dir =
-            test::writeArtifacts("lights-" + GetParam().name, actual, expected.color);
-        ADD_FAILURE() << GetParam().name << ": " << describe(c) << " images in " << dir;
-    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SeveralLights, ::testing::ValuesIn(litCases()),
