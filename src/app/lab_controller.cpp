@@ -14,9 +14,13 @@ namespace phonglab {
 void advanceLightClock(LabState& state, double dt) {
     LightAnimationState& a = state.animation;
     if (a.playing) a.time = std::fmod(a.time + dt * a.speed, kLightPathPeriod);
-    // The Materials chapter's colour animation runs on the same clock while it plays.
-    if (a.playing && state.scene.lightColorAnimation)
-        state.scene.colorTime = static_cast<float>(a.time);
+    // The Materials chapter's colour animation runs while the clock plays, on a clock of its own
+    // that wraps at its period (sin 2t, sin 0.7t and sin 1.3t all repeat after 20 pi), so the
+    // colour never jumps.
+    if (a.playing && state.scene.lightColorAnimation) {
+        state.scene.colorTime = static_cast<float>(std::fmod(
+            static_cast<double>(state.scene.colorTime) + dt * a.speed, kLightColorPeriod));
+    }
     if (a.onPath) {
         state.scene.time = a.time;
     } else {

@@ -15,6 +15,8 @@ namespace phonglab {
 // The light path's period: sin T repeats every 2 pi seconds, sin T/2 every 4 pi; the time
 // slider's range.
 inline constexpr double kLightPathPeriod = 4.0 * 3.14159265358979323846;
+// The Materials chapter's light colour (sin 2t, sin 0.7t, sin 1.3t) repeats after 20 pi.
+inline constexpr double kLightColorPeriod = 20.0 * 3.14159265358979323846;
 
 // Runs the clock `dt` seconds (when playing) and puts light 0 on the path at its time, or off
 // it. The clock wraps at the period, so a copied --time stays exact however long a lab has run.

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lighting/light_animation.h"
 #include "reference/reference_renderer.h"
 
 namespace phonglab {
@@ -38,7 +39,21 @@ TEST(LabController, TheColourAnimationRunsOnTheClockWhilePlaying) {
     EXPECT_EQ(s.scene.colorTime, 0.0f) << "the animation is off";
     s.scene.lightColorAnimation = true;
     advanceLightClock(s, 1.0);
+    EXPECT_FLOAT_EQ(s.scene.colorTime, 1.0f);  // its own clock, from where it was
+    advanceLightClock(s, 1.5);
     EXPECT_FLOAT_EQ(s.scene.colorTime, 2.5f);
+    // It wraps at its own period, where the colour is what it was at 0 (no jump), not at the
+    // path's 4 pi.
+    s.scene.colorTime = static_cast<float>(kLightColorPeriod) - 0.5f;
+    advanceLightClock(s, 1.0);
+    EXPECT_NEAR(s.scene.colorTime, 0.5f, 1e-4);
+    for (const double t : {0.3, 1.7, 5.0}) {
+        const glm::vec3 a = animatedLightColor(t), b = animatedLightColor(t + kLightColorPeriod);
+        EXPECT_NEAR(a.x, b.x, 1e-5);
+        EXPECT_NEAR(a.y, b.y, 1e-5);
+        EXPECT_NEAR(a.z, b.z, 1e-5);
+    }
+    s.scene.colorTime = 2.5f;
     EXPECT_FALSE(s.scene.time.has_value()) << "the light left its place";
     s.animation.playing = false;
     advanceLightClock(s, 1.0);
