@@ -272,9 +272,7 @@ class Lab {
             // The whole window at once (the panel's column is drawn over): a clear of the view
             // alone, beside the panel, is a drawn quad in llvmpipe, a whole one next to free.
             glDisable(GL_SCISSOR_TEST);
-            const glm::vec3 bg =
-                encodeOutput(drawingLearner() ? Gamma::Linear : state_.scene.shading.gamma,
-                             state_.scene.background);
+            const glm::vec3 bg = drawnBackground(state_.scene, objectsDraw());
             glClearColor(bg.x, bg.y, bg.z, 1.0f);
             glDepthMask(GL_TRUE);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

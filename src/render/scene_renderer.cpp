@@ -204,6 +204,14 @@ void SceneRenderer::compileAll(const Scene& scene) {
     lineProgram();
 }
 
+Gamma drawnGamma(const Scene& scene, const DrawDescription& d) {
+    return d.learner != nullptr ? Gamma::Linear : scene.shading.gamma;
+}
+
+glm::vec3 drawnBackground(const Scene& scene, const DrawDescription& d) {
+    return encodeOutput(drawnGamma(scene, d), scene.background);
+}
+
 void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     lightingFrameInto(scene, frame_);
     const LightingFrame& f = frame_;
@@ -218,10 +226,8 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     // The learner's program draws the objects; the light cubes then come from the instanced
     // path's program (drawLearner), whatever the render path.
     key.naive = options_.path == RenderPath::Naive && d.learner == nullptr;
-    // The learner's program writes its colour as it is: the light cubes and the background
-    // beside it are not encoded either (the command line refuses srgb with one; the lab keeps
-    // the switch and says so).
-    if (d.learner != nullptr) key.gamma = Gamma::Linear;
+    // The command line refuses srgb with a learner's program; the lab keeps the switch, says so.
+    key.gamma = drawnGamma(scene, d);
     key.wireframe = d.wireframe && !features_.polygonMode;
     // The clear writes depth and is limited to the viewport (the scissor), so a lab panel
     // beside it is left alone: the objects' state has both.
@@ -233,7 +239,7 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
         glScissor(origin.x, origin.y, scene.width, scene.height);
     }
     if (d.clear) {
-        const glm::vec3 bg = encodeOutput(key.gamma, scene.background);
+        const glm::vec3 bg = drawnBackground(scene, d);
         glClearColor(bg.x, bg.y, bg.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }

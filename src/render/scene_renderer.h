@@ -110,6 +110,13 @@ struct DrawStats {
     std::size_t drawCalls = 0;  // the lit objects' draws (light cubes, edges and lines not counted)
 };
 
+// The output's encoding a draw applies: the scene's, but linear for the learner's program,
+// which writes its colour as it is (the background and light cubes beside it not encoded
+// either). And the background colour a draw clears to, so encoded: for a caller that clears
+// itself (DrawDescription::alreadyCleared).
+Gamma drawnGamma(const Scene& scene, const DrawDescription& d);
+glm::vec3 drawnBackground(const Scene& scene, const DrawDescription& d);
+
 class SceneRenderer {
   public:
     // Needs a current GL 3.3 context; compiles shaders lazily, on the first draw that needs them,

@@ -21,6 +21,7 @@
 #include "scene/demo_scene.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
+#include "support/screen_angles.h"
 #include "support/test_folder.h"
 
 namespace phonglab {
@@ -900,16 +901,9 @@ TEST_F(LabE2E, TheSideViewSpreadsTheArrowsAndKeepsTheLighting) {
     std::map<std::string, double> angle;
     for (const char* letter : {"N", "L", "V", "R"}) {
         const auto [lx, ly] = findWidget(std::string("arrow/") + letter);
-        angle[letter] = std::atan2(ly - y1, lx - (kPanel + x1)) * 180.0 / 3.14159265358979;
+        angle[letter] = test::screenDegrees(kPanel + x1, y1, lx, ly);
     }
-    for (const auto& [a, da] : angle) {
-        for (const auto& [b, db] : angle) {
-            if (a >= b) continue;
-            double d = std::abs(da - db);
-            d = std::min(d, 360.0 - d);
-            EXPECT_GT(d, 20.0) << a << " and " << b << " point " << d << " degrees apart";
-        }
-    }
+    test::expectPointApart(angle, 20.0);
     pointAt(kPanel + 400, 300);
     ASSERT_TRUE(lab_->xdotool({"key", "o"}));
     waitForStateEquals("note", "back to your view");

@@ -28,6 +28,7 @@
 #include "support/reference_cases.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
+#include "support/screen_angles.h"
 #include "support/test_folder.h"
 #include "web/chromium.h"
 #include "web/static_server.h"
@@ -448,19 +449,11 @@ TEST_F(WebPage, TheSideViewSpreadsTheArrowsAndKeepsTheLighting) {
     for (const auto& a : browser_->evaluate("phonglab.arrows()")) {
         const std::string letter = a["label"];
         if (letter == "H") continue;  // H lies between L and V by its definition
-        angle[letter] = std::atan2(a["tip"][1].get<double>() - a["from"][1].get<double>(),
-                                   a["tip"][0].get<double>() - a["from"][0].get<double>()) *
-                        180.0 / 3.14159265358979;
+        angle[letter] = test::screenDegrees(a["from"][0].get<double>(), a["from"][1].get<double>(),
+                                            a["tip"][0].get<double>(), a["tip"][1].get<double>());
     }
     ASSERT_EQ(angle.size(), 4u);
-    for (const auto& [a, da] : angle) {
-        for (const auto& [b, db] : angle) {
-            if (a >= b) continue;
-            double d = std::abs(da - db);
-            d = std::min(d, 360.0 - d);
-            EXPECT_GT(d, 20.0) << a << " and " << b << " point " << d << " degrees apart";
-        }
-    }
+    test::expectPointApart(angle, 20.0);
     EXPECT_EQ(browser_->evaluate("document.getElementById('side-view').textContent"),
               "back to your view (O)");
     browser_->evaluate("document.getElementById('side-view').click(), 0");
