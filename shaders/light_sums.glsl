@@ -10,10 +10,13 @@ layout(std140) uniform MaterialBlock {
     Material materials[MAX_MATERIALS];
 } materialBlock;
 
-// Material `index`, its colour multiplied by a grid copy's tint (1 for other objects).
+// Material `index`, its colours multiplied by a grid copy's tint (1 for other objects).
 Material materialOf(float index, vec3 tint) {
     Material m = materialBlock.materials[int(index)];
     m.color *= tint;
+    m.ambientColor *= tint;
+    m.diffuseColor *= tint;
+    m.specularColor *= tint;
     return m;
 }
 
@@ -70,14 +73,18 @@ ViewSums lightsViewSums(Material material, vec3 fragPos, vec3 normal) {
 // other views their own colour, so each is interpolated as the colour is.
 vec3 vertexLighting(Material material, vec3 fragPos, vec3 normal) {
     ViewSums sums = lightsViewSums(material, fragPos, normal);
-    if (TERM_VIEW == VIEW_LIT || TERM_VIEW == VIEW_CLIP) return sums.lit;
-    return viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld);
+    if (TERM_VIEW == VIEW_LIT || TERM_VIEW == VIEW_CLIP) {
+        // The material's term colours multiply per term, so at the vertex.
+        return MATERIAL_TERM_COLOURS ? litColor(sums, material) : sums.lit;
+    }
+    return viewColor(TERM_VIEW, sums, material, frame.normalToWorld);
 }
 
 // Per fragment, from what the vertices passed on.
-vec3 colorFromVertexLighting(vec3 materialColor, vec3 lighting) {
-    if (TERM_VIEW == VIEW_LIT) return lighting * materialColor;
-    if (TERM_VIEW == VIEW_CLIP) return clipView(lighting * materialColor);
+vec3 colorFromVertexLighting(Material material, vec3 lighting) {
+    vec3 lit = MATERIAL_TERM_COLOURS ? lighting : lighting * material.color;
+    if (TERM_VIEW == VIEW_LIT) return lit;
+    if (TERM_VIEW == VIEW_CLIP) return clipView(lit);
     return lighting;
 }
 #endif

@@ -142,13 +142,26 @@ vec3 clipView(vec3 lit) {
     return any(greaterThan(lit, vec3(1.0))) ? vec3(1.0, 0.0, 1.0) : lit;
 }
 
-vec3 viewColor(int view, ViewSums sums, vec3 materialColor, mat3 normalToWorld) {
-    if (view == VIEW_LIT) return sums.lit * materialColor;
-    if (view == VIEW_AMBIENT) return sums.ambient * materialColor;
-    if (view == VIEW_DIFFUSE) return sums.diffuse * materialColor;
-    if (view == VIEW_SPECULAR) return sums.specular * materialColor;
+// The lit colour (term_view.h's litColor): the lights' sum times the object colour, or with
+// MATERIAL_TERM_COLOURS each term's sum times its own colour. A custom lighting function returns
+// its sum with the material's colours in when the scene has term colours (custom_light.glsl).
+vec3 litColor(ViewSums sums, Material m) {
+#ifdef CUSTOM_LIGHTING
+    return MATERIAL_TERM_COLOURS ? sums.lit : sums.lit * m.color;
+#else
+    if (!MATERIAL_TERM_COLOURS) return sums.lit * m.color;
+    return sums.ambient * m.ambientColor + sums.diffuse * m.diffuseColor +
+           sums.specular * m.specularColor;
+#endif
+}
+
+vec3 viewColor(int view, ViewSums sums, Material m, mat3 normalToWorld) {
+    if (view == VIEW_LIT) return litColor(sums, m);
+    if (view == VIEW_AMBIENT) return sums.ambient * m.ambientColor;
+    if (view == VIEW_DIFFUSE) return sums.diffuse * m.diffuseColor;
+    if (view == VIEW_SPECULAR) return sums.specular * m.specularColor;
     if (view == VIEW_N_DOT_L) return vec3(max(sums.nDotL0, 0.0));
     if (view == VIEW_SPEC_BASE) return vec3(max(sums.specBase0, 0.0));
     if (view == VIEW_NORMALS) return normalToWorld * sums.N * 0.5 + 0.5;
-    return clipView(sums.lit * materialColor);
+    return clipView(litColor(sums, m));
 }

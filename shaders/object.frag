@@ -1,6 +1,7 @@
 #version 330 core
 // The lit object's fragment stage: the chapter's default.frag, summed over the lights.
-// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE, ENCODE_SRGB; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
+// Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE, ENCODE_SRGB,
+// MATERIAL_TERM_COLOURS; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
 // term of one light instead of the colour (a float target's test and debug view).
 #include "light_sums.glsl"
 #include "output.glsl"
@@ -35,7 +36,6 @@ void main() {
     Material material = vMaterial;
 #if defined(LEDGER)
     // The figures src/render/gpu_ledger.cpp reads back, in its order.
-    vec3 color = material.color;
     if (frame.ledgerPage == 0) {
         ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
         LightTerms t = lightTerms(lightAt(0), material, vFragPos, vNormal,
@@ -44,7 +44,7 @@ void main() {
         ledger1 = vec4(vNormal, 0.0);
         ledger2 = vec4(t.N, 0.0);
         ledger3 = vec4(t.V, 0.0);
-        ledger4 = vec4(sums.lit * color, 0.0);
+        ledger4 = vec4(litColor(sums, material), 0.0);
         ledger5 = vec4(0.0);
         ledger6 = vec4(0.0);
         ledger7 = vec4(0.0);
@@ -58,9 +58,9 @@ void main() {
         ledger2 = vec4(t.H, 0.0);
         ledger3 = vec4(t.distance, t.attenuation, t.spotIntensity, t.NdotL);
         ledger4 = vec4(t.RdotV, t.NdotH, 0.0, 0.0);
-        ledger5 = vec4(t.ambient * color, 0.0);
-        ledger6 = vec4(t.diffuse * color, 0.0);
-        ledger7 = vec4(t.specular * color, 0.0);
+        ledger5 = vec4(t.ambient * material.ambientColor, 0.0);
+        ledger6 = vec4(t.diffuse * material.diffuseColor, 0.0);
+        ledger7 = vec4(t.specular * material.specularColor, 0.0);
     }
 #elif defined(TERM_OUTPUT)
     LightSource light = lightAt(TERM_LIGHT);
@@ -69,10 +69,10 @@ void main() {
     FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
-    FragColor = vec4(encodeOutput(colorFromVertexLighting(material.color, vLightingColor)), 1.0);
+    FragColor = vec4(encodeOutput(colorFromVertexLighting(material, vLightingColor)), 1.0);
 #else
     ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
     FragColor =
-        vec4(encodeOutput(viewColor(TERM_VIEW, sums, material.color, frame.normalToWorld)), 1.0);
+        vec4(encodeOutput(viewColor(TERM_VIEW, sums, material, frame.normalToWorld)), 1.0);
 #endif
 }

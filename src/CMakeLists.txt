@@ -14,6 +14,8 @@ set(PHONGLAB_PORTABLE_CORE
   lighting/light_animation.cpp
   lighting/gamma.cpp
   scene/scene.cpp
+  scene/material_spec.cpp
+  scene/material_table.cpp
   scene/lighting_frame.cpp
   scene/overlay_lines.cpp
   scene/value_parsing.cpp

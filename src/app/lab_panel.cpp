@@ -22,6 +22,7 @@
 #include "reference/exercise_check.h"
 #include "scene/demo_scene.h"
 #include "scene/lighting_frame.h"
+#include "scene/material_table.h"
 #include "scene/preset.h"
 #include "scene/scene_schema.h"
 
@@ -108,6 +109,30 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
                 **v = glm::clamp(**v, glm::vec3(lo), glm::vec3(hi));
             } else {
                 ImGui::TextDisabled("%s: the light's colour", std::string(p.spec.key).c_str());
+            }
+            record(c, name);
+            break;
+        }
+        case ValueType::StrengthOrColor: {
+            // A box for "its own colour" (the Materials chapter's), else the strength's slider
+            // (the Basic Lighting chapter's, times the object colour).
+            const StrengthOrColorRef r = std::get<StrengthOrColorRef>(ref);
+            bool own = r.color->has_value();
+            if (ImGui::Checkbox(("##own" + name).c_str(), &own)) {
+                if (own) {
+                    *r.color = glm::vec3(std::clamp(*r.strength, 0.0f, 1.0f));
+                } else {
+                    r.color->reset();
+                }
+            }
+            record(c, name + "/own");
+            ImGui::SameLine();
+            if (r.color->has_value()) {
+                ImGui::ColorEdit3(label.c_str(), &(*r.color)->x, ImGuiColorEditFlags_Float);
+                **r.color = glm::clamp(**r.color, glm::vec3(lo), glm::vec3(hi));
+            } else {
+                ImGui::SliderFloat(label.c_str(), r.strength, p.spec.panelLo, p.spec.panelHi,
+                                   "%.3f", kClamp);
             }
             record(c, name);
             break;
@@ -236,6 +261,25 @@ void shadingSection(LabState& s, const PanelContext& c) {
     sceneGroup<Scene>(s, "shading", c);
 }
 
+// The Materials chapter's table: choosing an entry gives the material its three colours and
+// shininess; the box shows the entry the material is exactly, if any.
+void tableChooser(MaterialSpec& m, const std::string& path, const PanelContext& c) {
+    const std::string name = path + "table";
+    const auto current = tableMaterialOf(m);
+    const std::string shown(current ? kMaterialTableNames[*current] : "(none)");
+    const bool open = ImGui::BeginCombo(("table##" + name).c_str(), shown.c_str());
+    record(c, name);
+    if (!open) return;
+    for (std::size_t i = 0; i < kMaterialTable.size(); ++i) {
+        const std::string option(kMaterialTableNames[i]);
+        if (ImGui::Selectable((option + "##" + name).c_str(), current == i)) {
+            m = withTableMaterial(m, kMaterialTable[i]);
+        }
+        record(c, name + "/" + option);
+    }
+    ImGui::EndCombo();
+}
+
 void materialsSection(LabState& s, const PanelContext& c) {
     if (!section(c, "Materials (exercise 2)", "materials", ImGuiTreeNodeFlags_DefaultOpen)) {
         return;
@@ -245,7 +289,8 @@ void materialsSection(LabState& s, const PanelContext& c) {
         ImGui::PushID(static_cast<int>(i));
         if (ImGui::TreeNodeEx(("material " + std::to_string(i)).c_str(),
                               i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
-            for (const Param<Material>& p : materialParams()) {
+            tableChooser(s.scene.materials[i], path, c);
+            for (const Param<MaterialSpec>& p : materialParams()) {
                 paramWidget(p, s.scene.materials[i], path, c);
             }
             ImGui::TreePop();

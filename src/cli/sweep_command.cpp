@@ -31,6 +31,7 @@ struct SweepArgs {
     std::string json;  // --json, empty when not given
     std::vector<std::string> params;
     std::string cell;  // --cell; empty: --size if given, else 320x240
+    int wrap = 0;      // --wrap: one axis in rows of this many cells; 0: one row
     bool check = false;
     RenderPath path = RenderPath::Instanced;
     std::string custom;  // --custom, empty when not given
@@ -86,11 +87,21 @@ int runSweep(const SweepArgs& args) {
 
     // Every cell's scene first, so that a value refused in combination (a mesh file, a light
     // list) is a usage error before any GL work.
+    if (args.wrap != 0 && axes.size() == 2) {
+        throw UsageError(
+            "--wrap: lays one --param's values in rows; two axes are already a grid "
+            "(leave out --wrap, or the second --param)");
+    }
     SheetLabels labels;
-    for (const std::string& v : axes[0].values) labels.columns.push_back(axes[0].name + " = " + v);
+    // A wrapped sheet's labels sit over each cell: the value alone when it is a name.
+    const bool named = args.wrap != 0 && axes[0].flag == "--material";
+    for (const std::string& v : axes[0].values) {
+        labels.columns.push_back(named ? v : axes[0].name + " = " + v);
+    }
     if (axes.size() == 2) {
         for (const std::string& v : axes[1].values) labels.rows.push_back(axes[1].name + " = " + v);
     }
+    labels.wrap = args.wrap;
     const ContactSheet sheet(cell->width, cell->height, labels);
     // The largest image phonglab writes, checked before any rendering.
     constexpr int kMaxSheetSide = 16384;
@@ -103,30 +114,34 @@ int runSweep(const SweepArgs& args) {
     }
     std::vector<Scene> scenes;
     MeshLibrary meshes;
-    for (int r = 0; r < sheet.rows(); ++r) {
-        for (int c = 0; c < sheet.columns(); ++c) {
-            Scene s = withParam(base, axes[0].flag, axes[0].values[static_cast<std::size_t>(c)]);
-            if (axes.size() == 2) {
-                s = withParam(s, axes[1].flag, axes[1].values[static_cast<std::size_t>(r)]);
-            }
-            validateScene(s);
-            // The CPU reference computes the chapter's model only: a cell drawn with a --custom
-            // function cannot be checked against it.
-            if (args.check && !args.custom.empty() && s.shading.model == LightingModel::Custom) {
-                throw UsageError(
-                    "--check: the CPU reference computes the chapter's model only, "
-                    "so cells drawn with the --custom function cannot be checked; "
-                    "leave out --check, or sweep the chapter's shadings");
-            }
-            if (args.check && s.program) {
-                throw UsageError(
-                    "--check: cells drawn with your own program (--vertex, --fragment) are "
-                    "graded by phonglab check EXERCISE, not by --check, which holds phonglab's "
-                    "programs to the CPU reference");
-            }
-            loadMeshes(meshes, s);
-            scenes.push_back(std::move(s));
+    // Cell i's values: the first axis's along the columns (along the whole sheet, wrapped), the
+    // second's down the rows.
+    auto firstValue = [&](std::size_t i) {
+        return args.wrap != 0 ? i : i % static_cast<std::size_t>(sheet.columns());
+    };
+    auto secondValue = [&](std::size_t i) { return i / static_cast<std::size_t>(sheet.columns()); };
+    for (std::size_t i = 0; i < static_cast<std::size_t>(sheet.cellCount()); ++i) {
+        Scene s = withParam(base, axes[0].flag, axes[0].values[firstValue(i)]);
+        if (axes.size() == 2) {
+            s = withParam(s, axes[1].flag, axes[1].values[secondValue(i)]);
         }
+        validateScene(s);
+        // The CPU reference computes the chapter's model only: a cell drawn with a --custom
+        // function cannot be checked against it.
+        if (args.check && !args.custom.empty() && s.shading.model == LightingModel::Custom) {
+            throw UsageError(
+                "--check: the CPU reference computes the chapter's model only, "
+                "so cells drawn with the --custom function cannot be checked; "
+                "leave out --check, or sweep the chapter's shadings");
+        }
+        if (args.check && s.program) {
+            throw UsageError(
+                "--check: cells drawn with your own program (--vertex, --fragment) are "
+                "graded by phonglab check EXERCISE, not by --check, which holds phonglab's "
+                "programs to the CPU reference");
+        }
+        loadMeshes(meshes, s);
+        scenes.push_back(std::move(s));
     }
 
     HeadlessContext context;
@@ -175,9 +190,8 @@ int runSweep(const SweepArgs& args) {
         j["y"] = sheet.cellY(r);
         j["width"] = cell->width;
         j["height"] = cell->height;
-        j["params"][axes[0].name] = axes[0].values[static_cast<std::size_t>(c)];
-        if (axes.size() == 2)
-            j["params"][axes[1].name] = axes[1].values[static_cast<std::size_t>(r)];
+        j["params"][axes[0].name] = axes[0].values[firstValue(i)];
+        if (axes.size() == 2) j["params"][axes[1].name] = axes[1].values[secondValue(i)];
         auto command = renderCommandFor(scenes[i], "cell.png");
         if (command && !args.custom.empty() && scenes[i].shading.model == LightingModel::Custom) {
             *command += " --custom " + args.custom;  // the function the cell was drawn with
@@ -190,10 +204,9 @@ int runSweep(const SweepArgs& args) {
                           {"background", differenceJson(k.comparison.background)},
                           {"within", k.within}};
             if (!k.within) ++failed;
-            std::cout << (k.within ? "ok    " : "OVER  ")
-                      << labels.columns[static_cast<std::size_t>(c)]
-                      << (axes.size() == 2 ? ", " + labels.rows[static_cast<std::size_t>(r)] : "")
-                      << ": " << describe(k.comparison) << '\n';
+            std::cout << (k.within ? "ok    " : "OVER  ") << labels.columns[firstValue(i)]
+                      << (axes.size() == 2 ? ", " + labels.rows[secondValue(i)] : "") << ": "
+                      << describe(k.comparison) << '\n';
         }
         cells.push_back(std::move(j));
     }
@@ -245,7 +258,8 @@ CommandRunner addSweepCommand(CLI::App& app) {
     cmd->add_option("--param", args->params,
                     "NAME=V1,V2,... or NAME=A:B:STEP: a scene flag without its dashes and its "
                     "values (shininess=2,4,8; shading=phong,gouraud; light-pos=1,0,2;0,1,2 with "
-                    "';' between values that have commas); once for columns, again for rows")
+                    "';' between values that have commas; material=all: every name a flag "
+                    "takes); once for columns, again for rows")
         ->type_name("NAME=VALUES")
         ->required()
         ->allow_extra_args(false)
@@ -253,6 +267,11 @@ CommandRunner addSweepCommand(CLI::App& app) {
     cmd->add_option("--cell", args->cell,
                     "each cell's size in pixels (default: --size when given, else 320x240)")
         ->type_name("WxH");
+    cmd->add_option("--wrap", args->wrap,
+                    "with one --param: its values in rows of at most N cells, each labelled (the "
+                    "Materials chapter's table: --param material=all --wrap 6)")
+        ->type_name("N")
+        ->check(CLI::Range(1, 64));
     cmd->add_option("--json", args->json,
                     "also write each cell's place, values and render command (and, with --check, "
                     "its difference from the reference) to this file")

@@ -13,14 +13,21 @@ namespace phonglab {
 struct SheetLabels {
     std::vector<std::string> columns;  // one per column, never empty
     std::vector<std::string> rows;     // one per row; empty: one row and no row labels
+    // More than 0 (and no rows): the columns' values laid in rows of at most this many cells,
+    // each with its own label over it (the table's 24 materials as a 6 x 4 sheet).
+    int wrap = 0;
 };
 
 class ContactSheet {
   public:
     ContactSheet(int cellWidth, int cellHeight, SheetLabels labels);
 
-    int columns() const { return static_cast<int>(labels_.columns.size()); }
-    int rows() const { return labels_.rows.empty() ? 1 : static_cast<int>(labels_.rows.size()); }
+    int columns() const;
+    int rows() const;
+    // How many cells the sheet holds: columns * rows, less a wrapped sheet's empty places.
+    int cellCount() const {
+        return static_cast<int>(labels_.columns.size()) * (wrapped() ? 1 : rows());
+    }
     int width() const;
     int height() const;
     // The top-left pixel of a cell in the sheet. A column is as wide as its widest label, so
@@ -28,9 +35,10 @@ class ContactSheet {
     int cellX(int column) const {
         return left_ + column * (columnWidth_ + kGap) + (columnWidth_ - cellWidth_) / 2;
     }
-    int cellY(int row) const { return top_ + row * (cellHeight_ + kGap); }
+    int cellY(int row) const { return top_ + row * (cellHeight_ + kGap + captionHeight_); }
 
-    // The sheet with the labels and `cells` (row by row, each cellWidth x cellHeight).
+    // The sheet with the labels and `cells` (row by row, each cellWidth x cellHeight; a wrapped
+    // sheet's cells in its values' order).
     Image compose(const std::vector<Image>& cells) const;
 
     static constexpr int kGap = 4;                // between cells, and round the sheet
@@ -41,9 +49,11 @@ class ContactSheet {
   private:
     int cellWidth_, cellHeight_;
     SheetLabels labels_;
-    int columnWidth_ = 0;  // the cell's width, or the widest column label's
-    int left_ = 0;         // where the first column starts: after the row labels
-    int top_ = 0;          // where the first row starts: under the column labels
+    int columnWidth_ = 0;    // the cell's width, or the widest column label's
+    int left_ = 0;           // where the first column starts: after the row labels
+    int top_ = 0;            // where the first row starts: under the column labels
+    int captionHeight_ = 0;  // a wrapped sheet's label over each row of cells
+    bool wrapped() const { return labels_.wrap > 0; }
 };
 
 }  // namespace phonglab

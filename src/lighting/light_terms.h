@@ -46,12 +46,19 @@ inline constexpr unsigned kAllLightKinds = (1u << kLightKindNames.size()) - 1u;
 // The kinds of `mask` for messages and help: "point, directional or spot".
 std::string lightKindList(unsigned mask = kAllLightKinds);
 
-// The chapter's surface parameters: the strengths and exponent of exercise 2 and the colour.
+// The surface as the equations see it: the colour, the strengths and exponent of exercise 2,
+// and the colour each term multiplies at the end. A term the scene gives as a strength s has
+// strength s and the object colour (the Basic Lighting chapter's ambientStrength * objectColor);
+// one given as a colour C (the Materials chapter's material.ambient) has strength 1 and C
+// (scene/material_spec.h resolves them). Each colour beside a float: 64 std140 bytes.
 struct Material {
     glm::vec3 color{1.0f, 0.5f, 0.31f};
     float ambient = 0.5f;
+    glm::vec3 ambientColor{1.0f, 0.5f, 0.31f};
     float diffuse = 1.0f;
+    glm::vec3 diffuseColor{1.0f, 0.5f, 0.31f};
     float specular = 0.5f;
+    glm::vec3 specularColor{1.0f, 0.5f, 0.31f};
     float shininess = 32.0f;
     friend bool operator==(const Material&, const Material&) = default;
 };
@@ -68,8 +75,11 @@ struct MaterialField {
 inline constexpr MaterialField kMaterialFields[] = {
     {"color", FieldType::Vec3, offsetof(Material, color)},
     {"ambient", FieldType::Float, offsetof(Material, ambient)},
+    {"ambientColor", FieldType::Vec3, offsetof(Material, ambientColor)},
     {"diffuse", FieldType::Float, offsetof(Material, diffuse)},
+    {"diffuseColor", FieldType::Vec3, offsetof(Material, diffuseColor)},
     {"specular", FieldType::Float, offsetof(Material, specular)},
+    {"specularColor", FieldType::Vec3, offsetof(Material, specularColor)},
     {"shininess", FieldType::Float, offsetof(Material, shininess)},
 };
 constexpr std::size_t fieldSize(FieldType t) {

@@ -27,17 +27,25 @@ glm::vec3 clipView(const glm::vec3& lit) {
     return clips ? glm::vec3(1.0f, 0.0f, 1.0f) : lit;
 }
 
-glm::vec3 viewColor(TermView view, const ViewSums& sums, const glm::vec3& materialColor,
-                    const glm::mat3& normalToWorld) {
+glm::vec3 litColor(const ViewSums& sums, const Material& m, bool materialTermColours) {
+    if (!materialTermColours) return sums.lit * m.color;
+    return sums.ambient * m.ambientColor + sums.diffuse * m.diffuseColor +
+           sums.specular * m.specularColor;
+}
+
+// A term's view multiplies by its own colour, which is the object colour unless the scene gives
+// the term one: the same figure either way.
+glm::vec3 viewColor(TermView view, const ViewSums& sums, const Material& m,
+                    bool materialTermColours, const glm::mat3& normalToWorld) {
     switch (view) {
         case TermView::Lit:
-            return sums.lit * materialColor;
+            return litColor(sums, m, materialTermColours);
         case TermView::Ambient:
-            return sums.ambient * materialColor;
+            return sums.ambient * m.ambientColor;
         case TermView::Diffuse:
-            return sums.diffuse * materialColor;
+            return sums.diffuse * m.diffuseColor;
         case TermView::Specular:
-            return sums.specular * materialColor;
+            return sums.specular * m.specularColor;
         case TermView::NDotL:
             return glm::vec3(std::max(sums.nDotL0, 0.0f));
         case TermView::SpecBase:
@@ -45,7 +53,7 @@ glm::vec3 viewColor(TermView view, const ViewSums& sums, const glm::vec3& materi
         case TermView::Normals:
             return normalToWorld * sums.N * 0.5f + 0.5f;
         case TermView::Clip:
-            return clipView(sums.lit * materialColor);
+            return clipView(litColor(sums, m, materialTermColours));
     }
     return {};
 }

@@ -21,9 +21,9 @@ struct TermViewInfo {
 };
 inline constexpr std::array<TermViewInfo, 8> kTermViews = {{
     {"lit", "the lit colour"},
-    {"ambient", "the ambient contributions alone, times the material colour"},
-    {"diffuse", "the diffuse contributions alone, times the material colour"},
-    {"specular", "the specular contributions alone, times the material colour"},
+    {"ambient", "the ambient contributions alone, times the material's ambient colour"},
+    {"diffuse", "the diffuse contributions alone, times the material's diffuse colour"},
+    {"specular", "the specular contributions alone, times the material's specular colour"},
     {"n-dot-l", "grey max(N.L, 0) of light 0, before any strength"},
     {"spec-base", "grey max(R.V, 0) (phong) or max(N.H, 0) (blinn) of light 0, before the power"},
     {"normals", "the unit normal in world space as N * 0.5 + 0.5"},
@@ -52,9 +52,14 @@ void addToViewSums(ViewSums& sums, const LightTerms& t, const glm::vec3& lightCo
 // The lit colour, or magenta (1, 0, 1) where it exceeds 1 in any channel.
 glm::vec3 clipView(const glm::vec3& lit);
 
+// The lit colour: the lights' sum times the object colour (the Basic Lighting chapter's), or,
+// with `materialTermColours`, each term's sum times its own colour (the Materials chapter's
+// ambient * material.ambient + ...), the scene's switch for every material (LightingFrame).
+glm::vec3 litColor(const ViewSums& sums, const Material& m, bool materialTermColours);
+
 // The view's colour before the framebuffer clamps it. `normalToWorld` takes a lighting-space
 // normal to world space (the identity in world space).
-glm::vec3 viewColor(TermView view, const ViewSums& sums, const glm::vec3& materialColor,
-                    const glm::mat3& normalToWorld);
+glm::vec3 viewColor(TermView view, const ViewSums& sums, const Material& m,
+                    bool materialTermColours, const glm::mat3& normalToWorld);
 
 }  // namespace phonglab

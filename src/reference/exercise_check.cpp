@@ -364,7 +364,7 @@ std::string constantsText(Exercise e, const LearnerConstants& c) {
 
 Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c, Mistake mistake) {
     Scene s = shadedFor(e, b.scene, mistake);
-    Material& m = s.materials.at(0);
+    MaterialSpec& m = s.materials.at(0);
     m.ambient = c.ambient;
     m.diffuse = c.diffuse;
     m.specular = e == Exercise::Diffuse ? 0.0f : c.specular;

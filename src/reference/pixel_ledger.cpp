@@ -42,9 +42,9 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
         l.nDotL = t.NdotL;
         l.rDotV = t.RdotV;
         l.nDotH = t.NdotH;
-        l.ambient = t.ambient * m.color;
-        l.diffuse = t.diffuse * m.color;
-        l.specular = t.specular * m.color;
+        l.ambient = t.ambient * m.ambientColor;
+        l.diffuse = t.diffuse * m.diffuseColor;
+        l.specular = t.specular * m.specularColor;
         out.fragmentColor += l.ambient + l.diffuse + l.specular;
         out.lights.push_back(l);
     }
@@ -54,7 +54,8 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
         GouraudLedger g;
         for (int k = 0; k < 3; ++k) {
             g.corners[k] = hit->corners[k];
-            g.cornerColors[k] = hit->cornerLight[k] * m.color;
+            g.cornerColors[k] =
+                f.materialTermColours ? hit->cornerLight[k] : hit->cornerLight[k] * m.color;
         }
         g.barycentric = hit->barycentric;
         g.interpolated = hit->color;

@@ -52,14 +52,19 @@ ViewSums lightsViewSums(const LightingFrame& f, const Material& m, const glm::ve
 glm::vec3 vertexLighting(TermView view, const LightingFrame& f, const Material& m,
                          const glm::vec3& fragPos, const glm::vec3& normal) {
     const ViewSums sums = lightsViewSums(f, m, fragPos, normal);
-    if (view == TermView::Lit || view == TermView::Clip) return sums.lit;
-    return viewColor(view, sums, m.color, f.normalToWorld);
+    if (view == TermView::Lit || view == TermView::Clip) {
+        // The material's term colours multiply per term, so at the vertex.
+        return f.materialTermColours ? litColor(sums, m, true) : sums.lit;
+    }
+    return viewColor(view, sums, m, f.materialTermColours, f.normalToWorld);
 }
 
 // Per fragment, from what the vertices passed on (light_sums.glsl's colorFromVertexLighting).
-glm::vec3 colorFromVertexLighting(TermView view, const Material& m, const glm::vec3& lighting) {
-    if (view == TermView::Lit) return lighting * m.color;
-    if (view == TermView::Clip) return clipView(lighting * m.color);
+glm::vec3 colorFromVertexLighting(TermView view, const LightingFrame& f, const Material& m,
+                                  const glm::vec3& lighting) {
+    const glm::vec3 lit = f.materialTermColours ? lighting : lighting * m.color;
+    if (view == TermView::Lit) return lit;
+    if (view == TermView::Clip) return clipView(lit);
     return lighting;
 }
 
@@ -177,10 +182,10 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     out.normal = faceNormals ? faceNormal : lerp3(normal);
     if (perVertex) {
         out.vertexLight = lerp3(out.cornerLight);
-        out.color = colorFromVertexLighting(view, m, out.vertexLight);
+        out.color = colorFromVertexLighting(view, frame_, m, out.vertexLight);
     } else {
-        out.color = viewColor(view, lightsViewSums(frame_, m, out.fragPos, out.normal), m.color,
-                              frame_.normalToWorld);
+        out.color = viewColor(view, lightsViewSums(frame_, m, out.fragPos, out.normal), m,
+                              frame_.materialTermColours, frame_.normalToWorld);
     }
     return out;
 }

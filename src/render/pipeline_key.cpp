@@ -24,6 +24,7 @@ PipelineKey pipelineKey(const Shading& shading, const LightingFrame& f,
         const bool attenuated = hasPosition(l.kind) && l.attenuation != glm::vec3(1.0f, 0.0f, 0.0f);
         key.lights[i] = {l.kind, attenuated, l.termColours};
     }
+    key.materialTermColours = f.materialTermColours;
     key.term = term;
     return key;
 }
@@ -58,6 +59,8 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
     d.push_back("LIGHT_TERM_COLOURS " + listOf(key, [](LightShape l) {
                     return std::string(l.termColours ? "true" : "false");
                 }));
+    d.push_back(
+        std::string("MATERIAL_TERM_COLOURS ").append(key.materialTermColours ? "true" : "false"));
     if (key.ledger) d.push_back("LEDGER");
     if (key.naive) d.push_back("NAIVE");
     if (key.wireframe) d.push_back("WIREFRAME");

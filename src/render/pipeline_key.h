@@ -52,6 +52,8 @@ struct PipelineKey {
     // no glPolygonMode (OpenGL ES, WebGL2).
     bool wireframe = false;
     Gamma gamma = Gamma::Linear;  // the final colour sRGB-encoded (ENCODE_SRGB)
+    // Each term times the material's colour for it (LightingFrame::materialTermColours).
+    bool materialTermColours = false;
 
     // Every field, in their order: equality and order are both derived from it, so that no
     // field can be left out of one of them (two variants would then share one program), and a
@@ -59,7 +61,7 @@ struct PipelineKey {
     // defaulted <=>: the web build's libc++ has none for std::array and std::optional.
     auto fields() const {
         return std::tie(evaluate, normals, space, model, rules, view, lightCount, lights, term,
-                        ledger, naive, wireframe, gamma);
+                        ledger, naive, wireframe, gamma, materialTermColours);
     }
     friend bool operator==(const PipelineKey& a, const PipelineKey& b) {
         return a.fields() == b.fields();

@@ -215,7 +215,7 @@ class SceneRenderer {
     gl::VertexArrayName lightVao_;  // reads only the positions of the cube's VBO
     gl::UniformBuffer<std140::FrameBlock> frameBlock_;
     gl::UniformBuffer<std140::MaterialBlock> materialBlock_;
-    std140::MaterialBlock materials_{};  // 8 KiB, filled each frame without an allocation
+    std140::MaterialBlock materials_{};  // 16 KiB, filled each frame without an allocation
     ProgramCache programs_;              // every pass's
     gl::BufferName lineVbo_;             // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;

@@ -36,10 +36,11 @@ FrameBlock frameBlock(const LightingFrame& f) {
     return b;
 }
 
-std::size_t packMaterials(const std::vector<Material>& materials, MaterialBlock& out) {
+std::size_t packMaterials(std::span<const MaterialSpec> materials, MaterialBlock& out) {
     const std::size_t n = std::min(materials.size(), kMaxMaterials);
     for (std::size_t m = 0; m < n; ++m) {
-        const auto* from = reinterpret_cast<const std::byte*>(&materials[m]);
+        const Material resolved = resolveMaterial(materials[m]);
+        const auto* from = reinterpret_cast<const std::byte*>(&resolved);
         std::byte* to = out.bytes + m * kMaterialLayout.size;
         for (std::size_t i = 0; i < std::size(kMaterialFields); ++i) {
             const MaterialField& f = kMaterialFields[i];

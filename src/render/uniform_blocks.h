@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <span>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
@@ -183,6 +184,9 @@ inline constexpr BlockMember kMaterialBlockMembers[] = {
 };
 static_assert(tiles(kMaterialBlockMembers, std::size(kMaterialBlockMembers),
                     sizeof(MaterialBlock)));
+// GL_MAX_UNIFORM_BLOCK_SIZE is at least 16 KiB in OpenGL 3.3 and WebGL2: a block past it fails
+// to link on some driver. 256 materials of 64 bytes fill it exactly.
+static_assert(sizeof(MaterialBlock) <= 16384, "the material block past GL's minimum block size");
 
 // The blocks a program may read, by GLSL's block name.
 struct BlockLayout {
@@ -203,8 +207,9 @@ inline constexpr unsigned kFrameBinding = 0;
 inline constexpr unsigned kMaterialBinding = 1;
 
 FrameBlock frameBlock(const LightingFrame& f);
-// Writes the materials into the block's first materials.size() elements (at most
-// kMaxMaterials) and returns how many bytes that is: the part to upload.
-std::size_t packMaterials(const std::vector<Material>& materials, MaterialBlock& out);
+// Writes the materials, resolved (scene/material_spec.h), into the block's first
+// materials.size() elements (at most kMaxMaterials) and returns how many bytes that is: the
+// part to upload.
+std::size_t packMaterials(std::span<const MaterialSpec> materials, MaterialBlock& out);
 
 }  // namespace phonglab::std140

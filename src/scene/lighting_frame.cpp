@@ -65,6 +65,7 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
     // The view's rotation is orthonormal: its inverse is its transpose.
     f.surfaceSpace = surfaceInView ? LightingSpace::View : LightingSpace::World;
     f.normalToWorld = surfaceInView ? glm::transpose(glm::mat3(f.view)) : glm::mat3(1.0f);
+    f.materialTermColours = anyTermColours(scene.materials);
     f.rules = {scene.shading.specular == SpecularModel::Blinn, scene.shading.specularGuard,
                mistake};
 
@@ -109,8 +110,7 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         of.mesh = mesh;
         of.materialIndex = static_cast<std::uint32_t>(material);
         of.tint = tint;
-        of.material = scene.materials.at(material);
-        of.material.color *= tint;
+        of.material = resolveMaterial(scene.materials.at(material), tint);
         of.model = model;
         of.toLighting = surfaceInView ? f.view * model : model;
         of.mirrored = glm::determinant(glm::mat3(model)) < 0.0f;

@@ -17,8 +17,8 @@ struct ObjectFrame {
     std::uint32_t index = 0;  // into Scene::objects: object 0 for every copy of the grid
     std::uint32_t copy = 0;   // which copy of the grid (0 when there is none)
     std::uint32_t mesh = 0;   // into LightingFrame::meshes
-    // Scene::materials[materialIndex], its colour multiplied by tint (a copy of the grid's; 1
-    // otherwise). The GL side reads the index and the tint, the reference the material.
+    // Scene::materials[materialIndex] resolved, its colours multiplied by tint (a copy of the
+    // grid's; 1 otherwise). The GL side reads the index and the tint, the reference the material.
     std::uint32_t materialIndex = 0;
     glm::vec3 tint{1.0f};
     Material material;
@@ -48,6 +48,10 @@ struct LightingFrame {
     // The space the surfaces are lit in: the scene's, except under mixed-spaces (always view).
     LightingSpace surfaceSpace = LightingSpace::World;
     ShadingRules rules;
+    // Some material gives a term a colour of its own: every object's colour is then each term's
+    // sum times its colour (the Materials chapter's), else the lights' sum times the object
+    // colour, exactly as the Basic Lighting chapter computes it.
+    bool materialTermColours = false;
     std::vector<LightSource> lights;  // in lighting space
     std::vector<ObjectFrame> objects;
     std::vector<MeshSpec> meshes;            // each mesh the objects use, once

@@ -77,10 +77,19 @@ ParamAxis parseParamAxis(const std::string& text, const Scene& base) {
     const auto [info, rest] =
         split(text, "NAME=V1,V2,... or NAME=A:B:STEP (NAME a scene flag without its dashes)");
     ParamAxis axis{info->flag.substr(2), info->flag, {}};
-    const bool ownCommas = info->shape.find(',') != std::string::npos || info->flag == "--light";
-    const bool numeric = info->spec != nullptr && info->spec->type == ValueType::Number;
+    // A material term is a strength or a colour: its strengths are listed with ',' as numbers
+    // are, its colours (or a mix) with ';' as vectors are.
+    const bool term = info->spec != nullptr && info->spec->type == ValueType::StrengthOrColor;
+    const bool ownCommas =
+        term ? rest.find(';') != std::string::npos
+             : info->shape.find(',') != std::string::npos || info->flag == "--light";
+    const bool numeric = info->spec != nullptr && (info->spec->type == ValueType::Number || term);
     const auto range = splitOn(rest, ':');
-    if (numeric && range.size() == 3) {
+    const bool choice = info->spec != nullptr && info->spec->type == ValueType::Choice;
+    if (choice && rest == "all") {
+        // Every choice in its order: the table's 24 materials, every mistake, every view.
+        for (const std::string_view c : info->spec->choices) axis.values.emplace_back(c);
+    } else if (numeric && range.size() == 3) {
         const auto a = parseFinite(range[0]), b = parseFinite(range[1]),
                    step = parseFinite(range[2]);
         if (!a || !b || !step || *step <= 0.0 || *b < *a) {
@@ -119,15 +128,20 @@ ParamRamp parseParamRamp(const std::string& text, const Scene& base) {
     const auto [info, rest] = split(text, "NAME=A:B (NAME a scene flag without its dashes)");
     const ParamSpec* spec = info->spec;
     const bool rampable =
-        spec != nullptr && (spec->type == ValueType::Number || spec->type == ValueType::Vec3 ||
-                            spec->type == ValueType::Color);
+        spec != nullptr &&
+        (spec->type == ValueType::Number || spec->type == ValueType::Vec3 ||
+         spec->type == ValueType::Color || spec->type == ValueType::StrengthOrColor);
     if (!rampable) {
         throw UsageError("--param", text,
                          "a flag that takes a number or X,Y,Z / R,G,B (" + info->flag + " takes " +
                              info->shape + ", which cannot be interpolated)");
     }
     const auto ends = splitOn(rest, ':');
-    const std::size_t n = spec->type == ValueType::Number ? 1 : 3;
+    // A material term ramps between two strengths or two colours, as its ends are written.
+    const bool oneNumber = spec->type == ValueType::Number ||
+                           (spec->type == ValueType::StrengthOrColor && !ends.empty() &&
+                            ends[0].find(',') == std::string::npos);
+    const std::size_t n = oneNumber ? 1 : 3;
     const std::string shape = n == 1 ? "A:B with numbers" : "X,Y,Z:X,Y,Z";
     if (ends.size() != 2) throw UsageError("--param", text, shape);
     const auto from = parseFiniteList(ends[0], n), to = parseFiniteList(ends[1], n);

@@ -20,7 +20,8 @@ struct ParamAxis {
 // The most values one axis may have (a sheet is at most this squared cells).
 inline constexpr std::size_t kMaxAxisValues = 64;
 
-// NAME=V1,V2,... or NAME=A:B:STEP (numbers: A, A+STEP, ... up to B). A value that has commas of
+// NAME=V1,V2,... or NAME=A:B:STEP (numbers: A, A+STEP, ... up to B), or NAME=all for a flag
+// that takes a name (every name, in its list's order). A value that has commas of
 // its own (X,Y,Z, a light) is listed with ';' between values instead. Every value is checked by
 // applying it to `base`; throws UsageError naming --param, the text and what is accepted.
 ParamAxis parseParamAxis(const std::string& text, const Scene& base);

@@ -115,6 +115,15 @@ bool storePoint(const ParamSpec& p, std::optional<glm::vec3>* target,
     return true;
 }
 
+// A material term's strength: checked, stored, and its colour dropped (the strength is used).
+bool storeStrength(const ParamSpec& p, const StrengthOrColorRef& r, double d) {
+    const auto f = component(p, d);
+    if (!f) return false;
+    *r.strength = *f;
+    r.color->reset();
+    return true;
+}
+
 // The number types, once read from text or JSON: checked as they are stored, then stored.
 bool storeNumbers(const ParamSpec& p, const ValueRef& v, const std::vector<double>& n) {
     switch (p.type) {
@@ -242,6 +251,9 @@ std::string acceptedText(const ParamSpec& p) {
             return "camera, or X,Y,Z, each a number in " + rangeText(p);
         case ValueType::OptionalColor:
             return "color (the light's own), or R,G,B, each a number in " + rangeText(p);
+        case ValueType::StrengthOrColor:
+            return "a strength in " + rangeText(p) + " (times the object colour), or R,G,B, " +
+                   "each a number in " + rangeText(p) + " (the term's own colour)";
     }
     return {};
 }
@@ -283,6 +295,9 @@ std::string acceptedJson(const ParamSpec& p) {
             return "null (the camera) or 3 numbers in " + rangeText(p);
         case ValueType::OptionalColor:
             return "null (the light's colour) or 3 numbers in " + rangeText(p);
+        case ValueType::StrengthOrColor:
+            return "a number in " + rangeText(p) + " (a strength) or 3 numbers in " + rangeText(p) +
+                   " (a colour)";
     }
     return {};
 }
@@ -350,6 +365,14 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
                 return true;
             }
             return storePoint(p, target, parseFiniteList(text, 3));
+        }
+        case ValueType::StrengthOrColor: {
+            const StrengthOrColorRef r = std::get<StrengthOrColorRef>(v);
+            if (text.find(',') != std::string_view::npos) {
+                return storePoint(p, r.color, parseFiniteList(text, 3));
+            }
+            const auto d = parseFinite(text);
+            return d && storeStrength(p, r, *d);
         }
     }
     return false;
@@ -426,6 +449,11 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             }
             return storePoint(p, target, jsonNumbers(j, 3));
         }
+        case ValueType::StrengthOrColor: {
+            const StrengthOrColorRef r = std::get<StrengthOrColorRef>(v);
+            if (j.is_number()) return storeStrength(p, r, j.get<double>());
+            return storePoint(p, r.color, jsonNumbers(j, 3));
+        }
     }
     return false;
 }
@@ -457,6 +485,9 @@ std::string toText(const ParamSpec& p, const ValueRef& v) {
             [&](std::optional<glm::vec3>* x) {
                 if (x->has_value()) return v3(**x);
                 return std::string(p.type == ValueType::OptionalPoint ? "camera" : "color");
+            },
+            [&](StrengthOrColorRef r) {
+                return r.color->has_value() ? v3(**r.color) : shortestText(*r.strength);
             },
         },
         v);
@@ -490,6 +521,9 @@ nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
                 return J::array({n->x, n->y, n->z});
             },
             [&](std::optional<glm::vec3>* x) { return x->has_value() ? v3(**x) : J(nullptr); },
+            [&](StrengthOrColorRef r) {
+                return r.color->has_value() ? v3(**r.color) : number(*r.strength);
+            },
         },
         v);
 }
@@ -517,6 +551,13 @@ bool sameValue(const ValueRef& a, const ValueRef& b) {
             [&](glm::ivec3* x) { return *x == *std::get<glm::ivec3*>(b); },
             [&](std::optional<glm::vec3>* x) {
                 return *x == *std::get<std::optional<glm::vec3>*>(b);
+            },
+            // What the term is: a colour of its own, or the strength (a kept strength behind a
+            // colour does not change the image).
+            [&](StrengthOrColorRef x) {
+                const StrengthOrColorRef y = std::get<StrengthOrColorRef>(b);
+                if (x.color->has_value() || y.color->has_value()) return *x.color == *y.color;
+                return *x.strength == *y.strength;
             },
         },
         a);
@@ -585,6 +626,18 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
             return {
                 "colour", "", mid + "," + mid, mid + "," + above + "," + mid, mid + ",nan," + mid,
                 "-1,0,0"};
+        case ValueType::StrengthOrColor:
+            return {below,
+                    above,
+                    "nan",
+                    "",
+                    "x",
+                    mid + "," + mid,
+                    mid + "," + mid + "," + mid + "," + mid,
+                    mid + "," + above + "," + mid,
+                    mid + ",nan," + mid,
+                    "-1,0,0",
+                    "color"};
         case ValueType::Counts: {
             const std::string hi = shortestDouble(p.hi);
             return {"0,1,1",     "1,-1,1",       "1.5,1,1", "2,2",    "1,1,1,1",

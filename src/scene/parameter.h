@@ -18,20 +18,21 @@
 namespace phonglab {
 
 enum class ValueType {
-    Number,          // float
-    Vec3,            // three floats
-    Color,           // three floats, shown as a colour
-    Cutoff,          // a spot's inner and outer angle, inner < outer
-    Size,            // WxH whole numbers
-    Choice,          // one name of a list
-    Switch,          // on|off, true|false
-    Rotation,        // degrees and an axis
-    OptionalNumber,  // a double, or none (JSON null)
-    Index,           // a whole number >= 0 (checked against its list by the scene)
-    Mesh,            // a shape with its density, or an OBJ file (geometry/mesh_spec.h)
-    Counts,          // three whole numbers >= lo whose product is at most hi (a grid)
-    OptionalPoint,   // three floats, or the camera's position (text "camera", JSON null)
-    OptionalColor,   // three floats, or the light's one colour (text "color", JSON null)
+    Number,           // float
+    Vec3,             // three floats
+    Color,            // three floats, shown as a colour
+    Cutoff,           // a spot's inner and outer angle, inner < outer
+    Size,             // WxH whole numbers
+    Choice,           // one name of a list
+    Switch,           // on|off, true|false
+    Rotation,         // degrees and an axis
+    OptionalNumber,   // a double, or none (JSON null)
+    Index,            // a whole number >= 0 (checked against its list by the scene)
+    Mesh,             // a shape with its density, or an OBJ file (geometry/mesh_spec.h)
+    Counts,           // three whole numbers >= lo whose product is at most hi (a grid)
+    OptionalPoint,    // three floats, or the camera's position (text "camera", JSON null)
+    OptionalColor,    // three floats, or the light's one colour (text "color", JSON null)
+    StrengthOrColor,  // a float (times the object colour), or three (a colour of its own)
 };
 
 // Where a choice lives: an enum of any type, read and written as its index in the names.
@@ -49,10 +50,15 @@ struct SizeRef {
     int* width;
     int* height;
 };
+// A material term: its strength, and its colour when it has one of its own (which then wins).
+struct StrengthOrColorRef {
+    float* strength;
+    std::optional<glm::vec3>* color;
+};
 
-using ValueRef =
-    std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
-                 std::optional<double>*, int*, MeshSpec*, glm::ivec3*, std::optional<glm::vec3>*>;
+using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
+                              std::optional<double>*, int*, MeshSpec*, glm::ivec3*,
+                              std::optional<glm::vec3>*, StrengthOrColorRef>;
 
 // How the lab's panel shows a parameter.
 enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Combo, Checkbox };

@@ -23,12 +23,16 @@ std::string presetList() {
 
 void applyPreset(Scene& scene, std::size_t preset) {
     const Scene defaults;
-    Material& m = scene.materials.at(0);
-    const Material& d = defaults.materials.at(0);
+    MaterialSpec& m = scene.materials.at(0);
+    const MaterialSpec& d = defaults.materials.at(0);
     m.ambient = d.ambient;
     m.diffuse = d.diffuse;
     m.specular = d.specular;
     m.shininess = d.shininess;
+    // The chapter's terms are strengths: a colour of a term's own would hide them.
+    m.ambientColor = d.ambientColor;
+    m.diffuseColor = d.diffuseColor;
+    m.specularColor = d.specularColor;
     scene.shading.specularGuard = defaults.shading.specularGuard;
     scene.camera = defaults.camera;
     if (kPresets.at(preset).name == "learnopengl") {

@@ -53,8 +53,7 @@ GridCopy gridCopy(const Scene& s, std::size_t k) {
     c.materialIndex = (static_cast<std::size_t>(o.material) + k) % s.materials.size();
     // Tints in [0.55, 1]: every copy stays lit enough to read its shading.
     c.tint = glm::vec3(0.55f) + 0.45f * glm::vec3(unit(tint, 0), unit(tint, 16), unit(tint, 32));
-    c.material = s.materials[c.materialIndex];
-    c.material.color *= c.tint;
+    c.material = resolveMaterial(s.materials[c.materialIndex], c.tint);
     return c;
 }
 

@@ -12,6 +12,7 @@
 #include "geometry/mesh_spec.h"
 #include "lighting/light_terms.h"
 #include "lighting/shading.h"
+#include "scene/material_spec.h"
 
 namespace phonglab {
 
@@ -88,7 +89,7 @@ struct Scene {
     bool lightPath = false;  // exercise 1's path of light 0, drawn as a curve
     bool edges = false;      // the triangles' edges over the shaded surface (exercise 4's seam)
     std::vector<Light> lights = std::vector<Light>(1);
-    std::vector<Material> materials = std::vector<Material>(1);
+    std::vector<MaterialSpec> materials = std::vector<MaterialSpec>(1);
     std::vector<Object> objects = std::vector<Object>(1);
     // Object 0 as a grid of grid.x * grid.y * grid.z copies, `spacing` apart and centred on its
     // translation, each with its own rotation and tint (gridCopy): many objects from one line.
@@ -117,7 +118,7 @@ struct GridCopy {
     glm::mat4 model{1.0f};
     std::size_t materialIndex = 0;  // into Scene::materials
     glm::vec3 tint{1.0f};           // what the material's colour is multiplied by
-    Material material;              // that material, its colour tinted
+    Material material;              // that material resolved, its colours tinted
 };
 GridCopy gridCopy(const Scene& s, std::size_t k);
 // Where V points: the viewer if set, else the camera's position (world space).

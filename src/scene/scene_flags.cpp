@@ -9,6 +9,7 @@
 
 #include "scene/light_path_view.h"
 #include "scene/lighting_frame.h"
+#include "scene/material_table.h"
 #include "scene/preset.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
@@ -73,7 +74,7 @@ ElementParam elementParam(const ElementFlag& e, Scene& s) {
             return {&p.spec, p.bind(s.lights[0]), p.kinds, helpFor(p, "light 0's ")};
         }
         case ListKind::Materials: {
-            const Param<Material>& p = paramNamed(materialParams(), e.key);
+            const Param<MaterialSpec>& p = paramNamed(materialParams(), e.key);
             return {&p.spec, p.bind(s.materials[0]), kAllLightKinds, helpFor(p, "material 0's ")};
         }
         case ListKind::Objects: {
@@ -143,6 +144,9 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
         out.push_back(
             {"--preset", "NAME", "starting values, under the other flags: " + presetList()});
         out.push_back({"--shading", "MODEL", shorthandHelp()});
+        const ParamSpec& table = tableMaterialSpec();
+        out.push_back({std::string(table.flag), std::string(table.shape),
+                       std::string(table.help) + "; " + acceptedText(table), false, &table});
         for (const Param<Scene>& p : sceneParams()) {
             out.push_back({std::string(p.spec.flag), std::string(p.spec.shape), helpFor(p, ""),
                            false, &p.spec});
@@ -232,6 +236,16 @@ Scene applyFlagValues(Scene s, const GivenFlags& flags) {
             applyPreset(s, *found);
         }
     }
+    // Then the table's material, which the material flags below may change term by term.
+    if (const auto* names = given("--material")) {
+        for (const std::string& v : *names) {
+            const TableMaterial* entry = findTableMaterial(v);
+            if (entry == nullptr) {
+                throw UsageError("--material", v, refusalText(tableMaterialSpec(), v));
+            }
+            s.materials.at(0) = withTableMaterial(s.materials.at(0), *entry);
+        }
+    }
     if (const auto* lights = given("--light")) {
         if (lights->size() > kMaxLights) {
             throw UsageError("--light: at most " + std::to_string(kMaxLights) + " lights, got " +
@@ -300,6 +314,13 @@ std::vector<std::string> flagValues(const Scene& s, const std::string& flag) {
     }
     for (const Param<Scene>& p : sceneParams()) {
         if (p.spec.flag == flag) return {toText(p.spec, bindConst(p, s))};
+    }
+    // Not stored: the entry material 0 is exactly, if any.
+    if (flag == tableMaterialSpec().flag) {
+        if (const auto i = tableMaterialOf(s.materials.at(0))) {
+            return {std::string(kMaterialTableNames[*i])};
+        }
+        return {};
     }
     for (const ElementFlag& e : elementFlags()) {
         if (e.flag != flag) continue;

@@ -1,6 +1,7 @@
 // Scene <-> JSON through the schema tables.
 #include "scene/scene_json.h"
 
+#include "scene/material_table.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
@@ -98,7 +99,8 @@ bool lightHas(const Param<Light>& p, const Light& l) {
 template <typename Element, typename First>
 void readList(const Reader& r, const Json& doc, const std::string& key,
               std::span<const Param<Element>> table, std::vector<Element>& out, std::size_t max,
-              bool (*has)(const Param<Element>&, const Element&), First first) {
+              bool (*has)(const Param<Element>&, const Element&), First first,
+              const std::vector<std::string>& extra = {}) {
     if (!doc.contains(key)) return;
     const Json& list = r.list(doc[key], "/" + key, 1, max);
     out.assign(list.size(), Element{});
@@ -106,7 +108,7 @@ void readList(const Reader& r, const Json& doc, const std::string& key,
         const std::string path = "/" + key + "/" + std::to_string(i);
         const Json& e = r.object(list[i], path);
         first(e, path, out[i]);
-        r.fields(e, path, table, out[i], "", {}, has);
+        r.fields(e, path, table, out[i], "", extra, has);
     }
 }
 
@@ -159,8 +161,8 @@ OJson sceneToJson(const Scene& s) {
     OJson& lights = j["lights"] = OJson::array();
     for (const Light& l : s.lights) lights.push_back(element(lightParams(), l, &lightHas));
     OJson& materials = j["materials"] = OJson::array();
-    for (const Material& m : s.materials) {
-        materials.push_back(element(materialParams(), m, &always<Material>));
+    for (const MaterialSpec& m : s.materials) {
+        materials.push_back(element(materialParams(), m, &always<MaterialSpec>));
     }
     OJson& objects = j["objects"] = OJson::array();
     for (const Object& o : s.objects)
@@ -285,8 +287,23 @@ Scene sceneFromJson(const Json& doc, const std::string& label) {
     };
     auto nothingFirst = [](const Json&, const std::string&, auto&) {};
     readList(r, doc, "lights", lightParams(), s.lights, kMaxLights, &lightHas, lightKind);
-    readList(r, doc, "materials", materialParams(), s.materials, kMaxMaterials, &always<Material>,
-             nothingFirst);
+    // A material's table entry is applied before its other keys, which may change it.
+    auto tableEntry = [&](const Json& e, const std::string& path, MaterialSpec& m) {
+        if (!e.contains("material")) return;
+        const ParamSpec& spec = tableMaterialSpec();
+        const TableMaterial* entry = e["material"].is_string()
+                                         ? findTableMaterial(e["material"].get<std::string>())
+                                         : nullptr;
+        if (entry == nullptr) {
+            const std::string given =
+                e["material"].is_string() ? e["material"].get<std::string>() : std::string();
+            r.fail(path + "/material",
+                   "expected " + refusalText(spec, given) + ", got " + shown(e["material"]));
+        }
+        m = withTableMaterial(m, *entry);
+    };
+    readList(r, doc, "materials", materialParams(), s.materials, kMaxMaterials,
+             &always<MaterialSpec>, tableEntry, {"material"});
     readList(r, doc, "objects", objectParams(), s.objects, kMaxObjects, &always<Object>,
              nothingFirst);
     if (doc.contains("program")) s.program = readProgram(r, doc["program"]);

@@ -1,6 +1,8 @@
 // The tables of every scene, light, material and object parameter.
 #include "scene/scene_schema.h"
 
+#include "scene/material_table.h"
+
 namespace phonglab {
 
 namespace {
@@ -67,6 +69,12 @@ ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, doub
             break;
         case ValueType::OptionalPoint:
             s.shape = "X,Y,Z|camera";
+            break;
+        case ValueType::OptionalColor:
+            s.shape = "R,G,B|color";
+            break;
+        case ValueType::StrengthOrColor:
+            s.shape = "F|R,G,B";
             break;
         default:
             s.shape = "F";
@@ -260,24 +268,43 @@ std::span<const Param<Light>> lightParams() {
     return table;
 }
 
-std::span<const Param<Material>> materialParams() {
-    static const Param<Material> table[] = {
+std::span<const Param<MaterialSpec>> materialParams() {
+    static const Param<MaterialSpec> table[] = {
         {spec("color", "--object-color", ValueType::Color, 0, 1, "colour", Widget::Color),
-         [](Material& m) -> ValueRef { return &m.color; }},
-        {spec("ambient", "--ambient", ValueType::Number, 0, kMaxStrength, "ambient strength",
+         [](MaterialSpec& m) -> ValueRef { return &m.color; }},
+        {spec("ambient", "--ambient", ValueType::StrengthOrColor, 0, kMaxStrength,
+              "ambient strength (times the colour), or the ambient term's own colour (the "
+              "Materials chapter's material.ambient)",
               Widget::Slider, 0.0f, 2.0f),
-         [](Material& m) -> ValueRef { return &m.ambient; }},
-        {spec("diffuse", "--diffuse", ValueType::Number, 0, kMaxStrength, "diffuse strength",
+         [](MaterialSpec& m) -> ValueRef {
+             return StrengthOrColorRef{&m.ambient, &m.ambientColor};
+         }},
+        {spec("diffuse", "--diffuse", ValueType::StrengthOrColor, 0, kMaxStrength,
+              "diffuse strength, or the diffuse term's own colour (material.diffuse)",
               Widget::Slider, 0.0f, 2.0f),
-         [](Material& m) -> ValueRef { return &m.diffuse; }},
-        {spec("specular", "--specular", ValueType::Number, 0, kMaxStrength, "specular strength",
+         [](MaterialSpec& m) -> ValueRef {
+             return StrengthOrColorRef{&m.diffuse, &m.diffuseColor};
+         }},
+        {spec("specular", "--specular", ValueType::StrengthOrColor, 0, kMaxStrength,
+              "specular strength, or the specular term's own colour (material.specular)",
               Widget::Slider, 0.0f, 2.0f),
-         [](Material& m) -> ValueRef { return &m.specular; }},
+         [](MaterialSpec& m) -> ValueRef {
+             return StrengthOrColorRef{&m.specular, &m.specularColor};
+         }},
         {openLow(spec("shininess", "--shininess", ValueType::Number, 0, kMaxShininess,
                       "specular exponent", Widget::LogSlider, 1.0f, 1024.0f)),
-         [](Material& m) -> ValueRef { return &m.shininess; }},
+         [](MaterialSpec& m) -> ValueRef { return &m.shininess; }},
     };
     return table;
+}
+
+const ParamSpec& tableMaterialSpec() {
+    static const ParamSpec spec =
+        combo(choice("material", "--material", kMaterialTableNames,
+                     "material 0 from the Materials chapter's table (SGI's teapots): its ambient, "
+                     "diffuse and specular colours and its shininess (the table's times 128), "
+                     "under the other flags"));
+    return spec;
 }
 
 std::span<const Param<Object>> objectParams() {

@@ -27,8 +27,12 @@ ValueRef bindConst(const Param<Owner>& p, const Owner& owner) {
 
 std::span<const Param<Scene>> sceneParams();
 std::span<const Param<Light>> lightParams();
-std::span<const Param<Material>> materialParams();
+std::span<const Param<MaterialSpec>> materialParams();
 std::span<const Param<Object>> objectParams();
+// --material NAME and a materials element's "material": an entry of the Materials chapter's
+// table (scene/material_table.h), applied to the material rather than stored: its choices are
+// the table's names.
+const ParamSpec& tableMaterialSpec();
 
 constexpr bool hasKey(const Param<Light>& p, LightKind k) {
     return (p.kinds >> static_cast<unsigned>(k)) & 1u;

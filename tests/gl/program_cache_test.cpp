@@ -85,7 +85,8 @@ TEST_F(ProgramCache, EachFieldOfTheKeyMakesAProgramOfItsOwn) {
     add("naive", [](PipelineKey& k) { k.naive = true; });
     add("wireframe", [](PipelineKey& k) { k.wireframe = true; });
     add("gamma", [](PipelineKey& k) { k.gamma = Gamma::Srgb; });
-    // One change a field: fields() has thirteen, and a new one fails to compile until listed.
+    add("materialTermColours", [](PipelineKey& k) { k.materialTermColours = true; });
+    // One change a field: fields() has fourteen, and a new one fails to compile until listed.
     ASSERT_EQ(changed.size(), std::tuple_size_v<decltype(base.fields())>);
     SceneRenderer renderer;
     const GLuint baseProgram = renderer.objectProgram(base).id();

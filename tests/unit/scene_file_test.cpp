@@ -57,7 +57,14 @@ Scene richScene() {
     s.lights[2].kind = LightKind::Spot;
     s.lights[2].cutoffDegrees = {10.0f, 15.5f};
     s.lights[2].attenuation = {1.0f, 0.09f, 0.032f};
-    s.materials.push_back({{0.2f, 0.6f, 0.9f}, 0.1f, 0.7f, 1.0f, 128.0f});
+    s.materials.push_back({{0.2f, 0.6f, 0.9f},
+                           0.1f,
+                           0.7f,
+                           1.0f,
+                           128.0f,
+                           std::nullopt,
+                           glm::vec3(0.1f, 0.2f, 0.3f),
+                           std::nullopt});
     s.objects.push_back({meshSpecOf("sphere"),
                          1,
                          {1.5f, 0.0f, 0.0f},

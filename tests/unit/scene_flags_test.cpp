@@ -362,7 +362,7 @@ TEST(SceneFlags, ScenesFlagsCannotSayHaveNoCommand) {
     s.objects.push_back(Object{});
     EXPECT_FALSE(renderCommandFor(s, "o.png").has_value());
     Scene m;
-    m.materials.push_back(Material{});
+    m.materials.push_back(MaterialSpec{});
     EXPECT_FALSE(renderCommandFor(m, "o.png").has_value());
 }
 

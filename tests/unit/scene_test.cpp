@@ -93,7 +93,13 @@ TEST(LightingFrame, ViewSpaceMovesTheViewerToTheOriginAndTheLightWithIt) {
 
 TEST(LightingFrame, EveryObjectHasItsMaterialAndEveryPositionedLightACube) {
     Scene s;
-    s.materials.push_back({{0.2f, 0.4f, 0.6f}, 0.1f, 0.2f, 0.3f, 8.0f});
+    MaterialSpec second;
+    second.color = {0.2f, 0.4f, 0.6f};
+    second.ambient = 0.1f;
+    second.diffuse = 0.2f;
+    second.specular = 0.3f;
+    second.shininess = 8.0f;
+    s.materials.push_back(second);
     s.objects.push_back(Object{});
     s.objects[1].material = 1;
     s.objects[1].translate = {2.0f, 0.0f, 0.0f};
@@ -104,7 +110,9 @@ TEST(LightingFrame, EveryObjectHasItsMaterialAndEveryPositionedLightACube) {
     s.lights[2].cutoffDegrees = {0.0f, 60.0f};
     const LightingFrame f = lightingFrame(s);
     ASSERT_EQ(f.objects.size(), 2u);
-    EXPECT_EQ(f.objects[1].material, s.materials[1]);
+    EXPECT_EQ(f.objects[1].material, resolveMaterial(s.materials[1]));
+    EXPECT_EQ(f.objects[1].material.color, second.color);
+    EXPECT_EQ(f.objects[1].material.specular, 0.3f);
     EXPECT_EQ(f.objects[1].model[3], glm::vec4(2.0f, 0.0f, 0.0f, 1.0f));
     ASSERT_EQ(f.lightCubes.size(), 2u);  // not the directional light
     EXPECT_EQ(f.lightCubes[1].light, 2u);
@@ -207,7 +215,7 @@ TEST(Grid, WithoutOneObjectZeroIsUnchanged) {
     const LightingFrame f = lightingFrame(s);
     ASSERT_EQ(f.objects.size(), 1u);
     EXPECT_EQ(f.objects[0].model, modelMatrix(s.objects[0]));
-    EXPECT_EQ(f.objects[0].material, s.materials[0]);
+    EXPECT_EQ(f.objects[0].material, resolveMaterial(s.materials[0]));
 }
 
 TEST(LightingFrame, ExpandsTheGridAndNamesEachMeshOnce) {

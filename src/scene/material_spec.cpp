@@ -1,0 +1,43 @@
+// A MaterialSpec's terms resolved into the colours and strengths the equations use.
+#include "scene/material_spec.h"
+
+#include <algorithm>
+
+namespace phonglab {
+
+bool operator==(const MaterialSpec& a, const MaterialSpec& b) {
+    auto same = [](float sa, const std::optional<glm::vec3>& ca, float sb,
+                   const std::optional<glm::vec3>& cb) { return ca || cb ? ca == cb : sa == sb; };
+    return a.color == b.color && a.shininess == b.shininess &&
+           same(a.ambient, a.ambientColor, b.ambient, b.ambientColor) &&
+           same(a.diffuse, a.diffuseColor, b.diffuse, b.diffuseColor) &&
+           same(a.specular, a.specularColor, b.specular, b.specularColor);
+}
+
+bool hasTermColours(const MaterialSpec& m) {
+    return m.ambientColor || m.diffuseColor || m.specularColor;
+}
+
+bool anyTermColours(std::span<const MaterialSpec> materials) {
+    return std::any_of(materials.begin(), materials.end(),
+                       [](const MaterialSpec& m) { return hasTermColours(m); });
+}
+
+Material resolveMaterial(const MaterialSpec& s, const glm::vec3& tint) {
+    Material m;
+    m.color = s.color * tint;
+    m.shininess = s.shininess;
+    // Each colour is multiplied by the tint as the object colour is, so that a term without a
+    // colour of its own has exactly the object colour.
+    auto term = [&](float strength, const std::optional<glm::vec3>& colour, float& outStrength,
+                    glm::vec3& outColour) {
+        outStrength = colour ? 1.0f : strength;
+        outColour = colour.value_or(s.color) * tint;
+    };
+    term(s.ambient, s.ambientColor, m.ambient, m.ambientColor);
+    term(s.diffuse, s.diffuseColor, m.diffuse, m.diffuseColor);
+    term(s.specular, s.specularColor, m.specular, m.specularColor);
+    return m;
+}
+
+}  // namespace phonglab
