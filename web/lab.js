@@ -150,10 +150,28 @@
           setParam(p.name, t.value);
         });
         value.prepend(range);
+        // A material term is a strength or a colour of its own (shape "F|R,G,B"): a colour
+        // picker beside the slider; the slider is off while the term is a colour.
+        let pick = null;
+        if (p.shape.includes("R,G,B")) {
+          pick = document.createElement("input");
+          pick.type = "color";
+          pick.title = "the term's own colour (the Materials chapter's)";
+          pick.addEventListener("input", () => {
+            t.value = fromHex(pick.value);
+            setParam(p.name, t.value);
+          });
+          value.prepend(pick);
+        }
         refreshRow = (vals) => {
           t.value = vals[0] ?? "";
           const v = Number(vals[0]);
+          range.disabled = !Number.isFinite(v);
           if (Number.isFinite(v)) range.value = log ? Math.log(Math.max(v, lo)) : v;
+          if (pick) {
+            const hex = toHex(t.value);
+            if (hex) pick.value = hex;
+          }
         };
       } else if (p.widget === "radio") {
         const inputs = p.choices.map((c) => {
@@ -171,8 +189,11 @@
       } else if (p.widget === "combo") {
         const s = document.createElement("select");
         s.name = p.name;
+        // A choice that is an action (the table's material) shows "(none)" while the value is
+        // none of its entries.
+        if (p.name === "material") s.add(new Option("(none)", ""));
         for (const c of p.choices) s.add(new Option(c, c));
-        s.addEventListener("change", () => setParam(p.name, s.value));
+        s.addEventListener("change", () => { if (s.value !== "") setParam(p.name, s.value); });
         value.appendChild(s);
         refreshRow = (vals) => { s.value = vals[0] ?? ""; };
       } else if (p.widget === "checkbox") {

@@ -45,6 +45,7 @@
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "scene/demo_scene.h"
+#include "scene/material_table.h"
 #include "scene/parameter.h"
 #include "scene/scene_flags.h"
 #include "util/frame_stats.h"
@@ -851,6 +852,10 @@ class Lab {
         }
         layout_.setState("camera", camera);
         layout_.setState("shading", describe(state_.scene.shading));
+        // The table's entry material 0 is exactly, or "none".
+        const auto entry = tableMaterialOf(state_.scene.materials.at(0));
+        layout_.setState("material0",
+                         entry ? std::string(kMaterialTableNames[*entry]) : std::string("none"));
         layout_.setState("panel_redraws", std::to_string(panelCache_.redraws()));
         layout_.setState("view_alone_frames", std::to_string(viewAloneFrames_));
         // The split's divider: its column in the view, or "off".

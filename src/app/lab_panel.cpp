@@ -267,7 +267,9 @@ void tableChooser(MaterialSpec& m, const std::string& path, const PanelContext& 
     const std::string name = path + "table";
     const auto current = tableMaterialOf(m);
     const std::string shown(current ? kMaterialTableNames[*current] : "(none)");
-    const bool open = ImGui::BeginCombo(("table##" + name).c_str(), shown.c_str());
+    // All 24 at once: a scrolled list hides most of the table.
+    const bool open =
+        ImGui::BeginCombo(("table##" + name).c_str(), shown.c_str(), ImGuiComboFlags_HeightLargest);
     record(c, name);
     if (!open) return;
     for (std::size_t i = 0; i < kMaterialTable.size(); ++i) {

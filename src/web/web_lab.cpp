@@ -157,6 +157,7 @@ std::optional<std::string> setFlag(const std::string& flag, const std::string& v
 std::string groupOf(const SceneFlagInfo& f) {
     if (f.flag == "--light") return "lights";
     if (f.flag == "--shading") return "shading";
+    if (f.flag == "--material") return "material 0";  // the table's entry for material 0
     for (const Param<Scene>& p : sceneParams()) {
         if (&p.spec == f.spec) return p.group.empty() ? "scene" : std::string(p.group);
     }

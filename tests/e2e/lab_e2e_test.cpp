@@ -523,6 +523,39 @@ TEST_F(LabE2E, KeysTypedIntoAPanelFieldDoNotReachTheCamera) {
     quitWithEsc();
 }
 
+// The Materials chapter's table in the panel: choosing gold gives material 0 the table's
+// colours and shininess, drawn as `render --material gold` draws it; the ambient term's box then
+// shows its own colour, and unticking it gives the term its strength back.
+TEST_F(LabE2E, TheTablesGoldFromThePanelIsWhatRenderDrawsOfIt) {
+    // Tall enough that the table's list opens on screen under its box.
+    const std::vector<std::string> flags = {"--size",    "640x900",  "--camera",
+                                            "0.4,0.9,3", "--target", "0,0,0"};
+    start("table", flags);
+    moveToWidget("materials/0/table");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    // A popup's first frame lays it out unseen: its items are where they stay from the next.
+    waitFrames(3);
+    moveToWidget("materials/0/table/gold");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForStateEquals("material0", "gold");
+    pointAt(600, 450);
+    auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    std::vector<std::string> gold = flags;
+    gold.insert(gold.end(), {"--material", "gold"});
+    expectMatchesRender(*shot, gold, dir_, "table-gold");
+    // The ambient term back to its strength (0.5 times the object colour): no longer the table's.
+    moveToWidget("materials/0/ambient/own");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForStateEquals("material0", "none");
+    pointAt(600, 450);
+    shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value());
+    gold.insert(gold.end(), {"--ambient", "0.5"});
+    expectMatchesRender(*shot, gold, dir_, "table-gold-ambient-strength");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, TheNormalMatrixSwitchShowsTheChaptersDistortionOnTheSphere) {
     const auto flags =
         withSize("400x300", {"--mesh", "sphere", "--scale", "0.6,1.4,1.6", "--rotate", "30,1,1,0"});
