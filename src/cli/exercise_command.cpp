@@ -39,6 +39,12 @@ constexpr const char* kTasks[] = {
     "vertex (the chapter's Gouraud uses a specular strength of 1.0); the fragment shader only "
     "multiplies the interpolated colour by objectColor. Then look at the cube: why does the "
     "highlight look wrong?",
+    "The Materials chapter: in the fragment shader, the diffuse term (light.diffuse times N.L "
+    "kept from going below zero times material.diffuse) and the specular term (light.specular "
+    "times the reflected light's dot product with the direction to the viewer, to the power "
+    "material.shininess, times material.specular). phonglab sets material from the table "
+    "(--material NAME; its shininess the table's times 128) and light with the chapter's "
+    "ambient 0.2, diffuse 0.5 and specular 1. The ambient term is done.",
 };
 static_assert(std::size(kTasks) == kExerciseNames.size());
 
@@ -52,9 +58,15 @@ std::string readmeText(Exercise e, const std::string& vert, const std::string& f
            "- `#version 330 core`; inputs `aPos` (location 0) and `aNormal` (location 1);\n"
            "- uniforms phonglab sets when you declare them: `model`, `view`, `projection` "
            "(mat4), `lightPos`, `viewPos`, `lightColor`, `objectColor` (vec3), `time` (float, "
-           "seconds);\n"
-           "- one `vec4` output. The strengths and the shininess are constants in your shaders: "
-           "phonglab finds them from your images.\n\n"
+           "seconds), and the Materials chapter's `material` (`ambient`, `diffuse`, `specular`, "
+           "`shininess`) and `light` (`position`, `ambient`, `diffuse`, `specular`);\n"
+           "- one `vec4` output. " +
+           std::string(e == Exercise::Materials
+                           ? "The colours and the shininess are phonglab's uniforms: your "
+                             "images must be the chapter's at them."
+                           : "The strengths and the shininess are constants in your shaders: "
+                             "phonglab finds them from your images.") +
+           "\n\n"
            "## Check it\n\n"
            "    phonglab check " +
            name + " --vertex " + vert + " --fragment " + frag +

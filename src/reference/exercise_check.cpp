@@ -9,6 +9,7 @@
 #include "lighting/light_terms.h"
 #include "reference/reference_check.h"
 #include "reference/reference_renderer.h"
+#include "scene/material_table.h"
 #include "scene/scene_flags.h"
 #include "util/float_text.h"
 #include "util/suggest.h"
@@ -60,7 +61,9 @@ const std::vector<BatteryRow>& batteryRows() {
 // What the reference gives a pixel, without the strengths: the light's colour times the
 // object's (and the attenuation), and each term's factor at unit strength.
 struct Basis {
-    glm::vec3 tint{0.0f};
+    // Each term's colour: the light's (the term's own, or its one colour) times the material's
+    // (the term's own, or the object colour), and the attenuation.
+    glm::vec3 ambientTint{0.0f}, diffuseTint{0.0f}, specularTint{0.0f};
     float ambient = 0.0f, diffuse = 0.0f, specular = 0.0f;
 };
 
@@ -75,8 +78,9 @@ struct ShadedPoint {
 // there before the strengths.
 struct Sample {
     glm::vec3 yours{0.0f};
-    glm::vec3 tint{0.0f};
-    float ambient = 0.0f;  // the weights' sum
+    glm::vec3 ambientTint{0.0f}, diffuseTint{0.0f}, specularTint{0.0f};
+    float materialShininess = 1.0f;  // the exponent the materials exercise's scale multiplies
+    float ambient = 0.0f;            // the weights' sum
     std::array<ShadedPoint, 3> points{};
     int pointCount = 0;
 };
@@ -100,17 +104,24 @@ Sample sampleAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit,
     unit.specular = 1.0f;
     unit.shininess = 1.0f;
     const Material& m = f.objects.at(hit.surface.index()).material;
+    const LightSource& l = f.lights.at(0);
     Sample s;
     s.yours = yours;
+    s.materialShininess = m.shininess;
     auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
-        const LightTerms t = lightTerms(f.lights.at(0), unit, p, n, f.viewPos, rules);
-        s.tint += w * t.attenuation * f.lights[0].color * m.color;
+        const LightTerms t = lightTerms(l, unit, p, n, f.viewPos, rules);
+        // A term's tint: its light colour times its material colour (the one light colour and
+        // the object colour in the Basic Lighting exercises, whose strengths are what the fit
+        // finds; a term's own colour has strength 1).
+        s.ambientTint += w * t.attenuation * l.ambient * m.ambientColor;
+        s.diffuseTint += w * t.attenuation * l.diffuse * m.diffuseColor;
+        s.specularTint += w * t.attenuation * l.specular * m.specularColor;
         s.ambient += w * t.ambientFactor;
         s.points[s.pointCount++] = {w, t.diffuseFactor, rules.blinn ? t.NdotH : t.RdotV, t.NdotL,
                                     t.spotIntensity};
     };
     if (perVertex(e)) {
-        // As the chapter's Gouraud shader: each corner lit, the sums interpolated. The tint is
+        // As the chapter's Gouraud shader: each corner lit, the sums interpolated. The tints are
         // the same at every corner (one light, no attenuation in the battery).
         for (int k = 0; k < 3; ++k) add(hit.corners[k], hit.cornerNormals[k], hit.barycentric[k]);
     } else {
@@ -122,8 +133,12 @@ Sample sampleAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit,
 // The sample's terms at a shininess and guard, as lightTerms computes them.
 Basis basisAt(Exercise e, const Sample& s, float shininess, bool guard) {
     Basis b;
-    b.tint = s.tint;
+    b.ambientTint = s.ambientTint;
+    b.diffuseTint = s.diffuseTint;
+    b.specularTint = s.specularTint;
     b.ambient = s.ambient;
+    // The materials exercise's shininess is a scale of the material's exponent.
+    if (e == Exercise::Materials) shininess *= s.materialShininess;
     for (int k = 0; k < s.pointCount; ++k) {
         const ShadedPoint& p = s.points[k];
         b.diffuse += p.weight * p.diffuse;
@@ -134,10 +149,17 @@ Basis basisAt(Exercise e, const Sample& s, float shininess, bool guard) {
     return b;
 }
 
+glm::vec3 unclampedColourOf(const Basis& b, const LearnerConstants& c) {
+    return b.ambientTint * (c.ambient * b.ambient) + b.diffuseTint * (c.diffuse * b.diffuse) +
+           b.specularTint * (c.specular * b.specular);
+}
+
 glm::vec3 colourOf(const Basis& b, const LearnerConstants& c) {
-    return glm::clamp(
-        b.tint * (c.ambient * b.ambient + c.diffuse * b.diffuse + c.specular * b.specular), 0.0f,
-        1.0f);
+    return glm::clamp(unclampedColourOf(b, c), 0.0f, 1.0f);
+}
+
+float largest(const glm::vec3& v) {
+    return std::max({v.x, v.y, v.z});
 }
 
 Scene shadedFor(Exercise e, Scene s, Mistake mistake) {
@@ -155,8 +177,12 @@ std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& ba
     std::vector<SceneSamples> out;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         SceneSamples s;
+        // The constants do not matter here but for the materials exercise, whose material
+        // they scale: there, the uniforms as set.
+        const LearnerConstants neutral =
+            e == Exercise::Materials ? kMaterialsConstants : LearnerConstants{};
         const ReferenceRenderer reference(
-            shadedFor(e, expectedScene(e, battery[i], {}, mistake), mistake));
+            shadedFor(e, expectedScene(e, battery[i], neutral, mistake), mistake));
         const Image& img = yours.at(i);
         // Every other pixel both ways: the fit needs thousands, not all.
         for (int y = 1; y < img.height(); y += 2) {
@@ -212,13 +238,13 @@ double fitStrengths(Exercise e, const std::vector<SceneSamples>& scenes, Learner
                 const Basis b = basisAt(e, p, c.shininess, c.specularGuard);
                 // Where the learner's channel clips (at 1, or at 0 below a negative sum), or
                 // (second pass) the fit says it would, the colour says nothing linear.
-                const glm::vec3 raw = b.tint * (c.ambient * b.ambient + c.diffuse * b.diffuse +
-                                                c.specular * b.specular);
+                const glm::vec3 raw = unclampedColourOf(b, c);
                 for (int ch = 0; ch < 3; ++ch) {
                     if (p.yours[ch] >= 254.0f / 255.0f || p.yours[ch] <= 0.0f) continue;
                     if (pass == 1 && (raw[ch] > 1.0f || raw[ch] < 0.0f)) continue;
-                    const double row[3] = {b.tint[ch] * b.ambient, b.tint[ch] * b.diffuse,
-                                           b.tint[ch] * b.specular};
+                    const double row[3] = {b.ambientTint[ch] * b.ambient,
+                                           b.diffuseTint[ch] * b.diffuse,
+                                           b.specularTint[ch] * b.specular};
                     for (int i = 0; i < n; ++i) {
                         for (int j = 0; j < n; ++j) ata[i][j] += row[i] * row[j];
                         atb[i] += row[i] * p.yours[ch];
@@ -273,8 +299,13 @@ LearnerConstants fitConstants(Exercise e, const std::vector<SceneSamples>& scene
         tryOne(32.0f, false);
         return best;
     }
+    // The exponent itself, or for the materials exercise its scale of material.shininess
+    // (1/128: the table's shininess used without the chapter's factor).
+    const bool scale = e == Exercise::Materials;
     for (const bool guard : {false, true}) {
-        for (float n = 1.0f; n <= 1024.0f; n *= 2.0f) tryOne(n, guard);
+        for (float n = scale ? 1.0f / 512.0f : 1.0f; n <= (scale ? 8.0f : 1024.0f); n *= 2.0f) {
+            tryOne(n, guard);
+        }
     }
     // The shininess refined between the powers of two around the best (golden section in log2).
     const bool guard = best.specularGuard;
@@ -292,23 +323,33 @@ LearnerConstants fitConstants(Exercise e, const std::vector<SceneSamples>& scene
     return best;
 }
 
+std::string number(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", static_cast<double>(v));
+    return buf;
+}
+
 // Round numbers, tried before the fitted ones: "0.1", not "0.1003".
 float snapped(float v, float step) {
     return std::round(v / step) * step;
 }
 
-LearnerConstants rounded(LearnerConstants c) {
+LearnerConstants rounded(Exercise e, LearnerConstants c) {
     c.ambient = snapped(c.ambient, 0.01f);
     c.diffuse = snapped(c.diffuse, 0.01f);
     c.specular = snapped(c.specular, 0.01f);
-    c.shininess = std::max(1.0f, std::round(c.shininess));
+    if (e != Exercise::Materials) {
+        c.shininess = std::max(1.0f, std::round(c.shininess));
+    } else {
+        // A scale of material.shininess: 1 as set, 1/128 without the chapter's factor, else
+        // three figures.
+        const float ratios[] = {1.0f, 1.0f / 128.0f};
+        const auto near = std::find_if(std::begin(ratios), std::end(ratios), [&](float r) {
+            return std::abs(std::log2(c.shininess / r)) < 0.05f;
+        });
+        c.shininess = near != std::end(ratios) ? *near : std::stof(number(c.shininess));
+    }
     return c;
-}
-
-std::string number(float v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", static_cast<double>(v));
-    return buf;
 }
 
 std::string rgbText(const glm::vec3& c) {
@@ -343,17 +384,41 @@ std::string exerciseRefusalText(const std::string& given) {
                       std::vector<std::string>(kExerciseNames.begin(), kExerciseNames.end()));
 }
 
-std::vector<BatteryScene> exerciseBattery(Exercise) {
+std::vector<BatteryScene> exerciseBattery(Exercise e) {
     std::vector<BatteryScene> out;
-    for (const BatteryRow& r : batteryRows()) {
+    const std::vector<BatteryRow>& rows = batteryRows();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const BatteryRow& r = rows[i];
         std::vector<std::string> flags = {"--size", "320x240"};
+        std::string name = r.name;
+        if (e == Exercise::Materials) {
+            // A table material each (16 of the 24, dark and bright, metals, stones, plastics and
+            // rubbers), under the chapter's light: ambient 0.2, diffuse 0.5, specular 1, every
+            // fourth scene's in colours of its own (a term's light and its material's told apart).
+            const TableMaterial& m = kMaterialTable[(i * 5) % kMaterialTable.size()];
+            const bool coloured = i % 4 == 3;
+            flags.insert(flags.end(),
+                         {"--material", std::string(m.name), "--light",
+                          coloured ? "point:ambient=0.25,0.15,0.1:diffuse=0.4,0.55,0.7:specular=1,"
+                                     "0.9,0.6"
+                                   : "point:ambient=0.2,0.2,0.2:diffuse=0.5,0.5,0.5:specular=1,1,"
+                                     "1"});
+            name += ", " + std::string(m.name);
+        }
         flags.insert(flags.end(), r.flags.begin(), r.flags.end());
-        out.push_back({r.name, flags, sceneFromArgs(flags)});
+        out.push_back({name, flags, sceneFromArgs(flags)});
     }
     return out;
 }
 
 std::string constantsText(Exercise e, const LearnerConstants& c) {
+    if (e == Exercise::Materials) {
+        // What the images have of the uniforms: each 1 when they are used as set.
+        return "material.ambient x" + number(c.ambient) + ", material.diffuse x" +
+               number(c.diffuse) + ", material.specular x" + number(c.specular) +
+               ", material.shininess x" + number(c.shininess) + ", " +
+               (c.specularGuard ? "a guard (no highlight where N.L <= 0)" : "no guard");
+    }
     std::string s = "ambient " + number(c.ambient) + ", diffuse " + number(c.diffuse);
     if (e != Exercise::Diffuse) {
         s += ", specular " + number(c.specular) + ", shininess " + number(c.shininess) + ", " +
@@ -365,6 +430,18 @@ std::string constantsText(Exercise e, const LearnerConstants& c) {
 Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c, Mistake mistake) {
     Scene s = shadedFor(e, b.scene, mistake);
     MaterialSpec& m = s.materials.at(0);
+    if (e == Exercise::Materials) {
+        // The table's colours and exponent scaled: the uniforms as the images have them.
+        auto scale = [](std::optional<glm::vec3>& colour, float k) {
+            if (colour) *colour *= k;
+        };
+        scale(m.ambientColor, c.ambient);
+        scale(m.diffuseColor, c.diffuse);
+        scale(m.specularColor, c.specular);
+        m.shininess *= c.shininess;
+        s.shading.specularGuard = c.specularGuard;
+        return s;
+    }
     m.ambient = c.ambient;
     m.diffuse = c.diffuse;
     m.specular = e == Exercise::Diffuse ? 0.0f : c.specular;
@@ -423,12 +500,19 @@ Image withTiesForgiven(Image mine, const ReferenceImage& ref) {
     return mine;
 }
 
+// A slip of the Materials chapter's shader, as the scene it draws: the reference drawn of it
+// tells the learner's images apart.
+using SceneSlip = void (*)(Scene&);
+
 std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& battery,
                                    const std::vector<Image>& yours, const LearnerConstants& c,
-                                   Mistake mistake, std::vector<Image>* expected) {
+                                   Mistake mistake, std::vector<Image>* expected,
+                                   SceneSlip slip = nullptr) {
     std::vector<SceneVerdict> out;
     for (std::size_t i = 0; i < battery.size(); ++i) {
-        const ReferenceImage ref = renderReference(expectedScene(e, battery[i], c, mistake));
+        Scene scene = expectedScene(e, battery[i], c, mistake);
+        if (slip != nullptr) slip(scene);
+        const ReferenceImage ref = renderReference(scene);
         const ReferenceComparison cmp =
             compareWithReference(withTiesForgiven(yours.at(i), ref), ref);
         SceneVerdict v;
@@ -454,10 +538,193 @@ bool allPass(const std::vector<SceneVerdict>& v) {
 std::optional<LearnerConstants> passingAt(Exercise e, const std::vector<BatteryScene>& scenes,
                                           const std::vector<Image>& yours,
                                           const LearnerConstants& c, Mistake mistake) {
-    for (const LearnerConstants& tried : {rounded(c), c}) {
+    for (const LearnerConstants& tried : {rounded(e, c), c}) {
         if (allPass(verdicts(e, scenes, yours, tried, mistake, nullptr))) return tried;
     }
     return std::nullopt;
+}
+
+// The terms, each judged where it is what the pixel shows, and the worst pixel, against the
+// reference at `at`: the message, unless one was found already.
+void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
+                   const std::vector<Image>& yours, std::vector<SceneSamples>& samples,
+                   const std::vector<std::size_t>& failing, const LearnerConstants& at,
+                   const CheckReport& report, Diagnosis& d) {
+    double worst[3] = {0, 0, 0};  // ambient, diffuse, specular regions
+    if (samples.empty()) samples = sample(e, battery, yours, Mistake::None);
+    for (const std::size_t i : failing) {
+        const SceneSamples& sc = samples[i];
+        for (const Sample& p : sc.samples) {
+            const Basis b = basisAt(e, p, at.shininess, at.specularGuard);
+            const glm::vec3 diff = glm::abs(colourOf(b, at) - p.yours) * 255.0f;
+            const double err = std::max({diff.x, diff.y, diff.z});
+            // The diffuse exercise has no specular term: where a highlight would be (the
+            // chapter's 0.5 and 32) is still told apart, for an image that has one.
+            const float highlight =
+                e == Exercise::Diffuse
+                    ? 0.5f * basisAt(Exercise::Specular, p, 32.0f, false).specular
+                    : at.specular * b.specular;
+            const int region = highlight * largest(b.specularTint) >= 2.0f / 255.0f ? 2
+                               : at.diffuse * b.diffuse * largest(b.diffuseTint) >= 2.0f / 255.0f
+                                   ? 1
+                                   : 0;
+            worst[region] = std::max(worst[region], err);
+        }
+    }
+    const double limit = kObjectTolerance.maxDiff + 1.0;
+    d.ambient = worst[0] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+    d.diffuse = worst[1] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+    d.specular = worst[2] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+    // The worst pixel of the worst failing scene.
+    std::size_t w = failing[0];
+    for (const std::size_t i : failing) {
+        if (report.scenes[i].max > report.scenes[w].max) w = i;
+    }
+    const SceneVerdict& v = report.scenes[w];
+    d.pixelScene = v.name;
+    d.x = v.worstX;
+    d.y = v.worstY;
+    if (d.x >= 0) {
+        d.yours = yours[w].at(d.x, d.y);
+        d.expected = report.expected[w].at(d.x, d.y);
+        ReferenceRenderer r(shadedFor(e, expectedScene(e, battery[w], at), Mistake::None));
+        if (const auto hit = r.trace(d.x, d.y); hit && hit->surface.kind() == SurfaceKind::Object) {
+            const Basis b =
+                basisAt(e, sampleAt(e, r, *hit, glm::vec3(0.0f)), at.shininess, at.specularGuard);
+            const std::vector<LightTerms> t = r.termsAt(*hit);
+            d.ledger = e == Exercise::Materials
+                           ? "expected " + rgbText(colourOf(b, at)) +
+                                 " = light.ambient x material.ambient x " +
+                                 number(at.ambient * b.ambient) +
+                                 " + light.diffuse x material.diffuse x " +
+                                 number(at.diffuse * b.diffuse) +
+                                 " + light.specular x material.specular x " +
+                                 number(at.specular * b.specular)
+                           : "expected " + rgbText(colourOf(b, at)) + " = (ambient " +
+                                 number(at.ambient * b.ambient) + " + diffuse " +
+                                 number(at.diffuse * b.diffuse) + " + specular " +
+                                 number(at.specular * b.specular) + ") x lightColor x objectColor";
+            if (!t.empty() && !perVertex(e)) {
+                d.ledger += "; N.L " + number(t[0].NdotL) + ", R.V " + number(t[0].RdotV) +
+                            ", N.H " + number(t[0].NdotH);
+            }
+        }
+    }
+    if (d.message.empty()) {
+        std::vector<std::string> ok, wrong;
+        auto say = [&](const char* name, TermVerdict t) {
+            (t == TermVerdict::Ok ? ok : wrong).push_back(name);
+        };
+        say("ambient", d.ambient);
+        say("diffuse", d.diffuse);
+        if (e != Exercise::Diffuse) say("specular", d.specular);
+        // "ambient", "ambient and diffuse", "ambient, diffuse and specular"
+        auto list = [](const std::vector<std::string>& names) {
+            std::string s;
+            for (std::size_t i = 0; i < names.size(); ++i) {
+                s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+            }
+            return s;
+        };
+        const bool extraHighlight = e == Exercise::Diffuse && d.specular == TermVerdict::Wrong;
+        char where[160];
+        std::snprintf(where, sizeof where, "largest difference at pixel (%d, %d) of scene '%s'",
+                      d.x, d.y, d.pixelScene.c_str());
+        const std::string matches =
+            ok.empty() ? "" : list(ok) + (ok.size() == 1 ? " matches; " : " match; ");
+        const std::string doesNot =
+            "the " + list(wrong) + (wrong.size() == 1 ? " term does not" : " terms do not");
+        if (extraHighlight) {
+            d.message = (wrong.empty() ? matches : doesNot + " match; ") +
+                        "your image has a highlight (a specular term) where the diffuse "
+                        "exercise has none: " +
+                        std::string(where);
+        } else if (wrong.empty()) {
+            d.message = "each term matches on its own, yet the sum does not: " + std::string(where);
+        } else {
+            d.message = matches + doesNot + ": " + where;
+        }
+    }
+}
+
+// The Materials chapter's slips, each as the scene its images are of.
+struct MaterialsSlip {
+    const char* name;
+    const char* meaning;
+    SceneSlip apply;
+};
+const MaterialsSlip kMaterialsSlips[] = {
+    {"material-terms-swapped",
+     "material.ambient and material.diffuse exchanged (ambient = light.ambient * "
+     "material.diffuse, diffuse = light.diffuse * (diff * material.ambient)): each term takes its "
+     "own member of the material",
+     [](Scene& s) {
+         MaterialSpec& m = s.materials.at(0);
+         std::swap(m.ambientColor, m.diffuseColor);
+     }},
+    {"light-terms-swapped",
+     "light.ambient and light.diffuse exchanged (ambient = light.diffuse * material.ambient, "
+     "diffuse = light.ambient * ...): each term takes its own member of the light",
+     [](Scene& s) {
+         Light& l = s.lights.at(0);
+         std::swap(l.ambient, l.diffuse);
+     }},
+    {"shininess-not-times-128",
+     "the exponent is the table's shininess as it is (0.6 for emerald), not times 128 (76.8) as "
+     "the chapter says: phonglab sets material.shininess to the product, use it as it is",
+     [](Scene& s) { s.materials.at(0).shininess /= 128.0f; }},
+};
+
+// The materials exercise: phonglab sets every value, so the images are held to the reference at
+// the uniforms as set; what the images have of them is found all the same, for the diagnosis.
+CheckReport gradeMaterials(const std::vector<BatteryScene>& battery,
+                           const std::vector<Image>& yours) {
+    const Exercise e = Exercise::Materials;
+    CheckReport report;
+    report.exercise = e;
+    std::vector<SceneSamples> samples = sample(e, battery, yours, Mistake::None);
+    report.found = rounded(e, fitConstants(e, samples));
+    report.scenes =
+        verdicts(e, battery, yours, kMaterialsConstants, Mistake::None, &report.expected);
+    report.passed = allPass(report.scenes);
+    if (report.passed) return report;
+
+    std::vector<std::size_t> failing;
+    std::vector<BatteryScene> failingScenes;
+    std::vector<Image> failingImages;
+    for (std::size_t i = 0; i < report.scenes.size(); ++i) {
+        if (report.scenes[i].passed) continue;
+        failing.push_back(i);
+        failingScenes.push_back(battery[i]);
+        failingImages.push_back(yours[i]);
+    }
+    Diagnosis d;
+    // A term the images lack, found at 0 (the starter's TODOs).
+    constexpr float kPresent = 0.02f;
+    std::vector<std::string> missing;
+    if (report.found.diffuse < kPresent) missing.push_back("diffuse");
+    if (report.found.specular < kPresent) missing.push_back("specular");
+    if (!missing.empty()) {
+        report.missingTerms = missing;
+        const bool both = missing.size() == 2;
+        d.message = "your images have no " +
+                    (both ? std::string("diffuse or specular term") : missing[0] + " term") +
+                    " (found at 0 times material." + (both ? "diffuse and .specular" : missing[0]) +
+                    "): write " + (both ? "them" : "it") + " where the TODO is";
+    }
+    // A slip of the chapter's: every failing scene within the thresholds of its reference.
+    for (const MaterialsSlip& slip : kMaterialsSlips) {
+        if (!d.message.empty()) break;
+        if (allPass(verdicts(e, failingScenes, failingImages, kMaterialsConstants, Mistake::None,
+                             nullptr, slip.apply))) {
+            d.message = "your images match the slip " + std::string(slip.name) + " in " +
+                        std::to_string(failing.size()) + " of " + std::to_string(failing.size()) +
+                        " failing scenes: " + slip.meaning;
+        }
+    }
+    diagnoseTerms(e, battery, yours, samples, failing, kMaterialsConstants, report, d);
+    report.diagnosis = d;
+    return report;
 }
 
 }  // namespace
@@ -466,6 +733,8 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                           const std::vector<Image>& yours,
                           const std::optional<LearnerConstants>& fixed,
                           const LearnerSource& source) {
+    // Nothing of the learner's to find there but slips: phonglab sets every value.
+    if (e == Exercise::Materials) return gradeMaterials(battery, yours);
     CheckReport report;
     report.exercise = e;
     report.fixedConstants = fixed.has_value();
@@ -478,7 +747,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     if (!fixed) {
         // Round numbers when they pass as well: "ambient 0.1", not "0.102" (the fit of 8-bit
         // images is a few thousandths off).
-        report.found = rounded(fitted);
+        report.found = rounded(e, fitted);
         report.scenes = verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
     }
     if (fixed || !allPass(report.scenes)) {
@@ -559,7 +828,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                 sample(e, failingScenes, failingImages, mistake);
             const LearnerConstants c = fixed ? *fixed : fitConstants(e, under);
             // The samples first: a mistake they already rule out is not drawn whole.
-            if (!closeOnSamples(e, under, c) && !closeOnSamples(e, under, rounded(c))) continue;
+            if (!closeOnSamples(e, under, c) && !closeOnSamples(e, under, rounded(e, c))) continue;
             const std::optional<LearnerConstants> passing =
                 fixed ? (allPass(verdicts(e, failingScenes, failingImages, c, mistake, nullptr))
                              ? fixed
@@ -600,99 +869,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
         }
     }
     // 2. The terms, each judged where it is what the pixel shows; 3. the worst pixel.
-    {
-        double worst[3] = {0, 0, 0};  // ambient, diffuse, specular regions
-        if (samples.empty()) samples = sample(e, battery, yours, Mistake::None);
-        for (const std::size_t i : failing) {
-            const SceneSamples& sc = samples[i];
-            for (const Sample& p : sc.samples) {
-                const Basis b = basisAt(e, p, report.found.shininess, report.found.specularGuard);
-                const glm::vec3 diff = glm::abs(colourOf(b, report.found) - p.yours) * 255.0f;
-                const double err = std::max({diff.x, diff.y, diff.z});
-                const float tint = std::max({b.tint.x, b.tint.y, b.tint.z});
-                // The diffuse exercise has no specular term: where a highlight would be (the
-                // chapter's 0.5 and 32) is still told apart, for an image that has one.
-                const float highlight =
-                    e == Exercise::Diffuse
-                        ? 0.5f * basisAt(Exercise::Specular, p, 32.0f, false).specular
-                        : report.found.specular * b.specular;
-                const int region = highlight * tint >= 2.0f / 255.0f                          ? 2
-                                   : report.found.diffuse * b.diffuse * tint >= 2.0f / 255.0f ? 1
-                                                                                              : 0;
-                worst[region] = std::max(worst[region], err);
-            }
-        }
-        const double limit = kObjectTolerance.maxDiff + 1.0;
-        d.ambient = worst[0] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
-        d.diffuse = worst[1] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
-        d.specular = worst[2] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
-        // The worst pixel of the worst failing scene.
-        std::size_t w = failing[0];
-        for (const std::size_t i : failing) {
-            if (report.scenes[i].max > report.scenes[w].max) w = i;
-        }
-        const SceneVerdict& v = report.scenes[w];
-        d.pixelScene = v.name;
-        d.x = v.worstX;
-        d.y = v.worstY;
-        if (d.x >= 0) {
-            d.yours = yours[w].at(d.x, d.y);
-            d.expected = report.expected[w].at(d.x, d.y);
-            ReferenceRenderer r(
-                shadedFor(e, expectedScene(e, battery[w], report.found), Mistake::None));
-            if (const auto hit = r.trace(d.x, d.y);
-                hit && hit->surface.kind() == SurfaceKind::Object) {
-                const Basis b = basisAt(e, sampleAt(e, r, *hit, glm::vec3(0.0f)),
-                                        report.found.shininess, report.found.specularGuard);
-                const std::vector<LightTerms> t = r.termsAt(*hit);
-                d.ledger = "expected " + rgbText(colourOf(b, report.found)) + " = (ambient " +
-                           number(report.found.ambient * b.ambient) + " + diffuse " +
-                           number(report.found.diffuse * b.diffuse) + " + specular " +
-                           number(report.found.specular * b.specular) +
-                           ") x lightColor x objectColor";
-                if (!t.empty() && !perVertex(e)) {
-                    d.ledger += "; N.L " + number(t[0].NdotL) + ", R.V " + number(t[0].RdotV) +
-                                ", N.H " + number(t[0].NdotH);
-                }
-            }
-        }
-        if (d.message.empty()) {
-            std::vector<std::string> ok, wrong;
-            auto say = [&](const char* name, TermVerdict t) {
-                (t == TermVerdict::Ok ? ok : wrong).push_back(name);
-            };
-            say("ambient", d.ambient);
-            say("diffuse", d.diffuse);
-            if (e != Exercise::Diffuse) say("specular", d.specular);
-            // "ambient", "ambient and diffuse", "ambient, diffuse and specular"
-            auto list = [](const std::vector<std::string>& names) {
-                std::string s;
-                for (std::size_t i = 0; i < names.size(); ++i) {
-                    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-                }
-                return s;
-            };
-            const bool extraHighlight = e == Exercise::Diffuse && d.specular == TermVerdict::Wrong;
-            char where[160];
-            std::snprintf(where, sizeof where, "largest difference at pixel (%d, %d) of scene '%s'",
-                          d.x, d.y, d.pixelScene.c_str());
-            const std::string matches =
-                ok.empty() ? "" : list(ok) + (ok.size() == 1 ? " matches; " : " match; ");
-            const std::string doesNot =
-                "the " + list(wrong) + (wrong.size() == 1 ? " term does not" : " terms do not");
-            if (extraHighlight) {
-                d.message = (wrong.empty() ? matches : doesNot + " match; ") +
-                            "your image has a highlight (a specular term) where the diffuse "
-                            "exercise has none: " +
-                            std::string(where);
-            } else if (wrong.empty()) {
-                d.message =
-                    "each term matches on its own, yet the sum does not: " + std::string(where);
-            } else {
-                d.message = matches + doesNot + ": " + where;
-            }
-        }
-    }
+    diagnoseTerms(e, battery, yours, samples, failing, report.found, report, d);
     report.diagnosis = d;
     return report;
 }

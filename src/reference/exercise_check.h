@@ -19,13 +19,20 @@
 namespace phonglab {
 
 // The chapter's programming exercises.
-enum class Exercise { Diffuse, Specular, Blinn, ViewSpace, Gouraud };
-inline constexpr std::array<std::string_view, 5> kExerciseNames = {"diffuse", "specular", "blinn",
-                                                                   "view-space", "gouraud"};
-inline constexpr std::array<std::string_view, 5> kExerciseMeanings = {
-    "ambient + diffuse", "the full Phong of the chapter (ambient + diffuse + specular)",
-    "Blinn-Phong: the specular term from the half vector", "exercise 3: Phong in view space",
-    "exercise 4: the lighting per vertex (Gouraud)"};
+// Materials is the next chapter's: its shader reads `uniform Material material;` and `uniform
+// Light light;`, which phonglab sets (a table material, the chapter's light terms), so it has
+// no constants of the learner's: the images must be the chapter's at those values.
+enum class Exercise { Diffuse, Specular, Blinn, ViewSpace, Gouraud, Materials };
+inline constexpr std::array<std::string_view, 6> kExerciseNames = {
+    "diffuse", "specular", "blinn", "view-space", "gouraud", "materials"};
+inline constexpr std::array<std::string_view, 6> kExerciseMeanings = {
+    "ambient + diffuse",
+    "the full Phong of the chapter (ambient + diffuse + specular)",
+    "Blinn-Phong: the specular term from the half vector",
+    "exercise 3: Phong in view space",
+    "exercise 4: the lighting per vertex (Gouraud)",
+    "the Materials chapter: each term the light's colour times the material's (uniform Material "
+    "material and Light light, set by phonglab)"};
 std::optional<Exercise> exerciseNamed(std::string_view name);
 // "diffuse (ambient + diffuse), specular (...), ...": what a flag naming one accepts.
 std::string exerciseListText();
@@ -44,7 +51,9 @@ struct BatteryScene {
 std::vector<BatteryScene> exerciseBattery(Exercise e);
 
 // The learner's constants: the strengths, the exponent and whether highlights are kept off faces
-// turned away from the light (the guard; the chapter has none).
+// turned away from the light (the guard; the chapter has none). For the materials exercise,
+// what the images have of phonglab's uniforms: each term's scale (1: material.ambient as set)
+// and the exponent's (1: material.shininess as set), which must all be 1.
 struct LearnerConstants {
     float ambient = 0.1f;
     float diffuse = 1.0f;
@@ -53,6 +62,8 @@ struct LearnerConstants {
     bool specularGuard = false;
     friend bool operator==(const LearnerConstants&, const LearnerConstants&) = default;
 };
+// The materials exercise's: every uniform as phonglab sets it.
+inline constexpr LearnerConstants kMaterialsConstants{1.0f, 1.0f, 1.0f, 1.0f, false};
 // "ambient 0.1, diffuse 1, specular 0.5, shininess 32, no guard" (only the exercise's terms).
 std::string constantsText(Exercise e, const LearnerConstants& c);
 

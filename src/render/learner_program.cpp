@@ -106,6 +106,16 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     vec(kLightColorUniform, u.lightColor);
     vec(kObjectColorUniform, u.objectColor);
     if (locations_[kTimeUniform] >= 0) glUniform1f(locations_[kTimeUniform], u.time);
+    vec(kMaterialAmbientUniform, u.materialAmbient);
+    vec(kMaterialDiffuseUniform, u.materialDiffuse);
+    vec(kMaterialSpecularUniform, u.materialSpecular);
+    if (locations_[kMaterialShininessUniform] >= 0) {
+        glUniform1f(locations_[kMaterialShininessUniform], u.materialShininess);
+    }
+    vec(kLightPositionUniform, u.lightPos);
+    vec(kLightAmbientUniform, u.lightAmbient);
+    vec(kLightDiffuseUniform, u.lightDiffuse);
+    vec(kLightSpecularUniform, u.lightSpecular);
 }
 
 }  // namespace phonglab

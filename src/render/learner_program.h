@@ -16,7 +16,10 @@
 namespace phonglab {
 
 // The uniforms phonglab sets, by the chapter's names: light 0 is the chapter's light, object
-// colour the object's material colour, all in world space as the chapter passes them.
+// colour the object's material colour, all in world space as the chapter passes them. The
+// Materials chapter's structs too: `uniform Material material;` (each term's colour, the
+// strength in: strength x object colour for a term given as a strength) and `uniform Light
+// light;` (light 0's position and its terms' colours).
 struct ChapterUniforms {
     glm::mat4 model{1.0f};
     glm::mat4 view{1.0f};
@@ -26,11 +29,28 @@ struct ChapterUniforms {
     glm::vec3 lightColor{1.0f};
     glm::vec3 objectColor{1.0f};
     float time = 0.0f;  // seconds (exercise 1)
+    glm::vec3 materialAmbient{0.0f}, materialDiffuse{0.0f}, materialSpecular{0.0f};
+    float materialShininess = 32.0f;
+    glm::vec3 lightAmbient{0.0f}, lightDiffuse{0.0f}, lightSpecular{0.0f};
 };
 
 // The names, in ChapterUniforms' order, and their places in that list.
-inline constexpr const char* kChapterUniformNames[] = {
-    "model", "view", "projection", "lightPos", "viewPos", "lightColor", "objectColor", "time"};
+inline constexpr const char* kChapterUniformNames[] = {"model",
+                                                       "view",
+                                                       "projection",
+                                                       "lightPos",
+                                                       "viewPos",
+                                                       "lightColor",
+                                                       "objectColor",
+                                                       "time",
+                                                       "material.ambient",
+                                                       "material.diffuse",
+                                                       "material.specular",
+                                                       "material.shininess",
+                                                       "light.position",
+                                                       "light.ambient",
+                                                       "light.diffuse",
+                                                       "light.specular"};
 enum ChapterUniform : int {
     kModelUniform,
     kViewUniform,
@@ -40,6 +60,14 @@ enum ChapterUniform : int {
     kLightColorUniform,
     kObjectColorUniform,
     kTimeUniform,
+    kMaterialAmbientUniform,
+    kMaterialDiffuseUniform,
+    kMaterialSpecularUniform,
+    kMaterialShininessUniform,
+    kLightPositionUniform,
+    kLightAmbientUniform,
+    kLightDiffuseUniform,
+    kLightSpecularUniform,
     kChapterUniformCount
 };
 static_assert(kChapterUniformCount == std::size(kChapterUniformNames));

@@ -424,6 +424,11 @@ void SceneRenderer::drawLearner(const LightingFrame& f, const Scene& scene,
     u.lightPos = effectiveLightPosition(scene, 0);
     u.lightColor = scene.lights.at(0).color;
     u.time = static_cast<float>(scene.time.value_or(0.0));
+    // The Materials chapter's light: its terms' colours (the one colour unless given), as the
+    // frame has them (the colour animation included).
+    u.lightAmbient = f.lights.at(0).ambient;
+    u.lightDiffuse = f.lights.at(0).diffuse;
+    u.lightSpecular = f.lights.at(0).specular;
     const Pipeline pipe = pipeline(Pass::Object, key, d);
     renderState_.apply(pipe.state);
     d.learner->use();
@@ -431,6 +436,12 @@ void SceneRenderer::drawLearner(const LightingFrame& f, const Scene& scene,
         applyWinding(pipe, o.mirrored);
         u.model = o.model;
         u.objectColor = o.material.color;
+        // The Materials chapter's material.ambient...: each term's colour with its strength in.
+        const Material& m = o.material;
+        u.materialAmbient = m.ambient * m.ambientColor;
+        u.materialDiffuse = m.diffuse * m.diffuseColor;
+        u.materialSpecular = m.specular * m.specularColor;
+        u.materialShininess = m.shininess;
         d.learner->setObject(u);
         const GpuMesh& mesh = *slotMeshes_[o.mesh];
         glBindVertexArray(mesh.vertexArray());

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -398,7 +399,8 @@ TEST(Check, YourProgramDrawsTheSameOnBothRenderPaths) {
 // the terms still to write (not "passed" for an image of the ambient term alone), the README
 // says how to check and watch them, and a second start into the folder overwrites nothing.
 TEST(Check, EachExercisesStarterFilesBuildAndFailTheCheckOnTheMissingTerms) {
-    for (const std::string exercise : {"diffuse", "specular", "blinn", "view-space", "gouraud"}) {
+    for (const std::string exercise :
+         {"diffuse", "specular", "blinn", "view-space", "gouraud", "materials"}) {
         const fs::path dir = test::freshTestFolder("exercise-start") / exercise;
         const test::ProcessResult r = runPhonglab({"exercise", "start", exercise, dir.string()});
         ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -432,6 +434,53 @@ TEST(Check, EachExercisesStarterFilesBuildAndFailTheCheckOnTheMissingTerms) {
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_NE(bad.err.find("EXERCISE \"phong\": expected one of diffuse"), std::string::npos)
         << bad.err;
+}
+
+// The Materials chapter's shader reads phonglab's `material` and `light`: the chapter's own
+// passes with every uniform found used as set; each of its slips fails and is named, with what
+// the images have of the uniforms (the exponent at 1/128 of material.shininess).
+TEST(Check, TheMaterialsShaderPassesAndItsSlipsAreNamed) {
+    const nlohmann::json ok = check("materials", kData / "phong.vert", kData / "materials.frag", 0);
+    ASSERT_TRUE(ok.is_object());
+    EXPECT_TRUE(ok["passed"].get<bool>()) << ok.dump(1);
+    EXPECT_GE(ok["scenes"].size(), 12u);
+    for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
+        EXPECT_NEAR(ok["found"][k].get<double>(), 1.0, 0.01) << k;
+    }
+    // The table's materials, each scene its own.
+    std::set<std::string> names;
+    for (const auto& sc : ok["scenes"]) names.insert(sc["name"].get<std::string>());
+    EXPECT_EQ(names.size(), ok["scenes"].size());
+    EXPECT_NE(ok["scenes"][0]["name"].get<std::string>().find("emerald"), std::string::npos);
+
+    struct Slip {
+        const char* file;
+        const char* named;
+    };
+    for (const Slip& slip : {Slip{"materials_swapped.frag", "material-terms-swapped"},
+                             Slip{"materials_light_swapped.frag", "light-terms-swapped"},
+                             Slip{"materials_shininess.frag", "shininess-not-times-128"}}) {
+        const nlohmann::json j = check("materials", kData / "phong.vert", kData / slip.file, 1);
+        ASSERT_TRUE(j.is_object()) << slip.file;
+        EXPECT_FALSE(j["passed"].get<bool>()) << slip.file;
+        const std::string message = j["diagnosis"]["message"].get<std::string>();
+        EXPECT_NE(message.find(slip.named), std::string::npos) << slip.file << ": " << message;
+    }
+    const nlohmann::json flat =
+        check("materials", kData / "phong.vert", kData / "materials_shininess.frag", 1);
+    EXPECT_NEAR(flat["found"]["shininess"].get<double>(), 1.0 / 128.0, 1e-4);
+
+    // The Basic Lighting chapter's shader reads none of it: not the materials exercise.
+    const nlohmann::json basic = check("materials", kData / "phong.vert", kData / "phong.frag", 1);
+    EXPECT_FALSE(basic["passed"].get<bool>());
+
+    const test::ProcessResult r = runPhonglab(
+        {"check", "materials", "--vertex", (kData / "phong.vert").string(), "--fragment",
+         (kData / "materials.frag").string(), "--strengths", "0.1,1,0.5,32"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("--strengths \"0.1,1,0.5,32\": expected no constants for the materials"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(Check, BadUsageIsNamed) {
