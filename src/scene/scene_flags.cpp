@@ -125,6 +125,17 @@ std::string keyList(LightKind kind) {
     return s;
 }
 
+// Every light key with its shape, from the table: "position (X,Y,Z), ...".
+std::string allLightKeys() {
+    std::string s;
+    for (const Param<Light>& p : lightParams()) {
+        if (p.spec.key == "kind") continue;
+        s += (s.empty() ? "" : ", ") + std::string(p.spec.key) + " (" + std::string(p.spec.shape) +
+             ")";
+    }
+    return s;
+}
+
 std::string fmt(const glm::vec3& v) {
     return shortestText(v.x) + "," + shortestText(v.y) + "," + shortestText(v.z);
 }
@@ -138,8 +149,7 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
                        "a light, repeatable (1 to 8); when given, the lights are exactly these. "
                        "KIND is " +
                            lightKindList() +
-                           "; keys: position, direction, color, attenuation (c,l,q), cutoff "
-                           "(inner,outer degrees); omitted keys take their defaults",
+                           "; keys: " + allLightKeys() + "; omitted keys take their defaults",
                        true});
         out.push_back(
             {"--preset", "NAME", "starting values, under the other flags: " + presetList()});

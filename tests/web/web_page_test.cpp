@@ -240,6 +240,44 @@ TEST_F(WebPage, ALightsTermColoursMatchTheReference) {
     expectMatchesReference("light-terms", scene);
 }
 
+// A material's term colours and the chapter's table on the page (WebGL2, GLSL ES): the URL's
+// colours and table entry draw the reference's image; the panel's table box chooses an entry,
+// shows it, and the command says the colours; a term's colour picker gives it its own colour.
+TEST_F(WebPage, AMaterialsTermColoursAndTheTableMatchTheReference) {
+    Scene colours = test::sceneNamed("sphere_blinn_low_shininess");
+    colours.materials[0].ambientColor = glm::vec3(0.1f, 0.05f, 0.2f);
+    colours.materials[0].specularColor = glm::vec3(0.9f, 0.8f, 0.1f);
+    expectMatchesReference("material-terms", colours);
+
+    const Scene start = test::sceneNamed("phong_world");
+    open(queryFor(start) + "&material=ruby");
+    Scene ruby = sceneFromArgs({"--material", "ruby"}, start);
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(ruby))));
+    EXPECT_EQ(
+        browser_->evaluate("document.querySelector('.row[data-parameter=material] select').value"),
+        "ruby");
+    // The box, as a reader changes it.
+    browser_->evaluate(
+        "(() => { const s = document.querySelector('.row[data-parameter=material] select'); "
+        "s.value = 'gold'; s.dispatchEvent(new Event('change')); })()");
+    Scene gold = sceneFromArgs({"--material", "gold"}, start);
+    const Image golden = pixels();
+    EXPECT_TRUE(withinSpine(compareWithReference(golden, renderReference(gold))))
+        << describe(compareWithReference(golden, renderReference(gold)));
+    EXPECT_FALSE(withinSpine(compareWithReference(golden, renderReference(ruby))));
+    EXPECT_EQ(browser_->evaluate("phonglab.command()").get<std::string>(),
+              *renderCommandFor(gold, "phonglab.png"));
+    // The ambient term's colour picker: pure red.
+    browser_->evaluate(
+        "(() => { const c = document.querySelector('.row[data-parameter=ambient] "
+        "input[type=color]'); c.value = '#ff0000'; c.dispatchEvent(new Event('input')); })()");
+    gold.materials[0].ambientColor = glm::vec3(1.0f, 0.0f, 0.0f);
+    EXPECT_TRUE(withinSpine(compareWithReference(pixels(), renderReference(gold))));
+    EXPECT_EQ(
+        browser_->evaluate("document.querySelector('.row[data-parameter=material] select').value"),
+        "");
+}
+
 // --gamma srgb on the page (WebGL2, GLSL ES): the sRGB-encoded image the reference encodes, from
 // the URL and from the panel's gamma switch, and not the linear one.
 TEST_F(WebPage, SrgbMatchesTheReferenceFromTheUrlAndThePanel) {
