@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -179,6 +180,11 @@ int runAnimate(const AnimateArgs& args) {
         Scene s = base;
         for (const ParamRamp& r : ramps) s = withParam(s, r.flag, r.textAt(t));
         s.time = frameTime(*a, *b, i, args.frames);
+        // The Materials chapter's light colour runs on the film's clock too, unless ramped.
+        const bool colourRamped = std::any_of(ramps.begin(), ramps.end(), [](const ParamRamp& r) {
+            return r.flag == "--color-time";
+        });
+        if (s.lightColorAnimation && !colourRamped) s.colorTime = static_cast<float>(*s.time);
         validateScene(s);
         return s;
     };

@@ -78,15 +78,17 @@ Scene gouraudDemo() {
 }
 
 // The Materials chapter's scene at a time when the colour is warm (t = 1: (0.91, 0.64, 0.96)
-// before the terms' factors), its material the chapter's ambient and diffuse (the object's
-// colour, strength 1) and a half-strength specular; the default view, the light cube in it.
+// before the terms' factors), its material the chapter's: ambient and diffuse (1, 0.5, 0.31),
+// specular (0.5, 0.5, 0.5), shininess 32; the default view, the light cube in it.
 Scene materialsDemo() {
     Scene s;
     s.lightColorAnimation = true;
     s.colorTime = 1.0f;
-    s.materials[0].ambient = 1.0f;
-    s.materials[0].diffuse = 1.0f;
-    s.materials[0].specular = 0.5f;
+    MaterialSpec& m = s.materials[0];
+    m.ambientColor = glm::vec3(1.0f, 0.5f, 0.31f);
+    m.diffuseColor = glm::vec3(1.0f, 0.5f, 0.31f);
+    m.specularColor = glm::vec3(0.5f);
+    m.shininess = 32.0f;
     return s;
 }
 

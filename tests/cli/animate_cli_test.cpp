@@ -68,6 +68,29 @@ TEST(AnimateCli, APngSequenceHasEveryFrameAndItsEndsAreRenderAtTheEndTimes) {
     EXPECT_NE(first, last);  // the light moved
 }
 
+// The Materials chapter's light colour runs on the film's clock: each frame is render's image
+// at its time for both the path and the colour.
+TEST(AnimateCli, TheLightColourAnimationRunsOnTheFilmsClock) {
+    const fs::path dir = test::freshTestFolder("animate-colour");
+    const auto r = runPhonglab({"animate", "--scene", "demo:materials", "--time", "0.5:2.5",
+                                "--frames", "3", "--size", "80x60", "--camera", "-1.2,-0.8,3.4",
+                                "-o", (dir / "%d.png").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::vector<std::string> at = {"--scene", "demo:materials", "--size",
+                                         "80x60",   "--camera",       "-1.2,-0.8,3.4"};
+    auto renderAt = [&](const std::string& name, const std::string& t) {
+        std::vector<std::string> flags = at;
+        flags.insert(flags.end(), {"--time", t, "--color-time", t});
+        return rendered(dir, name, flags);
+    };
+    EXPECT_EQ(readPng(dir / "0.png"), renderAt("a.png", "0.5"));
+    EXPECT_EQ(readPng(dir / "2.png"), renderAt("c.png", "2.5"));
+    // Not the colour of one time throughout.
+    std::vector<std::string> still = at;
+    still.insert(still.end(), {"--time", "2.5", "--color-time", "0.5"});
+    EXPECT_NE(readPng(dir / "2.png"), rendered(dir, "d.png", still));
+}
+
 TEST(AnimateCli, AParamRampEndsAtItsValues) {
     const fs::path dir = test::freshTestFolder("animate-ramp");
     const auto r = runPhonglab({"animate", "--time", "0:0", "--frames", "3", "--size", "80x60",
