@@ -89,8 +89,9 @@ vec3 lightContribution(LightTerms t, vec3 lightColor) {
     return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
 }
 
-// The terms by number, in the order of Term in light_terms.h.
-vec3 termValue(LightTerms t, vec3 lightColor, int term) {
+// The terms by number, in the order of Term in light_terms.h; the contribution as addToViewSums
+// sums it.
+vec3 termValue(LightTerms t, vec3 lightColor, bool termColours, int term) {
     if (term == 0) return t.N;
     if (term == 1) return t.L;
     if (term == 2) return t.V;
@@ -105,7 +106,7 @@ vec3 termValue(LightTerms t, vec3 lightColor, int term) {
     if (term == 11) return t.ambient;
     if (term == 12) return t.diffuse;
     if (term == 13) return t.specular;
-    return lightContribution(t, lightColor);
+    return termColours ? t.ambient + t.diffuse + t.specular : lightContribution(t, lightColor);
 }
 
 // What the lights did at one point, summed, plus light 0's scalars (ViewSums in term_view.h).

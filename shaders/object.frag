@@ -66,7 +66,7 @@ void main() {
     LightSource light = lightAt(TERM_LIGHT);
     LightTerms t = lightTerms(light, material, vFragPos, vNormal, frame.viewPos,
                               shadingRules());
-    FragColor = vec4(termValue(t, light.color, TERM_OUTPUT), 1.0);
+    FragColor = vec4(termValue(t, light.color, lightTermColours[TERM_LIGHT], TERM_OUTPUT), 1.0);
 #elif defined(EVALUATE_VERTEX)
     // The light was computed per vertex; only the interpolated result arrives here.
     FragColor = vec4(encodeOutput(colorFromVertexLighting(material, vLightingColor)), 1.0);

@@ -88,7 +88,8 @@ glm::vec3 lightContribution(const LightTerms& t, const glm::vec3& lightColor) {
     return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
 }
 
-glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, Term term) {
+glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, bool termColours,
+                    Term term) {
     switch (term) {
         case Term::N:
             return t.N;
@@ -119,7 +120,8 @@ glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, Term term)
         case Term::Specular:
             return t.specular;
         case Term::Contribution:
-            return lightContribution(t, lightColor);
+            return termColours ? t.ambient + t.diffuse + t.specular
+                               : lightContribution(t, lightColor);
     }
     return {};
 }

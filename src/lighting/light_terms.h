@@ -196,6 +196,8 @@ inline constexpr std::array<std::string_view, 15> kTermNames = {"N",
                                                                 "diffuse",
                                                                 "specular",
                                                                 "contribution"};
-glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, Term term);
+// `termColours`: the light gives a term a colour of its own (LightSource::termColours), so its
+// contribution is the three terms' sum, not the factors' sum times the one colour.
+glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, bool termColours, Term term);
 
 }  // namespace phonglab

@@ -216,7 +216,9 @@ TEST_F(SceneDataChecks, EveryTermOfEveryLightMatchesTheCppTermsInAFloatTarget) {
         {"--size", "128x96", "--camera", "1.2,0.9,2.6", "--target", "0,0,0", "--shininess", "16",
          "--light", "point:position=1.2,1,1.5:color=1,0.5,0.3:attenuation=1,0.09,0.032", "--light",
          "directional:direction=-0.2,-1,-0.3:color=0.4,0.4,0.5", "--light",
-         "spot:position=0.3,0.3,2.5:direction=-0.1,-0.1,-1:cutoff=8,20"});
+         "spot:position=0.3,0.3,2.5:direction=-0.1,-0.1,-1:cutoff=8,20:ambient=0.1,0.2,0.3:"
+         "specular=1,0.6,0.2"});
+    // The spot's terms have colours of their own: its contribution is their sum.
     scene.lightCubes = false;
     const ReferenceRenderer ref(scene);
     // Interior object pixels, a few hundred of them.
@@ -246,7 +248,8 @@ TEST_F(SceneDataChecks, EveryTermOfEveryLightMatchesTheCppTermsInAFloatTarget) {
                 const auto hit = ref.trace(x, y);
                 ASSERT_TRUE(hit);
                 const LightTerms t = ref.termsAt(*hit)[static_cast<std::size_t>(light)];
-                const glm::vec3 cpu = termValue(t, scene.lights[light].color, term);
+                const LightSource& l = ref.frame().lights[static_cast<std::size_t>(light)];
+                const glm::vec3 cpu = termValue(t, l.color, l.termColours, term);
                 const std::size_t i = (static_cast<std::size_t>(y) * scene.width + x) * 4;
                 const glm::vec3 g(gl[i], gl[i + 1], gl[i + 2]);
                 const double e = relativeError(g, cpu, vector);

@@ -132,7 +132,7 @@ TEST(LightTerms, TheShaderDefinesEveryStructAndFunctionUnderTheSameName) {
           "LightTerms lightTerms(LightSource light, Material m, vec3 fragPos, vec3 normal, vec3 "
           "viewPos,",
           "vec3 lightContribution(LightTerms t, vec3 lightColor)",
-          "vec3 termValue(LightTerms t, vec3 lightColor, int term)"}) {
+          "vec3 termValue(LightTerms t, vec3 lightColor, bool termColours, int term)"}) {
         EXPECT_NE(glsl.find(signature), std::string::npos) << signature;
     }
 }
