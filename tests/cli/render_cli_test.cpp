@@ -6,6 +6,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -155,6 +156,29 @@ TEST(RenderCli, TheLightCubeIsInViewAtEveryTimeOfTheLap) {
                                     "--save-scene", (dir / "given.json").string()});
     ASSERT_EQ(given.exitCode, 0) << given.err;
     EXPECT_EQ(loadSceneFile(dir / "given.json").camera, Camera{});
+}
+
+// --material NAME through the real binary: the saved scene has the table's values (not its
+// name), reads back to the same scene, and draws the same image.
+TEST(RenderCli, TheTablesValuesReadBackThroughSaveScene) {
+    const fs::path dir = freshDir("table");
+    const auto r =
+        runPhonglab({"render", "-o", (dir / "a.png").string(), "--size", "160x120", "--material",
+                     "cyan-plastic", "--save-scene", (dir / "a.json").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Scene s = loadSceneFile(dir / "a.json");
+    const MaterialSpec& m = s.materials.at(0);
+    EXPECT_EQ(m.ambientColor, glm::vec3(0.0f, 0.1f, 0.06f));
+    EXPECT_EQ(m.diffuseColor, glm::vec3(0.0f, 0.50980392f, 0.50980392f));
+    EXPECT_EQ(m.specularColor, glm::vec3(0.50196078f));
+    EXPECT_EQ(m.shininess, 32.0f);
+    std::ifstream in(dir / "a.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("cyan-plastic"), std::string::npos) << text;
+    const auto again = runPhonglab(
+        {"render", "-o", (dir / "b.png").string(), "--scene", (dir / "a.json").string()});
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_EQ(readPng(dir / "a.png"), readPng(dir / "b.png"));
 }
 
 TEST(RenderCli, AFileWhereAFolderShouldBeIsRefused) {

@@ -188,6 +188,28 @@ TEST_F(MaterialColourTerms, EachTermsColourChangesItsTermAlone) {
     }
 }
 
+// Each classic mistake and each term view on a table material under lights with term colours:
+// the reference's image (the mistakes change the terms; the colours multiply them as ever).
+TEST_F(MaterialColourTerms, EveryMistakeAndViewMatchesTheReference) {
+    SceneRenderer renderer;
+    Scene base = sceneFromArgs(
+        {"--size", "200x150", "--mesh", "sphere", "--scale", "1.3,0.8,1", "--rotate", "30,1,0,1",
+         "--material", "brass", "--light",
+         "point:position=1.2,1,2:ambient=0.2,0.2,0.25:diffuse=0.6,0.5,0.4:specular=1,1,1"});
+    for (std::size_t k = 1; k < kMistakes.size(); ++k) {
+        Scene s = base;
+        s.shading.mistake = static_cast<Mistake>(k);
+        test::expectGlMatchesReference(renderer, s,
+                                       "material-mistake-" + std::string(kMistakes[k].name));
+    }
+    for (std::size_t v = 1; v < kTermViews.size(); ++v) {
+        Scene s = base;
+        s.shading.view = static_cast<TermView>(v);
+        test::expectGlMatchesReference(renderer, s,
+                                       "material-view-" + std::string(kTermViews[v].name));
+    }
+}
+
 // The table's emerald as the chapter's shader computes it by hand at one pixel: ambient =
 // light.ambient * material.ambient, diffuse = light.diffuse * (N.L * material.diffuse),
 // specular = light.specular * (spec * material.specular), with every light term 1.
