@@ -3,12 +3,12 @@
 // (through ffmpeg) or a numbered PNG sequence.
 #include <sys/statvfs.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>

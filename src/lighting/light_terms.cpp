@@ -88,8 +88,7 @@ glm::vec3 lightContribution(const LightTerms& t, const glm::vec3& lightColor) {
     return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
 }
 
-glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, bool termColours,
-                    Term term) {
+glm::vec3 termValue(const LightTerms& t, const glm::vec3& lightColor, bool termColours, Term term) {
     switch (term) {
         case Term::N:
             return t.N;

@@ -148,8 +148,8 @@ const std::vector<SceneFlagInfo>& sceneFlags() {
         out.push_back({"--light", "KIND:KEY=VALUE:...",
                        "a light, repeatable (1 to 8); when given, the lights are exactly these. "
                        "KIND is " +
-                           lightKindList() +
-                           "; keys: " + allLightKeys() + "; omitted keys take their defaults",
+                           lightKindList() + "; keys: " + allLightKeys() +
+                           "; omitted keys take their defaults",
                        true});
         out.push_back(
             {"--preset", "NAME", "starting values, under the other flags: " + presetList()});
