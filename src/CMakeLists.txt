@@ -47,6 +47,8 @@ set(PHONGLAB_PORTABLE_CORE
   geometry/occlusion_buffer.cpp
   image/image.cpp
   image/image_compare.cpp
+  image/texture_sampler.cpp
+  image/builtin_maps.cpp
   image/atomic_file.cpp
   image/file_series.cpp
   util/frame_stats.cpp
@@ -66,6 +68,7 @@ set(PHONGLAB_PORTABLE_GL
   gl/gpu_timer.cpp
   render/shader_library.cpp
   render/offscreen_target.cpp
+  render/map_texture.cpp
   render/uniform_blocks.cpp
   render/pipeline_key.cpp
   render/program_cache.cpp
@@ -123,6 +126,7 @@ add_library(phonglab_core STATIC
   io/obj_reader.cpp
   io/mesh_library.cpp
   image/png_io.cpp
+  image/texture_file.cpp
   image/heat_map.cpp
   image/draw.cpp
   image/lobe_plot.cpp

@@ -66,6 +66,7 @@ phonglab_test(unit_tests unit
   unit/lobe_test.cpp
   unit/scene_file_test.cpp
   unit/material_terms_test.cpp
+  unit/texture_test.cpp
   unit/normal_matrix_test.cpp
   unit/cube_test.cpp
   unit/occlusion_buffer_test.cpp
@@ -112,7 +113,8 @@ phonglab_test(gl_tests gl
   gl/gamma_test.cpp
   gl/mood_scenes_test.cpp
   gl/light_colour_terms_test.cpp
-  gl/material_colour_terms_test.cpp)
+  gl/material_colour_terms_test.cpp
+  gl/texture_sampling_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 # Its own program: it replaces operator new to count the allocations of a frame.

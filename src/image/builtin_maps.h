@@ -1,0 +1,29 @@
+// The project's own lighting maps, made here from a few lines of arithmetic (no image copied
+// from anywhere): a wooden crate with a steel frame, the Lighting maps chapter's subject, with
+// its specular map (the steel bright, the wood dark) and an emission pattern, so that the
+// chapter's scene runs with nothing to download.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+#include "image/image.h"
+
+namespace phonglab {
+
+struct BuiltinMap {
+    std::string_view name;     // after "builtin:"
+    std::string_view meaning;  // for --help and messages
+};
+inline constexpr std::array<BuiltinMap, 3> kBuiltinMaps = {{
+    {"crate", "a wooden crate with a steel frame, 512x512 (a diffuse map)"},
+    {"crate-specular", "the crate's specular map: the steel bright, the wood almost black"},
+    {"crate-emission", "glowing green lines over the crate's planks (an emission map)"},
+}};
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
+
+// The map called `name` (without the prefix), made on each call; nullopt for no such name.
+std::optional<Image> builtinMap(std::string_view name);
+
+}  // namespace phonglab

@@ -1,0 +1,106 @@
+// The mip levels and GL's filtering on the CPU.
+#include "image/texture_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace phonglab {
+
+namespace {
+
+Image halved(const Image& src) {
+    const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
+    Image out(w, h);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const int x0 = std::min(2 * x, src.width() - 1),
+                      x1 = std::min(2 * x + 1, src.width() - 1);
+            const int y0 = std::min(2 * y, src.height() - 1),
+                      y1 = std::min(2 * y + 1, src.height() - 1);
+            const Rgba8 a = src.at(x0, y0), b = src.at(x1, y0), c = src.at(x0, y1),
+                        d = src.at(x1, y1);
+            auto mean = [](int p, int q, int r, int s) {
+                return static_cast<std::uint8_t>((p + q + r + s + 2) / 4);
+            };
+            out.at(x, y) = {mean(a.r, b.r, c.r, d.r), mean(a.g, b.g, c.g, d.g),
+                            mean(a.b, b.b, c.b, d.b), mean(a.a, b.a, c.a, d.a)};
+        }
+    }
+    return out;
+}
+
+// i modulo n, never negative: GL_REPEAT.
+int wrapped(int i, int n) {
+    const int m = i % n;
+    return m < 0 ? m + n : m;
+}
+
+glm::vec4 texel(const Image& img, int x, int y) {
+    const Rgba8 p = img.at(wrapped(x, img.width()), wrapped(y, img.height()));
+    return glm::vec4(p.r, p.g, p.b, p.a) / 255.0f;
+}
+
+glm::vec4 nearest(const Image& img, const glm::vec2& uv) {
+    return texel(img, static_cast<int>(std::floor(uv.x * static_cast<float>(img.width()))),
+                 static_cast<int>(std::floor(uv.y * static_cast<float>(img.height()))));
+}
+
+glm::vec4 bilinear(const Image& img, const glm::vec2& uv) {
+    const float s = uv.x * static_cast<float>(img.width()) - 0.5f;
+    const float t = uv.y * static_cast<float>(img.height()) - 0.5f;
+    const float fs = std::floor(s), ft = std::floor(t);
+    const int i = static_cast<int>(fs), j = static_cast<int>(ft);
+    const float a = s - fs, b = t - ft;
+    const glm::vec4 top = glm::mix(texel(img, i, j), texel(img, i + 1, j), a);
+    const glm::vec4 bottom = glm::mix(texel(img, i, j + 1), texel(img, i + 1, j + 1), a);
+    return glm::mix(top, bottom, b);
+}
+
+// llvmpipe's lp_build_fast_log2: for x = m 2^e with m in [1, 2), (e - 1) + m.
+float fastLog2(float x) {
+    int e = 0;
+    const float half = std::frexp(x, &e);  // x = half 2^e, half in [0.5, 1)
+    return static_cast<float>(e - 2) + 2.0f * half;
+}
+
+}  // namespace
+
+MipChain::MipChain(Image base) {
+    levels_.push_back(std::move(base));
+    while (levels_.back().width() > 1 || levels_.back().height() > 1) {
+        levels_.push_back(halved(levels_.back()));
+    }
+}
+
+float levelOfDetail(const MipChain& chain, const UvDerivatives& d) {
+    const glm::vec2 size(static_cast<float>(chain.level(0).width()),
+                         static_cast<float>(chain.level(0).height()));
+    const glm::vec2 dx = d.dx * size, dy = d.dy * size;
+    const float rho2 = std::max(dx.x * dx.x + dx.y * dx.y, dy.x * dy.x + dy.y * dy.y);
+    if (!(rho2 > 0.0f) || !std::isfinite(rho2)) return -std::numeric_limits<float>::infinity();
+    return 0.5f * fastLog2(rho2);
+}
+
+glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
+                        const UvDerivatives& d) {
+    switch (filter) {
+        case TextureFilter::Nearest:
+            return nearest(chain.level(0), uv);
+        case TextureFilter::Linear:
+            return bilinear(chain.level(0), uv);
+        case TextureFilter::Mipmap:
+            break;
+    }
+    const float lod = levelOfDetail(chain, d);
+    // Magnified (lod <= 0, GL's c = 0): the mag filter, bilinear on level 0.
+    if (!(lod > 0.0f)) return bilinear(chain.level(0), uv);
+    const int last = chain.levelCount() - 1;
+    const float whole = std::floor(lod);
+    const int first = static_cast<int>(whole);
+    if (first >= last) return bilinear(chain.level(last), uv);
+    const float weight = lod - whole;
+    return glm::mix(bilinear(chain.level(first), uv), bilinear(chain.level(first + 1), uv), weight);
+}
+
+}  // namespace phonglab

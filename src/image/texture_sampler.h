@@ -1,0 +1,54 @@
+// Sampling a lighting map as GL does, for the CPU reference: the mip levels phonglab makes and
+// uploads (so that both sides read the same texels), wrap mode repeat, nearest, bilinear or
+// trilinear filtering, and the level of detail from the texture coordinates' change across a
+// 2x2 quad of pixels, computed as Mesa's llvmpipe computes it.
+#pragma once
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include "image/image.h"
+
+namespace phonglab {
+
+// --filter: nearest (GL_NEAREST), linear (GL_LINEAR, level 0 only) or mipmap (min filter
+// GL_LINEAR_MIPMAP_LINEAR, mag GL_LINEAR: trilinear, the default).
+enum class TextureFilter { Nearest = 0, Linear = 1, Mipmap = 2 };
+inline constexpr std::array<std::string_view, 3> kTextureFilterNames = {"nearest", "linear",
+                                                                        "mipmap"};
+
+// Level 0 is the image; each next level is half the last (rounded down, at least 1) a side, each
+// texel the rounded mean of the 2x2 texels under it (the edge texel repeated where a side is
+// odd or 1). GL is given exactly these levels rather than glGenerateMipmap's, whose filter a
+// driver chooses.
+class MipChain {
+  public:
+    explicit MipChain(Image base);
+    int levelCount() const { return static_cast<int>(levels_.size()); }
+    const Image& level(int i) const { return levels_.at(static_cast<std::size_t>(i)); }
+
+  private:
+    std::vector<Image> levels_;
+};
+
+// How (u, v) changes across the pixel's quad: from its first pixel to the one beside it (dx)
+// and to the one above or below it (dy), in texture coordinates (1 = the whole map).
+struct UvDerivatives {
+    glm::vec2 dx{0.0f};
+    glm::vec2 dy{0.0f};
+};
+
+// The level of detail: llvmpipe's, log2 of rho where rho^2 = max(|dx|^2, |dy|^2) in level 0's
+// texels, with its fast log2 (exact at powers of two, linear between them); -inf for no change.
+float levelOfDetail(const MipChain& chain, const UvDerivatives& d);
+
+// The texel colour at (u, v), each channel in [0, 1], as GL_REPEAT and the filter give it.
+glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
+                        const UvDerivatives& d);
+
+}  // namespace phonglab

@@ -1,0 +1,36 @@
+// Uploading a lighting map's levels.
+#include "render/map_texture.h"
+
+#include "gl/gl_error.h"
+
+namespace phonglab {
+
+gl::TextureName uploadMap(const MipChain& chain, TextureFilter filter) {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    gl::TextureName name(id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    // Rows of any width: a map 3 texels wide has rows of 12 bytes, a level 1 wide of 4.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const bool mipmapped = filter == TextureFilter::Mipmap;
+    const int levels = mipmapped ? chain.levelCount() : 1;
+    for (int i = 0; i < levels; ++i) {
+        const Image& l = chain.level(i);
+        glTexImage2D(GL_TEXTURE_2D, i, GL_RGBA8, l.width(), l.height(), 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, l.bytes());
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels - 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    const GLint mag = filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+    const GLint min = filter == TextureFilter::Nearest ? GL_NEAREST
+                      : mipmapped                      ? GL_LINEAR_MIPMAP_LINEAR
+                                                       : GL_LINEAR;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min);
+    gl::checkGlError("uploading a lighting map");
+    return name;
+}
+
+}  // namespace phonglab
