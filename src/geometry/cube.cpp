@@ -2,6 +2,7 @@
 #include "geometry/cube.h"
 
 #include <array>
+#include <vector>
 
 namespace phonglab {
 
@@ -53,6 +54,19 @@ constexpr std::array<float, 36 * 6> kSeedCube = {
 };
 // clang-format on
 
+// The Lighting maps chapter's cube: its texture coordinates for the vertices above, face by face
+// (back, front, left, right, bottom, top).
+// clang-format off
+constexpr std::array<float, 36 * 2> kSeedCubeTexCoords = {
+    0, 0,  1, 0,  1, 1,  1, 1,  0, 1,  0, 0,
+    0, 0,  1, 0,  1, 1,  1, 1,  0, 1,  0, 0,
+    1, 0,  1, 1,  0, 1,  0, 1,  0, 0,  1, 0,
+    1, 0,  1, 1,  0, 1,  0, 1,  0, 0,  1, 0,
+    0, 1,  1, 1,  1, 0,  1, 0,  0, 0,  0, 1,
+    0, 1,  1, 1,  1, 0,  1, 0,  0, 0,  0, 1,
+};
+// clang-format on
+
 TriangleList makeSeed() {
     TriangleList v(36);
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -71,6 +85,35 @@ std::span<const Vertex> seedCubeVertices() {
 std::span<const Vertex> cubeVertices() {
     static const TriangleList rewound = rewoundToMatchNormals(seedCubeVertices());
     return rewound;
+}
+
+std::span<const glm::vec2> seedCubeTexCoords() {
+    static const std::vector<glm::vec2> uvs = [] {
+        std::vector<glm::vec2> out(36);
+        for (std::size_t i = 0; i < out.size(); ++i) {
+            out[i] = {kSeedCubeTexCoords[i * 2], kSeedCubeTexCoords[i * 2 + 1]};
+        }
+        return out;
+    }();
+    return uvs;
+}
+
+std::span<const glm::vec2> cubeTexCoords() {
+    // Each rewound corner takes the coordinates of the seed's corner at its position in the same
+    // triangle (a triangle's three positions differ).
+    static const std::vector<glm::vec2> uvs = [] {
+        const std::span<const Vertex> seed = seedCubeVertices(), rewound = cubeVertices();
+        const std::span<const glm::vec2> seedUvs = seedCubeTexCoords();
+        std::vector<glm::vec2> out(rewound.size());
+        for (std::size_t c = 0; c < rewound.size(); ++c) {
+            const std::size_t t = c / 3 * 3;
+            for (std::size_t k = t; k < t + 3; ++k) {
+                if (seed[k].position == rewound[c].position) out[c] = seedUvs[k];
+            }
+        }
+        return out;
+    }();
+    return uvs;
 }
 
 std::span<const glm::vec3> cubeFaceNormals() {

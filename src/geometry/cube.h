@@ -3,6 +3,8 @@
 
 #include <span>
 
+#include <glm/vec2.hpp>
+
 #include "geometry/vertex.h"
 
 namespace phonglab {
@@ -15,6 +17,10 @@ std::span<const Vertex> seedCubeVertices();
 // so that back faces can be culled and flat normals can come from the winding.
 std::span<const Vertex> cubeVertices();
 
+// The Lighting maps chapter's texture coordinates of the seed's 36 vertices (each face 0..1),
+// and the same in cubeVertices' order (a rewound triangle's corners keep their own).
+std::span<const glm::vec2> seedCubeTexCoords();
+std::span<const glm::vec2> cubeTexCoords();
 // The six outward face normals, for figures computed over the cube's faces.
 std::span<const glm::vec3> cubeFaceNormals();
 

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh_spec.h"
@@ -17,6 +18,10 @@ namespace phonglab {
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // 3 a triangle, counter-clockwise seen from outside
+    // Each vertex's texture coordinates (the Lighting maps chapter's aTexCoords), one per vertex;
+    // empty when the mesh has none (an OBJ file without vt). A seam (the sphere's u = 0 and 1)
+    // is two vertices at one position.
+    std::vector<glm::vec2> uvs;
     // Per triangle: its smooth group. Triangles that share a vertex (position and normal) are in
     // one group, so the colour is continuous inside a group and may jump between groups (the
     // cube's faces, a crease). The reference uses it to tell surfaces apart.
@@ -33,8 +38,8 @@ struct Bounds {
 Bounds boundsOf(std::span<const Vertex> vertices);
 
 // A non-indexed triangle list as a mesh: vertex i is index i (the chapter's cube stays its 36
-// vertices); the groups are computed.
-Mesh meshFromTriangles(std::span<const Vertex> triangles);
+// vertices); the groups are computed. `uvs`: one per vertex, or none.
+Mesh meshFromTriangles(std::span<const Vertex> triangles, std::span<const glm::vec2> uvs = {});
 
 // Fills mesh.groups from its indices and vertex values. `uniqueVertices`: no two vertices are
 // equal in value (a welded mesh), so indices alone tell shared vertices apart.

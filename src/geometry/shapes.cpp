@@ -27,11 +27,15 @@ int sphereStacks(int segments) {
     return std::max(2, segments / 2);
 }
 
-// A grid of (n + 1) x (n + 1) points; point(i, j) for i, j in [0, n], normal(i, j) its normal.
-// Quads (i, j)-(i + 1, j + 1) become two triangles, counter-clockwise when point's u cross v
-// faces the normal.
+// A grid of (n + 1) x (n + 1) points; point(i, j) for i, j in [0, n], normal(i, j) its normal,
+// its texture coordinates (i / nu, j / nv). Quads (i, j)-(i + 1, j + 1) become two triangles,
+// counter-clockwise when point's u cross v faces the normal.
 template <typename Point, typename Normal>
 void addGrid(TriangleSoup& s, int nu, int nv, Point point, Normal normal) {
+    auto uv = [&](int i, int j) {
+        return glm::vec2(static_cast<float>(i) / static_cast<float>(nu),
+                         static_cast<float>(j) / static_cast<float>(nv));
+    };
     const auto base = static_cast<std::uint32_t>(s.positions.size());
     for (int j = 0; j <= nv; ++j) {
         for (int i = 0; i <= nu; ++i) s.positions.push_back(point(i, j));
@@ -45,6 +49,8 @@ void addGrid(TriangleSoup& s, int nu, int nv, Point point, Normal normal) {
             const glm::vec3 na = normal(i, j), nb = normal(i + 1, j), nc = normal(i + 1, j + 1),
                             nd = normal(i, j + 1);
             s.cornerNormals.insert(s.cornerNormals.end(), {na, nb, nc, na, nc, nd});
+            s.cornerUvs.insert(s.cornerUvs.end(), {uv(i, j), uv(i + 1, j), uv(i + 1, j + 1),
+                                                   uv(i, j), uv(i + 1, j + 1), uv(i, j + 1)});
         }
     }
 }
@@ -113,9 +119,10 @@ std::shared_ptr<const Mesh> cached(const MeshSpec& spec) {
     auto& m = meshes[spec];
     if (!m) {
         if (isChapterCube(spec)) {
-            m = std::make_shared<const Mesh>(meshFromTriangles(cubeVertices()));
+            m = std::make_shared<const Mesh>(meshFromTriangles(cubeVertices(), cubeTexCoords()));
         } else {
-            m = std::make_shared<const Mesh>(meshFromTriangles(sphereVertices()));
+            m = std::make_shared<const Mesh>(
+                meshFromTriangles(sphereVertices(), sphereTexCoords()));
         }
     }
     return m;
@@ -125,11 +132,14 @@ std::shared_ptr<const Mesh> cached(const MeshSpec& spec) {
 TriangleSoup shapeSoup(const MeshSpec& spec) {
     switch (spec.shape) {
         case MeshShape::Cube:
-            return spec.segments == 0 ? soupFromTriangles(cubeVertices()) : cubeSoup(spec.segments);
+            return spec.segments == 0 ? soupFromTriangles(cubeVertices(), cubeTexCoords())
+                                      : cubeSoup(spec.segments);
         case MeshShape::Sphere:
-            return spec.segments == 0 ? soupFromTriangles(sphereVertices())
-                                      : soupFromTriangles(makeUvSphere(
-                                            spec.segments, sphereStacks(spec.segments)));
+            return spec.segments == 0
+                       ? soupFromTriangles(sphereVertices(), sphereTexCoords())
+                       : soupFromTriangles(
+                             makeUvSphere(spec.segments, sphereStacks(spec.segments)),
+                             makeUvSphereTexCoords(spec.segments, sphereStacks(spec.segments)));
         case MeshShape::Torus:
             return spec.segments == 0 ? torusSoup(kDefaultTorusMajor, kDefaultTorusMinor)
                                       : torusSoup(spec.segments, spec.minorSegments);

@@ -38,6 +38,31 @@ TriangleList makeUvSphere(int slices, int stacks) {
     return out;
 }
 
+std::vector<glm::vec2> makeUvSphereTexCoords(int slices, int stacks) {
+    std::vector<glm::vec2> out;
+    auto uv = [&](int slice, int stack, int poleSlice) {
+        const bool pole = stack == 0 || stack == stacks;
+        return glm::vec2((static_cast<float>(pole ? poleSlice : slice) + (pole ? 0.5f : 0.0f)) /
+                             static_cast<float>(slices),
+                         static_cast<float>(stack) / static_cast<float>(stacks));
+    };
+    // The same walk as makeUvSphere, corner for corner.
+    for (int j = 0; j < stacks; ++j) {
+        for (int i = 0; i < slices; ++i) {
+            const glm::vec2 a = uv(i, j, i), b = uv(i, j + 1, i), c = uv(i + 1, j + 1, i),
+                            d = uv(i + 1, j, i);
+            if (j != 0) out.insert(out.end(), {a, b, d});
+            if (j != stacks - 1) out.insert(out.end(), {d, b, c});
+        }
+    }
+    return out;
+}
+
+std::span<const glm::vec2> sphereTexCoords() {
+    static const std::vector<glm::vec2> uvs = makeUvSphereTexCoords(32, 16);
+    return uvs;
+}
+
 std::span<const Vertex> sphereVertices() {
     static const TriangleList sphere = makeUvSphere(32, 16);
     return sphere;

@@ -181,19 +181,70 @@ std::vector<glm::vec3> smoothCornerNormals(const TriangleSoup& s, float creaseDe
 
 // A mesh whose corner c has normal normals[c]; vertices equal in position index and normal are
 // shared.
+// Triangle groups from an id per corner: triangles whose corners share an id are one group.
+std::vector<std::uint32_t> groupsOfCorners(const std::vector<std::uint32_t>& ids,
+                                           std::size_t idCount) {
+    const std::size_t n = ids.size() / 3;
+    std::vector<std::uint32_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    };
+    std::vector<std::uint32_t> owner(idCount, UINT32_MAX);
+    for (std::size_t c = 0; c < ids.size(); ++c) {
+        const auto t = static_cast<std::uint32_t>(c / 3);
+        std::uint32_t& o = owner[ids[c]];
+        if (o == UINT32_MAX) o = t;
+        const std::uint32_t a = find(o), b = find(t);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+    std::vector<std::uint32_t> groups(n);
+    for (std::uint32_t t = 0; t < n; ++t) groups[t] = find(t);
+    return groups;
+}
+
+// A mesh whose corner c has normal normals[c] (and the soup's texture coordinates, if any);
+// vertices equal in position index, normal and texture coordinates are shared.
 Mesh meshFromCorners(const TriangleSoup& s, const std::vector<glm::vec3>& normals) {
     Mesh m;
     m.indices.reserve(s.triangles.size());
-    std::unordered_map<FloatKey<4>, std::uint32_t, FloatKeyHash<4>> seen;
-    seen.reserve(s.positions.size() * 2);
+    const bool uvs = s.cornerUvs.size() == s.triangles.size() && !s.cornerUvs.empty();
+    // The lit vertices (position and normal): the groups join triangles that share one, so a
+    // texture seam, which splits a vertex whose lighting is continuous, splits no group.
+    std::unordered_map<FloatKey<4>, std::uint32_t, FloatKeyHash<4>> lit;
+    lit.reserve(s.positions.size() * 2);
+    std::unordered_map<FloatKey<3>, std::uint32_t, FloatKeyHash<3>> textured;
+    if (uvs) textured.reserve(s.positions.size() * 2);
+    std::vector<std::uint32_t> litIds;
+    if (uvs) litIds.reserve(s.triangles.size());
     for (std::size_t c = 0; c < s.triangles.size(); ++c) {
         const glm::vec3& nrm = normals[c];
         const FloatKey<4> key{{s.triangles[c], bitsOf(nrm.x), bitsOf(nrm.y), bitsOf(nrm.z)}};
-        auto [it, fresh] = seen.try_emplace(key, static_cast<std::uint32_t>(m.vertices.size()));
-        if (fresh) m.vertices.push_back({s.positions[s.triangles[c]], nrm});
+        if (!uvs) {
+            auto [it, fresh] = lit.try_emplace(key, static_cast<std::uint32_t>(m.vertices.size()));
+            if (fresh) m.vertices.push_back({s.positions[s.triangles[c]], nrm});
+            m.indices.push_back(it->second);
+            continue;
+        }
+        const auto litId =
+            lit.try_emplace(key, static_cast<std::uint32_t>(lit.size())).first->second;
+        litIds.push_back(litId);
+        const glm::vec2& uv = s.cornerUvs[c];
+        const FloatKey<3> vkey{{litId, bitsOf(uv.x), bitsOf(uv.y)}};
+        auto [it, fresh] =
+            textured.try_emplace(vkey, static_cast<std::uint32_t>(m.vertices.size()));
+        if (fresh) {
+            m.vertices.push_back({s.positions[s.triangles[c]], nrm});
+            m.uvs.push_back(uv);
+        }
         m.indices.push_back(it->second);
     }
-    computeGroups(m, true);  // positions are welded, so equal vertices are one index
+    if (uvs) {
+        m.groups = groupsOfCorners(litIds, lit.size());
+    } else {
+        computeGroups(m, true);  // positions are welded, so equal vertices are one index
+    }
     return m;
 }
 
@@ -209,9 +260,10 @@ Bounds boundsOf(std::span<const Vertex> vertices) {
     return b;
 }
 
-Mesh meshFromTriangles(std::span<const Vertex> triangles) {
+Mesh meshFromTriangles(std::span<const Vertex> triangles, std::span<const glm::vec2> uvs) {
     Mesh m;
     m.vertices.assign(triangles.begin(), triangles.end());
+    m.uvs.assign(uvs.begin(), uvs.end());
     m.indices.resize(triangles.size());
     std::iota(m.indices.begin(), m.indices.end(), 0u);
     computeGroups(m);
@@ -270,6 +322,7 @@ void weldPositions(TriangleSoup& s) {
 std::size_t dropDegenerate(TriangleSoup& s) {
     std::size_t kept = 0, dropped = 0;
     const bool normals = !s.cornerNormals.empty();
+    const bool uvs = !s.cornerUvs.empty();
     for (std::size_t t = 0; t < s.triangleCount(); ++t) {
         const std::uint32_t* c = &s.triangles[t * 3];
         // A triangle has no area when its cross product is zero or not finite. Squared in
@@ -284,10 +337,12 @@ std::size_t dropDegenerate(TriangleSoup& s) {
         }
         std::copy(c, c + 3, &s.triangles[kept * 3]);
         if (normals) std::copy_n(&s.cornerNormals[t * 3], 3, &s.cornerNormals[kept * 3]);
+        if (uvs) std::copy_n(&s.cornerUvs[t * 3], 3, &s.cornerUvs[kept * 3]);
         ++kept;
     }
     s.triangles.resize(kept * 3);
     if (normals) s.cornerNormals.resize(kept * 3);
+    if (uvs) s.cornerUvs.resize(kept * 3);
     return dropped;
 }
 
@@ -391,7 +446,7 @@ Mesh buildMesh(TriangleSoup soup, const MeshSpec& spec, const std::string& name)
     return m;
 }
 
-TriangleSoup soupFromTriangles(std::span<const Vertex> triangles) {
+TriangleSoup soupFromTriangles(std::span<const Vertex> triangles, std::span<const glm::vec2> uvs) {
     TriangleSoup s;
     s.positions.reserve(triangles.size());
     for (const Vertex& v : triangles) {
@@ -399,6 +454,7 @@ TriangleSoup soupFromTriangles(std::span<const Vertex> triangles) {
         s.positions.push_back(v.position);
         s.cornerNormals.push_back(v.normal);
     }
+    s.cornerUvs.assign(uvs.begin(), uvs.end());
     weldPositions(s);
     return s;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh.h"
@@ -26,6 +27,8 @@ struct TriangleSoup {
     std::vector<std::uint32_t> triangles;  // 3 position indices a triangle
     // 3 a triangle when the source has normals; a zero vector where a corner has none.
     std::vector<glm::vec3> cornerNormals;
+    // 3 a triangle when the source has texture coordinates; empty when it has none.
+    std::vector<glm::vec2> cornerUvs;
     std::size_t triangleCount() const { return triangles.size() / 3; }
 };
 
@@ -53,7 +56,8 @@ Mesh smoothMesh(const TriangleSoup& soup, float creaseDegrees);
 // dropped and counted. Throws MeshError when no triangle is left.
 Mesh buildMesh(TriangleSoup soup, const MeshSpec& spec, const std::string& name);
 
-// A triangle list as a soup (positions welded, normals kept).
-TriangleSoup soupFromTriangles(std::span<const Vertex> triangles);
+// A triangle list as a soup (positions welded, normals kept; `uvs`, one per vertex, kept).
+TriangleSoup soupFromTriangles(std::span<const Vertex> triangles,
+                               std::span<const glm::vec2> uvs = {});
 
 }  // namespace phonglab

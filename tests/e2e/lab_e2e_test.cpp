@@ -241,15 +241,25 @@ class LabE2E : public ::testing::Test {
     // widget below the panel's fold is scrolled to with the wheel over the panel, as a hand
     // would.
     void moveToWidget(const std::string& name, float fx = 0.5f) {
-        auto [x, y] = findWidget(name, fx);
-        for (int scrolls = 0; y + 12 > viewHeight() && scrolls < 40; ++scrolls) {
-            pointAt(350, 10);  // the panel's edge, on no widget of its own
-            ASSERT_TRUE(lab_->xdotool({"click", "5"}));
-            waitFrames(2);
-            std::tie(x, y) = findWidget(name, fx);
+        // The panel may still be moving (a section that grows a frame after a click, slower
+        // under load): where the pointer lands is not the widget, so it is found (and scrolled
+        // to) again.
+        for (int tries = 0; tries < 20; ++tries) {
+            auto [x, y] = findWidget(name, fx);
+            for (int scrolls = 0; y + 12 > viewHeight() && scrolls < 40; ++scrolls) {
+                pointAt(350, 10);  // the panel's edge, on no widget of its own
+                ASSERT_TRUE(lab_->xdotool({"click", "5"}));
+                waitFrames(2);
+                std::tie(x, y) = findWidget(name, fx);
+            }
+            ASSERT_TRUE(lab_->xdotool(
+                {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
+            const auto deadline = std::chrono::steady_clock::now() + 1s;
+            while (std::chrono::steady_clock::now() < deadline) {
+                if (state("hovered") == name) return;
+                std::this_thread::sleep_for(10ms);
+            }
         }
-        ASSERT_TRUE(lab_->xdotool(
-            {"mousemove", "--window", window_, std::to_string(x), std::to_string(y)}));
         waitForStateEquals("hovered", name);
     }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -157,16 +158,18 @@ TEST(SmoothNormals, ABoxStaysABoxBelowTheCreaseAndRoundsAboveIt) {
                     1e-6f);
     }
     spec.creaseDegrees = 100.0f;  // every edge smoothed: a corner's normal points out of it
-    int diagonal = 0;
+    std::set<std::tuple<float, float, float>> corners;
     const auto mesh4 = builtInMesh(spec);
     for (const Vertex& v : mesh4->vertices) {
         const glm::vec3 p = v.position;
         if (std::abs(p.x) == 0.5f && std::abs(p.y) == 0.5f && std::abs(p.z) == 0.5f) {
             EXPECT_LT(maxAngleDegrees(v.normal, p), 1e-3f) << p.x << "," << p.y << "," << p.z;
-            ++diagonal;
+            corners.insert({p.x, p.y, p.z});
         }
     }
-    EXPECT_EQ(diagonal, 8);
+    // Each of the 8 corners (a corner may be several vertices: each face's texture coordinates
+    // there are its own).
+    EXPECT_EQ(corners.size(), 8u);
 }
 
 TEST(SmoothNormals, AreAngleWeightedSoTheTriangulationDoesNotTiltThem) {
@@ -338,6 +341,83 @@ TEST(MeshLibrary, ReadsAFileOnceAndReportsItsWarningsOnce) {
     EXPECT_EQ(lib.get(s.objects[0].mesh)->triangleCount(), 2u * 16 * 7);
     s.objects[0].mesh.path = (dir / "none.obj").string();
     EXPECT_THROW(lib.load(s), MeshError);
+}
+
+}  // namespace
+}  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// --- Texture coordinates (the Lighting maps chapter's aTexCoords) ----------------------------
+
+TEST(TexCoords, EveryBuiltInShapeHasOnePerVertexInTheUnitSquare) {
+    for (const char* text :
+         {"cube", "cube:3", "sphere", "sphere:12", "torus", "torus:12,6", "plane", "plane:4"}) {
+        SCOPED_TRACE(text);
+        const auto mesh = builtInMesh(meshSpecOf(text));
+        ASSERT_EQ(mesh->uvs.size(), mesh->vertices.size());
+        for (const glm::vec2& uv : mesh->uvs) {
+            EXPECT_TRUE(uv.x >= 0.0f && uv.x <= 1.0f && uv.y >= 0.0f && uv.y <= 1.0f)
+                << uv.x << "," << uv.y;
+        }
+    }
+}
+
+TEST(TexCoords, TheChaptersCubeHasTheChaptersCoordinatesOnEveryFace) {
+    const auto mesh = builtInMesh(meshSpecOf("cube"));
+    ASSERT_EQ(mesh->uvs.size(), 36u);
+    // The front face as the chapter lays it: (0, 0) at its bottom left, (1, 1) at its top right.
+    int found = 0;
+    for (std::size_t i = 0; i < mesh->vertices.size(); ++i) {
+        const Vertex& v = mesh->vertices[i];
+        if (v.normal != glm::vec3(0, 0, 1)) continue;
+        const glm::vec2 expected(v.position.x + 0.5f, v.position.y + 0.5f);
+        EXPECT_EQ(mesh->uvs[i], expected) << v.position.x << "," << v.position.y;
+        ++found;
+    }
+    EXPECT_EQ(found, 6);
+    // Every face spans the whole map: each of its corners is a corner of the unit square.
+    for (const glm::vec2& uv : mesh->uvs) {
+        EXPECT_TRUE((uv.x == 0.0f || uv.x == 1.0f) && (uv.y == 0.0f || uv.y == 1.0f));
+    }
+    // The seed's order and the rewound one give each position the same coordinates.
+    const auto seed = seedCubeVertices();
+    const auto seedUvs = seedCubeTexCoords();
+    for (std::size_t c = 0; c < 36; ++c) {
+        for (std::size_t k = c / 3 * 3; k < c / 3 * 3 + 3; ++k) {
+            if (seed[k].position == mesh->vertices[c].position) {
+                EXPECT_EQ(seedUvs[k], mesh->uvs[c]);
+            }
+        }
+    }
+}
+
+TEST(TexCoords, ThePlaneMapsOnceAndTheSphereHasASeam) {
+    const auto plane = builtInMesh(meshSpecOf("plane:4"));
+    for (std::size_t i = 0; i < plane->vertices.size(); ++i) {
+        const glm::vec3 p = plane->vertices[i].position;
+        EXPECT_NEAR(plane->uvs[i].x, p.x + 0.5f, 1e-6f);
+        EXPECT_NEAR(plane->uvs[i].y, 0.5f - p.z, 1e-6f);
+    }
+    // Where the sphere's u wraps, one position is two vertices: u = 0 and u = 1.
+    const auto sphere = builtInMesh(meshSpecOf("sphere:12"));
+    std::map<std::tuple<float, float, float>, std::set<float>> us;
+    for (std::size_t i = 0; i < sphere->vertices.size(); ++i) {
+        const glm::vec3 p = sphere->vertices[i].position;
+        us[{p.x, p.y, p.z}].insert(sphere->uvs[i].x);
+    }
+    int seams = 0;
+    for (const auto& [p, u] : us) seams += u.count(0.0f) == 1 && u.count(1.0f) == 1;
+    EXPECT_EQ(seams, 12 / 2 - 1);  // every ring but the poles
+}
+
+TEST(TexCoords, AnObjWithoutThemHasNone) {
+    const std::filesystem::path dir = test::freshTestFolder("uv-obj");
+    std::ofstream(dir / "t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    MeshLibrary library;
+    const auto mesh = library.get(meshSpecOf((dir / "t.obj").string()));
+    EXPECT_TRUE(mesh->uvs.empty());
 }
 
 }  // namespace
