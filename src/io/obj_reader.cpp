@@ -105,7 +105,8 @@ class Checker {
             normalValues.push_back(coordinates(t, 3, "a normal needs 3 coordinates (x y z)"));
             ++normals_;
         } else if (t[0] == "vt") {
-            coordinates(t, 1, "a texture coordinate needs at least u");
+            const glm::vec3 c = coordinates(t, 1, "a texture coordinate needs at least u");
+            texcoordValues.push_back(glm::vec2(c.x, c.y));
             ++texcoords_;
         } else if (t[0] == "f") {
             face(t);
@@ -139,6 +140,7 @@ class Checker {
     // number parser reads some tokens differently: "1e" as 0, "0e400" as NaN.)
     std::vector<glm::vec3> positionValues;
     std::vector<glm::vec3> normalValues;
+    std::vector<glm::vec2> texcoordValues;  // u and v (a w is left out)
     std::size_t corners = 0;
     std::size_t positions() const { return positions_; }
     std::size_t normals() const { return normals_; }
@@ -264,11 +266,13 @@ void forEachLine(std::string_view text, F f) {
 // in the plane of its Newell normal, so concave polygons are cut correctly; a fan for very
 // large ones and where no ear is found (a self-intersecting polygon).
 void triangulate(const std::vector<glm::vec3>& positions, std::span<const std::uint32_t> poly,
-                 std::span<const glm::vec3> normals, TriangleSoup& out) {
+                 std::span<const glm::vec3> normals, std::span<const glm::vec2> uvs,
+                 TriangleSoup& out) {
     auto emit = [&](std::size_t a, std::size_t b, std::size_t c) {
         for (std::size_t k : {a, b, c}) {
             out.triangles.push_back(poly[k]);
             if (!normals.empty()) out.cornerNormals.push_back(normals[k]);
+            if (!uvs.empty()) out.cornerUvs.push_back(uvs[k]);
         }
     };
     const std::size_t n = poly.size();
@@ -376,8 +380,9 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
         // reader's own count is a byte and wraps past 255).
         std::vector<std::uint32_t> poly;
         std::vector<glm::vec3> polyNormals;
-        std::size_t face = 0, missingNormals = 0;
-        bool anyNormals = false;
+        std::vector<glm::vec2> polyUvs;
+        std::size_t face = 0, missingNormals = 0, missingUvs = 0;
+        bool anyNormals = false, anyUvs = false;
         for (const tinyobj::shape_t& shape : reader.GetShapes()) {
             const auto& idx = shape.mesh.indices;
             std::size_t at = 0;
@@ -388,7 +393,8 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
                 const std::uint32_t size = check.faceSizes[face++];
                 poly.clear();
                 polyNormals.clear();
-                bool normals = true;
+                polyUvs.clear();
+                bool normals = true, uvs = true;
                 for (std::uint32_t k = 0; k < size; ++k) {
                     const tinyobj::index_t& c = idx[at + k];
                     if (c.vertex_index < 0 ||
@@ -404,11 +410,21 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
                         normals = false;
                         polyNormals.push_back(glm::vec3(0.0f));
                     }
+                    if (c.texcoord_index >= 0 &&
+                        static_cast<std::size_t>(c.texcoord_index) < check.texcoordValues.size()) {
+                        polyUvs.push_back(
+                            check.texcoordValues[static_cast<std::size_t>(c.texcoord_index)]);
+                    } else {
+                        uvs = false;
+                        polyUvs.push_back(glm::vec2(0.0f));
+                    }
                 }
                 if (normals) anyNormals = true;
                 if (!normals) ++missingNormals;
+                if (uvs) anyUvs = true;
+                if (!uvs) ++missingUvs;
                 at += size;
-                triangulate(soup.positions, poly, polyNormals, soup);
+                triangulate(soup.positions, poly, polyNormals, polyUvs, soup);
             }
         }
         if (face != check.faceSizes.size()) {
@@ -420,6 +436,15 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
         } else if (missingNormals > 0) {
             check.warn(name + ": " + std::to_string(missingNormals) + " of " +
                        std::to_string(face) + " faces have no normals; theirs are smoothed");
+        }
+        // Texture coordinates for all faces or for none: a map needs every face's.
+        if (missingUvs > 0) {
+            if (anyUvs) {
+                check.warn(name + ": " + std::to_string(missingUvs) + " of " +
+                           std::to_string(face) +
+                           " faces have no texture coordinates (vt), so the mesh has none");
+            }
+            soup.cornerUvs.clear();
         }
         return out;
     });

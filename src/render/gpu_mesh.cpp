@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cstdint>
 
+#include <vector>
+
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "geometry/occlusion_buffer.h"
 #include "gl/gl_error.h"
@@ -85,6 +88,23 @@ GpuMesh GpuMesh::upload(const Mesh& mesh, const std::string& name, bool corners)
                      mesh.indices.data(), GL_STATIC_DRAW);
     }
     applyLayout(corners ? kCornerLayout : kVertexLayout, g.vbo_.id());
+    // The texture coordinates in a buffer of their own (the chapter's stride of 6 stays), a
+    // corner's own in the corner layout; a mesh without them reads (0, 0), GL's default.
+    if (mesh.uvs.size() == mesh.vertices.size() && !mesh.uvs.empty()) {
+        std::vector<glm::vec2> cornerUvs;
+        if (corners) {
+            cornerUvs.reserve(mesh.indices.size());
+            for (const std::uint32_t i : mesh.indices) cornerUvs.push_back(mesh.uvs[i]);
+        }
+        const std::vector<glm::vec2>& uvs = corners ? cornerUvs : mesh.uvs;
+        g.uvbo_ = gl::makeBuffer();
+        glBindBuffer(GL_ARRAY_BUFFER, g.uvbo_.id());
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(uvs.size() * sizeof(glm::vec2)),
+                     uvs.data(), GL_STATIC_DRAW);
+        glVertexAttribPointer(location::kTexCoord, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2),
+                              nullptr);
+        glEnableVertexAttribArray(location::kTexCoord);
+    }
     glBindVertexArray(0);
     const Bounds b = boundsOf(mesh.vertices);
     g.bounds = b;

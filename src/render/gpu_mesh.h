@@ -62,6 +62,7 @@ class GpuMesh {
 
   private:
     gl::BufferName vbo_;
+    gl::BufferName uvbo_;  // the texture coordinates at kTexCoord; none when the mesh has none
     gl::BufferName ebo_;
     gl::VertexArrayName vao_;
     GLsizei indexCount_ = 0;

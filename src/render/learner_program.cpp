@@ -52,7 +52,8 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
         learnerStage(GL_VERTEX_SHADER, files.vertex, p.vertexText_, es),
         learnerStage(GL_FRAGMENT_SHADER, files.fragment, p.fragmentText_, es)};
     const gl::ShaderProgram::AttributeBinding attributes[] = {{"aPos", location::kPosition},
-                                                              {"aNormal", location::kNormal}};
+                                                              {"aNormal", location::kNormal},
+                                                              {"aTexCoords", location::kTexCoord}};
     p.program_ = gl::ShaderProgram::buildOpen(stages, attributes);
     const GLuint id = p.program_.id();
     const GLint aPos = glGetAttribLocation(id, "aPos");
@@ -69,6 +70,12 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
     if (aNormal >= 0 && aNormal != static_cast<GLint>(location::kNormal)) {
         throw gl::ShaderCompileError(files.vertex + ": aNormal is at location " +
                                      std::to_string(aNormal) + "; phonglab's meshes give it at 1");
+    }
+    const GLint aTexCoords = glGetAttribLocation(id, "aTexCoords");
+    if (aTexCoords >= 0 && aTexCoords != static_cast<GLint>(location::kTexCoord)) {
+        throw gl::ShaderCompileError(files.vertex + ": aTexCoords is at location " +
+                                     std::to_string(aTexCoords) +
+                                     "; phonglab's meshes give it at 2");
     }
     for (std::size_t i = 0; i < std::size(kChapterUniformNames); ++i) {
         p.locations_[i] = glGetUniformLocation(id, kChapterUniformNames[i]);

@@ -10,13 +10,14 @@ namespace phonglab::location {
 
 inline constexpr unsigned kPosition = 0;       // the chapter's aPos
 inline constexpr unsigned kNormal = 1;         // the chapter's aNormal
+inline constexpr unsigned kTexCoord = 2;       // the Lighting maps chapter's aTexCoords
 inline constexpr unsigned kLineColor = 1;      // the overlay lines' colour, in their own layout
-inline constexpr unsigned kInstanceModel = 2;  // a mat4: 2 to 5
-inline constexpr unsigned kInstanceNormalMatrix = 6;  // a mat3: 6 to 8
-inline constexpr unsigned kInstanceTintSign = 9;
-inline constexpr unsigned kInstanceMaterial = 10;
-inline constexpr unsigned kSecondCorner = 11;  // face normals: the triangle's other corners
-inline constexpr unsigned kThirdCorner = 12;
+inline constexpr unsigned kInstanceModel = 3;  // a mat4: 3 to 6
+inline constexpr unsigned kInstanceNormalMatrix = 7;  // a mat3: 7 to 9
+inline constexpr unsigned kInstanceTintSign = 10;
+inline constexpr unsigned kInstanceMaterial = 11;
+inline constexpr unsigned kSecondCorner = 12;  // face normals: the triangle's other corners
+inline constexpr unsigned kThirdCorner = 13;   // (16 locations in GL 3.3 and WebGL2)
 
 struct Named {
     const char* define;
@@ -25,6 +26,7 @@ struct Named {
 inline constexpr Named kNamed[] = {
     {"LOCATION_POSITION", kPosition},
     {"LOCATION_NORMAL", kNormal},
+    {"LOCATION_TEX_COORD", kTexCoord},
     {"LOCATION_LINE_COLOR", kLineColor},
     {"LOCATION_INSTANCE_MODEL", kInstanceModel},
     {"LOCATION_INSTANCE_NORMAL_MATRIX", kInstanceNormalMatrix},

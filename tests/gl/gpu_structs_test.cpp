@@ -138,18 +138,18 @@ TEST_F(GpuStructs, TheInstanceAttributesAreWhereTheCppTableSays) {
     for (gl::ShaderProgram* p :
          {&renderer.objectProgram(PipelineKey{}), &renderer.lightCubeProgram()}) {
         const GLuint id = p->id();
-        EXPECT_EQ(glGetAttribLocation(id, "instanceTintSign"), 9);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceTintSign"), 10);
         if (p == &renderer.lightCubeProgram()) continue;  // reads only the model and the colour
-        EXPECT_EQ(glGetAttribLocation(id, "instanceModel"), 2);
-        EXPECT_EQ(glGetAttribLocation(id, "instanceNormalMatrix"), 6);
-        EXPECT_EQ(glGetAttribLocation(id, "instanceMaterial"), 10);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceModel"), 3);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceNormalMatrix"), 7);
+        EXPECT_EQ(glGetAttribLocation(id, "instanceMaterial"), 11);
     }
-    EXPECT_EQ(glGetAttribLocation(renderer.lightCubeProgram().id(), "instanceModel"), 2);
+    EXPECT_EQ(glGetAttribLocation(renderer.lightCubeProgram().id(), "instanceModel"), 3);
     // The table's columns: a mat4 is four vec4 locations, a mat3 three vec3 ones.
-    EXPECT_EQ(kInstanceAttributes[0].location, 2u);
-    EXPECT_EQ(kInstanceAttributes[4].location, 6u);
+    EXPECT_EQ(kInstanceAttributes[0].location, 3u);
+    EXPECT_EQ(kInstanceAttributes[4].location, 7u);
     EXPECT_EQ(kInstanceAttributes[4].components, 3);
-    EXPECT_EQ(kInstanceAttributes[8].location, 10u);
+    EXPECT_EQ(kInstanceAttributes[8].location, 11u);
     EXPECT_EQ(kInstanceAttributes[8].components, 1);  // the material's index
     for (std::size_t i = 1; i < kInstanceAttributes.size(); ++i) {
         const InstanceAttribute& a = kInstanceAttributes[i - 1];

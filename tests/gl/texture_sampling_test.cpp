@@ -3,6 +3,7 @@
 // levels), with each filter, drawn by a real driver and computed on the CPU from the texture
 // coordinates at the pixels of each 2x2 quad.
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,11 @@
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 #include "image/image_compare.h"
+#include "render/learner_program.h"
 #include "render/map_texture.h"
 #include "render/offscreen_target.h"
+#include "render/render_image.h"
+#include "scene/scene_flags.h"
 #include "support/reference_check.h"
 #include "support/test_folder.h"
 
@@ -192,6 +196,39 @@ std::vector<SamplingCase> samplingCases() {
 
 INSTANTIATE_TEST_SUITE_P(Cases, TextureSampling, ::testing::ValuesIn(samplingCases()),
                          [](const auto& p) { return p.param.name; });
+
+class TexCoordAttribute : public test::GlTest {};
+
+// The meshes' texture coordinates reach a program at the chapter's aTexCoords (location 2): the
+// chapter's cube seen head on shows its front face's (u, v) as red and green, (0.5, 0.5) in the
+// middle, u growing to the right and v upwards, as the Lighting maps chapter lays them out.
+TEST_F(TexCoordAttribute, TheChaptersCubeGivesItsCoordinatesToALearnersProgram) {
+    const auto dir = test::freshTestFolder("uv-attribute");
+    std::ofstream(dir / "uv.vert")
+        << "#version 330 core\n"
+           "layout (location = 0) in vec3 aPos;\n"
+           "layout (location = 2) in vec2 aTexCoords;\n"
+           "uniform mat4 model; uniform mat4 view; uniform mat4 projection;\n"
+           "out vec2 TexCoords;\n"
+           "void main() { TexCoords = aTexCoords;\n"
+           "  gl_Position = projection * view * model * vec4(aPos, 1.0); }\n";
+    std::ofstream(dir / "uv.frag") << "#version 330 core\n"
+                                      "in vec2 TexCoords; out vec4 FragColor;\n"
+                                      "void main() { FragColor = vec4(TexCoords, 0.0, 1.0); }\n";
+    const LearnerProgram program =
+        LearnerProgram::build({(dir / "uv.vert").string(), (dir / "uv.frag").string()});
+    const Scene scene = sceneFromArgs(
+        {"--size", "65x49", "--camera", "0,0,3", "--target", "0,0,0", "--no-light-cube"});
+    SceneRenderer renderer;
+    const Image img = renderImage(renderer, scene, DrawDescription{}.withProgram(program));
+    const Rgba8 middle = img.at(32, 24);
+    EXPECT_NEAR(middle.r, 128, 1);
+    EXPECT_NEAR(middle.g, 128, 1);
+    EXPECT_EQ(middle.b, 0);
+    EXPECT_GT(img.at(40, 24).r, middle.r + 20);  // u grows to the right
+    EXPECT_GT(img.at(32, 16).g, middle.g + 20);  // v grows upwards (rows go down)
+    EXPECT_NEAR(img.at(40, 24).g, middle.g, 1);
+}
 
 }  // namespace
 }  // namespace phonglab

@@ -16,6 +16,7 @@
 #include "geometry/sphere.h"
 #include "geometry/triangle_soup.h"
 #include "io/mesh_library.h"
+#include "io/obj_reader.h"
 #include "support/blob_obj.h"
 #include "support/test_folder.h"
 
@@ -410,6 +411,32 @@ TEST(TexCoords, ThePlaneMapsOnceAndTheSphereHasASeam) {
     int seams = 0;
     for (const auto& [p, u] : us) seams += u.count(0.0f) == 1 && u.count(1.0f) == 1;
     EXPECT_EQ(seams, 12 / 2 - 1);  // every ring but the poles
+}
+
+// An OBJ file's vt, as the file gives them (a quad split in two keeps each corner's); a file
+// where only some faces have them has none, and says so.
+TEST(TexCoords, AnObjsVtAreReadForEveryFaceOrNone) {
+    const ObjContents all = parseObjText(
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1 0.5\n"
+        "f 1/1 2/2 3/3 4/4\n",
+        "quad.obj");
+    ASSERT_EQ(all.soup.cornerUvs.size(), 6u);
+    for (std::size_t c = 0; c < 6; ++c) {
+        const glm::vec3 p = all.soup.positions[all.soup.triangles[c]];
+        EXPECT_EQ(all.soup.cornerUvs[c], glm::vec2(p.x, p.y));
+    }
+    const Mesh mesh = buildMesh(all.soup, meshSpecOf("quad.obj"), "quad.obj");
+    ASSERT_EQ(mesh.uvs.size(), mesh.vertices.size());
+    const ObjContents some = parseObjText(
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+        "f 1/1 2/2 3/3\nf 1 3 4\n",
+        "half.obj");
+    EXPECT_TRUE(some.soup.cornerUvs.empty());
+    bool said = false;
+    for (const std::string& w : some.warnings) {
+        said = said || w.find("1 of 2 faces have no texture coordinates") != std::string::npos;
+    }
+    EXPECT_TRUE(said);
 }
 
 TEST(TexCoords, AnObjWithoutThemHasNone) {
