@@ -358,8 +358,16 @@ TEST_F(LabE2E, HoldingWMovesTheCamera) {
     const auto before = lab_->screenshot(10s);
     ASSERT_TRUE(before.has_value());
     holdUntilCameraMoves("w", 1.0f);
-    const auto after = lab_->screenshot(10s);
-    ASSERT_TRUE(after.has_value());
+    // The screenshot of a camera at rest: under load the key's release can reach the lab later
+    // still, and F12 and the window would then show two places.
+    std::optional<Image> after;
+    for (int tries = 0; tries < 5; ++tries) {
+        const std::string camera = state("camera");
+        after = lab_->screenshot(10s);
+        ASSERT_TRUE(after.has_value());
+        waitFrames(2);
+        if (state("camera") == camera) break;
+    }
     // Flying forward makes the cube bigger: more pixels differ from the background.
     auto covered = [](const Image& img) {
         int n = 0;
