@@ -33,24 +33,30 @@ void writePng(const std::filesystem::path& path, const Image& img) {
     writeFileAtomically(path, encodePng(img));
 }
 
-Image readPng(const std::filesystem::path& path) {
-    const std::string data = readRegularFile(path, kMaxPngFileBytes, "a PNG file");
+std::optional<Image> decodeRgba8(const std::string& bytes, std::string& why) {
     int w = 0, h = 0, channels = 0;
     unsigned char* pixels =
-        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(data.data()),
-                              static_cast<int>(data.size()), &w, &h, &channels, 4);
+        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(bytes.data()),
+                              static_cast<int>(bytes.size()), &w, &h, &channels, 4);
     if (pixels == nullptr) {
         // stb gives no reason for some damage (a file cut off before its end).
-        const char* why = stbi_failure_reason();
-        throw std::runtime_error("cannot decode PNG " + path.string() + ": " +
-                                 (why != nullptr && why[0] != '\0'
-                                      ? std::string(why)
-                                      : std::string("damaged or cut off before its end")));
+        const char* reason = stbi_failure_reason();
+        why = reason != nullptr && reason[0] != '\0'
+                  ? std::string(reason)
+                  : std::string("damaged or cut off before its end");
+        return std::nullopt;
     }
     Image img(w, h);
     std::memcpy(img.bytes(), pixels, static_cast<std::size_t>(w) * h * 4);
     stbi_image_free(pixels);
     return img;
+}
+
+Image readPng(const std::filesystem::path& path) {
+    std::string why;
+    auto img = decodeRgba8(readRegularFile(path, kMaxPngFileBytes, "a PNG file"), why);
+    if (!img) throw std::runtime_error("cannot decode PNG " + path.string() + ": " + why);
+    return std::move(*img);
 }
 
 }  // namespace phonglab

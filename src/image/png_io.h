@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "image/image.h"
@@ -18,6 +20,10 @@ void writePng(const std::filesystem::path& path, const Image& img);
 
 // The largest PNG file read: 256 MiB, far past a 16384x16384 image's few MiB of a rendered scene.
 inline constexpr std::size_t kMaxPngFileBytes = 256u << 20;
+
+// Decodes an image stb_image reads (PNG, JPEG) to RGBA8, rows top first; nullopt with `why` set
+// (stb's reason, or that it is damaged or cut off) when it cannot.
+std::optional<Image> decodeRgba8(const std::string& bytes, std::string& why);
 
 // Reads any 8-bit PNG as RGBA, from a regular file of up to kMaxPngFileBytes (a FIFO or a device
 // is refused, not read). Throws std::runtime_error naming the file.

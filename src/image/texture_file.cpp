@@ -5,6 +5,7 @@
 
 #include <stb_image.h>
 
+#include "image/png_io.h"
 #include "util/regular_file.h"
 
 namespace phonglab {
@@ -62,19 +63,13 @@ Image decodeTexture(const std::string& bytes, const std::string& name) {
                                                         : std::string("damaged or cut off")));
     }
     checkSize(w, h, name);
-    unsigned char* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
-    if (pixels == nullptr) {
-        const char* why = stbi_failure_reason();
-        throw InputFileError(name, std::string("cannot decode the ") + (png ? "PNG" : "JPEG") +
-                                       " image: " +
-                                       (why != nullptr && why[0] != '\0'
-                                            ? std::string(why)
-                                            : std::string("damaged or cut off before its end")));
+    std::string why;
+    auto img = decodeRgba8(bytes, why);
+    if (!img) {
+        throw InputFileError(
+            name, std::string("cannot decode the ") + (png ? "PNG" : "JPEG") + " image: " + why);
     }
-    Image img(w, h);
-    std::memcpy(img.bytes(), pixels, static_cast<std::size_t>(w) * h * 4);
-    stbi_image_free(pixels);
-    return img;
+    return std::move(*img);
 }
 
 Image readTextureFile(const std::filesystem::path& path) {
