@@ -118,10 +118,13 @@ struct ViewSums {
     float nDotL0;
     float specBase0;
     vec3 N;
+    vec3 emission;  // the emission map's texel: added once to the lit colour, not per light
+    vec2 uv;        // the texture coordinates (the uv view)
 };
 
 ViewSums emptyViewSums() {
-    return ViewSums(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), 0.0, 0.0, vec3(0.0));
+    return ViewSums(vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0), 0.0, 0.0, vec3(0.0), vec3(0.0),
+                    vec2(0.0));
 }
 
 void addToViewSums(inout ViewSums sums, LightTerms t, vec3 lightColor, bool termColours,
@@ -148,11 +151,11 @@ vec3 clipView(vec3 lit) {
 // its sum with the material's colours in when the scene has term colours (custom_light.glsl).
 vec3 litColor(ViewSums sums, Material m) {
 #ifdef CUSTOM_LIGHTING
-    return MATERIAL_TERM_COLOURS ? sums.lit : sums.lit * m.color;
+    return MATERIAL_TERM_COLOURS ? sums.lit + sums.emission : sums.lit * m.color;
 #else
     if (!MATERIAL_TERM_COLOURS) return sums.lit * m.color;
     return sums.ambient * m.ambientColor + sums.diffuse * m.diffuseColor +
-           sums.specular * m.specularColor;
+           sums.specular * m.specularColor + sums.emission;
 #endif
 }
 
@@ -164,5 +167,9 @@ vec3 viewColor(int view, ViewSums sums, Material m, mat3 normalToWorld) {
     if (view == VIEW_N_DOT_L) return vec3(max(sums.nDotL0, 0.0));
     if (view == VIEW_SPEC_BASE) return vec3(max(sums.specBase0, 0.0));
     if (view == VIEW_NORMALS) return normalToWorld * sums.N * 0.5 + 0.5;
+    if (view == VIEW_UV) return vec3(fract(sums.uv), 0.0);
+    if (view == VIEW_DIFFUSE_MAP) return m.diffuseColor;
+    if (view == VIEW_SPECULAR_MAP) return m.specularColor;
+    if (view == VIEW_EMISSION) return sums.emission;
     return clipView(litColor(sums, m));
 }

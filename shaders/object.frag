@@ -1,15 +1,20 @@
 #version 330 core
 // The lit object's fragment stage: the chapter's default.frag, summed over the lights.
 // Variant defines (set by the renderer): EVALUATE_VERTEX, TERM_VIEW, MISTAKE, ENCODE_SRGB,
-// MATERIAL_TERM_COLOURS; LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
+// MATERIAL_TERM_COLOURS, MAPS (the lighting maps, maps.glsl); LEDGER (the pixel ledger's figures); TERM_OUTPUT and TERM_LIGHT write one
 // term of one light instead of the colour (a float target's test and debug view).
 #include "light_sums.glsl"
 #include "output.glsl"
+#include "maps.glsl"
 
 in vec3 vFragPos;
 in vec3 vNormal;
 in vec3 vLightingColor;
 flat in Material vMaterial;
+#if MAPS != 0
+in vec2 vTexCoords;
+flat in vec3 vTint;
+#endif
 #ifdef WIREFRAME
 #include "edges.glsl"
 in vec3 vBarycentric;
@@ -29,15 +34,34 @@ layout(location = 7) out vec4 ledger7;
 out vec4 FragColor;
 #endif
 
+// The lights' sums, and what the maps add to them: the emission and the uv.
+ViewSums mappedViewSums(Material material, vec3 fragPos, vec3 normal, MapTexels texels, vec2 uv,
+                        vec3 tint) {
+    ViewSums sums = lightsViewSums(material, fragPos, normal);
+    sums.emission = texels.emission * tint;
+    sums.uv = uv;
+    return sums;
+}
+
 void main() {
 #ifdef WIREFRAME
     if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
-    Material material = vMaterial;
+#if MAPS != 0
+    // The maps first, in uniform control flow (their level of detail needs the quad).
+    MapTexels texels = sampleMaps(vTexCoords);
+    vec2 uv = vTexCoords;
+    vec3 tint = vTint;
+#else
+    MapTexels texels = MapTexels(vec3(0.0), vec3(0.0), vec3(0.0));
+    vec2 uv = vec2(0.0);
+    vec3 tint = vec3(1.0);
+#endif
+    Material material = withMapTexels(vMaterial, texels, tint);
 #if defined(LEDGER)
     // The figures src/render/gpu_ledger.cpp reads back, in its order.
     if (frame.ledgerPage == 0) {
-        ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
+        ViewSums sums = mappedViewSums(material, vFragPos, vNormal, texels, uv, tint);
         LightTerms t = lightTerms(lightAt(0), material, vFragPos, vNormal,
                                   frame.viewPos, shadingRules());
         ledger0 = vec4(vFragPos, 1.0);
@@ -71,7 +95,7 @@ void main() {
     // The light was computed per vertex; only the interpolated result arrives here.
     FragColor = vec4(encodeOutput(colorFromVertexLighting(material, vLightingColor)), 1.0);
 #else
-    ViewSums sums = lightsViewSums(material, vFragPos, vNormal);
+    ViewSums sums = mappedViewSums(material, vFragPos, vNormal, texels, uv, tint);
     FragColor =
         vec4(encodeOutput(viewColor(TERM_VIEW, sums, material, frame.normalToWorld)), 1.0);
 #endif

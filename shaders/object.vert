@@ -1,6 +1,6 @@
 #version 330 core
 // The lit object's vertex stage: the chapter's default.vert, for every shading variant.
-// Variant defines (set by the renderer): VIEW_SPACE, EVALUATE_VERTEX, FACE_NORMALS, NAIVE,
+// Variant defines (set by the renderer): VIEW_SPACE, EVALUATE_VERTEX, FACE_NORMALS, NAIVE, MAPS,
 // WIREFRAME (an ES context's wireframe: only the triangles' edges are kept, edges.glsl).
 // FACE_NORMALS: the mesh has a vertex per triangle corner carrying the triangle's other two
 // corners, so the triangle's normal is computed here, the same for its three vertices, with no
@@ -13,6 +13,9 @@
 // LOCATION_*: the attribute locations, defined by the renderer (src/render/vertex_layout.h).
 layout(location = LOCATION_POSITION) in vec3 aPos;
 layout(location = LOCATION_NORMAL) in vec3 aNormal;
+#if MAPS != 0
+layout(location = LOCATION_TEX_COORD) in vec2 aTexCoords;  // the Lighting maps chapter's
+#endif
 #ifdef FACE_NORMALS
 layout(location = LOCATION_SECOND_CORNER) in vec3 aSecond;  // the triangle's next corner, in its winding order
 layout(location = LOCATION_THIRD_CORNER) in vec3 aThird;    // and the one after
@@ -36,6 +39,10 @@ out vec3 vLightingColor;       // Gouraud: the light computed here, per vertex
 // The object's material, looked up here once a vertex rather than once a fragment (a flat
 // struct: its members are MATERIAL_FIELDS, whatever they are).
 flat out Material vMaterial;
+#if MAPS != 0
+out vec2 vTexCoords;  // the chapter's TexCoords
+flat out vec3 vTint;  // a grid copy's tint, which the maps' texels take as the colours they replace
+#endif
 #ifdef WIREFRAME
 #include "edges.glsl"
 out vec3 vBarycentric;  // an ES context's wireframe (edges.glsl)
@@ -63,6 +70,10 @@ void main() {
     mat4 worldToView = frame.view;
 #endif
     vMaterial = materialOf(material, tint.rgb);
+#if MAPS != 0
+    vTexCoords = aTexCoords;
+    vTint = tint.rgb;
+#endif
     vec4 worldPos = toWorld * vec4(aPos, 1.0);
 #ifdef VIEW_SPACE
     mat4 toLightingSpace = worldToView * toWorld;

@@ -9,6 +9,7 @@ set(PHONGLAB_PORTABLE_CORE
   lighting/shading.cpp
   lighting/light_terms.cpp
   lighting/term_view.cpp
+  lighting/map_texels.cpp
   lighting/lobe.cpp
   lighting/normal_matrix.cpp
   lighting/light_animation.cpp
@@ -49,6 +50,7 @@ set(PHONGLAB_PORTABLE_CORE
   image/image_compare.cpp
   image/texture_sampler.cpp
   image/builtin_maps.cpp
+  image/map_source.cpp
   image/atomic_file.cpp
   image/file_series.cpp
   util/frame_stats.cpp
@@ -91,6 +93,7 @@ set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/instance.glsl
   ${PROJECT_SOURCE_DIR}/shaders/edges.glsl
   ${PROJECT_SOURCE_DIR}/shaders/output.glsl
+  ${PROJECT_SOURCE_DIR}/shaders/maps.glsl
   ${PROJECT_SOURCE_DIR}/shaders/object.vert
   ${PROJECT_SOURCE_DIR}/shaders/object.frag
   ${PROJECT_SOURCE_DIR}/shaders/light_cube.vert

@@ -62,6 +62,27 @@ bool button(const PanelContext& c, const char* label) {
     return pressed;
 }
 
+// A value typed and applied on Enter (a mesh, a map's source): text that is no value is left in
+// the box, not applied; while not being typed in, the box follows the scene.
+void typedField(const ParamSpec& spec, const ValueRef& ref, const std::string& name,
+                const std::string& label, const char* hint, const std::string& current,
+                const PanelContext& c) {
+    static std::map<std::string, std::string> editing;  // per widget, while typed
+    auto [it, fresh] = editing.try_emplace(name, current);
+    if (!ImGui::IsItemActive() && fresh) it->second = current;
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%s", it->second.c_str());
+    const bool entered = ImGui::InputTextWithHint(label.c_str(), hint, buf, sizeof buf,
+                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+    it->second = buf;
+    record(c, name);
+    if (entered) {
+        if (!setFromText(spec, ref, it->second)) it->second = current;
+    } else if (!ImGui::IsItemActive()) {
+        it->second = current;
+    }
+}
+
 // One parameter's widget. Whatever is typed or dragged, the value kept is one that `render`
 // accepts: it goes through the same check as the command line, else the edit is undone.
 template <typename Owner>
@@ -197,23 +218,28 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
             break;
         }
         case ValueType::Mesh: {
-            // Typed, applied on Enter; text that is no mesh is left in the box, not applied.
             MeshSpec* m = std::get<MeshSpec*>(ref);
-            static std::map<std::string, std::string> editing;  // per widget, while typed
-            auto [it, fresh] = editing.try_emplace(name, meshText(*m));
-            if (!ImGui::IsItemActive() && fresh) it->second = meshText(*m);
-            char buf[512];
-            std::snprintf(buf, sizeof buf, "%s", it->second.c_str());
-            const bool entered =
-                ImGui::InputTextWithHint(label.c_str(), "cube, sphere:64, model.obj", buf,
-                                         sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
-            it->second = buf;
-            record(c, name);
-            if (entered) {
-                if (!setFromText(p.spec, ref, it->second)) it->second = meshText(*m);
-            } else if (!ImGui::IsItemActive()) {
-                it->second = meshText(*m);  // follows the scene when not being typed in
+            typedField(p.spec, ref, name, label, "cube, sphere:64, model.obj", meshText(*m), c);
+            break;
+        }
+        case ValueType::MapFile: {
+            // A box to switch the map on and off (the source is kept while it is off), and its
+            // source typed: builtin:crate or a file.
+            std::string* m = std::get<std::string*>(ref);
+            static std::map<std::string, std::string> offSources;  // per widget, while off
+            bool on = !m->empty();
+            if (ImGui::Checkbox(("##on" + name).c_str(), &on)) {
+                if (on) {
+                    const auto kept = offSources.find(name);
+                    *m = kept != offSources.end() ? kept->second : std::string("builtin:crate");
+                } else {
+                    offSources[name] = *m;
+                    m->clear();
+                }
             }
+            record(c, name + "/on");
+            ImGui::SameLine();
+            typedField(p.spec, ref, name, label, "builtin:crate, map.png", toText(p.spec, ref), c);
             break;
         }
         case ValueType::Counts: {

@@ -130,14 +130,27 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
     return s;
 }
 
-ShaderProgram ShaderProgram::build(std::span<const ShaderStage> stages) {
-    return buildWithLooseUniforms(stages, {});
+ShaderProgram ShaderProgram::build(std::span<const ShaderStage> stages,
+                                   std::span<const SamplerBinding> samplers) {
+    return buildWithLooseUniforms(stages, {}, samplers);
 }
 
 ShaderProgram ShaderProgram::buildWithLooseUniforms(std::span<const ShaderStage> stages,
-                                                    std::span<const char* const> looseUniforms) {
+                                                    std::span<const char* const> looseUniforms,
+                                                    std::span<const SamplerBinding> samplers) {
     ShaderProgram p = linked(stages, {});
-    requireOnlyBlockUniforms(p.program_.id(), looseUniforms);
+    std::vector<const char*> allowed(looseUniforms.begin(), looseUniforms.end());
+    for (const SamplerBinding& b : samplers) allowed.push_back(b.name);
+    requireOnlyBlockUniforms(p.program_.id(), allowed);
+    if (!samplers.empty()) {
+        // Left in use: the program that was may since have been deleted, and binding its name
+        // again would be an error (every draw uses its own program first anyway).
+        glUseProgram(p.program_.id());
+        for (const SamplerBinding& b : samplers) {
+            const GLint at = glGetUniformLocation(p.program_.id(), b.name);
+            if (at >= 0) glUniform1i(at, b.unit);
+        }
+    }
     return p;
 }
 

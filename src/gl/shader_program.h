@@ -42,13 +42,23 @@ std::string translateInfoLog(const std::string& log, const std::vector<std::stri
 class ShaderProgram {
   public:
     ShaderProgram() = default;
-    // Throws ShaderCompileError with the translated log of the first stage that fails.
-    static ShaderProgram build(std::span<const ShaderStage> stages);
+    // A sampler's texture unit, fixed when the program is built (a lighting map's unit).
+    struct SamplerBinding {
+        const char* name;
+        GLint unit;
+    };
+    // Throws ShaderCompileError with the translated log of the first stage that fails. The
+    // `samplers` are the only loose uniforms allowed, each set to its unit here once (a listed
+    // one may be inactive in some variants: it then reads nothing). With samplers, the program is
+    // left in use.
+    static ShaderProgram build(std::span<const ShaderStage> stages,
+                               std::span<const SamplerBinding> samplers = {});
     // The same for a program that sets uniforms by name (the naive render path, the chapter's
     // way): any loose uniform not in `looseUniforms` is refused. A listed one may be inactive
     // (optimized out in some variants); the tests check that each is active in one.
     static ShaderProgram buildWithLooseUniforms(std::span<const ShaderStage> stages,
-                                                std::span<const char* const> looseUniforms);
+                                                std::span<const char* const> looseUniforms,
+                                                std::span<const SamplerBinding> samplers = {});
 
     // A program written outside phonglab (the learner's own shaders, the chapter's interface):
     // loose uniforms are allowed, and each of `attributes` (name, location) is bound before the

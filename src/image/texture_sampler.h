@@ -13,14 +13,9 @@
 #include <glm/vec4.hpp>
 
 #include "image/image.h"
+#include "image/texture_filter.h"
 
 namespace phonglab {
-
-// --filter: nearest (GL_NEAREST), linear (GL_LINEAR, level 0 only) or mipmap (min filter
-// GL_LINEAR_MIPMAP_LINEAR, mag GL_LINEAR: trilinear, the default).
-enum class TextureFilter { Nearest = 0, Linear = 1, Mipmap = 2 };
-inline constexpr std::array<std::string_view, 3> kTextureFilterNames = {"nearest", "linear",
-                                                                        "mipmap"};
 
 // Level 0 is the image; each next level is half the last (rounded down, at least 1) a side, each
 // texel the rounded mean of the 2x2 texels under it (the edge texel repeated where a side is

@@ -412,8 +412,12 @@ ObjContents parseObjText(std::string bytes, const std::string& name) {
                     }
                     if (c.texcoord_index >= 0 &&
                         static_cast<std::size_t>(c.texcoord_index) < check.texcoordValues.size()) {
-                        polyUvs.push_back(
-                            check.texcoordValues[static_cast<std::size_t>(c.texcoord_index)]);
+                        // OBJ's v runs up from the image's last row; phonglab's v = 0 is the
+                        // map's first row (as stb_image reads it, unflipped), so v becomes 1 - v
+                        // and a file's map lies on it as its author saw it.
+                        const glm::vec2 uv =
+                            check.texcoordValues[static_cast<std::size_t>(c.texcoord_index)];
+                        polyUvs.push_back(glm::vec2(uv.x, 1.0f - uv.y));
                     } else {
                         uvs = false;
                         polyUvs.push_back(glm::vec2(0.0f));

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/atomic_file.h"
+#include "image/builtin_maps.h"
 #include "scene/scene_json.h"
 #include "scene/usage_error.h"
 #include "util/regular_file.h"
@@ -17,6 +18,11 @@
 namespace phonglab {
 
 namespace {
+
+// A map that is a file's path (not none, not a built-in).
+bool isMapFile(const std::string& map) {
+    return !map.empty() && !map.starts_with(kBuiltinPrefix);
+}
 
 // The 1-based line and column of a byte offset.
 std::pair<std::size_t, std::size_t> lineAndColumn(const std::string& text, std::size_t byte) {
@@ -103,8 +109,8 @@ Scene loadSceneFile(const std::filesystem::path& path) {
         throw UsageError(label + ": cannot read the scene file: " + e.reason());
     }
     Scene scene = parseSceneText(text, label);
-    // A mesh or shader file named in a scene file is found beside it, wherever phonglab is run
-    // from.
+    // A mesh, shader or map file named in a scene file is found beside it, wherever phonglab is
+    // run from.
     const std::filesystem::path folder = path.parent_path();
     auto besideIt = [&](std::string& file) {
         if (std::filesystem::path(file).is_relative()) {
@@ -117,6 +123,11 @@ Scene loadSceneFile(const std::filesystem::path& path) {
     if (scene.program) {
         besideIt(scene.program->vertex);
         besideIt(scene.program->fragment);
+    }
+    for (MaterialSpec& m : scene.materials) {
+        for (std::string& map : m.maps) {
+            if (isMapFile(map)) besideIt(map);
+        }
     }
     return scene;
 }
@@ -168,8 +179,8 @@ Scene parseSceneText(const std::string& text, const std::string& label) {
 }
 
 std::string sceneFileText(const std::filesystem::path& path, const Scene& scene) {
-    // Mesh and program files are written relative to the scene file's folder, so that the two can
-    // move together; one on another root stays absolute.
+    // Mesh, program and map files are written relative to the scene file's folder, so that the two
+    // can move together; one on another root stays absolute.
     Scene saved = scene;
     std::error_code ec;
     const std::filesystem::path folder =
@@ -186,6 +197,11 @@ std::string sceneFileText(const std::filesystem::path& path, const Scene& scene)
     if (saved.program) {
         relativeToIt(saved.program->vertex);
         relativeToIt(saved.program->fragment);
+    }
+    for (MaterialSpec& m : saved.materials) {
+        for (std::string& map : m.maps) {
+            if (isMapFile(map)) relativeToIt(map);
+        }
     }
     return sceneJsonText(saved);
 }

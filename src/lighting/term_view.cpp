@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include <glm/common.hpp>
 #include <glm/matrix.hpp>
 
 namespace phonglab {
@@ -30,7 +31,7 @@ glm::vec3 clipView(const glm::vec3& lit) {
 glm::vec3 litColor(const ViewSums& sums, const Material& m, bool materialTermColours) {
     if (!materialTermColours) return sums.lit * m.color;
     return sums.ambient * m.ambientColor + sums.diffuse * m.diffuseColor +
-           sums.specular * m.specularColor;
+           sums.specular * m.specularColor + sums.emission;
 }
 
 // A term's view multiplies by its own colour, which is the object colour unless the scene gives
@@ -54,6 +55,14 @@ glm::vec3 viewColor(TermView view, const ViewSums& sums, const Material& m,
             return normalToWorld * sums.N * 0.5f + 0.5f;
         case TermView::Clip:
             return clipView(litColor(sums, m, materialTermColours));
+        case TermView::Uv:
+            return glm::vec3(glm::fract(sums.uv), 0.0f);
+        case TermView::DiffuseMap:
+            return m.diffuseColor;
+        case TermView::SpecularMap:
+            return m.specularColor;
+        case TermView::Emission:
+            return sums.emission;
     }
     return {};
 }

@@ -7,19 +7,33 @@
 #include <string_view>
 
 #include <glm/mat3x3.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "lighting/light_terms.h"
 
 namespace phonglab {
 
-enum class TermView { Lit = 0, Ambient, Diffuse, Specular, NDotL, SpecBase, Normals, Clip };
+enum class TermView {
+    Lit = 0,
+    Ambient,
+    Diffuse,
+    Specular,
+    NDotL,
+    SpecBase,
+    Normals,
+    Clip,
+    Uv,
+    DiffuseMap,
+    SpecularMap,
+    Emission
+};
 
 struct TermViewInfo {
     std::string_view name;
     std::string_view meaning;
 };
-inline constexpr std::array<TermViewInfo, 8> kTermViews = {{
+inline constexpr std::array<TermViewInfo, 12> kTermViews = {{
     {"lit", "the lit colour"},
     {"ambient", "the ambient contributions alone, times the material's ambient colour"},
     {"diffuse", "the diffuse contributions alone, times the material's diffuse colour"},
@@ -28,10 +42,16 @@ inline constexpr std::array<TermViewInfo, 8> kTermViews = {{
     {"spec-base", "grey max(R.V, 0) (phong) or max(N.H, 0) (blinn) of light 0, before the power"},
     {"normals", "the unit normal in world space as N * 0.5 + 0.5"},
     {"clip", "the lit colour, magenta where it exceeds 1 in any channel"},
+    {"uv", "the texture coordinates as red and green, each fract(u) and fract(v) (GL_REPEAT's)"},
+    {"diffuse-map", "the diffuse term's colour: the diffuse map's texel (the colour without one)"},
+    {"specular-map",
+     "the specular term's colour: the specular map's texel (the colour without one)"},
+    {"emission", "the emission map's texel, added to the lit colour (black without one)"},
 }};
-inline constexpr std::array<std::string_view, 8> kTermViewNames = {
-    kTermViews[0].name, kTermViews[1].name, kTermViews[2].name, kTermViews[3].name,
-    kTermViews[4].name, kTermViews[5].name, kTermViews[6].name, kTermViews[7].name};
+inline constexpr std::array<std::string_view, 12> kTermViewNames = {
+    kTermViews[0].name, kTermViews[1].name, kTermViews[2].name,  kTermViews[3].name,
+    kTermViews[4].name, kTermViews[5].name, kTermViews[6].name,  kTermViews[7].name,
+    kTermViews[8].name, kTermViews[9].name, kTermViews[10].name, kTermViews[11].name};
 
 // What the lights did at one point, summed, plus light 0's scalars: a view is made from these.
 struct ViewSums {
@@ -42,6 +62,9 @@ struct ViewSums {
     float nDotL0 = 0.0f;     // light 0's N.L
     float specBase0 = 0.0f;  // light 0's R.V or N.H
     glm::vec3 N{0.0f};       // the unit normal, in the lighting space
+    // The emission map's texel: added once to the lit colour, not per light.
+    glm::vec3 emission{0.0f};
+    glm::vec2 uv{0.0f};  // the texture coordinates (the uv view)
 };
 
 // Adds one light's terms (light 0 first) to the sums.

@@ -21,7 +21,10 @@ std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind) {
                     interior = ref.surfaceAt(nx, ny) == centre;
                 }
             }
-            mask[static_cast<std::size_t>(y) * w + x] = interior;
+            // A map sampled on an edge is on an edge too: GL may be on its other side.
+            const std::size_t at = static_cast<std::size_t>(y) * w + x;
+            if (!ref.ties.empty() && (ref.ties[at] & kSampleEdgeBit) != 0) interior = false;
+            mask[at] = interior;
         }
     }
     return mask;

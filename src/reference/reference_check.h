@@ -13,6 +13,7 @@ namespace phonglab {
 
 // Pixels whose 3x3 neighbourhood (inside the image) all hit the same surface as the centre:
 // away from edges, where rasterizer coverage rules and ray casting may legitimately disagree.
+// And not where the maps are sampled on an edge (ReferenceImage::ties' kSampleEdgeBit).
 std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind);
 
 struct Tolerance {

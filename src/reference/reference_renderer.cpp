@@ -17,6 +17,8 @@
 #include <glm/vec4.hpp>
 
 #include "geometry/mesh_spec.h"
+#include "geometry/triangle_soup.h"
+#include "image/map_source.h"
 #include "lighting/term_view.h"
 #include "reference/ray_scene.h"
 #include "util/out_of_memory.h"
@@ -80,6 +82,8 @@ struct ReferenceRenderer::Prepared {
     };
     std::unique_ptr<RayScene> rays = makeRayScene();
     std::vector<Instance> instances;  // by the ray scene's instance number
+    // By material: its maps' chains, by MapSlot (null where it has none), loaded once.
+    std::vector<std::array<std::shared_ptr<const MipChain>, 3>> maps;
     glm::dmat4 clipToWorld{1.0};
 
     void addInstance(const std::shared_ptr<const Mesh>& mesh, const glm::mat4& model,
@@ -97,10 +101,27 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
     // Each mesh once: a grid's copies are instances of one mesh.
     std::vector<std::shared_ptr<const Mesh>> slots;
     for (const MeshSpec& spec : f.meshes) slots.push_back(meshes(spec));
+    p.maps.resize(scene.materials.size());
     for (const ObjectFrame& o : f.objects) {
         Prepared::Instance in;
         in.object = &o;
-        p.addInstance(slots.at(o.mesh), o.model, in);
+        const std::shared_ptr<const Mesh>& mesh = slots.at(o.mesh);
+        if (o.maps != 0) {
+            // As the GL side does (SceneRenderer::mappedPipeline): the maps need texture
+            // coordinates, and each file is read now, before any pixel.
+            if (mesh->uvs.size() != mesh->vertices.size() || mesh->uvs.empty()) {
+                throw MeshError(meshText(f.meshes[o.mesh]) +
+                                ": has no texture coordinates, and material " +
+                                std::to_string(o.materialIndex) +
+                                "'s lighting maps need them (an OBJ file's vt, on every face)");
+            }
+            auto& chains = p.maps[o.materialIndex];
+            const MaterialSpec& spec = scene.materials[o.materialIndex];
+            for (std::size_t i = 0; i < chains.size(); ++i) {
+                if (!chains[i] && !spec.maps[i].empty()) chains[i] = loadMap(spec.maps[i]);
+            }
+        }
+        p.addInstance(mesh, o.model, in);
     }
     if (!f.lightCubes.empty()) {
         const std::shared_ptr<const Mesh> cube = builtInMesh(MeshSpec{});
@@ -117,7 +138,7 @@ ReferenceRenderer::ReferenceRenderer(const Scene& scene, const MeshSource& meshe
 
 ReferenceRenderer::~ReferenceRenderer() = default;
 
-std::optional<RayHit> ReferenceRenderer::intersect(int x, int y) const {
+ReferenceRenderer::Ray ReferenceRenderer::rayThrough(int x, int y) const {
     const Prepared& p = *prepared_;
     auto unproject = [&](double ndcX, double ndcY, double ndcZ) {
         const glm::dvec4 q = p.clipToWorld * glm::dvec4(ndcX, ndcY, ndcZ, 1.0);
@@ -128,8 +149,59 @@ std::optional<RayHit> ReferenceRenderer::intersect(int x, int y) const {
     const double ndcY = 1.0 - 2.0 * (y + 0.5) / scene_.height;
     // From the near plane to the far plane: exactly the depths GL's clipping keeps.
     const glm::dvec3 nearPoint = unproject(ndcX, ndcY, -1.0);
-    const glm::dvec3 dir = unproject(ndcX, ndcY, 1.0) - nearPoint;
-    return p.rays->nearest(glm::vec3(nearPoint), glm::vec3(dir));
+    return {nearPoint, unproject(ndcX, ndcY, 1.0) - nearPoint};
+}
+
+std::optional<RayHit> ReferenceRenderer::intersect(int x, int y) const {
+    const Ray r = rayThrough(x, y);
+    return prepared_->rays->nearest(glm::vec3(r.origin), glm::vec3(r.direction));
+}
+
+bool ReferenceRenderer::nearTriangleEdge(int x, int y, const Mesh& mesh, std::uint32_t prim,
+                                         const glm::mat4& model) const {
+    // The corners in window pixels (x right, y down as the image's rows), and the distance of
+    // the pixel's centre from each edge's line.
+    const glm::dmat4 toClip =
+        glm::dmat4(frame_.projection) * glm::dmat4(frame_.view) * glm::dmat4(model);
+    glm::dvec2 c[3];
+    for (std::uint32_t k = 0; k < 3; ++k) {
+        const glm::dvec4 q =
+            toClip * glm::dvec4(mesh.vertices[mesh.indices[prim * 3 + k]].position, 1.0);
+        if (q.w <= 0.0) return false;  // behind the eye: the edge is clipped, not snapped
+        c[k] = {(q.x / q.w + 1.0) * 0.5 * scene_.width, (1.0 - q.y / q.w) * 0.5 * scene_.height};
+    }
+    const glm::dvec2 centre(x + 0.5, y + 0.5);
+    for (int k = 0; k < 3; ++k) {
+        const glm::dvec2 a = c[k], b = c[(k + 1) % 3];
+        const double len = glm::length(b - a);
+        if (len == 0.0) return true;
+        const glm::dvec2 d = b - a, e = centre - a;
+        if (std::abs(d.x * e.y - d.y * e.x) / len < kTriangleEdge) return true;
+    }
+    return false;
+}
+
+glm::vec2 ReferenceRenderer::uvOnPlane(int x, int y, const Mesh& mesh, std::uint32_t prim,
+                                       const glm::mat4& model) const {
+    glm::dvec3 corner[3];
+    glm::dvec2 uv[3];
+    for (std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t i = mesh.indices[prim * 3 + k];
+        corner[k] = glm::dvec3(glm::dmat4(model) * glm::dvec4(mesh.vertices[i].position, 1.0));
+        uv[k] = glm::dvec2(mesh.uvs[i]);
+    }
+    // The point where the ray meets the triangle's plane, and its barycentric weights there
+    // (outside the triangle some are negative: GL's plane equations extend the same way).
+    const Ray r = rayThrough(x, y);
+    const glm::dvec3 e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];
+    const glm::dvec3 n = glm::cross(e1, e2);
+    const double along = glm::dot(n, r.direction);
+    if (along == 0.0) return glm::vec2(uv[0]);  // the ray runs in the plane: no better answer
+    const glm::dvec3 q = r.origin + r.direction * (glm::dot(n, corner[0] - r.origin) / along);
+    const double area = glm::dot(n, n);
+    const double w1 = glm::dot(glm::cross(q - corner[0], e2), n) / area;
+    const double w2 = glm::dot(glm::cross(e1, q - corner[0]), n) / area;
+    return glm::vec2((1.0 - w1 - w2) * uv[0] + w1 * uv[1] + w2 * uv[2]);
 }
 
 std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
@@ -166,9 +238,40 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     const float w0 = 1.0f - w1 - w2;
     auto lerp3 = [&](const glm::vec3(&a)[3]) { return w0 * a[0] + w1 * a[1] + w2 * a[2]; };
     out.barycentric = {w0, w1, w2};
-    const Material& m = o.material;
     const TermView view = scene_.shading.view;
     const bool perVertex = scene_.shading.evaluate == Evaluate::Vertex;
+    Material m = o.material;
+    // The maps, sampled as GL samples them at this pixel: the uv interpolated, its change
+    // across the pixel's 2x2 quad (in GL's window rows, from the bottom) from the rays of the
+    // quad's pixels on the triangle's plane. Gouraud has none (validateScene refuses the two).
+    if (o.maps != 0 && !perVertex) {
+        const std::uint32_t i0 = mesh.indices[prim * 3], i1 = mesh.indices[prim * 3 + 1],
+                            i2 = mesh.indices[prim * 3 + 2];
+        out.maps = o.maps;
+        out.uv = w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+        const int windowY = scene_.height - 1 - y;
+        const int qx = x & ~1, qy = windowY & ~1;
+        auto row = [&](int wy) { return scene_.height - 1 - wy; };
+        const glm::vec2 first = uvOnPlane(qx, row(qy), mesh, prim, o.model);
+        out.uvDerivatives.dx = uvOnPlane(qx + 1, row(qy), mesh, prim, o.model) - first;
+        out.uvDerivatives.dy = uvOnPlane(qx, row(qy + 1), mesh, prim, o.model) - first;
+        const auto& chains = p.maps[o.materialIndex];
+        glm::vec3* texel[3] = {&out.texels.diffuse, &out.texels.specular, &out.texels.emission};
+        for (std::size_t k = 0; k < chains.size(); ++k) {
+            if (!chains[k]) continue;
+            *texel[k] =
+                glm::vec3(sampleTexture(*chains[k], scene_.mapFilter, out.uv, out.uvDerivatives));
+            if (scene_.mapFilter == TextureFilter::Nearest) {
+                const Image& base = chains[k]->level(0);
+                const glm::vec2 st = out.uv * glm::vec2(static_cast<float>(base.width()),
+                                                        static_cast<float>(base.height()));
+                const glm::vec2 off = glm::abs(st - glm::round(st));
+                out.sampleEdge = out.sampleEdge || off.x < kTexelEdge || off.y < kTexelEdge;
+            }
+        }
+        out.sampleEdge = out.sampleEdge || nearTriangleEdge(x, y, mesh, prim, o.model);
+        m = withMapTexels(m, o.maps, out.texels, o.tint);
+    }
     for (int k = 0; k < 3; ++k) {
         out.corners[k] = lighting[k];
         out.cornerNormals[k] = faceNormals ? faceNormal : normal[k];
@@ -184,8 +287,10 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
         out.vertexLight = lerp3(out.cornerLight);
         out.color = colorFromVertexLighting(view, frame_, m, out.vertexLight);
     } else {
-        out.color = viewColor(view, lightsViewSums(frame_, m, out.fragPos, out.normal), m,
-                              frame_.materialTermColours, frame_.normalToWorld);
+        ViewSums sums = lightsViewSums(frame_, m, out.fragPos, out.normal);
+        sums.emission = out.texels.emission * o.tint;
+        sums.uv = out.uv;
+        out.color = viewColor(view, sums, m, frame_.materialTermColours, frame_.normalToWorld);
     }
     return out;
 }
@@ -242,6 +347,8 @@ ReferenceImage ReferenceRenderer::render() const {
                         static_cast<std::uint8_t>(1u << c);
                 }
             }
+            if (hit->sampleEdge)
+                out.ties[static_cast<std::size_t>(y) * scene_.width + x] |= kSampleEdgeBit;
             out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
         }
     });

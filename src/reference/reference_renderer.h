@@ -10,7 +10,9 @@
 
 #include "geometry/mesh.h"
 #include "image/image.h"
+#include "image/texture_sampler.h"
 #include "lighting/light_terms.h"
+#include "lighting/map_texels.h"
 #include "reference/ray_scene.h"
 #include "reference/surface_id.h"
 #include "scene/lighting_frame.h"
@@ -24,11 +26,15 @@ struct ReferenceImage {
     // Per pixel, a bit per channel (R 1, G 2, B 4) whose exact value sits within 0.02 of a
     // rounding tie (x.5 / 255): GL's float order may round it either way, so a 1/255 difference
     // there says nothing (phonglab check allows it; a flat face of such pixels moves the mean).
+    // Bit kSampleEdgeBit: the pixel's maps are sampled on an edge where GL may take either side
+    // (ReferenceHit::sampleEdge); a check leaves it out.
     std::vector<std::uint8_t> ties;
     const SurfaceId& surfaceAt(int x, int y) const {
         return surfaces[static_cast<std::size_t>(y) * color.width() + x];
     }
 };
+
+inline constexpr std::uint8_t kSampleEdgeBit = 8;
 
 // What a pixel centre's ray hit first, with everything the shading used.
 struct ReferenceHit {
@@ -45,7 +51,22 @@ struct ReferenceHit {
     glm::vec3 cornerNormals[3] = {};  // lighting space, not normalized (the face's when flat)
     glm::vec3 cornerLight[3] = {};
     glm::vec3 barycentric{0.0f};
+    // With lighting maps (fragment evaluation): the texture coordinates at the pixel, their
+    // change across its 2x2 quad (the level of detail's input) and the texels sampled there.
+    std::uint8_t maps = 0;  // mapBit()s
+    glm::vec2 uv{0.0f};
+    UvDerivatives uvDerivatives;
+    MapTexels texels;
+    // The maps' sample is on an edge GL may see on either side: under nearest filtering a uv
+    // within kTexelEdge of a texel's edge (GL interpolates uv in floats, a few thousandths of a
+    // texel from these doubles), or a pixel centre within kTriangleEdge of the triangle's edge
+    // on the screen (GL snaps the corners to 1/256 pixel, so the pixel may be its neighbour's,
+    // whose plane gives another level of detail).
+    bool sampleEdge = false;
 };
+
+inline constexpr float kTexelEdge = 1.0f / 32.0f;     // in texels
+inline constexpr float kTriangleEdge = 1.0f / 64.0f;  // in pixels
 
 // Prepares the scene's triangles once (a RayScene: each object an instance of its mesh); then any
 // pixel can be traced, or the whole image on every core. For each pixel centre it casts the ray
@@ -72,8 +93,21 @@ class ReferenceRenderer {
 
   private:
     struct Prepared;
+    // Pixel (x, y)'s ray in world space: from the near plane to the far plane.
+    struct Ray {
+        glm::dvec3 origin;
+        glm::dvec3 direction;
+    };
+    Ray rayThrough(int x, int y) const;
     // The nearest front face on pixel (x, y)'s ray, if any.
     std::optional<RayHit> intersect(int x, int y) const;
+    // The texture coordinates the hit triangle (of `model`) has where pixel (x, y)'s ray meets
+    // its plane: what GL interpolates there, for a pixel of the quad off the triangle too.
+    glm::vec2 uvOnPlane(int x, int y, const Mesh& mesh, std::uint32_t prim,
+                        const glm::mat4& model) const;
+    // Whether pixel (x, y)'s centre is within kTriangleEdge of the triangle's edges on screen.
+    bool nearTriangleEdge(int x, int y, const Mesh& mesh, std::uint32_t prim,
+                          const glm::mat4& model) const;
     template <typename Row>
     void forEachRow(Row row) const;
     const Scene scene_;  // a copy: the renderer may outlive the caller's scene

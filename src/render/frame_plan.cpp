@@ -46,7 +46,7 @@ const FramePlan& FramePlanner::plan(const LightingFrame& f, std::span<const Mesh
     }
     std::sort(nearFirst_.begin(), nearFirst_.end());
 
-    // The drawing order: bits 44-63 the group (mesh slot and winding), so that a group's
+    // The drawing order: first the group (maps, mesh slot and winding), so that a group's
     // instances are consecutive; within a group nearer objects first, so that the depth test
     // rejects the fragments they hide before those are shaded.
     const bool occlusionCulling = settings.occlusionCulling;
@@ -80,17 +80,19 @@ const FramePlan& FramePlanner::plan(const LightingFrame& f, std::span<const Mesh
                 occlusion_.addConvex(occluderCorners_);
             }
         }
-        const std::uint64_t group = std::uint64_t{o.mesh} * 2 + (o.mirrored ? 1 : 0);
-        order_.push_back(group << 44 | (k & ~std::uint64_t{0xffffffffu}) | i);
+        const std::uint64_t group =
+            std::uint64_t{mapSetOf(o)} << 33 | std::uint64_t{o.mesh} << 1 | (o.mirrored ? 1u : 0u);
+        order_.emplace_back(group, k);
     }
     std::sort(order_.begin(), order_.end());
 
-    for (const std::uint64_t k : order_) {
+    for (const auto& [group, k] : order_) {
         const auto index = static_cast<std::uint32_t>(k & 0xffffffffu);
         const ObjectFrame& o = f.objects[index];
+        const std::uint32_t mapSet = mapSetOf(o);
         if (plan_.runs.empty() || plan_.runs.back().mesh != o.mesh ||
-            plan_.runs.back().mirrored != o.mirrored) {
-            plan_.runs.push_back({o.mesh, o.mirrored, plan_.objects.size(), 0});
+            plan_.runs.back().mirrored != o.mirrored || plan_.runs.back().mapSet != mapSet) {
+            plan_.runs.push_back({o.mesh, o.mirrored, mapSet, plan_.objects.size(), 0});
         }
         ++plan_.runs.back().count;
         plan_.objects.push_back(index);

@@ -27,10 +27,13 @@ struct MeshExtent {
     std::span<const glm::vec3> occluder;
 };
 
-// Consecutive objects drawn with one call: one mesh slot, one winding.
+// Consecutive objects drawn with one call: one mesh slot, one winding, one set of maps.
 struct PlannedRun {
     std::uint32_t mesh = 0;  // into LightingFrame::meshes
     bool mirrored = false;
+    // The objects' lighting maps: 0 for none, else their material's index + 1 (objects with
+    // maps are drawn a material at a time, its textures bound).
+    std::uint32_t mapSet = 0;
     std::size_t first = 0;  // into FramePlan::objects
     std::size_t count = 0;
 };
@@ -49,6 +52,11 @@ struct PlanSettings {
     bool occlusionCulling = true;
 };
 
+// An object's PlannedRun::mapSet.
+inline std::uint32_t mapSetOf(const ObjectFrame& o) {
+    return o.maps != 0 ? o.materialIndex + 1 : 0;
+}
+
 // Keeps its buffers from frame to frame, so that a frame like the last one allocates nothing.
 class FramePlanner {
   public:
@@ -59,7 +67,8 @@ class FramePlanner {
   private:
     FramePlan plan_;
     std::vector<std::uint64_t> nearFirst_;  // in the frustum, by depth alone
-    std::vector<std::uint64_t> order_;      // the visible objects' sort keys
+    // The visible objects' sort keys: the group (maps, mesh, winding), then depth and index.
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> order_;
     // By object: its bounding sphere's radius and its centre's depth, from the frustum pass.
     std::vector<std::pair<float, float>> sizeAndDepth_;
     std::vector<glm::vec3> occluderCorners_;  // one object's points in view space

@@ -51,6 +51,8 @@ class GpuMesh {
     GLuint indexBuffer() const { return ebo_.id(); }
     GLuint vertexArray() const { return vao_.id(); }
     GLsizei indexCount() const { return indexCount_; }
+    // Whether the mesh has texture coordinates (what lighting maps need).
+    bool hasTexCoords() const { return uvbo_.id() != 0; }
 
     Bounds bounds;           // in the mesh's own coordinates, for occlusion
     glm::vec3 centre{0.0f};  // a sphere around every vertex, for culling

@@ -2,6 +2,7 @@
 #include "render/map_texture.h"
 
 #include "gl/gl_error.h"
+#include "util/used_cache.h"
 
 namespace phonglab {
 
@@ -31,6 +32,21 @@ gl::TextureName uploadMap(const MipChain& chain, TextureFilter filter) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min);
     gl::checkGlError("uploading a lighting map");
     return name;
+}
+
+GLuint MapTextureCache::texture(const std::shared_ptr<const MipChain>& chain,
+                                TextureFilter filter) {
+    const auto key = std::pair(chain.get(), filter);
+    auto it = textures_.find(key);
+    if (it == textures_.end()) {
+        it = textures_.emplace(key, Kept{chain, uploadMap(*chain, filter), true}).first;
+    }
+    it->second.used = true;
+    return it->second.texture.id();
+}
+
+void MapTextureCache::sweep() {
+    dropUnusedEntries(textures_);
 }
 
 }  // namespace phonglab

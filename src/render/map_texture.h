@@ -2,8 +2,14 @@
 // the filter as --filter names it, so that GL samples the texels the CPU reference samples.
 #pragma once
 
+#include <map>
+#include <memory>
+#include <utility>
+
 #include "gl/gl_object.h"
+#include "gl/shader_program.h"
 #include "image/texture_sampler.h"
+#include "lighting/map_texels.h"
 
 namespace phonglab {
 
@@ -11,5 +17,32 @@ namespace phonglab {
 // image's order (v = 0 is its first row), GL_REPEAT both ways; nearest (GL_NEAREST), linear
 // (GL_LINEAR, level 0 only) or mipmap (GL_LINEAR_MIPMAP_LINEAR over every level, mag GL_LINEAR).
 gl::TextureName uploadMap(const MipChain& chain, TextureFilter filter);
+
+// Each map's texture unit, by MapSlot: the samplers of shaders/maps.glsl, set when an object
+// program is built.
+inline constexpr gl::ShaderProgram::SamplerBinding kMapSamplers[] = {
+    {"diffuseMap", 0}, {"specularMap", 1}, {"emissionMap", 2}};
+constexpr GLint mapUnit(MapSlot s) {
+    return kMapSamplers[static_cast<std::size_t>(s)].unit;
+}
+
+// The maps a renderer has uploaded, each kept while draws use it: a chain (image/map_source,
+// the same object while its file is unchanged) and a filter give one texture.
+class MapTextureCache {
+  public:
+    // The texture of `chain` with `filter`, uploaded on its first use.
+    GLuint texture(const std::shared_ptr<const MipChain>& chain, TextureFilter filter);
+    // Drops the textures no draw asked for since the last sweep.
+    void sweep();
+    std::size_t size() const { return textures_.size(); }
+
+  private:
+    struct Kept {
+        std::shared_ptr<const MipChain> chain;  // kept alive: its address is the key
+        gl::TextureName texture;
+        bool used = true;
+    };
+    std::map<std::pair<const MipChain*, TextureFilter>, Kept> textures_;
+};
 
 }  // namespace phonglab

@@ -61,6 +61,7 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
                 }));
     d.push_back(
         std::string("MATERIAL_TERM_COLOURS ").append(key.materialTermColours ? "true" : "false"));
+    d.push_back("MAPS " + std::to_string(key.maps));
     if (key.ledger) d.push_back("LEDGER");
     if (key.naive) d.push_back("NAIVE");
     if (key.wireframe) d.push_back("WIREFRAME");

@@ -54,6 +54,9 @@ struct PipelineKey {
     Gamma gamma = Gamma::Linear;  // the final colour sRGB-encoded (ENCODE_SRGB)
     // Each term times the material's colour for it (LightingFrame::materialTermColours).
     bool materialTermColours = false;
+    // The lighting maps the draw samples (mapBit()s of MapSlot): MAPS in maps.glsl. Per run, as
+    // objects of one frame may have different maps.
+    std::uint8_t maps = 0;
 
     // Every field, in their order: equality and order are both derived from it, so that no
     // field can be left out of one of them (two variants would then share one program), and a
@@ -61,7 +64,7 @@ struct PipelineKey {
     // defaulted <=>: the web build's libc++ has none for std::array and std::optional.
     auto fields() const {
         return std::tie(evaluate, normals, space, model, rules, view, lightCount, lights, term,
-                        ledger, naive, wireframe, gamma, materialTermColours);
+                        ledger, naive, wireframe, gamma, materialTermColours, maps);
     }
     friend bool operator==(const PipelineKey& a, const PipelineKey& b) {
         return a.fields() == b.fields();

@@ -8,8 +8,10 @@
 #include <string>
 
 #include "geometry/cube.h"
+#include "geometry/triangle_soup.h"
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
+#include "image/map_source.h"
 #include "render/shader_constants.h"
 #include "scene/lighting_frame.h"
 #include "util/used_cache.h"
@@ -83,6 +85,36 @@ void SceneRenderer::dropUnusedMeshes() {
     if (++drawsSinceSweep_ < 8) return;
     drawsSinceSweep_ = 0;
     dropUnusedEntries(meshes_);
+    mapTextures_.sweep();
+}
+
+namespace {
+void requireTexCoords(const GpuMesh& mesh, const MeshSpec& spec, std::uint32_t mapSet) {
+    if (mesh.hasTexCoords()) return;
+    throw MeshError(meshText(spec) + ": has no texture coordinates, and material " +
+                    std::to_string(mapSet - 1) +
+                    "'s lighting maps need them (an OBJ file's vt, on every face)");
+}
+}  // namespace
+
+SceneRenderer::Pipeline SceneRenderer::mappedPipeline(const Scene& scene, const PipelineKey& key,
+                                                      const DrawDescription& d,
+                                                      std::uint32_t mapSet, const GpuMesh& mesh,
+                                                      const MeshSpec& spec) {
+    PipelineKey mapped = key;
+    if (mapSet != 0) {
+        const MaterialSpec& m = scene.materials.at(mapSet - 1);
+        mapped.maps = mapBits(m);
+        requireTexCoords(mesh, spec, mapSet);
+        for (std::size_t i = 0; i < m.maps.size(); ++i) {
+            if (m.maps[i].empty()) continue;
+            // The unit first: a map uploaded now is left bound on the active unit.
+            glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(kMapSamplers[i].unit));
+            glBindTexture(GL_TEXTURE_2D, mapTextures_.texture(loadMap(m.maps[i]), scene.mapFilter));
+        }
+        glActiveTexture(GL_TEXTURE0);
+    }
+    return pipeline(Pass::Object, mapped, d);
 }
 
 namespace {
@@ -122,9 +154,9 @@ ProgramCache::Build SceneRenderer::buildObjectProgram(const PipelineKey& key) {
     std::vector<gl::ShaderStage> stages;
     stages.push_back(shaders_.stage(GL_VERTEX_SHADER, "object.vert", defines, omit));
     stages.push_back(shaders_.stage(GL_FRAGMENT_SHADER, "object.frag", defines, omit));
-    gl::ShaderProgram program =
-        key.naive ? gl::ShaderProgram::buildWithLooseUniforms(stages, kNaiveObjectUniforms)
-                  : gl::ShaderProgram::build(stages);
+    gl::ShaderProgram program = key.naive ? gl::ShaderProgram::buildWithLooseUniforms(
+                                                stages, kNaiveObjectUniforms, kMapSamplers)
+                                          : gl::ShaderProgram::build(stages, kMapSamplers);
     bindObjectBlocks(program);
     return {std::move(program), filesOf(stages)};
 }
@@ -301,7 +333,7 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     instances_.clear();
     runs_.clear();
     for (const PlannedRun& r : plan.runs) {
-        runs_.push_back({slotMeshes_[r.mesh], r.mirrored, instances_.size(), r.count});
+        runs_.push_back({slotMeshes_[r.mesh], r.mirrored, r.mapSet, instances_.size(), r.count});
         for (std::size_t i = r.first; i < r.first + r.count; ++i) {
             instances_.push_back(instanceData(f.objects[plan.objects[i]]));
         }
@@ -310,16 +342,27 @@ void SceneRenderer::drawInstanced(const LightingFrame& f, const Scene& scene,
     for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));
     uploadInstances();
 
-    const Pipeline objects = pipeline(Pass::Object, key, d);
+    // The runs come without maps first, then a material's maps at a time: the program (and the
+    // maps' textures) change only between those.
+    Pipeline objects = pipeline(Pass::Object, key, d);
     apply(objects);
-    for (const InstanceRun& run : runs_) {
+    std::uint32_t mapSet = 0;
+    for (std::size_t i = 0; i < runs_.size(); ++i) {
+        const InstanceRun& run = runs_[i];
+        if (run.mapSet != mapSet) {
+            mapSet = run.mapSet;
+            objects = mappedPipeline(scene, key, d, mapSet, *run.mesh, f.meshes[plan.runs[i].mesh]);
+            apply(objects);
+        } else if (mapSet != 0) {
+            requireTexCoords(*run.mesh, f.meshes[plan.runs[i].mesh], mapSet);
+        }
         applyWinding(objects, run.mirrored);
         drawRun(run, run.mesh->vertexArray());
     }
     stats_.drawCalls = runs_.size();
     if (!f.lightCubes.empty() && !d.ledgerPage) {
         apply(pipeline(Pass::LightCube, key, d));
-        drawRun({&cube_, false, cubesFirst, f.lightCubes.size()}, lightVao_.id());
+        drawRun({&cube_, false, 0, cubesFirst, f.lightCubes.size()}, lightVao_.id());
     }
     if (scene.edges && !d.ledgerPage) {
         // The objects again as lines, pulled towards the camera so the surface does not hide
@@ -380,19 +423,24 @@ void SceneRenderer::drawNaive(const LightingFrame& f, const Scene& scene, const 
     };
     auto drawObjects = [&](Pass pass) {
         const bool lit = pass == Pass::Object;
-        const Pipeline pipe = pipeline(pass, key, d);
-        const gl::ShaderProgram& p = apply(pipe);
+        Pipeline pipe = pipeline(pass, key, d);
+        const gl::ShaderProgram* p = &apply(pipe);
         for (const ObjectFrame& o : f.objects) {
-            applyWinding(pipe, o.mirrored);
             const GpuMesh& mesh = *slotMeshes_[o.mesh];
-            glUniformMatrix4fv(p.uniformLocation("model"), 1, GL_FALSE, &o.model[0][0]);
-            setCamera(p);
+            // An object with maps gets its material's program and textures, as in a run.
+            if (lit && (o.maps != 0 || pipe.program.object.maps != 0)) {
+                pipe = mappedPipeline(scene, key, d, mapSetOf(o), mesh, f.meshes[o.mesh]);
+                p = &apply(pipe);
+            }
+            applyWinding(pipe, o.mirrored);
+            glUniformMatrix4fv(p->uniformLocation("model"), 1, GL_FALSE, &o.model[0][0]);
+            setCamera(*p);
             if (lit) {
-                glUniform1f(p.uniformLocation("materialIndex"),
+                glUniform1f(p->uniformLocation("materialIndex"),
                             static_cast<float>(o.materialIndex));
-                glUniform4f(p.uniformLocation("tintSign"), o.tint.x, o.tint.y, o.tint.z,
+                glUniform4f(p->uniformLocation("tintSign"), o.tint.x, o.tint.y, o.tint.z,
                             o.mirrored ? -1.0f : 1.0f);
-                glUniform1i(p.uniformLocation("useNormalMatrix"), useNormalMatrix ? 1 : 0);
+                glUniform1i(p->uniformLocation("useNormalMatrix"), useNormalMatrix ? 1 : 0);
             }
             glBindVertexArray(mesh.vertexArray());
             glDrawElements(GL_TRIANGLES, mesh.indexCount(), GL_UNSIGNED_INT, nullptr);
@@ -454,7 +502,7 @@ void SceneRenderer::drawLearner(const LightingFrame& f, const Scene& scene,
         for (const LightCubeFrame& c : f.lightCubes) instances_.push_back(instanceData(c));
         uploadInstances();
         apply(pipeline(Pass::LightCube, key, d));
-        drawRun({&cube_, false, 0, f.lightCubes.size()}, lightVao_.id());
+        drawRun({&cube_, false, 0, 0, f.lightCubes.size()}, lightVao_.id());
     }
 }
 

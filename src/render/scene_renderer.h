@@ -15,6 +15,7 @@
 #include "render/gpu_mesh.h"
 #include "render/instance_data.h"
 #include "render/learner_program.h"
+#include "render/map_texture.h"
 #include "render/pipeline_key.h"
 #include "render/program_cache.h"
 #include "render/render_path.h"
@@ -190,14 +191,20 @@ class SceneRenderer {
     // whose front faces are the clockwise ones: the winding alone changes, nothing is looked up.
     void applyWinding(const Pipeline& p, bool mirrored);
 
-    // Consecutive instances drawn with one call: one mesh, one winding.
+    // Consecutive instances drawn with one call: one mesh, one winding, one set of maps.
     struct InstanceRun {
         const GpuMesh* mesh = nullptr;
         bool mirrored = false;
-        std::size_t first = 0;  // into instances_
+        std::uint32_t mapSet = 0;  // PlannedRun::mapSet
+        std::size_t first = 0;     // into instances_
         std::size_t count = 0;
     };
     const GpuMesh& meshFor(const MeshSpec& spec, bool corners);
+    // The objects' pipeline for `mapSet` (PlannedRun::mapSet): `key` sampling that material's
+    // maps, which are bound to their units here. Throws MeshError when `mesh` has no texture
+    // coordinates for them.
+    Pipeline mappedPipeline(const Scene& scene, const PipelineKey& key, const DrawDescription& d,
+                            std::uint32_t mapSet, const GpuMesh& mesh, const MeshSpec& spec);
     // The lit objects with the learner's program, each with the chapter's uniforms.
     void drawLearner(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
                      const PipelineKey& key);
@@ -217,6 +224,7 @@ class SceneRenderer {
     gl::UniformBuffer<std140::MaterialBlock> materialBlock_;
     std140::MaterialBlock materials_{};  // 16 KiB, filled each frame without an allocation
     ProgramCache programs_;              // every pass's
+    MapTextureCache mapTextures_;        // the materials' lighting maps
     gl::BufferName lineVbo_;             // the overlay lines of the frame, uploaded each frame
     gl::VertexArrayName lineVao_;
     std::vector<float> lineVertices_;  // kept to avoid an allocation a frame

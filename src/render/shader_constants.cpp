@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "lighting/light_terms.h"
+#include "lighting/map_texels.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
 #include "render/vertex_layout.h"
@@ -30,6 +31,10 @@ std::vector<std::string> commonShaderDefines() {
     add("LIGHT_", kLightKindNames);
     add("MISTAKE_", kMistakeNames);
     add("VIEW_", kTermViewNames);
+    for (std::size_t i = 0; i < kMapSlotNames.size(); ++i) {
+        d.push_back(constantName("MAP_", kMapSlotNames[i]) + " " +
+                    std::to_string(mapBit(static_cast<MapSlot>(i))));
+    }
     // The material struct's members, from its table (light_types.glsl declares
     // `struct Material { MATERIAL_FIELDS };`), and the material block's length.
     std::string fields = "MATERIAL_FIELDS";

@@ -65,7 +65,7 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
     // The view's rotation is orthonormal: its inverse is its transpose.
     f.surfaceSpace = surfaceInView ? LightingSpace::View : LightingSpace::World;
     f.normalToWorld = surfaceInView ? glm::transpose(glm::mat3(f.view)) : glm::mat3(1.0f);
-    f.materialTermColours = anyTermColours(scene.materials);
+    f.materialTermColours = needsTermColours(scene.materials);
     f.rules = {scene.shading.specular == SpecularModel::Blinn, scene.shading.specularGuard,
                mistake};
 
@@ -111,6 +111,7 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         of.materialIndex = static_cast<std::uint32_t>(material);
         of.tint = tint;
         of.material = resolveMaterial(scene.materials.at(material), tint);
+        of.maps = mapBits(scene.materials[material]);
         of.model = model;
         of.toLighting = surfaceInView ? f.view * model : model;
         of.mirrored = glm::determinant(glm::mat3(model)) < 0.0f;

@@ -22,6 +22,9 @@ struct ObjectFrame {
     std::uint32_t materialIndex = 0;
     glm::vec3 tint{1.0f};
     Material material;
+    // The material's lighting maps (mapBits): their texels take the place of its colours, per
+    // pixel (the GL side samples them, the reference too).
+    std::uint8_t maps = 0;
     glm::mat4 model{1.0f};
     // Object space to lighting space: model (world space) or view * model (view space).
     glm::mat4 toLighting{1.0f};

@@ -11,16 +11,24 @@ bool operator==(const MaterialSpec& a, const MaterialSpec& b) {
     return a.color == b.color && a.shininess == b.shininess &&
            same(a.ambient, a.ambientColor, b.ambient, b.ambientColor) &&
            same(a.diffuse, a.diffuseColor, b.diffuse, b.diffuseColor) &&
-           same(a.specular, a.specularColor, b.specular, b.specularColor);
+           same(a.specular, a.specularColor, b.specular, b.specularColor) && a.maps == b.maps;
+}
+
+std::uint8_t mapBits(const MaterialSpec& m) {
+    std::uint8_t bits = 0;
+    for (std::size_t i = 0; i < m.maps.size(); ++i) {
+        if (!m.maps[i].empty()) bits |= mapBit(static_cast<MapSlot>(i));
+    }
+    return bits;
 }
 
 bool hasTermColours(const MaterialSpec& m) {
     return m.ambientColor || m.diffuseColor || m.specularColor;
 }
 
-bool anyTermColours(std::span<const MaterialSpec> materials) {
+bool needsTermColours(std::span<const MaterialSpec> materials) {
     return std::any_of(materials.begin(), materials.end(),
-                       [](const MaterialSpec& m) { return hasTermColours(m); });
+                       [](const MaterialSpec& m) { return hasTermColours(m) || mapBits(m) != 0; });
 }
 
 Material resolveMaterial(const MaterialSpec& s, const glm::vec3& tint) {

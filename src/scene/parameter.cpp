@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "image/map_source.h"
 #include "scene/value_parsing.h"
 #include "util/float_text.h"
 #include "util/suggest.h"
@@ -186,6 +187,13 @@ bool storeMesh(const ValueRef& v, std::string_view text) {
     return true;
 }
 
+// A map's source, or none ("none": the empty string).
+bool storeMapSource(const ValueRef& v, std::string_view text) {
+    if (text != "none" && !isMapSource(text)) return false;
+    *std::get<std::string*>(v) = text == "none" ? std::string() : std::string(text);
+    return true;
+}
+
 // Three whole numbers >= lo whose product is at most hi.
 bool storeCounts(const ParamSpec& p, const ValueRef& v, double x, double y, double z) {
     double product = 1.0;
@@ -254,6 +262,8 @@ std::string acceptedText(const ParamSpec& p) {
         case ValueType::StrengthOrColor:
             return "a strength in " + rangeText(p) + " (times the object colour), or R,G,B, " +
                    "each a number in " + rangeText(p) + " (the term's own colour)";
+        case ValueType::MapFile:
+            return mapSourceAccepted();
     }
     return {};
 }
@@ -298,6 +308,8 @@ std::string acceptedJson(const ParamSpec& p) {
         case ValueType::StrengthOrColor:
             return "a number in " + rangeText(p) + " (a strength) or 3 numbers in " + rangeText(p) +
                    " (a colour)";
+        case ValueType::MapFile:
+            return "null (no map) or a string: " + mapSourceAccepted();
     }
     return {};
 }
@@ -374,6 +386,8 @@ bool setFromText(const ParamSpec& p, const ValueRef& v, std::string_view text) {
             const auto d = parseFinite(text);
             return d && storeStrength(p, r, *d);
         }
+        case ValueType::MapFile:
+            return storeMapSource(v, text);
     }
     return false;
 }
@@ -454,6 +468,9 @@ bool setFromJson(const ParamSpec& p, const ValueRef& v, const nlohmann::json& j)
             if (j.is_number()) return storeStrength(p, r, j.get<double>());
             return storePoint(p, r.color, jsonNumbers(j, 3));
         }
+        case ValueType::MapFile:
+            if (j.is_null()) return storeMapSource(v, "none");
+            return j.is_string() && storeMapSource(v, j.get<std::string>());
     }
     return false;
 }
@@ -489,6 +506,7 @@ std::string toText(const ParamSpec& p, const ValueRef& v) {
             [&](StrengthOrColorRef r) {
                 return r.color->has_value() ? v3(**r.color) : shortestText(*r.strength);
             },
+            [](std::string* m) { return m->empty() ? std::string("none") : *m; },
         },
         v);
 }
@@ -524,6 +542,7 @@ nlohmann::ordered_json toJson(const ParamSpec& p, const ValueRef& v) {
             [&](StrengthOrColorRef r) {
                 return r.color->has_value() ? v3(**r.color) : number(*r.strength);
             },
+            [](std::string* m) { return m->empty() ? J(nullptr) : J(*m); },
         },
         v);
 }
@@ -559,6 +578,7 @@ bool sameValue(const ValueRef& a, const ValueRef& b) {
                 if (x.color->has_value() || y.color->has_value()) return *x.color == *y.color;
                 return *x.strength == *y.strength;
             },
+            [&](std::string* x) { return *x == *std::get<std::string*>(b); },
         },
         a);
 }
@@ -638,6 +658,8 @@ std::vector<std::string> refusedTexts(const ParamSpec& p) {
                     mid + ",nan," + mid,
                     "-1,0,0",
                     "color"};
+        case ValueType::MapFile:
+            return {"", "builtin:", "builtin:crates", "builtin:CRATE", "builtin:crate:1"};
         case ValueType::Counts: {
             const std::string hi = shortestDouble(p.hi);
             return {"0,1,1",     "1,-1,1",       "1.5,1,1", "2,2",    "1,1,1,1",

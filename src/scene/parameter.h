@@ -33,6 +33,7 @@ enum class ValueType {
     OptionalPoint,    // three floats, or the camera's position (text "camera", JSON null)
     OptionalColor,    // three floats, or the light's one colour (text "color", JSON null)
     StrengthOrColor,  // a float (times the object colour), or three (a colour of its own)
+    MapFile,          // a lighting map: none, builtin:NAME or a PNG or JPEG file's path
 };
 
 // Where a choice lives: an enum of any type, read and written as its index in the names.
@@ -58,7 +59,7 @@ struct StrengthOrColorRef {
 
 using ValueRef = std::variant<float*, glm::vec3*, glm::vec2*, SizeRef, ChoiceRef, bool*, Rotation*,
                               std::optional<double>*, int*, MeshSpec*, glm::ivec3*,
-                              std::optional<glm::vec3>*, StrengthOrColorRef>;
+                              std::optional<glm::vec3>*, StrengthOrColorRef, std::string*>;
 
 // How the lab's panel shows a parameter.
 enum class Widget { None, Slider, LogSlider, Drag, Color, Radio, Combo, Checkbox };

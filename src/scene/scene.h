@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh_spec.h"
+#include "image/texture_filter.h"
 #include "lighting/light_terms.h"
 #include "lighting/shading.h"
 #include "scene/material_spec.h"
@@ -96,6 +97,8 @@ struct Scene {
     glm::ivec3 grid{1, 1, 1};
     float spacing = 2.0f;
     Shading shading;
+    // How the materials' lighting maps are sampled (mipmap: trilinear, GL's usual choice).
+    TextureFilter mapFilter = TextureFilter::Mipmap;
     // When set, the learner's program draws the lit objects instead of phonglab's shading (the
     // light cubes stay phonglab's).
     std::optional<LearnerShaderFiles> program;

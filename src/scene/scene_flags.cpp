@@ -388,6 +388,16 @@ void validateScene(const Scene& s, const std::string& where) {
                      ", numbered from 0)");
         }
     }
+    // Gouraud lights the vertices, and a map's texel belongs to a fragment: phonglab does not
+    // interpolate a per-vertex light under per-fragment texels (the chapter does not either).
+    if (s.shading.evaluate == Evaluate::Vertex) {
+        for (std::size_t i = 0; i < s.materials.size(); ++i) {
+            if (mapBits(s.materials[i]) == 0) continue;
+            fail("/shading/evaluate", "--evaluate: ",
+                 "vertex (Gouraud) lights each vertex, and material " + std::to_string(i) +
+                     "'s lighting maps are sampled per fragment: use fragment, or drop the maps");
+        }
+    }
     // Your program writes its colour as it is: an encoding of phonglab's would leave its
     // objects linear beside sRGB light cubes and background.
     if (s.program && s.shading.gamma != Gamma::Linear) {

@@ -217,6 +217,11 @@ std::span<const Param<Scene>> sceneParams() {
                 "pixel), or srgb (the exact sRGB curve on the final colour, as an sRGB "
                 "framebuffer applies it: the objects, the light cubes and the background)"),
          [](Scene& s) -> ValueRef { return choiceRef(s.shading.gamma); }, "shading"},
+        {choice("filter", "--filter", kTextureFilterNames,
+                "how the lighting maps are sampled: nearest (the one texel under the pixel), "
+                "linear (bilinear in the full-size map) or mipmap (trilinear: bilinear in the two "
+                "mip levels nearest the pixel's footprint, blended; GL's usual choice)"),
+         [](Scene& s) -> ValueRef { return choiceRef(s.mapFilter); }, "shading"},
     };
     return table;
 }
@@ -294,6 +299,16 @@ std::span<const Param<MaterialSpec>> materialParams() {
         {openLow(spec("shininess", "--shininess", ValueType::Number, 0, kMaxShininess,
                       "specular exponent", Widget::LogSlider, 1.0f, 1024.0f)),
          [](MaterialSpec& m) -> ValueRef { return &m.shininess; }},
+        {spec("diffuse-map", "--diffuse-map", ValueType::MapFile, 0, 0,
+              "the Lighting maps chapter's material.diffuse: a map whose texel is the ambient and "
+              "diffuse terms' colour (their strengths stay); in a scene file, relative to it"),
+         [](MaterialSpec& m) -> ValueRef { return &m.maps[0]; }},
+        {spec("specular-map", "--specular-map", ValueType::MapFile, 0, 0,
+              "material.specular: a map whose texel is the specular term's colour"),
+         [](MaterialSpec& m) -> ValueRef { return &m.maps[1]; }},
+        {spec("emission-map", "--emission-map", ValueType::MapFile, 0, 0,
+              "material.emission: a map whose texel is added to the lit colour, lit or not"),
+         [](MaterialSpec& m) -> ValueRef { return &m.maps[2]; }},
     };
     return table;
 }

@@ -86,7 +86,8 @@ TEST_F(ProgramCache, EachFieldOfTheKeyMakesAProgramOfItsOwn) {
     add("wireframe", [](PipelineKey& k) { k.wireframe = true; });
     add("gamma", [](PipelineKey& k) { k.gamma = Gamma::Srgb; });
     add("materialTermColours", [](PipelineKey& k) { k.materialTermColours = true; });
-    // One change a field: fields() has fourteen, and a new one fails to compile until listed.
+    add("maps", [](PipelineKey& k) { k.maps = mapBit(MapSlot::Specular); });
+    // One change a field: fields() has fifteen, and a new one fails to compile until listed.
     ASSERT_EQ(changed.size(), std::tuple_size_v<decltype(base.fields())>);
     SceneRenderer renderer;
     const GLuint baseProgram = renderer.objectProgram(base).id();

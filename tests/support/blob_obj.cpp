@@ -9,7 +9,7 @@
 
 namespace phonglab::test {
 
-void writeBlobObj(const std::filesystem::path& path, int segments, bool normals) {
+void writeBlobObj(const std::filesystem::path& path, int segments, bool normals, bool uvs) {
     const int stacks = segments / 2;
     std::ofstream out(path, std::ios::binary);
     if (!out) throw std::runtime_error("cannot write " + path.string());
@@ -34,21 +34,38 @@ void writeBlobObj(const std::filesystem::path& path, int segments, bool normals)
     }
     out << "v 0 0.5 0\nv 0 -0.5 0\n";
     if (normals) out << "vn 0 1 0\nvn 0 -1 0\n";
+    // The texture coordinates: a grid of (segments + 1) x (stacks + 1), row j at OBJ v = 1 - j /
+    // stacks (row 0 the top pole's), column i at u = i / segments.
+    if (uvs) {
+        for (int j = 0; j <= stacks; ++j) {
+            for (int i = 0; i <= segments; ++i) {
+                std::snprintf(line, sizeof line, "vt %.7f %.7f\n",
+                              static_cast<double>(i) / segments,
+                              1.0 - static_cast<double>(j) / stacks);
+                out << line;
+            }
+        }
+    }
     const int rows = stacks - 1;
     const int top = rows * segments + 1, bottom = top + 1;
     auto at = [&](int j, int i) { return (j - 1) * segments + (i % segments) + 1; };
-    auto corner = [&](int v) {
-        return normals ? std::to_string(v) + "//" + std::to_string(v) : std::to_string(v);
+    auto texcoord = [&](int j, int i) { return j * (segments + 1) + i + 1; };
+    // Vertex v with texture coordinate (j, i) of the grid.
+    auto corner = [&](int v, int j, int i) {
+        const std::string p = std::to_string(v);
+        if (uvs && normals) return p + "/" + std::to_string(texcoord(j, i)) + "/" + p;
+        if (uvs) return p + "/" + std::to_string(texcoord(j, i));
+        return normals ? p + "//" + p : p;
     };
+    auto vertex = [&](int j, int i) { return corner(at(j, i), j, i); };
     for (int i = 0; i < segments; ++i) {
-        out << "f " << corner(top) << ' ' << corner(at(1, i)) << ' ' << corner(at(1, i + 1))
-            << '\n';
+        out << "f " << corner(top, 0, i) << ' ' << vertex(1, i) << ' ' << vertex(1, i + 1) << '\n';
         for (int j = 1; j < rows; ++j) {
-            out << "f " << corner(at(j, i)) << ' ' << corner(at(j + 1, i)) << ' '
-                << corner(at(j + 1, i + 1)) << ' ' << corner(at(j, i + 1)) << '\n';
+            out << "f " << vertex(j, i) << ' ' << vertex(j + 1, i) << ' ' << vertex(j + 1, i + 1)
+                << ' ' << vertex(j, i + 1) << '\n';
         }
-        out << "f " << corner(bottom) << ' ' << corner(at(rows, i + 1)) << ' '
-            << corner(at(rows, i)) << '\n';
+        out << "f " << corner(bottom, stacks, i) << ' ' << vertex(rows, i + 1) << ' '
+            << vertex(rows, i) << '\n';
     }
 }
 

@@ -421,9 +421,10 @@ TEST(TexCoords, AnObjsVtAreReadForEveryFaceOrNone) {
         "f 1/1 2/2 3/3 4/4\n",
         "quad.obj");
     ASSERT_EQ(all.soup.cornerUvs.size(), 6u);
+    // v turned over: OBJ's v = 0 is the image's last row, phonglab's its first.
     for (std::size_t c = 0; c < 6; ++c) {
         const glm::vec3 p = all.soup.positions[all.soup.triangles[c]];
-        EXPECT_EQ(all.soup.cornerUvs[c], glm::vec2(p.x, p.y));
+        EXPECT_EQ(all.soup.cornerUvs[c], glm::vec2(p.x, 1.0f - p.y));
     }
     const Mesh mesh = buildMesh(all.soup, meshSpecOf("quad.obj"), "quad.obj");
     ASSERT_EQ(mesh.uvs.size(), mesh.vertices.size());

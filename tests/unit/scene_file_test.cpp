@@ -64,7 +64,8 @@ Scene richScene() {
                            128.0f,
                            std::nullopt,
                            glm::vec3(0.1f, 0.2f, 0.3f),
-                           std::nullopt});
+                           std::nullopt,
+                           {}});
     s.objects.push_back({meshSpecOf("sphere"),
                          1,
                          {1.5f, 0.0f, 0.0f},
@@ -108,6 +109,27 @@ TEST(SceneFile, AProgramIsWrittenRelativeToTheSceneFileAndFoundBesideIt) {
     EXPECT_FALSE(loadSceneFile(dir / "lesson.json").program->vertex.empty());
     // A scene without one writes none.
     EXPECT_EQ(sceneJsonText(Scene{}).find("program"), std::string::npos);
+}
+
+// A material's map files are written relative to the scene file and found beside it; a
+// built-in keeps its name, and a map left out is null.
+TEST(SceneFile, MapFilesAreWrittenRelativeToTheSceneFileAndFoundBesideIt) {
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / "scene-files" / "maps";
+    fs::create_directories(dir / "maps");
+    Scene s;
+    s.materials[0].maps = {(dir / "maps" / "wood.png").string(), "builtin:crate-specular", ""};
+    s.mapFilter = TextureFilter::Nearest;
+    saveSceneFile(dir / "crate.json", s);
+    std::ifstream in(dir / "crate.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find(R"("diffuse-map": "maps/wood.png")"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("specular-map": "builtin:crate-specular")"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("filter": "nearest")"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("emission-map": null)"), std::string::npos) << text;
+    EXPECT_EQ(loadSceneFile(dir / "crate.json"), s);
+    // Found from the file's folder, not the one phonglab runs in.
+    EXPECT_EQ(loadSceneFile(dir / "crate.json").materials[0].maps[0],
+              (dir / "maps" / "wood.png").lexically_normal().string());
 }
 
 struct BadFile {

@@ -1,0 +1,31 @@
+// A lighting map's source as a scene names it (builtin:NAME or an image file) and the mip chain
+// it gives, made or read once and shared by both renderers, so that GL and the CPU reference
+// sample the same texels.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "image/texture_sampler.h"
+
+namespace phonglab {
+
+// What a map's text may be, for messages and --help: "none, builtin:crate, ... or a PNG or
+// JPEG file".
+std::string mapSourceAccepted();
+// Whether `text` can name a map: a built-in's name after "builtin:", or any other text that is
+// not empty (a file's path, read when drawn). "none" is not a source (it means no map).
+bool isMapSource(std::string_view text);
+
+// The mip chain of `source`: a built-in made, a map the page has given (registerMap), or a
+// file read (image/texture_file: InputFileError naming it). Each is kept after its first use, a
+// file's with its size and time, so that a frame of the lab does not read it again but an
+// edited file is read anew.
+std::shared_ptr<const MipChain> loadMap(const std::string& source);
+
+// A map given as an image rather than a file (the page decodes the user's file itself): later
+// loads of `name` get it.
+void registerMap(const std::string& name, Image image);
+
+}  // namespace phonglab
