@@ -152,7 +152,8 @@ phonglab_test(cli_tests cli
   cli/shaders_cli_test.cpp
   cli/check_cli_test.cpp
   cli/learner_program_cli_test.cpp
-  cli/doc_figures_test.cpp)
+  cli/doc_figures_test.cpp
+  cli/maps_cli_test.cpp)
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json phonglab_stb)

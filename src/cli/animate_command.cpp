@@ -189,7 +189,7 @@ int runAnimate(const AnimateArgs& args) {
         return s;
     };
     MeshLibrary meshes;
-    loadMeshes(meshes, frameScene(0));  // no ramp changes a mesh
+    loadSceneInputs(meshes, frameScene(0));  // no ramp changes a mesh
     // Every frame's scene is checked before the first is drawn: a value its flag refuses in the
     // middle of the film (a scale ramped through zero) is a usage error with nothing written.
     for (int i = 1; i < args.frames; ++i) (void)frameScene(i);

@@ -60,7 +60,7 @@ int runBench(const BenchArgs& args) {
     const Scene scene = buildScene(args.scene);
     refuseLearnerProgram(scene, "bench");
     MeshLibrary meshes;
-    loadMeshes(meshes, scene);
+    loadSceneInputs(meshes, scene);
     HeadlessContext context;
     RendererOptions options;
     options.path = args.path;

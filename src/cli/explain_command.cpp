@@ -180,7 +180,7 @@ int runExplain(const ExplainArgs& args) {
     if (!args.lobe.empty()) lobeFile = std::make_unique<OutputFile>("--lobe", args.lobe, ".png");
 
     MeshLibrary library;
-    loadMeshes(library, scene);
+    loadSceneInputs(library, scene);
     const MeshSource meshes = library.source();
     HeadlessContext context;
     SceneRenderer renderer(std::move(shaders), {}, meshes);

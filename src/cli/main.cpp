@@ -11,6 +11,7 @@
 #include "geometry/triangle_soup.h"
 #include "gl/shader_program.h"
 #include "scene/usage_error.h"
+#include "util/regular_file.h"
 #include "util/signal_cleanup.h"
 #include "util/suggest.h"
 
@@ -126,6 +127,10 @@ int main(int argc, char** argv) {
         return kExitUsage;
     } catch (const MeshError& e) {
         // A mesh file the user gave that cannot be drawn: bad input, like a bad flag.
+        std::cerr << where() << ": " << e.what() << '\n';
+        return kExitUsage;
+    } catch (const InputFileError& e) {
+        // A file the user gave that cannot be read (a map changed since it was first read).
         std::cerr << where() << ": " << e.what() << '\n';
         return kExitUsage;
     } catch (const std::bad_alloc&) {

@@ -107,7 +107,7 @@ int runRender(const RenderArgs& args) {
         }
     }
     MeshLibrary meshes;
-    loadMeshes(meshes, scene);
+    loadSceneInputs(meshes, scene);
 
     HeadlessContext context;
     RendererOptions options;

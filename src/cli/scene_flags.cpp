@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cli/commands.h"
+#include "image/map_source.h"
 #include "io/scene_file.h"
 #include "scene/demo_scene.h"
 #include "scene/light_path_view.h"
@@ -229,8 +230,23 @@ LearnerProgram buildLearnerProgram(const LearnerShaderFiles& files, bool es) {
     }
 }
 
-void loadMeshes(MeshLibrary& meshes, const Scene& scene) {
+void loadSceneInputs(MeshLibrary& meshes, const Scene& scene) {
     for (const std::string& w : meshes.load(scene)) std::cerr << "phonglab: warning: " << w << '\n';
+    // Each map once now (loadMap keeps it for the renderers): a bad one is named before any
+    // drawing, with the material and the map it is.
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+        const MaterialSpec& m = scene.materials[i];
+        for (std::size_t k = 0; k < m.maps.size(); ++k) {
+            if (m.maps[k].empty()) continue;
+            try {
+                (void)loadMap(m.maps[k]);
+            } catch (const InputFileError& e) {
+                throw UsageError("material " + std::to_string(i) + "'s " +
+                                 std::string(kMapSlotNames[k]) + " map (--" +
+                                 std::string(kMapSlotNames[k]) + "-map) " + e.what());
+            }
+        }
+    }
 }
 
 }  // namespace phonglab

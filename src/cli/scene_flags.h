@@ -56,8 +56,9 @@ std::optional<LearnerProgram> learnerProgramFor(const Scene& scene, bool es = fa
 // scene file's "program") is a UsageError naming the command, not silently drawn without it.
 void refuseLearnerProgram(const Scene& scene, const std::string& command);
 
-// Makes every mesh the scene names now, so that a bad OBJ file is reported (exit 2) before any
-// GL work; the reader's warnings go to stderr, one line each.
-void loadMeshes(MeshLibrary& meshes, const Scene& scene);
+// Makes every mesh and reads every lighting map the scene names now, so that a bad OBJ or image
+// file is reported (exit 2) before any GL work; the reader's warnings go to stderr, one line
+// each.
+void loadSceneInputs(MeshLibrary& meshes, const Scene& scene);
 
 }  // namespace phonglab

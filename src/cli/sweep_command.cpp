@@ -140,7 +140,7 @@ int runSweep(const SweepArgs& args) {
                 "graded by phonglab check EXERCISE, not by --check, which holds phonglab's "
                 "programs to the CPU reference");
         }
-        loadMeshes(meshes, s);
+        loadSceneInputs(meshes, s);
         scenes.push_back(std::move(s));
     }
 

@@ -90,7 +90,7 @@ int runTessellation(const TessellationArgs& args) {
     const Scene scene = buildScene(args.scene);
     refuseLearnerProgram(scene, "tessellation");
     MeshLibrary meshes;
-    loadMeshes(meshes, scene);
+    loadSceneInputs(meshes, scene);
 
     HeadlessContext context;
     SceneRenderer renderer(ShaderLibrary::fromEnvironment(), {}, meshes.source());

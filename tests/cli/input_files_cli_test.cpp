@@ -98,6 +98,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "#include \"fifo.glsl\": ",
                   {"PHONGLAB_SHADER_DIR=@/sh"},
                   1},
+        InputCase{"map", {"render", "--diffuse-map", "@/fifo.png", "-o", "@/out.png"}, kFifo},
+        InputCase{
+            "map-zero", {"render", "--emission-map", "/dev/zero", "-o", "@/out.png"}, kDevice},
         InputCase{
             "sweep-mesh", {"sweep", "--param", "mesh=cube,@/fifo.obj", "-o", "@/out.png"}, kFifo}),
     [](const testing::TestParamInfo<InputCase>& i) {
