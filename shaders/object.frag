@@ -69,9 +69,10 @@ void main() {
         ledger2 = vec4(t.N, 0.0);
         ledger3 = vec4(t.V, 0.0);
         ledger4 = vec4(litColor(sums, material), 0.0);
-        ledger5 = vec4(0.0);
-        ledger6 = vec4(0.0);
-        ledger7 = vec4(0.0);
+        // The maps' figures (zero without maps): the uv and the texels as sampled.
+        ledger5 = vec4(uv, texels.emission.xy);
+        ledger6 = vec4(texels.diffuse, texels.emission.z);
+        ledger7 = vec4(texels.specular, 0.0);
     } else {
         int i = frame.ledgerPage - 1;
         LightSource light = lightAt(i);

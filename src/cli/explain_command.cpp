@@ -63,6 +63,14 @@ Json ledgerJson(const PixelLedger& l, const Rgba8& rgb8, Gamma gamma) {
         lights.push_back(light);
     }
     j["lights"] = lights;
+    if (l.maps) {
+        const MapLedger& m = *l.maps;
+        j["maps"] = {{"uv", Json::array({m.uv.x, m.uv.y})},
+                     {"level_of_detail", m.levelOfDetail},
+                     {"diffuse_texel", vec(m.texels.diffuse)},
+                     {"specular_texel", vec(m.texels.specular)},
+                     {"emission_texel", vec(m.texels.emission)}};
+    }
     j["color_unclamped"] = vec(l.colorUnclamped);
     j["color"] = vec(glm::clamp(l.colorUnclamped, 0.0f, 1.0f));
     if (gamma != Gamma::Linear) j["encoded"] = vec(encodeOutput(gamma, l.colorUnclamped));
@@ -128,8 +136,13 @@ std::string text(const Json& v) {
 // A row whose two sides differ by more than float evaluation does is marked.
 constexpr double kRowDiffers = 1e-3;
 
-void printRow(const std::string& name, const Json& cpu, const Json& gpu) {
-    const bool differs = maxDifference(gpu, cpu) > kRowDiffers;
+// GL filters an 8-bit map in 8-bit steps (llvmpipe's texels come out whole 1/255ths), the
+// reference in floats: a texel row differs when it is past the GL tests' 3/255.
+constexpr double kTexelRowDiffers = 3.0 / 255.0;
+
+void printRow(const std::string& name, const Json& cpu, const Json& gpu,
+              double tolerance = kRowDiffers) {
+    const bool differs = maxDifference(gpu, cpu) > tolerance;
     std::printf("  %-22s %-38s %s%s\n", name.c_str(), text(cpu).c_str(), text(gpu).c_str(),
                 differs ? "   <- differs" : "");
 }
@@ -155,6 +168,13 @@ void printLedger(const Json& j) {
         printRow("  per-fragment colour", j["fragment_color_unclamped"],
                  g["fragment_color_unclamped"]);
         printRow("  gouraud error", j["gouraud_error"], g["gouraud_error"]);
+    }
+    if (j.contains("maps")) {
+        std::printf("  lighting maps\n");
+        for (const auto& [key, value] : j["maps"].items()) {
+            printRow("  " + key, value, g["maps"][key],
+                     key.ends_with("_texel") ? kTexelRowDiffers : kRowDiffers);
+        }
     }
     for (const char* k : {"color_unclamped", "color", "encoded", "rgb8"}) {
         if (j.contains(k)) printRow(k, j[k], g[k]);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "image/map_source.h"
 #include "reference/reference_renderer.h"
 
 namespace phonglab {
@@ -23,7 +24,21 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
         return out;
     }
     const LightingFrame& f = ref.frame();
-    const Material& m = f.objects[out.index].material;
+    const ObjectFrame& o = f.objects[out.index];
+    // With maps, the material as this pixel lit it: the texels in place of its colours.
+    const Material m = withMapTexels(o.material, hit->maps, hit->texels, o.tint);
+    if (hit->maps != 0) {
+        MapLedger maps;
+        maps.uv = hit->uv;
+        maps.texels = hit->texels;
+        const MaterialSpec& spec = scene.materials[o.materialIndex];
+        for (std::size_t k = 0; k < spec.maps.size(); ++k) {
+            if (spec.maps[k].empty()) continue;
+            maps.levelOfDetail = levelOfDetail(*loadMap(spec.maps[k]), hit->uvDerivatives);
+            break;  // the first map's: each map's own size gives its own level
+        }
+        out.maps = maps;
+    }
     out.object = f.objects[out.index].index;
     out.copy = f.objects[out.index].copy;
     out.material = m;
@@ -48,6 +63,7 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
         out.fragmentColor += l.ambient + l.diffuse + l.specular;
         out.lights.push_back(l);
     }
+    out.fragmentColor += hit->texels.emission * o.tint;  // black without an emission map
     out.normal = terms.empty() ? glm::vec3(0.0f) : terms[0].N;
     out.colorUnclamped = out.fragmentColor;
     if (scene.shading.evaluate == Evaluate::Vertex) {
@@ -85,6 +101,13 @@ double ledgerDifference(const PixelLedger& a, const PixelLedger& b) {
     w.add(a.normal, b.normal);
     w.add(a.fragmentColor, b.fragmentColor);
     w.add(a.colorUnclamped, b.colorUnclamped);
+    if (a.maps.has_value() != b.maps.has_value()) return 1.0;
+    if (a.maps) {
+        w.add(glm::vec3(a.maps->uv, 0.0f), glm::vec3(b.maps->uv, 0.0f));
+        w.add(a.maps->texels.diffuse, b.maps->texels.diffuse);
+        w.add(a.maps->texels.specular, b.maps->texels.specular);
+        w.add(a.maps->texels.emission, b.maps->texels.emission);
+    }
     for (std::size_t i = 0; i < std::min(a.lights.size(), b.lights.size()); ++i) {
         const LightLedger& p = a.lights[i];
         const LightLedger& q = b.lights[i];

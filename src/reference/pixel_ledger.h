@@ -6,9 +6,11 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "geometry/mesh.h"
+#include "lighting/map_texels.h"
 #include "reference/surface_id.h"
 #include "scene/scene.h"
 
@@ -73,6 +75,15 @@ struct GouraudLedger {
     glm::vec3 interpolated{0.0f};  // what the pixel shows: the corners' colours, weighted
 };
 
+// The Lighting maps chapter's figures at the pixel: where it samples and what.
+struct MapLedger {
+    glm::vec2 uv{0.0f};
+    // The mip level the filter reads from (the reference's; GL 3.3 cannot report its own):
+    // below 0 the map is magnified.
+    float levelOfDetail = 0.0f;
+    MapTexels texels;  // as sampled, before a grid copy's tint
+};
+
 struct PixelLedger {
     SurfaceKind hit = SurfaceKind::Background;
     std::size_t index = 0;   // the frame's object (see ObjectFrame), or the light of a light cube
@@ -86,6 +97,7 @@ struct PixelLedger {
     // Per-fragment lighting's colour: the sum of every light's three contributions.
     glm::vec3 fragmentColor{0.0f};
     std::optional<GouraudLedger> gouraud;  // under vertex evaluation
+    std::optional<MapLedger> maps;         // when the material has lighting maps
     // What the pixel's colour is before the framebuffer clamps it (fragmentColor, or under
     // vertex evaluation the interpolated corners' colours).
     glm::vec3 colorUnclamped{0.0f};

@@ -55,6 +55,15 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     out.normal = xyz(shared[2]);
     const glm::vec3 toViewer = xyz(shared[3]);
     out.fragmentColor = xyz(shared[4]);
+    if (reference.maps) {
+        MapLedger maps;
+        maps.uv = {shared[5].x, shared[5].y};
+        maps.texels.emission = {shared[5].z, shared[5].w, shared[6].w};
+        maps.texels.diffuse = xyz(shared[6]);
+        maps.texels.specular = xyz(shared[7]);
+        maps.levelOfDetail = reference.maps->levelOfDetail;  // GL 3.3 has no query for it
+        out.maps = maps;
+    }
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const auto v = pass(static_cast<int>(i) + 1);
         LightLedger l;

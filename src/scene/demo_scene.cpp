@@ -92,6 +92,24 @@ Scene materialsDemo() {
     return s;
 }
 
+// The Lighting maps chapter's scene: its light's strengths (ambient 0.2, diffuse 0.5, specular
+// 1) as the material's, shininess 64, the built-in crate's diffuse and specular maps; the light
+// low in front, where the front face mirrors it to the camera on the steel diagonal: the one
+// highlight, on steel, none on the wood beside it.
+Scene lightingMapsDemo() {
+    Scene s;
+    s.camera.position = {1.2f, 1.0f, 2.8f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.lights[0].position = {-0.4f, -0.2f, 2.2f};
+    MaterialSpec& m = s.materials[0];
+    m.ambient = 0.2f;
+    m.diffuse = 0.5f;
+    m.specular = 1.0f;
+    m.shininess = 64.0f;
+    m.maps = {"builtin:crate", "builtin:crate-specular", ""};
+    return s;
+}
+
 }  // namespace
 
 Scene demoScene(std::size_t demo) {
@@ -101,6 +119,7 @@ Scene demoScene(std::size_t demo) {
     if (name == "normal-matrix") return normalMatrixDemo();
     if (name == "gouraud") return gouraudDemo();
     if (name == "materials") return materialsDemo();
+    if (name == "lighting-maps") return lightingMapsDemo();
     throw std::logic_error("the demo scene " + std::string(name) + " has no builder");
 }
 

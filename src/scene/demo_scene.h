@@ -19,7 +19,7 @@ struct DemoSceneInfo {
     std::string_view shows;   // what the learner sees, in a line
     std::string_view hidden;  // why its switch changes nothing in many views
 };
-inline constexpr std::array<DemoSceneInfo, 4> kDemoScenes = {{
+inline constexpr std::array<DemoSceneInfo, 5> kDemoScenes = {{
     {"guard",
      "the specular guard: a plane lit from behind and below at a grazing angle, seen towards the "
      "reflection; without the guard its unlit side gets a highlight",
@@ -39,10 +39,15 @@ inline constexpr std::array<DemoSceneInfo, 4> kDemoScenes = {{
      "of it, its ambient a fifth of that, its specular white), the light cube in its colour; "
      "play runs the clock",
      "the light keeps its one colour without the animation"},
+    {"lighting-maps",
+     "the Lighting maps chapter's crate: its diffuse map (wood and steel) as the ambient and "
+     "diffuse colour, its specular map (the steel bright, the wood almost black) as the specular "
+     "colour, so only the steel frame shines",
+     "without maps every texel is the one material colour"},
 }};
 
 std::optional<std::size_t> demoSceneNamed(std::string_view name);
-// "guard, normal-matrix, gouraud or materials", each name after `prefix` ("demo:").
+// "guard, normal-matrix, gouraud, materials or lighting-maps", each name after `prefix` ("demo:").
 std::string demoSceneList(std::string_view prefix = "");
 // The demo's scene, the switch it shows left as the default (on, or Phong).
 Scene demoScene(std::size_t demo);

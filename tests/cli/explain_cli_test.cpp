@@ -112,6 +112,45 @@ INSTANTIATE_TEST_SUITE_P(
             210}),
     [](const auto& p) { return p.param.name; });
 
+// With lighting maps: both sides sample at the same uv, the texels agree within the GL tests'
+// 3/255 (GL filters in 8-bit steps), the contributions with the emission add up to the colour,
+// and the 8-bit value is render's pixel.
+TEST(ExplainMaps, TheTexelsAndTheUvAreTheReferencesAndAddUpToThePixel) {
+    const std::vector<std::string> flags = {"--scene",        "demo:lighting-maps",
+                                            "--size",         "400x300",
+                                            "--emission-map", "builtin:crate-emission"};
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / "cli-explain-maps";
+    fs::create_directories(dir);
+    std::vector<std::string> args = {"render", "-o", (dir / "r.png").string()};
+    args.insert(args.end(), flags.begin(), flags.end());
+    ASSERT_EQ(runPhonglab(args).exitCode, 0);
+    const Image rendered = readPng(dir / "r.png");
+    // On the wood, the steel and an emission line.
+    for (const auto& [x, y] : {std::pair(190, 130), std::pair(160, 110), std::pair(205, 170)}) {
+        const json j = explain({"maps", flags, x, y});
+        ASSERT_TRUE(j.contains("maps") && j["gpu"].contains("maps")) << j.dump();
+        const json& cpu = j["maps"];
+        const json& gpu = j["gpu"]["maps"];
+        for (int k = 0; k < 2; ++k) {
+            EXPECT_NEAR(cpu["uv"][k].get<double>(), gpu["uv"][k].get<double>(), 1e-5) << x;
+        }
+        for (const char* t : {"diffuse_texel", "specular_texel", "emission_texel"}) {
+            EXPECT_LE(glm::length(v3(cpu[t]) - v3(gpu[t])), 3.0f / 255.0f * 1.8f) << t << " " << x;
+        }
+        EXPECT_GT(glm::length(v3(cpu["diffuse_texel"])), 0.1f) << "no diffuse texel at " << x;
+        for (const json* side : {&j, &j["gpu"]}) {
+            const json& s = *side;
+            glm::vec3 sum = v3(s["maps"]["emission_texel"]);
+            for (const json& l : s["lights"]) {
+                sum += v3(l["ambient"]) + v3(l["diffuse"]) + v3(l["specular"]);
+            }
+            EXPECT_LE(glm::length(sum - v3(s["color_unclamped"])), 1e-5f) << x;
+        }
+        const Rgba8 p = rendered.at(x, y);
+        EXPECT_EQ(j["gpu"]["rgb8"], json::array({p.r, p.g, p.b})) << x;
+    }
+}
+
 TEST(ExplainGouraud, WeightsSumToOneAndTheirColourIsTheGlPixel) {
     const json j = explain({"gouraud", {"--size", "400x300", "--shading", "gouraud"}, 120, 200});
     ASSERT_TRUE(j.contains("vertices")) << j.dump();

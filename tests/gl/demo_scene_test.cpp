@@ -25,6 +25,7 @@ Scene switched(Scene s, std::string_view demo) {
     if (demo == "normal-matrix") s.shading.normalMatrix = false;
     if (demo == "gouraud") s.shading.evaluate = Evaluate::Vertex;
     if (demo == "materials") s.lightColorAnimation = false;
+    if (demo == "lighting-maps") s.materials[0].maps = {};
     return s;
 }
 
