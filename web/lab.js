@@ -47,6 +47,7 @@
       readPixels: M.cwrap("pl_read_pixels", "number", []),
       sync: M.cwrap("pl_sync", null, []),
       program: M.cwrap("pl_program", "string", ["string", "string"]),
+      map: M.cwrap("pl_map", "string", ["string", "number", "number", "number"]),
       starter: (e) => JSON.parse(M.ccall("pl_starter", "string", ["string"], [e])),
       check: (e) => JSON.parse(M.ccall("pl_check", "string", ["string"], [e])),
     };
@@ -252,6 +253,28 @@
             range.value = st.time % 12.566;
           }
         };
+      } else if (p.name.endsWith("-map")) {
+        // A lighting map: its source typed (builtin:crate, none), or an image file opened here,
+        // decoded by the browser and handed to phonglab under the file's name.
+        const t = text("map");
+        const open = document.createElement("input");
+        open.type = "file";
+        open.accept = "image/png,image/jpeg";
+        open.title = "open a PNG or JPEG file as the map";
+        open.addEventListener("change", async () => {
+          const file = open.files[0];
+          if (!file) return;
+          const message = await openMap(file);
+          if (message !== "") {
+            row.classList.add("bad");
+            row.querySelector(".message").textContent = message;
+          } else {
+            setParam(p.name, file.name);
+          }
+          open.value = "";
+        });
+        value.appendChild(open);
+        refreshRow = (vals) => { t.value = vals[0] ?? ""; };
       } else if (p.shape === "") {
         return null;  // --no-light-cube, --no-fit: the switches say the same
       } else {
@@ -260,6 +283,27 @@
       }
       rows.set(p.name, { row, message, refresh: refreshRow });
       return row;
+    }
+
+    // An image file as a lighting map: the browser decodes it, its RGBA rows go to phonglab
+    // under the file's name. "" when taken, else why not.
+    async function openMap(file) {
+      let bitmap;
+      try {
+        bitmap = await createImageBitmap(file, { colorSpaceConversion: "none",
+          premultiplyAlpha: "none" });
+      } catch (err) {
+        return file.name + ": not an image the browser can read (a PNG or JPEG file)";
+      }
+      const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+      const ctx = canvas.getContext("2d");
+      ctx.drawImage(bitmap, 0, 0);
+      const rgba = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
+      const ptr = M._malloc(rgba.length);
+      M.HEAPU8.set(rgba, ptr);
+      const message = api.map(file.name, bitmap.width, bitmap.height, ptr);
+      M._free(ptr);
+      return message;
     }
 
     function buildPanel() {
@@ -715,6 +759,9 @@
       },
       starter: (exercise) => api.starter(exercise),
       loadScene: (text, name = "scene.json") => api.loadScene(text, name),
+      // A map from an image's bytes (a PNG or JPEG file's), as the map rows' file button
+      // takes one: "" when taken, else why not.
+      openMap: (bytes, name) => openMap(new File([bytes], name)),
       // The median and 95th percentile of `n` frames' times in ms, each frame waited for (a
       // one-pixel read makes the browser finish it): scripts/bench-web.sh.
       timeFrames(n = 200) {

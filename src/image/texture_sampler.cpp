@@ -46,6 +46,17 @@ glm::vec4 nearest(const Image& img, const glm::vec2& uv) {
                  static_cast<int>(std::floor(uv.y * static_cast<float>(img.height()))));
 }
 
+// The largest difference, in any channel, between the 2x2 texels a bilinear sample at uv reads.
+float footprintContrast(const Image& img, const glm::vec2& uv) {
+    const int i = static_cast<int>(std::floor(uv.x * static_cast<float>(img.width()) - 0.5f));
+    const int j = static_cast<int>(std::floor(uv.y * static_cast<float>(img.height()) - 0.5f));
+    const glm::vec4 a = texel(img, i, j), b = texel(img, i + 1, j), c = texel(img, i, j + 1),
+                    d = texel(img, i + 1, j + 1);
+    const glm::vec4 spread =
+        glm::max(glm::max(a, b), glm::max(c, d)) - glm::min(glm::min(a, b), glm::min(c, d));
+    return std::max({spread.x, spread.y, spread.z});
+}
+
 glm::vec4 bilinear(const Image& img, const glm::vec2& uv) {
     const float s = uv.x * static_cast<float>(img.width()) - 0.5f;
     const float t = uv.y * static_cast<float>(img.height()) - 0.5f;
@@ -101,6 +112,17 @@ glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::
     if (first >= last) return bilinear(chain.level(last), uv);
     const float weight = lod - whole;
     return glm::mix(bilinear(chain.level(first), uv), bilinear(chain.level(first + 1), uv), weight);
+}
+
+float sampleContrast(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
+                     const UvDerivatives& d) {
+    if (filter == TextureFilter::Nearest) return 0.0f;  // one texel: no weights
+    const float lod = filter == TextureFilter::Mipmap ? levelOfDetail(chain, d) : 0.0f;
+    if (!(lod > 0.0f)) return footprintContrast(chain.level(0), uv);
+    const int last = chain.levelCount() - 1;
+    const int first = std::min(static_cast<int>(std::floor(lod)), last);
+    return std::max(footprintContrast(chain.level(first), uv),
+                    footprintContrast(chain.level(std::min(first + 1, last)), uv));
 }
 
 }  // namespace phonglab

@@ -46,4 +46,11 @@ float levelOfDetail(const MipChain& chain, const UvDerivatives& d);
 glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
                         const UvDerivatives& d);
 
+// How much the sample at (u, v) hangs on the filter's weights: the largest difference, in any
+// channel, between the texels it blends (0 for nearest). A sampler that rounds its weights to
+// fewer bits (GL leaves their precision to the implementation) can be off by this much times
+// its rounding.
+float sampleContrast(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
+                     const UvDerivatives& d);
+
 }  // namespace phonglab

@@ -5,7 +5,7 @@
 
 namespace phonglab {
 
-std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind) {
+std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind, bool coarseWeights) {
     const int w = ref.color.width();
     const int h = ref.color.height();
     std::vector<bool> mask(static_cast<std::size_t>(w) * h, false);
@@ -23,15 +23,18 @@ std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind) {
             }
             // A map sampled on an edge is on an edge too: GL may be on its other side.
             const std::size_t at = static_cast<std::size_t>(y) * w + x;
-            if (!ref.ties.empty() && (ref.ties[at] & kSampleEdgeBit) != 0) interior = false;
+            const std::uint8_t unsure = kSampleEdgeBit | (coarseWeights ? kWeightBoundBit : 0);
+            if (!ref.ties.empty() && (ref.ties[at] & unsure) != 0) interior = false;
             mask[at] = interior;
         }
     }
     return mask;
 }
 
-ReferenceComparison compareWithReference(const Image& actual, const ReferenceImage& expected) {
-    return {compareImages(actual, expected.color, interiorMask(expected, SurfaceKind::Object)),
+ReferenceComparison compareWithReference(const Image& actual, const ReferenceImage& expected,
+                                         bool coarseWeights) {
+    return {compareImages(actual, expected.color,
+                          interiorMask(expected, SurfaceKind::Object, coarseWeights)),
             compareImages(actual, expected.color, interiorMask(expected, SurfaceKind::LightCube)),
             compareImages(actual, expected.color, interiorMask(expected, SurfaceKind::Background))};
 }

@@ -14,7 +14,10 @@ namespace phonglab {
 // Pixels whose 3x3 neighbourhood (inside the image) all hit the same surface as the centre:
 // away from edges, where rasterizer coverage rules and ray casting may legitimately disagree.
 // And not where the maps are sampled on an edge (ReferenceImage::ties' kSampleEdgeBit).
-std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind);
+// `coarseWeights`: also not where a sampler with 4-bit filter weights may differ by more than
+// the spine (kWeightBoundBit): a browser's WebGL, whose weights are its own.
+std::vector<bool> interiorMask(const ReferenceImage& ref, SurfaceKind kind,
+                               bool coarseWeights = false);
 
 struct Tolerance {
     int maxDiff;      // in 1/255 steps, any channel
@@ -27,7 +30,8 @@ struct ReferenceComparison {
     ImageDifference background;  // background interior
 };
 
-ReferenceComparison compareWithReference(const Image& actual, const ReferenceImage& expected);
+ReferenceComparison compareWithReference(const Image& actual, const ReferenceImage& expected,
+                                         bool coarseWeights = false);
 
 // The spine's contract: lit object max <= 3/255 and mean <= 0.5/255 per channel (float
 // evaluation order, pow and interpolation differ between GPU and CPU by far less than that,

@@ -261,6 +261,9 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
             if (!chains[k]) continue;
             *texel[k] =
                 glm::vec3(sampleTexture(*chains[k], scene_.mapFilter, out.uv, out.uvDerivatives));
+            out.texelContrast =
+                std::max(out.texelContrast,
+                         sampleContrast(*chains[k], scene_.mapFilter, out.uv, out.uvDerivatives));
             if (scene_.mapFilter == TextureFilter::Nearest) {
                 const Image& base = chains[k]->level(0);
                 const glm::vec2 st = out.uv * glm::vec2(static_cast<float>(base.width()),
@@ -347,8 +350,9 @@ ReferenceImage ReferenceRenderer::render() const {
                         static_cast<std::uint8_t>(1u << c);
                 }
             }
-            if (hit->sampleEdge)
-                out.ties[static_cast<std::size_t>(y) * scene_.width + x] |= kSampleEdgeBit;
+            std::uint8_t& tie = out.ties[static_cast<std::size_t>(y) * scene_.width + x];
+            if (hit->sampleEdge) tie |= kSampleEdgeBit;
+            if (hit->texelContrast > kWeightBoundContrast) tie |= kWeightBoundBit;
             out.surfaces[static_cast<std::size_t>(y) * scene_.width + x] = hit->surface;
         }
     });

@@ -35,6 +35,12 @@ struct ReferenceImage {
 };
 
 inline constexpr std::uint8_t kSampleEdgeBit = 8;
+// Bit kWeightBoundBit: the texels the maps blend here differ by more than kWeightBoundContrast,
+// so that a sampler cutting its filter weights to 4 bits (off by up to 1/16, times a light of
+// up to 1.5: the least Vulkan allows, as the browsers' software WebGL does) may be off by more
+// than the spine's 3/255.
+inline constexpr std::uint8_t kWeightBoundBit = 16;
+inline constexpr float kWeightBoundContrast = 32.0f / 255.0f;
 
 // What a pixel centre's ray hit first, with everything the shading used.
 struct ReferenceHit {
@@ -63,6 +69,7 @@ struct ReferenceHit {
     // on the screen (GL snaps the corners to 1/256 pixel, so the pixel may be its neighbour's,
     // whose plane gives another level of detail).
     bool sampleEdge = false;
+    float texelContrast = 0.0f;  // the largest of the maps' sampleContrast()
 };
 
 inline constexpr float kTexelEdge = 1.0f / 32.0f;     // in texels

@@ -24,6 +24,8 @@
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
 #include "gl/gpu_timer.h"
+#include "image/map_source.h"
+#include "image/texture_file.h"
 #include "io/scene_file.h"
 #include "reference/check_report_json.h"
 #include "reference/exercise_check.h"
@@ -598,6 +600,23 @@ EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         return give(jsonText(nlohmann::json{{"error", ex.what()}}));
     }
+}
+
+// A lighting map the reader opened on the page, decoded by the browser (RGBA, rows top first, as
+// stb_image gives a file's): kept under the file's name, which a map parameter then names. ""
+// when taken, else why not.
+EMSCRIPTEN_KEEPALIVE const char* pl_map(const char* name, int width, int height,
+                                        const unsigned char* rgba) {
+    if (width < 1 || height < 1 || width > kMaxTextureSide || height > kMaxTextureSide) {
+        return give(std::string(name) + ": is " + std::to_string(width) + "x" +
+                    std::to_string(height) + "; a map's sides are 1 to " +
+                    std::to_string(kMaxTextureSide) + " pixels");
+    }
+    Image image(width, height);
+    std::copy_n(rgba, static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4,
+                image.bytes());
+    registerMap(name, std::move(image));
+    return give("");
 }
 
 // Waits for the frame drawn: reads one pixel back (a browser's glFinish need not wait).

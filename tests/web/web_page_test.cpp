@@ -22,6 +22,7 @@
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
 #include "reference/pixel_ledger.h"
+#include "scene/demo_scene.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
 #include "scene/scene_query.h"
@@ -131,8 +132,12 @@ class WebPage : public ::testing::Test {
     }
 
     // The page's canvas for `scene` (through its query) against the CPU reference.
+    // `coarseWeights`: the maps' sharp texel edges left out where the browser's sampler, whose
+    // filter weights have fewer bits than llvmpipe's, may differ by more than the spine
+    // (ReferenceImage's kWeightBoundBit).
     static void expectMatchesReference(const std::string& name, const Scene& scene,
-                                       const std::string& extraQuery = {}) {
+                                       const std::string& extraQuery = {},
+                                       bool coarseWeights = false) {
         const std::string query = queryFor(scene);
         ASSERT_FALSE(query.empty());
         open(query + "&hide-panel=1" + extraQuery);
@@ -141,7 +146,7 @@ class WebPage : public ::testing::Test {
         ASSERT_EQ(actual.width(), scene.width);
         ASSERT_EQ(actual.height(), scene.height);
         const ReferenceImage expected = renderReference(scene);
-        const auto c = compareWithReference(actual, expected);
+        const auto c = compareWithReference(actual, expected, coarseWeights);
         EXPECT_GT(c.object.pixels, 3000u) << describe(c);  // the lit cube is there
         if (!withinSpine(c)) {
             const std::string dir = test::writeArtifacts("web-" + name, actual, expected.color);
@@ -276,6 +281,79 @@ TEST_F(WebPage, AMaterialsTermColoursAndTheTableMatchTheReference) {
     EXPECT_EQ(
         browser_->evaluate("document.querySelector('.row[data-parameter=material] select').value"),
         "");
+}
+
+// The Lighting maps chapter's crate on the page (WebGL2, GLSL ES, the browser's own sampler):
+// its built-in maps from the URL draw the reference's image, trilinear (the default) at the
+// demo's distance and nearest close up. Left out where the browser's sampler is its own:
+// - pixels whose blended texels differ by more than kWeightBoundContrast: its filter weights
+//   are coarser than llvmpipe's (7/255 measured where the emission lines meet the wood);
+// - linear filtering: minified without mipmaps the map aliases and the browser's uv, a few
+//   thousandths of a texel from llvmpipe's, lands on other texels of the thin lines (94/255 at
+//   400x300); magnified, its bilinear weights still differ by 4/255 on the lines' soft edges.
+//   The desktop GL tests hold linear to llvmpipe at every distance.
+TEST_F(WebPage, TheBuiltInCrateMatchesTheReference) {
+    for (const char* filter : {"mipmap", "nearest"}) {
+        Scene crate = demoScene(demoSceneFor("lighting-maps"));
+        crate.width = 400;
+        crate.height = 300;
+        crate.materials[0].maps[2] = "builtin:crate-emission";
+        const std::string f = filter;
+        crate.mapFilter = f == "mipmap" ? TextureFilter::Mipmap : TextureFilter::Nearest;
+        if (f != "mipmap") {
+            crate.camera.position = {0.25f, 0.2f, 0.95f};
+            crate.camera.target = {0.15f, 0.1f, 0.5f};
+            crate.camera.nearPlane = 0.05f;
+        }
+        expectMatchesReference("crate-" + f, crate, {}, true);
+    }
+}
+
+// A map file the reader opens on the page (the browser decodes it): drawn as the reference draws
+// the same file read from disk; its name is the map's, in the copied command too. A file that is
+// no image is named and changes nothing.
+TEST_F(WebPage, AMapFileOpenedOnThePageMatchesTheReference) {
+    // Not a power of two; smooth, so that the browser's own filter weights do not matter.
+    Image map(45, 27);
+    for (int y = 0; y < map.height(); ++y) {
+        for (int x = 0; x < map.width(); ++x) {
+            map.at(x, y) = {static_cast<std::uint8_t>(40 + 4 * x),
+                            static_cast<std::uint8_t>(60 + 6 * y),
+                            static_cast<std::uint8_t>(200 - 2 * x), 255};
+        }
+    }
+    const fs::path dir = test::freshTestFolder("web-map-file");
+    writePng(dir / "ramp.png", map);
+    const std::vector<std::uint8_t> png = encodePng(map);
+    std::string bytes = "new Uint8Array([";
+    for (std::size_t i = 0; i < png.size(); ++i) bytes += (i ? "," : "") + std::to_string(png[i]);
+    bytes += "])";
+
+    Scene scene = demoScene(demoSceneFor("lighting-maps"));
+    scene.width = 400;
+    scene.height = 300;
+    scene.materials[0].maps = {};
+    open(queryFor(scene) + "&hide-panel=1");
+    EXPECT_EQ(browser_->evaluate("phonglab.openMap(" + bytes + ", 'ramp.png')"), "");
+    browser_->evaluate(
+        "(() => { const t = document.querySelector('.row[data-parameter=diffuse-map] input.map'); "
+        "t.value = 'ramp.png'; t.dispatchEvent(new Event('change')); })()");
+    EXPECT_EQ(pageErrors(), "[]");
+    Scene expected = scene;
+    expected.materials[0].maps[0] = (dir / "ramp.png").string();
+    const Image actual = pixels();
+    const auto c = compareWithReference(actual, renderReference(expected));
+    EXPECT_GT(c.object.pixels, 3000u);
+    EXPECT_TRUE(withinSpine(c)) << describe(c) << " images in "
+                                << test::writeArtifacts("web-map-file", actual,
+                                                        renderReference(expected).color);
+    EXPECT_NE(
+        browser_->evaluate("phonglab.command()").get<std::string>().find("--diffuse-map ramp.png"),
+        std::string::npos);
+    // Bytes that are no image: named, and the map stays.
+    const nlohmann::json bad =
+        browser_->evaluate("phonglab.openMap(new Uint8Array([1, 2, 3]), 'notes.txt')");
+    EXPECT_NE(bad.get<std::string>().find("notes.txt: not an image"), std::string::npos) << bad;
 }
 
 // --gamma srgb on the page (WebGL2, GLSL ES): the sRGB-encoded image the reference encodes, from
