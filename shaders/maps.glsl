@@ -2,7 +2,8 @@
 // fragment's texture coordinates, their texels in place of the material's colours
 // (src/lighting/map_texels.h's withMapTexels). MAPS (a PipelineKey constant) says which maps
 // the draw has; the units are phonglab's (src/render/map_texture.h), set when the program is
-// built.
+// built. TEX_COORDS (a PipelineKey constant too): the stages pass the texture coordinates on,
+// for the maps or the uv view.
 #if MAPS != 0
 uniform sampler2D diffuseMap;
 uniform sampler2D specularMap;

@@ -11,7 +11,7 @@ in vec3 vFragPos;
 in vec3 vNormal;
 in vec3 vLightingColor;
 flat in Material vMaterial;
-#if MAPS != 0
+#if TEX_COORDS
 in vec2 vTexCoords;
 flat in vec3 vTint;
 #endif
@@ -47,7 +47,7 @@ void main() {
 #ifdef WIREFRAME
     if (!ON_TRIANGLE_EDGE(vBarycentric)) discard;
 #endif
-#if MAPS != 0
+#if TEX_COORDS
     // The maps first, in uniform control flow (their level of detail needs the quad).
     MapTexels texels = sampleMaps(vTexCoords);
     vec2 uv = vTexCoords;

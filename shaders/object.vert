@@ -13,7 +13,7 @@
 // LOCATION_*: the attribute locations, defined by the renderer (src/render/vertex_layout.h).
 layout(location = LOCATION_POSITION) in vec3 aPos;
 layout(location = LOCATION_NORMAL) in vec3 aNormal;
-#if MAPS != 0
+#if TEX_COORDS
 layout(location = LOCATION_TEX_COORD) in vec2 aTexCoords;  // the Lighting maps chapter's
 #endif
 #ifdef FACE_NORMALS
@@ -39,7 +39,7 @@ out vec3 vLightingColor;       // Gouraud: the light computed here, per vertex
 // The object's material, looked up here once a vertex rather than once a fragment (a flat
 // struct: its members are MATERIAL_FIELDS, whatever they are).
 flat out Material vMaterial;
-#if MAPS != 0
+#if TEX_COORDS
 out vec2 vTexCoords;  // the chapter's TexCoords
 flat out vec3 vTint;  // a grid copy's tint, which the maps' texels take as the colours they replace
 #endif
@@ -70,7 +70,7 @@ void main() {
     mat4 worldToView = frame.view;
 #endif
     vMaterial = materialOf(material, tint.rgb);
-#if MAPS != 0
+#if TEX_COORDS
     vTexCoords = aTexCoords;
     vTint = tint.rgb;
 #endif

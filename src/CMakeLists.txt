@@ -112,7 +112,10 @@ set(PHONGLAB_STARTERS
   ${PROJECT_SOURCE_DIR}/exercises/view_space.frag
   ${PROJECT_SOURCE_DIR}/exercises/gouraud.vert
   ${PROJECT_SOURCE_DIR}/exercises/gouraud.frag
-  ${PROJECT_SOURCE_DIR}/exercises/materials.frag)
+  ${PROJECT_SOURCE_DIR}/exercises/materials.frag
+  ${PROJECT_SOURCE_DIR}/exercises/maps.vert
+  ${PROJECT_SOURCE_DIR}/exercises/lighting_maps.frag
+  ${PROJECT_SOURCE_DIR}/exercises/emission.frag)
 set(PHONGLAB_EMBEDDED_STARTERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_starters.cpp)
 phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED_STARTERS} FILES ${PHONGLAB_STARTERS}
                        FUNCTION embeddedStarters)

@@ -829,9 +829,16 @@ ImDrawList* drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const 
     // Scenes where a switch that changes nothing in the default view shows.
     ImGui::TextUnformatted("demos:");
     ImGui::PushID("demos");  // "gouraud" is a shading's radio button's label too
+    // The buttons wrap onto a new line where the next would run out of the panel's column.
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     for (std::size_t i = 0; i < kDemoScenes.size(); ++i) {
-        ImGui::SameLine();
-        if (button(c, std::string(kDemoScenes[i].name).c_str())) r.demo = i;
+        const std::string name(kDemoScenes[i].name);
+        const float width =
+            ImGui::CalcTextSize(name.c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+        if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) {
+            ImGui::SameLine();
+        }
+        if (button(c, name.c_str())) r.demo = i;
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", std::string(kDemoScenes[i].shows).c_str());
     }

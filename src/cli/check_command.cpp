@@ -64,11 +64,11 @@ int runCheck(const CheckArgs& args) {
     if (!learnerFilesGiven(args.learner)) {
         throw UsageError("check needs your program: --vertex FILE --fragment FILE");
     }
-    if (*exercise == Exercise::Materials && !args.strengths.empty()) {
+    if (phonglabSetsUniforms(*exercise) && !args.strengths.empty()) {
         throw UsageError("--strengths", args.strengths,
-                         "no constants for the materials exercise: phonglab sets material and "
-                         "light, and your images must be the chapter's at them (leave out "
-                         "--strengths)");
+                         "no constants for the " + args.exercise +
+                             " exercise: phonglab sets material and light, and your images "
+                             "must be the chapter's at them (leave out --strengths)");
     }
     const std::optional<LearnerConstants> fixed = fixedConstants(args.strengths);
     if (!args.folder.empty()) {

@@ -45,6 +45,15 @@ constexpr const char* kTasks[] = {
     "material.shininess, times material.specular). phonglab sets material from the table "
     "(--material NAME; its shininess the table's times 128) and light with the chapter's "
     "ambient 0.2, diffuse 0.5 and specular 1. The ambient term is done.",
+    "The Lighting maps chapter: in the fragment shader, the diffuse term (light.diffuse times "
+    "N.L kept from going below zero times the diffuse map's texel, texture(material.diffuse, "
+    "TexCoords).rgb) and the specular term (light.specular times spec times the specular map's "
+    "texel). phonglab binds the crate's maps to material.diffuse (unit 0) and material.specular "
+    "(unit 1), sets material.shininess and light with the chapter's ambient 0.2, diffuse 0.5 "
+    "and specular 1. The ambient term is done; the vertex shader passes TexCoords on.",
+    "The Lighting maps chapter's emission exercise: add the emission map's texel "
+    "(texture(material.emission, TexCoords).rgb, bound at unit 2) to the lit colour: the "
+    "surface's own light, lit or not. The diffuse and specular maps' terms are done.",
 };
 static_assert(std::size(kTasks) == kExerciseNames.size());
 
@@ -55,17 +64,21 @@ std::string readmeText(Exercise e, const std::string& vert, const std::string& f
            ".\n\n## What to write\n\n" + kTasks[i] +
            " Every TODO marks a place.\n\n"
            "## The interface (the chapter's)\n\n"
-           "- `#version 330 core`; inputs `aPos` (location 0) and `aNormal` (location 1);\n"
+           "- `#version 330 core`; inputs `aPos` (location 0), `aNormal` (location 1) and "
+           "`aTexCoords` (location 2);\n"
            "- uniforms phonglab sets when you declare them: `model`, `view`, `projection` "
            "(mat4), `lightPos`, `viewPos`, `lightColor`, `objectColor` (vec3), `time` (float, "
            "seconds), and the Materials chapter's `material` (`ambient`, `diffuse`, `specular`, "
-           "`shininess`) and `light` (`position`, `ambient`, `diffuse`, `specular`);\n"
+           "`shininess`) and `light` (`position`, `ambient`, `diffuse`, `specular`); the "
+           "Lighting maps chapter's `sampler2D` `material.diffuse`, `material.specular` and "
+           "`material.emission`, bound to units 0, 1 and 2;\n"
            "- one `vec4` output. " +
-           std::string(e == Exercise::Materials
-                           ? "The colours and the shininess are phonglab's uniforms: your "
-                             "images must be the chapter's at them."
-                           : "The strengths and the shininess are constants in your shaders: "
-                             "phonglab finds them from your images.") +
+           std::string(
+               phonglabSetsUniforms(e)
+                   ? "The colours (or maps) and the shininess are phonglab's uniforms: your "
+                     "images must be the chapter's at them."
+                   : "The strengths and the shininess are constants in your shaders: "
+                     "phonglab finds them from your images.") +
            "\n\n"
            "## Check it\n\n"
            "    phonglab check " +

@@ -65,6 +65,7 @@ struct Basis {
     // (the term's own, or the object colour), and the attenuation.
     glm::vec3 ambientTint{0.0f}, diffuseTint{0.0f}, specularTint{0.0f};
     float ambient = 0.0f, diffuse = 0.0f, specular = 0.0f;
+    glm::vec3 emission{0.0f};  // the emission map's texel, added whatever the constants
 };
 
 // What a shaded point gives whatever the constants: its weight in the pixel (a corner's
@@ -79,6 +80,7 @@ struct ShadedPoint {
 struct Sample {
     glm::vec3 yours{0.0f};
     glm::vec3 ambientTint{0.0f}, diffuseTint{0.0f}, specularTint{0.0f};
+    glm::vec3 emission{0.0f};
     float materialShininess = 1.0f;  // the exponent the materials exercise's scale multiplies
     float ambient = 0.0f;            // the weights' sum
     std::array<ShadedPoint, 3> points{};
@@ -103,10 +105,13 @@ Sample sampleAt(Exercise e, const ReferenceRenderer& r, const ReferenceHit& hit,
     unit.diffuse = 1.0f;
     unit.specular = 1.0f;
     unit.shininess = 1.0f;
-    const Material& m = f.objects.at(hit.surface.index()).material;
+    const ObjectFrame& o = f.objects.at(hit.surface.index());
+    // With maps, the texels at the pixel in place of the colours (and the emission beside).
+    const Material m = withMapTexels(o.material, hit.maps, hit.texels, o.tint);
     const LightSource& l = f.lights.at(0);
     Sample s;
     s.yours = yours;
+    s.emission = hit.texels.emission * o.tint;
     s.materialShininess = m.shininess;
     auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
         const LightTerms t = lightTerms(l, unit, p, n, f.viewPos, rules);
@@ -137,8 +142,9 @@ Basis basisAt(Exercise e, const Sample& s, float shininess, bool guard) {
     b.diffuseTint = s.diffuseTint;
     b.specularTint = s.specularTint;
     b.ambient = s.ambient;
-    // The materials exercise's shininess is a scale of the material's exponent.
-    if (e == Exercise::Materials) shininess *= s.materialShininess;
+    b.emission = s.emission;
+    // Where phonglab sets the uniforms, the shininess is a scale of the material's exponent.
+    if (phonglabSetsUniforms(e)) shininess *= s.materialShininess;
     for (int k = 0; k < s.pointCount; ++k) {
         const ShadedPoint& p = s.points[k];
         b.diffuse += p.weight * p.diffuse;
@@ -151,7 +157,7 @@ Basis basisAt(Exercise e, const Sample& s, float shininess, bool guard) {
 
 glm::vec3 unclampedColourOf(const Basis& b, const LearnerConstants& c) {
     return b.ambientTint * (c.ambient * b.ambient) + b.diffuseTint * (c.diffuse * b.diffuse) +
-           b.specularTint * (c.specular * b.specular);
+           b.specularTint * (c.specular * b.specular) + b.emission;
 }
 
 glm::vec3 colourOf(const Basis& b, const LearnerConstants& c) {
@@ -180,7 +186,7 @@ std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& ba
         // The constants do not matter here but for the materials exercise, whose material
         // they scale: there, the uniforms as set.
         const LearnerConstants neutral =
-            e == Exercise::Materials ? kMaterialsConstants : LearnerConstants{};
+            phonglabSetsUniforms(e) ? kMaterialsConstants : LearnerConstants{};
         const ReferenceRenderer reference(
             shadedFor(e, expectedScene(e, battery[i], neutral, mistake), mistake));
         const Image& img = yours.at(i);
@@ -247,7 +253,7 @@ double fitStrengths(Exercise e, const std::vector<SceneSamples>& scenes, Learner
                                            b.specularTint[ch] * b.specular};
                     for (int i = 0; i < n; ++i) {
                         for (int j = 0; j < n; ++j) ata[i][j] += row[i] * row[j];
-                        atb[i] += row[i] * p.yours[ch];
+                        atb[i] += row[i] * (p.yours[ch] - b.emission[ch]);
                     }
                 }
             }
@@ -301,7 +307,7 @@ LearnerConstants fitConstants(Exercise e, const std::vector<SceneSamples>& scene
     }
     // The exponent itself, or for the materials exercise its scale of material.shininess
     // (1/128: the table's shininess used without the chapter's factor).
-    const bool scale = e == Exercise::Materials;
+    const bool scale = phonglabSetsUniforms(e);
     for (const bool guard : {false, true}) {
         for (float n = scale ? 1.0f / 512.0f : 1.0f; n <= (scale ? 8.0f : 1024.0f); n *= 2.0f) {
             tryOne(n, guard);
@@ -338,7 +344,7 @@ LearnerConstants rounded(Exercise e, LearnerConstants c) {
     c.ambient = snapped(c.ambient, 0.01f);
     c.diffuse = snapped(c.diffuse, 0.01f);
     c.specular = snapped(c.specular, 0.01f);
-    if (e != Exercise::Materials) {
+    if (!phonglabSetsUniforms(e)) {
         c.shininess = std::max(1.0f, std::round(c.shininess));
     } else {
         // A scale of material.shininess: 1 as set, 1/128 without the chapter's factor, else
@@ -405,6 +411,24 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
                                      "1"});
             name += ", " + std::string(m.name);
         }
+        if (usesMaps(e)) {
+            // The chapter's crate maps, the chapter's light (ambient 0.2, diffuse 0.5, specular
+            // 1, every fourth scene's in colours of its own) and material.shininess 64 (every
+            // third 16: a wide highlight over the wood and steel). The strengths are the light's
+            // here, as the chapter has them: the material's are 1.
+            const bool coloured = i % 4 == 3;
+            flags.insert(flags.end(),
+                         {"--diffuse-map", "builtin:crate", "--specular-map",
+                          "builtin:crate-specular", "--ambient", "1", "--diffuse", "1",
+                          "--specular", "1", "--shininess", i % 3 == 2 ? "16" : "64", "--light",
+                          coloured ? "point:ambient=0.25,0.15,0.1:diffuse=0.4,0.55,0.7:specular=1,"
+                                     "0.9,0.6"
+                                   : "point:ambient=0.2,0.2,0.2:diffuse=0.5,0.5,0.5:specular=1,1,"
+                                     "1"});
+            if (e == Exercise::Emission) {
+                flags.insert(flags.end(), {"--emission-map", "builtin:crate-emission"});
+            }
+        }
         flags.insert(flags.end(), r.flags.begin(), r.flags.end());
         out.push_back({name, flags, sceneFromArgs(flags)});
     }
@@ -412,6 +436,14 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
 }
 
 std::string constantsText(Exercise e, const LearnerConstants& c) {
+    if (usesMaps(e)) {
+        // What the images have of the maps and the uniforms: each 1 when used as set.
+        return "light.ambient x diffuse map x" + number(c.ambient) +
+               ", light.diffuse x diffuse map x" + number(c.diffuse) +
+               ", light.specular x specular map x" + number(c.specular) + ", material.shininess x" +
+               number(c.shininess) + ", " +
+               (c.specularGuard ? "a guard (no highlight where N.L <= 0)" : "no guard");
+    }
     if (e == Exercise::Materials) {
         // What the images have of the uniforms: each 1 when they are used as set.
         return "material.ambient x" + number(c.ambient) + ", material.diffuse x" +
@@ -430,6 +462,16 @@ std::string constantsText(Exercise e, const LearnerConstants& c) {
 Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c, Mistake mistake) {
     Scene s = shadedFor(e, b.scene, mistake);
     MaterialSpec& m = s.materials.at(0);
+    if (usesMaps(e)) {
+        // The maps' texels take the colours' place, so the scales are the strengths' (1 in the
+        // battery: the light's terms carry the chapter's 0.2, 0.5 and 1).
+        m.ambient *= c.ambient;
+        m.diffuse *= c.diffuse;
+        m.specular *= c.specular;
+        m.shininess *= c.shininess;
+        s.shading.specularGuard = c.specularGuard;
+        return s;
+    }
     if (e == Exercise::Materials) {
         // The table's colours and exponent scaled: the uniforms as the images have them.
         auto scale = [](std::optional<glm::vec3>& colour, float k) {
@@ -592,18 +634,27 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
             const Basis b =
                 basisAt(e, sampleAt(e, r, *hit, glm::vec3(0.0f)), at.shininess, at.specularGuard);
             const std::vector<LightTerms> t = r.termsAt(*hit);
-            d.ledger = e == Exercise::Materials
-                           ? "expected " + rgbText(colourOf(b, at)) +
-                                 " = light.ambient x material.ambient x " +
-                                 number(at.ambient * b.ambient) +
-                                 " + light.diffuse x material.diffuse x " +
-                                 number(at.diffuse * b.diffuse) +
-                                 " + light.specular x material.specular x " +
-                                 number(at.specular * b.specular)
-                           : "expected " + rgbText(colourOf(b, at)) + " = (ambient " +
-                                 number(at.ambient * b.ambient) + " + diffuse " +
-                                 number(at.diffuse * b.diffuse) + " + specular " +
-                                 number(at.specular * b.specular) + ") x lightColor x objectColor";
+            d.ledger =
+                usesMaps(e)
+                    ? "expected " + rgbText(colourOf(b, at)) +
+                          " = light.ambient x diffuse texel x " + number(at.ambient * b.ambient) +
+                          " + light.diffuse x diffuse texel x " + number(at.diffuse * b.diffuse) +
+                          " + light.specular x specular texel x " +
+                          number(at.specular * b.specular) +
+                          (e == Exercise::Emission ? " + emission texel " + rgbText(b.emission)
+                                                   : std::string())
+                : e == Exercise::Materials
+                    ? "expected " + rgbText(colourOf(b, at)) +
+                          " = light.ambient x material.ambient x " +
+                          number(at.ambient * b.ambient) +
+                          " + light.diffuse x material.diffuse x " +
+                          number(at.diffuse * b.diffuse) +
+                          " + light.specular x material.specular x " +
+                          number(at.specular * b.specular)
+                    : "expected " + rgbText(colourOf(b, at)) + " = (ambient " +
+                          number(at.ambient * b.ambient) + " + diffuse " +
+                          number(at.diffuse * b.diffuse) + " + specular " +
+                          number(at.specular * b.specular) + ") x lightColor x objectColor";
             if (!t.empty() && !perVertex(e)) {
                 d.ledger += "; N.L " + number(t[0].NdotL) + ", R.V " + number(t[0].RdotV) +
                             ", N.H " + number(t[0].NdotH);
@@ -675,11 +726,39 @@ const MaterialsSlip kMaterialsSlips[] = {
      [](Scene& s) { s.materials.at(0).shininess /= 128.0f; }},
 };
 
-// The materials exercise: phonglab sets every value, so the images are held to the reference at
-// the uniforms as set; what the images have of them is found all the same, for the diagnosis.
-CheckReport gradeMaterials(const std::vector<BatteryScene>& battery,
-                           const std::vector<Image>& yours) {
-    const Exercise e = Exercise::Materials;
+// The Lighting maps chapter's slips (the plumbing a learner most often trips over), each as the
+// scene its images are of; `emission`: only the emission exercise's.
+struct MapsSlip {
+    const char* name;
+    const char* meaning;
+    SceneSlip apply;
+    bool emission = false;
+};
+const MapsSlip kMapsSlips[] = {
+    {"maps-swapped",
+     "each map read through the other's sampler (texture(material.specular, ...) for the "
+     "diffuse colour): the diffuse map is material.diffuse, at unit 0, the specular map "
+     "material.specular, at unit 1",
+     [](Scene& s) { std::swap(s.materials.at(0).maps[0], s.materials.at(0).maps[1]); }},
+    {"specular-map-unused",
+     "the specular term without the specular map's texel (light.specular * spec): the wood "
+     "shines as the steel does; multiply by texture(material.specular, TexCoords).rgb",
+     [](Scene& s) {
+         MaterialSpec& m = s.materials.at(0);
+         m.maps[1].clear();
+         m.specularColor = glm::vec3(1.0f);
+     }},
+    {"emission-not-added",
+     "the emission map's texel is not in the colour (sampled and never added, or not sampled): "
+     "add texture(material.emission, TexCoords).rgb to the result",
+     [](Scene& s) { s.materials.at(0).maps[2].clear(); }, true},
+};
+
+// The exercises whose uniforms phonglab sets (Materials, Lighting maps): the images are held to
+// the reference at the uniforms as set; what the images have of them is found all the same, for
+// the diagnosis, and the chapter's slips are tried.
+CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& battery,
+                             const std::vector<Image>& yours) {
     CheckReport report;
     report.exercise = e;
     std::vector<SceneSamples> samples = sample(e, battery, yours, Mistake::None);
@@ -713,14 +792,24 @@ CheckReport gradeMaterials(const std::vector<BatteryScene>& battery,
                     "): write " + (both ? "them" : "it") + " where the TODO is";
     }
     // A slip of the chapter's: every failing scene within the thresholds of its reference.
-    for (const MaterialsSlip& slip : kMaterialsSlips) {
-        if (!d.message.empty()) break;
+    auto trySlip = [&](const char* name, const char* meaning, SceneSlip apply) {
+        if (!d.message.empty()) return;
         if (allPass(verdicts(e, failingScenes, failingImages, kMaterialsConstants, Mistake::None,
-                             nullptr, slip.apply))) {
-            d.message = "your images match the slip " + std::string(slip.name) + " in " +
+                             nullptr, apply))) {
+            d.message = "your images match the slip " + std::string(name) + " in " +
                         std::to_string(failing.size()) + " of " + std::to_string(failing.size()) +
-                        " failing scenes: " + slip.meaning;
+                        " failing scenes: " + meaning;
         }
+    };
+    if (usesMaps(e)) {
+        for (const MapsSlip& slip : kMapsSlips) {
+            if (!slip.emission || e == Exercise::Emission) {
+                trySlip(slip.name, slip.meaning, slip.apply);
+            }
+        }
+    } else {
+        for (const MaterialsSlip& slip : kMaterialsSlips)
+            trySlip(slip.name, slip.meaning, slip.apply);
     }
     diagnoseTerms(e, battery, yours, samples, failing, kMaterialsConstants, report, d);
     report.diagnosis = d;
@@ -734,7 +823,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                           const std::optional<LearnerConstants>& fixed,
                           const LearnerSource& source) {
     // Nothing of the learner's to find there but slips: phonglab sets every value.
-    if (e == Exercise::Materials) return gradeMaterials(battery, yours);
+    if (phonglabSetsUniforms(e)) return gradeSetUniforms(e, battery, yours);
     CheckReport report;
     report.exercise = e;
     report.fixedConstants = fixed.has_value();

@@ -22,17 +22,42 @@ namespace phonglab {
 // Materials is the next chapter's: its shader reads `uniform Material material;` and `uniform
 // Light light;`, which phonglab sets (a table material, the chapter's light terms), so it has
 // no constants of the learner's: the images must be the chapter's at those values.
-enum class Exercise { Diffuse, Specular, Blinn, ViewSpace, Gouraud, Materials };
-inline constexpr std::array<std::string_view, 6> kExerciseNames = {
-    "diffuse", "specular", "blinn", "view-space", "gouraud", "materials"};
-inline constexpr std::array<std::string_view, 6> kExerciseMeanings = {
+// LightingMaps and Emission are the Lighting maps chapter's: the material's diffuse and specular
+// (and emission) maps are sampler2Ds at the units phonglab binds, the light's terms as Materials.
+enum class Exercise {
+    Diffuse,
+    Specular,
+    Blinn,
+    ViewSpace,
+    Gouraud,
+    Materials,
+    LightingMaps,
+    Emission
+};
+inline constexpr std::array<std::string_view, 8> kExerciseNames = {
+    "diffuse", "specular",  "blinn",         "view-space",
+    "gouraud", "materials", "lighting-maps", "emission"};
+inline constexpr std::array<std::string_view, 8> kExerciseMeanings = {
     "ambient + diffuse",
     "the full Phong of the chapter (ambient + diffuse + specular)",
     "Blinn-Phong: the specular term from the half vector",
     "exercise 3: Phong in view space",
     "exercise 4: the lighting per vertex (Gouraud)",
     "the Materials chapter: each term the light's colour times the material's (uniform Material "
-    "material and Light light, set by phonglab)"};
+    "material and Light light, set by phonglab)",
+    "the Lighting maps chapter: the ambient and diffuse colour from the diffuse map, the specular "
+    "from the specular map (sampler2D material.diffuse and material.specular, bound by phonglab)",
+    "the Lighting maps chapter's emission map added to the lit colour (sampler2D "
+    "material.emission too)"};
+// The exercises whose every uniform phonglab sets (Materials and Lighting maps): the images are
+// held to the reference at those values, and what is found of them are scales (1: as set).
+constexpr bool phonglabSetsUniforms(Exercise e) {
+    return e == Exercise::Materials || e == Exercise::LightingMaps || e == Exercise::Emission;
+}
+// The Lighting maps exercises, whose battery and uniforms have maps.
+constexpr bool usesMaps(Exercise e) {
+    return e == Exercise::LightingMaps || e == Exercise::Emission;
+}
 std::optional<Exercise> exerciseNamed(std::string_view name);
 // "diffuse (ambient + diffuse), specular (...), ...": what a flag naming one accepts.
 std::string exerciseListText();

@@ -244,11 +244,16 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     // The maps, sampled as GL samples them at this pixel: the uv interpolated, its change
     // across the pixel's 2x2 quad (in GL's window rows, from the bottom) from the rays of the
     // quad's pixels on the triangle's plane. Gouraud has none (validateScene refuses the two).
-    if (o.maps != 0 && !perVertex) {
+    // The uv view shows the coordinates without maps too (black on a mesh with none, as GL's
+    // attribute reads (0, 0) there).
+    const bool hasUvs = !mesh.uvs.empty();
+    if ((o.maps != 0 || view == TermView::Uv) && !perVertex && hasUvs) {
         const std::uint32_t i0 = mesh.indices[prim * 3], i1 = mesh.indices[prim * 3 + 1],
                             i2 = mesh.indices[prim * 3 + 2];
-        out.maps = o.maps;
         out.uv = w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+    }
+    if (o.maps != 0 && !perVertex) {
+        out.maps = o.maps;
         const int windowY = scene_.height - 1 - y;
         const int qx = x & ~1, qy = windowY & ~1;
         auto row = [&](int wy) { return scene_.height - 1 - wy; };

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/map_texture.h"
 #include "render/shader_library.h"
 #include "render/vertex_layout.h"
 #include "util/regular_file.h"
@@ -80,6 +81,36 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
     for (std::size_t i = 0; i < std::size(kChapterUniformNames); ++i) {
         p.locations_[i] = glGetUniformLocation(id, kChapterUniformNames[i]);
     }
+    // material.diffuse and .specular are colours in the Materials chapter and maps (sampler2D)
+    // in the Lighting maps chapter: which, the program says. A map is given the unit phonglab
+    // binds the material's map of that name to (render/map_texture.h).
+    GLint count = 0;
+    glGetProgramiv(id, GL_ACTIVE_UNIFORMS, &count);
+    for (GLuint u = 0; u < static_cast<GLuint>(count); ++u) {
+        char name[256] = {};
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(id, u, sizeof name, &length, &size, &type, name);
+        if (type != GL_SAMPLER_2D) continue;
+        const std::string n(name, static_cast<std::size_t>(length));
+        const std::pair<const char*, MapSlot> maps[] = {{"material.diffuse", MapSlot::Diffuse},
+                                                        {"material.specular", MapSlot::Specular},
+                                                        {"material.emission", MapSlot::Emission}};
+        bool known = false;
+        for (const auto& [uniform, slot] : maps) {
+            if (n != uniform) continue;
+            known = true;
+            p.samplers_ |= mapBit(slot);
+            p.use();
+            glUniform1i(glGetUniformLocation(id, uniform), mapUnit(slot));
+        }
+        if (!known) {
+            p.warnings_.push_back("sampler " + n +
+                                  " is not one phonglab binds (it binds material.diffuse, "
+                                  "material.specular and material.emission); it reads unit 0");
+        }
+    }
     std::string set;
     for (const char* n : kChapterUniformNames) set += (set.empty() ? "" : ", ") + std::string(n);
     for (const std::string& name : p.program_.looseUniformNames()) {
@@ -114,8 +145,13 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     vec(kObjectColorUniform, u.objectColor);
     if (locations_[kTimeUniform] >= 0) glUniform1f(locations_[kTimeUniform], u.time);
     vec(kMaterialAmbientUniform, u.materialAmbient);
-    vec(kMaterialDiffuseUniform, u.materialDiffuse);
-    vec(kMaterialSpecularUniform, u.materialSpecular);
+    // The maps' samplers were given their units when built.
+    if ((samplers_ & mapBit(MapSlot::Diffuse)) == 0) {
+        vec(kMaterialDiffuseUniform, u.materialDiffuse);
+    }
+    if ((samplers_ & mapBit(MapSlot::Specular)) == 0) {
+        vec(kMaterialSpecularUniform, u.materialSpecular);
+    }
     if (locations_[kMaterialShininessUniform] >= 0) {
         glUniform1f(locations_[kMaterialShininessUniform], u.materialShininess);
     }

@@ -50,7 +50,8 @@ inline constexpr const char* kChapterUniformNames[] = {"model",
                                                        "light.position",
                                                        "light.ambient",
                                                        "light.diffuse",
-                                                       "light.specular"};
+                                                       "light.specular",
+                                                       "material.emission"};
 enum ChapterUniform : int {
     kModelUniform,
     kViewUniform,
@@ -68,6 +69,7 @@ enum ChapterUniform : int {
     kLightAmbientUniform,
     kLightDiffuseUniform,
     kLightSpecularUniform,
+    kMaterialEmissionUniform,
     kChapterUniformCount
 };
 static_assert(kChapterUniformCount == std::size(kChapterUniformNames));
@@ -90,6 +92,9 @@ class LearnerProgram {
 
     // "uniform ambientStrength is declared but phonglab does not set it (it sets model, ...)"
     const std::vector<std::string>& warnings() const { return warnings_; }
+    // The maps the program samples (mapBit()s): its sampler2D material.diffuse, .specular and
+    // .emission.
+    std::uint8_t samplers() const { return samplers_; }
     // Each source's text, for the hints that read it (`view *` in a view-space exercise).
     const std::string& vertexText() const { return vertexText_; }
     const std::string& fragmentText() const { return fragmentText_; }
@@ -98,6 +103,7 @@ class LearnerProgram {
     gl::ShaderProgram program_;
     GLint locations_[std::size(kChapterUniformNames)] = {};
     std::vector<std::string> warnings_;
+    std::uint8_t samplers_ = 0;
     std::string vertexText_, fragmentText_;
 };
 

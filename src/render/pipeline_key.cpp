@@ -62,6 +62,9 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
     d.push_back(
         std::string("MATERIAL_TERM_COLOURS ").append(key.materialTermColours ? "true" : "false"));
     d.push_back("MAPS " + std::to_string(key.maps));
+    // The texture coordinates passed on: for the maps, or the uv view's picture of them.
+    d.push_back(
+        std::string("TEX_COORDS ").append(key.maps != 0 || key.view == TermView::Uv ? "1" : "0"));
     if (key.ledger) d.push_back("LEDGER");
     if (key.naive) d.push_back("NAIVE");
     if (key.wireframe) d.push_back("WIREFRAME");

@@ -106,15 +106,22 @@ SceneRenderer::Pipeline SceneRenderer::mappedPipeline(const Scene& scene, const 
         const MaterialSpec& m = scene.materials.at(mapSet - 1);
         mapped.maps = mapBits(m);
         requireTexCoords(mesh, spec, mapSet);
-        for (std::size_t i = 0; i < m.maps.size(); ++i) {
-            if (m.maps[i].empty()) continue;
-            // The unit first: a map uploaded now is left bound on the active unit.
-            glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(kMapSamplers[i].unit));
-            glBindTexture(GL_TEXTURE_2D, mapTextures_.texture(loadMap(m.maps[i]), scene.mapFilter));
-        }
-        glActiveTexture(GL_TEXTURE0);
+        bindMaps(scene, m);
     }
     return pipeline(Pass::Object, mapped, d);
+}
+
+void SceneRenderer::bindMaps(const Scene& scene, const MaterialSpec& m) {
+    for (std::size_t i = 0; i < m.maps.size(); ++i) {
+        // The unit first: a map uploaded now is left bound on the active unit.
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(kMapSamplers[i].unit));
+        // A map the material lacks reads GL's texture 0, black: nothing left bound from an
+        // earlier material (a learner's program may sample every unit).
+        glBindTexture(
+            GL_TEXTURE_2D,
+            m.maps[i].empty() ? 0 : mapTextures_.texture(loadMap(m.maps[i]), scene.mapFilter));
+    }
+    glActiveTexture(GL_TEXTURE0);
 }
 
 namespace {
@@ -480,8 +487,16 @@ void SceneRenderer::drawLearner(const LightingFrame& f, const Scene& scene,
     const Pipeline pipe = pipeline(Pass::Object, key, d);
     renderState_.apply(pipe.state);
     d.learner->use();
+    const std::uint8_t sampled = d.learner->samplers();
     for (const ObjectFrame& o : f.objects) {
         applyWinding(pipe, o.mirrored);
+        // The material's maps at the units the program's samplers read (none left bound from
+        // the last object: a map it lacks reads black).
+        if (sampled != 0) {
+            if (o.maps != 0)
+                requireTexCoords(*slotMeshes_[o.mesh], f.meshes[o.mesh], o.materialIndex + 1);
+            bindMaps(scene, scene.materials.at(o.materialIndex));
+        }
         u.model = o.model;
         u.objectColor = o.material.color;
         // The Materials chapter's material.ambient...: each term's colour with its strength in.

@@ -205,6 +205,8 @@ class SceneRenderer {
     // coordinates for them.
     Pipeline mappedPipeline(const Scene& scene, const PipelineKey& key, const DrawDescription& d,
                             std::uint32_t mapSet, const GpuMesh& mesh, const MeshSpec& spec);
+    // Each of `m`'s maps on its unit (render/map_texture.h), texture 0 where it has none.
+    void bindMaps(const Scene& scene, const MaterialSpec& m);
     // The lit objects with the learner's program, each with the chapter's uniforms.
     void drawLearner(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
                      const PipelineKey& key);

@@ -483,6 +483,48 @@ TEST(Check, TheMaterialsShaderPassesAndItsSlipsAreNamed) {
         << r.err;
 }
 
+// The Lighting maps chapter's shaders: the maps at the units phonglab binds by the chapter's
+// names, every scene the reference's; each plumbing slip named; the starters' TODOs found.
+TEST(Check, TheLightingMapsShadersPassAndTheirSlipsAreNamed) {
+    const fs::path vert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
+    const fs::path starters = fs::path(PHONGLAB_SOURCE_DIR) / "exercises";
+    for (const char* exercise : {"lighting-maps", "emission"}) {
+        const std::string solution =
+            exercise == std::string("emission") ? "emission.frag" : "lighting_maps.frag";
+        const nlohmann::json ok = check(exercise, vert, kData / solution, 0);
+        ASSERT_TRUE(ok.is_object()) << exercise;
+        EXPECT_TRUE(ok["passed"].get<bool>()) << exercise << ": " << ok.dump(1);
+        EXPECT_GE(ok["scenes"].size(), 12u);
+        for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
+            EXPECT_NEAR(ok["found"][k].get<double>(), 1.0, 0.01) << exercise << " " << k;
+        }
+    }
+    struct Slip {
+        const char* exercise;
+        fs::path file;
+        const char* named;
+    };
+    for (const Slip& slip :
+         {Slip{"lighting-maps", kData / "lighting_maps_swapped.frag", "maps-swapped"},
+          Slip{"lighting-maps", kData / "lighting_maps_no_specular_map.frag",
+               "specular-map-unused"},
+          Slip{"emission", kData / "emission_not_added.frag", "emission-not-added"},
+          // The lighting-maps shader has no emission: the emission exercise says so.
+          Slip{"emission", kData / "lighting_maps.frag", "emission-not-added"},
+          Slip{"emission", starters / "emission.frag", "emission-not-added"},
+          Slip{"lighting-maps", starters / "lighting_maps.frag", "no diffuse or specular term"}}) {
+        const nlohmann::json j = check(slip.exercise, vert, slip.file, 1);
+        ASSERT_TRUE(j.is_object()) << slip.file;
+        EXPECT_FALSE(j["passed"].get<bool>()) << slip.file;
+        const std::string message = j["diagnosis"]["message"].get<std::string>();
+        EXPECT_NE(message.find(slip.named), std::string::npos) << slip.file << ": " << message;
+    }
+    // The Materials chapter's shader has colours where the maps are: not this exercise.
+    const nlohmann::json colours =
+        check("lighting-maps", kData / "phong.vert", kData / "materials.frag", 1);
+    EXPECT_FALSE(colours["passed"].get<bool>());
+}
+
 TEST(Check, BadUsageIsNamed) {
     const test::ProcessResult r =
         runPhonglab({"check", "phong", "--vertex", "a", "--fragment", "b"});
