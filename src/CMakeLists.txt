@@ -115,6 +115,7 @@ set(PHONGLAB_STARTERS
   ${PROJECT_SOURCE_DIR}/exercises/materials.frag
   ${PROJECT_SOURCE_DIR}/exercises/maps.vert
   ${PROJECT_SOURCE_DIR}/exercises/lighting_maps.frag
+  ${PROJECT_SOURCE_DIR}/exercises/inverted_specular.frag
   ${PROJECT_SOURCE_DIR}/exercises/emission.frag)
 set(PHONGLAB_EMBEDDED_STARTERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_starters.cpp)
 phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED_STARTERS} FILES ${PHONGLAB_STARTERS}

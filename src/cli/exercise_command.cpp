@@ -51,6 +51,12 @@ constexpr const char* kTasks[] = {
     "texel). phonglab binds the crate's maps to material.diffuse (unit 0) and material.specular "
     "(unit 1), sets material.shininess and light with the chapter's ambient 0.2, diffuse 0.5 "
     "and specular 1. The ambient term is done; the vertex shader passes TexCoords on.",
+    "The Lighting maps chapter's exercise 1: invert the specular map in the fragment shader "
+    "(vec3(1.0) minus its texel), so that the wood shines and the steel does not. The terms are "
+    "done.",
+    "The Lighting maps chapter's exercise 2: phonglab binds a specular map in colour "
+    "(builtin:crate-specular-colour: copper steel, blue bevels); your lighting-maps shader, "
+    "with the specular map's .rgb, gives each channel its own highlight.",
     "The Lighting maps chapter's emission exercise: add the emission map's texel "
     "(texture(material.emission, TexCoords).rgb, bound at unit 2) to the lit colour: the "
     "surface's own light, lit or not. The diffuse and specular maps' terms are done.",

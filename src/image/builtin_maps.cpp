@@ -105,6 +105,32 @@ Rgba8 emissionTexel(int x, int y) {
     return {byte(0.1f * glow), byte(glow), byte(0.35f * glow), 255};
 }
 
+// The chapter's second exercise: the specular map inverted, so the wood shines and the steel
+// does not (what a learner's 1.0 - texel gives).
+Rgba8 invertedSpecularTexel(int x, int y) {
+    const Rgba8 t = specularTexel(x, y);
+    return {static_cast<std::uint8_t>(255 - t.r), static_cast<std::uint8_t>(255 - t.g),
+            static_cast<std::uint8_t>(255 - t.b), 255};
+}
+
+// The chapter's third exercise: a specular map in colour: the steel's highlight copper, its
+// bevel blue, the wood's a trace of green; each channel its own, so that a shader reading one
+// channel for all three shows.
+Rgba8 colouredSpecularTexel(int x, int y) {
+    const Part p = partAt(x, y);
+    const float v = static_cast<float>(specularTexel(x, y).r) / 255.0f;
+    if (!p.steel) return {byte(v * 0.3f), byte(v * 1.6f), byte(v * 0.5f), 255};
+    if (p.edge < 4) return {byte(v * 0.3f), byte(v * 0.6f), byte(v * 1.1f), 255};
+    return {byte(v * 1.05f), byte(v * 0.62f), byte(v * 0.32f), 255};
+}
+
+// What a shader that reads the coloured map's red channel for all three makes of it (a slip the
+// check names).
+Rgba8 colouredSpecularRedTexel(int x, int y) {
+    const std::uint8_t r = colouredSpecularTexel(x, y).r;
+    return {r, r, r, 255};
+}
+
 Image make(Rgba8 (*texel)(int, int)) {
     Image img(kSide, kSide);
     for (int y = 0; y < kSide; ++y) {
@@ -119,6 +145,9 @@ std::optional<Image> builtinMap(std::string_view name) {
     if (name == "crate") return make(&crateTexel);
     if (name == "crate-specular") return make(&specularTexel);
     if (name == "crate-emission") return make(&emissionTexel);
+    if (name == "crate-specular-inverted") return make(&invertedSpecularTexel);
+    if (name == "crate-specular-colour") return make(&colouredSpecularTexel);
+    if (name == "crate-specular-colour-red") return make(&colouredSpecularRedTexel);
     return std::nullopt;
 }
 

@@ -16,10 +16,13 @@ struct BuiltinMap {
     std::string_view name;     // after "builtin:"
     std::string_view meaning;  // for --help and messages
 };
-inline constexpr std::array<BuiltinMap, 3> kBuiltinMaps = {{
+inline constexpr std::array<BuiltinMap, 6> kBuiltinMaps = {{
     {"crate", "a wooden crate with a steel frame, 512x512 (a diffuse map)"},
     {"crate-specular", "the crate's specular map: the steel bright, the wood almost black"},
     {"crate-emission", "glowing green lines over the crate's planks (an emission map)"},
+    {"crate-specular-inverted", "the specular map inverted: the wood shines, the steel not"},
+    {"crate-specular-colour", "a specular map in colour: copper steel, blue bevels, green wood"},
+    {"crate-specular-colour-red", "the coloured specular map's red channel in all three"},
 }};
 inline constexpr std::string_view kBuiltinPrefix = "builtin:";
 

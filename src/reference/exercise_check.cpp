@@ -419,8 +419,10 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             const bool coloured = i % 4 == 3;
             flags.insert(flags.end(),
                          {"--diffuse-map", "builtin:crate", "--specular-map",
-                          "builtin:crate-specular", "--ambient", "1", "--diffuse", "1",
-                          "--specular", "1", "--shininess", i % 3 == 2 ? "16" : "64", "--light",
+                          e == Exercise::ColouredSpecular ? "builtin:crate-specular-colour"
+                                                          : "builtin:crate-specular",
+                          "--ambient", "1", "--diffuse", "1", "--specular", "1", "--shininess",
+                          i % 3 == 2 ? "16" : "64", "--light",
                           coloured ? "point:ambient=0.25,0.15,0.1:diffuse=0.4,0.55,0.7:specular=1,"
                                      "0.9,0.6"
                                    : "point:ambient=0.2,0.2,0.2:diffuse=0.5,0.5,0.5:specular=1,1,"
@@ -463,6 +465,9 @@ Scene expectedScene(Exercise e, const BatteryScene& b, const LearnerConstants& c
     Scene s = shadedFor(e, b.scene, mistake);
     MaterialSpec& m = s.materials.at(0);
     if (usesMaps(e)) {
+        // Exercise 1: the learner inverts the map phonglab binds, so the reference reads the
+        // inverted one.
+        if (e == Exercise::InvertedSpecular) m.maps[1] = "builtin:crate-specular-inverted";
         // The maps' texels take the colours' place, so the scales are the strengths' (1 in the
         // battery: the light's terms carry the chapter's 0.2, 0.5 and 1).
         m.ambient *= c.ambient;
@@ -732,14 +737,15 @@ struct MapsSlip {
     const char* name;
     const char* meaning;
     SceneSlip apply;
-    bool emission = false;
+    std::optional<Exercise> only;  // the exercise it belongs to; none: every maps exercise's
 };
 const MapsSlip kMapsSlips[] = {
     {"maps-swapped",
      "each map read through the other's sampler (texture(material.specular, ...) for the "
      "diffuse colour): the diffuse map is material.diffuse, at unit 0, the specular map "
      "material.specular, at unit 1",
-     [](Scene& s) { std::swap(s.materials.at(0).maps[0], s.materials.at(0).maps[1]); }},
+     [](Scene& s) { std::swap(s.materials.at(0).maps[0], s.materials.at(0).maps[1]); },
+     std::nullopt},
     {"specular-map-unused",
      "the specular term without the specular map's texel (light.specular * spec): the wood "
      "shines as the steel does; multiply by texture(material.specular, TexCoords).rgb",
@@ -747,11 +753,22 @@ const MapsSlip kMapsSlips[] = {
          MaterialSpec& m = s.materials.at(0);
          m.maps[1].clear();
          m.specularColor = glm::vec3(1.0f);
-     }},
+     },
+     std::nullopt},
+    {"specular-map-not-inverted",
+     "the specular map used as it is: exercise 1 inverts it, vec3(1.0) - texture(material."
+     "specular, TexCoords).rgb, so the wood shines and the steel does not",
+     [](Scene& s) { s.materials.at(0).maps[1] = "builtin:crate-specular"; },
+     Exercise::InvertedSpecular},
+    {"specular-map-one-channel",
+     "one channel of the coloured specular map for all three (.r): use its .rgb, each channel "
+     "its own",
+     [](Scene& s) { s.materials.at(0).maps[1] = "builtin:crate-specular-colour-red"; },
+     Exercise::ColouredSpecular},
     {"emission-not-added",
      "the emission map's texel is not in the colour (sampled and never added, or not sampled): "
      "add texture(material.emission, TexCoords).rgb to the result",
-     [](Scene& s) { s.materials.at(0).maps[2].clear(); }, true},
+     [](Scene& s) { s.materials.at(0).maps[2].clear(); }, Exercise::Emission},
 };
 
 // The exercises whose uniforms phonglab sets (Materials, Lighting maps): the images are held to
@@ -803,9 +820,7 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
     };
     if (usesMaps(e)) {
         for (const MapsSlip& slip : kMapsSlips) {
-            if (!slip.emission || e == Exercise::Emission) {
-                trySlip(slip.name, slip.meaning, slip.apply);
-            }
+            if (!slip.only || *slip.only == e) trySlip(slip.name, slip.meaning, slip.apply);
         }
     } else {
         for (const MaterialsSlip& slip : kMaterialsSlips)

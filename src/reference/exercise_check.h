@@ -24,6 +24,8 @@ namespace phonglab {
 // no constants of the learner's: the images must be the chapter's at those values.
 // LightingMaps and Emission are the Lighting maps chapter's: the material's diffuse and specular
 // (and emission) maps are sampler2Ds at the units phonglab binds, the light's terms as Materials.
+// InvertedSpecular and ColouredSpecular are its exercises 1 and 2: phonglab binds the crate's
+// specular map and the learner inverts it, or binds a coloured one the shader must use whole.
 enum class Exercise {
     Diffuse,
     Specular,
@@ -32,12 +34,14 @@ enum class Exercise {
     Gouraud,
     Materials,
     LightingMaps,
+    InvertedSpecular,
+    ColouredSpecular,
     Emission
 };
-inline constexpr std::array<std::string_view, 8> kExerciseNames = {
-    "diffuse", "specular",  "blinn",         "view-space",
-    "gouraud", "materials", "lighting-maps", "emission"};
-inline constexpr std::array<std::string_view, 8> kExerciseMeanings = {
+inline constexpr std::array<std::string_view, 10> kExerciseNames = {
+    "diffuse",   "specular",      "blinn",             "view-space",        "gouraud",
+    "materials", "lighting-maps", "inverted-specular", "coloured-specular", "emission"};
+inline constexpr std::array<std::string_view, 10> kExerciseMeanings = {
     "ambient + diffuse",
     "the full Phong of the chapter (ambient + diffuse + specular)",
     "Blinn-Phong: the specular term from the half vector",
@@ -47,16 +51,21 @@ inline constexpr std::array<std::string_view, 8> kExerciseMeanings = {
     "material and Light light, set by phonglab)",
     "the Lighting maps chapter: the ambient and diffuse colour from the diffuse map, the specular "
     "from the specular map (sampler2D material.diffuse and material.specular, bound by phonglab)",
+    "the Lighting maps chapter's exercise 1: the specular map inverted (1.0 - its texel), so the "
+    "wood shines and the steel does not",
+    "the Lighting maps chapter's exercise 2: a specular map in colour (copper steel, blue "
+    "bevels), each channel used",
     "the Lighting maps chapter's emission map added to the lit colour (sampler2D "
     "material.emission too)"};
 // The exercises whose every uniform phonglab sets (Materials and Lighting maps): the images are
 // held to the reference at those values, and what is found of them are scales (1: as set).
-constexpr bool phonglabSetsUniforms(Exercise e) {
-    return e == Exercise::Materials || e == Exercise::LightingMaps || e == Exercise::Emission;
-}
 // The Lighting maps exercises, whose battery and uniforms have maps.
 constexpr bool usesMaps(Exercise e) {
-    return e == Exercise::LightingMaps || e == Exercise::Emission;
+    return e == Exercise::LightingMaps || e == Exercise::InvertedSpecular ||
+           e == Exercise::ColouredSpecular || e == Exercise::Emission;
+}
+constexpr bool phonglabSetsUniforms(Exercise e) {
+    return e == Exercise::Materials || usesMaps(e);
 }
 std::optional<Exercise> exerciseNamed(std::string_view name);
 // "diffuse (ambient + diffuse), specular (...), ...": what a flag naming one accepts.

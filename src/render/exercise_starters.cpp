@@ -14,6 +14,7 @@ constexpr const char* kFiles[][2] = {
     {"world.vert", "diffuse.frag"},      {"world.vert", "specular.frag"},
     {"world.vert", "blinn.frag"},        {"view_space.vert", "view_space.frag"},
     {"gouraud.vert", "gouraud.frag"},    {"world.vert", "materials.frag"},
+    {"maps.vert", "lighting_maps.frag"}, {"maps.vert", "inverted_specular.frag"},
     {"maps.vert", "lighting_maps.frag"}, {"maps.vert", "emission.frag"}};
 static_assert(std::size(kFiles) == kExerciseNames.size());
 

@@ -488,9 +488,12 @@ TEST(Check, TheMaterialsShaderPassesAndItsSlipsAreNamed) {
 TEST(Check, TheLightingMapsShadersPassAndTheirSlipsAreNamed) {
     const fs::path vert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
     const fs::path starters = fs::path(PHONGLAB_SOURCE_DIR) / "exercises";
-    for (const char* exercise : {"lighting-maps", "emission"}) {
-        const std::string solution =
-            exercise == std::string("emission") ? "emission.frag" : "lighting_maps.frag";
+    for (const char* exercise :
+         {"lighting-maps", "inverted-specular", "coloured-specular", "emission"}) {
+        const std::string e = exercise;
+        const std::string solution = e == "emission"            ? "emission.frag"
+                                     : e == "inverted-specular" ? "inverted_specular.frag"
+                                                                : "lighting_maps.frag";
         const nlohmann::json ok = check(exercise, vert, kData / solution, 0);
         ASSERT_TRUE(ok.is_object()) << exercise;
         EXPECT_TRUE(ok["passed"].get<bool>()) << exercise << ": " << ok.dump(1);
@@ -509,6 +512,10 @@ TEST(Check, TheLightingMapsShadersPassAndTheirSlipsAreNamed) {
           Slip{"lighting-maps", kData / "lighting_maps_no_specular_map.frag",
                "specular-map-unused"},
           Slip{"emission", kData / "emission_not_added.frag", "emission-not-added"},
+          Slip{"inverted-specular", kData / "lighting_maps.frag", "specular-map-not-inverted"},
+          Slip{"inverted-specular", starters / "inverted_specular.frag",
+               "specular-map-not-inverted"},
+          Slip{"coloured-specular", kData / "lighting_maps_red.frag", "specular-map-one-channel"},
           // The lighting-maps shader has no emission: the emission exercise says so.
           Slip{"emission", kData / "lighting_maps.frag", "emission-not-added"},
           Slip{"emission", starters / "emission.frag", "emission-not-added"},
