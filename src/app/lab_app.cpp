@@ -1,6 +1,7 @@
 // The lab's window, main loop and the actions its panel and keys request.
 #include "app/lab_app.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +33,7 @@
 #include "gl/gpu_timer.h"
 #include "image/heat_map.h"
 #include "image/image_compare.h"
+#include "image/map_source.h"
 #include "image/png_io.h"
 #include "io/mesh_library.h"
 #include "io/scene_file.h"
@@ -260,6 +262,7 @@ class Lab {
                                                    meshError_});
             }
             checkMeshes();
+            checkMaps();
             drawShaderErrors();
             drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}});
             applyViewSettings();
@@ -535,6 +538,32 @@ class Lab {
         for (const Object& o : state_.scene.objects) (void)meshes_.get(o.mesh);
         object0Mesh_ = meshes_.get(state_.scene.objects[0].mesh);
         meshes_.dropUnused();
+    }
+
+    // A map the panel asked for is read now; one that cannot be read (no such file, not an
+    // image) is not drawn: its slot keeps its last good source and the panel says why, as for a
+    // mesh. The mesh must have texture coordinates too, which the renderer checks.
+    void checkMaps() {
+        std::vector<std::array<std::string, 3>> asked;
+        for (const MaterialSpec& m : state_.scene.materials) asked.push_back(m.maps);
+        if (asked == goodMaps_) return;
+        for (std::size_t i = 0; i < asked.size(); ++i) {
+            for (std::size_t k = 0; k < asked[i].size(); ++k) {
+                const std::string& source = asked[i][k];
+                const bool known = i < goodMaps_.size() && goodMaps_[i][k] == source;
+                if (source.empty() || known) continue;
+                try {
+                    (void)loadMap(source);
+                } catch (const std::exception& e) {
+                    meshError_ = "material " + std::to_string(i) + "'s " +
+                                 std::string(kMapSlotNames[k]) + " map " + e.what();
+                    state_.scene.materials[i].maps[k] =
+                        i < goodMaps_.size() ? goodMaps_[i][k] : std::string();
+                }
+            }
+        }
+        goodMaps_.clear();
+        for (const MaterialSpec& m : state_.scene.materials) goodMaps_.push_back(m.maps);
     }
 
     // The inspected point's figures for the panel and its arrows for the view, this frame:
@@ -856,6 +885,12 @@ class Lab {
         const auto entry = tableMaterialOf(state_.scene.materials.at(0));
         layout_.setState("material0",
                          entry ? std::string(kMaterialTableNames[*entry]) : std::string("none"));
+        // Material 0's maps' sources, diffuse|specular|emission ("none" for each it lacks).
+        std::string maps;
+        for (const std::string& m : state_.scene.materials.at(0).maps) {
+            maps += (maps.empty() ? "" : "|") + (m.empty() ? std::string("none") : m);
+        }
+        layout_.setState("maps0", maps);
         layout_.setState("panel_redraws", std::to_string(panelCache_.redraws()));
         layout_.setState("view_alone_frames", std::to_string(viewAloneFrames_));
         // The split's divider: its column in the view, or "off".
@@ -944,9 +979,10 @@ class Lab {
     std::optional<LearnerProgram> learner_;  // the scene's program, its last good build
     std::string learnerError_;               // why the last build of it failed
     ExerciseRunner exercise_;
-    bool checkWanted_ = false;          // a check to start when none runs
-    std::string drawError_;             // a variant that could not be built at all
-    std::vector<MeshSpec> goodMeshes_;  // the objects' meshes as last made
+    bool checkWanted_ = false;                          // a check to start when none runs
+    std::string drawError_;                             // a variant that could not be built at all
+    std::vector<MeshSpec> goodMeshes_;                  // the objects' meshes as last made
+    std::vector<std::array<std::string, 3>> goodMaps_;  // the materials' maps as last read
     std::shared_ptr<const Mesh> object0Mesh_;
     NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
     std::string meshError_;

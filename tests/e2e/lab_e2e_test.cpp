@@ -1042,6 +1042,61 @@ TEST_F(LabE2E, AMeshTypedIntoThePanelIsDrawnAndABadFileKeepsTheLastGoodOne) {
     quitWithEsc();
 }
 
+// A material's maps in the panel: each map's box turns it off and on again (its source kept),
+// a source typed is applied on Enter, a file that cannot be read is refused by name and the map
+// stays; each image is what render draws of the same flags.
+TEST_F(LabE2E, TheMapsBoxesAndFieldsAreWhatRenderDraws) {
+    const std::vector<std::string> flags = {"--size",        "640x900",      "--camera",
+                                            "1.2,1,2.8",     "--target",     "0,0,0",
+                                            "--diffuse-map", "builtin:crate"};
+    start("maps", flags);
+    waitForStateEquals("maps0", "builtin:crate|none|none");
+    auto shoot = [&](const std::vector<std::string>& renderFlags, const std::string& name) {
+        pointAt(600, 450);
+        const auto shot = lab_->screenshot(10s);
+        ASSERT_TRUE(shot.has_value());
+        expectMatchesRender(*shot, renderFlags, dir_, name);
+    };
+    shoot(flags, "maps-crate");
+    // Off: the material's colour again.
+    moveToWidget("materials/0/diffuse-map/on");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForStateEquals("maps0", "none|none|none");
+    shoot({"--size", "640x900", "--camera", "1.2,1,2.8", "--target", "0,0,0"}, "maps-off");
+    // On again: the same map.
+    moveToWidget("materials/0/diffuse-map/on");
+    ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+    waitForStateEquals("maps0", "builtin:crate|none|none");
+    // The specular map typed.
+    auto typeInto = [&](const std::string& widget, const std::string& text) {
+        waitFrames(5);
+        moveToWidget(widget);
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitForStateEquals("active", widget);
+        ASSERT_TRUE(lab_->xdotool({"keydown", "ctrl"}));
+        ASSERT_TRUE(lab_->xdotool({"keydown", "a"}));
+        waitFrames(2);
+        ASSERT_TRUE(lab_->xdotool({"keyup", "a"}));
+        ASSERT_TRUE(lab_->xdotool({"keyup", "ctrl"}));
+        ASSERT_TRUE(lab_->xdotool({"type", "--delay", "60", text}));
+        ASSERT_TRUE(lab_->xdotool({"keydown", "Return"}));
+        waitFrames(2);
+        ASSERT_TRUE(lab_->xdotool({"keyup", "Return"}));
+        waitFrames(3);
+    };
+    typeInto("materials/0/specular-map", "builtin:crate-specular");
+    waitForStateEquals("maps0", "builtin:crate|builtin:crate-specular|none");
+    std::vector<std::string> both = flags;
+    both.insert(both.end(), {"--specular-map", "builtin:crate-specular"});
+    shoot(both, "maps-both");
+    // A file that is not there: named, and the specular map stays.
+    typeInto("materials/0/specular-map", (dir_ / "none.png").string());
+    EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a bad map file ended the lab";
+    waitForStateEquals("maps0", "builtin:crate|builtin:crate-specular|none");
+    shoot(both, "maps-kept");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, AGridIsDrawnAsRenderDrawsItAndIsInTheCopiedCommand) {
     const auto flags =
         withSize("400x300", {"--grid", "6,6,6", "--camera", "8,6,16", "--target", "0,0,0"});
