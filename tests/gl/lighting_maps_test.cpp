@@ -17,6 +17,7 @@
 #include "gl/gl_reference.h"
 #include "image/builtin_maps.h"
 #include "image/image_compare.h"
+#include "image/png_io.h"
 #include "io/mesh_library.h"
 #include "render/render_image.h"
 #include "scene/scene_flags.h"
@@ -252,6 +253,34 @@ TEST_F(LightingMapsScene, AProgramWithoutMapsHasNoSampler) {
     key.maps = mapBit(MapSlot::Diffuse) | mapBit(MapSlot::Emission);
     const std::vector<std::string> names = renderer.objectProgram(key).looseUniformNames();
     EXPECT_EQ(names, (std::vector<std::string>{"diffuseMap", "emissionMap"}));
+}
+
+// A map file whose sides are not powers of two (fine in GL 3.3): its odd levels (45 to 22 to
+// 11 ...) as phonglab makes and uploads them, repeated across the sphere four times, near and
+// far, with each filter.
+TEST_F(LightingMapsScene, ANonPowerOfTwoFileMatchesTheReference) {
+    Image map(45, 27);
+    for (int y = 0; y < map.height(); ++y) {
+        for (int x = 0; x < map.width(); ++x) {
+            const bool check = ((x / 5) + (y / 3)) % 2 == 0;
+            map.at(x, y) = {static_cast<std::uint8_t>(30 + 5 * x),
+                            static_cast<std::uint8_t>(check ? 210 : 40),
+                            static_cast<std::uint8_t>(220 - 8 * y), 255};
+        }
+    }
+    const std::filesystem::path dir = test::freshTestFolder("maps-npot");
+    writePng(dir / "odd.png", map);
+    for (const Distance& d : {kChapter, kFar}) {
+        for (std::size_t f = 0; f < kTextureFilterNames.size(); ++f) {
+            Scene s = mapScene("torus", d.away, static_cast<TextureFilter>(f));
+            s.materials[0].maps = {(dir / "odd.png").string(), "", ""};
+            const std::string name =
+                std::string("maps-npot-") + d.name + "-" + std::string(kTextureFilterNames[f]);
+            const auto c = matches(s, name);
+            // Nearest leaves out the texels' edges: fewer pixels compared, still a thousand.
+            EXPECT_GT(c.object.pixels, d.away > 5.0f ? 100u : 1000u) << name << describe(c);
+        }
+    }
 }
 
 // A mesh without texture coordinates cannot take maps: named, on both sides.

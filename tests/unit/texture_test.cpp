@@ -105,6 +105,69 @@ TEST(TextureFile, BadMapsAreNamedWithTheFile) {
     EXPECT_THROW((void)readTextureFile(dir), InputFileError);
 }
 
+// A PNG of `side` x `side` one-bit grey pixels, all white but the first row's first pixel
+// black: its deflate stream in stored blocks, so that it is written in no time at any size.
+std::string storedGreyPng(std::uint32_t side) {
+    auto be32 = [](std::string& s, std::uint32_t v) {
+        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xffu);
+    };
+    std::uint32_t table[256];
+    for (std::uint32_t n = 0; n < 256; ++n) {
+        std::uint32_t c = n;
+        for (int k = 0; k < 8; ++k) c = c & 1u ? 0xedb88320u ^ (c >> 1) : c >> 1;
+        table[n] = c;
+    }
+    auto chunk = [&](std::string& out, const char* type, const std::string& data) {
+        be32(out, static_cast<std::uint32_t>(data.size()));
+        const std::string body = type + data;
+        std::uint32_t crc = 0xffffffffu;
+        for (const char ch : body)
+            crc = table[(crc ^ static_cast<unsigned char>(ch)) & 0xffu] ^ (crc >> 8);
+        out += body;
+        be32(out, crc ^ 0xffffffffu);
+    };
+    std::string ihdr;
+    be32(ihdr, side);
+    be32(ihdr, side);
+    ihdr += std::string("\x01\x00\x00\x00\x00", 5);  // 1 bit, grey
+    const std::size_t row = 1 + (side + 7) / 8;      // the filter byte, then the bits
+    std::string raw(row * side, static_cast<char>(0xff));
+    for (std::size_t y = 0; y < side; ++y) raw[y * row] = 0;  // filter: none
+    raw[1] = static_cast<char>(0x7f);                         // the first pixel black
+    std::string z = "\x78\x01";
+    std::uint32_t a = 1, b = 0;
+    for (const char ch : raw) {
+        a = (a + static_cast<unsigned char>(ch)) % 65521u;
+        b = (b + a) % 65521u;
+    }
+    for (std::size_t at = 0; at < raw.size(); at += 65535) {
+        const std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
+        z += static_cast<char>(at + n == raw.size() ? 1 : 0);
+        z += static_cast<char>(n & 0xff);
+        z += static_cast<char>(n >> 8);
+        z += static_cast<char>(~n & 0xff);
+        z += static_cast<char>((~n >> 8) & 0xff);
+        z.append(raw, at, n);
+    }
+    be32(z, (b << 16) | a);
+    std::string png = "\x89PNG\r\n\x1a\n";
+    chunk(png, "IHDR", ihdr);
+    chunk(png, "IDAT", z);
+    chunk(png, "IEND", "");
+    return png;
+}
+
+// The largest map a file may be, 16384 a side, is read whole (one more is refused: above);
+// about 10 s here, most of it the 1 GiB of RGBA.
+TEST(TextureFile, ASixteenThousandSidedMapIsRead) {
+    const Image big = decodeTexture(storedGreyPng(16384), "big.png");
+    ASSERT_EQ(big.width(), 16384);
+    ASSERT_EQ(big.height(), 16384);
+    EXPECT_EQ(big.at(0, 0), (Rgba8{0, 0, 0, 255}));
+    EXPECT_EQ(big.at(16383, 16383), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(decodeTexture(storedGreyPng(5), "small.png").at(1, 0), (Rgba8{255, 255, 255, 255}));
+}
+
 TEST(MipChain, HalvesEachLevelDownToOneTexelWithTheRoundedMean) {
     Image base(5, 2, {0, 0, 0, 255});
     base.at(0, 0) = {255, 0, 0, 255};
