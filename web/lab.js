@@ -397,6 +397,10 @@
         // In the lab panel's order (the page's JSON keeps it): N.L, R.V, N.H, then L, V, R, H.
         for (const k of Object.keys(l)) row("light " + i + " " + k, l[k], r.gl.lights[i][k]);
       });
+      // The lighting maps: the uv, the level of detail and each map's texel.
+      if (r.cpu.maps) {
+        for (const k of Object.keys(r.cpu.maps)) row("maps " + k, r.cpu.maps[k], r.gl.maps[k]);
+      }
     }
     $("inspect-tool").addEventListener("click", (e) => {
       e.preventDefault();

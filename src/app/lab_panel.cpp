@@ -610,6 +610,16 @@ void inspectSection(LabState& s, const LabStats& st, LabRequests& req, const Pan
     ImGui::Text("ambient %.0f%%  diffuse %.0f%%  specular %.0f%%", 100 * parts.x / total,
                 100 * parts.y / total, 100 * parts.z / total);
     record(c, "inspect/shares");
+    if (l.maps) {
+        // The Lighting maps chapter's figures: where the maps are sampled, at which level, and
+        // what they gave (the texels before a grid copy's tint).
+        const MapLedger& m = *l.maps;
+        ImGui::Text("maps: uv %.4f %.4f  level of detail %.2f", m.uv.x, m.uv.y, m.levelOfDetail);
+        record(c, "inspect/maps");
+        v3("diffuse texel", m.texels.diffuse);
+        v3("specular texel", m.texels.specular);
+        v3("emission texel", m.texels.emission);
+    }
     v3("unclamped", l.colorUnclamped);
     if (l.gouraud) v3("gouraud err", l.colorUnclamped - l.fragmentColor);
     if (r.viewSpace) {

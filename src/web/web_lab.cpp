@@ -204,6 +204,13 @@ nlohmann::ordered_json ledgerJson(const PixelLedger& p) {
         lights.push_back(light);
     }
     out["lights"] = lights;
+    if (p.maps) {
+        out["maps"] = {{"uv", {p.maps->uv.x, p.maps->uv.y}},
+                       {"level of detail", p.maps->levelOfDetail},
+                       {"diffuse texel", vec(p.maps->texels.diffuse)},
+                       {"specular texel", vec(p.maps->texels.specular)},
+                       {"emission texel", vec(p.maps->texels.emission)}};
+    }
     return out;
 }
 

@@ -356,6 +356,34 @@ TEST_F(WebPage, AMapFileOpenedOnThePageMatchesTheReference) {
     EXPECT_NE(bad.get<std::string>().find("notes.txt: not an image"), std::string::npos) << bad;
 }
 
+// The inspected pixel of the crate: the page's ledger has the maps' uv and texels, the CPU's
+// the desktop reference's, the shader's within the browser's sampling of them (its filter
+// weights are coarser than llvmpipe's: up to 7/255 measured on the crate's sharp edges).
+TEST_F(WebPage, AnInspectedCratePixelHasTheMapsFigures) {
+    Scene crate = demoScene(demoSceneFor("lighting-maps"));
+    crate.width = 400;
+    crate.height = 300;
+    open(queryFor(crate));
+    browser_->evaluate("phonglab.key(73, 0)");  // I: the inspect tool
+    const int px = 190, py = 130;
+    browser_->evaluate("phonglab.pick(" + std::to_string(px) + ", " + std::to_string(py) + ")");
+    const nlohmann::json r = browser_->evaluate("phonglab.inspect()");
+    ASSERT_TRUE(r.contains("cpu") && r["cpu"].contains("maps")) << r.dump();
+    const PixelLedger cpu = referenceLedger(crate, px, py);
+    ASSERT_TRUE(cpu.maps.has_value());
+    for (int k = 0; k < 2; ++k) {
+        EXPECT_NEAR(r["cpu"]["maps"]["uv"][k].get<double>(), cpu.maps->uv[k], 1e-5);
+        EXPECT_NEAR(r["gl"]["maps"]["uv"][k].get<double>(), cpu.maps->uv[k], 1e-3);
+    }
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(r["cpu"]["maps"]["diffuse texel"][k].get<double>(), cpu.maps->texels.diffuse[k],
+                    1e-5);
+        EXPECT_NEAR(r["gl"]["maps"]["diffuse texel"][k].get<double>(), cpu.maps->texels.diffuse[k],
+                    8.0 / 255.0);
+    }
+    EXPECT_GT(cpu.maps->texels.diffuse.x, 0.2f);  // on the wood, not a ledger of zeros
+}
+
 // --gamma srgb on the page (WebGL2, GLSL ES): the sRGB-encoded image the reference encodes, from
 // the URL and from the panel's gamma switch, and not the linear one.
 TEST_F(WebPage, SrgbMatchesTheReferenceFromTheUrlAndThePanel) {
