@@ -39,8 +39,9 @@ enum class Exercise {
     Emission
 };
 inline constexpr std::array<std::string_view, 10> kExerciseNames = {
-    "diffuse",   "specular",      "blinn",             "view-space",        "gouraud",
-    "materials", "lighting-maps", "inverted-specular", "coloured-specular", "emission"};
+    "diffuse",           "specular",  "blinn",         "view-space",
+    "gouraud",           "materials", "lighting-maps", "inverted-specular",
+    "coloured-specular", "emission"};
 inline constexpr std::array<std::string_view, 10> kExerciseMeanings = {
     "ambient + diffuse",
     "the full Phong of the chapter (ambient + diffuse + specular)",

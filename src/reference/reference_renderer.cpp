@@ -251,6 +251,12 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
         const std::uint32_t i0 = mesh.indices[prim * 3], i1 = mesh.indices[prim * 3 + 1],
                             i2 = mesh.indices[prim * 3 + 2];
         out.uv = w0 * mesh.uvs[i0] + w1 * mesh.uvs[i1] + w2 * mesh.uvs[i2];
+        // The uv view's fract() jumps from 1 to 0 at whole numbers (a sphere's seam): there GL's
+        // float uv may be on either side.
+        if (view == TermView::Uv) {
+            const glm::vec2 off = glm::abs(out.uv - glm::round(out.uv));
+            out.sampleEdge = off.x < kWholeUvEdge || off.y < kWholeUvEdge;
+        }
     }
     if (o.maps != 0 && !perVertex) {
         out.maps = o.maps;

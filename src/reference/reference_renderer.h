@@ -67,13 +67,15 @@ struct ReferenceHit {
     // within kTexelEdge of a texel's edge (GL interpolates uv in floats, a few thousandths of a
     // texel from these doubles), or a pixel centre within kTriangleEdge of the triangle's edge
     // on the screen (GL snaps the corners to 1/256 pixel, so the pixel may be its neighbour's,
-    // whose plane gives another level of detail).
+    // whose plane gives another level of detail), or under the uv view a uv within kWholeUvEdge
+    // of a whole number, where fract() jumps.
     bool sampleEdge = false;
     float texelContrast = 0.0f;  // the largest of the maps' sampleContrast()
 };
 
 inline constexpr float kTexelEdge = 1.0f / 32.0f;     // in texels
 inline constexpr float kTriangleEdge = 1.0f / 64.0f;  // in pixels
+inline constexpr float kWholeUvEdge = 1.0f / 512.0f;  // in uv, for the uv view's fract()
 
 // Prepares the scene's triangles once (a RayScene: each object an instance of its mesh); then any
 // pixel can be traced, or the whole image on every core. For each pixel centre it casts the ray

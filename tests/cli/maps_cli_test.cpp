@@ -110,7 +110,9 @@ TEST(MapFlags, ABuiltinThatIsNotOneIsRefusedWithTheList) {
     const auto r = test::runPhonglab({"render", "--diffuse-map", "builtin:wood", "-o", "x.png"});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("--diffuse-map \"builtin:wood\": expected none, builtin:crate, "
-                         "builtin:crate-specular, builtin:crate-emission, or a PNG or JPEG file"),
+                         "builtin:crate-specular, builtin:crate-emission, "
+                         "builtin:crate-specular-inverted, builtin:crate-specular-colour, "
+                         "builtin:crate-specular-colour-red, or a PNG or JPEG file"),
               std::string::npos)
         << r.err;
     // Gouraud lights the vertices; the maps are per fragment.

@@ -907,10 +907,11 @@ TEST_F(LabE2E, ThePanelFromItsPictureIsThePanelDrawn) {
     }
     if (differing > 0) test::writeArtifacts("panel-cache", cached, drawn);
     EXPECT_EQ(differing, 0) << "first at " << firstX << "," << firstY;
-    // Not a blank column: the panel's text is there.
+    // Not a blank column: the panel's text is there (every pixel: a sparse grid of them counts
+    // on where the lines of text happen to fall).
     std::set<std::uint32_t> colours;
-    for (int y = 0; y < cached.height(); y += 3) {
-        for (int x = 0; x < kPanel; x += 3) {
+    for (int y = 0; y < cached.height(); ++y) {
+        for (int x = 0; x < kPanel; ++x) {
             const Rgba8 p = cached.at(x, y);
             colours.insert(static_cast<std::uint32_t>(p.r) << 16 | p.g << 8 | p.b);
         }

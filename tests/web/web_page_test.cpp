@@ -211,13 +211,15 @@ TEST_F(WebPage, EveryTermViewAndMistakeMatchesTheCpuReference) {
         std::vector<std::string> args = base;
         args.insert(args.end(), extra.begin(), extra.end());
         SCOPED_TRACE(extra[0] + " " + extra[1]);
-        if (extra[1] == "clip" || extra[1] == "unnormalized") {
+        if (extra[1] == "clip" || extra[1] == "unnormalized" || extra[1] == "uv") {
             // Measured on SwiftShader (and not on llvmpipe, desktop or ES, which hold these to
             // the spine: tests/gl/es_context_test.cpp): the clip view is a threshold at 1.0,
             // where one pixel of 3,745 flips (172/255); without normalize() the specular term
             // of a few scattered pixels differs by up to 8/255 (15 pixels over 3/255), within
-            // GLSL ES's precision for pow and reflect. These two are held to the spine's mean
-            // and to a handful of pixels over its max, not to its max; the note says so.
+            // GLSL ES's precision for pow and reflect; the uv view near the sphere's pole, where
+            // u changes by 17/255 a pixel, differs by 7/255 at one pixel (the browser's
+            // interpolation of it). These are held to the spine's mean and to a handful of
+            // pixels over its max, not to its max; the note says so.
             const Scene scene = sceneFromArgs(args);
             open(queryFor(scene) + "&hide-panel=1");
             const Image actual = pixels();
