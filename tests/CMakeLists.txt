@@ -8,7 +8,8 @@ add_library(phonglab_test_support STATIC
   support/reference_check.cpp
   support/reference_cases.cpp
   support/run_process.cpp
-  support/blob_obj.cpp)
+  support/blob_obj.cpp
+  support/png_bytes.cpp)
 target_include_directories(phonglab_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phonglab_test_support PUBLIC phonglab_core GTest::gtest PRIVATE phonglab_warnings)
 target_compile_definitions(phonglab_test_support PUBLIC

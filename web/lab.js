@@ -300,6 +300,7 @@
       ctx.drawImage(bitmap, 0, 0);
       const rgba = ctx.getImageData(0, 0, bitmap.width, bitmap.height).data;
       const ptr = M._malloc(rgba.length);
+      if (ptr === 0) return file.name + ": out of memory for its pixels";
       M.HEAPU8.set(rgba, ptr);
       const message = api.map(file.name, bitmap.width, bitmap.height, ptr);
       M._free(ptr);

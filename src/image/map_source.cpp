@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <tuple>
 
 #include "image/builtin_maps.h"
@@ -39,14 +40,28 @@ MapStore& store() {
 
 std::string mapSourceAccepted() {
     std::string out = "none, ";
-    for (const BuiltinMap& b : kBuiltinMaps)
+    for (const BuiltinMap& b : kBuiltinMaps) {
         out += std::string(kBuiltinPrefix) + std::string(b.name) + ", ";
+    }
+#ifdef __EMSCRIPTEN__
+    return out + "or the name of an image opened with the row's file button";
+#else
     return out + "or a PNG or JPEG file (8-bit or 16-bit, grey, RGB or RGBA; taken as linear)";
+#endif
 }
 
 bool isMapSource(std::string_view text) {
     if (text.empty() || text == "none") return false;
+#ifdef __EMSCRIPTEN__
+    // The page reads no files: a map is a built-in or one opened on the page (registerMap).
+    if (!text.starts_with(kBuiltinPrefix)) {
+        MapStore& s = store();
+        const std::lock_guard<std::mutex> hold(s.lock);
+        return s.registered.contains(text);
+    }
+#else
     if (!text.starts_with(kBuiltinPrefix)) return true;
+#endif
     const std::string_view name = text.substr(kBuiltinPrefix.size());
     for (const BuiltinMap& b : kBuiltinMaps) {
         if (b.name == name) return true;
@@ -63,35 +78,47 @@ void registerMap(const std::string& name, Image image) {
 
 std::shared_ptr<const MipChain> loadMap(const std::string& source) {
     MapStore& s = store();
-    const std::lock_guard<std::mutex> hold(s.lock);
-    if (const auto r = s.registered.find(source); r != s.registered.end()) return r->second;
+    {
+        const std::lock_guard<std::mutex> hold(s.lock);
+        if (const auto r = s.registered.find(source); r != s.registered.end()) return r->second;
+        if (const auto k = s.kept.find(source);
+            source.starts_with(kBuiltinPrefix) && k != s.kept.end()) {
+            return k->second.chain;
+        }
+    }
+    // Made or read outside the lock: a large file decoding (a check's thread) does not stall
+    // the frames that ask for maps already kept.
     if (source.starts_with(kBuiltinPrefix)) {
-        if (const auto k = s.kept.find(source); k != s.kept.end()) return k->second.chain;
         std::optional<Image> made =
             builtinMap(std::string_view(source).substr(kBuiltinPrefix.size()));
-        if (!made)
+        if (!made) {
             throw InputFileError(source, "no such built-in map; a map is " + mapSourceAccepted());
+        }
         auto chain = std::make_shared<const MipChain>(std::move(*made));
-        s.kept[source] = {0, {}, chain};
-        return chain;
+        const std::lock_guard<std::mutex> hold(s.lock);
+        return s.kept.try_emplace(source, Kept{0, {}, chain}).first->second.chain;
     }
 #ifdef __EMSCRIPTEN__
-    throw InputFileError(source, "the page reads the built-in maps and the files opened in it");
+    throw InputFileError(source, "not a map opened on the page; a map is " + mapSourceAccepted());
 #else
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(source, ec);
     const std::filesystem::file_time_type written =
         ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(source, ec);
     if (!ec) {
+        const std::lock_guard<std::mutex> hold(s.lock);
         if (const auto k = s.kept.find(source);
             k != s.kept.end() && k->second.size == size && k->second.written == written) {
             return k->second.chain;
         }
     }
-    // Read (and every way it can be wrong named) outside the cache's bookkeeping: a file that
-    // fails is not kept.
+    // Every way the file can be wrong is named by readTextureFile; a file that fails is not
+    // kept (an edit that mends it is read again).
     auto chain = std::make_shared<const MipChain>(readTextureFile(source));
-    if (!ec) s.kept[source] = {size, written, chain};
+    if (!ec) {
+        const std::lock_guard<std::mutex> hold(s.lock);
+        s.kept[source] = {size, written, chain};
+    }
     return chain;
 #endif
 }

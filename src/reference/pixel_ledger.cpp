@@ -5,7 +5,6 @@
 #include <cmath>
 #include <utility>
 
-#include "image/map_source.h"
 #include "reference/reference_renderer.h"
 
 namespace phonglab {
@@ -31,12 +30,7 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
         MapLedger maps;
         maps.uv = hit->uv;
         maps.texels = hit->texels;
-        const MaterialSpec& spec = scene.materials[o.materialIndex];
-        for (std::size_t k = 0; k < spec.maps.size(); ++k) {
-            if (spec.maps[k].empty()) continue;
-            maps.levelOfDetail = levelOfDetail(*loadMap(spec.maps[k]), hit->uvDerivatives);
-            break;  // the first map's: each map's own size gives its own level
-        }
+        maps.levelOfDetail = hit->levelOfDetail;  // the reference's own, as it sampled
         out.maps = maps;
     }
     out.object = f.objects[out.index].index;

@@ -78,8 +78,8 @@ struct GouraudLedger {
 // The Lighting maps chapter's figures at the pixel: where it samples and what.
 struct MapLedger {
     glm::vec2 uv{0.0f};
-    // The mip level the filter reads from (the reference's; GL 3.3 cannot report its own):
-    // below 0 the map is magnified.
+    // The level of detail (the reference's; GL 3.3 cannot report its own): the mip level the
+    // mipmap filter reads, below 0 magnified; nearest and linear read level 0 whatever it is.
     float levelOfDetail = 0.0f;
     MapTexels texels;  // as sampled, before a grid copy's tint
 };

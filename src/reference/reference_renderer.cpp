@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <system_error>
 #include <thread>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -246,7 +247,7 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     // quad's pixels on the triangle's plane. Gouraud has none (validateScene refuses the two).
     // The uv view shows the coordinates without maps too (black on a mesh with none, as GL's
     // attribute reads (0, 0) there).
-    const bool hasUvs = !mesh.uvs.empty();
+    const bool hasUvs = !mesh.uvs.empty() && mesh.uvs.size() == mesh.vertices.size();
     if ((o.maps != 0 || view == TermView::Uv) && !perVertex && hasUvs) {
         const std::uint32_t i0 = mesh.indices[prim * 3], i1 = mesh.indices[prim * 3 + 1],
                             i2 = mesh.indices[prim * 3 + 2];
@@ -268,8 +269,12 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
         out.uvDerivatives.dy = uvOnPlane(qx, row(qy + 1), mesh, prim, o.model) - first;
         const auto& chains = p.maps[o.materialIndex];
         glm::vec3* texel[3] = {&out.texels.diffuse, &out.texels.specular, &out.texels.emission};
+        bool firstMap = true;
         for (std::size_t k = 0; k < chains.size(); ++k) {
             if (!chains[k]) continue;
+            if (std::exchange(firstMap, false)) {
+                out.levelOfDetail = levelOfDetail(*chains[k], out.uvDerivatives);
+            }
             *texel[k] =
                 glm::vec3(sampleTexture(*chains[k], scene_.mapFilter, out.uv, out.uvDerivatives));
             out.texelContrast =

@@ -62,6 +62,9 @@ struct ReferenceHit {
     std::uint8_t maps = 0;  // mapBit()s
     glm::vec2 uv{0.0f};
     UvDerivatives uvDerivatives;
+    // The level of detail of the first map the material has (each map's size gives its own);
+    // the mipmap filter's: nearest and linear read level 0 whatever it is.
+    float levelOfDetail = 0.0f;
     MapTexels texels;
     // The maps' sample is on an edge GL may see on either side: under nearest filtering a uv
     // within kTexelEdge of a texel's edge (GL interpolates uv in floats, a few thousandths of a

@@ -31,12 +31,15 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
     Scene perFragment = lit;
     perFragment.shading.evaluate = Evaluate::Fragment;
 
-    // A one-pixel target whose pixel is (x, y) of the scene's viewport: the viewport is shifted
-    // by whole pixels, so the rasterizer samples the same point, and eight full-size float
-    // targets (60 MB at 800x600) need not be allocated and cleared.
+    // A 2x2 target holding the pixel's quad of the scene's viewport: the viewport is shifted by
+    // an even number of pixels, so the rasterizer samples the same points and the quads are the
+    // render's (a map's level of detail comes from the quad), and eight full-size float targets
+    // (60 MB at 800x600) need not be allocated and cleared. The pixel is (x & 1, wy & 1) in it.
     constexpr int kOutputs = 8;
-    OffscreenTarget target(1, 1, TargetFormat::Rgba32F, kOutputs);
-    const ViewportOrigin shifted{-x, -(scene.height - 1 - y)};
+    const int wy = scene.height - 1 - y;  // GL's window row, from the bottom
+    OffscreenTarget target(2, 2, TargetFormat::Rgba32F, kOutputs);
+    const ViewportOrigin shifted{-(x & ~1), -(wy & ~1)};
+    const int tx = x & 1, ty = 1 - (wy & 1);  // pixelFloats' rows run from the top
     target.bind();
     auto pass = [&](int page) {
         DrawDescription d;
@@ -46,7 +49,7 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
         renderer.draw(perFragment, d);
         gl::checkGlError("drawing the pixel ledger's figures");
         std::vector<glm::vec4> v;
-        for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, 0, 0));
+        for (int k = 0; k < kOutputs; ++k) v.push_back(target.pixelFloats(k, tx, ty));
         return v;
     };
     const auto shared = pass(0);
@@ -83,14 +86,14 @@ PixelLedger gpuLedger(SceneRenderer& renderer, const Scene& scene, int x, int y,
 
     if (scene.shading.evaluate == Evaluate::Vertex && reference.gouraud) {
         // The Gouraud pixel itself, unclamped.
-        OffscreenTarget colour(1, 1, TargetFormat::Rgba32F);
+        OffscreenTarget colour(2, 2, TargetFormat::Rgba32F);
         colour.bind();
         DrawDescription d;
         d.origin = shifted;
         d.region = PixelRect{x, y, 1, 1};
         renderer.draw(lit, d);
         GouraudLedger g = *reference.gouraud;
-        g.interpolated = xyz(colour.pixelFloats(0, 0, 0));
+        g.interpolated = xyz(colour.pixelFloats(0, tx, ty));
         out.gouraud = g;
         out.colorUnclamped = g.interpolated;
     }

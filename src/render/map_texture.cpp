@@ -30,6 +30,7 @@ gl::TextureName uploadMap(const MipChain& chain, TextureFilter filter) {
                                                        : GL_LINEAR;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // GL's default again, for whoever uploads next
     gl::checkGlError("uploading a lighting map");
     return name;
 }

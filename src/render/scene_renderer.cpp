@@ -112,14 +112,18 @@ SceneRenderer::Pipeline SceneRenderer::mappedPipeline(const Scene& scene, const 
 }
 
 void SceneRenderer::bindMaps(const Scene& scene, const MaterialSpec& m) {
+    // Every texture found (or made) first: a map that fails throws before any unit changes, so
+    // no other unit is left active. A map the material lacks reads GL's texture 0, black:
+    // nothing left bound from an earlier material (a learner's program may sample every unit).
+    GLuint textures[std::size(kMapSamplers)] = {};
     for (std::size_t i = 0; i < m.maps.size(); ++i) {
-        // The unit first: a map uploaded now is left bound on the active unit.
+        if (!m.maps[i].empty()) {
+            textures[i] = mapTextures_.texture(loadMap(m.maps[i]), scene.mapFilter);
+        }
+    }
+    for (std::size_t i = 0; i < m.maps.size(); ++i) {
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(kMapSamplers[i].unit));
-        // A map the material lacks reads GL's texture 0, black: nothing left bound from an
-        // earlier material (a learner's program may sample every unit).
-        glBindTexture(
-            GL_TEXTURE_2D,
-            m.maps[i].empty() ? 0 : mapTextures_.texture(loadMap(m.maps[i]), scene.mapFilter));
+        glBindTexture(GL_TEXTURE_2D, textures[i]);
     }
     glActiveTexture(GL_TEXTURE0);
 }

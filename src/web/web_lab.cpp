@@ -619,10 +619,16 @@ EMSCRIPTEN_KEEPALIVE const char* pl_map(const char* name, int width, int height,
                     std::to_string(height) + "; a map's sides are 1 to " +
                     std::to_string(kMaxTextureSide) + " pixels");
     }
-    Image image(width, height);
-    std::copy_n(rgba, static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4,
-                image.bytes());
-    registerMap(name, std::move(image));
+    if (rgba == nullptr) return give(std::string(name) + ": out of memory for its pixels");
+    try {
+        Image image(width, height);
+        std::copy_n(rgba, static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4,
+                    image.bytes());
+        registerMap(name, std::move(image));
+    } catch (const std::bad_alloc&) {
+        return give(std::string(name) + ": out of memory for its mip levels (" +
+                    std::to_string(width) + "x" + std::to_string(height) + ")");
+    }
     return give("");
 }
 

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "image/png_io.h"
+#include "image/texture_file.h"
+#include "support/png_bytes.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 
@@ -18,26 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kMaps = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/maps";
-
-std::string pngBytes(const Image& img) {
-    const std::vector<std::uint8_t> png = encodePng(img);
-    return std::string(png.begin(), png.end());
-}
-
-// A PNG signature and IHDR that claim a size, and nothing after them.
-std::string claimedHeader(std::uint32_t w, std::uint32_t h) {
-    std::string s = "\x89PNG\r\n\x1a\n";
-    auto be32 = [&](std::uint32_t v) {
-        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xffu);
-    };
-    be32(13);
-    s += "IHDR";
-    be32(w);
-    be32(h);
-    s += std::string("\x08\x06\x00\x00\x00", 5);
-    be32(0);
-    return s;
-}
 
 struct BadMap {
     std::string name;
@@ -49,7 +31,7 @@ void PrintTo(const BadMap& b, std::ostream* os) {
 }
 
 std::vector<BadMap> badMaps() {
-    const std::string good = pngBytes(Image(32, 32, {90, 60, 30, 255}));
+    const std::string good = test::pngBytesOf(Image(32, 32, {90, 60, 30, 255}));
     std::string corrupt = good;
     for (std::size_t i = 40; i < corrupt.size(); ++i) corrupt[i] = static_cast<char>(0x5a);
     return {
@@ -58,9 +40,9 @@ std::vector<BadMap> badMaps() {
         {"truncated", good.substr(0, good.size() / 2), "map.png: cannot decode the PNG"},
         {"corrupt", corrupt, "map.png: cannot decode"},
         {"gif", "GIF89a\x01\x00\x01\x00", "map.png: not a PNG or JPEG image"},
-        {"huge_header", claimedHeader(100000, 100000),
+        {"huge_header", test::claimedPngHeader(100000, 100000),
          "map.png: is 100000x100000; a map's sides are 1 to 16384 pixels"},
-        {"one_too_tall", claimedHeader(16384, 16385), "map.png: is 16384x16385"},
+        {"one_too_tall", test::claimedPngHeader(16384, 16385), "map.png: is 16384x16385"},
         {"jpeg_cut", std::string("\xff\xd8\xff\xe0", 4), "map.png: cannot read its JPEG"},
     };
 }
@@ -153,12 +135,28 @@ TEST(MapFlags, OneByOneSixteenBitJpegAndNonPowerOfTwoMapsAreDrawn) {
         }
         EXPECT_GT(on, 300u) << m.name;
     }
-    // 16-bit grey and a JPEG: read (the 16-bit one converted to 8 bits), drawn.
+    // 16-bit grey and a JPEG: read (the 16-bit one converted to 8 bits) and drawn as their
+    // texels, nearest, on the cube's front face seen straight on: the 16-bit map's black and
+    // white texels, the JPEG's first texel, are pixels of the image.
     for (const char* file : {"grey16.png", "orange.jpg"}) {
-        const auto r = test::runPhonglab({"render", "--size", "64x48", "--specular-map",
-                                          (kMaps / file).string(), "-o",
-                                          (dir / (std::string(file) + ".png")).string()});
-        EXPECT_EQ(r.exitCode, 0) << file << ": " << r.err;
+        const fs::path out = dir / (std::string(file) + ".png");
+        const auto r = test::runPhonglab({"render", "--size", "64x48", "--diffuse-map",
+                                          (kMaps / file).string(), "--view", "diffuse-map",
+                                          "--filter", "nearest", "--camera", "0,0,1.6", "--target",
+                                          "0,0,0", "--no-light-cube", "-o", out.string()});
+        ASSERT_EQ(r.exitCode, 0) << file << ": " << r.err;
+        const Image img = readPng(out);
+        const Image map = readTextureFile(kMaps / file);
+        std::vector<Rgba8> wanted = {map.at(0, 0)};
+        if (std::string(file) == "grey16.png") wanted = {{0, 0, 0, 255}, {255, 255, 255, 255}};
+        for (const Rgba8& w : wanted) {
+            std::size_t found = 0;
+            for (int y = 0; y < img.height(); ++y) {
+                for (int x = 0; x < img.width(); ++x) found += img.at(x, y) == w ? 1 : 0;
+            }
+            EXPECT_GT(found, 10u) << file << ": no pixel of texel " << int(w.r) << "," << int(w.g)
+                                  << "," << int(w.b);
+        }
     }
 }
 

@@ -263,6 +263,28 @@ class LabE2E : public ::testing::Test {
         waitForStateEquals("hovered", name);
     }
 
+    // Types `text` over what a text field (a mesh, a map's source) holds and presses Enter, as a
+    // reader does: a click into it, Ctrl+A, the text, Return; keys held a few frames (Dear
+    // ImGui reads key state once a frame).
+    void typeIntoWidget(const std::string& widget, const std::string& text) {
+        // The panel settles a few frames after a section opens (its scrollbar comes and goes):
+        // only then are the recorded rectangles where the widgets are.
+        waitFrames(10);
+        moveToWidget(widget);
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitForStateEquals("active", widget);
+        ASSERT_TRUE(lab_->xdotool({"keydown", "ctrl"}));
+        ASSERT_TRUE(lab_->xdotool({"keydown", "a"}));
+        waitFrames(2);
+        ASSERT_TRUE(lab_->xdotool({"keyup", "a"}));
+        ASSERT_TRUE(lab_->xdotool({"keyup", "ctrl"}));
+        ASSERT_TRUE(lab_->xdotool({"type", "--delay", "60", text}));
+        ASSERT_TRUE(lab_->xdotool({"keydown", "Return"}));
+        waitFrames(2);
+        ASSERT_TRUE(lab_->xdotool({"keyup", "Return"}));
+        waitFrames(3);
+    }
+
     // K was pressed after `shot`'s scene was set: the command the lab printed and put on the
     // clipboard, run as it is, draws exactly `shot`.
     // The words after "phonglab render" of the command the lab printed when it copied one
@@ -1006,26 +1028,7 @@ TEST_F(LabE2E, AMeshTypedIntoThePanelIsDrawnAndABadFileKeepsTheLastGoodOne) {
         ASSERT_TRUE(lab_->xdotool({"click", "1"}));
         waitFrames(2);
     }
-    auto typeMesh = [&](const std::string& text) {
-        // The panel settles a few frames after a section opens (its scrollbar comes and goes):
-        // only then are the recorded rectangles where the widgets are.
-        waitFrames(10);
-        moveToWidget("objects/0/mesh");
-        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
-        waitForStateEquals("active", "objects/0/mesh");
-        // Select what is there and type over it; keys held a few frames (see above).
-        ASSERT_TRUE(lab_->xdotool({"keydown", "ctrl"}));
-        ASSERT_TRUE(lab_->xdotool({"keydown", "a"}));
-        waitFrames(2);
-        ASSERT_TRUE(lab_->xdotool({"keyup", "a"}));
-        ASSERT_TRUE(lab_->xdotool({"keyup", "ctrl"}));
-        ASSERT_TRUE(lab_->xdotool({"type", "--delay", "60", text}));
-        ASSERT_TRUE(lab_->xdotool({"keydown", "Return"}));
-        waitFrames(2);
-        ASSERT_TRUE(lab_->xdotool({"keyup", "Return"}));
-        waitFrames(3);
-    };
-    typeMesh("torus:32,16");
+    typeIntoWidget("objects/0/mesh", "torus:32,16");
     pointAt(600, 450);
     ASSERT_TRUE(lab_->xdotool({"key", "k"}));
     auto words = copiedCommandWords();
@@ -1033,7 +1036,7 @@ TEST_F(LabE2E, AMeshTypedIntoThePanelIsDrawnAndABadFileKeepsTheLastGoodOne) {
     ASSERT_NE(mesh, words.end()) << lab_->output();
     EXPECT_EQ(*std::next(mesh), "torus:32,16");
 
-    typeMesh((dir_ / "none.obj").string());
+    typeIntoWidget("objects/0/mesh", (dir_ / "none.obj").string());
     EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a bad mesh file ended the lab";
     pointAt(600, 450);
     const auto shot = lab_->screenshot(10s);
@@ -1069,29 +1072,13 @@ TEST_F(LabE2E, TheMapsBoxesAndFieldsAreWhatRenderDraws) {
     ASSERT_TRUE(lab_->xdotool({"click", "1"}));
     waitForStateEquals("maps0", "builtin:crate|none|none");
     // The specular map typed.
-    auto typeInto = [&](const std::string& widget, const std::string& text) {
-        waitFrames(5);
-        moveToWidget(widget);
-        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
-        waitForStateEquals("active", widget);
-        ASSERT_TRUE(lab_->xdotool({"keydown", "ctrl"}));
-        ASSERT_TRUE(lab_->xdotool({"keydown", "a"}));
-        waitFrames(2);
-        ASSERT_TRUE(lab_->xdotool({"keyup", "a"}));
-        ASSERT_TRUE(lab_->xdotool({"keyup", "ctrl"}));
-        ASSERT_TRUE(lab_->xdotool({"type", "--delay", "60", text}));
-        ASSERT_TRUE(lab_->xdotool({"keydown", "Return"}));
-        waitFrames(2);
-        ASSERT_TRUE(lab_->xdotool({"keyup", "Return"}));
-        waitFrames(3);
-    };
-    typeInto("materials/0/specular-map", "builtin:crate-specular");
+    typeIntoWidget("materials/0/specular-map", "builtin:crate-specular");
     waitForStateEquals("maps0", "builtin:crate|builtin:crate-specular|none");
     std::vector<std::string> both = flags;
     both.insert(both.end(), {"--specular-map", "builtin:crate-specular"});
     shoot(both, "maps-both");
     // A file that is not there: named, and the specular map stays.
-    typeInto("materials/0/specular-map", (dir_ / "none.png").string());
+    typeIntoWidget("materials/0/specular-map", (dir_ / "none.png").string());
     EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a bad map file ended the lab";
     waitForStateEquals("maps0", "builtin:crate|builtin:crate-specular|none");
     shoot(both, "maps-kept");

@@ -8,22 +8,20 @@
 #include <gtest/gtest.h>
 
 #include "image/builtin_maps.h"
+#include "image/map_source.h"
 #include "image/png_io.h"
 #include "image/texture_file.h"
 #include "image/texture_sampler.h"
+#include "support/png_bytes.h"
 #include "support/test_folder.h"
 #include "util/regular_file.h"
+#include "util/sanitizers.h"
 
 namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kMaps = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/maps";
-
-std::string pngBytesOf(const Image& img) {
-    const std::vector<std::uint8_t> png = encodePng(img);
-    return std::string(png.begin(), png.end());
-}
 
 // The message a bad map is refused with ("" when it is taken).
 std::string mapRefusal(const std::string& bytes) {
@@ -35,27 +33,12 @@ std::string mapRefusal(const std::string& bytes) {
     return "";
 }
 
-// A PNG header (signature and IHDR) that claims a size, with no image data after it.
-std::string claimedPngHeader(std::uint32_t w, std::uint32_t h) {
-    std::string s = "\x89PNG\r\n\x1a\n";
-    auto be32 = [&](std::uint32_t v) {
-        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xffu);
-    };
-    be32(13);
-    s += "IHDR";
-    be32(w);
-    be32(h);
-    s += std::string("\x08\x06\x00\x00\x00", 5);  // 8 bits, RGBA
-    be32(0);                                      // the CRC (stb does not check it)
-    return s;
-}
-
 TEST(TextureFile, ReadsPngJpegGreyAndSixteenBitMaps) {
     Image img(3, 2, {10, 20, 30, 255});
     img.at(2, 1) = {200, 100, 50, 128};
-    const Image back = decodeTexture(pngBytesOf(img), "map.png");
+    const Image back = decodeTexture(test::pngBytesOf(img), "map.png");
     EXPECT_EQ(back, img);  // odd widths, alpha, rows top first
-    const Image one = decodeTexture(pngBytesOf(Image(1, 1, {7, 8, 9, 255})), "one.png");
+    const Image one = decodeTexture(test::pngBytesOf(Image(1, 1, {7, 8, 9, 255})), "one.png");
     EXPECT_EQ(one.width(), 1);
     EXPECT_EQ(one.at(0, 0), (Rgba8{7, 8, 9, 255}));
     // A 16-bit grey PNG: converted to 8 bits, grey into each channel.
@@ -71,12 +54,12 @@ TEST(TextureFile, ReadsPngJpegGreyAndSixteenBitMaps) {
     EXPECT_NEAR(jpeg.at(4, 4).g, 100, 3);
     EXPECT_NEAR(jpeg.at(4, 4).b, 50, 3);
     // The largest side is taken (a non-power-of-two width too).
-    EXPECT_EQ(decodeTexture(pngBytesOf(Image(kMaxTextureSide, 1)), "wide.png").width(),
+    EXPECT_EQ(decodeTexture(test::pngBytesOf(Image(kMaxTextureSide, 1)), "wide.png").width(),
               kMaxTextureSide);
 }
 
 TEST(TextureFile, BadMapsAreNamedWithTheFile) {
-    const std::string good = pngBytesOf(Image(16, 16, {1, 2, 3, 255}));
+    const std::string good = test::pngBytesOf(Image(16, 16, {1, 2, 3, 255}));
     EXPECT_NE(mapRefusal("").find("map.png: empty"), std::string::npos);
     EXPECT_NE(mapRefusal("GIF89a....").find("map.png: not a PNG or JPEG"), std::string::npos);
     EXPECT_NE(mapRefusal(good.substr(0, good.size() / 2)).find("map.png: cannot decode the PNG"),
@@ -85,12 +68,13 @@ TEST(TextureFile, BadMapsAreNamedWithTheFile) {
     std::string corrupt = good;
     for (std::size_t i = 40; i < corrupt.size(); ++i) corrupt[i] = static_cast<char>(0x5a);
     EXPECT_NE(mapRefusal(corrupt).find("map.png: cannot decode"), std::string::npos);
-    EXPECT_NE(mapRefusal(claimedPngHeader(100000, 100000))
+    EXPECT_NE(mapRefusal(test::claimedPngHeader(100000, 100000))
                   .find("map.png: is 100000x100000; a map's sides "
                         "are 1 to 16384 pixels"),
               std::string::npos)
-        << mapRefusal(claimedPngHeader(100000, 100000));
-    EXPECT_NE(mapRefusal(claimedPngHeader(16384, 16385)).find("is 16384x16385"), std::string::npos);
+        << mapRefusal(test::claimedPngHeader(100000, 100000));
+    EXPECT_NE(mapRefusal(test::claimedPngHeader(16384, 16385)).find("is 16384x16385"),
+              std::string::npos);
     EXPECT_NE(mapRefusal(std::string("\xff\xd8\xff\xe0", 4)).find("map.png: cannot read its JPEG"),
               std::string::npos)
         << mapRefusal(std::string("\xff\xd8\xff\xe0", 4));
@@ -105,67 +89,77 @@ TEST(TextureFile, BadMapsAreNamedWithTheFile) {
     EXPECT_THROW((void)readTextureFile(dir), InputFileError);
 }
 
-// A PNG of `side` x `side` one-bit grey pixels, all white but the first row's first pixel
-// black: its deflate stream in stored blocks, so that it is written in no time at any size.
-std::string storedGreyPng(std::uint32_t side) {
-    auto be32 = [](std::string& s, std::uint32_t v) {
-        for (int k = 3; k >= 0; --k) s += static_cast<char>((v >> (8 * k)) & 0xffu);
-    };
-    std::uint32_t table[256];
-    for (std::uint32_t n = 0; n < 256; ++n) {
-        std::uint32_t c = n;
-        for (int k = 0; k < 8; ++k) c = c & 1u ? 0xedb88320u ^ (c >> 1) : c >> 1;
-        table[n] = c;
-    }
-    auto chunk = [&](std::string& out, const char* type, const std::string& data) {
-        be32(out, static_cast<std::uint32_t>(data.size()));
-        const std::string body = type + data;
-        std::uint32_t crc = 0xffffffffu;
-        for (const char ch : body)
-            crc = table[(crc ^ static_cast<unsigned char>(ch)) & 0xffu] ^ (crc >> 8);
-        out += body;
-        be32(out, crc ^ 0xffffffffu);
-    };
-    std::string ihdr;
-    be32(ihdr, side);
-    be32(ihdr, side);
-    ihdr += std::string("\x01\x00\x00\x00\x00", 5);  // 1 bit, grey
-    const std::size_t row = 1 + (side + 7) / 8;      // the filter byte, then the bits
-    std::string raw(row * side, static_cast<char>(0xff));
-    for (std::size_t y = 0; y < side; ++y) raw[y * row] = 0;  // filter: none
-    raw[1] = static_cast<char>(0x7f);                         // the first pixel black
-    std::string z = "\x78\x01";
-    std::uint32_t a = 1, b = 0;
-    for (const char ch : raw) {
-        a = (a + static_cast<unsigned char>(ch)) % 65521u;
-        b = (b + a) % 65521u;
-    }
-    for (std::size_t at = 0; at < raw.size(); at += 65535) {
-        const std::size_t n = std::min<std::size_t>(65535, raw.size() - at);
-        z += static_cast<char>(at + n == raw.size() ? 1 : 0);
-        z += static_cast<char>(n & 0xff);
-        z += static_cast<char>(n >> 8);
-        z += static_cast<char>(~n & 0xff);
-        z += static_cast<char>((~n >> 8) & 0xff);
-        z.append(raw, at, n);
-    }
-    be32(z, (b << 16) | a);
-    std::string png = "\x89PNG\r\n\x1a\n";
-    chunk(png, "IHDR", ihdr);
-    chunk(png, "IDAT", z);
-    chunk(png, "IEND", "");
-    return png;
-}
-
 // The largest map a file may be, 16384 a side, is read whole (one more is refused: above);
 // about 10 s here, most of it the 1 GiB of RGBA.
 TEST(TextureFile, ASixteenThousandSidedMapIsRead) {
-    const Image big = decodeTexture(storedGreyPng(16384), "big.png");
+#if defined(PHONGLAB_ASAN)
+    // The release tests read it; under AddressSanitizer its 2 GiB of pixels take a minute of
+    // the CI's budget and check nothing more.
+    GTEST_SKIP() << "a 16384x16384 map is read in the release tests";
+#endif
+    const Image big = decodeTexture(test::storedGreyPng(16384), "big.png");
     ASSERT_EQ(big.width(), 16384);
     ASSERT_EQ(big.height(), 16384);
     EXPECT_EQ(big.at(0, 0), (Rgba8{0, 0, 0, 255}));
     EXPECT_EQ(big.at(16383, 16383), (Rgba8{255, 255, 255, 255}));
-    EXPECT_EQ(decodeTexture(storedGreyPng(5), "small.png").at(1, 0), (Rgba8{255, 255, 255, 255}));
+    EXPECT_EQ(decodeTexture(test::storedGreyPng(5), "small.png").at(1, 0),
+              (Rgba8{255, 255, 255, 255}));
+}
+
+// The maps' sources: what text names one, and loadMap's keeping: a built-in made once, a file
+// read again when it changes, a file that fails not kept (mended, it is read), a registered map
+// before a file of the same name.
+TEST(MapSource, NamesAreCheckedAndFilesReadAgainWhenTheyChange) {
+    EXPECT_TRUE(isMapSource("builtin:crate"));
+    EXPECT_TRUE(isMapSource("maps/wood.png"));
+    EXPECT_FALSE(isMapSource("builtin:wood"));
+    EXPECT_FALSE(isMapSource("none"));
+    EXPECT_FALSE(isMapSource(""));
+    EXPECT_EQ(loadMap("builtin:crate"), loadMap("builtin:crate"));  // made once
+
+    const fs::path dir = test::freshTestFolder("map-source");
+    const fs::path file = dir / "m.png";
+    // Files of clearly different lengths: a change within the clock's tick keeps the time.
+    auto patterned = [](int w, int h) {
+        Image img(w, h);
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                img.at(x, y) = {static_cast<std::uint8_t>(x * 37 + y * 11),
+                                static_cast<std::uint8_t>(x * 5 + y * 91), 7, 255};
+            }
+        }
+        return img;
+    };
+    writePng(file, patterned(4, 4));
+    const auto first = loadMap(file.string());
+    EXPECT_EQ(loadMap(file.string()), first);  // unchanged: the same chain
+    writePng(file, patterned(64, 16));         // another file: read again
+    const auto second = loadMap(file.string());
+    ASSERT_NE(second, first);
+    EXPECT_EQ(second->level(0).width(), 64);
+    std::ofstream(file, std::ios::binary) << "not an image";
+    EXPECT_THROW((void)loadMap(file.string()), InputFileError);
+    writePng(file, Image(2, 2, {70, 80, 90, 255}));
+    EXPECT_EQ(loadMap(file.string())->level(0).at(0, 0), (Rgba8{70, 80, 90, 255}));
+
+    registerMap((dir / "given.png").string(), Image(3, 3, {1, 2, 3, 255}));
+    EXPECT_EQ(loadMap((dir / "given.png").string())->level(0).width(), 3);  // no such file
+}
+
+// How much a sample hangs on the filter's weights: nothing on a flat map or under nearest, the
+// texels' spread at a sharp edge.
+TEST(TextureSampler, TheContrastIsTheBlendedTexelsSpread) {
+    const MipChain flat(Image(8, 8, {100, 100, 100, 255}));
+    EXPECT_EQ(sampleContrast(flat, TextureFilter::Linear, {0.3f, 0.3f}, {}), 0.0f);
+    Image halves(8, 8, {0, 0, 0, 255});
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 4; x < 8; ++x) halves.at(x, y) = {255, 255, 255, 255};
+    }
+    const MipChain edge(std::move(halves));
+    // At the edge (u = 0.5) bilinear blends a black and a white texel; inside a half, none.
+    EXPECT_FLOAT_EQ(sampleContrast(edge, TextureFilter::Linear, {0.5f, 0.5f}, {}), 1.0f);
+    EXPECT_EQ(sampleContrast(edge, TextureFilter::Linear, {0.75f, 0.5f}, {}), 0.0f);
+    EXPECT_EQ(sampleContrast(edge, TextureFilter::Nearest, {0.5f, 0.5f}, {}), 0.0f);
 }
 
 TEST(MipChain, HalvesEachLevelDownToOneTexelWithTheRoundedMean) {

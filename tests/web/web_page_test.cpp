@@ -352,10 +352,17 @@ TEST_F(WebPage, AMapFileOpenedOnThePageMatchesTheReference) {
     EXPECT_NE(
         browser_->evaluate("phonglab.command()").get<std::string>().find("--diffuse-map ramp.png"),
         std::string::npos);
-    // Bytes that are no image: named, and the map stays.
+    // Bytes that are no image: named, and the map stays (the same image); a name never opened
+    // is refused as the map's value, and the map stays too.
     const nlohmann::json bad =
         browser_->evaluate("phonglab.openMap(new Uint8Array([1, 2, 3]), 'notes.txt')");
     EXPECT_NE(bad.get<std::string>().find("notes.txt: not an image"), std::string::npos) << bad;
+    EXPECT_EQ(compareImages(pixels(), actual).maxDiff, 0);
+    browser_->evaluate(
+        "(() => { const t = document.querySelector('.row[data-parameter=diffuse-map] input.map'); "
+        "t.value = 'never-opened.png'; t.dispatchEvent(new Event('change')); })()");
+    EXPECT_NE(pageErrors().find("diffuse-map"), std::string::npos) << pageErrors();
+    EXPECT_EQ(compareImages(pixels(), actual).maxDiff, 0);
 }
 
 // The inspected pixel of the crate: the page's ledger has the maps' uv and texels, the CPU's
