@@ -48,6 +48,7 @@
       sync: M.cwrap("pl_sync", null, []),
       program: M.cwrap("pl_program", "string", ["string", "string"]),
       map: M.cwrap("pl_map", "string", ["string", "number", "number", "number"]),
+      exercises: () => JSON.parse(M.ccall("pl_exercises", "string", [], [])),
       starter: (e) => JSON.parse(M.ccall("pl_starter", "string", ["string"], [e])),
       check: (e) => JSON.parse(M.ccall("pl_check", "string", ["string"], [e])),
     };
@@ -602,7 +603,6 @@
     }
 
     // --- the Exercise section: your own chapter code, built, drawn and checked ----------------
-    const EXERCISES = ["diffuse", "specular", "blinn", "view-space", "gouraud"];
     const editors = {
       vertex: { text: $("vertex-source"), gutter: $("vertex-gutter"), file: "mine.vert" },
       fragment: { text: $("fragment-source"), gutter: $("fragment-gutter"), file: "mine.frag" },
@@ -675,7 +675,12 @@
       editors.fragment.text.value = s.fragment;
       markErrors("");
     }
-    for (const e of EXERCISES) $("exercise-name").add(new Option(e, e));
+    // The command line's exercises, from the wasm: the list cannot drift from `check`'s.
+    for (const e of api.exercises()) {
+      const o = new Option(e.name, e.name);
+      o.title = e.meaning;
+      $("exercise-name").add(o);
+    }
     $("exercise-name").value = "specular";
     for (const which of ["vertex", "fragment"]) {
       const t = editors[which].text;

@@ -554,14 +554,14 @@ using SceneSlip = void (*)(Scene&);
 std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& battery,
                                    const std::vector<Image>& yours, const LearnerConstants& c,
                                    Mistake mistake, std::vector<Image>* expected,
-                                   SceneSlip slip = nullptr) {
+                                   SceneSlip slip = nullptr, bool coarseWeights = false) {
     std::vector<SceneVerdict> out;
     for (std::size_t i = 0; i < battery.size(); ++i) {
         Scene scene = expectedScene(e, battery[i], c, mistake);
         if (slip != nullptr) slip(scene);
         const ReferenceImage ref = renderReference(scene);
         const ReferenceComparison cmp =
-            compareWithReference(withTiesForgiven(yours.at(i), ref), ref);
+            compareWithReference(withTiesForgiven(yours.at(i), ref), ref, coarseWeights);
         SceneVerdict v;
         v.name = battery[i].name;
         v.passed = withinSpine(cmp);
@@ -775,13 +775,13 @@ const MapsSlip kMapsSlips[] = {
 // the reference at the uniforms as set; what the images have of them is found all the same, for
 // the diagnosis, and the chapter's slips are tried.
 CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& battery,
-                             const std::vector<Image>& yours) {
+                             const std::vector<Image>& yours, bool coarseWeights) {
     CheckReport report;
     report.exercise = e;
     std::vector<SceneSamples> samples = sample(e, battery, yours, Mistake::None);
     report.found = rounded(e, fitConstants(e, samples));
-    report.scenes =
-        verdicts(e, battery, yours, kMaterialsConstants, Mistake::None, &report.expected);
+    report.scenes = verdicts(e, battery, yours, kMaterialsConstants, Mistake::None,
+                             &report.expected, nullptr, coarseWeights);
     report.passed = allPass(report.scenes);
     if (report.passed) return report;
 
@@ -812,7 +812,7 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
     auto trySlip = [&](const char* name, const char* meaning, SceneSlip apply) {
         if (!d.message.empty()) return;
         if (allPass(verdicts(e, failingScenes, failingImages, kMaterialsConstants, Mistake::None,
-                             nullptr, apply))) {
+                             nullptr, apply, coarseWeights))) {
             d.message = "your images match the slip " + std::string(name) + " in " +
                         std::to_string(failing.size()) + " of " + std::to_string(failing.size()) +
                         " failing scenes: " + meaning;
@@ -835,10 +835,10 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
 
 CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                           const std::vector<Image>& yours,
-                          const std::optional<LearnerConstants>& fixed,
-                          const LearnerSource& source) {
+                          const std::optional<LearnerConstants>& fixed, const LearnerSource& source,
+                          bool coarseWeights) {
     // Nothing of the learner's to find there but slips: phonglab sets every value.
-    if (phonglabSetsUniforms(e)) return gradeSetUniforms(e, battery, yours);
+    if (phonglabSetsUniforms(e)) return gradeSetUniforms(e, battery, yours, coarseWeights);
     CheckReport report;
     report.exercise = e;
     report.fixedConstants = fixed.has_value();

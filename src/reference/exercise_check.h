@@ -144,10 +144,13 @@ struct LearnerSource {
 
 // Holds the learner's images (one per battery scene, in its order) to the reference. `fixed`:
 // the constants a teacher grades with (--strengths); otherwise they are found from the images.
+// `coarseWeights`: the images are a sampler's with coarser filter weights than llvmpipe's (a
+// browser's SwiftShader), so a map's sharp texel edges are left out (compareWithReference's);
+// only the maps exercises have them, and those are graded at the uniforms phonglab sets.
 CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                           const std::vector<Image>& yours,
-                          const std::optional<LearnerConstants>& fixed,
-                          const LearnerSource& source);
+                          const std::optional<LearnerConstants>& fixed, const LearnerSource& source,
+                          bool coarseWeights = false);
 
 // The found constants alone (least squares over the reference's terms where nothing clips, the
 // shininess by a search, the guard whichever fits), with `mistake` in the reference.

@@ -572,6 +572,16 @@ EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* frag
     }
 }
 
+// The exercises `check` grades, in the command line's order: [{name, meaning}].
+EMSCRIPTEN_KEEPALIVE const char* pl_exercises() {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
+        out.push_back({{"name", std::string(kExerciseNames[i])},
+                       {"meaning", std::string(kExerciseMeanings[i])}});
+    }
+    return give(jsonText(out));
+}
+
 // The exercise's starter files, as `phonglab exercise start` writes them: {vertex, fragment}.
 EMSCRIPTEN_KEEPALIVE const char* pl_starter(const char* exercise) {
     const auto e = exerciseNamed(exercise);
@@ -600,8 +610,10 @@ EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
         const std::vector<BatteryScene> battery = exerciseBattery(*e);
         const std::vector<Image> yours = drawBattery(*l.renderer, *l.learner, battery);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        // The browser's sampler weighs texels more coarsely than llvmpipe's: see gradeExercise.
         const CheckReport r = gradeExercise(*e, battery, yours, std::nullopt,
-                                            {l.learner->vertexText(), l.learner->fragmentText()});
+                                            {l.learner->vertexText(), l.learner->fragmentText()},
+                                            /*coarseWeights=*/true);
         return give(jsonText(checkReportJson(r, {})));
     } catch (const std::exception& ex) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -21,6 +21,7 @@
 #include "io/scene_file.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
+#include "reference/exercise_check.h"
 #include "reference/pixel_ledger.h"
 #include "scene/demo_scene.h"
 #include "scene/scene_flags.h"
@@ -685,6 +686,61 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
     ASSERT_EQ(test::runPhonglab({"exercise", "start", "gouraud", started.string()}).exitCode, 0);
     EXPECT_EQ(browser_->evaluate("phonglab.starter('gouraud').vertex"),
               read(started / "gouraud.vert"));
+}
+
+// The Lighting maps chapter's exercises on the page: listed as the command line lists every
+// exercise, the solutions pass with the maps bound at the chapter's names, and a plumbing slip
+// is named as `check` names it (the browser's coarser filter weights left out at the texels'
+// sharp edges, as the page's map renders are).
+TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
+    const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    const fs::path vert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
+    auto read = [](const fs::path& p) {
+        std::ifstream in(p);
+        std::stringstream t;
+        t << in.rdbuf();
+        return t.str();
+    };
+    open("size=320x240");
+    const nlohmann::json listed = nlohmann::json::parse(
+        browser_
+            ->evaluate("JSON.stringify([...document.getElementById('exercise-name').options]"
+                       ".map((o) => o.value))")
+            .get<std::string>());
+    ASSERT_EQ(listed.size(), kExerciseNames.size());
+    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
+        EXPECT_EQ(listed[i], std::string(kExerciseNames[i]));
+    }
+    struct Case {
+        const char* exercise;
+        const char* fragment;
+        const char* named;  // the slip's name; null: the solution
+    };
+    for (const Case& c : {Case{"lighting-maps", "lighting_maps.frag", nullptr},
+                          Case{"emission", "emission.frag", nullptr},
+                          Case{"lighting-maps", "lighting_maps_swapped.frag", "maps-swapped"},
+                          Case{"emission", "emission_not_added.frag", "emission-not-added"}}) {
+        const std::string built =
+            browser_
+                ->evaluate("phonglab.program(" + nlohmann::json(read(vert)).dump() + ", " +
+                           nlohmann::json(read(data / c.fragment)).dump() + ")")
+                .get<std::string>();
+        ASSERT_EQ(built, "") << c.fragment;
+        const nlohmann::json page =
+            nlohmann::json::parse(browser_
+                                      ->evaluate("JSON.stringify(phonglab.check(" +
+                                                 nlohmann::json(c.exercise).dump() + "))")
+                                      .get<std::string>());
+        ASSERT_FALSE(page.contains("error")) << page.dump(1);
+        EXPECT_GE(page["scenes"].size(), 12u);
+        EXPECT_EQ(page["passed"].get<bool>(), c.named == nullptr)
+            << c.exercise << " " << c.fragment << ": " << page.dump(1);
+        if (c.named != nullptr) {
+            EXPECT_NE(page["diagnosis"]["message"].get<std::string>().find(c.named),
+                      std::string::npos)
+                << page.dump(1);
+        }
+    }
 }
 
 TEST_F(WebPage, AnObjMeshIsRefusedAndTheCubeDrawn) {
