@@ -891,6 +891,16 @@ class Lab {
             maps += (maps.empty() ? "" : "|") + (m.empty() ? std::string("none") : m);
         }
         layout_.setState("maps0", maps);
+        // How each was read: "read", "last-good" (its file cannot be read now; its last good
+        // read is drawn), or "none".
+        std::string reads;
+        for (const std::string& m : state_.scene.materials.at(0).maps) {
+            reads +=
+                (reads.empty() ? "" : "|") + std::string(m.empty()                   ? "none"
+                                                         : mapReadProblem(m).empty() ? "read"
+                                                                                     : "last-good");
+        }
+        layout_.setState("maps0_read", reads);
         layout_.setState("panel_redraws", std::to_string(panelCache_.redraws()));
         layout_.setState("view_alone_frames", std::to_string(viewAloneFrames_));
         // The split's divider: its column in the view, or "off".

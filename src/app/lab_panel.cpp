@@ -16,6 +16,7 @@
 #include "app/key_bindings.h"
 #include "app/lab_controller.h"
 #include "geometry/mesh_spec.h"
+#include "image/map_source.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "lighting/vector_colours.h"
@@ -240,6 +241,15 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
             record(c, name + "/on");
             ImGui::SameLine();
             typedField(p.spec, ref, name, label, "builtin:crate, map.png", toText(p.spec, ref), c);
+            // A file read once that cannot be read now (mid-save, moved away): still drawn.
+            if (const std::string why = m->empty() ? std::string() : mapReadProblem(*m);
+                !why.empty()) {
+                ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 120, 100, 255));
+                ImGui::TextWrapped("%s; drawn from its last good read until the file reads again",
+                                   why.c_str());
+                ImGui::PopStyleColor();
+                record(c, name + "/problem");
+            }
             break;
         }
         case ValueType::Counts: {

@@ -2,7 +2,9 @@
 // kept once made.
 #include "image/map_source.h"
 
-#include <filesystem>
+#include <sys/stat.h>
+
+#include <ctime>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -18,17 +20,67 @@ namespace phonglab {
 
 namespace {
 
-struct Kept {
-    // A file's size and last write, when read: a change reads it again.
+// A version of a file, told without reading it: its size, its inode, and its last write and
+// last status change in nanoseconds. The status change cannot be set back, so an edit that keeps
+// the size and restores the time (`cp -p`, `touch -r`) is still a change.
+struct FileVersion {
+    bool exists = false;  // false: it could not be stat'ed (moved away, mid-save)
     std::uintmax_t size = 0;
-    std::filesystem::file_time_type written{};
-    std::shared_ptr<const MipChain> chain;
+    std::uint64_t device = 0, inode = 0;
+    std::int64_t writtenNs = 0, changedNs = 0;
+    bool operator==(const FileVersion&) const = default;
+};
+
+#ifndef __EMSCRIPTEN__
+std::int64_t nanoseconds(const timespec& t) {
+    return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec;
+}
+
+std::int64_t nowNs() {
+    timespec t{};
+    clock_gettime(CLOCK_REALTIME, &t);  // the clock file times are stamped with
+    return nanoseconds(t);
+}
+
+// A file changed this recently when read may change again within the same time stamp (a
+// jiffy on Linux, 2 s on FAT), unseen: it is read once more when this has passed (git's "racy"
+// files).
+constexpr std::int64_t kRacyNs = 2'000'000'000;
+#endif
+
+struct Kept {
+    FileVersion version;                    // the file's when read; built-ins: none
+    bool racy = false;                      // read within kRacyNs of its change
+    std::shared_ptr<const MipChain> chain;  // the last good read
+    std::optional<FileVersion> failed;      // the version since read that could not be
+    std::string failure;                    // and why
+    std::uint64_t lastUse = 0;
 };
 
 struct MapStore {
     std::mutex lock;  // the reference's threads and the lab may ask at once
     std::map<std::string, Kept, std::less<>> kept;
     std::map<std::string, std::shared_ptr<const MipChain>, std::less<>> registered;
+    std::uint64_t uses = 0;
+    // Chains held by nobody else are dropped, the least recently used first, past this.
+    std::size_t keepBytes = std::size_t{512} << 20;
+
+    // Drops the least recently used chains nobody else holds (a chain in use costs nothing
+    // more kept, and dropping it would read it again each frame) until they fit in keepBytes
+    // with `incoming` more, a chain about to be kept and handed out.
+    void evict(std::size_t incoming = 0) {
+        for (;;) {
+            std::size_t loose = incoming;
+            auto oldest = kept.end();
+            for (auto k = kept.begin(); k != kept.end(); ++k) {
+                if (k->second.chain.use_count() != 1) continue;
+                loose += k->second.chain->bytes();
+                if (oldest == kept.end() || k->second.lastUse < oldest->second.lastUse) oldest = k;
+            }
+            if (loose <= keepBytes || oldest == kept.end()) return;
+            kept.erase(oldest);
+        }
+    }
 };
 
 MapStore& store() {
@@ -36,7 +88,36 @@ MapStore& store() {
     return s;
 }
 
+#ifndef __EMSCRIPTEN__
+FileVersion fileVersion(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return {};
+    return {true,
+            static_cast<std::uintmax_t>(st.st_size),
+            static_cast<std::uint64_t>(st.st_dev),
+            static_cast<std::uint64_t>(st.st_ino),
+            nanoseconds(st.st_mtim),
+            nanoseconds(st.st_ctim)};
+}
+#endif
+
 }  // namespace
+
+std::string mapReadProblem(const std::string& source) {
+    MapStore& s = store();
+    const std::lock_guard<std::mutex> hold(s.lock);
+    const auto k = s.kept.find(source);
+    return k == s.kept.end() ? std::string() : k->second.failure;
+}
+
+std::size_t keepMapBytes(std::size_t bytes) {
+    MapStore& s = store();
+    const std::lock_guard<std::mutex> hold(s.lock);
+    const std::size_t was = s.keepBytes;
+    s.keepBytes = bytes;
+    s.evict();
+    return was;
+}
 
 std::string mapSourceAccepted() {
     std::string out = "none, ";
@@ -83,6 +164,7 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
         if (const auto r = s.registered.find(source); r != s.registered.end()) return r->second;
         if (const auto k = s.kept.find(source);
             source.starts_with(kBuiltinPrefix) && k != s.kept.end()) {
+            k->second.lastUse = ++s.uses;
             return k->second.chain;
         }
     }
@@ -96,30 +178,55 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
         }
         auto chain = std::make_shared<const MipChain>(std::move(*made));
         const std::lock_guard<std::mutex> hold(s.lock);
-        return s.kept.try_emplace(source, Kept{0, {}, chain}).first->second.chain;
+        Kept& kept =
+            s.kept.try_emplace(source, Kept{{}, false, chain, std::nullopt, {}, 0}).first->second;
+        kept.lastUse = ++s.uses;
+        return kept.chain;
     }
 #ifdef __EMSCRIPTEN__
     throw InputFileError(source, "not a map opened on the page; a map is " + mapSourceAccepted());
 #else
-    std::error_code ec;
-    const std::uintmax_t size = std::filesystem::file_size(source, ec);
-    const std::filesystem::file_time_type written =
-        ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(source, ec);
-    if (!ec) {
+    const FileVersion now = fileVersion(source);
+    {
         const std::lock_guard<std::mutex> hold(s.lock);
-        if (const auto k = s.kept.find(source);
-            k != s.kept.end() && k->second.size == size && k->second.written == written) {
-            return k->second.chain;
+        if (const auto k = s.kept.find(source); k != s.kept.end()) {
+            Kept& kept = k->second;
+            // A racy read is trusted until the time stamp's tick has surely passed, then read
+            // once more.
+            const bool trusted = !kept.racy || nowNs() - now.changedNs < kRacyNs;
+            if (now.exists && now == kept.version && trusted) {
+                kept.lastUse = ++s.uses;
+                kept.failed.reset();
+                kept.failure.clear();
+                return kept.chain;
+            }
+            // The same broken version as last time: not read again each frame.
+            if (kept.failed && *kept.failed == now) {
+                kept.lastUse = ++s.uses;
+                return kept.chain;
+            }
         }
     }
-    // Every way the file can be wrong is named by readTextureFile; a file that fails is not
-    // kept (an edit that mends it is read again).
-    auto chain = std::make_shared<const MipChain>(readTextureFile(source));
-    if (!ec) {
+    // Every way the file can be wrong is named by readTextureFile.
+    try {
+        auto chain = std::make_shared<const MipChain>(readTextureFile(source));
         const std::lock_guard<std::mutex> hold(s.lock);
-        s.kept[source] = {size, written, chain};
+        s.kept.erase(source);  // its last read is replaced, not kept beside
+        s.evict(chain->bytes());
+        s.kept[source] = {now,     nowNs() - now.changedNs < kRacyNs, chain, std::nullopt, {},
+                          ++s.uses};
+        return chain;
+    } catch (const InputFileError& e) {
+        // A file read once and unreadable now (mid-save, moved away) is drawn from its last
+        // good read, which mapReadProblem says; one never read is refused.
+        const std::lock_guard<std::mutex> hold(s.lock);
+        const auto k = s.kept.find(source);
+        if (k == s.kept.end()) throw;
+        k->second.failed = now;
+        k->second.failure = e.what();
+        k->second.lastUse = ++s.uses;
+        return k->second.chain;
     }
-    return chain;
 #endif
 }
 

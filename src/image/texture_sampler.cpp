@@ -84,6 +84,14 @@ MipChain::MipChain(Image base) {
     }
 }
 
+std::size_t MipChain::bytes() const {
+    std::size_t n = 0;
+    for (const Image& l : levels_) {
+        n += static_cast<std::size_t>(l.width()) * static_cast<std::size_t>(l.height()) * 4;
+    }
+    return n;
+}
+
 float levelOfDetail(const MipChain& chain, const UvDerivatives& d) {
     const glm::vec2 size(static_cast<float>(chain.level(0).width()),
                          static_cast<float>(chain.level(0).height()));

@@ -26,6 +26,8 @@ class MipChain {
     explicit MipChain(Image base);
     int levelCount() const { return static_cast<int>(levels_.size()); }
     const Image& level(int i) const { return levels_.at(static_cast<std::size_t>(i)); }
+    // Every level's bytes together (RGBA8): what keeping the chain costs.
+    std::size_t bytes() const;
 
   private:
     std::vector<Image> levels_;

@@ -1085,6 +1085,50 @@ TEST_F(LabE2E, TheMapsBoxesAndFieldsAreWhatRenderDraws) {
     quitWithEsc();
 }
 
+// A map file edited while the lab runs: the save is drawn; a file that cannot be read now (a
+// save half done, moved away) keeps its last good read on screen and the panel says why, and
+// the lab goes on; mended, it is drawn again.
+TEST_F(LabE2E, AMapFileThatBreaksKeepsItsLastGoodReadAndIsNamed) {
+    dir_ = freshDir("map-file-edits");
+    auto stripes = [](std::uint8_t r, std::uint8_t g) {
+        Image img(16, 16, {r, g, 40, 255});
+        for (int y = 0; y < 16; y += 4) {
+            for (int x = 0; x < 16; ++x) img.at(x, y) = {240, 230, 200, 255};
+        }
+        return img;
+    };
+    const fs::path map = dir_ / "wood.png", first = dir_ / "first.png",
+                   second = dir_ / "second.png";
+    writePng(first, stripes(150, 90));
+    writePng(second, stripes(60, 120));
+    fs::copy_file(first, map);
+    auto flags = [&](const fs::path& file) {
+        return std::vector<std::string>{"--size",   "640x600", "--camera",      "1.2,1,2.8",
+                                        "--target", "0,0,0",   "--diffuse-map", file.string()};
+    };
+    start("map-edits", flags(map));
+    waitForStateEquals("maps0_read", "read|none|none");
+    auto shoot = [&](const fs::path& drawn, const std::string& name) {
+        pointAt(600, 300);
+        const auto shot = lab_->screenshot(10s);
+        ASSERT_TRUE(shot.has_value());
+        expectMatchesRender(*shot, flags(drawn), dir_, name);
+    };
+    shoot(first, "map-first");
+    std::ofstream(map, std::ios::binary | std::ios::trunc) << "\x89PNG half a save";
+    waitForStateEquals("maps0_read", "last-good|none|none");
+    (void)findWidget("materials/0/diffuse-map/problem");
+    EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a broken map file ended the lab";
+    shoot(first, "map-broken");
+    fs::remove(map);
+    waitFrames(3);
+    EXPECT_EQ(state("maps0_read"), "last-good|none|none");
+    fs::copy_file(second, map);
+    waitForStateEquals("maps0_read", "read|none|none");
+    shoot(second, "map-second");
+    quitWithEsc();
+}
+
 TEST_F(LabE2E, AGridIsDrawnAsRenderDrawsItAndIsInTheCopiedCommand) {
     const auto flags =
         withSize("400x300", {"--grid", "6,6,6", "--camera", "8,6,16", "--target", "0,0,0"});

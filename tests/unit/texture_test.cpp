@@ -1,9 +1,13 @@
 // Lighting maps on the CPU: reading PNG and JPEG files (every bad file named), the mip levels
 // phonglab makes, and GL's filtering and level of detail as the reference samples them.
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -137,13 +141,72 @@ TEST(MapSource, NamesAreCheckedAndFilesReadAgainWhenTheyChange) {
     const auto second = loadMap(file.string());
     ASSERT_NE(second, first);
     EXPECT_EQ(second->level(0).width(), 64);
+    EXPECT_EQ(mapReadProblem(file.string()), "");
+    // Broken once read (a save half done): its last good read, and why.
     std::ofstream(file, std::ios::binary) << "not an image";
-    EXPECT_THROW((void)loadMap(file.string()), InputFileError);
-    writePng(file, Image(2, 2, {70, 80, 90, 255}));
+    EXPECT_EQ(loadMap(file.string()), second);
+    EXPECT_NE(mapReadProblem(file.string()).find(file.string() + ": "), std::string::npos)
+        << mapReadProblem(file.string());
+    fs::remove(file);  // moved away: the same
+    EXPECT_EQ(loadMap(file.string()), second);
+    EXPECT_NE(mapReadProblem(file.string()), "");
+    writePng(file, Image(2, 2, {70, 80, 90, 255}));  // mended: read
     EXPECT_EQ(loadMap(file.string())->level(0).at(0, 0), (Rgba8{70, 80, 90, 255}));
+    EXPECT_EQ(mapReadProblem(file.string()), "");
+    // A file never read that cannot be read is refused.
+    EXPECT_THROW((void)loadMap((dir / "none.png").string()), InputFileError);
+    std::ofstream(dir / "bad.png", std::ios::binary) << "not an image";
+    EXPECT_THROW((void)loadMap((dir / "bad.png").string()), InputFileError);
 
     registerMap((dir / "given.png").string(), Image(3, 3, {1, 2, 3, 255}));
     EXPECT_EQ(loadMap((dir / "given.png").string())->level(0).width(), 3);  // no such file
+}
+
+// An edit that keeps the file's size and time is still seen: saved as editors save (a new file
+// renamed over it: another inode), or in place within the time stamp's tick (read again once
+// the tick has surely passed).
+TEST(MapSource, AnEditOfTheSameSizeAndTimeIsReadAgain) {
+    const fs::path dir = test::freshTestFolder("map-source-same");
+    const fs::path file = dir / "m.png";
+    writePng(file, Image(4, 4, {10, 20, 30, 255}));
+    const auto written = fs::last_write_time(file);
+    EXPECT_EQ(loadMap(file.string())->level(0).at(0, 0), (Rgba8{10, 20, 30, 255}));
+    writePng(dir / "saving.png", Image(4, 4, {40, 50, 60, 255}));
+    ASSERT_EQ(fs::file_size(dir / "saving.png"), fs::file_size(file));
+    fs::last_write_time(dir / "saving.png", written);
+    fs::rename(dir / "saving.png", file);
+    EXPECT_EQ(loadMap(file.string())->level(0).at(0, 0), (Rgba8{40, 50, 60, 255}));
+    // In place, the time set back: the change time may fall in the same tick as the read's.
+    writePng(file, Image(4, 4, {70, 80, 90, 255}));
+    fs::last_write_time(file, written);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2100));
+    EXPECT_EQ(loadMap(file.string())->level(0).at(0, 0), (Rgba8{70, 80, 90, 255}));
+}
+
+// The maps kept are bounded: chains nobody holds are dropped past the budget, the least
+// recently used first; a chain in use is kept whatever it costs (dropped, it would be read
+// again each frame).
+TEST(MapSource, ChainsNobodyHoldsAreDroppedPastTheBudget) {
+    const fs::path dir = test::freshTestFolder("map-source-budget");
+    std::vector<std::string> files;
+    for (int i = 0; i < 3; ++i) {
+        files.push_back((dir / ("m" + std::to_string(i) + ".png")).string());
+        writePng(files.back(), Image(64, 64, {static_cast<std::uint8_t>(i), 0, 0, 255}));
+    }
+    const std::size_t chainBytes = MipChain(Image(64, 64)).bytes();
+    EXPECT_EQ(chainBytes,
+              std::size_t{4} * (64 * 64 + 32 * 32 + 16 * 16 + 8 * 8 + 4 * 4 + 2 * 2 + 1));
+    const std::size_t was = keepMapBytes(chainBytes + chainBytes / 2);  // room for one
+    std::weak_ptr<const MipChain> first = loadMap(files[0]);
+    EXPECT_FALSE(first.expired());
+    const std::shared_ptr<const MipChain> held = loadMap(files[1]);
+    EXPECT_TRUE(first.expired());  // it and the new one do not fit: the loose one dropped
+    std::weak_ptr<const MipChain> third = loadMap(files[2]);
+    EXPECT_FALSE(third.expired());                         // the held one costs nothing more kept
+    EXPECT_EQ(loadMap(files[1]), held);                    // held: kept, not read again
+    EXPECT_EQ(loadMap(files[0])->level(0).at(0, 0).r, 0);  // dropped: read again
+    EXPECT_TRUE(third.expired());                          // the least recently used loose one
+    keepMapBytes(was);
 }
 
 // How much a sample hangs on the filter's weights: nothing on a flat map or under nearest, the
