@@ -597,7 +597,7 @@
           "frame " + (sorted.length < 2 ? "…" : median.toFixed(1) + " ms") +
           " (median of the last 60), draw call " + s.cpu_ms.toFixed(1) +
           " ms" + (s.gpu_ms >= 0 ? ", GPU " + s.gpu_ms.toFixed(2) + " ms" : "") + "\n" +
-          s.renderer + (s.error ? "\n" + s.error : "");
+          s.renderer + (s.error ? "\n" + s.error : "") + (s.refused ? "\n" + s.refused : "");
       }
       requestAnimationFrame(loop);
     }

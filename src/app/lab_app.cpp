@@ -259,12 +259,12 @@ class Lab {
                                                    object0Mesh_ ? std::optional(normalMatrixFigure_(
                                                                       state_.scene, object0Mesh_))
                                                                 : std::nullopt,
-                                                   meshError_});
+                                                   meshError_, refusedAsDrawn(state_)});
             }
             checkMeshes();
             checkMaps();
             drawShaderErrors();
-            drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}});
+            drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}, {}});
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------
@@ -891,6 +891,8 @@ class Lab {
             maps += (maps.empty() ? "" : "|") + (m.empty() ? std::string("none") : m);
         }
         layout_.setState("maps0", maps);
+        const std::string refused = refusedAsDrawn(state_);
+        layout_.setState("refused", refused.empty() ? std::string("none") : refused);
         // How each was read: "read", "last-good" (its file cannot be read now; its last good
         // read is drawn), or "none".
         std::string reads;

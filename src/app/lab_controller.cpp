@@ -8,6 +8,8 @@
 #include "reference/inspect_arrows.h"
 #include "reference/side_view.h"
 #include "render/gpu_ledger.h"
+#include "scene/scene_flags.h"
+#include "scene/usage_error.h"
 
 namespace phonglab {
 
@@ -129,6 +131,30 @@ void toggleSideView(LabState& state, const PixelLedger* cpu) {
     state.lastNote =
         "side view of the arrows: the lighting still sees the point from your camera (the "
         "viewer, where V points); O or the button again to go back";
+}
+
+std::string refusedAsDrawn(const LabState& state) {
+    auto refusal = [](const Scene& scene) -> std::string {
+        try {
+            validateScene(scene);
+        } catch (const UsageError& e) {
+            const bool mapsUnder = scene.shading.evaluate == Evaluate::Vertex &&
+                                   std::any_of(scene.materials.begin(), scene.materials.end(),
+                                               [](const MaterialSpec& m) { return mapBits(m); });
+            return std::string(e.what()) +
+                   (mapsUnder ? " (drawn here per vertex, without the maps)" : "");
+        }
+        return {};
+    };
+    std::string out = refusal(state.scene);
+    if (state.split.on) {
+        Scene right = state.scene;
+        right.shading = state.split.right;
+        if (const std::string r = refusal(right); !r.empty() && r != out) {
+            out += (out.empty() ? "" : "; ") + std::string("the split's right half: ") + r;
+        }
+    }
+    return out.empty() ? out : "render refuses this scene: " + out;
 }
 
 }  // namespace phonglab

@@ -36,6 +36,11 @@ void toggleSplit(LabState& state);
 // The part of the view right of the divider, where the split's other shading is drawn.
 PixelRect splitRegion(const LabState& state);
 
+// Why `phonglab render` would refuse the scene as the lab draws it (validateScene), the split's
+// right half too when it is on: empty when it would not. A key or a split can reach what a flag
+// is refused (gouraud with lighting maps: drawn per vertex without them), so the lab says so.
+std::string refusedAsDrawn(const LabState& state);
+
 // The inspected point this frame: its pixel (it stays on its surface, so the pixel follows the
 // camera and the object), its ledger from the CPU reference and from the GL shader, in world
 // space, and their difference. No report when nothing is inspected, the point is out of view or

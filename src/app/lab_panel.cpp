@@ -869,6 +869,12 @@ ImDrawList* drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const 
     if (!s.lastError.empty()) {
         ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", s.lastError.c_str());
     }
+    if (!c.refused.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 120, 100, 255));
+        ImGui::TextWrapped("%s", c.refused.c_str());
+        ImGui::PopStyleColor();
+        record(c, "scene/refused");
+    }
     if (!s.lastNote.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.85f, 0.45f, 1));
         ImGui::TextWrapped("%s", s.lastNote.c_str());

@@ -536,6 +536,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"inspect_tool", l.state.inspectTool},
         {"side_view", l.state.sideViewFrom.has_value()},
         {"note", l.state.lastNote},
+        {"refused", refusedAsDrawn(l.state)},
         {"split_divider", l.state.split.divider},
         {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},
         {"animating", l.state.animation.playing},

@@ -1085,6 +1085,36 @@ TEST_F(LabE2E, TheMapsBoxesAndFieldsAreWhatRenderDraws) {
     quitWithEsc();
 }
 
+// Gouraud with lighting maps, which render refuses, reached by a key or by the split: the
+// panel says render refuses it and how the lab draws it; back to phong, nothing to say.
+TEST_F(LabE2E, GouraudWithMapsReachedByAKeyOrTheSplitIsNamed) {
+    start("gouraud-maps", withSize("400x300", {"--diffuse-map", "builtin:crate"}));
+    waitForStateEquals("refused", "none");
+    pointAt(300, 150);
+    ASSERT_TRUE(lab_->xdotool({"key", "2"}));  // shading: gouraud
+    auto says = [](const std::vector<std::string>& words) {
+        return [words](const std::string& v) {
+            return std::all_of(words.begin(), words.end(), [&](const std::string& w) {
+                return v.find(w) != std::string::npos;
+            });
+        };
+    };
+    waitForState("refused",
+                 says({"render refuses this scene", "--evaluate: vertex (Gouraud)",
+                       "material 0's lighting maps", "drawn here per vertex, without the maps"}),
+                 "gouraud with maps named");
+    (void)findWidget("scene/refused");
+    ASSERT_TRUE(lab_->xdotool({"key", "1"}));  // phong
+    waitForStateEquals("refused", "none");
+    ASSERT_TRUE(lab_->xdotool({"key", "b"}));  // the split: gouraud right of the divider
+    waitForState("refused",
+                 says({"the split's right half: --evaluate: vertex (Gouraud)", "without the maps"}),
+                 "the split's gouraud with maps named");
+    EXPECT_EQ(state("refused").find("render refuses this scene: the split's"), 0u)
+        << state("refused");
+    quitWithEsc();
+}
+
 // A map file edited while the lab runs: the save is drawn; a file that cannot be read now (a
 // save half done, moved away) keeps its last good read on screen and the panel says why, and
 // the lab goes on; mended, it is drawn again.

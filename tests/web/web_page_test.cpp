@@ -312,6 +312,29 @@ TEST_F(WebPage, TheBuiltInCrateMatchesTheReference) {
     }
 }
 
+// Gouraud with a map, which render refuses, reached by the page's key 2: the status line says
+// render refuses it and how the page draws it; phonglab's field for it is refused as a flag is.
+TEST_F(WebPage, GouraudWithMapsReachedByAKeyIsNamed) {
+    open("size=320x240&diffuse-map=builtin:crate");
+    EXPECT_EQ(browser_->evaluate("phonglab.status().refused"), "");
+    browser_->evaluate("phonglab.key(50, 0)");  // 2: gouraud
+    const std::string refused = browser_->evaluate("phonglab.status().refused").get<std::string>();
+    EXPECT_NE(refused.find("render refuses this scene: --evaluate: vertex (Gouraud)"),
+              std::string::npos)
+        << refused;
+    EXPECT_NE(refused.find("without the maps"), std::string::npos) << refused;
+    // The status line, rewritten twice a second by the page's frames, says it.
+    std::string line;
+    for (int i = 0; i < 40 && line.find("render refuses this scene") == std::string::npos; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        line =
+            browser_->evaluate("document.getElementById('status').textContent").get<std::string>();
+    }
+    EXPECT_NE(line.find("render refuses this scene"), std::string::npos) << line;
+    browser_->evaluate("phonglab.key(49, 0)");  // 1: phong
+    EXPECT_EQ(browser_->evaluate("phonglab.status().refused"), "");
+}
+
 // A map file the reader opens on the page (the browser decodes it): drawn as the reference draws
 // the same file read from disk; its name is the map's, in the copied command too. A file that is
 // no image is named and changes nothing.
