@@ -13,6 +13,81 @@
 
 namespace phonglab {
 
+namespace {
+
+// The GLSL type phonglab sets a chapter uniform as; material.diffuse and .specular are colours
+// or maps (either chapter), material.emission a map only (the Materials chapter has no emission
+// colour).
+struct UniformType {
+    const char* name;
+    GLenum type;
+    GLenum alternative;  // 0: none
+    const char* said;
+};
+constexpr UniformType kUniformTypes[] = {
+    {"model", GL_FLOAT_MAT4, 0, "a mat4"},
+    {"view", GL_FLOAT_MAT4, 0, "a mat4"},
+    {"projection", GL_FLOAT_MAT4, 0, "a mat4"},
+    {"lightPos", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"viewPos", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"lightColor", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"objectColor", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"time", GL_FLOAT, 0, "a float"},
+    {"material.ambient", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"material.diffuse", GL_FLOAT_VEC3, GL_SAMPLER_2D,
+     "a vec3 (the Materials chapter) or a sampler2D (Lighting maps)"},
+    {"material.specular", GL_FLOAT_VEC3, GL_SAMPLER_2D,
+     "a vec3 (the Materials chapter) or a sampler2D (Lighting maps)"},
+    {"material.shininess", GL_FLOAT, 0, "a float"},
+    {"light.position", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"light.ambient", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"light.diffuse", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"light.specular", GL_FLOAT_VEC3, 0, "a vec3"},
+    {"material.emission", GL_SAMPLER_2D, 0,
+     "a sampler2D, the emission map (Lighting maps' exercise 3; no emission colour is set)"},
+};
+static_assert(std::size(kUniformTypes) == std::size(kChapterUniformNames));
+
+const char* glslTypeName(GLenum type) {
+    switch (type) {
+        case GL_FLOAT:
+            return "float";
+        case GL_FLOAT_VEC2:
+            return "vec2";
+        case GL_FLOAT_VEC3:
+            return "vec3";
+        case GL_FLOAT_VEC4:
+            return "vec4";
+        case GL_FLOAT_MAT3:
+            return "mat3";
+        case GL_FLOAT_MAT4:
+            return "mat4";
+        case GL_INT:
+            return "int";
+        case GL_BOOL:
+            return "bool";
+        case GL_SAMPLER_2D:
+            return "sampler2D";
+        default:
+            return "as another type";
+    }
+}
+
+// A chapter uniform declared with a type phonglab does not set it as keeps 0 (GL refuses a
+// value of another type): the learner hears of it before a check fails.
+std::string typeWarning(const std::string& name, GLenum type) {
+    for (const UniformType& u : kUniformTypes) {
+        if (name != u.name || type == u.type || (u.alternative != 0 && type == u.alternative)) {
+            continue;
+        }
+        return "uniform " + name + " is declared " + glslTypeName(type) + " in your shader; phonglab " +
+               "sets it as " + u.said + ": as declared it keeps 0";
+    }
+    return {};
+}
+
+}  // namespace
+
 gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
                              bool es) {
     gl::ShaderStage s;
@@ -92,8 +167,9 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
         GLint size = 0;
         GLenum type = 0;
         glGetActiveUniform(id, u, sizeof name, &length, &size, &type, name);
-        if (type != GL_SAMPLER_2D) continue;
         const std::string n(name, static_cast<std::size_t>(length));
+        if (const std::string w = typeWarning(n, type); !w.empty()) p.warnings_.push_back(w);
+        if (type != GL_SAMPLER_2D) continue;
         const std::pair<const char*, MapSlot> maps[] = {{"material.diffuse", MapSlot::Diffuse},
                                                         {"material.specular", MapSlot::Specular},
                                                         {"material.emission", MapSlot::Emission}};

@@ -532,6 +532,42 @@ TEST(Check, TheLightingMapsShadersPassAndTheirSlipsAreNamed) {
     EXPECT_FALSE(colours["passed"].get<bool>());
 }
 
+// An emission colour where the chapter's exercise has a map (the Materials chapter's habit of
+// colours): phonglab sets no vec3 material.emission, so the learner is warned as it builds, and
+// the check names the emission missing.
+TEST(Check, AVec3EmissionIsWarnedOf) {
+    std::string text = exerciseText(kData / "emission.frag");
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"sampler2D emission;", "vec3 emission;"},
+          {"texture(material.emission, TexCoords).rgb;", "material.emission;"}}) {
+        const std::size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+    }
+    const fs::path dir = test::freshTestFolder("check-vec3-emission");
+    std::ofstream(dir / "emission.frag") << text;
+    const test::ProcessResult r =
+        runPhonglab({"check", "emission", "--vertex",
+                     (fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert").string(), "--fragment",
+                     (dir / "emission.frag").string(), "--json"});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("warning: uniform material.emission is declared vec3 in your shader; "
+                         "phonglab sets it as a sampler2D, the emission map"),
+              std::string::npos)
+        << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_NE(j["diagnosis"]["message"].get<std::string>().find("emission-not-added"),
+              std::string::npos)
+        << j.dump(1);
+    // The solution builds with no warning.
+    const test::ProcessResult ok =
+        runPhonglab({"check", "emission", "--vertex",
+                     (fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert").string(), "--fragment",
+                     (kData / "emission.frag").string(), "--json"});
+    EXPECT_EQ(ok.exitCode, 0);
+    EXPECT_EQ(ok.err.find("warning"), std::string::npos) << ok.err;
+}
+
 TEST(Check, BadUsageIsNamed) {
     const test::ProcessResult r =
         runPhonglab({"check", "phong", "--vertex", "a", "--fragment", "b"});
