@@ -186,7 +186,7 @@ std::vector<SceneSamples> sample(Exercise e, const std::vector<BatteryScene>& ba
         // The constants do not matter here but for the materials exercise, whose material
         // they scale: there, the uniforms as set.
         const LearnerConstants neutral =
-            phonglabSetsUniforms(e) ? kMaterialsConstants : LearnerConstants{};
+            phonglabSetsUniforms(e) ? kConstantsAsSet : LearnerConstants{};
         const ReferenceRenderer reference(
             shadedFor(e, expectedScene(e, battery[i], neutral, mistake), mistake));
         const Image& img = yours.at(i);
@@ -703,13 +703,17 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
     }
 }
 
-// The Materials chapter's slips, each as the scene its images are of.
-struct MaterialsSlip {
+// The slips of the chapters whose uniforms phonglab sets, each as the scene its images are of:
+// the Materials chapter's, and the Lighting maps chapter's plumbing (where a learner most often
+// trips). `only`: the one exercise it belongs to; none: every exercise of its chapter.
+struct SetUniformSlip {
     const char* name;
     const char* meaning;
     SceneSlip apply;
+    bool maps;  // the Lighting maps chapter's (else the Materials chapter's)
+    std::optional<Exercise> only;
 };
-const MaterialsSlip kMaterialsSlips[] = {
+const SetUniformSlip kSetUniformSlips[] = {
     {"material-terms-swapped",
      "material.ambient and material.diffuse exchanged (ambient = light.ambient * "
      "material.diffuse, diffuse = light.diffuse * (diff * material.ambient)): each term takes its "
@@ -717,34 +721,25 @@ const MaterialsSlip kMaterialsSlips[] = {
      [](Scene& s) {
          MaterialSpec& m = s.materials.at(0);
          std::swap(m.ambientColor, m.diffuseColor);
-     }},
+     },
+     false, std::nullopt},
     {"light-terms-swapped",
      "light.ambient and light.diffuse exchanged (ambient = light.diffuse * material.ambient, "
      "diffuse = light.ambient * ...): each term takes its own member of the light",
      [](Scene& s) {
          Light& l = s.lights.at(0);
          std::swap(l.ambient, l.diffuse);
-     }},
+     },
+     false, std::nullopt},
     {"shininess-not-times-128",
      "the exponent is the table's shininess as it is (0.6 for emerald), not times 128 (76.8) as "
      "the chapter says: phonglab sets material.shininess to the product, use it as it is",
-     [](Scene& s) { s.materials.at(0).shininess /= 128.0f; }},
-};
-
-// The Lighting maps chapter's slips (the plumbing a learner most often trips over), each as the
-// scene its images are of; `emission`: only the emission exercise's.
-struct MapsSlip {
-    const char* name;
-    const char* meaning;
-    SceneSlip apply;
-    std::optional<Exercise> only;  // the exercise it belongs to; none: every maps exercise's
-};
-const MapsSlip kMapsSlips[] = {
+     [](Scene& s) { s.materials.at(0).shininess /= 128.0f; }, false, std::nullopt},
     {"maps-swapped",
      "each map read through the other's sampler (texture(material.specular, ...) for the "
      "diffuse colour): the diffuse map is material.diffuse, at unit 0, the specular map "
      "material.specular, at unit 1",
-     [](Scene& s) { std::swap(s.materials.at(0).maps[0], s.materials.at(0).maps[1]); },
+     [](Scene& s) { std::swap(s.materials.at(0).maps[0], s.materials.at(0).maps[1]); }, true,
      std::nullopt},
     {"specular-map-unused",
      "the specular term without the specular map's texel (light.specular * spec): the wood "
@@ -754,21 +749,21 @@ const MapsSlip kMapsSlips[] = {
          m.maps[1].clear();
          m.specularColor = glm::vec3(1.0f);
      },
-     std::nullopt},
+     true, std::nullopt},
     {"specular-map-not-inverted",
      "the specular map used as it is: exercise 1 inverts it, vec3(1.0) - texture(material."
      "specular, TexCoords).rgb, so the wood shines and the steel does not",
-     [](Scene& s) { s.materials.at(0).maps[1] = "builtin:crate-specular"; },
+     [](Scene& s) { s.materials.at(0).maps[1] = "builtin:crate-specular"; }, true,
      Exercise::InvertedSpecular},
     {"specular-map-one-channel",
      "one channel of the coloured specular map for all three (.r): use its .rgb, each channel "
      "its own",
-     [](Scene& s) { s.materials.at(0).maps[1] = "builtin:crate-specular-colour-red"; },
+     [](Scene& s) { s.materials.at(0).maps[1] = "builtin:crate-specular-colour-red"; }, true,
      Exercise::ColouredSpecular},
     {"emission-not-added",
      "the emission map's texel is not in the colour (sampled and never added, or not sampled): "
      "add texture(material.emission, TexCoords).rgb to the result",
-     [](Scene& s) { s.materials.at(0).maps[2].clear(); }, Exercise::Emission},
+     [](Scene& s) { s.materials.at(0).maps[2].clear(); }, true, Exercise::Emission},
 };
 
 // The exercises whose uniforms phonglab sets (Materials, Lighting maps): the images are held to
@@ -780,8 +775,8 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
     report.exercise = e;
     std::vector<SceneSamples> samples = sample(e, battery, yours, Mistake::None);
     report.found = rounded(e, fitConstants(e, samples));
-    report.scenes = verdicts(e, battery, yours, kMaterialsConstants, Mistake::None,
-                             &report.expected, nullptr, coarseWeights);
+    report.scenes = verdicts(e, battery, yours, kConstantsAsSet, Mistake::None, &report.expected,
+                             nullptr, coarseWeights);
     report.passed = allPass(report.scenes);
     if (report.passed) return report;
 
@@ -811,22 +806,19 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
     // A slip of the chapter's: every failing scene within the thresholds of its reference.
     auto trySlip = [&](const char* name, const char* meaning, SceneSlip apply) {
         if (!d.message.empty()) return;
-        if (allPass(verdicts(e, failingScenes, failingImages, kMaterialsConstants, Mistake::None,
+        if (allPass(verdicts(e, failingScenes, failingImages, kConstantsAsSet, Mistake::None,
                              nullptr, apply, coarseWeights))) {
             d.message = "your images match the slip " + std::string(name) + " in " +
                         std::to_string(failing.size()) + " of " + std::to_string(failing.size()) +
                         " failing scenes: " + meaning;
         }
     };
-    if (usesMaps(e)) {
-        for (const MapsSlip& slip : kMapsSlips) {
-            if (!slip.only || *slip.only == e) trySlip(slip.name, slip.meaning, slip.apply);
-        }
-    } else {
-        for (const MaterialsSlip& slip : kMaterialsSlips)
+    for (const SetUniformSlip& slip : kSetUniformSlips) {
+        if (slip.maps == usesMaps(e) && (!slip.only || *slip.only == e)) {
             trySlip(slip.name, slip.meaning, slip.apply);
+        }
     }
-    diagnoseTerms(e, battery, yours, samples, failing, kMaterialsConstants, report, d);
+    diagnoseTerms(e, battery, yours, samples, failing, kConstantsAsSet, report, d);
     report.diagnosis = d;
     return report;
 }

@@ -97,8 +97,9 @@ struct LearnerConstants {
     bool specularGuard = false;
     friend bool operator==(const LearnerConstants&, const LearnerConstants&) = default;
 };
-// The materials exercise's: every uniform as phonglab sets it.
-inline constexpr LearnerConstants kMaterialsConstants{1.0f, 1.0f, 1.0f, 1.0f, false};
+// The exercises whose uniforms phonglab sets (Materials, Lighting maps): each strength as it is
+// set, 1 (the colours carry the strengths), the shininess as set, no guard.
+inline constexpr LearnerConstants kConstantsAsSet{1.0f, 1.0f, 1.0f, 1.0f, false};
 // "ambient 0.1, diffuse 1, specular 0.5, shininess 32, no guard" (only the exercise's terms).
 std::string constantsText(Exercise e, const LearnerConstants& c);
 

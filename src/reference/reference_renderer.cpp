@@ -182,8 +182,9 @@ bool ReferenceRenderer::nearTriangleEdge(int x, int y, const Mesh& mesh, std::ui
     return false;
 }
 
-glm::vec2 ReferenceRenderer::uvOnPlane(int x, int y, const Mesh& mesh, std::uint32_t prim,
-                                       const glm::mat4& model) const {
+ReferenceRenderer::QuadUvs ReferenceRenderer::uvsOnPlane(int qx, int firstRow, int aboveRow,
+                                                         const Mesh& mesh, std::uint32_t prim,
+                                                         const glm::mat4& model) const {
     glm::dvec3 corner[3];
     glm::dvec2 uv[3];
     for (std::uint32_t k = 0; k < 3; ++k) {
@@ -191,18 +192,21 @@ glm::vec2 ReferenceRenderer::uvOnPlane(int x, int y, const Mesh& mesh, std::uint
         corner[k] = glm::dvec3(glm::dmat4(model) * glm::dvec4(mesh.vertices[i].position, 1.0));
         uv[k] = glm::dvec2(mesh.uvs[i]);
     }
-    // The point where the ray meets the triangle's plane, and its barycentric weights there
-    // (outside the triangle some are negative: GL's plane equations extend the same way).
-    const Ray r = rayThrough(x, y);
     const glm::dvec3 e1 = corner[1] - corner[0], e2 = corner[2] - corner[0];
     const glm::dvec3 n = glm::cross(e1, e2);
-    const double along = glm::dot(n, r.direction);
-    if (along == 0.0) return glm::vec2(uv[0]);  // the ray runs in the plane: no better answer
-    const glm::dvec3 q = r.origin + r.direction * (glm::dot(n, corner[0] - r.origin) / along);
     const double area = glm::dot(n, n);
-    const double w1 = glm::dot(glm::cross(q - corner[0], e2), n) / area;
-    const double w2 = glm::dot(glm::cross(e1, q - corner[0]), n) / area;
-    return glm::vec2((1.0 - w1 - w2) * uv[0] + w1 * uv[1] + w2 * uv[2]);
+    // The point where the ray meets the triangle's plane, and its barycentric weights there
+    // (outside the triangle some are negative: GL's plane equations extend the same way).
+    auto at = [&](int x, int y) {
+        const Ray r = rayThrough(x, y);
+        const double along = glm::dot(n, r.direction);
+        if (along == 0.0) return glm::vec2(uv[0]);  // the ray runs in the plane: no better answer
+        const glm::dvec3 q = r.origin + r.direction * (glm::dot(n, corner[0] - r.origin) / along);
+        const double w1 = glm::dot(glm::cross(q - corner[0], e2), n) / area;
+        const double w2 = glm::dot(glm::cross(e1, q - corner[0]), n) / area;
+        return glm::vec2((1.0 - w1 - w2) * uv[0] + w1 * uv[1] + w2 * uv[2]);
+    };
+    return {at(qx, firstRow), at(qx + 1, firstRow), at(qx, aboveRow)};
 }
 
 std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
@@ -264,9 +268,9 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
         const int windowY = scene_.height - 1 - y;
         const int qx = x & ~1, qy = windowY & ~1;
         auto row = [&](int wy) { return scene_.height - 1 - wy; };
-        const glm::vec2 first = uvOnPlane(qx, row(qy), mesh, prim, o.model);
-        out.uvDerivatives.dx = uvOnPlane(qx + 1, row(qy), mesh, prim, o.model) - first;
-        out.uvDerivatives.dy = uvOnPlane(qx, row(qy + 1), mesh, prim, o.model) - first;
+        const QuadUvs q = uvsOnPlane(qx, row(qy), row(qy + 1), mesh, prim, o.model);
+        out.uvDerivatives.dx = q.right - q.first;
+        out.uvDerivatives.dy = q.above - q.first;
         const auto& chains = p.maps[o.materialIndex];
         glm::vec3* texel[3] = {&out.texels.diffuse, &out.texels.specular, &out.texels.emission};
         bool firstMap = true;

@@ -114,9 +114,13 @@ class ReferenceRenderer {
     // The nearest front face on pixel (x, y)'s ray, if any.
     std::optional<RayHit> intersect(int x, int y) const;
     // The texture coordinates the hit triangle (of `model`) has where pixel (x, y)'s ray meets
-    // its plane: what GL interpolates there, for a pixel of the quad off the triangle too.
-    glm::vec2 uvOnPlane(int x, int y, const Mesh& mesh, std::uint32_t prim,
-                        const glm::mat4& model) const;
+    // its plane: what GL interpolates there, for a pixel of the quad off the triangle too. The
+    // three of a quad's first pixel and its neighbours, from the triangle's corners placed once.
+    struct QuadUvs {
+        glm::vec2 first, right, above;
+    };
+    QuadUvs uvsOnPlane(int qx, int firstRow, int aboveRow, const Mesh& mesh, std::uint32_t prim,
+                       const glm::mat4& model) const;
     // Whether pixel (x, y)'s centre is within kTriangleEdge of the triangle's edges on screen.
     bool nearTriangleEdge(int x, int y, const Mesh& mesh, std::uint32_t prim,
                           const glm::mat4& model) const;
