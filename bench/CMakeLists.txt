@@ -20,6 +20,11 @@ if(PHONGLAB_CHROMIUM)
                                 ${PROJECT_SOURCE_DIR}/tests/web/static_server.cpp)
   target_include_directories(web_frame_time PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(web_frame_time PRIVATE phonglab_core phonglab_warnings)
+  # The page beside three.js on the same scene (scripts/bench-web-three.sh).
+  add_executable(web_vs_three web_vs_three.cpp ${PROJECT_SOURCE_DIR}/tests/web/chromium.cpp
+                              ${PROJECT_SOURCE_DIR}/tests/web/static_server.cpp)
+  target_include_directories(web_vs_three PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(web_vs_three PRIVATE phonglab_core phonglab_warnings)
 endif()
 
 # The lab's frame-time floor for scripts/bench-panel.sh: a window that only clears and swaps.

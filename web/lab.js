@@ -736,6 +736,8 @@
     showErrors();
     fitCanvas();
     drawNow();
+    api.sync();
+    const firstFrameMs = performance.now();  // navigation start to the first frame drawn
     requestAnimationFrame(loop);
     if ("serviceWorker" in navigator && location.protocol.startsWith("http")) {
       navigator.serviceWorker.register("sw.js").catch(() => {});
@@ -744,6 +746,7 @@
     // For scripts and the tests: the same calls the panel makes.
     window.phonglab = {
       ready: true,
+      firstFrameMs,
       errors: () => api.errors(),
       set: (name, value) => setParam(name, value),
       key: (k, mods = 0) => api.key(k, mods),

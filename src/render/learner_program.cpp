@@ -80,8 +80,8 @@ std::string typeWarning(const std::string& name, GLenum type) {
         if (name != u.name || type == u.type || (u.alternative != 0 && type == u.alternative)) {
             continue;
         }
-        return "uniform " + name + " is declared " + glslTypeName(type) + " in your shader; phonglab " +
-               "sets it as " + u.said + ": as declared it keeps 0";
+        return "uniform " + name + " is declared " + glslTypeName(type) +
+               " in your shader; phonglab " + "sets it as " + u.said + ": as declared it keeps 0";
     }
     return {};
 }

@@ -27,10 +27,7 @@ using test::runPhonglab;
 const fs::path kData = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
 
 std::string exerciseText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return test::fileText(p);
 }
 
 // The solution `file` with `from` replaced by `to` (which must be there), written to a folder.

@@ -18,10 +18,7 @@ namespace fs = std::filesystem;
 using test::runPhonglab;
 
 std::string readText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return test::fileText(p);
 }
 
 TEST(ShadersCli, ExportWritesEveryShaderAsInTheSourceTree) {

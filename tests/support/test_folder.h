@@ -1,9 +1,11 @@
-// A fresh, empty folder under the build tree for one test's files.
+// A fresh, empty folder under the build tree for one test's files, and reading them back.
 #pragma once
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 namespace phonglab::test {
@@ -20,6 +22,14 @@ inline std::filesystem::path freshTestFolder(const std::string& name) {
 inline std::size_t filesIn(const std::filesystem::path& dir) {
     return static_cast<std::size_t>(std::distance(std::filesystem::directory_iterator(dir),
                                                   std::filesystem::directory_iterator()));
+}
+
+// The whole of the text file `path` ("" when it cannot be read: the caller's check fails).
+inline std::string fileText(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
 
 }  // namespace phonglab::test

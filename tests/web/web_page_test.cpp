@@ -650,12 +650,7 @@ TEST_F(WebPage, TheSideViewSpreadsTheArrowsAndKeepsTheLighting) {
 // fails with the mistake the CLI names.
 TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
     const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
-    auto read = [](const fs::path& p) {
-        std::ifstream in(p);
-        std::stringstream t;
-        t << in.rdbuf();
-        return t.str();
-    };
+    const auto read = test::fileText;
     const std::string vert = read(data / "phong.vert"), right = read(data / "phong.frag");
     std::string wrong = right;
     const std::string term = "reflect(-lightDir, norm)";
@@ -718,12 +713,7 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
 TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
     const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
     const fs::path vert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
-    auto read = [](const fs::path& p) {
-        std::ifstream in(p);
-        std::stringstream t;
-        t << in.rdbuf();
-        return t.str();
-    };
+    const auto read = test::fileText;
     open("size=320x240");
     const nlohmann::json listed = nlohmann::json::parse(
         browser_
