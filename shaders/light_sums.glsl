@@ -53,14 +53,16 @@ ViewSums lightsViewSums(Material material, vec3 fragPos, vec3 normal) {
 #ifdef CUSTOM_LIGHTING
     vec3 custom = vec3(0.0);
 #endif
-    for (int i = 0; i < LIGHT_COUNT; ++i) {
-        LightSource light = lightAt(i);
-        LightTerms t = lightTerms(light, material, fragPos, normal, frame.viewPos, shadingRules());
-        addToViewSums(sums, t, light.color, lightTermColours[i], i == 0, shadingRules());
+    // Light by light, written out (FOR_EACH_LIGHT, from the key): each index a constant.
 #ifdef CUSTOM_LIGHTING
-        custom += customLight(light, material, fragPos, normal, frame.viewPos, shadingRules());
+#define ADD_CUSTOM(light) custom += customLight(light, material, fragPos, normal, frame.viewPos, shadingRules());
+#else
+#define ADD_CUSTOM(light)
 #endif
-    }
+#define ADD_LIGHT(i) { LightSource light = lightAt(i); LightTerms t = lightTerms(light, material, fragPos, normal, frame.viewPos, shadingRules()); addToViewSums(sums, t, light.color, lightTermColours[i], i == 0, shadingRules()); ADD_CUSTOM(light) }
+    FOR_EACH_LIGHT(ADD_LIGHT)
+#undef ADD_LIGHT
+#undef ADD_CUSTOM
 #ifdef CUSTOM_LIGHTING
     // The term views still show the chapter's terms; the lit and clip views show yours.
     sums.lit = custom;

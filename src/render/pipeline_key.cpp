@@ -51,6 +51,12 @@ std::vector<std::string> shaderDefines(const PipelineKey& key) {
     d.push_back("MISTAKE " + std::to_string(static_cast<int>(key.rules.mistake)));
     d.push_back("TERM_VIEW " + std::to_string(static_cast<int>(key.view)));
     d.push_back("LIGHT_COUNT " + std::to_string(key.lightCount));
+    // The lights' loop written out, F(0) F(1) ...: a GLSL loop is not unrolled by every
+    // compiler (a browser's SwiftShader ran the page's frame 3.7x slower with one), and unrolled
+    // each light's kind and attenuation are constants its math folds away.
+    std::string each = "FOR_EACH_LIGHT(F)";
+    for (std::size_t i = 0; i < key.lightCount; ++i) each += " F(" + std::to_string(i) + ")";
+    d.push_back(each);
     d.push_back("LIGHT_KINDS " +
                 listOf(key, [](LightShape l) { return std::to_string(static_cast<int>(l.kind)); }));
     d.push_back("LIGHT_ATTENUATED " + listOf(key, [](LightShape l) {
