@@ -21,7 +21,10 @@ int main(int argc, char** argv) {
         phonglab::test::StaticServer server(argv[1]);
         phonglab::test::Chromium browser(1280, 800);
         browser.open(server.url() + "index.html?" + query, "window.phonglab && phonglab.ready");
-        if (argc > 4) browser.evaluate(argv[4]);
+        if (argc > 4) {
+            const auto setup = browser.evaluate(argv[4]);
+            if (!setup.is_null()) std::printf("setup: %s\n", setup.dump().c_str());
+        }
         const auto r = browser.evaluate("phonglab.timeFrames(" + std::to_string(frames) + ")");
         std::printf("web frames %d median %.3f ms p95 %.3f ms (%s)\n", frames,
                     r["median"].get<double>(), r["p95"].get<double>(),

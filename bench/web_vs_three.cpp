@@ -41,12 +41,13 @@ std::string range(const std::vector<double>& v, int digits) {
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: web_vs_three SITE_DIR [FRAMES] [PAIRS] [SIZE]\n");
+        std::fprintf(stderr, "usage: web_vs_three SITE_DIR [FRAMES] [PAIRS] [SIZE] [--no-start]\n");
         return 2;
     }
     const int frames = argc > 2 ? std::stoi(argv[2]) : 200;
     const int pairs = argc > 3 ? std::stoi(argv[3]) : 5;
     const std::string size = argc > 4 ? argv[4] : "800x600";
+    const bool start = !(argc > 5 && std::string(argv[5]) == "--no-start");
     try {
         phonglab::test::StaticServer server(argv[1]);
         const std::string n = std::to_string(frames);
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
                 range(ms[1], 3).c_str(), median(ratios), range(ratios, 2).c_str(), frames, pairs,
                 size.c_str());
             // The start: a fresh browser's first visit, then the next visit in the same browser.
-            for (int i = 0; i < 2; ++i) {
+            for (int i = 0; i < 2 && start; ++i) {
                 std::vector<double> first, next;
                 for (int t = 0; t < 3; ++t) {
                     Chromium fresh(1280, 800);

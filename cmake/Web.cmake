@@ -4,6 +4,7 @@ set(PHONGLAB_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "where `make web
 
 add_executable(phonglab_web
   web/web_lab.cpp
+  util/allocation_counter.cpp
   app/key_bindings.cpp
   app/camera_controller.cpp
   app/lab_controller.cpp
@@ -16,7 +17,7 @@ target_link_libraries(phonglab_web PRIVATE phonglab_glm phonglab_warnings)
 # Exceptions carry every usage error (a bad URL parameter's message): they must be caught.
 target_compile_options(phonglab_web PRIVATE -fexceptions)
 set(PHONGLAB_WEB_EXPORTS
-  _pl_init _pl_fatal _pl_errors _pl_page _pl_schema _pl_set _pl_command _pl_query _pl_scene_json
+  _pl_init _pl_frame_status _pl_allocations _pl_fatal _pl_errors _pl_page _pl_schema _pl_values _pl_set _pl_command _pl_query _pl_scene_json
   _pl_load_scene _pl_key _pl_keys _pl_frame _pl_split _pl_pick _pl_inspect _pl_arrows _pl_status _pl_read_pixels _pl_sync
   _pl_program _pl_exercises _pl_starter _pl_check _pl_map _malloc _free)
 string(REPLACE ";" "," PHONGLAB_WEB_EXPORTS_TEXT "${PHONGLAB_WEB_EXPORTS}")
@@ -27,7 +28,7 @@ target_link_options(phonglab_web PRIVATE
   -sMODULARIZE=1 -sEXPORT_NAME=createPhonglab
   -sENVIRONMENT=web
   -sEXPORTED_FUNCTIONS=${PHONGLAB_WEB_EXPORTS_TEXT}
-  "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8")
+  "-sEXPORTED_RUNTIME_METHODS=ccall,cwrap,UTF8ToString,HEAPU8,HEAPF64")
 set_target_properties(phonglab_web PROPERTIES OUTPUT_NAME phonglab SUFFIX ".js"
                                               RUNTIME_OUTPUT_DIRECTORY ${PHONGLAB_WEB_OUT})
 

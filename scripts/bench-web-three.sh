@@ -31,4 +31,4 @@ rm -rf "$site"
 mkdir -p "$site"
 cp build/web/* "$site/"
 cp bench/web/three.html "$peer"/package/build/*.js "$site/"
-"$B/bench/web_vs_three" "$site" "$N" "$P"
+"$B/bench/web_vs_three" "$site" "$N" "$P" "${4:-800x600}" ${SKIP_START:+--no-start}

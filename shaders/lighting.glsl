@@ -28,6 +28,9 @@ vec3 reflectVector(vec3 incident, vec3 normal) {
 }
 
 float attenuationFactor(vec3 attenuation, float distance) {
+    // No falloff is 1 exactly, as the formula gives it; said first, so that a light with none
+    // as a constant (lightAt's) folds the distance away (0 * d is not 0 to a compiler).
+    if (attenuation == vec3(1.0, 0.0, 0.0)) return 1.0;
     return 1.0 / (attenuation.x + attenuation.y * distance + attenuation.z * (distance * distance));
 }
 

@@ -120,7 +120,8 @@ phonglab_test(gl_tests gl
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 # Its own program: it replaces operator new to count the allocations of a frame.
-phonglab_test(frame_allocation_tests gl gl/frame_allocation_test.cpp)
+phonglab_test(frame_allocation_tests gl gl/frame_allocation_test.cpp
+              ${PROJECT_SOURCE_DIR}/src/util/allocation_counter.cpp)
 target_link_libraries(frame_allocation_tests PRIVATE phonglab_gl)
 
 # The web page in headless Chromium (ctest -L web): only where Chromium is installed (the install

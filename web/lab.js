@@ -30,6 +30,7 @@
       errors: () => JSON.parse(M.ccall("pl_errors", "string", [], [])),
       page: () => JSON.parse(M.ccall("pl_page", "string", [], [])),
       schema: () => JSON.parse(M.ccall("pl_schema", "string", [], [])),
+      values: () => JSON.parse(M.ccall("pl_values", "string", [], [])),
       keys: () => JSON.parse(M.ccall("pl_keys", "string", [], [])),
       set: M.cwrap("pl_set", "string", ["string", "string"]),
       command: M.cwrap("pl_command", "string", []),
@@ -39,6 +40,8 @@
       key: M.cwrap("pl_key", "number", ["number", "number"]),
       frame: M.cwrap("pl_frame", "number",
         ["number", "number", "number", "number", "number", "number", "number", "number", "number"]),
+      frameStatusAddress: M.cwrap("pl_frame_status", "number", []),
+      allocations: M.cwrap("pl_allocations", "number", []),
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
       pick: M.cwrap("pl_pick", "number", ["number", "number"]),
@@ -52,6 +55,21 @@
       starter: (e) => JSON.parse(M.ccall("pl_starter", "string", ["string"], [e])),
       check: (e) => JSON.parse(M.ccall("pl_check", "string", ["string"], [e])),
     };
+
+    // The frame status, read in place from the wasm memory each frame (WebLab::FrameStatus in
+    // src/web/web_lab.cpp, in its order): no JSON, no allocation.
+    const FS = { width: 0, height: 1, flags: 2, splitDivider: 3, time: 4, cpuMs: 5, gpuMs: 6,
+      textVersion: 7 };
+    const FLAG = { split: 1, inspectTool: 2, sideView: 4, animating: 8, onPath: 16,
+      wireframe: 32, fly: 64 };
+    let frameStatusView = null;
+    function frameStatus() {
+      // Made again only when the memory has grown (its buffer is then a new one).
+      if (frameStatusView === null || frameStatusView.buffer !== M.HEAPF64.buffer) {
+        frameStatusView = new Float64Array(M.HEAPF64.buffer, api.frameStatusAddress(), 8);
+      }
+      return frameStatusView;
+    }
 
     if (api.init(location.search) !== 0) {
       $("fatal").hidden = false;
@@ -232,7 +250,7 @@
         play.className = "play";
         play.textContent = "play";
         play.title = "play or pause the light on exercise 1's path (P)";
-        play.addEventListener("click", () => { api.key(80, 0); refresh(); timeRow(api.status()); });
+        play.addEventListener("click", () => { api.key(80, 0); refresh(); timeRow(frameStatus()); });
         const range = document.createElement("input");
         range.type = "range";
         range.min = 0;
@@ -247,11 +265,16 @@
           const v = Number(vals[0]);
           if (Number.isFinite(v)) range.value = v % 12.566;
         };
-        timeRow = (st) => {
-          play.textContent = st.animating ? "pause" : "play";
-          if (st.on_path && document.activeElement !== t) {
-            t.value = String(Math.round(st.time * 1000) / 1000);
-            range.value = st.time % 12.566;
+        // Each frame, from the frame status: written only when it changes.
+        let shownTime = NaN;
+        timeRow = (fs) => {
+          const label = fs[FS.flags] & FLAG.animating ? "pause" : "play";
+          if (play.textContent !== label) play.textContent = label;
+          const time = fs[FS.time];
+          if (fs[FS.flags] & FLAG.onPath && document.activeElement !== t && time !== shownTime) {
+            shownTime = time;
+            t.value = String(Math.round(time * 1000) / 1000);
+            range.value = time % 12.566;
           }
         };
       } else if (p.name.endsWith("-map")) {
@@ -308,11 +331,13 @@
       return message;
     }
 
+    // The schema, read once: its values are read again after each change (api.values()).
+    const SCHEMA = api.schema();
     function buildPanel() {
       const form = $("controls");
       form.addEventListener("submit", (e) => e.preventDefault());
       const groups = new Map();
-      for (const p of api.schema()) {
+      for (const p of SCHEMA) {
         const row = makeRow(p);
         if (!row) continue;
         if (!groups.has(p.group)) groups.set(p.group, []);
@@ -422,9 +447,11 @@
     function refresh() {
       splitRefresh(api.status());
       showLedger();
-      for (const p of api.schema()) {
-        const r = rows.get(p.name);
-        if (r && document.activeElement?.closest?.(".row") !== r.row) r.refresh(p.values);
+      // The values alone: the schema's names, help and ranges do not change.
+      const values = api.values();
+      for (let i = 0; i < SCHEMA.length; ++i) {
+        const r = rows.get(SCHEMA[i].name);
+        if (r && document.activeElement?.closest?.(".row") !== r.row) r.refresh(values[i]);
       }
     }
 
@@ -531,15 +558,16 @@
 
     // --- the frame loop ----------------------------------------------------------------------
     let last = null;  // the first frame's time stamp: rAF's may precede performance.now()
-    const frameMs = [];
+    const frameMs = new Float64Array(60);  // the last 60 frames' times, a ring
+    const sortedMs = new Float64Array(60);
+    let framesTimed = 0;
     let lastStatus = 0;
     function axis(plus, minus) { return (held.has(plus) ? 1 : 0) - (held.has(minus) ? 1 : 0); }
+    // The pointer's buttons go as they are: phonglab knows whether they look (flying: the right
+    // one) or turn (orbiting: the left one, unless the inspect tool picks).
     function drawFrame(dt) {
-      const s = api.status();
-      const looking = s.camera_mode === "fly" ? (buttons & 2) !== 0
-        : (buttons & 1) !== 0 && !s.inspect_tool;
       const failed = api.frame(dt, axis(68, 65), axis(32, 341), axis(87, 83),
-        held.has(340) || held.has(344) ? 1 : 0, looking ? 1 : 0, lookDx, lookDy, scroll);
+        held.has(340) || held.has(344) ? 1 : 0, buttons, lookDx, lookDy, scroll);
       lookDx = lookDy = scroll = 0;
       return failed;
     }
@@ -547,16 +575,24 @@
     // The inspected point's arrows over the canvas, as the desktop lab draws them over its view:
     // 3 pixels wide, each letter just past its tip on a dark box (WebGL's lines are 1 pixel).
     const arrowLayer = $("arrows");
-    function drawArrows(st) {
-      if (arrowLayer.width !== st.width || arrowLayer.height !== st.height) {
-        arrowLayer.width = st.width;
-        arrowLayer.height = st.height;
-        arrowLayer.style.width = st.width + "px";
-        arrowLayer.style.height = st.height + "px";
+    const arrowPen = arrowLayer.getContext("2d");
+    let arrowsShown = false;
+    function drawArrows(fs) {
+      const w = fs[FS.width], h = fs[FS.height];
+      if (arrowLayer.width !== w || arrowLayer.height !== h) {
+        arrowLayer.width = w;
+        arrowLayer.height = h;
+        arrowLayer.style.width = w + "px";
+        arrowLayer.style.height = h + "px";
       }
-      const g = arrowLayer.getContext("2d");
-      g.clearRect(0, 0, arrowLayer.width, arrowLayer.height);
-      if (lastLedger.cpu === undefined) return;
+      if (lastLedger.cpu === undefined) {
+        if (arrowsShown) arrowPen.clearRect(0, 0, w, h);
+        arrowsShown = false;
+        return;
+      }
+      const g = arrowPen;
+      g.clearRect(0, 0, w, h);
+      arrowsShown = true;
       g.lineWidth = 3;
       g.font = "bold 12px sans-serif";
       g.textAlign = "center";
@@ -573,32 +609,56 @@
         g.fillText(a.label, a.at[0], a.at[1]);
       }
     }
-    function loop(now) {
+    // What the status line says in words (the shading, the camera, the renderer, an error):
+    // read again only when the frame status says they may have changed.
+    let texts = null, textVersion = -1, statusText = "";
+    const divider = $("divider");
+    let dividerShown = "";
+    // One frame of the page: drawn, then what follows it on the page, each written only when
+    // it changes. A steady frame asks phonglab for no JSON (tests/web: no allocation).
+    function frameStep(now) {
       const dt = last === null ? 0 : Math.min(0.25, (now - last) / 1000);
-      if (last !== null) frameMs.push(now - last);
-      if (frameMs.length > 60) frameMs.shift();
+      if (last !== null) frameMs[framesTimed++ % 60] = now - last;
       last = now;
       drawFrame(dt);
-      const st = api.status();
-      timeRow(st);
-      drawArrows(st);
-      const divider = $("divider");
-      divider.hidden = !st.split;
-      divider.style.left = st.split_divider * st.width + "px";
-      divider.style.height = st.height + "px";
+      const fs = frameStatus();
+      if (fs[FS.textVersion] !== textVersion) {
+        textVersion = fs[FS.textVersion];
+        texts = api.status();
+        lastStatus = 0;
+      }
+      timeRow(fs);
+      drawArrows(fs);
+      const split = (fs[FS.flags] & FLAG.split) !== 0;
+      const left = fs[FS.splitDivider] * fs[FS.width], height = fs[FS.height];
+      if (divider.hidden === split) divider.hidden = !split;
+      if (split && dividerShown !== left + " " + height) {
+        dividerShown = left + " " + height;
+        divider.style.left = left + "px";
+        divider.style.height = height + "px";
+      }
       if (now - lastStatus > 500) {
         lastStatus = now;
         if (lastLedger.cpu !== undefined) showLedger();  // the point's pixel follows the camera
-        const s = api.status();
-        const sorted = [...frameMs].sort((a, b) => a - b);
-        const median = sorted[Math.floor(sorted.length / 2)] || 0;
-        $("status").textContent =
-          s.width + "x" + s.height + "  " + s.shading + "  camera: " + s.camera_mode + "\n" +
-          "frame " + (sorted.length < 2 ? "…" : median.toFixed(1) + " ms") +
-          " (median of the last 60), draw call " + s.cpu_ms.toFixed(1) +
-          " ms" + (s.gpu_ms >= 0 ? ", GPU " + s.gpu_ms.toFixed(2) + " ms" : "") + "\n" +
-          s.renderer + (s.error ? "\n" + s.error : "") + (s.refused ? "\n" + s.refused : "");
+        const n = Math.min(framesTimed, 60);
+        sortedMs.set(frameMs);
+        const times = sortedMs.subarray(0, n).sort();
+        const median = n < 2 ? null : times[n >> 1];
+        const gpu = fs[FS.gpuMs];
+        const text =
+          fs[FS.width] + "x" + fs[FS.height] + "  " + texts.shading + "  camera: " +
+          texts.camera_mode + "\n" + "frame " + (median === null ? "…" : median.toFixed(1) + " ms") +
+          " (median of the last 60), draw call " + fs[FS.cpuMs].toFixed(1) + " ms" +
+          (gpu >= 0 ? ", GPU " + gpu.toFixed(2) + " ms" : "") + "\n" + texts.renderer +
+          (texts.error ? "\n" + texts.error : "") + (texts.refused ? "\n" + texts.refused : "");
+        if (text !== statusText) {
+          statusText = text;
+          $("status").textContent = text;
+        }
       }
+    }
+    function loop(now) {
+      frameStep(now);
       requestAnimationFrame(loop);
     }
 
@@ -788,6 +848,42 @@
         times.sort((a, b) => a - b);
         return { median: times[Math.floor(n / 2)], p95: times[Math.floor(n * 0.95)],
           renderer: api.status().renderer };
+      },
+      // The C++ allocations of `n` of the page's frames (each as its frame loop runs one), after
+      // 10 to settle: a steady frame makes none (tests/web).
+      steadyAllocations(n = 100) {
+        let t = performance.now();
+        for (let i = 0; i < 10; ++i) frameStep(t += 16);
+        const before = api.allocations();
+        for (let i = 0; i < n; ++i) frameStep(t += 16);
+        return api.allocations() - before;
+      },
+      allocations: () => api.allocations(),
+      // Where a frame's time goes (scripts/bench-web-three.sh prints it): the mean of `n`
+      // frames' parts, each one call of drawFrame's, and of the whole drawFrame, in ms.
+      profileFrames(n = 200) {
+        const parts = { status: [], frame: [], sync: [], whole: [] };
+        for (let i = 0; i < n + 10; ++i) {
+          const t0 = performance.now();
+          api.status();
+          const t1 = performance.now();
+          api.frame(1 / 60, 0, 0, 0, 0, 0, 0, 0, 0);  // drawFrame's call, no input
+          const t2 = performance.now();
+          api.sync();
+          const t3 = performance.now();
+          drawFrame(1 / 60);
+          api.sync();
+          const t4 = performance.now();
+          if (i < 10) continue;
+          parts.status.push(t1 - t0);
+          parts.frame.push(t2 - t1);
+          parts.sync.push(t3 - t2);
+          parts.whole.push(t4 - t3);
+        }
+        // Means: a browser's clock counts in 0.1 ms steps, finer than a part's median can say.
+        const out = {};
+        for (const [k, v] of Object.entries(parts)) out[k] = v.reduce((a, b) => a + b, 0) / n;
+        return out;
       },
       // Draws a frame (no time passes) and returns the canvas's pixels, RGBA rows top first,
       // as base64.

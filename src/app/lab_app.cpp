@@ -465,8 +465,10 @@ class Lab {
     void drawSplit(int panel) {
         const int h = state_.scene.height;
         const int d = dividerX();
-        Scene right = state_.scene;
-        right.shading = state_.split.right;
+        // Assigned, not made: its lists keep their storage from frame to frame.
+        splitScene_ = state_.scene;
+        splitScene_.shading = state_.split.right;
+        const Scene& right = splitScene_;
         const PixelRect region = splitRegion(state_);
         if (state_.split.difference) {
             const Image a = renderImage(renderer_, state_.scene, objectsDraw());
@@ -998,6 +1000,7 @@ class Lab {
     std::shared_ptr<const Mesh> object0Mesh_;
     NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
     std::string meshError_;
+    Scene splitScene_;  // the split's right half (drawSplit)
     gl::GpuTimer gpuTimer_;
     CameraController camera_;
     LabState state_;

@@ -14,6 +14,9 @@ glm::vec3 reflectVector(const glm::vec3& incident, const glm::vec3& normal) {
 }
 
 float attenuationFactor(const glm::vec3& a, float distance) {
+    // No falloff is 1 exactly, as the formula gives it; said first, so that a shader whose
+    // light has none as a constant folds the distance away (0 * d is not 0 to a compiler).
+    if (a == glm::vec3(1.0f, 0.0f, 0.0f)) return 1.0f;
     return 1.0f / (a.x + a.y * distance + a.z * (distance * distance));
 }
 

@@ -41,6 +41,7 @@
 #include "scene/scene_query.h"
 #include "scene/scene_schema.h"
 #include "scene/usage_error.h"
+#include "util/allocation_counter.h"
 #include "util/json_text.h"
 
 namespace phonglab {
@@ -66,12 +67,75 @@ struct WebLab {
     // The learner's program from the page's editors: it draws the lit objects while set.
     std::optional<LearnerProgram> learner;
     std::string text;  // what the last string-returning call returned
+    Scene splitScene;  // the split's right half: the scene with its other shading
+    // Read once at start: the same every frame.
+    std::string rendererText, versionText;
+    // Why render would refuse the scene as drawn, worked out when the scene may have changed
+    // (every call but the frame's), not each frame.
+    std::string refused;
+    // GL's error flags are sticky: read every kErrorCheckFrames frames, and on the frame after
+    // any change, rather than a round trip to the browser's GPU process every frame.
+    int framesUnchecked = 0;
+    // What the page reads each frame, in place (a Float64Array over the wasm memory): no JSON
+    // and no allocation on either side. Its order is web/lab.js's FRAME_STATUS.
+    struct FrameStatus {
+        double width = 0, height = 0;
+        double flags = 0;  // FrameFlag bits
+        double splitDivider = 0;
+        double time = 0;
+        double cpuMs = 0, gpuMs = -1;
+        // Bumped by every call that may change what pl_status says in words (the shading, a
+        // note, an error): the page reads pl_status again only then.
+        double textVersion = 0;
+    } frameStatus;
 };
+
+enum FrameFlag : int {
+    kSplitFlag = 1,
+    kInspectToolFlag = 2,
+    kSideViewFlag = 4,
+    kAnimatingFlag = 8,
+    kOnPathFlag = 16,
+    kWireframeFlag = 32,
+    kFlyFlag = 64,
+};
+constexpr int kErrorCheckFrames = 60;
 
 WebLab& lab() {
     static WebLab l;
     return l;
 }
+
+// The frame status's figures from the state now.
+void updateFrameStatus(WebLab& l) {
+    WebLab::FrameStatus& f = l.frameStatus;
+    const LabState& st = l.state;
+    f.width = st.scene.width;
+    f.height = st.scene.height;
+    f.flags = (st.split.on ? kSplitFlag : 0) | (st.inspectTool ? kInspectToolFlag : 0) |
+              (st.sideViewFrom ? kSideViewFlag : 0) | (st.animation.playing ? kAnimatingFlag : 0) |
+              (st.animation.onPath ? kOnPathFlag : 0) | (st.wireframe ? kWireframeFlag : 0) |
+              (st.cameraMode == CameraMode::Fly ? kFlyFlag : 0);
+    f.splitDivider = st.split.divider;
+    f.time = st.animation.time;
+    f.cpuMs = l.cpuFrameMs;
+    f.gpuMs = l.gpuTimer ? l.gpuTimer->lastMs() : -1.0;
+}
+
+// Held by every call that may change the scene or the state: when it ends, what changes only
+// then is worked out again, and the page told (textVersion).
+struct Touch {
+    Touch() = default;
+    Touch(const Touch&) = delete;
+    Touch& operator=(const Touch&) = delete;
+    ~Touch() {
+        WebLab& l = lab();
+        l.refused = refusedAsDrawn(l.state);
+        l.framesUnchecked = kErrorCheckFrames;  // the next frame's errors are read
+        ++l.frameStatus.textVersion;
+        updateFrameStatus(l);
+    }
+};
 
 const char* give(std::string s) {
     lab().text = std::move(s);
@@ -173,10 +237,12 @@ std::string groupOf(const SceneFlagInfo& f) {
 // split's shading, drawn over the left one's pixels there.
 void drawSplit() {
     WebLab& l = lab();
-    Scene right = l.state.scene;
-    right.shading = l.state.split.right;
+    // Assigned, not made: its lists keep their storage from frame to frame.
+    l.splitScene = l.state.scene;
+    l.splitScene.shading = l.state.split.right;
     l.renderer->draw(
-        right, DrawDescription{}.inRegion(splitRegion(l.state)).withWireframe(l.state.wireframe));
+        l.splitScene,
+        DrawDescription{}.inRegion(splitRegion(l.state)).withWireframe(l.state.wireframe));
 }
 
 nlohmann::json vec(const glm::vec3& v) {
@@ -229,6 +295,8 @@ extern "C" {
 // Makes the WebGL2 context on #canvas and the scene of `query` (the page's URL query); 0 on
 // success, else the reason is in pl_fatal().
 EMSCRIPTEN_KEEPALIVE int pl_init(const char* query) {
+    countAllocations(true);  // the page's one thread: pl_allocations counts from here
+    const Touch touch;
     WebLab& l = lab();
     QueryScene q = sceneFromQuery(query, kPageKeys);
     l.errors = std::move(q.errors);
@@ -265,6 +333,8 @@ EMSCRIPTEN_KEEPALIVE int pl_init(const char* query) {
     emscripten_webgl_enable_extension(l.context, "EXT_color_buffer_float");
     try {
         l.features = gl::queryFeatures();
+        l.rendererText = gl::rendererString();
+        l.versionText = gl::versionString();
         l.renderer = std::make_unique<SceneRenderer>();
         if (l.features.timerQueries) {
             emscripten_webgl_enable_extension(l.context, "EXT_disjoint_timer_query_webgl2");
@@ -326,9 +396,27 @@ EMSCRIPTEN_KEEPALIVE const char* pl_schema() {
     return give(jsonText(out));
 }
 
+// Every scene flag's current values alone, in pl_schema's order: what the panel reads after a
+// change (the schema's names, help and ranges are read once, at start).
+EMSCRIPTEN_KEEPALIVE const char* pl_values() {
+    const Scene& s = lab().state.scene;
+    nlohmann::json out = nlohmann::json::array();
+    for (const SceneFlagInfo& f : sceneFlags()) {
+        if (f.spec == nullptr && f.flag == "--shading") {
+            const auto name = shorthandOf(s.shading);
+            out.push_back(name ? nlohmann::json::array({std::string(*name)})
+                               : nlohmann::json(flagValues(s, f.flag)));
+        } else {
+            out.push_back(flagValues(s, f.flag));
+        }
+    }
+    return give(jsonText(out));
+}
+
 // Sets one parameter (its name without dashes) through the schema: "" when taken, else the
 // message, which is also kept in pl_errors().
 EMSCRIPTEN_KEEPALIVE const char* pl_set(const char* name, const char* value) {
+    const Touch touch;
     WebLab& l = lab();
     const std::string n = name;
     std::erase_if(l.errors, [&](const QueryError& e) { return e.parameter == n; });
@@ -360,6 +448,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_scene_json() {
 
 // Opens a scene file's text: "" when it is taken, else the message (file:line).
 EMSCRIPTEN_KEEPALIVE const char* pl_load_scene(const char* text, const char* name) {
+    const Touch touch;
     WebLab& l = lab();
     try {
         Scene s = parseSceneText(text, name);
@@ -379,6 +468,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_load_scene(const char* text, const char* nam
 // one-shot keys. Bits: 1 it meant something, 2 screenshot, 4 copy the command, 8 save the scene
 // (the page does those), 16 the side view turned on or off (O: the page shows the new ledger).
 EMSCRIPTEN_KEEPALIVE int pl_key(int key, int mods) {
+    const Touch touch;
     WebLab& l = lab();
     LabRequests requests;
     const bool used = applyKeyPress(key, l.state, requests, mods);
@@ -410,16 +500,20 @@ EMSCRIPTEN_KEEPALIVE const char* pl_keys() {
     return give(jsonText(out));
 }
 
-// One frame: the camera's input (held keys and the pointer, as the desktop lab reads them),
-// the light's clock, then the draw. Returns 0, or 1 when the draw failed (pl_fatal says why).
+// One frame: the camera's input (held keys and the pointer's buttons, as the desktop lab reads
+// them), the light's clock, then the draw. Returns 0, or 1 when the draw failed (pl_fatal says
+// why). A steady frame allocates nothing (tests/web: pl_allocations) and asks the browser's GPU
+// process nothing it must wait for.
 EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float moveZ, int fast,
-                                  int looking, float lookDx, float lookDy, float scroll) {
+                                  int buttons, float lookDx, float lookDy, float scroll) {
     WebLab& l = lab();
     const auto start = std::chrono::steady_clock::now();
     CameraInput in;
     in.move = {moveX, moveY, moveZ};
     in.fast = fast != 0;
-    in.looking = looking != 0;
+    // Flying, the right button looks; orbiting, the left one turns, unless it picks a point.
+    in.looking = l.state.cameraMode == CameraMode::Fly ? (buttons & 2) != 0
+                                                       : (buttons & 1) != 0 && !l.state.inspectTool;
     in.lookDx = lookDx;
     in.lookDy = lookDy;
     in.scroll = scroll;
@@ -436,20 +530,42 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
         l.renderer->draw(l.state.scene, d);
         if (l.state.split.on) drawSplit();
         if (l.gpuTimer) l.gpuTimer->end();
-        gl::checkGlError("drawing the scene");
-        l.drawError.clear();
+        if (++l.framesUnchecked >= kErrorCheckFrames) {
+            l.framesUnchecked = 0;
+            gl::checkGlError("drawing the scene");
+        }
+        if (!l.drawError.empty()) {
+            l.drawError.clear();
+            ++l.frameStatus.textVersion;
+        }
     } catch (const std::exception& e) {
         l.drawError = e.what();
+        ++l.frameStatus.textVersion;
         return 1;
     }
     l.cpuFrameMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    updateFrameStatus(l);
     return 0;
+}
+
+// The frame status (WebLab::FrameStatus), where it lies in the wasm memory: the page reads it
+// in place each frame.
+EMSCRIPTEN_KEEPALIVE const double* pl_frame_status() {
+    static_assert(sizeof(WebLab::FrameStatus) == 8 * sizeof(double), "web/lab.js's FRAME_STATUS");
+    return &lab().frameStatus.width;
+}
+
+// How many C++ allocations the page has made (util/allocation_counter): the web tests hold a
+// steady frame to none.
+EMSCRIPTEN_KEEPALIVE double pl_allocations() {
+    return static_cast<double>(allocationCount());
 }
 
 // The split view: on or off, the right side's shading shorthand ("gouraud"), and the divider
 // (0..1 of the width). "" when taken, else the message.
 EMSCRIPTEN_KEEPALIVE const char* pl_split(int on, const char* shorthand, double divider) {
+    const Touch touch;
     SplitView& split = lab().state.split;
     const std::string name = shorthand;
     if (!name.empty()) {
@@ -467,6 +583,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_split(int on, const char* shorthand, double 
 // The inspect tool's click: the object point under pixel (x, y) (from the top-left), kept in
 // its object's coordinates so that it stays on the surface. 1 when an object is there.
 EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
+    const Touch touch;
     WebLab& l = lab();
     try {
         if (const auto p = pickObjectPoint(l.state.scene, x, y)) {
@@ -483,6 +600,7 @@ EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
 // max_difference} in world space, the CPU reference's and the GL shader's figures side by side;
 // {} when nothing is inspected or the point is out of view. Its arrows are drawn from then on.
 EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
+    const Touch touch;
     WebLab& l = lab();
     l.overlays = {};
     l.arrows.clear();
@@ -536,7 +654,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"inspect_tool", l.state.inspectTool},
         {"side_view", l.state.sideViewFrom.has_value()},
         {"note", l.state.lastNote},
-        {"refused", refusedAsDrawn(l.state)},
+        {"refused", l.refused},
         {"split_divider", l.state.split.divider},
         {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},
         {"animating", l.state.animation.playing},
@@ -544,8 +662,8 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"time", l.state.animation.time},
         {"cpu_ms", l.cpuFrameMs},
         {"gpu_ms", l.gpuTimer ? l.gpuTimer->lastMs() : -1.0},
-        {"renderer", gl::rendererString()},
-        {"version", gl::versionString()},
+        {"renderer", l.rendererText},
+        {"version", l.versionText},
         {"error", l.drawError},
     };
     return give(jsonText(out));
@@ -556,6 +674,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
 // ("vertex shader:12:5: ..." and the line). Both empty: back to phonglab's shading. A program
 // that does not build leaves the last good one drawing.
 EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* fragment) {
+    const Touch touch;
     WebLab& l = lab();
     const std::string v = vertex, f = fragment;
     if (v.empty() && f.empty()) {
@@ -596,6 +715,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_starter(const char* exercise) {
 // same grading against the CPU reference, the same JSON as `check --json` (no render commands:
 // the page has no files); {"error"} when there is nothing to check.
 EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
+    const Touch touch;
     WebLab& l = lab();
     const auto e = exerciseNamed(exercise);
     if (!e) {
@@ -627,6 +747,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
 // when taken, else why not.
 EMSCRIPTEN_KEEPALIVE const char* pl_map(const char* name, int width, int height,
                                         const unsigned char* rgba) {
+    const Touch touch;
     if (width < 1 || height < 1 || width > kMaxTextureSide || height > kMaxTextureSide) {
         return give(std::string(name) + ": is " + std::to_string(width) + "x" +
                     std::to_string(height) + "; a map's sides are 1 to " +

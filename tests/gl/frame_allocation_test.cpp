@@ -1,8 +1,7 @@
 // A steady frame allocates nothing in phonglab's own code: every C++ allocation made on the
-// drawing thread while the frames are drawn is counted, through a replaced operator new.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// drawing thread while the frames are drawn is counted (util/allocation_counter: a replaced
+// operator new).
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,51 +9,7 @@
 #include "render/offscreen_target.h"
 #include "render/scene_renderer.h"
 #include "scene/scene_flags.h"
-#include "util/sanitizers.h"
-
-// Under AddressSanitizer the allocator is ASan's, whose own operator new variants would pair with
-// these operator deletes (a mismatch it reports): the counting is left to the other builds.
-#if defined(PHONGLAB_ASAN)
-#define PHONGLAB_COUNTS_ALLOCATIONS 0
-#else
-#define PHONGLAB_COUNTS_ALLOCATIONS 1
-#endif
-
-namespace {
-// Only this thread's allocations, and only while counting: the driver's own threads are C and
-// use malloc, and the shader compiler (C++) runs before counting starts.
-thread_local bool counting = false;
-std::atomic<std::size_t> allocations{0};
-}  // namespace
-
-#if PHONGLAB_COUNTS_ALLOCATIONS
-namespace {
-void* allocate(std::size_t n) {
-    if (counting) ++allocations;
-    if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-    throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-    return allocate(n);
-}
-void* operator new[](std::size_t n) {
-    return allocate(n);
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
-#endif
+#include "util/allocation_counter.h"
 
 namespace phonglab {
 namespace {
@@ -62,7 +17,7 @@ namespace {
 class FrameAllocations : public test::GlTest {
   protected:
     void SetUp() override {
-        if (!PHONGLAB_COUNTS_ALLOCATIONS) GTEST_SKIP() << "allocations are not counted under ASan";
+        if (!allocationsCounted()) GTEST_SKIP() << "allocations are not counted under ASan";
     }
 };
 
@@ -89,11 +44,11 @@ std::size_t allocationsPerSteadyFrames(RenderPath path, int frames) {
     // driver's own variants (llvmpipe compiles some, with LLVM in C++, when a state first
     // occurs). Then the same frames again, counted.
     for (int i = 0; i < frames; ++i) frame(i);
-    allocations = 0;
-    counting = true;
+    resetAllocationCount();
+    countAllocations(true);
     for (int i = 0; i < frames; ++i) frame(i);
-    counting = false;
-    return allocations;
+    countAllocations(false);
+    return allocationCount();
 }
 
 TEST_F(FrameAllocations, TheInstancedPathAllocatesNothingInASteadyFrame) {
@@ -106,12 +61,12 @@ TEST_F(FrameAllocations, TheNaivePathAllocatesNothingInASteadyFrameEither) {
 
 TEST_F(FrameAllocations, TheCounterCounts) {
     // The same window around something that does allocate: the test above can fail.
-    allocations = 0;
-    counting = true;
+    resetAllocationCount();
+    countAllocations(true);
     std::vector<int>* v = new std::vector<int>(100);
-    counting = false;
+    countAllocations(false);
     delete v;
-    EXPECT_EQ(allocations, 2u);
+    EXPECT_EQ(allocationCount(), 2u);
 }
 
 }  // namespace

@@ -312,6 +312,21 @@ TEST_F(WebPage, TheBuiltInCrateMatchesTheReference) {
     }
 }
 
+// A steady frame of the page allocates nothing on the C++ side (the page's frame loop, as it
+// runs: the frame drawn, its status read in place, the panel's time row and the status line),
+// with the light moving on its path and in the split view; the counter counts (a call that
+// builds JSON allocates).
+TEST_F(WebPage, ASteadyFrameAllocatesNothing) {
+    open("size=320x240&time=0");
+    browser_->evaluate("phonglab.key(80, 0)");  // P: the light on its path, moving
+    EXPECT_EQ(browser_->evaluate("phonglab.steadyAllocations(100)").get<double>(), 0.0);
+    const double before = browser_->evaluate("phonglab.allocations()").get<double>();
+    browser_->evaluate("phonglab.status()");
+    EXPECT_GT(browser_->evaluate("phonglab.allocations()").get<double>(), before);
+    browser_->evaluate("phonglab.split(true, 'gouraud')");
+    EXPECT_EQ(browser_->evaluate("phonglab.steadyAllocations(100)").get<double>(), 0.0);
+}
+
 // Gouraud with a map, which render refuses, reached by the page's key 2: the status line says
 // render refuses it and how the page draws it; phonglab's field for it is refused as a flag is.
 TEST_F(WebPage, GouraudWithMapsReachedByAKeyIsNamed) {
