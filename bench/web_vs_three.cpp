@@ -23,6 +23,7 @@ struct Page {
     std::string ready;  // true once the first frame is drawn
     std::string times;  // the expression that times N frames: {median, p95, renderer}
     std::string first;  // navigation to the first frame, ms
+    std::string marks;  // where the start went ({part: ms from the navigation}), or ""
 };
 
 double median(std::vector<double> v) {
@@ -53,16 +54,17 @@ int main(int argc, char** argv) {
         const std::string n = std::to_string(frames);
         for (const auto& [shading, peer] :
              {std::pair<std::string, std::string>{"phong", "phong"}, {"gouraud", "lambert"}}) {
-            const Page pages[2] = {{"phonglab",
-                                    "index.html?size=" + size +
-                                        "&hide-panel=1&camera=0,0,3&target=0,0,0"
-                                        "&shading=" +
-                                        shading,
-                                    "window.phonglab && phonglab.ready",
-                                    "phonglab.timeFrames(" + n + ")", "phonglab.firstFrameMs"},
-                                   {"three.js", "three.html?size=" + size + "&material=" + peer,
-                                    "window.bench && bench.ready", "bench.timeFrames(" + n + ")",
-                                    "bench.firstFrameMs"}};
+            const Page pages[2] = {
+                {"phonglab",
+                 "index.html?size=" + size +
+                     "&hide-panel=1&camera=0,0,3&target=0,0,0"
+                     "&shading=" +
+                     shading,
+                 "window.phonglab && phonglab.ready", "phonglab.timeFrames(" + n + ")",
+                 "phonglab.firstFrameMs", "phonglab.startMarks"},
+                {"three.js", "three.html?size=" + size + "&material=" + peer,
+                 "window.bench && bench.ready", "bench.timeFrames(" + n + ")", "bench.firstFrameMs",
+                 ""}};
             std::vector<double> ms[2], ratios;
             Chromium browser(1280, 800);
             for (int pair = 0; pair < pairs; ++pair) {
@@ -92,20 +94,31 @@ int main(int argc, char** argv) {
             // The start: a fresh browser's first visit, then the next visit in the same browser.
             for (int i = 0; i < 2 && start; ++i) {
                 std::vector<double> first, next;
+                std::string marks[2];
                 for (int t = 0; t < 3; ++t) {
                     Chromium fresh(1280, 800);
                     fresh.open(server.url() + pages[i].path, pages[i].ready);
                     first.push_back(fresh.evaluate(pages[i].first).get<double>());
-                    // The service worker takes the page over once it has started.
-                    fresh.evaluate("new Promise((done) => setTimeout(done, 500))");
+                    if (!pages[i].marks.empty()) marks[0] = fresh.evaluate(pages[i].marks).dump();
+                    // The service worker takes the page over once it has started (and has
+                    // cached its files), and the browser has cached the compiled wasm.
+                    fresh.evaluate("new Promise((done) => setTimeout(done, 2000))");
                     fresh.open(server.url() + pages[i].path, pages[i].ready);
                     next.push_back(fresh.evaluate(pages[i].first).get<double>());
+                    if (!pages[i].marks.empty()) marks[1] = fresh.evaluate(pages[i].marks).dump();
                 }
                 std::printf(
                     "%s: %s start, navigation to the first frame: first visit median "
                     "%.0f ms (%s), next visit median %.0f ms (%s)\n",
                     shading.c_str(), pages[i].name.c_str(), median(first), range(first, 0).c_str(),
                     median(next), range(next, 0).c_str());
+                for (int v = 0; v < 2 && !marks[0].empty(); ++v) {
+                    std::printf(
+                        "%s: %s start, the last %s visit's parts (ms from the "
+                        "navigation): %s\n",
+                        shading.c_str(), pages[i].name.c_str(), v == 0 ? "first" : "next",
+                        marks[v].c_str());
+                }
             }
         }
     } catch (const std::exception& e) {

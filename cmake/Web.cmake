@@ -33,7 +33,22 @@ set_target_properties(phonglab_web PROPERTIES OUTPUT_NAME phonglab SUFFIX ".js"
                                               RUNTIME_OUTPUT_DIRECTORY ${PHONGLAB_WEB_OUT})
 
 # The page's own files, copied beside the program whenever they change.
-set(PHONGLAB_WEB_PAGE index.html lab.js lab.css sw.js)
+set(PHONGLAB_WEB_PAGE index.html lab.js lab.css)
+set(PHONGLAB_WEB_PAGE_SOURCES)
+foreach(f ${PHONGLAB_WEB_PAGE})
+  list(APPEND PHONGLAB_WEB_PAGE_SOURCES ${PROJECT_SOURCE_DIR}/web/${f})
+endforeach()
 foreach(f ${PHONGLAB_WEB_PAGE})
   configure_file(${PROJECT_SOURCE_DIR}/web/${f} ${PHONGLAB_WEB_OUT}/${f} COPYONLY)
 endforeach()
+# The service worker, stamped with a hash of the files it caches once they are built.
+set(PHONGLAB_WEB_CACHED ${PHONGLAB_WEB_PAGE} phonglab.js phonglab.wasm)
+string(REPLACE ";" "," PHONGLAB_WEB_CACHED_TEXT "${PHONGLAB_WEB_CACHED}")
+add_custom_command(
+  OUTPUT ${PHONGLAB_WEB_OUT}/sw.js
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/web/sw.js -DOUT_DIR=${PHONGLAB_WEB_OUT}
+          -DFILES=${PHONGLAB_WEB_CACHED_TEXT} -P ${PROJECT_SOURCE_DIR}/cmake/StampServiceWorker.cmake
+  DEPENDS phonglab_web ${PROJECT_SOURCE_DIR}/web/sw.js ${PROJECT_SOURCE_DIR}/cmake/StampServiceWorker.cmake
+          ${PHONGLAB_WEB_PAGE_SOURCES}
+  COMMENT "stamping the service worker with the build's hash" VERBATIM)
+add_custom_target(phonglab_web_worker ALL DEPENDS ${PHONGLAB_WEB_OUT}/sw.js)

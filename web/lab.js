@@ -4,6 +4,8 @@
 "use strict";
 
 (() => {
+  // Where the page's start goes, in ms from the navigation (scripts/bench-web-three.sh).
+  const startMarks = { script: performance.now() };
   const canvas = document.getElementById("canvas");
   const $ = (id) => document.getElementById(id);
 
@@ -71,11 +73,13 @@
       return frameStatusView;
     }
 
+    startMarks.wasm = performance.now();  // phonglab.wasm fetched, compiled and instantiated
     if (api.init(location.search) !== 0) {
       $("fatal").hidden = false;
       $("fatal").textContent = "phonglab cannot start: " + api.fatal();
       return;
     }
+    startMarks.init = performance.now();  // the scene read, the WebGL context made
     const page = api.page();
     const bare = page["hide-panel"] !== undefined && page["hide-panel"] !== "0";
     if (bare) document.body.classList.add("bare");
@@ -795,9 +799,11 @@
     refresh();
     showErrors();
     fitCanvas();
+    startMarks.panel = performance.now();  // the panel built
     drawNow();
     api.sync();
     const firstFrameMs = performance.now();  // navigation start to the first frame drawn
+    startMarks.frame = firstFrameMs;  // its programs built, drawn and finished
     requestAnimationFrame(loop);
     if ("serviceWorker" in navigator && location.protocol.startsWith("http")) {
       navigator.serviceWorker.register("sw.js").catch(() => {});
@@ -807,6 +813,7 @@
     window.phonglab = {
       ready: true,
       firstFrameMs,
+      startMarks,
       errors: () => api.errors(),
       set: (name, value) => setParam(name, value),
       key: (k, mods = 0) => api.key(k, mods),

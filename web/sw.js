@@ -1,6 +1,9 @@
-// phonglab's service worker: the page works offline once loaded. Network first (a new build is
-// picked up when online), the cached copy when the network is not there.
-const CACHE = "phonglab-v1";
+// phonglab's service worker: the page works offline once loaded, and starts from its own copies
+// on the next visit. The cache is this build's (its name holds a hash of every file, stamped in
+// by the build: cmake/StampServiceWorker.cmake), so its copies are served first without asking
+// the network: a new build is a new sw.js, which the browser installs beside the old one, and
+// the old build's cache is dropped when the new one takes over.
+const CACHE = "phonglab-@PHONGLAB_BUILD_HASH@";
 const FILES = ["./", "index.html", "lab.js", "lab.css", "phonglab.js", "phonglab.wasm"];
 
 self.addEventListener("install", (event) => {
@@ -8,19 +11,21 @@ self.addEventListener("install", (event) => {
 });
 
 self.addEventListener("activate", (event) => {
-  event.waitUntil(self.clients.claim());
+  event.waitUntil(
+    caches.keys()
+      .then((names) => Promise.all(names.filter((n) => n !== CACHE).map((n) => caches.delete(n))))
+      .then(() => self.clients.claim()));
 });
 
 self.addEventListener("fetch", (event) => {
   if (event.request.method !== "GET") return;
+  // The page's query is its scene: the same file for every query.
   event.respondWith(
-    fetch(event.request)
-      .then((response) => {
-        if (response.ok) {
-          const copy = response.clone();
-          caches.open(CACHE).then((c) => c.put(event.request, copy));
+    caches.open(CACHE).then((c) => c.match(event.request, { ignoreSearch: true }).then((kept) =>
+      kept || fetch(event.request).then((response) => {
+        if (response.ok && new URL(event.request.url).origin === location.origin) {
+          c.put(event.request, response.clone());
         }
         return response;
-      })
-      .catch(() => caches.match(event.request, { ignoreSearch: true })));
+      }))));
 });
