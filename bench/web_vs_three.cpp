@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
                     const nlohmann::json r = browser.evaluate(pages[i].times);
                     pairMs[i] = r["median"].get<double>();
                     ms[i].push_back(pairMs[i]);
-                    if (pair == 0 && k == 0) {
+                    if (pair == 0 && i == 1) {  // three.js's page says the unmasked renderer
                         std::printf("%s: renderer %s\n", shading.c_str(),
                                     r["renderer"].get<std::string>().c_str());
                     }
