@@ -6,7 +6,7 @@ JOBS ?= $(shell nproc)
 PREFIX ?= $(HOME)/.local
 
 .PHONY: run test test-asan build-asan fuzz print-fuzzers deps configure build build-phonglab install bench format clean \
-	web web-serve
+	web web-serve docs-reference
 
 # The main job needs only the phonglab binary, not the tests and benchmarks.
 run: build-phonglab
@@ -86,6 +86,10 @@ bench: build
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')
+
+# The flag reference is made from the command line, never by hand (a test holds it to this).
+docs-reference: build-phonglab
+	$(BUILD_DIR)/src/phonglab help --markdown > docs/reference/flags.md
 
 clean:
 	rm -rf build

@@ -197,7 +197,8 @@ add_library(phonglab_cli STATIC
   cli/ffmpeg_pipe.cpp
   cli/sweep_command.cpp
   cli/animate_command.cpp
-  cli/shaders_command.cpp)
+  cli/shaders_command.cpp
+  cli/flag_reference.cpp)
 target_link_libraries(phonglab_cli PUBLIC phonglab_gl CLI11::CLI11 PRIVATE phonglab_warnings)
 phonglab_precompile_like(phonglab_cli phonglab_core)
 

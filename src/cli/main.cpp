@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/flag_reference.h"
 #include "geometry/triangle_soup.h"
 #include "gl/shader_program.h"
 #include "scene/usage_error.h"
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
 #ifdef PHONGLAB_HAVE_LAB
     const CommandRunner lab = addLabCommand(app);
 #endif
+    const CommandRunner help = addHelpCommand(app);  // last: it lists the others
 
     // Messages start with the command that was given ("phonglab render: ..."); with none given,
     // parse errors are the top level's and everything after parsing is the lab's.
@@ -106,6 +108,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("sweep")) return sweep();
         if (app.got_subcommand("animate")) return animate();
         if (app.got_subcommand("shaders")) return shaders();
+        if (app.got_subcommand("help")) return help();
 #ifdef PHONGLAB_HAVE_LAB
         return lab();
 #else

@@ -64,6 +64,9 @@ ParamSpec spec(std::string_view key, std::string_view flag, ValueType type, doub
         case ValueType::Mesh:
             s.shape = "MESH";
             break;
+        case ValueType::MapFile:
+            s.shape = "MAP";
+            break;
         case ValueType::Counts:
             s.shape = "NX,NY,NZ";
             break;
@@ -300,8 +303,8 @@ std::span<const Param<MaterialSpec>> materialParams() {
                       "specular exponent", Widget::LogSlider, 1.0f, 1024.0f)),
          [](MaterialSpec& m) -> ValueRef { return &m.shininess; }},
         {spec("diffuse-map", "--diffuse-map", ValueType::MapFile, 0, 0,
-              "the Lighting maps chapter's material.diffuse: a map whose texel is the ambient and "
-              "diffuse terms' colour (their strengths stay); in a scene file, relative to it"),
+              "material.diffuse (the Lighting maps chapter's): a map whose texel is the ambient "
+              "and diffuse terms' colour (their strengths stay); in a scene file, relative to it"),
          [](MaterialSpec& m) -> ValueRef { return &m.maps[0]; }},
         {spec("specular-map", "--specular-map", ValueType::MapFile, 0, 0,
               "material.specular: a map whose texel is the specular term's colour"),
