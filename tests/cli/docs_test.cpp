@@ -23,6 +23,9 @@ namespace fs = std::filesystem;
 const fs::path kSource = PHONGLAB_SOURCE_DIR;
 
 TEST(Docs, TheFlagReferenceIsWhatTheCommandLineMakes) {
+#ifndef PHONGLAB_HAVE_LAB
+    GTEST_SKIP() << "this build has no lab, whose flags the reference lists too";
+#endif
     const test::ProcessResult r = test::runPhonglab({"help", "--markdown"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::string committed = test::fileText(kSource / "docs/reference/flags.md");
