@@ -156,6 +156,7 @@ phonglab_test(cli_tests cli
   cli/learner_program_cli_test.cpp
   cli/doc_figures_test.cpp
   cli/docs_test.cpp
+  cli/docs_commands_test.cpp
   cli/maps_cli_test.cpp)
 add_dependencies(cli_tests phonglab)
 find_package(nlohmann_json REQUIRED)

@@ -625,11 +625,12 @@
       if (last !== null) frameMs[framesTimed++ % 60] = now - last;
       last = now;
       drawFrame(dt);
-      const fs = frameStatus();
+      let fs = frameStatus();
       if (fs[FS.textVersion] !== textVersion) {
         textVersion = fs[FS.textVersion];
         texts = api.status();
         lastStatus = 0;
+        fs = frameStatus();  // the call may have grown the memory (a new buffer)
       }
       timeRow(fs);
       drawArrows(fs);
@@ -643,7 +644,10 @@
       }
       if (now - lastStatus > 500) {
         lastStatus = now;
-        if (lastLedger.cpu !== undefined) showLedger();  // the point's pixel follows the camera
+        if (lastLedger.cpu !== undefined) {
+          showLedger();  // the point's pixel follows the camera
+          fs = frameStatus();
+        }
         const n = Math.min(framesTimed, 60);
         sortedMs.set(frameMs);
         const times = sortedMs.subarray(0, n).sort();

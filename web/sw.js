@@ -7,7 +7,10 @@ const CACHE = "phonglab-@PHONGLAB_BUILD_HASH@";
 const FILES = ["./", "index.html", "lab.js", "lab.css", "phonglab.js", "phonglab.wasm"];
 
 self.addEventListener("install", (event) => {
-  event.waitUntil(caches.open(CACHE).then((c) => c.addAll(FILES)).then(() => self.skipWaiting()));
+  // From the server, not the browser's HTTP cache, which may still hold the last build's.
+  event.waitUntil(caches.open(CACHE)
+    .then((c) => c.addAll(FILES.map((f) => new Request(f, { cache: "reload" }))))
+    .then(() => self.skipWaiting()));
 });
 
 self.addEventListener("activate", (event) => {
@@ -19,13 +22,9 @@ self.addEventListener("activate", (event) => {
 
 self.addEventListener("fetch", (event) => {
   if (event.request.method !== "GET") return;
-  // The page's query is its scene: the same file for every query.
+  // The build's own files from its cache (the page's query is its scene: the same file for
+  // every query); anything else from the network, not kept.
   event.respondWith(
-    caches.open(CACHE).then((c) => c.match(event.request, { ignoreSearch: true }).then((kept) =>
-      kept || fetch(event.request).then((response) => {
-        if (response.ok && new URL(event.request.url).origin === location.origin) {
-          c.put(event.request, response.clone());
-        }
-        return response;
-      }))));
+    caches.open(CACHE).then((c) => c.match(event.request, { ignoreSearch: true }))
+      .then((kept) => kept || fetch(event.request)));
 });

@@ -251,6 +251,7 @@ class Lab {
             updateExercise();
             if (state_.inspectTool) pick(clicks, panel);
             layout_.clear();
+            refused_ = refusedAsDrawn(state_);
             const ImDrawList* panelList = nullptr;
             WidgetLayout* const layout = layoutFile_.empty() ? nullptr : &layout_;
             if (state_.view.showPanel) {
@@ -259,7 +260,7 @@ class Lab {
                                                    object0Mesh_ ? std::optional(normalMatrixFigure_(
                                                                       state_.scene, object0Mesh_))
                                                                 : std::nullopt,
-                                                   meshError_, refusedAsDrawn(state_)});
+                                                   meshError_, refused_});
             }
             checkMeshes();
             checkMaps();
@@ -893,8 +894,7 @@ class Lab {
             maps += (maps.empty() ? "" : "|") + (m.empty() ? std::string("none") : m);
         }
         layout_.setState("maps0", maps);
-        const std::string refused = refusedAsDrawn(state_);
-        layout_.setState("refused", refused.empty() ? std::string("none") : refused);
+        layout_.setState("refused", refused_.empty() ? std::string("none") : refused_);
         // How each was read: "read", "last-good" (its file cannot be read now; its last good
         // read is drawn), or "none".
         std::string reads;
@@ -1000,7 +1000,8 @@ class Lab {
     std::shared_ptr<const Mesh> object0Mesh_;
     NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
     std::string meshError_;
-    Scene splitScene_;  // the split's right half (drawSplit)
+    Scene splitScene_;     // the split's right half (drawSplit)
+    std::string refused_;  // why render would refuse the scene as drawn, this frame
     gl::GpuTimer gpuTimer_;
     CameraController camera_;
     LabState state_;

@@ -138,11 +138,13 @@ std::string refusedAsDrawn(const LabState& state) {
         try {
             validateScene(scene);
         } catch (const UsageError& e) {
+            // Gouraud with maps: what the lab draws instead of refusing.
+            const std::string why = e.what();
             const bool mapsUnder = scene.shading.evaluate == Evaluate::Vertex &&
+                                   why.rfind("--evaluate: ", 0) == 0 &&
                                    std::any_of(scene.materials.begin(), scene.materials.end(),
                                                [](const MaterialSpec& m) { return mapBits(m); });
-            return std::string(e.what()) +
-                   (mapsUnder ? " (drawn here per vertex, without the maps)" : "");
+            return why + (mapsUnder ? " (drawn here per vertex, without the maps)" : "");
         }
         return {};
     };

@@ -54,6 +54,7 @@ struct Kept {
     std::shared_ptr<const MipChain> chain;  // the last good read
     std::optional<FileVersion> failed;      // the version since read that could not be
     std::string failure;                    // and why
+    bool failedRacy = false;                // that read was within kRacyNs of its change
     std::uint64_t lastUse = 0;
 };
 
@@ -73,7 +74,9 @@ struct MapStore {
             std::size_t loose = incoming;
             auto oldest = kept.end();
             for (auto k = kept.begin(); k != kept.end(); ++k) {
-                if (k->second.chain.use_count() != 1) continue;
+                // One in use, or one whose file is broken now (its last good read is all
+                // there is: dropped, the broken file would be decoded, and fail, each frame).
+                if (k->second.chain.use_count() != 1 || k->second.failed) continue;
                 loose += k->second.chain->bytes();
                 if (oldest == kept.end() || k->second.lastUse < oldest->second.lastUse) oldest = k;
             }
@@ -178,8 +181,8 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
         }
         auto chain = std::make_shared<const MipChain>(std::move(*made));
         const std::lock_guard<std::mutex> hold(s.lock);
-        Kept& kept =
-            s.kept.try_emplace(source, Kept{{}, false, chain, std::nullopt, {}, 0}).first->second;
+        Kept& kept = s.kept.try_emplace(source, Kept{{}, false, chain, std::nullopt, {}, false, 0})
+                         .first->second;
         kept.lastUse = ++s.uses;
         return kept.chain;
     }
@@ -200,8 +203,10 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
                 kept.failure.clear();
                 return kept.chain;
             }
-            // The same broken version as last time: not read again each frame.
-            if (kept.failed && *kept.failed == now) {
+            // The same broken version as last time: not read again each frame (but once more
+            // when that read was racy with the change, as for a good read).
+            if (kept.failed && *kept.failed == now &&
+                (!kept.failedRacy || nowNs() - now.changedNs < kRacyNs)) {
                 kept.lastUse = ++s.uses;
                 return kept.chain;
             }
@@ -213,8 +218,8 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
         const std::lock_guard<std::mutex> hold(s.lock);
         s.kept.erase(source);  // its last read is replaced, not kept beside
         s.evict(chain->bytes());
-        s.kept[source] = {now,     nowNs() - now.changedNs < kRacyNs, chain, std::nullopt, {},
-                          ++s.uses};
+        s.kept[source] = {
+            now, nowNs() - now.changedNs < kRacyNs, chain, std::nullopt, {}, false, ++s.uses};
         return chain;
     } catch (const InputFileError& e) {
         // A file read once and unreadable now (mid-save, moved away) is drawn from its last
@@ -222,6 +227,7 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
         const std::lock_guard<std::mutex> hold(s.lock);
         const auto k = s.kept.find(source);
         if (k == s.kept.end()) throw;
+        k->second.failedRacy = nowNs() - now.changedNs < kRacyNs;
         k->second.failed = now;
         k->second.failure = e.what();
         k->second.lastUse = ++s.uses;

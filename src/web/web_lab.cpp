@@ -530,13 +530,14 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
         l.renderer->draw(l.state.scene, d);
         if (l.state.split.on) drawSplit();
         if (l.gpuTimer) l.gpuTimer->end();
+        // An error stays said until a frame whose errors were read comes back clean.
         if (++l.framesUnchecked >= kErrorCheckFrames) {
             l.framesUnchecked = 0;
             gl::checkGlError("drawing the scene");
-        }
-        if (!l.drawError.empty()) {
-            l.drawError.clear();
-            ++l.frameStatus.textVersion;
+            if (!l.drawError.empty()) {
+                l.drawError.clear();
+                ++l.frameStatus.textVersion;
+            }
         }
     } catch (const std::exception& e) {
         l.drawError = e.what();
@@ -600,7 +601,8 @@ EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
 // max_difference} in world space, the CPU reference's and the GL shader's figures side by side;
 // {} when nothing is inspected or the point is out of view. Its arrows are drawn from then on.
 EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
-    const Touch touch;
+    // No Touch: the ledger changes nothing the status says, and the page asks for it twice a
+    // second while a point is inspected.
     WebLab& l = lab();
     l.overlays = {};
     l.arrows.clear();

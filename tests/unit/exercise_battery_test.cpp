@@ -1,6 +1,8 @@
 // The check's battery shows each classic mistake: for every exercise, each mistake that touches a
 // term of the exercise draws an image outside the thresholds of the right one in at least three
 // scenes, so a learner's mistake cannot pass by the battery's luck (the CPU reference, no GL).
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "reference/exercise_check.h"
@@ -22,33 +24,45 @@ bool mistakeTouches(Exercise e, Mistake m) {
     return true;
 }
 
-TEST(ExerciseBattery, EachMistakeIsVisibleInAtLeastThreeScenes) {
+// One case an exercise: each is some 20 s of reference images under the sanitizers, the ten
+// together past a case's time limit there.
+class ExerciseBattery : public ::testing::TestWithParam<std::size_t> {};
+
+TEST_P(ExerciseBattery, EachMistakeIsVisibleInAtLeastThreeScenes) {
     const LearnerConstants chapter;  // ambient 0.1, specular 0.5, shininess 32, no guard
-    for (std::size_t ei = 0; ei < kExerciseNames.size(); ++ei) {
-        const auto e = static_cast<Exercise>(ei);
-        const std::vector<BatteryScene> battery = exerciseBattery(e);
-        ASSERT_GE(battery.size(), 12u);
-        std::vector<ReferenceImage> right;
-        for (const BatteryScene& b : battery) {
-            right.push_back(renderReference(expectedScene(e, b, chapter)));
+    const std::size_t ei = GetParam();
+    const auto e = static_cast<Exercise>(ei);
+    const std::vector<BatteryScene> battery = exerciseBattery(e);
+    ASSERT_GE(battery.size(), 12u);
+    std::vector<ReferenceImage> right;
+    for (const BatteryScene& b : battery) {
+        right.push_back(renderReference(expectedScene(e, b, chapter)));
+    }
+    for (std::size_t mi = 1; mi < kMistakes.size(); ++mi) {
+        const auto m = static_cast<Mistake>(mi);
+        int visible = 0;
+        for (std::size_t i = 0; i < battery.size(); ++i) {
+            const ReferenceImage wrong = renderReference(expectedScene(e, battery[i], chapter, m));
+            visible += withinSpine(compareWithReference(wrong.color, right[i])) ? 0 : 1;
         }
-        for (std::size_t mi = 1; mi < kMistakes.size(); ++mi) {
-            const auto m = static_cast<Mistake>(mi);
-            int visible = 0;
-            for (std::size_t i = 0; i < battery.size(); ++i) {
-                const ReferenceImage wrong =
-                    renderReference(expectedScene(e, battery[i], chapter, m));
-                visible += withinSpine(compareWithReference(wrong.color, right[i])) ? 0 : 1;
-            }
-            if (mistakeTouches(e, m)) {
-                EXPECT_GE(visible, 3) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
-            } else {
-                // The exemption must be true: the mistake really draws the same images.
-                EXPECT_EQ(visible, 0) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
-            }
+        if (mistakeTouches(e, m)) {
+            EXPECT_GE(visible, 3) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
+        } else {
+            // The exemption must be true: the mistake really draws the same images.
+            EXPECT_EQ(visible, 0) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
         }
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryExercise, ExerciseBattery,
+                         ::testing::Range<std::size_t>(0, kExerciseNames.size()),
+                         [](const ::testing::TestParamInfo<std::size_t>& p) {
+                             std::string name(kExerciseNames[p.param]);
+                             for (char& c : name) {
+                                 if (c == '-') c = '_';
+                             }
+                             return name;
+                         });
 
 }  // namespace
 }  // namespace phonglab
