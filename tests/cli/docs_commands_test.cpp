@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/doc_files.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 #include "util/sanitizers.h"
@@ -36,16 +37,6 @@ struct DocBlock {
     std::vector<DocCommand> commands;
 };
 
-// The README and docs/**.md, in the order of their paths.
-std::vector<fs::path> docFiles() {
-    std::vector<fs::path> out = {kDocsRoot / "README.md"};
-    for (const auto& e : fs::recursive_directory_iterator(kDocsRoot / "docs")) {
-        if (e.is_regular_file() && e.path().extension() == ".md") out.push_back(e.path());
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 // A line's comment off ("  # exit 2: names the flag"), and the status it states ("exit N"
 // anywhere in it), if any.
 DocCommand command(const std::string& joined) {
@@ -63,7 +54,7 @@ DocCommand command(const std::string& joined) {
 
 std::vector<DocBlock> docBlocks() {
     std::vector<DocBlock> out;
-    for (const fs::path& file : docFiles()) {
+    for (const fs::path& file : test::markdownFiles()) {
         std::istringstream in(test::fileText(file));
         bool inside = false;
         int number = 0;

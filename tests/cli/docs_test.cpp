@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/doc_files.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 
@@ -44,16 +45,6 @@ TEST(Docs, TheFlagReferenceIsWhatTheCommandLineMakes) {
     }
 }
 
-// The Markdown files of the project (the README and docs/), as git tracks them.
-std::vector<fs::path> markdownFiles() {
-    std::vector<fs::path> out = {kSource / "README.md"};
-    for (const auto& e : fs::recursive_directory_iterator(kSource / "docs")) {
-        if (e.is_regular_file() && e.path().extension() == ".md") out.push_back(e.path());
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
 // GitHub's anchor of each heading: lower case, spaces to '-', punctuation dropped.
 std::set<std::string> anchorsOf(const std::string& text) {
     std::set<std::string> out;
@@ -81,7 +72,7 @@ std::set<std::string> anchorsOf(const std::string& text) {
 TEST(Docs, EveryLinkBetweenTheMarkdownFilesResolves) {
     static const std::regex link(R"(\]\(([^)\s]+)\))");
     std::size_t checked = 0;
-    for (const fs::path& file : markdownFiles()) {
+    for (const fs::path& file : test::markdownFiles()) {
         const std::string text = test::fileText(file);
         // Code is not prose: a link-like run in a fence or in backticks is not a link.
         std::string prose;
