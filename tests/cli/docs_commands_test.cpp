@@ -4,7 +4,7 @@
 // its `check` reads) in a fresh folder holding the docs' inputs (models, scenes, custom
 // functions, the exercises' starters), each expected to exit 0, or with the status its comment
 // states ("# exit 2: ..." shows an error). A `phonglab lab` line runs a few frames under a
-// private X server.
+// private X server, and a `phonglab bench` line a few frames.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -144,6 +144,10 @@ TEST_P(DocsCommands, RunAsShown) {
         if (run.rfind("cd ", 0) == 0) {
             here /= run.substr(3);
             continue;
+        }
+        // A benchmark's length is its frame count, as the lab's: a few frames say it runs.
+        if (run.rfind("phonglab bench", 0) == 0 && run.find("--frames") == std::string::npos) {
+            run += " --frames 3";
         }
         // The lab: `phonglab lab ...`, or phonglab with no command (flags or nothing).
         const bool lab = run == "phonglab" || run.rfind("phonglab lab", 0) == 0 ||
