@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <regex>
+#include <string_view>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -46,7 +47,16 @@ constexpr UniformType kUniformTypes[] = {
     {"material.emission", GL_SAMPLER_2D, 0,
      "a sampler2D, the emission map (Lighting maps' exercise 3; no emission colour is set)"},
 };
-static_assert(std::size(kUniformTypes) == std::size(kChapterUniformNames));
+// The same uniforms as kChapterUniformNames, in its order: a uniform added there must be given
+// its type here.
+constexpr bool namesFollowTheChapterList() {
+    if (std::size(kUniformTypes) != std::size(kChapterUniformNames)) return false;
+    for (std::size_t i = 0; i < std::size(kUniformTypes); ++i) {
+        if (std::string_view(kUniformTypes[i].name) != kChapterUniformNames[i]) return false;
+    }
+    return true;
+}
+static_assert(namesFollowTheChapterList(), "kUniformTypes follows kChapterUniformNames");
 
 const char* glslTypeName(GLenum type) {
     switch (type) {
