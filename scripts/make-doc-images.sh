@@ -1,29 +1,45 @@
 #!/usr/bin/env bash
-# Makes the README's figures by running exactly the commands written under them: each block of
-# commands after a "<!-- made by -->" line in README.md (tests/cli/doc_figures_test.cpp checks
-# that every figure has one and that this script lists the same commands).
+# Makes the docs' figures by running exactly the commands written under them: each block of
+# commands after a "<!-- made by -->" line in README.md, then in docs/**.md in the order of their
+# paths (tests/cli/doc_figures_test.cpp checks that every figure has one and that this script
+# lists the same commands, in the same order). The commands run from the project's folder.
 #
-# Usage: scripts/make-doc-images.sh [--list]
-#   --list  print the commands, one a line, and run nothing
+# Usage: scripts/make-doc-images.sh [--list] [--benchmarks]
+#   --list        print the commands, one a line, and run nothing
+#   --benchmarks  also run the benchmark scripts whose figures are measurements (minutes each);
+#                 without it they are named and skipped
 #   PHONGLAB=path  the binary `phonglab` means (default build/release/src/phonglab)
 # A `phonglab lab` line runs under a private Xvfb and its window is captured to the file its
 # comment names; the `chromium` line needs build/web (make web) and is skipped without it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The commands: the lines of each ```sh block that follows a "<!-- made by -->" line.
-commands() {
-  awk '/^<!-- made by -->$/ {marked = 1; next}
-       marked {inside = $0 == "```sh"; marked = 0; next}
-       inside && /^```$/ {inside = 0; next}
-       inside && NF {print}' README.md
+# The Markdown files, in the docs' tests' order (tests/support/doc_files.h): README.md, then
+# docs/**.md sorted by path, byte by byte.
+markdown_files() {
+  echo README.md
+  find docs -name '*.md' -type f | LC_ALL=C sort
 }
 
-if [[ ${1:-} == --list ]]; then
-  commands
-  exit 0
-fi
-[[ $# -eq 0 ]] || { echo "make-doc-images: unknown argument $1 (only --list)" >&2; exit 2; }
+# The commands: the lines of each ```sh block that follows a "<!-- made by -->" line.
+commands() {
+  local file
+  while IFS= read -r file; do
+    awk '/^<!-- made by -->$/ {marked = 1; next}
+         marked {inside = $0 == "```sh"; marked = 0; next}
+         inside && /^```$/ {inside = 0; next}
+         inside && NF {print}' "$file"
+  done < <(markdown_files)
+}
+
+benchmarks=0
+for arg in "$@"; do
+  case $arg in
+    --list) commands; exit 0 ;;
+    --benchmarks) benchmarks=1 ;;
+    *) echo "make-doc-images: unknown argument $arg (--list or --benchmarks)" >&2; exit 2 ;;
+  esac
+done
 
 P=${PHONGLAB:-build/release/src/phonglab}
 [[ -x $P ]] || { echo "make-doc-images: $P is not an executable (build it first)" >&2; exit 2; }
@@ -83,6 +99,13 @@ while IFS= read -r line; do
     "phonglab lab "*) lab_window "$line" ;;
     "chromium "*) web_page "$line" ;;
     phonglab\ *) eval "$line" >/dev/null ;;
+    scripts/bench-*)
+      if [[ $benchmarks == 1 ]]; then
+        eval "${line%%#*}"
+      else
+        echo "make-doc-images: skipped (a measurement; --benchmarks runs it): $line" >&2
+      fi
+      ;;
     *) echo "make-doc-images: not a command this script runs: $line" >&2; exit 2 ;;
   esac
 done < <(commands)

@@ -40,13 +40,15 @@ endif()
 
 # Each gtest case its own ctest entry, named by the case alone: NO_PRETTY_VALUES leaves out the
 # "  # GetParam() = ..." suffix, which for string parameters repeated the name's last part.
+# The cases are listed when ctest runs (PRE_TEST), not when the binary is linked: the docs'
+# cases are the Markdown files' blocks, which change without a rebuild.
 function(phonglab_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE phonglab_test_support GTest::gtest_main phonglab_warnings)
   phonglab_precompile_like(${name} phonglab_test_support)
   phonglab_test_code(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT ${PHONGLAB_TEST_TIMEOUT}
-                       DISCOVERY_TIMEOUT 30 NO_PRETTY_VALUES)
+                       DISCOVERY_TIMEOUT 30 DISCOVERY_MODE PRE_TEST NO_PRETTY_VALUES)
 endfunction()
 
 # A suite whose cases share one costly fixture (the web tests' browser) runs as one ctest entry,

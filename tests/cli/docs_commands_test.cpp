@@ -2,9 +2,9 @@
 // each indented block of commands) is a case, its `phonglab ...` lines run in order (a `cd`
 // line goes on for the lines after it, so that a block's `exercise start` makes the files
 // its `check` reads) in a fresh folder holding the docs' inputs (models, scenes, custom
-// functions, the exercises' starters), each expected to exit 0, or with the status its comment
-// states ("# exit 2: ..." shows an error). A `phonglab lab` line runs a few frames under a
-// private X server, and a `phonglab bench` line a few frames.
+// functions, the exercises' starters and solutions), each expected to exit 0, or with the status
+// its comment states ("# exit 2: ..." shows an error). A `phonglab lab` line runs a few frames
+// under a private X server, and a `phonglab bench` line a few frames.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -108,7 +108,8 @@ std::vector<DocBlock> docBlocks() {
 // not land in the source tree).
 fs::path workFolder(const std::string& name) {
     const fs::path dir = test::freshTestFolder(name);
-    for (const char* input : {"docs/models", "docs/scenes", "docs/custom", "exercises"}) {
+    for (const char* input :
+         {"docs/models", "docs/scenes", "docs/custom", "exercises", "tests/data/exercises"}) {
         fs::create_directories(dir / input);
         fs::copy(kDocsRoot / input, dir / input, fs::copy_options::recursive);
     }
