@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "reference/reference_check.h"
 #include "reference/reference_renderer.h"
 #include "render/render_image.h"
 
@@ -61,13 +62,21 @@ std::vector<TessellationRow> tessellationSweep(SceneRenderer& renderer, const Me
         const Image a = renderImage(renderer, phong);
         const Image b = renderImage(renderer, gouraud);
         // Which pixels show object 0: the reference's ray casts, not a colour test (a dark
-        // object on a dark background would fool one).
+        // object on a dark background would fool one), away from its outline. On the outline
+        // a pixel's coverage is a rounding tie, which the two programs' vertex stages may break
+        // differently: one such pixel, object in one image and background in the other, would
+        // be the "max" of a dense mesh, a difference of coverage and not of Gouraud.
         const ReferenceImage where = renderReference(phong, meshes);
+        const std::vector<bool> inside = interiorMask(where, SurfaceKind::Object);
         double sum = 0.0;
         for (int y = 0; y < a.height(); ++y) {
             for (int x = 0; x < a.width(); ++x) {
                 const SurfaceId s = where.surfaceAt(x, y);
-                if (s.kind() != SurfaceKind::Object || s.index() != 0) continue;
+                if (!inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(a.width()) +
+                            static_cast<std::size_t>(x)] ||
+                    s.kind() != SurfaceKind::Object || s.index() != 0) {
+                    continue;
+                }
                 const Rgba8 p = a.at(x, y), q = b.at(x, y);
                 const int d =
                     std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});

@@ -17,7 +17,7 @@ struct TessellationRow {
     std::string mesh;  // "sphere:32"
     std::size_t vertices = 0;
     std::size_t triangles = 0;
-    std::size_t objectPixels = 0;  // where the reference sees an object: what is compared
+    std::size_t objectPixels = 0;  // where the reference sees object 0, its outline left out
     double meanDifference = 0.0;   // per pixel, the largest channel's difference, in 1/255
     int maxDifference = 0;
 };

@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include "image/image_compare.h"
+#include "image/png_io.h"
 #include "support/doc_files.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
@@ -117,6 +119,38 @@ fs::path workFolder(const std::string& name) {
     return dir;
 }
 
+// The figures a block made are the committed ones, within the GL tests' tolerance (max 3/255,
+// mean 0.5/255 a channel): they were made on llvmpipe, and another driver rounds a little
+// otherwise. A film (GIF) is not compared: its palette is ffmpeg's.
+void expectTheCommittedFigures(const fs::path& dir, const DocBlock& b) {
+    for (const auto& e : fs::directory_iterator(dir / "docs/images")) {
+        if (e.path().extension() != ".png") continue;
+        const fs::path committed = kDocsRoot / "docs/images" / e.path().filename();
+        const std::string name = "docs/images/" + e.path().filename().string();
+        if (!fs::exists(committed)) {
+            ADD_FAILURE() << b.file << " block " << b.number << " makes " << name
+                          << ", which is not committed";
+            continue;
+        }
+        const Image made = readPng(e.path()), kept = readPng(committed);
+        if (made.width() != kept.width() || made.height() != kept.height()) {
+            ADD_FAILURE() << name << " is " << kept.width() << "x" << kept.height()
+                          << " but its command makes " << made.width() << "x" << made.height()
+                          << " (" << e.path() << "): make it again (scripts/make-doc-images.sh)";
+            continue;
+        }
+        const ImageDifference d = compareImages(made, kept);
+        if (d.maxDiff > 3 || d.worstMean() > 0.5) {
+            const fs::path diff = dir / (e.path().stem().string() + "-diff.png");
+            writePng(diff, differenceImage(made, kept));
+            ADD_FAILURE() << name << " differs from what its command makes: max " << d.maxDiff
+                          << "/255, mean " << d.worstMean() << "/255 (made: " << e.path()
+                          << ", difference: " << diff
+                          << "): make it again (scripts/make-doc-images.sh)";
+        }
+    }
+}
+
 std::string blockName(const ::testing::TestParamInfo<DocBlock>& info) {
     std::string name = info.param.file + "_" + std::to_string(info.param.number);
     for (char& c : name) {
@@ -168,6 +202,7 @@ TEST_P(DocsCommands, RunAsShown) {
             << b.file << " block " << b.number << ": " << c.line << "\n"
             << r.out << r.err;
     }
+    expectTheCommittedFigures(dir, b);
 }
 
 INSTANTIATE_TEST_SUITE_P(Docs, DocsCommands, ::testing::ValuesIn(docBlocks()), blockName);

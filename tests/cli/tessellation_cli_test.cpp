@@ -54,15 +54,16 @@ int near(const Image& img, Rgba8 c) {
 
 TEST(TessellationCli, TheDifferenceFallsAsTheDensityGrowsAndThePlotShowsIt) {
     const fs::path dir = test::freshTestFolder("cli-tessellation");
-    const auto r = runPhonglab({"tessellation", "--shape", "sphere", "--from", "3", "--to", "96",
+    // The guide's figure (docs/learn/06-gouraud.md).
+    const auto r = runPhonglab({"tessellation", "--shape", "sphere", "--from", "3", "--to", "128",
                                 "-o", (dir / "curve.png").string(), "--csv",
-                                (dir / "curve.csv").string(), "--size", "200x150", "--camera",
+                                (dir / "curve.csv").string(), "--size", "400x300", "--camera",
                                 "1.5,0.9,1.6", "--target", "0,0,0", "--light-pos", "0.3,0.7,1.1"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const std::vector<Row> rows = readCsv(dir / "curve.csv");
     ASSERT_GE(rows.size(), 8u);
     EXPECT_EQ(rows.front().density, 3);
-    EXPECT_EQ(rows.back().density, 96);
+    EXPECT_EQ(rows.back().density, 128);
     for (std::size_t i = 1; i < rows.size(); ++i) {
         EXPECT_GT(rows[i].vertices, rows[i - 1].vertices);
         EXPECT_GT(rows[i].pixels, 1000);
@@ -74,6 +75,9 @@ TEST(TessellationCli, TheDifferenceFallsAsTheDensityGrowsAndThePlotShowsIt) {
     EXPECT_LT(rows.back().mean, rows[rows.size() / 2].mean);
     EXPECT_LT(rows[rows.size() / 2].mean, rows.front().mean);
     EXPECT_LT(rows.back().max, rows.front().max);
+    // Nor does the densest have a max of its own: an outline pixel that one program covers and
+    // the other does not is no Gouraud error (it was 142/255 at sphere:128, 8,383 vertices).
+    EXPECT_LE(rows.back().max, rows[rows.size() / 2].max);
 
     const Image plot = readPng(dir / "curve.png");
     EXPECT_EQ(plot.width(), 800);
