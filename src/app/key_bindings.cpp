@@ -77,12 +77,8 @@ void openDemoScene(LabState& state, std::size_t demo) {
     s.program = state.scene.program;
     state.scene = std::move(s);
     const DemoSceneInfo& d = kDemoScenes.at(demo);
-    // The keys of the switches each demo is made for (the table above).
-    const std::string_view key = d.name == "guard"           ? "G"
-                                 : d.name == "normal-matrix" ? "N"
-                                                             : "2 (Gouraud) and 1 (Phong)";
     state.lastNote = std::string(kDemoPrefix) + std::string(d.name) + ": " + std::string(d.shows) +
-                     ". Press " + std::string(key) + " to see it.";
+                     ". Press " + std::string(d.keys) + " to see it.";
 }
 
 void resetCamera(LabState& state) {
@@ -170,8 +166,7 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             s.scene.lightCubes = !s.scene.lightCubes;
             return true;
         case GLFW_KEY_P:
-            s.animation.playing = !s.animation.playing;
-            if (s.animation.playing) s.animation.onPath = true;
+            togglePlay(s);
             return true;
         case GLFW_KEY_C:
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;

@@ -30,6 +30,12 @@ void advanceLightClock(LabState& state, double dt) {
     }
 }
 
+void togglePlay(LabState& state) {
+    LightAnimationState& a = state.animation;
+    a.playing = !a.playing;
+    if (a.playing && !state.scene.lightColorAnimation) a.onPath = true;
+}
+
 float dividerThroughObjects(const Scene& scene) {
     const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
     const glm::mat4 toClip = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera);

@@ -21,6 +21,10 @@ inline constexpr double kLightColorPeriod = 20.0 * 3.14159265358979323846;
 // Runs the clock `dt` seconds (when playing) and puts light 0 on the path at its time, or off
 // it. The clock wraps at the period, so a copied --time stays exact however long a lab has run.
 void advanceLightClock(LabState& state, double dt);
+// Play or pause the light's clock (P, the panel's play). Playing puts light 0 on exercise 1's
+// path, unless the scene's light changes colour over time: the Materials chapter's light stays
+// where it is while its colour runs (its path is the panel's box of its own).
+void togglePlay(LabState& state);
 
 // The divider's pixel column in the view: at least 1 and at most width - 1, so that both sides
 // keep a column.

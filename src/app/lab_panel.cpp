@@ -383,10 +383,7 @@ void lightsSection(LabState& s, const PanelContext& c) {
     ImGui::Checkbox("light 0 on the sin/cos path", &a.onPath);
     record(c, "animation/on path");
     ImGui::SameLine();
-    if (button(c, a.playing ? "pause" : "play")) {
-        a.playing = !a.playing;
-        if (a.playing) a.onPath = true;
-    }
+    if (button(c, a.playing ? "pause" : "play")) togglePlay(s);
     ImGui::SliderFloat("speed", &a.speed, 0.0f, 4.0f, "%.3f", kClamp);
     record(c, "animation/speed");
     float t = static_cast<float>(std::fmod(a.time, 2.0 * kTwoPi));

@@ -7,13 +7,16 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <utility>
 #include <vector>
 
 #include "app/key_bindings.h"
+#include "app/lab_controller.h"
 #include "app/lab_panel.h"
+#include "scene/demo_scene.h"
 
 namespace phonglab {
 namespace {
@@ -67,6 +70,32 @@ TEST(KeyBindings, TogglesAndRequests) {
     EXPECT_TRUE(applyKeyPress(GLFW_KEY_S, s, r, GLFW_MOD_CONTROL));
     EXPECT_TRUE(r.saveScene);
     EXPECT_FALSE(applyKeyPress(GLFW_KEY_Q, s, r));
+}
+
+// Each demo's note names the keys that show it; in the Materials chapter's scene P runs the
+// light's colour and leaves the light where the chapter has it (off exercise 1's path).
+TEST(KeyBindings, EachDemoNamesItsKeysAndPlayRunsTheMaterialsLightsColourInPlace) {
+    for (std::size_t d = 0; d < kDemoScenes.size(); ++d) {
+        LabState s;
+        openDemoScene(s, d);
+        EXPECT_NE(s.lastNote.find(std::string("Press ") + std::string(kDemoScenes[d].keys)),
+                  std::string::npos)
+            << s.lastNote;
+    }
+    LabState s;
+    LabRequests r;
+    openDemoScene(s, *demoSceneNamed("materials"));
+    ASSERT_TRUE(s.scene.lightColorAnimation);
+    const glm::vec3 where = s.scene.lights[0].position;
+    applyKeyPress(GLFW_KEY_P, s, r);
+    EXPECT_TRUE(s.animation.playing);
+    EXPECT_FALSE(s.animation.onPath) << "the chapter's light does not move";
+    advanceLightClock(s, 0.5);
+    EXPECT_GT(s.scene.colorTime, 0.0f);
+    EXPECT_FALSE(s.scene.time.has_value());
+    EXPECT_EQ(s.scene.lights[0].position, where);
+    applyKeyPress(GLFW_KEY_P, s, r);
+    EXPECT_FALSE(s.animation.playing);
 }
 
 TEST(KeyBindings, TAndXStepThroughTheViewsAndTheMistakesAndComeBack) {
