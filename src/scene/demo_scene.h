@@ -30,8 +30,7 @@ inline constexpr std::array<DemoSceneInfo, 5> kDemoScenes = {{
     {"normal-matrix",
      "the normal matrix: a squashed, tilted sphere; through mat3(model) its normals tilt, and the "
      "shading and the highlight move",
-     "a cube's faces keep their normals under mat3(model) (each is along an axis)",
-     "N"},
+     "a cube's faces keep their normals under mat3(model) (each is along an axis)", "N"},
     {"gouraud",
      "Gouraud against Phong: the cube's front face with the highlight at its corner, and a coarse "
      "sphere, edges on; per vertex, the corner's highlight runs along the diagonal and the "
