@@ -275,6 +275,12 @@ std::pair<fs::path, fs::path> mutantFiles(const Mutant& m) {
     return {dir / m.vert, dir / m.frag};
 }
 
+// A gtest name for a case: its letters and digits, '_' for the rest.
+std::string caseName(std::string n) {
+    for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    return n;
+}
+
 class CheckMutant : public testing::TestWithParam<Mutant> {};
 
 TEST_P(CheckMutant, FailsWithItsMistakeNamedOrPassesWithItsConstantsFound) {
@@ -308,10 +314,7 @@ TEST_P(CheckMutant, FailsWithItsMistakeNamedOrPassesWithItsConstantsFound) {
 
 INSTANTIATE_TEST_SUITE_P(Mutants, CheckMutant, testing::ValuesIn(mutants()),
                          [](const testing::TestParamInfo<Mutant>& p) {
-                             std::string n = p.param.name;
-                             for (char& c : n)
-                                 c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-                             return n;
+                             return caseName(p.param.name);
                          });
 
 TEST(Check, APerFragmentProgramGivenToGouraudIsNamedAsSuch) {
@@ -481,53 +484,79 @@ TEST(Check, TheMaterialsShaderPassesAndItsSlipsAreNamed) {
 }
 
 // The Lighting maps chapter's shaders: the maps at the units phonglab binds by the chapter's
-// names, every scene the reference's; each plumbing slip named; the starters' TODOs found.
-TEST(Check, TheLightingMapsShadersPassAndTheirSlipsAreNamed) {
-    const fs::path vert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
-    const fs::path starters = fs::path(PHONGLAB_SOURCE_DIR) / "exercises";
-    for (const char* exercise :
-         {"lighting-maps", "inverted-specular", "coloured-specular", "emission"}) {
-        const std::string e = exercise;
-        const std::string solution = e == "emission"            ? "emission.frag"
-                                     : e == "inverted-specular" ? "inverted_specular.frag"
-                                                                : "lighting_maps.frag";
-        const nlohmann::json ok = check(exercise, vert, kData / solution, 0);
-        ASSERT_TRUE(ok.is_object()) << exercise;
-        EXPECT_TRUE(ok["passed"].get<bool>()) << exercise << ": " << ok.dump(1);
-        EXPECT_GE(ok["scenes"].size(), 12u);
-        for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
-            EXPECT_NEAR(ok["found"][k].get<double>(), 1.0, 0.01) << exercise << " " << k;
-        }
+// names, every scene the reference's; each plumbing slip named; the starters' TODOs found. One
+// case a grading run, so that they run side by side (each is about 11 s under the sanitizers).
+const fs::path kMapsVert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
+const fs::path kStarters = fs::path(PHONGLAB_SOURCE_DIR) / "exercises";
+
+class CheckMapsSolution : public testing::TestWithParam<const char*> {};
+
+TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
+    const std::string e = GetParam();
+    const std::string solution = e == "emission"            ? "emission.frag"
+                                 : e == "inverted-specular" ? "inverted_specular.frag"
+                                                            : "lighting_maps.frag";
+    const nlohmann::json ok = check(e, kMapsVert, kData / solution, 0);
+    ASSERT_TRUE(ok.is_object()) << e;
+    EXPECT_TRUE(ok["passed"].get<bool>()) << e << ": " << ok.dump(1);
+    EXPECT_GE(ok["scenes"].size(), 12u);
+    for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
+        EXPECT_NEAR(ok["found"][k].get<double>(), 1.0, 0.01) << e << " " << k;
     }
-    struct Slip {
-        const char* exercise;
-        fs::path file;
-        const char* named;
-    };
-    for (const Slip& slip :
-         {Slip{"lighting-maps", kData / "lighting_maps_swapped.frag", "maps-swapped"},
-          Slip{"lighting-maps", kData / "lighting_maps_no_specular_map.frag",
-               "specular-map-unused"},
-          Slip{"emission", kData / "emission_not_added.frag", "emission-not-added"},
-          Slip{"inverted-specular", kData / "lighting_maps.frag", "specular-map-not-inverted"},
-          Slip{"inverted-specular", starters / "inverted_specular.frag",
-               "specular-map-not-inverted"},
-          Slip{"coloured-specular", kData / "lighting_maps_red.frag", "specular-map-one-channel"},
-          // The lighting-maps shader has no emission: the emission exercise says so.
-          Slip{"emission", kData / "lighting_maps.frag", "emission-not-added"},
-          Slip{"emission", starters / "emission.frag", "emission-not-added"},
-          Slip{"lighting-maps", starters / "lighting_maps.frag", "no diffuse or specular term"}}) {
-        const nlohmann::json j = check(slip.exercise, vert, slip.file, 1);
-        ASSERT_TRUE(j.is_object()) << slip.file;
-        EXPECT_FALSE(j["passed"].get<bool>()) << slip.file;
-        const std::string message = j["diagnosis"]["message"].get<std::string>();
-        EXPECT_NE(message.find(slip.named), std::string::npos) << slip.file << ": " << message;
-    }
-    // The Materials chapter's shader has colours where the maps are: not this exercise.
-    const nlohmann::json colours =
-        check("lighting-maps", kData / "phong.vert", kData / "materials.frag", 1);
-    EXPECT_FALSE(colours["passed"].get<bool>());
 }
+
+INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
+                         testing::Values("lighting-maps", "inverted-specular", "coloured-specular",
+                                         "emission"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                             return caseName(p.param);
+                         });
+
+struct MapsSlip {
+    const char* name;  // the case's
+    const char* exercise;
+    fs::path vert, frag;
+    const char* named;  // what the diagnosis must say
+};
+
+class CheckMapsSlip : public testing::TestWithParam<MapsSlip> {};
+
+TEST_P(CheckMapsSlip, FailsWithItsSlipNamed) {
+    const MapsSlip& slip = GetParam();
+    const nlohmann::json j = check(slip.exercise, slip.vert, slip.frag, 1);
+    ASSERT_TRUE(j.is_object()) << slip.frag;
+    EXPECT_FALSE(j["passed"].get<bool>()) << slip.frag;
+    if (*slip.named == '\0') return;  // failing is all it must do
+    const std::string message = j["diagnosis"]["message"].get<std::string>();
+    EXPECT_NE(message.find(slip.named), std::string::npos) << slip.frag << ": " << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    MapsSlips, CheckMapsSlip,
+    testing::Values(
+        MapsSlip{"swapped", "lighting-maps", kMapsVert, kData / "lighting_maps_swapped.frag",
+                 "maps-swapped"},
+        MapsSlip{"no_specular_map", "lighting-maps", kMapsVert,
+                 kData / "lighting_maps_no_specular_map.frag", "specular-map-unused"},
+        MapsSlip{"emission_not_added", "emission", kMapsVert, kData / "emission_not_added.frag",
+                 "emission-not-added"},
+        MapsSlip{"not_inverted", "inverted-specular", kMapsVert, kData / "lighting_maps.frag",
+                 "specular-map-not-inverted"},
+        MapsSlip{"inverted_starter", "inverted-specular", kMapsVert,
+                 kStarters / "inverted_specular.frag", "specular-map-not-inverted"},
+        MapsSlip{"one_channel", "coloured-specular", kMapsVert, kData / "lighting_maps_red.frag",
+                 "specular-map-one-channel"},
+        // The lighting-maps shader has no emission: the emission exercise says so.
+        MapsSlip{"no_emission", "emission", kMapsVert, kData / "lighting_maps.frag",
+                 "emission-not-added"},
+        MapsSlip{"emission_starter", "emission", kMapsVert, kStarters / "emission.frag",
+                 "emission-not-added"},
+        MapsSlip{"maps_starter", "lighting-maps", kMapsVert, kStarters / "lighting_maps.frag",
+                 "no diffuse or specular term"},
+        // The Materials chapter's shader has colours where the maps are: not this exercise.
+        MapsSlip{"materials_colours", "lighting-maps", kData / "phong.vert",
+                 kData / "materials.frag", ""}),
+    [](const testing::TestParamInfo<MapsSlip>& p) { return std::string(p.param.name); });
 
 // An emission colour where the chapter's exercise has a map (the Materials chapter's habit of
 // colours): phonglab sets no vec3 material.emission, so the learner is warned as it builds, and
