@@ -30,14 +30,16 @@ build-asan: deps
 	@if [ ! -f build/asan/CMakeCache.txt ]; then cmake --preset asan; fi
 	cmake --build build/asan -j $(JOBS) --target $(ASAN_TARGETS)
 
-# The check's mutants are one grading run 18 times (about 20 s each under the sanitizers), and
-# the maps' slips one 10 times (about 11 s each): the Check.* cases and the maps' solutions take
-# the same code paths under them, and the mutants and the slips run in the release tests.
-# The docs' commands (Docs/...) run the release binary's lines and are skipped here: left in,
-# each of their 72 cases would start the sanitized test binary only to skip.
+# Left out here, run in the release tests: the check's mutants, one grading run 18 times (about
+# 20 s each under the sanitizers), and the maps' slips, one 10 times (about 11 s each), whose
+# code paths the Check.* cases and the maps' solutions take; the battery's visibility of each
+# mistake, the CPU reference drawing every scene with every mistake (13 s an exercise), which
+# the GL tests' reference scenes exercise; and the docs' commands (Docs/...), which run the
+# release binary's lines and are skipped here anyway.
+ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs)/|EachMistakeIsVisibleInAtLeastThreeScenes
 test-asan: build-asan
 	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli' \
-		-E '^(Mutants|MapsSlips|Docs)/'
+		-E '$(ASAN_LEFT_OUT)'
 
 # Each libFuzzer target for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME, grown in
 # build/asan/corpus/NAME), two at a time on two cores; a crash fails the target and leaves its
