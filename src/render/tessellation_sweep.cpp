@@ -71,12 +71,8 @@ std::vector<TessellationRow> tessellationSweep(SceneRenderer& renderer, const Me
         double sum = 0.0;
         for (int y = 0; y < a.height(); ++y) {
             for (int x = 0; x < a.width(); ++x) {
-                const SurfaceId s = where.surfaceAt(x, y);
-                if (!inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(a.width()) +
-                            static_cast<std::size_t>(x)] ||
-                    s.kind() != SurfaceKind::Object || s.index() != 0) {
-                    continue;
-                }
+                const std::size_t at = static_cast<std::size_t>(y) * a.width() + x;
+                if (!inside[at] || where.surfaceAt(x, y).index() != 0) continue;  // object 0 only
                 const Rgba8 p = a.at(x, y), q = b.at(x, y);
                 const int d =
                     std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});

@@ -17,6 +17,7 @@
 
 #include "image/image_compare.h"
 #include "image/png_io.h"
+#include "reference/reference_check.h"
 #include "support/doc_files.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
@@ -119,9 +120,9 @@ fs::path workFolder(const std::string& name) {
     return dir;
 }
 
-// The figures a block made are the committed ones, within the GL tests' tolerance (max 3/255,
-// mean 0.5/255 a channel): they were made on llvmpipe, and another driver rounds a little
-// otherwise. A film (GIF) is not compared: its palette is ffmpeg's.
+// The figures a block made are the committed ones, within the GL tests' tolerance
+// (kObjectTolerance: max 3/255, mean 0.5/255 a channel): they were made on llvmpipe, and another
+// driver rounds a little otherwise. A film (GIF) is not compared: its palette is ffmpeg's.
 void expectTheCommittedFigures(const fs::path& dir, const DocBlock& b) {
     for (const auto& e : fs::directory_iterator(dir / "docs/images")) {
         if (e.path().extension() != ".png") continue;
@@ -140,7 +141,7 @@ void expectTheCommittedFigures(const fs::path& dir, const DocBlock& b) {
             continue;
         }
         const ImageDifference d = compareImages(made, kept);
-        if (d.maxDiff > 3 || d.worstMean() > 0.5) {
+        if (d.maxDiff > kObjectTolerance.maxDiff || d.worstMean() > kObjectTolerance.meanDiff) {
             const fs::path diff = dir / (e.path().stem().string() + "-diff.png");
             writePng(diff, differenceImage(made, kept));
             ADD_FAILURE() << name << " differs from what its command makes: max " << d.maxDiff
