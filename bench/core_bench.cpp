@@ -6,8 +6,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "exercise/expected_scene.h"
+#include "exercise/grade.h"
 #include "lighting/light_terms.h"
-#include "reference/exercise_check.h"
 #include "reference/ray_scene.h"
 #include "reference/reference_renderer.h"
 
@@ -92,16 +93,17 @@ BENCHMARK(BM_MillionTriangleMesh)
 // reference's own at the chapter's constants (arg 0: it passes) or with reflect-sign (arg 1: it
 // fails, and every mistake is tried). The command adds its GL start and 16 draws (~0.3 s).
 void BM_GradeExercise(benchmark::State& state) {
-    const std::vector<BatteryScene> battery = exerciseBattery(Exercise::Specular);
+    const std::vector<BatteryScene> battery = exerciseBattery(exercise("specular"));
     const Mistake made = state.range(0) == 0 ? Mistake::None : Mistake::ReflectSign;
     std::vector<Image> yours;
     for (const BatteryScene& b : battery) {
         yours.push_back(
-            renderReference(expectedScene(Exercise::Specular, b, LearnerConstants{}, made)).color);
+            renderReference(expectedScene(exercise("specular"), b, LearnerConstants{}, made))
+                .color);
     }
     bool passed = false;
     for (auto _ : state) {
-        passed = gradeExercise(Exercise::Specular, battery, yours, std::nullopt, {}).passed;
+        passed = gradeExercise(exercise("specular"), battery, yours, std::nullopt, {}).passed;
     }
     if (passed != (made == Mistake::None)) state.SkipWithError("the grading is wrong");
 }

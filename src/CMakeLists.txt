@@ -37,8 +37,17 @@ set(PHONGLAB_PORTABLE_CORE
   reference/inspect_arrows.cpp
   reference/side_view.cpp
   reference/reference_check.cpp
-  reference/exercise_check.cpp
-  reference/check_report_json.cpp
+  exercise/exercise_table.cpp
+  exercise/battery.cpp
+  exercise/expected_scene.cpp
+  exercise/constant_fit.cpp
+  exercise/verdicts.cpp
+  exercise/slips.cpp
+  exercise/diagnosis.cpp
+  exercise/grade.cpp
+  exercise/figure_text.cpp
+  exercise/report_text.cpp
+  exercise/report_json.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
@@ -79,8 +88,8 @@ set(PHONGLAB_PORTABLE_GL
   render/shader_constants.cpp
   render/scene_renderer.cpp
   render/learner_program.cpp
-  render/battery_images.cpp
-  render/exercise_starters.cpp
+  exercise/battery_images.cpp
+  exercise/starters.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)
 
@@ -102,21 +111,11 @@ set(PHONGLAB_SHADERS
   ${PROJECT_SOURCE_DIR}/shaders/lines.frag)
 set(PHONGLAB_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
 phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED} FILES ${PHONGLAB_SHADERS})
-# The exercises' starter files (`phonglab exercise start`), kept beside the shaders in the binary.
-set(PHONGLAB_STARTERS
-  ${PROJECT_SOURCE_DIR}/exercises/world.vert
-  ${PROJECT_SOURCE_DIR}/exercises/diffuse.frag
-  ${PROJECT_SOURCE_DIR}/exercises/specular.frag
-  ${PROJECT_SOURCE_DIR}/exercises/blinn.frag
-  ${PROJECT_SOURCE_DIR}/exercises/view_space.vert
-  ${PROJECT_SOURCE_DIR}/exercises/view_space.frag
-  ${PROJECT_SOURCE_DIR}/exercises/gouraud.vert
-  ${PROJECT_SOURCE_DIR}/exercises/gouraud.frag
-  ${PROJECT_SOURCE_DIR}/exercises/materials.frag
-  ${PROJECT_SOURCE_DIR}/exercises/maps.vert
-  ${PROJECT_SOURCE_DIR}/exercises/lighting_maps.frag
-  ${PROJECT_SOURCE_DIR}/exercises/inverted_specular.frag
-  ${PROJECT_SOURCE_DIR}/exercises/emission.frag)
+# The exercises' starter files (`phonglab exercise start`), kept beside the shaders in the binary:
+# every file of exercises/, so that an exercise's starters are its row's names and the files.
+file(GLOB PHONGLAB_STARTERS CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/exercises/*.vert ${PROJECT_SOURCE_DIR}/exercises/*.frag)
+list(SORT PHONGLAB_STARTERS)
 set(PHONGLAB_EMBEDDED_STARTERS ${CMAKE_CURRENT_BINARY_DIR}/embedded_starters.cpp)
 phonglab_embed_shaders(OUT ${PHONGLAB_EMBEDDED_STARTERS} FILES ${PHONGLAB_STARTERS}
                        FUNCTION embeddedStarters)
@@ -175,6 +174,7 @@ add_library(phonglab_gl STATIC
   platform/file_watcher.cpp
   render/image_blitter.cpp
   render/tessellation_sweep.cpp
+  exercise/exercise_runner.cpp
   ${PHONGLAB_EMBEDDED}
   ${PHONGLAB_EMBEDDED_STARTERS})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}

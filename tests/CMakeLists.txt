@@ -85,6 +85,8 @@ phonglab_test(unit_tests unit
   unit/param_axis_test.cpp
   unit/contact_sheet_test.cpp
   unit/exercise_battery_test.cpp
+  unit/exercise_table_test.cpp
+  unit/architecture_test.cpp
   unit/scene_query_test.cpp
   unit/ray_scene_test.cpp
   unit/utf8_test.cpp
@@ -198,11 +200,12 @@ if(CLANG_FORMAT)
   set_tests_properties(clang_format_clean PROPERTIES LABELS lint)
 endif()
 
-# Render state reaches GL through gl/render_state.cpp only: the renderer's draw code names no
-# glEnable, glFrontFace, glDepthFunc or glPolygonOffset of its own (they were scattered over
-# draw(), the edges' begin and end and three front-face resets).
+# Render state reaches GL through gl/render_state.cpp only: the renderer's draw code, the lab's,
+# the page's and the check's name no glEnable, glFrontFace, glDepthFunc or glPolygonOffset of
+# their own (they were scattered over draw(), the edges' begin and end, three front-face resets,
+# the lab's clear and the panel's copy).
 add_test(NAME render_state_in_one_place
-         COMMAND sh -c "! grep -nE 'gl(Enable|Disable|FrontFace|CullFace|DepthFunc|DepthMask|PolygonOffset|BlendFunc)\\(|setPolygonLines' src/render/*.cpp src/render/*.h"
+         COMMAND sh -c "! grep -nE 'gl(Enable|Disable|FrontFace|CullFace|DepthFunc|DepthMask|PolygonOffset|BlendFunc)\\(|setPolygonLines' src/render/*.cpp src/render/*.h src/app/*.cpp src/app/*.h src/web/*.cpp src/exercise/*.cpp src/exercise/*.h"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(render_state_in_one_place PROPERTIES LABELS lint)
 

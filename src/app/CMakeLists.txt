@@ -6,7 +6,6 @@ add_library(phonglab_app STATIC
   camera_controller.cpp
   key_bindings.cpp
   lab_controller.cpp
-  exercise_runner.cpp
   panel_cache.cpp
   view_gesture.cpp
   widget_layout.cpp

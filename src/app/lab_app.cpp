@@ -22,15 +22,18 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/camera_controller.h"
-#include "app/exercise_runner.h"
 #include "app/key_bindings.h"
 #include "app/lab_controller.h"
 #include "app/lab_panel.h"
 #include "app/lab_state.h"
 #include "app/panel_cache.h"
 #include "app/view_gesture.h"
+#include "exercise/exercise_runner.h"
+#include "exercise/expected_scene.h"
+#include "exercise/report_text.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
+#include "gl/render_state.h"
 #include "image/heat_map.h"
 #include "image/image_compare.h"
 #include "image/map_source.h"
@@ -276,10 +279,9 @@ class Lab {
             glViewport(0, 0, fbWidth, fbHeight);
             // The whole window at once (the panel's column is drawn over): a clear of the view
             // alone, beside the panel, is a drawn quad in llvmpipe, a whole one next to free.
-            glDisable(GL_SCISSOR_TEST);
+            gl::openForClear();
             const glm::vec3 bg = drawnBackground(state_.scene, objectsDraw());
             glClearColor(bg.x, bg.y, bg.z, 1.0f);
-            glDepthMask(GL_TRUE);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             // Where the window can show part of its back buffer, the panel's column is left to
             // what the window shows while the panel stands (PanelCache::render); else its
@@ -636,13 +638,7 @@ class Lab {
     void updateAnimation(double dt) { advanceLightClock(state_, dt); }
 
     void applyViewSettings() {
-        if (window_.hasMsaa()) {
-            if (state_.view.msaa) {
-                glEnable(GL_MULTISAMPLE);
-            } else {
-                glDisable(GL_MULTISAMPLE);
-            }
-        }
+        if (window_.hasMsaa()) gl::setMultisample(state_.view.msaa);
         if (options_.frames == 0 && state_.view.vsync != window_.vsync()) {
             window_.setVsync(state_.view.vsync);
         }
@@ -818,7 +814,7 @@ class Lab {
         const int chosen = state_.exercise.exercise;
         if (!checkWanted_ || exercise_.running() || chosen < 0 || !drawingLearner()) return;
         checkWanted_ = false;
-        exercise_.start(static_cast<Exercise>(chosen), renderer_, *learner_);
+        exercise_.start(Exercise(static_cast<std::size_t>(chosen)), renderer_, *learner_);
         x.running = exercise_.running();
         if (!exercise_.error().empty()) x.error = exercise_.error();
     }

@@ -25,7 +25,7 @@ struct LabOptions {
     // shaders --export`); empty: PHONGLAB_SHADER_DIR or the built-in ones, not watched.
     std::string shaderDir;
     std::string custom;  // --custom FILE.glsl, watched too; empty when not given
-    int exercise = -1;   // --exercise: the learner's program checked against it (kExerciseNames)
+    int exercise = -1;   // --exercise: the learner's program checked against it (exerciseRows())
 };
 
 // Opens the window, runs until Esc or close, returns the exit status. Throws std::runtime_error

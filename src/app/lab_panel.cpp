@@ -15,12 +15,12 @@
 
 #include "app/key_bindings.h"
 #include "app/lab_controller.h"
+#include "exercise/exercise.h"
 #include "geometry/mesh_spec.h"
 #include "image/map_source.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "lighting/vector_colours.h"
-#include "reference/exercise_check.h"
 #include "scene/demo_scene.h"
 #include "scene/lighting_frame.h"
 #include "scene/material_table.h"
@@ -714,11 +714,11 @@ void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const Pane
     ExerciseChoice& e = s.exercise;
     const char* none = "(none: draw only)";
     const std::string shown =
-        e.exercise < 0 ? none : std::string(kExerciseNames[static_cast<std::size_t>(e.exercise)]);
+        e.exercise < 0 ? none : Exercise(static_cast<std::size_t>(e.exercise)).name();
     if (ImGui::BeginCombo("exercise", shown.c_str())) {
         if (ImGui::Selectable(none, e.exercise < 0)) e.exercise = -1;
-        for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
-            const std::string name(kExerciseNames[i]);
+        for (std::size_t i = 0; i < exerciseRows().size(); ++i) {
+            const std::string name(exerciseRows()[i].name);
             if (ImGui::Selectable(name.c_str(), e.exercise == static_cast<int>(i))) {
                 e.exercise = static_cast<int>(i);
                 r.checkExercise = true;
@@ -730,7 +730,7 @@ void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const Pane
     record(c, "exercise/exercise");
     if (e.exercise >= 0) {
         ImGui::TextWrapped(
-            "%s", std::string(kExerciseMeanings[static_cast<std::size_t>(e.exercise)]).c_str());
+            "%s", std::string(Exercise(static_cast<std::size_t>(e.exercise))->meaning).c_str());
     }
     fileField(c, "vertex", "mine.vert", e.vertexField);
     fileField(c, "fragment", "mine.frag", e.fragmentField);

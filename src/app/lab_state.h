@@ -8,8 +8,9 @@
 #include <glm/vec3.hpp>
 
 #include "app/camera_controller.h"
+#include "exercise/exercise.h"
+#include "exercise/verdicts.h"
 #include "image/image.h"
-#include "reference/exercise_check.h"
 #include "reference/pixel_ledger.h"
 #include "scene/scene.h"
 
@@ -123,7 +124,7 @@ struct LabRequests {
 // The Exercise section's choices: the exercise the learner's program is checked against after
 // each save (-1: none) and the file fields before they are used.
 struct ExerciseChoice {
-    int exercise = -1;  // into kExerciseNames
+    int exercise = -1;  // into exerciseRows()
     std::string vertexField;
     std::string fragmentField;
 };

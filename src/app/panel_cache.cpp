@@ -8,6 +8,8 @@
 #include <epoxy/gl.h>
 #include <imgui_impl_opengl3.h>
 
+#include "gl/render_state.h"
+
 namespace phonglab {
 
 namespace {
@@ -125,7 +127,7 @@ void PanelCache::redraw(ImDrawList& panel, const ImDrawData& frame, float width)
         textureHeight_ = h;
     }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glDisable(GL_SCISSOR_TEST);
+    gl::openForClear();
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     // The panel as a frame of its own, its display the texture: the backend sets the viewport
@@ -169,6 +171,7 @@ void PanelCache::showLast(int framebufferHeight) {
         const char* const loose[] = {"panel"};  // a sampler: texture unit 0, its default
         copier_ = gl::ShaderProgram::buildWithLooseUniforms(stages, loose);
         copierVertices_ = gl::makeVertexArray();
+        features_ = gl::queryFeatures();
     }
     // The lab's draws set their own state (the renderer forgets what it knew, ImGui's backend
     // sets all of its own): only what GL keeps between them is put back.
@@ -180,10 +183,7 @@ void PanelCache::showLast(int framebufferHeight) {
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture);
     glViewport(0, 0, textureWidth_, textureHeight_);  // the panel's column, the whole height
-    glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
+    gl::applyWhole(gl::kCopyState, features_);
     copier_.use();
     glBindVertexArray(copierVertices_.id());
     glBindTexture(GL_TEXTURE_2D, texture_.id());

@@ -11,6 +11,7 @@
 
 #include <imgui.h>
 
+#include "gl/gl_features.h"
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
 
@@ -65,6 +66,7 @@ class PanelCache {
     // current by then, not when the lab's members are made).
     gl::ShaderProgram copier_;
     gl::VertexArrayName copierVertices_;
+    gl::GlFeatures features_;  // the context's, asked when the copier is built
     long redraws_ = 0;
     bool shownAlone_ = false;  // the window's column shows the panel's picture and nothing else
 };

@@ -1,5 +1,5 @@
 // `phonglab check EXERCISE --vertex FILE --fragment FILE`: the learner's own chapter code drawn on
-// the exercise's battery of scenes and graded against the reference (reference/exercise_check.h).
+// the exercise's battery of scenes and graded against the reference (exercise/grade.h).
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,13 +10,14 @@
 
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
+#include "exercise/battery_images.h"
+#include "exercise/grade.h"
+#include "exercise/report_json.h"
+#include "exercise/report_text.h"
 #include "image/atomic_file.h"
 #include "image/heat_map.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
-#include "reference/check_report_json.h"
-#include "reference/exercise_check.h"
-#include "render/battery_images.h"
 #include "render/render_image.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
@@ -64,7 +65,7 @@ int runCheck(const CheckArgs& args) {
     if (!learnerFilesGiven(args.learner)) {
         throw UsageError("check needs your program: --vertex FILE --fragment FILE");
     }
-    if (phonglabSetsUniforms(*exercise) && !args.strengths.empty()) {
+    if ((*exercise)->traits.setsUniforms() && !args.strengths.empty()) {
         throw UsageError("--strengths", args.strengths,
                          "no constants for the " + args.exercise +
                              " exercise: phonglab sets material and light, and your images "
@@ -117,8 +118,7 @@ int runCheck(const CheckArgs& args) {
         j["images"] = written;
         std::cout << jsonText(j, 2) << '\n';
     } else {
-        std::cout << "phonglab check " << kExerciseNames[static_cast<std::size_t>(r.exercise)]
-                  << ": " << kExerciseMeanings[static_cast<std::size_t>(r.exercise)] << "\n";
+        std::cout << "phonglab check " << r.exercise->name << ": " << r.exercise->meaning << "\n";
         std::cout << "your constants (" << found << "): " << constantsText(r.exercise, r.found)
                   << "\n";
         for (const SceneVerdict& v : r.scenes) {

@@ -5,7 +5,7 @@
 #include "app/lab_app.h"
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
-#include "reference/exercise_check.h"
+#include "exercise/exercise.h"
 #include "scene/usage_error.h"
 #include "util/regular_file.h"
 
@@ -88,7 +88,7 @@ CommandRunner addLabCommand(CLI::App& app) {
                     "--exercise checks your own program: give --vertex FILE "
                     "--fragment FILE too");
             }
-            o.exercise = static_cast<int>(*e);
+            o.exercise = static_cast<int>(e->index());
         }
         if (o.scene.program) {
             // Readable files before any window; a compile error is shown in the lab instead.

@@ -49,4 +49,21 @@ void RenderStateApplier::apply(const RenderState& s) {
     known_ = true;
 }
 
+void applyWhole(const RenderState& s, const GlFeatures& features) {
+    RenderStateApplier(features).apply(s);
+}
+
+void openForClear() {
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+}
+
+void setMultisample(bool on) {
+#ifdef GL_MULTISAMPLE
+    enable(GL_MULTISAMPLE, on);
+#else
+    (void)on;  // WebGL2: multisampling is the context's, fixed when it is made
+#endif
+}
+
 }  // namespace phonglab::gl

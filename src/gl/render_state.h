@@ -38,4 +38,23 @@ class RenderStateApplier {
     bool known_ = false;
 };
 
+// A copy of a whole picture (the panel's texture into its column): no culling, no depth, no
+// blending, no scissor.
+inline constexpr RenderState kCopyState{.cullBackFaces = false,
+                                        .depth = DepthTest::Off,
+                                        .depthWrite = false,
+                                        .blend = false,
+                                        .scissor = false};
+
+// `s` set whole, for code that keeps no applier of its own (a copy between ImGui's draws); the
+// renderer sets its state whole again at each draw (SceneRenderer forgets what it knew).
+void applyWhole(const RenderState& s, const GlFeatures& features);
+
+// Before a glClear of a whole target: glClear obeys the scissor and the depth mask, which the
+// last pipeline may have left on and closed.
+void openForClear();
+
+// The window's multisampling on or off (desktop GL, a window with MSAA samples).
+void setMultisample(bool on);
+
 }  // namespace phonglab::gl

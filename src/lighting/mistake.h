@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string_view>
 
 namespace phonglab {
@@ -34,8 +35,11 @@ inline constexpr std::array<MistakeInfo, 9> kMistakes = {{
     {"view-reversed", "V = normalize(FragPos - viewPos): the highlight faces the wrong way"},
     {"view-pos-origin", "viewPos left at (0, 0, 0): the highlight is seen from the origin"},
 }};
-inline constexpr std::array<std::string_view, 9> kMistakeNames = {
-    kMistakes[0].name, kMistakes[1].name, kMistakes[2].name, kMistakes[3].name, kMistakes[4].name,
-    kMistakes[5].name, kMistakes[6].name, kMistakes[7].name, kMistakes[8].name};
+// The names alone, made from the table (the schema's choices, the shaders' defines).
+inline constexpr std::array<std::string_view, kMistakes.size()> kMistakeNames = [] {
+    std::array<std::string_view, kMistakes.size()> names{};
+    for (std::size_t i = 0; i < kMistakes.size(); ++i) names[i] = kMistakes[i].name;
+    return names;
+}();
 
 }  // namespace phonglab

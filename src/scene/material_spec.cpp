@@ -3,7 +3,14 @@
 
 #include <algorithm>
 
+#include "util/field_count.h"
+
 namespace phonglab {
+
+// Every member is compared (the strengths behind a colour as the header says): a member added
+// to MaterialSpec and not here would drop out of Scene's defaulted ==, and a scene file's
+// round trip could lose it unseen.
+static_assert(fieldCount<MaterialSpec>() == 9, "compare the new member of MaterialSpec here");
 
 bool operator==(const MaterialSpec& a, const MaterialSpec& b) {
     auto same = [](float sa, const std::optional<glm::vec3>& ca, float sb,

@@ -31,6 +31,7 @@ struct MaterialSpec {
     // none. A map's texel takes the place of its terms' colour; their strengths stay.
     std::array<std::string, 3> maps;
     const std::string& map(MapSlot s) const { return maps[static_cast<std::size_t>(s)]; }
+    std::string& map(MapSlot s) { return maps[static_cast<std::size_t>(s)]; }
     // Equal when they draw the same: a strength kept behind a colour is not compared (a scene
     // file writes the colour alone, and reads back equal).
     friend bool operator==(const MaterialSpec& a, const MaterialSpec& b);

@@ -305,13 +305,13 @@ std::span<const Param<MaterialSpec>> materialParams() {
         {spec("diffuse-map", "--diffuse-map", ValueType::MapFile, 0, 0,
               "material.diffuse (the Lighting maps chapter's): a map whose texel is the ambient "
               "and diffuse terms' colour (their strengths stay); in a scene file, relative to it"),
-         [](MaterialSpec& m) -> ValueRef { return &m.maps[0]; }},
+         [](MaterialSpec& m) -> ValueRef { return &m.map(MapSlot::Diffuse); }},
         {spec("specular-map", "--specular-map", ValueType::MapFile, 0, 0,
               "material.specular: a map whose texel is the specular term's colour"),
-         [](MaterialSpec& m) -> ValueRef { return &m.maps[1]; }},
+         [](MaterialSpec& m) -> ValueRef { return &m.map(MapSlot::Specular); }},
         {spec("emission-map", "--emission-map", ValueType::MapFile, 0, 0,
               "material.emission: a map whose texel is added to the lit colour, lit or not"),
-         [](MaterialSpec& m) -> ValueRef { return &m.maps[2]; }},
+         [](MaterialSpec& m) -> ValueRef { return &m.map(MapSlot::Emission); }},
     };
     return table;
 }

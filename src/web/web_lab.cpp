@@ -20,6 +20,10 @@
 #include "app/key_bindings.h"
 #include "app/lab_controller.h"
 #include "app/lab_state.h"
+#include "exercise/battery_images.h"
+#include "exercise/grade.h"
+#include "exercise/report_json.h"
+#include "exercise/starters.h"
 #include "gl/gl_api.h"
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
@@ -27,12 +31,8 @@
 #include "image/map_source.h"
 #include "image/texture_file.h"
 #include "io/scene_file.h"
-#include "reference/check_report_json.h"
-#include "reference/exercise_check.h"
 #include "reference/inspect_arrows.h"
 #include "reference/pixel_ledger.h"
-#include "render/battery_images.h"
-#include "render/exercise_starters.h"
 #include "render/gpu_ledger.h"
 #include "render/learner_program.h"
 #include "render/scene_renderer.h"
@@ -697,9 +697,8 @@ EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* frag
 // The exercises `check` grades, in the command line's order: [{name, meaning}].
 EMSCRIPTEN_KEEPALIVE const char* pl_exercises() {
     nlohmann::json out = nlohmann::json::array();
-    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
-        out.push_back({{"name", std::string(kExerciseNames[i])},
-                       {"meaning", std::string(kExerciseMeanings[i])}});
+    for (const ExerciseRow& r : exerciseRows()) {
+        out.push_back({{"name", std::string(r.name)}, {"meaning", std::string(r.meaning)}});
     }
     return give(jsonText(out));
 }

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "reference/exercise_check.h"
+#include "exercise/expected_scene.h"
 #include "reference/reference_check.h"
 #include "reference/reference_renderer.h"
 
@@ -15,12 +15,12 @@ namespace {
 // Mistakes that change nothing in an exercise: the specular ones where there is no specular
 // term; reflect() where Blinn has none; viewPos at the origin where view space puts the viewer
 // there anyway.
-bool mistakeTouches(Exercise e, Mistake m) {
+bool mistakeTouches(const ExerciseTraits& t, Mistake m) {
     const bool specularOnly =
         m == Mistake::ReflectSign || m == Mistake::ViewReversed || m == Mistake::ViewPosOrigin;
-    if (e == Exercise::Diffuse) return !specularOnly;
-    if (e == Exercise::Blinn) return m != Mistake::ReflectSign;
-    if (e == Exercise::ViewSpace) return m != Mistake::ViewPosOrigin;
+    if (!t.specular) return !specularOnly;
+    if (t.specularModel == SpecularModel::Blinn) return m != Mistake::ReflectSign;
+    if (t.space == LightingSpace::View) return m != Mistake::ViewPosOrigin;
     return true;
 }
 
@@ -31,7 +31,7 @@ class ExerciseBattery : public ::testing::TestWithParam<std::size_t> {};
 TEST_P(ExerciseBattery, EachMistakeIsVisibleInAtLeastThreeScenes) {
     const LearnerConstants chapter;  // ambient 0.1, specular 0.5, shininess 32, no guard
     const std::size_t ei = GetParam();
-    const auto e = static_cast<Exercise>(ei);
+    const Exercise e(ei);
     const std::vector<BatteryScene> battery = exerciseBattery(e);
     ASSERT_GE(battery.size(), 12u);
     std::vector<ReferenceImage> right;
@@ -45,19 +45,19 @@ TEST_P(ExerciseBattery, EachMistakeIsVisibleInAtLeastThreeScenes) {
             const ReferenceImage wrong = renderReference(expectedScene(e, battery[i], chapter, m));
             visible += withinSpine(compareWithReference(wrong.color, right[i])) ? 0 : 1;
         }
-        if (mistakeTouches(e, m)) {
-            EXPECT_GE(visible, 3) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
+        if (mistakeTouches(e->traits, m)) {
+            EXPECT_GE(visible, 3) << e.name() << ", " << kMistakes[mi].name;
         } else {
             // The exemption must be true: the mistake really draws the same images.
-            EXPECT_EQ(visible, 0) << kExerciseNames[ei] << ", " << kMistakes[mi].name;
+            EXPECT_EQ(visible, 0) << e.name() << ", " << kMistakes[mi].name;
         }
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryExercise, ExerciseBattery,
-                         ::testing::Range<std::size_t>(0, kExerciseNames.size()),
+                         ::testing::Range<std::size_t>(0, exerciseRows().size()),
                          [](const ::testing::TestParamInfo<std::size_t>& p) {
-                             std::string name(kExerciseNames[p.param]);
+                             std::string name(exerciseRows()[p.param].name);
                              for (char& c : name) {
                                  if (c == '-') c = '_';
                              }

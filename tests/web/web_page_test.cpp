@@ -17,11 +17,11 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "exercise/exercise.h"
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
-#include "reference/exercise_check.h"
 #include "reference/pixel_ledger.h"
 #include "scene/demo_scene.h"
 #include "scene/scene_flags.h"
@@ -735,9 +735,9 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
             ->evaluate("JSON.stringify([...document.getElementById('exercise-name').options]"
                        ".map((o) => o.value))")
             .get<std::string>());
-    ASSERT_EQ(listed.size(), kExerciseNames.size());
-    for (std::size_t i = 0; i < kExerciseNames.size(); ++i) {
-        EXPECT_EQ(listed[i], std::string(kExerciseNames[i]));
+    ASSERT_EQ(listed.size(), exerciseRows().size());
+    for (std::size_t i = 0; i < exerciseRows().size(); ++i) {
+        EXPECT_EQ(listed[i], std::string(exerciseRows()[i].name));
     }
     struct Case {
         const char* exercise;

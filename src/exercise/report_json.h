@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reference/exercise_check.h"
+#include "exercise/grade.h"
 
 namespace phonglab {
 

@@ -1,5 +1,5 @@
 // Each battery scene through renderImage with the learner's program.
-#include "render/battery_images.h"
+#include "exercise/battery_images.h"
 
 #include "render/render_image.h"
 

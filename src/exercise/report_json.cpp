@@ -1,5 +1,7 @@
 // The report's fields under the keys the issue and docs give them.
-#include "reference/check_report_json.h"
+#include "exercise/report_json.h"
+
+#include "exercise/report_text.h"
 
 namespace phonglab {
 
@@ -13,7 +15,7 @@ nlohmann::ordered_json checkReportJson(const CheckReport& r,
                                        const std::vector<std::optional<std::string>>& commands) {
     using Json = nlohmann::ordered_json;
     Json j;
-    j["exercise"] = std::string(kExerciseNames[static_cast<std::size_t>(r.exercise)]);
+    j["exercise"] = std::string(r.exercise->name);
     j["passed"] = r.passed;
     j["found"] = {{"ambient", r.found.ambient},
                   {"diffuse", r.found.diffuse},

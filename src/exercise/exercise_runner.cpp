@@ -1,9 +1,9 @@
 // The battery drawn on the main thread (GL), the grading (CPU only) on a worker.
-#include "app/exercise_runner.h"
+#include "exercise/exercise_runner.h"
 
 #include <chrono>
 
-#include "render/battery_images.h"
+#include "exercise/battery_images.h"
 
 namespace phonglab {
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
+#include "exercise/battery.h"
 #include "image/image.h"
-#include "reference/exercise_check.h"
 #include "render/learner_program.h"
 #include "render/scene_renderer.h"
 

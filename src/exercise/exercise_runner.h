@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/exercise_check.h"
+#include "exercise/grade.h"
 #include "render/learner_program.h"
 #include "render/scene_renderer.h"
 
@@ -37,7 +37,7 @@ class ExerciseRunner {
     std::string error() const { return error_; }
 
   private:
-    Exercise exercise_ = Exercise::Specular;
+    Exercise exercise_;
     std::vector<BatteryScene> battery_;
     std::vector<Image> yours_;
     std::future<CheckReport> pending_;

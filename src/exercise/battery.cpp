@@ -1,0 +1,96 @@
+// The battery's scenes, by flags: the geometry, cameras and lights every exercise shares, and
+// what an exercise's uniforms add to each (a table material, the row's maps).
+#include "exercise/battery.h"
+
+#include "scene/material_table.h"
+#include "scene/scene_flags.h"
+
+namespace phonglab {
+
+namespace {
+
+// The exercise's shading is the reference's (expectedScene), since the learner's program is its
+// own shading.
+struct BatteryRow {
+    const char* name;
+    std::vector<std::string> flags;
+};
+const std::vector<BatteryRow>& batteryRows() {
+    static const std::vector<BatteryRow> rows = {
+        {"cube, the chapter's view", {}},
+        {"cube turned", {"--rotate", "35,1,1,0"}},
+        {"cube stretched and turned", {"--scale", "2,0.5,1", "--rotate", "30,0,1,1"}},
+        {"cube moved", {"--translate", "0.6,-0.3,-0.5"}},
+        {"cube from above", {"--camera", "1.5,2.5,2.5"}},
+        {"cube, light beside", {"--light-pos", "3,0.2,0"}},
+        {"cube, light behind", {"--light-pos", "-1,0.5,-2.5", "--camera", "-1.6,1.2,2.6"}},
+        {"cube, light grazing the top", {"--light-pos", "0.3,2.5,0.1", "--camera", "1,2,3"}},
+        {"cube tall, seen from the side",
+         {"--scale", "0.6,1.8,1", "--rotate", "60,1,0,0", "--camera", "-2,1,2.5"}},
+        {"sphere", {"--mesh", "sphere"}},
+        {"sphere squashed and turned",
+         {"--mesh", "sphere", "--scale", "1.6,0.6,1", "--rotate", "40,0,0,1"}},
+        {"sphere stretched, light left",
+         {"--mesh", "sphere", "--scale", "0.7,1.5,0.8", "--rotate", "25,1,0,0", "--light-pos",
+          "-1.8,0.8,1.6"}},
+        {"sphere flattened, from above",
+         {"--mesh", "sphere", "--scale", "1.3,0.5,1.3", "--camera", "0.8,2.4,2.4"}},
+        {"sphere, light left",
+         {"--mesh", "sphere", "--light-pos", "-2,0.5,1.5", "--camera", "0.5,0.3,3"}},
+        // Convex shapes only: where a surface hides part of itself (a torus), the line between
+        // the two falls on either pixel by a driver's depth precision, a difference no learner
+        // could help.
+        {"sphere stretched, light close",
+         {"--mesh", "sphere", "--scale", "1.4,0.8,1", "--light-pos", "0.5,0.5,0.9"}},
+        {"sphere, coloured light and object",
+         {"--mesh", "sphere", "--camera", "2,1,4", "--light-color", "1,0.8,0.6", "--object-color",
+          "0.3,0.6,1"}},
+    };
+    return rows;
+}
+
+// The chapters' light for the exercises whose uniforms phonglab sets: ambient 0.2, diffuse 0.5,
+// specular 1, every fourth scene's in colours of its own (a term's light and its material's
+// told apart).
+std::string chapterLight(std::size_t i) {
+    return i % 4 == 3 ? "point:ambient=0.25,0.15,0.1:diffuse=0.4,0.55,0.7:specular=1,0.9,0.6"
+                      : "point:ambient=0.2,0.2,0.2:diffuse=0.5,0.5,0.5:specular=1,1,1";
+}
+
+}  // namespace
+
+std::vector<BatteryScene> exerciseBattery(Exercise e) {
+    std::vector<BatteryScene> out;
+    const std::vector<BatteryRow>& rows = batteryRows();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const BatteryRow& r = rows[i];
+        std::vector<std::string> flags = {"--size", "320x240"};
+        std::string name = r.name;
+        if (e->traits.uniforms == ExerciseUniforms::Materials) {
+            // A table material each (16 of the 24, dark and bright, metals, stones, plastics and
+            // rubbers), under the chapter's light.
+            const TableMaterial& m = kMaterialTable[(i * 5) % kMaterialTable.size()];
+            flags.insert(flags.end(),
+                         {"--material", std::string(m.name), "--light", chapterLight(i)});
+            name += ", " + std::string(m.name);
+        }
+        if (e->traits.usesMaps()) {
+            // The row's maps, the chapter's light and material.shininess 64 (every third 16: a
+            // wide highlight over the wood and steel). The strengths are the light's here, as the
+            // chapter has them: the material's are 1.
+            const ExerciseMaps& maps = e->maps;
+            flags.insert(flags.end(), {"--diffuse-map", std::string(maps.diffuse), "--specular-map",
+                                       std::string(maps.specular), "--ambient", "1", "--diffuse",
+                                       "1", "--specular", "1", "--shininess",
+                                       i % 3 == 2 ? "16" : "64", "--light", chapterLight(i)});
+            if (!maps.emission.empty()) {
+                flags.insert(flags.end(), {"--emission-map", std::string(maps.emission)});
+            }
+        }
+        flags.insert(flags.end(), r.flags.begin(), r.flags.end());
+        out.push_back({name, flags, sceneFromArgs(flags)});
+    }
+    return out;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,64 @@
+// Why a learner's images fail: a classic mistake or a slip that explains every failing scene,
+// else each term judged where it is what the pixel shows, and the worst pixel with the
+// reference's figures there.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exercise/constant_fit.h"
+#include "exercise/verdicts.h"
+#include "image/image.h"
+#include "lighting/mistake.h"
+
+namespace phonglab {
+
+enum class TermVerdict { Ok, Wrong };
+struct Diagnosis {
+    std::optional<Mistake> mistake;  // the named mistake every failing scene matches
+    TermVerdict ambient = TermVerdict::Ok, diffuse = TermVerdict::Ok, specular = TermVerdict::Ok;
+    std::string pixelScene;  // the worst pixel
+    int x = -1, y = -1;
+    Rgba8 yours, expected;
+    std::string ledger;   // the expected pixel's figures, as a line
+    std::string message;  // the diagnosis in words
+};
+
+// The battery's scenes that fail, and their images.
+struct FailingScenes {
+    std::vector<std::size_t> index;
+    std::vector<BatteryScene> scenes;
+    std::vector<Image> images;
+};
+FailingScenes failingScenes(const std::vector<SceneVerdict>& v,
+                            const std::vector<BatteryScene>& battery,
+                            const std::vector<Image>& yours);
+
+// The classic mistakes whose reference every failing image is within the thresholds of, the
+// constants found again under each (`fixed`: a teacher's, used as they are); the first one's
+// constants. None when no mistake explains them.
+struct MistakeMatch {
+    std::vector<Mistake> mistakes;
+    LearnerConstants constants;  // the first's
+};
+MistakeMatch matchMistakes(Exercise e, const FailingScenes& failing,
+                           const std::optional<LearnerConstants>& fixed);
+// "your images match the mistake NAME in n of n failing scenes: meaning; OTHER gives the same
+// images (...)"
+std::string mistakeMessage(const MistakeMatch& m, std::size_t failing);
+
+// The first of the row's slips whose reference every failing image is within the thresholds
+// of, in words; empty when none.
+std::string matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights);
+
+// The terms, each judged where it is what the pixel shows, and the worst pixel, against the
+// reference at `at` (`scenes` and `expected`: the verdicts there and the reference's images):
+// the message, unless `d` has one already. `samples`: every scene's, sampled here when empty.
+void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
+                   const std::vector<Image>& yours, std::vector<SceneSamples>& samples,
+                   const std::vector<std::size_t>& failing, const LearnerConstants& at,
+                   const std::vector<SceneVerdict>& scenes, const std::vector<Image>& expected,
+                   Diagnosis& d);
+
+}  // namespace phonglab

@@ -1,0 +1,180 @@
+// The exercises, a row each: everything the check, `exercise start`, the lab and the page know of
+// one exercise is here and in its starter files (exercises/).
+#include "exercise/exercise.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "util/suggest.h"
+
+namespace phonglab {
+
+namespace {
+
+constexpr ExerciseTraits kPhong{};
+constexpr ExerciseTraits kDiffuseOnly{.specular = false};
+constexpr ExerciseTraits kBlinn{.specularModel = SpecularModel::Blinn};
+constexpr ExerciseTraits kViewSpace{.space = LightingSpace::View};
+constexpr ExerciseTraits kGouraud{.evaluate = Evaluate::Vertex};
+constexpr ExerciseTraits kMaterials{.uniforms = ExerciseUniforms::Materials};
+constexpr ExerciseTraits kMaps{.uniforms = ExerciseUniforms::Maps};
+
+constexpr ExerciseMaps kCrate{"builtin:crate", "builtin:crate-specular", "", ""};
+
+const ExerciseRow kRows[] = {
+    {"diffuse",
+     "ambient + diffuse",
+     "In the fragment shader, the diffuse term: normalize the normal and the direction from the "
+     "fragment to the light, take their dot product, keep it from going below zero with max(), "
+     "and multiply by lightColor. The ambient term is done.",
+     "world.vert",
+     "diffuse.frag",
+     kDiffuseOnly,
+     {},
+     {}},
+    {"specular",
+     "the full Phong of the chapter (ambient + diffuse + specular)",
+     "In the fragment shader, the diffuse term and the specular term: the direction to the "
+     "viewer (viewPos - FragPos), the light's direction reflected about the normal (reflect() "
+     "takes the direction from the light: -lightDir), their dot product kept from going below "
+     "zero, to the power 32, times 0.5 and lightColor.",
+     "world.vert",
+     "specular.frag",
+     kPhong,
+     {},
+     {}},
+    {"blinn",
+     "Blinn-Phong: the specular term from the half vector",
+     "In the fragment shader, the diffuse term and Blinn's specular term: the half vector "
+     "normalize(lightDir + viewDir), its dot product with the normal (not below zero) to a "
+     "power, times the strength and lightColor.",
+     "world.vert",
+     "blinn.frag",
+     kBlinn,
+     {},
+     {}},
+    {"view-space",
+     "exercise 3: Phong in view space",
+     "Exercise 3: Phong in view space. In the vertex shader, FragPos, Normal and LightPos in "
+     "view space (the view matrix on each; the normal through transpose(inverse(mat3(view * "
+     "model)))); in the fragment shader, the diffuse and specular terms with the viewer at the "
+     "origin. The image must be the same as in world space.",
+     "view_space.vert",
+     "view_space.frag",
+     kViewSpace,
+     {},
+     {}},
+    {"gouraud",
+     "exercise 4: the lighting per vertex (Gouraud)",
+     "Exercise 4: Gouraud shading. In the vertex shader, the diffuse and specular terms per "
+     "vertex (the chapter's Gouraud uses a specular strength of 1.0); the fragment shader only "
+     "multiplies the interpolated colour by objectColor. Then look at the cube: why does the "
+     "highlight look wrong?",
+     "gouraud.vert",
+     "gouraud.frag",
+     kGouraud,
+     {},
+     {}},
+    {"materials",
+     "the Materials chapter: each term the light's colour times the material's (uniform Material "
+     "material and Light light, set by phonglab)",
+     "The Materials chapter: in the fragment shader, the diffuse term (light.diffuse times N.L "
+     "kept from going below zero times material.diffuse) and the specular term (light.specular "
+     "times the reflected light's dot product with the direction to the viewer, to the power "
+     "material.shininess, times material.specular). phonglab sets material from the table "
+     "(--material NAME; its shininess the table's times 128) and light with the chapter's "
+     "ambient 0.2, diffuse 0.5 and specular 1. The ambient term is done.",
+     "world.vert",
+     "materials.frag",
+     kMaterials,
+     {},
+     {"material-terms-swapped", "light-terms-swapped", "shininess-not-times-128"}},
+    {"lighting-maps",
+     "the Lighting maps chapter: the ambient and diffuse colour from the diffuse map, the specular "
+     "from the specular map (sampler2D material.diffuse and material.specular, bound by phonglab)",
+     "The Lighting maps chapter: in the fragment shader, the diffuse term (light.diffuse times "
+     "N.L kept from going below zero times the diffuse map's texel, texture(material.diffuse, "
+     "TexCoords).rgb) and the specular term (light.specular times spec times the specular map's "
+     "texel). phonglab binds the crate's maps to material.diffuse (unit 0) and material.specular "
+     "(unit 1), sets material.shininess and light with the chapter's ambient 0.2, diffuse 0.5 "
+     "and specular 1. The ambient term is done; the vertex shader passes TexCoords on.",
+     "maps.vert",
+     "lighting_maps.frag",
+     kMaps,
+     kCrate,
+     {"maps-swapped", "specular-map-unused"}},
+    {"inverted-specular",
+     "the Lighting maps chapter's exercise 1: the specular map inverted (1.0 - its texel), so the "
+     "wood shines and the steel does not",
+     "The Lighting maps chapter's exercise 1: invert the specular map in the fragment shader "
+     "(vec3(1.0) minus its texel), so that the wood shines and the steel does not. The terms are "
+     "done.",
+     "maps.vert",
+     "inverted_specular.frag",
+     kMaps,
+     {"builtin:crate", "builtin:crate-specular", "", "builtin:crate-specular-inverted"},
+     {"maps-swapped", "specular-map-unused", "specular-map-not-inverted"}},
+    {"coloured-specular",
+     "the Lighting maps chapter's exercise 2: a specular map in colour (copper steel, blue "
+     "bevels), each channel used",
+     "The Lighting maps chapter's exercise 2: phonglab binds a specular map in colour "
+     "(builtin:crate-specular-colour: copper steel, blue bevels); your lighting-maps shader, "
+     "with the specular map's .rgb, gives each channel its own highlight.",
+     "maps.vert",
+     "lighting_maps.frag",
+     kMaps,
+     {"builtin:crate", "builtin:crate-specular-colour", "", ""},
+     {"maps-swapped", "specular-map-unused", "specular-map-one-channel"}},
+    {"emission",
+     "the Lighting maps chapter's emission map added to the lit colour (sampler2D "
+     "material.emission too)",
+     "The Lighting maps chapter's emission exercise: add the emission map's texel "
+     "(texture(material.emission, TexCoords).rgb, bound at unit 2) to the lit colour: the "
+     "surface's own light, lit or not. The diffuse and specular maps' terms are done.",
+     "maps.vert",
+     "emission.frag",
+     kMaps,
+     {"builtin:crate", "builtin:crate-specular", "builtin:crate-emission", ""},
+     {"maps-swapped", "specular-map-unused", "emission-not-added"}},
+};
+
+}  // namespace
+
+std::span<const ExerciseRow> exerciseRows() {
+    return kRows;
+}
+
+std::optional<Exercise> exerciseNamed(std::string_view name) {
+    for (std::size_t i = 0; i < std::size(kRows); ++i) {
+        if (kRows[i].name == name) return Exercise(i);
+    }
+    return std::nullopt;
+}
+
+Exercise exercise(std::string_view name) {
+    if (const auto e = exerciseNamed(name)) return *e;
+    throw std::logic_error("no exercise " + std::string(name));
+}
+
+std::optional<Exercise> exerciseWith(const ExerciseTraits& traits) {
+    for (std::size_t i = 0; i < std::size(kRows); ++i) {
+        if (kRows[i].traits == traits) return Exercise(i);
+    }
+    return std::nullopt;
+}
+
+std::string exerciseListText() {
+    std::string s;
+    for (const ExerciseRow& r : kRows) {
+        s += (s.empty() ? "" : ", ") + std::string(r.name) + " (" + std::string(r.meaning) + ")";
+    }
+    return s;
+}
+
+std::string exerciseRefusalText(const std::string& given) {
+    std::vector<std::string> names;
+    for (const ExerciseRow& r : kRows) names.emplace_back(r.name);
+    return "one of " + exerciseListText() + didYouMean(given, names);
+}
+
+}  // namespace phonglab

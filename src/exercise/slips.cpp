@@ -1,0 +1,75 @@
+// The slips' table: each one's name, what it means and the scene it draws.
+#include "exercise/slips.h"
+
+#include <utility>
+
+namespace phonglab {
+
+namespace {
+
+const Slip kSlips[] = {
+    {"material-terms-swapped",
+     "material.ambient and material.diffuse exchanged (ambient = light.ambient * "
+     "material.diffuse, diffuse = light.diffuse * (diff * material.ambient)): each term takes its "
+     "own member of the material",
+     [](Scene& s) {
+         MaterialSpec& m = s.materials.at(0);
+         std::swap(m.ambientColor, m.diffuseColor);
+     }},
+    {"light-terms-swapped",
+     "light.ambient and light.diffuse exchanged (ambient = light.diffuse * material.ambient, "
+     "diffuse = light.ambient * ...): each term takes its own member of the light",
+     [](Scene& s) {
+         Light& l = s.lights.at(0);
+         std::swap(l.ambient, l.diffuse);
+     }},
+    {"shininess-not-times-128",
+     "the exponent is the table's shininess as it is (0.6 for emerald), not times 128 (76.8) as "
+     "the chapter says: phonglab sets material.shininess to the product, use it as it is",
+     [](Scene& s) { s.materials.at(0).shininess /= 128.0f; }},
+    {"maps-swapped",
+     "each map read through the other's sampler (texture(material.specular, ...) for the "
+     "diffuse colour): the diffuse map is material.diffuse, at unit 0, the specular map "
+     "material.specular, at unit 1",
+     [](Scene& s) {
+         std::swap(s.materials.at(0).map(MapSlot::Diffuse),
+                   s.materials.at(0).map(MapSlot::Specular));
+     }},
+    {"specular-map-unused",
+     "the specular term without the specular map's texel (light.specular * spec): the wood "
+     "shines as the steel does; multiply by texture(material.specular, TexCoords).rgb",
+     [](Scene& s) {
+         MaterialSpec& m = s.materials.at(0);
+         m.map(MapSlot::Specular).clear();
+         m.specularColor = glm::vec3(1.0f);
+     }},
+    {"specular-map-not-inverted",
+     "the specular map used as it is: exercise 1 inverts it, vec3(1.0) - texture(material."
+     "specular, TexCoords).rgb, so the wood shines and the steel does not",
+     [](Scene& s) { s.materials.at(0).map(MapSlot::Specular) = "builtin:crate-specular"; }},
+    {"specular-map-one-channel",
+     "one channel of the coloured specular map for all three (.r): use its .rgb, each channel "
+     "its own",
+     [](Scene& s) {
+         s.materials.at(0).map(MapSlot::Specular) = "builtin:crate-specular-colour-red";
+     }},
+    {"emission-not-added",
+     "the emission map's texel is not in the colour (sampled and never added, or not sampled): "
+     "add texture(material.emission, TexCoords).rgb to the result",
+     [](Scene& s) { s.materials.at(0).map(MapSlot::Emission).clear(); }},
+};
+
+}  // namespace
+
+std::span<const Slip> slips() {
+    return kSlips;
+}
+
+const Slip* slipNamed(std::string_view name) {
+    for (const Slip& s : kSlips) {
+        if (s.name == name) return &s;
+    }
+    return nullptr;
+}
+
+}  // namespace phonglab
