@@ -16,19 +16,13 @@ struct Material {
     MATERIAL_FIELDS
 };
 
-// One light in the lighting space, cutoffs as cosines (std140: 128 bytes). ambient, diffuse and
-// specular are each term's colour: the light's one colour unless the scene gives it its own.
+// One light in the lighting space, cutoffs as cosines: kind, cosInner, cosOuter, position,
+// direction, color, attenuation (constant, linear, quadratic), and each term's colour (ambient,
+// diffuse, specular: the light's one colour unless the scene gives it its own). Its members
+// come from the C++ table kLightFields (src/lighting/light_terms.h), given to every stage as
+// LIGHT_FIELDS, as the material's; the frame block's layout of it is made from the same table.
 struct LightSource {
-    int kind;
-    float cosInner;
-    float cosOuter;
-    vec3 position;
-    vec3 direction;
-    vec3 color;
-    vec3 attenuation;  // constant, linear, quadratic
-    vec3 ambient;
-    vec3 diffuse;
-    vec3 specular;
+    LIGHT_FIELDS
 };
 
 struct ShadingRules {

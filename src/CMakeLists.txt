@@ -87,6 +87,10 @@ set(PHONGLAB_PORTABLE_GL
   render/frame_plan.cpp
   render/shader_constants.cpp
   render/scene_renderer.cpp
+  render/scene_programs.cpp
+  render/object_pass.cpp
+  render/light_cube_pass.cpp
+  render/line_pass.cpp
   render/learner_program.cpp
   exercise/battery_images.cpp
   exercise/starters.cpp

@@ -33,16 +33,16 @@ Sample sampleAt(const ExerciseTraits& t, const ReferenceRenderer& r, const Refer
     s.emission = hit.texels.emission * o.tint;
     s.materialShininess = m.shininess;
     auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
-        const LightTerms t = lightTerms(l, unit, p, n, f.viewPos, rules);
+        const LightTerms lt = lightTerms(l, unit, p, n, f.viewPos, rules);
         // A term's tint: its light colour times its material colour (the one light colour and
         // the object colour in the Basic Lighting exercises, whose strengths are what the fit
         // finds; a term's own colour has strength 1).
-        s.ambientTint += w * t.attenuation * l.ambient * m.ambientColor;
-        s.diffuseTint += w * t.attenuation * l.diffuse * m.diffuseColor;
-        s.specularTint += w * t.attenuation * l.specular * m.specularColor;
-        s.ambient += w * t.ambientFactor;
-        s.points[s.pointCount++] = {w, t.diffuseFactor, rules.blinn ? t.NdotH : t.RdotV, t.NdotL,
-                                    t.spotIntensity};
+        s.ambientTint += w * lt.attenuation * l.ambient * m.ambientColor;
+        s.diffuseTint += w * lt.attenuation * l.diffuse * m.diffuseColor;
+        s.specularTint += w * lt.attenuation * l.specular * m.specularColor;
+        s.ambient += w * lt.ambientFactor;
+        s.points[s.pointCount++] = {w, lt.diffuseFactor, rules.blinn ? lt.NdotH : lt.RdotV,
+                                    lt.NdotL, lt.spotIntensity};
     };
     if (t.evaluate == Evaluate::Vertex) {
         // As the chapter's Gouraud shader: each corner lit, the sums interpolated. The tints are

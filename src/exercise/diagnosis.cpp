@@ -172,8 +172,8 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
     }
     if (d.message.empty()) {
         std::vector<std::string> ok, wrong;
-        auto say = [&](const char* name, TermVerdict t) {
-            (t == TermVerdict::Ok ? ok : wrong).push_back(name);
+        auto say = [&](const char* name, TermVerdict verdict) {
+            (verdict == TermVerdict::Ok ? ok : wrong).push_back(name);
         };
         say("ambient", d.ambient);
         say("diffuse", d.diffuse);

@@ -66,7 +66,7 @@ struct Material {
 // Material's members listed once: the GLSL struct (MATERIAL_FIELDS, render/shader_constants)
 // and its std140 copy in the material block (render/uniform_blocks) are made from this table,
 // so a new material parameter is a member and a row here, its schema row and its math.
-enum class FieldType : std::uint8_t { Float, Vec3 };
+enum class FieldType : std::uint8_t { Int, Float, Vec3 };
 struct MaterialField {
     const char* name;  // the member's, in C++ and GLSL
     FieldType type;
@@ -85,6 +85,10 @@ inline constexpr MaterialField kMaterialFields[] = {
 constexpr std::size_t fieldSize(FieldType t) {
     return t == FieldType::Vec3 ? 3 * sizeof(float) : sizeof(float);
 }
+// The type as GLSL spells it.
+constexpr const char* glslType(FieldType t) {
+    return t == FieldType::Int ? "int" : t == FieldType::Vec3 ? "vec3" : "float";
+}
 // The rows cover Material byte for byte, in order: a member without its row fails to compile.
 constexpr bool materialFieldsTile() {
     std::size_t end = 0;
@@ -100,18 +104,53 @@ static_assert(materialFieldsTile(), "a Material member without its kMaterialFiel
 // the spot's cutoffs already as cosines.
 struct LightSource {
     LightKind kind = LightKind::Point;
+    float cosInner = 1.0f;
+    float cosOuter = 0.0f;
     glm::vec3 position{0.0f};
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light shines (directional, spot)
     glm::vec3 color{1.0f};
     glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
-    float cosInner = 1.0f;
-    float cosOuter = 0.0f;
     // Each term's colour: the light's own colour unless the scene gives the term one.
     glm::vec3 ambient{1.0f}, diffuse{1.0f}, specular{1.0f};
     // Whether any term has a colour of its own: the contribution is then the three terms'
-    // sum, else (the default, exact as before) their factors' sum times the one colour.
+    // sum, else (the default, exact as before) their factors' sum times the one colour. The C++
+    // side's alone (after the rows below): a program knows it from its key.
     bool termColours = false;
 };
+
+// LightSource's members as the programs read them, listed once: the GLSL struct (LIGHT_FIELDS,
+// render/shader_constants), its std140 layout in the frame block's lights[] and the block's
+// filling (render/uniform_blocks) are made from this table, so a new member of a light is a
+// member and a row here, what the lighting frame puts in it, and its math.
+struct LightField {
+    const char* name;  // the member's, in C++ and GLSL
+    FieldType type;
+    std::size_t offset;  // in LightSource
+};
+inline constexpr LightField kLightFields[] = {
+    {"kind", FieldType::Int, offsetof(LightSource, kind)},
+    {"cosInner", FieldType::Float, offsetof(LightSource, cosInner)},
+    {"cosOuter", FieldType::Float, offsetof(LightSource, cosOuter)},
+    {"position", FieldType::Vec3, offsetof(LightSource, position)},
+    {"direction", FieldType::Vec3, offsetof(LightSource, direction)},
+    {"color", FieldType::Vec3, offsetof(LightSource, color)},
+    {"attenuation", FieldType::Vec3, offsetof(LightSource, attenuation)},
+    {"ambient", FieldType::Vec3, offsetof(LightSource, ambient)},
+    {"diffuse", FieldType::Vec3, offsetof(LightSource, diffuse)},
+    {"specular", FieldType::Vec3, offsetof(LightSource, specular)},
+};
+static_assert(sizeof(LightKind) == sizeof(std::int32_t), "a light's kind is a GLSL int");
+// The rows cover LightSource byte for byte up to termColours: a member without its row fails
+// to compile.
+constexpr bool lightFieldsTile() {
+    std::size_t end = 0;
+    for (const LightField& f : kLightFields) {
+        if (f.offset != end) return false;
+        end += fieldSize(f.type);
+    }
+    return end == offsetof(LightSource, termColours);
+}
+static_assert(lightFieldsTile(), "a LightSource member without its kLightFields row");
 
 // The switches that change the equations themselves rather than their inputs.
 struct ShadingRules {

@@ -194,6 +194,7 @@ class SceneRenderer {
     // Consecutive instances drawn with one call: one mesh, one winding, one set of maps.
     struct InstanceRun {
         const GpuMesh* mesh = nullptr;
+        std::size_t slot = 0;  // the mesh's LightingFrame::meshes slot
         bool mirrored = false;
         std::uint32_t mapSet = 0;  // PlannedRun::mapSet
         std::size_t first = 0;     // into instances_
@@ -207,9 +208,6 @@ class SceneRenderer {
                             std::uint32_t mapSet, const GpuMesh& mesh, const MeshSpec& spec);
     // Each of `m`'s maps on its unit (render/map_texture.h), texture 0 where it has none.
     void bindMaps(const Scene& scene, const MaterialSpec& m);
-    // The lit objects with the learner's program, each with the chapter's uniforms.
-    void drawLearner(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
-                     const PipelineKey& key);
     void dropUnusedMeshes();
 
     gl::GlFeatures features_;  // first: the shaders' dialect follows it
@@ -249,10 +247,24 @@ class SceneRenderer {
     std::size_t instanceBuffer_ = 0;  // this frame's
     DrawStats stats_;
 
-    void drawInstanced(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
-                       const PipelineKey& key);
-    void drawNaive(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
-                   const PipelineKey& key);
+    // --- The passes (object_pass.cpp, light_cube_pass.cpp, line_pass.cpp) ---------------------
+    // The instanced path's plan as runs of instances_ (runs_), for the objects and the edges.
+    void planRuns(const LightingFrame& f, const Scene& scene, const DrawDescription& d);
+    void drawInstancedObjects(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
+                              const PipelineKey& key);
+    void drawInstancedEdges(const PipelineKey& key, const DrawDescription& d);
+    // The chapter's way, each object's uniforms set by name: the lit objects (Pass::Object) or
+    // their edges (Pass::Edges).
+    void drawNaiveObjects(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
+                          const PipelineKey& key, Pass pass);
+    static void setNaiveCamera(const gl::ShaderProgram& p, const LightingFrame& f);
+    // The lit objects with the learner's program, each with the chapter's uniforms.
+    void drawLearnerObjects(const LightingFrame& f, const Scene& scene, const DrawDescription& d,
+                            const PipelineKey& key);
+    // Every light cube: instanced (their instances from `firstInstance`), or on the naive path
+    // one draw each.
+    void drawLightCubes(const LightingFrame& f, const DrawDescription& d, const PipelineKey& key,
+                        std::size_t firstInstance);
     void uploadInstances();
     void drawRun(const InstanceRun& run, GLuint vao);
     void drawLines(const std::vector<OverlayLine>& lines, const DrawDescription& d,

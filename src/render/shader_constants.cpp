@@ -39,9 +39,15 @@ std::vector<std::string> commonShaderDefines() {
     // `struct Material { MATERIAL_FIELDS };`), and the material block's length.
     std::string fields = "MATERIAL_FIELDS";
     for (const MaterialField& f : kMaterialFields) {
-        fields += std::string(f.type == FieldType::Vec3 ? " vec3 " : " float ") + f.name + ";";
+        fields += std::string(" ") + glslType(f.type) + " " + f.name + ";";
     }
     d.push_back(fields);
+    // A light's members, from theirs (`struct LightSource { LIGHT_FIELDS };`).
+    std::string light = "LIGHT_FIELDS";
+    for (const LightField& f : kLightFields) {
+        light += std::string(" ") + glslType(f.type) + " " + f.name + ";";
+    }
+    d.push_back(light);
     d.push_back("MAX_MATERIALS " + std::to_string(kMaxMaterials));
     return d;
 }

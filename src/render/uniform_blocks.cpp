@@ -20,18 +20,7 @@ FrameBlock frameBlock(const LightingFrame& f) {
     b.viewPos = f.viewPos;
     b.lightCount = static_cast<std::int32_t>(f.lights.size());
     for (std::size_t i = 0; i < f.lights.size() && i < kMaxLights; ++i) {
-        const phonglab::LightSource& l = f.lights[i];
-        LightSource& out = b.lights[i];
-        out.kind = static_cast<std::int32_t>(l.kind);
-        out.cosInner = l.cosInner;
-        out.cosOuter = l.cosOuter;
-        out.position = l.position;
-        out.direction = l.direction;
-        out.color = l.color;
-        out.attenuation = l.attenuation;
-        out.ambient = l.ambient;
-        out.diffuse = l.diffuse;
-        out.specular = l.specular;
+        packFields(kLightFields, kLightLayout, &f.lights[i], b.lights[i].bytes);
     }
     return b;
 }
@@ -40,12 +29,8 @@ std::size_t packMaterials(std::span<const MaterialSpec> materials, MaterialBlock
     const std::size_t n = std::min(materials.size(), kMaxMaterials);
     for (std::size_t m = 0; m < n; ++m) {
         const Material resolved = resolveMaterial(materials[m]);
-        const auto* from = reinterpret_cast<const std::byte*>(&resolved);
-        std::byte* to = out.bytes + m * kMaterialLayout.size;
-        for (std::size_t i = 0; i < std::size(kMaterialFields); ++i) {
-            const MaterialField& f = kMaterialFields[i];
-            std::memcpy(to + kMaterialLayout.offsets[i], from + f.offset, fieldSize(f.type));
-        }
+        packFields(kMaterialFields, kMaterialLayout, &resolved,
+                   out.bytes + m * kMaterialLayout.size);
     }
     return n * kMaterialLayout.size;
 }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <span>
 #include <vector>
@@ -24,32 +25,93 @@ struct Mat3 {
     glm::vec4 columns[3];
 };
 
-struct LightSource {
-    std::int32_t kind;
-    float cosInner;
-    float cosOuter;
-    float pad0;
-    glm::vec3 position;
-    float pad1;
-    glm::vec3 direction;
-    float pad2;
-    glm::vec3 color;
-    float pad3;
-    glm::vec3 attenuation;
-    float pad4;
-    glm::vec3 ambient;
-    float pad5;
-    glm::vec3 diffuse;
-    float pad6;
-    glm::vec3 specular;
-    float pad7;
+// --- Each block's members as GLSL declares them, listed once ----------------------------------
+// A GL test reads every active member of the linked programs' blocks (name, offset, type) and
+// requires this list, and the list requires it: a member on one side only fails. Here, the
+// list must tile its struct byte for byte, so a C++ member left out of it fails to compile.
+
+enum class MemberType : std::uint8_t { Int, Float, Vec3, Mat3, Mat4, Struct, Padding };
+
+struct BlockMember {
+    const char* name;  // as GLSL names it; C++ padding that GLSL does not declare: ""
+    std::size_t offset;
+    std::size_t size;  // of one element, in bytes
+    MemberType type;
+    std::size_t count = 1;                 // an array's length
+    const BlockMember* members = nullptr;  // MemberType::Struct: its own list
+    std::size_t memberCount = 0;
 };
-static_assert(offsetof(LightSource, kind) == 0 && offsetof(LightSource, cosInner) == 4);
-static_assert(offsetof(LightSource, cosOuter) == 8 && offsetof(LightSource, position) == 16);
-static_assert(offsetof(LightSource, direction) == 32 && offsetof(LightSource, color) == 48);
-static_assert(offsetof(LightSource, attenuation) == 64 && offsetof(LightSource, ambient) == 80);
-static_assert(offsetof(LightSource, diffuse) == 96 && offsetof(LightSource, specular) == 112);
-static_assert(sizeof(LightSource) == 128);
+
+// Whether the members, in their order, cover [0, size) with no gap or overlap, and each
+// struct's members its element.
+constexpr bool tiles(const BlockMember* members, std::size_t n, std::size_t size) {
+    std::size_t end = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const BlockMember& m = members[i];
+        if (m.offset != end) return false;
+        if (m.type == MemberType::Struct && !tiles(m.members, m.memberCount, m.size)) return false;
+        end = m.offset + m.size * m.count;
+    }
+    return end == size;
+}
+// --- A struct of a field table, laid out as std140 lays it out -------------------------------
+// No hand-written struct: std140 places each field (a vec3 at a 16-byte boundary, a float or
+// an int at 4) and rounds the struct to 16 bytes, its stride in an array; the GLSL struct is
+// made from the same table (render/shader_constants), so a new field changes neither file.
+template <std::size_t N>
+struct StructLayout {
+    BlockMember members[2 * N + 1]{};  // fields and padding
+    std::size_t memberCount = 0;
+    std::size_t offsets[N]{};  // each field's, in the table's order
+    std::size_t size = 0;      // the stride of an array of them
+};
+constexpr MemberType memberType(FieldType t) {
+    return t == FieldType::Int    ? MemberType::Int
+           : t == FieldType::Vec3 ? MemberType::Vec3
+                                  : MemberType::Float;
+}
+template <typename Field, std::size_t N>
+constexpr StructLayout<N> std140Layout(const Field (&fields)[N]) {
+    StructLayout<N> l;
+    std::size_t end = 0;
+    auto padTo = [&](std::size_t alignment) {
+        const std::size_t to = (end + alignment - 1) / alignment * alignment;
+        if (to > end) l.members[l.memberCount++] = {"", end, to - end, MemberType::Padding};
+        end = to;
+    };
+    for (std::size_t i = 0; i < N; ++i) {
+        const Field& f = fields[i];
+        padTo(f.type == FieldType::Vec3 ? 16 : 4);
+        l.offsets[i] = end;
+        l.members[l.memberCount++] = {f.name, end, fieldSize(f.type), memberType(f.type)};
+        end += fieldSize(f.type);
+    }
+    padTo(16);
+    l.size = end;
+    return l;
+}
+// Copies each field of `from` (a Material, a LightSource) to its place in `to`.
+template <typename Field, std::size_t N>
+void packFields(const Field (&fields)[N], const StructLayout<N>& layout, const void* from,
+                std::byte* to) {
+    const auto* bytes = static_cast<const std::byte*>(from);
+    for (std::size_t i = 0; i < N; ++i) {
+        std::memcpy(to + layout.offsets[i], bytes + fields[i].offset, fieldSize(fields[i].type));
+    }
+}
+
+// A light as the frame block holds it (kLightFields laid out).
+inline constexpr StructLayout<std::size(kLightFields)> kLightLayout = std140Layout(kLightFields);
+static_assert(tiles(kLightLayout.members, kLightLayout.memberCount, kLightLayout.size));
+static_assert(kLightLayout.size == 128, "the frame block's offsets below assume 128-byte lights");
+struct LightSource {
+    std::byte bytes[kLightLayout.size];
+};
+
+// A material as the material block holds it (kMaterialFields laid out).
+inline constexpr StructLayout<std::size(kMaterialFields)> kMaterialLayout =
+    std140Layout(kMaterialFields);
+static_assert(tiles(kMaterialLayout.members, kMaterialLayout.memberCount, kMaterialLayout.size));
 
 inline constexpr int kMaxLights = 8;  // MAX_LIGHTS in blocks.glsl
 static_assert(kMaxLights == static_cast<int>(phonglab::kMaxLights));
@@ -71,44 +133,6 @@ static_assert(offsetof(FrameBlock, normalToWorld) == 128 && offsetof(FrameBlock,
 static_assert(offsetof(FrameBlock, lightCount) == 188 && offsetof(FrameBlock, lights) == 192);
 static_assert(offsetof(FrameBlock, ledgerPage) == 1216 && sizeof(FrameBlock) == 1232);
 
-// --- Each block's members as GLSL declares them, listed once ----------------------------------
-// A GL test reads every active member of the linked programs' blocks (name, offset, type) and
-// requires this list, and the list requires it: a member on one side only fails. Here, the
-// list must tile its struct byte for byte, so a C++ member left out of it fails to compile.
-
-enum class MemberType : std::uint8_t { Int, Float, Vec3, Mat3, Mat4, Struct, Padding };
-
-struct BlockMember {
-    const char* name;  // as GLSL names it; C++ padding that GLSL does not declare: ""
-    std::size_t offset;
-    std::size_t size;  // of one element, in bytes
-    MemberType type;
-    std::size_t count = 1;                 // an array's length
-    const BlockMember* members = nullptr;  // MemberType::Struct: its own list
-    std::size_t memberCount = 0;
-};
-
-inline constexpr BlockMember kLightSourceMembers[] = {
-    {"kind", offsetof(LightSource, kind), 4, MemberType::Int},
-    {"cosInner", offsetof(LightSource, cosInner), 4, MemberType::Float},
-    {"cosOuter", offsetof(LightSource, cosOuter), 4, MemberType::Float},
-    {"", offsetof(LightSource, pad0), 4, MemberType::Padding},
-    {"position", offsetof(LightSource, position), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad1), 4, MemberType::Padding},
-    {"direction", offsetof(LightSource, direction), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad2), 4, MemberType::Padding},
-    {"color", offsetof(LightSource, color), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad3), 4, MemberType::Padding},
-    {"attenuation", offsetof(LightSource, attenuation), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad4), 4, MemberType::Padding},
-    {"ambient", offsetof(LightSource, ambient), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad5), 4, MemberType::Padding},
-    {"diffuse", offsetof(LightSource, diffuse), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad6), 4, MemberType::Padding},
-    {"specular", offsetof(LightSource, specular), 12, MemberType::Vec3},
-    {"", offsetof(LightSource, pad7), 4, MemberType::Padding},
-};
-
 inline constexpr BlockMember kFrameBlockMembers[] = {
     {"view", offsetof(FrameBlock, view), 64, MemberType::Mat4},
     {"projection", offsetof(FrameBlock, projection), 64, MemberType::Mat4},
@@ -116,61 +140,14 @@ inline constexpr BlockMember kFrameBlockMembers[] = {
     {"viewPos", offsetof(FrameBlock, viewPos), 12, MemberType::Vec3},
     {"lightCount", offsetof(FrameBlock, lightCount), 4, MemberType::Int},
     {"lights", offsetof(FrameBlock, lights), sizeof(LightSource), MemberType::Struct, kMaxLights,
-     kLightSourceMembers, std::size(kLightSourceMembers)},
+     kLightLayout.members, kLightLayout.memberCount},
     {"ledgerPage", offsetof(FrameBlock, ledgerPage), 4, MemberType::Int},
     {"padding0", offsetof(FrameBlock, padding0), 4, MemberType::Int},
     {"padding1", offsetof(FrameBlock, padding1), 4, MemberType::Int},
     {"padding2", offsetof(FrameBlock, padding2), 4, MemberType::Int},
 };
 
-// Whether the members, in their order, cover [0, size) with no gap or overlap, and each
-// struct's members its element.
-constexpr bool tiles(const BlockMember* members, std::size_t n, std::size_t size) {
-    std::size_t end = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const BlockMember& m = members[i];
-        if (m.offset != end) return false;
-        if (m.type == MemberType::Struct && !tiles(m.members, m.memberCount, m.size)) return false;
-        end = m.offset + m.size * m.count;
-    }
-    return end == size;
-}
-static_assert(tiles(kLightSourceMembers, std::size(kLightSourceMembers), sizeof(LightSource)));
 static_assert(tiles(kFrameBlockMembers, std::size(kFrameBlockMembers), sizeof(FrameBlock)));
-
-// --- The material block, laid out from kMaterialFields -----------------------------------------
-// No hand-written struct: std140 places each field (a vec3 at a 16-byte boundary, a float at
-// 4) and rounds the struct to 16 bytes, its stride in the array; the GLSL struct is made from
-// the same table (MATERIAL_FIELDS), so a new material parameter changes neither file.
-struct MaterialLayout {
-    BlockMember members[2 * std::size(kMaterialFields) + 1]{};  // fields and padding
-    std::size_t memberCount = 0;
-    std::size_t offsets[std::size(kMaterialFields)]{};  // each field's, in kMaterialFields' order
-    std::size_t size = 0;                               // the stride of the array
-};
-constexpr MaterialLayout materialLayout() {
-    MaterialLayout l;
-    std::size_t end = 0;
-    auto padTo = [&](std::size_t alignment) {
-        const std::size_t to = (end + alignment - 1) / alignment * alignment;
-        if (to > end) l.members[l.memberCount++] = {"", end, to - end, MemberType::Padding};
-        end = to;
-    };
-    for (std::size_t i = 0; i < std::size(kMaterialFields); ++i) {
-        const MaterialField& f = kMaterialFields[i];
-        const bool vec3 = f.type == FieldType::Vec3;
-        padTo(vec3 ? 16 : 4);
-        l.offsets[i] = end;
-        l.members[l.memberCount++] = {f.name, end, fieldSize(f.type),
-                                      vec3 ? MemberType::Vec3 : MemberType::Float};
-        end += fieldSize(f.type);
-    }
-    padTo(16);
-    l.size = end;
-    return l;
-}
-inline constexpr MaterialLayout kMaterialLayout = materialLayout();
-static_assert(tiles(kMaterialLayout.members, kMaterialLayout.memberCount, kMaterialLayout.size));
 
 // MAX_MATERIALS in the shaders (render/shader_constants): every material of a scene fits.
 inline constexpr std::size_t kMaxMaterials = phonglab::kMaxMaterials;

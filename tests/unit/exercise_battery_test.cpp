@@ -19,8 +19,8 @@ bool mistakeTouches(const ExerciseTraits& t, Mistake m) {
     const bool specularOnly =
         m == Mistake::ReflectSign || m == Mistake::ViewReversed || m == Mistake::ViewPosOrigin;
     if (!t.specular) return !specularOnly;
-    if (t.specularModel == SpecularModel::Blinn) return m != Mistake::ReflectSign;
-    if (t.space == LightingSpace::View) return m != Mistake::ViewPosOrigin;
+    if (t.specularModel == SpecularModel::Blinn && m == Mistake::ReflectSign) return false;
+    if (t.space == LightingSpace::View && m == Mistake::ViewPosOrigin) return false;
     return true;
 }
 
