@@ -5,9 +5,6 @@ set(PHONGLAB_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "where `make web
 add_executable(phonglab_web
   web/web_lab.cpp
   util/allocation_counter.cpp
-  app/key_bindings.cpp
-  app/camera_controller.cpp
-  app/lab_controller.cpp
   ${PHONGLAB_PORTABLE_CORE}
   ${PHONGLAB_PORTABLE_GL}
   ${PHONGLAB_EMBEDDED}

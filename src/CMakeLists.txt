@@ -94,6 +94,10 @@ set(PHONGLAB_PORTABLE_GL
   render/learner_program.cpp
   exercise/battery_images.cpp
   exercise/starters.cpp
+  lab/camera_controller.cpp
+  lab/key_bindings.cpp
+  lab/lab_controller.cpp
+  lab/view_gesture.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)
 

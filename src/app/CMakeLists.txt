@@ -3,11 +3,7 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(phonglab_app STATIC
-  camera_controller.cpp
-  key_bindings.cpp
-  lab_controller.cpp
   panel_cache.cpp
-  view_gesture.cpp
   widget_layout.cpp
   lab_panel.cpp
   lab_app.cpp

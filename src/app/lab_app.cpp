@@ -21,13 +21,8 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/camera_controller.h"
-#include "app/key_bindings.h"
-#include "app/lab_controller.h"
 #include "app/lab_panel.h"
-#include "app/lab_state.h"
 #include "app/panel_cache.h"
-#include "app/view_gesture.h"
 #include "exercise/exercise_runner.h"
 #include "exercise/expected_scene.h"
 #include "exercise/report_text.h"
@@ -40,6 +35,12 @@
 #include "image/png_io.h"
 #include "io/mesh_library.h"
 #include "io/scene_file.h"
+#include "lab/camera_controller.h"
+#include "lab/key_bindings.h"
+#include "lab/key_codes.h"
+#include "lab/lab_controller.h"
+#include "lab/lab_state.h"
+#include "lab/view_gesture.h"
 #include "lighting/vector_colours.h"
 #include "platform/file_watcher.h"
 #include "platform/lab_window.h"
@@ -56,6 +57,13 @@
 #include "util/frame_stats.h"
 
 namespace phonglab {
+
+// The lab model's key codes are GLFW's (lab/key_codes.h).
+static_assert(keycode::kDigit1 == GLFW_KEY_1 && keycode::kDigit1 + 4 == GLFW_KEY_5);
+static_assert(keycode::kB == GLFW_KEY_B && keycode::kX == GLFW_KEY_X && keycode::kS == GLFW_KEY_S);
+static_assert(keycode::kEscape == GLFW_KEY_ESCAPE && keycode::kTab == GLFW_KEY_TAB);
+static_assert(keycode::kF1 == GLFW_KEY_F1 && keycode::kF12 == GLFW_KEY_F12);
+static_assert(keycode::kModControl == GLFW_MOD_CONTROL);
 
 namespace {
 

@@ -13,11 +13,11 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "app/key_bindings.h"
-#include "app/lab_controller.h"
 #include "exercise/exercise.h"
 #include "geometry/mesh_spec.h"
 #include "image/map_source.h"
+#include "lab/key_bindings.h"
+#include "lab/lab_controller.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "lighting/vector_colours.h"

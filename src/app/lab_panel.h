@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "app/lab_state.h"
 #include "app/widget_layout.h"
 #include "geometry/mesh.h"
+#include "lab/lab_state.h"
 #include "scene/normal_matrix_error.h"
 
 struct ImDrawList;  // imgui.h

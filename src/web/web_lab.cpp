@@ -16,10 +16,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/camera_controller.h"
-#include "app/key_bindings.h"
-#include "app/lab_controller.h"
-#include "app/lab_state.h"
 #include "exercise/battery_images.h"
 #include "exercise/grade.h"
 #include "exercise/report_json.h"
@@ -31,6 +27,10 @@
 #include "image/map_source.h"
 #include "image/texture_file.h"
 #include "io/scene_file.h"
+#include "lab/camera_controller.h"
+#include "lab/key_bindings.h"
+#include "lab/lab_controller.h"
+#include "lab/lab_state.h"
 #include "reference/inspect_arrows.h"
 #include "reference/pixel_ledger.h"
 #include "render/gpu_ledger.h"

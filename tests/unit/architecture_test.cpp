@@ -97,5 +97,29 @@ TEST(Architecture, NoFileIncludesALayerAboveItsOwn) {
     EXPECT_GT(includes, 500);
 }
 
+// The window (src/app) and the page (src/web) are two faces of one lab model (src/lab): neither
+// includes the other, whatever their order in the block.
+TEST(Architecture, TheWindowAndThePageIncludeNothingOfEachOther) {
+    static const std::regex include(R"(^\s*#\s*include\s+"(app|web)/)");
+    int files = 0;
+    for (const char* face : {"app", "web"}) {
+        for (const auto& e : fs::directory_iterator(kRoot / "src" / face)) {
+            if (!e.is_regular_file()) continue;
+            ++files;
+            std::istringstream text(fileText(e.path()));
+            int lineNo = 0;
+            for (std::string line; std::getline(text, line);) {
+                ++lineNo;
+                std::smatch m;
+                if (std::regex_search(line, m, include) && m[1] != face) {
+                    ADD_FAILURE() << "src/" << face << "/" << e.path().filename().string() << ":"
+                                  << lineNo << " includes " << m[1] << "/";
+                }
+            }
+        }
+    }
+    EXPECT_GT(files, 5);
+}
+
 }  // namespace
 }  // namespace phonglab

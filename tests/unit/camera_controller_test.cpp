@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "app/camera_controller.h"
+#include "lab/camera_controller.h"
 
 namespace phonglab {
 namespace {

@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "app/key_bindings.h"
-#include "app/lab_controller.h"
 #include "app/lab_panel.h"
+#include "lab/key_bindings.h"
+#include "lab/lab_controller.h"
 #include "scene/demo_scene.h"
 
 namespace phonglab {

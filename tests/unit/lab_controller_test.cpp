@@ -1,6 +1,6 @@
 // The lab's shared controller: the light's clock (exercise 1) and the split view's divider, as
 // the desktop lab and the web page both use them.
-#include "app/lab_controller.h"
+#include "lab/lab_controller.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The left button's gesture on the view: what a press belongs to, when a click becomes a drag.
 #include <gtest/gtest.h>
 
-#include "app/view_gesture.h"
+#include "lab/view_gesture.h"
 
 namespace phonglab {
 namespace {

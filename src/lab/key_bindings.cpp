@@ -1,13 +1,10 @@
 // Key table and one-shot key handling.
-#include "app/key_bindings.h"
+#include "lab/key_bindings.h"
 
 #include <array>
 
-// GLFW must not include GL headers of its own: libepoxy provides GL.
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
-
-#include "app/lab_controller.h"
+#include "lab/key_codes.h"
+#include "lab/lab_controller.h"
 #include "scene/demo_scene.h"
 #include "scene/light_path_view.h"
 
@@ -123,55 +120,55 @@ Enum next(Enum e, const std::array<std::string_view, N>&) {
 }  // namespace
 
 bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
-    if ((mods & GLFW_MOD_CONTROL) != 0) {
-        if (key != GLFW_KEY_S) return false;
+    if ((mods & keycode::kModControl) != 0) {
+        if (key != keycode::kS) return false;
         r.saveScene = true;
         return true;
     }
     Shading& sh = s.scene.shading;
     switch (key) {
-        case GLFW_KEY_1:
-        case GLFW_KEY_2:
-        case GLFW_KEY_3:
-        case GLFW_KEY_4:
-        case GLFW_KEY_5:
-            shorthand(s, key - GLFW_KEY_1);
+        case keycode::kDigit1:
+        case (keycode::kDigit1 + 1):
+        case (keycode::kDigit1 + 2):
+        case (keycode::kDigit1 + 3):
+        case (keycode::kDigit1 + 4):
+            shorthand(s, key - keycode::kDigit1);
             return true;
-        case GLFW_KEY_V:
+        case keycode::kV:
             sh.space =
                 sh.space == LightingSpace::World ? LightingSpace::View : LightingSpace::World;
             return true;
-        case GLFW_KEY_T:
+        case keycode::kT:
             sh.view = next(sh.view, kTermViewNames);
             return true;
-        case GLFW_KEY_X:
+        case keycode::kX:
             sh.mistake = next(sh.mistake, kMistakeNames);
             return true;
-        case GLFW_KEY_I:
+        case keycode::kI:
             s.inspectTool = !s.inspectTool;
             return true;
-        case GLFW_KEY_O:
+        case keycode::kO:
             r.sideView = true;
             return true;
-        case GLFW_KEY_B:
+        case keycode::kB:
             toggleSplit(s);
             return true;
-        case GLFW_KEY_N:
+        case keycode::kN:
             sh.normalMatrix = !sh.normalMatrix;
             return true;
-        case GLFW_KEY_G:
+        case keycode::kG:
             sh.specularGuard = !sh.specularGuard;
             return true;
-        case GLFW_KEY_L:
+        case keycode::kL:
             s.scene.lightCubes = !s.scene.lightCubes;
             return true;
-        case GLFW_KEY_P:
+        case keycode::kP:
             togglePlay(s);
             return true;
-        case GLFW_KEY_C:
+        case keycode::kC:
             s.cameraMode = s.cameraMode == CameraMode::Fly ? CameraMode::Orbit : CameraMode::Fly;
             return true;
-        case GLFW_KEY_M: {
+        case keycode::kM: {
             // Cube and sphere in turn, at their default densities; normals and crease stay.
             const MeshShape next = s.scene.objects[0].mesh.shape == MeshShape::Cube
                                        ? MeshShape::Sphere
@@ -183,22 +180,22 @@ bool applyKeyPress(int key, LabState& s, LabRequests& r, int mods) {
             }
             return true;
         }
-        case GLFW_KEY_K:
+        case keycode::kK:
             r.copyCommand = true;
             return true;
-        case GLFW_KEY_R:
+        case keycode::kR:
             r.reset = true;
             return true;
-        case GLFW_KEY_TAB:
+        case keycode::kTab:
             s.view.showPanel = !s.view.showPanel;
             return true;
-        case GLFW_KEY_F1:
+        case keycode::kF1:
             s.view.showHelp = !s.view.showHelp;
             return true;
-        case GLFW_KEY_F12:
+        case keycode::kF12:
             r.screenshot = true;
             return true;
-        case GLFW_KEY_ESCAPE:
+        case keycode::kEscape:
             r.quit = true;
             return true;
         default:

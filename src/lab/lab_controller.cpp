@@ -1,5 +1,5 @@
 // The lab's clock and divider, shared by the desktop lab and the web page.
-#include "app/lab_controller.h"
+#include "lab/lab_controller.h"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 #include <optional>
 #include <string>
 
-#include "app/lab_state.h"
 #include "geometry/mesh.h"
+#include "lab/lab_state.h"
 #include "reference/inspect_arrows.h"
 #include "render/scene_renderer.h"
 

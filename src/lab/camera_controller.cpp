@@ -1,5 +1,5 @@
 // Fly and orbit camera math.
-#include "app/camera_controller.h"
+#include "lab/camera_controller.h"
 
 #include <algorithm>
 #include <cmath>

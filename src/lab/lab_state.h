@@ -7,10 +7,10 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
-#include "app/camera_controller.h"
 #include "exercise/exercise.h"
 #include "exercise/verdicts.h"
 #include "image/image.h"
+#include "lab/camera_controller.h"
 #include "reference/pixel_ledger.h"
 #include "scene/scene.h"
 

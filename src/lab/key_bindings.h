@@ -4,7 +4,7 @@
 #include <span>
 #include <string_view>
 
-#include "app/lab_state.h"
+#include "lab/lab_state.h"
 
 namespace phonglab {
 

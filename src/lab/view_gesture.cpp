@@ -1,6 +1,6 @@
 // The gesture's states: a press decides what it belongs to, a move past the slop makes a click a
 // drag, the release ends it.
-#include "app/view_gesture.h"
+#include "lab/view_gesture.h"
 
 #include <cmath>
 
