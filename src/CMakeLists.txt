@@ -98,6 +98,7 @@ set(PHONGLAB_PORTABLE_GL
   lab/key_bindings.cpp
   lab/lab_controller.cpp
   lab/view_gesture.cpp
+  lab/view_pointer.cpp
   render/render_image.cpp
   render/gpu_ledger.cpp)
 

@@ -47,6 +47,7 @@
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
       pick: M.cwrap("pl_pick", "number", ["number", "number"]),
+      pointer: M.cwrap("pl_pointer", "number", ["number", "number", "number"]),
       inspect: () => JSON.parse(M.ccall("pl_inspect", "string", [], [])),
       arrows: () => JSON.parse(M.ccall("pl_arrows", "string", [], [])),
       readPixels: M.cwrap("pl_read_pixels", "number", []),
@@ -530,29 +531,28 @@
     document.addEventListener("keyup", (e) => held.delete(glfwKey(e.code)));
     window.addEventListener("blur", () => held.clear());
     canvas.addEventListener("contextmenu", (e) => e.preventDefault());
-    let dragging = false;  // the split view's divider
-    const dividerX = (s) => s.split_divider * s.width;
+    // The left button goes to the lab model's pointer as the window's does (a click picks on
+    // its release, a press moved past 4 pixels is a drag that orbits, one on the divider moves
+    // it); the buttons go with each frame, and phonglab says whether they turn the camera.
+    let leftDown = false;
     canvas.addEventListener("pointerdown", (e) => {
       canvas.focus();
-      const s = api.status();
-      dragging = s.split && e.button === 0 && Math.abs(e.offsetX - dividerX(s)) <= 6;
-      buttons = dragging ? 0 : e.buttons;
-      if (!dragging && s.inspect_tool && e.button === 0) {
-        // The inspect tool's left click picks the point; it does not orbit.
-        api.pick(Math.floor(e.offsetX), Math.floor(e.offsetY));
-        buttons &= ~1;
-        showLedger();
-      }
-      canvas.setPointerCapture(e.pointerId);
-    });
-    canvas.addEventListener("pointerup", (e) => { buttons = e.buttons; dragging = false; });
-    canvas.addEventListener("pointermove", (e) => {
-      if (dragging) {
-        const s = api.status();
-        api.split(1, "", e.offsetX / s.width);
-        return;
+      if (e.button === 0) {
+        leftDown = true;
+        api.pointer(0, e.offsetX, e.offsetY);
       }
       buttons = e.buttons;
+      canvas.setPointerCapture(e.pointerId);
+    });
+    canvas.addEventListener("pointerup", (e) => {
+      buttons = e.buttons;
+      if (e.button !== 0 || !leftDown) return;
+      leftDown = false;
+      if (api.pointer(2, e.offsetX, e.offsetY) !== 0) showLedger();
+    });
+    canvas.addEventListener("pointermove", (e) => {
+      buttons = e.buttons;
+      if (leftDown) api.pointer(1, e.offsetX, e.offsetY);
       if (buttons) { lookDx += e.movementX; lookDy += e.movementY; }
     });
     canvas.addEventListener("wheel", (e) => {

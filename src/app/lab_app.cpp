@@ -40,7 +40,7 @@
 #include "lab/key_codes.h"
 #include "lab/lab_controller.h"
 #include "lab/lab_state.h"
-#include "lab/view_gesture.h"
+#include "lab/view_pointer.h"
 #include "lighting/vector_colours.h"
 #include "platform/file_watcher.h"
 #include "platform/lab_window.h"
@@ -256,11 +256,11 @@ class Lab {
             // with the inspect tool a click picks while a drag still turns it.
             const std::vector<ViewPoint> clicks = followLeftButton(events, panel);
             updateCamera(events, dt, !io.WantCaptureKeyboard && !io.WantCaptureMouse && !saving,
-                         !io.WantCaptureMouse || gesture_.kind() == ViewGestureKind::Camera);
+                         !io.WantCaptureMouse || pointer_.kind() == ViewGestureKind::Camera);
             updateAnimation(dt);
             reloadChangedShaders();
             updateExercise();
-            if (state_.inspectTool) pick(clicks, panel);
+            if (state_.inspectTool) pick(clicks);
             layout_.clear();
             refused_ = refusedAsDrawn(state_);
             const ImDrawList* panelList = nullptr;
@@ -428,9 +428,7 @@ class Lab {
         CameraInput in = cameraInput(window_, e, keyboardFree, mouseFree, state_.cameraMode);
         // The left button orbits only in a drag of the view's own: not one that took the
         // divider or started on the panel, nor a click of the inspect tool.
-        if (state_.cameraMode == CameraMode::Orbit && gesture_.kind() != ViewGestureKind::Camera)
-            in.looking = false;
-        if (gesture_.kind() == ViewGestureKind::Divider) in.looking = false;
+        in.looking = pointer_.looks(state_.cameraMode, in.looking);
         if (camera_.update(in, dt)) {
             state_.scene.camera = camera_.camera();
         }
@@ -438,37 +436,22 @@ class Lab {
 
     int dividerX() const { return dividerColumn(state_); }
 
-    // The left button's presses and releases this frame, in order, through the gesture; a drag
-    // that took the divider moves it. Returns the clicks (for the inspect tool).
+    // The left button's presses and releases this frame, in order, through the lab model's
+    // pointer (the view's pixels: the panel's column left of them): a drag that took the divider
+    // moves it. Returns the clicks (for the inspect tool).
     std::vector<ViewPoint> followLeftButton(const InputEvents& e, int panel) {
         const ImGuiIO& io = ImGui::GetIO();
         std::vector<ViewPoint> clicks;
-        // A drag that took the divider puts it where the pointer is (or was, at a release).
-        auto moveDivider = [&](double cursorX) {
-            if (gesture_.kind() != ViewGestureKind::Divider || !state_.split.on ||
-                state_.scene.width <= 0) {
-                return;
-            }
-            state_.split.divider = std::clamp(
-                static_cast<float>(cursorX - panel) / static_cast<float>(state_.scene.width), 0.05f,
-                0.95f);
-        };
         for (const InputEvents::LeftButton& b : e.leftButton) {
-            const ViewPoint at{b.x, b.y};
+            const ViewPoint at{b.x - panel, b.y};
             if (!b.down) {
-                moveDivider(b.x);  // a press and its release may come in one frame
-                if (const auto click = gesture_.release(at)) clicks.push_back(*click);
+                if (const auto click = pointer_.release(state_, at)) clicks.push_back(*click);
                 continue;
             }
-            const double x = b.x - panel;
-            const bool onDivider =
-                state_.split.on && std::abs(x - static_cast<double>(dividerX())) <= 6.0;
             // ImGui's hover is of the frames before the press: where the pointer rested.
-            const bool elsewhere = x < 0.0 || io.WantCaptureMouse;
-            gesture_.press(at, onDivider, elsewhere, state_.inspectTool);
+            pointer_.press(state_, at, io.WantCaptureMouse);
         }
-        gesture_.move({e.cursorX, e.cursorY});
-        moveDivider(e.cursorX);
+        pointer_.move(state_, {e.cursorX - panel, e.cursorY});
         return clicks;
     }
 
@@ -496,15 +479,15 @@ class Lab {
         ImGui::GetForegroundDrawList()->AddLine(
             ImVec2(static_cast<float>(panel + d), 0.0f),
             ImVec2(static_cast<float>(panel + d), static_cast<float>(h)),
-            gesture_.kind() == ViewGestureKind::Divider ? IM_COL32(255, 220, 80, 255)
+            pointer_.kind() == ViewGestureKind::Divider ? IM_COL32(255, 220, 80, 255)
                                                         : IM_COL32(220, 220, 220, 200),
             2.0f);
     }
 
     // A left click on the view picks the point under it, kept in its object's coordinates.
-    void pick(const std::vector<ViewPoint>& clicks, int panel) {
+    void pick(const std::vector<ViewPoint>& clicks) {
         for (const ViewPoint& c : clicks) {
-            const int vx = static_cast<int>(c.x) - panel;
+            const int vx = static_cast<int>(c.x);
             const int vy = static_cast<int>(c.y);
             if (vx < 0 || vx >= state_.scene.width || vy < 0 || vy >= state_.scene.height) continue;
             try {
@@ -1015,7 +998,7 @@ class Lab {
     PanelCache panelCache_;      // the panel drawn again only when it changes
     double shownSeconds_ = 0.0;  // since the stats were last shown
     int shownFrames_ = 0;
-    ViewGesture gesture_;  // the left button on the view: click, camera or divider
+    ViewPointer pointer_;  // the left button on the view: click, camera or divider
     ImageBlitter blitter_;
     bool softwareRenderer_ = false;
     bool presentPart_ = false;  // the view alone shown while the panel stands

@@ -62,6 +62,14 @@ int dividerColumn(const LabState& state) {
                       std::max(1, w - 1));
 }
 
+void setDivider(LabState& state, double fraction) {
+    state.split.divider = std::clamp(static_cast<float>(fraction), 0.05f, 0.95f);
+}
+
+void setDividerAt(LabState& state, double x) {
+    if (state.scene.width > 0) setDivider(state, x / static_cast<double>(state.scene.width));
+}
+
 PixelRect splitRegion(const LabState& state) {
     const int d = dividerColumn(state);
     return {d, 0, state.scene.width - d, state.scene.height};

@@ -29,6 +29,10 @@ void togglePlay(LabState& state);
 // The divider's pixel column in the view: at least 1 and at most width - 1, so that both sides
 // keep a column.
 int dividerColumn(const LabState& state);
+// The divider at `fraction` of the width, kept within 5% of either edge (a side too narrow to
+// see is no split), or through the view's pixel column `x`: the panels' slider, a drag.
+void setDivider(LabState& state, double fraction);
+void setDividerAt(LabState& state, double x);
 
 // Where the divider starts: through the middle of the objects on screen (the mean of their
 // centres' columns, as a fraction of the width), so that both sides show the object; 0.5 when

@@ -31,6 +31,7 @@
 #include "lab/key_bindings.h"
 #include "lab/lab_controller.h"
 #include "lab/lab_state.h"
+#include "lab/view_pointer.h"
 #include "reference/inspect_arrows.h"
 #include "reference/pixel_ledger.h"
 #include "render/gpu_ledger.h"
@@ -55,6 +56,7 @@ struct WebLab {
     gl::GlFeatures features;
     LabState state;
     std::optional<CameraController> camera;
+    ViewPointer pointer;  // the left button on the canvas (lab/view_pointer.h)
     std::unique_ptr<SceneRenderer> renderer;
     std::unique_ptr<gl::GpuTimer> gpuTimer;  // where the browser has the timer extension
     std::vector<QueryError> errors;          // the URL's, then the last set's
@@ -511,9 +513,10 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
     CameraInput in;
     in.move = {moveX, moveY, moveZ};
     in.fast = fast != 0;
-    // Flying, the right button looks; orbiting, the left one turns, unless it picks a point.
-    in.looking = l.state.cameraMode == CameraMode::Fly ? (buttons & 2) != 0
-                                                       : (buttons & 1) != 0 && !l.state.inspectTool;
+    // Flying, the right button looks; orbiting, the left one turns in a drag of the view's own
+    // (the lab model's pointer says which: not the divider's, nor the inspect tool's click).
+    const bool fly = l.state.cameraMode == CameraMode::Fly;
+    in.looking = l.pointer.looks(l.state.cameraMode, (buttons & (fly ? 2 : 1)) != 0);
     in.lookDx = lookDx;
     in.lookDy = lookDy;
     in.scroll = scroll;
@@ -577,12 +580,33 @@ EMSCRIPTEN_KEEPALIVE const char* pl_split(int on, const char* shorthand, double 
         applyShorthand(split.right, *it);
     }
     split.on = on != 0;
-    split.divider = std::clamp(static_cast<float>(divider), 0.05f, 0.95f);
+    setDivider(lab().state, divider);
     return give("");
 }
 
 // The inspect tool's click: the object point under pixel (x, y) (from the top-left), kept in
 // its object's coordinates so that it stays on the surface. 1 when an object is there.
+EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y);
+
+// The left button on the canvas, as the desktop lab's window reads it (lab/view_pointer.h):
+// `action` 0 pressed, 1 moved (the button down), 2 released, at (x, y) of the view's pixels.
+// Returns 1 when a release was the inspect tool's click and picked a point, 2 when it picked
+// nothing, else 0.
+EMSCRIPTEN_KEEPALIVE int pl_pointer(int action, double x, double y) {
+    const Touch touch;
+    WebLab& l = lab();
+    const ViewPoint at{x, y};
+    if (action == 0) {
+        l.pointer.press(l.state, at);
+    } else if (action == 1) {
+        l.pointer.move(l.state, at);
+    } else if (const auto click = l.pointer.release(l.state, at)) {
+        if (!l.state.inspectTool) return 0;
+        return pl_pick(static_cast<int>(click->x), static_cast<int>(click->y)) == 1 ? 1 : 2;
+    }
+    return 0;
+}
+
 EMSCRIPTEN_KEEPALIVE int pl_pick(int x, int y) {
     const Touch touch;
     WebLab& l = lab();
@@ -651,6 +675,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"height", s.height},
         {"shading", describe(s.shading)},
         {"camera_mode", l.state.cameraMode == CameraMode::Fly ? "fly" : "orbit"},
+        {"camera", {s.camera.position.x, s.camera.position.y, s.camera.position.z}},
         {"wireframe", l.state.wireframe},
         {"split", l.state.split.on},
         {"inspect_tool", l.state.inspectTool},

@@ -23,6 +23,7 @@
 #include "support/run_process.h"
 #include "support/screen_angles.h"
 #include "support/test_folder.h"
+#include "support/view_gestures.h"
 
 namespace phonglab {
 namespace {
@@ -789,6 +790,54 @@ TEST_F(LabE2E, ADividerDragNeverTurnsTheCameraAndAClickPicksWhileADragOrbits) {
     drag(1, x0, 150, x0 + 30, 170);
     EXPECT_NE(state("camera"), before) << "a left drag on the view did not orbit";
     EXPECT_EQ(std::stoi(state("divider")), divider);
+    quitWithEsc();
+}
+
+// The view's gestures as the page's test runs them (tests/support/view_gestures.h), with real X
+// input: the same table, the same results on the window and the page.
+TEST_F(LabE2E, TheViewsGesturesDoWhatThePagesDo) {
+    start("gesture-table", withSize("400x300", {"--hide-panel"}));
+    ASSERT_TRUE(lab_->xdotool({"key", "c"}));  // orbit: the left button turns the camera
+    bool inspectTool = false, split = false;
+    for (const test::ViewGestureCase& c : test::viewGestureCases()) {
+        SCOPED_TRACE(c.name);
+        ASSERT_TRUE(lab_->xdotool({"key", "r"}));  // the chapter's camera, nothing inspected
+        if (c.inspectTool != inspectTool) {
+            ASSERT_TRUE(lab_->xdotool({"key", "i"}));
+        }
+        if (c.split != split) {
+            ASSERT_TRUE(lab_->xdotool({"key", "b"}));
+        }
+        inspectTool = c.inspectTool;
+        split = c.split;
+        waitFrames(3);
+        ASSERT_EQ(state("inspect"), "none");
+        ASSERT_EQ(state("divider") != "off", c.split);
+        const std::string camera = state("camera");
+        const int divider = c.split ? std::stoi(state("divider")) : 0;
+        auto x = [&](const test::GesturePoint& p) { return p.x + (p.fromDivider ? divider : 0); };
+        pointAt(x(c.path[0]), c.path[0].y);
+        ASSERT_TRUE(lab_->xdotool({"mousedown", "1"}));
+        waitFrames(2);
+        for (std::size_t i = 1; i < c.path.size(); ++i) pointAt(x(c.path[i]), c.path[i].y);
+        ASSERT_TRUE(lab_->xdotool({"mouseup", "1"}));
+        waitFrames(3);
+        const std::string inspected = state("inspect");
+        EXPECT_EQ(inspected != "none", c.picks) << inspected;
+        if (c.picks && inspected != "none") {
+            std::istringstream r(inspected);
+            int px = -1, py = -1;
+            r >> px >> py;
+            EXPECT_NEAR(px, c.path[0].x, 1);
+            EXPECT_NEAR(py, c.path[0].y, 1);
+        }
+        EXPECT_EQ(state("camera") != camera, c.orbits) << camera << " then " << state("camera");
+        if (c.movesDivider) {
+            EXPECT_NEAR(std::stoi(state("divider")), x(c.path.back()), 1);
+        } else if (c.split) {
+            EXPECT_EQ(std::stoi(state("divider")), divider);
+        }
+    }
     quitWithEsc();
 }
 

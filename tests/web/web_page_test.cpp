@@ -32,6 +32,7 @@
 #include "support/run_process.h"
 #include "support/screen_angles.h"
 #include "support/test_folder.h"
+#include "support/view_gestures.h"
 #include "web/chromium.h"
 #include "web/static_server.h"
 
@@ -1117,6 +1118,80 @@ TEST_F(WebPage, WithTheHiddenPanelAScreenshotOfThePageIsTheRender) {
     EXPECT_LE(d.maxDiff, 1) << test::writeArtifacts("web-screenshot", page, canvas);
     EXPECT_EQ(browser_->evaluate("getComputedStyle(document.getElementById('panel')).display"),
               "none");
+}
+
+// The view's gestures as the window's test runs them (tests/support/view_gestures.h), with real
+// pointer events: a click picks on its release, a press moved 3 pixels still picks, a drag
+// orbits (the inspect tool's too) and picks nothing, a drag of the divider moves it alone.
+TEST_F(WebPage, TheViewsGesturesDoWhatTheWindowsDo) {
+    open("size=400x300");
+    auto key = [&](const char* k, const char* code, int vk) {
+        for (const char* type : {"keyDown", "keyUp"}) {
+            browser_->command(
+                "Input.dispatchKeyEvent",
+                {{"type", type}, {"key", k}, {"code", code}, {"windowsVirtualKeyCode", vk}});
+        }
+    };
+    auto frames = [&] {
+        browser_->evaluate(
+            "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))");
+    };
+    key("c", "KeyC", 67);  // orbit: the left button turns the camera
+    bool inspectTool = false, split = false;
+    for (const test::ViewGestureCase& c : test::viewGestureCases()) {
+        SCOPED_TRACE(c.name);
+        key("r", "KeyR", 82);  // the chapter's camera, nothing inspected
+        if (c.inspectTool != inspectTool) key("i", "KeyI", 73);
+        if (c.split != split) key("b", "KeyB", 66);
+        inspectTool = c.inspectTool;
+        split = c.split;
+        frames();
+        const nlohmann::json before = browser_->evaluate("phonglab.status()");
+        ASSERT_EQ(before["inspect_tool"], c.inspectTool);
+        ASSERT_EQ(before["split"], c.split);
+        const int divider = static_cast<int>(
+            std::lround(before["split_divider"].get<double>() * before["width"].get<double>()));
+        auto at = [&](const test::GesturePoint& p) {
+            return std::pair(p.x + (p.fromDivider ? divider : 0) + 0.5, p.y + 0.5);
+        };
+        for (std::size_t i = 0; i < c.path.size(); ++i) {
+            const auto [x, y] = at(c.path[i]);
+            const bool last = i + 1 == c.path.size();
+            const char* type = i == 0 ? "mousePressed" : "mouseMoved";
+            browser_->command("Input.dispatchMouseEvent", {{"type", type},
+                                                           {"x", x},
+                                                           {"y", y},
+                                                           {"button", "left"},
+                                                           {"buttons", 1},
+                                                           {"clickCount", 1}});
+            frames();
+            if (last) {
+                browser_->command("Input.dispatchMouseEvent", {{"type", "mouseReleased"},
+                                                               {"x", x},
+                                                               {"y", y},
+                                                               {"button", "left"},
+                                                               {"buttons", 0},
+                                                               {"clickCount", 1}});
+                frames();
+            }
+        }
+        const nlohmann::json after = browser_->evaluate("phonglab.status()");
+        const nlohmann::json inspected = browser_->evaluate("phonglab.inspect()");
+        EXPECT_EQ(inspected.contains("cpu"), c.picks) << inspected.dump();
+        if (c.picks && inspected.contains("cpu")) {
+            EXPECT_EQ(inspected["x"], c.path[0].x);
+            EXPECT_EQ(inspected["y"], c.path[0].y);
+        }
+        EXPECT_EQ(after["camera"] != before["camera"], c.orbits)
+            << before["camera"] << " then " << after["camera"];
+        const int moved = static_cast<int>(
+            std::lround(after["split_divider"].get<double>() * after["width"].get<double>()));
+        if (c.movesDivider) {
+            EXPECT_NEAR(moved, static_cast<int>(at(c.path.back()).first), 1);
+        } else {
+            EXPECT_EQ(moved, divider);
+        }
+    }
 }
 
 }  // namespace
