@@ -142,28 +142,23 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
             const Basis b =
                 basisAt(t, sampleAt(t, r, *hit, glm::vec3(0.0f)), at.shininess, at.specularGuard);
             const std::vector<LightTerms> terms = r.termsAt(*hit);
+            // The expected colour as the sum of its terms, each named as the exercise has it.
+            auto sum = [&](const char* ambient, const char* diffuse, const char* specular) {
+                return "expected " + rgbText(colourOf(b, at)) + " = " + ambient +
+                       figureText(at.ambient * b.ambient) + " + " + diffuse +
+                       figureText(at.diffuse * b.diffuse) + " + " + specular +
+                       figureText(at.specular * b.specular);
+            };
             d.ledger =
                 t.usesMaps()
-                    ? "expected " + rgbText(colourOf(b, at)) +
-                          " = light.ambient x diffuse texel x " +
-                          figureText(at.ambient * b.ambient) +
-                          " + light.diffuse x diffuse texel x " +
-                          figureText(at.diffuse * b.diffuse) +
-                          " + light.specular x specular texel x " +
-                          figureText(at.specular * b.specular) +
+                    ? sum("light.ambient x diffuse texel x ", "light.diffuse x diffuse texel x ",
+                          "light.specular x specular texel x ") +
                           (emissionMap ? " + emission texel " + rgbText(b.emission) : std::string())
                 : t.uniforms == ExerciseUniforms::Materials
-                    ? "expected " + rgbText(colourOf(b, at)) +
-                          " = light.ambient x material.ambient x " +
-                          figureText(at.ambient * b.ambient) +
-                          " + light.diffuse x material.diffuse x " +
-                          figureText(at.diffuse * b.diffuse) +
-                          " + light.specular x material.specular x " +
-                          figureText(at.specular * b.specular)
-                    : "expected " + rgbText(colourOf(b, at)) + " = (ambient " +
-                          figureText(at.ambient * b.ambient) + " + diffuse " +
-                          figureText(at.diffuse * b.diffuse) + " + specular " +
-                          figureText(at.specular * b.specular) + ") x lightColor x objectColor";
+                    ? sum("light.ambient x material.ambient x ",
+                          "light.diffuse x material.diffuse x ",
+                          "light.specular x material.specular x ")
+                    : sum("(ambient ", "diffuse ", "specular ") + ") x lightColor x objectColor";
             if (!terms.empty() && t.evaluate != Evaluate::Vertex) {
                 d.ledger += "; N.L " + figureText(terms[0].NdotL) + ", R.V " +
                             figureText(terms[0].RdotV) + ", N.H " + figureText(terms[0].NdotH);

@@ -67,12 +67,14 @@ struct Material {
 // and its std140 copy in the material block (render/uniform_blocks) are made from this table,
 // so a new material parameter is a member and a row here, its schema row and its math.
 enum class FieldType : std::uint8_t { Int, Float, Vec3 };
-struct MaterialField {
-    const char* name;  // the member's, in C++ and GLSL
+// A member of a struct the programs read (Material, LightSource): its name, in C++ and GLSL, its
+// type and its offset in the C++ struct.
+struct ShaderField {
+    const char* name;
     FieldType type;
-    std::size_t offset;  // in Material
+    std::size_t offset;
 };
-inline constexpr MaterialField kMaterialFields[] = {
+inline constexpr ShaderField kMaterialFields[] = {
     {"color", FieldType::Vec3, offsetof(Material, color)},
     {"ambient", FieldType::Float, offsetof(Material, ambient)},
     {"ambientColor", FieldType::Vec3, offsetof(Material, ambientColor)},
@@ -89,16 +91,19 @@ constexpr std::size_t fieldSize(FieldType t) {
 constexpr const char* glslType(FieldType t) {
     return t == FieldType::Int ? "int" : t == FieldType::Vec3 ? "vec3" : "float";
 }
-// The rows cover Material byte for byte, in order: a member without its row fails to compile.
-constexpr bool materialFieldsTile() {
-    std::size_t end = 0;
-    for (const MaterialField& f : kMaterialFields) {
-        if (f.offset != end) return false;
-        end += fieldSize(f.type);
+// Whether the rows cover their struct byte for byte from 0 to `end`, in order: with the size of
+// the struct (or where its C++-only members start), a member without its row fails to compile.
+template <std::size_t N>
+constexpr bool fieldsTile(const ShaderField (&fields)[N], std::size_t end) {
+    std::size_t at = 0;
+    for (const ShaderField& f : fields) {
+        if (f.offset != at) return false;
+        at += fieldSize(f.type);
     }
-    return end == sizeof(Material);
+    return at == end;
 }
-static_assert(materialFieldsTile(), "a Material member without its kMaterialFields row");
+static_assert(fieldsTile(kMaterialFields, sizeof(Material)),
+              "a Material member without its kMaterialFields row");
 
 // One light as the equations see it: position and direction already in the lighting space,
 // the spot's cutoffs already as cosines.
@@ -122,12 +127,7 @@ struct LightSource {
 // render/shader_constants), its std140 layout in the frame block's lights[] and the block's
 // filling (render/uniform_blocks) are made from this table, so a new member of a light is a
 // member and a row here, what the lighting frame puts in it, and its math.
-struct LightField {
-    const char* name;  // the member's, in C++ and GLSL
-    FieldType type;
-    std::size_t offset;  // in LightSource
-};
-inline constexpr LightField kLightFields[] = {
+inline constexpr ShaderField kLightFields[] = {
     {"kind", FieldType::Int, offsetof(LightSource, kind)},
     {"cosInner", FieldType::Float, offsetof(LightSource, cosInner)},
     {"cosOuter", FieldType::Float, offsetof(LightSource, cosOuter)},
@@ -140,17 +140,9 @@ inline constexpr LightField kLightFields[] = {
     {"specular", FieldType::Vec3, offsetof(LightSource, specular)},
 };
 static_assert(sizeof(LightKind) == sizeof(std::int32_t), "a light's kind is a GLSL int");
-// The rows cover LightSource byte for byte up to termColours: a member without its row fails
-// to compile.
-constexpr bool lightFieldsTile() {
-    std::size_t end = 0;
-    for (const LightField& f : kLightFields) {
-        if (f.offset != end) return false;
-        end += fieldSize(f.type);
-    }
-    return end == offsetof(LightSource, termColours);
-}
-static_assert(lightFieldsTile(), "a LightSource member without its kLightFields row");
+// Up to termColours, the C++ side's alone.
+static_assert(fieldsTile(kLightFields, offsetof(LightSource, termColours)),
+              "a LightSource member without its kLightFields row");
 
 // The switches that change the equations themselves rather than their inputs.
 struct ShadingRules {

@@ -2,6 +2,7 @@
 #include "render/shader_constants.h"
 
 #include <cctype>
+#include <span>
 #include <string_view>
 
 #include "lighting/light_terms.h"
@@ -35,19 +36,16 @@ std::vector<std::string> commonShaderDefines() {
         d.push_back(constantName("MAP_", kMapSlotNames[i]) + " " +
                     std::to_string(mapBit(static_cast<MapSlot>(i))));
     }
-    // The material struct's members, from its table (light_types.glsl declares
-    // `struct Material { MATERIAL_FIELDS };`), and the material block's length.
-    std::string fields = "MATERIAL_FIELDS";
-    for (const MaterialField& f : kMaterialFields) {
-        fields += std::string(" ") + glslType(f.type) + " " + f.name + ";";
-    }
-    d.push_back(fields);
-    // A light's members, from theirs (`struct LightSource { LIGHT_FIELDS };`).
-    std::string light = "LIGHT_FIELDS";
-    for (const LightField& f : kLightFields) {
-        light += std::string(" ") + glslType(f.type) + " " + f.name + ";";
-    }
-    d.push_back(light);
+    // The material's and a light's struct members, from their tables (light_types.glsl declares
+    // `struct Material { MATERIAL_FIELDS };` and `struct LightSource { LIGHT_FIELDS };`).
+    auto members = [](std::string name, std::span<const ShaderField> fields) {
+        for (const ShaderField& f : fields)
+            name += std::string(" ") + glslType(f.type) + " " + f.name + ";";
+        return name;
+    };
+    d.push_back(members("MATERIAL_FIELDS", kMaterialFields));
+    d.push_back(members("LIGHT_FIELDS", kLightFields));
+    // The material block's length.
     d.push_back("MAX_MATERIALS " + std::to_string(kMaxMaterials));
     return d;
 }
