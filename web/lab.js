@@ -40,8 +40,8 @@
       sceneJson: M.cwrap("pl_scene_json", "string", []),
       loadScene: M.cwrap("pl_load_scene", "string", ["string", "string"]),
       key: M.cwrap("pl_key", "number", ["number", "number"]),
-      frame: M.cwrap("pl_frame", "number",
-        ["number", "number", "number", "number", "number", "number", "number", "number", "number"]),
+      held: M.cwrap("pl_held", null, ["number", "number"]),
+      frame: M.cwrap("pl_frame", "number", ["number", "number", "number", "number", "number"]),
       frameStatusAddress: M.cwrap("pl_frame_status", "number", []),
       allocations: M.cwrap("pl_allocations", "number", []),
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
@@ -509,14 +509,15 @@
     });
 
     // --- input: held keys and the pointer, read every frame ---------------------------------
-    const held = new Set();
+    // The keys held go to phonglab as they go down and up: its table (lab/key_codes.h, the
+    // window's GLFW codes) says which fly the camera.
     let lookDx = 0, lookDy = 0, scroll = 0, buttons = 0;
     const typing = () => document.activeElement?.closest?.("#panel") != null;
     document.addEventListener("keydown", (e) => {
       if (typing()) return;
       const k = glfwKey(e.code);
       if (k < 0) return;
-      held.add(k);
+      api.held(k, 1);
       if (e.repeat) return;
       const mods = (e.shiftKey ? 1 : 0) | (e.ctrlKey ? 2 : 0) | (e.altKey ? 4 : 0);
       const r = api.key(k, mods);
@@ -528,8 +529,11 @@
       refresh();
       fitCanvas();
     });
-    document.addEventListener("keyup", (e) => held.delete(glfwKey(e.code)));
-    window.addEventListener("blur", () => held.clear());
+    document.addEventListener("keyup", (e) => {
+      const k = glfwKey(e.code);
+      if (k >= 0) api.held(k, 0);
+    });
+    window.addEventListener("blur", () => api.held(-1, 0));
     canvas.addEventListener("contextmenu", (e) => e.preventDefault());
     // The left button goes to the lab model's pointer as the window's does (a click picks on
     // its release, a press moved past 4 pixels is a drag that orbits, one on the divider moves
@@ -566,12 +570,10 @@
     const sortedMs = new Float64Array(60);
     let framesTimed = 0;
     let lastStatus = 0;
-    function axis(plus, minus) { return (held.has(plus) ? 1 : 0) - (held.has(minus) ? 1 : 0); }
     // The pointer's buttons go as they are: phonglab knows whether they look (flying: the right
     // one) or turn (orbiting: the left one, unless the inspect tool picks).
     function drawFrame(dt) {
-      const failed = api.frame(dt, axis(68, 65), axis(32, 341), axis(87, 83),
-        held.has(340) || held.has(344) ? 1 : 0, buttons, lookDx, lookDy, scroll);
+      const failed = api.frame(dt, buttons, lookDx, lookDy, scroll);
       lookDx = lookDy = scroll = 0;
       return failed;
     }
@@ -878,7 +880,7 @@
           const t0 = performance.now();
           api.status();
           const t1 = performance.now();
-          api.frame(1 / 60, 0, 0, 0, 0, 0, 0, 0, 0);  // drawFrame's call, no input
+          api.frame(1 / 60, 0, 0, 0, 0);  // drawFrame's call, no input
           const t2 = performance.now();
           api.sync();
           const t3 = performance.now();

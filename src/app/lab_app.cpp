@@ -64,6 +64,10 @@ static_assert(keycode::kB == GLFW_KEY_B && keycode::kX == GLFW_KEY_X && keycode:
 static_assert(keycode::kEscape == GLFW_KEY_ESCAPE && keycode::kTab == GLFW_KEY_TAB);
 static_assert(keycode::kF1 == GLFW_KEY_F1 && keycode::kF12 == GLFW_KEY_F12);
 static_assert(keycode::kModControl == GLFW_MOD_CONTROL);
+static_assert(keycode::kW == GLFW_KEY_W && keycode::kA == GLFW_KEY_A && keycode::kD == GLFW_KEY_D);
+static_assert(keycode::kSpace == GLFW_KEY_SPACE && keycode::kLeftControl == GLFW_KEY_LEFT_CONTROL);
+static_assert(keycode::kLeftShift == GLFW_KEY_LEFT_SHIFT &&
+              keycode::kRightShift == GLFW_KEY_RIGHT_SHIFT && GLFW_KEY_LAST < keycode::kKeyCount);
 
 namespace {
 
@@ -119,14 +123,7 @@ RendererOptions rendererOptions(const LabOptions& o) {
 CameraInput cameraInput(const LabWindow& w, const InputEvents& e, bool keyboardFree, bool mouseFree,
                         CameraMode mode) {
     CameraInput in;
-    if (keyboardFree) {
-        auto axis = [&](int plus, int minus) {
-            return (w.keyDown(plus) ? 1.0f : 0.0f) - (w.keyDown(minus) ? 1.0f : 0.0f);
-        };
-        in.move = {axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_SPACE, GLFW_KEY_LEFT_CONTROL),
-                   axis(GLFW_KEY_W, GLFW_KEY_S)};
-        in.fast = w.keyDown(GLFW_KEY_LEFT_SHIFT) || w.keyDown(GLFW_KEY_RIGHT_SHIFT);
-    }
+    if (keyboardFree) applyHeldKeys(in, [&](int key) { return w.keyDown(key); });
     if (mouseFree) {
         const int button =
             mode == CameraMode::Fly ? GLFW_MOUSE_BUTTON_RIGHT : GLFW_MOUSE_BUTTON_LEFT;

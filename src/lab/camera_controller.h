@@ -5,6 +5,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "lab/key_codes.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -19,6 +20,19 @@ struct CameraInput {
     float lookDx = 0.0f, lookDy = 0.0f;  // cursor pixels this frame
     float scroll = 0.0f;                 // wheel steps this frame
 };
+
+// The held keys' part of the camera's input, one table for both faces: W and S forward and back,
+// D and A right and left, Space up and Left Ctrl down, either Shift fast. `down(code)` says
+// whether a key (lab/key_codes.h) is held.
+template <typename IsDown>
+void applyHeldKeys(CameraInput& in, IsDown down) {
+    auto axis = [&](int plus, int minus) {
+        return (down(plus) ? 1.0f : 0.0f) - (down(minus) ? 1.0f : 0.0f);
+    };
+    in.move = {axis(keycode::kD, keycode::kA), axis(keycode::kSpace, keycode::kLeftControl),
+               axis(keycode::kW, keycode::kS)};
+    in.fast = down(keycode::kLeftShift) || down(keycode::kRightShift);
+}
 
 class CameraController {
   public:

@@ -57,6 +57,7 @@ struct WebLab {
     LabState state;
     std::optional<CameraController> camera;
     ViewPointer pointer;  // the left button on the canvas (lab/view_pointer.h)
+    std::array<bool, keycode::kKeyCount> held{};  // the keys down (pl_held), by lab/key_codes.h
     std::unique_ptr<SceneRenderer> renderer;
     std::unique_ptr<gl::GpuTimer> gpuTimer;  // where the browser has the timer extension
     std::vector<QueryError> errors;          // the URL's, then the last set's
@@ -506,13 +507,12 @@ EMSCRIPTEN_KEEPALIVE const char* pl_keys() {
 // them), the light's clock, then the draw. Returns 0, or 1 when the draw failed (pl_fatal says
 // why). A steady frame allocates nothing (tests/web: pl_allocations) and asks the browser's GPU
 // process nothing it must wait for.
-EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float moveZ, int fast,
-                                  int buttons, float lookDx, float lookDy, float scroll) {
+EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, int buttons, float lookDx, float lookDy,
+                                  float scroll) {
     WebLab& l = lab();
     const auto start = std::chrono::steady_clock::now();
     CameraInput in;
-    in.move = {moveX, moveY, moveZ};
-    in.fast = fast != 0;
+    applyHeldKeys(in, [&](int key) { return l.held[static_cast<std::size_t>(key)]; });
     // Flying, the right button looks; orbiting, the left one turns in a drag of the view's own
     // (the lab model's pointer says which: not the divider's, nor the inspect tool's click).
     const bool fly = l.state.cameraMode == CameraMode::Fly;
@@ -551,6 +551,18 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, float moveX, float moveY, float mov
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     updateFrameStatus(l);
     return 0;
+}
+
+// A key went down (`down` 1) or up (0), as the window's GLFW reports it (lab/key_codes.h); the
+// held ones fly the camera each frame (applyHeldKeys). A code of -1 lets every key go (the page
+// lost the focus).
+EMSCRIPTEN_KEEPALIVE void pl_held(int key, int down) {
+    WebLab& l = lab();
+    if (key < 0) {
+        l.held.fill(false);
+    } else if (key < keycode::kKeyCount) {
+        l.held[static_cast<std::size_t>(key)] = down != 0;
+    }
 }
 
 // The frame status (WebLab::FrameStatus), where it lies in the wasm memory: the page reads it

@@ -1,4 +1,7 @@
 // The lab's camera: frame-rate independent movement, pitch clamp, zoom limits, resize aspect.
+#include <algorithm>
+#include <initializer_list>
+
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
@@ -117,6 +120,34 @@ TEST(CameraController, ResizeAspectAndMinimisedWindows) {
     EXPECT_FLOAT_EQ(*aspectRatio(600, 800), 0.75f);
     EXPECT_FALSE(aspectRatio(0, 0).has_value());
     EXPECT_FALSE(aspectRatio(800, 0).has_value());
+}
+
+}  // namespace
+}  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// The held keys' one table (both faces read it): each key its own axis and sign, Shift fast,
+// opposite keys cancelling.
+TEST(HeldKeys, EachKeyMovesAlongItsOwnAxis) {
+    auto with = [](std::initializer_list<int> keys) {
+        CameraInput in;
+        applyHeldKeys(in,
+                      [&](int k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); });
+        return in;
+    };
+    EXPECT_EQ(with({keycode::kW}).move, glm::vec3(0, 0, 1));
+    EXPECT_EQ(with({keycode::kS}).move, glm::vec3(0, 0, -1));
+    EXPECT_EQ(with({keycode::kD}).move, glm::vec3(1, 0, 0));
+    EXPECT_EQ(with({keycode::kA}).move, glm::vec3(-1, 0, 0));
+    EXPECT_EQ(with({keycode::kSpace}).move, glm::vec3(0, 1, 0));
+    EXPECT_EQ(with({keycode::kLeftControl}).move, glm::vec3(0, -1, 0));
+    EXPECT_EQ(with({keycode::kW, keycode::kS, keycode::kA}).move, glm::vec3(-1, 0, 0));
+    EXPECT_FALSE(with({keycode::kW}).fast);
+    EXPECT_TRUE(with({keycode::kW, keycode::kLeftShift}).fast);
+    EXPECT_TRUE(with({keycode::kRightShift}).fast);
+    EXPECT_EQ(with({keycode::kX, keycode::kB}).move, glm::vec3(0));
 }
 
 }  // namespace
