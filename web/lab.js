@@ -9,7 +9,7 @@
   const canvas = document.getElementById("canvas");
   const $ = (id) => document.getElementById(id);
 
-  // DOM key codes to GLFW's, which the lab's key table (src/app/key_bindings.cpp) speaks.
+  // DOM key codes to GLFW's, which the lab model's key table (src/lab/key_codes.h) speaks.
   function glfwKey(code) {
     let m = /^Key([A-Z])$/.exec(code);
     if (m) return m[1].charCodeAt(0);
