@@ -268,12 +268,13 @@ class Lab {
                                                    object0Mesh_ ? std::optional(normalMatrixFigure_(
                                                                       state_.scene, object0Mesh_))
                                                                 : std::nullopt,
-                                                   meshError_, refused_});
+                                                   meshError_, refused_, mapError_});
             }
             checkMeshes();
             checkMaps();
             drawShaderErrors();
-            drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}, {}});
+            drawHelpOverlay(state_,
+                            PanelContext{window_.hasMsaa(), layout, std::nullopt, {}, {}, {}});
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------
@@ -540,6 +541,7 @@ class Lab {
         std::vector<std::array<std::string, 3>> asked;
         for (const MaterialSpec& m : state_.scene.materials) asked.push_back(m.maps);
         if (asked == goodMaps_) return;
+        mapError_.clear();
         for (std::size_t i = 0; i < asked.size(); ++i) {
             for (std::size_t k = 0; k < asked[i].size(); ++k) {
                 const std::string& source = asked[i][k];
@@ -548,8 +550,8 @@ class Lab {
                 try {
                     (void)loadMap(source);
                 } catch (const std::exception& e) {
-                    meshError_ = "material " + std::to_string(i) + "'s " +
-                                 std::string(kMapSlotNames[k]) + " map " + e.what();
+                    mapError_ = "material " + std::to_string(i) + "'s " +
+                                std::string(kMapSlotNames[k]) + " map " + e.what();
                     state_.scene.materials[i].maps[k] =
                         i < goodMaps_.size() ? goodMaps_[i][k] : std::string();
                 }
@@ -879,6 +881,9 @@ class Lab {
         }
         layout_.setState("maps0", maps);
         layout_.setState("refused", refused_.empty() ? std::string("none") : refused_);
+        // What the panel says of a map and of a mesh that could not be had, each apart.
+        layout_.setState("map_error", mapError_.empty() ? std::string("none") : mapError_);
+        layout_.setState("mesh_error", meshError_.empty() ? std::string("none") : meshError_);
         // How each was read: "read", "last-good" (its file cannot be read now; its last good
         // read is drawn), or "none".
         std::string reads;
@@ -983,9 +988,10 @@ class Lab {
     std::vector<std::array<std::string, 3>> goodMaps_;  // the materials' maps as last read
     std::shared_ptr<const Mesh> object0Mesh_;
     NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
-    std::string meshError_;
-    Scene splitScene_;     // the split's right half (drawSplit)
-    std::string refused_;  // why render would refuse the scene as drawn, this frame
+    std::string meshError_;  // a mesh that could not be made (or the reference's error)
+    std::string mapError_;   // a map that could not be read: its slot keeps its last good source
+    Scene splitScene_;       // the split's right half (drawSplit)
+    std::string refused_;    // why render would refuse the scene as drawn, this frame
     gl::GpuTimer gpuTimer_;
     CameraController camera_;
     LabState state_;

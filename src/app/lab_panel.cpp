@@ -335,6 +335,12 @@ void materialsSection(LabState& s, const PanelContext& c) {
         }
         ImGui::PopID();
     }
+    if (!c.mapError.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 120, 100, 255));
+        ImGui::TextWrapped("%s", c.mapError.c_str());
+        ImGui::PopStyleColor();
+        record(c, "materials/map error");
+    }
     if (s.scene.materials.size() < kMaxMaterials && button(c, "add material")) {
         s.scene.materials.push_back(s.scene.materials.back());
     }

@@ -25,6 +25,7 @@ struct PanelContext {
     std::optional<NormalMatrixError> normalMatrixError;
     std::string meshError;  // why the last mesh asked for could not be made
     std::string refused;    // why render would refuse the scene as drawn (refusedAsDrawn)
+    std::string mapError;   // why the last map asked for could not be read
 };
 
 // Draws the panel window. Call between ImGui::NewFrame and ImGui::Render. Returns the window's

@@ -1130,6 +1130,16 @@ TEST_F(LabE2E, TheMapsBoxesAndFieldsAreWhatRenderDraws) {
     typeIntoWidget("materials/0/specular-map", (dir_ / "none.png").string());
     EXPECT_FALSE(lab_->waitForExit(0s).has_value()) << "a bad map file ended the lab";
     waitForStateEquals("maps0", "builtin:crate|builtin:crate-specular|none");
+    // Named under the materials, as a map's problem, not a mesh's.
+    waitForState(
+        "map_error",
+        [](const std::string& v) {
+            return v.find("material 0's specular map") != std::string::npos &&
+                   v.find("none.png") != std::string::npos;
+        },
+        "the bad map named");
+    (void)findWidget("materials/map error");
+    EXPECT_EQ(state("mesh_error"), "none");
     shoot(both, "maps-kept");
     quitWithEsc();
 }
