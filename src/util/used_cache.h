@@ -6,10 +6,10 @@
 namespace phonglab {
 
 template <typename Map>
-void dropUnusedEntries(Map& entries) {
-    for (auto it = entries.begin(); it != entries.end();) {
+void dropUnusedEntries(Map& cache) {
+    for (auto it = cache.begin(); it != cache.end();) {
         if (!it->second.used) {
-            it = entries.erase(it);
+            it = cache.erase(it);
         } else {
             it->second.used = false;
             ++it;
