@@ -566,7 +566,11 @@ class Lab {
     OverlayLines updateInspection() {
         OverlayLines out;
         stats_.inspect.reset();
-        Inspection found = inspectPoint(state_, renderer_, meshes_.source());
+        Inspection found =
+            inspectPoint(state_, meshes_.source(),
+                         [&](const Scene& world, int x, int y, const PixelLedger& cpu) {
+                             return gpuLedger(renderer_, world, x, y, cpu);
+                         });
         if (!found.referenceError.empty()) meshError_ = found.referenceError;
         if (!found.glError.empty()) state_.lastError = found.glError;
         if (!found.report) return out;

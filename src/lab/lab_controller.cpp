@@ -7,7 +7,6 @@
 
 #include "reference/inspect_arrows.h"
 #include "reference/side_view.h"
-#include "render/gpu_ledger.h"
 #include "scene/scene_flags.h"
 #include "scene/usage_error.h"
 
@@ -75,13 +74,13 @@ PixelRect splitRegion(const LabState& state) {
     return {d, 0, state.scene.width - d, state.scene.height};
 }
 
-Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const MeshSource& meshes) {
+Inspection inspectOnTheReference(const LabState& state, const MeshSource& meshes, Scene& world) {
     Inspection out;
     if (!state.inspect) return out;
     const auto pixel = pixelOf(state.scene, {state.inspect->object, state.inspect->local});
     if (!pixel) return out;
     const auto [x, y] = *pixel;
-    Scene world = state.scene;
+    world = state.scene;
     world.shading.space = LightingSpace::World;  // the figures' vectors in world space
     InspectReport r;
     r.x = x;
@@ -93,12 +92,6 @@ Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const Me
         return out;
     }
     if (r.cpu.hit != SurfaceKind::Object) return out;
-    try {
-        r.gpu = gpuLedger(renderer, world, x, y, r.cpu);
-        r.maxDifference = ledgerDifference(r.cpu, r.gpu);
-    } catch (const std::exception& e) {
-        out.glError = e.what();
-    }
     out.report = std::move(r);
     return out;
 }

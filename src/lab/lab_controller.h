@@ -6,9 +6,10 @@
 #include <string>
 
 #include "geometry/mesh.h"
+#include "image/pixel_rect.h"
 #include "lab/lab_state.h"
 #include "reference/inspect_arrows.h"
-#include "render/scene_renderer.h"
+#include "reference/pixel_ledger.h"
 
 namespace phonglab {
 
@@ -59,7 +60,25 @@ struct Inspection {
     std::string referenceError;
     std::string glError;
 };
-Inspection inspectPoint(const LabState& state, SceneRenderer& renderer, const MeshSource& meshes);
+// The CPU half: the report with its `cpu` ledger, and the scene as its figures are given (world
+// space), for the GL half.
+Inspection inspectOnTheReference(const LabState& state, const MeshSource& meshes, Scene& world);
+// The whole: `gl(world, x, y, cpu)` is the face's GL ledger of the pixel (render/gpu_ledger.h on
+// its context), so that the model holds no GL of its own.
+template <typename GlLedger>
+Inspection inspectPoint(const LabState& state, const MeshSource& meshes, GlLedger gl) {
+    Scene world;
+    Inspection out = inspectOnTheReference(state, meshes, world);
+    if (!out.report) return out;
+    InspectReport& r = *out.report;
+    try {
+        r.gpu = gl(world, r.x, r.y, r.cpu);
+        r.maxDifference = ledgerDifference(r.cpu, r.gpu);
+    } catch (const std::exception& e) {
+        out.glError = e.what();
+    }
+    return out;
+}
 
 // The side view (O, the inspect section's button): the camera turned to see the inspected
 // point's arrows spread apart, while the lighting keeps the camera it left as its viewer (V would

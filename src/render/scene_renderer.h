@@ -11,6 +11,7 @@
 #include "gl/render_state.h"
 #include "gl/shader_program.h"
 #include "gl/uniform_buffer.h"
+#include "image/pixel_rect.h"
 #include "render/frame_plan.h"
 #include "render/gpu_mesh.h"
 #include "render/instance_data.h"
@@ -25,14 +26,6 @@
 #include "scene/scene.h"
 
 namespace phonglab {
-
-// A rectangle of the viewport's pixels, x right and y down from its top-left pixel.
-struct PixelRect {
-    int x = 0;
-    int y = 0;
-    int width = 1;
-    int height = 1;
-};
 
 // What a renderer is, fixed when it is made: the tests' and benchmarks' switches.
 // Where the scene goes in the bound framebuffer: its size is the scene's, the origin is here.

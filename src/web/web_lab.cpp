@@ -109,6 +109,13 @@ WebLab& lab() {
     return l;
 }
 
+// The inspected pixel's GL ledger, on the page's context (lab/lab_controller.h's inspectPoint).
+auto glLedger() {
+    return [](const Scene& world, int x, int y, const PixelLedger& cpu) {
+        return gpuLedger(*lab().renderer, world, x, y, cpu);
+    };
+}
+
 // The frame status's figures from the state now.
 void updateFrameStatus(WebLab& l) {
     WebLab::FrameStatus& f = l.frameStatus;
@@ -484,7 +491,7 @@ EMSCRIPTEN_KEEPALIVE int pl_key(int key, int mods) {
     }
     if (requests.sideView) {
         // The ledger of the point now, as the desktop lab has it from its last frame.
-        const Inspection found = inspectPoint(l.state, *l.renderer, builtInMesh);
+        const Inspection found = inspectPoint(l.state, builtInMesh, glLedger());
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         toggleSideView(l.state, found.report ? &found.report->cpu : nullptr);
         l.camera->reset(l.state.scene.camera);
@@ -642,7 +649,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_inspect() {
     WebLab& l = lab();
     l.overlays = {};
     l.arrows.clear();
-    const Inspection found = inspectPoint(l.state, *l.renderer, builtInMesh);
+    const Inspection found = inspectPoint(l.state, builtInMesh, glLedger());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     const std::string error = !found.referenceError.empty() ? found.referenceError : found.glError;
     if (!error.empty()) return give(jsonText(nlohmann::json{{"error", error}}));

@@ -121,5 +121,27 @@ TEST(Architecture, TheWindowAndThePageIncludeNothingOfEachOther) {
     EXPECT_GT(files, 5);
 }
 
+// The lab model both faces share holds no GL: no file of src/lab includes the GL, the renderer or
+// the platform (the faces hand it their GL ledger, lab_controller.h's inspectPoint).
+TEST(Architecture, TheLabModelIncludesNoGl) {
+    static const std::regex include(
+        R"(^\s*#\s*include\s+["<](gl|render|platform|epoxy|GLFW|imgui)[/._])");
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(kRoot / "src" / "lab")) {
+        if (!e.is_regular_file()) continue;
+        ++files;
+        std::istringstream text(fileText(e.path()));
+        int lineNo = 0;
+        for (std::string line; std::getline(text, line);) {
+            ++lineNo;
+            if (std::regex_search(line, include)) {
+                ADD_FAILURE() << "src/lab/" << e.path().filename().string() << ":" << lineNo << ": "
+                              << line;
+            }
+        }
+    }
+    EXPECT_GT(files, 8);
+}
+
 }  // namespace
 }  // namespace phonglab
