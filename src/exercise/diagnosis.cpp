@@ -24,9 +24,8 @@ FailingScenes failingScenes(const std::vector<SceneVerdict>& v,
                             const std::vector<BatteryScene>& battery,
                             const std::vector<Image>& yours) {
     FailingScenes f;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        if (v[i].passed) continue;
-        f.index.push_back(i);
+    f.index = failingIndices(v);
+    for (const std::size_t i : f.index) {
         f.scenes.push_back(battery[i]);
         f.images.push_back(yours[i]);
     }

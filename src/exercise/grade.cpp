@@ -115,10 +115,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
         return report;
     }
 
-    std::vector<std::size_t> failing;
-    for (std::size_t i = 0; i < report.scenes.size(); ++i) {
-        if (!report.scenes[i].passed) failing.push_back(i);
-    }
+    std::vector<std::size_t> failing = failingIndices(report.scenes);
     Diagnosis d;
     // 0. Gouraud given a per-fragment program.
     if (e->traits.evaluate == Evaluate::Vertex) {
@@ -146,10 +143,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                 report.expected.clear();
                 report.scenes =
                     verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
-                failing.clear();
-                for (std::size_t i = 0; i < report.scenes.size(); ++i) {
-                    if (!report.scenes[i].passed) failing.push_back(i);
-                }
+                failing = failingIndices(report.scenes);
                 if (failing.empty()) failing.push_back(0);  // cannot be: the mistake differs
             }
             d.message = mistakeMessage(match, failing.size());

@@ -58,6 +58,14 @@ std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& 
     return out;
 }
 
+std::vector<std::size_t> failingIndices(const std::vector<SceneVerdict>& v) {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!v[i].passed) out.push_back(i);
+    }
+    return out;
+}
+
 bool allPass(const std::vector<SceneVerdict>& v) {
     return std::all_of(v.begin(), v.end(), [](const SceneVerdict& s) { return s.passed; });
 }

@@ -34,6 +34,8 @@ std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& 
                                    Mistake mistake, std::vector<Image>* expected,
                                    SceneSlip slip = nullptr, bool coarseWeights = false);
 bool allPass(const std::vector<SceneVerdict>& v);
+// The places of the scenes that fail, in the battery's order.
+std::vector<std::size_t> failingIndices(const std::vector<SceneVerdict>& v);
 
 // The found constants `c` at which every image is within the thresholds of the reference:
 // rounded first, as the found constants are reported (a fit a few thousandths off moves a flat

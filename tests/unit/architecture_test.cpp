@@ -97,26 +97,39 @@ TEST(Architecture, NoFileIncludesALayerAboveItsOwn) {
     EXPECT_GT(includes, 500);
 }
 
+// Calls found(file, line number, match) for each line of the files in src/`folder` that `re`
+// matches; returns how many files it read.
+template <typename Found>
+int eachMatchingLine(const std::string& folder, const std::regex& re, Found found) {
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(kRoot / "src" / folder)) {
+        if (!e.is_regular_file()) continue;
+        ++files;
+        std::istringstream text(fileText(e.path()));
+        int lineNo = 0;
+        for (std::string line; std::getline(text, line);) {
+            ++lineNo;
+            std::smatch m;
+            if (std::regex_search(line, m, re)) {
+                found("src/" + folder + "/" + e.path().filename().string(), lineNo, m);
+            }
+        }
+    }
+    return files;
+}
+
 // The window (src/app) and the page (src/web) are two faces of one lab model (src/lab): neither
 // includes the other, whatever their order in the block.
 TEST(Architecture, TheWindowAndThePageIncludeNothingOfEachOther) {
     static const std::regex include(R"(^\s*#\s*include\s+"(app|web)/)");
     int files = 0;
-    for (const char* face : {"app", "web"}) {
-        for (const auto& e : fs::directory_iterator(kRoot / "src" / face)) {
-            if (!e.is_regular_file()) continue;
-            ++files;
-            std::istringstream text(fileText(e.path()));
-            int lineNo = 0;
-            for (std::string line; std::getline(text, line);) {
-                ++lineNo;
-                std::smatch m;
-                if (std::regex_search(line, m, include) && m[1] != face) {
-                    ADD_FAILURE() << "src/" << face << "/" << e.path().filename().string() << ":"
-                                  << lineNo << " includes " << m[1] << "/";
+    for (const std::string face : {"app", "web"}) {
+        files += eachMatchingLine(
+            face, include, [&](const std::string& file, int line, const std::smatch& m) {
+                if (m[1] != face) {
+                    ADD_FAILURE() << file << ":" << line << " includes " << m[1] << "/";
                 }
-            }
-        }
+            });
     }
     EXPECT_GT(files, 5);
 }
@@ -126,20 +139,10 @@ TEST(Architecture, TheWindowAndThePageIncludeNothingOfEachOther) {
 TEST(Architecture, TheLabModelIncludesNoGl) {
     static const std::regex include(
         R"(^\s*#\s*include\s+["<](gl|render|platform|epoxy|GLFW|imgui)[/._])");
-    int files = 0;
-    for (const auto& e : fs::directory_iterator(kRoot / "src" / "lab")) {
-        if (!e.is_regular_file()) continue;
-        ++files;
-        std::istringstream text(fileText(e.path()));
-        int lineNo = 0;
-        for (std::string line; std::getline(text, line);) {
-            ++lineNo;
-            if (std::regex_search(line, include)) {
-                ADD_FAILURE() << "src/lab/" << e.path().filename().string() << ":" << lineNo << ": "
-                              << line;
-            }
-        }
-    }
+    const int files = eachMatchingLine("lab", include,
+                                       [](const std::string& file, int line, const std::smatch& m) {
+                                           ADD_FAILURE() << file << ":" << line << ": " << m.str();
+                                       });
     EXPECT_GT(files, 8);
 }
 
