@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "lighting/light_fields.h"
 #include "lighting/mistake.h"
 
 namespace phonglab {
@@ -84,6 +85,27 @@ inline constexpr ShaderField kMaterialFields[] = {
     {"specularColor", FieldType::Vec3, offsetof(Material, specularColor)},
     {"shininess", FieldType::Float, offsetof(Material, shininess)},
 };
+// The C++ type of a field: FieldValue<FieldType::Vec3> is glm::vec3.
+template <FieldType>
+struct FieldValueOf;
+template <>
+struct FieldValueOf<FieldType::Int> {
+    using type = std::int32_t;
+};
+template <>
+struct FieldValueOf<FieldType::Float> {
+    using type = float;
+};
+template <>
+struct FieldValueOf<FieldType::Vec3> {
+    using type = glm::vec3;
+};
+template <FieldType T>
+using FieldValue = typename FieldValueOf<T>::type;
+// A member of a light_fields.h row, in Light or LightSource.
+#define PHONGLAB_LIGHT_MEMBER(name, type, init, ...) \
+    FieldValue<FieldType::type> name = FieldValue<FieldType::type> init;
+
 constexpr std::size_t fieldSize(FieldType t) {
     return t == FieldType::Vec3 ? 3 * sizeof(float) : sizeof(float);
 }
@@ -113,10 +135,9 @@ struct LightSource {
     float cosOuter = 0.0f;
     glm::vec3 position{0.0f};
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light shines (directional, spot)
-    glm::vec3 color{1.0f};
-    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // constant, linear, quadratic
     // Each term's colour: the light's own colour unless the scene gives the term one.
     glm::vec3 ambient{1.0f}, diffuse{1.0f}, specular{1.0f};
+    PHONGLAB_LIGHT_FIELDS(PHONGLAB_LIGHT_MEMBER)  // color, attenuation, ...: as the scene has them
     // Whether any term has a colour of its own: the contribution is then the three terms'
     // sum, else (the default, exact as before) their factors' sum times the one colour. The C++
     // side's alone (after the rows below): a program knows it from its key.
@@ -125,19 +146,21 @@ struct LightSource {
 
 // LightSource's members as the programs read them, listed once: the GLSL struct (LIGHT_FIELDS,
 // render/shader_constants), its std140 layout in the frame block's lights[] and the block's
-// filling (render/uniform_blocks) are made from this table, so a new member of a light is a
-// member and a row here, what the lighting frame puts in it, and its math.
+// filling (render/uniform_blocks) are made from this table. A member the scene holds as the
+// equations read it is a row of light_fields.h, which adds it here and everywhere else.
 inline constexpr ShaderField kLightFields[] = {
     {"kind", FieldType::Int, offsetof(LightSource, kind)},
     {"cosInner", FieldType::Float, offsetof(LightSource, cosInner)},
     {"cosOuter", FieldType::Float, offsetof(LightSource, cosOuter)},
     {"position", FieldType::Vec3, offsetof(LightSource, position)},
     {"direction", FieldType::Vec3, offsetof(LightSource, direction)},
-    {"color", FieldType::Vec3, offsetof(LightSource, color)},
-    {"attenuation", FieldType::Vec3, offsetof(LightSource, attenuation)},
     {"ambient", FieldType::Vec3, offsetof(LightSource, ambient)},
     {"diffuse", FieldType::Vec3, offsetof(LightSource, diffuse)},
     {"specular", FieldType::Vec3, offsetof(LightSource, specular)},
+#define PHONGLAB_LIGHT_FIELD_ROW(name, type, ...) \
+    {#name, FieldType::type, offsetof(LightSource, name)},
+    PHONGLAB_LIGHT_FIELDS(PHONGLAB_LIGHT_FIELD_ROW)
+#undef PHONGLAB_LIGHT_FIELD_ROW
 };
 static_assert(sizeof(LightKind) == sizeof(std::int32_t), "a light's kind is a GLSL int");
 // Up to termColours, the C++ side's alone.

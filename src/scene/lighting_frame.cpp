@@ -78,7 +78,9 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         s.kind = l.kind;
         s.position = lightsInView ? glm::vec3(f.view * glm::vec4(worldPos, 1.0f)) : worldPos;
         s.direction = lightsInView ? glm::mat3(f.view) * l.direction : l.direction;
-        s.color = l.color;
+#define PHONGLAB_COPY_LIGHT_FIELD(name, ...) s.name = l.name;
+        PHONGLAB_LIGHT_FIELDS(PHONGLAB_COPY_LIGHT_FIELD)
+#undef PHONGLAB_COPY_LIGHT_FIELD
         s.ambient = l.ambient.value_or(l.color);
         s.diffuse = l.diffuse.value_or(l.color);
         s.specular = l.specular.value_or(l.color);
@@ -92,7 +94,6 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
             s.specular = glm::vec3(1.0f);
             s.termColours = true;
         }
-        s.attenuation = l.attenuation;
         s.cosInner = std::cos(glm::radians(l.cutoffDegrees.x));
         s.cosOuter = std::cos(glm::radians(l.cutoffDegrees.y));
         f.lights.push_back(s);

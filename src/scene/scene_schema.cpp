@@ -115,6 +115,11 @@ ParamSpec rotation(ParamSpec s) {
     s.nonZero = true;
     return s;
 }
+// A light_fields.h row's check when all-zero is allowed.
+ParamSpec plain(ParamSpec s) {
+    return s;
+}
+
 ParamSpec nonZero(ParamSpec s) {
     s.nonZero = true;
     return s;
@@ -243,20 +248,19 @@ std::span<const Param<Light>> lightParams() {
          [](Light& l) -> ValueRef { return &l.direction; },
          {},
          kAimed},
-        {spec("color", "--light-color", ValueType::Color, 0, kMaxLightColor, "colour",
-              Widget::Color),
-         [](Light& l) -> ValueRef { return &l.color; }},
-        {nonZero(spec("attenuation", "", ValueType::Vec3, 0, kMaxAttenuation,
-                      "constant, linear, quadratic: the factor is 1 / (c + l d + q d^2)",
-                      Widget::Drag)),
-         [](Light& l) -> ValueRef { return &l.attenuation; },
-         {},
-         kPositioned},
-        {spec("ambient", "", ValueType::OptionalColor, 0, kMaxLightColor,
-              "the ambient term's own colour (the Materials chapter's light.ambient); color: "
-              "the light's one colour",
-              Widget::Color),
-         [](Light& l) -> ValueRef { return &l.ambient; }},
+#define PHONGLAB_LIGHT_PARAM(name, type, init, flag, valueType, lo, hi, widget, kinds, help, \
+                             checked)                                                        \
+    {checked(spec(#name, flag, ValueType::valueType, lo, hi, help, Widget::widget)),         \
+     [](Light& l) -> ValueRef { return &l.name; },                                           \
+     {},                                                                                     \
+     kinds},
+        PHONGLAB_LIGHT_FIELDS(PHONGLAB_LIGHT_PARAM)
+#undef PHONGLAB_LIGHT_PARAM
+            {spec("ambient", "", ValueType::OptionalColor, 0, kMaxLightColor,
+                  "the ambient term's own colour (the Materials chapter's light.ambient); color: "
+                  "the light's one colour",
+                  Widget::Color),
+             [](Light& l) -> ValueRef { return &l.ambient; }},
         {spec("diffuse", "", ValueType::OptionalColor, 0, kMaxLightColor,
               "the diffuse term's own colour (light.diffuse); color: the light's one colour",
               Widget::Color),
