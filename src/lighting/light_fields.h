@@ -14,13 +14,16 @@
 // lighting space, the cutoff's degrees into cosines, the terms' own colours' fallback) are
 // written out beside these in Light and LightSource.
 //
-// X(name, FieldType, default, flag, ValueType, lo, hi, Widget, kinds, help, checked)
+// X(name, FieldType, default, flag, ValueType, lo, hi, Widget, panelLo, panelHi, kinds, help,
+//   checked)
 //   default: a parenthesised initializer of the member's type;
 //   flag: the command-line flag, "" for none; lo, hi: the schema's limits (scene_schema's
-//   constants); kinds: which kinds of light have it (a mask: scene_schema's kPositioned, ...);
-//   checked: `nonZero` when all-zero is refused, else `plain`.
-#define PHONGLAB_LIGHT_FIELDS(X)                                                              \
-    X(color, Vec3, (1.0f, 1.0f, 1.0f), "--light-color", Color, 0, kMaxLightColor, Color,      \
-      kAllLightKinds, "colour", plain)                                                        \
-    X(attenuation, Vec3, (1.0f, 0.0f, 0.0f), "", Vec3, 0, kMaxAttenuation, Drag, kPositioned, \
-      "constant, linear, quadratic: the factor is 1 / (c + l d + q d^2)", nonZero)
+//   constants); panelLo, panelHi: a slider's range (0, 0: the limits); kinds: which kinds of
+//   light have it (a mask: scene_schema's kPositioned, ...); checked: how the schema checks it
+//   beyond its limits (scene_schema's `plain`, `nonZero`: all-zero is refused, `openLow`: the
+//   low limit itself is refused).
+#define PHONGLAB_LIGHT_FIELDS(X)                                                               \
+    X(color, Vec3, (1.0f, 1.0f, 1.0f), "--light-color", Color, 0, kMaxLightColor, Color, 0, 0, \
+      kAllLightKinds, "colour", plain)                                                         \
+    X(attenuation, Vec3, (1.0f, 0.0f, 0.0f), "", Vec3, 0, kMaxAttenuation, Drag, 0, 0,         \
+      kPositioned, "constant, linear, quadratic: the factor is 1 / (c + l d + q d^2)", nonZero)

@@ -13,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "lighting/light_fields.h"
+#include "lighting/material_fields.h"
 #include "lighting/mistake.h"
 
 namespace phonglab {
@@ -47,44 +48,8 @@ inline constexpr unsigned kAllLightKinds = (1u << kLightKindNames.size()) - 1u;
 // The kinds of `mask` for messages and help: "point, directional or spot".
 std::string lightKindList(unsigned mask = kAllLightKinds);
 
-// The surface as the equations see it: the colour, the strengths and exponent of exercise 2,
-// and the colour each term multiplies at the end. A term the scene gives as a strength s has
-// strength s and the object colour (the Basic Lighting chapter's ambientStrength * objectColor);
-// one given as a colour C (the Materials chapter's material.ambient) has strength 1 and C
-// (scene/material_spec.h resolves them). Each colour beside a float: 64 std140 bytes.
-struct Material {
-    glm::vec3 color{1.0f, 0.5f, 0.31f};
-    float ambient = 0.5f;
-    glm::vec3 ambientColor{1.0f, 0.5f, 0.31f};
-    float diffuse = 1.0f;
-    glm::vec3 diffuseColor{1.0f, 0.5f, 0.31f};
-    float specular = 0.5f;
-    glm::vec3 specularColor{1.0f, 0.5f, 0.31f};
-    float shininess = 32.0f;
-    friend bool operator==(const Material&, const Material&) = default;
-};
-
-// Material's members listed once: the GLSL struct (MATERIAL_FIELDS, render/shader_constants)
-// and its std140 copy in the material block (render/uniform_blocks) are made from this table,
-// so a new material parameter is a member and a row here, its schema row and its math.
+// The types of the members the programs read.
 enum class FieldType : std::uint8_t { Int, Float, Vec3 };
-// A member of a struct the programs read (Material, LightSource): its name, in C++ and GLSL, its
-// type and its offset in the C++ struct.
-struct ShaderField {
-    const char* name;
-    FieldType type;
-    std::size_t offset;
-};
-inline constexpr ShaderField kMaterialFields[] = {
-    {"color", FieldType::Vec3, offsetof(Material, color)},
-    {"ambient", FieldType::Float, offsetof(Material, ambient)},
-    {"ambientColor", FieldType::Vec3, offsetof(Material, ambientColor)},
-    {"diffuse", FieldType::Float, offsetof(Material, diffuse)},
-    {"diffuseColor", FieldType::Vec3, offsetof(Material, diffuseColor)},
-    {"specular", FieldType::Float, offsetof(Material, specular)},
-    {"specularColor", FieldType::Vec3, offsetof(Material, specularColor)},
-    {"shininess", FieldType::Float, offsetof(Material, shininess)},
-};
 // The C++ type of a field: FieldValue<FieldType::Vec3> is glm::vec3.
 template <FieldType>
 struct FieldValueOf;
@@ -102,10 +67,51 @@ struct FieldValueOf<FieldType::Vec3> {
 };
 template <FieldType T>
 using FieldValue = typename FieldValueOf<T>::type;
-// A member of a light_fields.h row, in Light or LightSource.
-#define PHONGLAB_LIGHT_MEMBER(name, type, init, ...) \
+// A member made from a row of light_fields.h or material_fields.h.
+#define PHONGLAB_FIELD_MEMBER(name, type, init, ...) \
     FieldValue<FieldType::type> name = FieldValue<FieldType::type> init;
 
+// The surface as the equations see it: the colour, the strengths and exponent of exercise 2,
+// and the colour each term multiplies at the end. A term the scene gives as a strength s has
+// strength s and the object colour (the Basic Lighting chapter's ambientStrength * objectColor);
+// one given as a colour C (the Materials chapter's material.ambient) has strength 1 and C
+// (scene/material_spec.h resolves them). Each colour beside a float: 64 std140 bytes.
+struct Material {
+    glm::vec3 color{1.0f, 0.5f, 0.31f};
+    float ambient = 0.5f;
+    glm::vec3 ambientColor{1.0f, 0.5f, 0.31f};
+    float diffuse = 1.0f;
+    glm::vec3 diffuseColor{1.0f, 0.5f, 0.31f};
+    float specular = 0.5f;
+    glm::vec3 specularColor{1.0f, 0.5f, 0.31f};
+    PHONGLAB_MATERIAL_FIELDS(PHONGLAB_FIELD_MEMBER)  // shininess, ...: as the scene has them
+    friend bool operator==(const Material&, const Material&) = default;
+};
+
+// A member of a struct the programs read (Material, LightSource): its name, in C++ and GLSL, its
+// type and its offset in the C++ struct.
+struct ShaderField {
+    const char* name;
+    FieldType type;
+    std::size_t offset;
+};
+// Material's members listed once: the GLSL struct (MATERIAL_FIELDS, render/shader_constants)
+// and its std140 copy in the material block (render/uniform_blocks) are made from this table. A
+// number the scene holds as the equations read it is a row of material_fields.h, which adds it
+// here and everywhere else.
+inline constexpr ShaderField kMaterialFields[] = {
+    {"color", FieldType::Vec3, offsetof(Material, color)},
+    {"ambient", FieldType::Float, offsetof(Material, ambient)},
+    {"ambientColor", FieldType::Vec3, offsetof(Material, ambientColor)},
+    {"diffuse", FieldType::Float, offsetof(Material, diffuse)},
+    {"diffuseColor", FieldType::Vec3, offsetof(Material, diffuseColor)},
+    {"specular", FieldType::Float, offsetof(Material, specular)},
+    {"specularColor", FieldType::Vec3, offsetof(Material, specularColor)},
+#define PHONGLAB_MATERIAL_FIELD_ROW(name, type, ...) \
+    {#name, FieldType::type, offsetof(Material, name)},
+    PHONGLAB_MATERIAL_FIELDS(PHONGLAB_MATERIAL_FIELD_ROW)
+#undef PHONGLAB_MATERIAL_FIELD_ROW
+};
 constexpr std::size_t fieldSize(FieldType t) {
     return t == FieldType::Vec3 ? 3 * sizeof(float) : sizeof(float);
 }
@@ -137,7 +143,7 @@ struct LightSource {
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light shines (directional, spot)
     // Each term's colour: the light's own colour unless the scene gives the term one.
     glm::vec3 ambient{1.0f}, diffuse{1.0f}, specular{1.0f};
-    PHONGLAB_LIGHT_FIELDS(PHONGLAB_LIGHT_MEMBER)  // color, attenuation, ...: as the scene has them
+    PHONGLAB_LIGHT_FIELDS(PHONGLAB_FIELD_MEMBER)  // color, attenuation, ...: as the scene has them
     // Whether any term has a colour of its own: the contribution is then the three terms'
     // sum, else (the default, exact as before) their factors' sum times the one colour. The C++
     // side's alone (after the rows below): a program knows it from its key.

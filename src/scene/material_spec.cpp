@@ -10,15 +10,22 @@ namespace phonglab {
 // Every member is compared (the strengths behind a colour as the header says): a member added
 // to MaterialSpec and not here would drop out of Scene's defaulted ==, and a scene file's
 // round trip could lose it unseen.
-static_assert(fieldCount<MaterialSpec>() == 9, "compare the new member of MaterialSpec here");
+// material_fields.h's rows are compared by the macro below; the others are written out.
+#define PHONGLAB_COUNT_MATERIAL_FIELD(...) +1
+static_assert(fieldCount<MaterialSpec>() ==
+                  8 PHONGLAB_MATERIAL_FIELDS(PHONGLAB_COUNT_MATERIAL_FIELD),
+              "compare the new member of MaterialSpec here");
+#undef PHONGLAB_COUNT_MATERIAL_FIELD
 
 bool operator==(const MaterialSpec& a, const MaterialSpec& b) {
     auto same = [](float sa, const std::optional<glm::vec3>& ca, float sb,
                    const std::optional<glm::vec3>& cb) { return ca || cb ? ca == cb : sa == sb; };
-    return a.color == b.color && a.shininess == b.shininess &&
+#define PHONGLAB_SAME_MATERIAL_FIELD(name, ...) a.name == b.name&&
+    return PHONGLAB_MATERIAL_FIELDS(PHONGLAB_SAME_MATERIAL_FIELD) a.color == b.color &&
            same(a.ambient, a.ambientColor, b.ambient, b.ambientColor) &&
            same(a.diffuse, a.diffuseColor, b.diffuse, b.diffuseColor) &&
            same(a.specular, a.specularColor, b.specular, b.specularColor) && a.maps == b.maps;
+#undef PHONGLAB_SAME_MATERIAL_FIELD
 }
 
 std::uint8_t mapBits(const MaterialSpec& m) {
@@ -41,7 +48,9 @@ bool needsTermColours(std::span<const MaterialSpec> materials) {
 Material resolveMaterial(const MaterialSpec& s, const glm::vec3& tint) {
     Material m;
     m.color = s.color * tint;
-    m.shininess = s.shininess;
+#define PHONGLAB_COPY_MATERIAL_FIELD(name, ...) m.name = s.name;
+    PHONGLAB_MATERIAL_FIELDS(PHONGLAB_COPY_MATERIAL_FIELD)
+#undef PHONGLAB_COPY_MATERIAL_FIELD
     // Each colour is multiplied by the tint as the object colour is, so that a term without a
     // colour of its own has exactly the object colour.
     auto term = [&](float strength, const std::optional<glm::vec3>& colour, float& outStrength,

@@ -25,7 +25,7 @@ struct MaterialSpec {
     float ambient = 0.5f;
     float diffuse = 1.0f;
     float specular = 0.5f;
-    float shininess = 32.0f;
+    PHONGLAB_MATERIAL_FIELDS(PHONGLAB_FIELD_MEMBER)  // shininess, ...: lighting/material_fields.h
     std::optional<glm::vec3> ambientColor, diffuseColor, specularColor;
     // By MapSlot: each map's source (image/map_source.h: builtin:NAME or a file), empty for
     // none. A map's texel takes the place of its terms' colour; their strengths stay.

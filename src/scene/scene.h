@@ -36,7 +36,7 @@ struct Light {
     glm::vec3 position{1.2f, 1.0f, 2.0f};
     glm::vec3 direction{-1.2f, -1.0f, -2.0f};  // from the default position towards the origin
     PHONGLAB_LIGHT_FIELDS(
-        PHONGLAB_LIGHT_MEMBER)              // color, attenuation, ...: lighting/light_fields.h
+        PHONGLAB_FIELD_MEMBER)              // color, attenuation, ...: lighting/light_fields.h
     glm::vec2 cutoffDegrees{12.5f, 17.5f};  // inner, outer
     // The Materials chapter's light.ambient, .diffuse and .specular: each term's own colour;
     // none, the light's one colour (the Basic Lighting chapter's lightColor).

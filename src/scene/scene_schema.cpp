@@ -248,19 +248,19 @@ std::span<const Param<Light>> lightParams() {
          [](Light& l) -> ValueRef { return &l.direction; },
          {},
          kAimed},
-#define PHONGLAB_LIGHT_PARAM(name, type, init, flag, valueType, lo, hi, widget, kinds, help, \
-                             checked)                                                        \
-    {checked(spec(#name, flag, ValueType::valueType, lo, hi, help, Widget::widget)),         \
-     [](Light& l) -> ValueRef { return &l.name; },                                           \
-     {},                                                                                     \
+#define PHONGLAB_LIGHT_PARAM(name, type, init, flag, valueType, lo, hi, widget, panelLo, panelHi,  \
+                             kinds, help, checked)                                                 \
+    {checked(                                                                                      \
+         spec(#name, flag, ValueType::valueType, lo, hi, help, Widget::widget, panelLo, panelHi)), \
+     [](Light& l) -> ValueRef { return &l.name; },                                                 \
+     {},                                                                                           \
      kinds},
-        PHONGLAB_LIGHT_FIELDS(PHONGLAB_LIGHT_PARAM)
-#undef PHONGLAB_LIGHT_PARAM
-            {spec("ambient", "", ValueType::OptionalColor, 0, kMaxLightColor,
-                  "the ambient term's own colour (the Materials chapter's light.ambient); color: "
-                  "the light's one colour",
-                  Widget::Color),
-             [](Light& l) -> ValueRef { return &l.ambient; }},
+        PHONGLAB_LIGHT_FIELDS(PHONGLAB_LIGHT_PARAM)  // color, attenuation, ...
+        {spec("ambient", "", ValueType::OptionalColor, 0, kMaxLightColor,
+              "the ambient term's own colour (the Materials chapter's light.ambient); color: "
+              "the light's one colour",
+              Widget::Color),
+         [](Light& l) -> ValueRef { return &l.ambient; }},
         {spec("diffuse", "", ValueType::OptionalColor, 0, kMaxLightColor,
               "the diffuse term's own colour (light.diffuse); color: the light's one colour",
               Widget::Color),
@@ -279,6 +279,7 @@ std::span<const Param<Light>> lightParams() {
     };
     return table;
 }
+#undef PHONGLAB_LIGHT_PARAM
 
 std::span<const Param<MaterialSpec>> materialParams() {
     static const Param<MaterialSpec> table[] = {
@@ -303,12 +304,16 @@ std::span<const Param<MaterialSpec>> materialParams() {
          [](MaterialSpec& m) -> ValueRef {
              return StrengthOrColorRef{&m.specular, &m.specularColor};
          }},
-        {openLow(spec("shininess", "--shininess", ValueType::Number, 0, kMaxShininess,
-                      "specular exponent", Widget::LogSlider, 1.0f, 1024.0f)),
-         [](MaterialSpec& m) -> ValueRef { return &m.shininess; }},
+#define PHONGLAB_MATERIAL_PARAM(name, type, init, flag, valueType, lo, hi, widget, panelLo,        \
+                                panelHi, help, checked)                                            \
+    {checked(                                                                                      \
+         spec(#name, flag, ValueType::valueType, lo, hi, help, Widget::widget, panelLo, panelHi)), \
+     [](MaterialSpec& m) -> ValueRef { return &m.name; }},
+        PHONGLAB_MATERIAL_FIELDS(PHONGLAB_MATERIAL_PARAM)  // shininess, ...
         {spec("diffuse-map", "--diffuse-map", ValueType::MapFile, 0, 0,
               "material.diffuse (the Lighting maps chapter's): a map whose texel is the ambient "
-              "and diffuse terms' colour (their strengths stay); in a scene file, relative to it"),
+              "and diffuse terms' colour (their strengths stay); in a scene file, relative to "
+              "it"),
          [](MaterialSpec& m) -> ValueRef { return &m.map(MapSlot::Diffuse); }},
         {spec("specular-map", "--specular-map", ValueType::MapFile, 0, 0,
               "material.specular: a map whose texel is the specular term's colour"),
@@ -319,6 +324,7 @@ std::span<const Param<MaterialSpec>> materialParams() {
     };
     return table;
 }
+#undef PHONGLAB_MATERIAL_PARAM
 
 const ParamSpec& tableMaterialSpec() {
     static const ParamSpec spec =
