@@ -57,15 +57,14 @@ Scene richScene() {
     s.lights[2].kind = LightKind::Spot;
     s.lights[2].cutoffDegrees = {10.0f, 15.5f};
     s.lights[2].attenuation = {1.0f, 0.09f, 0.032f};
-    s.materials.push_back({{0.2f, 0.6f, 0.9f},
-                           0.1f,
-                           0.7f,
-                           1.0f,
-                           128.0f,
-                           std::nullopt,
-                           glm::vec3(0.1f, 0.2f, 0.3f),
-                           std::nullopt,
-                           {}});
+    // By name, so that a new member of MaterialSpec keeps its default here.
+    MaterialSpec& m = s.materials.emplace_back();
+    m.color = {0.2f, 0.6f, 0.9f};
+    m.ambient = 0.1f;
+    m.diffuse = 0.7f;
+    m.specular = 1.0f;
+    m.shininess = 128.0f;
+    m.diffuseColor = glm::vec3(0.1f, 0.2f, 0.3f);
     s.objects.push_back({meshSpecOf("sphere"),
                          1,
                          {1.5f, 0.0f, 0.0f},
