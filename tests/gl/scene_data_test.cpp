@@ -39,9 +39,19 @@ Scene threeObjects() {
     Scene s = sceneFromArgs({"--size", "320x240", "--camera", "0.5,2.5,6", "--target", "0.5,0,0",
                              "--light", "point:position=0,2,2:attenuation=1,0.09,0.032", "--light",
                              "directional:direction=-0.3,-1,-0.5:color=0.3,0.3,0.4"});
-    s.materials = {MaterialSpec{},
-                   {{0.2f, 0.6f, 0.9f}, 0.2f, 0.8f, 1.0f, 128.0f, {}, {}, {}, {}},
-                   {{0.5f, 0.9f, 0.3f}, 0.1f, 1.2f, 0.3f, 8.0f, {}, {}, {}, {}}};
+    // By name, so that a new member of MaterialSpec keeps its default here.
+    auto material = [](glm::vec3 color, float ambient, float diffuse, float specular,
+                       float shininess) {
+        MaterialSpec m;
+        m.color = color;
+        m.ambient = ambient;
+        m.diffuse = diffuse;
+        m.specular = specular;
+        m.shininess = shininess;
+        return m;
+    };
+    s.materials = {MaterialSpec{}, material({0.2f, 0.6f, 0.9f}, 0.2f, 0.8f, 1.0f, 128.0f),
+                   material({0.5f, 0.9f, 0.3f}, 0.1f, 1.2f, 0.3f, 8.0f)};
     s.objects = {Object{}, Object{}, Object{}};
     s.objects[0].translate = {-1.5f, 0.0f, 0.0f};
     s.objects[1] = {
