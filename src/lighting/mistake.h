@@ -20,9 +20,20 @@ enum class Mistake {
     ViewPosOrigin,   // viewPos never set: (0, 0, 0) in the lighting space
 };
 
+// What a mistake needs to show at all, so that an exercise without it is not asked to: a
+// specular term, the reflect() of Phong's specular (Blinn has none), a viewer off the origin
+// (view space puts the camera there anyway).
+enum MistakeNeeds : unsigned {
+    kNeedsNothing = 0,
+    kNeedsSpecular = 1u << 0,
+    kNeedsReflect = 1u << 1,
+    kNeedsWorldViewer = 1u << 2,
+};
+
 struct MistakeInfo {
     std::string_view name;
     std::string_view meaning;
+    unsigned needs = kNeedsNothing;  // MistakeNeeds bits
 };
 inline constexpr std::array<MistakeInfo, 9> kMistakes = {{
     {"none", "the chapter's equations"},
@@ -31,9 +42,12 @@ inline constexpr std::array<MistakeInfo, 9> kMistakes = {{
     {"mixed-spaces", "FragPos and the normal in view space, lightPos and viewPos in world space"},
     {"no-clamp", "N.L without max(., 0): the far side darkens below the ambient"},
     {"unnormalized", "N and L not normalized: brightness depends on distance and interpolation"},
-    {"reflect-sign", "reflect(L, N) instead of reflect(-L, N): the highlight moves away"},
-    {"view-reversed", "V = normalize(FragPos - viewPos): the highlight faces the wrong way"},
-    {"view-pos-origin", "viewPos left at (0, 0, 0): the highlight is seen from the origin"},
+    {"reflect-sign", "reflect(L, N) instead of reflect(-L, N): the highlight moves away",
+     kNeedsSpecular | kNeedsReflect},
+    {"view-reversed", "V = normalize(FragPos - viewPos): the highlight faces the wrong way",
+     kNeedsSpecular},
+    {"view-pos-origin", "viewPos left at (0, 0, 0): the highlight is seen from the origin",
+     kNeedsSpecular | kNeedsWorldViewer},
 }};
 // The names alone, made from the table (the schema's choices, the shaders' defines).
 inline constexpr std::array<std::string_view, kMistakes.size()> kMistakeNames = [] {

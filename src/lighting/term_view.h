@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <span>
 #include <string_view>
 
@@ -48,10 +49,12 @@ inline constexpr std::array<TermViewInfo, 12> kTermViews = {{
      "the specular term's colour: the specular map's texel (the colour without one)"},
     {"emission", "the emission map's texel, added to the lit colour (black without one)"},
 }};
-inline constexpr std::array<std::string_view, 12> kTermViewNames = {
-    kTermViews[0].name, kTermViews[1].name, kTermViews[2].name,  kTermViews[3].name,
-    kTermViews[4].name, kTermViews[5].name, kTermViews[6].name,  kTermViews[7].name,
-    kTermViews[8].name, kTermViews[9].name, kTermViews[10].name, kTermViews[11].name};
+// The names alone, made from the table (the schema's choices, the shaders' defines).
+inline constexpr std::array<std::string_view, kTermViews.size()> kTermViewNames = [] {
+    std::array<std::string_view, kTermViews.size()> names{};
+    for (std::size_t i = 0; i < kTermViews.size(); ++i) names[i] = kTermViews[i].name;
+    return names;
+}();
 
 // What the lights did at one point, summed, plus light 0's scalars: a view is made from these.
 struct ViewSums {

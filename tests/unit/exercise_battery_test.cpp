@@ -12,15 +12,14 @@
 namespace phonglab {
 namespace {
 
-// Mistakes that change nothing in an exercise: the specular ones where there is no specular
-// term; reflect() where Blinn has none; viewPos at the origin where view space puts the viewer
-// there anyway.
+// Mistakes that change nothing in an exercise, as their rows say (MistakeNeeds): the specular
+// ones where there is no specular term; reflect() where Blinn has none; viewPos at the origin
+// where view space puts the viewer there anyway.
 bool mistakeTouches(const ExerciseTraits& t, Mistake m) {
-    const bool specularOnly =
-        m == Mistake::ReflectSign || m == Mistake::ViewReversed || m == Mistake::ViewPosOrigin;
-    if (!t.specular) return !specularOnly;
-    if (t.specularModel == SpecularModel::Blinn && m == Mistake::ReflectSign) return false;
-    if (t.space == LightingSpace::View && m == Mistake::ViewPosOrigin) return false;
+    const unsigned needs = kMistakes[static_cast<std::size_t>(m)].needs;
+    if ((needs & kNeedsSpecular) != 0 && !t.specular) return false;
+    if ((needs & kNeedsReflect) != 0 && t.specularModel == SpecularModel::Blinn) return false;
+    if ((needs & kNeedsWorldViewer) != 0 && t.space == LightingSpace::View) return false;
     return true;
 }
 
