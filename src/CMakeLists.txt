@@ -57,6 +57,7 @@ set(PHONGLAB_PORTABLE_CORE
   geometry/occlusion_buffer.cpp
   image/image.cpp
   image/image_compare.cpp
+  image/heat_map.cpp
   image/texture_sampler.cpp
   image/builtin_maps.cpp
   image/map_source.cpp
@@ -97,9 +98,12 @@ set(PHONGLAB_PORTABLE_GL
   lab/camera_controller.cpp
   lab/key_bindings.cpp
   lab/lab_controller.cpp
+  lab/lab_notes.cpp
+  lab/map_check.cpp
   lab/view_gesture.cpp
   lab/view_pointer.cpp
   render/render_image.cpp
+  render/image_blitter.cpp
   render/gpu_ledger.cpp)
 
 set(PHONGLAB_SHADERS
@@ -140,9 +144,9 @@ add_library(phonglab_core STATIC
   reference/ray_scene_embree.cpp
   io/obj_reader.cpp
   io/mesh_library.cpp
+  lab/mesh_check.cpp
   image/png_io.cpp
   image/texture_file.cpp
-  image/heat_map.cpp
   image/draw.cpp
   image/lobe_plot.cpp
   image/text.cpp
@@ -181,7 +185,6 @@ add_library(phonglab_gl STATIC
   ${PHONGLAB_PORTABLE_GL}
   platform/headless_context.cpp
   platform/file_watcher.cpp
-  render/image_blitter.cpp
   render/tessellation_sweep.cpp
   exercise/exercise_runner.cpp
   ${PHONGLAB_EMBEDDED}

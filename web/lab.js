@@ -46,6 +46,8 @@
       allocations: M.cwrap("pl_allocations", "number", []),
       status: () => JSON.parse(M.ccall("pl_status", "string", [], [])),
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
+      splitDifference: M.cwrap("pl_split_difference", null, ["number", "number"]),
+      demo: M.cwrap("pl_demo", "string", ["string"]),
       pick: M.cwrap("pl_pick", "number", ["number", "number"]),
       pointer: M.cwrap("pl_pointer", "number", ["number", "number", "number"]),
       inspect: () => JSON.parse(M.ccall("pl_inspect", "string", [], [])),
@@ -388,8 +390,41 @@
       pick.addEventListener("change", apply);
       value.append(on, pick, " drag the divider on the view");
       row.append(label, value);
-      box.append(h, row);
-      splitRefresh = (s) => { on.checked = s.split; if (s.split_shading) pick.value = s.split_shading; };
+      // As the desktop's: the right half as the heat map of the two halves' difference.
+      const diffRow = document.createElement("div");
+      diffRow.className = "row";
+      diffRow.dataset.parameter = "split-difference";
+      const diffLabel = document.createElement("label");
+      diffLabel.className = "name";
+      diffLabel.textContent = "difference";
+      const diffValue = document.createElement("div");
+      diffValue.className = "value";
+      const diff = document.createElement("input");
+      diff.type = "checkbox";
+      diff.title = "the right half shows |left - right| as a heat map";
+      const amplify = document.createElement("input");
+      amplify.type = "range";
+      amplify.min = "1";
+      amplify.max = "32";
+      amplify.step = "1";
+      amplify.title = "amplify the difference";
+      const shown = document.createElement("span");
+      const applyDiff = () => {
+        api.splitDifference(diff.checked ? 1 : 0, Number(amplify.value));
+        shown.textContent = " amplify " + amplify.value + "x";
+      };
+      diff.addEventListener("change", applyDiff);
+      amplify.addEventListener("input", applyDiff);
+      diffValue.append(diff, amplify, shown);
+      diffRow.append(diffLabel, diffValue);
+      box.append(h, row, diffRow);
+      splitRefresh = (s) => {
+        on.checked = s.split;
+        if (s.split_shading) pick.value = s.split_shading;
+        diff.checked = s.split_difference;
+        amplify.value = String(s.split_amplify);
+        shown.textContent = " amplify " + s.split_amplify + "x";
+      };
       return box;
     }
 
@@ -497,6 +532,12 @@
     $("screenshot").addEventListener("click", screenshot);
     $("copy-command").addEventListener("click", copyCommand);
     $("copy-link").addEventListener("click", copyLink);
+    // The note's demo (G or N changed nothing here): the scene where the switch shows.
+    $("note-demo").addEventListener("click", () => {
+      api.demo(texts.note_demo);
+      refresh();
+      fitCanvas();
+    });
     $("save-scene").addEventListener("click", saveScene);
     $("open-scene").addEventListener("change", async (e) => {
       const file = e.target.files[0];
@@ -617,7 +658,7 @@
     }
     // What the status line says in words (the shading, the camera, the renderer, an error):
     // read again only when the frame status says they may have changed.
-    let texts = null, textVersion = -1, statusText = "";
+    let texts = null, textVersion = -1, statusText = "", noteText = "", noteDemo = "";
     const divider = $("divider");
     let dividerShown = "";
     // One frame of the page: drawn, then what follows it on the page, each written only when
@@ -664,6 +705,17 @@
         if (text !== statusText) {
           statusText = text;
           $("status").textContent = text;
+        }
+        // The lab model's notes, as the window's panel says them: what a switch changed (and
+        // the demo that shows it), why a map or a mesh is not drawn.
+        const note = [texts.note, texts.map_error, texts.mesh_error].filter((t) => t).join("\n");
+        if (note !== noteText || texts.note_demo !== noteDemo) {
+          noteText = note;
+          noteDemo = texts.note_demo;
+          $("note").hidden = note === "";
+          $("note-text").textContent = note;
+          $("note-demo").hidden = noteDemo === "";
+          $("note-demo").textContent = "open the demo " + noteDemo;
         }
       }
     }
@@ -824,6 +876,8 @@
       set: (name, value) => setParam(name, value),
       key: (k, mods = 0) => api.key(k, mods),
       split: (on, shorthand = "", divider = 0.5) => api.split(on ? 1 : 0, shorthand, divider),
+      splitDifference: (on, amplify = 4) => api.splitDifference(on ? 1 : 0, amplify),
+      demo: (name) => { const r = api.demo(name); refresh(); fitCanvas(); return r; },
       inspect: () => api.inspect(),
       arrows: () => api.arrows(),  // the inspected point's arrows on the canvas
       // The inspect tool's click at canvas pixel (x, y): 1 when an object is there.

@@ -39,7 +39,10 @@
 #include "lab/key_bindings.h"
 #include "lab/key_codes.h"
 #include "lab/lab_controller.h"
+#include "lab/lab_notes.h"
 #include "lab/lab_state.h"
+#include "lab/map_check.h"
+#include "lab/mesh_check.h"
 #include "lab/view_pointer.h"
 #include "lighting/vector_colours.h"
 #include "platform/file_watcher.h"
@@ -175,7 +178,7 @@ class Lab {
           renderer_(labShaders(o), rendererOptions(o), meshes_.source()),
           watcher_(labWatcher(o)),
           camera_(o.scene.camera) {
-        goodMeshes_ = meshSpecs(o.scene);
+        meshCheck_.accept(o.scene);
         object0Mesh_ = meshes_.get(o.scene.objects[0].mesh);
         state_.scene = o.scene;
         state_.view.showPanel = !o.hidePanel;
@@ -242,7 +245,11 @@ class Lab {
                     applyKeyPress(events.keysPressed[i], state_, requests, events.keyMods[i]);
                 }
             }
-            sayWhatASwitchChanged(before);
+            if (noteSwitchChange(state_, before, [&](const Scene& was, const Scene& is) {
+                    return pixelsOver(renderImage(renderer_, was), renderImage(renderer_, is), 0);
+                })) {
+                std::cout << "phonglab: " << state_.lastNote << std::endl;
+            }
             // Keys fly the camera only while the pointer is over the 3D view and no panel field
             // has the keyboard: Ctrl+click on a slider, or typing, never moves the view.
             // Ctrl+S saves; it must not also fly the camera down and back.
@@ -268,10 +275,9 @@ class Lab {
                                                    object0Mesh_ ? std::optional(normalMatrixFigure_(
                                                                       state_.scene, object0Mesh_))
                                                                 : std::nullopt,
-                                                   meshError_, refused_, mapError_});
+                                                   state_.meshError, refused_, state_.mapError});
             }
-            checkMeshes();
-            checkMaps();
+            checkMeshesAndMaps();
             drawShaderErrors();
             drawHelpOverlay(state_,
                             PanelContext{window_.hasMsaa(), layout, std::nullopt, {}, {}, {}});
@@ -493,7 +499,7 @@ class Lab {
                     state_.inspect = InspectedPoint{p->object, p->local};
                 }
             } catch (const std::exception& error) {
-                meshError_ = error.what();
+                state_.meshError = error.what();
             }
         }
     }
@@ -503,62 +509,16 @@ class Lab {
             std::fprintf(stderr, "phonglab: warning: %s\n", w.c_str());
         return static_cast<int>(warnings.size());
     }
-    static std::vector<MeshSpec> meshSpecs(const Scene& s) {
-        std::vector<MeshSpec> out;
-        for (const Object& o : s.objects) out.push_back(o.mesh);
-        return out;
-    }
 
-    // A mesh the panel asked for is made now; one that cannot be made (a bad file, too little
-    // memory) is not drawn: the object keeps its last good mesh and the panel says why.
-    void checkMeshes() {
-        const std::vector<MeshSpec> asked = meshSpecs(state_.scene);
-        if (asked != goodMeshes_) {
-            try {
-                printWarnings(meshes_.load(state_.scene));
-                goodMeshes_ = asked;
-                meshError_.clear();
-            } catch (const std::exception& e) {
-                meshError_ = e.what();
-                for (std::size_t i = 0; i < state_.scene.objects.size(); ++i) {
-                    state_.scene.objects[i].mesh =
-                        i < goodMeshes_.size() ? goodMeshes_[i] : goodMeshes_.back();
-                }
-                goodMeshes_ = meshSpecs(state_.scene);
-            }
-        }
-        // Every object's mesh is asked for, so that none is dropped while the renderer or the
-        // inspection may still want it (these are all built: no file is read here).
+    // The meshes and maps the panel asked for (lab/mesh_check, lab/map_check), then every
+    // object's mesh asked for, so that none is dropped while the renderer or the inspection may
+    // still want it (these are all built: no file is read here).
+    void checkMeshesAndMaps() {
+        printWarnings(meshCheck_.check(state_, meshes_));
+        mapCheck_.check(state_);
         for (const Object& o : state_.scene.objects) (void)meshes_.get(o.mesh);
         object0Mesh_ = meshes_.get(state_.scene.objects[0].mesh);
         meshes_.dropUnused();
-    }
-
-    // A map the panel asked for is read now; one that cannot be read (no such file, not an
-    // image) is not drawn: its slot keeps its last good source and the panel says why, as for a
-    // mesh. The mesh must have texture coordinates too, which the renderer checks.
-    void checkMaps() {
-        std::vector<std::array<std::string, 3>> asked;
-        for (const MaterialSpec& m : state_.scene.materials) asked.push_back(m.maps);
-        if (asked == goodMaps_) return;
-        mapError_.clear();
-        for (std::size_t i = 0; i < asked.size(); ++i) {
-            for (std::size_t k = 0; k < asked[i].size(); ++k) {
-                const std::string& source = asked[i][k];
-                const bool known = i < goodMaps_.size() && goodMaps_[i][k] == source;
-                if (source.empty() || known) continue;
-                try {
-                    (void)loadMap(source);
-                } catch (const std::exception& e) {
-                    mapError_ = "material " + std::to_string(i) + "'s " +
-                                std::string(kMapSlotNames[k]) + " map " + e.what();
-                    state_.scene.materials[i].maps[k] =
-                        i < goodMaps_.size() ? goodMaps_[i][k] : std::string();
-                }
-            }
-        }
-        goodMaps_.clear();
-        for (const MaterialSpec& m : state_.scene.materials) goodMaps_.push_back(m.maps);
     }
 
     // The inspected point's figures for the panel and its arrows for the view, this frame:
@@ -571,7 +531,7 @@ class Lab {
                          [&](const Scene& world, int x, int y, const PixelLedger& cpu) {
                              return gpuLedger(renderer_, world, x, y, cpu);
                          });
-        if (!found.referenceError.empty()) meshError_ = found.referenceError;
+        if (!found.referenceError.empty()) state_.meshError = found.referenceError;
         if (!found.glError.empty()) state_.lastError = found.glError;
         if (!found.report) return out;
         InspectReport& r = *found.report;
@@ -582,7 +542,7 @@ class Lab {
             try {
                 v.ledger = referenceLedger(state_.scene, x, y, meshes_.source());
             } catch (const std::exception& e) {
-                meshError_ = e.what();
+                state_.meshError = e.what();
             }
             v.lightPosition = f.lights[0].position;
             v.viewPos = f.viewPos;
@@ -707,41 +667,6 @@ class Lab {
         if (r.checkExercise) checkWanted_ = true;
         if (r.showFailingScene) showFailingScene();
         if (r.quit) window_.requestClose();
-    }
-
-    // G and N change nothing in many views (the default cube keeps its normals under
-    // mat3(model); no highlight falls where N.L <= 0): the lab says so, and where they show,
-    // rather than leave the learner to wonder whether the key worked.
-    void sayWhatASwitchChanged(const Shading& before) {
-        const Shading& now = state_.scene.shading;
-        const bool guard = now.specularGuard != before.specularGuard;
-        const bool normals = now.normalMatrix != before.normalMatrix;
-        if (!guard && !normals) return;
-        state_.lastNote.clear();
-        state_.noteDemo.reset();
-        Scene was = state_.scene;
-        was.shading = before;
-        std::size_t changed = 0;
-        try {
-            changed =
-                pixelsOver(renderImage(renderer_, was), renderImage(renderer_, state_.scene), 0);
-        } catch (const std::exception& e) {
-            state_.lastError = e.what();
-            return;
-        }
-        const char* key = guard ? "G (the specular guard)" : "N (the normal matrix)";
-        if (changed == 0) {
-            const std::size_t demo = demoSceneFor(guard ? "guard" : "normal-matrix");
-            state_.lastNote = std::string(key) + " changes nothing here, no pixel of this view: " +
-                              std::string(kDemoScenes[demo].hidden) + "; the demo " +
-                              std::string(kDemoScenes[demo].name) + " shows it (--scene " +
-                              std::string(kDemoPrefix) + std::string(kDemoScenes[demo].name) + ")";
-            state_.noteDemo = demo;
-        } else {
-            state_.lastNote =
-                std::string(key) + " changes " + std::to_string(changed) + " pixels of this view";
-        }
-        std::cout << "phonglab: " << state_.lastNote << std::endl;
     }
 
     // --- your own program (the Exercise section) --------------------------------------------
@@ -886,8 +811,10 @@ class Lab {
         layout_.setState("maps0", maps);
         layout_.setState("refused", refused_.empty() ? std::string("none") : refused_);
         // What the panel says of a map and of a mesh that could not be had, each apart.
-        layout_.setState("map_error", mapError_.empty() ? std::string("none") : mapError_);
-        layout_.setState("mesh_error", meshError_.empty() ? std::string("none") : meshError_);
+        layout_.setState("map_error",
+                         state_.mapError.empty() ? std::string("none") : state_.mapError);
+        layout_.setState("mesh_error",
+                         state_.meshError.empty() ? std::string("none") : state_.meshError);
         // How each was read: "read", "last-good" (its file cannot be read now; its last good
         // read is drawn), or "none".
         std::string reads;
@@ -986,16 +913,14 @@ class Lab {
     std::optional<LearnerProgram> learner_;  // the scene's program, its last good build
     std::string learnerError_;               // why the last build of it failed
     ExerciseRunner exercise_;
-    bool checkWanted_ = false;                          // a check to start when none runs
-    std::string drawError_;                             // a variant that could not be built at all
-    std::vector<MeshSpec> goodMeshes_;                  // the objects' meshes as last made
-    std::vector<std::array<std::string, 3>> goodMaps_;  // the materials' maps as last read
+    bool checkWanted_ = false;  // a check to start when none runs
+    std::string drawError_;     // a variant that could not be built at all
+    MeshCheck meshCheck_;
+    MapCheck mapCheck_;
     std::shared_ptr<const Mesh> object0Mesh_;
     NormalMatrixErrorFigure normalMatrixFigure_;  // the panel's normal matrix figures
-    std::string meshError_;  // a mesh that could not be made (or the reference's error)
-    std::string mapError_;   // a map that could not be read: its slot keeps its last good source
-    Scene splitScene_;       // the split's right half (drawSplit)
-    std::string refused_;    // why render would refuse the scene as drawn, this frame
+    Scene splitScene_;                            // the split's right half (drawSplit)
+    std::string refused_;  // why render would refuse the scene as drawn, this frame
     gl::GpuTimer gpuTimer_;
     CameraController camera_;
     LabState state_;

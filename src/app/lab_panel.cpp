@@ -695,7 +695,7 @@ void splitSection(LabState& s, const PanelContext& c) {
     ImGui::Checkbox("difference (heat map)", &v.difference);
     record(c, "split/difference");
     if (v.difference) {
-        ImGui::SliderFloat("amplify", &v.amplify, 1.0f, 32.0f, "%.0fx", kClamp);
+        ImGui::SliderFloat("amplify", &v.amplify, 1.0f, SplitView::kMaxAmplify, "%.0fx", kClamp);
     }
 }
 

@@ -98,7 +98,8 @@ struct SplitView {
         return s;
     }();
     bool difference = false;  // the right shows |left - right| as a heat map
-    float amplify = 4.0f;
+    float amplify = 4.0f;     // 1 to kMaxAmplify
+    static constexpr float kMaxAmplify = 32.0f;
 };
 
 // One-shot requests from the panel or the keyboard, handled by the main loop.
@@ -150,6 +151,10 @@ struct LabState {
     std::string lastNote;
     // The demo scene the note offers (the switch changed nothing here, the demo shows it).
     std::optional<std::size_t> noteDemo;
+    // Why a mesh or a map the panel asked for is not drawn (lab/mesh_check, lab/map_check);
+    // empty when none.
+    std::string meshError;
+    std::string mapError;
 };
 
 }  // namespace phonglab

@@ -24,19 +24,27 @@
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
 #include "gl/gpu_timer.h"
+#include "image/heat_map.h"
+#include "image/image_compare.h"
 #include "image/map_source.h"
 #include "image/texture_file.h"
 #include "io/scene_file.h"
 #include "lab/camera_controller.h"
 #include "lab/key_bindings.h"
 #include "lab/lab_controller.h"
+#include "lab/lab_notes.h"
 #include "lab/lab_state.h"
+#include "lab/map_check.h"
 #include "lab/view_pointer.h"
+#include "lighting/map_texels.h"
 #include "reference/inspect_arrows.h"
 #include "reference/pixel_ledger.h"
 #include "render/gpu_ledger.h"
+#include "render/image_blitter.h"
 #include "render/learner_program.h"
+#include "render/render_image.h"
 #include "render/scene_renderer.h"
+#include "scene/demo_scene.h"
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
 #include "scene/scene_query.h"
@@ -71,6 +79,8 @@ struct WebLab {
     std::optional<LearnerProgram> learner;
     std::string text;  // what the last string-returning call returned
     Scene splitScene;  // the split's right half: the scene with its other shading
+    std::unique_ptr<ImageBlitter> blitter;  // the split's heat map, made when first shown
+    MapCheck mapCheck;  // lab/map_check: a map the page cannot read keeps the last good one
     // Read once at start: the same every frame.
     std::string rendererText, versionText;
     // Why render would refuse the scene as drawn, worked out when the scene may have changed
@@ -140,6 +150,7 @@ struct Touch {
     Touch& operator=(const Touch&) = delete;
     ~Touch() {
         WebLab& l = lab();
+        l.mapCheck.check(l.state);
         l.refused = refusedAsDrawn(l.state);
         l.framesUnchecked = kErrorCheckFrames;  // the next frame's errors are read
         ++l.frameStatus.textVersion;
@@ -244,15 +255,24 @@ std::string groupOf(const SceneFlagInfo& f) {
 }
 
 // The split view, as the desktop lab draws it: right of the divider the same scene with the
-// split's shading, drawn over the left one's pixels there.
-void drawSplit() {
+// split's shading, drawn over the left one's pixels there, or the two images' difference as a
+// heat map.
+void drawSplit(const DrawDescription& left) {
     WebLab& l = lab();
     // Assigned, not made: its lists keep their storage from frame to frame.
     l.splitScene = l.state.scene;
     l.splitScene.shading = l.state.split.right;
-    l.renderer->draw(
-        l.splitScene,
-        DrawDescription{}.inRegion(splitRegion(l.state)).withWireframe(l.state.wireframe));
+    const PixelRect region = splitRegion(l.state);
+    const DrawDescription right = DrawDescription{}.withWireframe(l.state.wireframe);
+    if (l.state.split.difference) {
+        const Image a = renderImage(*l.renderer, l.state.scene, left);
+        const Image b = renderImage(*l.renderer, l.splitScene, right);
+        if (!l.blitter) l.blitter = std::make_unique<ImageBlitter>();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        l.blitter->blit(heatMap(a, b, l.state.split.amplify), region, region.x, 0);
+    } else {
+        l.renderer->draw(l.splitScene, DrawDescription(right).inRegion(region));
+    }
 }
 
 nlohmann::json vec(const glm::vec3& v) {
@@ -433,6 +453,13 @@ EMSCRIPTEN_KEEPALIVE const char* pl_set(const char* name, const char* value) {
     const auto error = setFlag("--" + n, value);
     if (error) {
         l.errors.push_back({n, *error});
+        // A map the page cannot read is refused before it reaches the scene: its slot keeps
+        // what it had, and the map's problem is said as the window says it (lab/map_check).
+        for (std::size_t k = 0; k < kMapSlotNames.size(); ++k) {
+            if (n == std::string(kMapSlotNames[k]) + "-map") {
+                l.state.mapError = mapProblem(0, k, value);
+            }
+        }
         return give(*error);
     }
     if (n == "size") resizeCanvas();
@@ -481,7 +508,14 @@ EMSCRIPTEN_KEEPALIVE int pl_key(int key, int mods) {
     const Touch touch;
     WebLab& l = lab();
     LabRequests requests;
+    const Shading before = l.state.scene.shading;
     const bool used = applyKeyPress(key, l.state, requests, mods);
+    noteSwitchChange(l.state, before, [&](const Scene& was, const Scene& is) {
+        const std::size_t n =
+            pixelsOver(renderImage(*l.renderer, was), renderImage(*l.renderer, is), 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return n;
+    });
     if (requests.reset) resetToChapterDefaults(l.state);
     if (requests.resetCamera) resetCamera(l.state);
     if (requests.framePath) framePath(l.state);
@@ -538,7 +572,7 @@ EMSCRIPTEN_KEEPALIVE int pl_frame(double dt, int buttons, float lookDx, float lo
             DrawDescription{}.withWireframe(l.state.wireframe).withOverlays(l.overlays);
         if (l.learner) d = d.withProgram(*l.learner);
         l.renderer->draw(l.state.scene, d);
-        if (l.state.split.on) drawSplit();
+        if (l.state.split.on) drawSplit(d);
         if (l.gpuTimer) l.gpuTimer->end();
         // An error stays said until a frame whose errors were read comes back clean.
         if (++l.framesUnchecked >= kErrorCheckFrames) {
@@ -601,6 +635,35 @@ EMSCRIPTEN_KEEPALIVE const char* pl_split(int on, const char* shorthand, double 
     split.on = on != 0;
     setDivider(lab().state, divider);
     return give("");
+}
+
+// Opens demo scene `name` (scene/demo_scene.h: "guard", ...) in place of the scene, its size
+// kept, as the window's "open demo" button does; "" then, else the names it takes.
+EMSCRIPTEN_KEEPALIVE const char* pl_demo(const char* name) {
+    const Touch touch;
+    WebLab& l = lab();
+    std::string names;
+    for (std::size_t i = 0; i < kDemoScenes.size(); ++i) {
+        if (kDemoScenes[i].name == name) {
+            openDemoScene(l.state, i);
+            l.camera->reset(l.state.scene.camera);
+            l.camera->setMode(l.state.cameraMode);
+            resizeCanvas();
+            return give("");
+        }
+        names += (names.empty() ? "" : ", ") + std::string(kDemoScenes[i].name);
+    }
+    return give("no demo scene " + std::string(name) + "; the demos are " + names);
+}
+
+// The split's right half as the difference of the two halves' images (1), amplified
+// `amplify` times (1 to SplitView::kMaxAmplify), or the right side's shading (0).
+EMSCRIPTEN_KEEPALIVE void pl_split_difference(int on, double amplify) {
+    const Touch touch;
+    SplitView& split = lab().state.split;
+    split.difference = on != 0;
+    split.amplify =
+        static_cast<float>(std::clamp(amplify, 1.0, static_cast<double>(SplitView::kMaxAmplify)));
 }
 
 // The inspect tool's click: the object point under pixel (x, y) (from the top-left), kept in
@@ -700,6 +763,11 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"inspect_tool", l.state.inspectTool},
         {"side_view", l.state.sideViewFrom.has_value()},
         {"note", l.state.lastNote},
+        {"note_demo", l.state.noteDemo ? std::string(kDemoScenes[*l.state.noteDemo].name) : ""},
+        {"map_error", l.state.mapError},
+        {"mesh_error", l.state.meshError},
+        {"split_difference", l.state.split.difference},
+        {"split_amplify", l.state.split.amplify},
         {"refused", l.refused},
         {"split_divider", l.state.split.divider},
         {"split_shading", std::string(shorthandOf(l.state.split.right).value_or(""))},

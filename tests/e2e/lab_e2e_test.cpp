@@ -19,6 +19,7 @@
 #include "image/image_compare.h"
 #include "image/png_io.h"
 #include "scene/demo_scene.h"
+#include "support/lab_note_cases.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
 #include "support/screen_angles.h"
@@ -790,6 +791,52 @@ TEST_F(LabE2E, ADividerDragNeverTurnsTheCameraAndAClickPicksWhileADragOrbits) {
     drag(1, x0, 150, x0 + 30, 170);
     EXPECT_NE(state("camera"), before) << "a left drag on the view did not orbit";
     EXPECT_EQ(std::stoi(state("divider")), divider);
+    quitWithEsc();
+}
+
+// The keys and the notes they give, as the page's test runs them (tests/support/
+// lab_note_cases.h), with real X key presses.
+TEST_F(LabE2E, TheKeysAndNotesSayWhatThePagesSay) {
+    std::string scene = "(none)";
+    for (const test::KeyNoteCase& c : test::keyNoteCases()) {
+        SCOPED_TRACE(c.name);
+        if (scene != c.scene) {
+            if (lab_) quitWithEsc();
+            // The scene the page starts with: no flags of this file's (kSceneFlags).
+            std::vector<std::string> args = {"--size", "400x300", "--hide-panel"};
+            if (*c.scene != '\0') args.insert(args.end(), {"--scene", c.scene});
+            start("key-notes", args);
+            scene = c.scene;
+        } else {
+            ASSERT_TRUE(lab_->xdotool({"key", "r"}));  // the chapter's defaults, no note
+            waitForStateEquals("note", "none");
+        }
+        for (const char* k : c.keys) ASSERT_TRUE(lab_->xdotool({"key", k}));
+        waitForStateEquals("shading", c.shading);
+        waitFrames(3);
+        const std::string note = state("note");
+        if (c.noteHas.empty()) {
+            EXPECT_EQ(note, "none");
+        }
+        for (const char* has : c.noteHas) EXPECT_NE(note.find(has), std::string::npos) << note;
+        if (*c.noteHasNot != '\0') {
+            EXPECT_EQ(note.find(c.noteHasNot), std::string::npos) << note;
+        }
+    }
+    quitWithEsc();
+    // A map the window cannot read, typed into the panel: its slot keeps what it had.
+    start("key-notes-map", {"--size", "400x300"});
+    typeIntoWidget("materials/0/specular-map", test::kUnreadableMap);
+    waitForState(
+        "map_error",
+        [](const std::string& v) {
+            for (const std::string& has : test::unreadableMapErrorHas()) {
+                if (v.find(has) == std::string::npos) return false;
+            }
+            return true;
+        },
+        "the unreadable map named");
+    waitForStateEquals("maps0", "none|none|none");
     quitWithEsc();
 }
 

@@ -18,6 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include "exercise/exercise.h"
+#include "image/heat_map.h"
 #include "image/png_io.h"
 #include "io/scene_file.h"
 #include "lighting/mistake.h"
@@ -27,6 +28,7 @@
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
 #include "scene/scene_query.h"
+#include "support/lab_note_cases.h"
 #include "support/reference_cases.h"
 #include "support/reference_check.h"
 #include "support/run_process.h"
@@ -490,6 +492,44 @@ TEST_F(WebPage, TheSplitViewDrawsTheOtherShadingRightOfTheDivider) {
     EXPECT_LE(r.maxDiff, test::kObjectTolerance.maxDiff);
     // And the right is not phong's: the check can tell the two apart.
     EXPECT_GT(side(left, false).maxDiff, 10);
+}
+
+// The split's difference, as the window draws it: right of the divider, the heat map of the
+// page's own two images (phong, and gouraud drawn whole), amplified; left of it, phong as it was.
+TEST_F(WebPage, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoHalves) {
+    const Scene phong = test::sceneNamed("large_highlight_phong");
+    open(queryFor(phong));
+    const Image left = pixels();
+    ASSERT_EQ(browser_->evaluate("phonglab.split(true, 'gouraud', 0.0)"), "");
+    const Image right = pixels();  // the divider at 0: gouraud over the whole view
+    ASSERT_EQ(browser_->evaluate("phonglab.split(true, 'gouraud', 0.5)"), "");
+    browser_->evaluate("phonglab.splitDifference(true, 8)");
+    const nlohmann::json status = browser_->evaluate("phonglab.status()");
+    EXPECT_EQ(status["split_difference"], true);
+    EXPECT_EQ(status["split_amplify"], 8);
+    const Image actual = pixels();
+    const Image heat = heatMap(left, right, 8.0);
+    const int divider = actual.width() / 2;
+    int heatPixels = 0, wrong = 0;
+    for (int y = 0; y < actual.height(); ++y) {
+        for (int x = 0; x < actual.width(); ++x) {
+            const Rgba8 want = x < divider ? left.at(x, y) : heat.at(x, y);
+            const Rgba8 got = actual.at(x, y);
+            wrong += got.r != want.r || got.g != want.g || got.b != want.b;
+            const Rgba8 h = heat.at(x, y);
+            heatPixels += x >= divider && (h.r | h.g | h.b) != 0;
+        }
+    }
+    // The heat map is not black: phong and gouraud differ on the lit cube.
+    EXPECT_GT(heatPixels, 500);
+    if (wrong != 0) {
+        Image expected = left;
+        for (int y = 0; y < heat.height(); ++y) {
+            for (int x = divider; x < heat.width(); ++x) expected.at(x, y) = heat.at(x, y);
+        }
+        test::writeArtifacts("web-split-difference", actual, expected);
+    }
+    EXPECT_EQ(wrong, 0) << "pixels unlike the window's heat map of the two halves";
 }
 
 TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
@@ -1122,6 +1162,62 @@ TEST_F(WebPage, WithTheHiddenPanelAScreenshotOfThePageIsTheRender) {
 
 // The view's gestures as the window's test runs them (tests/support/view_gestures.h), with real
 // pointer events: a click picks on its release, a press moved 3 pixels still picks, a drag
+// The keys and the notes they give, as the window's test runs them (tests/support/
+// lab_note_cases.h), with real DevTools key events; then a map the page cannot read, as the
+// window's panel refuses one.
+TEST_F(WebPage, TheKeysAndNotesSayWhatTheWindowsSay) {
+    auto key = [&](const std::string& k) {
+        const bool digit = k[0] >= '0' && k[0] <= '9';
+        const std::string code =
+            digit ? "Digit" + k : "Key" + std::string(1, static_cast<char>(std::toupper(k[0])));
+        const int vk = std::toupper(k[0]);
+        for (const char* type : {"keyDown", "keyUp"}) {
+            browser_->command(
+                "Input.dispatchKeyEvent",
+                {{"type", type}, {"key", k}, {"code", code}, {"windowsVirtualKeyCode", vk}});
+        }
+    };
+    std::string scene = "(none)";
+    for (const test::KeyNoteCase& c : test::keyNoteCases()) {
+        SCOPED_TRACE(c.name);
+        if (scene != c.scene) {
+            open("size=400x300");
+            const std::string demo = c.scene;
+            if (!demo.empty()) {
+                // The window's --scene demo:NAME: the page opens the demo in place.
+                ASSERT_EQ(demo.rfind("demo:", 0), 0u);
+                EXPECT_EQ(browser_->evaluate("phonglab.demo('" + demo.substr(5) + "')"), "");
+            }
+            scene = c.scene;
+        } else {
+            key("r");
+        }
+        for (const char* k : c.keys) key(k);
+        const nlohmann::json status = browser_->evaluate("phonglab.status()");
+        EXPECT_EQ(status["shading"], c.shading);
+        const std::string note = status["note"];
+        if (c.noteHas.empty()) {
+            EXPECT_EQ(note, "");
+        }
+        for (const char* has : c.noteHas) EXPECT_NE(note.find(has), std::string::npos) << note;
+        if (*c.noteHasNot != '\0') {
+            EXPECT_EQ(note.find(c.noteHasNot), std::string::npos) << note;
+        }
+    }
+    open("size=400x300");
+    const nlohmann::json taken = browser_->evaluate(std::string("phonglab.set('specular-map', '") +
+                                                    test::kUnreadableMap + "')");
+    const nlohmann::json status = browser_->evaluate("phonglab.status()");
+    const std::string error = status["map_error"];
+    for (const std::string& has : test::unreadableMapErrorHas()) {
+        EXPECT_NE(error.find(has), std::string::npos) << error;
+    }
+    EXPECT_NE(taken.get<std::string>(), "") << "the set is refused with the map's problem";
+    const nlohmann::json values = browser_->evaluate("phonglab.sceneJson()");
+    EXPECT_EQ(values.get<std::string>().find(test::kUnreadableMap), std::string::npos)
+        << "the slot keeps what it had";
+}
+
 // orbits (the inspect tool's too) and picks nothing, a drag of the divider moves it alone.
 TEST_F(WebPage, TheViewsGesturesDoWhatTheWindowsDo) {
     open("size=400x300");
