@@ -100,6 +100,7 @@ set(PHONGLAB_PORTABLE_GL
   lab/lab_controller.cpp
   lab/lab_notes.cpp
   lab/map_check.cpp
+  lab/panel_sections.cpp
   lab/view_gesture.cpp
   lab/view_pointer.cpp
   render/render_image.cpp

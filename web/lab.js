@@ -48,6 +48,7 @@
       split: M.cwrap("pl_split", "string", ["number", "string", "number"]),
       splitDifference: M.cwrap("pl_split_difference", null, ["number", "number"]),
       demo: M.cwrap("pl_demo", "string", ["string"]),
+      sections: () => JSON.parse(M.ccall("pl_sections", "string", [], [])),
       pick: M.cwrap("pl_pick", "number", ["number", "number"]),
       pointer: M.cwrap("pl_pointer", "number", ["number", "number", "number"]),
       inspect: () => JSON.parse(M.ccall("pl_inspect", "string", [], [])),
@@ -109,8 +110,6 @@
     // --- the panel, from the schema --------------------------------------------------------
     const rows = new Map();  // name -> {row, refresh(values)}
     let timeRow = () => {};  // follows exercise 1's clock each frame (the time row's)
-    const GROUP_ORDER = ["shading", "material 0", "light 0", "lights", "camera", "scene",
-      "object 0"];
 
     function toHex(text) {
       const c = text.split(",").map(Number);
@@ -343,22 +342,27 @@
     function buildPanel() {
       const form = $("controls");
       form.addEventListener("submit", (e) => e.preventDefault());
-      const groups = new Map();
+      const sections = new Map();
       for (const p of SCHEMA) {
         const row = makeRow(p);
         if (!row) continue;
-        if (!groups.has(p.group)) groups.set(p.group, []);
-        groups.get(p.group).push(row);
+        if (!sections.has(p.section)) sections.set(p.section, []);
+        sections.get(p.section).push(row);
       }
-      const names = [...groups.keys()].sort((a, b) =>
-        (GROUP_ORDER.indexOf(a) + 100) % 100 - (GROUP_ORDER.indexOf(b) + 100) % 100);
-      for (const g of names) {
+      // In the lab model's order, as the window's panel (the inspect and exercise sections are
+      // the page's own boxes above, the stats its status line).
+      for (const s of api.sections()) {
+        if (s.name === "split") {
+          form.appendChild(splitControls(s.title));
+          continue;
+        }
+        if (!sections.has(s.name)) continue;
         const h = document.createElement("h2");
-        h.textContent = g;
+        h.textContent = s.title;
+        h.dataset.section = s.name;
         form.appendChild(h);
-        for (const r of groups.get(g)) form.appendChild(r);
+        for (const r of sections.get(s.name)) form.appendChild(r);
       }
-      form.appendChild(splitControls());
       const table = $("key-table");
       for (const k of api.keys()) {
         const tr = table.insertRow();
@@ -369,10 +373,11 @@
 
     // The split view (B): left of the divider the scene, right of it another shorthand.
     let splitRefresh = () => {};
-    function splitControls() {
+    function splitControls(title) {
       const box = document.createElement("div");
       const h = document.createElement("h2");
-      h.textContent = "split view";
+      h.textContent = title;
+      h.dataset.section = "split";
       const row = document.createElement("div");
       row.className = "row";
       row.dataset.parameter = "split";

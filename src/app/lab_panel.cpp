@@ -18,6 +18,7 @@
 #include "image/map_source.h"
 #include "lab/key_bindings.h"
 #include "lab/lab_controller.h"
+#include "lab/panel_sections.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "lighting/vector_colours.h"
@@ -49,12 +50,15 @@ void recordOpen(const PanelContext& c, const std::string& name) {
 
 // A collapsing section header, recorded as "section/NAME" so that tests can open and close it,
 // and as "open/NAME" too while it is open.
-bool section(const PanelContext& c, const char* title, const std::string& name,
-             ImGuiTreeNodeFlags flags = 0) {
-    const bool open = ImGui::CollapsingHeader(title, flags);
+// Its title, name and whether it starts open are the lab model's (lab/panel_sections.h).
+bool section(const PanelContext& c, PanelSection which, bool open = false) {
+    const PanelSectionRow& row = panelSection(which);
+    const std::string title(row.title), name(row.name);
+    const bool shown = ImGui::CollapsingHeader(
+        title.c_str(), row.open || open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
     record(c, "section/" + name);
-    if (open) recordOpen(c, name);
-    return open;
+    if (shown) recordOpen(c, name);
+    return shown;
 }
 
 bool button(const PanelContext& c, const char* label) {
@@ -272,17 +276,19 @@ void paramWidget(const Param<Owner>& p, Owner& owner, const std::string& path,
     }
 }
 
-template <typename Owner>
-void sceneGroup(LabState& s, std::string_view group, const PanelContext& c) {
+// The scene's parameters of `section` (lab/panel_sections.h). The window leaves out the size (the
+// window's own), the viewer (the side view sets it) and exercise 1's time (the light's clock
+// below): those without a widget, except the grid's two.
+void sceneParamsOf(LabState& s, PanelSection section, const PanelContext& c) {
     for (const Param<Scene>& p : sceneParams()) {
-        if (p.group == group && p.spec.widget != Widget::None) {
-            paramWidget(p, s.scene, std::string(group) + "/", c);
-        }
+        if (sceneParamSection(p.group, p.spec.key) != section) continue;
+        if (p.spec.widget == Widget::None && section != PanelSection::Objects) continue;
+        paramWidget(p, s.scene, p.group.empty() ? std::string() : std::string(p.group) + "/", c);
     }
 }
 
 void shadingSection(LabState& s, const PanelContext& c) {
-    if (!section(c, "Shading (exercises 3, 4)", "shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!section(c, PanelSection::Shading)) return;
     // The shorthands as buttons that set three axes at once; the axes follow.
     const auto current = shorthandOf(s.scene.shading);
     for (const ShadingShorthand& h : kShadingShorthands) {
@@ -294,7 +300,7 @@ void shadingSection(LabState& s, const PanelContext& c) {
         record(c, "shading/shorthand/" + std::string(h.name));
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(h.meaning).c_str());
     }
-    sceneGroup<Scene>(s, "shading", c);
+    sceneParamsOf(s, PanelSection::Shading, c);
 }
 
 // The Materials chapter's table: choosing an entry gives the material its three colours and
@@ -319,7 +325,7 @@ void tableChooser(MaterialSpec& m, const std::string& path, const PanelContext& 
 }
 
 void materialsSection(LabState& s, const PanelContext& c) {
-    if (!section(c, "Materials (exercise 2)", "materials", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!section(c, PanelSection::Materials)) {
         return;
     }
     for (std::size_t i = 0; i < s.scene.materials.size(); ++i) {
@@ -356,7 +362,7 @@ void materialsSection(LabState& s, const PanelContext& c) {
 }
 
 void lightsSection(LabState& s, const PanelContext& c) {
-    if (!section(c, "Lights (exercise 1)", "lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!section(c, PanelSection::Lights)) return;
     for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
         const std::string path = "lights/" + std::to_string(i) + "/";
         ImGui::PushID(static_cast<int>(i) + 1000);
@@ -383,7 +389,7 @@ void lightsSection(LabState& s, const PanelContext& c) {
         ImGui::SameLine();
         if (button(c, "remove last light")) s.scene.lights.pop_back();
     }
-    sceneGroup<Scene>(s, "", c);  // the light cubes' switch (and the background)
+    sceneParamsOf(s, PanelSection::Lights, c);  // the light cubes' switch (and the background)
 
     LightAnimationState& a = s.animation;
     ImGui::Checkbox("light 0 on the sin/cos path", &a.onPath);
@@ -403,10 +409,8 @@ void lightsSection(LabState& s, const PanelContext& c) {
 }
 
 void objectsSection(LabState& s, const PanelContext& c) {
-    if (!section(c, "Objects", "objects")) return;
-    for (const Param<Scene>& p : sceneParams()) {
-        if (p.spec.key == "grid" || p.spec.key == "spacing") paramWidget(p, s.scene, "", c);
-    }
+    if (!section(c, PanelSection::Objects)) return;
+    sceneParamsOf(s, PanelSection::Objects, c);  // the grid and its spacing
     // A scene file may list up to 100,000 objects: the panel shows the first few.
     constexpr std::size_t kShown = 64;
     for (std::size_t i = 0; i < s.scene.objects.size() && i < kShown; ++i) {
@@ -457,8 +461,8 @@ void objectsSection(LabState& s, const PanelContext& c) {
 }
 
 void viewSection(LabState& s, LabRequests& r, const PanelContext& c) {
-    if (!section(c, "Camera and view", "view")) return;
-    sceneGroup<Scene>(s, "camera", c);  // position, target, fov
+    if (!section(c, PanelSection::View)) return;
+    sceneParamsOf(s, PanelSection::View, c);  // position, target, fov
     if (button(c, "reset camera")) r.resetCamera = true;
     ImGui::SameLine();
     if (button(c, "frame the light path")) r.framePath = true;
@@ -522,8 +526,7 @@ void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
 }
 
 void inspectSection(LabState& s, const LabStats& st, LabRequests& req, const PanelContext& c) {
-    if (!section(c, "Inspect (I, then a click on the view)", "inspect",
-                 ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (!section(c, PanelSection::Inspect)) {
         return;
     }
     ImGui::Checkbox("inspect tool", &s.inspectTool);
@@ -659,7 +662,8 @@ void inspectSection(LabState& s, const LabStats& st, LabRequests& req, const Pan
 }
 
 void splitSection(LabState& s, const PanelContext& c) {
-    const bool open = ImGui::CollapsingHeader("Split view (B)");
+    const bool open =
+        ImGui::CollapsingHeader(std::string(panelSection(PanelSection::Split).title).c_str());
     record(c, "split/header");
     if (open) recordOpen(c, "split");
     if (!open) return;
@@ -712,9 +716,8 @@ void fileField(const PanelContext& c, const char* label, const char* hint, std::
 // Your own chapter code: the two files drawn instead of phonglab's shading, checked against an
 // exercise after each save, the verdict and the diagnosis, the first failing scene on demand.
 void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const PanelContext& c) {
-    if (!section(
-            c, "Exercise: your own shaders", "exercise",
-            s.exercise.exercise >= 0 || s.scene.program ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+    if (!section(c, PanelSection::Exercise,
+                 s.exercise.exercise >= 0 || s.scene.program.has_value())) {
         return;
     }
     ExerciseChoice& e = s.exercise;
@@ -791,7 +794,7 @@ void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const Pane
 }
 
 void statsSection(const LabStats& st, const PanelContext& c) {
-    if (!section(c, "Stats", "stats")) return;
+    if (!section(c, PanelSection::Stats)) return;
     if (st.gpuFrameMs >= 0.0) {
         ImGui::Text("frame %.2f ms CPU, %.3f ms GPU, %.0f fps", st.cpuFrameMs, st.gpuFrameMs,
                     st.fps);
@@ -888,15 +891,37 @@ ImDrawList* drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const 
         }
     }
     ImGui::Separator();
-    inspectSection(s, stats, r, c);  // first: its figures follow what the sections below change
-    exerciseSection(s, stats, r, c);
-    splitSection(s, c);
-    materialsSection(s, c);
-    shadingSection(s, c);
-    lightsSection(s, c);
-    objectsSection(s, c);
-    viewSection(s, r, c);
-    statsSection(stats, c);
+    for (const PanelSectionRow& row : kPanelSections) {  // in the lab model's order
+        switch (row.section) {
+            case PanelSection::Inspect:
+                inspectSection(s, stats, r, c);
+                break;
+            case PanelSection::Exercise:
+                exerciseSection(s, stats, r, c);
+                break;
+            case PanelSection::Split:
+                splitSection(s, c);
+                break;
+            case PanelSection::Materials:
+                materialsSection(s, c);
+                break;
+            case PanelSection::Shading:
+                shadingSection(s, c);
+                break;
+            case PanelSection::Lights:
+                lightsSection(s, c);
+                break;
+            case PanelSection::Objects:
+                objectsSection(s, c);
+                break;
+            case PanelSection::View:
+                viewSection(s, r, c);
+                break;
+            case PanelSection::Stats:
+                statsSection(stats, c);
+                break;
+        }
+    }
     ImGui::PopItemWidth();
     ImGui::End();
     return list;

@@ -35,6 +35,7 @@
 #include "lab/lab_notes.h"
 #include "lab/lab_state.h"
 #include "lab/map_check.h"
+#include "lab/panel_sections.h"
 #include "lab/view_pointer.h"
 #include "lighting/map_texels.h"
 #include "reference/inspect_arrows.h"
@@ -240,18 +241,19 @@ std::optional<std::string> setFlag(const std::string& flag, const std::string& v
     return std::nullopt;
 }
 
-// The panel's heading for a flag: the schema's group, or the list its element flag is of.
-std::string groupOf(const SceneFlagInfo& f) {
-    if (f.flag == "--light") return "lights";
-    if (f.flag == "--shading") return "shading";
-    if (f.flag == "--material") return "material 0";  // the table's entry for material 0
+// The panel section a flag's row is in (lab/panel_sections.h): the scene's own by the lab model,
+// a light's, a material's and an object's (their help says "light 0's", ...) in theirs.
+std::string_view sectionOf(const SceneFlagInfo& f) {
+    PanelSection section = PanelSection::Lights;
+    if (f.flag == "--shading") section = PanelSection::Shading;
+    if (f.flag == "--material") section = PanelSection::Materials;  // the table's entry
+    if (f.flag == "--preset") section = PanelSection::View;  // the seed's or LearnOpenGL's view
     for (const Param<Scene>& p : sceneParams()) {
-        if (&p.spec == f.spec) return p.group.empty() ? "scene" : std::string(p.group);
+        if (&p.spec == f.spec) section = sceneParamSection(p.group, p.spec.key);
     }
-    for (const char* list : {"light 0", "material 0", "object 0"}) {
-        if (f.help.rfind(std::string(list) + "'s", 0) == 0) return list;
-    }
-    return "scene";
+    if (f.help.starts_with("material 0's")) section = PanelSection::Materials;
+    if (f.help.starts_with("object 0's")) section = PanelSection::Objects;
+    return panelSection(section).name;
 }
 
 // The split view, as the desktop lab draws it: right of the divider the same scene with the
@@ -387,6 +389,15 @@ EMSCRIPTEN_KEEPALIVE const char* pl_errors() {
     return give(jsonText(errorsJson()));
 }
 
+// The panel's sections in the lab model's order (lab/panel_sections.h): [{name, title}].
+EMSCRIPTEN_KEEPALIVE const char* pl_sections() {
+    nlohmann::json out = nlohmann::json::array();
+    for (const PanelSectionRow& r : kPanelSections) {
+        out.push_back({{"name", std::string(r.name)}, {"title", std::string(r.title)}});
+    }
+    return give(jsonText(out));
+}
+
 // The page's own parameters from the URL: {"hide-panel": "1"}.
 EMSCRIPTEN_KEEPALIVE const char* pl_page() {
     return lab().pageJson.c_str();
@@ -398,7 +409,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_schema() {
     const Scene& s = lab().state.scene;
     nlohmann::json out = nlohmann::json::array();
     for (const SceneFlagInfo& f : sceneFlags()) {
-        nlohmann::json p = {{"name", f.flag.substr(2)},   {"group", groupOf(f)},
+        nlohmann::json p = {{"name", f.flag.substr(2)},   {"section", std::string(sectionOf(f))},
                             {"shape", f.shape},           {"help", f.help},
                             {"repeatable", f.repeatable}, {"values", flagValues(s, f.flag)}};
         if (f.spec != nullptr) {

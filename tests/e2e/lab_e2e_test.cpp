@@ -18,6 +18,7 @@
 #include "image/heat_map.h"
 #include "image/image_compare.h"
 #include "image/png_io.h"
+#include "lab/panel_sections.h"
 #include "scene/demo_scene.h"
 #include "support/lab_note_cases.h"
 #include "support/reference_check.h"
@@ -791,6 +792,23 @@ TEST_F(LabE2E, ADividerDragNeverTurnsTheCameraAndAClickPicksWhileADragOrbits) {
     drag(1, x0, 150, x0 + 30, 170);
     EXPECT_NE(state("camera"), before) << "a left drag on the view did not orbit";
     EXPECT_EQ(std::stoi(state("divider")), divider);
+    quitWithEsc();
+}
+
+// The panel's sections in the lab model's order (lab/panel_sections.h), as the page's headings
+// are (tests/web): each header below the one before it.
+TEST_F(LabE2E, ThePanelsSectionsAreInTheLabModelsOrder) {
+    start("sections", withSize("400x300"));
+    int above = -1;
+    for (const PanelSectionRow& row : kPanelSections) {
+        SCOPED_TRACE(std::string(row.name));
+        const std::string name = row.section == PanelSection::Split
+                                     ? std::string("split/header")
+                                     : "section/" + std::string(row.name);
+        const int y = findWidget(name).second;
+        EXPECT_GT(y, above);
+        above = y;
+    }
     quitWithEsc();
 }
 

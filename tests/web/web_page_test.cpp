@@ -21,6 +21,7 @@
 #include "image/heat_map.h"
 #include "image/png_io.h"
 #include "io/scene_file.h"
+#include "lab/panel_sections.h"
 #include "lighting/mistake.h"
 #include "lighting/term_view.h"
 #include "reference/pixel_ledger.h"
@@ -1162,6 +1163,35 @@ TEST_F(WebPage, WithTheHiddenPanelAScreenshotOfThePageIsTheRender) {
 
 // The view's gestures as the window's test runs them (tests/support/view_gestures.h), with real
 // pointer events: a click picks on its release, a press moved 3 pixels still picks, a drag
+// The panel's headings in the lab model's order and words (lab/panel_sections.h), as the
+// window's sections are (tests/e2e); the inspect and exercise sections are the page's boxes
+// above the form, its stats the status line.
+TEST_F(WebPage, ThePanelsHeadingsAreTheLabModelsSections) {
+    open("size=400x300");
+    const nlohmann::json shown = browser_->evaluate(
+        "[...document.querySelectorAll('#controls h2[data-section]')].map(h => "
+        "[h.dataset.section, h.textContent])");
+    std::vector<std::pair<std::string, std::string>> want;
+    for (const PanelSectionRow& row : kPanelSections) {
+        if (row.section == PanelSection::Inspect || row.section == PanelSection::Exercise ||
+            row.section == PanelSection::Stats) {
+            continue;
+        }
+        want.emplace_back(std::string(row.name), std::string(row.title));
+    }
+    ASSERT_EQ(shown.size(), want.size()) << shown.dump();
+    for (std::size_t i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(shown[i][0], want[i].first);
+        EXPECT_EQ(shown[i][1], want[i].second);
+    }
+    // Each scene parameter's row is under its section's heading: the grid's in Objects.
+    const nlohmann::json gridSection = browser_->evaluate(
+        "(() => { let h = document.querySelector('[data-parameter=\"grid\"]'); "
+        "while (h && !(h.tagName === 'H2' && h.dataset.section)) h = h.previousElementSibling; "
+        "return h ? h.dataset.section : ''; })()");
+    EXPECT_EQ(gridSection, "objects");
+}
+
 // The keys and the notes they give, as the window's test runs them (tests/support/
 // lab_note_cases.h), with real DevTools key events; then a map the page cannot read, as the
 // window's panel refuses one.
