@@ -173,6 +173,44 @@ static_assert(sizeof(LightKind) == sizeof(std::int32_t), "a light's kind is a GL
 static_assert(fieldsTile(kLightFields, offsetof(LightSource, termColours)),
               "a LightSource member without its kLightFields row");
 
+// The members of LearnOpenGL's light structs as phonglab sets them in the learner's program
+// (the Materials chapter's `Light light;`; Light casters' and Multiple lights' too): each from
+// a kLightFields field, whole or one component of it, so that the learner's names come from the
+// same description as the equations' (render/learner_program reads this list).
+struct LearnerLightMember {
+    const char* name;    // the struct's member: light.NAME
+    const char* field;   // a kLightFields row's name
+    int component = -1;  // -1: the whole field; else that component of a vec3
+};
+inline constexpr LearnerLightMember kLearnerLightMembers[] = {
+    {"position", "position"},
+    {"direction", "direction"},
+    {"ambient", "ambient"},
+    {"diffuse", "diffuse"},
+    {"specular", "specular"},
+    {"constant", "attenuation", 0},  // the chapter's attenuation, term by term
+    {"linear", "attenuation", 1},
+    {"quadratic", "attenuation", 2},
+    {"cutOff", "cosInner"},  // the cosines, as the chapter passes glm::cos(glm::radians(12.5f))
+    {"outerCutOff", "cosOuter"},
+};
+// The kLightFields row a member is made from.
+constexpr const ShaderField& learnerMemberField(const LearnerLightMember& m) {
+    for (const ShaderField& f : kLightFields) {
+        if (std::string_view(f.name) == m.field) return f;
+    }
+    return kLightFields[0];
+}
+constexpr bool learnerMembersNameFields() {
+    for (const LearnerLightMember& m : kLearnerLightMembers) {
+        const ShaderField& f = learnerMemberField(m);
+        if (std::string_view(f.name) != m.field) return false;
+        if (m.component >= 0 && f.type != FieldType::Vec3) return false;
+    }
+    return true;
+}
+static_assert(learnerMembersNameFields(), "a learner light member without its kLightFields field");
+
 // The switches that change the equations themselves rather than their inputs.
 struct ShadingRules {
     bool blinn = false;  // specular from N.H (half vector) instead of R.V

@@ -2,6 +2,8 @@
 #include "render/learner_program.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <regex>
 #include <string_view>
 
@@ -40,10 +42,6 @@ constexpr UniformType kUniformTypes[] = {
     {"material.specular", GL_FLOAT_VEC3, GL_SAMPLER_2D,
      "a vec3 (the Materials chapter) or a sampler2D (Lighting maps)"},
     {"material.shininess", GL_FLOAT, 0, "a float"},
-    {"light.position", GL_FLOAT_VEC3, 0, "a vec3"},
-    {"light.ambient", GL_FLOAT_VEC3, 0, "a vec3"},
-    {"light.diffuse", GL_FLOAT_VEC3, 0, "a vec3"},
-    {"light.specular", GL_FLOAT_VEC3, 0, "a vec3"},
     {"material.emission", GL_SAMPLER_2D, 0,
      "a sampler2D, the emission map (Lighting maps' exercise 3; no emission colour is set)"},
 };
@@ -83,15 +81,49 @@ const char* glslTypeName(GLenum type) {
     }
 }
 
+// Every light struct's member as the learner's program names it ("light.position"), with the
+// member it is.
+struct NamedLightMember {
+    std::string name;
+    const LearnerLightMember* member;
+};
+const std::vector<NamedLightMember>& learnerLightNames() {
+    static const std::vector<NamedLightMember> names = [] {
+        std::vector<NamedLightMember> out;
+        for (const char* prefix : kLearnerLightStructs) {
+            for (const LearnerLightMember& m : kLearnerLightMembers) {
+                out.push_back({std::string(prefix) + "." + m.name, &m});
+            }
+        }
+        return out;
+    }();
+    return names;
+}
+
+// The GL type phonglab sets a light member as: its field's, or a float for one component.
+GLenum memberType(const LearnerLightMember& m) {
+    const FieldType t = learnerMemberField(m).type;
+    if (m.component >= 0 || t == FieldType::Float) return GL_FLOAT;
+    return t == FieldType::Vec3 ? GL_FLOAT_VEC3 : GL_INT;
+}
+
 // A chapter uniform declared with a type phonglab does not set it as keeps 0 (GL refuses a
 // value of another type): the learner hears of it before a check fails.
 std::string typeWarning(const std::string& name, GLenum type) {
+    auto warning = [&](const char* said) {
+        return "uniform " + name + " is declared " + glslTypeName(type) +
+               " in your shader; phonglab " + "sets it as " + said + ": as declared it keeps 0";
+    };
     for (const UniformType& u : kUniformTypes) {
         if (name != u.name || type == u.type || (u.alternative != 0 && type == u.alternative)) {
             continue;
         }
-        return "uniform " + name + " is declared " + glslTypeName(type) +
-               " in your shader; phonglab " + "sets it as " + u.said + ": as declared it keeps 0";
+        return warning(u.said);
+    }
+    for (const NamedLightMember& l : learnerLightNames()) {
+        const GLenum want = memberType(*l.member);
+        if (name != l.name || type == want) continue;
+        return warning(want == GL_FLOAT ? "a float" : want == GL_INT ? "an int" : "a vec3");
     }
     return {};
 }
@@ -166,6 +198,10 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
     for (std::size_t i = 0; i < std::size(kChapterUniformNames); ++i) {
         p.locations_[i] = glGetUniformLocation(id, kChapterUniformNames[i]);
     }
+    for (const NamedLightMember& l : learnerLightNames()) {
+        const GLint at = glGetUniformLocation(id, l.name.c_str());
+        if (at >= 0) p.lightMembers_.push_back({at, l.member});
+    }
     // material.diffuse and .specular are colours in the Materials chapter and maps (sampler2D)
     // in the Lighting maps chapter: which, the program says. A map is given the unit phonglab
     // binds the material's map of that name to (render/map_texture.h).
@@ -199,9 +235,11 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
     }
     std::string set;
     for (const char* n : kChapterUniformNames) set += (set.empty() ? "" : ", ") + std::string(n);
+    for (const NamedLightMember& l : learnerLightNames()) set += ", " + l.name;
     for (const std::string& name : p.program_.looseUniformNames()) {
         bool known = false;
         for (const char* n : kChapterUniformNames) known = known || name == n;
+        for (const NamedLightMember& l : learnerLightNames()) known = known || name == l.name;
         if (!known) {
             p.warnings_.push_back("uniform " + name +
                                   " is declared but phonglab does not set it (it sets " + set +
@@ -241,10 +279,24 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     if (locations_[kMaterialShininessUniform] >= 0) {
         glUniform1f(locations_[kMaterialShininessUniform], u.materialShininess);
     }
-    vec(kLightPositionUniform, u.lightPos);
-    vec(kLightAmbientUniform, u.lightAmbient);
-    vec(kLightDiffuseUniform, u.lightDiffuse);
-    vec(kLightSpecularUniform, u.lightSpecular);
+    // The light struct's members from light 0's fields (kLearnerLightMembers).
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&u.light);
+    for (const LightMemberLocation& l : lightMembers_) {
+        const ShaderField& f = learnerMemberField(*l.member);
+        float v[3] = {};
+        std::memcpy(v, bytes + f.offset, fieldSize(f.type));
+        if (l.member->component >= 0) {
+            glUniform1f(l.location, v[l.member->component]);
+        } else if (f.type == FieldType::Vec3) {
+            glUniform3fv(l.location, 1, v);
+        } else if (f.type == FieldType::Float) {
+            glUniform1f(l.location, v[0]);
+        } else {
+            std::int32_t i = 0;
+            std::memcpy(&i, bytes + f.offset, sizeof i);
+            glUniform1i(l.location, i);
+        }
+    }
 }
 
 }  // namespace phonglab

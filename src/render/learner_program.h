@@ -19,7 +19,7 @@ namespace phonglab {
 // colour the object's material colour, all in world space as the chapter passes them. The
 // Materials chapter's structs too: `uniform Material material;` (each term's colour, the
 // strength in: strength x object colour for a term given as a strength) and `uniform Light
-// light;` (light 0's position and its terms' colours).
+// light;` (light 0: its members as lighting/light_terms.h's kLearnerLightMembers make them).
 struct ChapterUniforms {
     glm::mat4 model{1.0f};
     glm::mat4 view{1.0f};
@@ -31,10 +31,12 @@ struct ChapterUniforms {
     float time = 0.0f;  // seconds (exercise 1)
     glm::vec3 materialAmbient{0.0f}, materialDiffuse{0.0f}, materialSpecular{0.0f};
     float materialShininess = 32.0f;
-    glm::vec3 lightAmbient{0.0f}, lightDiffuse{0.0f}, lightSpecular{0.0f};
+    // Light 0 as the equations see it, in world space: `light`'s members come from it.
+    LightSource light;
 };
 
-// The names, in ChapterUniforms' order, and their places in that list.
+// The names, in ChapterUniforms' order, and their places in that list; `light`'s members are
+// kLearnerLightStructs' with kLearnerLightMembers.
 inline constexpr const char* kChapterUniformNames[] = {"model",
                                                        "view",
                                                        "projection",
@@ -47,10 +49,6 @@ inline constexpr const char* kChapterUniformNames[] = {"model",
                                                        "material.diffuse",
                                                        "material.specular",
                                                        "material.shininess",
-                                                       "light.position",
-                                                       "light.ambient",
-                                                       "light.diffuse",
-                                                       "light.specular",
                                                        "material.emission"};
 enum ChapterUniform : int {
     kModelUniform,
@@ -65,14 +63,12 @@ enum ChapterUniform : int {
     kMaterialDiffuseUniform,
     kMaterialSpecularUniform,
     kMaterialShininessUniform,
-    kLightPositionUniform,
-    kLightAmbientUniform,
-    kLightDiffuseUniform,
-    kLightSpecularUniform,
     kMaterialEmissionUniform,
     kChapterUniformCount
 };
 static_assert(kChapterUniformCount == std::size(kChapterUniformNames));
+// The light structs the learner's program may declare, each light 0's: `uniform Light light;`.
+inline constexpr const char* kLearnerLightStructs[] = {"light"};
 
 class LearnerProgram {
   public:
@@ -102,6 +98,12 @@ class LearnerProgram {
   private:
     gl::ShaderProgram program_;
     GLint locations_[std::size(kChapterUniformNames)] = {};
+    // The light structs' members the program declares, with where it has them.
+    struct LightMemberLocation {
+        GLint location;
+        const LearnerLightMember* member;
+    };
+    std::vector<LightMemberLocation> lightMembers_;
     std::vector<std::string> warnings_;
     std::uint8_t samplers_ = 0;
     std::string vertexText_, fragmentText_;

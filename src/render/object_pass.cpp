@@ -184,11 +184,11 @@ void SceneRenderer::drawLearnerObjects(const LightingFrame& f, const Scene& scen
     u.lightPos = effectiveLightPosition(scene, 0);
     u.lightColor = scene.lights.at(0).color;
     u.time = static_cast<float>(scene.time.value_or(0.0));
-    // The Materials chapter's light: its terms' colours (the one colour unless given), as the
-    // frame has them (the colour animation included).
-    u.lightAmbient = f.lights.at(0).ambient;
-    u.lightDiffuse = f.lights.at(0).diffuse;
-    u.lightSpecular = f.lights.at(0).specular;
+    // Light 0 as the frame has it (its terms' colours, the colour animation included), its
+    // position and direction in world space.
+    u.light = f.lights.at(0);
+    u.light.position = u.lightPos;
+    u.light.direction = scene.lights.at(0).direction;
     const Pipeline pipe = pipeline(Pass::Object, key, d);
     renderState_.apply(pipe.state);
     d.learner->use();

@@ -3,10 +3,12 @@
 // cube and the sphere, in both spaces, for Phong, Blinn and Gouraud, under several lights; a
 // scene without them draws the Basic Lighting chapter's own shader's image to the bit; each
 // term's colour changes its term alone.
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <glm/trigonometric.hpp>
 
 #include "gl/gl_fixture.h"
 #include "gl/gl_reference.h"
@@ -122,6 +124,54 @@ TEST_F(MaterialColourTerms, WithoutThemTheChaptersShaderGivesTheSameImageToTheBi
         EXPECT_EQ(d.maxDiff, 0) << "at " << d.worstX << "," << d.worstY;
         // Not a blank pair: the sphere is lit.
         EXPECT_GT(compareImages(ours, Image(320, 240, ours.at(0, 0))).maxDiff, 100);
+    }
+}
+
+// LearnOpenGL's light struct as the learner's program declares it (Light casters' members
+// too): each member is light 0's, set from kLearnerLightMembers. A fragment shader writes the
+// members out as colours, and each pixel reads back what the scene holds.
+TEST_F(MaterialColourTerms, TheLightStructsMembersAreLightZerosFields) {
+    const std::string vertex = R"(#version 330 core
+layout (location = 0) in vec3 aPos;
+uniform mat4 model, view, projection;
+void main() { gl_Position = projection * view * model * vec4(aPos, 1.0); }
+)";
+    auto fragment = [](const std::string& colour) {
+        return "#version 330 core\nout vec4 FragColor;\nstruct Light { vec3 position; vec3 "
+               "direction; vec3 ambient; vec3 diffuse; vec3 specular; float constant; float "
+               "linear; float quadratic; float cutOff; float outerCutOff; };\nuniform Light "
+               "light;\nvoid main() { FragColor = vec4(" +
+               colour + ", 1.0); }\n";
+    };
+    const Scene scene = sceneFromArgs(
+        {"--size", "64x48", "--camera", "0,0,3", "--target", "0,0,0", "--light-cubes", "off",
+         "--light",
+         "spot:position=0.25,0.5,0.75:direction=0.5,0.25,-1:attenuation=0.5,0.25,0.75:"
+         "cutoff=60,75:ambient=0.2,0.4,0.6:diffuse=0.6,0.4,0.2:specular=0.1,0.9,0.3"});
+    struct Case {
+        const char* colour;
+        glm::vec3 want;
+    };
+    const float cosInner = std::cos(glm::radians(60.0f)), cosOuter = std::cos(glm::radians(75.0f));
+    const std::vector<Case> cases = {
+        {"light.position", {0.25f, 0.5f, 0.75f}},
+        {"vec3(light.direction.xy, -light.direction.z)", {0.5f, 0.25f, 1.0f}},
+        {"light.ambient", {0.2f, 0.4f, 0.6f}},
+        {"light.diffuse", {0.6f, 0.4f, 0.2f}},
+        {"light.specular", {0.1f, 0.9f, 0.3f}},
+        {"vec3(light.constant, light.linear, light.quadratic)", {0.5f, 0.25f, 0.75f}},
+        {"vec3(light.cutOff, light.outerCutOff, 0.0)", {cosInner, cosOuter, 0.0f}},
+    };
+    SceneRenderer renderer;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.colour);
+        const LearnerProgram p =
+            LearnerProgram::fromSource({"light.vert", "light.frag"}, vertex, fragment(c.colour));
+        EXPECT_TRUE(p.warnings().empty()) << p.warnings().front();
+        const Image img = renderImage(renderer, scene, DrawDescription{}.withProgram(p));
+        const Rgba8 centre = img.at(32, 24);  // on the cube
+        const glm::vec3 got = glm::vec3(centre.r, centre.g, centre.b) / 255.0f;
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(got[k], c.want[k], 0.6f / 255.0f) << k;
     }
 }
 
