@@ -6,6 +6,9 @@ add_library(phonglab_app STATIC
   panel_cache.cpp
   widget_layout.cpp
   lab_panel.cpp
+  panel_widgets.cpp
+  inspect_panel.cpp
+  exercise_panel.cpp
   lab_app.cpp
   ../platform/lab_window.cpp)
 # The lab edits a Scene and draws it; it knows nothing of the command line.

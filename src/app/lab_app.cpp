@@ -275,12 +275,11 @@ class Lab {
                                                    object0Mesh_ ? std::optional(normalMatrixFigure_(
                                                                       state_.scene, object0Mesh_))
                                                                 : std::nullopt,
-                                                   state_.meshError, refused_, state_.mapError});
+                                                   refused_});
             }
             checkMeshesAndMaps();
             drawShaderErrors();
-            drawHelpOverlay(state_,
-                            PanelContext{window_.hasMsaa(), layout, std::nullopt, {}, {}, {}});
+            drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}});
             applyViewSettings();
 
             // --- draw --------------------------------------------------------------------

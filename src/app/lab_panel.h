@@ -23,9 +23,7 @@ struct PanelContext {
     WidgetLayout* layout = nullptr;  // records each widget's rectangle when set
     // The "use normal matrix" switch's figures for object 0's mesh (scene/normal_matrix_error).
     std::optional<NormalMatrixError> normalMatrixError;
-    std::string meshError;  // why the last mesh asked for could not be made
-    std::string refused;    // why render would refuse the scene as drawn (refusedAsDrawn)
-    std::string mapError;   // why the last map asked for could not be read
+    std::string refused;  // why render would refuse the scene as drawn (refusedAsDrawn)
 };
 
 // Draws the panel window. Call between ImGui::NewFrame and ImGui::Render. Returns the window's
