@@ -1,9 +1,12 @@
-# The web page: src/web/web_lab.cpp with the portable core and renderer, compiled by Emscripten
-# for WebGL2 into build/web/ (phonglab.js, phonglab.wasm) beside the page's own files (web/).
+# The web page: src/web/ (the lab, its panel's, inspect tool's and exercise's calls) with the
+# portable core and renderer, compiled by Emscripten for WebGL2 into build/web/ (phonglab.js, phonglab.wasm) beside the page's own files (web/).
 set(PHONGLAB_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "where `make web` puts the page")
 
 add_executable(phonglab_web
   web/web_lab.cpp
+  web/web_panel.cpp
+  web/web_inspect.cpp
+  web/web_exercise.cpp
   util/allocation_counter.cpp
   ${PHONGLAB_PORTABLE_CORE}
   ${PHONGLAB_PORTABLE_GL}
