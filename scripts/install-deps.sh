@@ -10,6 +10,9 @@ PACKAGES=(
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libegl-dev
   # Xlib's headers, which GLX's (epoxy/glx.h: the lab's partial present) include
   libx11-dev
+  # the learner's GLSL as a tree (Khronos glslang's front end; its tools: the CMake package
+  # names its validator)
+  glslang-dev glslang-tools
   # meshes: the OBJ reader, and the reference's ray queries
   libtinyobjloader-dev libembree-dev
   # the labels' font (contact sheets) and the films' encoder (`phonglab animate`)

@@ -181,6 +181,15 @@ else()
   target_link_libraries(phonglab_core PUBLIC ${CMAKE_DL_LIBS})
 endif()
 
+# The learner's GLSL as a tree: Khronos glslang's front end (Debian's glslang-dev, static).
+# Its package config links Threads::Threads without finding it.
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED CONFIG)
+add_library(phonglab_glsl STATIC glsl/glsl_tree.cpp)
+target_include_directories(phonglab_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phonglab_glsl PRIVATE glslang::glslang glslang::glslang-default-resource-limits
+                                    phonglab_warnings)
+
 # GL: RAII wrappers, the headless EGL platform, and the scene renderer.
 add_library(phonglab_gl STATIC
   ${PHONGLAB_PORTABLE_GL}
