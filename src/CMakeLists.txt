@@ -189,6 +189,10 @@ add_library(phonglab_glsl STATIC glsl/glsl_tree.cpp)
 target_include_directories(phonglab_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phonglab_glsl PRIVATE glslang::glslang glslang::glslang-default-resource-limits
                                     phonglab_warnings)
+if(PHONGLAB_SANITIZE OR PHONGLAB_FUZZ)
+  # Debian builds glslang without RTTI: UBSan's vptr check would need its classes' typeinfo.
+  target_compile_options(phonglab_glsl PRIVATE -fno-sanitize=vptr)
+endif()
 
 # GL: RAII wrappers, the headless EGL platform, and the scene renderer.
 add_library(phonglab_gl STATIC
