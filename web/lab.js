@@ -378,14 +378,20 @@
       const h = document.createElement("h2");
       h.textContent = title;
       h.dataset.section = "split";
-      const row = document.createElement("div");
-      row.className = "row";
-      row.dataset.parameter = "split";
-      const label = document.createElement("label");
-      label.className = "name";
-      label.textContent = "right side";
-      const value = document.createElement("div");
-      value.className = "value";
+      // A row of the panel's: its name on the left, its controls in `value`.
+      const controlRow = (parameter, name) => {
+        const row = document.createElement("div");
+        row.className = "row";
+        row.dataset.parameter = parameter;
+        const label = document.createElement("label");
+        label.className = "name";
+        label.textContent = name;
+        const value = document.createElement("div");
+        value.className = "value";
+        row.append(label, value);
+        return { row, value };
+      };
+      const { row, value } = controlRow("split", "right side");
       const on = document.createElement("input");
       on.type = "checkbox";
       const pick = document.createElement("select");
@@ -394,16 +400,8 @@
       on.addEventListener("change", apply);
       pick.addEventListener("change", apply);
       value.append(on, pick, " drag the divider on the view");
-      row.append(label, value);
       // As the desktop's: the right half as the heat map of the two halves' difference.
-      const diffRow = document.createElement("div");
-      diffRow.className = "row";
-      diffRow.dataset.parameter = "split-difference";
-      const diffLabel = document.createElement("label");
-      diffLabel.className = "name";
-      diffLabel.textContent = "difference";
-      const diffValue = document.createElement("div");
-      diffValue.className = "value";
+      const { row: diffRow, value: diffValue } = controlRow("split-difference", "difference");
       const diff = document.createElement("input");
       diff.type = "checkbox";
       diff.title = "the right half shows |left - right| as a heat map";
@@ -421,7 +419,6 @@
       diff.addEventListener("change", applyDiff);
       amplify.addEventListener("input", applyDiff);
       diffValue.append(diff, amplify, shown);
-      diffRow.append(diffLabel, diffValue);
       box.append(h, row, diffRow);
       splitRefresh = (s) => {
         on.checked = s.split;

@@ -1,5 +1,4 @@
 // glslang's tree of the learner's shaders: every assignment named with its line and type.
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -7,16 +6,10 @@
 #include <gtest/gtest.h>
 
 #include "glsl/glsl_tree.h"
+#include "util/regular_file.h"
 
 namespace phonglab::glsl {
 namespace {
-
-std::string readFile(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::string listed(const ParsedStage& p) {
     std::ostringstream out;
@@ -32,7 +25,8 @@ std::string listed(const ParsedStage& p) {
 TEST(GlslTree, TheChaptersFragmentShadersAssignmentsAreListedInOrder) {
     std::string path = PHONGLAB_SOURCE_DIR;
     path += "/tests/data/exercises/phong.frag";
-    const ParsedStage p = parseStage(Stage::Fragment, "phong.frag", readFile(path));
+    const ParsedStage p =
+        parseStage(Stage::Fragment, "phong.frag", readRegularFile(path, 1 << 20, "a shader file"));
     ASSERT_TRUE(p.ok) << p.log;
     EXPECT_EQ(listed(p),
               "15 main float ambientStrength =\n"
