@@ -185,7 +185,7 @@ endif()
 # Its package config links Threads::Threads without finding it.
 find_package(Threads REQUIRED)
 find_package(glslang REQUIRED CONFIG)
-add_library(phonglab_glsl STATIC glsl/glsl_tree.cpp)
+add_library(phonglab_glsl STATIC glsl/glsl_tree.cpp glsl/glsl_printer.cpp)
 target_include_directories(phonglab_glsl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phonglab_glsl PRIVATE glslang::glslang glslang::glslang-default-resource-limits
                                     phonglab_warnings)

@@ -95,7 +95,8 @@ phonglab_test(unit_tests unit
   unit/frame_plan_test.cpp
   unit/normal_matrix_error_test.cpp
   unit/shader_constants_test.cpp
-  unit/glsl_tree_test.cpp)
+  unit/glsl_tree_test.cpp
+  unit/glsl_printer_test.cpp)
 target_link_libraries(unit_tests PRIVATE phonglab_cli phonglab_glsl)
 
 phonglab_test(gl_tests gl

@@ -3,10 +3,9 @@
 
 #include <mutex>
 
-#include <glslang/Include/intermediate.h>
-#include <glslang/MachineIndependent/localintermediate.h>
 #include <glslang/Public/ResourceLimits.h>
-#include <glslang/Public/ShaderLang.h>
+
+#include "glsl/stage_tree.h"
 
 namespace phonglab::glsl {
 
@@ -17,6 +16,8 @@ void initializeOnce() {
     static std::once_flag once;
     std::call_once(once, [] { glslang::InitializeProcess(); });
 }
+
+}  // namespace
 
 // The GLSL spelling of a type: "float", "vec3", "mat3", "ivec2", "bool", a struct's name.
 std::string typeName(const glslang::TType& t) {
@@ -67,6 +68,13 @@ std::string typeName(const glslang::TType& t) {
     }
     return scalar;
 }
+
+std::string functionName(const glslang::TIntermAggregate& f) {
+    const std::string mangled = f.getName().c_str();
+    return mangled.substr(0, mangled.find('('));
+}
+
+namespace {
 
 // The name of what an l-value sets, as the learner writes it.
 std::string lvalueName(glslang::TIntermTyped* n) {
@@ -133,8 +141,7 @@ class AssignmentWalk : public glslang::TIntermTraverser {
 
     bool visitAggregate(glslang::TVisit visit, glslang::TIntermAggregate* n) override {
         if (n->getOp() == glslang::EOpFunction && visit == glslang::EvPreVisit) {
-            const std::string mangled = n->getName().c_str();
-            function_ = mangled.substr(0, mangled.find('('));
+            function_ = functionName(*n);
         }
         return true;
     }
@@ -162,25 +169,55 @@ class AssignmentWalk : public glslang::TIntermTraverser {
 
 }  // namespace
 
-ParsedStage parseStage(Stage stage, std::string_view name, const std::string& text) {
+StageTree::StageTree() : parsed_(std::make_unique<Parsed>()) {}
+StageTree::~StageTree() = default;
+StageTree::StageTree(StageTree&&) noexcept = default;
+StageTree& StageTree::operator=(StageTree&&) noexcept = default;
+
+StageTree StageTree::parse(Stage stage, std::string_view name, const std::string& text) {
     initializeOnce();
+    StageTree t;
+    t.stage_ = stage;
+    t.text_ = text;
     const EShLanguage language = stage == Stage::Vertex ? EShLangVertex : EShLangFragment;
-    glslang::TShader shader(language);
+    t.parsed_->shader = std::make_unique<glslang::TShader>(language);
+    glslang::TShader& shader = *t.parsed_->shader;
     const std::string fileName(name);
-    const char* strings[] = {text.c_str()};
-    const int lengths[] = {static_cast<int>(text.size())};
+    const char* strings[] = {t.text_.c_str()};
+    const int lengths[] = {static_cast<int>(t.text_.size())};
     const char* names[] = {fileName.c_str()};
     shader.setStringsWithLengthsAndNames(strings, lengths, names, 1);
     // No client: GLSL as an OpenGL driver reads it (with one, glslang holds the program to
     // SPIR-V's rules, a location for every uniform).
+    t.ok_ = shader.parse(GetDefaultResources(), 330, ECoreProfile, false, false, EShMsgDefault);
+    t.log_ = shader.getInfoLog();
+    if (t.parsed_->root() == nullptr) t.ok_ = false;
+    return t;
+}
+
+std::string StageTree::lineText(int n) const {
+    std::size_t at = 0;
+    for (int i = 1; i < n; ++i) {
+        at = text_.find('\n', at);
+        if (at == std::string::npos) return {};
+        ++at;
+    }
+    if (at > text_.size()) return {};
+    const std::size_t end = text_.find('\n', at);
+    std::string line = text_.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return line;
+}
+
+ParsedStage parseStage(Stage stage, std::string_view name, const std::string& text) {
+    const StageTree tree = StageTree::parse(stage, name, text);
     ParsedStage out;
-    out.ok = shader.parse(GetDefaultResources(), 330, ECoreProfile, false, false, EShMsgDefault);
-    out.log = shader.getInfoLog();
+    out.ok = tree.ok();
+    out.log = tree.log();
     if (!out.ok) return out;
-    glslang::TIntermediate* tree = shader.getIntermediate();
-    if (tree == nullptr || tree->getTreeRoot() == nullptr) return out;
+    const PoolScope pool;
     AssignmentWalk walk(out.assignments);
-    tree->getTreeRoot()->traverse(&walk);
+    tree.parsed().root()->traverse(&walk);
     return out;
 }
 

@@ -2,6 +2,7 @@
 // and the variables they set, the start of the line-by-line analysis of the learner's code.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,35 @@ struct ParsedStage {
     // In the order of the source, function by function (a call's body is listed once, where
     // its function is defined).
     std::vector<Assignment> assignments;
+};
+
+// One stage parsed by glslang and kept (the printer walks it again): move-only.
+class StageTree {
+  public:
+    // Parses `text` (GLSL 330 core, as the chapters write it; its #version decides) as `stage`;
+    // `name` names it in the messages.
+    static StageTree parse(Stage stage, std::string_view name, const std::string& text);
+    StageTree();
+    ~StageTree();
+    StageTree(StageTree&&) noexcept;
+    StageTree& operator=(StageTree&&) noexcept;
+
+    bool ok() const { return ok_; }
+    const std::string& log() const { return log_; }
+    Stage stage() const { return stage_; }
+    const std::string& text() const { return text_; }
+    // The learner's line `n` (1-based), without its newline; empty past the end.
+    std::string lineText(int n) const;
+
+    struct Parsed;  // glslang's objects (stage_tree.h)
+    const Parsed& parsed() const { return *parsed_; }
+
+  private:
+    std::unique_ptr<Parsed> parsed_;
+    bool ok_ = false;
+    std::string log_;
+    Stage stage_ = Stage::Vertex;
+    std::string text_;
 };
 
 // Parses `text` (GLSL 330 core, as the chapters write it; its #version decides) as `stage`;

@@ -1,0 +1,64 @@
+// The learner's stage printed back as GLSL from glslang's tree: for the page as GLSL ES 3.00
+// (every implicit conversion written out, which ES does not make), and for the line-by-line
+// analysis with a probe after every assignment, each value written to the trace in the order
+// the program runs. Each printed line keeps the learner's line it came from, so that a
+// driver's message still names the learner's file and line.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glsl/glsl_tree.h"
+
+namespace phonglab::glsl {
+
+enum class Dialect { Core330, Es300 };
+
+// A place the trace records: an assignment, a function's return, a fragment input as main
+// starts. Its values are the trace's floats after its id (ints and bools as floats, a matrix
+// by columns).
+struct Site {
+    enum class Kind { Assignment, Return, Input };
+    Kind kind = Kind::Assignment;
+    int line = 0, column = 0;
+    std::string target;  // as the learner names it: "lightDir", "l.position", "color.rgb"
+    // The variable it sets ("l" for l.position), or a function's "calcLight()" for a return.
+    std::string root;
+    std::string type;  // "vec3", "float", "mat3"
+    int components = 0;
+    std::string function;
+    std::string op;  // "=", "+=", ...; "return", "in"
+    // The variables and functions ("calcLight()") its value is made of.
+    std::vector<std::string> reads;
+};
+
+// The trace leaves a stage through kTraceVec4s vec4s: the fragment stage's outputs 1 to 7 (the
+// learner's colour stays at 0), the vertex stage's varyings _plV0 to _plV6. The first float is
+// how many the program wrote, then kTraceSlots of them from the uniform _plBase on.
+inline constexpr int kTraceVec4s = 7;
+inline constexpr int kTraceSlots = kTraceVec4s * 4 - 1;
+// The most floats a trace counts (a loop that runs on stops being recorded).
+inline constexpr int kTraceLimit = 4096;
+
+struct PrintOptions {
+    Dialect dialect = Dialect::Core330;
+    bool record = false;  // a probe at every site, the trace out as the stage's
+    // A fragment stage that hands the vertex stage's trace (varyings _plV0..6) to its outputs.
+    bool passThrough = false;
+};
+
+struct PrintedStage {
+    bool ok = false;
+    std::string error;  // what the printer cannot print ("switch statements"), when not ok
+    std::string text;
+    // Each line of `text` (1-based through origins[0]): the learner's line it came from, 0 for
+    // a line of phonglab's.
+    std::vector<int> origins;
+    std::vector<Site> sites;  // by id, when recording
+    // What the dialect changes that the learner should know ("uniform gain's initializer ...").
+    std::vector<std::string> warnings;
+};
+
+PrintedStage printStage(const StageTree& tree, const PrintOptions& options);
+
+}  // namespace phonglab::glsl
