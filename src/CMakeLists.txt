@@ -48,6 +48,8 @@ set(PHONGLAB_PORTABLE_CORE
   exercise/figure_text.cpp
   exercise/report_text.cpp
   exercise/report_json.cpp
+  exercise/chapter_quantities.cpp
+  exercise/line_finding.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp
@@ -201,9 +203,11 @@ add_library(phonglab_gl STATIC
   platform/file_watcher.cpp
   render/tessellation_sweep.cpp
   exercise/exercise_runner.cpp
+  render/learner_trace.cpp
+  exercise/line_analysis.cpp
   ${PHONGLAB_EMBEDDED}
   ${PHONGLAB_EMBEDDED_STARTERS})
-target_link_libraries(phonglab_gl PUBLIC phonglab_core PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}
+target_link_libraries(phonglab_gl PUBLIC phonglab_core phonglab_glsl PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}
                                   PRIVATE phonglab_warnings)
 phonglab_precompile_like(phonglab_gl phonglab_core)
 

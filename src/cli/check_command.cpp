@@ -12,6 +12,7 @@
 #include "cli/scene_flags.h"
 #include "exercise/battery_images.h"
 #include "exercise/grade.h"
+#include "exercise/line_analysis.h"
 #include "exercise/report_json.h"
 #include "exercise/report_text.h"
 #include "image/atomic_file.h"
@@ -85,8 +86,17 @@ int runCheck(const CheckArgs& args) {
     SceneRenderer renderer;
     const LearnerProgram program = buildLearnerProgram(args.learner, renderer.shaders().es());
     const std::vector<Image> yours = drawBattery(renderer, program, battery);
-    const CheckReport r = gradeExercise(*exercise, battery, yours, fixed,
-                                        {program.vertexText(), program.fragmentText()});
+    CheckReport r = gradeExercise(*exercise, battery, yours, fixed,
+                                  {program.vertexText(), program.fragmentText()});
+    // A failing program's first wrong line, from its values at the pixels (exercise/line_analysis.h).
+    std::string lineUnavailable;
+    if (!r.passed && r.diagnosis) {
+        const LearnerTrace trace =
+            LearnerTrace::build(args.learner, program.vertexText(), program.fragmentText());
+        const LineAnalysis a = analyzeLines(renderer, trace, checkRequest(r, battery, args.learner));
+        lineUnavailable = a.unavailable;
+        addLineFinding(r, a);
+    }
 
     // The first failing scene's images, for a person to look at.
     std::vector<std::string> written;
@@ -130,6 +140,9 @@ int runCheck(const CheckArgs& args) {
         std::cout << verdictText(r) << "\n";
         if (r.diagnosis) {
             const Diagnosis& d = *r.diagnosis;
+            if (d.line && d.message != lineFindingText(*d.line)) {
+                std::cout << "first wrong line: " << lineFindingText(*d.line) << "\n";
+            }
             std::cout << "diagnosis: " << d.message << "\n";
             if (d.x >= 0) std::cout << "  " << pixelText(d) << "\n";
         }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "exercise/constant_fit.h"
+#include "exercise/line_finding.h"
 #include "exercise/verdicts.h"
 #include "image/image.h"
 #include "lighting/mistake.h"
@@ -23,6 +24,9 @@ struct Diagnosis {
     Rgba8 yours, expected;
     std::string ledger;   // the expected pixel's figures, as a line
     std::string message;  // the diagnosis in words
+    // The first line of the learner's code whose value is not what it stands for (the line
+    // analysis's, exercise/line_analysis.h); none when it names none or did not run.
+    std::optional<LineFinding> line;
 };
 
 // The battery's scenes that fail, and their images.

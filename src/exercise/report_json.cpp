@@ -49,7 +49,16 @@ nlohmann::ordered_json checkReportJson(const CheckReport& r,
               {"yours", {d.yours.r, d.yours.g, d.yours.b}},
               {"expected", {d.expected.r, d.expected.g, d.expected.b}}}},
             {"ledger", d.ledger},
-            {"message", d.message}};
+            {"message", d.message},
+            {"line", d.line ? Json{{"file", d.line->file},
+                                   {"line", d.line->line},
+                                   {"code", d.line->code},
+                                   {"variable", d.line->variable.empty() ? Json(nullptr)
+                                                                         : Json(d.line->variable)},
+                                   {"yours", d.line->yours},
+                                   {"expected", d.line->expected},
+                                   {"relation", d.line->relation}}
+                            : Json(nullptr)}};
     } else {
         j["diagnosis"] = nullptr;
     }

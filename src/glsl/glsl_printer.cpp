@@ -557,6 +557,14 @@ class Printer {
             emit(line, decl + ";");
         }
     }
+    bool isOutput(const std::string& n) const {
+        for (TIntermSymbol* g : globals_) {
+            if (n == g->getName().c_str() && g->getQualifier().storage == glslang::EvqVaryingOut) {
+                return true;
+            }
+        }
+        return false;
+    }
     bool globalNamed(const std::string& n) const {
         for (TIntermSymbol* g : globals_) {
             if (n == g->getName().c_str()) return true;
@@ -812,6 +820,7 @@ class Printer {
         s.op = text;
         s.reads = readsOf(b->getRight());
         if (op != glslang::EOpAssign) s.reads.insert(s.reads.begin(), s.root);
+        s.output = s.root.rfind("gl_", 0) == 0 || isOutput(s.root);
         // An index read by the l-value (a[i] = ...) is read too.
         if (!b->getLeft()->getAsSymbolNode()) {
             for (const std::string& r : readsOf(b->getLeft())) {

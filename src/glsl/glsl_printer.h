@@ -30,6 +30,7 @@ struct Site {
     std::string op;  // "=", "+=", ...; "return", "in"
     // The variables and functions ("calcLight()") its value is made of.
     std::vector<std::string> reads;
+    bool output = false;  // it sets the stage's output (an `out` variable, gl_Position)
 };
 
 // The trace leaves a stage through kTraceVec4s vec4s: the fragment stage's outputs 1 to 7 (the

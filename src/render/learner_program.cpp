@@ -163,12 +163,20 @@ LearnerProgram LearnerProgram::build(const LearnerShaderFiles& files, bool es) {
 LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
                                           const std::string& vertexText,
                                           const std::string& fragmentText, bool es) {
+    return fromStages(files, learnerStage(GL_VERTEX_SHADER, files.vertex, vertexText, es),
+                      learnerStage(GL_FRAGMENT_SHADER, files.fragment, fragmentText, es),
+                      vertexText, fragmentText);
+}
+
+LearnerProgram LearnerProgram::fromStages(const LearnerShaderFiles& files,
+                                          const gl::ShaderStage& vertex,
+                                          const gl::ShaderStage& fragment,
+                                          const std::string& vertexText,
+                                          const std::string& fragmentText) {
     LearnerProgram p;
     p.vertexText_ = vertexText;
     p.fragmentText_ = fragmentText;
-    const gl::ShaderStage stages[] = {
-        learnerStage(GL_VERTEX_SHADER, files.vertex, p.vertexText_, es),
-        learnerStage(GL_FRAGMENT_SHADER, files.fragment, p.fragmentText_, es)};
+    const gl::ShaderStage stages[] = {vertex, fragment};
     const gl::ShaderProgram::AttributeBinding attributes[] = {{"aPos", location::kPosition},
                                                               {"aNormal", location::kNormal},
                                                               {"aTexCoords", location::kTexCoord}};
@@ -251,6 +259,11 @@ LearnerProgram LearnerProgram::fromSource(const LearnerShaderFiles& files,
 
 void LearnerProgram::use() const {
     program_.use();
+}
+
+void LearnerProgram::setInt(const char* name, int value) const {
+    program_.use();
+    glUniform1i(glGetUniformLocation(program_.id(), name), value);
 }
 
 void LearnerProgram::setObject(const ChapterUniforms& u) const {

@@ -82,9 +82,18 @@ class LearnerProgram {
     static LearnerProgram fromSource(const LearnerShaderFiles& files, const std::string& vertexText,
                                      const std::string& fragmentText, bool es = false);
 
+    // The same from stages made otherwise (the line-by-line trace's, printed from the learner's
+    // tree): `vertexText` and `fragmentText` are the learner's, for the hints.
+    static LearnerProgram fromStages(const LearnerShaderFiles& files, const gl::ShaderStage& vertex,
+                                     const gl::ShaderStage& fragment, const std::string& vertexText,
+                                     const std::string& fragmentText);
+
     // Uses the program and sets the uniforms it declares (the others are left).
     void use() const;
     void setObject(const ChapterUniforms& u) const;  // every uniform; call after use()
+    // Uses the program and sets an int uniform of phonglab's own (the trace's _plBase), which
+    // keeps its value through the draws that use the program.
+    void setInt(const char* name, int value) const;
 
     // "uniform ambientStrength is declared but phonglab does not set it (it sets model, ...)"
     const std::vector<std::string>& warnings() const { return warnings_; }

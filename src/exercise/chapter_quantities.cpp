@@ -1,0 +1,348 @@
+// The quantities' rows: each right form and each known wrong form of one, with its math, in the
+// order they are preferred when a variable's values fit more than one.
+#include "exercise/chapter_quantities.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "scene/lighting_frame.h"
+
+namespace phonglab {
+
+namespace {
+
+using Floats = std::vector<float>;
+
+Floats v3(const glm::vec3& v) {
+    return {v.x, v.y, v.z};
+}
+Floats v4(const glm::vec4& v) {
+    return {v.x, v.y, v.z, v.w};
+}
+Floats s1(float v) {
+    return {v};
+}
+
+glm::vec3 aPos(const ProbePoint& p) {
+    return glm::vec3(glm::inverse(p.model) * glm::vec4(p.position, 1.0f));
+}
+// The normal before any matrix, as the mesh gives it (interpolated): the inverse of the normal
+// matrix transpose(inverse(mat3(model))) is transpose(mat3(model)).
+glm::vec3 aNormal(const ProbePoint& p) {
+    return glm::transpose(glm::mat3(p.model)) * p.normalInterpolated;
+}
+glm::vec4 clip(const ProbePoint& p) {
+    return p.projection * p.view * glm::vec4(p.position, 1.0f);
+}
+glm::vec3 N(const ProbePoint& p) {
+    return glm::normalize(p.normalInterpolated);
+}
+glm::vec3 Lu(const ProbePoint& p) {
+    return p.lightPos - p.position;
+}
+glm::vec3 L(const ProbePoint& p) {
+    return glm::normalize(Lu(p));
+}
+glm::vec3 Vu(const ProbePoint& p) {
+    return p.viewPos - p.position;
+}
+glm::vec3 V(const ProbePoint& p) {
+    return glm::normalize(Vu(p));
+}
+glm::vec3 R(const ProbePoint& p) {
+    return glm::reflect(-L(p), N(p));
+}
+glm::vec3 H(const ProbePoint& p) {
+    return glm::normalize(L(p) + V(p));
+}
+float phongBase(const ProbePoint& p) {
+    return std::max(glm::dot(V(p), R(p)), 0.0f);
+}
+float blinnBase(const ProbePoint& p) {
+    return std::max(glm::dot(N(p), H(p)), 0.0f);
+}
+const LightLedger& light0(const ProbePoint& p) {
+    static const LightLedger none;
+    return p.ledger.lights.empty() ? none : p.ledger.lights[0];
+}
+// A term without the object's colour, as the Basic Lighting chapter's variables hold it (the
+// Materials chapters' terms carry the material's colours and have no objectColor).
+glm::vec3 withoutObject(const ProbePoint& p, const glm::vec3& term) {
+    if (p.materialColours) return term;
+    glm::vec3 out(0.0f);
+    for (int i = 0; i < 3; ++i) {
+        out[i] = std::fabs(p.objectColor[i]) > 1e-6f ? term[i] / p.objectColor[i] : 0.0f;
+    }
+    return out;
+}
+
+using enum QuantityForm;
+using enum QuantityFit;
+
+// The rows. Order matters only among forms that fit the same values: earlier is preferred.
+const QuantityRow kRows[] = {
+    // Where the fragment is, and its normal.
+    {"P", "P", true, Point, Exact, "FragPos, the fragment's position",
+     [](const ProbePoint& p) { return v3(p.position); }},
+    {"clip", "clip", true, Value, Exact, "gl_Position, the clip-space position",
+     [](const ProbePoint& p) { return v4(clip(p)); }},
+    {"Ni", "Ni", true, Direction, Exact, "Normal, the normal through the normal matrix",
+     [](const ProbePoint& p) { return v3(p.normalInterpolated); }},
+    {"N", "N", true, Direction, Exact, "norm, the unit normal: normalize(Normal)",
+     [](const ProbePoint& p) { return v3(N(p)); }},
+    {"lightPosView", "lightPosView", true, Value, Exact,
+     "the light's position in view space: view * vec4(lightPos, 1.0)",
+     [](const ProbePoint& p) { return v3(glm::vec3(p.view * glm::vec4(p.lightPos, 1.0f))); }},
+    // The vectors of the lighting.
+    {"Lu", "Lu", true, Direction, Exact, "lightPos - FragPos, towards the light",
+     [](const ProbePoint& p) { return v3(Lu(p)); }},
+    {"L", "L", true, Direction, Exact, "L, the unit vector to the light",
+     [](const ProbePoint& p) { return v3(L(p)); }},
+    {"Vu", "Vu", true, Direction, Exact, "viewPos - FragPos, towards the viewer",
+     [](const ProbePoint& p) { return v3(Vu(p)); }},
+    {"V", "V", true, Direction, Exact, "V, the unit vector to the viewer",
+     [](const ProbePoint& p) { return v3(V(p)); }},
+    {"R", "R", true, Direction, Exact, "R, the light reflected: reflect(-lightDir, norm)",
+     [](const ProbePoint& p) { return v3(R(p)); }},
+    {"H", "H", true, Direction, Exact, "H, the halfway vector: normalize(lightDir + viewDir)",
+     [](const ProbePoint& p) { return v3(H(p)); }},
+    // The factors.
+    {"NdotL", "NdotL", true, Value, Exact, "dot(N, L)",
+     [](const ProbePoint& p) { return s1(glm::dot(N(p), L(p))); }},
+    {"diff", "diff", true, Value, Exact, "the diffuse factor max(dot(N, L), 0.0)",
+     [](const ProbePoint& p) { return s1(std::max(glm::dot(N(p), L(p)), 0.0f)); }},
+    {"RdotV", "RdotV", true, Value, Exact, "dot(V, R)",
+     [](const ProbePoint& p) { return s1(glm::dot(V(p), R(p))); }},
+    {"NdotH", "NdotH", true, Value, Exact, "dot(N, H)",
+     [](const ProbePoint& p) { return s1(glm::dot(N(p), H(p))); }},
+    {"base", "base", true, Value, Exact, "the specular base max(dot(V, R), 0.0)",
+     [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
+    {"baseBlinn", "base", true, Value, Exact, "the specular base max(dot(N, H), 0.0)",
+     [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
+    {"spec", "spec", true, Value, Power,
+     "the specular factor pow(max(dot(V, R), 0.0), shininess)",
+     [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
+    {"specBlinn", "spec", true, Value, Power,
+     "the specular factor pow(max(dot(N, H), 0.0), shininess)",
+     [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
+    // The terms, with and without the object's colour, at the learner's strengths.
+    {"ambient", "ambient", true, Value, Scale, "the ambient term: ambientStrength * lightColor",
+     [](const ProbePoint& p) { return v3(withoutObject(p, light0(p).ambient)); }},
+    {"ambientOc", "ambient", true, Value, Scale, "the ambient term times objectColor",
+     [](const ProbePoint& p) { return v3(light0(p).ambient); }},
+    {"diffuse", "diffuse", true, Value, Scale, "the diffuse term: diff * lightColor",
+     [](const ProbePoint& p) { return v3(withoutObject(p, light0(p).diffuse)); }},
+    {"diffuseOc", "diffuse", true, Value, Scale, "the diffuse term times objectColor",
+     [](const ProbePoint& p) { return v3(light0(p).diffuse); }},
+    {"specular", "specular", true, Value, Scale,
+     "the specular term: specularStrength * spec * lightColor",
+     [](const ProbePoint& p) { return v3(withoutObject(p, light0(p).specular)); }},
+    {"specularOc", "specular", true, Value, Scale, "the specular term times objectColor",
+     [](const ProbePoint& p) { return v3(light0(p).specular); }},
+    {"result", "result", true, Value, Exact,
+     "the colour: (ambient + diffuse + specular) * objectColor",
+     [](const ProbePoint& p) { return v3(p.ledger.colorUnclamped); }},
+    {"FragColor", "FragColor", true, Value, Exact, "FragColor = vec4(result, 1.0)",
+     [](const ProbePoint& p) { return v4(glm::vec4(p.ledger.colorUnclamped, 1.0f)); }},
+
+    // Wrong forms. FragPos:
+    {"P-model", "P", false, Value, Exact,
+     "FragPos in model space: the model matrix is not applied (FragPos = aPos)",
+     [](const ProbePoint& p) { return v3(aPos(p)); }},
+    {"P-clip", "P", false, Value, Exact,
+     "FragPos in clip space (projection * view * model), where the lighting needs world space",
+     [](const ProbePoint& p) { return v3(glm::vec3(clip(p))); }},
+    {"P-ndc", "P", false, Value, Exact,
+     "FragPos in normalized device coordinates (clip space divided by w)",
+     [](const ProbePoint& p) {
+         const glm::vec4 c = clip(p);
+         return v3(glm::vec3(c) / c.w);
+     }},
+    // The normal:
+    {"Ni-model", "Ni", false, Value, Exact,
+     "the model-space normal: the normal matrix is not applied (Normal = aNormal)",
+     [](const ProbePoint& p) { return v3(aNormal(p)); }},
+    {"N-model", "N", false, Value, Exact,
+     "the model-space normal, normalized: the normal matrix is not applied",
+     [](const ProbePoint& p) { return v3(glm::normalize(aNormal(p))); }},
+    {"Ni-mat3", "Ni", false, Value, Exact,
+     "the normal through mat3(model), not the normal matrix transpose(inverse(mat3(model))): "
+     "tilted where the object is scaled unevenly",
+     [](const ProbePoint& p) { return v3(glm::mat3(p.model) * aNormal(p)); }},
+    {"N-mat3", "N", false, Value, Exact,
+     "the normal through mat3(model), normalized, not through the normal matrix: tilted where "
+     "the object is scaled unevenly",
+     [](const ProbePoint& p) { return v3(glm::normalize(glm::mat3(p.model) * aNormal(p))); }},
+    {"Ni-point", "Ni", false, Value, Exact,
+     "the normal as a point (w = 1.0): the model's translation is added to it",
+     [](const ProbePoint& p) { return v3(glm::vec3(p.model * glm::vec4(aNormal(p), 1.0f))); }},
+    {"N-point", "N", false, Value, Exact,
+     "the normal as a point (w = 1.0), normalized: the model's translation is added to it",
+     [](const ProbePoint& p) {
+         return v3(glm::normalize(glm::vec3(p.model * glm::vec4(aNormal(p), 1.0f))));
+     }},
+    {"N-unnormalized", "N", false, Direction, Exact,
+     "the normal as interpolated, not normalized: normalize(Normal) is missing",
+     [](const ProbePoint& p) { return v3(p.normalInterpolated); }},
+    // The light and view vectors:
+    {"L-negated", "L", false, Direction, Exact,
+     "the light direction reversed: normalize(FragPos - lightPos) points from the light",
+     [](const ProbePoint& p) { return v3(-L(p)); }},
+    {"L-unnormalized", "L", false, Direction, Exact,
+     "lightPos - FragPos not normalized: its length is the distance to the light",
+     [](const ProbePoint& p) { return v3(Lu(p)); }},
+    {"L-negated-unnormalized", "L", false, Direction, Exact,
+     "FragPos - lightPos: reversed and not normalized",
+     [](const ProbePoint& p) { return v3(-Lu(p)); }},
+    {"V-negated", "V", false, Direction, Exact,
+     "the view direction reversed: normalize(FragPos - viewPos) points from the viewer",
+     [](const ProbePoint& p) { return v3(-V(p)); }},
+    {"V-unnormalized", "V", false, Direction, Exact,
+     "viewPos - FragPos not normalized: its length is the distance to the viewer",
+     [](const ProbePoint& p) { return v3(Vu(p)); }},
+    {"V-negated-unnormalized", "V", false, Direction, Exact,
+     "FragPos - viewPos: reversed and not normalized",
+     [](const ProbePoint& p) { return v3(-Vu(p)); }},
+    {"R-negated", "R", false, Direction, Exact,
+     "reflect(lightDir, norm): reflect() wants the vector from the light, -lightDir",
+     [](const ProbePoint& p) { return v3(-R(p)); }},
+    {"H-unnormalized", "H", false, Direction, Exact,
+     "lightDir + viewDir not normalized", [](const ProbePoint& p) { return v3(L(p) + V(p)); }},
+    // The factors:
+    {"diff-unclamped", "diff", false, Value, Exact,
+     "dot(norm, lightDir) without max(..., 0.0): negative where the face turns from the light",
+     [](const ProbePoint& p) { return s1(glm::dot(N(p), L(p))); }},
+    {"base-unclamped", "base", false, Value, Exact,
+     "dot(viewDir, reflectDir) without max(..., 0.0)",
+     [](const ProbePoint& p) { return s1(glm::dot(V(p), R(p))); }},
+    {"spec-ndotl", "spec", false, Value, Power,
+     "the specular from the diffuse factor max(dot(norm, lightDir), 0.0), not from the view and "
+     "the reflection",
+     [](const ProbePoint& p) { return s1(std::max(glm::dot(N(p), L(p)), 0.0f)); }},
+    // The terms:
+    {"ambient-uncoloured", "ambient", false, Value, Scale,
+     "the ambient strength alone: lightColor is not applied",
+     [](const ProbePoint&) { return v3(glm::vec3(1.0f)); }},
+    {"diffuse-uncoloured", "diffuse", false, Value, Scale,
+     "the diffuse factor alone: lightColor is not applied",
+     [](const ProbePoint& p) { return v3(glm::vec3(std::max(glm::dot(N(p), L(p)), 0.0f))); }},
+    {"result-no-object", "result", false, Value, Exact,
+     "the terms' sum without objectColor",
+     [](const ProbePoint& p) { return v3(withoutObject(p, p.ledger.colorUnclamped)); }},
+};
+
+// The names that say which quantity a variable is, lower case without underscores.
+struct QuantityNames {
+    std::string_view key;
+    std::string_view names[12];
+};
+const QuantityNames kNames[] = {
+    {"P", {"fragpos", "pos", "position", "worldpos", "fragposition", "p", "worldposition",
+           "vertexpos", "fragmentposition"}},
+    {"clip", {"glposition", "clippos", "clip"}},
+    {"N", {"norm", "n", "normalized", "unitnormal", "nrm", "nnormal", "normaldir"}},
+    {"Ni", {"normal", "worldnormal", "interpolatednormal"}},
+    {"L", {"lightdir", "l", "tolight", "lightdirection", "ldir", "lightvec", "lightvector",
+           "lightdirn", "lightray"}},
+    {"V", {"viewdir", "v", "eye", "toeye", "toview", "viewdirection", "eyedir", "viewvec",
+           "toviewer", "vdir", "eyevec", "camdir"}},
+    {"R", {"reflectdir", "r", "reflection", "reflected", "reflectdirection", "refl", "reflectvec"}},
+    {"H", {"halfwaydir", "h", "halfway", "halfvector", "halfdir", "halfwayvector"}},
+    {"diff", {"diff", "ndotl", "lambert", "diffusefactor", "diffuseintensity", "df",
+              "diffusestrengthfactor"}},
+    {"spec", {"spec", "specfactor", "shine", "specularfactor", "specintensity",
+              "specularintensity", "sp", "specpower"}},
+    {"ambient", {"ambient", "amb", "ambientcolor", "ambientlight", "ambientcolour", "ambientterm"}},
+    {"diffuse", {"diffuse", "diffusecolor", "diffuselight", "diffusecolour", "diffuseterm"}},
+    {"specular", {"specular", "specularcolor", "specularlight", "specularcolour", "specularterm"}},
+    {"result", {"result", "color", "colour", "lighting", "final", "finalcolor", "res", "total",
+                "finalcolour", "lit"}},
+    {"FragColor", {"fragcolor", "outcolor", "outcolour", "fragcolour", "fragment"}},
+    {"lightPosView", {"lightpos", "lightposition", "viewlightpos", "lightposview"}},
+};
+
+}  // namespace
+
+std::span<const QuantityRow> quantityRows() {
+    return kRows;
+}
+
+const QuantityRow* quantityRow(std::string_view key) {
+    for (const QuantityRow& r : kRows) {
+        if (r.key == key) return &r;
+    }
+    return nullptr;
+}
+
+std::string_view quantityNamed(std::string_view variable) {
+    // The last part of a member or a swizzle's base: "fs_in.FragPos" is FragPos.
+    std::string_view base = variable;
+    if (const std::size_t dot = base.rfind('.'); dot != std::string_view::npos) {
+        const std::string_view after = base.substr(dot + 1);
+        const bool swizzle = after.find_first_not_of("xyzwrgba") == std::string_view::npos;
+        base = swizzle ? base.substr(0, dot) : after;
+        if (swizzle) {
+            if (const std::size_t d = base.rfind('.'); d != std::string_view::npos) {
+                base = base.substr(d + 1);
+            }
+        }
+    }
+    std::string folded;
+    for (char c : base) {
+        if (c != '_') folded += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    // A renamed local ("lightPos_2") keeps its name's meaning.
+    while (!folded.empty() && std::isdigit(static_cast<unsigned char>(folded.back()))) {
+        folded.pop_back();
+    }
+    for (const QuantityNames& q : kNames) {
+        for (std::string_view n : q.names) {
+            if (!n.empty() && n == folded) return q.key;
+        }
+    }
+    return {};
+}
+
+std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace) {
+    std::vector<float> v = row.value(p);
+    if (!viewSpace || row.form == QuantityForm::Value || v.size() != 3) return v;
+    const glm::vec3 x(v[0], v[1], v[2]);
+    const glm::vec3 y = row.form == QuantityForm::Point
+                            ? glm::vec3(p.view * glm::vec4(x, 1.0f))
+                            : glm::mat3(p.view) * x;
+    return {y.x, y.y, y.z};
+}
+
+ProbePoint probePoint(const Scene& expected, const std::string& scene, const ExerciseTraits& t,
+                      int x, int y) {
+    ProbePoint p;
+    p.scene = scene;
+    p.x = x;
+    p.y = y;
+    p.ledger = referenceLedger(expected, x, y);
+    p.onObject = p.ledger.hit == SurfaceKind::Object;
+    const LightingFrame f = lightingFrame(expected);
+    p.view = f.view;
+    p.projection = f.projection;
+    if (p.onObject && p.ledger.index < f.objects.size()) p.model = f.objects[p.ledger.index].model;
+    // The ledger is in the scene's lighting space; the chapter's uniforms are in world space.
+    const bool view = f.surfaceSpace == LightingSpace::View;
+    const glm::mat4 toWorld = view ? glm::inverse(f.view) : glm::mat4(1.0f);
+    p.position = glm::vec3(toWorld * glm::vec4(p.ledger.position, 1.0f));
+    p.normalInterpolated = glm::mat3(toWorld) * p.ledger.normalInterpolated;
+    p.lightPos = effectiveLightPosition(expected, 0);
+    p.viewPos = viewerPosition(expected);
+    p.lightColor = expected.lights.at(0).color;
+    p.objectColor = p.ledger.material.color;
+    p.shininess = p.ledger.material.shininess;
+    p.blinn = t.specularModel == SpecularModel::Blinn;
+    p.materialColours = t.setsUniforms();
+    return p;
+}
+
+}  // namespace phonglab

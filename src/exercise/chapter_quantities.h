@@ -1,0 +1,74 @@
+// What each variable of the learner's program should be: the chapter's quantities at a pixel
+// (FragPos, the normal, L, V, R, H, the dot products, the specular power, the three terms, the
+// colour) from the CPU reference, and the known wrong forms of each (negated, unnormalized,
+// in model or clip space, through mat3(model), unclamped, ...). One row a form, its math with it.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "exercise/battery.h"
+#include "exercise/learner_constants.h"
+#include "reference/pixel_ledger.h"
+
+namespace phonglab {
+
+// One pixel of one battery scene, with what the reference has there, in world space (the
+// chapter's uniforms' space) and the matrices that take it to the others.
+struct ProbePoint {
+    std::string scene;
+    int x = 0, y = 0;
+    bool onObject = false;
+    glm::mat4 model{1.0f}, view{1.0f}, projection{1.0f};
+    glm::vec3 position{0.0f};            // FragPos, world space
+    glm::vec3 normalInterpolated{0.0f};  // Normal as the fragment receives it, world space
+    glm::vec3 lightPos{0.0f}, viewPos{0.0f}, lightColor{1.0f}, objectColor{1.0f};
+    float shininess = 32.0f;
+    // The reference's ledger of the expected scene (the learner's constants): its terms.
+    PixelLedger ledger;
+    bool blinn = false;  // the exercise's specular is Blinn's (N.H), not Phong's (R.V)
+    // The Materials and Maps exercises: the terms carry the material's colours, not objectColor.
+    bool materialColours = false;
+};
+
+// The probe point at (x, y) of `expected` (the scene as the reference draws it for the exercise:
+// expectedScene's, at the learner's constants), named `scene`.
+ProbePoint probePoint(const Scene& expected, const std::string& scene, const ExerciseTraits& t,
+                      int x, int y);
+
+// How a quantity moves to view space: a point (view * (p, 1)), a direction (mat3(view) * d),
+// or not at all (a scalar, a colour).
+enum class QuantityForm { Point, Direction, Value };
+// How a variable is held to it: equal; equal to it times a constant (a strength of the
+// learner's); the row's value (a base) to a constant power (the learner's shininess).
+enum class QuantityFit { Exact, Scale, Power };
+
+struct QuantityRow {
+    std::string_view key;    // "L", "L-negated"
+    std::string_view meant;  // the chapter's quantity it is a form of: its own key when right
+    bool right = true;
+    QuantityForm form = QuantityForm::Value;
+    QuantityFit fit = QuantityFit::Exact;
+    // Right: the quantity ("L, the unit vector to the light"); wrong: what it is ("the light
+    // direction reversed: FragPos - lightPos").
+    std::string_view text;
+    std::vector<float> (*value)(const ProbePoint&) = nullptr;
+    // Right only in a Blinn exercise (true) or only in a Phong one (false); either when unset.
+    int blinnOnly = -1;
+};
+
+std::span<const QuantityRow> quantityRows();
+const QuantityRow* quantityRow(std::string_view key);
+
+// The chapter's quantity a variable's name says it is ("lightDir" is L, "norm" N), or empty.
+std::string_view quantityNamed(std::string_view variable);
+
+// A row's value at p in world or view space.
+std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace);
+
+}  // namespace phonglab

@@ -1,0 +1,515 @@
+// The probes, the match of each traced value to the chapter's quantities, and the data flow
+// that finds the first wrong line.
+#include "exercise/line_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "exercise/chapter_quantities.h"
+#include "exercise/expected_scene.h"
+
+namespace phonglab {
+
+namespace {
+
+constexpr int kPointsPerScene = 3;
+
+// A traced value's identity over the points: its stage, site and occurrence.
+struct Key {
+    int stage;  // 0 vertex, 1 fragment
+    int site;
+    int occurrence;
+    auto operator<=>(const Key&) const = default;
+};
+
+float maxAbs(const std::vector<float>& v) {
+    float m = 0.0f;
+    for (float x : v) m = std::max(m, std::fabs(x));
+    return m;
+}
+// How close a traced value must be to a quantity: the GL and the reference's ledgers agree to
+// 1e-4 (tests/gl/es_context_test.cpp); a learner's equivalent formula (normalize before or
+// after negating, FragPos through view and back) moves the last digits a little more.
+bool near(const std::vector<float>& v, const std::vector<float>& q) {
+    if (v.size() != q.size()) return false;
+    const float tol = 2e-3f * std::max(1.0f, maxAbs(q));
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (!(std::fabs(v[i] - q[i]) <= tol)) return false;
+    }
+    return true;
+}
+
+// A vec4 with w = 1 at every point stands for its xyz (a position made a point).
+std::vector<float> asPoint(const std::vector<float>& v) {
+    if (v.size() == 4 && std::fabs(v[3] - 1.0f) < 1e-4f) return {v[0], v[1], v[2]};
+    return v;
+}
+
+struct Fit {
+    const QuantityRow* row = nullptr;
+    bool view = false;
+    float k = 1.0f;  // a scale's factor, a power's exponent
+};
+
+// Whether the values (one per point) fit the row in the space, and with what constant.
+std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<ProbePoint>& points,
+                          const std::vector<int>& at, const std::vector<std::vector<float>>& values) {
+    std::vector<std::vector<float>> q;
+    std::vector<std::vector<float>> v;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+        q.push_back(quantityValue(row, points[static_cast<std::size_t>(at[i])], view));
+        v.push_back(values[i]);
+        if (v.back().size() == 4 && q.back().size() == 3) v.back() = asPoint(v.back());
+        if (v.back().size() != q.back().size()) return std::nullopt;
+    }
+    Fit f{&row, view, 1.0f};
+    switch (row.fit) {
+        case QuantityFit::Exact:
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                if (!near(v[i], q[i])) return std::nullopt;
+            }
+            return f;
+        case QuantityFit::Scale: {
+            double vq = 0, qq = 0;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                for (std::size_t c = 0; c < v[i].size(); ++c) {
+                    vq += double(v[i][c]) * q[i][c];
+                    qq += double(q[i][c]) * q[i][c];
+                }
+            }
+            if (qq < 1e-10) return std::nullopt;
+            f.k = static_cast<float>(vq / qq);
+            if (f.k < 1e-3f) return std::nullopt;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                std::vector<float> kq = q[i];
+                for (float& x : kq) x *= f.k;
+                if (!near(v[i], kq)) return std::nullopt;
+            }
+            return f;
+        }
+        case QuantityFit::Power: {
+            std::vector<double> n;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                const double b = q[i][0], y = v[i][0];
+                if (b > 0.05 && b < 0.995 && y > 1e-7 && y < 0.9999) n.push_back(std::log(y) / std::log(b));
+            }
+            if (n.empty()) return std::nullopt;
+            std::sort(n.begin(), n.end());
+            f.k = static_cast<float>(n[n.size() / 2]);
+            if (!(f.k > 1e-3f && f.k < 4096.0f)) return std::nullopt;
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                const float want = std::pow(std::max(q[i][0], 0.0f), f.k);
+                if (!near(v[i], {want})) return std::nullopt;
+            }
+            return f;
+        }
+    }
+    return std::nullopt;
+}
+
+bool rightFor(const QuantityRow& r, const ExerciseTraits& t) {
+    const int blinn = t.specularModel == SpecularModel::Blinn ? 1 : 0;
+    return r.right && (r.blinnOnly < 0 || r.blinnOnly == blinn);
+}
+
+// The right row that stands for a meant quantity in this exercise ("spec": Phong's or Blinn's).
+const QuantityRow* rightRow(std::string_view meant, const ExerciseTraits& t) {
+    for (const QuantityRow& r : quantityRows()) {
+        if (r.meant == meant && rightFor(r, t)) return &r;
+    }
+    return nullptr;
+}
+
+std::string trimmed(const std::string& s) {
+    const std::size_t a = s.find_first_not_of(" \t");
+    if (a == std::string::npos) return {};
+    const std::size_t b = s.find_last_not_of(" \t\r");
+    return s.substr(a, b - a + 1);
+}
+
+
+// What the learner's value is, matched.
+struct Match {
+    VariableStatus status = VariableStatus::Unmatched;
+    std::optional<Fit> fit;
+    std::string meant;  // the quantity it stands for
+    std::string relation;
+    bool onlyView = false, onlyWorld = false;
+};
+
+Match matchValues(const glsl::Site& site, const std::vector<ProbePoint>& points,
+                  const std::vector<int>& at, const std::vector<std::vector<float>>& values,
+                  const ExerciseTraits& traits) {
+    Match m;
+    std::string name = site.kind == glsl::Site::Kind::Return ? site.function : site.target;
+    const std::string named(quantityNamed(name));
+    std::vector<Fit> fits;
+    std::map<std::string_view, std::pair<bool, bool>> spaces;  // key: fit in world, in view
+    for (const QuantityRow& r : quantityRows()) {
+        for (bool view : {false, true}) {
+            if (view && r.form == QuantityForm::Value) continue;
+            if (auto f = fitRow(r, view, points, at, values)) {
+                (view ? spaces[r.key].second : spaces[r.key].first) = true;
+                if (!view || !spaces[r.key].first) fits.push_back(*f);
+            }
+        }
+    }
+    // The same value at every pixel of every scene: a constant of the program's.
+    bool constant = values.size() > 1;
+    for (const auto& v : values) {
+        for (std::size_t c = 0; c < v.size() && constant; ++c) {
+            constant = std::fabs(v[c] - values[0][c]) <= 1e-6f * std::max(1.0f, std::fabs(v[c]));
+        }
+    }
+    auto pick = [&](auto&& wanted) -> const Fit* {
+        for (const Fit& f : fits) {
+            if (wanted(f)) return &f;
+        }
+        return nullptr;
+    };
+    const Fit* chosen = nullptr;
+    if (!named.empty()) {
+        chosen = pick([&](const Fit& f) { return f.row->meant == named && rightFor(*f.row, traits); });
+        if (chosen == nullptr) chosen = pick([&](const Fit& f) { return f.row->meant == named; });
+    }
+    if (chosen == nullptr) chosen = pick([&](const Fit& f) { return rightFor(*f.row, traits); });
+    if (chosen == nullptr && !constant) chosen = pick([](const Fit&) { return true; });
+    if (chosen == nullptr) {
+        if (constant) {
+            const QuantityRow* q = named.empty() ? nullptr : rightRow(named, traits);
+            // A constant where a quantity that changes from pixel to pixel is due.
+            if (q != nullptr && q->form != QuantityForm::Value) {
+                m.status = VariableStatus::Wrong;
+                m.meant = named;
+                m.relation = "the same at every pixel of every scene, where " +
+                             std::string(q->text) + " changes";
+                return m;
+            }
+            m.status = VariableStatus::Constant;
+            m.relation = "a constant: " + valueText(values[0]);
+            return m;
+        }
+        m.status = VariableStatus::Unmatched;
+        m.meant = named;
+        return m;
+    }
+    m.fit = *chosen;
+    m.meant = std::string(chosen->row->meant);
+    const auto sp = spaces[chosen->row->key];
+    m.onlyView = sp.second && !sp.first;
+    m.onlyWorld = sp.first && !sp.second && chosen->row->form != QuantityForm::Value;
+    if (rightFor(*chosen->row, traits)) {
+        m.status = VariableStatus::Right;
+        m.relation = std::string(chosen->row->text);
+        if (chosen->row->fit == QuantityFit::Power) {
+            if (chosen->k < 1.0f) {
+                m.status = VariableStatus::Wrong;
+                m.relation = "the specular base to the power " + numberText(chosen->k) + " (1/" +
+                             numberText(1.0f / chosen->k) +
+                             "): pow() takes the shininess itself, not its reciprocal";
+            } else {
+                m.relation += ", shininess " + numberText(chosen->k);
+            }
+        } else if (chosen->row->fit == QuantityFit::Scale && std::fabs(chosen->k - 1.0f) > 1e-3f) {
+            m.relation += ", times " + numberText(chosen->k);
+        }
+    } else if (chosen->row->right) {
+        // A right form of the other specular model.
+        m.status = VariableStatus::Wrong;
+        m.relation = std::string(chosen->row->text) +
+                     (traits.specularModel == SpecularModel::Blinn
+                          ? ": Phong's, where the exercise is Blinn-Phong's N.H"
+                          : ": Blinn-Phong's, where the exercise is Phong's R.V");
+    } else {
+        m.status = VariableStatus::Wrong;
+        m.relation = std::string(chosen->row->text);
+    }
+    if (m.onlyView) m.relation += " (view space)";
+    return m;
+}
+
+// Pixels of a scene to probe: where the reference sees the object, the brightest highlight, a
+// lit point, and one turned from the light when there is one (unclamped dot products show).
+std::vector<std::pair<int, int>> probePixels(const Scene& expected, const ExerciseTraits& t) {
+    struct Candidate {
+        int x, y;
+        float nDotL, rDotV;
+    };
+    std::vector<Candidate> found;
+    const int step = std::max(4, std::min(expected.width, expected.height) / 24);
+    for (int y = step / 2; y < expected.height; y += step) {
+        for (int x = step / 2; x < expected.width; x += step) {
+            const ProbePoint p = probePoint(expected, "", t, x, y);
+            if (!p.onObject || p.ledger.lights.empty()) continue;
+            found.push_back({x, y, p.ledger.lights[0].nDotL, p.ledger.lights[0].rDotV});
+        }
+    }
+    std::vector<std::pair<int, int>> out;
+    if (found.empty()) return out;
+    auto take = [&](auto better) {
+        const auto it = std::max_element(found.begin(), found.end(), better);
+        const std::pair<int, int> xy{it->x, it->y};
+        if (std::find(out.begin(), out.end(), xy) == out.end()) out.push_back(xy);
+    };
+    take([](const Candidate& a, const Candidate& b) { return a.rDotV < b.rDotV; });
+    std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) { return a.nDotL < b.nDotL; });
+    out.emplace_back(found[found.size() * 2 / 3].x, found[found.size() * 2 / 3].y);
+    if (found.front().nDotL < -0.05f) out.emplace_back(found.front().x, found.front().y);
+    if (out.size() > kPointsPerScene) out.resize(kPointsPerScene);
+    return out;
+}
+
+}  // namespace
+
+
+LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
+                          const LineAnalysisRequest& request) {
+    LineAnalysis out;
+    if (!trace.ok()) {
+        out.unavailable = trace.error();
+        return out;
+    }
+    if (request.scenes.empty()) {
+        out.unavailable = "no scene to probe";
+        return out;
+    }
+    // The points: the pixel shown first, then each scene's probes.
+    std::vector<ProbePoint> points;
+    std::vector<PixelTrace> traces;
+    std::vector<std::size_t> sceneOf;
+    auto probe = [&](std::size_t s, int x, int y) {
+        const ProbeScene& ps = request.scenes[s];
+        ProbePoint p = probePoint(ps.expected, ps.name, request.traits, x, y);
+        if (!p.onObject) return false;
+        PixelTrace t = trace.at(renderer, ps.drawn, x, y);
+        if (!t.drawn) return false;
+        points.push_back(std::move(p));
+        traces.push_back(std::move(t));
+        sceneOf.push_back(s);
+        return true;
+    };
+    bool shown = request.x >= 0 && probe(0, request.x, request.y);
+    for (std::size_t s = 0; s < request.scenes.size(); ++s) {
+        for (const auto& [x, y] : probePixels(request.scenes[s].expected, request.traits)) {
+            if (shown && s == 0 && x == request.x && y == request.y) continue;
+            probe(s, x, y);
+        }
+    }
+    if (points.empty()) {
+        out.unavailable = "your program draws none of the pixels where the reference sees the object";
+        return out;
+    }
+    out.scene = points[0].scene;
+    out.x = points[0].x;
+    out.y = points[0].y;
+    out.points = static_cast<int>(points.size());
+
+    // Each traced value over the points.
+    const std::vector<glsl::Site>* sites[2] = {&trace.vertexSites(), &trace.fragmentSites()};
+    std::map<Key, std::pair<std::vector<int>, std::vector<std::vector<float>>>> over;
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+        const StageTrace* stages[2] = {&traces[i].vertex, &traces[i].fragment};
+        for (int s = 0; s < 2; ++s) {
+            for (const TraceValue& v : stages[s]->values) {
+                auto& [at, values] = over[Key{s, v.site, v.occurrence}];
+                at.push_back(static_cast<int>(i));
+                values.push_back(v.values);
+            }
+        }
+    }
+
+    // The rows in the order the shown pixel ran them, each matched.
+    struct Entry {
+        Key key;
+        const glsl::Site* site;
+        Match match;
+        std::vector<float> yours;
+        std::vector<int> deps;
+        bool bad = false, culpable = false;
+    };
+    std::vector<Entry> entries;
+    const StageTrace* shownStages[2] = {&traces[0].vertex, &traces[0].fragment};
+    for (int s = 0; s < 2; ++s) {
+        for (const TraceValue& v : shownStages[s]->values) {
+            const Key key{s, v.site, v.occurrence};
+            const auto& [at, values] = over[key];
+            Entry e{key, &(*sites[s])[static_cast<std::size_t>(v.site)], {}, v.values, {}, false, false};
+            e.match = matchValues(*e.site, points, at, values, request.traits);
+            entries.push_back(std::move(e));
+        }
+    }
+
+    // The program's space: where most vectors that fit one space only are. A vector in the
+    // other is wrong there (lightPos in world space less a view-space FragPos matches nothing,
+    // but a view-space normal beside world-space vectors matches a right quantity).
+    int view = 0, world = 0;
+    for (const Entry& e : entries) {
+        if (e.match.status != VariableStatus::Right) continue;
+        view += e.match.onlyView;
+        world += e.match.onlyWorld;
+    }
+    const bool viewSpace = view > world || (view == world && request.traits.space == LightingSpace::View);
+    for (Entry& e : entries) {
+        if (e.match.status != VariableStatus::Right) continue;
+        if ((viewSpace && e.match.onlyWorld) || (!viewSpace && e.match.onlyView)) {
+            e.match.status = VariableStatus::Wrong;
+            e.match.relation += viewSpace ? ": in world space, where your program works in view space"
+                                          : ": in view space, where your program works in world space";
+        }
+    }
+
+    // The data flow: what each value was made of, the latest value of each variable it reads.
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        Entry& e = entries[i];
+        auto latest = [&](int stage, const std::string& root, std::size_t before) -> int {
+            for (std::size_t j = before; j-- > 0;) {
+                if (entries[j].key.stage == stage && entries[j].site->root == root) return static_cast<int>(j);
+            }
+            return -1;
+        };
+        std::vector<std::string> reads = e.site->reads;
+        if (e.site->kind == glsl::Site::Kind::Input) reads = {e.site->root};
+        for (const std::string& r : reads) {
+            int j = e.site->kind == glsl::Site::Kind::Input ? -1 : latest(e.key.stage, r, i);
+            // A fragment input is the vertex stage's output of its name.
+            if (j < 0 && e.key.stage == 1) j = latest(0, r, entries.size());
+            if (j >= 0 && j != static_cast<int>(i)) e.deps.push_back(j);
+        }
+        e.bad = e.match.status == VariableStatus::Wrong || e.match.status == VariableStatus::Unmatched;
+    }
+    // A wrong value is to blame where it reaches the output wrong: it is an output, or a value
+    // made of it is wrong too (a reversed viewDir with a reversed reflect is right again).
+    for (std::size_t i = entries.size(); i-- > 0;) {
+        Entry& e = entries[i];
+        if (!e.bad) continue;
+        bool readerBad = false, read = false;
+        for (std::size_t j = i + 1; j < entries.size(); ++j) {
+            if (std::find(entries[j].deps.begin(), entries[j].deps.end(), static_cast<int>(i)) ==
+                entries[j].deps.end()) {
+                continue;
+            }
+            read = true;
+            readerBad = readerBad || entries[j].culpable;
+        }
+        e.culpable = (e.site->output && e.key.stage == 1) || readerBad ||
+                     (!read && e.site->output && e.site->root.rfind("gl_", 0) == 0);
+    }
+    int firstIndex = -1;
+    if (!request.imagesPass) {
+        for (std::size_t i = 0; i < entries.size(); ++i) {
+            if (entries[i].culpable) {
+                firstIndex = static_cast<int>(i);
+                break;
+            }
+        }
+    }
+    // What follows from it: wrong values made of it, directly or not.
+    std::vector<bool> follows(entries.size(), false);
+    if (firstIndex >= 0) {
+        follows[static_cast<std::size_t>(firstIndex)] = true;
+        for (std::size_t i = static_cast<std::size_t>(firstIndex) + 1; i < entries.size(); ++i) {
+            for (int d : entries[i].deps) follows[i] = follows[i] || follows[static_cast<std::size_t>(d)];
+        }
+    }
+
+    const ProbePoint& p0 = points[0];
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const Entry& e = entries[i];
+        const glsl::StageTree& tree = e.key.stage == 0 ? trace.vertexTree() : trace.fragmentTree();
+        VariableRow row;
+        row.stage = e.key.stage == 0 ? "vertex" : "fragment";
+        row.file = e.key.stage == 0 ? request.files.vertex : request.files.fragment;
+        row.line = e.site->line;
+        row.code = trimmed(tree.lineText(e.site->line));
+        row.variable = e.site->target;
+        row.type = e.site->type;
+        row.function = e.site->function;
+        row.occurrence = e.key.occurrence;
+        row.yours = e.yours;
+        row.status = e.match.status;
+        row.relation = e.match.relation;
+        row.quantity = e.match.meant;
+        if (const QuantityRow* q = row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits)) {
+            std::vector<float> expected = quantityValue(*q, p0, viewSpace);
+            if (q->fit == QuantityFit::Power) expected = {std::pow(std::max(expected[0], 0.0f), p0.shininess)};
+            if (e.yours.size() == 4 && expected.size() == 3) expected.push_back(1.0f);
+            row.expected = expected;
+            if (row.status == VariableStatus::Unmatched) {
+                row.relation = "none of the forms of " + std::string(q->text) + " that phonglab knows";
+            }
+        } else if (row.status == VariableStatus::Unmatched) {
+            row.relation = "none of the chapter's quantities";
+        }
+        row.first = static_cast<int>(i) == firstIndex;
+        if (!row.first && follows[i] && entries[i].bad) row.followsFrom = entries[static_cast<std::size_t>(firstIndex)].site->line;
+        out.variables.push_back(std::move(row));
+    }
+    if (firstIndex >= 0) {
+        const VariableRow& r = out.variables[static_cast<std::size_t>(firstIndex)];
+        LineFinding f;
+        f.file = r.file;
+        f.line = r.line;
+        f.code = r.code;
+        f.variable = r.variable;
+        f.yours = r.yours;
+        f.expected = r.expected;
+        f.relation = r.relation;
+        if (const QuantityRow* q = r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
+            f.quantity = std::string(q->text);
+        }
+        out.first = f;
+    }
+    return out;
+}
+
+LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<BatteryScene>& battery,
+                                 const LearnerShaderFiles& files) {
+    constexpr std::size_t kMostScenes = 6;
+    LineAnalysisRequest q;
+    q.traits = r.exercise->traits;
+    q.imagesPass = r.passed;
+    q.files = files;
+    std::vector<std::size_t> order;
+    auto add = [&](std::size_t i) {
+        if (order.size() < kMostScenes && std::find(order.begin(), order.end(), i) == order.end()) {
+            order.push_back(i);
+        }
+    };
+    for (std::size_t i = 0; i < battery.size(); ++i) {
+        if (r.diagnosis && battery[i].name == r.diagnosis->pixelScene) add(i);
+    }
+    for (std::size_t i = 0; i < battery.size() && i < r.scenes.size(); ++i) {
+        if (!r.scenes[i].passed) add(i);
+    }
+    for (std::size_t i = 0; i < battery.size(); ++i) add(i);
+    for (std::size_t i : order) {
+        q.scenes.push_back({battery[i].name, battery[i].scene, expectedScene(r.exercise, battery[i], r.found)});
+    }
+    if (r.diagnosis && !order.empty() && battery[order[0]].name == r.diagnosis->pixelScene) {
+        q.x = r.diagnosis->x;
+        q.y = r.diagnosis->y;
+    }
+    return q;
+}
+
+void addLineFinding(CheckReport& r, const LineAnalysis& a) {
+    if (!r.diagnosis || !a.first) return;
+    Diagnosis& d = *r.diagnosis;
+    d.line = a.first;
+    // The terms' verdicts can say what is not so (a highlight that is not there, a term
+    // missing that the images have): the line says what is.
+    if (!d.mistake && d.message.rfind("your images match the slip", 0) != 0) d.message = lineFindingText(*a.first);
+    // A wrong vector upstream of the terms leaves the constants' fit a term at strength 0
+    // that the images have (in the wrong place): a missing term is not said then.
+    for (const VariableRow& v : a.variables) {
+        if (!v.first) continue;
+        static const std::string_view kUpstream[] = {"P", "clip", "Ni", "N", "L", "Lu", "V", "Vu", "R", "H", "lightPosView"};
+        bool upstream = v.stage == "vertex";
+        for (std::string_view k : kUpstream) upstream = upstream || v.quantity == k;
+        if (upstream) r.missingTerms.clear();
+    }
+}
+
+}  // namespace phonglab

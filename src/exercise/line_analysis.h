@@ -1,0 +1,57 @@
+// The learner's code line by line: every variable of both stages at a pixel beside what it should
+// be (its values over several pixels and scenes matched to a chapter quantity or a known wrong
+// form of one, exercise/chapter_quantities.h), and the first line whose value is not the
+// quantity it stands for, with the lines that follow from it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exercise/exercise.h"
+#include "exercise/grade.h"
+#include "exercise/line_finding.h"
+#include "render/learner_trace.h"
+#include "render/scene_renderer.h"
+#include "scene/scene.h"
+
+namespace phonglab {
+
+struct LineAnalysis {
+    std::string unavailable;  // why there is no analysis ("the trace cannot follow ..."), or empty
+    std::string scene;        // the pixel the values are at
+    int x = -1, y = -1;
+    std::vector<VariableRow> variables;  // vertex stage first, each in the order it ran
+    std::optional<LineFinding> first;
+    int points = 0;  // pixels the values were matched over
+};
+
+// One scene to probe: drawn as the learner's program sees it and as the reference draws it for
+// the exercise (at the learner's constants).
+struct ProbeScene {
+    std::string name;
+    Scene drawn;
+    Scene expected;
+};
+
+struct LineAnalysisRequest {
+    ExerciseTraits traits;
+    std::vector<ProbeScene> scenes;  // the first holds the pixel shown
+    int x = -1, y = -1;              // the pixel shown, -1: the first probe of scenes[0]
+    bool imagesPass = false;         // no line is named for a program whose images pass
+    LearnerShaderFiles files;
+};
+
+// Needs a current GL context (the trace draws).
+LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
+                          const LineAnalysisRequest& request);
+
+// The check's request: the battery's scenes (the worst pixel's first, then the failing ones, six
+// at most) drawn as graded and as the reference draws them at the constants found.
+LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<BatteryScene>& battery,
+                                 const LearnerShaderFiles& files);
+// The check's report with the first wrong line in its diagnosis (a failing check's; the message
+// becomes the line's where no mistake or slip of the catalogue names the failure).
+void addLineFinding(CheckReport& r, const LineAnalysis& a);
+
+}  // namespace phonglab

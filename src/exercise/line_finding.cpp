@@ -1,0 +1,37 @@
+// The line analysis's findings in words.
+#include "exercise/line_finding.h"
+
+#include <cstdio>
+
+namespace phonglab {
+
+std::string numberText(float v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", static_cast<double>(v));
+    std::string s = buf;
+    if (s == "-0") s = "0";
+    return s;
+}
+
+std::string valueText(const std::vector<float>& v) {
+    if (v.size() == 1) return numberText(v[0]);
+    std::string s = "(";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + numberText(v[i]);
+    return s + ")";
+}
+
+std::string lineFindingText(const LineFinding& f) {
+    std::string s = "line " + std::to_string(f.line) + " of " + f.file + ": `" + f.code + "`";
+    if (!f.variable.empty()) {
+        s += ": " + f.variable + " is " + valueText(f.yours) + " at this pixel";
+        if (!f.expected.empty() && !f.quantity.empty()) {
+            // "where L, the unit vector to the light, is": a quantity's words in commas.
+            const bool aside = f.quantity.find(", ") != std::string::npos;
+            s += ", where " + f.quantity + (aside ? ", is " : " is ") + valueText(f.expected);
+        }
+    }
+    if (!f.relation.empty()) s += ": yours is " + f.relation;
+    return s;
+}
+
+}  // namespace phonglab

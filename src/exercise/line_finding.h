@@ -1,0 +1,55 @@
+// What the line-by-line analysis finds (exercise/line_analysis.h): each variable of the learner's
+// program at a pixel beside what it should be, and the first wrong line. No GL: the check's
+// report carries it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace phonglab {
+
+enum class VariableStatus {
+    Right,      // a chapter quantity (or a step towards one)
+    Wrong,      // a known wrong form, or in the other space
+    Unmatched,  // no form phonglab knows
+    Constant,   // the same at every pixel and scene (a strength, a literal)
+};
+
+// One value a variable took, as the table lists it.
+struct VariableRow {
+    std::string stage;  // "vertex", "fragment"
+    std::string file;
+    int line = 0;
+    std::string code;      // the line's text, trimmed
+    std::string variable;  // "lightDir", "return of calcLight()"
+    std::string type;
+    std::string function;
+    int occurrence = 0;  // the how-manieth time it ran at the pixel (a loop's, a helper's)
+    std::vector<float> yours, expected;  // at the pixel; expected empty when unknown
+    std::string quantity;                // the chapter's quantity it stands for ("L"), or empty
+    std::string relation;                // what yours is, in words
+    VariableStatus status = VariableStatus::Right;
+    bool first = false;   // the first wrong line
+    int followsFrom = 0;  // a wrong value downstream of the first wrong line: that line
+};
+
+struct LineFinding {
+    std::string file;
+    int line = 0;
+    std::string code;
+    std::string variable;  // empty when the line sets no variable of its own
+    std::vector<float> yours, expected;
+    std::string quantity;  // what the variable should be, in words ("L, the unit vector to ...")
+    std::string relation;
+};
+
+// "0.412": a number as the messages write it, 3 significant digits.
+std::string numberText(float v);
+// "(0.41, -0.55, 0.73)": a value as the messages write it, 3 significant digits.
+std::string valueText(const std::vector<float>& v);
+
+// "line 19 of phong.frag, `vec3 lightDir = normalize(FragPos - lightPos);`: lightDir is (...)
+// where L is (...): the light direction reversed: ..."
+std::string lineFindingText(const LineFinding& f);
+
+}  // namespace phonglab
