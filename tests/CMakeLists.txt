@@ -110,6 +110,7 @@ phonglab_test(gl_tests gl
   gl/render_state_test.cpp
   gl/gpu_structs_test.cpp
   gl/views_and_mistakes_test.cpp
+  gl/line_analysis_test.cpp
   gl/overlays_test.cpp
   gl/mesh_match_test.cpp
   gl/many_objects_test.cpp

@@ -70,6 +70,10 @@ const LightLedger& light0(const ProbePoint& p) {
     static const LightLedger none;
     return p.ledger.lights.empty() ? none : p.ledger.lights[0];
 }
+// A term's value, unknown (no value, so no fit) where the ledger is not the point's.
+Floats term(const ProbePoint& p, const glm::vec3& v) {
+    return p.termsKnown ? v3(v) : Floats{};
+}
 // A term without the object's colour, as the Basic Lighting chapter's variables hold it (the
 // Materials chapters' terms carry the material's colours and have no objectColor).
 glm::vec3 withoutObject(const ProbePoint& p, const glm::vec3& term) {
@@ -86,6 +90,16 @@ using enum QuantityFit;
 
 // The rows. Order matters only among forms that fit the same values: earlier is preferred.
 const QuantityRow kRows[] = {
+    // The vertex's attributes at the pixel, and the texture coordinates.
+    {"aPos", "aPos", true, Value, Exact, "aPos, the position in model space",
+     [](const ProbePoint& p) { return v3(aPos(p)); }},
+    {"aNormal", "aNormal", true, Value, Exact, "aNormal, the normal in model space",
+     [](const ProbePoint& p) { return v3(aNormal(p)); }},
+    {"uv", "uv", true, Value, Exact, "TexCoords, the texture coordinates",
+     [](const ProbePoint& p) {
+         return p.ledger.maps && p.termsKnown ? Floats{p.ledger.maps->uv.x, p.ledger.maps->uv.y}
+                                              : Floats{};
+     }},
     // Where the fragment is, and its normal.
     {"P", "P", true, Point, Exact, "FragPos, the fragment's position",
      [](const ProbePoint& p) { return v3(p.position); }},
@@ -132,23 +146,25 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
     // The terms, with and without the object's colour, at the learner's strengths.
     {"ambient", "ambient", true, Value, Scale, "the ambient term: ambientStrength * lightColor",
-     [](const ProbePoint& p) { return v3(withoutObject(p, light0(p).ambient)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, light0(p).ambient)); }},
     {"ambientOc", "ambient", true, Value, Scale, "the ambient term times objectColor",
-     [](const ProbePoint& p) { return v3(light0(p).ambient); }},
+     [](const ProbePoint& p) { return term(p, light0(p).ambient); }},
     {"diffuse", "diffuse", true, Value, Scale, "the diffuse term: diff * lightColor",
-     [](const ProbePoint& p) { return v3(withoutObject(p, light0(p).diffuse)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, light0(p).diffuse)); }},
     {"diffuseOc", "diffuse", true, Value, Scale, "the diffuse term times objectColor",
-     [](const ProbePoint& p) { return v3(light0(p).diffuse); }},
+     [](const ProbePoint& p) { return term(p, light0(p).diffuse); }},
     {"specular", "specular", true, Value, Scale,
      "the specular term: specularStrength * spec * lightColor",
-     [](const ProbePoint& p) { return v3(withoutObject(p, light0(p).specular)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, light0(p).specular)); }},
     {"specularOc", "specular", true, Value, Scale, "the specular term times objectColor",
-     [](const ProbePoint& p) { return v3(light0(p).specular); }},
+     [](const ProbePoint& p) { return term(p, light0(p).specular); }},
     {"result", "result", true, Value, Exact,
      "the colour: (ambient + diffuse + specular) * objectColor",
-     [](const ProbePoint& p) { return v3(p.ledger.colorUnclamped); }},
+     [](const ProbePoint& p) { return term(p, p.ledger.colorUnclamped); }},
     {"FragColor", "FragColor", true, Value, Exact, "FragColor = vec4(result, 1.0)",
-     [](const ProbePoint& p) { return v4(glm::vec4(p.ledger.colorUnclamped, 1.0f)); }},
+     [](const ProbePoint& p) {
+         return p.termsKnown ? v4(glm::vec4(p.ledger.colorUnclamped, 1.0f)) : Floats{};
+     }},
 
     // Wrong forms. FragPos:
     {"P-model", "P", false, Value, Exact,
@@ -233,7 +249,7 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) { return v3(glm::vec3(std::max(glm::dot(N(p), L(p)), 0.0f))); }},
     {"result-no-object", "result", false, Value, Exact,
      "the terms' sum without objectColor",
-     [](const ProbePoint& p) { return v3(withoutObject(p, p.ledger.colorUnclamped)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
 };
 
 // The names that say which quantity a variable is, lower case without underscores.
@@ -264,6 +280,9 @@ const QuantityNames kNames[] = {
                 "finalcolour", "lit"}},
     {"FragColor", {"fragcolor", "outcolor", "outcolour", "fragcolour", "fragment"}},
     {"lightPosView", {"lightpos", "lightposition", "viewlightpos", "lightposview"}},
+    {"aPos", {"apos"}},
+    {"aNormal", {"anormal"}},
+    {"uv", {"texcoords", "uv", "texcoord", "tc", "atexcoords", "uvs"}},
 };
 
 }  // namespace
@@ -343,6 +362,16 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.blinn = t.specularModel == SpecularModel::Blinn;
     p.materialColours = t.setsUniforms();
     return p;
+}
+
+ProbePoint movedTo(const ProbePoint& p, const glm::vec3& aPos, const glm::vec3* aNormal) {
+    ProbePoint m = p;
+    m.termsKnown = false;
+    m.position = glm::vec3(p.model * glm::vec4(aPos, 1.0f));
+    if (aNormal != nullptr) {
+        m.normalInterpolated = glm::transpose(glm::inverse(glm::mat3(p.model))) * *aNormal;
+    }
+    return m;
 }
 
 }  // namespace phonglab

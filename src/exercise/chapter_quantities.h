@@ -34,7 +34,14 @@ struct ProbePoint {
     bool blinn = false;  // the exercise's specular is Blinn's (N.H), not Phong's (R.V)
     // The Materials and Maps exercises: the terms carry the material's colours, not objectColor.
     bool materialColours = false;
+    // False where the learner's program draws another point of the surface at the pixel than
+    // the reference (gl_Position is wrong): the point is the learner's, the ledger's terms are
+    // not known there.
+    bool termsKnown = true;
 };
+
+// The point the learner's program draws at p's pixel, from its attributes there (model space).
+ProbePoint movedTo(const ProbePoint& p, const glm::vec3& aPos, const glm::vec3* aNormal);
 
 // The probe point at (x, y) of `expected` (the scene as the reference draws it for the exercise:
 // expectedScene's, at the learner's constants), named `scene`.

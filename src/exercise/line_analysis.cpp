@@ -90,17 +90,25 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<P
             return f;
         }
         case QuantityFit::Power: {
+            // The exponent as a multiple of each point's shininess (a Materials scene's is its
+            // material's): the learner's is the same multiple everywhere.
+            auto shininess = [&](std::size_t i) {
+                return std::max(points[static_cast<std::size_t>(at[i])].shininess, 1e-3f);
+            };
             std::vector<double> n;
             for (std::size_t i = 0; i < v.size(); ++i) {
                 const double b = q[i][0], y = v[i][0];
-                if (b > 0.05 && b < 0.995 && y > 1e-7 && y < 0.9999) n.push_back(std::log(y) / std::log(b));
+                if (b > 0.05 && b < 0.995 && y > 1e-7 && y < 0.9999) {
+                    n.push_back(std::log(y) / std::log(b) / shininess(i));
+                }
             }
             if (n.empty()) return std::nullopt;
             std::sort(n.begin(), n.end());
-            f.k = static_cast<float>(n[n.size() / 2]);
+            const float m = static_cast<float>(n[n.size() / 2]);
+            f.k = m * shininess(0);
             if (!(f.k > 1e-3f && f.k < 4096.0f)) return std::nullopt;
             for (std::size_t i = 0; i < v.size(); ++i) {
-                const float want = std::pow(std::max(q[i][0], 0.0f), f.k);
+                const float want = std::pow(std::max(q[i][0], 0.0f), m * shininess(i));
                 if (!near(v[i], {want})) return std::nullopt;
             }
             return f;
@@ -300,6 +308,23 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     if (points.empty()) {
         out.unavailable = "your program draws none of the pixels where the reference sees the object";
         return out;
+    }
+    // Where the learner's program draws another point of the surface than the reference (its
+    // gl_Position is not the chapter's), the quantities are the ones at its point.
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::vector<float>* aPos = nullptr;
+        const std::vector<float>* aNormal = nullptr;
+        for (const TraceValue& v : traces[i].vertex.values) {
+            const glsl::Site& site = trace.vertexSites()[static_cast<std::size_t>(v.site)];
+            if (site.kind != glsl::Site::Kind::Input || v.values.size() != 3) continue;
+            if (site.root == "aPos") aPos = &v.values;
+            if (site.root == "aNormal") aNormal = &v.values;
+        }
+        if (aPos == nullptr || near(*aPos, quantityValue(*quantityRow("aPos"), points[i], false))) continue;
+        const glm::vec3 at((*aPos)[0], (*aPos)[1], (*aPos)[2]);
+        glm::vec3 n(0.0f);
+        if (aNormal != nullptr) n = glm::vec3((*aNormal)[0], (*aNormal)[1], (*aNormal)[2]);
+        points[i] = movedTo(points[i], at, aNormal != nullptr ? &n : nullptr);
     }
     out.scene = points[0].scene;
     out.x = points[0].x;

@@ -579,7 +579,7 @@ class Printer {
         emit(f.getLoc().line, fullTypeName(f.getType()) + " " + printedName(f) + "(" +
                                   parameters(f, true) + ") {");
         declareLocals(f, f.getLoc().line);
-        if (o_.record && fragment() && function_ == "main") recordInputs(f.getLoc().line);
+        if (o_.record && function_ == "main") recordInputs(f.getLoc().line);
         const auto& seq = f.getSequence();
         if (seq.size() > 1 && seq[1] != nullptr) {
             TIntermAggregate* body = seq[1]->getAsAggregate();
@@ -592,7 +592,8 @@ class Printer {
         emit(0, "}");
     }
 
-    // The fragment inputs as main starts: what the fragment receives.
+    // The inputs as main starts: what the fragment receives, the vertex's attributes (at the
+    // pixel, interpolated: the point of the surface the program draws there).
     void recordInputs(int line) {
         for (TIntermSymbol* g : globals_) {
             const TType& t = g->getType();

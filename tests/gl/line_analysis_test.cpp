@@ -1,0 +1,267 @@
+// The line-by-line analysis on real programs: the project's solutions have every variable matched
+// and no line named even when asked for one; each slip, in the catalogue or out of it, has its
+// line named with what its value is; the traced program draws the learner's images to the bit.
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "exercise/battery_images.h"
+#include "exercise/grade.h"
+#include "exercise/line_analysis.h"
+#include "gl_fixture.h"
+#include "render/learner_trace.h"
+#include "util/regular_file.h"
+
+namespace phonglab {
+namespace {
+
+std::string dataFile(const std::string& name) {
+    std::string path = PHONGLAB_SOURCE_DIR;  // appended to: GCC 12 warns falsely on a + b + c
+    path += name.find('/') == std::string::npos ? "/tests/data/exercises/" : "/";
+    path += name;
+    return readRegularFile(path, 1 << 20, "a shader file");
+}
+
+// `text` with `from` replaced by `to` (which must be there).
+std::string edited(std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+struct Analysed {
+    CheckReport report;
+    LineAnalysis analysis;
+};
+
+class LineAnalysisTest : public test::GlTest {
+  protected:
+    // The check of `exercise` on the program, then the analysis; `askAnyway`: a line is asked
+    // for whatever the images (a right program must still name none).
+    Analysed analyse(const std::string& exercise, const std::string& vertex,
+                     const std::string& fragment, bool askAnyway = false) {
+        const Exercise e = phonglab::exercise(exercise);
+        const LearnerShaderFiles files{"mine.vert", "mine.frag"};
+        SceneRenderer renderer;
+        const LearnerProgram program = LearnerProgram::fromSource(files, vertex, fragment);
+        const std::vector<BatteryScene> battery = exerciseBattery(e);
+        const std::vector<Image> yours = drawBattery(renderer, program, battery);
+        Analysed a{gradeExercise(e, battery, yours, std::nullopt, {vertex, fragment}), {}};
+        const LearnerTrace trace = LearnerTrace::build(files, vertex, fragment);
+        EXPECT_TRUE(trace.ok()) << trace.error();
+        LineAnalysisRequest request = checkRequest(a.report, battery, files);
+        if (askAnyway) request.imagesPass = false;
+        a.analysis = analyzeLines(renderer, trace, request);
+        return a;
+    }
+};
+
+std::string table(const LineAnalysis& a) {
+    std::string s;
+    for (const VariableRow& v : a.variables) {
+        s += v.stage + ":" + std::to_string(v.line) + " " + v.variable + " [" + v.quantity + "] " +
+             valueText(v.yours) + " " + v.relation + "\n";
+    }
+    return s;
+}
+
+struct Solution {
+    const char* exercise;
+    const char* vertex;
+    const char* fragment;
+};
+
+class LineAnalysisSolution : public LineAnalysisTest,
+                             public ::testing::WithParamInterface<Solution> {};
+
+// Every variable of a right program is a quantity of the chapter's or a constant, over every
+// probe (a matcher too loose names nothing wrong; this holds it to naming nothing false).
+TEST_P(LineAnalysisSolution, EveryVariableIsMatchedAndNoLineIsNamed) {
+    const Solution s = GetParam();
+    const Analysed a = analyse(s.exercise, dataFile(s.vertex), dataFile(s.fragment), true);
+    EXPECT_TRUE(a.report.passed);
+    ASSERT_TRUE(a.analysis.unavailable.empty()) << a.analysis.unavailable;
+    EXPECT_GE(a.analysis.points, 6);  // several pixels of several scenes
+    EXPECT_FALSE(a.analysis.first) << table(a.analysis);
+    ASSERT_FALSE(a.analysis.variables.empty());
+    for (const VariableRow& v : a.analysis.variables) {
+        EXPECT_TRUE(v.status == VariableStatus::Right || v.status == VariableStatus::Constant)
+            << v.stage << " line " << v.line << " " << v.variable << ": " << v.relation << "\n"
+            << table(a.analysis);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Solutions, LineAnalysisSolution,
+    ::testing::Values(Solution{"specular", "phong.vert", "phong.frag"},
+                      Solution{"diffuse", "phong.vert", "diffuse.frag"},
+                      Solution{"blinn", "phong.vert", "blinn.frag"},
+                      Solution{"view-space", "view_space.vert", "view_space.frag"},
+                      Solution{"materials", "phong.vert", "materials.frag"},
+                      Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"}),
+    [](const auto& row) {
+        std::string n = row.param.exercise;
+        for (char& c : n) c = c == '-' ? '_' : c;
+        return n;
+    });
+
+struct Slip {
+    const char* name;
+    const char* exercise;
+    const char* stage;  // "vertex" or "fragment": the file the slip is in
+    const char* from;
+    const char* to;
+    int line;              // the line the analysis names
+    const char* relation;  // words of what it says the value is
+};
+
+class LineAnalysisSlip : public LineAnalysisTest, public ::testing::WithParamInterface<Slip> {};
+
+TEST_P(LineAnalysisSlip, ItsLineIsNamedWithWhatItsValueIs) {
+    const Slip s = GetParam();
+    const bool vertex = std::string(s.stage) == "vertex";
+    std::string vs = dataFile("phong.vert"), fs = dataFile("phong.frag");
+    if (std::string(s.exercise) == "diffuse") fs = dataFile("diffuse.frag");
+    (vertex ? vs : fs) = edited(vertex ? vs : fs, s.from, s.to);
+    const Analysed a = analyse(s.exercise, vs, fs);
+    ASSERT_FALSE(a.report.passed);
+    ASSERT_TRUE(a.analysis.first) << a.analysis.unavailable << "\n" << table(a.analysis);
+    const LineFinding& f = *a.analysis.first;
+    EXPECT_EQ(f.file, vertex ? "mine.vert" : "mine.frag") << table(a.analysis);
+    EXPECT_EQ(f.line, s.line) << table(a.analysis);
+    EXPECT_NE(f.relation.find(s.relation), std::string::npos) << f.relation << "\n" << table(a.analysis);
+    EXPECT_FALSE(f.yours.empty());
+    // The check's report carries it, named first.
+    CheckReport r = a.report;
+    addLineFinding(r, a.analysis);
+    ASSERT_TRUE(r.diagnosis && r.diagnosis->line);
+    EXPECT_EQ(r.diagnosis->line->line, s.line);
+}
+
+// phong.frag's lines: 19 lightDir, 20 diff, 18 norm, 24 viewDir, 25 reflectDir, 26 spec;
+// phong.vert's: 15 FragPos, 16 Normal.
+INSTANTIATE_TEST_SUITE_P(
+    Slips, LineAnalysisSlip,
+    ::testing::Values(
+        Slip{"light_reversed", "specular", "fragment", "normalize(lightPos - FragPos)",
+             "normalize(FragPos - lightPos)", 19, "the light direction reversed"},
+        Slip{"light_shifted", "specular", "fragment", "normalize(lightPos - FragPos)",
+             "normalize(lightPos - FragPos + vec3(0, 0.5, 0))", 19, "none of the forms of L"},
+        Slip{"reflect_sign", "specular", "fragment", "reflect(-lightDir, norm)",
+             "reflect(lightDir, norm)", 25, "reflect() wants the vector from the light"},
+        Slip{"view_reversed", "specular", "fragment", "normalize(viewPos - FragPos)",
+             "normalize(FragPos - viewPos)", 24, "the view direction reversed"},
+        Slip{"normal_untransformed", "specular", "vertex", "mat3(transpose(inverse(model))) *", "",
+             16, "the normal matrix is not applied"},
+        Slip{"chapter_2_1_as_diffuse", "diffuse", "vertex", "mat3(transpose(inverse(model))) *",
+             "", 16, "the normal matrix is not applied"},
+        Slip{"normal_as_point", "specular", "vertex", "mat3(transpose(inverse(model))) * aNormal",
+             "vec3(model * vec4(aNormal, 1.0))", 16, "as a point"},
+        Slip{"normal_through_model", "specular", "vertex", "mat3(transpose(inverse(model)))",
+             "mat3(model)", 16, "through mat3(model)"},
+        Slip{"fragpos_model", "specular", "vertex", "vec3(model * vec4(aPos, 1.0))", "aPos", 15,
+             "model space"},
+        Slip{"fragpos_clip", "specular", "vertex", "vec3(model * vec4(aPos, 1.0))",
+             "vec3(projection * view * model * vec4(aPos, 1.0))", 15, "clip space"},
+        Slip{"light_unnormalized", "specular", "fragment", "normalize(lightPos - FragPos)",
+             "lightPos - FragPos", 19, "not normalized"},
+        Slip{"view_unnormalized", "specular", "fragment", "normalize(viewPos - FragPos)",
+             "viewPos - FragPos", 24, "not normalized"},
+        Slip{"normal_unnormalized", "specular", "fragment", "normalize(Normal)", "Normal", 18,
+             "normalize(Normal) is missing"},
+        Slip{"diffuse_unclamped", "specular", "fragment", "max(dot(norm, lightDir), 0.0)",
+             "dot(norm, lightDir)", 20, "without max"},
+        Slip{"specular_from_n_dot_l", "specular", "fragment", "max(dot(viewDir, reflectDir), 0.0)",
+             "max(dot(norm, lightDir), 0.0)", 26, "from the diffuse factor"},
+        Slip{"reciprocal_shininess", "specular", "fragment", "0.0), 32.0)", "0.0), 1.0 / 32.0)",
+             26, "reciprocal"},
+        Slip{"ambient_uncoloured", "specular", "fragment", "ambientStrength * lightColor",
+             "vec3(ambientStrength)", 16, "lightColor is not applied"},
+        Slip{"blinn_in_phong", "specular", "fragment",
+             "pow(max(dot(viewDir, reflectDir), 0.0), 32.0)",
+             "pow(max(dot(norm, normalize(lightDir + viewDir)), 0.0), 32.0)", 26,
+             "Blinn-Phong's"}),
+    [](const auto& row) { return std::string(row.param.name); });
+
+// Programs written against the shortcuts: unhelpful names, a helper that does the lighting, a
+// loop, two statements on a line: the line is still the one whose value goes wrong.
+TEST_F(LineAnalysisTest, UnhelpfulNamesAHelperAndALoopStillNameTheLine) {
+    const std::string vs = dataFile("phong.vert");
+    const std::string names = R"(#version 330 core
+out vec4 FragColor;
+in vec3 Normal;
+in vec3 FragPos;
+uniform vec3 lightPos;
+uniform vec3 viewPos;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+vec3 toLight(vec3 p) {
+    return normalize(p - lightPos);
+}
+void main() {
+    vec3 a = normalize(Normal); vec3 b = toLight(FragPos);
+    float t1 = 0.0;
+    for (int i = 0; i < 2; ++i) {
+        t1 += 0.5 * max(dot(a, b), 0.0);
+    }
+    vec3 c = (0.1 + t1) * lightColor * objectColor;
+    c = c + 0.0 * toLight(viewPos);
+    FragColor = vec4(c, 1.0);
+}
+)";
+    const Analysed a = analyse("diffuse", vs, names);
+    ASSERT_FALSE(a.report.passed);
+    ASSERT_TRUE(a.analysis.first) << table(a.analysis);
+    // The helper's return is the reversed light vector: line 10, inside it.
+    EXPECT_EQ(a.analysis.first->line, 10) << a.analysis.first->variable << "\n" << table(a.analysis);
+    EXPECT_NE(a.analysis.first->relation.find("reversed"), std::string::npos);
+    // The helper ran twice, the loop's body twice: each value a row of its own.
+    int returns = 0, loop = 0;
+    for (const VariableRow& v : a.analysis.variables) {
+        returns += v.variable == "return of toLight()";
+        loop += v.stage == "fragment" && v.line == 16;
+    }
+    EXPECT_EQ(loop, 2) << table(a.analysis);
+    EXPECT_EQ(returns, 2) << table(a.analysis);
+}
+
+// The traced program's colour is the learner's: the same 8-bit images on every battery scene.
+TEST_F(LineAnalysisTest, TheTracedProgramDrawsTheLearnersImagesToTheBit) {
+    for (const Solution s : {Solution{"specular", "phong.vert", "phong.frag"},
+                             Solution{"view-space", "view_space.vert", "view_space.frag"},
+                             Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"}}) {
+        const std::string vs = dataFile(s.vertex), fs = dataFile(s.fragment);
+        const LearnerShaderFiles files{"mine.vert", "mine.frag"};
+        SceneRenderer renderer;
+        const LearnerProgram program = LearnerProgram::fromSource(files, vs, fs);
+        const LearnerTrace trace = LearnerTrace::build(files, vs, fs);
+        ASSERT_TRUE(trace.ok()) << trace.error();
+        const std::vector<BatteryScene> battery = exerciseBattery(phonglab::exercise(s.exercise));
+        const std::vector<Image> plain = drawBattery(renderer, program, battery);
+        const std::vector<Image> traced = drawBattery(renderer, trace.fragmentProgram(), battery);
+        ASSERT_EQ(plain.size(), traced.size());
+        std::size_t total = 0;
+        for (std::size_t i = 0; i < plain.size(); ++i) {
+            EXPECT_TRUE(plain[i] == traced[i]) << s.fragment << ": " << battery[i].name;
+            // Not two blank images: the object is drawn in more than a few colours.
+            std::vector<std::uint32_t> colours;
+            for (int y = 0; y < plain[i].height(); ++y) {
+                for (int x = 0; x < plain[i].width(); ++x) {
+                    const Rgba8 c = plain[i].at(x, y);
+                    const std::uint32_t k = c.r | (c.g << 8) | (c.b << 16);
+                    if (std::find(colours.begin(), colours.end(), k) == colours.end()) colours.push_back(k);
+                }
+            }
+            // A flat-lit cube's faces are a colour each.
+            EXPECT_GE(colours.size(), 3u) << s.fragment << ": " << battery[i].name;
+            total += colours.size();
+        }
+        EXPECT_GT(total, 100u * plain.size()) << s.fragment;  // the spheres' shading
+    }
+}
+
+}  // namespace
+}  // namespace phonglab
