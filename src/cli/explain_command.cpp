@@ -13,10 +13,14 @@
 #include "cli/output_file.h"
 #include "cli/pixel_option.h"
 #include "cli/scene_flags.h"
+#include "exercise/line_analysis.h"
 #include "image/lobe_plot.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
+#include "reference/reference_check.h"
+#include "reference/reference_renderer.h"
 #include "render/gpu_ledger.h"
+#include "render/learner_trace.h"
 #include "render/render_image.h"
 #include "scene/lighting_frame.h"
 #include "scene/usage_error.h"
@@ -262,6 +266,64 @@ int runExplain(const ExplainArgs& args) {
         j["rgb8"] = Json::array({drawn.r, drawn.g, drawn.b});
     }
 
+    // The learner's program line by line: every variable at this pixel beside what it should
+    // be, matched over more pixels of the scene.
+    std::optional<LineAnalysis> lines;
+    if (learner && hit.hit == SurfaceKind::Object) {
+        LineAnalysisRequest q;
+        q.traits.specularModel = scene.shading.specular;
+        q.traits.space = scene.shading.space;
+        q.traits.evaluate = scene.shading.evaluate;
+        if (learner->samplers() != 0) {
+            q.traits.uniforms = ExerciseUniforms::Maps;
+        } else if (learner->fragmentText().find("material.") != std::string::npos) {
+            q.traits.uniforms = ExerciseUniforms::Materials;
+        }
+        Scene expected = scene;
+        expected.program.reset();
+        q.scenes = {{"this scene", scene, expected}};
+        q.x = x;
+        q.y = y;
+        q.files = *scene.program;
+        q.pointsPerScene = 8;
+        q.imagesPass = withinSpine(compareWithReference(renderImage(renderer, scene, DrawDescription{}.withProgram(*learner)),
+                                                        renderReference(expected, meshes)));
+        const LearnerTrace trace =
+            LearnerTrace::build(q.files, learner->vertexText(), learner->fragmentText());
+        lines = analyzeLines(renderer, trace, q);
+        Json variables = Json::array();
+        for (const VariableRow& v : lines->variables) {
+            variables.push_back({{"stage", v.stage},
+                                 {"file", v.file},
+                                 {"line", v.line},
+                                 {"code", v.code},
+                                 {"variable", v.variable},
+                                 {"type", v.type},
+                                 {"function", v.function},
+                                 {"occurrence", v.occurrence + 1},
+                                 {"yours", v.yours},
+                                 {"expected", v.expected},
+                                 {"quantity", v.quantity.empty() ? Json(nullptr) : Json(v.quantity)},
+                                 {"relation", v.relation},
+                                 {"status", statusName(v.status)},
+                                 {"first_wrong", v.first},
+                                 {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)}});
+        }
+        j["variables"] = variables;
+        j["first_wrong_line"] =
+            lines->first ? Json{{"file", lines->first->file},
+                                {"line", lines->first->line},
+                                {"code", lines->first->code},
+                                {"variable", lines->first->variable},
+                                {"yours", lines->first->yours},
+                                {"expected", lines->first->expected},
+                                {"relation", lines->first->relation}}
+                         : Json(nullptr);
+        j["images_pass"] = q.imagesPass;
+        j["matched_over"] = lines->points;
+        if (!lines->unavailable.empty()) j["variables_unavailable"] = lines->unavailable;
+    }
+
     if (lobeFile) {
         if (hit.hit != SurfaceKind::Object || hit.lights.empty()) {
             throw UsageError("--lobe: pixel " + args.pixel + " shows no object, so it has no lobe");
@@ -304,6 +366,23 @@ int runExplain(const ExplainArgs& args) {
     if (j.contains("view_space")) {
         std::printf("as the shader sees them in view space\n");
         printLedger(j["view_space"]);
+    }
+    if (lines) {
+        if (!lines->unavailable.empty()) {
+            std::printf("your program line by line: %s\n", lines->unavailable.c_str());
+        } else {
+            std::printf("your program line by line at this pixel (matched over %d pixels; %s):\n%s",
+                        lines->points,
+                        lines->first
+                            ? ("the first wrong line is " + std::to_string(lines->first->line) + " of " +
+                               lines->first->file)
+                                  .c_str()
+                            : (j["images_pass"].get<bool>()
+                                   ? "your image is the reference's: no line is wrong"
+                                   : "no line is wrong: where your image differs, your strengths or "
+                                     "shininess are not the scene's"),
+                        variablesTable(lines->variables).c_str());
+        }
     }
     return 0;
 }

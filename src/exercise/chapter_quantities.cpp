@@ -85,6 +85,20 @@ glm::vec3 withoutObject(const ProbePoint& p, const glm::vec3& term) {
     return out;
 }
 
+// The three terms with the object's colour one after the other, then what every point adds
+// (vec4's w of 1): the bases a colour at the learner's strengths is a sum of.
+Floats terms(const ProbePoint& p, bool withW) {
+    if (!p.termsKnown) return {};
+    Floats out;
+    for (const glm::vec3& t : {light0(p).ambient, light0(p).diffuse, light0(p).specular}) {
+        for (int c = 0; c < 3; ++c) out.push_back(t[c]);
+        if (withW) out.push_back(0.0f);
+    }
+    for (int c = 0; c < 3; ++c) out.push_back(0.0f);
+    if (withW) out.push_back(1.0f);
+    return out;
+}
+
 using enum QuantityForm;
 using enum QuantityFit;
 
@@ -165,7 +179,12 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) {
          return p.termsKnown ? v4(glm::vec4(p.ledger.colorUnclamped, 1.0f)) : Floats{};
      }},
-
+    // The same at strengths of the learner's own (explain's scene has its own).
+    {"resultTerms", "result", true, Value, Terms,
+     "the colour: (ambient + diffuse + specular) * objectColor",
+     [](const ProbePoint& p) { return terms(p, false); }},
+    {"FragColorTerms", "FragColor", true, Value, Terms, "FragColor = vec4(result, 1.0)",
+     [](const ProbePoint& p) { return terms(p, true); }},
     // Wrong forms. FragPos:
     {"P-model", "P", false, Value, Exact,
      "FragPos in model space: the model matrix is not applied (FragPos = aPos)",

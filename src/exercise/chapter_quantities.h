@@ -52,8 +52,10 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
 // or not at all (a scalar, a colour).
 enum class QuantityForm { Point, Direction, Value };
 // How a variable is held to it: equal; equal to it times a constant (a strength of the
-// learner's); the row's value (a base) to a constant power (the learner's shininess).
-enum class QuantityFit { Exact, Scale, Power };
+// learner's); the row's value (a base) to a constant power (the learner's shininess); a sum of
+// the row's three terms (its value: the ambient, diffuse and specular terms one after the
+// other, then anything added to every point, as a vec4's w) each times a constant of its own.
+enum class QuantityFit { Exact, Scale, Power, Terms };
 
 struct QuantityRow {
     std::string_view key;    // "L", "L-negated"

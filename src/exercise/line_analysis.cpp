@@ -14,8 +14,6 @@ namespace phonglab {
 
 namespace {
 
-constexpr int kPointsPerScene = 3;
-
 // A traced value's identity over the points: its stage, site and occurrence.
 struct Key {
     int stage;  // 0 vertex, 1 fragment
@@ -53,6 +51,63 @@ struct Fit {
     float k = 1.0f;  // a scale's factor, a power's exponent
 };
 
+// v = a A + d D + s S + W (q: A, D, S, W one after the other): a, d and s by least squares,
+// each >= 0, then every point near.
+std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
+                            const std::vector<std::vector<float>>& v) {
+    double m[3][3] = {}, b[3] = {};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::size_t n = v[i].size();
+        for (std::size_t c = 0; c < n; ++c) {
+            const double y = double(v[i][c]) - q[i][3 * n + c];
+            for (int r = 0; r < 3; ++r) {
+                b[r] += q[i][r * n + c] * y;
+                for (int k = 0; k < 3; ++k) m[r][k] += double(q[i][r * n + c]) * q[i][k * n + c];
+            }
+        }
+    }
+    // Gaussian elimination; a term none of the points has (no highlight anywhere) is 0.
+    double k[3] = {0, 0, 0};
+    int order[3] = {0, 1, 2};
+    for (int col = 0; col < 3; ++col) {
+        int best = col;
+        for (int r = col + 1; r < 3; ++r) {
+            if (std::fabs(m[order[r]][col]) > std::fabs(m[order[best]][col])) best = r;
+        }
+        std::swap(order[col], order[best]);
+        const int pr = order[col];
+        if (std::fabs(m[pr][col]) < 1e-12) continue;
+        for (int r = col + 1; r < 3; ++r) {
+            const int rr = order[r];
+            const double factor = m[rr][col] / m[pr][col];
+            for (int c = col; c < 3; ++c) m[rr][c] -= factor * m[pr][c];
+            b[rr] -= factor * b[pr];
+        }
+    }
+    for (int col = 2; col >= 0; --col) {
+        const int pr = order[col];
+        if (std::fabs(m[pr][col]) < 1e-12) continue;
+        double sum = b[pr];
+        for (int c = col + 1; c < 3; ++c) sum -= m[pr][c] * k[c];
+        k[col] = sum / m[pr][col];
+    }
+    for (double x : k) {
+        if (x < -1e-3) return std::nullopt;
+    }
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::size_t n = v[i].size();
+        std::vector<float> want(n);
+        for (std::size_t c = 0; c < n; ++c) {
+            double y = q[i][3 * n + c];
+            for (int r = 0; r < 3; ++r) y += k[r] * q[i][r * n + c];
+            want[c] = static_cast<float>(y);
+        }
+        if (!near(v[i], want)) return std::nullopt;
+    }
+    f.k = 1.0f;
+    return f;
+}
+
 // Whether the values (one per point) fit the row in the space, and with what constant.
 std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<ProbePoint>& points,
                           const std::vector<int>& at, const std::vector<std::vector<float>>& values) {
@@ -61,11 +116,18 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<P
     for (std::size_t i = 0; i < at.size(); ++i) {
         q.push_back(quantityValue(row, points[static_cast<std::size_t>(at[i])], view));
         v.push_back(values[i]);
+        if (row.fit == QuantityFit::Terms) {
+            if (q.back().size() != 4 * v.back().size()) return std::nullopt;
+            continue;
+        }
         if (v.back().size() == 4 && q.back().size() == 3) v.back() = asPoint(v.back());
         if (v.back().size() != q.back().size()) return std::nullopt;
     }
     Fit f{&row, view, 1.0f};
+    if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v);
     switch (row.fit) {
+        case QuantityFit::Terms:
+            return std::nullopt;  // fitted above
         case QuantityFit::Exact:
             for (std::size_t i = 0; i < v.size(); ++i) {
                 if (!near(v[i], q[i])) return std::nullopt;
@@ -188,7 +250,15 @@ Match matchValues(const glsl::Site& site, const std::vector<ProbePoint>& points,
         if (constant) {
             const QuantityRow* q = named.empty() ? nullptr : rightRow(named, traits);
             // A constant where a quantity that changes from pixel to pixel is due.
-            if (q != nullptr && q->form != QuantityForm::Value) {
+            bool varies = false;
+            if (q != nullptr) {
+                const std::vector<float> first = quantityValue(*q, points[static_cast<std::size_t>(at[0])], false);
+                for (int i : at) {
+                    const std::vector<float> v = quantityValue(*q, points[static_cast<std::size_t>(i)], false);
+                    varies = varies || (v.size() == first.size() && !v.empty() && !near(v, first));
+                }
+            }
+            if (varies) {
                 m.status = VariableStatus::Wrong;
                 m.meant = named;
                 m.relation = "the same at every pixel of every scene, where " +
@@ -240,7 +310,8 @@ Match matchValues(const glsl::Site& site, const std::vector<ProbePoint>& points,
 
 // Pixels of a scene to probe: where the reference sees the object, the brightest highlight, a
 // lit point, and one turned from the light when there is one (unclamped dot products show).
-std::vector<std::pair<int, int>> probePixels(const Scene& expected, const ExerciseTraits& t) {
+std::vector<std::pair<int, int>> probePixels(const Scene& expected, const ExerciseTraits& t,
+                                             std::size_t most) {
     struct Candidate {
         int x, y;
         float nDotL, rDotV;
@@ -263,9 +334,15 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, const Exerci
     };
     take([](const Candidate& a, const Candidate& b) { return a.rDotV < b.rDotV; });
     std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) { return a.nDotL < b.nDotL; });
-    out.emplace_back(found[found.size() * 2 / 3].x, found[found.size() * 2 / 3].y);
-    if (found.front().nDotL < -0.05f) out.emplace_back(found.front().x, found.front().y);
-    if (out.size() > kPointsPerScene) out.resize(kPointsPerScene);
+    auto add = [&](const Candidate& c) {
+        const std::pair<int, int> xy{c.x, c.y};
+        if (std::find(out.begin(), out.end(), xy) == out.end()) out.push_back(xy);
+    };
+    add(found[found.size() * 2 / 3]);
+    if (found.front().nDotL < -0.05f) add(found.front());
+    // More, spread over the lit ones, where more are asked for.
+    for (std::size_t k = 1; out.size() < most && k < 8; ++k) add(found[found.size() * k / 8]);
+    if (out.size() > most) out.resize(most);
     return out;
 }
 
@@ -300,7 +377,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     };
     bool shown = request.x >= 0 && probe(0, request.x, request.y);
     for (std::size_t s = 0; s < request.scenes.size(); ++s) {
-        for (const auto& [x, y] : probePixels(request.scenes[s].expected, request.traits)) {
+        for (const auto& [x, y] : probePixels(request.scenes[s].expected, request.traits,
+                                              static_cast<std::size_t>(request.pointsPerScene))) {
             if (shown && s == 0 && x == request.x && y == request.y) continue;
             probe(s, x, y);
         }
@@ -458,6 +536,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         row.quantity = e.match.meant;
         if (const QuantityRow* q = row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits)) {
             std::vector<float> expected = quantityValue(*q, p0, viewSpace);
+            if (q->fit == QuantityFit::Terms) expected.clear();
             if (q->fit == QuantityFit::Power) expected = {std::pow(std::max(expected[0], 0.0f), p0.shininess)};
             if (e.yours.size() == 4 && expected.size() == 3) expected.push_back(1.0f);
             row.expected = expected;

@@ -40,6 +40,7 @@ struct LineAnalysisRequest {
     int x = -1, y = -1;              // the pixel shown, -1: the first probe of scenes[0]
     bool imagesPass = false;         // no line is named for a program whose images pass
     LearnerShaderFiles files;
+    int pointsPerScene = 3;  // the probes of each scene besides the pixel shown
 };
 
 // Needs a current GL context (the trace draws).

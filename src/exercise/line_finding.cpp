@@ -34,4 +34,38 @@ std::string lineFindingText(const LineFinding& f) {
     return s;
 }
 
+const char* statusName(VariableStatus s) {
+    switch (s) {
+        case VariableStatus::Right:
+            return "right";
+        case VariableStatus::Wrong:
+            return "wrong";
+        case VariableStatus::Unmatched:
+            return "unmatched";
+        case VariableStatus::Constant:
+            return "constant";
+    }
+    return "unmatched";
+}
+
+std::string variablesTable(const std::vector<VariableRow>& rows) {
+    std::string out;
+    for (const VariableRow& r : rows) {
+        std::string name = r.variable;
+        if (r.occurrence > 0) name += " #" + std::to_string(r.occurrence + 1);
+        char head[160];
+        std::snprintf(head, sizeof head, "  %-8s %4d  %-22s %-26s", r.stage.c_str(), r.line,
+                      name.c_str(), valueText(r.yours).c_str());
+        out += head;
+        if (!r.expected.empty() && r.status != VariableStatus::Right && r.status != VariableStatus::Constant) {
+            out += " expected " + valueText(r.expected) + ";";
+        }
+        out += " " + r.relation;
+        if (r.first) out += "   <- the first wrong line";
+        if (r.followsFrom > 0) out += "   (follows from line " + std::to_string(r.followsFrom) + ")";
+        out += "\n";
+    }
+    return out;
+}
+
 }  // namespace phonglab

@@ -52,4 +52,10 @@ std::string valueText(const std::vector<float>& v);
 // where L is (...): the light direction reversed: ..."
 std::string lineFindingText(const LineFinding& f);
 
+// The rows as a table of text: stage, line, variable, yours, expected, what yours is; the first
+// wrong line and those that follow from it marked.
+std::string variablesTable(const std::vector<VariableRow>& rows);
+// "right", "wrong", "unmatched", "constant"
+const char* statusName(VariableStatus s);
+
 }  // namespace phonglab
