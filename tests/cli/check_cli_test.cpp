@@ -612,3 +612,70 @@ TEST(Check, BadUsageIsNamed) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// The first wrong line in the JSON, field by field, and first in the text: reflect-sign and
+// view-reversed draw the same images (the catalogue names both), their lines tell them apart.
+TEST(CheckLines, TheFirstWrongLineIsInTheJsonAndFirstInTheText) {
+    struct Case {
+        const char* name;
+        const char* from;
+        const char* to;
+        int line;
+        const char* variable;
+        const char* relation;
+    };
+    for (const Case c :
+         {Case{"reflect-sign", "reflect(-lightDir, norm)", "reflect(lightDir, norm)", 25,
+               "reflectDir", "reflect() wants the vector from the light"},
+          Case{"view-reversed", "normalize(viewPos - FragPos)", "normalize(FragPos - viewPos)", 24,
+               "viewDir", "the view direction reversed"}}) {
+        const fs::path frag = mutant(std::string("line-") + c.name, "phong.frag", c.from, c.to);
+        const nlohmann::json j = check("specular", kData / "phong.vert", frag, 1);
+        ASSERT_TRUE(j["diagnosis"].is_object()) << j.dump(2);
+        const nlohmann::json& line = j["diagnosis"]["line"];
+        ASSERT_TRUE(line.is_object()) << j.dump(2);
+        EXPECT_EQ(line["file"], frag.string());
+        EXPECT_EQ(line["line"], c.line);
+        EXPECT_EQ(line["variable"], c.variable);
+        EXPECT_NE(line["code"].get<std::string>().find(c.to), std::string::npos) << line;
+        EXPECT_NE(line["relation"].get<std::string>().find(c.relation), std::string::npos) << line;
+        // yours the negation of the expected: a unit vector reversed.
+        ASSERT_EQ(line["yours"].size(), 3u);
+        ASSERT_EQ(line["expected"].size(), 3u);
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(line["yours"][k].get<double>(), -line["expected"][k].get<double>(), 1e-3);
+        }
+        // The catalogue keeps its name.
+        EXPECT_EQ(j["diagnosis"]["mistake"], "reflect-sign");
+        const test::ProcessResult text = runPhonglab(
+            {"check", "specular", "--vertex", (kData / "phong.vert").string(), "--fragment",
+             frag.string()});
+        const std::size_t at = text.out.find("first wrong line: line " + std::to_string(c.line));
+        ASSERT_NE(at, std::string::npos) << text.out;
+        EXPECT_LT(at, text.out.find("diagnosis:")) << text.out;
+    }
+    // A passing program names no line.
+    const nlohmann::json ok = check("specular", kData / "phong.vert", kData / "phong.frag", 0);
+    EXPECT_TRUE(ok["diagnosis"].is_null());
+}
+
+// LearnOpenGL 2.1's vertex shader (Normal = aNormal, before the chapter adds the normal matrix)
+// checked as diffuse: its line is named, and no highlight is said to be there.
+TEST(CheckLines, TheChaptersFirstVertexShaderHasItsNormalLineNamed) {
+    const fs::path vert = mutant("line-2-1", "phong.vert", "mat3(transpose(inverse(model))) * ", "");
+    const nlohmann::json j = check("diffuse", vert, kData / "diffuse.frag", 1);
+    const nlohmann::json& line = j["diagnosis"]["line"];
+    ASSERT_TRUE(line.is_object()) << j.dump(2);
+    EXPECT_EQ(line["line"], 16);
+    EXPECT_EQ(line["code"], "Normal = aNormal;");
+    EXPECT_NE(line["relation"].get<std::string>().find("the normal matrix is not applied"),
+              std::string::npos);
+    EXPECT_EQ(j["diagnosis"]["message"].get<std::string>().find("highlight"), std::string::npos)
+        << j["diagnosis"]["message"];
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -216,6 +218,48 @@ TEST(ExplainCli, APixelOutsideTheImageIsExitTwo) {
         EXPECT_EQ(r.exitCode, 2) << pixel;
         EXPECT_NE(r.err.find("--pixel"), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("0..399"), std::string::npos) << r.err;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// explain with the learner's program: every variable at the pixel, its value, the quantity it
+// stands for and whether it is; the first wrong line marked and the lines that follow from it.
+TEST(ExplainLines, EveryVariableOfYourProgramAtThePixel) {
+    const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    const fs::path dir = fs::path(PHONGLAB_TEST_TMP) / "cli-explain-lines";
+    fs::create_directories(dir);
+    std::string text = test::fileText(data / "phong.frag");
+    text.replace(text.find("normalize(lightPos - FragPos)"), 29, "normalize(FragPos - lightPos)");
+    { std::ofstream(dir / "reversed.frag") << text; }
+    for (const bool wrong : {false, true}) {
+        const auto r = runPhonglab({"explain", "--json", "--pixel", "250,400", "--vertex",
+                                    (data / "phong.vert").string(), "--fragment",
+                                    (wrong ? dir / "reversed.frag" : data / "phong.frag").string()});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const nlohmann::json j = nlohmann::json::parse(r.out);
+        const nlohmann::json& vars = j["variables"];
+        ASSERT_GE(vars.size(), 15u) << j.dump(2);
+        std::map<std::string, nlohmann::json> byName;
+        for (const auto& v : vars) byName[v["stage"].get<std::string>() + " " + v["variable"].get<std::string>()] = v;
+        const nlohmann::json& lightDir = byName.at("fragment lightDir");
+        EXPECT_EQ(lightDir["line"], 19);
+        EXPECT_EQ(lightDir["quantity"], "L");
+        EXPECT_EQ(lightDir["status"], wrong ? "wrong" : "right");
+        EXPECT_EQ(lightDir["first_wrong"], wrong);
+        EXPECT_EQ(byName.at("vertex Normal")["status"], "right");
+        EXPECT_EQ(byName.at("fragment norm")["quantity"], "N");
+        if (wrong) {
+            EXPECT_EQ(j["first_wrong_line"]["line"], 19);
+            EXPECT_EQ(byName.at("fragment diff")["follows_from"], 19);
+        } else {
+            EXPECT_TRUE(j["first_wrong_line"].is_null()) << j["first_wrong_line"];
+            for (const auto& v : vars) EXPECT_TRUE(v["status"] == "right" || v["status"] == "constant") << v;
+        }
     }
 }
 
