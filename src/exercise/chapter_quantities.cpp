@@ -66,6 +66,9 @@ float phongBase(const ProbePoint& p) {
 float blinnBase(const ProbePoint& p) {
     return std::max(glm::dot(N(p), H(p)), 0.0f);
 }
+float specBase(const ProbePoint& p) {
+    return p.blinn ? blinnBase(p) : phongBase(p);
+}
 const LightLedger& light0(const ProbePoint& p) {
     static const LightLedger none;
     return p.ledger.lights.empty() ? none : p.ledger.lights[0];
@@ -73,6 +76,20 @@ const LightLedger& light0(const ProbePoint& p) {
 // A term's value, unknown (no value, so no fit) where the ledger is not the point's.
 Floats term(const ProbePoint& p, const glm::vec3& v) {
     return p.termsKnown ? v3(v) : Floats{};
+}
+float specBase(const ProbePoint& p);
+// The three terms with the object's colour: the ledger's, or at a corner the chapter's
+// equations at the point's strengths.
+struct Terms3 {
+    glm::vec3 ambient, diffuse, specular;
+};
+Terms3 termsAt(const ProbePoint& p) {
+    if (!p.corner) return {light0(p).ambient, light0(p).diffuse, light0(p).specular};
+    const glm::vec3 lc = p.lightColor * p.objectColor;
+    const float diff = std::max(glm::dot(glm::normalize(p.normalInterpolated),
+                                         glm::normalize(p.lightPos - p.position)), 0.0f);
+    return {p.ambientStrength * lc, p.diffuseStrength * diff * lc,
+            p.specularStrength * std::pow(specBase(p), p.shininess) * lc};
 }
 // A term without the object's colour, as the Basic Lighting chapter's variables hold it (the
 // Materials chapters' terms carry the material's colours and have no objectColor).
@@ -97,6 +114,13 @@ Floats terms(const ProbePoint& p, bool withW) {
     for (int c = 0; c < 3; ++c) out.push_back(0.0f);
     if (withW) out.push_back(1.0f);
     return out;
+}
+
+// The colour: the ledger's at the pixel, the terms' sum at a corner.
+glm::vec3 colour(const ProbePoint& p) {
+    if (!p.corner) return p.ledger.colorUnclamped;
+    const Terms3 t = termsAt(p);
+    return t.ambient + t.diffuse + t.specular;
 }
 
 using enum QuantityForm;
@@ -160,24 +184,28 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
     // The terms, with and without the object's colour, at the learner's strengths.
     {"ambient", "ambient", true, Value, Scale, "the ambient term: ambientStrength * lightColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, light0(p).ambient)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).ambient)); }},
     {"ambientOc", "ambient", true, Value, Scale, "the ambient term times objectColor",
-     [](const ProbePoint& p) { return term(p, light0(p).ambient); }},
+     [](const ProbePoint& p) { return term(p, termsAt(p).ambient); }},
     {"diffuse", "diffuse", true, Value, Scale, "the diffuse term: diff * lightColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, light0(p).diffuse)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).diffuse)); }},
     {"diffuseOc", "diffuse", true, Value, Scale, "the diffuse term times objectColor",
-     [](const ProbePoint& p) { return term(p, light0(p).diffuse); }},
+     [](const ProbePoint& p) { return term(p, termsAt(p).diffuse); }},
     {"specular", "specular", true, Value, Scale,
      "the specular term: specularStrength * spec * lightColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, light0(p).specular)); }},
+     [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).specular)); }},
     {"specularOc", "specular", true, Value, Scale, "the specular term times objectColor",
-     [](const ProbePoint& p) { return term(p, light0(p).specular); }},
+     [](const ProbePoint& p) { return term(p, termsAt(p).specular); }},
     {"result", "result", true, Value, Exact,
      "the colour: (ambient + diffuse + specular) * objectColor",
-     [](const ProbePoint& p) { return term(p, p.ledger.colorUnclamped); }},
+     [](const ProbePoint& p) { return term(p, colour(p)); }},
     {"FragColor", "FragColor", true, Value, Exact, "FragColor = vec4(result, 1.0)",
+     [](const ProbePoint& p) { return p.termsKnown ? v4(glm::vec4(colour(p), 1.0f)) : Floats{}; }},
+    {"lighting", "lighting", true, Value, Exact,
+     "the light's sum ambient + diffuse + specular, before objectColor",
      [](const ProbePoint& p) {
-         return p.termsKnown ? v4(glm::vec4(p.ledger.colorUnclamped, 1.0f)) : Floats{};
+         const Terms3 t = termsAt(p);
+         return term(p, withoutObject(p, t.ambient + t.diffuse + t.specular));
      }},
     // The same at strengths of the learner's own (explain's scene has its own).
     {"resultTerms", "result", true, Value, Terms,
@@ -302,6 +330,8 @@ const QuantityNames kNames[] = {
     {"aPos", {"apos"}},
     {"aNormal", {"anormal"}},
     {"uv", {"texcoords", "uv", "texcoord", "tc", "atexcoords", "uvs"}},
+    {"lighting", {"lightingcolor", "lightingcolour", "vertexcolor", "vertexlight", "gouraud",
+                  "lightcolorsum", "vertexlighting"}},
 };
 
 }  // namespace
@@ -346,8 +376,32 @@ std::string_view quantityNamed(std::string_view variable) {
     return {};
 }
 
-std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace) {
-    std::vector<float> v = row.value(p);
+namespace {
+// Corner k of p's triangle as a point of its own.
+ProbePoint cornerPoint(const ProbePoint& p, int k) {
+    ProbePoint c = p;
+    c.corner = true;
+    c.hasCorners = false;
+    c.position = p.corners[k];
+    c.normalInterpolated = p.cornerNormals[k];
+    return c;
+}
+}  // namespace
+
+std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace,
+                                 bool perVertex) {
+    std::vector<float> v;
+    if (perVertex) {
+        if (!p.hasCorners || row.fit == QuantityFit::Terms) return {};
+        for (int k = 0; k < 3; ++k) {
+            const std::vector<float> c = row.value(cornerPoint(p, k));
+            if (c.empty() || (k > 0 && c.size() != v.size())) return {};
+            if (k == 0) v.assign(c.size(), 0.0f);
+            for (std::size_t i = 0; i < c.size(); ++i) v[i] += p.barycentric[k] * c[i];
+        }
+    } else {
+        v = row.value(p);
+    }
     if (!viewSpace || row.form == QuantityForm::Value || v.size() != 3) return v;
     const glm::vec3 x(v[0], v[1], v[2]);
     const glm::vec3 y = row.form == QuantityForm::Point
@@ -378,6 +432,17 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.lightColor = expected.lights.at(0).color;
     p.objectColor = p.ledger.material.color;
     p.shininess = p.ledger.material.shininess;
+    if (p.ledger.triangle) {
+        p.hasCorners = true;
+        for (int k = 0; k < 3; ++k) {
+            p.corners[k] = glm::vec3(toWorld * glm::vec4(p.ledger.triangle->corners[k], 1.0f));
+            p.cornerNormals[k] = glm::mat3(toWorld) * p.ledger.triangle->cornerNormals[k];
+        }
+        p.barycentric = p.ledger.triangle->barycentric;
+    }
+    p.ambientStrength = p.ledger.material.ambient;
+    p.diffuseStrength = p.ledger.material.diffuse;
+    p.specularStrength = p.ledger.material.specular;
     p.blinn = t.specularModel == SpecularModel::Blinn;
     p.materialColours = t.setsUniforms();
     return p;
@@ -391,6 +456,17 @@ ProbePoint movedTo(const ProbePoint& p, const glm::vec3& aPos, const glm::vec3* 
         m.normalInterpolated = glm::transpose(glm::inverse(glm::mat3(p.model))) * *aNormal;
     }
     return m;
+}
+
+float perVertexPower(const QuantityRow& row, const ProbePoint& p, float exponent) {
+    if (!p.hasCorners) return std::nanf("");
+    float sum = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+        const std::vector<float> base = row.value(cornerPoint(p, k));
+        if (base.size() != 1) return std::nanf("");
+        sum += p.barycentric[k] * std::pow(std::max(base[0], 0.0f), exponent);
+    }
+    return sum;
 }
 
 }  // namespace phonglab

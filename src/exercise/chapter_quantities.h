@@ -38,6 +38,15 @@ struct ProbePoint {
     // the reference (gl_Position is wrong): the point is the learner's, the ledger's terms are
     // not known there.
     bool termsKnown = true;
+    // The triangle under the pixel (world space) and the pixel's weights of its corners: what a
+    // value the vertex stage computes at each corner is at the pixel, interpolated.
+    bool hasCorners = false;
+    glm::vec3 corners[3] = {}, cornerNormals[3] = {};
+    glm::vec3 barycentric{0.0f};
+    // A corner's own point (cornerPoint): its terms are computed from these strengths (the
+    // Basic Lighting exercises' constants), there being no ledger of a corner.
+    bool corner = false;
+    float ambientStrength = 0.1f, diffuseStrength = 1.0f, specularStrength = 0.5f;
 };
 
 // The point the learner's program draws at p's pixel, from its attributes there (model space).
@@ -77,7 +86,13 @@ const QuantityRow* quantityRow(std::string_view key);
 // The chapter's quantity a variable's name says it is ("lightDir" is L, "norm" N), or empty.
 std::string_view quantityNamed(std::string_view variable);
 
-// A row's value at p in world or view space.
-std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace);
+// A row's value at p in world or view space; `perVertex`: computed at the triangle's corners and
+// interpolated to the pixel, as the vertex stage's values reach it (empty without corners).
+std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace,
+                                 bool perVertex = false);
+
+// A Power row per vertex: each corner's base to the power, interpolated (the power of the
+// interpolated base is not it); NaN without corners.
+float perVertexPower(const QuantityRow& row, const ProbePoint& p, float exponent);
 
 }  // namespace phonglab

@@ -176,6 +176,7 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
         auto list = [](const std::vector<std::string>& names) {
             return listText(names.data(), names.size());
         };
+        d.termsMessage = true;
         const bool extraHighlight = !t.specular && d.specular == TermVerdict::Wrong;
         char where[160];
         std::snprintf(where, sizeof where, "largest difference at pixel (%d, %d) of scene '%s'",

@@ -24,6 +24,9 @@ struct Diagnosis {
     Rgba8 yours, expected;
     std::string ledger;   // the expected pixel's figures, as a line
     std::string message;  // the diagnosis in words
+    // The message is the terms' verdicts (no mistake, slip or hint of the catalogue named the
+    // failure): the first wrong line says more, and takes its place.
+    bool termsMessage = false;
     // The first line of the learner's code whose value is not what it stands for (the line
     // analysis's, exercise/line_analysis.h); none when it names none or did not run.
     std::optional<LineFinding> line;

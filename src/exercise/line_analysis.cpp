@@ -49,6 +49,7 @@ struct Fit {
     const QuantityRow* row = nullptr;
     bool view = false;
     float k = 1.0f;  // a scale's factor, a power's exponent
+    bool perVertex = false;  // computed at the corners and interpolated
 };
 
 // v = a A + d D + s S + W (q: A, D, S, W one after the other): a, d and s by least squares,
@@ -109,12 +110,13 @@ std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
 }
 
 // Whether the values (one per point) fit the row in the space, and with what constant.
-std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<ProbePoint>& points,
-                          const std::vector<int>& at, const std::vector<std::vector<float>>& values) {
+std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
+                          const std::vector<ProbePoint>& points, const std::vector<int>& at,
+                          const std::vector<std::vector<float>>& values) {
     std::vector<std::vector<float>> q;
     std::vector<std::vector<float>> v;
     for (std::size_t i = 0; i < at.size(); ++i) {
-        q.push_back(quantityValue(row, points[static_cast<std::size_t>(at[i])], view));
+        q.push_back(quantityValue(row, points[static_cast<std::size_t>(at[i])], view, perVertex));
         v.push_back(values[i]);
         if (row.fit == QuantityFit::Terms) {
             if (q.back().size() != 4 * v.back().size()) return std::nullopt;
@@ -123,7 +125,7 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<P
         if (v.back().size() == 4 && q.back().size() == 3) v.back() = asPoint(v.back());
         if (v.back().size() != q.back().size()) return std::nullopt;
     }
-    Fit f{&row, view, 1.0f};
+    Fit f{&row, view, 1.0f, perVertex};
     if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v);
     switch (row.fit) {
         case QuantityFit::Terms:
@@ -152,6 +154,15 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, const std::vector<P
             return f;
         }
         case QuantityFit::Power: {
+            if (perVertex) {
+                // Each corner's own power, interpolated: at the exponent the images have.
+                for (std::size_t i = 0; i < v.size(); ++i) {
+                    const ProbePoint& p = points[static_cast<std::size_t>(at[i])];
+                    if (!near(v[i], {perVertexPower(row, p, p.shininess)})) return std::nullopt;
+                }
+                f.k = points[static_cast<std::size_t>(at[0])].shininess;
+                return f;
+            }
             // The exponent as a multiple of each point's shininess (a Materials scene's is its
             // material's): the learner's is the same multiple everywhere.
             auto shininess = [&](std::size_t i) {
@@ -209,7 +220,7 @@ struct Match {
     bool onlyView = false, onlyWorld = false;
 };
 
-Match matchValues(const glsl::Site& site, const std::vector<ProbePoint>& points,
+Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<ProbePoint>& points,
                   const std::vector<int>& at, const std::vector<std::vector<float>>& values,
                   const ExerciseTraits& traits) {
     Match m;
@@ -217,14 +228,28 @@ Match matchValues(const glsl::Site& site, const std::vector<ProbePoint>& points,
     const std::string named(quantityNamed(name));
     std::vector<Fit> fits;
     std::map<std::string_view, std::pair<bool, bool>> spaces;  // key: fit in world, in view
-    for (const QuantityRow& r : quantityRows()) {
-        for (bool view : {false, true}) {
-            if (view && r.form == QuantityForm::Value) continue;
-            if (auto f = fitRow(r, view, points, at, values)) {
-                (view ? spaces[r.key].second : spaces[r.key].first) = true;
-                if (!view || !spaces[r.key].first) fits.push_back(*f);
+    auto fitAll = [&](bool perVertex) {
+        for (const QuantityRow& r : quantityRows()) {
+            for (bool view : {false, true}) {
+                if (view && r.form == QuantityForm::Value) continue;
+                if (auto f = fitRow(r, view, perVertex, points, at, values)) {
+                    (view ? spaces[r.key].second : spaces[r.key].first) = true;
+                    if (!view || !spaces[r.key].first) fits.push_back(*f);
+                }
             }
         }
+    };
+    fitAll(false);
+    // What the vertex stage computed (or the fragment received from it) may be a corner's
+    // value interpolated: per-vertex lighting.
+    const bool anyRight = std::any_of(fits.begin(), fits.end(), [&](const Fit& f) {
+        return rightFor(*f.row, traits) && (named.empty() || f.row->meant == named);
+    });
+    if (fromVertices && !anyRight) {
+        std::vector<Fit> perPixel = std::move(fits);
+        fits.clear();
+        fitAll(true);
+        fits.insert(fits.end(), perPixel.begin(), perPixel.end());
     }
     // The same value at every pixel of every scene: a constant of the program's.
     bool constant = values.size() > 1;
@@ -278,9 +303,16 @@ Match matchValues(const glsl::Site& site, const std::vector<ProbePoint>& points,
     const auto sp = spaces[chosen->row->key];
     m.onlyView = sp.second && !sp.first;
     m.onlyWorld = sp.first && !sp.second && chosen->row->form != QuantityForm::Value;
-    if (rightFor(*chosen->row, traits)) {
+    const bool gouraud = traits.evaluate == Evaluate::Vertex;
+    if (rightFor(*chosen->row, traits) && chosen->perVertex && !gouraud) {
+        m.status = VariableStatus::Wrong;
+        m.relation = std::string(chosen->row->text) +
+                     " computed per vertex and interpolated (Gouraud's), where the exercise "
+                     "lights each fragment";
+    } else if (rightFor(*chosen->row, traits)) {
         m.status = VariableStatus::Right;
         m.relation = std::string(chosen->row->text);
+        if (chosen->perVertex) m.relation += ", per vertex";
         if (chosen->row->fit == QuantityFit::Power) {
             if (chosen->k < 1.0f) {
                 m.status = VariableStatus::Wrong;
@@ -439,7 +471,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             const Key key{s, v.site, v.occurrence};
             const auto& [at, values] = over[key];
             Entry e{key, &(*sites[s])[static_cast<std::size_t>(v.site)], {}, v.values, {}, false, false};
-            e.match = matchValues(*e.site, points, at, values, request.traits);
+            const bool fromVertices = s == 0 || e.site->kind == glsl::Site::Kind::Input;
+            e.match = matchValues(*e.site, fromVertices, points, at, values, request.traits);
             entries.push_back(std::move(e));
         }
     }
@@ -535,9 +568,14 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         row.relation = e.match.relation;
         row.quantity = e.match.meant;
         if (const QuantityRow* q = row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits)) {
-            std::vector<float> expected = quantityValue(*q, p0, viewSpace);
+            const bool perVertex = e.match.fit && e.match.fit->perVertex &&
+                                   request.traits.evaluate == Evaluate::Vertex;
+            std::vector<float> expected = quantityValue(*q, p0, viewSpace, perVertex);
             if (q->fit == QuantityFit::Terms) expected.clear();
-            if (q->fit == QuantityFit::Power) expected = {std::pow(std::max(expected[0], 0.0f), p0.shininess)};
+            if (q->fit == QuantityFit::Power) {
+                expected = {perVertex ? perVertexPower(*q, p0, p0.shininess)
+                                      : std::pow(std::max(expected[0], 0.0f), p0.shininess)};
+            }
             if (e.yours.size() == 4 && expected.size() == 3) expected.push_back(1.0f);
             row.expected = expected;
             if (row.status == VariableStatus::Unmatched) {
@@ -604,7 +642,7 @@ void addLineFinding(CheckReport& r, const LineAnalysis& a) {
     d.line = a.first;
     // The terms' verdicts can say what is not so (a highlight that is not there, a term
     // missing that the images have): the line says what is.
-    if (!d.mistake && d.message.rfind("your images match the slip", 0) != 0) d.message = lineFindingText(*a.first);
+    if (d.termsMessage) d.message = lineFindingText(*a.first);
     // A wrong vector upstream of the terms leaves the constants' fit a term at strength 0
     // that the images have (in the wrong place): a missing term is not said then.
     for (const VariableRow& v : a.variables) {

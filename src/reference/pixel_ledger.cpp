@@ -60,6 +60,13 @@ PixelLedger referenceLedger(const Scene& scene, int x, int y, const MeshSource& 
     out.fragmentColor += hit->texels.emission * o.tint;  // black without an emission map
     out.normal = terms.empty() ? glm::vec3(0.0f) : terms[0].N;
     out.colorUnclamped = out.fragmentColor;
+    TriangleLedger triangle;
+    for (int k = 0; k < 3; ++k) {
+        triangle.corners[k] = hit->corners[k];
+        triangle.cornerNormals[k] = hit->cornerNormals[k];
+    }
+    triangle.barycentric = hit->barycentric;
+    out.triangle = triangle;
     if (scene.shading.evaluate == Evaluate::Vertex) {
         GouraudLedger g;
         for (int k = 0; k < 3; ++k) {

@@ -84,6 +84,14 @@ struct MapLedger {
     MapTexels texels;  // as sampled, before a grid copy's tint
 };
 
+// The triangle under the pixel: its corners and their normals (lighting space, not normalized;
+// the face's when flat) and the pixel's weights of them, what per-vertex values interpolate.
+struct TriangleLedger {
+    glm::vec3 corners[3] = {};
+    glm::vec3 cornerNormals[3] = {};
+    glm::vec3 barycentric{0.0f};
+};
+
 struct PixelLedger {
     SurfaceKind hit = SurfaceKind::Background;
     std::size_t index = 0;   // the frame's object (see ObjectFrame), or the light of a light cube
@@ -97,6 +105,7 @@ struct PixelLedger {
     // Per-fragment lighting's colour: the sum of every light's three contributions.
     glm::vec3 fragmentColor{0.0f};
     std::optional<GouraudLedger> gouraud;  // under vertex evaluation
+    std::optional<TriangleLedger> triangle;  // an object's
     std::optional<MapLedger> maps;         // when the material has lighting maps
     // What the pixel's colour is before the framebuffer clamps it (fragmentColor, or under
     // vertex evaluation the interpolated corners' colours).

@@ -100,6 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Solution{"diffuse", "phong.vert", "diffuse.frag"},
                       Solution{"blinn", "phong.vert", "blinn.frag"},
                       Solution{"view-space", "view_space.vert", "view_space.frag"},
+                      Solution{"gouraud", "gouraud.vert", "gouraud.frag"},
                       Solution{"materials", "phong.vert", "materials.frag"},
                       Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"}),
     [](const auto& row) {
@@ -226,6 +227,19 @@ void main() {
     }
     EXPECT_EQ(loop, 2) << table(a.analysis);
     EXPECT_EQ(returns, 2) << table(a.analysis);
+}
+
+// Gouraud's program handed in as the per-fragment exercise: the vertex stage's lighting is named,
+// as computed per vertex.
+TEST_F(LineAnalysisTest, PerVertexLightingGivenAsPerFragmentIsNamedInTheVertexStage) {
+    const Analysed a = analyse("specular", dataFile("gouraud.vert"), dataFile("gouraud.frag"));
+    ASSERT_FALSE(a.report.passed);
+    ASSERT_TRUE(a.analysis.first) << table(a.analysis);
+    EXPECT_EQ(a.analysis.first->file, "mine.vert") << table(a.analysis);
+    EXPECT_GE(a.analysis.first->line, 25) << table(a.analysis);
+    EXPECT_LE(a.analysis.first->line, 27) << table(a.analysis);
+    EXPECT_NE(a.analysis.first->relation.find("computed per vertex"), std::string::npos)
+        << a.analysis.first->relation;
 }
 
 // The traced program's colour is the learner's: the same 8-bit images on every battery scene.
