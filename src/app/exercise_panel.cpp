@@ -85,6 +85,11 @@ void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const Pane
     if (!x.done) return;
     ImGui::TextWrapped("%s", x.verdict.c_str());
     ImGui::TextWrapped("your constants: %s", x.constants.c_str());
+    if (!x.line.empty() && x.line != x.diagnosis) {
+        ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "first wrong line:");
+        ImGui::TextWrapped("%s", x.line.c_str());
+        record(c, "exercise/line");
+    }
     if (!x.diagnosis.empty()) {
         ImGui::TextColored(ImVec4(1, 0.75f, 0.4f, 1), "diagnosis:");
         ImGui::TextWrapped("%s", x.diagnosis.c_str());

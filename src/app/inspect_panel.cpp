@@ -57,6 +57,40 @@ void lobePlot(const PixelLedger& l, const Material& m, bool blinn) {
     // Recorded by the caller, as "inspect/lobe".
 }
 
+// Your program at the pixel, line by line: each line's code, then its variable, yours and what
+// it should be; the first wrong line red, those that follow from it orange.
+void linesTable(const LineTable& t, const PanelContext& c) {
+    if (!t.unavailable.empty()) {
+        ImGui::TextWrapped("your program line by line: %s", t.unavailable.c_str());
+        record(c, "inspect/lines");
+        return;
+    }
+    ImGui::Text("your program line by line at (%d, %d), matched over %d pixels:", t.x, t.y, t.points);
+    record(c, "inspect/lines");
+    for (const VariableRow& v : t.variables) {
+        const ImVec4 colour = v.first             ? ImVec4(1.0f, 0.4f, 0.35f, 1)
+                              : v.followsFrom > 0 ? ImVec4(1.0f, 0.7f, 0.35f, 1)
+                              : v.status == VariableStatus::Right || v.status == VariableStatus::Constant
+                                  ? ImVec4(0.75f, 0.9f, 0.75f, 1)
+                                  : ImVec4(0.9f, 0.9f, 0.6f, 1);
+        const std::string key = v.stage + "/" + std::to_string(v.line) + "/" + v.variable +
+                                (v.occurrence > 0 ? "#" + std::to_string(v.occurrence + 1) : "");
+        ImGui::TextColored(colour, "%s %d%s  %s", v.stage == "vertex" ? "vs" : "fs", v.line,
+                           v.first ? "  <- first wrong" : "", v.code.c_str());
+        record(c, "inspect/line/" + key);
+        ImGui::PushTextWrapPos(0.0f);
+        std::string what = "    " + v.variable + " = " + valueText(v.yours);
+        if (!v.expected.empty() && v.status != VariableStatus::Right && v.status != VariableStatus::Constant) {
+            what += ", expected " + valueText(v.expected);
+        }
+        what += ": " + v.relation;
+        if (v.followsFrom > 0) what += " (follows from line " + std::to_string(v.followsFrom) + ")";
+        ImGui::TextDisabled("%s", what.c_str());
+        ImGui::PopTextWrapPos();
+        record(c, "inspect/line/" + key + "/value");
+    }
+}
+
 }  // namespace
 
 void inspectSection(LabState& s, const LabStats& st, LabRequests& req, const PanelContext& c) {
@@ -97,6 +131,7 @@ void inspectSection(LabState& s, const LabStats& st, LabRequests& req, const Pan
             "scene's values, not your program");
         ImGui::PopTextWrapPos();
         record(c, "inspect/yours-note");
+        if (st.lines) linesTable(*st.lines, c);
     }
     // Each line is recorded, so that a test sees every one of them fit the panel's column. A
     // vector's row is in its colour, as its arrow is in the view and its line in the lobe plot.

@@ -25,6 +25,7 @@
 #include "app/panel_cache.h"
 #include "exercise/exercise_runner.h"
 #include "exercise/expected_scene.h"
+#include "exercise/line_analysis.h"
 #include "exercise/report_text.h"
 #include "gl/gl_error.h"
 #include "gl/gpu_timer.h"
@@ -51,6 +52,7 @@
 #include "render/gpu_ledger.h"
 #include "render/image_blitter.h"
 #include "render/learner_program.h"
+#include "render/learner_trace.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "scene/demo_scene.h"
@@ -525,6 +527,7 @@ class Lab {
     OverlayLines updateInspection() {
         OverlayLines out;
         stats_.inspect.reset();
+        stats_.lines.reset();
         Inspection found =
             inspectPoint(state_, meshes_.source(),
                          [&](const Scene& world, int x, int y, const PixelLedger& cpu) {
@@ -559,9 +562,39 @@ class Lab {
             } catch (const std::exception& e) {
                 state_.lastError = e.what();
             }
+            updateLineTable(x, y);
         }
         stats_.inspect = std::move(r);
         return out;
+    }
+
+    // Your program line by line at the inspected pixel: made again when the point is picked
+    // anew or the program rebuilt (the point's pixel follows the camera; the table stays the
+    // one of the click until then).
+    void updateLineTable(int x, int y) {
+        const bool samePoint = tablePoint_ && state_.inspect && tablePoint_->object == state_.inspect->object &&
+                               tablePoint_->local == state_.inspect->local;
+        if (!trace_ || (samePoint && tableBuild_ == learnerBuilds_ && lineTable_)) {
+            stats_.lines = lineTable_;
+            return;
+        }
+        tablePoint_ = state_.inspect;
+        tableBuild_ = learnerBuilds_;
+        LineTable t;
+        t.x = x;
+        t.y = y;
+        try {
+            const ExerciseStatus& ex = stats_.exercise;
+            const LineAnalysis a = analyzeLines(
+                renderer_, *trace_, sceneRequest(state_.scene, *learner_, x, y, ex.done && ex.passed));
+            t.unavailable = a.unavailable;
+            t.variables = a.variables;
+            t.points = a.points;
+        } catch (const std::exception& e) {
+            t.unavailable = e.what();
+        }
+        lineTable_ = std::move(t);
+        stats_.lines = lineTable_;
     }
 
     // Each arrow thick enough to see on a big screen and its letter at its tip, over the view
@@ -684,8 +717,12 @@ class Lab {
                 LearnerProgram::build(*state_.scene.program, renderer_.shaders().es());
             for (const std::string& w : p.warnings())
                 std::cerr << "phonglab: warning: " << w << '\n';
+            // The traced programs for the line-by-line table, built as the program changes
+            // (two more compiles), so that a click only draws the probes.
+            trace_.emplace(LearnerTrace::build(*state_.scene.program, p.vertexText(), p.fragmentText()));
             learner_.emplace(std::move(p));
             learnerError_.clear();
+            ++learnerBuilds_;
         } catch (const std::exception& e) {
             learnerError_ = e.what();
         }
@@ -719,11 +756,25 @@ class Lab {
             if (const auto& r = exercise_.report()) {
                 x.done = true;
                 x.passed = r->passed;
-                x.verdict = verdictText(*r);
                 x.constants = constantsText(r->exercise, r->found);
                 x.scenes = r->scenes;
                 x.hints = r->hints;
-                x.diagnosis = r->diagnosis ? r->diagnosis->message : "";
+                // A failing check's first wrong line, its probes drawn here (GL) with the
+                // program the check drew.
+                CheckReport withLine = *r;
+                x.line.clear();
+                if (!r->passed && r->diagnosis && trace_ && state_.scene.program) {
+                    try {
+                        addLineFinding(withLine, analyzeLines(renderer_, *trace_,
+                                                              checkRequest(*r, exercise_.battery(),
+                                                                           *state_.scene.program)));
+                    } catch (const std::exception& e) {
+                        x.error = e.what();
+                    }
+                    if (withLine.diagnosis->line) x.line = lineFindingText(*withLine.diagnosis->line);
+                }
+                x.verdict = verdictText(withLine);
+                x.diagnosis = withLine.diagnosis ? withLine.diagnosis->message : "";
                 x.pixel = r->diagnosis ? pixelText(*r->diagnosis) : "";
             }
             if (!exercise_.error().empty()) x.error = exercise_.error();
@@ -856,6 +907,16 @@ class Lab {
         layout_.setState("exercise_checks", std::to_string(x.checks));
         layout_.setState("note", state_.lastNote.empty() ? "none" : state_.lastNote);
         layout_.setState("exercise_diagnosis", x.diagnosis.empty() ? "none" : x.diagnosis);
+        layout_.setState("exercise_line", x.line.empty() ? "none" : x.line);
+        // The line table: "ROWS FIRST" (FIRST the first wrong line, 0 when none), or "none".
+        if (stats_.lines && stats_.lines->unavailable.empty()) {
+            int first = 0;
+            for (const VariableRow& v : stats_.lines->variables) first = v.first ? v.line : first;
+            layout_.setState("inspect_lines", std::to_string(stats_.lines->variables.size()) + " " +
+                                                  std::to_string(first));
+        } else {
+            layout_.setState("inspect_lines", "none");
+        }
         if (stats_.inspect && stats_.inspect->yours) {
             const Rgba8 p = *stats_.inspect->yours;
             layout_.setState("inspect_yours", std::to_string(p.r) + " " + std::to_string(p.g) +
@@ -910,6 +971,12 @@ class Lab {
     SceneRenderer renderer_;
     std::optional<FileWatcher> watcher_;     // live shaders only
     std::optional<LearnerProgram> learner_;  // the scene's program, its last good build
+    std::optional<LearnerTrace> trace_;      // its traced programs (render/learner_trace.h)
+    int learnerBuilds_ = 0;
+    // The line table, and the point and build it was made for.
+    std::optional<LineTable> lineTable_;
+    std::optional<InspectedPoint> tablePoint_;
+    int tableBuild_ = -1;
     std::string learnerError_;               // why the last build of it failed
     ExerciseRunner exercise_;
     bool checkWanted_ = false;  // a check to start when none runs

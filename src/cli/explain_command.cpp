@@ -270,24 +270,12 @@ int runExplain(const ExplainArgs& args) {
     // be, matched over more pixels of the scene.
     std::optional<LineAnalysis> lines;
     if (learner && hit.hit == SurfaceKind::Object) {
-        LineAnalysisRequest q;
-        q.traits.specularModel = scene.shading.specular;
-        q.traits.space = scene.shading.space;
-        q.traits.evaluate = scene.shading.evaluate;
-        if (learner->samplers() != 0) {
-            q.traits.uniforms = ExerciseUniforms::Maps;
-        } else if (learner->fragmentText().find("material.") != std::string::npos) {
-            q.traits.uniforms = ExerciseUniforms::Materials;
-        }
         Scene expected = scene;
         expected.program.reset();
-        q.scenes = {{"this scene", scene, expected}};
-        q.x = x;
-        q.y = y;
-        q.files = *scene.program;
-        q.pointsPerScene = 8;
-        q.imagesPass = withinSpine(compareWithReference(renderImage(renderer, scene, DrawDescription{}.withProgram(*learner)),
-                                                        renderReference(expected, meshes)));
+        const bool pass = withinSpine(
+            compareWithReference(renderImage(renderer, scene, DrawDescription{}.withProgram(*learner)),
+                                 renderReference(expected, meshes)));
+        const LineAnalysisRequest q = sceneRequest(scene, *learner, x, y, pass);
         const LearnerTrace trace =
             LearnerTrace::build(q.files, learner->vertexText(), learner->fragmentText());
         lines = analyzeLines(renderer, trace, q);

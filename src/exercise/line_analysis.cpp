@@ -606,6 +606,28 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     return out;
 }
 
+LineAnalysisRequest sceneRequest(const Scene& scene, const LearnerProgram& program, int x, int y,
+                                 bool imagesPass) {
+    LineAnalysisRequest q;
+    q.traits.specularModel = scene.shading.specular;
+    q.traits.space = scene.shading.space;
+    q.traits.evaluate = scene.shading.evaluate;
+    if (program.samplers() != 0) {
+        q.traits.uniforms = ExerciseUniforms::Maps;
+    } else if (program.fragmentText().find("material.") != std::string::npos) {
+        q.traits.uniforms = ExerciseUniforms::Materials;
+    }
+    Scene expected = scene;
+    expected.program.reset();
+    q.scenes = {{"this scene", scene, expected}};
+    q.x = x;
+    q.y = y;
+    if (scene.program) q.files = *scene.program;
+    q.pointsPerScene = 8;
+    q.imagesPass = imagesPass;
+    return q;
+}
+
 LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<BatteryScene>& battery,
                                  const LearnerShaderFiles& files) {
     constexpr std::size_t kMostScenes = 6;

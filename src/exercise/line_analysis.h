@@ -47,6 +47,12 @@ struct LineAnalysisRequest {
 LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                           const LineAnalysisRequest& request);
 
+// A scene's request (explain, the lab's inspect): the scene drawn with the learner's program
+// beside the reference, the exercise's traits as the scene's shading and the program's
+// uniforms say (material.* read: the Materials chapter's; a map sampled: the maps').
+LineAnalysisRequest sceneRequest(const Scene& scene, const LearnerProgram& program, int x, int y,
+                                 bool imagesPass);
+
 // The check's request: the battery's scenes (the worst pixel's first, then the failing ones, six
 // at most) drawn as graded and as the reference draws them at the constants found.
 LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<BatteryScene>& battery,

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include "exercise/exercise.h"
+#include "exercise/line_finding.h"
 #include "exercise/verdicts.h"
 #include "image/image.h"
 #include "lab/camera_controller.h"
@@ -51,6 +52,15 @@ struct InspectReport {
     std::optional<Rgba8> yours;
 };
 
+// The learner's program line by line at the inspected pixel (exercise/line_analysis.h): made when
+// a point is picked or the program rebuilt, not each frame (an analysis draws dozens of probes).
+struct LineTable {
+    int x = -1, y = -1;
+    std::string unavailable;  // why there is none, or empty
+    std::vector<VariableRow> variables;
+    int points = 0;  // the pixels matched over
+};
+
 // The Exercise section's last check of the learner's program, as the panel shows it.
 struct ExerciseStatus {
     bool running = false;
@@ -61,6 +71,7 @@ struct ExerciseStatus {
     std::string constants;  // "ambient 0.1, diffuse 1, ..."
     std::string diagnosis;  // the diagnosis in words, empty when it passed
     std::string pixel;      // the worst pixel: yours beside the expected ledger
+    std::string line;       // the first wrong line of the learner's code in words, or empty
     std::vector<SceneVerdict> scenes;
     std::vector<std::string> hints;
     std::string error;  // why no check could run (the program did not build)
@@ -74,6 +85,7 @@ struct LabStats {
     std::string renderer;
     std::string version;
     std::optional<InspectReport> inspect;  // the inspected point's figures, this frame
+    std::optional<LineTable> lines;        // your program at the inspected pixel
     int shaderReloads = 0;                 // live shaders: saves picked up so far
     double shaderReloadMs = 0.0;           // the last one's rebuild
     std::string shaderError;               // the compiler's messages shown, empty when none

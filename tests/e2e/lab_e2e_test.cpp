@@ -1448,6 +1448,11 @@ TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
         "exercise_verdict", [](const std::string& v) { return v == "failed"; }, "a failed check");
     EXPECT_NE(state("exercise_diagnosis").find("reflect-sign"), std::string::npos)
         << state("exercise_diagnosis");
+    // The check names the line too: reflect's, where the command line names it.
+    EXPECT_NE(state("exercise_line").find("line 25 of " + (mine / "phong.frag").string()),
+              std::string::npos)
+        << state("exercise_line");
+    EXPECT_GE(findWidget("exercise/line").first, 0);
     EXPECT_EQ(state("exercise_checks"), "1");
 
     // The view is the learner's program, as render draws the same files.
@@ -1514,6 +1519,16 @@ TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
         << "screen (" << int(p.r) << ", " << int(p.g) << ", " << int(p.b) << ") at " << x << ","
         << y << ", inspect_yours " << state("inspect_yours");
     EXPECT_GT(r + g + b, 30) << "the inspected point is on the lit cube";
+    // Your program line by line at the point: every variable, none wrong (the check passed);
+    // each row in the panel beside its code.
+    waitForState(
+        "inspect_lines", [](const std::string& v) { return v != "none"; }, "the line table");
+    std::istringstream lines(state("inspect_lines"));
+    int rows = 0, first = -1;
+    lines >> rows >> first;
+    EXPECT_GE(rows, 15) << state("inspect_lines");
+    EXPECT_EQ(first, 0) << state("inspect_lines");
+    EXPECT_GE(findWidget("inspect/line/fragment/19/lightDir").first, 0);
     quitWithEsc();
 }
 
