@@ -159,6 +159,7 @@ void PanelCache::showLast(int framebufferHeight) {
              "    gl_Position = vec4(p, 0.0, 1.0);\n"
              "}\n",
              {"panel copy (vertex)"},
+             {},
              {}},
             {GL_FRAGMENT_SHADER,
              "#version 330 core\n"
@@ -166,6 +167,7 @@ void PanelCache::showLast(int framebufferHeight) {
              "out vec4 colour;\n"
              "void main() { colour = texelFetch(panel, ivec2(gl_FragCoord.xy), 0); }\n",
              {"panel copy (fragment)"},
+             {},
              {}},
         };
         const char* const loose[] = {"panel"};  // a sampler: texture unit 0, its default

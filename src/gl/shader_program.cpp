@@ -47,7 +47,8 @@ ShaderName compile(const ShaderStage& stage) {
     log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
     throw ShaderCompileError(std::string("the ") + stageName(stage.type) +
                              " shader does not compile:\n" +
-                             translateInfoLog(log, stage.sourceNames, stage.origins, stage.text));
+                             translateInfoLog(log, stage.sourceNames, stage.origins, stage.text,
+                                              stage.quotedText));
 }
 
 // The program's active uniforms outside blocks, by name.
@@ -85,16 +86,25 @@ void requireOnlyBlockUniforms(GLuint program, std::span<const char* const> allow
 }  // namespace
 
 std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames,
-                             const std::vector<LineOrigin>& origins, const std::string& text) {
-    std::vector<std::string> textLines;
-    {
-        std::istringstream t(text);
-        for (std::string l; std::getline(t, l);) textLines.push_back(l);
-    }
+                             const std::vector<LineOrigin>& origins, const std::string& text,
+                             const std::string& quotedText) {
+    auto linesOf = [](const std::string& all) {
+        std::vector<std::string> out;
+        std::istringstream t(all);
+        for (std::string l; std::getline(t, l);) out.push_back(l);
+        return out;
+    };
+    const std::vector<std::string> textLines = linesOf(text);
+    const std::vector<std::string> quotedLines = linesOf(quotedText);
     // The line a message points at, as "  | code", so that the error reads without opening the
     // file. No caret: Mesa's columns are off by a token or two, and a caret would point wrong.
     auto quote = [&](const std::string& line) {
-        const std::size_t n = std::stoul(line);
+        std::size_t n = std::stoul(line);
+        if (!quotedText.empty() && n >= 1 && n <= origins.size()) {
+            n = static_cast<std::size_t>(origins[n - 1].line);
+            if (n < 1 || n > quotedLines.size()) return std::string();
+            return "\n  | " + quotedLines[n - 1];
+        }
         if (n < 1 || n > textLines.size()) return std::string();
         return "\n  | " + textLines[n - 1];
     };

@@ -25,6 +25,9 @@ struct ShaderStage {
     std::string text;
     std::vector<std::string> sourceNames;
     std::vector<LineOrigin> origins;
+    // A message quotes the line it names from here (through `origins`) when set: the learner's
+    // own file, where `text` was printed from it (the page's GLSL ES), not the printed line.
+    std::string quotedText;
 };
 
 class ShaderCompileError : public GlError {
@@ -37,7 +40,7 @@ class ShaderCompileError : public GlError {
 // followed by the line it points at.
 std::string translateInfoLog(const std::string& log, const std::vector<std::string>& sourceNames,
                              const std::vector<LineOrigin>& origins = {},
-                             const std::string& text = {});
+                             const std::string& text = {}, const std::string& quotedText = {});
 
 class ShaderProgram {
   public:

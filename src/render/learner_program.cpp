@@ -5,10 +5,13 @@
 #include <cstdint>
 #include <cstring>
 #include <regex>
+#include <sstream>
 #include <string_view>
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "glsl/glsl_printer.h"
+#include "glsl/glsl_tree.h"
 #include "render/map_texture.h"
 #include "render/shader_library.h"
 #include "render/vertex_layout.h"
@@ -130,13 +133,11 @@ std::string typeWarning(const std::string& name, GLenum type) {
 
 }  // namespace
 
-gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
-                             bool es) {
-    gl::ShaderStage s;
-    s.type = type;
-    s.text = text;
-    s.sourceNames = {path};
-    if (!es) return s;
+namespace {
+
+// The old way, where the printer cannot print a program (a switch): `#version 330 core` made
+// `#version 300 es` with highp precision on a line of its own; no conversion is made.
+gl::ShaderStage versionRewritten(gl::ShaderStage s, const std::string& text) {
     static const std::regex version(R"(^[ \t]*#[ \t]*version[ \t]+330([ \t]+core)?[ \t]*$)",
                                     std::regex::multiline);
     std::smatch m;
@@ -152,6 +153,62 @@ gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::st
     for (int i = 1; i <= lines; ++i) {
         s.origins.push_back({0, i <= versionLine ? i : i - 1});
     }
+    return s;
+}
+
+// glslang's messages ("ERROR: mine.frag:20: 'pow' : ...") as a driver's are given: the file and
+// line, the message, the learner's line quoted.
+std::string glslangMessages(const std::string& log, const std::string& text) {
+    std::vector<std::string> lines;
+    {
+        std::istringstream t(text);
+        for (std::string l; std::getline(t, l);) lines.push_back(l);
+    }
+    static const std::regex message(R"(^(?:ERROR|WARNING): (.*):(\d+): (.*)$)");
+    std::istringstream in(log);
+    std::string out;
+    for (std::string line; std::getline(in, line);) {
+        std::smatch m;
+        if (!std::regex_match(line, m, message)) continue;
+        const std::size_t n = std::stoul(m[2].str());
+        out += m[1].str() + ":" + m[2].str() + ": " + m[3].str();
+        if (n >= 1 && n <= lines.size()) out += "\n  | " + lines[n - 1];
+        out += "\n";
+    }
+    if (out.empty()) out = log;
+    while (!out.empty() && out.back() == '\n') out.pop_back();
+    return out;
+}
+
+}  // namespace
+
+gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
+                             bool es) {
+    gl::ShaderStage s;
+    s.type = type;
+    s.text = text;
+    s.sourceNames = {path};
+    if (!es) return s;
+    // GLSL ES makes no implicit conversion (pow(x, 32) has no overload there): the stage is
+    // printed from glslang's tree with every conversion written out, each line keeping the
+    // learner's, whose text the driver's messages quote.
+    const glsl::StageTree tree = glsl::StageTree::parse(
+        type == GL_VERTEX_SHADER ? glsl::Stage::Vertex : glsl::Stage::Fragment, path, text);
+    if (!tree.ok()) {
+        throw gl::ShaderCompileError(std::string("the ") +
+                                     (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                                     " shader does not compile:\n" +
+                                     glslangMessages(tree.log(), text));
+    }
+    const glsl::PrintedStage p = glsl::printStage(tree, {glsl::Dialect::Es300, false, false});
+    if (!p.ok) return versionRewritten(s, text);
+    s.text = p.text;
+    int last = 1;
+    for (int line : p.origins) {
+        last = line > 0 ? line : last;
+        s.origins.push_back({0, last});
+    }
+    s.quotedText = text;
     return s;
 }
 

@@ -118,9 +118,11 @@ class LearnerProgram {
     std::string vertexText_, fragmentText_;
 };
 
-// A learner's shader as the context compiles it: in an ES context (the web page) `#version 330
-// core` becomes `#version 300 es` with highp precision on a line of its own, the origins keeping
-// the learner's line numbers; otherwise unchanged.
+// A learner's shader as the context compiles it: in an ES context (the web page) printed from
+// glslang's tree as GLSL ES 3.00 with highp precision and every implicit conversion written out
+// (src/glsl), each line's origin the learner's line, whose text a message quotes; a program
+// glslang refuses is a ShaderCompileError with its messages (file:line, the line quoted).
+// Otherwise unchanged.
 gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
                              bool es);
 

@@ -186,7 +186,7 @@ void ShaderLibrary::append(const std::string& file, void* assemblyPtr) const {
 gl::ShaderStage ShaderLibrary::stage(GLenum type, const std::string& file,
                                      const std::vector<std::string>& defines,
                                      const std::vector<std::string>& omit) const {
-    gl::ShaderStage out{type, {}, {}, {}};
+    gl::ShaderStage out{type, {}, {}, {}, {}};
     const std::vector<std::string> lines = splitLines(text(file));
     if (lines.empty() || lines[0].rfind("#version", 0) != 0) {
         throw std::runtime_error(file + ":1: a shader must start with its #version line");

@@ -82,6 +82,7 @@ TEST_P(TextureSampling, GlSamplesWhatTheCpuSamplerComputes) {
          "out vec2 vUv;\n"
          "void main() { vUv = aUv; gl_Position = mvp * vec4(aPos, 1.0); }\n",
          {"test.vert"},
+         {},
          {}},
         {GL_FRAGMENT_SHADER,
          "#version 330 core\n"
@@ -90,6 +91,7 @@ TEST_P(TextureSampling, GlSamplesWhatTheCpuSamplerComputes) {
          "out vec4 color;\n"
          "void main() { color = texture(map, vUv); }\n",
          {"test.frag"},
+         {},
          {}}};
     const gl::ShaderProgram::AttributeBinding attributes[] = {{"aPos", 0}, {"aUv", 1}};
     const gl::ShaderProgram program = gl::ShaderProgram::buildOpen(stages, attributes);
