@@ -61,9 +61,12 @@ deps:
 WEB_BUILD := build/web-build
 WEB_PORT ?= 8000
 EMSCRIPTEN_ENV := NODE_PATH=/usr/share/nodejs
+# glslang for the page is built once into a cache outside the tree (scripts/glslang-wasm.sh).
 web: deps
-	@if [ ! -f $(WEB_BUILD)/CMakeCache.txt ]; then \
-	  $(EMSCRIPTEN_ENV) emcmake cmake -G Ninja -S . -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release; fi
+	@glslang=$$(./scripts/glslang-wasm.sh) && \
+	if [ ! -f $(WEB_BUILD)/CMakeCache.txt ]; then \
+	  $(EMSCRIPTEN_ENV) emcmake cmake -G Ninja -S . -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release \
+	    -DPHONGLAB_WASM_GLSLANG=$$glslang/install; fi
 	$(EMSCRIPTEN_ENV) cmake --build $(WEB_BUILD) -j $(JOBS)
 	@echo "the page is in build/web/ (make web-serve serves it)"
 

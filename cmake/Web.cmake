@@ -2,7 +2,31 @@
 # portable core and renderer, compiled by Emscripten for WebGL2 into build/web/ (phonglab.js, phonglab.wasm) beside the page's own files (web/).
 set(PHONGLAB_WEB_OUT ${PROJECT_SOURCE_DIR}/build/web CACHE PATH "where `make web` puts the page")
 
+# Khronos glslang built by Emscripten (scripts/glslang-wasm.sh, which `make web` runs first): the
+# learner's GLSL read as the desktop reads it (src/glsl), printed as GLSL ES for WebGL2.
+set(PHONGLAB_WASM_GLSLANG "$ENV{HOME}/.cache/phonglab/glslang-12.0.0-wasm/install"
+    CACHE PATH "glslang built for the page (scripts/glslang-wasm.sh prints its folder)")
+if(NOT EXISTS ${PHONGLAB_WASM_GLSLANG}/lib/libMachineIndependent.a)
+  message(FATAL_ERROR "no glslang for the page in ${PHONGLAB_WASM_GLSLANG}: run "
+                      "scripts/glslang-wasm.sh (make web does) and give its folder's install/ as "
+                      "-DPHONGLAB_WASM_GLSLANG")
+endif()
+add_library(phonglab_web_glslang INTERFACE)
+target_include_directories(phonglab_web_glslang SYSTEM INTERFACE ${PHONGLAB_WASM_GLSLANG}/include)
+target_link_libraries(phonglab_web_glslang INTERFACE
+  ${PHONGLAB_WASM_GLSLANG}/lib/libglslang.a
+  ${PHONGLAB_WASM_GLSLANG}/lib/libMachineIndependent.a
+  ${PHONGLAB_WASM_GLSLANG}/lib/libOSDependent.a
+  ${PHONGLAB_WASM_GLSLANG}/lib/libGenericCodeGen.a
+  ${PHONGLAB_WASM_GLSLANG}/lib/libOGLCompiler.a)
+# glslang's own default limits, compiled as its authors wrote it (their warnings are theirs).
+set(PHONGLAB_WASM_GLSLANG_LIMITS ${PHONGLAB_WASM_GLSLANG}/src/ResourceLimits.cpp)
+set_source_files_properties(${PHONGLAB_WASM_GLSLANG_LIMITS} PROPERTIES COMPILE_OPTIONS "-w")
+
 add_executable(phonglab_web
+  glsl/glsl_tree.cpp
+  glsl/glsl_printer.cpp
+  ${PHONGLAB_WASM_GLSLANG_LIMITS}
   web/web_lab.cpp
   web/web_panel.cpp
   web/web_inspect.cpp
@@ -13,7 +37,7 @@ add_executable(phonglab_web
   ${PHONGLAB_EMBEDDED}
   ${PHONGLAB_EMBEDDED_STARTERS})
 target_include_directories(phonglab_web PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(phonglab_web PRIVATE phonglab_glm phonglab_warnings)
+target_link_libraries(phonglab_web PRIVATE phonglab_glm phonglab_web_glslang phonglab_warnings)
 # Exceptions carry every usage error (a bad URL parameter's message): they must be caught.
 target_compile_options(phonglab_web PRIVATE -fexceptions)
 set(PHONGLAB_WEB_EXPORTS

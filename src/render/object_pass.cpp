@@ -3,6 +3,7 @@
 // maps bound, and the edges pass, the same objects again as lines.
 #include <algorithm>
 
+#include "geometry/triangle_soup.h"
 #include "gl/gl_error.h"
 #include "image/map_source.h"
 #include "render/scene_renderer.h"
