@@ -95,7 +95,9 @@ set(PHONGLAB_PORTABLE_GL
   render/light_cube_pass.cpp
   render/line_pass.cpp
   render/learner_program.cpp
+  render/learner_trace.cpp
   exercise/battery_images.cpp
+  exercise/line_analysis.cpp
   exercise/starters.cpp
   lab/camera_controller.cpp
   lab/key_bindings.cpp
@@ -203,8 +205,6 @@ add_library(phonglab_gl STATIC
   platform/file_watcher.cpp
   render/tessellation_sweep.cpp
   exercise/exercise_runner.cpp
-  render/learner_trace.cpp
-  exercise/line_analysis.cpp
   ${PHONGLAB_EMBEDDED}
   ${PHONGLAB_EMBEDDED_STARTERS})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core phonglab_glsl PkgConfig::EPOXY PkgConfig::EGL ${CMAKE_DL_LIBS}

@@ -732,12 +732,16 @@
       fragment: { text: $("fragment-source"), gutter: $("fragment-gutter"), file: "mine.frag" },
     };
     let errorLines = { vertex: new Set(), fragment: new Set() };
+    // The check's first wrong line (diagnosis.line), marked until the next build or check.
+    let wrongLine = { vertex: 0, fragment: 0 };
     function numberLines(which) {
       const e = editors[which];
       const n = e.text.value.split("\n").length;
       const lines = [];
       for (let i = 1; i <= n; ++i) {
-        lines.push(errorLines[which].has(i) ? '<span class="error">' + i + "</span>" : String(i));
+        lines.push(errorLines[which].has(i) ? '<span class="error">' + i + "</span>"
+          : wrongLine[which] === i ? '<span class="wrong" title="the first wrong line">' + i + "</span>"
+          : String(i));
       }
       e.gutter.innerHTML = lines.join("\n");
       e.text.rows = n + 1;
@@ -745,6 +749,7 @@
     // "vertex shader:12:5: ..." marks line 12 of the vertex editor.
     function markErrors(message) {
       errorLines = { vertex: new Set(), fragment: new Set() };
+      wrongLine = { vertex: 0, fragment: 0 };
       for (const m of message.matchAll(/^(vertex|fragment) shader:(\d+):/gm)) {
         errorLines[m[1]].add(Number(m[2]));
       }
@@ -760,6 +765,11 @@
       drawNow();
       return message;
     }
+    // "(0.412, -0.55, 0.73)": a value of the line analysis, 3 significant digits.
+    function vectorText(v) {
+      const t = v.map((x) => String(Number(x.toPrecision(3))));
+      return t.length === 1 ? t[0] : "(" + t.join(", ") + ")";
+    }
     function showVerdict(r) {
       const out = $("exercise-verdict");
       out.replaceChildren();
@@ -770,6 +780,19 @@
       head.className = r.passed ? "passed" : "failed";
       head.textContent = r.passed ? "PASSED" : "FAILED";
       let text = "  " + r.verdict + "\nyour constants: " + r.constants;
+      const line = r.diagnosis && r.diagnosis.line;
+      wrongLine = { vertex: 0, fragment: 0 };
+      if (line) {
+        // "vertex shader" or "fragment shader": the editor whose gutter marks it.
+        wrongLine[line.file.startsWith("vertex") ? "vertex" : "fragment"] = line.line;
+        const said = line.file + ":" + line.line + ": `" + line.code + "`" +
+          (line.variable ? ": " + line.variable + " is " + vectorText(line.yours) +
+            (line.expected.length ? ", expected " + vectorText(line.expected) : "") : "") +
+          ": yours is " + line.relation;
+        text += "\nfirst wrong line: " + said;
+      }
+      numberLines("vertex");
+      numberLines("fragment");
       if (r.diagnosis) text += "\ndiagnosis: " + r.diagnosis.message;
       if (r.pixel) text += "\n" + r.pixel;
       for (const h of r.hints) text += "\nhint: " + h;

@@ -30,9 +30,9 @@ float maxAbs(const std::vector<float>& v) {
 // How close a traced value must be to a quantity: the GL and the reference's ledgers agree to
 // 1e-4 (tests/gl/es_context_test.cpp); a learner's equivalent formula (normalize before or
 // after negating, FragPos through view and back) moves the last digits a little more.
-bool near(const std::vector<float>& v, const std::vector<float>& q) {
+bool near(const std::vector<float>& v, const std::vector<float>& q, float tolerance) {
     if (v.size() != q.size()) return false;
-    const float tol = 2e-3f * std::max(1.0f, maxAbs(q));
+    const float tol = tolerance * std::max(1.0f, maxAbs(q));
     for (std::size_t i = 0; i < v.size(); ++i) {
         if (!(std::fabs(v[i] - q[i]) <= tol)) return false;
     }
@@ -55,7 +55,7 @@ struct Fit {
 // v = a A + d D + s S + W (q: A, D, S, W one after the other): a, d and s by least squares,
 // each >= 0, then every point near.
 std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
-                            const std::vector<std::vector<float>>& v) {
+                            const std::vector<std::vector<float>>& v, float tol) {
     double m[3][3] = {}, b[3] = {};
     for (std::size_t i = 0; i < v.size(); ++i) {
         const std::size_t n = v[i].size();
@@ -103,7 +103,7 @@ std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
             for (int r = 0; r < 3; ++r) y += k[r] * q[i][r * n + c];
             want[c] = static_cast<float>(y);
         }
-        if (!near(v[i], want)) return std::nullopt;
+        if (!near(v[i], want, tol)) return std::nullopt;
     }
     f.k = 1.0f;
     return f;
@@ -112,7 +112,7 @@ std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
 // Whether the values (one per point) fit the row in the space, and with what constant.
 std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
                           const std::vector<ProbePoint>& points, const std::vector<int>& at,
-                          const std::vector<std::vector<float>>& values) {
+                          const std::vector<std::vector<float>>& values, float tol) {
     std::vector<std::vector<float>> q;
     std::vector<std::vector<float>> v;
     for (std::size_t i = 0; i < at.size(); ++i) {
@@ -126,13 +126,13 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
         if (v.back().size() != q.back().size()) return std::nullopt;
     }
     Fit f{&row, view, 1.0f, perVertex};
-    if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v);
+    if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v, tol);
     switch (row.fit) {
         case QuantityFit::Terms:
             return std::nullopt;  // fitted above
         case QuantityFit::Exact:
             for (std::size_t i = 0; i < v.size(); ++i) {
-                if (!near(v[i], q[i])) return std::nullopt;
+                if (!near(v[i], q[i], tol)) return std::nullopt;
             }
             return f;
         case QuantityFit::Scale: {
@@ -149,7 +149,7 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
             for (std::size_t i = 0; i < v.size(); ++i) {
                 std::vector<float> kq = q[i];
                 for (float& x : kq) x *= f.k;
-                if (!near(v[i], kq)) return std::nullopt;
+                if (!near(v[i], kq, tol)) return std::nullopt;
             }
             return f;
         }
@@ -158,7 +158,7 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
                 // Each corner's own power, interpolated: at the exponent the images have.
                 for (std::size_t i = 0; i < v.size(); ++i) {
                     const ProbePoint& p = points[static_cast<std::size_t>(at[i])];
-                    if (!near(v[i], {perVertexPower(row, p, p.shininess)})) return std::nullopt;
+                    if (!near(v[i], {perVertexPower(row, p, p.shininess)}, tol)) return std::nullopt;
                 }
                 f.k = points[static_cast<std::size_t>(at[0])].shininess;
                 return f;
@@ -182,7 +182,7 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
             if (!(f.k > 1e-3f && f.k < 4096.0f)) return std::nullopt;
             for (std::size_t i = 0; i < v.size(); ++i) {
                 const float want = std::pow(std::max(q[i][0], 0.0f), m * shininess(i));
-                if (!near(v[i], {want})) return std::nullopt;
+                if (!near(v[i], {want}, tol)) return std::nullopt;
             }
             return f;
         }
@@ -222,7 +222,7 @@ struct Match {
 
 Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<ProbePoint>& points,
                   const std::vector<int>& at, const std::vector<std::vector<float>>& values,
-                  const ExerciseTraits& traits) {
+                  const ExerciseTraits& traits, float tol) {
     Match m;
     std::string name = site.kind == glsl::Site::Kind::Return ? site.function : site.target;
     const std::string named(quantityNamed(name));
@@ -232,7 +232,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
         for (const QuantityRow& r : quantityRows()) {
             for (bool view : {false, true}) {
                 if (view && r.form == QuantityForm::Value) continue;
-                if (auto f = fitRow(r, view, perVertex, points, at, values)) {
+                if (auto f = fitRow(r, view, perVertex, points, at, values, tol)) {
                     (view ? spaces[r.key].second : spaces[r.key].first) = true;
                     if (!view || !spaces[r.key].first) fits.push_back(*f);
                 }
@@ -280,7 +280,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
                 const std::vector<float> first = quantityValue(*q, points[static_cast<std::size_t>(at[0])], false);
                 for (int i : at) {
                     const std::vector<float> v = quantityValue(*q, points[static_cast<std::size_t>(i)], false);
-                    varies = varies || (v.size() == first.size() && !v.empty() && !near(v, first));
+                    varies = varies || (v.size() == first.size() && !v.empty() && !near(v, first, tol));
                 }
             }
             if (varies) {
@@ -430,7 +430,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             if (site.root == "aPos") aPos = &v.values;
             if (site.root == "aNormal") aNormal = &v.values;
         }
-        if (aPos == nullptr || near(*aPos, quantityValue(*quantityRow("aPos"), points[i], false))) continue;
+        if (aPos == nullptr || near(*aPos, quantityValue(*quantityRow("aPos"), points[i], false), request.tolerance)) continue;
         const glm::vec3 at((*aPos)[0], (*aPos)[1], (*aPos)[2]);
         glm::vec3 n(0.0f);
         if (aNormal != nullptr) n = glm::vec3((*aNormal)[0], (*aNormal)[1], (*aNormal)[2]);
@@ -472,7 +472,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             const auto& [at, values] = over[key];
             Entry e{key, &(*sites[s])[static_cast<std::size_t>(v.site)], {}, v.values, {}, false, false};
             const bool fromVertices = s == 0 || e.site->kind == glsl::Site::Kind::Input;
-            e.match = matchValues(*e.site, fromVertices, points, at, values, request.traits);
+            e.match = matchValues(*e.site, fromVertices, points, at, values, request.traits, request.tolerance);
             entries.push_back(std::move(e));
         }
     }

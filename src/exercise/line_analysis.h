@@ -41,7 +41,14 @@ struct LineAnalysisRequest {
     bool imagesPass = false;         // no line is named for a program whose images pass
     LearnerShaderFiles files;
     int pointsPerScene = 3;  // the probes of each scene besides the pixel shown
+    // How near a value must be to a quantity, relative to max(1, its largest component): GL and
+    // the reference's ledgers agree to 1e-4 on llvmpipe (tests/gl/es_context_test.cpp), and a
+    // learner's equivalent formula (normalize before or after negating, FragPos through view
+    // and back) moves the last digits a little more. A browser's rasterizer interpolates more
+    // coarsely (SwiftShader's to about 5e-3): kCoarseTolerance.
+    float tolerance = 2e-3f;
 };
+inline constexpr float kCoarseTolerance = 1e-2f;
 
 // Needs a current GL context (the trace draws).
 LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,

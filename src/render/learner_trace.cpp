@@ -12,12 +12,18 @@ namespace phonglab {
 
 namespace {
 
-gl::ShaderStage printedStage(GLenum type, const std::string& path, const glsl::PrintedStage& p) {
+gl::ShaderStage printedStage(GLenum type, const std::string& path, const glsl::PrintedStage& p,
+                             const std::string& learnerText) {
     gl::ShaderStage s;
     s.type = type;
     s.text = p.text;
     s.sourceNames = {path};
-    for (int line : p.origins) s.origins.push_back({0, line > 0 ? line : 1});
+    int last = 1;
+    for (int line : p.origins) {
+        last = line > 0 ? line : last;
+        s.origins.push_back({0, last});
+    }
+    s.quotedText = learnerText;
     return s;
 }
 
@@ -55,7 +61,7 @@ StageTrace decode(const std::vector<float>& floats, int count,
 }  // namespace
 
 LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::string& vertexText,
-                                 const std::string& fragmentText) {
+                                 const std::string& fragmentText, bool es) {
     LearnerTrace t;
     t.vertexTree_ = glsl::StageTree::parse(glsl::Stage::Vertex, files.vertex, vertexText);
     t.fragmentTree_ = glsl::StageTree::parse(glsl::Stage::Fragment, files.fragment, fragmentText);
@@ -63,10 +69,10 @@ LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::str
         t.error_ = "glslang does not read your program: " + t.vertexTree_.log() + t.fragmentTree_.log();
         return t;
     }
-    t.vertexPrinted_ = glsl::printStage(t.vertexTree_, {glsl::Dialect::Core330, true, false});
-    t.fragmentPrinted_ = glsl::printStage(t.fragmentTree_, {glsl::Dialect::Core330, true, false});
-    const glsl::PrintedStage passing =
-        glsl::printStage(t.fragmentTree_, {glsl::Dialect::Core330, false, true});
+    const glsl::Dialect dialect = es ? glsl::Dialect::Es300 : glsl::Dialect::Core330;
+    t.vertexPrinted_ = glsl::printStage(t.vertexTree_, {dialect, true, false});
+    t.fragmentPrinted_ = glsl::printStage(t.fragmentTree_, {dialect, true, false});
+    const glsl::PrintedStage passing = glsl::printStage(t.fragmentTree_, {dialect, false, true});
     const glsl::PrintedStage* printed[] = {&t.vertexPrinted_, &t.fragmentPrinted_, &passing};
     for (const glsl::PrintedStage* p : printed) {
         if (!p->ok) {
@@ -76,12 +82,13 @@ LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::str
     }
     try {
         t.fragmentProgram_ = LearnerProgram::fromStages(
-            files, learnerStage(GL_VERTEX_SHADER, files.vertex, vertexText, false),
-            printedStage(GL_FRAGMENT_SHADER, files.fragment, t.fragmentPrinted_), vertexText,
+            files, learnerStage(GL_VERTEX_SHADER, files.vertex, vertexText, es),
+            printedStage(GL_FRAGMENT_SHADER, files.fragment, t.fragmentPrinted_, fragmentText), vertexText,
             fragmentText);
         t.vertexProgram_ = LearnerProgram::fromStages(
-            files, printedStage(GL_VERTEX_SHADER, files.vertex, t.vertexPrinted_),
-            printedStage(GL_FRAGMENT_SHADER, files.fragment, passing), vertexText, fragmentText);
+            files, printedStage(GL_VERTEX_SHADER, files.vertex, t.vertexPrinted_, vertexText),
+            printedStage(GL_FRAGMENT_SHADER, files.fragment, passing, fragmentText), vertexText,
+            fragmentText);
     } catch (const gl::GlError& e) {
         t.error_ = std::string("the traced program does not build: ") + e.what();
     }
@@ -101,6 +108,10 @@ PixelTrace LearnerTrace::at(SceneRenderer& renderer, const Scene& scene, int x, 
     target.bind();
     Scene linear = scene;
     linear.shading.gamma = Gamma::Linear;
+    // Only the learner's objects: WebGL refuses a draw whose program (the light cubes') leaves
+    // an enabled draw buffer without an output (INVALID_OPERATION), and the probed pixel is an
+    // object's, where a light cube is not.
+    linear.lightCubes = false;
     auto window = [&](const LearnerProgram& program, int base, std::vector<float>& floats) {
         program.setInt("_plBase", base);
         DrawDescription d = DrawDescription{}.withProgram(program);

@@ -45,8 +45,9 @@ class LearnerTrace {
     // stage traced with the learner's vertex stage, the vertex stage traced with a fragment
     // stage that passes its values on). A current GL context. Not built (error() says why)
     // where the printer cannot print a stage or a traced program does not build.
+    // `es`: for an ES context (the page), printed as GLSL ES 3.00.
     static LearnerTrace build(const LearnerShaderFiles& files, const std::string& vertexText,
-                              const std::string& fragmentText);
+                              const std::string& fragmentText, bool es = false);
 
     bool ok() const { return error_.empty(); }
     const std::string& error() const { return error_; }

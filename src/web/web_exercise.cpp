@@ -8,8 +8,8 @@ using namespace phonglab::web;
 
 extern "C" {
 
-// The editors' program: both texts built (GLSL 330 core as the chapter writes it, made
-// 300 es), drawing the lit objects from the next frame; "" then, else the compiler's message
+// The editors' program: both texts built (GLSL 330 core as the chapter writes it, printed as
+// 300 es from glslang's tree, with the traced programs of the line analysis), drawing the lit objects from the next frame; "" then, else the compiler's message
 // ("vertex shader:12:5: ..." and the line). Both empty: back to phonglab's shading. A program
 // that does not build leaves the last good one drawing.
 EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* fragment) {
@@ -18,11 +18,13 @@ EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* frag
     const std::string v = vertex, f = fragment;
     if (v.empty() && f.empty()) {
         l.learner.reset();
+        l.trace.reset();
         return give("");
     }
     try {
-        l.learner.emplace(LearnerProgram::fromSource({"vertex shader", "fragment shader"}, v, f,
-                                                     /*es=*/true));
+        const LearnerShaderFiles files{"vertex shader", "fragment shader"};
+        l.learner.emplace(LearnerProgram::fromSource(files, v, f, /*es=*/true));
+        l.trace.emplace(LearnerTrace::build(files, v, f, /*es=*/true));
         std::string warnings;
         for (const std::string& w : l.learner->warnings()) warnings += "warning: " + w + "\n";
         return give(warnings);
@@ -70,9 +72,16 @@ EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
         const std::vector<Image> yours = drawBattery(*l.renderer, *l.learner, battery);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         // The browser's sampler weighs texels more coarsely than llvmpipe's: see gradeExercise.
-        const CheckReport r = gradeExercise(*e, battery, yours, std::nullopt,
-                                            {l.learner->vertexText(), l.learner->fragmentText()},
-                                            /*coarseWeights=*/true);
+        CheckReport r = gradeExercise(*e, battery, yours, std::nullopt,
+                                      {l.learner->vertexText(), l.learner->fragmentText()},
+                                      /*coarseWeights=*/true);
+        // The first wrong line, as the command line finds it (the probes drawn here).
+        if (!r.passed && r.diagnosis && l.trace) {
+            LineAnalysisRequest q = checkRequest(r, battery, {"vertex shader", "fragment shader"});
+            q.tolerance = kCoarseTolerance;  // the browser's rasterizer, as coarseWeights
+            addLineFinding(r, analyzeLines(*l.renderer, *l.trace, q));
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        }
         return give(jsonText(checkReportJson(r, {})));
     } catch (const std::exception& ex) {
         glBindFramebuffer(GL_FRAMEBUFFER, 0);

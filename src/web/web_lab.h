@@ -18,6 +18,7 @@
 
 #include "exercise/battery_images.h"
 #include "exercise/grade.h"
+#include "exercise/line_analysis.h"
 #include "exercise/report_json.h"
 #include "exercise/starters.h"
 #include "gl/gl_api.h"
@@ -43,6 +44,7 @@
 #include "render/gpu_ledger.h"
 #include "render/image_blitter.h"
 #include "render/learner_program.h"
+#include "render/learner_trace.h"
 #include "render/render_image.h"
 #include "render/scene_renderer.h"
 #include "scene/demo_scene.h"
@@ -77,6 +79,8 @@ struct WebLab {
     std::vector<unsigned char> pixels;
     // The learner's program from the page's editors: it draws the lit objects while set.
     std::optional<LearnerProgram> learner;
+    // Its traced programs for the line-by-line analysis (render/learner_trace.h), built with it.
+    std::optional<LearnerTrace> trace;
     std::string text;  // what the last string-returning call returned
     Scene splitScene;  // the split's right half: the scene with its other shading
     std::unique_ptr<ImageBlitter> blitter;  // the split's heat map, made when first shown

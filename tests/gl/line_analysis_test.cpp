@@ -279,3 +279,32 @@ TEST_F(LineAnalysisTest, TheTracedProgramDrawsTheLearnersImagesToTheBit) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// The page's way: an OpenGL ES 3.0 context (WebGL2's API), the traced programs printed as GLSL
+// ES: the same first wrong line as the desktop names.
+class EsLineAnalysis : public test::EsGlTest {};
+
+TEST_F(EsLineAnalysis, TheTraceOnAnEsContextNamesTheSameLine) {
+    std::string fs = dataFile("phong.frag");
+    fs = edited(fs, "reflect(-lightDir, norm)", "reflect(lightDir, norm)");
+    const std::string vs = dataFile("phong.vert");
+    const Exercise e = phonglab::exercise("specular");
+    const LearnerShaderFiles files{"mine.vert", "mine.frag"};
+    SceneRenderer renderer;
+    const LearnerProgram program = LearnerProgram::fromSource(files, vs, fs, true);
+    const std::vector<BatteryScene> battery = exerciseBattery(e);
+    const std::vector<Image> yours = drawBattery(renderer, program, battery);
+    const CheckReport r = gradeExercise(e, battery, yours, std::nullopt, {vs, fs});
+    ASSERT_FALSE(r.passed);
+    const LearnerTrace trace = LearnerTrace::build(files, vs, fs, true);
+    ASSERT_TRUE(trace.ok()) << trace.error();
+    const LineAnalysis a = analyzeLines(renderer, trace, checkRequest(r, battery, files));
+    ASSERT_TRUE(a.first) << a.unavailable << "\n" << table(a);
+    EXPECT_EQ(a.first->line, 25) << table(a);
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -742,11 +742,37 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
             test::runPhonglab({"check", "specular", "--vertex", (data / "phong.vert").string(),
                                "--fragment", file.string(), "--json"});
         const nlohmann::json cli = nlohmann::json::parse(r.out);
-        EXPECT_EQ(page["passed"], cli["passed"]) << page.dump(1);
+        EXPECT_EQ(page["passed"], cli["passed"]) << page.dump(1) << browser_->console();
         EXPECT_EQ(page["diagnosis"].is_null(), cli["diagnosis"].is_null());
         if (!cli["diagnosis"].is_null()) {
             EXPECT_EQ(page["diagnosis"]["mistake"], cli["diagnosis"]["mistake"]);
             EXPECT_EQ(page["diagnosis"]["mistake"], "reflect-sign");
+            // The first wrong line, field by field (the file is the editor's name there),
+            // the values to 3 significant digits.
+            const nlohmann::json& pl = page["diagnosis"]["line"];
+            const nlohmann::json& cl = cli["diagnosis"]["line"];
+            ASSERT_TRUE(pl.is_object()) << page["diagnosis"].dump(1);
+            EXPECT_EQ(pl["file"], "fragment shader");
+            for (const char* k : {"line", "code", "variable", "relation"}) {
+                EXPECT_EQ(pl[k], cl[k]) << k << page["diagnosis"].dump(1) << cli["diagnosis"].dump(1);
+            }
+            EXPECT_EQ(pl["line"], 25);
+            // At the same pixel, the same values (the page's images may have their largest
+            // difference elsewhere: its rasterizer is not llvmpipe).
+            const bool samePixel = page["diagnosis"]["pixel"]["scene"] == cli["diagnosis"]["pixel"]["scene"] &&
+                                   page["diagnosis"]["pixel"]["x"] == cli["diagnosis"]["pixel"]["x"] &&
+                                   page["diagnosis"]["pixel"]["y"] == cli["diagnosis"]["pixel"]["y"];
+            for (const char* k : {"yours", "expected"}) {
+                if (!samePixel) continue;
+                ASSERT_EQ(pl[k].size(), cl[k].size()) << k;
+                for (std::size_t i = 0; i < cl[k].size(); ++i) {
+                    const double c = cl[k][i].get<double>();
+                    EXPECT_NEAR(pl[k][i].get<double>(), c, 5e-3 * std::max(1.0, std::fabs(c))) << k;
+                }
+            }
+            EXPECT_EQ(browser_->evaluate("document.querySelector('#fragment-gutter span.wrong')"
+                                         "?.textContent"),
+                      "25");
         }
         for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
             EXPECT_NEAR(page["found"][k].get<double>(), cli["found"][k].get<double>(), 0.011) << k;
@@ -756,6 +782,14 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
                       .find(cli["passed"].get<bool>() ? "PASSED" : "FAILED"),
                   std::string::npos);
     }
+    // The chapter's own line `pow(max(dot(viewDir, reflectDir), 0.0), 32)`, an int where GLSL
+    // ES has no conversion to float: printed from glslang's tree, it builds and passes.
+    std::string chapters = right;
+    chapters.replace(chapters.find("0.0), 32.0)"), 11, "0.0), 32)");
+    ASSERT_EQ(program(vert, chapters), "");
+    const nlohmann::json passed = nlohmann::json::parse(
+        browser_->evaluate("JSON.stringify(phonglab.check('specular'))").get<std::string>());
+    EXPECT_EQ(passed["passed"], true) << passed.dump(1);
     // The starters are the command line's too.
     const fs::path started = dir / "started";
     ASSERT_EQ(test::runPhonglab({"exercise", "start", "gouraud", started.string()}).exitCode, 0);
