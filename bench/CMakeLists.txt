@@ -34,3 +34,8 @@ if(PHONGLAB_BUILD_LAB)
   target_link_libraries(clear_swap_window PRIVATE PkgConfig::GLFW_BENCH PkgConfig::EPOXY
                                                   phonglab_warnings)
 endif()
+
+# The line-by-line analysis beside a check and the lab's click (bench/line_bench.cpp).
+add_executable(phonglab_line_bench line_bench.cpp)
+target_link_libraries(phonglab_line_bench PRIVATE phonglab_gl benchmark::benchmark phonglab_warnings)
+target_compile_definitions(phonglab_line_bench PRIVATE PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -55,7 +55,7 @@ struct Fit {
 // v = a A + d D + s S + W (q: A, D, S, W one after the other): a, d and s by least squares,
 // each >= 0, then every point near.
 std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
-                            const std::vector<std::vector<float>>& v, float tol) {
+                            const std::vector<std::vector<float>>& v, float tol, bool specularDue) {
     double m[3][3] = {}, b[3] = {};
     for (std::size_t i = 0; i < v.size(); ++i) {
         const std::size_t n = v[i].size();
@@ -92,8 +92,10 @@ std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
         for (int c = col + 1; c < 3; ++c) sum -= m[pr][c] * k[c];
         k[col] = sum / m[pr][col];
     }
-    for (double x : k) {
-        if (x < -1e-3) return std::nullopt;
+    // Each term the exercise has is there (a colour without its highlight is not the colour at
+    // a specular strength of 0 when the highlight went wrong upstream); one it lacks is not.
+    if (k[0] < 1e-3 || k[1] < 1e-3 || (specularDue ? k[2] < 1e-3 : std::fabs(k[2]) > 1e-3)) {
+        return std::nullopt;
     }
     for (std::size_t i = 0; i < v.size(); ++i) {
         const std::size_t n = v[i].size();
@@ -112,7 +114,8 @@ std::optional<Fit> fitTerms(Fit f, const std::vector<std::vector<float>>& q,
 // Whether the values (one per point) fit the row in the space, and with what constant.
 std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
                           const std::vector<ProbePoint>& points, const std::vector<int>& at,
-                          const std::vector<std::vector<float>>& values, float tol) {
+                          const std::vector<std::vector<float>>& values, float tol,
+                          bool specularDue) {
     std::vector<std::vector<float>> q;
     std::vector<std::vector<float>> v;
     for (std::size_t i = 0; i < at.size(); ++i) {
@@ -126,7 +129,7 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
         if (v.back().size() != q.back().size()) return std::nullopt;
     }
     Fit f{&row, view, 1.0f, perVertex};
-    if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v, tol);
+    if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v, tol, specularDue);
     switch (row.fit) {
         case QuantityFit::Terms:
             return std::nullopt;  // fitted above
@@ -232,7 +235,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
         for (const QuantityRow& r : quantityRows()) {
             for (bool view : {false, true}) {
                 if (view && r.form == QuantityForm::Value) continue;
-                if (auto f = fitRow(r, view, perVertex, points, at, values, tol)) {
+                if (auto f = fitRow(r, view, perVertex, points, at, values, tol, traits.specular)) {
                     (view ? spaces[r.key].second : spaces[r.key].first) = true;
                     if (!view || !spaces[r.key].first) fits.push_back(*f);
                 }
