@@ -56,8 +56,13 @@ void BM_FailingCheck(benchmark::State& state) {
     }
     if (state.range(0) == 1 && line != 25) state.SkipWithError("the line is not 25");
 }
-BENCHMARK(BM_FailingCheck)->Arg(0)->Arg(1)->ArgName("lines")->Unit(benchmark::kMillisecond)
-    ->UseRealTime()->Iterations(3);
+BENCHMARK(BM_FailingCheck)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("lines")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 // The traced programs' build: parse, print and compile two more programs, once a save.
 void BM_TracedProgramsBuild(benchmark::State& state) {

@@ -65,14 +65,16 @@ void linesTable(const LineTable& t, const PanelContext& c) {
         record(c, "inspect/lines");
         return;
     }
-    ImGui::Text("your program line by line at (%d, %d), matched over %d pixels:", t.x, t.y, t.points);
+    ImGui::Text("your program line by line at (%d, %d), matched over %d pixels:", t.x, t.y,
+                t.points);
     record(c, "inspect/lines");
     for (const VariableRow& v : t.variables) {
-        const ImVec4 colour = v.first             ? ImVec4(1.0f, 0.4f, 0.35f, 1)
-                              : v.followsFrom > 0 ? ImVec4(1.0f, 0.7f, 0.35f, 1)
-                              : v.status == VariableStatus::Right || v.status == VariableStatus::Constant
-                                  ? ImVec4(0.75f, 0.9f, 0.75f, 1)
-                                  : ImVec4(0.9f, 0.9f, 0.6f, 1);
+        const ImVec4 colour =
+            v.first             ? ImVec4(1.0f, 0.4f, 0.35f, 1)
+            : v.followsFrom > 0 ? ImVec4(1.0f, 0.7f, 0.35f, 1)
+            : v.status == VariableStatus::Right || v.status == VariableStatus::Constant
+                ? ImVec4(0.75f, 0.9f, 0.75f, 1)
+                : ImVec4(0.9f, 0.9f, 0.6f, 1);
         const std::string key = v.stage + "/" + std::to_string(v.line) + "/" + v.variable +
                                 (v.occurrence > 0 ? "#" + std::to_string(v.occurrence + 1) : "");
         ImGui::TextColored(colour, "%s %d%s  %s", v.stage == "vertex" ? "vs" : "fs", v.line,
@@ -80,7 +82,8 @@ void linesTable(const LineTable& t, const PanelContext& c) {
         record(c, "inspect/line/" + key);
         ImGui::PushTextWrapPos(0.0f);
         std::string what = "    " + v.variable + " = " + valueText(v.yours);
-        if (!v.expected.empty() && v.status != VariableStatus::Right && v.status != VariableStatus::Constant) {
+        if (!v.expected.empty() && v.status != VariableStatus::Right &&
+            v.status != VariableStatus::Constant) {
             what += ", expected " + valueText(v.expected);
         }
         what += ": " + v.relation;

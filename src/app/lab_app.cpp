@@ -572,7 +572,8 @@ class Lab {
     // anew or the program rebuilt (the point's pixel follows the camera; the table stays the
     // one of the click until then).
     void updateLineTable(int x, int y) {
-        const bool samePoint = tablePoint_ && state_.inspect && tablePoint_->object == state_.inspect->object &&
+        const bool samePoint = tablePoint_ && state_.inspect &&
+                               tablePoint_->object == state_.inspect->object &&
                                tablePoint_->local == state_.inspect->local;
         if (!trace_ || (samePoint && tableBuild_ == learnerBuilds_ && lineTable_)) {
             stats_.lines = lineTable_;
@@ -585,8 +586,9 @@ class Lab {
         t.y = y;
         try {
             const ExerciseStatus& ex = stats_.exercise;
-            const LineAnalysis a = analyzeLines(
-                renderer_, *trace_, sceneRequest(state_.scene, *learner_, x, y, ex.done && ex.passed));
+            const LineAnalysis a =
+                analyzeLines(renderer_, *trace_,
+                             sceneRequest(state_.scene, *learner_, x, y, ex.done && ex.passed));
             t.unavailable = a.unavailable;
             t.variables = a.variables;
             t.points = a.points;
@@ -719,7 +721,8 @@ class Lab {
                 std::cerr << "phonglab: warning: " << w << '\n';
             // The traced programs for the line-by-line table, built as the program changes
             // (two more compiles), so that a click only draws the probes.
-            trace_.emplace(LearnerTrace::build(*state_.scene.program, p.vertexText(), p.fragmentText()));
+            trace_.emplace(
+                LearnerTrace::build(*state_.scene.program, p.vertexText(), p.fragmentText()));
             learner_.emplace(std::move(p));
             learnerError_.clear();
             ++learnerBuilds_;
@@ -771,7 +774,8 @@ class Lab {
                     } catch (const std::exception& e) {
                         x.error = e.what();
                     }
-                    if (withLine.diagnosis->line) x.line = lineFindingText(*withLine.diagnosis->line);
+                    if (withLine.diagnosis->line)
+                        x.line = lineFindingText(*withLine.diagnosis->line);
                 }
                 x.verdict = verdictText(withLine);
                 x.diagnosis = withLine.diagnosis ? withLine.diagnosis->message : "";
@@ -977,7 +981,7 @@ class Lab {
     std::optional<LineTable> lineTable_;
     std::optional<InspectedPoint> tablePoint_;
     int tableBuild_ = -1;
-    std::string learnerError_;               // why the last build of it failed
+    std::string learnerError_;  // why the last build of it failed
     ExerciseRunner exercise_;
     bool checkWanted_ = false;  // a check to start when none runs
     std::string drawError_;     // a variant that could not be built at all

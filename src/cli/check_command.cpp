@@ -88,12 +88,14 @@ int runCheck(const CheckArgs& args) {
     const std::vector<Image> yours = drawBattery(renderer, program, battery);
     CheckReport r = gradeExercise(*exercise, battery, yours, fixed,
                                   {program.vertexText(), program.fragmentText()});
-    // A failing program's first wrong line, from its values at the pixels (exercise/line_analysis.h).
+    // A failing program's first wrong line, from its values at the pixels
+    // (exercise/line_analysis.h).
     std::string lineUnavailable;
     if (!r.passed && r.diagnosis) {
         const LearnerTrace trace =
             LearnerTrace::build(args.learner, program.vertexText(), program.fragmentText());
-        const LineAnalysis a = analyzeLines(renderer, trace, checkRequest(r, battery, args.learner));
+        const LineAnalysis a =
+            analyzeLines(renderer, trace, checkRequest(r, battery, args.learner));
         lineUnavailable = a.unavailable;
         addLineFinding(r, a);
     }

@@ -272,41 +272,40 @@ int runExplain(const ExplainArgs& args) {
     if (learner && hit.hit == SurfaceKind::Object) {
         Scene expected = scene;
         expected.program.reset();
-        const bool pass = withinSpine(
-            compareWithReference(renderImage(renderer, scene, DrawDescription{}.withProgram(*learner)),
-                                 renderReference(expected, meshes)));
+        const bool pass = withinSpine(compareWithReference(
+            renderImage(renderer, scene, DrawDescription{}.withProgram(*learner)),
+            renderReference(expected, meshes)));
         const LineAnalysisRequest q = sceneRequest(scene, *learner, x, y, pass);
         const LearnerTrace trace =
             LearnerTrace::build(q.files, learner->vertexText(), learner->fragmentText());
         lines = analyzeLines(renderer, trace, q);
         Json variables = Json::array();
         for (const VariableRow& v : lines->variables) {
-            variables.push_back({{"stage", v.stage},
-                                 {"file", v.file},
-                                 {"line", v.line},
-                                 {"code", v.code},
-                                 {"variable", v.variable},
-                                 {"type", v.type},
-                                 {"function", v.function},
-                                 {"occurrence", v.occurrence + 1},
-                                 {"yours", v.yours},
-                                 {"expected", v.expected},
-                                 {"quantity", v.quantity.empty() ? Json(nullptr) : Json(v.quantity)},
-                                 {"relation", v.relation},
-                                 {"status", statusName(v.status)},
-                                 {"first_wrong", v.first},
-                                 {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)}});
+            variables.push_back(
+                {{"stage", v.stage},
+                 {"file", v.file},
+                 {"line", v.line},
+                 {"code", v.code},
+                 {"variable", v.variable},
+                 {"type", v.type},
+                 {"function", v.function},
+                 {"occurrence", v.occurrence + 1},
+                 {"yours", v.yours},
+                 {"expected", v.expected},
+                 {"quantity", v.quantity.empty() ? Json(nullptr) : Json(v.quantity)},
+                 {"relation", v.relation},
+                 {"status", statusName(v.status)},
+                 {"first_wrong", v.first},
+                 {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)}});
         }
         j["variables"] = variables;
         j["first_wrong_line"] =
-            lines->first ? Json{{"file", lines->first->file},
-                                {"line", lines->first->line},
-                                {"code", lines->first->code},
-                                {"variable", lines->first->variable},
-                                {"yours", lines->first->yours},
-                                {"expected", lines->first->expected},
-                                {"relation", lines->first->relation}}
-                         : Json(nullptr);
+            lines->first
+                ? Json{{"file", lines->first->file},        {"line", lines->first->line},
+                       {"code", lines->first->code},        {"variable", lines->first->variable},
+                       {"yours", lines->first->yours},      {"expected", lines->first->expected},
+                       {"relation", lines->first->relation}}
+                : Json(nullptr);
         j["images_pass"] = q.imagesPass;
         j["matched_over"] = lines->points;
         if (!lines->unavailable.empty()) j["variables_unavailable"] = lines->unavailable;
@@ -359,17 +358,18 @@ int runExplain(const ExplainArgs& args) {
         if (!lines->unavailable.empty()) {
             std::printf("your program line by line: %s\n", lines->unavailable.c_str());
         } else {
-            std::printf("your program line by line at this pixel (matched over %d pixels; %s):\n%s",
-                        lines->points,
-                        lines->first
-                            ? ("the first wrong line is " + std::to_string(lines->first->line) + " of " +
-                               lines->first->file)
-                                  .c_str()
-                            : (j["images_pass"].get<bool>()
-                                   ? "your image is the reference's: no line is wrong"
-                                   : "no line is wrong: where your image differs, your strengths or "
-                                     "shininess are not the scene's"),
-                        variablesTable(lines->variables).c_str());
+            std::printf(
+                "your program line by line at this pixel (matched over %d pixels; %s):\n%s",
+                lines->points,
+                lines->first
+                    ? ("the first wrong line is " + std::to_string(lines->first->line) + " of " +
+                       lines->first->file)
+                          .c_str()
+                    : (j["images_pass"].get<bool>()
+                           ? "your image is the reference's: no line is wrong"
+                           : "no line is wrong: where your image differs, your strengths or "
+                             "shininess are not the scene's"),
+                variablesTable(lines->variables).c_str());
         }
     }
     return 0;

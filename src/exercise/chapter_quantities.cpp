@@ -86,8 +86,9 @@ struct Terms3 {
 Terms3 termsAt(const ProbePoint& p) {
     if (!p.corner) return {light0(p).ambient, light0(p).diffuse, light0(p).specular};
     const glm::vec3 lc = p.lightColor * p.objectColor;
-    const float diff = std::max(glm::dot(glm::normalize(p.normalInterpolated),
-                                         glm::normalize(p.lightPos - p.position)), 0.0f);
+    const float diff = std::max(
+        glm::dot(glm::normalize(p.normalInterpolated), glm::normalize(p.lightPos - p.position)),
+        0.0f);
     return {p.ambientStrength * lc, p.diffuseStrength * diff * lc,
             p.specularStrength * std::pow(specBase(p), p.shininess) * lc};
 }
@@ -176,8 +177,7 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
     {"baseBlinn", "base", true, Value, Exact, "the specular base max(dot(N, H), 0.0)",
      [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
-    {"spec", "spec", true, Value, Power,
-     "the specular factor pow(max(dot(V, R), 0.0), shininess)",
+    {"spec", "spec", true, Value, Power, "the specular factor pow(max(dot(V, R), 0.0), shininess)",
      [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
     {"specBlinn", "spec", true, Value, Power,
      "the specular factor pow(max(dot(N, H), 0.0), shininess)",
@@ -274,8 +274,8 @@ const QuantityRow kRows[] = {
     {"R-negated", "R", false, Direction, Exact,
      "reflect(lightDir, norm): reflect() wants the vector from the light, -lightDir",
      [](const ProbePoint& p) { return v3(-R(p)); }},
-    {"H-unnormalized", "H", false, Direction, Exact,
-     "lightDir + viewDir not normalized", [](const ProbePoint& p) { return v3(L(p) + V(p)); }},
+    {"H-unnormalized", "H", false, Direction, Exact, "lightDir + viewDir not normalized",
+     [](const ProbePoint& p) { return v3(L(p) + V(p)); }},
     // The factors:
     {"diff-unclamped", "diff", false, Value, Exact,
      "dot(norm, lightDir) without max(..., 0.0): negative where the face turns from the light",
@@ -294,8 +294,7 @@ const QuantityRow kRows[] = {
     {"diffuse-uncoloured", "diffuse", false, Value, Scale,
      "the diffuse factor alone: lightColor is not applied",
      [](const ProbePoint& p) { return v3(glm::vec3(std::max(glm::dot(N(p), L(p)), 0.0f))); }},
-    {"result-no-object", "result", false, Value, Exact,
-     "the terms' sum without objectColor",
+    {"result-no-object", "result", false, Value, Exact, "the terms' sum without objectColor",
      [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
 };
 
@@ -305,33 +304,40 @@ struct QuantityNames {
     std::string_view names[12];
 };
 const QuantityNames kNames[] = {
-    {"P", {"fragpos", "pos", "position", "worldpos", "fragposition", "p", "worldposition",
-           "vertexpos", "fragmentposition"}},
+    {"P",
+     {"fragpos", "pos", "position", "worldpos", "fragposition", "p", "worldposition", "vertexpos",
+      "fragmentposition"}},
     {"clip", {"glposition", "clippos", "clip"}},
     {"N", {"norm", "n", "normalized", "unitnormal", "nrm", "nnormal", "normaldir"}},
     {"Ni", {"normal", "worldnormal", "interpolatednormal"}},
-    {"L", {"lightdir", "l", "tolight", "lightdirection", "ldir", "lightvec", "lightvector",
-           "lightdirn", "lightray"}},
-    {"V", {"viewdir", "v", "eye", "toeye", "toview", "viewdirection", "eyedir", "viewvec",
-           "toviewer", "vdir", "eyevec", "camdir"}},
+    {"L",
+     {"lightdir", "l", "tolight", "lightdirection", "ldir", "lightvec", "lightvector", "lightdirn",
+      "lightray"}},
+    {"V",
+     {"viewdir", "v", "eye", "toeye", "toview", "viewdirection", "eyedir", "viewvec", "toviewer",
+      "vdir", "eyevec", "camdir"}},
     {"R", {"reflectdir", "r", "reflection", "reflected", "reflectdirection", "refl", "reflectvec"}},
     {"H", {"halfwaydir", "h", "halfway", "halfvector", "halfdir", "halfwayvector"}},
-    {"diff", {"diff", "ndotl", "lambert", "diffusefactor", "diffuseintensity", "df",
-              "diffusestrengthfactor"}},
-    {"spec", {"spec", "specfactor", "shine", "specularfactor", "specintensity",
-              "specularintensity", "sp", "specpower"}},
+    {"diff",
+     {"diff", "ndotl", "lambert", "diffusefactor", "diffuseintensity", "df",
+      "diffusestrengthfactor"}},
+    {"spec",
+     {"spec", "specfactor", "shine", "specularfactor", "specintensity", "specularintensity", "sp",
+      "specpower"}},
     {"ambient", {"ambient", "amb", "ambientcolor", "ambientlight", "ambientcolour", "ambientterm"}},
     {"diffuse", {"diffuse", "diffusecolor", "diffuselight", "diffusecolour", "diffuseterm"}},
     {"specular", {"specular", "specularcolor", "specularlight", "specularcolour", "specularterm"}},
-    {"result", {"result", "color", "colour", "lighting", "final", "finalcolor", "res", "total",
-                "finalcolour", "lit"}},
+    {"result",
+     {"result", "color", "colour", "lighting", "final", "finalcolor", "res", "total", "finalcolour",
+      "lit"}},
     {"FragColor", {"fragcolor", "outcolor", "outcolour", "fragcolour", "fragment"}},
     {"lightPosView", {"lightpos", "lightposition", "viewlightpos", "lightposview"}},
     {"aPos", {"apos"}},
     {"aNormal", {"anormal"}},
     {"uv", {"texcoords", "uv", "texcoord", "tc", "atexcoords", "uvs"}},
-    {"lighting", {"lightingcolor", "lightingcolour", "vertexcolor", "vertexlight", "gouraud",
-                  "lightcolorsum", "vertexlighting"}},
+    {"lighting",
+     {"lightingcolor", "lightingcolour", "vertexcolor", "vertexlight", "gouraud", "lightcolorsum",
+      "vertexlighting"}},
 };
 
 }  // namespace
@@ -404,9 +410,8 @@ std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bo
     }
     if (!viewSpace || row.form == QuantityForm::Value || v.size() != 3) return v;
     const glm::vec3 x(v[0], v[1], v[2]);
-    const glm::vec3 y = row.form == QuantityForm::Point
-                            ? glm::vec3(p.view * glm::vec4(x, 1.0f))
-                            : glm::mat3(p.view) * x;
+    const glm::vec3 y = row.form == QuantityForm::Point ? glm::vec3(p.view * glm::vec4(x, 1.0f))
+                                                        : glm::mat3(p.view) * x;
     return {y.x, y.y, y.z};
 }
 

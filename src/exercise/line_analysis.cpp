@@ -48,7 +48,7 @@ std::vector<float> asPoint(const std::vector<float>& v) {
 struct Fit {
     const QuantityRow* row = nullptr;
     bool view = false;
-    float k = 1.0f;  // a scale's factor, a power's exponent
+    float k = 1.0f;          // a scale's factor, a power's exponent
     bool perVertex = false;  // computed at the corners and interpolated
 };
 
@@ -161,7 +161,8 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
                 // Each corner's own power, interpolated: at the exponent the images have.
                 for (std::size_t i = 0; i < v.size(); ++i) {
                     const ProbePoint& p = points[static_cast<std::size_t>(at[i])];
-                    if (!near(v[i], {perVertexPower(row, p, p.shininess)}, tol)) return std::nullopt;
+                    if (!near(v[i], {perVertexPower(row, p, p.shininess)}, tol))
+                        return std::nullopt;
                 }
                 f.k = points[static_cast<std::size_t>(at[0])].shininess;
                 return f;
@@ -212,7 +213,6 @@ std::string trimmed(const std::string& s) {
     const std::size_t b = s.find_last_not_of(" \t\r");
     return s.substr(a, b - a + 1);
 }
-
 
 // What the learner's value is, matched.
 struct Match {
@@ -269,7 +269,8 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
     };
     const Fit* chosen = nullptr;
     if (!named.empty()) {
-        chosen = pick([&](const Fit& f) { return f.row->meant == named && rightFor(*f.row, traits); });
+        chosen =
+            pick([&](const Fit& f) { return f.row->meant == named && rightFor(*f.row, traits); });
         if (chosen == nullptr) chosen = pick([&](const Fit& f) { return f.row->meant == named; });
     }
     if (chosen == nullptr) chosen = pick([&](const Fit& f) { return rightFor(*f.row, traits); });
@@ -280,10 +281,13 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
             // A constant where a quantity that changes from pixel to pixel is due.
             bool varies = false;
             if (q != nullptr) {
-                const std::vector<float> first = quantityValue(*q, points[static_cast<std::size_t>(at[0])], false);
+                const std::vector<float> first =
+                    quantityValue(*q, points[static_cast<std::size_t>(at[0])], false);
                 for (int i : at) {
-                    const std::vector<float> v = quantityValue(*q, points[static_cast<std::size_t>(i)], false);
-                    varies = varies || (v.size() == first.size() && !v.empty() && !near(v, first, tol));
+                    const std::vector<float> v =
+                        quantityValue(*q, points[static_cast<std::size_t>(i)], false);
+                    varies =
+                        varies || (v.size() == first.size() && !v.empty() && !near(v, first, tol));
                 }
             }
             if (varies) {
@@ -368,7 +372,8 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, const Exerci
         if (std::find(out.begin(), out.end(), xy) == out.end()) out.push_back(xy);
     };
     take([](const Candidate& a, const Candidate& b) { return a.rDotV < b.rDotV; });
-    std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) { return a.nDotL < b.nDotL; });
+    std::sort(found.begin(), found.end(),
+              [](const Candidate& a, const Candidate& b) { return a.nDotL < b.nDotL; });
     auto add = [&](const Candidate& c) {
         const std::pair<int, int> xy{c.x, c.y};
         if (std::find(out.begin(), out.end(), xy) == out.end()) out.push_back(xy);
@@ -382,7 +387,6 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, const Exerci
 }
 
 }  // namespace
-
 
 LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                           const LineAnalysisRequest& request) {
@@ -419,7 +423,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         }
     }
     if (points.empty()) {
-        out.unavailable = "your program draws none of the pixels where the reference sees the object";
+        out.unavailable =
+            "your program draws none of the pixels where the reference sees the object";
         return out;
     }
     // Where the learner's program draws another point of the surface than the reference (its
@@ -433,7 +438,9 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             if (site.root == "aPos") aPos = &v.values;
             if (site.root == "aNormal") aNormal = &v.values;
         }
-        if (aPos == nullptr || near(*aPos, quantityValue(*quantityRow("aPos"), points[i], false), request.tolerance)) continue;
+        if (aPos == nullptr ||
+            near(*aPos, quantityValue(*quantityRow("aPos"), points[i], false), request.tolerance))
+            continue;
         const glm::vec3 at((*aPos)[0], (*aPos)[1], (*aPos)[2]);
         glm::vec3 n(0.0f);
         if (aNormal != nullptr) n = glm::vec3((*aNormal)[0], (*aNormal)[1], (*aNormal)[2]);
@@ -473,9 +480,11 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         for (const TraceValue& v : shownStages[s]->values) {
             const Key key{s, v.site, v.occurrence};
             const auto& [at, values] = over[key];
-            Entry e{key, &(*sites[s])[static_cast<std::size_t>(v.site)], {}, v.values, {}, false, false};
+            Entry e{key,  &(*sites[s])[static_cast<std::size_t>(v.site)], {}, v.values, {}, false,
+                    false};
             const bool fromVertices = s == 0 || e.site->kind == glsl::Site::Kind::Input;
-            e.match = matchValues(*e.site, fromVertices, points, at, values, request.traits, request.tolerance);
+            e.match = matchValues(*e.site, fromVertices, points, at, values, request.traits,
+                                  request.tolerance);
             entries.push_back(std::move(e));
         }
     }
@@ -489,13 +498,15 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         view += e.match.onlyView;
         world += e.match.onlyWorld;
     }
-    const bool viewSpace = view > world || (view == world && request.traits.space == LightingSpace::View);
+    const bool viewSpace =
+        view > world || (view == world && request.traits.space == LightingSpace::View);
     for (Entry& e : entries) {
         if (e.match.status != VariableStatus::Right) continue;
         if ((viewSpace && e.match.onlyWorld) || (!viewSpace && e.match.onlyView)) {
             e.match.status = VariableStatus::Wrong;
-            e.match.relation += viewSpace ? ": in world space, where your program works in view space"
-                                          : ": in view space, where your program works in world space";
+            e.match.relation += viewSpace
+                                    ? ": in world space, where your program works in view space"
+                                    : ": in view space, where your program works in world space";
         }
     }
 
@@ -504,7 +515,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         Entry& e = entries[i];
         auto latest = [&](int stage, const std::string& root, std::size_t before) -> int {
             for (std::size_t j = before; j-- > 0;) {
-                if (entries[j].key.stage == stage && entries[j].site->root == root) return static_cast<int>(j);
+                if (entries[j].key.stage == stage && entries[j].site->root == root)
+                    return static_cast<int>(j);
             }
             return -1;
         };
@@ -516,7 +528,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             if (j < 0 && e.key.stage == 1) j = latest(0, r, entries.size());
             if (j >= 0 && j != static_cast<int>(i)) e.deps.push_back(j);
         }
-        e.bad = e.match.status == VariableStatus::Wrong || e.match.status == VariableStatus::Unmatched;
+        e.bad =
+            e.match.status == VariableStatus::Wrong || e.match.status == VariableStatus::Unmatched;
     }
     // A wrong value is to blame where it reaches the output wrong: it is an output, or a value
     // made of it is wrong too (a reversed viewDir with a reversed reflect is right again).
@@ -549,7 +562,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     if (firstIndex >= 0) {
         follows[static_cast<std::size_t>(firstIndex)] = true;
         for (std::size_t i = static_cast<std::size_t>(firstIndex) + 1; i < entries.size(); ++i) {
-            for (int d : entries[i].deps) follows[i] = follows[i] || follows[static_cast<std::size_t>(d)];
+            for (int d : entries[i].deps)
+                follows[i] = follows[i] || follows[static_cast<std::size_t>(d)];
         }
     }
 
@@ -570,7 +584,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         row.status = e.match.status;
         row.relation = e.match.relation;
         row.quantity = e.match.meant;
-        if (const QuantityRow* q = row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits)) {
+        if (const QuantityRow* q =
+                row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits)) {
             const bool perVertex = e.match.fit && e.match.fit->perVertex &&
                                    request.traits.evaluate == Evaluate::Vertex;
             std::vector<float> expected = quantityValue(*q, p0, viewSpace, perVertex);
@@ -582,13 +597,15 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             if (e.yours.size() == 4 && expected.size() == 3) expected.push_back(1.0f);
             row.expected = expected;
             if (row.status == VariableStatus::Unmatched) {
-                row.relation = "none of the forms of " + std::string(q->text) + " that phonglab knows";
+                row.relation =
+                    "none of the forms of " + std::string(q->text) + " that phonglab knows";
             }
         } else if (row.status == VariableStatus::Unmatched) {
             row.relation = "none of the chapter's quantities";
         }
         row.first = static_cast<int>(i) == firstIndex;
-        if (!row.first && follows[i] && entries[i].bad) row.followsFrom = entries[static_cast<std::size_t>(firstIndex)].site->line;
+        if (!row.first && follows[i] && entries[i].bad)
+            row.followsFrom = entries[static_cast<std::size_t>(firstIndex)].site->line;
         out.variables.push_back(std::move(row));
     }
     if (firstIndex >= 0) {
@@ -601,7 +618,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         f.yours = r.yours;
         f.expected = r.expected;
         f.relation = r.relation;
-        if (const QuantityRow* q = r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
+        if (const QuantityRow* q =
+                r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
             f.quantity = std::string(q->text);
         }
         out.first = f;
@@ -652,7 +670,8 @@ LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<Battery
     }
     for (std::size_t i = 0; i < battery.size(); ++i) add(i);
     for (std::size_t i : order) {
-        q.scenes.push_back({battery[i].name, battery[i].scene, expectedScene(r.exercise, battery[i], r.found)});
+        q.scenes.push_back(
+            {battery[i].name, battery[i].scene, expectedScene(r.exercise, battery[i], r.found)});
     }
     if (r.diagnosis && !order.empty() && battery[order[0]].name == r.diagnosis->pixelScene) {
         q.x = r.diagnosis->x;
@@ -672,7 +691,8 @@ void addLineFinding(CheckReport& r, const LineAnalysis& a) {
     // that the images have (in the wrong place): a missing term is not said then.
     for (const VariableRow& v : a.variables) {
         if (!v.first) continue;
-        static const std::string_view kUpstream[] = {"P", "clip", "Ni", "N", "L", "Lu", "V", "Vu", "R", "H", "lightPosView"};
+        static const std::string_view kUpstream[] = {"P", "clip", "Ni", "N", "L",           "Lu",
+                                                     "V", "Vu",   "R",  "H", "lightPosView"};
         bool upstream = v.stage == "vertex";
         for (std::string_view k : kUpstream) upstream = upstream || v.quantity == k;
         if (upstream) r.missingTerms.clear();

@@ -57,12 +57,14 @@ std::string variablesTable(const std::vector<VariableRow>& rows) {
         std::snprintf(head, sizeof head, "  %-8s %4d  %-22s %-26s", r.stage.c_str(), r.line,
                       name.c_str(), valueText(r.yours).c_str());
         out += head;
-        if (!r.expected.empty() && r.status != VariableStatus::Right && r.status != VariableStatus::Constant) {
+        if (!r.expected.empty() && r.status != VariableStatus::Right &&
+            r.status != VariableStatus::Constant) {
             out += " expected " + valueText(r.expected) + ";";
         }
         out += " " + r.relation;
         if (r.first) out += "   <- the first wrong line";
-        if (r.followsFrom > 0) out += "   (follows from line " + std::to_string(r.followsFrom) + ")";
+        if (r.followsFrom > 0)
+            out += "   (follows from line " + std::to_string(r.followsFrom) + ")";
         out += "\n";
     }
     return out;

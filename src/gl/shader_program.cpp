@@ -45,10 +45,9 @@ ShaderName compile(const ShaderStage& stage) {
     std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
     glGetShaderInfoLog(shader.id(), length, nullptr, log.data());
     log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
-    throw ShaderCompileError(std::string("the ") + stageName(stage.type) +
-                             " shader does not compile:\n" +
-                             translateInfoLog(log, stage.sourceNames, stage.origins, stage.text,
-                                              stage.quotedText));
+    throw ShaderCompileError(
+        std::string("the ") + stageName(stage.type) + " shader does not compile:\n" +
+        translateInfoLog(log, stage.sourceNames, stage.origins, stage.text, stage.quotedText));
 }
 
 // The program's active uniforms outside blocks, by name.

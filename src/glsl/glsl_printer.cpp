@@ -283,7 +283,9 @@ class Printer {
     bool fragment() const { return tree_.stage() == Stage::Fragment; }
 
     void emit(int origin, std::string text) { lines_.emplace_back(origin, std::move(text)); }
-    std::string pad(int depth) const { return std::string(static_cast<std::size_t>(depth) * 4, ' '); }
+    std::string pad(int depth) const {
+        return std::string(static_cast<std::size_t>(depth) * 4, ' ');
+    }
 
     // The functions, the globals and their initializers, in the tree's order.
     void collect(TIntermAggregate* root) {
@@ -341,7 +343,9 @@ class Printer {
                 while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
                 continue;
             }
-            const auto word = [](char w) { return std::isalnum(static_cast<unsigned char>(w)) || w == '_'; };
+            const auto word = [](char w) {
+                return std::isalnum(static_cast<unsigned char>(w)) || w == '_';
+            };
             if (text.compare(i, name.size(), name) == 0 && (i == 0 || !word(text[i - 1])) &&
                 (i + name.size() >= text.size() || !word(text[i + name.size()]))) {
                 return line;
@@ -356,7 +360,8 @@ class Printer {
     }
     static bool builtIn(const TIntermSymbol& s) {
         const std::string name = s.getName().c_str();
-        return name.rfind("gl_", 0) == 0 || s.getType().getQualifier().builtIn != glslang::EbvNone ||
+        return name.rfind("gl_", 0) == 0 ||
+               s.getType().getQualifier().builtIn != glslang::EbvNone ||
                (name.rfind("anon@", 0) == 0 && s.getType().isStruct() &&
                 !s.getType().getStruct()->empty() &&
                 std::string((*s.getType().getStruct())[0].type->getFieldName().c_str())
@@ -368,7 +373,8 @@ class Printer {
         const std::string& text = tree_.text();
         const std::size_t at = text.find("#version");
         if (at != std::string::npos) {
-            versionLine += static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+            versionLine += static_cast<int>(
+                std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
         }
         if (es()) {
             emit(versionLine, "#version 300 es");
@@ -427,12 +433,15 @@ class Printer {
             if (t.getBasicType() == glslang::EbtBlock) {
                 std::string packing;
                 if (q.layoutPacking == glslang::ElpStd140) packing = "layout(std140) ";
-                emit(declaredAt(*g), packing + storageText(q, q.storage) + t.getTypeName().c_str() + " {");
+                emit(declaredAt(*g),
+                     packing + storageText(q, q.storage) + t.getTypeName().c_str() + " {");
                 for (const glslang::TTypeLoc& m : *t.getStruct()) {
-                    emit(m.loc.line, "    " + typeName(*m.type) + " " + m.type->getFieldName().c_str() +
-                                         arraySuffix(*m.type) + ";");
+                    emit(m.loc.line, "    " + typeName(*m.type) + " " +
+                                         m.type->getFieldName().c_str() + arraySuffix(*m.type) +
+                                         ";");
                 }
-                emit(declaredAt(*g), name.rfind("anon@", 0) == 0 ? "};" : "} " + name + arraySuffix(t) + ";");
+                emit(declaredAt(*g),
+                     name.rfind("anon@", 0) == 0 ? "};" : "} " + name + arraySuffix(t) + ";");
                 continue;
             }
             std::string qualifiers = storageText(q, q.storage);
@@ -444,7 +453,8 @@ class Printer {
             std::string decl = qualifiers + typeName(t) + " " + name + arraySuffix(t);
             // A const's value, and a uniform's initializer, are kept as glslang folded them.
             if (!g->getConstArray().empty() && es() && q.storage == glslang::EvqUniform) {
-                warnings_.push_back("uniform " + name + "'s initializer (" + constant(t, g->getConstArray()) +
+                warnings_.push_back("uniform " + name + "'s initializer (" +
+                                    constant(t, g->getConstArray()) +
                                     ") is left out: GLSL ES has none, so it starts at 0");
             } else if (!g->getConstArray().empty()) {
                 decl += " = " + constant(t, g->getConstArray());
@@ -460,16 +470,19 @@ class Printer {
         }
         if (o_.record && fragment()) {
             for (int k = 1; k <= kTraceVec4s; ++k) {
-                emit(0, "layout(location = " + std::to_string(k) + ") out vec4 _plOut" + std::to_string(k) + ";");
+                emit(0, "layout(location = " + std::to_string(k) + ") out vec4 _plOut" +
+                            std::to_string(k) + ";");
             }
         }
         if (o_.record && !fragment()) {
-            for (int k = 0; k < kTraceVec4s; ++k) emit(0, "out vec4 _plV" + std::to_string(k) + ";");
+            for (int k = 0; k < kTraceVec4s; ++k)
+                emit(0, "out vec4 _plV" + std::to_string(k) + ";");
         }
         if (o_.passThrough) {
             for (int k = 0; k < kTraceVec4s; ++k) emit(0, "in vec4 _plV" + std::to_string(k) + ";");
             for (int k = 1; k <= kTraceVec4s; ++k) {
-                emit(0, "layout(location = " + std::to_string(k) + ") out vec4 _plOut" + std::to_string(k) + ";");
+                emit(0, "layout(location = " + std::to_string(k) + ") out vec4 _plOut" +
+                            std::to_string(k) + ";");
             }
         }
     }
@@ -549,8 +562,9 @@ class Printer {
             names_[s->getId()] = unique;
             std::string decl = pad(1);
             if (q == glslang::EvqConst) {
-                decl += "const " + typeName(s->getType()) + " " + unique + arraySuffix(s->getType()) +
-                        " = " + constant(s->getType(), s->getConstArray());
+                decl += "const " + typeName(s->getType()) + " " + unique +
+                        arraySuffix(s->getType()) + " = " +
+                        constant(s->getType(), s->getConstArray());
             } else {
                 decl += typeName(s->getType()) + " " + unique + arraySuffix(s->getType());
             }
@@ -576,8 +590,8 @@ class Printer {
         function_ = functionName(f);
         returnType_ = &f.getType();
         used_.clear();
-        emit(f.getLoc().line, fullTypeName(f.getType()) + " " + printedName(f) + "(" +
-                                  parameters(f, true) + ") {");
+        emit(f.getLoc().line,
+             fullTypeName(f.getType()) + " " + printedName(f) + "(" + parameters(f, true) + ") {");
         declareLocals(f, f.getLoc().line);
         if (o_.record && function_ == "main") recordInputs(f.getLoc().line);
         const auto& seq = f.getSequence();
@@ -597,7 +611,8 @@ class Printer {
     void recordInputs(int line) {
         for (TIntermSymbol* g : globals_) {
             const TType& t = g->getType();
-            if (t.getQualifier().storage != glslang::EvqVaryingIn || builtIn(*g) || !recordable(t)) {
+            if (t.getQualifier().storage != glslang::EvqVaryingIn || builtIn(*g) ||
+                !recordable(t)) {
                 continue;
             }
             Site s;
@@ -625,7 +640,8 @@ class Printer {
         const int line = n->getLoc().line;
         // A block, or a declaration's initializers: with the locals declared as the function
         // starts (under names of their own), its braces change nothing and are left out.
-        if (TIntermAggregate* a = n->getAsAggregate(); a != nullptr && a->getOp() == glslang::EOpSequence) {
+        if (TIntermAggregate* a = n->getAsAggregate();
+            a != nullptr && a->getOp() == glslang::EOpSequence) {
             for (TIntermNode* s : a->getSequence()) statement(s, depth);
             return;
         }
@@ -650,7 +666,8 @@ class Printer {
         if (TIntermLoop* l = n->getAsLoopNode()) {
             const std::string test = l->getTest() != nullptr ? expr(l->getTest()) : "true";
             if (l->testFirst()) {
-                const std::string terminal = l->getTerminal() != nullptr ? expr(l->getTerminal()) : "";
+                const std::string terminal =
+                    l->getTerminal() != nullptr ? expr(l->getTerminal()) : "";
                 emit(line, pad(depth) + "for (; " + test + "; " + terminal + ") {");
                 body(l->getBody(), depth + 1);
                 emit(0, pad(depth) + "}");
@@ -661,7 +678,8 @@ class Printer {
             }
             return;
         }
-        if (TIntermSelection* s = n->getAsSelectionNode(); s != nullptr && s->getBasicType() == glslang::EbtVoid) {
+        if (TIntermSelection* s = n->getAsSelectionNode();
+            s != nullptr && s->getBasicType() == glslang::EbtVoid) {
             emit(line, pad(depth) + "if (" + expr(s->getCondition()) + ") {");
             body(s->getTrueBlock(), depth + 1);
             if (s->getFalseBlock() != nullptr) {
@@ -751,8 +769,10 @@ class Printer {
         if (TIntermUnary* u = n->getAsUnaryNode()) return unary(u);
         if (TIntermAggregate* a = n->getAsAggregate()) return aggregate(a);
         if (TIntermSelection* s = n->getAsSelectionNode()) {
-            TIntermTyped* t = s->getTrueBlock() != nullptr ? s->getTrueBlock()->getAsTyped() : nullptr;
-            TIntermTyped* f = s->getFalseBlock() != nullptr ? s->getFalseBlock()->getAsTyped() : nullptr;
+            TIntermTyped* t =
+                s->getTrueBlock() != nullptr ? s->getTrueBlock()->getAsTyped() : nullptr;
+            TIntermTyped* f =
+                s->getFalseBlock() != nullptr ? s->getFalseBlock()->getAsTyped() : nullptr;
             if (t == nullptr || f == nullptr) throw Unsupported("a conditional expression");
             return "(" + expr(s->getCondition()) + " ? " + expr(t) + " : " + expr(f) + ")";
         }
@@ -768,9 +788,11 @@ class Printer {
             case glslang::EOpIndexDirectStruct: {
                 const glslang::TTypeList& members = *b->getLeft()->getType().getStruct();
                 const int i = b->getRight()->getAsConstantUnion()->getConstArray()[0].getIConst();
-                const std::string member = members[static_cast<std::size_t>(i)].type->getFieldName().c_str();
+                const std::string member =
+                    members[static_cast<std::size_t>(i)].type->getFieldName().c_str();
                 TIntermSymbol* s = b->getLeft()->getAsSymbolNode();
-                if (s != nullptr && std::string(s->getName().c_str()).rfind("anon@", 0) == 0) return member;
+                if (s != nullptr && std::string(s->getName().c_str()).rfind("anon@", 0) == 0)
+                    return member;
                 return expr(b->getLeft()) + "." + member;
             }
             case glslang::EOpVectorSwizzle: {
@@ -778,7 +800,8 @@ class Printer {
                 std::string swizzle;
                 if (TIntermAggregate* seq = b->getRight()->getAsAggregate()) {
                     for (TIntermNode* c : seq->getSequence()) {
-                        swizzle += kXyzw[c->getAsConstantUnion()->getConstArray()[0].getIConst() & 3];
+                        swizzle +=
+                            kXyzw[c->getAsConstantUnion()->getConstArray()[0].getIConst() & 3];
                     }
                 }
                 return expr(b->getLeft()) + "." + swizzle;
@@ -883,7 +906,8 @@ class Printer {
         }
         if (op == glslang::EOpComma) {
             std::string s;
-            for (TIntermNode* n : a->getSequence()) s += (s.empty() ? "" : ", ") + expr(n->getAsTyped());
+            for (TIntermNode* n : a->getSequence())
+                s += (s.empty() ? "" : ", ") + expr(n->getAsTyped());
             return "(" + s + ")";
         }
         if (op > glslang::EOpConstructGuardStart && op < glslang::EOpConstructGuardEnd) {
@@ -904,7 +928,8 @@ class Printer {
         if (t.isArray()) {
             TType element(t, 0);
             std::string s;
-            for (int i = 0; i < t.getOuterArraySize(); ++i) s += (i ? ", " : "") + constantAt(element, c, at);
+            for (int i = 0; i < t.getOuterArraySize(); ++i)
+                s += (i ? ", " : "") + constantAt(element, c, at);
             return fullTypeName(t) + "(" + s + ")";
         }
         if (t.isStruct()) {
@@ -926,7 +951,8 @@ class Printer {
                     v = floatText(u.getDConst());
                     break;
                 case glslang::EbtInt:
-                    v = u.getIConst() < 0 ? "(" + std::to_string(u.getIConst()) + ")" : std::to_string(u.getIConst());
+                    v = u.getIConst() < 0 ? "(" + std::to_string(u.getIConst()) + ")"
+                                          : std::to_string(u.getIConst());
                     break;
                 case glslang::EbtUint:
                     v = std::to_string(u.getUConst()) + "u";
@@ -947,7 +973,8 @@ class Printer {
         if (!o_.record && !o_.passThrough) return;
         emit(0, "void main() {");
         if (o_.record) {
-            emit(0, "    for (int k = 0; k < " + std::to_string(kTraceSlots) + "; ++k) _plS[k] = 0.0;");
+            emit(0, "    for (int k = 0; k < " + std::to_string(kTraceSlots) +
+                        "; ++k) _plS[k] = 0.0;");
         }
         emit(0, "    _plMain();");
         auto slot = [&](int f) {
@@ -962,7 +989,8 @@ class Printer {
                 v = "vec4(" + slot(4 * k) + ", " + slot(4 * k + 1) + ", " + slot(4 * k + 2) + ", " +
                     slot(4 * k + 3) + ")";
             }
-            const std::string out = fragment() ? "_plOut" + std::to_string(k + 1) : "_plV" + std::to_string(k);
+            const std::string out =
+                fragment() ? "_plOut" + std::to_string(k + 1) : "_plV" + std::to_string(k);
             emit(0, "    " + out + " = " + v + ";");
         }
         emit(0, "}");
@@ -973,18 +1001,20 @@ class Printer {
         std::vector<std::pair<int, std::string>> r;
         r.emplace_back(0, "void _plPut(float v) {");
         r.emplace_back(0, "    int k = _plN - _plBase;");
-        r.emplace_back(0, "    if (k >= 0 && k < " + std::to_string(kTraceSlots) + ") _plS[k] = v;");
+        r.emplace_back(0,
+                       "    if (k >= 0 && k < " + std::to_string(kTraceSlots) + ") _plS[k] = v;");
         r.emplace_back(0, "    if (_plN < " + std::to_string(kTraceLimit) + ") _plN += 1;");
         r.emplace_back(0, "}");
         for (const std::string& t : recorderTypes_) {
             std::string body;
             const bool matrix = t.find("mat") != std::string::npos;
             const bool isBool = t[0] == 'b';
-            const int n = t == "float" || t == "int" || t == "uint" || t == "bool"
-                              ? 1
-                              : (matrix ? (t.size() > 4 && t[4] == 'x' ? (t[3] - '0') * (t[5] - '0')
-                                                                        : (t[3] - '0') * (t[3] - '0'))
-                                        : t.back() - '0');
+            const int n =
+                t == "float" || t == "int" || t == "uint" || t == "bool"
+                    ? 1
+                    : (matrix ? (t.size() > 4 && t[4] == 'x' ? (t[3] - '0') * (t[5] - '0')
+                                                             : (t[3] - '0') * (t[3] - '0'))
+                              : t.back() - '0');
             auto component = [&](int i) {
                 if (n == 1) return std::string("v");
                 if (matrix) {
@@ -997,7 +1027,8 @@ class Printer {
                 const std::string c = component(i);
                 body += isBool ? " _plPut(" + c + " ? 1.0 : 0.0);" : " _plPut(float(" + c + "));";
             }
-            r.emplace_back(0, t + " _plR(int s, " + t + " v) { _plPut(float(s));" + body + " return v; }");
+            r.emplace_back(
+                0, t + " _plR(int s, " + t + " v) { _plPut(float(s));" + body + " return v; }");
         }
         lines_.insert(lines_.begin() + static_cast<std::ptrdiff_t>(at), r.begin(), r.end());
     }

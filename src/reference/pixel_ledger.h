@@ -104,9 +104,9 @@ struct PixelLedger {
     std::vector<LightLedger> lights;
     // Per-fragment lighting's colour: the sum of every light's three contributions.
     glm::vec3 fragmentColor{0.0f};
-    std::optional<GouraudLedger> gouraud;  // under vertex evaluation
+    std::optional<GouraudLedger> gouraud;    // under vertex evaluation
     std::optional<TriangleLedger> triangle;  // an object's
-    std::optional<MapLedger> maps;         // when the material has lighting maps
+    std::optional<MapLedger> maps;           // when the material has lighting maps
     // What the pixel's colour is before the framebuffer clamps it (fragmentColor, or under
     // vertex evaluation the interpolated corners' colours).
     glm::vec3 colorUnclamped{0.0f};

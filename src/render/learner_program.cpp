@@ -195,10 +195,9 @@ gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::st
     const glsl::StageTree tree = glsl::StageTree::parse(
         type == GL_VERTEX_SHADER ? glsl::Stage::Vertex : glsl::Stage::Fragment, path, text);
     if (!tree.ok()) {
-        throw gl::ShaderCompileError(std::string("the ") +
-                                     (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                                     " shader does not compile:\n" +
-                                     glslangMessages(tree.log(), text));
+        throw gl::ShaderCompileError(
+            std::string("the ") + (type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+            " shader does not compile:\n" + glslangMessages(tree.log(), text));
     }
     const glsl::PrintedStage p = glsl::printStage(tree, {glsl::Dialect::Es300, false, false});
     if (!p.ok) return versionRewritten(s, text);

@@ -45,7 +45,8 @@ StageTrace decode(const std::vector<float>& floats, int count,
             t.values.clear();
             return t;
         }
-        const std::size_t k = static_cast<std::size_t>(sites[static_cast<std::size_t>(site)].components);
+        const std::size_t k =
+            static_cast<std::size_t>(sites[static_cast<std::size_t>(site)].components);
         if (i + 1 + k > n) break;
         TraceValue v;
         v.site = site;
@@ -66,7 +67,8 @@ LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::str
     t.vertexTree_ = glsl::StageTree::parse(glsl::Stage::Vertex, files.vertex, vertexText);
     t.fragmentTree_ = glsl::StageTree::parse(glsl::Stage::Fragment, files.fragment, fragmentText);
     if (!t.vertexTree_.ok() || !t.fragmentTree_.ok()) {
-        t.error_ = "glslang does not read your program: " + t.vertexTree_.log() + t.fragmentTree_.log();
+        t.error_ =
+            "glslang does not read your program: " + t.vertexTree_.log() + t.fragmentTree_.log();
         return t;
     }
     const glsl::Dialect dialect = es ? glsl::Dialect::Es300 : glsl::Dialect::Core330;
@@ -83,8 +85,8 @@ LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::str
     try {
         t.fragmentProgram_ = LearnerProgram::fromStages(
             files, learnerStage(GL_VERTEX_SHADER, files.vertex, vertexText, es),
-            printedStage(GL_FRAGMENT_SHADER, files.fragment, t.fragmentPrinted_, fragmentText), vertexText,
-            fragmentText);
+            printedStage(GL_FRAGMENT_SHADER, files.fragment, t.fragmentPrinted_, fragmentText),
+            vertexText, fragmentText);
         t.vertexProgram_ = LearnerProgram::fromStages(
             files, printedStage(GL_VERTEX_SHADER, files.vertex, t.vertexPrinted_, vertexText),
             printedStage(GL_FRAGMENT_SHADER, files.fragment, passing, fragmentText), vertexText,

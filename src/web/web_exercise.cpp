@@ -9,8 +9,9 @@ using namespace phonglab::web;
 extern "C" {
 
 // The editors' program: both texts built (GLSL 330 core as the chapter writes it, printed as
-// 300 es from glslang's tree, with the traced programs of the line analysis), drawing the lit objects from the next frame; "" then, else the compiler's message
-// ("vertex shader:12:5: ..." and the line). Both empty: back to phonglab's shading. A program
+// 300 es from glslang's tree, with the traced programs of the line analysis), drawing the lit
+// objects from the next frame; "" then, else the compiler's message ("vertex shader:12:5: ..."
+// and the line). Both empty: back to phonglab's shading. A program
 // that does not build leaves the last good one drawing.
 EMSCRIPTEN_KEEPALIVE const char* pl_program(const char* vertex, const char* fragment) {
     const Touch touch;

@@ -650,9 +650,9 @@ TEST(CheckLines, TheFirstWrongLineIsInTheJsonAndFirstInTheText) {
         }
         // The catalogue keeps its name.
         EXPECT_EQ(j["diagnosis"]["mistake"], "reflect-sign");
-        const test::ProcessResult text = runPhonglab(
-            {"check", "specular", "--vertex", (kData / "phong.vert").string(), "--fragment",
-             frag.string()});
+        const test::ProcessResult text =
+            runPhonglab({"check", "specular", "--vertex", (kData / "phong.vert").string(),
+                         "--fragment", frag.string()});
         const std::size_t at = text.out.find("first wrong line: line " + std::to_string(c.line));
         ASSERT_NE(at, std::string::npos) << text.out;
         EXPECT_LT(at, text.out.find("diagnosis:")) << text.out;
@@ -665,7 +665,8 @@ TEST(CheckLines, TheFirstWrongLineIsInTheJsonAndFirstInTheText) {
 // LearnOpenGL 2.1's vertex shader (Normal = aNormal, before the chapter adds the normal matrix)
 // checked as diffuse: its line is named, and no highlight is said to be there.
 TEST(CheckLines, TheChaptersFirstVertexShaderHasItsNormalLineNamed) {
-    const fs::path vert = mutant("line-2-1", "phong.vert", "mat3(transpose(inverse(model))) * ", "");
+    const fs::path vert =
+        mutant("line-2-1", "phong.vert", "mat3(transpose(inverse(model))) * ", "");
     const nlohmann::json j = check("diffuse", vert, kData / "diffuse.frag", 1);
     const nlohmann::json& line = j["diagnosis"]["line"];
     ASSERT_TRUE(line.is_object()) << j.dump(2);

@@ -237,15 +237,16 @@ TEST(ExplainLines, EveryVariableOfYourProgramAtThePixel) {
     text.replace(text.find("normalize(lightPos - FragPos)"), 29, "normalize(FragPos - lightPos)");
     { std::ofstream(dir / "reversed.frag") << text; }
     for (const bool wrong : {false, true}) {
-        const auto r = runPhonglab({"explain", "--json", "--pixel", "250,400", "--vertex",
-                                    (data / "phong.vert").string(), "--fragment",
-                                    (wrong ? dir / "reversed.frag" : data / "phong.frag").string()});
+        const auto r = runPhonglab(
+            {"explain", "--json", "--pixel", "250,400", "--vertex", (data / "phong.vert").string(),
+             "--fragment", (wrong ? dir / "reversed.frag" : data / "phong.frag").string()});
         ASSERT_EQ(r.exitCode, 0) << r.err;
         const nlohmann::json j = nlohmann::json::parse(r.out);
         const nlohmann::json& vars = j["variables"];
         ASSERT_GE(vars.size(), 15u) << j.dump(2);
         std::map<std::string, nlohmann::json> byName;
-        for (const auto& v : vars) byName[v["stage"].get<std::string>() + " " + v["variable"].get<std::string>()] = v;
+        for (const auto& v : vars)
+            byName[v["stage"].get<std::string>() + " " + v["variable"].get<std::string>()] = v;
         const nlohmann::json& lightDir = byName.at("fragment lightDir");
         EXPECT_EQ(lightDir["line"], 19);
         EXPECT_EQ(lightDir["quantity"], "L");
@@ -258,7 +259,8 @@ TEST(ExplainLines, EveryVariableOfYourProgramAtThePixel) {
             EXPECT_EQ(byName.at("fragment diff")["follows_from"], 19);
         } else {
             EXPECT_TRUE(j["first_wrong_line"].is_null()) << j["first_wrong_line"];
-            for (const auto& v : vars) EXPECT_TRUE(v["status"] == "right" || v["status"] == "constant") << v;
+            for (const auto& v : vars)
+                EXPECT_TRUE(v["status"] == "right" || v["status"] == "constant") << v;
         }
     }
 }

@@ -133,7 +133,8 @@ TEST_P(LineAnalysisSlip, ItsLineIsNamedWithWhatItsValueIs) {
     const LineFinding& f = *a.analysis.first;
     EXPECT_EQ(f.file, vertex ? "mine.vert" : "mine.frag") << table(a.analysis);
     EXPECT_EQ(f.line, s.line) << table(a.analysis);
-    EXPECT_NE(f.relation.find(s.relation), std::string::npos) << f.relation << "\n" << table(a.analysis);
+    EXPECT_NE(f.relation.find(s.relation), std::string::npos) << f.relation << "\n"
+                                                              << table(a.analysis);
     EXPECT_FALSE(f.yours.empty());
     // The check's report carries it, named first.
     CheckReport r = a.report;
@@ -157,8 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
              "normalize(FragPos - viewPos)", 24, "the view direction reversed"},
         Slip{"normal_untransformed", "specular", "vertex", "mat3(transpose(inverse(model))) *", "",
              16, "the normal matrix is not applied"},
-        Slip{"chapter_2_1_as_diffuse", "diffuse", "vertex", "mat3(transpose(inverse(model))) *",
-             "", 16, "the normal matrix is not applied"},
+        Slip{"chapter_2_1_as_diffuse", "diffuse", "vertex", "mat3(transpose(inverse(model))) *", "",
+             16, "the normal matrix is not applied"},
         Slip{"normal_as_point", "specular", "vertex", "mat3(transpose(inverse(model))) * aNormal",
              "vec3(model * vec4(aNormal, 1.0))", 16, "as a point"},
         Slip{"normal_through_model", "specular", "vertex", "mat3(transpose(inverse(model)))",
@@ -177,14 +178,13 @@ INSTANTIATE_TEST_SUITE_P(
              "dot(norm, lightDir)", 20, "without max"},
         Slip{"specular_from_n_dot_l", "specular", "fragment", "max(dot(viewDir, reflectDir), 0.0)",
              "max(dot(norm, lightDir), 0.0)", 26, "from the diffuse factor"},
-        Slip{"reciprocal_shininess", "specular", "fragment", "0.0), 32.0)", "0.0), 1.0 / 32.0)",
-             26, "reciprocal"},
+        Slip{"reciprocal_shininess", "specular", "fragment", "0.0), 32.0)", "0.0), 1.0 / 32.0)", 26,
+             "reciprocal"},
         Slip{"ambient_uncoloured", "specular", "fragment", "ambientStrength * lightColor",
              "vec3(ambientStrength)", 16, "lightColor is not applied"},
         Slip{"blinn_in_phong", "specular", "fragment",
              "pow(max(dot(viewDir, reflectDir), 0.0), 32.0)",
-             "pow(max(dot(norm, normalize(lightDir + viewDir)), 0.0), 32.0)", 26,
-             "Blinn-Phong's"}),
+             "pow(max(dot(norm, normalize(lightDir + viewDir)), 0.0), 32.0)", 26, "Blinn-Phong's"}),
     [](const auto& row) { return std::string(row.param.name); });
 
 // Programs written against the shortcuts: unhelpful names, a helper that does the lighting, a
@@ -217,7 +217,8 @@ void main() {
     ASSERT_FALSE(a.report.passed);
     ASSERT_TRUE(a.analysis.first) << table(a.analysis);
     // The helper's return is the reversed light vector: line 10, inside it.
-    EXPECT_EQ(a.analysis.first->line, 10) << a.analysis.first->variable << "\n" << table(a.analysis);
+    EXPECT_EQ(a.analysis.first->line, 10) << a.analysis.first->variable << "\n"
+                                          << table(a.analysis);
     EXPECT_NE(a.analysis.first->relation.find("reversed"), std::string::npos);
     // The helper ran twice, the loop's body twice: each value a row of its own.
     int returns = 0, loop = 0;
@@ -244,9 +245,10 @@ TEST_F(LineAnalysisTest, PerVertexLightingGivenAsPerFragmentIsNamedInTheVertexSt
 
 // The traced program's colour is the learner's: the same 8-bit images on every battery scene.
 TEST_F(LineAnalysisTest, TheTracedProgramDrawsTheLearnersImagesToTheBit) {
-    for (const Solution s : {Solution{"specular", "phong.vert", "phong.frag"},
-                             Solution{"view-space", "view_space.vert", "view_space.frag"},
-                             Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"}}) {
+    for (const Solution s :
+         {Solution{"specular", "phong.vert", "phong.frag"},
+          Solution{"view-space", "view_space.vert", "view_space.frag"},
+          Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"}}) {
         const std::string vs = dataFile(s.vertex), fs = dataFile(s.fragment);
         const LearnerShaderFiles files{"mine.vert", "mine.frag"};
         SceneRenderer renderer;
@@ -266,7 +268,8 @@ TEST_F(LineAnalysisTest, TheTracedProgramDrawsTheLearnersImagesToTheBit) {
                 for (int x = 0; x < plain[i].width(); ++x) {
                     const Rgba8 c = plain[i].at(x, y);
                     const std::uint32_t k = c.r | (c.g << 8) | (c.b << 16);
-                    if (std::find(colours.begin(), colours.end(), k) == colours.end()) colours.push_back(k);
+                    if (std::find(colours.begin(), colours.end(), k) == colours.end())
+                        colours.push_back(k);
                 }
             }
             // A flat-lit cube's faces are a colour each.

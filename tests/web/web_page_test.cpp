@@ -754,14 +754,16 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
             ASSERT_TRUE(pl.is_object()) << page["diagnosis"].dump(1);
             EXPECT_EQ(pl["file"], "fragment shader");
             for (const char* k : {"line", "code", "variable", "relation"}) {
-                EXPECT_EQ(pl[k], cl[k]) << k << page["diagnosis"].dump(1) << cli["diagnosis"].dump(1);
+                EXPECT_EQ(pl[k], cl[k])
+                    << k << page["diagnosis"].dump(1) << cli["diagnosis"].dump(1);
             }
             EXPECT_EQ(pl["line"], 25);
             // At the same pixel, the same values (the page's images may have their largest
             // difference elsewhere: its rasterizer is not llvmpipe).
-            const bool samePixel = page["diagnosis"]["pixel"]["scene"] == cli["diagnosis"]["pixel"]["scene"] &&
-                                   page["diagnosis"]["pixel"]["x"] == cli["diagnosis"]["pixel"]["x"] &&
-                                   page["diagnosis"]["pixel"]["y"] == cli["diagnosis"]["pixel"]["y"];
+            const bool samePixel =
+                page["diagnosis"]["pixel"]["scene"] == cli["diagnosis"]["pixel"]["scene"] &&
+                page["diagnosis"]["pixel"]["x"] == cli["diagnosis"]["pixel"]["x"] &&
+                page["diagnosis"]["pixel"]["y"] == cli["diagnosis"]["pixel"]["y"];
             for (const char* k : {"yours", "expected"}) {
                 if (!samePixel) continue;
                 ASSERT_EQ(pl[k].size(), cl[k].size()) << k;
