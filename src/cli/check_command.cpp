@@ -149,6 +149,7 @@ int runCheck(const CheckArgs& args) {
             if (d.x >= 0) std::cout << "  " << pixelText(d) << "\n";
         }
         for (const std::string& h : r.hints) std::cout << "hint: " << h << "\n";
+        if (!lineUnavailable.empty()) std::cout << "no line named: " << lineUnavailable << "\n";
         for (const std::string& w : written) std::cout << "wrote " << w << "\n";
     }
     return r.passed ? 0 : 1;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -262,6 +263,16 @@ const QuantityRow kRows[] = {
     {"L-negated-unnormalized", "L", false, Direction, Exact,
      "FragPos - lightPos: reversed and not normalized",
      [](const ProbePoint& p) { return v3(-Lu(p)); }},
+    {"L-mixed", "L", false, Value, Exact,
+     "lightPos in world space less FragPos in view space: the two are in different spaces",
+     [](const ProbePoint& p) {
+         return v3(glm::normalize(p.lightPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
+     }},
+    {"V-mixed", "V", false, Value, Exact,
+     "viewPos in world space less FragPos in view space: the two are in different spaces",
+     [](const ProbePoint& p) {
+         return v3(glm::normalize(p.viewPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
+     }},
     {"V-negated", "V", false, Direction, Exact,
      "the view direction reversed: normalize(FragPos - viewPos) points from the viewer",
      [](const ProbePoint& p) { return v3(-V(p)); }},
@@ -340,7 +351,30 @@ const QuantityNames kNames[] = {
       "vertexlighting"}},
 };
 
+// The terms as the Materials chapter writes them (the maps' texels in place of the colours).
+constexpr std::pair<std::string_view, std::string_view> kMaterialsTexts[] = {
+    {"ambient", "the ambient term: light.ambient * material.ambient"},
+    {"ambientOc", "the ambient term: light.ambient * material.ambient"},
+    {"diffuse", "the diffuse term: light.diffuse * (diff * material.diffuse)"},
+    {"diffuseOc", "the diffuse term: light.diffuse * (diff * material.diffuse)"},
+    {"specular", "the specular term: light.specular * (spec * material.specular)"},
+    {"specularOc", "the specular term: light.specular * (spec * material.specular)"},
+    {"result", "the colour: ambient + diffuse + specular"},
+    {"resultTerms", "the colour: ambient + diffuse + specular"},
+    {"spec", "the specular factor pow(max(dot(V, R), 0.0), material.shininess)"},
+    {"specBlinn", "the specular factor pow(max(dot(N, H), 0.0), material.shininess)"},
+};
+
 }  // namespace
+
+std::string_view quantityText(const QuantityRow& row, bool materials) {
+    if (materials) {
+        for (const auto& [key, text] : kMaterialsTexts) {
+            if (key == row.key) return text;
+        }
+    }
+    return row.text;
+}
 
 std::span<const QuantityRow> quantityRows() {
     return kRows;

@@ -81,6 +81,9 @@ struct QuantityRow {
 };
 
 std::span<const QuantityRow> quantityRows();
+// A row's words, in the Materials and Lighting maps chapters' terms where phonglab sets the
+// uniforms (`light.ambient * material.ambient`, not `ambientStrength * lightColor`).
+std::string_view quantityText(const QuantityRow& row, bool materials);
 const QuantityRow* quantityRow(std::string_view key);
 
 // The chapter's quantity a variable's name says it is ("lightDir" is L, "norm" N), or empty.

@@ -125,7 +125,9 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
             if (q.back().size() != 4 * v.back().size()) return std::nullopt;
             continue;
         }
-        if (v.back().size() == 4 && q.back().size() == 3) v.back() = asPoint(v.back());
+        if (v.back().size() == 4 && q.back().size() == 3 && row.form == QuantityForm::Point) {
+            v.back() = asPoint(v.back());
+        }
         if (v.back().size() != q.back().size()) return std::nullopt;
     }
     Fit f{&row, view, 1.0f, perVertex};
@@ -294,7 +296,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
                 m.status = VariableStatus::Wrong;
                 m.meant = named;
                 m.relation = "the same at every pixel of every scene, where " +
-                             std::string(q->text) + " changes";
+                             std::string(quantityText(*q, traits.setsUniforms())) + " changes";
                 return m;
             }
             m.status = VariableStatus::Constant;
@@ -313,19 +315,31 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
     const bool gouraud = traits.evaluate == Evaluate::Vertex;
     if (rightFor(*chosen->row, traits) && chosen->perVertex && !gouraud) {
         m.status = VariableStatus::Wrong;
-        m.relation = std::string(chosen->row->text) +
+        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms())) +
                      " computed per vertex and interpolated (Gouraud's), where the exercise "
                      "lights each fragment";
     } else if (rightFor(*chosen->row, traits)) {
         m.status = VariableStatus::Right;
-        m.relation = std::string(chosen->row->text);
+        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms()));
         if (chosen->perVertex) m.relation += ", per vertex";
         if (chosen->row->fit == QuantityFit::Power) {
-            if (chosen->k < 1.0f) {
+            // k: the exponent at the first point; the shininess due there.
+            const float due = points[static_cast<std::size_t>(at[0])].shininess;
+            const bool asSet = !traits.setsUniforms() || std::fabs(chosen->k - due) <= 1e-2f * due;
+            // The learner's own shininess (the Basic Lighting exercises) is whatever was found,
+            // but an exponent below 1 is no shininess; where phonglab sets it, its reciprocal.
+            const bool reciprocal = traits.setsUniforms()
+                                        ? std::fabs(chosen->k * due - 1.0f) < 0.05f
+                                        : chosen->k < 1.0f;
+            if (reciprocal) {
                 m.status = VariableStatus::Wrong;
                 m.relation = "the specular base to the power " + numberText(chosen->k) + " (1/" +
                              numberText(1.0f / chosen->k) +
                              "): pow() takes the shininess itself, not its reciprocal";
+            } else if (chosen->k < 1.0f || !asSet) {
+                m.status = VariableStatus::Wrong;
+                m.relation = "the specular base to the power " + numberText(chosen->k) +
+                             ", where the shininess is " + numberText(due);
             } else {
                 m.relation += ", shininess " + numberText(chosen->k);
             }
@@ -335,13 +349,13 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
     } else if (chosen->row->right) {
         // A right form of the other specular model.
         m.status = VariableStatus::Wrong;
-        m.relation = std::string(chosen->row->text) +
+        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms())) +
                      (traits.specularModel == SpecularModel::Blinn
                           ? ": Phong's, where the exercise is Blinn-Phong's N.H"
                           : ": Blinn-Phong's, where the exercise is Phong's R.V");
     } else {
         m.status = VariableStatus::Wrong;
-        m.relation = std::string(chosen->row->text);
+        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms()));
     }
     if (m.onlyView) m.relation += " (view space)";
     return m;
@@ -597,8 +611,9 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             if (e.yours.size() == 4 && expected.size() == 3) expected.push_back(1.0f);
             row.expected = expected;
             if (row.status == VariableStatus::Unmatched) {
-                row.relation =
-                    "none of the forms of " + std::string(q->text) + " that phonglab knows";
+                row.relation = "none of the forms of " +
+                               std::string(quantityText(*q, request.traits.setsUniforms())) +
+                               " that phonglab knows";
             }
         } else if (row.status == VariableStatus::Unmatched) {
             row.relation = "none of the chapter's quantities";
@@ -620,7 +635,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         f.relation = r.relation;
         if (const QuantityRow* q =
                 r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
-            f.quantity = std::string(q->text);
+            f.quantity = std::string(quantityText(*q, request.traits.setsUniforms()));
         }
         out.first = f;
     }
@@ -669,9 +684,12 @@ LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<Battery
         if (!r.scenes[i].passed) add(i);
     }
     for (std::size_t i = 0; i < battery.size(); ++i) add(i);
+    // Where phonglab sets the uniforms, the images must be the chapter's at them: what was
+    // found of them (a shininess not times 128) is the learner's, not what is due.
+    const LearnerConstants due = r.exercise->traits.setsUniforms() ? kConstantsAsSet : r.found;
     for (std::size_t i : order) {
         q.scenes.push_back(
-            {battery[i].name, battery[i].scene, expectedScene(r.exercise, battery[i], r.found)});
+            {battery[i].name, battery[i].scene, expectedScene(r.exercise, battery[i], due)});
     }
     if (r.diagnosis && !order.empty() && battery[order[0]].name == r.diagnosis->pixelScene) {
         q.x = r.diagnosis->x;

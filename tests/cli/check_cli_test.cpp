@@ -291,6 +291,24 @@ TEST_P(CheckMutant, FailsWithItsMistakeNamedOrPassesWithItsConstantsFound) {
     const nlohmann::json j = check(m.exercise, vert, frag, fails ? 1 : 0);
     ASSERT_TRUE(j.is_object());
     EXPECT_EQ(j["passed"].get<bool>(), !fails) << j.dump(1);
+    if (fails) {
+        // The first wrong line: one the mutant changed, in the file it changed.
+        const nlohmann::json& line = j["diagnosis"]["line"];
+        ASSERT_TRUE(line.is_object()) << j["diagnosis"].dump(1);
+        bool edited = false;
+        for (const Edit& e : m.edits) {
+            const fs::path file = std::string(e.file) == "vert" ? vert : frag;
+            edited = edited || (line["file"] == file.string() && std::string(e.to).size() > 0 &&
+                                line["code"].get<std::string>().find(e.to) != std::string::npos);
+        }
+        // Mixed spaces: the vertex stage's values are right in view space; the first wrong one
+        // is where the fragment stage mixes them with world-space uniforms.
+        if (m.mistake != nullptr && std::string(m.mistake) == "mixed-spaces") {
+            edited =
+                line["relation"].get<std::string>().find("different spaces") != std::string::npos;
+        }
+        EXPECT_TRUE(edited) << line.dump(1);
+    }
     if (m.mistake != nullptr) {
         ASSERT_TRUE(j["diagnosis"].is_object());
         EXPECT_EQ(j["diagnosis"]["mistake"], m.mistake) << j["diagnosis"].dump(1);
@@ -456,15 +474,18 @@ TEST(Check, TheMaterialsShaderPassesAndItsSlipsAreNamed) {
     struct Slip {
         const char* file;
         const char* named;
+        int line;  // the first wrong line: the slip's
     };
-    for (const Slip& slip : {Slip{"materials_swapped.frag", "material-terms-swapped"},
-                             Slip{"materials_light_swapped.frag", "light-terms-swapped"},
-                             Slip{"materials_shininess.frag", "shininess-not-times-128"}}) {
+    for (const Slip& slip : {Slip{"materials_swapped.frag", "material-terms-swapped", 30},
+                             Slip{"materials_light_swapped.frag", "light-terms-swapped", 30},
+                             Slip{"materials_shininess.frag", "shininess-not-times-128", 42}}) {
         const nlohmann::json j = check("materials", kData / "phong.vert", kData / slip.file, 1);
         ASSERT_TRUE(j.is_object()) << slip.file;
         EXPECT_FALSE(j["passed"].get<bool>()) << slip.file;
         const std::string message = j["diagnosis"]["message"].get<std::string>();
         EXPECT_NE(message.find(slip.named), std::string::npos) << slip.file << ": " << message;
+        ASSERT_TRUE(j["diagnosis"]["line"].is_object()) << slip.file;
+        EXPECT_EQ(j["diagnosis"]["line"]["line"], slip.line) << j["diagnosis"]["line"].dump(1);
     }
     const nlohmann::json flat =
         check("materials", kData / "phong.vert", kData / "materials_shininess.frag", 1);
@@ -529,6 +550,10 @@ TEST_P(CheckMapsSlip, FailsWithItsSlipNamed) {
     if (*slip.named == '\0') return;  // failing is all it must do
     const std::string message = j["diagnosis"]["message"].get<std::string>();
     EXPECT_NE(message.find(slip.named), std::string::npos) << slip.frag << ": " << message;
+    // The slip's line too, in its file.
+    const nlohmann::json& line = j["diagnosis"]["line"];
+    ASSERT_TRUE(line.is_object()) << j["diagnosis"].dump(1);
+    EXPECT_EQ(line["file"], slip.frag.string()) << line.dump(1);
 }
 
 INSTANTIATE_TEST_SUITE_P(
