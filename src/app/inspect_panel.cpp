@@ -77,11 +77,14 @@ void linesTable(const LineTable& t, const PanelContext& c) {
                 : ImVec4(0.9f, 0.9f, 0.6f, 1);
         const std::string key = v.stage + "/" + std::to_string(v.line) + "/" + v.variable +
                                 (v.occurrence > 0 ? "#" + std::to_string(v.occurrence + 1) : "");
-        ImGui::TextColored(colour, "%s %d%s  %s", v.stage == "vertex" ? "vs" : "fs", v.line,
-                           v.first ? "  <- first wrong" : "", v.code.c_str());
-        record(c, "inspect/line/" + key);
+        // A built-in's value inside a line follows the line's code, indented.
+        if (!v.part) {
+            ImGui::TextColored(colour, "%s %d%s  %s", v.stage == "vertex" ? "vs" : "fs", v.line,
+                               v.first ? "  <- first wrong" : "", v.code.c_str());
+            record(c, "inspect/line/" + key);
+        }
         ImGui::PushTextWrapPos(0.0f);
-        std::string what = "    " + v.variable + " = " + valueText(v.yours);
+        std::string what = (v.part ? "      " : "    ") + v.variable + " = " + valueText(v.yours);
         if (!v.expected.empty() && v.status != VariableStatus::Right &&
             v.status != VariableStatus::Constant) {
             what += ", expected " + valueText(v.expected);

@@ -296,6 +296,7 @@ int runExplain(const ExplainArgs& args) {
                  {"relation", v.relation},
                  {"status", statusName(v.status)},
                  {"first_wrong", v.first},
+                 {"part", v.part},
                  {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)}});
         }
         j["variables"] = variables;

@@ -74,6 +74,17 @@ const LightLedger& light0(const ProbePoint& p) {
     static const LightLedger none;
     return p.ledger.lights.empty() ? none : p.ledger.lights[0];
 }
+// A step of an 8-bit texel and a little: GL's filter weights are not the reference's.
+constexpr float kTexelTolerance = 1.5f / 255.0f;
+
+// A map's texel as texture() returns it, where the material has the maps and the ledger is the
+// point's.
+Floats texel(const ProbePoint& p, glm::vec3 MapTexels::*map) {
+    if (!p.ledger.maps || !p.termsKnown) return {};
+    const glm::vec3 t = p.ledger.maps->texels.*map;
+    return {t.x, t.y, t.z, 1.0f};
+}
+
 // A term's value, unknown (no value, so no fit) where the ledger is not the point's.
 Floats term(const ProbePoint& p, const glm::vec3& v) {
     return p.termsKnown ? v3(v) : Floats{};
@@ -140,6 +151,16 @@ const QuantityRow kRows[] = {
          return p.ledger.maps && p.termsKnown ? Floats{p.ledger.maps->uv.x, p.ledger.maps->uv.y}
                                               : Floats{};
      }},
+    // The maps' texels as texture() gives them (alpha 1: the maps are RGB).
+    {"texelDiffuse", "texelDiffuse", true, Value, Exact,
+     "the diffuse map's texel: texture(material.diffuse, TexCoords)",
+     [](const ProbePoint& p) { return texel(p, &MapTexels::diffuse); }, -1, kTexelTolerance},
+    {"texelSpecular", "texelSpecular", true, Value, Exact,
+     "the specular map's texel: texture(material.specular, TexCoords)",
+     [](const ProbePoint& p) { return texel(p, &MapTexels::specular); }, -1, kTexelTolerance},
+    {"texelEmission", "texelEmission", true, Value, Exact,
+     "the emission map's texel: texture(material.emission, TexCoords)",
+     [](const ProbePoint& p) { return texel(p, &MapTexels::emission); }, -1, kTexelTolerance},
     // Where the fragment is, and its normal.
     {"P", "P", true, Point, Exact, "FragPos, the fragment's position",
      [](const ProbePoint& p) { return v3(p.position); }},

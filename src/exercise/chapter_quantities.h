@@ -78,6 +78,9 @@ struct QuantityRow {
     std::vector<float> (*value)(const ProbePoint&) = nullptr;
     // Right only in a Blinn exercise (true) or only in a Phong one (false); either when unset.
     int blinnOnly = -1;
+    // How near a value must be at least (0: the analysis's): a map's texel, which GL filters
+    // with weights of its own, may be a step of 1/255 off the reference's.
+    float tolerance = 0.0f;
 };
 
 std::span<const QuantityRow> quantityRows();

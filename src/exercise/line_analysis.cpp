@@ -130,6 +130,7 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
         }
         if (v.back().size() != q.back().size()) return std::nullopt;
     }
+    tol = std::max(tol, row.tolerance);
     Fit f{&row, view, 1.0f, perVertex};
     if (row.fit == QuantityFit::Terms) return fitTerms(f, q, v, tol, specularDue);
     switch (row.fit) {
@@ -618,6 +619,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         } else if (row.status == VariableStatus::Unmatched) {
             row.relation = "none of the chapter's quantities";
         }
+        row.part = e.site->kind == glsl::Site::Kind::Part;
         row.first = static_cast<int>(i) == firstIndex;
         if (!row.first && follows[i] && entries[i].bad)
             row.followsFrom = entries[static_cast<std::size_t>(firstIndex)].site->line;
@@ -636,6 +638,22 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         if (const QuantityRow* q =
                 r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
             f.quantity = std::string(quantityText(*q, request.traits.setsUniforms()));
+        }
+        // Its own parts: those that ran just before it (a statement over several lines has
+        // parts on each).
+        for (std::size_t i = static_cast<std::size_t>(firstIndex); i-- > 0;) {
+            const VariableRow& p = out.variables[i];
+            if (!p.part || p.stage != r.stage) break;
+            f.parts.insert(f.parts.begin(), p);
+        }
+        // What matches nothing whole may have a part that is a known wrong form.
+        if (r.status == VariableStatus::Unmatched) {
+            for (const VariableRow& p : f.parts) {
+                if (p.status != VariableStatus::Wrong) continue;
+                f.relation =
+                    "of its parts, " + p.variable + " is " + valueText(p.yours) + ": " + p.relation;
+                break;
+            }
         }
         out.first = f;
     }

@@ -51,7 +51,7 @@ const char* statusName(VariableStatus s) {
 std::string variablesTable(const std::vector<VariableRow>& rows) {
     std::string out;
     for (const VariableRow& r : rows) {
-        std::string name = r.variable;
+        std::string name = r.part ? "  " + r.variable : r.variable;
         if (r.occurrence > 0) name += " #" + std::to_string(r.occurrence + 1);
         char head[160];
         std::snprintf(head, sizeof head, "  %-8s %4d  %-22s %-26s", r.stage.c_str(), r.line,

@@ -31,6 +31,9 @@ struct VariableRow {
     VariableStatus status = VariableStatus::Right;
     bool first = false;   // the first wrong line
     int followsFrom = 0;  // a wrong value downstream of the first wrong line: that line
+    // A built-in's value inside the line (normalize(...), max(dot(...), 0.0)): `variable` is the
+    // expression as written.
+    bool part = false;
 };
 
 struct LineFinding {
@@ -41,6 +44,9 @@ struct LineFinding {
     std::vector<float> yours, expected;
     std::string quantity;  // what the variable should be, in words ("L, the unit vector to ...")
     std::string relation;
+    // The built-ins' values on the line, in the order they ran: a line that holds the whole
+    // lighting in one expression shows which of its steps goes wrong.
+    std::vector<VariableRow> parts;
 };
 
 // "0.412": a number as the messages write it, 3 significant digits.

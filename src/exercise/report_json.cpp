@@ -6,6 +6,18 @@
 namespace phonglab {
 
 namespace {
+// A line's built-ins' values: [{"code", "yours", "expected", "relation"}].
+nlohmann::ordered_json partsJson(const std::vector<VariableRow>& parts) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const VariableRow& p : parts) {
+        out.push_back({{"code", p.variable},
+                       {"yours", p.yours},
+                       {"expected", p.expected},
+                       {"relation", p.relation}});
+    }
+    return out;
+}
+
 const char* termText(TermVerdict t) {
     return t == TermVerdict::Ok ? "ok" : "wrong";
 }
@@ -57,7 +69,8 @@ nlohmann::ordered_json checkReportJson(const CheckReport& r,
                                                                          : Json(d.line->variable)},
                                    {"yours", d.line->yours},
                                    {"expected", d.line->expected},
-                                   {"relation", d.line->relation}}
+                                   {"relation", d.line->relation},
+                                   {"parts", partsJson(d.line->parts)}}
                             : Json(nullptr)}};
     } else {
         j["diagnosis"] = nullptr;

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include "glsl/stage_tree.h"
 
@@ -708,7 +709,9 @@ class Printer {
 
     std::string returnText(TIntermBranch* b) {
         if (b->getExpression() == nullptr) return "return;";
+        const bool outer = std::exchange(inValue_, inValue_ || o_.record);
         std::string value = expr(b->getExpression());
+        inValue_ = outer;
         if (o_.record && function_ != "main" && recordable(*returnType_)) {
             Site s;
             s.kind = Site::Kind::Return;
@@ -758,6 +761,60 @@ class Printer {
             return lvalueRoot(b->getLeft());
         }
         return "(expression)";
+    }
+
+    // The printer's parentheses around a whole argument left out, as a learner writes it:
+    // "normalize((lightPos - FragPos))" is "normalize(lightPos - FragPos)".
+    static std::string withoutArgumentParentheses(const std::string& text) {
+        std::vector<int> match(text.size(), -1);
+        std::vector<std::size_t> open;
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            if (text[i] == '(') open.push_back(i);
+            if (text[i] == ')' && !open.empty()) {
+                match[open.back()] = static_cast<int>(i);
+                open.pop_back();
+            }
+        }
+        std::vector<bool> drop(text.size(), false);
+        for (std::size_t i = 1; i < text.size(); ++i) {
+            if (text[i] != '(' || match[i] < 0) continue;
+            const std::size_t close = static_cast<std::size_t>(match[i]);
+            const bool starts = text[i - 1] == '(' || (i >= 2 && text.compare(i - 2, 2, ", ") == 0);
+            const bool ends =
+                close + 1 < text.size() && (text[close + 1] == ')' || text[close + 1] == ',');
+            if (starts && ends) drop[i] = drop[close] = true;
+        }
+        std::string out;
+        for (std::size_t i = 0; i < text.size(); ++i) {
+            if (!drop[i]) out += text[i];
+        }
+        return out;
+    }
+
+    // A built-in's value inside a recorded assignment or return, recorded as a part: its text
+    // the learner's expression as printed without the probes.
+    std::string part(TIntermTyped* n, std::string printed) {
+        // Floats and vectors only: a matrix on the way (inverse(model)) is no quantity of the
+        // chapter's, its product with a vector is.
+        const TType& t = n->getType();
+        if (!o_.record || !inValue_ || function_.empty() || !recordable(t) || t.isMatrix() ||
+            t.getBasicType() != glslang::EbtFloat) {
+            return printed;
+        }
+        Site s;
+        s.kind = Site::Kind::Part;
+        s.line = n->getLoc().line;
+        s.column = n->getLoc().column;
+        const bool record = std::exchange(o_.record, false);
+        s.target = withoutArgumentParentheses(expr(n));
+        o_.record = record;
+        s.type = typeName(n->getType());
+        s.components = componentCount(n->getType());
+        s.function = function_;
+        s.op = "part";
+        s.reads = readsOf(n);
+        const int id = addSite(std::move(s), n->getType());
+        return "_plR(" + std::to_string(id) + ", " + printed + ")";
     }
 
     std::string expr(TIntermTyped* n) {
@@ -821,17 +878,22 @@ class Printer {
                    expr(b->getRight()) + ")";
         }
         if (const char* name = builtinName(op)) {
-            return std::string(name) + "(" + expr(b->getLeft()) + ", " + expr(b->getRight()) + ")";
+            return part(
+                b, std::string(name) + "(" + expr(b->getLeft()) + ", " + expr(b->getRight()) + ")");
         }
         const char* text = infix(op);
         if (text == nullptr) throw Unsupported("an operator the printer does not know");
         if (!isAssignment(op)) {
             return "(" + expr(b->getLeft()) + " " + text + " " + expr(b->getRight()) + ")";
         }
-        const std::string written = expr(b->getLeft()) + " " + text + " " + expr(b->getRight());
-        if (!o_.record || function_.empty() || !recordable(b->getLeft()->getType())) {
-            return "(" + written + ")";
-        }
+        const bool recorded =
+            o_.record && !function_.empty() && recordable(b->getLeft()->getType());
+        const std::string left = expr(b->getLeft());
+        const bool outer = std::exchange(inValue_, inValue_ || recorded);
+        const std::string right = expr(b->getRight());
+        inValue_ = outer;
+        const std::string written = left + " " + text + " " + right;
+        if (!recorded) return "(" + written + ")";
         Site s;
         s.kind = Site::Kind::Assignment;
         s.line = b->getLoc().line;
@@ -884,7 +946,7 @@ class Printer {
             // The conversion GLSL 330 makes unasked, written out (GLSL ES makes none).
             return typeName(u->getType()) + "(" + x + ")";
         }
-        if (const char* name = builtinName(op)) return std::string(name) + "(" + x + ")";
+        if (const char* name = builtinName(op)) return part(u, std::string(name) + "(" + x + ")");
         throw Unsupported("a function the printer does not know");
     }
 
@@ -914,7 +976,9 @@ class Printer {
             return fullTypeName(a->getType()) + "(" + arguments(a) + ")";
         }
         if (isRelational(op)) return std::string(relationalFunction(op)) + "(" + arguments(a) + ")";
-        if (const char* name = builtinName(op)) return std::string(name) + "(" + arguments(a) + ")";
+        if (const char* name = builtinName(op)) {
+            return part(a, std::string(name) + "(" + arguments(a) + ")");
+        }
         if (op == glslang::EOpSequence) throw Unsupported("a block inside an expression");
         throw Unsupported("a function the printer does not know");
     }
@@ -1064,6 +1128,7 @@ class Printer {
     std::set<std::string> used_;              // the current function's names
     std::string function_;
     const TType* returnType_ = nullptr;
+    bool inValue_ = false;  // printing the value of a recorded assignment or return
     std::vector<Site> sites_;
     std::vector<std::string> warnings_;
     std::set<std::string> recorderTypes_;

@@ -18,7 +18,9 @@ enum class Dialect { Core330, Es300 };
 // starts. Its values are the trace's floats after its id (ints and bools as floats, a matrix
 // by columns).
 struct Site {
-    enum class Kind { Assignment, Return, Input };
+    // Part: a built-in function's value inside an assignment or a return (normalize(...),
+    // max(dot(...), 0.0)), so that a line holding the whole lighting shows its steps.
+    enum class Kind { Assignment, Return, Input, Part };
     Kind kind = Kind::Assignment;
     int line = 0, column = 0;
     std::string target;  // as the learner names it: "lightDir", "l.position", "color.rgb"

@@ -224,10 +224,41 @@ void main() {
     int returns = 0, loop = 0;
     for (const VariableRow& v : a.analysis.variables) {
         returns += v.variable == "return of toLight()";
-        loop += v.stage == "fragment" && v.line == 16;
+        loop += v.stage == "fragment" && v.line == 16 && !v.part;
     }
     EXPECT_EQ(loop, 2) << table(a.analysis);
     EXPECT_EQ(returns, 2) << table(a.analysis);
+}
+
+// The whole lighting in one expression: its line is named with its parts' values, the wrong part
+// said.
+TEST_F(LineAnalysisTest, ALineHoldingTheWholeLightingIsNamedWithItsParts) {
+    const std::string fs = R"(#version 330 core
+out vec4 FragColor;
+in vec3 Normal;
+in vec3 FragPos;
+uniform vec3 lightPos;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+void main() {
+    FragColor = vec4((0.1 * lightColor + max(dot(normalize(Normal),
+        normalize(FragPos - lightPos)), 0.0) * lightColor) * objectColor, 1.0);
+}
+)";
+    const Analysed a = analyse("diffuse", dataFile("phong.vert"), fs);
+    ASSERT_FALSE(a.report.passed);
+    ASSERT_TRUE(a.analysis.first) << table(a.analysis);
+    const LineFinding& f = *a.analysis.first;
+    EXPECT_EQ(f.line, 9) << table(a.analysis);
+    EXPECT_EQ(f.variable, "FragColor");
+    ASSERT_GE(f.parts.size(), 4u) << table(a.analysis);
+    bool normalizedLight = false;
+    for (const VariableRow& p : f.parts) {
+        normalizedLight = normalizedLight || (p.variable == "normalize(FragPos - lightPos)" &&
+                                              p.status == VariableStatus::Wrong);
+    }
+    EXPECT_TRUE(normalizedLight) << table(a.analysis);
+    EXPECT_NE(f.relation.find("the light direction reversed"), std::string::npos) << f.relation;
 }
 
 // Gouraud's program handed in as the per-fragment exercise: the vertex stage's lighting is named,

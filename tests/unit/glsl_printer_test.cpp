@@ -88,18 +88,33 @@ TEST(GlslPrinter, RecordingListsEverySiteAndStillParses) {
     const StageTree tree = StageTree::parse(Stage::Fragment, "chapter.frag", kChaptersFragment);
     const PrintedStage p = printStage(tree, {Dialect::Core330, true, false});
     expectParses(Stage::Fragment, p);
-    std::string listed;
-    for (const Site& s : p.sites) listed += std::to_string(s.line) + " " + s.target + "\n";
+    std::string listed, parts;
+    std::vector<Site> sites;  // the variables' (the parts' listed apart)
+    for (const Site& s : p.sites) {
+        if (s.kind == Site::Kind::Part) {
+            parts += std::to_string(s.line) + " " + s.target + "\n";
+            continue;
+        }
+        listed += std::to_string(s.line) + " " + s.target + "\n";
+        sites.push_back(s);
+    }
+    // Each built-in's value on the way, as the learner wrote it.
+    EXPECT_EQ(parts,
+              "13 normalize(Normal)\n14 normalize(lightPos - FragPos)\n"
+              "15 dot(norm, lightDir)\n15 max(dot(norm, lightDir), 0.0)\n"
+              "18 normalize(viewPos - FragPos)\n19 reflect(-lightDir, norm)\n"
+              "20 dot(viewDir, reflectDir)\n20 max(dot(viewDir, reflectDir), 0.0)\n"
+              "20 pow(max(dot(viewDir, reflectDir), 0.0), 32.0)\n");
     EXPECT_EQ(listed,
               "3 Normal\n4 FragPos\n"
               "11 ambientStrength\n12 ambient\n13 norm\n14 lightDir\n15 diff\n16 diffuse\n"
               "17 specularStrength\n18 viewDir\n19 reflectDir\n20 spec\n21 specular\n22 result\n"
               "23 FragColor\n");
-    EXPECT_EQ(p.sites[4].type, "vec3");
-    EXPECT_EQ(p.sites[4].components, 3);
+    EXPECT_EQ(sites[4].type, "vec3");
+    EXPECT_EQ(sites[4].components, 3);
     // What lightDir is made of, and spec: the data flow the first wrong line follows.
-    EXPECT_EQ(p.sites[5].reads, (std::vector<std::string>{"lightPos", "FragPos"}));
-    EXPECT_EQ(p.sites[11].reads, (std::vector<std::string>{"viewDir", "reflectDir"}));
+    EXPECT_EQ(sites[5].reads, (std::vector<std::string>{"lightPos", "FragPos"}));
+    EXPECT_EQ(sites[11].reads, (std::vector<std::string>{"viewDir", "reflectDir"}));
     const PrintedStage esRecorded = printStage(tree, {Dialect::Es300, true, false});
     ASSERT_TRUE(esRecorded.ok);
     EXPECT_TRUE(StageTree::parse(Stage::Fragment, "es", esRecorded.text).ok());
