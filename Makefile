@@ -34,9 +34,11 @@ build-asan: deps
 # 20 s each under the sanitizers), and the maps' slips, one 10 times (about 11 s each), whose
 # code paths the Check.* cases and the maps' solutions take; the battery's visibility of each
 # mistake, the CPU reference drawing every scene with every mistake (13 s an exercise), which
-# the GL tests' reference scenes exercise; and the docs' commands (Docs/...), which run the
-# release binary's lines and are skipped here anyway.
-ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs)/|EachMistakeIsVisibleInAtLeastThreeScenes
+# the GL tests' reference scenes exercise; the docs' commands (Docs/...), which run the
+# release binary's lines and are skipped here anyway; and the line analysis's slips (Slips/...,
+# a check and its probes 18 times, about 8 s each here), whose code paths the line analysis's
+# solutions and its other cases take.
+ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs|Slips)/|EachMistakeIsVisibleInAtLeastThreeScenes
 test-asan: build-asan
 	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli' \
 		-E '$(ASAN_LEFT_OUT)'

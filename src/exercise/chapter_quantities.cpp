@@ -74,9 +74,6 @@ const LightLedger& light0(const ProbePoint& p) {
     static const LightLedger none;
     return p.ledger.lights.empty() ? none : p.ledger.lights[0];
 }
-// A step of an 8-bit texel and a little: GL's filter weights are not the reference's.
-constexpr float kTexelTolerance = 1.5f / 255.0f;
-
 // A map's texel as texture() returns it, where the material has the maps and the ledger is the
 // point's.
 Floats texel(const ProbePoint& p, glm::vec3 MapTexels::*map) {
@@ -124,7 +121,9 @@ Floats terms(const ProbePoint& p, bool withW) {
         for (int c = 0; c < 3; ++c) out.push_back(t[c]);
         if (withW) out.push_back(0.0f);
     }
-    for (int c = 0; c < 3; ++c) out.push_back(0.0f);
+    // What every point adds: the emission map's texel (black without one).
+    const glm::vec3 e = p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f);
+    for (int c = 0; c < 3; ++c) out.push_back(e[c]);
     if (withW) out.push_back(1.0f);
     return out;
 }
@@ -161,6 +160,13 @@ const QuantityRow kRows[] = {
     {"texelEmission", "texelEmission", true, Value, Exact,
      "the emission map's texel: texture(material.emission, TexCoords)",
      [](const ProbePoint& p) { return texel(p, &MapTexels::emission); }, -1, kTexelTolerance},
+    {"emission", "emission", true, Value, Exact,
+     "the emission: texture(material.emission, TexCoords).rgb",
+     [](const ProbePoint& p) {
+         const Floats t = texel(p, &MapTexels::emission);
+         return t.empty() ? t : Floats{t[0], t[1], t[2]};
+     },
+     -1, kTexelTolerance},
     // Where the fragment is, and its normal.
     {"P", "P", true, Point, Exact, "FragPos, the fragment's position",
      [](const ProbePoint& p) { return v3(p.position); }},
@@ -326,6 +332,12 @@ const QuantityRow kRows[] = {
     {"diffuse-uncoloured", "diffuse", false, Value, Scale,
      "the diffuse factor alone: lightColor is not applied",
      [](const ProbePoint& p) { return v3(glm::vec3(std::max(glm::dot(N(p), L(p)), 0.0f))); }},
+    {"result-no-emission", "result", false, Value, Exact,
+     "the lit colour without the emission: the emission map's texel is not added",
+     [](const ProbePoint& p) {
+         const Terms3 t = termsAt(p);
+         return term(p, t.ambient + t.diffuse + t.specular);
+     }},
     {"result-no-object", "result", false, Value, Exact, "the terms' sum without objectColor",
      [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
 };

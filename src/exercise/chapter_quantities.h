@@ -60,6 +60,9 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
 // How a quantity moves to view space: a point (view * (p, 1)), a direction (mat3(view) * d),
 // or not at all (a scalar, a colour).
 enum class QuantityForm { Point, Direction, Value };
+// A step of an 8-bit texel and a little: GL's filter weights are not the reference's, so a
+// map's texel, and a colour made of texels, may be that far off.
+inline constexpr float kTexelTolerance = 1.5f / 255.0f;
 // How a variable is held to it: equal; equal to it times a constant (a strength of the
 // learner's); the row's value (a base) to a constant power (the learner's shininess); a sum of
 // the row's three terms (its value: the ambient, diffuse and specular terms one after the

@@ -679,6 +679,7 @@ LineAnalysisRequest sceneRequest(const Scene& scene, const LearnerProgram& progr
     if (scene.program) q.files = *scene.program;
     q.pointsPerScene = 8;
     q.imagesPass = imagesPass;
+    if (q.traits.usesMaps()) q.tolerance = kTexelTolerance;
     return q;
 }
 
@@ -705,6 +706,7 @@ LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<Battery
     // Where phonglab sets the uniforms, the images must be the chapter's at them: what was
     // found of them (a shininess not times 128) is the learner's, not what is due.
     const LearnerConstants due = r.exercise->traits.setsUniforms() ? kConstantsAsSet : r.found;
+    if (q.traits.usesMaps()) q.tolerance = std::max(q.tolerance, kTexelTolerance);
     for (std::size_t i : order) {
         q.scenes.push_back(
             {battery[i].name, battery[i].scene, expectedScene(r.exercise, battery[i], due)});

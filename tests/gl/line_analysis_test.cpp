@@ -102,7 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Solution{"view-space", "view_space.vert", "view_space.frag"},
                       Solution{"gouraud", "gouraud.vert", "gouraud.frag"},
                       Solution{"materials", "phong.vert", "materials.frag"},
-                      Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"}),
+                      Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"},
+                      Solution{"emission", "exercises/maps.vert", "emission.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
         for (char& c : n) c = c == '-' ? '_' : c;
@@ -259,6 +260,73 @@ void main() {
     }
     EXPECT_TRUE(normalizedLight) << table(a.analysis);
     EXPECT_NE(f.relation.find("the light direction reversed"), std::string::npos) << f.relation;
+}
+
+// Exercise 3 with the camera's position in world space beside a view-space FragPos: the viewDir
+// line is named as mixing the spaces.
+TEST_F(LineAnalysisTest, ViewPosInTheWrongSpaceIsNamedAtTheViewDirLine) {
+    std::string fs = dataFile("view_space.frag");
+    fs = edited(fs, "uniform vec3 objectColor;", "uniform vec3 objectColor; uniform vec3 viewPos;");
+    fs = edited(fs, "normalize(-FragPos)", "normalize(viewPos - FragPos)");
+    const Analysed a = analyse("view-space", dataFile("view_space.vert"), fs);
+    ASSERT_FALSE(a.report.passed);
+    ASSERT_TRUE(a.analysis.first) << table(a.analysis);
+    EXPECT_EQ(a.analysis.first->line, 23) << table(a.analysis);
+    EXPECT_NE(a.analysis.first->relation.find("different spaces"), std::string::npos)
+        << a.analysis.first->relation;
+}
+
+// The chapter's Phong written against the shortcuts: a #define in pow, a macro that assigns, two
+// declarators and two statements on a line, a helper with a ternary called twice, an assignment in
+// a for header and int literals where floats are due (an int returned from a float function
+// Mesa refuses):
+// every value is matched and no line named; the same with the light reversed inside the macro
+// names the macro's line.
+const char* kShortcuts = R"(#version 330 core
+#define SHINY 32
+#define SET(x, v) x = v
+out vec4 FragColor;
+in vec3 Normal;
+in vec3 FragPos;
+uniform vec3 lightPos;
+uniform vec3 viewPos;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+float clamped(float x) { return x > 0.0 ? x : 0.0; }
+void main() {
+    vec3 n = normalize(Normal), l; SET(l, normalize(lightPos - FragPos));
+    float d = clamped(dot(n, l));
+    vec3 v = normalize(viewPos - FragPos);
+    float s = 0;
+    for (int i = (s = pow(clamped(dot(v, reflect(-l, n))), SHINY), 0); i < 0; ++i) {}
+    vec3 c = (0.1 + d) * lightColor + 0.5 * s * lightColor;
+    FragColor = vec4(c * objectColor, 1);
+}
+)";
+
+TEST_F(LineAnalysisTest, TheShortcutsLearnersTakeAreFollowed) {
+    const Analysed right = analyse("specular", dataFile("phong.vert"), kShortcuts, true);
+    EXPECT_TRUE(right.report.passed);
+    EXPECT_FALSE(right.analysis.first) << table(right.analysis);
+    for (const VariableRow& v : right.analysis.variables) {
+        EXPECT_TRUE(v.status == VariableStatus::Right || v.status == VariableStatus::Constant)
+            << v.stage << " line " << v.line << " " << v.variable << ": " << v.relation << "\n"
+            << table(right.analysis);
+    }
+    int helperReturns = 0;
+    for (const VariableRow& v : right.analysis.variables) {
+        helperReturns += v.variable == "return of clamped()";
+    }
+    EXPECT_EQ(helperReturns, 2) << table(right.analysis);  // a value a call
+
+    const std::string reversed =
+        edited(kShortcuts, "normalize(lightPos - FragPos)", "normalize(FragPos - lightPos)");
+    const Analysed wrong = analyse("specular", dataFile("phong.vert"), reversed);
+    ASSERT_FALSE(wrong.report.passed);
+    ASSERT_TRUE(wrong.analysis.first) << table(wrong.analysis);
+    EXPECT_EQ(wrong.analysis.first->line, 13) << table(wrong.analysis);
+    EXPECT_EQ(wrong.analysis.first->variable, "l");
+    EXPECT_NE(wrong.analysis.first->relation.find("reversed"), std::string::npos);
 }
 
 // Gouraud's program handed in as the per-fragment exercise: the vertex stage's lighting is named,
