@@ -201,13 +201,23 @@ gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::st
     }
     const glsl::PrintedStage p = glsl::printStage(tree, {glsl::Dialect::Es300, false, false});
     if (!p.ok) return versionRewritten(s, text);
-    s.text = p.text;
+    return printedLearnerStage(type, path, p, text);
+}
+
+gl::ShaderStage printedLearnerStage(GLenum type, const std::string& path,
+                                    const glsl::PrintedStage& printed,
+                                    const std::string& learnerText) {
+    gl::ShaderStage s;
+    s.type = type;
+    s.text = printed.text;
+    s.sourceNames = {path};
+    // phonglab's own lines (a probe's helpers, main's wrapper) say the learner's line before.
     int last = 1;
-    for (int line : p.origins) {
+    for (int line : printed.origins) {
         last = line > 0 ? line : last;
         s.origins.push_back({0, last});
     }
-    s.quotedText = text;
+    s.quotedText = learnerText;
     return s;
 }
 

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "gl/shader_program.h"
+#include "glsl/glsl_printer.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -125,5 +126,10 @@ class LearnerProgram {
 // Otherwise unchanged.
 gl::ShaderStage learnerStage(GLenum type, const std::string& path, const std::string& text,
                              bool es);
+// A stage printed from the learner's tree (src/glsl): each line's origin the learner's line it
+// came from, a message quoting `learnerText`.
+gl::ShaderStage printedLearnerStage(GLenum type, const std::string& path,
+                                    const glsl::PrintedStage& printed,
+                                    const std::string& learnerText);
 
 }  // namespace phonglab

@@ -12,21 +12,6 @@ namespace phonglab {
 
 namespace {
 
-gl::ShaderStage printedStage(GLenum type, const std::string& path, const glsl::PrintedStage& p,
-                             const std::string& learnerText) {
-    gl::ShaderStage s;
-    s.type = type;
-    s.text = p.text;
-    s.sourceNames = {path};
-    int last = 1;
-    for (int line : p.origins) {
-        last = line > 0 ? line : last;
-        s.origins.push_back({0, last});
-    }
-    s.quotedText = learnerText;
-    return s;
-}
-
 // The values of a stage's floats: each site's id, then its components.
 StageTrace decode(const std::vector<float>& floats, int count,
                   const std::vector<glsl::Site>& sites) {
@@ -85,12 +70,14 @@ LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::str
     try {
         t.fragmentProgram_ = LearnerProgram::fromStages(
             files, learnerStage(GL_VERTEX_SHADER, files.vertex, vertexText, es),
-            printedStage(GL_FRAGMENT_SHADER, files.fragment, t.fragmentPrinted_, fragmentText),
+            printedLearnerStage(GL_FRAGMENT_SHADER, files.fragment, t.fragmentPrinted_,
+                                fragmentText),
             vertexText, fragmentText);
         t.vertexProgram_ = LearnerProgram::fromStages(
-            files, printedStage(GL_VERTEX_SHADER, files.vertex, t.vertexPrinted_, vertexText),
-            printedStage(GL_FRAGMENT_SHADER, files.fragment, passing, fragmentText), vertexText,
-            fragmentText);
+            files,
+            printedLearnerStage(GL_VERTEX_SHADER, files.vertex, t.vertexPrinted_, vertexText),
+            printedLearnerStage(GL_FRAGMENT_SHADER, files.fragment, passing, fragmentText),
+            vertexText, fragmentText);
     } catch (const gl::GlError& e) {
         t.error_ = std::string("the traced program does not build: ") + e.what();
     }

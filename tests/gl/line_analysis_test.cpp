@@ -281,31 +281,11 @@ TEST_F(LineAnalysisTest, ViewPosInTheWrongSpaceIsNamedAtTheViewDirLine) {
 // a for header and int literals where floats are due (an int returned from a float function
 // Mesa refuses):
 // every value is matched and no line named; the same with the light reversed inside the macro
-// names the macro's line.
-const char* kShortcuts = R"(#version 330 core
-#define SHINY 32
-#define SET(x, v) x = v
-out vec4 FragColor;
-in vec3 Normal;
-in vec3 FragPos;
-uniform vec3 lightPos;
-uniform vec3 viewPos;
-uniform vec3 lightColor;
-uniform vec3 objectColor;
-float clamped(float x) { return x > 0.0 ? x : 0.0; }
-void main() {
-    vec3 n = normalize(Normal), l; SET(l, normalize(lightPos - FragPos));
-    float d = clamped(dot(n, l));
-    vec3 v = normalize(viewPos - FragPos);
-    float s = 0;
-    for (int i = (s = pow(clamped(dot(v, reflect(-l, n))), SHINY), 0); i < 0; ++i) {}
-    vec3 c = (0.1 + d) * lightColor + 0.5 * s * lightColor;
-    FragColor = vec4(c * objectColor, 1);
-}
-)";
+// names the macro's line. The program: tests/data/exercises/shortcuts.frag.
 
 TEST_F(LineAnalysisTest, TheShortcutsLearnersTakeAreFollowed) {
-    const Analysed right = analyse("specular", dataFile("phong.vert"), kShortcuts, true);
+    const std::string shortcuts = dataFile("shortcuts.frag");
+    const Analysed right = analyse("specular", dataFile("phong.vert"), shortcuts, true);
     EXPECT_TRUE(right.report.passed);
     EXPECT_FALSE(right.analysis.first) << table(right.analysis);
     for (const VariableRow& v : right.analysis.variables) {
@@ -320,7 +300,7 @@ TEST_F(LineAnalysisTest, TheShortcutsLearnersTakeAreFollowed) {
     EXPECT_EQ(helperReturns, 2) << table(right.analysis);  // a value a call
 
     const std::string reversed =
-        edited(kShortcuts, "normalize(lightPos - FragPos)", "normalize(FragPos - lightPos)");
+        edited(shortcuts, "normalize(lightPos - FragPos)", "normalize(FragPos - lightPos)");
     const Analysed wrong = analyse("specular", dataFile("phong.vert"), reversed);
     ASSERT_FALSE(wrong.report.passed);
     ASSERT_TRUE(wrong.analysis.first) << table(wrong.analysis);

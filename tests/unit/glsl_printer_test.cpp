@@ -26,34 +26,14 @@ void expectParses(Stage stage, const PrintedStage& p) {
 }
 
 // The chapter's code with the int exponent GLSL ES refuses: printed for ES, the 32 is a float.
-const char* kChaptersFragment = R"(#version 330 core
-out vec4 FragColor;
-in vec3 Normal;
-in vec3 FragPos;
-uniform vec3 lightPos;
-uniform vec3 viewPos;
-uniform vec3 lightColor;
-uniform vec3 objectColor;
-void main()
-{
-    float ambientStrength = 0.1;
-    vec3 ambient = ambientStrength * lightColor;
-    vec3 norm = normalize(Normal);
-    vec3 lightDir = normalize(lightPos - FragPos);
-    float diff = max(dot(norm, lightDir), 0.0);
-    vec3 diffuse = diff * lightColor;
-    float specularStrength = 0.5;
-    vec3 viewDir = normalize(viewPos - FragPos);
-    vec3 reflectDir = reflect(-lightDir, norm);
-    float spec = pow(max(dot(viewDir, reflectDir), 0.0), 32);
-    vec3 specular = specularStrength * spec * lightColor;
-    vec3 result = (ambient + diffuse + specular) * objectColor;
-    FragColor = vec4(result, 1.0);
+std::string chaptersFragment() {
+    std::string text = exerciseFile("phong.frag");
+    text.replace(text.find("0.0), 32.0)"), 11, "0.0), 32)");
+    return text;
 }
-)";
 
 TEST(GlslPrinter, TheChaptersCodePrintsAsGlslEsWithItsConversionsWrittenOut) {
-    const StageTree tree = StageTree::parse(Stage::Fragment, "chapter.frag", kChaptersFragment);
+    const StageTree tree = StageTree::parse(Stage::Fragment, "chapter.frag", chaptersFragment());
     ASSERT_TRUE(tree.ok()) << tree.log();
     const PrintedStage es = printStage(tree, {Dialect::Es300, false, false});
     ASSERT_TRUE(es.ok) << es.error;
@@ -63,19 +43,19 @@ TEST(GlslPrinter, TheChaptersCodePrintsAsGlslEsWithItsConversionsWrittenOut) {
     const auto esParse = [](const std::string& text) {
         return StageTree::parse(Stage::Fragment, "es", text);
     };
-    std::string asEs = kChaptersFragment;
+    std::string asEs = chaptersFragment();
     asEs.replace(0, std::string("#version 330 core").size(),
                  "#version 300 es\nprecision highp float;");
     EXPECT_FALSE(esParse(asEs).ok());
     EXPECT_TRUE(esParse(es.text).ok()) << esParse(es.text).log() << es.text;
-    // Each printed line that came from the learner's says which: the pow line is line 20.
+    // Each printed line that came from the learner's says which: the pow line is line 26.
     bool found = false;
     for (std::size_t i = 0; i < es.origins.size(); ++i) {
         std::size_t start = 0;
         for (std::size_t k = 0; k < i; ++k) start = es.text.find('\n', start) + 1;
         const std::string line = es.text.substr(start, es.text.find('\n', start) - start);
         if (line.find("pow(") != std::string::npos) {
-            EXPECT_EQ(es.origins[i], 20) << line;
+            EXPECT_EQ(es.origins[i], 26) << line;
             found = true;
         }
     }
@@ -85,7 +65,7 @@ TEST(GlslPrinter, TheChaptersCodePrintsAsGlslEsWithItsConversionsWrittenOut) {
 // Recording: a site for each input and assignment, in the order of the source, and a printed
 // stage that parses.
 TEST(GlslPrinter, RecordingListsEverySiteAndStillParses) {
-    const StageTree tree = StageTree::parse(Stage::Fragment, "chapter.frag", kChaptersFragment);
+    const StageTree tree = StageTree::parse(Stage::Fragment, "chapter.frag", chaptersFragment());
     const PrintedStage p = printStage(tree, {Dialect::Core330, true, false});
     expectParses(Stage::Fragment, p);
     std::string listed, parts;
@@ -100,16 +80,16 @@ TEST(GlslPrinter, RecordingListsEverySiteAndStillParses) {
     }
     // Each built-in's value on the way, as the learner wrote it.
     EXPECT_EQ(parts,
-              "13 normalize(Normal)\n14 normalize(lightPos - FragPos)\n"
-              "15 dot(norm, lightDir)\n15 max(dot(norm, lightDir), 0.0)\n"
-              "18 normalize(viewPos - FragPos)\n19 reflect(-lightDir, norm)\n"
-              "20 dot(viewDir, reflectDir)\n20 max(dot(viewDir, reflectDir), 0.0)\n"
-              "20 pow(max(dot(viewDir, reflectDir), 0.0), 32.0)\n");
+              "18 normalize(Normal)\n19 normalize(lightPos - FragPos)\n"
+              "20 dot(norm, lightDir)\n20 max(dot(norm, lightDir), 0.0)\n"
+              "24 normalize(viewPos - FragPos)\n25 reflect(-lightDir, norm)\n"
+              "26 dot(viewDir, reflectDir)\n26 max(dot(viewDir, reflectDir), 0.0)\n"
+              "26 pow(max(dot(viewDir, reflectDir), 0.0), 32.0)\n");
     EXPECT_EQ(listed,
-              "3 Normal\n4 FragPos\n"
-              "11 ambientStrength\n12 ambient\n13 norm\n14 lightDir\n15 diff\n16 diffuse\n"
-              "17 specularStrength\n18 viewDir\n19 reflectDir\n20 spec\n21 specular\n22 result\n"
-              "23 FragColor\n");
+              "5 Normal\n6 FragPos\n"
+              "15 ambientStrength\n16 ambient\n18 norm\n19 lightDir\n20 diff\n21 diffuse\n"
+              "23 specularStrength\n24 viewDir\n25 reflectDir\n26 spec\n27 specular\n29 result\n"
+              "30 FragColor\n");
     EXPECT_EQ(sites[4].type, "vec3");
     EXPECT_EQ(sites[4].components, 3);
     // What lightDir is made of, and spec: the data flow the first wrong line follows.
