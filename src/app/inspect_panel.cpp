@@ -92,8 +92,13 @@ void linesTable(const LineTable& t, const PanelContext& c) {
         what += ": " + v.relation;
         if (v.followsFrom > 0) what += " (follows from line " + std::to_string(v.followsFrom) + ")";
         ImGui::TextDisabled("%s", what.c_str());
-        ImGui::PopTextWrapPos();
         record(c, "inspect/line/" + key + "/value");
+        // The vertex stage's value at each corner, before the interpolation.
+        if (const std::string corners = cornersText(v); !corners.empty()) {
+            ImGui::TextDisabled("      %s", corners.c_str());
+            record(c, "inspect/line/" + key + "/corners");
+        }
+        ImGui::PopTextWrapPos();
     }
 }
 

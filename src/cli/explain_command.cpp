@@ -281,6 +281,11 @@ int runExplain(const ExplainArgs& args) {
         lines = analyzeLines(renderer, trace, q);
         Json variables = Json::array();
         for (const VariableRow& v : lines->variables) {
+            Json corners = Json::array();
+            for (std::size_t k = 0; k < v.cornersYours.size(); ++k) {
+                corners.push_back(
+                    {{"yours", v.cornersYours[k]}, {"expected", v.cornersExpected.at(k)}});
+            }
             variables.push_back(
                 {{"stage", v.stage},
                  {"file", v.file},
@@ -297,7 +302,8 @@ int runExplain(const ExplainArgs& args) {
                  {"status", statusName(v.status)},
                  {"first_wrong", v.first},
                  {"part", v.part},
-                 {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)}});
+                 {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)},
+                 {"corners", corners}});
         }
         j["variables"] = variables;
         j["first_wrong_line"] =
@@ -310,6 +316,7 @@ int runExplain(const ExplainArgs& args) {
         j["images_pass"] = q.imagesPass;
         j["matched_over"] = lines->points;
         if (!lines->unavailable.empty()) j["variables_unavailable"] = lines->unavailable;
+        if (!lines->cornersMissing.empty()) j["corners_missing"] = lines->cornersMissing;
     }
 
     if (lobeFile) {
@@ -371,6 +378,8 @@ int runExplain(const ExplainArgs& args) {
                            : "no line is wrong: where your image differs, your strengths or "
                              "shininess are not the scene's"),
                 variablesTable(lines->variables).c_str());
+            if (!lines->cornersMissing.empty())
+                std::printf("(%s)\n", lines->cornersMissing.c_str());
         }
     }
     return 0;

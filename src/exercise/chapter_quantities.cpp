@@ -451,14 +451,6 @@ std::string_view quantityNamed(std::string_view variable) {
 
 namespace {
 // Corner k of p's triangle as a point of its own.
-ProbePoint cornerPoint(const ProbePoint& p, int k) {
-    ProbePoint c = p;
-    c.corner = true;
-    c.hasCorners = false;
-    c.position = p.corners[k];
-    c.normalInterpolated = p.cornerNormals[k];
-    return c;
-}
 }  // namespace
 
 std::vector<float> quantityValue(const QuantityRow& row, const ProbePoint& p, bool viewSpace,
@@ -518,6 +510,15 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.blinn = t.specularModel == SpecularModel::Blinn;
     p.materialColours = t.setsUniforms();
     return p;
+}
+
+ProbePoint cornerPoint(const ProbePoint& p, int k) {
+    ProbePoint c = p;
+    c.corner = true;
+    c.hasCorners = false;
+    c.position = p.corners[k];
+    c.normalInterpolated = p.cornerNormals[k];
+    return c;
 }
 
 ProbePoint movedTo(const ProbePoint& p, const glm::vec3& aPos, const glm::vec3* aNormal) {

@@ -49,6 +49,9 @@ struct ProbePoint {
     float ambientStrength = 0.1f, diffuseStrength = 1.0f, specularStrength = 0.5f;
 };
 
+// p moved to corner k (0-2) of its triangle (p.hasCorners): what a vertex there computes.
+ProbePoint cornerPoint(const ProbePoint& p, int k);
+
 // The point the learner's program draws at p's pixel, from its attributes there (model space).
 ProbePoint movedTo(const ProbePoint& p, const glm::vec3& aPos, const glm::vec3* aNormal);
 

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <map>
 
+#include <glm/matrix.hpp>
+
 #include "exercise/chapter_quantities.h"
 #include "exercise/expected_scene.h"
 
@@ -422,7 +424,14 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         const ProbeScene& ps = request.scenes[s];
         ProbePoint p = probePoint(ps.expected, ps.name, request.traits, x, y);
         if (!p.onObject) return false;
-        PixelTrace t = trace.at(renderer, ps.drawn, x, y);
+        // The shown pixel's triangle: each corner's vertex stage too (aPos, model space).
+        std::vector<glm::vec3> corners;
+        if (points.empty() && p.hasCorners) {
+            const glm::mat4 toModel = glm::inverse(p.model);
+            for (const glm::vec3& c : p.corners)
+                corners.push_back(glm::vec3(toModel * glm::vec4(c, 1.0f)));
+        }
+        PixelTrace t = trace.at(renderer, ps.drawn, x, y, corners);
         if (!t.drawn) return false;
         points.push_back(std::move(p));
         traces.push_back(std::move(t));
@@ -583,6 +592,20 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     }
 
     const ProbePoint& p0 = points[0];
+    // The shown pixel's corners, where all three were read.
+    std::vector<const StageTrace*> cornerTraces;
+    for (const StageTrace& c : traces[0].corners) {
+        if (!c.problem.empty()) {
+            out.cornersMissing =
+                "the corners of the triangle at the pixel are not shown: " + c.problem +
+                " (your gl_Position is not the chapter's there)";
+            cornerTraces.clear();
+            break;
+        }
+        cornerTraces.push_back(&c);
+    }
+    if (traces[0].corners.empty())
+        out.cornersMissing = "the reference has no triangle at the pixel";
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const Entry& e = entries[i];
         const glsl::StageTree& tree = e.key.stage == 0 ? trace.vertexTree() : trace.fragmentTree();
@@ -599,18 +622,36 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         row.status = e.match.status;
         row.relation = e.match.relation;
         row.quantity = e.match.meant;
-        if (const QuantityRow* q =
-                row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits)) {
-            const bool perVertex = e.match.fit && e.match.fit->perVertex &&
-                                   request.traits.evaluate == Evaluate::Vertex;
-            std::vector<float> expected = quantityValue(*q, p0, viewSpace, perVertex);
-            if (q->fit == QuantityFit::Terms) expected.clear();
+        const QuantityRow* q =
+            row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits);
+        // What the quantity is at a point (the pixel, or a corner, where no interpolation is).
+        auto expectedAt = [&](const ProbePoint& at, bool perVertex) {
+            std::vector<float> expected = quantityValue(*q, at, viewSpace, perVertex);
+            if (q->fit == QuantityFit::Terms || expected.empty()) return std::vector<float>{};
             if (q->fit == QuantityFit::Power) {
-                expected = {perVertex ? perVertexPower(*q, p0, p0.shininess)
-                                      : std::pow(std::max(expected[0], 0.0f), p0.shininess)};
+                expected = {perVertex ? perVertexPower(*q, at, at.shininess)
+                                      : std::pow(std::max(expected[0], 0.0f), at.shininess)};
             }
             if (e.yours.size() == 4 && expected.size() == 3) expected.push_back(1.0f);
-            row.expected = expected;
+            return expected;
+        };
+        if (e.key.stage == 0 && !cornerTraces.empty()) {
+            for (std::size_t k = 0; k < cornerTraces.size(); ++k) {
+                std::vector<float> yours;
+                for (const TraceValue& v : cornerTraces[k]->values) {
+                    if (v.site == e.key.site && v.occurrence == e.key.occurrence) yours = v.values;
+                }
+                row.cornersYours.push_back(yours);
+                row.cornersExpected.push_back(
+                    q != nullptr && !yours.empty()
+                        ? expectedAt(cornerPoint(p0, static_cast<int>(k)), false)
+                        : std::vector<float>{});
+            }
+        }
+        if (q != nullptr) {
+            const bool perVertex = e.match.fit && e.match.fit->perVertex &&
+                                   request.traits.evaluate == Evaluate::Vertex;
+            row.expected = expectedAt(p0, perVertex);
             if (row.status == VariableStatus::Unmatched) {
                 row.relation = "none of the forms of " +
                                std::string(quantityText(*q, request.traits.setsUniforms())) +

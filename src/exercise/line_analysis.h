@@ -22,6 +22,8 @@ struct LineAnalysis {
     std::string scene;        // the pixel the values are at
     int x = -1, y = -1;
     std::vector<VariableRow> variables;  // vertex stage first, each in the order it ran
+    // Why the vertex stage's rows have no corners' values, or empty.
+    std::string cornersMissing;
     std::optional<LineFinding> first;
     int points = 0;  // pixels the values were matched over
 };

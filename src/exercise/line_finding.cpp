@@ -1,6 +1,8 @@
 // The line analysis's findings in words.
 #include "exercise/line_finding.h"
 
+#include <algorithm>
+
 #include <cstdio>
 
 namespace phonglab {
@@ -48,6 +50,24 @@ const char* statusName(VariableStatus s) {
     return "unmatched";
 }
 
+std::string cornersText(const VariableRow& r) {
+    if (r.cornersYours.empty()) return {};
+    auto list = [](const std::vector<std::vector<float>>& values) {
+        std::string s;
+        for (std::size_t k = 0; k < values.size(); ++k) {
+            if (k > 0) s += ", ";
+            s += values[k].empty() ? std::string("not reached") : valueText(values[k]);
+        }
+        return s;
+    };
+    std::string out = "at the corners " + list(r.cornersYours);
+    const bool anyExpected = std::any_of(r.cornersExpected.begin(), r.cornersExpected.end(),
+                                         [](const std::vector<float>& e) { return !e.empty(); });
+    if (anyExpected && r.status != VariableStatus::Right && r.status != VariableStatus::Constant)
+        out += "; expected " + list(r.cornersExpected);
+    return out;
+}
+
 std::string variablesTable(const std::vector<VariableRow>& rows) {
     std::string out;
     for (const VariableRow& r : rows) {
@@ -66,6 +86,8 @@ std::string variablesTable(const std::vector<VariableRow>& rows) {
         if (r.followsFrom > 0)
             out += "   (follows from line " + std::to_string(r.followsFrom) + ")";
         out += "\n";
+        if (const std::string corners = cornersText(r); !corners.empty())
+            out += std::string(47, ' ') + corners + "\n";
     }
     return out;
 }

@@ -26,6 +26,10 @@ struct VariableRow {
     std::string function;
     int occurrence = 0;  // the how-manieth time it ran at the pixel (a loop's, a helper's)
     std::vector<float> yours, expected;  // at the pixel; expected empty when unknown
+    // A vertex stage's value at each corner of the triangle under the pixel (what that vertex
+    // ran, before the interpolation) and what it should be there: three each, or none where
+    // the corners were not read (a value a corner did not reach is empty).
+    std::vector<std::vector<float>> cornersYours, cornersExpected;
     std::string quantity;                // the chapter's quantity it stands for ("L"), or empty
     std::string relation;                // what yours is, in words
     VariableStatus status = VariableStatus::Right;
@@ -57,6 +61,10 @@ std::string valueText(const std::vector<float>& v);
 // "line 19 of phong.frag, `vec3 lightDir = normalize(FragPos - lightPos);`: lightDir is (...)
 // where L is (...): the light direction reversed: ..."
 std::string lineFindingText(const LineFinding& f);
+
+// "at the corners (0.5, 0.5, 0.5), (...), (...)", and where the row is not right, "; expected
+// (...), (...), (...)" after; empty for a row without corners.
+std::string cornersText(const VariableRow& r);
 
 // The rows as a table of text: stage, line, variable, yours, expected, what yours is; the first
 // wrong line and those that follow from it marked.

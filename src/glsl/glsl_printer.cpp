@@ -478,9 +478,13 @@ class Printer {
         if (o_.record && !fragment()) {
             for (int k = 0; k < kTraceVec4s; ++k)
                 emit(0, "out vec4 _plV" + std::to_string(k) + ";");
+            emit(0, "uniform vec3 " + std::string(kCornerUniform) + ";");
+            emit(0, "uniform int " + std::string(kCornerOnUniform) + ";");
+            emit(0, "out float _plW;");
         }
         if (o_.passThrough) {
             for (int k = 0; k < kTraceVec4s; ++k) emit(0, "in vec4 _plV" + std::to_string(k) + ";");
+            emit(0, "in float _plW;");
             for (int k = 1; k <= kTraceVec4s; ++k) {
                 emit(0, "layout(location = " + std::to_string(k) + ") out vec4 _plOut" +
                             std::to_string(k) + ";");
@@ -1041,6 +1045,26 @@ class Printer {
                         "; ++k) _plS[k] = 0.0;");
         }
         emit(0, "    _plMain();");
+        // One corner's values: the selected corner's weight is its barycentric at the pixel,
+        // the others' 0, so the pixel receives weight * value and the weight, and divides.
+        if (o_.record && !fragment()) {
+            std::string position = "vec3(0.0)";
+            for (TIntermSymbol* g : globals_) {
+                const TType& t = g->getType();
+                if (t.getQualifier().storage != glslang::EvqVaryingIn || t.isArray() ||
+                    std::string(g->getName().c_str()) != "aPos" || !t.isVector() ||
+                    t.getBasicType() != glslang::EbtFloat) {
+                    continue;
+                }
+                position = t.getVectorSize() == 2   ? "vec3(aPos, 0.0)"
+                           : t.getVectorSize() == 3 ? "aPos"
+                                                    : "aPos.xyz";
+            }
+            emit(0, "    vec3 _plD = " + position + " - " + kCornerUniform + ";");
+            emit(0, "    _plW = " + std::string(kCornerOnUniform) +
+                        " == 0 || dot(_plD, _plD) <= 1e-10 * max(1.0, dot(" + kCornerUniform +
+                        ", " + kCornerUniform + ")) ? 1.0 : 0.0;");
+        }
         auto slot = [&](int f) {
             if (o_.passThrough) return std::string();
             return f == 0 ? std::string("float(_plN)") : "_plS[" + std::to_string(f - 1) + "]";
@@ -1048,10 +1072,11 @@ class Printer {
         for (int k = 0; k < kTraceVec4s; ++k) {
             std::string v;
             if (o_.passThrough) {
-                v = "_plV" + std::to_string(k);
+                v = "_plV" + std::to_string(k) + " / _plW";
             } else {
                 v = "vec4(" + slot(4 * k) + ", " + slot(4 * k + 1) + ", " + slot(4 * k + 2) + ", " +
                     slot(4 * k + 3) + ")";
+                if (!fragment()) v = "_plW * " + v;
             }
             const std::string out =
                 fragment() ? "_plOut" + std::to_string(k + 1) : "_plV" + std::to_string(k);

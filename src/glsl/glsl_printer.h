@@ -42,6 +42,11 @@ inline constexpr int kTraceVec4s = 7;
 inline constexpr int kTraceSlots = kTraceVec4s * 4 - 1;
 // The most floats a trace counts (a loop that runs on stops being recorded).
 inline constexpr int kTraceLimit = 4096;
+// The traced vertex stage's corner: with _plCornerOn 1, only the vertex whose aPos is
+// _plCorner (model space) passes its values on, so the pixel reads that corner's, not the
+// three corners' interpolated (the passing fragment stage divides by the corner's weight).
+inline constexpr const char* kCornerUniform = "_plCorner";
+inline constexpr const char* kCornerOnUniform = "_plCornerOn";
 
 struct PrintOptions {
     Dialect dialect = Dialect::Core330;

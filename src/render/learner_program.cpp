@@ -332,6 +332,11 @@ void LearnerProgram::setInt(const char* name, int value) const {
     glUniform1i(glGetUniformLocation(program_.id(), name), value);
 }
 
+void LearnerProgram::setVec3(const char* name, const glm::vec3& value) const {
+    program_.use();
+    glUniform3f(glGetUniformLocation(program_.id(), name), value.x, value.y, value.z);
+}
+
 void LearnerProgram::setObject(const ChapterUniforms& u) const {
     auto mat = [&](int i, const glm::mat4& m) {
         if (locations_[i] >= 0) glUniformMatrix4fv(locations_[i], 1, GL_FALSE, glm::value_ptr(m));

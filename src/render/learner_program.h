@@ -95,6 +95,7 @@ class LearnerProgram {
     // Uses the program and sets an int uniform of phonglab's own (the trace's _plBase), which
     // keeps its value through the draws that use the program.
     void setInt(const char* name, int value) const;
+    void setVec3(const char* name, const glm::vec3& value) const;  // the trace's _plCorner
 
     // "uniform ambientStrength is declared but phonglab does not set it (it sets model, ...)"
     const std::vector<std::string>& warnings() const { return warnings_; }

@@ -84,7 +84,8 @@ LearnerTrace LearnerTrace::build(const LearnerShaderFiles& files, const std::str
     return t;
 }
 
-PixelTrace LearnerTrace::at(SceneRenderer& renderer, const Scene& scene, int x, int y) const {
+PixelTrace LearnerTrace::at(SceneRenderer& renderer, const Scene& scene, int x, int y,
+                            const std::vector<glm::vec3>& corners) const {
     PixelTrace out;
     if (!ok()) return out;
     // The pixel's quad in a 2x2 target (see gpu_ledger.cpp): output 0 the learner's colour,
@@ -125,6 +126,18 @@ PixelTrace LearnerTrace::at(SceneRenderer& renderer, const Scene& scene, int x, 
         }
         return std::make_pair(count, decode(floats, count, sites));
     };
+    for (const glm::vec3& c : corners) {
+        vertexProgram_->setVec3(glsl::kCornerUniform, c);
+        vertexProgram_->setInt(glsl::kCornerOnUniform, 1);
+        auto [count, corner] = stage(*vertexProgram_, vertexSites());
+        // A corner that is not one of the drawn triangle's reads 0 / 0.
+        if (count <= 0 || !corner.problem.empty()) {
+            corner.values.clear();
+            corner.problem = "not a corner of the triangle your program draws at the pixel";
+        }
+        out.corners.push_back(std::move(corner));
+    }
+    vertexProgram_->setInt(glsl::kCornerOnUniform, 0);
     auto [vertexCount, vertex] = stage(*vertexProgram_, vertexSites());
     auto [fragmentCount, fragment] = stage(*fragmentProgram_, fragmentSites());
     out.vertex = std::move(vertex);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "glsl/glsl_printer.h"
@@ -36,6 +37,10 @@ struct PixelTrace {
     // The vertex stage's values are interpolated at the pixel, as a varying is: what the
     // fragment receives from each assignment.
     StageTrace vertex, fragment;
+    // The vertex stage at each corner asked for (the triangle under the pixel): each corner's
+    // own values, as that vertex ran. A corner's problem says why it was not read ("not a
+    // corner of the triangle your program draws there").
+    std::vector<StageTrace> corners;
     glm::vec4 color{0.0f};  // the learner's output 0 at the pixel, unclamped
 };
 
@@ -58,8 +63,10 @@ class LearnerTrace {
     // The program that traces the fragment stage: its colour (output 0) is the learner's.
     const LearnerProgram& fragmentProgram() const { return *fragmentProgram_; }
 
-    // Pixel (x, y) (x right, y down) of `scene` drawn with the traced programs.
-    PixelTrace at(SceneRenderer& renderer, const Scene& scene, int x, int y) const;
+    // Pixel (x, y) (x right, y down) of `scene` drawn with the traced programs; with the
+    // vertex stage also at each of `corners` (aPos, model space: the triangle's corners).
+    PixelTrace at(SceneRenderer& renderer, const Scene& scene, int x, int y,
+                  const std::vector<glm::vec3>& corners = {}) const;
 
   private:
     std::string error_;

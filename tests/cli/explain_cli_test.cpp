@@ -254,6 +254,13 @@ TEST(ExplainLines, EveryVariableOfYourProgramAtThePixel) {
         EXPECT_EQ(lightDir["first_wrong"], wrong);
         EXPECT_EQ(byName.at("vertex Normal")["status"], "right");
         EXPECT_EQ(byName.at("fragment norm")["quantity"], "N");
+        // The vertex stage at the triangle's three corners, each a value and what it should be.
+        const nlohmann::json& corners = byName.at("vertex FragPos")["corners"];
+        ASSERT_EQ(corners.size(), 3u) << j.dump(2);
+        EXPECT_NE(corners[0]["yours"], corners[1]["yours"]);
+        EXPECT_EQ(corners[2]["expected"].size(), 3u);
+        EXPECT_TRUE(lightDir["corners"].empty());
+        EXPECT_FALSE(j.contains("corners_missing")) << j["corners_missing"];
         if (wrong) {
             EXPECT_EQ(j["first_wrong_line"]["line"], 19);
             EXPECT_EQ(byName.at("fragment diff")["follows_from"], 19);

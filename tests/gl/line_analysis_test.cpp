@@ -2,10 +2,12 @@
 // and no line named even when asked for one; each slip, in the catalogue or out of it, has its
 // line named with what its value is; the traced program draws the learner's images to the bit.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "exercise/battery_images.h"
 #include "exercise/grade.h"
@@ -320,6 +322,94 @@ TEST_F(LineAnalysisTest, PerVertexLightingGivenAsPerFragmentIsNamedInTheVertexSt
     EXPECT_LE(a.analysis.first->line, 27) << table(a.analysis);
     EXPECT_NE(a.analysis.first->relation.find("computed per vertex"), std::string::npos)
         << a.analysis.first->relation;
+}
+
+// Each of the vertex stage's values at the three corners of the triangle under the pixel, as
+// each vertex ran it: three distinct cube corners whose FragPos span the pixel's FragPos, and
+// a right program's values equal to what the chapter's quantities are at those corners (the
+// Gouraud solution's lighting too, computed at each vertex).
+TEST_F(LineAnalysisTest, TheVertexStageIsShownAtEachCornerOfTheTriangle) {
+    for (const Solution s : {Solution{"specular", "phong.vert", "phong.frag"},
+                             Solution{"gouraud", "gouraud.vert", "gouraud.frag"}}) {
+        SCOPED_TRACE(s.exercise);
+        const Analysed a = analyse(s.exercise, dataFile(s.vertex), dataFile(s.fragment), true);
+        ASSERT_TRUE(a.analysis.cornersMissing.empty()) << a.analysis.cornersMissing;
+        int rightCorners = 0;
+        for (const VariableRow& v : a.analysis.variables) {
+            if (v.stage != "vertex") {
+                EXPECT_TRUE(v.cornersYours.empty()) << v.variable;
+                continue;
+            }
+            ASSERT_EQ(v.cornersYours.size(), 3u) << v.variable;
+            ASSERT_EQ(v.cornersExpected.size(), 3u) << v.variable;
+            for (int k = 0; k < 3; ++k) {
+                ASSERT_EQ(v.cornersYours[k].size(), v.yours.size()) << v.variable;
+                if (v.cornersExpected[k].empty()) continue;
+                ASSERT_EQ(v.cornersExpected[k].size(), v.yours.size()) << v.variable;
+                for (std::size_t c = 0; c < v.yours.size(); ++c) {
+                    // GL's vertex stage beside the reference's math at the vertex: float
+                    // rounding of a few matrix products.
+                    EXPECT_NEAR(v.cornersYours[k][c], v.cornersExpected[k][c], 1e-4f)
+                        << v.variable << " corner " << k << "\n"
+                        << cornersText(v);
+                }
+                ++rightCorners;
+            }
+            if (v.variable == "aPos") {
+                // Cube corners, three different ones.
+                for (const auto& corner : v.cornersYours) {
+                    for (float x : corner) EXPECT_NEAR(std::fabs(x), 0.5f, 1e-6f);
+                }
+                EXPECT_NE(v.cornersYours[0], v.cornersYours[1]);
+                EXPECT_NE(v.cornersYours[1], v.cornersYours[2]);
+                EXPECT_NE(v.cornersYours[0], v.cornersYours[2]);
+            }
+            if (v.variable == "FragPos") {
+                // The pixel's FragPos is a weighted mean of the corners', weights in [0, 1].
+                auto at = [&](int k) {
+                    return glm::vec3(v.cornersYours[k][0], v.cornersYours[k][1],
+                                     v.cornersYours[k][2]);
+                };
+                const glm::vec3 p(v.yours[0], v.yours[1], v.yours[2]);
+                const glm::vec3 e1 = at(1) - at(0), e2 = at(2) - at(0), d = p - at(0);
+                const float d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+                const float det = d11 * d22 - d12 * d12;
+                ASSERT_GT(det, 1e-6f);
+                const float b1 = (d22 * glm::dot(d, e1) - d12 * glm::dot(d, e2)) / det;
+                const float b2 = (d11 * glm::dot(d, e2) - d12 * glm::dot(d, e1)) / det;
+                EXPECT_GE(b1, -1e-4f);
+                EXPECT_GE(b2, -1e-4f);
+                EXPECT_LE(b1 + b2, 1.0f + 1e-4f);
+                const glm::vec3 back = at(0) + b1 * e1 + b2 * e2;
+                EXPECT_LT(glm::length(back - p), 1e-4f);
+            }
+        }
+        EXPECT_GE(rightCorners, 12);  // aPos, aNormal, FragPos, Normal, gl_Position at least
+    }
+}
+
+// A slip in the vertex stage shows at the corners: the untransformed normal's corners are not
+// the normal matrix's, and the table says what they should be.
+TEST_F(LineAnalysisTest, AVertexSlipShowsAtTheCornersWithWhatTheyShouldBe) {
+    const Analysed a =
+        analyse("specular", edited(dataFile("phong.vert"), "mat3(transpose(inverse(model))) *", ""),
+                dataFile("phong.frag"));
+    ASSERT_TRUE(a.analysis.first) << table(a.analysis);
+    const auto row = std::find_if(a.analysis.variables.begin(), a.analysis.variables.end(),
+                                  [](const VariableRow& v) { return v.first; });
+    ASSERT_NE(row, a.analysis.variables.end());
+    ASSERT_EQ(row->cornersYours.size(), 3u);
+    float worst = 0.0f;
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(row->cornersExpected[k].size(), 3u);
+        for (int c = 0; c < 3; ++c) {
+            worst =
+                std::max(worst, std::fabs(row->cornersYours[k][c] - row->cornersExpected[k][c]));
+        }
+    }
+    EXPECT_GT(worst, 0.05f) << cornersText(*row);  // the turned cube's normals
+    EXPECT_NE(cornersText(*row).find("; expected ("), std::string::npos) << cornersText(*row);
+    EXPECT_NE(variablesTable(a.analysis.variables).find("at the corners"), std::string::npos);
 }
 
 // The traced program's colour is the learner's: the same 8-bit images on every battery scene.
