@@ -43,7 +43,7 @@ target_compile_options(phonglab_web PRIVATE -fexceptions)
 set(PHONGLAB_WEB_EXPORTS
   _pl_init _pl_frame_status _pl_allocations _pl_fatal _pl_errors _pl_page _pl_schema _pl_values _pl_set _pl_command _pl_query _pl_scene_json
   _pl_load_scene _pl_key _pl_keys _pl_held _pl_frame _pl_split _pl_split_difference _pl_demo _pl_sections _pl_pick _pl_pointer _pl_inspect _pl_arrows _pl_status _pl_read_pixels _pl_sync
-  _pl_program _pl_exercises _pl_starter _pl_check _pl_map _malloc _free)
+  _pl_program _pl_exercises _pl_starter _pl_check _pl_lines _pl_map _malloc _free)
 string(REPLACE ";" "," PHONGLAB_WEB_EXPORTS_TEXT "${PHONGLAB_WEB_EXPORTS}")
 target_link_options(phonglab_web PRIVATE
   -fexceptions

@@ -50,6 +50,7 @@ set(PHONGLAB_PORTABLE_CORE
   exercise/report_json.cpp
   exercise/chapter_quantities.cpp
   exercise/line_finding.cpp
+  exercise/line_json.cpp
   geometry/vertex.cpp
   geometry/cube.cpp
   geometry/sphere.cpp

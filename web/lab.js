@@ -60,6 +60,7 @@
       exercises: () => JSON.parse(M.ccall("pl_exercises", "string", [], [])),
       starter: (e) => JSON.parse(M.ccall("pl_starter", "string", ["string"], [e])),
       check: (e) => JSON.parse(M.ccall("pl_check", "string", ["string"], [e])),
+      lines: (x, y) => JSON.parse(M.ccall("pl_lines", "string", ["number", "number"], [x, y])),
     };
 
     // The frame status, read in place from the wasm memory each frame (WebLab::FrameStatus in
@@ -595,7 +596,13 @@
       buttons = e.buttons;
       if (e.button !== 0 || !leftDown) return;
       leftDown = false;
-      if (api.pointer(2, e.offsetX, e.offsetY) !== 0) showLedger();
+      const picked = api.pointer(2, e.offsetX, e.offsetY);
+      if (picked !== 0) showLedger();
+      // Your program line by line at the point just picked (after the page has painted).
+      if (picked === 1 && programDrawing) {
+        $("exercise-lines-head").textContent = "following your program at the point…";
+        setTimeout(showLines, 20);
+      }
     });
     canvas.addEventListener("pointermove", (e) => {
       buttons = e.buttons;
@@ -759,6 +766,9 @@
     function runProgram() {
       const message = api.program(editors.vertex.text.value, editors.fragment.text.value);
       const failed = message !== "" && !/^warning: /.test(message);
+      if (!failed) programDrawing = editors.vertex.text.value !== "" || editors.fragment.text.value !== "";
+      lastLines = null;
+      showLinesHead();
       $("exercise-build").textContent = failed ? message : (message || "built: your program draws");
       $("exercise-build").classList.toggle("ok", !failed);
       markErrors(failed ? message : "");
@@ -804,6 +814,70 @@
         tr.insertCell().textContent = v.name;
         tr.insertCell().textContent = v.max + "/255, mean " + v.mean.toFixed(2);
       }
+    }
+    // Your program line by line at the inspected point (pl_lines: explain's table), made when a
+    // point is picked or on asking, not each frame: it draws dozens of probes.
+    let programDrawing = false;
+    let lastLines = null;
+    function showLinesHead(text) {
+      $("exercise-lines").replaceChildren();
+      $("exercise-lines-head").textContent = text !== undefined ? text : !programDrawing ? ""
+        : "your program line by line: pick a point on the object (Inspect) to see every variable there";
+    }
+    function showLines() {
+      if (!programDrawing) { showLinesHead(); return null; }
+      if (!lastLedger || lastLedger.x === undefined) { showLinesHead(); return null; }
+      const r = api.lines(lastLedger.x, lastLedger.y);
+      lastLines = r;
+      if (r.error) { showLinesHead(r.error); return r; }
+      if (r.variables_unavailable) {
+        showLinesHead("your program line by line: " + r.variables_unavailable);
+        return r;
+      }
+      const first = r.first_wrong_line;
+      showLinesHead("your program line by line at pixel " + r.x + "," + r.y + " (matched over " +
+        r.matched_over + " pixels): " + (first ? "the first wrong line is " + first.line + " of the " +
+          first.file : r.images_pass ? "your image is the reference's: no line is wrong"
+          : "no line is wrong: where your image differs, your strengths or shininess are not the scene's") +
+        (r.corners_missing ? " (" + r.corners_missing + ")" : ""));
+      wrongLine = { vertex: 0, fragment: 0 };
+      if (first) wrongLine[first.file.startsWith("vertex") ? "vertex" : "fragment"] = first.line;
+      numberLines("vertex");
+      numberLines("fragment");
+      // As the desktop lab's inspect lists it, for a narrow panel: each line's code once, then
+      // each of its values, yours beside what it should be, and the vertex stage's corners.
+      const table = $("exercise-lines");
+      const right = (v) => v.status === "right" || v.status === "constant";
+      const add = (className, where, text) => {
+        const tr = table.insertRow();
+        tr.className = className;
+        tr.insertCell().textContent = where;
+        tr.insertCell().textContent = text;
+        return tr;
+      };
+      let shown = "", codeRow = null;
+      for (const v of r.variables) {
+        const where = (v.stage.startsWith("vertex") ? "vs " : "fs ") + v.line;
+        if (where !== shown) {
+          codeRow = add("code", where, v.code);
+          shown = where;
+        }
+        const cls = v.first_wrong ? "first" : v.follows_from ? "follows" : right(v) ? "right" : "wrong";
+        if (v.first_wrong) codeRow.classList.add("first-code");
+        let text = v.variable + (v.occurrence > 1 ? " #" + v.occurrence : "") + " = " + vectorText(v.yours);
+        if (!right(v) && v.expected.length) text += ", expected " + vectorText(v.expected);
+        text += ": " + v.relation + (v.first_wrong ? " (the first wrong line)"
+          : v.follows_from ? " (follows from line " + v.follows_from + ")" : "");
+        add(cls + (v.part ? " part" : ""), "", text);
+        // The vertex stage at the triangle's three corners, before the interpolation.
+        if (v.corners.length) {
+          const list = (k) => v.corners.map((x) => x[k].length ? vectorText(x[k]) : "not reached").join(", ");
+          let c = "at the corners " + list("yours");
+          if (!right(v) && v.corners.some((x) => x.expected.length)) c += "; expected " + list("expected");
+          add("corners", "", c);
+        }
+      }
+      return r;
     }
     function checkProgram() {
       const message = runProgram();
@@ -853,6 +927,9 @@
     });
     $("exercise-stop").addEventListener("click", () => {
       api.program("", "");
+      programDrawing = false;
+      lastLines = null;
+      showLinesHead();
       $("exercise-build").textContent = "phonglab's own shading";
       $("exercise-build").classList.add("ok");
       drawNow();
@@ -906,7 +983,10 @@
       inspect: () => api.inspect(),
       arrows: () => api.arrows(),  // the inspected point's arrows on the canvas
       // The inspect tool's click at canvas pixel (x, y): 1 when an object is there.
-      pick: (x, y) => { const r = api.pick(x, y); showLedger(); return r; },
+      pick: (x, y) => { const r = api.pick(x, y); showLedger(); if (r === 1) showLines(); return r; },
+      // Your program line by line at the inspected point, as the table under the editors shows
+      // it (explain --json's variables, first_wrong_line, ...): made anew when asked.
+      lines: () => showLines(),
       command: () => api.command(),
       query: () => api.query(),
       status: () => api.status(),

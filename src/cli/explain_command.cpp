@@ -14,6 +14,7 @@
 #include "cli/pixel_option.h"
 #include "cli/scene_flags.h"
 #include "exercise/line_analysis.h"
+#include "exercise/line_json.h"
 #include "image/lobe_plot.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
@@ -270,53 +271,10 @@ int runExplain(const ExplainArgs& args) {
     // be, matched over more pixels of the scene.
     std::optional<LineAnalysis> lines;
     if (learner && hit.hit == SurfaceKind::Object) {
-        Scene expected = scene;
-        expected.program.reset();
-        const bool pass = withinSpine(compareWithReference(
-            renderImage(renderer, scene, DrawDescription{}.withProgram(*learner)),
-            renderReference(expected, meshes)));
-        const LineAnalysisRequest q = sceneRequest(scene, *learner, x, y, pass);
         const LearnerTrace trace =
-            LearnerTrace::build(q.files, learner->vertexText(), learner->fragmentText());
-        lines = analyzeLines(renderer, trace, q);
-        Json variables = Json::array();
-        for (const VariableRow& v : lines->variables) {
-            Json corners = Json::array();
-            for (std::size_t k = 0; k < v.cornersYours.size(); ++k) {
-                corners.push_back(
-                    {{"yours", v.cornersYours[k]}, {"expected", v.cornersExpected.at(k)}});
-            }
-            variables.push_back(
-                {{"stage", v.stage},
-                 {"file", v.file},
-                 {"line", v.line},
-                 {"code", v.code},
-                 {"variable", v.variable},
-                 {"type", v.type},
-                 {"function", v.function},
-                 {"occurrence", v.occurrence + 1},
-                 {"yours", v.yours},
-                 {"expected", v.expected},
-                 {"quantity", v.quantity.empty() ? Json(nullptr) : Json(v.quantity)},
-                 {"relation", v.relation},
-                 {"status", statusName(v.status)},
-                 {"first_wrong", v.first},
-                 {"part", v.part},
-                 {"follows_from", v.followsFrom > 0 ? Json(v.followsFrom) : Json(nullptr)},
-                 {"corners", corners}});
-        }
-        j["variables"] = variables;
-        j["first_wrong_line"] =
-            lines->first
-                ? Json{{"file", lines->first->file},        {"line", lines->first->line},
-                       {"code", lines->first->code},        {"variable", lines->first->variable},
-                       {"yours", lines->first->yours},      {"expected", lines->first->expected},
-                       {"relation", lines->first->relation}}
-                : Json(nullptr);
-        j["images_pass"] = q.imagesPass;
-        j["matched_over"] = lines->points;
-        if (!lines->unavailable.empty()) j["variables_unavailable"] = lines->unavailable;
-        if (!lines->cornersMissing.empty()) j["corners_missing"] = lines->cornersMissing;
+            LearnerTrace::build(*scene.program, learner->vertexText(), learner->fragmentText());
+        lines = sceneLineAnalysis(renderer, *learner, trace, scene, x, y, 0.0f, meshes);
+        j.update(lineAnalysisJson(*lines));
     }
 
     if (lobeFile) {
@@ -373,7 +331,7 @@ int runExplain(const ExplainArgs& args) {
                     ? ("the first wrong line is " + std::to_string(lines->first->line) + " of " +
                        lines->first->file)
                           .c_str()
-                    : (j["images_pass"].get<bool>()
+                    : (lines->imagesPass
                            ? "your image is the reference's: no line is wrong"
                            : "no line is wrong: where your image differs, your strengths or "
                              "shininess are not the scene's"),

@@ -11,6 +11,9 @@
 
 #include "exercise/chapter_quantities.h"
 #include "exercise/expected_scene.h"
+#include "reference/reference_check.h"
+#include "reference/reference_renderer.h"
+#include "render/render_image.h"
 
 namespace phonglab {
 
@@ -278,6 +281,17 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
             pick([&](const Fit& f) { return f.row->meant == named && rightFor(*f.row, traits); });
         if (chosen == nullptr) chosen = pick([&](const Fit& f) { return f.row->meant == named; });
     }
+    // An attribute (aPos, aNormal, uv: the first rows) is what an input is; a value the program
+    // computed that equals one where the model matrix is the identity is the quantity past it.
+    // normalize()'s value is never the normal before it is normalized.
+    const bool normalized =
+        site.kind == glsl::Site::Kind::Part && site.target.rfind("normalize(", 0) == 0;
+    if (chosen == nullptr && site.kind != glsl::Site::Kind::Input) {
+        chosen = pick([&](const Fit& f) {
+            return rightFor(*f.row, traits) && f.row->key != "aPos" && f.row->key != "aNormal" &&
+                   f.row->key != "uv" && !(normalized && f.row->key == "Ni");
+        });
+    }
     if (chosen == nullptr) chosen = pick([&](const Fit& f) { return rightFor(*f.row, traits); });
     if (chosen == nullptr && !constant) chosen = pick([](const Fit&) { return true; });
     if (chosen == nullptr) {
@@ -408,6 +422,7 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, const Exerci
 LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                           const LineAnalysisRequest& request) {
     LineAnalysis out;
+    out.imagesPass = request.imagesPass;
     if (!trace.ok()) {
         out.unavailable = trace.error();
         return out;
@@ -722,6 +737,19 @@ LineAnalysisRequest sceneRequest(const Scene& scene, const LearnerProgram& progr
     q.imagesPass = imagesPass;
     if (q.traits.usesMaps()) q.tolerance = kTexelTolerance;
     return q;
+}
+
+LineAnalysis sceneLineAnalysis(SceneRenderer& renderer, const LearnerProgram& program,
+                               const LearnerTrace& trace, const Scene& scene, int x, int y,
+                               float tolerance, const MeshSource& meshes) {
+    Scene expected = scene;
+    expected.program.reset();
+    const bool pass = withinSpine(
+        compareWithReference(renderImage(renderer, scene, DrawDescription{}.withProgram(program)),
+                             renderReference(expected, meshes)));
+    LineAnalysisRequest q = sceneRequest(scene, program, x, y, pass);
+    q.tolerance = std::max(q.tolerance, tolerance);
+    return analyzeLines(renderer, trace, q);
 }
 
 LineAnalysisRequest checkRequest(const CheckReport& r, const std::vector<BatteryScene>& battery,

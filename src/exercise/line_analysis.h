@@ -11,22 +11,12 @@
 #include "exercise/exercise.h"
 #include "exercise/grade.h"
 #include "exercise/line_finding.h"
+#include "reference/reference_renderer.h"
 #include "render/learner_trace.h"
 #include "render/scene_renderer.h"
 #include "scene/scene.h"
 
 namespace phonglab {
-
-struct LineAnalysis {
-    std::string unavailable;  // why there is no analysis ("the trace cannot follow ..."), or empty
-    std::string scene;        // the pixel the values are at
-    int x = -1, y = -1;
-    std::vector<VariableRow> variables;  // vertex stage first, each in the order it ran
-    // Why the vertex stage's rows have no corners' values, or empty.
-    std::string cornersMissing;
-    std::optional<LineFinding> first;
-    int points = 0;  // pixels the values were matched over
-};
 
 // One scene to probe: drawn as the learner's program sees it and as the reference draws it for
 // the exercise (at the learner's constants).
@@ -61,6 +51,14 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
 // uniforms say (material.* read: the Materials chapter's; a map sampled: the maps').
 LineAnalysisRequest sceneRequest(const Scene& scene, const LearnerProgram& program, int x, int y,
                                  bool imagesPass);
+
+// explain's table and the page's: `scene` drawn with the learner's program (`trace` built
+// from it) at pixel (x, y), matched over more pixels of the scene; no line named where the
+// program's image is the reference's. `tolerance`: the request's (kCoarseTolerance in a
+// browser).
+LineAnalysis sceneLineAnalysis(SceneRenderer& renderer, const LearnerProgram& program,
+                               const LearnerTrace& trace, const Scene& scene, int x, int y,
+                               float tolerance, const MeshSource& meshes);
 
 // The check's request: the battery's scenes (the worst pixel's first, then the failing ones, six
 // at most) drawn as graded and as the reference draws them at the constants found.

@@ -3,6 +3,7 @@
 // report carries it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,8 @@ struct VariableRow {
     // ran, before the interpolation) and what it should be there: three each, or none where
     // the corners were not read (a value a corner did not reach is empty).
     std::vector<std::vector<float>> cornersYours, cornersExpected;
-    std::string quantity;                // the chapter's quantity it stands for ("L"), or empty
-    std::string relation;                // what yours is, in words
+    std::string quantity;  // the chapter's quantity it stands for ("L"), or empty
+    std::string relation;  // what yours is, in words
     VariableStatus status = VariableStatus::Right;
     bool first = false;   // the first wrong line
     int followsFrom = 0;  // a wrong value downstream of the first wrong line: that line
@@ -51,6 +52,19 @@ struct LineFinding {
     // The built-ins' values on the line, in the order they ran: a line that holds the whole
     // lighting in one expression shows which of its steps goes wrong.
     std::vector<VariableRow> parts;
+};
+
+// The analysis of one program at one pixel (exercise/line_analysis.h makes it).
+struct LineAnalysis {
+    std::string unavailable;  // why there is no analysis ("the trace cannot follow ..."), or empty
+    std::string scene;        // the pixel the values are at
+    int x = -1, y = -1;
+    std::vector<VariableRow> variables;  // vertex stage first, each in the order it ran
+    // Why the vertex stage's rows have no corners' values, or empty.
+    std::string cornersMissing;
+    std::optional<LineFinding> first;
+    int points = 0;           // pixels the values were matched over
+    bool imagesPass = false;  // the program's images are the reference's: no line is named
 };
 
 // "0.412": a number as the messages write it, 3 significant digits.

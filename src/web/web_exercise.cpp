@@ -90,4 +90,37 @@ EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
     }
 }
 
+// Your program line by line at pixel (x, y) of the view (x right, y down), as `phonglab
+// explain --vertex F --fragment F --pixel X,Y --json` gives it for the same scene: every
+// variable of both stages, its value, the quantity it matches, what it should be, the vertex
+// stage's at the triangle's corners, and the first wrong line (exercise/line_json.h), with
+// "x" and "y"; {"error"} where there is no program or no object there.
+EMSCRIPTEN_KEEPALIVE const char* pl_lines(int x, int y) {
+    WebLab& l = lab();
+    if (!l.learner || !l.trace) {
+        return give(jsonText(
+            nlohmann::json{{"error", "no program to follow: build your two shaders first (Run)"}}));
+    }
+    try {
+        Scene scene = l.state.scene;
+        scene.program = LearnerShaderFiles{"vertex shader", "fragment shader"};
+        if (x < 0 || y < 0 || x >= scene.width || y >= scene.height ||
+            referenceLedger(scene, x, y).hit != SurfaceKind::Object) {
+            return give(jsonText(
+                nlohmann::json{{"error", "pixel " + std::to_string(x) + "," + std::to_string(y) +
+                                             " shows no object: pick a point on one"}}));
+        }
+        const LineAnalysis a = sceneLineAnalysis(*l.renderer, *l.learner, *l.trace, scene, x, y,
+                                                 kCoarseTolerance, builtInMesh);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        nlohmann::ordered_json j = lineAnalysisJson(a);
+        j["x"] = x;
+        j["y"] = y;
+        return give(jsonText(j));
+    } catch (const std::exception& ex) {
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return give(jsonText(nlohmann::json{{"error", ex.what()}}));
+    }
+}
+
 }  // extern "C"

@@ -19,6 +19,7 @@
 #include "exercise/battery_images.h"
 #include "exercise/grade.h"
 #include "exercise/line_analysis.h"
+#include "exercise/line_json.h"
 #include "exercise/report_json.h"
 #include "exercise/starters.h"
 #include "gl/gl_api.h"

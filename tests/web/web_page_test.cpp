@@ -807,6 +807,104 @@ TEST_F(WebPage, ThePagesCheckGivesTheCommandLinesVerdict) {
               read(started / "gouraud.vert"));
 }
 
+// Your program line by line on the page: a click of the inspect tool on the learner's drawing
+// gives, under the editors, the table `explain --json` gives for the same scene and pixel
+// (field by field, the values to the browser's rasterizer's precision), the vertex stage at the
+// triangle's corners, and the first wrong line marked in the gutter.
+TEST_F(WebPage, ThePagesLineTableIsExplainsTable) {
+    const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    std::string wrong = test::fileText(data / "phong.frag");
+    const std::string term = "normalize(lightPos - FragPos)";
+    wrong.replace(wrong.find(term), term.size(), "normalize(FragPos - lightPos)");
+    const fs::path dir = test::freshTestFolder("web-lines");
+    std::ofstream(dir / "reversed.frag") << wrong;
+
+    open("size=320x240");
+    ASSERT_EQ(browser_->evaluate("phonglab.program(" +
+                                 nlohmann::json(test::fileText(data / "phong.vert")).dump() + ", " +
+                                 nlohmann::json(wrong).dump() + ")"),
+              "");
+    // I, then a left click on the cube, as real input events.
+    for (const char* type : {"keyDown", "keyUp"}) {
+        browser_->command(
+            "Input.dispatchKeyEvent",
+            {{"type", type}, {"key", "i"}, {"code", "KeyI"}, {"windowsVirtualKeyCode", 73}});
+    }
+    const int px = 100, py = 150;
+    for (const char* type : {"mousePressed", "mouseReleased"}) {
+        browser_->command("Input.dispatchMouseEvent",
+                          {{"type", type},
+                           {"x", px + 0.5},
+                           {"y", py + 0.5},
+                           {"button", "left"},
+                           {"buttons", std::string(type) == "mousePressed" ? 1 : 0},
+                           {"clickCount", 1}});
+    }
+    // The table is made just after the click (the page paints "following..." first).
+    int rows = 0;
+    for (int i = 0; i < 200 && rows == 0; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        rows = browser_->evaluate("document.querySelectorAll('#exercise-lines tr.first').length")
+                   .get<int>();
+    }
+    ASSERT_EQ(rows, 1) << browser_->evaluate(
+                              "document.getElementById('exercise-lines-head')"
+                              ".textContent")
+                       << browser_->console();
+    const nlohmann::json page = nlohmann::json::parse(
+        browser_->evaluate("JSON.stringify(phonglab.lines())").get<std::string>());
+    ASSERT_FALSE(page.contains("error")) << page.dump(1);
+    const std::string pixel =
+        std::to_string(page["x"].get<int>()) + "," + std::to_string(page["y"].get<int>());
+    const test::ProcessResult r = test::runPhonglab(
+        {"explain", "--json", "--size", "320x240", "--pixel", pixel, "--vertex",
+         (data / "phong.vert").string(), "--fragment", (dir / "reversed.frag").string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json cli = nlohmann::json::parse(r.out);
+    EXPECT_EQ(page["images_pass"], cli["images_pass"]);
+    EXPECT_EQ(page["first_wrong_line"]["line"], 19) << page["first_wrong_line"];
+    EXPECT_EQ(page["first_wrong_line"]["line"], cli["first_wrong_line"]["line"]);
+    EXPECT_EQ(page["first_wrong_line"]["file"], "fragment shader");
+    const nlohmann::json& pv = page["variables"];
+    const nlohmann::json& cv = cli["variables"];
+    ASSERT_EQ(pv.size(), cv.size()) << pv.dump(1) << cv.dump(1);
+    auto near = [](const nlohmann::json& a, const nlohmann::json& b, const std::string& what) {
+        ASSERT_EQ(a.size(), b.size()) << what;
+        for (std::size_t i = 0; i < b.size(); ++i) {
+            const double c = b[i].get<double>();
+            EXPECT_NEAR(a[i].get<double>(), c, 5e-3 * std::max(1.0, std::fabs(c))) << what;
+        }
+    };
+    int corners = 0;
+    for (std::size_t i = 0; i < cv.size(); ++i) {
+        const std::string what =
+            cv[i]["stage"].get<std::string>() + " " + cv[i]["variable"].get<std::string>();
+        for (const char* k : {"stage", "line", "code", "variable", "quantity", "status",
+                              "first_wrong", "follows_from", "part", "occurrence"}) {
+            EXPECT_EQ(pv[i][k], cv[i][k]) << k << " of " << what;
+        }
+        near(pv[i]["yours"], cv[i]["yours"], what + " yours");
+        near(pv[i]["expected"], cv[i]["expected"], what + " expected");
+        ASSERT_EQ(pv[i]["corners"].size(), cv[i]["corners"].size()) << what;
+        for (std::size_t k = 0; k < cv[i]["corners"].size(); ++k) {
+            near(pv[i]["corners"][k]["yours"], cv[i]["corners"][k]["yours"], what + " corner");
+            ++corners;
+        }
+    }
+    EXPECT_GE(corners, 15);  // aPos, aNormal, FragPos, Normal, gl_Position at 3 corners
+    // The table under the editors: the first wrong line's row, the corners' rows, the gutter.
+    EXPECT_NE(browser_->evaluate("document.querySelector('#exercise-lines tr.first').textContent")
+                  .get<std::string>()
+                  .find("lightDir"),
+              std::string::npos);
+    EXPECT_GE(browser_->evaluate("document.querySelectorAll('#exercise-lines tr.corners').length")
+                  .get<int>(),
+              5);
+    EXPECT_EQ(browser_->evaluate("document.querySelector('#fragment-gutter span.wrong')"
+                                 "?.textContent"),
+              "19");
+}
+
 // The Lighting maps chapter's exercises on the page: listed as the command line lists every
 // exercise, the solutions pass with the maps bound at the chapter's names, and a plumbing slip
 // is named as `check` names it (the browser's coarser filter weights left out at the texels'
