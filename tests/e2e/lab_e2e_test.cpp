@@ -1529,6 +1529,8 @@ TEST_F(LabE2E, TheExerciseSectionTurnsFromFailToPassWhenAFixIsSaved) {
     EXPECT_GE(rows, 15) << state("inspect_lines");
     EXPECT_EQ(first, 0) << state("inspect_lines");
     EXPECT_GE(findWidget("inspect/line/fragment/19/lightDir").first, 0);
+    // The vertex stage's values at the triangle's corners, under its rows.
+    EXPECT_GE(findWidget("inspect/line/vertex/15/FragPos/corners").first, 0);
     quitWithEsc();
 }
 
