@@ -847,7 +847,7 @@
       // As the desktop lab's inspect lists it, for a narrow panel: each line's code once, then
       // each of its values, yours beside what it should be, and the vertex stage's corners.
       const table = $("exercise-lines");
-      const right = (v) => v.status === "right" || v.status === "constant";
+      const right = (v) => v.status === "right" || v.status === "constant" || v.status === "logic";
       const add = (className, where, text) => {
         const tr = table.insertRow();
         tr.className = className;

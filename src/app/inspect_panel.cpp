@@ -69,12 +69,10 @@ void linesTable(const LineTable& t, const PanelContext& c) {
                 t.points);
     record(c, "inspect/lines");
     for (const VariableRow& v : t.variables) {
-        const ImVec4 colour =
-            v.first             ? ImVec4(1.0f, 0.4f, 0.35f, 1)
-            : v.followsFrom > 0 ? ImVec4(1.0f, 0.7f, 0.35f, 1)
-            : v.status == VariableStatus::Right || v.status == VariableStatus::Constant
-                ? ImVec4(0.75f, 0.9f, 0.75f, 1)
-                : ImVec4(0.9f, 0.9f, 0.6f, 1);
+        const ImVec4 colour = v.first                ? ImVec4(1.0f, 0.4f, 0.35f, 1)
+                              : v.followsFrom > 0    ? ImVec4(1.0f, 0.7f, 0.35f, 1)
+                              : statusFine(v.status) ? ImVec4(0.75f, 0.9f, 0.75f, 1)
+                                                     : ImVec4(0.9f, 0.9f, 0.6f, 1);
         const std::string key = v.stage + "/" + std::to_string(v.line) + "/" + v.variable +
                                 (v.occurrence > 0 ? "#" + std::to_string(v.occurrence + 1) : "");
         // A built-in's value inside a line follows the line's code, indented.
@@ -85,8 +83,7 @@ void linesTable(const LineTable& t, const PanelContext& c) {
         }
         ImGui::PushTextWrapPos(0.0f);
         std::string what = (v.part ? "      " : "    ") + v.variable + " = " + valueText(v.yours);
-        if (!v.expected.empty() && v.status != VariableStatus::Right &&
-            v.status != VariableStatus::Constant) {
+        if (!v.expected.empty() && !statusFine(v.status)) {
             what += ", expected " + valueText(v.expected);
         }
         what += ": " + v.relation;

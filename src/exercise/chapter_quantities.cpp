@@ -179,6 +179,13 @@ const QuantityRow kRows[] = {
     {"lightPosView", "lightPosView", true, Value, Exact,
      "the light's position in view space: view * vec4(lightPos, 1.0)",
      [](const ProbePoint& p) { return v3(glm::vec3(p.view * glm::vec4(p.lightPos, 1.0f))); }},
+    // The uniforms as a program copies them (a struct's member, a local).
+    {"lightPos", "lightPos", true, Point, Exact, "lightPos, the light's position",
+     [](const ProbePoint& p) { return v3(p.lightPos); }},
+    {"viewPos", "viewPos", true, Point, Exact, "viewPos, the camera's position",
+     [](const ProbePoint& p) { return v3(p.viewPos); }},
+    {"lightColor", "lightColor", true, Value, Exact, "lightColor, the light's colour",
+     [](const ProbePoint& p) { return v3(p.lightColor); }},
     // The vectors of the lighting.
     {"Lu", "Lu", true, Direction, Exact, "lightPos - FragPos, towards the light",
      [](const ProbePoint& p) { return v3(Lu(p)); }},
@@ -376,6 +383,8 @@ const QuantityNames kNames[] = {
       "lit"}},
     {"FragColor", {"fragcolor", "outcolor", "outcolour", "fragcolour", "fragment"}},
     {"lightPosView", {"lightpos", "lightposition", "viewlightpos", "lightposview"}},
+    {"viewPos", {"viewpos", "campos", "camerapos", "eyepos", "viewposition", "cameraposition"}},
+    {"lightColor", {"lightcolor", "lightcolour"}},
     {"aPos", {"apos"}},
     {"aNormal", {"anormal"}},
     {"uv", {"texcoords", "uv", "texcoord", "tc", "atexcoords", "uvs"}},

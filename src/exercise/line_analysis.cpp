@@ -235,6 +235,16 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
                   const std::vector<int>& at, const std::vector<std::vector<float>>& values,
                   const ExerciseTraits& traits, float tol) {
     Match m;
+    // A bool or an integer is the program's logic (a condition, a count, an index), not a
+    // quantity of the chapter's: shown, never graded.
+    const std::string& type = site.type;
+    if (type == "bool" || type == "int" || type == "uint" || type.rfind("bvec", 0) == 0 ||
+        type.rfind("ivec", 0) == 0 || type.rfind("uvec", 0) == 0) {
+        m.status = VariableStatus::Logic;
+        m.relation = type[0] == 'b' ? "a condition, not one of the chapter's quantities"
+                                    : "an integer, not one of the chapter's quantities";
+        return m;
+    }
     std::string name = site.kind == glsl::Site::Kind::Return ? site.function : site.target;
     const std::string named(quantityNamed(name));
     std::vector<Fit> fits;
@@ -552,20 +562,32 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     // The data flow: what each value was made of, the latest value of each variable it reads.
     for (std::size_t i = 0; i < entries.size(); ++i) {
         Entry& e = entries[i];
-        auto latest = [&](int stage, const std::string& root, std::size_t before) -> int {
+        // The latest value of each part of `root` before entry `before`: a struct's members and
+        // an array's elements (`dirs[0]`, `dirs[1]`) each its own, back to the last assignment
+        // of the whole.
+        auto latest = [&](int stage, const std::string& root, std::size_t before) {
+            std::vector<int> found;
+            std::vector<std::string> parts;
             for (std::size_t j = before; j-- > 0;) {
-                if (entries[j].key.stage == stage && entries[j].site->root == root)
-                    return static_cast<int>(j);
+                const Entry& w = entries[j];
+                if (w.key.stage != stage || w.site->root != root) continue;
+                if (std::find(parts.begin(), parts.end(), w.site->target) != parts.end()) continue;
+                parts.push_back(w.site->target);
+                found.push_back(static_cast<int>(j));
+                if (w.site->target == root) break;
             }
-            return -1;
+            return found;
         };
         std::vector<std::string> reads = e.site->reads;
         if (e.site->kind == glsl::Site::Kind::Input) reads = {e.site->root};
         for (const std::string& r : reads) {
-            int j = e.site->kind == glsl::Site::Kind::Input ? -1 : latest(e.key.stage, r, i);
+            std::vector<int> from;
+            if (e.site->kind != glsl::Site::Kind::Input) from = latest(e.key.stage, r, i);
             // A fragment input is the vertex stage's output of its name.
-            if (j < 0 && e.key.stage == 1) j = latest(0, r, entries.size());
-            if (j >= 0 && j != static_cast<int>(i)) e.deps.push_back(j);
+            if (from.empty() && e.key.stage == 1) from = latest(0, r, entries.size());
+            for (int j : from) {
+                if (j != static_cast<int>(i)) e.deps.push_back(j);
+            }
         }
         e.bad =
             e.match.status == VariableStatus::Wrong || e.match.status == VariableStatus::Unmatched;

@@ -46,6 +46,8 @@ const char* statusName(VariableStatus s) {
             return "unmatched";
         case VariableStatus::Constant:
             return "constant";
+        case VariableStatus::Logic:
+            return "logic";
     }
     return "unmatched";
 }
@@ -63,8 +65,7 @@ std::string cornersText(const VariableRow& r) {
     std::string out = "at the corners " + list(r.cornersYours);
     const bool anyExpected = std::any_of(r.cornersExpected.begin(), r.cornersExpected.end(),
                                          [](const std::vector<float>& e) { return !e.empty(); });
-    if (anyExpected && r.status != VariableStatus::Right && r.status != VariableStatus::Constant)
-        out += "; expected " + list(r.cornersExpected);
+    if (anyExpected && !statusFine(r.status)) out += "; expected " + list(r.cornersExpected);
     return out;
 }
 
@@ -77,8 +78,7 @@ std::string variablesTable(const std::vector<VariableRow>& rows) {
         std::snprintf(head, sizeof head, "  %-8s %4d  %-22s %-26s", r.stage.c_str(), r.line,
                       name.c_str(), valueText(r.yours).c_str());
         out += head;
-        if (!r.expected.empty() && r.status != VariableStatus::Right &&
-            r.status != VariableStatus::Constant) {
+        if (!r.expected.empty() && !statusFine(r.status)) {
             out += " expected " + valueText(r.expected) + ";";
         }
         out += " " + r.relation;

@@ -14,7 +14,13 @@ enum class VariableStatus {
     Wrong,      // a known wrong form, or in the other space
     Unmatched,  // no form phonglab knows
     Constant,   // the same at every pixel and scene (a strength, a literal)
+    Logic,      // a bool or an integer: a condition, a count, an index; shown, not graded
 };
+// Neither wrong nor unmatched: no expected value is shown beside it.
+inline bool statusFine(VariableStatus s) {
+    return s == VariableStatus::Right || s == VariableStatus::Constant ||
+           s == VariableStatus::Logic;
+}
 
 // One value a variable took, as the table lists it.
 struct VariableRow {
@@ -83,7 +89,7 @@ std::string cornersText(const VariableRow& r);
 // The rows as a table of text: stage, line, variable, yours, expected, what yours is; the first
 // wrong line and those that follow from it marked.
 std::string variablesTable(const std::vector<VariableRow>& rows);
-// "right", "wrong", "unmatched", "constant"
+// "right", "wrong", "unmatched", "constant", "logic"
 const char* statusName(VariableStatus s);
 
 }  // namespace phonglab

@@ -3,6 +3,7 @@
 // line named with what its value is; the traced program draws the learner's images to the bit.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -90,7 +91,7 @@ TEST_P(LineAnalysisSolution, EveryVariableIsMatchedAndNoLineIsNamed) {
     EXPECT_FALSE(a.analysis.first) << table(a.analysis);
     ASSERT_FALSE(a.analysis.variables.empty());
     for (const VariableRow& v : a.analysis.variables) {
-        EXPECT_TRUE(v.status == VariableStatus::Right || v.status == VariableStatus::Constant)
+        EXPECT_TRUE(statusFine(v.status))
             << v.stage << " line " << v.line << " " << v.variable << ": " << v.relation << "\n"
             << table(a.analysis);
     }
@@ -291,7 +292,7 @@ TEST_F(LineAnalysisTest, TheShortcutsLearnersTakeAreFollowed) {
     EXPECT_TRUE(right.report.passed);
     EXPECT_FALSE(right.analysis.first) << table(right.analysis);
     for (const VariableRow& v : right.analysis.variables) {
-        EXPECT_TRUE(v.status == VariableStatus::Right || v.status == VariableStatus::Constant)
+        EXPECT_TRUE(statusFine(v.status))
             << v.stage << " line " << v.line << " " << v.variable << ": " << v.relation << "\n"
             << table(right.analysis);
     }
@@ -309,6 +310,42 @@ TEST_F(LineAnalysisTest, TheShortcutsLearnersTakeAreFollowed) {
     EXPECT_EQ(wrong.analysis.first->line, 13) << table(wrong.analysis);
     EXPECT_EQ(wrong.analysis.first->variable, "l");
     EXPECT_NE(wrong.analysis.first->relation.find("reversed"), std::string::npos);
+}
+
+// A struct's members, an array's elements, a matrix, a bool and an int: each a row of its own,
+// matched to what it holds (the light's position, L, V), the matrix by its nine floats, the bool
+// and the int shown but not graded; a slip in an element is named at its line.
+TEST_F(LineAnalysisTest, StructMembersAndArrayElementsAreRowsOfTheirOwn) {
+    const std::string vs = dataFile("phong.vert"), fs = dataFile("structs.frag");
+    const Analysed a = analyse("specular", vs, fs, true);
+    EXPECT_TRUE(a.report.passed);
+    EXPECT_FALSE(a.analysis.first) << table(a.analysis);
+    std::map<std::string, VariableRow> rows;
+    for (const VariableRow& v : a.analysis.variables) {
+        if (v.part) continue;
+        EXPECT_TRUE(statusFine(v.status)) << v.variable << ": " << v.relation << "\n"
+                                          << table(a.analysis);
+        rows[v.variable] = v;
+    }
+    ASSERT_EQ(rows.count("l.position"), 1u) << table(a.analysis);
+    EXPECT_EQ(rows["l.position"].quantity, "lightPos");
+    EXPECT_EQ(rows["l.color"].quantity, "lightColor");
+    EXPECT_EQ(rows["dirs[0]"].quantity, "L") << table(a.analysis);
+    EXPECT_EQ(rows["dirs[1]"].quantity, "V");
+    EXPECT_EQ(rows["m"].yours.size(), 9u);
+    EXPECT_EQ(rows["m"].status, VariableStatus::Constant);
+    EXPECT_EQ(rows["lit"].status, VariableStatus::Logic);
+    EXPECT_EQ(rows["lit"].yours.size(), 1u);
+    EXPECT_EQ(rows["count"].yours, std::vector<float>{2.0f});
+
+    const Analysed slip =
+        analyse("specular", vs,
+                edited(fs, "normalize(l.position - FragPos)", "normalize(FragPos - l.position)"));
+    ASSERT_TRUE(slip.analysis.first) << table(slip.analysis);
+    EXPECT_EQ(slip.analysis.first->line, 17) << table(slip.analysis);
+    EXPECT_EQ(slip.analysis.first->variable, "dirs[0]");
+    EXPECT_NE(slip.analysis.first->relation.find("reversed"), std::string::npos)
+        << slip.analysis.first->relation;
 }
 
 // Gouraud's program handed in as the per-fragment exercise: the vertex stage's lighting is named,
