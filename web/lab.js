@@ -839,7 +839,8 @@
         r.matched_over + " pixels): " + (first ? "the first wrong line is " + first.line + " of the " +
           first.file : r.images_pass ? "your image is the reference's: no line is wrong"
           : "no line is wrong: where your image differs, your strengths or shininess are not the scene's") +
-        (r.corners_missing ? " (" + r.corners_missing + ")" : ""));
+        (r.corners_missing ? " (" + r.corners_missing + ")" : "") +
+        (r.trace_truncated ? " (" + r.trace_truncated + ")" : ""));
       wrongLine = { vertex: 0, fragment: 0 };
       if (first) wrongLine[first.file.startsWith("vertex") ? "vertex" : "fragment"] = first.line;
       numberLines("vertex");

@@ -338,6 +338,7 @@ int runExplain(const ExplainArgs& args) {
                 variablesTable(lines->variables).c_str());
             if (!lines->cornersMissing.empty())
                 std::printf("(%s)\n", lines->cornersMissing.c_str());
+            if (!lines->truncated.empty()) std::printf("(%s)\n", lines->truncated.c_str());
         }
     }
     return 0;

@@ -629,6 +629,13 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     }
 
     const ProbePoint& p0 = points[0];
+    for (const auto& [stage, name] :
+         {std::pair{&traces[0].vertex, "vertex"}, std::pair{&traces[0].fragment, "fragment"}}) {
+        if (!stage->truncated) continue;
+        out.truncated = std::string("the ") + name + " stage's values stop after " +
+                        std::to_string(glsl::kTraceLimit) +
+                        " floats (a loop that runs on): what it ran after them is not shown";
+    }
     // The shown pixel's corners, where all three were read.
     std::vector<const StageTrace*> cornerTraces;
     for (const StageTrace& c : traces[0].corners) {

@@ -68,6 +68,8 @@ struct LineAnalysis {
     std::vector<VariableRow> variables;  // vertex stage first, each in the order it ran
     // Why the vertex stage's rows have no corners' values, or empty.
     std::string cornersMissing;
+    // Where a stage ran past the trace's most floats (a long loop): what is left out.
+    std::string truncated;
     std::optional<LineFinding> first;
     int points = 0;           // pixels the values were matched over
     bool imagesPass = false;  // the program's images are the reference's: no line is named

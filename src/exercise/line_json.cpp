@@ -45,6 +45,7 @@ nlohmann::ordered_json lineAnalysisJson(const LineAnalysis& a) {
     j["matched_over"] = a.points;
     if (!a.unavailable.empty()) j["variables_unavailable"] = a.unavailable;
     if (!a.cornersMissing.empty()) j["corners_missing"] = a.cornersMissing;
+    if (!a.truncated.empty()) j["trace_truncated"] = a.truncated;
     return j;
 }
 

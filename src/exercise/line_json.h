@@ -12,7 +12,8 @@ namespace phonglab {
 // "occurrence", "yours", "expected", "quantity", "relation", "status", "first_wrong", "part",
 // "follows_from", "corners": [{"yours", "expected"}]}], "first_wrong_line": null | {"file",
 // "line", "code", "variable", "yours", "expected", "relation"}, "images_pass", "matched_over"},
-// with "variables_unavailable" and "corners_missing" where there is a reason to give.
+// with "variables_unavailable", "corners_missing" and "trace_truncated" where there is a
+// reason to give.
 nlohmann::ordered_json lineAnalysisJson(const LineAnalysis& a);
 
 }  // namespace phonglab

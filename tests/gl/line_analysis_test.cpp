@@ -348,6 +348,25 @@ TEST_F(LineAnalysisTest, StructMembersAndArrayElementsAreRowsOfTheirOwn) {
         << slip.analysis.first->relation;
 }
 
+// A loop that runs past the trace's most floats: the values up to there are shown, and the
+// analysis says the rest is left out.
+TEST_F(LineAnalysisTest, ALoopPastTheTracesLimitIsSaidToBeCut) {
+    std::string fs = edited(dataFile("phong.frag"), "    vec3 result =",
+                            "    float waste = 0.0;\n"
+                            "    for (int i = 0; i < 3000; ++i) waste += 1e-9;\n"
+                            "    vec3 result =");
+    fs = edited(fs, "* objectColor;", "* objectColor + vec3(waste * 0.0);");
+    const Analysed a = analyse("specular", dataFile("phong.vert"), fs, true);
+    EXPECT_NE(a.analysis.truncated.find("stop after 4096 floats"), std::string::npos)
+        << a.analysis.truncated;
+    int waste = 0;
+    for (const VariableRow& v : a.analysis.variables) waste += v.variable == "waste";
+    EXPECT_GT(waste, 1000);  // each iteration's value up to the limit
+    EXPECT_LT(waste, 2100);
+    // Nothing shown after the loop: its values are past the limit.
+    EXPECT_FALSE(a.analysis.variables.back().variable == "FragColor");
+}
+
 // Gouraud's program handed in as the per-fragment exercise: the vertex stage's lighting is named,
 // as computed per vertex.
 TEST_F(LineAnalysisTest, PerVertexLightingGivenAsPerFragmentIsNamedInTheVertexStage) {
