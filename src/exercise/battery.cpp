@@ -2,6 +2,9 @@
 // what an exercise's uniforms add to each (a table material, the row's maps).
 #include "exercise/battery.h"
 
+#include <algorithm>
+#include <string_view>
+
 #include "scene/material_table.h"
 #include "scene/scene_flags.h"
 
@@ -57,6 +60,20 @@ std::string chapterLight(std::size_t i) {
                       : "point:ambient=0.2,0.2,0.2:diffuse=0.5,0.5,0.5:specular=1,1,1";
 }
 
+// "-3,-0.2,0" for "3,0.2,0": a row's light position as the direction from it to the origin.
+std::string negated(const std::string& xyz) {
+    std::string out;
+    std::size_t start = 0;
+    while (start <= xyz.size()) {
+        const std::size_t comma = std::min(xyz.find(',', start), xyz.size());
+        const std::string part = xyz.substr(start, comma - start);
+        if (!out.empty()) out += ",";
+        out += part.rfind('-', 0) == 0 ? part.substr(1) : "-" + part;
+        start = comma + 1;
+    }
+    return out;
+}
+
 }  // namespace
 
 std::vector<BatteryScene> exerciseBattery(Exercise e) {
@@ -66,12 +83,26 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
         const BatteryRow& r = rows[i];
         std::vector<std::string> flags = {"--size", "320x240"};
         std::string name = r.name;
+        std::vector<std::string> rowFlags = r.flags;
+        std::string light = chapterLight(i);
+        if (e->traits.light == LightKind::Directional) {
+            // Light casters' sun: the row's light as a direction, shining from where the row
+            // puts the light towards the origin; the chapter's (-0.2, -1, -0.3) where it puts
+            // none. The light's terms are the chapter's.
+            std::string direction = "-0.2,-1,-0.3";
+            const auto at = std::find(rowFlags.begin(), rowFlags.end(), "--light-pos");
+            if (at != rowFlags.end() && at + 1 != rowFlags.end()) {
+                direction = negated(*(at + 1));
+                rowFlags.erase(at, at + 2);
+            }
+            light.replace(0, std::string_view("point:").size(),
+                          "directional:direction=" + direction + ":");
+        }
         if (e->traits.uniforms == ExerciseUniforms::Materials) {
             // A table material each (16 of the 24, dark and bright, metals, stones, plastics and
             // rubbers), under the chapter's light.
             const TableMaterial& m = kMaterialTable[(i * 5) % kMaterialTable.size()];
-            flags.insert(flags.end(),
-                         {"--material", std::string(m.name), "--light", chapterLight(i)});
+            flags.insert(flags.end(), {"--material", std::string(m.name), "--light", light});
             name += ", " + std::string(m.name);
         }
         if (e->traits.usesMaps()) {
@@ -82,12 +113,12 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             flags.insert(flags.end(), {"--diffuse-map", std::string(maps.diffuse), "--specular-map",
                                        std::string(maps.specular), "--ambient", "1", "--diffuse",
                                        "1", "--specular", "1", "--shininess",
-                                       i % 3 == 2 ? "16" : "64", "--light", chapterLight(i)});
+                                       i % 3 == 2 ? "16" : "64", "--light", light});
             if (!maps.emission.empty()) {
                 flags.insert(flags.end(), {"--emission-map", std::string(maps.emission)});
             }
         }
-        flags.insert(flags.end(), r.flags.begin(), r.flags.end());
+        flags.insert(flags.end(), rowFlags.begin(), rowFlags.end());
         out.push_back({name, flags, sceneFromArgs(flags)});
     }
     return out;

@@ -44,7 +44,7 @@ glm::vec3 N(const ProbePoint& p) {
     return glm::normalize(p.normalInterpolated);
 }
 glm::vec3 Lu(const ProbePoint& p) {
-    return p.lightPos - p.position;
+    return p.directional ? -p.lightDirection : p.lightPos - p.position;
 }
 glm::vec3 L(const ProbePoint& p) {
     return glm::normalize(Lu(p));
@@ -95,9 +95,8 @@ struct Terms3 {
 Terms3 termsAt(const ProbePoint& p) {
     if (!p.corner) return {light0(p).ambient, light0(p).diffuse, light0(p).specular};
     const glm::vec3 lc = p.lightColor * p.objectColor;
-    const float diff = std::max(
-        glm::dot(glm::normalize(p.normalInterpolated), glm::normalize(p.lightPos - p.position)),
-        0.0f);
+    const float diff =
+        std::max(glm::dot(glm::normalize(p.normalInterpolated), glm::normalize(Lu(p))), 0.0f);
     return {p.ambientStrength * lc, p.diffuseStrength * diff * lc,
             p.specularStrength * std::pow(specBase(p), p.shininess) * lc};
 }
@@ -178,10 +177,13 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) { return v3(N(p)); }},
     {"lightPosView", "lightPosView", true, Value, Exact,
      "the light's position in view space: view * vec4(lightPos, 1.0)",
-     [](const ProbePoint& p) { return v3(glm::vec3(p.view * glm::vec4(p.lightPos, 1.0f))); }},
+     [](const ProbePoint& p) {
+         if (p.directional) return Floats{};
+         return v3(glm::vec3(p.view * glm::vec4(p.lightPos, 1.0f)));
+     }},
     // The uniforms as a program copies them (a struct's member, a local).
     {"lightPos", "lightPos", true, Point, Exact, "lightPos, the light's position",
-     [](const ProbePoint& p) { return v3(p.lightPos); }},
+     [](const ProbePoint& p) { return p.directional ? Floats{} : v3(p.lightPos); }},
     {"viewPos", "viewPos", true, Point, Exact, "viewPos, the camera's position",
      [](const ProbePoint& p) { return v3(p.viewPos); }},
     {"lightColor", "lightColor", true, Value, Exact, "lightColor, the light's colour",
@@ -300,6 +302,7 @@ const QuantityRow kRows[] = {
     {"L-mixed", "L", false, Value, Exact,
      "lightPos in world space less FragPos in view space: the two are in different spaces",
      [](const ProbePoint& p) {
+         if (p.directional) return Floats{};
          return v3(glm::normalize(p.lightPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
      }},
     {"V-mixed", "V", false, Value, Exact,
@@ -409,6 +412,26 @@ constexpr std::pair<std::string_view, std::string_view> kMaterialsTexts[] = {
 
 }  // namespace
 
+// A directional light's vectors, from light.direction.
+constexpr std::pair<std::string_view, std::string_view> kDirectionalTexts[] = {
+    {"Lu", "-light.direction, towards the light"},
+    {"L", "L, the unit vector to the light: normalize(-light.direction)"},
+    {"L-negated",
+     "light.direction not negated: it is the direction the light shines in, from the light; "
+     "the direction to it is normalize(-light.direction)"},
+    {"L-unnormalized", "-light.direction not normalized"},
+    {"L-negated-unnormalized", "light.direction as it is: not negated, not normalized"},
+};
+
+std::string_view quantityText(const QuantityRow& row, const ExerciseTraits& t) {
+    if (t.light == LightKind::Directional) {
+        for (const auto& [key, text] : kDirectionalTexts) {
+            if (key == row.key) return text;
+        }
+    }
+    return quantityText(row, t.setsUniforms());
+}
+
 std::string_view quantityText(const QuantityRow& row, bool materials) {
     if (materials) {
         for (const auto& [key, text] : kMaterialsTexts) {
@@ -501,6 +524,8 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.position = glm::vec3(toWorld * glm::vec4(p.ledger.position, 1.0f));
     p.normalInterpolated = glm::mat3(toWorld) * p.ledger.normalInterpolated;
     p.lightPos = effectiveLightPosition(expected, 0);
+    p.directional = expected.lights.at(0).kind == LightKind::Directional;
+    p.lightDirection = expected.lights.at(0).direction;
     p.viewPos = viewerPosition(expected);
     p.lightColor = expected.lights.at(0).color;
     p.objectColor = p.ledger.material.color;

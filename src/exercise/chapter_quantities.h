@@ -28,6 +28,10 @@ struct ProbePoint {
     glm::vec3 position{0.0f};            // FragPos, world space
     glm::vec3 normalInterpolated{0.0f};  // Normal as the fragment receives it, world space
     glm::vec3 lightPos{0.0f}, viewPos{0.0f}, lightColor{1.0f}, objectColor{1.0f};
+    // A directional light (Light casters): the direction it shines in, world space; the
+    // direction to it is -lightDirection at every point, and it has no position.
+    bool directional = false;
+    glm::vec3 lightDirection{0.0f};
     float shininess = 32.0f;
     // The reference's ledger of the expected scene (the learner's constants): its terms.
     PixelLedger ledger;
@@ -93,6 +97,9 @@ std::span<const QuantityRow> quantityRows();
 // A row's words, in the Materials and Lighting maps chapters' terms where phonglab sets the
 // uniforms (`light.ambient * material.ambient`, not `ambientStrength * lightColor`).
 std::string_view quantityText(const QuantityRow& row, bool materials);
+// The same as the exercise has it: the Materials chapters' terms where phonglab sets the
+// uniforms, the light's vectors from light.direction for a directional light.
+std::string_view quantityText(const QuantityRow& row, const ExerciseTraits& t);
 const QuantityRow* quantityRow(std::string_view key);
 
 // The chapter's quantity a variable's name says it is ("lightDir" is L, "norm" N), or empty.

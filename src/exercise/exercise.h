@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "lighting/light_terms.h"
 #include "lighting/shading.h"
 
 namespace phonglab {
@@ -28,6 +29,8 @@ struct ExerciseTraits {
     SpecularModel specularModel = SpecularModel::Phong;
     LightingSpace space = LightingSpace::World;
     ExerciseUniforms uniforms = ExerciseUniforms::Constants;
+    // The light caster the battery's light is (Light casters: a directional light).
+    LightKind light = LightKind::Point;
 
     // The images are held to the reference at the uniforms as phonglab sets them; what is
     // found of them are scales (1: as set).

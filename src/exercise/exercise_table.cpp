@@ -19,6 +19,8 @@ constexpr ExerciseTraits kGouraud{.evaluate = Evaluate::Vertex};
 constexpr ExerciseTraits kMaterials{.uniforms = ExerciseUniforms::Materials};
 constexpr ExerciseTraits kMaps{.uniforms = ExerciseUniforms::Maps};
 
+constexpr ExerciseTraits kDirectional{.uniforms = ExerciseUniforms::Maps,
+                                      .light = LightKind::Directional};
 constexpr ExerciseMaps kCrate{"builtin:crate", "builtin:crate-specular", "", ""};
 
 const ExerciseRow kRows[] = {
@@ -136,6 +138,19 @@ const ExerciseRow kRows[] = {
      kMaps,
      {"builtin:crate", "builtin:crate-specular", "builtin:crate-emission", ""},
      {"maps-swapped", "specular-map-unused", "emission-not-added"}},
+    {"light-casters-directional",
+     "Light casters: a directional light (struct Light's direction, the same at every fragment), "
+     "with the crate's maps",
+     "Light casters, a directional light: in the fragment shader, the direction to the light "
+     "from light.direction (the direction the light shines in: negate it, normalize it), then "
+     "the diffuse and specular terms as in Lighting maps. phonglab sets light.direction (the "
+     "chapter's (-0.2, -1, -0.3) in its first scene), the light's ambient 0.2, diffuse 0.5 and "
+     "specular 1, and binds the crate's maps. The ambient term is done.",
+     "maps.vert",
+     "light_casters_directional.frag",
+     kDirectional,
+     kCrate,
+     {"direction-not-negated", "maps-swapped", "specular-map-unused"}},
 };
 
 }  // namespace

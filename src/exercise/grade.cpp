@@ -26,12 +26,15 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
 
     const FailingScenes failing = failingScenes(report.scenes, battery, yours);
     Diagnosis d;
+    // A slip of the chapter's: every failing scene within the thresholds of its reference (said
+    // first: a reversed light's images fit terms at 0, but they have them).
+    d.message = matchSlips(e, failing, coarseWeights);
     // A term the images lack, found at 0 (the starter's TODOs).
     constexpr float kPresent = 0.02f;
     std::vector<std::string> missing;
     if (report.found.diffuse < kPresent) missing.push_back("diffuse");
     if (report.found.specular < kPresent) missing.push_back("specular");
-    if (!missing.empty()) {
+    if (!missing.empty() && d.message.empty()) {
         report.missingTerms = missing;
         const bool both = missing.size() == 2;
         d.message = "your images have no " +
@@ -39,8 +42,6 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
                     " (found at 0 times material." + (both ? "diffuse and .specular" : missing[0]) +
                     "): write " + (both ? "them" : "it") + " where the TODO is";
     }
-    // A slip of the chapter's: every failing scene within the thresholds of its reference.
-    if (d.message.empty()) d.message = matchSlips(e, failing, coarseWeights);
     diagnoseTerms(e, battery, yours, samples, failing.index, kConstantsAsSet, report.scenes,
                   report.expected, d);
     report.diagnosis = d;

@@ -323,7 +323,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
                 m.status = VariableStatus::Wrong;
                 m.meant = named;
                 m.relation = "the same at every pixel of every scene, where " +
-                             std::string(quantityText(*q, traits.setsUniforms())) + " changes";
+                             std::string(quantityText(*q, traits)) + " changes";
                 return m;
             }
             m.status = VariableStatus::Constant;
@@ -342,12 +342,12 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
     const bool gouraud = traits.evaluate == Evaluate::Vertex;
     if (rightFor(*chosen->row, traits) && chosen->perVertex && !gouraud) {
         m.status = VariableStatus::Wrong;
-        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms())) +
+        m.relation = std::string(quantityText(*chosen->row, traits)) +
                      " computed per vertex and interpolated (Gouraud's), where the exercise "
                      "lights each fragment";
     } else if (rightFor(*chosen->row, traits)) {
         m.status = VariableStatus::Right;
-        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms()));
+        m.relation = std::string(quantityText(*chosen->row, traits));
         if (chosen->perVertex) m.relation += ", per vertex";
         if (chosen->row->fit == QuantityFit::Power) {
             // k: the exponent at the first point; the shininess due there.
@@ -376,13 +376,13 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
     } else if (chosen->row->right) {
         // A right form of the other specular model.
         m.status = VariableStatus::Wrong;
-        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms())) +
+        m.relation = std::string(quantityText(*chosen->row, traits)) +
                      (traits.specularModel == SpecularModel::Blinn
                           ? ": Phong's, where the exercise is Blinn-Phong's N.H"
                           : ": Blinn-Phong's, where the exercise is Phong's R.V");
     } else {
         m.status = VariableStatus::Wrong;
-        m.relation = std::string(quantityText(*chosen->row, traits.setsUniforms()));
+        m.relation = std::string(quantityText(*chosen->row, traits));
     }
     if (m.onlyView) m.relation += " (view space)";
     return m;
@@ -698,7 +698,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             row.expected = expectedAt(p0, perVertex);
             if (row.status == VariableStatus::Unmatched) {
                 row.relation = "none of the forms of " +
-                               std::string(quantityText(*q, request.traits.setsUniforms())) +
+                               std::string(quantityText(*q, request.traits)) +
                                " that phonglab knows";
             }
         } else if (row.status == VariableStatus::Unmatched) {
@@ -722,7 +722,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         f.relation = r.relation;
         if (const QuantityRow* q =
                 r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
-            f.quantity = std::string(quantityText(*q, request.traits.setsUniforms()));
+            f.quantity = std::string(quantityText(*q, request.traits));
         }
         // Its own parts: those that ran just before it (a statement over several lines has
         // parts on each).

@@ -53,6 +53,13 @@ const Slip kSlips[] = {
      [](Scene& s) {
          s.materials.at(0).map(MapSlot::Specular) = "builtin:crate-specular-colour-red";
      }},
+    {"direction-not-negated",
+     "light.direction used as the direction to the light: it is the direction the light shines "
+     "in, from the light; the direction to it is normalize(-light.direction)",
+     [](Scene& s) {
+         Light& l = s.lights.at(0);
+         l.direction = -l.direction;
+     }},
     {"emission-not-added",
      "the emission map's texel is not in the colour (sampled and never added, or not sampled): "
      "add texture(material.emission, TexCoords).rgb to the result",

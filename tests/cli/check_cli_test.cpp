@@ -516,7 +516,9 @@ TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
     const std::string e = GetParam();
     const std::string solution = e == "emission"            ? "emission.frag"
                                  : e == "inverted-specular" ? "inverted_specular.frag"
-                                                            : "lighting_maps.frag";
+                                 : e == "light-casters-directional"
+                                     ? "light_casters_directional.frag"
+                                     : "lighting_maps.frag";
     const nlohmann::json ok = check(e, kMapsVert, kData / solution, 0);
     ASSERT_TRUE(ok.is_object()) << e;
     EXPECT_TRUE(ok["passed"].get<bool>()) << e << ": " << ok.dump(1);
@@ -528,7 +530,7 @@ TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
 
 INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
                          testing::Values("lighting-maps", "inverted-specular", "coloured-specular",
-                                         "emission"),
+                                         "emission", "light-casters-directional"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return caseName(p.param);
                          });
@@ -578,6 +580,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "emission-not-added"},
         MapsSlip{"maps_starter", "lighting-maps", kMapsVert, kStarters / "lighting_maps.frag",
                  "no diffuse or specular term"},
+        // Light casters' sun: its direction used unnegated is named; the starter's TODOs
+        // found; the point light's code (light.position, which a directional light has not)
+        // fails.
+        MapsSlip{"direction_not_negated", "light-casters-directional", kMapsVert,
+                 kData / "light_casters_directional_not_negated.frag", "direction-not-negated"},
+        MapsSlip{"directional_starter", "light-casters-directional", kMapsVert,
+                 kStarters / "light_casters_directional.frag", "no diffuse or specular term"},
+        MapsSlip{"point_light_code", "light-casters-directional", kMapsVert,
+                 kData / "lighting_maps.frag", ""},
         // The Materials chapter's shader has colours where the maps are: not this exercise.
         MapsSlip{"materials_colours", "lighting-maps", kData / "phong.vert",
                  kData / "materials.frag", ""}),

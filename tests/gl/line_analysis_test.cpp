@@ -106,7 +106,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Solution{"gouraud", "gouraud.vert", "gouraud.frag"},
                       Solution{"materials", "phong.vert", "materials.frag"},
                       Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"},
-                      Solution{"emission", "exercises/maps.vert", "emission.frag"}),
+                      Solution{"emission", "exercises/maps.vert", "emission.frag"},
+                      Solution{"light-casters-directional", "exercises/maps.vert",
+                               "light_casters_directional.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
         for (char& c : n) c = c == '-' ? '_' : c;
@@ -346,6 +348,19 @@ TEST_F(LineAnalysisTest, StructMembersAndArrayElementsAreRowsOfTheirOwn) {
     EXPECT_EQ(slip.analysis.first->variable, "dirs[0]");
     EXPECT_NE(slip.analysis.first->relation.find("reversed"), std::string::npos)
         << slip.analysis.first->relation;
+}
+
+// Light casters' sun: light.direction used as the direction to the light is named at its line,
+// in the directional light's words.
+TEST_F(LineAnalysisTest, AnUnnegatedLightDirectionIsNamedAtItsLine) {
+    const Analysed a = analyse("light-casters-directional", dataFile("exercises/maps.vert"),
+                               dataFile("light_casters_directional_not_negated.frag"));
+    ASSERT_FALSE(a.report.passed);
+    ASSERT_TRUE(a.analysis.first) << table(a.analysis);
+    EXPECT_EQ(a.analysis.first->line, 33) << table(a.analysis);
+    EXPECT_EQ(a.analysis.first->variable, "lightDir");
+    EXPECT_NE(a.analysis.first->relation.find("light.direction not negated"), std::string::npos)
+        << a.analysis.first->relation;
 }
 
 // A loop that runs past the trace's most floats: the values up to there are shown, and the

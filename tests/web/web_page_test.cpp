@@ -928,10 +928,14 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
         const char* fragment;
         const char* named;  // the slip's name; null: the solution
     };
-    for (const Case& c : {Case{"lighting-maps", "lighting_maps.frag", nullptr},
-                          Case{"emission", "emission.frag", nullptr},
-                          Case{"lighting-maps", "lighting_maps_swapped.frag", "maps-swapped"},
-                          Case{"emission", "emission_not_added.frag", "emission-not-added"}}) {
+    for (const Case& c :
+         {Case{"lighting-maps", "lighting_maps.frag", nullptr},
+          Case{"emission", "emission.frag", nullptr},
+          Case{"lighting-maps", "lighting_maps_swapped.frag", "maps-swapped"},
+          Case{"emission", "emission_not_added.frag", "emission-not-added"},
+          Case{"light-casters-directional", "light_casters_directional.frag", nullptr},
+          Case{"light-casters-directional", "light_casters_directional_not_negated.frag",
+               "direction-not-negated"}}) {
         const std::string built =
             browser_
                 ->evaluate("phonglab.program(" + nlohmann::json(read(vert)).dump() + ", " +
