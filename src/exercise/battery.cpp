@@ -78,7 +78,9 @@ std::string negated(const std::string& xyz) {
 
 std::vector<BatteryScene> exerciseBattery(Exercise e) {
     std::vector<BatteryScene> out;
-    const std::vector<BatteryRow>& rows = batteryRows();
+    std::vector<BatteryRow> rows = batteryRows();
+    // A light far off, where the attenuation's quadratic term is most of it.
+    if (e->traits.attenuated) rows.push_back({"cube, light far", {"--light-pos", "3,2.5,5"}});
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const BatteryRow& r = rows[i];
         std::vector<std::string> flags = {"--size", "320x240"};
@@ -98,6 +100,9 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             light.replace(0, std::string_view("point:").size(),
                           "directional:direction=" + direction + ":");
         }
+        // Light casters' point light: the chapter's falloff, at distances of about 1 (the light
+        // close) to 6 (the far light's row).
+        if (e->traits.attenuated) light += ":attenuation=1,0.09,0.032";
         if (e->traits.uniforms == ExerciseUniforms::Materials) {
             // A table material each (16 of the 24, dark and bright, metals, stones, plastics and
             // rubbers), under the chapter's light.

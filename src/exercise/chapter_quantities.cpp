@@ -49,6 +49,16 @@ glm::vec3 Lu(const ProbePoint& p) {
 glm::vec3 L(const ProbePoint& p) {
     return glm::normalize(Lu(p));
 }
+float lightDistance(const ProbePoint& p) {
+    return p.directional ? 0.0f : glm::length(p.lightPos - p.position);
+}
+// The chapter's 1 / (constant + linear d + quadratic d^2), with d^2 or (a slip) d.
+float attenuationAt(const ProbePoint& p, bool squared = true) {
+    if (p.directional) return 1.0f;
+    const float d = lightDistance(p);
+    const glm::vec3& a = p.attenuationTerms;
+    return 1.0f / (a.x + a.y * d + a.z * (squared ? d * d : d));
+}
 glm::vec3 Vu(const ProbePoint& p) {
     return p.viewPos - p.position;
 }
@@ -233,6 +243,41 @@ const QuantityRow kRows[] = {
      [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).specular)); }},
     {"specularOc", "specular", true, Value, Scale, "the specular term times objectColor",
      [](const ProbePoint& p) { return term(p, termsAt(p).specular); }},
+    // Light casters' attenuation, and the terms before it (the chapter multiplies each by it
+    // last): after the terms, which win a tie where a light has none.
+    {"distance", "distance", true, Value, Exact,
+     "distance, the light's: length(light.position - FragPos)",
+     [](const ProbePoint& p) { return p.directional ? Floats{} : s1(lightDistance(p)); }},
+    {"attenuation", "attenuation", true, Value, Exact,
+     "the attenuation: 1.0 / (light.constant + light.linear * distance + light.quadratic * "
+     "(distance * distance))",
+     [](const ProbePoint& p) { return p.directional ? Floats{} : s1(attenuationAt(p)); }},
+    {"attenuation-not-squared", "attenuation", false, Value, Exact,
+     "the attenuation with the distance not squared: light.quadratic * distance, where "
+     "light.quadratic * (distance * distance) is due",
+     [](const ProbePoint& p) { return p.directional ? Floats{} : s1(attenuationAt(p, false)); }},
+    {"ambientUnattenuated", "ambient", true, Value, Scale,
+     "the ambient term before the attenuation",
+     [](const ProbePoint& p) {
+         return term(p, withoutObject(p, termsAt(p).ambient / attenuationAt(p)));
+     }},
+    {"diffuseUnattenuated", "diffuse", true, Value, Scale,
+     "the diffuse term before the attenuation",
+     [](const ProbePoint& p) {
+         return term(p, withoutObject(p, termsAt(p).diffuse / attenuationAt(p)));
+     }},
+    {"specularUnattenuated", "specular", true, Value, Scale,
+     "the specular term before the attenuation",
+     [](const ProbePoint& p) {
+         return term(p, withoutObject(p, termsAt(p).specular / attenuationAt(p)));
+     }},
+    {"result-ambient-unattenuated", "result", false, Value, Exact,
+     "the colour with the ambient term not attenuated: ambient *= attenuation is missing",
+     [](const ProbePoint& p) {
+         const Terms3 t = termsAt(p);
+         return term(p, t.ambient / attenuationAt(p) + t.diffuse + t.specular +
+                            (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+     }},
     {"result", "result", true, Value, Exact,
      "the colour: (ambient + diffuse + specular) * objectColor",
      [](const ProbePoint& p) { return term(p, colour(p)); }},
@@ -388,6 +433,8 @@ const QuantityNames kNames[] = {
     {"lightPosView", {"lightpos", "lightposition", "viewlightpos", "lightposview"}},
     {"viewPos", {"viewpos", "campos", "camerapos", "eyepos", "viewposition", "cameraposition"}},
     {"lightColor", {"lightcolor", "lightcolour"}},
+    {"distance", {"distance", "dist", "d", "lightdistance"}},
+    {"attenuation", {"attenuation", "att", "atten", "falloff"}},
     {"aPos", {"apos"}},
     {"aNormal", {"anormal"}},
     {"uv", {"texcoords", "uv", "texcoord", "tc", "atexcoords", "uvs"}},
@@ -526,6 +573,7 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.lightPos = effectiveLightPosition(expected, 0);
     p.directional = expected.lights.at(0).kind == LightKind::Directional;
     p.lightDirection = expected.lights.at(0).direction;
+    p.attenuationTerms = expected.lights.at(0).attenuation;
     p.viewPos = viewerPosition(expected);
     p.lightColor = expected.lights.at(0).color;
     p.objectColor = p.ledger.material.color;

@@ -32,6 +32,9 @@ struct ProbePoint {
     // direction to it is -lightDirection at every point, and it has no position.
     bool directional = false;
     glm::vec3 lightDirection{0.0f};
+    // A positioned light's constant, linear and quadratic terms (Light casters' point light):
+    // (1, 0, 0) is none.
+    glm::vec3 attenuationTerms{1.0f, 0.0f, 0.0f};
     float shininess = 32.0f;
     // The reference's ledger of the expected scene (the learner's constants): its terms.
     PixelLedger ledger;

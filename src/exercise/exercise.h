@@ -31,6 +31,9 @@ struct ExerciseTraits {
     ExerciseUniforms uniforms = ExerciseUniforms::Constants;
     // The light caster the battery's light is (Light casters: a directional light).
     LightKind light = LightKind::Point;
+    // The battery's light fades with distance, as Light casters' point light: 1 / (1 + 0.09 d +
+    // 0.032 d^2), each term times it.
+    bool attenuated = false;
 
     // The images are held to the reference at the uniforms as phonglab sets them; what is
     // found of them are scales (1: as set).

@@ -21,6 +21,7 @@ constexpr ExerciseTraits kMaps{.uniforms = ExerciseUniforms::Maps};
 
 constexpr ExerciseTraits kDirectional{.uniforms = ExerciseUniforms::Maps,
                                       .light = LightKind::Directional};
+constexpr ExerciseTraits kPointAttenuated{.uniforms = ExerciseUniforms::Maps, .attenuated = true};
 constexpr ExerciseMaps kCrate{"builtin:crate", "builtin:crate-specular", "", ""};
 
 const ExerciseRow kRows[] = {
@@ -151,6 +152,19 @@ const ExerciseRow kRows[] = {
      kDirectional,
      kCrate,
      {"direction-not-negated", "maps-swapped", "specular-map-unused"}},
+    {"light-casters-point",
+     "Light casters: a point light that fades with distance (light.constant, .linear and "
+     ".quadratic), with the crate's maps",
+     "Light casters, a point light: in the fragment shader, the distance from the fragment to "
+     "light.position, the attenuation 1.0 / (light.constant + light.linear * distance + "
+     "light.quadratic * (distance * distance)), and each of the three terms times it. phonglab "
+     "sets the chapter's constant 1, linear 0.09 and quadratic 0.032, the light's ambient 0.2, "
+     "diffuse 0.5 and specular 1, and binds the crate's maps. The terms are done.",
+     "maps.vert",
+     "light_casters_point.frag",
+     kPointAttenuated,
+     kCrate,
+     {"attenuation-missing", "attenuation-not-squared", "maps-swapped", "specular-map-unused"}},
 };
 
 }  // namespace

@@ -60,6 +60,19 @@ const Slip kSlips[] = {
          Light& l = s.lights.at(0);
          l.direction = -l.direction;
      }},
+    {"attenuation-missing",
+     "no attenuation: each term is to be multiplied by 1.0 / (light.constant + light.linear * "
+     "distance + light.quadratic * (distance * distance)), distance the length of "
+     "light.position - FragPos",
+     [](Scene& s) { s.lights.at(0).attenuation = glm::vec3(1.0f, 0.0f, 0.0f); }},
+    {"attenuation-not-squared",
+     "the distance not squared in the attenuation (light.quadratic * distance): the quadratic "
+     "term is light.quadratic * (distance * distance)",
+     [](Scene& s) {
+         // 1 / (c + l d + q d) is the chapter's formula with a linear term of l + q.
+         glm::vec3& a = s.lights.at(0).attenuation;
+         a = glm::vec3(a.x, a.y + a.z, 0.0f);
+     }},
     {"emission-not-added",
      "the emission map's texel is not in the colour (sampled and never added, or not sampled): "
      "add texture(material.emission, TexCoords).rgb to the result",

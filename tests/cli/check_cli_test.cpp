@@ -518,7 +518,8 @@ TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
                                  : e == "inverted-specular" ? "inverted_specular.frag"
                                  : e == "light-casters-directional"
                                      ? "light_casters_directional.frag"
-                                     : "lighting_maps.frag";
+                                 : e == "light-casters-point" ? "light_casters_point.frag"
+                                                              : "lighting_maps.frag";
     const nlohmann::json ok = check(e, kMapsVert, kData / solution, 0);
     ASSERT_TRUE(ok.is_object()) << e;
     EXPECT_TRUE(ok["passed"].get<bool>()) << e << ": " << ok.dump(1);
@@ -530,7 +531,8 @@ TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
 
 INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
                          testing::Values("lighting-maps", "inverted-specular", "coloured-specular",
-                                         "emission", "light-casters-directional"),
+                                         "emission", "light-casters-directional",
+                                         "light-casters-point"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return caseName(p.param);
                          });
@@ -589,6 +591,17 @@ INSTANTIATE_TEST_SUITE_P(
                  kStarters / "light_casters_directional.frag", "no diffuse or specular term"},
         MapsSlip{"point_light_code", "light-casters-directional", kMapsVert,
                  kData / "lighting_maps.frag", ""},
+        // Light casters' point light: the distance not squared named; the starter (its
+        // attenuation 1) found without any; the ambient left unattenuated fails (its line is
+        // line_analysis_test's); the sun's code (no position, no falloff) fails.
+        MapsSlip{"not_squared", "light-casters-point", kMapsVert,
+                 kData / "light_casters_point_not_squared.frag", "attenuation-not-squared"},
+        MapsSlip{"point_starter", "light-casters-point", kMapsVert,
+                 kStarters / "light_casters_point.frag", "attenuation-missing"},
+        MapsSlip{"ambient_unattenuated", "light-casters-point", kMapsVert,
+                 kData / "light_casters_point_ambient_unattenuated.frag", ""},
+        MapsSlip{"sun_code", "light-casters-point", kMapsVert,
+                 kData / "light_casters_directional.frag", ""},
         // The Materials chapter's shader has colours where the maps are: not this exercise.
         MapsSlip{"materials_colours", "lighting-maps", kData / "phong.vert",
                  kData / "materials.frag", ""}),

@@ -108,7 +108,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"},
                       Solution{"emission", "exercises/maps.vert", "emission.frag"},
                       Solution{"light-casters-directional", "exercises/maps.vert",
-                               "light_casters_directional.frag"}),
+                               "light_casters_directional.frag"},
+                      Solution{"light-casters-point", "exercises/maps.vert",
+                               "light_casters_point.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
         for (char& c : n) c = c == '-' ? '_' : c;
@@ -361,6 +363,26 @@ TEST_F(LineAnalysisTest, AnUnnegatedLightDirectionIsNamedAtItsLine) {
     EXPECT_EQ(a.analysis.first->variable, "lightDir");
     EXPECT_NE(a.analysis.first->relation.find("light.direction not negated"), std::string::npos)
         << a.analysis.first->relation;
+}
+
+// Light casters' point light: the attenuation's distance not squared is named at its line, and
+// the ambient left unattenuated at the colour's line, each with what it is.
+TEST_F(LineAnalysisTest, TheAttenuationsSlipsAreNamedAtTheirLines) {
+    const std::string vs = dataFile("exercises/maps.vert");
+    const Analysed squared =
+        analyse("light-casters-point", vs, dataFile("light_casters_point_not_squared.frag"));
+    ASSERT_TRUE(squared.analysis.first) << table(squared.analysis);
+    EXPECT_EQ(squared.analysis.first->line, 47) << table(squared.analysis);
+    EXPECT_EQ(squared.analysis.first->variable, "attenuation");
+    EXPECT_NE(squared.analysis.first->relation.find("not squared"), std::string::npos)
+        << squared.analysis.first->relation;
+    const Analysed ambient = analyse("light-casters-point", vs,
+                                     dataFile("light_casters_point_ambient_unattenuated.frag"));
+    ASSERT_TRUE(ambient.analysis.first) << table(ambient.analysis);
+    EXPECT_EQ(ambient.analysis.first->variable, "result") << table(ambient.analysis);
+    EXPECT_NE(ambient.analysis.first->relation.find("ambient term not attenuated"),
+              std::string::npos)
+        << ambient.analysis.first->relation;
 }
 
 // A loop that runs past the trace's most floats: the values up to there are shown, and the

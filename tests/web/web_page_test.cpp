@@ -935,7 +935,10 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
           Case{"emission", "emission_not_added.frag", "emission-not-added"},
           Case{"light-casters-directional", "light_casters_directional.frag", nullptr},
           Case{"light-casters-directional", "light_casters_directional_not_negated.frag",
-               "direction-not-negated"}}) {
+               "direction-not-negated"},
+          Case{"light-casters-point", "light_casters_point.frag", nullptr},
+          Case{"light-casters-point", "light_casters_point_not_squared.frag",
+               "attenuation-not-squared"}}) {
         const std::string built =
             browser_
                 ->evaluate("phonglab.program(" + nlohmann::json(read(vert)).dump() + ", " +
