@@ -3,7 +3,10 @@
 #include "exercise/battery.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string_view>
+
+#include <glm/geometric.hpp>
 
 #include "scene/material_table.h"
 #include "scene/scene_flags.h"
@@ -74,6 +77,49 @@ std::string negated(const std::string& xyz) {
     return out;
 }
 
+// "0.5", "-1.25": a battery's number, as short as it reads back.
+std::string number(float v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", static_cast<double>(v));
+    return text;
+}
+std::string vec3Text(const glm::vec3& v) {
+    return number(v.x) + "," + number(v.y) + "," + number(v.z);
+}
+
+// Light casters' flashlight: the light at the scene's camera, shining where it looks, with the
+// chapter's cut-offs (12.5 and 17.5 degrees), terms (ambient 0.1, diffuse 0.8, specular 1;
+// every fourth scene's in colours of its own) and attenuation, aimed at the object's centre.
+// Every third scene aims it a little past the centre, so that the cone's edge crosses the
+// object, and every third after that further still, the object half outside it. No light
+// cube: it would be at the eye.
+std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::size_t i) {
+    std::vector<std::string> rest;
+    for (std::size_t k = 0; k < flags.size(); ++k) {
+        if (flags[k] == "--light" || flags[k] == "--light-pos") {
+            ++k;
+            continue;
+        }
+        rest.push_back(flags[k]);
+    }
+    const Scene scene = sceneFromArgs(rest);
+    const Camera& camera = scene.camera;
+    // Aimed at the object (the battery's cameras look near it, not at it).
+    const glm::vec3 forward = scene.objects.at(0).translate - camera.position;
+    const glm::vec3 side = glm::normalize(glm::cross(forward, camera.up));
+    // tan 6 and tan 12 degrees to the side.
+    const float off = i % 3 == 1 ? 0.105f : i % 3 == 2 ? 0.213f : 0.0f;
+    const glm::vec3 direction = forward + off * glm::length(forward) * side;
+    const std::string terms = i % 4 == 3
+                                  ? "ambient=0.12,0.08,0.05:diffuse=0.7,0.8,0.9:specular=1,0.9,0.6"
+                                  : "ambient=0.1,0.1,0.1:diffuse=0.8,0.8,0.8:specular=1,1,1";
+    rest.insert(rest.end(), {"--light-cubes", "off", "--light",
+                             "spot:position=" + vec3Text(camera.position) +
+                                 ":direction=" + vec3Text(direction) +
+                                 ":cutoff=12.5,17.5:" + terms + ":attenuation=1,0.09,0.032"});
+    return rest;
+}
+
 }  // namespace
 
 std::vector<BatteryScene> exerciseBattery(Exercise e) {
@@ -124,6 +170,7 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             }
         }
         flags.insert(flags.end(), rowFlags.begin(), rowFlags.end());
+        if (e->traits.light == LightKind::Spot) flags = withFlashlight(flags, i);
         out.push_back({name, flags, sceneFromArgs(flags)});
     }
     return out;

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "scene/lighting_frame.h"
 
@@ -58,6 +59,14 @@ float attenuationAt(const ProbePoint& p, bool squared = true) {
     const float d = lightDistance(p);
     const glm::vec3& a = p.attenuationTerms;
     return 1.0f / (a.x + a.y * d + a.z * (squared ? d * d : d));
+}
+// The spot's theta, dot(L, normalize(-light.direction)), and its intensity (clamped or not).
+float spotTheta(const ProbePoint& p) {
+    return glm::dot(glm::normalize(Lu(p)), glm::normalize(-p.lightDirection));
+}
+float spotIntensityAt(const ProbePoint& p, bool clamped = true) {
+    const float i = (spotTheta(p) - p.cosOuter) / (p.cosInner - p.cosOuter);
+    return clamped ? std::clamp(i, 0.0f, 1.0f) : i;
 }
 glm::vec3 Vu(const ProbePoint& p) {
     return p.viewPos - p.position;
@@ -148,253 +157,300 @@ using enum QuantityForm;
 using enum QuantityFit;
 
 // The rows. Order matters only among forms that fit the same values: earlier is preferred.
-const QuantityRow kRows[] = {
-    // The vertex's attributes at the pixel, and the texture coordinates.
-    {"aPos", "aPos", true, Value, Exact, "aPos, the position in model space",
-     [](const ProbePoint& p) { return v3(aPos(p)); }},
-    {"aNormal", "aNormal", true, Value, Exact, "aNormal, the normal in model space",
-     [](const ProbePoint& p) { return v3(aNormal(p)); }},
-    {"uv", "uv", true, Value, Exact, "TexCoords, the texture coordinates",
-     [](const ProbePoint& p) {
-         return p.ledger.maps && p.termsKnown ? Floats{p.ledger.maps->uv.x, p.ledger.maps->uv.y}
-                                              : Floats{};
-     }},
-    // The maps' texels as texture() gives them (alpha 1: the maps are RGB).
-    {"texelDiffuse", "texelDiffuse", true, Value, Exact,
-     "the diffuse map's texel: texture(material.diffuse, TexCoords)",
-     [](const ProbePoint& p) { return texel(p, &MapTexels::diffuse); }, -1, kTexelTolerance},
-    {"texelSpecular", "texelSpecular", true, Value, Exact,
-     "the specular map's texel: texture(material.specular, TexCoords)",
-     [](const ProbePoint& p) { return texel(p, &MapTexels::specular); }, -1, kTexelTolerance},
-    {"texelEmission", "texelEmission", true, Value, Exact,
-     "the emission map's texel: texture(material.emission, TexCoords)",
-     [](const ProbePoint& p) { return texel(p, &MapTexels::emission); }, -1, kTexelTolerance},
-    {"emission", "emission", true, Value, Exact,
-     "the emission: texture(material.emission, TexCoords).rgb",
-     [](const ProbePoint& p) {
-         const Floats t = texel(p, &MapTexels::emission);
-         return t.empty() ? t : Floats{t[0], t[1], t[2]};
-     },
-     -1, kTexelTolerance},
-    // Where the fragment is, and its normal.
-    {"P", "P", true, Point, Exact, "FragPos, the fragment's position",
-     [](const ProbePoint& p) { return v3(p.position); }},
-    {"clip", "clip", true, Value, Exact, "gl_Position, the clip-space position",
-     [](const ProbePoint& p) { return v4(clip(p)); }},
-    {"Ni", "Ni", true, Direction, Exact, "Normal, the normal through the normal matrix",
-     [](const ProbePoint& p) { return v3(p.normalInterpolated); }},
-    {"N", "N", true, Direction, Exact, "norm, the unit normal: normalize(Normal)",
-     [](const ProbePoint& p) { return v3(N(p)); }},
-    {"lightPosView", "lightPosView", true, Value, Exact,
-     "the light's position in view space: view * vec4(lightPos, 1.0)",
-     [](const ProbePoint& p) {
-         if (p.directional) return Floats{};
-         return v3(glm::vec3(p.view * glm::vec4(p.lightPos, 1.0f)));
-     }},
-    // The uniforms as a program copies them (a struct's member, a local).
-    {"lightPos", "lightPos", true, Point, Exact, "lightPos, the light's position",
-     [](const ProbePoint& p) { return p.directional ? Floats{} : v3(p.lightPos); }},
-    {"viewPos", "viewPos", true, Point, Exact, "viewPos, the camera's position",
-     [](const ProbePoint& p) { return v3(p.viewPos); }},
-    {"lightColor", "lightColor", true, Value, Exact, "lightColor, the light's colour",
-     [](const ProbePoint& p) { return v3(p.lightColor); }},
-    // The vectors of the lighting.
-    {"Lu", "Lu", true, Direction, Exact, "lightPos - FragPos, towards the light",
-     [](const ProbePoint& p) { return v3(Lu(p)); }},
-    {"L", "L", true, Direction, Exact, "L, the unit vector to the light",
-     [](const ProbePoint& p) { return v3(L(p)); }},
-    {"Vu", "Vu", true, Direction, Exact, "viewPos - FragPos, towards the viewer",
-     [](const ProbePoint& p) { return v3(Vu(p)); }},
-    {"V", "V", true, Direction, Exact, "V, the unit vector to the viewer",
-     [](const ProbePoint& p) { return v3(V(p)); }},
-    {"R", "R", true, Direction, Exact, "R, the light reflected: reflect(-lightDir, norm)",
-     [](const ProbePoint& p) { return v3(R(p)); }},
-    {"H", "H", true, Direction, Exact, "H, the halfway vector: normalize(lightDir + viewDir)",
-     [](const ProbePoint& p) { return v3(H(p)); }},
-    // The factors.
-    {"NdotL", "NdotL", true, Value, Exact, "dot(N, L)",
-     [](const ProbePoint& p) { return s1(glm::dot(N(p), L(p))); }},
-    {"diff", "diff", true, Value, Exact, "the diffuse factor max(dot(N, L), 0.0)",
-     [](const ProbePoint& p) { return s1(std::max(glm::dot(N(p), L(p)), 0.0f)); }},
-    {"RdotV", "RdotV", true, Value, Exact, "dot(V, R)",
-     [](const ProbePoint& p) { return s1(glm::dot(V(p), R(p))); }},
-    {"NdotH", "NdotH", true, Value, Exact, "dot(N, H)",
-     [](const ProbePoint& p) { return s1(glm::dot(N(p), H(p))); }},
-    {"base", "base", true, Value, Exact, "the specular base max(dot(V, R), 0.0)",
-     [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
-    {"baseBlinn", "base", true, Value, Exact, "the specular base max(dot(N, H), 0.0)",
-     [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
-    {"spec", "spec", true, Value, Power, "the specular factor pow(max(dot(V, R), 0.0), shininess)",
-     [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
-    {"specBlinn", "spec", true, Value, Power,
-     "the specular factor pow(max(dot(N, H), 0.0), shininess)",
-     [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
-    // The terms, with and without the object's colour, at the learner's strengths.
-    {"ambient", "ambient", true, Value, Scale, "the ambient term: ambientStrength * lightColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).ambient)); }},
-    {"ambientOc", "ambient", true, Value, Scale, "the ambient term times objectColor",
-     [](const ProbePoint& p) { return term(p, termsAt(p).ambient); }},
-    {"diffuse", "diffuse", true, Value, Scale, "the diffuse term: diff * lightColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).diffuse)); }},
-    {"diffuseOc", "diffuse", true, Value, Scale, "the diffuse term times objectColor",
-     [](const ProbePoint& p) { return term(p, termsAt(p).diffuse); }},
-    {"specular", "specular", true, Value, Scale,
-     "the specular term: specularStrength * spec * lightColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).specular)); }},
-    {"specularOc", "specular", true, Value, Scale, "the specular term times objectColor",
-     [](const ProbePoint& p) { return term(p, termsAt(p).specular); }},
-    // Light casters' attenuation, and the terms before it (the chapter multiplies each by it
-    // last): after the terms, which win a tie where a light has none.
-    {"distance", "distance", true, Value, Exact,
-     "distance, the light's: length(light.position - FragPos)",
-     [](const ProbePoint& p) { return p.directional ? Floats{} : s1(lightDistance(p)); }},
-    {"attenuation", "attenuation", true, Value, Exact,
-     "the attenuation: 1.0 / (light.constant + light.linear * distance + light.quadratic * "
-     "(distance * distance))",
-     [](const ProbePoint& p) { return p.directional ? Floats{} : s1(attenuationAt(p)); }},
-    {"attenuation-not-squared", "attenuation", false, Value, Exact,
-     "the attenuation with the distance not squared: light.quadratic * distance, where "
-     "light.quadratic * (distance * distance) is due",
-     [](const ProbePoint& p) { return p.directional ? Floats{} : s1(attenuationAt(p, false)); }},
-    {"ambientUnattenuated", "ambient", true, Value, Scale,
-     "the ambient term before the attenuation",
-     [](const ProbePoint& p) {
-         return term(p, withoutObject(p, termsAt(p).ambient / attenuationAt(p)));
-     }},
-    {"diffuseUnattenuated", "diffuse", true, Value, Scale,
-     "the diffuse term before the attenuation",
-     [](const ProbePoint& p) {
-         return term(p, withoutObject(p, termsAt(p).diffuse / attenuationAt(p)));
-     }},
-    {"specularUnattenuated", "specular", true, Value, Scale,
-     "the specular term before the attenuation",
-     [](const ProbePoint& p) {
-         return term(p, withoutObject(p, termsAt(p).specular / attenuationAt(p)));
-     }},
-    {"result-ambient-unattenuated", "result", false, Value, Exact,
-     "the colour with the ambient term not attenuated: ambient *= attenuation is missing",
-     [](const ProbePoint& p) {
-         const Terms3 t = termsAt(p);
-         return term(p, t.ambient / attenuationAt(p) + t.diffuse + t.specular +
-                            (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
-     }},
-    {"result", "result", true, Value, Exact,
-     "the colour: (ambient + diffuse + specular) * objectColor",
-     [](const ProbePoint& p) { return term(p, colour(p)); }},
-    {"FragColor", "FragColor", true, Value, Exact, "FragColor = vec4(result, 1.0)",
-     [](const ProbePoint& p) { return p.termsKnown ? v4(glm::vec4(colour(p), 1.0f)) : Floats{}; }},
-    {"lighting", "lighting", true, Value, Exact,
-     "the light's sum ambient + diffuse + specular, before objectColor",
-     [](const ProbePoint& p) {
-         const Terms3 t = termsAt(p);
-         return term(p, withoutObject(p, t.ambient + t.diffuse + t.specular));
-     }},
-    // The same at strengths of the learner's own (explain's scene has its own).
-    {"resultTerms", "result", true, Value, Terms,
-     "the colour: (ambient + diffuse + specular) * objectColor",
-     [](const ProbePoint& p) { return terms(p, false); }},
-    {"FragColorTerms", "FragColor", true, Value, Terms, "FragColor = vec4(result, 1.0)",
-     [](const ProbePoint& p) { return terms(p, true); }},
-    // Wrong forms. FragPos:
-    {"P-model", "P", false, Value, Exact,
-     "FragPos in model space: the model matrix is not applied (FragPos = aPos)",
-     [](const ProbePoint& p) { return v3(aPos(p)); }},
-    {"P-clip", "P", false, Value, Exact,
-     "FragPos in clip space (projection * view * model), where the lighting needs world space",
-     [](const ProbePoint& p) { return v3(glm::vec3(clip(p))); }},
-    {"P-ndc", "P", false, Value, Exact,
-     "FragPos in normalized device coordinates (clip space divided by w)",
-     [](const ProbePoint& p) {
-         const glm::vec4 c = clip(p);
-         return v3(glm::vec3(c) / c.w);
-     }},
-    // The normal:
-    {"Ni-model", "Ni", false, Value, Exact,
-     "the model-space normal: the normal matrix is not applied (Normal = aNormal)",
-     [](const ProbePoint& p) { return v3(aNormal(p)); }},
-    {"N-model", "N", false, Value, Exact,
-     "the model-space normal, normalized: the normal matrix is not applied",
-     [](const ProbePoint& p) { return v3(glm::normalize(aNormal(p))); }},
-    {"Ni-mat3", "Ni", false, Value, Exact,
-     "the normal through mat3(model), not the normal matrix transpose(inverse(mat3(model))): "
-     "tilted where the object is scaled unevenly",
-     [](const ProbePoint& p) { return v3(glm::mat3(p.model) * aNormal(p)); }},
-    {"N-mat3", "N", false, Value, Exact,
-     "the normal through mat3(model), normalized, not through the normal matrix: tilted where "
-     "the object is scaled unevenly",
-     [](const ProbePoint& p) { return v3(glm::normalize(glm::mat3(p.model) * aNormal(p))); }},
-    {"Ni-point", "Ni", false, Value, Exact,
-     "the normal as a point (w = 1.0): the model's translation is added to it",
-     [](const ProbePoint& p) { return v3(glm::vec3(p.model * glm::vec4(aNormal(p), 1.0f))); }},
-    {"N-point", "N", false, Value, Exact,
-     "the normal as a point (w = 1.0), normalized: the model's translation is added to it",
-     [](const ProbePoint& p) {
-         return v3(glm::normalize(glm::vec3(p.model * glm::vec4(aNormal(p), 1.0f))));
-     }},
-    {"N-unnormalized", "N", false, Direction, Exact,
-     "the normal as interpolated, not normalized: normalize(Normal) is missing",
-     [](const ProbePoint& p) { return v3(p.normalInterpolated); }},
-    // The light and view vectors:
-    {"L-negated", "L", false, Direction, Exact,
-     "the light direction reversed: normalize(FragPos - lightPos) points from the light",
-     [](const ProbePoint& p) { return v3(-L(p)); }},
-    {"L-unnormalized", "L", false, Direction, Exact,
-     "lightPos - FragPos not normalized: its length is the distance to the light",
-     [](const ProbePoint& p) { return v3(Lu(p)); }},
-    {"L-negated-unnormalized", "L", false, Direction, Exact,
-     "FragPos - lightPos: reversed and not normalized",
-     [](const ProbePoint& p) { return v3(-Lu(p)); }},
-    {"L-mixed", "L", false, Value, Exact,
-     "lightPos in world space less FragPos in view space: the two are in different spaces",
-     [](const ProbePoint& p) {
-         if (p.directional) return Floats{};
-         return v3(glm::normalize(p.lightPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
-     }},
-    {"V-mixed", "V", false, Value, Exact,
-     "viewPos in world space less FragPos in view space: the two are in different spaces",
-     [](const ProbePoint& p) {
-         return v3(glm::normalize(p.viewPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
-     }},
-    {"V-negated", "V", false, Direction, Exact,
-     "the view direction reversed: normalize(FragPos - viewPos) points from the viewer",
-     [](const ProbePoint& p) { return v3(-V(p)); }},
-    {"V-unnormalized", "V", false, Direction, Exact,
-     "viewPos - FragPos not normalized: its length is the distance to the viewer",
-     [](const ProbePoint& p) { return v3(Vu(p)); }},
-    {"V-negated-unnormalized", "V", false, Direction, Exact,
-     "FragPos - viewPos: reversed and not normalized",
-     [](const ProbePoint& p) { return v3(-Vu(p)); }},
-    {"R-negated", "R", false, Direction, Exact,
-     "reflect(lightDir, norm): reflect() wants the vector from the light, -lightDir",
-     [](const ProbePoint& p) { return v3(-R(p)); }},
-    {"H-unnormalized", "H", false, Direction, Exact, "lightDir + viewDir not normalized",
-     [](const ProbePoint& p) { return v3(L(p) + V(p)); }},
-    // The factors:
-    {"diff-unclamped", "diff", false, Value, Exact,
-     "dot(norm, lightDir) without max(..., 0.0): negative where the face turns from the light",
-     [](const ProbePoint& p) { return s1(glm::dot(N(p), L(p))); }},
-    {"base-unclamped", "base", false, Value, Exact,
-     "dot(viewDir, reflectDir) without max(..., 0.0)",
-     [](const ProbePoint& p) { return s1(glm::dot(V(p), R(p))); }},
-    {"spec-ndotl", "spec", false, Value, Power,
-     "the specular from the diffuse factor max(dot(norm, lightDir), 0.0), not from the view and "
-     "the reflection",
-     [](const ProbePoint& p) { return s1(std::max(glm::dot(N(p), L(p)), 0.0f)); }},
-    // The terms:
-    {"ambient-uncoloured", "ambient", false, Value, Scale,
-     "the ambient strength alone: lightColor is not applied",
-     [](const ProbePoint&) { return v3(glm::vec3(1.0f)); }},
-    {"diffuse-uncoloured", "diffuse", false, Value, Scale,
-     "the diffuse factor alone: lightColor is not applied",
-     [](const ProbePoint& p) { return v3(glm::vec3(std::max(glm::dot(N(p), L(p)), 0.0f))); }},
-    {"result-no-emission", "result", false, Value, Exact,
-     "the lit colour without the emission: the emission map's texel is not added",
-     [](const ProbePoint& p) {
-         const Terms3 t = termsAt(p);
-         return term(p, t.ambient + t.diffuse + t.specular);
-     }},
-    {"result-no-object", "result", false, Value, Exact, "the terms' sum without objectColor",
-     [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
+const QuantityRow kRows[] =
+    {
+        // The vertex's attributes at the pixel, and the texture coordinates.
+        {"aPos", "aPos", true, Value, Exact, "aPos, the position in model space",
+         [](const ProbePoint& p) { return v3(aPos(p)); }},
+        {"aNormal", "aNormal", true, Value, Exact, "aNormal, the normal in model space",
+         [](const ProbePoint& p) { return v3(aNormal(p)); }},
+        {"uv", "uv", true, Value, Exact, "TexCoords, the texture coordinates",
+         [](const ProbePoint& p) {
+             return p.ledger.maps && p.termsKnown ? Floats{p.ledger.maps->uv.x, p.ledger.maps->uv.y}
+                                                  : Floats{};
+         }},
+        // The maps' texels as texture() gives them (alpha 1: the maps are RGB).
+        {"texelDiffuse", "texelDiffuse", true, Value, Exact,
+         "the diffuse map's texel: texture(material.diffuse, TexCoords)",
+         [](const ProbePoint& p) { return texel(p, &MapTexels::diffuse); }, -1, kTexelTolerance},
+        {"texelSpecular", "texelSpecular", true, Value, Exact,
+         "the specular map's texel: texture(material.specular, TexCoords)",
+         [](const ProbePoint& p) { return texel(p, &MapTexels::specular); }, -1, kTexelTolerance},
+        {"texelEmission", "texelEmission", true, Value, Exact,
+         "the emission map's texel: texture(material.emission, TexCoords)",
+         [](const ProbePoint& p) { return texel(p, &MapTexels::emission); }, -1, kTexelTolerance},
+        {"emission", "emission", true, Value, Exact,
+         "the emission: texture(material.emission, TexCoords).rgb",
+         [](const ProbePoint& p) {
+             const Floats t = texel(p, &MapTexels::emission);
+             return t.empty() ? t : Floats{t[0], t[1], t[2]};
+         },
+         -1, kTexelTolerance},
+        // Where the fragment is, and its normal.
+        {"P", "P", true, Point, Exact, "FragPos, the fragment's position",
+         [](const ProbePoint& p) { return v3(p.position); }},
+        {"clip", "clip", true, Value, Exact, "gl_Position, the clip-space position",
+         [](const ProbePoint& p) { return v4(clip(p)); }},
+        {"Ni", "Ni", true, Direction, Exact, "Normal, the normal through the normal matrix",
+         [](const ProbePoint& p) { return v3(p.normalInterpolated); }},
+        {"N", "N", true, Direction, Exact, "norm, the unit normal: normalize(Normal)",
+         [](const ProbePoint& p) { return v3(N(p)); }},
+        {"lightPosView", "lightPosView", true, Value, Exact,
+         "the light's position in view space: view * vec4(lightPos, 1.0)",
+         [](const ProbePoint& p) {
+             if (p.directional) return Floats{};
+             return v3(glm::vec3(p.view * glm::vec4(p.lightPos, 1.0f)));
+         }},
+        // The uniforms as a program copies them (a struct's member, a local).
+        {"lightPos", "lightPos", true, Point, Exact, "lightPos, the light's position",
+         [](const ProbePoint& p) { return p.directional ? Floats{} : v3(p.lightPos); }},
+        {"viewPos", "viewPos", true, Point, Exact, "viewPos, the camera's position",
+         [](const ProbePoint& p) { return v3(p.viewPos); }},
+        {"lightColor", "lightColor", true, Value, Exact, "lightColor, the light's colour",
+         [](const ProbePoint& p) { return v3(p.lightColor); }},
+        // The vectors of the lighting.
+        {"Lu", "Lu", true, Direction, Exact, "lightPos - FragPos, towards the light",
+         [](const ProbePoint& p) { return v3(Lu(p)); }},
+        {"L", "L", true, Direction, Exact, "L, the unit vector to the light",
+         [](const ProbePoint& p) { return v3(L(p)); }},
+        {"Vu", "Vu", true, Direction, Exact, "viewPos - FragPos, towards the viewer",
+         [](const ProbePoint& p) { return v3(Vu(p)); }},
+        {"V", "V", true, Direction, Exact, "V, the unit vector to the viewer",
+         [](const ProbePoint& p) { return v3(V(p)); }},
+        {"R", "R", true, Direction, Exact, "R, the light reflected: reflect(-lightDir, norm)",
+         [](const ProbePoint& p) { return v3(R(p)); }},
+        {"H", "H", true, Direction, Exact, "H, the halfway vector: normalize(lightDir + viewDir)",
+         [](const ProbePoint& p) { return v3(H(p)); }},
+        // The factors.
+        {"NdotL", "NdotL", true, Value, Exact, "dot(N, L)",
+         [](const ProbePoint& p) { return s1(glm::dot(N(p), L(p))); }},
+        {"diff", "diff", true, Value, Exact, "the diffuse factor max(dot(N, L), 0.0)",
+         [](const ProbePoint& p) { return s1(std::max(glm::dot(N(p), L(p)), 0.0f)); }},
+        {"RdotV", "RdotV", true, Value, Exact, "dot(V, R)",
+         [](const ProbePoint& p) { return s1(glm::dot(V(p), R(p))); }},
+        {"NdotH", "NdotH", true, Value, Exact, "dot(N, H)",
+         [](const ProbePoint& p) { return s1(glm::dot(N(p), H(p))); }},
+        {"base", "base", true, Value, Exact, "the specular base max(dot(V, R), 0.0)",
+         [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
+        {"baseBlinn", "base", true, Value, Exact, "the specular base max(dot(N, H), 0.0)",
+         [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
+        {"spec", "spec", true, Value, Power,
+         "the specular factor pow(max(dot(V, R), 0.0), shininess)",
+         [](const ProbePoint& p) { return s1(phongBase(p)); }, 0},
+        {"specBlinn", "spec", true, Value, Power,
+         "the specular factor pow(max(dot(N, H), 0.0), shininess)",
+         [](const ProbePoint& p) { return s1(blinnBase(p)); }, 1},
+        // The terms, with and without the object's colour, at the learner's strengths.
+        {"ambient", "ambient", true, Value, Scale, "the ambient term: ambientStrength * lightColor",
+         [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).ambient)); }},
+        {"ambientOc", "ambient", true, Value, Scale, "the ambient term times objectColor",
+         [](const ProbePoint& p) { return term(p, termsAt(p).ambient); }},
+        {"diffuse", "diffuse", true, Value, Scale, "the diffuse term: diff * lightColor",
+         [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).diffuse)); }},
+        {"diffuseOc", "diffuse", true, Value, Scale, "the diffuse term times objectColor",
+         [](const ProbePoint& p) { return term(p, termsAt(p).diffuse); }},
+        {"specular", "specular", true, Value, Scale,
+         "the specular term: specularStrength * spec * lightColor",
+         [](const ProbePoint& p) { return term(p, withoutObject(p, termsAt(p).specular)); }},
+        {"specularOc", "specular", true, Value, Scale, "the specular term times objectColor",
+         [](const ProbePoint& p) { return term(p, termsAt(p).specular); }},
+        // Light casters' attenuation, and the terms before it (the chapter multiplies each by it
+        // last): after the terms, which win a tie where a light has none.
+        {"distance", "distance", true, Value, Exact,
+         "distance, the light's: length(light.position - FragPos)",
+         [](const ProbePoint& p) { return p.directional ? Floats{} : s1(lightDistance(p)); }},
+        {"attenuation", "attenuation", true, Value, Exact,
+         "the attenuation: 1.0 / (light.constant + light.linear * distance + light.quadratic * "
+         "(distance * distance))",
+         [](const ProbePoint& p) { return p.directional ? Floats{} : s1(attenuationAt(p)); }},
+        {"attenuation-not-squared", "attenuation", false, Value, Exact,
+         "the attenuation with the distance not squared: light.quadratic * distance, where "
+         "light.quadratic * (distance * distance) is due",
+         [](const ProbePoint& p) {
+             return p.directional ? Floats{} : s1(attenuationAt(p, false));
+         }},
+        {"spotDir", "spotDir", true, Direction, Exact,
+         "the spot's direction towards the light: normalize(-light.direction)",
+         [](const ProbePoint& p) {
+             return p.spot ? v3(glm::normalize(-p.lightDirection)) : Floats{};
+         }},
+        {"spotDir-unnegated", "spotDir", false, Direction, Exact,
+         "light.direction as it is: it points from the light; normalize(-light.direction) points "
+         "to it, as lightDir does",
+         [](const ProbePoint& p) {
+             return p.spot ? v3(glm::normalize(p.lightDirection)) : Floats{};
+         }},
+        {"theta", "theta", true, Value, Exact,
+         "theta, the angle's cosine: dot(lightDir, normalize(-light.direction))",
+         [](const ProbePoint& p) { return p.spot ? s1(spotTheta(p)) : Floats{}; }},
+        {"theta-unnegated", "theta", false, Value, Exact,
+         "theta from light.direction as it is: dot(lightDir, normalize(light.direction)); the "
+         "spot's direction is from the light, negate it to compare with lightDir",
+         [](const ProbePoint& p) { return p.spot ? s1(-spotTheta(p)) : Floats{}; }},
+        {"intensity", "intensity", true, Value, Exact,
+         "the cone's intensity: clamp((theta - light.outerCutOff) / epsilon, 0.0, 1.0), epsilon "
+         "light.cutOff - light.outerCutOff",
+         [](const ProbePoint& p) { return p.spot ? s1(spotIntensityAt(p)) : Floats{}; }},
+        {"intensity-unclamped", "intensity", false, Value, Exact,
+         "the cone's intensity not clamped: (theta - light.outerCutOff) / epsilon goes below 0 and "
+         "above 1; clamp it to [0, 1]",
+         [](const ProbePoint& p) { return p.spot ? s1(spotIntensityAt(p, false)) : Floats{}; }},
+        // A spot's diffuse and specular terms before its cone and attenuation multiply them.
+        {"diffuseRaw", "diffuse", true, Value, Scale,
+         "the diffuse term before the cone's intensity and the attenuation",
+         [](const ProbePoint& p) {
+             if (!p.spot) return Floats{};
+             return term(p, withoutObject(p, p.unconed.diffuse / attenuationAt(p)));
+         }},
+        {"specularRaw", "specular", true, Value, Scale,
+         "the specular term before the cone's intensity and the attenuation",
+         [](const ProbePoint& p) {
+             if (!p.spot) return Floats{};
+             return term(p, withoutObject(p, p.unconed.specular / attenuationAt(p)));
+         }},
+        {"ambientUnattenuated", "ambient", true, Value, Scale,
+         "the ambient term before the attenuation",
+         [](const ProbePoint& p) {
+             return term(p, withoutObject(p, termsAt(p).ambient / attenuationAt(p)));
+         }},
+        {"diffuseUnattenuated", "diffuse", true, Value, Scale,
+         "the diffuse term before the attenuation",
+         [](const ProbePoint& p) {
+             return term(p, withoutObject(p, termsAt(p).diffuse / attenuationAt(p)));
+         }},
+        {"specularUnattenuated", "specular", true, Value, Scale,
+         "the specular term before the attenuation",
+         [](const ProbePoint& p) {
+             return term(p, withoutObject(p, termsAt(p).specular / attenuationAt(p)));
+         }},
+        {"result-ambient-unattenuated", "result", false, Value, Exact,
+         "the colour with the ambient term not attenuated: ambient *= attenuation is missing",
+         [](const ProbePoint& p) {
+             const Terms3 t = termsAt(p);
+             return term(p, t.ambient / attenuationAt(p) + t.diffuse + t.specular +
+                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+         }},
+        {"result", "result", true, Value, Exact,
+         "the colour: (ambient + diffuse + specular) * objectColor",
+         [](const ProbePoint& p) { return term(p, colour(p)); }},
+        {"FragColor", "FragColor", true, Value, Exact, "FragColor = vec4(result, 1.0)",
+         [](const ProbePoint& p) {
+             return p.termsKnown ? v4(glm::vec4(colour(p), 1.0f)) : Floats{};
+         }},
+        {"lighting", "lighting", true, Value, Exact,
+         "the light's sum ambient + diffuse + specular, before objectColor",
+         [](const ProbePoint& p) {
+             const Terms3 t = termsAt(p);
+             return term(p, withoutObject(p, t.ambient + t.diffuse + t.specular));
+         }},
+        // The same at strengths of the learner's own (explain's scene has its own).
+        {"resultTerms", "result", true, Value, Terms,
+         "the colour: (ambient + diffuse + specular) * objectColor",
+         [](const ProbePoint& p) { return terms(p, false); }},
+        {"FragColorTerms", "FragColor", true, Value, Terms, "FragColor = vec4(result, 1.0)",
+         [](const ProbePoint& p) { return terms(p, true); }},
+        // Wrong forms. FragPos:
+        {"P-model", "P", false, Value, Exact,
+         "FragPos in model space: the model matrix is not applied (FragPos = aPos)",
+         [](const ProbePoint& p) { return v3(aPos(p)); }},
+        {"P-clip", "P", false, Value, Exact,
+         "FragPos in clip space (projection * view * model), where the lighting needs world space",
+         [](const ProbePoint& p) { return v3(glm::vec3(clip(p))); }},
+        {"P-ndc", "P", false, Value, Exact,
+         "FragPos in normalized device coordinates (clip space divided by w)",
+         [](const ProbePoint& p) {
+             const glm::vec4 c = clip(p);
+             return v3(glm::vec3(c) / c.w);
+         }},
+        // The normal:
+        {"Ni-model", "Ni", false, Value, Exact,
+         "the model-space normal: the normal matrix is not applied (Normal = aNormal)",
+         [](const ProbePoint& p) { return v3(aNormal(p)); }},
+        {"N-model", "N", false, Value, Exact,
+         "the model-space normal, normalized: the normal matrix is not applied",
+         [](const ProbePoint& p) { return v3(glm::normalize(aNormal(p))); }},
+        {"Ni-mat3", "Ni", false, Value, Exact,
+         "the normal through mat3(model), not the normal matrix transpose(inverse(mat3(model))): "
+         "tilted where the object is scaled unevenly",
+         [](const ProbePoint& p) { return v3(glm::mat3(p.model) * aNormal(p)); }},
+        {"N-mat3", "N", false, Value, Exact,
+         "the normal through mat3(model), normalized, not through the normal matrix: tilted where "
+         "the object is scaled unevenly",
+         [](const ProbePoint& p) { return v3(glm::normalize(glm::mat3(p.model) * aNormal(p))); }},
+        {"Ni-point", "Ni", false, Value, Exact,
+         "the normal as a point (w = 1.0): the model's translation is added to it",
+         [](const ProbePoint& p) { return v3(glm::vec3(p.model * glm::vec4(aNormal(p), 1.0f))); }},
+        {"N-point", "N", false, Value, Exact,
+         "the normal as a point (w = 1.0), normalized: the model's translation is added to it",
+         [](const ProbePoint& p) {
+             return v3(glm::normalize(glm::vec3(p.model * glm::vec4(aNormal(p), 1.0f))));
+         }},
+        {"N-unnormalized", "N", false, Direction, Exact,
+         "the normal as interpolated, not normalized: normalize(Normal) is missing",
+         [](const ProbePoint& p) { return v3(p.normalInterpolated); }},
+        // The light and view vectors:
+        {"L-negated", "L", false, Direction, Exact,
+         "the light direction reversed: normalize(FragPos - lightPos) points from the light",
+         [](const ProbePoint& p) { return v3(-L(p)); }},
+        {"L-unnormalized", "L", false, Direction, Exact,
+         "lightPos - FragPos not normalized: its length is the distance to the light",
+         [](const ProbePoint& p) { return v3(Lu(p)); }},
+        {"L-negated-unnormalized", "L", false, Direction, Exact,
+         "FragPos - lightPos: reversed and not normalized",
+         [](const ProbePoint& p) { return v3(-Lu(p)); }},
+        {"L-mixed", "L", false, Value, Exact,
+         "lightPos in world space less FragPos in view space: the two are in different spaces",
+         [](const ProbePoint& p) {
+             if (p.directional) return Floats{};
+             return v3(
+                 glm::normalize(p.lightPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
+         }},
+        {"V-mixed", "V", false, Value, Exact,
+         "viewPos in world space less FragPos in view space: the two are in different spaces",
+         [](const ProbePoint& p) {
+             return v3(glm::normalize(p.viewPos - glm::vec3(p.view * glm::vec4(p.position, 1.0f))));
+         }},
+        {"V-negated", "V", false, Direction, Exact,
+         "the view direction reversed: normalize(FragPos - viewPos) points from the viewer",
+         [](const ProbePoint& p) { return v3(-V(p)); }},
+        {"V-unnormalized", "V", false, Direction, Exact,
+         "viewPos - FragPos not normalized: its length is the distance to the viewer",
+         [](const ProbePoint& p) { return v3(Vu(p)); }},
+        {"V-negated-unnormalized", "V", false, Direction, Exact,
+         "FragPos - viewPos: reversed and not normalized",
+         [](const ProbePoint& p) { return v3(-Vu(p)); }},
+        {"R-negated", "R", false, Direction, Exact,
+         "reflect(lightDir, norm): reflect() wants the vector from the light, -lightDir",
+         [](const ProbePoint& p) { return v3(-R(p)); }},
+        {"H-unnormalized", "H", false, Direction, Exact, "lightDir + viewDir not normalized",
+         [](const ProbePoint& p) { return v3(L(p) + V(p)); }},
+        // The factors:
+        {"diff-unclamped", "diff", false, Value, Exact,
+         "dot(norm, lightDir) without max(..., 0.0): negative where the face turns from the light",
+         [](const ProbePoint& p) { return s1(glm::dot(N(p), L(p))); }},
+        {"base-unclamped", "base", false, Value, Exact,
+         "dot(viewDir, reflectDir) without max(..., 0.0)",
+         [](const ProbePoint& p) { return s1(glm::dot(V(p), R(p))); }},
+        {"spec-ndotl", "spec", false, Value, Power,
+         "the specular from the diffuse factor max(dot(norm, lightDir), 0.0), not from the view "
+         "and "
+         "the reflection",
+         [](const ProbePoint& p) { return s1(std::max(glm::dot(N(p), L(p)), 0.0f)); }},
+        // The terms:
+        {"ambient-uncoloured", "ambient", false, Value, Scale,
+         "the ambient strength alone: lightColor is not applied",
+         [](const ProbePoint&) { return v3(glm::vec3(1.0f)); }},
+        {"diffuse-uncoloured", "diffuse", false, Value, Scale,
+         "the diffuse factor alone: lightColor is not applied",
+         [](const ProbePoint& p) { return v3(glm::vec3(std::max(glm::dot(N(p), L(p)), 0.0f))); }},
+        {"result-no-emission", "result", false, Value, Exact,
+         "the lit colour without the emission: the emission map's texel is not added",
+         [](const ProbePoint& p) {
+             const Terms3 t = termsAt(p);
+             return term(p, t.ambient + t.diffuse + t.specular);
+         }},
+        {"result-no-object", "result", false, Value, Exact, "the terms' sum without objectColor",
+         [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
 };
 
 // The names that say which quantity a variable is, lower case without underscores.
@@ -435,6 +491,8 @@ const QuantityNames kNames[] = {
     {"lightColor", {"lightcolor", "lightcolour"}},
     {"distance", {"distance", "dist", "d", "lightdistance"}},
     {"attenuation", {"attenuation", "att", "atten", "falloff"}},
+    {"theta", {"theta", "costheta", "angle", "cosangle"}},
+    {"intensity", {"intensity", "spotintensity", "spot", "cone", "spotfactor"}},
     {"aPos", {"apos"}},
     {"aNormal", {"anormal"}},
     {"uv", {"texcoords", "uv", "texcoord", "tc", "atexcoords", "uvs"}},
@@ -574,6 +632,16 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.directional = expected.lights.at(0).kind == LightKind::Directional;
     p.lightDirection = expected.lights.at(0).direction;
     p.attenuationTerms = expected.lights.at(0).attenuation;
+    if (expected.lights.at(0).kind == LightKind::Spot && p.onObject) {
+        p.spot = true;
+        const glm::vec2 degrees = expected.lights.at(0).cutoffDegrees;
+        p.cosInner = std::cos(glm::radians(degrees.x));
+        p.cosOuter = std::cos(glm::radians(degrees.y));
+        Scene point = expected;
+        point.lights.at(0).kind = LightKind::Point;
+        const PixelLedger l = referenceLedger(point, x, y);
+        if (!l.lights.empty()) p.unconed = l.lights[0];
+    }
     p.viewPos = viewerPosition(expected);
     p.lightColor = expected.lights.at(0).color;
     p.objectColor = p.ledger.material.color;

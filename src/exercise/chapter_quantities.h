@@ -35,6 +35,11 @@ struct ProbePoint {
     // A positioned light's constant, linear and quadratic terms (Light casters' point light):
     // (1, 0, 0) is none.
     glm::vec3 attenuationTerms{1.0f, 0.0f, 0.0f};
+    // A spot light (Light casters' flashlight): its cone's cosines, and the light's terms as a
+    // point light at its place gives them (the terms before the cone's intensity).
+    bool spot = false;
+    float cosInner = 1.0f, cosOuter = 0.0f;
+    LightLedger unconed;
     float shininess = 32.0f;
     // The reference's ledger of the expected scene (the learner's constants): its terms.
     PixelLedger ledger;

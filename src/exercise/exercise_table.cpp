@@ -22,6 +22,8 @@ constexpr ExerciseTraits kMaps{.uniforms = ExerciseUniforms::Maps};
 constexpr ExerciseTraits kDirectional{.uniforms = ExerciseUniforms::Maps,
                                       .light = LightKind::Directional};
 constexpr ExerciseTraits kPointAttenuated{.uniforms = ExerciseUniforms::Maps, .attenuated = true};
+constexpr ExerciseTraits kSpotSoft{
+    .uniforms = ExerciseUniforms::Maps, .light = LightKind::Spot, .attenuated = true};
 constexpr ExerciseMaps kCrate{"builtin:crate", "builtin:crate-specular", "", ""};
 
 const ExerciseRow kRows[] = {
@@ -165,6 +167,22 @@ const ExerciseRow kRows[] = {
      kPointAttenuated,
      kCrate,
      {"attenuation-missing", "attenuation-not-squared", "maps-swapped", "specular-map-unused"}},
+    {"light-casters-spot-soft",
+     "Light casters: the flashlight, a spot light at the camera with a soft edge (light.cutOff "
+     "and light.outerCutOff), attenuated, with the crate's maps",
+     "Light casters, a spot light with a soft edge: in the fragment shader, theta (the cosine "
+     "of the angle between lightDir and the spot's direction: dot(lightDir, "
+     "normalize(-light.direction))), epsilon = light.cutOff - light.outerCutOff, the intensity "
+     "clamp((theta - light.outerCutOff) / epsilon, 0.0, 1.0), and the diffuse and specular "
+     "terms times it. phonglab puts the light at the camera, shining where it looks, with the "
+     "chapter's cut-offs (the cosines of 12.5 and 17.5 degrees), ambient 0.1, diffuse 0.8, "
+     "specular 1 and attenuation 1, 0.09, 0.032. The terms and the attenuation are done.",
+     "maps.vert",
+     "light_casters_spot_soft.frag",
+     kSpotSoft,
+     kCrate,
+     {"spot-direction-not-negated", "attenuation-missing", "attenuation-not-squared",
+      "maps-swapped"}},
 };
 
 }  // namespace

@@ -141,11 +141,17 @@ std::optional<Fit> fitRow(const QuantityRow& row, bool view, bool perVertex,
     switch (row.fit) {
         case QuantityFit::Terms:
             return std::nullopt;  // fitted above
-        case QuantityFit::Exact:
+        case QuantityFit::Exact: {
+            // A quantity that is 0 at every point (the emission without its map) says nothing
+            // of a value that is 0 too: the value is a constant.
+            bool zero = true;
             for (std::size_t i = 0; i < v.size(); ++i) {
                 if (!near(v[i], q[i], tol)) return std::nullopt;
+                for (float x : q[i]) zero = zero && std::fabs(x) < 1e-6f;
             }
+            if (zero) return std::nullopt;
             return f;
+        }
         case QuantityFit::Scale: {
             double vq = 0, qq = 0;
             for (std::size_t i = 0; i < v.size(); ++i) {
@@ -229,6 +235,9 @@ struct Match {
     std::string meant;  // the quantity it stands for
     std::string relation;
     bool onlyView = false, onlyWorld = false;
+    // Right, but another quantity than its name says (a `result` that is the ambient term
+    // alone): it may carry a wrong value on to the output unseen.
+    bool suspect = false;
 };
 
 Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<ProbePoint>& points,
@@ -347,6 +356,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
                      "lights each fragment";
     } else if (rightFor(*chosen->row, traits)) {
         m.status = VariableStatus::Right;
+        m.suspect = !named.empty() && named != m.meant && rightRow(named, traits) != nullptr;
         m.relation = std::string(quantityText(*chosen->row, traits));
         if (chosen->perVertex) m.relation += ", per vertex";
         if (chosen->row->fit == QuantityFit::Power) {
@@ -594,9 +604,11 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     }
     // A wrong value is to blame where it reaches the output wrong: it is an output, or a value
     // made of it is wrong too (a reversed viewDir with a reversed reflect is right again).
+    // A right value that is another quantity than its name says passes the blame on too (the
+    // cone's intensity 0 making a `result` that is the ambient term alone).
     for (std::size_t i = entries.size(); i-- > 0;) {
         Entry& e = entries[i];
-        if (!e.bad) continue;
+        if (!e.bad && !e.match.suspect) continue;
         bool readerBad = false, read = false;
         for (std::size_t j = i + 1; j < entries.size(); ++j) {
             if (std::find(entries[j].deps.begin(), entries[j].deps.end(), static_cast<int>(i)) ==
@@ -606,13 +618,14 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             read = true;
             readerBad = readerBad || entries[j].culpable;
         }
-        e.culpable = (e.site->output && e.key.stage == 1) || readerBad ||
-                     (!read && e.site->output && e.site->root.rfind("gl_", 0) == 0);
+        e.culpable = readerBad ||
+                     (e.bad && ((e.site->output && e.key.stage == 1) ||
+                                (!read && e.site->output && e.site->root.rfind("gl_", 0) == 0)));
     }
     int firstIndex = -1;
     if (!request.imagesPass) {
         for (std::size_t i = 0; i < entries.size(); ++i) {
-            if (entries[i].culpable) {
+            if (entries[i].culpable && entries[i].bad) {
                 firstIndex = static_cast<int>(i);
                 break;
             }

@@ -60,6 +60,14 @@ const Slip kSlips[] = {
          Light& l = s.lights.at(0);
          l.direction = -l.direction;
      }},
+    {"spot-direction-not-negated",
+     "theta from light.direction as it is (dot(lightDir, normalize(light.direction))): the "
+     "spot's direction points from the light, lightDir to it; compare lightDir with "
+     "normalize(-light.direction)",
+     [](Scene& s) {
+         Light& l = s.lights.at(0);
+         l.direction = -l.direction;
+     }},
     {"attenuation-missing",
      "no attenuation: each term is to be multiplied by 1.0 / (light.constant + light.linear * "
      "distance + light.quadratic * (distance * distance)), distance the length of "

@@ -518,8 +518,9 @@ TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
                                  : e == "inverted-specular" ? "inverted_specular.frag"
                                  : e == "light-casters-directional"
                                      ? "light_casters_directional.frag"
-                                 : e == "light-casters-point" ? "light_casters_point.frag"
-                                                              : "lighting_maps.frag";
+                                 : e == "light-casters-point"     ? "light_casters_point.frag"
+                                 : e == "light-casters-spot-soft" ? "light_casters_spot_soft.frag"
+                                                                  : "lighting_maps.frag";
     const nlohmann::json ok = check(e, kMapsVert, kData / solution, 0);
     ASSERT_TRUE(ok.is_object()) << e;
     EXPECT_TRUE(ok["passed"].get<bool>()) << e << ": " << ok.dump(1);
@@ -532,7 +533,7 @@ TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
 INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
                          testing::Values("lighting-maps", "inverted-specular", "coloured-specular",
                                          "emission", "light-casters-directional",
-                                         "light-casters-point"),
+                                         "light-casters-point", "light-casters-spot-soft"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return caseName(p.param);
                          });
@@ -602,6 +603,17 @@ INSTANTIATE_TEST_SUITE_P(
                  kData / "light_casters_point_ambient_unattenuated.frag", ""},
         MapsSlip{"sun_code", "light-casters-point", kMapsVert,
                  kData / "light_casters_directional.frag", ""},
+        // Light casters' flashlight: theta from the unnegated direction named; the starter
+        // (no cone) and an unclamped intensity fail (the line is line_analysis_test's); the
+        // point light's code (no cone) fails.
+        MapsSlip{"spot_unnegated", "light-casters-spot-soft", kMapsVert,
+                 kData / "light_casters_spot_soft_unnegated.frag", "spot-direction-not-negated"},
+        MapsSlip{"spot_starter", "light-casters-spot-soft", kMapsVert,
+                 kStarters / "light_casters_spot_soft.frag", ""},
+        MapsSlip{"spot_unclamped", "light-casters-spot-soft", kMapsVert,
+                 kData / "light_casters_spot_soft_unclamped.frag", ""},
+        MapsSlip{"spot_point_code", "light-casters-spot-soft", kMapsVert,
+                 kData / "light_casters_point.frag", ""},
         // The Materials chapter's shader has colours where the maps are: not this exercise.
         MapsSlip{"materials_colours", "lighting-maps", kData / "phong.vert",
                  kData / "materials.frag", ""}),

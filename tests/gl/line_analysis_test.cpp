@@ -99,18 +99,19 @@ TEST_P(LineAnalysisSolution, EveryVariableIsMatchedAndNoLineIsNamed) {
 
 INSTANTIATE_TEST_SUITE_P(
     Solutions, LineAnalysisSolution,
-    ::testing::Values(Solution{"specular", "phong.vert", "phong.frag"},
-                      Solution{"diffuse", "phong.vert", "diffuse.frag"},
-                      Solution{"blinn", "phong.vert", "blinn.frag"},
-                      Solution{"view-space", "view_space.vert", "view_space.frag"},
-                      Solution{"gouraud", "gouraud.vert", "gouraud.frag"},
-                      Solution{"materials", "phong.vert", "materials.frag"},
-                      Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"},
-                      Solution{"emission", "exercises/maps.vert", "emission.frag"},
-                      Solution{"light-casters-directional", "exercises/maps.vert",
-                               "light_casters_directional.frag"},
-                      Solution{"light-casters-point", "exercises/maps.vert",
-                               "light_casters_point.frag"}),
+    ::testing::Values(
+        Solution{"specular", "phong.vert", "phong.frag"},
+        Solution{"diffuse", "phong.vert", "diffuse.frag"},
+        Solution{"blinn", "phong.vert", "blinn.frag"},
+        Solution{"view-space", "view_space.vert", "view_space.frag"},
+        Solution{"gouraud", "gouraud.vert", "gouraud.frag"},
+        Solution{"materials", "phong.vert", "materials.frag"},
+        Solution{"lighting-maps", "exercises/maps.vert", "lighting_maps.frag"},
+        Solution{"emission", "exercises/maps.vert", "emission.frag"},
+        Solution{"light-casters-directional", "exercises/maps.vert",
+                 "light_casters_directional.frag"},
+        Solution{"light-casters-point", "exercises/maps.vert", "light_casters_point.frag"},
+        Solution{"light-casters-spot-soft", "exercises/maps.vert", "light_casters_spot_soft.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
         for (char& c : n) c = c == '-' ? '_' : c;
@@ -383,6 +384,23 @@ TEST_F(LineAnalysisTest, TheAttenuationsSlipsAreNamedAtTheirLines) {
     EXPECT_NE(ambient.analysis.first->relation.find("ambient term not attenuated"),
               std::string::npos)
         << ambient.analysis.first->relation;
+}
+
+// Light casters' flashlight: an unclamped intensity and theta from the unnegated direction are
+// each named at their line.
+TEST_F(LineAnalysisTest, TheConesSlipsAreNamedAtTheirLines) {
+    const std::string vs = dataFile("exercises/maps.vert");
+    const Analysed unclamped =
+        analyse("light-casters-spot-soft", vs, dataFile("light_casters_spot_soft_unclamped.frag"));
+    ASSERT_TRUE(unclamped.analysis.first) << table(unclamped.analysis);
+    EXPECT_EQ(unclamped.analysis.first->line, 51) << table(unclamped.analysis);
+    EXPECT_NE(unclamped.analysis.first->relation.find("not clamped"), std::string::npos)
+        << unclamped.analysis.first->relation;
+    const Analysed unnegated =
+        analyse("light-casters-spot-soft", vs, dataFile("light_casters_spot_soft_unnegated.frag"));
+    ASSERT_TRUE(unnegated.analysis.first) << table(unnegated.analysis);
+    EXPECT_EQ(unnegated.analysis.first->line, 49) << table(unnegated.analysis);
+    EXPECT_EQ(unnegated.analysis.first->variable, "theta");
 }
 
 // A loop that runs past the trace's most floats: the values up to there are shown, and the

@@ -148,10 +148,11 @@ void main() {
 
 // The project's own solutions print and parse, vertex and fragment, both dialects.
 TEST(GlslPrinter, TheProjectsSolutionsPrintAndParse) {
-    for (const char* name : {"phong.vert", "phong.frag", "gouraud.vert", "gouraud.frag",
-                             "view_space.vert", "view_space.frag", "blinn.frag", "materials.frag",
-                             "lighting_maps.frag", "emission.frag", "diffuse.frag", "structs.frag",
-                             "light_casters_directional.frag", "light_casters_point.frag"}) {
+    for (const char* name :
+         {"phong.vert", "phong.frag", "gouraud.vert", "gouraud.frag", "view_space.vert",
+          "view_space.frag", "blinn.frag", "materials.frag", "lighting_maps.frag", "emission.frag",
+          "diffuse.frag", "structs.frag", "light_casters_directional.frag",
+          "light_casters_point.frag", "light_casters_spot_soft.frag"}) {
         const Stage stage =
             std::string(name).find(".vert") != std::string::npos ? Stage::Vertex : Stage::Fragment;
         const StageTree tree = StageTree::parse(stage, name, exerciseFile(name));

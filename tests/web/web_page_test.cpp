@@ -938,7 +938,10 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
                "direction-not-negated"},
           Case{"light-casters-point", "light_casters_point.frag", nullptr},
           Case{"light-casters-point", "light_casters_point_not_squared.frag",
-               "attenuation-not-squared"}}) {
+               "attenuation-not-squared"},
+          Case{"light-casters-spot-soft", "light_casters_spot_soft.frag", nullptr},
+          Case{"light-casters-spot-soft", "light_casters_spot_soft_unnegated.frag",
+               "spot-direction-not-negated"}}) {
         const std::string built =
             browser_
                 ->evaluate("phonglab.program(" + nlohmann::json(read(vert)).dump() + ", " +
