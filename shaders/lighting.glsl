@@ -15,6 +15,7 @@ struct LightTerms {
     float distance;
     float attenuation;
     float spotIntensity;
+    float ambientAttenuation;
     float ambientFactor;
     float diffuseFactor;
     float specularFactor;
@@ -36,6 +37,8 @@ float attenuationFactor(vec3 attenuation, float distance) {
 
 float spotIntensity(LightSource light, vec3 toLight) {
     float theta = dot(toLight, normalize(-light.direction));
+    // A hard edge (the two cut-offs the same): lit inside, as the chapter's theta > cutOff.
+    if (light.cosInner == light.cosOuter) return theta > light.cosOuter ? 1.0 : 0.0;
     return clamp((theta - light.cosOuter) / (light.cosInner - light.cosOuter), 0.0, 1.0);
 }
 
@@ -81,7 +84,11 @@ LightTerms lightTerms(LightSource light, Material m, vec3 fragPos, vec3 normal, 
         guarded ? 0.0 : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
     // Each term's light: its own colour (the light's one colour unless the scene gives the term
     // one) times the attenuation.
-    t.ambient = t.ambientFactor * (t.attenuation * light.ambient);
+    t.ambientAttenuation = light.ambientFalloff == AMBIENT_FALLOFF_NONE ? 1.0
+                           : light.ambientFalloff == AMBIENT_FALLOFF_ATTENUATED_AND_CONE
+                               ? t.attenuation * t.spotIntensity
+                               : t.attenuation;
+    t.ambient = t.ambientFactor * (t.ambientAttenuation * light.ambient);
     t.diffuse = t.diffuseFactor * (t.attenuation * light.diffuse);
     t.specular = t.specularFactor * (t.attenuation * light.specular);
     return t;
@@ -89,6 +96,11 @@ LightTerms lightTerms(LightSource light, Material m, vec3 fragPos, vec3 normal, 
 
 // (ambient + diffuse + specular) * attenuation * lightColor: what the light adds.
 vec3 lightContribution(LightTerms t, vec3 lightColor) {
+    // The ambient dimmed otherwise than the others (a spot's, 5.3's or Multiple lights'): its
+    // own product; else one sum, as the chapter writes it.
+    if (t.ambientAttenuation != t.attenuation)
+        return t.ambientFactor * (t.ambientAttenuation * lightColor) +
+               (t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
     return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
 }
 

@@ -110,12 +110,18 @@ std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::siz
     // tan 6 and tan 12 degrees to the side.
     const float off = i % 3 == 1 ? 0.105f : i % 3 == 2 ? 0.213f : 0.0f;
     const glm::vec3 direction = forward + off * glm::length(forward) * side;
+    // Every other scene holds the torch out beside the head (0.8 to the side and 0.4 up, or
+    // 2.5 and 1.25), still aimed at the object: the light is then not the viewer, so that a
+    // surface turned from it can be seen, and L and V differ.
+    const glm::vec3 up = glm::normalize(glm::cross(side, forward));
+    const float out = i % 4 == 1 ? 0.8f : i % 4 == 3 ? 2.5f : 0.0f;
+    const glm::vec3 at = camera.position + out * side + 0.5f * out * up;
+    const glm::vec3 aim = i % 2 == 1 ? direction - (at - camera.position) : direction;
     const std::string terms = i % 4 == 3
                                   ? "ambient=0.12,0.08,0.05:diffuse=0.7,0.8,0.9:specular=1,0.9,0.6"
                                   : "ambient=0.1,0.1,0.1:diffuse=0.8,0.8,0.8:specular=1,1,1";
     rest.insert(rest.end(), {"--light-cubes", "off", "--light",
-                             "spot:position=" + vec3Text(camera.position) +
-                                 ":direction=" + vec3Text(direction) +
+                             "spot:position=" + vec3Text(at) + ":direction=" + vec3Text(aim) +
                                  ":cutoff=12.5,17.5:" + terms + ":attenuation=1,0.09,0.032"});
     return rest;
 }

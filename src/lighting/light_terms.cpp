@@ -22,6 +22,8 @@ float attenuationFactor(const glm::vec3& a, float distance) {
 
 float spotIntensity(const LightSource& light, const glm::vec3& toLight) {
     const float theta = glm::dot(toLight, glm::normalize(-light.direction));
+    // A hard edge (the two cut-offs the same): lit inside, as the chapter's theta > cutOff.
+    if (light.cosInner == light.cosOuter) return theta > light.cosOuter ? 1.0f : 0.0f;
     return std::clamp((theta - light.cosOuter) / (light.cosInner - light.cosOuter), 0.0f, 1.0f);
 }
 
@@ -81,13 +83,22 @@ LightTerms lightTerms(const LightSource& light, const Material& m, const glm::ve
         guarded ? 0.0f : m.specular * (specularPower(base, m.shininess) * t.spotIntensity);
     // Each term's light: its own colour (the light's one colour unless the scene gives the term
     // one) times the attenuation.
-    t.ambient = t.ambientFactor * (t.attenuation * light.ambient);
+    t.ambientAttenuation = light.ambientFalloff == AmbientFalloff::None ? 1.0f
+                           : light.ambientFalloff == AmbientFalloff::AttenuatedAndCone
+                               ? t.attenuation * t.spotIntensity
+                               : t.attenuation;
+    t.ambient = t.ambientFactor * (t.ambientAttenuation * light.ambient);
     t.diffuse = t.diffuseFactor * (t.attenuation * light.diffuse);
     t.specular = t.specularFactor * (t.attenuation * light.specular);
     return t;
 }
 
 glm::vec3 lightContribution(const LightTerms& t, const glm::vec3& lightColor) {
+    // The ambient dimmed otherwise than the others (a spot's, 5.3's or Multiple lights'): its
+    // own product; else one sum, as the chapter writes it.
+    if (t.ambientAttenuation != t.attenuation)
+        return t.ambientFactor * (t.ambientAttenuation * lightColor) +
+               (t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
     return (t.ambientFactor + t.diffuseFactor + t.specularFactor) * (t.attenuation * lightColor);
 }
 

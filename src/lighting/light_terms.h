@@ -22,6 +22,14 @@ namespace phonglab {
 enum class LightKind { Point = 0, Directional = 1, Spot = 2 };
 inline constexpr std::array<std::string_view, 3> kLightKindNames = {"point", "directional", "spot"};
 
+// What dims a positioned light's ambient term, as each chapter has it: the attenuation (Light
+// casters' point light and soft spot, 5.2 and 5.4; phonglab's default), nothing (the hard spot
+// of 5.3, whose ambient is the same inside and outside the cone), or the attenuation and the
+// cone's intensity (Multiple lights' spot light).
+enum class AmbientFalloff { Attenuated = 0, None = 1, AttenuatedAndCone = 2 };
+inline constexpr std::array<std::string_view, 3> kAmbientFalloffNames = {"attenuated", "none",
+                                                                         "attenuated-and-cone"};
+
 // What each kind has, in LightKind's order: the one table a light parameter's kinds come from
 // (a mask, a bit per kind), so that a new kind is a row here and not a bit edited in four places.
 struct LightKindTraits {
@@ -139,6 +147,7 @@ struct LightSource {
     LightKind kind = LightKind::Point;
     float cosInner = 1.0f;
     float cosOuter = 0.0f;
+    AmbientFalloff ambientFalloff = AmbientFalloff::Attenuated;
     glm::vec3 position{0.0f};
     glm::vec3 direction{0.0f, 0.0f, -1.0f};  // where the light shines (directional, spot)
     // Each term's colour: the light's own colour unless the scene gives the term one.
@@ -158,6 +167,7 @@ inline constexpr ShaderField kLightFields[] = {
     {"kind", FieldType::Int, offsetof(LightSource, kind)},
     {"cosInner", FieldType::Float, offsetof(LightSource, cosInner)},
     {"cosOuter", FieldType::Float, offsetof(LightSource, cosOuter)},
+    {"ambientFalloff", FieldType::Int, offsetof(LightSource, ambientFalloff)},
     {"position", FieldType::Vec3, offsetof(LightSource, position)},
     {"direction", FieldType::Vec3, offsetof(LightSource, direction)},
     {"ambient", FieldType::Vec3, offsetof(LightSource, ambient)},
@@ -169,6 +179,7 @@ inline constexpr ShaderField kLightFields[] = {
 #undef PHONGLAB_LIGHT_FIELD_ROW
 };
 static_assert(sizeof(LightKind) == sizeof(std::int32_t), "a light's kind is a GLSL int");
+static_assert(sizeof(AmbientFalloff) == sizeof(std::int32_t), "an ambient falloff is a GLSL int");
 // Up to termColours, the C++ side's alone.
 static_assert(fieldsTile(kLightFields, offsetof(LightSource, termColours)),
               "a LightSource member without its kLightFields row");
@@ -238,6 +249,9 @@ struct LightTerms {
     float distance;       // to the light; 0 for a directional light
     float attenuation;    // 1 / (c + l d + q d^2); 1 for a directional light
     float spotIntensity;  // the soft cone's factor; 1 unless a spot light
+    // What scales the ambient term's light: the attenuation unless the light's ambient falloff
+    // says otherwise.
+    float ambientAttenuation;
     float ambientFactor;
     float diffuseFactor;
     float specularFactor;

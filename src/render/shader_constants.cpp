@@ -30,6 +30,7 @@ std::vector<std::string> commonShaderDefines() {
         }
     };
     add("LIGHT_", kLightKindNames);
+    add("AMBIENT_FALLOFF_", kAmbientFalloffNames);
     add("MISTAKE_", kMistakeNames);
     add("VIEW_", kTermViewNames);
     for (std::size_t i = 0; i < kMapSlotNames.size(); ++i) {

@@ -76,6 +76,7 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         const glm::vec3 worldPos = effectiveLightPosition(scene, i);
         LightSource s;
         s.kind = l.kind;
+        s.ambientFalloff = l.ambientFalloff;
         s.position = lightsInView ? glm::vec3(f.view * glm::vec4(worldPos, 1.0f)) : worldPos;
         s.direction = lightsInView ? glm::mat3(f.view) * l.direction : l.direction;
 #define PHONGLAB_COPY_LIGHT_FIELD(name, ...) s.name = l.name;

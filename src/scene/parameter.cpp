@@ -45,7 +45,7 @@ std::string rotationText(const ParamSpec& p) {
 constexpr const char* kNonZeroText = ", not all zero (a length of at least 1e-06)";
 constexpr const char* kCutoffOrderText =
     ", inner less than outer and far enough below it that their cosines differ in float (near 0 "
-    "degrees at least 0.02 apart)";
+    "degrees at least 0.02 apart), or the two the same: a hard edge";
 
 // One component, checked in float: what the renderer will use.
 std::optional<float> component(const ParamSpec& p, double d) {
@@ -73,12 +73,14 @@ std::optional<glm::vec3> vector3(const ParamSpec& p, const std::vector<double>& 
 }
 
 // The spot's cone: inner < outer, far enough apart that the cosines differ in float, or the
-// soft edge's division would be by zero.
+// soft edge's division would be by zero; or inner == outer, a hard edge (Light casters' 5.3:
+// lit where theta > cos(cutoff), the equations' step).
 std::optional<glm::vec2> cutoff(const ParamSpec& p, const std::vector<double>& v) {
     if (v.size() != 2) return std::nullopt;
     const auto inner = component(p, v[0]);
     const auto outer = component(p, v[1]);
-    if (!inner || !outer || !(*inner < *outer)) return std::nullopt;
+    if (!inner || !outer || !(*inner <= *outer)) return std::nullopt;
+    if (*inner == *outer) return glm::vec2(*inner, *outer);
     if (!(std::cos(glm::radians(*inner)) > std::cos(glm::radians(*outer)))) return std::nullopt;
     return glm::vec2(*inner, *outer);
 }

@@ -21,7 +21,7 @@ enum class ValueType {
     Number,           // float
     Vec3,             // three floats
     Color,            // three floats, shown as a colour
-    Cutoff,           // a spot's inner and outer angle, inner < outer
+    Cutoff,           // a spot's inner and outer angle, inner < outer (or equal: a hard edge)
     Size,             // WxH whole numbers
     Choice,           // one name of a list
     Switch,           // on|off, true|false

@@ -38,6 +38,7 @@ struct Light {
     PHONGLAB_LIGHT_FIELDS(
         PHONGLAB_FIELD_MEMBER)              // color, attenuation, ...: lighting/light_fields.h
     glm::vec2 cutoffDegrees{12.5f, 17.5f};  // inner, outer
+    AmbientFalloff ambientFalloff = AmbientFalloff::Attenuated;  // a positioned light's
     // The Materials chapter's light.ambient, .diffuse and .specular: each term's own colour;
     // none, the light's one colour (the Basic Lighting chapter's lightColor).
     std::optional<glm::vec3> ambient, diffuse, specular;

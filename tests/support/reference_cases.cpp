@@ -158,6 +158,32 @@ const std::vector<SceneCase>& referenceCases() {
              s.materials[0].ambient = 0.05f;
              useShading(s, "gouraud");
          }},
+        // Light casters' 5.3: a hard-edged cone (the two cut-offs the same) across the cube's
+        // face, its ambient unattenuated, the chapter's falloff.
+        {"spot_hard_edge_ambient_unattenuated",
+         [](Scene& s) {
+             Light& l = s.lights[0];
+             l.kind = LightKind::Spot;
+             l.position = {-0.6f, 0.4f, 2.4f};
+             l.direction = {0.75f, -0.3f, -2.4f};
+             l.cutoffDegrees = {12.5f, 12.5f};
+             l.attenuation = {1.0f, 0.09f, 0.032f};
+             l.ambientFalloff = AmbientFalloff::None;
+             // Not 0.3: 0.3 * 255 is 76.5, where a last-bit difference rounds either way.
+             s.materials[0].ambient = 0.25f;
+         }},
+        // Multiple lights' spot: the ambient attenuated and coned, a soft edge across the face.
+        {"spot_ambient_coned",
+         [](Scene& s) {
+             Light& l = s.lights[0];
+             l.kind = LightKind::Spot;
+             l.position = {-0.6f, 0.4f, 2.4f};
+             l.direction = {0.75f, -0.3f, -2.4f};
+             l.cutoffDegrees = {8.0f, 15.0f};
+             l.attenuation = {1.0f, 0.09f, 0.032f};
+             l.ambientFalloff = AmbientFalloff::AttenuatedAndCone;
+             s.materials[0].ambient = 0.3f;
+         }},
     };
     return table;
 }

@@ -28,9 +28,12 @@ bool mistakeTouches(const ExerciseTraits& t, Mistake m) {
 class ExerciseBattery : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(ExerciseBattery, EachMistakeIsVisibleInAtLeastThreeScenes) {
-    const LearnerConstants chapter;  // ambient 0.1, specular 0.5, shininess 32, no guard
     const std::size_t ei = GetParam();
     const Exercise e(ei);
+    // The constants the images are graded at: the chapter's (ambient 0.1, specular 0.5,
+    // shininess 32, no guard), or where phonglab sets the uniforms, those as set.
+    const LearnerConstants chapter =
+        e->traits.setsUniforms() ? kConstantsAsSet : LearnerConstants{};
     const std::vector<BatteryScene> battery = exerciseBattery(e);
     ASSERT_GE(battery.size(), 12u);
     std::vector<ReferenceImage> right;

@@ -1,4 +1,5 @@
 // Each lighting term at points whose answers are known, and the GLSL mirrors the C++ names.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -102,6 +103,55 @@ TEST(LightTerms, ASpotIsFullInsideTheInnerConeSoftBetweenAndDarkOutside) {
     EXPECT_EQ(at(25).diffuseFactor, 0.0f);
 }
 
+// Light casters' three spots, each its chapter's formula, inside, on and outside the cone at
+// several distances: 5.3's hard edge (theta > cutOff) with the ambient unattenuated, 5.4's soft
+// edge with all three attenuated, Multiple lights' with the ambient coned too.
+TEST(LightTerms, EachChaptersSpotIsItsFormula) {
+    const float cutOff = std::cos(glm::radians(12.5f)), outer = std::cos(glm::radians(17.5f));
+    const glm::vec3 lightColor(1.0f);
+    for (const float distance : {1.0f, 3.0f, 7.0f}) {
+        for (const float degrees : {5.0f, 12.4f, 12.6f, 15.0f, 20.0f}) {
+            SCOPED_TRACE(std::to_string(distance) + " at " + std::to_string(degrees));
+            LightSource l;
+            l.kind = LightKind::Spot;
+            l.position = {0, 0, distance};
+            l.direction = {0, 0, -1};
+            l.attenuation = {1.0f, 0.09f, 0.032f};
+            const float x = distance * std::tan(glm::radians(degrees));
+            const glm::vec3 p(x, 0, 0);
+            const float d = glm::length(l.position - p);
+            const float att = 1.0f / (1.0f + 0.09f * d + 0.032f * (d * d));
+            const float theta = glm::dot(glm::normalize(l.position - p), glm::vec3(0, 0, 1));
+            Material m;
+            // 5.3: the two cut-offs the same; lit only where theta > cutOff, the ambient alone
+            // and unattenuated outside.
+            l.cosInner = l.cosOuter = cutOff;
+            l.ambientFalloff = AmbientFalloff::None;
+            LightTerms t = lightTerms(l, m, p, {0, 0, 1}, {0, 0, 3}, {});
+            const float hard = theta > cutOff ? 1.0f : 0.0f;
+            EXPECT_EQ(t.spotIntensity, hard);
+            EXPECT_NEAR(t.ambient.x, m.ambient, 1e-6f);
+            EXPECT_NEAR(t.diffuse.x, m.diffuse * t.NdotL * hard * att, 1e-5f);
+            EXPECT_NEAR(lightContribution(t, lightColor).x,
+                        t.ambient.x + t.diffuse.x + t.specular.x, 1e-5f);
+            // 5.4: soft, the ambient attenuated but not coned.
+            l.cosOuter = outer;
+            l.ambientFalloff = AmbientFalloff::Attenuated;
+            t = lightTerms(l, m, p, {0, 0, 1}, {0, 0, 3}, {});
+            const float soft = std::clamp((theta - outer) / (cutOff - outer), 0.0f, 1.0f);
+            EXPECT_NEAR(t.spotIntensity, soft, 1e-5f);
+            EXPECT_NEAR(t.ambient.x, m.ambient * att, 1e-6f);
+            EXPECT_NEAR(t.diffuse.x, m.diffuse * t.NdotL * soft * att, 1e-5f);
+            // Multiple lights: the ambient attenuated and coned.
+            l.ambientFalloff = AmbientFalloff::AttenuatedAndCone;
+            t = lightTerms(l, m, p, {0, 0, 1}, {0, 0, 3}, {});
+            EXPECT_NEAR(t.ambient.x, m.ambient * att * soft, 1e-6f);
+            EXPECT_NEAR(lightContribution(t, lightColor).x,
+                        t.ambient.x + t.diffuse.x + t.specular.x, 1e-5f);
+        }
+    }
+}
+
 TEST(LightTerms, TheGuardIsPerLightAndOffRestoresTheChaptersLeak) {
     Material m;
     m.shininess = 4.0f;
@@ -166,6 +216,7 @@ constexpr std::array kLightTermsFields = {
     PHONGLAB_LIGHT_TERMS_FIELD(distance),
     PHONGLAB_LIGHT_TERMS_FIELD(attenuation),
     PHONGLAB_LIGHT_TERMS_FIELD(spotIntensity),
+    PHONGLAB_LIGHT_TERMS_FIELD(ambientAttenuation),
     PHONGLAB_LIGHT_TERMS_FIELD(ambientFactor),
     PHONGLAB_LIGHT_TERMS_FIELD(diffuseFactor),
     PHONGLAB_LIGHT_TERMS_FIELD(specularFactor),

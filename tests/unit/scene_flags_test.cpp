@@ -270,7 +270,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadLight{"unknown_key_on_light_1",
                  {"--light", "point", "--light", "spot:cutof=10,20"},
                  {"--light 1", "cutof",
-                  "position, direction, color, attenuation, ambient, diffuse, specular, cutoff"}},
+                  "position, direction, color, attenuation, ambient, diffuse, specular, "
+                  "ambient-falloff, cutoff"}},
         BadLight{"position_on_a_directional_light",
                  {"--light", "directional:position=1,2,3"},
                  {"--light 0", "position", "a directional light takes direction, color"}},
@@ -408,7 +409,9 @@ TEST(LightKinds, EachKeyBelongsToTheKindsWhoseTraitsHaveIt) {
         const LightKindTraits t = kLightKindTraits[k];
         for (const Param<Light>& p : lightParams()) {
             bool expected = true;
-            if (p.spec.key == "position" || p.spec.key == "attenuation") expected = t.positioned;
+            if (p.spec.key == "position" || p.spec.key == "attenuation" ||
+                p.spec.key == "ambient-falloff")
+                expected = t.positioned;
             if (p.spec.key == "direction") expected = t.aimed;
             if (p.spec.key == "cutoff") expected = t.cone;
             EXPECT_EQ(hasKey(p, kind), expected) << kLightKindNames[k] << " " << p.spec.key;
