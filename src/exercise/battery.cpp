@@ -88,12 +88,13 @@ std::string vec3Text(const glm::vec3& v) {
 }
 
 // Light casters' flashlight: the light at the scene's camera, shining where it looks, with the
-// chapter's cut-offs (12.5 and 17.5 degrees), terms (ambient 0.1, diffuse 0.8, specular 1;
-// every fourth scene's in colours of its own) and attenuation, aimed at the object's centre.
-// Every third scene aims it a little past the centre, so that the cone's edge crosses the
-// object, and every third after that further still, the object half outside it. No light
-// cube: it would be at the eye.
-std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::size_t i) {
+// chapter's cut-offs (12.5 and 17.5 degrees; 5.3's hard edge at 12.5, its ambient not dimmed),
+// terms (ambient 0.1, diffuse 0.8, specular 1; every fourth scene's in colours of its own) and
+// attenuation, aimed at the object's centre. Every third scene aims it a little past the centre, so
+// that the cone's edge crosses the object, and every third after that further still, the object
+// half outside it. No light cube: it would be at the eye.
+std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::size_t i,
+                                        bool hardEdge) {
     std::vector<std::string> rest;
     for (std::size_t k = 0; k < flags.size(); ++k) {
         if (flags[k] == "--light" || flags[k] == "--light-pos") {
@@ -120,9 +121,11 @@ std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::siz
     const std::string terms = i % 4 == 3
                                   ? "ambient=0.12,0.08,0.05:diffuse=0.7,0.8,0.9:specular=1,0.9,0.6"
                                   : "ambient=0.1,0.1,0.1:diffuse=0.8,0.8,0.8:specular=1,1,1";
-    rest.insert(rest.end(), {"--light-cubes", "off", "--light",
-                             "spot:position=" + vec3Text(at) + ":direction=" + vec3Text(aim) +
-                                 ":cutoff=12.5,17.5:" + terms + ":attenuation=1,0.09,0.032"});
+    rest.insert(rest.end(),
+                {"--light-cubes", "off", "--light",
+                 "spot:position=" + vec3Text(at) + ":direction=" + vec3Text(aim) +
+                     (hardEdge ? ":cutoff=12.5,12.5:ambient-falloff=none:" : ":cutoff=12.5,17.5:") +
+                     terms + ":attenuation=1,0.09,0.032"});
     return rest;
 }
 
@@ -176,7 +179,8 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             }
         }
         flags.insert(flags.end(), rowFlags.begin(), rowFlags.end());
-        if (e->traits.light == LightKind::Spot) flags = withFlashlight(flags, i);
+        if (e->traits.light == LightKind::Spot)
+            flags = withFlashlight(flags, i, e->traits.hardEdge);
         out.push_back({name, flags, sceneFromArgs(flags)});
     }
     return out;

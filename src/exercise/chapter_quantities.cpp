@@ -65,6 +65,7 @@ float spotTheta(const ProbePoint& p) {
     return glm::dot(glm::normalize(Lu(p)), glm::normalize(-p.lightDirection));
 }
 float spotIntensityAt(const ProbePoint& p, bool clamped = true) {
+    if (p.cosInner == p.cosOuter) return spotTheta(p) > p.cosInner ? 1.0f : 0.0f;
     const float i = (spotTheta(p) - p.cosOuter) / (p.cosInner - p.cosOuter);
     return clamped ? std::clamp(i, 0.0f, 1.0f) : i;
 }
@@ -311,7 +312,9 @@ const QuantityRow kRows[] =
         {"ambientUnattenuated", "ambient", true, Value, Scale,
          "the ambient term before the attenuation",
          [](const ProbePoint& p) {
-             return term(p, withoutObject(p, termsAt(p).ambient / attenuationAt(p)));
+             // 5.3's ambient is not attenuated: it is its own before the attenuation.
+             const float a = p.ambientUndimmed ? 1.0f : attenuationAt(p);
+             return term(p, withoutObject(p, termsAt(p).ambient / a));
          }},
         {"diffuseUnattenuated", "diffuse", true, Value, Scale,
          "the diffuse term before the attenuation",
@@ -323,9 +326,18 @@ const QuantityRow kRows[] =
          [](const ProbePoint& p) {
              return term(p, withoutObject(p, termsAt(p).specular / attenuationAt(p)));
          }},
+        {"ambient-attenuated", "ambient", false, Value, Scale,
+         "the ambient term attenuated: the chapter's hard-edged flashlight leaves it as it is, the "
+         "same inside and outside the cone (else the light looks darker inside than out at a "
+         "distance)",
+         [](const ProbePoint& p) {
+             if (!p.ambientUndimmed || p.directional) return Floats{};
+             return term(p, withoutObject(p, termsAt(p).ambient * attenuationAt(p)));
+         }},
         {"result-ambient-unattenuated", "result", false, Value, Exact,
          "the colour with the ambient term not attenuated: ambient *= attenuation is missing",
          [](const ProbePoint& p) {
+             if (p.ambientUndimmed) return Floats{};
              const Terms3 t = termsAt(p);
              return term(p, t.ambient / attenuationAt(p) + t.diffuse + t.specular +
                                 (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
@@ -632,6 +644,7 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.directional = expected.lights.at(0).kind == LightKind::Directional;
     p.lightDirection = expected.lights.at(0).direction;
     p.attenuationTerms = expected.lights.at(0).attenuation;
+    p.ambientUndimmed = expected.lights.at(0).ambientFalloff == AmbientFalloff::None;
     if (expected.lights.at(0).kind == LightKind::Spot && p.onObject) {
         p.spot = true;
         const glm::vec2 degrees = expected.lights.at(0).cutoffDegrees;

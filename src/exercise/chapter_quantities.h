@@ -39,6 +39,8 @@ struct ProbePoint {
     // point light at its place gives them (the terms before the cone's intensity).
     bool spot = false;
     float cosInner = 1.0f, cosOuter = 0.0f;
+    // 5.3's flashlight: the ambient neither attenuated nor coned.
+    bool ambientUndimmed = false;
     LightLedger unconed;
     float shininess = 32.0f;
     // The reference's ledger of the expected scene (the learner's constants): its terms.

@@ -37,7 +37,7 @@ Sample sampleAt(const ExerciseTraits& t, const ReferenceRenderer& r, const Refer
         // A term's tint: its light colour times its material colour (the one light colour and
         // the object colour in the Basic Lighting exercises, whose strengths are what the fit
         // finds; a term's own colour has strength 1).
-        s.ambientTint += w * lt.attenuation * l.ambient * m.ambientColor;
+        s.ambientTint += w * lt.ambientAttenuation * l.ambient * m.ambientColor;
         s.diffuseTint += w * lt.attenuation * l.diffuse * m.diffuseColor;
         s.specularTint += w * lt.attenuation * l.specular * m.specularColor;
         s.ambient += w * lt.ambientFactor;

@@ -34,6 +34,9 @@ struct ExerciseTraits {
     // The battery's light fades with distance, as Light casters' point light: 1 / (1 + 0.09 d +
     // 0.032 d^2), each term times it.
     bool attenuated = false;
+    // The flashlight of Light casters' 5.3: a hard edge (lit where theta > cutOff) and the
+    // ambient neither attenuated nor cut by the cone; else 5.4's soft edge.
+    bool hardEdge = false;
 
     // The images are held to the reference at the uniforms as phonglab sets them; what is
     // found of them are scales (1: as set).

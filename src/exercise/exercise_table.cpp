@@ -22,6 +22,10 @@ constexpr ExerciseTraits kMaps{.uniforms = ExerciseUniforms::Maps};
 constexpr ExerciseTraits kDirectional{.uniforms = ExerciseUniforms::Maps,
                                       .light = LightKind::Directional};
 constexpr ExerciseTraits kPointAttenuated{.uniforms = ExerciseUniforms::Maps, .attenuated = true};
+constexpr ExerciseTraits kSpotHard{.uniforms = ExerciseUniforms::Maps,
+                                   .light = LightKind::Spot,
+                                   .attenuated = true,
+                                   .hardEdge = true};
 constexpr ExerciseTraits kSpotSoft{
     .uniforms = ExerciseUniforms::Maps, .light = LightKind::Spot, .attenuated = true};
 constexpr ExerciseMaps kCrate{"builtin:crate", "builtin:crate-specular", "", ""};
@@ -167,6 +171,22 @@ const ExerciseRow kRows[] = {
      kPointAttenuated,
      kCrate,
      {"attenuation-missing", "attenuation-not-squared", "maps-swapped", "specular-map-unused"}},
+    {"light-casters-spot",
+     "Light casters: the flashlight, a spot light at the camera lighting only inside its "
+     "cut-off (light.cutOff), with the crate's maps",
+     "Light casters, a spot light: in the fragment shader, theta (the cosine of the angle "
+     "between lightDir and the spot's direction: dot(lightDir, normalize(-light.direction))); "
+     "where theta > light.cutOff, the lighting of the point light (the diffuse and specular "
+     "terms attenuated, the ambient not), else the ambient alone (light.ambient times the "
+     "diffuse map's texel). phonglab puts the light at the camera, shining where it looks, with "
+     "the chapter's cut-off (the cosine of 12.5 degrees), ambient 0.1, diffuse 0.8, specular 1 "
+     "and attenuation 1, 0.09, 0.032. The lighting is done: cut it at the cone.",
+     "maps.vert",
+     "light_casters_spot.frag",
+     kSpotHard,
+     kCrate,
+     {"spot-direction-not-negated", "attenuation-missing", "attenuation-not-squared",
+      "maps-swapped"}},
     {"light-casters-spot-soft",
      "Light casters: the flashlight, a spot light at the camera with a soft edge (light.cutOff "
      "and light.outerCutOff), attenuated, with the crate's maps",

@@ -635,6 +635,12 @@ class Printer {
     }
 
     int addSite(Site s, const TType& t) {
+        if (s.kind != Site::Kind::Input) {
+            for (const std::string& r : controlReads_) {
+                if (std::find(s.reads.begin(), s.reads.end(), r) == s.reads.end())
+                    s.reads.push_back(r);
+            }
+        }
         sites_.push_back(std::move(s));
         recorderTypes_.insert(typeName(t));
         return static_cast<int>(sites_.size()) - 1;
@@ -686,11 +692,16 @@ class Printer {
         if (TIntermSelection* s = n->getAsSelectionNode();
             s != nullptr && s->getBasicType() == glslang::EbtVoid) {
             emit(line, pad(depth) + "if (" + expr(s->getCondition()) + ") {");
+            // What each branch sets depends on the condition's values too (a wrong theta puts
+            // the fragment on the wrong side of the cut-off).
+            const std::size_t held = controlReads_.size();
+            for (const std::string& r : readsOf(s->getCondition())) controlReads_.push_back(r);
             body(s->getTrueBlock(), depth + 1);
             if (s->getFalseBlock() != nullptr) {
                 emit(0, pad(depth) + "} else {");
                 body(s->getFalseBlock(), depth + 1);
             }
+            controlReads_.resize(held);
             emit(0, pad(depth) + "}");
             return;
         }
@@ -1155,6 +1166,8 @@ class Printer {
     const TType* returnType_ = nullptr;
     bool inValue_ = false;  // printing the value of a recorded assignment or return
     std::vector<Site> sites_;
+    // The variables the conditions of the if statements around the statement being printed read.
+    std::vector<std::string> controlReads_;
     std::vector<std::string> warnings_;
     std::set<std::string> recorderTypes_;
 };

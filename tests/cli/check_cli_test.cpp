@@ -514,26 +514,27 @@ class CheckMapsSolution : public testing::TestWithParam<const char*> {};
 
 TEST_P(CheckMapsSolution, PassesWithEveryUniformAsSet) {
     const std::string e = GetParam();
-    const std::string solution = e == "emission"            ? "emission.frag"
-                                 : e == "inverted-specular" ? "inverted_specular.frag"
-                                 : e == "light-casters-directional"
-                                     ? "light_casters_directional.frag"
-                                 : e == "light-casters-point"     ? "light_casters_point.frag"
-                                 : e == "light-casters-spot-soft" ? "light_casters_spot_soft.frag"
-                                                                  : "lighting_maps.frag";
+    // Each exercise's solution: its name's file, or the lighting-maps shader (the coloured map
+    // is the same code).
+    std::string solution = e == "coloured-specular" ? "lighting-maps" : e;
+    for (char& c : solution) c = c == '-' ? '_' : c;
+    solution += ".frag";
     const nlohmann::json ok = check(e, kMapsVert, kData / solution, 0);
     ASSERT_TRUE(ok.is_object()) << e;
     EXPECT_TRUE(ok["passed"].get<bool>()) << e << ": " << ok.dump(1);
     EXPECT_GE(ok["scenes"].size(), 12u);
+    // Within one step of the report's rounding (0.01) of the scale as set: the flashlight's dim
+    // highlights fit its specular at 0.99 (0.99 in float is 1e-8 short of it, hence the slack).
     for (const char* k : {"ambient", "diffuse", "specular", "shininess"}) {
-        EXPECT_NEAR(ok["found"][k].get<double>(), 1.0, 0.01) << e << " " << k;
+        EXPECT_NEAR(ok["found"][k].get<double>(), 1.0, 0.01 + 1e-6) << e << " " << k;
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
                          testing::Values("lighting-maps", "inverted-specular", "coloured-specular",
                                          "emission", "light-casters-directional",
-                                         "light-casters-point", "light-casters-spot-soft"),
+                                         "light-casters-point", "light-casters-spot",
+                                         "light-casters-spot-soft"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return caseName(p.param);
                          });
@@ -606,6 +607,14 @@ INSTANTIATE_TEST_SUITE_P(
         // Light casters' flashlight: theta from the unnegated direction named; the starter
         // (no cone) and an unclamped intensity fail (the line is line_analysis_test's); the
         // point light's code (no cone) fails.
+        // The hard-edged flashlight (5.3): its ambient attenuated fails, its starter (theta 1:
+        // every fragment inside) fails, 5.4's soft edge fails.
+        MapsSlip{"hard_spot_ambient_attenuated", "light-casters-spot", kMapsVert,
+                 kData / "light_casters_spot_ambient_attenuated.frag", ""},
+        MapsSlip{"hard_spot_starter", "light-casters-spot", kMapsVert,
+                 kStarters / "light_casters_spot.frag", ""},
+        MapsSlip{"hard_spot_soft_code", "light-casters-spot", kMapsVert,
+                 kData / "light_casters_spot_soft.frag", ""},
         MapsSlip{"spot_unnegated", "light-casters-spot-soft", kMapsVert,
                  kData / "light_casters_spot_soft_unnegated.frag", "spot-direction-not-negated"},
         MapsSlip{"spot_starter", "light-casters-spot-soft", kMapsVert,

@@ -111,6 +111,7 @@ INSTANTIATE_TEST_SUITE_P(
         Solution{"light-casters-directional", "exercises/maps.vert",
                  "light_casters_directional.frag"},
         Solution{"light-casters-point", "exercises/maps.vert", "light_casters_point.frag"},
+        Solution{"light-casters-spot", "exercises/maps.vert", "light_casters_spot.frag"},
         Solution{"light-casters-spot-soft", "exercises/maps.vert", "light_casters_spot_soft.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
@@ -401,6 +402,22 @@ TEST_F(LineAnalysisTest, TheConesSlipsAreNamedAtTheirLines) {
     ASSERT_TRUE(unnegated.analysis.first) << table(unnegated.analysis);
     EXPECT_EQ(unnegated.analysis.first->line, 49) << table(unnegated.analysis);
     EXPECT_EQ(unnegated.analysis.first->variable, "theta");
+}
+
+// The hard-edged flashlight (5.3): its ambient attenuated is named at that line; the starter's
+// theta (1 everywhere: every fragment inside the cut-off) is named through the if it decides.
+TEST_F(LineAnalysisTest, TheHardEdgedFlashlightsSlipsAreNamedAtTheirLines) {
+    const std::string vs = dataFile("exercises/maps.vert");
+    const Analysed ambient =
+        analyse("light-casters-spot", vs, dataFile("light_casters_spot_ambient_attenuated.frag"));
+    ASSERT_TRUE(ambient.analysis.first) << table(ambient.analysis);
+    EXPECT_EQ(ambient.analysis.first->line, 54) << table(ambient.analysis);
+    EXPECT_NE(ambient.analysis.first->relation.find("ambient term attenuated"), std::string::npos)
+        << ambient.analysis.first->relation;
+    const Analysed starter =
+        analyse("light-casters-spot", vs, dataFile("exercises/light_casters_spot.frag"));
+    ASSERT_TRUE(starter.analysis.first) << table(starter.analysis);
+    EXPECT_EQ(starter.analysis.first->variable, "theta") << table(starter.analysis);
 }
 
 // A loop that runs past the trace's most floats: the values up to there are shown, and the

@@ -152,7 +152,7 @@ TEST(GlslPrinter, TheProjectsSolutionsPrintAndParse) {
          {"phong.vert", "phong.frag", "gouraud.vert", "gouraud.frag", "view_space.vert",
           "view_space.frag", "blinn.frag", "materials.frag", "lighting_maps.frag", "emission.frag",
           "diffuse.frag", "structs.frag", "light_casters_directional.frag",
-          "light_casters_point.frag", "light_casters_spot_soft.frag"}) {
+          "light_casters_point.frag", "light_casters_spot_soft.frag", "light_casters_spot.frag"}) {
         const Stage stage =
             std::string(name).find(".vert") != std::string::npos ? Stage::Vertex : Stage::Fragment;
         const StageTree tree = StageTree::parse(stage, name, exerciseFile(name));

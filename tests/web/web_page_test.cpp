@@ -939,6 +939,7 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
           Case{"light-casters-point", "light_casters_point.frag", nullptr},
           Case{"light-casters-point", "light_casters_point_not_squared.frag",
                "attenuation-not-squared"},
+          Case{"light-casters-spot", "light_casters_spot.frag", nullptr},
           Case{"light-casters-spot-soft", "light_casters_spot_soft.frag", nullptr},
           Case{"light-casters-spot-soft", "light_casters_spot_soft_unnegated.frag",
                "spot-direction-not-negated"}}) {
