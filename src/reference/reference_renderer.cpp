@@ -306,6 +306,13 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     }
     out.fragPos = lerp3(lighting);
     out.normal = faceNormals ? faceNormal : lerp3(normal);
+    // On a hard cone's edge, lit or not is a float's last bits: GL may take either side.
+    for (const LightSource& l : frame_.lights) {
+        if (l.kind != LightKind::Spot || l.cosInner != l.cosOuter) continue;
+        const float theta =
+            glm::dot(glm::normalize(l.position - out.fragPos), glm::normalize(-l.direction));
+        out.sampleEdge = out.sampleEdge || std::abs(theta - l.cosInner) < kHardConeEdge;
+    }
     if (perVertex) {
         out.vertexLight = lerp3(out.cornerLight);
         out.color = colorFromVertexLighting(view, frame_, m, out.vertexLight);

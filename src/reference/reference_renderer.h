@@ -71,7 +71,8 @@ struct ReferenceHit {
     // texel from these doubles), or a pixel centre within kTriangleEdge of the triangle's edge
     // on the screen (GL snaps the corners to 1/256 pixel, so the pixel may be its neighbour's,
     // whose plane gives another level of detail), or under the uv view a uv within kWholeUvEdge
-    // of a whole number, where fract() jumps.
+    // of a whole number, where fract() jumps, or within kHardConeEdge of a hard-edged spot's
+    // cut-off.
     bool sampleEdge = false;
     float texelContrast = 0.0f;  // the largest of the maps' sampleContrast()
 };
@@ -79,6 +80,10 @@ struct ReferenceHit {
 inline constexpr float kTexelEdge = 1.0f / 32.0f;     // in texels
 inline constexpr float kTriangleEdge = 1.0f / 64.0f;  // in pixels
 inline constexpr float kWholeUvEdge = 1.0f / 512.0f;  // in uv, for the uv view's fract()
+// A hard-edged spot's edge (its two cut-offs the same: Light casters' 5.3), in theta's cosine:
+// a browser's rasterizer interpolates FragPos to about 5e-3, which moves theta by some 3e-4
+// at the chapter's 12.5 degrees; within this of the cut-off GL may be on either side.
+inline constexpr float kHardConeEdge = 1e-3f;
 
 // Prepares the scene's triangles once (a RayScene: each object an instance of its mesh); then any
 // pixel can be traced, or the whole image on every core. For each pixel centre it casts the ray
