@@ -269,11 +269,12 @@ std::span<const Param<Light>> lightParams() {
               "the specular term's own colour (light.specular); color: the light's one colour",
               Widget::Color),
          [](Light& l) -> ValueRef { return &l.specular; }},
-        {choice("ambient-falloff", "", kAmbientFalloffNames,
-                "what dims the ambient term: attenuated (the attenuation, as the others; Light "
-                "casters' point light and soft spot), none (the hard spot of 5.3: the same "
-                "inside and outside the cone) or attenuated-and-cone (Multiple lights' spot: the "
-                "attenuation and the cone's intensity)"),
+        {combo(choice(
+             "ambient-falloff", "", kAmbientFalloffNames,
+             "what dims the ambient term: attenuated (the attenuation, as the others; Light "
+             "casters' point light and soft spot), none (the hard spot of 5.3: the same "
+             "inside and outside the cone) or attenuated-and-cone (Multiple lights' spot: the "
+             "attenuation and the cone's intensity)")),
          [](Light& l) -> ValueRef { return choiceRef(l.ambientFalloff); },
          {},
          kPositioned},
