@@ -179,8 +179,17 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             }
         }
         flags.insert(flags.end(), rowFlags.begin(), rowFlags.end());
-        if (e->traits.light == LightKind::Spot)
+        if (e->traits.light == LightKind::Spot) {
             flags = withFlashlight(flags, i, e->traits.hardEdge);
+            // The row's light is the flashlight's now: its name says where that is.
+            name = name.substr(0, name.find(", light")) +
+                   (i % 3 == 1   ? ", cone's edge across"
+                    : i % 3 == 2 ? ", half out of the cone"
+                                 : "") +
+                   (i % 4 == 1   ? ", torch aside"
+                    : i % 4 == 3 ? ", torch far aside"
+                                 : "");
+        }
         out.push_back({name, flags, sceneFromArgs(flags)});
     }
     return out;

@@ -764,6 +764,8 @@ LineAnalysisRequest sceneRequest(const Scene& scene, const LearnerProgram& progr
     q.traits.specularModel = scene.shading.specular;
     q.traits.space = scene.shading.space;
     q.traits.evaluate = scene.shading.evaluate;
+    // A directional light's vectors in its own words (from light.direction).
+    if (!scene.lights.empty()) q.traits.light = scene.lights.front().kind;
     if (program.samplers() != 0) {
         q.traits.uniforms = ExerciseUniforms::Maps;
     } else if (program.fragmentText().find("material.") != std::string::npos) {
