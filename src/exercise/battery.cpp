@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string_view>
 
 #include <glm/geometric.hpp>
@@ -87,22 +88,53 @@ std::string vec3Text(const glm::vec3& v) {
     return number(v.x) + "," + number(v.y) + "," + number(v.z);
 }
 
-// Light casters' flashlight: the light at the scene's camera, shining where it looks, with the
-// chapter's cut-offs (12.5 and 17.5 degrees; 5.3's hard edge at 12.5, its ambient not dimmed),
-// terms (ambient 0.1, diffuse 0.8, specular 1; every fourth scene's in colours of its own) and
-// attenuation, aimed at the object's centre. Every third scene aims it a little past the centre, so
-// that the cone's edge crosses the object, and every third after that further still, the object
-// half outside it. No light cube: it would be at the eye.
-std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::size_t i,
-                                        bool hardEdge) {
-    std::vector<std::string> rest;
+// The flags without their lights (--light, --light-pos), and the position the row gives its
+// light if it does.
+struct Unlit {
+    std::vector<std::string> flags;
+    std::optional<std::string> lightPosition;
+};
+Unlit withoutLights(const std::vector<std::string>& flags) {
+    Unlit out;
     for (std::size_t k = 0; k < flags.size(); ++k) {
         if (flags[k] == "--light" || flags[k] == "--light-pos") {
+            if (flags[k] == "--light-pos" && k + 1 < flags.size()) out.lightPosition = flags[k + 1];
             ++k;
             continue;
         }
-        rest.push_back(flags[k]);
+        out.flags.push_back(flags[k]);
     }
+    return out;
+}
+
+// How the flashlight's cone is cut and what dims its ambient term, in each chapter.
+struct Flashlight {
+    const char* cone;           // ":cutoff=...:ambient-falloff=...", its light key
+    const char* terms;          // its terms' colours, "ambient=...:diffuse=...:specular=..."
+    const char* colouredTerms;  // every fourth scene's
+};
+// 5.3: a hard edge at 12.5 degrees, its ambient not dimmed; 5.4: soft to 17.5, attenuated.
+constexpr Flashlight kHardFlashlight{
+    ":cutoff=12.5,12.5:ambient-falloff=none",
+    "ambient=0.1,0.1,0.1:diffuse=0.8,0.8,0.8:specular=1,1,1",
+    "ambient=0.12,0.08,0.05:diffuse=0.7,0.8,0.9:specular=1,0.9,0.6"};
+constexpr Flashlight kSoftFlashlight{":cutoff=12.5,17.5", kHardFlashlight.terms,
+                                     kHardFlashlight.colouredTerms};
+// Multiple lights': soft from 12.5 to 15 degrees, all three terms times attenuation and
+// intensity; the chapter's ambient is 0, every fourth scene's is not, so that its cone shows.
+constexpr Flashlight kMultipleLightsFlashlight{
+    ":cutoff=12.5,15:ambient-falloff=attenuated-and-cone",
+    "ambient=0,0,0:diffuse=1,1,1:specular=1,1,1",
+    "ambient=0.2,0.15,0.1:diffuse=0.8,0.9,1:specular=1,0.9,0.7"};
+
+// Light casters' flashlight: the light at the scene's camera, shining where it looks, with the
+// chapter's cut-offs, terms (every fourth scene's in colours of its own) and attenuation, aimed
+// at the object's centre. Every third scene aims it a little past the centre, so that the
+// cone's edge crosses the object, and every third after that further still, the object half
+// outside it. No light cube: it would be at the eye.
+std::vector<std::string> withFlashlight(const std::vector<std::string>& flags, std::size_t i,
+                                        const Flashlight& torch) {
+    std::vector<std::string> rest = withoutLights(flags).flags;
     const Scene scene = sceneFromArgs(rest);
     const Camera& camera = scene.camera;
     // Aimed at the object (the battery's cameras look near it, not at it).
@@ -117,16 +149,48 @@ std::vector<std::string> withFlashlight(std::vector<std::string> flags, std::siz
     const glm::vec3 up = glm::normalize(glm::cross(side, forward));
     const float out = i % 4 == 1 ? 0.8f : i % 4 == 3 ? 2.5f : 0.0f;
     const glm::vec3 at = camera.position + out * side + 0.5f * out * up;
-    const glm::vec3 aim = i % 2 == 1 ? direction - (at - camera.position) : direction;
-    const std::string terms = i % 4 == 3
-                                  ? "ambient=0.12,0.08,0.05:diffuse=0.7,0.8,0.9:specular=1,0.9,0.6"
-                                  : "ambient=0.1,0.1,0.1:diffuse=0.8,0.8,0.8:specular=1,1,1";
-    rest.insert(rest.end(),
-                {"--light-cubes", "off", "--light",
-                 "spot:position=" + vec3Text(at) + ":direction=" + vec3Text(aim) +
-                     (hardEdge ? ":cutoff=12.5,12.5:ambient-falloff=none:" : ":cutoff=12.5,17.5:") +
-                     terms + ":attenuation=1,0.09,0.032"});
+    const glm::vec3 aim = direction - (at - camera.position);
+    rest.insert(
+        rest.end(),
+        {"--light-cubes", "off", "--light",
+         "spot:position=" + vec3Text(at) + ":direction=" + vec3Text(aim) + torch.cone + ":" +
+             (i % 4 == 3 ? torch.colouredTerms : torch.terms) + ":attenuation=1,0.09,0.032"});
     return rest;
+}
+
+// Multiple lights' six: the sun (the chapter's 0.05, 0.4, 0.5, from where the row puts its
+// light, else the chapter's (-0.2, -1, -0.3)), four point lights about the object at distances
+// of 1.5 to 3 (the chapter's 0.05, 0.8, 1 and its attenuation; every other scene's each in a
+// colour of its own, so that a light left out of the sum shows in its colour) and the
+// flashlight. The light cubes are the point lights'.
+std::vector<std::string> withChaptersSixLights(const std::vector<std::string>& flags,
+                                               std::size_t i) {
+    const Unlit unlit = withoutLights(flags);
+    const std::string direction =
+        unlit.lightPosition ? negated(*unlit.lightPosition) : std::string("-0.2,-1,-0.3");
+    std::vector<std::string> out = withFlashlight(unlit.flags, i, kMultipleLightsFlashlight);
+    // The light cubes are the point lights' (the flashlight's would be at the eye: none).
+    const auto cubes = std::find(out.begin(), out.end(), "--light-cubes");
+    *(cubes + 1) = "on";
+    std::vector<std::string> lights = {"directional:direction=" + direction +
+                                       ":ambient=0.05,0.05,0.05:diffuse=0.4,0.4,0.4:"
+                                       "specular=0.5,0.5,0.5"};
+    const glm::vec3 places[] = {
+        {1.2f, 1.0f, 2.0f}, {-2.0f, 0.8f, 1.2f}, {0.4f, -1.8f, 1.4f}, {1.4f, 1.6f, -2.2f}};
+    const glm::vec3 colours[] = {
+        {1.0f, 0.35f, 0.3f}, {0.35f, 1.0f, 0.4f}, {0.35f, 0.5f, 1.0f}, {1.0f, 0.85f, 0.3f}};
+    for (std::size_t k = 0; k < std::size(places); ++k) {
+        const glm::vec3 c = i % 2 == 1 ? colours[k] : glm::vec3(1.0f);
+        lights.push_back("point:position=" + vec3Text(places[k]) + ":color=" + vec3Text(c) +
+                         ":ambient=" + vec3Text(0.05f * c) + ":diffuse=" + vec3Text(0.8f * c) +
+                         ":specular=" + vec3Text(c) + ":attenuation=1,0.09,0.032");
+    }
+    // The spot (withFlashlight's) last, as the chapter adds it.
+    const auto spot = std::find(out.begin(), out.end(), "--light");
+    std::vector<std::string> result(out.begin(), spot);
+    for (const std::string& l : lights) result.insert(result.end(), {"--light", l});
+    result.insert(result.end(), spot, out.end());
+    return result;
 }
 
 }  // namespace
@@ -142,7 +206,7 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
         std::string name = r.name;
         std::vector<std::string> rowFlags = r.flags;
         std::string light = chapterLight(i);
-        if (e->traits.light == LightKind::Directional) {
+        if (e->traits.light == LightKind::Directional && !e->traits.multipleLights) {
             // Light casters' sun: the row's light as a direction, shining from where the row
             // puts the light towards the origin; the chapter's (-0.2, -1, -0.3) where it puts
             // none. The light's terms are the chapter's.
@@ -179,8 +243,15 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             }
         }
         flags.insert(flags.end(), rowFlags.begin(), rowFlags.end());
-        if (e->traits.light == LightKind::Spot) {
-            flags = withFlashlight(flags, i, e->traits.hardEdge);
+        if (e->traits.multipleLights) {
+            flags = withChaptersSixLights(flags, i);
+            name = name.substr(0, name.find(", light")) + (i % 2 == 1 ? ", lights in colour" : "") +
+                   (i % 3 == 1   ? ", torch's edge across"
+                    : i % 3 == 2 ? ", torch half off"
+                                 : "");
+        } else if (e->traits.light == LightKind::Spot) {
+            flags =
+                withFlashlight(flags, i, e->traits.hardEdge ? kHardFlashlight : kSoftFlashlight);
             // The row's light is the flashlight's now: its name says where that is.
             name = name.substr(0, name.find(", light")) +
                    (i % 3 == 1   ? ", cone's edge across"

@@ -642,7 +642,7 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.normalInterpolated = glm::mat3(toWorld) * p.ledger.normalInterpolated;
     p.lightPos = effectiveLightPosition(expected, 0);
     p.directional = expected.lights.at(0).kind == LightKind::Directional;
-    p.lightDirection = expected.lights.at(0).direction;
+    p.lightDirection = effectiveLightDirection(expected, 0);
     p.attenuationTerms = expected.lights.at(0).attenuation;
     p.ambientUndimmed = expected.lights.at(0).ambientFalloff == AmbientFalloff::None;
     if (expected.lights.at(0).kind == LightKind::Spot && p.onObject) {

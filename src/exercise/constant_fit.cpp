@@ -27,29 +27,35 @@ Sample sampleAt(const ExerciseTraits& t, const ReferenceRenderer& r, const Refer
     const ObjectFrame& o = f.objects.at(hit.surface.index());
     // With maps, the texels at the pixel in place of the colours (and the emission beside).
     const Material m = withMapTexels(o.material, hit.maps, hit.texels, o.tint);
-    const LightSource& l = f.lights.at(0);
     Sample s;
     s.yours = yours;
     s.emission = hit.texels.emission * o.tint;
     s.materialShininess = m.shininess;
-    auto add = [&](const glm::vec3& p, const glm::vec3& n, float w) {
+    auto add = [&](const LightSource& l, const glm::vec3& p, const glm::vec3& n, float w) {
+        if (s.pointCount == kMaxShadedPoints) return;
         const LightTerms lt = lightTerms(l, unit, p, n, f.viewPos, rules);
         // A term's tint: its light colour times its material colour (the one light colour and
         // the object colour in the Basic Lighting exercises, whose strengths are what the fit
         // finds; a term's own colour has strength 1).
-        s.ambientTint += w * lt.ambientAttenuation * l.ambient * m.ambientColor;
-        s.diffuseTint += w * lt.attenuation * l.diffuse * m.diffuseColor;
-        s.specularTint += w * lt.attenuation * l.specular * m.specularColor;
-        s.ambient += w * lt.ambientFactor;
-        s.points[s.pointCount++] = {w, lt.diffuseFactor, rules.blinn ? lt.NdotH : lt.RdotV,
-                                    lt.NdotL, lt.spotIntensity};
+        s.ambientTint += w * lt.ambientFactor * lt.ambientAttenuation * l.ambient * m.ambientColor;
+        s.points[s.pointCount++] = {w,
+                                    lt.diffuseFactor,
+                                    rules.blinn ? lt.NdotH : lt.RdotV,
+                                    lt.NdotL,
+                                    lt.spotIntensity,
+                                    lt.attenuation * l.diffuse * m.diffuseColor,
+                                    lt.attenuation * l.specular * m.specularColor};
     };
     if (t.evaluate == Evaluate::Vertex) {
-        // As the chapter's Gouraud shader: each corner lit, the sums interpolated. The tints are
-        // the same at every corner (one light, no attenuation in the battery).
-        for (int k = 0; k < 3; ++k) add(hit.corners[k], hit.cornerNormals[k], hit.barycentric[k]);
+        // As the chapter's Gouraud shader: each corner lit, the sums interpolated (one light:
+        // the Basic Lighting chapter's).
+        for (int k = 0; k < 3; ++k) {
+            add(f.lights.at(0), hit.corners[k], hit.cornerNormals[k], hit.barycentric[k]);
+        }
+        s.ambient = 1.0f;
     } else {
-        add(hit.fragPos, hit.normal, 1.0f);
+        for (const LightSource& l : f.lights) add(l, hit.fragPos, hit.normal, 1.0f);
+        s.ambient = 1.0f;
     }
     return s;
 }
@@ -58,19 +64,29 @@ Sample sampleAt(const ExerciseTraits& t, const ReferenceRenderer& r, const Refer
 Basis basisAt(const ExerciseTraits& t, const Sample& s, float shininess, bool guard) {
     Basis b;
     b.ambientTint = s.ambientTint;
-    b.diffuseTint = s.diffuseTint;
-    b.specularTint = s.specularTint;
     b.ambient = s.ambient;
     b.emission = s.emission;
     // Where phonglab sets the uniforms, the shininess is a scale of the material's exponent.
     if (t.setsUniforms()) shininess *= s.materialShininess;
+    // Each term's factor summed over the points and lights, its tint their factor-weighted
+    // mean: tint times factor is then each light's sum, as the shader adds them.
+    glm::vec3 diffuse{0.0f}, specular{0.0f}, diffuseTints{0.0f}, specularTints{0.0f};
     for (int k = 0; k < s.pointCount; ++k) {
         const ShadedPoint& p = s.points[k];
-        b.diffuse += p.weight * p.diffuse;
+        const float d = p.weight * p.diffuse;
+        b.diffuse += d;
+        diffuse += d * p.diffuseTint;
+        diffuseTints += p.weight * p.diffuseTint;
         if (t.specular && !(guard && p.NdotL <= 0.0f)) {
-            b.specular += p.weight * specularPower(p.base, shininess) * p.spot;
+            const float sp = p.weight * specularPower(p.base, shininess) * p.spot;
+            b.specular += sp;
+            specular += sp * p.specularTint;
         }
+        specularTints += p.weight * p.specularTint;
     }
+    // Where a term is 0 its tint is the points' plain mean (the diagnosis weighs a term's size).
+    b.diffuseTint = b.diffuse > 0.0f ? diffuse / b.diffuse : diffuseTints;
+    b.specularTint = b.specular > 0.0f ? specular / b.specular : specularTints;
     return b;
 }
 

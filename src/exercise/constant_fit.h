@@ -26,22 +26,28 @@ struct Basis {
     glm::vec3 emission{0.0f};  // the emission map's texel, added whatever the constants
 };
 
-// What a shaded point gives whatever the constants: its weight in the pixel (a corner's
-// barycentric under Gouraud, 1 per fragment), the unit diffuse factor, the specular base (R.V or
-// N.H), N.L for the guard and the spot factor. The fit raises only the base to each shininess.
+// What one light gives a shaded point whatever the constants: the point's weight in the pixel (a
+// corner's barycentric under Gouraud, 1 per fragment), the unit diffuse factor, the specular
+// base (R.V or N.H), N.L for the guard and the spot factor, and the light's diffuse and specular
+// tints there (its term colour times the material's and the attenuation). The fit raises only
+// the base to each shininess.
 struct ShadedPoint {
     float weight = 0.0f, diffuse = 0.0f, base = 0.0f, NdotL = 0.0f, spot = 1.0f;
+    glm::vec3 diffuseTint{0.0f}, specularTint{0.0f};
 };
+// A pixel's shaded points, each light's: three corners of one light under Gouraud, or one
+// fragment of up to kMaxLights lights.
+inline constexpr int kMaxShadedPoints = 8;
 
 // A sampled pixel of a scene: the learner's colour there, and what the reference's terms are
 // there before the strengths.
 struct Sample {
     glm::vec3 yours{0.0f};
-    glm::vec3 ambientTint{0.0f}, diffuseTint{0.0f}, specularTint{0.0f};
+    glm::vec3 ambientTint{0.0f};  // every light's, its factor in
     glm::vec3 emission{0.0f};
     float materialShininess = 1.0f;  // the exponent the materials exercise's scale multiplies
     float ambient = 0.0f;            // the weights' sum
-    std::array<ShadedPoint, 3> points{};
+    std::array<ShadedPoint, kMaxShadedPoints> points{};
     int pointCount = 0;
 };
 

@@ -37,6 +37,9 @@ struct ExerciseTraits {
     // The flashlight of Light casters' 5.3: a hard edge (lit where theta > cutOff) and the
     // ambient neither attenuated nor cut by the cone; else 5.4's soft edge.
     bool hardEdge = false;
+    // Multiple lights: the chapter's six, a directional light, four point lights and the
+    // flashlight (its ambient times the cone's intensity), each a struct of its own.
+    bool multipleLights = false;
 
     // The images are held to the reference at the uniforms as phonglab sets them; what is
     // found of them are scales (1: as set).
@@ -62,7 +65,7 @@ struct ExerciseRow {
     ExerciseMaps maps;
     // The chapter's slips it tries when its images fail, in this order (exercise/slips.h's
     // names); empty entries end the list.
-    std::array<std::string_view, 4> slips{};
+    std::array<std::string_view, 6> slips{};
 };
 
 // The rows, in the order `check --help` and the panels list them.

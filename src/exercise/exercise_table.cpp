@@ -28,6 +28,10 @@ constexpr ExerciseTraits kSpotHard{.uniforms = ExerciseUniforms::Maps,
                                    .hardEdge = true};
 constexpr ExerciseTraits kSpotSoft{
     .uniforms = ExerciseUniforms::Maps, .light = LightKind::Spot, .attenuated = true};
+constexpr ExerciseTraits kMultipleLights{.uniforms = ExerciseUniforms::Maps,
+                                         .light = LightKind::Directional,
+                                         .attenuated = true,
+                                         .multipleLights = true};
 constexpr ExerciseMaps kCrate{"builtin:crate", "builtin:crate-specular", "", ""};
 
 const ExerciseRow kRows[] = {
@@ -203,6 +207,22 @@ const ExerciseRow kRows[] = {
      kCrate,
      {"spot-direction-not-negated", "attenuation-missing", "attenuation-not-squared",
       "maps-swapped"}},
+    {"multiple-lights",
+     "Multiple lights: a directional light, four point lights and the flashlight, each a "
+     "struct of its own (dirLight, pointLights[4], spotLight), summed through helper functions",
+     "Multiple lights: in the fragment shader, CalcPointLight (a point light's three terms, "
+     "attenuated) and CalcSpotLight (the flashlight's, attenuated and times the cone's "
+     "intensity, its ambient too), then main's sum: the directional light, each of the "
+     "NR_POINT_LIGHTS point lights in a loop, the spot light. phonglab sets dirLight (the "
+     "chapter's 0.05, 0.4, 0.5), pointLights[0..3] (0.05, 0.8, 1, attenuation 1, 0.09, 0.032), "
+     "spotLight at the camera (0, 1, 1, cut-offs 12.5 and 15 degrees) and binds the crate's "
+     "maps. CalcDirLight is done.",
+     "maps.vert",
+     "multiple_lights.frag",
+     kMultipleLights,
+     kCrate,
+     {"point-light-left-out", "spot-light-left-out", "spot-ambient-not-coned",
+      "direction-not-negated", "spot-direction-not-negated", "attenuation-not-squared"}},
 };
 
 }  // namespace

@@ -7,6 +7,33 @@ namespace phonglab {
 
 namespace {
 
+// The light of that kind a slip is of: the first such (Multiple lights has one of each but the
+// point lights), else light 0.
+Light& lightOf(Scene& s, LightKind kind) {
+    for (Light& l : s.lights) {
+        if (l.kind == kind) return l;
+    }
+    return s.lights.at(0);
+}
+// What an attenuation slip changes: every point light (the learner's one CalcPointLight),
+// else light 0 (Light casters' one light).
+template <class Change>
+void eachAttenuated(Scene& s, Change change) {
+    bool any = false;
+    for (Light& l : s.lights) {
+        if (l.kind != LightKind::Point) continue;
+        change(l);
+        any = true;
+    }
+    if (!any) change(s.lights.at(0));
+}
+
+// A light the learner's sum leaves out: its terms dark, its light cube still drawn (phonglab
+// draws that, in the light's colour).
+void leaveOut(Light& l) {
+    l.ambient = l.diffuse = l.specular = glm::vec3(0.0f);
+}
+
 const Slip kSlips[] = {
     {"material-terms-swapped",
      "material.ambient and material.diffuse exchanged (ambient = light.ambient * "
@@ -57,7 +84,7 @@ const Slip kSlips[] = {
      "light.direction used as the direction to the light: it is the direction the light shines "
      "in, from the light; the direction to it is normalize(-light.direction)",
      [](Scene& s) {
-         Light& l = s.lights.at(0);
+         Light& l = lightOf(s, LightKind::Directional);
          l.direction = -l.direction;
      }},
     {"spot-direction-not-negated",
@@ -65,21 +92,61 @@ const Slip kSlips[] = {
      "spot's direction points from the light, lightDir to it; compare lightDir with "
      "normalize(-light.direction)",
      [](Scene& s) {
-         Light& l = s.lights.at(0);
-         l.direction = -l.direction;
+         // The flashlight follows the camera: held where it is, shining back.
+         for (std::size_t i = 0; i < s.lights.size(); ++i) {
+             Light& l = s.lights[i];
+             if (l.kind != LightKind::Spot) continue;
+             l.position = effectiveLightPosition(s, i);
+             l.direction = -effectiveLightDirection(s, i);
+             l.followCamera = false;
+             return;
+         }
      }},
     {"attenuation-missing",
      "no attenuation: each term is to be multiplied by 1.0 / (light.constant + light.linear * "
      "distance + light.quadratic * (distance * distance)), distance the length of "
      "light.position - FragPos",
-     [](Scene& s) { s.lights.at(0).attenuation = glm::vec3(1.0f, 0.0f, 0.0f); }},
+     [](Scene& s) {
+         eachAttenuated(s, [](Light& l) { l.attenuation = glm::vec3(1.0f, 0.0f, 0.0f); });
+     }},
     {"attenuation-not-squared",
      "the distance not squared in the attenuation (light.quadratic * distance): the quadratic "
      "term is light.quadratic * (distance * distance)",
      [](Scene& s) {
          // 1 / (c + l d + q d) is the chapter's formula with a linear term of l + q.
-         glm::vec3& a = s.lights.at(0).attenuation;
-         a = glm::vec3(a.x, a.y + a.z, 0.0f);
+         eachAttenuated(s, [](Light& l) {
+             glm::vec3& a = l.attenuation;
+             a = glm::vec3(a.x, a.y + a.z, 0.0f);
+         });
+     }},
+    {"point-light-left-out",
+     "the last point light is not in the sum: the loop runs to NR_POINT_LIGHTS (4, i < "
+     "NR_POINT_LIGHTS), each pointLights[i] through CalcPointLight, and adds each one's colour "
+     "to the result (result +=, not =)",
+     [](Scene& s) {
+         for (std::size_t i = s.lights.size(); i-- > 0;) {
+             if (s.lights[i].kind != LightKind::Point) continue;
+             leaveOut(s.lights[i]);
+             return;
+         }
+     }},
+    {"spot-light-left-out",
+     "the flashlight is not in the sum: add CalcSpotLight(spotLight, norm, FragPos, viewDir) "
+     "to the result after the point lights",
+     [](Scene& s) {
+         for (Light& l : s.lights) {
+             if (l.kind == LightKind::Spot) leaveOut(l);
+         }
+     }},
+    {"spot-ambient-not-coned",
+     "the spot's ambient term not times its intensity: Multiple lights multiplies all three "
+     "of the spot's terms by attenuation * intensity (ambient *= attenuation * intensity)",
+     [](Scene& s) {
+         for (Light& l : s.lights) {
+             if (l.ambientFalloff == AmbientFalloff::AttenuatedAndCone) {
+                 l.ambientFalloff = AmbientFalloff::Attenuated;
+             }
+         }
      }},
     {"emission-not-added",
      "the emission map's texel is not in the colour (sampled and never added, or not sampled): "

@@ -64,6 +64,7 @@ void resetToChapterDefaults(LabState& state) {
     state.lastNote.clear();
     state.noteDemo.reset();
     state.sideViewFrom.reset();
+    state.sideViewHeldLights.clear();
 }
 
 void openDemoScene(LabState& state, std::size_t demo) {

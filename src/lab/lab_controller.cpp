@@ -122,6 +122,10 @@ void toggleSideView(LabState& state, const PixelLedger* cpu) {
         state.scene.camera = *state.sideViewFrom;
         state.scene.viewer.reset();
         state.sideViewFrom.reset();
+        for (const std::size_t i : state.sideViewHeldLights) {
+            if (i < state.scene.lights.size()) state.scene.lights[i].followCamera = true;
+        }
+        state.sideViewHeldLights.clear();
         state.lastNote = "back to your view";
         return;
     }
@@ -131,6 +135,16 @@ void toggleSideView(LabState& state, const PixelLedger* cpu) {
     }
     const Scene& s = state.scene;
     state.sideViewFrom = s.camera;
+    // The flashlight stays where the camera was, lighting as it did.
+    state.sideViewHeldLights.clear();
+    for (std::size_t i = 0; i < state.scene.lights.size(); ++i) {
+        Light& l = state.scene.lights[i];
+        if (!l.followCamera) continue;
+        l.position = effectiveLightPosition(s, i);
+        l.direction = effectiveLightDirection(s, i);
+        l.followCamera = false;
+        state.sideViewHeldLights.push_back(i);
+    }
     const glm::vec3 eye = viewerPosition(s);
     const float aspect = static_cast<float>(s.width) / static_cast<float>(std::max(1, s.height));
     state.scene.camera = sideViewCamera(s.camera, labelledArrows(*cpu), aspect);

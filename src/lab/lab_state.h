@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
@@ -155,6 +156,8 @@ struct LabState {
     // In the side view: the camera it was entered from (the scene's viewer is that camera's
     // position meanwhile, so that the lighting and V stay as they were).
     std::optional<Camera> sideViewFrom;
+    // The lights that followed that camera (the flashlight), held where they were meanwhile.
+    std::vector<std::size_t> sideViewHeldLights;
     std::string lastScreenshot;
     std::string lastCommand;
     std::string lastSceneFile;

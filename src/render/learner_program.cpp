@@ -84,23 +84,47 @@ const char* glslTypeName(GLenum type) {
     }
 }
 
-// Every light struct's member as the learner's program names it ("light.position"), with the
-// member it is.
+// Every light struct's member as the learner's program names it ("light.position",
+// "pointLights[2].constant"), with the member, the struct and the element it is.
 struct NamedLightMember {
     std::string name;
     const LearnerLightMember* member;
+    const LearnerLightStruct* light;
+    int element;
 };
 const std::vector<NamedLightMember>& learnerLightNames() {
     static const std::vector<NamedLightMember> names = [] {
         std::vector<NamedLightMember> out;
-        for (const char* prefix : kLearnerLightStructs) {
-            for (const LearnerLightMember& m : kLearnerLightMembers) {
-                out.push_back({std::string(prefix) + "." + m.name, &m});
+        for (const LearnerLightStruct& s : kLearnerLightStructs) {
+            for (int i = 0; i < s.count; ++i) {
+                const std::string prefix =
+                    s.count == 1 ? s.name : std::string(s.name) + "[" + std::to_string(i) + "]";
+                for (const LearnerLightMember& m : kLearnerLightMembers) {
+                    out.push_back({prefix + "." + m.name, &m, &s, i});
+                }
             }
         }
         return out;
     }();
     return names;
+}
+
+// "light.*, dirLight.*, pointLights[i].*, spotLight.*": the structs, for a warning's list.
+std::string learnerLightStructsText() {
+    std::string out;
+    for (const LearnerLightStruct& s : kLearnerLightStructs) {
+        out += (out.empty() ? "" : ", ") + std::string(s.name) + (s.count == 1 ? "" : "[i]") +
+               ".{position, direction, ambient, ...}";
+    }
+    return out;
+}
+
+// The dark light a struct the scene lacks is set from: it adds nothing, and divides by 1.
+LightSource darkLight() {
+    LightSource l;
+    l.ambient = l.diffuse = l.specular = l.color = glm::vec3(0.0f);
+    l.attenuation = glm::vec3(1.0f, 0.0f, 0.0f);
+    return l;
 }
 
 // The GL type phonglab sets a light member as: its field's, or a float for one component.
@@ -274,7 +298,7 @@ LearnerProgram LearnerProgram::fromStages(const LearnerShaderFiles& files,
     }
     for (const NamedLightMember& l : learnerLightNames()) {
         const GLint at = glGetUniformLocation(id, l.name.c_str());
-        if (at >= 0) p.lightMembers_.push_back({at, l.member});
+        if (at >= 0) p.lightMembers_.push_back({at, l.member, l.light, l.element});
     }
     // material.diffuse and .specular are colours in the Materials chapter and maps (sampler2D)
     // in the Lighting maps chapter: which, the program says. A map is given the unit phonglab
@@ -309,7 +333,7 @@ LearnerProgram LearnerProgram::fromStages(const LearnerShaderFiles& files,
     }
     std::string set;
     for (const char* n : kChapterUniformNames) set += (set.empty() ? "" : ", ") + std::string(n);
-    for (const NamedLightMember& l : learnerLightNames()) set += ", " + l.name;
+    set += ", " + learnerLightStructsText();
     for (const std::string& name : p.program_.looseUniformNames()) {
         bool known = false;
         for (const char* n : kChapterUniformNames) known = known || name == n;
@@ -363,9 +387,11 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     if (locations_[kMaterialShininessUniform] >= 0) {
         glUniform1f(locations_[kMaterialShininessUniform], u.materialShininess);
     }
-    // The light struct's members from light 0's fields (kLearnerLightMembers).
-    const auto* bytes = reinterpret_cast<const unsigned char*>(&u.light);
+    // The light structs' members from their lights' fields (kLearnerLightMembers).
+    static const LightSource dark = darkLight();
     for (const LightMemberLocation& l : lightMembers_) {
+        const std::optional<std::size_t> at = learnerLightIndex(*l.light, l.element, u.lights);
+        const auto* bytes = reinterpret_cast<const unsigned char*>(at ? &u.lights[*at] : &dark);
         const ShaderField& f = learnerMemberField(*l.member);
         float v[3] = {};
         std::memcpy(v, bytes + f.offset, fieldSize(f.type));
@@ -381,6 +407,20 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
             glUniform1i(l.location, i);
         }
     }
+}
+
+std::optional<std::size_t> learnerLightIndex(const LearnerLightStruct& s, int element,
+                                             std::span<const LightSource> lights) {
+    if (s.anyKind) {
+        if (element == 0 && !lights.empty()) return 0;
+        return std::nullopt;
+    }
+    int seen = 0;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        if (lights[i].kind != s.kind) continue;
+        if (seen++ == element) return i;
+    }
+    return std::nullopt;
 }
 
 }  // namespace phonglab

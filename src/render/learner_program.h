@@ -4,6 +4,7 @@
 
 #include <iterator>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,8 @@ namespace phonglab {
 // colour the object's material colour, all in world space as the chapter passes them. The
 // Materials chapter's structs too: `uniform Material material;` (each term's colour, the
 // strength in: strength x object colour for a term given as a strength) and `uniform Light
-// light;` (light 0: its members as lighting/light_terms.h's kLearnerLightMembers make them).
+// light;` (light 0: its members as lighting/light_terms.h's kLearnerLightMembers make them), and
+// Multiple lights' dirLight, pointLights[i] and spotLight (kLearnerLightStructs).
 struct ChapterUniforms {
     glm::mat4 model{1.0f};
     glm::mat4 view{1.0f};
@@ -32,8 +34,9 @@ struct ChapterUniforms {
     float time = 0.0f;  // seconds (exercise 1)
     glm::vec3 materialAmbient{0.0f}, materialDiffuse{0.0f}, materialSpecular{0.0f};
     float materialShininess = 32.0f;
-    // Light 0 as the equations see it, in world space: `light`'s members come from it.
-    LightSource light;
+    // The scene's lights as the equations see them, in world space: the light structs'
+    // members come from them.
+    std::vector<LightSource> lights;
 };
 
 // The names, in ChapterUniforms' order, and their places in that list; `light`'s members are
@@ -68,8 +71,26 @@ enum ChapterUniform : int {
     kChapterUniformCount
 };
 static_assert(kChapterUniformCount == std::size(kChapterUniformNames));
-// The light structs the learner's program may declare, each light 0's: `uniform Light light;`.
-inline constexpr const char* kLearnerLightStructs[] = {"light"};
+// The light structs the learner's program may declare: the chapters' `uniform Light light;`
+// (light 0, whatever its kind) and Multiple lights' `uniform DirLight dirLight;`, `uniform
+// PointLight pointLights[NR_POINT_LIGHTS];` and `uniform SpotLight spotLight;`: the first (the
+// i-th) of the scene's lights of that kind. One the scene lacks is set dark (no colour, an
+// attenuation of 1), so that a loop over more point lights than the scene has adds nothing.
+struct LearnerLightStruct {
+    const char* name;
+    bool anyKind;    // light: light 0 whatever its kind
+    LightKind kind;  // else the kind it is of
+    int count;       // 1: a struct; more: an array of that many at most (name[i].member)
+};
+inline constexpr LearnerLightStruct kLearnerLightStructs[] = {
+    {"light", true, LightKind::Point, 1},
+    {"dirLight", false, LightKind::Directional, 1},
+    {"pointLights", false, LightKind::Point, static_cast<int>(kMaxLights)},
+    {"spotLight", false, LightKind::Spot, 1},
+};
+// The light a struct's element is set from (its index in `lights`); none: the scene has none.
+std::optional<std::size_t> learnerLightIndex(const LearnerLightStruct& s, int element,
+                                             std::span<const LightSource> lights);
 
 class LearnerProgram {
   public:
@@ -113,6 +134,8 @@ class LearnerProgram {
     struct LightMemberLocation {
         GLint location;
         const LearnerLightMember* member;
+        const LearnerLightStruct* light;
+        int element;
     };
     std::vector<LightMemberLocation> lightMembers_;
     std::vector<std::string> warnings_;

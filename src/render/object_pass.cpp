@@ -185,11 +185,13 @@ void SceneRenderer::drawLearnerObjects(const LightingFrame& f, const Scene& scen
     u.lightPos = effectiveLightPosition(scene, 0);
     u.lightColor = scene.lights.at(0).color;
     u.time = static_cast<float>(scene.time.value_or(0.0));
-    // Light 0 as the frame has it (its terms' colours, the colour animation included), its
-    // position and direction in world space.
-    u.light = f.lights.at(0);
-    u.light.position = u.lightPos;
-    u.light.direction = scene.lights.at(0).direction;
+    // The lights as the frame has them (their terms' colours, the colour animation included),
+    // their positions and directions in world space.
+    u.lights = f.lights;
+    for (std::size_t i = 0; i < u.lights.size(); ++i) {
+        u.lights[i].position = effectiveLightPosition(scene, i);
+        u.lights[i].direction = effectiveLightDirection(scene, i);
+    }
     const Pipeline pipe = pipeline(Pass::Object, key, d);
     renderState_.apply(pipe.state);
     d.learner->use();

@@ -78,7 +78,8 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         s.kind = l.kind;
         s.ambientFalloff = l.ambientFalloff;
         s.position = lightsInView ? glm::vec3(f.view * glm::vec4(worldPos, 1.0f)) : worldPos;
-        s.direction = lightsInView ? glm::mat3(f.view) * l.direction : l.direction;
+        const glm::vec3 worldDirection = effectiveLightDirection(scene, i);
+        s.direction = lightsInView ? glm::mat3(f.view) * worldDirection : worldDirection;
 #define PHONGLAB_COPY_LIGHT_FIELD(name, ...) s.name = l.name;
         PHONGLAB_LIGHT_FIELDS(PHONGLAB_COPY_LIGHT_FIELD)
 #undef PHONGLAB_COPY_LIGHT_FIELD
@@ -98,7 +99,8 @@ void lightingFrameInto(const Scene& scene, LightingFrame& f) {
         s.cosInner = std::cos(glm::radians(l.cutoffDegrees.x));
         s.cosOuter = std::cos(glm::radians(l.cutoffDegrees.y));
         f.lights.push_back(s);
-        if (scene.lightCubes && hasPosition(l.kind)) {
+        // None at the eye for the flashlight: the chapter draws none, and it would fill the view.
+        if (scene.lightCubes && hasPosition(l.kind) && !l.followCamera) {
             f.lightCubes.push_back({i, lightCubeModelMatrix(worldPos), cubeColor});
         }
     }

@@ -72,10 +72,17 @@ glm::mat4 projectionMatrix(const Camera& c, float aspect) {
 
 glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light) {
     const Light& l = s.lights[light];
+    if (l.followCamera && hasPosition(l.kind)) return s.camera.position;
     if (light == 0 && s.time && hasPosition(l.kind)) {
         return animatedLightPosition(*s.time, l.position.z);
     }
     return l.position;
+}
+
+glm::vec3 effectiveLightDirection(const Scene& s, std::size_t light) {
+    const Light& l = s.lights[light];
+    if (l.followCamera && hasPosition(l.kind)) return s.camera.target - s.camera.position;
+    return l.direction;
 }
 
 }  // namespace phonglab

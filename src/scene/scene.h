@@ -39,6 +39,9 @@ struct Light {
         PHONGLAB_FIELD_MEMBER)              // color, attenuation, ...: lighting/light_fields.h
     glm::vec2 cutoffDegrees{12.5f, 17.5f};  // inner, outer
     AmbientFalloff ambientFalloff = AmbientFalloff::Attenuated;  // a positioned light's
+    // Light casters' flashlight: at the camera, shining where it looks (its own position and
+    // direction are then not read).
+    bool followCamera = false;
     // The Materials chapter's light.ambient, .diffuse and .specular: each term's own colour;
     // none, the light's one colour (the Basic Lighting chapter's lightColor).
     std::optional<glm::vec3> ambient, diffuse, specular;
@@ -129,8 +132,11 @@ GridCopy gridCopy(const Scene& s, std::size_t k);
 inline glm::vec3 viewerPosition(const Scene& s) {
     return s.viewer.value_or(s.camera.position);
 }
-// Light i's world position after exercise 1's animation, if the scene has a time.
+// Light i's world position: the camera's for a light that follows it, else after exercise 1's
+// animation if the scene has a time.
 glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light);
+// Light i's world direction: where the camera looks for a light that follows it.
+glm::vec3 effectiveLightDirection(const Scene& s, std::size_t light);
 // Whether light kind k is drawn as a light cube and has a position.
 constexpr bool hasPosition(LightKind k) {
     return kLightKindTraits[static_cast<std::size_t>(k)].positioned;

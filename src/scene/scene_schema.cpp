@@ -278,6 +278,13 @@ std::span<const Param<Light>> lightParams() {
          [](Light& l) -> ValueRef { return choiceRef(l.ambientFalloff); },
          {},
          kPositioned},
+        {spec("follow-camera", "", ValueType::Switch, 0, 0,
+              "on: the light is at the camera and shines where it looks (Light casters' "
+              "flashlight; its position and direction are then not read)",
+              Widget::Checkbox),
+         [](Light& l) -> ValueRef { return &l.followCamera; },
+         {},
+         kPositioned},
         {spec("cutoff", "", ValueType::Cutoff, 0, 90,
               "the cone's inner and outer angles, degrees: full light inside the inner, none "
               "outside the outer",
