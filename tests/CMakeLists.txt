@@ -66,6 +66,7 @@ endfunction()
 
 phonglab_test(unit_tests unit
   unit/light_terms_test.cpp
+  unit/chapter_scenes_test.cpp
   unit/lobe_test.cpp
   unit/scene_file_test.cpp
   unit/material_terms_test.cpp

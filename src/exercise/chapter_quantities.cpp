@@ -92,7 +92,7 @@ float specBase(const ProbePoint& p) {
 }
 const LightLedger& light0(const ProbePoint& p) {
     static const LightLedger none;
-    return p.ledger.lights.empty() ? none : p.ledger.lights[0];
+    return p.light < p.ledger.lights.size() ? p.ledger.lights[p.light] : none;
 }
 // A map's texel as texture() returns it, where the material has the maps and the ledger is the
 // point's.
@@ -149,6 +149,14 @@ Floats terms(const ProbePoint& p, bool withW) {
 
 // The colour: the ledger's at the pixel, the terms' sum at a corner.
 glm::vec3 colour(const ProbePoint& p) {
+    if (!p.corner && p.summedTo && *p.summedTo + 1 < p.ledger.lights.size()) {
+        glm::vec3 sum(0.0f);
+        for (std::size_t j = 0; j <= *p.summedTo; ++j) {
+            const LightLedger& l = p.ledger.lights[j];
+            sum += l.ambient + l.diffuse + l.specular;
+        }
+        return sum;
+    }
     if (!p.corner) return p.ledger.colorUnclamped;
     const Terms3 t = termsAt(p);
     return t.ambient + t.diffuse + t.specular;
@@ -309,9 +317,23 @@ const QuantityRow kRows[] =
              if (!p.spot) return Floats{};
              return term(p, withoutObject(p, p.unconed.specular / attenuationAt(p)));
          }},
+        {"ambientRaw", "ambient", true, Value, Scale,
+         "the ambient term before the cone's intensity and the attenuation",
+         [](const ProbePoint& p) {
+             if (!p.spot || !p.ambientConed) return Floats{};
+             return term(p, withoutObject(p, p.unconed.ambient / attenuationAt(p)));
+         }},
+        {"ambient-not-coned", "ambient", false, Value, Scale,
+         "the spot's ambient term attenuated but not times the cone's intensity: Multiple lights "
+         "multiplies all three terms by attenuation * intensity",
+         [](const ProbePoint& p) {
+             if (!p.spot || !p.ambientConed) return Floats{};
+             return term(p, withoutObject(p, p.unconed.ambient));
+         }},
         {"ambientUnattenuated", "ambient", true, Value, Scale,
          "the ambient term before the attenuation",
          [](const ProbePoint& p) {
+             if (p.ambientConed) return Floats{};
              // 5.3's ambient is not attenuated: it is its own before the attenuation.
              const float a = p.ambientUndimmed ? 1.0f : attenuationAt(p);
              return term(p, withoutObject(p, termsAt(p).ambient / a));
@@ -640,23 +662,7 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     const glm::mat4 toWorld = view ? glm::inverse(f.view) : glm::mat4(1.0f);
     p.position = glm::vec3(toWorld * glm::vec4(p.ledger.position, 1.0f));
     p.normalInterpolated = glm::mat3(toWorld) * p.ledger.normalInterpolated;
-    p.lightPos = effectiveLightPosition(expected, 0);
-    p.directional = expected.lights.at(0).kind == LightKind::Directional;
-    p.lightDirection = effectiveLightDirection(expected, 0);
-    p.attenuationTerms = expected.lights.at(0).attenuation;
-    p.ambientUndimmed = expected.lights.at(0).ambientFalloff == AmbientFalloff::None;
-    if (expected.lights.at(0).kind == LightKind::Spot && p.onObject) {
-        p.spot = true;
-        const glm::vec2 degrees = expected.lights.at(0).cutoffDegrees;
-        p.cosInner = std::cos(glm::radians(degrees.x));
-        p.cosOuter = std::cos(glm::radians(degrees.y));
-        Scene point = expected;
-        point.lights.at(0).kind = LightKind::Point;
-        const PixelLedger l = referenceLedger(point, x, y);
-        if (!l.lights.empty()) p.unconed = l.lights[0];
-    }
     p.viewPos = viewerPosition(expected);
-    p.lightColor = expected.lights.at(0).color;
     p.objectColor = p.ledger.material.color;
     p.shininess = p.ledger.material.shininess;
     if (p.ledger.triangle) {
@@ -672,6 +678,32 @@ ProbePoint probePoint(const Scene& expected, const std::string& scene, const Exe
     p.specularStrength = p.ledger.material.specular;
     p.blinn = t.specularModel == SpecularModel::Blinn;
     p.materialColours = t.setsUniforms();
+    return forLight(p, expected, 0);
+}
+
+ProbePoint forLight(const ProbePoint& from, const Scene& expected, std::size_t light) {
+    ProbePoint p = from;
+    const Light& l = expected.lights.at(light);
+    p.light = light;
+    p.lightPos = effectiveLightPosition(expected, light);
+    p.directional = l.kind == LightKind::Directional;
+    p.lightDirection = effectiveLightDirection(expected, light);
+    p.attenuationTerms = l.attenuation;
+    p.ambientUndimmed = l.ambientFalloff == AmbientFalloff::None;
+    p.ambientConed = l.ambientFalloff == AmbientFalloff::AttenuatedAndCone;
+    p.lightColor = l.color;
+    p.spot = false;
+    p.unconed = {};
+    if (l.kind == LightKind::Spot && p.onObject) {
+        p.spot = true;
+        p.cosInner = std::cos(glm::radians(l.cutoffDegrees.x));
+        p.cosOuter = std::cos(glm::radians(l.cutoffDegrees.y));
+        // The terms before the cone: the light as a point light there.
+        Scene point = expected;
+        point.lights.at(light).kind = LightKind::Point;
+        const PixelLedger unconed = referenceLedger(point, p.x, p.y);
+        if (light < unconed.lights.size()) p.unconed = unconed.lights[light];
+    }
     return p;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <span>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +29,12 @@ struct ProbePoint {
     glm::vec3 position{0.0f};            // FragPos, world space
     glm::vec3 normalInterpolated{0.0f};  // Normal as the fragment receives it, world space
     glm::vec3 lightPos{0.0f}, viewPos{0.0f}, lightColor{1.0f}, objectColor{1.0f};
+    // Which of the scene's lights the light's quantities are of (Multiple lights' helpers each
+    // light one): its index in the scene and in the ledger's lights.
+    std::size_t light = 0;
+    // Multiple lights' sum in main as it grows: the colour is the lights' up to this one (in
+    // the scene's order, the chapter's: the sun, the point lights, the flashlight); none: all.
+    std::optional<std::size_t> summedTo;
     // A directional light (Light casters): the direction it shines in, world space; the
     // direction to it is -lightDirection at every point, and it has no position.
     bool directional = false;
@@ -41,6 +48,8 @@ struct ProbePoint {
     float cosInner = 1.0f, cosOuter = 0.0f;
     // 5.3's flashlight: the ambient neither attenuated nor coned.
     bool ambientUndimmed = false;
+    // Multiple lights' flashlight: the ambient attenuated and times the cone's intensity.
+    bool ambientConed = false;
     LightLedger unconed;
     float shininess = 32.0f;
     // The reference's ledger of the expected scene (the learner's constants): its terms.
@@ -62,6 +71,9 @@ struct ProbePoint {
     bool corner = false;
     float ambientStrength = 0.1f, diffuseStrength = 1.0f, specularStrength = 0.5f;
 };
+
+// p's quantities of light `light` of `expected` (the scene p was probed in) in place of light 0's.
+ProbePoint forLight(const ProbePoint& p, const Scene& expected, std::size_t light);
 
 // p moved to corner k (0-2) of its triangle (p.hasCorners): what a vertex there computes.
 ProbePoint cornerPoint(const ProbePoint& p, int k);

@@ -400,8 +400,7 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
 
 // Pixels of a scene to probe: where the reference sees the object, the brightest highlight, a
 // lit point, and one turned from the light when there is one (unclamped dot products show).
-std::vector<std::pair<int, int>> probePixels(const Scene& expected, const ExerciseTraits& t,
-                                             std::size_t most) {
+std::vector<std::pair<int, int>> probePixels(const Scene& expected, std::size_t most) {
     struct Candidate {
         int x, y;
         float nDotL, rDotV;
@@ -410,9 +409,10 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, const Exerci
     const int step = std::max(4, std::min(expected.width, expected.height) / 24);
     for (int y = step / 2; y < expected.height; y += step) {
         for (int x = step / 2; x < expected.width; x += step) {
-            const ProbePoint p = probePoint(expected, "", t, x, y);
-            if (!p.onObject || p.ledger.lights.empty()) continue;
-            found.push_back({x, y, p.ledger.lights[0].nDotL, p.ledger.lights[0].rDotV});
+            // The ledger alone: a probe point's light quantities are not needed to choose.
+            const PixelLedger l = referenceLedger(expected, x, y);
+            if (l.hit != SurfaceKind::Object || l.lights.empty()) continue;
+            found.push_back({x, y, l.lights[0].nDotL, l.lights[0].rDotV});
         }
     }
     std::vector<std::pair<int, int>> out;
@@ -435,6 +435,29 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, const Exerci
     for (std::size_t k = 1; out.size() < most && k < 8; ++k) add(found[found.size() * k / 8]);
     if (out.size() > most) out.resize(most);
     return out;
+}
+
+// Which of the scene's lights a traced value of the fragment stage is of: in a helper that takes
+// a light struct (CalcPointLight(PointLight light, ...)) the light of the uniform of that type,
+// the helper's how-manieth call the how-manieth of an array's (the chapter's loop over
+// pointLights, in order); light 0 elsewhere.
+std::size_t lightOfValue(const glsl::Site& site, int occurrence, const glsl::PrintedStage& printed,
+                         const Scene& scene) {
+    if (site.function.empty() || site.function == "main") return 0;
+    const auto params = printed.parameterTypes.find(site.function);
+    if (params == printed.parameterTypes.end()) return 0;
+    std::vector<LightKind> kinds;
+    for (const Light& l : scene.lights) kinds.push_back(l.kind);
+    for (const std::string& type : params->second) {
+        for (const auto& [name, globalType] : printed.globalTypes) {
+            if (globalType != type) continue;
+            const LearnerLightStruct* light = learnerLightStruct(name);
+            if (light == nullptr) continue;
+            const int element = light->count == 1 ? 0 : occurrence;
+            if (const auto at = learnerLightIndex(*light, element, kinds)) return *at;
+        }
+    }
+    return 0;
 }
 
 }  // namespace
@@ -475,7 +498,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     };
     bool shown = request.x >= 0 && probe(0, request.x, request.y);
     for (std::size_t s = 0; s < request.scenes.size(); ++s) {
-        for (const auto& [x, y] : probePixels(request.scenes[s].expected, request.traits,
+        for (const auto& [x, y] : probePixels(request.scenes[s].expected,
                                               static_cast<std::size_t>(request.pointsPerScene))) {
             if (shown && s == 0 && x == request.x && y == request.y) continue;
             probe(s, x, y);
@@ -525,9 +548,30 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     }
 
     // The rows in the order the shown pixel ran them, each matched.
+    // The points' quantities of each light a value is of (light 0's are `points`), and of the
+    // lights' sum up to one (-1: all).
+    std::map<std::pair<std::size_t, int>, std::vector<ProbePoint>> lightPoints;
+    auto pointsOf = [&](std::size_t light, int summedTo = -1) -> const std::vector<ProbePoint>& {
+        if (light == 0 && summedTo < 0) return points;
+        auto [it, added] = lightPoints.try_emplace(std::pair{light, summedTo});
+        if (added) {
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const Scene& expected = request.scenes[sceneOf[i]].expected;
+                ProbePoint p = light != 0 && light < expected.lights.size()
+                                   ? forLight(points[i], expected, light)
+                                   : points[i];
+                if (summedTo >= 0) p.summedTo = static_cast<std::size_t>(summedTo);
+                it->second.push_back(std::move(p));
+            }
+        }
+        return it->second;
+    };
     struct Entry {
         Key key;
         const glsl::Site* site;
+        std::size_t light = 0;  // which light its quantities are of
+        int summedTo = -1;      // main's sum of the lights' colours, to this light (-1: all)
+        ExerciseTraits traits;  // the request's, of that light's kind
         Match match;
         std::vector<float> yours;
         std::vector<int> deps;
@@ -539,11 +583,32 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         for (const TraceValue& v : shownStages[s]->values) {
             const Key key{s, v.site, v.occurrence};
             const auto& [at, values] = over[key];
-            Entry e{key,  &(*sites[s])[static_cast<std::size_t>(v.site)], {}, v.values, {}, false,
+            Entry e{key, &(*sites[s])[static_cast<std::size_t>(v.site)], 0, -1, request.traits,
+                    {},  v.values,
+                    {},  false,
                     false};
+            if (s == 1) {
+                e.light = lightOfValue(*e.site, v.occurrence, trace.fragmentPrinted(),
+                                       request.scenes[0].expected);
+                // A value made of a light's helper (result += CalcPointLight(...)): the sum
+                // so far, up to that light (the latest call's).
+                for (const std::string& r : e.site->reads) {
+                    if (r.empty() || r.back() != ')') continue;
+                    for (std::size_t j = entries.size(); j-- > 0;) {
+                        const Entry& w = entries[j];
+                        if (w.key.stage != 1 || w.site->root != r) continue;
+                        if (w.light != 0 || request.scenes[0].expected.lights.size() > 1) {
+                            e.summedTo = std::max(e.summedTo, static_cast<int>(w.light));
+                        }
+                        break;
+                    }
+                }
+            }
+            const std::vector<ProbePoint>& lit = pointsOf(e.light, e.summedTo);
+            if (e.light != 0) e.traits.light = request.scenes[0].expected.lights[e.light].kind;
             const bool fromVertices = s == 0 || e.site->kind == glsl::Site::Kind::Input;
-            e.match = matchValues(*e.site, fromVertices, points, at, values, request.traits,
-                                  request.tolerance);
+            e.match =
+                matchValues(*e.site, fromVertices, lit, at, values, e.traits, request.tolerance);
             entries.push_back(std::move(e));
         }
     }
@@ -623,7 +688,63 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                                 (!read && e.site->output && e.site->root.rfind("gl_", 0) == 0)));
     }
     int firstIndex = -1;
+    // A light the sum leaves out (Multiple lights' loop stopping short, the flashlight never
+    // added): its helper ran fewer times than the scene has lights of its kind. Named at the
+    // last line that adds the helper's colour, or at the output where none does.
+    std::string missingLight;
+    int missingSummedTo = -1;  // the sum that has the missing lights: up to the last of them
     if (!request.imagesPass) {
+        const glsl::PrintedStage& printed = trace.fragmentPrinted();
+        const Scene& scene0 = request.scenes[0].expected;
+        for (const LearnerLightStruct& ls : kLearnerLightStructs) {
+            if (ls.anyKind || !missingLight.empty()) continue;
+            const auto declared = printed.globalTypes.find(ls.name);
+            if (declared == printed.globalTypes.end()) continue;
+            int inScene = 0;
+            for (const Light& l : scene0.lights) inScene += l.kind == ls.kind ? 1 : 0;
+            for (const auto& [function, types] : printed.parameterTypes) {
+                if (std::find(types.begin(), types.end(), declared->second) == types.end()) {
+                    continue;
+                }
+                const std::string returned = function + "()";
+                int calls = 0, adds = -1, output = -1;
+                for (std::size_t i = 0; i < entries.size(); ++i) {
+                    const Entry& e = entries[i];
+                    if (e.key.stage != 1) continue;
+                    if (e.site->root == returned) calls = std::max(calls, e.key.occurrence + 1);
+                    const auto& r = e.site->reads;
+                    if (e.site->function == "main" &&
+                        std::find(r.begin(), r.end(), returned) != r.end()) {
+                        adds = static_cast<int>(i);
+                    }
+                    if (e.site->output) output = static_cast<int>(i);
+                }
+                if (calls >= inScene) continue;
+                const std::string name = std::string(ls.name);
+                const int n = inScene;
+                if (ls.count == 1) {
+                    missingLight = "the colour without " + name + ": " + function +
+                                   " never runs at this pixel (add " + function + "(" + name +
+                                   ", ...) to the result)";
+                } else {
+                    missingLight = "the sum without " + name + "[" + std::to_string(calls) +
+                                   "]" +
+                                   (n - calls > 1 ? " to [" + std::to_string(n - 1) + "]" : "") +
+                                   ": " + function + " ran " +
+                                   std::to_string(calls) + " time" + (calls == 1 ? "" : "s") +
+                                   " at this pixel, the scene has " + std::to_string(n) + " (" +
+                                   name + "[0] to [" + std::to_string(n - 1) +
+                                   "]): the loop is to run while i < NR_POINT_LIGHTS";
+                }
+                firstIndex = calls > 0 && adds >= 0 ? adds : output;
+                for (std::size_t k = 0; k < scene0.lights.size(); ++k) {
+                    if (scene0.lights[k].kind == ls.kind) missingSummedTo = static_cast<int>(k);
+                }
+                break;
+            }
+        }
+    }
+    if (!request.imagesPass && firstIndex < 0) {
         for (std::size_t i = 0; i < entries.size(); ++i) {
             if (entries[i].culpable && entries[i].bad) {
                 firstIndex = static_cast<int>(i);
@@ -641,7 +762,6 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         }
     }
 
-    const ProbePoint& p0 = points[0];
     for (const auto& [stage, name] :
          {std::pair{&traces[0].vertex, "vertex"}, std::pair{&traces[0].fragment, "fragment"}}) {
         if (!stage->truncated) continue;
@@ -665,6 +785,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         out.cornersMissing = "the reference has no triangle at the pixel";
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const Entry& e = entries[i];
+        const ProbePoint& p0 = pointsOf(e.light, e.summedTo)[0];
         const glsl::StageTree& tree = e.key.stage == 0 ? trace.vertexTree() : trace.fragmentTree();
         VariableRow row;
         row.stage = e.key.stage == 0 ? "vertex" : "fragment";
@@ -680,7 +801,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         row.relation = e.match.relation;
         row.quantity = e.match.meant;
         const QuantityRow* q =
-            row.quantity.empty() ? nullptr : rightRow(row.quantity, request.traits);
+            row.quantity.empty() ? nullptr : rightRow(row.quantity, e.traits);
         // What the quantity is at a point (the pixel, or a corner, where no interpolation is).
         auto expectedAt = [&](const ProbePoint& at, bool perVertex) {
             std::vector<float> expected = quantityValue(*q, at, viewSpace, perVertex);
@@ -707,11 +828,11 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         }
         if (q != nullptr) {
             const bool perVertex = e.match.fit && e.match.fit->perVertex &&
-                                   request.traits.evaluate == Evaluate::Vertex;
+                                   e.traits.evaluate == Evaluate::Vertex;
             row.expected = expectedAt(p0, perVertex);
             if (row.status == VariableStatus::Unmatched) {
                 row.relation = "none of the forms of " +
-                               std::string(quantityText(*q, request.traits)) +
+                               std::string(quantityText(*q, e.traits)) +
                                " that phonglab knows";
             }
         } else if (row.status == VariableStatus::Unmatched) {
@@ -719,6 +840,17 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         }
         row.part = e.site->kind == glsl::Site::Kind::Part;
         row.first = static_cast<int>(i) == firstIndex;
+        if (row.first && !missingLight.empty()) {
+            row.status = VariableStatus::Wrong;
+            row.relation = missingLight;
+            // What the sum is with them (all of the lights at the output).
+            const QuantityRow* result = quantityRow("result");
+            const bool atOutput = e.site->output;
+            std::vector<float> with =
+                quantityValue(*result, pointsOf(0, atOutput ? -1 : missingSummedTo)[0], viewSpace);
+            if (e.yours.size() == 4 && with.size() == 3) with.push_back(1.0f);
+            if (with.size() == e.yours.size()) row.expected = with;
+        }
         if (!row.first && follows[i] && entries[i].bad)
             row.followsFrom = entries[static_cast<std::size_t>(firstIndex)].site->line;
         out.variables.push_back(std::move(row));
@@ -734,8 +866,10 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         f.expected = r.expected;
         f.relation = r.relation;
         if (const QuantityRow* q =
-                r.quantity.empty() ? nullptr : rightRow(r.quantity, request.traits)) {
-            f.quantity = std::string(quantityText(*q, request.traits));
+                r.quantity.empty() ? nullptr
+                                   : rightRow(r.quantity, entries[static_cast<std::size_t>(firstIndex)].traits)) {
+            f.quantity = std::string(
+                quantityText(*q, entries[static_cast<std::size_t>(firstIndex)].traits));
         }
         // Its own parts: those that ran just before it (a statement over several lines has
         // parts on each).

@@ -274,6 +274,8 @@ class Printer {
             out.origins.push_back(origin);
         }
         out.sites = std::move(sites_);
+        out.parameterTypes = std::move(parameterTypes_);
+        for (TIntermSymbol* g : globals_) out.globalTypes[g->getName().c_str()] = typeName(g->getType());
         out.warnings = std::move(warnings_);
         out.ok = true;
         return out;
@@ -593,6 +595,17 @@ class Printer {
 
     void function(const TIntermAggregate& f) {
         function_ = functionName(f);
+        std::vector<std::string>& types = parameterTypes_[function_];
+        types.clear();
+        if (!f.getSequence().empty()) {
+            if (TIntermAggregate* params = f.getSequence()[0]->getAsAggregate()) {
+                for (TIntermNode* p : params->getSequence()) {
+                    if (TIntermSymbol* sym = p->getAsSymbolNode()) {
+                        types.push_back(typeName(sym->getType()));
+                    }
+                }
+            }
+        }
         returnType_ = &f.getType();
         used_.clear();
         emit(f.getLoc().line,
@@ -1166,6 +1179,7 @@ class Printer {
     const TType* returnType_ = nullptr;
     bool inValue_ = false;  // printing the value of a recorded assignment or return
     std::vector<Site> sites_;
+    std::map<std::string, std::vector<std::string>> parameterTypes_;
     // The variables the conditions of the if statements around the statement being printed read.
     std::vector<std::string> controlReads_;
     std::vector<std::string> warnings_;

@@ -5,6 +5,7 @@
 // driver's message still names the learner's file and line.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,11 @@ struct PrintedStage {
     // a line of phonglab's.
     std::vector<int> origins;
     std::vector<Site> sites;  // by id, when recording
+    // Each function's parameters' types, by the name its sites give ("CalcPointLight":
+    // {"PointLight", "vec3", ...}): which light a helper's values are of.
+    std::map<std::string, std::vector<std::string>> parameterTypes;
+    // Each global's type without its array sizes ("pointLights": "PointLight").
+    std::map<std::string, std::string> globalTypes;
     // What the dialect changes that the learner should know ("uniform gain's initializer ...").
     std::vector<std::string> warnings;
 };

@@ -389,8 +389,12 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     }
     // The light structs' members from their lights' fields (kLearnerLightMembers).
     static const LightSource dark = darkLight();
+    LightKind kinds[kMaxLights] = {};
+    const std::size_t count = std::min(u.lights.size(), kMaxLights);
+    for (std::size_t i = 0; i < count; ++i) kinds[i] = u.lights[i].kind;
     for (const LightMemberLocation& l : lightMembers_) {
-        const std::optional<std::size_t> at = learnerLightIndex(*l.light, l.element, u.lights);
+        const std::optional<std::size_t> at =
+            learnerLightIndex(*l.light, l.element, std::span<const LightKind>(kinds, count));
         const auto* bytes = reinterpret_cast<const unsigned char*>(at ? &u.lights[*at] : &dark);
         const ShaderField& f = learnerMemberField(*l.member);
         float v[3] = {};
@@ -410,17 +414,24 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
 }
 
 std::optional<std::size_t> learnerLightIndex(const LearnerLightStruct& s, int element,
-                                             std::span<const LightSource> lights) {
+                                             std::span<const LightKind> kinds) {
     if (s.anyKind) {
-        if (element == 0 && !lights.empty()) return 0;
+        if (element == 0 && !kinds.empty()) return 0;
         return std::nullopt;
     }
     int seen = 0;
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        if (lights[i].kind != s.kind) continue;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+        if (kinds[i] != s.kind) continue;
         if (seen++ == element) return i;
     }
     return std::nullopt;
+}
+
+const LearnerLightStruct* learnerLightStruct(std::string_view name) {
+    for (const LearnerLightStruct& s : kLearnerLightStructs) {
+        if (name == s.name) return &s;
+    }
+    return nullptr;
 }
 
 }  // namespace phonglab

@@ -88,9 +88,12 @@ inline constexpr LearnerLightStruct kLearnerLightStructs[] = {
     {"pointLights", false, LightKind::Point, static_cast<int>(kMaxLights)},
     {"spotLight", false, LightKind::Spot, 1},
 };
-// The light a struct's element is set from (its index in `lights`); none: the scene has none.
+// The light a struct's element is set from (its index among the scene's lights, of these
+// kinds); none: the scene has none.
 std::optional<std::size_t> learnerLightIndex(const LearnerLightStruct& s, int element,
-                                             std::span<const LightSource> lights);
+                                             std::span<const LightKind> kinds);
+// The struct of that name; null: none.
+const LearnerLightStruct* learnerLightStruct(std::string_view name);
 
 class LearnerProgram {
   public:

@@ -59,6 +59,8 @@ class LearnerTrace {
     const std::vector<glsl::Site>& vertexSites() const { return vertexPrinted_.sites; }
     const std::vector<glsl::Site>& fragmentSites() const { return fragmentPrinted_.sites; }
     const glsl::StageTree& vertexTree() const { return vertexTree_; }
+    // The fragment stage as printed: its functions' parameters' and its globals' types.
+    const glsl::PrintedStage& fragmentPrinted() const { return fragmentPrinted_; }
     const glsl::StageTree& fragmentTree() const { return fragmentTree_; }
     // The program that traces the fragment stage: its colour (output 0) is the learner's.
     const LearnerProgram& fragmentProgram() const { return *fragmentProgram_; }

@@ -110,6 +110,115 @@ Scene lightingMapsDemo() {
     return s;
 }
 
+// Light casters' and Multiple lights' scene: the chapters' ten crates at their cubePositions,
+// crate i turned by 20i degrees about (1, 0.3, 0.5), the camera at (0, 0, 3) looking down -z
+// (45 degrees, 0.1 to 100), 800x600, the crate's maps with shininess 32 sampled through mipmaps
+// (the chapters' GL_LINEAR_MIPMAP_LINEAR); the strengths are the lights' (the material's are 1).
+// No light yet: each chapter's own.
+Scene cratesScene() {
+    Scene s;
+    s.width = 800;
+    s.height = 600;
+    s.background = glm::vec3(0.1f);
+    s.camera.position = {0.0f, 0.0f, 3.0f};
+    s.camera.target = {0.0f, 0.0f, 2.0f};
+    s.camera.up = {0.0f, 1.0f, 0.0f};
+    s.camera.fovDegrees = 45.0f;
+    s.camera.nearPlane = 0.1f;
+    s.camera.farPlane = 100.0f;
+    s.mapFilter = TextureFilter::Mipmap;
+    MaterialSpec& m = s.materials[0];
+    m.ambient = m.diffuse = m.specular = 1.0f;
+    m.shininess = 32.0f;
+    m.maps = {"builtin:crate", "builtin:crate-specular", ""};
+    s.objects.clear();
+    for (std::size_t i = 0; i < kChapterCratePositions.size(); ++i) {
+        Object o;
+        o.translate = kChapterCratePositions[i];
+        o.rotate = {20.0f * static_cast<float>(i), {1.0f, 0.3f, 0.5f}};
+        s.objects.push_back(o);
+    }
+    s.lights.clear();
+    return s;
+}
+
+Light termLight(LightKind kind, float ambient, float diffuse, float specular) {
+    Light l;
+    l.kind = kind;
+    l.ambient = glm::vec3(ambient);
+    l.diffuse = glm::vec3(diffuse);
+    l.specular = glm::vec3(specular);
+    return l;
+}
+
+// The chapters' attenuation, 1 / (1 + 0.09 d + 0.032 d^2): a range of about 50.
+constexpr glm::vec3 kChapterAttenuation{1.0f, 0.09f, 0.032f};
+
+// 5.1: the sun, shining along (-0.2, -1, -0.3), ambient 0.2, diffuse 0.5, specular 1.
+Scene lightCastersDirectionalDemo() {
+    Scene s = cratesScene();
+    Light l = termLight(LightKind::Directional, 0.2f, 0.5f, 1.0f);
+    l.direction = {-0.2f, -1.0f, -0.3f};
+    s.lights.push_back(l);
+    return s;
+}
+
+// 5.2: the point light at (1.2, 1, 2), its cube drawn, the same terms, attenuated.
+Scene lightCastersPointDemo() {
+    Scene s = cratesScene();
+    Light l = termLight(LightKind::Point, 0.2f, 0.5f, 1.0f);
+    l.position = {1.2f, 1.0f, 2.0f};
+    l.attenuation = kChapterAttenuation;
+    s.lights.push_back(l);
+    return s;
+}
+
+// 5.3 and 5.4: the flashlight, at the camera and shining where it looks, ambient 0.1, diffuse
+// 0.8, specular 1, attenuated; 5.3 cut hard at 12.5 degrees with its ambient undimmed, 5.4 soft
+// out to 17.5 with its ambient attenuated. The chapters draw no light cube.
+Light flashlight(float inner, float outer) {
+    Light l = termLight(LightKind::Spot, 0.1f, 0.8f, 1.0f);
+    l.followCamera = true;
+    l.cutoffDegrees = {inner, outer};
+    l.attenuation = kChapterAttenuation;
+    return l;
+}
+Scene lightCastersSpotDemo() {
+    Scene s = cratesScene();
+    Light l = flashlight(12.5f, 12.5f);
+    l.ambientFalloff = AmbientFalloff::None;
+    s.lights.push_back(l);
+    return s;
+}
+Scene lightCastersSpotSoftDemo() {
+    Scene s = cratesScene();
+    s.lights.push_back(flashlight(12.5f, 17.5f));
+    return s;
+}
+
+// 6: the sun (0.05, 0.4, 0.5), four point lights at the chapter's pointLightPositions (0.05,
+// 0.8, 1, attenuated; their cubes drawn, white) and the flashlight (0, 1, 1, 12.5 to 15
+// degrees, all three terms times the attenuation and the cone).
+Scene multipleLightsDemo() {
+    Scene s = cratesScene();
+    Light sun = termLight(LightKind::Directional, 0.05f, 0.4f, 0.5f);
+    sun.direction = {-0.2f, -1.0f, -0.3f};
+    s.lights.push_back(sun);
+    for (const glm::vec3& p : kChapterPointLightPositions) {
+        Light l = termLight(LightKind::Point, 0.05f, 0.8f, 1.0f);
+        l.position = p;
+        l.attenuation = kChapterAttenuation;
+        s.lights.push_back(l);
+    }
+    Light torch = termLight(LightKind::Spot, 0.0f, 1.0f, 1.0f);
+    torch.followCamera = true;
+    torch.cutoffDegrees = {12.5f, 15.0f};
+    torch.attenuation = kChapterAttenuation;
+    torch.ambientFalloff = AmbientFalloff::AttenuatedAndCone;
+    s.lights.push_back(torch);
+    return s;
+}
+
 }  // namespace
 
 Scene demoScene(std::size_t demo) {
@@ -120,6 +229,11 @@ Scene demoScene(std::size_t demo) {
     if (name == "gouraud") return gouraudDemo();
     if (name == "materials") return materialsDemo();
     if (name == "lighting-maps") return lightingMapsDemo();
+    if (name == "light-casters-directional") return lightCastersDirectionalDemo();
+    if (name == "light-casters-point") return lightCastersPointDemo();
+    if (name == "light-casters-spot") return lightCastersSpotDemo();
+    if (name == "light-casters-spot-soft") return lightCastersSpotSoftDemo();
+    if (name == "multiple-lights") return multipleLightsDemo();
     throw std::logic_error("the demo scene " + std::string(name) + " has no builder");
 }
 

@@ -20,7 +20,7 @@ struct DemoSceneInfo {
     std::string_view hidden;  // why its switch changes nothing in many views
     std::string_view keys;    // the lab's keys that show it: "Press KEYS to see it."
 };
-inline constexpr std::array<DemoSceneInfo, 5> kDemoScenes = {{
+inline constexpr std::array<DemoSceneInfo, 10> kDemoScenes = {{
     {"guard",
      "the specular guard: a plane lit from behind and below at a grazing angle, seen towards the "
      "reflection; without the guard its unlit side gets a highlight",
@@ -49,7 +49,47 @@ inline constexpr std::array<DemoSceneInfo, 5> kDemoScenes = {{
      "colour, so only the steel frame shines",
      "without maps every texel is the one material colour",
      "T (the term views: uv, diffuse-map, specular-map)"},
+    {"light-casters-directional",
+     "Light casters' sun (5.1): the chapter's ten crates lit by a directional light shining "
+     "along (-0.2, -1, -0.3), the same direction at every crate, near or far",
+     "one crate in front of a light shows little of what a light at no distance does",
+     "W, A, S and D (fly among the crates: each is lit alike)"},
+    {"light-casters-point",
+     "Light casters' point light (5.2): the ten crates lit from (1.2, 1, 2), fading with "
+     "distance as 1 / (1 + 0.09 d + 0.032 d^2), so the far crates are dim",
+     "one crate near its light shows little of the falloff",
+     "W, A, S and D (fly away from the light and back)"},
+    {"light-casters-spot",
+     "Light casters' flashlight (5.3): a spot light at the camera, shining where it looks, "
+     "lighting only inside 12.5 degrees, the ambient alone outside it; it follows the camera",
+     "a spot light left in one place lights one patch",
+     "W, A, S and D, or a drag (the flashlight follows the camera)"},
+    {"light-casters-spot-soft",
+     "Light casters' flashlight with a soft edge (5.4): full light inside 12.5 degrees, none "
+     "outside 17.5, smooth between; the ambient attenuated; it follows the camera",
+     "a hard edge and a soft one differ only at the cone's rim",
+     "W, A, S and D, or a drag (the flashlight follows the camera)"},
+    {"multiple-lights",
+     "Multiple lights (6): the ten crates under the sun, four point lights (their cubes drawn) "
+     "and the flashlight, each light's colour added to the sum",
+     "one light at a time shows nothing of the sum",
+     "W, A, S and D, or a drag (the flashlight follows the camera)"},
 }};
+
+// The Light casters and Multiple lights chapters' scene: cubePositions, each crate turned by
+// 20 degrees times its index about (1, 0.3, 0.5), and pointLightPositions.
+inline constexpr std::array<glm::vec3, 10> kChapterCratePositions = {{{0.0f, 0.0f, 0.0f},
+                                                                      {2.0f, 5.0f, -15.0f},
+                                                                      {-1.5f, -2.2f, -2.5f},
+                                                                      {-3.8f, -2.0f, -12.3f},
+                                                                      {2.4f, -0.4f, -3.5f},
+                                                                      {-1.7f, 3.0f, -7.5f},
+                                                                      {1.3f, -2.0f, -2.5f},
+                                                                      {1.5f, 2.0f, -2.5f},
+                                                                      {1.5f, 0.2f, -1.5f},
+                                                                      {-1.3f, 1.0f, -1.5f}}};
+inline constexpr std::array<glm::vec3, 4> kChapterPointLightPositions = {
+    {{0.7f, 0.2f, 2.0f}, {2.3f, -3.3f, -4.0f}, {-4.0f, 2.0f, -12.0f}, {0.0f, 0.0f, -3.0f}}};
 
 std::optional<std::size_t> demoSceneNamed(std::string_view name);
 // "guard, normal-matrix, gouraud, materials or lighting-maps", each name after `prefix` ("demo:").

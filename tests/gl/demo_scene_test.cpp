@@ -26,6 +26,21 @@ Scene switched(Scene s, std::string_view demo) {
     if (demo == "gouraud") s.shading.evaluate = Evaluate::Vertex;
     if (demo == "materials") s.lightColorAnimation = false;
     if (demo == "lighting-maps") s.materials[0].maps = {};
+    // The chapters' lights: the sun made a lamp at 5.2's place, the falloff taken away, the
+    // flashlight's cone opened to a hemisphere, Multiple lights' point lights put out.
+    if (demo == "light-casters-directional") {
+        s.lights[0].kind = LightKind::Point;
+        s.lights[0].position = {1.2f, 1.0f, 2.0f};
+    }
+    if (demo == "light-casters-point") s.lights[0].attenuation = {1.0f, 0.0f, 0.0f};
+    if (demo == "light-casters-spot" || demo == "light-casters-spot-soft") {
+        s.lights[0].cutoffDegrees = {90.0f, 90.0f};
+    }
+    if (demo == "multiple-lights") {
+        for (Light& l : s.lights) {
+            if (l.kind == LightKind::Point) l.ambient = l.diffuse = l.specular = glm::vec3(0.0f);
+        }
+    }
     return s;
 }
 
