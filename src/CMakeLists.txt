@@ -8,6 +8,7 @@
 set(PHONGLAB_PORTABLE_CORE
   lighting/shading.cpp
   lighting/light_terms.cpp
+  lighting/learner_lights.cpp
   lighting/term_view.cpp
   lighting/map_texels.cpp
   lighting/lobe.cpp

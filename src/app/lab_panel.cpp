@@ -21,6 +21,7 @@
 #include "lab/key_bindings.h"
 #include "lab/lab_controller.h"
 #include "lab/panel_sections.h"
+#include "lighting/learner_lights.h"
 #include "lighting/lobe.h"
 #include "lighting/normal_matrix.h"
 #include "lighting/vector_colours.h"
@@ -112,11 +113,16 @@ void materialsSection(LabState& s, const PanelContext& c) {
 
 void lightsSection(LabState& s, const PanelContext& c) {
     if (!section(c, PanelSection::Lights)) return;
+    // Each light as the chapters' structs name it (dirLight, pointLights[0], spotLight), so that
+    // its terms read as the learner's program's members.
+    std::vector<LightKind> kinds;
+    for (const Light& l : s.scene.lights) kinds.push_back(l.kind);
     for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
         const std::string path = "lights/" + std::to_string(i) + "/";
         ImGui::PushID(static_cast<int>(i) + 1000);
-        if (ImGui::TreeNodeEx(("light " + std::to_string(i)).c_str(),
-                              i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        const std::string label = "light " + std::to_string(i) + ": " + learnerLightName(kinds, i) +
+                                  "###light" + std::to_string(i);
+        if (ImGui::TreeNodeEx(label.c_str(), i == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
             Light& l = s.scene.lights[i];
             for (const Param<Light>& p : lightParams()) {
                 if (hasKey(p, l.kind)) paramWidget(p, l, path, c);

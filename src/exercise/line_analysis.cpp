@@ -319,11 +319,19 @@ Match matchValues(const glsl::Site& site, bool fromVertices, const std::vector<P
             // A constant where a quantity that changes from pixel to pixel is due.
             bool varies = false;
             if (q != nullptr) {
-                const std::vector<float> first =
-                    quantityValue(*q, points[static_cast<std::size_t>(at[0])], false);
+                // A power's base raised to the point's exponent: a base that changes where its
+                // power is 0 at every point (a light behind them all) is no change.
+                auto valueAt = [&](int i) {
+                    const ProbePoint& p = points[static_cast<std::size_t>(i)];
+                    std::vector<float> v = quantityValue(*q, p, false);
+                    if (q->fit == QuantityFit::Power && v.size() == 1) {
+                        v[0] = std::pow(std::max(v[0], 0.0f), p.shininess);
+                    }
+                    return v;
+                };
+                const std::vector<float> first = valueAt(at[0]);
                 for (int i : at) {
-                    const std::vector<float> v =
-                        quantityValue(*q, points[static_cast<std::size_t>(i)], false);
+                    const std::vector<float> v = valueAt(i);
                     varies =
                         varies || (v.size() == first.size() && !v.empty() && !near(v, first, tol));
                 }
@@ -583,9 +591,15 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         for (const TraceValue& v : shownStages[s]->values) {
             const Key key{s, v.site, v.occurrence};
             const auto& [at, values] = over[key];
-            Entry e{key, &(*sites[s])[static_cast<std::size_t>(v.site)], 0, -1, request.traits,
-                    {},  v.values,
-                    {},  false,
+            Entry e{key,
+                    &(*sites[s])[static_cast<std::size_t>(v.site)],
+                    0,
+                    -1,
+                    request.traits,
+                    {},
+                    v.values,
+                    {},
+                    false,
                     false};
             if (s == 1) {
                 e.light = lightOfValue(*e.site, v.occurrence, trace.fragmentPrinted(),
@@ -727,13 +741,12 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                                    " never runs at this pixel (add " + function + "(" + name +
                                    ", ...) to the result)";
                 } else {
-                    missingLight = "the sum without " + name + "[" + std::to_string(calls) +
-                                   "]" +
+                    missingLight = "the sum without " + name + "[" + std::to_string(calls) + "]" +
                                    (n - calls > 1 ? " to [" + std::to_string(n - 1) + "]" : "") +
-                                   ": " + function + " ran " +
-                                   std::to_string(calls) + " time" + (calls == 1 ? "" : "s") +
-                                   " at this pixel, the scene has " + std::to_string(n) + " (" +
-                                   name + "[0] to [" + std::to_string(n - 1) +
+                                   ": " + function + " ran " + std::to_string(calls) + " time" +
+                                   (calls == 1 ? "" : "s") + " at this pixel, the scene has " +
+                                   std::to_string(n) + " (" + name + "[0] to [" +
+                                   std::to_string(n - 1) +
                                    "]): the loop is to run while i < NR_POINT_LIGHTS";
                 }
                 firstIndex = calls > 0 && adds >= 0 ? adds : output;
@@ -800,8 +813,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         row.status = e.match.status;
         row.relation = e.match.relation;
         row.quantity = e.match.meant;
-        const QuantityRow* q =
-            row.quantity.empty() ? nullptr : rightRow(row.quantity, e.traits);
+        const QuantityRow* q = row.quantity.empty() ? nullptr : rightRow(row.quantity, e.traits);
         // What the quantity is at a point (the pixel, or a corner, where no interpolation is).
         auto expectedAt = [&](const ProbePoint& at, bool perVertex) {
             std::vector<float> expected = quantityValue(*q, at, viewSpace, perVertex);
@@ -827,12 +839,11 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             }
         }
         if (q != nullptr) {
-            const bool perVertex = e.match.fit && e.match.fit->perVertex &&
-                                   e.traits.evaluate == Evaluate::Vertex;
+            const bool perVertex =
+                e.match.fit && e.match.fit->perVertex && e.traits.evaluate == Evaluate::Vertex;
             row.expected = expectedAt(p0, perVertex);
             if (row.status == VariableStatus::Unmatched) {
-                row.relation = "none of the forms of " +
-                               std::string(quantityText(*q, e.traits)) +
+                row.relation = "none of the forms of " + std::string(quantityText(*q, e.traits)) +
                                " that phonglab knows";
             }
         } else if (row.status == VariableStatus::Unmatched) {
@@ -866,10 +877,11 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         f.expected = r.expected;
         f.relation = r.relation;
         if (const QuantityRow* q =
-                r.quantity.empty() ? nullptr
-                                   : rightRow(r.quantity, entries[static_cast<std::size_t>(firstIndex)].traits)) {
-            f.quantity = std::string(
-                quantityText(*q, entries[static_cast<std::size_t>(firstIndex)].traits));
+                r.quantity.empty()
+                    ? nullptr
+                    : rightRow(r.quantity, entries[static_cast<std::size_t>(firstIndex)].traits)) {
+            f.quantity =
+                std::string(quantityText(*q, entries[static_cast<std::size_t>(firstIndex)].traits));
         }
         // Its own parts: those that ran just before it (a statement over several lines has
         // parts on each).

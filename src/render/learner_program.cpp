@@ -413,25 +413,4 @@ void LearnerProgram::setObject(const ChapterUniforms& u) const {
     }
 }
 
-std::optional<std::size_t> learnerLightIndex(const LearnerLightStruct& s, int element,
-                                             std::span<const LightKind> kinds) {
-    if (s.anyKind) {
-        if (element == 0 && !kinds.empty()) return 0;
-        return std::nullopt;
-    }
-    int seen = 0;
-    for (std::size_t i = 0; i < kinds.size(); ++i) {
-        if (kinds[i] != s.kind) continue;
-        if (seen++ == element) return i;
-    }
-    return std::nullopt;
-}
-
-const LearnerLightStruct* learnerLightStruct(std::string_view name) {
-    for (const LearnerLightStruct& s : kLearnerLightStructs) {
-        if (name == s.name) return &s;
-    }
-    return nullptr;
-}
-
 }  // namespace phonglab

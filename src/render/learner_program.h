@@ -13,6 +13,7 @@
 
 #include "gl/shader_program.h"
 #include "glsl/glsl_printer.h"
+#include "lighting/learner_lights.h"
 #include "scene/scene.h"
 
 namespace phonglab {
@@ -71,29 +72,10 @@ enum ChapterUniform : int {
     kChapterUniformCount
 };
 static_assert(kChapterUniformCount == std::size(kChapterUniformNames));
-// The light structs the learner's program may declare: the chapters' `uniform Light light;`
-// (light 0, whatever its kind) and Multiple lights' `uniform DirLight dirLight;`, `uniform
-// PointLight pointLights[NR_POINT_LIGHTS];` and `uniform SpotLight spotLight;`: the first (the
-// i-th) of the scene's lights of that kind. One the scene lacks is set dark (no colour, an
-// attenuation of 1), so that a loop over more point lights than the scene has adds nothing.
-struct LearnerLightStruct {
-    const char* name;
-    bool anyKind;    // light: light 0 whatever its kind
-    LightKind kind;  // else the kind it is of
-    int count;       // 1: a struct; more: an array of that many at most (name[i].member)
-};
-inline constexpr LearnerLightStruct kLearnerLightStructs[] = {
-    {"light", true, LightKind::Point, 1},
-    {"dirLight", false, LightKind::Directional, 1},
-    {"pointLights", false, LightKind::Point, static_cast<int>(kMaxLights)},
-    {"spotLight", false, LightKind::Spot, 1},
-};
-// The light a struct's element is set from (its index among the scene's lights, of these
-// kinds); none: the scene has none.
-std::optional<std::size_t> learnerLightIndex(const LearnerLightStruct& s, int element,
-                                             std::span<const LightKind> kinds);
-// The struct of that name; null: none.
-const LearnerLightStruct* learnerLightStruct(std::string_view name);
+// The light structs the learner's program may declare: lighting/learner_lights.h's. One the
+// scene lacks is set dark (no colour, an attenuation of 1), so that a loop over more point lights
+// than the scene has adds nothing.
+static_assert(kLearnerPointLights == static_cast<int>(kMaxLights));
 
 class LearnerProgram {
   public:

@@ -534,7 +534,7 @@ INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
                          testing::Values("lighting-maps", "inverted-specular", "coloured-specular",
                                          "emission", "light-casters-directional",
                                          "light-casters-point", "light-casters-spot",
-                                         "light-casters-spot-soft"),
+                                         "light-casters-spot-soft", "multiple-lights"),
                          [](const testing::TestParamInfo<const char*>& p) {
                              return caseName(p.param);
                          });
@@ -623,6 +623,18 @@ INSTANTIATE_TEST_SUITE_P(
                  kData / "light_casters_spot_soft_unclamped.frag", ""},
         MapsSlip{"spot_point_code", "light-casters-spot-soft", kMapsVert,
                  kData / "light_casters_point.frag", ""},
+        // Multiple lights: the loop a light short, the flashlight never added and its ambient
+        // not coned are named; the starter (the sun alone) fails; 5.4's one flashlight fails.
+        MapsSlip{"loop_short", "multiple-lights", kMapsVert,
+                 kData / "multiple_lights_loop_short.frag", "point-light-left-out"},
+        MapsSlip{"no_spot", "multiple-lights", kMapsVert, kData / "multiple_lights_no_spot.frag",
+                 "spot-light-left-out"},
+        MapsSlip{"spot_ambient_not_coned", "multiple-lights", kMapsVert,
+                 kData / "multiple_lights_spot_ambient.frag", "spot-ambient-not-coned"},
+        MapsSlip{"multiple_starter", "multiple-lights", kMapsVert,
+                 kStarters / "multiple_lights.frag", ""},
+        MapsSlip{"multiple_one_spot", "multiple-lights", kMapsVert,
+                 kData / "light_casters_spot_soft.frag", ""},
         // The Materials chapter's shader has colours where the maps are: not this exercise.
         MapsSlip{"materials_colours", "lighting-maps", kData / "phong.vert",
                  kData / "materials.frag", ""}),

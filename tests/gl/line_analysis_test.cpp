@@ -112,7 +112,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "light_casters_directional.frag"},
         Solution{"light-casters-point", "exercises/maps.vert", "light_casters_point.frag"},
         Solution{"light-casters-spot", "exercises/maps.vert", "light_casters_spot.frag"},
-        Solution{"light-casters-spot-soft", "exercises/maps.vert", "light_casters_spot_soft.frag"}),
+        Solution{"light-casters-spot-soft", "exercises/maps.vert", "light_casters_spot_soft.frag"},
+        Solution{"multiple-lights", "exercises/maps.vert", "multiple_lights.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
         for (char& c : n) c = c == '-' ? '_' : c;
@@ -402,6 +403,40 @@ TEST_F(LineAnalysisTest, TheConesSlipsAreNamedAtTheirLines) {
     ASSERT_TRUE(unnegated.analysis.first) << table(unnegated.analysis);
     EXPECT_EQ(unnegated.analysis.first->line, 49) << table(unnegated.analysis);
     EXPECT_EQ(unnegated.analysis.first->variable, "theta");
+}
+
+// Multiple lights, through its helpers and its loop: each helper's values are its own light's
+// (the spot's ambient not times the cone named in CalcSpotLight), main's sum is right as it
+// grows, and a light left out is named where the sum leaves it out.
+TEST_F(LineAnalysisTest, MultipleLightsSlipsAreNamedThroughTheHelpersAndTheLoop) {
+    const std::string vs = dataFile("exercises/maps.vert");
+    const Analysed coned =
+        analyse("multiple-lights", vs, dataFile("multiple_lights_spot_ambient.frag"));
+    ASSERT_TRUE(coned.analysis.first) << table(coned.analysis);
+    EXPECT_EQ(coned.analysis.first->line, 127) << table(coned.analysis);
+    EXPECT_NE(coned.analysis.first->relation.find("not times the cone's intensity"),
+              std::string::npos)
+        << coned.analysis.first->relation;
+    const Analysed shortLoop =
+        analyse("multiple-lights", vs, dataFile("multiple_lights_loop_short.frag"));
+    ASSERT_TRUE(shortLoop.analysis.first) << table(shortLoop.analysis);
+    EXPECT_EQ(shortLoop.analysis.first->line, 70) << table(shortLoop.analysis);
+    EXPECT_NE(shortLoop.analysis.first->relation.find("without pointLights[3]"), std::string::npos)
+        << shortLoop.analysis.first->relation;
+    // Its sum is right up to there: each CalcPointLight's return is its own light's colour.
+    int returns = 0;
+    for (const VariableRow& v : shortLoop.analysis.variables) {
+        if (v.variable != "return of CalcPointLight()") continue;
+        ++returns;
+        EXPECT_TRUE(statusFine(v.status)) << v.occurrence << ": " << v.relation;
+    }
+    EXPECT_EQ(returns, 3) << table(shortLoop.analysis);
+    const Analysed noSpot =
+        analyse("multiple-lights", vs, dataFile("multiple_lights_no_spot.frag"));
+    ASSERT_TRUE(noSpot.analysis.first) << table(noSpot.analysis);
+    EXPECT_EQ(noSpot.analysis.first->variable, "FragColor") << table(noSpot.analysis);
+    EXPECT_NE(noSpot.analysis.first->relation.find("without spotLight"), std::string::npos)
+        << noSpot.analysis.first->relation;
 }
 
 // The hard-edged flashlight (5.3): its ambient attenuated is named at that line; the starter's

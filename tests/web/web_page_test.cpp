@@ -942,7 +942,9 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
           Case{"light-casters-spot", "light_casters_spot.frag", nullptr},
           Case{"light-casters-spot-soft", "light_casters_spot_soft.frag", nullptr},
           Case{"light-casters-spot-soft", "light_casters_spot_soft_unnegated.frag",
-               "spot-direction-not-negated"}}) {
+               "spot-direction-not-negated"},
+          Case{"multiple-lights", "multiple_lights.frag", nullptr},
+          Case{"multiple-lights", "multiple_lights_loop_short.frag", "point-light-left-out"}}) {
         const std::string built =
             browser_
                 ->evaluate("phonglab.program(" + nlohmann::json(read(vert)).dump() + ", " +
