@@ -296,6 +296,17 @@ const QuantityRow kRows[] =
          "theta from light.direction as it is: dot(lightDir, normalize(light.direction)); the "
          "spot's direction is from the light, negate it to compare with lightDir",
          [](const ProbePoint& p) { return p.spot ? s1(-spotTheta(p)) : Floats{}; }},
+        {"epsilon", "epsilon", true, Value, Exact,
+         "epsilon, the soft edge's width in cosines: light.cutOff - light.outerCutOff",
+         [](const ProbePoint& p) {
+             return p.spot && p.cosInner != p.cosOuter ? s1(p.cosInner - p.cosOuter) : Floats{};
+         }},
+        {"epsilon-swapped", "epsilon", false, Value, Exact,
+         "epsilon with the cut-offs swapped, light.outerCutOff - light.cutOff: it is negative, "
+         "the intensity 0 inside the cone and growing outside it",
+         [](const ProbePoint& p) {
+             return p.spot && p.cosInner != p.cosOuter ? s1(p.cosOuter - p.cosInner) : Floats{};
+         }},
         {"intensity", "intensity", true, Value, Exact,
          "the cone's intensity: clamp((theta - light.outerCutOff) / epsilon, 0.0, 1.0), epsilon "
          "light.cutOff - light.outerCutOff",
@@ -526,6 +537,7 @@ const QuantityNames kNames[] = {
     {"distance", {"distance", "dist", "d", "lightdistance"}},
     {"attenuation", {"attenuation", "att", "atten", "falloff"}},
     {"theta", {"theta", "costheta", "angle", "cosangle"}},
+    {"epsilon", {"epsilon", "eps", "edge", "softness", "width"}},
     {"intensity", {"intensity", "spotintensity", "spot", "cone", "spotfactor"}},
     {"aPos", {"apos"}},
     {"aNormal", {"anormal"}},

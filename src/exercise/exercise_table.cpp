@@ -189,8 +189,8 @@ const ExerciseRow kRows[] = {
      "light_casters_spot.frag",
      kSpotHard,
      kCrate,
-     {"spot-direction-not-negated", "attenuation-missing", "attenuation-not-squared",
-      "maps-swapped"}},
+     {"spot-direction-not-negated", "cutoff-wrong-sign", "attenuation-missing",
+      "attenuation-not-squared", "maps-swapped"}},
     {"light-casters-spot-soft",
      "Light casters: the flashlight, a spot light at the camera with a soft edge (light.cutOff "
      "and light.outerCutOff), attenuated, with the crate's maps",
@@ -205,8 +205,8 @@ const ExerciseRow kRows[] = {
      "light_casters_spot_soft.frag",
      kSpotSoft,
      kCrate,
-     {"spot-direction-not-negated", "attenuation-missing", "attenuation-not-squared",
-      "maps-swapped"}},
+     {"spot-direction-not-negated", "epsilon-swapped", "attenuation-missing",
+      "attenuation-not-squared", "maps-swapped"}},
     {"multiple-lights",
      "Multiple lights: a directional light, four point lights and the flashlight, each a "
      "struct of its own (dirLight, pointLights[4], spotLight), summed through helper functions",

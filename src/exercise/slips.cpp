@@ -1,11 +1,17 @@
 // The slips' table: each one's name, what it means and the scene it draws.
 #include "exercise/slips.h"
 
+#include <cmath>
 #include <utility>
+
+#include <glm/trigonometric.hpp>
 
 namespace phonglab {
 
 namespace {
+
+// How far inside the inner cut-off an inside-out hard edge's outer one is, degrees.
+constexpr float kInvertedHardEdgeDegrees = 5e-4f;
 
 // The light of that kind a slip is of: the first such (Multiple lights has one of each but the
 // point lights), else light 0.
@@ -101,6 +107,28 @@ const Slip kSlips[] = {
              l.followCamera = false;
              return;
          }
+     }},
+    {"cutoff-wrong-sign",
+     "theta compared the wrong way (theta < light.cutOff): theta is a cosine, larger nearer the "
+     "spot's axis, so inside the cone is theta > light.cutOff; as written the light falls "
+     "outside the cone and the ambient alone inside",
+     [](Scene& s) {
+         // The cone turned inside out: an outer cut-off a hair inside the inner one makes the
+         // intensity 1 outside the cone and 0 inside (a ramp of 2e-6 in the cosine: as hard).
+         Light& l = lightOf(s, LightKind::Spot);
+         l.cutoffDegrees = {l.cutoffDegrees.x + kInvertedHardEdgeDegrees, l.cutoffDegrees.x};
+     }},
+    {"epsilon-swapped",
+     "epsilon with the cut-offs swapped (light.outerCutOff - light.cutOff): the intensity is 0 "
+     "inside the cone and grows outside it; epsilon = light.cutOff - light.outerCutOff",
+     [](Scene& s) {
+         // clamp((theta - cos o) / (cos o - cos i)) is the soft cone's formula with its outer
+         // cut-off o and an inner one whose cosine is 2 cos o - cos i: 0 at o, 1 beyond it.
+         Light& l = lightOf(s, LightKind::Spot);
+         const float cosInner = std::cos(glm::radians(l.cutoffDegrees.x));
+         const float cosOuter = std::cos(glm::radians(l.cutoffDegrees.y));
+         const float inner = glm::degrees(std::acos(2.0f * cosOuter - cosInner));
+         l.cutoffDegrees = {inner, l.cutoffDegrees.y};
      }},
     {"attenuation-missing",
      "no attenuation: each term is to be multiplied by 1.0 / (light.constant + light.linear * "

@@ -308,10 +308,12 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     out.normal = faceNormals ? faceNormal : lerp3(normal);
     // On a hard cone's edge, lit or not is a float's last bits: GL may take either side.
     for (const LightSource& l : frame_.lights) {
-        if (l.kind != LightKind::Spot || l.cosInner != l.cosOuter) continue;
+        // A hard edge, or one a hair from it (a check's inside-out cone).
+        if (l.kind != LightKind::Spot || std::abs(l.cosInner - l.cosOuter) > kHardConeEdge * 0.01f)
+            continue;
         const float theta =
             glm::dot(glm::normalize(l.position - out.fragPos), glm::normalize(-l.direction));
-        out.sampleEdge = out.sampleEdge || std::abs(theta - l.cosInner) < kHardConeEdge;
+        out.sampleEdge = out.sampleEdge || std::abs(theta - l.cosOuter) < kHardConeEdge;
     }
     if (perVertex) {
         out.vertexLight = lerp3(out.cornerLight);

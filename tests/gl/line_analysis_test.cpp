@@ -403,6 +403,12 @@ TEST_F(LineAnalysisTest, TheConesSlipsAreNamedAtTheirLines) {
     ASSERT_TRUE(unnegated.analysis.first) << table(unnegated.analysis);
     EXPECT_EQ(unnegated.analysis.first->line, 49) << table(unnegated.analysis);
     EXPECT_EQ(unnegated.analysis.first->variable, "theta");
+    const Analysed swapped = analyse("light-casters-spot-soft", vs,
+                                     dataFile("light_casters_spot_soft_epsilon_swapped.frag"));
+    ASSERT_TRUE(swapped.analysis.first) << table(swapped.analysis);
+    EXPECT_EQ(swapped.analysis.first->line, 50) << table(swapped.analysis);
+    EXPECT_NE(swapped.analysis.first->relation.find("cut-offs swapped"), std::string::npos)
+        << swapped.analysis.first->relation;
 }
 
 // Multiple lights, through its helpers and its loop: each helper's values are its own light's

@@ -271,7 +271,7 @@ INSTANTIATE_TEST_SUITE_P(
                  {"--light", "point", "--light", "spot:cutof=10,20"},
                  {"--light 1", "cutof",
                   "position, direction, color, attenuation, ambient, diffuse, specular, "
-                  "ambient-falloff, cutoff"}},
+                  "ambient-falloff, follow-camera, cutoff"}},
         BadLight{"position_on_a_directional_light",
                  {"--light", "directional:position=1,2,3"},
                  {"--light 0", "position", "a directional light takes direction, color"}},
@@ -410,7 +410,7 @@ TEST(LightKinds, EachKeyBelongsToTheKindsWhoseTraitsHaveIt) {
         for (const Param<Light>& p : lightParams()) {
             bool expected = true;
             if (p.spec.key == "position" || p.spec.key == "attenuation" ||
-                p.spec.key == "ambient-falloff")
+                p.spec.key == "ambient-falloff" || p.spec.key == "follow-camera")
                 expected = t.positioned;
             if (p.spec.key == "direction") expected = t.aimed;
             if (p.spec.key == "cutoff") expected = t.cone;
