@@ -174,7 +174,8 @@ const ExerciseRow kRows[] = {
      "light_casters_point.frag",
      kPointAttenuated,
      kCrate,
-     {"attenuation-missing", "attenuation-not-squared", "maps-swapped", "specular-map-unused"}},
+     {"attenuation-missing", "attenuation-not-squared", "ambient-not-attenuated", "maps-swapped",
+      "specular-map-unused"}},
     {"light-casters-spot",
      "Light casters: the flashlight, a spot light at the camera lighting only inside its "
      "cut-off (light.cutOff), with the crate's maps",
@@ -206,7 +207,7 @@ const ExerciseRow kRows[] = {
      kSpotSoft,
      kCrate,
      {"spot-direction-not-negated", "epsilon-swapped", "attenuation-missing",
-      "attenuation-not-squared", "maps-swapped"}},
+      "attenuation-not-squared", "ambient-not-attenuated", "maps-swapped"}},
     {"multiple-lights",
      "Multiple lights: a directional light, four point lights and the flashlight, each a "
      "struct of its own (dirLight, pointLights[4], spotLight), summed through helper functions",

@@ -147,6 +147,16 @@ const Slip kSlips[] = {
              a = glm::vec3(a.x, a.y + a.z, 0.0f);
          });
      }},
+    {"ambient-not-attenuated",
+     "the ambient term not multiplied by the attenuation: all three of a point light's terms "
+     "are (ambient *= attenuation too); only 5.3's hard-edged flashlight leaves its ambient as "
+     "it is",
+     [](Scene& s) {
+         for (Light& l : s.lights) {
+             if (l.kind != LightKind::Directional && l.ambientFalloff == AmbientFalloff::Attenuated)
+                 l.ambientFalloff = AmbientFalloff::None;
+         }
+     }},
     {"point-light-left-out",
      "the last point light is not in the sum: the loop runs to NR_POINT_LIGHTS (4, i < "
      "NR_POINT_LIGHTS), each pointLights[i] through CalcPointLight, and adds each one's colour "

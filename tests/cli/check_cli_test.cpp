@@ -594,14 +594,14 @@ INSTANTIATE_TEST_SUITE_P(
         MapsSlip{"point_light_code", "light-casters-directional", kMapsVert,
                  kData / "lighting_maps.frag", ""},
         // Light casters' point light: the distance not squared named; the starter (its
-        // attenuation 1) found without any; the ambient left unattenuated fails (its line is
+        // attenuation 1) found without any; the ambient left unattenuated named (its line is
         // line_analysis_test's); the sun's code (no position, no falloff) fails.
         MapsSlip{"not_squared", "light-casters-point", kMapsVert,
                  kData / "light_casters_point_not_squared.frag", "attenuation-not-squared"},
         MapsSlip{"point_starter", "light-casters-point", kMapsVert,
                  kStarters / "light_casters_point.frag", "attenuation-missing"},
         MapsSlip{"ambient_unattenuated", "light-casters-point", kMapsVert,
-                 kData / "light_casters_point_ambient_unattenuated.frag", ""},
+                 kData / "light_casters_point_ambient_unattenuated.frag", "ambient-not-attenuated"},
         MapsSlip{"sun_code", "light-casters-point", kMapsVert,
                  kData / "light_casters_directional.frag", ""},
         // Light casters' flashlight: theta from the unnegated direction named; the starter
