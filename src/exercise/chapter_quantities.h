@@ -4,8 +4,8 @@
 // in model or clip space, through mat3(model), unclamped, ...). One row a form, its math with it.
 #pragma once
 
-#include <span>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>

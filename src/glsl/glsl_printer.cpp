@@ -275,7 +275,8 @@ class Printer {
         }
         out.sites = std::move(sites_);
         out.parameterTypes = std::move(parameterTypes_);
-        for (TIntermSymbol* g : globals_) out.globalTypes[g->getName().c_str()] = typeName(g->getType());
+        for (TIntermSymbol* g : globals_)
+            out.globalTypes[g->getName().c_str()] = typeName(g->getType());
         out.warnings = std::move(warnings_);
         out.ok = true;
         return out;

@@ -14,9 +14,9 @@ namespace {
 
 // The chapters' cubePositions and pointLightPositions, as their code lists them.
 const std::vector<glm::vec3> kCubePositions = {
-    {0.0f, 0.0f, 0.0f},    {2.0f, 5.0f, -15.0f}, {-1.5f, -2.2f, -2.5f}, {-3.8f, -2.0f, -12.3f},
-    {2.4f, -0.4f, -3.5f},  {-1.7f, 3.0f, -7.5f}, {1.3f, -2.0f, -2.5f},  {1.5f, 2.0f, -2.5f},
-    {1.5f, 0.2f, -1.5f},   {-1.3f, 1.0f, -1.5f}};
+    {0.0f, 0.0f, 0.0f},   {2.0f, 5.0f, -15.0f}, {-1.5f, -2.2f, -2.5f}, {-3.8f, -2.0f, -12.3f},
+    {2.4f, -0.4f, -3.5f}, {-1.7f, 3.0f, -7.5f}, {1.3f, -2.0f, -2.5f},  {1.5f, 2.0f, -2.5f},
+    {1.5f, 0.2f, -1.5f},  {-1.3f, 1.0f, -1.5f}};
 const std::vector<glm::vec3> kPointLightPositions = {
     {0.7f, 0.2f, 2.0f}, {2.3f, -3.3f, -4.0f}, {-4.0f, 2.0f, -12.0f}, {0.0f, 0.0f, -3.0f}};
 
@@ -24,8 +24,8 @@ const std::vector<glm::vec3> kPointLightPositions = {
 struct ChapterLight {
     LightKind kind;
     float ambient, diffuse, specular;
-    glm::vec3 positionOrDirection;  // a directional light's direction, a point light's place
-    bool attenuated;                // 1, 0.09, 0.032
+    glm::vec3 positionOrDirection;     // a directional light's direction, a point light's place
+    bool attenuated;                   // 1, 0.09, 0.032
     float inner = 0.0f, outer = 0.0f;  // a spot's cut-offs, degrees
     AmbientFalloff ambient_falloff = AmbientFalloff::Attenuated;
 };
@@ -53,13 +53,21 @@ const std::vector<ChapterScene>& chapterScenes() {
              {{LightKind::Spot, 0.1f, 0.8f, 1.0f, {}, true, 12.5f, 17.5f}},
              0},
         };
-        ChapterScene six{"multiple-lights",
-                         {{LightKind::Directional, 0.05f, 0.4f, 0.5f, {-0.2f, -1.0f, -0.3f}, false}},
-                         4};
+        ChapterScene six{
+            "multiple-lights",
+            {{LightKind::Directional, 0.05f, 0.4f, 0.5f, {-0.2f, -1.0f, -0.3f}, false}},
+            4};
         for (const glm::vec3& p : kPointLightPositions) {
             six.lights.push_back({LightKind::Point, 0.05f, 0.8f, 1.0f, p, true});
         }
-        six.lights.push_back({LightKind::Spot, 0.0f, 1.0f, 1.0f, {}, true, 12.5f, 15.0f,
+        six.lights.push_back({LightKind::Spot,
+                              0.0f,
+                              1.0f,
+                              1.0f,
+                              {},
+                              true,
+                              12.5f,
+                              15.0f,
                               AmbientFalloff::AttenuatedAndCone});
         out.push_back(six);
         return out;
@@ -124,8 +132,8 @@ TEST_P(ChapterScenes, AreTheChaptersLights) {
             EXPECT_EQ(l.cutoffDegrees, glm::vec2(want.inner, want.outer));
         }
         if (want.kind != LightKind::Directional) {
-            EXPECT_EQ(l.attenuation,
-                      want.attenuated ? glm::vec3(1.0f, 0.09f, 0.032f) : glm::vec3(1.0f, 0.0f, 0.0f));
+            EXPECT_EQ(l.attenuation, want.attenuated ? glm::vec3(1.0f, 0.09f, 0.032f)
+                                                     : glm::vec3(1.0f, 0.0f, 0.0f));
             EXPECT_EQ(l.ambientFalloff, want.ambient_falloff);
         }
         cubes += s.lightCubes && want.kind == LightKind::Point ? 1 : 0;
