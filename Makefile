@@ -36,10 +36,10 @@ build-asan: deps
 # mistake, the CPU reference drawing every scene with every mistake (13 s an exercise), which
 # the GL tests' reference scenes exercise; the docs' commands (Docs/...), which run the
 # release binary's lines and are skipped here anyway; and the line analysis's slips (Slips/...,
-# a check and its probes 18 times, about 8 s each here) and Light casters' slips named at their
-# lines (LineAnalysisTest.The*SlipsAreNamedAtTheirLines, two checks each, some 20 s each here),
+# a check and its probes 18 times, about 8 s each here, and Light casters' and Multiple lights'
+# slips named at their lines, Slips/LightCastersSlipLine, a check each, some 10 s each here),
 # whose code paths the line analysis's solutions and its other cases take.
-ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs|Slips)/|EachMistakeIsVisibleInAtLeastThreeScenes|SlipsAreNamedAtTheirLines
+ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs|Slips)/|EachMistakeIsVisibleInAtLeastThreeScenes
 test-asan: build-asan
 	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli' \
 		-E '$(ASAN_LEFT_OUT)'

@@ -355,81 +355,77 @@ TEST_F(LineAnalysisTest, StructMembersAndArrayElementsAreRowsOfTheirOwn) {
         << slip.analysis.first->relation;
 }
 
-// Light casters' sun: light.direction used as the direction to the light is named at its line,
-// in the directional light's words.
-TEST_F(LineAnalysisTest, AnUnnegatedLightDirectionIsNamedAtItsLine) {
-    const Analysed a = analyse("light-casters-directional", dataFile("exercises/maps.vert"),
-                               dataFile("light_casters_directional_not_negated.frag"));
+// Light casters' and Multiple lights' slips, each named at its line with what its value is: a
+// row each (the line 0: any line, the variable named instead).
+struct SlipLine {
+    const char* name;  // the case's
+    const char* exercise;
+    const char* fragment;  // tests/data/exercises/ or exercises/ (a starter)
+    int line;
+    const char* variable;  // empty: any
+    const char* said;      // in the relation; empty: anything
+};
+
+class LightCastersSlipLine : public LineAnalysisTest,
+                             public ::testing::WithParamInterface<SlipLine> {};
+
+TEST_P(LightCastersSlipLine, IsNamedAtItsLine) {
+    const SlipLine c = GetParam();
+    const Analysed a = analyse(c.exercise, dataFile("exercises/maps.vert"), dataFile(c.fragment));
     ASSERT_FALSE(a.report.passed);
     ASSERT_TRUE(a.analysis.first) << table(a.analysis);
-    EXPECT_EQ(a.analysis.first->line, 33) << table(a.analysis);
-    EXPECT_EQ(a.analysis.first->variable, "lightDir");
-    EXPECT_NE(a.analysis.first->relation.find("light.direction not negated"), std::string::npos)
+    if (c.line != 0) {
+        EXPECT_EQ(a.analysis.first->line, c.line) << table(a.analysis);
+    }
+    if (*c.variable != 0) {
+        EXPECT_EQ(a.analysis.first->variable, c.variable) << table(a.analysis);
+    }
+    EXPECT_NE(a.analysis.first->relation.find(c.said), std::string::npos)
         << a.analysis.first->relation;
 }
 
-// Light casters' point light: the attenuation's distance not squared is named at its line, and
-// the ambient left unattenuated at the colour's line, each with what it is.
-TEST_F(LineAnalysisTest, TheAttenuationsSlipsAreNamedAtTheirLines) {
-    const std::string vs = dataFile("exercises/maps.vert");
-    const Analysed squared =
-        analyse("light-casters-point", vs, dataFile("light_casters_point_not_squared.frag"));
-    ASSERT_TRUE(squared.analysis.first) << table(squared.analysis);
-    EXPECT_EQ(squared.analysis.first->line, 47) << table(squared.analysis);
-    EXPECT_EQ(squared.analysis.first->variable, "attenuation");
-    EXPECT_NE(squared.analysis.first->relation.find("not squared"), std::string::npos)
-        << squared.analysis.first->relation;
-    const Analysed ambient = analyse("light-casters-point", vs,
-                                     dataFile("light_casters_point_ambient_unattenuated.frag"));
-    ASSERT_TRUE(ambient.analysis.first) << table(ambient.analysis);
-    EXPECT_EQ(ambient.analysis.first->variable, "result") << table(ambient.analysis);
-    EXPECT_NE(ambient.analysis.first->relation.find("ambient term not attenuated"),
-              std::string::npos)
-        << ambient.analysis.first->relation;
-}
+INSTANTIATE_TEST_SUITE_P(
+    Slips, LightCastersSlipLine,
+    ::testing::Values(
+        // The sun's light.direction used as the direction to the light, in its own words.
+        SlipLine{"direction_not_negated", "light-casters-directional",
+                 "light_casters_directional_not_negated.frag", 33, "lightDir",
+                 "light.direction not negated"},
+        // The point light's distance not squared, and its ambient unattenuated at the colour.
+        SlipLine{"not_squared", "light-casters-point", "light_casters_point_not_squared.frag", 47,
+                 "attenuation", "not squared"},
+        SlipLine{"ambient_unattenuated", "light-casters-point",
+                 "light_casters_point_ambient_unattenuated.frag", 0, "result",
+                 "ambient term not attenuated"},
+        // The soft cone's intensity unclamped, theta from the unnegated direction, epsilon's
+        // cut-offs swapped.
+        SlipLine{"unclamped", "light-casters-spot-soft", "light_casters_spot_soft_unclamped.frag",
+                 51, "", "not clamped"},
+        SlipLine{"unnegated", "light-casters-spot-soft", "light_casters_spot_soft_unnegated.frag",
+                 49, "theta", ""},
+        SlipLine{"epsilon_swapped", "light-casters-spot-soft",
+                 "light_casters_spot_soft_epsilon_swapped.frag", 50, "epsilon", "cut-offs swapped"},
+        // 5.3: its ambient attenuated at that line; the starter's theta (1 everywhere: every
+        // fragment inside the cut-off) named through the if it decides.
+        SlipLine{"hard_ambient_attenuated", "light-casters-spot",
+                 "light_casters_spot_ambient_attenuated.frag", 54, "", "ambient term attenuated"},
+        SlipLine{"hard_starter", "light-casters-spot", "exercises/light_casters_spot.frag", 0,
+                 "theta", ""},
+        // Multiple lights: the spot's ambient not coned in CalcSpotLight, the loop a light
+        // short at the sum's line, the flashlight never added at the output.
+        SlipLine{"spot_ambient_not_coned", "multiple-lights", "multiple_lights_spot_ambient.frag",
+                 127, "ambient", "not times the cone's intensity"},
+        SlipLine{"loop_short", "multiple-lights", "multiple_lights_loop_short.frag", 70, "result",
+                 "without pointLights[3]"},
+        SlipLine{"no_spot", "multiple-lights", "multiple_lights_no_spot.frag", 0, "FragColor",
+                 "without spotLight"}),
+    [](const auto& row) { return std::string(row.param.name); });
 
-// Light casters' flashlight: an unclamped intensity and theta from the unnegated direction are
-// each named at their line.
-TEST_F(LineAnalysisTest, TheConesSlipsAreNamedAtTheirLines) {
-    const std::string vs = dataFile("exercises/maps.vert");
-    const Analysed unclamped =
-        analyse("light-casters-spot-soft", vs, dataFile("light_casters_spot_soft_unclamped.frag"));
-    ASSERT_TRUE(unclamped.analysis.first) << table(unclamped.analysis);
-    EXPECT_EQ(unclamped.analysis.first->line, 51) << table(unclamped.analysis);
-    EXPECT_NE(unclamped.analysis.first->relation.find("not clamped"), std::string::npos)
-        << unclamped.analysis.first->relation;
-    const Analysed unnegated =
-        analyse("light-casters-spot-soft", vs, dataFile("light_casters_spot_soft_unnegated.frag"));
-    ASSERT_TRUE(unnegated.analysis.first) << table(unnegated.analysis);
-    EXPECT_EQ(unnegated.analysis.first->line, 49) << table(unnegated.analysis);
-    EXPECT_EQ(unnegated.analysis.first->variable, "theta");
-    const Analysed swapped = analyse("light-casters-spot-soft", vs,
-                                     dataFile("light_casters_spot_soft_epsilon_swapped.frag"));
-    ASSERT_TRUE(swapped.analysis.first) << table(swapped.analysis);
-    EXPECT_EQ(swapped.analysis.first->line, 50) << table(swapped.analysis);
-    EXPECT_NE(swapped.analysis.first->relation.find("cut-offs swapped"), std::string::npos)
-        << swapped.analysis.first->relation;
-}
-
-// Multiple lights, through its helpers and its loop: each helper's values are its own light's
-// (the spot's ambient not times the cone named in CalcSpotLight), main's sum is right as it
-// grows, and a light left out is named where the sum leaves it out.
-TEST_F(LineAnalysisTest, MultipleLightsSlipsAreNamedThroughTheHelpersAndTheLoop) {
-    const std::string vs = dataFile("exercises/maps.vert");
-    const Analysed coned =
-        analyse("multiple-lights", vs, dataFile("multiple_lights_spot_ambient.frag"));
-    ASSERT_TRUE(coned.analysis.first) << table(coned.analysis);
-    EXPECT_EQ(coned.analysis.first->line, 127) << table(coned.analysis);
-    EXPECT_NE(coned.analysis.first->relation.find("not times the cone's intensity"),
-              std::string::npos)
-        << coned.analysis.first->relation;
-    const Analysed shortLoop =
-        analyse("multiple-lights", vs, dataFile("multiple_lights_loop_short.frag"));
-    ASSERT_TRUE(shortLoop.analysis.first) << table(shortLoop.analysis);
-    EXPECT_EQ(shortLoop.analysis.first->line, 70) << table(shortLoop.analysis);
-    EXPECT_NE(shortLoop.analysis.first->relation.find("without pointLights[3]"), std::string::npos)
-        << shortLoop.analysis.first->relation;
-    // Its sum is right up to there: each CalcPointLight's return is its own light's colour.
+// Multiple lights through its loop: each CalcPointLight's return is its own light's colour, the
+// sum right as it grows, up to where the loop stops short.
+TEST_F(LineAnalysisTest, MultipleLightsHelpersAreEachTheirOwnLights) {
+    const Analysed shortLoop = analyse("multiple-lights", dataFile("exercises/maps.vert"),
+                                       dataFile("multiple_lights_loop_short.frag"));
     int returns = 0;
     for (const VariableRow& v : shortLoop.analysis.variables) {
         if (v.variable != "return of CalcPointLight()") continue;
@@ -437,28 +433,6 @@ TEST_F(LineAnalysisTest, MultipleLightsSlipsAreNamedThroughTheHelpersAndTheLoop)
         EXPECT_TRUE(statusFine(v.status)) << v.occurrence << ": " << v.relation;
     }
     EXPECT_EQ(returns, 3) << table(shortLoop.analysis);
-    const Analysed noSpot =
-        analyse("multiple-lights", vs, dataFile("multiple_lights_no_spot.frag"));
-    ASSERT_TRUE(noSpot.analysis.first) << table(noSpot.analysis);
-    EXPECT_EQ(noSpot.analysis.first->variable, "FragColor") << table(noSpot.analysis);
-    EXPECT_NE(noSpot.analysis.first->relation.find("without spotLight"), std::string::npos)
-        << noSpot.analysis.first->relation;
-}
-
-// The hard-edged flashlight (5.3): its ambient attenuated is named at that line; the starter's
-// theta (1 everywhere: every fragment inside the cut-off) is named through the if it decides.
-TEST_F(LineAnalysisTest, TheHardEdgedFlashlightsSlipsAreNamedAtTheirLines) {
-    const std::string vs = dataFile("exercises/maps.vert");
-    const Analysed ambient =
-        analyse("light-casters-spot", vs, dataFile("light_casters_spot_ambient_attenuated.frag"));
-    ASSERT_TRUE(ambient.analysis.first) << table(ambient.analysis);
-    EXPECT_EQ(ambient.analysis.first->line, 54) << table(ambient.analysis);
-    EXPECT_NE(ambient.analysis.first->relation.find("ambient term attenuated"), std::string::npos)
-        << ambient.analysis.first->relation;
-    const Analysed starter =
-        analyse("light-casters-spot", vs, dataFile("exercises/light_casters_spot.frag"));
-    ASSERT_TRUE(starter.analysis.first) << table(starter.analysis);
-    EXPECT_EQ(starter.analysis.first->variable, "theta") << table(starter.analysis);
 }
 
 // A loop that runs past the trace's most floats: the values up to there are shown, and the
