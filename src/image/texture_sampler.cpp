@@ -9,22 +9,54 @@ namespace phonglab {
 
 namespace {
 
+// One axis of a level's texel x in the level below it: the two texels it blends and the
+// second's weight. An even side halves exactly (2x and 2x + 1, half each); an odd one samples
+// at the texel's centre scaled to the side below, as a driver's blit of the level does (GL's
+// glGenerateMipmap on Mesa: a linear blit of each level to the next), between the two nearest
+// texels, clamped at the edges.
+struct Taps {
+    int first, second;
+    float weight;  // of the second
+};
+Taps taps(int x, int from, int to) {
+    if (from == 2 * to || from == 1) {
+        return {std::min(2 * x, from - 1), std::min(2 * x + 1, from - 1), 0.5f};
+    }
+    const float at =
+        (static_cast<float>(x) + 0.5f) * static_cast<float>(from) / static_cast<float>(to) - 0.5f;
+    const float below = std::floor(at);
+    const int i = static_cast<int>(below);
+    return {std::clamp(i, 0, from - 1), std::clamp(i + 1, 0, from - 1), at - below};
+}
+
 Image halved(const Image& src) {
     const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
+    const bool exact =
+        (src.width() == 2 * w || src.width() == 1) && (src.height() == 2 * h || src.height() == 1);
     Image out(w, h);
     for (int y = 0; y < h; ++y) {
+        const Taps ty = taps(y, src.height(), h);
         for (int x = 0; x < w; ++x) {
-            const int x0 = std::min(2 * x, src.width() - 1),
-                      x1 = std::min(2 * x + 1, src.width() - 1);
-            const int y0 = std::min(2 * y, src.height() - 1),
-                      y1 = std::min(2 * y + 1, src.height() - 1);
-            const Rgba8 a = src.at(x0, y0), b = src.at(x1, y0), c = src.at(x0, y1),
-                        d = src.at(x1, y1);
-            auto mean = [](int p, int q, int r, int s) {
-                return static_cast<std::uint8_t>((p + q + r + s + 2) / 4);
+            const Taps tx = taps(x, src.width(), w);
+            const Rgba8 a = src.at(tx.first, ty.first), b = src.at(tx.second, ty.first),
+                        c = src.at(tx.first, ty.second), d = src.at(tx.second, ty.second);
+            if (exact) {
+                // Even sides: the rounded mean of the 2x2 texels, in integers.
+                auto mean = [](int p, int q, int r, int s) {
+                    return static_cast<std::uint8_t>((p + q + r + s + 2) / 4);
+                };
+                out.at(x, y) = {mean(a.r, b.r, c.r, d.r), mean(a.g, b.g, c.g, d.g),
+                                mean(a.b, b.b, c.b, d.b), mean(a.a, b.a, c.a, d.a)};
+                continue;
+            }
+            auto blend = [&](int p, int q, int r, int s) {
+                const float top = static_cast<float>(p) + tx.weight * static_cast<float>(q - p);
+                const float bottom = static_cast<float>(r) + tx.weight * static_cast<float>(s - r);
+                return static_cast<std::uint8_t>(
+                    std::lround(std::clamp(top + ty.weight * (bottom - top), 0.0f, 255.0f)));
             };
-            out.at(x, y) = {mean(a.r, b.r, c.r, d.r), mean(a.g, b.g, c.g, d.g),
-                            mean(a.b, b.b, c.b, d.b), mean(a.a, b.a, c.a, d.a)};
+            out.at(x, y) = {blend(a.r, b.r, c.r, d.r), blend(a.g, b.g, c.g, d.g),
+                            blend(a.b, b.b, c.b, d.b), blend(a.a, b.a, c.a, d.a)};
         }
     }
     return out;

@@ -18,9 +18,11 @@
 namespace phonglab {
 
 // Level 0 is the image; each next level is half the last (rounded down, at least 1) a side, each
-// texel the rounded mean of the 2x2 texels under it (the edge texel repeated where a side is
-// odd or 1). GL is given exactly these levels rather than glGenerateMipmap's, whose filter a
-// driver chooses.
+// texel the rounded mean of the 2x2 texels under it where both sides halve exactly; where a side
+// is odd, its texel is the level below sampled bilinearly at the texel's centre scaled to it (as
+// Mesa's glGenerateMipmap blits a level to the next: LearnOpenGL's 500x500 specular map then
+// mips as Mesa mips it). GL is given exactly these levels rather than glGenerateMipmap's, whose
+// filter a driver chooses.
 class MipChain {
   public:
     explicit MipChain(Image base);

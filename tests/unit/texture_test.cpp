@@ -226,18 +226,33 @@ TEST(TextureSampler, TheContrastIsTheBlendedTexelsSpread) {
 }
 
 TEST(MipChain, HalvesEachLevelDownToOneTexelWithTheRoundedMean) {
-    Image base(5, 2, {0, 0, 0, 255});
+    Image base(4, 2, {0, 0, 0, 255});
     base.at(0, 0) = {255, 0, 0, 255};
-    base.at(1, 0) = {0, 0, 0, 255};
-    base.at(0, 1) = {0, 0, 0, 255};
     base.at(1, 1) = {1, 0, 0, 255};
     const MipChain chain(base);
-    ASSERT_EQ(chain.levelCount(), 3);  // 5x2, 2x1, 1x1
+    ASSERT_EQ(chain.levelCount(), 3);  // 4x2, 2x1, 1x1
     EXPECT_EQ(chain.level(1).width(), 2);
     EXPECT_EQ(chain.level(1).height(), 1);
     EXPECT_EQ(chain.level(1).at(0, 0).r, 64);  // (255 + 0 + 0 + 1 + 2) / 4
     EXPECT_EQ(chain.level(2).width(), 1);
     EXPECT_EQ(chain.level(2).height(), 1);
+    EXPECT_EQ(chain.level(2).at(0, 0).r, 32);  // (64 + 0 + 1) / 2
+}
+
+// An odd side (LearnOpenGL's 500x500 specular map: 125 to 62) is sampled at each texel's centre
+// scaled to the level below, as Mesa's glGenerateMipmap blits it: 5 to 2 puts texel 0's centre at
+// 0.75 of the way from texel 0 to texel 1.
+TEST(MipChain, AnOddSideIsSampledAtTheScaledCentre) {
+    Image base(5, 2, {0, 0, 0, 255});
+    base.at(0, 0) = {255, 0, 0, 255};
+    base.at(1, 1) = {1, 0, 0, 255};
+    const MipChain chain(base);
+    ASSERT_EQ(chain.levelCount(), 3);  // 5x2, 2x1, 1x1
+    EXPECT_EQ(chain.level(1).width(), 2);
+    // Row 0: 255 + 0.75 (0 - 255) = 63.75; row 1: 0 + 0.75 (1 - 0) = 0.75; their mean 32.25.
+    EXPECT_EQ(chain.level(1).at(0, 0).r, 32);
+    // Texel 1's centre at 3.25: texels 3 and 4 (both 0).
+    EXPECT_EQ(chain.level(1).at(1, 0).r, 0);
 }
 
 TEST(TextureSampler, FiltersAndWrapsAsGlDoes) {
