@@ -8,6 +8,8 @@
 #include <string_view>
 
 #include <glm/geometric.hpp>
+#include <glm/gtx/rotate_vector.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "scene/material_table.h"
 #include "scene/scene_flags.h"
@@ -131,9 +133,11 @@ constexpr Flashlight kMultipleLightsFlashlight{
 // chapter's cut-offs, terms (every fourth scene's in colours of its own) and attenuation, aimed
 // at the object's centre. Every third scene aims it a little past the centre, so that the
 // cone's edge crosses the object, and every third after that further still, the object half
-// outside it. No light cube: it would be at the eye.
+// outside it. `turn` turns it that many degrees further away about the view's up (the object
+// then outside the cone, where it is lit by an angle taken for a cosine). No light cube: it
+// would be at the eye.
 std::vector<std::string> withFlashlight(const std::vector<std::string>& flags, std::size_t i,
-                                        const Flashlight& torch) {
+                                        const Flashlight& torch, float turn = 0.0f) {
     std::vector<std::string> rest = withoutLights(flags).flags;
     const Scene scene = sceneFromArgs(rest);
     const Camera& camera = scene.camera;
@@ -149,7 +153,8 @@ std::vector<std::string> withFlashlight(const std::vector<std::string>& flags, s
     const glm::vec3 up = glm::normalize(glm::cross(side, forward));
     const float out = i % 4 == 1 ? 0.8f : i % 4 == 3 ? 2.5f : 0.0f;
     const glm::vec3 at = camera.position + out * side + 0.5f * out * up;
-    const glm::vec3 aim = direction - (at - camera.position);
+    glm::vec3 aim = direction - (at - camera.position);
+    if (turn != 0.0f) aim = glm::rotate(aim, glm::radians(turn), up);
     rest.insert(
         rest.end(),
         {"--light-cubes", "off", "--light",
@@ -200,6 +205,11 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
     std::vector<BatteryRow> rows = batteryRows();
     // A light far off, where the attenuation's quadratic term is most of it.
     if (e->traits.attenuated) rows.push_back({"cube, light far", {"--light-pos", "3,2.5,5"}});
+    // The flashlight turned 70 degrees from the object: the object outside the cone, the
+    // ambient alone (an angle compared with the cut-off's cosine lights it).
+    const bool flashlight = e->traits.light == LightKind::Spot && !e->traits.multipleLights;
+    constexpr const char* kTurnedAway = "cube, torch turned away";
+    if (flashlight) rows.push_back({kTurnedAway, {}});
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const BatteryRow& r = rows[i];
         std::vector<std::string> flags = {"--size", "320x240"};
@@ -250,16 +260,18 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
                     : i % 3 == 2 ? ", torch half off"
                                  : "");
         } else if (e->traits.light == LightKind::Spot) {
-            flags =
-                withFlashlight(flags, i, e->traits.hardEdge ? kHardFlashlight : kSoftFlashlight);
+            const bool away = name == kTurnedAway;
+            flags = withFlashlight(flags, i, e->traits.hardEdge ? kHardFlashlight : kSoftFlashlight,
+                                   away ? 70.0f : 0.0f);
             // The row's light is the flashlight's now: its name says where that is.
-            name = name.substr(0, name.find(", light")) +
-                   (i % 3 == 1   ? ", cone's edge across"
-                    : i % 3 == 2 ? ", half out of the cone"
-                                 : "") +
-                   (i % 4 == 1   ? ", torch aside"
-                    : i % 4 == 3 ? ", torch far aside"
-                                 : "");
+            if (!away)
+                name = name.substr(0, name.find(", light")) +
+                       (i % 3 == 1   ? ", cone's edge across"
+                        : i % 3 == 2 ? ", half out of the cone"
+                                     : "") +
+                       (i % 4 == 1   ? ", torch aside"
+                        : i % 4 == 3 ? ", torch far aside"
+                                     : "");
         }
         out.push_back({name, flags, sceneFromArgs(flags)});
     }

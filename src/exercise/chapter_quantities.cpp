@@ -296,6 +296,12 @@ const QuantityRow kRows[] =
          "theta from light.direction as it is: dot(lightDir, normalize(light.direction)); the "
          "spot's direction is from the light, negate it to compare with lightDir",
          [](const ProbePoint& p) { return p.spot ? s1(-spotTheta(p)) : Floats{}; }},
+        {"theta-angle", "theta", false, Value, Exact,
+         "theta as the angle, acos of the cosine: light.cutOff is the cosine of 12.5 degrees, so "
+         "compare the cosine dot(lightDir, normalize(-light.direction)) with it",
+         [](const ProbePoint& p) {
+             return p.spot ? s1(std::acos(std::clamp(spotTheta(p), -1.0f, 1.0f))) : Floats{};
+         }},
         {"epsilon", "epsilon", true, Value, Exact,
          "epsilon, the soft edge's width in cosines: light.cutOff - light.outerCutOff",
          [](const ProbePoint& p) {

@@ -190,7 +190,7 @@ const ExerciseRow kRows[] = {
      "light_casters_spot.frag",
      kSpotHard,
      kCrate,
-     {"spot-direction-not-negated", "cutoff-wrong-sign", "attenuation-missing",
+     {"spot-direction-not-negated", "cutoff-wrong-sign", "cutoff-as-angle", "attenuation-missing",
       "attenuation-not-squared", "maps-swapped"}},
     {"light-casters-spot-soft",
      "Light casters: the flashlight, a spot light at the camera with a soft edge (light.cutOff "

@@ -118,6 +118,16 @@ const Slip kSlips[] = {
          Light& l = lightOf(s, LightKind::Spot);
          l.cutoffDegrees = {l.cutoffDegrees.x + kInvertedHardEdgeDegrees, l.cutoffDegrees.x};
      }},
+    {"cutoff-as-angle",
+     "theta the angle (acos(dot(...))) where light.cutOff is its cosine: theta > light.cutOff "
+     "is then the angle past 0.976 radians, the light outside a cone of 56 degrees; compare "
+     "the cosine, dot(lightDir, normalize(-light.direction)), with light.cutOff",
+     [](Scene& s) {
+         // An angle over cos(12.5 degrees) radians: the cone inside out at that angle.
+         Light& l = lightOf(s, LightKind::Spot);
+         const float at = glm::degrees(std::cos(glm::radians(l.cutoffDegrees.x)));
+         l.cutoffDegrees = {at + kInvertedHardEdgeDegrees, at};
+     }},
     {"epsilon-swapped",
      "epsilon with the cut-offs swapped (light.outerCutOff - light.cutOff): the intensity is 0 "
      "inside the cone and grows outside it; epsilon = light.cutOff - light.outerCutOff",

@@ -617,6 +617,8 @@ INSTANTIATE_TEST_SUITE_P(
                  kData / "light_casters_spot_soft.frag", ""},
         MapsSlip{"hard_spot_wrong_sign", "light-casters-spot", kMapsVert,
                  kData / "light_casters_spot_wrong_sign.frag", "cutoff-wrong-sign"},
+        MapsSlip{"hard_spot_angle", "light-casters-spot", kMapsVert,
+                 kData / "light_casters_spot_angle.frag", "cutoff-as-angle"},
         MapsSlip{"epsilon_swapped", "light-casters-spot-soft", kMapsVert,
                  kData / "light_casters_spot_soft_epsilon_swapped.frag", "epsilon-swapped"},
         MapsSlip{"spot_unnegated", "light-casters-spot-soft", kMapsVert,

@@ -409,6 +409,8 @@ INSTANTIATE_TEST_SUITE_P(
         // fragment inside the cut-off) named through the if it decides.
         SlipLine{"hard_ambient_attenuated", "light-casters-spot",
                  "light_casters_spot_ambient_attenuated.frag", 54, "", "ambient term attenuated"},
+        SlipLine{"hard_angle", "light-casters-spot", "light_casters_spot_angle.frag", 37, "theta",
+                 "theta as the angle"},
         SlipLine{"hard_starter", "light-casters-spot", "exercises/light_casters_spot.frag", 0,
                  "theta", ""},
         // Multiple lights: the spot's ambient not coned in CalcSpotLight, the loop a light
