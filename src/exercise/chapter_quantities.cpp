@@ -502,6 +502,42 @@ const QuantityRow kRows[] =
          }},
         {"result-no-object", "result", false, Value, Exact, "the terms' sum without objectColor",
          [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
+        // A term left out of the attenuation or the cone (after the right forms: where the
+        // attenuation is 1 or the cone's intensity 1 at every point, they are the same).
+        {"result-diffuse-unattenuated", "result", false, Value, Exact,
+         "the colour with the diffuse term not attenuated: diffuse *= attenuation is missing",
+         [](const ProbePoint& p) {
+             if (p.directional || attenuationAt(p) == 1.0f) return Floats{};
+             const Terms3 t = termsAt(p);
+             return term(p, t.ambient + t.diffuse / attenuationAt(p) + t.specular +
+                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+         }},
+        {"result-specular-unattenuated", "result", false, Value, Exact,
+         "the colour with the specular term not attenuated: specular *= attenuation is missing",
+         [](const ProbePoint& p) {
+             if (p.directional || attenuationAt(p) == 1.0f) return Floats{};
+             const Terms3 t = termsAt(p);
+             return term(p, t.ambient + t.diffuse + t.specular / attenuationAt(p) +
+                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+         }},
+        {"result-diffuse-unconed", "result", false, Value, Exact,
+         "the colour with the diffuse term not times the cone's intensity: diffuse *= intensity "
+         "is missing",
+         [](const ProbePoint& p) {
+             if (!p.spot) return Floats{};
+             const Terms3 t = termsAt(p);
+             return term(p, t.ambient + p.unconed.diffuse + t.specular +
+                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+         }},
+        {"result-specular-unconed", "result", false, Value, Exact,
+         "the colour with the specular term not times the cone's intensity: specular *= "
+         "intensity is missing",
+         [](const ProbePoint& p) {
+             if (!p.spot) return Floats{};
+             const Terms3 t = termsAt(p);
+             return term(p, t.ambient + t.diffuse + p.unconed.specular +
+                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+         }},
 };
 
 // The names that say which quantity a variable is, lower case without underscores.

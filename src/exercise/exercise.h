@@ -65,7 +65,7 @@ struct ExerciseRow {
     ExerciseMaps maps;
     // The chapter's slips it tries when its images fail, in this order (exercise/slips.h's
     // names); empty entries end the list.
-    std::array<std::string_view, 6> slips{};
+    std::array<std::string_view, 8> slips{};
 };
 
 // The rows, in the order `check --help` and the panels list them.

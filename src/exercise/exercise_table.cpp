@@ -174,7 +174,8 @@ const ExerciseRow kRows[] = {
      "light_casters_point.frag",
      kPointAttenuated,
      kCrate,
-     {"attenuation-missing", "attenuation-not-squared", "ambient-not-attenuated", "maps-swapped",
+     {"attenuation-missing", "attenuation-not-squared", "ambient-not-attenuated",
+      "attenuation-off-diffuse", "attenuation-off-specular", "maps-swapped",
       "specular-map-unused"}},
     {"light-casters-spot",
      "Light casters: the flashlight, a spot light at the camera lighting only inside its "
@@ -206,8 +207,9 @@ const ExerciseRow kRows[] = {
      "light_casters_spot_soft.frag",
      kSpotSoft,
      kCrate,
-     {"spot-direction-not-negated", "epsilon-swapped", "attenuation-missing",
-      "attenuation-not-squared", "ambient-not-attenuated", "maps-swapped"}},
+     {"spot-direction-not-negated", "epsilon-swapped", "intensity-off-diffuse",
+      "intensity-off-specular", "attenuation-missing", "attenuation-not-squared",
+      "ambient-not-attenuated", "maps-swapped"}},
     {"multiple-lights",
      "Multiple lights: a directional light, four point lights and the flashlight, each a "
      "struct of its own (dirLight, pointLights[4], spotLight), summed through helper functions",

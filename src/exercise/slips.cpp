@@ -2,6 +2,7 @@
 #include "exercise/slips.h"
 
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include <glm/trigonometric.hpp>
@@ -38,6 +39,35 @@ void eachAttenuated(Scene& s, Change change) {
 // draws that, in the light's colour).
 void leaveOut(Light& l) {
     l.ambient = l.diffuse = l.specular = glm::vec3(0.0f);
+}
+
+// One term of a light shaded otherwise than its others, as two lights: the light without that
+// term, and a copy with that term alone, changed (made a point light, where the cone's intensity
+// is left off the term; its falloff taken away, where the attenuation is).
+template <class Change>
+void termApart(Scene& s, LightKind kind, std::optional<glm::vec3> Light::*term, Change change) {
+    for (std::size_t i = 0; i < s.lights.size(); ++i) {
+        if (s.lights[i].kind != kind) continue;
+        Light& l = s.lights[i];
+        l.position = effectiveLightPosition(s, i);
+        l.direction = effectiveLightDirection(s, i);
+        l.followCamera = false;
+        Light alone = l;
+        for (auto t : {&Light::ambient, &Light::diffuse, &Light::specular}) {
+            if (!(l.*t)) l.*t = l.color;
+            alone.*t = t == term ? l.*t : glm::vec3(0.0f);
+        }
+        l.*term = glm::vec3(0.0f);
+        change(alone);
+        s.lights.push_back(alone);
+        return;
+    }
+}
+void unconed(Light& l) {
+    l.kind = LightKind::Point;
+}
+void unattenuated(Light& l) {
+    l.attenuation = glm::vec3(1.0f, 0.0f, 0.0f);
 }
 
 const Slip kSlips[] = {
@@ -167,6 +197,22 @@ const Slip kSlips[] = {
                  l.ambientFalloff = AmbientFalloff::None;
          }
      }},
+    {"intensity-off-diffuse",
+     "the diffuse term not times the cone's intensity (diffuse *= intensity is missing): it "
+     "lights beyond the cone's edge as a point light would",
+     [](Scene& s) { termApart(s, LightKind::Spot, &Light::diffuse, unconed); }},
+    {"intensity-off-specular",
+     "the specular term not times the cone's intensity (specular *= intensity is missing): "
+     "highlights beyond the cone's edge",
+     [](Scene& s) { termApart(s, LightKind::Spot, &Light::specular, unconed); }},
+    {"attenuation-off-diffuse",
+     "the diffuse term not times the attenuation (diffuse *= attenuation is missing): it does "
+     "not fade with distance as the others do",
+     [](Scene& s) { termApart(s, LightKind::Point, &Light::diffuse, unattenuated); }},
+    {"attenuation-off-specular",
+     "the specular term not times the attenuation (specular *= attenuation is missing): it "
+     "does not fade with distance as the others do",
+     [](Scene& s) { termApart(s, LightKind::Point, &Light::specular, unattenuated); }},
     {"point-light-left-out",
      "the last point light is not in the sum: the loop runs to NR_POINT_LIGHTS (4, i < "
      "NR_POINT_LIGHTS), each pointLights[i] through CalcPointLight, and adds each one's colour "

@@ -598,6 +598,9 @@ INSTANTIATE_TEST_SUITE_P(
         // line_analysis_test's); the sun's code (no position, no falloff) fails.
         MapsSlip{"not_squared", "light-casters-point", kMapsVert,
                  kData / "light_casters_point_not_squared.frag", "attenuation-not-squared"},
+        MapsSlip{"diffuse_unattenuated", "light-casters-point", kMapsVert,
+                 kData / "light_casters_point_diffuse_unattenuated.frag",
+                 "attenuation-off-diffuse"},
         MapsSlip{"point_starter", "light-casters-point", kMapsVert,
                  kStarters / "light_casters_point.frag", "attenuation-missing"},
         MapsSlip{"ambient_unattenuated", "light-casters-point", kMapsVert,
@@ -621,6 +624,8 @@ INSTANTIATE_TEST_SUITE_P(
                  kData / "light_casters_spot_angle.frag", "cutoff-as-angle"},
         MapsSlip{"epsilon_swapped", "light-casters-spot-soft", kMapsVert,
                  kData / "light_casters_spot_soft_epsilon_swapped.frag", "epsilon-swapped"},
+        MapsSlip{"specular_unconed", "light-casters-spot-soft", kMapsVert,
+                 kData / "light_casters_spot_soft_specular_unconed.frag", "intensity-off-specular"},
         MapsSlip{"spot_unnegated", "light-casters-spot-soft", kMapsVert,
                  kData / "light_casters_spot_soft_unnegated.frag", "spot-direction-not-negated"},
         MapsSlip{"spot_starter", "light-casters-spot-soft", kMapsVert,
