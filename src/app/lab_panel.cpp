@@ -115,8 +115,7 @@ void lightsSection(LabState& s, const PanelContext& c) {
     if (!section(c, PanelSection::Lights)) return;
     // Each light as the chapters' structs name it (dirLight, pointLights[0], spotLight), so that
     // its terms read as the learner's program's members.
-    std::vector<LightKind> kinds;
-    for (const Light& l : s.scene.lights) kinds.push_back(l.kind);
+    const std::vector<LightKind> kinds = lightKinds(s.scene);
     for (std::size_t i = 0; i < s.scene.lights.size(); ++i) {
         const std::string path = "lights/" + std::to_string(i) + "/";
         ImGui::PushID(static_cast<int>(i) + 1000);

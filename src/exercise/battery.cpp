@@ -167,16 +167,13 @@ std::vector<std::string> withFlashlight(const std::vector<std::string>& flags, s
 // light, else the chapter's (-0.2, -1, -0.3)), four point lights about the object at distances
 // of 1.5 to 3 (the chapter's 0.05, 0.8, 1 and its attenuation; every other scene's each in a
 // colour of its own, so that a light left out of the sum shows in its colour) and the
-// flashlight. The light cubes are the point lights'.
+// flashlight. No light cubes: the flashlight's would be at (or beside) the eye.
 std::vector<std::string> withChaptersSixLights(const std::vector<std::string>& flags,
                                                std::size_t i) {
     const Unlit unlit = withoutLights(flags);
     const std::string direction =
         unlit.lightPosition ? negated(*unlit.lightPosition) : std::string("-0.2,-1,-0.3");
     std::vector<std::string> out = withFlashlight(unlit.flags, i, kMultipleLightsFlashlight);
-    // The light cubes are the point lights' (the flashlight's would be at the eye: none).
-    const auto cubes = std::find(out.begin(), out.end(), "--light-cubes");
-    *(cubes + 1) = "on";
     std::vector<std::string> lights = {"directional:direction=" + direction +
                                        ":ambient=0.05,0.05,0.05:diffuse=0.4,0.4,0.4:"
                                        "specular=0.5,0.5,0.5"};
@@ -240,14 +237,20 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
             name += ", " + std::string(m.name);
         }
         if (e->traits.usesMaps()) {
-            // The row's maps, the chapter's light and material.shininess 64 (every third 16: a
-            // wide highlight over the wood and steel). The strengths are the light's here, as the
-            // chapter has them: the material's are 1.
+            // The row's maps, the chapter's light and its material.shininess: Lighting maps' 64,
+            // Light casters' and Multiple lights' 32 (every third 16: a wide highlight over the
+            // wood and steel). The strengths are the light's here, as the chapter has them: the
+            // material's are 1.
             const ExerciseMaps& maps = e->maps;
+            const bool lightCasters = e->traits.light != LightKind::Point || e->traits.attenuated ||
+                                      e->traits.multipleLights;
             flags.insert(flags.end(), {"--diffuse-map", std::string(maps.diffuse), "--specular-map",
                                        std::string(maps.specular), "--ambient", "1", "--diffuse",
                                        "1", "--specular", "1", "--shininess",
-                                       i % 3 == 2 ? "16" : "64", "--light", light});
+                                       i % 3 == 2     ? "16"
+                                       : lightCasters ? "32"
+                                                      : "64",
+                                       "--light", light});
             if (!maps.emission.empty()) {
                 flags.insert(flags.end(), {"--emission-map", std::string(maps.emission)});
             }

@@ -90,7 +90,8 @@ float blinnBase(const ProbePoint& p) {
 float specBase(const ProbePoint& p) {
     return p.blinn ? blinnBase(p) : phongBase(p);
 }
-const LightLedger& light0(const ProbePoint& p) {
+// The ledger of the light the point's quantities are of.
+const LightLedger& lightLedger(const ProbePoint& p) {
     static const LightLedger none;
     return p.light < p.ledger.lights.size() ? p.ledger.lights[p.light] : none;
 }
@@ -100,6 +101,11 @@ Floats texel(const ProbePoint& p, glm::vec3 MapTexels::*map) {
     if (!p.ledger.maps || !p.termsKnown) return {};
     const glm::vec3 t = p.ledger.maps->texels.*map;
     return {t.x, t.y, t.z, 1.0f};
+}
+
+// The emission map's texel at the point (black without one): what every light's sum adds.
+glm::vec3 emissionAt(const ProbePoint& p) {
+    return p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f);
 }
 
 // A term's value, unknown (no value, so no fit) where the ledger is not the point's.
@@ -113,7 +119,7 @@ struct Terms3 {
     glm::vec3 ambient, diffuse, specular;
 };
 Terms3 termsAt(const ProbePoint& p) {
-    if (!p.corner) return {light0(p).ambient, light0(p).diffuse, light0(p).specular};
+    if (!p.corner) return {lightLedger(p).ambient, lightLedger(p).diffuse, lightLedger(p).specular};
     const glm::vec3 lc = p.lightColor * p.objectColor;
     const float diff =
         std::max(glm::dot(glm::normalize(p.normalInterpolated), glm::normalize(Lu(p))), 0.0f);
@@ -136,7 +142,8 @@ glm::vec3 withoutObject(const ProbePoint& p, const glm::vec3& term) {
 Floats terms(const ProbePoint& p, bool withW) {
     if (!p.termsKnown) return {};
     Floats out;
-    for (const glm::vec3& t : {light0(p).ambient, light0(p).diffuse, light0(p).specular}) {
+    for (const glm::vec3& t :
+         {lightLedger(p).ambient, lightLedger(p).diffuse, lightLedger(p).specular}) {
         for (int c = 0; c < 3; ++c) out.push_back(t[c]);
         if (withW) out.push_back(0.0f);
     }
@@ -149,9 +156,11 @@ Floats terms(const ProbePoint& p, bool withW) {
 
 // The colour: the ledger's at the pixel, the terms' sum at a corner.
 glm::vec3 colour(const ProbePoint& p) {
-    if (!p.corner && p.summedTo && *p.summedTo + 1 < p.ledger.lights.size()) {
+    const std::uint32_t all = (1u << p.ledger.lights.size()) - 1u;
+    if (!p.corner && p.summedLights && (*p.summedLights & all) != all) {
         glm::vec3 sum(0.0f);
-        for (std::size_t j = 0; j <= *p.summedTo; ++j) {
+        for (std::size_t j = 0; j < p.ledger.lights.size(); ++j) {
+            if ((*p.summedLights >> j & 1u) == 0) continue;
             const LightLedger& l = p.ledger.lights[j];
             sum += l.ambient + l.diffuse + l.specular;
         }
@@ -378,8 +387,7 @@ const QuantityRow kRows[] =
          [](const ProbePoint& p) {
              if (p.ambientUndimmed) return Floats{};
              const Terms3 t = termsAt(p);
-             return term(p, t.ambient / attenuationAt(p) + t.diffuse + t.specular +
-                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+             return term(p, t.ambient / attenuationAt(p) + t.diffuse + t.specular + emissionAt(p));
          }},
         {"result", "result", true, Value, Exact,
          "the colour: (ambient + diffuse + specular) * objectColor",
@@ -509,16 +517,14 @@ const QuantityRow kRows[] =
          [](const ProbePoint& p) {
              if (p.directional || attenuationAt(p) == 1.0f) return Floats{};
              const Terms3 t = termsAt(p);
-             return term(p, t.ambient + t.diffuse / attenuationAt(p) + t.specular +
-                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+             return term(p, t.ambient + t.diffuse / attenuationAt(p) + t.specular + emissionAt(p));
          }},
         {"result-specular-unattenuated", "result", false, Value, Exact,
          "the colour with the specular term not attenuated: specular *= attenuation is missing",
          [](const ProbePoint& p) {
              if (p.directional || attenuationAt(p) == 1.0f) return Floats{};
              const Terms3 t = termsAt(p);
-             return term(p, t.ambient + t.diffuse + t.specular / attenuationAt(p) +
-                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+             return term(p, t.ambient + t.diffuse + t.specular / attenuationAt(p) + emissionAt(p));
          }},
         {"result-diffuse-unconed", "result", false, Value, Exact,
          "the colour with the diffuse term not times the cone's intensity: diffuse *= intensity "
@@ -526,8 +532,7 @@ const QuantityRow kRows[] =
          [](const ProbePoint& p) {
              if (!p.spot) return Floats{};
              const Terms3 t = termsAt(p);
-             return term(p, t.ambient + p.unconed.diffuse + t.specular +
-                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+             return term(p, t.ambient + p.unconed.diffuse + t.specular + emissionAt(p));
          }},
         {"result-specular-unconed", "result", false, Value, Exact,
          "the colour with the specular term not times the cone's intensity: specular *= "
@@ -535,8 +540,7 @@ const QuantityRow kRows[] =
          [](const ProbePoint& p) {
              if (!p.spot) return Floats{};
              const Terms3 t = termsAt(p);
-             return term(p, t.ambient + t.diffuse + p.unconed.specular +
-                                (p.ledger.maps ? p.ledger.maps->texels.emission : glm::vec3(0.0f)));
+             return term(p, t.ambient + t.diffuse + p.unconed.specular + emissionAt(p));
          }},
 };
 

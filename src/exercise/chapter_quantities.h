@@ -4,6 +4,7 @@
 // in model or clip space, through mat3(model), unclamped, ...). One row a form, its math with it.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -32,9 +33,9 @@ struct ProbePoint {
     // Which of the scene's lights the light's quantities are of (Multiple lights' helpers each
     // light one): its index in the scene and in the ledger's lights.
     std::size_t light = 0;
-    // Multiple lights' sum in main as it grows: the colour is the lights' up to this one (in
-    // the scene's order, the chapter's: the sun, the point lights, the flashlight); none: all.
-    std::optional<std::size_t> summedTo;
+    // Multiple lights' sum in main as it grows: the colour is these lights' (a mask of their
+    // indices), in whatever order the program adds them; none: all of them.
+    std::optional<std::uint32_t> summedLights;
     // A directional light (Light casters): the direction it shines in, world space; the
     // direction to it is -lightDirection at every point, and it has no position.
     bool directional = false;

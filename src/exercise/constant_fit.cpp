@@ -84,7 +84,8 @@ Basis basisAt(const ExerciseTraits& t, const Sample& s, float shininess, bool gu
         }
         specularTints += p.weight * p.specularTint;
     }
-    // Where a term is 0 its tint is the points' plain mean (the diagnosis weighs a term's size).
+    // Where a term is 0 its tint is the points' weighted sum over the lights (the diagnosis
+    // weighs a term's size by it).
     b.diffuseTint = b.diffuse > 0.0f ? diffuse / b.diffuse : diffuseTints;
     b.specularTint = b.specular > 0.0f ? specular / b.specular : specularTints;
     return b;

@@ -13,6 +13,7 @@
 #include "image/image.h"
 #include "lighting/mistake.h"
 #include "reference/reference_renderer.h"
+#include "scene/scene.h"
 
 namespace phonglab {
 
@@ -37,7 +38,8 @@ struct ShadedPoint {
 };
 // A pixel's shaded points, each light's: three corners of one light under Gouraud, or one
 // fragment of up to kMaxLights lights.
-inline constexpr int kMaxShadedPoints = 8;
+inline constexpr int kMaxShadedPoints = static_cast<int>(kMaxLights);
+static_assert(kMaxShadedPoints >= 3, "three corners under Gouraud");
 
 // A sampled pixel of a scene: the learner's colour there, and what the reference's terms are
 // there before the strengths.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 
@@ -445,6 +446,19 @@ std::vector<std::pair<int, int>> probePixels(const Scene& expected, std::size_t 
     return out;
 }
 
+// Whether a function of the fragment stage takes one of the light structs (its value is then
+// one light's).
+bool takesLight(const std::string& function, const glsl::PrintedStage& printed) {
+    const auto params = printed.parameterTypes.find(function);
+    if (params == printed.parameterTypes.end()) return false;
+    for (const std::string& type : params->second) {
+        for (const auto& [name, globalType] : printed.globalTypes) {
+            if (globalType == type && learnerLightStruct(name) != nullptr) return true;
+        }
+    }
+    return false;
+}
+
 // Which of the scene's lights a traced value of the fragment stage is of: in a helper that takes
 // a light struct (CalcPointLight(PointLight light, ...)) the light of the uniform of that type,
 // the helper's how-manieth call the how-manieth of an array's (the chapter's loop over
@@ -454,8 +468,7 @@ std::size_t lightOfValue(const glsl::Site& site, int occurrence, const glsl::Pri
     if (site.function.empty() || site.function == "main") return 0;
     const auto params = printed.parameterTypes.find(site.function);
     if (params == printed.parameterTypes.end()) return 0;
-    std::vector<LightKind> kinds;
-    for (const Light& l : scene.lights) kinds.push_back(l.kind);
+    const std::vector<LightKind> kinds = lightKinds(scene);
     for (const std::string& type : params->second) {
         for (const auto& [name, globalType] : printed.globalTypes) {
             if (globalType != type) continue;
@@ -557,18 +570,19 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
 
     // The rows in the order the shown pixel ran them, each matched.
     // The points' quantities of each light a value is of (light 0's are `points`), and of the
-    // lights' sum up to one (-1: all).
-    std::map<std::pair<std::size_t, int>, std::vector<ProbePoint>> lightPoints;
-    auto pointsOf = [&](std::size_t light, int summedTo = -1) -> const std::vector<ProbePoint>& {
-        if (light == 0 && summedTo < 0) return points;
-        auto [it, added] = lightPoints.try_emplace(std::pair{light, summedTo});
+    // sum of some lights (a mask of them; 0: all).
+    std::map<std::pair<std::size_t, std::uint32_t>, std::vector<ProbePoint>> lightPoints;
+    auto pointsOf = [&](std::size_t light,
+                        std::uint32_t summed = 0) -> const std::vector<ProbePoint>& {
+        if (light == 0 && summed == 0) return points;
+        auto [it, added] = lightPoints.try_emplace(std::pair{light, summed});
         if (added) {
             for (std::size_t i = 0; i < points.size(); ++i) {
                 const Scene& expected = request.scenes[sceneOf[i]].expected;
                 ProbePoint p = light != 0 && light < expected.lights.size()
                                    ? forLight(points[i], expected, light)
                                    : points[i];
-                if (summedTo >= 0) p.summedTo = static_cast<std::size_t>(summedTo);
+                if (summed != 0) p.summedLights = summed;
                 it->second.push_back(std::move(p));
             }
         }
@@ -577,9 +591,9 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     struct Entry {
         Key key;
         const glsl::Site* site;
-        std::size_t light = 0;  // which light its quantities are of
-        int summedTo = -1;      // main's sum of the lights' colours, to this light (-1: all)
-        ExerciseTraits traits;  // the request's, of that light's kind
+        std::size_t light = 0;     // which light its quantities are of
+        std::uint32_t summed = 0;  // main's sum of the lights' colours: those it has (0: all)
+        ExerciseTraits traits;     // the request's, of that light's kind
         Match match;
         std::vector<float> yours;
         std::vector<int> deps;
@@ -594,7 +608,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             Entry e{key,
                     &(*sites[s])[static_cast<std::size_t>(v.site)],
                     0,
-                    -1,
+                    0,
                     request.traits,
                     {},
                     v.values,
@@ -605,20 +619,25 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                 e.light = lightOfValue(*e.site, v.occurrence, trace.fragmentPrinted(),
                                        request.scenes[0].expected);
                 // A value made of a light's helper (result += CalcPointLight(...)): the sum
-                // so far, up to that light (the latest call's).
+                // so far, the lights of the value it adds to and the latest call's, in whatever
+                // order the program adds them.
                 for (const std::string& r : e.site->reads) {
-                    if (r.empty() || r.back() != ')') continue;
+                    const bool helper = !r.empty() && r.back() == ')';
+                    if (helper && !takesLight(r.substr(0, r.size() - 2), trace.fragmentPrinted()))
+                        continue;
                     for (std::size_t j = entries.size(); j-- > 0;) {
                         const Entry& w = entries[j];
                         if (w.key.stage != 1 || w.site->root != r) continue;
-                        if (w.light != 0 || request.scenes[0].expected.lights.size() > 1) {
-                            e.summedTo = std::max(e.summedTo, static_cast<int>(w.light));
+                        if (helper) {
+                            e.summed |= 1u << w.light;
+                        } else {
+                            e.summed |= w.summed;
                         }
                         break;
                     }
                 }
             }
-            const std::vector<ProbePoint>& lit = pointsOf(e.light, e.summedTo);
+            const std::vector<ProbePoint>& lit = pointsOf(e.light, e.summed);
             if (e.light != 0) e.traits.light = request.scenes[0].expected.lights[e.light].kind;
             const bool fromVertices = s == 0 || e.site->kind == glsl::Site::Kind::Input;
             e.match =
@@ -706,16 +725,20 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
     // added): its helper ran fewer times than the scene has lights of its kind. Named at the
     // last line that adds the helper's colour, or at the output where none does.
     std::string missingLight;
-    int missingSummedTo = -1;  // the sum that has the missing lights: up to the last of them
-    if (!request.imagesPass) {
+    std::uint32_t missingLights = 0;                // the lights of the kind left out
+    const bool cut = traces[0].fragment.truncated;  // the later calls may be past the cut
+    if (!request.imagesPass && !cut) {
         const glsl::PrintedStage& printed = trace.fragmentPrinted();
         const Scene& scene0 = request.scenes[0].expected;
         for (const LearnerLightStruct& ls : kLearnerLightStructs) {
             if (ls.anyKind || !missingLight.empty()) continue;
             const auto declared = printed.globalTypes.find(ls.name);
             if (declared == printed.globalTypes.end()) continue;
+            // The lights of its kind the struct holds: the scene's, up to its array's size.
             int inScene = 0;
             for (const Light& l : scene0.lights) inScene += l.kind == ls.kind ? 1 : 0;
+            const auto size = printed.globalArraySizes.find(ls.name);
+            inScene = std::min(inScene, size != printed.globalArraySizes.end() ? size->second : 1);
             for (const auto& [function, types] : printed.parameterTypes) {
                 if (std::find(types.begin(), types.end(), declared->second) == types.end()) {
                     continue;
@@ -751,7 +774,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
                 }
                 firstIndex = calls > 0 && adds >= 0 ? adds : output;
                 for (std::size_t k = 0; k < scene0.lights.size(); ++k) {
-                    if (scene0.lights[k].kind == ls.kind) missingSummedTo = static_cast<int>(k);
+                    if (scene0.lights[k].kind == ls.kind) missingLights |= 1u << k;
                 }
                 break;
             }
@@ -798,7 +821,7 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
         out.cornersMissing = "the reference has no triangle at the pixel";
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const Entry& e = entries[i];
-        const ProbePoint& p0 = pointsOf(e.light, e.summedTo)[0];
+        const ProbePoint& p0 = pointsOf(e.light, e.summed)[0];
         const glsl::StageTree& tree = e.key.stage == 0 ? trace.vertexTree() : trace.fragmentTree();
         VariableRow row;
         row.stage = e.key.stage == 0 ? "vertex" : "fragment";
@@ -857,8 +880,8 @@ LineAnalysis analyzeLines(SceneRenderer& renderer, const LearnerTrace& trace,
             // What the sum is with them (all of the lights at the output).
             const QuantityRow* result = quantityRow("result");
             const bool atOutput = e.site->output;
-            std::vector<float> with =
-                quantityValue(*result, pointsOf(0, atOutput ? -1 : missingSummedTo)[0], viewSpace);
+            std::vector<float> with = quantityValue(
+                *result, pointsOf(0, atOutput ? 0 : e.summed | missingLights)[0], viewSpace);
             if (e.yours.size() == 4 && with.size() == 3) with.push_back(1.0f);
             if (with.size() == e.yours.size()) row.expected = with;
         }

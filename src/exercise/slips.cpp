@@ -7,12 +7,17 @@
 
 #include <glm/trigonometric.hpp>
 
+#include "reference/reference_renderer.h"
+
 namespace phonglab {
 
 namespace {
 
-// How far inside the inner cut-off an inside-out hard edge's outer one is, degrees.
-constexpr float kInvertedHardEdgeDegrees = 5e-4f;
+// How far inside the inner cut-off an inside-out hard edge's outer one is, degrees: so little
+// that the reference takes it for a hard edge (its cosines within kNearlyHardCone, whatever the
+// angle: the cosine's slope is at most 1 a radian).
+constexpr float kInvertedHardEdgeDegrees = 2e-4f;
+static_assert(kInvertedHardEdgeDegrees * 3.1415927f / 180.0f < kNearlyHardCone);
 
 // The light of that kind a slip is of: the first such (Multiple lights has one of each but the
 // point lights), else light 0.
@@ -48,10 +53,8 @@ template <class Change>
 void termApart(Scene& s, LightKind kind, std::optional<glm::vec3> Light::*term, Change change) {
     for (std::size_t i = 0; i < s.lights.size(); ++i) {
         if (s.lights[i].kind != kind) continue;
+        holdLight(s, i);
         Light& l = s.lights[i];
-        l.position = effectiveLightPosition(s, i);
-        l.direction = effectiveLightDirection(s, i);
-        l.followCamera = false;
         Light alone = l;
         for (auto t : {&Light::ambient, &Light::diffuse, &Light::specular}) {
             if (!(l.*t)) l.*t = l.color;
@@ -130,11 +133,9 @@ const Slip kSlips[] = {
      [](Scene& s) {
          // The flashlight follows the camera: held where it is, shining back.
          for (std::size_t i = 0; i < s.lights.size(); ++i) {
-             Light& l = s.lights[i];
-             if (l.kind != LightKind::Spot) continue;
-             l.position = effectiveLightPosition(s, i);
-             l.direction = -effectiveLightDirection(s, i);
-             l.followCamera = false;
+             if (s.lights[i].kind != LightKind::Spot) continue;
+             holdLight(s, i);
+             s.lights[i].direction = -s.lights[i].direction;
              return;
          }
      }},
@@ -144,7 +145,7 @@ const Slip kSlips[] = {
      "outside the cone and the ambient alone inside",
      [](Scene& s) {
          // The cone turned inside out: an outer cut-off a hair inside the inner one makes the
-         // intensity 1 outside the cone and 0 inside (a ramp of 2e-6 in the cosine: as hard).
+         // intensity 1 outside the cone and 0 inside (a ramp of under 1e-6 in the cosine: as hard).
          Light& l = lightOf(s, LightKind::Spot);
          l.cutoffDegrees = {l.cutoffDegrees.x + kInvertedHardEdgeDegrees, l.cutoffDegrees.x};
      }},

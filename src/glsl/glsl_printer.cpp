@@ -275,8 +275,12 @@ class Printer {
         }
         out.sites = std::move(sites_);
         out.parameterTypes = std::move(parameterTypes_);
-        for (TIntermSymbol* g : globals_)
+        for (TIntermSymbol* g : globals_) {
             out.globalTypes[g->getName().c_str()] = typeName(g->getType());
+            if (g->getType().isArray()) {
+                out.globalArraySizes[g->getName().c_str()] = g->getType().getOuterArraySize();
+            }
+        }
         out.warnings = std::move(warnings_);
         out.ok = true;
         return out;

@@ -67,8 +67,10 @@ struct PrintedStage {
     // Each function's parameters' types, by the name its sites give ("CalcPointLight":
     // {"PointLight", "vec3", ...}): which light a helper's values are of.
     std::map<std::string, std::vector<std::string>> parameterTypes;
-    // Each global's type without its array sizes ("pointLights": "PointLight").
+    // Each global's type without its array sizes ("pointLights": "PointLight"), and an array's
+    // size ("pointLights": 4).
     std::map<std::string, std::string> globalTypes;
+    std::map<std::string, int> globalArraySizes;
     // What the dialect changes that the learner should know ("uniform gain's initializer ...").
     std::vector<std::string> warnings;
 };

@@ -122,8 +122,12 @@ void toggleSideView(LabState& state, const PixelLedger* cpu) {
         state.scene.camera = *state.sideViewFrom;
         state.scene.viewer.reset();
         state.sideViewFrom.reset();
-        for (const std::size_t i : state.sideViewHeldLights) {
-            if (i < state.scene.lights.size()) state.scene.lights[i].followCamera = true;
+        for (const LabState::HeldLight& h : state.sideViewHeldLights) {
+            if (h.index >= state.scene.lights.size()) continue;
+            Light& l = state.scene.lights[h.index];
+            l.position = h.position;
+            l.direction = h.direction;
+            l.followCamera = true;
         }
         state.sideViewHeldLights.clear();
         state.lastNote = "back to your view";
@@ -138,12 +142,10 @@ void toggleSideView(LabState& state, const PixelLedger* cpu) {
     // The flashlight stays where the camera was, lighting as it did.
     state.sideViewHeldLights.clear();
     for (std::size_t i = 0; i < state.scene.lights.size(); ++i) {
-        Light& l = state.scene.lights[i];
+        const Light& l = state.scene.lights[i];
         if (!l.followCamera) continue;
-        l.position = effectiveLightPosition(s, i);
-        l.direction = effectiveLightDirection(s, i);
-        l.followCamera = false;
-        state.sideViewHeldLights.push_back(i);
+        state.sideViewHeldLights.push_back({i, l.position, l.direction});
+        holdLight(state.scene, i);
     }
     const glm::vec3 eye = viewerPosition(s);
     const float aspect = static_cast<float>(s.width) / static_cast<float>(std::max(1, s.height));

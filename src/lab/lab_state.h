@@ -156,8 +156,13 @@ struct LabState {
     // In the side view: the camera it was entered from (the scene's viewer is that camera's
     // position meanwhile, so that the lighting and V stay as they were).
     std::optional<Camera> sideViewFrom;
-    // The lights that followed that camera (the flashlight), held where they were meanwhile.
-    std::vector<std::size_t> sideViewHeldLights;
+    // The lights that followed that camera (the flashlight), held where they were meanwhile,
+    // with their own position and direction to give back.
+    struct HeldLight {
+        std::size_t index;
+        glm::vec3 position, direction;
+    };
+    std::vector<HeldLight> sideViewHeldLights;
     std::string lastScreenshot;
     std::string lastCommand;
     std::string lastSceneFile;

@@ -309,7 +309,7 @@ std::optional<ReferenceHit> ReferenceRenderer::trace(int x, int y) const {
     // On a hard cone's edge, lit or not is a float's last bits: GL may take either side.
     for (const LightSource& l : frame_.lights) {
         // A hard edge, or one a hair from it (a check's inside-out cone).
-        if (l.kind != LightKind::Spot || std::abs(l.cosInner - l.cosOuter) > kHardConeEdge * 0.01f)
+        if (l.kind != LightKind::Spot || std::abs(l.cosInner - l.cosOuter) > kNearlyHardCone)
             continue;
         const float theta =
             glm::dot(glm::normalize(l.position - out.fragPos), glm::normalize(-l.direction));

@@ -84,6 +84,9 @@ inline constexpr float kWholeUvEdge = 1.0f / 512.0f;  // in uv, for the uv view'
 // a browser's rasterizer interpolates FragPos to about 5e-3, which moves theta by some 3e-4
 // at the chapter's 12.5 degrees; within this of the cut-off GL may be on either side.
 inline constexpr float kHardConeEdge = 1e-3f;
+// Cut-offs whose cosines differ by less are a hard edge too (a check's cone turned inside out by
+// an outer cut-off a hair inside the inner one).
+inline constexpr float kNearlyHardCone = 1e-5f;
 
 // Prepares the scene's triangles once (a RayScene: each object an instance of its mesh); then any
 // pixel can be traced, or the whole image on every core. For each pixel centre it casts the ray

@@ -1,5 +1,5 @@
-// The demo scenes' values: each chosen so that its switch changes a large part of the image
-// (tests/gl/demo_scene_test.cpp measures it).
+// The demo scenes' values: each chosen so that what it shows changes a large part of the image
+// (tests/gl/demo_scene_test.cpp measures it); the chapters' scenes as their programs set them.
 #include "scene/demo_scene.h"
 
 #include <stdexcept>

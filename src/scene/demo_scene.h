@@ -1,5 +1,6 @@
 // Demo scenes: one built-in scene for each switch that changes nothing in the default view (the
-// specular guard, the normal matrix, Gouraud), set up so that the switch shows at once.
+// specular guard, the normal matrix, Gouraud), set up so that the switch shows at once, and the
+// later chapters' own scenes (Materials, Lighting maps, Light casters, Multiple lights).
 #pragma once
 
 #include <array>
@@ -92,7 +93,7 @@ inline constexpr std::array<glm::vec3, 4> kChapterPointLightPositions = {
     {{0.7f, 0.2f, 2.0f}, {2.3f, -3.3f, -4.0f}, {-4.0f, 2.0f, -12.0f}, {0.0f, 0.0f, -3.0f}}};
 
 std::optional<std::size_t> demoSceneNamed(std::string_view name);
-// "guard, normal-matrix, gouraud, materials or lighting-maps", each name after `prefix` ("demo:").
+// "guard, normal-matrix, ... or multiple-lights", each name after `prefix` ("demo:").
 std::string demoSceneList(std::string_view prefix = "");
 // The demo's scene, the switch it shows left as the default (on, or Phong).
 Scene demoScene(std::size_t demo);

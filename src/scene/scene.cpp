@@ -85,4 +85,19 @@ glm::vec3 effectiveLightDirection(const Scene& s, std::size_t light) {
     return l.direction;
 }
 
+void holdLight(Scene& s, std::size_t light) {
+    const glm::vec3 position = effectiveLightPosition(s, light);
+    const glm::vec3 direction = effectiveLightDirection(s, light);
+    Light& l = s.lights[light];
+    l.position = position;
+    l.direction = direction;
+    l.followCamera = false;
+}
+
+std::vector<LightKind> lightKinds(const Scene& s) {
+    std::vector<LightKind> kinds;
+    for (const Light& l : s.lights) kinds.push_back(l.kind);
+    return kinds;
+}
+
 }  // namespace phonglab

@@ -137,6 +137,11 @@ inline glm::vec3 viewerPosition(const Scene& s) {
 glm::vec3 effectiveLightPosition(const Scene& s, std::size_t light);
 // Light i's world direction: where the camera looks for a light that follows it.
 glm::vec3 effectiveLightDirection(const Scene& s, std::size_t light);
+// Light i held where it is now: its effective position and direction its own, no longer
+// following the camera (the side view's flashlight, a slip's changed copy of it).
+void holdLight(Scene& s, std::size_t light);
+// The kinds of the scene's lights, in order (which of them the learner's structs are).
+std::vector<LightKind> lightKinds(const Scene& s);
 // Whether light kind k is drawn as a light cube and has a position.
 constexpr bool hasPosition(LightKind k) {
     return kLightKindTraits[static_cast<std::size_t>(k)].positioned;

@@ -439,7 +439,9 @@ std::optional<std::vector<std::string>> flagsFor(const Scene& s) {
     // Light 0's own flags say its position and colour only: anything else is said by --light.
     const bool simpleLight = s.lights.size() == 1 && s.lights[0].kind == LightKind::Point &&
                              s.lights[0].attenuation == d.lights[0].attenuation &&
-                             !s.lights[0].ambient && !s.lights[0].diffuse && !s.lights[0].specular;
+                             s.lights[0].ambientFalloff == d.lights[0].ambientFalloff &&
+                             !s.lights[0].followCamera && !s.lights[0].ambient &&
+                             !s.lights[0].diffuse && !s.lights[0].specular;
     if (!simpleLight) {
         for (const Light& l : s.lights) add("--light", lightSpecText(l));
     }

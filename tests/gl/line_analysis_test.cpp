@@ -113,10 +113,14 @@ INSTANTIATE_TEST_SUITE_P(
         Solution{"light-casters-point", "exercises/maps.vert", "light_casters_point.frag"},
         Solution{"light-casters-spot", "exercises/maps.vert", "light_casters_spot.frag"},
         Solution{"light-casters-spot-soft", "exercises/maps.vert", "light_casters_spot_soft.frag"},
-        Solution{"multiple-lights", "exercises/maps.vert", "multiple_lights.frag"}),
+        Solution{"multiple-lights", "exercises/maps.vert", "multiple_lights.frag"},
+        Solution{"multiple-lights", "exercises/maps.vert", "multiple_lights_other_order.frag"}),
     [](const auto& row) {
         std::string n = row.param.exercise;
         for (char& c : n) c = c == '-' ? '_' : c;
+        // Two solutions of one exercise: the second by its file.
+        const std::string file = row.param.fragment;
+        if (file.find("other_order") != std::string::npos) n += "_other_order";
         return n;
     });
 

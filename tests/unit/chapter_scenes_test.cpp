@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include "lighting/learner_lights.h"
 #include "scene/demo_scene.h"
+#include "scene/lighting_frame.h"
 
 namespace phonglab {
 namespace {
@@ -27,7 +29,7 @@ struct ChapterLight {
     glm::vec3 positionOrDirection;     // a directional light's direction, a point light's place
     bool attenuated;                   // 1, 0.09, 0.032
     float inner = 0.0f, outer = 0.0f;  // a spot's cut-offs, degrees
-    AmbientFalloff ambient_falloff = AmbientFalloff::Attenuated;
+    AmbientFalloff ambientFalloff = AmbientFalloff::Attenuated;
 };
 
 struct ChapterScene {
@@ -110,7 +112,6 @@ TEST_P(ChapterScenes, AreTheChaptersLights) {
     const ChapterScene& c = chapterScenes()[GetParam()];
     const Scene s = demoScene(demoSceneFor(c.demo));
     ASSERT_EQ(s.lights.size(), c.lights.size()) << c.demo;
-    std::size_t cubes = 0;
     for (std::size_t i = 0; i < c.lights.size(); ++i) {
         const ChapterLight& want = c.lights[i];
         const Light& l = s.lights[i];
@@ -134,11 +135,11 @@ TEST_P(ChapterScenes, AreTheChaptersLights) {
         if (want.kind != LightKind::Directional) {
             EXPECT_EQ(l.attenuation, want.attenuated ? glm::vec3(1.0f, 0.09f, 0.032f)
                                                      : glm::vec3(1.0f, 0.0f, 0.0f));
-            EXPECT_EQ(l.ambientFalloff, want.ambient_falloff);
+            EXPECT_EQ(l.ambientFalloff, want.ambientFalloff);
         }
-        cubes += s.lightCubes && want.kind == LightKind::Point ? 1 : 0;
     }
-    EXPECT_EQ(cubes, c.lightCubes) << c.demo;
+    // The lamps as the frame draws them: the point lights', none at the eye.
+    EXPECT_EQ(lightingFrame(s).lightCubes.size(), c.lightCubes) << c.demo;
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ChapterScenes, ::testing::Range<std::size_t>(0, 5),
@@ -158,6 +159,29 @@ TEST(Flashlight, FollowsTheCamera) {
     EXPECT_EQ(effectiveLightDirection(s, 0), s.camera.target - s.camera.position);
     s.lights[0].followCamera = false;
     EXPECT_EQ(effectiveLightPosition(s, 0), s.lights[0].position);
+    EXPECT_EQ(effectiveLightDirection(s, 0), s.lights[0].direction);
+}
+
+// The learner's light structs: dirLight, pointLights[i] and spotLight are the scene's lights of
+// their kind in order, light is light 0, and one the scene lacks is none.
+TEST(LearnerLights, EachStructIsTheScenesLightOfItsKind) {
+    const std::vector<LightKind> kinds = {LightKind::Directional, LightKind::Point, LightKind::Spot,
+                                          LightKind::Point};
+    EXPECT_EQ(learnerLightIndex(*learnerLightStruct("light"), 0, kinds), 0u);
+    EXPECT_EQ(learnerLightIndex(*learnerLightStruct("dirLight"), 0, kinds), 0u);
+    EXPECT_EQ(learnerLightIndex(*learnerLightStruct("pointLights"), 0, kinds), 1u);
+    EXPECT_EQ(learnerLightIndex(*learnerLightStruct("pointLights"), 1, kinds), 3u);
+    EXPECT_EQ(learnerLightIndex(*learnerLightStruct("pointLights"), 2, kinds), std::nullopt);
+    EXPECT_EQ(learnerLightIndex(*learnerLightStruct("spotLight"), 0, kinds), 2u);
+    EXPECT_EQ(learnerLightStruct("lights"), nullptr);
+    EXPECT_EQ(learnerLightName(kinds, 0), "dirLight");
+    EXPECT_EQ(learnerLightName(kinds, 3), "pointLights[1]");
+    EXPECT_EQ(learnerLightName(kinds, 2), "spotLight");
+    // One light is the earlier chapters' `light`; a second sun has no struct of its own.
+    EXPECT_EQ(learnerLightName(std::vector<LightKind>{LightKind::Spot}, 0), "light");
+    EXPECT_EQ(
+        learnerLightName(std::vector<LightKind>{LightKind::Directional, LightKind::Directional}, 1),
+        "light");
 }
 
 }  // namespace

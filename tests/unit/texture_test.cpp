@@ -236,7 +236,7 @@ TEST(MipChain, HalvesEachLevelDownToOneTexelWithTheRoundedMean) {
     EXPECT_EQ(chain.level(1).at(0, 0).r, 64);  // (255 + 0 + 0 + 1 + 2) / 4
     EXPECT_EQ(chain.level(2).width(), 1);
     EXPECT_EQ(chain.level(2).height(), 1);
-    EXPECT_EQ(chain.level(2).at(0, 0).r, 32);  // (64 + 0 + 1) / 2
+    EXPECT_EQ(chain.level(2).at(0, 0).r, 32);  // (64 + 0 + 64 + 0 + 2) / 4, the edge repeated
 }
 
 // An odd side (LearnOpenGL's 500x500 specular map: 125 to 62) is sampled at each texel's centre
