@@ -248,7 +248,16 @@
         a.title = p.help + "\nOne light a line.";
         a.addEventListener("change", () => setParam(p.name, a.value.trim()));
         value.appendChild(a);
-        refreshRow = (vals) => { a.value = vals.join("\n"); a.rows = Math.max(2, vals.length); };
+        // Each line's light as Multiple lights' program names it (dirLight, pointLights[0]...).
+        const names = document.createElement("div");
+        names.className = "light-names";
+        value.appendChild(names);
+        refreshRow = (vals) => {
+          a.value = vals.join("\n");
+          a.rows = Math.max(2, vals.length);
+          names.textContent = (api.status().light_names || [])
+            .map((n, i) => "line " + (i + 1) + ": " + n).join(" · ");
+        };
       } else if (p.name === "time") {
         // Exercise 1's clock as the desktop lab has it: play/pause (P) and a slider over one lap
         // (4 pi seconds), beside the value ("none": the light stays where it is).

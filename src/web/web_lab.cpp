@@ -4,6 +4,8 @@
 // line, and the renderer is the desktop's SceneRenderer on WebGL2 (GLSL ES 3.00).
 #include "web/web_lab.h"
 
+#include "lighting/learner_lights.h"
+
 namespace phonglab::web {
 
 WebLab& lab() {
@@ -83,6 +85,15 @@ void drawSplit(const DrawDescription& left) {
 }
 
 }  // namespace
+
+// Each light as Multiple lights' program names it (dirLight, pointLights[0], ...), as the
+// desktop panel names it.
+std::vector<std::string> lightNames(const Scene& s) {
+    const std::vector<LightKind> kinds = lightKinds(s);
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < kinds.size(); ++i) names.push_back(learnerLightName(kinds, i));
+    return names;
+}
 
 }  // namespace phonglab::web
 
@@ -331,6 +342,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_status() {
         {"inspect_tool", l.state.inspectTool},
         {"side_view", l.state.sideViewFrom.has_value()},
         {"note", l.state.lastNote},
+        {"light_names", lightNames(s)},
         {"note_demo", l.state.noteDemo ? std::string(kDemoScenes[*l.state.noteDemo].name) : ""},
         {"map_error", l.state.mapError},
         {"mesh_error", l.state.meshError},

@@ -626,6 +626,24 @@ TEST_F(WebPage, AnInspectClickGivesThePixelLedgerOfTheReferenceAndTheShader) {
     EXPECT_EQ(layerAlpha(2, 2), 0) << "the layer covers the canvas";
 }
 
+// Multiple lights' scene on the page: the lights' list names each line's light as the chapter's
+// program does, as the desktop panel does, and the flashlight follows the camera there too (a
+// camera turned moves the lit patch).
+TEST_F(WebPage, TheMultipleLightsDemoNamesItsLightsAsTheChaptersStructs) {
+    open("size=320x240");
+    ASSERT_EQ(browser_->evaluate("phonglab.demo('multiple-lights')"), "");
+    const std::string names =
+        browser_->evaluate("document.querySelector('.light-names').textContent");
+    EXPECT_NE(names.find("line 1: dirLight"), std::string::npos) << names;
+    EXPECT_NE(names.find("line 2: pointLights[0]"), std::string::npos) << names;
+    EXPECT_NE(names.find("line 5: pointLights[3]"), std::string::npos) << names;
+    EXPECT_NE(names.find("line 6: spotLight"), std::string::npos) << names;
+    const Image ahead = pixels();
+    ASSERT_EQ(browser_->evaluate("phonglab.set('target', '0.4,0,2')"), "");
+    const Image turned = pixels();
+    EXPECT_GT(pixelsOver(ahead, turned, 3), 1000u) << "the view and its flashlight turn";
+}
+
 // O on the page, as in the lab: with a point inspected, the camera turns so that its N, L, V and
 // R arrows point apart on the canvas (more than 20 degrees between any two) while the lighting
 // still sees the point from the camera that was (its N.L and colour stay); the button brings
