@@ -510,6 +510,20 @@ const QuantityRow kRows[] =
          }},
         {"result-no-object", "result", false, Value, Exact, "the terms' sum without objectColor",
          [](const ProbePoint& p) { return term(p, withoutObject(p, p.ledger.colorUnclamped)); }},
+        {"diffuse-unconed", "diffuse", false, Value, Scale,
+         "the diffuse term attenuated but not times the cone's intensity: diffuse *= intensity is "
+         "missing",
+         [](const ProbePoint& p) {
+             if (!p.spot) return Floats{};
+             return term(p, withoutObject(p, p.unconed.diffuse));
+         }},
+        {"specular-unconed", "specular", false, Value, Scale,
+         "the specular term attenuated but not times the cone's intensity: specular *= intensity "
+         "is missing",
+         [](const ProbePoint& p) {
+             if (!p.spot) return Floats{};
+             return term(p, withoutObject(p, p.unconed.specular));
+         }},
         // A term left out of the attenuation or the cone (after the right forms: where the
         // attenuation is 1 or the cone's intensity 1 at every point, they are the same).
         {"result-diffuse-unattenuated", "result", false, Value, Exact,

@@ -151,4 +151,8 @@ std::optional<Image> builtinMap(std::string_view name) {
     return std::nullopt;
 }
 
+std::string_view builtinInversionOf(std::string_view name) {
+    return name == "crate-specular-inverted" ? "crate-specular" : "";
+}
+
 }  // namespace phonglab

@@ -28,5 +28,9 @@ inline constexpr std::string_view kBuiltinPrefix = "builtin:";
 
 // The map called `name` (without the prefix), made on each call; nullopt for no such name.
 std::optional<Image> builtinMap(std::string_view name);
+// The built-in map whose every mip level `name`'s levels invert (crate-specular-inverted's are
+// crate-specular's inverted, as a shader's 1.0 - texture(...) inverts the filtered texel), or
+// empty: its levels are its own.
+std::string_view builtinInversionOf(std::string_view name);
 
 }  // namespace phonglab

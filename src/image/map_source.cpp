@@ -174,12 +174,18 @@ std::shared_ptr<const MipChain> loadMap(const std::string& source) {
     // Made or read outside the lock: a large file decoding (a check's thread) does not stall
     // the frames that ask for maps already kept.
     if (source.starts_with(kBuiltinPrefix)) {
-        std::optional<Image> made =
-            builtinMap(std::string_view(source).substr(kBuiltinPrefix.size()));
+        const std::string_view name = std::string_view(source).substr(kBuiltinPrefix.size());
+        const std::string_view invert = builtinInversionOf(name);
+        std::optional<Image> made = builtinMap(invert.empty() ? name : invert);
         if (!made) {
             throw InputFileError(source, "no such built-in map; a map is " + mapSourceAccepted());
         }
-        auto chain = std::make_shared<const MipChain>(std::move(*made));
+        // An inverted map's levels are its source's inverted, level by level: what a shader
+        // inverting the source's filtered texel reads (mip levels of the inverted image round
+        // the other way).
+        auto chain = invert.empty()
+                         ? std::make_shared<const MipChain>(std::move(*made))
+                         : std::make_shared<const MipChain>(MipChain(std::move(*made)).inverted());
         const std::lock_guard<std::mutex> hold(s.lock);
         Kept& kept = s.kept.try_emplace(source, Kept{{}, false, chain, std::nullopt, {}, false, 0})
                          .first->second;

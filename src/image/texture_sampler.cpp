@@ -9,30 +9,30 @@ namespace phonglab {
 
 namespace {
 
-// One axis of a level's texel x in the level below it: the two texels it blends and the
-// second's weight. An even side halves exactly (2x and 2x + 1, half each); an odd one samples
-// at the texel's centre scaled to the side below, as a driver's blit of the level does (GL's
-// glGenerateMipmap on Mesa: a linear blit of each level to the next), between the two nearest
-// texels, clamped at the edges.
+// One axis of a level's texel x in the level below it, as Mesa's glGenerateMipmap makes it (a
+// linear blit of each level to the next, llvmpipe's 8-bit filter): the centre of texel x scaled
+// to the side below, the two texels nearest it and the second's weight in 1/256 steps. An even
+// side puts it halfway between texels 2x and 2x + 1 (a weight of 128).
 struct Taps {
     int first, second;
-    float weight;  // of the second
+    int weight;  // of the second, 0 to 256
 };
 Taps taps(int x, int from, int to) {
-    if (from == 2 * to || from == 1) {
-        return {std::min(2 * x, from - 1), std::min(2 * x + 1, from - 1), 0.5f};
-    }
     const float at =
         (static_cast<float>(x) + 0.5f) * static_cast<float>(from) / static_cast<float>(to) - 0.5f;
     const float below = std::floor(at);
     const int i = static_cast<int>(below);
-    return {std::clamp(i, 0, from - 1), std::clamp(i + 1, 0, from - 1), at - below};
+    return {std::clamp(i, 0, from - 1), std::clamp(i + 1, 0, from - 1),
+            static_cast<int>(std::lround((at - below) * 256.0f))};
+}
+
+// p to q by w/256, rounded, as llvmpipe's lerp of 8-bit texels.
+int lerp8(int p, int q, int w) {
+    return p + (((q - p) * w + 128) >> 8);
 }
 
 Image halved(const Image& src) {
     const int w = std::max(1, src.width() / 2), h = std::max(1, src.height() / 2);
-    const bool exact =
-        (src.width() == 2 * w || src.width() == 1) && (src.height() == 2 * h || src.height() == 1);
     Image out(w, h);
     for (int y = 0; y < h; ++y) {
         const Taps ty = taps(y, src.height(), h);
@@ -40,20 +40,9 @@ Image halved(const Image& src) {
             const Taps tx = taps(x, src.width(), w);
             const Rgba8 a = src.at(tx.first, ty.first), b = src.at(tx.second, ty.first),
                         c = src.at(tx.first, ty.second), d = src.at(tx.second, ty.second);
-            if (exact) {
-                // Even sides: the rounded mean of the 2x2 texels, in integers.
-                auto mean = [](int p, int q, int r, int s) {
-                    return static_cast<std::uint8_t>((p + q + r + s + 2) / 4);
-                };
-                out.at(x, y) = {mean(a.r, b.r, c.r, d.r), mean(a.g, b.g, c.g, d.g),
-                                mean(a.b, b.b, c.b, d.b), mean(a.a, b.a, c.a, d.a)};
-                continue;
-            }
-            auto blend = [&](int p, int q, int r, int s) {
-                const float top = static_cast<float>(p) + tx.weight * static_cast<float>(q - p);
-                const float bottom = static_cast<float>(r) + tx.weight * static_cast<float>(s - r);
+            auto blend = [&](int p, int q, int r, int t) {
                 return static_cast<std::uint8_t>(
-                    std::lround(std::clamp(top + ty.weight * (bottom - top), 0.0f, 255.0f)));
+                    lerp8(lerp8(p, q, tx.weight), lerp8(r, t, tx.weight), ty.weight));
             };
             out.at(x, y) = {blend(a.r, b.r, c.r, d.r), blend(a.g, b.g, c.g, d.g),
                             blend(a.b, b.b, c.b, d.b), blend(a.a, b.a, c.a, d.a)};
@@ -114,6 +103,20 @@ MipChain::MipChain(Image base) {
     while (levels_.back().width() > 1 || levels_.back().height() > 1) {
         levels_.push_back(halved(levels_.back()));
     }
+}
+
+MipChain MipChain::inverted() const {
+    MipChain out = *this;
+    for (Image& l : out.levels_) {
+        for (int y = 0; y < l.height(); ++y) {
+            for (int x = 0; x < l.width(); ++x) {
+                Rgba8& p = l.at(x, y);
+                p = {static_cast<std::uint8_t>(255 - p.r), static_cast<std::uint8_t>(255 - p.g),
+                     static_cast<std::uint8_t>(255 - p.b), p.a};
+            }
+        }
+    }
+    return out;
 }
 
 std::size_t MipChain::bytes() const {

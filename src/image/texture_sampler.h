@@ -17,15 +17,17 @@
 
 namespace phonglab {
 
-// Level 0 is the image; each next level is half the last (rounded down, at least 1) a side, each
-// texel the rounded mean of the 2x2 texels under it where both sides halve exactly; where a side
-// is odd, its texel is the level below sampled bilinearly at the texel's centre scaled to it (as
-// Mesa's glGenerateMipmap blits a level to the next: LearnOpenGL's 500x500 specular map then
-// mips as Mesa mips it). GL is given exactly these levels rather than glGenerateMipmap's, whose
-// filter a driver chooses.
+// Level 0 is the image; each next level is half the last (rounded down, at least 1) a side, made
+// as Mesa's glGenerateMipmap makes it on llvmpipe (a linear blit of each level to the next): each
+// texel the level below sampled bilinearly at the texel's centre scaled to it, in 8-bit steps
+// (an even side: the 2x2 texels under it, half and half). GL is given exactly these levels rather
+// than its own glGenerateMipmap's, whose filter each driver chooses; on llvmpipe they are its own,
+// texel for texel (LearnOpenGL's 500x500 specular map included).
 class MipChain {
   public:
     explicit MipChain(Image base);
+    // Every level's colour channels inverted (255 - v), alpha kept.
+    MipChain inverted() const;
     int levelCount() const { return static_cast<int>(levels_.size()); }
     const Image& level(int i) const { return levels_.at(static_cast<std::size_t>(i)); }
     // Every level's bytes together (RGBA8): what keeping the chain costs.

@@ -405,8 +405,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "light_casters_point_diffuse_unattenuated.frag", 51, "result",
                  "diffuse term not attenuated"},
         SlipLine{"specular_unconed", "light-casters-spot-soft",
-                 "light_casters_spot_soft_specular_unconed.frag", 61, "result",
-                 "specular term not times the cone's intensity"},
+                 "light_casters_spot_soft_specular_unconed.frag", 59, "specular",
+                 "not times the cone's intensity"},
         // The soft cone's intensity unclamped, theta from the unnegated direction, epsilon's
         // cut-offs swapped.
         SlipLine{"unclamped", "light-casters-spot-soft", "light_casters_spot_soft_unclamped.frag",

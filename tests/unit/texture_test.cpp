@@ -225,7 +225,9 @@ TEST(TextureSampler, TheContrastIsTheBlendedTexelsSpread) {
     EXPECT_EQ(sampleContrast(edge, TextureFilter::Nearest, {0.5f, 0.5f}, {}), 0.0f);
 }
 
-TEST(MipChain, HalvesEachLevelDownToOneTexelWithTheRoundedMean) {
+// Each level as llvmpipe's glGenerateMipmap makes it: a lerp of each pair by half, rounded in
+// 8-bit steps (255 and 0 make 128, not the mean's 127.5 rounded either way).
+TEST(MipChain, HalvesEachLevelDownToOneTexelAsMesasBlitDoes) {
     Image base(4, 2, {0, 0, 0, 255});
     base.at(0, 0) = {255, 0, 0, 255};
     base.at(1, 1) = {1, 0, 0, 255};
@@ -233,15 +235,18 @@ TEST(MipChain, HalvesEachLevelDownToOneTexelWithTheRoundedMean) {
     ASSERT_EQ(chain.levelCount(), 3);  // 4x2, 2x1, 1x1
     EXPECT_EQ(chain.level(1).width(), 2);
     EXPECT_EQ(chain.level(1).height(), 1);
-    EXPECT_EQ(chain.level(1).at(0, 0).r, 64);  // (255 + 0 + 0 + 1 + 2) / 4
+    // lerp(255, 0) = 255 - (255 * 128 - 128) / 256 = 128; lerp(0, 1) = 1 (0.5 rounds up);
+    // lerp(128, 1) = 128 - (127 * 128 - 128) / 256 = 65.
+    EXPECT_EQ(chain.level(1).at(0, 0).r, 65);
     EXPECT_EQ(chain.level(2).width(), 1);
     EXPECT_EQ(chain.level(2).height(), 1);
-    EXPECT_EQ(chain.level(2).at(0, 0).r, 32);  // (64 + 0 + 64 + 0 + 2) / 4, the edge repeated
+    // lerp(65, 0) = 65 - (65 * 128 - 128) / 256 = 33.
+    EXPECT_EQ(chain.level(2).at(0, 0).r, 33);
 }
 
 // An odd side (LearnOpenGL's 500x500 specular map: 125 to 62) is sampled at each texel's centre
-// scaled to the level below, as Mesa's glGenerateMipmap blits it: 5 to 2 puts texel 0's centre at
-// 0.75 of the way from texel 0 to texel 1.
+// scaled to the level below: 5 to 2 puts texel 0's centre 0.75 (192/256) of the way from texel 0
+// to texel 1.
 TEST(MipChain, AnOddSideIsSampledAtTheScaledCentre) {
     Image base(5, 2, {0, 0, 0, 255});
     base.at(0, 0) = {255, 0, 0, 255};
@@ -249,8 +254,9 @@ TEST(MipChain, AnOddSideIsSampledAtTheScaledCentre) {
     const MipChain chain(base);
     ASSERT_EQ(chain.levelCount(), 3);  // 5x2, 2x1, 1x1
     EXPECT_EQ(chain.level(1).width(), 2);
-    // Row 0: 255 + 0.75 (0 - 255) = 63.75; row 1: 0 + 0.75 (1 - 0) = 0.75; their mean 32.25.
-    EXPECT_EQ(chain.level(1).at(0, 0).r, 32);
+    // Row 0: 255 - (255 * 192 - 128) / 256 = 64; row 1: (192 + 128) / 256 = 1; then
+    // lerp(64, 1) = 64 - (63 * 128 - 128) / 256 = 33.
+    EXPECT_EQ(chain.level(1).at(0, 0).r, 33);
     // Texel 1's centre at 3.25: texels 3 and 4 (both 0).
     EXPECT_EQ(chain.level(1).at(1, 0).r, 0);
 }
