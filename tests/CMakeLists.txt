@@ -124,7 +124,8 @@ phonglab_test(gl_tests gl
   gl/light_colour_terms_test.cpp
   gl/material_colour_terms_test.cpp
   gl/texture_sampling_test.cpp
-  gl/lighting_maps_test.cpp)
+  gl/lighting_maps_test.cpp
+  gl/learner_scenes_test.cpp)
 target_link_libraries(gl_tests PRIVATE phonglab_gl)
 
 # Its own program: it replaces operator new to count the allocations of a frame.

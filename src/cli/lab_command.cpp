@@ -5,6 +5,7 @@
 #include "app/lab_app.h"
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
+#include "exercise/battery.h"
 #include "exercise/exercise.h"
 #include "scene/usage_error.h"
 #include "util/regular_file.h"
@@ -89,6 +90,12 @@ CommandRunner addLabCommand(CLI::App& app) {
                     "--fragment FILE too");
             }
             o.exercise = static_cast<int>(e->index());
+            // Without a scene of the learner's, the exercise's own (its maps, its lights), the
+            // flags given on top: a correct program then draws what the check expects.
+            if (args->scene.sceneFile.empty()) {
+                o.scene = applyFlags(sceneFromArgs(exerciseSceneFlags(*e)), args->scene.given);
+                o.scene.program = args->scene.learner;
+            }
         }
         if (o.scene.program) {
             // Readable files before any window; a compile error is shown in the lab instead.

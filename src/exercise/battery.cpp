@@ -281,4 +281,11 @@ std::vector<BatteryScene> exerciseBattery(Exercise e) {
     return out;
 }
 
+std::vector<std::string> exerciseSceneFlags(Exercise e) {
+    std::vector<std::string> flags = exerciseBattery(e).front().flags;
+    const auto size = std::find(flags.begin(), flags.end(), "--size");
+    if (size != flags.end()) flags.erase(size, size + 2);
+    return flags;
+}
+
 }  // namespace phonglab

@@ -20,5 +20,8 @@ struct BatteryScene {
 // mistakes visible in at least three of them (for the exercises that have the terms it breaks).
 // The Materials exercises add a table material each, the Maps exercises the row's maps.
 std::vector<BatteryScene> exerciseBattery(Exercise e);
+// The exercise's own scene: its battery's first (the chapter's view, its maps, its lights), at
+// the default size: where `lab --exercise NAME` starts without a scene of the learner's.
+std::vector<std::string> exerciseSceneFlags(Exercise e);
 
 }  // namespace phonglab

@@ -77,6 +77,12 @@ static_assert(kChapterUniformCount == std::size(kChapterUniformNames));
 // than the scene has adds nothing.
 static_assert(kLearnerPointLights == static_cast<int>(kMaxLights));
 
+// Which terms' material colours the program declares as vec3s (the Materials chapter's
+// material.ambient, .diffuse and .specular, each with its strength in it).
+struct MaterialColours {
+    bool ambient = false, diffuse = false, specular = false;
+};
+
 class LearnerProgram {
   public:
     // Reads and builds both files (a current GL context is needed). `es`: the context is GLSL ES
@@ -108,6 +114,13 @@ class LearnerProgram {
     // The maps the program samples (mapBit()s): its sampler2D material.diffuse, .specular and
     // .emission.
     std::uint8_t samplers() const { return samplers_; }
+    MaterialColours materialColours() const {
+        return {locations_[kMaterialAmbientUniform] >= 0,
+                locations_[kMaterialDiffuseUniform] >= 0 &&
+                    (samplers_ & mapBit(MapSlot::Diffuse)) == 0,
+                locations_[kMaterialSpecularUniform] >= 0 &&
+                    (samplers_ & mapBit(MapSlot::Specular)) == 0};
+    }
     // Each source's text, for the hints that read it (`view *` in a view-space exercise).
     const std::string& vertexText() const { return vertexText_; }
     const std::string& fragmentText() const { return fragmentText_; }

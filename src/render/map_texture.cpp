@@ -46,8 +46,30 @@ GLuint MapTextureCache::texture(const std::shared_ptr<const MipChain>& chain,
     return it->second.texture.id();
 }
 
+GLuint MapTextureCache::colour(const glm::vec3& c) {
+    const std::array<float, 3> key = {c.x, c.y, c.z};
+    auto it = colours_.find(key);
+    if (it == colours_.end()) {
+        GLuint id = 0;
+        glGenTextures(1, &id);
+        gl::TextureName name(id);
+        glBindTexture(GL_TEXTURE_2D, id);
+        // Floats, so that the texel is the colour itself, not its nearest 8-bit step.
+        const float texel[4] = {c.x, c.y, c.z, 1.0f};
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, texel);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl::checkGlError("making a map of one colour");
+        it = colours_.emplace(key, KeptColour{std::move(name), true}).first;
+    }
+    it->second.used = true;
+    return it->second.texture.id();
+}
+
 void MapTextureCache::sweep() {
     dropUnusedEntries(textures_);
+    dropUnusedEntries(colours_);
 }
 
 }  // namespace phonglab

@@ -2,9 +2,12 @@
 // the filter as --filter names it, so that GL samples the texels the CPU reference samples.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <utility>
+
+#include <glm/vec3.hpp>
 
 #include "gl/gl_object.h"
 #include "gl/shader_program.h"
@@ -32,6 +35,10 @@ class MapTextureCache {
   public:
     // The texture of `chain` with `filter`, uploaded on its first use.
     GLuint texture(const std::shared_ptr<const MipChain>& chain, TextureFilter filter);
+    // A map of one texel in `colour` (RGBA32F, nearest): what a learner's program that samples a
+    // map reads where the material has none, so that it draws the material's colour as
+    // phonglab's own program does.
+    GLuint colour(const glm::vec3& colour);
     // Drops the textures no draw asked for since the last sweep.
     void sweep();
     std::size_t size() const { return textures_.size(); }
@@ -43,6 +50,11 @@ class MapTextureCache {
         bool used = true;
     };
     std::map<std::pair<const MipChain*, TextureFilter>, Kept> textures_;
+    struct KeptColour {
+        gl::TextureName texture;
+        bool used = true;
+    };
+    std::map<std::array<float, 3>, KeptColour> colours_;
 };
 
 }  // namespace phonglab

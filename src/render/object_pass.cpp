@@ -33,7 +33,7 @@ SceneRenderer::Pipeline SceneRenderer::mappedPipeline(const Scene& scene, const 
     return pipeline(Pass::Object, mapped, d);
 }
 
-void SceneRenderer::bindMaps(const Scene& scene, const MaterialSpec& m) {
+void SceneRenderer::bindMaps(const Scene& scene, const MaterialSpec& m, const Material* colours) {
     // Every texture found (or made) first: a map that fails throws before any unit changes, so
     // no other unit is left active. A map the material lacks reads GL's texture 0, black:
     // nothing left bound from an earlier material (a learner's program may sample every unit).
@@ -42,6 +42,10 @@ void SceneRenderer::bindMaps(const Scene& scene, const MaterialSpec& m) {
         const MapSlot slot = static_cast<MapSlot>(i);
         if (!m.map(slot).empty()) {
             textures[i] = mapTextures_.texture(loadMap(m.map(slot)), scene.mapFilter);
+        } else if (colours != nullptr && slot == MapSlot::Diffuse) {
+            textures[i] = mapTextures_.colour(colours->diffuseColor);
+        } else if (colours != nullptr && slot == MapSlot::Specular) {
+            textures[i] = mapTextures_.colour(colours->specularColor);
         }
     }
     for (std::size_t i = 0; i < m.maps.size(); ++i) {
@@ -187,11 +191,12 @@ void SceneRenderer::drawLearnerObjects(const LightingFrame& f, const Scene& scen
     u.time = static_cast<float>(scene.time.value_or(0.0));
     // The lights as the frame has them (their terms' colours, the colour animation included),
     // their positions and directions in world space.
-    u.lights = f.lights;
-    for (std::size_t i = 0; i < u.lights.size(); ++i) {
-        u.lights[i].position = effectiveLightPosition(scene, i);
-        u.lights[i].direction = effectiveLightDirection(scene, i);
+    std::vector<LightSource> lights = f.lights;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        lights[i].position = effectiveLightPosition(scene, i);
+        lights[i].direction = effectiveLightDirection(scene, i);
     }
+    const MaterialColours declared = d.learner->materialColours();
     const Pipeline pipe = pipeline(Pass::Object, key, d);
     renderState_.apply(pipe.state);
     d.learner->use();
@@ -203,7 +208,7 @@ void SceneRenderer::drawLearnerObjects(const LightingFrame& f, const Scene& scen
         if (sampled != 0) {
             if (o.maps != 0)
                 requireTexCoords(*slotMeshes_[o.mesh], f.meshes[o.mesh], o.materialIndex + 1);
-            bindMaps(scene, scene.materials.at(o.materialIndex));
+            bindMaps(scene, scene.materials.at(o.materialIndex), &o.material);
         }
         u.model = o.model;
         u.objectColor = o.material.color;
@@ -213,6 +218,16 @@ void SceneRenderer::drawLearnerObjects(const LightingFrame& f, const Scene& scen
         u.materialDiffuse = m.diffuse * m.diffuseColor;
         u.materialSpecular = m.specular * m.specularColor;
         u.materialShininess = m.shininess;
+        // A term whose material colour the program has no vec3 for (a map's texel, or the
+        // Basic Lighting chapter's objectColor) has the material's strength in the light's
+        // term instead, so that light.diffuse * texel is phonglab's diffuse term in any scene
+        // (the check's are at strength 1, the Lighting maps demo's at 0.2, 0.5 and 1).
+        u.lights = lights;
+        for (LightSource& l : u.lights) {
+            if (!declared.ambient) l.ambient *= m.ambient;
+            if (!declared.diffuse) l.diffuse *= m.diffuse;
+            if (!declared.specular) l.specular *= m.specular;
+        }
         d.learner->setObject(u);
         const GpuMesh& mesh = *slotMeshes_[o.mesh];
         glBindVertexArray(mesh.vertexArray());

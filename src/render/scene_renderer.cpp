@@ -152,9 +152,14 @@ void SceneRenderer::draw(const Scene& scene, const DrawDescription& d) {
     }
     // 2. The light cubes, once.
     if (cubes) drawLightCubes(f, d, key, cubesFirst);
-    // 3. The objects' edges (phonglab's shading only: a learner's program draws no edges).
-    if (scene.edges && !ledger && d.learner == nullptr) {
-        if (key.naive) {
+    // 3. The objects' edges, over the learner's objects too (drawn one by one then: the
+    // instances are not uploaded for its draw).
+    if (scene.edges && !ledger) {
+        if (d.learner != nullptr) {
+            PipelineKey one = key;
+            one.naive = true;
+            drawNaiveObjects(f, scene, d, one, Pass::Edges);
+        } else if (key.naive) {
             drawNaiveObjects(f, scene, d, key, Pass::Edges);
         } else {
             drawInstancedEdges(key, d);

@@ -199,8 +199,10 @@ class SceneRenderer {
     // coordinates for them.
     Pipeline mappedPipeline(const Scene& scene, const PipelineKey& key, const DrawDescription& d,
                             std::uint32_t mapSet, const GpuMesh& mesh, const MeshSpec& spec);
-    // Each of `m`'s maps on its unit (render/map_texture.h), texture 0 where it has none.
-    void bindMaps(const Scene& scene, const MaterialSpec& m);
+    // Each of `m`'s maps on its unit (render/map_texture.h), texture 0 where it has none, or
+    // with `colours` (a learner's program) a texel of that material's colour for the diffuse and
+    // specular maps it lacks: the program then draws the colour phonglab's does.
+    void bindMaps(const Scene& scene, const MaterialSpec& m, const Material* colours = nullptr);
     void dropUnusedMeshes();
 
     gl::GlFeatures features_;  // first: the shaders' dialect follows it
