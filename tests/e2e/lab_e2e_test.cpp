@@ -14,6 +14,7 @@
 
 #include "cli/scene_flags.h"
 #include "e2e/x_session.h"
+#include "exercise/battery.h"
 #include "geometry/cube.h"
 #include "image/heat_map.h"
 #include "image/image_compare.h"
@@ -1419,6 +1420,38 @@ TEST_F(LabE2E, ASavedShaderIsRebuiltABrokenOneKeepsTheImageAndShowsTheError) {
         }
     }
     EXPECT_GT(material, 5000) << "the cube is not drawn by the saved custom function";
+    quitWithEsc();
+}
+
+// `lab --exercise NAME` starts in the exercise's own scene: a correct emission program draws the
+// crate with its three maps bound and the chapter's light, as `render` draws the check's first
+// scene, and the check passes (before, the cube was black: no maps were bound).
+TEST_F(LabE2E, AnExerciseStartsInItsOwnSceneWithItsMapsBound) {
+    const fs::path solutions = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    const std::vector<std::string> program = {
+        "--vertex", (fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert").string(),
+        "--fragment", (solutions / "emission.frag").string()};
+    std::vector<std::string> args = withSize("760x480", program);
+    args.insert(args.end(), {"--exercise", "emission"});
+    start("exercise-scene", args);
+    waitForStateEquals("exercise_verdict", "passed");
+    const auto shot = lab_->screenshot(10s);
+    ASSERT_TRUE(shot.has_value()) << lab_->output();
+    std::vector<std::string> renderArgs = {"render", "-o", (dir_ / "own.png").string()};
+    // The exercise's scene with the flags given on top (withSize's camera, light and shininess).
+    for (const std::string& a : exerciseSceneFlags(exercise("emission"))) renderArgs.push_back(a);
+    for (const std::string& a :
+         withSize(std::to_string(shot->width()) + "x" + std::to_string(shot->height())))
+        renderArgs.push_back(a);
+    const auto rendered = test::runPhonglab(renderArgs);
+    ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
+    // phonglab's own program of the same scene: the learner's draws it to a step.
+    const Image own = readPng(dir_ / "own.png");
+    writePng(dir_ / "lab.png", *shot);
+    EXPECT_LE(compareImages(*shot, own).maxDiff, 3);
+    // Not black: the crate's wood and its emission's green are there.
+    const Rgba8 centre = shot->at(shot->width() / 2, shot->height() / 2);
+    EXPECT_GT(centre.r + centre.g + centre.b, 120);
     quitWithEsc();
 }
 
