@@ -78,15 +78,40 @@ float footprintContrast(const Image& img, const glm::vec2& uv) {
     return std::max({spread.x, spread.y, spread.z});
 }
 
+// A weight in 1/256 steps as llvmpipe's sampler applies it to 8-bit texels: rescaled from 0..255
+// to 0..256 (w + w / 128) and the product rounded.
+int samplerLerp8(int p, int q, int w) {
+    return p + (((q - p) * (w + (w >> 7)) + 128) >> 8);
+}
+
+// A coordinate in llvmpipe's fixed point (8 fractional bits, the half texel taken off after
+// the floor), its texel and its weight.
+struct FixedTap {
+    int texel;
+    int weight;  // 0..255
+};
+FixedTap fixedTap(float u, int side) {
+    const int fixed = static_cast<int>(std::floor(u * static_cast<float>(side) * 256.0f)) - 128;
+    return {fixed >> 8, fixed & 255};
+}
+
+// GL_LINEAR on one level as llvmpipe filters 8-bit texels: the texels and weights of the
+// coordinates in fixed point, each lerp rounded to 8 bits. (A float bilinear is within half a
+// step of it, but a step here is a step in every term the texel multiplies.)
 glm::vec4 bilinear(const Image& img, const glm::vec2& uv) {
-    const float s = uv.x * static_cast<float>(img.width()) - 0.5f;
-    const float t = uv.y * static_cast<float>(img.height()) - 0.5f;
-    const float fs = std::floor(s), ft = std::floor(t);
-    const int i = static_cast<int>(fs), j = static_cast<int>(ft);
-    const float a = s - fs, b = t - ft;
-    const glm::vec4 top = glm::mix(texel(img, i, j), texel(img, i + 1, j), a);
-    const glm::vec4 bottom = glm::mix(texel(img, i, j + 1), texel(img, i + 1, j + 1), a);
-    return glm::mix(top, bottom, b);
+    const FixedTap s = fixedTap(uv.x, img.width()), t = fixedTap(uv.y, img.height());
+    auto at = [&](int x, int y) {
+        return img.at(wrapped(x, img.width()), wrapped(y, img.height()));
+    };
+    const Rgba8 p = at(s.texel, t.texel), q = at(s.texel + 1, t.texel),
+                r = at(s.texel, t.texel + 1), w = at(s.texel + 1, t.texel + 1);
+    auto blend = [&](int a, int b, int c, int d) {
+        return static_cast<float>(samplerLerp8(samplerLerp8(a, b, s.weight),
+                                               samplerLerp8(c, d, s.weight), t.weight)) /
+               255.0f;
+    };
+    return {blend(p.r, q.r, r.r, w.r), blend(p.g, q.g, r.g, w.g), blend(p.b, q.b, r.b, w.b),
+            blend(p.a, q.a, r.a, w.a)};
 }
 
 // llvmpipe's lp_build_fast_log2: for x = m 2^e with m in [1, 2), (e - 1) + m.
@@ -153,8 +178,17 @@ glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::
     const float whole = std::floor(lod);
     const int first = static_cast<int>(whole);
     if (first >= last) return bilinear(chain.level(last), uv);
-    const float weight = lod - whole;
-    return glm::mix(bilinear(chain.level(first), uv), bilinear(chain.level(first + 1), uv), weight);
+    // The two levels' 8-bit colours lerped by the fraction in 1/256 steps, as the texels are.
+    const int weight = std::min(static_cast<int>((lod - whole) * 256.0f), 255);
+    const glm::vec4 p = bilinear(chain.level(first), uv), q = bilinear(chain.level(first + 1), uv);
+    glm::vec4 out;
+    for (int c = 0; c < 4; ++c) {
+        out[c] =
+            static_cast<float>(samplerLerp8(static_cast<int>(std::lround(p[c] * 255.0f)),
+                                            static_cast<int>(std::lround(q[c] * 255.0f)), weight)) /
+            255.0f;
+    }
+    return out;
 }
 
 float sampleContrast(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
