@@ -1,6 +1,8 @@
 // The current context's features, read from its version string and extensions.
 #include "gl/gl_features.h"
 
+#include <string_view>
+
 #include <cstring>
 #include <string>
 
@@ -31,6 +33,9 @@ GlFeatures queryFeatures() {
     f.es = !epoxy_is_desktop_gl();
     f.polygonMode = !f.es;
     f.timerQueries = !f.es || hasExtension("GL_EXT_disjoint_timer_query");
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    f.llvmpipe = renderer != nullptr &&
+                 std::string_view(renderer).find("llvmpipe") != std::string_view::npos;
 #endif
     return f;
 }

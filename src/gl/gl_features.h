@@ -12,6 +12,9 @@ struct GlFeatures {
     bool timerQueries = false;
     // An OpenGL ES context (WebGL2, or an ES context on the desktop): shaders are GLSL ES 3.00.
     bool es = false;
+    // Mesa's llvmpipe: its texture filter's arithmetic is known, and the reference models it
+    // (image/texture_sampler.h's SamplerModel).
+    bool llvmpipe = false;
 };
 
 // Of the current context.

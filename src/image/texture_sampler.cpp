@@ -95,10 +95,26 @@ FixedTap fixedTap(float u, int side) {
     return {fixed >> 8, fixed & 255};
 }
 
+SamplerModel gSamplerModel = SamplerModel::Float;
+
+// GL_LINEAR on one level in floats: the weights exact, no rounding (the browser's sampler and a
+// GPU's are within a step of it, each its own way).
+glm::vec4 bilinearFloat(const Image& img, const glm::vec2& uv) {
+    const float s = uv.x * static_cast<float>(img.width()) - 0.5f;
+    const float t = uv.y * static_cast<float>(img.height()) - 0.5f;
+    const float fs = std::floor(s), ft = std::floor(t);
+    const int i = static_cast<int>(fs), j = static_cast<int>(ft);
+    const float a = s - fs, b = t - ft;
+    const glm::vec4 top = glm::mix(texel(img, i, j), texel(img, i + 1, j), a);
+    const glm::vec4 bottom = glm::mix(texel(img, i, j + 1), texel(img, i + 1, j + 1), a);
+    return glm::mix(top, bottom, b);
+}
+
 // GL_LINEAR on one level as llvmpipe filters 8-bit texels: the texels and weights of the
 // coordinates in fixed point, each lerp rounded to 8 bits. (A float bilinear is within half a
 // step of it, but a step here is a step in every term the texel multiplies.)
 glm::vec4 bilinear(const Image& img, const glm::vec2& uv) {
+    if (gSamplerModel == SamplerModel::Float) return bilinearFloat(img, uv);
     const FixedTap s = fixedTap(uv.x, img.width()), t = fixedTap(uv.y, img.height());
     auto at = [&](int x, int y) {
         return img.at(wrapped(x, img.width()), wrapped(y, img.height()));
@@ -179,6 +195,10 @@ glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::
     const int first = static_cast<int>(whole);
     if (first >= last) return bilinear(chain.level(last), uv);
     // The two levels' 8-bit colours lerped by the fraction in 1/256 steps, as the texels are.
+    if (gSamplerModel == SamplerModel::Float) {
+        return glm::mix(bilinear(chain.level(first), uv), bilinear(chain.level(first + 1), uv),
+                        lod - whole);
+    }
     const int weight = std::min(static_cast<int>((lod - whole) * 256.0f), 255);
     const glm::vec4 p = bilinear(chain.level(first), uv), q = bilinear(chain.level(first + 1), uv);
     glm::vec4 out;
@@ -200,6 +220,14 @@ float sampleContrast(const MipChain& chain, TextureFilter filter, const glm::vec
     const int first = std::min(static_cast<int>(std::floor(lod)), last);
     return std::max(footprintContrast(chain.level(first), uv),
                     footprintContrast(chain.level(std::min(first + 1, last)), uv));
+}
+
+void setSamplerModel(SamplerModel m) {
+    gSamplerModel = m;
+}
+
+SamplerModel samplerModel() {
+    return gSamplerModel;
 }
 
 }  // namespace phonglab

@@ -48,6 +48,17 @@ struct UvDerivatives {
 // texels, with its fast log2 (exact at powers of two, linear between them); -inf for no change.
 float levelOfDetail(const MipChain& chain, const UvDerivatives& d);
 
+// How the filter's arithmetic is modelled: Llvmpipe, as Mesa's llvmpipe filters 8-bit texels
+// (coordinates in fixed point with 8 fractional bits, each lerp's weight in 1/256 steps and its
+// result rounded to 8 bits), which its images match to a step far more often than a float
+// filter does; Float, exact weights and no rounding, for every other GL (a GPU's, the browser's),
+// whose filter arithmetic GL leaves to the implementation. The renderer sets it from the GL it
+// draws with (SceneRenderer's constructor), so that the reference models the images it is held
+// to; Float until then.
+enum class SamplerModel { Float, Llvmpipe };
+void setSamplerModel(SamplerModel m);
+SamplerModel samplerModel();
+
 // The texel colour at (u, v), each channel in [0, 1], as GL_REPEAT and the filter give it.
 glm::vec4 sampleTexture(const MipChain& chain, TextureFilter filter, const glm::vec2& uv,
                         const UvDerivatives& d);

@@ -13,6 +13,7 @@
 #include "gl/gl_error.h"
 #include "gl/gl_features.h"
 #include "image/map_source.h"
+#include "image/texture_sampler.h"
 #include "render/shader_constants.h"
 #include "scene/lighting_frame.h"
 #include "util/used_cache.h"
@@ -34,6 +35,8 @@ SceneRenderer::SceneRenderer(ShaderLibrary shaders, RendererOptions options, Mes
       programs_([this](const ProgramKey& key) { return buildProgram(key); }),
       lineVbo_(gl::makeBuffer()),
       lineVao_(gl::makeVertexArray()) {
+    // The reference this process holds images to models this GL's texture filter.
+    setSamplerModel(features_.llvmpipe ? SamplerModel::Llvmpipe : SamplerModel::Float);
     shaders_.setEs(features_.es);
     // The chapter's trick: the light cube reuses the object's vertex data, positions only,
     // by keeping the stride of 6 floats and skipping the normals.

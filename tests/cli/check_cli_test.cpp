@@ -15,6 +15,7 @@
 
 #include "image/image.h"
 #include "image/png_io.h"
+#include "support/exercise_cases.h"
 #include "support/run_process.h"
 #include "support/test_folder.h"
 
@@ -539,17 +540,35 @@ INSTANTIATE_TEST_SUITE_P(MapsSolutions, CheckMapsSolution,
                              return caseName(p.param);
                          });
 
-struct MapsSlip {
-    const char* name;  // the case's
-    const char* exercise;
-    fs::path vert, frag;
-    const char* named;  // what the diagnosis must say
-};
+// Each exercise's solution passes with room to spare: its largest difference at most two thirds
+// of the threshold (2 of 3 steps) and its mean at most a third of a step (of 0.5), on every
+// scene. Multiple lights' six lights sum a map's sharp edge (where the rasterizer's texture
+// coordinate and the reference's are a weight step apart) to 3 at a pixel or two: its largest
+// difference is held to the threshold only, its mean to the margin.
+class CheckSolutions : public testing::TestWithParam<test::ExerciseFiles> {};
 
-class CheckMapsSlip : public testing::TestWithParam<MapsSlip> {};
+TEST_P(CheckSolutions, PassWithRoomToSpare) {
+    const test::ExerciseFiles& s = GetParam();
+    const nlohmann::json j = check(s.exercise, s.vert, s.frag, 0);
+    ASSERT_TRUE(j.is_object()) << s.frag;
+    EXPECT_TRUE(j["passed"].get<bool>()) << j.dump(1);
+    EXPECT_TRUE(j["diagnosis"].is_null());
+    const int most = std::string(s.exercise) == "multiple-lights" ? 3 : 2;
+    for (const nlohmann::json& scene : j["scenes"]) {
+        EXPECT_LE(scene["max"].get<int>(), most) << scene.dump();
+        EXPECT_LE(scene["mean"].get<double>(), 1.0 / 3.0) << scene.dump();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Solutions, CheckSolutions, testing::ValuesIn(test::exerciseSolutions()),
+                         [](const testing::TestParamInfo<test::ExerciseFiles>& p) {
+                             return std::string(p.param.name);
+                         });
+
+class CheckMapsSlip : public testing::TestWithParam<test::ExerciseFiles> {};
 
 TEST_P(CheckMapsSlip, FailsWithItsSlipNamed) {
-    const MapsSlip& slip = GetParam();
+    const test::ExerciseFiles& slip = GetParam();
     const nlohmann::json j = check(slip.exercise, slip.vert, slip.frag, 1);
     ASSERT_TRUE(j.is_object()) << slip.frag;
     EXPECT_FALSE(j["passed"].get<bool>()) << slip.frag;
@@ -562,94 +581,10 @@ TEST_P(CheckMapsSlip, FailsWithItsSlipNamed) {
     EXPECT_EQ(line["file"], slip.frag.string()) << line.dump(1);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    MapsSlips, CheckMapsSlip,
-    testing::Values(
-        MapsSlip{"swapped", "lighting-maps", kMapsVert, kData / "lighting_maps_swapped.frag",
-                 "maps-swapped"},
-        MapsSlip{"no_specular_map", "lighting-maps", kMapsVert,
-                 kData / "lighting_maps_no_specular_map.frag", "specular-map-unused"},
-        MapsSlip{"emission_not_added", "emission", kMapsVert, kData / "emission_not_added.frag",
-                 "emission-not-added"},
-        MapsSlip{"not_inverted", "inverted-specular", kMapsVert, kData / "lighting_maps.frag",
-                 "specular-map-not-inverted"},
-        MapsSlip{"inverted_starter", "inverted-specular", kMapsVert,
-                 kStarters / "inverted_specular.frag", "specular-map-not-inverted"},
-        MapsSlip{"one_channel", "coloured-specular", kMapsVert, kData / "lighting_maps_red.frag",
-                 "specular-map-one-channel"},
-        // The lighting-maps shader has no emission: the emission exercise says so.
-        MapsSlip{"no_emission", "emission", kMapsVert, kData / "lighting_maps.frag",
-                 "emission-not-added"},
-        MapsSlip{"emission_starter", "emission", kMapsVert, kStarters / "emission.frag",
-                 "emission-not-added"},
-        MapsSlip{"maps_starter", "lighting-maps", kMapsVert, kStarters / "lighting_maps.frag",
-                 "no diffuse or specular term"},
-        // Light casters' sun: its direction used unnegated is named; the starter's TODOs
-        // found; the point light's code (light.position, which a directional light has not)
-        // fails.
-        MapsSlip{"direction_not_negated", "light-casters-directional", kMapsVert,
-                 kData / "light_casters_directional_not_negated.frag", "direction-not-negated"},
-        MapsSlip{"directional_starter", "light-casters-directional", kMapsVert,
-                 kStarters / "light_casters_directional.frag", "no diffuse or specular term"},
-        MapsSlip{"point_light_code", "light-casters-directional", kMapsVert,
-                 kData / "lighting_maps.frag", ""},
-        // Light casters' point light: the distance not squared named; the starter (its
-        // attenuation 1) found without any; the ambient left unattenuated named (its line is
-        // line_analysis_test's); the sun's code (no position, no falloff) fails.
-        MapsSlip{"not_squared", "light-casters-point", kMapsVert,
-                 kData / "light_casters_point_not_squared.frag", "attenuation-not-squared"},
-        MapsSlip{"diffuse_unattenuated", "light-casters-point", kMapsVert,
-                 kData / "light_casters_point_diffuse_unattenuated.frag",
-                 "attenuation-off-diffuse"},
-        MapsSlip{"point_starter", "light-casters-point", kMapsVert,
-                 kStarters / "light_casters_point.frag", "attenuation-missing"},
-        MapsSlip{"ambient_unattenuated", "light-casters-point", kMapsVert,
-                 kData / "light_casters_point_ambient_unattenuated.frag", "ambient-not-attenuated"},
-        MapsSlip{"sun_code", "light-casters-point", kMapsVert,
-                 kData / "light_casters_directional.frag", ""},
-        // Light casters' flashlight: theta from the unnegated direction named; the starter
-        // (no cone) and an unclamped intensity fail (the line is line_analysis_test's); the
-        // point light's code (no cone) fails.
-        // The hard-edged flashlight (5.3): its ambient attenuated fails, its starter (theta 1:
-        // every fragment inside) fails, 5.4's soft edge fails.
-        MapsSlip{"hard_spot_ambient_attenuated", "light-casters-spot", kMapsVert,
-                 kData / "light_casters_spot_ambient_attenuated.frag", ""},
-        MapsSlip{"hard_spot_starter", "light-casters-spot", kMapsVert,
-                 kStarters / "light_casters_spot.frag", ""},
-        MapsSlip{"hard_spot_soft_code", "light-casters-spot", kMapsVert,
-                 kData / "light_casters_spot_soft.frag", ""},
-        MapsSlip{"hard_spot_wrong_sign", "light-casters-spot", kMapsVert,
-                 kData / "light_casters_spot_wrong_sign.frag", "cutoff-wrong-sign"},
-        MapsSlip{"hard_spot_angle", "light-casters-spot", kMapsVert,
-                 kData / "light_casters_spot_angle.frag", "cutoff-as-angle"},
-        MapsSlip{"epsilon_swapped", "light-casters-spot-soft", kMapsVert,
-                 kData / "light_casters_spot_soft_epsilon_swapped.frag", "epsilon-swapped"},
-        MapsSlip{"specular_unconed", "light-casters-spot-soft", kMapsVert,
-                 kData / "light_casters_spot_soft_specular_unconed.frag", "intensity-off-specular"},
-        MapsSlip{"spot_unnegated", "light-casters-spot-soft", kMapsVert,
-                 kData / "light_casters_spot_soft_unnegated.frag", "spot-direction-not-negated"},
-        MapsSlip{"spot_starter", "light-casters-spot-soft", kMapsVert,
-                 kStarters / "light_casters_spot_soft.frag", ""},
-        MapsSlip{"spot_unclamped", "light-casters-spot-soft", kMapsVert,
-                 kData / "light_casters_spot_soft_unclamped.frag", ""},
-        MapsSlip{"spot_point_code", "light-casters-spot-soft", kMapsVert,
-                 kData / "light_casters_point.frag", ""},
-        // Multiple lights: the loop a light short, the flashlight never added and its ambient
-        // not coned are named; the starter (the sun alone) fails; 5.4's one flashlight fails.
-        MapsSlip{"loop_short", "multiple-lights", kMapsVert,
-                 kData / "multiple_lights_loop_short.frag", "point-light-left-out"},
-        MapsSlip{"no_spot", "multiple-lights", kMapsVert, kData / "multiple_lights_no_spot.frag",
-                 "spot-light-left-out"},
-        MapsSlip{"spot_ambient_not_coned", "multiple-lights", kMapsVert,
-                 kData / "multiple_lights_spot_ambient.frag", "spot-ambient-not-coned"},
-        MapsSlip{"multiple_starter", "multiple-lights", kMapsVert,
-                 kStarters / "multiple_lights.frag", ""},
-        MapsSlip{"multiple_one_spot", "multiple-lights", kMapsVert,
-                 kData / "light_casters_spot_soft.frag", ""},
-        // The Materials chapter's shader has colours where the maps are: not this exercise.
-        MapsSlip{"materials_colours", "lighting-maps", kData / "phong.vert",
-                 kData / "materials.frag", ""}),
-    [](const testing::TestParamInfo<MapsSlip>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(MapsSlips, CheckMapsSlip, testing::ValuesIn(test::exerciseSlips()),
+                         [](const testing::TestParamInfo<test::ExerciseFiles>& p) {
+                             return std::string(p.param.name);
+                         });
 
 // An emission colour where the chapter's exercise has a map (the Materials chapter's habit of
 // colours): phonglab sets no vec3 material.emission, so the learner is warned as it builds, and

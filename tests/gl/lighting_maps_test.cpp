@@ -18,6 +18,7 @@
 #include "image/builtin_maps.h"
 #include "image/image_compare.h"
 #include "image/png_io.h"
+#include "image/texture_sampler.h"
 #include "io/mesh_library.h"
 #include "render/render_image.h"
 #include "scene/scene_flags.h"
@@ -145,6 +146,20 @@ TEST_P(LightingMaps, TheMappedObjectMatchesTheReference) {
     const auto cmp = matches(scene, "maps-" + c.name, {}, &drawn);
     // The far object is a few hundred pixels; the others thousands.
     EXPECT_GT(cmp.object.pixels, c.distance.away > 5.0f ? 150u : 2500u) << describe(cmp);
+
+    // On llvmpipe the reference models its 8-bit filter (fixed-point weights, each lerp
+    // rounded): fewer than half the pixels a float filter's reference has off by a step are.
+    if (samplerModel() == SamplerModel::Llvmpipe && c.filter != TextureFilter::Nearest) {
+        MeshLibrary meshes;
+        const ReferenceImage modelled = renderReference(scene, meshes.source());
+        const std::vector<bool> mask = interiorMask(modelled, SurfaceKind::Object, false);
+        setSamplerModel(SamplerModel::Float);
+        const ReferenceImage floated = renderReference(scene, meshes.source());
+        setSamplerModel(SamplerModel::Llvmpipe);
+        const std::size_t off = pixelsOver(drawn, modelled.color, 0, mask);
+        const std::size_t floats = pixelsOver(drawn, floated.color, 0, mask);
+        EXPECT_LT(2 * off, floats) << off << " pixels off, " << floats << " with floats";
+    }
 
     // The maps are really there: without them the image is another.
     Scene plain = scene;

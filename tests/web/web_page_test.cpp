@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -17,6 +18,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "exercise/battery.h"
 #include "exercise/exercise.h"
 #include "image/heat_map.h"
 #include "image/png_io.h"
@@ -29,6 +31,7 @@
 #include "scene/scene_flags.h"
 #include "scene/scene_json.h"
 #include "scene/scene_query.h"
+#include "support/exercise_cases.h"
 #include "support/lab_note_cases.h"
 #include "support/reference_cases.h"
 #include "support/reference_check.h"
@@ -923,13 +926,13 @@ TEST_F(WebPage, ThePagesLineTableIsExplainsTable) {
               "19");
 }
 
-// The Lighting maps chapter's exercises on the page: listed as the command line lists every
-// exercise, the solutions pass with the maps bound at the chapter's names, and a plumbing slip
-// is named as `check` names it (the browser's coarser filter weights left out at the texels'
-// sharp edges, as the page's map renders are).
-TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
-    const fs::path data = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
-    const fs::path vert = fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert";
+// Every exercise on the page as on the command line: listed in the same order, the same battery
+// (the scenes' names); each solution passes and each slip file fails with its slip named, as
+// `check` gives them (tests/cli's CheckSolutions and CheckMapsSlip hold the command line to the
+// same table, tests/support/exercise_cases.h). The browser's texture filter is not modelled
+// (its arithmetic is its own), so the page's figures are printed, not held to the command
+// line's margin.
+TEST_F(WebPage, EverySolutionAndSlipHasTheCommandLinesVerdict) {
     const auto read = test::fileText;
     open("size=320x240");
     const nlohmann::json listed = nlohmann::json::parse(
@@ -941,49 +944,43 @@ TEST_F(WebPage, TheMapsExercisesAreCheckedAsTheCommandLineChecksThem) {
     for (std::size_t i = 0; i < exerciseRows().size(); ++i) {
         EXPECT_EQ(listed[i], std::string(exerciseRows()[i].name));
     }
-    struct Case {
-        const char* exercise;
-        const char* fragment;
-        const char* named;  // the slip's name; null: the solution
-    };
-    for (const Case& c :
-         {Case{"lighting-maps", "lighting_maps.frag", nullptr},
-          Case{"emission", "emission.frag", nullptr},
-          Case{"lighting-maps", "lighting_maps_swapped.frag", "maps-swapped"},
-          Case{"emission", "emission_not_added.frag", "emission-not-added"},
-          Case{"light-casters-directional", "light_casters_directional.frag", nullptr},
-          Case{"light-casters-directional", "light_casters_directional_not_negated.frag",
-               "direction-not-negated"},
-          Case{"light-casters-point", "light_casters_point.frag", nullptr},
-          Case{"light-casters-point", "light_casters_point_not_squared.frag",
-               "attenuation-not-squared"},
-          Case{"light-casters-spot", "light_casters_spot.frag", nullptr},
-          Case{"light-casters-spot-soft", "light_casters_spot_soft.frag", nullptr},
-          Case{"light-casters-spot-soft", "light_casters_spot_soft_unnegated.frag",
-               "spot-direction-not-negated"},
-          Case{"multiple-lights", "multiple_lights.frag", nullptr},
-          Case{"multiple-lights", "multiple_lights_loop_short.frag", "point-light-left-out"}}) {
+    std::vector<test::ExerciseFiles> cases = test::exerciseSolutions();
+    for (const test::ExerciseFiles& c : test::exerciseSlips()) cases.push_back(c);
+    int worst = 0;
+    double worstMean = 0.0;
+    for (const test::ExerciseFiles& c : cases) {
+        SCOPED_TRACE(std::string(c.name) + " (" + c.exercise + ")");
         const std::string built =
             browser_
-                ->evaluate("phonglab.program(" + nlohmann::json(read(vert)).dump() + ", " +
-                           nlohmann::json(read(data / c.fragment)).dump() + ")")
+                ->evaluate("phonglab.program(" + nlohmann::json(read(c.vert)).dump() + ", " +
+                           nlohmann::json(read(c.frag)).dump() + ")")
                 .get<std::string>();
-        ASSERT_EQ(built, "") << c.fragment;
+        ASSERT_EQ(built, "");
         const nlohmann::json page =
             nlohmann::json::parse(browser_
                                       ->evaluate("JSON.stringify(phonglab.check(" +
                                                  nlohmann::json(c.exercise).dump() + "))")
                                       .get<std::string>());
         ASSERT_FALSE(page.contains("error")) << page.dump(1);
-        EXPECT_GE(page["scenes"].size(), 12u);
-        EXPECT_EQ(page["passed"].get<bool>(), c.named == nullptr)
-            << c.exercise << " " << c.fragment << ": " << page.dump(1);
-        if (c.named != nullptr) {
+        const std::vector<BatteryScene> battery = exerciseBattery(exercise(c.exercise));
+        ASSERT_EQ(page["scenes"].size(), battery.size());
+        for (std::size_t i = 0; i < battery.size(); ++i) {
+            EXPECT_EQ(page["scenes"][i]["name"], battery[i].name);
+        }
+        EXPECT_EQ(page["passed"].get<bool>(), c.named == nullptr) << page.dump(1);
+        if (c.named == nullptr) {
+            for (const nlohmann::json& scene : page["scenes"]) {
+                worst = std::max(worst, scene["max"].get<int>());
+                worstMean = std::max(worstMean, scene["mean"].get<double>());
+            }
+        } else if (*c.named != '\0') {
             EXPECT_NE(page["diagnosis"]["message"].get<std::string>().find(c.named),
                       std::string::npos)
                 << page.dump(1);
         }
     }
+    std::printf("the page's solutions: largest difference %d of 3, largest mean %.3f of 0.5\n",
+                worst, worstMean);
 }
 
 TEST_F(WebPage, AnObjMeshIsRefusedAndTheCubeDrawn) {
