@@ -41,6 +41,7 @@ set(PHONGLAB_PORTABLE_CORE
   exercise/exercise_table.cpp
   exercise/battery.cpp
   exercise/expected_scene.cpp
+  exercise/declared_constants.cpp
   exercise/constant_fit.cpp
   exercise/verdicts.cpp
   exercise/slips.cpp

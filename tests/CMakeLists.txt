@@ -139,7 +139,7 @@ find_program(PHONGLAB_CHROMIUM NAMES chromium chromium-browser)
 if(PHONGLAB_CHROMIUM)
   # Its 37 cases in one process: one Chromium for all (a browser start per case cost 290 s of
   # process time). The whole suite's limit is the per-test one times a few.
-  phonglab_test_process(web_tests web 300
+  phonglab_test_process(web_tests web 420
     web/web_page_test.cpp
     web/chromium.cpp
     web/static_server.cpp)

@@ -11,6 +11,8 @@
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
 #include "exercise/battery_images.h"
+#include "exercise/declared_constants.h"
+#include "exercise/expected_scene.h"
 #include "exercise/grade.h"
 #include "exercise/line_analysis.h"
 #include "exercise/report_json.h"
@@ -19,6 +21,7 @@
 #include "image/heat_map.h"
 #include "image/png_io.h"
 #include "platform/headless_context.h"
+#include "reference/reference_renderer.h"
 #include "render/render_image.h"
 #include "scene/usage_error.h"
 #include "scene/value_parsing.h"
@@ -88,6 +91,7 @@ int runCheck(const CheckArgs& args) {
     const std::vector<Image> yours = drawBattery(renderer, program, battery);
     CheckReport r = gradeExercise(*exercise, battery, yours, fixed,
                                   {program.vertexText(), program.fragmentText()});
+    r.warnings = program.warnings();
     // A failing program's first wrong line, from its values at the pixels
     // (exercise/line_analysis.h).
     std::string lineUnavailable;
@@ -100,6 +104,29 @@ int runCheck(const CheckArgs& args) {
         addLineFinding(r, a);
     }
 
+    // What expected.png is drawn at: the constants the program declares (or --strengths), else
+    // the exercise's defaults; for the exercises whose uniforms phonglab sets, those uniforms.
+    // Not the constants found from the images, which a wrong program throws off (a missing
+    // normalize is "diffuse 2.12").
+    const ExerciseTraits& traits = (*exercise)->traits;
+    std::optional<LearnerConstants> drawnAt;
+    std::string expectedAt;
+    if (traits.setsUniforms()) {
+        expectedAt = "the uniforms as phonglab sets them";
+    } else if (fixed) {
+        drawnAt = fixed;
+        expectedAt = "your --strengths (" + constantsText(*exercise, *fixed) + ")";
+    } else if (const auto declared =
+                   declaredConstants(traits, program.vertexText(), program.fragmentText())) {
+        drawnAt = declared;
+        expectedAt =
+            "the constants your shader declares (" + constantsText(*exercise, *declared) + ")";
+    } else {
+        drawnAt = kChapterConstants;
+        expectedAt = "the exercise's defaults (" + constantsText(*exercise, kChapterConstants) +
+                     "; your shader declares none phonglab reads)";
+    }
+
     // The first failing scene's images, for a person to look at.
     std::vector<std::string> written;
     if (!args.folder.empty() && !r.passed) {
@@ -107,10 +134,13 @@ int runCheck(const CheckArgs& args) {
         for (std::size_t i = 0; i < r.scenes.size(); ++i) {
             if (r.scenes[i].passed) continue;
             const std::filesystem::path dir(args.folder);
+            const Image expected =
+                drawnAt ? renderReference(expectedScene(*exercise, battery[i], *drawnAt)).color
+                        : r.expected[i];
             const std::pair<std::string, Image> files[] = {
                 {"yours.png", yours[i]},
-                {"expected.png", r.expected[i]},
-                {"difference.png", heatMap(yours[i], r.expected[i], 2.0)}};
+                {"expected.png", expected},
+                {"difference.png", heatMap(yours[i], expected, 2.0)}};
             for (const auto& [name, img] : files) {
                 const std::vector<std::uint8_t> png = encodePng(img);
                 writeFileAtomically(dir / name, png);
@@ -128,6 +158,8 @@ int runCheck(const CheckArgs& args) {
         }
         nlohmann::ordered_json j = checkReportJson(r, commands);
         j["images"] = written;
+        j["expected_at"] =
+            written.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(expectedAt);
         std::cout << jsonText(j, 2) << '\n';
     } else {
         std::cout << "phonglab check " << r.exercise->name << ": " << r.exercise->meaning << "\n";
@@ -135,9 +167,9 @@ int runCheck(const CheckArgs& args) {
                   << "\n";
         for (const SceneVerdict& v : r.scenes) {
             char line[200];
-            std::snprintf(line, sizeof line, "  %-4s %-34s max %3d/255  mean %.2f/255\n",
+            std::snprintf(line, sizeof line, "  %-4s %-34s max %3d/255  mean %.2f/255",
                           v.passed ? "pass" : "FAIL", v.name.c_str(), v.max, v.mean);
-            std::cout << line;
+            std::cout << line << (v.missing.empty() ? "" : "  (" + v.missing + " missing)") << "\n";
         }
         std::cout << verdictText(r) << "\n";
         if (r.diagnosis) {
@@ -151,6 +183,7 @@ int runCheck(const CheckArgs& args) {
         for (const std::string& h : r.hints) std::cout << "hint: " << h << "\n";
         if (!lineUnavailable.empty()) std::cout << "no line named: " << lineUnavailable << "\n";
         for (const std::string& w : written) std::cout << "wrote " << w << "\n";
+        if (!written.empty()) std::cout << "expected.png is drawn at " << expectedAt << "\n";
     }
     return r.passed ? 0 : 1;
 }

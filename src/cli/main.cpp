@@ -4,8 +4,10 @@
 #include <iostream>
 #include <regex>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/flag_reference.h"
@@ -79,6 +81,26 @@ int main(int argc, char** argv) {
     // given and suggest the nearest real flag or command.
     app.allow_extras();
     for (CLI::App* sub : app.get_subcommands({})) sub->allow_extras();
+    // check --json and explain --json answer with one JSON object on stdout, errors too
+    // ({"error": {"kind", "message", "exit"}}, docs/reference/check.md), so that a script that
+    // reads stdout never finds it empty; the message goes to stderr all the same.
+    bool json = false;
+    for (int i = 1; i < argc; ++i) json = json || std::string_view(argv[i]) == "--json";
+    auto fail = [&](const std::string& message, const char* kind, int code) {
+        std::cerr << where() << ": " << message << '\n';
+        const auto used = app.get_subcommands();
+        const bool jsonCommand =
+            !used.empty() && (used[0]->get_name() == "check" || used[0]->get_name() == "explain");
+        if (json && jsonCommand) {
+            std::cout << nlohmann::ordered_json{{"error",
+                                                 {{"kind", kind},
+                                                  {"message", where() + ": " + message},
+                                                  {"exit", code}}}}
+                             .dump()
+                      << std::endl;
+        }
+        return code;
+    };
     try {
         app.parse(argc, argv);
         for (CLI::App* sub : app.get_subcommands()) {
@@ -122,25 +144,19 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << where() << ": " << parseErrorText(e.what()) << " (see " << where()
-                  << " --help)\n";
-        return kExitUsage;
+        return fail(parseErrorText(e.what()) + " (see " + where() + " --help)", "usage",
+                    kExitUsage);
     } catch (const UsageError& e) {
-        std::cerr << where() << ": " << e.what() << '\n';
-        return kExitUsage;
+        return fail(e.what(), "usage", kExitUsage);
     } catch (const MeshError& e) {
         // A mesh file the user gave that cannot be drawn: bad input, like a bad flag.
-        std::cerr << where() << ": " << e.what() << '\n';
-        return kExitUsage;
+        return fail(e.what(), "input", kExitUsage);
     } catch (const InputFileError& e) {
         // A file the user gave that cannot be read (a map changed since it was first read).
-        std::cerr << where() << ": " << e.what() << '\n';
-        return kExitUsage;
+        return fail(e.what(), "input", kExitUsage);
     } catch (const std::bad_alloc&) {
-        std::cerr << where() << ": out of memory\n";
-        return kExitRuntime;
+        return fail("out of memory", "runtime", kExitRuntime);
     } catch (const std::exception& e) {
-        std::cerr << where() << ": " << e.what() << '\n';
-        return kExitRuntime;
+        return fail(e.what(), "runtime", kExitRuntime);
     }
 }

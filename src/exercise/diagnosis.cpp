@@ -73,17 +73,18 @@ std::string mistakeMessage(const MistakeMatch& match, std::size_t failing) {
     return s;
 }
 
-std::string matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights) {
+SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights) {
     for (const std::string_view name : e->slips) {
         if (name.empty()) break;
         const Slip* slip = slipNamed(name);
         if (slip == nullptr) continue;  // the table test names it
         if (allPass(verdicts(e, failing.scenes, failing.images, kConstantsAsSet, Mistake::None,
                              nullptr, slip->apply, coarseWeights))) {
-            return "your images match the slip " + std::string(slip->name) + " in " +
-                   std::to_string(failing.index.size()) + " of " +
-                   std::to_string(failing.index.size()) +
-                   " failing scenes: " + std::string(slip->meaning);
+            return {std::string(slip->name), "your images match the slip " +
+                                                 std::string(slip->name) + " in " +
+                                                 std::to_string(failing.index.size()) + " of " +
+                                                 std::to_string(failing.index.size()) +
+                                                 " failing scenes: " + std::string(slip->meaning)};
         }
     }
     return {};
@@ -100,7 +101,7 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
     ExerciseTraits withSpecular = t;
     withSpecular.specular = true;
     const bool emissionMap = !e->maps.emission.empty();
-    double worst[3] = {0, 0, 0};  // ambient, diffuse, specular regions
+    double worst[4] = {0, 0, 0, 0};  // ambient, diffuse, specular and emission regions
     if (samples.empty()) samples = sample(e, battery, yours, Mistake::None);
     for (const std::size_t i : failing) {
         const SceneSamples& sc = samples[i];
@@ -113,7 +114,8 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
             const float highlight = !t.specular
                                         ? 0.5f * basisAt(withSpecular, p, 32.0f, false).specular
                                         : at.specular * b.specular;
-            const int region = highlight * largest(b.specularTint) >= 2.0f / 255.0f ? 2
+            const int region = emissionMap && largest(b.emission) >= 2.0f / 255.0f    ? 3
+                               : highlight * largest(b.specularTint) >= 2.0f / 255.0f ? 2
                                : at.diffuse * b.diffuse * largest(b.diffuseTint) >= 2.0f / 255.0f
                                    ? 1
                                    : 0;
@@ -124,6 +126,7 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
     d.ambient = worst[0] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
     d.diffuse = worst[1] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
     d.specular = worst[2] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
+    if (emissionMap) d.emission = worst[3] > limit ? TermVerdict::Wrong : TermVerdict::Ok;
     // The worst pixel of the worst failing scene.
     std::size_t w = failing[0];
     for (const std::size_t i : failing) {
@@ -172,6 +175,7 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
         say("ambient", d.ambient);
         say("diffuse", d.diffuse);
         if (t.specular) say("specular", d.specular);
+        if (d.emission) say("emission", *d.emission);
         // "ambient", "ambient and diffuse", "ambient, diffuse and specular"
         auto list = [](const std::vector<std::string>& names) {
             return listText(names.data(), names.size());
@@ -193,7 +197,7 @@ void diagnoseTerms(Exercise e, const std::vector<BatteryScene>& battery,
         } else if (wrong.empty()) {
             d.message = "each term matches on its own, yet the sum does not: " + std::string(where);
         } else {
-            d.message = matches + doesNot + ": " + where;
+            d.message = matches + doesNot + " match: " + where;
         }
     }
 }

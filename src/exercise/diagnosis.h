@@ -18,8 +18,10 @@ namespace phonglab {
 enum class TermVerdict { Ok, Wrong };
 struct Diagnosis {
     std::optional<Mistake> mistake;  // the named mistake every failing scene matches
+    std::string slip;                // or the chapter's slip they match (exercise/slips.h)
     TermVerdict ambient = TermVerdict::Ok, diffuse = TermVerdict::Ok, specular = TermVerdict::Ok;
-    std::string pixelScene;  // the worst pixel
+    std::optional<TermVerdict> emission;  // for an exercise with an emission map
+    std::string pixelScene;               // the worst pixel
     int x = -1, y = -1;
     Rgba8 yours, expected;
     std::string ledger;   // the expected pixel's figures, as a line
@@ -56,8 +58,12 @@ MistakeMatch matchMistakes(Exercise e, const FailingScenes& failing,
 std::string mistakeMessage(const MistakeMatch& m, std::size_t failing);
 
 // The first of the row's slips whose reference every failing image is within the thresholds
-// of, in words; empty when none.
-std::string matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights);
+// of: its name and the words; both empty when none.
+struct SlipMatch {
+    std::string name;
+    std::string message;
+};
+SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights);
 
 // The terms, each judged where it is what the pixel shows, and the worst pixel, against the
 // reference at `at` (`scenes` and `expected`: the verdicts there and the reference's images):

@@ -28,7 +28,9 @@ CheckReport gradeSetUniforms(Exercise e, const std::vector<BatteryScene>& batter
     Diagnosis d;
     // A slip of the chapter's: every failing scene within the thresholds of its reference (said
     // first: a reversed light's images fit terms at 0, but they have them).
-    d.message = matchSlips(e, failing, coarseWeights);
+    const SlipMatch slip = matchSlips(e, failing, coarseWeights);
+    d.slip = slip.name;
+    d.message = slip.message;
     // A term the images lack, found at 0 (the starter's TODOs).
     constexpr float kPresent = 0.02f;
     std::vector<std::string> missing;
@@ -86,6 +88,16 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     }
     if (report.passed && !report.missingTerms.empty()) {
         report.passed = false;
+        // Each scene matches only without the term: none passes the exercise.
+        std::string missing;
+        for (const std::string& t : report.missingTerms) {
+            missing += (missing.empty() ? "the " : " and ") + t;
+        }
+        missing += report.missingTerms.size() > 1 ? " terms" : " term";
+        for (SceneVerdict& v : report.scenes) {
+            v.passed = false;
+            v.missing = missing;
+        }
         Diagnosis d;
         const bool both = report.missingTerms.size() == 2;
         if (report.found.diffuse < kPresent) d.diffuse = TermVerdict::Wrong;

@@ -29,6 +29,8 @@ struct CheckReport {
     // diffuse term.
     std::vector<std::string> missingTerms;
     std::vector<Image> expected;  // each scene's reference image at the found constants
+    // The program's warnings as it was built (an unset or misspelled uniform), the caller's.
+    std::vector<std::string> warnings;
 };
 
 // What the learner's program source says, for the hints.

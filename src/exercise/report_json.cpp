@@ -40,20 +40,29 @@ nlohmann::ordered_json checkReportJson(const CheckReport& r,
         const std::optional<std::string> command = i < commands.size() ? commands[i] : std::nullopt;
         j["scenes"].push_back({{"name", v.name},
                                {"passed", v.passed},
+                               {"within_thresholds", v.matched},
+                               {"missing", v.missing.empty() ? Json(nullptr) : Json(v.missing)},
                                {"max", v.max},
                                {"mean", v.mean},
                                {"command", command ? Json(*command) : Json(nullptr)}});
     }
     if (r.diagnosis) {
         const Diagnosis& d = *r.diagnosis;
+        // The name the message gives, a classic mistake's or a chapter's slip's.
+        const Json named =
+            d.mistake ? Json(std::string(kMistakes[static_cast<std::size_t>(*d.mistake)].name))
+            : !d.slip.empty() ? Json(d.slip)
+                              : Json(nullptr);
+        Json terms = {{"ambient", termText(d.ambient)},
+                      {"diffuse", termText(d.diffuse)},
+                      {"specular", termText(d.specular)}};
+        if (d.emission) terms["emission"] = termText(*d.emission);
         j["diagnosis"] = {
-            {"mistake",
-             d.mistake ? Json(std::string(kMistakes[static_cast<std::size_t>(*d.mistake)].name))
-                       : Json(nullptr)},
-            {"terms",
-             {{"ambient", termText(d.ambient)},
-              {"diffuse", termText(d.diffuse)},
-              {"specular", termText(d.specular)}}},
+            {"mistake", named},
+            {"mistake_kind", d.mistake         ? Json("mistake")
+                             : !d.slip.empty() ? Json("slip")
+                                               : Json(nullptr)},
+            {"terms", terms},
             {"pixel",
              {{"scene", d.pixelScene},
               {"x", d.x},
@@ -76,6 +85,7 @@ nlohmann::ordered_json checkReportJson(const CheckReport& r,
         j["diagnosis"] = nullptr;
     }
     j["hints"] = r.hints;
+    j["warnings"] = r.warnings;
     j["missing_terms"] = r.missingTerms;
     // The lines as the command line prints them, so that no front end words them again.
     j["verdict"] = verdictText(r);

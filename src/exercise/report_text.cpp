@@ -35,7 +35,7 @@ std::string constantsText(Exercise e, const LearnerConstants& c) {
 
 std::string verdictText(const CheckReport& r) {
     const auto passed = std::count_if(r.scenes.begin(), r.scenes.end(),
-                                      [](const SceneVerdict& v) { return v.passed; });
+                                      [](const SceneVerdict& v) { return v.matched; });
     char tolerance[64];
     std::snprintf(tolerance, sizeof tolerance, "(max %d/255, mean %s/255)",
                   kObjectTolerance.maxDiff,

@@ -47,7 +47,7 @@ std::vector<SceneVerdict> verdicts(Exercise e, const std::vector<BatteryScene>& 
             compareWithReference(withTiesForgiven(yours.at(i), ref), ref, coarseWeights);
         SceneVerdict v;
         v.name = battery[i].name;
-        v.passed = withinSpine(cmp);
+        v.passed = v.matched = withinSpine(cmp);
         v.max = cmp.object.maxDiff;
         v.mean = cmp.object.worstMean();
         v.worstX = cmp.object.worstX;

@@ -15,7 +15,11 @@ namespace phonglab {
 
 struct SceneVerdict {
     std::string name;
+    // The scene passes the exercise: within the thresholds (`matched`), and no term the
+    // exercise asks for missing from it (`missing` says which, as "the diffuse term").
     bool passed = false;
+    bool matched = false;
+    std::string missing;
     int max = 0;        // the lit object's largest difference, 1/255 steps
     double mean = 0.0;  // its mean, 1/255 steps per channel
     int worstX = -1, worstY = -1;

@@ -76,6 +76,7 @@ EMSCRIPTEN_KEEPALIVE const char* pl_check(const char* exercise) {
         CheckReport r = gradeExercise(*e, battery, yours, std::nullopt,
                                       {l.learner->vertexText(), l.learner->fragmentText()},
                                       /*coarseWeights=*/true);
+        r.warnings = l.learner->warnings();
         // The first wrong line, as the command line finds it (the probes drawn here).
         if (!r.passed && r.diagnosis && l.trace) {
             LineAnalysisRequest q = checkRequest(r, battery, {"vertex shader", "fragment shader"});

@@ -394,6 +394,149 @@ TEST(Check, AFailingCheckWritesYoursExpectedAndTheDifference) {
     EXPECT_TRUE(lit) << "the difference image is dark everywhere";
 }
 
+// expected.png is what the program should draw: the reference at the constants the shader
+// declares (ambientStrength 0.1, specularStrength 0.5, pow's 32), not at what a wrong program's
+// images fit (a missing normalize fits "diffuse 2.12"), and the check says which. The chapter's
+// own program draws it, to the threshold.
+TEST(Check, ExpectedIsDrawnAtTheConstantsTheShaderDeclares) {
+    const fs::path frag = mutant("expected-at", "phong.frag", "normalize(Normal)", "Normal");
+    const fs::path out = test::freshTestFolder("check-expected-at-out");
+    const nlohmann::json j = check("specular", kData / "phong.vert", frag, 1, {"-o", out.string()});
+    ASSERT_TRUE(j.is_object());
+    EXPECT_NE(j["expected_at"].get<std::string>().find("the constants your shader declares "
+                                                       "(ambient 0.1, diffuse 1, specular 0.5, "
+                                                       "shininess 32"),
+              std::string::npos)
+        << j["expected_at"];
+    // The failing scene, drawn by the chapter's own program.
+    std::string scene;
+    std::size_t index = 0;
+    for (std::size_t i = 0; i < j["scenes"].size() && scene.empty(); ++i) {
+        if (!j["scenes"][i]["passed"].get<bool>()) {
+            scene = j["scenes"][i]["name"];
+            index = i;
+        }
+    }
+    ASSERT_FALSE(scene.empty());
+    const nlohmann::json right = check("specular", kData / "phong.vert", kData / "phong.frag", 0);
+    std::string command = right["scenes"][index]["command"].get<std::string>();
+    const fs::path chapter = out / "chapter.png";
+    command = command.substr(0, command.rfind(" -o ")) + " -o " + chapter.string();
+    std::vector<std::string> args;
+    std::istringstream words(command.substr(std::string("phonglab ").size()));
+    for (std::string w; words >> w;) args.push_back(w);
+    const test::ProcessResult r = runPhonglab(args);
+    ASSERT_EQ(r.exitCode, 0) << command << r.err;
+    // GL against the reference: the GL tests' mean, and the silhouette's pixels (which either
+    // side may cover) the only ones over 3 steps.
+    const Image a = readPng(chapter), b = readPng(out / "expected.png");
+    const ImageDifference d = compareImages(a, b);
+    EXPECT_LE(d.worstMean(), 0.5) << scene;
+    EXPECT_LT(pixelsOver(a, b, 3), static_cast<std::size_t>(a.width() * a.height()) / 200) << scene;
+}
+
+// A starter with its terms still TODOs: no scene passes the exercise (each matches only
+// without the terms), the text says which are missing on every scene's line and the JSON too.
+TEST(Check, AStartersScenesFailWithTheMissingTermsSaid) {
+    const test::ProcessResult r =
+        runPhonglab({"check", "specular", "--vertex", (kData / "phong.vert").string(), "--fragment",
+                     (test::kExerciseStarters / "specular.frag").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.out.find("  pass "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("(the diffuse and specular terms missing)"), std::string::npos) << r.out;
+    const nlohmann::json j =
+        check("specular", kData / "phong.vert", test::kExerciseStarters / "specular.frag", 1);
+    for (const nlohmann::json& scene : j["scenes"]) {
+        EXPECT_FALSE(scene["passed"].get<bool>());
+        EXPECT_TRUE(scene["within_thresholds"].get<bool>());
+        EXPECT_EQ(scene["missing"], "the diffuse and specular terms");
+    }
+}
+
+// The JSON says what the text says: a slip named in the message is the diagnosis's mistake
+// (kind "slip"), the emission exercise's terms have the emission's verdict, the program's
+// warnings are a list, and the terms' sentence is whole.
+TEST(Check, TheJsonSaysWhatTheTextSays) {
+    const nlohmann::json unused =
+        check("lighting-maps", test::kMapsVertex, kData / "lighting_maps_no_specular_map.frag", 1);
+    EXPECT_EQ(unused["diagnosis"]["mistake"], "specular-map-unused") << unused["diagnosis"].dump(1);
+    EXPECT_EQ(unused["diagnosis"]["mistake_kind"], "slip");
+    const nlohmann::json emission =
+        check("emission", test::kMapsVertex, kData / "emission_not_added.frag", 1);
+    EXPECT_EQ(emission["diagnosis"]["mistake"], "emission-not-added");
+    EXPECT_EQ(emission["diagnosis"]["terms"]["emission"], "wrong") << emission.dump(1);
+    const nlohmann::json reflect = check(
+        "specular", kData / "phong.vert",
+        mutant("json-reflect", "phong.frag", "reflect(-lightDir, norm)", "reflect(lightDir, norm)"),
+        1);
+    EXPECT_EQ(reflect["diagnosis"]["mistake"], "reflect-sign");
+    EXPECT_EQ(reflect["diagnosis"]["mistake_kind"], "mistake");
+    EXPECT_FALSE(reflect["diagnosis"]["terms"].contains("emission"));
+    // A misspelled uniform: warned of as it builds, in the JSON's warnings.
+    std::string text = exerciseText(kData / "materials.frag");
+    ASSERT_NE(text.find("material.shininess"), std::string::npos);
+    text.replace(text.find("material.shininess"), 18, "material.shinyness");
+    const std::size_t member = text.find("float shininess;");
+    ASSERT_NE(member, std::string::npos);
+    text.replace(member, 16, "float shinyness;");
+    const fs::path dir = test::freshTestFolder("check-json-warnings");
+    std::ofstream(dir / "shinyness.frag") << text;
+    const nlohmann::json warned =
+        check("materials", kData / "phong.vert", dir / "shinyness.frag", 1);
+    ASSERT_FALSE(warned["warnings"].empty()) << warned.dump(1);
+    EXPECT_NE(warned["warnings"][0].get<std::string>().find("material.shinyness"),
+              std::string::npos)
+        << warned["warnings"];
+    EXPECT_TRUE(
+        check("specular", kData / "phong.vert", kData / "phong.frag", 0)["warnings"].empty());
+    // The terms' sentence, whole.
+    const test::ProcessResult r =
+        runPhonglab({"check", "diffuse", "--vertex", (kData / "phong.vert").string(), "--fragment",
+                     mutant("json-sentence", "diffuse.frag", "max(dot(norm, lightDir), 0.0)",
+                            "max(dot(norm, lightDir), 0.0) * 0.3 + 0.4")
+                         .string()});
+    if (r.out.find(" do not") != std::string::npos) {
+        EXPECT_NE(r.out.find(" do not match: largest difference"), std::string::npos) << r.out;
+    }
+}
+
+// With --json every answer is one JSON object on stdout, an error too: {"error": {"kind",
+// "message", "exit"}} for a usage error (an unknown exercise, a missing flag, a shader that does
+// not compile), the exit status the same as without it.
+TEST(Check, ErrorsAreJsonWithJson) {
+    struct Case {
+        std::vector<std::string> args;
+        const char* has;
+    };
+    const fs::path broken = mutant("json-broken", "phong.frag", "float ambientStrength = 0.1;",
+                                   "float ambientStrength = 0.1");
+    for (const Case& c :
+         {Case{{"check", "no-such-exercise", "--vertex", "a.vert", "--fragment", "b.frag"},
+               "EXERCISE \"no-such-exercise\""},
+          Case{{"check", "specular", "--vertex", (kData / "phong.vert").string()}, "--fragment"},
+          Case{{"check", "specular", "--vertex", (kData / "phong.vert").string(), "--fragment",
+                broken.string()},
+               ":16:"},
+          Case{{"check", "specular", "--no-such-flag"}, "--no-such-flag"}}) {
+        std::vector<std::string> args = c.args;
+        args.push_back("--json");
+        const test::ProcessResult r = runPhonglab(args);
+        EXPECT_EQ(r.exitCode, 2) << r.err;
+        nlohmann::json j;
+        ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << "not JSON: " << r.out << r.err;
+        ASSERT_TRUE(j.contains("error")) << j.dump(1);
+        EXPECT_EQ(j["error"]["kind"], "usage");
+        EXPECT_EQ(j["error"]["exit"], 2);
+        EXPECT_NE(j["error"]["message"].get<std::string>().find(c.has), std::string::npos)
+            << j.dump(1);
+        // The same message on stderr, for a person.
+        EXPECT_NE(r.err.find(c.has), std::string::npos) << r.err;
+        // Without --json, nothing on stdout.
+        const test::ProcessResult plain = runPhonglab(c.args);
+        EXPECT_EQ(plain.out, "");
+    }
+}
+
 // The learner's program draws the objects on either render path; the light cube stays
 // phonglab's (the naive path's cube program had been asked for instanced data: no cube).
 TEST(Check, YourProgramDrawsTheSameOnBothRenderPaths) {

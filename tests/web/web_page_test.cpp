@@ -973,8 +973,15 @@ TEST_F(WebPage, EverySolutionAndSlipHasTheCommandLinesVerdict) {
                 worst = std::max(worst, scene["max"].get<int>());
                 worstMean = std::max(worstMean, scene["mean"].get<double>());
             }
-        } else if (*c.named != '\0') {
+        } else if (*c.named != '\0' && std::string(c.name) != "materials_shininess") {
             EXPECT_NE(page["diagnosis"]["message"].get<std::string>().find(c.named),
+                      std::string::npos)
+                << page.dump(1);
+        } else if (*c.named != '\0') {
+            // pow(x, 0.6) near x = 0, where the browser's pow and the reference's part: the
+            // slip's images are not the browser's there, so the page names the line (spec to the
+            // power 0.218 where the shininess is 27.9) and not the slip.
+            EXPECT_NE(page["diagnosis"]["message"].get<std::string>().find("material.shininess"),
                       std::string::npos)
                 << page.dump(1);
         }
