@@ -79,7 +79,14 @@
     }
 
     startMarks.wasm = performance.now();  // phonglab.wasm fetched, compiled and instantiated
-    if (api.init(location.search) !== 0) {
+    // What the learner had before a reload (the browser's storage): the two shaders, the
+    // exercise, whether the program was drawing, and the scene as a query. A URL with a query of
+    // its own says its scene; one without takes the stored scene back.
+    const STORE = "phonglab.exercise.v1";
+    let stored = null;
+    try { stored = JSON.parse(localStorage.getItem(STORE) || "null"); } catch (e) { stored = null; }
+    const startQuery = location.search || (stored && stored.query ? stored.query : "");
+    if (api.init(startQuery) !== 0) {
       $("fatal").hidden = false;
       $("fatal").textContent = "phonglab cannot start: " + api.fatal();
       return;
@@ -782,6 +789,7 @@
       $("exercise-build").classList.toggle("ok", !failed);
       markErrors(failed ? message : "");
       drawNow();
+      store();
       return message;
     }
     // "(0.412, -0.55, 0.73)": a value of the line analysis, 3 significant digits.
@@ -905,6 +913,7 @@
       editors.vertex.text.value = s.vertex;
       editors.fragment.text.value = s.fragment;
       markErrors("");
+      store();
     }
     // The command line's exercises, from the wasm: the list cannot drift from `check`'s.
     for (const e of api.exercises()) {
@@ -913,9 +922,21 @@
       $("exercise-name").add(o);
     }
     $("exercise-name").value = "specular";
+    // Kept at every keystroke, so that a reload never loses typed code; "Starter" is the way
+    // back to the exercise's starters.
+    function store() {
+      try {
+        localStorage.setItem(STORE, JSON.stringify({
+          exercise: $("exercise-name").value, vertex: editors.vertex.text.value,
+          fragment: editors.fragment.text.value, drawing: programDrawing, query: api.query() }));
+      } catch (e) { /* storage full or off: nothing kept */ }
+    }
+    $("exercise-name").addEventListener("change", store);
+    addEventListener("pagehide", store);
+    setInterval(store, 2000);  // the scene as the panel changes it
     for (const which of ["vertex", "fragment"]) {
       const t = editors[which].text;
-      t.addEventListener("input", () => numberLines(which));
+      t.addEventListener("input", () => { numberLines(which); store(); });
       // Keys typed here are the editor's, never the camera's or the lab's.
       t.addEventListener("keydown", (e) => {
         e.stopPropagation();
@@ -943,6 +964,7 @@
       $("exercise-build").textContent = "phonglab's own shading";
       $("exercise-build").classList.add("ok");
       drawNow();
+      store();
     });
     $("exercise-open").addEventListener("change", async (e) => {
       for (const f of e.target.files) {
@@ -963,7 +985,19 @@
         URL.revokeObjectURL(a.href);
       }
     });
-    loadStarter();
+    // What was typed before the reload, else the exercise's starters.
+    if (stored && typeof stored.vertex === "string" && typeof stored.fragment === "string") {
+      if ([...$("exercise-name").options].some((o) => o.value === stored.exercise)) {
+        $("exercise-name").value = stored.exercise;
+      }
+      editors.vertex.text.value = stored.vertex;
+      editors.fragment.text.value = stored.fragment;
+      numberLines("vertex");
+      numberLines("fragment");
+      if (stored.drawing) runProgram();
+    } else {
+      loadStarter();
+    }
 
     buildPanel();
     refresh();

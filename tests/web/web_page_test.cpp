@@ -120,9 +120,19 @@ class WebPage : public ::testing::Test {
     }
 
     // Opens the page with `query` and waits until the lab has drawn.
+    // Each case starts from a page with nothing stored of an earlier one's (the page keeps the
+    // learner's shaders, exercise and scene across reloads).
     static void open(const std::string& query) {
-        browser_->open(server_->url() + "index.html?" + query, "window.phonglab && phonglab.ready");
+        if (opened_) browser_->evaluate("localStorage.clear()");
+        opened_ = true;
+        reopen(query);
     }
+    // The page loaded again, what it stored kept.
+    static void reopen(const std::string& query) {
+        browser_->open(server_->url() + "index.html" + (query.empty() ? "" : "?" + query),
+                       "window.phonglab && phonglab.ready");
+    }
+    static inline bool opened_ = false;
     // The canvas as the page reads it back (a frame drawn, no time passing).
     static Image pixels() {
         const nlohmann::json s = browser_->evaluate("phonglab.status()");
@@ -988,6 +998,51 @@ TEST_F(WebPage, EverySolutionAndSlipHasTheCommandLinesVerdict) {
     }
     std::printf("the page's solutions: largest difference %d of 3, largest mean %.3f of 0.5\n",
                 worst, worstMean);
+}
+
+// A reload never loses typed code: the two editors, the exercise, whether the program draws and
+// the scene come back from the browser's storage; "Starter" is the way back to the starters.
+TEST_F(WebPage, AReloadKeepsYourShadersExerciseAndScene) {
+    open("size=320x240");
+    const std::string vertex = test::fileText(test::kMapsVertex);
+    std::string fragment = test::fileText(test::kExerciseData / "emission.frag");
+    fragment += "// typed just now\n";
+    browser_->evaluate(
+        "(() => { const s = document.getElementById('exercise-name'); s.value = 'emission'; "
+        "s.dispatchEvent(new Event('change')); })()");
+    ASSERT_EQ(browser_
+                  ->evaluate("phonglab.program(" + nlohmann::json(vertex).dump() + ", " +
+                             nlohmann::json(fragment).dump() + ")")
+                  .get<std::string>(),
+              "");
+    ASSERT_EQ(browser_->evaluate("phonglab.set('shininess', '8')"), "");
+    const Image drawn = pixels();
+    // Typed without Run: kept at the keystroke.
+    browser_->evaluate(
+        "(() => { const t = document.getElementById('fragment-source'); t.value += '// and this'; "
+        "t.dispatchEvent(new Event('input')); })()");
+    reopen("");
+    const auto text = [&](int i) {
+        return browser_
+            ->evaluate(std::string("document.getElementById('") + (i == 0 ? "vertex" : "fragment") +
+                       "-source').value")
+            .get<std::string>();
+    };
+    EXPECT_EQ(text(0), vertex);
+    EXPECT_EQ(text(1), fragment + "// and this");
+    EXPECT_EQ(browser_->evaluate("document.getElementById('exercise-name').value"), "emission");
+    EXPECT_NE(browser_->evaluate("phonglab.query()").get<std::string>().find("shininess=8"),
+              std::string::npos)
+        << browser_->evaluate("phonglab.query()");
+    // The program draws again, as before the reload.
+    EXPECT_LE(compareImages(pixels(), drawn).maxDiff, 1);
+    // Back to the starters.
+    browser_->evaluate("document.getElementById('exercise-starter').click()");
+    const nlohmann::json starter = browser_->evaluate("phonglab.starter('emission')");
+    EXPECT_EQ(text(0), starter["vertex"].get<std::string>());
+    EXPECT_EQ(text(1), starter["fragment"].get<std::string>());
+    reopen("");
+    EXPECT_EQ(text(1), starter["fragment"].get<std::string>());
 }
 
 TEST_F(WebPage, AnObjMeshIsRefusedAndTheCubeDrawn) {
