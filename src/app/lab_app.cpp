@@ -807,6 +807,8 @@ class Lab {
             state_.animation.onPath = false;
             state_.split.on = true;
             state_.split.right = s.shading;
+            // Through the object's middle: both halves show it.
+            state_.split.divider = dividerThroughObjects(state_.scene);
             camera_.reset(state_.scene.camera);
             camera_.setMode(state_.cameraMode);
             return;

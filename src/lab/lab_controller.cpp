@@ -36,18 +36,36 @@ void togglePlay(LabState& state) {
 }
 
 float dividerThroughObjects(const Scene& scene) {
+    // Through the middle of the object the split compares, so that both halves show it: the
+    // largest on screen (a demo's cube beside a small sphere: the cube), its middle the centre
+    // of its bounding box's projection (the built-in meshes fit in [-0.5, 0.5]^3; not the
+    // origin's projection, which a turned, stretched object leaves off its middle).
     const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
     const glm::mat4 toClip = projectionMatrix(scene.camera, aspect) * viewMatrix(scene.camera);
-    float sum = 0.0f;
-    int seen = 0;
+    float best = -1.0f, middle = 0.5f;
     for (const Object& o : scene.objects) {
-        // Object 0's translation is its grid's centre too.
-        const glm::vec4 c = toClip * modelMatrix(o) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-        if (c.w <= 0.0f) continue;  // behind the camera
-        sum += 0.5f * (c.x / c.w + 1.0f);
-        ++seen;
+        const glm::mat4 m = toClip * modelMatrix(o);
+        float lo = 2.0f, hi = -2.0f, bottom = 2.0f, top = -2.0f;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec4 p(corner & 1 ? 0.5f : -0.5f, corner & 2 ? 0.5f : -0.5f,
+                              corner & 4 ? 0.5f : -0.5f, 1.0f);
+            const glm::vec4 c = m * p;
+            if (c.w <= 0.0f) continue;  // behind the camera
+            const float x = std::clamp(c.x / c.w, -1.0f, 1.0f);
+            const float y = std::clamp(c.y / c.w, -1.0f, 1.0f);
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+            bottom = std::min(bottom, y);
+            top = std::max(top, y);
+        }
+        if (hi < lo) continue;
+        const float area = (hi - lo) * (top - bottom);
+        if (area > best) {
+            best = area;
+            middle = 0.5f * (0.5f * (lo + hi) + 1.0f);
+        }
     }
-    return seen == 0 ? 0.5f : std::clamp(sum / static_cast<float>(seen), 0.05f, 0.95f);
+    return std::clamp(middle, 0.05f, 0.95f);
 }
 
 void toggleSplit(LabState& state) {

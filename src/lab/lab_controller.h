@@ -35,9 +35,9 @@ int dividerColumn(const LabState& state);
 void setDivider(LabState& state, double fraction);
 void setDividerAt(LabState& state, double x);
 
-// Where the divider starts: through the middle of the objects on screen (the mean of their
-// centres' columns, as a fraction of the width), so that both sides show the object; 0.5 when
-// none is in front of the camera.
+// Where the divider starts: through the middle of the largest object on screen (its bounding
+// box's projection's middle column, as a fraction of the width), so that both sides show that
+// object; 0.5 when none is in front of the camera.
 float dividerThroughObjects(const Scene& scene);
 // The split view on (its divider through the objects) or off: the B key and the panel.
 void toggleSplit(LabState& state);

@@ -1423,14 +1423,65 @@ TEST_F(LabE2E, ASavedShaderIsRebuiltABrokenOneKeepsTheImageAndShowsTheError) {
     quitWithEsc();
 }
 
+// "show the first failing scene" puts the split's divider through the middle of the object, so
+// that both halves (your program and the reference) show it; before, it kept the last divider,
+// where the whole cube could be on your side.
+TEST_F(LabE2E, TheFirstFailingSceneIsSplitThroughItsObject) {
+    const fs::path solutions = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    const fs::path mine = freshDir("failing-split-files");
+    fs::copy_file(solutions / "phong.vert", mine / "phong.vert");
+    std::string text = test::fileText(solutions / "phong.frag");
+    text.replace(text.find("reflect(-lightDir, norm)"), 24, "reflect(lightDir, norm)");
+    std::ofstream(mine / "phong.frag") << text;
+    std::vector<std::string> args = withSize(
+        "760x480",
+        {"--vertex", (mine / "phong.vert").string(), "--fragment", (mine / "phong.frag").string()});
+    args.insert(args.end(), {"--exercise", "specular"});
+    start("failing-split", args);
+    waitForState(
+        "exercise_verdict", [](const std::string& v) { return v == "failed"; }, "a failed check");
+
+    // "show the first failing scene": the split's divider through the middle of the object, so
+    // that both halves (yours and the reference) show it.
+    {
+        moveToWidget("button/show the first failing scene");
+        ASSERT_TRUE(lab_->xdotool({"click", "1"}));
+        waitForState(
+            "divider", [](const std::string& v) { return v != "off"; }, "the split on");
+        waitFrames(3);
+        const auto failing = lab_->screenshot(10s);
+        ASSERT_TRUE(failing.has_value()) << lab_->output();
+        int first = failing->width(), last = -1;
+        const Rgba8 background = failing->at(0, 0);
+        for (int y = 0; y < failing->height(); ++y) {
+            for (int x = 0; x < failing->width(); ++x) {
+                const Rgba8 p = failing->at(x, y);
+                if (std::abs(p.r - background.r) + std::abs(p.g - background.g) +
+                        std::abs(p.b - background.b) <
+                    30)
+                    continue;
+                // The light cube is white: not the object.
+                if (p.r > 245 && p.g > 245 && p.b > 245) continue;
+                first = std::min(first, x);
+                last = std::max(last, x);
+            }
+        }
+        ASSERT_GT(last, first);
+        const int divider = std::stoi(state("divider"));
+        EXPECT_NEAR(divider, 0.5 * (first + last), 0.2 * (last - first))
+            << "the object spans columns " << first << " to " << last;
+    }
+    quitWithEsc();
+}
+
 // `lab --exercise NAME` starts in the exercise's own scene: a correct emission program draws the
 // crate with its three maps bound and the chapter's light, as `render` draws the check's first
 // scene, and the check passes (before, the cube was black: no maps were bound).
 TEST_F(LabE2E, AnExerciseStartsInItsOwnSceneWithItsMapsBound) {
     const fs::path solutions = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
     const std::vector<std::string> program = {
-        "--vertex", (fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert").string(),
-        "--fragment", (solutions / "emission.frag").string()};
+        "--vertex", (fs::path(PHONGLAB_SOURCE_DIR) / "exercises/maps.vert").string(), "--fragment",
+        (solutions / "emission.frag").string()};
     std::vector<std::string> args = withSize("760x480", program);
     args.insert(args.end(), {"--exercise", "emission"});
     start("exercise-scene", args);

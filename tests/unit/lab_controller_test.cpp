@@ -2,10 +2,17 @@
 // the desktop lab and the web page both use them.
 #include "lab/lab_controller.h"
 
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
+#include "exercise/battery.h"
 #include "lighting/light_animation.h"
 #include "reference/reference_renderer.h"
+#include "scene/demo_scene.h"
 
 namespace phonglab {
 namespace {
@@ -88,6 +95,43 @@ TEST(LabController, TheSplitStartsWithItsDividerThroughTheObject) {
     s.scene.width = 320;
     s.scene.height = 240;
     EXPECT_FALSE(columnShowsObject(s.scene, 160)) << "the default view changed: the test's premise";
+}
+
+// The columns each object covers, from the CPU reference's trace: object id -> [first, last].
+std::map<std::uint32_t, std::pair<int, int>> objectColumns(const Scene& scene) {
+    const ReferenceRenderer r(scene);
+    std::map<std::uint32_t, std::pair<int, int>> out;
+    for (int y = 0; y < scene.height; y += 2) {
+        for (int x = 0; x < scene.width; ++x) {
+            const auto hit = r.trace(x, y);
+            if (!hit || hit->surface.kind() != SurfaceKind::Object) continue;
+            const std::uint32_t id = hit->surface.index();
+            auto [it, fresh] = out.try_emplace(id, x, x);
+            it->second.first = std::min(it->second.first, x);
+            it->second.second = std::max(it->second.second, x);
+        }
+    }
+    return out;
+}
+
+// The divider goes through the middle of one object, so that each half shows that object: in the
+// Gouraud demo (a cube and a small sphere, whose centres' mean fell between them) and in every
+// scene of the check's battery, each as "show the first failing scene" shows it.
+TEST(LabController, TheDividerHalvesOneObject) {
+    std::vector<Scene> scenes = {demoScene(*demoSceneNamed("gouraud"))};
+    for (const BatteryScene& b : exerciseBattery(exercise("specular"))) scenes.push_back(b.scene);
+    for (Scene& scene : scenes) {
+        scene.width = 320;
+        scene.height = 240;
+        const int d = static_cast<int>(std::lround(dividerThroughObjects(scene) * 320.0f));
+        bool halved = false;
+        for (const auto& [id, cols] : objectColumns(scene)) {
+            const double middle = 0.5 * (cols.first + cols.second);
+            const double width = cols.second - cols.first;
+            halved = halved || (std::abs(d - middle) <= 0.2 * width && width > 10);
+        }
+        EXPECT_TRUE(halved) << "divider at column " << d;
+    }
 }
 
 TEST(LabController, TheDividerKeepsAColumnEachSideAndTheRegionIsItsRight) {
