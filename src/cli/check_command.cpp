@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/scene_flags.h"
+#include "cli/strengths_option.h"
 #include "exercise/battery_images.h"
 #include "exercise/declared_constants.h"
 #include "exercise/expected_scene.h"
@@ -39,22 +40,6 @@ struct CheckArgs {
     std::string strengths;  // --strengths A,D,S,N
 };
 
-std::optional<LearnerConstants> fixedConstants(const std::string& text) {
-    if (text.empty()) return std::nullopt;
-    const auto v = parseFiniteList(text, 4);
-    if (!v || (*v)[0] < 0 || (*v)[1] < 0 || (*v)[2] < 0 || (*v)[3] <= 0 || (*v)[3] > 4096) {
-        throw UsageError("--strengths", text,
-                         "A,D,S,N: the ambient, diffuse and specular strengths (each >= 0) and "
-                         "the shininess (in (0, 4096]), as your shaders have them");
-    }
-    LearnerConstants c;
-    c.ambient = static_cast<float>((*v)[0]);
-    c.diffuse = static_cast<float>((*v)[1]);
-    c.specular = static_cast<float>((*v)[2]);
-    c.shininess = static_cast<float>((*v)[3]);
-    return c;
-}
-
 // The `phonglab render` line that draws scene b with the learner's files.
 std::string renderCommand(const BatteryScene& b, const LearnerShaderFiles& f, std::size_t i) {
     std::string s = "phonglab render";
@@ -75,7 +60,7 @@ int runCheck(const CheckArgs& args) {
                              " exercise: phonglab sets material and light, and your images "
                              "must be the chapter's at them (leave out --strengths)");
     }
-    const std::optional<LearnerConstants> fixed = fixedConstants(args.strengths);
+    const std::optional<LearnerConstants> fixed = strengthsOption(args.strengths);
     if (!args.folder.empty()) {
         std::error_code ec;
         if (std::filesystem::exists(args.folder, ec) &&

@@ -13,6 +13,12 @@
 #include "cli/output_file.h"
 #include "cli/pixel_option.h"
 #include "cli/scene_flags.h"
+#include "cli/strengths_option.h"
+#include "exercise/battery.h"
+#include "exercise/battery_images.h"
+#include "exercise/constant_fit.h"
+#include "exercise/expected_scene.h"
+#include "exercise/figure_text.h"
 #include "exercise/line_analysis.h"
 #include "exercise/line_json.h"
 #include "image/lobe_plot.h"
@@ -37,7 +43,9 @@ struct ExplainArgs {
     std::string pixel;
     std::string lobe;  // --lobe FILE.png, empty when not given
     bool json = false;
-    std::string custom;  // --custom, empty when not given
+    std::string custom;     // --custom, empty when not given
+    std::string exercise;   // --exercise NAME: the program's constants found as check finds them
+    std::string strengths;  // --strengths A,D,S,N: the program's constants, given
     SceneArgs scene;
 };
 
@@ -188,17 +196,33 @@ void printLedger(const Json& j) {
 }
 
 // Your own code's colour at the pixel beside the chapter's model: all that a program of one's
-// own shows (its inner figures are its own).
+// own shows (its inner figures are its own), each value named.
 void printYours(const Json& j) {
     const Json& y = j["yours"];
     const bool differs = y["rgb8"] != j["rgb8"];
-    std::printf("  %-22s %-38s %s%s\n", y["by"].get<std::string>().c_str(), text(j["rgb8"]).c_str(),
-                text(y["rgb8"]).c_str(), differs ? "   <- differs" : "");
+    std::printf("  %-22s rgb8 %s; the model's (the CPU column's) %s%s\n",
+                y["by"].get<std::string>().c_str(), text(y["rgb8"]).c_str(),
+                text(j["rgb8"]).c_str(), differs ? "   <- differs" : "   (the same)");
 }
 
 int runExplain(const ExplainArgs& args) {
     Scene scene = buildScene(args.scene);
     useCustomModel(scene, args.scene, args.custom);
+    if ((!args.exercise.empty() || !args.strengths.empty()) && !scene.program) {
+        throw UsageError(std::string(args.exercise.empty() ? "--strengths" : "--exercise") +
+                         " says your program's constants: give --vertex FILE --fragment FILE too");
+    }
+    if (!args.exercise.empty() && !args.strengths.empty()) {
+        throw UsageError("--exercise and --strengths both say your program's constants: give one");
+    }
+    const std::optional<LearnerConstants> given = strengthsOption(args.strengths);
+    std::optional<Exercise> exercise;
+    if (!args.exercise.empty()) {
+        exercise = exerciseNamed(args.exercise);
+        if (!exercise) {
+            throw UsageError("--exercise", args.exercise, exerciseRefusalText(args.exercise));
+        }
+    }
     const auto [x, y] = parsePixelOption("--pixel", args.pixel, scene);
     ShaderLibrary shaders = shaderLibraryWith(args.custom);
     std::unique_ptr<OutputFile> lobeFile;
@@ -213,6 +237,35 @@ int runExplain(const ExplainArgs& args) {
     // computes the chapter's model only; the GL figures are phonglab's shader's, and your
     // code's colour is set beside the model's.
     const std::optional<LearnerProgram> learner = learnerProgramFor(scene, renderer.shaders().es());
+    // The model's column at the program's own constants, not the scene's: given, or found from
+    // the exercise's battery as check finds them (the exercises whose uniforms phonglab sets
+    // have none of their own: the scene's values are the program's).
+    std::string constantsSaid;
+    std::optional<LearnerConstants> constants = given;
+    if (exercise && !(*exercise)->traits.setsUniforms()) {
+        const std::vector<BatteryScene> battery = exerciseBattery(*exercise);
+        const std::vector<Image> images = drawBattery(renderer, *learner, battery);
+        constants = rounded((*exercise)->traits, findConstants(*exercise, battery, images));
+        constantsSaid = "found as check " + args.exercise + " finds them: ";
+    } else if (given) {
+        constantsSaid = "given: ";
+    }
+    if (exercise) scene = shadedFor((*exercise)->traits, scene, scene.shading.mistake);
+    if (constants) {
+        const ExerciseTraits traits = exercise ? (*exercise)->traits : ExerciseTraits{};
+        for (MaterialSpec& m : scene.materials) {
+            m.ambient = constants->ambient;
+            m.diffuse = constants->diffuse;
+            m.specular = traits.specular ? constants->specular : 0.0f;
+            m.shininess = constants->shininess;
+        }
+        scene.shading.specularGuard = constants->specularGuard;
+        constantsSaid += "ambient " + figureText(constants->ambient) + ", diffuse " +
+                         figureText(constants->diffuse) + ", specular " +
+                         figureText(constants->specular) + ", shininess " +
+                         figureText(constants->shininess) + ", " +
+                         (constants->specularGuard ? "a guard" : "no guard");
+    }
     const bool custom = scene.shading.model == LightingModel::Custom;
     const bool yours = learner.has_value() || custom;
     // What `render` writes at this pixel (the same draw, only that pixel shaded).
@@ -246,6 +299,7 @@ int runExplain(const ExplainArgs& args) {
         for (const auto& [key, value] : w.items()) j[key] = value;
         if (yours) {
             j["cpu_model"] = "chapter";
+            if (!constantsSaid.empty()) j["constants"] = constantsSaid;
             j["yours"] = {
                 {"by", learner ? "your program" : "your customLight"},
                 {"rgb8", Json::array({drawn.r, drawn.g, drawn.b})},
@@ -310,12 +364,14 @@ int runExplain(const ExplainArgs& args) {
                 meshText(scene.objects[hit.object].mesh).c_str());
     if (yours) {
         std::printf(
-            "  the CPU column is the chapter's model at the scene's values, the GL column "
-            "phonglab's shader; %s:\n",
+            "  the CPU column is the chapter's model at %s, the GL column phonglab's "
+            "shader; %s (below the table)\n",
+            constantsSaid.empty() ? "the scene's values"
+                                  : ("your constants (" + constantsSaid + ")").c_str(),
             learner ? "your program gives only its colour" : "your customLight's colour");
-        printYours(j);
     }
     printLedger(j);
+    if (yours) printYours(j);
     if (j.contains("view_space")) {
         std::printf("as the shader sees them in view space\n");
         printLedger(j["view_space"]);
@@ -362,6 +418,16 @@ CommandRunner addExplainCommand(CLI::App& app) {
         ->type_name("FILE.png");
     addCustomOption(*cmd, args->custom);
     addLearnerOptions(*cmd, args->scene);
+    cmd->add_option("--exercise", args->exercise,
+                    "with your program: the model's column at your constants as check finds them "
+                    "for this exercise (its scenes drawn with your program), the scene shaded as "
+                    "the exercise asks; one of " +
+                        exerciseListText())
+        ->type_name("NAME");
+    cmd->add_option("--strengths", args->strengths,
+                    "with your program: the model's column at these constants, the ambient, "
+                    "diffuse and specular strength and the shininess your shaders have")
+        ->type_name("A,D,S,N");
     addSceneFlags(*cmd, args->scene);
     cmd->footer(
         "Exit status: 0 explained, 1 failure at run time (no GL), 2 bad usage (a pixel "

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "image/image_compare.h"
 #include "image/png_io.h"
@@ -202,6 +203,21 @@ TEST_P(DocsCommands, RunAsShown) {
         EXPECT_EQ(r.exitCode, c.exitCode)
             << b.file << " block " << b.number << ": " << c.line << "\n"
             << r.out << r.err;
+        // An explain line shows what its text promises: its pixel on the object (not the
+        // background), and under Gouraud the triangle's vertices.
+        if (run.rfind("phonglab explain", 0) == 0 && c.exitCode == 0) {
+            const test::ProcessResult j = test::runProcess(
+                "/bin/bash",
+                {"-c", "cd '" + here.string() + "' && " +
+                           (run.find("--json") == std::string::npos ? run + " --json" : run)},
+                {"PATH=" + bin + ":" + std::string(std::getenv("PATH") ? std::getenv("PATH") : "")});
+            const nlohmann::json figures = nlohmann::json::parse(j.out, nullptr, false);
+            ASSERT_TRUE(figures.is_object()) << c.line << j.out << j.err;
+            EXPECT_EQ(figures["hit"], "object") << b.file << ": " << c.line;
+            if (run.find("--shading gouraud") != std::string::npos) {
+                EXPECT_TRUE(figures.contains("vertices")) << b.file << ": " << c.line;
+            }
+        }
     }
     expectTheCommittedFigures(dir, b);
 }

@@ -274,3 +274,60 @@ TEST(ExplainLines, EveryVariableOfYourProgramAtThePixel) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// explain with the learner's program: the model's column at the program's own constants
+// (--exercise: found as check finds them; --strengths: given), so that the chapter's correct
+// program is not marked "differs" for the scene's ambient 0.5 where it has 0.1; the row that
+// gives its colour says which value is whose.
+TEST(ExplainProgram, TheModelIsAtTheProgramsConstants) {
+    const std::string data = std::string(PHONGLAB_SOURCE_DIR) + "/tests/data/exercises/";
+    const std::vector<std::string> base = {"explain",          "--pixel",           "250,330",
+                                           "--vertex",         data + "phong.vert", "--fragment",
+                                           data + "phong.frag"};
+    auto run = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = base;
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runPhonglab(args);
+    };
+    auto figures = [&](std::vector<std::string> extra) {
+        extra.push_back("--json");
+        const auto r = run(extra);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return nlohmann::json::parse(r.out);
+    };
+    // The scene's values (ambient 0.5): the chapter's program differs.
+    EXPECT_TRUE(figures({})["yours"]["differs"].get<bool>());
+    for (const std::vector<std::string>& how :
+         {std::vector<std::string>{"--exercise", "specular"},
+          std::vector<std::string>{"--strengths", "0.1,1,0.5,32"}}) {
+        const nlohmann::json j = figures(how);
+        EXPECT_FALSE(j["yours"]["differs"].get<bool>()) << how[0] << j["yours"].dump();
+        EXPECT_EQ(j["yours"]["rgb8"], j["rgb8"]) << how[0];
+        EXPECT_NE(j["constants"].get<std::string>().find("ambient 0.1, diffuse 1, specular 0.5, "
+                                                         "shininess 32"),
+                  std::string::npos)
+            << j["constants"];
+    }
+    // The text: the table's header first, then the labelled row.
+    const auto text = run({"--exercise", "specular"});
+    const std::size_t header = text.out.find("CPU reference");
+    const std::size_t yours = text.out.find("your program           rgb8 (");
+    ASSERT_NE(yours, std::string::npos) << text.out;
+    EXPECT_LT(header, yours);
+    EXPECT_NE(text.out.find("the model's (the CPU column's)"), std::string::npos);
+    // Without a program, or with both, the flags are refused by name.
+    const auto alone = runPhonglab({"explain", "--pixel", "250,330", "--exercise", "specular"});
+    EXPECT_EQ(alone.exitCode, 2);
+    EXPECT_NE(alone.err.find("--exercise"), std::string::npos) << alone.err;
+    const auto both = run({"--exercise", "specular", "--strengths", "0.1,1,0.5,32"});
+    EXPECT_EQ(both.exitCode, 2);
+    const auto typo = run({"--exercise", "specullar"});
+    EXPECT_EQ(typo.exitCode, 2);
+    EXPECT_NE(typo.err.find("did you mean specular"), std::string::npos) << typo.err;
+}
+
+}  // namespace
+}  // namespace phonglab

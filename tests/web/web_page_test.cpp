@@ -122,9 +122,10 @@ class WebPage : public ::testing::Test {
     // Opens the page with `query` and waits until the lab has drawn.
     // Each case starts from a page with nothing stored of an earlier one's (the page keeps the
     // learner's shaders, exercise and scene across reloads).
+    // (Cleared from a page of the origin without the lab, whose leaving stores nothing.)
     static void open(const std::string& query) {
-        if (opened_) browser_->evaluate("localStorage.clear()");
-        opened_ = true;
+        browser_->open(server_->url() + "lab.css", "true");
+        browser_->evaluate("localStorage.clear()");
         reopen(query);
     }
     // The page loaded again, what it stored kept.
@@ -132,7 +133,6 @@ class WebPage : public ::testing::Test {
         browser_->open(server_->url() + "index.html" + (query.empty() ? "" : "?" + query),
                        "window.phonglab && phonglab.ready");
     }
-    static inline bool opened_ = false;
     // The canvas as the page reads it back (a frame drawn, no time passing).
     static Image pixels() {
         const nlohmann::json s = browser_->evaluate("phonglab.status()");
