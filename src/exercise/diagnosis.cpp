@@ -73,13 +73,21 @@ std::string mistakeMessage(const MistakeMatch& match, std::size_t failing) {
     return s;
 }
 
-SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights) {
+SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights,
+                     std::span<const LearnerConstants> at) {
+    const LearnerConstants asSet[] = {kConstantsAsSet};
+    if (at.empty()) at = asSet;
     for (const std::string_view name : e->slips) {
         if (name.empty()) break;
         const Slip* slip = slipNamed(name);
         if (slip == nullptr) continue;  // the table test names it
-        if (allPass(verdicts(e, failing.scenes, failing.images, kConstantsAsSet, Mistake::None,
-                             nullptr, slip->apply, coarseWeights))) {
+        bool matched = false;
+        for (const LearnerConstants& c : at) {
+            matched =
+                matched || allPass(verdicts(e, failing.scenes, failing.images, c, Mistake::None,
+                                            nullptr, slip->apply, coarseWeights));
+        }
+        if (matched) {
             return {std::string(slip->name), "your images match the slip " +
                                                  std::string(slip->name) + " in " +
                                                  std::to_string(failing.index.size()) + " of " +

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -63,7 +64,10 @@ struct SlipMatch {
     std::string name;
     std::string message;
 };
-SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights);
+// `at`: the constants tried (the Basic Lighting exercises': the found ones, the declared ones);
+// none, the uniforms as set.
+SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeights,
+                     std::span<const LearnerConstants> at = {});
 
 // The terms, each judged where it is what the pixel shows, and the worst pixel, against the
 // reference at `at` (`scenes` and `expected`: the verdicts there and the reference's images):

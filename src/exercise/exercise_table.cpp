@@ -76,7 +76,7 @@ const ExerciseRow kRows[] = {
      "view_space.frag",
      kViewSpace,
      {},
-     {}},
+     {"light-left-in-world-space"}},
     {"gouraud",
      "exercise 4: the lighting per vertex (Gouraud)",
      "Exercise 4: Gouraud shading. In the vertex shader, the diffuse and specular terms per "

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "exercise/constant_fit.h"
+#include "exercise/declared_constants.h"
 
 namespace phonglab {
 
@@ -162,7 +163,20 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
             d.message = mistakeMessage(match, failing.size());
         }
     }
-    // 2. The terms, each judged where it is what the pixel shows; 3. the worst pixel.
+    // 2. A slip of the chapter's (exercise 3's light left in world space), at the constants
+    // found or those the program declares (a fit without the slip is thrown off).
+    if (d.message.empty() && !e->slips[0].empty()) {
+        std::vector<LearnerConstants> tried = {report.found};
+        if (const auto declared = declaredConstants(e->traits, source.vertex, source.fragment)) {
+            tried.push_back(*declared);
+        }
+        tried.push_back(kChapterConstants);
+        const SlipMatch slip =
+            matchSlips(e, failingScenes(report.scenes, battery, yours), coarseWeights, tried);
+        d.slip = slip.name;
+        d.message = slip.message;
+    }
+    // 3. The terms, each judged where it is what the pixel shows; 4. the worst pixel.
     diagnoseTerms(e, battery, yours, samples, failing, report.found, report.scenes, report.expected,
                   d);
     report.diagnosis = d;

@@ -119,6 +119,17 @@ const Slip kSlips[] = {
      [](Scene& s) {
          s.materials.at(0).map(MapSlot::Specular) = "builtin:crate-specular-colour-red";
      }},
+    {"light-left-in-world-space",
+     "FragPos and Normal in view space but LightPos left in world space (lightPos as it is): "
+     "exercise 3's light must be moved to view space too, LightPos = vec3(view * vec4(lightPos, "
+     "1.0))",
+     [](Scene& s) {
+         // mixed-spaces (the surface in view space, the light's world coordinates as they are,
+         // its cube where it is), with the viewer at view space's origin, where the exercise
+         // puts it: a viewer at (0, 0, 0) is not carried by the view under mixed-spaces.
+         s.shading.mistake = Mistake::MixedSpaces;
+         s.viewer = glm::vec3(0.0f);
+     }},
     {"direction-not-negated",
      "light.direction used as the direction to the light: it is the direction the light shines "
      "in, from the light; the direction to it is normalize(-light.direction)",

@@ -718,10 +718,16 @@ TEST_P(CheckMapsSlip, FailsWithItsSlipNamed) {
     if (*slip.named == '\0') return;  // failing is all it must do
     const std::string message = j["diagnosis"]["message"].get<std::string>();
     EXPECT_NE(message.find(slip.named), std::string::npos) << slip.frag << ": " << message;
-    // The slip's line too, in its file.
+    // The slip's line too, in one of its files.
     const nlohmann::json& line = j["diagnosis"]["line"];
     ASSERT_TRUE(line.is_object()) << j["diagnosis"].dump(1);
-    EXPECT_EQ(line["file"], slip.frag.string()) << line.dump(1);
+    EXPECT_TRUE(line["file"] == slip.frag.string() || line["file"] == slip.vert.string())
+        << line.dump(1);
+    // A slip's name is the diagnosis's mistake, as the text names it.
+    if (std::string(slip.named).find(' ') == std::string::npos) {
+        EXPECT_EQ(j["diagnosis"]["mistake"], slip.named) << j["diagnosis"].dump(1);
+        EXPECT_EQ(j["diagnosis"]["mistake_kind"], "slip");
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(MapsSlips, CheckMapsSlip, testing::ValuesIn(test::exerciseSlips()),

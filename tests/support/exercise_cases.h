@@ -50,12 +50,16 @@ inline const std::vector<ExerciseFiles>& exerciseSolutions() {
     return c;
 }
 
-// The slips of the later chapters' exercises, each file failing with its slip named.
+// The slips the check names, each file failing with its slip named.
 inline const std::vector<ExerciseFiles>& exerciseSlips() {
     const auto& d = kExerciseData;
     const auto& s = kExerciseStarters;
     const auto& v = kMapsVertex;
     static const std::vector<ExerciseFiles> c = {
+        // Exercise 3's usual slip: the light left in world space while the surface moved to
+        // view space (the starter has no viewPos: the viewer is the origin).
+        {"view_space_light_world", "view-space", d / "view_space_light_world.vert",
+         d / "view_space.frag", "light-left-in-world-space"},
         {"materials_swapped", "materials", d / "phong.vert", d / "materials_swapped.frag",
          "material-terms-swapped"},
         {"materials_light_swapped", "materials", d / "phong.vert",
