@@ -281,6 +281,7 @@ class Lab {
             }
             checkMeshesAndMaps();
             drawShaderErrors();
+            labelView();
             drawHelpOverlay(state_, PanelContext{window_.hasMsaa(), layout, std::nullopt, {}});
             applyViewSettings();
 
@@ -399,6 +400,32 @@ class Lab {
 
     // The compiler's messages over the view, until the next save fixes them; the image under
     // them is the last good build's.
+    // What the view shows when it is not the lit colour, named in its bottom-left corner (the
+    // panel's menus may be scrolled away): the term view, the classic mistake, and whose program.
+    void labelView() {
+        const Shading& sh = state_.scene.shading;
+        std::string text;
+        if (sh.view != TermView::Lit) {
+            text = "term view: " + std::string(kTermViewNames[static_cast<std::size_t>(sh.view)]);
+        }
+        if (sh.mistake != Mistake::None) {
+            text += (text.empty() ? "" : "; ") + std::string("mistake: ") +
+                    std::string(kMistakeNames[static_cast<std::size_t>(sh.mistake)]);
+        }
+        if (drawingLearner()) text += (text.empty() ? "" : "; ") + std::string("your program");
+        layout_.setState("view_label", text.empty() ? "none" : text);
+        if (text.empty()) return;
+        const float left = state_.view.showPanel ? kPanelWidth : 0.0f;
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+        const float bottom = static_cast<float>(state_.scene.height);
+        const ImVec2 at(left + 8.0f, bottom - size.y - 10.0f);
+        const ImVec2 end(at.x + size.x + 8.0f, at.y + size.y + 4.0f);
+        ImDrawList* d = ImGui::GetBackgroundDrawList();
+        d->AddRectFilled(at, end, IM_COL32(0, 0, 0, 180), 3.0f);
+        d->AddText(ImVec2(at.x + 4.0f, at.y + 2.0f), IM_COL32(255, 230, 140, 255), text.c_str());
+        if (!layoutFile_.empty()) layout_.recordRect("view/label", at.x, at.y, end.x, end.y);
+    }
+
     void drawShaderErrors() {
         std::string text = renderer_.shaderErrors();
         if (!learnerError_.empty()) {
@@ -480,8 +507,9 @@ class Lab {
                 right,
                 DrawDescription{}.at({panel, 0}).inRegion(region).withWireframe(state_.wireframe));
         }
-        // The divider itself, a line the pointer can take.
-        ImGui::GetForegroundDrawList()->AddLine(
+        // The divider itself, a line the pointer can take: behind the lab's windows (the shader
+        // error box, the help), over the view.
+        ImGui::GetBackgroundDrawList()->AddLine(
             ImVec2(static_cast<float>(panel + d), 0.0f),
             ImVec2(static_cast<float>(panel + d), static_cast<float>(h)),
             pointer_.kind() == ViewGestureKind::Divider ? IM_COL32(255, 220, 80, 255)
@@ -603,7 +631,8 @@ class Lab {
     // (the 3D lines under them are a pixel wide; core GL has no wide lines).
     void labelArrows(const PixelLedger& ledger) {
         const float panel = state_.view.showPanel ? kPanelWidth : 0.0f;
-        ImDrawList* d = ImGui::GetForegroundDrawList();
+        // Behind the lab's windows (F1's help over them), over the view.
+        ImDrawList* d = ImGui::GetBackgroundDrawList();
         for (const ScreenArrow& a : screenArrows(state_.scene, labelledArrows(ledger))) {
             const glm::vec3 c = vectorColour(a.vector);
             const ImU32 colour =

@@ -2,16 +2,32 @@
 #include "lab/key_bindings.h"
 
 #include <array>
+#include <string>
 
 #include "lab/key_codes.h"
 #include "lab/lab_controller.h"
+#include "lighting/term_view.h"
 #include "scene/demo_scene.h"
 #include "scene/light_path_view.h"
 
 namespace phonglab {
 
+namespace {
+// "term view: lit, ambient, ..., uv, diffuse-map, ...": every view of the term views' table.
+const std::string& termViewKeyText() {
+    static const std::string text = [] {
+        std::string t = "term view, in turn:";
+        for (std::size_t i = 0; i < kTermViewNames.size(); ++i) {
+            t += (i == 0 ? " " : ", ") + std::string(kTermViewNames[i]);
+        }
+        return t;
+    }();
+    return text;
+}
+}  // namespace
+
 std::span<const KeyBinding> keyBindings() {
-    static constexpr std::array<KeyBinding, 27> table = {{
+    static const std::array<KeyBinding, 27> table = {{
         {"W / S", "move forward / back (fly)"},
         {"A / D", "move left / right (fly)"},
         {"Space / Left Ctrl", "move up / down (fly)"},
@@ -24,7 +40,7 @@ std::span<const KeyBinding> keyBindings() {
         {"V", "lighting space: world / view"},
         {"N", "use the normal matrix on / off"},
         {"G", "specular guard on / off"},
-        {"T", "term view: lit, ambient, diffuse, specular, N.L, spec base, normals, clip"},
+        {"T", termViewKeyText()},
         {"X", "next classic mistake (none, no-normal-matrix, reversed-light, ...)"},
         {"I", "inspect tool: a left click on the 3D view picks the point"},
         {"O",
@@ -63,6 +79,7 @@ void resetToChapterDefaults(LabState& state) {
     state.lastError.clear();
     state.lastNote.clear();
     state.noteDemo.reset();
+    state.noteBefore.reset();
     state.sideViewFrom.reset();
     state.sideViewHeldLights.clear();
 }

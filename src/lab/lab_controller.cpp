@@ -136,6 +136,7 @@ std::vector<ScreenArrow> screenArrows(const Scene& s, const std::vector<Labelled
 
 void toggleSideView(LabState& state, const PixelLedger* cpu) {
     state.noteDemo.reset();
+    state.noteBefore.reset();
     if (state.sideViewFrom) {
         state.scene.camera = *state.sideViewFrom;
         state.scene.viewer.reset();

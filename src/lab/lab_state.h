@@ -171,6 +171,8 @@ struct LabState {
     std::string lastNote;
     // The demo scene the note offers (the switch changed nothing here, the demo shows it).
     std::optional<std::size_t> noteDemo;
+    // The shading before the switch the note is of: switched back to it, the note goes.
+    std::optional<Shading> noteBefore;
     // Why a mesh or a map the panel asked for is not drawn (lab/mesh_check, lab/map_check);
     // empty when none.
     std::string meshError;

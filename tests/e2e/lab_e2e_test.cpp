@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -833,6 +834,22 @@ TEST_F(LabE2E, TheKeysAndNotesSayWhatThePagesSay) {
         for (const char* k : c.keys) ASSERT_TRUE(lab_->xdotool({"key", k}));
         waitForStateEquals("shading", c.shading);
         waitFrames(3);
+        // What the view shows is named in its corner: the term view, the mistake.
+        const std::string shading = c.shading, label = state("view_label");
+        const std::size_t view = std::regex_search(shading, std::regex(", view (?!space)"))
+                                     ? shading.find(", view ", shading.find("space"))
+                                     : std::string::npos;
+        if (view != std::string::npos) {
+            EXPECT_NE(label.find("term view: "), std::string::npos) << label;
+        }
+        const std::size_t mistake = shading.find("mistake ");
+        if (mistake != std::string::npos) {
+            EXPECT_NE(label.find("mistake: " + shading.substr(mistake + 8)), std::string::npos)
+                << label;
+        }
+        if (view == std::string::npos && mistake == std::string::npos) {
+            EXPECT_EQ(label, "none");
+        }
         const std::string note = state("note");
         if (c.noteHas.empty()) {
             EXPECT_EQ(note, "none");

@@ -15,11 +15,23 @@
 
 #include "app/lab_panel.h"
 #include "lab/key_bindings.h"
+#include "lighting/term_view.h"
 #include "lab/lab_controller.h"
 #include "scene/demo_scene.h"
 
 namespace phonglab {
 namespace {
+
+// F1's help names every term view T steps through (uv and the maps' views too), from the views'
+// own table: a new view is listed without an edit here.
+TEST(KeyBindings, TheHelpListsEveryTermView) {
+    const auto t = std::find_if(keyBindings().begin(), keyBindings().end(),
+                                [](const KeyBinding& k) { return k.keys == "T"; });
+    ASSERT_NE(t, keyBindings().end());
+    for (const std::string_view name : kTermViewNames) {
+        EXPECT_NE(t->action.find(name), std::string_view::npos) << name << ": " << t->action;
+    }
+}
 
 TEST(KeyBindings, NumberKeysPickTheShadingModel) {
     LabState s;
