@@ -4,6 +4,8 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -517,7 +519,9 @@ TEST(Check, ErrorsAreJsonWithJson) {
           Case{{"check", "specular", "--vertex", (kData / "phong.vert").string(), "--fragment",
                 broken.string()},
                ":16:"},
-          Case{{"check", "specular", "--no-such-flag"}, "--no-such-flag"}}) {
+          Case{{"check", "specular", "--no-such-flag"}, "--no-such-flag"},
+          // explain --json answers so too.
+          Case{{"explain", "--pixel", "9999,1"}, "--pixel"}}) {
         std::vector<std::string> args = c.args;
         args.push_back("--json");
         const test::ProcessResult r = runPhonglab(args);
@@ -853,6 +857,97 @@ TEST(CheckLines, TheChaptersFirstVertexShaderHasItsNormalLineNamed) {
               std::string::npos);
     EXPECT_EQ(j["diagnosis"]["message"].get<std::string>().find("highlight"), std::string::npos)
         << j["diagnosis"]["message"];
+}
+
+}  // namespace
+}  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// The key paths of a JSON answer: "a.b", "a[].c" for a list of objects (a list of values is its
+// own path).
+void keyPaths(const nlohmann::json& j, const std::string& at, std::set<std::string>& out) {
+    if (j.is_object()) {
+        for (const auto& [k, v] : j.items()) {
+            const std::string path = at.empty() ? k : at + "." + k;
+            out.insert(path);
+            if (path != "diagnosis.line.parts") keyPaths(v, path, out);
+        }
+    } else if (j.is_array() && !j.empty() && j[0].is_object()) {
+        for (const nlohmann::json& e : j) keyPaths(e, at + "[]", out);
+    }
+}
+
+// docs/reference/check.md's `check --json` list: path -> whether some answers leave it out.
+std::map<std::string, bool> documentedKeys() {
+    std::ifstream in(fs::path(PHONGLAB_SOURCE_DIR) / "docs/reference/check.md");
+    std::map<std::string, bool> out;
+    bool inside = false;
+    for (std::string line; std::getline(in, line);) {
+        if (line.rfind("```json-keys", 0) == 0) {
+            inside = true;
+        } else if (inside && line.rfind("```", 0) == 0) {
+            inside = false;
+        } else if (inside && !line.empty() && line[0] != ' ') {
+            std::string path = line.substr(0, line.find(' '));
+            const bool optional = path.back() == '?';
+            if (optional) path.pop_back();
+            out[path] = optional;
+        }
+    }
+    return out;
+}
+
+// check --json's keys are the documented ones, both ways: every key of a passing answer, a
+// failing one with a first wrong line and -o, the emission exercise's and an error's is in the
+// list, and every key of the list is in each answer that has its parent (the optional ones in
+// one answer at least).
+TEST(CheckJson, TheKeysAreTheDocumentedOnes) {
+    const std::map<std::string, bool> documented = documentedKeys();
+    ASSERT_GT(documented.size(), 30u);
+    const fs::path out = test::freshTestFolder("check-json-keys-out");
+    std::vector<nlohmann::json> answers = {
+        check("specular", kData / "phong.vert", kData / "phong.frag", 0),
+        check("specular", kData / "phong.vert",
+              mutant("json-keys", "phong.frag", "reflect(-lightDir, norm)",
+                     "reflect(lightDir, norm)"),
+              1, {"-o", out.string()}),
+        check("emission", test::kMapsVertex, kData / "emission_not_added.frag", 1)};
+    const test::ProcessResult error =
+        runPhonglab({"check", "no-such-exercise", "--vertex", "a", "--fragment", "b", "--json"});
+    answers.push_back(nlohmann::json::parse(error.out));
+    std::set<std::string> seen;
+    for (const nlohmann::json& a : answers) {
+        std::set<std::string> paths;
+        keyPaths(a, "", paths);
+        for (const std::string& p : paths) {
+            // A parent is documented by its children's paths.
+            bool listed = documented.count(p) > 0;
+            for (const auto& [d, optional] : documented) {
+                listed = listed || d.rfind(p + ".", 0) == 0 || d.rfind(p + "[].", 0) == 0;
+            }
+            EXPECT_TRUE(listed) << p << " is not in docs/reference/check.md";
+            seen.insert(p);
+        }
+        for (const auto& [p, optional] : documented) {
+            if (optional) continue;
+            // Required where its parent is there and not null (a passing answer's diagnosis).
+            const std::size_t dot = p.rfind('.');
+            const std::string parent = dot == std::string::npos ? "" : p.substr(0, dot);
+            const nlohmann::json::json_pointer ptr(
+                "/" + std::regex_replace(std::regex_replace(parent, std::regex("\\[\\]"), "/0"),
+                                         std::regex("\\."), "/"));
+            const bool parentThere = parent.empty() || (a.contains(ptr) && a.at(ptr).is_object());
+            if (a.contains("error")) continue;  // an error has its own keys
+            if (parentThere) {
+                EXPECT_TRUE(paths.count(p)) << p << " is missing from " << a.dump(1);
+            }
+        }
+    }
+    for (const auto& [p, optional] : documented) {
+        EXPECT_TRUE(seen.count(p)) << p << " is documented but no answer has it";
+    }
 }
 
 }  // namespace
