@@ -403,6 +403,7 @@ class Lab {
     // What the view shows when it is not the lit colour, named in its bottom-left corner (the
     // panel's menus may be scrolled away): the term view, the classic mistake, and whose program.
     void labelView() {
+        stats_.programsOwnStrengths = drawingLearner() && learner_->ownStrengths();
         const Shading& sh = state_.scene.shading;
         std::string text;
         if (sh.view != TermView::Lit) {

@@ -74,9 +74,23 @@ void tableChooser(MaterialSpec& m, const std::string& path, const PanelContext& 
     ImGui::EndCombo();
 }
 
-void materialsSection(LabState& s, const PanelContext& c) {
+void materialsSection(LabState& s, const LabStats& st, const PanelContext& c) {
     if (!section(c, PanelSection::Materials)) {
         return;
+    }
+    if (st.programsOwnStrengths) {
+        // Your program's constants are its source's: these sliders draw phonglab's image (the
+        // split's other half, the check's reference) but not yours.
+        ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 210, 120, 255));
+        const std::string found = st.exercise.done && !st.exercise.constants.empty()
+                                      ? " The check found yours: " + st.exercise.constants + "."
+                                      : "";
+        ImGui::TextWrapped(
+            "Your program has its own strengths and shininess: the ambient, diffuse, specular "
+            "and shininess below do not reach it.%s",
+            found.c_str());
+        ImGui::PopStyleColor();
+        record(c, "materials/own strengths");
     }
     for (std::size_t i = 0; i < s.scene.materials.size(); ++i) {
         const std::string path = "materials/" + std::to_string(i) + "/";
@@ -392,7 +406,7 @@ ImDrawList* drawPanel(LabState& s, const LabStats& stats, LabRequests& r, const 
                 splitSection(s, c);
                 break;
             case PanelSection::Materials:
-                materialsSection(s, c);
+                materialsSection(s, stats, c);
                 break;
             case PanelSection::Shading:
                 shadingSection(s, c);

@@ -90,6 +90,9 @@ struct LabStats {
     int shaderReloads = 0;                 // live shaders: saves picked up so far
     double shaderReloadMs = 0.0;           // the last one's rebuild
     std::string shaderError;               // the compiler's messages shown, empty when none
+    // The learner's program draws with strengths and a shininess of its own (the Basic Lighting
+    // chapter's constants in its source): the material's sliders do not reach it.
+    bool programsOwnStrengths = false;
     ExerciseStatus exercise;
 };
 

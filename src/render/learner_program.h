@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -114,12 +115,26 @@ class LearnerProgram {
     // The maps the program samples (mapBit()s): its sampler2D material.diffuse, .specular and
     // .emission.
     std::uint8_t samplers() const { return samplers_; }
+    // No material colour, map or light term of the later chapters' structs: the strengths and
+    // the shininess are the program's own constants (the Basic Lighting chapter's).
+    bool ownStrengths() const {
+        if (locations_[kMaterialAmbientUniform] >= 0 || locations_[kMaterialDiffuseUniform] >= 0 ||
+            locations_[kMaterialSpecularUniform] >= 0 ||
+            locations_[kMaterialShininessUniform] >= 0) {
+            return false;
+        }
+        for (const LightMemberLocation& l : lightMembers_) {
+            const std::string_view f = l.member->field;
+            if (f == "ambient" || f == "diffuse" || f == "specular") return false;
+        }
+        return true;
+    }
     MaterialColours materialColours() const {
-        return {locations_[kMaterialAmbientUniform] >= 0,
-                locations_[kMaterialDiffuseUniform] >= 0 &&
-                    (samplers_ & mapBit(MapSlot::Diffuse)) == 0,
-                locations_[kMaterialSpecularUniform] >= 0 &&
-                    (samplers_ & mapBit(MapSlot::Specular)) == 0};
+        return {
+            locations_[kMaterialAmbientUniform] >= 0,
+            locations_[kMaterialDiffuseUniform] >= 0 && (samplers_ & mapBit(MapSlot::Diffuse)) == 0,
+            locations_[kMaterialSpecularUniform] >= 0 &&
+                (samplers_ & mapBit(MapSlot::Specular)) == 0};
     }
     // Each source's text, for the hints that read it (`view *` in a view-space exercise).
     const std::string& vertexText() const { return vertexText_; }

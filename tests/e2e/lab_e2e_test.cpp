@@ -1457,6 +1457,9 @@ TEST_F(LabE2E, TheFirstFailingSceneIsSplitThroughItsObject) {
     start("failing-split", args);
     waitForState(
         "exercise_verdict", [](const std::string& v) { return v == "failed"; }, "a failed check");
+    // The chapter's program has its own strengths: the material's sliders say they do not
+    // reach it (a program with the later chapters' uniforms gets them: no such line).
+    EXPECT_GE(findWidget("materials/own strengths").first, 0);
 
     // "show the first failing scene": the split's divider through the middle of the object, so
     // that both halves (yours and the reference) show it.
@@ -1503,6 +1506,9 @@ TEST_F(LabE2E, AnExerciseStartsInItsOwnSceneWithItsMapsBound) {
     args.insert(args.end(), {"--exercise", "emission"});
     start("exercise-scene", args);
     waitForStateEquals("exercise_verdict", "passed");
+    waitFrames(3);
+    EXPECT_EQ(test::fileText(dir_ / "layout.txt").find("materials/own strengths\t"),
+              std::string::npos);
     const auto shot = lab_->screenshot(10s);
     ASSERT_TRUE(shot.has_value()) << lab_->output();
     std::vector<std::string> renderArgs = {"render", "-o", (dir_ / "own.png").string()};
