@@ -95,19 +95,32 @@ void exerciseSection(LabState& s, const LabStats& st, LabRequests& r, const Pane
         ImGui::TextWrapped("%s", x.diagnosis.c_str());
         if (!x.pixel.empty()) ImGui::TextWrapped("%s", x.pixel.c_str());
         if (button(c, "show the first failing scene")) r.showFailingScene = true;
-        ImGui::TextDisabled("(split: yours | the reference; tick difference for the heat map)");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::TextWrapped("(split: yours | the reference; tick difference for the heat map)");
+        ImGui::PopStyleColor();
+        record(c, "exercise/split hint");
     }
     for (const std::string& h : x.hints) ImGui::TextWrapped("hint: %s", h.c_str());
-    if (ImGui::BeginTable("scenes", 3, ImGuiTableFlags_SizingStretchProp)) {
-        for (const SceneVerdict& v : x.scenes) {
+    // The verdict and the figures as wide as they are, the scene's name wrapped between: no
+    // number is cut.
+    if (ImGui::BeginTable("scenes", 3)) {
+        ImGui::TableSetupColumn("verdict", ImGuiTableColumnFlags_WidthFixed);
+        ImGui::TableSetupColumn("scene", ImGuiTableColumnFlags_WidthStretch);
+        ImGui::TableSetupColumn("max mean", ImGuiTableColumnFlags_WidthFixed);
+        for (std::size_t i = 0; i < x.scenes.size(); ++i) {
+            const SceneVerdict& v = x.scenes[i];
+            const std::string row = "exercise/scenes/" + std::to_string(i) + "/";
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextColored(v.passed ? ImVec4(0.6f, 0.9f, 0.6f, 1) : ImVec4(1, 0.45f, 0.4f, 1),
                                "%s", v.passed ? "pass" : "FAIL");
+            record(c, row + "verdict");
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(v.name.c_str());
+            ImGui::TextWrapped("%s", v.name.c_str());
+            record(c, row + "name");
             ImGui::TableNextColumn();
             ImGui::Text("%3d %.2f", v.max, v.mean);
+            record(c, row + "figures");
         }
         ImGui::EndTable();
     }

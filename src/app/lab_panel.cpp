@@ -42,7 +42,7 @@ void shadingSection(LabState& s, const PanelContext& c) {
     // The shorthands as buttons that set three axes at once; the axes follow.
     const auto current = shorthandOf(s.scene.shading);
     for (const ShadingShorthand& h : kShadingShorthands) {
-        if (&h != &kShadingShorthands[0]) ImGui::SameLine();
+        if (&h != &kShadingShorthands[0]) sameLineIfFits(std::string(h.name));
         bool active = current && *current == h.name;
         if (ImGui::RadioButton(std::string(h.name).c_str(), active)) {
             applyShorthand(s.scene.shading, h);
@@ -268,7 +268,7 @@ void splitSection(LabState& s, const PanelContext& c) {
     ImGui::TextUnformatted("right of the divider:");
     const auto current = shorthandOf(v.right);
     for (const ShadingShorthand& h : kShadingShorthands) {
-        if (&h != &kShadingShorthands[0]) ImGui::SameLine();
+        if (&h != &kShadingShorthands[0]) sameLineIfFits(std::string(h.name) + "##split");
         const bool active = current && *current == h.name;
         if (ImGui::RadioButton((std::string(h.name) + "##split").c_str(), active)) {
             applyShorthand(v.right, h);

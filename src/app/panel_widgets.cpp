@@ -262,4 +262,12 @@ template void paramWidget(const Param<MaterialSpec>&, MaterialSpec&, const std::
                           const PanelContext&);
 template void paramWidget(const Param<Object>&, Object&, const std::string&, const PanelContext&);
 
+void sameLineIfFits(const std::string& label) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x +
+                        ImGui::CalcTextSize(label.c_str(), nullptr, true).x;
+    const float limit = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= limit) ImGui::SameLine();
+}
+
 }  // namespace phonglab

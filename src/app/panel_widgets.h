@@ -17,6 +17,9 @@ inline constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp;
 
 // The last item's rectangle, as NAME in the layout dump (when one is being written).
 void record(const PanelContext& c, const std::string& name);
+// ImGui::SameLine() when a radio button labelled `label` fits after the last item, else the
+// next line: a row of radio buttons wraps rather than cut its last label.
+void sameLineIfFits(const std::string& label);
 // "open/NAME" over the last item (a section's header) while the section is open: a rectangle
 // only, so that what is hovered keeps the header's own name.
 void recordOpen(const PanelContext& c, const std::string& name);

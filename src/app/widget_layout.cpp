@@ -12,7 +12,7 @@ namespace phonglab {
 void WidgetLayout::recordLastItem(const std::string& name) {
     const ImVec2 a = ImGui::GetItemRectMin();
     const ImVec2 b = ImGui::GetItemRectMax();
-    widgets_.push_back({name, a.x, a.y, b.x, b.y});
+    widgets_.push_back({name, a.x, a.y, b.x, b.y, ImGui::GetWindowDrawList()->GetClipRectMax().x});
     if (ImGui::IsItemHovered()) hovered_ = name;
     if (ImGui::IsItemActive()) active_ = name;
 }
@@ -43,7 +43,9 @@ std::string WidgetLayout::text() const {
     // Empty when no widget is: a test waits for "@active<TAB>" to see a field given up.
     out << "@hovered\t" << hovered_ << '\n' << "@active\t" << active_ << '\n';
     for (const WidgetRect& r : widgets_) {
-        out << r.name << '\t' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1 << '\n';
+        out << r.name << '\t' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1;
+        if (r.clipX1 >= 0.0f) out << ' ' << r.clipX1;
+        out << '\n';
     }
     return out.str();
 }

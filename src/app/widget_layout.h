@@ -12,6 +12,9 @@ namespace phonglab {
 struct WidgetRect {
     std::string name;      // "lights/0/position", "shading/evaluate/vertex", "button/copy command"
     float x0, y0, x1, y1;  // window pixels, top-left origin
+    // The right edge of the clip rectangle it was drawn in (a panel's, a table cell's): an
+    // item reaching past it is cut. None for a rect recorded by hand.
+    float clipX1 = -1.0f;
     friend bool operator==(const WidgetRect&, const WidgetRect&) = default;
 };
 

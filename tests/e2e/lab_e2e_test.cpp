@@ -1494,6 +1494,41 @@ TEST_F(LabE2E, TheFirstFailingSceneIsSplitThroughItsObject) {
     quitWithEsc();
 }
 
+// No label or number of the panel is cut: every item the layout records ends inside the clip
+// rectangle it was drawn in (the panel's, a table cell's), at the default size and at 1024x640,
+// with the program's and the exercise's rows there too.
+TEST_F(LabE2E, NoPanelItemIsCut) {
+    const fs::path solutions = fs::path(PHONGLAB_SOURCE_DIR) / "tests/data/exercises";
+    for (const char* size : {"", "1024x640"}) {
+        SCOPED_TRACE(*size ? size : "the default size");
+        std::vector<std::string> args = {"--vertex",   (solutions / "phong.vert").string(),
+                                         "--fragment", (solutions / "phong.frag").string(),
+                                         "--exercise", "specular"};
+        if (*size) args.insert(args.end(), {"--size", size});
+        start(std::string("panel-cut-") + (*size ? size : "default"), args);
+        waitForStateEquals("exercise_verdict", "passed");
+        waitFrames(3);
+        std::istringstream layout(test::fileText(dir_ / "layout.txt"));
+        int items = 0;
+        for (std::string line; std::getline(layout, line);) {
+            const std::size_t tab = line.find('\t');
+            if (line.empty() || line[0] == '@' || tab == std::string::npos) continue;
+            std::istringstream r(line.substr(tab + 1));
+            float x0 = 0, y0 = 0, x1 = 0, y1 = 0, clip = -1;
+            r >> x0 >> y0 >> x1 >> y1;
+            if (!(r >> clip) || clip < 0) continue;  // a rect recorded by hand
+            ++items;
+            EXPECT_LE(x1, clip + 1.0f)
+                << line.substr(0, tab) << " ends at " << x1 << ", its clip at " << clip;
+        }
+        EXPECT_GT(items, 40);
+        EXPECT_NE(test::fileText(dir_ / "layout.txt").find("exercise/scenes/15/figures\t"),
+                  std::string::npos)
+            << "the scene table's figures are in the layout";
+        quitWithEsc();
+    }
+}
+
 // `lab --exercise NAME` starts in the exercise's own scene: a correct emission program draws the
 // crate with its three maps bound and the chapter's light, as `render` draws the check's first
 // scene, and the check passes (before, the cube was black: no maps were bound).
