@@ -81,18 +81,21 @@ SlipMatch matchSlips(Exercise e, const FailingScenes& failing, bool coarseWeight
         if (name.empty()) break;
         const Slip* slip = slipNamed(name);
         if (slip == nullptr) continue;  // the table test names it
-        bool matched = false;
+        const LearnerConstants* matched = nullptr;
         for (const LearnerConstants& c : at) {
-            matched =
-                matched || allPass(verdicts(e, failing.scenes, failing.images, c, Mistake::None,
-                                            nullptr, slip->apply, coarseWeights));
+            if (matched == nullptr &&
+                allPass(verdicts(e, failing.scenes, failing.images, c, Mistake::None, nullptr,
+                                 slip->apply, coarseWeights))) {
+                matched = &c;
+            }
         }
-        if (matched) {
-            return {std::string(slip->name), "your images match the slip " +
-                                                 std::string(slip->name) + " in " +
-                                                 std::to_string(failing.index.size()) + " of " +
-                                                 std::to_string(failing.index.size()) +
-                                                 " failing scenes: " + std::string(slip->meaning)};
+        if (matched != nullptr) {
+            return {std::string(slip->name),
+                    "your images match the slip " + std::string(slip->name) + " in " +
+                        std::to_string(failing.index.size()) + " of " +
+                        std::to_string(failing.index.size()) +
+                        " failing scenes: " + std::string(slip->meaning),
+                    *matched};
         }
     }
     return {};

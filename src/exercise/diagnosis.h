@@ -63,6 +63,7 @@ std::string mistakeMessage(const MistakeMatch& m, std::size_t failing);
 struct SlipMatch {
     std::string name;
     std::string message;
+    LearnerConstants at;  // the constants it matched at
 };
 // `at`: the constants tried (the Basic Lighting exercises': the found ones, the declared ones);
 // none, the uniforms as set.

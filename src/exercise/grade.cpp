@@ -166,15 +166,27 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
     // 2. A slip of the chapter's (exercise 3's light left in world space), at the constants
     // found or those the program declares (a fit without the slip is thrown off).
     if (d.message.empty() && !e->slips[0].empty()) {
-        std::vector<LearnerConstants> tried = {report.found};
+        // The declared ones first: the fit without the slip is thrown off, yet may match too.
+        std::vector<LearnerConstants> tried;
         if (const auto declared = declaredConstants(e->traits, source.vertex, source.fragment)) {
             tried.push_back(*declared);
         }
         tried.push_back(kChapterConstants);
+        tried.push_back(report.found);
         const SlipMatch slip =
             matchSlips(e, failingScenes(report.scenes, battery, yours), coarseWeights, tried);
         d.slip = slip.name;
         d.message = slip.message;
+        // The constants are the learner's as the slip explains the images; what the images
+        // should be is drawn at them.
+        if (!slip.name.empty() && !fixed && !(slip.at == report.found)) {
+            report.found = slip.at;
+            report.expected.clear();
+            report.scenes =
+                verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
+            failing = failingIndices(report.scenes);
+            if (failing.empty()) failing.push_back(0);  // cannot be: the slip differs
+        }
     }
     // 3. The terms, each judged where it is what the pixel shows; 4. the worst pixel.
     diagnoseTerms(e, battery, yours, samples, failing, report.found, report.scenes, report.expected,

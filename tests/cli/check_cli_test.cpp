@@ -192,14 +192,14 @@ const std::vector<Mutant>& mutants() {
           {"vert", "mat3(transpose(inverse(model)))", "mat3(transpose(inverse(view * model)))"},
           {"vert", "projection * view * vec4(FragPos, 1.0)", "projection * vec4(FragPos, 1.0)"}},
          "mixed-spaces"},
-        // Exercise 3 with the light never taken to view space.
+        // Exercise 3 with the light never taken to view space: not one of the eight, the view
+        // space exercise's slip.
         {"view-space-light-in-world",
          "view-space",
          "view_space.vert",
          "view_space.frag",
          {{"vert", "LightPos = vec3(view * vec4(lightPos, 1.0));", "LightPos = lightPos;"}},
-         nullptr,  // not one of the eight: the light alone left in world space
-         {{"diffuse", "wrong"}}},
+         "light-left-in-world-space"},
         // A normalize() missing on one vector: not the unnormalized mistake (both), so the terms
         // are named: the normal's length scales diffuse and highlight, not the ambient.
         {"specular-normal-not-normalized",

@@ -210,7 +210,8 @@ TEST_P(DocsCommands, RunAsShown) {
                 "/bin/bash",
                 {"-c", "cd '" + here.string() + "' && " +
                            (run.find("--json") == std::string::npos ? run + " --json" : run)},
-                {"PATH=" + bin + ":" + std::string(std::getenv("PATH") ? std::getenv("PATH") : "")});
+                {"PATH=" + bin + ":" +
+                 std::string(std::getenv("PATH") ? std::getenv("PATH") : "")});
             const nlohmann::json figures = nlohmann::json::parse(j.out, nullptr, false);
             ASSERT_TRUE(figures.is_object()) << c.line << j.out << j.err;
             EXPECT_EQ(figures["hit"], "object") << b.file << ": " << c.line;

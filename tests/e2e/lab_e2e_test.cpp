@@ -715,15 +715,19 @@ TEST_F(LabE2E, TheSplitViewsHalvesAreWhatRenderDrawsOfTheirSettings) {
     ASSERT_EQ(window.width(), 400);
     const Image left = renderWithCli(withSize("400x300"), dir_);
     const Image right = renderWithCli(withSize("400x300", {"--shading", "gouraud"}), dir_);
-    // Everything but the divider's line (two pixels at x = 200) is one render or the other.
+    // Everything but the divider's line (two pixels at its column, through the cube's middle)
+    // is one render or the other.
+    const int divider = std::stoi(state("divider"));
+    EXPECT_NEAR(divider, 200, 20);
     int worstLeft = 0, worstRight = 0;
     for (int y = 0; y < 300; ++y) {
         for (int x = 0; x < 400; ++x) {
-            if (x >= 198 && x <= 202) continue;
+            if (x >= divider - 2 && x <= divider + 2) continue;
             const Rgba8 p = window.at(x, y);
-            const Rgba8 q = x < 200 ? left.at(x, y) : right.at(x, y);
+            const Rgba8 q = x < divider ? left.at(x, y) : right.at(x, y);
             const int d = std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b)});
-            (x < 200 ? worstLeft : worstRight) = std::max(x < 200 ? worstLeft : worstRight, d);
+            int& worst = x < divider ? worstLeft : worstRight;
+            worst = std::max(worst, d);
         }
     }
     EXPECT_LE(worstLeft, 1);
@@ -732,7 +736,8 @@ TEST_F(LabE2E, TheSplitViewsHalvesAreWhatRenderDrawsOfTheirSettings) {
     // nothing would be caught.
     std::vector<bool> rightHalf(400 * 300, false);
     for (int y = 0; y < 300; ++y) {
-        for (int x = 203; x < 400; ++x) rightHalf[static_cast<std::size_t>(y) * 400 + x] = true;
+        for (int x = divider + 3; x < 400; ++x)
+            rightHalf[static_cast<std::size_t>(y) * 400 + x] = true;
     }
     EXPECT_GT(compareImages(left, right, rightHalf).maxDiff, 20);
     quitWithEsc();
@@ -1132,9 +1137,10 @@ TEST_F(LabE2E, TheSplitViewsDifferenceIsTheHeatMapOfTheTwoRenders) {
     const Image phong = renderWithCli(withSize("400x600"), dir_);
     const Image gouraud = renderWithCli(withSize("400x600", {"--shading", "gouraud"}), dir_);
     const Image heat = heatMap(phong, gouraud, 4.0);
+    const int divider = std::stoi(state("divider"));  // the view's column
     int worst = 0, hot = 0;
     for (int y = 0; y < 600; ++y) {
-        for (int x = 203; x < 400; ++x) {
+        for (int x = divider + 3; x < 400; ++x) {
             const Rgba8 p = window.at(360 + x, y);
             const Rgba8 q = heat.at(x, y);
             worst =

@@ -143,9 +143,11 @@ void main() { gl_Position = projection * view * model * vec4(aPos, 1.0); }
                "light;\nvoid main() { FragColor = vec4(" +
                colour + ", 1.0); }\n";
     };
+    // The material's strengths at 1: a program without material colours gets them in the
+    // light's terms (learner_scenes_test holds that), and here the members alone are read.
     const Scene scene = sceneFromArgs(
         {"--size", "64x48", "--camera", "0,0,3", "--target", "0,0,0", "--light-cubes", "off",
-         "--light",
+         "--ambient", "1", "--diffuse", "1", "--specular", "1", "--light",
          "spot:position=0.25,0.5,0.75:direction=0.5,0.25,-1:attenuation=0.5,0.25,0.75:"
          "cutoff=60,75:ambient=0.2,0.4,0.6:diffuse=0.6,0.4,0.2:specular=0.1,0.9,0.3"});
     struct Case {

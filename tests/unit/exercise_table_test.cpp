@@ -37,10 +37,11 @@ TEST(ExerciseTable, EachRowIsWholeAndNamedOnce) {
         } else {
             EXPECT_TRUE(e->maps.diffuse.empty() && e->maps.specular.empty());
         }
-        // Only the exercises whose uniforms phonglab sets try slips: the others' constants are
-        // found, and their mistakes are the catalogue's.
-        if (!e->traits.setsUniforms()) {
-            EXPECT_TRUE(e->slips[0].empty());
+        // The Basic Lighting exercises' mistakes are the catalogue's; of them only exercise 3
+        // has a slip of its own (the light left in world space, tried at the found and the
+        // declared constants).
+        if (!e->traits.setsUniforms() && e->name != "view-space") {
+            EXPECT_TRUE(e->slips[0].empty()) << e->name;
         }
     }
     EXPECT_EQ(exerciseNamed("no-such-exercise"), std::nullopt);

@@ -15,8 +15,8 @@
 
 #include "app/lab_panel.h"
 #include "lab/key_bindings.h"
-#include "lighting/term_view.h"
 #include "lab/lab_controller.h"
+#include "lighting/term_view.h"
 #include "scene/demo_scene.h"
 
 namespace phonglab {
