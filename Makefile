@@ -38,8 +38,10 @@ build-asan: deps
 # release binary's lines and are skipped here anyway; and the line analysis's slips (Slips/...,
 # a check and its probes 18 times, about 8 s each here, and Light casters' and Multiple lights'
 # slips named at their lines, Slips/LightCastersSlipLine, a check each, some 10 s each here),
-# whose code paths the line analysis's solutions and its other cases take.
-ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs|Slips)/|EachMistakeIsVisibleInAtLeastThreeScenes
+# whose code paths the line analysis's solutions and its other cases take; and each solution's
+# margin (Solutions/CheckSolutions, a passing check each, 16 of them), whose code paths
+# Check.TheProjectsOwnSolutionsPass... and the maps' solutions take.
+ASAN_LEFT_OUT := ^(Mutants|MapsSlips|Docs|Slips|Solutions)/|EachMistakeIsVisibleInAtLeastThreeScenes
 test-asan: build-asan
 	$(SANITIZER_ENV) ctest --test-dir build/asan --output-on-failure -j $(JOBS) -L 'unit|gl|cli' \
 		-E '$(ASAN_LEFT_OUT)'

@@ -123,13 +123,14 @@ TEST_P(LearnerScenes, ASolutionDrawsWhatPhonglabDrawsInEachScene) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Solutions, LearnerScenes, ::testing::ValuesIn(cases()), [](const auto& p) {
-    std::string n = p.param.exercise;
-    for (char& ch : n) {
-        if (ch == '-') ch = '_';
-    }
-    return n;
-});
+INSTANTIATE_TEST_SUITE_P(EachSolution, LearnerScenes, ::testing::ValuesIn(cases()),
+                         [](const auto& p) {
+                             std::string n = p.param.exercise;
+                             for (char& ch : n) {
+                                 if (ch == '-') ch = '_';
+                             }
+                             return n;
+                         });
 
 // `lab --exercise NAME` starts in the exercise's own scene: the battery's first, with its maps
 // and lights, at the lab's size.
