@@ -143,6 +143,17 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
                         "pass the colour on)";
         }
     }
+    // The constants as a mistake or a slip explains the images (a fit without it is thrown
+    // off): the verdicts and what the images should be drawn again at them. Given constants
+    // stay the teacher's.
+    auto regradeAt = [&](const LearnerConstants& c) {
+        if (fixed || c == report.found) return;
+        report.found = c;
+        report.expected.clear();
+        report.scenes = verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
+        failing = failingIndices(report.scenes);
+        if (failing.empty()) failing.push_back(0);  // cannot be: the mistake or slip differs
+    };
     // 1. A named mistake: the failing scenes each within the thresholds of that mistake's
     // reference, its strengths found again under it (the rest as found).
     if (d.message.empty()) {
@@ -150,16 +161,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
             matchMistakes(e, failingScenes(report.scenes, battery, yours), fixed);
         if (!match.mistakes.empty()) {
             d.mistake = match.mistakes[0];
-            // The constants are the learner's as the mistake explains the images (a fit without
-            // it is thrown off), and what the images should be is drawn at them.
-            if (!fixed && !(match.constants == report.found)) {
-                report.found = match.constants;
-                report.expected.clear();
-                report.scenes =
-                    verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
-                failing = failingIndices(report.scenes);
-                if (failing.empty()) failing.push_back(0);  // cannot be: the mistake differs
-            }
+            regradeAt(match.constants);
             d.message = mistakeMessage(match, failing.size());
         }
     }
@@ -177,16 +179,7 @@ CheckReport gradeExercise(Exercise e, const std::vector<BatteryScene>& battery,
             matchSlips(e, failingScenes(report.scenes, battery, yours), coarseWeights, tried);
         d.slip = slip.name;
         d.message = slip.message;
-        // The constants are the learner's as the slip explains the images; what the images
-        // should be is drawn at them.
-        if (!slip.name.empty() && !fixed && !(slip.at == report.found)) {
-            report.found = slip.at;
-            report.expected.clear();
-            report.scenes =
-                verdicts(e, battery, yours, report.found, Mistake::None, &report.expected);
-            failing = failingIndices(report.scenes);
-            if (failing.empty()) failing.push_back(0);  // cannot be: the slip differs
-        }
+        if (!slip.name.empty()) regradeAt(slip.at);
     }
     // 3. The terms, each judged where it is what the pixel shows; 4. the worst pixel.
     diagnoseTerms(e, battery, yours, samples, failing, report.found, report.scenes, report.expected,
